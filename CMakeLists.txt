@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(kjosim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(KJOSIM_BUILD_GUI "Build the Qt desktop application" ON)
+option(KJOSIM_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(KJOSIM_BUILD_BENCH "Build the benchmark executables" ON)
+set(KJOSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
+
+# Our own code: warnings are errors. Third-party headers come in as SYSTEM includes.
+add_library(kjosim_warnings INTERFACE)
+target_compile_options(kjosim_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(KJOSIM_SANITIZE)
+  target_compile_options(kjosim_warnings INTERFACE -fsanitize=${KJOSIM_SANITIZE} -fno-omit-frame-pointer
+                                                   -fno-sanitize-recover=all)
+  target_link_options(kjosim_warnings INTERFACE -fsanitize=${KJOSIM_SANITIZE})
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Where the bundled profiles live when running from the build tree.
+set(KJOSIM_BUNDLED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/profiles")
+
+add_subdirectory(engine)
+if(KJOSIM_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Test)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(KJOSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2.13 REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(KJOSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,334 @@
+// kjosim-cli: the headless runner over kjosim_engine.
+//
+//   kjosim-cli run [options]        simulate, metrics JSON on stdout, optional CSV
+//   kjosim-cli validate FILE...     check profiles, trajectories, sessions, trajectory CSV
+//   kjosim-cli profiles             list bundled and user profiles
+//   kjosim-cli schema               every file field with unit and rule (Markdown)
+//
+// Exit codes: 0 success; 2 bad usage or invalid input (one line per problem on stderr);
+// 3 run aborted (NaN or divergence), with the time and the signal that failed.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kjosim/io.h"
+#include "kjosim/recorder.h"
+#include "kjosim/simulator.h"
+
+namespace {
+
+using namespace kjosim;
+namespace fs = std::filesystem;
+
+constexpr int kExitOk = 0;
+constexpr int kExitInvalid = 2;
+constexpr int kExitAborted = 3;
+
+int reportProblems(const Problems& problems) {
+  for (const auto& p : problems) std::cerr << p.str() << "\n";
+  return kExitInvalid;
+}
+
+int usageError(const std::string& message) {
+  std::cerr << "kjosim-cli: " << message << "\nRun 'kjosim-cli --help' for usage.\n";
+  return kExitInvalid;
+}
+
+template <std::size_t N>
+std::optional<std::size_t> indexOf(const std::array<std::string_view, N>& names,
+                                   const std::string& token) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (names[i] == token) return i;
+  }
+  return std::nullopt;
+}
+
+struct RunOptions {
+  std::string session, profile, trajectory, controller, switching, regressor, psi0, fractional;
+  std::optional<double> duration_s, dt_s;
+  std::optional<long long> substeps;
+  std::vector<std::string> sets;
+  std::string out_csv, metrics_json;
+};
+
+/// The controller parameters reachable with --set, by the SPEC's names.
+const std::vector<std::string> kSettableNames = {"rho", "k",  "alpha", "Mbar",  "lambda", "beta",
+                                                 "eta", "mu", "gamma", "chi_n", "phi",    "i_max"};
+
+std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
+  const ProfileDirs dirs = defaultProfileDirs();
+  Scenario sc;
+  if (!o.session.empty()) {
+    auto loaded = loadSession(o.session, dirs, problems);
+    if (!loaded) return std::nullopt;
+    sc = *loaded;
+  } else {
+    auto profile = resolveProfile("reference-adult", dirs, problems);
+    if (!profile) return std::nullopt;
+    sc.profile = *profile;
+  }
+  if (!o.profile.empty()) {
+    auto profile = resolveProfile(o.profile, dirs, problems);
+    if (!profile) return std::nullopt;
+    sc.profile = *profile;
+  }
+  if (!o.trajectory.empty()) {
+    auto tr = loadTrajectory(o.trajectory, problems);
+    if (!tr) return std::nullopt;
+    sc.trajectory = *tr;
+  }
+  auto pick = [&](const auto& names, const std::string& token, const char* flag, auto& target) {
+    if (token.empty()) return;
+    if (auto i = indexOf(names, token)) {
+      target = static_cast<std::decay_t<decltype(target)>>(*i);
+    } else {
+      std::string list;
+      for (auto n : names) list += (list.empty() ? "" : "|") + std::string(n);
+      problems.push_back(
+          {"", std::string("--") + flag, "must be " + list + " (got \"" + token + "\")"});
+    }
+  };
+  pick(kControllerTypeNames, o.controller, "controller", sc.controller.type);
+  pick(kSwitchingNames, o.switching, "switching", sc.controller.switching);
+  pick(kRegressorNames, o.regressor, "regressor", sc.controller.regressor);
+  pick(kInitialEstimateNames, o.psi0, "psi0", sc.controller.psi0);
+  pick(kFractionalMethodNames, o.fractional, "fractional", sc.run.fractional);
+  auto setRun = [&](const char* key, const char* flag, double value) {
+    const std::string err = setNumberField(sc.run, key, value);
+    if (!err.empty()) problems.push_back({"", flag, err});
+  };
+  if (o.duration_s) setRun("duration_s", "--duration", *o.duration_s);
+  if (o.dt_s) setRun("dt_s", "--dt", *o.dt_s);
+  if (o.substeps) setRun("substeps", "--substeps", static_cast<double>(*o.substeps));
+  for (const std::string& s : o.sets) {
+    const auto eq = s.find('=');
+    const std::string name = s.substr(0, eq);
+    if (eq == std::string::npos || name.empty()) {
+      problems.push_back({"", "--set " + s, "must be NAME=VALUE"});
+      continue;
+    }
+    if (std::find(kSettableNames.begin(), kSettableNames.end(), name) == kSettableNames.end()) {
+      std::string list;
+      for (const auto& n : kSettableNames) list += (list.empty() ? "" : " ") + n;
+      problems.push_back({"", "--set " + name, "unknown parameter (known: " + list + ")"});
+      continue;
+    }
+    const std::string text = s.substr(eq + 1);
+    double value = 0.0;
+    std::size_t used = 0;
+    try {
+      value = std::stod(text, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used == 0 || used != text.size()) {
+      problems.push_back({"", "--set " + name, "value must be a number (got \"" + text + "\")"});
+      continue;
+    }
+    const std::string err = name == "i_max" ? setNumberField(sc.profile, "i_max_A", value)
+                                            : setNumberField(sc.controller, name, value);
+    if (!err.empty()) problems.push_back({"", "--set " + name, err});
+  }
+  if (!problems.empty()) return std::nullopt;
+  for (const auto& msg : checkScenario(sc)) problems.push_back({"", "scenario", msg});
+  if (!problems.empty()) return std::nullopt;
+  return sc;
+}
+
+int runCommand(const RunOptions& o) {
+  Problems problems;
+  auto sc = buildScenario(o, problems);
+  if (!sc) return reportProblems(problems);
+  for (const std::string& path : {o.out_csv, o.metrics_json}) {
+    if (path.empty()) continue;
+    const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : ".";
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      problems.push_back(
+          {path, "", "cannot be written: folder " + dir.string() + " does not exist"});
+    } else if (fs::is_directory(path, ec)) {
+      problems.push_back({path, "", "cannot be written: it is a folder"});
+    }
+  }
+  if (!problems.empty()) return reportProblems(problems);
+
+  const auto start = std::chrono::steady_clock::now();
+  Simulation sim(*sc);
+  std::optional<CsvRecorder> recorder;
+  if (!o.out_csv.empty()) {
+    recorder.emplace(o.out_csv, sim.regressorSize());
+    if (!recorder->ok()) return reportProblems({{"", "", recorder->error()}});
+  }
+  while (sim.advance()) {
+    if (recorder) recorder->write(sim.sample());
+  }
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (sim.fault()) {
+    std::cerr << "kjosim-cli: " << sim.fault()->message() << "\n";
+    if (recorder) {
+      const std::string kept = recorder->keepAs(".aborted");
+      std::cerr << "kjosim-cli: the " << sim.stepsDone() << " rows recorded up to then are in "
+                << kept << " (not " << o.out_csv << ")\n";
+    }
+    return kExitAborted;
+  }
+  if (recorder && !recorder->commit()) return reportProblems({{"", "", recorder->error()}});
+  const std::string json = metricsToJson(sim.metrics(), wall_s);
+  if (!o.metrics_json.empty()) {
+    std::string err;
+    if (!writeFileAtomically(o.metrics_json, json + "\n", &err))
+      return reportProblems({{"", "", err}});
+  }
+  std::cout << json << "\n";
+  return kExitOk;
+}
+
+int validateCommand(const std::vector<std::string>& files) {
+  const ProfileDirs dirs = defaultProfileDirs();
+  bool all_ok = true;
+  for (const std::string& file : files) {
+    Problems problems;
+    std::string summary;
+    const std::string ext = fs::path(file).extension().string();
+    if (ext == ".csv" || ext == ".CSV") {
+      if (auto tr = loadTrajectory(file, problems)) {
+        summary = "trajectory CSV, " + std::to_string(tr->samples.size()) + " samples";
+        for (const auto& v : checkLimits(*makeTrajectory(*tr), MotionLimits{}, 1e9, 1e-3)) {
+          problems.push_back({file, "", v.message + " (default limits)"});
+        }
+      }
+    } else if (auto text = readTextFile(file, problems)) {
+      const std::string kind = detectKind(*text);
+      if (kind == "profile") {
+        if (auto p = parseProfile(*text, file, problems)) summary = "profile \"" + p->name + "\"";
+      } else if (kind == "trajectory") {
+        if (auto tr = loadTrajectory(file, problems)) {
+          summary = "trajectory \"" + tr->name + "\"";
+          for (const auto& v : checkLimits(*makeTrajectory(*tr), MotionLimits{}, 1e9, 1e-3)) {
+            problems.push_back({file, "", v.message + " (default limits 180 deg/s, 1000 deg/s^2)"});
+          }
+        }
+      } else if (kind == "session") {
+        if (auto sc = parseSession(*text, file, dirs, problems)) {
+          summary = "session: profile \"" + sc->profile.name + "\", trajectory \"" +
+                    sc->trajectory.name + "\"";
+        }
+      } else {
+        // Invalid JSON explains itself; otherwise the kind is missing or unknown.
+        Problems parse;
+        parseProfile(*text, file, parse);
+        const std::string kinds = "\"profile\", \"trajectory\" or \"session\"";
+        if (!parse.empty() && parse.front().where != "kind") {
+          problems.push_back(parse.front());
+        } else if (kind.empty()) {
+          problems.push_back({file, "kind", "is missing (required): must be " + kinds});
+        } else {
+          problems.push_back({file, "kind", "must be " + kinds + " (got \"" + kind + "\")"});
+        }
+      }
+    }
+    if (problems.empty()) {
+      std::cout << file << ": ok (" << summary << ")\n";
+    } else {
+      all_ok = false;
+      reportProblems(problems);
+    }
+  }
+  return all_ok ? kExitOk : kExitInvalid;
+}
+
+int profilesCommand() {
+  const ProfileDirs dirs = defaultProfileDirs();
+  std::printf("%-22s %-8s %7s %6s %8s %6s  %s\n", "NAME", "WHERE", "MASS_kg", "H_m", "km_Nm/A",
+              "imax_A", "DESCRIPTION");
+  for (const auto& e : listProfiles(dirs)) {
+    if (!e.profile) {
+      std::printf("%-22s %-8s invalid: %s\n", e.name.c_str(), e.bundled ? "bundled" : "user",
+                  e.problem.c_str());
+      continue;
+    }
+    const Profile& p = *e.profile;
+    std::printf("%-22s %-8s %7.1f %6.2f %8.2f %6.1f  %s\n", e.name.c_str(),
+                e.bundled ? "bundled" : "user", p.patient.body_mass_kg, p.patient.height_m,
+                p.drive.km_Nm_per_A, p.drive.i_max_A, p.name.c_str());
+  }
+  std::printf("\nbundled: %s\nuser:    %s\n", dirs.bundled.c_str(), dirs.user.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"KJO Sim headless runner: the knee-orthosis FFOASMC simulator without the GUI.",
+               "kjosim-cli"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "kjosim-cli 0.1.0");
+
+  RunOptions ro;
+  CLI::App* run = app.add_subcommand("run", "Simulate a scenario; metrics JSON on stdout");
+  run->add_option("--session", ro.session, "Session JSON (profile + trajectory + settings)");
+  run->add_option("--profile", ro.profile, "Profile NAME (bundled or user) or FILE.json");
+  run->add_option("--trajectory", ro.trajectory, "Trajectory FILE.json or FILE.csv");
+  run->add_option("--controller", ro.controller, "ffoasmc | itsmc | ismc");
+  run->add_option("--duration", ro.duration_s, "Simulated time, s (default 20)");
+  run->add_option("--dt", ro.dt_s, "Control period, s (default 0.001)");
+  run->add_option("--substeps", ro.substeps, "RK4 substeps per period (default 10)");
+  run->add_option("--switching", ro.switching, "pseudo | sign | sat | tanh");
+  run->add_option("--regressor", ro.regressor, "paper | extended");
+  run->add_option("--psi0", ro.psi0, "zero | nominal");
+  run->add_option("--fractional", ro.fractional, "fast | reference");
+  run->add_option("--set", ro.sets,
+                  "NAME=VALUE for rho k alpha Mbar lambda beta eta mu gamma chi_n phi i_max")
+      ->take_all();
+  run->add_option("--out", ro.out_csv, "Write every control step to FILE.csv");
+  run->add_option("--metrics", ro.metrics_json, "Also write the metrics JSON to FILE.json");
+
+  std::vector<std::string> files;
+  CLI::App* validate =
+      app.add_subcommand("validate", "Check profile, trajectory and session files");
+  validate->add_option("FILE", files, "Files to check")->required();
+  CLI::App* profiles = app.add_subcommand("profiles", "List bundled and user profiles");
+  CLI::App* schema = app.add_subcommand("schema", "Print every file field with unit and rule");
+
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string command = argv[1];
+    if (command != "run" && command != "validate" && command != "profiles" && command != "schema") {
+      return usageError("unknown command '" + command +
+                        "' (commands: run, validate, profiles, schema)");
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return kExitOk;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << "kjosim-cli 0.1.0\n";
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {
+      app.exit(e);
+      return kExitOk;
+    }
+    return usageError(e.what());
+  }
+  try {
+    if (*run) return runCommand(ro);
+    if (*validate) return validateCommand(files);
+    if (*profiles) return profilesCommand();
+    if (*schema) {
+      std::cout << schemaMarkdown();
+      return kExitOk;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "kjosim-cli: " << e.what() << "\n";
+    return kExitInvalid;
+  }
+  return usageError("no command given");
+}

@@ -1,0 +1,18 @@
+# kjosim_engine: C++17 + Eigen + nlohmann::json. No Qt.
+add_library(kjosim_engine
+  src/controller.cpp
+  src/fractional.cpp
+  src/human_torque.cpp
+  src/io.cpp
+  src/metrics.cpp
+  src/plant.cpp
+  src/profile.cpp
+  src/recorder.cpp
+  src/schema.cpp
+  src/simulator.cpp
+  src/trajectory.cpp
+)
+target_include_directories(kjosim_engine PUBLIC include)
+target_link_libraries(kjosim_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json kjosim_warnings)
+target_compile_definitions(kjosim_engine PRIVATE KJOSIM_BUNDLED_DIR="${KJOSIM_BUNDLED_DIR}")
+set_target_properties(kjosim_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)

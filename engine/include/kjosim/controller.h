@@ -1,0 +1,109 @@
+// Sliding-mode controllers of SPEC §2: FFOASMC (fractional surface) and the integer-order
+// baselines ITSMC (terminal surface) and ISMC (linear surface). All share the reaching law and
+// the adaptive law:
+//
+//   e = theta_d - theta,  g = sig(e)^alpha
+//   FFOASMC: s = e' + k I^(1-beta)[g],  u = theta_d'' + k D^beta[g] + reach(s)       (15), (18)
+//   ITSMC:   s = e' + k sig(e)^alpha,   u = theta_d'' + k alpha |e|^(alpha-1) e' + reach(s)
+//   ISMC:    s = e' + k e,              u = theta_d'' + k e' + reach(s)
+//   reach(s) = rho s + mu sig(s)^lambda + eta sw(s)
+//   f = Mbar u + Y psi_hat,  psi_hat' = (1/Mbar) Gamma Y^T s,  Y = [w, cos th, sgn w, 1 (, th_r'')]
+//
+// D^beta is Caputo (no start-up spike since g(0) != 0). The current command f is clipped to
+// +-i_max by the simulator. The controller runs at a fixed period h; psi_hat is integrated by
+// explicit Euler at that rate.
+//
+// Parameters (ControllerParams) are immutable during a run; the mutable state lives in
+// ControllerState. One thread owns a Controller.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <string_view>
+
+#include "kjosim/fractional.h"
+#include "kjosim/plant.h"
+#include "kjosim/schema.h"
+#include "kjosim/trajectory.h"
+
+namespace kjosim {
+
+enum class ControllerType { Ffoasmc, Itsmc, Ismc };
+inline constexpr std::array<std::string_view, 3> kControllerTypeNames = {"ffoasmc", "itsmc",
+                                                                         "ismc"};
+enum class SwitchingFunction { PseudoSign, Sign, Sat, Tanh };
+inline constexpr std::array<std::string_view, 4> kSwitchingNames = {"pseudo", "sign", "sat",
+                                                                    "tanh"};
+enum class RegressorKind { Paper, Extended };
+inline constexpr std::array<std::string_view, 2> kRegressorNames = {"paper", "extended"};
+enum class InitialEstimate { Zero, Nominal };
+inline constexpr std::array<std::string_view, 2> kInitialEstimateNames = {"zero", "nominal"};
+
+struct ControllerParams {
+  ControllerType type = ControllerType::Ffoasmc;
+  double rho = 3.0;     // linear reaching gain, 1/s
+  double k = 1.5;       // surface gain
+  double alpha = 0.8;   // power of the error in g = sig(e)^alpha
+  double Mbar = 5.0;    // nominal normalised inertia, A s^2/rad
+  double lambda = 0.9;  // power of the finite-time reaching term
+  double beta = 0.99;   // fractional order of D^beta (surface uses I^(1-beta))
+  double eta = 0.1;     // switching gain
+  double mu = 1.0;      // finite-time reaching gain (not given in the paper: our choice)
+  double gamma = 3.0;   // adaptation gain, Gamma = gamma I
+  double chi_n = 2.0;   // exponent n of chi(t) = 1/(1 + t^n) in the pseudo-sign
+  SwitchingFunction switching = SwitchingFunction::PseudoSign;
+  double phi = 0.01;  // boundary layer width of sat and tanh, rad/s
+  RegressorKind regressor = RegressorKind::Paper;
+  InitialEstimate psi0 = InitialEstimate::Zero;
+  double itsmc_error_floor_rad = 1e-4;  // |e| floor in k alpha |e|^(alpha-1) e' (ITSMC)
+  double sign_smoothing_rad_s = 1e-3;   // sgn(w) in the regressor ~ tanh(w / this)
+};
+
+void visitFields(FieldVisitor& v, ControllerParams& params);
+
+/// Finite-time bound on the reaching time (paper Lemma 1, Eq. 37), in s, for s(0).
+double reachingTimeBound(const ControllerParams& p, double s0);
+
+/// sgn replacement chosen by the parameters, at time t_s.
+double switchingValue(const ControllerParams& p, double s, double t_s);
+
+/// The true parameter vector psi for the regressor (SPEC §2), from the plant.
+Eigen::VectorXd nominalEstimate(const ControllerParams& p, const DerivedPlant& plant,
+                                double constant_human_torque_Nm);
+
+struct ControlOutput {
+  double command_A;  // f before saturation
+  double s;          // sliding surface
+  double error_rad;
+  double regressor_accel;  // th_r'' = theta_d'' + k D^beta[g] (the 5th regressor column)
+};
+
+struct ControllerState {
+  Eigen::VectorXd psi_hat;                   // 4 or 5 entries
+  std::unique_ptr<FractionalMemory> memory;  // FFOASMC only
+  double t_s = 0.0;
+};
+
+class Controller {
+ public:
+  /// step_s: control period h; horizon_s: longest run the fractional memory must serve.
+  Controller(const ControllerParams& params, double step_s, FractionalMethod method,
+             SoeSettings soe, Eigen::VectorXd psi0);
+  const ControllerParams& params() const { return params_; }
+  /// Replaces the gains (the caller checks that type, beta and regressor are unchanged).
+  void setGains(const ControllerParams& params) { params_ = params; }
+  const ControllerState& state() const { return state_; }
+  std::size_t regressorSize() const;
+
+  /// Computes the command at t_s from the measured state and the reference, then advances
+  /// psi_hat by one period. Call exactly once per control period, t_s = n h.
+  ControlOutput update(double t_s, const PlantState& measured, const Reference& reference);
+
+ private:
+  ControllerParams params_;
+  double h_;
+  ControllerState state_;
+};
+
+}  // namespace kjosim

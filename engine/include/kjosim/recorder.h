@@ -1,0 +1,49 @@
+// CSV recording of a run (SPEC §5 columns, SI units, '.' decimals, shortest round-trip digits
+// so the file is deterministic and exact). The recorder writes to "<path>.partial" and renames
+// to <path> only on commit(), so an aborted or crashed run never leaves a file that looks
+// complete. Rows are buffered and written in 256 KiB blocks; flush() forces them out (the GUI calls
+// it at least once a second). One thread owns a recorder.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "kjosim/simulator.h"
+
+namespace kjosim {
+
+/// The CSV header for a regressor of 4 or 5 columns.
+std::string csvHeader(std::size_t regressor_size);
+
+/// Appends one row (with newline) to out.
+void appendCsvRow(std::string& out, const Sample& row, std::size_t regressor_size);
+
+class CsvRecorder {
+ public:
+  CsvRecorder(std::string path, std::size_t regressor_size);
+  ~CsvRecorder();  // closes; an uncommitted file stays as <path>.partial
+  CsvRecorder(const CsvRecorder&) = delete;
+  CsvRecorder& operator=(const CsvRecorder&) = delete;
+
+  bool ok() const { return file_ != nullptr && error_.empty(); }
+  const std::string& error() const { return error_; }
+  void write(const Sample& row);
+  /// Flushes, closes and renames <path>.partial to <path>.
+  bool commit();
+  /// Flushes, closes and renames the partial file to <path><suffix>; returns that name.
+  std::string keepAs(const std::string& suffix);
+  std::string partialPath() const { return path_ + ".partial"; }
+  /// Writes buffered rows to the file and to the OS.
+  void flush();
+
+ private:
+  bool close();
+  std::string path_;
+  std::size_t regressor_size_;
+  std::FILE* file_ = nullptr;
+  std::string buffer_;
+  std::string error_;
+};
+
+}  // namespace kjosim

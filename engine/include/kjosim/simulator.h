@@ -1,0 +1,136 @@
+// The fixed-step closed loop (SPEC §2.2): at every control period h the controller reads the
+// state, computes a current command, the drive clips it to +-i_max, and the plant is integrated
+// over the period by RK4 with the current held (zero-order hold).
+//
+// A Scenario (profile -> trajectory -> controller -> run settings) is wired into a Simulation in
+// one place, Simulation's constructor. A Simulation is owned and stepped by one thread; it does
+// no I/O. Same scenario, same bits: there is no time, randomness or threading inside.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kjosim/controller.h"
+#include "kjosim/human_torque.h"
+#include "kjosim/metrics.h"
+#include "kjosim/plant.h"
+#include "kjosim/profile.h"
+#include "kjosim/schema.h"
+#include "kjosim/trajectory.h"
+
+namespace kjosim {
+
+inline constexpr std::array<std::string_view, 2> kFractionalMethodNames = {"fast", "reference"};
+
+struct RunSettings {
+  double duration_s = 20.0;
+  bool continuous = false;  // run until stopped (GUI); duration then only sizes buffers
+  double dt_s = 1e-3;       // control period h
+  long long substeps = 10;  // RK4 substeps per period
+  double theta0_deg = 0.0;
+  double omega0_deg_s = 0.0;
+  FractionalMethod fractional = FractionalMethod::Fast;
+  double soe_tolerance = 1e-10;
+  double reach_tolerance = 1e-3;  // |s| threshold of the measured reaching time
+  double reach_hold_s = 0.5;      // |s| must stay below it this long
+};
+
+void visitFields(FieldVisitor& v, RunSettings& run);
+
+struct Scenario {
+  Profile profile;
+  TrajectorySpec trajectory;
+  ControllerParams controller;
+  RunSettings run;
+};
+
+/// Cross-checks of a scenario: trajectory limits for this profile over the run, parameter
+/// combinations. One line per problem, "field: rule". Empty when the scenario may run.
+std::vector<std::string> checkScenario(const Scenario& scenario);
+
+/// One control step, the row of the CSV (SPEC §5).
+struct Sample {
+  double t_s;
+  double theta_d_rad;
+  double theta_rad;
+  double omega_d_rad_s;
+  double omega_rad_s;
+  double error_rad;
+  double s;
+  double current_A;           // applied (after saturation)
+  double current_cmd_A;       // commanded f
+  std::array<double, 5> psi;  // psi_hat used at t (psi[4] only with the extended regressor)
+  double human_torque_Nm;
+  bool saturated;
+  bool stop_contact;
+};
+
+/// Why a run stopped early.
+struct Fault {
+  double t_s;
+  std::string signal;  // e.g. "theta_rad", "current_cmd_A"
+  double value;
+  double limit;  // divergence limit on |value| (unused when value is not finite)
+  std::string message() const;
+};
+
+class Simulation {
+ public:
+  /// Throws std::invalid_argument if checkScenario() reports problems.
+  explicit Simulation(const Scenario& scenario);
+
+  /// Computes row n at t_n = n h and integrates the plant to t_(n+1). Returns false (and
+  /// leaves the last good row in sample()) when the run faults; see fault().
+  bool advance();
+  const Sample& sample() const { return sample_; }
+  const std::optional<Fault>& fault() const { return fault_; }
+  RunMetrics metrics() const {
+    return metrics_.snapshot(controller_->state().psi_hat, ts_bound_s_);
+  }
+
+  /// Number of rows a fixed-duration run produces (t = 0, h, ..., duration).
+  long long plannedSteps() const { return planned_steps_; }
+  long long stepsDone() const { return n_; }
+  double time_s() const { return timeOf(n_); }
+  bool finished() const { return !scenario_.run.continuous && n_ >= planned_steps_; }
+
+  /// Changes the controller's gains between steps. Only numbers that need no new state may
+  /// change (rho k alpha Mbar lambda eta mu gamma chi_n phi, switching function); a change of
+  /// type, beta, regressor or psi0 is refused: returns the reason, or "" when applied.
+  std::string applyControllerParams(const ControllerParams& params);
+
+  const Scenario& scenario() const { return scenario_; }
+  const DerivedPlant& plant() const { return derived_; }
+  std::size_t regressorSize() const { return controller_->regressorSize(); }
+  double tsBound_s() const { return ts_bound_s_; }
+  std::size_t fractionalExponentials() const;
+
+ private:
+  /// t_n = n h, computed as n / rate when 1/h is a whole number so that t prints exactly.
+  double timeOf(long long n) const;
+  Scenario scenario_;
+  DerivedPlant derived_;
+  std::unique_ptr<HumanTorque> human_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<Trajectory> trajectory_;
+  std::unique_ptr<Controller> controller_;
+  PlantState state_;
+  double h_;
+  double rate_Hz_;  // 1/h if it is a whole number, else 0
+  long long substeps_;
+  long long n_ = 0;
+  long long planned_steps_;
+  double ts_bound_s_ = 0.0;
+  Sample sample_{};
+  std::optional<Fault> fault_;
+  MetricsAccumulator metrics_;
+};
+
+/// Runs a scenario to its end without recording (tests, benchmarks).
+RunMetrics runToEnd(const Scenario& scenario, std::optional<Fault>* fault = nullptr);
+
+}  // namespace kjosim

@@ -1,0 +1,104 @@
+#include "kjosim/recorder.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+
+namespace kjosim {
+
+namespace {
+constexpr std::size_t kBlockBytes = 256 * 1024;
+
+void appendNumber(std::string& out, double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip, locale-free
+  out.append(buf, res.ptr);
+}
+}  // namespace
+
+std::string csvHeader(std::size_t regressor_size) {
+  std::string h =
+      "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
+      "psi_1,psi_2,psi_3,psi_4";
+  if (regressor_size > 4) h += ",psi_5";
+  h += ",tau_k_Nm,saturated,stop_contact\n";
+  return h;
+}
+
+void appendCsvRow(std::string& out, const Sample& r, std::size_t regressor_size) {
+  const double fields[] = {r.t_s,       r.theta_d_rad, r.theta_rad, r.omega_d_rad_s, r.omega_rad_s,
+                           r.error_rad, r.s,           r.current_A, r.current_cmd_A};
+  for (double v : fields) {
+    appendNumber(out, v);
+    out.push_back(',');
+  }
+  for (std::size_t j = 0; j < regressor_size; ++j) {
+    appendNumber(out, r.psi[j]);
+    out.push_back(',');
+  }
+  appendNumber(out, r.human_torque_Nm);
+  out.push_back(',');
+  out.push_back(r.saturated ? '1' : '0');
+  out.push_back(',');
+  out.push_back(r.stop_contact ? '1' : '0');
+  out.push_back('\n');
+}
+
+CsvRecorder::CsvRecorder(std::string path, std::size_t regressor_size)
+    : path_(std::move(path)), regressor_size_(regressor_size) {
+  file_ = std::fopen(partialPath().c_str(), "wb");
+  if (!file_) {
+    error_ = partialPath() + ": cannot be written: " + std::strerror(errno);
+    return;
+  }
+  buffer_.reserve(kBlockBytes + 4096);
+  buffer_ = csvHeader(regressor_size_);
+}
+
+CsvRecorder::~CsvRecorder() {
+  close();
+}
+
+void CsvRecorder::write(const Sample& row) {
+  appendCsvRow(buffer_, row, regressor_size_);
+  if (buffer_.size() >= kBlockBytes) flush();
+}
+
+void CsvRecorder::flush() {
+  if (!file_ || buffer_.empty()) return;
+  if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size() ||
+      std::fflush(file_) != 0) {
+    if (error_.empty()) error_ = partialPath() + ": write failed: " + std::strerror(errno);
+  }
+  buffer_.clear();
+}
+
+bool CsvRecorder::close() {
+  if (!file_) return error_.empty();
+  flush();
+  if (std::fclose(file_) != 0 && error_.empty()) {
+    error_ = partialPath() + ": close failed: " + std::strerror(errno);
+  }
+  file_ = nullptr;
+  return error_.empty();
+}
+
+bool CsvRecorder::commit() {
+  if (!close()) return false;
+  if (std::rename(partialPath().c_str(), path_.c_str()) != 0) {
+    error_ = path_ + ": rename failed: " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+std::string CsvRecorder::keepAs(const std::string& suffix) {
+  close();
+  const std::string target = path_ + suffix;
+  if (std::rename(partialPath().c_str(), target.c_str()) != 0) return partialPath();
+  return target;
+}
+
+}  // namespace kjosim

@@ -1,0 +1,208 @@
+#include "kjosim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace kjosim {
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kContinuousHorizon_s = 86400.0;
+// Divergence limits: far outside anything the stops allow, so only a broken run reaches them.
+constexpr double kMaxAbsTheta_rad = 10.0;
+constexpr double kMaxAbsOmega_rad_s = 1000.0;
+constexpr double kMaxAbsPsi = 1e6;
+}  // namespace
+
+void visitFields(FieldVisitor& v, RunSettings& r) {
+  v.number({"duration_s", "s", 0.0, 86400.0, true, false, "Simulated time of a fixed run"},
+           r.duration_s);
+  v.flag("continuous", r.continuous, "Run until stopped (GUI); the duration is then ignored");
+  v.number({"dt_s", "s", 5e-5, 1e-2, false, false, "Control period h (zero-order hold)"}, r.dt_s);
+  v.integer({"substeps", 1, 1000, "RK4 substeps of the plant per control period"}, r.substeps);
+  v.number({"theta0_deg", "deg", 0.0, 120.0, false, false, "Initial knee angle"}, r.theta0_deg);
+  v.number({"omega0_deg_s", "deg/s", -500.0, 500.0, false, false, "Initial knee velocity"},
+           r.omega0_deg_s);
+  visitChoice(v, "fractional", kFractionalMethodNames, r.fractional,
+              "fast (sum of exponentials, O(1) per step) | reference (full memory, O(n))");
+  v.number({"soe_tolerance", "", 1e-14, 1e-2, false, false,
+            "Relative error of the sum-of-exponentials kernel on [h, horizon]"},
+           r.soe_tolerance);
+  v.number({"reach_tolerance", "rad/s", 0.0, 10.0, true, false,
+            "|s| below which the surface counts as reached"},
+           r.reach_tolerance);
+  v.number(
+      {"reach_hold_s", "s", 0.0, 100.0, false, false, "How long |s| must stay below the tolerance"},
+      r.reach_hold_s);
+}
+
+std::vector<std::string> checkScenario(const Scenario& sc) {
+  // Field ranges first (a scenario built in code or in the GUI never went through a file).
+  std::vector<std::string> out;
+  for (const auto& m : checkFields(sc.profile)) out.push_back("profile." + m);
+  for (const auto& m : checkFields(sc.controller)) out.push_back("controller." + m);
+  for (const auto& m : checkFields(sc.run)) out.push_back("run." + m);
+  if (!out.empty()) return out;
+  for (const auto& m : checkConsistency(sc.profile)) out.push_back("profile." + m);
+  const RunSettings& r = sc.run;
+  const double steps = r.duration_s / r.dt_s;
+  if (!r.continuous && steps > 1e9) {
+    out.push_back("run.duration_s: more than 1e9 control steps (duration / dt_s = " +
+                  formatNumber(steps) + ")");
+  }
+  if (sc.controller.type == ControllerType::Ffoasmc &&
+      sc.run.fractional == FractionalMethod::Reference && (r.continuous || steps > 2e5)) {
+    out.push_back(
+        "run.fractional: the full-memory reference path is O(n) per step; use it for "
+        "runs of at most 2e5 steps (got " +
+        formatNumber(steps) + ")");
+  }
+  try {
+    const auto tr = makeTrajectory(sc.trajectory);
+    const double duration = r.continuous ? std::numeric_limits<double>::infinity() : r.duration_s;
+    for (const auto& v : checkLimits(*tr, sc.profile.limits, duration, r.dt_s)) {
+      out.push_back("trajectory: " + v.message);
+    }
+  } catch (const std::invalid_argument& e) {
+    out.push_back(std::string("trajectory: ") + e.what());
+  }
+  return out;
+}
+
+std::string Fault::message() const {
+  return "run aborted at t = " + formatNumber(t_s) + " s: " + signal + " = " + formatNumber(value) +
+         (std::isfinite(value) ? " is beyond the divergence limit of +-" + formatNumber(limit)
+                               : " is not a finite number");
+}
+
+Simulation::Simulation(const Scenario& scenario)
+    : scenario_(scenario),
+      h_(scenario.run.dt_s),
+      rate_Hz_(std::fabs(1.0 / h_ - std::round(1.0 / h_)) < 1e-9 ? std::round(1.0 / h_) : 0.0),
+      substeps_(scenario.run.substeps),
+      metrics_(scenario.run.dt_s, scenario.run.reach_tolerance, scenario.run.reach_hold_s) {
+  const auto problems = checkScenario(scenario_);
+  if (!problems.empty()) {
+    std::string all;
+    for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
+    throw std::invalid_argument(all);
+  }
+  const RunSettings& run = scenario_.run;
+  const double horizon_s =
+      (run.continuous ? std::max(run.duration_s, kContinuousHorizon_s) : run.duration_s) + 2.0 * h_;
+  derived_ = derivePlant(scenario_.profile);
+  human_ = std::make_unique<HumanTorque>(scenario_.profile.human_torque, horizon_s);
+  plant_ = std::make_unique<Plant>(makePlantParams(scenario_.profile), human_.get());
+  trajectory_ = makeTrajectory(scenario_.trajectory);
+  const ControllerParams& cp = scenario_.controller;
+  Eigen::VectorXd psi0 = nominalEstimate(cp, derived_, human_->constantPart());
+  if (cp.psi0 == InitialEstimate::Zero) psi0.setZero();
+  controller_ = std::make_unique<Controller>(cp, h_, run.fractional,
+                                             SoeSettings{run.soe_tolerance, horizon_s}, psi0);
+  state_ = {run.theta0_deg * kDeg, run.omega0_deg_s * kDeg};
+  planned_steps_ = static_cast<long long>(std::llround(run.duration_s / h_)) + 1;
+
+  // s(0) for the Ts bound: the integral term of the fractional surface is 0 at t = 0.
+  const Reference r0 = trajectory_->sample(0.0);
+  const double e0 = r0.angle_rad - state_.theta_rad, de0 = r0.velocity_rad_s - state_.omega_rad_s;
+  double s0 = de0;
+  if (cp.type == ControllerType::Itsmc)
+    s0 += cp.k * std::copysign(std::pow(std::fabs(e0), cp.alpha), e0);
+  if (cp.type == ControllerType::Ismc) s0 += cp.k * e0;
+  ts_bound_s_ = reachingTimeBound(cp, s0);
+}
+
+double Simulation::timeOf(long long n) const {
+  return rate_Hz_ > 0.0 ? static_cast<double>(n) / rate_Hz_ : static_cast<double>(n) * h_;
+}
+
+std::string Simulation::applyControllerParams(const ControllerParams& p) {
+  const ControllerParams& now = controller_->params();
+  if (p.type != now.type) return "the controller type can only change between runs";
+  if (p.beta != now.beta)
+    return "beta can only change between runs (the fractional memory depends on it)";
+  if (p.regressor != now.regressor) return "the regressor can only change between runs";
+  if (p.psi0 != now.psi0) return "the initial estimate only matters at the start of a run";
+  ControllerParams copy = p;
+  const auto problems = checkFields(copy);
+  if (!problems.empty()) return problems.front();
+  controller_->setGains(copy);
+  scenario_.controller = copy;
+  return {};
+}
+
+std::size_t Simulation::fractionalExponentials() const {
+  const auto* soe = dynamic_cast<const SoeFractionalMemory*>(controller_->state().memory.get());
+  return soe ? soe->exponentials() : 0;
+}
+
+bool Simulation::advance() {
+  if (fault_ || finished()) return false;
+  const double t = timeOf(n_);
+  const Reference ref = trajectory_->sample(t);
+  Sample& row = sample_;
+  const Eigen::VectorXd& psi = controller_->state().psi_hat;
+  row.psi.fill(0.0);
+  for (Eigen::Index j = 0; j < psi.size(); ++j) row.psi[static_cast<std::size_t>(j)] = psi(j);
+  const ControlOutput out = controller_->update(t, state_, ref);
+
+  auto fail = [&](const char* signal, double value, double limit = 0.0) {
+    fault_ = Fault{t, signal, value, limit};
+    return false;
+  };
+  if (!std::isfinite(out.command_A)) return fail("current_cmd_A", out.command_A);
+  if (!std::isfinite(out.s)) return fail("s", out.s);
+  const Eigen::VectorXd& psi_next = controller_->state().psi_hat;
+  for (Eigen::Index j = 0; j < psi_next.size(); ++j) {
+    if (!std::isfinite(psi_next(j)) || std::fabs(psi_next(j)) > kMaxAbsPsi) {
+      return fail(j == 0   ? "psi_1"
+                  : j == 1 ? "psi_2"
+                  : j == 2 ? "psi_3"
+                  : j == 3 ? "psi_4"
+                           : "psi_5",
+                  psi_next(j), kMaxAbsPsi);
+    }
+  }
+  const double i_max = scenario_.profile.drive.i_max_A;
+  const double current = std::clamp(out.command_A, -i_max, i_max);
+  row.t_s = t;
+  row.theta_d_rad = ref.angle_rad;
+  row.theta_rad = state_.theta_rad;
+  row.omega_d_rad_s = ref.velocity_rad_s;
+  row.omega_rad_s = state_.omega_rad_s;
+  row.error_rad = out.error_rad;
+  row.s = out.s;
+  row.current_A = current;
+  row.current_cmd_A = out.command_A;
+  row.human_torque_Nm = plant_->humanTorque(t, state_);
+  row.saturated = std::fabs(out.command_A) > i_max;
+  row.stop_contact = plant_->inContactWithStop(state_);
+  metrics_.add(t, row.error_rad, row.s, current, row.saturated, row.stop_contact);
+
+  const double dt = h_ / static_cast<double>(substeps_);
+  for (long long k = 0; k < substeps_; ++k) {
+    state_ = plant_->rk4Step(t + static_cast<double>(k) * dt, state_, current, dt);
+  }
+  ++n_;
+  const double t_next = timeOf(n_);
+  if (!std::isfinite(state_.theta_rad) || std::fabs(state_.theta_rad) > kMaxAbsTheta_rad) {
+    fault_ = Fault{t_next, "theta_rad", state_.theta_rad, kMaxAbsTheta_rad};
+  } else if (!std::isfinite(state_.omega_rad_s) ||
+             std::fabs(state_.omega_rad_s) > kMaxAbsOmega_rad_s) {
+    fault_ = Fault{t_next, "omega_rad_s", state_.omega_rad_s, kMaxAbsOmega_rad_s};
+  }
+  return true;  // row n is good even if the state at t_(n+1) is not
+}
+
+RunMetrics runToEnd(const Scenario& scenario, std::optional<Fault>* fault) {
+  if (scenario.run.continuous) throw std::invalid_argument("runToEnd needs a fixed duration");
+  Simulation sim(scenario);
+  while (sim.advance()) {
+  }
+  if (fault) *fault = sim.fault();
+  return sim.metrics();
+}
+
+}  // namespace kjosim
