@@ -16,3 +16,10 @@ target_include_directories(kjosim_engine PUBLIC include)
 target_link_libraries(kjosim_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json kjosim_warnings)
 target_compile_definitions(kjosim_engine PRIVATE KJOSIM_BUNDLED_DIR="${KJOSIM_BUNDLED_DIR}")
 set_target_properties(kjosim_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# '#pragma omp simd' vectorises the fractional history's reductions (no OpenMP runtime needed);
+# libm calls need not set errno (same results, fewer instructions around each call).
+target_compile_options(kjosim_engine PRIVATE -fopenmp-simd -fno-math-errno)
+option(KJOSIM_NATIVE "Optimise for this machine's CPU (-march=native); results then differ in the last bits between CPUs" OFF)
+if(KJOSIM_NATIVE)
+  target_compile_options(kjosim_engine PRIVATE -march=native)
+endif()

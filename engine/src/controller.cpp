@@ -75,7 +75,9 @@ double reachingTimeBound(const ControllerParams& p, double s0) {
 double switchingValue(const ControllerParams& p, double s, double t) {
   switch (p.switching) {
     case SwitchingFunction::PseudoSign: {
-      const double chi = 1.0 / (1.0 + std::pow(t, p.chi_n));
+      // chi(t) = 1/(1 + t^n); n = 2 (the default) without a pow() call.
+      const double tn = p.chi_n == 2.0 ? t * t : std::pow(t, p.chi_n);
+      const double chi = 1.0 / (1.0 + tn);
       return s / (std::fabs(s) + chi);
     }
     case SwitchingFunction::Sign:

@@ -131,29 +131,89 @@ SumOfExponentials fitPowerKernel(double beta, double delta_s, double horizon_s, 
   const double u_hi = std::log((std::log(4.6 / tolerance) + 2.0) / delta_s);
   const double prefactor = std::sin(kPi * beta) / kPi;  // 1/(Gamma(beta) Gamma(1-beta))
 
-  auto exact = [&](double t) { return std::pow(t, -beta) / std::tgamma(1.0 - beta); };
-  SumOfExponentials soe;
-  for (double du = 1.0; du > 0.01; du *= 0.92) {
-    const int count = static_cast<int>(std::ceil((u_hi - u_lo) / du)) + 1;
-    soe.rate.assign(count, 0.0);
-    soe.weight.assign(count, 0.0);
-    for (int j = 0; j < count; ++j) {
-      const double u = u_lo + j * du;
-      soe.rate[j] = std::exp(u);
-      soe.weight[j] = prefactor * du * std::exp(beta * u);
-    }
-    // The trapezoid error oscillates with period du in ln t: sample it 12 times a period.
-    double worst = 0.0;
-    const double lt0 = std::log(delta_s), lt1 = std::log(horizon_s);
+  const double inv_gamma = 1.0 / std::tgamma(1.0 - beta);
+  const double lt0 = std::log(delta_s), lt1 = std::log(horizon_s);
+
+  // Worst relative error of an approximation on a log grid of [delta, horizon]. The trapezoid
+  // error oscillates with period du in ln t: sample it 12 times a period.
+  auto worstError = [&](const SumOfExponentials& f, double du) {
     const int samples = static_cast<int>(std::ceil((lt1 - lt0) / (du / 12.0))) + 1;
+    double worst = 0.0;
     for (int i = 0; i < samples; ++i) {
       const double t = std::exp(lt0 + (lt1 - lt0) * i / (samples - 1));
       double approx = 0.0;
-      for (int j = 0; j < count; ++j) approx += soe.weight[j] * std::exp(-soe.rate[j] * t);
-      worst = std::max(worst, std::fabs(approx / exact(t) - 1.0));
+      for (std::size_t j = 0; j < f.rate.size(); ++j)
+        approx += f.weight[j] * std::exp(-f.rate[j] * t);
+      worst = std::max(worst, std::fabs(approx / (std::pow(t, -beta) * inv_gamma) - 1.0));
     }
-    soe.max_relative_error = worst;
-    if (worst <= tolerance) return soe;
+    return worst;
+  };
+
+  // Reduction: the nodes with rate below 1/horizon barely decay over the horizon, and the family
+  // exp(-s t), s in [0, 1/T], t in [0, T] has low numerical rank. They are replaced by m nodes at
+  // Chebyshev points of [0, 1/T], each old exponential interpolated in s (Lagrange, barycentric):
+  // exp(-s_j t) ~= sum_k L_k(s_j) exp(-sigma_k t), error ~ (1/2)^m / m! (m = 12: 5e-13).
+  auto reduce = [&](const std::vector<double>& rate, const std::vector<double>& weight, int m) {
+    const double x0 = 1.0 / horizon_s;
+    std::vector<double> sigma(m), lambda(m), merged(m, 0.0);
+    for (int k = 0; k < m; ++k) {
+      const double theta = (2.0 * k + 1.0) * kPi / (2.0 * m);
+      sigma[k] = 0.5 * x0 * (1.0 + std::cos(theta));
+      lambda[k] = (k % 2 ? -1.0 : 1.0) * std::sin(theta);
+    }
+    SumOfExponentials out;
+    for (std::size_t j = 0; j < rate.size(); ++j) {
+      if (rate[j] >= x0) {
+        out.rate.push_back(rate[j]);
+        out.weight.push_back(weight[j]);
+        continue;
+      }
+      double denominator = 0.0;
+      int exact = -1;
+      for (int k = 0; k < m; ++k) {
+        if (rate[j] == sigma[k]) exact = k;
+        denominator += lambda[k] / (rate[j] - sigma[k]);
+      }
+      for (int k = 0; k < m; ++k) {
+        const double basis =
+            exact >= 0 ? (k == exact ? 1.0 : 0.0) : lambda[k] / (rate[j] - sigma[k]) / denominator;
+        merged[k] += weight[j] * basis;
+      }
+    }
+    out.rate.insert(out.rate.begin(), sigma.begin(), sigma.end());
+    out.weight.insert(out.weight.begin(), merged.begin(), merged.end());
+    return out;
+  };
+
+  // Largest trapezoid step that meets the tolerance (fewest nodes), then the fewest Chebyshev
+  // nodes for the reduced low-rate part.
+  for (double du = 1.0; du > 0.01; du *= 0.92) {
+    const int count = static_cast<int>(std::ceil((u_hi - u_lo) / du)) + 1;
+    std::vector<double> rate(count), weight(count);
+    for (int j = 0; j < count; ++j) {
+      const double u = u_lo + j * du;
+      rate[j] = std::exp(u);
+      weight[j] = prefactor * du * std::exp(beta * u);
+    }
+    constexpr int kMaxLow = 24;
+    SumOfExponentials best = reduce(rate, weight, kMaxLow);
+    double best_error = worstError(best, du);
+    if (best_error > tolerance) continue;
+    int lo = 4, hi = kMaxLow;  // binary search for the smallest m that still meets the tolerance
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      SumOfExponentials trial = reduce(rate, weight, mid);
+      const double e = worstError(trial, du);
+      if (e <= tolerance) {
+        hi = mid;
+        best = std::move(trial);
+        best_error = e;
+      } else {
+        lo = mid + 1;
+      }
+    }
+    best.max_relative_error = best_error;
+    return best;
   }
   throw std::runtime_error("sum-of-exponentials fit did not reach the tolerance");
 }
@@ -163,11 +223,15 @@ SoeFractionalMemory::SoeFractionalMemory(double beta, double step_s, SoeSettings
       soe_(fitPowerKernel(beta, step_s, std::max(settings.horizon_s, 2.0 * step_s),
                           settings.tolerance)) {
   const std::size_t count = soe_.rate.size();
-  decay_.resize(count);
-  in_new_.resize(count);
-  in_old_.resize(count);
-  rate_ = soe_.rate;
-  history_.assign(count, 0.0);
+  // Padded to whole blocks of kLanes with inert modes (all coefficients 0), so the step loop has
+  // no remainder and keeps kLanes independent partial sums.
+  const std::size_t padded = (count + kLanes - 1) / kLanes * kLanes;
+  decay_.assign(padded, 0.0);
+  in_new_.assign(padded, 0.0);
+  in_old_.assign(padded, 0.0);
+  rate_.assign(padded, 0.0);
+  std::copy(soe_.rate.begin(), soe_.rate.end(), rate_.begin());
+  history_.assign(padded, 0.0);
   const double h = h_;
   for (std::size_t l = 0; l < count; ++l) {
     const double z = soe_.rate[l] * h;
@@ -193,6 +257,8 @@ SoeFractionalMemory::SoeFractionalMemory(double beta, double step_s, SoeSettings
   local_i_old_ = gamma * local_i_new_;
   gamma_one_plus_gamma_ = std::tgamma(2.0 - beta);
   local_d_ = std::pow(h, -beta) / gamma_one_plus_gamma_;
+  binomial_[0] = 1.0;
+  for (int k = 1; k < kSeriesTerms; ++k) binomial_[k] = binomial_[k - 1] * (gamma - (k - 1)) / k;
 }
 
 void SoeFractionalMemory::push(double g) {
@@ -205,7 +271,7 @@ void SoeFractionalMemory::push(double g) {
     derivative_ = 0.0;
     return;
   }
-  const std::size_t count = history_.size();
+  const std::size_t count = history_.size();  // padded
   double* __restrict hist = history_.data();
   const double* __restrict decay = decay_.data();
   const double* __restrict a = in_new_.data();
@@ -214,6 +280,9 @@ void SoeFractionalMemory::push(double g) {
   const double newer = g_prev_, older = g_prev2_;
   double sum = 0.0, rate_sum = 0.0;
   if (n >= 2) {
+    // One fused pass: history update and both weighted sums. (Manual multi-accumulator and
+    // 2-wide vector variants measured no faster here: the loop is bound by the three loads.)
+#pragma omp simd reduction(+ : sum, rate_sum)
     for (std::size_t l = 0; l < count; ++l) {
       const double v = decay[l] * hist[l] + a[l] * newer + b[l] * older;
       hist[l] = v;
@@ -222,10 +291,8 @@ void SoeFractionalMemory::push(double g) {
     }
   }
   const double ghat = g - g0_;
-  const double t = static_cast<double>(n) * h_;
-  const double gamma = 1.0 - beta_;
   // Constant part g(0) integrated exactly: I^gamma[1](t) = t^gamma / Gamma(1 + gamma).
-  integral_ = g0_ * std::pow(t, gamma) / gamma_one_plus_gamma_ + local_i_new_ * ghat +
+  integral_ = g0_ * advancePower(n) / gamma_one_plus_gamma_ + local_i_new_ * ghat +
               local_i_old_ * newer + sum;
   // Caputo history by parts: int e^{-s(t_n - tau)} g'(tau) = e^{-s h} g_(n-1) - s * RL history.
   derivative_ = local_d_ * (ghat - newer) + decay_weight_sum_ * newer - rate_sum;
@@ -233,11 +300,27 @@ void SoeFractionalMemory::push(double g) {
   g_prev_ = ghat;
 }
 
+double SoeFractionalMemory::advancePower(std::size_t n) {
+  // t_n^gamma without a pow() per step: t_n^gamma = t_(n-1)^gamma (1 + x)^gamma, x = 1/(n-1),
+  // by its binomial series (|x| <= 1/64: 9 terms reach 1e-17). An exact pow() every 1024 steps
+  // keeps the accumulated rounding below ~1e-13 relative.
+  const double gamma = 1.0 - beta_;
+  if (n < 64 || n % 1024 == 0) {
+    power_ = std::pow(static_cast<double>(n) * h_, gamma);
+    return power_;
+  }
+  const double x = 1.0 / static_cast<double>(n - 1);
+  double series = 0.0;  // Horner form of sum_k C(gamma, k) x^k
+  for (int k = kSeriesTerms - 1; k >= 0; --k) series = series * x + binomial_[k];
+  power_ *= series;
+  return power_;
+}
+
 AffineDerivative SoeFractionalMemory::nextDerivative() const {
   if (n_ == 0) throw std::logic_error("nextDerivative needs at least one sample");
   double rate_sum = 0.0;
   if (n_ >= 2) {
-    for (std::size_t l = 0; l < history_.size(); ++l) {
+    for (std::size_t l = 0; l < soe_.rate.size(); ++l) {
       rate_sum +=
           rate_[l] * (decay_[l] * history_[l] + in_new_[l] * g_prev_ + in_old_[l] * g_prev2_);
     }

@@ -181,10 +181,7 @@ bool Simulation::advance() {
   row.stop_contact = plant_->inContactWithStop(state_);
   metrics_.add(t, row.error_rad, row.s, current, row.saturated, row.stop_contact);
 
-  const double dt = h_ / static_cast<double>(substeps_);
-  for (long long k = 0; k < substeps_; ++k) {
-    state_ = plant_->rk4Step(t + static_cast<double>(k) * dt, state_, current, dt);
-  }
+  state_ = plant_->integrate(t, state_, current, h_ / static_cast<double>(substeps_), substeps_);
   ++n_;
   const double t_next = timeOf(n_);
   if (!std::isfinite(state_.theta_rad) || std::fabs(state_.theta_rad) > kMaxAbsTheta_rad) {

@@ -95,10 +95,12 @@ class SoeFractionalMemory final : public FractionalMemory {
   double derivative() const override { return derivative_; }
   AffineDerivative nextDerivative() const override;
   std::size_t samples() const override { return n_; }
-  std::size_t exponentials() const { return decay_.size(); }
+  std::size_t exponentials() const { return soe_.rate.size(); }
   const SumOfExponentials& kernel() const { return soe_; }
 
  private:
+  static constexpr std::size_t kLanes = 4;  // arrays padded to a multiple (inert modes)
+  double advancePower(std::size_t n);       // (n h)^(1 - beta), updated step by step
   SumOfExponentials soe_;
   // Per exponential l (structure of arrays, no allocation after construction):
   std::vector<double> decay_;      // exp(-rate h)
@@ -112,6 +114,9 @@ class SoeFractionalMemory final : public FractionalMemory {
   double integral_ = 0.0, derivative_ = 0.0;
   double local_i_new_, local_i_old_, local_d_;  // exact last-interval weights
   double gamma_one_plus_gamma_;                 // Gamma(2 - beta)
+  double power_ = 0.0;                          // (n h)^(1 - beta) at the last push
+  static constexpr int kSeriesTerms = 10;
+  double binomial_[kSeriesTerms];  // C(1 - beta, k)
 };
 
 enum class FractionalMethod { Fast, Reference };

@@ -44,6 +44,8 @@ class HumanTorque {
   HumanTorque(const HumanTorqueData& data, double horizon_s);
   /// Torque in N m at time t_s for knee angle theta_rad and velocity omega_rad_s.
   double torque(double t_s, double theta_rad, double omega_rad_s) const;
+  /// False for mode none (the plant then skips it).
+  bool active() const { return data_.mode != HumanTorqueMode::None; }
   /// The constant part of the torque (used for the nominal estimate psi_4 = -tau_k/km).
   double constantPart() const;
   const std::vector<double>& spasmOnsets() const { return onsets_s_; }

@@ -9,6 +9,8 @@
 // A Plant is immutable; any thread may call its const methods.
 #pragma once
 
+#include <cmath>
+
 #include "kjosim/human_torque.h"
 #include "kjosim/profile.h"
 
@@ -37,8 +39,14 @@ PlantParams makePlantParams(const Profile& profile);
 /// Torque of the mechanical stops in N m (0 inside the range).
 double stopTorque(const PlantParams& p, double theta_rad, double omega_rad_s);
 
-/// Regularised sign used by the plant's Coulomb friction (and by the controller's regressor).
-double smoothSign(double x, double width);
+/// Regularised sign tanh(x / width), used by the plant's Coulomb friction and the regressor.
+inline double smoothSign(double x, double width) {
+  const double u = x / width;
+  // tanh(u) rounds to exactly +-1 for |u| >= 19.07: skip the call, same bits.
+  if (u > 20.0) return 1.0;
+  if (u < -20.0) return -1.0;
+  return std::tanh(u);
+}
 
 class Plant {
  public:
@@ -51,14 +59,37 @@ class Plant {
   /// One classical RK4 step of length dt_s with the current held (zero-order hold).
   PlantState rk4Step(double t_s, const PlantState& x, double current_A, double dt_s) const;
 
+  /// `substeps` RK4 steps of dt_s each from t_s, the current held. Same scheme as rk4Step, but
+  /// cos(theta) of the stages comes from one sincos() per call and a rotation by the (small)
+  /// angle increments, Taylor to 1e-16 — the cosine calls were 40 % of a control step.
+  PlantState integrate(double t_s, const PlantState& x, double current_A, double dt_s,
+                       long long substeps) const;
+
   /// True when the state touches a stop (theta outside the free range).
   bool inContactWithStop(const PlantState& x) const;
 
   double humanTorque(double t_s, const PlantState& x) const;
 
  private:
+  /// theta'' at state (theta, omega) with cos(theta) given. Inline: 40 calls per control step.
+  double acceleration(double t_s, double theta, double omega, double cos_theta,
+                      double current_A) const {
+    const PlantParams& p = params_;
+    // tanh(omega / width) with the reciprocal precomputed: a division here sat on the critical
+    // path of every RK4 stage. Saturated values skip tanh (they round to exactly +-1).
+    const double u = omega * inv_smoothing_;
+    const double sign = u > 20.0 ? 1.0 : u < -20.0 ? -1.0 : std::tanh(u);
+    double torque = p.km_Nm_per_A * current_A - p.coulomb_Nm * sign -
+                    p.viscous_Nms_per_rad * omega + p.gravity_Nm * cos_theta;
+    if (theta < p.theta_min_rad || theta > p.theta_max_rad) torque += stopTorque(p, theta, omega);
+    if (human_) torque += human_->torque(t_s, theta, omega);
+    return torque * inv_inertia_;
+  }
+
   PlantParams params_;
-  const HumanTorque* human_;  // may be null: no human torque
+  const HumanTorque* human_;  // null when there is no human torque
+  double inv_inertia_;
+  double inv_smoothing_;  // 1 / friction_smoothing_rad_s
 };
 
 }  // namespace kjosim
