@@ -29,6 +29,13 @@ class SinusoidTrajectory final : public Trajectory {
   }
   double span_s() const override { return period_; }
   bool periodic() const override { return true; }
+  void criticalTimes(double window, std::vector<double>& out) const override {
+    // Peaks of sin and cos: omega t + phase = k pi / 2.
+    const double quarter = period_ / 4.0;
+    double t0 = std::fmod(-phase_ / omega_, quarter);
+    if (t0 < 0) t0 += quarter;
+    for (double t = t0; t <= window; t += quarter) out.push_back(t);
+  }
 
  private:
   double offset_, amplitude_, omega_, phase_, period_;
@@ -56,6 +63,15 @@ class MinimumJerkPath final : public Trajectory {
   }
   double span_s() const override { return t_.back(); }
   bool periodic() const override { return periodic_; }
+  void criticalTimes(double window, std::vector<double>& out) const override {
+    // On a minimum-jerk segment the speed peaks at mid-time and the acceleration at
+    // x = 1/2 -+ sqrt(3)/6; the angle is monotone between waypoints.
+    const double r = std::sqrt(3.0) / 6.0;
+    for (std::size_t i = 0; i + 1 < t_.size() && t_[i] <= window; ++i) {
+      const double T = t_[i + 1] - t_[i];
+      for (double x : {0.0, 0.5 - r, 0.5, 0.5 + r}) out.push_back(t_[i] + x * T);
+    }
+  }
 
  private:
   std::vector<double> t_, a_;
@@ -107,6 +123,39 @@ class SplineTrajectory final : public Trajectory {
   }
   double span_s() const override { return t_.back(); }
   bool periodic() const override { return false; }
+  void criticalTimes(double window, std::vector<double>& out) const override {
+    // Knots (acceleration is linear between them, so it peaks there), the zero of the
+    // acceleration (a velocity extreme) and the zeros of the velocity (angle extremes).
+    for (std::size_t i = 0; i + 1 < t_.size() && t_[i] <= window; ++i) {
+      const double h = t_[i + 1] - t_[i];
+      out.push_back(t_[i]);
+      if (t_.size() == 2) {
+        out.push_back(t_[i] + 0.5 * h);
+        continue;
+      }
+      if (m_[i] != m_[i + 1]) {
+        const double x = m_[i] / (m_[i] - m_[i + 1]);  // B where A m_i + B m_(i+1) = 0
+        if (x > 0.0 && x < 1.0) out.push_back(t_[i] + x * h);
+      }
+      // y'(B) = c0 + c1 B + c2 B^2 with A = 1 - B.
+      const double c0 = (y_[i + 1] - y_[i]) / h - h * (2.0 * m_[i] + m_[i + 1]) / 6.0;
+      const double c1 = h * m_[i];
+      const double c2 = h * (m_[i + 1] - m_[i]) / 2.0;
+      if (c2 != 0.0) {
+        const double disc = c1 * c1 - 4.0 * c2 * c0;
+        if (disc >= 0.0) {
+          for (double sgn : {-1.0, 1.0}) {
+            const double x = (-c1 + sgn * std::sqrt(disc)) / (2.0 * c2);
+            if (x > 0.0 && x < 1.0) out.push_back(t_[i] + x * h);
+          }
+        }
+      } else if (c1 != 0.0) {
+        const double x = -c0 / c1;
+        if (x > 0.0 && x < 1.0) out.push_back(t_[i] + x * h);
+      }
+    }
+    if (t_.back() <= window) out.push_back(t_.back());
+  }
 
  private:
   std::vector<double> t_, y_, m_;
@@ -236,11 +285,28 @@ void scanLimits(const Trajectory& tr, const MotionLimits& lim, double duration_s
   double window = tr.span_s();
   if (std::isfinite(duration_s)) window = std::min(window, duration_s);
   window = std::max(window, 0.0);
-  const double step = std::min(step_s, 1e-3);
+  // Uniform grid (at most kMaxUniformSamples points) merged with the critical times.
+  constexpr double kMaxUniformSamples = 2e6;
+  const double step = std::max(std::min(step_s, 1e-3), window / kMaxUniformSamples);
   const long long n = static_cast<long long>(std::ceil(window / step));
+  std::vector<double> times;
+  tr.criticalTimes(window, times);
+  times.erase(std::remove_if(times.begin(), times.end(),
+                             [&](double t) { return !(t >= 0.0 && t <= window); }),
+              times.end());
+  std::sort(times.begin(), times.end());
   const double vmax = lim.max_velocity_deg_s, amax = lim.max_acceleration_deg_s2;
-  for (long long i = 0; i <= n; ++i) {
-    const double t = std::min(static_cast<double>(i) * step, window);
+  std::size_t next_critical = 0;
+  for (long long i = 0; i <= n || next_critical < times.size();) {
+    const double grid_t = i <= n ? std::min(static_cast<double>(i) * step, window)
+                                 : std::numeric_limits<double>::infinity();
+    double t;
+    if (next_critical < times.size() && times[next_critical] < grid_t) {
+      t = times[next_critical++];
+    } else {
+      t = grid_t;
+      ++i;
+    }
     const Reference r = tr.sample(t);
     const double a = r.angle_rad / kDeg, v = r.velocity_rad_s / kDeg,
                  acc = r.acceleration_rad_s2 / kDeg;

@@ -139,3 +139,24 @@ TEST_CASE("Limit checks name the time and the bound", "[trajectory]") {
   REQUIRE(v.size() == 1);
   CHECK_THAT(v[0].message, Catch::Contains("exceeds the 20 deg/s limit"));
 }
+
+TEST_CASE("Limit checks cannot miss a peak between grid samples", "[trajectory]") {
+  // A 0.4 ms jump of 1 deg after 5000 s of rest: the uniform grid (capped at 2e6 samples, here
+  // every 2.5 ms) steps over it; the minimum-jerk peak times are checked exactly.
+  TrajectorySpec s;
+  s.type = TrajectoryType::Waypoints;
+  s.waypoints = {{0, 60}, {5000, 60}, {5000.0004, 61}, {5001, 61}};
+  const auto v = checkLimits(*makeTrajectory(s), MotionLimits{}, 1e9, 1e-3);
+  REQUIRE(v.size() == 2);
+  CHECK_THAT(v[0].message, Catch::StartsWith("velocity 4687.5 deg/s exceeds the 180 deg/s limit at t = 5000.000 s"));
+  CHECK_THAT(v[1].message, Catch::Contains("acceleration"));
+  // A recorded CSV with a narrow spike between long gaps: the C2 spline rings far outside the
+  // data between the samples (its turning points are checked), so the file is refused.
+  TrajectorySpec c;
+  c.type = TrajectoryType::Csv;
+  c.samples = {{0, 1.0}, {1000, 1.0}, {1000.01, 2.1}, {1000.02, 1.0}, {2000, 1.0}};
+  const auto w = checkLimits(*makeTrajectory(c), MotionLimits{}, 1e9, 1e-3);
+  REQUIRE(w.size() >= 2);
+  CHECK_THAT(w[0].message, Catch::StartsWith("angle -") && Catch::Contains("is below the 0 deg limit"));
+  CHECK_THAT(w[1].message, Catch::Contains("is above the 120 deg limit"));
+}

@@ -62,6 +62,10 @@ class Trajectory {
   /// Time after which the trajectory repeats (periodic) or stays at rest (finite), in s.
   virtual double span_s() const = 0;
   virtual bool periodic() const = 0;
+  /// Times in [0, window_s] where the angle, velocity or acceleration can peak (segment
+  /// midpoints, spline knots and turning points, sinusoid quarter periods). The limit check
+  /// samples these exactly, so a coarse uniform grid cannot miss an extreme.
+  virtual void criticalTimes(double window_s, std::vector<double>& out) const = 0;
 };
 
 /// Builds a trajectory from a spec that has passed validation (throws std::invalid_argument
@@ -75,7 +79,8 @@ struct LimitViolation {
 };
 
 /// Checks range [0, 120] deg, |velocity| and |acceleration| against the profile's limits over
-/// [0, min(duration, span)] at min(step, 1 ms). One entry per kind of breach: t_s is the first
+/// [0, min(duration, span)] at min(step, 1 ms) (at most 2e6 uniform samples; the trajectory's
+/// critical times are always included). One entry per kind of breach: t_s is the first
 /// breach, the message names the worst value and its time, e.g. "angle 130.00 deg is above the
 /// 120 deg limit at t = 1.563 s (first broken at t = 0.726 s)".
 std::vector<LimitViolation> checkLimits(const Trajectory& trajectory, const MotionLimits& limits,
