@@ -13,10 +13,16 @@ option(KJOSIM_BUILD_GUI "Build the Qt desktop application" ON)
 option(KJOSIM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(KJOSIM_BUILD_BENCH "Build the benchmark executables" ON)
 set(KJOSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
+option(KJOSIM_BUILD_FUZZ "Build the libFuzzer parser targets (needs clang)" OFF)
 
 # Our own code: warnings are errors. Third-party headers come in as SYSTEM includes.
 add_library(kjosim_warnings INTERFACE)
 target_compile_options(kjosim_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(KJOSIM_BUILD_FUZZ)
+  # Coverage instrumentation for libFuzzer in all our code; the fuzz executables add the driver.
+  target_compile_options(kjosim_warnings INTERFACE -fsanitize=fuzzer-no-link)
+  target_link_options(kjosim_warnings INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 if(KJOSIM_SANITIZE)
   target_compile_options(kjosim_warnings INTERFACE -fsanitize=${KJOSIM_SANITIZE} -fno-omit-frame-pointer
                                                    -fno-sanitize-recover=all)

@@ -4,6 +4,7 @@ target_link_libraries(kjosim_catch_main PUBLIC Catch2::Catch2)
 
 add_subdirectory(engine)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 if(KJOSIM_BUILD_GUI AND TARGET kjosim_ui)
   add_subdirectory(ui)
 endif()

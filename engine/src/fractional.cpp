@@ -282,7 +282,9 @@ void SoeFractionalMemory::push(double g) {
   if (n >= 2) {
     // One fused pass: history update and both weighted sums. (Manual multi-accumulator and
     // 2-wide vector variants measured no faster here: the loop is bound by the three loads.)
+#if defined(__GNUC__) && !defined(__clang__)  // clang would warn when it keeps the loop scalar
 #pragma omp simd reduction(+ : sum, rate_sum)
+#endif
     for (std::size_t l = 0; l < count; ++l) {
       const double v = decay[l] * hist[l] + a[l] * newer + b[l] * older;
       hist[l] = v;

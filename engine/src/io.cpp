@@ -609,7 +609,7 @@ std::optional<TrajectorySpec> trajectoryFromJson(const Json& j, const std::strin
   TrajectorySpec s;
   s.waypoints.clear();
   if (!readInto(j, file, prefix, problems, s, {"kind", "version", "notes"})) return std::nullopt;
-  if (!j.contains("name")) s.name = prefix.empty() ? fileStem(file) : prefix;  // not "Paper sinusoid"
+  if (!j.contains("name")) s.name = prefix.empty() ? fileStem(file) : "unnamed trajectory";
   if (s.type == TrajectoryType::Waypoints && !j.contains("waypoints")) {
     problems.push_back(
         {file, joinPath(prefix, "waypoints"), "is missing (required for type \"waypoints\")"});

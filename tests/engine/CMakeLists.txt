@@ -6,6 +6,7 @@ set(KJOSIM_ENGINE_TESTS
   io_test
   metrics_test
   simulator_test
+  soak_test
   trajectory_test
   plant_test
   profile_test

@@ -1,0 +1,24 @@
+# Parser fuzzing. In every build: `replay` runs the corpus through the targets as ctest tests.
+# With -DKJOSIM_BUILD_FUZZ=ON and clang: libFuzzer executables fuzz_<target> (tools/dev.sh fuzz).
+add_library(kjosim_fuzz_targets STATIC fuzz_targets.cpp)
+target_link_libraries(kjosim_fuzz_targets PUBLIC kjosim_engine PRIVATE kjosim_warnings)
+target_compile_definitions(kjosim_fuzz_targets PRIVATE KJOSIM_FUZZ_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
+
+add_executable(fuzz_replay replay_main.cpp)
+target_link_libraries(fuzz_replay PRIVATE kjosim_fuzz_targets kjosim_warnings)
+foreach(target profile trajectory session csv)
+  add_test(NAME fuzz.replay_${target}
+           COMMAND fuzz_replay ${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/crashes/${target})
+  set_tests_properties(fuzz.replay_${target} PROPERTIES TIMEOUT 300)
+endforeach()
+
+if(KJOSIM_BUILD_FUZZ)
+  foreach(target profile trajectory session csv)
+    add_executable(fuzz_${target} fuzz_main.cpp)
+    target_compile_definitions(fuzz_${target} PRIVATE KJOSIM_FUZZ_TARGET=${target}Target)
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${target} PRIVATE kjosim_fuzz_targets kjosim_warnings)
+  endforeach()
+endif()

@@ -1,0 +1,18 @@
+// libFuzzer entry points for every parser (profile, trajectory, session JSON; trajectory CSV).
+// Each target also checks properties that must hold for any input it accepts: what loads,
+// saves and loads again unchanged; a valid trajectory builds and its limits can be checked;
+// a valid session simulates without crashing. A violated property aborts (a finding).
+//
+// The same functions run in the ordinary test suite over tests/fuzz/corpus (replay_main.cpp),
+// so every corpus file — including each crash the fuzzer ever found — is a regression test.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace kjosim::fuzz {
+int profileTarget(const std::uint8_t* data, std::size_t size);
+int trajectoryTarget(const std::uint8_t* data, std::size_t size);
+int sessionTarget(const std::uint8_t* data, std::size_t size);
+int csvTarget(const std::uint8_t* data, std::size_t size);
+}  // namespace kjosim::fuzz
