@@ -3,6 +3,10 @@
 #   bash tools/dev.sh gui    install what is missing, build, start the GUI on the default scenario
 #   bash tools/dev.sh test   install what is missing, build, run the whole test suite (what CI runs)
 #   bash tools/dev.sh build  install and build only
+#   bash tools/dev.sh fuzz [SECONDS]   run each libFuzzer parser target (default 60 s each)
+# `test` runs, in order: the Release suite; the suite again under AddressSanitizer +
+# UndefinedBehaviorSanitizer; the threaded tests under ThreadSanitizer; every fuzz target for
+# KJOSIM_FUZZ_SECONDS (default 45) seconds. Each stage prints its wall time.
 # Dependencies come from Debian packages only; nothing is downloaded from anywhere else.
 set -euo pipefail
 
@@ -16,10 +20,12 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev catch2
   fonts-dejavu-core
 )
+# Only for `test` and `fuzz`: the sanitizer and fuzzing toolchain.
+check_packages=(clang libclang-rt-14-dev)
 
 install_missing() {
   local missing=()
-  for p in "${packages[@]}"; do
+  for p in "${packages[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if [ ${#missing[@]} -eq 0 ]; then return 0; fi
@@ -35,15 +41,63 @@ build() {
   cmake --build --preset default
 }
 
+stage() {  # stage NAME COMMAND...: runs and reports the wall time
+  local name="$1" start
+  shift
+  start=$(date +%s)
+  echo "== dev.sh: $name"
+  "$@"
+  echo "== dev.sh: $name done in $(($(date +%s) - start)) s"
+}
+
+sanitized_suite() {
+  cmake --preset debug >/dev/null
+  cmake --build --preset debug
+  ctest --preset debug -j2
+}
+
+thread_suite() {
+  cmake --preset tsan >/dev/null
+  cmake --build --preset tsan
+  TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest --preset tsan -j2 -L tsan
+}
+
+fuzz_all() {
+  local seconds="$1"
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz
+  for target in profile trajectory session csv; do
+    # Work on a copy of the seed corpus; new findings land in build/fuzz/findings/<target>.
+    local corpus="build/fuzz/corpus/$target" findings="build/fuzz/findings/$target"
+    rm -rf "$corpus" && mkdir -p "$corpus" "$findings"
+    cp tests/fuzz/corpus/"$target"/* "$corpus"/
+    echo "fuzz_$target: ${seconds} s"
+    "build/fuzz/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -max_len=8192 \
+      -dict=tests/fuzz/json.dict -artifact_prefix="$findings/" -print_final_stats=1 \
+      "$corpus" 2>&1 | grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)|ERROR|SUMMARY" || true
+    if compgen -G "$findings/*" >/dev/null; then
+      echo "fuzz_$target found a failing input in $findings: copy it to tests/fuzz/crashes/$target/" >&2
+      return 1
+    fi
+  done
+}
+
 case "${1:-}" in
   build)
     install_missing
     build
     ;;
   test)
-    install_missing
-    build
-    ctest --preset default -j2
+    install_missing "${check_packages[@]}"
+    stage "Release build" build
+    stage "Release tests" ctest --preset default -j2
+    stage "AddressSanitizer + UndefinedBehaviorSanitizer suite" sanitized_suite
+    stage "ThreadSanitizer suite" thread_suite
+    stage "fuzzing" fuzz_all "${KJOSIM_FUZZ_SECONDS:-45}"
+    ;;
+  fuzz)
+    install_missing "${check_packages[@]}"
+    fuzz_all "${2:-60}"
     ;;
   gui)
     install_missing
@@ -51,7 +105,7 @@ case "${1:-}" in
     exec "$build_dir/app/kjosim" "${@:2}"
     ;;
   *)
-    echo "usage: bash tools/dev.sh gui|test|build" >&2
+    echo "usage: bash tools/dev.sh gui|test|build|fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac

@@ -278,6 +278,18 @@ TEST_CASE("Every session rule has a message", "[io]") {
       {"reference path too long",
        replaced(good, "\"duration_s\": 5", "\"duration_s\": 500, \"fractional\": \"reference\""),
        "run.fractional", "the full-memory reference path is O(n) per step"},
+      {"missing trajectory", replaced(good, "\"trajectory\": {\"type\": \"sinusoid\"},", ""),
+       "trajectory", "is missing (required)"},
+      {"profile type", replaced(good, "\"reference-adult\"", "42"), "profile",
+       "must be a profile name, a file path or an object"},
+      {"trajectory type", replaced(good, "{\"type\": \"sinusoid\"}", "[1]"), "trajectory",
+       "must be a file path or an object"},
+      {"controller type", replaced(good, "{\"rho\": 4}", "\"fast\""), "controller",
+       "must be an object"},
+      {"controller choice", replaced(good, "\"rho\": 4", "\"type\": \"pid\""), "controller.type",
+       "must be one of \"ffoasmc\", \"itsmc\", \"ismc\""},
+      {"run whole number", replaced(good, "\"duration_s\": 5", "\"substeps\": 2.5"), "run.substeps",
+       "must be a whole number"},
   };
   for (const auto& c : cases) expectProblem(c, ".json", load);
   CHECK_FALSE(loadSession(writeFile("s.json", replaced(good, "\"reference-adult\"", "\"nobody\"")),
