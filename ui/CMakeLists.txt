@@ -1,1 +1,39 @@
-# kjosim_ui: Qt Widgets + Qt Charts over the engine (filled in by the GUI issue).
+# kjosim_ui: Qt Widgets + Qt Charts over the engine: windows, panels, charts and the engine
+# thread bridge. A static library so the app and the offscreen tests link the same code.
+add_library(kjosim_ui STATIC
+  include/kjosim/ui/charts_panel.h
+  include/kjosim/ui/compare.h
+  include/kjosim/ui/controller_panel.h
+  include/kjosim/ui/engine_bridge.h
+  include/kjosim/ui/field_form.h
+  include/kjosim/ui/labels.h
+  include/kjosim/ui/live_chart.h
+  include/kjosim/ui/main_window.h
+  include/kjosim/ui/metrics_panel.h
+  include/kjosim/ui/profile_panel.h
+  include/kjosim/ui/profile_store.h
+  include/kjosim/ui/run_history.h
+  include/kjosim/ui/sample_ring.h
+  include/kjosim/ui/trajectory_panel.h
+  src/charts_panel.cpp
+  src/compare.cpp
+  src/controller_panel.cpp
+  src/engine_bridge.cpp
+  src/field_form.cpp
+  src/labels.cpp
+  src/live_chart.cpp
+  src/main_window.cpp
+  src/metrics_panel.cpp
+  src/profile_panel.cpp
+  src/profile_store.cpp
+  src/run_history.cpp
+  src/sample_ring.cpp
+  src/trajectory_panel.cpp
+  ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
+)
+set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)
+target_include_directories(kjosim_ui PUBLIC include)
+find_package(Threads REQUIRED)
+target_link_libraries(kjosim_ui
+  PUBLIC kjosim_engine Qt6::Widgets Qt6::Charts Threads::Threads
+  PRIVATE kjosim_warnings)

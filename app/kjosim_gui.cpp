@@ -1,0 +1,179 @@
+// kjosim: the desktop GUI. Opens on the default scenario (reference-adult, paper sinusoid,
+// FFOASMC) unless told otherwise:
+//
+//   kjosim [--profile P] [--trajectory T] [--session S] [--autostart] [--quit-after SECONDS]
+//          [--speed 0.1|0.5|1|2|10|max] [--continuous] [--duration SECONDS]
+//          [--tab patient|exercise|controller|compare] [--compare CONTROLLER[:SWITCHING],...]
+//
+// --quit-after prints one JSON line on stdout before quitting (simulated time, redraw rate and
+// the run's metrics) so demos and scripted checks can drive the real application.
+// Exit codes: 0 ok; 2 bad arguments or an input that cannot be loaded (reason on stderr).
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QStandardPaths>
+#include <QTimer>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "kjosim/metrics.h"
+#include "kjosim/ui/compare.h"
+#include "kjosim/ui/main_window.h"
+#include "kjosim/ui/profile_store.h"
+
+namespace {
+
+using namespace kjosim;
+
+constexpr int kExitInvalid = 2;
+
+template <std::size_t N>
+int indexOf(const std::array<std::string_view, N>& names, const QString& token) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (token.toStdString() == names[i]) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int fail(const QString& message) {
+  std::cerr << "kjosim: " << message.toStdString() << "\n";
+  return kExitInvalid;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  // These names make QStandardPaths::AppDataLocation = ~/.local/share/KJOSim/kjosim, the folder
+  // the CLI uses for user profiles too.
+  QCoreApplication::setOrganizationName("KJOSim");
+  QCoreApplication::setApplicationName("kjosim");
+  QCoreApplication::setApplicationVersion("0.1.0");
+  QApplication::setApplicationDisplayName("KJO Sim");
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      "KJO Sim: a powered knee-joint orthosis and its FFOASMC controller.");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption profile({"profile", "p"}, "Profile NAME (bundled or user) or FILE.json.",
+                                   "P");
+  const QCommandLineOption trajectory({"trajectory", "t"}, "Trajectory FILE.json or FILE.csv.",
+                                      "T");
+  const QCommandLineOption session(
+      {"session", "s"}, "Session FILE.json (profile + trajectory + controller + run).", "S");
+  const QCommandLineOption autostart("autostart", "Start the run as soon as the window is shown.");
+  const QCommandLineOption quit_after(
+      "quit-after", "Quit after SECONDS of wall time, printing a JSON summary.", "SECONDS");
+  const QCommandLineOption speed("speed", "Run speed: 0.1, 0.5, 1, 2, 10 or max.", "X");
+  const QCommandLineOption continuous("continuous",
+                                      "Run until stopped instead of a fixed duration.");
+  const QCommandLineOption duration("duration", "Simulated time of a fixed run, s.", "SECONDS");
+  const QCommandLineOption tab(
+      "tab", "Setup tab to show: patient, exercise, controller or compare.", "NAME");
+  const QCommandLineOption compare(
+      "compare", "When the run ends, add comparison runs, e.g. itsmc or itsmc,ffoasmc:sign.",
+      "CONTROLLER[:SWITCHING],...");
+  for (const auto& o : {profile, trajectory, session, autostart, quit_after, speed, continuous,
+                        duration, tab, compare}) {
+    parser.addOption(o);
+  }
+  parser.process(app);
+
+  kjosim::ui::installStyle();
+  kjosim::ui::MainWindow::Options options;
+  options.dirs = kjosim::ui::profileDirs();
+  options.recordings_dir =
+      QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/recordings";
+  kjosim::ui::MainWindow window(options);
+
+  QString error;
+  if (parser.isSet(session) && !window.loadSessionFile(parser.value(session), &error))
+    return fail(error);
+  if (parser.isSet(profile) && !window.selectProfile(parser.value(profile), &error))
+    return fail(error);
+  if (parser.isSet(trajectory) && !window.loadTrajectoryFile(parser.value(trajectory), &error))
+    return fail(error);
+  if (parser.isSet(continuous)) window.setContinuous(true);
+  if (parser.isSet(duration)) {
+    bool ok = false;
+    const double d = parser.value(duration).toDouble(&ok);
+    if (!ok || !(d > 0.0)) return fail("--duration must be a positive number of seconds");
+    window.setDuration_s(d);
+  }
+  if (parser.isSet(speed)) {
+    const QString v = parser.value(speed);
+    bool ok = false;
+    const double factor = v == "max" ? 0.0 : v.chopped(v.endsWith('x') ? 1 : 0).toDouble(&ok);
+    if (v != "max" && (!ok || !(factor == 0.1 || factor == 0.5 || factor == 1.0 || factor == 2.0 ||
+                                factor == 10.0))) {
+      return fail("--speed must be 0.1, 0.5, 1, 2, 10 or max");
+    }
+    window.setSpeedFactor(factor);
+  }
+  if (parser.isSet(tab) && !window.showTab(parser.value(tab))) {
+    return fail("--tab must be patient, exercise, controller or compare");
+  }
+  if (parser.isSet(compare)) {
+    // A comma-separated list, run one after the other once the main run has ended.
+    auto queue = std::make_shared<std::vector<std::pair<ControllerType, SwitchingFunction>>>();
+    for (const QString& item : parser.value(compare).split(',', Qt::SkipEmptyParts)) {
+      const QStringList parts = item.split(':');
+      const int type = indexOf(kControllerTypeNames, parts.value(0));
+      const int sw = parts.size() > 1 ? indexOf(kSwitchingNames, parts.value(1)) : 0;
+      if (type < 0 || sw < 0 || parts.size() > 2) {
+        return fail("--compare must be a list of ffoasmc|itsmc|ismc[:pseudo|sign|sat|tanh]");
+      }
+      queue->emplace_back(static_cast<ControllerType>(type), static_cast<SwitchingFunction>(sw));
+    }
+    auto next = [&window, queue] {
+      if (queue->empty()) return;
+      const auto [type, sw] = queue->front();
+      queue->erase(queue->begin());
+      window.requestComparison(type, sw);
+    };
+    QObject::connect(&window, &kjosim::ui::MainWindow::runEnded, &window, next);
+    QObject::connect(&window, &kjosim::ui::MainWindow::comparisonFinished, &window, next);
+  }
+  double quit_s = 0.0;
+  if (parser.isSet(quit_after)) {
+    bool ok = false;
+    quit_s = parser.value(quit_after).toDouble(&ok);
+    if (!ok || !(quit_s > 0.0)) return fail("--quit-after must be a positive number of seconds");
+  }
+
+  if (window.firstStart()) {
+    window.showMaximized();  // a window manager maximises; without one the geometry already fits
+  } else {
+    window.show();
+  }
+  if (parser.isSet(autostart)) {
+    QTimer::singleShot(0, &window, [&window] {
+      window.startRun();
+      if (!window.scenarioProblems().isEmpty()) {
+        std::cerr << "kjosim: cannot start: " << window.scenarioProblems().front().toStdString()
+                  << "\n";
+      }
+    });
+  }
+  if (quit_s > 0.0) {
+    QTimer::singleShot(static_cast<int>(quit_s * 1000.0), &window, [&window] {
+      window.processFrame();
+      const double frames_s = window.framesElapsed_s();
+      std::printf(
+          "{\"t_s\":%.6f,\"state\":\"%s\",\"frames\":%lld,\"redraw_Hz\":%.2f,\"redraw_last5s_Hz\":%"
+          ".2f,"
+          "\"comparisons\":%d,\"metrics\":%s}\n",
+          window.bridge().simTime_s(),
+          QVariant::fromValue(window.bridge().state()).toString().toUtf8().constData(),
+          window.framesDrawn(), frames_s > 0 ? window.framesDrawn() / frames_s : 0.0,
+          window.recentRedrawRate_Hz(), window.overlayCount(),
+          metricsToJson(window.bridge().metrics(), 0.0).c_str());
+      std::fflush(stdout);
+      window.close();
+    });
+  }
+  return app.exec();
+}

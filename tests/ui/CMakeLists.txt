@@ -1,0 +1,22 @@
+# Offscreen GUI tests (QT_QPA_PLATFORM=offscreen): one executable, one ctest entry per room.
+add_executable(kjosim_ui_tests
+  ui_test_main.cpp
+  sample_ring_test.cpp
+  run_history_test.cpp
+  engine_bridge_test.cpp
+  profile_store_test.cpp
+  main_window_test.cpp
+)
+set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
+
+foreach(room sample_ring run_history engine_bridge profile_store main_window)
+  add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")
+  set_tests_properties(ui.${room} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
+    TIMEOUT 180)
+endforeach()
+# The threaded code (SPSC buffer, engine thread bridge) is what ThreadSanitizer checks in CI
+# (tools/dev.sh test). The window tests are left out there: Debian's Qt is not built with TSan,
+# so its own event posting and paint thread pool show up as false reports.
+set_tests_properties(ui.sample_ring ui.engine_bridge PROPERTIES LABELS tsan)

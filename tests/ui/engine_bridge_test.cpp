@@ -1,0 +1,200 @@
+// EngineBridge: a run on the engine thread produces exactly the headless engine's rows and
+// metrics; pacing follows wall-clock x speed; pause stops time (and is acknowledged quickly even
+// at max speed); single steps; gain changes applied or refused with a reason; stop and
+// destruction join the thread. Waits are bounded so a hang fails instead of blocking.
+#include <catch2/catch.hpp>
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTemporaryDir>
+#include <vector>
+
+#include "kjosim/recorder.h"
+#include "kjosim/ui/engine_bridge.h"
+#include "ui_test_support.h"
+
+using namespace kjosim;
+using namespace kjosim::ui;
+using kjosim::ui::test::defaultScenario;
+using kjosim::ui::test::spin;
+using kjosim::ui::test::waitUntil;
+
+namespace {
+/// Drains the ring as the UI would; returns the rows.
+std::vector<Sample> drainUntil(EngineBridge& bridge, const std::function<bool()>& done,
+                               int timeout_ms) {
+  std::vector<Sample> rows;
+  waitUntil(
+      [&] {
+        bridge.samples().popInto(rows);
+        return done();
+      },
+      timeout_ms);
+  bridge.samples().popInto(rows);
+  return rows;
+}
+}  // namespace
+
+TEST_CASE("a run on the engine thread equals the headless run", "[engine_bridge]") {
+  QTemporaryDir dir;
+  Scenario sc = defaultScenario();
+  sc.run.duration_s = 3.0;
+  EngineBridge bridge;
+  bridge.setSpeed(0.0);  // max
+  const QString csv = dir.path() + "/run.csv";
+  REQUIRE(bridge.start(sc, csv).isEmpty());
+  const auto rows = drainUntil(
+      bridge, [&] { return bridge.state() == EngineBridge::State::Finished; }, 30000);
+  REQUIRE(bridge.state() == EngineBridge::State::Finished);
+
+  // Same rows, same bits as the engine stepped directly.
+  Simulation sim(sc);
+  std::vector<Sample> expected;
+  while (sim.advance()) expected.push_back(sim.sample());
+  REQUIRE(rows.size() == expected.size());
+  REQUIRE(rows.size() == static_cast<std::size_t>(sim.plannedSteps()));
+  bool identical = true;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    identical = identical && rows[i].t_s == expected[i].t_s &&
+                rows[i].theta_rad == expected[i].theta_rad &&
+                rows[i].current_A == expected[i].current_A && rows[i].s == expected[i].s &&
+                rows[i].psi == expected[i].psi;
+  }
+  REQUIRE(identical);
+  const RunMetrics got = bridge.metrics(), want = runToEnd(sc);
+  REQUIRE(got.steps == want.steps);
+  REQUIRE(got.rms_error_rad == want.rms_error_rad);  // deterministic engine: bit-identical
+  REQUIRE(got.peak_current_A == want.peak_current_A);
+  REQUIRE(got.chattering_index_A_per_s == want.chattering_index_A_per_s);
+  REQUIRE(got.reaching_time_s == want.reaching_time_s);
+
+  // The full-rate recording is committed under its name, one row per step after the header.
+  REQUIRE(bridge.recordingFile() == csv);
+  QFile f(csv);
+  REQUIRE(f.open(QIODevice::ReadOnly));
+  const QList<QByteArray> lines = f.readAll().split('\n');
+  REQUIRE(lines.front().toStdString() + "\n" == csvHeader(4));
+  REQUIRE(lines.size() == static_cast<int>(rows.size()) + 2);  // header + rows + final ""
+  REQUIRE_FALSE(QFile::exists(csv + ".partial"));
+}
+
+TEST_CASE("pacing follows wall-clock x speed; pause stops time", "[engine_bridge]") {
+  Scenario sc = defaultScenario();
+  sc.run.continuous = true;
+  EngineBridge bridge;
+  bridge.setSpeed(2.0);
+  REQUIRE(bridge.start(sc, QString()).isEmpty());
+  QElapsedTimer wall;
+  wall.start();
+  drainUntil(
+      bridge, [&] { return wall.elapsed() >= 1000; }, 5000);
+  const double t_run = bridge.simTime_s();
+  // 1 s of wall at 2x: 2 s simulated, within a few wake-ups (5 ms each) and scheduling noise.
+  REQUIRE(t_run == Approx(2.0).margin(0.2));
+
+  bridge.pause();
+  REQUIRE(waitUntil([&] { return bridge.state() == EngineBridge::State::Paused; }, 2000));
+  const double t_paused = bridge.simTime_s();
+  const long long steps_paused = bridge.stepsDone();
+  drainUntil(
+      bridge, [] { return false; }, 300);
+  REQUIRE(bridge.simTime_s() == t_paused);
+  REQUIRE(bridge.stepsDone() == steps_paused);
+
+  bridge.step(5);  // single steps while paused
+  REQUIRE(waitUntil([&] { return bridge.stepsDone() == steps_paused + 5; }, 2000));
+  REQUIRE(bridge.state() == EngineBridge::State::Paused);
+
+  bridge.resume();
+  drainUntil(
+      bridge, [] { return false; }, 300);
+  REQUIRE(bridge.simTime_s() > t_paused + 0.3);
+  bridge.stop();
+  REQUIRE(bridge.state() == EngineBridge::State::Stopped);
+  REQUIRE_FALSE(bridge.threadJoinable());
+}
+
+TEST_CASE("pause at max speed is acknowledged within 100 ms", "[engine_bridge]") {
+  Scenario sc = defaultScenario();
+  sc.run.continuous = true;
+  EngineBridge bridge;
+  bridge.setSpeed(0.0);
+  qint64 paused_at_ns = -1;
+  QElapsedTimer clock;
+  clock.start();
+  // Queued to this (UI) thread: the time the event loop learns of the pause.
+  QObject::connect(&bridge, &EngineBridge::stateChanged, &bridge, [&](EngineBridge::State s) {
+    if (s == EngineBridge::State::Paused && paused_at_ns < 0) paused_at_ns = clock.nsecsElapsed();
+  });
+  REQUIRE(bridge.start(sc, QString()).isEmpty());
+  drainUntil(
+      bridge, [&] { return clock.elapsed() > 500; }, 5000);
+  REQUIRE(bridge.simTime_s() > 1.0);  // it really ran fast
+  const qint64 requested_ns = clock.nsecsElapsed();
+  bridge.pause();
+  REQUIRE(waitUntil([&] { return paused_at_ns >= 0; }, 2000));
+  const double latency_ms = (paused_at_ns - requested_ns) / 1e6;
+  INFO("pause latency at max speed: " << latency_ms << " ms");
+  REQUIRE(latency_ms < 100.0);
+  bridge.stop();
+}
+
+TEST_CASE("gain changes are applied between steps or refused with the reason", "[engine_bridge]") {
+  Scenario sc = defaultScenario();
+  sc.run.continuous = true;
+  EngineBridge bridge;
+  QStringList reasons;
+  QObject::connect(&bridge, &EngineBridge::controllerParamsApplied, &bridge,
+                   [&](const QString& reason, double) { reasons << reason; });
+  REQUIRE(bridge.start(sc, QString()).isEmpty());
+  ControllerParams faster = sc.controller;
+  faster.rho = 5.0;
+  bridge.requestControllerParams(faster);
+  REQUIRE(drainUntil(
+              bridge, [&] { return reasons.size() == 1; }, 3000)
+              .size() > 0);
+  REQUIRE(reasons.size() == 1);
+  REQUIRE(reasons[0].isEmpty());
+  REQUIRE(bridge.scenario().controller.rho == 5.0);
+
+  ControllerParams other_order = faster;
+  other_order.beta = 0.5;
+  bridge.requestControllerParams(other_order);
+  drainUntil(
+      bridge, [&] { return reasons.size() == 2; }, 3000);
+  REQUIRE(reasons.size() == 2);
+  REQUIRE(reasons[1].contains("beta"));
+  REQUIRE(bridge.scenario().controller.beta == sc.controller.beta);
+  bridge.stop();
+}
+
+TEST_CASE("stop and destruction join the engine thread promptly", "[engine_bridge]") {
+  Scenario sc = defaultScenario();
+  sc.run.continuous = true;
+  QElapsedTimer clock;
+  {
+    EngineBridge bridge;
+    bridge.setSpeed(0.0);
+    REQUIRE(bridge.start(sc, QString()).isEmpty());
+    drainUntil(
+        bridge, [] { return false; }, 200);
+    clock.start();
+    bridge.stop();
+    REQUIRE(clock.elapsed() < 1000);
+    REQUIRE_FALSE(bridge.threadJoinable());
+    REQUIRE(bridge.state() == EngineBridge::State::Stopped);
+
+    REQUIRE(bridge.start(sc, QString()).isEmpty());  // a second run on the same bridge
+    spin(100);
+    clock.restart();
+  }  // destroyed while running (ring full, thread waiting): must stop and join
+  REQUIRE(clock.elapsed() < 1000);
+
+  EngineBridge bridge;
+  Scenario bad = sc;
+  bad.profile.patient.body_mass_kg = -1.0;
+  const QString err = bridge.start(bad, QString());
+  REQUIRE(err.contains("body_mass_kg"));
+  REQUIRE(bridge.state() == EngineBridge::State::Idle);
+  REQUIRE_FALSE(bridge.threadJoinable());
+}

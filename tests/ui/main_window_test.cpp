@@ -1,0 +1,374 @@
+// The main window, driven as a user would (actions, form fields, mouse on the preview):
+// builds on the default scenario; a run from the controls fills every chart and its metrics
+// match a headless run; pause stops time and answers fast at max speed; stop and close join the
+// engine thread; invalid input disables Start with the reason and saves nothing; live gain
+// changes; compare; sessions; CSV export.
+#include <catch2/catch.hpp>
+
+#include <QAction>
+#include <QDir>
+#include <QFile>
+#include <QLineEdit>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include "kjosim/recorder.h"
+#include "kjosim/ui/charts_panel.h"
+#include "kjosim/ui/controller_panel.h"
+#include "kjosim/ui/field_form.h"
+#include "kjosim/ui/main_window.h"
+#include "kjosim/ui/metrics_panel.h"
+#include "kjosim/ui/profile_panel.h"
+#include "kjosim/ui/trajectory_panel.h"
+#include "ui_test_support.h"
+
+using namespace kjosim;
+using namespace kjosim::ui;
+using test::spin;
+using test::waitUntil;
+
+namespace {
+
+QString metricText(const RunMetrics& m, const QString& key) {
+  for (const MetricRow& r : metricRows(m)) {
+    if (r.key == key) return r.value;
+  }
+  return {};
+}
+
+bool runEnded(MainWindow& w) {
+  const auto s = w.bridge().state();
+  return s == EngineBridge::State::Finished || s == EngineBridge::State::Stopped ||
+         s == EngineBridge::State::Faulted;
+}
+
+}  // namespace
+
+TEST_CASE("the main window builds on the default scenario", "[main_window]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.resize(1280, 800);
+  w.show();
+  REQUIRE(w.profilePanel()->currentPath().endsWith("reference-adult.json"));
+  REQUIRE(w.profilePanel()->isBundled());
+  const Scenario sc = w.scenario();
+  REQUIRE(sc.trajectory.type == TrajectoryType::Sinusoid);
+  REQUIRE(sc.trajectory.amplitude_deg == 30.0);
+  REQUIRE(sc.controller.type == ControllerType::Ffoasmc);
+  REQUIRE(sc.run.duration_s == 20.0);
+  REQUIRE(w.scenarioProblems().isEmpty());
+  REQUIRE(w.startAction()->isEnabled());
+  REQUIRE_FALSE(w.stopAction()->isEnabled());
+  REQUIRE(w.problemBannerText().isEmpty());
+  // The session the GUI would run is the CLI's default scenario.
+  REQUIRE(sessionToJson(sc) == sessionToJson(test::defaultScenario()));
+}
+
+TEST_CASE("a run from the controls fills every chart and matches a headless run", "[main_window]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.resize(1280, 800);
+  w.show();
+  w.setDuration_s(2.0);
+  w.setSpeedFactor(0.0);
+  const Scenario sc = w.scenario();
+  w.startAction()->trigger();
+  REQUIRE(w.bridge().runActive());
+  REQUIRE_FALSE(w.startAction()->isEnabled());
+  REQUIRE(waitUntil([&] { return runEnded(w); }, 30000));
+  REQUIRE(w.bridge().state() == EngineBridge::State::Finished);
+  spin(100);
+
+  REQUIRE(w.history().rowCount() == 2001);  // t = 0, 1 ms, ..., 2 s
+  for (ChartId id :
+       {ChartId::Angle, ChartId::Error, ChartId::Surface, ChartId::Current, ChartId::Estimates}) {
+    INFO("chart " << static_cast<int>(id));
+    REQUIRE(w.charts()->mainPointCount(id) > 100);
+  }
+  const RunMetrics headless = runToEnd(sc);
+  const RunMetrics shown = w.bridge().metrics();
+  REQUIRE(shown.rms_error_rad == headless.rms_error_rad);
+  REQUIRE(shown.peak_current_A == headless.peak_current_A);
+  REQUIRE(shown.chattering_index_A_per_s == headless.chattering_index_A_per_s);
+  for (const MetricRow& r : metricRows(headless)) {
+    INFO(r.key.toStdString());
+    REQUIRE(w.metricsPanel()->value(r.key) == r.value);
+  }
+  REQUIRE(w.charts()->view() == ChartsPanel::View::Whole);  // finished: the whole run
+  REQUIRE(w.resetAction()->isEnabled());
+
+  // Export: the full-rate recording, SPEC §5 columns.
+  const QString csv = dir.path() + "/export.csv";
+  QString error;
+  REQUIRE(w.exportCsv(csv, &error));
+  QFile f(csv);
+  REQUIRE(f.open(QIODevice::ReadOnly));
+  const QList<QByteArray> lines = f.readAll().split('\n');
+  REQUIRE(lines.front().toStdString() + "\n" == csvHeader(4));
+  REQUIRE(lines.size() == 2001 + 2);
+  REQUIRE(w.exportChartPng(ChartId::Angle, dir.path() + "/angle.png"));
+  REQUIRE(QImage(dir.path() + "/angle.png").width() > 100);
+
+  w.resetAction()->trigger();
+  REQUIRE(w.history().empty());
+  REQUIRE(w.charts()->mainPointCount(ChartId::Angle) == 0);
+}
+
+TEST_CASE("pause stops time advancing; resume continues", "[main_window]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.show();
+  w.setContinuous(true);
+  w.startAction()->trigger();
+  spin(400);
+  REQUIRE(w.bridge().simTime_s() > 0.2);
+  w.pauseAction()->trigger();
+  REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Paused; }, 2000));
+  spin(100);
+  const double t_paused = w.bridge().simTime_s();
+  const long long rows = w.history().rowCount();
+  spin(400);
+  REQUIRE(w.bridge().simTime_s() == t_paused);
+  REQUIRE(w.history().rowCount() == rows);
+  REQUIRE(w.pauseAction()->text() == "Resume");
+  REQUIRE(w.charts()->view() == ChartsPanel::View::Whole);
+
+  w.stepAction()->trigger();  // one control step while paused
+  REQUIRE(waitUntil([&] { return w.history().rowCount() == rows + 1; }, 2000));
+
+  w.pauseAction()->trigger();  // resume
+  spin(400);
+  REQUIRE(w.bridge().simTime_s() > t_paused + 0.2);
+  w.stopAction()->trigger();
+  REQUIRE(w.bridge().state() == EngineBridge::State::Stopped);
+  REQUIRE_FALSE(w.bridge().threadJoinable());
+}
+
+TEST_CASE("at max speed the UI stays responsive and Pause lands within 100 ms", "[main_window]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.resize(1280, 800);
+  w.show();
+  w.setContinuous(true);
+  w.setSpeedFactor(0.0);
+  QElapsedTimer clock;
+  clock.start();
+  // The longest gap between two 10 ms ticks of the UI event loop while the engine races.
+  qint64 last_tick_ms = 0, worst_gap_ms = 0;
+  QTimer ticker;
+  ticker.setInterval(10);
+  QObject::connect(&ticker, &QTimer::timeout, [&] {
+    const qint64 now = clock.elapsed();
+    if (last_tick_ms > 0) worst_gap_ms = std::max(worst_gap_ms, now - last_tick_ms);
+    last_tick_ms = now;
+  });
+  qint64 paused_seen_ns = -1;
+  QObject::connect(&w.bridge(), &EngineBridge::stateChanged, &w, [&](EngineBridge::State s) {
+    if (s == EngineBridge::State::Paused && paused_seen_ns < 0)
+      paused_seen_ns = clock.nsecsElapsed();
+  });
+  w.startAction()->trigger();
+  ticker.start();
+  spin(1500);
+  REQUIRE(w.bridge().simTime_s() > 2.0);
+  const qint64 requested_ns = clock.nsecsElapsed();
+  w.pauseAction()->trigger();
+  REQUIRE(waitUntil([&] { return paused_seen_ns >= 0; }, 2000));
+  const double latency_ms = (paused_seen_ns - requested_ns) / 1e6;
+  ticker.stop();
+  WARN("max speed: pause latency " << latency_ms << " ms (request -> engine paused -> UI event), "
+                                   << "worst UI tick gap " << worst_gap_ms << " ms, simulated "
+                                   << w.bridge().simTime_s() << " s in 1.5 s");
+  REQUIRE(latency_ms < 100.0);
+  // The event loop never stalls for long while the engine races (typically 15-70 ms on a busy
+  // 2-core VM, where other processes also take turns); this bound catches a blocked UI thread.
+  REQUIRE(worst_gap_ms < 250);
+  w.close();
+}
+
+TEST_CASE("closing the window stops and joins a running engine thread", "[main_window]") {
+  QTemporaryDir dir;
+  auto w = std::make_unique<MainWindow>(test::windowOptions(dir));
+  w->show();
+  w->setContinuous(true);
+  w->setSpeedFactor(0.0);
+  w->startAction()->trigger();
+  spin(300);
+  REQUIRE(w->bridge().runActive());
+  QElapsedTimer clock;
+  clock.start();
+  REQUIRE(w->close());
+  REQUIRE(clock.elapsed() < 2000);
+  REQUIRE_FALSE(w->bridge().threadJoinable());
+  REQUIRE(w->bridge().state() == EngineBridge::State::Stopped);
+  w.reset();  // destruction after close: nothing left to join, no hang
+  REQUIRE(clock.elapsed() < 3000);
+}
+
+TEST_CASE("an invalid profile field disables Start with the reason and saves nothing",
+          "[main_window]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.show();
+  FieldForm* form = w.profilePanel()->form();
+  auto* mass = qobject_cast<QLineEdit*>(form->editor("patient.body_mass_kg"));
+  REQUIRE(mass);
+  mass->selectAll();
+  QTest::keyClicks(mass, "500");  // typed, as a therapist would
+  REQUIRE(mass->text() == "500");
+  REQUIRE(form->message("patient.body_mass_kg").contains("<= 250"));
+  REQUIRE_FALSE(w.startAction()->isEnabled());
+  REQUIRE(w.startAction()->toolTip().contains("body_mass_kg"));
+  REQUIRE(w.problemBannerText().contains("body_mass_kg"));
+  w.startRun();
+  REQUIRE(w.bridge().state() == EngineBridge::State::Idle);
+
+  REQUIRE_FALSE(w.profilePanel()->saveAs("Heavy").isEmpty());
+  REQUIRE_FALSE(w.profilePanel()->duplicate().isEmpty());
+  REQUIRE_FALSE(w.profilePanel()->save().isEmpty());
+  REQUIRE(QDir(dir.path() + "/profiles").entryList(QDir::Files).isEmpty());
+
+  form->setText("patient.body_mass_kg", "80");
+  REQUIRE(w.startAction()->isEnabled());
+  REQUIRE(form->message("patient.body_mass_kg").isEmpty());
+  // Now valid: Save as writes into the user folder, and the list offers it.
+  REQUIRE(w.profilePanel()->saveAs("Patient 80 kg").isEmpty());
+  REQUIRE(QFile::exists(dir.path() + "/profiles/patient-80-kg.json"));
+  REQUIRE(w.profilePanel()->currentPath() == dir.path() + "/profiles/patient-80-kg.json");
+  REQUIRE_FALSE(w.profilePanel()->isBundled());
+}
+
+TEST_CASE("a trajectory that breaks a limit disables Start and is marked", "[main_window]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.resize(1280, 800);
+  w.show();
+  FieldForm* form = w.trajectoryPanel()->form();
+  form->setText("offset_deg", "90");  // 90 +- 30 deg peaks at 120: still allowed
+  REQUIRE(w.scenarioProblems().isEmpty());
+  form->setText("amplitude_deg", "40");  // 130 deg: above the stop
+  REQUIRE_FALSE(w.startAction()->isEnabled());
+  const QStringList messages = w.trajectoryPanel()->violationMessages();
+  REQUIRE_FALSE(messages.isEmpty());
+  REQUIRE(messages.front().contains("above the 120 deg limit"));
+  REQUIRE(w.trajectoryPanel()->preview()->markCount() > 0);
+  REQUIRE(w.problemBannerText().contains("trajectory"));
+
+  form->setText("amplitude_deg", "20");
+  REQUIRE(w.startAction()->isEnabled());
+  REQUIRE(w.trajectoryPanel()->preview()->markCount() == 0);
+
+  // Velocity: 30 deg at 2 Hz is 377 deg/s, over the 180 deg/s limit.
+  form->setText("amplitude_deg", "30");
+  form->setText("frequency_Hz", "2");
+  REQUIRE_FALSE(w.startAction()->isEnabled());
+  REQUIRE(w.trajectoryPanel()->violationMessages().join(" ").contains("velocity"));
+}
+
+TEST_CASE("waypoints are edited in the table and by dragging on the preview", "[main_window]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.resize(1280, 800);
+  w.show();
+  w.showTab("exercise");
+  TrajectoryPanel* panel = w.trajectoryPanel();
+  panel->form()->setText("type", "waypoints");
+  REQUIRE(w.scenario().trajectory.type == TrajectoryType::Waypoints);
+  QTableWidget* table = panel->waypointTable();
+  REQUIRE(table->rowCount() == 3);
+  table->item(1, 1)->setText("100");
+  REQUIRE(w.scenario().trajectory.waypoints[1][1] == 100.0);
+
+  // Drag the middle waypoint down by about 40 deg.
+  QApplication::processEvents();
+  TrajectoryPreview* preview = panel->preview();
+  const QPoint from = preview->handlePosition(1).toPoint();
+  const QPoint to = preview->valueToWidget(QPointF(2.0, 60.0)).toPoint();
+  REQUIRE(from != QPoint());
+  QTest::mousePress(preview->viewport(), Qt::LeftButton, Qt::NoModifier, from);
+  QTest::mouseMove(preview->viewport(), (from + to) / 2);
+  QTest::mouseMove(preview->viewport(), to);
+  QTest::mouseRelease(preview->viewport(), Qt::LeftButton, Qt::NoModifier, to);
+  const double dragged = w.scenario().trajectory.waypoints[1][1];
+  REQUIRE(dragged == Approx(60.0).margin(3.0));
+  REQUIRE(table->item(1, 1)->text().toDouble() == dragged);
+
+  table->item(2, 0)->setText("1.5");  // before the previous point: invalid
+  REQUIRE_FALSE(w.startAction()->isEnabled());
+  REQUIRE(w.problemBannerText().contains("row 3"));
+}
+
+TEST_CASE("gain changes during a run are applied, structural ones refused with the reason",
+          "[main_window]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.show();
+  w.setContinuous(true);
+  w.startAction()->trigger();
+  spin(200);
+  FieldForm* form = w.controllerPanel()->controllerForm();
+  form->setText("rho", "4");
+  REQUIRE(waitUntil([&] { return w.bridge().scenario().controller.rho == 4.0; }, 3000));
+  form->setText("beta", "0.9");
+  spin(300);
+  REQUIRE(w.bridge().scenario().controller.beta == 0.99);
+  REQUIRE(w.profilePanel()->form()->editor("patient.body_mass_kg")->isEnabled() ==
+          false);  // read-only while running
+  w.stopAction()->trigger();
+  REQUIRE(w.profilePanel()->form()->editor("patient.body_mass_kg")->isEnabled());
+}
+
+TEST_CASE("compare overlays another controller with its metrics", "[main_window]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.resize(1280, 800);
+  w.show();
+  w.setDuration_s(2.0);
+  w.setSpeedFactor(0.0);
+  w.startAction()->trigger();
+  REQUIRE(waitUntil([&] { return runEnded(w); }, 30000));
+  Scenario integer = w.scenario();
+  integer.controller.type = ControllerType::Itsmc;
+  QString label;
+  QObject::connect(&w, &MainWindow::comparisonFinished, &w, [&](const QString& l) { label = l; });
+  w.requestComparison(ControllerType::Itsmc, SwitchingFunction::PseudoSign);
+  REQUIRE(waitUntil([&] { return !label.isEmpty(); }, 30000));
+  REQUIRE(label == "ITSMC, pseudo-sign");
+  REQUIRE(w.overlayCount() == 1);
+  for (ChartId id :
+       {ChartId::Angle, ChartId::Error, ChartId::Surface, ChartId::Current, ChartId::Estimates}) {
+    REQUIRE(w.charts()->overlayPointCount(id, 0) > 100);
+  }
+  QTableWidget* table = w.comparePanel()->table();
+  REQUIRE(table->columnCount() == 2);
+  const RunMetrics headless = runToEnd(integer);
+  REQUIRE(table->item(0, 1)->text() == metricText(headless, "rms_error"));
+  REQUIRE(table->item(0, 0)->text() == metricText(runToEnd(w.bridge().scenario()), "rms_error"));
+}
+
+TEST_CASE("a session saves and loads as one JSON file", "[main_window]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.controllerPanel()->controllerForm()->setText("type", "ismc");
+  w.controllerPanel()->controllerForm()->setText("eta", "0.25");
+  w.trajectoryPanel()->form()->setText("frequency_Hz", "0.2");
+  w.setDuration_s(7.5);
+  const QString path = dir.path() + "/session.json";
+  QString error;
+  REQUIRE(w.saveSessionFile(path, &error));
+  Problems problems;
+  const auto loaded =
+      loadSession(path.toStdString(), profileDirs(), problems);  // as kjosim-cli does
+  REQUIRE(loaded);
+  REQUIRE(loaded->controller.type == ControllerType::Ismc);
+  REQUIRE(loaded->controller.eta == 0.25);
+  REQUIRE(loaded->trajectory.frequency_Hz == 0.2);
+  REQUIRE(loaded->run.duration_s == 7.5);
+
+  MainWindow fresh(test::windowOptions(dir));
+  REQUIRE(fresh.loadSessionFile(path, &error));
+  REQUIRE(sessionToJson(fresh.scenario()) == sessionToJson(*loaded));
+  REQUIRE(fresh.scenarioProblems().isEmpty());
+}

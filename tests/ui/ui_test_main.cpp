@@ -1,0 +1,21 @@
+// Catch2 main for the GUI tests: one QApplication (offscreen unless told otherwise), test-mode
+// standard paths so nothing touches the user's real settings or profiles.
+#define CATCH_CONFIG_RUNNER
+#include <catch2/catch.hpp>
+
+#include <QApplication>
+#include <QStandardPaths>
+
+#include "kjosim/ui/main_window.h"
+
+int main(int argc, char** argv) {
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QStandardPaths::setTestModeEnabled(true);
+  int qt_argc = 1;  // Catch parses the real arguments
+  char* qt_argv[] = {argv[0], nullptr};
+  QApplication app(qt_argc, qt_argv);
+  QCoreApplication::setOrganizationName("KJOSim");
+  QCoreApplication::setApplicationName("kjosim-tests");
+  kjosim::ui::installStyle();
+  return Catch::Session().run(argc, argv);
+}

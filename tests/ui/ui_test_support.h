@@ -1,0 +1,60 @@
+// Helpers shared by the GUI tests: event-loop waits with a deadline, the default scenario, and
+// window options that keep every file in a temporary folder.
+#pragma once
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+#include <QThread>
+#include <functional>
+#include <stdexcept>
+
+#include "kjosim/io.h"
+#include "kjosim/simulator.h"
+#include "kjosim/ui/main_window.h"
+#include "kjosim/ui/profile_store.h"
+
+namespace kjosim::ui::test {
+
+/// Runs the event loop until pred() holds or timeout_ms passes; returns pred().
+inline bool waitUntil(const std::function<bool()>& pred, int timeout_ms) {
+  QElapsedTimer clock;
+  clock.start();
+  while (!pred()) {
+    if (clock.elapsed() > timeout_ms) return pred();
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    QThread::msleep(1);
+  }
+  return true;
+}
+
+/// Runs the event loop for ms milliseconds.
+inline void spin(int ms) {
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < ms) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+    QThread::msleep(1);
+  }
+}
+
+/// reference-adult + the paper sinusoid + FFOASMC defaults (SPEC §5).
+inline Scenario defaultScenario() {
+  Scenario sc;
+  Problems problems;
+  const auto p = resolveProfile("reference-adult", profileDirs(), problems);
+  if (!p) throw std::runtime_error("reference-adult profile not found");
+  sc.profile = *p;
+  return sc;
+}
+
+inline MainWindow::Options windowOptions(const QTemporaryDir& dir) {
+  MainWindow::Options o;
+  o.dirs = profileDirs();
+  o.dirs.user = (dir.path() + "/profiles").toStdString();
+  o.recordings_dir = dir.path() + "/recordings";
+  o.remember_settings = false;
+  return o;
+}
+
+}  // namespace kjosim::ui::test

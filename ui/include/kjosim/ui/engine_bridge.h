@@ -1,0 +1,129 @@
+// The engine thread and its bridge to the UI (STYLE "Engine thread <-> UI").
+//
+// An EngineBridge owns one std::thread per run. That thread alone owns the Simulation and the
+// full-rate CsvRecorder; it paces itself to wall-clock x speed (at most kStepBudget of stepping
+// per wake-up, resync after a stall), never steps while paused and stops on a fault.
+//
+//  - Engine -> UI: every row goes into samples() (SPSC ring, no lock); metrics, simulated time
+//    and the state are published under a short lock / in atomics; stateChanged() and
+//    controllerParamsApplied() are queued to the UI thread.
+//  - UI -> engine: pause/resume/step/stop/speed and gain changes are posted (atomics and one
+//    pending slot) and applied between two control steps; the engine never waits on the UI.
+//
+// All public methods are for the UI thread (the thread that owns this QObject), except the
+// const getters marked "any thread". Destruction stops and joins the thread.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "kjosim/recorder.h"
+#include "kjosim/simulator.h"
+#include "kjosim/ui/sample_ring.h"
+
+namespace kjosim::ui {
+
+class EngineBridge : public QObject {
+  Q_OBJECT
+
+ public:
+  enum class State { Idle, Running, Paused, Finished, Faulted, Stopped };
+  Q_ENUM(State)
+
+  /// Wall time of stepping per wake-up before the thread yields (bounds Pause latency too).
+  static constexpr std::chrono::microseconds kStepBudget{4000};
+  /// Pacing: a run that trails wall-clock x speed by more than this resyncs instead of racing.
+  static constexpr double kMaxLag_s = 0.25;
+
+  explicit EngineBridge(QObject* parent = nullptr);
+  ~EngineBridge() override;  // requests stop, wakes and joins the thread
+
+  /// Starts a new run of `scenario` (joins a previous, ended run first). Rows are also written at
+  /// full rate to recording_path (empty: no recording). Returns "" or why it cannot start
+  /// (invalid scenario, recorder error). With start_paused the thread waits for resume()/step().
+  QString start(const Scenario& scenario, const QString& recording_path, bool start_paused = false);
+  void pause();
+  void resume();
+  /// While paused (or started paused): computes n more control steps.
+  void step(int n = 1);
+  /// Ends the run now (emergency stop): returns after the thread has been joined.
+  void stop();
+  /// factor: simulated seconds per wall second; 0 = as fast as possible ("max").
+  void setSpeed(double factor);
+  double speed() const { return speed_.load(); }
+  /// Applies gains between two steps; the result arrives as controllerParamsApplied().
+  void requestControllerParams(const ControllerParams& params);
+
+  SampleRing& samples() { return ring_; }
+
+  // --- any thread ---
+  State state() const { return state_.load(); }
+  bool runActive() const;  // Running or Paused
+  bool threadJoinable() const { return thread_.joinable(); }
+  /// Time of the last row produced, s.
+  double simTime_s() const { return sim_time_s_.load(std::memory_order_relaxed); }
+  long long stepsDone() const { return steps_done_.load(std::memory_order_relaxed); }
+  /// The latest metrics snapshot (refreshed about every 50 ms, on pause and at the end).
+  RunMetrics metrics() const;
+  std::optional<Fault> fault() const;
+  /// The scenario of the current/last run, with the gains in force.
+  Scenario scenario() const;
+  double tsBound_s() const { return ts_bound_s_; }
+  std::size_t regressorSize() const { return regressor_size_; }
+  /// The recording of the current/last run: "<path>.partial" while it runs (flushed on pause),
+  /// the committed path after a finish or stop, "<path>.aborted" after a fault.
+  QString recordingFile() const;
+  /// Why the recording could not be kept (disk full, ...), or "".
+  QString recordingError() const;
+
+ signals:
+  void stateChanged(kjosim::ui::EngineBridge::State state);
+  /// reason is "" when the new gains are in force.
+  void controllerParamsApplied(const QString& reason, double at_time_s);
+
+ private:
+  void threadMain();
+  bool stepOnce();  // engine thread; false when the run ended (state already set)
+  void endRun(State final_state);
+  void publish();
+  void setState(State s);
+  void applyPendingParams();
+  void joinThread();
+  void wakeThread();
+
+  SampleRing ring_;
+  std::thread thread_;
+  std::unique_ptr<Simulation> sim_;        // owned by the engine thread during a run
+  std::unique_ptr<CsvRecorder> recorder_;  // idem
+  std::atomic<State> state_{State::Idle};
+  std::atomic<bool> stop_requested_{false};
+  std::atomic<bool> pause_requested_{false};
+  std::atomic<int> steps_requested_{0};
+  std::atomic<bool> params_pending_{false};
+  std::atomic<double> speed_{1.0};
+  std::atomic<double> sim_time_s_{0.0};
+  std::atomic<long long> steps_done_{0};
+  std::mutex wake_mutex_;
+  std::condition_variable wake_;
+
+  mutable std::mutex shared_mutex_;  // guards the members below
+  RunMetrics metrics_;
+  std::optional<Fault> fault_;
+  Scenario scenario_;
+  std::optional<ControllerParams> pending_params_;
+  QString recording_path_;  // the committed name
+  QString recording_file_;
+  QString recording_error_;
+  double ts_bound_s_ = 0.0;         // set before the thread starts, then read-only
+  std::size_t regressor_size_ = 4;  // idem
+};
+
+}  // namespace kjosim::ui

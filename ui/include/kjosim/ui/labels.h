@@ -1,0 +1,23 @@
+// Words and units the GUI shows for the engine's field keys (schema.h): a therapist reads
+// "Body mass  kg", not "patient.body_mass_kg". Unknown keys fall back to a readable form of the
+// key, so a new engine field still shows up correctly labelled by its unit and help text.
+#pragma once
+
+#include <QString>
+#include <string_view>
+
+namespace kjosim::ui {
+
+/// Row label for a dotted field path such as "patient.body_mass_kg" or "rho". context (e.g.
+/// "trajectory.") picks a label where the same key means different things in different files.
+QString fieldLabel(const QString& path, const QString& context = {});
+/// Section title for a nested object key ("patient" -> "Patient").
+QString groupTitle(const QString& key);
+/// Display form of a schema unit: "kg m^2" -> "kg·m²", "deg/s" -> "°/s".
+QString prettyUnit(std::string_view unit);
+/// An engine message with degree units written as a therapist reads them ("deg/s^2" -> "°/s²").
+QString prettyMessage(const QString& message);
+/// Display text of a choice token ("ffoasmc" -> "FFOASMC (fractional, paper)").
+QString choiceLabel(const QString& key, const QString& token);
+
+}  // namespace kjosim::ui

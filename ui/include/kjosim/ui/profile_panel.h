@@ -1,0 +1,87 @@
+// Profiles panel: pick a bundled or user profile, edit it in a generated form (field_form.h),
+// see the derived plant J, B, A, τg and M = J/km update live, and save / save as / duplicate
+// into the user folder (QSaveFile). Bundled profiles are read-only; an invalid profile cannot be
+// saved. While a run is active the panel is read-only (changes apply at the next Start).
+//
+// UI thread only.
+#pragma once
+
+#include <QString>
+#include <QStringList>
+#include <QWidget>
+
+#include "kjosim/io.h"
+#include "kjosim/profile.h"
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+
+namespace kjosim::ui {
+
+class FieldForm;
+
+class ProfilePanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  ProfilePanel(const ProfileDirs& dirs, QWidget* parent = nullptr);
+
+  /// Re-reads both folders; selects `select_path` if given (else keeps the current one).
+  void reloadList(const QString& select_path = {});
+  /// Selects a listed profile by file stem ("reference-adult") or path. False if not listed.
+  bool selectProfile(const QString& name_or_path);
+  /// Shows a profile that is not (yet) a listed file, e.g. from a session or --profile FILE.
+  void setProfile(const Profile& profile, const QString& path, const QString& origin);
+
+  /// The profile as edited (fields that do not parse keep their last good value).
+  Profile profile() const;
+  /// Field problems of the form ("patient.body_mass_kg: must be ...").
+  QStringList problems() const;
+  /// Scenario problems about the profile (without the "profile." prefix) shown inline.
+  void setExternalProblems(const QStringList& problems);
+  void setEditable(bool editable);
+
+  QString currentPath() const { return path_; }
+  bool isBundled() const;
+  bool isModified() const { return modified_; }
+  FieldForm* form() const { return form_; }
+
+  /// Saves to the current user file. Returns "" or why not (bundled, invalid, write error).
+  QString save();
+  /// Saves under a new name in the user folder and selects it.
+  QString saveAs(const QString& name);
+  /// Saves a copy named "<name> (copy)" in the user folder and selects it.
+  QString duplicate();
+
+ signals:
+  void changed();
+  void message(const QString& text);
+
+ private:
+  void onSelected(int index);
+  void onEdited();
+  void updateDerived();
+  void updateButtons();
+  void showModeFields();
+  void loadIntoForm(const Profile& profile, const QString& path, const QString& origin);
+
+  ProfileDirs dirs_;
+  QComboBox* list_ = nullptr;
+  QLabel* origin_ = nullptr;
+  QLabel* description_ = nullptr;
+  QLabel* derived_ = nullptr;
+  QLabel* locked_ = nullptr;
+  QPushButton* save_ = nullptr;
+  QPushButton* save_as_ = nullptr;
+  QPushButton* duplicate_ = nullptr;
+  QPushButton* revert_ = nullptr;
+  FieldForm* form_ = nullptr;
+  Profile loaded_;
+  QString path_;
+  bool modified_ = false;
+  bool editable_ = true;
+  bool selecting_ = false;
+};
+
+}  // namespace kjosim::ui

@@ -1,0 +1,129 @@
+// Trajectory designer (SPEC §4): the type and its parameters (generated form), waypoints in a
+// table and as draggable points on the preview, and a preview of θd over the run with the
+// 0–120° band and a mark wherever a range, velocity or acceleration limit of the current profile
+// is broken, with the message. Load/save JSON, import CSV, bundled examples.
+//
+// UI thread only.
+#pragma once
+
+#include <QChartView>
+#include <QString>
+#include <QStringList>
+#include <QWidget>
+#include <optional>
+
+#include "kjosim/io.h"
+#include "kjosim/profile.h"
+#include "kjosim/trajectory.h"
+
+class QAreaSeries;
+class QLabel;
+class QLineSeries;
+class QPushButton;
+class QScatterSeries;
+class QTableWidget;
+class QToolButton;
+class QValueAxis;
+
+namespace kjosim::ui {
+
+class FieldForm;
+
+/// θd preview with the allowed band, violation marks and draggable waypoint handles.
+class TrajectoryPreview : public QChartView {
+  Q_OBJECT
+
+ public:
+  explicit TrajectoryPreview(QWidget* parent = nullptr);
+  /// Redraws θd of `trajectory` over [0, window_s]; marks at the violation times.
+  void showTrajectory(const Trajectory* trajectory, double window_s, const QList<QPointF>& marks);
+  /// Waypoint handles (t_s, angle_deg); empty hides them.
+  void setHandles(const QList<QPointF>& handles);
+  int markCount() const;
+  QPointF handlePosition(int index) const;  // widget coordinates, for tests
+  QPointF valueToWidget(const QPointF& value) const;
+
+ signals:
+  /// A handle was dragged to (t_s, angle_deg).
+  void handleMoved(int index, double t_s, double angle_deg);
+
+ protected:
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+
+ private:
+  QPointF widgetToValue(const QPointF& pos) const;
+  QLineSeries* theta_ = nullptr;
+  QLineSeries* band_low_ = nullptr;
+  QLineSeries* band_high_ = nullptr;
+  QAreaSeries* band_ = nullptr;
+  QScatterSeries* marks_ = nullptr;
+  QScatterSeries* handles_ = nullptr;
+  QValueAxis* x_axis_ = nullptr;
+  QValueAxis* y_axis_ = nullptr;
+  int dragging_ = -1;
+};
+
+class TrajectoryPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent = nullptr);
+
+  TrajectorySpec spec() const;
+  /// Field and table problems ("amplitude_deg: must be ...", "waypoints row 2: ...").
+  QStringList problems() const;
+  void setSpec(const TrajectorySpec& spec);
+  /// The limits and run length the preview checks against (profile limits, run duration).
+  void setCheckContext(const MotionLimits& limits, double duration_s, bool continuous);
+  /// Scenario problems about the trajectory, shown in the message box.
+  void setExternalProblems(const QStringList& problems);
+  void setEditable(bool editable);
+
+  /// Limit violations found by the last preview ("angle 125.0 deg is above ... at t = ...").
+  QStringList violationMessages() const { return violation_messages_; }
+  TrajectoryPreview* preview() const { return preview_; }
+  QTableWidget* waypointTable() const { return table_; }
+  FieldForm* form() const { return form_; }
+
+  /// File actions; "" or the problem.
+  QString loadFile(const QString& path);
+  QString saveFile(const QString& path);
+
+ signals:
+  void changed();
+  void message(const QString& text);
+
+ private:
+  void onEdited();
+  void onTableEdited();
+  void onHandleMoved(int index, double t_s, double angle_deg);
+  void rebuildTable(const std::vector<std::vector<double>>& waypoints);
+  std::vector<std::vector<double>> tableWaypoints(QStringList* problems) const;
+  void updateTypeRows();
+  void updatePreview();
+
+  ProfileDirs dirs_;
+  FieldForm* form_ = nullptr;
+  QWidget* waypoint_box_ = nullptr;
+  QTableWidget* table_ = nullptr;
+  QPushButton* add_row_ = nullptr;
+  QPushButton* remove_row_ = nullptr;
+  QLabel* csv_info_ = nullptr;
+  QLabel* messages_ = nullptr;
+  TrajectoryPreview* preview_ = nullptr;
+  QToolButton* examples_ = nullptr;
+  QPushButton* open_ = nullptr;
+  QPushButton* save_ = nullptr;
+  QPushButton* import_ = nullptr;
+  TrajectorySpec base_;  // fields the form does not show (name, CSV samples)
+  MotionLimits limits_;
+  double duration_s_ = 20.0;
+  bool continuous_ = false;
+  QStringList external_problems_;
+  QStringList violation_messages_;
+  bool filling_table_ = false;
+};
+
+}  // namespace kjosim::ui

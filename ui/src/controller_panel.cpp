@@ -1,0 +1,136 @@
+#include "kjosim/ui/controller_panel.h"
+
+#include <QGroupBox>
+#include <QLabel>
+#include <QScrollArea>
+#include <QStyle>
+#include <QVBoxLayout>
+
+#include "kjosim/ui/field_form.h"
+
+namespace kjosim::ui {
+
+ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(8, 8, 8, 8);
+  auto* title = new QLabel("Controller", this);
+  title->setObjectName("panelTitle");
+  outer->addWidget(title);
+
+  ts_bound_ = new QLabel(this);
+  ts_bound_->setObjectName("derivedBox");
+  ts_bound_->setWordWrap(true);
+  ts_bound_->setTextFormat(Qt::RichText);
+  ts_bound_->setToolTip(
+      "Finite-time bound on the reaching time (paper Lemma 1, Eq. 37) for the "
+      "initial surface value s(0) of these settings");
+  outer->addWidget(ts_bound_);
+  live_note_ = new QLabel(this);
+  live_note_->setObjectName("liveNote");
+  live_note_->setWordWrap(true);
+  live_note_->hide();
+  outer->addWidget(live_note_);
+
+  auto* content = new QWidget(this);
+  auto* layout = new QVBoxLayout(content);
+  layout->setContentsMargins(0, 0, 0, 0);
+  controller_form_ = new FieldForm(content);
+  controller_form_->build(ControllerParams{});
+  controller_form_->setResetValues(ControllerParams{});
+  layout->addWidget(controller_form_);
+
+  auto* run_box = new QGroupBox("Digital implementation and start state", content);
+  auto* run_layout = new QVBoxLayout(run_box);
+  run_form_ = new FieldForm(run_box);
+  FieldForm::Options run_options;
+  run_options.hidden = {"duration_s", "continuous"};  // in the run controls
+  run_form_->build(RunSettings{}, run_options);
+  run_form_->setResetValues(RunSettings{});
+  run_layout->addWidget(run_form_);
+  layout->addWidget(run_box);
+  layout->addStretch(1);
+
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(content);
+  outer->addWidget(scroll, 1);
+
+  connect(controller_form_, &FieldForm::edited, this, [this] {
+    updateVisibility();
+    emit controllerEdited();
+  });
+  connect(run_form_, &FieldForm::edited, this, [this] { emit runSettingsEdited(); });
+  updateVisibility();
+}
+
+ControllerParams ControllerPanel::params() const {
+  ControllerParams p;
+  controller_form_->read(p);
+  return p;
+}
+
+RunSettings ControllerPanel::runSettings(RunSettings base) const {
+  run_form_->read(base);
+  return base;
+}
+
+QStringList ControllerPanel::problems() const {
+  QStringList out;
+  ControllerParams p;
+  for (const QString& s : controller_form_->read(p)) out << "controller." + s;
+  RunSettings r;
+  for (const QString& s : run_form_->read(r)) out << "run." + s;
+  return out;
+}
+
+void ControllerPanel::setParams(const ControllerParams& params) {
+  controller_form_->setValues(params);
+  updateVisibility();
+}
+
+void ControllerPanel::setRunSettings(const RunSettings& run) {
+  run_form_->setValues(run);
+}
+
+void ControllerPanel::setExternalProblems(const QStringList& controller, const QStringList& run) {
+  controller_form_->setExternalProblems(controller);
+  run_form_->setExternalProblems(run);
+}
+
+void ControllerPanel::setTsBound(std::optional<double> ts_bound_s, const QString& detail) {
+  if (ts_bound_s) {
+    ts_bound_->setText(
+        QString("<b>Ts bound</b> (paper Eq. 37) for these settings: <b>%1 s</b><br>%2")
+            .arg(*ts_bound_s, 0, 'f', 3)
+            .arg(detail));
+  } else {
+    ts_bound_->setText("<b>Ts bound</b>: " + detail);
+  }
+}
+
+void ControllerPanel::setLiveNote(const QString& text, bool refused) {
+  live_note_->setText(text);
+  live_note_->setProperty("refused", refused);
+  live_note_->style()->unpolish(live_note_);
+  live_note_->style()->polish(live_note_);
+  live_note_->setVisible(!text.isEmpty());
+}
+
+void ControllerPanel::setRunActive(bool active) {
+  run_form_->setEditable(!active);
+  if (!active) setLiveNote({}, false);
+}
+
+void ControllerPanel::updateVisibility() {
+  const QString type = controller_form_->text("type");
+  const QString sw = controller_form_->text("switching");
+  FieldForm* f = controller_form_;
+  f->setRowVisible("beta", type == "ffoasmc");
+  f->setRowVisible("alpha", type != "ismc");
+  f->setRowVisible("itsmc_error_floor_rad", type == "itsmc");
+  f->setRowVisible("chi_n", sw == "pseudo");
+  f->setRowVisible("phi", sw == "sat" || sw == "tanh");
+}
+
+}  // namespace kjosim::ui

@@ -1,0 +1,613 @@
+#include "kjosim/ui/field_form.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QGridLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QRegularExpression>
+#include <QStyle>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "kjosim/ui/labels.h"
+
+namespace kjosim::ui {
+
+namespace {
+
+QString qs(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
+}
+QString qs(const std::string& s) {
+  return QString::fromStdString(s);
+}
+QString num(double v) {
+  return qs(formatNumber(v));
+}
+
+bool parseNumber(QString text, double* out) {
+  text = text.trimmed();
+  text.replace(',', '.');  // a therapist's keyboard may well type a decimal comma
+  bool ok = false;
+  const double v = text.toDouble(&ok);
+  if (!ok || !std::isfinite(v)) return false;
+  *out = v;
+  return true;
+}
+
+bool parseList(const QString& text, std::vector<double>* out) {
+  out->clear();
+  const QStringList parts = text.split(QRegularExpression("[;,\\s]+"), Qt::SkipEmptyParts);
+  for (const QString& p : parts) {
+    bool ok = false;
+    const double v = p.toDouble(&ok);
+    if (!ok || !std::isfinite(v)) return false;
+    out->push_back(v);
+  }
+  return true;
+}
+
+}  // namespace
+
+enum class Kind { Number, OptionalNumber, Integer, Flag, Text, Choice, List };
+
+struct FieldForm::Row {
+  QString path;
+  Kind kind;
+  NumberSpec number{};
+  IntegerSpec integer{};
+  QString help;
+  QLabel* label = nullptr;
+  QWidget* editor = nullptr;
+  QLabel* unit = nullptr;
+  QToolButton* reset = nullptr;
+  QLabel* message = nullptr;
+  QString reset_text;
+  QString own_problem;
+  QString external_problem;
+  bool visible = true;
+
+  QString text() const {
+    if (auto* e = qobject_cast<QLineEdit*>(editor)) return e->text();
+    if (auto* c = qobject_cast<QComboBox*>(editor)) return c->currentData().toString();
+    if (auto* b = qobject_cast<QCheckBox*>(editor)) return b->isChecked() ? "1" : "0";
+    return {};
+  }
+  void setText(const QString& t) {
+    if (auto* e = qobject_cast<QLineEdit*>(editor)) {
+      e->setText(t);
+    } else if (auto* c = qobject_cast<QComboBox*>(editor)) {
+      const int i = c->findData(t);
+      if (i >= 0) c->setCurrentIndex(i);
+    } else if (auto* b = qobject_cast<QCheckBox*>(editor)) {
+      b->setChecked(t == "1" || t == "true");
+    }
+  }
+};
+
+struct FieldForm::Section {
+  QString key;
+  QToolButton* header = nullptr;
+  QWidget* body = nullptr;
+  QGridLayout* grid = nullptr;
+  int next_row = 0;
+};
+
+/// Shared path bookkeeping of the visitors.
+class PathVisitor : public FieldVisitor {
+ public:
+  void require(std::initializer_list<std::string_view>) override {}
+  bool beginObject(std::string_view key, std::string_view) override {
+    stack_.push_back(qs(key));
+    return true;
+  }
+  void endObject() override { stack_.pop_back(); }
+
+ protected:
+  QString path(std::string_view key) const {
+    QString p;
+    for (const QString& s : stack_) p += s + ".";
+    return p + qs(key);
+  }
+  std::vector<QString> stack_;
+};
+
+// ---------------------------------------------------------------------------------------------
+class FieldForm::Builder final : public PathVisitor {
+ public:
+  explicit Builder(FieldForm* form) : form_(form) { section(""); }
+
+  void number(const NumberSpec& spec, double& value) override {
+    if (Row* r = add(spec.key, Kind::Number, spec.unit, spec.help)) {
+      r->number = spec;
+      lineEdit(r, num(value));
+    }
+  }
+  void optionalNumber(const NumberSpec& spec, std::optional<double>& value) override {
+    if (Row* r = add(spec.key, Kind::OptionalNumber, spec.unit, spec.help)) {
+      r->number = spec;
+      auto* e = lineEdit(r, value ? num(*value) : QString());
+      e->setPlaceholderText("auto");
+    }
+  }
+  void integer(const IntegerSpec& spec, long long& value) override {
+    if (Row* r = add(spec.key, Kind::Integer, {}, spec.help)) {
+      r->integer = spec;
+      lineEdit(r, QString::number(value));
+    }
+  }
+  void flag(std::string_view key, bool& value, std::string_view help) override {
+    if (Row* r = add(key, Kind::Flag, {}, help)) {
+      auto* b = new QCheckBox(form_);
+      b->setChecked(value);
+      r->editor = b;
+      QObject::connect(b, &QCheckBox::toggled, form_, [f = form_, p = r->path] { f->onEdited(p); });
+      place(r);
+    }
+  }
+  void text(const TextSpec& spec, std::string& value) override {
+    if (Row* r = add(spec.key, Kind::Text, {}, spec.help)) {
+      auto* e = lineEdit(r, qs(value));
+      e->setMaxLength(static_cast<int>(spec.max_length));
+    }
+  }
+  void choice(const ChoiceSpec& spec, std::string& token) override {
+    if (Row* r = add(spec.key, Kind::Choice, {}, spec.help)) {
+      auto* c = new QComboBox(form_);
+      c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+      c->setMinimumContentsLength(14);
+      for (const auto& option : spec.options)
+        c->addItem(choiceLabel(r->path, qs(option)), qs(option));
+      c->setCurrentIndex(std::max(0, c->findData(qs(token))));
+      r->editor = c;
+      QObject::connect(c, &QComboBox::currentIndexChanged, form_,
+                       [f = form_, p = r->path] { f->onEdited(p); });
+      place(r);
+    }
+  }
+  void table(const TableSpec& spec, std::vector<std::vector<double>>& rows) override {
+    if (spec.columns.size() != 1) return;  // wide tables have their own editors
+    if (Row* r = add(spec.key, Kind::List, spec.columns[0].unit, spec.help)) {
+      r->number = spec.columns[0];
+      QStringList parts;
+      for (const auto& row : rows) {
+        if (!row.empty()) parts << num(row[0]);
+      }
+      auto* e = lineEdit(r, parts.join(", "));
+      e->setPlaceholderText("none");
+    }
+  }
+  bool beginObject(std::string_view key, std::string_view help) override {
+    PathVisitor::beginObject(key, help);
+    if (stack_.size() == 1) section(qs(key), qs(help));
+    return true;
+  }
+  void endObject() override {
+    PathVisitor::endObject();
+    if (stack_.empty()) section("");
+  }
+
+ private:
+  bool hidden(const QString& path, std::string_view key) const {
+    return form_->options_.hidden.contains(path) || form_->options_.hidden.contains(qs(key));
+  }
+  void section(const QString& key, const QString& help = {}) {
+    auto s = std::make_unique<Section>();
+    s->key = key;
+    s->body = new QWidget(form_);
+    s->grid = new QGridLayout(s->body);
+    s->grid->setContentsMargins(key.isEmpty() ? 0 : 14, 2, 0, 6);
+    s->grid->setHorizontalSpacing(8);
+    s->grid->setVerticalSpacing(3);
+    s->grid->setColumnStretch(0, 1);
+    if (!key.isEmpty()) {
+      s->header = new QToolButton(form_);
+      s->header->setObjectName("sectionHeader");
+      s->header->setText(groupTitle(key));
+      s->header->setToolTip(help);
+      s->header->setCheckable(true);
+      s->header->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+      s->header->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+      const bool open = !form_->options_.collapsed.contains(key);
+      s->header->setChecked(open);
+      s->header->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+      s->body->setVisible(open);
+      QToolButton* h = s->header;
+      QWidget* body = s->body;
+      QObject::connect(h, &QToolButton::toggled, form_, [h, body](bool on) {
+        h->setArrowType(on ? Qt::DownArrow : Qt::RightArrow);
+        body->setVisible(on);
+      });
+      form_->layout_->addWidget(s->header);
+    }
+    form_->layout_->addWidget(s->body);
+    current_ = s.get();
+    form_->sections_.push_back(std::move(s));
+  }
+  Row* add(std::string_view key, Kind kind, std::string_view unit, std::string_view help) {
+    const QString p = path(key);
+    if (hidden(p, key)) return nullptr;
+    auto row = std::make_unique<Row>();
+    row->path = p;
+    row->kind = kind;
+    row->help = qs(help);
+    row->label = new QLabel(fieldLabel(p, form_->options_.context), form_);
+    row->label->setWordWrap(true);
+    row->unit = new QLabel(prettyUnit(unit), form_);
+    row->unit->setObjectName("unitLabel");
+    row->unit->setMinimumWidth(56);
+    row->reset = new QToolButton(form_);
+    row->reset->setObjectName("resetButton");
+    row->reset->setText(QString::fromUtf8("\u21BA"));
+    row->reset->setAutoRaise(true);
+    row->message = new QLabel(form_);
+    row->message->setObjectName("fieldMessage");
+    row->message->setWordWrap(true);
+    row->message->hide();
+    Row* r = row.get();
+    QObject::connect(r->reset, &QToolButton::clicked, form_,
+                     [f = form_, r] { f->setText(r->path, r->reset_text); });
+    form_->by_path_.insert(p, r);
+    form_->rows_.push_back(std::move(row));
+    return r;
+  }
+  QLineEdit* lineEdit(Row* r, const QString& text) {
+    auto* e = new QLineEdit(text, form_);
+    const bool wide = r->kind == Kind::Text || r->kind == Kind::List;
+    e->setMinimumWidth(wide ? 190 : 80);
+    e->setMaximumWidth(wide ? 400 : 130);
+    r->editor = e;
+    QObject::connect(e, &QLineEdit::textChanged, form_,
+                     [f = form_, p = r->path] { f->onEdited(p); });
+    place(r);
+    return e;
+  }
+  void place(Row* r) {
+    QGridLayout* g = current_->grid;
+    const int i = current_->next_row;
+    current_->next_row += 2;
+    g->addWidget(r->label, i, 0);
+    const bool wide = r->kind == Kind::Choice || r->kind == Kind::Text || r->kind == Kind::List;
+    if (wide && r->unit->text().isEmpty()) {
+      g->addWidget(r->editor, i, 1, 1, 2);
+      r->unit->hide();
+    } else {
+      g->addWidget(r->editor, i, 1);
+      g->addWidget(r->unit, i, 2);
+    }
+    g->addWidget(r->reset, i, 3);
+    g->addWidget(r->message, i + 1, 0, 1, 4);
+    r->label->setBuddy(r->editor);
+    QString tip = r->help;
+    if (r->kind == Kind::Number || r->kind == Kind::OptionalNumber || r->kind == Kind::List) {
+      tip += "\nAllowed: " + qs(describeRange(r->number));
+    } else if (r->kind == Kind::Integer) {
+      tip +=
+          QString("\nAllowed: whole number from %1 to %2").arg(r->integer.min).arg(r->integer.max);
+    }
+    if (r->kind == Kind::OptionalNumber) tip += "\nLeave empty to use the estimate.";
+    r->label->setToolTip(tip);
+    r->editor->setToolTip(tip);
+    r->editor->setProperty("baseToolTip", tip);
+  }
+
+  FieldForm* form_;
+  Section* current_ = nullptr;
+};
+
+// ---------------------------------------------------------------------------------------------
+/// Struct -> widgets (when visited for resets: into reset_text only).
+class FieldForm::Writer final : public PathVisitor {
+ public:
+  Writer(FieldForm* form, bool reset_only) : form_(form), reset_only_(reset_only) {}
+  void number(const NumberSpec& spec, double& value) override { put(spec.key, num(value)); }
+  void optionalNumber(const NumberSpec& spec, std::optional<double>& value) override {
+    put(spec.key, value ? num(*value) : QString());
+  }
+  void integer(const IntegerSpec& spec, long long& value) override {
+    put(spec.key, QString::number(value));
+  }
+  void flag(std::string_view key, bool& value, std::string_view) override {
+    put(key, value ? "1" : "0");
+  }
+  void text(const TextSpec& spec, std::string& value) override { put(spec.key, qs(value)); }
+  void choice(const ChoiceSpec& spec, std::string& token) override { put(spec.key, qs(token)); }
+  void table(const TableSpec& spec, std::vector<std::vector<double>>& rows) override {
+    if (spec.columns.size() != 1) return;
+    QStringList parts;
+    for (const auto& r : rows) {
+      if (!r.empty()) parts << num(r[0]);
+    }
+    put(spec.key, parts.join(", "));
+  }
+
+ private:
+  void put(std::string_view key, const QString& text) {
+    Row* r = form_->row(path(key));
+    if (!r) return;
+    if (reset_only_) {
+      r->reset_text = text;
+      QString shown = text;
+      if (r->kind == Kind::Choice) shown = choiceLabel(r->path, text);
+      if (r->kind == Kind::Flag) shown = text == "1" ? "on" : "off";
+      if (shown.isEmpty()) shown = "auto";
+      r->reset->setToolTip("Reset to " + shown +
+                           (r->unit->text().isEmpty() ? "" : " " + r->unit->text()));
+      return;
+    }
+    r->setText(text);
+  }
+  FieldForm* form_;
+  bool reset_only_;
+};
+
+// ---------------------------------------------------------------------------------------------
+/// Widgets -> struct, collecting problems.
+class FieldForm::Reader final : public PathVisitor {
+ public:
+  Reader(const FieldForm* form, QStringList* problems) : form_(form), problems_(problems) {}
+  void number(const NumberSpec& spec, double& value) override {
+    const Row* r = form_->row(path(spec.key));
+    if (!r) return;
+    double v = 0.0;
+    if (!parseNumber(r->text(), &v)) {
+      problem(r, "must be a number (got \"" + r->text() + "\")");
+      return;
+    }
+    value = v;
+    if (const std::string rule = checkNumber(spec, v); !rule.empty()) {
+      problem(r, qs(rule) + " (got " + num(v) + ")");
+    }
+  }
+  void optionalNumber(const NumberSpec& spec, std::optional<double>& value) override {
+    const Row* r = form_->row(path(spec.key));
+    if (!r) return;
+    if (r->text().trimmed().isEmpty()) {
+      value.reset();
+      return;
+    }
+    double v = value.value_or(0.0);
+    NumberSpec s = spec;
+    number(s, v);
+    double parsed = 0.0;
+    if (parseNumber(r->text(), &parsed)) value = parsed;
+  }
+  void integer(const IntegerSpec& spec, long long& value) override {
+    const Row* r = form_->row(path(spec.key));
+    if (!r) return;
+    double v = 0.0;
+    if (!parseNumber(r->text(), &v) || v != std::floor(v) || v < static_cast<double>(spec.min) ||
+        v > static_cast<double>(spec.max)) {
+      problem(r, QString("must be a whole number from %1 to %2 (got \"%3\")")
+                     .arg(spec.min)
+                     .arg(spec.max)
+                     .arg(r->text()));
+      return;
+    }
+    value = static_cast<long long>(v);
+  }
+  void flag(std::string_view key, bool& value, std::string_view) override {
+    if (const Row* r = form_->row(path(key))) value = r->text() == "1";
+  }
+  void text(const TextSpec& spec, std::string& value) override {
+    if (const Row* r = form_->row(path(spec.key))) value = r->text().toStdString();
+  }
+  void choice(const ChoiceSpec& spec, std::string& token) override {
+    if (const Row* r = form_->row(path(spec.key))) token = r->text().toStdString();
+  }
+  void table(const TableSpec& spec, std::vector<std::vector<double>>& rows) override {
+    const Row* r = form_->row(path(spec.key));
+    if (!r || spec.columns.size() != 1) return;
+    std::vector<double> values;
+    if (!parseList(r->text(), &values)) {
+      problem(r, "must be numbers separated by commas (got \"" + r->text() + "\")");
+      return;
+    }
+    rows.clear();
+    for (double v : values) {
+      rows.push_back({v});
+      if (const std::string rule = checkNumber(spec.columns[0], v); !rule.empty()) {
+        problem(r, qs(rule) + " (got " + num(v) + ")");
+      }
+    }
+  }
+
+ private:
+  void problem(const Row* r, const QString& what) { *problems_ << r->path + ": " + what; }
+  const FieldForm* form_;
+  QStringList* problems_;
+};
+
+// ---------------------------------------------------------------------------------------------
+FieldForm::FieldForm(QWidget* parent) : QWidget(parent) {
+  layout_ = new QVBoxLayout(this);
+  layout_->setContentsMargins(0, 0, 0, 0);
+  layout_->setSpacing(2);
+}
+
+FieldForm::~FieldForm() = default;
+
+void FieldForm::beginBuild(const Options& options) {
+  options_ = options;
+  while (QLayoutItem* item = layout_->takeAt(0)) {
+    delete item->widget();
+    delete item;
+  }
+  sections_.clear();
+  rows_.clear();
+  by_path_.clear();
+}
+
+void FieldForm::endBuild() {
+  layout_->addStretch(1);
+  revalidate();
+}
+
+std::unique_ptr<FieldVisitor> FieldForm::makeBuilder() {
+  return std::make_unique<Builder>(this);
+}
+
+std::unique_ptr<FieldVisitor> FieldForm::makeWriter() {
+  writing_ = true;  // cleared by revalidate()
+  return std::make_unique<Writer>(this, false);
+}
+
+std::unique_ptr<FieldVisitor> FieldForm::makeResetCapture() {
+  return std::make_unique<Writer>(this, true);
+}
+
+std::unique_ptr<FieldVisitor> FieldForm::makeReader(QStringList* problems) const {
+  return std::make_unique<Reader>(this, problems);
+}
+
+FieldForm::Row* FieldForm::row(const QString& path) {
+  return by_path_.value(path, nullptr);
+}
+const FieldForm::Row* FieldForm::row(const QString& path) const {
+  return by_path_.value(path, nullptr);
+}
+
+void FieldForm::revalidate() {
+  writing_ = false;
+  for (auto& r : rows_) validateRow(*r);
+}
+
+void FieldForm::validateRow(Row& r) {
+  r.own_problem.clear();
+  const QString t = r.text();
+  double v = 0.0;
+  switch (r.kind) {
+    case Kind::Number:
+    case Kind::OptionalNumber:
+      if (r.kind == Kind::OptionalNumber && t.trimmed().isEmpty()) break;
+      if (!parseNumber(t, &v)) {
+        r.own_problem = "must be a number";
+      } else if (const std::string rule = checkNumber(r.number, v); !rule.empty()) {
+        r.own_problem = qs(rule);
+      }
+      break;
+    case Kind::Integer:
+      if (!parseNumber(t, &v) || v != std::floor(v) || v < static_cast<double>(r.integer.min) ||
+          v > static_cast<double>(r.integer.max)) {
+        r.own_problem =
+            QString("must be a whole number from %1 to %2").arg(r.integer.min).arg(r.integer.max);
+      }
+      break;
+    case Kind::List: {
+      std::vector<double> values;
+      if (!parseList(t, &values)) {
+        r.own_problem = "must be numbers separated by commas";
+      } else {
+        for (double x : values) {
+          if (const std::string rule = checkNumber(r.number, x); !rule.empty()) {
+            r.own_problem = "each " + qs(rule);
+            break;
+          }
+        }
+      }
+      break;
+    }
+    case Kind::Flag:
+    case Kind::Text:
+    case Kind::Choice:
+      break;
+  }
+  showMessage(r);
+}
+
+void FieldForm::showMessage(Row& r) {
+  const QString msg = !r.own_problem.isEmpty() ? r.own_problem : r.external_problem;
+  const bool invalid = !msg.isEmpty();
+  if (r.editor->property("invalid").toBool() != invalid) {
+    r.editor->setProperty("invalid", invalid);
+    r.editor->style()->unpolish(r.editor);
+    r.editor->style()->polish(r.editor);
+  }
+  r.message->setText(invalid ? QString::fromUtf8("\u26A0 ") + msg : QString());
+  r.message->setVisible(invalid && r.visible);
+  const QString base = r.editor->property("baseToolTip").toString();
+  r.editor->setToolTip(invalid ? msg + "\n\n" + base : base);
+}
+
+void FieldForm::onEdited(const QString& path) {
+  if (writing_) return;
+  if (Row* r = row(path)) validateRow(*r);
+  emit edited(path);
+}
+
+void FieldForm::setExternalProblems(const QStringList& problems) {
+  for (auto& r : rows_) r->external_problem.clear();
+  for (const QString& p : problems) {
+    const int colon = p.indexOf(": ");
+    if (colon < 0) continue;
+    if (Row* r = row(p.left(colon))) {
+      if (r->external_problem.isEmpty()) r->external_problem = p.mid(colon + 2);
+    }
+  }
+  for (auto& r : rows_) showMessage(*r);
+}
+
+void FieldForm::showOnlyMode(const QString& prefix, const QStringList& modes,
+                             const QString& current) {
+  for (auto& r : rows_) {
+    if (!r->path.startsWith(prefix)) continue;
+    const QString head = r->help.section(':', 0, 0);
+    if (r->help.contains(':') && modes.contains(head)) setRowVisible(r->path, head == current);
+  }
+}
+
+void FieldForm::setRowVisible(const QString& path, bool visible) {
+  Row* r = row(path);
+  if (!r) return;
+  r->visible = visible;
+  r->label->setVisible(visible);
+  r->editor->setVisible(visible);
+  r->unit->setVisible(visible && !r->unit->text().isEmpty());
+  r->reset->setVisible(visible);
+  showMessage(*r);
+}
+
+bool FieldForm::hasRow(const QString& path) const {
+  return row(path) != nullptr;
+}
+
+QString FieldForm::text(const QString& path) const {
+  const Row* r = row(path);
+  return r ? r->text() : QString();
+}
+
+bool FieldForm::setText(const QString& path, const QString& text) {
+  Row* r = row(path);
+  if (!r) return false;
+  if (r->text() == text) return true;
+  r->setText(text);  // the editor's change signal validates and emits edited()
+  return true;
+}
+
+QString FieldForm::message(const QString& path) const {
+  const Row* r = row(path);
+  if (!r) return {};
+  return !r->own_problem.isEmpty() ? r->own_problem : r->external_problem;
+}
+
+QWidget* FieldForm::editor(const QString& path) const {
+  const Row* r = row(path);
+  return r ? r->editor : nullptr;
+}
+
+void FieldForm::setPlaceholder(const QString& path, const QString& text) {
+  if (Row* r = row(path)) {
+    if (auto* e = qobject_cast<QLineEdit*>(r->editor)) e->setPlaceholderText(text);
+  }
+}
+
+void FieldForm::setEditable(bool editable) {
+  for (auto& r : rows_) {
+    r->editor->setEnabled(editable);
+    r->reset->setEnabled(editable);
+  }
+}
+
+}  // namespace kjosim::ui

@@ -1,0 +1,108 @@
+#include "kjosim/ui/metrics_panel.h"
+
+#include <QGridLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+
+namespace kjosim::ui {
+
+namespace {
+constexpr double kRadToDeg = 57.295779513082320876798;
+QString fixed(double v, int decimals) {
+  return QString::number(v, 'f', decimals);
+}
+}  // namespace
+
+QList<MetricRow> metricRows(const RunMetrics& m) {
+  auto deg = [](double rad) { return fixed(rad * kRadToDeg, 3) + QString::fromUtf8(" °"); };
+  QList<MetricRow> rows;
+  rows.append({"rms_error", "RMS error", deg(m.rms_error_rad),
+               "Root mean square of e = θd − θ over the run"});
+  rows.append(
+      {"rms_error_after_reach", "RMS error after reaching",
+       m.rms_error_after_reach_rad ? deg(*m.rms_error_after_reach_rad) : QString::fromUtf8("—"),
+       "RMS of e from the measured reaching time on (steady tracking)"});
+  rows.append({"max_error", "Max |error|", deg(m.max_error_rad),
+               "Largest |e| over the run (includes the start)"});
+  rows.append({"reaching_time", "Reaching time (measured)",
+               m.reaching_time_s ? fixed(*m.reaching_time_s, 3) + " s" : QString("not reached"),
+               "First time |s| fell below the tolerance and stayed there"});
+  rows.append({"ts_bound", "Ts bound (paper Eq. 37)", fixed(m.ts_bound_s, 3) + " s",
+               "Finite-time bound on the reaching time for s(0)"});
+  rows.append(
+      {"peak_current", "Peak |current|", fixed(m.peak_current_A, 2) + " A", "Largest applied |i|"});
+  rows.append({"saturation_time", "Time at the current limit",
+               fixed(m.saturation_time_s, 3) + " s (" + QString::number(m.saturation_events) + "×)",
+               "Time the command exceeded ±i_max and was clipped (number of episodes)"});
+  rows.append({"chattering", "Chattering index", fixed(m.chattering_index_A_per_s, 2) + " A/s",
+               "Total variation of the current per second, Σ|i(n+1) − i(n)| / T"});
+  rows.append({"current_sq", QString::fromUtf8("∫ i² dt"),
+               fixed(m.current_sq_integral_A2s, 2) + QString::fromUtf8(" A²·s"),
+               "Integral of the squared current: proportional to the winding losses"});
+  rows.append({"stop_time", "Time at a mechanical stop", fixed(m.stop_contact_time_s, 3) + " s",
+               "Time the knee touched the 0° or 120° stop"});
+  return rows;
+}
+
+MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName("metricsPanel");
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(10, 4, 10, 4);
+  outer->setSpacing(2);
+  status_ = new QLabel(this);
+  status_->setObjectName("runStatus");
+  status_->setWordWrap(true);
+  outer->addWidget(status_);
+  auto* grid = new QGridLayout();
+  grid->setHorizontalSpacing(12);
+  grid->setVerticalSpacing(0);
+  int r = 0;
+  grid->addWidget(new QLabel("Simulated time", this), r, 0);
+  time_ = new QLabel(this);
+  time_->setObjectName("metricValue");
+  time_->ensurePolished();
+  time_->setFixedSize(time_->fontMetrics().horizontalAdvance("00000.000 A²·s (0000×)") + 8,
+                      time_->fontMetrics().height() + 2);
+  grid->addWidget(time_, r++, 1);
+  for (const MetricRow& row : metricRows(RunMetrics{})) {
+    auto* label = new QLabel(row.label, this);
+    label->setToolTip(row.help);
+    auto* value = new QLabel(this);
+    value->setObjectName("metricValue");
+    value->setToolTip(row.help);
+    value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // Fixed size: metrics change five times a second; a fixed label never re-lays out the window.
+    value->ensurePolished();
+    value->setFixedSize(value->fontMetrics().horizontalAdvance("00000.000 A²·s (0000×)") + 8,
+                        value->fontMetrics().height() + 2);
+    grid->addWidget(label, r, 0);
+    grid->addWidget(value, r++, 1);
+    values_.insert(row.key, value);
+  }
+  grid->setColumnStretch(0, 1);
+  outer->addLayout(grid);
+  outer->addStretch(1);
+  clear("Ready");
+}
+
+void MetricsPanel::showMetrics(const RunMetrics& metrics, double sim_time_s,
+                               const QString& status) {
+  status_->setText("<b>Live metrics</b> · " + status.toHtmlEscaped());
+  time_->setText(fixed(sim_time_s, 3) + " s");
+  for (const MetricRow& row : metricRows(metrics)) {
+    if (QLabel* l = values_.value(row.key)) l->setText(row.value);
+  }
+}
+
+void MetricsPanel::clear(const QString& status) {
+  status_->setText("<b>Live metrics</b> · " + status.toHtmlEscaped());
+  time_->setText(QString::fromUtf8("—"));
+  for (QLabel* l : values_) l->setText(QString::fromUtf8("—"));
+}
+
+QString MetricsPanel::value(const QString& key) const {
+  const QLabel* l = values_.value(key);
+  return l ? l->text() : QString();
+}
+
+}  // namespace kjosim::ui

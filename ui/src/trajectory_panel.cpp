@@ -1,0 +1,599 @@
+#include "kjosim/ui/trajectory_panel.h"
+
+#include <QAreaSeries>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QPushButton>
+#include <QScatterSeries>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QStyle>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "kjosim/ui/field_form.h"
+#include "kjosim/ui/labels.h"
+#include "kjosim/ui/live_chart.h"
+#include "kjosim/ui/profile_store.h"
+
+namespace kjosim::ui {
+
+namespace {
+constexpr double kRadToDeg = 57.295779513082320876798;
+constexpr double kMinGap_s = 0.05;  // dragged waypoints keep this far from their neighbours
+const QStringList kTypeModes = {"sinusoid", "waypoints", "ramp_hold", "csv"};
+
+bool parseCell(const QTableWidgetItem* item, double* out) {
+  if (!item) return false;
+  QString t = item->text().trimmed();
+  t.replace(',', '.');
+  bool ok = false;
+  *out = t.toDouble(&ok);
+  return ok && std::isfinite(*out);
+}
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+TrajectoryPreview::TrajectoryPreview(QWidget* parent) : QChartView(new QChart(), parent) {
+  QChart* c = chart();
+  c->setAnimationOptions(QChart::NoAnimation);
+  c->setBackgroundRoundness(0);
+  c->setMargins(QMargins(4, 2, 6, 2));
+  c->setTitle(QString::fromUtf8("Preview of θd over the run"));
+  QFont bold = font();
+  bold.setBold(true);
+  c->setTitleFont(bold);
+  QFont small = font();
+  small.setPointSizeF(std::max(7.5, font().pointSizeF() - 1.0));
+  c->legend()->setFont(small);
+  c->legend()->setAlignment(Qt::AlignTop);
+  c->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
+  x_axis_ = new QValueAxis(c);
+  x_axis_->setTitleText("t [s]");
+  y_axis_ = new QValueAxis(c);
+  y_axis_->setTitleText(QString::fromUtf8("θd [°]"));
+  y_axis_->setRange(-10.0, 130.0);
+  y_axis_->setTickType(QValueAxis::TicksDynamic);
+  y_axis_->setTickAnchor(0.0);
+  y_axis_->setTickInterval(30.0);
+  for (QValueAxis* a : {x_axis_, y_axis_}) {
+    a->setLabelsFont(small);
+    a->setTitleFont(small);
+    a->setGridLineColor(QColor(225, 228, 232));
+    a->setLabelFormat("%.3g");
+  }
+  c->addAxis(x_axis_, Qt::AlignBottom);
+  c->addAxis(y_axis_, Qt::AlignLeft);
+
+  band_low_ = new QLineSeries(c);
+  band_high_ = new QLineSeries(c);
+  band_ = new QAreaSeries(band_high_, band_low_);
+  band_->setName(QString::fromUtf8("allowed 0–120°"));
+  band_->setBrush(QColor(0, 158, 115, 30));
+  band_->setPen(QPen(QColor(0, 158, 115, 110), 1.0));
+  theta_ = new QLineSeries(c);
+  theta_->setName(QString::fromUtf8("θd"));
+  QPen pen(palette::kBlue);
+  pen.setWidthF(2.0);
+  pen.setCosmetic(true);
+  theta_->setPen(pen);
+  marks_ = new QScatterSeries(c);
+  marks_->setName("limit broken");
+  marks_->setColor(palette::kVermillion);
+  marks_->setBorderColor(palette::kVermillion);
+  marks_->setMarkerSize(7.0);
+  handles_ = new QScatterSeries(c);
+  handles_->setName("waypoint (drag)");
+  handles_->setColor(Qt::white);
+  handles_->setBorderColor(palette::kBlue);
+  handles_->setMarkerSize(13.0);
+  QPen handle_pen(palette::kBlue);
+  handle_pen.setWidthF(2.5);
+  handles_->setPen(handle_pen);
+  for (QAbstractSeries* s :
+       std::initializer_list<QAbstractSeries*>{band_, theta_, marks_, handles_}) {
+    c->addSeries(s);
+    s->attachAxis(x_axis_);
+    s->attachAxis(y_axis_);
+  }
+  setRenderHint(QPainter::Antialiasing, true);
+  setMouseTracking(true);
+  setMinimumHeight(220);
+}
+
+void TrajectoryPreview::showTrajectory(const Trajectory* trajectory, double window_s,
+                                       const QList<QPointF>& marks) {
+  window_s = std::max(window_s, 1e-3);
+  x_axis_->setRange(0.0, window_s);
+  band_low_->replace({QPointF(0.0, 0.0), QPointF(window_s, 0.0)});
+  band_high_->replace({QPointF(0.0, 120.0), QPointF(window_s, 120.0)});
+  QList<QPointF> pts;
+  double lo = 0.0, hi = 120.0;
+  if (trajectory) {
+    constexpr int kPoints = 1500;
+    pts.reserve(kPoints + 1);
+    for (int i = 0; i <= kPoints; ++i) {
+      const double t = window_s * i / kPoints;
+      const double a = trajectory->sample(t).angle_rad * kRadToDeg;
+      pts.append(QPointF(t, a));
+      if (std::isfinite(a)) {
+        lo = std::min(lo, a);
+        hi = std::max(hi, a);
+      }
+    }
+  }
+  theta_->replace(pts);
+  marks_->replace(marks);
+  for (QLegendMarker* m : chart()->legend()->markers(marks_)) m->setVisible(!marks.isEmpty());
+  y_axis_->setRange(std::floor(std::min(-10.0, lo - 5.0) / 10.0) * 10.0,
+                    std::ceil(std::max(130.0, hi + 5.0) / 10.0) * 10.0);
+}
+
+void TrajectoryPreview::setHandles(const QList<QPointF>& handles) {
+  handles_->replace(handles);
+  handles_->setVisible(!handles.isEmpty());
+  for (QLegendMarker* m : chart()->legend()->markers(handles_)) m->setVisible(!handles.isEmpty());
+}
+
+int TrajectoryPreview::markCount() const {
+  return static_cast<int>(marks_->count());
+}
+
+QPointF TrajectoryPreview::valueToWidget(const QPointF& value) const {
+  const QPointF in_chart = chart()->mapToPosition(value, handles_);
+  return mapFromScene(chart()->mapToScene(in_chart));
+}
+
+QPointF TrajectoryPreview::widgetToValue(const QPointF& pos) const {
+  const QPointF in_chart = chart()->mapFromScene(mapToScene(pos.toPoint()));
+  return chart()->mapToValue(in_chart, handles_);
+}
+
+QPointF TrajectoryPreview::handlePosition(int index) const {
+  if (index < 0 || index >= handles_->count()) return {};
+  return valueToWidget(handles_->at(index));
+}
+
+void TrajectoryPreview::mousePressEvent(QMouseEvent* event) {
+  dragging_ = -1;
+  if (event->button() == Qt::LeftButton && handles_->isVisible()) {
+    double best = 14.0;  // px: how close a press must be to grab a handle
+    for (int i = 0; i < handles_->count(); ++i) {
+      const QPointF p = valueToWidget(handles_->at(i));
+      const double d = std::hypot(p.x() - event->position().x(), p.y() - event->position().y());
+      if (d < best) {
+        best = d;
+        dragging_ = i;
+      }
+    }
+  }
+  if (dragging_ >= 0) setCursor(Qt::ClosedHandCursor);
+  event->accept();
+}
+
+void TrajectoryPreview::mouseMoveEvent(QMouseEvent* event) {
+  if (dragging_ >= 0) {
+    const QPointF v = widgetToValue(event->position());
+    emit handleMoved(dragging_, v.x(), v.y());
+  } else if (handles_->isVisible()) {
+    bool near = false;
+    for (int i = 0; i < handles_->count() && !near; ++i) {
+      const QPointF p = valueToWidget(handles_->at(i));
+      near = std::hypot(p.x() - event->position().x(), p.y() - event->position().y()) < 14.0;
+    }
+    setCursor(near ? Qt::OpenHandCursor : Qt::ArrowCursor);
+  }
+  event->accept();
+}
+
+void TrajectoryPreview::mouseReleaseEvent(QMouseEvent* event) {
+  dragging_ = -1;
+  setCursor(Qt::ArrowCursor);
+  event->accept();
+}
+
+// ---------------------------------------------------------------------------------------------
+TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
+    : QWidget(parent), dirs_(dirs) {
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(8, 8, 8, 8);
+  outer->setSpacing(6);
+
+  auto* title = new QLabel("Exercise", this);
+  title->setObjectName("panelTitle");
+  outer->addWidget(title);
+  auto* files = new QHBoxLayout();
+  examples_ = new QToolButton(this);
+  examples_->setText("Examples");
+  examples_->setPopupMode(QToolButton::InstantPopup);
+  examples_->setToolTip("Bundled example exercises");
+  auto* menu = new QMenu(examples_);
+  QDir dir(bundledTrajectoryDir(dirs_));
+  for (const QFileInfo& f : dir.entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
+    Problems problems;
+    const auto spec = loadTrajectory(f.absoluteFilePath().toStdString(), problems);
+    const QString name = spec ? QString::fromStdString(spec->name) : f.completeBaseName();
+    menu->addAction(name, this, [this, path = f.absoluteFilePath()] {
+      const QString err = loadFile(path);
+      emit message(err.isEmpty() ? "Loaded " + path : err);
+    });
+  }
+  examples_->setMenu(menu);
+  open_ = new QPushButton(QString::fromUtf8("Open…"), this);
+  open_->setToolTip("Load a trajectory JSON file, or import a CSV recording (t_s, theta_deg)");
+  import_ = new QPushButton(QString::fromUtf8("Import CSV…"), this);
+  import_->setToolTip("Import a recorded knee angle: columns t_s and theta_deg (or theta_rad)");
+  save_ = new QPushButton(QString::fromUtf8("Save as…"), this);
+  save_->setToolTip("Save this exercise as a trajectory JSON file");
+  files->addWidget(examples_);
+  files->addWidget(open_);
+  files->addWidget(import_);
+  files->addWidget(save_);
+  files->addStretch(1);
+  outer->addLayout(files);
+
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  splitter->setChildrenCollapsible(false);
+  auto* top = new QWidget(splitter);
+  auto* top_layout = new QVBoxLayout(top);
+  top_layout->setContentsMargins(0, 0, 0, 0);
+  form_ = new FieldForm(top);
+  FieldForm::Options options;
+  options.hidden = {"description", "csv_file", "samples"};
+  options.context = "trajectory.";
+  form_->build(TrajectorySpec{}, options);
+  top_layout->addWidget(form_);
+
+  waypoint_box_ = new QWidget(top);
+  auto* wp = new QVBoxLayout(waypoint_box_);
+  wp->setContentsMargins(0, 0, 0, 0);
+  auto* wp_label =
+      new QLabel("Waypoints: minimum-jerk moves, at rest at each point", waypoint_box_);
+  wp_label->setWordWrap(true);
+  wp->addWidget(wp_label);
+  table_ = new QTableWidget(0, 2, waypoint_box_);
+  table_->setHorizontalHeaderLabels({"t [s]", QString::fromUtf8("θ [°]")});
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->verticalHeader()->setDefaultSectionSize(24);
+  table_->setMinimumHeight(110);
+  table_->setToolTip("Time and knee angle of each waypoint; the first time must be 0");
+  wp->addWidget(table_);
+  auto* wp_buttons = new QHBoxLayout();
+  add_row_ = new QPushButton("Add point", waypoint_box_);
+  remove_row_ = new QPushButton("Remove point", waypoint_box_);
+  wp_buttons->addWidget(add_row_);
+  wp_buttons->addWidget(remove_row_);
+  wp_buttons->addStretch(1);
+  wp->addLayout(wp_buttons);
+  top_layout->addWidget(waypoint_box_);
+  csv_info_ = new QLabel(top);
+  csv_info_->setWordWrap(true);
+  top_layout->addWidget(csv_info_);
+  top_layout->addStretch(1);
+  auto* scroll = new QScrollArea(splitter);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(top);
+
+  auto* bottom = new QWidget(splitter);
+  auto* bottom_layout = new QVBoxLayout(bottom);
+  bottom_layout->setContentsMargins(0, 0, 0, 0);
+  preview_ = new TrajectoryPreview(bottom);
+  bottom_layout->addWidget(preview_, 1);
+  messages_ = new QLabel(bottom);
+  messages_->setObjectName("limitMessages");
+  messages_->setWordWrap(true);
+  messages_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  bottom_layout->addWidget(messages_);
+  splitter->addWidget(scroll);
+  splitter->addWidget(bottom);
+  splitter->setStretchFactor(0, 2);
+  splitter->setStretchFactor(1, 3);
+  splitter->setSizes({350, 400});  // the waypoint table and its buttons fit without scrolling
+  outer->addWidget(splitter, 1);
+
+  connect(form_, &FieldForm::edited, this, &TrajectoryPanel::onEdited);
+  connect(table_, &QTableWidget::itemChanged, this, &TrajectoryPanel::onTableEdited);
+  connect(preview_, &TrajectoryPreview::handleMoved, this, &TrajectoryPanel::onHandleMoved);
+  connect(add_row_, &QPushButton::clicked, this, [this] {
+    QStringList ignored;
+    auto rows = tableWaypoints(&ignored);
+    const double t = rows.empty() ? 0.0 : rows.back()[0] + 2.0;
+    const double a = rows.empty() ? 45.0 : rows.back()[1];
+    rows.push_back({t, a});
+    rebuildTable(rows);
+    onTableEdited();
+  });
+  connect(remove_row_, &QPushButton::clicked, this, [this] {
+    const int r = table_->currentRow() >= 0 ? table_->currentRow() : table_->rowCount() - 1;
+    if (table_->rowCount() <= 2 || r < 0) return;
+    table_->removeRow(r);
+    onTableEdited();
+  });
+  connect(open_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open trajectory", QString(),
+                                                      "Trajectories (*.json *.csv)");
+    if (path.isEmpty()) return;
+    const QString err = loadFile(path);
+    emit message(err.isEmpty() ? "Loaded " + path : err);
+  });
+  connect(import_, &QPushButton::clicked, this, [this] {
+    const QString path =
+        QFileDialog::getOpenFileName(this, "Import knee-angle CSV", QString(), "CSV (*.csv)");
+    if (path.isEmpty()) return;
+    const QString err = loadFile(path);
+    emit message(err.isEmpty() ? "Imported " + path : err);
+  });
+  connect(save_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Save trajectory",
+                                                      QString::fromStdString(spec().name) + ".json",
+                                                      "Trajectory JSON (*.json)");
+    if (path.isEmpty()) return;
+    const QString err = saveFile(path);
+    emit message(err.isEmpty() ? "Saved " + path : err);
+  });
+
+  setSpec(TrajectorySpec{});
+}
+
+TrajectorySpec TrajectoryPanel::spec() const {
+  TrajectorySpec s = base_;
+  form_->read(s);
+  QStringList ignored;
+  s.waypoints = tableWaypoints(&ignored);
+  return s;
+}
+
+QStringList TrajectoryPanel::problems() const {
+  TrajectorySpec s = base_;
+  QStringList out = form_->read(s);
+  if (s.type == TrajectoryType::Waypoints) tableWaypoints(&out);
+  return out;
+}
+
+void TrajectoryPanel::setSpec(const TrajectorySpec& spec) {
+  base_ = spec;
+  form_->setValues(spec);
+  form_->setResetValues(spec);
+  rebuildTable(spec.waypoints);
+  updateTypeRows();
+  updatePreview();
+  emit changed();
+}
+
+void TrajectoryPanel::setCheckContext(const MotionLimits& limits, double duration_s,
+                                      bool continuous) {
+  if (limits.max_velocity_deg_s == limits_.max_velocity_deg_s &&
+      limits.max_acceleration_deg_s2 == limits_.max_acceleration_deg_s2 &&
+      duration_s == duration_s_ && continuous == continuous_) {
+    return;
+  }
+  limits_ = limits;
+  duration_s_ = duration_s;
+  continuous_ = continuous;
+  updatePreview();
+}
+
+void TrajectoryPanel::setExternalProblems(const QStringList& problems) {
+  if (problems == external_problems_) return;
+  external_problems_ = problems;
+  updatePreview();
+}
+
+void TrajectoryPanel::setEditable(bool editable) {
+  form_->setEditable(editable);
+  table_->setEnabled(editable);
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{add_row_, remove_row_, examples_, open_, import_}) {
+    w->setEnabled(editable);
+  }
+  preview_->setEnabled(editable);
+}
+
+void TrajectoryPanel::onEdited() {
+  updateTypeRows();
+  updatePreview();
+  emit changed();
+}
+
+void TrajectoryPanel::onTableEdited() {
+  if (filling_table_) return;
+  updatePreview();
+  emit changed();
+}
+
+void TrajectoryPanel::rebuildTable(const std::vector<std::vector<double>>& waypoints) {
+  filling_table_ = true;
+  table_->setRowCount(static_cast<int>(waypoints.size()));
+  for (int r = 0; r < static_cast<int>(waypoints.size()); ++r) {
+    for (int c = 0; c < 2; ++c) {
+      const double v = c < static_cast<int>(waypoints[r].size()) ? waypoints[r][c] : 0.0;
+      table_->setItem(r, c, new QTableWidgetItem(QString::fromStdString(formatNumber(v))));
+    }
+  }
+  filling_table_ = false;
+}
+
+std::vector<std::vector<double>> TrajectoryPanel::tableWaypoints(QStringList* problems) const {
+  std::vector<std::vector<double>> rows;
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    double t = 0.0, a = 0.0;
+    const bool t_ok = parseCell(table_->item(r, 0), &t);
+    const bool a_ok = parseCell(table_->item(r, 1), &a);
+    QString problem;
+    if (!t_ok || !a_ok) {
+      problem = "must be numbers";
+    } else if (a < 0.0 || a > 120.0) {
+      problem = QString::fromUtf8("angle must be from 0 to 120° (got %1)").arg(a);
+    } else if (r == 0 && t != 0.0) {
+      problem = "the first time must be 0 s";
+    } else if (r > 0 && !rows.empty() && t <= rows.back()[0]) {
+      problem = "times must increase from row to row";
+    }
+    for (int c = 0; c < 2; ++c) {
+      if (QTableWidgetItem* item = table_->item(r, c)) {
+        const QBrush want = problem.isEmpty() ? QBrush() : QBrush(QColor(255, 228, 214));
+        if (item->background() != want) {
+          const_cast<TrajectoryPanel*>(this)->filling_table_ = true;
+          item->setBackground(want);
+          item->setToolTip(problem);
+          const_cast<TrajectoryPanel*>(this)->filling_table_ = false;
+        }
+      }
+    }
+    if (!problem.isEmpty()) *problems << QString("waypoints: row %1: %2").arg(r + 1).arg(problem);
+    if (t_ok && a_ok) rows.push_back({t, a});
+  }
+  if (table_->rowCount() < 2) *problems << "waypoints: at least 2 points are needed";
+  return rows;
+}
+
+void TrajectoryPanel::onHandleMoved(int index, double t_s, double angle_deg) {
+  if (index < 0 || index >= table_->rowCount()) return;
+  QStringList ignored;
+  const auto rows = tableWaypoints(&ignored);
+  if (static_cast<int>(rows.size()) != table_->rowCount()) return;  // fix the table first
+  double t = index == 0 ? 0.0 : t_s;
+  if (index > 0) t = std::max(t, rows[index - 1][0] + kMinGap_s);
+  if (index + 1 < static_cast<int>(rows.size())) t = std::min(t, rows[index + 1][0] - kMinGap_s);
+  t = std::round(t * 100.0) / 100.0;
+  const double a = std::round(std::clamp(angle_deg, 0.0, 120.0) * 10.0) / 10.0;
+  filling_table_ = true;
+  table_->item(index, 0)->setText(QString::fromStdString(formatNumber(t)));
+  table_->item(index, 1)->setText(QString::fromStdString(formatNumber(a)));
+  filling_table_ = false;
+  onTableEdited();
+}
+
+void TrajectoryPanel::updateTypeRows() {
+  const QString type = form_->text("type");
+  form_->showOnlyMode("", kTypeModes, type);
+  waypoint_box_->setVisible(type == "waypoints");
+  csv_info_->setVisible(type == "csv");
+  if (type == "csv") {
+    const auto& s = base_.samples;
+    csv_info_->setText(s.empty()
+                           ? "No recording loaded: use Import CSV."
+                           : QString("Recording: %1 samples over %2 s%3, interpolated by a "
+                                     "clamped cubic spline.")
+                                 .arg(s.size())
+                                 .arg(s.back()[0], 0, 'f', 2)
+                                 .arg(base_.csv_file.empty()
+                                          ? QString()
+                                          : " from " + QString::fromStdString(base_.csv_file)));
+  }
+}
+
+void TrajectoryPanel::updatePreview() {
+  const TrajectorySpec s = spec();
+  const QStringList field_problems = problems();
+  QStringList lines;
+  std::unique_ptr<Trajectory> tr;
+  if (field_problems.isEmpty()) {
+    try {
+      tr = makeTrajectory(s);
+    } catch (const std::invalid_argument& e) {
+      lines << QString::fromStdString(e.what());
+    }
+  } else {
+    lines << field_problems;
+  }
+  double window_s = duration_s_;
+  QList<QPointF> marks;
+  violation_messages_.clear();
+  if (tr) {
+    const double span = tr->span_s();
+    if (continuous_) window_s = tr->periodic() ? std::max(20.0, 2.0 * span) : span + 2.0;
+    window_s = std::clamp(window_s, 1.0, 3600.0);
+    const double check_s = continuous_ ? std::numeric_limits<double>::infinity() : duration_s_;
+    for (const LimitViolation& v : checkLimits(*tr, limits_, check_s, 1e-3)) {
+      violation_messages_ << QString::fromStdString(v.message);
+    }
+    std::vector<LimitViolation> all = findViolations(*tr, limits_, check_s, 1e-3, 20000);
+    // A periodic exercise repeats its violations every period within the preview.
+    std::vector<double> times;
+    for (const auto& v : all) times.push_back(v.t_s);
+    if (tr->periodic() && span > 0.0) {
+      const std::size_t base = times.size();
+      for (double k = 1.0; k * span < window_s && times.size() < 200000; k += 1.0) {
+        for (std::size_t i = 0; i < base; ++i) times.push_back(times[i] + k * span);
+      }
+    }
+    const std::size_t stride =
+        std::max<std::size_t>(1, times.size() / 400);  // keep the chart light
+    for (std::size_t i = 0; i < times.size(); i += stride) {
+      if (times[i] <= window_s)
+        marks.append(QPointF(times[i], tr->sample(times[i]).angle_rad * kRadToDeg));
+    }
+  }
+  for (const QString& m : violation_messages_) lines << m;
+  for (const QString& e : external_problems_) {
+    if (!lines.contains(e)) lines << e;
+  }
+  lines.removeDuplicates();
+  preview_->showTrajectory(tr.get(), window_s, marks);
+  QList<QPointF> handles;
+  if (s.type == TrajectoryType::Waypoints) {
+    for (const auto& w : s.waypoints) {
+      if (w.size() >= 2) handles.append(QPointF(w[0], w[1]));
+    }
+  }
+  preview_->setHandles(handles);
+  if (lines.isEmpty()) {
+    messages_->setProperty("ok", true);
+    messages_->setText(
+        QString::fromUtf8("✓ Inside 0–120° and the patient's limits (%1 °/s, %2 °/s²).")
+            .arg(limits_.max_velocity_deg_s)
+            .arg(limits_.max_acceleration_deg_s2));
+  } else {
+    messages_->setProperty("ok", false);
+    QString html = QString::fromUtf8("<b>This exercise cannot be run:</b>");
+    for (const QString& l : lines)
+      html += QString::fromUtf8("<br>⚠ ") + prettyMessage(l).toHtmlEscaped();
+    messages_->setText(html);
+  }
+  messages_->style()->unpolish(messages_);
+  messages_->style()->polish(messages_);
+}
+
+QString TrajectoryPanel::loadFile(const QString& path) {
+  Problems problems;
+  const auto loaded = loadTrajectory(path.toStdString(), problems);
+  if (!loaded) {
+    QStringList lines;
+    for (const auto& p : problems) lines << QString::fromStdString(p.str());
+    return lines.join("\n");
+  }
+  TrajectorySpec s = *loaded;
+  if (s.type == TrajectoryType::Csv && s.name == TrajectorySpec{}.name) {
+    s.name = QFileInfo(path).completeBaseName().toStdString();
+  }
+  setSpec(s);
+  return {};
+}
+
+QString TrajectoryPanel::saveFile(const QString& path) {
+  if (!problems().isEmpty()) return "Not saved: " + problems().front();
+  TrajectorySpec s = spec();
+  s.csv_file.clear();  // samples are written inline, so the file stands on its own
+  QString error;
+  if (!writeFileAtomically(path, QByteArray::fromStdString(trajectoryToJson(s)), &error))
+    return error;
+  return {};
+}
+
+}  // namespace kjosim::ui
