@@ -14,10 +14,17 @@ option(KJOSIM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(KJOSIM_BUILD_BENCH "Build the benchmark executables" ON)
 set(KJOSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
 option(KJOSIM_BUILD_FUZZ "Build the libFuzzer parser targets (needs clang)" OFF)
+option(KJOSIM_NATIVE "Optimise for this machine's CPU (-march=native); results then differ in the last bits between CPUs" OFF)
 
 # Our own code: warnings are errors. Third-party headers come in as SYSTEM includes.
 add_library(kjosim_warnings INTERFACE)
 target_compile_options(kjosim_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(KJOSIM_NATIVE)
+  # On every target of ours alike: Eigen's alignment differs with the ISA, so mixing would break
+  # its ABI. GCC 12 reports false array-bounds / maybe-uninitialized warnings inside Eigen's
+  # AVX-512 kernels (not our code), so those are not errors in this build.
+  target_compile_options(kjosim_warnings INTERFACE -march=native -Wno-array-bounds -Wno-maybe-uninitialized)
+endif()
 if(KJOSIM_BUILD_FUZZ)
   # Coverage instrumentation for libFuzzer in all our code; the fuzz executables add the driver.
   target_compile_options(kjosim_warnings INTERFACE -fsanitize=fuzzer-no-link)

@@ -10,6 +10,8 @@
 
 #include "bench_util.h"
 #include "kjosim/fractional.h"
+#include "kjosim/io.h"
+#include "kjosim/simulator.h"
 
 using namespace kjosim;
 
@@ -76,6 +78,31 @@ int main(int argc, char** argv) {
             beta, n, ns, ns * static_cast<double>(n) * 1e-9 / 60.0);
       }
     }
+  }
+  // The default scenario's own signal g = sig(e)^alpha (20 s at 1 ms), through both paths.
+  {
+    Problems problems;
+    Scenario sc;
+    sc.profile = *resolveProfile("reference-adult", defaultProfileDirs(), problems);
+    const ControllerParams& p = sc.controller;
+    Simulation sim(sc);
+    ReferenceFractionalMemory ref(p.beta, sc.run.dt_s);
+    SoeFractionalMemory fast(p.beta, sc.run.dt_s,
+                             {sc.run.soe_tolerance, sc.run.duration_s + 2 * sc.run.dt_s});
+    double max_g = 0.0, worst_i = 0.0, worst_d = 0.0;
+    while (sim.advance()) {
+      const double e = sim.sample().error_rad;
+      const double g = std::copysign(std::pow(std::fabs(e), p.alpha), e);
+      max_g = std::max(max_g, std::fabs(g));
+      ref.push(g);
+      fast.push(g);
+      worst_i = std::max(worst_i, std::fabs(ref.integral() - fast.integral()));
+      worst_d = std::max(worst_d, std::fabs(ref.derivative() - fast.derivative()));
+    }
+    std::printf(
+        "\nDefault scenario, g = sig(e)^alpha over %lld steps, K = %zu: max |fast - reference| "
+        "/ max |g| = %.1e (I^(1-beta)), %.1e (D^beta); required <= 1e-8\n",
+        sim.stepsDone(), fast.exponentials(), worst_i / max_g, worst_d / max_g);
   }
   return 0;
 }

@@ -19,7 +19,4 @@ set_target_properties(kjosim_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # '#pragma omp simd' vectorises the fractional history's reductions (no OpenMP runtime needed);
 # libm calls need not set errno (same results, fewer instructions around each call).
 target_compile_options(kjosim_engine PRIVATE -fopenmp-simd -fno-math-errno)
-option(KJOSIM_NATIVE "Optimise for this machine's CPU (-march=native); results then differ in the last bits between CPUs" OFF)
-if(KJOSIM_NATIVE)
-  target_compile_options(kjosim_engine PRIVATE -march=native)
-endif()
+
