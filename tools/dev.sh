@@ -16,7 +16,7 @@ build_dir="build/default"
 
 packages=(
   cmake make g++ pkg-config
-  qt6-base-dev qt6-charts-dev libgl-dev libxkbcommon-dev
+  qt6-base-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libxkbcommon-dev
   libeigen3-dev nlohmann-json3-dev libcli11-dev catch2
   fonts-dejavu-core
 )
