@@ -6,11 +6,15 @@ add_executable(kjosim_ui_tests
   engine_bridge_test.cpp
   profile_store_test.cpp
   main_window_test.cpp
+  safety_test.cpp
+  stress_test.cpp
+  soak_test.cpp
 )
 set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
 
-foreach(room sample_ring run_history engine_bridge profile_store main_window)
+foreach(room sample_ring run_history engine_bridge profile_store main_window recovery
+             stress_bridge stress_window soak)
   add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")
   set_tests_properties(ui.${room} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
@@ -19,4 +23,11 @@ endforeach()
 # The threaded code (SPSC buffer, engine thread bridge) is what ThreadSanitizer checks in CI
 # (tools/dev.sh test). The window tests are left out there: Debian's Qt is not built with TSan,
 # so its own event posting and paint thread pool show up as false reports.
-set_tests_properties(ui.sample_ring ui.engine_bridge PROPERTIES LABELS tsan)
+# The bridge stress test drives the bridge without an event loop (no receivers, no queued
+# events), so it is TSan-clean too; the window stress test is not (Qt's own internals).
+set_tests_properties(ui.sample_ring ui.engine_bridge ui.stress_bridge PROPERTIES LABELS tsan)
+# Soak: the full simulated hour in a normal build (a few seconds); sanitizer builds run 10
+# minutes of it, which still covers the bounded-memory window (minute 6 onwards).
+if(KJOSIM_SANITIZE)
+  set_property(TEST ui.soak APPEND PROPERTY ENVIRONMENT "KJOSIM_SOAK_SIM_S=600")
+endif()

@@ -198,3 +198,117 @@ TEST_CASE("stop and destruction join the engine thread promptly", "[engine_bridg
   REQUIRE(bridge.state() == EngineBridge::State::Idle);
   REQUIRE_FALSE(bridge.threadJoinable());
 }
+
+TEST_CASE("an emergency stop ends the run with a zero-current row at the stop time",
+          "[engine_bridge]") {
+  QTemporaryDir dir;
+  Scenario sc = defaultScenario();
+  sc.run.continuous = true;
+  EngineBridge bridge;
+  bridge.setSpeed(1.0);
+  const QString csv = dir.path() + "/run.csv";
+  REQUIRE(bridge.start(sc, csv).isEmpty());
+  std::vector<Sample> rows = drainUntil(
+      bridge, [&] { return bridge.simTime_s() > 0.5; }, 5000);
+  REQUIRE_FALSE(bridge.emergencyStopped());
+  bridge.stop();
+  REQUIRE_FALSE(bridge.threadJoinable());
+  REQUIRE(bridge.state() == EngineBridge::State::Stopped);
+  REQUIRE(bridge.emergencyStopped());
+  bridge.samples().popInto(rows);
+  REQUIRE(rows.size() >= 3);
+  const Sample& last = rows.back();
+  const Sample& before = rows[rows.size() - 2];
+  // The current was really flowing, and the last row cuts it at the time of the last step.
+  REQUIRE(std::abs(before.current_A) > 0.0);
+  REQUIRE(last.current_A == 0.0);
+  REQUIRE(last.current_cmd_A == 0.0);
+  REQUIRE(last.t_s == before.t_s);
+  REQUIRE(last.t_s == bridge.simTime_s());
+  REQUIRE(last.theta_rad == before.theta_rad);  // the state at the stop, not a new step
+
+  // The committed recording ends with the same zero-current row.
+  QFile f(csv);
+  REQUIRE(f.open(QIODevice::ReadOnly));
+  QList<QByteArray> lines = f.readAll().split('\n');
+  lines.removeLast();  // after the final newline
+  REQUIRE(lines.size() == static_cast<int>(rows.size()) + 1);
+  const QList<QByteArray> fields = lines.back().split(',');
+  REQUIRE(fields.value(7) == "0");  // current_A (SPEC §5 column 8)
+  REQUIRE(fields.value(8) == "0");  // current_cmd_A
+
+  // A run that ends by itself is not an emergency stop, and a second stop() changes nothing.
+  sc.run.continuous = false;
+  sc.run.duration_s = 0.2;
+  bridge.setSpeed(0.0);
+  REQUIRE(bridge.start(sc, QString()).isEmpty());
+  rows = drainUntil(
+      bridge, [&] { return bridge.state() == EngineBridge::State::Finished; }, 10000);
+  bridge.stop();
+  bridge.samples().popInto(rows);
+  REQUIRE(bridge.state() == EngineBridge::State::Finished);
+  REQUIRE_FALSE(bridge.emergencyStopped());
+  REQUIRE(rows.size() == 201);
+}
+
+TEST_CASE("an engine that cannot keep up with real time says so, and clears when it catches up",
+          "[engine_bridge]") {
+  Scenario sc = defaultScenario();
+  sc.run.continuous = true;
+  EngineBridge bridge;
+  bridge.setSpeed(10.0);
+  // 16 steps (16 ms simulated) per wake-up of at least 5 ms: at most ~3.2x, whatever the
+  // machine; at 10x the engine lags, resyncs, and must report it.
+  bridge.setStepBudget(std::chrono::microseconds(0));
+  REQUIRE(bridge.start(sc, QString()).isEmpty());
+  REQUIRE(drainUntil(
+              bridge, [&] { return bridge.fallingBehind(); }, 5000)
+              .size() > 0);
+  REQUIRE(bridge.fallingBehind());
+  INFO("achieved speed " << bridge.achievedSpeed());
+  REQUIRE(bridge.achievedSpeed() > 0.0);
+  REQUIRE(bridge.achievedSpeed() < EngineBridge::kBehindRatio * 10.0);
+
+  bridge.setStepBudget(EngineBridge::kStepBudget);  // the normal budget keeps up easily
+  drainUntil(
+      bridge, [&] { return !bridge.fallingBehind(); }, 5000);
+  REQUIRE_FALSE(bridge.fallingBehind());
+  REQUIRE(bridge.achievedSpeed() >= EngineBridge::kBehindRatio * 10.0);  // (catching up: > 10x)
+
+  bridge.setStepBudget(std::chrono::microseconds(0));
+  drainUntil(
+      bridge, [&] { return bridge.fallingBehind(); }, 5000);
+  REQUIRE(bridge.fallingBehind());
+  bridge.pause();  // paused: nothing to keep up with
+  REQUIRE(waitUntil([&] { return bridge.state() == EngineBridge::State::Paused; }, 2000));
+  REQUIRE_FALSE(bridge.fallingBehind());
+  bridge.stop();
+  REQUIRE_FALSE(bridge.fallingBehind());
+}
+
+TEST_CASE("the recording reaches the disk at least once a second while running",
+          "[engine_bridge]") {
+  QTemporaryDir dir;
+  Scenario sc = defaultScenario();
+  sc.run.continuous = true;
+  EngineBridge bridge;
+  bridge.setSpeed(1.0);  // ~150 kB/s of CSV: the 256 KiB block alone would hold it back ~2 s
+  const QString csv = dir.path() + "/run.csv";
+  REQUIRE(bridge.start(sc, csv).isEmpty());
+  REQUIRE(bridge.recordingFile() == csv + ".partial");
+  QElapsedTimer wall;
+  wall.start();
+  for (int check = 0; check < 3; ++check) {
+    drainUntil(
+        bridge, [&] { return wall.elapsed() >= 1200 * (check + 1); }, 10000);
+    const double t_now = bridge.simTime_s();
+    QFile f(csv + ".partial");
+    REQUIRE(f.open(QIODevice::ReadOnly));
+    const QByteArray data = f.readAll();
+    const long long rows_on_disk = data.count('\n') - 1;  // minus the header
+    INFO("t = " << t_now << " s, rows on disk " << rows_on_disk);
+    // Everything older than a second of wall time (= 1 s simulated at 1x) is on disk.
+    REQUIRE(rows_on_disk >= static_cast<long long>((t_now - 1.0) / sc.run.dt_s));
+  }
+  bridge.stop();
+}

@@ -52,6 +52,9 @@ QString EngineBridge::start(const Scenario& scenario, const QString& recording_p
   params_pending_ = false;
   sim_time_s_ = 0.0;
   steps_done_ = 0;
+  emergency_stopped_ = false;
+  achieved_speed_ = 0.0;
+  falling_behind_ = false;
   ts_bound_s_ = sim->tsBound_s();
   regressor_size_ = sim->regressorSize();
   {
@@ -106,6 +109,10 @@ void EngineBridge::joinThread() {
 void EngineBridge::setSpeed(double factor) {
   speed_ = factor > 0.0 ? factor : 0.0;
   wakeThread();
+}
+
+void EngineBridge::setStepBudget(std::chrono::microseconds budget) {
+  step_budget_us_ = std::max<long long>(0, budget.count());
 }
 
 void EngineBridge::requestControllerParams(const ControllerParams& params) {
@@ -171,7 +178,23 @@ void EngineBridge::applyPendingParams() {
   emit controllerParamsApplied(QString::fromStdString(reason), sim_->time_s());
 }
 
+void EngineBridge::pushStopRow() {
+  if (sim_->stepsDone() == 0) return;  // nothing was ever commanded: the current is 0 already
+  Sample row = sim_->sample();         // the state at the stop time, the current cut to zero
+  row.current_A = 0.0;
+  row.current_cmd_A = 0.0;
+  row.saturated = false;
+  ring_.push(row);  // a slot is always free (kReservedSlots)
+  if (recorder_) recorder_->write(row);
+}
+
 void EngineBridge::endRun(State final_state) {
+  falling_behind_ = false;
+  achieved_speed_ = 0.0;
+  if (final_state == State::Stopped) {
+    pushStopRow();
+    emergency_stopped_ = true;
+  }
   QString file, error;
   if (recorder_) {
     if (final_state == State::Faulted) {
@@ -224,6 +247,14 @@ void EngineBridge::threadMain() {
     anchor_wall = now;
     anchor_sim_s = sim_->time_s();
   };
+  // Achieved speed: simulated time over wall time since window_wall (not the pacing anchor,
+  // which a resync moves).
+  Clock::time_point window_wall = anchor_wall;
+  double window_sim_s = anchor_sim_s;
+  auto restartWindow = [&](Clock::time_point now) {
+    window_wall = now;
+    window_sim_s = sim_->time_s();
+  };
 
   while (true) {
     if (stop_requested_) {
@@ -235,6 +266,8 @@ void EngineBridge::threadMain() {
     if (pause_requested_) {
       if (!paused) {
         paused = true;
+        falling_behind_ = false;
+        achieved_speed_ = 0.0;
         if (recorder_) recorder_->flush();  // an export while paused sees every row so far
         publish();
         setState(State::Paused);
@@ -242,7 +275,7 @@ void EngineBridge::threadMain() {
       const int n = steps_requested_.exchange(0);
       for (int i = 0; i < n; ++i) {
         if (stop_requested_) break;
-        if (ring_.freeSpace() == 0) {  // let the UI drain; keep the rest of the request
+        if (ring_.freeSpace() <= kReservedSlots) {  // let the UI drain; keep the rest
           steps_requested_ += n - i;
           break;
         }
@@ -263,11 +296,14 @@ void EngineBridge::threadMain() {
     if (paused) {
       paused = false;
       reanchor(wake_time);
+      restartWindow(wake_time);
       setState(State::Running);
     }
     if (const double wanted = speed_.load(); wanted != speed) {
       speed = wanted;
       reanchor(wake_time);
+      restartWindow(wake_time);
+      falling_behind_ = false;
     }
     double target_s = std::numeric_limits<double>::infinity();
     if (speed > 0.0) {
@@ -278,10 +314,11 @@ void EngineBridge::threadMain() {
         target_s = anchor_sim_s;
       }
     }
-    const Clock::time_point budget_end = wake_time + kStepBudget;
+    const Clock::time_point budget_end =
+        wake_time + std::chrono::microseconds(step_budget_us_.load(std::memory_order_relaxed));
     bool ring_full = false;
     for (long long k = 1; sim_->time_s() <= target_s; ++k) {
-      if (ring_.freeSpace() == 0) {
+      if (ring_.freeSpace() <= kReservedSlots) {
         ring_full = true;
         break;
       }
@@ -297,9 +334,22 @@ void EngineBridge::threadMain() {
       publish();
       last_publish = now;
     }
-    if (recorder_ && now - last_flush >= 1s) {
+    if (recorder_ && now - last_flush >= kFlushInterval) {
       recorder_->flush();
       last_flush = now;
+    }
+    if (const double wall_s = std::chrono::duration<double>(now - window_wall).count();
+        now - window_wall >= kSpeedWindow) {
+      const double achieved = (sim_->time_s() - window_sim_s) / wall_s;
+      achieved_speed_.store(achieved, std::memory_order_relaxed);
+      if (speed > 0.0) {
+        const bool behind = falling_behind_.load(std::memory_order_relaxed);
+        if (!behind && achieved < kBehindRatio * speed) falling_behind_ = true;
+        if (behind && achieved >= kCaughtUpRatio * speed) falling_behind_ = false;
+      } else {
+        falling_behind_ = false;
+      }
+      restartWindow(now);
     }
 
     // Sleep until the next row is due (paced), briefly when the UI must drain the ring, and at

@@ -11,11 +11,14 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFrame>
 #include <QHBoxLayout>
 #include <QKeySequence>
 #include <QLabel>
+#include <QLockFile>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QSaveFile>
 #include <QScreen>
@@ -105,6 +108,45 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   banner_->setWordWrap(true);
   banner_->hide();
   central_layout->addWidget(banner_);
+  // Non-modal notices (the style sheet belongs to resources/, so their look is set here).
+  run_notice_ = new QLabel(central);
+  run_notice_->setObjectName("runNotice");
+  run_notice_->setWordWrap(true);
+  run_notice_->setStyleSheet(
+      "QLabel#runNotice { background: #FDEBD9; border: 1px solid #D55E00; border-radius: 4px;"
+      " padding: 6px 10px; color: #6B2F00; font-weight: bold; }");
+  run_notice_->hide();
+  central_layout->addWidget(run_notice_);
+  recovery_bar_ = new QFrame(central);
+  recovery_bar_->setObjectName("recoveryBanner");
+  recovery_bar_->setStyleSheet(
+      "QFrame#recoveryBanner { background: #E3F0FA; border: 1px solid #0072B2;"
+      " border-radius: 4px; } QFrame#recoveryBanner QLabel { color: #0B3C5D; }");
+  auto* recovery_layout = new QHBoxLayout(recovery_bar_);
+  recovery_layout->setContentsMargins(10, 4, 6, 4);
+  recovery_label_ = new QLabel(recovery_bar_);
+  recovery_label_->setWordWrap(true);
+  recovery_keep_ = new QPushButton("Keep as CSV", recovery_bar_);
+  recovery_keep_->setObjectName("recoveryKeep");
+  auto* recovery_discard = new QPushButton("Discard", recovery_bar_);
+  recovery_discard->setObjectName("recoveryDiscard");
+  recovery_layout->addWidget(recovery_label_, 1);
+  recovery_layout->addWidget(recovery_keep_);
+  recovery_layout->addWidget(recovery_discard);
+  recovery_bar_->hide();
+  central_layout->addWidget(recovery_bar_);
+  connect(recovery_keep_, &QPushButton::clicked, this, [this] {
+    QString kept, error;
+    if (keepInterruptedRecording(&kept, &error)) {
+      statusBar()->showMessage("Recovered recording kept as " + kept, 15000);
+    } else {
+      statusBar()->showMessage("Not kept: " + error, 15000);
+    }
+  });
+  connect(recovery_discard, &QPushButton::clicked, this, [this] {
+    QString error;
+    if (!discardInterruptedRecording(&error)) statusBar()->showMessage("Not deleted: " + error);
+  });
 
   splitter_ = new QSplitter(Qt::Horizontal, central);
   splitter_->setChildrenCollapsible(false);
@@ -181,6 +223,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   validate();
   updateActions();
   updateCompareTable();
+  interrupted_ = findInterruptedRecordings(options_.recordings_dir);
+  showNextRecovery();
 }
 
 MainWindow::~MainWindow() {
@@ -434,6 +478,66 @@ QString MainWindow::problemBannerText() const {
   return banner_->isVisible() ? banner_->text() : QString();
 }
 
+QString MainWindow::runNoticeText() const {
+  return run_notice_->isVisible() ? run_notice_->text() : QString();
+}
+
+void MainWindow::updateRunNotice() {
+  QStringList parts;
+  for (const QString& p : {stop_notice_, lag_notice_}) {
+    if (!p.isEmpty()) parts << p;
+  }
+  const QString text = parts.join("\n");
+  if (text == run_notice_->text() && run_notice_->isVisible() == !text.isEmpty()) return;
+  run_notice_->setText(text);
+  run_notice_->setVisible(!text.isEmpty());
+}
+
+// --- recordings of an interrupted session --------------------------------------------------
+QString MainWindow::recoveryBannerText() const {
+  return interrupted_.isEmpty() ? QString() : recovery_label_->text();
+}
+
+void MainWindow::showNextRecovery() {
+  if (interrupted_.isEmpty()) {
+    recovery_bar_->hide();
+    return;
+  }
+  const PartialRecording& r = interrupted_.front();
+  QString text = QString("A recording from an interrupted session was found (%1, %2 rows): %3")
+                     .arg(r.modified.toString("yyyy-MM-dd HH:mm"))
+                     .arg(r.rows)
+                     .arg(QFileInfo(r.path).fileName());
+  if (!r.has_header) text += QString::fromUtf8(" — not a readable recording (no CSV header)");
+  recovery_label_->setText(text);
+  recovery_keep_->setEnabled(r.has_header);
+  recovery_bar_->show();
+}
+
+bool MainWindow::keepInterruptedRecording(QString* kept_path, QString* error) {
+  if (interrupted_.isEmpty()) {
+    if (error) *error = "No interrupted recording is pending.";
+    return false;
+  }
+  const QString kept = kjosim::ui::keepInterruptedRecording(interrupted_.front(), error);
+  if (kept.isEmpty()) return false;
+  if (kept_path) *kept_path = kept;
+  interrupted_.removeFirst();
+  showNextRecovery();
+  return true;
+}
+
+bool MainWindow::discardInterruptedRecording(QString* error) {
+  if (interrupted_.isEmpty()) {
+    if (error) *error = "No interrupted recording is pending.";
+    return false;
+  }
+  if (!kjosim::ui::discardInterruptedRecording(interrupted_.front(), error)) return false;
+  interrupted_.removeFirst();
+  showNextRecovery();
+  return true;
+}
+
 void MainWindow::setScenario(const Scenario& sc, const QString& origin) {
   validating_ = true;  // one validation at the end, not one per panel
   profile_panel_->setProfile(sc.profile, {}, origin);
@@ -505,6 +609,7 @@ void MainWindow::removeRecording() {
   if (recording_.isEmpty()) return;
   for (const QString& f : {recording_, recording_ + ".partial", recording_ + ".aborted"})
     QFile::remove(f);
+  recording_lock_.reset();  // unlocks and removes the lock file
   recording_.clear();
 }
 
@@ -529,9 +634,18 @@ void MainWindow::beginRun(bool paused) {
   drained_.clear();
   clearComparisons();
   recording_ = newRecordingPath();
+  // Marks the recording as owned by a live process, so another instance's startup does not
+  // offer it for recovery. Best effort: without the lock the run still records.
+  recording_lock_ = std::make_unique<QLockFile>(recordingLockPath(recording_));
+  recording_lock_->setStaleLockTime(0);  // stale only when its process is gone
+  if (!recording_lock_->tryLock(0)) recording_lock_.reset();
+  stop_notice_.clear();
+  lag_notice_.clear();
+  updateRunNotice();
   bridge_.setSpeed(speed_->currentData().toDouble());
   const QString err = bridge_.start(sc, recording_, paused);
   if (!err.isEmpty()) {
+    recording_lock_.reset();
     recording_.clear();
     statusBar()->showMessage("Cannot start: " + err, 10000);
     return;
@@ -574,10 +688,13 @@ void MainWindow::singleStep() {
 
 void MainWindow::emergencyStop() {
   if (!bridge_.runActive()) return;
-  bridge_.stop();
-  onStateChanged(bridge_.state());
-  statusBar()->showMessage(
-      QString("Stopped by the operator at t = %1 s.").arg(bridge_.simTime_s(), 0, 'f', 3), 10000);
+  bridge_.stop();  // joined: the last row (current 0 A at the stop time) is in the ring
+  stop_notice_ = QString("Emergency stop at t = %1 s: motor current set to 0 A")
+                     .arg(bridge_.simTime_s(), 0, 'f', 3);
+  lag_notice_.clear();
+  updateRunNotice();
+  onStateChanged(bridge_.state());  // draws the last rows, the drop to 0 A included
+  statusBar()->showMessage(stop_notice_, 0);
 }
 
 void MainWindow::resetRun() {
@@ -589,6 +706,9 @@ void MainWindow::resetRun() {
   bridge_.samples().clear();
   has_run_ = false;
   shown_state_ = EngineBridge::State::Idle;
+  stop_notice_.clear();
+  lag_notice_.clear();
+  updateRunNotice();
   charts_->setSurfaceMarkers(std::nullopt, std::nullopt);
   charts_->setView(ChartsPanel::View::Follow);
   charts_->markDirty();
@@ -730,6 +850,22 @@ void MainWindow::processFrame() {
         frame_clock_.elapsed();
   }
   if (new_rows && metrics_clock_.elapsed() >= 200) updateMetrics();
+
+  // Falling behind wall-clock x speed: said while it lasts, with the speed achieved.
+  QString lag;
+  if (bridge_.state() == EngineBridge::State::Running && bridge_.fallingBehind()) {
+    const double wanted = bridge_.speed();
+    const QString achieved = QString::number(bridge_.achievedSpeed(), 'f', wanted < 1.0 ? 2 : 1);
+    lag = wanted == 1.0 ? QString::fromUtf8("The simulation is running slower than real time (%1×)")
+                              .arg(achieved)
+                        : QString::fromUtf8("The simulation is running slower than %1× (%2×)")
+                              .arg(wanted)
+                              .arg(achieved);
+  }
+  if (lag != lag_notice_) {
+    lag_notice_ = lag;
+    updateRunNotice();
+  }
 }
 
 void MainWindow::updateMetrics() {

@@ -9,6 +9,13 @@
 //    controllerParamsApplied() are queued to the UI thread.
 //  - UI -> engine: pause/resume/step/stop/speed and gain changes are posted (atomics and one
 //    pending slot) and applied between two control steps; the engine never waits on the UI.
+//  - Emergency stop: stop() of an active run ends it at once and appends one last row, a copy of
+//    the last computed row with the motor current (applied and commanded) set to 0 A at the same
+//    time, to the ring and to the recording: every consumer sees the current cut to zero.
+//  - Real time: while paced (finite speed) the thread measures the simulated seconds it achieves
+//    per wall second over windows of kSpeedWindow and says when it falls behind.
+//  - Recording: flushed to the OS at least every kFlushInterval while running and on pause, so a
+//    crash of the application loses less than a second of rows.
 //
 // All public methods are for the UI thread (the thread that owns this QObject), except the
 // const getters marked "any thread". Destruction stops and joins the thread.
@@ -42,6 +49,15 @@ class EngineBridge : public QObject {
   static constexpr std::chrono::microseconds kStepBudget{4000};
   /// Pacing: a run that trails wall-clock x speed by more than this resyncs instead of racing.
   static constexpr double kMaxLag_s = 0.25;
+  /// Ring slots kept free while stepping, so the emergency-stop row always fits.
+  static constexpr std::size_t kReservedSlots = 1;
+  /// The recording is flushed at least this often while running (a crash loses less than 1 s).
+  static constexpr std::chrono::milliseconds kFlushInterval{500};
+  /// Window over which the achieved speed is measured.
+  static constexpr std::chrono::milliseconds kSpeedWindow{500};
+  /// Falling behind: achieved < kBehindRatio x speed; caught up again at >= kCaughtUpRatio x.
+  static constexpr double kBehindRatio = 0.9;
+  static constexpr double kCaughtUpRatio = 0.97;
 
   explicit EngineBridge(QObject* parent = nullptr);
   ~EngineBridge() override;  // requests stop, wakes and joins the thread
@@ -54,13 +70,17 @@ class EngineBridge : public QObject {
   void resume();
   /// While paused (or started paused): computes n more control steps.
   void step(int n = 1);
-  /// Ends the run now (emergency stop): returns after the thread has been joined.
+  /// Ends the run now (emergency stop): returns after the thread has been joined. An active run
+  /// ends with a zero-current row at the stop time (see emergencyStopped()).
   void stop();
   /// factor: simulated seconds per wall second; 0 = as fast as possible ("max").
   void setSpeed(double factor);
   double speed() const { return speed_.load(); }
   /// Applies gains between two steps; the result arrives as controllerParamsApplied().
   void requestControllerParams(const ControllerParams& params);
+  /// Wall time of stepping per wake-up (default kStepBudget). A budget of 0 leaves 16 steps per
+  /// wake-up: tests use it to make the engine fall behind real time on any machine.
+  void setStepBudget(std::chrono::microseconds budget);
 
   SampleRing& samples() { return ring_; }
 
@@ -74,6 +94,15 @@ class EngineBridge : public QObject {
   /// The latest metrics snapshot (refreshed about every 50 ms, on pause and at the end).
   RunMetrics metrics() const;
   std::optional<Fault> fault() const;
+  /// The last run was ended by stop() while active; its last row has current_A = 0 at
+  /// simTime_s(). Reset by start().
+  bool emergencyStopped() const { return emergency_stopped_.load(); }
+  /// Simulated seconds per wall second over the last kSpeedWindow while running (0 before the
+  /// first window, while paused and after the run ended).
+  double achievedSpeed() const { return achieved_speed_.load(std::memory_order_relaxed); }
+  /// Running at a finite speed and achieving less than kBehindRatio of it (with hysteresis,
+  /// cleared at kCaughtUpRatio). Always false while paused, at max speed or after the run.
+  bool fallingBehind() const { return falling_behind_.load(std::memory_order_relaxed); }
   /// The scenario of the current/last run, with the gains in force.
   Scenario scenario() const;
   double tsBound_s() const { return ts_bound_s_; }
@@ -93,6 +122,7 @@ class EngineBridge : public QObject {
   void threadMain();
   bool stepOnce();  // engine thread; false when the run ended (state already set)
   void endRun(State final_state);
+  void pushStopRow();  // engine thread, in endRun(Stopped)
   void publish();
   void setState(State s);
   void applyPendingParams();
@@ -111,6 +141,10 @@ class EngineBridge : public QObject {
   std::atomic<double> speed_{1.0};
   std::atomic<double> sim_time_s_{0.0};
   std::atomic<long long> steps_done_{0};
+  std::atomic<long long> step_budget_us_{kStepBudget.count()};
+  std::atomic<bool> emergency_stopped_{false};
+  std::atomic<double> achieved_speed_{0.0};
+  std::atomic<bool> falling_behind_{false};
   std::mutex wake_mutex_;
   std::condition_variable wake_;
 

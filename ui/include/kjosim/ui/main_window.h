@@ -21,6 +21,7 @@
 #include "kjosim/ui/charts_panel.h"
 #include "kjosim/ui/compare.h"
 #include "kjosim/ui/engine_bridge.h"
+#include "kjosim/ui/recording_recovery.h"
 #include "kjosim/ui/run_history.h"
 
 class QAction;
@@ -28,6 +29,8 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QLockFile;
+class QPushButton;
 class QSplitter;
 class QTabWidget;
 class QToolButton;
@@ -98,6 +101,13 @@ class MainWindow : public QMainWindow {
   const RunHistory& history() const { return history_; }
   int overlayCount() const { return overlays_.size(); }
   QString problemBannerText() const;
+  /// The run notice under the problem banner (emergency stop, falling behind real time), or "".
+  QString runNoticeText() const;
+  /// The offer for a recording left by an interrupted session, or "" when none is pending.
+  QString recoveryBannerText() const;
+  /// What the banner's buttons do: keep the pending recording as CSV / delete it; then the next.
+  bool keepInterruptedRecording(QString* kept_path, QString* error);
+  bool discardInterruptedRecording(QString* error);
   /// Frames actually redrawn since the window was created, and over which wall time.
   long long framesDrawn() const { return frames_drawn_; }
   /// Frames per second over the last ~5 s of drawing (0 when fewer than two frames).
@@ -131,6 +141,8 @@ class MainWindow : public QMainWindow {
   void restoreSettings();
   QString newRecordingPath();
   void removeRecording();
+  void updateRunNotice();
+  void showNextRecovery();
 
   Options options_;
   EngineBridge bridge_;
@@ -142,6 +154,10 @@ class MainWindow : public QMainWindow {
   QString main_label_;
   RunSettings run_settings_;  // of the current/last run
   QString recording_;
+  std::unique_ptr<QLockFile> recording_lock_;  // held while recording_ is ours
+  QList<PartialRecording> interrupted_;        // found at startup, offered one at a time
+  QString stop_notice_;                        // until the next start or reset
+  QString lag_notice_;                         // while the engine falls behind
   QStringList problems_;
   bool has_run_ = false;
   bool first_start_ = false;
@@ -163,6 +179,10 @@ class MainWindow : public QMainWindow {
   ChartsPanel* charts_ = nullptr;
   MetricsPanel* metrics_panel_ = nullptr;
   QLabel* banner_ = nullptr;
+  QLabel* run_notice_ = nullptr;
+  QWidget* recovery_bar_ = nullptr;
+  QLabel* recovery_label_ = nullptr;
+  QPushButton* recovery_keep_ = nullptr;
   QLabel* time_label_ = nullptr;
   QLabel* state_label_ = nullptr;
   QComboBox* speed_ = nullptr;

@@ -1,0 +1,93 @@
+#include "kjosim/ui/recording_recovery.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QLockFile>
+#include <algorithm>
+
+#include "kjosim/recorder.h"
+
+namespace kjosim::ui {
+
+namespace {
+constexpr char kPartialSuffix[] = ".partial";
+}
+
+QString recordingLockPath(const QString& recording) {
+  return recording + ".lock";
+}
+
+PartialRecording inspectPartialRecording(const QString& path) {
+  PartialRecording r;
+  r.path = path;
+  const QFileInfo info(path);
+  r.modified = info.lastModified();
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return r;
+  // Count newlines in blocks: an hour at 1 kHz is a few hundred MB, read once.
+  long long lines = 0;
+  qint64 offset = 0;
+  QByteArray first_line;
+  while (!f.atEnd()) {
+    const QByteArray block = f.read(1 << 20);
+    if (block.isEmpty()) break;
+    if (lines == 0 && first_line.size() < 4096) {
+      const qsizetype nl = block.indexOf('\n');
+      first_line += nl < 0 ? block : block.left(nl + 1);
+    }
+    for (qsizetype i = block.indexOf('\n'); i >= 0; i = block.indexOf('\n', i + 1)) {
+      ++lines;
+      r.complete_bytes = offset + i + 1;
+    }
+    offset += block.size();
+  }
+  const std::string header = first_line.toStdString();
+  r.has_header = lines > 0 && (header == csvHeader(4) || header == csvHeader(5));
+  r.rows = r.has_header ? lines - 1 : 0;
+  return r;
+}
+
+QList<PartialRecording> findInterruptedRecordings(const QString& dir) {
+  QList<PartialRecording> found;
+  const QFileInfoList files =
+      QDir(dir).entryInfoList({QString("*") + kPartialSuffix}, QDir::Files, QDir::Time);
+  for (const QFileInfo& fi : files) {
+    const QString recording = fi.absoluteFilePath().chopped(int(sizeof(kPartialSuffix)) - 1);
+    const QString lock_path = recordingLockPath(recording);
+    if (QFile::exists(lock_path)) {
+      QLockFile lock(lock_path);
+      lock.setStaleLockTime(0);        // stale only when its process is gone, however old
+      if (!lock.tryLock(0)) continue;  // a live window is writing it
+      lock.unlock();                   // stale (its process is gone): removed
+    }
+    found.prepend(inspectPartialRecording(fi.absoluteFilePath()));  // QDir::Time = newest first
+  }
+  return found;
+}
+
+QString keepInterruptedRecording(const PartialRecording& r, QString* error) {
+  auto fail = [&](const QString& why) {
+    if (error) *error = why;
+    return QString();
+  };
+  if (!r.has_header) return fail(r.path + ": not a KJO Sim recording (no CSV header)");
+  QFile f(r.path);
+  if (f.size() > r.complete_bytes && !f.resize(r.complete_bytes))  // drop the truncated line
+    return fail(r.path + ": " + f.errorString());
+  QString base = r.path.chopped(int(sizeof(kPartialSuffix)) - 1);
+  if (base.endsWith(".csv")) base.chop(4);
+  QString target = base + "-recovered.csv";
+  for (int n = 2; QFile::exists(target); ++n) target = base + QString("-recovered-%1.csv").arg(n);
+  if (!f.rename(target)) return fail(target + ": " + f.errorString());
+  return target;
+}
+
+bool discardInterruptedRecording(const PartialRecording& r, QString* error) {
+  QFile f(r.path);
+  if (f.remove()) return true;
+  if (error) *error = r.path + ": " + f.errorString();
+  return false;
+}
+
+}  // namespace kjosim::ui
