@@ -149,7 +149,6 @@ ControlOutput Controller::update(double t, const PlantState& x, const Reference&
   const double command = p.Mbar * u + y.head(m).dot(state_.psi_hat);
   // Adaptive law (19), explicit Euler at the control rate.
   state_.psi_hat += (h_ * p.gamma / p.Mbar * s) * y.head(m);
-  state_.t_s = t;
   return {command, s, e, accel_r};
 }
 

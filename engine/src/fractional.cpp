@@ -223,15 +223,11 @@ SoeFractionalMemory::SoeFractionalMemory(double beta, double step_s, SoeSettings
       soe_(fitPowerKernel(beta, step_s, std::max(settings.horizon_s, 2.0 * step_s),
                           settings.tolerance)) {
   const std::size_t count = soe_.rate.size();
-  // Padded to whole blocks of kLanes with inert modes (all coefficients 0), so the step loop has
-  // no remainder and keeps kLanes independent partial sums.
-  const std::size_t padded = (count + kLanes - 1) / kLanes * kLanes;
-  decay_.assign(padded, 0.0);
-  in_new_.assign(padded, 0.0);
-  in_old_.assign(padded, 0.0);
-  rate_.assign(padded, 0.0);
-  std::copy(soe_.rate.begin(), soe_.rate.end(), rate_.begin());
-  history_.assign(padded, 0.0);
+  decay_.resize(count);
+  in_new_.resize(count);
+  in_old_.resize(count);
+  rate_ = soe_.rate;
+  history_.assign(count, 0.0);
   const double h = h_;
   for (std::size_t l = 0; l < count; ++l) {
     const double z = soe_.rate[l] * h;
@@ -271,7 +267,7 @@ void SoeFractionalMemory::push(double g) {
     derivative_ = 0.0;
     return;
   }
-  const std::size_t count = history_.size();  // padded
+  const std::size_t count = history_.size();
   double* __restrict hist = history_.data();
   const double* __restrict decay = decay_.data();
   const double* __restrict a = in_new_.data();
@@ -322,7 +318,7 @@ AffineDerivative SoeFractionalMemory::nextDerivative() const {
   if (n_ == 0) throw std::logic_error("nextDerivative needs at least one sample");
   double rate_sum = 0.0;
   if (n_ >= 2) {
-    for (std::size_t l = 0; l < soe_.rate.size(); ++l) {
+    for (std::size_t l = 0; l < history_.size(); ++l) {
       rate_sum +=
           rate_[l] * (decay_[l] * history_[l] + in_new_[l] * g_prev_ + in_old_[l] * g_prev2_);
     }

@@ -82,12 +82,11 @@ struct ControlOutput {
 struct ControllerState {
   Eigen::VectorXd psi_hat;                   // 4 or 5 entries
   std::unique_ptr<FractionalMemory> memory;  // FFOASMC only
-  double t_s = 0.0;
 };
 
 class Controller {
  public:
-  /// step_s: control period h; horizon_s: longest run the fractional memory must serve.
+  /// step_s: control period h; soe: tolerance and horizon of the fast fractional path.
   Controller(const ControllerParams& params, double step_s, FractionalMethod method,
              SoeSettings soe, Eigen::VectorXd psi0);
   const ControllerParams& params() const { return params_; }

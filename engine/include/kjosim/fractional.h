@@ -99,8 +99,7 @@ class SoeFractionalMemory final : public FractionalMemory {
   const SumOfExponentials& kernel() const { return soe_; }
 
  private:
-  static constexpr std::size_t kLanes = 4;  // arrays padded to a multiple (inert modes)
-  double advancePower(std::size_t n);       // (n h)^(1 - beta), updated step by step
+  double advancePower(std::size_t n);  // (n h)^(1 - beta), updated step by step
   SumOfExponentials soe_;
   // Per exponential l (structure of arrays, no allocation after construction):
   std::vector<double> decay_;      // exp(-rate h)
