@@ -31,3 +31,7 @@ set_tests_properties(ui.sample_ring ui.engine_bridge ui.stress_bridge PROPERTIES
 if(KJOSIM_SANITIZE)
   set_property(TEST ui.soak APPEND PROPERTY ENVIRONMENT "KJOSIM_SOAK_SIM_S=600")
 endif()
+# The window tests time the UI event loop (Pause latency, longest stall while the engine races at
+# max speed). Run alone: beside another test on a 2-core machine the paint of five charts was
+# starved to 400 ms stalls, which measures the neighbour, not our UI thread.
+set_tests_properties(ui.main_window PROPERTIES RUN_SERIAL TRUE)
