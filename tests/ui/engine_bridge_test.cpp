@@ -7,6 +7,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QTemporaryDir>
+#include <QThread>
 #include <vector>
 
 #include "kjosim/recorder.h"
@@ -311,4 +312,45 @@ TEST_CASE("the recording reaches the disk at least once a second while running",
     REQUIRE(rows_on_disk >= static_cast<long long>((t_now - 1.0) / sc.run.dt_s));
   }
   bridge.stop();
+}
+
+TEST_CASE("every signal of the bridge is emitted on the UI thread, in order", "[engine_bridge]") {
+  // The engine thread must never call into Qt: Qt's queued events synchronise through futexes
+  // that ThreadSanitizer cannot see. Direct connections run the slot on the emitting thread, so
+  // a slot that finds itself on another thread proves an emit from the engine thread.
+  Scenario sc = defaultScenario();
+  sc.run.duration_s = 0.5;
+  EngineBridge bridge;
+  bridge.setSpeed(0.0);
+  const Qt::HANDLE ui_thread = QThread::currentThreadId();
+  std::vector<EngineBridge::State> states;
+  int foreign_emits = 0, params_results = 0;
+  QObject::connect(
+      &bridge, &EngineBridge::stateChanged, &bridge,
+      [&](EngineBridge::State s) {
+        if (QThread::currentThreadId() != ui_thread) ++foreign_emits;
+        states.push_back(s);
+      },
+      Qt::DirectConnection);
+  QObject::connect(
+      &bridge, &EngineBridge::controllerParamsApplied, &bridge,
+      [&](const QString&, double) {
+        if (QThread::currentThreadId() != ui_thread) ++foreign_emits;
+        ++params_results;
+      },
+      Qt::DirectConnection);
+
+  REQUIRE(bridge.start(sc, QString(), /*start_paused=*/true).isEmpty());
+  bridge.requestControllerParams(sc.controller);
+  bridge.step(3);
+  REQUIRE(waitUntil([&] { return params_results == 1 && bridge.stepsDone() >= 3; }, 3000));
+  bridge.resume();
+  REQUIRE(waitUntil(
+      [&] { return !states.empty() && states.back() == EngineBridge::State::Finished; }, 10000));
+  CHECK(foreign_emits == 0);
+  // Started paused, resumed, finished: the notices arrive in the order the engine made them.
+  REQUIRE(states.size() >= 3);
+  CHECK(states.front() == EngineBridge::State::Paused);
+  CHECK(states[states.size() - 2] == EngineBridge::State::Running);
+  CHECK(states.back() == EngineBridge::State::Finished);
 }

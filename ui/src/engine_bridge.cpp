@@ -19,6 +19,9 @@ using namespace std::chrono_literals;
 
 EngineBridge::EngineBridge(QObject* parent) : QObject(parent) {
   qRegisterMetaType<kjosim::ui::EngineBridge::State>();
+  notice_timer_.setInterval(kNoticeInterval);
+  notice_timer_.setTimerType(Qt::PreciseTimer);
+  connect(&notice_timer_, &QTimer::timeout, this, &EngineBridge::deliverNotices);
 }
 
 EngineBridge::~EngineBridge() {
@@ -69,7 +72,9 @@ QString EngineBridge::start(const Scenario& scenario, const QString& recording_p
   }
   sim_ = std::move(sim);
   recorder_ = std::move(recorder);
-  setState(start_paused ? State::Paused : State::Running);
+  state_ = start_paused ? State::Paused : State::Running;
+  emit stateChanged(state_.load());  // UI thread: direct, as before start() returns
+  notice_timer_.start();             // stops itself once the end of this run has been delivered
   thread_ = std::thread(&EngineBridge::threadMain, this);
   return {};
 }
@@ -152,7 +157,27 @@ QString EngineBridge::recordingError() const {
 
 void EngineBridge::setState(State s) {
   state_ = s;
-  emit stateChanged(s);  // queued to the UI thread when called from the engine thread
+  std::lock_guard<std::mutex> lock(notice_mutex_);
+  notices_.push_back(Notice{true, s, {}, 0.0});
+}
+
+void EngineBridge::deliverNotices() {
+  std::vector<Notice> notices;
+  {
+    std::lock_guard<std::mutex> lock(notice_mutex_);
+    notices.swap(notices_);
+  }
+  bool ended = false;
+  for (const Notice& n : notices) {
+    if (n.is_state) {
+      ended = n.state == State::Finished || n.state == State::Faulted || n.state == State::Stopped;
+      emit stateChanged(n.state);
+    } else {
+      emit controllerParamsApplied(QString::fromStdString(n.params_reason), n.at_time_s);
+    }
+  }
+  // The run's last notice is its end state; a new start() restarts the timer.
+  if (ended && !runActive()) notice_timer_.stop();
 }
 
 void EngineBridge::publish() {
@@ -175,7 +200,8 @@ void EngineBridge::applyPendingParams() {
     std::lock_guard<std::mutex> lock(shared_mutex_);
     scenario_.controller = sim_->scenario().controller;
   }
-  emit controllerParamsApplied(QString::fromStdString(reason), sim_->time_s());
+  std::lock_guard<std::mutex> lock(notice_mutex_);
+  notices_.push_back(Notice{false, State::Idle, reason, sim_->time_s()});
 }
 
 void EngineBridge::pushStopRow() {

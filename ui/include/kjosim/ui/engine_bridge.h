@@ -5,8 +5,11 @@
 // per wake-up, resync after a stall), never steps while paused and stops on a fault.
 //
 //  - Engine -> UI: every row goes into samples() (SPSC ring, no lock); metrics, simulated time
-//    and the state are published under a short lock / in atomics; stateChanged() and
-//    controllerParamsApplied() are queued to the UI thread.
+//    and the state are published under a short lock / in atomics. The engine thread never calls
+//    into Qt: state changes and gain results go into a mailbox (std::mutex) that a UI-thread
+//    timer empties every kNoticeInterval while a run's thread exists, emitting stateChanged()
+//    and controllerParamsApplied() there. (Qt's own queued signals synchronise through futexes
+//    ThreadSanitizer cannot see, so every cross-thread emit was a reported race.)
 //  - UI -> engine: pause/resume/step/stop/speed and gain changes are posted (atomics and one
 //    pending slot) and applied between two control steps; the engine never waits on the UI.
 //  - Emergency stop: stop() of an active run ends it at once and appends one last row, a copy of
@@ -23,6 +26,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QTimer>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -31,6 +35,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "kjosim/recorder.h"
 #include "kjosim/simulator.h"
@@ -58,6 +63,8 @@ class EngineBridge : public QObject {
   /// Falling behind: achieved < kBehindRatio x speed; caught up again at >= kCaughtUpRatio x.
   static constexpr double kBehindRatio = 0.9;
   static constexpr double kCaughtUpRatio = 0.97;
+  /// How often the UI thread collects the engine's notices (adds at most this to Pause latency).
+  static constexpr std::chrono::milliseconds kNoticeInterval{5};
 
   explicit EngineBridge(QObject* parent = nullptr);
   ~EngineBridge() override;  // requests stop, wakes and joins the thread
@@ -124,7 +131,8 @@ class EngineBridge : public QObject {
   void endRun(State final_state);
   void pushStopRow();  // engine thread, in endRun(Stopped)
   void publish();
-  void setState(State s);
+  void setState(State s);  // engine thread: the atomic now, the signal via the mailbox
+  void deliverNotices();   // UI thread (notice_timer_)
   void applyPendingParams();
   void joinThread();
   void wakeThread();
@@ -147,6 +155,17 @@ class EngineBridge : public QObject {
   std::atomic<bool> falling_behind_{false};
   std::mutex wake_mutex_;
   std::condition_variable wake_;
+
+  // Engine -> UI notices, emitted as signals by deliverNotices() on the UI thread.
+  struct Notice {
+    bool is_state = true;
+    State state = State::Idle;
+    std::string params_reason;  // !is_state: "" when the gains are in force
+    double at_time_s = 0.0;
+  };
+  std::mutex notice_mutex_;
+  std::vector<Notice> notices_;
+  QTimer notice_timer_;
 
   mutable std::mutex shared_mutex_;  // guards the members below
   RunMetrics metrics_;
