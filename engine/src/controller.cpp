@@ -118,7 +118,8 @@ std::size_t Controller::regressorSize() const {
   return params_.regressor == RegressorKind::Extended ? 5 : 4;
 }
 
-ControlOutput Controller::update(double t, const PlantState& x, const Reference& r) {
+ControlOutput Controller::update(double t, const PlantState& x, const Reference& r,
+                                 double cos_theta) {
   const ControllerParams& p = params_;
   const double e = r.angle_rad - x.theta_rad;
   const double de = r.velocity_rad_s - x.omega_rad_s;
@@ -143,8 +144,7 @@ ControlOutput Controller::update(double t, const PlantState& x, const Reference&
   const double accel_r = r.acceleration_rad_s2 + feed;
   const double u = accel_r + p.rho * s + p.mu * sig(s, p.lambda) + p.eta * switchingValue(p, s, t);
   Eigen::Matrix<double, 5, 1> y;
-  y << x.omega_rad_s, std::cos(x.theta_rad), smoothSign(x.omega_rad_s, p.sign_smoothing_rad_s), 1.0,
-      accel_r;
+  y << x.omega_rad_s, cos_theta, smoothSign(x.omega_rad_s, p.sign_smoothing_rad_s), 1.0, accel_r;
   const Eigen::Index m = state_.psi_hat.size();
   const double command = p.Mbar * u + y.head(m).dot(state_.psi_hat);
   // Adaptive law (19), explicit Euler at the control rate.

@@ -146,7 +146,9 @@ bool Simulation::advance() {
   const Eigen::VectorXd& psi = controller_->state().psi_hat;
   row.psi.fill(0.0);
   for (Eigen::Index j = 0; j < psi.size(); ++j) row.psi[static_cast<std::size_t>(j)] = psi(j);
-  const ControlOutput out = controller_->update(t, state_, ref);
+  // One sincos for the controller's regressor and the plant's gravity term.
+  const double cos_theta = std::cos(state_.theta_rad), sin_theta = std::sin(state_.theta_rad);
+  const ControlOutput out = controller_->update(t, state_, ref, cos_theta);
 
   auto fail = [&](const char* signal, double value, double limit = 0.0) {
     fault_ = Fault{t, signal, value, limit};
@@ -181,7 +183,8 @@ bool Simulation::advance() {
   row.stop_contact = plant_->inContactWithStop(state_);
   metrics_.add(t, row.error_rad, row.s, current, row.saturated, row.stop_contact);
 
-  state_ = plant_->integrate(t, state_, current, h_ / static_cast<double>(substeps_), substeps_);
+  state_ = plant_->integrate(t, state_, current, h_ / static_cast<double>(substeps_), substeps_,
+                             cos_theta, sin_theta);
   ++n_;
   const double t_next = timeOf(n_);
   if (!std::isfinite(state_.theta_rad) || std::fabs(state_.theta_rad) > kMaxAbsTheta_rad) {

@@ -152,3 +152,63 @@ TEST_CASE("Derivatives follow the plant equation term by term", "[plant]") {
   CHECK(d.theta_rad == 0.4);
   CHECK(d.omega_rad_s == Approx(expected).epsilon(1e-14));
 }
+
+TEST_CASE("integrate() equals a textbook RK4 over derivatives() to rounding", "[plant]") {
+  // integrate() rearranges the stages for speed (affine in omega, cos by a Taylor shift): it must
+  // still be the classical scheme. Reference: RK4 written out over derivatives() (std::cos).
+  auto textbook = [](const Plant& plant, double t, PlantState x, double i, double dt, int n) {
+    for (int k = 0; k < n; ++k, t += dt) {
+      auto f = [&](double tt, const PlantState& y) { return plant.derivatives(tt, y, i); };
+      const PlantState k1 = f(t, x);
+      const PlantState k2 = f(t + dt / 2, {x.theta_rad + dt / 2 * k1.theta_rad,
+                                           x.omega_rad_s + dt / 2 * k1.omega_rad_s});
+      const PlantState k3 = f(t + dt / 2, {x.theta_rad + dt / 2 * k2.theta_rad,
+                                           x.omega_rad_s + dt / 2 * k2.omega_rad_s});
+      const PlantState k4 =
+          f(t + dt, {x.theta_rad + dt * k3.theta_rad, x.omega_rad_s + dt * k3.omega_rad_s});
+      x.theta_rad += dt / 6 * (k1.theta_rad + 2 * k2.theta_rad + 2 * k3.theta_rad + k4.theta_rad);
+      x.omega_rad_s +=
+          dt / 6 * (k1.omega_rad_s + 2 * k2.omega_rad_s + 2 * k3.omega_rad_s + k4.omega_rad_s);
+    }
+    return x;
+  };
+  Profile profile = test::referenceAdult();
+  HumanTorqueData spasm;
+  spasm.mode = HumanTorqueMode::Constant;
+  spasm.constant_Nm = 1.5;
+  const HumanTorque human(spasm, 100.0);
+  const PlantParams p = makePlantParams(profile);
+  const Plant bare(p, nullptr), with_human(p, &human);
+  struct Case {
+    const char* what;
+    const Plant* plant;
+    PlantState x;
+    double current_A, dt_s;
+    int substeps;
+  };
+  const Case cases[] = {
+      {"free swing, default substep", &bare, {0.7, 2.0}, 1.5, 1e-4, 10},
+      {"slow: tanh friction region", &bare, {1.2, 1e-4}, 0.0, 1e-4, 10},
+      {"driven into the 120 deg stop", &bare, {2.08, 3.0}, 5.0, 1e-4, 10},
+      {"into the 0 deg stop", &bare, {0.01, -3.0}, -5.0, 1e-4, 10},
+      {"with human torque", &with_human, {0.5, -1.0}, 0.8, 1e-4, 10},
+      {"one coarse substep (large angle increments)", &bare, {0.4, 8.0}, 2.0, 5e-3, 1},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.what);
+    PlantState fast = c.x, ref = c.x;
+    double t = 0.0, worst_theta = 0.0, worst_omega = 0.0;
+    for (int step = 0; step < 2000; ++step) {  // 2000 control periods from the same state
+      fast = c.plant->integrate(t, fast, c.current_A, c.dt_s, c.substeps);
+      ref = textbook(*c.plant, t, ref, c.current_A, c.dt_s, c.substeps);
+      t += c.dt_s * c.substeps;
+      worst_theta = std::max(worst_theta, std::fabs(fast.theta_rad - ref.theta_rad));
+      worst_omega = std::max(worst_omega, std::fabs(fast.omega_rad_s - ref.omega_rad_s) /
+                                              std::max(1.0, std::fabs(ref.omega_rad_s)));
+      ref = fast;  // compare one control period at a time: no drift of a chaotic-free swing
+    }
+    CAPTURE(worst_theta, worst_omega);
+    CHECK(worst_theta < 1e-14);  // measured 0 (one period from the same state)
+    CHECK(worst_omega < 1e-14);  // measured 1.8e-16 to 4.4e-16
+  }
+}

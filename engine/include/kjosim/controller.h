@@ -17,6 +17,8 @@
 // ControllerState. One thread owns a Controller.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <array>
 #include <memory>
@@ -97,7 +99,12 @@ class Controller {
 
   /// Computes the command at t_s from the measured state and the reference, then advances
   /// psi_hat by one period. Call exactly once per control period, t_s = n h.
-  ControlOutput update(double t_s, const PlantState& measured, const Reference& reference);
+  ControlOutput update(double t_s, const PlantState& measured, const Reference& reference) {
+    return update(t_s, measured, reference, std::cos(measured.theta_rad));
+  }
+  /// The same with cos(measured.theta_rad) given (the simulation shares one sincos with the plant).
+  ControlOutput update(double t_s, const PlantState& measured, const Reference& reference,
+                       double cos_theta);
 
  private:
   ControllerParams params_;

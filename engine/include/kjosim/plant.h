@@ -59,11 +59,20 @@ class Plant {
   /// One classical RK4 step of length dt_s with the current held (zero-order hold).
   PlantState rk4Step(double t_s, const PlantState& x, double current_A, double dt_s) const;
 
-  /// `substeps` RK4 steps of dt_s each from t_s, the current held. Same scheme as rk4Step, but
-  /// cos(theta) of the stages comes from one sincos() per call and a rotation by the (small)
-  /// angle increments, Taylor to 1e-16 — the cosine calls were 40 % of a control step.
+  /// `substeps` RK4 steps of dt_s each from t_s, the current held: the classical scheme of
+  /// rk4Step, arranged for a short chain of dependent operations (the plant is most of a control
+  /// step). theta'' is affine in omega, so a stage waits on one multiply-add of the previous one;
+  /// the stage cosines come from one sincos() per call, anchors along the predicted angle and a
+  /// quartic shift by the small remainder (errors below 1e-17). Equal to a textbook RK4 over
+  /// derivatives() to rounding (tests/engine/plant_test.cpp).
   PlantState integrate(double t_s, const PlantState& x, double current_A, double dt_s,
-                       long long substeps) const;
+                       long long substeps) const {
+    return integrate(t_s, x, current_A, dt_s, substeps, std::cos(x.theta_rad),
+                     std::sin(x.theta_rad));
+  }
+  /// The same with cos and sin of x.theta_rad given (shared with the controller's regressor).
+  PlantState integrate(double t_s, const PlantState& x, double current_A, double dt_s,
+                       long long substeps, double cos_theta, double sin_theta) const;
 
   /// True when the state touches a stop (theta outside the free range).
   bool inContactWithStop(const PlantState& x) const;
@@ -71,19 +80,27 @@ class Plant {
   double humanTorque(double t_s, const PlantState& x) const;
 
  private:
-  /// theta'' at state (theta, omega) with cos(theta) given. Inline: 40 calls per control step.
+  /// theta'' at state (theta, omega) with cos(theta) given (derivatives(), the reference form).
   double acceleration(double t_s, double theta, double omega, double cos_theta,
                       double current_A) const {
     const PlantParams& p = params_;
-    // tanh(omega / width) with the reciprocal precomputed: a division here sat on the critical
-    // path of every RK4 stage. Saturated values skip tanh (they round to exactly +-1).
-    const double u = omega * inv_smoothing_;
-    const double sign = u > 20.0 ? 1.0 : u < -20.0 ? -1.0 : std::tanh(u);
-    double torque = p.km_Nm_per_A * current_A - p.coulomb_Nm * sign -
+    double torque = p.km_Nm_per_A * current_A - p.coulomb_Nm * smoothSign(omega) -
                     p.viscous_Nms_per_rad * omega + p.gravity_Nm * cos_theta;
-    if (theta < p.theta_min_rad || theta > p.theta_max_rad) torque += stopTorque(p, theta, omega);
-    if (human_) torque += human_->torque(t_s, theta, omega);
+    torque += extraTorque(t_s, theta, omega);
     return torque * inv_inertia_;
+  }
+  /// tanh(omega / width) with the reciprocal precomputed (a division sat on the critical path).
+  double smoothSign(double omega) const {
+    const double u = omega * inv_smoothing_;
+    return u > 20.0 ? 1.0 : u < -20.0 ? -1.0 : std::tanh(u);
+  }
+  /// Stop and human torque, N m: 0 (two predicted branches) in free motion without a human.
+  double extraTorque(double t_s, double theta, double omega) const {
+    double torque = 0.0;
+    if (theta < params_.theta_min_rad || theta > params_.theta_max_rad)
+      torque += stopTorque(params_, theta, omega);
+    if (human_) torque += human_->torque(t_s, theta, omega);
+    return torque;
   }
 
   PlantParams params_;
