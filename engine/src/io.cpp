@@ -786,7 +786,8 @@ std::optional<Profile> resolveProfile(const std::string& name, const ProfileDirs
     for (const auto& dir : {dirs.user, dirs.bundled}) {
       if (dir.empty()) continue;
       const std::string candidate = dir + "/" + name + ".json";
-      if (fs::exists(candidate)) {
+      std::error_code ec;  // a name too long for a file name is just not a profile
+      if (fs::is_regular_file(candidate, ec)) {
         path = candidate;
         break;
       }
@@ -826,9 +827,11 @@ std::vector<ProfileEntry> listProfiles(const ProfileDirs& dirs) {
     std::error_code ec;
     if (dir.empty() || !fs::is_directory(dir, ec)) continue;
     std::vector<fs::path> files;
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".json")
-        files.push_back(entry.path());
+    // increment(ec) and is_regular_file(ec): the range-for forms throw on an I/O error.
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      std::error_code type_ec;
+      if (it->is_regular_file(type_ec) && it->path().extension() == ".json")
+        files.push_back(it->path());
     }
     std::sort(files.begin(), files.end());
     for (const auto& f : files) {

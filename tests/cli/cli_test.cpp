@@ -151,6 +151,9 @@ TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") 
       {"run --out no/such/dir/run.csv",
        "no/such/dir/run.csv: cannot be written: folder no/such/dir does not exist"},
       {"validate", "kjosim-cli: FILE is required"},
+      // Longer than a file name may be (a fuzzing find: std::filesystem threw and it aborted).
+      {"run --profile " + std::string(300, 'c'),
+       std::string(300, 'c') + ": is not a bundled or user profile (known: large-adult"},
   };
   for (const auto& c : cases) {
     CAPTURE(c.args);

@@ -296,6 +296,11 @@ TEST_CASE("Every session rule has a message", "[io]") {
                           dirs, p));
   CHECK_THAT(p.back().str(),
              Catch::StartsWith("nobody: is not a bundled or user profile (known: large-adult"));
+  // A profile name longer than a file name may be: a problem, not an exception (fuzzing find,
+  // tests/fuzz/crashes/session/profile-name-too-long.json).
+  const std::string long_name(300, 'c');
+  CHECK_FALSE(resolveProfile(long_name, dirs, p));
+  CHECK_THAT(p.back().str(), Catch::StartsWith(long_name + ": is not a bundled or user profile"));
 }
 
 TEST_CASE("Sessions round-trip and the schema documents every field", "[io]") {
