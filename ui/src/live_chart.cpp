@@ -98,7 +98,9 @@ LiveChart::LiveChart(const QString& title, const QString& y_title, QWidget* pare
   c->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
 
   x_axis_ = new QValueAxis(c);
-  y_axis_ = new QValueAxis(c);
+  y_cat_ = new QCategoryAxis(c);
+  y_cat_->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+  y_axis_ = y_cat_;
   c->addAxis(x_axis_, Qt::AlignBottom);
   c->addAxis(y_axis_, Qt::AlignLeft);
   // After addAxis: adding applies the chart theme, which would replace these.
@@ -121,6 +123,7 @@ LiveChart::LiveChart(const QString& title, const QString& y_title, QWidget* pare
   y_axis_->setLabelFormat("%.3g");
   x_axis_->setRange(0.0, 10.0);
   y_axis_->setRange(-1.0, 1.0);
+  rebuildYTicks();
   // One white fill per frame (the view's), not three (widget, chart, plot area).
   c->setBackgroundVisible(false);
   setBackgroundBrush(Qt::white);
@@ -260,17 +263,45 @@ void LiveChart::setXRange(double t0_s, double t1_s) {
 void LiveChart::setYRange(double lo, double hi) {
   if (!(hi > lo)) hi = lo + 1.0;
   if (y_axis_->min() == lo && y_axis_->max() == hi) return;
-  if (!fixed_y_ticks_) setNiceTicks(y_axis_, hi - lo);
+  if (!fixed_y_ticks_) {
+    y_tick_anchor_ = 0.0;
+    y_tick_interval_ = niceCeil((hi - lo) / 5.0);
+  }
   y_axis_->setRange(lo, hi);
+  rebuildYTicks();
   updateReferenceLines();
   if (layer_) layer_->update();
 }
 
 void LiveChart::setFixedYTicks(double anchor, double interval) {
   fixed_y_ticks_ = true;
-  y_axis_->setTickType(QValueAxis::TicksDynamic);
-  y_axis_->setTickAnchor(anchor);
-  y_axis_->setTickInterval(interval);
+  y_tick_anchor_ = anchor;
+  y_tick_interval_ = interval;
+  rebuildYTicks();
+}
+
+void LiveChart::rebuildYTicks() {
+  for (const QString& label : y_cat_->categoriesLabels()) y_cat_->remove(label);
+  const double lo = y_axis_->min(), hi = y_axis_->max(), step = y_tick_interval_;
+  if (!(step > 0.0) || !(hi > lo)) return;
+  const double k0 = std::ceil((lo - y_tick_anchor_) / step - 1e-9);
+  const double k1 = std::floor((hi - y_tick_anchor_) / step + 1e-9);
+  if (!(k1 - k0 < 50.0)) return;  // a degenerate range: no labels rather than thousands
+  // The first category runs from the axis minimum to the lowest tick, so every tick has a label.
+  y_cat_->setStartValue(lo);
+  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 12);
+  for (double k = k0; k <= k1; k += 1.0) {
+    double v = y_tick_anchor_ + k * step;
+    if (std::fabs(v) < 1e-9 * step) v = 0.0;  // an exact zero, not -0 or 1e-17
+    // The decimals of the step (1, 2 or 5 x 10^n), trailing zeros dropped: -0.6 -0.4 -0.2 0 0.2.
+    QString label = QString::number(v, 'f', decimals);
+    if (label.contains('.')) {
+      while (label.endsWith('0')) label.chop(1);
+      if (label.endsWith('.')) label.chop(1);
+    }
+    if (label == "-0") label = "0";
+    y_cat_->append(label, v);
+  }
 }
 
 void LiveChart::setNiceTicks(QValueAxis* axis, double span) {

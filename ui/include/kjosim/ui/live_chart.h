@@ -11,6 +11,7 @@
 // UI thread only.
 #pragma once
 
+#include <QCategoryAxis>
 #include <QChartView>
 #include <QColor>
 #include <QLineSeries>
@@ -77,6 +78,8 @@ class LiveChart : public QChartView {
   int plotColumns() const;
   void setCursorTime(std::optional<double> t_s);
 
+  /// The y tick labels, bottom to top.
+  QStringList yTickLabels() const { return y_cat_->categoriesLabels(); }
   QValueAxis* xAxis() const { return x_axis_; }
   QValueAxis* yAxis() const { return y_axis_; }
 
@@ -98,7 +101,11 @@ class LiveChart : public QChartView {
  private:
   double timeAt(const QPointF& pos) const;
   static void setNiceTicks(QValueAxis* axis, double span);
+  /// The y labels are categories placed on their values, k * interval computed by multiplication:
+  /// QValueAxis sums the interval from the lowest tick and printed 0 as "-5.55e-17".
+  void rebuildYTicks();
   bool fixed_y_ticks_ = false;
+  double y_tick_anchor_ = 0.0, y_tick_interval_ = 0.5;
   void updateReferenceLines();
   friend class TraceLayer;
   struct Trace {
@@ -112,7 +119,8 @@ class LiveChart : public QChartView {
   QGraphicsItem* layer_ = nullptr;
 
   QValueAxis* x_axis_;
-  QValueAxis* y_axis_;
+  QValueAxis* y_axis_;  // the QCategoryAxis below
+  QCategoryAxis* y_cat_;
   QList<QPair<QLineSeries*, double>> horizontal_lines_;
   QList<QPair<QLineSeries*, std::optional<double>>> vertical_markers_;
   QLineSeries* cursor_ = nullptr;
