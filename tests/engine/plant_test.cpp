@@ -193,6 +193,8 @@ TEST_CASE("integrate() equals a textbook RK4 over derivatives() to rounding", "[
       {"into the 0 deg stop", &bare, {0.01, -3.0}, -5.0, 1e-4, 10},
       {"with human torque", &with_human, {0.5, -1.0}, 0.8, 1e-4, 10},
       {"one coarse substep (large angle increments)", &bare, {0.4, 8.0}, 2.0, 5e-3, 1},
+      // Large stage accelerations: shifts beyond kSmallShift take the exact fallback.
+      {"one coarse substep driven into the stop", &bare, {2.0, 4.0}, 8.0, 5e-3, 1},
   };
   for (const Case& c : cases) {
     CAPTURE(c.what);

@@ -119,8 +119,7 @@ LiveChart::LiveChart(const QString& title, const QString& y_title, QWidget* pare
     a->setLinePen(line);
     a->setTickCount(5);
   }
-  x_axis_->setLabelFormat("%.3g");
-  y_axis_->setLabelFormat("%.3g");
+  x_axis_->setLabelFormat("%.3g");  // the y labels are built by rebuildYTicks()
   x_axis_->setRange(0.0, 10.0);
   y_axis_->setRange(-1.0, 1.0);
   rebuildYTicks();

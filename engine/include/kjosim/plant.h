@@ -39,13 +39,14 @@ PlantParams makePlantParams(const Profile& profile);
 /// Torque of the mechanical stops in N m (0 inside the range).
 double stopTorque(const PlantParams& p, double theta_rad, double omega_rad_s);
 
+/// tanh(u), skipping the call where it rounds to exactly +-1 (|u| >= 19.07): same bits.
+inline double saturatingTanh(double u) {
+  return u > 20.0 ? 1.0 : u < -20.0 ? -1.0 : std::tanh(u);
+}
+
 /// Regularised sign tanh(x / width), used by the plant's Coulomb friction and the regressor.
 inline double smoothSign(double x, double width) {
-  const double u = x / width;
-  // tanh(u) rounds to exactly +-1 for |u| >= 19.07: skip the call, same bits.
-  if (u > 20.0) return 1.0;
-  if (u < -20.0) return -1.0;
-  return std::tanh(u);
+  return saturatingTanh(x / width);
 }
 
 class Plant {
@@ -90,10 +91,7 @@ class Plant {
     return torque * inv_inertia_;
   }
   /// tanh(omega / width) with the reciprocal precomputed (a division sat on the critical path).
-  double smoothSign(double omega) const {
-    const double u = omega * inv_smoothing_;
-    return u > 20.0 ? 1.0 : u < -20.0 ? -1.0 : std::tanh(u);
-  }
+  double smoothSign(double omega) const { return saturatingTanh(omega * inv_smoothing_); }
   /// Stop and human torque, N m: 0 (two predicted branches) in free motion without a human.
   double extraTorque(double t_s, double theta, double omega) const {
     double torque = 0.0;
