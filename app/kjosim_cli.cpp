@@ -4,6 +4,7 @@
 //   kjosim-cli validate FILE...     check profiles, trajectories, sessions, trajectory CSV
 //   kjosim-cli profiles             list bundled and user profiles
 //   kjosim-cli schema               every file field with unit and rule (Markdown)
+//   kjosim-cli paper --out DIR      the paper's claims checked, data + figures of Figs. 3-9
 //
 // Exit codes: 0 success; 2 bad usage or invalid input (one line per problem on stderr);
 // 3 run aborted (NaN or divergence), with the time and the signal that failed.
@@ -19,6 +20,7 @@
 #include "kjosim/io.h"
 #include "kjosim/recorder.h"
 #include "kjosim/simulator.h"
+#include "paper_figures.h"
 
 namespace {
 
@@ -295,12 +297,15 @@ int main(int argc, char** argv) {
   validate->add_option("FILE", files, "Files to check")->required();
   CLI::App* profiles = app.add_subcommand("profiles", "List bundled and user profiles");
   CLI::App* schema = app.add_subcommand("schema", "Print every file field with unit and rule");
+  kjosim::cli::PaperOptions paper_options;
+  CLI::App* paper = kjosim::cli::addPaperCommand(app, paper_options);
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string command = argv[1];
-    if (command != "run" && command != "validate" && command != "profiles" && command != "schema") {
+    if (command != "run" && command != "validate" && command != "profiles" && command != "schema" &&
+        command != "paper") {
       return usageError("unknown command '" + command +
-                        "' (commands: run, validate, profiles, schema)");
+                        "' (commands: run, validate, profiles, schema, paper)");
     }
   }
   try {
@@ -322,6 +327,7 @@ int main(int argc, char** argv) {
     if (*run) return runCommand(ro);
     if (*validate) return validateCommand(files);
     if (*profiles) return profilesCommand();
+    if (*paper) return kjosim::cli::paperCommand(paper_options);
     if (*schema) {
       std::cout << schemaMarkdown();
       return kExitOk;

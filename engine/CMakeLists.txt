@@ -4,6 +4,7 @@ add_library(kjosim_engine
   src/fractional.cpp
   src/human_torque.cpp
   src/io.cpp
+  src/paper.cpp
   src/metrics.cpp
   src/plant.cpp
   src/profile.cpp

@@ -1,0 +1,452 @@
+#include "paper_figures.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+#include "kjosim/io.h"
+#include "kjosim/paper.h"
+#include "kjosim/schema.h"
+#include "kjosim/simulator.h"
+
+namespace kjosim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using kjosim::paper::FigureParams;
+
+constexpr int kExitOk = 0;
+constexpr int kExitInvalid = 2;
+
+/// One figure: its data file, gnuplot script, caption and what differs from the paper.
+struct Figure {
+  std::string name;  // "fig3"
+  std::string csv;   // file name
+  std::string title, caption, differs;
+  std::string script;  // gnuplot commands; the PNG is name + ".png"
+};
+
+class CsvFile {
+ public:
+  CsvFile(const fs::path& path, const std::string& header) : out_(path) { out_ << header << "\n"; }
+  void row(std::initializer_list<double> values) {
+    bool first = true;
+    for (double v : values) {
+      if (!first) out_ << ',';
+      out_ << formatNumber(v);
+      first = false;
+    }
+    out_ << '\n';
+  }
+  bool ok() { return static_cast<bool>(out_.flush()); }
+
+ private:
+  std::ofstream out_;
+};
+
+/// Runs a scenario and hands every row to `each`; throws on a fault.
+RunMetrics runRows(const Scenario& sc, const std::function<void(const Sample&)>& each) {
+  Simulation sim(sc);
+  while (sim.advance()) each(sim.sample());
+  if (sim.fault()) throw std::runtime_error(sim.fault()->message());
+  return sim.metrics();
+}
+
+/// 3 significant digits, for captions.
+std::string fig(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+std::string plotHeader(const std::string& name, const std::string& title, int w, int h,
+                       const std::string& layout) {
+  return "set terminal pngcairo size " + std::to_string(w) + "," + std::to_string(h) +
+         " font \"DejaVu Sans,11\" noenhanced\nset output \"" + name +
+         ".png\"\nset datafile separator \",\"\nset grid\nset key top right\nd = 180/pi\n" +
+         "set multiplot layout " + layout + " title \"" + title + "\"\n";
+}
+
+/// Runs gnuplot on `script` inside `dir`. Returns the exit status; 127 = gnuplot not found.
+int runGnuplot(const fs::path& dir, const std::string& script) {
+  const char* env = std::getenv("KJOSIM_GNUPLOT");
+  const std::string program = env && *env ? env : "gnuplot";
+  std::cout.flush();
+  const pid_t pid = fork();
+  if (pid < 0) return 127;
+  if (pid == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(126);
+    execlp(program.c_str(), program.c_str(), script.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return 127;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile) {
+  const FigureParams fp;
+  std::vector<Figure> figs;
+  const std::string num_k = formatNumber(fp.fig3_k), num_a = formatNumber(fp.fig3_alpha),
+                    num_b = formatNumber(fp.fig3_beta);
+
+  // Fig. 3: error dynamics on the sliding surface.
+  {
+    const auto f3 = paper::slidingModeErrorDynamics(
+        fp.fig3_k, fp.fig3_alpha, fp.fig3_beta, fp.fig3_e0_rad, fp.fig3_step_s, fp.fig3_duration_s);
+    CsvFile csv(dir / "fig3_sliding_mode_error.csv", "t_s,e_integer_rad,e_fractional_rad");
+    for (std::size_t i = 0; i < f3.t_s.size(); ++i)
+      csv.row({f3.t_s[i], f3.integer_rad[i], f3.fractional_rad[i]});
+    const double from = fp.fig3_layer_from_s;
+    const double li = paper::chatteringLayer(f3.t_s, f3.integer_rad, from);
+    const double lf = paper::chatteringLayer(f3.t_s, f3.fractional_rad, from);
+    Figure f{
+        "fig3",
+        "fig3_sliding_mode_error.csv",
+        "Fig. 3: error on the sliding surface, integer vs fractional order (k = " + num_k +
+            ", alpha = " + num_a + ", beta = " + num_b + ")",
+        "The tracking error once s = 0: integer order e' = -k sig(e)^alpha against "
+        "fractional order e' = -k I^(1-beta)[sig(e)^alpha] (Remark 3), k = " +
+            num_k + ", alpha = " + num_a + ", beta = " + num_b + ", from e(0) = pi/4 rad.",
+        "The paper gives neither e(0) nor the step; we use e(0) = pi/4 (the paper "
+        "scenario's initial error) and explicit Euler at h = 1 ms, as the controller runs. "
+        "The paper says the fractional layer is narrower; here max |e| over the last second is " +
+            formatNumber(li) + " rad (integer) and " + formatNumber(lf) +
+            " rad (fractional), see docs/paper-claims.md.",
+        ""};
+    f.script = plotHeader("fig3", f.title, 1400, 600, "1,2") +
+               "set xlabel \"time (s)\"\nset ylabel \"error e (rad)\"\n"
+               "plot \"" +
+               f.csv +
+               "\" using 1:2 with lines lw 2 lc rgb \"#E69F00\" title "
+               "\"integer order\", \"\" using 1:3 with lines lw 2 dt 2 lc rgb \"#0072B2\" "
+               "title \"fractional order\"\n"
+               "set title \"zoom: t >= 1.5 s (the chattering layer)\"\nset xrange [1.5:*]\n"
+               "set format y \"%.1e\"\n"
+               "plot \"" +
+               f.csv +
+               "\" using 1:2 with lines lw 2 lc rgb \"#E69F00\" title "
+               "\"integer order\", \"\" using 1:3 with lines lw 2 dt 2 lc rgb \"#0072B2\" "
+               "title \"fractional order\"\nunset multiplot\n";
+    figs.push_back(f);
+  }
+  // Fig. 4: 2-D decay.
+  {
+    const auto f4 = paper::decay2D(fp.fig4_order, fp.fig4_k1, fp.fig4_k2, fp.fig4_start_a,
+                                   fp.fig4_start_b, fp.fig4_step_s, fp.fig4_duration_s);
+    CsvFile csv(dir / "fig4_decay_2d.csv",
+                "t_s,a_e1_integer,a_e2_integer,a_e1_fractional,a_e2_fractional,b_e1_integer,"
+                "b_e2_integer,b_e1_fractional,b_e2_fractional");
+    for (std::size_t i = 0; i < f4.t_s.size(); i += 10) {  // every 10 ms
+      csv.row({f4.t_s[i], f4.integer[0][0][i], f4.integer[0][1][i], f4.fractional[0][0][i],
+               f4.fractional[0][1][i], f4.integer[1][0][i], f4.integer[1][1][i],
+               f4.fractional[1][0][i], f4.fractional[1][1][i]});
+    }
+    const std::string order = formatNumber(fp.fig4_order);
+    Figure f{"fig4",
+             "fig4_decay_2d.csv",
+             "Fig. 4: decay of a 2-D error, fractional (D^" + order +
+                 " e = -K e) vs integer "
+                 "(e' = -K e), K = diag(1, 2)",
+             "Two starts, A = (1, 1) and B = (-1, 0.5), of e in R^2 under the integer-order "
+             "system e' = -K e and the Caputo fractional-order system D^" +
+                 order +
+                 " e = -K e, K = diag(1, 2) (Remark 4): left the phase plane (e1, e2), right "
+                 "|e1| of start A against t on log-log axes, where t^(-" +
+                 order + ") is a straight line.",
+             "The paper prints neither the order, K, nor the starts; ours are stated above. "
+             "The fractional solution is the implicit L1 scheme at h = 1 ms (saved every "
+             "10 ms), the integer one the exact exponential. The figure shows the fractional "
+             "error decaying slower (t^(-alpha)) than the exponential; it measures no "
+             "chattering layer.",
+             ""};
+    f.script = plotHeader("fig4", f.title, 1400, 650, "1,2") +
+               "set size ratio -1\nset xlabel \"e1\"\nset ylabel \"e2\"\n"
+               "plot \"" +
+               f.csv +
+               "\" using 2:3 with lines lw 2 lc rgb \"#E69F00\" title "
+               "\"integer, A\", \"\" using 4:5 with lines lw 2 dt 2 lc rgb \"#0072B2\" title "
+               "\"fractional, A\", \"\" using 6:7 with lines lw 2 lc rgb \"#D55E00\" title "
+               "\"integer, B\", \"\" using 8:9 with lines lw 2 dt 2 lc rgb \"#009E73\" title "
+               "\"fractional, B\"\n"
+               "set size noratio\nset logscale xy\nset yrange [1e-6:2]\n"
+               "set format y \"%.0e\"\nset xlabel \"time (s)\"\nset ylabel \"|e1|, start A\"\n"
+               "set key bottom left\nset xrange [0.01:" +
+               formatNumber(fp.fig4_duration_s) +
+               "]\n"
+               "plot \"\" using 1:(abs($2)) with lines lw 2 lc rgb \"#E69F00\" title "
+               "\"integer: exp(-t)\", \"\" using 1:(abs($4)) with lines lw 2 dt 2 lc rgb "
+               "\"#0072B2\" title \"fractional\", 1/(gamma(1-" +
+               order + ")*x**" + order + ") with lines dt 3 lc rgb \"#555555\" title \"t^(-" +
+               order + ")/Gamma(1-" + order + ")\"\nunset multiplot\n";
+    figs.push_back(f);
+  }
+
+  // Figs. 5-9: the paper scenario (and its variants) through the closed loop.
+  Scenario base;
+  base.profile = profile;
+  const DerivedPlant plant = derivePlant(profile);
+  Scenario matched = base;
+  matched.controller.Mbar = plant.normalised_inertia;
+  Scenario sign = base;
+  sign.controller.switching = SwitchingFunction::Sign;
+  std::vector<Sample> rows_matched;
+  RunMetrics pseudo_metrics, sign_metrics;
+  double peak_cmd_A = 0.0, peak_cmd_t_s = 0.0;
+  runRows(matched, [&](const Sample& x) { rows_matched.push_back(x); });
+  {
+    CsvFile f5(dir / "fig5_position.csv", "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s");
+    CsvFile f6(dir / "fig6_surface_error.csv",
+               "t_s,s,error_rad,s_matched_Mbar,error_matched_Mbar_rad");
+    CsvFile f8(dir / "fig8_estimates.csv", "t_s,psi_1,psi_2,psi_3,psi_4");
+    CsvFile f9(dir / "fig9_current.csv", "t_s,current_A,current_cmd_A");
+    std::size_t n = 0;
+    pseudo_metrics = runRows(base, [&](const Sample& x) {
+      const Sample& m = rows_matched.at(n++);
+      f5.row({x.t_s, x.theta_d_rad, x.theta_rad, x.omega_d_rad_s, x.omega_rad_s});
+      f6.row({x.t_s, x.s, x.error_rad, m.s, m.error_rad});
+      f8.row({x.t_s, x.psi[0], x.psi[1], x.psi[2], x.psi[3]});
+      f9.row({x.t_s, x.current_A, x.current_cmd_A});
+      if (std::abs(x.current_cmd_A) > peak_cmd_A) {
+        peak_cmd_A = std::abs(x.current_cmd_A);
+        peak_cmd_t_s = x.t_s;
+      }
+    });
+    CsvFile f7(dir / "fig7_sign.csv", "t_s,s,error_rad");
+    sign_metrics = runRows(sign, [&](const Sample& x) { f7.row({x.t_s, x.s, x.error_rad}); });
+  }
+  const std::string M = fig(plant.normalised_inertia);
+  const std::string paper_scenario =
+      "reference-adult, theta_d = pi/6 sin(2 pi 0.16 t) + pi/4, theta(0) = 0, FFOASMC with the "
+      "paper's gains (rho 3, k 1.5, alpha 0.8, Mbar 5, lambda 0.9, beta 0.99, eta 0.1, Gamma 3 I, "
+      "our mu = 1), pseudo-sign, 20 s at h = 1 ms";
+  const std::string plant_gap =
+      " Our plant is the bundled reference-adult profile (the paper does not print its plant "
+      "values), "
+      "with M = J/km = " +
+      M +
+      " against the paper's Mbar = 5: the regressor lacks (M - Mbar) "
+      "theta'', so the error stays at 1-3 deg and s at +-0.15 rad/s, where the paper shows both "
+      "going to zero.";
+  {
+    Figure f{"fig5",
+             "fig5_position.csv",
+             "Fig. 5: knee angle and velocity tracking (FFOASMC)",
+             "Position (top) and velocity (bottom) of the knee, desired and actual, on the paper "
+             "scenario: " +
+                 paper_scenario + ".",
+             "The shank catches the reference within about 2 s and then follows it 1-3 deg "
+             "behind or ahead; the paper shows convergence to the reference." +
+                 plant_gap,
+             ""};
+    f.script = plotHeader("fig5", f.title, 1200, 900, "2,1") +
+               "set xlabel \"time (s)\"\nset ylabel \"knee angle (deg)\"\n"
+               "plot \"" +
+               f.csv +
+               "\" every 10 using 1:($2*d) with lines lw 2 lc rgb "
+               "\"#000000\" dt 2 title \"theta_d\", \"\" every 10 using 1:($3*d) with lines "
+               "lw 2 lc rgb \"#0072B2\" title \"theta\"\n"
+               "set ylabel \"knee velocity (deg/s)\"\nset yrange [-100:100]\n"
+               "plot \"\" every 10 using 1:($4*d) with lines lw 2 lc rgb \"#000000\" dt 2 title "
+               "\"omega_d\", \"\" every 10 using 1:($5*d) with lines lw 2 lc rgb \"#0072B2\" "
+               "title \"omega\"\nunset multiplot\n";
+    figs.push_back(f);
+  }
+  {
+    Figure f{"fig6",
+             "fig6_surface_error.csv",
+             "Fig. 6: (a) sliding surface, (b) tracking error, with chattering avoidance",
+             "(a) the sliding surface s and (b) the tracking error on the paper scenario with "
+             "the pseudo-sign (blue), and the same run with Mbar = M = " +
+                 M + " (green dashed, beyond the paper's figure).",
+             "s does not reach zero and the error stays at 1-3 deg with the paper's Mbar = 5; "
+             "with Mbar = M the error falls to about 0.1 deg RMS, and s still spikes at each "
+             "velocity reversal while the estimates adapt." +
+                 plant_gap,
+             ""};
+    f.script = plotHeader("fig6", f.title, 1200, 900, "2,1") +
+               "set xlabel \"time (s)\"\nset ylabel \"s (rad/s)\"\nset yrange [-0.5:1.6]\n"
+               "plot \"" +
+               f.csv +
+               "\" every 5 using 1:2 with lines lw 2 lc rgb \"#0072B2\" "
+               "title \"s, Mbar = 5\", \"\" every 5 using 1:4 with lines lw 1.5 dt 2 lc rgb "
+               "\"#009E73\" title \"s, Mbar = M\"\n"
+               "set ylabel \"error (deg)\"\nset yrange [-5:46]\n"
+               "plot \"\" every 5 using 1:($3*d) with lines lw 2 lc rgb \"#0072B2\" title "
+               "\"error, Mbar = 5\", \"\" every 5 using 1:($5*d) with lines lw 1.5 dt 2 lc rgb "
+               "\"#009E73\" title \"error, Mbar = M\"\nunset multiplot\n";
+    figs.push_back(f);
+  }
+  {
+    Figure f{"fig7",
+             "fig7_sign.csv",
+             "Fig. 7: (a) sliding surface, (b) tracking error, without chattering avoidance",
+             "The paper scenario with sign(s) in place of the pseudo-sign: (a) s, (b) the "
+             "tracking error.",
+             "As in the paper, s chatters once it is small; the tracking error is as large as "
+             "with the pseudo-sign (1-3 deg), for the reason given under Fig. 5. The chattering "
+             "shows most in the current: chattering index " +
+                 fig(sign_metrics.chattering_index_A_per_s) + " A/s against " +
+                 fig(pseudo_metrics.chattering_index_A_per_s) + " A/s with the pseudo-sign.",
+             ""};
+    f.script = plotHeader("fig7", f.title, 1200, 900, "2,1") +
+               "set xlabel \"time (s)\"\nset ylabel \"s (rad/s)\"\nset yrange [-0.5:1.6]\n"
+               "plot \"" +
+               f.csv +
+               "\" using 1:2 with lines lw 1 lc rgb \"#D55E00\" title "
+               "\"s, sign(s)\"\nset ylabel \"error (deg)\"\nset yrange [-5:46]\n"
+               "plot \"\" using 1:($3*d) with lines lw 1 lc rgb \"#D55E00\" title "
+               "\"error, sign(s)\"\nunset multiplot\n";
+    figs.push_back(f);
+  }
+  {
+    const double km = plant.km_Nm_per_A;
+    const std::string p1 = formatNumber(plant.viscous_Nms_per_rad / km),
+                      p2 = formatNumber(-plant.gravity_Nm / km),
+                      p3 = formatNumber(plant.coulomb_Nm / km);
+    Figure f{"fig8",
+             "fig8_estimates.csv",
+             "Fig. 8: adaptive estimates psi_hat (FFOASMC)",
+             "The four outputs of the adaptive law psi_hat' = (1/Mbar) Gamma Y^T s on the paper "
+             "scenario, with the true values (dotted) B/km = " +
+                 p1 + ", -tau_g/km = " + p2 + ", A/km = " + p3 + ", -tau_k/km = 0.",
+             "Bounded, as in the paper, but not settled at 20 s and not at the true values: "
+             "the regressor is not persistently exciting, and psi_hat_2 and psi_hat_4 absorb "
+             "part of the missing (M - Mbar) theta'' term.",
+             ""};
+    f.script = plotHeader("fig8", f.title, 1200, 700, "1,1") +
+               "set xlabel \"time (s)\"\nset ylabel \"psi_hat\"\nset key outside right\n"
+               "plot \"" +
+               f.csv +
+               "\" every 10 using 1:2 with lines lw 2 lc rgb \"#0072B2\" "
+               "title \"psi_1\", \"\" every 10 using 1:3 with lines lw 2 lc rgb \"#E69F00\" "
+               "title \"psi_2\", \"\" every 10 using 1:4 with lines lw 2 lc rgb \"#009E73\" "
+               "title \"psi_3\", \"\" every 10 using 1:5 with lines lw 2 lc rgb \"#CC79A7\" "
+               "title \"psi_4\", " +
+               p1 + " with lines dt 3 lc rgb \"#0072B2\" title \"B/km\", " + p2 +
+               " with lines dt 3 lc rgb \"#E69F00\" title \"-tau_g/km\", " + p3 +
+               " with lines dt 3 lc rgb \"#009E73\" title \"A/km\"\nunset multiplot\n";
+    figs.push_back(f);
+  }
+  {
+    const std::string i_max = formatNumber(profile.drive.i_max_A);
+    Figure f{"fig9",
+             "fig9_current.csv",
+             "Fig. 9: motor current (FFOASMC)",
+             "The BLDC motor current on the paper scenario: applied (after the drive's +-" + i_max +
+                 " A limit) and commanded f = Mbar u + Y psi_hat; right, the first "
+                 "50 ms.",
+             "The command exceeds the limit at start-up: " + fig(peak_cmd_A) +
+                 " A at t = " + fig(peak_cmd_t_s) +
+                 " s (the 45 deg initial error, and the surface jumping to "
+                 "about 1.5 rad/s as I^(1-beta)[g] rises like t^(1-beta)), so the current is "
+                 "clipped at " +
+                 i_max + " A for " + fig(pseudo_metrics.saturation_time_s) +
+                 " s. The paper shows a bounded input without a stated limit and names input "
+                 "saturation as future work. Holding the shank above 90 deg costs a negative "
+                 "current (-1.5 to -0.4 A).",
+             ""};
+    const std::string plot = "plot \"" + f.csv +
+                             "\" every STEP using 1:3 with lines lw 1 dt 2 "
+                             "lc rgb \"#555555\" title \"commanded f\", \"\" every STEP using "
+                             "1:2 with lines lw 2 lc rgb \"#D55E00\" title \"applied\", " +
+                             i_max + " with lines dt 3 lc rgb \"#000000\" title \"+-i_max\", -" +
+                             i_max + " with lines dt 3 lc rgb \"#000000\" notitle\n";
+    auto every = [&](const std::string& step) {
+      std::string p = plot;
+      for (std::size_t i = 0; (i = p.find("STEP", i)) != std::string::npos;) p.replace(i, 4, step);
+      return p;
+    };
+    f.script = plotHeader("fig9", f.title, 1400, 650, "1,2") +
+               "set xlabel \"time (s)\"\nset ylabel \"current (A)\"\nset yrange [-" + i_max +
+               "-3:" + i_max + "+4]\n" + every("2") +
+               "set title \"start-up\"\nset xrange [0:0.05]\nset autoscale y\n" + every("1") +
+               "unset multiplot\n";
+    figs.push_back(f);
+  }
+  return figs;
+}
+
+}  // namespace
+
+CLI::App* addPaperCommand(CLI::App& app, PaperOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "paper", "The paper's claims checked, and the data and figures of its Figs. 3-9");
+  cmd->add_option("--out", o.out_dir,
+                  "Write the CSVs, gnuplot scripts, PNGs, README.md and claims.md to DIR");
+  cmd->add_flag("--claims", o.claims, "Print the claims table (Markdown) on stdout");
+  return cmd;
+}
+
+int paperCommand(const PaperOptions& o) {
+  if (o.out_dir.empty() && !o.claims) {
+    std::cerr << "kjosim-cli paper: give --out DIR (figures and data) and/or --claims\n";
+    return kExitInvalid;
+  }
+  Problems problems;
+  const auto profile = resolveProfile("reference-adult", defaultProfileDirs(), problems);
+  if (!profile) {
+    for (const auto& p : problems) std::cerr << p.str() << "\n";
+    return kExitInvalid;
+  }
+  const auto claims = paper::checkPaperClaims(*profile);
+  const std::string table = paper::claimsMarkdown(claims);
+  if (o.claims) std::cout << table;
+  if (o.out_dir.empty()) return kExitOk;
+
+  const fs::path dir(o.out_dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) {
+    std::cerr << o.out_dir << ": cannot be written: not a folder and cannot be created\n";
+    return kExitInvalid;
+  }
+  const std::vector<Figure> figs = writeFigureData(dir, *profile);
+  std::ostringstream readme;
+  readme << "# The paper's Figures 3 to 9, regenerated by KJO Sim\n\n"
+         << "Written by `kjosim-cli paper --out DIR`. Each figure has its data (`.csv`, SI units, "
+            "one header row), its gnuplot script (`.gp`; rerun with `gnuplot figN.gp` in this "
+            "folder) and, when gnuplot is installed, its picture (`.png`). The verdict on each "
+            "claim is in `claims.md`.\n";
+  for (const Figure& f : figs) {
+    readme << "\n## " << f.title << "\n\n"
+           << "Files: `" << f.csv << "`, `" << f.name << ".gp`, `" << f.name << ".png`\n\n"
+           << "**Caption.** " << f.caption << "\n\n**What differs from the paper.** " << f.differs
+           << "\n";
+    std::ofstream(dir / (f.name + ".gp")) << f.script;
+  }
+  std::ofstream(dir / "README.md") << readme.str();
+  std::ofstream(dir / "claims.md") << "# The paper's claims, checked\n\n" << table;
+
+  int drawn = 0;
+  for (const Figure& f : figs) {
+    const int rc = runGnuplot(dir, f.name + ".gp");
+    if (rc == 127) {
+      std::cerr << "kjosim-cli paper: gnuplot was not found, so no PNG was drawn. The data "
+                   "(.csv) and scripts (.gp) are in "
+                << o.out_dir
+                << "; install gnuplot (Debian: apt-get install gnuplot-nox) and run "
+                   "`gnuplot figN.gp` there, or rerun this command.\n";
+      break;
+    }
+    if (rc != 0) {
+      std::cerr << "kjosim-cli paper: gnuplot failed on " << f.name << ".gp (exit " << rc << ")\n";
+      continue;
+    }
+    ++drawn;
+  }
+  std::cerr << "kjosim-cli paper: wrote " << figs.size() << " CSVs and scripts, " << drawn
+            << " PNGs, README.md and claims.md to " << o.out_dir << "\n";
+  return kExitOk;
+}
+
+}  // namespace kjosim::cli
