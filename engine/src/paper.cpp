@@ -229,6 +229,18 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult) {
       runStats(variant([](Scenario& s) { s.controller.type = ControllerType::Ismc; }), late_s);
   const RunStats sign = runStats(
       variant([](Scenario& s) { s.controller.switching = SwitchingFunction::Sign; }), late_s);
+  const RunStats sign_itsmc = runStats(variant([](Scenario& s) {
+                                         s.controller.switching = SwitchingFunction::Sign;
+                                         s.controller.type = ControllerType::Itsmc;
+                                       }),
+                                       late_s);
+  const RunStats sat = runStats(
+      variant([](Scenario& s) { s.controller.switching = SwitchingFunction::Sat; }), late_s);
+  const RunStats sat_itsmc = runStats(variant([](Scenario& s) {
+                                        s.controller.switching = SwitchingFunction::Sat;
+                                        s.controller.type = ControllerType::Itsmc;
+                                      }),
+                                      late_s);
   const RunStats matched = runStats(variant([&](Scenario& s) { s.controller.Mbar = M; }), late_s);
   const RunStats matched_itsmc = runStats(variant([&](Scenario& s) {
                                             s.controller.Mbar = M;
@@ -282,7 +294,8 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult) {
     out.push_back(c);
   }
   // 2. Tracking error to zero.
-  const double zero_rad = 0.01 / kDeg;  // "zero": below 0.01°, what 1 ms sampling leaves
+  // "Zero": max |e| below 0.02°, twice what the 1 ms sampling leaves with an exact model.
+  const double zero_rad = 0.02 / kDeg;
   {
     ClaimCheck c = makeClaim("tracking_error_to_zero",
                              "The tracking error converges to zero in finite time (Tθ̃ + Ts)",
@@ -291,7 +304,7 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult) {
                  " / " + deg(base.late_max_error_rad) + "; M̄ = M " +
                  deg(matched.late_rms_error_rad) + " / " + deg(matched.late_max_error_rad) +
                  "; exact model " + deg(exact.late_rms_error_rad) + " / " +
-                 deg(exact.late_max_error_rad) + " (zero taken as < 0.01°)";
+                 deg(exact.late_max_error_rad) + " (zero taken as max |e| < 0.02°)";
     c.verdict = base.late_max_error_rad < zero_rad    ? Verdict::Holds
                 : exact.late_max_error_rad < zero_rad ? Verdict::HoldsOnlyWhen
                                                       : Verdict::DoesNotHold;
@@ -347,16 +360,26 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult) {
         lower(base.metrics.chattering_index_A_per_s, itsmc.metrics.chattering_index_A_per_s);
     const bool matched_ok = lower(matched.metrics.chattering_index_A_per_s,
                                   matched_itsmc.metrics.chattering_index_A_per_s);
+    const bool sign_ok =
+        lower(sign.metrics.chattering_index_A_per_s, sign_itsmc.metrics.chattering_index_A_per_s);
+    const bool sat_ok =
+        lower(sat.metrics.chattering_index_A_per_s, sat_itsmc.metrics.chattering_index_A_per_s);
     c.measured =
         "chattering index FFOASMC vs ITSMC: " + num(base.metrics.chattering_index_A_per_s) +
-        " vs " + num(itsmc.metrics.chattering_index_A_per_s) + " A/s; with M̄ = M " +
+        " vs " + num(itsmc.metrics.chattering_index_A_per_s) + " A/s (pseudo-sign); " +
+        num(sign.metrics.chattering_index_A_per_s) + " vs " +
+        num(sign_itsmc.metrics.chattering_index_A_per_s) + " A/s (sign); " +
+        num(sat.metrics.chattering_index_A_per_s) + " vs " +
+        num(sat_itsmc.metrics.chattering_index_A_per_s) + " A/s (sat, φ = 0.01); M̄ = M " +
         num(matched.metrics.chattering_index_A_per_s) + " vs " +
-        num(matched_itsmc.metrics.chattering_index_A_per_s) + " A/s";
-    c.verdict = paper_ok && matched_ok ? Verdict::Holds
-                : paper_ok             ? Verdict::HoldsOnlyWhen
-                                       : Verdict::DoesNotHold;
-    c.condition = "M̄ ≠ M (the paper's M̄ = 5)";
-    c.command = "kjosim-cli run; kjosim-cli run --controller itsmc";
+        num(matched_itsmc.metrics.chattering_index_A_per_s) + " A/s (pseudo-sign)";
+    c.verdict = paper_ok && matched_ok && sign_ok && sat_ok ? Verdict::Holds
+                : paper_ok && sign_ok                       ? Verdict::HoldsOnlyWhen
+                                                            : Verdict::DoesNotHold;
+    c.condition =
+        "the switching term is sign(s) or the paper's pseudo-sign: with a sat boundary "
+        "layer ITSMC chatters less";
+    c.command = "kjosim-cli run [--switching sign|sat]; the same with --controller itsmc";
     out.push_back(c);
   }
   // 7. Remark 3 / Fig. 3: narrower chattering layer on the sliding surface.
