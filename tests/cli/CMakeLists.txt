@@ -7,3 +7,11 @@ target_compile_definitions(cli_test PRIVATE
 add_dependencies(cli_test kjosim-cli)
 add_test(NAME cli.cli_test COMMAND cli_test)
 set_tests_properties(cli.cli_test PROPERTIES TIMEOUT 300)
+
+# kjosim-cli paper: the data, figures, captions and claims of the paper's Figs. 3-9.
+add_executable(paper_cli_test paper_cli_test.cpp)
+target_link_libraries(paper_cli_test PRIVATE kjosim_catch_main kjosim_warnings)
+target_compile_definitions(paper_cli_test PRIVATE KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>")
+add_dependencies(paper_cli_test kjosim-cli)
+add_test(NAME cli.paper COMMAND paper_cli_test)
+set_tests_properties(cli.paper PROPERTIES TIMEOUT 300)
