@@ -108,7 +108,7 @@ std::string judgeFractionalVsInteger(const RunMetrics& f, const RunMetrics& i) {
   out += std::string(kFractionalTrackingClaim) + ": " +
          verdictWords(better_rms ? Verdict::Holds : Verdict::DoesNotHold) +
          " on these runs (RMS error " + num(f.rms_error_rad, 5) + " vs " + num(i.rms_error_rad, 5) +
-         " rad" +
+         " rad, " + deg(f.rms_error_rad, 4) + " vs " + deg(i.rms_error_rad, 4) +
          (equal_rms    ? ", equal within 1 %)."
           : better_rms ? ")."
                        : ", ITSMC lower).");
@@ -469,9 +469,9 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult) {
     const bool all = rms_vs_itsmc && rms_vs_ismc && chat_vs_itsmc && chat_vs_ismc;
     const bool some = rms_vs_ismc && chat_vs_ismc && chat_vs_itsmc;
     c.verdict = all ? Verdict::Holds : some ? Verdict::HoldsOnlyWhen : Verdict::DoesNotHold;
-    c.condition =
-        "compared with ISMC, or on chattering alone: ITSMC tracks as well (RMS error "
-        "equal within 1 %, ITSMC's slightly lower)";
+    c.condition = std::string("compared with ISMC, or on chattering alone: “") +
+                  kFractionalTrackingClaim +
+                  "” does not hold (RMS error equal within 1 %, ITSMC's slightly lower)";
     c.command =
         "kjosim-cli run; kjosim-cli run --controller itsmc; kjosim-cli run --controller ismc";
     out.push_back(c);

@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 #include <stdexcept>
 
+#include "kjosim/paper.h"
 #include "kjosim/ui/labels.h"
 #include "kjosim/ui/metrics_panel.h"
 
@@ -84,13 +85,22 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   intro->setWordWrap(true);
   layout->addWidget(intro);
 
-  auto* presets = new QLabel("<b>The paper's two claims</b>", this);
+  // The claim sentences and verdict words are the paper-claims table's (kjosim/paper.h).
+  auto* presets = new QLabel("<b>Check two of the paper's claims</b>", this);
   layout->addWidget(presets);
   fractional_vs_integer_ = new QPushButton("Fractional vs integer order (add ITSMC)", this);
-  fractional_vs_integer_->setToolTip("Same gains, same reaching and adaptive laws, β → 1 surface");
+  fractional_vs_integer_->setToolTip(
+      QString::fromUtf8("Adds ITSMC (the β → 1 surface, same gains, reaching and adaptive laws) "
+                        "and judges on these two runs “%1” and “%2”: holds or does not hold, "
+                        "as in the paper-claims table.")
+          .arg(QString::fromUtf8(paper::kFractionalChatteringClaim),
+               QString::fromUtf8(paper::kFractionalTrackingClaim)));
   chattering_ = new QPushButton("Without chattering avoidance (add sign(s))", this);
   chattering_->setToolTip(
-      "The same controller with the plain sign function instead of the pseudo-sign (paper Fig. 7)");
+      QString::fromUtf8("Adds the same controller with sign(s) instead of the pseudo-sign (paper "
+                        "Fig. 7) and judges on these two runs “%1”: holds or does not hold, as in "
+                        "the paper-claims table.")
+          .arg(QString::fromUtf8(paper::kPseudoSignClaim)));
   layout->addWidget(fractional_vs_integer_);
   layout->addWidget(chattering_);
 
@@ -135,6 +145,12 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   table_->setObjectName("compareTable");
   table_->setWordWrap(true);
   layout->addWidget(table_, 1);
+  claim_verdicts_ = new QLabel(this);
+  claim_verdicts_->setObjectName("claimVerdicts");
+  claim_verdicts_->setWordWrap(true);
+  claim_verdicts_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  claim_verdicts_->hide();
+  layout->addWidget(claim_verdicts_);
 
   auto request = [this](ControllerType t, SwitchingFunction s) { emit compareRequested(t, s); };
   connect(fractional_vs_integer_, &QPushButton::clicked, this,
@@ -176,6 +192,29 @@ void ComparePanel::setColumns(const QList<QPair<QString, RunMetrics>>& columns) 
     }
   }
   clear_->setEnabled(columns.size() > 1);
+  showClaimVerdicts(columns);
+}
+
+void ComparePanel::showClaimVerdicts(const QList<QPair<QString, RunMetrics>>& columns) {
+  // A claim is judged when the main run is FFOASMC with the pseudo-sign and a comparison
+  // differs from it only in what the claim is about (the labels say so: controllerLabel()).
+  QStringList lines;
+  const QString fractional = "FFOASMC, pseudo-sign";
+  if (!columns.isEmpty() && columns.front().first.startsWith(fractional)) {
+    QString rest = columns.front().first.mid(fractional.size());  // ", ext." and " (main)"
+    rest.chop(QString(" (main)").size());
+    const RunMetrics& main = columns.front().second;
+    for (int c = 1; c < columns.size(); ++c) {
+      if (columns[c].first == "ITSMC, pseudo-sign" + rest) {
+        lines << QString::fromStdString(paper::judgeFractionalVsInteger(main, columns[c].second));
+      } else if (columns[c].first == "FFOASMC, sign" + rest) {
+        lines << QString::fromStdString(paper::judgePseudoSignVsSign(main, columns[c].second));
+      }
+    }
+  }
+  lines.removeDuplicates();
+  claim_verdicts_->setText(lines.join("\n"));
+  claim_verdicts_->setVisible(!lines.isEmpty());
 }
 
 void ComparePanel::setBusy(bool busy, const QString& note) {

@@ -1,7 +1,8 @@
 // Compare: reruns the main run's profile and trajectory with another controller or switching
 // function, headless, and hands back its chart history and metrics for an overlay and the
-// side-by-side table. This is how a user reproduces the paper's claims (fractional vs integer
-// order; with vs without chattering avoidance).
+// side-by-side table. Two buttons check two of the paper's claims (fractional vs integer order;
+// with vs without chattering avoidance) on the runs at hand, and the panel states each verdict
+// under the table in the words of docs/paper-claims.md (kjosim/paper.h).
 //
 // CompareRunner owns one std::thread per job; it builds the RunHistory there and hands it over
 // through a queued finished() signal. Its methods are for the UI thread; destruction cancels
@@ -73,6 +74,10 @@ class ComparePanel : public QWidget {
   void setColumns(const QList<QPair<QString, RunMetrics>>& columns);
   void setBusy(bool busy, const QString& note = {});
   QTableWidget* table() const { return table_; }
+  QPushButton* fractionalVsIntegerButton() const { return fractional_vs_integer_; }
+  QPushButton* chatteringButton() const { return chattering_; }
+  /// The verdicts on the paper's claims for the runs in the table (hidden when none applies).
+  QLabel* claimVerdicts() const { return claim_verdicts_; }
 
  signals:
   void compareRequested(kjosim::ControllerType type, kjosim::SwitchingFunction switching);
@@ -87,6 +92,8 @@ class ComparePanel : public QWidget {
   QPushButton* clear_ = nullptr;
   QLabel* note_ = nullptr;
   QTableWidget* table_ = nullptr;
+  QLabel* claim_verdicts_ = nullptr;
+  void showClaimVerdicts(const QList<QPair<QString, RunMetrics>>& columns);
 };
 
 }  // namespace kjosim::ui

@@ -1,0 +1,98 @@
+// The Compare tab's two claim buttons, clicked as a user clicks them: each adds its comparison
+// run, and the panel states the verdict on the paper's claim under the table in the words of
+// docs/paper-claims.md (kjosim::paper), judged on the metrics of the two runs shown.
+#include <QLabel>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QTest>
+#include <catch2/catch.hpp>
+
+#include "kjosim/paper.h"
+#include "kjosim/ui/main_window.h"
+#include "ui_test_support.h"
+
+using namespace kjosim;
+using namespace kjosim::ui;
+using test::waitUntil;
+
+namespace {
+
+bool runEnded(MainWindow& w) {
+  const auto s = w.bridge().state();
+  return s == EngineBridge::State::Finished || s == EngineBridge::State::Stopped ||
+         s == EngineBridge::State::Faulted;
+}
+
+RunMetrics headless(const Scenario& sc) {
+  Simulation sim(sc);
+  while (sim.advance()) {
+  }
+  return sim.metrics();
+}
+
+/// Clicks `button` on the Compare tab and waits for its comparison run.
+QString clickAndWait(MainWindow& w, QPushButton* button) {
+  QString label;
+  auto c = QObject::connect(&w, &MainWindow::comparisonFinished, &w,
+                            [&](const QString& l) { label = l; });
+  REQUIRE(waitUntil([&] { return button->isEnabled(); }, 10000));
+  QTest::mouseClick(button, Qt::LeftButton);
+  REQUIRE(waitUntil([&] { return !label.isEmpty(); }, 30000));
+  QObject::disconnect(c);
+  return label;
+}
+
+}  // namespace
+
+TEST_CASE("the claim buttons state the paper-claims table's verdicts on the runs shown",
+          "[compare_claims]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.resize(1280, 800);
+  w.show();
+  REQUIRE(w.showTab("compare"));
+  w.setSpeedFactor(0.0);  // max speed: the paper's 20 s scenario in well under a second
+  w.startAction()->trigger();
+  REQUIRE(waitUntil([&] { return runEnded(w); }, 60000));
+  ComparePanel* panel = w.comparePanel();
+  QLabel* verdicts = panel->claimVerdicts();
+  CHECK(verdicts->isHidden());  // nothing to judge with the main run alone
+
+  // The buttons say what they check, in the table's words, and never "reproduce".
+  for (QPushButton* b : {panel->fractionalVsIntegerButton(), panel->chatteringButton()}) {
+    CHECK_FALSE(b->toolTip().contains("reproduce", Qt::CaseInsensitive));
+  }
+  CHECK(panel->fractionalVsIntegerButton()->toolTip().contains(
+      QString::fromUtf8(paper::kFractionalChatteringClaim)));
+  CHECK(panel->chatteringButton()->toolTip().contains(QString::fromUtf8(paper::kPseudoSignClaim)));
+
+  const Scenario main = w.bridge().scenario();
+  Scenario itsmc = main, sign = main;
+  itsmc.controller.type = ControllerType::Itsmc;
+  sign.controller.switching = SwitchingFunction::Sign;
+  const RunMetrics m_main = headless(main), m_itsmc = headless(itsmc), m_sign = headless(sign);
+
+  REQUIRE(clickAndWait(w, panel->fractionalVsIntegerButton()) == "ITSMC, pseudo-sign");
+  const QString fractional =
+      QString::fromStdString(paper::judgeFractionalVsInteger(m_main, m_itsmc));
+  CHECK(verdicts->isVisibleTo(panel));
+  CHECK(verdicts->text() == fractional);
+  // On the paper's scenario: chatters less holds, tracks better does not (table rows 6, 10).
+  CHECK(fractional.contains(QString::fromUtf8(paper::kFractionalChatteringClaim) + ": holds"));
+  CHECK(
+      fractional.contains(QString::fromUtf8(paper::kFractionalTrackingClaim) + ": does not hold"));
+
+  REQUIRE(clickAndWait(w, panel->chatteringButton()) == "FFOASMC, sign");
+  const QString pseudo = QString::fromStdString(paper::judgePseudoSignVsSign(m_main, m_sign));
+  CHECK(verdicts->text() == fractional + "\n" + pseudo);
+  CHECK(pseudo.contains(QString::fromUtf8(paper::kPseudoSignClaim) + ": holds on these runs"));
+
+  // Clearing the comparisons clears the verdicts with them.
+  QPushButton* clear = nullptr;
+  for (QPushButton* b : panel->findChildren<QPushButton*>())
+    if (b->text() == "Clear comparisons") clear = b;
+  REQUIRE(clear != nullptr);
+  REQUIRE(clear->isEnabled());
+  QTest::mouseClick(clear, Qt::LeftButton);
+  CHECK(verdicts->isHidden());
+}
