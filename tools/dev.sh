@@ -19,7 +19,7 @@ packages=(
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libxkbcommon-dev
   libeigen3-dev nlohmann-json3-dev libcli11-dev catch2
   fonts-dejavu-core
-  gnuplot-nox
+  gnuplot-nox python3
 )
 # Only for `test` and `fuzz`: the sanitizer and fuzzing toolchain.
 check_packages=(clang libclang-rt-14-dev)

@@ -15,3 +15,9 @@ target_compile_definitions(paper_cli_test PRIVATE KJOSIM_CLI="$<TARGET_FILE:kjos
 add_dependencies(paper_cli_test kjosim-cli)
 add_test(NAME cli.paper COMMAND paper_cli_test)
 set_tests_properties(cli.paper PROPERTIES TIMEOUT 300)
+
+# Every README/doc example of program output rerun and compared (tools/check-docs.sh; after a
+# deliberate change of output, `bash tools/check-docs.sh --update` rewrites the examples).
+add_test(NAME docs.examples
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-docs.sh --build ${CMAKE_BINARY_DIR})
+set_tests_properties(docs.examples PROPERTIES TIMEOUT 300)
