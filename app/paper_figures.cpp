@@ -202,6 +202,7 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
   std::vector<Sample> rows_matched;
   RunMetrics pseudo_metrics, sign_metrics;
   double peak_cmd_A = 0.0, peak_cmd_t_s = 0.0;
+  double late_max_e_rad = 0.0, late_max_s = 0.0, late_max_e_matched_rad = 0.0;  // t >= 10 s
   runRows(matched, [&](const Sample& x) { rows_matched.push_back(x); });
   {
     CsvFile f5(dir / "fig5_position.csv", "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s");
@@ -216,6 +217,11 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
       f6.row({x.t_s, x.s, x.error_rad, m.s, m.error_rad});
       f8.row({x.t_s, x.psi[0], x.psi[1], x.psi[2], x.psi[3]});
       f9.row({x.t_s, x.current_A, x.current_cmd_A});
+      if (x.t_s >= 10.0) {  // after the start-up transient, as in docs/paper-claims.md
+        late_max_e_rad = std::max(late_max_e_rad, std::abs(x.error_rad));
+        late_max_s = std::max(late_max_s, std::abs(x.s));
+        late_max_e_matched_rad = std::max(late_max_e_matched_rad, std::abs(m.error_rad));
+      }
       if (std::abs(x.current_cmd_A) > peak_cmd_A) {
         peak_cmd_A = std::abs(x.current_cmd_A);
         peak_cmd_t_s = x.t_s;
@@ -229,14 +235,15 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
       "reference-adult, theta_d = pi/6 sin(2 pi 0.16 t) + pi/4, theta(0) = 0, FFOASMC with the "
       "paper's gains (rho 3, k 1.5, alpha 0.8, Mbar 5, lambda 0.9, beta 0.99, eta 0.1, Gamma 3 I, "
       "our mu = 1), pseudo-sign, 20 s at h = 1 ms";
+  const double kDeg = 180 / 3.141592653589793;
+  const std::string late_e = fig(late_max_e_rad * kDeg) + " deg";
   const std::string plant_gap =
       " Our plant is the bundled reference-adult profile (the paper does not print its plant "
-      "values), "
-      "with M = J/km = " +
+      "values), with M = J/km = " +
       M +
-      " against the paper's Mbar = 5: the regressor lacks (M - Mbar) "
-      "theta'', so the error stays at 1-3 deg and s at +-0.15 rad/s, where the paper shows both "
-      "going to zero.";
+      " against the paper's Mbar = 5: the regressor lacks "
+      "(M - Mbar) theta'', so after 10 s the error still reaches " +
+      late_e + " and s " + fig(late_max_s) + " rad/s, where the paper shows both going to zero.";
   {
     Figure f{"fig5",
              "fig5_position.csv",
@@ -244,8 +251,8 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
              "Position (top) and velocity (bottom) of the knee, desired and actual, on the paper "
              "scenario: " +
                  paper_scenario + ".",
-             "The shank catches the reference within about 2 s and then follows it 1-3 deg "
-             "behind or ahead; the paper shows convergence to the reference." +
+             "The shank catches the reference within about 2 s and then follows it up to " +
+                 late_e + " behind or ahead; the paper shows convergence to the reference." +
                  plant_gap,
              ""};
     f.script = plotHeader("fig5", f.title, 1200, 900, "2,1") +
@@ -268,10 +275,11 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
              "(a) the sliding surface s and (b) the tracking error on the paper scenario with "
              "the pseudo-sign (blue), and the same run with Mbar = M = " +
                  M + " (green dashed, beyond the paper's figure).",
-             "s does not reach zero and the error stays at 1-3 deg with the paper's Mbar = 5; "
-             "with Mbar = M the error falls to about 0.1 deg RMS, and s still spikes at each "
-             "velocity reversal while the estimates adapt." +
-                 plant_gap,
+             "s does not reach zero with the paper's Mbar = 5, for the reason given under Fig. 5; "
+             "with Mbar = M the error after 10 s stays below " +
+                 fig(late_max_e_matched_rad * kDeg) +
+                 " deg, and s still spikes at each velocity reversal while the estimates "
+                 "adapt.",
              ""};
     f.script = plotHeader("fig6", f.title, 1200, 900, "2,1") +
                "set xlabel \"time (s)\"\nset ylabel \"s (rad/s)\"\nset yrange [-0.5:1.6]\n"
@@ -293,7 +301,7 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
              "The paper scenario with sign(s) in place of the pseudo-sign: (a) s, (b) the "
              "tracking error.",
              "As in the paper, s chatters once it is small; the tracking error is as large as "
-             "with the pseudo-sign (1-3 deg), for the reason given under Fig. 5. The chattering "
+             "with the pseudo-sign, for the reason given under Fig. 5. The chattering "
              "shows most in the current: chattering index " +
                  fig(sign_metrics.chattering_index_A_per_s) + " A/s against " +
                  fig(pseudo_metrics.chattering_index_A_per_s) + " A/s with the pseudo-sign.",
@@ -318,7 +326,9 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
              "Fig. 8: adaptive estimates psi_hat (FFOASMC)",
              "The four outputs of the adaptive law psi_hat' = (1/Mbar) Gamma Y^T s on the paper "
              "scenario, with the true values (dotted) B/km = " +
-                 p1 + ", -tau_g/km = " + p2 + ", A/km = " + p3 + ", -tau_k/km = 0.",
+                 fig(plant.viscous_Nms_per_rad / km) +
+                 ", -tau_g/km = " + fig(-plant.gravity_Nm / km) +
+                 ", A/km = " + fig(plant.coulomb_Nm / km) + ", -tau_k/km = 0.",
              "Bounded, as in the paper, but not settled at 20 s and not at the true values: "
              "the regressor is not persistently exciting, and psi_hat_2 and psi_hat_4 absorb "
              "part of the missing (M - Mbar) theta'' term.",
