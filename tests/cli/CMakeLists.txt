@@ -14,10 +14,15 @@ target_link_libraries(paper_cli_test PRIVATE kjosim_catch_main kjosim_warnings)
 target_compile_definitions(paper_cli_test PRIVATE KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>")
 add_dependencies(paper_cli_test kjosim-cli)
 add_test(NAME cli.paper COMMAND paper_cli_test)
-set_tests_properties(cli.paper PROPERTIES TIMEOUT 300)
+# Two full runs of the paper command; minutes under AddressSanitizer at -O0.
+set_tests_properties(cli.paper PROPERTIES TIMEOUT 900)
 
 # Every README/doc example of program output rerun and compared (tools/check-docs.sh; after a
 # deliberate change of output, `bash tools/check-docs.sh --update` rewrites the examples).
-add_test(NAME docs.examples
-  COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-docs.sh --build ${CMAKE_BINARY_DIR})
-set_tests_properties(docs.examples PROPERTIES TIMEOUT 300)
+# The docs quote the portable Release build: other builds sum the fractional history in another
+# order (no SIMD at -O0, FMA with -march=native), so their last digits differ by design.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT KJOSIM_NATIVE AND NOT KJOSIM_SANITIZE)
+  add_test(NAME docs.examples
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-docs.sh --build ${CMAKE_BINARY_DIR})
+  set_tests_properties(docs.examples PROPERTIES TIMEOUT 300)
+endif()

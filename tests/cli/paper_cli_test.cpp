@@ -125,9 +125,11 @@ const double kPi = 3.141592653589793;
 }  // namespace
 
 TEST_CASE("paper --out: data, scripts, figures, captions and claims of Figs. 3-9", "[paper]") {
-  const Result r = cli("", "paper --out figs");
+  // One run for the files and the --claims table (a sanitizer build is slow).
+  const Result r = cli("", "paper --claims --out figs");
   INFO(r.err);
   REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("| claim of the paper |"));
   const fs::path dir = workDir() / "figs";
 
   const Csv f3 = readCsv(dir / "fig3_sliding_mode_error.csv", "t_s,e_integer_rad,e_fractional_rad");
@@ -203,6 +205,7 @@ TEST_CASE("paper --out: data, scripts, figures, captions and claims of Figs. 3-9
     if (haveGnuplot()) checkPng(dir / (name + ".png"), 1000, 600);
   }
   const std::string claims = slurp(dir / "claims.md");
+  CHECK(claims == "# The paper's claims, checked\n\n" + r.out);         // the same table
   CHECK(std::count(claims.begin(), claims.end(), '\n') == 2 + 2 + 11);  // title, blank, table
   CHECK_THAT(claims, Catch::Contains("**does not hold**"));
   CHECK_THAT(claims, Catch::Contains("**holds only when"));
@@ -224,10 +227,7 @@ TEST_CASE("paper --out without gnuplot: the CSVs, and a message saying how to dr
   for (int n = 3; n <= 9; ++n) CHECK_FALSE(fs::exists(dir / ("fig" + std::to_string(n) + ".png")));
 }
 
-TEST_CASE("paper: --claims prints the table; neither option is a usage error", "[paper]") {
-  const Result table = cli("", "paper --claims");
-  REQUIRE(table.code == 0);
-  CHECK_THAT(table.out, Catch::StartsWith("| claim of the paper |"));
+TEST_CASE("paper: neither --out nor --claims is a usage error", "[paper]") {
   const Result none = cli("", "paper");
   CHECK(none.code == 2);
   CHECK_THAT(none.err, Catch::Contains("give --out DIR"));
