@@ -408,7 +408,11 @@ int paperCommand(const PaperOptions& o) {
     for (const auto& p : problems) std::cerr << p.str() << "\n";
     return kExitInvalid;
   }
-  const auto claims = paper::checkPaperClaims(*profile);
+  std::vector<paper::NamedProfile> others;  // the other bundled patients (robustness row)
+  for (const auto& e : listProfiles(defaultProfileDirs()))
+    if (e.bundled && e.profile && e.name != "reference-adult")
+      others.emplace_back(e.name, *e.profile);
+  const auto claims = paper::checkPaperClaims(*profile, others);
   const std::string table = paper::claimsMarkdown(claims);
   if (o.claims) std::cout << table;
   if (o.out_dir.empty()) return kExitOk;

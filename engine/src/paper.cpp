@@ -212,7 +212,8 @@ double logLogSlope(const std::vector<double>& t, const std::vector<double>& e, d
 }
 
 // ---------------------------------------------------------------------------------------------
-std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult) {
+std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
+                                         const std::vector<NamedProfile>& other_patients) {
   Scenario paper;
   paper.profile = reference_adult;
   const double M = derivePlant(reference_adult).normalised_inertia;
@@ -486,6 +487,43 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult) {
     c.verdict = base.peak_command_A <= i_max ? Verdict::Holds : Verdict::HoldsOnlyWhen;
     c.condition = "the drive clips the command at ±i_max";
     c.command = "kjosim-cli run --out run.csv";
+    out.push_back(c);
+  }
+  // 12. Stability under unknown parameters and disturbances (the other bundled patients).
+  if (!other_patients.empty()) {
+    ClaimCheck c = makeClaim("robust_to_patients",
+                             "The closed loop stays stable with unknown parameters and "
+                             "disturbances (other patients, human knee torque)",
+                             "Abstract, §3, §6");
+    double worst_rad = base.late_max_error_rad;
+    std::string worst = "reference-adult";
+    std::string faults;
+    for (const auto& [name, profile] : other_patients) {
+      Scenario sc = paper;
+      sc.profile = profile;
+      try {
+        const RunStats r = runStats(sc, late_s);
+        if (r.late_max_error_rad > worst_rad) {
+          worst_rad = r.late_max_error_rad;
+          worst = name;
+        }
+      } catch (const std::exception& e) {
+        faults += (faults.empty() ? "" : "; ") + name + ": " + e.what();
+      }
+    }
+    c.measured = "the paper's controller and exercise on " +
+                 std::to_string(other_patients.size() + 1) +
+                 " bundled patients (other plants, spasticity, spasms): " +
+                 (faults.empty() ? "no run faults" : "faults: " + faults) +
+                 "; max |e| over t ≥ 10 s at most " + deg(worst_rad) + " (" + worst +
+                 "); the error stays bounded but does not converge (rows 1–2)";
+    // Bounded: no fault, and no patient's late error beyond twice the reference patient's.
+    c.verdict = faults.empty() && worst_rad < 2 * base.late_max_error_rad ? Verdict::HoldsOnlyWhen
+                                                                          : Verdict::DoesNotHold;
+    c.condition =
+        "stable is read as bounded (no fault, every patient's error within twice the "
+        "reference patient's), not as finite-time convergence";
+    c.command = "kjosim-cli run --profile spasm-episodes (and each name of kjosim-cli profiles)";
     out.push_back(c);
   }
   return out;

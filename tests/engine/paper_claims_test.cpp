@@ -16,10 +16,24 @@ namespace {
 
 constexpr double kDeg = 57.29577951308232;
 
+const char* const kOtherPatients[] = {"small-elderly", "large-adult", "paediatric", "spastic-adult",
+                                      "spasm-episodes"};
+
+std::vector<paper::NamedProfile> otherPatients() {
+  std::vector<paper::NamedProfile> out;
+  for (const char* name : kOtherPatients) {
+    Problems problems;
+    auto p = loadProfile(std::string(KJOSIM_TEST_PROFILES_DIR) + "/" + name + ".json", problems);
+    REQUIRE(p.has_value());
+    out.emplace_back(name, *p);
+  }
+  return out;
+}
+
 /// The module's verdicts, computed once for all rows (about 1.5 s).
 const paper::ClaimCheck& claim(const std::string& id) {
   static const std::vector<paper::ClaimCheck> claims =
-      paper::checkPaperClaims(test::referenceAdult());
+      paper::checkPaperClaims(test::referenceAdult(), otherPatients());
   for (const auto& c : claims)
     if (c.id == id) return c;
   FAIL("no claim " << id);
@@ -209,10 +223,25 @@ TEST_CASE("claim: the current is bounded because the drive clips it", "[paper_cl
   CHECK(claim("bounded_current").verdict == Verdict::HoldsOnlyWhen);
 }
 
+TEST_CASE("claim: stable under other patients and their knee torque, as bounded error only",
+          "[paper_claims]") {
+  const double reference_rad = run(paperScenario(), 10.0).max_rad;
+  for (const auto& [name, profile] : otherPatients()) {
+    INFO(name);
+    Scenario sc = paperScenario();
+    sc.profile = profile;
+    const Late r = run(sc, 10.0);          // fails the test on a fault
+    CHECK(r.max_rad < 2 * reference_rad);  // today at most 1.15x (large-adult)
+    CHECK(r.max_rad * kDeg > 1.0);         // bounded, not converging: today 2.5-3.4 deg
+  }
+  CHECK(claim("robust_to_patients").verdict == Verdict::HoldsOnlyWhen);
+}
+
 TEST_CASE("paper claims: every row has a claim, a source, figures and a command",
           "[paper_claims]") {
-  const auto claims = paper::checkPaperClaims(test::referenceAdult());
-  REQUIRE(claims.size() == 11);
+  REQUIRE(paper::checkPaperClaims(test::referenceAdult()).size() == 11);  // no patients: no row
+  const auto claims = paper::checkPaperClaims(test::referenceAdult(), otherPatients());
+  REQUIRE(claims.size() == 12);
   for (const auto& c : claims) {
     INFO(c.id);
     CHECK_FALSE(c.claim.empty());

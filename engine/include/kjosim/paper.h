@@ -11,6 +11,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "kjosim/simulator.h"
@@ -34,9 +35,15 @@ struct ClaimCheck {
   std::string verdictText() const;
 };
 
+/// A profile and the name it is listed under (e.g. "spastic-adult").
+using NamedProfile = std::pair<std::string, Profile>;
+
 /// Runs every scenario the claims need (about 1.5 s of CPU) and judges each claim.
-/// `reference_adult` is the bundled profile of the paper's plant.
-std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult);
+/// `reference_adult` is the bundled profile of the paper's plant; `other_patients` (the other
+/// bundled profiles: other plants, spasticity, spasms) are the disturbances of the robustness
+/// claim, which is left out when the list is empty.
+std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
+                                         const std::vector<NamedProfile>& other_patients = {});
 
 /// The claims as one Markdown table (claim | measured | verdict | command).
 std::string claimsMarkdown(const std::vector<ClaimCheck>& claims);
