@@ -1,6 +1,7 @@
 # kjosim_engine: C++17 + Eigen + nlohmann::json. No Qt.
 add_library(kjosim_engine
   src/controller.cpp
+  src/controller_changes.cpp
   src/fractional.cpp
   src/human_torque.cpp
   src/io.cpp

@@ -845,6 +845,45 @@ std::vector<ProfileEntry> listProfiles(const ProfileDirs& dirs) {
   return out;
 }
 
+namespace {
+// `controller_changes`: [[t_s, "name", value], ...]; value is a number, or a token for
+// "switching". Shape problems here; names, ranges and times in checkControllerChanges().
+std::vector<ControllerChange> controllerChangesFromJson(const Json& j, const std::string& file,
+                                                        Problems& problems) {
+  std::vector<ControllerChange> out;
+  if (!j.is_array()) {
+    problems.push_back({file, "controller_changes", "must be a list of [t_s, name, value]"});
+    return out;
+  }
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const Json& e = j[i];
+    const std::string where = "controller_changes[" + std::to_string(i) + "]";
+    if (!e.is_array() || e.size() != 3 || !e[0].is_number() || !e[1].is_string() ||
+        !(e[2].is_number() || e[2].is_string())) {
+      problems.push_back({file, where, "must be [t_s, name, value] (got " + e.dump() + ")"});
+      continue;
+    }
+    ControllerChange c;
+    c.t_s = e[0].get<double>();
+    c.name = e[1].get<std::string>();
+    if (c.name == "switching") {
+      if (!e[2].is_string()) {
+        problems.push_back({file, where, "switching takes a token: pseudo|sign|sat|tanh"});
+        continue;
+      }
+      c.token = e[2].get<std::string>();
+    } else if (!e[2].is_number()) {
+      problems.push_back({file, where, c.name + " must be a number (got " + e[2].dump() + ")"});
+      continue;
+    } else {
+      c.value = e[2].get<double>();
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+}  // namespace
+
 std::optional<Scenario> parseSession(const std::string& text, const std::string& file,
                                      const ProfileDirs& dirs, Problems& problems) {
   const auto j = parseJson(text, file, problems);
@@ -853,8 +892,9 @@ std::optional<Scenario> parseSession(const std::string& text, const std::string&
   const fs::path base = fs::path(file).parent_path();
   Scenario sc;
   for (auto it = j->begin(); it != j->end(); ++it) {
-    static const std::set<std::string> known = {"kind",       "version",    "notes", "profile",
-                                                "trajectory", "controller", "run"};
+    static const std::set<std::string> known = {"kind",    "version",           "notes",
+                                                "profile", "trajectory",        "controller",
+                                                "run",     "controller_changes"};
     if (!known.count(it.key())) problems.push_back({file, it.key(), "unknown field"});
   }
   // Profile: a bundled/user name, a path relative to the session, or an inline object.
@@ -904,6 +944,8 @@ std::optional<Scenario> parseSession(const std::string& text, const std::string&
       readInto(*c, file, key, problems, sc.run, {});
     }
   }
+  if (auto c = j->find("controller_changes"); c != j->end())
+    sc.controller_changes = controllerChangesFromJson(*c, file, problems);
   if (problems.size() != before) return std::nullopt;
   splitInto(checkScenario(sc), file, "", problems);
   if (problems.size() != before) return std::nullopt;
@@ -990,6 +1032,14 @@ std::string sessionToJson(const Scenario& sc) {
   j["trajectory"] = trajectoryObject(sc.trajectory);
   j["controller"] = toJsonObject(sc.controller);
   j["run"] = toJsonObject(sc.run);
+  if (!sc.controller_changes.empty()) {
+    Json changes = Json::array();
+    for (const ControllerChange& c : sc.controller_changes) {
+      changes.push_back(c.name == "switching" ? Json::array({c.t_s, c.name, c.token})
+                                              : Json::array({c.t_s, c.name, c.value}));
+    }
+    j["controller_changes"] = std::move(changes);
+  }
   return j.dump(2) + "\n";
 }
 
@@ -1056,7 +1106,16 @@ std::string schemaMarkdown() {
   appendTable<TrajectorySpec>(out, "\n## Trajectory (`\"kind\": \"trajectory\"`)");
   out +=
       "\n## Session (`\"kind\": \"session\"`): `profile` (name, path or object), "
-      "`trajectory` (path or object), `controller`, `run`\n";
+      "`trajectory` (path or object), `controller`, `run`, `controller_changes`\n";
+  out +=
+      "\n### controller_changes\n\nOptional list of changes during the run, "
+      "`[[t_s, name, value], ...]`, e.g. `[[4.979, \"k\", 1.5], [9.5, \"switching\", "
+      "\"sign\"]]`. Each takes effect from the first control instant t_n = n dt_s >= t_s (the GUI "
+      "records the exact t_n of a live change, so the session reproduces the run bit for bit). "
+      "name: the `--set` names rho k alpha Mbar lambda eta mu gamma chi_n phi i_max, or "
+      "itsmc_error_floor_rad, sign_smoothing_rad_s, switching (value pseudo|sign|sat|tanh); beta "
+      "can only change between runs. Rules: value within the field's rule, 0 <= t_s <= "
+      "duration_s, times never decrease, one change per name and time.\n";
   appendTable<ControllerParams>(out, "\n### controller");
   appendTable<RunSettings>(out, "\n### run");
   return out;

@@ -23,7 +23,7 @@ std::string csvHeader(std::size_t regressor_size) {
       "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
       "psi_1,psi_2,psi_3,psi_4";
   if (regressor_size > 4) h += ",psi_5";
-  h += ",tau_k_Nm,saturated,stop_contact\n";
+  h += ",tau_k_Nm,saturated,stop_contact,emergency_stop\n";
   return h;
 }
 
@@ -43,6 +43,8 @@ void appendCsvRow(std::string& out, const Sample& r, std::size_t regressor_size)
   out.push_back(r.saturated ? '1' : '0');
   out.push_back(',');
   out.push_back(r.stop_contact ? '1' : '0');
+  out.push_back(',');
+  out.push_back(r.emergency_stop ? '1' : '0');
   out.push_back('\n');
 }
 

@@ -59,6 +59,10 @@ std::vector<std::string> checkScenario(const Scenario& sc) {
         "runs of at most 2e5 steps (got " +
         formatNumber(steps) + ")");
   }
+  for (const auto& m : checkControllerChanges(sc.controller_changes, sc.controller, sc.profile,
+                                              r.duration_s, r.continuous)) {
+    out.push_back(m);
+  }
   try {
     const auto tr = makeTrajectory(sc.trajectory);
     const double duration = r.continuous ? std::numeric_limits<double>::infinity() : r.duration_s;
@@ -128,9 +132,34 @@ std::string Simulation::applyControllerParams(const ControllerParams& p) {
   ControllerParams copy = p;
   const auto problems = checkFields(copy);
   if (!problems.empty()) return problems.front();
-  controller_->setGains(copy);
-  scenario_.controller = copy;
+  return applyControllerChanges(diffControllerParams(now, p, time_s()));
+}
+
+std::string Simulation::applyControllerChanges(const std::vector<ControllerChange>& changes) {
+  ControllerParams params = controller_->params();
+  Profile profile = scenario_.profile;
+  for (const ControllerChange& c : changes) {
+    if (const std::string err = applyControllerChange(c, params, profile); !err.empty()) return err;
+  }
+  controller_->setGains(params);
+  scenario_.controller = params;
+  scenario_.profile.drive.i_max_A = profile.drive.i_max_A;
+  const double t = time_s();
+  for (ControllerChange c : changes) {
+    c.t_s = t;
+    applied_changes_.push_back(std::move(c));
+  }
   return {};
+}
+
+void Simulation::applyScheduledChanges(double t) {
+  const auto& schedule = scenario_.controller_changes;
+  if (next_scheduled_ >= schedule.size() || schedule[next_scheduled_].t_s > t) return;
+  std::vector<ControllerChange> due;
+  while (next_scheduled_ < schedule.size() && schedule[next_scheduled_].t_s <= t)
+    due.push_back(schedule[next_scheduled_++]);
+  // Checked by checkScenario() in the constructor, so this cannot be refused.
+  applyControllerChanges(due);
 }
 
 std::size_t Simulation::fractionalExponentials() const {
@@ -139,16 +168,46 @@ std::size_t Simulation::fractionalExponentials() const {
 }
 
 bool Simulation::advance() {
-  if (fault_ || finished()) return false;
+  if (fault_ || stopped_ || finished()) return false;
+  applyScheduledChanges(timeOf(n_));
+  if (!computeRow(false)) return false;
+  const double t = sample_.t_s;
+  state_ = plant_->integrate(t, state_, sample_.current_A, h_ / static_cast<double>(substeps_),
+                             substeps_, cos_theta_, sin_theta_);
+  ++n_;
+  const double t_next = timeOf(n_);
+  if (!std::isfinite(state_.theta_rad) || std::fabs(state_.theta_rad) > kMaxAbsTheta_rad) {
+    fault_ = Fault{t_next, "theta_rad", state_.theta_rad, kMaxAbsTheta_rad};
+  } else if (!std::isfinite(state_.omega_rad_s) ||
+             std::fabs(state_.omega_rad_s) > kMaxAbsOmega_rad_s) {
+    fault_ = Fault{t_next, "omega_rad_s", state_.omega_rad_s, kMaxAbsOmega_rad_s};
+  }
+  return true;  // row n is good even if the state at t_(n+1) is not
+}
+
+bool Simulation::emergencyStop() {
+  if (n_ == 0 || fault_ || stopped_ || finished()) {
+    stopped_ = stopped_ || (n_ == 0 && !fault_);
+    return false;
+  }
+  stop_psi_ = controller_->state().psi_hat;  // in force at the stop row; not adapted after it
+  stopped_ = true;
+  if (!computeRow(true)) return false;
+  ++n_;
+  return true;
+}
+
+bool Simulation::computeRow(bool drive_off) {
   const double t = timeOf(n_);
   const Reference ref = trajectory_->sample(t);
   Sample& row = sample_;
   const Eigen::VectorXd& psi = controller_->state().psi_hat;
   row.psi.fill(0.0);
   for (Eigen::Index j = 0; j < psi.size(); ++j) row.psi[static_cast<std::size_t>(j)] = psi(j);
-  // One sincos for the controller's regressor and the plant's gravity term.
-  const double cos_theta = std::cos(state_.theta_rad), sin_theta = std::sin(state_.theta_rad);
-  const ControlOutput out = controller_->update(t, state_, ref, cos_theta);
+  // One sincos for the controller's regressor and the plant's gravity term (advance()).
+  cos_theta_ = std::cos(state_.theta_rad);
+  sin_theta_ = std::sin(state_.theta_rad);
+  const ControlOutput out = controller_->update(t, state_, ref, cos_theta_);
 
   auto fail = [&](const char* signal, double value, double limit = 0.0) {
     fault_ = Fault{t, signal, value, limit};
@@ -157,7 +216,7 @@ bool Simulation::advance() {
   if (!std::isfinite(out.command_A)) return fail("current_cmd_A", out.command_A);
   if (!std::isfinite(out.s)) return fail("s", out.s);
   const Eigen::VectorXd& psi_next = controller_->state().psi_hat;
-  for (Eigen::Index j = 0; j < psi_next.size(); ++j) {
+  for (Eigen::Index j = 0; !drive_off && j < psi_next.size(); ++j) {
     if (!std::isfinite(psi_next(j)) || std::fabs(psi_next(j)) > kMaxAbsPsi) {
       return fail(j == 0   ? "psi_1"
                   : j == 1 ? "psi_2"
@@ -168,7 +227,7 @@ bool Simulation::advance() {
     }
   }
   const double i_max = scenario_.profile.drive.i_max_A;
-  const double current = std::clamp(out.command_A, -i_max, i_max);
+  const double current = drive_off ? 0.0 : std::clamp(out.command_A, -i_max, i_max);
   row.t_s = t;
   row.theta_d_rad = ref.angle_rad;
   row.theta_rad = state_.theta_rad;
@@ -177,23 +236,13 @@ bool Simulation::advance() {
   row.error_rad = out.error_rad;
   row.s = out.s;
   row.current_A = current;
-  row.current_cmd_A = out.command_A;
+  row.current_cmd_A = drive_off ? 0.0 : out.command_A;
   row.human_torque_Nm = plant_->humanTorque(t, state_);
-  row.saturated = std::fabs(out.command_A) > i_max;
+  row.saturated = !drive_off && std::fabs(out.command_A) > i_max;
   row.stop_contact = plant_->inContactWithStop(state_);
+  row.emergency_stop = drive_off;
   metrics_.add(t, row.error_rad, row.s, current, row.saturated, row.stop_contact);
-
-  state_ = plant_->integrate(t, state_, current, h_ / static_cast<double>(substeps_), substeps_,
-                             cos_theta, sin_theta);
-  ++n_;
-  const double t_next = timeOf(n_);
-  if (!std::isfinite(state_.theta_rad) || std::fabs(state_.theta_rad) > kMaxAbsTheta_rad) {
-    fault_ = Fault{t_next, "theta_rad", state_.theta_rad, kMaxAbsTheta_rad};
-  } else if (!std::isfinite(state_.omega_rad_s) ||
-             std::fabs(state_.omega_rad_s) > kMaxAbsOmega_rad_s) {
-    fault_ = Fault{t_next, "omega_rad_s", state_.omega_rad_s, kMaxAbsOmega_rad_s};
-  }
-  return true;  // row n is good even if the state at t_(n+1) is not
+  return true;
 }
 
 RunMetrics runToEnd(const Scenario& scenario, std::optional<Fault>* fault) {

@@ -73,7 +73,7 @@ TEST_CASE("run: the default scenario, metrics on stdout and in --metrics, CSV", 
   std::getline(csv, header);
   CHECK(header ==
         "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,"
-        "current_cmd_A,psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact");
+        "current_cmd_A,psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact,emergency_stop");
   std::string row;
   std::getline(csv, row);
   CHECK_THAT(row, Catch::StartsWith("0,0.7853981633974483,0,"));

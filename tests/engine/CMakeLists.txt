@@ -1,6 +1,7 @@
 # One test executable per engine header (STYLE: tests mirror the tree).
 set(KJOSIM_ENGINE_TESTS
   controller_test
+  controller_changes_test
   fractional_test
   human_torque_test
   io_test

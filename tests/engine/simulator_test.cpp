@@ -136,7 +136,7 @@ TEST_CASE("Gains change between steps; state-bearing parameters are refused", "[
 TEST_CASE("CSV recording: SPEC columns, partial file until commit", "[recorder]") {
   CHECK(csvHeader(4) ==
         "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
-        "psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact\n");
+        "psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact,emergency_stop\n");
   CHECK_THAT(csvHeader(5), Catch::Contains("psi_4,psi_5,tau_k_Nm"));
   const std::string path = "/tmp/kjosim-recorder-test.csv";
   std::filesystem::remove(path);

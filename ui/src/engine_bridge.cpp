@@ -65,7 +65,10 @@ QString EngineBridge::start(const Scenario& scenario, const QString& recording_p
     metrics_ = sim->metrics();
     fault_.reset();
     scenario_ = scenario;
+    start_scenario_ = scenario;
+    applied_changes_.clear();
     pending_params_.reset();
+    pending_changes_.clear();
     recording_path_ = recording_path;
     recording_file_ = recorder ? QString::fromStdString(recorder->partialPath()) : QString();
     recording_error_.clear();
@@ -130,6 +133,28 @@ void EngineBridge::requestControllerParams(const ControllerParams& params) {
   wakeThread();
 }
 
+void EngineBridge::requestControllerChanges(const std::vector<ControllerChange>& changes) {
+  if (!runActive() || changes.empty()) return;
+  {
+    std::lock_guard<std::mutex> lock(shared_mutex_);
+    pending_changes_.push_back(changes);
+  }
+  params_pending_ = true;
+  wakeThread();
+}
+
+Scenario EngineBridge::runAsScenario() const {
+  std::lock_guard<std::mutex> lock(shared_mutex_);
+  Scenario sc = start_scenario_;
+  sc.controller_changes = applied_changes_;
+  return sc;
+}
+
+std::vector<ControllerChange> EngineBridge::appliedChanges() const {
+  std::lock_guard<std::mutex> lock(shared_mutex_);
+  return applied_changes_;
+}
+
 RunMetrics EngineBridge::metrics() const {
   std::lock_guard<std::mutex> lock(shared_mutex_);
   return metrics_;
@@ -185,33 +210,44 @@ void EngineBridge::publish() {
   std::lock_guard<std::mutex> lock(shared_mutex_);
   metrics_ = std::move(m);
   fault_ = sim_->fault();
+  if (applied_changes_.size() != sim_->appliedChanges().size()) {
+    applied_changes_ = sim_->appliedChanges();
+    scenario_.controller = sim_->scenario().controller;
+    scenario_.profile.drive.i_max_A = sim_->scenario().profile.drive.i_max_A;
+  }
 }
 
 void EngineBridge::applyPendingParams() {
   if (!params_pending_.exchange(false)) return;
   std::optional<ControllerParams> params;
+  std::vector<std::vector<ControllerChange>> changes;
   {
     std::lock_guard<std::mutex> lock(shared_mutex_);
     params.swap(pending_params_);
+    changes.swap(pending_changes_);
   }
-  if (!params) return;
-  const std::string reason = sim_->applyControllerParams(*params);
-  if (reason.empty()) {
+  std::vector<std::string> reasons;
+  if (params) reasons.push_back(sim_->applyControllerParams(*params));
+  for (const auto& c : changes) reasons.push_back(sim_->applyControllerChanges(c));
+  {
     std::lock_guard<std::mutex> lock(shared_mutex_);
     scenario_.controller = sim_->scenario().controller;
+    scenario_.profile.drive.i_max_A = sim_->scenario().profile.drive.i_max_A;
+    applied_changes_ = sim_->appliedChanges();
   }
   std::lock_guard<std::mutex> lock(notice_mutex_);
-  notices_.push_back(Notice{false, State::Idle, reason, sim_->time_s()});
+  for (const std::string& reason : reasons)
+    notices_.push_back(Notice{false, State::Idle, reason, sim_->time_s()});
 }
 
 void EngineBridge::pushStopRow() {
-  if (sim_->stepsDone() == 0) return;  // nothing was ever commanded: the current is 0 already
-  Sample row = sim_->sample();         // the state at the stop time, the current cut to zero
-  row.current_A = 0.0;
-  row.current_cmd_A = 0.0;
-  row.saturated = false;
-  ring_.push(row);  // a slot is always free (kReservedSlots)
+  // No row when nothing was ever commanded (the current is 0 A already).
+  if (!sim_->emergencyStop()) return;
+  const Sample& row = sim_->sample();  // at the next control instant, drive disabled
+  ring_.push(row);                     // a slot is always free (kReservedSlots)
   if (recorder_) recorder_->write(row);
+  sim_time_s_.store(row.t_s, std::memory_order_relaxed);
+  steps_done_.store(sim_->stepsDone(), std::memory_order_relaxed);
 }
 
 void EngineBridge::endRun(State final_state) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "kjosim/controller.h"
+#include "kjosim/controller_changes.h"
 #include "kjosim/human_torque.h"
 #include "kjosim/metrics.h"
 #include "kjosim/plant.h"
@@ -46,6 +47,8 @@ struct Scenario {
   TrajectorySpec trajectory;
   ControllerParams controller;
   RunSettings run;
+  /// Changes applied during the run, in time order (see controller_changes.h); empty: none.
+  std::vector<ControllerChange> controller_changes;
 };
 
 /// Cross-checks of a scenario: trajectory limits for this profile over the run, parameter
@@ -67,6 +70,7 @@ struct Sample {
   double human_torque_Nm;
   bool saturated;
   bool stop_contact;
+  bool emergency_stop;  // the row of Simulation::emergencyStop(): drive disabled, 0 A
 };
 
 /// Why a run stopped early.
@@ -89,7 +93,7 @@ class Simulation {
   const Sample& sample() const { return sample_; }
   const std::optional<Fault>& fault() const { return fault_; }
   RunMetrics metrics() const {
-    return metrics_.snapshot(controller_->state().psi_hat, ts_bound_s_);
+    return metrics_.snapshot(stopped_ ? stop_psi_ : controller_->state().psi_hat, ts_bound_s_);
   }
 
   /// Number of rows a fixed-duration run produces (t = 0, h, ..., duration).
@@ -98,10 +102,27 @@ class Simulation {
   double time_s() const { return timeOf(n_); }
   bool finished() const { return !scenario_.run.continuous && n_ >= planned_steps_; }
 
+  /// Emergency stop: the run ends at the next control instant t = time_s(). The row there is
+  /// computed like any other (the plant state reached under the last command, the reference,
+  /// error and surface at t), except that the drive is disabled: current_A = current_cmd_A = 0,
+  /// saturated = false, emergency_stop = true. It goes into sample() and the metrics; the plant
+  /// is not integrated further and advance() returns false from then on. So the stop row's time
+  /// is strictly after the last row's (one control period). Returns false, adding no row, when
+  /// no step was computed yet (nothing was ever commanded), or the run already faulted, finished
+  /// or stopped.
+  bool emergencyStop();
+  bool emergencyStopped() const { return stopped_; }
+
   /// Changes the controller's gains between steps. Only numbers that need no new state may
   /// change (rho k alpha Mbar lambda eta mu gamma chi_n phi, switching function); a change of
   /// type, beta, regressor or psi0 is refused: returns the reason, or "" when applied.
   std::string applyControllerParams(const ControllerParams& params);
+  /// Applies live changes (their t_s is ignored) from the next row on, all or none: returns ""
+  /// or the reason of the first refused one. Applied changes are recorded at time_s().
+  std::string applyControllerChanges(const std::vector<ControllerChange>& changes);
+  /// Every change applied so far (scheduled and live), with the time of the first row that used
+  /// it. A session with these as `controller_changes` reproduces this run.
+  const std::vector<ControllerChange>& appliedChanges() const { return applied_changes_; }
 
   const Scenario& scenario() const { return scenario_; }
   const DerivedPlant& plant() const { return derived_; }
@@ -112,6 +133,10 @@ class Simulation {
  private:
   /// t_n = n h, computed as n / rate when 1/h is a whole number so that t prints exactly.
   double timeOf(long long n) const;
+  /// Computes row n into sample_ (the controller runs); with drive_off the current is 0 A.
+  /// Returns false and sets fault_ when the row cannot be computed.
+  bool computeRow(bool drive_off);
+  void applyScheduledChanges(double t_s);
   Scenario scenario_;
   DerivedPlant derived_;
   std::unique_ptr<HumanTorque> human_;
@@ -128,6 +153,11 @@ class Simulation {
   Sample sample_{};
   std::optional<Fault> fault_;
   MetricsAccumulator metrics_;
+  std::size_t next_scheduled_ = 0;  // index into scenario_.controller_changes
+  std::vector<ControllerChange> applied_changes_;
+  bool stopped_ = false;
+  double cos_theta_ = 1.0, sin_theta_ = 0.0;  // of the state at the last computed row
+  Eigen::VectorXd stop_psi_;  // psi_hat in force at the stop row (the controller is off after it)
 };
 
 /// Runs a scenario to its end without recording (tests, benchmarks).

@@ -12,9 +12,9 @@
 //    ThreadSanitizer cannot see, so every cross-thread emit was a reported race.)
 //  - UI -> engine: pause/resume/step/stop/speed and gain changes are posted (atomics and one
 //    pending slot) and applied between two control steps; the engine never waits on the UI.
-//  - Emergency stop: stop() of an active run ends it at once and appends one last row, a copy of
-//    the last computed row with the motor current (applied and commanded) set to 0 A at the same
-//    time, to the ring and to the recording: every consumer sees the current cut to zero.
+//  - Emergency stop: stop() of an active run ends it at once through Simulation::emergencyStop():
+//    one last row at the next control instant with the drive disabled (0 A, emergency_stop = 1)
+//    goes to the ring, the recording and the metrics: every consumer sees the current cut to zero.
 //  - Real time: while paced (finite speed) the thread measures the simulated seconds it achieves
 //    per wall second over windows of kSpeedWindow and says when it falls behind.
 //  - Recording: flushed to the OS at least every kFlushInterval while running and on pause, so a
@@ -85,6 +85,9 @@ class EngineBridge : public QObject {
   double speed() const { return speed_.load(); }
   /// Applies gains between two steps; the result arrives as controllerParamsApplied().
   void requestControllerParams(const ControllerParams& params);
+  /// Applies these changes (all or none) between two steps, recorded at the time of the next
+  /// row; the result arrives as controllerParamsApplied(). Queued requests apply in order.
+  void requestControllerChanges(const std::vector<ControllerChange>& changes);
   /// Wall time of stepping per wake-up (default kStepBudget). A budget of 0 leaves 16 steps per
   /// wake-up: tests use it to make the engine fall behind real time on any machine.
   void setStepBudget(std::chrono::microseconds budget);
@@ -101,8 +104,8 @@ class EngineBridge : public QObject {
   /// The latest metrics snapshot (refreshed about every 50 ms, on pause and at the end).
   RunMetrics metrics() const;
   std::optional<Fault> fault() const;
-  /// The last run was ended by stop() while active; its last row has current_A = 0 at
-  /// simTime_s(). Reset by start().
+  /// The last run was ended by stop() while active; its last row (emergency_stop, current_A = 0)
+  /// is at simTime_s(). Reset by start().
   bool emergencyStopped() const { return emergency_stopped_.load(); }
   /// Simulated seconds per wall second over the last kSpeedWindow while running (0 before the
   /// first window, while paused and after the run ended).
@@ -112,6 +115,12 @@ class EngineBridge : public QObject {
   bool fallingBehind() const { return falling_behind_.load(std::memory_order_relaxed); }
   /// The scenario of the current/last run, with the gains in force.
   Scenario scenario() const;
+  /// The scenario the current/last run started with, its controller_changes replaced by every
+  /// change applied so far (scheduled and live): as a session it reproduces the run.
+  Scenario runAsScenario() const;
+  /// Every change applied in the current/last run so far (refreshed with the metrics, and at
+  /// once when a live change is applied).
+  std::vector<ControllerChange> appliedChanges() const;
   double tsBound_s() const { return ts_bound_s_; }
   std::size_t regressorSize() const { return regressor_size_; }
   /// The recording of the current/last run: "<path>.partial" while it runs (flushed on pause),
@@ -172,6 +181,9 @@ class EngineBridge : public QObject {
   std::optional<Fault> fault_;
   Scenario scenario_;
   std::optional<ControllerParams> pending_params_;
+  std::vector<std::vector<ControllerChange>> pending_changes_;
+  Scenario start_scenario_;
+  std::vector<ControllerChange> applied_changes_;
   QString recording_path_;  // the committed name
   QString recording_file_;
   QString recording_error_;

@@ -1,0 +1,162 @@
+// Controller changes during a run (controller_changes.h) and the engine's emergency stop
+// (Simulation::emergencyStop): applied between two steps at the recorded time, reproducible from
+// a session, validated like every other file field; the stop row strictly after the last row.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "kjosim/controller_changes.h"
+#include "kjosim/recorder.h"
+#include "test_support.h"
+
+using namespace kjosim;
+
+namespace {
+
+Scenario shortScenario(double duration_s = 3.0) {
+  Scenario sc = test::defaultScenario();
+  sc.run.duration_s = duration_s;
+  return sc;
+}
+
+std::string csvOf(Simulation& sim) {
+  std::string csv = csvHeader(sim.regressorSize());
+  while (sim.advance()) appendCsvRow(csv, sim.sample(), sim.regressorSize());
+  REQUIRE_FALSE(sim.fault());
+  return csv;
+}
+
+}  // namespace
+
+TEST_CASE("a scheduled change applies from the first row at or after its time", "[changes]") {
+  Scenario sc = shortScenario();
+  sc.controller_changes = {{1.2345, "k", 1.2, {}}, {2.0, "switching", 0.0, "sign"}};
+  Simulation sim(sc);
+  Scenario plain = shortScenario();
+  Simulation reference(plain);
+  long long first_different = -1;
+  while (sim.advance()) {
+    REQUIRE(reference.advance());
+    if (first_different < 0 && sim.sample().s != reference.sample().s)
+      first_different = sim.stepsDone() - 1;
+  }
+  // 1.2345 s is not a control instant: the change applies at t = 1.235 s (row 1235).
+  CHECK(first_different == 1235);
+  REQUIRE(sim.appliedChanges().size() == 2);
+  CHECK(sim.appliedChanges()[0] == ControllerChange{1.235, "k", 1.2, {}});
+  CHECK(sim.appliedChanges()[1] == ControllerChange{2.0, "switching", 0.0, "sign"});
+  CHECK(sim.scenario().controller.k == 1.2);
+  CHECK(sim.scenario().controller.switching == SwitchingFunction::Sign);
+}
+
+TEST_CASE("live changes recorded by the engine, saved as a session, reproduce the run bit for bit",
+          "[changes]") {
+  // GUI-style: the bridge applies the user's changes between two steps of a running Simulation.
+  Scenario sc = shortScenario();
+  Simulation live(sc);
+  std::string live_csv = csvHeader(live.regressorSize());
+  while (live.advance()) {
+    appendCsvRow(live_csv, live.sample(), live.regressorSize());
+    if (live.stepsDone() == 777) REQUIRE(live.applyControllerChanges({{0.0, "k", 1.5, {}}}) == "");
+    if (live.stepsDone() == 1500) {
+      ControllerParams p = live.scenario().controller;
+      p.rho = 4.25;
+      p.eta = 0.3;
+      REQUIRE(live.applyControllerParams(p) == "");  // the older whole-parameter path
+    }
+    if (live.stepsDone() == 2222)
+      REQUIRE(live.applyControllerChanges({{0.0, "i_max", 6.5, {}}}) == "");
+  }
+  REQUIRE(live.appliedChanges().size() == 4);
+  CHECK(live.appliedChanges()[0].t_s == 0.777);
+  CHECK(live.appliedChanges()[1].t_s == 1.5);
+  CHECK(live.appliedChanges()[3].t_s == 2.222);
+
+  Scenario session = sc;
+  session.controller_changes = live.appliedChanges();
+  Problems problems;
+  const auto loaded = parseSession(sessionToJson(session), "s.json", {}, problems);
+  REQUIRE(problems.empty());
+  REQUIRE(loaded);
+  CHECK(loaded->controller_changes == live.appliedChanges());
+  Simulation replay(*loaded);
+  const std::string replay_csv = csvOf(replay);
+  CHECK(replay_csv.size() == live_csv.size());
+  CHECK(replay_csv == live_csv);  // identical bytes: shortest round-trip digits of every value
+  // And the changes did change the run.
+  Simulation plain(sc);
+  CHECK(csvOf(plain) != live_csv);
+}
+
+TEST_CASE("a session's controller_changes are validated like any other field", "[changes]") {
+  const std::string head = sessionToJson(shortScenario(2.0));
+  auto withChanges = [&](const std::string& changes) {
+    std::string text = head;
+    text.insert(text.rfind('}'), ",\n  \"controller_changes\": " + changes + "\n");
+    return text;
+  };
+  auto problemsOf = [&](const std::string& changes) {
+    Problems problems;
+    parseSession(withChanges(changes), "s.json", {}, problems);
+    std::string all;
+    for (const auto& p : problems) all += p.str() + "\n";
+    return all;
+  };
+  CHECK(problemsOf("[[0.5, \"k\", 2], [0.5, \"rho\", 4], [1.0, \"switching\", \"tanh\"]]") == "");
+  CHECK_THAT(problemsOf("[[0.5, \"kp\", 2]]"),
+             Catch::Contains("controller_changes[0]: unknown parameter \"kp\""));
+  CHECK_THAT(problemsOf("[[0.5, \"beta\", 0.9]]"),
+             Catch::Contains("beta can only change between runs"));
+  CHECK_THAT(problemsOf("[[0.5, \"rho\", -1]]"), Catch::Contains("controller_changes[0]: rho"));
+  CHECK_THAT(problemsOf("[[2.5, \"k\", 1]]"),
+             Catch::Contains("t_s must be within the run, 0 to 2 s (got 2.5 s)"));
+  CHECK_THAT(problemsOf("[[1, \"k\", 1], [0.5, \"k\", 2]]"),
+             Catch::Contains("controller_changes[1]: t_s must not decrease"));
+  CHECK_THAT(problemsOf("[[1, \"k\", 1], [1, \"k\", 2]]"),
+             Catch::Contains("k is changed twice at t = 1 s"));
+  CHECK_THAT(problemsOf("[[1, \"k\"]]"), Catch::Contains("must be [t_s, name, value]"));
+  CHECK_THAT(problemsOf("[[1, \"k\", \"big\"]]"), Catch::Contains("k must be a number"));
+  CHECK_THAT(problemsOf("[[1, \"switching\", \"bang\"]]"),
+             Catch::Contains("switching must be pseudo|sign|sat|tanh"));
+  CHECK_THAT(problemsOf("{}"), Catch::Contains("must be a list of [t_s, name, value]"));
+  // An old session without the field still loads, with no changes; and one is written only
+  // when there are changes.
+  Problems problems;
+  const auto old = parseSession(head, "old.json", {}, problems);
+  REQUIRE(old);
+  CHECK(old->controller_changes.empty());
+  CHECK(head.find("controller_changes") == std::string::npos);
+}
+
+TEST_CASE("emergencyStop(): a zero-current row one control period after the last row",
+          "[changes][stop]") {
+  Scenario sc = shortScenario();
+  Simulation sim(sc);
+  CHECK_FALSE(Simulation(sc).emergencyStop());  // nothing commanded yet: no row
+  for (int i = 0; i < 1234; ++i) REQUIRE(sim.advance());
+  const Sample last = sim.sample();
+  REQUIRE(last.t_s == 1.233);
+  REQUIRE(last.current_A != 0.0);
+  const long long steps = sim.metrics().steps;
+  REQUIRE(sim.emergencyStop());
+  const Sample& stop = sim.sample();
+  CHECK(stop.t_s == 1.234);  // strictly increasing time, the next control instant
+  CHECK(stop.t_s > last.t_s);
+  CHECK(stop.current_A == 0.0);
+  CHECK(stop.current_cmd_A == 0.0);
+  CHECK_FALSE(stop.saturated);
+  CHECK(stop.emergency_stop);
+  CHECK_FALSE(last.emergency_stop);
+  // The state reached under the last command, not a copy of the last row.
+  CHECK(stop.theta_rad != last.theta_rad);
+  CHECK(stop.theta_d_rad != last.theta_d_rad);
+  CHECK(std::isfinite(stop.s));
+  CHECK(sim.emergencyStopped());
+  CHECK_FALSE(sim.advance());
+  CHECK_FALSE(sim.emergencyStop());
+  CHECK(sim.metrics().steps == steps + 1);
+  CHECK(sim.metrics().duration_s == Approx(1.234).epsilon(1e-12));
+  std::string row;
+  appendCsvRow(row, stop, 4);
+  CHECK(row.substr(row.size() - 7) == ",0,0,1\n");  // saturated, stop_contact, emergency_stop
+}
