@@ -1,6 +1,7 @@
 # kjosim_ui: Qt Widgets + Qt Charts over the engine: windows, panels, charts and the engine
 # thread bridge. A static library so the app and the offscreen tests link the same code.
 add_library(kjosim_ui STATIC
+  include/kjosim/ui/chart_events.h
   include/kjosim/ui/charts_panel.h
   include/kjosim/ui/compare.h
   include/kjosim/ui/controller_panel.h
@@ -16,6 +17,8 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/run_history.h
   include/kjosim/ui/sample_ring.h
   include/kjosim/ui/trajectory_panel.h
+  include/kjosim/ui/typing_guard.h
+  src/chart_events.cpp
   src/charts_panel.cpp
   src/compare.cpp
   src/controller_panel.cpp
@@ -31,6 +34,7 @@ add_library(kjosim_ui STATIC
   src/run_history.cpp
   src/sample_ring.cpp
   src/trajectory_panel.cpp
+  src/typing_guard.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
 )
 set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)

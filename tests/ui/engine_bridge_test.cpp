@@ -200,7 +200,7 @@ TEST_CASE("stop and destruction join the engine thread promptly", "[engine_bridg
   REQUIRE_FALSE(bridge.threadJoinable());
 }
 
-TEST_CASE("an emergency stop ends the run with a zero-current row at the stop time",
+TEST_CASE("an emergency stop ends the run with a zero-current row at the next control instant",
           "[engine_bridge]") {
   QTemporaryDir dir;
   Scenario sc = defaultScenario();
@@ -220,13 +220,17 @@ TEST_CASE("an emergency stop ends the run with a zero-current row at the stop ti
   REQUIRE(rows.size() >= 3);
   const Sample& last = rows.back();
   const Sample& before = rows[rows.size() - 2];
-  // The current was really flowing, and the last row cuts it at the time of the last step.
+  // The current was really flowing, and the engine's stop row (Simulation::emergencyStop) cuts
+  // it one control period after the last computed row: time strictly increasing.
   REQUIRE(std::abs(before.current_A) > 0.0);
   REQUIRE(last.current_A == 0.0);
   REQUIRE(last.current_cmd_A == 0.0);
-  REQUIRE(last.t_s == before.t_s);
+  REQUIRE(last.emergency_stop);
+  REQUIRE_FALSE(before.emergency_stop);
+  REQUIRE(last.t_s == Approx(before.t_s + sc.run.dt_s).margin(1e-12));
+  REQUIRE(last.t_s > before.t_s);
   REQUIRE(last.t_s == bridge.simTime_s());
-  REQUIRE(last.theta_rad == before.theta_rad);  // the state at the stop, not a new step
+  REQUIRE(bridge.metrics().steps == static_cast<long long>(rows.size()));  // metrics see it too
 
   // The committed recording ends with the same zero-current row.
   QFile f(csv);
@@ -237,6 +241,8 @@ TEST_CASE("an emergency stop ends the run with a zero-current row at the stop ti
   const QList<QByteArray> fields = lines.back().split(',');
   REQUIRE(fields.value(7) == "0");  // current_A (SPEC §5 column 8)
   REQUIRE(fields.value(8) == "0");  // current_cmd_A
+  REQUIRE(fields.back() == "1");     // emergency_stop
+  REQUIRE(lines[lines.size() - 2].split(',').back() == "0");
 
   // A run that ends by itself is not an emergency stop, and a second stop() changes nothing.
   sc.run.continuous = false;

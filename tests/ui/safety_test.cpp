@@ -111,7 +111,7 @@ TEST_CASE("the emergency stop cuts the motor current to 0 A and says so", "[main
   REQUIRE(last);
   REQUIRE(last->t_s == t_stop);
   REQUIRE(last->values[static_cast<int>(Channel::Current_A)] == 0.0f);
-  const auto before = w.history().valueAt(t_stop - 0.005);
+  const auto before = w.history().valueAt(t_stop - 0.001);
   REQUIRE(before);
   REQUIRE(before->values[static_cast<int>(Channel::Current_A)] != 0.0f);
   REQUIRE(w.charts()->mainPointCount(ChartId::Current) > 0);

@@ -40,6 +40,8 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   charts_[3] = new LiveChart("Motor current i", "i [A]", this);
   charts_[4] = new LiveChart(QString::fromUtf8("Adaptive estimates ψ̂"), QString(), this);
 
+  for (int c = 0; c < kChartCount; ++c)
+    event_markers_[c] = std::make_unique<ChartEventMarkers>(charts_[c]);
   LiveChart* angle = charts_[0];
   stop_low_ =
       angle->addHorizontalLine(0.0, QString::fromUtf8("0° / 120° stops"), palette::kGrey, true);
@@ -227,6 +229,28 @@ void ChartsPanel::setSurfaceMarkers(std::optional<double> ts_bound_s,
       reached_s ? QString("reached %1 s").arg(fmt(*reached_s, 2)) : "reached");
 }
 
+void ChartsPanel::setRunEvents(const std::vector<ControllerChange>& changes,
+                               std::optional<double> stop_s) {
+  QList<ChartEvent> events;
+  for (const ControllerChange& c : changes) {
+    const QString name = QString::fromStdString(c.name),
+                  value = QString::fromStdString(c.valueText());
+    events.append({ChartEvent::Kind::Change, c.t_s, name + " " + value,
+                   QString("%1 = %2 from t = %3 s (applied during the run)")
+                       .arg(name, value, fmt(c.t_s, 3))});
+  }
+  if (stop_s) {
+    events.append(
+        {ChartEvent::Kind::Stop, *stop_s, "STOP",
+         QString("Emergency stop at t = %1 s: motor current set to 0 A").arg(fmt(*stop_s, 3))});
+  }
+  if (stop_s != stop_s_) {
+    stop_s_ = stop_s;
+    dirty_ = true;
+  }
+  for (auto& m : event_markers_) m->setEvents(events);
+}
+
 void ChartsPanel::setView(View view) {
   dirty_ = true;
   if (view_ == view) return;
@@ -263,17 +287,22 @@ double ChartsPanel::dataEnd_s() const {
 
 std::pair<double, double> ChartsPanel::xRange() const {
   const double window = window_box_->value();
+  // After an emergency stop the automatic views run a little past it (4 % of the span, at least
+  // 50 ms): the drop to 0 A and the STOP line sit inside the plot.
+  auto past_stop = [&](double end, double span) {
+    return stop_s_ ? std::max(end, *stop_s_ + std::max(0.04 * span, 0.05)) : end;
+  };
   switch (view_) {
     case View::Manual:
       return {manual_t0_s_, manual_t1_s_};
     case View::Whole: {
       const double end = dataEnd_s();
-      return {0.0, end > 1e-3 ? end : window};
+      return {0.0, end > 1e-3 ? past_stop(end, end) : window};
     }
     case View::Follow:
       break;
   }
-  const double end = main_ && !main_->empty() ? main_->endTime_s() : 0.0;
+  const double end = past_stop(main_ && !main_->empty() ? main_->endTime_s() : 0.0, window);
   if (end <= window) return {0.0, window};
   return {end - window, end};
 }
@@ -328,6 +357,7 @@ bool ChartsPanel::redraw(bool new_rows) {
       }
     }
     chart->setXRange(x0, x1);
+    event_markers_[c]->reposition();
     if (c == 1) chart->fitY(lo, hi, true, 1.0);
     if (c == 2) chart->fitY(lo, hi, true, 0.05);
     if (c == 4) chart->fitY(lo, hi, false, 0.5);

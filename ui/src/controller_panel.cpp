@@ -1,7 +1,9 @@
 #include "kjosim/ui/controller_panel.h"
 
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QStyle>
 #include <QVBoxLayout>
@@ -25,11 +27,22 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
       "Finite-time bound on the reaching time (paper Lemma 1, Eq. 37) for the "
       "initial surface value s(0) of these settings");
   outer->addWidget(ts_bound_);
+  auto* live_row = new QHBoxLayout;
   live_note_ = new QLabel(this);
   live_note_->setObjectName("liveNote");
   live_note_->setWordWrap(true);
   live_note_->hide();
-  outer->addWidget(live_note_);
+  apply_ = new QPushButton("Apply", this);
+  apply_->setObjectName("applyGains");
+  apply_->setToolTip(
+      "Apply the edited gains to the running session now (Enter or leaving the field does the "
+      "same). Each applied change is marked on the charts and recorded with its time.");
+  apply_->setEnabled(false);
+  apply_->hide();
+  live_row->addWidget(live_note_, 1);
+  live_row->addWidget(apply_, 0, Qt::AlignTop);
+  outer->addLayout(live_row);
+  connect(apply_, &QPushButton::clicked, this, &ControllerPanel::applyPending);
 
   auto* content = new QWidget(this);
   auto* layout = new QVBoxLayout(content);
@@ -59,6 +72,19 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   connect(controller_form_, &FieldForm::edited, this, [this] {
     updateVisibility();
     emit controllerEdited();
+    if (!run_active_) return;
+    const auto pending = pendingChanges();
+    apply_->setEnabled(!pending.empty());
+    if (!pending.empty()) {
+      QStringList what;
+      for (const auto& c : pending) what << QString::fromStdString(c.name + " = " + c.valueText());
+      setLiveNote("Edited, not applied yet: " + what.join(", ") +
+                      ". Press Enter, leave the field or click Apply.",
+                  false);
+    }
+  });
+  connect(controller_form_, &FieldForm::committed, this, [this] {
+    if (run_active_) applyPending();
   });
   connect(run_form_, &FieldForm::edited, this, [this] { emit runSettingsEdited(); });
   updateVisibility();
@@ -119,7 +145,50 @@ void ControllerPanel::setLiveNote(const QString& text, bool refused) {
 
 void ControllerPanel::setRunActive(bool active) {
   run_form_->setEditable(!active);
+  if (active && !run_active_) in_force_ = params();
+  run_active_ = active;
+  apply_->setVisible(active);
+  apply_->setEnabled(false);
   if (!active) setLiveNote({}, false);
+}
+
+std::vector<ControllerChange> ControllerPanel::pendingChanges() const {
+  if (!run_active_) return {};
+  return diffControllerParams(in_force_, params(), 0.0);
+}
+
+void ControllerPanel::applyPending() {
+  if (!run_active_) return;
+  QStringList problems;
+  ControllerParams p;
+  for (const QString& s : controller_form_->read(p)) problems << s;
+  if (!problems.isEmpty()) {
+    setLiveNote("Not applied: " + problems.front(), true);
+    return;
+  }
+  // Fields the engine cannot change mid-run: said once, used at the next Start.
+  QString later;
+  if (p.type != in_force_.type) later = "the controller type can only change between runs";
+  if (p.beta != in_force_.beta)
+    later = "beta can only change between runs (the fractional memory depends on it)";
+  if (p.regressor != in_force_.regressor) later = "the regressor can only change between runs";
+  if (p.psi0 != in_force_.psi0) later = "the initial estimate only matters at the start of a run";
+  const auto changes = diffControllerParams(in_force_, p, 0.0);
+  apply_->setEnabled(false);
+  if (!later.isEmpty() && changes.empty()) {
+    setLiveNote(
+        "Not applied to the running session: " + later + ". It will be used at the next Start.",
+        true);
+    return;
+  }
+  if (changes.empty()) return;  // confirmed without a change (e.g. focus left an untouched field)
+  // What is sent is in force from now on: the next diff starts from it (type, beta, regressor and
+  // psi0 stay as the run started).
+  for (const auto& c : changes) {
+    Profile unused;
+    applyControllerChange(c, in_force_, unused);
+  }
+  emit changesCommitted(changes);
 }
 
 void ControllerPanel::updateVisibility() {

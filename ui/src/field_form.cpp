@@ -143,7 +143,10 @@ class FieldForm::Builder final : public PathVisitor {
       auto* b = new QCheckBox(form_);
       b->setChecked(value);
       r->editor = b;
-      QObject::connect(b, &QCheckBox::toggled, form_, [f = form_, p = r->path] { f->onEdited(p); });
+      QObject::connect(b, &QCheckBox::toggled, form_, [f = form_, p = r->path] {
+        f->onEdited(p);
+        if (!f->writing_) emit f->committed(p);
+      });
       place(r);
     }
   }
@@ -162,8 +165,10 @@ class FieldForm::Builder final : public PathVisitor {
         c->addItem(choiceLabel(r->path, qs(option)), qs(option));
       c->setCurrentIndex(std::max(0, c->findData(qs(token))));
       r->editor = c;
-      QObject::connect(c, &QComboBox::currentIndexChanged, form_,
-                       [f = form_, p = r->path] { f->onEdited(p); });
+      QObject::connect(c, &QComboBox::currentIndexChanged, form_, [f = form_, p = r->path] {
+        f->onEdited(p);
+        if (!f->writing_) emit f->committed(p);
+      });
       place(r);
     }
   }
@@ -248,7 +253,7 @@ class FieldForm::Builder final : public PathVisitor {
     row->message->hide();
     Row* r = row.get();
     QObject::connect(r->reset, &QToolButton::clicked, form_,
-                     [f = form_, r] { f->setText(r->path, r->reset_text); });
+                     [f = form_, r] { f->setText(r->path, r->reset_text); });  // commits
     form_->by_path_.insert(p, r);
     form_->rows_.push_back(std::move(row));
     return r;
@@ -261,6 +266,8 @@ class FieldForm::Builder final : public PathVisitor {
     r->editor = e;
     QObject::connect(e, &QLineEdit::textChanged, form_,
                      [f = form_, p = r->path] { f->onEdited(p); });
+    QObject::connect(e, &QLineEdit::editingFinished, form_,
+                     [f = form_, p = r->path] { emit f->committed(p); });
     place(r);
     return e;
   }
@@ -583,6 +590,7 @@ bool FieldForm::setText(const QString& path, const QString& text) {
   if (!r) return false;
   if (r->text() == text) return true;
   r->setText(text);  // the editor's change signal validates and emits edited()
+  if (qobject_cast<QLineEdit*>(r->editor)) emit committed(path);  // as if confirmed with Enter
   return true;
 }
 

@@ -40,6 +40,7 @@
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/profile_store.h"
 #include "kjosim/ui/trajectory_panel.h"
+#include "kjosim/ui/typing_guard.h"
 
 static void initKjosimResources() {
   Q_INIT_RESOURCE(kjosim);
@@ -174,6 +175,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   central_layout->addWidget(splitter_, 1);
   setCentralWidget(central);
 
+  new TypingGuard(this);  // Space, F, W go to the focused field, not to the shortcuts
   buildActions();
   buildToolBar();
   buildMenus();
@@ -193,6 +195,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
                                              true);
             }
           });
+  connect(controller_panel_, &ControllerPanel::changesCommitted, &bridge_,
+          &EngineBridge::requestControllerChanges);
   connect(&compare_runner_, &CompareRunner::finished, this, &MainWindow::onComparisonFinished);
   connect(profile_panel_, &ProfilePanel::changed, this, &MainWindow::validate);
   connect(profile_panel_, &ProfilePanel::message, this,
@@ -240,15 +244,15 @@ void MainWindow::buildActions() {
   pause_ = new QAction(st->standardIcon(QStyle::SP_MediaPause), "Pause", this);
   pause_->setToolTip("Pause / resume (Space)");
   step_ = new QAction(st->standardIcon(QStyle::SP_MediaSkipForward), "Step", this);
-  step_->setShortcut(QKeySequence(Qt::Key_Period));
-  step_->setToolTip("Compute a single control step while paused (.)");
+  step_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Right));  // never a single printable key
+  step_->setToolTip(QString::fromUtf8("Compute a single control step while paused (Ctrl+→)"));
   stop_ = new QAction(st->standardIcon(QStyle::SP_MediaStop), "STOP", this);
   stop_->setShortcuts({QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_F12)});
   stop_->setToolTip("Emergency stop: end the run now (Esc)");
   reset_ = new QAction(st->standardIcon(QStyle::SP_BrowserReload), "Reset", this);
   reset_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   reset_->setToolTip("Clear the charts and return to t = 0 (Ctrl+R)");
-  // Space starts, pauses and resumes (a text field still gets its spaces: it overrides shortcuts).
+  // Space starts, pauses and resumes, unless the focus is on a field or control (TypingGuard).
   auto* space = new QAction(this);
   space->setShortcut(QKeySequence(Qt::Key_Space));
   addAction(space);
@@ -273,6 +277,17 @@ void MainWindow::buildActions() {
   export_csv_ = new QAction(QString::fromUtf8("Export run as CSV…"), this);
   export_csv_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
   export_png_ = new QAction(QString::fromUtf8("Export charts as PNG…"), this);
+  save_run_session_ = new QAction(QString::fromUtf8("Save run as session…"), this);
+  save_run_session_->setToolTip(
+      "The last run's setup with every gain change applied during it "
+      "(controller_changes): kjosim-cli run --session replays it");
+  connect(save_run_session_, &QAction::triggered, this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Save run as session", "run.json", "Session (*.json)");
+    QString error;
+    if (!path.isEmpty() && !saveRunAsSession(path, &error))
+      QMessageBox::warning(this, "Session not saved", error);
+  });
   connect(open_session_, &QAction::triggered, this, [this] {
     const QString path =
         QFileDialog::getOpenFileName(this, "Open session", QString(), "Session (*.json)");
@@ -363,6 +378,16 @@ void MainWindow::buildToolBar() {
   bar->addWidget(time_label_);
   state_label_ = new QLabel(bar);
   state_label_->setObjectName("stateChip");
+  state_label_->setAlignment(Qt::AlignCenter);
+  // Fixed widths: Pause <-> Resume and the state's words never shift the tool bar.
+  state_label_->ensurePolished();
+  state_label_->setFixedWidth(state_label_->fontMetrics().horizontalAdvance("Running 0.5×  ") + 24);
+  if (QWidget* pause_button = bar->widgetForAction(pause_)) {
+    pause_button->ensurePolished();
+    const QFontMetrics fm = pause_button->fontMetrics();
+    pause_button->setFixedWidth(pause_button->sizeHint().width() - fm.horizontalAdvance("Pause") +
+                                fm.horizontalAdvance("Resume"));
+  }
   bar->addWidget(state_label_);
   time_label_->setText("t = 0.000 s");
 }
@@ -371,6 +396,7 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction(open_session_);
   file->addAction(save_session_);
+  file->addAction(save_run_session_);
   file->addSeparator();
   file->addAction(export_csv_);
   file->addAction(export_png_);
@@ -393,7 +419,8 @@ void MainWindow::buildMenus() {
     QMessageBox::information(
         this, "Keyboard shortcuts",
         QString::fromUtf8(
-            "Space\tstart / pause / resume\n.\tsingle step (paused)\nEsc, F12\temergency stop\n"
+            "Space\tstart / pause / resume (not while in a field)\nCtrl+→\tsingle step "
+            "(paused)\nEsc, F12\temergency stop\n"
             "Ctrl+R\treset\nF / W\tfollow live / whole run\nAlt+1…4\tsetup tabs\n"
             "Ctrl+O / Ctrl+S\topen / save session\nCtrl+E\texport the run as CSV"));
   });
@@ -416,6 +443,7 @@ Scenario MainWindow::scenario() const {
   run.duration_s = duration_->value();
   run.continuous = continuous_->isChecked();
   sc.run = controller_panel_->runSettings(run);
+  sc.controller_changes = schedule_;  // a loaded session's changes replay with every Start
   return sc;
 }
 
@@ -546,6 +574,7 @@ void MainWindow::setScenario(const Scenario& sc, const QString& origin) {
   controller_panel_->setRunSettings(sc.run);
   duration_->setValue(sc.run.duration_s);
   continuous_->setChecked(sc.run.continuous);
+  schedule_ = sc.controller_changes;
   validating_ = false;
   validate();
 }
@@ -594,6 +623,20 @@ bool MainWindow::saveSessionFile(const QString& path, QString* error) {
   if (!writeFileAtomically(path, QByteArray::fromStdString(sessionToJson(scenario())), error))
     return false;
   statusBar()->showMessage("Session saved: " + path + "  (kjosim-cli run --session accepts it)",
+                           8000);
+  return true;
+}
+
+bool MainWindow::saveRunAsSession(const QString& path, QString* error) {
+  if (!has_run_) {
+    if (error) *error = "There is no run to save yet.";
+    return false;
+  }
+  const Scenario sc = bridge_.runAsScenario();
+  if (!writeFileAtomically(path, QByteArray::fromStdString(sessionToJson(sc)), error)) return false;
+  statusBar()->showMessage(QString("Run saved as session with %1 controller change(s): %2")
+                               .arg(sc.controller_changes.size())
+                               .arg(path),
                            8000);
   return true;
 }
@@ -737,14 +780,7 @@ void MainWindow::setDuration_s(double duration_s) {
 }
 
 void MainWindow::onControllerEdited() {
-  validate();
-  if (!bridge_.runActive()) return;
-  const QStringList problems = controller_panel_->problems();
-  if (!problems.isEmpty()) {
-    controller_panel_->setLiveNote("Not applied: " + problems.front(), true);
-    return;
-  }
-  bridge_.requestControllerParams(controller_panel_->params());
+  validate();  // live changes wait for Enter / focus-out / Apply (ControllerPanel)
 }
 
 void MainWindow::onStateChanged(EngineBridge::State) {
@@ -753,6 +789,7 @@ void MainWindow::onStateChanged(EngineBridge::State) {
   const EngineBridge::State state = bridge_.state();
   if (state == shown_state_) return;
   shown_state_ = state;
+  processFrame();  // every row so far: the tool bar, metrics and status bar show one time
   const bool active = state == EngineBridge::State::Running || state == EngineBridge::State::Paused;
   profile_panel_->setEditable(!active);
   trajectory_panel_->setEditable(!active);
@@ -768,8 +805,15 @@ void MainWindow::onStateChanged(EngineBridge::State) {
   } else if (charts_->view() == ChartsPanel::View::Follow) {
     charts_->setView(ChartsPanel::View::Whole);
   }
+  const QString t_now = QString::number(history_.empty() ? 0.0 : history_.endTime_s(), 'f', 3);
+  if (state == EngineBridge::State::Paused) {
+    statusBar()->showMessage("Paused at t = " + t_now +
+                             QString::fromUtf8(" s. Resume (Space) continues, Step (Ctrl+→) "
+                                               "computes one control step, Esc stops."));
+  } else if (state == EngineBridge::State::Running) {
+    statusBar()->showMessage("Running. Space pauses, Esc stops.", 5000);
+  }
   if (!active && state != EngineBridge::State::Idle) {
-    processFrame();  // the last rows, the final metrics
     if (const auto f = bridge_.fault()) {
       statusBar()->showMessage(QString::fromStdString(f->message()), 0);
     } else if (state == EngineBridge::State::Finished) {
@@ -787,9 +831,9 @@ void MainWindow::updateActions() {
   const EngineBridge::State s = bridge_.state();
   const bool active = s == EngineBridge::State::Running || s == EngineBridge::State::Paused;
   const bool valid = problems_.isEmpty();
-  start_->setEnabled((!active && valid) || s == EngineBridge::State::Paused);
-  start_->setText(s == EngineBridge::State::Paused ? "Resume" : "Start");
-  start_->setToolTip(valid || active ? "Start the run (Space)"
+  // One control per action: Start only starts; Pause/Resume is the one toggle of a running run.
+  start_->setEnabled(!active && valid);
+  start_->setToolTip(valid || active ? "Start a new run (Space)"
                                      : "Cannot start: " +
                                            (problems_.isEmpty() ? QString() : problems_.front()));
   pause_->setEnabled(active);
@@ -797,6 +841,7 @@ void MainWindow::updateActions() {
   pause_->setIcon(style()->standardIcon(s == EngineBridge::State::Paused ? QStyle::SP_MediaPlay
                                                                          : QStyle::SP_MediaPause));
   step_->setEnabled(s == EngineBridge::State::Paused || (!active && valid));
+  save_run_session_->setEnabled(has_run_);
   stop_->setEnabled(active);
   reset_->setEnabled(!active && has_run_);
   export_csv_->setEnabled(has_run_ && s != EngineBridge::State::Running);
@@ -849,7 +894,15 @@ void MainWindow::processFrame() {
     frame_times_ms_[static_cast<std::size_t>(frames_drawn_) % frame_times_ms_.size()] =
         frame_clock_.elapsed();
   }
-  if (new_rows && metrics_clock_.elapsed() >= 200) updateMetrics();
+  // Metrics 5 times a second while running; at once otherwise, so that after a pause or the end
+  // they show the same time as the tool bar.
+  if (new_rows &&
+      (metrics_clock_.elapsed() >= 200 || bridge_.state() != EngineBridge::State::Running))
+    updateMetrics();
+  charts_->setRunEvents(has_run_ ? bridge_.appliedChanges() : std::vector<ControllerChange>{},
+                        has_run_ && bridge_.emergencyStopped()
+                            ? std::optional<double>(bridge_.simTime_s())
+                            : std::nullopt);
 
   // Falling behind wall-clock x speed: said while it lasts, with the speed achieved.
   QString lag;

@@ -105,4 +105,8 @@ QString MetricsPanel::value(const QString& key) const {
   return l ? l->text() : QString();
 }
 
+QString MetricsPanel::timeText() const {
+  return time_->text();
+}
+
 }  // namespace kjosim::ui

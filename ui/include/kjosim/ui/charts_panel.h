@@ -19,6 +19,8 @@
 #include <optional>
 #include <vector>
 
+#include "kjosim/controller_changes.h"
+#include "kjosim/ui/chart_events.h"
 #include "kjosim/ui/live_chart.h"
 #include "kjosim/ui/run_history.h"
 
@@ -51,6 +53,13 @@ class ChartsPanel : public QWidget {
   void setRegressorSize(std::size_t columns);
   void setCurrentLimit_A(double i_max_A);
   void setSurfaceMarkers(std::optional<double> ts_bound_s, std::optional<double> reached_s);
+  /// Marks every applied controller change and the emergency stop (if any) on all five charts.
+  /// After a stop the automatic views end a little after the stop time, so the drop to 0 A is
+  /// inside the plot, not on its last pixel column.
+  void setRunEvents(const std::vector<ControllerChange>& changes, std::optional<double> stop_s);
+  const ChartEventMarkers& eventMarkers(ChartId id) const {
+    return *event_markers_[static_cast<int>(id)];
+  }
   void setView(View view);
   View view() const { return view_; }
   void setWindow_s(double window_s);
@@ -85,6 +94,8 @@ class ChartsPanel : public QWidget {
   double dataEnd_s() const;
 
   std::array<LiveChart*, kChartCount> charts_{};
+  std::array<std::unique_ptr<ChartEventMarkers>, kChartCount> event_markers_;
+  std::optional<double> stop_s_;
   std::array<std::vector<Line>, kChartCount> main_lines_;
   std::array<std::vector<std::vector<Line>>, kChartCount> overlay_lines_;  // [chart][overlay]
   QLineSeries* stop_low_ = nullptr;

@@ -1,8 +1,9 @@
 // Controller panel: FFOASMC / ITSMC / ISMC with every SPEC parameter (default, unit, tooltip and
 // reset from ControllerParams{}), the switching function, regressor and ψ̂(0); the digital
 // implementation (control period, RK4 substeps, initial state, fractional method); and the Ts
-// bound for the current settings. During a run, gain edits are sent to the engine and the
-// panel shows whether they were applied or why not.
+// bound for the current settings. During a run a gain edit is a deliberate act: it is sent to
+// the engine only on Enter, on leaving the field, on picking a choice or with the Apply button,
+// never keystroke by keystroke; the panel says what is pending, applied, or refused and why.
 //
 // UI thread only.
 #pragma once
@@ -11,10 +12,14 @@
 #include <QWidget>
 #include <optional>
 
+#include <vector>
+
 #include "kjosim/controller.h"
+#include "kjosim/controller_changes.h"
 #include "kjosim/simulator.h"
 
 class QLabel;
+class QPushButton;
 
 namespace kjosim::ui {
 
@@ -38,8 +43,14 @@ class ControllerPanel : public QWidget {
   void setTsBound(std::optional<double> ts_bound_s, const QString& detail);
   /// A note about live changes ("Applied at t = 3.2 s", or the refusal).
   void setLiveNote(const QString& text, bool refused);
-  /// While a run is active only the gains may change; the run settings are locked.
+  /// While a run is active only the gains may change; the run settings are locked. Starting a
+  /// run takes the form's gains as the ones in force.
   void setRunActive(bool active);
+  /// Edited gains not yet sent to the running session (empty when none or no run).
+  std::vector<ControllerChange> pendingChanges() const;
+  /// Sends the pending edits (what Enter, focus-out and Apply do while a run is active).
+  void applyPending();
+  QPushButton* applyButton() const { return apply_; }
 
   FieldForm* controllerForm() const { return controller_form_; }
   FieldForm* runForm() const { return run_form_; }
@@ -47,6 +58,8 @@ class ControllerPanel : public QWidget {
  signals:
   void controllerEdited();
   void runSettingsEdited();
+  /// While a run is active: the user confirmed these changes (t_s unset: the engine stamps it).
+  void changesCommitted(const std::vector<kjosim::ControllerChange>& changes);
 
  private:
   void updateVisibility();
@@ -54,6 +67,9 @@ class ControllerPanel : public QWidget {
   FieldForm* run_form_ = nullptr;
   QLabel* ts_bound_ = nullptr;
   QLabel* live_note_ = nullptr;
+  QPushButton* apply_ = nullptr;
+  bool run_active_ = false;
+  ControllerParams in_force_;  // the gains last sent to the running session
 };
 
 }  // namespace kjosim::ui

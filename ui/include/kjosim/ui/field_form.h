@@ -79,7 +79,8 @@ class FieldForm : public QWidget {
   bool hasRow(const QString& path) const;
   /// Current text of a row's editor (the token for a choice, "1"/"0" for a flag).
   QString text(const QString& path) const;
-  /// Types text into a row as a user would (for choices: the token); emits edited().
+  /// Types text into a row as a user would and confirms it (for choices: the token); emits
+  /// edited() and committed().
   bool setText(const QString& path, const QString& text);
   /// The inline message shown under a row ("" when valid).
   QString message(const QString& path) const;
@@ -89,7 +90,11 @@ class FieldForm : public QWidget {
   void setEditable(bool editable);
 
  signals:
+  /// Every change of an editor, keystroke by keystroke (validation, previews).
   void edited(const QString& path);
+  /// A deliberate act: Enter or focus-out in a text field (QLineEdit::editingFinished), a choice
+  /// picked, a box ticked, a reset clicked. Live changes to a running session wait for this.
+  void committed(const QString& path);
 
  private:
   class Builder;

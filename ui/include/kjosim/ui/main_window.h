@@ -66,6 +66,9 @@ class MainWindow : public QMainWindow {
   bool loadTrajectoryFile(const QString& path, QString* error);
   bool loadSessionFile(const QString& path, QString* error);
   bool saveSessionFile(const QString& path, QString* error);
+  /// The last run as a session: its starting setup plus every change applied during it, so
+  /// kjosim-cli run --session reproduces it (File > Save run as session).
+  bool saveRunAsSession(const QString& path, QString* error);
 
   // --- run controls (what the buttons and shortcuts do) ---
   void startRun();
@@ -198,6 +201,8 @@ class MainWindow : public QMainWindow {
   QAction* save_session_ = nullptr;
   QAction* export_csv_ = nullptr;
   QAction* export_png_ = nullptr;
+  QAction* save_run_session_ = nullptr;
+  std::vector<ControllerChange> schedule_;  // controller_changes of a loaded session
 };
 
 /// Loads the bundled style sheet and resources; call once after the QApplication exists.

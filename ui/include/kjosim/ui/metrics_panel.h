@@ -35,6 +35,8 @@ class MetricsPanel : public QWidget {
   void clear(const QString& status);
   /// Text shown for a metric key (tests compare it with a headless run).
   QString value(const QString& key) const;
+  /// The "Simulated time" value shown ("3.210 s").
+  QString timeText() const;
 
  private:
   QLabel* status_ = nullptr;
