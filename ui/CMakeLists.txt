@@ -14,6 +14,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/profile_panel.h
   include/kjosim/ui/profile_store.h
   include/kjosim/ui/recording_recovery.h
+  include/kjosim/ui/run_controls_text.h
   include/kjosim/ui/run_history.h
   include/kjosim/ui/sample_ring.h
   include/kjosim/ui/trajectory_panel.h
@@ -31,6 +32,7 @@ add_library(kjosim_ui STATIC
   src/profile_panel.cpp
   src/profile_store.cpp
   src/recording_recovery.cpp
+  src/run_controls_text.cpp
   src/run_history.cpp
   src/sample_ring.cpp
   src/trajectory_panel.cpp

@@ -38,7 +38,8 @@ class EventLineItem final : public QGraphicsItem {
   }
   void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override {
     const bool stop = event_.kind == ChartEvent::Kind::Stop;
-    QPen pen(stop ? QColor(192, 57, 43) : palette::kPurple.darker(130));
+    // Changes in a neutral dark grey: no colour of a trace, overlay or the surface markers.
+    QPen pen(stop ? QColor(192, 57, 43) : QColor(85, 85, 85));
     pen.setCosmetic(true);
     pen.setWidthF(stop ? 2.0 : 1.0);
     pen.setStyle(stop ? Qt::SolidLine : Qt::DashLine);

@@ -39,8 +39,10 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
       "same). Each applied change is marked on the charts and recorded with its time.");
   apply_->setEnabled(false);
   apply_->hide();
+  apply_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
   live_row->addWidget(live_note_, 1);
-  live_row->addWidget(apply_, 0, Qt::AlignTop);
+  live_row->addStretch(0);  // with the note hidden, Apply keeps its size at the right
+  live_row->addWidget(apply_, 0, Qt::AlignTop | Qt::AlignRight);
   outer->addLayout(live_row);
   connect(apply_, &QPushButton::clicked, this, &ControllerPanel::applyPending);
 

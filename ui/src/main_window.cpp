@@ -39,6 +39,7 @@
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/profile_store.h"
+#include "kjosim/ui/run_controls_text.h"
 #include "kjosim/ui/trajectory_panel.h"
 #include "kjosim/ui/typing_guard.h"
 
@@ -278,9 +279,6 @@ void MainWindow::buildActions() {
   export_csv_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
   export_png_ = new QAction(QString::fromUtf8("Export charts as PNG…"), this);
   save_run_session_ = new QAction(QString::fromUtf8("Save run as session…"), this);
-  save_run_session_->setToolTip(
-      "The last run's setup with every gain change applied during it "
-      "(controller_changes): kjosim-cli run --session replays it");
   connect(save_run_session_, &QAction::triggered, this, [this] {
     const QString path =
         QFileDialog::getSaveFileName(this, "Save run as session", "run.json", "Session (*.json)");
@@ -378,16 +376,7 @@ void MainWindow::buildToolBar() {
   bar->addWidget(time_label_);
   state_label_ = new QLabel(bar);
   state_label_->setObjectName("stateChip");
-  state_label_->setAlignment(Qt::AlignCenter);
-  // Fixed widths: Pause <-> Resume and the state's words never shift the tool bar.
-  state_label_->ensurePolished();
-  state_label_->setFixedWidth(state_label_->fontMetrics().horizontalAdvance("Running 0.5×  ") + 24);
-  if (QWidget* pause_button = bar->widgetForAction(pause_)) {
-    pause_button->ensurePolished();
-    const QFontMetrics fm = pause_button->fontMetrics();
-    pause_button->setFixedWidth(pause_button->sizeHint().width() - fm.horizontalAdvance("Pause") +
-                                fm.horizontalAdvance("Resume"));
-  }
+  fixRunToolBarWidths(bar, pause_, state_label_);  // Pause <-> Resume never shifts the bar
   bar->addWidget(state_label_);
   time_label_->setText("t = 0.000 s");
 }
@@ -416,13 +405,7 @@ void MainWindow::buildMenus() {
   }
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("Keyboard shortcuts", this, [this] {
-    QMessageBox::information(
-        this, "Keyboard shortcuts",
-        QString::fromUtf8(
-            "Space\tstart / pause / resume (not while in a field)\nCtrl+→\tsingle step "
-            "(paused)\nEsc, F12\temergency stop\n"
-            "Ctrl+R\treset\nF / W\tfollow live / whole run\nAlt+1…4\tsetup tabs\n"
-            "Ctrl+O / Ctrl+S\topen / save session\nCtrl+E\texport the run as CSV"));
+    QMessageBox::information(this, "Keyboard shortcuts", shortcutHelpText());
   });
   help->addAction("About KJO Sim", this, [this] {
     QMessageBox::about(this, "About KJO Sim",
@@ -628,17 +611,9 @@ bool MainWindow::saveSessionFile(const QString& path, QString* error) {
 }
 
 bool MainWindow::saveRunAsSession(const QString& path, QString* error) {
-  if (!has_run_) {
-    if (error) *error = "There is no run to save yet.";
-    return false;
-  }
-  const Scenario sc = bridge_.runAsScenario();
-  if (!writeFileAtomically(path, QByteArray::fromStdString(sessionToJson(sc)), error)) return false;
-  statusBar()->showMessage(QString("Run saved as session with %1 controller change(s): %2")
-                               .arg(sc.controller_changes.size())
-                               .arg(path),
-                           8000);
-  return true;
+  if (!has_run_ && error) *error = "There is no run to save yet.";
+  const Scenario sc = bridge_.runAsScenario();  // its start + every change applied in it
+  return has_run_ && writeFileAtomically(path, QByteArray::fromStdString(sessionToJson(sc)), error);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -805,11 +780,8 @@ void MainWindow::onStateChanged(EngineBridge::State) {
   } else if (charts_->view() == ChartsPanel::View::Follow) {
     charts_->setView(ChartsPanel::View::Whole);
   }
-  const QString t_now = QString::number(history_.empty() ? 0.0 : history_.endTime_s(), 'f', 3);
   if (state == EngineBridge::State::Paused) {
-    statusBar()->showMessage("Paused at t = " + t_now +
-                             QString::fromUtf8(" s. Resume (Space) continues, Step (Ctrl+→) "
-                                               "computes one control step, Esc stops."));
+    statusBar()->showMessage(pausedStatusText(history_.empty() ? 0.0 : history_.endTime_s()));
   } else if (state == EngineBridge::State::Running) {
     statusBar()->showMessage("Running. Space pauses, Esc stops.", 5000);
   }
@@ -888,21 +860,20 @@ void MainWindow::processFrame() {
         run_settings_.continuous
             ? QString("t = %1 s").arg(t, 0, 'f', 3)
             : QString("t = %1 / %2 s").arg(t, 0, 'f', 3).arg(run_settings_.duration_s, 0, 'f', 1));
+    metrics_panel_->showTime(t);  // one time on screen: the tool bar's
   }
+  charts_->setRunEvents(has_run_ ? bridge_.appliedChanges() : std::vector<ControllerChange>{},
+                        has_run_ && bridge_.emergencyStopped()
+                            ? std::optional<double>(bridge_.simTime_s())
+                            : std::nullopt);
   if (charts_->redraw(new_rows)) {
     ++frames_drawn_;
     frame_times_ms_[static_cast<std::size_t>(frames_drawn_) % frame_times_ms_.size()] =
         frame_clock_.elapsed();
   }
-  // Metrics 5 times a second while running; at once otherwise, so that after a pause or the end
-  // they show the same time as the tool bar.
-  if (new_rows &&
-      (metrics_clock_.elapsed() >= 200 || bridge_.state() != EngineBridge::State::Running))
-    updateMetrics();
-  charts_->setRunEvents(has_run_ ? bridge_.appliedChanges() : std::vector<ControllerChange>{},
-                        has_run_ && bridge_.emergencyStopped()
-                            ? std::optional<double>(bridge_.simTime_s())
-                            : std::nullopt);
+  // Metrics 5 times a second while running, at once otherwise (same time as the tool bar).
+  const bool running = bridge_.state() == EngineBridge::State::Running;
+  if (new_rows && (metrics_clock_.elapsed() >= 200 || !running)) updateMetrics();
 
   // Falling behind wall-clock x speed: said while it lasts, with the speed achieved.
   QString lag;

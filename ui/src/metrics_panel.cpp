@@ -105,6 +105,10 @@ QString MetricsPanel::value(const QString& key) const {
   return l ? l->text() : QString();
 }
 
+void MetricsPanel::showTime(double sim_time_s) {
+  time_->setText(fixed(sim_time_s, 3) + " s");
+}
+
 QString MetricsPanel::timeText() const {
   return time_->text();
 }

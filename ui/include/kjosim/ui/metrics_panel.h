@@ -35,6 +35,8 @@ class MetricsPanel : public QWidget {
   void clear(const QString& status);
   /// Text shown for a metric key (tests compare it with a headless run).
   QString value(const QString& key) const;
+  /// Only the simulated time (every frame: the same time as the tool bar's readout).
+  void showTime(double sim_time_s);
   /// The "Simulated time" value shown ("3.210 s").
   QString timeText() const;
 
