@@ -208,39 +208,46 @@ TEST_CASE("one Start, one Pause/Resume: every readout shows the same time, the b
   REQUIRE(waitUntil([&] { return w.bridge().simTime_s() > 0.5; }, 10000));
   REQUIRE(w.bridge().state() == EngineBridge::State::Running);
   REQUIRE_FALSE(w.startAction()->isEnabled());
-  click(pause);
-  REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Paused; }, 3000));
-  REQUIRE(waitUntil([&] { return w.statusBar()->currentMessage().startsWith("Paused"); }, 2000));
-  spin(200);  // frames keep coming while paused: nothing may drift apart
+  // Several pauses: whether rows are still on their way to the charts when the pause lands
+  // depends on the moment, so one pause alone could agree by luck.
+  for (int cycle = 0; cycle < 4; ++cycle) {
+    INFO("pause " << cycle);
+    const double t_before = w.bridge().simTime_s();
+    REQUIRE(waitUntil([&] { return w.bridge().simTime_s() > t_before + 0.2; }, 5000));
+    click(pause);
+    REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Paused; }, 3000));
+    REQUIRE(waitUntil([&] { return w.statusBar()->currentMessage().startsWith("Paused"); }, 2000));
+    spin(200);  // frames keep coming while paused: nothing may drift apart
 
-  // One Resume in the whole tool bar: Start stays "Start" and disabled.
-  int resume_buttons = 0;
-  for (auto* b : runBar(w)->findChildren<QAbstractButton*>()) {
-    if (b->isVisible() && b->text() == "Resume") ++resume_buttons;
+    // One Resume in the whole tool bar: Start stays "Start" and disabled.
+    int resume_buttons = 0;
+    for (auto* b : runBar(w)->findChildren<QAbstractButton*>()) {
+      if (b->isVisible() && b->text() == "Resume") ++resume_buttons;
+    }
+    REQUIRE(resume_buttons == 1);
+    REQUIRE(w.startAction()->text() == "Start");
+    REQUIRE_FALSE(w.startAction()->isEnabled());
+    REQUIRE(w.pauseAction()->text() == "Resume");
+
+    // Tool bar, status bar and metrics: one time.
+    const QString t = QString::number(w.history().endTime_s(), 'f', 3);
+    INFO(time_label->text().toStdString() << " | " << w.statusBar()->currentMessage().toStdString()
+                                          << " | " << w.metricsPanel()->timeText().toStdString());
+    REQUIRE(time_label->text() == "t = " + t + " s");
+    REQUIRE(w.statusBar()->currentMessage().startsWith("Paused at t = " + t + " s"));
+    REQUIRE(w.metricsPanel()->timeText() == t + " s");
+    REQUIRE(w.bridge().simTime_s() == w.history().endTime_s());
+    // Pause -> Resume did not move anything in the tool bar.
+    REQUIRE(pause->width() == pause_width);
+    REQUIRE(stop->x() == stop_x);
+
+    click(pause);  // Resume
+    REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Running; }, 3000));
+    REQUIRE(waitUntil([&] { return !w.statusBar()->currentMessage().startsWith("Paused"); }, 2000));
+    REQUIRE(w.pauseAction()->text() == "Pause");
+    REQUIRE(pause->width() == pause_width);
+    REQUIRE(stop->x() == stop_x);
   }
-  REQUIRE(resume_buttons == 1);
-  REQUIRE(w.startAction()->text() == "Start");
-  REQUIRE_FALSE(w.startAction()->isEnabled());
-  REQUIRE(w.pauseAction()->text() == "Resume");
-
-  // Tool bar, status bar and metrics: one time.
-  const QString t = QString::number(w.history().endTime_s(), 'f', 3);
-  INFO(time_label->text().toStdString() << " | " << w.statusBar()->currentMessage().toStdString()
-                                        << " | " << w.metricsPanel()->timeText().toStdString());
-  REQUIRE(time_label->text() == "t = " + t + " s");
-  REQUIRE(w.statusBar()->currentMessage().startsWith("Paused at t = " + t + " s"));
-  REQUIRE(w.metricsPanel()->timeText() == t + " s");
-  REQUIRE(w.bridge().simTime_s() == w.history().endTime_s());
-  // Pause -> Resume did not move anything in the tool bar.
-  REQUIRE(pause->width() == pause_width);
-  REQUIRE(stop->x() == stop_x);
-
-  click(pause);  // Resume
-  REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Running; }, 3000));
-  REQUIRE(waitUntil([&] { return !w.statusBar()->currentMessage().startsWith("Paused"); }, 2000));
-  REQUIRE(w.pauseAction()->text() == "Pause");
-  REQUIRE(pause->width() == pause_width);
-  REQUIRE(stop->x() == stop_x);
   click(stop);
   REQUIRE(w.bridge().state() == EngineBridge::State::Stopped);
 }
