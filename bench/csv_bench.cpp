@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
              {0.1 + 1e-6 * t, -0.3 - 1e-6 * t, 0.05, -0.2, 0.0},
              0.0,
              false,
+             false,
              false};
         rec.write(s);
       }
