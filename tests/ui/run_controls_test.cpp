@@ -258,7 +258,7 @@ TEST_CASE("no single printable key starts or steps a run from a field; Step is C
   auto wp = shownWindow(dir);
   MainWindow& w = *wp;
   w.showTab("controller");
-  auto idle = [&] { return w.bridge().state() == EngineBridge::State::Idle; };
+  auto idle = [&] { return !w.bridge().runActive(); };
 
   // A gain field: typing "1.3 " edits it and starts nothing.
   QLineEdit* k = gainField(w, "k");
@@ -287,6 +287,22 @@ TEST_CASE("no single printable key starts or steps a run from a field; Step is C
     REQUIRE(idle());
   }
   REQUIRE(w.startAction()->isEnabled());
+  // A button focused by a mouse click leaves Space to the shortcut: clicked "Whole run", then
+  // Space starts the run (and pauses it).
+  QPushButton* whole = nullptr;
+  for (auto* b : w.charts()->findChildren<QPushButton*>()) {
+    if (b->text() == "Whole run") whole = b;
+  }
+  REQUIRE(whole);
+  click(whole);
+  whole->setFocus(Qt::MouseFocusReason);
+  QTest::keyClick(whole, Qt::Key_Space);
+  REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Running; }, 3000));
+  QTest::keyClick(whole, Qt::Key_Space);
+  REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Paused; }, 3000));
+  w.emergencyStop();
+  w.resetRun();
+  REQUIRE(idle());
 
   // On the charts (no field in focus): "." does nothing, Ctrl+Right steps, Space starts/pauses.
   LiveChart* chart = w.charts()->chart(ChartId::Angle);

@@ -17,13 +17,16 @@ TypingGuard::TypingGuard(QWidget* window) : QObject(window), window_(window) {
   qApp->installEventFilter(this);
 }
 
-bool TypingGuard::takesTyping(const QWidget* w) {
+bool TypingGuard::takesTyping(const QWidget* w, Qt::FocusReason reason) {
   if (!w || !w->isEnabled()) return false;
   if (const auto* e = qobject_cast<const QLineEdit*>(w)) return !e->isReadOnly();
-  return qobject_cast<const QAbstractSpinBox*>(w) || qobject_cast<const QComboBox*>(w) ||
-         qobject_cast<const QTextEdit*>(w) || qobject_cast<const QPlainTextEdit*>(w) ||
-         qobject_cast<const QAbstractItemView*>(w) || qobject_cast<const QAbstractSlider*>(w) ||
-         qobject_cast<const QAbstractButton*>(w);
+  if (qobject_cast<const QAbstractSpinBox*>(w) || qobject_cast<const QTextEdit*>(w) ||
+      qobject_cast<const QPlainTextEdit*>(w))
+    return true;
+  const bool operated =
+      qobject_cast<const QComboBox*>(w) || qobject_cast<const QAbstractItemView*>(w) ||
+      qobject_cast<const QAbstractSlider*>(w) || qobject_cast<const QAbstractButton*>(w);
+  return operated && reason != Qt::MouseFocusReason;
 }
 
 bool TypingGuard::isTypingKey(const QKeyEvent* e) {
@@ -36,11 +39,14 @@ bool TypingGuard::isTypingKey(const QKeyEvent* e) {
 }
 
 bool TypingGuard::eventFilter(QObject* watched, QEvent* event) {
-  if (event->type() == QEvent::ShortcutOverride) {
+  if (event->type() == QEvent::FocusIn) {
+    auto* w = qobject_cast<QWidget*>(watched);
+    if (w && w->window() == window_) focus_reason_ = static_cast<QFocusEvent*>(event)->reason();
+  } else if (event->type() == QEvent::ShortcutOverride) {
     auto* w = qobject_cast<QWidget*>(watched);
     auto* key = static_cast<QKeyEvent*>(event);
-    if (w && w == QApplication::focusWidget() && w->window() == window_ && takesTyping(w) &&
-        isTypingKey(key)) {
+    if (w && w == QApplication::focusWidget() && w->window() == window_ &&
+        takesTyping(w, focus_reason_) && isTypingKey(key)) {
       event->accept();  // the focus widget gets the key press; no shortcut fires
       return true;
     }
