@@ -189,6 +189,41 @@ TEST_CASE("a gain typed during a run is applied once, when confirmed, marked and
   REQUIRE(csv == recorded);
 }
 
+TEST_CASE("a session's controller_changes replay in the window as in the engine, marked",
+          "[run_controls]") {
+  QTemporaryDir dir;
+  auto wp = shownWindow(dir);
+  MainWindow& w = *wp;
+  Scenario sc = test::defaultScenario();
+  sc.run.duration_s = 3.0;
+  sc.controller_changes = {{0.75, "k", 2.5, {}}, {1.5, "switching", 0.0, "sign"}};
+  const QString file = dir.path() + "/changes.json";
+  QString error;
+  REQUIRE(writeFileAtomically(file, QByteArray::fromStdString(sessionToJson(sc)), &error));
+  REQUIRE(w.loadSessionFile(file, &error));
+  REQUIRE(w.scenario().controller_changes == sc.controller_changes);
+  w.setSpeedFactor(0.0);
+  click(buttonFor(w, w.startAction()));
+  REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Finished; }, 20000));
+  w.processFrame();
+  REQUIRE(w.bridge().appliedChanges() == sc.controller_changes);
+  const RunMetrics gui = w.bridge().metrics();
+  const RunMetrics engine = runToEnd(sc);
+  REQUIRE(gui.rms_error_rad == engine.rms_error_rad);
+  REQUIRE(gui.chattering_index_A_per_s == engine.chattering_index_A_per_s);
+  REQUIRE(gui.steps == engine.steps);
+  const ChartEventMarkers& m = w.charts()->eventMarkers(ChartId::Surface);
+  REQUIRE(m.events().size() == 2);
+  REQUIRE(m.items()[1]->toolTip() == "switching = sign from t = 1.500 s (applied during the run)");
+  // Save session keeps the schedule with the setup.
+  REQUIRE(w.saveSessionFile(dir.path() + "/again.json", &error));
+  Problems problems;
+  const auto again =
+      loadSession((dir.path() + "/again.json").toStdString(), profileDirs(), problems);
+  REQUIRE(again);
+  REQUIRE(again->controller_changes == sc.controller_changes);
+}
+
 TEST_CASE("one Start, one Pause/Resume: every readout shows the same time, the bar stays put",
           "[run_controls]") {
   QTemporaryDir dir;
