@@ -26,3 +26,13 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT KJOSIM_NATIVE AND NOT KJOSIM_SANI
     COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-docs.sh --build ${CMAKE_BINARY_DIR})
   set_tests_properties(docs.examples PROPERTIES TIMEOUT 300)
 endif()
+# A live-changed run and the CLI run of its recorded session: identical bytes.
+add_executable(controller_changes_cli_test controller_changes_cli_test.cpp)
+target_link_libraries(controller_changes_cli_test PRIVATE kjosim_engine kjosim_catch_main
+  kjosim_warnings)
+target_compile_definitions(controller_changes_cli_test PRIVATE
+  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
+  KJOSIM_TEST_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
+add_dependencies(controller_changes_cli_test kjosim-cli)
+add_test(NAME cli.controller_changes COMMAND controller_changes_cli_test)
+set_tests_properties(cli.controller_changes PROPERTIES TIMEOUT 300)

@@ -39,7 +39,9 @@
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/profile_store.h"
+#include "kjosim/ui/run_controls_text.h"
 #include "kjosim/ui/trajectory_panel.h"
+#include "kjosim/ui/typing_guard.h"
 
 static void initKjosimResources() {
   Q_INIT_RESOURCE(kjosim);
@@ -174,6 +176,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   central_layout->addWidget(splitter_, 1);
   setCentralWidget(central);
 
+  new TypingGuard(this);  // Space, F, W go to the focused field, not to the shortcuts
   buildActions();
   buildToolBar();
   buildMenus();
@@ -193,6 +196,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
                                              true);
             }
           });
+  connect(controller_panel_, &ControllerPanel::changesCommitted, &bridge_,
+          &EngineBridge::requestControllerChanges);
   connect(&compare_runner_, &CompareRunner::finished, this, &MainWindow::onComparisonFinished);
   connect(profile_panel_, &ProfilePanel::changed, this, &MainWindow::validate);
   connect(profile_panel_, &ProfilePanel::message, this,
@@ -240,15 +245,15 @@ void MainWindow::buildActions() {
   pause_ = new QAction(st->standardIcon(QStyle::SP_MediaPause), "Pause", this);
   pause_->setToolTip("Pause / resume (Space)");
   step_ = new QAction(st->standardIcon(QStyle::SP_MediaSkipForward), "Step", this);
-  step_->setShortcut(QKeySequence(Qt::Key_Period));
-  step_->setToolTip("Compute a single control step while paused (.)");
+  step_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Right));  // never a single printable key
+  step_->setToolTip(QString::fromUtf8("Compute a single control step while paused (Ctrl+→)"));
   stop_ = new QAction(st->standardIcon(QStyle::SP_MediaStop), "STOP", this);
   stop_->setShortcuts({QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_F12)});
   stop_->setToolTip("Emergency stop: end the run now (Esc)");
   reset_ = new QAction(st->standardIcon(QStyle::SP_BrowserReload), "Reset", this);
   reset_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   reset_->setToolTip("Clear the charts and return to t = 0 (Ctrl+R)");
-  // Space starts, pauses and resumes (a text field still gets its spaces: it overrides shortcuts).
+  // Space starts, pauses and resumes, unless the focus is on a field or control (TypingGuard).
   auto* space = new QAction(this);
   space->setShortcut(QKeySequence(Qt::Key_Space));
   addAction(space);
@@ -273,6 +278,14 @@ void MainWindow::buildActions() {
   export_csv_ = new QAction(QString::fromUtf8("Export run as CSV…"), this);
   export_csv_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
   export_png_ = new QAction(QString::fromUtf8("Export charts as PNG…"), this);
+  save_run_session_ = new QAction(QString::fromUtf8("Save run as session…"), this);
+  connect(save_run_session_, &QAction::triggered, this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Save run as session", "run.json", "Session (*.json)");
+    QString error;
+    if (!path.isEmpty() && !saveRunAsSession(path, &error))
+      QMessageBox::warning(this, "Session not saved", error);
+  });
   connect(open_session_, &QAction::triggered, this, [this] {
     const QString path =
         QFileDialog::getOpenFileName(this, "Open session", QString(), "Session (*.json)");
@@ -363,6 +376,7 @@ void MainWindow::buildToolBar() {
   bar->addWidget(time_label_);
   state_label_ = new QLabel(bar);
   state_label_->setObjectName("stateChip");
+  fixRunToolBarWidths(bar, pause_, state_label_);  // Pause <-> Resume never shifts the bar
   bar->addWidget(state_label_);
   time_label_->setText("t = 0.000 s");
 }
@@ -371,6 +385,7 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction(open_session_);
   file->addAction(save_session_);
+  file->addAction(save_run_session_);
   file->addSeparator();
   file->addAction(export_csv_);
   file->addAction(export_png_);
@@ -390,12 +405,7 @@ void MainWindow::buildMenus() {
   }
   QMenu* help = menuBar()->addMenu("&Help");
   help->addAction("Keyboard shortcuts", this, [this] {
-    QMessageBox::information(
-        this, "Keyboard shortcuts",
-        QString::fromUtf8(
-            "Space\tstart / pause / resume\n.\tsingle step (paused)\nEsc, F12\temergency stop\n"
-            "Ctrl+R\treset\nF / W\tfollow live / whole run\nAlt+1…4\tsetup tabs\n"
-            "Ctrl+O / Ctrl+S\topen / save session\nCtrl+E\texport the run as CSV"));
+    QMessageBox::information(this, "Keyboard shortcuts", shortcutHelpText());
   });
   help->addAction("About KJO Sim", this, [this] {
     QMessageBox::about(this, "About KJO Sim",
@@ -416,6 +426,7 @@ Scenario MainWindow::scenario() const {
   run.duration_s = duration_->value();
   run.continuous = continuous_->isChecked();
   sc.run = controller_panel_->runSettings(run);
+  sc.controller_changes = schedule_;  // a loaded session's changes replay with every Start
   return sc;
 }
 
@@ -546,6 +557,7 @@ void MainWindow::setScenario(const Scenario& sc, const QString& origin) {
   controller_panel_->setRunSettings(sc.run);
   duration_->setValue(sc.run.duration_s);
   continuous_->setChecked(sc.run.continuous);
+  schedule_ = sc.controller_changes;
   validating_ = false;
   validate();
 }
@@ -596,6 +608,12 @@ bool MainWindow::saveSessionFile(const QString& path, QString* error) {
   statusBar()->showMessage("Session saved: " + path + "  (kjosim-cli run --session accepts it)",
                            8000);
   return true;
+}
+
+bool MainWindow::saveRunAsSession(const QString& path, QString* error) {
+  if (!has_run_ && error) *error = "There is no run to save yet.";
+  const Scenario sc = bridge_.runAsScenario();  // its start + every change applied in it
+  return has_run_ && writeFileAtomically(path, QByteArray::fromStdString(sessionToJson(sc)), error);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -737,14 +755,7 @@ void MainWindow::setDuration_s(double duration_s) {
 }
 
 void MainWindow::onControllerEdited() {
-  validate();
-  if (!bridge_.runActive()) return;
-  const QStringList problems = controller_panel_->problems();
-  if (!problems.isEmpty()) {
-    controller_panel_->setLiveNote("Not applied: " + problems.front(), true);
-    return;
-  }
-  bridge_.requestControllerParams(controller_panel_->params());
+  validate();  // live changes wait for Enter / focus-out / Apply (ControllerPanel)
 }
 
 void MainWindow::onStateChanged(EngineBridge::State) {
@@ -753,6 +764,7 @@ void MainWindow::onStateChanged(EngineBridge::State) {
   const EngineBridge::State state = bridge_.state();
   if (state == shown_state_) return;
   shown_state_ = state;
+  processFrame();  // every row so far: the tool bar, metrics and status bar show one time
   const bool active = state == EngineBridge::State::Running || state == EngineBridge::State::Paused;
   profile_panel_->setEditable(!active);
   trajectory_panel_->setEditable(!active);
@@ -768,8 +780,12 @@ void MainWindow::onStateChanged(EngineBridge::State) {
   } else if (charts_->view() == ChartsPanel::View::Follow) {
     charts_->setView(ChartsPanel::View::Whole);
   }
+  if (state == EngineBridge::State::Paused) {
+    statusBar()->showMessage(pausedStatusText(history_.empty() ? 0.0 : history_.endTime_s()));
+  } else if (state == EngineBridge::State::Running) {
+    statusBar()->showMessage("Running. Space pauses, Esc stops.", 5000);
+  }
   if (!active && state != EngineBridge::State::Idle) {
-    processFrame();  // the last rows, the final metrics
     if (const auto f = bridge_.fault()) {
       statusBar()->showMessage(QString::fromStdString(f->message()), 0);
     } else if (state == EngineBridge::State::Finished) {
@@ -787,9 +803,9 @@ void MainWindow::updateActions() {
   const EngineBridge::State s = bridge_.state();
   const bool active = s == EngineBridge::State::Running || s == EngineBridge::State::Paused;
   const bool valid = problems_.isEmpty();
-  start_->setEnabled((!active && valid) || s == EngineBridge::State::Paused);
-  start_->setText(s == EngineBridge::State::Paused ? "Resume" : "Start");
-  start_->setToolTip(valid || active ? "Start the run (Space)"
+  // One control per action: Start only starts; Pause/Resume is the one toggle of a running run.
+  start_->setEnabled(!active && valid);
+  start_->setToolTip(valid || active ? "Start a new run (Space)"
                                      : "Cannot start: " +
                                            (problems_.isEmpty() ? QString() : problems_.front()));
   pause_->setEnabled(active);
@@ -797,6 +813,7 @@ void MainWindow::updateActions() {
   pause_->setIcon(style()->standardIcon(s == EngineBridge::State::Paused ? QStyle::SP_MediaPlay
                                                                          : QStyle::SP_MediaPause));
   step_->setEnabled(s == EngineBridge::State::Paused || (!active && valid));
+  save_run_session_->setEnabled(has_run_);
   stop_->setEnabled(active);
   reset_->setEnabled(!active && has_run_);
   export_csv_->setEnabled(has_run_ && s != EngineBridge::State::Running);
@@ -843,13 +860,20 @@ void MainWindow::processFrame() {
         run_settings_.continuous
             ? QString("t = %1 s").arg(t, 0, 'f', 3)
             : QString("t = %1 / %2 s").arg(t, 0, 'f', 3).arg(run_settings_.duration_s, 0, 'f', 1));
+    metrics_panel_->showTime(t);  // one time on screen: the tool bar's
   }
+  charts_->setRunEvents(has_run_ ? bridge_.appliedChanges() : std::vector<ControllerChange>{},
+                        has_run_ && bridge_.emergencyStopped()
+                            ? std::optional<double>(bridge_.simTime_s())
+                            : std::nullopt);
   if (charts_->redraw(new_rows)) {
     ++frames_drawn_;
     frame_times_ms_[static_cast<std::size_t>(frames_drawn_) % frame_times_ms_.size()] =
         frame_clock_.elapsed();
   }
-  if (new_rows && metrics_clock_.elapsed() >= 200) updateMetrics();
+  // Metrics 5 times a second while running, at once otherwise (same time as the tool bar).
+  const bool running = bridge_.state() == EngineBridge::State::Running;
+  if (new_rows && (metrics_clock_.elapsed() >= 200 || !running)) updateMetrics();
 
   // Falling behind wall-clock x speed: said while it lasts, with the speed achieved.
   QString lag;
