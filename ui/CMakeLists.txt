@@ -1,6 +1,7 @@
 # kjosim_ui: Qt Widgets + Qt Charts over the engine: windows, panels, charts and the engine
 # thread bridge. A static library so the app and the offscreen tests link the same code.
 add_library(kjosim_ui STATIC
+  include/kjosim/ui/chart_legend.h
   include/kjosim/ui/charts_panel.h
   include/kjosim/ui/compare.h
   include/kjosim/ui/controller_panel.h
@@ -10,12 +11,17 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/live_chart.h
   include/kjosim/ui/main_window.h
   include/kjosim/ui/metrics_panel.h
+  include/kjosim/ui/notice_strip.h
+  include/kjosim/ui/problem_words.h
   include/kjosim/ui/profile_panel.h
   include/kjosim/ui/profile_store.h
   include/kjosim/ui/recording_recovery.h
   include/kjosim/ui/run_history.h
   include/kjosim/ui/sample_ring.h
+  include/kjosim/ui/start_angle_default.h
+  include/kjosim/ui/toolbar_fitter.h
   include/kjosim/ui/trajectory_panel.h
+  src/chart_legend.cpp
   src/charts_panel.cpp
   src/compare.cpp
   src/controller_panel.cpp
@@ -25,11 +31,15 @@ add_library(kjosim_ui STATIC
   src/live_chart.cpp
   src/main_window.cpp
   src/metrics_panel.cpp
+  src/notice_strip.cpp
+  src/problem_words.cpp
   src/profile_panel.cpp
   src/profile_store.cpp
   src/recording_recovery.cpp
   src/run_history.cpp
   src/sample_ring.cpp
+  src/start_angle_default.cpp
+  src/toolbar_fitter.cpp
   src/trajectory_panel.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
 )

@@ -1,5 +1,6 @@
 #include "kjosim/ui/charts_panel.h"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -15,10 +16,25 @@ namespace kjosim::ui {
 
 namespace {
 
-const std::array<QColor, ChartsPanel::kMaxOverlays> kOverlayColors = {
-    palette::kVermillion, palette::kGreen, palette::kPurple};
-const std::array<Qt::PenStyle, ChartsPanel::kMaxOverlays> kOverlayStyles = {
-    Qt::DashLine, Qt::DashDotLine, Qt::DotLine};
+// A comparison run's look depends on what it is, not on the order it was added (issue 8 item
+// 15): the colour names the controller, the dash the switching function. The main run is blue;
+// green is kept for the "reached" marker and orange for the Ts bound, so no overlay uses them.
+struct OverlayLook {
+  QColor color;
+  Qt::PenStyle style;
+};
+OverlayLook overlayLook(const QString& label) {
+  // label = controllerLabel(): "ITSMC, sign" / "FFOASMC, pseudo-sign, ext."
+  const QString type = label.section(", ", 0, 0);
+  const QString switching = label.section(", ", 1, 1);
+  OverlayLook look{palette::kVermillion, Qt::DashLine};
+  if (type == "ITSMC") look.color = palette::kPurple;
+  if (type == "ISMC") look.color = palette::kSkyBlue;
+  if (switching == "sign") look.style = Qt::DotLine;
+  if (switching == "sat") look.style = Qt::DashDotLine;
+  if (switching == "tanh") look.style = Qt::DashDotDotLine;
+  return look;
+}
 const std::array<QColor, 5> kPsiColors = {palette::kBlue, palette::kOrange, palette::kGreen,
                                           palette::kPurple, palette::kSkyBlue};
 // What each estimate converges to (SPEC §2); the units are on the axis.
@@ -75,20 +91,33 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     for (int o = 0; o < kMaxOverlays; ++o) {
       if (c == 4) {
         for (int j = 0; j < 5; ++j) {
-          const int s = charts_[c]->addTrace("", kPsiColors[j], kOverlayStyles[o], 1.5, false, 0);
+          const int s = charts_[c]->addTrace("", kPsiColors[j], Qt::DashLine, 1.5, false, 0);
           overlay_lines_[c][o].push_back(
               {s, static_cast<Channel>(static_cast<int>(Channel::Psi1) + j)});
         }
       } else {
         const Channel ch = c == 0 ? Channel::Angle_deg : main_lines_[c].back().channel;
-        const int s = charts_[c]->addTrace("", kOverlayColors[o], kOverlayStyles[o], 2.0, true, 0);
+        const int s = charts_[c]->addTrace("", palette::kVermillion, Qt::DashLine, 2.0, true, 0);
         overlay_lines_[c][o].push_back({s, ch});
       }
       for (const Line& l : overlay_lines_[c][o]) charts_[c]->setTraceVisible(l.trace, false);
     }
   }
-  // Single-series charts need no legend until there is something to compare with.
-  for (int c : {1, 2, 3}) charts_[c]->chart()->legend()->setVisible(c != 1);
+  // Each chart with its legend under it, wrapping (Qt's one-row legend elided names).
+  std::array<QWidget*, kChartCount> frames{};
+  for (int c = 0; c < kChartCount; ++c) {
+    frames[c] = new QWidget(this);
+    frames[c]->setObjectName("chartFrame");
+    frames[c]->setAutoFillBackground(true);
+    frames[c]->setStyleSheet("QWidget#chartFrame { background: white; }");
+    auto* v = new QVBoxLayout(frames[c]);
+    v->setContentsMargins(0, 0, 0, 0);
+    v->setSpacing(0);
+    charts_[c]->setParent(frames[c]);
+    v->addWidget(charts_[c], 1);
+    legends_[c] = new ChartLegend(charts_[c]->chart(), frames[c]);
+    v->addWidget(legends_[c]);
+  }
   setRegressorSize(4);
 
   auto* layout = new QVBoxLayout(this);
@@ -98,11 +127,11 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   grid_ = new QGridLayout(grid_widget_);
   grid_->setContentsMargins(0, 0, 0, 0);
   grid_->setSpacing(4);
-  grid_->addWidget(charts_[0], 0, 0);
-  grid_->addWidget(charts_[1], 0, 1);
-  grid_->addWidget(charts_[2], 1, 0);
-  grid_->addWidget(charts_[3], 1, 1);
-  grid_->addWidget(charts_[4], 2, 0);
+  grid_->addWidget(frames[0], 0, 0);
+  grid_->addWidget(frames[1], 0, 1);
+  grid_->addWidget(frames[2], 1, 0);
+  grid_->addWidget(frames[3], 1, 1);
+  grid_->addWidget(frames[4], 2, 0);
   for (int r = 0; r < 3; ++r) grid_->setRowStretch(r, 1);
   for (int c = 0; c < 2; ++c) grid_->setColumnStretch(c, 1);
   layout->addWidget(grid_widget_, 1);
@@ -113,9 +142,23 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   readout_->setObjectName("readout");
   readout_->setText(QString::fromUtf8(
       "Hover: read values · drag: zoom · right-drag: pan · wheel: zoom · double-click: whole run"));
-  readout_->setMinimumWidth(200);
-  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-  bar->addWidget(readout_, 1);
+  // Its own row of two fixed lines, wrapping: at 1024 px one line beside the buttons cut the
+  // values; fixed, so a longer readout never moves the charts under the pointer.
+  readout_->setWordWrap(true);
+  readout_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  readout_->ensurePolished();
+  readout_->setFixedHeight(2 * readout_->fontMetrics().lineSpacing() + 2);
+  layout->addWidget(readout_);
+  startup_box_ = new QCheckBox("Error scale after start-up", this);
+  startup_box_->setChecked(true);
+  startup_box_->setToolTip(
+      "The tracking-error chart fits its scale to the run after the start-up transient\n"
+      "(until the measured reaching time, else the Ts bound, else 2 s), so a large initial\n"
+      "error does not hide the steady tracking. The start is still drawn (clipped).\n"
+      "Untick to fit the whole run.");
+  bar->addWidget(startup_box_);
+  bar->addStretch(1);
   auto* window_label = new QLabel("Window", this);
   window_box_ = new QDoubleSpinBox(this);
   window_box_->setRange(1.0, 120.0);
@@ -137,6 +180,10 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   connect(window_box_, &QDoubleSpinBox::valueChanged, this, [this](double w) {
     dirty_ = true;
     emit windowChanged(w);
+  });
+  connect(startup_box_, &QCheckBox::toggled, this, [this] {
+    dirty_ = true;
+    redraw(false);
   });
   connect(follow_button_, &QPushButton::clicked, this, [this] { setView(View::Follow); });
   connect(whole_button_, &QPushButton::clicked, this, [this] { setView(View::Whole); });
@@ -174,9 +221,11 @@ void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
   for (int c = 0; c < kChartCount; ++c) {
     for (int o = 0; o < kMaxOverlays; ++o) {
       const bool used = o < overlays_.size();
+      const OverlayLook look = used ? overlayLook(overlays_[o].label) : OverlayLook{};
       for (std::size_t j = 0; j < overlay_lines_[c][o].size(); ++j) {
         const Line& l = overlay_lines_[c][o][j];
         const bool psi_used = c != 4 || j < regressor_size_;
+        if (used) charts_[c]->setTracePen(l.trace, c == 4 ? kPsiColors[j] : look.color, look.style);
         charts_[c]->setTraceVisible(l.trace, used && psi_used);
         if (used && c != 4) charts_[c]->setTraceName(l.trace, overlays_[o].label);
         if (!used) charts_[c]->setTracePoints(l.trace, {});
@@ -190,7 +239,7 @@ void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
   charts_[0]->setTraceName(main_lines_[0][1].trace, overlays_.isEmpty()
                                                         ? QString::fromUtf8("θ knee")
                                                         : QString::fromUtf8("θ ") + main_label_);
-  charts_[1]->chart()->legend()->setVisible(!overlays_.isEmpty());
+  refreshLegends();
   dirty_ = true;
 }
 
@@ -204,6 +253,7 @@ void ChartsPanel::setRegressorSize(std::size_t columns) {
     charts_[4]->setTraceVisible(overlay_lines_[4][o][4].trace,
                                 regressor_size_ == 5 && o < overlays_.size());
   }
+  refreshLegends();
   dirty_ = true;
 }
 
@@ -214,17 +264,42 @@ void ChartsPanel::setCurrentLimit_A(double i_max_A) {
   i_max_pos_->setName(QString::fromUtf8("±i_max = %1 A").arg(formatNumber(i_max_A).c_str()));
   const double top = std::ceil(i_max_A * 1.15);
   charts_[3]->setYRange(-top, top);
+  refreshLegends();
   dirty_ = true;
+}
+
+double ChartsPanel::startupEnd_s() const {
+  if (reached_s_) return *reached_s_;
+  if (ts_bound_s_ && *ts_bound_s_ > 0.0) return *ts_bound_s_;
+  return 2.0;
+}
+
+bool ChartsPanel::errorScaleAfterStartup() const {
+  return startup_box_->isChecked();
+}
+
+void ChartsPanel::setErrorScaleAfterStartup(bool on) {
+  startup_box_->setChecked(on);
 }
 
 void ChartsPanel::setSurfaceMarkers(std::optional<double> ts_bound_s,
                                     std::optional<double> reached_s) {
+  if (ts_bound_s != ts_bound_s_ || reached_s != reached_s_) dirty_ = true;
+  ts_bound_s_ = ts_bound_s;
+  reached_s_ = reached_s;
   charts_[2]->setVerticalMarker(
       ts_marker_, ts_bound_s,
       ts_bound_s ? QString("Ts bound %1 s").arg(fmt(*ts_bound_s, 2)) : "Ts bound");
   charts_[2]->setVerticalMarker(
       reach_marker_, reached_s,
       reached_s ? QString("reached %1 s").arg(fmt(*reached_s, 2)) : "reached");
+  legends_[2]->refresh();
+}
+
+void ChartsPanel::refreshLegends() {
+  for (ChartLegend* l : legends_) {
+    if (l) l->refresh();
+  }
 }
 
 void ChartsPanel::setView(View view) {
@@ -303,6 +378,11 @@ bool ChartsPanel::redraw(bool new_rows) {
   for (int c = 0; c < kChartCount; ++c) {
     LiveChart* chart = charts_[c];
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    // The error chart's scale may leave out the start-up transient (still drawn, clipped),
+    // unless the view holds nothing else.
+    const double fit_from = c == 1 && startup_box_->isChecked() && startupEnd_s() < x1
+                                ? std::max(x0, startupEnd_s())
+                                : x0;
     auto feed = [&](std::array<QList<QPointF>, kChannelCount>& points, const Line& line,
                     bool visible) {
       if (!visible) {
@@ -311,7 +391,7 @@ bool ChartsPanel::redraw(bool new_rows) {
       }
       QList<QPointF>& pts = points[static_cast<int>(line.channel)];
       for (const QPointF& p : pts) {
-        if (p.x() >= x0 && p.x() <= x1) {
+        if (p.x() >= fit_from && p.x() <= x1) {
           lo = std::min(lo, p.y());
           hi = std::max(hi, p.y());
         }

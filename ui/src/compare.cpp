@@ -124,13 +124,22 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   note_ = new QLabel(this);
   note_->setObjectName("hint");
   note_->setWordWrap(true);
+  note_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  // Two lines reserved: the note coming and going never moves the table (issue 8 item 4).
+  note_->ensurePolished();
+  note_->setFixedHeight(2 * note_->fontMetrics().lineSpacing() + 4);
   layout->addWidget(note_);
 
   table_ = new QTableWidget(this);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionMode(QAbstractItemView::NoSelection);
   table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  // Columns as wide as their values and a horizontal scroll bar when they do not fit: a
+  // stretched column elided "not reached" to "not …" at 1024 px (issue 8 item 2).
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(false);
+  table_->setTextElideMode(Qt::ElideNone);
+  table_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
   table_->horizontalHeader()->setDefaultAlignment(Qt::AlignCenter);
   table_->setObjectName("compareTable");
   table_->setWordWrap(true);

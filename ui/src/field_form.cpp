@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "kjosim/ui/labels.h"
+#include "kjosim/ui/problem_words.h"
 
 namespace kjosim::ui {
 
@@ -518,7 +519,8 @@ void FieldForm::validateRow(Row& r) {
 }
 
 void FieldForm::showMessage(Row& r) {
-  const QString msg = !r.own_problem.isEmpty() ? r.own_problem : r.external_problem;
+  // In words ("must be between 10 and 250 kg"); the engine's form stays for files and the CLI.
+  const QString msg = ruleInWords(!r.own_problem.isEmpty() ? r.own_problem : r.external_problem);
   const bool invalid = !msg.isEmpty();
   if (r.editor->property("invalid").toBool() != invalid) {
     r.editor->setProperty("invalid", invalid);

@@ -135,7 +135,7 @@ LiveChart::LiveChart(const QString& title, const QString& y_title, QWidget* pare
   // vertical (crisp without it) and repainted every frame; the trace layer antialiases the data.
   setRenderHint(QPainter::Antialiasing, false);
   setMouseTracking(true);
-  setMinimumSize(260, 150);
+  setMinimumSize(240, 128);  // three rows of charts with their legends fit a 700 px screen
 
   cursor_ = addSeries("cursor", QColor(120, 120, 120, 160), Qt::SolidLine, 1.0, false);
   band_ = new QRubberBand(QRubberBand::Rectangle, this);
@@ -168,6 +168,15 @@ void LiveChart::setTraceVisible(int trace, bool visible) {
 
 void LiveChart::setTraceName(int trace, const QString& name) {
   if (traces_[trace].legend->name() != name) traces_[trace].legend->setName(name);
+}
+
+void LiveChart::setTracePen(int trace, const QColor& color, Qt::PenStyle style) {
+  Trace& t = traces_[trace];
+  if (t.pen.color() == color && t.pen.style() == style) return;
+  t.pen.setColor(color);
+  t.pen.setStyle(style);
+  t.legend->setPen(t.pen);
+  layer_->update();
 }
 
 int LiveChart::tracePointCount(int trace) const {

@@ -35,10 +35,12 @@
 
 #include "kjosim/ui/controller_panel.h"
 #include "kjosim/ui/field_form.h"
-#include "kjosim/ui/labels.h"
 #include "kjosim/ui/metrics_panel.h"
+#include "kjosim/ui/notice_strip.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/profile_store.h"
+#include "kjosim/ui/start_angle_default.h"
+#include "kjosim/ui/toolbar_fitter.h"
 #include "kjosim/ui/trajectory_panel.h"
 
 static void initKjosimResources() {
@@ -103,25 +105,20 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   auto* central_layout = new QVBoxLayout(central);
   central_layout->setContentsMargins(6, 4, 6, 4);
   central_layout->setSpacing(4);
-  banner_ = new QLabel(central);
-  banner_->setObjectName("problemBanner");
-  banner_->setWordWrap(true);
+  // One fixed-height strip for every notice: none of them moves what is below (issue 8 item 4).
+  auto* notices = new NoticeStrip(central);
+  central_layout->addWidget(notices);
+  banner_ = new ProblemBanner(central);
   banner_->hide();
-  central_layout->addWidget(banner_);
-  // Non-modal notices (the style sheet belongs to resources/, so their look is set here).
+  notices->addNotice(banner_);
+  // Non-modal notices (their look: resources/style.qss).
   run_notice_ = new QLabel(central);
   run_notice_->setObjectName("runNotice");
   run_notice_->setWordWrap(true);
-  run_notice_->setStyleSheet(
-      "QLabel#runNotice { background: #FDEBD9; border: 1px solid #D55E00; border-radius: 4px;"
-      " padding: 6px 10px; color: #6B2F00; font-weight: bold; }");
   run_notice_->hide();
-  central_layout->addWidget(run_notice_);
+  notices->addNotice(run_notice_);
   recovery_bar_ = new QFrame(central);
   recovery_bar_->setObjectName("recoveryBanner");
-  recovery_bar_->setStyleSheet(
-      "QFrame#recoveryBanner { background: #E3F0FA; border: 1px solid #0072B2;"
-      " border-radius: 4px; } QFrame#recoveryBanner QLabel { color: #0B3C5D; }");
   auto* recovery_layout = new QHBoxLayout(recovery_bar_);
   recovery_layout->setContentsMargins(10, 4, 6, 4);
   recovery_label_ = new QLabel(recovery_bar_);
@@ -134,7 +131,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   recovery_layout->addWidget(recovery_keep_);
   recovery_layout->addWidget(recovery_discard);
   recovery_bar_->hide();
-  central_layout->addWidget(recovery_bar_);
+  notices->addNotice(recovery_bar_);
   connect(recovery_keep_, &QPushButton::clicked, this, [this] {
     QString kept, error;
     if (keepInterruptedRecording(&kept, &error)) {
@@ -155,6 +152,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   profile_panel_ = new ProfilePanel(options_.dirs, tabs_);
   trajectory_panel_ = new TrajectoryPanel(options_.dirs, tabs_);
   controller_panel_ = new ControllerPanel(tabs_);
+  new StartAngleDefault(trajectory_panel_, controller_panel_->runForm());
   compare_panel_ = new ComparePanel(tabs_);
   tabs_->addTab(profile_panel_, "1  Patient");
   tabs_->addTab(trajectory_panel_, "2  Exercise");
@@ -288,7 +286,9 @@ void MainWindow::buildActions() {
       QMessageBox::warning(this, "Session not saved", error);
   });
   connect(export_csv_, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Export run", "run.csv", "CSV (*.csv)");
+    const QString path = QFileDialog::getSaveFileName(  // the GUI shows degrees, the CSV is SI
+        this, "Export run (SI units: angles in rad, velocities in rad/s)", "run.csv",
+        "CSV, SI units: angles in rad (*.csv)");
     QString error;
     if (!path.isEmpty() && !exportCsv(path, &error))
       QMessageBox::warning(this, "Not exported", error);
@@ -320,6 +320,7 @@ void MainWindow::buildToolBar() {
   bar->addSeparator();
 
   auto* speed_label = new QLabel(" Speed ", bar);
+  speed_label->setProperty("compactHide", true);  // ToolBarFitter hides it on a narrow window
   speed_ = new QComboBox(bar);
   for (const auto& [text, factor] : std::initializer_list<std::pair<const char*, double>>{
            {"0.1×", 0.1}, {"0.5×", 0.5}, {"1×", 1.0}, {"2×", 2.0}, {"10×", 10.0}, {"max", 0.0}}) {
@@ -334,6 +335,7 @@ void MainWindow::buildToolBar() {
           [this] { bridge_.setSpeed(speed_->currentData().toDouble()); });
 
   auto* duration_label = new QLabel("  Duration ", bar);
+  duration_label->setProperty("compactHide", true);
   duration_ = new QDoubleSpinBox(bar);
   duration_->setRange(0.1, 86400.0);
   duration_->setDecimals(1);
@@ -365,6 +367,7 @@ void MainWindow::buildToolBar() {
   state_label_->setObjectName("stateChip");
   bar->addWidget(state_label_);
   time_label_->setText("t = 0.000 s");
+  new ToolBarFitter(bar);  // icon-only buttons, then the overflow, on a narrow window
 }
 
 void MainWindow::buildMenus() {
@@ -461,12 +464,7 @@ void MainWindow::validate() {
       controller_panel_->setTsBound(std::nullopt, QString::fromStdString(e.what()));
     }
   } else {
-    QString text = QString::fromUtf8("<b>Start is disabled</b> until this is fixed:");
-    for (int i = 0; i < std::min<int>(3, problems_.size()); ++i) {
-      text += QString::fromUtf8("<br>⚠ ") + prettyMessage(problems_[i]).toHtmlEscaped();
-    }
-    if (problems_.size() > 3) text += QString("<br>… and %1 more").arg(problems_.size() - 3);
-    banner_->setText(text);
+    banner_->setProblems(problems_);  // in words; the keys stay in its tooltip and the CLI
     banner_->show();
     controller_panel_->setTsBound(std::nullopt, "shown once the scenario is valid");
   }
@@ -475,7 +473,7 @@ void MainWindow::validate() {
 }
 
 QString MainWindow::problemBannerText() const {
-  return banner_->isVisible() ? banner_->text() : QString();
+  return banner_->isVisible() ? banner_->fullText() : QString();
 }
 
 QString MainWindow::runNoticeText() const {
@@ -958,12 +956,12 @@ bool MainWindow::exportCsv(const QString& path, QString* error) {
     }
   }
   if (!out.commit()) return fail(path + ": " + out.errorString());
-  statusBar()->showMessage("Exported the full-rate run to " + path, 8000);
+  statusBar()->showMessage("Exported the full-rate run (SI units, rad) to " + path, 8000);
   return true;
 }
 
 bool MainWindow::exportChartPng(ChartId id, const QString& path) {
-  return charts_->chart(id)->grab().save(path, "PNG");
+  return charts_->chartFrame(id)->grab().save(path, "PNG");  // with its legend
 }
 
 bool MainWindow::exportAllChartsPng(const QString& path) {

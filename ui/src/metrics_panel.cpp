@@ -3,6 +3,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace kjosim::ui {
 
@@ -28,12 +29,18 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
                m.reaching_time_s ? fixed(*m.reaching_time_s, 3) + " s" : QString("not reached"),
                "First time |s| fell below the tolerance and stayed there"});
   rows.append({"ts_bound", "Ts bound (paper Eq. 37)", fixed(m.ts_bound_s, 3) + " s",
-               "Finite-time bound on the reaching time for s(0)"});
+               "The longest time the paper's theory (its Eq. 37) allows the controller to bring\n"
+               "the sliding surface s from its start value s(0) to zero, under the paper's\n"
+               "assumptions (bounded disturbance, no current limit). A promise of the theory:\n"
+               "compare it with the measured reaching time above."});
   rows.append(
       {"peak_current", "Peak |current|", fixed(m.peak_current_A, 2) + " A", "Largest applied |i|"});
-  rows.append({"saturation_time", "Time at the current limit",
-               fixed(m.saturation_time_s, 3) + " s (" + QString::number(m.saturation_events) + "×)",
-               "Time the command exceeded ±i_max and was clipped (number of episodes)"});
+  // Time and count in two rows: "0.007 s (1×)" read as a speed (issue 8 item 9).
+  rows.append({"saturation_time", "Time at the current limit", fixed(m.saturation_time_s, 3) + " s",
+               "Total time the commanded current exceeded ±i_max and the drive clipped it"});
+  rows.append({"saturation_events", "Current-limit episodes", QString::number(m.saturation_events),
+               "How many separate times the current was clipped at ±i_max\n"
+               "(one episode = from reaching the limit until leaving it)"});
   rows.append({"chattering", "Chattering index", fixed(m.chattering_index_A_per_s, 2) + " A/s",
                "Total variation of the current per second, Σ|i(n+1) − i(n)| / T"});
   rows.append({"current_sq", QString::fromUtf8("∫ i² dt"),
@@ -42,6 +49,13 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
   rows.append({"stop_time", "Time at a mechanical stop", fixed(m.stop_contact_time_s, 3) + " s",
                "Time the knee touched the 0° or 120° stop"});
   return rows;
+}
+
+int MetricsPanel::valueWidth_px(const QFontMetrics& fm) {
+  int w = 0;
+  for (const char* widest : {"0000000.00 A²·s", "not reached", "00000.000 s", "000.000 °"})
+    w = std::max(w, fm.horizontalAdvance(QString::fromUtf8(widest)));
+  return w + 8;
 }
 
 MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
@@ -61,20 +75,22 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   time_ = new QLabel(this);
   time_->setObjectName("metricValue");
   time_->ensurePolished();
-  time_->setFixedSize(time_->fontMetrics().horizontalAdvance("00000.000 A²·s (0000×)") + 8,
-                      time_->fontMetrics().height() + 2);
+  // Fixed size: metrics change five times a second; a fixed label never re-lays out the window.
+  // Wide enough for the widest value a day-long run can print (not more: at 1024 px the panel
+  // is ~270 px wide, and a wider value column cut the values, issue 8 item 2).
+  const int value_width_px = valueWidth_px(time_->fontMetrics());
+  time_->setFixedSize(value_width_px, time_->fontMetrics().height() + 2);
   grid->addWidget(time_, r++, 1);
   for (const MetricRow& row : metricRows(RunMetrics{})) {
     auto* label = new QLabel(row.label, this);
+    label->setWordWrap(true);  // a narrow panel wraps the name, never cuts the value
     label->setToolTip(row.help);
     auto* value = new QLabel(this);
     value->setObjectName("metricValue");
     value->setToolTip(row.help);
     value->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    // Fixed size: metrics change five times a second; a fixed label never re-lays out the window.
     value->ensurePolished();
-    value->setFixedSize(value->fontMetrics().horizontalAdvance("00000.000 A²·s (0000×)") + 8,
-                        value->fontMetrics().height() + 2);
+    value->setFixedSize(value_width_px, value->fontMetrics().height() + 2);
     grid->addWidget(label, r, 0);
     grid->addWidget(value, r++, 1);
     values_.insert(row.key, value);

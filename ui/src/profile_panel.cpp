@@ -9,6 +9,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QStyle>
 #include <QVBoxLayout>
 
 #include "kjosim/ui/field_form.h"
@@ -252,8 +253,16 @@ void ProfilePanel::updateDerived() {
   const Profile p = profile();
   const DerivedPlant d = derivePlant(p);
   const QString sq = QString::fromUtf8("²");
+  // Computed from the form as it is: say so when that input is invalid (issue 8 item 9).
+  const bool stale = !problems().isEmpty() || !checkConsistency(p).empty();
+  derived_->setProperty("stale", stale);
+  derived_->style()->unpolish(derived_);
+  derived_->style()->polish(derived_);
   derived_->setText(
-      QString::fromUtf8("<b>Derived plant</b><br>"
+      (stale ? QString::fromUtf8("<b>Derived plant — not valid:</b> computed from the fields "
+                                 "marked ⚠; a run cannot use these values until they are fixed.")
+             : QString("<b>Derived plant</b>")) +
+      QString::fromUtf8("<br>"
                         "J = %1 kg·m%2 &nbsp; B = %3 N·m·s/rad &nbsp; A = %4 N·m<br>"
                         "τg = %5 N·m &nbsp; M = J/km = %6 A·s%2/rad &nbsp; peak torque %7 N·m")
           .arg(fmt(d.inertia_kgm2), sq, fmt(d.viscous_Nms_per_rad), fmt(d.coulomb_Nm),

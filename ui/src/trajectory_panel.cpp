@@ -298,7 +298,16 @@ TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
   messages_->setObjectName("limitMessages");
   messages_->setWordWrap(true);
   messages_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  bottom_layout->addWidget(messages_);
+  messages_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  // A fixed height (scrolling when longer): messages that came and went while a waypoint was
+  // dragged resized the preview under the pointer (issue 8 item 4).
+  auto* message_scroll = new QScrollArea(bottom);
+  message_scroll->setWidgetResizable(true);
+  message_scroll->setFrameShape(QFrame::NoFrame);
+  message_scroll->setWidget(messages_);
+  messages_->ensurePolished();
+  message_scroll->setFixedHeight(4 * messages_->fontMetrics().lineSpacing() + 16);
+  bottom_layout->addWidget(message_scroll);
   splitter->addWidget(scroll);
   splitter->addWidget(bottom);
   splitter->setStretchFactor(0, 2);

@@ -19,9 +19,11 @@
 #include <optional>
 #include <vector>
 
+#include "kjosim/ui/chart_legend.h"
 #include "kjosim/ui/live_chart.h"
 #include "kjosim/ui/run_history.h"
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -51,6 +53,11 @@ class ChartsPanel : public QWidget {
   void setRegressorSize(std::size_t columns);
   void setCurrentLimit_A(double i_max_A);
   void setSurfaceMarkers(std::optional<double> ts_bound_s, std::optional<double> reached_s);
+  /// The error chart's y scale leaves out the start-up transient (t < startupEnd_s()).
+  bool errorScaleAfterStartup() const;
+  void setErrorScaleAfterStartup(bool on);
+  /// End of the start-up transient: the measured reaching time, else the Ts bound, else 2 s.
+  double startupEnd_s() const;
   void setView(View view);
   View view() const { return view_; }
   void setWindow_s(double window_s);
@@ -63,6 +70,9 @@ class ChartsPanel : public QWidget {
   bool redraw(bool new_rows);
 
   LiveChart* chart(ChartId id) const { return charts_[static_cast<int>(id)]; }
+  ChartLegend* legend(ChartId id) const { return legends_[static_cast<int>(id)]; }
+  /// The chart with its legend (what a PNG export of one chart should show).
+  QWidget* chartFrame(ChartId id) const { return chart(id)->parentWidget(); }
   /// Points currently given to the main-run series of a chart (tests, checks).
   int mainPointCount(ChartId id) const;
   int overlayPointCount(ChartId id, int overlay) const;
@@ -84,7 +94,9 @@ class ChartsPanel : public QWidget {
   std::pair<double, double> xRange() const;
   double dataEnd_s() const;
 
+  void refreshLegends();
   std::array<LiveChart*, kChartCount> charts_{};
+  std::array<ChartLegend*, kChartCount> legends_{};
   std::array<std::vector<Line>, kChartCount> main_lines_;
   std::array<std::vector<std::vector<Line>>, kChartCount> overlay_lines_;  // [chart][overlay]
   QLineSeries* stop_low_ = nullptr;
@@ -104,6 +116,8 @@ class ChartsPanel : public QWidget {
   QGridLayout* grid_ = nullptr;
   QWidget* grid_widget_ = nullptr;
   QLabel* readout_ = nullptr;
+  QCheckBox* startup_box_ = nullptr;
+  std::optional<double> ts_bound_s_, reached_s_;
   QDoubleSpinBox* window_box_ = nullptr;
   QPushButton* follow_button_ = nullptr;
   QPushButton* whole_button_ = nullptr;

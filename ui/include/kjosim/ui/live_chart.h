@@ -53,6 +53,8 @@ class LiveChart : public QChartView {
   void setTracePoints(int trace, QList<QPointF> points);
   void setTraceVisible(int trace, bool visible);
   void setTraceName(int trace, const QString& name);
+  /// Colour and dash of a trace (its legend entry follows).
+  void setTracePen(int trace, const QColor& color, Qt::PenStyle style);
   int tracePointCount(int trace) const;
   /// A horizontal reference line (limits); kept spanning the x range.
   QLineSeries* addHorizontalLine(double y, const QString& name, const QColor& color,

@@ -39,6 +39,7 @@ namespace kjosim::ui {
 
 class ControllerPanel;
 class MetricsPanel;
+class ProblemBanner;
 class ProfilePanel;
 class TrajectoryPanel;
 
@@ -178,7 +179,7 @@ class MainWindow : public QMainWindow {
   ComparePanel* compare_panel_ = nullptr;
   ChartsPanel* charts_ = nullptr;
   MetricsPanel* metrics_panel_ = nullptr;
-  QLabel* banner_ = nullptr;
+  ProblemBanner* banner_ = nullptr;
   QLabel* run_notice_ = nullptr;
   QWidget* recovery_bar_ = nullptr;
   QLabel* recovery_label_ = nullptr;

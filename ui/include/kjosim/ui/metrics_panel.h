@@ -12,6 +12,7 @@
 
 #include "kjosim/metrics.h"
 
+class QFontMetrics;
 class QLabel;
 
 namespace kjosim::ui {
@@ -35,6 +36,10 @@ class MetricsPanel : public QWidget {
   void clear(const QString& status);
   /// Text shown for a metric key (tests compare it with a headless run).
   QString value(const QString& key) const;
+  /// The value labels (tests check that no value is cut).
+  QList<QLabel*> valueLabels() const { return values_.values(); }
+  /// Width of the value column: the widest value a day-long run prints, in this font.
+  static int valueWidth_px(const QFontMetrics& fm);
 
  private:
   QLabel* status_ = nullptr;

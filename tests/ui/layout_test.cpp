@@ -1,0 +1,401 @@
+// Layout at the smallest supported size and layout stability (issue 8 items 2, 4, 8, 9, 15),
+// driven as a user would: a 1024x700 window, mouse drags on the preview, clicks, typing.
+//  - at 1024x700 the window fits, every tool-bar item is reachable (shown or in the overflow),
+//    no metric value, legend entry or compare cell is cut;
+//  - a waypoint drag during which the problem banner appears lands where the pointer is;
+//  - banners and notices appearing/going do not move the table or the buttons;
+//  - problems in words, keys kept for the CLI; θ(0) follows the exercise; the error chart's
+//    scale after start-up; comparison colours fixed per controller.
+#include <catch2/catch.hpp>
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QDir>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolBar>
+#include <QToolButton>
+
+#include "kjosim/ui/chart_legend.h"
+#include "kjosim/ui/charts_panel.h"
+#include "kjosim/ui/compare.h"
+#include "kjosim/ui/controller_panel.h"
+#include "kjosim/ui/field_form.h"
+#include "kjosim/ui/live_chart.h"
+#include "kjosim/ui/main_window.h"
+#include "kjosim/ui/metrics_panel.h"
+#include "kjosim/ui/profile_panel.h"
+#include "kjosim/ui/start_angle_default.h"
+#include "kjosim/ui/trajectory_panel.h"
+#include "ui_test_support.h"
+
+using namespace kjosim;
+using namespace kjosim::ui;
+using test::spin;
+using test::waitUntil;
+
+namespace {
+
+constexpr int kSmallW = 1024, kSmallH = 700;
+
+/// Shows the window at 1024x700 and lets every layout settle.
+void showSmall(MainWindow& w) {
+  w.resize(kSmallW, kSmallH);
+  w.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  spin(50);
+}
+
+bool runEnded(MainWindow& w) {
+  const auto s = w.bridge().state();
+  return s == EngineBridge::State::Finished || s == EngineBridge::State::Stopped ||
+         s == EngineBridge::State::Faulted;
+}
+
+/// Runs the scenario to its end at max speed from the Start button (duration `seconds`).
+void runToEnd(MainWindow& w, double seconds) {
+  w.setDuration_s(seconds);
+  w.setSpeedFactor(0.0);
+  auto* bar = w.findChild<QToolBar*>("runToolBar");
+  REQUIRE(bar);
+  QWidget* start = bar->widgetForAction(w.startAction());
+  REQUIRE(start);
+  QTest::mouseClick(start, Qt::LeftButton);
+  REQUIRE(waitUntil([&] { return runEnded(w); }, 30000));
+  spin(100);
+}
+
+/// The rectangle of `child` in window coordinates.
+QRect inWindow(const QWidget* child) {
+  return QRect(child->mapTo(child->window(), QPoint(0, 0)), child->size());
+}
+
+QTableWidget* compareTable(MainWindow& w) {
+  return w.comparePanel()->table();
+}
+
+QPushButton* button(QWidget* root, const QString& text) {
+  for (QPushButton* b : root->findChildren<QPushButton*>()) {
+    if (b->text() == text) return b;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("at 1024x700 the window fits and every tool-bar item is reachable", "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showSmall(w);
+  INFO("window " << w.width() << "x" << w.height() << ", minimum " << w.minimumSizeHint().width()
+                 << "x" << w.minimumSizeHint().height());
+  REQUIRE(w.width() <= kSmallW);
+  REQUIRE(w.height() <= kSmallH);
+  auto* bar = w.findChild<QToolBar*>("runToolBar");
+  REQUIRE(bar);
+  const QRect bar_rect = inWindow(bar);
+  REQUIRE(bar_rect.right() < kSmallW);
+  const QToolButton* overflow = bar->findChild<QToolButton*>("qt_toolbar_ext_button");
+  const bool overflow_shown = overflow && overflow->isVisible();
+  for (QAction* a : bar->actions()) {
+    if (a->isSeparator() || !a->isVisible()) continue;
+    QWidget* item = bar->widgetForAction(a);
+    REQUIRE(item);
+    const bool shown = item->isVisible() && bar_rect.contains(inWindow(item));
+    INFO("tool-bar item '" << a->text().toStdString() << "' " << item->metaObject()->className());
+    CHECK((shown || overflow_shown));
+  }
+  // The run time and the state badge are what a user watches: never in the overflow.
+  for (const char* name : {"simTime", "stateChip"}) {
+    auto* label = bar->findChild<QLabel*>(name);
+    REQUIRE(label);
+    INFO(name);
+    CHECK(label->isVisible());
+    CHECK(inWindow(label).right() < kSmallW);
+    CHECK(label->fontMetrics().horizontalAdvance(label->text()) <= label->contentsRect().width());
+  }
+}
+
+TEST_CASE("at 1024x700 no metric value, legend entry or compare cell is cut", "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showSmall(w);
+  runToEnd(w, 4.0);
+  // A comparison with the longest label the presets make.
+  w.showTab("compare");
+  QPushButton* chattering = button(w.comparePanel(), "Without chattering avoidance (add sign(s))");
+  REQUIRE(chattering);
+  QTest::mouseClick(chattering, Qt::LeftButton);
+  REQUIRE(waitUntil([&] { return compareTable(w)->columnCount() == 2; }, 30000));
+  QPushButton* itsmc = button(w.comparePanel(), "Fractional vs integer order (add ITSMC)");
+  REQUIRE(waitUntil([&] { return itsmc->isEnabled(); }, 30000));
+  QTest::mouseClick(itsmc, Qt::LeftButton);
+  REQUIRE(waitUntil([&] { return compareTable(w)->columnCount() == 3; }, 30000));
+  spin(100);
+
+  // Metrics: every value fits its label, and the label is inside the visible panel width.
+  auto* scroll = qobject_cast<QScrollArea*>(w.metricsPanel()->parentWidget()
+                                                ? w.metricsPanel()->parentWidget()->parentWidget()
+                                                : nullptr);
+  REQUIRE(scroll);
+  const int viewport_w = scroll->viewport()->width();
+  for (QLabel* v : w.metricsPanel()->valueLabels()) {
+    INFO("metric value '" << v->text().toStdString() << "'");
+    CHECK(v->fontMetrics().horizontalAdvance(v->text()) <= v->contentsRect().width());
+    CHECK(v->mapTo(scroll->viewport(), QPoint(v->width(), 0)).x() <= viewport_w);
+  }
+  CHECK(w.metricsPanel()->width() <= viewport_w);
+
+  // Legends: every entry (swatch + name) is narrower than its legend, which wraps between them.
+  for (int c = 0; c < kChartCount; ++c) {
+    ChartLegend* legend = w.charts()->legend(static_cast<ChartId>(c));
+    INFO("chart " << c << ": " << legend->entries().join(" | ").toStdString());
+    REQUIRE_FALSE(legend->entries().isEmpty());
+    CHECK(legend->widestEntry_px() <= legend->contentsRect().width());
+    CHECK(legend->height() >= legend->heightForWidth(legend->width()));
+  }
+  CHECK(w.charts()->legend(ChartId::Angle)->entries().contains("FFOASMC, sign"));
+
+  // Compare table: no cell is elided (columns as wide as their text; the table scrolls).
+  QTableWidget* table = compareTable(w);
+  for (int r = 0; r < table->rowCount(); ++r) {
+    for (int c = 0; c < table->columnCount(); ++c) {
+      const QTableWidgetItem* item = table->item(r, c);
+      REQUIRE(item);
+      INFO("cell " << r << "," << c << " '" << item->text().toStdString() << "'");
+      CHECK(table->fontMetrics().horizontalAdvance(item->text()) + 6 <= table->columnWidth(c));
+    }
+  }
+}
+
+TEST_CASE("a waypoint drag during which the problem banner appears lands at the pointer",
+          "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showSmall(w);
+  w.showTab("exercise");
+  TrajectoryPanel* panel = w.trajectoryPanel();
+  panel->form()->setText("type", "waypoints");  // (0 s, 30°), (2 s, 90°), (4 s, 30°)
+  spin(50);
+  REQUIRE(w.problemBannerText().isEmpty());
+  TrajectoryPreview* preview = panel->preview();
+  QWidget* vp = preview->viewport();
+  // The user aims at (2 s, 20°) before pressing; on the way the point passes (0.3 s, 90°),
+  // a 60° move in 0.3 s that breaks the 180 °/s limit: the banner appears mid-drag.
+  const QPoint from = preview->handlePosition(1).toPoint();
+  const QPoint via = preview->valueToWidget(QPointF(0.3, 90.0)).toPoint();
+  const QPoint to = preview->valueToWidget(QPointF(2.0, 20.0)).toPoint();
+  const QRect preview_before = inWindow(preview);
+  QTest::mousePress(vp, Qt::LeftButton, Qt::NoModifier, from);
+  QTest::mouseMove(vp, via);
+  spin(50);  // a user's hand is slower than the layout
+  REQUIRE_FALSE(w.problemBannerText().isEmpty());
+  REQUIRE(inWindow(preview) == preview_before);
+  QTest::mouseMove(vp, (via + to) / 2);
+  spin(50);
+  QTest::mouseMove(vp, to);
+  spin(50);
+  QTest::mouseRelease(vp, Qt::LeftButton, Qt::NoModifier, to);
+  spin(50);
+  const auto wp = w.scenario().trajectory.waypoints;
+  REQUIRE(wp.size() == 3);
+  CHECK(wp[1][0] == Approx(2.0).margin(0.05));
+  CHECK(wp[1][1] == Approx(20.0).margin(1.0));
+  CHECK(w.problemBannerText().isEmpty());
+  CHECK(inWindow(preview) == preview_before);
+}
+
+TEST_CASE("banners and notices appearing or going do not move the table or the buttons",
+          "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showSmall(w);
+  w.showTab("exercise");
+  TrajectoryPanel* panel = w.trajectoryPanel();
+  panel->form()->setText("type", "waypoints");
+  spin(50);
+  QTableWidget* table = panel->waypointTable();
+  const QRect table_before = inWindow(table);
+  const QRect preview_before = inWindow(panel->preview());
+  // A cell edit that breaks the exercise (times must increase): banner and messages appear.
+  const QPoint cell = table->visualItemRect(table->item(2, 0)).center();
+  QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell);
+  QTest::mouseDClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell);
+  auto* editor = table->viewport()->findChild<QLineEdit*>();
+  REQUIRE(editor);
+  editor->selectAll();
+  QTest::keyClicks(editor, "1.5");
+  QTest::keyClick(editor, Qt::Key_Return);
+  spin(50);
+  REQUIRE(w.problemBannerText().contains("row 3"));
+  CHECK(inWindow(table) == table_before);
+  CHECK(inWindow(panel->preview()) == preview_before);
+  // Fixed again: the banner goes, nothing moves; a double-click on row 2 edits row 2.
+  table->item(2, 0)->setText("4");
+  spin(50);
+  REQUIRE(w.problemBannerText().isEmpty());
+  CHECK(inWindow(table) == table_before);
+  CHECK(inWindow(panel->preview()) == preview_before);
+
+  // Compare: the busy note coming and going does not move the buttons or the table.
+  w.showTab("compare");
+  spin(30);
+  QPushButton* add = button(w.comparePanel(), "Add comparison run");
+  REQUIRE(add);
+  const QRect add_before = inWindow(add);
+  const QRect ctable_before = inWindow(compareTable(w));
+  w.comparePanel()->setBusy(true, QString::fromUtf8("Computing the comparison run…"));
+  spin(30);
+  CHECK(inWindow(add) == add_before);
+  CHECK(inWindow(compareTable(w)) == ctable_before);
+  w.comparePanel()->setBusy(false, QString());
+  spin(30);
+  CHECK(inWindow(add) == add_before);
+  CHECK(inWindow(compareTable(w)) == ctable_before);
+
+  // The run notice (emergency stop) coming and going does not move the setup tabs either.
+  const QRect tabs_before = inWindow(w.comparePanel());
+  w.setContinuous(true);
+  w.startRun();
+  REQUIRE(waitUntil([&] { return w.bridge().simTime_s() > 0.05; }, 10000));
+  w.emergencyStop();
+  spin(30);
+  REQUIRE_FALSE(w.runNoticeText().isEmpty());
+  CHECK(inWindow(w.comparePanel()) == tabs_before);
+  w.resetRun();
+  spin(30);
+  REQUIRE(w.runNoticeText().isEmpty());
+  CHECK(inWindow(w.comparePanel()) == tabs_before);
+}
+
+TEST_CASE("problems read in words in the window and keep their key for the CLI", "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showSmall(w);
+  FieldForm* form = w.profilePanel()->form();
+  auto* mass = qobject_cast<QLineEdit*>(form->editor("patient.body_mass_kg"));
+  REQUIRE(mass);
+  mass->selectAll();
+  QTest::keyClicks(mass, "5");
+  spin(30);
+  const QString banner = w.problemBannerText();
+  INFO(banner.toStdString());
+  CHECK(banner.contains("Body mass must be between 10 and 250 kg (got 5 kg)"));
+  CHECK(banner.contains("profile.patient.body_mass_kg"));  // the key, for the engineer
+  // The engine (and so the CLI) keeps the key form.
+  bool engine_has_key = false;
+  for (const auto& p : checkScenario(w.scenario()))
+    engine_has_key |= p == "profile.patient.body_mass_kg: must be >= 10 and <= 250 kg (got 5)";
+  CHECK(engine_has_key);
+  // The derived plant says it is not valid.
+  auto* derived = w.profilePanel()->findChild<QLabel*>("derivedBox");
+  REQUIRE(derived);
+  CHECK(derived->text().contains("not valid"));
+  mass->selectAll();
+  QTest::keyClicks(mass, "70");
+  spin(30);
+  CHECK_FALSE(derived->text().contains("not valid"));
+}
+
+TEST_CASE("theta(0) follows the exercise's first angle unless the user set it", "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showSmall(w);
+  FieldForm* run = w.controllerPanel()->runForm();
+  REQUIRE(run->text("theta0_deg") == "0");  // the paper's sinusoid: the paper's θ(0)
+  // Pick the seated extension from the Examples menu, as a user would.
+  w.showTab("exercise");
+  QToolButton* examples = nullptr;
+  for (QToolButton* b : w.trajectoryPanel()->findChildren<QToolButton*>()) {
+    if (b->text() == "Examples") examples = b;
+  }
+  REQUIRE(examples);
+  QAction* seated = nullptr;
+  QAction* paper = nullptr;
+  for (QAction* a : examples->menu()->actions()) {
+    if (a->text().contains("eated")) seated = a;
+    if (a->text().contains("aper")) paper = a;
+  }
+  REQUIRE(seated);
+  REQUIRE(paper);
+  seated->trigger();
+  spin(30);
+  const auto want = StartAngleDefault::defaultTheta0_deg(w.scenario().trajectory);
+  REQUIRE(want);
+  REQUIRE(*want > 30.0);
+  CHECK(w.scenario().run.theta0_deg == Approx(*want));
+  CHECK(w.scenario().trajectory.name != TrajectorySpec{}.name);
+  // Back to the paper: 0 again.
+  paper->trigger();
+  spin(30);
+  CHECK(w.scenario().run.theta0_deg == 0.0);
+  // A value the user typed stays.
+  auto* theta0 = qobject_cast<QLineEdit*>(run->editor("theta0_deg"));
+  REQUIRE(theta0);
+  theta0->selectAll();
+  QTest::keyClicks(theta0, "12");
+  seated->trigger();
+  spin(30);
+  CHECK(w.scenario().run.theta0_deg == 12.0);
+}
+
+TEST_CASE("the error chart's scale leaves out the start-up transient", "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showSmall(w);
+  runToEnd(w, 12.0);  // paper sinusoid from θ(0) = 0: e(0) = 45°, then a few degrees
+  LiveChart* error = w.charts()->chart(ChartId::Error);
+  auto* box = w.charts()->findChild<QCheckBox*>();
+  REQUIRE(box);
+  REQUIRE(box->isChecked());
+  INFO("after start-up: " << error->yMin() << " .. " << error->yMax());
+  CHECK(error->yMax() < 20.0);
+  QTest::mouseClick(box, Qt::LeftButton, Qt::NoModifier, QPoint(8, box->height() / 2));
+  spin(50);
+  REQUIRE_FALSE(box->isChecked());
+  INFO("whole run: " << error->yMin() << " .. " << error->yMax());
+  CHECK(error->yMax() >= 45.0);
+}
+
+TEST_CASE("comparison colours depend on the controller, not on the click order", "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showSmall(w);
+  runToEnd(w, 2.0);
+  w.showTab("compare");
+  spin(30);
+  auto colours_after = [&](const QStringList& order) {
+    QHash<QString, QColor> out;
+    w.clearComparisons();
+    for (const QString& text : order) {
+      QPushButton* b = button(w.comparePanel(), text);
+      REQUIRE(b);
+      REQUIRE(waitUntil([&] { return b->isEnabled(); }, 30000));
+      const int before = compareTable(w)->columnCount();
+      QTest::mouseClick(b, Qt::LeftButton);
+      REQUIRE(waitUntil([&] { return compareTable(w)->columnCount() == before + 1; }, 30000));
+    }
+    ChartLegend* legend = w.charts()->legend(ChartId::Error);
+    for (int i = 0; i < legend->entries().size(); ++i)
+      out.insert(legend->entries()[i], legend->entryColors()[i]);
+    return out;
+  };
+  const QString itsmc = "Fractional vs integer order (add ITSMC)";
+  const QString sign = "Without chattering avoidance (add sign(s))";
+  const auto a = colours_after({itsmc, sign});
+  const auto b = colours_after({sign, itsmc});
+  REQUIRE(a.contains("ITSMC, pseudo-sign"));
+  REQUIRE(a.contains("FFOASMC, sign"));
+  CHECK(a.value("ITSMC, pseudo-sign") == b.value("ITSMC, pseudo-sign"));
+  CHECK(a.value("FFOASMC, sign") == b.value("FFOASMC, sign"));
+  CHECK(a.value("ITSMC, pseudo-sign") != a.value("FFOASMC, sign"));
+  for (const QColor& c : a) CHECK(c != palette::kGreen);  // the "reached" marker's colour
+}

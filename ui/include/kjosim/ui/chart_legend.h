@@ -1,0 +1,39 @@
+// A chart's legend as a word-wrapping label under the chart (issue 8 item 2: Qt Charts' own
+// legend is one row and elided "FFOASMC, pseudo-sign" to "FF…" at 1024 px). It lists the
+// chart's visible legend markers (the same entries QLegend would show: name, colour, dash),
+// wraps between entries, never inside one, and is as tall as its lines need.
+//
+// UI thread only. Call refresh() after a series was renamed, shown or hidden.
+#pragma once
+
+#include <QColor>
+#include <QLabel>
+#include <QList>
+#include <QStringList>
+
+class QChart;
+
+namespace kjosim::ui {
+
+class ChartLegend : public QLabel {
+  Q_OBJECT
+
+ public:
+  /// Hides the chart's own legend and shows its entries here.
+  explicit ChartLegend(QChart* chart, QWidget* parent = nullptr);
+  void refresh();
+  /// The entries shown, in order (tests).
+  QStringList entries() const { return entries_; }
+  /// The line colour of each entry.
+  QList<QColor> entryColors() const { return colors_; }
+  /// Widest single entry in pixels (swatch + name): what must fit the label's width.
+  int widestEntry_px() const;
+
+ private:
+  QChart* chart_;
+  QStringList entries_;
+  QStringList entry_html_;
+  QList<QColor> colors_;
+};
+
+}  // namespace kjosim::ui

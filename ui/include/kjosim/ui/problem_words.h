@@ -1,0 +1,22 @@
+// Plain words for the engine's problem messages (issue 8 item 9). The engine, the files and the
+// CLI name a field by its key ("profile.patient.body_mass_kg: must be >= 10 and <= 250 kg
+// (got 5)"), which a rehabilitation engineer can grep for; the window shows the field's label
+// and the rule as a sentence ("Body mass must be between 10 and 250 kg (got 5 kg)"). This is the
+// one place that maps the key form to words: when problems become structs (kind, key, limits,
+// value), only these two functions change.
+//
+// Pure functions; any thread.
+#pragma once
+
+#include <QString>
+
+namespace kjosim::ui {
+
+/// "section.path: rule" -> "<field label> <rule in words>". Messages that do not have the key
+/// form are returned with degree units prettified (prettyMessage).
+QString problemInWords(const QString& problem);
+/// The rule alone: "must be >= 10 and <= 250 kg (got 5)" -> "must be between 10 and 250 kg
+/// (got 5 kg)"; "must be > 0 s (got 0)" -> "must be more than 0 s (got 0 s)".
+QString ruleInWords(const QString& rule);
+
+}  // namespace kjosim::ui

@@ -1,0 +1,83 @@
+#include "kjosim/ui/chart_legend.h"
+
+#include <QChart>
+#include <QFontMetrics>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QXYSeries>
+#include <algorithm>
+
+namespace kjosim::ui {
+
+namespace {
+/// A short stroke drawn in text, in the line's dash pattern.
+QString swatch(Qt::PenStyle style) {
+  switch (style) {
+    case Qt::DashLine:
+      return QString::fromUtf8("╍╍");
+    case Qt::DotLine:
+      return QString::fromUtf8("┈┈");
+    case Qt::DashDotLine:
+    case Qt::DashDotDotLine:
+      return QString::fromUtf8("━·");
+    default:
+      return QString::fromUtf8("━━");
+  }
+}
+/// Escaped, with non-breaking spaces and hyphens: "pseudo-sign" broke at its hyphen.
+QString unbreakable(const QString& text) {
+  QString t = text.toHtmlEscaped();
+  t.replace(' ', "&nbsp;");
+  t.replace('-', QChar(0x2011));
+  return t;
+}
+}  // namespace
+
+ChartLegend::ChartLegend(QChart* chart, QWidget* parent) : QLabel(parent), chart_(chart) {
+  setObjectName("chartLegend");
+  setWordWrap(true);
+  setTextFormat(Qt::RichText);
+  setAlignment(Qt::AlignHCenter | Qt::AlignTop);
+  setStyleSheet(
+      "QLabel#chartLegend { background: white; font-size: 8pt; padding: 0 4px 1px 4px; }");
+  chart_->legend()->setVisible(false);
+  refresh();
+}
+
+void ChartLegend::refresh() {
+  chart_->legend()->setVisible(false);
+  QStringList entries, html;
+  QList<QColor> colors;
+  for (QLegendMarker* m : chart_->legend()->markers()) {
+    // LiveChart marks its series "inLegend" (a hidden QLegend reports its markers invisible).
+    const QVariant in_legend = m->series() ? m->series()->property("inLegend") : QVariant();
+    const bool shown = in_legend.isValid() ? in_legend.toBool() : m->isVisible();
+    if (!shown || m->label().isEmpty()) continue;
+    if (m->series() && !m->series()->isVisible()) continue;
+    const auto* xy = qobject_cast<const QXYSeries*>(m->series());
+    const QPen pen = xy ? xy->pen() : m->pen();
+    entries << m->label();
+    // No break inside an entry ("pseudo-sign" broke at its hyphen): only between entries.
+    html << QString(
+                "<span style=\"white-space:nowrap\"><span style=\"color:%1\">%2</span>"
+                "&nbsp;%3</span>")
+                .arg(pen.color().name(), swatch(pen.style()), unbreakable(m->label()));
+    colors << pen.color();
+  }
+  if (entries == entries_ && html == entry_html_) return;
+  entries_ = entries;
+  colors_ = colors;
+  entry_html_ = html;
+  setText(html.join(" &nbsp; "));
+  setVisible(!entries.isEmpty());
+}
+
+int ChartLegend::widestEntry_px() const {
+  const QFontMetrics fm(font());
+  int widest = 0;
+  for (const QString& e : entries_)
+    widest = std::max(widest, fm.horizontalAdvance(QString::fromUtf8("━━ ") + e));
+  return widest;
+}
+
+}  // namespace kjosim::ui
