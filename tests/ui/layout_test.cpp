@@ -383,7 +383,7 @@ TEST_CASE("comparison colours depend on the controller, not on the click order",
       QTest::mouseClick(b, Qt::LeftButton);
       REQUIRE(waitUntil([&] { return compareTable(w)->columnCount() == before + 1; }, 30000));
     }
-    ChartLegend* legend = w.charts()->legend(ChartId::Error);
+    ChartLegend* legend = w.charts()->legend(ChartId::Angle);
     for (int i = 0; i < legend->entries().size(); ++i)
       out.insert(legend->entries()[i], legend->entryColors()[i]);
     return out;

@@ -1,9 +1,11 @@
 #include "kjosim/ui/chart_legend.h"
 
+#include <QAreaSeries>
 #include <QChart>
 #include <QFontMetrics>
 #include <QLegend>
 #include <QLegendMarker>
+#include <QScatterSeries>
 #include <QXYSeries>
 #include <algorithm>
 
@@ -39,8 +41,12 @@ ChartLegend::ChartLegend(QChart* chart, QWidget* parent) : QLabel(parent), chart
   setTextFormat(Qt::RichText);
   setAlignment(Qt::AlignHCenter | Qt::AlignTop);
   setStyleSheet(
-      "QLabel#chartLegend { background: white; font-size: 8pt; padding: 0 4px 1px 4px; }");
+      "QLabel#chartLegend { background: white; font-size: 8pt; padding: 2px 4px 0 4px; }");
   chart_->legend()->setVisible(false);
+  // The chart's title leads the legend (one block above the plot): on a 700 px screen a title
+  // row plus a legend row left too little height for the y tick labels.
+  title_ = chart_->title();
+  chart_->setTitle(QString());
   refresh();
 }
 
@@ -55,21 +61,34 @@ void ChartLegend::refresh() {
     if (!shown || m->label().isEmpty()) continue;
     if (m->series() && !m->series()->isVisible()) continue;
     const auto* xy = qobject_cast<const QXYSeries*>(m->series());
-    const QPen pen = xy ? xy->pen() : m->pen();
+    QPen pen = xy ? xy->pen() : m->pen();
+    QString mark = swatch(pen.style());
+    if (const auto* dots = qobject_cast<const QScatterSeries*>(m->series())) {
+      const bool hollow = dots->color() == QColor(Qt::white);  // e.g. the waypoint handles
+      mark = QString::fromUtf8(hollow ? "○" : "●");
+      pen.setColor(hollow ? dots->borderColor() : dots->color());
+    } else if (const auto* area = qobject_cast<const QAreaSeries*>(m->series())) {
+      mark = QString::fromUtf8("■");
+      QColor fill = area->brush().color();
+      fill.setAlpha(255);
+      pen.setColor(fill.lighter(130));
+    }
     entries << m->label();
     // No break inside an entry ("pseudo-sign" broke at its hyphen): only between entries.
     html << QString(
                 "<span style=\"white-space:nowrap\"><span style=\"color:%1\">%2</span>"
                 "&nbsp;%3</span>")
-                .arg(pen.color().name(), swatch(pen.style()), unbreakable(m->label()));
+                .arg(pen.color().name(), mark, unbreakable(m->label()));
     colors << pen.color();
   }
   if (entries == entries_ && html == entry_html_) return;
   entries_ = entries;
   colors_ = colors;
   entry_html_ = html;
-  setText(html.join(" &nbsp; "));
-  setVisible(!entries.isEmpty());
+  const QString title = title_.isEmpty() ? QString()
+                                         : "<span style=\"white-space:nowrap\"><b>" +
+                                               unbreakable(title_) + "</b></span>&nbsp; &nbsp;";
+  setText(title + html.join(" &nbsp; "));
 }
 
 int ChartLegend::widestEntry_px() const {

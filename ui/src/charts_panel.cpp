@@ -58,7 +58,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
 
   LiveChart* angle = charts_[0];
   stop_low_ =
-      angle->addHorizontalLine(0.0, QString::fromUtf8("0° / 120° stops"), palette::kGrey, true);
+      angle->addHorizontalLine(0.0, QString::fromUtf8("stops 0°, 120°"), palette::kGrey, false);
   stop_high_ = angle->addHorizontalLine(120.0, "", palette::kGrey, false);
   main_lines_[0].push_back(
       {angle->addTrace(QString::fromUtf8("θd desired"), palette::kBlack, Qt::DashLine, 1.3),
@@ -97,13 +97,15 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
         }
       } else {
         const Channel ch = c == 0 ? Channel::Angle_deg : main_lines_[c].back().channel;
-        const int s = charts_[c]->addTrace("", palette::kVermillion, Qt::DashLine, 2.0, true, 0);
+        // Named in the angle chart's legend only: a comparison has the same colour and dash in
+        // every chart, and four copies of its name took the charts' height on a small screen.
+        const int s = charts_[c]->addTrace("", palette::kVermillion, Qt::DashLine, 2.0, c == 0, 0);
         overlay_lines_[c][o].push_back({s, ch});
       }
       for (const Line& l : overlay_lines_[c][o]) charts_[c]->setTraceVisible(l.trace, false);
     }
   }
-  // Each chart with its legend under it, wrapping (Qt's one-row legend elided names).
+  // Each chart under its title and legend, wrapping (Qt's one-row legend elided names).
   std::array<QWidget*, kChartCount> frames{};
   for (int c = 0; c < kChartCount; ++c) {
     frames[c] = new QWidget(this);
@@ -114,10 +116,13 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     v->setContentsMargins(0, 0, 0, 0);
     v->setSpacing(0);
     charts_[c]->setParent(frames[c]);
-    v->addWidget(charts_[c], 1);
     legends_[c] = new ChartLegend(charts_[c]->chart(), frames[c]);
     v->addWidget(legends_[c]);
+    v->addWidget(charts_[c], 1);
   }
+  // One time axis for all: its title under the bottom chart, the others say "5 s" (their
+  // title rows were cut off on a 700 px screen).
+  for (int c = 0; c < 4; ++c) charts_[c]->setCompactTimeAxis();
   setRegressorSize(4);
 
   auto* layout = new QVBoxLayout(this);
@@ -236,9 +241,8 @@ void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
   charts_[1]->setTraceName(main_lines_[1][0].trace, overlays_.isEmpty() ? "e" : main_label_);
   charts_[2]->setTraceName(main_lines_[2][0].trace, overlays_.isEmpty() ? "s" : main_label_);
   charts_[3]->setTraceName(main_lines_[3][0].trace, overlays_.isEmpty() ? "i" : main_label_);
-  charts_[0]->setTraceName(main_lines_[0][1].trace, overlays_.isEmpty()
-                                                        ? QString::fromUtf8("θ knee")
-                                                        : QString::fromUtf8("θ ") + main_label_);
+  charts_[0]->setTraceName(main_lines_[0][1].trace,
+                           overlays_.isEmpty() ? QString::fromUtf8("θ knee") : main_label_);
   refreshLegends();
   dirty_ = true;
 }

@@ -1,5 +1,6 @@
 #include "kjosim/ui/live_chart.h"
 
+#include <QFontMetrics>
 #include <QGraphicsItem>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
@@ -142,7 +143,13 @@ LiveChart::LiveChart(const QString& title, const QString& y_title, QWidget* pare
   auto* layer = new TraceLayer(this);
   layer_ = layer;
   scene()->addItem(layer);
-  connect(c, &QChart::plotAreaChanged, this, [layer] { layer->plotAreaChanged(); });
+  connect(c, &QChart::plotAreaChanged, this, [this, layer](const QRectF& area) {
+    layer->plotAreaChanged();
+    if (std::fabs(area.height() - y_ticks_plot_px_) >= 1.0) {
+      y_ticks_plot_px_ = area.height();
+      rebuildYTicks();  // the tick spacing depends on the plot height
+    }
+  });
 }
 
 int LiveChart::addTrace(const QString& name, const QColor& color, Qt::PenStyle style, qreal width,
@@ -153,6 +160,11 @@ int LiveChart::addTrace(const QString& name, const QColor& color, Qt::PenStyle s
   t.pen = t.legend->pen();
   traces_.append(t);
   return static_cast<int>(traces_.size()) - 1;
+}
+
+void LiveChart::setCompactTimeAxis() {
+  x_axis_->setTitleVisible(false);
+  x_axis_->setLabelFormat("%.3g s");
 }
 
 void LiveChart::setTracePoints(int trace, QList<QPointF> points) {
@@ -290,14 +302,26 @@ void LiveChart::setFixedYTicks(double anchor, double interval) {
 
 void LiveChart::rebuildYTicks() {
   for (const QString& label : y_cat_->categoriesLabels()) y_cat_->remove(label);
-  const double lo = y_axis_->min(), hi = y_axis_->max(), step = y_tick_interval_;
+  const double lo = y_axis_->min(), hi = y_axis_->max();
+  double step = y_tick_interval_;
   if (!(step > 0.0) || !(hi > lo)) return;
+  // On a short plot (a 700 px screen) Qt Charts elides labels closer than their text height to
+  // "...": take every 2nd (3rd, 5th) tick instead, keeping the anchor (0, 60, 120°).
+  const double plot_px = chart()->plotArea().height();
+  const double min_gap_px = 2.5 * QFontMetrics(y_axis_->labelsFont()).height();  // measured
+  if (plot_px > 0.0) {
+    for (double m : {2.0, 3.0, 5.0, 10.0}) {
+      if (step / (hi - lo) * plot_px >= min_gap_px) break;
+      step = y_tick_interval_ * m;
+    }
+  }
   const double k0 = std::ceil((lo - y_tick_anchor_) / step - 1e-9);
   const double k1 = std::floor((hi - y_tick_anchor_) / step + 1e-9);
   if (!(k1 - k0 < 50.0)) return;  // a degenerate range: no labels rather than thousands
   // The first category runs from the axis minimum to the lowest tick, so every tick has a label.
   y_cat_->setStartValue(lo);
-  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 12);
+  const int decimals =
+      std::clamp(static_cast<int>(-std::floor(std::log10(y_tick_interval_) + 1e-9)), 0, 12);
   for (double k = k0; k <= k1; k += 1.0) {
     double v = y_tick_anchor_ + k * step;
     if (std::fabs(v) < 1e-9 * step) v = 0.0;  // an exact zero, not -0 or 1e-17

@@ -25,6 +25,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "kjosim/ui/chart_legend.h"
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/labels.h"
 #include "kjosim/ui/live_chart.h"
@@ -106,13 +107,14 @@ TrajectoryPreview::TrajectoryPreview(QWidget* parent) : QChartView(new QChart(),
   handles_->setPen(handle_pen);
   for (QAbstractSeries* s :
        std::initializer_list<QAbstractSeries*>{band_, theta_, marks_, handles_}) {
+    s->setProperty("inLegend", s == band_ || s == theta_);
     c->addSeries(s);
     s->attachAxis(x_axis_);
     s->attachAxis(y_axis_);
   }
   setRenderHint(QPainter::Antialiasing, true);
   setMouseTracking(true);
-  setMinimumHeight(220);
+  setMinimumHeight(150);  // with the waypoint table above, it fits a 700 px screen
 }
 
 void TrajectoryPreview::showTrajectory(const Trajectory* trajectory, double window_s,
@@ -138,7 +140,7 @@ void TrajectoryPreview::showTrajectory(const Trajectory* trajectory, double wind
   }
   theta_->replace(pts);
   marks_->replace(marks);
-  for (QLegendMarker* m : chart()->legend()->markers(marks_)) m->setVisible(!marks.isEmpty());
+  marks_->setProperty("inLegend", !marks.isEmpty());  // no "limit broken" entry without marks
   y_axis_->setRange(std::floor(std::min(-10.0, lo - 5.0) / 10.0) * 10.0,
                     std::ceil(std::max(130.0, hi + 5.0) / 10.0) * 10.0);
 }
@@ -146,7 +148,7 @@ void TrajectoryPreview::showTrajectory(const Trajectory* trajectory, double wind
 void TrajectoryPreview::setHandles(const QList<QPointF>& handles) {
   handles_->replace(handles);
   handles_->setVisible(!handles.isEmpty());
-  for (QLegendMarker* m : chart()->legend()->markers(handles_)) m->setVisible(!handles.isEmpty());
+  handles_->setProperty("inLegend", !handles.isEmpty());
 }
 
 int TrajectoryPreview::markCount() const {
@@ -293,6 +295,11 @@ TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
   auto* bottom_layout = new QVBoxLayout(bottom);
   bottom_layout->setContentsMargins(0, 0, 0, 0);
   preview_ = new TrajectoryPreview(bottom);
+  preview_legend_ = new ChartLegend(preview_->chart(), bottom);  // title + legend, wrapping
+  // Two lines reserved: "limit broken" coming and going must not move the preview (item 4).
+  preview_legend_->ensurePolished();
+  preview_legend_->setFixedHeight(2 * preview_legend_->fontMetrics().lineSpacing() + 6);
+  bottom_layout->addWidget(preview_legend_);
   bottom_layout->addWidget(preview_, 1);
   messages_ = new QLabel(bottom);
   messages_->setObjectName("limitMessages");
@@ -306,13 +313,13 @@ TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
   message_scroll->setFrameShape(QFrame::NoFrame);
   message_scroll->setWidget(messages_);
   messages_->ensurePolished();
-  message_scroll->setFixedHeight(4 * messages_->fontMetrics().lineSpacing() + 16);
+  message_scroll->setFixedHeight(3 * messages_->fontMetrics().lineSpacing() + 16);
   bottom_layout->addWidget(message_scroll);
   splitter->addWidget(scroll);
   splitter->addWidget(bottom);
   splitter->setStretchFactor(0, 2);
   splitter->setStretchFactor(1, 3);
-  splitter->setSizes({350, 400});  // the waypoint table and its buttons fit without scrolling
+  splitter->setSizes({300, 450});  // the form scrolls; the preview keeps room for its labels
   outer->addWidget(splitter, 1);
 
   connect(form_, &FieldForm::edited, this, &TrajectoryPanel::onEdited);
@@ -562,6 +569,7 @@ void TrajectoryPanel::updatePreview() {
     }
   }
   preview_->setHandles(handles);
+  preview_legend_->refresh();
   if (lines.isEmpty()) {
     messages_->setProperty("ok", true);
     messages_->setText(

@@ -1,5 +1,5 @@
-// A chart's legend as a word-wrapping label under the chart (issue 8 item 2: Qt Charts' own
-// legend is one row and elided "FFOASMC, pseudo-sign" to "FF…" at 1024 px). It lists the
+// A chart's title and legend as a word-wrapping label above the chart (issue 8 item 2: Qt Charts'
+// own legend is one row and elided "FFOASMC, pseudo-sign" to "FF…" at 1024 px). It lists the
 // chart's visible legend markers (the same entries QLegend would show: name, colour, dash),
 // wraps between entries, never inside one, and is as tall as its lines need.
 //
@@ -19,7 +19,7 @@ class ChartLegend : public QLabel {
   Q_OBJECT
 
  public:
-  /// Hides the chart's own legend and shows its entries here.
+  /// Hides the chart's own legend and title and shows them here (the title first, bold).
   explicit ChartLegend(QChart* chart, QWidget* parent = nullptr);
   void refresh();
   /// The entries shown, in order (tests).
@@ -31,6 +31,7 @@ class ChartLegend : public QLabel {
 
  private:
   QChart* chart_;
+  QString title_;
   QStringList entries_;
   QStringList entry_html_;
   QList<QColor> colors_;

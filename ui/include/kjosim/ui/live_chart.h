@@ -79,6 +79,9 @@ class LiveChart : public QChartView {
   /// Pixel columns of the plot area (decimation target).
   int plotColumns() const;
   void setCursorTime(std::optional<double> t_s);
+  /// Drops the "t [s]" title row and writes the unit into the time labels ("5 s") instead:
+  /// on a 700 px screen the title row of the upper charts was cut off.
+  void setCompactTimeAxis();
 
   /// The y tick labels, bottom to top.
   QStringList yTickLabels() const { return y_cat_->categoriesLabels(); }
@@ -108,6 +111,7 @@ class LiveChart : public QChartView {
   void rebuildYTicks();
   bool fixed_y_ticks_ = false;
   double y_tick_anchor_ = 0.0, y_tick_interval_ = 0.5;
+  double y_ticks_plot_px_ = 0.0;  // plot height the ticks were built for
   void updateReferenceLines();
   friend class TraceLayer;
   struct Trace {

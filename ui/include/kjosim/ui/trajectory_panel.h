@@ -27,6 +27,7 @@ class QValueAxis;
 
 namespace kjosim::ui {
 
+class ChartLegend;
 class FieldForm;
 
 /// θd preview with the allowed band, violation marks and draggable waypoint handles.
@@ -113,6 +114,7 @@ class TrajectoryPanel : public QWidget {
   QLabel* csv_info_ = nullptr;
   QLabel* messages_ = nullptr;
   TrajectoryPreview* preview_ = nullptr;
+  ChartLegend* preview_legend_ = nullptr;
   QToolButton* examples_ = nullptr;
   QPushButton* open_ = nullptr;
   QPushButton* save_ = nullptr;
