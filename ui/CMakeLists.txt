@@ -3,6 +3,7 @@
 add_library(kjosim_ui STATIC
   include/kjosim/ui/chart_legend.h
   include/kjosim/ui/charts_panel.h
+  include/kjosim/ui/combo_fit.h
   include/kjosim/ui/compare.h
   include/kjosim/ui/controller_panel.h
   include/kjosim/ui/engine_bridge.h

@@ -11,6 +11,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QHeaderView>
 #include <QLabel>
@@ -398,4 +399,37 @@ TEST_CASE("comparison colours depend on the controller, not on the click order",
   CHECK(a.value("FFOASMC, sign") == b.value("FFOASMC, sign"));
   CHECK(a.value("ITSMC, pseudo-sign") != a.value("FFOASMC, sign"));
   for (const QColor& c : a) CHECK(c != palette::kGreen);  // the "reached" marker's colour
+}
+
+TEST_CASE("drop-downs show every choice in full; hard words explain themselves on hover",
+          "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showSmall(w);
+  auto* list = w.profilePanel()->findChild<QComboBox*>();
+  REQUIRE(list);
+  int gmfcs = -1;
+  for (int i = 0; i < list->count(); ++i) {
+    if (list->itemText(i).contains("GMFCS")) gmfcs = i;
+  }
+  REQUIRE(gmfcs >= 0);
+  // The popup is wide enough for the longest name, and the closed box names it on hover.
+  QTest::mouseClick(list, Qt::LeftButton);
+  spin(30);
+  const QFontMetrics fm(list->view()->font());
+  CHECK(list->view()->width() >= fm.horizontalAdvance(list->itemText(gmfcs)));
+  QTest::keyClick(list->view(), Qt::Key_Escape);
+  list->setCurrentIndex(gmfcs);
+  spin(30);
+  CHECK(list->toolTip().startsWith(list->itemText(gmfcs)));
+  // Plain-words tooltips: the Ts bound, the estimates ψ̂, the current-limit episodes.
+  CHECK(
+      w.charts()->legend(ChartId::Estimates)->toolTip().contains("estimates of what it does not"));
+  bool ts = false, episodes = false;
+  for (const MetricRow& r : metricRows(RunMetrics{})) {
+    ts |= r.key == "ts_bound" && r.help.contains("longest time");
+    episodes |= r.key == "saturation_events" && r.help.contains("separate times");
+  }
+  CHECK(ts);
+  CHECK(episodes);
 }

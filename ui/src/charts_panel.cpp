@@ -120,6 +120,12 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     v->addWidget(legends_[c]);
     v->addWidget(charts_[c], 1);
   }
+  legends_[4]->setToolTip(QString::fromUtf8(
+      "ψ̂ (\"psi hat\") are the controller's running estimates of what it does not know about\n"
+      "the leg and the orthosis -- friction, gravity and the patient's own torque, each divided\n"
+      "by the motor's torque constant, so in amperes. The controller learns them during the run\n"
+      "and uses them to add the current these effects need. They need not settle at the true\n"
+      "values for the knee to track well."));
   // One time axis for all: its title under the bottom chart, the others say "5 s" (their
   // title rows were cut off on a 700 px screen).
   for (int c = 0; c < 4; ++c) charts_[c]->setCompactTimeAxis();

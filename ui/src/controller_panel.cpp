@@ -22,8 +22,10 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   ts_bound_->setWordWrap(true);
   ts_bound_->setTextFormat(Qt::RichText);
   ts_bound_->setToolTip(
-      "Finite-time bound on the reaching time (paper Lemma 1, Eq. 37) for the "
-      "initial surface value s(0) of these settings");
+      "In plain words: the longest time the paper's theory (Lemma 1, Eq. 37) allows the\n"
+      "controller to bring the sliding surface s from its start value s(0) to zero with these\n"
+      "gains -- a promise under the paper's assumptions (bounded disturbance, no current\n"
+      "limit), not a measurement. The run's measured reaching time is in the live metrics.");
   outer->addWidget(ts_bound_);
   live_note_ = new QLabel(this);
   live_note_->setObjectName("liveNote");

@@ -11,6 +11,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "kjosim/ui/combo_fit.h"
 #include "kjosim/ui/labels.h"
 #include "kjosim/ui/problem_words.h"
 
@@ -162,6 +163,7 @@ class FieldForm::Builder final : public PathVisitor {
       for (const auto& option : spec.options)
         c->addItem(choiceLabel(r->path, qs(option)), qs(option));
       c->setCurrentIndex(std::max(0, c->findData(qs(token))));
+      fitComboPopup(c);
       r->editor = c;
       QObject::connect(c, &QComboBox::currentIndexChanged, form_,
                        [f = form_, p = r->path] { f->onEdited(p); });

@@ -12,6 +12,7 @@
 #include <QStyle>
 #include <QVBoxLayout>
 
+#include "kjosim/ui/combo_fit.h"
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/profile_store.h"
 
@@ -29,7 +30,7 @@ ProfilePanel::ProfilePanel(const ProfileDirs& dirs, QWidget* parent)
   layout->setContentsMargins(8, 8, 8, 8);
   layout->setSpacing(6);
 
-  auto* pick = new QHBoxLayout();
+  auto* pick = new QVBoxLayout();  // the list under the title: full width for long names
   auto* pick_label = new QLabel("Patient profile", this);
   pick_label->setObjectName("panelTitle");
   list_ = new QComboBox(this);
@@ -134,6 +135,7 @@ void ProfilePanel::reloadList(const QString& select_path) {
     }
   }
   selecting_ = false;
+  fitComboPopup(list_);  // the popup shows every name in full
   const int i = list_->findData(keep);
   if (i >= 0) {
     if (list_->currentIndex() == i) {
