@@ -9,6 +9,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
+#include <QThreadPool>
 #include <chrono>
 #include <thread>
 
@@ -111,6 +112,11 @@ TEST_CASE("200 start/pause/resume/stop cycles through the window's actions", "[s
   QElapsedTimer wall;
   wall.start();
   int fds_before = 0;
+  // Qt's painting helpers (global thread pool, one eventfd per thread) come and go with the
+  // load of the paint; they are not ours. Let them exit as soon as they are idle, so the file
+  // descriptor count below measures our resources only.
+  const int pool_expiry_ms = QThreadPool::globalInstance()->expiryTimeout();
+  QThreadPool::globalInstance()->setExpiryTimeout(0);
   {
     MainWindow w(options);
     w.resize(1280, 800);
@@ -145,8 +151,11 @@ TEST_CASE("200 start/pause/resume/stop cycles through the window's actions", "[s
     const QStringList left = QDir(options.recordings_dir).entryList(QDir::Files);
     INFO(left.join(", ").toStdString());
     REQUIRE(left.size() <= 1);
+    QThreadPool::globalInstance()->waitForDone();
+    test::waitUntil([&] { return entriesIn("/proc/self/fd") <= fds_before + 1; }, 2000);
     REQUIRE(entriesIn("/proc/self/fd") <= fds_before + 1);
   }
+  QThreadPool::globalInstance()->setExpiryTimeout(pool_expiry_ms);
   REQUIRE(QDir(options.recordings_dir).entryList(QDir::Files).isEmpty());  // closed: removed
   WARN("200 window cycles in " << wall.elapsed() << " ms");
 }
