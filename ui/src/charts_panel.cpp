@@ -1,5 +1,6 @@
 #include "kjosim/ui/charts_panel.h"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -15,10 +16,25 @@ namespace kjosim::ui {
 
 namespace {
 
-const std::array<QColor, ChartsPanel::kMaxOverlays> kOverlayColors = {
-    palette::kVermillion, palette::kGreen, palette::kPurple};
-const std::array<Qt::PenStyle, ChartsPanel::kMaxOverlays> kOverlayStyles = {
-    Qt::DashLine, Qt::DashDotLine, Qt::DotLine};
+// A comparison run's look depends on what it is, not on the order it was added (issue 8 item
+// 15): the colour names the controller, the dash the switching function. The main run is blue;
+// green is kept for the "reached" marker and orange for the Ts bound, so no overlay uses them.
+struct OverlayLook {
+  QColor color;
+  Qt::PenStyle style;
+};
+OverlayLook overlayLook(const QString& label) {
+  // label = controllerLabel(): "ITSMC, sign" / "FFOASMC, pseudo-sign, ext."
+  const QString type = label.section(", ", 0, 0);
+  const QString switching = label.section(", ", 1, 1);
+  OverlayLook look{palette::kVermillion, Qt::DashLine};
+  if (type == "ITSMC") look.color = palette::kPurple;
+  if (type == "ISMC") look.color = palette::kSkyBlue;
+  if (switching == "sign") look.style = Qt::DotLine;
+  if (switching == "sat") look.style = Qt::DashDotLine;
+  if (switching == "tanh") look.style = Qt::DashDotDotLine;
+  return look;
+}
 const std::array<QColor, 5> kPsiColors = {palette::kBlue, palette::kOrange, palette::kGreen,
                                           palette::kPurple, palette::kSkyBlue};
 // What each estimate converges to (SPEC §2); the units are on the axis.
@@ -44,7 +60,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     event_markers_[c] = std::make_unique<ChartEventMarkers>(charts_[c]);
   LiveChart* angle = charts_[0];
   stop_low_ =
-      angle->addHorizontalLine(0.0, QString::fromUtf8("0° / 120° stops"), palette::kGrey, true);
+      angle->addHorizontalLine(0.0, QString::fromUtf8("stops 0°, 120°"), palette::kGrey, false);
   stop_high_ = angle->addHorizontalLine(120.0, "", palette::kGrey, false);
   main_lines_[0].push_back(
       {angle->addTrace(QString::fromUtf8("θd desired"), palette::kBlack, Qt::DashLine, 1.3),
@@ -77,20 +93,44 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     for (int o = 0; o < kMaxOverlays; ++o) {
       if (c == 4) {
         for (int j = 0; j < 5; ++j) {
-          const int s = charts_[c]->addTrace("", kPsiColors[j], kOverlayStyles[o], 1.5, false, 0);
+          const int s = charts_[c]->addTrace("", kPsiColors[j], Qt::DashLine, 1.5, false, 0);
           overlay_lines_[c][o].push_back(
               {s, static_cast<Channel>(static_cast<int>(Channel::Psi1) + j)});
         }
       } else {
         const Channel ch = c == 0 ? Channel::Angle_deg : main_lines_[c].back().channel;
-        const int s = charts_[c]->addTrace("", kOverlayColors[o], kOverlayStyles[o], 2.0, true, 0);
+        // Named in the angle chart's legend only: a comparison has the same colour and dash in
+        // every chart, and four copies of its name took the charts' height on a small screen.
+        const int s = charts_[c]->addTrace("", palette::kVermillion, Qt::DashLine, 2.0, c == 0, 0);
         overlay_lines_[c][o].push_back({s, ch});
       }
       for (const Line& l : overlay_lines_[c][o]) charts_[c]->setTraceVisible(l.trace, false);
     }
   }
-  // Single-series charts need no legend until there is something to compare with.
-  for (int c : {1, 2, 3}) charts_[c]->chart()->legend()->setVisible(c != 1);
+  // Each chart under its title and legend, wrapping (Qt's one-row legend elided names).
+  std::array<QWidget*, kChartCount> frames{};
+  for (int c = 0; c < kChartCount; ++c) {
+    frames[c] = new QWidget(this);
+    frames[c]->setObjectName("chartFrame");
+    frames[c]->setAutoFillBackground(true);
+    frames[c]->setStyleSheet("QWidget#chartFrame { background: white; }");
+    auto* v = new QVBoxLayout(frames[c]);
+    v->setContentsMargins(0, 0, 0, 0);
+    v->setSpacing(0);
+    charts_[c]->setParent(frames[c]);
+    legends_[c] = new ChartLegend(charts_[c]->chart(), frames[c]);
+    v->addWidget(legends_[c]);
+    v->addWidget(charts_[c], 1);
+  }
+  legends_[4]->setToolTip(QString::fromUtf8(
+      "ψ̂ (\"psi hat\") are the controller's running estimates of what it does not know about\n"
+      "the leg and the orthosis -- friction, gravity and the patient's own torque, each divided\n"
+      "by the motor's torque constant, so in amperes. The controller learns them during the run\n"
+      "and uses them to add the current these effects need. They need not settle at the true\n"
+      "values for the knee to track well."));
+  // One time axis for all: its title under the bottom chart, the others say "5 s" (their
+  // title rows were cut off on a 700 px screen).
+  for (int c = 0; c < 4; ++c) charts_[c]->setCompactTimeAxis();
   setRegressorSize(4);
 
   auto* layout = new QVBoxLayout(this);
@@ -100,11 +140,11 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   grid_ = new QGridLayout(grid_widget_);
   grid_->setContentsMargins(0, 0, 0, 0);
   grid_->setSpacing(4);
-  grid_->addWidget(charts_[0], 0, 0);
-  grid_->addWidget(charts_[1], 0, 1);
-  grid_->addWidget(charts_[2], 1, 0);
-  grid_->addWidget(charts_[3], 1, 1);
-  grid_->addWidget(charts_[4], 2, 0);
+  grid_->addWidget(frames[0], 0, 0);
+  grid_->addWidget(frames[1], 0, 1);
+  grid_->addWidget(frames[2], 1, 0);
+  grid_->addWidget(frames[3], 1, 1);
+  grid_->addWidget(frames[4], 2, 0);
   for (int r = 0; r < 3; ++r) grid_->setRowStretch(r, 1);
   for (int c = 0; c < 2; ++c) grid_->setColumnStretch(c, 1);
   layout->addWidget(grid_widget_, 1);
@@ -115,9 +155,23 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   readout_->setObjectName("readout");
   readout_->setText(QString::fromUtf8(
       "Hover: read values · drag: zoom · right-drag: pan · wheel: zoom · double-click: whole run"));
-  readout_->setMinimumWidth(200);
-  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-  bar->addWidget(readout_, 1);
+  // Its own row of two fixed lines, wrapping: at 1024 px one line beside the buttons cut the
+  // values; fixed, so a longer readout never moves the charts under the pointer.
+  readout_->setWordWrap(true);
+  readout_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  readout_->ensurePolished();
+  readout_->setFixedHeight(2 * readout_->fontMetrics().lineSpacing() + 2);
+  layout->addWidget(readout_);
+  startup_box_ = new QCheckBox("Error scale after start-up", this);
+  startup_box_->setChecked(true);
+  startup_box_->setToolTip(
+      "The tracking-error chart fits its scale to the run after the start-up transient\n"
+      "(until the measured reaching time, else the Ts bound, else 2 s), so a large initial\n"
+      "error does not hide the steady tracking. The start is still drawn (clipped).\n"
+      "Untick to fit the whole run.");
+  bar->addWidget(startup_box_);
+  bar->addStretch(1);
   auto* window_label = new QLabel("Window", this);
   window_box_ = new QDoubleSpinBox(this);
   window_box_->setRange(1.0, 120.0);
@@ -139,6 +193,10 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   connect(window_box_, &QDoubleSpinBox::valueChanged, this, [this](double w) {
     dirty_ = true;
     emit windowChanged(w);
+  });
+  connect(startup_box_, &QCheckBox::toggled, this, [this] {
+    dirty_ = true;
+    redraw(false);
   });
   connect(follow_button_, &QPushButton::clicked, this, [this] { setView(View::Follow); });
   connect(whole_button_, &QPushButton::clicked, this, [this] { setView(View::Whole); });
@@ -176,9 +234,11 @@ void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
   for (int c = 0; c < kChartCount; ++c) {
     for (int o = 0; o < kMaxOverlays; ++o) {
       const bool used = o < overlays_.size();
+      const OverlayLook look = used ? overlayLook(overlays_[o].label) : OverlayLook{};
       for (std::size_t j = 0; j < overlay_lines_[c][o].size(); ++j) {
         const Line& l = overlay_lines_[c][o][j];
         const bool psi_used = c != 4 || j < regressor_size_;
+        if (used) charts_[c]->setTracePen(l.trace, c == 4 ? kPsiColors[j] : look.color, look.style);
         charts_[c]->setTraceVisible(l.trace, used && psi_used);
         if (used && c != 4) charts_[c]->setTraceName(l.trace, overlays_[o].label);
         if (!used) charts_[c]->setTracePoints(l.trace, {});
@@ -189,10 +249,9 @@ void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
   charts_[1]->setTraceName(main_lines_[1][0].trace, overlays_.isEmpty() ? "e" : main_label_);
   charts_[2]->setTraceName(main_lines_[2][0].trace, overlays_.isEmpty() ? "s" : main_label_);
   charts_[3]->setTraceName(main_lines_[3][0].trace, overlays_.isEmpty() ? "i" : main_label_);
-  charts_[0]->setTraceName(main_lines_[0][1].trace, overlays_.isEmpty()
-                                                        ? QString::fromUtf8("θ knee")
-                                                        : QString::fromUtf8("θ ") + main_label_);
-  charts_[1]->chart()->legend()->setVisible(!overlays_.isEmpty());
+  charts_[0]->setTraceName(main_lines_[0][1].trace,
+                           overlays_.isEmpty() ? QString::fromUtf8("θ knee") : main_label_);
+  refreshLegends();
   dirty_ = true;
 }
 
@@ -206,6 +265,7 @@ void ChartsPanel::setRegressorSize(std::size_t columns) {
     charts_[4]->setTraceVisible(overlay_lines_[4][o][4].trace,
                                 regressor_size_ == 5 && o < overlays_.size());
   }
+  refreshLegends();
   dirty_ = true;
 }
 
@@ -216,17 +276,42 @@ void ChartsPanel::setCurrentLimit_A(double i_max_A) {
   i_max_pos_->setName(QString::fromUtf8("±i_max = %1 A").arg(formatNumber(i_max_A).c_str()));
   const double top = std::ceil(i_max_A * 1.15);
   charts_[3]->setYRange(-top, top);
+  refreshLegends();
   dirty_ = true;
+}
+
+double ChartsPanel::startupEnd_s() const {
+  if (reached_s_) return *reached_s_;
+  if (ts_bound_s_ && *ts_bound_s_ > 0.0) return *ts_bound_s_;
+  return 2.0;
+}
+
+bool ChartsPanel::errorScaleAfterStartup() const {
+  return startup_box_->isChecked();
+}
+
+void ChartsPanel::setErrorScaleAfterStartup(bool on) {
+  startup_box_->setChecked(on);
 }
 
 void ChartsPanel::setSurfaceMarkers(std::optional<double> ts_bound_s,
                                     std::optional<double> reached_s) {
+  if (ts_bound_s != ts_bound_s_ || reached_s != reached_s_) dirty_ = true;
+  ts_bound_s_ = ts_bound_s;
+  reached_s_ = reached_s;
   charts_[2]->setVerticalMarker(
       ts_marker_, ts_bound_s,
       ts_bound_s ? QString("Ts bound %1 s").arg(fmt(*ts_bound_s, 2)) : "Ts bound");
   charts_[2]->setVerticalMarker(
       reach_marker_, reached_s,
       reached_s ? QString("reached %1 s").arg(fmt(*reached_s, 2)) : "reached");
+  legends_[2]->refresh();
+}
+
+void ChartsPanel::refreshLegends() {
+  for (ChartLegend* l : legends_) {
+    if (l) l->refresh();
+  }
 }
 
 void ChartsPanel::setRunEvents(const std::vector<ControllerChange>& changes,
@@ -332,6 +417,11 @@ bool ChartsPanel::redraw(bool new_rows) {
   for (int c = 0; c < kChartCount; ++c) {
     LiveChart* chart = charts_[c];
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    // The error chart's scale may leave out the start-up transient (still drawn, clipped),
+    // unless the view holds nothing else.
+    const double fit_from = c == 1 && startup_box_->isChecked() && startupEnd_s() < x1
+                                ? std::max(x0, startupEnd_s())
+                                : x0;
     auto feed = [&](std::array<QList<QPointF>, kChannelCount>& points, const Line& line,
                     bool visible) {
       if (!visible) {
@@ -340,7 +430,7 @@ bool ChartsPanel::redraw(bool new_rows) {
       }
       QList<QPointF>& pts = points[static_cast<int>(line.channel)];
       for (const QPointF& p : pts) {
-        if (p.x() >= x0 && p.x() <= x1) {
+        if (p.x() >= fit_from && p.x() <= x1) {
           lo = std::min(lo, p.y());
           hi = std::max(hi, p.y());
         }

@@ -11,7 +11,9 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "kjosim/ui/combo_fit.h"
 #include "kjosim/ui/labels.h"
+#include "kjosim/ui/problem_words.h"
 
 namespace kjosim::ui {
 
@@ -164,6 +166,7 @@ class FieldForm::Builder final : public PathVisitor {
       for (const auto& option : spec.options)
         c->addItem(choiceLabel(r->path, qs(option)), qs(option));
       c->setCurrentIndex(std::max(0, c->findData(qs(token))));
+      fitComboPopup(c);
       r->editor = c;
       QObject::connect(c, &QComboBox::currentIndexChanged, form_, [f = form_, p = r->path] {
         f->onEdited(p);
@@ -525,7 +528,8 @@ void FieldForm::validateRow(Row& r) {
 }
 
 void FieldForm::showMessage(Row& r) {
-  const QString msg = !r.own_problem.isEmpty() ? r.own_problem : r.external_problem;
+  // In words ("must be between 10 and 250 kg"); the engine's form stays for files and the CLI.
+  const QString msg = ruleInWords(!r.own_problem.isEmpty() ? r.own_problem : r.external_problem);
   const bool invalid = !msg.isEmpty();
   if (r.editor->property("invalid").toBool() != invalid) {
     r.editor->setProperty("invalid", invalid);

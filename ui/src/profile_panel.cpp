@@ -9,8 +9,10 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QStyle>
 #include <QVBoxLayout>
 
+#include "kjosim/ui/combo_fit.h"
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/profile_store.h"
 
@@ -28,7 +30,7 @@ ProfilePanel::ProfilePanel(const ProfileDirs& dirs, QWidget* parent)
   layout->setContentsMargins(8, 8, 8, 8);
   layout->setSpacing(6);
 
-  auto* pick = new QHBoxLayout();
+  auto* pick = new QVBoxLayout();  // the list under the title: full width for long names
   auto* pick_label = new QLabel("Patient profile", this);
   pick_label->setObjectName("panelTitle");
   list_ = new QComboBox(this);
@@ -133,6 +135,7 @@ void ProfilePanel::reloadList(const QString& select_path) {
     }
   }
   selecting_ = false;
+  fitComboPopup(list_);  // the popup shows every name in full
   const int i = list_->findData(keep);
   if (i >= 0) {
     if (list_->currentIndex() == i) {
@@ -252,8 +255,16 @@ void ProfilePanel::updateDerived() {
   const Profile p = profile();
   const DerivedPlant d = derivePlant(p);
   const QString sq = QString::fromUtf8("²");
+  // Computed from the form as it is: say so when that input is invalid (issue 8 item 9).
+  const bool stale = !problems().isEmpty() || !checkConsistency(p).empty();
+  derived_->setProperty("stale", stale);
+  derived_->style()->unpolish(derived_);
+  derived_->style()->polish(derived_);
   derived_->setText(
-      QString::fromUtf8("<b>Derived plant</b><br>"
+      (stale ? QString::fromUtf8("<b>Derived plant — not valid:</b> computed from the fields "
+                                 "marked ⚠; a run cannot use these values until they are fixed.")
+             : QString("<b>Derived plant</b>")) +
+      QString::fromUtf8("<br>"
                         "J = %1 kg·m%2 &nbsp; B = %3 N·m·s/rad &nbsp; A = %4 N·m<br>"
                         "τg = %5 N·m &nbsp; M = J/km = %6 A·s%2/rad &nbsp; peak torque %7 N·m")
           .arg(fmt(d.inertia_kgm2), sq, fmt(d.viscous_Nms_per_rad), fmt(d.coulomb_Nm),

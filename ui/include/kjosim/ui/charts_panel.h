@@ -21,9 +21,11 @@
 
 #include "kjosim/controller_changes.h"
 #include "kjosim/ui/chart_events.h"
+#include "kjosim/ui/chart_legend.h"
 #include "kjosim/ui/live_chart.h"
 #include "kjosim/ui/run_history.h"
 
+class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -60,6 +62,11 @@ class ChartsPanel : public QWidget {
   const ChartEventMarkers& eventMarkers(ChartId id) const {
     return *event_markers_[static_cast<int>(id)];
   }
+  /// The error chart's y scale leaves out the start-up transient (t < startupEnd_s()).
+  bool errorScaleAfterStartup() const;
+  void setErrorScaleAfterStartup(bool on);
+  /// End of the start-up transient: the measured reaching time, else the Ts bound, else 2 s.
+  double startupEnd_s() const;
   void setView(View view);
   View view() const { return view_; }
   void setWindow_s(double window_s);
@@ -72,6 +79,9 @@ class ChartsPanel : public QWidget {
   bool redraw(bool new_rows);
 
   LiveChart* chart(ChartId id) const { return charts_[static_cast<int>(id)]; }
+  ChartLegend* legend(ChartId id) const { return legends_[static_cast<int>(id)]; }
+  /// The chart with its legend (what a PNG export of one chart should show).
+  QWidget* chartFrame(ChartId id) const { return chart(id)->parentWidget(); }
   /// Points currently given to the main-run series of a chart (tests, checks).
   int mainPointCount(ChartId id) const;
   int overlayPointCount(ChartId id, int overlay) const;
@@ -93,9 +103,11 @@ class ChartsPanel : public QWidget {
   std::pair<double, double> xRange() const;
   double dataEnd_s() const;
 
+  void refreshLegends();
   std::array<LiveChart*, kChartCount> charts_{};
   std::array<std::unique_ptr<ChartEventMarkers>, kChartCount> event_markers_;
   std::optional<double> stop_s_;
+  std::array<ChartLegend*, kChartCount> legends_{};
   std::array<std::vector<Line>, kChartCount> main_lines_;
   std::array<std::vector<std::vector<Line>>, kChartCount> overlay_lines_;  // [chart][overlay]
   QLineSeries* stop_low_ = nullptr;
@@ -115,6 +127,8 @@ class ChartsPanel : public QWidget {
   QGridLayout* grid_ = nullptr;
   QWidget* grid_widget_ = nullptr;
   QLabel* readout_ = nullptr;
+  QCheckBox* startup_box_ = nullptr;
+  std::optional<double> ts_bound_s_, reached_s_;
   QDoubleSpinBox* window_box_ = nullptr;
   QPushButton* follow_button_ = nullptr;
   QPushButton* whole_button_ = nullptr;

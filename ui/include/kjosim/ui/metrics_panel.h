@@ -12,6 +12,7 @@
 
 #include "kjosim/metrics.h"
 
+class QFontMetrics;
 class QLabel;
 
 namespace kjosim::ui {
@@ -39,6 +40,10 @@ class MetricsPanel : public QWidget {
   void showTime(double sim_time_s);
   /// The "Simulated time" value shown ("3.210 s").
   QString timeText() const;
+  /// The value labels (tests check that no value is cut).
+  QList<QLabel*> valueLabels() const { return values_.values(); }
+  /// Width of the value column: the widest value a day-long run prints, in this font.
+  static int valueWidth_px(const QFontMetrics& fm);
 
  private:
   QLabel* status_ = nullptr;
