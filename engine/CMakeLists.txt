@@ -11,6 +11,7 @@ add_library(kjosim_engine
   src/schema.cpp
   src/simulator.cpp
   src/trajectory.cpp
+  src/verdict.cpp
 )
 target_include_directories(kjosim_engine PUBLIC include)
 target_link_libraries(kjosim_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json kjosim_warnings)

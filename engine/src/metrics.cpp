@@ -48,7 +48,8 @@ void MetricsAccumulator::add(double t, double e, double s, double i, bool satura
   ++n_;
 }
 
-RunMetrics MetricsAccumulator::snapshot(const Eigen::VectorXd& psi, double ts_bound_s) const {
+RunMetrics MetricsAccumulator::snapshot(const Eigen::VectorXd& psi,
+                                        std::optional<double> ts_bound_s) const {
   RunMetrics m;
   m.steps = n_;
   m.duration_s = n_ > 1 ? static_cast<double>(n_ - 1) * h_ : 0.0;
@@ -80,7 +81,7 @@ std::string metricsToJson(const RunMetrics& m, double wall_time_s) {
   j["max_error_rad"] = m.max_error_rad;
   j["rms_error_after_reach_rad"] = opt(m.rms_error_after_reach_rad);
   j["reaching_time_s"] = opt(m.reaching_time_s);
-  j["ts_bound_s"] = m.ts_bound_s;
+  j["ts_bound_s"] = opt(m.ts_bound_s);
   j["peak_current_A"] = m.peak_current_A;
   j["current_sq_integral_A2s"] = m.current_sq_integral_A2s;
   j["saturation_time_s"] = m.saturation_time_s;
@@ -94,6 +95,11 @@ std::string metricsToJson(const RunMetrics& m, double wall_time_s) {
   j["stop_contact_time_s"] = m.stop_contact_time_s;
   j["stop_contact_events"] = m.stop_contact_events;
   j["duration_s"] = m.duration_s;
+  j["ts_bound_note"] = m.ts_bound_note;
+  j["verdict"] = std::string(verdictToken(m.verdict.level));
+  nlohmann::ordered_json reasons = nlohmann::ordered_json::array();
+  for (const auto& r : m.verdict.reasons) reasons.push_back(r.text);
+  j["verdict_reasons"] = reasons;
   return j.dump();
 }
 

@@ -103,13 +103,16 @@ void visitFields(FieldVisitor& v, Profile& p) {
     visitFields(v, p.human_torque);
     v.endObject();
   }
-  if (v.beginObject("limits", "Limits every trajectory must respect for this patient")) {
+  if (v.beginObject("limits",
+                    "Limits for this patient: what a trajectory may ask, and what a run is "
+                    "judged against (verdict)")) {
     v.number({"max_velocity_deg_s", "deg/s", 0.0, 1000.0, true, false,
               "Largest allowed knee speed of a trajectory"},
              p.limits.max_velocity_deg_s);
     v.number({"max_acceleration_deg_s2", "deg/s^2", 0.0, 20000.0, true, false,
               "Largest allowed knee acceleration of a trajectory"},
              p.limits.max_acceleration_deg_s2);
+    visitFields(v, p.clinical);
     v.endObject();
   }
   if (v.beginObject("plant", "Mechanical stops and friction model")) {

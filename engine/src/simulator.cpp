@@ -14,6 +14,13 @@ constexpr double kContinuousHorizon_s = 86400.0;
 constexpr double kMaxAbsTheta_rad = 10.0;
 constexpr double kMaxAbsOmega_rad_s = 1000.0;
 constexpr double kMaxAbsPsi = 1e6;
+
+/// A fault in the verdict's words (the time is said by the verdict).
+std::string divergenceWords(const Fault& f) {
+  return "the simulation diverged (" + f.signal + " = " + formatNumber(f.value) +
+         (std::isfinite(f.value) ? ", beyond +-" + formatNumber(f.limit) + ")"
+                                 : ", not a finite number)");
+}
 }  // namespace
 
 void visitFields(FieldVisitor& v, RunSettings& r) {
@@ -77,12 +84,17 @@ std::string Fault::message() const {
                                : " is not a finite number");
 }
 
-Simulation::Simulation(const Scenario& scenario)
+Simulation::Simulation(const Scenario& scenario) : Simulation(scenario, ProbeTag{}) {
+  bound_ = boundFromFirstSteps(scenario_);
+}
+
+Simulation::Simulation(const Scenario& scenario, ProbeTag)
     : scenario_(scenario),
       h_(scenario.run.dt_s),
       rate_Hz_(std::fabs(1.0 / h_ - std::round(1.0 / h_)) < 1e-9 ? std::round(1.0 / h_) : 0.0),
       substeps_(scenario.run.substeps),
-      metrics_(scenario.run.dt_s, scenario.run.reach_tolerance, scenario.run.reach_hold_s) {
+      metrics_(scenario.run.dt_s, scenario.run.reach_tolerance, scenario.run.reach_hold_s),
+      judge_(scenario.profile.clinical, scenario.profile.drive.i_max_A, scenario.run.dt_s) {
   const auto problems = checkScenario(scenario_);
   if (!problems.empty()) {
     std::string all;
@@ -103,15 +115,68 @@ Simulation::Simulation(const Scenario& scenario)
                                              SoeSettings{run.soe_tolerance, horizon_s}, psi0);
   state_ = {run.theta0_deg * kDeg, run.omega0_deg_s * kDeg};
   planned_steps_ = static_cast<long long>(std::llround(run.duration_s / h_)) + 1;
+  bound_.note = "not evaluated (a probe of the first steps)";
+}
 
-  // s(0) for the Ts bound: the integral term of the fractional surface is 0 at t = 0.
-  const Reference r0 = trajectory_->sample(0.0);
-  const double e0 = r0.angle_rad - state_.theta_rad, de0 = r0.velocity_rad_s - state_.omega_rad_s;
-  double s0 = de0;
-  if (cp.type == ControllerType::Itsmc)
-    s0 += cp.k * std::copysign(std::pow(std::fabs(e0), cp.alpha), e0);
-  if (cp.type == ControllerType::Ismc) s0 += cp.k * e0;
-  ts_bound_s_ = reachingTimeBound(cp, s0);
+ReachingTimeBound Simulation::boundFromFirstSteps(const Scenario& scenario) {
+  // The same scenario for two control steps: the surface the controller drives, computed by the
+  // very code that drives it (no second formula for s to keep in step with the controller).
+  Scenario first = scenario;
+  first.run.continuous = false;
+  first.run.duration_s = 2.0 * first.run.dt_s;
+  Simulation probe(first, ProbeTag{});
+  const ControllerParams& cp = scenario.controller;
+  const bool fractional = cp.type == ControllerType::Ffoasmc;
+  ReachingTimeBound b;
+  const int rows = fractional ? 2 : 1;
+  for (int n = 0; n < rows; ++n) {
+    if (!probe.advance()) {
+      b.note = "n/a: the first control step already fails" +
+               (probe.fault() ? " (" + probe.fault()->message() + ")" : std::string());
+      return b;
+    }
+  }
+  b.s_start = probe.sample().s;
+  b.t_start_s = probe.sample().t_s;
+  auto rounded = [](double v) { return formatNumber(std::round(v * 1e4) / 1e4 + 0.0); };
+  const std::string at = " at t = " + formatNumber(b.t_start_s) + " s";
+  if (std::fabs(b.s_start) <= scenario.run.reach_tolerance) {
+    b.note = "n/a: the run starts on the sliding surface (|s| = " + rounded(std::fabs(b.s_start)) +
+             " rad/s" + at + ", within the reaching tolerance of " +
+             formatNumber(scenario.run.reach_tolerance) +
+             " rad/s); Lemma 1 then promises only \"reached at once\", not that the surface "
+             "is held: see the measured reaching time";
+    return b;
+  }
+  b.bound_s = b.t_start_s + reachingTimeBound(cp, b.s_start);
+  b.note = "paper Lemma 1 (Eq. 37) from s = " + rounded(b.s_start) + " rad/s" + at +
+           (fractional ? ", the surface after the first control step (k I^(1-beta)[g] has "
+                         "already risen to nearly k g(0) there; s(0) would understate it)"
+                       : "");
+  const double M = probe.plant().normalised_inertia;
+  if (cp.regressor == RegressorKind::Paper && std::fabs(cp.Mbar - M) > 1e-3 * M) {
+    b.note += "; it holds for a matched model (Mbar = M); here Mbar = " + formatNumber(cp.Mbar) +
+              " and M = " + formatNumber(std::round(M * 1e4) / 1e4) +
+              ", so the measured reaching time may exceed it";
+  }
+  return b;
+}
+
+ReachingTimeBound reachingTimeBound(const Scenario& scenario) {
+  const auto problems = checkScenario(scenario);
+  if (!problems.empty()) {
+    ReachingTimeBound b;
+    b.note = "n/a: the scenario cannot run (" + problems.front() + ")";
+    return b;
+  }
+  return Simulation::boundFromFirstSteps(scenario);
+}
+
+RunMetrics Simulation::metrics() const {
+  RunMetrics m = metrics_.snapshot(controller_->state().psi_hat, bound_.bound_s);
+  m.ts_bound_note = bound_.note;
+  m.verdict = judge_.verdict(fault_.has_value() || finished());
+  return m;
 }
 
 double Simulation::timeOf(long long n) const {
@@ -152,6 +217,7 @@ bool Simulation::advance() {
 
   auto fail = [&](const char* signal, double value, double limit = 0.0) {
     fault_ = Fault{t, signal, value, limit};
+    judge_.abort(t, divergenceWords(*fault_));
     return false;
   };
   if (!std::isfinite(out.command_A)) return fail("current_cmd_A", out.command_A);
@@ -182,6 +248,7 @@ bool Simulation::advance() {
   row.saturated = std::fabs(out.command_A) > i_max;
   row.stop_contact = plant_->inContactWithStop(state_);
   metrics_.add(t, row.error_rad, row.s, current, row.saturated, row.stop_contact);
+  judge_.add(t, row.theta_rad, row.error_rad, current, row.saturated, row.stop_contact);
 
   state_ = plant_->integrate(t, state_, current, h_ / static_cast<double>(substeps_), substeps_,
                              cos_theta, sin_theta);
@@ -193,6 +260,7 @@ bool Simulation::advance() {
              std::fabs(state_.omega_rad_s) > kMaxAbsOmega_rad_s) {
     fault_ = Fault{t_next, "omega_rad_s", state_.omega_rad_s, kMaxAbsOmega_rad_s};
   }
+  if (fault_) judge_.abort(fault_->t_s, divergenceWords(*fault_));
   return true;  // row n is good even if the state at t_(n+1) is not
 }
 

@@ -64,7 +64,9 @@ TEST_CASE("run: the default scenario, metrics on stdout and in --metrics, CSV", 
   const auto m = nlohmann::json::parse(r.out);
   CHECK(m["steps"] == 20001);
   CHECK(m["reaching_time_s"].is_null());
-  CHECK(m["ts_bound_s"].get<double>() == Approx(4.4618).margin(1e-3));
+  CHECK(m["ts_bound_s"].get<double>() == Approx(4.7274).margin(1e-3));  // from s(h)
+  CHECK(m["verdict"] == "ok");
+  CHECK(m["verdict_reasons"] == nlohmann::json::array());
   CHECK(m["peak_current_A"].get<double>() == Approx(8.0));
   CHECK(m["final_psi"].size() == 4);
   CHECK(nlohmann::json::parse(slurp(workDir() / "m.json")) == m);
@@ -228,4 +230,22 @@ TEST_CASE("validate and profiles", "[cli]") {
   CHECK_THAT(schema, Catch::Contains("| `patient.body_mass_kg` |"));
   // docs/schema.md is this output; regenerate it with `kjosim-cli schema > docs/schema.md`.
   CHECK(schema == slurp(fs::path(KJOSIM_TEST_PROFILES_DIR) / ".." / "docs" / "schema.md"));
+}
+
+TEST_CASE("run: the verdict and its reasons close the metrics JSON", "[cli]") {
+  const Result ok = cli("run --duration 5");
+  REQUIRE(ok.code == 0);
+  // The contract's keys keep their order; the verdict comes after all of them.
+  CHECK(ok.out.find("\"duration_s\":") < ok.out.find("\"ts_bound_note\":"));
+  CHECK(ok.out.find("\"ts_bound_note\":") < ok.out.find("\"verdict\":\"ok\""));
+  CHECK(ok.out.find("\"verdict\":") < ok.out.find("\"verdict_reasons\":[]"));
+  // The plain sign chatters (paper Fig. 7): not OK, said with the time it began.
+  const Result sign = cli("run --duration 5 --switching sign");
+  REQUIRE(sign.code == 0);
+  const auto m = nlohmann::json::parse(sign.out);
+  CHECK(m["verdict"] == "not_ok");
+  REQUIRE(m["verdict_reasons"].size() == 1);
+  CHECK_THAT(m["verdict_reasons"][0].get<std::string>(),
+             Catch::StartsWith("Current chattering ") &&
+                 Catch::Contains("first above it in the second from 2.000 s"));
 }

@@ -8,6 +8,7 @@ set(KJOSIM_ENGINE_TESTS
   simulator_test
   soak_test
   trajectory_test
+  verdict_test
   plant_test
   profile_test
 )

@@ -52,7 +52,9 @@ TEST_CASE("The default scenario is physically sensible", "[simulator]") {
   CHECK(late_max_error < 5 * kDeg);
   CHECK(m.saturation_time_s > 0.0);
   CHECK(m.saturation_time_s < 0.1);
-  CHECK(m.ts_bound_s == Approx(4.4618).margin(1e-3));
+  // Lemma 1 from s(h), the surface after the first step (reachingTimeBound(const Scenario&)).
+  REQUIRE(m.ts_bound_s);
+  CHECK(*m.ts_bound_s == Approx(4.7274).margin(1e-3));
   // Holding the shank above 90 deg needs negative current on average (gravity pulls down to 90).
   CHECK(m.final_psi.size() == 4);
 }

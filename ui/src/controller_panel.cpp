@@ -98,15 +98,32 @@ void ControllerPanel::setExternalProblems(const QStringList& controller, const Q
   run_form_->setExternalProblems(run);
 }
 
-void ControllerPanel::setTsBound(std::optional<double> ts_bound_s, const QString& detail) {
-  if (ts_bound_s) {
+void ControllerPanel::setTsBound(const ReachingTimeBound& bound) {
+  const QString note = QString::fromStdString(bound.note);
+  if (bound.bound_s) {
+    const QString from = bound.t_start_s > 0.0
+                             ? QString(
+                                   "from s = %1 rad/s after the first "
+                                   "control step (t = %2 s)")
+                                   .arg(bound.s_start, 0, 'f', 3)
+                                   .arg(bound.t_start_s)
+                             : QString("from s(0) = %1 rad/s").arg(bound.s_start, 0, 'f', 3);
     ts_bound_->setText(
         QString("<b>Ts bound</b> (paper Eq. 37) for these settings: <b>%1 s</b><br>%2")
-            .arg(*ts_bound_s, 0, 'f', 3)
-            .arg(detail));
+            .arg(*bound.bound_s, 0, 'f', 3)
+            .arg(from.toHtmlEscaped()));
   } else {
-    ts_bound_->setText("<b>Ts bound</b>: " + detail);
+    // "n/a: the run starts on the sliding surface (...)": the reason up to its details.
+    QString reason = note.startsWith("n/a: ") ? note.mid(5) : note;
+    reason = reason.section(" (", 0, 0);
+    ts_bound_->setText(QString::fromUtf8("<b>Ts bound</b>: <b>n/a</b> — ") +
+                       reason.toHtmlEscaped());
   }
+  ts_bound_->setToolTip("Finite-time bound on the reaching time (paper Lemma 1, Eq. 37): " + note);
+}
+
+QString ControllerPanel::tsBoundText() const {
+  return ts_bound_->text();
 }
 
 void ControllerPanel::setLiveNote(const QString& text, bool refused) {

@@ -448,18 +448,7 @@ void MainWindow::validate() {
 
   if (problems_.isEmpty()) {
     banner_->hide();
-    try {
-      const Simulation probe(sc);  // cheap: builds the operators, computes s(0) and the bound
-      controller_panel_->setTsBound(
-          probe.tsBound_s(),
-          QString::fromUtf8("for ρ = %1, λ = %2, μ = %3 and the start state θ(0) = %4°")
-              .arg(sc.controller.rho)
-              .arg(sc.controller.lambda)
-              .arg(sc.controller.mu)
-              .arg(sc.run.theta0_deg));
-    } catch (const std::invalid_argument& e) {
-      controller_panel_->setTsBound(std::nullopt, QString::fromStdString(e.what()));
-    }
+    controller_panel_->setTsBound(reachingTimeBound(sc));  // runs the first control steps
   } else {
     QString text = QString::fromUtf8("<b>Start is disabled</b> until this is fixed:");
     for (int i = 0; i < std::min<int>(3, problems_.size()); ++i) {
@@ -468,7 +457,8 @@ void MainWindow::validate() {
     if (problems_.size() > 3) text += QString("<br>… and %1 more").arg(problems_.size() - 3);
     banner_->setText(text);
     banner_->show();
-    controller_panel_->setTsBound(std::nullopt, "shown once the scenario is valid");
+    controller_panel_->setTsBound(
+        {std::nullopt, 0.0, 0.0, "n/a: shown once the scenario is valid"});
   }
   validating_ = false;
   updateActions();

@@ -15,32 +15,42 @@ QString fixed(double v, int decimals) {
 
 QList<MetricRow> metricRows(const RunMetrics& m) {
   auto deg = [](double rad) { return fixed(rad * kRadToDeg, 3) + QString::fromUtf8(" °"); };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   QList<MetricRow> rows;
   rows.append({"rms_error", "RMS error", deg(m.rms_error_rad),
-               "Root mean square of e = θd − θ over the run"});
+               "Root mean square of e = θd − θ over the run", m.rms_error_rad});
   rows.append(
       {"rms_error_after_reach", "RMS error after reaching",
        m.rms_error_after_reach_rad ? deg(*m.rms_error_after_reach_rad) : QString::fromUtf8("—"),
-       "RMS of e from the measured reaching time on (steady tracking)"});
+       "RMS of e from the measured reaching time on (steady tracking)",
+       m.rms_error_after_reach_rad.value_or(nan)});
   rows.append({"max_error", "Max |error|", deg(m.max_error_rad),
-               "Largest |e| over the run (includes the start)"});
+               "Largest |e| over the run (includes the start)", m.max_error_rad});
+  // Not reached counts as the worst reaching time.
   rows.append({"reaching_time", "Reaching time (measured)",
                m.reaching_time_s ? fixed(*m.reaching_time_s, 3) + " s" : QString("not reached"),
-               "First time |s| fell below the tolerance and stayed there"});
-  rows.append({"ts_bound", "Ts bound (paper Eq. 37)", fixed(m.ts_bound_s, 3) + " s",
-               "Finite-time bound on the reaching time for s(0)"});
-  rows.append(
-      {"peak_current", "Peak |current|", fixed(m.peak_current_A, 2) + " A", "Largest applied |i|"});
+               "First time |s| fell below the tolerance and stayed there",
+               m.reaching_time_s.value_or(std::numeric_limits<double>::infinity())});
+  rows.append({"ts_bound", "Ts bound (paper Eq. 37)",
+               m.ts_bound_s ? fixed(*m.ts_bound_s, 3) + " s" : QString("n/a"),
+               "Finite-time bound on the reaching time (paper Lemma 1): " +
+                   QString::fromStdString(m.ts_bound_note),
+               nan});
+  rows.append({"peak_current", "Peak |current|", fixed(m.peak_current_A, 2) + " A",
+               "Largest applied |i|", m.peak_current_A});
   rows.append({"saturation_time", "Time at the current limit",
                fixed(m.saturation_time_s, 3) + " s (" + QString::number(m.saturation_events) + "×)",
-               "Time the command exceeded ±i_max and was clipped (number of episodes)"});
+               "Time the command exceeded ±i_max and was clipped (number of episodes)",
+               m.saturation_time_s});
   rows.append({"chattering", "Chattering index", fixed(m.chattering_index_A_per_s, 2) + " A/s",
-               "Total variation of the current per second, Σ|i(n+1) − i(n)| / T"});
+               "Total variation of the current per second, Σ|i(n+1) − i(n)| / T",
+               m.chattering_index_A_per_s});
   rows.append({"current_sq", QString::fromUtf8("∫ i² dt"),
                fixed(m.current_sq_integral_A2s, 2) + QString::fromUtf8(" A²·s"),
-               "Integral of the squared current: proportional to the winding losses"});
+               "Integral of the squared current: proportional to the winding losses",
+               m.current_sq_integral_A2s});
   rows.append({"stop_time", "Time at a mechanical stop", fixed(m.stop_contact_time_s, 3) + " s",
-               "Time the knee touched the 0° or 120° stop"});
+               "Time the knee touched the 0° or 120° stop", m.stop_contact_time_s});
   return rows;
 }
 
@@ -90,7 +100,10 @@ void MetricsPanel::showMetrics(const RunMetrics& metrics, double sim_time_s,
   status_->setText("<b>Live metrics</b> · " + status.toHtmlEscaped());
   time_->setText(fixed(sim_time_s, 3) + " s");
   for (const MetricRow& row : metricRows(metrics)) {
-    if (QLabel* l = values_.value(row.key)) l->setText(row.value);
+    if (QLabel* l = values_.value(row.key)) {
+      l->setText(row.value);
+      if (l->toolTip() != row.help) l->setToolTip(row.help);  // the Ts bound's reason
+    }
   }
 }
 

@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 
+#include "kjosim/verdict.h"
+
 namespace kjosim {
 
 struct RunMetrics {
@@ -17,7 +19,11 @@ struct RunMetrics {
   std::optional<double> rms_error_after_reach_rad;
   std::optional<double> max_error_after_reach_rad;
   std::optional<double> reaching_time_s;
-  double ts_bound_s = 0.0;
+  // Lemma 1 bound on the reaching time, evaluated from the surface the controller drives
+  // (reachingTimeBound(const Scenario&)); absent when it does not apply, with the reason in
+  // ts_bound_note (which otherwise says what it was evaluated from).
+  std::optional<double> ts_bound_s;
+  std::string ts_bound_note;
   double peak_current_A = 0.0;
   double current_sq_integral_A2s = 0.0;
   double saturation_time_s = 0.0;
@@ -28,6 +34,7 @@ struct RunMetrics {
   Eigen::VectorXd final_psi;
   long long steps = 0;
   double duration_s = 0.0;
+  Verdict verdict;  // the run judged against the profile's clinical limits (verdict.h)
 };
 
 class MetricsAccumulator {
@@ -37,7 +44,7 @@ class MetricsAccumulator {
   void add(double t_s, double error_rad, double s, double current_A, bool saturated,
            bool stop_contact);
   /// The metrics so far (cheap; call at any time).
-  RunMetrics snapshot(const Eigen::VectorXd& psi, double ts_bound_s) const;
+  RunMetrics snapshot(const Eigen::VectorXd& psi, std::optional<double> ts_bound_s) const;
 
  private:
   double h_, tol_, hold_;
@@ -54,7 +61,8 @@ class MetricsAccumulator {
   bool reached_ = false;
 };
 
-/// Metrics as the JSON object of the CLI contract (one line).
+/// Metrics as the JSON object of the CLI contract (one line). After the contract's keys:
+/// ..., duration_s, ts_bound_note, verdict ("ok" | "caution" | "not_ok"), verdict_reasons.
 std::string metricsToJson(const RunMetrics& m, double wall_time_s);
 
 }  // namespace kjosim

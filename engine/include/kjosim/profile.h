@@ -10,6 +10,7 @@
 
 #include "kjosim/human_torque.h"
 #include "kjosim/schema.h"
+#include "kjosim/verdict.h"
 
 namespace kjosim {
 
@@ -71,6 +72,7 @@ struct Profile {
   HumanTorqueData human_torque;
   MotionLimits limits;
   PlantModelData plant;
+  ClinicalLimits clinical;  // the run's verdict limits; in the file's "limits" object too
 };
 
 /// The plant parameters of SPEC §1, in SI units.

@@ -21,6 +21,7 @@
 #include "kjosim/profile.h"
 #include "kjosim/schema.h"
 #include "kjosim/trajectory.h"
+#include "kjosim/verdict.h"
 
 namespace kjosim {
 
@@ -51,6 +52,24 @@ struct Scenario {
 /// Cross-checks of a scenario: trajectory limits for this profile over the run, parameter
 /// combinations. One line per problem, "field: rule". Empty when the scenario may run.
 std::vector<std::string> checkScenario(const Scenario& scenario);
+
+/// The Lemma 1 bound (paper Eq. 37) on the reaching time, evaluated from the surface the
+/// controller actually drives: for FFOASMC s(h) after the first control step, because
+/// I^(1-beta)[g] rises like t^(1-beta) and has nearly reached its full weight k g(0) within that
+/// step (s(0) = e'(0) would understate it); for ITSMC and ISMC s(0), which has no such jump.
+/// Not applicable (bound_s absent) when that surface value is already within the reaching
+/// tolerance: the run starts on the surface, Lemma 1 then promises only "reached at once",
+/// which says nothing about staying there (see the measured reaching time).
+struct ReachingTimeBound {
+  std::optional<double> bound_s;  // time of the run by which |s| reaches 0, s (= t_start + Ts)
+  double s_start = 0.0;           // the surface value it is evaluated from, rad/s
+  double t_start_s = 0.0;         // the time of that value, s
+  std::string note;               // plain words: what it is evaluated from, or why n/a
+};
+
+/// The bound for a scenario (validates it first: an invalid scenario gives "n/a" with its first
+/// problem). Runs the first control step(s) of the scenario; cheap (no full-length buffers).
+ReachingTimeBound reachingTimeBound(const Scenario& scenario);
 
 /// One control step, the row of the CSV (SPEC §5).
 struct Sample {
@@ -88,9 +107,8 @@ class Simulation {
   bool advance();
   const Sample& sample() const { return sample_; }
   const std::optional<Fault>& fault() const { return fault_; }
-  RunMetrics metrics() const {
-    return metrics_.snapshot(controller_->state().psi_hat, ts_bound_s_);
-  }
+  /// The metrics so far, with the verdict so far (final once the run has finished or faulted).
+  RunMetrics metrics() const;
 
   /// Number of rows a fixed-duration run produces (t = 0, h, ..., duration).
   long long plannedSteps() const { return planned_steps_; }
@@ -106,7 +124,8 @@ class Simulation {
   const Scenario& scenario() const { return scenario_; }
   const DerivedPlant& plant() const { return derived_; }
   std::size_t regressorSize() const { return controller_->regressorSize(); }
-  double tsBound_s() const { return ts_bound_s_; }
+  std::optional<double> tsBound_s() const { return bound_.bound_s; }
+  const ReachingTimeBound& reachingBound() const { return bound_; }
   std::size_t fractionalExponentials() const;
 
  private:
@@ -124,10 +143,17 @@ class Simulation {
   long long substeps_;
   long long n_ = 0;
   long long planned_steps_;
-  double ts_bound_s_ = 0.0;
+  ReachingTimeBound bound_;
   Sample sample_{};
   std::optional<Fault> fault_;
   MetricsAccumulator metrics_;
+  VerdictJudge judge_;
+
+  struct ProbeTag {};  // without a bound of its own (the probe of the first steps)
+  Simulation(const Scenario& scenario, ProbeTag);
+  /// The bound of a scenario that checkScenario() accepted.
+  static ReachingTimeBound boundFromFirstSteps(const Scenario& scenario);
+  friend ReachingTimeBound reachingTimeBound(const Scenario& scenario);
 };
 
 /// Runs a scenario to its end without recording (tests, benchmarks).

@@ -35,7 +35,10 @@ class ControllerPanel : public QWidget {
   void setRunSettings(const RunSettings& run);
   /// Scenario problems for "controller." / "run." fields, shown inline (prefix removed).
   void setExternalProblems(const QStringList& controller, const QStringList& run);
-  void setTsBound(std::optional<double> ts_bound_s, const QString& detail);
+  /// The Lemma 1 bound of these settings (reachingTimeBound): its value, or "n/a" with the
+  /// reason; the full reasoning on hover.
+  void setTsBound(const ReachingTimeBound& bound);
+  QString tsBoundText() const;
   /// A note about live changes ("Applied at t = 3.2 s", or the refusal).
   void setLiveNote(const QString& text, bool refused);
   /// While a run is active only the gains may change; the run settings are locked.

@@ -112,7 +112,8 @@ class EngineBridge : public QObject {
   bool fallingBehind() const { return falling_behind_.load(std::memory_order_relaxed); }
   /// The scenario of the current/last run, with the gains in force.
   Scenario scenario() const;
-  double tsBound_s() const { return ts_bound_s_; }
+  /// The run's Lemma 1 bound (absent when not applicable; metrics().ts_bound_note says why).
+  std::optional<double> tsBound_s() const { return ts_bound_s_; }
   std::size_t regressorSize() const { return regressor_size_; }
   /// The recording of the current/last run: "<path>.partial" while it runs (flushed on pause),
   /// the committed path after a finish or stop, "<path>.aborted" after a fault.
@@ -175,8 +176,8 @@ class EngineBridge : public QObject {
   QString recording_path_;  // the committed name
   QString recording_file_;
   QString recording_error_;
-  double ts_bound_s_ = 0.0;         // set before the thread starts, then read-only
-  std::size_t regressor_size_ = 4;  // idem
+  std::optional<double> ts_bound_s_;  // set before the thread starts, then read-only
+  std::size_t regressor_size_ = 4;    // idem
 };
 
 }  // namespace kjosim::ui

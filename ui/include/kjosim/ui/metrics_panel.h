@@ -9,6 +9,7 @@
 #include <QList>
 #include <QString>
 #include <QWidget>
+#include <limits>
 
 #include "kjosim/metrics.h"
 
@@ -21,6 +22,10 @@ struct MetricRow {
   QString label;  // "RMS error"
   QString value;  // "0.412 °"
   QString help;   // tooltip: what it measures
+  // For marking the better run in the comparison table: the value compared (NaN: not
+  // comparable, e.g. the Ts bound, which is a promise, not a performance) and its direction.
+  double number = std::numeric_limits<double>::quiet_NaN();
+  bool lower_is_better = true;
 };
 
 /// The metrics as display rows, in a fixed order.
