@@ -16,6 +16,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/run_history.h
   include/kjosim/ui/sample_ring.h
   include/kjosim/ui/trajectory_panel.h
+  include/kjosim/ui/verdict_banner.h
   src/charts_panel.cpp
   src/compare.cpp
   src/controller_panel.cpp
@@ -31,6 +32,7 @@ add_library(kjosim_ui STATIC
   src/run_history.cpp
   src/sample_ring.cpp
   src/trajectory_panel.cpp
+  src/verdict_banner.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
 )
 set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)

@@ -78,7 +78,8 @@ VerdictJudge::VerdictJudge(const ClinicalLimits& limits, double i_max_A, double 
 void VerdictJudge::closeWindow() {
   if (window_ < 0) return;
   const double covered_s = last_t_ - window_start_s_;  // the window's pairs end at last_t_
-  if (covered_s <= 0.0) return;
+  // A rate over less than half a second (the run's last, partial second) is too noisy to name.
+  if (covered_s < kMinChatteringWindow_s) return;
   const double rate = window_variation_A_ / covered_s;
   if (rate > worst_window_rate_) {
     worst_window_rate_ = rate;
@@ -86,6 +87,9 @@ void VerdictJudge::closeWindow() {
   }
   if (!first_window_above_t_ && rate > limits_.max_chattering_A_per_s)
     first_window_above_t_ = window_start_s_;
+  if (!first_burst_t_ &&
+      rate > limits_.max_chattering_A_per_s * (1.0 + 0.01 * limits_.caution_margin_percent))
+    first_burst_t_ = window_start_s_;
 }
 
 void VerdictJudge::add(double t, double theta_rad, double e, double i, bool saturated,
@@ -216,10 +220,10 @@ Verdict VerdictJudge::verdict(bool run_ended) const {
     }
     const double span_s = last_t_ - judged_from_t_;
     const double chattering = span_s > 0.0 ? variation_A_ / span_s : 0.0;
+    // The open window counts too: the verdict so far includes the last second.
+    VerdictJudge copy = *this;
+    copy.closeWindow();
     if (chattering > L.max_chattering_A_per_s) {
-      // The open window counts too: the verdict so far includes the last second.
-      VerdictJudge copy = *this;
-      copy.closeWindow();
       const double first_t = copy.first_window_above_t_.value_or(judged_from_t_);
       add(levelFor(chattering, L.max_chattering_A_per_s), "chattering", first_t,
           "Current chattering " + fixed(chattering, chattering < 100.0 ? 1 : 0) + " A/s " +
@@ -227,6 +231,16 @@ Verdict VerdictJudge::verdict(bool run_ended) const {
               " A/s limit (first above it in the second from " + formatTime_s(first_t) +
               "; worst " + fixed(copy.worst_window_rate_, copy.worst_window_rate_ < 100 ? 1 : 0) +
               " A/s in the second from " + formatTime_s(copy.worst_window_t_) + ")");
+    } else if (copy.first_burst_t_) {
+      // Within the limit on average, but a whole second beyond it by more than the margin (the
+      // pseudo-sign turning into the sign as chi(t) decays does this): worth a caution.
+      add(VerdictLevel::Caution, "chattering_burst", *copy.first_burst_t_,
+          "Current chattering burst " + startup + ": " +
+              fixed(copy.worst_window_rate_, copy.worst_window_rate_ < 100 ? 1 : 0) +
+              " A/s in the second from " + formatTime_s(copy.worst_window_t_) + ", above the " +
+              brief(L.max_chattering_A_per_s) + " A/s limit (first in the second from " +
+              formatTime_s(*copy.first_burst_t_) + "; " + fixed(chattering, 1) +
+              " A/s over the whole run after start-up)");
     }
     v.summary = std::string(run_ended ? "" : "So far, ") + "after start-up (from " +
                 formatTime_s(judged_from_t_) + "): max |error| " + deg(max_e_rad_) + " (limit " +

@@ -65,8 +65,11 @@ TEST_CASE("run: the default scenario, metrics on stdout and in --metrics, CSV", 
   CHECK(m["steps"] == 20001);
   CHECK(m["reaching_time_s"].is_null());
   CHECK(m["ts_bound_s"].get<double>() == Approx(4.7274).margin(1e-3));  // from s(h)
-  CHECK(m["verdict"] == "ok");
-  CHECK(m["verdict_reasons"] == nlohmann::json::array());
+  // On average within the limits; chi(t) has decayed by 19 s and the current chatters there.
+  CHECK(m["verdict"] == "caution");
+  REQUIRE(m["verdict_reasons"].size() == 1);
+  CHECK_THAT(m["verdict_reasons"][0].get<std::string>(),
+             Catch::Contains("chattering burst") && Catch::Contains("second from 19.00 s"));
   CHECK(m["peak_current_A"].get<double>() == Approx(8.0));
   CHECK(m["final_psi"].size() == 4);
   CHECK(nlohmann::json::parse(slurp(workDir() / "m.json")) == m);

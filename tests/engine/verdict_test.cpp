@@ -113,10 +113,11 @@ TEST_CASE("Tracking error: slightly over the limit is caution, far over is not O
 }
 
 TEST_CASE("Motor current: above 80 % of i_max, and time at the limit", "[verdict]") {
-  SECTION("7 A (88 %) at 3.1 s: caution") {
+  SECTION("7 A (88 %) from 3.1 s: caution") {
+    // Held from then on: one step of 6 A, not a chattering burst.
     const Verdict v = run(10.0, [](double t) {
                         Row r = startUp(t);
-                        if (t >= 3.1 && t < 3.2) r.current_A = -7.0;
+                        if (t >= 3.1) r.current_A = 7.0;
                         return r;
                       }).verdict(true);
     CHECK(v.level == VerdictLevel::Caution);
@@ -285,11 +286,38 @@ TEST_CASE("The limits are profile fields: defaults for old files, validated, edi
   CHECK(back->clinical.max_error_deg == 8.0);
 }
 
+TEST_CASE("A chattering burst within the average limit is a caution, with its second",
+          "[verdict]") {
+  const Verdict v = run(20.0, [](double t) {
+                      Row r = startUp(t);
+                      // 1000 steps of 0.02 A in [10 s, 11 s): 20 A/s there, 1.1 A/s on average.
+                      if (t >= 10.0 - 1e-9 && t < 11.0 - 1e-9)
+                        r.current_A = (std::llround(t * 1000) % 2) ? 1.02 : 1.0;
+                      return r;
+                    }).verdict(true);
+  CHECK(v.level == VerdictLevel::Caution);
+  REQUIRE(v.reasons.size() == 1);
+  CHECK(v.reasons[0].what == "chattering_burst");
+  CHECK(v.reasons[0].t_s == Approx(10.0));
+  CHECK_THAT(v.reasons[0].text, Catch::Contains("20.0 A/s in the second from 10.00 s"));
+  CHECK_THAT(v.reasons[0].text, Catch::Contains("1.1 A/s over the whole run after start-up"));
+}
+
 TEST_CASE("Simulation: the verdict is in the metrics, live and final", "[verdict]") {
   Scenario sc = test::defaultScenario();
+  // The paper's default: within every limit on average, but chi(t) = 1/(1 + t^2) has decayed
+  // by 19 s and the pseudo-sign chatters like the sign (35 A/s in the last second).
+  const RunMetrics paper = runToEnd(sc);
+  CHECK(paper.verdict.final);
+  CHECK(paper.verdict.level == VerdictLevel::Caution);
+  REQUIRE(paper.verdict.reasons.size() == 1);
+  CHECK(paper.verdict.reasons[0].what == "chattering_burst");
+  CHECK(paper.verdict.reasons[0].t_s == Approx(19.0));
+  // A boundary layer that stays (sat) keeps the same run OK.
+  sc.controller.switching = SwitchingFunction::Sat;
   const RunMetrics ok = runToEnd(sc);
   CHECK(ok.verdict.level == VerdictLevel::Ok);
-  CHECK(ok.verdict.final);
+  CHECK(ok.verdict.reasons.empty());
   sc.controller.switching = SwitchingFunction::Sign;  // paper Fig. 7: 82 A/s of chattering
   Simulation sim(sc);
   for (int n = 0; n < 1000; ++n) REQUIRE(sim.advance());
@@ -301,8 +329,9 @@ TEST_CASE("Simulation: the verdict is in the metrics, live and final", "[verdict
   CHECK(chatter.verdict.level == VerdictLevel::NotOk);
   REQUIRE(reason(chatter.verdict, "chattering"));
   CHECK(reason(chatter.verdict, "chattering")->t_s >= 2.0);
-  // Stricter limits in the profile turn the default run to caution.
+  // Stricter limits in the profile turn the OK run to caution.
   Scenario strict = test::defaultScenario();
+  strict.controller.switching = SwitchingFunction::Sat;
   strict.profile.clinical.max_error_deg = 3.0;
   const RunMetrics m = runToEnd(strict);
   CHECK(m.verdict.level == VerdictLevel::Caution);

@@ -8,10 +8,12 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <cmath>
 #include <stdexcept>
 
 #include "kjosim/ui/labels.h"
 #include "kjosim/ui/metrics_panel.h"
+#include "kjosim/ui/verdict_banner.h"
 
 namespace kjosim::ui {
 
@@ -135,6 +137,15 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   table_->setObjectName("compareTable");
   table_->setWordWrap(true);
   layout->addWidget(table_, 1);
+  auto* legend = new QLabel(
+      QString::fromUtf8("✓ in bold: the better run in each row. Lower is better for every row "
+                        "(errors, reaching time, current, time at the limit, chattering, ∫ i² dt, "
+                        "time at a stop; for the verdict OK < caution < not OK); the Ts bound is "
+                        "a promise, not a result, and is not compared."),
+      this);
+  legend->setObjectName("hint");
+  legend->setWordWrap(true);
+  layout->addWidget(legend);
 
   auto request = [this](ControllerType t, SwitchingFunction s) { emit compareRequested(t, s); };
   connect(fractional_vs_integer_, &QPushButton::clicked, this,
@@ -150,9 +161,11 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
 }
 
 void ComparePanel::setColumns(const QList<QPair<QString, RunMetrics>>& columns) {
+  // Row 0 is the verdict; the metric rows follow (metricRows(), the metrics panel's order).
+  constexpr int kVerdictRow = 0, kFirstMetricRow = 1;
   const QList<MetricRow> names = metricRows(RunMetrics{});
   table_->clear();
-  table_->setRowCount(names.size());
+  table_->setRowCount(kFirstMetricRow + names.size());
   table_->setColumnCount(std::max<int>(1, columns.size()));
   QStringList headers;
   for (const auto& c : columns) {
@@ -163,16 +176,55 @@ void ComparePanel::setColumns(const QList<QPair<QString, RunMetrics>>& columns) 
   }
   if (columns.isEmpty()) headers << "Main run";
   table_->setHorizontalHeaderLabels(headers);
-  QStringList row_labels;
+  QStringList row_labels{"Verdict"};
   for (const MetricRow& r : names) row_labels << r.label;
   table_->setVerticalHeaderLabels(row_labels);
+  // Each row's numbers, to mark the better run (lower is better for every row).
+  QVector<QVector<double>> numbers(kFirstMetricRow + names.size(), QVector<double>(columns.size()));
   for (int c = 0; c < columns.size(); ++c) {
+    const Verdict& v = columns[c].second.verdict;
+    // Words and a tint (never colour alone); the check mark is kept for "the better run".
+    static const char* words[] = {"OK", "Caution", "Not OK"};
+    static const char* tints[] = {"#E6F5EF", "#FFF4DC", "#FDEBD9"};
+    auto* verdict = new QTableWidgetItem(QString::fromUtf8(words[static_cast<int>(v.level)]));
+    verdict->setToolTip(verdictPlainText(v));
+    verdict->setBackground(QColor(tints[static_cast<int>(v.level)]));
+    verdict->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    table_->setItem(kVerdictRow, c, verdict);
+    numbers[kVerdictRow][c] = static_cast<double>(v.level);
     const QList<MetricRow> rows = metricRows(columns[c].second);
     for (int r = 0; r < rows.size(); ++r) {
       auto* item = new QTableWidgetItem(rows[r].value);
       item->setToolTip(rows[r].help);
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-      table_->setItem(r, c, item);
+      table_->setItem(kFirstMetricRow + r, c, item);
+      numbers[kFirstMetricRow + r][c] = rows[r].number;
+    }
+  }
+  for (int r = 0; r < numbers.size() && columns.size() > 1; ++r) {
+    double best = std::numeric_limits<double>::quiet_NaN(), worst = best;
+    for (double x : numbers[r]) {
+      if (std::isnan(x)) continue;
+      best = std::isnan(best) ? x : std::min(best, x);
+      worst = std::isnan(worst) ? x : std::max(worst, x);
+    }
+    if (std::isnan(best) || best == worst) continue;  // nothing to choose between
+    // Judged on what is shown: values that read the same are marked alike, and a row whose
+    // values all read the same is not marked.
+    QString best_text, worst_text;
+    for (int c = 0; c < columns.size(); ++c) {
+      if (numbers[r][c] == best) best_text = table_->item(r, c)->text();
+      if (numbers[r][c] == worst) worst_text = table_->item(r, c)->text();
+    }
+    if (best_text == worst_text) continue;
+    for (int c = 0; c < columns.size(); ++c) {
+      QTableWidgetItem* item = table_->item(r, c);
+      if (item->text() != best_text) continue;
+      QFont bold = item->font();
+      bold.setBold(true);
+      item->setFont(bold);
+      item->setText(QString::fromUtf8("✓ ") + item->text());
+      item->setToolTip(item->toolTip() + "\n(the better value in this row: lower is better)");
     }
   }
   clear_->setEnabled(columns.size() > 1);

@@ -48,6 +48,13 @@ const QHash<QString, QString>& labels() {
       {"human_torque.spastic_threshold_deg_s", "Spastic threshold v_th"},
       {"limits.max_velocity_deg_s", "Max. exercise speed"},
       {"limits.max_acceleration_deg_s2", "Max. exercise acceleration"},
+      {"limits.startup_s", "Start-up (not judged)"},
+      {"limits.max_error_deg", "Verdict: max. tracking error"},
+      {"limits.max_current_percent", "Verdict: max. current (% of i_max)"},
+      {"limits.max_current_limit_time_s", "Verdict: time at the current limit"},
+      {"limits.max_chattering_A_per_s", "Verdict: max. chattering"},
+      {"limits.max_stop_contact_s", "Verdict: time at a stop"},
+      {"limits.caution_margin_percent", "Verdict: caution margin"},
       {"plant.stop_stiffness_Nm_per_rad", "Stop stiffness"},
       {"plant.stop_damping_Nms_per_rad", "Stop damping"},
       {"plant.friction_smoothing_rad_s", "Friction sign smoothing"},
@@ -119,7 +126,7 @@ QString groupTitle(const QString& key) {
       {"drive", "Drive"},
       {"overrides", "Direct plant values (override the estimates)"},
       {"human_torque", "Patient's own knee torque"},
-      {"limits", "Exercise limits"},
+      {"limits", "Exercise and verdict limits"},
       {"plant", "Mechanical stops and friction model"},
   };
   if (auto it = map.find(key); it != map.end()) return *it;

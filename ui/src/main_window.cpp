@@ -40,6 +40,7 @@
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/profile_store.h"
 #include "kjosim/ui/trajectory_panel.h"
+#include "kjosim/ui/verdict_banner.h"
 
 static void initKjosimResources() {
   Q_INIT_RESOURCE(kjosim);
@@ -162,12 +163,20 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   tabs_->addTab(compare_panel_, "Compare");
   tabs_->setMinimumWidth(390);
 
-  charts_ = new ChartsPanel(splitter_);
+  // The verdict above the charts: the first thing read after (and during) a run.
+  auto* run_view = new QWidget(splitter_);
+  auto* run_view_layout = new QVBoxLayout(run_view);
+  run_view_layout->setContentsMargins(0, 0, 0, 0);
+  run_view_layout->setSpacing(4);
+  verdict_banner_ = new VerdictBanner(run_view);
+  run_view_layout->addWidget(verdict_banner_);
+  charts_ = new ChartsPanel(run_view);
+  run_view_layout->addWidget(charts_, 1);
   metrics_panel_ = new MetricsPanel(charts_);
   charts_->setSideWidget(metrics_panel_);
   charts_->setMainHistory(&history_, "main");
   splitter_->addWidget(tabs_);
-  splitter_->addWidget(charts_);
+  splitter_->addWidget(run_view);
   splitter_->setStretchFactor(0, 0);
   splitter_->setStretchFactor(1, 1);
   splitter_->setSizes({460, 1200});
@@ -651,6 +660,7 @@ void MainWindow::beginRun(bool paused) {
   charts_->setSurfaceMarkers(bridge_.tsBound_s(), std::nullopt);
   charts_->setView(ChartsPanel::View::Follow);
   metrics_panel_->clear("Running");
+  verdict_banner_->clear("Running: the verdict so far appears here within a moment.");
   statusBar()->showMessage("Running. Space pauses, Esc stops.", 5000);
 }
 
@@ -704,6 +714,7 @@ void MainWindow::resetRun() {
   charts_->markDirty();
   charts_->redraw(false);
   metrics_panel_->clear("Ready");
+  verdict_banner_->clear("No run yet: the verdict appears here as soon as a run starts.");
   time_label_->setText("t = 0.000 s");
   state_label_->setText(stateText(EngineBridge::State::Idle));
   updateActions();
@@ -861,7 +872,8 @@ void MainWindow::processFrame() {
 void MainWindow::updateMetrics() {
   metrics_clock_.restart();
   if (!has_run_) return;
-  const RunMetrics m = bridge_.metrics();
+  const RunMetrics m = judgedMetrics(bridge_);  // with an emergency stop in the verdict
+  verdict_banner_->showVerdict(m.verdict, main_label_);
   QString status = stateText(bridge_.state());
   if (const auto f = bridge_.fault())
     status = QString::fromUtf8("⚠ ") + QString::fromStdString(f->message());
@@ -920,7 +932,7 @@ void MainWindow::clearComparisons() {
 
 void MainWindow::updateCompareTable() {
   QList<QPair<QString, RunMetrics>> columns;
-  if (has_run_) columns.append({main_label_ + " (main)", bridge_.metrics()});
+  if (has_run_) columns.append({main_label_ + " (main)", judgedMetrics(bridge_)});
   for (int i = 0; i < overlays_.size(); ++i)
     columns.append({overlays_[i].label, overlay_metrics_[i]});
   compare_panel_->setColumns(columns);
@@ -953,11 +965,15 @@ bool MainWindow::exportCsv(const QString& path, QString* error) {
 }
 
 bool MainWindow::exportChartPng(ChartId id, const QString& path) {
-  return charts_->chart(id)->grab().save(path, "PNG");
+  const QPixmap chart = charts_->chart(id)->grab();
+  if (!has_run_) return chart.save(path, "PNG");
+  return withVerdictHeader(chart, judgedMetrics(bridge_).verdict, main_label_).save(path, "PNG");
 }
 
 bool MainWindow::exportAllChartsPng(const QString& path) {
-  return charts_->chartGrid()->grab().save(path, "PNG");
+  const QPixmap grid = charts_->chartGrid()->grab();
+  if (!has_run_) return grid.save(path, "PNG");
+  return withVerdictHeader(grid, judgedMetrics(bridge_).verdict, main_label_).save(path, "PNG");
 }
 
 bool MainWindow::showTab(const QString& name) {

@@ -12,7 +12,9 @@
 // Levels: a value up to caution_margin_percent beyond its limit is "caution", further beyond is
 // "not OK"; time at the current limit is "caution" up to kCurrentLimitCautionBand_s beyond the
 // allowed time, "not OK" past that; stop contact beyond the allowed time and an abort are always
-// "not OK". A run that ends before start-up is over is "caution" (nothing could be judged).
+// "not OK". Chattering within its limit on average but beyond limit x (1 + margin) over a whole
+// second after start-up is "caution" (a burst). A run that ends inside start-up is "caution"
+// (nothing could be judged).
 //
 // VerdictJudge is fed one control step at a time (online, O(1) memory and work per step), so the
 // same code gives the live verdict of a running session, the final verdict of a run and the
@@ -45,6 +47,9 @@ void visitFields(FieldVisitor& v, ClinicalLimits& limits);
 
 /// Time at the current limit beyond the allowed time that is still only "caution", s.
 inline constexpr double kCurrentLimitCautionBand_s = 0.1;
+/// Chattering is also located per whole second after start-up; a second counts when at least
+/// this much of it was run (the last, partial second of a run may be shorter).
+inline constexpr double kMinChatteringWindow_s = 0.5;
 
 enum class VerdictLevel { Ok, Caution, NotOk };
 /// File tokens (CLI metrics JSON `verdict`), index = level.
@@ -108,7 +113,7 @@ class VerdictJudge {
   long long window_ = -1;
   double window_variation_A_ = 0.0, window_start_s_ = 0.0;
   double worst_window_rate_ = 0.0, worst_window_t_ = 0.0;
-  std::optional<double> first_window_above_t_;
+  std::optional<double> first_window_above_t_, first_burst_t_;
   // Whole run.
   double contact_time_s_ = 0.0;
   long long contact_events_ = 0;

@@ -39,6 +39,7 @@ namespace kjosim::ui {
 
 class ControllerPanel;
 class MetricsPanel;
+class VerdictBanner;
 class ProfilePanel;
 class TrajectoryPanel;
 
@@ -89,6 +90,7 @@ class MainWindow : public QMainWindow {
   EngineBridge& bridge() { return bridge_; }
   ChartsPanel* charts() const { return charts_; }
   MetricsPanel* metricsPanel() const { return metrics_panel_; }
+  VerdictBanner* verdictBanner() const { return verdict_banner_; }
   ProfilePanel* profilePanel() const { return profile_panel_; }
   TrajectoryPanel* trajectoryPanel() const { return trajectory_panel_; }
   ControllerPanel* controllerPanel() const { return controller_panel_; }
@@ -178,6 +180,7 @@ class MainWindow : public QMainWindow {
   ComparePanel* compare_panel_ = nullptr;
   ChartsPanel* charts_ = nullptr;
   MetricsPanel* metrics_panel_ = nullptr;
+  VerdictBanner* verdict_banner_ = nullptr;
   QLabel* banner_ = nullptr;
   QLabel* run_notice_ = nullptr;
   QWidget* recovery_bar_ = nullptr;

@@ -1,0 +1,67 @@
+// The run's verdict (engine verdict.h) where a therapist looks first: above the charts, live
+// while the run goes ("so far") and final after it, in colour AND words (a symbol and "OK" /
+// "CAUTION" / "NOT OK"), with the reasons and their times.
+//
+// Its height is fixed (a headline and two lines of reasons; all of them on hover), so a verdict
+// that appears, changes or grows never moves the charts under the pointer.
+//
+// Also here: the verdict of the bridge's run including an emergency stop (judgedMetrics), its
+// plain-text form, and the charts image with the verdict written above them (for PNG export).
+//
+// UI thread only.
+#pragma once
+
+#include <QFrame>
+#include <QImage>
+#include <QString>
+
+#include "kjosim/metrics.h"
+
+class QLabel;
+class QPixmap;
+
+namespace kjosim::ui {
+
+class EngineBridge;
+
+/// The bridge's latest metrics, with an emergency stop of its run added to the verdict.
+RunMetrics judgedMetrics(const EngineBridge& bridge);
+
+/// "Verdict: Not OK" and one line per reason (with "so far" while the run goes on).
+QString verdictHeadline(const Verdict& verdict);
+QString verdictPlainText(const Verdict& verdict);
+
+/// `charts` with the verdict (headline, reasons, summary) drawn in a band above them.
+QImage withVerdictHeader(const QPixmap& charts, const Verdict& verdict, const QString& context);
+
+class VerdictBanner : public QFrame {
+  Q_OBJECT
+
+ public:
+  explicit VerdictBanner(QWidget* parent = nullptr);
+  /// Shows a verdict; context names the run (e.g. "FFOASMC, pseudo-sign · t = 4.2 s").
+  void showVerdict(const Verdict& verdict, const QString& context);
+  /// No verdict (no run yet, or a run just started): a neutral banner with `text`.
+  void clear(const QString& text);
+
+  bool hasVerdict() const { return has_verdict_; }
+  VerdictLevel level() const { return verdict_.level; }
+  /// What is on screen: the chip's word, the headline, the reason lines (tests, screenshots).
+  QString chipText() const;
+  QString headlineText() const;
+  QString detailText() const;
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  void layoutDetails();  // fits the reasons into the two fixed lines at the current width
+  QLabel* chip_ = nullptr;
+  QLabel* headline_ = nullptr;
+  QLabel* details_ = nullptr;
+  Verdict verdict_;
+  QString context_;
+  bool has_verdict_ = false;
+};
+
+}  // namespace kjosim::ui
