@@ -111,7 +111,10 @@ TEST_CASE("the banner gives the verdict live and final; the limits are edited in
     CHECK(w.bridge().runActive());
     CHECK(banner->chipText() == QString::fromUtf8("\u2716 NOT OK"));
     CHECK(banner->headlineText().startsWith("Verdict so far (running): Not OK"));
-    CHECK(banner->detailText().contains(QString::fromUtf8(
+    // The time leads each line (it stays visible when a narrow window elides the rest).
+    CHECK(
+        banner->detailText().startsWith(QString::fromUtf8("\u2716 2.000 s \u00B7 Tracking error")));
+    CHECK(banner->detailText().replace('\n', ' ').contains(QString::fromUtf8(
         "Tracking error above the 1° limit after start-up (2 s), first at 2.000 s")));
     CHECK(banner->height() == banner_height);  // a verdict never moves the charts
     REQUIRE(waitUntil([&] { return runEnded(w); }, 20000));
@@ -131,7 +134,8 @@ TEST_CASE("the banner gives the verdict live and final; the limits are edited in
     const double t_stop = w.bridge().simTime_s();
     CHECK(banner->level() == VerdictLevel::NotOk);
     CHECK(banner->headlineText().startsWith("Run verdict: Not OK"));
-    CHECK(banner->detailText().contains(QString("Emergency stop at %1 s").arg(t_stop, 0, 'f', 3)));
+    CHECK(banner->detailText().replace('\n', ' ').contains(
+        QString("Emergency stop at %1 s").arg(t_stop, 0, 'f', 3)));
   }
 }
 

@@ -163,20 +163,13 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   tabs_->addTab(compare_panel_, "Compare");
   tabs_->setMinimumWidth(390);
 
-  // The verdict above the charts: the first thing read after (and during) a run.
-  auto* run_view = new QWidget(splitter_);
-  auto* run_view_layout = new QVBoxLayout(run_view);
-  run_view_layout->setContentsMargins(0, 0, 0, 0);
-  run_view_layout->setSpacing(4);
-  verdict_banner_ = new VerdictBanner(run_view);
-  run_view_layout->addWidget(verdict_banner_);
-  charts_ = new ChartsPanel(run_view);
-  run_view_layout->addWidget(charts_, 1);
+  charts_ = new ChartsPanel(splitter_);
+  verdict_banner_ = new VerdictBanner(splitter_);  // above the charts: read first
   metrics_panel_ = new MetricsPanel(charts_);
   charts_->setSideWidget(metrics_panel_);
   charts_->setMainHistory(&history_, "main");
   splitter_->addWidget(tabs_);
-  splitter_->addWidget(run_view);
+  splitter_->addWidget(verdict_banner_->stackAbove(charts_));
   splitter_->setStretchFactor(0, 0);
   splitter_->setStretchFactor(1, 1);
   splitter_->setSizes({460, 1200});
@@ -466,8 +459,7 @@ void MainWindow::validate() {
     if (problems_.size() > 3) text += QString("<br>… and %1 more").arg(problems_.size() - 3);
     banner_->setText(text);
     banner_->show();
-    controller_panel_->setTsBound(
-        {std::nullopt, 0.0, 0.0, "n/a: shown once the scenario is valid"});
+    controller_panel_->setTsBound({{}, 0.0, 0.0, "n/a: shown once the scenario is valid"});
   }
   validating_ = false;
   updateActions();
@@ -660,7 +652,7 @@ void MainWindow::beginRun(bool paused) {
   charts_->setSurfaceMarkers(bridge_.tsBound_s(), std::nullopt);
   charts_->setView(ChartsPanel::View::Follow);
   metrics_panel_->clear("Running");
-  verdict_banner_->clear("Running: the verdict so far appears here within a moment.");
+  verdict_banner_->clear(true);
   statusBar()->showMessage("Running. Space pauses, Esc stops.", 5000);
 }
 
@@ -714,7 +706,7 @@ void MainWindow::resetRun() {
   charts_->markDirty();
   charts_->redraw(false);
   metrics_panel_->clear("Ready");
-  verdict_banner_->clear("No run yet: the verdict appears here as soon as a run starts.");
+  verdict_banner_->clear(false);
   time_label_->setText("t = 0.000 s");
   state_label_->setText(stateText(EngineBridge::State::Idle));
   updateActions();
@@ -965,15 +957,13 @@ bool MainWindow::exportCsv(const QString& path, QString* error) {
 }
 
 bool MainWindow::exportChartPng(ChartId id, const QString& path) {
-  const QPixmap chart = charts_->chart(id)->grab();
-  if (!has_run_) return chart.save(path, "PNG");
-  return withVerdictHeader(chart, judgedMetrics(bridge_).verdict, main_label_).save(path, "PNG");
+  return saveWithVerdict(charts_->chart(id)->grab(), has_run_ ? &bridge_ : nullptr, main_label_,
+                         path);
 }
 
 bool MainWindow::exportAllChartsPng(const QString& path) {
-  const QPixmap grid = charts_->chartGrid()->grab();
-  if (!has_run_) return grid.save(path, "PNG");
-  return withVerdictHeader(grid, judgedMetrics(bridge_).verdict, main_label_).save(path, "PNG");
+  return saveWithVerdict(charts_->chartGrid()->grab(), has_run_ ? &bridge_ : nullptr, main_label_,
+                         path);
 }
 
 bool MainWindow::showTab(const QString& name) {

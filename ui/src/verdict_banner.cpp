@@ -58,6 +58,12 @@ QString reasonLine(const VerdictReason& r) {
   return QString::fromUtf8(look(r.level).symbol) + " " + qs(r.text);
 }
 
+/// On the banner the time leads, so that it stays visible when the line is elided.
+QString bannerLine(const VerdictReason& r) {
+  return QString::fromUtf8(look(r.level).symbol) + " " + qs(formatTime_s(r.t_s)) + " \u00B7 " +
+         qs(r.text);
+}
+
 }  // namespace
 
 RunMetrics judgedMetrics(const EngineBridge& bridge) {
@@ -139,6 +145,12 @@ QImage withVerdictHeader(const QPixmap& charts, const Verdict& v, const QString&
   return out;
 }
 
+bool saveWithVerdict(const QPixmap& charts, const EngineBridge* bridge, const QString& context,
+                     const QString& path) {
+  if (!bridge) return charts.save(path, "PNG");
+  return withVerdictHeader(charts, judgedMetrics(*bridge).verdict, context).save(path, "PNG");
+}
+
 // ---------------------------------------------------------------------------------------------
 VerdictBanner::VerdictBanner(QWidget* parent) : QFrame(parent) {
   setObjectName("verdictBanner");
@@ -183,9 +195,17 @@ VerdictBanner::VerdictBanner(QWidget* parent) : QFrame(parent) {
   text->addWidget(details_);
   row->addLayout(text, 1);
   setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
-  clear(
-      "No run yet: the verdict (OK / caution / not OK against the patient's limits) appears "
-      "here as soon as a run starts.");
+  clear(false);
+}
+
+QWidget* VerdictBanner::stackAbove(QWidget* content) {
+  auto* stack = new QWidget(content->parentWidget());
+  auto* layout = new QVBoxLayout(stack);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(4);
+  layout->addWidget(this);
+  layout->addWidget(content, 1);
+  return stack;
 }
 
 void VerdictBanner::showVerdict(const Verdict& verdict, const QString& context) {
@@ -211,7 +231,12 @@ void VerdictBanner::showVerdict(const Verdict& verdict, const QString& context) 
   layoutDetails();
 }
 
-void VerdictBanner::clear(const QString& text) {
+void VerdictBanner::clear(bool run_started) {
+  const QString text = run_started
+                           ? QString("Running: the verdict so far appears here within a moment.")
+                           : QString(
+                                 "No run yet: the verdict (OK / caution / not OK against the "
+                                 "patient's limits) appears here as soon as a run starts.");
   has_verdict_ = false;
   verdict_ = Verdict{};
   context_.clear();
@@ -254,11 +279,11 @@ void VerdictBanner::layoutDetails() {
   if (n == 0) {
     lines = twoLines(qs(verdict_.summary), fm, width);
   } else if (n == 1) {
-    lines = twoLines(reasonLine(verdict_.reasons[0]), fm, width);
+    lines = twoLines(bannerLine(verdict_.reasons[0]), fm, width);
   } else {
-    lines << fm.elidedText(reasonLine(verdict_.reasons[0]), Qt::ElideRight, width);
-    const QString more = n > 2 ? QString("  (+%1 more: hover to read all)").arg(n - 2) : QString();
-    lines << fm.elidedText(reasonLine(verdict_.reasons[1]), Qt::ElideRight,
+    lines << fm.elidedText(bannerLine(verdict_.reasons[0]), Qt::ElideRight, width);
+    const QString more = n > 2 ? QString("  (+%1 more)").arg(n - 2) : QString();
+    lines << fm.elidedText(bannerLine(verdict_.reasons[1]), Qt::ElideRight,
                            width - fm.horizontalAdvance(more)) +
                  more;
   }

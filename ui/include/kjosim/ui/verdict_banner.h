@@ -33,6 +33,9 @@ QString verdictPlainText(const Verdict& verdict);
 
 /// `charts` with the verdict (headline, reasons, summary) drawn in a band above them.
 QImage withVerdictHeader(const QPixmap& charts, const Verdict& verdict, const QString& context);
+/// Saves `charts` as PNG, with the verdict of `bridge`'s run above them (none: no run yet).
+bool saveWithVerdict(const QPixmap& charts, const EngineBridge* bridge, const QString& context,
+                     const QString& path);
 
 class VerdictBanner : public QFrame {
   Q_OBJECT
@@ -41,8 +44,10 @@ class VerdictBanner : public QFrame {
   explicit VerdictBanner(QWidget* parent = nullptr);
   /// Shows a verdict; context names the run (e.g. "FFOASMC, pseudo-sign · t = 4.2 s").
   void showVerdict(const Verdict& verdict, const QString& context);
-  /// No verdict (no run yet, or a run just started): a neutral banner with `text`.
-  void clear(const QString& text);
+  /// No verdict: a neutral banner saying that a run just started, or that none has yet.
+  void clear(bool run_started);
+  /// A widget with this banner (reparented) above `content`, for the layout that holds both.
+  QWidget* stackAbove(QWidget* content);
 
   bool hasVerdict() const { return has_verdict_; }
   VerdictLevel level() const { return verdict_.level; }
