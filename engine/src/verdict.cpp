@@ -242,7 +242,7 @@ Verdict VerdictJudge::verdict(bool run_ended) const {
               formatTime_s(*copy.first_burst_t_) + "; " + fixed(chattering, 1) +
               " A/s over the whole run after start-up)");
     }
-    v.summary = std::string(run_ended ? "" : "So far, ") + "after start-up (from " +
+    v.summary = std::string(run_ended ? "After" : "So far, after") + " start-up (from " +
                 formatTime_s(judged_from_t_) + "): max |error| " + deg(max_e_rad_) + " (limit " +
                 brief(L.max_error_deg) + "\xC2\xB0), peak current " + fixed(peak_i_, 2) +
                 " A (limit " + brief(i_limit_A) + " A), " + formatTime_s(limit_time_s_) +

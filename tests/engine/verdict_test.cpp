@@ -62,7 +62,7 @@ TEST_CASE("A run within every limit after start-up is OK, its start-up transient
   CHECK(v.final);
   CHECK(verdictToken(v.level) == "ok");
   // The summary says what was measured, from when.
-  CHECK_THAT(v.summary, Catch::Contains("after start-up (from 2.000 s)"));
+  CHECK_THAT(v.summary, Catch::StartsWith("After start-up (from 2.000 s)"));
   CHECK_THAT(v.summary, Catch::Contains("max |error| 1.0\xC2\xB0 (limit 5\xC2\xB0)"));
   CHECK_THAT(v.summary, Catch::Contains("peak current 1.00 A (limit 6.4 A)"));
 }

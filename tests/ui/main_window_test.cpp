@@ -344,8 +344,11 @@ TEST_CASE("compare overlays another controller with its metrics", "[main_window]
   QTableWidget* table = w.comparePanel()->table();
   REQUIRE(table->columnCount() == 2);
   const RunMetrics headless = runToEnd(integer);
-  REQUIRE(table->item(0, 1)->text() == metricText(headless, "rms_error"));
-  REQUIRE(table->item(0, 0)->text() == metricText(runToEnd(w.bridge().scenario()), "rms_error"));
+  // Row 0 is the verdict; the better value of a row carries a "✓ " mark (verdict_test.cpp).
+  REQUIRE(table->verticalHeaderItem(1)->text() == "RMS error");
+  auto shown = [&](int c) { return table->item(1, c)->text().remove(QString::fromUtf8("✓ ")); };
+  REQUIRE(shown(1) == metricText(headless, "rms_error"));
+  REQUIRE(shown(0) == metricText(runToEnd(w.bridge().scenario()), "rms_error"));
 }
 
 TEST_CASE("a session saves and loads as one JSON file", "[main_window]") {

@@ -91,7 +91,7 @@ TEST_CASE("the banner gives the verdict live and final; the limits are edited in
     CHECK(banner->chipText() == QString::fromUtf8("\u2714 OK"));
     CHECK(banner->headlineText().startsWith(
         QString::fromUtf8("Run verdict: OK — within every limit")));
-    CHECK(banner->detailText().contains("after start-up (from 2.000 s)"));
+    CHECK(banner->detailText().startsWith("After start-up (from 2.000 s)"));
     // The engine's verdict of the same scenario, word for word.
     const Verdict headless = runToEnd(w.scenario()).verdict;
     CHECK(banner->toolTip() == verdictPlainText(headless));
