@@ -25,6 +25,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/toolbar_fitter.h
   include/kjosim/ui/trajectory_panel.h
   include/kjosim/ui/typing_guard.h
+  include/kjosim/ui/verdict_banner.h
   src/chart_events.cpp
   src/chart_legend.cpp
   src/charts_panel.cpp
@@ -48,6 +49,7 @@ add_library(kjosim_ui STATIC
   src/toolbar_fitter.cpp
   src/trajectory_panel.cpp
   src/typing_guard.cpp
+  src/verdict_banner.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
 )
 set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)

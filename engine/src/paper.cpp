@@ -79,20 +79,20 @@ ClaimCheck makeClaim(std::string id, std::string claim, std::string source) {
 
 }  // namespace
 
-std::string verdictWords(Verdict v) {
+std::string verdictWords(ClaimVerdict v) {
   switch (v) {
-    case Verdict::Holds:
+    case ClaimVerdict::Holds:
       return "holds";
-    case Verdict::DoesNotHold:
+    case ClaimVerdict::DoesNotHold:
       return "does not hold";
-    case Verdict::HoldsOnlyWhen:
+    case ClaimVerdict::HoldsOnlyWhen:
       return "holds only when";
   }
   return "";
 }
 
 std::string ClaimCheck::verdictText() const {
-  return verdict == Verdict::HoldsOnlyWhen ? verdictWords(verdict) + " " + condition
+  return verdict == ClaimVerdict::HoldsOnlyWhen ? verdictWords(verdict) + " " + condition
                                            : verdictWords(verdict);
 }
 
@@ -102,11 +102,11 @@ std::string judgeFractionalVsInteger(const RunMetrics& f, const RunMetrics& i) {
   const bool better_rms = lower(f.rms_error_rad, i.rms_error_rad);
   const bool equal_rms = !better_rms && !lower(i.rms_error_rad, f.rms_error_rad);
   std::string out = std::string(kFractionalChatteringClaim) + ": " +
-                    verdictWords(less_chatter ? Verdict::Holds : Verdict::DoesNotHold) +
+                    verdictWords(less_chatter ? ClaimVerdict::Holds : ClaimVerdict::DoesNotHold) +
                     " on these runs (chattering index " + num(f.chattering_index_A_per_s) + " vs " +
                     num(i.chattering_index_A_per_s) + " A/s). ";
   out += std::string(kFractionalTrackingClaim) + ": " +
-         verdictWords(better_rms ? Verdict::Holds : Verdict::DoesNotHold) +
+         verdictWords(better_rms ? ClaimVerdict::Holds : ClaimVerdict::DoesNotHold) +
          " on these runs (RMS error " + num(f.rms_error_rad, 5) + " vs " + num(i.rms_error_rad, 5) +
          " rad, " + deg(f.rms_error_rad, 4) + " vs " + deg(i.rms_error_rad, 4) +
          (equal_rms    ? ", equal within 1 %)."
@@ -118,7 +118,7 @@ std::string judgeFractionalVsInteger(const RunMetrics& f, const RunMetrics& i) {
 std::string judgePseudoSignVsSign(const RunMetrics& p, const RunMetrics& s) {
   const bool less = lower(p.chattering_index_A_per_s, s.chattering_index_A_per_s);
   return std::string(kPseudoSignClaim) + ": " +
-         verdictWords(less ? Verdict::Holds : Verdict::DoesNotHold) +
+         verdictWords(less ? ClaimVerdict::Holds : ClaimVerdict::DoesNotHold) +
          " on these runs (chattering index " + num(p.chattering_index_A_per_s) + " vs " +
          num(s.chattering_index_A_per_s) +
          " A/s). It holds only when the session is short: χ(t) = 1/(1 + tⁿ) → 0 turns the "
@@ -277,19 +277,19 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
         makeClaim("finite_time_reaching",
                   "The sliding surface s reaches zero in finite time, within the Ts of Eq. 37",
                   "Theorem 1, Eq. 37, Fig. 6a");
-    const bool paper_ok =
-        base.metrics.reaching_time_s && *base.metrics.reaching_time_s <= base.metrics.ts_bound_s;
-    const bool exact_ok =
-        exact.metrics.reaching_time_s && *exact.metrics.reaching_time_s <= exact.metrics.ts_bound_s;
+    const bool paper_ok = base.metrics.reaching_time_s && base.metrics.ts_bound_s &&
+                          *base.metrics.reaching_time_s <= *base.metrics.ts_bound_s;
+    const bool exact_ok = exact.metrics.reaching_time_s && exact.metrics.ts_bound_s &&
+                          *exact.metrics.reaching_time_s <= *exact.metrics.ts_bound_s;
     c.measured = "paper scenario (M̄ = 5, M = J/km = " + Mtext + "): " + reachText(base.metrics) +
-                 ", |s| up to " + num(base.late_max_abs_s) +
-                 " rad/s after 10 s, Ts = " + num(base.metrics.ts_bound_s) +
+                 ", |s| up to " + num(base.late_max_abs_s) + " rad/s after 10 s, Ts = " +
+                 (base.metrics.ts_bound_s ? num(*base.metrics.ts_bound_s) : std::string("n/a")) +
                  " s; M̄ = M with adaptation: " + reachText(matched.metrics) + " (|s| up to " +
                  num(matched.late_max_abs_s) +
                  " rad/s); exact model (M̄ = M, ψ̂ = ψ, Γ = 0): " + reachText(exact.metrics);
-    c.verdict = paper_ok   ? Verdict::Holds
-                : exact_ok ? Verdict::HoldsOnlyWhen
-                           : Verdict::DoesNotHold;
+    c.verdict = paper_ok   ? ClaimVerdict::Holds
+                : exact_ok ? ClaimVerdict::HoldsOnlyWhen
+                           : ClaimVerdict::DoesNotHold;
     c.condition = "the model is exact (M̄ = M and ψ̂ = ψ with adaptation off)";
     c.command = "kjosim-cli run; kjosim-cli run " + exact_flags;
     out.push_back(c);
@@ -306,9 +306,9 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
                  deg(matched.late_rms_error_rad) + " / " + deg(matched.late_max_error_rad) +
                  "; exact model " + deg(exact.late_rms_error_rad) + " / " +
                  deg(exact.late_max_error_rad) + " (zero taken as max |e| < 0.02°)";
-    c.verdict = base.late_max_error_rad < zero_rad    ? Verdict::Holds
-                : exact.late_max_error_rad < zero_rad ? Verdict::HoldsOnlyWhen
-                                                      : Verdict::DoesNotHold;
+    c.verdict = base.late_max_error_rad < zero_rad    ? ClaimVerdict::Holds
+                : exact.late_max_error_rad < zero_rad ? ClaimVerdict::HoldsOnlyWhen
+                                                      : ClaimVerdict::DoesNotHold;
     c.condition = "the model is exact (M̄ = M and ψ̂ = ψ with adaptation off)";
     c.command = "kjosim-cli run --out run.csv; kjosim-cli run " + exact_flags + " --out run.csv";
     out.push_back(c);
@@ -323,8 +323,8 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
                  ": the paper's regressor has no (M − M̄) θ̈ column; the extended regressor "
                  "(beyond the paper) brings M̄ = 5 to " +
                  deg(long_extended.late_rms_error_rad) + " after 190–200 s";
-    c.verdict = base.late_rms_error_rad < 2 * matched.late_rms_error_rad ? Verdict::Holds
-                                                                         : Verdict::DoesNotHold;
+    c.verdict = base.late_rms_error_rad < 2 * matched.late_rms_error_rad ? ClaimVerdict::Holds
+                                                                         : ClaimVerdict::DoesNotHold;
     c.command =
         "kjosim-cli run --out run.csv; kjosim-cli run --set Mbar=" + Mtext + " --out run.csv";
     out.push_back(c);
@@ -336,7 +336,7 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
     const double psi_scale = 1.5;  // largest |ψᵢ| of the true parameters (τg/km)
     c.measured = "max |ψ̂ᵢ| " + num(base.max_abs_psi) + " over 20 s, " +
                  num(long_pseudo.max_abs_psi) + " over 200 s (true ψ = [0.10, −1.50, 0.063, 0])";
-    c.verdict = long_pseudo.max_abs_psi < 10 * psi_scale ? Verdict::Holds : Verdict::DoesNotHold;
+    c.verdict = long_pseudo.max_abs_psi < 10 * psi_scale ? ClaimVerdict::Holds : ClaimVerdict::DoesNotHold;
     c.command = "kjosim-cli run --duration 200 --out run.csv";
     out.push_back(c);
 
@@ -349,7 +349,7 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
     d.measured = "over 200 s ψ̂ still moves: max |ψ̂ᵢ(200 s) − ψ̂ᵢ(100 s)| = " + num(moved) +
                  "; ψ̂₂ = " + num(long_pseudo.psi_at_half[1]) + " at 100 s, " +
                  num(long_pseudo.metrics.final_psi[1]) + " at 200 s (true −1.50)";
-    d.verdict = moved < 0.01 * psi_scale ? Verdict::Holds : Verdict::DoesNotHold;
+    d.verdict = moved < 0.01 * psi_scale ? ClaimVerdict::Holds : ClaimVerdict::DoesNotHold;
     d.command = c.command;
     out.push_back(d);
   }
@@ -374,9 +374,9 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
         num(sat_itsmc.metrics.chattering_index_A_per_s) + " A/s (sat, φ = 0.01); M̄ = M " +
         num(matched.metrics.chattering_index_A_per_s) + " vs " +
         num(matched_itsmc.metrics.chattering_index_A_per_s) + " A/s (pseudo-sign)";
-    c.verdict = paper_ok && matched_ok && sign_ok && sat_ok ? Verdict::Holds
-                : paper_ok && sign_ok                       ? Verdict::HoldsOnlyWhen
-                                                            : Verdict::DoesNotHold;
+    c.verdict = paper_ok && matched_ok && sign_ok && sat_ok ? ClaimVerdict::Holds
+                : paper_ok && sign_ok                       ? ClaimVerdict::HoldsOnlyWhen
+                                                            : ClaimVerdict::DoesNotHold;
     c.condition =
         "the switching term is sign(s) or the paper's pseudo-sign: with a sat boundary "
         "layer ITSMC chatters less";
@@ -402,7 +402,7 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
                  num(peakToPeak(f3.t_s, f3.fractional_rad, from)) +
                  " rad (the fractional band is offset and still drifting in); both scale with h";
     // "Narrower" needs a visible margin: 10 %.
-    c.verdict = layer_frac < 0.9 * layer_int ? Verdict::Holds : Verdict::DoesNotHold;
+    c.verdict = layer_frac < 0.9 * layer_int ? ClaimVerdict::Holds : ClaimVerdict::DoesNotHold;
     c.command = "kjosim-cli paper --out paper  (fig3_sliding_mode_error.csv)";
     out.push_back(c);
   }
@@ -424,7 +424,7 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
                  " for e' = −e: the fractional error is the slower one, and the "
                  "figure does not measure a chattering layer";
     c.verdict =
-        std::abs(slope + fp.fig4_order) < 0.1 ? Verdict::HoldsOnlyWhen : Verdict::DoesNotHold;
+        std::abs(slope + fp.fig4_order) < 0.1 ? ClaimVerdict::HoldsOnlyWhen : ClaimVerdict::DoesNotHold;
     c.condition =
         "read as the decay law alone (the fractional error decays slower, which does "
         "not by itself narrow a chattering layer)";
@@ -444,9 +444,9 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
         " vs " + num(sign.metrics.chattering_index_A_per_s) + " A/s over 20 s; " +
         num(long_pseudo.metrics.chattering_index_A_per_s) + " vs " +
         num(long_sign.metrics.chattering_index_A_per_s) + " A/s over 200 s (χ(200 s) = 2.5e-5)";
-    c.verdict = short_ok && long_ok ? Verdict::Holds
-                : short_ok          ? Verdict::HoldsOnlyWhen
-                                    : Verdict::DoesNotHold;
+    c.verdict = short_ok && long_ok ? ClaimVerdict::Holds
+                : short_ok          ? ClaimVerdict::HoldsOnlyWhen
+                                    : ClaimVerdict::DoesNotHold;
     c.condition = "the session is short (χ(t) = 1/(1 + t²) → 0 turns it into sign(s))";
     c.command = "kjosim-cli run; kjosim-cli run --switching sign; add --duration 200";
     out.push_back(c);
@@ -469,7 +469,7 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
                  num(ismc.metrics.chattering_index_A_per_s) + " A/s";
     const bool all = rms_vs_itsmc && rms_vs_ismc && chat_vs_itsmc && chat_vs_ismc;
     const bool some = rms_vs_ismc && chat_vs_ismc && chat_vs_itsmc;
-    c.verdict = all ? Verdict::Holds : some ? Verdict::HoldsOnlyWhen : Verdict::DoesNotHold;
+    c.verdict = all ? ClaimVerdict::Holds : some ? ClaimVerdict::HoldsOnlyWhen : ClaimVerdict::DoesNotHold;
     c.condition = std::string("compared with ISMC, or on chattering alone: “") +
                   kFractionalTrackingClaim +
                   "” does not hold (RMS error equal within 1 %, ITSMC's slightly lower)";
@@ -484,7 +484,7 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
     c.measured = "peak commanded f " + num(base.peak_command_A) + " A at start-up, applied " +
                  num(base.metrics.peak_current_A) + " A = i_max, saturated for " +
                  num(base.metrics.saturation_time_s) + " s";
-    c.verdict = base.peak_command_A <= i_max ? Verdict::Holds : Verdict::HoldsOnlyWhen;
+    c.verdict = base.peak_command_A <= i_max ? ClaimVerdict::Holds : ClaimVerdict::HoldsOnlyWhen;
     c.condition = "the drive clips the command at ±i_max";
     c.command = "kjosim-cli run --out run.csv";
     out.push_back(c);
@@ -518,8 +518,8 @@ std::vector<ClaimCheck> checkPaperClaims(const Profile& reference_adult,
                  "; max |e| over t ≥ 10 s at most " + deg(worst_rad) + " (" + worst +
                  "); the error stays bounded but does not converge (rows 1–2)";
     // Bounded: no fault, and no patient's late error beyond twice the reference patient's.
-    c.verdict = faults.empty() && worst_rad < 2 * base.late_max_error_rad ? Verdict::HoldsOnlyWhen
-                                                                          : Verdict::DoesNotHold;
+    c.verdict = faults.empty() && worst_rad < 2 * base.late_max_error_rad ? ClaimVerdict::HoldsOnlyWhen
+                                                                          : ClaimVerdict::DoesNotHold;
     c.condition =
         "stable is read as bounded (no fault, every patient's error within twice the "
         "reference patient's), not as finite-time convergence";

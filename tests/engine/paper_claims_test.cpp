@@ -10,7 +10,7 @@
 #include "test_support.h"
 
 using namespace kjosim;
-using kjosim::paper::Verdict;
+using kjosim::paper::ClaimVerdict;
 
 namespace {
 
@@ -92,8 +92,9 @@ TEST_CASE("claim: finite-time reaching within Ts holds only with an exact model"
   const Late exact = run(exactModel(), 10.0);
   REQUIRE(exact.m.reaching_time_s.has_value());
   // Reached, and well inside the bound of Eq. 37 (today 2.0 s against 4.46 s).
-  CHECK(*exact.m.reaching_time_s < 0.8 * exact.m.ts_bound_s);
-  CHECK(claim("finite_time_reaching").verdict == Verdict::HoldsOnlyWhen);
+  REQUIRE(exact.m.ts_bound_s);
+  CHECK(*exact.m.reaching_time_s < 0.8 * *exact.m.ts_bound_s);
+  CHECK(claim("finite_time_reaching").verdict == ClaimVerdict::HoldsOnlyWhen);
 }
 
 TEST_CASE("claim: the tracking error reaches zero only with an exact model", "[paper_claims]") {
@@ -101,7 +102,7 @@ TEST_CASE("claim: the tracking error reaches zero only with an exact model", "[p
   CHECK(paper.rms_rad * kDeg > 1.0);  // today 1.67 deg
   const Late exact = run(exactModel(), 10.0);
   CHECK(exact.max_rad * kDeg < 0.02);  // "zero" of the table; today 0.0094 deg
-  CHECK(claim("tracking_error_to_zero").verdict == Verdict::HoldsOnlyWhen);
+  CHECK(claim("tracking_error_to_zero").verdict == ClaimVerdict::HoldsOnlyWhen);
 }
 
 TEST_CASE("claim: the result depends on Mbar (it is not arbitrary)", "[paper_claims]") {
@@ -109,7 +110,7 @@ TEST_CASE("claim: the result depends on Mbar (it is not arbitrary)", "[paper_cla
   matched.controller.Mbar = profileM();
   const double ratio = run(paperScenario(), 10.0).rms_rad / run(matched, 10.0).rms_rad;
   CHECK(ratio > 10.0);  // today 18.6
-  CHECK(claim("arbitrary_Mbar").verdict == Verdict::DoesNotHold);
+  CHECK(claim("arbitrary_Mbar").verdict == ClaimVerdict::DoesNotHold);
 }
 
 TEST_CASE("claim: the estimates stay bounded but do not settle within 200 s", "[paper_claims]") {
@@ -122,8 +123,8 @@ TEST_CASE("claim: the estimates stay bounded but do not settle within 200 s", "[
   for (int i = 0; i < 4; ++i)
     moved = std::max(moved, std::abs(r.m.final_psi[i] - r.psi_half[static_cast<std::size_t>(i)]));
   CHECK(moved > 0.1);  // still moving between 100 s and 200 s; today 0.62
-  CHECK(claim("bounded_estimates").verdict == Verdict::Holds);
-  CHECK(claim("estimates_converge").verdict == Verdict::DoesNotHold);
+  CHECK(claim("bounded_estimates").verdict == ClaimVerdict::Holds);
+  CHECK(claim("estimates_converge").verdict == ClaimVerdict::DoesNotHold);
 }
 
 TEST_CASE("claim: the fractional surface chatters less only with sign-like switching",
@@ -144,7 +145,7 @@ TEST_CASE("claim: the fractional surface chatters less only with sign-like switc
   CHECK(chattering(F, pseudo, profileM()) < 0.95 * chattering(I, pseudo, profileM()));
   // With a sat boundary layer ITSMC is the lower one (today 0.904 vs 1.38 A/s).
   CHECK(chattering(I, sat, 5.0) < 0.8 * chattering(F, sat, 5.0));
-  CHECK(claim("fractional_chattering").verdict == Verdict::HoldsOnlyWhen);
+  CHECK(claim("fractional_chattering").verdict == ClaimVerdict::HoldsOnlyWhen);
 }
 
 TEST_CASE("claim: on the sliding surface the fractional layer is not narrower (Fig. 3)",
@@ -164,7 +165,7 @@ TEST_CASE("claim: on the sliding surface the fractional layer is not narrower (F
   const double lf = paper::chatteringLayer(d.t_s, d.fractional_rad, fp.fig3_layer_from_s);
   CHECK(li < fp.fig3_k * fp.fig3_step_s);
   CHECK(lf > 0.9 * li);  // not narrower by the table's 10 %; today 1.05x
-  CHECK(claim("sliding_mode_layer").verdict == Verdict::DoesNotHold);
+  CHECK(claim("sliding_mode_layer").verdict == ClaimVerdict::DoesNotHold);
 }
 
 TEST_CASE("claim: fractional decay is t^-alpha, slower than the exponential (Fig. 4)",
@@ -182,7 +183,7 @@ TEST_CASE("claim: fractional decay is t^-alpha, slower than the exponential (Fig
   CHECK(slope < -0.6);
   CHECK(slope > -0.9);  // t^(-0.7); today -0.78 over 5-20 s
   CHECK(d.fractional[0][0].back() > 1e3 * d.integer[0][0].back());  // slower, by far
-  CHECK(claim("fractional_decay").verdict == Verdict::HoldsOnlyWhen);
+  CHECK(claim("fractional_decay").verdict == ClaimVerdict::HoldsOnlyWhen);
 }
 
 TEST_CASE("claim: the pseudo-sign chatters less than sign(s) only in short sessions",
@@ -197,7 +198,7 @@ TEST_CASE("claim: the pseudo-sign chatters less than sign(s) only in short sessi
   const double long_ratio = run(long_sign, 190.0).m.chattering_index_A_per_s /
                             run(long_pseudo, 190.0).m.chattering_index_A_per_s;
   CHECK(long_ratio < 2.0);  // today 1.37x over 200 s: chi(t) has decayed
-  CHECK(claim("pseudo_sign_chattering").verdict == Verdict::HoldsOnlyWhen);
+  CHECK(claim("pseudo_sign_chattering").verdict == ClaimVerdict::HoldsOnlyWhen);
 }
 
 TEST_CASE("claim: FFOASMC beats ISMC, and ITSMC only in chattering", "[paper_claims]") {
@@ -211,7 +212,7 @@ TEST_CASE("claim: FFOASMC beats ISMC, and ITSMC only in chattering", "[paper_cla
   CHECK(f.rms_error_rad < 0.95 * l.rms_error_rad);                        // ISMC 0.128 rad
   CHECK(f.chattering_index_A_per_s < 0.95 * l.chattering_index_A_per_s);  // 3.04 vs 3.39 A/s
   CHECK(f.chattering_index_A_per_s < 0.8 * i.chattering_index_A_per_s);   // 3.04 vs 4.53 A/s
-  CHECK(claim("better_than_integer").verdict == Verdict::HoldsOnlyWhen);
+  CHECK(claim("better_than_integer").verdict == ClaimVerdict::HoldsOnlyWhen);
 }
 
 TEST_CASE("claim: the current is bounded because the drive clips it", "[paper_claims]") {
@@ -220,7 +221,7 @@ TEST_CASE("claim: the current is bounded because the drive clips it", "[paper_cl
   CHECK(r.peak_cmd_A > 2 * p.drive.i_max_A);  // today 33 A at t = 1 ms
   CHECK(r.m.peak_current_A <= p.drive.i_max_A);
   CHECK(r.m.saturation_time_s > 0.0);
-  CHECK(claim("bounded_current").verdict == Verdict::HoldsOnlyWhen);
+  CHECK(claim("bounded_current").verdict == ClaimVerdict::HoldsOnlyWhen);
 }
 
 TEST_CASE("claim: stable under other patients and their knee torque, as bounded error only",
@@ -234,7 +235,7 @@ TEST_CASE("claim: stable under other patients and their knee torque, as bounded 
     CHECK(r.max_rad < 2 * reference_rad);  // today at most 1.15x (large-adult)
     CHECK(r.max_rad * kDeg > 1.0);         // bounded, not converging: today 2.5-3.4 deg
   }
-  CHECK(claim("robust_to_patients").verdict == Verdict::HoldsOnlyWhen);
+  CHECK(claim("robust_to_patients").verdict == ClaimVerdict::HoldsOnlyWhen);
 }
 
 TEST_CASE("paper claims: every row has a claim, a source, figures and a command",
@@ -248,7 +249,7 @@ TEST_CASE("paper claims: every row has a claim, a source, figures and a command"
     CHECK_FALSE(c.source.empty());
     CHECK(c.measured.find_first_of("0123456789") != std::string::npos);
     CHECK_THAT(c.command, Catch::StartsWith("kjosim-cli "));
-    if (c.verdict == Verdict::HoldsOnlyWhen) CHECK_FALSE(c.condition.empty());
+    if (c.verdict == ClaimVerdict::HoldsOnlyWhen) CHECK_FALSE(c.condition.empty());
   }
   // A '|' in a cell would split the Markdown table: every row has exactly 6 unescaped bars.
   const std::string md = paper::claimsMarkdown(claims);

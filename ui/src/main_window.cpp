@@ -44,6 +44,7 @@
 #include "kjosim/ui/toolbar_fitter.h"
 #include "kjosim/ui/trajectory_panel.h"
 #include "kjosim/ui/typing_guard.h"
+#include "kjosim/ui/verdict_banner.h"
 
 static void initKjosimResources() {
   Q_INIT_RESOURCE(kjosim);
@@ -163,11 +164,12 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   tabs_->setMinimumWidth(390);
 
   charts_ = new ChartsPanel(splitter_);
+  verdict_banner_ = new VerdictBanner(splitter_);  // above the charts: read first
   metrics_panel_ = new MetricsPanel(charts_);
   charts_->setSideWidget(metrics_panel_);
   charts_->setMainHistory(&history_, "main");
   splitter_->addWidget(tabs_);
-  splitter_->addWidget(charts_);
+  splitter_->addWidget(verdict_banner_->stackAbove(charts_));
   splitter_->setStretchFactor(0, 0);
   splitter_->setStretchFactor(1, 1);
   splitter_->setSizes({460, 1200});
@@ -462,22 +464,11 @@ void MainWindow::validate() {
 
   if (problems_.isEmpty()) {
     banner_->hide();
-    try {
-      const Simulation probe(sc);  // cheap: builds the operators, computes s(0) and the bound
-      controller_panel_->setTsBound(
-          probe.tsBound_s(),
-          QString::fromUtf8("for ρ = %1, λ = %2, μ = %3 and the start state θ(0) = %4°")
-              .arg(sc.controller.rho)
-              .arg(sc.controller.lambda)
-              .arg(sc.controller.mu)
-              .arg(sc.run.theta0_deg));
-    } catch (const std::invalid_argument& e) {
-      controller_panel_->setTsBound(std::nullopt, QString::fromStdString(e.what()));
-    }
+    controller_panel_->setTsBound(reachingTimeBound(sc));  // runs the first control steps
   } else {
     banner_->setProblems(problems_);  // in words; the keys stay in its tooltip and the CLI
     banner_->show();
-    controller_panel_->setTsBound(std::nullopt, "shown once the scenario is valid");
+    controller_panel_->setTsBound({{}, 0.0, 0.0, "n/a: shown once the scenario is valid"});
   }
   validating_ = false;
   updateActions();
@@ -677,6 +668,7 @@ void MainWindow::beginRun(bool paused) {
   charts_->setSurfaceMarkers(bridge_.tsBound_s(), std::nullopt);
   charts_->setView(ChartsPanel::View::Follow);
   metrics_panel_->clear("Running");
+  verdict_banner_->clear(true);
   statusBar()->showMessage("Running. Space pauses, Esc stops.", 5000);
 }
 
@@ -730,6 +722,7 @@ void MainWindow::resetRun() {
   charts_->markDirty();
   charts_->redraw(false);
   metrics_panel_->clear("Ready");
+  verdict_banner_->clear(false);
   time_label_->setText("t = 0.000 s");
   state_label_->setText(stateText(EngineBridge::State::Idle));
   updateActions();
@@ -893,7 +886,8 @@ void MainWindow::processFrame() {
 void MainWindow::updateMetrics() {
   metrics_clock_.restart();
   if (!has_run_) return;
-  const RunMetrics m = bridge_.metrics();
+  const RunMetrics m = judgedMetrics(bridge_);  // with an emergency stop in the verdict
+  verdict_banner_->showVerdict(m.verdict, main_label_);
   QString status = stateText(bridge_.state());
   if (const auto f = bridge_.fault())
     status = QString::fromUtf8("⚠ ") + QString::fromStdString(f->message());
@@ -952,7 +946,7 @@ void MainWindow::clearComparisons() {
 
 void MainWindow::updateCompareTable() {
   QList<QPair<QString, RunMetrics>> columns;
-  if (has_run_) columns.append({main_label_ + " (main)", bridge_.metrics()});
+  if (has_run_) columns.append({main_label_ + " (main)", judgedMetrics(bridge_)});
   for (int i = 0; i < overlays_.size(); ++i)
     columns.append({overlays_[i].label, overlay_metrics_[i]});
   compare_panel_->setColumns(columns);
@@ -985,11 +979,13 @@ bool MainWindow::exportCsv(const QString& path, QString* error) {
 }
 
 bool MainWindow::exportChartPng(ChartId id, const QString& path) {
-  return charts_->chartFrame(id)->grab().save(path, "PNG");  // with its legend
+  return saveWithVerdict(charts_->chartFrame(id)->grab(), has_run_ ? &bridge_ : nullptr,
+                         main_label_, path);  // with its legend and the verdict band
 }
 
 bool MainWindow::exportAllChartsPng(const QString& path) {
-  return charts_->chartGrid()->grab().save(path, "PNG");
+  return saveWithVerdict(charts_->chartGrid()->grab(), has_run_ ? &bridge_ : nullptr, main_label_,
+                         path);
 }
 
 bool MainWindow::showTab(const QString& name) {

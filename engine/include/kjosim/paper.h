@@ -18,17 +18,17 @@
 
 namespace kjosim::paper {
 
-enum class Verdict { Holds, DoesNotHold, HoldsOnlyWhen };
+enum class ClaimVerdict { Holds, DoesNotHold, HoldsOnlyWhen };
 
 /// "holds", "does not hold", "holds only when".
-std::string verdictWords(Verdict verdict);
+std::string verdictWords(ClaimVerdict verdict);
 
 struct ClaimCheck {
   std::string id;        // stable key, e.g. "pseudo_sign_chattering"
   std::string claim;     // what the paper claims, in our words
   std::string source;    // where the paper says it, e.g. "Remark 1, Figs. 6 and 7"
   std::string measured;  // what the simulator measures, with the figures
-  Verdict verdict = Verdict::DoesNotHold;
+  ClaimVerdict verdict = ClaimVerdict::DoesNotHold;
   std::string condition;  // with HoldsOnlyWhen: when it holds
   std::string command;    // kjosim-cli commands that show it
   /// "holds", "does not hold" or "holds only when <condition>".

@@ -121,7 +121,8 @@ class EngineBridge : public QObject {
   /// Every change applied in the current/last run so far (refreshed with the metrics, and at
   /// once when a live change is applied).
   std::vector<ControllerChange> appliedChanges() const;
-  double tsBound_s() const { return ts_bound_s_; }
+  /// The run's Lemma 1 bound (absent when not applicable; metrics().ts_bound_note says why).
+  std::optional<double> tsBound_s() const { return ts_bound_s_; }
   std::size_t regressorSize() const { return regressor_size_; }
   /// The recording of the current/last run: "<path>.partial" while it runs (flushed on pause),
   /// the committed path after a finish or stop, "<path>.aborted" after a fault.
@@ -187,8 +188,8 @@ class EngineBridge : public QObject {
   QString recording_path_;  // the committed name
   QString recording_file_;
   QString recording_error_;
-  double ts_bound_s_ = 0.0;         // set before the thread starts, then read-only
-  std::size_t regressor_size_ = 4;  // idem
+  std::optional<double> ts_bound_s_;  // set before the thread starts, then read-only
+  std::size_t regressor_size_ = 4;    // idem
 };
 
 }  // namespace kjosim::ui

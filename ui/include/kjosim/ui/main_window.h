@@ -40,6 +40,7 @@ namespace kjosim::ui {
 class ControllerPanel;
 class MetricsPanel;
 class ProblemBanner;
+class VerdictBanner;
 class ProfilePanel;
 class TrajectoryPanel;
 
@@ -93,6 +94,7 @@ class MainWindow : public QMainWindow {
   EngineBridge& bridge() { return bridge_; }
   ChartsPanel* charts() const { return charts_; }
   MetricsPanel* metricsPanel() const { return metrics_panel_; }
+  VerdictBanner* verdictBanner() const { return verdict_banner_; }
   ProfilePanel* profilePanel() const { return profile_panel_; }
   TrajectoryPanel* trajectoryPanel() const { return trajectory_panel_; }
   ControllerPanel* controllerPanel() const { return controller_panel_; }
@@ -183,6 +185,7 @@ class MainWindow : public QMainWindow {
   ChartsPanel* charts_ = nullptr;
   MetricsPanel* metrics_panel_ = nullptr;
   ProblemBanner* banner_ = nullptr;
+  VerdictBanner* verdict_banner_ = nullptr;
   QLabel* run_notice_ = nullptr;
   QWidget* recovery_bar_ = nullptr;
   QLabel* recovery_label_ = nullptr;
