@@ -128,6 +128,12 @@ ReachingTimeBound Simulation::boundFromFirstSteps(const Scenario& scenario) {
   Scenario first = scenario;
   first.run.continuous = false;
   first.run.duration_s = 2.0 * first.run.dt_s;
+  // Changes scheduled after the probe's end play no part in its first steps.
+  auto& changes = first.controller_changes;
+  changes.erase(
+      std::remove_if(changes.begin(), changes.end(),
+                     [&](const ControllerChange& c) { return c.t_s > first.run.duration_s; }),
+      changes.end());
   Simulation probe(first, ProbeTag{});
   const ControllerParams& cp = scenario.controller;
   const bool fractional = cp.type == ControllerType::Ffoasmc;
