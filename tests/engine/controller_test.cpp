@@ -86,25 +86,193 @@ TEST_CASE("Switching functions", "[controller]") {
   CHECK(switchingValue(p, 0.05, 0.0) == Approx(std::tanh(0.5)));
 }
 
-TEST_CASE("The finite-time bound holds for the reaching law", "[controller]") {
-  // s' = -rho s - mu sig(s)^lambda reaches 0 in finite time; Lemma 1 bounds that time.
-  ControllerParams p;
-  for (double s0 : {0.05, 0.5263789, 3.0}) {
-    const double bound = reachingTimeBound(p, s0);
-    double s = s0, t = 0.0;
-    const double dt = 1e-5;
-    while (s > 1e-12 && t < 100.0) {
-      auto f = [&](double v) { return -p.rho * v - p.mu * sig(v, p.lambda); };
-      const double k1 = f(s), k2 = f(s + 0.5 * dt * k1), k3 = f(s + 0.5 * dt * k2),
-                   k4 = f(s + dt * k3);
-      s += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+TEST_CASE("The finite-time bound is the exact reaching time of the reaching law", "[controller]") {
+  // Closed form of the reaching time of s' = -rho s - mu sig(s)^lambda (eta = 0), derived here
+  // independently of the controller's formula. For s > 0 (s < 0 is symmetric) substitute
+  // w = s^(1 - lambda):
+  //   w' = (1 - lambda) s^(-lambda) s' = -(1 - lambda) (rho w + mu),
+  // a linear ODE: w(t) + mu/rho = (w0 + mu/rho) exp(-rho (1 - lambda) t). w (hence s) is 0 at
+  //   T = ln(1 + rho w0 / mu) / (rho (1 - lambda)),  w0 = |s0|^(1 - lambda).
+  // Lemma 1 bounds T with Vs = s^2/2: Vs' = s s' = -2 rho Vs - 2^((1+lambda)/2) mu
+  // Vs^((1+lambda)/2) holds with EQUALITY for this ODE, so the bound of Eq. 37,
+  //   Ts = ln(1 + 2 rho Vs0^((1-lambda)/2) / (2^((1+lambda)/2) mu)) / (rho (1 - lambda)),
+  // must equal T: 2 Vs0^((1-lambda)/2) / 2^((1+lambda)/2) = 2 |s0|^(1-lambda) 2^(-(1-lambda)/2)
+  // / 2^((1+lambda)/2) = |s0|^(1-lambda). Any other formula (a factor off, a wrong power) fails.
+  auto exactReachingTime = [](const ControllerParams& p, double s0) {
+    const double w0 = std::pow(std::fabs(s0), 1.0 - p.lambda);
+    return std::log(1.0 + p.rho * w0 / p.mu) / (p.rho * (1.0 - p.lambda));
+  };
+  // A second, numerical check of the closed form itself: integrate the smooth linear ODE in w by
+  // RK4 until w changes sign (linear interpolation at the crossing).
+  auto integratedReachingTime = [](const ControllerParams& p, double s0) {
+    const double c = 1.0 - p.lambda, dt = 1e-4;
+    auto f = [&](double w) { return -c * (p.rho * w + p.mu); };
+    double w = std::pow(std::fabs(s0), c), t = 0.0;
+    while (true) {
+      const double k1 = f(w), k2 = f(w + 0.5 * dt * k1), k3 = f(w + 0.5 * dt * k2),
+                   k4 = f(w + dt * k3);
+      const double next = w + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      if (next <= 0.0) return t + dt * w / (w - next);
+      w = next;
       t += dt;
     }
-    CAPTURE(s0, bound, t);
-    CHECK(t <= bound);
-    CHECK(t >= 0.5 * bound);  // the bound is not vacuous
+  };
+  struct Gains {
+    double rho, mu, lambda;
+  };
+  for (const Gains g : {Gains{3.0, 1.0, 0.9}, Gains{0.5, 4.0, 0.3}, Gains{10.0, 0.2, 0.6}}) {
+    ControllerParams p;
+    p.rho = g.rho;
+    p.mu = g.mu;
+    p.lambda = g.lambda;
+    for (double s0 : {0.05, 0.5263789, 3.0, -1.7, 1e-6}) {
+      const double bound = reachingTimeBound(p, s0);
+      const double exact = exactReachingTime(p, s0);
+      CAPTURE(g.rho, g.mu, g.lambda, s0, bound, exact);
+      CHECK(bound == Approx(exact).epsilon(1e-9));
+      CHECK(integratedReachingTime(p, s0) == Approx(exact).margin(1e-7));
+    }
   }
-  CHECK(reachingTimeBound(p, 0.0) == 0.0);
+  CHECK(reachingTimeBound(ControllerParams{}, 0.0) == 0.0);
+}
+
+TEST_CASE("Eq. 37 on the default scenario, computed by hand", "[controller]") {
+  // rho = 3, mu = 1, lambda = 0.9. FFOASMC at t = 0: I^(1-beta)[g](0) = 0, so s(0) = e'(0) =
+  // theta_d'(0) = (pi/6)(2 pi 0.16) = 0.5263789013914324 rad/s (theta'(0) = 0).
+  //   Vs(0)           = 0.5 * 0.5263789013914324^2 = 0.1385373739150257
+  //   Vs(0)^0.05      = 0.9058960115187245
+  //   2^((1+0.9)/2)   = 2^0.95 = 1.931872657849691
+  //   2 rho Vs^0.05 / (2^0.95 mu) = 6 * 0.9058960115187245 / 1.931872657849691 = 2.81352709611942
+  //   ln(1 + 2.81352709611942) = 1.3385545079120886
+  //   Ts = 1.3385545079120886 / (3 * 0.1) = 4.461848359706963 s
+  const ControllerParams p;
+  CHECK(reachingTimeBound(p, 0.5263789013914324) == Approx(4.461848359706963).epsilon(1e-12));
+}
+
+TEST_CASE("FFOASMC after t = 0: s and k D^beta[g] equal the exact fractional operators",
+          "[controller]") {
+  // Feed the controller an error whose g = sig(e)^alpha is affine in t: e(t) = (c + a t)^(1/alpha),
+  // so g(t) = c + a t with g(0) = c != 0. Exact values (gamma = 1 - beta):
+  //   I^gamma[g](t) = c t^gamma / Gamma(1 + gamma) + a t^(1 + gamma) / Gamma(2 + gamma)
+  //   Caputo D^beta[g](t) = a t^(1 - beta) / Gamma(2 - beta)   (a constant has D^beta = 0)
+  // Both schemes are exact for piecewise-linear g; the SOE path within its 1e-10 tolerance.
+  // The same g is pushed into the library's reference operator as a second check.
+  const double c = 0.2, a = 0.15, h = 1e-3;
+  for (double beta : {0.99, 0.7}) {
+    for (auto method : {FractionalMethod::Fast, FractionalMethod::Reference}) {
+      ControllerParams p;
+      p.beta = beta;
+      p.eta = 0.0;  // keep the check on s and the feed term
+      Eigen::VectorXd psi0(4);
+      psi0 << 0.3, -1.2, 0.04, 0.1;
+      Controller ctl(p, h, method, {1e-10, 10.0}, psi0);
+      ReferenceFractionalMemory ref(beta, h);
+      const double gam = 1.0 - beta;
+      double worst_s = 0.0, worst_feed = 0.0, worst_ref = 0.0;
+      int checked = 0;
+      for (int n = 0; n <= 3000; ++n) {
+        const double t = n * h;
+        const double g = c + a * t;
+        const double e = std::pow(g, 1.0 / p.alpha);
+        const double de = a / p.alpha * std::pow(g, 1.0 / p.alpha - 1.0);  // e'(t)
+        const Reference r{0.9 + 0.1 * std::sin(t), 0.1 * std::cos(t), -0.1 * std::sin(t)};
+        const PlantState x{r.angle_rad - e, r.velocity_rad_s - de};
+        const ControlOutput out = ctl.update(t, x, r);
+        ref.push(g);
+        const double integral = c * std::pow(t, gam) / std::tgamma(1.0 + gam) +
+                                a * std::pow(t, 1.0 + gam) / std::tgamma(2.0 + gam);
+        const double derivative = a * std::pow(t, 1.0 - beta) / std::tgamma(2.0 - beta);
+        if (n % 250 != 0 || n == 0) continue;  // later times: 0.25 s ... 3 s
+        ++checked;
+        worst_s = std::max(worst_s, std::fabs(out.s - (de + p.k * integral)));
+        worst_feed = std::max(worst_feed, std::fabs(out.regressor_accel -
+                                                    (r.acceleration_rad_s2 + p.k * derivative)));
+        worst_ref = std::max(worst_ref, std::fabs(out.s - (de + p.k * ref.integral())) +
+                                            std::fabs(out.regressor_accel - r.acceleration_rad_s2 -
+                                                      p.k * ref.derivative()));
+      }
+      CAPTURE(beta, static_cast<int>(method), worst_s, worst_feed, worst_ref);
+      CHECK(checked == 12);
+      CHECK(worst_s < 1e-8);
+      CHECK(worst_feed < 1e-8);
+      CHECK(worst_ref < 1e-8);
+    }
+  }
+}
+
+TEST_CASE("FFOASMC approaches ITSMC as beta -> 1", "[controller]") {
+  // I^(1-beta)[g] -> g and D^beta[g] -> g' as beta -> 1, so FFOASMC's s and u tend to ITSMC's
+  // s = e' + k sig(e)^alpha and u = theta_d'' + k alpha |e|^(alpha-1) e' + reach(s). For g
+  // away from 0 the gap is O(1 - beta): it must shrink about 10x per decade of 1 - beta.
+  // e(t) = 0.3 + 0.1 sin(2t) > 0 with its exact derivative; compared from t = 1 s to 3 s.
+  const double h = 1e-3;
+  auto gap = [&](double beta, double* feed_gap) {
+    ControllerParams p;
+    p.beta = beta;
+    ControllerParams pi = p;
+    pi.type = ControllerType::Itsmc;
+    Controller ff(p, h, FractionalMethod::Reference, {}, Eigen::VectorXd::Zero(4));
+    Controller it(pi, h, FractionalMethod::Reference, {}, Eigen::VectorXd::Zero(4));
+    double worst_s = 0.0, worst_feed = 0.0;
+    for (int n = 0; n <= 3000; ++n) {
+      const double t = n * h;
+      const double e = 0.3 + 0.1 * std::sin(2 * t), de = 0.2 * std::cos(2 * t);
+      const Reference r{1.0, 0.0, 0.0};
+      const PlantState x{r.angle_rad - e, -de};
+      const ControlOutput a = ff.update(t, x, r), b = it.update(t, x, r);
+      if (t < 1.0) continue;
+      worst_s = std::max(worst_s, std::fabs(a.s - b.s));
+      worst_feed = std::max(worst_feed, std::fabs(a.regressor_accel - b.regressor_accel));
+    }
+    *feed_gap = worst_feed;
+    return worst_s;
+  };
+  double f2 = 0, f3 = 0, f4 = 0;
+  const double g2 = gap(0.99, &f2), g3 = gap(0.999, &f3), g4 = gap(0.9999, &f4);
+  CAPTURE(g2, g3, g4, f2, f3, f4);
+  // Measured: the s gap is (1 - beta) x 1.00 (0.0100, 0.00100, 0.000100); the feed gap falls
+  // 0.0059 -> 0.00087 and then stops at the L1 scheme's own error at h = 1 ms (~4e-4).
+  CHECK(g3 < 0.2 * g2);
+  CHECK(g4 < 0.2 * g3);
+  CHECK(g4 < 2e-4);  // against |k sig(e)^alpha| ~ 0.5
+  CHECK(f3 < 0.3 * f2);
+  CHECK(f4 < f3);
+  CHECK(f4 < 1e-3);
+}
+
+TEST_CASE("ITSMC: negative errors and the |e| floor of k alpha |e|^(alpha-1) e'", "[controller]") {
+  ControllerParams p;
+  p.type = ControllerType::Itsmc;
+  p.switching = SwitchingFunction::Sign;
+  const double h = 1e-3;
+  auto reach = [&](double s) {
+    return p.rho * s + p.mu * sig(s, p.lambda) + p.eta * (s > 0 ? 1 : (s < 0 ? -1 : 0));
+  };
+  struct Case {
+    double e, de;
+    double floored_abs_e;  // max(|e|, 1e-4), written out
+  };
+  // e = -0.3: sig(e)^0.8 = -0.3^0.8 = -0.381678; |e|^-0.2 = 0.3^-0.2 = 1.272260.
+  // e = 2e-5 and -2e-5: below the 1e-4 floor, so |e|^-0.2 is taken at 1e-4: 10^0.8 = 6.309573
+  // (at 2e-5 itself it would be 8.705506). e = 0: no division by zero, the floor again.
+  for (const Case c : {Case{-0.3, 0.1, 0.3}, Case{-0.3, -0.25, 0.3}, Case{2e-5, 0.4, 1e-4},
+                       Case{-2e-5, -0.4, 1e-4}, Case{0.0, 0.4, 1e-4}}) {
+    Controller ctl(p, h, FractionalMethod::Fast, {}, Eigen::VectorXd::Zero(4));
+    const Reference r{0.5, 0.2, 0.3};
+    const PlantState x{r.angle_rad - c.e, r.velocity_rad_s - c.de};
+    const ControlOutput out = ctl.update(0.5, x, r);
+    const double s = c.de + p.k * sig(c.e, p.alpha);
+    const double feed = p.k * p.alpha * std::pow(c.floored_abs_e, p.alpha - 1.0) * c.de;
+    CAPTURE(c.e, c.de, out.s, out.regressor_accel);
+    REQUIRE(std::isfinite(out.command_A));
+    CHECK(out.error_rad == Approx(c.e).margin(1e-15));
+    CHECK(out.s == Approx(s).margin(1e-12));
+    CHECK(out.regressor_accel == Approx(r.acceleration_rad_s2 + feed).margin(1e-12));
+    CHECK(out.command_A == Approx(p.Mbar * (r.acceleration_rad_s2 + feed + reach(s))).margin(1e-9));
+  }
+  // The hand values above, as numbers (guards the test's own formulas).
+  CHECK(sig(-0.3, 0.8) == Approx(-0.381678).epsilon(1e-5));
+  CHECK(std::pow(1e-4, -0.2) == Approx(6.309573).epsilon(1e-6));
 }
 
 TEST_CASE("Lyapunov function does not increase beyond the discretisation", "[controller]") {

@@ -82,6 +82,54 @@ TEST_CASE("Ramp and hold", "[trajectory]") {
   CHECK(forever->sample(11 + 4).angle_rad == Approx(110 * kDeg));
 }
 
+TEST_CASE("Ramp and hold: derivatives of the minimum-jerk ramps, zero while holding",
+          "[trajectory]") {
+  // Ramp of T = 4 s from 60 to 110 deg (D = 50 deg), tau = (t - t0)/T:
+  //   theta = start + D (10 tau^3 - 15 tau^4 + 6 tau^5)
+  //   theta' = D/T (30 tau^2 - 60 tau^3 + 30 tau^4),  theta'' = D/T^2 (60 tau - 180 tau^2 + 120
+  //   tau^3)
+  // Cycle: up [0, 4], hold [4, 9], down [9, 13], rest [13, 16]; repeated once (to 32 s).
+  TrajectorySpec s;
+  s.type = TrajectoryType::RampHold;
+  s.start_deg = 60;
+  s.target_deg = 110;
+  s.ramp_s = 4;
+  s.hold_s = 5;
+  s.rest_s = 3;
+  s.repetitions = 2;
+  const auto tr = makeTrajectory(s);
+  const double T = 4.0, D = 50 * kDeg;
+  auto expect = [&](double t, double from_rad, double sign, double t0) {
+    const double u = (t - t0) / T;
+    const Reference r = tr->sample(t);
+    CAPTURE(t);
+    CHECK(r.angle_rad ==
+          Approx(from_rad +
+                 sign * D * (10 * std::pow(u, 3) - 15 * std::pow(u, 4) + 6 * std::pow(u, 5)))
+              .margin(1e-12));
+    CHECK(r.velocity_rad_s ==
+          Approx(sign * D / T * (30 * u * u - 60 * std::pow(u, 3) + 30 * std::pow(u, 4)))
+              .margin(1e-12));
+    CHECK(r.acceleration_rad_s2 ==
+          Approx(sign * D / (T * T) * (60 * u - 180 * u * u + 120 * std::pow(u, 3))).margin(1e-12));
+  };
+  for (double cycle : {0.0, 16.0}) {
+    for (double t : {0.3, 1.0, 2.0, 3.1, 3.9}) expect(cycle + t, 60 * kDeg, 1.0, cycle);
+    for (double t : {9.2, 10.0, 11.0, 12.7}) expect(cycle + t, 110 * kDeg, -1.0, cycle + 9.0);
+    for (double t : {4.5, 6.0, 8.9, 13.5, 15.0}) {  // holding or resting: at rest
+      CAPTURE(cycle + t);
+      CHECK(tr->sample(cycle + t).velocity_rad_s == Approx(0).margin(1e-12));
+      CHECK(tr->sample(cycle + t).acceleration_rad_s2 == Approx(0).margin(1e-12));
+    }
+  }
+  // Peak speed 15/8 D/T at mid-ramp, peak acceleration 10/sqrt(3) D/T^2 at tau = 1/2 -+ sqrt(3)/6.
+  CHECK(tr->sample(2.0).velocity_rad_s == Approx(1.875 * D / T));
+  CHECK(tr->sample(T * (0.5 - std::sqrt(3.0) / 6)).acceleration_rad_s2 ==
+        Approx(10 / std::sqrt(3.0) * D / (T * T)));
+  // Differences agree with the derivatives across every phase boundary (0, 4, 9, 13, 16 s).
+  checkDerivatives(*tr, 0.01, 31.9);
+}
+
 TEST_CASE("CSV samples: clamped cubic spline", "[trajectory]") {
   TrajectorySpec s;
   s.type = TrajectoryType::Csv;
@@ -148,7 +196,9 @@ TEST_CASE("Limit checks cannot miss a peak between grid samples", "[trajectory]"
   s.waypoints = {{0, 60}, {5000, 60}, {5000.0004, 61}, {5001, 61}};
   const auto v = checkLimits(*makeTrajectory(s), MotionLimits{}, 1e9, 1e-3);
   REQUIRE(v.size() == 2);
-  CHECK_THAT(v[0].message, Catch::StartsWith("velocity 4687.5 deg/s exceeds the 180 deg/s limit at t = 5000.000 s"));
+  CHECK_THAT(
+      v[0].message,
+      Catch::StartsWith("velocity 4687.5 deg/s exceeds the 180 deg/s limit at t = 5000.000 s"));
   CHECK_THAT(v[1].message, Catch::Contains("acceleration"));
   // A recorded CSV with a narrow spike between long gaps: the C2 spline rings far outside the
   // data between the samples (its turning points are checked), so the file is refused.
@@ -157,6 +207,7 @@ TEST_CASE("Limit checks cannot miss a peak between grid samples", "[trajectory]"
   c.samples = {{0, 1.0}, {1000, 1.0}, {1000.01, 2.1}, {1000.02, 1.0}, {2000, 1.0}};
   const auto w = checkLimits(*makeTrajectory(c), MotionLimits{}, 1e9, 1e-3);
   REQUIRE(w.size() >= 2);
-  CHECK_THAT(w[0].message, Catch::StartsWith("angle -") && Catch::Contains("is below the 0 deg limit"));
+  CHECK_THAT(w[0].message,
+             Catch::StartsWith("angle -") && Catch::Contains("is below the 0 deg limit"));
   CHECK_THAT(w[1].message, Catch::Contains("is above the 120 deg limit"));
 }
