@@ -12,6 +12,9 @@ using namespace kjosim;
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
+double sig(double x, double a) {
+  return std::copysign(std::pow(std::fabs(x), a), x);
+}
 
 std::string csvOf(const Scenario& sc) {
   Simulation sim(sc);
@@ -34,27 +37,69 @@ TEST_CASE("Same inputs, bit-identical output", "[simulator]") {
 
 TEST_CASE("The default scenario is physically sensible", "[simulator]") {
   const Scenario sc = test::defaultScenario();
-  double late_max_error = 0.0, max_current = 0.0;
+  const DerivedPlant d = derivePlant(sc.profile);
+  double late_max_error = 0.0, first_error = -1.0, worst_after_start = 0.0;
   long long rows = 0;
+  // Whole periods of the sinusoid (T = 1/0.16 = 6.25 s) after the start-up: [7.5, 20) s.
+  const double t1 = 7.5, t2 = 20.0;
+  double sum_i = 0.0, sum_cos = 0.0, sum_sgn = 0.0, theta1 = 0, omega1 = 0, theta2 = 0, omega2 = 0;
+  long long window_rows = 0;
+  const double eps = sc.profile.plant.friction_smoothing_rad_s;
   const RunMetrics m = test::runWith(sc, [&](const Sample& r) {
+    if (rows == 0) first_error = r.error_rad;
     ++rows;
-    max_current = std::max(max_current, std::fabs(r.current_A));
     if (r.t_s > 10.0) late_max_error = std::max(late_max_error, std::fabs(r.error_rad));
+    if (r.t_s > 0.0) worst_after_start = std::max(worst_after_start, std::fabs(r.error_rad));
     REQUIRE(r.theta_rad >= 0.0);  // never reaches a stop
     REQUIRE(r.theta_rad <= 2.0944);
+    REQUIRE(r.human_torque_Nm == 0.0);
+    if (std::fabs(r.t_s - t1) < 1e-9) theta1 = r.theta_rad, omega1 = r.omega_rad_s;
+    if (std::fabs(r.t_s - t2) < 1e-9) theta2 = r.theta_rad, omega2 = r.omega_rad_s;
+    if (r.t_s >= t1 - 1e-9 && r.t_s < t2 - 1e-9) {
+      // Each row's current is held over [t, t + h] (ZOH); the plant terms by the midpoint of
+      // the two rows would be more accurate, the left sum is within the tolerance below.
+      sum_i += r.current_A;
+      sum_cos += std::cos(r.theta_rad);
+      sum_sgn += std::tanh(r.omega_rad_s / eps);
+      ++window_rows;
+    }
   });
   CHECK(rows == 20001);
   CHECK(m.steps == 20001);
-  CHECK(max_current <= 8.0);
-  // Starts 45 deg off, saturates briefly, then tracks within a few degrees: the residual is the
-  // paper's gap (Mbar = 5 vs M = J/km = 0.057, not cancelled by the 4-column regressor).
-  CHECK(m.max_error_rad == Approx(45 * kDeg).margin(0.2 * kDeg));
+  // e(0) = theta_d(0) - theta(0) = pi/4 - 0. The error first grows a little: theta_d leaves at
+  // v = theta_d'(0) = 0.5263789 rad/s while the shank starts at rest. With the current saturated
+  // at +i_max the shank accelerates at a = (km i_max + tau_g - A)/J = (64 + 11.98922 - 0.5) /
+  // 0.4534322 = 166.484 rad/s^2, catches up after v/a = 3.2 ms, and the error peaks v^2/(2a) =
+  // 0.000832 rad above pi/4 (theta_d'' = 0 at t = 0). A weaker or wrong-signed push shows here.
+  CHECK(first_error == Approx(M_PI / 4).epsilon(1e-15));
+  CHECK(m.max_error_rad - M_PI / 4 == Approx(0.000832136).epsilon(0.05));
+  CHECK(worst_after_start == m.max_error_rad);
   CHECK(late_max_error < 5 * kDeg);
   CHECK(m.saturation_time_s > 0.0);
   CHECK(m.saturation_time_s < 0.1);
   CHECK(m.ts_bound_s == Approx(4.4618).margin(1e-3));
-  // Holding the shank above 90 deg needs negative current on average (gravity pulls down to 90).
-  CHECK(m.final_psi.size() == 4);
+  // Holding the shank above the hanging position (theta < 90 deg) needs negative current on
+  // average: gravity +tau_g cos(theta) pulls it down toward 90 deg. Integrating the plant
+  // J theta'' + B theta' + A sgn(theta') - tau_g cos(theta) = km i over the window gives
+  //   km mean(i) = J (w2 - w1)/T + B (th2 - th1)/T + A mean(sgn w) - tau_g mean(cos theta)
+  // (an identity of the plant, whatever the controller does), and over whole periods of a
+  // tracked sinusoid the first three terms nearly vanish, leaving by hand, from theta_d alone:
+  //   mean(cos theta_d) = cos(pi/4) J0(pi/6) = 0.7071068 * 0.9326260 = 0.6594654
+  //   mean(i) ~ -tau_g/km * 0.6594654 = -(11.98922 / 8) * 0.6594654 = -0.988298 A.
+  REQUIRE(window_rows == 12500);
+  const double T = t2 - t1;
+  const double mean_i = sum_i / static_cast<double>(window_rows);
+  const double identity =
+      (d.inertia_kgm2 * (omega2 - omega1) / T + d.viscous_Nms_per_rad * (theta2 - theta1) / T +
+       d.coulomb_Nm * sum_sgn / static_cast<double>(window_rows) -
+       d.gravity_Nm * sum_cos / static_cast<double>(window_rows)) /
+      d.km_Nm_per_A;
+  CAPTURE(mean_i, identity);
+  CHECK(mean_i < 0.0);
+  CHECK(mean_i == Approx(identity).margin(1e-5));  // measured to agree within 4e-8 A
+  // Tracking within a few degrees moves mean(cos theta) by a few percent at most: 2 % margin
+  // (measured -0.98469 A, 0.4 % from the hand value).
+  CHECK(mean_i == Approx(-0.988298).epsilon(0.02));
 }
 
 TEST_CASE("A matched model tracks far better: the paper's gap, shown", "[simulator]") {
@@ -75,12 +120,55 @@ TEST_CASE("A matched model tracks far better: the paper's gap, shown", "[simulat
 
 TEST_CASE("All controllers run the default scenario; reference and fast paths agree",
           "[simulator]") {
+  // Independent references for the RMS error over 10 s (10001 rows), from e0 = pi/4:
+  //  - upper: the ideal closed loop of SPEC §2 (exact model, no current limit), integrated here
+  //    by explicit Euler at 0.1 ms: s' = -rho s - mu sig(s)^lambda - eta s/(|s| + chi(t)) and
+  //    e' = s - k sigma(e), with sigma(e) = e (ISMC) or sig(e)^alpha (ITSMC; FFOASMC with
+  //    beta = 0.99 is within 1 % of it), s(0) = e'(0) + k sigma(e0). The plant's real M = 0.057
+  //    is 88x below Mbar = 5, so the real loop reaches faster (until the current saturates): its
+  //    RMS must not exceed the ideal one. Measured 0.157 / 0.157 / 0.174 against 0.193 / 0.202.
+  //  - lower: what the current limit allows at all. |e''| <= (km i_max + tau_g + A)/J +
+  //    max|theta_d''| = (64 + 11.99 + 0.5)/0.45343 + 0.529 = 169.2 rad/s^2, with e'(0) = +0.526
+  //    rad/s, so e(t) >= e0 + 0.526 t - 169.2 t^2 / 2 until that reaches 0 (at ~0.1 s).
+  //  - the run is converged in h: a run at h = 0.25 ms gives the same RMS within 1 %.
   Scenario sc = test::defaultScenario();
   sc.run.duration_s = 10.0;
+  const ControllerParams& p = sc.controller;
+  const double e0 = M_PI / 4, v0 = 0.5263789013914324;
+  auto idealRms = [&](bool linear) {
+    auto sigma = [&](double e) { return linear ? e : sig(e, p.alpha); };
+    double e = e0, s = v0 + p.k * sigma(e0), sum = 0.0;
+    const double h = 1e-4;
+    for (int i = 0; i <= 100000; ++i) {
+      if (i % 10 == 0) sum += e * e;
+      const double t = i * h, chi = 1.0 / (1.0 + t * t);
+      const double ds = -p.rho * s - p.mu * sig(s, p.lambda) - p.eta * s / (std::fabs(s) + chi);
+      const double de = s - p.k * sigma(e);
+      s += h * ds;
+      e += h * de;
+    }
+    return std::sqrt(sum / 10001.0);
+  };
+  const double rms_linear = idealRms(true), rms_terminal = idealRms(false);
+  double sum_limit = 0.0;
+  for (int n = 0; n <= 10000; ++n) {
+    const double t = n * 1e-3;
+    sum_limit += std::pow(std::max(e0 + v0 * t - 0.5 * 169.2 * t * t, 0.0), 2);
+  }
+  const double rms_limit = std::sqrt(sum_limit / 10001.0);
+  CHECK(rms_linear == Approx(0.202051).epsilon(1e-5));  // the same sums done apart (Python)
+  CHECK(rms_terminal == Approx(0.193363).epsilon(1e-5));
   for (auto type : {ControllerType::Ffoasmc, ControllerType::Itsmc, ControllerType::Ismc}) {
     sc.controller.type = type;
     const RunMetrics m = runToEnd(sc);
-    CHECK(m.rms_error_rad < 0.2);
+    Scenario fine = sc;
+    fine.run.dt_s = 2.5e-4;
+    const RunMetrics mf = runToEnd(fine);
+    const double upper = type == ControllerType::Ismc ? rms_linear : rms_terminal;
+    CAPTURE(static_cast<int>(type), m.rms_error_rad, mf.rms_error_rad, upper, rms_limit);
+    CHECK(m.rms_error_rad < upper);
+    CHECK(m.rms_error_rad > rms_limit);
+    CHECK(mf.rms_error_rad == Approx(m.rms_error_rad).epsilon(0.01));
   }
   sc.controller.type = ControllerType::Ffoasmc;
   Scenario ref = sc;
