@@ -9,6 +9,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
+#include <array>
 #include <chrono>
 #include <thread>
 
@@ -45,13 +46,37 @@ TEST_CASE("1000 start/pause/resume/stop cycles through the bridge", "[stress_bri
   REQUIRE(cycles >= 100);
   QTemporaryDir dir;
   Scenario sc = test::defaultScenario();
-  sc.run.duration_s = 30.0;  // never reached; a continuous run sizes its buffers for a day
+  // Continuous: the run never ends on its own, however long the test thread is descheduled
+  // between two commands (a 30 s run at max speed is only ~20 ms of work: it used to finish
+  // before stop() on a loaded machine, and the stop was then not an emergency stop).
+  sc.run.continuous = true;
+  // Every check has its own counter and the first cycle it failed in, so a failure says which.
+  struct Check {
+    const char* what;
+    int failures = 0;
+    int first_cycle = -1;
+  };
+  enum { kStart, kSteps, kPaused, kRunning, kJoined, kStopped, kEmergency, kRecording, kCount };
+  std::array<Check, kCount> checks = {{{"start() returned an error"},
+                                       {"no step within 5 s of start"},
+                                       {"pause not acknowledged within 5 s"},
+                                       {"resume not acknowledged within 5 s"},
+                                       {"thread still joinable after stop()"},
+                                       {"state not Stopped after stop()"},
+                                       {"stop() not recorded as an emergency stop"},
+                                       {"recording not committed on stop"}}};
+  int failures = 0;
+  auto check = [&](bool ok, int id, int cycle) {
+    if (ok) return;
+    ++failures;
+    if (checks[id].failures++ == 0) checks[id].first_cycle = cycle;
+  };
   // Baselines after the first cycle: ThreadSanitizer starts its own helper thread with the
   // first thread the process creates.
   int threads_before = 0, fds_before = 0;
   QElapsedTimer wall;
   wall.start();
-  int failures = 0;
+  int cycles_done = 0;
   {
     EngineBridge bridge;
     std::vector<Sample> rows;
@@ -59,17 +84,18 @@ TEST_CASE("1000 start/pause/resume/stop cycles through the bridge", "[stress_bri
       bridge.setSpeed(cycle % 2 == 0 ? 0.0 : 10.0);  // max and paced runs
       const QString rec = cycle % 10 == 0 ? dir.path() + QString("/c%1.csv").arg(cycle) : QString();
       const bool start_paused = cycle % 7 == 3;
-      if (!bridge.start(sc, rec, start_paused).isEmpty()) ++failures;
+      check(bridge.start(sc, rec, start_paused).isEmpty(), kStart, cycle);
       switch (cycle % 4) {
         case 0:  // full cycle, every transition acknowledged by the engine thread
-          if (!pollUntil([&] { return bridge.stepsDone() > 0 || start_paused; }, 5000)) ++failures;
+          check(pollUntil([&] { return bridge.stepsDone() > 0 || start_paused; }, 5000), kSteps,
+                cycle);
           bridge.pause();
-          if (!pollUntil([&] { return bridge.state() == EngineBridge::State::Paused; }, 5000))
-            ++failures;
+          check(pollUntil([&] { return bridge.state() == EngineBridge::State::Paused; }, 5000),
+                kPaused, cycle);
           bridge.step(3);
           bridge.resume();
-          if (!pollUntil([&] { return bridge.state() == EngineBridge::State::Running; }, 5000))
-            ++failures;
+          check(pollUntil([&] { return bridge.state() == EngineBridge::State::Running; }, 5000),
+                kRunning, cycle);
           break;
         case 1:  // commands faster than the thread can acknowledge them
           bridge.pause();
@@ -86,18 +112,23 @@ TEST_CASE("1000 start/pause/resume/stop cycles through the bridge", "[stress_bri
       bridge.samples().popInto(rows);  // as the UI would (the ring must never stay full)
       rows.clear();
       bridge.stop();
-      if (bridge.threadJoinable() || bridge.state() != EngineBridge::State::Stopped ||
-          !bridge.emergencyStopped()) {
-        ++failures;
-      }
-      if (!rec.isEmpty() && !QFile::exists(rec)) ++failures;  // committed on stop
+      check(!bridge.threadJoinable(), kJoined, cycle);
+      check(bridge.state() == EngineBridge::State::Stopped, kStopped, cycle);
+      check(bridge.emergencyStopped(), kEmergency, cycle);
+      check(rec.isEmpty() || QFile::exists(rec), kRecording, cycle);  // committed on stop
       REQUIRE(wall.elapsed() < 150000);  // a deadlock fails here, not at the ctest timeout
       if (cycle == 0) {
         threads_before = entriesIn("/proc/self/task");
         fds_before = entriesIn("/proc/self/fd");
       }
+      cycles_done = cycle + 1;
     }
-    REQUIRE(failures == 0);
+    for (const Check& c : checks) {
+      INFO(c.what << ": " << c.failures << " failure(s), first in cycle " << c.first_cycle << " of "
+                  << cycles_done);
+      CHECK(c.failures == 0);
+    }
+    REQUIRE(cycles_done == cycles);
     REQUIRE(bridge.state() == EngineBridge::State::Stopped);
   }
   WARN(cycles << " bridge cycles in " << wall.elapsed() << " ms");
