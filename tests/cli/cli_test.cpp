@@ -8,9 +8,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+
+#include "kjosim/io.h"
+#include "kjosim/recorder.h"
+#include "kjosim/simulator.h"
 
 namespace fs = std::filesystem;
 
@@ -87,36 +92,143 @@ TEST_CASE("run: two runs give identical bytes", "[cli]") {
   CHECK(slurp(workDir() / "a.csv") == slurp(workDir() / "b.csv"));
 }
 
-TEST_CASE("run: every option reaches the scenario", "[cli]") {
-  Result r =
-      cli("run --controller ismc --duration 2 --dt 0.0005 --substeps 4 --regressor extended "
-          "--psi0 nominal --fractional reference --set rho=4 --set i_max=6 --out o.csv");
-  INFO(r.err);
-  REQUIRE(r.code == 0);
-  const auto m = nlohmann::json::parse(r.out);
-  CHECK(m["steps"] == 4001);
-  CHECK(m["final_psi"].size() == 5);
-  CHECK(m["peak_current_A"].get<double>() <= 6.0);
-  CHECK_THAT(slurp(workDir() / "o.csv"), Catch::Contains("psi_5"));
-  r = cli("run --profile small-elderly --trajectory '" KJOSIM_TEST_PROFILES_DIR
-          "/trajectories/slow-cpm.json' --duration 1");
-  CHECK(r.code == 0);
-  r = cli("run --profile '" KJOSIM_TEST_PROFILES_DIR
-          "/large-adult.json' --trajectory '" KJOSIM_TEST_PROFILES_DIR
-          "/trajectories/recorded-swing.csv' --duration 1");
-  CHECK(r.code == 0);
+namespace {
+
+// The CSV and metrics of a scenario built in code, as kjosim-cli would write them.
+struct InProcess {
+  std::string csv;
+  nlohmann::json metrics;
+};
+InProcess runInProcess(const kjosim::Scenario& sc) {
+  kjosim::Simulation sim(sc);
+  InProcess r{kjosim::csvHeader(sim.regressorSize()), {}};
+  while (sim.advance()) kjosim::appendCsvRow(r.csv, sim.sample(), sim.regressorSize());
+  REQUIRE_FALSE(sim.fault());
+  r.metrics = nlohmann::json::parse(kjosim::metricsToJson(sim.metrics(), 0.0));
+  r.metrics.erase("wall_time_s");
+  return r;
+}
+
+kjosim::Profile bundledProfile(const std::string& name) {
+  kjosim::Problems problems;
+  auto p =
+      kjosim::loadProfile(std::string(KJOSIM_TEST_PROFILES_DIR) + "/" + name + ".json", problems);
+  REQUIRE(p);
+  return *p;
+}
+
+kjosim::TrajectorySpec bundledTrajectory(const std::string& file) {
+  kjosim::Problems problems;
+  auto t = kjosim::loadTrajectory(std::string(KJOSIM_TEST_PROFILES_DIR) + "/trajectories/" + file,
+                                  problems);
+  REQUIRE(t);
+  return *t;
+}
+
+}  // namespace
+
+TEST_CASE("run: every option and every --set name changes the field it names", "[cli]") {
+  // For each option: the CLI's CSV and metrics must equal those of the same scenario built in
+  // code with that one field set (so the option reaches that field and no other), and differ
+  // from the scenario without it (so the field matters in this short run). 0.3 s keeps the 25
+  // runs short; every field below changes some digit of the CSV within it.
+  using namespace kjosim;
+  Scenario base;
+  base.profile = bundledProfile("reference-adult");
+  base.run.duration_s = 0.3;
+  struct Case {
+    std::string args;
+    std::function<void(Scenario&)> set;        // the field the option names
+    std::function<void(Scenario&)> context{};  // needed for the field to matter (both sides)
+  };
+  const std::vector<Case> cases = {
+      {"--controller itsmc", [](Scenario& s) { s.controller.type = ControllerType::Itsmc; }},
+      {"--controller ismc", [](Scenario& s) { s.controller.type = ControllerType::Ismc; }},
+      {"--duration 0.25", [](Scenario& s) { s.run.duration_s = 0.25; }},
+      {"--dt 0.0005", [](Scenario& s) { s.run.dt_s = 0.0005; }},
+      {"--substeps 4", [](Scenario& s) { s.run.substeps = 4; }},
+      {"--switching sign", [](Scenario& s) { s.controller.switching = SwitchingFunction::Sign; }},
+      {"--switching sat", [](Scenario& s) { s.controller.switching = SwitchingFunction::Sat; }},
+      {"--switching tanh", [](Scenario& s) { s.controller.switching = SwitchingFunction::Tanh; }},
+      {"--regressor extended",
+       [](Scenario& s) { s.controller.regressor = RegressorKind::Extended; }},
+      {"--psi0 nominal", [](Scenario& s) { s.controller.psi0 = InitialEstimate::Nominal; }},
+      {"--fractional reference",
+       [](Scenario& s) { s.run.fractional = FractionalMethod::Reference; }},
+      {"--profile small-elderly", [](Scenario& s) { s.profile = bundledProfile("small-elderly"); }},
+      {"--profile '" KJOSIM_TEST_PROFILES_DIR "/large-adult.json'",
+       [](Scenario& s) { s.profile = bundledProfile("large-adult"); }},
+      {"--trajectory '" KJOSIM_TEST_PROFILES_DIR "/trajectories/slow-cpm.json'",
+       [](Scenario& s) { s.trajectory = bundledTrajectory("slow-cpm.json"); }},
+      {"--trajectory '" KJOSIM_TEST_PROFILES_DIR "/trajectories/recorded-swing.csv'",
+       [](Scenario& s) { s.trajectory = bundledTrajectory("recorded-swing.csv"); }},
+      {"--set rho=4", [](Scenario& s) { s.controller.rho = 4; }},
+      {"--set k=2", [](Scenario& s) { s.controller.k = 2; }},
+      {"--set alpha=0.7", [](Scenario& s) { s.controller.alpha = 0.7; }},
+      {"--set Mbar=4", [](Scenario& s) { s.controller.Mbar = 4; }},
+      {"--set lambda=0.8", [](Scenario& s) { s.controller.lambda = 0.8; }},
+      {"--set beta=0.9", [](Scenario& s) { s.controller.beta = 0.9; }},
+      {"--set eta=0.3", [](Scenario& s) { s.controller.eta = 0.3; }},
+      {"--set mu=2", [](Scenario& s) { s.controller.mu = 2; }},
+      {"--set gamma=5", [](Scenario& s) { s.controller.gamma = 5; }},
+      {"--set chi_n=3", [](Scenario& s) { s.controller.chi_n = 3; }},
+      {"--switching tanh --set phi=0.05", [](Scenario& s) { s.controller.phi = 0.05; },
+       [](Scenario& s) { s.controller.switching = SwitchingFunction::Tanh; }},
+      {"--set i_max=6", [](Scenario& s) { s.profile.drive.i_max_A = 6; }},
+  };
+  // Every --set name of the CLI's list has its case above.
+  for (const char* name : {"rho", "k", "alpha", "Mbar", "lambda", "beta", "eta", "mu", "gamma",
+                           "chi_n", "phi", "i_max"}) {
+    CAPTURE(name);
+    CHECK(std::any_of(cases.begin(), cases.end(), [&](const Case& c) {
+      return c.args.find(std::string("--set ") + name + "=") != std::string::npos;
+    }));
+  }
+  for (const Case& c : cases) {
+    CAPTURE(c.args);
+    Scenario without = base, with = base;
+    if (c.context) c.context(without), c.context(with);
+    c.set(with);
+    const InProcess expected = runInProcess(with), unchanged = runInProcess(without);
+    fs::remove(workDir() / "opt.csv");
+    const std::string duration =
+        c.args.find("--duration") == std::string::npos ? "--duration 0.3 " : "";
+    const Result r = cli("run " + duration + c.args + " --out opt.csv --metrics opt.json");
+    CAPTURE(r.err);
+    REQUIRE(r.code == 0);
+    auto m = nlohmann::json::parse(r.out);
+    m.erase("wall_time_s");
+    CHECK(slurp(workDir() / "opt.csv") == expected.csv);
+    CHECK(m == expected.metrics);
+    auto file_metrics = nlohmann::json::parse(slurp(workDir() / "opt.json"));
+    file_metrics.erase("wall_time_s");
+    CHECK(file_metrics == m);  // --metrics writes the same object
+    CHECK(expected.csv != unchanged.csv);
+  }
 }
 
 TEST_CASE("run --session: the GUI's session file", "[cli]") {
   write("session.json", R"({"kind": "session", "version": 1, "profile": "paediatric",
     "trajectory": {"type": "waypoints", "waypoints": [[0, 40], [3, 80], [6, 40]], "repeat": true},
     "controller": {"type": "itsmc"}, "run": {"duration_s": 3}})");
-  const Result r = cli("run --session session.json");
+  const Result r = cli("run --session session.json --out session.csv");
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK(nlohmann::json::parse(r.out)["steps"] == 3001);
+  // The same scenario built in code, field by field from the session text above.
+  kjosim::Scenario sc;
+  sc.profile = bundledProfile("paediatric");
+  sc.trajectory.type = kjosim::TrajectoryType::Waypoints;
+  sc.trajectory.waypoints = {{0, 40}, {3, 80}, {6, 40}};
+  sc.trajectory.repeat = true;
+  sc.controller.type = kjosim::ControllerType::Itsmc;
+  sc.run.duration_s = 3;
+  CHECK(slurp(workDir() / "session.csv") == runInProcess(sc).csv);
   // Flags override the session.
-  CHECK(nlohmann::json::parse(cli("run --session session.json --duration 1").out)["steps"] == 1001);
+  REQUIRE(cli("run --session session.json --duration 1 --set rho=4 --out session.csv").code == 0);
+  sc.run.duration_s = 1;
+  sc.controller.rho = 4;
+  CHECK(slurp(workDir() / "session.csv") == runInProcess(sc).csv);
 }
 
 TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") {
