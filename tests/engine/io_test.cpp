@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "field_walk.h"
 #include "test_support.h"
 
 using namespace kjosim;
@@ -351,6 +352,7 @@ TEST_CASE("Atomic writes leave the old file intact on failure", "[io]") {
 }
 
 TEST_CASE("Bundled data: every file is valid and every profile runs the default scenario", "[io]") {
+  // The full default scenario (paper sinusoid, FFOASMC, 20 s at 1 ms: ~20 ms of CPU each).
   const ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, ""};
   const auto entries = listProfiles(dirs);
   CHECK(entries.size() >= 5);
@@ -360,7 +362,24 @@ TEST_CASE("Bundled data: every file is valid and every profile runs the default 
     CHECK_FALSE(e.profile->description.empty());
     Scenario sc;
     sc.profile = *e.profile;
-    CHECK(checkScenario(sc).empty());
+    REQUIRE(checkScenario(sc).empty());
+    double early_max = 0.0, late_max = 0.0;
+    long long rows = 0;
+    std::optional<Fault> fault;
+    Simulation sim(sc);
+    while (sim.advance()) {
+      const Sample& r = sim.sample();
+      ++rows;
+      (r.t_s < 10.0 ? early_max : late_max) =
+          std::max(r.t_s < 10.0 ? early_max : late_max, std::fabs(r.error_rad));
+    }
+    CAPTURE(early_max, late_max);
+    CHECK_FALSE(sim.fault());
+    CHECK(rows == 20001);
+    CHECK(early_max >= M_PI / 4);  // starts 45 deg off the reference
+    // Every patient is brought onto the reference: over the second half the error stays below
+    // a quarter of the start-up error (the paper's model gap keeps it from reaching 0).
+    CHECK(late_max < 0.25 * early_max);
   }
   for (const auto& f :
        fs::directory_iterator(fs::path(KJOSIM_TEST_PROFILES_DIR) / "trajectories")) {
@@ -370,4 +389,114 @@ TEST_CASE("Bundled data: every file is valid and every profile runs the default 
     CHECK(p.empty());
     CHECK(tr);
   }
+}
+
+namespace {
+
+// Compares two field lists entry by entry, naming the first field that differs.
+void checkSameFields(const test::FieldList& got, const test::FieldList& expected) {
+  REQUIRE(got.size() == expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    CAPTURE(expected[i].first, expected[i].second, got[i].second);
+    CHECK(got[i].first == expected[i].first);
+    CHECK(got[i].second == expected[i].second);
+  }
+}
+
+// Every field of `changed` differs from the default object's, except the keys in `same`.
+void checkAllChanged(const test::FieldList& changed, const test::FieldList& defaults,
+                     const std::vector<std::string>& same = {}) {
+  REQUIRE(changed.size() == defaults.size());
+  for (std::size_t i = 0; i < changed.size(); ++i) {
+    if (std::find(same.begin(), same.end(), changed[i].first) != same.end()) continue;
+    CAPTURE(changed[i].first, changed[i].second);
+    CHECK(changed[i].second != defaults[i].second);
+  }
+}
+
+Profile everyFieldChangedProfile() {
+  Profile p;
+  test::perturbFields(p);
+  p.human_torque.spasm_onsets_s = {{1.5}, {4.25}};
+  return p;
+}
+
+TrajectorySpec everyFieldChangedTrajectory(TrajectoryType type) {
+  TrajectorySpec t;
+  test::perturbFields(t, {"type", "csv_file"});
+  t.type = type;
+  t.waypoints = {{0, 35}, {1.5, 70}, {3.5, 35}};  // repeat is now true: last = first
+  t.samples = {{0, 0.5}, {0.7, 0.9}, {1.4, 0.6}};
+  return t;
+}
+
+// The trajectory's fields as a saved file keeps them: its type's fields; the others as the
+// reader leaves a key that is absent (a minimal file of that type; note that the reader leaves
+// an absent table empty, not at the struct's default waypoints).
+test::FieldList keptTrajectoryFields(const TrajectorySpec& t) {
+  const auto all = test::collectFields(t);
+  Problems problems;
+  const char* required[4] = {R"("name": "n"})", R"("waypoints": [[0, 30], [1, 40]]})",
+                             R"("name": "n"})", R"("samples": [[0, 0.5], [1, 0.6]]})"};
+  const auto minimal =
+      parseTrajectory(std::string(R"({"kind": "trajectory", "type": ")") +
+                          std::string(kTrajectoryTypeNames[static_cast<int>(t.type)]) + "\", " +
+                          required[static_cast<int>(t.type)],
+                      "minimal.json", problems);
+  REQUIRE(minimal);
+  auto defaults = test::collectFields(*minimal);
+  const auto not_kept = test::trajectoryFieldsNotKept(static_cast<int>(t.type));
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (std::count(not_kept.begin(), not_kept.end(), all[i].first) == 0) {
+      defaults[i].second = all[i].second;
+    }
+  }
+  return defaults;
+}
+
+}  // namespace
+
+TEST_CASE("A profile with every field changed round-trips field by field", "[io]") {
+  const Profile p = everyFieldChangedProfile();
+  checkAllChanged(test::collectFields(p), test::collectFields(Profile{}));
+  Problems problems;
+  const auto back = parseProfile(profileToJson(p), "saved.json", problems);
+  INFO((problems.empty() ? std::string() : problems.front().str()));
+  REQUIRE(back);
+  checkSameFields(test::collectFields(*back), test::collectFields(p));
+}
+
+TEST_CASE("A trajectory of each type with every field changed round-trips field by field", "[io]") {
+  for (auto type : {TrajectoryType::Sinusoid, TrajectoryType::Waypoints, TrajectoryType::RampHold,
+                    TrajectoryType::Csv}) {
+    CAPTURE(static_cast<int>(type));
+    const TrajectorySpec t = everyFieldChangedTrajectory(type);
+    auto other_types = test::trajectoryFieldsNotKept(static_cast<int>(type));
+    other_types.push_back("type");  // the sinusoid is the default type
+    checkAllChanged(keptTrajectoryFields(t), test::collectFields(TrajectorySpec{}), other_types);
+    Problems problems;
+    const auto back = parseTrajectory(trajectoryToJson(t), "saved.json", problems);
+    INFO((problems.empty() ? std::string() : problems.front().str()));
+    REQUIRE(back);
+    checkSameFields(test::collectFields(*back), keptTrajectoryFields(t));
+  }
+}
+
+TEST_CASE("A session with every field changed round-trips field by field", "[io]") {
+  const ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, ""};
+  Scenario sc;
+  sc.profile = everyFieldChangedProfile();
+  sc.trajectory = everyFieldChangedTrajectory(TrajectoryType::Waypoints);
+  test::perturbFields(sc.controller);
+  test::perturbFields(sc.run);
+  checkAllChanged(test::collectFields(sc.controller), test::collectFields(ControllerParams{}));
+  checkAllChanged(test::collectFields(sc.run), test::collectFields(RunSettings{}));
+  Problems problems;
+  const auto back = parseSession(sessionToJson(sc), "saved.json", dirs, problems);
+  INFO((problems.empty() ? std::string() : problems.front().str()));
+  REQUIRE(back);
+  checkSameFields(test::collectFields(back->profile), test::collectFields(sc.profile));
+  checkSameFields(test::collectFields(back->trajectory), keptTrajectoryFields(sc.trajectory));
+  checkSameFields(test::collectFields(back->controller), test::collectFields(sc.controller));
+  checkSameFields(test::collectFields(back->run), test::collectFields(sc.run));
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "kjosim/recorder.h"
 #include "test_support.h"
@@ -255,4 +256,67 @@ TEST_CASE("CSV recording: SPEC columns, partial file until commit", "[recorder]"
   CsvRecorder bad("/nonexistent-dir/x.csv", 4);
   CHECK_FALSE(bad.ok());
   CHECK_THAT(bad.error(), Catch::Contains("cannot be written"));
+}
+
+TEST_CASE("A recorded CSV reads back to the run's numbers, column by column", "[recorder]") {
+  // Spasm torque (tau_k != 0), the extended regressor (psi_5), a stop contact (a spasm the weak
+  // drive cannot hold pushes the shank into the 0 deg stop) and saturation: every column
+  // carries information.
+  Scenario sc = test::defaultScenario();
+  sc.run.duration_s = 3.0;
+  sc.profile.human_torque.mode = HumanTorqueMode::Spasm;
+  sc.profile.human_torque.spasm_onsets_s = {{0.5}, {2.0}};
+  sc.profile.human_torque.spasm_amplitude_Nm = -80.0;
+  sc.profile.human_torque.spasm_duration_s = 1.0;  // an extensor spasm: into the 0 deg stop
+  sc.profile.drive.i_max_A = 2.0;                  // 16 N m: the drive cannot hold it
+  sc.controller.regressor = RegressorKind::Extended;
+  sc.trajectory.offset_deg = 20.0;
+  sc.trajectory.amplitude_deg = 15.0;
+  const std::string path = "/tmp/kjosim-readback-test.csv";
+  std::vector<Sample> rows;
+  {
+    Simulation sim(sc);
+    CsvRecorder rec(path, sim.regressorSize());
+    REQUIRE(rec.ok());
+    while (sim.advance()) {
+      rows.push_back(sim.sample());
+      rec.write(sim.sample());
+    }
+    REQUIRE_FALSE(sim.fault());
+    REQUIRE(rec.commit());
+  }
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  CHECK(line + "\n" == csvHeader(5));
+  std::size_t n = 0, saturated = 0, contact = 0, torque = 0;
+  while (std::getline(in, line)) {
+    REQUIRE(n < rows.size());
+    const Sample& r = rows[n++];
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    REQUIRE(cells.size() == 9 + 5 + 3);
+    const double expected[] = {
+        r.t_s,       r.theta_d_rad, r.theta_rad, r.omega_d_rad_s, r.omega_rad_s,
+        r.error_rad, r.s,           r.current_A, r.current_cmd_A, r.psi[0],
+        r.psi[1],    r.psi[2],      r.psi[3],    r.psi[4],        r.human_torque_Nm};
+    for (std::size_t c = 0; c < std::size(expected); ++c) {
+      CAPTURE(n, c, cells[c]);
+      // Shortest round-trip digits: the text reads back to the same double, bit for bit.
+      CHECK(std::strtod(cells[c].c_str(), nullptr) == expected[c]);
+    }
+    CHECK(cells[15] == (r.saturated ? "1" : "0"));
+    CHECK(cells[16] == (r.stop_contact ? "1" : "0"));
+    saturated += r.saturated;
+    contact += r.stop_contact;
+    torque += r.human_torque_Nm != 0.0;
+  }
+  CHECK(n == rows.size());
+  CHECK(n == 3001);
+  CAPTURE(saturated, contact, torque);
+  CHECK(saturated > 0);  // the flags were exercised, not only written as 0
+  CHECK(contact > 0);
+  CHECK(torque > 0);
+  std::filesystem::remove(path);
 }

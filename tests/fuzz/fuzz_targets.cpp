@@ -1,10 +1,12 @@
 #include "fuzz_targets.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
 
+#include "../engine/field_walk.h"
 #include "kjosim/io.h"
 #include "kjosim/simulator.h"
 
@@ -21,6 +23,22 @@ void require(bool condition, const char* what) {
 
 std::string text(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
+}
+
+// Field-by-field equality of what was parsed and what its saved file parses back to (except
+// the keys in `not_kept`: a trajectory file keeps only its own type's fields): a writer that
+// drops or rewrites a field fails here even if its output is a fixed point.
+void requireSameFields(const test::FieldList& parsed, const test::FieldList& back,
+                       const std::vector<std::string>& not_kept, const char* what) {
+  require(parsed.size() == back.size(), what);
+  for (std::size_t i = 0; i < parsed.size(); ++i) {
+    if (std::find(not_kept.begin(), not_kept.end(), parsed[i].first) != not_kept.end()) continue;
+    if (parsed[i] != back[i]) {
+      std::fprintf(stderr, "%s: %s = %s, read back as %s\n", what, parsed[i].first.c_str(),
+                   parsed[i].second.c_str(), back[i].second.c_str());
+      require(false, what);
+    }
+  }
 }
 
 // Builds the trajectory and checks its limits over a bounded window (the call the CLI and the
@@ -47,6 +65,8 @@ int profileTarget(const std::uint8_t* data, std::size_t size) {
   const auto back = parseProfile(saved, "saved.json", again);
   require(back.has_value(), "profile: a saved profile does not load again");
   require(profileToJson(*back) == saved, "profile: save/load is not a fixed point");
+  requireSameFields(test::collectFields(*p), test::collectFields(*back), {},
+                    "profile: a field changed in save/load");
   derivePlant(*p);
   return 0;
 }
@@ -62,6 +82,9 @@ int trajectoryTarget(const std::uint8_t* data, std::size_t size) {
   const auto back = parseTrajectory(saved, "saved.json", again);
   require(back.has_value(), "trajectory: a saved trajectory does not load again");
   require(trajectoryToJson(*back) == saved, "trajectory: save/load is not a fixed point");
+  requireSameFields(test::collectFields(*t), test::collectFields(*back),
+                    test::trajectoryFieldsNotKept(static_cast<int>(t->type)),
+                    "trajectory: a field changed in save/load");
   exercise(*t);
   return 0;
 }
@@ -73,6 +96,16 @@ int sessionTarget(const std::uint8_t* data, std::size_t size) {
       parseSession(text(data, size), KJOSIM_FUZZ_PROFILES_DIR "/fuzz-session.json", dirs, problems);
   require(sc.has_value() == problems.empty(), "session: result and problems disagree");
   if (!sc) return 0;
+  const std::string saved = sessionToJson(*sc);
+  Problems again;
+  const auto back = parseSession(saved, KJOSIM_FUZZ_PROFILES_DIR "/fuzz-session.json", dirs, again);
+  require(back.has_value(), "session: a saved session does not load again");
+  requireSameFields(test::collectFields(sc->profile), test::collectFields(back->profile), {},
+                    "session: a profile field changed in save/load");
+  requireSameFields(test::collectFields(sc->controller), test::collectFields(back->controller), {},
+                    "session: a controller field changed in save/load");
+  requireSameFields(test::collectFields(sc->run), test::collectFields(back->run), {},
+                    "session: a run field changed in save/load");
   // A valid session must simulate without crashing: a few hundred steps, faults allowed.
   Scenario short_run = *sc;
   short_run.run.continuous = false;
