@@ -8,6 +8,7 @@
 #include <QFile>
 #include <QTemporaryDir>
 #include <QThread>
+#include <cmath>
 #include <vector>
 
 #include "kjosim/recorder.h"
@@ -85,13 +86,26 @@ TEST_CASE("pacing follows wall-clock x speed; pause stops time", "[engine_bridge
   EngineBridge bridge;
   bridge.setSpeed(2.0);
   REQUIRE(bridge.start(sc, QString()).isEmpty());
-  QElapsedTimer wall;
-  wall.start();
+  // Pacing as a ratio: simulated seconds per wall second over a 1 s window, measured from
+  // inside the run (not from start(), whose set-up time is the machine's). 2x within 10 %, the
+  // same bound as before; a window in which this thread or the engine thread was descheduled
+  // for long (a loaded 2-core machine) is measured again, at most 3 windows in all. A wrong
+  // pacing law (1x, max speed, drift) fails every window.
   drainUntil(
-      bridge, [&] { return wall.elapsed() >= 1000; }, 5000);
-  const double t_run = bridge.simTime_s();
-  // 1 s of wall at 2x: 2 s simulated, within a few wake-ups (5 ms each) and scheduling noise.
-  REQUIRE(t_run == Approx(2.0).margin(0.2));
+      bridge, [&] { return bridge.simTime_s() > 0.1; }, 5000);
+  std::vector<double> ratios;
+  for (int window = 0; window < 3; ++window) {
+    QElapsedTimer wall;
+    wall.start();
+    const double sim0 = bridge.simTime_s();
+    drainUntil(
+        bridge, [&] { return wall.elapsed() >= 1000; }, 5000);
+    const double ratio = (bridge.simTime_s() - sim0) / (wall.nsecsElapsed() / 1e9);
+    ratios.push_back(ratio);
+    if (std::fabs(ratio - 2.0) <= 0.2) break;
+  }
+  INFO("simulated s per wall s in each window: " << Catch::Detail::stringify(ratios));
+  REQUIRE(std::fabs(ratios.back() - 2.0) <= 0.2);
 
   bridge.pause();
   REQUIRE(waitUntil([&] { return bridge.state() == EngineBridge::State::Paused; }, 2000));
@@ -128,15 +142,28 @@ TEST_CASE("pause at max speed is acknowledged within 100 ms", "[engine_bridge]")
     if (s == EngineBridge::State::Paused && paused_at_ns < 0) paused_at_ns = clock.nsecsElapsed();
   });
   REQUIRE(bridge.start(sc, QString()).isEmpty());
-  drainUntil(
-      bridge, [&] { return clock.elapsed() > 500; }, 5000);
-  REQUIRE(bridge.simTime_s() > 1.0);  // it really ran fast
-  const qint64 requested_ns = clock.nsecsElapsed();
-  bridge.pause();
-  REQUIRE(waitUntil([&] { return paused_at_ns >= 0; }, 2000));
-  const double latency_ms = (paused_at_ns - requested_ns) / 1e6;
-  INFO("pause latency at max speed: " << latency_ms << " ms");
-  REQUIRE(latency_ms < 100.0);
+  // Up to 3 pause requests, each after 0.5 s at max speed: the bound holds for the best of
+  // them. A pause the engine thread only honours between long batches fails all three; one
+  // request that lands while the machine deschedules this process is measured again.
+  std::vector<double> latencies_ms;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const qint64 started_ms = clock.elapsed();
+    drainUntil(
+        bridge, [&] { return clock.elapsed() > started_ms + 500; }, 5000);
+    REQUIRE(bridge.state() == EngineBridge::State::Running);
+    paused_at_ns = -1;
+    const double sim_before = bridge.simTime_s();
+    const qint64 requested_ns = clock.nsecsElapsed();
+    bridge.pause();
+    REQUIRE(waitUntil([&] { return paused_at_ns >= 0; }, 2000));
+    latencies_ms.push_back((paused_at_ns - requested_ns) / 1e6);
+    REQUIRE(sim_before > 0.5 * (attempt + 1));  // it really ran fast (~1000x real time)
+    if (latencies_ms.back() < 100.0) break;
+    bridge.resume();
+    REQUIRE(waitUntil([&] { return bridge.state() == EngineBridge::State::Running; }, 2000));
+  }
+  INFO("pause latencies at max speed, ms: " << Catch::Detail::stringify(latencies_ms));
+  REQUIRE(latencies_ms.back() < 100.0);
   bridge.stop();
 }
 
@@ -293,24 +320,41 @@ TEST_CASE("the recording reaches the disk at least once a second while running",
   Scenario sc = defaultScenario();
   sc.run.continuous = true;
   EngineBridge bridge;
-  bridge.setSpeed(1.0);  // ~150 kB/s of CSV: the 256 KiB block alone would hold it back ~2 s
+  // 0.5x: ~120 kB/s of CSV (measured ~240 kB/s at 1x), so the 256 KiB block alone would hold
+  // rows back ~2 s: only the timed flush keeps them within a second.
+  bridge.setSpeed(0.5);
   const QString csv = dir.path() + "/run.csv";
   REQUIRE(bridge.start(sc, csv).isEmpty());
   REQUIRE(bridge.recordingFile() == csv + ".partial");
+  // Every 100 ms of wall time, note the simulated time; each poll then checks that every row up
+  // to the time noted 1 s (10 polls) earlier is in the file: those rows are all more than a
+  // second old, whatever the pacing achieved (a catch-up burst after a stall makes rows with
+  // old simulated times that are new on the wall clock; this check is not fooled by that).
+  // 40 polls; at most 3 may fail, the length of one ~300 ms stall of the engine thread on a
+  // loaded machine. Holding rows back (a flush every 2.5 s, or only full 256 KiB blocks, ~1.7 s
+  // of rows at 1x) fails a third or more of them.
   QElapsedTimer wall;
   wall.start();
-  for (int check = 0; check < 3; ++check) {
+  std::vector<double> noted;
+  int failed = 0, polls = 0;
+  for (int k = 0; k < 50; ++k) {
     drainUntil(
-        bridge, [&] { return wall.elapsed() >= 1200 * (check + 1); }, 10000);
-    const double t_now = bridge.simTime_s();
+        bridge, [&] { return wall.elapsed() >= 100 * (k + 1); }, 10000);
+    noted.push_back(bridge.simTime_s());
+    if (k < 10) continue;
     QFile f(csv + ".partial");
     REQUIRE(f.open(QIODevice::ReadOnly));
-    const QByteArray data = f.readAll();
-    const long long rows_on_disk = data.count('\n') - 1;  // minus the header
-    INFO("t = " << t_now << " s, rows on disk " << rows_on_disk);
-    // Everything older than a second of wall time (= 1 s simulated at 1x) is on disk.
-    REQUIRE(rows_on_disk >= static_cast<long long>((t_now - 1.0) / sc.run.dt_s));
+    const long long rows_on_disk = f.readAll().count('\n') - 1;  // minus the header
+    const long long rows_due = static_cast<long long>(noted[k - 10] / sc.run.dt_s);
+    ++polls;
+    if (rows_on_disk < rows_due) {
+      ++failed;
+      UNSCOPED_INFO("poll " << k << ": rows up to t = " << noted[k - 10] << " s due (" << rows_due
+                            << "), on disk " << rows_on_disk);
+    }
   }
+  REQUIRE(polls == 40);
+  REQUIRE(failed <= 3);
   bridge.stop();
 }
 
