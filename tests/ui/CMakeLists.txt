@@ -36,4 +36,7 @@ endif()
 # The window tests time the UI event loop (Pause latency, longest stall while the engine races at
 # max speed). Run alone: beside another test on a 2-core machine the paint of five charts was
 # starved to 400 ms stalls, which measures the neighbour, not our UI thread.
-set_tests_properties(ui.main_window PROPERTIES RUN_SERIAL TRUE)
+# The bridge tests time pacing, pause latency and flushes; the stress tests and the stop keys run
+# hundreds of real-time transitions: the same reason, run alone too.
+set_tests_properties(ui.main_window ui.engine_bridge ui.stress_bridge ui.stress_window
+                     ui.stop_keys PROPERTIES RUN_SERIAL TRUE)

@@ -87,11 +87,17 @@ TEST_CASE("one simulated hour at max speed stays bounded and in order", "[soak]"
   REQUIRE(rss_at_6min > 0.0);
   REQUIRE(growth_MiB < 20.0);
 
+  // The hour through the engine thread is the headless computation, bit for bit: the same
+  // run made here without the bridge is the reference (~3 s of CPU for the full hour).
   const RunMetrics m = bridge.metrics();
+  const RunMetrics headless = runToEnd(sc);
   REQUIRE(m.steps == received);
-  REQUIRE(std::isfinite(m.rms_error_rad));
-  REQUIRE(std::isfinite(m.chattering_index_A_per_s));
-  REQUIRE(std::isfinite(m.peak_current_A));
-  REQUIRE(m.peak_current_A <= sc.profile.drive.i_max_A);
-  REQUIRE(m.rms_error_rad < 0.1);  // tracking did not degrade into nonsense over the hour
+  REQUIRE(m.steps == headless.steps);
+  REQUIRE(m.rms_error_rad == headless.rms_error_rad);
+  REQUIRE(m.max_error_rad == headless.max_error_rad);
+  REQUIRE(m.peak_current_A == headless.peak_current_A);
+  REQUIRE(m.current_sq_integral_A2s == headless.current_sq_integral_A2s);
+  REQUIRE(m.chattering_index_A_per_s == headless.chattering_index_A_per_s);
+  REQUIRE(m.saturation_time_s == headless.saturation_time_s);
+  REQUIRE(m.final_psi == headless.final_psi);
 }
