@@ -14,12 +14,14 @@ add_executable(kjosim_ui_tests
   run_controls_test.cpp
   layout_test.cpp
   verdict_test.cpp
+  stop_keys_test.cpp
 )
 set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
 
 foreach(room sample_ring run_history live_chart engine_bridge profile_store main_window recovery
-             stress_bridge stress_window soak compare_claims run_controls layout verdict_ui)
+             stress_bridge stress_window soak compare_claims run_controls layout verdict_ui
+             stop_keys)
   add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")
   set_tests_properties(ui.${room} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
@@ -39,5 +41,8 @@ endif()
 # The window tests time the UI event loop (Pause latency, longest stall while the engine races at
 # max speed). Run alone: beside another test on a 2-core machine the paint of five charts was
 # starved to 400 ms stalls, which measures the neighbour, not our UI thread.
-set_tests_properties(ui.main_window PROPERTIES RUN_SERIAL TRUE)
-# The layout tests measure widget geometry at 1024x700 (no timing), so they may run in parallel.
+# The bridge tests time pacing, pause latency and flushes; the stress tests and the stop keys run
+# hundreds of real-time transitions; the run-controls and verdict tests time live runs too: the
+# same reason, run alone too. The layout tests measure geometry (no timing): they run in parallel.
+set_tests_properties(ui.main_window ui.engine_bridge ui.stress_bridge ui.stress_window
+                     ui.stop_keys ui.run_controls ui.verdict_ui PROPERTIES RUN_SERIAL TRUE)
