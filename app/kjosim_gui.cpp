@@ -2,11 +2,13 @@
 // FFOASMC) unless told otherwise:
 //
 //   kjosim [--profile P] [--trajectory T] [--session S] [--autostart] [--quit-after SECONDS]
+//          [--quit-at-end]
 //          [--speed 0.1|0.5|1|2|10|max] [--continuous] [--duration SECONDS]
 //          [--tab patient|exercise|controller|compare] [--compare CONTROLLER[:SWITCHING],...]
 //
 // --quit-after prints one JSON line on stdout before quitting (simulated time, redraw rate and
-// the run's metrics) so demos and scripted checks can drive the real application.
+// the run's metrics) so demos and scripted checks can drive the real application; with
+// --quit-at-end it does so as soon as the run (and its --compare runs) ended.
 // Exit codes: 0 ok; 2 bad arguments or an input that cannot be loaded (reason on stderr).
 #include <QApplication>
 #include <QCommandLineParser>
@@ -16,6 +18,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "kjosim/metrics.h"
@@ -42,9 +45,47 @@ int fail(const QString& message) {
   return kExitInvalid;
 }
 
+/// QGuiApplication's constructor takes "-session ID" / "--session ID" out of argv for X11
+/// session management (restoring a desktop session), so our --session never reached the
+/// parser and the default scenario ran. Our session argument is therefore taken out of argv
+/// before the QApplication exists; it returns the file ("" if none), `present` tells whether
+/// the option was given at all (an empty value is then an error).
+QString takeSessionArgument(int& argc, char** argv, bool* present) {
+  QString file;
+  *present = false;
+  int out = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg(argv[i]);
+    if (arg == "--") {  // everything after it is positional: kept as is
+      while (i < argc) argv[out++] = argv[i++];
+      break;
+    }
+    if (arg == "--session" || arg == "-session" || arg == "-s") {
+      *present = true;
+      if (i + 1 < argc) file = QString::fromLocal8Bit(argv[++i]);
+      continue;
+    }
+    bool taken = false;
+    for (const std::string_view prefix : {"--session=", "-session=", "-s="}) {
+      if (arg.substr(0, prefix.size()) == prefix) {
+        *present = true;
+        file = QString::fromLocal8Bit(argv[i] + prefix.size());
+        taken = true;
+        break;
+      }
+    }
+    if (!taken) argv[out++] = argv[i];
+  }
+  argc = out;
+  argv[argc] = nullptr;  // argv[argc] is NULL by the C standard; keep it so
+  return file;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  bool session_given = false;
+  const QString session_file = takeSessionArgument(argc, argv, &session_given);
   QApplication app(argc, argv);
   // These names make QStandardPaths::AppDataLocation = ~/.local/share/KJOSim/kjosim, the folder
   // the CLI uses for user profiles too.
@@ -67,6 +108,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption autostart("autostart", "Start the run as soon as the window is shown.");
   const QCommandLineOption quit_after(
       "quit-after", "Quit after SECONDS of wall time, printing a JSON summary.", "SECONDS");
+  const QCommandLineOption quit_at_end(
+      "quit-at-end",
+      "Quit as soon as the run and its --compare runs have ended, printing the JSON summary "
+      "(--quit-after is then a deadline).");
   const QCommandLineOption speed("speed", "Run speed: 0.1, 0.5, 1, 2, 10 or max.", "X");
   const QCommandLineOption continuous("continuous",
                                       "Run until stopped instead of a fixed duration.");
@@ -76,8 +121,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption compare(
       "compare", "When the run ends, add comparison runs, e.g. itsmc or itsmc,ffoasmc:sign.",
       "CONTROLLER[:SWITCHING],...");
-  for (const auto& o : {profile, trajectory, session, autostart, quit_after, speed, continuous,
-                        duration, tab, compare}) {
+  for (const auto& o : {profile, trajectory, session, autostart, quit_after, quit_at_end, speed,
+                        continuous, duration, tab, compare}) {
     parser.addOption(o);
   }
   parser.process(app);
@@ -90,8 +135,10 @@ int main(int argc, char** argv) {
   kjosim::ui::MainWindow window(options);
 
   QString error;
-  if (parser.isSet(session) && !window.loadSessionFile(parser.value(session), &error))
-    return fail(error);
+  if (session_given) {
+    if (session_file.isEmpty()) return fail("--session needs a FILE.json");
+    if (!window.loadSessionFile(session_file, &error)) return fail(error);
+  }
   if (parser.isSet(profile) && !window.selectProfile(parser.value(profile), &error))
     return fail(error);
   if (parser.isSet(trajectory) && !window.loadTrajectoryFile(parser.value(trajectory), &error))
@@ -116,6 +163,7 @@ int main(int argc, char** argv) {
   if (parser.isSet(tab) && !window.showTab(parser.value(tab))) {
     return fail("--tab must be patient, exercise, controller or compare");
   }
+  int comparisons_wanted = 0;
   if (parser.isSet(compare)) {
     // A comma-separated list, run one after the other once the main run has ended.
     auto queue = std::make_shared<std::vector<std::pair<ControllerType, SwitchingFunction>>>();
@@ -128,6 +176,7 @@ int main(int argc, char** argv) {
       }
       queue->emplace_back(static_cast<ControllerType>(type), static_cast<SwitchingFunction>(sw));
     }
+    comparisons_wanted = static_cast<int>(queue->size());
     auto next = [&window, queue] {
       if (queue->empty()) return;
       const auto [type, sw] = queue->front();
@@ -144,6 +193,7 @@ int main(int argc, char** argv) {
     if (!ok || !(quit_s > 0.0)) return fail("--quit-after must be a positive number of seconds");
   }
 
+  window.markSetupUnmodified();  // what the command line set up is the starting point
   if (window.firstStart()) {
     window.showMaximized();  // a window manager maximises; without one the geometry already fits
   } else {
@@ -158,22 +208,38 @@ int main(int argc, char** argv) {
       }
     });
   }
+  // The summary is printed once, by whichever comes first: the deadline or the end.
+  auto quit_now = [&window, done = std::make_shared<bool>(false)] {
+    if (*done) return;
+    *done = true;
+    window.processFrame();
+    const double frames_s = window.framesElapsed_s();
+    std::printf(
+        "{\"t_s\":%.6f,\"state\":\"%s\",\"frames\":%lld,\"redraw_Hz\":%.2f,\"redraw_last5s_Hz\":%"
+        ".2f,"
+        "\"comparisons\":%d,\"metrics\":%s}\n",
+        window.bridge().simTime_s(),
+        QVariant::fromValue(window.bridge().state()).toString().toUtf8().constData(),
+        window.framesDrawn(), frames_s > 0 ? window.framesDrawn() / frames_s : 0.0,
+        window.recentRedrawRate_Hz(), window.overlayCount(),
+        metricsToJson(window.bridge().metrics(), 0.0).c_str());
+    std::fflush(stdout);
+    window.setConfirmClose(false);  // a scripted quit: nobody to answer
+    window.close();
+  };
   if (quit_s > 0.0) {
-    QTimer::singleShot(static_cast<int>(quit_s * 1000.0), &window, [&window] {
-      window.processFrame();
-      const double frames_s = window.framesElapsed_s();
-      std::printf(
-          "{\"t_s\":%.6f,\"state\":\"%s\",\"frames\":%lld,\"redraw_Hz\":%.2f,\"redraw_last5s_Hz\":%"
-          ".2f,"
-          "\"comparisons\":%d,\"metrics\":%s}\n",
-          window.bridge().simTime_s(),
-          QVariant::fromValue(window.bridge().state()).toString().toUtf8().constData(),
-          window.framesDrawn(), frames_s > 0 ? window.framesDrawn() / frames_s : 0.0,
-          window.recentRedrawRate_Hz(), window.overlayCount(),
-          metricsToJson(window.bridge().metrics(), 0.0).c_str());
-      std::fflush(stdout);
-      window.close();
-    });
+    QTimer::singleShot(static_cast<int>(quit_s * 1000.0), &window, quit_now);
+  }
+  if (parser.isSet(quit_at_end)) {
+    auto finished = std::make_shared<int>(0);
+    QObject::connect(&window, &kjosim::ui::MainWindow::runEnded, &window,
+                     [quit_now, comparisons_wanted] {
+                       if (comparisons_wanted == 0) QTimer::singleShot(0, quit_now);
+                     });
+    QObject::connect(&window, &kjosim::ui::MainWindow::comparisonFinished, &window,
+                     [quit_now, comparisons_wanted, finished] {
+                       if (++*finished >= comparisons_wanted) QTimer::singleShot(0, quit_now);
+                     });
   }
   return app.exec();
 }

@@ -4,6 +4,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/charts_panel.h
   include/kjosim/ui/compare.h
   include/kjosim/ui/controller_panel.h
+  include/kjosim/ui/edit_history.h
   include/kjosim/ui/engine_bridge.h
   include/kjosim/ui/field_form.h
   include/kjosim/ui/labels.h
@@ -15,10 +16,12 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/recording_recovery.h
   include/kjosim/ui/run_history.h
   include/kjosim/ui/sample_ring.h
+  include/kjosim/ui/session_document.h
   include/kjosim/ui/trajectory_panel.h
   src/charts_panel.cpp
   src/compare.cpp
   src/controller_panel.cpp
+  src/edit_history.cpp
   src/engine_bridge.cpp
   src/field_form.cpp
   src/labels.cpp
@@ -30,6 +33,7 @@ add_library(kjosim_ui STATIC
   src/recording_recovery.cpp
   src/run_history.cpp
   src/sample_ring.cpp
+  src/session_document.cpp
   src/trajectory_panel.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
 )

@@ -54,6 +54,7 @@ inline MainWindow::Options windowOptions(const QTemporaryDir& dir) {
   o.dirs.user = (dir.path() + "/profiles").toStdString();
   o.recordings_dir = dir.path() + "/recordings";
   o.remember_settings = false;
+  o.confirm_close = false;  // no modal question when a test closes a window it edited
   return o;
 }
 

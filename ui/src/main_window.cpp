@@ -34,11 +34,13 @@
 #include <cmath>
 
 #include "kjosim/ui/controller_panel.h"
+#include "kjosim/ui/edit_history.h"
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/labels.h"
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/profile_store.h"
+#include "kjosim/ui/session_document.h"
 #include "kjosim/ui/trajectory_panel.h"
 
 static void initKjosimResources() {
@@ -89,7 +91,6 @@ void installStyle() {
 
 MainWindow::MainWindow(const Options& options, QWidget* parent)
     : QMainWindow(parent), options_(options) {
-  setWindowTitle("KJO Sim — knee orthosis simulator");
   setObjectName("mainWindow");
   if (options_.recordings_dir.isEmpty())
     options_.recordings_dir = QDir::tempPath() + "/kjosim-recordings";
@@ -176,6 +177,18 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 
   buildActions();
   buildToolBar();
+  edit_history_ = new EditHistory(profile_panel_, trajectory_panel_, controller_panel_, duration_,
+                                  continuous_, this);
+  document_ = new SessionDocument(this, options_.remember_settings, this);
+  connect(edit_history_, &EditHistory::restored, this, &MainWindow::validate);
+  connect(edit_history_, &EditHistory::modifiedChanged, document_, &SessionDocument::setModified);
+  connect(
+      document_, &SessionDocument::openRecent, this,
+      [this](SessionDocument::Kind k, const QString& p) { openRecent(static_cast<int>(k), p); });
+  connect(profile_panel_, &ProfilePanel::profileChosen, this,
+          [this](const QString& p) { document_->addRecent(SessionDocument::Kind::Profile, p); });
+  connect(trajectory_panel_, &TrajectoryPanel::fileLoaded, this,
+          [this](const QString& p) { document_->addRecent(SessionDocument::Kind::Exercise, p); });
   buildMenus();
   state_label_->setText(stateText(EngineBridge::State::Idle));
   statusBar()->showMessage("Pick a patient, shape the exercise, press Start (Space).");
@@ -225,6 +238,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   updateCompareTable();
   interrupted_ = findInterruptedRecordings(options_.recordings_dir);
   showNextRecovery();
+  markSetupUnmodified();
 }
 
 MainWindow::~MainWindow() {
@@ -371,11 +385,15 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction(open_session_);
   file->addAction(save_session_);
+  file->addMenu(document_->recentMenu());
   file->addSeparator();
   file->addAction(export_csv_);
   file->addAction(export_png_);
   file->addSeparator();
   file->addAction("Quit", QKeySequence::Quit, this, &QWidget::close);
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  edit->addAction(edit_history_->undoAction());
+  edit->addAction(edit_history_->redoAction());
   QMenu* run = menuBar()->addMenu("&Run");
   for (QAction* a : {start_, pause_, step_, stop_, reset_}) run->addAction(a);
   QMenu* view = menuBar()->addMenu("&View");
@@ -550,8 +568,30 @@ void MainWindow::setScenario(const Scenario& sc, const QString& origin) {
   validate();
 }
 
+void MainWindow::markSetupUnmodified() {
+  edit_history_->reset();
+}
+
+void MainWindow::openRecent(int kind, const QString& path) {
+  QString error;
+  bool ok = false;
+  if (static_cast<SessionDocument::Kind>(kind) == SessionDocument::Kind::Session) {
+    ok = loadSessionFile(path, &error);
+  } else if (bridge_.runActive()) {
+    error = "A run is active: stop it to change the patient or the exercise.";
+  } else if (static_cast<SessionDocument::Kind>(kind) == SessionDocument::Kind::Profile) {
+    ok = selectProfile(path, &error);
+  } else {
+    ok = loadTrajectoryFile(path, &error);
+  }
+  if (!ok) QMessageBox::warning(this, "Not opened", error);
+}
+
 bool MainWindow::selectProfile(const QString& name_or_path, QString* error) {
-  if (profile_panel_->selectProfile(name_or_path)) return true;
+  if (profile_panel_->selectProfile(name_or_path)) {
+    document_->addRecent(SessionDocument::Kind::Profile, profile_panel_->currentPath());
+    return true;
+  }
   Problems problems;
   std::string resolved;
   const auto p = resolveProfile(name_or_path.toStdString(), options_.dirs, problems, &resolved);
@@ -563,6 +603,7 @@ bool MainWindow::selectProfile(const QString& name_or_path, QString* error) {
   }
   profile_panel_->setProfile(*p, QString::fromStdString(resolved),
                              "Profile file: " + QString::fromStdString(resolved));
+  document_->addRecent(SessionDocument::Kind::Profile, QString::fromStdString(resolved));
   return true;
 }
 
@@ -582,6 +623,9 @@ bool MainWindow::loadSessionFile(const QString& path, QString* error) {
     return false;
   }
   setScenario(*sc, "From session " + path + " (use Save as to keep the profile)");
+  markSetupUnmodified();
+  document_->setFile(path);
+  document_->addRecent(SessionDocument::Kind::Session, path);
   statusBar()->showMessage("Session loaded: " + path, 8000);
   return true;
 }
@@ -593,6 +637,9 @@ bool MainWindow::saveSessionFile(const QString& path, QString* error) {
   }
   if (!writeFileAtomically(path, QByteArray::fromStdString(sessionToJson(scenario())), error))
     return false;
+  edit_history_->markSaved();
+  document_->setFile(path);
+  document_->addRecent(SessionDocument::Kind::Session, path);
   statusBar()->showMessage("Session saved: " + path + "  (kjosim-cli run --session accepts it)",
                            8000);
   return true;
@@ -756,6 +803,7 @@ void MainWindow::onStateChanged(EngineBridge::State) {
   const bool active = state == EngineBridge::State::Running || state == EngineBridge::State::Paused;
   profile_panel_->setEditable(!active);
   trajectory_panel_->setEditable(!active);
+  edit_history_->setLocked(active);
   controller_panel_->setRunActive(active);
   state_label_->setText(stateText(state) + (state == EngineBridge::State::Running
                                                 ? " " + speed_->currentText()
@@ -978,7 +1026,32 @@ bool MainWindow::showTab(const QString& name) {
 }
 
 // ---------------------------------------------------------------------------------------------
+bool MainWindow::confirmClose() {
+  edit_history_->flush();
+  const bool paused = bridge_.state() == EngineBridge::State::Paused;
+  switch (document_->askBeforeClose(paused, bridge_.simTime_s())) {
+    case SessionDocument::CloseAnswer::Cancel:
+      return false;
+    case SessionDocument::CloseAnswer::Close:
+      return true;
+    case SessionDocument::CloseAnswer::Save:
+      break;
+  }
+  QString path = document_->file();
+  if (path.isEmpty())
+    path = QFileDialog::getSaveFileName(this, "Save session", "session.json", "Session (*.json)");
+  QString error;
+  if (path.isEmpty()) return false;
+  if (saveSessionFile(path, &error)) return true;
+  QMessageBox::warning(this, "Session not saved", error);
+  return false;
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (options_.confirm_close && !confirmClose()) {
+    event->ignore();
+    return;
+  }
   frame_timer_.stop();
   bridge_.stop();  // joins the engine thread
   if (options_.remember_settings) saveSettings();

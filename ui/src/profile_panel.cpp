@@ -88,6 +88,10 @@ ProfilePanel::ProfilePanel(const ProfileDirs& dirs, QWidget* parent)
   layout->addWidget(scroll, 1);
 
   connect(list_, &QComboBox::currentIndexChanged, this, &ProfilePanel::onSelected);
+  connect(list_, &QComboBox::activated, this, [this](int index) {
+    const QString path = list_->itemData(index).toString();
+    if (!path.isEmpty() && path == path_) emit profileChosen(path);
+  });
   connect(form_, &FieldForm::edited, this, &ProfilePanel::onEdited);
   connect(save_, &QPushButton::clicked, this, [this] {
     const QString err = save();
@@ -166,6 +170,7 @@ bool ProfilePanel::selectProfile(const QString& name_or_path) {
 void ProfilePanel::onSelected(int index) {
   if (selecting_ || index < 0) return;
   const QString path = list_->itemData(index).toString();
+  if (path.isEmpty()) return;  // the session's own profile: already in the form
   if (modified_ && isVisible() &&
       QMessageBox::question(this, "Discard changes?",
                             "The profile has unsaved changes. Discard them?") != QMessageBox::Yes) {
@@ -182,15 +187,48 @@ void ProfilePanel::onSelected(int index) {
     return;
   }
   const bool bundled = isBundledPath(path, dirs_);
+  selecting_ = true;
+  removeUnlistedEntry();
+  selecting_ = false;
   loadIntoForm(*p, path, (bundled ? "Bundled profile (read-only): " : "Your profile: ") + path);
 }
 
 void ProfilePanel::setProfile(const Profile& profile, const QString& path, const QString& origin) {
   selecting_ = true;
-  const int i = path.isEmpty() ? -1 : list_->findData(path);
+  removeUnlistedEntry();
+  int i = path.isEmpty() ? -1 : list_->findData(path);
+  QString shown_path = path;
+  if (i < 0) {
+    // A session names a profile (or carries a copy of one): when it is exactly a listed file,
+    // the drop-down shows that file; otherwise an entry of its own says where it came from.
+    const std::string json = profileToJson(profile);
+    for (int k = 0; k < list_->count() && i < 0; ++k) {
+      Problems ignored;
+      const QString listed = list_->itemData(k).toString();
+      if (const auto p = loadProfile(listed.toStdString(), ignored);
+          p && profileToJson(*p) == json) {
+        i = k;
+        shown_path = listed;
+      }
+    }
+  }
+  if (i < 0) {
+    list_->insertItem(
+        0,
+        QString::fromStdString(profile.name) + (path.isEmpty() ? "  (from session)" : "  (file)"),
+        QString());
+    list_->setItemData(0, path.isEmpty() ? origin : path, Qt::ToolTipRole);
+    i = 0;
+  }
   list_->setCurrentIndex(i);
   selecting_ = false;
-  loadIntoForm(profile, path, origin);
+  loadIntoForm(profile, shown_path, origin);
+}
+
+void ProfilePanel::removeUnlistedEntry() {
+  // Only the entry setProfile() adds has no path: listed files always have one.
+  const int i = list_->findData(QString());
+  if (i >= 0) list_->removeItem(i);
 }
 
 void ProfilePanel::loadIntoForm(const Profile& profile, const QString& path,
@@ -215,6 +253,34 @@ Profile ProfilePanel::profile() const {
   return p;
 }
 
+ProfilePanel::State ProfilePanel::state() const {
+  return {loaded_, profile(), path_, origin_->text(), modified_};
+}
+
+void ProfilePanel::restoreState(const State& state) {
+  selecting_ = true;
+  removeUnlistedEntry();
+  int i = state.path.isEmpty() ? -1 : list_->findData(state.path);
+  if (i < 0) {
+    list_->insertItem(0, QString::fromStdString(state.loaded.name) + "  (from session)", QString());
+    i = 0;
+  }
+  list_->setCurrentIndex(i);
+  selecting_ = false;
+  loaded_ = state.loaded;
+  path_ = state.path;
+  origin_->setText(state.origin);
+  description_->setText(QString::fromStdString(state.loaded.description));
+  description_->setVisible(!state.loaded.description.empty());
+  form_->setResetValues(state.loaded);
+  form_->setValues(state.shown);
+  modified_ = state.modified;
+  showModeFields();
+  updateDerived();
+  updateButtons();
+  emit changed();
+}
+
 QStringList ProfilePanel::problems() const {
   Profile p = loaded_;
   return form_->read(p);
@@ -222,6 +288,10 @@ QStringList ProfilePanel::problems() const {
 
 void ProfilePanel::setExternalProblems(const QStringList& problems) {
   form_->setExternalProblems(problems);
+}
+
+QString ProfilePanel::shownEntry() const {
+  return list_->currentText();
 }
 
 bool ProfilePanel::isBundled() const {

@@ -375,6 +375,15 @@ void TrajectoryPanel::setSpec(const TrajectorySpec& spec) {
   emit changed();
 }
 
+void TrajectoryPanel::restoreSpec(const TrajectorySpec& spec) {
+  base_ = spec;
+  form_->setValues(spec);
+  rebuildTable(spec.waypoints);
+  updateTypeRows();
+  updatePreview();
+  emit changed();
+}
+
 void TrajectoryPanel::setCheckContext(const MotionLimits& limits, double duration_s,
                                       bool continuous) {
   if (limits.max_velocity_deg_s == limits_.max_velocity_deg_s &&
@@ -583,6 +592,7 @@ QString TrajectoryPanel::loadFile(const QString& path) {
     s.name = QFileInfo(path).completeBaseName().toStdString();
   }
   setSpec(s);
+  emit fileLoaded(QFileInfo(path).absoluteFilePath());
   return {};
 }
 

@@ -38,7 +38,9 @@ class QToolButton;
 namespace kjosim::ui {
 
 class ControllerPanel;
+class EditHistory;
 class MetricsPanel;
+class SessionDocument;
 class ProfilePanel;
 class TrajectoryPanel;
 
@@ -52,6 +54,7 @@ class MainWindow : public QMainWindow {
     ProfileDirs dirs;
     QString recordings_dir;         // full-rate CSV recordings of the runs
     bool remember_settings = true;  // restore and save window state with QSettings
+    bool confirm_close = true;      // ask before closing with unsaved edits or a paused run
   };
   explicit MainWindow(const Options& options, QWidget* parent = nullptr);
   ~MainWindow() override;
@@ -66,6 +69,12 @@ class MainWindow : public QMainWindow {
   bool loadTrajectoryFile(const QString& path, QString* error);
   bool loadSessionFile(const QString& path, QString* error);
   bool saveSessionFile(const QString& path, QString* error);
+  /// The setup now is the starting point: nothing to undo, not modified (after the command line).
+  void markSetupUnmodified();
+  /// Scripted quits (--quit-after) close without asking.
+  void setConfirmClose(bool confirm) { options_.confirm_close = confirm; }
+  EditHistory* editHistory() const { return edit_history_; }
+  SessionDocument* document() const { return document_; }
 
   // --- run controls (what the buttons and shortcuts do) ---
   void startRun();
@@ -143,6 +152,8 @@ class MainWindow : public QMainWindow {
   void removeRecording();
   void updateRunNotice();
   void showNextRecovery();
+  bool confirmClose();
+  void openRecent(int kind, const QString& path);
 
   Options options_;
   EngineBridge bridge_;
@@ -198,6 +209,8 @@ class MainWindow : public QMainWindow {
   QAction* save_session_ = nullptr;
   QAction* export_csv_ = nullptr;
   QAction* export_png_ = nullptr;
+  EditHistory* edit_history_ = nullptr;
+  SessionDocument* document_ = nullptr;
 };
 
 /// Loads the bundled style sheet and resources; call once after the QApplication exists.

@@ -32,10 +32,25 @@ class ProfilePanel : public QWidget {
   /// Selects a listed profile by file stem ("reference-adult") or path. False if not listed.
   bool selectProfile(const QString& name_or_path);
   /// Shows a profile that is not (yet) a listed file, e.g. from a session or --profile FILE.
+  /// The drop-down then shows the listed file with exactly this content, or else an entry
+  /// "<name>  (from session)" / "<name>  (file)" of its own (removed when another is picked).
   void setProfile(const Profile& profile, const QString& path, const QString& origin);
 
   /// The profile as edited (fields that do not parse keep their last good value).
   Profile profile() const;
+
+  /// Everything undo needs to put the panel back: the file loaded, where it came from, the
+  /// values shown and whether they differ from the file.
+  struct State {
+    Profile loaded;
+    Profile shown;
+    QString path;
+    QString origin;
+    bool modified = false;
+  };
+  State state() const;
+  /// Puts the panel back into `state` (drop-down, form, buttons); emits changed().
+  void restoreState(const State& state);
   /// Field problems of the form ("patient.body_mass_kg: must be ...").
   QStringList problems() const;
   /// Scenario problems about the profile (without the "profile." prefix) shown inline.
@@ -43,6 +58,8 @@ class ProfilePanel : public QWidget {
   void setEditable(bool editable);
 
   QString currentPath() const { return path_; }
+  /// What the drop-down shows ("Spastic adult  (bundled)", "Mine  (from session)").
+  QString shownEntry() const;
   bool isBundled() const;
   bool isModified() const { return modified_; }
   FieldForm* form() const { return form_; }
@@ -57,6 +74,8 @@ class ProfilePanel : public QWidget {
  signals:
   void changed();
   void message(const QString& text);
+  /// The user picked a profile file in the drop-down (for the recent files).
+  void profileChosen(const QString& path);
 
  private:
   void onSelected(int index);
@@ -64,6 +83,7 @@ class ProfilePanel : public QWidget {
   void updateDerived();
   void updateButtons();
   void showModeFields();
+  void removeUnlistedEntry();
   void loadIntoForm(const Profile& profile, const QString& path, const QString& origin);
 
   ProfileDirs dirs_;

@@ -75,6 +75,8 @@ class TrajectoryPanel : public QWidget {
   /// Field and table problems ("amplitude_deg: must be ...", "waypoints row 2: ...").
   QStringList problems() const;
   void setSpec(const TrajectorySpec& spec);
+  /// Shows `spec` as an edit (undo/redo): the reset values stay those of the loaded exercise.
+  void restoreSpec(const TrajectorySpec& spec);
   /// The limits and run length the preview checks against (profile limits, run duration).
   void setCheckContext(const MotionLimits& limits, double duration_s, bool continuous);
   /// Scenario problems about the trajectory, shown in the message box.
@@ -93,6 +95,8 @@ class TrajectoryPanel : public QWidget {
 
  signals:
   void changed();
+  /// An exercise file was opened or imported (for the recent files).
+  void fileLoaded(const QString& path);
   void message(const QString& text);
 
  private:
