@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
+#include <QKeyEvent>
 #include <QKeySequence>
 #include <QLineEdit>
 #include <QTableWidget>
@@ -73,10 +74,14 @@ EditHistory::EditHistory(ProfilePanel* profile, TrajectoryPanel* trajectory,
   redo_->setShortcuts(
       {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
   connect(undo_, &QAction::triggered, this, [this] {
-    if (!locked_) stack_->undo();
+    if (locked_) return;
+    flush();  // the keystrokes just typed are the edit to undo
+    stack_->undo();
   });
   connect(redo_, &QAction::triggered, this, [this] {
-    if (!locked_) stack_->redo();
+    if (locked_) return;
+    flush();
+    stack_->redo();
   });
   connect(stack_, &QUndoStack::canUndoChanged, this, &EditHistory::updateActions);
   connect(stack_, &QUndoStack::canRedoChanged, this, &EditHistory::updateActions);
@@ -109,8 +114,10 @@ EditHistory::EditHistory(ProfilePanel* profile, TrajectoryPanel* trajectory,
   // Leaving a field (focus out, Enter) or releasing a dragged point ends that edit.
   for (FieldForm* form : {profile_->form(), trajectory_->form(), controller_->controllerForm(),
                           controller_->runForm()}) {
-    for (QLineEdit* e : form->findChildren<QLineEdit*>())
+    for (QLineEdit* e : form->findChildren<QLineEdit*>()) {
       connect(e, &QLineEdit::editingFinished, this, &EditHistory::seal);
+      e->installEventFilter(this);
+    }
   }
   trajectory_->preview()->viewport()->installEventFilter(this);
   flush_timer_.setSingleShot(true);
@@ -123,8 +130,21 @@ EditHistory::EditHistory(ProfilePanel* profile, TrajectoryPanel* trajectory,
 EditHistory::~EditHistory() = default;
 
 bool EditHistory::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::ShortcutOverride && qobject_cast<QLineEdit*>(watched)) {
+    // A field would take Ctrl+Z / Ctrl+Shift+Z for its own text undo; in the setup forms they
+    // undo the setup (a whole field edit at a time), so the field does not claim them.
+    auto* key = static_cast<QKeyEvent*>(event);
+    const QKeyCombination combo = key->keyCombination();
+    if (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo) ||
+        combo == QKeyCombination(Qt::CTRL | Qt::SHIFT, Qt::Key_Z) ||
+        combo == QKeyCombination(Qt::CTRL, Qt::Key_Y)) {
+      return true;  // not accepted: the window's Undo/Redo shortcut runs
+    }
+    return QObject::eventFilter(watched, event);
+  }
   // After the view has handled the release (its last move is then recorded first).
-  if (event->type() == QEvent::MouseButtonRelease) QTimer::singleShot(0, this, &EditHistory::seal);
+  if (event->type() == QEvent::MouseButtonRelease && watched == trajectory_->preview()->viewport())
+    QTimer::singleShot(0, this, &EditHistory::seal);
   return QObject::eventFilter(watched, event);
 }
 
@@ -149,6 +169,7 @@ void EditHistory::onChanged(const QString& field) {
   // recorded once the event is handled, under the field's name if one was given.
   if (!field.isEmpty()) pending_field_ = field;
   if (!flush_timer_.isActive()) flush_timer_.start();
+  updateActions();  // Undo is available at once, before the change is recorded
 }
 
 void EditHistory::flush() {
@@ -217,7 +238,7 @@ bool EditHistory::isModified() const {
 }
 
 void EditHistory::updateActions() {
-  undo_->setEnabled(!locked_ && stack_->canUndo());
+  undo_->setEnabled(!locked_ && (stack_->canUndo() || flush_timer_.isActive()));
   redo_->setEnabled(!locked_ && stack_->canRedo());
   undo_->setText(stack_->canUndo() ? "Undo " + stack_->undoText() : QString("Undo"));
   redo_->setText(stack_->canRedo() ? "Redo " + stack_->redoText() : QString("Redo"));
