@@ -1,11 +1,14 @@
 // Session files as a user handles them: File > Open session (Ctrl+O and the file dialog), the
 // profile drop-down afterwards, recent files, the window title with its modified mark, and the
 // question before quitting with unsaved edits or a paused run.
+#include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
@@ -17,11 +20,13 @@
 #include <QTimer>
 #include <catch2/catch.hpp>
 #include <fstream>
+#include <memory>
 
 #include "kjosim/io.h"
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/main_window.h"
 #include "kjosim/ui/profile_panel.h"
+#include "kjosim/ui/session_document.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -109,5 +114,168 @@ TEST_CASE("Open session (Ctrl+O) shows the session's profile in the drop-down", 
     list->setCurrentIndex(list->findText("Reference adult", Qt::MatchStartsWith));
     CHECK(window.scenario().profile.name != "Anna, week 3");
     CHECK(list->findText("(from session)", Qt::MatchContains) < 0);
+  }
+}
+
+namespace {
+
+/// Answers the next message box by clicking the button whose text starts with `text`, and
+/// records the box's text.
+void answerMessageBox(const QString& text, QString* seen) {
+  auto* poll = new QTimer;
+  poll->setInterval(20);
+  QObject::connect(poll, &QTimer::timeout, poll, [poll, text, seen] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box || !box->isVisible()) return;
+    poll->stop();
+    poll->deleteLater();
+    if (seen) *seen = box->text();
+    for (QAbstractButton* b : box->buttons()) {
+      if (b->text().remove('&').startsWith(text)) {
+        QTest::mouseClick(b, Qt::LeftButton);
+        return;
+      }
+    }
+    FAIL("no button " << text.toStdString());
+  });
+  poll->start();
+}
+
+void typeInto(QLineEdit* e, const QString& text) {
+  QTest::mouseClick(e, Qt::LeftButton);
+  QTest::keyClick(e, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(e, text);
+  QTest::keyClick(e, Qt::Key_Tab);
+  QCoreApplication::processEvents();
+}
+
+MainWindow::Options asking(const QTemporaryDir& dir) {
+  MainWindow::Options o = windowOptions(dir);
+  o.confirm_close = true;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("the title names the session file and marks unsaved edits", "[session_files]") {
+  QTemporaryDir dir;
+  MainWindow window(windowOptions(dir));
+  window.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&window));
+  CHECK(window.windowTitle() == QString::fromUtf8("Untitled session[*] — KJO Sim"));
+  CHECK_FALSE(window.isWindowModified());
+  const QString file = dir.path() + "/week3.json";
+  answerFileDialog(file);
+  QTest::keyClick(&window, Qt::Key_S, Qt::ControlModifier);  // Save session…
+  REQUIRE(waitUntil([&] { return QFile::exists(file); }, 5000));
+  CHECK(window.windowTitle() == QString::fromUtf8("week3.json[*] — KJO Sim"));
+  CHECK(window.windowFilePath() == QFileInfo(file).absoluteFilePath());
+  CHECK_FALSE(window.isWindowModified());
+  auto* mass =
+      qobject_cast<QLineEdit*>(window.profilePanel()->form()->editor("patient.body_mass_kg"));
+  REQUIRE(mass != nullptr);
+  typeInto(mass, "66");
+  CHECK(window.isWindowModified());  // shown as "week3.json* — KJO Sim"
+  window.activateWindow();
+  REQUIRE(QTest::qWaitForWindowActive(&window));
+  QTest::keyClick(&window, Qt::Key_S, Qt::ControlModifier);  // the session's own file: no dialog
+  REQUIRE(waitUntil([&] { return !window.isWindowModified(); }, 5000));
+  Problems problems;
+  CHECK(loadSession(file.toStdString(), profileDirs(), problems)->profile.patient.body_mass_kg ==
+        66.0);
+}
+
+TEST_CASE("recent files: sessions, profiles and exercises in File > Open recent",
+          "[session_files]") {
+  QTemporaryDir dir;
+  MainWindow window(windowOptions(dir));
+  window.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&window));
+  const QString a = dir.path() + "/a.json", b = dir.path() + "/b.json";
+  QString error;
+  REQUIRE(window.saveSessionFile(a, &error));
+  REQUIRE(window.saveSessionFile(b, &error));
+  REQUIRE(window.loadTrajectoryFile(bundledPath("trajectories/slow-cpm.json"), &error));
+  REQUIRE(window.selectProfile("paediatric", &error));
+  const auto* doc = window.document();
+  CHECK(doc->recent(SessionDocument::Kind::Session) ==
+        QStringList{QFileInfo(b).absoluteFilePath(), QFileInfo(a).absoluteFilePath()});
+  CHECK(doc->recent(SessionDocument::Kind::Exercise).value(0).endsWith("slow-cpm.json"));
+  CHECK(doc->recent(SessionDocument::Kind::Profile).value(0).endsWith("paediatric.json"));
+
+  // The user opens File > Open recent and picks a.json: the session is loaded.
+  QMenu* recent = doc->recentMenu();
+  QMenu* file_menu = nullptr;
+  for (QAction* act : window.menuBar()->actions()) {
+    if (act->text().remove('&') == "File") file_menu = act->menu();
+  }
+  REQUIRE(file_menu != nullptr);
+  REQUIRE(file_menu->actions().contains(recent->menuAction()));
+  emit recent->aboutToShow();  // as when it opens: rebuilt, vanished files dropped
+  QAction* pick = nullptr;
+  for (QAction* act : recent->actions()) {
+    if (act->data().toString() == QFileInfo(a).absoluteFilePath()) pick = act;
+  }
+  REQUIRE(pick != nullptr);
+  CHECK(pick->text().contains("a.json"));
+  QFile::remove(b);
+  pick->trigger();
+  CHECK(window.windowTitle().startsWith("a.json"));
+  emit recent->aboutToShow();
+  CHECK(doc->recent(SessionDocument::Kind::Session) ==
+        QStringList{QFileInfo(a).absoluteFilePath()});  // b.json is gone: dropped
+}
+
+TEST_CASE("closing with unsaved edits or a paused run asks: Save / Discard / Cancel",
+          "[session_files]") {
+  QTemporaryDir dir;
+  auto window = std::make_unique<MainWindow>(asking(dir));
+  window->show();
+  REQUIRE(QTest::qWaitForWindowExposed(window.get()));
+  SECTION("nothing to ask: closes at once") {
+    CHECK(window->close());
+  }
+  SECTION("unsaved edits: Cancel keeps the window, Save writes the session and closes") {
+    const QString file = dir.path() + "/kept.json";
+    QString error;
+    REQUIRE(window->saveSessionFile(file, &error));
+    auto* mass =
+        qobject_cast<QLineEdit*>(window->profilePanel()->form()->editor("patient.body_mass_kg"));
+    typeInto(mass, "64");
+    QString asked;
+    answerMessageBox("Cancel", &asked);
+    CHECK_FALSE(window->close());
+    CHECK(asked.contains("kept.json has unsaved changes"));
+    CHECK(window->isVisible());
+    answerMessageBox("Save", nullptr);
+    CHECK(window->close());
+    Problems problems;
+    const auto saved = loadSession(file.toStdString(), profileDirs(), problems);
+    REQUIRE(saved);
+    CHECK(saved->profile.patient.body_mass_kg == 64.0);
+  }
+  SECTION("unsaved edits: Quit without saving closes and leaves the file alone") {
+    auto* mass =
+        qobject_cast<QLineEdit*>(window->profilePanel()->form()->editor("patient.body_mass_kg"));
+    typeInto(mass, "64");
+    answerMessageBox("Quit without saving", nullptr);
+    CHECK(window->close());
+  }
+  SECTION("a paused run asks too, with its time") {
+    window->setContinuous(true);
+    window->markSetupUnmodified();
+    window->startAction()->trigger();
+    REQUIRE(waitUntil([&] { return window->bridge().simTime_s() > 0.2; }, 5000));
+    window->pauseAction()->trigger();
+    REQUIRE(
+        waitUntil([&] { return window->bridge().state() == EngineBridge::State::Paused; }, 2000));
+    QString asked;
+    answerMessageBox("Cancel", &asked);
+    CHECK_FALSE(window->close());
+    CHECK(asked.contains("A run is paused at t = "));
+    CHECK(window->bridge().state() == EngineBridge::State::Paused);
+    answerMessageBox("End the run and quit", nullptr);
+    CHECK(window->close());
+    CHECK(window->bridge().state() == EngineBridge::State::Stopped);
   }
 }

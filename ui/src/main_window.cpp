@@ -294,13 +294,20 @@ void MainWindow::buildActions() {
     if (!path.isEmpty() && !loadSessionFile(path, &error))
       QMessageBox::warning(this, "Session not loaded", error);
   });
-  connect(save_session_, &QAction::triggered, this, [this] {
-    const QString path =
-        QFileDialog::getSaveFileName(this, "Save session", "session.json", "Session (*.json)");
-    QString error;
-    if (!path.isEmpty() && !saveSessionFile(path, &error))
-      QMessageBox::warning(this, "Session not saved", error);
-  });
+  // Save writes the session's own file when there is one; Save as always asks for a name.
+  save_session_as_ = new QAction(QString::fromUtf8("Save session as…"), this);
+  save_session_as_->setShortcut(QKeySequence::SaveAs);
+  for (QAction* a : {save_session_, save_session_as_}) {
+    connect(a, &QAction::triggered, this, [this, as = a == save_session_as_] {
+      const QString path = !as && !document_->file().isEmpty()
+                               ? document_->file()
+                               : QFileDialog::getSaveFileName(this, "Save session", "session.json",
+                                                              "Session (*.json)");
+      QString error;
+      if (!path.isEmpty() && !saveSessionFile(path, &error))
+        QMessageBox::warning(this, "Session not saved", error);
+    });
+  }
   connect(export_csv_, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Export run", "run.csv", "CSV (*.csv)");
     QString error;
@@ -385,6 +392,7 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction(open_session_);
   file->addAction(save_session_);
+  file->addAction(save_session_as_);
   file->addMenu(document_->recentMenu());
   file->addSeparator();
   file->addAction(export_csv_);

@@ -207,6 +207,7 @@ class MainWindow : public QMainWindow {
   QAction* reset_ = nullptr;
   QAction* open_session_ = nullptr;
   QAction* save_session_ = nullptr;
+  QAction* save_session_as_ = nullptr;
   QAction* export_csv_ = nullptr;
   QAction* export_png_ = nullptr;
   EditHistory* edit_history_ = nullptr;
