@@ -12,12 +12,13 @@ add_executable(kjosim_ui_tests
   soak_test.cpp
   session_files_test.cpp
   undo_test.cpp
+  recovery_files_test.cpp
 )
 set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
 
 foreach(room sample_ring run_history live_chart engine_bridge profile_store main_window recovery
-             stress_bridge stress_window soak session_files undo)
+             stress_bridge stress_window soak session_files undo recovery_files)
   add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")
   set_tests_properties(ui.${room} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"

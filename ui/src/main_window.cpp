@@ -6,6 +6,7 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDateTime>
+#include <QDesktopServices>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -29,6 +30,7 @@
 #include <QTabWidget>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUrl>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -131,9 +133,56 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   recovery_keep_->setObjectName("recoveryKeep");
   auto* recovery_discard = new QPushButton("Discard", recovery_bar_);
   recovery_discard->setObjectName("recoveryDiscard");
+  auto* recovery_save_as = new QPushButton(QString::fromUtf8("Save as…"), recovery_bar_);
+  recovery_save_as->setObjectName("recoverySaveAs");
+  auto* recovery_show = new QPushButton("Show in folder", recovery_bar_);
+  recovery_show->setObjectName("recoveryShow");
+  recovery_restore_ = new QPushButton("Restore setup", recovery_bar_);
+  recovery_restore_->setObjectName("recoveryRestore");
+  recovery_restore_->setToolTip("Load the patient, exercise and controller of the crashed run");
   recovery_layout->addWidget(recovery_label_, 1);
-  recovery_layout->addWidget(recovery_keep_);
+  for (QPushButton* b : {recovery_save_as, recovery_keep_, recovery_show, recovery_restore_})
+    recovery_layout->addWidget(b);
   recovery_layout->addWidget(recovery_discard);
+  connect(recovery_save_as, &QPushButton::clicked, this, [this] {
+    if (interrupted_.isEmpty()) return;
+    const PartialRecording& r = interrupted_.front();
+    QString name = QStringList{r.patient, r.exercise, r.modified.toString("yyyy-MM-dd HHmm")}
+                       .filter(QRegularExpression("\\S"))
+                       .join(" - ");
+    name.replace(QRegularExpression("[^\\w ().,-]"), "_");
+    const QString path = QFileDialog::getSaveFileName(this, "Save the recovered recording",
+                                                      name + ".csv", "CSV (*.csv)");
+    QString error;
+    if (path.isEmpty()) return;
+    if (!saveInterruptedRecordingAs(r, path, &error)) {
+      QMessageBox::warning(this, "Not saved", error);
+      return;
+    }
+    statusBar()->showMessage("Recovered recording saved as " + path, 15000);
+    interrupted_.removeFirst();
+    showNextRecovery();
+  });
+  connect(recovery_show, &QPushButton::clicked, this, [this] {
+    if (!interrupted_.isEmpty())
+      QDesktopServices::openUrl(
+          QUrl::fromLocalFile(QFileInfo(interrupted_.front().path).absolutePath()));
+  });
+  connect(recovery_restore_, &QPushButton::clicked, this, [this] {
+    if (interrupted_.isEmpty() || bridge_.runActive()) return;
+    Problems problems;
+    const auto sc =
+        loadSession(interrupted_.front().session_path.toStdString(), options_.dirs, problems);
+    if (!sc) {
+      QMessageBox::warning(this, "Setup not restored",
+                           problems.empty() ? QString("unreadable")
+                                            : QString::fromStdString(problems.front().str()));
+      return;
+    }
+    setScenario(*sc, "Restored from the interrupted session (use Save as to keep the profile)");
+    statusBar()->showMessage("The setup of the interrupted run is restored (Ctrl+Z undoes it).",
+                             10000);
+  });
   recovery_bar_->hide();
   central_layout->addWidget(recovery_bar_);
   connect(recovery_keep_, &QPushButton::clicked, this, [this] {
@@ -534,6 +583,9 @@ void MainWindow::showNextRecovery() {
                      .arg(r.modified.toString("yyyy-MM-dd HH:mm"))
                      .arg(r.rows)
                      .arg(QFileInfo(r.path).fileName());
+  if (!r.patient.isEmpty() || !r.exercise.isEmpty())
+    text += QString::fromUtf8(" — patient “%1”, exercise “%2”").arg(r.patient, r.exercise);
+  recovery_restore_->setVisible(!r.session_path.isEmpty());
   if (!r.has_header) text += QString::fromUtf8(" — not a readable recording (no CSV header)");
   recovery_label_->setText(text);
   recovery_keep_->setEnabled(r.has_header);
@@ -662,7 +714,8 @@ QString MainWindow::newRecordingPath() {
 
 void MainWindow::removeRecording() {
   if (recording_.isEmpty()) return;
-  for (const QString& f : {recording_, recording_ + ".partial", recording_ + ".aborted"})
+  for (const QString& f : {recording_, recording_ + ".partial", recording_ + ".aborted",
+                           recordingSessionPath(recording_)})
     QFile::remove(f);
   recording_lock_.reset();  // unlocks and removes the lock file
   recording_.clear();
@@ -698,6 +751,9 @@ void MainWindow::beginRun(bool paused) {
   lag_notice_.clear();
   updateRunNotice();
   bridge_.setSpeed(speed_->currentData().toDouble());
+  // The setup beside the recording: a crash leaves both, and the recovery names and restores it.
+  writeFileAtomically(recordingSessionPath(recording_),
+                      QByteArray::fromStdString(sessionToJson(sc)), nullptr);
   const QString err = bridge_.start(sc, recording_, paused);
   if (!err.isEmpty()) {
     recording_lock_.reset();

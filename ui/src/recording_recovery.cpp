@@ -3,6 +3,8 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLockFile>
 #include <algorithm>
 
@@ -17,6 +19,28 @@ constexpr char kPartialSuffix[] = ".partial";
 QString recordingLockPath(const QString& recording) {
   return recording + ".lock";
 }
+
+QString recordingSessionPath(const QString& recording) {
+  return recording + ".session.json";
+}
+
+namespace {
+QString committedName(const QString& partial) {
+  return partial.endsWith(kPartialSuffix) ? partial.chopped(int(sizeof(kPartialSuffix)) - 1)
+                                          : partial;
+}
+
+/// Moves the side file of `r` (if any) to "<target>.session.json".
+bool moveSideFile(const PartialRecording& r, const QString& target, QString* error) {
+  if (r.session_path.isEmpty() || !QFile::exists(r.session_path)) return true;
+  const QString to = recordingSessionPath(target);
+  QFile::remove(to);
+  if (QFile::rename(r.session_path, to)) return true;
+  if (QFile::copy(r.session_path, to) && QFile::remove(r.session_path)) return true;
+  if (error) *error = to + ": the setup beside the recording could not be written";
+  return false;
+}
+}  // namespace
 
 PartialRecording inspectPartialRecording(const QString& path) {
   PartialRecording r;
@@ -45,6 +69,16 @@ PartialRecording inspectPartialRecording(const QString& path) {
   const std::string header = first_line.toStdString();
   r.has_header = lines > 0 && (header == csvHeader(4) || header == csvHeader(5));
   r.rows = r.has_header ? lines - 1 : 0;
+  const QString side = recordingSessionPath(committedName(path));
+  if (QFile::exists(side)) {
+    r.session_path = side;
+    QFile sf(side);
+    if (sf.open(QIODevice::ReadOnly) && sf.size() < (1 << 24)) {
+      const QJsonObject o = QJsonDocument::fromJson(sf.readAll()).object();
+      r.patient = o.value("profile").toObject().value("name").toString();
+      r.exercise = o.value("trajectory").toObject().value("name").toString();
+    }
+  }
   return r;
 }
 
@@ -80,10 +114,30 @@ QString keepInterruptedRecording(const PartialRecording& r, QString* error) {
   QString target = base + "-recovered.csv";
   for (int n = 2; QFile::exists(target); ++n) target = base + QString("-recovered-%1.csv").arg(n);
   if (!f.rename(target)) return fail(target + ": " + f.errorString());
+  if (!moveSideFile(r, target, error)) return QString();
   return target;
 }
 
+bool saveInterruptedRecordingAs(const PartialRecording& r, const QString& target, QString* error) {
+  auto fail = [&](const QString& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (!r.has_header) return fail(r.path + ": not a KJO Sim recording (no CSV header)");
+  QFile f(r.path);
+  if (f.size() > r.complete_bytes && !f.resize(r.complete_bytes))  // drop the truncated line
+    return fail(r.path + ": " + f.errorString());
+  if (QFile::exists(target) && !QFile::remove(target)) return fail(target + ": cannot be replaced");
+  // A rename when the target is on the same file system; else a copy, then the cache file goes.
+  if (!f.rename(target)) {
+    if (!QFile::copy(r.path, target)) return fail(target + ": cannot be written");
+    QFile::remove(r.path);
+  }
+  return moveSideFile(r, target, error);
+}
+
 bool discardInterruptedRecording(const PartialRecording& r, QString* error) {
+  if (!r.session_path.isEmpty()) QFile::remove(r.session_path);
   QFile f(r.path);
   if (f.remove()) return true;
   if (error) *error = r.path + ": " + f.errorString();

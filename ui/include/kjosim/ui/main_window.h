@@ -194,6 +194,7 @@ class MainWindow : public QMainWindow {
   QWidget* recovery_bar_ = nullptr;
   QLabel* recovery_label_ = nullptr;
   QPushButton* recovery_keep_ = nullptr;
+  QPushButton* recovery_restore_ = nullptr;
   QLabel* time_label_ = nullptr;
   QLabel* state_label_ = nullptr;
   QComboBox* speed_ = nullptr;

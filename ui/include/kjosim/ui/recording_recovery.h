@@ -20,7 +20,15 @@ struct PartialRecording {
   long long rows = 0;         // complete data rows after the header
   qint64 complete_bytes = 0;  // up to and including the last newline
   bool has_header = false;    // the first line is the engine's CSV header
+  QString session_path;       // the side file with the run's setup, "" if there is none
+  QString patient;            // the profile's and the exercise's names from the side file
+  QString exercise;
 };
+
+/// The side file written beside a recording when its run starts: the whole setup as a session
+/// (kjosim-cli run --session accepts it), so a recording left by a crash says whose it is and
+/// its setup can be restored. `recording` is the committed name (".../run-....csv").
+QString recordingSessionPath(const QString& recording);
 
 /// The lock file a window holds while it owns `recording` (the committed name).
 QString recordingLockPath(const QString& recording);
@@ -36,7 +44,12 @@ QList<PartialRecording> findInterruptedRecordings(const QString& dir);
 /// the reason in *error (no header: not a recording the GUI wrote).
 QString keepInterruptedRecording(const PartialRecording& recording, QString* error);
 
-/// Deletes a partial recording; false and the reason in *error if it could not be removed.
+/// Like keepInterruptedRecording, but to `target` (replaced if it exists; e.g. a file the user
+/// chose with Save as), with the side file as "<target>.session.json". Returns false and why.
+bool saveInterruptedRecordingAs(const PartialRecording& recording, const QString& target,
+                                QString* error);
+
+/// Deletes a partial recording and its side file; false and the reason if it could not.
 bool discardInterruptedRecording(const PartialRecording& recording, QString* error);
 
 }  // namespace kjosim::ui
