@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -235,4 +236,33 @@ TEST_CASE("kjosim --session with a missing file fails like the CLI", "[app]") {
   CHECK(gui.err.find("does-not-exist.json") != std::string::npos);
   const Result empty = run(KJOSIM_GUI, "--session= --quit-after 5");
   CHECK(empty.code == 2);
+}
+
+TEST_CASE("the process exits promptly once the window has closed", "[app]") {
+  // Issue 8 item 15 ("lingers 1.2-1.7 s after the window closes"). Measured from the summary
+  // line, printed just before close(), to the end of the process: the engine thread of a
+  // running 1x run is stopped and joined, the window and its buffers are freed, the recording
+  // is removed. Typically 50-300 ms on the loaded 2-core machine; 1 s would be a wait somewhere.
+  for (const char* args : {"--autostart --continuous --speed 1 --quit-after 3",
+                           "--autostart --speed max --duration 300 --quit-after 4"}) {
+    const fs::path home = workDir() / "home";
+    const std::string cmd = "cd '" + workDir().string() + "' && XDG_CONFIG_HOME='" +
+                            (home / "config").string() + "' XDG_CACHE_HOME='" +
+                            (home / "cache").string() + "' '" KJOSIM_GUI "' " + args +
+                            " 2>/dev/null";
+    FILE* p = popen(cmd.c_str(), "r");
+    REQUIRE(p != nullptr);
+    char line[8192];
+    const bool got = std::fgets(line, sizeof line, p) != nullptr;
+    const auto printed = std::chrono::steady_clock::now();
+    const int status = pclose(p);
+    const double close_to_exit_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - printed)
+            .count();
+    REQUIRE(got);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 0);
+    WARN(args << ": close to exit " << close_to_exit_ms << " ms");
+    CHECK(close_to_exit_ms < 1000.0);
+  }
 }
