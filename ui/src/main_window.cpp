@@ -470,7 +470,8 @@ void MainWindow::buildMenus() {
         QString::fromUtf8(
             "Space\tstart / pause / resume\n.\tsingle step (paused)\nEsc, F12\temergency stop\n"
             "Ctrl+R\treset\nF / W\tfollow live / whole run\nAlt+1…4\tsetup tabs\n"
-            "Ctrl+O / Ctrl+S\topen / save session\nCtrl+E\texport the run as CSV"));
+            "Ctrl+O / Ctrl+S\topen / save session\nCtrl+Shift+S\tsave session as\n"
+            "Ctrl+Z / Ctrl+Shift+Z\tundo / redo a setup edit\nCtrl+E\texport the run as CSV"));
   });
   help->addAction("About KJO Sim", this, [this] {
     QMessageBox::about(this, "About KJO Sim",
