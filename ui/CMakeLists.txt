@@ -7,6 +7,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/combo_fit.h
   include/kjosim/ui/compare.h
   include/kjosim/ui/controller_panel.h
+  include/kjosim/ui/edit_history.h
   include/kjosim/ui/engine_bridge.h
   include/kjosim/ui/field_form.h
   include/kjosim/ui/labels.h
@@ -23,6 +24,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/sample_ring.h
   include/kjosim/ui/start_angle_default.h
   include/kjosim/ui/toolbar_fitter.h
+  include/kjosim/ui/session_document.h
   include/kjosim/ui/trajectory_panel.h
   include/kjosim/ui/typing_guard.h
   include/kjosim/ui/verdict_banner.h
@@ -31,6 +33,7 @@ add_library(kjosim_ui STATIC
   src/charts_panel.cpp
   src/compare.cpp
   src/controller_panel.cpp
+  src/edit_history.cpp
   src/engine_bridge.cpp
   src/field_form.cpp
   src/labels.cpp
@@ -47,6 +50,7 @@ add_library(kjosim_ui STATIC
   src/sample_ring.cpp
   src/start_angle_default.cpp
   src/toolbar_fitter.cpp
+  src/session_document.cpp
   src/trajectory_panel.cpp
   src/typing_guard.cpp
   src/verdict_banner.cpp

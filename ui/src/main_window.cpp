@@ -6,6 +6,7 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDateTime>
+#include <QDesktopServices>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -29,17 +30,20 @@
 #include <QTabWidget>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUrl>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
 #include "kjosim/ui/controller_panel.h"
+#include "kjosim/ui/edit_history.h"
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/notice_strip.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/profile_store.h"
 #include "kjosim/ui/run_controls_text.h"
+#include "kjosim/ui/session_document.h"
 #include "kjosim/ui/start_angle_default.h"
 #include "kjosim/ui/toolbar_fitter.h"
 #include "kjosim/ui/trajectory_panel.h"
@@ -94,7 +98,6 @@ void installStyle() {
 
 MainWindow::MainWindow(const Options& options, QWidget* parent)
     : QMainWindow(parent), options_(options) {
-  setWindowTitle("KJO Sim — knee orthosis simulator");
   setObjectName("mainWindow");
   if (options_.recordings_dir.isEmpty())
     options_.recordings_dir = QDir::tempPath() + "/kjosim-recordings";
@@ -130,9 +133,56 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   recovery_keep_->setObjectName("recoveryKeep");
   auto* recovery_discard = new QPushButton("Discard", recovery_bar_);
   recovery_discard->setObjectName("recoveryDiscard");
+  auto* recovery_save_as = new QPushButton(QString::fromUtf8("Save as…"), recovery_bar_);
+  recovery_save_as->setObjectName("recoverySaveAs");
+  auto* recovery_show = new QPushButton("Show in folder", recovery_bar_);
+  recovery_show->setObjectName("recoveryShow");
+  recovery_restore_ = new QPushButton("Restore setup", recovery_bar_);
+  recovery_restore_->setObjectName("recoveryRestore");
+  recovery_restore_->setToolTip("Load the patient, exercise and controller of the crashed run");
   recovery_layout->addWidget(recovery_label_, 1);
-  recovery_layout->addWidget(recovery_keep_);
+  for (QPushButton* b : {recovery_save_as, recovery_keep_, recovery_show, recovery_restore_})
+    recovery_layout->addWidget(b);
   recovery_layout->addWidget(recovery_discard);
+  connect(recovery_save_as, &QPushButton::clicked, this, [this] {
+    if (interrupted_.isEmpty()) return;
+    const PartialRecording& r = interrupted_.front();
+    QString name = QStringList{r.patient, r.exercise, r.modified.toString("yyyy-MM-dd HHmm")}
+                       .filter(QRegularExpression("\\S"))
+                       .join(" - ");
+    name.replace(QRegularExpression("[^\\w ().,-]"), "_");
+    const QString path = QFileDialog::getSaveFileName(this, "Save the recovered recording",
+                                                      name + ".csv", "CSV (*.csv)");
+    QString error;
+    if (path.isEmpty()) return;
+    if (!saveInterruptedRecordingAs(r, path, &error)) {
+      QMessageBox::warning(this, "Not saved", error);
+      return;
+    }
+    statusBar()->showMessage("Recovered recording saved as " + path, 15000);
+    interrupted_.removeFirst();
+    showNextRecovery();
+  });
+  connect(recovery_show, &QPushButton::clicked, this, [this] {
+    if (!interrupted_.isEmpty())
+      QDesktopServices::openUrl(
+          QUrl::fromLocalFile(QFileInfo(interrupted_.front().path).absolutePath()));
+  });
+  connect(recovery_restore_, &QPushButton::clicked, this, [this] {
+    if (interrupted_.isEmpty() || bridge_.runActive()) return;
+    Problems problems;
+    const auto sc =
+        loadSession(interrupted_.front().session_path.toStdString(), options_.dirs, problems);
+    if (!sc) {
+      QMessageBox::warning(this, "Setup not restored",
+                           problems.empty() ? QString("unreadable")
+                                            : QString::fromStdString(problems.front().str()));
+      return;
+    }
+    setScenario(*sc, "Restored from the interrupted session (use Save as to keep the profile)");
+    statusBar()->showMessage("The setup of the interrupted run is restored (Ctrl+Z undoes it).",
+                             10000);
+  });
   recovery_bar_->hide();
   notices->addNotice(recovery_bar_);
   connect(recovery_keep_, &QPushButton::clicked, this, [this] {
@@ -179,6 +229,18 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   new TypingGuard(this);  // Space, F, W go to the focused field, not to the shortcuts
   buildActions();
   buildToolBar();
+  edit_history_ = new EditHistory(profile_panel_, trajectory_panel_, controller_panel_, duration_,
+                                  continuous_, this);
+  document_ = new SessionDocument(this, options_.remember_settings, this);
+  connect(edit_history_, &EditHistory::restored, this, &MainWindow::validate);
+  connect(edit_history_, &EditHistory::modifiedChanged, document_, &SessionDocument::setModified);
+  connect(
+      document_, &SessionDocument::openRecent, this,
+      [this](SessionDocument::Kind k, const QString& p) { openRecent(static_cast<int>(k), p); });
+  connect(profile_panel_, &ProfilePanel::profileChosen, this,
+          [this](const QString& p) { document_->addRecent(SessionDocument::Kind::Profile, p); });
+  connect(trajectory_panel_, &TrajectoryPanel::fileLoaded, this,
+          [this](const QString& p) { document_->addRecent(SessionDocument::Kind::Exercise, p); });
   buildMenus();
   state_label_->setText(stateText(EngineBridge::State::Idle));
   statusBar()->showMessage("Pick a patient, shape the exercise, press Start (Space).");
@@ -230,6 +292,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   updateCompareTable();
   interrupted_ = findInterruptedRecordings(options_.recordings_dir);
   showNextRecovery();
+  markSetupUnmodified();
 }
 
 MainWindow::~MainWindow() {
@@ -293,13 +356,20 @@ void MainWindow::buildActions() {
     if (!path.isEmpty() && !loadSessionFile(path, &error))
       QMessageBox::warning(this, "Session not loaded", error);
   });
-  connect(save_session_, &QAction::triggered, this, [this] {
-    const QString path =
-        QFileDialog::getSaveFileName(this, "Save session", "session.json", "Session (*.json)");
-    QString error;
-    if (!path.isEmpty() && !saveSessionFile(path, &error))
-      QMessageBox::warning(this, "Session not saved", error);
-  });
+  // Save writes the session's own file when there is one; Save as always asks for a name.
+  save_session_as_ = new QAction(QString::fromUtf8("Save session as…"), this);
+  save_session_as_->setShortcut(QKeySequence::SaveAs);
+  for (QAction* a : {save_session_, save_session_as_}) {
+    connect(a, &QAction::triggered, this, [this, as = a == save_session_as_] {
+      const QString path = !as && !document_->file().isEmpty()
+                               ? document_->file()
+                               : QFileDialog::getSaveFileName(this, "Save session", "session.json",
+                                                              "Session (*.json)");
+      QString error;
+      if (!path.isEmpty() && !saveSessionFile(path, &error))
+        QMessageBox::warning(this, "Session not saved", error);
+    });
+  }
   connect(export_csv_, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getSaveFileName(  // the GUI shows degrees, the CSV is SI
         this, "Export run (SI units: angles in rad, velocities in rad/s)", "run.csv",
@@ -390,12 +460,17 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction(open_session_);
   file->addAction(save_session_);
+  file->addAction(save_session_as_);
   file->addAction(save_run_session_);
+  file->addMenu(document_->recentMenu());
   file->addSeparator();
   file->addAction(export_csv_);
   file->addAction(export_png_);
   file->addSeparator();
   file->addAction("Quit", QKeySequence::Quit, this, &QWidget::close);
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  edit->addAction(edit_history_->undoAction());
+  edit->addAction(edit_history_->redoAction());
   QMenu* run = menuBar()->addMenu("&Run");
   for (QAction* a : {start_, pause_, step_, stop_, reset_}) run->addAction(a);
   QMenu* view = menuBar()->addMenu("&View");
@@ -508,6 +583,9 @@ void MainWindow::showNextRecovery() {
                      .arg(r.modified.toString("yyyy-MM-dd HH:mm"))
                      .arg(r.rows)
                      .arg(QFileInfo(r.path).fileName());
+  if (!r.patient.isEmpty() || !r.exercise.isEmpty())
+    text += QString::fromUtf8(" — patient “%1”, exercise “%2”").arg(r.patient, r.exercise);
+  recovery_restore_->setVisible(!r.session_path.isEmpty());
   if (!r.has_header) text += QString::fromUtf8(" — not a readable recording (no CSV header)");
   recovery_label_->setText(text);
   recovery_keep_->setEnabled(r.has_header);
@@ -551,8 +629,30 @@ void MainWindow::setScenario(const Scenario& sc, const QString& origin) {
   validate();
 }
 
+void MainWindow::markSetupUnmodified() {
+  edit_history_->reset();
+}
+
+void MainWindow::openRecent(int kind, const QString& path) {
+  QString error;
+  bool ok = false;
+  if (static_cast<SessionDocument::Kind>(kind) == SessionDocument::Kind::Session) {
+    ok = loadSessionFile(path, &error);
+  } else if (bridge_.runActive()) {
+    error = "A run is active: stop it to change the patient or the exercise.";
+  } else if (static_cast<SessionDocument::Kind>(kind) == SessionDocument::Kind::Profile) {
+    ok = selectProfile(path, &error);
+  } else {
+    ok = loadTrajectoryFile(path, &error);
+  }
+  if (!ok) QMessageBox::warning(this, "Not opened", error);
+}
+
 bool MainWindow::selectProfile(const QString& name_or_path, QString* error) {
-  if (profile_panel_->selectProfile(name_or_path)) return true;
+  if (profile_panel_->selectProfile(name_or_path)) {
+    document_->addRecent(SessionDocument::Kind::Profile, profile_panel_->currentPath());
+    return true;
+  }
   Problems problems;
   std::string resolved;
   const auto p = resolveProfile(name_or_path.toStdString(), options_.dirs, problems, &resolved);
@@ -564,6 +664,7 @@ bool MainWindow::selectProfile(const QString& name_or_path, QString* error) {
   }
   profile_panel_->setProfile(*p, QString::fromStdString(resolved),
                              "Profile file: " + QString::fromStdString(resolved));
+  document_->addRecent(SessionDocument::Kind::Profile, QString::fromStdString(resolved));
   return true;
 }
 
@@ -583,6 +684,9 @@ bool MainWindow::loadSessionFile(const QString& path, QString* error) {
     return false;
   }
   setScenario(*sc, "From session " + path + " (use Save as to keep the profile)");
+  markSetupUnmodified();
+  document_->setFile(path);
+  document_->addRecent(SessionDocument::Kind::Session, path);
   statusBar()->showMessage("Session loaded: " + path, 8000);
   return true;
 }
@@ -594,6 +698,9 @@ bool MainWindow::saveSessionFile(const QString& path, QString* error) {
   }
   if (!writeFileAtomically(path, QByteArray::fromStdString(sessionToJson(scenario())), error))
     return false;
+  edit_history_->markSaved();
+  document_->setFile(path);
+  document_->addRecent(SessionDocument::Kind::Session, path);
   statusBar()->showMessage("Session saved: " + path + "  (kjosim-cli run --session accepts it)",
                            8000);
   return true;
@@ -614,7 +721,8 @@ QString MainWindow::newRecordingPath() {
 
 void MainWindow::removeRecording() {
   if (recording_.isEmpty()) return;
-  for (const QString& f : {recording_, recording_ + ".partial", recording_ + ".aborted"})
+  for (const QString& f : {recording_, recording_ + ".partial", recording_ + ".aborted",
+                           recordingSessionPath(recording_)})
     QFile::remove(f);
   recording_lock_.reset();  // unlocks and removes the lock file
   recording_.clear();
@@ -650,6 +758,9 @@ void MainWindow::beginRun(bool paused) {
   lag_notice_.clear();
   updateRunNotice();
   bridge_.setSpeed(speed_->currentData().toDouble());
+  // The setup beside the recording: a crash leaves both, and the recovery names and restores it.
+  writeFileAtomically(recordingSessionPath(recording_),
+                      QByteArray::fromStdString(sessionToJson(sc)), nullptr);
   const QString err = bridge_.start(sc, recording_, paused);
   if (!err.isEmpty()) {
     recording_lock_.reset();
@@ -759,6 +870,7 @@ void MainWindow::onStateChanged(EngineBridge::State) {
   const bool active = state == EngineBridge::State::Running || state == EngineBridge::State::Paused;
   profile_panel_->setEditable(!active);
   trajectory_panel_->setEditable(!active);
+  edit_history_->setLocked(active);
   controller_panel_->setRunActive(active);
   state_label_->setText(stateText(state) + (state == EngineBridge::State::Running
                                                 ? " " + speed_->currentText()
@@ -996,7 +1108,32 @@ bool MainWindow::showTab(const QString& name) {
 }
 
 // ---------------------------------------------------------------------------------------------
+bool MainWindow::confirmClose() {
+  edit_history_->flush();
+  const bool paused = bridge_.state() == EngineBridge::State::Paused;
+  switch (document_->askBeforeClose(paused, bridge_.simTime_s())) {
+    case SessionDocument::CloseAnswer::Cancel:
+      return false;
+    case SessionDocument::CloseAnswer::Close:
+      return true;
+    case SessionDocument::CloseAnswer::Save:
+      break;
+  }
+  QString path = document_->file();
+  if (path.isEmpty())
+    path = QFileDialog::getSaveFileName(this, "Save session", "session.json", "Session (*.json)");
+  QString error;
+  if (path.isEmpty()) return false;
+  if (saveSessionFile(path, &error)) return true;
+  QMessageBox::warning(this, "Session not saved", error);
+  return false;
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (options_.confirm_close && !confirmClose()) {
+    event->ignore();
+    return;
+  }
   frame_timer_.stop();
   bridge_.stop();  // joins the engine thread
   if (options_.remember_settings) saveSettings();

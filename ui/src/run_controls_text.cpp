@@ -13,7 +13,8 @@ QString shortcutHelpText() {
       "Ctrl+→\tsingle step (paused; from rest it starts paused at t = 0)\n"
       "Esc, F12\temergency stop (from anywhere)\nCtrl+R\treset\n"
       "F / W\tfollow live / whole run\nAlt+1…4\tsetup tabs\n"
-      "Ctrl+O / Ctrl+S\topen / save session\nCtrl+E\texport the run as CSV\n"
+      "Ctrl+O / Ctrl+S\topen / save session\nCtrl+Shift+S\tsave session as\n"
+      "Ctrl+Z / Ctrl+Shift+Z\tundo / redo a setup edit\nCtrl+E\texport the run as CSV\n"
       "Enter\tapply an edited gain to the running session");
 }
 

@@ -38,9 +38,11 @@ class QToolButton;
 namespace kjosim::ui {
 
 class ControllerPanel;
+class EditHistory;
 class MetricsPanel;
 class ProblemBanner;
 class VerdictBanner;
+class SessionDocument;
 class ProfilePanel;
 class TrajectoryPanel;
 
@@ -54,6 +56,7 @@ class MainWindow : public QMainWindow {
     ProfileDirs dirs;
     QString recordings_dir;         // full-rate CSV recordings of the runs
     bool remember_settings = true;  // restore and save window state with QSettings
+    bool confirm_close = true;      // ask before closing with unsaved edits or a paused run
   };
   explicit MainWindow(const Options& options, QWidget* parent = nullptr);
   ~MainWindow() override;
@@ -71,6 +74,12 @@ class MainWindow : public QMainWindow {
   /// The last run as a session: its starting setup plus every change applied during it, so
   /// kjosim-cli run --session reproduces it (File > Save run as session).
   bool saveRunAsSession(const QString& path, QString* error);
+  /// The setup now is the starting point: nothing to undo, not modified (after the command line).
+  void markSetupUnmodified();
+  /// Scripted quits (--quit-after) close without asking.
+  void setConfirmClose(bool confirm) { options_.confirm_close = confirm; }
+  EditHistory* editHistory() const { return edit_history_; }
+  SessionDocument* document() const { return document_; }
 
   // --- run controls (what the buttons and shortcuts do) ---
   void startRun();
@@ -149,6 +158,8 @@ class MainWindow : public QMainWindow {
   void removeRecording();
   void updateRunNotice();
   void showNextRecovery();
+  bool confirmClose();
+  void openRecent(int kind, const QString& path);
 
   Options options_;
   EngineBridge bridge_;
@@ -190,6 +201,7 @@ class MainWindow : public QMainWindow {
   QWidget* recovery_bar_ = nullptr;
   QLabel* recovery_label_ = nullptr;
   QPushButton* recovery_keep_ = nullptr;
+  QPushButton* recovery_restore_ = nullptr;
   QLabel* time_label_ = nullptr;
   QLabel* state_label_ = nullptr;
   QComboBox* speed_ = nullptr;
@@ -203,10 +215,13 @@ class MainWindow : public QMainWindow {
   QAction* reset_ = nullptr;
   QAction* open_session_ = nullptr;
   QAction* save_session_ = nullptr;
+  QAction* save_session_as_ = nullptr;
   QAction* export_csv_ = nullptr;
   QAction* export_png_ = nullptr;
   QAction* save_run_session_ = nullptr;
   std::vector<ControllerChange> schedule_;  // controller_changes of a loaded session
+  EditHistory* edit_history_ = nullptr;
+  SessionDocument* document_ = nullptr;
 };
 
 /// Loads the bundled style sheet and resources; call once after the QApplication exists.
