@@ -280,25 +280,30 @@ TEST_CASE("A recorded CSV reads back to the run's numbers, column by column", "[
     Simulation sim(sc);
     CsvRecorder rec(path, sim.regressorSize());
     REQUIRE(rec.ok());
+    // Stopped at 2.5 s so that the emergency-stop row (and its marker column) is read back too.
     while (sim.advance()) {
       rows.push_back(sim.sample());
       rec.write(sim.sample());
+      if (sim.sample().t_s >= 2.5) break;
     }
     REQUIRE_FALSE(sim.fault());
+    REQUIRE(sim.emergencyStop());
+    rows.push_back(sim.sample());
+    rec.write(sim.sample());
     REQUIRE(rec.commit());
   }
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
   CHECK(line + "\n" == csvHeader(5));
-  std::size_t n = 0, saturated = 0, contact = 0, torque = 0;
+  std::size_t n = 0, saturated = 0, contact = 0, torque = 0, stops = 0;
   while (std::getline(in, line)) {
     REQUIRE(n < rows.size());
     const Sample& r = rows[n++];
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    REQUIRE(cells.size() == 9 + 5 + 3);
+    REQUIRE(cells.size() == 9 + 5 + 4);
     const double expected[] = {
         r.t_s,       r.theta_d_rad, r.theta_rad, r.omega_d_rad_s, r.omega_rad_s,
         r.error_rad, r.s,           r.current_A, r.current_cmd_A, r.psi[0],
@@ -310,12 +315,17 @@ TEST_CASE("A recorded CSV reads back to the run's numbers, column by column", "[
     }
     CHECK(cells[15] == (r.saturated ? "1" : "0"));
     CHECK(cells[16] == (r.stop_contact ? "1" : "0"));
+    CHECK(cells[17] == (r.emergency_stop ? "1" : "0"));
+    stops += r.emergency_stop;
     saturated += r.saturated;
     contact += r.stop_contact;
     torque += r.human_torque_Nm != 0.0;
   }
   CHECK(n == rows.size());
-  CHECK(n == 3001);
+  CHECK(n == 2502);  // t = 0 ... 2.5 s, then the stop row at 2.501 s
+  CHECK(stops == 1);
+  CHECK(rows.back().emergency_stop);
+  CHECK(rows.back().current_A == 0.0);
   CAPTURE(saturated, contact, torque);
   CHECK(saturated > 0);  // the flags were exercised, not only written as 0
   CHECK(contact > 0);
