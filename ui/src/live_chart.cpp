@@ -136,7 +136,7 @@ LiveChart::LiveChart(const QString& title, const QString& y_title, QWidget* pare
   // vertical (crisp without it) and repainted every frame; the trace layer antialiases the data.
   setRenderHint(QPainter::Antialiasing, false);
   setMouseTracking(true);
-  setMinimumSize(240, 118);  // three rows of charts with their legends and the verdict fit 700 px
+  setMinimumSize(240, 128);  // three rows of charts with their legends fit a 700 px screen
 
   cursor_ = addSeries("cursor", QColor(120, 120, 120, 160), Qt::SolidLine, 1.0, false);
   band_ = new QRubberBand(QRubberBand::Rectangle, this);

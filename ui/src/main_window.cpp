@@ -112,8 +112,18 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   central_layout->setContentsMargins(6, 4, 6, 4);
   central_layout->setSpacing(4);
   // One fixed-height strip for every notice: none of them moves what is below (issue 8 item 4).
+  // Setup problems and run notices on the left, the run's verdict on the right (above the
+  // charts it judges): one row of fixed height, so neither takes a line from the charts.
   auto* notices = new NoticeStrip(central);
-  central_layout->addWidget(notices);
+  verdict_banner_ = new VerdictBanner(central);
+  auto* top_row = new QHBoxLayout();
+  top_row->setSpacing(6);
+  top_row->addWidget(notices, 2);
+  top_row->addWidget(verdict_banner_, 3);
+  central_layout->addLayout(top_row);
+  const int top_row_px = std::max(notices->height(), verdict_banner_->sizeHint().height());
+  notices->setFixedHeight(top_row_px);
+  verdict_banner_->setFixedHeight(top_row_px);
   banner_ = new ProblemBanner(central);
   banner_->hide();
   notices->addNotice(banner_);
@@ -214,12 +224,11 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   tabs_->setMinimumWidth(390);
 
   charts_ = new ChartsPanel(splitter_);
-  verdict_banner_ = new VerdictBanner(splitter_);  // above the charts: read first
   metrics_panel_ = new MetricsPanel(charts_);
   charts_->setSideWidget(metrics_panel_);
   charts_->setMainHistory(&history_, "main");
   splitter_->addWidget(tabs_);
-  splitter_->addWidget(verdict_banner_->stackAbove(charts_));
+  splitter_->addWidget(charts_);
   splitter_->setStretchFactor(0, 0);
   splitter_->setStretchFactor(1, 1);
   splitter_->setSizes({460, 1200});

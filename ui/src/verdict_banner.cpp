@@ -198,16 +198,6 @@ VerdictBanner::VerdictBanner(QWidget* parent) : QFrame(parent) {
   clear(false);
 }
 
-QWidget* VerdictBanner::stackAbove(QWidget* content) {
-  auto* stack = new QWidget(content->parentWidget());
-  auto* layout = new QVBoxLayout(stack);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->setSpacing(4);
-  layout->addWidget(this);
-  layout->addWidget(content, 1);
-  return stack;
-}
-
 void VerdictBanner::showVerdict(const Verdict& verdict, const QString& context) {
   const bool restyle = !has_verdict_ || verdict.level != verdict_.level;
   verdict_ = verdict;

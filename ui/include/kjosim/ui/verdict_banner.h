@@ -46,8 +46,6 @@ class VerdictBanner : public QFrame {
   void showVerdict(const Verdict& verdict, const QString& context);
   /// No verdict: a neutral banner saying that a run just started, or that none has yet.
   void clear(bool run_started);
-  /// A widget with this banner (reparented) above `content`, for the layout that holds both.
-  QWidget* stackAbove(QWidget* content);
 
   bool hasVerdict() const { return has_verdict_; }
   VerdictLevel level() const { return verdict_.level; }
