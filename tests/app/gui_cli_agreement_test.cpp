@@ -21,43 +21,29 @@
 #include <string>
 #include <vector>
 
+#include "../support/process.h"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
+using Result = kjosim::test::ProcessResult;
+using kjosim::test::slurp;
 
 const fs::path& workDir() {
-  static const fs::path dir = [] {
-    char tmpl[] = "/tmp/kjosim-app-test-XXXXXX";
-    REQUIRE(mkdtemp(tmpl) != nullptr);
-    return fs::path(tmpl);
-  }();
+  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-app-test");
   return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
 /// Runs `exe args` in the work folder with a private user, settings and cache folder (the GUI
 /// must neither read nor leave the developer's window state or recordings).
 Result run(const std::string& exe, const std::string& args) {
-  const fs::path out = workDir() / "stdout.txt", err = workDir() / "stderr.txt";
   const fs::path home = workDir() / "home";
-  const std::string cmd =
-      "cd '" + workDir().string() + "' && KJOSIM_USER_DIR='" + (home / "user").string() +
-      "' XDG_CONFIG_HOME='" + (home / "config").string() + "' XDG_CACHE_HOME='" +
-      (home / "cache").string() + "' XDG_DATA_HOME='" + (home / "data").string() + "' '" + exe +
-      "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  REQUIRE(WIFEXITED(status));
-  return {WEXITSTATUS(status), slurp(out), slurp(err)};
+  return kjosim::test::runShell(
+      workDir(), "KJOSIM_USER_DIR='" + (home / "user").string() + "' XDG_CONFIG_HOME='" +
+                     (home / "config").string() + "' XDG_CACHE_HOME='" + (home / "cache").string() +
+                     "' XDG_DATA_HOME='" + (home / "data").string() + "' '" + exe + "' " + args);
 }
 
 json readJson(const fs::path& p) {

@@ -17,38 +17,24 @@
 #include "kjosim/recorder.h"
 #include "kjosim/simulator.h"
 
+#include "../support/process.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
+using Result = kjosim::test::ProcessResult;
+using kjosim::test::slurp;
 
-fs::path workDir() {
-  static const fs::path dir = [] {
-    char tmpl[] = "/tmp/kjosim-cli-test-XXXXXX";
-    REQUIRE(mkdtemp(tmpl) != nullptr);
-    return fs::path(tmpl);
-  }();
+const fs::path& workDir() {
+  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-cli-test");
   return dir;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
 // Runs kjosim-cli with args (a shell fragment) in the work folder, with a private user folder.
 Result cli(const std::string& args) {
-  const fs::path out = workDir() / "stdout.txt", err = workDir() / "stderr.txt";
-  const std::string cmd = "cd '" + workDir().string() + "' && KJOSIM_USER_DIR='" +
-                          (workDir() / "user").string() + "' '" KJOSIM_CLI "' " + args + " >'" +
-                          out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  REQUIRE(WIFEXITED(status));
-  return {WEXITSTATUS(status), slurp(out), slurp(err)};
+  return kjosim::test::runShell(workDir(), "KJOSIM_USER_DIR='" + (workDir() / "user").string() +
+                                               "' '" KJOSIM_CLI "' " + args);
 }
 
 void write(const std::string& name, const std::string& text) {
@@ -247,7 +233,8 @@ TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") 
   const std::vector<Case> cases = {
       {"run --bogus", "kjosim-cli: The following argument was not expected: --bogus"},
       {"frobnicate",
-       "kjosim-cli: unknown command 'frobnicate' (commands: run, validate, profiles, schema, paper)"},
+       "kjosim-cli: unknown command 'frobnicate' (commands: run, validate, profiles, schema, "
+       "paper)"},
       {"run --controller pid", "--controller: must be ffoasmc|itsmc|ismc (got \"pid\")"},
       {"run --set rho", "--set rho: must be NAME=VALUE"},
       {"run --set zeta=1",

@@ -13,36 +13,22 @@
 #include <string>
 #include <vector>
 
+#include "../support/process.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
+using Result = kjosim::test::ProcessResult;
+using kjosim::test::slurp;
 
-fs::path workDir() {
-  static const fs::path dir = [] {
-    char tmpl[] = "/tmp/kjosim-paper-test-XXXXXX";
-    REQUIRE(mkdtemp(tmpl) != nullptr);
-    return fs::path(tmpl);
-  }();
+const fs::path& workDir() {
+  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-paper-test");
   return dir;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 Result cli(const std::string& env, const std::string& args) {
-  const fs::path out = workDir() / "stdout.txt", err = workDir() / "stderr.txt";
-  const std::string cmd = "cd '" + workDir().string() + "' && " + env + " '" KJOSIM_CLI "' " +
-                          args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  REQUIRE(WIFEXITED(status));
-  return {WEXITSTATUS(status), slurp(out), slurp(err)};
+  return kjosim::test::runShell(workDir(), env + " '" KJOSIM_CLI "' " + args);
 }
 
 bool haveGnuplot() {
