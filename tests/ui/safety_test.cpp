@@ -142,7 +142,19 @@ TEST_CASE("the window warns while the engine runs slower than real time", "[main
       QString::fromUtf8("The simulation is running slower than 10× (")));
   REQUIRE(w.runNoticeText().endsWith(QString::fromUtf8("×)")));
   w.bridge().setStepBudget(EngineBridge::kStepBudget);
-  REQUIRE(waitUntil([&] { return w.runNoticeText().isEmpty(); }, 8000));
+  // The notice must go once the engine keeps up again. On a loaded 2-core machine the engine may
+  // still trail 10x for a while (a speed window with a descheduled thread reads below 97 %), and
+  // then the notice is right to stay: each wait that ends with it still shown must find the
+  // engine really behind, and three such windows are allowed before the test fails.
+  bool cleared = false;
+  for (int attempt = 0; attempt < 3 && !cleared; ++attempt) {
+    cleared = waitUntil([&] { return w.runNoticeText().isEmpty(); }, 8000);
+    if (!cleared) {
+      INFO("attempt " << attempt << ": achieved " << w.bridge().achievedSpeed() << "x of 10x");
+      REQUIRE(w.bridge().achievedSpeed() < EngineBridge::kCaughtUpRatio * 10.0);
+    }
+  }
+  CHECK(cleared);
   w.stopAction()->trigger();
 }
 
