@@ -224,6 +224,38 @@ TEST_CASE("a session's controller_changes replay in the window as in the engine,
   REQUIRE(again->controller_changes == sc.controller_changes);
 }
 
+TEST_CASE("the gain rows stay put when a run starts and while a gain is edited", "[run_controls]") {
+  // Found driving the app with xdotool at 1024x700: the live note and Apply appeared above the
+  // gains when the run started, so a click aimed at k landed on rho.
+  QTemporaryDir dir;
+  auto wp = shownWindow(dir);
+  MainWindow& w = *wp;
+  w.resize(1024, 700);
+  w.setContinuous(true);
+  w.showTab("controller");
+  spin(100);
+  QLineEdit* rho = gainField(w, "rho");
+  QLineEdit* k = gainField(w, "k");
+  const QPoint rho_at = rho->mapTo(&w, QPoint(0, 0)), k_at = k->mapTo(&w, QPoint(0, 0));
+  click(buttonFor(w, w.startAction()));
+  REQUIRE(waitUntil([&] { return w.bridge().simTime_s() > 0.2; }, 10000));
+  spin(100);
+  CHECK(rho->mapTo(&w, QPoint(0, 0)) == rho_at);
+  CHECK(k->mapTo(&w, QPoint(0, 0)) == k_at);
+  typeInto(k, "1.2");  // the "Edited, not applied yet" note appears
+  spin(100);
+  REQUIRE(w.controllerPanel()->pendingChanges().size() == 1);
+  CHECK(rho->mapTo(&w, QPoint(0, 0)) == rho_at);
+  CHECK(k->mapTo(&w, QPoint(0, 0)) == k_at);
+  QTest::keyClick(k, Qt::Key_Return);
+  spin(100);
+  CHECK(k->mapTo(&w, QPoint(0, 0)) == k_at);
+  QTest::keyClick(k, Qt::Key_Escape);  // STOP from the field
+  REQUIRE(waitUntil([&] { return !w.bridge().runActive(); }, 5000));
+  spin(100);
+  CHECK(k->mapTo(&w, QPoint(0, 0)) == k_at);
+}
+
 TEST_CASE("one Start, one Pause/Resume: every readout shows the same time, the bar stays put",
           "[run_controls]") {
   QTemporaryDir dir;

@@ -1,5 +1,7 @@
 #include "kjosim/ui/controller_panel.h"
 
+#include <algorithm>
+
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -29,7 +31,12 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
       "gains -- a promise under the paper's assumptions (bounded disturbance, no current\n"
       "limit), not a measurement. The run's measured reaching time is in the live metrics.");
   outer->addWidget(ts_bound_);
-  auto* live_row = new QHBoxLayout;
+  // The note and Apply come and go during a run inside a box of fixed height, so the gains
+  // below never move under the pointer when a run starts or a gain is edited (issue 8 item 4).
+  auto* live_box = new QWidget(this);
+  live_box->setObjectName("liveBox");
+  auto* live_row = new QHBoxLayout(live_box);
+  live_row->setContentsMargins(0, 0, 0, 0);
   live_note_ = new QLabel(this);
   live_note_->setObjectName("liveNote");
   live_note_->setWordWrap(true);
@@ -45,7 +52,11 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   live_row->addWidget(live_note_, 1);
   live_row->addStretch(0);  // with the note hidden, Apply keeps its size at the right
   live_row->addWidget(apply_, 0, Qt::AlignTop | Qt::AlignRight);
-  outer->addLayout(live_row);
+  ensurePolished();
+  live_note_->ensurePolished();
+  live_box->setFixedHeight(
+      std::max(2 * live_note_->fontMetrics().lineSpacing() + 16, apply_->sizeHint().height() + 4));
+  outer->addWidget(live_box);
   connect(apply_, &QPushButton::clicked, this, &ControllerPanel::applyPending);
 
   auto* content = new QWidget(this);
