@@ -26,6 +26,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/toolbar_fitter.h
   include/kjosim/ui/session_document.h
   include/kjosim/ui/trajectory_panel.h
+  include/kjosim/ui/trajectory_preview.h
   include/kjosim/ui/typing_guard.h
   include/kjosim/ui/verdict_banner.h
   src/chart_events.cpp
@@ -52,6 +53,7 @@ add_library(kjosim_ui STATIC
   src/toolbar_fitter.cpp
   src/session_document.cpp
   src/trajectory_panel.cpp
+  src/trajectory_preview.cpp
   src/typing_guard.cpp
   src/verdict_banner.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc

@@ -1,25 +1,19 @@
 #include "kjosim/ui/trajectory_panel.h"
 
-#include <QAreaSeries>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QLegendMarker>
-#include <QLineSeries>
 #include <QMenu>
-#include <QMouseEvent>
 #include <QPushButton>
-#include <QScatterSeries>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStyle>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
-#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -47,166 +41,6 @@ bool parseCell(const QTableWidgetItem* item, double* out) {
   return ok && std::isfinite(*out);
 }
 }  // namespace
-
-// ---------------------------------------------------------------------------------------------
-TrajectoryPreview::TrajectoryPreview(QWidget* parent) : QChartView(new QChart(), parent) {
-  QChart* c = chart();
-  c->setAnimationOptions(QChart::NoAnimation);
-  c->setBackgroundRoundness(0);
-  c->setMargins(QMargins(4, 2, 6, 2));
-  c->setTitle(QString::fromUtf8("Preview of θd over the run"));
-  QFont bold = font();
-  bold.setBold(true);
-  c->setTitleFont(bold);
-  QFont small = font();
-  small.setPointSizeF(std::max(7.5, font().pointSizeF() - 1.0));
-  c->legend()->setFont(small);
-  c->legend()->setAlignment(Qt::AlignTop);
-  c->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
-  x_axis_ = new QValueAxis(c);
-  x_axis_->setTitleText("t [s]");
-  y_axis_ = new QValueAxis(c);
-  y_axis_->setTitleText(QString::fromUtf8("θd [°]"));
-  y_axis_->setRange(-10.0, 130.0);
-  y_axis_->setTickType(QValueAxis::TicksDynamic);
-  y_axis_->setTickAnchor(0.0);
-  y_axis_->setTickInterval(30.0);
-  for (QValueAxis* a : {x_axis_, y_axis_}) {
-    a->setLabelsFont(small);
-    a->setTitleFont(small);
-    a->setGridLineColor(QColor(225, 228, 232));
-    a->setLabelFormat("%.3g");
-  }
-  c->addAxis(x_axis_, Qt::AlignBottom);
-  c->addAxis(y_axis_, Qt::AlignLeft);
-
-  band_low_ = new QLineSeries(c);
-  band_high_ = new QLineSeries(c);
-  band_ = new QAreaSeries(band_high_, band_low_);
-  band_->setName(QString::fromUtf8("allowed 0–120°"));
-  band_->setBrush(QColor(0, 158, 115, 30));
-  band_->setPen(QPen(QColor(0, 158, 115, 110), 1.0));
-  theta_ = new QLineSeries(c);
-  theta_->setName(QString::fromUtf8("θd"));
-  QPen pen(palette::kBlue);
-  pen.setWidthF(2.0);
-  pen.setCosmetic(true);
-  theta_->setPen(pen);
-  marks_ = new QScatterSeries(c);
-  marks_->setName("limit broken");
-  marks_->setColor(palette::kVermillion);
-  marks_->setBorderColor(palette::kVermillion);
-  marks_->setMarkerSize(7.0);
-  handles_ = new QScatterSeries(c);
-  handles_->setName("waypoint (drag)");
-  handles_->setColor(Qt::white);
-  handles_->setBorderColor(palette::kBlue);
-  handles_->setMarkerSize(13.0);
-  QPen handle_pen(palette::kBlue);
-  handle_pen.setWidthF(2.5);
-  handles_->setPen(handle_pen);
-  for (QAbstractSeries* s :
-       std::initializer_list<QAbstractSeries*>{band_, theta_, marks_, handles_}) {
-    s->setProperty("inLegend", s == band_ || s == theta_);
-    c->addSeries(s);
-    s->attachAxis(x_axis_);
-    s->attachAxis(y_axis_);
-  }
-  setRenderHint(QPainter::Antialiasing, true);
-  setMouseTracking(true);
-  setMinimumHeight(150);  // with the waypoint table above, it fits a 700 px screen
-}
-
-void TrajectoryPreview::showTrajectory(const Trajectory* trajectory, double window_s,
-                                       const QList<QPointF>& marks) {
-  window_s = std::max(window_s, 1e-3);
-  x_axis_->setRange(0.0, window_s);
-  band_low_->replace({QPointF(0.0, 0.0), QPointF(window_s, 0.0)});
-  band_high_->replace({QPointF(0.0, 120.0), QPointF(window_s, 120.0)});
-  QList<QPointF> pts;
-  double lo = 0.0, hi = 120.0;
-  if (trajectory) {
-    constexpr int kPoints = 1500;
-    pts.reserve(kPoints + 1);
-    for (int i = 0; i <= kPoints; ++i) {
-      const double t = window_s * i / kPoints;
-      const double a = trajectory->sample(t).angle_rad * kRadToDeg;
-      pts.append(QPointF(t, a));
-      if (std::isfinite(a)) {
-        lo = std::min(lo, a);
-        hi = std::max(hi, a);
-      }
-    }
-  }
-  theta_->replace(pts);
-  marks_->replace(marks);
-  marks_->setProperty("inLegend", !marks.isEmpty());  // no "limit broken" entry without marks
-  y_axis_->setRange(std::floor(std::min(-10.0, lo - 5.0) / 10.0) * 10.0,
-                    std::ceil(std::max(130.0, hi + 5.0) / 10.0) * 10.0);
-}
-
-void TrajectoryPreview::setHandles(const QList<QPointF>& handles) {
-  handles_->replace(handles);
-  handles_->setVisible(!handles.isEmpty());
-  handles_->setProperty("inLegend", !handles.isEmpty());
-}
-
-int TrajectoryPreview::markCount() const {
-  return static_cast<int>(marks_->count());
-}
-
-QPointF TrajectoryPreview::valueToWidget(const QPointF& value) const {
-  const QPointF in_chart = chart()->mapToPosition(value, handles_);
-  return mapFromScene(chart()->mapToScene(in_chart));
-}
-
-QPointF TrajectoryPreview::widgetToValue(const QPointF& pos) const {
-  const QPointF in_chart = chart()->mapFromScene(mapToScene(pos.toPoint()));
-  return chart()->mapToValue(in_chart, handles_);
-}
-
-QPointF TrajectoryPreview::handlePosition(int index) const {
-  if (index < 0 || index >= handles_->count()) return {};
-  return valueToWidget(handles_->at(index));
-}
-
-void TrajectoryPreview::mousePressEvent(QMouseEvent* event) {
-  dragging_ = -1;
-  if (event->button() == Qt::LeftButton && handles_->isVisible()) {
-    double best = 14.0;  // px: how close a press must be to grab a handle
-    for (int i = 0; i < handles_->count(); ++i) {
-      const QPointF p = valueToWidget(handles_->at(i));
-      const double d = std::hypot(p.x() - event->position().x(), p.y() - event->position().y());
-      if (d < best) {
-        best = d;
-        dragging_ = i;
-      }
-    }
-  }
-  if (dragging_ >= 0) setCursor(Qt::ClosedHandCursor);
-  event->accept();
-}
-
-void TrajectoryPreview::mouseMoveEvent(QMouseEvent* event) {
-  if (dragging_ >= 0) {
-    const QPointF v = widgetToValue(event->position());
-    emit handleMoved(dragging_, v.x(), v.y());
-  } else if (handles_->isVisible()) {
-    bool near = false;
-    for (int i = 0; i < handles_->count() && !near; ++i) {
-      const QPointF p = valueToWidget(handles_->at(i));
-      near = std::hypot(p.x() - event->position().x(), p.y() - event->position().y()) < 14.0;
-    }
-    setCursor(near ? Qt::OpenHandCursor : Qt::ArrowCursor);
-  }
-  event->accept();
-}
-
-void TrajectoryPreview::mouseReleaseEvent(QMouseEvent* event) {
-  dragging_ = -1;
-  setCursor(Qt::ArrowCursor);
-  event->accept();
-}
 
 // ---------------------------------------------------------------------------------------------
 TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
