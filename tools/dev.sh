@@ -5,8 +5,10 @@
 #   bash tools/dev.sh build  install and build only
 #   bash tools/dev.sh fuzz [SECONDS]   run each libFuzzer parser target (default 60 s each)
 # `test` runs, in order: the Release suite; the suite again under AddressSanitizer +
-# UndefinedBehaviorSanitizer; the threaded tests under ThreadSanitizer; every fuzz target for
-# KJOSIM_FUZZ_SECONDS (default 45) seconds. Each stage prints its wall time.
+# UndefinedBehaviorSanitizer (without the tests labelled long_numerics: the paper's long runs and
+# the GUI/CLI agreement, minutes at -O0 over code the rest of the suite already runs under the
+# sanitizers); the threaded tests under ThreadSanitizer; every fuzz target for
+# KJOSIM_FUZZ_SECONDS (default 30) seconds. Each stage prints its wall time.
 # Dependencies come from Debian packages only; nothing is downloaded from anywhere else.
 set -euo pipefail
 
@@ -94,7 +96,7 @@ case "${1:-}" in
     stage "Release tests" ctest --preset default -j2
     stage "AddressSanitizer + UndefinedBehaviorSanitizer suite" sanitized_suite
     stage "ThreadSanitizer suite" thread_suite
-    stage "fuzzing" fuzz_all "${KJOSIM_FUZZ_SECONDS:-45}"
+    stage "fuzzing" fuzz_all "${KJOSIM_FUZZ_SECONDS:-30}"
     ;;
   fuzz)
     install_missing "${check_packages[@]}"

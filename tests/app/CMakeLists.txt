@@ -9,4 +9,4 @@ add_dependencies(gui_cli_agreement_test kjosim kjosim-cli)
 add_test(NAME app.gui_cli_agreement COMMAND gui_cli_agreement_test)
 set_tests_properties(app.gui_cli_agreement PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
-  TIMEOUT 300)
+  TIMEOUT 300 LABELS long_numerics)

@@ -14,8 +14,8 @@ target_link_libraries(paper_cli_test PRIVATE kjosim_catch_main kjosim_warnings)
 target_compile_definitions(paper_cli_test PRIVATE KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>")
 add_dependencies(paper_cli_test kjosim-cli)
 add_test(NAME cli.paper COMMAND paper_cli_test)
-# Two full runs of the paper command; minutes under AddressSanitizer at -O0.
-set_tests_properties(cli.paper PROPERTIES TIMEOUT 900)
+# Two full runs of the paper command (label long_numerics: not in the sanitizer suite).
+set_tests_properties(cli.paper PROPERTIES TIMEOUT 900 LABELS long_numerics)
 
 # Every README/doc example of program output rerun and compared (tools/check-docs.sh; after a
 # deliberate change of output, `bash tools/check-docs.sh --update` rewrites the examples).

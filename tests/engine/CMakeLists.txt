@@ -26,5 +26,5 @@ add_executable(paper_claims_test paper_claims_test.cpp)
 target_link_libraries(paper_claims_test PRIVATE kjosim_engine kjosim_catch_main kjosim_warnings)
 target_compile_definitions(paper_claims_test PRIVATE KJOSIM_TEST_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
 add_test(NAME engine.paper_claims COMMAND paper_claims_test)
-# Six 200 s sessions among its runs: minutes under AddressSanitizer at -O0.
-set_tests_properties(engine.paper_claims PROPERTIES TIMEOUT 900)
+# Six 200 s sessions among its runs (label long_numerics: not in the sanitizer suite).
+set_tests_properties(engine.paper_claims PROPERTIES TIMEOUT 900 LABELS long_numerics)
