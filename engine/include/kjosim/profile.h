@@ -56,7 +56,7 @@ struct MotionLimits {
 };
 
 /// Mechanical stops and the regularised sign of the plant (SPEC §1).
-struct PlantModelData {
+struct StopFrictionData {
   double stop_stiffness_Nm_per_rad = 500.0;
   double stop_damping_Nms_per_rad = 5.0;
   double friction_smoothing_rad_s = 1e-3;  // sgn(w) ~ tanh(w / this)
@@ -71,7 +71,7 @@ struct Profile {
   DerivedOverrides overrides;
   HumanTorqueData human_torque;
   MotionLimits limits;
-  PlantModelData plant;
+  StopFrictionData plant;
   ClinicalLimits clinical;  // the run's verdict limits; in the file's "limits" object too
 };
 
