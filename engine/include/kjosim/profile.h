@@ -76,7 +76,7 @@ struct Profile {
 };
 
 /// The plant parameters of SPEC §1, in SI units.
-struct DerivedPlant {
+struct PlantParameters {
   double shank_mass_kg;
   double shank_length_m;
   double shank_com_ratio;
@@ -96,7 +96,7 @@ constexpr double kShankLengthRatio = 0.246;
 constexpr double kShankComRatio = 0.606;
 constexpr double kShankGyrationRatio = 0.735;
 
-DerivedPlant derivePlant(const Profile& profile);
+PlantParameters derivePlant(const Profile& profile);
 
 /// The field list of a profile (see schema.h).
 void visitFields(FieldVisitor& v, Profile& profile);
