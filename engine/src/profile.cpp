@@ -23,6 +23,9 @@ PlantParameters derivePlant(const Profile& p) {
       kGravity_m_s2);
   d.km_Nm_per_A = p.drive.km_Nm_per_A;
   d.normalised_inertia = d.inertia_kgm2 / d.km_Nm_per_A;
+  d.stop_stiffness_Nm_per_rad = p.plant.stop_stiffness_Nm_per_rad;
+  d.stop_damping_Nms_per_rad = p.plant.stop_damping_Nms_per_rad;
+  d.friction_smoothing_rad_s = p.plant.friction_smoothing_rad_s;
   return d;
 }
 

@@ -6,7 +6,9 @@
 // tanh(omega / friction_smoothing). Outside [theta_min, theta_max] a unilateral spring-damper
 // (the mechanical stop) pushes back; it never pulls the shank into the stop.
 //
-// A Plant is immutable; any thread may call its const methods.
+// Plant integrates the PlantParameters of profile.h (made by derivePlant(), the one place that
+// turns a profile into plant numbers). A Plant is immutable; any thread may call its const
+// methods.
 #pragma once
 
 #include <cmath>
@@ -21,23 +23,8 @@ struct PlantState {
   double omega_rad_s = 0.0;
 };
 
-struct PlantParams {
-  double inertia_kgm2;
-  double viscous_Nms_per_rad;
-  double coulomb_Nm;
-  double gravity_Nm;
-  double km_Nm_per_A;
-  double stop_stiffness_Nm_per_rad;
-  double stop_damping_Nms_per_rad;
-  double friction_smoothing_rad_s;
-  double theta_min_rad = 0.0;
-  double theta_max_rad = 2.0943951023931953;  // 120 deg
-};
-
-PlantParams makePlantParams(const Profile& profile);
-
 /// Torque of the mechanical stops in N m (0 inside the range).
-double stopTorque(const PlantParams& p, double theta_rad, double omega_rad_s);
+double stopTorque(const PlantParameters& p, double theta_rad, double omega_rad_s);
 
 /// tanh(u), skipping the call where it rounds to exactly +-1 (|u| >= 19.07): same bits.
 inline double saturatingTanh(double u) {
@@ -51,8 +38,8 @@ inline double smoothSign(double x, double width) {
 
 class Plant {
  public:
-  Plant(PlantParams params, const HumanTorque* human_torque);
-  const PlantParams& params() const { return params_; }
+  Plant(PlantParameters params, const HumanTorque* human_torque);
+  const PlantParameters& params() const { return params_; }
 
   /// d/dt [theta, omega] for a held current i_A at time t_s.
   PlantState derivatives(double t_s, const PlantState& x, double current_A) const;
@@ -84,7 +71,7 @@ class Plant {
   /// theta'' at state (theta, omega) with cos(theta) given (derivatives(), the reference form).
   double acceleration(double t_s, double theta, double omega, double cos_theta,
                       double current_A) const {
-    const PlantParams& p = params_;
+    const PlantParameters& p = params_;
     double torque = p.km_Nm_per_A * current_A - p.coulomb_Nm * smoothSign(omega) -
                     p.viscous_Nms_per_rad * omega + p.gravity_Nm * cos_theta;
     torque += extraTorque(t_s, theta, omega);
@@ -101,7 +88,7 @@ class Plant {
     return torque;
   }
 
-  PlantParams params_;
+  PlantParameters params_;
   const HumanTorque* human_;  // null when there is no human torque
   double inv_inertia_;
   double inv_smoothing_;  // 1 / friction_smoothing_rad_s

@@ -75,11 +75,13 @@ struct Profile {
   ClinicalLimits clinical;  // the run's verdict limits; in the file's "limits" object too
 };
 
-/// The plant parameters of SPEC §1, in SI units.
+/// Everything the plant of docs/model.md §1 integrates, in SI units, and the anthropometric
+/// values it was derived from (shown by the GUI next to the inputs). Made by derivePlant() only;
+/// Plant (plant.h) integrates it, the controller's nominal estimate reads it.
 struct PlantParameters {
-  double shank_mass_kg;
-  double shank_length_m;
-  double shank_com_ratio;
+  double shank_mass_kg;        // m1
+  double shank_length_m;       // l1
+  double shank_com_ratio;      // k1
   double shank_inertia_kgm2;   // Jk
   double inertia_kgm2;         // J = Jk + Jeq_ex
   double viscous_Nms_per_rad;  // B
@@ -87,6 +89,12 @@ struct PlantParameters {
   double gravity_Nm;           // tau_g = (m1 k1 l1 + m3 k2 l3) g
   double km_Nm_per_A;
   double normalised_inertia;  // M = J / km, A s^2 / rad
+  // The mechanical stops and the regularised sign (the profile's "plant" object).
+  double stop_stiffness_Nm_per_rad;
+  double stop_damping_Nms_per_rad;
+  double friction_smoothing_rad_s;            // sgn(w) ~ tanh(w / this)
+  double theta_min_rad = 0.0;                 // full extension
+  double theta_max_rad = 2.0943951023931953;  // 120 deg, maximum flexion
 };
 
 constexpr double kGravity_m_s2 = 9.81;
@@ -96,6 +104,7 @@ constexpr double kShankLengthRatio = 0.246;
 constexpr double kShankComRatio = 0.606;
 constexpr double kShankGyrationRatio = 0.735;
 
+/// The plant of a profile: Winter's estimates, replaced by any measured value or override.
 PlantParameters derivePlant(const Profile& profile);
 
 /// The field list of a profile (see schema.h).
