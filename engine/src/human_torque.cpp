@@ -15,37 +15,41 @@ void visitFields(FieldVisitor& v, HumanTorqueData& d) {
               "none | constant | sinusoid (tremor) | spasm (pulses) | spasticity (velocity-"
               "dependent resistance)");
   v.number({"constant_Nm", "N m", -50.0, 50.0, false, false,
-            "constant: the patient's steady torque (+ flexes the knee)"},
+            "constant: the patient's steady torque (+ flexes the knee)", "constant"},
            d.constant_Nm);
-  v.number({"amplitude_Nm", "N m", -50.0, 50.0, false, false, "sinusoid: torque amplitude"},
-           d.amplitude_Nm);
+  v.number(
+      {"amplitude_Nm", "N m", -50.0, 50.0, false, false, "sinusoid: torque amplitude", "sinusoid"},
+      d.amplitude_Nm);
   v.number({"frequency_Hz", "Hz", 0.0, 50.0, true, false,
-            "sinusoid: frequency (pathological tremor is 3-12 Hz)"},
+            "sinusoid: frequency (pathological tremor is 3-12 Hz)", "sinusoid"},
            d.frequency_Hz);
-  v.number({"phase_deg", "deg", -360.0, 360.0, false, false, "sinusoid: phase at t = 0"},
-           d.phase_deg);
+  v.number(
+      {"phase_deg", "deg", -360.0, 360.0, false, false, "sinusoid: phase at t = 0", "sinusoid"},
+      d.phase_deg);
   v.table({"spasm_onsets_s",
            {{"onset_s", "s", 0.0, 1e6, false, false, "Start time of a spasm"}},
            0,
            10000,
-           "spasm: onset times [[t1], [t2], ...]; empty = random onsets at spasm_rate_per_min"},
+           "spasm: onset times [[t1], [t2], ...]; empty = random onsets at spasm_rate_per_min",
+           "spasm"},
           d.spasm_onsets_s);
   v.number({"spasm_amplitude_Nm", "N m", -80.0, 80.0, false, false,
-            "spasm: peak torque (+ flexor, - extensor spasm)"},
+            "spasm: peak torque (+ flexor, - extensor spasm)", "spasm"},
            d.spasm_amplitude_Nm);
-  v.number(
-      {"spasm_duration_s", "s", 0.01, 10.0, false, false, "spasm: duration of one sin^2 pulse"},
-      d.spasm_duration_s);
+  v.number({"spasm_duration_s", "s", 0.01, 10.0, false, false, "spasm: duration of one sin^2 pulse",
+            "spasm"},
+           d.spasm_duration_s);
   v.number({"spasm_rate_per_min", "1/min", 0.0, 120.0, false, false,
-            "spasm: mean rate of random onsets when none are listed"},
+            "spasm: mean rate of random onsets when none are listed", "spasm"},
            d.spasm_rate_per_min);
-  v.integer({"seed", 0, 4294967295LL, "spasm: seed of the random onsets (same seed, same run)"},
-            d.seed);
+  v.integer(
+      {"seed", 0, 4294967295LL, "spasm: seed of the random onsets (same seed, same run)", "spasm"},
+      d.seed);
   v.number({"spastic_gain_Nms_per_rad", "N m s/rad", 0.0, 50.0, false, false,
-            "spasticity: resistance per rad/s above the threshold, K_sp"},
+            "spasticity: resistance per rad/s above the threshold, K_sp", "spasticity"},
            d.spastic_gain_Nms_per_rad);
   v.number({"spastic_threshold_deg_s", "deg/s", 0.0, 1000.0, false, false,
-            "spasticity: knee speed at which the resistance starts, v_th"},
+            "spasticity: knee speed at which the resistance starts, v_th", "spasticity"},
            d.spastic_threshold_deg_s);
 }
 

@@ -103,10 +103,10 @@ class JsonReader final : public FieldVisitor {
     }
     value = v;
   }
-  void flag(std::string_view key, bool& value, std::string_view) override {
-    const Json* j = find(key);
+  void flag(const FlagSpec& spec, bool& value) override {
+    const Json* j = find(spec.key);
     if (!j) return;
-    if (!j->is_boolean()) return wrongType(key, "true or false", *j);
+    if (!j->is_boolean()) return wrongType(spec.key, "true or false", *j);
     value = j->get<bool>();
   }
   void text(const TextSpec& spec, std::string& value) override {
@@ -273,7 +273,7 @@ class JsonWriter final : public FieldVisitor {
     if (v) put(s.key, *v);
   }
   void integer(const IntegerSpec& s, long long& v) override { put(s.key, v); }
-  void flag(std::string_view key, bool& v, std::string_view) override { put(key, v); }
+  void flag(const FlagSpec& s, bool& v) override { put(s.key, v); }
   void text(const TextSpec& s, std::string& v) override { put(s.key, v); }
   void choice(const ChoiceSpec& s, std::string& token) override { put(s.key, token); }
   void table(const TableSpec& s, std::vector<std::vector<double>>& rows) override {
@@ -322,8 +322,8 @@ class DocWriter final : public FieldVisitor {
     row(s.key, "whole number", "", std::to_string(s.min) + " to " + std::to_string(s.max),
         std::to_string(v), s.help);
   }
-  void flag(std::string_view key, bool& v, std::string_view help) override {
-    row(key, "true/false", "", "", v ? "true" : "false", help);
+  void flag(const FlagSpec& s, bool& v) override {
+    row(s.key, "true/false", "", "", v ? "true" : "false", s.help);
   }
   void text(const TextSpec& s, std::string& v) override {
     row(s.key, "text", "", "at most " + std::to_string(s.max_length) + " characters",

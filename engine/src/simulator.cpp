@@ -26,7 +26,7 @@ std::string divergenceWords(const Fault& f) {
 void visitFields(FieldVisitor& v, RunSettings& r) {
   v.number({"duration_s", "s", 0.0, 86400.0, true, false, "Simulated time of a fixed run"},
            r.duration_s);
-  v.flag("continuous", r.continuous, "Run until stopped (GUI); the duration is then ignored");
+  v.flag({"continuous", "Run until stopped (GUI); the duration is then ignored"}, r.continuous);
   v.number({"dt_s", "s", 5e-5, 1e-2, false, false, "Control period h (zero-order hold)"}, r.dt_s);
   v.integer({"substeps", 1, 1000, "RK4 substeps of the plant per control period"}, r.substeps);
   v.number({"theta0_deg", "deg", 0.0, 120.0, false, false, "Initial knee angle"}, r.theta0_deg);

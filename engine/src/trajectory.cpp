@@ -175,38 +175,50 @@ void visitFields(FieldVisitor& v, TrajectorySpec& s) {
   v.text({"description", 2000, "What the exercise is for"}, s.description);
   visitChoice(v, "type", kTrajectoryTypeNames, s.type,
               "sinusoid | waypoints (minimum-jerk) | ramp_hold | csv");
-  v.number({"offset_deg", "deg", 0.0, 120.0, false, false, "sinusoid: mean knee angle"},
+  v.number({"offset_deg", "deg", 0.0, 120.0, false, false, "sinusoid: mean knee angle", "sinusoid"},
            s.offset_deg);
-  v.number({"amplitude_deg", "deg", 0.0, 60.0, false, false, "sinusoid: amplitude"},
+  v.number({"amplitude_deg", "deg", 0.0, 60.0, false, false, "sinusoid: amplitude", "sinusoid"},
            s.amplitude_deg);
-  v.number({"frequency_Hz", "Hz", 0.0, 5.0, true, false, "sinusoid: frequency"}, s.frequency_Hz);
-  v.number({"phase_deg", "deg", -360.0, 360.0, false, false, "sinusoid: phase at t = 0"},
-           s.phase_deg);
+  v.number({"frequency_Hz", "Hz", 0.0, 5.0, true, false, "sinusoid: frequency", "sinusoid"},
+           s.frequency_Hz);
+  v.number(
+      {"phase_deg", "deg", -360.0, 360.0, false, false, "sinusoid: phase at t = 0", "sinusoid"},
+      s.phase_deg);
   v.table({"waypoints",
            {{"t_s", "s", 0.0, 1e6, false, false, "Time of the waypoint"},
             {"angle_deg", "deg", 0.0, 120.0, false, false, "Knee angle at the waypoint"}},
            2,
            100000,
-           "waypoints: [[t_s, angle_deg], ...], first t = 0, strictly increasing"},
+           "waypoints: [[t_s, angle_deg], ...], first t = 0, strictly increasing",
+           "waypoints"},
           s.waypoints);
-  v.flag("repeat", s.repeat, "waypoints: restart after the last point (last angle = first)");
-  v.number({"start_deg", "deg", 0.0, 120.0, false, false, "ramp_hold: resting angle"}, s.start_deg);
-  v.number({"target_deg", "deg", 0.0, 120.0, false, false, "ramp_hold: angle to hold"},
+  v.flag({"repeat", "waypoints: restart after the last point (last angle = first)", "waypoints"},
+         s.repeat);
+  v.number({"start_deg", "deg", 0.0, 120.0, false, false, "ramp_hold: resting angle", "ramp_hold"},
+           s.start_deg);
+  v.number({"target_deg", "deg", 0.0, 120.0, false, false, "ramp_hold: angle to hold", "ramp_hold"},
            s.target_deg);
-  v.number({"ramp_s", "s", 0.0, 600.0, true, false, "ramp_hold: duration of each ramp"}, s.ramp_s);
-  v.number({"hold_s", "s", 0.0, 3600.0, false, false, "ramp_hold: time held at the target"},
-           s.hold_s);
-  v.number({"rest_s", "s", 0.0, 3600.0, false, false, "ramp_hold: time resting at the start"},
+  v.number(
+      {"ramp_s", "s", 0.0, 600.0, true, false, "ramp_hold: duration of each ramp", "ramp_hold"},
+      s.ramp_s);
+  v.number(
+      {"hold_s", "s", 0.0, 3600.0, false, false, "ramp_hold: time held at the target", "ramp_hold"},
+      s.hold_s);
+  v.number({"rest_s", "s", 0.0, 3600.0, false, false, "ramp_hold: time resting at the start",
+            "ramp_hold"},
            s.rest_s);
-  v.integer({"repetitions", 0, 10000, "ramp_hold: number of cycles, 0 = for ever"}, s.repetitions);
-  v.text({"csv_file", 4096, "csv: file with columns t_s and theta_deg or theta_rad"}, s.csv_file);
+  v.integer({"repetitions", 0, 10000, "ramp_hold: number of cycles, 0 = for ever", "ramp_hold"},
+            s.repetitions);
+  v.text({"csv_file", 4096, "csv: file with columns t_s and theta_deg or theta_rad", "csv"},
+         s.csv_file);
   v.table(
       {"samples",
        {{"t_s", "s", 0.0, 1e6, false, false, "Time"},
         {"angle_rad", "rad", 0.0, 2.0943951023931953, false, false, "Knee angle (0 to 120 deg)"}},
        0,
        2000000,
-       "csv: inline samples [[t_s, angle_rad], ...] (instead of csv_file)"},
+       "csv: inline samples [[t_s, angle_rad], ...] (instead of csv_file)",
+       "csv"},
       s.samples);
 }
 

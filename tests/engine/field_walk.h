@@ -26,9 +26,7 @@ class FieldCollector final : public FieldVisitor {
     put(s.key, v ? exact(*v) : std::string("(absent)"));
   }
   void integer(const IntegerSpec& s, long long& v) override { put(s.key, std::to_string(v)); }
-  void flag(std::string_view key, bool& v, std::string_view) override {
-    put(key, v ? "true" : "false");
-  }
+  void flag(const FlagSpec& s, bool& v) override { put(s.key, v ? "true" : "false"); }
   void text(const TextSpec& s, std::string& v) override { put(s.key, "\"" + v + "\""); }
   void choice(const ChoiceSpec& s, std::string& token) override { put(s.key, token); }
   void table(const TableSpec& s, std::vector<std::vector<double>>& rows) override {
@@ -86,8 +84,8 @@ class FieldPerturber final : public FieldVisitor {
     if (skipped(s.key)) return;
     v = v + 1 <= s.max ? v + 1 : v - 1;
   }
-  void flag(std::string_view key, bool& v, std::string_view) override {
-    if (!skipped(key)) v = !v;
+  void flag(const FlagSpec& s, bool& v) override {
+    if (!skipped(s.key)) v = !v;
   }
   void text(const TextSpec& s, std::string& v) override {
     if (!skipped(s.key)) v = v.empty() ? "changed" : v + " (changed)";

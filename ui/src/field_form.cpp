@@ -61,6 +61,7 @@ struct FieldForm::Row {
   NumberSpec number{};
   IntegerSpec integer{};
   QString help;
+  QString only_for;  // the spec's variant token, "" = every variant (showOnlyMode)
   QLabel* label = nullptr;
   QWidget* editor = nullptr;
   QLabel* unit = nullptr;
@@ -122,26 +123,26 @@ class FieldForm::Builder final : public PathVisitor {
   explicit Builder(FieldForm* form) : form_(form) { section(""); }
 
   void number(const NumberSpec& spec, double& value) override {
-    if (Row* r = add(spec.key, Kind::Number, spec.unit, spec.help)) {
+    if (Row* r = add(spec.key, Kind::Number, spec.unit, spec.help, spec.only_for)) {
       r->number = spec;
       lineEdit(r, num(value));
     }
   }
   void optionalNumber(const NumberSpec& spec, std::optional<double>& value) override {
-    if (Row* r = add(spec.key, Kind::OptionalNumber, spec.unit, spec.help)) {
+    if (Row* r = add(spec.key, Kind::OptionalNumber, spec.unit, spec.help, spec.only_for)) {
       r->number = spec;
       auto* e = lineEdit(r, value ? num(*value) : QString());
       e->setPlaceholderText("auto");
     }
   }
   void integer(const IntegerSpec& spec, long long& value) override {
-    if (Row* r = add(spec.key, Kind::Integer, {}, spec.help)) {
+    if (Row* r = add(spec.key, Kind::Integer, {}, spec.help, spec.only_for)) {
       r->integer = spec;
       lineEdit(r, QString::number(value));
     }
   }
-  void flag(std::string_view key, bool& value, std::string_view help) override {
-    if (Row* r = add(key, Kind::Flag, {}, help)) {
+  void flag(const FlagSpec& spec, bool& value) override {
+    if (Row* r = add(spec.key, Kind::Flag, {}, spec.help, spec.only_for)) {
       auto* b = new QCheckBox(form_);
       b->setChecked(value);
       r->editor = b;
@@ -153,13 +154,13 @@ class FieldForm::Builder final : public PathVisitor {
     }
   }
   void text(const TextSpec& spec, std::string& value) override {
-    if (Row* r = add(spec.key, Kind::Text, {}, spec.help)) {
+    if (Row* r = add(spec.key, Kind::Text, {}, spec.help, spec.only_for)) {
       auto* e = lineEdit(r, qs(value));
       e->setMaxLength(static_cast<int>(spec.max_length));
     }
   }
   void choice(const ChoiceSpec& spec, std::string& token) override {
-    if (Row* r = add(spec.key, Kind::Choice, {}, spec.help)) {
+    if (Row* r = add(spec.key, Kind::Choice, {}, spec.help, spec.only_for)) {
       auto* c = new QComboBox(form_);
       c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
       c->setMinimumContentsLength(14);
@@ -177,7 +178,7 @@ class FieldForm::Builder final : public PathVisitor {
   }
   void table(const TableSpec& spec, std::vector<std::vector<double>>& rows) override {
     if (spec.columns.size() != 1) return;  // wide tables have their own editors
-    if (Row* r = add(spec.key, Kind::List, spec.columns[0].unit, spec.help)) {
+    if (Row* r = add(spec.key, Kind::List, spec.columns[0].unit, spec.help, spec.only_for)) {
       r->number = spec.columns[0];
       QStringList parts;
       for (const auto& row : rows) {
@@ -234,13 +235,15 @@ class FieldForm::Builder final : public PathVisitor {
     current_ = s.get();
     form_->sections_.push_back(std::move(s));
   }
-  Row* add(std::string_view key, Kind kind, std::string_view unit, std::string_view help) {
+  Row* add(std::string_view key, Kind kind, std::string_view unit, std::string_view help,
+           std::string_view only_for) {
     const QString p = path(key);
     if (hidden(p, key)) return nullptr;
     auto row = std::make_unique<Row>();
     row->path = p;
     row->kind = kind;
     row->help = qs(help);
+    row->only_for = qs(only_for);
     row->label = new QLabel(fieldLabel(p, form_->options_.context), form_);
     row->label->setWordWrap(true);
     row->unit = new QLabel(prettyUnit(unit), form_);
@@ -319,9 +322,7 @@ class FieldForm::Writer final : public PathVisitor {
   void integer(const IntegerSpec& spec, long long& value) override {
     put(spec.key, QString::number(value));
   }
-  void flag(std::string_view key, bool& value, std::string_view) override {
-    put(key, value ? "1" : "0");
-  }
+  void flag(const FlagSpec& spec, bool& value) override { put(spec.key, value ? "1" : "0"); }
   void text(const TextSpec& spec, std::string& value) override { put(spec.key, qs(value)); }
   void choice(const ChoiceSpec& spec, std::string& token) override { put(spec.key, qs(token)); }
   void table(const TableSpec& spec, std::vector<std::vector<double>>& rows) override {
@@ -398,8 +399,8 @@ class FieldForm::Reader final : public PathVisitor {
     }
     value = static_cast<long long>(v);
   }
-  void flag(std::string_view key, bool& value, std::string_view) override {
-    if (const Row* r = form_->row(path(key))) value = r->text() == "1";
+  void flag(const FlagSpec& spec, bool& value) override {
+    if (const Row* r = form_->row(path(spec.key))) value = r->text() == "1";
   }
   void text(const TextSpec& spec, std::string& value) override {
     if (const Row* r = form_->row(path(spec.key))) value = r->text().toStdString();
@@ -560,12 +561,11 @@ void FieldForm::setExternalProblems(const QStringList& problems) {
   for (auto& r : rows_) showMessage(*r);
 }
 
-void FieldForm::showOnlyMode(const QString& prefix, const QStringList& modes,
-                             const QString& current) {
+void FieldForm::showOnlyMode(const QString& prefix, const QString& current) {
+  // By the spec's only_for, never by the help text: help is for people and may say anything.
   for (auto& r : rows_) {
-    if (!r->path.startsWith(prefix)) continue;
-    const QString head = r->help.section(':', 0, 0);
-    if (r->help.contains(':') && modes.contains(head)) setRowVisible(r->path, head == current);
+    if (!r->path.startsWith(prefix) || r->only_for.isEmpty()) continue;
+    setRowVisible(r->path, r->only_for == current);
   }
 }
 

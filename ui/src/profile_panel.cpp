@@ -317,8 +317,7 @@ void ProfilePanel::onEdited() {
 }
 
 void ProfilePanel::showModeFields() {
-  form_->showOnlyMode("human_torque.", {"constant", "sinusoid", "spasm", "spasticity"},
-                      form_->text("human_torque.mode"));
+  form_->showOnlyMode("human_torque.", form_->text("human_torque.mode"));
 }
 
 void ProfilePanel::updateDerived() {

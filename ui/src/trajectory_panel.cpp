@@ -36,7 +36,6 @@ namespace kjosim::ui {
 namespace {
 constexpr double kRadToDeg = 57.295779513082320876798;
 constexpr double kMinGap_s = 0.05;  // dragged waypoints keep this far from their neighbours
-const QStringList kTypeModes = {"sinusoid", "waypoints", "ramp_hold", "csv"};
 
 bool parseCell(const QTableWidgetItem* item, double* out) {
   if (!item) return false;
@@ -506,7 +505,7 @@ void TrajectoryPanel::onHandleMoved(int index, double t_s, double angle_deg) {
 
 void TrajectoryPanel::updateTypeRows() {
   const QString type = form_->text("type");
-  form_->showOnlyMode("", kTypeModes, type);
+  form_->showOnlyMode("", type);
   waypoint_box_->setVisible(type == "waypoints");
   csv_info_->setVisible(type == "csv");
   if (type == "csv") {

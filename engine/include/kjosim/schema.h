@@ -15,6 +15,12 @@
 
 namespace kjosim {
 
+// Every spec ends with `only_for`: the variant of its object the field belongs to, the token of
+// the object's type or mode choice ("sinusoid", "waypoints", "ramp_hold", "csv" for a
+// trajectory; "constant", "sinusoid", "spasm", "spasticity" for a human torque), or "" when the
+// field applies to every variant. It is data, not words: the GUI shows a field only for its
+// variant (FieldForm::showOnlyMode); the help text stays what the user reads.
+
 /// A numeric field. Bounds are inclusive unless the *_open flag is set.
 struct NumberSpec {
   std::string_view key;
@@ -24,6 +30,7 @@ struct NumberSpec {
   bool min_open = false;
   bool max_open = false;
   std::string_view help = {};
+  std::string_view only_for = {};  // variant token, "" = every variant
 };
 
 struct IntegerSpec {
@@ -31,12 +38,21 @@ struct IntegerSpec {
   long long min;
   long long max;
   std::string_view help = {};
+  std::string_view only_for = {};
+};
+
+/// A yes/no field.
+struct FlagSpec {
+  std::string_view key;
+  std::string_view help = {};
+  std::string_view only_for = {};
 };
 
 struct TextSpec {
   std::string_view key;
   std::size_t max_length;
   std::string_view help = {};
+  std::string_view only_for = {};
 };
 
 /// A string chosen from a fixed list.
@@ -44,6 +60,7 @@ struct ChoiceSpec {
   std::string_view key;
   std::vector<std::string_view> options;
   std::string_view help = {};
+  std::string_view only_for = {};
 };
 
 /// Rows of numbers, e.g. waypoints [[t_s, angle_deg], ...].
@@ -53,6 +70,7 @@ struct TableSpec {
   std::size_t min_rows;
   std::size_t max_rows;
   std::string_view help = {};
+  std::string_view only_for = {};  // of the whole table (its columns' only_for is unused)
 };
 
 class FieldVisitor {
@@ -61,7 +79,7 @@ class FieldVisitor {
   virtual void number(const NumberSpec& spec, double& value) = 0;
   virtual void optionalNumber(const NumberSpec& spec, std::optional<double>& value) = 0;
   virtual void integer(const IntegerSpec& spec, long long& value) = 0;
-  virtual void flag(std::string_view key, bool& value, std::string_view help) = 0;
+  virtual void flag(const FlagSpec& spec, bool& value) = 0;
   virtual void text(const TextSpec& spec, std::string& value) = 0;
   virtual void choice(const ChoiceSpec& spec, std::string& token) = 0;
   virtual void table(const TableSpec& spec, std::vector<std::vector<double>>& rows) = 0;
@@ -86,7 +104,7 @@ void visitChoice(FieldVisitor& v, std::string_view key,
 /// Base for visitors that only look at numbers: every other kind of field is skipped.
 class NumericFieldVisitor : public FieldVisitor {
  public:
-  void flag(std::string_view, bool&, std::string_view) override {}
+  void flag(const FlagSpec&, bool&) override {}
   void text(const TextSpec&, std::string&) override {}
   void choice(const ChoiceSpec&, std::string&) override {}
   void table(const TableSpec&, std::vector<std::vector<double>>&) override {}

@@ -73,8 +73,10 @@ class FieldForm : public QWidget {
 
   /// Cross-field problems ("path: rule ...", e.g. checkConsistency) shown on their rows.
   void setExternalProblems(const QStringList& problems);
-  /// Rows whose help starts with "<mode>:" for one of `modes` are shown only if mode == current.
-  void showOnlyMode(const QString& path_prefix, const QStringList& modes, const QString& current);
+  /// Under `path_prefix`, rows whose spec names a variant (only_for, schema.h) are shown only
+  /// when it is `current` (the object's type or mode token); rows for every variant are left as
+  /// they are.
+  void showOnlyMode(const QString& path_prefix, const QString& current);
   void setRowVisible(const QString& path, bool visible);
   bool hasRow(const QString& path) const;
   /// Current text of a row's editor (the token for a choice, "1"/"0" for a flag).
