@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Plots a kjosim-cli CSV (SPEC §5 columns) as a 4-panel PNG with gnuplot (Debian: gnuplot-nox).
+# Plots a kjosim-cli CSV (docs/model.md §5 columns) as a 4-panel PNG with gnuplot (Debian: gnuplot-nox).
 #   bash tools/plot-run.sh run.csv docs/default-scenario.png "title"
 set -euo pipefail
 csv="$1"; png="$2"; title="${3:-KJO Sim run}"; imax="${4:-8}"

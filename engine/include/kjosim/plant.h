@@ -1,4 +1,4 @@
-// Shank + orthosis plant (SPEC §1, paper Eq. 7-10):
+// Shank + orthosis plant (docs/model.md §1, paper Eq. 7-10):
 //
 //   J theta'' + B theta' - tau_g cos(theta) = km i + tau_k - A sgn(theta') + tau_stop
 //

@@ -1,5 +1,5 @@
 // Patient profile: what a therapist knows (body mass, height) plus the orthosis and its drive,
-// and the plant parameters derived from them (SPEC §1.1, Winter's anthropometric table).
+// and the plant parameters derived from them (docs/model.md §1.1, Winter's anthropometric table).
 //
 // Plain data; any thread may use a copy.
 #pragma once
@@ -41,7 +41,7 @@ struct DriveData {
   double i_max_A = 8.0;      // current limit of the drive
 };
 
-/// Overrides of the derived plant values (SPEC §1.1: "lets any of them be overridden").
+/// Direct values that replace the derived plant values (docs/model.md §1.1).
 struct DerivedOverrides {
   std::optional<double> inertia_kgm2;         // J
   std::optional<double> viscous_Nms_per_rad;  // B
@@ -49,13 +49,13 @@ struct DerivedOverrides {
   std::optional<double> gravity_Nm;           // tau_g
 };
 
-/// Limits the trajectory must respect for this patient (SPEC §4).
+/// Limits the trajectory must respect for this patient (docs/model.md §4).
 struct MotionLimits {
   double max_velocity_deg_s = 180.0;
   double max_acceleration_deg_s2 = 1000.0;
 };
 
-/// Mechanical stops and the regularised sign of the plant (SPEC §1).
+/// The file's "plant" object: the stops and the friction's regularised sign (docs/model.md §1).
 struct StopFrictionData {
   double stop_stiffness_Nm_per_rad = 500.0;
   double stop_damping_Nms_per_rad = 5.0;
@@ -71,7 +71,7 @@ struct Profile {
   DerivedOverrides overrides;
   HumanTorqueData human_torque;
   MotionLimits limits;
-  StopFrictionData plant;
+  StopFrictionData plant;   // the file's "plant" object (key kept)
   ClinicalLimits clinical;  // the run's verdict limits; in the file's "limits" object too
 };
 
