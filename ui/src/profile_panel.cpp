@@ -317,13 +317,12 @@ void ProfilePanel::onEdited() {
 }
 
 void ProfilePanel::showModeFields() {
-  form_->showOnlyMode("human_torque.", {"constant", "sinusoid", "spasm", "spasticity"},
-                      form_->text("human_torque.mode"));
+  form_->showOnlyMode("human_torque.", form_->text("human_torque.mode"));
 }
 
 void ProfilePanel::updateDerived() {
   const Profile p = profile();
-  const DerivedPlant d = derivePlant(p);
+  const PlantParameters d = derivePlant(p);
   const QString sq = QString::fromUtf8("²");
   // Computed from the form as it is: say so when that input is invalid (issue 8 item 9).
   const bool stale = !problems().isEmpty() || !checkConsistency(p).empty();

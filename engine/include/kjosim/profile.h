@@ -1,5 +1,5 @@
 // Patient profile: what a therapist knows (body mass, height) plus the orthosis and its drive,
-// and the plant parameters derived from them (SPEC §1.1, Winter's anthropometric table).
+// and the plant parameters derived from them (docs/model.md §1.1, Winter's anthropometric table).
 //
 // Plain data; any thread may use a copy.
 #pragma once
@@ -41,7 +41,7 @@ struct DriveData {
   double i_max_A = 8.0;      // current limit of the drive
 };
 
-/// Overrides of the derived plant values (SPEC §1.1: "lets any of them be overridden").
+/// Direct values that replace the derived plant values (docs/model.md §1.1).
 struct DerivedOverrides {
   std::optional<double> inertia_kgm2;         // J
   std::optional<double> viscous_Nms_per_rad;  // B
@@ -49,14 +49,14 @@ struct DerivedOverrides {
   std::optional<double> gravity_Nm;           // tau_g
 };
 
-/// Limits the trajectory must respect for this patient (SPEC §4).
+/// Limits the trajectory must respect for this patient (docs/model.md §4).
 struct MotionLimits {
   double max_velocity_deg_s = 180.0;
   double max_acceleration_deg_s2 = 1000.0;
 };
 
-/// Mechanical stops and the regularised sign of the plant (SPEC §1).
-struct PlantModelData {
+/// The file's "plant" object: the stops and the friction's regularised sign (docs/model.md §1).
+struct StopFrictionData {
   double stop_stiffness_Nm_per_rad = 500.0;
   double stop_damping_Nms_per_rad = 5.0;
   double friction_smoothing_rad_s = 1e-3;  // sgn(w) ~ tanh(w / this)
@@ -71,15 +71,17 @@ struct Profile {
   DerivedOverrides overrides;
   HumanTorqueData human_torque;
   MotionLimits limits;
-  PlantModelData plant;
+  StopFrictionData plant;   // the file's "plant" object (key kept)
   ClinicalLimits clinical;  // the run's verdict limits; in the file's "limits" object too
 };
 
-/// The plant parameters of SPEC §1, in SI units.
-struct DerivedPlant {
-  double shank_mass_kg;
-  double shank_length_m;
-  double shank_com_ratio;
+/// Everything the plant of docs/model.md §1 integrates, in SI units, and the anthropometric
+/// values it was derived from (shown by the GUI next to the inputs). Made by derivePlant() only;
+/// Plant (plant.h) integrates it, the controller's nominal estimate reads it.
+struct PlantParameters {
+  double shank_mass_kg;        // m1
+  double shank_length_m;       // l1
+  double shank_com_ratio;      // k1
   double shank_inertia_kgm2;   // Jk
   double inertia_kgm2;         // J = Jk + Jeq_ex
   double viscous_Nms_per_rad;  // B
@@ -87,6 +89,12 @@ struct DerivedPlant {
   double gravity_Nm;           // tau_g = (m1 k1 l1 + m3 k2 l3) g
   double km_Nm_per_A;
   double normalised_inertia;  // M = J / km, A s^2 / rad
+  // The mechanical stops and the regularised sign (the profile's "plant" object).
+  double stop_stiffness_Nm_per_rad;
+  double stop_damping_Nms_per_rad;
+  double friction_smoothing_rad_s;            // sgn(w) ~ tanh(w / this)
+  double theta_min_rad = 0.0;                 // full extension
+  double theta_max_rad = 2.0943951023931953;  // 120 deg, maximum flexion
 };
 
 constexpr double kGravity_m_s2 = 9.81;
@@ -96,7 +104,8 @@ constexpr double kShankLengthRatio = 0.246;
 constexpr double kShankComRatio = 0.606;
 constexpr double kShankGyrationRatio = 0.735;
 
-DerivedPlant derivePlant(const Profile& profile);
+/// The plant of a profile: Winter's estimates, replaced by any measured value or override.
+PlantParameters derivePlant(const Profile& profile);
 
 /// The field list of a profile (see schema.h).
 void visitFields(FieldVisitor& v, Profile& profile);
