@@ -5,6 +5,7 @@
 //   kjosim-cli profiles             list bundled and user profiles
 //   kjosim-cli schema               every file field with unit and rule (Markdown)
 //   kjosim-cli paper --out DIR      the paper's claims checked, data + figures of Figs. 3-9
+//   kjosim-cli study FILE --out DIR a population study (docs/studies.md); study-merge DIR...
 //
 // Exit codes: 0 success; 2 bad usage or invalid input (one line per problem on stderr);
 // 3 run aborted (NaN or divergence), with the time and the signal that failed.
@@ -21,6 +22,7 @@
 #include "kjosim/recorder.h"
 #include "kjosim/simulator.h"
 #include "paper_figures.h"
+#include "study_command.h"
 
 namespace {
 
@@ -299,13 +301,15 @@ int main(int argc, char** argv) {
   CLI::App* schema = app.add_subcommand("schema", "Print every file field with unit and rule");
   kjosim::cli::PaperOptions paper_options;
   CLI::App* paper = kjosim::cli::addPaperCommand(app, paper_options);
+  kjosim::cli::StudyOptions study_options;
+  const auto study = kjosim::cli::addStudyCommands(app, study_options);
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string command = argv[1];
     if (command != "run" && command != "validate" && command != "profiles" && command != "schema" &&
-        command != "paper") {
+        command != "paper" && command != "study" && command != "study-merge") {
       return usageError("unknown command '" + command +
-                        "' (commands: run, validate, profiles, schema, paper)");
+                        "' (commands: run, validate, profiles, schema, paper, study, study-merge)");
     }
   }
   try {
@@ -328,6 +332,8 @@ int main(int argc, char** argv) {
     if (*validate) return validateCommand(files);
     if (*profiles) return profilesCommand();
     if (*paper) return kjosim::cli::paperCommand(paper_options);
+    if (*study.study) return kjosim::cli::studyCommand(study_options);
+    if (*study.merge) return kjosim::cli::studyMergeCommand(study_options);
     if (*schema) {
       std::cout << schemaMarkdown();
       return kExitOk;

@@ -12,6 +12,8 @@ add_library(kjosim_engine
   src/recorder.cpp
   src/schema.cpp
   src/simulator.cpp
+  src/study.cpp
+  src/study_io.cpp
   src/trajectory.cpp
   src/verdict.cpp
 )

@@ -1,0 +1,39 @@
+// `kjosim-cli study` and `kjosim-cli study-merge` (docs/studies.md): a population study run on
+// all cores, its members.csv, summary.json, envelope.csv and worst-session.json, and the merge
+// of shards run separately. Called from kjosim_cli.cpp's main() on its one thread; the study's
+// workers are runStudy()'s (kjosim/study.h). SIGINT during a study sets the cancel flag.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace kjosim::cli {
+
+struct StudyOptions {
+  std::string file;                     // FILE.json, "kind": "study"
+  std::string out_dir;                  // --out DIR
+  unsigned jobs = 0;                    // --jobs N; 0 = every core
+  std::string shard;                    // --shard K/N; "" = the whole study
+  long long export_member = -1;         // --export-member ID: write that run's session only
+  std::vector<std::string> merge_dirs;  // study-merge DIR...
+};
+
+struct StudyCommands {
+  CLI::App* study = nullptr;
+  CLI::App* merge = nullptr;
+};
+
+/// Registers `study` and `study-merge` on `app`, filling `options`.
+StudyCommands addStudyCommands(CLI::App& app, StudyOptions& options);
+
+/// Exit 0 when the study ran to its end (whatever its verdict), 2 for bad usage or an invalid
+/// study file, 130 when cancelled (Ctrl-C; nothing is written).
+int studyCommand(const StudyOptions& options);
+/// Exit 0 when the shards cover every run exactly once and agree on the study, else 2.
+int studyMergeCommand(const StudyOptions& options);
+
+}  // namespace kjosim::cli
