@@ -36,3 +36,12 @@ target_compile_definitions(controller_changes_cli_test PRIVATE
 add_dependencies(controller_changes_cli_test kjosim-cli)
 add_test(NAME cli.controller_changes COMMAND controller_changes_cli_test)
 set_tests_properties(cli.controller_changes PROPERTIES TIMEOUT 300)
+# kjosim-cli study / study-merge: determinism, shards, worst-session reruns, bad files, cancel.
+add_executable(study_cli_test study_cli_test.cpp)
+target_link_libraries(study_cli_test PRIVATE kjosim_catch_main kjosim_warnings)
+target_compile_definitions(study_cli_test PRIVATE
+  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
+  KJOSIM_TEST_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
+add_dependencies(study_cli_test kjosim-cli)
+add_test(NAME cli.study COMMAND study_cli_test)
+set_tests_properties(cli.study PROPERTIES TIMEOUT 300)

@@ -1,0 +1,249 @@
+// `kjosim-cli study` and `study-merge` as a user runs them: identical bytes at any --jobs,
+// shards merged = the unsharded study, the worst run's session rerun alone with the same metrics
+// bit for bit, bad study files refused (exit 2) with clear messages, a faulting run reported
+// (exit 0), Ctrl-C a clean cancel that writes nothing.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../support/process.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Result = kjosim::test::ProcessResult;
+using kjosim::test::slurp;
+
+const fs::path& workDir() {
+  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-study-test");
+  return dir;
+}
+
+const std::string kEnv =
+    "KJOSIM_PROFILES_DIR='" KJOSIM_TEST_PROFILES_DIR "' KJOSIM_USER_DIR=/nonexistent ";
+
+Result cli(const std::string& args) {
+  return kjosim::test::runShell(workDir(), kEnv + "'" KJOSIM_CLI "' " + args);
+}
+
+void write(const std::string& name, const std::string& text) {
+  std::ofstream(workDir() / name) << text;
+}
+
+/// A short study (0.5 s runs) of 10 members x 2 grid points.
+std::string studyJson(const std::string& extra_base = "",
+                      const std::string& grid = R"([{"name": "rho", "values": [2, 4]}])",
+                      double duration_s = 0.5) {
+  return std::string(R"({"kind": "study", "name": "cli test", "members": 10, "seed": 5,
+    "base": {"profile": "reference-adult",
+             "trajectory": ")") +
+         KJOSIM_TEST_PROFILES_DIR + R"(/trajectories/seated-extension.json",
+             "run": {"duration_s": )" +
+         std::to_string(duration_s) + R"(, "theta0_deg": 90})" + extra_base + R"(},
+    "variations": [{"field": "patient.body_mass_kg", "percent": 15, "distribution": "normal"},
+                   {"field": "patient.knee_coulomb_Nm", "percent": 30},
+                   {"field": "drive.km_Nm_per_A", "range": [7.6, 8.4]}],
+    "grid": )" +
+         grid + R"(, "envelope_bin_s": 0.05})";
+}
+
+const std::vector<std::string> kOutputs = {"members.csv", "summary.json", "envelope.csv",
+                                           "worst-session.json", "study.json"};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+/// members.csv as rows of name -> text.
+std::vector<std::map<std::string, std::string>> readMembers(const fs::path& path) {
+  std::istringstream in(slurp(path));
+  std::string line;
+  REQUIRE(std::getline(in, line));
+  const auto header = split(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const auto f = split(line);
+    REQUIRE(f.size() == header.size());
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < f.size(); ++i) row[header[i]] = f[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// The number after "key": in a one-line JSON object.
+double jsonNumber(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":");
+  REQUIRE(at != std::string::npos);
+  return std::strtod(json.c_str() + at + key.size() + 3, nullptr);
+}
+
+}  // namespace
+
+TEST_CASE("study: the same bytes at --jobs 1 and --jobs 2", "[study-cli]") {
+  write("s.json", studyJson());
+  const Result a = cli("study s.json --jobs 1 --out j1");
+  INFO(a.err);
+  REQUIRE(a.code == 0);
+  CHECK(a.err.find('\r') == std::string::npos);  // no progress line: stderr is not a terminal
+  CHECK_THAT(a.out, Catch::Contains("runs"));
+  REQUIRE(cli("study s.json --jobs 2 --out j2").code == 0);
+  for (const auto& f : kOutputs) {
+    INFO(f);
+    REQUIRE(fs::exists(workDir() / "j1" / f));
+    CHECK(slurp(workDir() / "j1" / f) == slurp(workDir() / "j2" / f));
+  }
+  const auto rows = readMembers(workDir() / "j1" / "members.csv");
+  REQUIRE(rows.size() == 20);
+  CHECK(rows[0].at("member") == "0");
+  CHECK(rows[0].at("patient.body_mass_kg") == "70");  // member 0: the nominal profile
+  CHECK(rows[10].at("controller.rho") == "4");
+  CHECK_THAT(slurp(workDir() / "j1" / "summary.json"), Catch::Contains("\"complete\": true"));
+}
+
+TEST_CASE("study-merge: three shards = the unsharded study, byte for byte", "[study-cli]") {
+  write("s.json", studyJson());
+  REQUIRE(cli("study s.json --jobs 2 --out whole").code == 0);
+  for (int k = 1; k <= 3; ++k) {
+    const Result r = cli("study s.json --jobs 2 --shard " + std::to_string(k) + "/3 --out shard" +
+                         std::to_string(k));
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    CHECK_THAT(slurp(workDir() / ("shard" + std::to_string(k)) / "summary.json"),
+               Catch::Contains("\"complete\": false"));
+  }
+  const Result m = cli("study-merge shard3 shard1 shard2 --out merged");
+  INFO(m.err);
+  REQUIRE(m.code == 0);
+  for (const auto& f : kOutputs) {
+    INFO(f);
+    CHECK(slurp(workDir() / "merged" / f) == slurp(workDir() / "whole" / f));
+  }
+  // A missing shard is refused, naming the first missing run.
+  const Result partial = cli("study-merge shard1 shard2 --out partial");
+  CHECK(partial.code == 2);
+  CHECK_THAT(partial.err, Catch::Contains("runs are in none of the folders (first: run 2)"));
+  // So is a shard given twice, and a shard of another study.
+  CHECK_THAT(cli("study-merge shard1 shard1 --out twice").err, Catch::Contains("appears twice"));
+  write("other.json", studyJson("", R"([{"name": "rho", "values": [2, 5]}])"));
+  REQUIRE(cli("study other.json --shard 2/3 --out other2").code == 0);
+  CHECK_THAT(cli("study-merge shard1 other2 shard3 --out mixed").err,
+             Catch::Contains("is another study than shard1/study.json"));
+}
+
+TEST_CASE("study: worst-session.json and --export-member rerun with the same metrics",
+          "[study-cli]") {
+  write("s.json", studyJson());
+  REQUIRE(cli("study s.json --out w").code == 0);
+  const auto rows = readMembers(workDir() / "w" / "members.csv");
+  const std::string summary = slurp(workDir() / "w" / "summary.json");
+  const long long worst = static_cast<long long>(jsonNumber(summary, "run"));
+  REQUIRE(cli("study s.json --export-member 13 --out w").code == 0);
+  for (const auto& [run, session] : std::vector<std::pair<long long, std::string>>{
+           {worst, "w/worst-session.json"}, {13, "w/member-13.json"}}) {
+    INFO(session);
+    const Result r = cli("run --session " + session);
+    REQUIRE(r.code == 0);
+    const auto& row = rows[static_cast<std::size_t>(run)];
+    REQUIRE(row.at("run") == std::to_string(run));
+    for (const char* key :
+         {"rms_error_rad", "max_error_rad", "peak_current_A", "current_sq_integral_A2s",
+          "saturation_time_s", "chattering_index_A_per_s", "steps"}) {
+      INFO(key);
+      CHECK(jsonNumber(r.out, key) == std::strtod(row.at(key).c_str(), nullptr));
+    }
+    CHECK_THAT(r.out, Catch::Contains("\"verdict\":\"" + row.at("verdict") + "\""));
+  }
+  const Result bad = cli("study s.json --export-member 20 --out w");
+  CHECK(bad.code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("--export-member: must be a run from 0 to 19 (got 20)"));
+}
+
+TEST_CASE("study: bad study files and options are refused with exit 2", "[study-cli]") {
+  struct Case {
+    std::string file_text, args, message;
+  };
+  const std::vector<Case> cases = {
+      {R"({"kind": "study", "members": 3})", "", "bad.json: base: is missing (required)"},
+      {R"({"kind": "profile"})", "", "bad.json: kind: must be \"study\" (got \"profile\")"},
+      {"{\"kind\": \"study\",", "", "bad.json: is not valid JSON"},
+      {studyJson().replace(studyJson().find("\"seed\""), 6, "\"sede\""), "",
+       "bad.json: sede: unknown field (did you mean \"seed\"?)"},
+      {studyJson(R"(, "controller": {"rho": -1})"), "", "bad.json: base.controller.rho: must be"},
+      {studyJson("", R"([{"name": "rho", "values": []}])"), "",
+       "bad.json: grid[0].values: must be a list of 1 to 100 values"},
+      {studyJson(), "--shard 4/3", "--shard: must be K/N with 1 <= K <= N"},
+      {studyJson(), "--shard x", "--shard: must be K/N, e.g. 1/4 (got \"x\")"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.message);
+    write("bad.json", c.file_text);
+    const Result r = cli("study bad.json --out bad-out " + c.args);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains(c.message));
+    CHECK_FALSE(fs::exists(workDir() / "bad-out" / "summary.json"));
+  }
+  CHECK(cli("study nonexistent.json --out x").err.find("nonexistent.json: cannot be read") !=
+        std::string::npos);
+  CHECK(cli("study bad.json").code == 2);  // --out is required
+}
+
+TEST_CASE("study: a faulting run is reported, the study completes", "[study-cli]") {
+  // Member 1 gets a 90-100 A drive (member 0 keeps the nominal 8 A): with gamma = 1e4 and
+  // Mbar = 0.001 its estimate diverges.
+  std::string text = studyJson(R"(, "controller": {"Mbar": 0.001})",
+                               R"([{"name": "gamma", "values": [3, 10000]}])", 1.0);
+  text.replace(text.find("\"members\": 10"), 13, "\"members\": 2 ");
+  text.replace(text.find("{\"field\": \"drive.km_Nm_per_A\", \"range\": [7.6, 8.4]}"), 51,
+               "{\"field\": \"drive.i_max_A\", \"range\": [90.0, 100.0]}");
+  write("fault.json", text);
+  const Result r = cli("study fault.json --out f");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const auto rows = readMembers(workDir() / "f" / "members.csv");
+  REQUIRE(rows.size() == 4);
+  bool aborted = false;
+  for (const auto& row : rows) {
+    if (row.at("controller.gamma") == "10000" && !row.at("aborted_at_s").empty()) {
+      aborted = true;
+      CHECK(row.at("verdict") == "not_ok");
+      CHECK_THAT(row.at("reasons"), Catch::Contains("diverged"));
+    }
+  }
+  CHECK(aborted);
+  CHECK_THAT(slurp(workDir() / "f" / "summary.json"), Catch::Contains("\"verdict\": \"not_ok\""));
+}
+
+TEST_CASE("study: Ctrl-C cancels cleanly and writes nothing", "[study-cli]") {
+  write("long.json", studyJson("", "[]", 600.0));
+  const Result r =
+      kjosim::test::runShell(workDir(), "{ " + kEnv +
+                                            "'" KJOSIM_CLI
+                                            "' study long.json --jobs 2 --out cancelled & "
+                                            "pid=$!; sleep 0.7; kill -INT $pid; wait $pid; }");
+  CHECK(r.code == 130);
+  CHECK_THAT(r.err, Catch::Contains("study cancelled after 0 runs; nothing written"));
+  CHECK_FALSE(fs::exists(workDir() / "cancelled" / "members.csv"));
+  CHECK_FALSE(fs::exists(workDir() / "cancelled" / "summary.json"));
+}
