@@ -702,8 +702,12 @@ std::string studyVerdictWords(const Study& st, const std::vector<MemberResult>& 
   if (w >= 0 && results[static_cast<std::size_t>(w)].level != VerdictLevel::Ok) {
     const MemberResult& r = results[static_cast<std::size_t>(w)];
     std::string first = r.reasons.substr(0, r.reasons.find(" | "));
-    s += ". Worst: run " + std::to_string(w) + " (member " + std::to_string(w % st.members) +
-         (st.grid.empty() ? "" : ", grid point " + std::to_string(w / st.members)) + "): " + first;
+    s += ". Worst: " +
+         (st.grid.empty()
+              ? "member " + std::to_string(w)
+              : "run " + std::to_string(w) + " (member " + std::to_string(w % st.members) +
+                    ", grid point " + std::to_string(w / st.members) + ")") +
+         ": " + first;
   }
   return s + ".";
 }
