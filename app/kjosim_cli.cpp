@@ -21,6 +21,7 @@
 #include "kjosim/io.h"
 #include "kjosim/recorder.h"
 #include "kjosim/simulator.h"
+#include "kjosim/study_io.h"
 #include "paper_figures.h"
 #include "study_command.h"
 
@@ -223,6 +224,9 @@ int validateCommand(const std::vector<std::string>& files) {
           summary = "session: profile \"" + sc->profile.name + "\", trajectory \"" +
                     sc->trajectory.name + "\"";
         }
+      } else if (kind == "study") {
+        if (auto st = parseStudy(*text, file, dirs, problems))
+          summary = "study \"" + st->name + "\", " + std::to_string(st->runs()) + " runs";
       } else {
         // Invalid JSON explains itself; otherwise the kind is missing or unknown.
         Problems parse;

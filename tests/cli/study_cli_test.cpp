@@ -247,3 +247,22 @@ TEST_CASE("study: Ctrl-C cancels cleanly and writes nothing", "[study-cli]") {
   CHECK_FALSE(fs::exists(workDir() / "cancelled" / "members.csv"));
   CHECK_FALSE(fs::exists(workDir() / "cancelled" / "summary.json"));
 }
+
+TEST_CASE("study: validate checks study files; the progress line shows on a terminal",
+          "[study-cli]") {
+  write("s.json", studyJson());
+  const Result ok = cli("validate s.json");
+  CHECK(ok.code == 0);
+  CHECK_THAT(ok.out, Catch::Contains("s.json: ok (study \"cli test\", 20 runs)"));
+  write("bad.json", R"({"kind": "study", "members": 3})");
+  const Result bad = cli("validate bad.json");
+  CHECK(bad.code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("bad.json: base: is missing (required)"));
+  // script(1) gives the command a pseudo-terminal: stderr is then a terminal.
+  if (std::system("command -v script >/dev/null 2>&1") != 0) return;
+  const Result tty = kjosim::test::runShell(
+      workDir(), "script -qec \"" + kEnv + "'" KJOSIM_CLI "' study s.json --out tty\" /dev/null");
+  CHECK(tty.code == 0);
+  CHECK_THAT(tty.out, Catch::Contains("study: 20/20 runs, "));
+  CHECK_THAT(tty.out, Catch::Contains(" s left"));
+}
