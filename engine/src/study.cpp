@@ -433,7 +433,7 @@ MemberResult runStudyMember(const Study& study, const StudySamples& samples, lon
   std::optional<Simulation> sim;
   try {
     sim.emplace(sc);
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::exception& e) {  // a sampled profile that breaks a cross-field rule
     return resultOfInvalid(run, e.what());
   }
   const long long spb = study.stepsPerBin(), grid = run / study.members;
@@ -480,6 +480,7 @@ StudyRunResult runStudy(const Study& study, const StudyRunOptions& options) {
   StudyRunResult out;
   out.results.resize(static_cast<std::size_t>(study.runs()));
   unsigned jobs = options.jobs ? options.jobs : std::thread::hardware_concurrency();
+  jobs = std::min(jobs, kMaxStudyJobs);
   jobs = std::max(
       1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, todo.size()))));
   const long long grid_points = study.gridPoints(), bins = study.envelopeBins();

@@ -337,3 +337,34 @@ TEST_CASE("Study files: bad ones are refused with the field, the rule and the va
   CHECK_THAT(parseErrors(R"({"kind": "study", "members": 1, "members": 2})"),
              Catch::Contains(f + "members: appears twice"));
 }
+
+TEST_CASE("A member whose sampled profile breaks a cross-field rule is a result", "[study]") {
+  Study st = smallStudy(6);
+  st.variations.clear();
+  st.base.profile.patient.shank_mass_kg = 10.0;  // 15 % of 66.7 kg: lighter members break it
+  StudyVariation mass;
+  mass.field = "patient.body_mass_kg";
+  mass.relative = false;
+  mass.low = 50.0;
+  mass.high = 70.0;
+  mass.nominal = 70.0;
+  st.variations.push_back(mass);
+  StudyRunOptions o;
+  o.jobs = 2;
+  const StudyRunResult r = runStudy(st, o);
+  REQUIRE(r.runs_done == 6);
+  const StudySamples s = sampleStudy(st);
+  int refused = 0;
+  for (std::size_t m = 0; m < 6; ++m) {
+    const bool breaks = s.values[m][0] * 0.15 < 10.0;
+    INFO("member " << m << " mass " << s.values[m][0]);
+    CHECK(breaks == (r.results[m].reasons.rfind("cannot run: ", 0) == 0));
+    if (breaks) {
+      ++refused;
+      CHECK(r.results[m].level == VerdictLevel::NotOk);
+      CHECK_THAT(r.results[m].reasons, Catch::Contains("15 % of the body mass"));
+    }
+  }
+  CHECK(refused >= 3);  // the range below 66.7 kg is 84 % of it
+  CHECK_THAT(membersCsv(st, s, r.results), Catch::Contains("cannot run: "));
+}

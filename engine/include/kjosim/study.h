@@ -249,6 +249,7 @@ struct StudyRunOptions {
   std::function<void(long long done, long long total)> progress;
 };
 inline constexpr long long kCancelCheckSteps = 2048;
+inline constexpr unsigned kMaxStudyJobs = 256;  // more threads than this are not started
 
 struct StudyRunResult {
   std::vector<MemberResult> results;  // one per run of the study, by run index; other shards'
