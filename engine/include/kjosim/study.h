@@ -15,7 +15,7 @@
 //   the population (counts in fixed cells, exact min/max): merge() of shards in any order gives
 //   the same bits as one run of all members.
 //
-// Sampling (portable: the same bits with any C++17 standard library). The generator is
+// Sampling (reproducible, and portable as far as said below). The generator is
 // std::mt19937_64 (its sequence is fixed by the standard) seeded with Study::seed; the uniform
 // and normal transforms are our own (std distributions differ between libraries):
 //   u = ((x >> 11) + 0.5) 2^-53 in (0, 1); integers below n by rejection of x >= n floor(2^64/n).
@@ -26,7 +26,10 @@
 // 1..N-1 gives its human_torque.seed (x >> 32). u maps to the value by the variation's
 // distribution: uniform lo + u (hi - lo); normal (truncated to [lo, hi]) centre + sigma z with
 // z = inverse normal CDF of Phi(-k) + u (Phi(k) - Phi(-k)), k = sigmas, sigma = half-width / k
-// (Acklam's rational approximation, relative error < 1.2e-9; uses std::log, std::sqrt, std::erfc).
+// (Acklam's rational approximation, relative error < 1.2e-9). Uniform variations and LHS
+// strata use integer and IEEE arithmetic only (the same bits everywhere); the normal transform
+// also calls std::log and std::erfc, which the standard does not require to be correctly
+// rounded: its values are the same on the same C library (glibc here), maybe not elsewhere.
 #pragma once
 
 #include <atomic>
