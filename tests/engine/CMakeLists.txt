@@ -13,6 +13,7 @@ set(KJOSIM_ENGINE_TESTS
   plant_test
   profile_test
   schema_test
+  study_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)
