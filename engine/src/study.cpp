@@ -82,7 +82,7 @@ class ControllerKeyVisitor final : public FieldVisitor {
   }
   void optionalNumber(const NumberSpec&, std::optional<double>&) override {}
   void integer(const IntegerSpec&, long long&) override {}
-  void flag(std::string_view, bool&, std::string_view) override {}
+  void flag(const FlagSpec&, bool&) override {}
   void text(const TextSpec&, std::string&) override {}
   void choice(const ChoiceSpec& spec, std::string& token) override {
     if (spec.key != key_ || ref.found) return;
