@@ -4,13 +4,19 @@ add_library(kjosim_engine
   src/controller_changes.cpp
   src/fractional.cpp
   src/human_torque.cpp
-  src/io.cpp
+  src/file_io.cpp
+  src/io_csv.cpp
+  src/io_documents.cpp
+  src/io_json.cpp
   src/paper.cpp
   src/metrics.cpp
   src/plant.cpp
   src/profile.cpp
+  src/profile_folders.cpp
   src/recorder.cpp
   src/schema.cpp
+  src/schema_doc.cpp
+  src/session_io.cpp
   src/simulator.cpp
   src/trajectory.cpp
   src/verdict.cpp
