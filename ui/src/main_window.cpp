@@ -705,7 +705,7 @@ bool MainWindow::saveSessionFile(const QString& path, QString* error) {
     if (error) *error = "Not saved: the scenario is not valid (" + problems_.front() + ")";
     return false;
   }
-  if (!writeFileAtomically(path, QByteArray::fromStdString(sessionToJson(scenario())), error))
+  if (!writeFileMakingDirs(path, QByteArray::fromStdString(sessionToJson(scenario())), error))
     return false;
   edit_history_->markSaved();
   document_->setFile(path);
@@ -718,7 +718,7 @@ bool MainWindow::saveSessionFile(const QString& path, QString* error) {
 bool MainWindow::saveRunAsSession(const QString& path, QString* error) {
   if (!has_run_ && error) *error = "There is no run to save yet.";
   const Scenario sc = bridge_.runAsScenario();  // its start + every change applied in it
-  return has_run_ && writeFileAtomically(path, QByteArray::fromStdString(sessionToJson(sc)), error);
+  return has_run_ && writeFileMakingDirs(path, QByteArray::fromStdString(sessionToJson(sc)), error);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -768,7 +768,7 @@ void MainWindow::beginRun(bool paused) {
   updateRunNotice();
   bridge_.setSpeed(speed_->currentData().toDouble());
   // The setup beside the recording: a crash leaves both, and the recovery names and restores it.
-  writeFileAtomically(recordingSessionPath(recording_),
+  writeFileMakingDirs(recordingSessionPath(recording_),
                       QByteArray::fromStdString(sessionToJson(sc)), nullptr);
   const QString err = bridge_.start(sc, recording_, paused);
   if (!err.isEmpty()) {
