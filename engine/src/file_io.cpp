@@ -100,7 +100,8 @@ std::optional<std::string> readTextFile(const std::string& path, Problems& probl
   return text;
 }
 
-bool writeFileAtomically(const std::string& path, const std::string& content, std::string* error) {
+bool writeFileAtomically(const std::string& path, const std::string& content, std::string* error,
+                         long long fail_after_bytes) {
   auto fail = [&](const std::string& what) {
     if (error) *error = path + ": " + what;
     return false;
@@ -110,8 +111,10 @@ bool writeFileAtomically(const std::string& path, const std::string& content, st
   std::string tmpl = (dir / ("." + target.filename().string() + ".tmp-XXXXXX")).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) return fail(std::string("cannot create a temporary file: ") + std::strerror(errno));
+  const bool simulate_failure =
+      fail_after_bytes >= 0 && static_cast<std::size_t>(fail_after_bytes) < content.size();
   const char* p = content.data();
-  std::size_t left = content.size();
+  std::size_t left = simulate_failure ? static_cast<std::size_t>(fail_after_bytes) : content.size();
   while (left > 0) {
     const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
@@ -123,6 +126,11 @@ bool writeFileAtomically(const std::string& path, const std::string& content, st
     }
     p += n;
     left -= static_cast<std::size_t>(n);
+  }
+  if (simulate_failure) {
+    ::close(fd);
+    ::unlink(tmpl.c_str());
+    return fail("write failed (simulated: no space left on device)");
   }
   if (::fsync(fd) != 0 || ::fchmod(fd, 0644) != 0) {
     const std::string why = std::strerror(errno);

@@ -3,7 +3,6 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QSaveFile>
 #include <QStandardPaths>
 
 namespace kjosim::ui {
@@ -50,27 +49,15 @@ QString uniqueUserProfilePath(const ProfileDirs& dirs, const QString& name) {
 
 bool writeFileMakingDirs(const QString& path, const QByteArray& content, QString* error,
                          qint64 fail_after_bytes) {
-  auto fail = [&](const QString& why) {
-    if (error) *error = path + ": " + why;
+  if (!QDir().mkpath(QFileInfo(path).absolutePath())) {
+    if (error) *error = path + ": cannot create the folder";
     return false;
-  };
-  const QFileInfo info(path);
-  if (!QDir().mkpath(info.absolutePath())) return fail("cannot create the folder");
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) return fail(file.errorString());
-  const bool simulate_failure = fail_after_bytes >= 0 && fail_after_bytes < content.size();
-  const QByteArray part = simulate_failure ? content.left(fail_after_bytes) : content;
-  if (file.write(part) != part.size()) {
-    file.cancelWriting();
-    return fail(file.errorString());
   }
-  if (simulate_failure) {
-    file.cancelWriting();  // what QSaveFile does on a device error: commit() will not rename
-    file.commit();
-    return fail("write failed (simulated: no space left on device)");
-  }
-  if (!file.commit()) return fail(file.errorString());
-  return true;
+  std::string why;
+  if (writeFileAtomically(path.toStdString(), content.toStdString(), &why, fail_after_bytes))
+    return true;
+  if (error) *error = QString::fromStdString(why);
+  return false;
 }
 
 bool saveProfile(const QString& path, const Profile& profile, const ProfileDirs& dirs,

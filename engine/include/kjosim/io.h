@@ -77,9 +77,12 @@ std::string profileToJson(const Profile& profile);
 std::string trajectoryToJson(const TrajectorySpec& spec);
 std::string sessionToJson(const Scenario& scenario);
 
-/// Writes via a temporary file and rename. Returns false with a reason on failure; the old file,
-/// if any, is then untouched.
-bool writeFileAtomically(const std::string& path, const std::string& content, std::string* error);
+/// Writes via a temporary file in the same folder, fsync and rename: the one atomic writer of the
+/// project (the GUI's writeFileMakingDirs calls it too). The folder must exist. Returns false
+/// with "path: reason" on failure; the old file, if any, is then untouched and no temporary file
+/// is left. fail_after_bytes >= 0 is for tests: the write stops there as if the disk were full.
+bool writeFileAtomically(const std::string& path, const std::string& content, std::string* error,
+                         long long fail_after_bytes = -1);
 
 /// Markdown table of every field of every file kind, generated from visitFields().
 std::string schemaMarkdown();

@@ -1,5 +1,6 @@
-// Where profiles live and how the GUI writes files: atomically, through QSaveFile (a failed or
-// cancelled write never replaces the old file). Bundled profiles are read-only.
+// Where profiles live and how the GUI writes files: atomically, through the engine's
+// writeFileAtomically (a failed write never replaces the old file). Bundled profiles are
+// read-only.
 //
 // Plain functions, reentrant; any thread (the GUI calls them from the UI thread).
 #pragma once
@@ -28,8 +29,9 @@ QString fileStemFor(const QString& name);
 /// <user dir>/<stem>.json, made unique with -2, -3... if taken.
 QString uniqueUserProfilePath(const ProfileDirs& dirs, const QString& name);
 
-/// Writes content to path through QSaveFile (temporary file + rename on commit). On failure
-/// returns false with the reason, and the previous file, if any, is untouched.
+/// Creates the folder of path if missing, then writes content with the engine's
+/// writeFileAtomically (temporary file + fsync + rename). On failure returns false with the
+/// reason, and the previous file, if any, is untouched.
 /// fail_after_bytes >= 0 is for tests: the write stops there as if the disk were full.
 bool writeFileMakingDirs(const QString& path, const QByteArray& content, QString* error,
                          qint64 fail_after_bytes = -1);
