@@ -88,9 +88,9 @@ int main(int argc, char** argv) {
   const QString session_file = takeSessionArgument(argc, argv, &session_given);
   QApplication app(argc, argv);
   // These names make QStandardPaths::AppDataLocation = ~/.local/share/KJOSim/kjosim, the folder
-  // the CLI uses for user profiles too.
-  QCoreApplication::setOrganizationName("KJOSim");
-  QCoreApplication::setApplicationName("kjosim");
+  // above the user profiles that the engine's defaultProfileDirs() computes for GUI and CLI.
+  QCoreApplication::setOrganizationName(kjosim::kOrganisationName);
+  QCoreApplication::setApplicationName(kjosim::kApplicationName);
   QCoreApplication::setApplicationVersion("0.1.0");
   QApplication::setApplicationDisplayName("KJO Sim");
 

@@ -12,6 +12,7 @@ using namespace io_detail;
 
 namespace {
 
+// The XDG base directory rule for data, as Qt's QStandardPaths::GenericDataLocation reads it.
 std::string homeDataDir() {
   if (const char* x = std::getenv("XDG_DATA_HOME"); x && *x) return x;
   if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.local/share";
@@ -32,8 +33,8 @@ ProfileDirs defaultProfileDirs() {
   if (const char* u = std::getenv("KJOSIM_USER_DIR"); u && *u) {
     d.user = u;
   } else {
-    // Matches QStandardPaths::AppDataLocation for organisation "KJOSim", application "kjosim".
-    d.user = homeDataDir() + "/KJOSim/kjosim/profiles";
+    // QStandardPaths::AppDataLocation of the GUI + "/profiles" (see io.h).
+    d.user = homeDataDir() + "/" + kOrganisationName + "/" + kApplicationName + "/profiles";
   }
   return d;
 }

@@ -2,8 +2,10 @@
 // bundled profiles and invalid profiles are refused, and what is saved reads back.
 #include <catch2/catch.hpp>
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 
 #include "kjosim/ui/profile_store.h"
@@ -86,4 +88,64 @@ TEST_CASE("bundled and invalid profiles are not written", "[profile_store]") {
   REQUIRE_FALSE(saveProfile(path, p, dirs, &error));
   REQUIRE(error.contains("body_mass_kg"));
   REQUIRE_FALSE(QFile::exists(path));
+}
+
+namespace {
+// Sets (or, with nullptr, unsets) an environment variable for one scope.
+class EnvOverride {
+ public:
+  EnvOverride(const char* name, const QByteArray* value)
+      : name_(name), had_(qEnvironmentVariableIsSet(name)), old_(qgetenv(name)) {
+    if (value) {
+      qputenv(name, *value);
+    } else {
+      qunsetenv(name);
+    }
+  }
+  ~EnvOverride() {
+    if (had_) {
+      qputenv(name_, old_);
+    } else {
+      qunsetenv(name_);
+    }
+  }
+  EnvOverride(const EnvOverride&) = delete;
+  EnvOverride& operator=(const EnvOverride&) = delete;
+
+ private:
+  const char* name_;
+  bool had_;
+  QByteArray old_;
+};
+}  // namespace
+
+TEST_CASE("the user folder is computed once, by the engine, and equals Qt's AppDataLocation",
+          "[profile_store]") {
+  // The GUI's folder is the engine's (the CLI's); this proves it is the one Qt gives the real
+  // GUI (its names, test mode off) for each way the XDG rule can be met.
+  QTemporaryDir home;
+  const QByteArray home_path = home.path().toLocal8Bit();
+  const QByteArray data_home = home_path + "/xdg-data";
+  const EnvOverride no_user_dir("KJOSIM_USER_DIR", nullptr);
+  const EnvOverride fake_home("HOME", &home_path);
+  const QString app_name = QCoreApplication::applicationName();
+  QCoreApplication::setApplicationName(kApplicationName);
+  QCoreApplication::setOrganizationName(kOrganisationName);
+  QStandardPaths::setTestModeEnabled(false);
+  for (const QByteArray* xdg : {static_cast<const QByteArray*>(nullptr), &data_home}) {
+    const EnvOverride xdg_data_home("XDG_DATA_HOME", xdg);
+    const QString qt = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    INFO("Qt: " << qt.toStdString() << ", XDG_DATA_HOME " << (xdg ? "set" : "unset"));
+    CHECK(qt.startsWith(home.path()));
+    CHECK(QString::fromStdString(defaultProfileDirs().user) == qt + "/profiles");
+    CHECK(userProfileDir() == qt + "/profiles");
+    CHECK(QString::fromStdString(profileDirs().user) == qt + "/profiles");
+  }
+  QStandardPaths::setTestModeEnabled(true);
+  QCoreApplication::setApplicationName(app_name);
+  // KJOSIM_USER_DIR overrides it, for the GUI and the CLI alike.
+  const QByteArray mine = home_path + "/mine";
+  const EnvOverride user_dir("KJOSIM_USER_DIR", &mine);
+  CHECK(userProfileDir() == home.path() + "/mine");
+  CHECK(defaultProfileDirs().user == mine.toStdString());
 }

@@ -3,20 +3,15 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QStandardPaths>
 
 namespace kjosim::ui {
 
 QString userProfileDir() {
-  const QByteArray env = qgetenv("KJOSIM_USER_DIR");
-  if (!env.isEmpty()) return QString::fromLocal8Bit(env);
-  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/profiles";
+  return QString::fromStdString(defaultProfileDirs().user);
 }
 
 ProfileDirs profileDirs() {
-  ProfileDirs dirs = defaultProfileDirs();
-  dirs.user = userProfileDir().toStdString();
-  return dirs;
+  return defaultProfileDirs();  // the CLI's folders: one computation for both (docs/engine.md)
 }
 
 QString bundledTrajectoryDir(const ProfileDirs& dirs) {

@@ -40,11 +40,21 @@ std::optional<TrajectorySpec> parseTrajectory(const std::string& text, const std
 std::optional<TrajectorySpec> parseTrajectoryCsv(const std::string& text, const std::string& file,
                                                  Problems& problems);
 
+/// The organisation and application names the GUI gives Qt. With them Qt's AppDataLocation is
+/// <XDG data home>/KJOSim/kjosim, the folder above ProfileDirs::user.
+inline constexpr char kOrganisationName[] = "KJOSim";
+inline constexpr char kApplicationName[] = "kjosim";
+
 /// Where bundled and user profiles are looked up.
 struct ProfileDirs {
   std::string bundled;  // profiles/ of the source tree or the installed share folder
-  std::string user;     // QStandardPaths::AppDataLocation + "/profiles" (same path, no Qt)
+  std::string user;     // $KJOSIM_USER_DIR, else <XDG data home>/KJOSim/kjosim/profiles
 };
+/// The folders of the CLI and the GUI alike: the one place the user folder is computed.
+/// bundled: $KJOSIM_PROFILES_DIR, else the build's profiles/. user: $KJOSIM_USER_DIR, else
+/// $XDG_DATA_HOME (or $HOME/.local/share) + "/KJOSim/kjosim/profiles", which is Qt's
+/// QStandardPaths::AppDataLocation + "/profiles" under kOrganisationName / kApplicationName
+/// (tests/ui/profile_store_test.cpp checks that equality). Reads the environment on each call.
 ProfileDirs defaultProfileDirs();
 
 std::optional<Profile> loadProfile(const std::string& path, Problems& problems);

@@ -13,10 +13,10 @@
 
 namespace kjosim::ui {
 
-/// The user profile folder: $KJOSIM_USER_DIR, else QStandardPaths::AppDataLocation + "/profiles"
-/// (organisation "KJOSim", application "kjosim" -- the same folder the CLI uses).
+/// The user profile folder: defaultProfileDirs().user, the same folder the CLI uses
+/// ($KJOSIM_USER_DIR, else QStandardPaths::AppDataLocation + "/profiles" of the GUI).
 QString userProfileDir();
-/// Bundled folder as the engine sees it (build tree, or $KJOSIM_PROFILES_DIR), user folder above.
+/// The engine's defaultProfileDirs(): bundled (build tree, or $KJOSIM_PROFILES_DIR) and user.
 ProfileDirs profileDirs();
 /// Bundled example trajectories (<bundled>/trajectories).
 QString bundledTrajectoryDir(const ProfileDirs& dirs);
