@@ -137,7 +137,7 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
     if (!err.empty()) problems.push_back({"", "--set " + name, err});
   }
   if (!problems.empty()) return std::nullopt;
-  for (const auto& msg : checkScenario(sc)) problems.push_back({"", "scenario", msg});
+  for (const FieldProblem& p : checkScenario(sc)) problems.push_back({"", "scenario", p.str()});
   if (!problems.empty()) return std::nullopt;
   return sc;
 }

@@ -11,6 +11,7 @@ add_library(kjosim_engine
   src/paper.cpp
   src/metrics.cpp
   src/plant.cpp
+  src/problem.cpp
   src/profile.cpp
   src/profile_folders.cpp
   src/recorder.cpp

@@ -121,38 +121,38 @@ std::vector<ControllerChange> diffControllerParams(const ControllerParams& from,
   return out;
 }
 
-std::vector<std::string> checkControllerChanges(const std::vector<ControllerChange>& changes,
-                                                const ControllerParams& initial,
-                                                const Profile& profile, double duration_s,
-                                                bool continuous) {
-  std::vector<std::string> out;
+FieldProblems checkControllerChanges(const std::vector<ControllerChange>& changes,
+                                     const ControllerParams& initial, const Profile& profile,
+                                     double duration_s, bool continuous) {
+  FieldProblems out;
   ControllerParams params = initial;
   Profile prof = profile;
   std::set<std::string> names_at_t;
   for (std::size_t i = 0; i < changes.size(); ++i) {
     const ControllerChange& c = changes[i];
-    const std::string where = "controller_changes[" + std::to_string(i) + "]: ";
+    const std::string where = "controller_changes[" + std::to_string(i) + "]";
     if (!std::isfinite(c.t_s) || c.t_s < 0.0 || (!continuous && c.t_s > duration_s)) {
-      out.push_back(where + "t_s must be within the run, 0 to " +
-                    (continuous ? std::string("any time") : formatNumber(duration_s) + " s") +
-                    " (got " + formatNumber(c.t_s) + " s)");
+      out.push_back({where,
+                     "t_s must be within the run, 0 to " +
+                         (continuous ? std::string("any time") : formatNumber(duration_s) + " s"),
+                     formatNumber(c.t_s) + " s"});
       continue;
     }
     if (i > 0) {
       const double before = changes[i - 1].t_s;
       if (c.t_s < before) {
-        out.push_back(where + "t_s must not decrease (got " + formatNumber(c.t_s) + " s after " +
-                      formatNumber(before) + " s)");
+        out.push_back({where, "t_s must not decrease",
+                       formatNumber(c.t_s) + " s after " + formatNumber(before) + " s"});
         continue;
       }
       if (c.t_s > before) names_at_t.clear();
     }
     if (!names_at_t.insert(c.name).second) {
-      out.push_back(where + c.name + " is changed twice at t = " + formatNumber(c.t_s) + " s");
+      out.push_back({where, c.name + " is changed twice at t = " + formatNumber(c.t_s) + " s", ""});
       continue;
     }
     if (const std::string err = applyControllerChange(c, params, prof); !err.empty())
-      out.push_back(where + err);
+      out.push_back({where, err, ""});
   }
   return out;
 }

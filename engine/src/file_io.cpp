@@ -52,12 +52,6 @@ std::string lineOfOffset(const std::string& s, std::size_t offset) {
 
 }  // namespace
 
-std::string Problem::str() const {
-  std::string s = file;
-  if (!where.empty()) s += (s.empty() ? "" : ": ") + where;
-  return s + (s.empty() ? "" : ": ") + what;
-}
-
 std::optional<std::string> readTextFile(const std::string& path, Problems& problems) {
   std::error_code ec;
   const auto status = fs::status(path, ec);

@@ -83,14 +83,6 @@ std::string fileStem(const std::string& path) {
   return fs::path(path).stem().string();
 }
 
-void splitInto(const std::vector<std::string>& messages, const std::string& file,
-               const std::string& prefix, Problems& problems) {
-  for (const auto& m : messages) {
-    const auto colon = m.find(": ");
-    problems.push_back({file, joinPath(prefix, m.substr(0, colon)), m.substr(colon + 2)});
-  }
-}
-
 std::optional<Profile> profileFromJson(const Json& j, const std::string& file,
                                        const std::string& prefix, Problems& problems) {
   Profile p;
@@ -101,7 +93,7 @@ std::optional<Profile> profileFromJson(const Json& j, const std::string& file,
     return std::nullopt;
   }
   const auto issues = checkConsistency(p);
-  splitInto(issues, file, prefix, problems);
+  for (const FieldProblem& issue : issues) problems.push_back(inFile(issue, file, prefix));
   if (!issues.empty()) return std::nullopt;
   return p;
 }

@@ -61,7 +61,4 @@ std::optional<TrajectorySpec> trajectoryFromJson(const Json& j, const std::strin
 /// A trajectory as saved: only the fields of its type, a CSV trajectory self-contained.
 Json trajectoryObject(const TrajectorySpec& spec);
 
-void splitInto(const std::vector<std::string>& messages, const std::string& file,
-               const std::string& prefix, Problems& problems);
-
 }  // namespace kjosim::io_detail

@@ -129,21 +129,21 @@ void visitFields(FieldVisitor& v, Profile& p) {
   }
 }
 
-std::vector<std::string> checkConsistency(const Profile& p) {
-  std::vector<std::string> out;
+FieldProblems checkConsistency(const Profile& p) {
+  FieldProblems out;
   const DerivedPlant d = derivePlant(p);
   if (d.shank_mass_kg > 0.15 * p.patient.body_mass_kg) {
-    out.push_back("patient.shank_mass_kg: must be at most 15 % of the body mass (got " +
-                  formatNumber(d.shank_mass_kg) + " kg of " + formatNumber(p.patient.body_mass_kg) +
-                  " kg)");
+    out.push_back(
+        {"patient.shank_mass_kg", "must be at most 15 % of the body mass",
+         formatNumber(d.shank_mass_kg) + " kg of " + formatNumber(p.patient.body_mass_kg) + " kg"});
   }
   if (d.shank_length_m > 0.35 * p.patient.height_m) {
-    out.push_back("patient.shank_length_m: must be at most 35 % of the height (got " +
-                  formatNumber(d.shank_length_m) + " m of " + formatNumber(p.patient.height_m) +
-                  " m)");
+    out.push_back(
+        {"patient.shank_length_m", "must be at most 35 % of the height",
+         formatNumber(d.shank_length_m) + " m of " + formatNumber(p.patient.height_m) + " m"});
   }
   if (!(d.inertia_kgm2 > 0.0)) {
-    out.push_back("overrides.inertia_kgm2: the total inertia J must be > 0 kg m^2");
+    out.push_back({"overrides.inertia_kgm2", "the total inertia J must be > 0 kg m^2", ""});
   }
   return out;
 }

@@ -46,16 +46,16 @@ bool RangeChecker::beginObject(std::string_view key, std::string_view) {
 void RangeChecker::number(const NumberSpec& spec, double& value) {
   const std::string rule = checkNumber(spec, value);
   if (!rule.empty()) {
-    problems.push_back(prefix() + std::string(spec.key) + ": " + rule + " (got " +
-                       formatNumber(value) + ")");
+    problems.push_back({prefix() + std::string(spec.key), rule, formatNumber(value)});
   }
 }
 
 void RangeChecker::integer(const IntegerSpec& spec, long long& value) {
   if (value < spec.min || value > spec.max) {
-    problems.push_back(prefix() + std::string(spec.key) + ": must be a whole number from " +
-                       std::to_string(spec.min) + " to " + std::to_string(spec.max) + " (got " +
-                       std::to_string(value) + ")");
+    problems.push_back({prefix() + std::string(spec.key),
+                        "must be a whole number from " + std::to_string(spec.min) + " to " +
+                            std::to_string(spec.max),
+                        std::to_string(value)});
   }
 }
 

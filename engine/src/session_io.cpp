@@ -112,7 +112,7 @@ std::optional<Scenario> parseSession(const std::string& text, const std::string&
   if (auto c = j->find("controller_changes"); c != j->end())
     sc.controller_changes = controllerChangesFromJson(*c, file, problems);
   if (problems.size() != before) return std::nullopt;
-  splitInto(checkScenario(sc), file, "", problems);
+  for (const FieldProblem& p : checkScenario(sc)) problems.push_back(inFile(p, file, ""));
   if (problems.size() != before) return std::nullopt;
   return sc;
 }

@@ -45,39 +45,39 @@ void visitFields(FieldVisitor& v, RunSettings& r) {
       r.reach_hold_s);
 }
 
-std::vector<std::string> checkScenario(const Scenario& sc) {
+FieldProblems checkScenario(const Scenario& sc) {
   // Field ranges first (a scenario built in code or in the GUI never went through a file).
-  std::vector<std::string> out;
-  for (const auto& m : checkFields(sc.profile)) out.push_back("profile." + m);
-  for (const auto& m : checkFields(sc.controller)) out.push_back("controller." + m);
-  for (const auto& m : checkFields(sc.run)) out.push_back("run." + m);
+  FieldProblems out;
+  appendUnder(out, checkFields(sc.profile), "profile");
+  appendUnder(out, checkFields(sc.controller), "controller");
+  appendUnder(out, checkFields(sc.run), "run");
   if (!out.empty()) return out;
-  for (const auto& m : checkConsistency(sc.profile)) out.push_back("profile." + m);
+  appendUnder(out, checkConsistency(sc.profile), "profile");
   const RunSettings& r = sc.run;
   const double steps = r.duration_s / r.dt_s;
   if (!r.continuous && steps > 1e9) {
-    out.push_back("run.duration_s: more than 1e9 control steps (duration / dt_s = " +
-                  formatNumber(steps) + ")");
+    out.push_back({"run.duration_s", "more than 1e9 control steps", formatNumber(steps),
+                   "duration / dt_s ="});
   }
   if (sc.controller.type == ControllerType::Ffoasmc &&
       sc.run.fractional == FractionalMethod::Reference && (r.continuous || steps > 2e5)) {
-    out.push_back(
-        "run.fractional: the full-memory reference path is O(n) per step; use it for "
-        "runs of at most 2e5 steps (got " +
-        formatNumber(steps) + ")");
+    out.push_back({"run.fractional",
+                   "the full-memory reference path is O(n) per step; use it for runs of at most "
+                   "2e5 steps",
+                   formatNumber(steps)});
   }
-  for (const auto& m : checkControllerChanges(sc.controller_changes, sc.controller, sc.profile,
-                                              r.duration_s, r.continuous)) {
-    out.push_back(m);
-  }
+  appendUnder(out,
+              checkControllerChanges(sc.controller_changes, sc.controller, sc.profile, r.duration_s,
+                                     r.continuous),
+              "");
   try {
     const auto tr = makeTrajectory(sc.trajectory);
     const double duration = r.continuous ? std::numeric_limits<double>::infinity() : r.duration_s;
     for (const auto& v : checkLimits(*tr, sc.profile.limits, duration, r.dt_s)) {
-      out.push_back("trajectory: " + v.message);
+      out.push_back({"trajectory", v.message, ""});
     }
   } catch (const std::invalid_argument& e) {
-    out.push_back(std::string("trajectory: ") + e.what());
+    out.push_back({"trajectory", e.what(), ""});
   }
   return out;
 }
@@ -100,11 +100,7 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
       metrics_(scenario.run.dt_s, scenario.run.reach_tolerance, scenario.run.reach_hold_s),
       judge_(scenario.profile.clinical, scenario.profile.drive.i_max_A, scenario.run.dt_s) {
   const auto problems = checkScenario(scenario_);
-  if (!problems.empty()) {
-    std::string all;
-    for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
-    throw std::invalid_argument(all);
-  }
+  if (!problems.empty()) throw std::invalid_argument(joinProblems(problems, "; "));
   const RunSettings& run = scenario_.run;
   const double horizon_s =
       (run.continuous ? std::max(run.duration_s, kContinuousHorizon_s) : run.duration_s) + 2.0 * h_;
@@ -176,7 +172,7 @@ ReachingTimeBound reachingTimeBound(const Scenario& scenario) {
   const auto problems = checkScenario(scenario);
   if (!problems.empty()) {
     ReachingTimeBound b;
-    b.note = "n/a: the scenario cannot run (" + problems.front() + ")";
+    b.note = "n/a: the scenario cannot run (" + problems.front().str() + ")";
     return b;
   }
   return Simulation::boundFromFirstSteps(scenario);
@@ -205,7 +201,7 @@ std::string Simulation::applyControllerParams(const ControllerParams& p) {
   if (p.psi0 != now.psi0) return "the initial estimate only matters at the start of a run";
   ControllerParams copy = p;
   const auto problems = checkFields(copy);
-  if (!problems.empty()) return problems.front();
+  if (!problems.empty()) return problems.front().str();
   return applyControllerChanges(diffControllerParams(now, p, time_s()));
 }
 

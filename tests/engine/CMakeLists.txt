@@ -12,6 +12,7 @@ set(KJOSIM_ENGINE_TESTS
   verdict_test
   plant_test
   profile_test
+  problems_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)

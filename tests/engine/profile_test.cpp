@@ -45,13 +45,13 @@ TEST_CASE("Cross-field consistency rules", "[profile]") {
   p.patient.shank_mass_kg = 20.0;  // 29 % of 70 kg
   auto issues = checkConsistency(p);
   REQUIRE(issues.size() == 1);
-  CHECK_THAT(issues[0],
+  CHECK_THAT(issues[0].str(),
              Catch::StartsWith("patient.shank_mass_kg: must be at most 15 % of the body mass"));
   p = test::referenceAdult();
   p.patient.shank_length_m = 0.7;
   issues = checkConsistency(p);
   REQUIRE(issues.size() == 1);
-  CHECK_THAT(issues[0],
+  CHECK_THAT(issues[0].str(),
              Catch::StartsWith("patient.shank_length_m: must be at most 35 % of the height"));
 }
 

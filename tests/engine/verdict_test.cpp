@@ -273,7 +273,7 @@ TEST_CASE("The limits are profile fields: defaults for old files, validated, edi
   p.clinical.startup_s = -1.0;
   const auto problems = checkFields(p);
   REQUIRE(problems.size() == 1);
-  CHECK(problems[0] == "limits.startup_s: must be >= 0 and <= 600 s (got -1)");
+  CHECK(problems[0].str() == "limits.startup_s: must be >= 0 and <= 600 s (got -1)");
   // Written and read back under "limits".
   p.clinical.startup_s = 3.5;
   const std::string text = profileToJson(p);

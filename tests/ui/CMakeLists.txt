@@ -18,13 +18,14 @@ add_executable(kjosim_ui_tests
   session_files_test.cpp
   undo_test.cpp
   recovery_files_test.cpp
+  problem_rows_test.cpp
 )
 set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
 
 foreach(room sample_ring run_history live_chart engine_bridge profile_store main_window recovery
              stress_bridge stress_window soak compare_claims run_controls layout verdict_ui
-             stop_keys session_files undo recovery_files)
+             stop_keys session_files undo recovery_files problem_rows)
   add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")
   set_tests_properties(ui.${room} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"

@@ -294,7 +294,8 @@ TEST_CASE("problems read in words in the window and keep their key for the CLI",
   // The engine (and so the CLI) keeps the key form.
   bool engine_has_key = false;
   for (const auto& p : checkScenario(w.scenario()))
-    engine_has_key |= p == "profile.patient.body_mass_kg: must be >= 10 and <= 250 kg (got 5)";
+    engine_has_key |=
+        p.str() == "profile.patient.body_mass_kg: must be >= 10 and <= 250 kg (got 5)";
   CHECK(engine_has_key);
   // The derived plant says it is not valid.
   auto* derived = w.profilePanel()->findChild<QLabel*>("derivedBox");

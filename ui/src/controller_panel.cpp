@@ -134,7 +134,8 @@ void ControllerPanel::setRunSettings(const RunSettings& run) {
   run_form_->setValues(run);
 }
 
-void ControllerPanel::setExternalProblems(const QStringList& controller, const QStringList& run) {
+void ControllerPanel::setExternalProblems(const FieldProblems& controller,
+                                          const FieldProblems& run) {
   controller_form_->setExternalProblems(controller);
   run_form_->setExternalProblems(run);
 }

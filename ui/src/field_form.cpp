@@ -548,13 +548,11 @@ void FieldForm::onEdited(const QString& path) {
   emit edited(path);
 }
 
-void FieldForm::setExternalProblems(const QStringList& problems) {
+void FieldForm::setExternalProblems(const FieldProblems& problems) {
   for (auto& r : rows_) r->external_problem.clear();
-  for (const QString& p : problems) {
-    const int colon = p.indexOf(": ");
-    if (colon < 0) continue;
-    if (Row* r = row(p.left(colon))) {
-      if (r->external_problem.isEmpty()) r->external_problem = p.mid(colon + 2);
+  for (const FieldProblem& p : problems) {
+    if (Row* r = row(QString::fromStdString(p.path))) {
+      if (r->external_problem.isEmpty()) r->external_problem = QString::fromStdString(p.message());
     }
   }
   for (auto& r : rows_) showMessage(*r);

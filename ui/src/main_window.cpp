@@ -78,15 +78,6 @@ QString stateText(EngineBridge::State s) {
   return {};
 }
 
-/// Splits scenario problems by where they are shown: "profile.x: y" -> profile list "x: y".
-QStringList withPrefix(const QStringList& problems, const QString& prefix) {
-  QStringList out;
-  for (const QString& p : problems) {
-    if (p.startsWith(prefix)) out << p.mid(prefix.size());
-  }
-  return out;
-}
-
 }  // namespace
 
 void installStyle() {
@@ -529,11 +520,11 @@ void MainWindow::validate() {
   for (const QString& p : profile_panel_->problems()) field_problems << "profile." + p;
   for (const QString& p : trajectory_panel_->problems()) field_problems << "trajectory." + p;
   field_problems << controller_panel_->problems();
-  QStringList engine_problems;
-  for (const auto& p : checkScenario(sc)) engine_problems << QString::fromStdString(p);
+  const FieldProblems engine_problems = checkScenario(sc);
   QStringList all = field_problems;
-  for (const QString& p : engine_problems) {
-    const QString section = p.section(QRegularExpression("[.:]"), 0, 0);
+  for (const FieldProblem& problem : engine_problems) {
+    const QString p = QString::fromStdString(problem.str());
+    const QString section = QString::fromStdString(problem.section());
     const bool section_has_field_problem =
         std::any_of(field_problems.begin(), field_problems.end(),
                     [&](const QString& f) { return f.startsWith(section + "."); });
@@ -541,10 +532,10 @@ void MainWindow::validate() {
   }
   problems_ = all;
 
-  profile_panel_->setExternalProblems(withPrefix(engine_problems, "profile."));
-  controller_panel_->setExternalProblems(withPrefix(engine_problems, "controller."),
-                                         withPrefix(engine_problems, "run."));
-  trajectory_panel_->setExternalProblems(withPrefix(engine_problems, "trajectory: "));
+  profile_panel_->setExternalProblems(problemsUnder(engine_problems, "profile"));
+  controller_panel_->setExternalProblems(problemsUnder(engine_problems, "controller"),
+                                         problemsUnder(engine_problems, "run"));
+  trajectory_panel_->setExternalProblems(problemsUnder(engine_problems, "trajectory"));
 
   if (problems_.isEmpty()) {
     banner_->hide();

@@ -289,7 +289,7 @@ QStringList ProfilePanel::problems() const {
   return form_->read(p);
 }
 
-void ProfilePanel::setExternalProblems(const QStringList& problems) {
+void ProfilePanel::setExternalProblems(const FieldProblems& problems) {
   form_->setExternalProblems(problems);
 }
 

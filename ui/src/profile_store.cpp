@@ -62,9 +62,9 @@ bool saveProfile(const QString& path, const Profile& profile, const ProfileDirs&
     return false;
   }
   auto problems = checkFields(profile);
-  for (auto& p : checkConsistency(profile)) problems.push_back(p);
+  appendUnder(problems, checkConsistency(profile), "");
   if (!problems.empty()) {
-    if (error) *error = "not saved: " + QString::fromStdString(problems.front());
+    if (error) *error = "not saved: " + QString::fromStdString(problems.front().str());
     return false;
   }
   return writeFileMakingDirs(path, QByteArray::fromStdString(profileToJson(profile)), error,

@@ -413,9 +413,11 @@ void TrajectoryPanel::setCheckContext(const MotionLimits& limits, double duratio
   updatePreview();
 }
 
-void TrajectoryPanel::setExternalProblems(const QStringList& problems) {
-  if (problems == external_problems_) return;
-  external_problems_ = problems;
+void TrajectoryPanel::setExternalProblems(const FieldProblems& problems) {
+  QStringList lines;
+  for (const FieldProblem& p : problems) lines << QString::fromStdString(p.str());
+  if (lines == external_problems_) return;
+  external_problems_ = lines;
   updatePreview();
 }
 

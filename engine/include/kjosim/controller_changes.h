@@ -50,10 +50,9 @@ std::vector<ControllerChange> diffControllerParams(const ControllerParams& from,
 /// Checks a schedule against the run it belongs to: known names, finite values within each
 /// field's rule (applied in order from the initial parameters), 0 <= t_s <= duration_s (any
 /// t_s >= 0 for a continuous run), times that never decrease, and no name twice at one time.
-/// One line per problem, "controller_changes[i]: rule".
-std::vector<std::string> checkControllerChanges(const std::vector<ControllerChange>& changes,
-                                                const ControllerParams& initial,
-                                                const Profile& profile, double duration_s,
-                                                bool continuous);
+/// One FieldProblem per problem, path "controller_changes[i]".
+FieldProblems checkControllerChanges(const std::vector<ControllerChange>& changes,
+                                     const ControllerParams& initial, const Profile& profile,
+                                     double duration_s, bool continuous);
 
 }  // namespace kjosim

@@ -10,21 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "kjosim/problem.h"
 #include "kjosim/profile.h"
 #include "kjosim/simulator.h"
 #include "kjosim/trajectory.h"
 
 namespace kjosim {
-
-/// One validation problem; str() is "file: where: what".
-struct Problem {
-  std::string file;
-  std::string where;  // dotted field path, "line 12", or "" for the whole file
-  std::string what;
-  std::string str() const;
-};
-
-using Problems = std::vector<Problem>;
 
 constexpr std::size_t kMaxInputBytes = 10 * 1024 * 1024;  // larger files are refused
 

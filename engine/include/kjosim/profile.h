@@ -102,7 +102,7 @@ DerivedPlant derivePlant(const Profile& profile);
 void visitFields(FieldVisitor& v, Profile& profile);
 
 /// Cross-field checks that a single field's range cannot express (e.g. a shank longer than the
-/// patient's height allows). Each entry is "field: rule (got value)".
-std::vector<std::string> checkConsistency(const Profile& profile);
+/// patient's height allows): one FieldProblem per broken rule, paths from the profile's root.
+FieldProblems checkConsistency(const Profile& profile);
 
 }  // namespace kjosim

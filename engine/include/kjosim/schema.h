@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "kjosim/problem.h"
+
 namespace kjosim {
 
 /// A numeric field. Bounds are inclusive unless the *_open flag is set.
@@ -127,10 +129,11 @@ std::string setNumberField(T& object, std::string_view key, double value) {
   return setter.error();
 }
 
-/// Checks every numeric field of an object against its rule ("key: rule (got value)").
+/// Checks every numeric field of an object against its rule: one FieldProblem {dotted path, rule,
+/// value} per broken rule, in field order.
 class RangeChecker final : public NumericFieldVisitor {
  public:
-  std::vector<std::string> problems;
+  FieldProblems problems;
   void number(const NumberSpec& spec, double& value) override;
   void optionalNumber(const NumberSpec& spec, std::optional<double>& value) override {
     if (value) number(spec, *value);
@@ -144,8 +147,10 @@ class RangeChecker final : public NumericFieldVisitor {
   std::vector<std::string> path_;
 };
 
+/// The range problems of an object's fields, e.g. {"patient.body_mass_kg", "must be >= 10 and <=
+/// 250 kg", "5"}; str() is "patient.body_mass_kg: must be >= 10 and <= 250 kg (got 5)".
 template <class T>
-std::vector<std::string> checkFields(T object) {
+FieldProblems checkFields(T object) {
   RangeChecker checker;
   visitFields(checker, object);
   return checker.problems;

@@ -53,8 +53,10 @@ struct Scenario {
 };
 
 /// Cross-checks of a scenario: trajectory limits for this profile over the run, parameter
-/// combinations. One line per problem, "field: rule". Empty when the scenario may run.
-std::vector<std::string> checkScenario(const Scenario& scenario);
+/// combinations. One FieldProblem per broken rule, paths from the scenario's root
+/// ("profile.patient.body_mass_kg", "run.duration_s", "controller_changes[1]", "trajectory").
+/// Empty when the scenario may run.
+FieldProblems checkScenario(const Scenario& scenario);
 
 /// The Lemma 1 bound (paper Eq. 37) on the reaching time, evaluated from the surface the
 /// controller actually drives: for FFOASMC s(h) after the first control step, because

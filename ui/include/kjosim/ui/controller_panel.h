@@ -39,7 +39,7 @@ class ControllerPanel : public QWidget {
   void setParams(const ControllerParams& params);
   void setRunSettings(const RunSettings& run);
   /// Scenario problems for "controller." / "run." fields, shown inline (prefix removed).
-  void setExternalProblems(const QStringList& controller, const QStringList& run);
+  void setExternalProblems(const FieldProblems& controller, const FieldProblems& run);
   /// The Lemma 1 bound of these settings (reachingTimeBound): its value, or "n/a" with the
   /// reason; the full reasoning on hover.
   void setTsBound(const ReachingTimeBound& bound);

@@ -71,8 +71,9 @@ class FieldForm : public QWidget {
     return problems;
   }
 
-  /// Cross-field problems ("path: rule ...", e.g. checkConsistency) shown on their rows.
-  void setExternalProblems(const QStringList& problems);
+  /// Cross-field problems (e.g. checkConsistency's), each shown on the row of its path (relative
+  /// to this form's object, see problemsUnder); the first one of a row wins.
+  void setExternalProblems(const FieldProblems& problems);
   /// Rows whose help starts with "<mode>:" for one of `modes` are shown only if mode == current.
   void showOnlyMode(const QString& path_prefix, const QStringList& modes, const QString& current);
   void setRowVisible(const QString& path, bool visible);

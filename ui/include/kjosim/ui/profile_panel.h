@@ -54,7 +54,7 @@ class ProfilePanel : public QWidget {
   /// Field problems of the form ("patient.body_mass_kg: must be ...").
   QStringList problems() const;
   /// Scenario problems about the profile (without the "profile." prefix) shown inline.
-  void setExternalProblems(const QStringList& problems);
+  void setExternalProblems(const FieldProblems& problems);
   void setEditable(bool editable);
 
   QString currentPath() const { return path_; }

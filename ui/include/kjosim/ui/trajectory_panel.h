@@ -81,7 +81,9 @@ class TrajectoryPanel : public QWidget {
   /// The limits and run length the preview checks against (profile limits, run duration).
   void setCheckContext(const MotionLimits& limits, double duration_s, bool continuous);
   /// Scenario problems about the trajectory, shown in the message box.
-  void setExternalProblems(const QStringList& problems);
+  /// The scenario-level problems of the exercise (checkScenario's "trajectory" ones, see
+  /// problemsUnder), listed under the preview.
+  void setExternalProblems(const FieldProblems& problems);
   void setEditable(bool editable);
 
   /// Limit violations found by the last preview ("angle 125.0 deg is above ... at t = ...").
