@@ -14,6 +14,7 @@ set(KJOSIM_ENGINE_TESTS
   profile_test
   schema_test
   study_test
+  problems_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)

@@ -3,21 +3,15 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QSaveFile>
-#include <QStandardPaths>
 
 namespace kjosim::ui {
 
 QString userProfileDir() {
-  const QByteArray env = qgetenv("KJOSIM_USER_DIR");
-  if (!env.isEmpty()) return QString::fromLocal8Bit(env);
-  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/profiles";
+  return QString::fromStdString(defaultProfileDirs().user);
 }
 
 ProfileDirs profileDirs() {
-  ProfileDirs dirs = defaultProfileDirs();
-  dirs.user = userProfileDir().toStdString();
-  return dirs;
+  return defaultProfileDirs();  // the CLI's folders: one computation for both (docs/engine.md)
 }
 
 QString bundledTrajectoryDir(const ProfileDirs& dirs) {
@@ -48,29 +42,17 @@ QString uniqueUserProfilePath(const ProfileDirs& dirs, const QString& name) {
   return path;
 }
 
-bool writeFileAtomically(const QString& path, const QByteArray& content, QString* error,
+bool writeFileMakingDirs(const QString& path, const QByteArray& content, QString* error,
                          qint64 fail_after_bytes) {
-  auto fail = [&](const QString& why) {
-    if (error) *error = path + ": " + why;
+  if (!QDir().mkpath(QFileInfo(path).absolutePath())) {
+    if (error) *error = path + ": cannot create the folder";
     return false;
-  };
-  const QFileInfo info(path);
-  if (!QDir().mkpath(info.absolutePath())) return fail("cannot create the folder");
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) return fail(file.errorString());
-  const bool simulate_failure = fail_after_bytes >= 0 && fail_after_bytes < content.size();
-  const QByteArray part = simulate_failure ? content.left(fail_after_bytes) : content;
-  if (file.write(part) != part.size()) {
-    file.cancelWriting();
-    return fail(file.errorString());
   }
-  if (simulate_failure) {
-    file.cancelWriting();  // what QSaveFile does on a device error: commit() will not rename
-    file.commit();
-    return fail("write failed (simulated: no space left on device)");
-  }
-  if (!file.commit()) return fail(file.errorString());
-  return true;
+  std::string why;
+  if (writeFileAtomically(path.toStdString(), content.toStdString(), &why, fail_after_bytes))
+    return true;
+  if (error) *error = QString::fromStdString(why);
+  return false;
 }
 
 bool saveProfile(const QString& path, const Profile& profile, const ProfileDirs& dirs,
@@ -80,12 +62,12 @@ bool saveProfile(const QString& path, const Profile& profile, const ProfileDirs&
     return false;
   }
   auto problems = checkFields(profile);
-  for (auto& p : checkConsistency(profile)) problems.push_back(p);
+  appendUnder(problems, checkConsistency(profile), "");
   if (!problems.empty()) {
-    if (error) *error = "not saved: " + QString::fromStdString(problems.front());
+    if (error) *error = "not saved: " + QString::fromStdString(problems.front().str());
     return false;
   }
-  return writeFileAtomically(path, QByteArray::fromStdString(profileToJson(profile)), error,
+  return writeFileMakingDirs(path, QByteArray::fromStdString(profileToJson(profile)), error,
                              fail_after_bytes);
 }
 

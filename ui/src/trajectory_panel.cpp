@@ -246,9 +246,11 @@ void TrajectoryPanel::setCheckContext(const MotionLimits& limits, double duratio
   updatePreview();
 }
 
-void TrajectoryPanel::setExternalProblems(const QStringList& problems) {
-  if (problems == external_problems_) return;
-  external_problems_ = problems;
+void TrajectoryPanel::setExternalProblems(const FieldProblems& problems) {
+  QStringList lines;
+  for (const FieldProblem& p : problems) lines << QString::fromStdString(p.str());
+  if (lines == external_problems_) return;
+  external_problems_ = lines;
   updatePreview();
 }
 
@@ -451,7 +453,7 @@ QString TrajectoryPanel::saveFile(const QString& path) {
   TrajectorySpec s = spec();
   s.csv_file.clear();  // samples are written inline, so the file stands on its own
   QString error;
-  if (!writeFileAtomically(path, QByteArray::fromStdString(trajectoryToJson(s)), &error))
+  if (!writeFileMakingDirs(path, QByteArray::fromStdString(trajectoryToJson(s)), &error))
     return error;
   return {};
 }

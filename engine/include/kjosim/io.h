@@ -10,21 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "kjosim/problem.h"
 #include "kjosim/profile.h"
 #include "kjosim/simulator.h"
 #include "kjosim/trajectory.h"
 
 namespace kjosim {
-
-/// One validation problem; str() is "file: where: what".
-struct Problem {
-  std::string file;
-  std::string where;  // dotted field path, "line 12", or "" for the whole file
-  std::string what;
-  std::string str() const;
-};
-
-using Problems = std::vector<Problem>;
 
 constexpr std::size_t kMaxInputBytes = 10 * 1024 * 1024;  // larger files are refused
 
@@ -40,11 +31,21 @@ std::optional<TrajectorySpec> parseTrajectory(const std::string& text, const std
 std::optional<TrajectorySpec> parseTrajectoryCsv(const std::string& text, const std::string& file,
                                                  Problems& problems);
 
+/// The organisation and application names the GUI gives Qt. With them Qt's AppDataLocation is
+/// <XDG data home>/KJOSim/kjosim, the folder above ProfileDirs::user.
+inline constexpr char kOrganisationName[] = "KJOSim";
+inline constexpr char kApplicationName[] = "kjosim";
+
 /// Where bundled and user profiles are looked up.
 struct ProfileDirs {
   std::string bundled;  // profiles/ of the source tree or the installed share folder
-  std::string user;     // QStandardPaths::AppDataLocation + "/profiles" (same path, no Qt)
+  std::string user;     // $KJOSIM_USER_DIR, else <XDG data home>/KJOSim/kjosim/profiles
 };
+/// The folders of the CLI and the GUI alike: the one place the user folder is computed.
+/// bundled: $KJOSIM_PROFILES_DIR, else the build's profiles/. user: $KJOSIM_USER_DIR, else
+/// $XDG_DATA_HOME (or $HOME/.local/share) + "/KJOSim/kjosim/profiles", which is Qt's
+/// QStandardPaths::AppDataLocation + "/profiles" under kOrganisationName / kApplicationName
+/// (tests/ui/profile_store_test.cpp checks that equality). Reads the environment on each call.
 ProfileDirs defaultProfileDirs();
 
 std::optional<Profile> loadProfile(const std::string& path, Problems& problems);
@@ -77,9 +78,12 @@ std::string profileToJson(const Profile& profile);
 std::string trajectoryToJson(const TrajectorySpec& spec);
 std::string sessionToJson(const Scenario& scenario);
 
-/// Writes via a temporary file and rename. Returns false with a reason on failure; the old file,
-/// if any, is then untouched.
-bool writeFileAtomically(const std::string& path, const std::string& content, std::string* error);
+/// Writes via a temporary file in the same folder, fsync and rename: the one atomic writer of the
+/// project (the GUI's writeFileMakingDirs calls it too). The folder must exist. Returns false
+/// with "path: reason" on failure; the old file, if any, is then untouched and no temporary file
+/// is left. fail_after_bytes >= 0 is for tests: the write stops there as if the disk were full.
+bool writeFileAtomically(const std::string& path, const std::string& content, std::string* error,
+                         long long fail_after_bytes = -1);
 
 /// Markdown table of every field of every file kind, generated from visitFields().
 std::string schemaMarkdown();

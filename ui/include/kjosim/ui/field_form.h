@@ -71,8 +71,9 @@ class FieldForm : public QWidget {
     return problems;
   }
 
-  /// Cross-field problems ("path: rule ...", e.g. checkConsistency) shown on their rows.
-  void setExternalProblems(const QStringList& problems);
+  /// Cross-field problems (e.g. checkConsistency's), each shown on the row of its path (relative
+  /// to this form's object, see problemsUnder); the first one of a row wins.
+  void setExternalProblems(const FieldProblems& problems);
   /// Under `path_prefix`, rows whose spec names a variant (only_for, schema.h) are shown only
   /// when it is `current` (the object's type or mode token); rows for every variant are left as
   /// they are.
