@@ -460,7 +460,7 @@ std::optional<Study> parseStudy(const std::string& text, const std::string& file
     if (!issues.empty()) {
       std::string settings;
       for (const auto& s : gridSettings(st, g)) settings += (settings.empty() ? "" : ", ") + s;
-      rd.add("grid", "point " + std::to_string(g) + " (" + settings + "): " + issues.front());
+      rd.add("grid", "point " + std::to_string(g) + " (" + settings + "): " + issues.front().str());
       return std::nullopt;
     }
   }
