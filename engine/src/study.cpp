@@ -448,7 +448,7 @@ MemberResult runStudyMember(const Study& study, const StudySamples& samples, lon
   long long n = 0;
   while (sim->advance()) {
     const Sample& s = sim->sample();
-    const double v[3] = {s.error_rad, s.current_A, s.s};
+    const double v[3] = {s.error_rad, s.current_A, s.surface_rad_s};
     for (std::size_t k = 0; k < 3; ++k) {
       if (in_bin == 0 || std::fabs(v[k]) > std::fabs(peak[k])) peak[k] = v[k];
     }
