@@ -75,8 +75,8 @@ Eigen::VectorXd nominalEstimate(const ControllerParams& p, const DerivedPlant& p
                                 double constant_human_torque_Nm);
 
 struct ControlOutput {
-  double command_A;  // f before saturation
-  double s;          // sliding surface
+  double command_A;      // f before saturation
+  double surface_rad_s;  // sliding surface
   double error_rad;
   double regressor_accel;  // th_r'' = theta_d'' + k D^beta[g] (the 5th regressor column)
 };

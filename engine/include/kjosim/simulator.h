@@ -82,7 +82,7 @@ struct Sample {
   double omega_d_rad_s;
   double omega_rad_s;
   double error_rad;
-  double s;
+  double surface_rad_s;
   double current_A;           // applied (after saturation)
   double current_cmd_A;       // commanded f
   std::array<double, 5> psi;  // psi_hat used at t (psi[4] only with the extended regressor)
