@@ -3,6 +3,8 @@
 add_library(kjosim_ui STATIC
   include/kjosim/ui/chart_events.h
   include/kjosim/ui/chart_legend.h
+  include/kjosim/ui/channels.h
+  include/kjosim/ui/chart_table.h
   include/kjosim/ui/charts_panel.h
   include/kjosim/ui/combo_fit.h
   include/kjosim/ui/compare.h
@@ -30,6 +32,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/verdict_banner.h
   src/chart_events.cpp
   src/chart_legend.cpp
+  src/chart_table.cpp
   src/charts_panel.cpp
   src/compare.cpp
   src/controller_panel.cpp

@@ -4,6 +4,7 @@ add_executable(kjosim_ui_tests
   sample_ring_test.cpp
   run_history_test.cpp
   live_chart_test.cpp
+  channels_test.cpp
   engine_bridge_test.cpp
   profile_store_test.cpp
   main_window_test.cpp
@@ -22,7 +23,7 @@ add_executable(kjosim_ui_tests
 set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
 
-foreach(room sample_ring run_history live_chart engine_bridge profile_store main_window recovery
+foreach(room sample_ring run_history live_chart channels engine_bridge profile_store main_window recovery
              stress_bridge stress_window soak compare_claims run_controls layout verdict_ui
              stop_keys session_files undo recovery_files)
   add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")

@@ -7,6 +7,8 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QStackedLayout>
+#include <QTabBar>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -35,118 +37,30 @@ OverlayLook overlayLook(const QString& label) {
   if (switching == "tanh") look.style = Qt::DashDotDotLine;
   return look;
 }
-const std::array<QColor, 5> kPsiColors = {palette::kBlue, palette::kOrange, palette::kGreen,
-                                          palette::kPurple, palette::kSkyBlue};
-// What each estimate converges to (SPEC §2); the units are on the axis.
-const std::array<QString, 5> kPsiNames = {
-    QString::fromUtf8("ψ̂₁ B/km"), QString::fromUtf8("ψ̂₂ −τg/km"), QString::fromUtf8("ψ̂₃ A/km"),
-    QString::fromUtf8("ψ̂₄ −τk/km"), QString::fromUtf8("ψ̂₅ M − M̄")};
-
 QString fmt(double v, int decimals) {
   return QString::number(v, 'f', decimals);
 }
 
+/// "12.3°", "0.123 rad/s": a channel's value with its unit, as the readout prints it.
+QString withUnit(const ChannelSpec& ch, float value) {
+  const QString unit = QString::fromUtf8(ch.unit);
+  const QString v = fmt(value, ch.readout_decimals);
+  if (unit.isEmpty()) return v;
+  return unit == QString::fromUtf8("°") ? v + unit : v + " " + unit;
+}
+
+// What the readout prints of each comparison run, after its label.
+constexpr Channel kComparedReadout[] = {Channel::Error_deg, Channel::Current_A};
+
 }  // namespace
 
-ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
-  charts_[0] = new LiveChart("Knee angle", QString::fromUtf8("θ [°]"), this);
-  charts_[1] = new LiveChart(QString::fromUtf8("Tracking error  e = θd − θ"),
-                             QString::fromUtf8("e [°]"), this);
-  charts_[2] = new LiveChart("Sliding surface s", "s [rad/s]", this);
-  charts_[3] = new LiveChart("Motor current i", "i [A]", this);
-  charts_[4] = new LiveChart(QString::fromUtf8("Adaptive estimates ψ̂"), QString(), this);
+ChartsPanel::ChartsPanel(QWidget* parent) : ChartsPanel(defaultCharts(), parent) {}
 
-  for (int c = 0; c < kChartCount; ++c)
-    event_markers_[c] = std::make_unique<ChartEventMarkers>(charts_[c]);
-  LiveChart* angle = charts_[0];
-  stop_low_ =
-      angle->addHorizontalLine(0.0, QString::fromUtf8("stops 0°, 120°"), palette::kGrey, false);
-  stop_high_ = angle->addHorizontalLine(120.0, "", palette::kGrey, false);
-  main_lines_[0].push_back(
-      {angle->addTrace(QString::fromUtf8("θd desired"), palette::kBlack, Qt::DashLine, 1.3),
-       Channel::AngleRef_deg});
-  main_lines_[0].push_back(
-      {angle->addTrace(QString::fromUtf8("θ knee"), palette::kBlue, Qt::SolidLine, 2.0),
-       Channel::Angle_deg});
-  angle->setFixedYTicks(0.0, 30.0);  // 0, 30, ... 120 degrees
-  angle->setYRange(-5.0, 125.0);
-
-  main_lines_[1].push_back({charts_[1]->addTrace("e", palette::kBlue), Channel::Error_deg});
-  main_lines_[2].push_back({charts_[2]->addTrace("s", palette::kBlue), Channel::Surface_rad_s});
-  ts_marker_ = charts_[2]->addVerticalMarker("Ts bound", palette::kOrange, Qt::DashLine);
-  reach_marker_ = charts_[2]->addVerticalMarker("reached", palette::kGreen, Qt::SolidLine);
-
-  LiveChart* current = charts_[3];
-  i_max_pos_ =
-      current->addHorizontalLine(i_max_A_, QString::fromUtf8("±i_max"), palette::kVermillion, true);
-  i_max_neg_ = current->addHorizontalLine(-i_max_A_, "", palette::kVermillion, false);
-  main_lines_[3].push_back({current->addTrace("i", palette::kBlue), Channel::Current_A});
-
-  for (int j = 0; j < 5; ++j) {
-    main_lines_[4].push_back({charts_[4]->addTrace(kPsiNames[j], kPsiColors[j]),
-                              static_cast<Channel>(static_cast<int>(Channel::Psi1) + j)});
-  }
-
-  // Overlay series exist from the start (hidden) so a comparison never rebuilds a chart.
-  for (int c = 0; c < kChartCount; ++c) {
-    overlay_lines_[c].resize(kMaxOverlays);
-    for (int o = 0; o < kMaxOverlays; ++o) {
-      if (c == 4) {
-        for (int j = 0; j < 5; ++j) {
-          const int s = charts_[c]->addTrace("", kPsiColors[j], Qt::DashLine, 1.5, false, 0);
-          overlay_lines_[c][o].push_back(
-              {s, static_cast<Channel>(static_cast<int>(Channel::Psi1) + j)});
-        }
-      } else {
-        const Channel ch = c == 0 ? Channel::Angle_deg : main_lines_[c].back().channel;
-        // Named in the angle chart's legend only: a comparison has the same colour and dash in
-        // every chart, and four copies of its name took the charts' height on a small screen.
-        const int s = charts_[c]->addTrace("", palette::kVermillion, Qt::DashLine, 2.0, c == 0, 0);
-        overlay_lines_[c][o].push_back({s, ch});
-      }
-      for (const Line& l : overlay_lines_[c][o]) charts_[c]->setTraceVisible(l.trace, false);
-    }
-  }
-  // Each chart under its title and legend, wrapping (Qt's one-row legend elided names).
-  std::array<QWidget*, kChartCount> frames{};
-  for (int c = 0; c < kChartCount; ++c) {
-    frames[c] = new QWidget(this);
-    frames[c]->setObjectName("chartFrame");
-    frames[c]->setAutoFillBackground(true);
-    frames[c]->setStyleSheet("QWidget#chartFrame { background: white; }");
-    auto* v = new QVBoxLayout(frames[c]);
-    v->setContentsMargins(0, 0, 0, 0);
-    v->setSpacing(0);
-    charts_[c]->setParent(frames[c]);
-    legends_[c] = new ChartLegend(charts_[c]->chart(), frames[c]);
-    v->addWidget(legends_[c]);
-    v->addWidget(charts_[c], 1);
-  }
-  legends_[4]->setToolTip(QString::fromUtf8(
-      "ψ̂ (\"psi hat\") are the controller's running estimates of what it does not know about\n"
-      "the leg and the orthosis -- friction, gravity and the patient's own torque, each divided\n"
-      "by the motor's torque constant, so in amperes. The controller learns them during the run\n"
-      "and uses them to add the current these effects need. They need not settle at the true\n"
-      "values for the knee to track well."));
-  // One time axis for all: its title under the bottom chart, the others say "5 s" (their
-  // title rows were cut off on a 700 px screen).
-  for (int c = 0; c < 4; ++c) charts_[c]->setCompactTimeAxis();
-  setRegressorSize(4);
-
+ChartsPanel::ChartsPanel(std::vector<ChartSpec> charts, QWidget* parent) : QWidget(parent) {
+  build(charts);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(4);
-  grid_widget_ = new QWidget(this);
-  grid_ = new QGridLayout(grid_widget_);
-  grid_->setContentsMargins(0, 0, 0, 0);
-  grid_->setSpacing(4);
-  grid_->addWidget(frames[0], 0, 0);
-  grid_->addWidget(frames[1], 0, 1);
-  grid_->addWidget(frames[2], 1, 0);
-  grid_->addWidget(frames[3], 1, 1);
-  grid_->addWidget(frames[4], 2, 0);
-  for (int r = 0; r < 3; ++r) grid_->setRowStretch(r, 1);
-  for (int c = 0; c < 2; ++c) grid_->setColumnStretch(c, 1);
   layout->addWidget(grid_widget_, 1);
 
   auto* bar = new QHBoxLayout();
@@ -200,17 +114,129 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
   });
   connect(follow_button_, &QPushButton::clicked, this, [this] { setView(View::Follow); });
   connect(whole_button_, &QPushButton::clicked, this, [this] { setView(View::Whole); });
-  for (int c = 0; c < kChartCount; ++c) {
-    LiveChart* chart = charts_[c];
+  for (const Built& b : charts_) {
+    LiveChart* chart = b.chart;
     connect(chart, &LiveChart::zoomRequested, this, &ChartsPanel::setManualRange);
     connect(chart, &LiveChart::resetViewRequested, this, [this] { setView(View::Whole); });
     connect(chart, &LiveChart::hovered, this, &ChartsPanel::showReadout);
     connect(chart, &LiveChart::hoverLeft, this, [this] {
-      for (LiveChart* ch : charts_) ch->setCursorTime(std::nullopt);
+      for (const Built& c : charts_) c.chart->setCursorTime(std::nullopt);
     });
+    const ChartId id = b.spec.id;
     connect(chart, &LiveChart::exportRequested, this,
-            [this, c] { emit exportChartRequested(static_cast<ChartId>(c)); });
+            [this, id] { emit exportChartRequested(id); });
   }
+}
+
+void ChartsPanel::buildChart(Built& b) {
+  const ChartSpec& spec = b.spec;
+  LiveChart* chart = new LiveChart(spec.title, spec.y.title, this);
+  b.chart = chart;
+  b.markers = std::make_unique<ChartEventMarkers>(chart);
+  // Legend order: reference lines, the main run's lines, markers, comparison runs.
+  for (const ReferenceLineSpec& l : spec.lines) {
+    const double y = l.value == ReferenceLineSpec::Value::Constant ? l.constant : 0.0;
+    b.reference_lines.push_back(chart->addHorizontalLine(y, l.name, l.color, l.in_legend));
+  }
+  std::vector<const TraceSpec*> compared;
+  for (const TraceSpec& t : spec.traces) {
+    const ChannelSpec& ch = channelSpec(t.channel);
+    const int id = chart->addTrace(QString::fromUtf8(ch.legend), t.color, t.style, t.width_px);
+    b.main_lines.push_back({id, t.channel, ch.regressor_column, t.color});
+    if (t.compared) compared.push_back(&t);
+  }
+  if (compared.size() == 1) {
+    for (const Line& l : b.main_lines) {
+      if (l.channel == compared.front()->channel) b.renamed_trace = l.trace;
+    }
+  }
+  if (spec.reaching_markers) {
+    b.ts_marker = chart->addVerticalMarker("Ts bound", palette::kOrange, Qt::DashLine);
+    b.reach_marker = chart->addVerticalMarker("reached", palette::kGreen, Qt::SolidLine);
+  }
+  // Comparison lines exist from the start (hidden) so a comparison never rebuilds a chart.
+  b.overlay_lines.resize(kMaxOverlays);
+  for (auto& lines : b.overlay_lines) {
+    for (const TraceSpec* t : compared) {
+      const int regressor_column = channelSpec(t->channel).regressor_column;
+      // One compared line: the comparison's own colour, as thick as the main run's, named (in
+      // the chart that names comparisons: four copies of a name took the charts' height on a
+      // small screen). Several: the traces' colours, thinner, unnamed.
+      const int id = compared.size() == 1
+                         ? chart->addTrace("", palette::kVermillion, Qt::DashLine, 2.0,
+                                           spec.names_comparisons, 0)
+                         : chart->addTrace("", t->color, Qt::DashLine, 1.5, false, 0);
+      lines.push_back({id, t->channel, regressor_column, t->color});
+      chart->setTraceVisible(id, false);
+    }
+  }
+  switch (spec.y.fit) {
+    case YFit::Fixed:
+      if (spec.y.tick_interval > 0.0) chart->setFixedYTicks(0.0, spec.y.tick_interval);
+      chart->setYRange(spec.y.fixed_lo, spec.y.fixed_hi);
+      break;
+    case YFit::Symmetric:
+    case YFit::Free:
+    case YFit::CurrentLimit:
+      break;  // set by redraw() and setCurrentLimit_A()
+  }
+  // The chart under its title and legend, wrapping (Qt's one-row legend elided names).
+  b.frame = new QWidget(this);
+  b.frame->setObjectName("chartFrame");
+  b.frame->setAutoFillBackground(true);
+  b.frame->setStyleSheet("QWidget#chartFrame { background: white; }");
+  auto* v = new QVBoxLayout(b.frame);
+  v->setContentsMargins(0, 0, 0, 0);
+  v->setSpacing(0);
+  chart->setParent(b.frame);
+  b.legend = new ChartLegend(chart->chart(), b.frame);
+  if (!spec.legend_tooltip.isEmpty()) b.legend->setToolTip(spec.legend_tooltip);
+  v->addWidget(b.legend);
+  v->addWidget(chart, 1);
+}
+
+void ChartsPanel::build(const std::vector<ChartSpec>& charts) {
+  charts_.reserve(charts.size());
+  for (const ChartSpec& spec : charts) {
+    charts_.emplace_back(spec);
+    buildChart(charts_.back());
+  }
+  grid_widget_ = new QWidget(this);
+  grid_ = new QGridLayout(grid_widget_);
+  grid_->setContentsMargins(0, 0, 0, 0);
+  grid_->setSpacing(4);
+  for (const Built& b : charts_) {
+    grid_->addWidget(b.frame, b.spec.row, b.spec.column);
+    grid_rows_ = std::max(grid_rows_, b.spec.row + 1);
+    grid_columns_ = std::max(grid_columns_, b.spec.column + 1);
+  }
+  for (int r = 0; r < grid_rows_; ++r) grid_->setRowStretch(r, 1);
+  for (int c = 0; c < grid_columns_; ++c) grid_->setColumnStretch(c, 1);
+  // One time axis for all: its title under the bottom row, the others say "5 s" (their title
+  // rows were cut off on a 700 px screen).
+  for (Built& b : charts_) {
+    if (b.spec.row < grid_rows_ - 1) b.chart->setCompactTimeAxis();
+  }
+  applyCurrentLimit();
+  setRegressorSize(4);
+}
+
+std::size_t ChartsPanel::indexOf(ChartId id) const {
+  for (std::size_t i = 0; i < charts_.size(); ++i) {
+    if (charts_[i].spec.id == id) return i;
+  }
+  Q_ASSERT_X(false, "ChartsPanel", "no chart with this id");
+  return 0;
+}
+
+bool ChartsPanel::hasChart(ChartId id) const {
+  return std::any_of(charts_.begin(), charts_.end(),
+                     [id](const Built& b) { return b.spec.id == id; });
+}
+
+bool ChartsPanel::lineVisible(const Line& line) const {
+  return line.regressor_column < 0 ||
+         static_cast<std::size_t>(line.regressor_column) < regressor_size_;
 }
 
 void ChartsPanel::setSideWidget(QWidget* widget) {
@@ -220,7 +246,55 @@ void ChartsPanel::setSideWidget(QWidget* widget) {
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setWidget(widget);
   scroll->setMinimumSize(260, 120);
-  grid_->addWidget(scroll, 2, 1);
+  // The first free cell of the grid, if the table leaves one.
+  for (int r = 0; r < grid_rows_; ++r) {
+    for (int c = 0; c < grid_columns_; ++c) {
+      if (!grid_->itemAtPosition(r, c)) {
+        grid_->addWidget(scroll, r, c);
+        return;
+      }
+    }
+  }
+  // Else it shares the last chart's cell, under tabs (the metrics first, what the window showed
+  // there before the chart was added): a seventh cell does not fit 1024x700 with every axis
+  // labelled. Both pages stay laid out and shown, the current one raised over the other
+  // (StackAll), so the hidden one keeps its geometry, plot area and markers up to date and a
+  // tab switch is instant; Qt does not paint the covered, opaque page.
+  Built& last = charts_.back();
+  grid_->removeWidget(last.frame);
+  shared_cell_ = new QWidget(grid_widget_);
+  auto* v = new QVBoxLayout(shared_cell_);
+  v->setContentsMargins(0, 0, 0, 0);
+  v->setSpacing(0);
+  shared_tabs_ = new QTabBar(shared_cell_);
+  shared_tabs_->setObjectName("sharedChartTabs");
+  shared_tabs_->setDocumentMode(true);
+  shared_tabs_->setExpanding(false);
+  shared_tabs_->addTab("Live metrics");
+  shared_tabs_->addTab(last.spec.title);
+  auto* pages = new QWidget(shared_cell_);
+  shared_pages_ = new QStackedLayout(pages);
+  shared_pages_->setStackingMode(QStackedLayout::StackAll);
+  shared_pages_->addWidget(scroll);
+  shared_pages_->addWidget(last.frame);
+  shared_pages_->setCurrentIndex(0);
+  v->addWidget(shared_tabs_);
+  v->addWidget(pages, 1);
+  // The tab row is the chart's title row here: the chart gives up that height, so the cell is
+  // no taller than its neighbours.
+  last.chart->setMinimumHeight(
+      std::max(80, last.chart->minimumHeight() - shared_tabs_->sizeHint().height()));
+  grid_->addWidget(shared_cell_, last.spec.row, last.spec.column);
+  connect(shared_tabs_, &QTabBar::currentChanged, this, [this](int index) {
+    shared_pages_->setCurrentIndex(index);
+    dirty_ = true;
+  });
+}
+
+void ChartsPanel::showChart(ChartId id) {
+  if (!shared_pages_) return;
+  const int tab = shared_pages_->indexOf(charts_[indexOf(id)].frame);
+  if (tab >= 0) shared_tabs_->setCurrentIndex(tab);
 }
 
 void ChartsPanel::setMainHistory(const RunHistory* history, const QString& label) {
@@ -231,39 +305,50 @@ void ChartsPanel::setMainHistory(const RunHistory* history, const QString& label
 
 void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
   overlays_ = overlays.mid(0, kMaxOverlays);
-  for (int c = 0; c < kChartCount; ++c) {
+  for (Built& b : charts_) {
     for (int o = 0; o < kMaxOverlays; ++o) {
       const bool used = o < overlays_.size();
       const OverlayLook look = used ? overlayLook(overlays_[o].label) : OverlayLook{};
-      for (std::size_t j = 0; j < overlay_lines_[c][o].size(); ++j) {
-        const Line& l = overlay_lines_[c][o][j];
-        const bool psi_used = c != 4 || j < regressor_size_;
-        if (used) charts_[c]->setTracePen(l.trace, c == 4 ? kPsiColors[j] : look.color, look.style);
-        charts_[c]->setTraceVisible(l.trace, used && psi_used);
-        if (used && c != 4) charts_[c]->setTraceName(l.trace, overlays_[o].label);
-        if (!used) charts_[c]->setTracePoints(l.trace, {});
+      const std::vector<Line>& lines = b.overlay_lines[static_cast<std::size_t>(o)];
+      const bool own_colour = lines.size() == 1;
+      for (const Line& l : lines) {
+        if (used) b.chart->setTracePen(l.trace, own_colour ? look.color : l.color, look.style);
+        b.chart->setTraceVisible(l.trace, used && lineVisible(l));
+        if (used && own_colour) b.chart->setTraceName(l.trace, overlays_[o].label);
+        if (!used) b.chart->setTracePoints(l.trace, {});
       }
     }
+    // The main run needs a name in the legend as soon as it is compared with something.
+    if (b.renamed_trace >= 0) {
+      const Line* main = nullptr;
+      for (const Line& l : b.main_lines) {
+        if (l.trace == b.renamed_trace) main = &l;
+      }
+      b.chart->setTraceName(
+          b.renamed_trace,
+          overlays_.isEmpty() ? QString::fromUtf8(channelSpec(main->channel).legend) : main_label_);
+    }
   }
-  // The main run needs a name in the legend as soon as it is compared with something.
-  charts_[1]->setTraceName(main_lines_[1][0].trace, overlays_.isEmpty() ? "e" : main_label_);
-  charts_[2]->setTraceName(main_lines_[2][0].trace, overlays_.isEmpty() ? "s" : main_label_);
-  charts_[3]->setTraceName(main_lines_[3][0].trace, overlays_.isEmpty() ? "i" : main_label_);
-  charts_[0]->setTraceName(main_lines_[0][1].trace,
-                           overlays_.isEmpty() ? QString::fromUtf8("θ knee") : main_label_);
   refreshLegends();
   dirty_ = true;
 }
 
 void ChartsPanel::setRegressorSize(std::size_t columns) {
   regressor_size_ = std::clamp<std::size_t>(columns, 4, 5);
-  charts_[4]->yAxis()->setTitleText(regressor_size_ == 5
-                                        ? QString::fromUtf8("ψ̂ [A; ψ̂₁ A·s/rad; ψ̂₅ A·s²/rad]")
-                                        : QString::fromUtf8("ψ̂ [A; ψ̂₁ A·s/rad]"));
-  charts_[4]->setTraceVisible(main_lines_[4][4].trace, regressor_size_ == 5);
-  for (int o = 0; o < kMaxOverlays; ++o) {
-    charts_[4]->setTraceVisible(overlay_lines_[4][o][4].trace,
-                                regressor_size_ == 5 && o < overlays_.size());
+  for (Built& b : charts_) {
+    if (!b.spec.y.title_extended.isEmpty()) {
+      b.chart->yAxis()->setTitleText(regressor_size_ == 5 ? b.spec.y.title_extended
+                                                          : b.spec.y.title);
+    }
+    for (const Line& l : b.main_lines) {
+      if (l.regressor_column >= 0) b.chart->setTraceVisible(l.trace, lineVisible(l));
+    }
+    for (int o = 0; o < kMaxOverlays; ++o) {
+      for (const Line& l : b.overlay_lines[static_cast<std::size_t>(o)]) {
+        if (l.regressor_column >= 0)
+          b.chart->setTraceVisible(l.trace, lineVisible(l) && o < overlays_.size());
+      }
+    }
   }
   refreshLegends();
   dirty_ = true;
@@ -271,13 +356,27 @@ void ChartsPanel::setRegressorSize(std::size_t columns) {
 
 void ChartsPanel::setCurrentLimit_A(double i_max_A) {
   i_max_A_ = i_max_A;
-  charts_[3]->setHorizontalLine(i_max_pos_, i_max_A);
-  charts_[3]->setHorizontalLine(i_max_neg_, -i_max_A);
-  i_max_pos_->setName(QString::fromUtf8("±i_max = %1 A").arg(formatNumber(i_max_A).c_str()));
-  const double top = std::ceil(i_max_A * 1.15);
-  charts_[3]->setYRange(-top, top);
+  applyCurrentLimit();
   refreshLegends();
   dirty_ = true;
+}
+
+void ChartsPanel::applyCurrentLimit() {
+  using Value = ReferenceLineSpec::Value;
+  const QString limit = QString::fromStdString(formatNumber(i_max_A_));
+  for (Built& b : charts_) {
+    for (std::size_t k = 0; k < b.spec.lines.size(); ++k) {
+      const ReferenceLineSpec& l = b.spec.lines[k];
+      if (l.value == Value::Constant) continue;
+      b.chart->setHorizontalLine(b.reference_lines[k],
+                                 l.value == Value::PlusCurrentLimit ? i_max_A_ : -i_max_A_);
+      if (l.name.contains("%1")) b.reference_lines[k]->setName(l.name.arg(limit));
+    }
+    if (b.spec.y.fit == YFit::CurrentLimit) {
+      const double top = std::ceil(i_max_A_ * 1.15);
+      b.chart->setYRange(-top, top);
+    }
+  }
 }
 
 double ChartsPanel::startupEnd_s() const {
@@ -299,21 +398,23 @@ void ChartsPanel::setSurfaceMarkers(std::optional<double> ts_bound_s,
   if (ts_bound_s != ts_bound_s_ || reached_s != reached_s_) dirty_ = true;
   ts_bound_s_ = ts_bound_s;
   reached_s_ = reached_s;
-  charts_[2]->setVerticalMarker(
-      ts_marker_, ts_bound_s,
-      ts_bound_s ? QString("Ts bound %1 s").arg(fmt(*ts_bound_s, 2)) : "Ts bound");
-  charts_[2]->setVerticalMarker(
-      reach_marker_, reached_s,
-      reached_s ? QString("reached %1 s").arg(fmt(*reached_s, 2)) : "reached");
-  legends_[2]->refresh();
-}
-
-void ChartsPanel::refreshLegends() {
-  for (ChartLegend* l : legends_) {
-    if (l) l->refresh();
+  for (Built& b : charts_) {
+    if (!b.spec.reaching_markers) continue;
+    b.chart->setVerticalMarker(
+        b.ts_marker, ts_bound_s,
+        ts_bound_s ? QString("Ts bound %1 s").arg(fmt(*ts_bound_s, 2)) : "Ts bound");
+    b.chart->setVerticalMarker(
+        b.reach_marker, reached_s,
+        reached_s ? QString("reached %1 s").arg(fmt(*reached_s, 2)) : "reached");
+    b.legend->refresh();
   }
 }
 
+void ChartsPanel::refreshLegends() {
+  for (const Built& b : charts_) {
+    if (b.legend) b.legend->refresh();
+  }
+}
 void ChartsPanel::setRunEvents(const std::vector<ControllerChange>& changes,
                                std::optional<double> stop_s) {
   QList<ChartEvent> events;
@@ -333,7 +434,7 @@ void ChartsPanel::setRunEvents(const std::vector<ControllerChange>& changes,
     stop_s_ = stop_s;
     dirty_ = true;
   }
-  for (auto& m : event_markers_) m->setEvents(events);
+  for (Built& b : charts_) b.markers->setEvents(events);
 }
 
 void ChartsPanel::setView(View view) {
@@ -399,11 +500,11 @@ bool ChartsPanel::redraw(bool new_rows) {
   // About two points (min, max) per two pixel columns of the widest chart: the envelope of a
   // chattering current survives, and a frame stays a few milliseconds.
   int columns = 25;
-  for (LiveChart* chart : charts_) columns = std::max(columns, chart->plotColumns() / 2);
+  for (const Built& b : charts_) columns = std::max(columns, b.chart->plotColumns() / 2);
   unsigned mask = 0;
-  for (int c = 0; c < kChartCount; ++c) {
-    for (std::size_t j = 0; j < main_lines_[c].size(); ++j) {
-      if (c != 4 || j < regressor_size_) mask |= 1u << static_cast<int>(main_lines_[c][j].channel);
+  for (const Built& b : charts_) {
+    for (const Line& l : b.main_lines) {
+      if (lineVisible(l)) mask |= channelBit(l.channel);
     }
   }
   // One pass over the rows for all channels of a run.
@@ -414,21 +515,22 @@ bool ChartsPanel::redraw(bool new_rows) {
     overlay_points.push_back(o.history ? o.history->decimateChannels(mask, x0, x1, columns)
                                        : std::array<QList<QPointF>, kChannelCount>{});
   }
-  for (int c = 0; c < kChartCount; ++c) {
-    LiveChart* chart = charts_[c];
+  for (Built& b : charts_) {
+    LiveChart* chart = b.chart;
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     // The error chart's scale may leave out the start-up transient (still drawn, clipped),
     // unless the view holds nothing else.
-    const double fit_from = c == 1 && startup_box_->isChecked() && startupEnd_s() < x1
-                                ? std::max(x0, startupEnd_s())
-                                : x0;
+    const double fit_from =
+        b.spec.y.fit_after_startup && startup_box_->isChecked() && startupEnd_s() < x1
+            ? std::max(x0, startupEnd_s())
+            : x0;
     auto feed = [&](std::array<QList<QPointF>, kChannelCount>& points, const Line& line,
                     bool visible) {
       if (!visible) {
         if (chart->tracePointCount(line.trace) > 0) chart->setTracePoints(line.trace, {});
         return;
       }
-      QList<QPointF>& pts = points[static_cast<int>(line.channel)];
+      QList<QPointF>& pts = points[static_cast<std::size_t>(channelIndex(line.channel))];
       for (const QPointF& p : pts) {
         if (p.x() >= fit_from && p.x() <= x1) {
           lo = std::min(lo, p.y());
@@ -437,35 +539,32 @@ bool ChartsPanel::redraw(bool new_rows) {
       }
       chart->setTracePoints(line.trace, pts);  // implicitly shared: no copy of the points
     };
-    for (std::size_t j = 0; j < main_lines_[c].size(); ++j) {
-      feed(main_points, main_lines_[c][j], main_ && (c != 4 || j < regressor_size_));
-    }
+    for (const Line& l : b.main_lines) feed(main_points, l, main_ && lineVisible(l));
     for (int o = 0; o < overlays_.size(); ++o) {
-      for (std::size_t j = 0; j < overlay_lines_[c][o].size(); ++j) {
-        feed(overlay_points[static_cast<std::size_t>(o)], overlay_lines_[c][o][j],
-             c != 4 || j < regressor_size_);
+      for (const Line& l : b.overlay_lines[static_cast<std::size_t>(o)]) {
+        feed(overlay_points[static_cast<std::size_t>(o)], l, lineVisible(l));
       }
     }
     chart->setXRange(x0, x1);
-    event_markers_[c]->reposition();
-    if (c == 1) chart->fitY(lo, hi, true, 1.0);
-    if (c == 2) chart->fitY(lo, hi, true, 0.05);
-    if (c == 4) chart->fitY(lo, hi, false, 0.5);
+    b.markers->reposition();
+    if (b.spec.y.fit == YFit::Symmetric) chart->fitY(lo, hi, true, b.spec.y.min_span);
+    if (b.spec.y.fit == YFit::Free) chart->fitY(lo, hi, false, b.spec.y.min_span);
   }
   return true;
 }
 
 int ChartsPanel::mainPointCount(ChartId id) const {
+  const Built& b = charts_[indexOf(id)];
   int n = 0;
-  for (const Line& l : main_lines_[static_cast<int>(id)])
-    n = std::max(n, chart(id)->tracePointCount(l.trace));
+  for (const Line& l : b.main_lines) n = std::max(n, b.chart->tracePointCount(l.trace));
   return n;
 }
 
 int ChartsPanel::overlayPointCount(ChartId id, int overlay) const {
+  const Built& b = charts_[indexOf(id)];
   int n = 0;
-  for (const Line& l : overlay_lines_[static_cast<int>(id)][overlay])
-    n = std::max(n, chart(id)->tracePointCount(l.trace));
+  for (const Line& l : b.overlay_lines[static_cast<std::size_t>(overlay)])
+    n = std::max(n, b.chart->tracePointCount(l.trace));
   return n;
 }
 
@@ -474,23 +573,39 @@ QString ChartsPanel::readoutText() const {
 }
 
 void ChartsPanel::showReadout(double t_s) {
-  for (LiveChart* ch : charts_) ch->setCursorTime(t_s);
+  for (const Built& b : charts_) b.chart->setCursorTime(t_s);
   if (!main_ || main_->empty()) {
     readout_->setText(QString("t = %1 s").arg(fmt(t_s, 3)));
     return;
   }
   const auto v = main_->valueAt(t_s);
   if (!v) return;
-  const auto& x = v->values;
-  QString text = QString::fromUtf8("t = %1 s   θd %2°   θ %3°   e %4°   s %5 rad/s   i %6 A   ψ̂")
-                     .arg(fmt(v->t_s, 3), fmt(x[0], 1), fmt(x[1], 1), fmt(x[2], 2), fmt(x[3], 3),
-                          fmt(x[4], 2));
-  for (std::size_t j = 0; j < regressor_size_; ++j) text += " " + fmt(x[5 + j], 3);
+  const ChannelValues& x = v->values;
+  // Every channel the charts draw, in chart order: "θd 12.3°   θ 11.9°   ...   ψ̂ 0.1 0.2 ...".
+  QString text = QString("t = %1 s").arg(fmt(v->t_s, 3));
+  for (const Built& b : charts_) {
+    if (!b.spec.readout_group.isEmpty()) text += "   " + b.spec.readout_group;
+    for (const Line& l : b.main_lines) {
+      if (!lineVisible(l)) continue;
+      const ChannelSpec& ch = channelSpec(l.channel);
+      const float value = x[static_cast<std::size_t>(channelIndex(l.channel))];
+      if (b.spec.readout_group.isEmpty()) {
+        text += "   " + QString::fromUtf8(ch.symbol) + " " + withUnit(ch, value);
+      } else {
+        text += " " + fmt(value, ch.readout_decimals);
+      }
+    }
+  }
   if (!v->exact) text += "  (overview)";
   for (const Overlay& o : overlays_) {
     if (const auto w = o.history ? o.history->valueAt(t_s) : std::nullopt) {
-      text += QString::fromUtf8("   │ %1: e %2°, i %3 A")
-                  .arg(o.label, fmt(w->values[2], 2), fmt(w->values[4], 2));
+      QStringList parts;
+      for (Channel c : kComparedReadout) {
+        const ChannelSpec& ch = channelSpec(c);
+        parts << QString::fromUtf8(ch.symbol) + " " +
+                     withUnit(ch, w->values[static_cast<std::size_t>(channelIndex(c))]);
+      }
+      text += QString::fromUtf8("   │ %1: ").arg(o.label) + parts.join(", ");
     }
   }
   readout_->setText(text);

@@ -2,24 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace kjosim::ui {
 
 namespace {
-constexpr double kRadToDeg = 57.295779513082320876798;
+template <std::size_t... I>
+ChannelValues readChannels(const Sample& r, std::index_sequence<I...>) {
+  // kChannels is constexpr: each accessor is a direct, inlinable call, as the hand-written
+  // initialiser list it replaces was.
+  return {static_cast<float>(kChannels[I].read(r))...};
 }
+}  // namespace
 
 ChannelValues toChannels(const Sample& r) {
-  return {static_cast<float>(r.theta_d_rad * kRadToDeg),
-          static_cast<float>(r.theta_rad * kRadToDeg),
-          static_cast<float>(r.error_rad * kRadToDeg),
-          static_cast<float>(r.surface_rad_s),
-          static_cast<float>(r.current_A),
-          static_cast<float>(r.psi[0]),
-          static_cast<float>(r.psi[1]),
-          static_cast<float>(r.psi[2]),
-          static_cast<float>(r.psi[3]),
-          static_cast<float>(r.psi[4])};
+  return readChannels(r, std::make_index_sequence<kChannelCount>{});
 }
 
 RunHistory::RunHistory(std::size_t recent_rows)
@@ -112,8 +109,8 @@ std::size_t RunHistory::lowerBound(double t_s) const {
 }
 
 QList<QPointF> RunHistory::decimate(Channel channel, double t0_s, double t1_s, int columns) const {
-  const int c = static_cast<int>(channel);
-  return std::move(decimateChannels(1u << c, t0_s, t1_s, columns)[c]);
+  return std::move(decimateChannels(channelBit(channel), t0_s, t1_s,
+                                    columns)[static_cast<std::size_t>(channelIndex(channel))]);
 }
 
 std::array<QList<QPointF>, kChannelCount> RunHistory::decimateChannels(unsigned mask, double t0_s,

@@ -22,6 +22,8 @@ class ChartLegend : public QLabel {
   /// Hides the chart's own legend and title and shows them here (the title first, bold).
   explicit ChartLegend(QChart* chart, QWidget* parent = nullptr);
   void refresh();
+  /// The chart title shown first (tests).
+  QString title() const { return title_; }
   /// The entries shown, in order (tests).
   QStringList entries() const { return entries_; }
   /// The line colour of each entry.

@@ -1,6 +1,8 @@
-// The five live charts of a run on one shared time axis, plus the cursor readout and the view
-// controls: knee angle (θd, θ, 0°/120° stops), tracking error, sliding surface (Ts bound and
-// measured reaching time), motor current (±i_max) and the adaptive estimates ψ̂.
+// The live charts of a run on one shared time axis, plus the cursor readout and the view
+// controls. Which charts, with which channels, axes and reference lines, and where in the grid,
+// comes from a chart table (chart_table.h; defaultCharts(): knee angle, tracking error, sliding
+// surface, motor current, adaptive estimates ψ̂, human torque); this class knows no chart by
+// name.
 //
 // View: Follow (the last `window` seconds, while running), Whole (the whole run, when paused or
 // finished) or Manual (after a zoom or pan, until reset). redraw() decimates every series to the
@@ -22,6 +24,7 @@
 #include "kjosim/controller_changes.h"
 #include "kjosim/ui/chart_events.h"
 #include "kjosim/ui/chart_legend.h"
+#include "kjosim/ui/chart_table.h"
 #include "kjosim/ui/live_chart.h"
 #include "kjosim/ui/run_history.h"
 
@@ -30,11 +33,13 @@ class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
 class QGridLayout;
+class QStackedLayout;
+class QTabBar;
 
 namespace kjosim::ui {
 
-enum class ChartId { Angle, Error, Surface, Current, Estimates };
-inline constexpr int kChartCount = 5;
+/// Charts of the default table (defaultCharts()).
+inline const int kChartCount = static_cast<int>(defaultCharts().size());
 
 struct Overlay {
   std::shared_ptr<const RunHistory> history;
@@ -48,20 +53,21 @@ class ChartsPanel : public QWidget {
   enum class View { Follow, Whole, Manual };
   static constexpr int kMaxOverlays = 3;
 
+  /// The charts of defaultCharts().
   explicit ChartsPanel(QWidget* parent = nullptr);
+  /// The charts of `charts` (a test-local table; every chart table row becomes a chart).
+  explicit ChartsPanel(std::vector<ChartSpec> charts, QWidget* parent = nullptr);
 
   void setMainHistory(const RunHistory* history, const QString& label);
   void setOverlays(const QList<Overlay>& overlays);
   void setRegressorSize(std::size_t columns);
   void setCurrentLimit_A(double i_max_A);
   void setSurfaceMarkers(std::optional<double> ts_bound_s, std::optional<double> reached_s);
-  /// Marks every applied controller change and the emergency stop (if any) on all five charts.
+  /// Marks every applied controller change and the emergency stop (if any) on every chart.
   /// After a stop the automatic views end a little after the stop time, so the drop to 0 A is
   /// inside the plot, not on its last pixel column.
   void setRunEvents(const std::vector<ControllerChange>& changes, std::optional<double> stop_s);
-  const ChartEventMarkers& eventMarkers(ChartId id) const {
-    return *event_markers_[static_cast<int>(id)];
-  }
+  const ChartEventMarkers& eventMarkers(ChartId id) const { return *charts_[indexOf(id)].markers; }
   /// The error chart's y scale leaves out the start-up transient (t < startupEnd_s()).
   bool errorScaleAfterStartup() const;
   void setErrorScaleAfterStartup(bool on);
@@ -71,17 +77,26 @@ class ChartsPanel : public QWidget {
   View view() const { return view_; }
   void setWindow_s(double window_s);
   double window_s() const;
-  /// The widget shown in the sixth cell of the grid (the live metrics).
+  /// The widget shown beside the charts (the live metrics): in the first grid cell no chart
+  /// uses, else as the first tab of the last chart's cell (tab bar "sharedChartTabs").
   void setSideWidget(QWidget* widget);
   /// Something changed: the next redraw() repaints even when no new rows arrived.
   void markDirty() { dirty_ = true; }
   /// Applies the view and replaces every series' points. Returns false if nothing was to do.
   bool redraw(bool new_rows);
 
-  LiveChart* chart(ChartId id) const { return charts_[static_cast<int>(id)]; }
-  ChartLegend* legend(ChartId id) const { return legends_[static_cast<int>(id)]; }
+  /// The first chart with this id (fails an assertion if there is none).
+  LiveChart* chart(ChartId id) const { return charts_[indexOf(id)].chart; }
+  ChartLegend* legend(ChartId id) const { return charts_[indexOf(id)].legend; }
   /// The chart with its legend (what a PNG export of one chart should show).
   QWidget* chartFrame(ChartId id) const { return chart(id)->parentWidget(); }
+  bool hasChart(ChartId id) const;
+  /// The charts in table order, and the row each was built from.
+  int chartCount() const { return static_cast<int>(charts_.size()); }
+  LiveChart* chartAt(int index) const { return charts_[static_cast<std::size_t>(index)].chart; }
+  const ChartSpec& specAt(int index) const { return charts_[static_cast<std::size_t>(index)].spec; }
+  /// Shows the tab holding this chart when it shares its cell with the side widget.
+  void showChart(ChartId id);
   /// Points currently given to the main-run series of a chart (tests, checks).
   int mainPointCount(ChartId id) const;
   int overlayPointCount(ChartId id, int overlay) const;
@@ -97,25 +112,41 @@ class ChartsPanel : public QWidget {
   struct Line {
     int trace;  // LiveChart trace id
     Channel channel;
+    int regressor_column;  // -1, or the psi column (drawn only when the regressor has it)
+    QColor color;          // the table's colour of the line
   };
+  /// One chart of the table and what was built from its row.
+  struct Built {
+    explicit Built(ChartSpec row) : spec(std::move(row)) {}
+    ChartSpec spec;
+    LiveChart* chart = nullptr;
+    ChartLegend* legend = nullptr;
+    QWidget* frame = nullptr;
+    std::unique_ptr<ChartEventMarkers> markers;
+    std::vector<Line> main_lines;
+    std::vector<std::vector<Line>> overlay_lines;  // [overlay][compared trace]
+    std::vector<QLineSeries*> reference_lines;     // one per spec.lines row
+    QLineSeries* ts_marker = nullptr;              // spec.reaching_markers only
+    QLineSeries* reach_marker = nullptr;
+    int renamed_trace = -1;  // the main line named after its run when compared; -1 none
+  };
+  void build(const std::vector<ChartSpec>& charts);
+  void buildChart(Built& b);
+  std::size_t indexOf(ChartId id) const;
+  bool lineVisible(const Line& line) const;
+  void applyCurrentLimit();
   void showReadout(double t_s);
   void setManualRange(double t0_s, double t1_s);
   std::pair<double, double> xRange() const;
   double dataEnd_s() const;
 
   void refreshLegends();
-  std::array<LiveChart*, kChartCount> charts_{};
-  std::array<std::unique_ptr<ChartEventMarkers>, kChartCount> event_markers_;
+  std::vector<Built> charts_;
   std::optional<double> stop_s_;
-  std::array<ChartLegend*, kChartCount> legends_{};
-  std::array<std::vector<Line>, kChartCount> main_lines_;
-  std::array<std::vector<std::vector<Line>>, kChartCount> overlay_lines_;  // [chart][overlay]
-  QLineSeries* stop_low_ = nullptr;
-  QLineSeries* stop_high_ = nullptr;
-  QLineSeries* i_max_pos_ = nullptr;
-  QLineSeries* i_max_neg_ = nullptr;
-  QLineSeries* ts_marker_ = nullptr;
-  QLineSeries* reach_marker_ = nullptr;
+  // The side widget's tabs, when it shares a chart's cell (else all null).
+  QWidget* shared_cell_ = nullptr;
+  QTabBar* shared_tabs_ = nullptr;
+  QStackedLayout* shared_pages_ = nullptr;
   const RunHistory* main_ = nullptr;
   QString main_label_;
   QList<Overlay> overlays_;
@@ -125,6 +156,7 @@ class ChartsPanel : public QWidget {
   double manual_t0_s_ = 0.0, manual_t1_s_ = 10.0;
   bool dirty_ = true;
   QGridLayout* grid_ = nullptr;
+  int grid_rows_ = 0, grid_columns_ = 0;
   QWidget* grid_widget_ = nullptr;
   QLabel* readout_ = nullptr;
   QCheckBox* startup_box_ = nullptr;

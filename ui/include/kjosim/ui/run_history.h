@@ -1,4 +1,5 @@
-// What the charts draw: the rows of one run in display units, kept in bounded memory.
+// What the charts draw: the rows of one run in display units (one float per channel of the
+// channel table, channels.h), kept in bounded memory.
 //
 // Two stores, both of fixed maximum size whatever the run length:
 //  - recent: the last `recent_rows` rows at full rate (a ring), for the live window and zooms;
@@ -19,27 +20,9 @@
 #include <vector>
 
 #include "kjosim/simulator.h"
+#include "kjosim/ui/channels.h"
 
 namespace kjosim::ui {
-
-/// Plotted signals, in display units: angles and error in degrees, s in rad/s, current in A,
-/// psi in the units of their regressor column.
-enum class Channel : int {
-  AngleRef_deg,
-  Angle_deg,
-  Error_deg,
-  Surface_rad_s,
-  Current_A,
-  Psi1,
-  Psi2,
-  Psi3,
-  Psi4,
-  Psi5,
-};
-inline constexpr int kChannelCount = 10;
-using ChannelValues = std::array<float, kChannelCount>;  // float: plenty for pixels, half the RAM
-
-ChannelValues toChannels(const Sample& row);
 
 class RunHistory {
  public:
@@ -66,7 +49,7 @@ class RunHistory {
   /// reaches the plot edges). Full-rate rows when the range is still in the recent store,
   /// overview buckets otherwise.
   QList<QPointF> decimate(Channel channel, double t0_s, double t1_s, int columns) const;
-  /// The same for every channel whose bit (1 << channel) is set in mask, in one pass.
+  /// The same for every channel whose bit (channelBit(channel)) is set in mask, in one pass.
   std::array<QList<QPointF>, kChannelCount> decimateChannels(unsigned mask, double t0_s,
                                                              double t1_s, int columns) const;
 

@@ -1,0 +1,230 @@
+// The channel table and the chart table (channels.h, chart_table.h): every channel reads its own
+// Sample field in its display unit; every built chart carries its table row's axis title and
+// unit; the human-torque chart (one row of the table) draws a run's torque; and a row added to a
+// table is a chart in the panel.
+#include <catch2/catch.hpp>
+
+#include <QGridLayout>
+#include <QTabBar>
+#include <QTest>
+#include <QToolBar>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "kjosim/ui/channels.h"
+#include "kjosim/ui/chart_table.h"
+#include "kjosim/ui/charts_panel.h"
+#include "kjosim/ui/main_window.h"
+#include "kjosim/ui/run_history.h"
+#include "ui_test_support.h"
+
+using namespace kjosim;
+using namespace kjosim::ui;
+
+namespace {
+
+constexpr double kDeg = 57.295779513082320876798;
+
+/// A row with a different value in every field.
+Sample distinctSample() {
+  Sample r{};
+  r.t_s = 1.25;
+  r.theta_d_rad = 0.11;
+  r.theta_rad = 0.22;
+  r.omega_d_rad_s = 0.33;
+  r.omega_rad_s = 0.44;
+  r.error_rad = 0.055;
+  r.surface_rad_s = 0.66;
+  r.current_A = 0.77;
+  r.current_cmd_A = 0.88;
+  r.psi = {1.1, 1.2, 1.3, 1.4, 1.5};
+  r.human_torque_Nm = 2.5;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("every channel reads its own Sample field, in its display unit", "[channels]") {
+  const Sample r = distinctSample();
+  const std::map<std::string, double> expected = {
+      {"theta_d_deg", 0.11 * kDeg},
+      {"theta_deg", 0.22 * kDeg},
+      {"error_deg", 0.055 * kDeg},
+      {"surface_rad_s", 0.66},
+      {"current_A", 0.77},
+      {"psi_1", 1.1},
+      {"psi_2", 1.2},
+      {"psi_3", 1.3},
+      {"psi_4", 1.4},
+      {"psi_5", 1.5},
+      {"human_torque_Nm", 2.5},
+  };
+  REQUIRE(expected.size() == static_cast<std::size_t>(kChannelCount));
+  const ChannelValues v = toChannels(r);
+  for (int c = 0; c < kChannelCount; ++c) {
+    const ChannelSpec& ch = kChannels[c];
+    INFO("channel " << ch.name);
+    REQUIRE(expected.count(ch.name) == 1);
+    CHECK(ch.read(r) == Approx(expected.at(ch.name)).epsilon(1e-12));
+    CHECK(v[static_cast<std::size_t>(c)] == Approx(expected.at(ch.name)).epsilon(1e-6));
+    CHECK(&channelSpec(ch.key) == &ch);
+  }
+  // What RunHistory keeps is what the table reads.
+  RunHistory h(64);
+  h.append(r);
+  const auto at = h.valueAt(r.t_s);
+  REQUIRE(at);
+  CHECK(at->values == v);
+}
+
+TEST_CASE("each chart carries its table row: title, axis unit, lines", "[channels]") {
+  ChartsPanel panel;
+  const std::vector<ChartSpec>& table = defaultCharts();
+  REQUIRE(panel.chartCount() == static_cast<int>(table.size()));
+  REQUIRE(kChartCount == panel.chartCount());
+  for (int i = 0; i < panel.chartCount(); ++i) {
+    const ChartSpec& spec = table[static_cast<std::size_t>(i)];
+    LiveChart* chart = panel.chartAt(i);
+    INFO("chart " << spec.title.toStdString());
+    CHECK(chart == panel.chart(spec.id));
+    CHECK(panel.legend(spec.id)->title() == spec.title);
+    CHECK(chart->yAxis()->titleText() == spec.y.title);
+    for (const TraceSpec& t : spec.traces) {
+      const QString unit = QString::fromUtf8(channelSpec(t.channel).unit);
+      if (!unit.isEmpty()) CHECK(chart->yAxis()->titleText().contains("[" + unit + "]"));
+    }
+    // The time axis says seconds: in its title (bottom row) or in every label.
+    CHECK((chart->xAxis()->titleText() == "t [s]" || chart->xAxis()->labelFormat().endsWith(" s")));
+    CHECK(panel.legend(spec.id)->entries().size() >= 1);
+  }
+  // The human torque is a chart of the window, in newton metres.
+  REQUIRE(panel.hasChart(ChartId::HumanTorque));
+  CHECK(panel.chart(ChartId::HumanTorque)->yAxis()->titleText().contains(QString::fromUtf8("N·m")));
+  // The 5-column regressor changes the estimates' axis to its extended title.
+  panel.setRegressorSize(5);
+  CHECK(panel.chart(ChartId::Estimates)->yAxis()->titleText().contains(QString::fromUtf8("ψ̂₅")));
+  // The current limit lines follow i_max, and their legend says the value.
+  panel.setCurrentLimit_A(6.0);
+  CHECK(panel.chart(ChartId::Current)->yMax() == Approx(7.0));  // ceil(1.15 * 6)
+  CHECK(panel.legend(ChartId::Current)->entries().contains(QString::fromUtf8("±i_max = 6 A")));
+}
+
+TEST_CASE("a row added to a chart table is one more chart of the panel", "[channels]") {
+  std::vector<ChartSpec> table = {
+      ChartSpec(ChartId::Angle, "Angle only")
+          .trace({Channel::Angle_deg, Qt::blue})
+          .axis(QString::fromUtf8("θ [°]"), YFit::Free, 1.0),
+      ChartSpec(ChartId::Error, "Error only")
+          .trace({Channel::Error_deg, Qt::blue})
+          .axis(QString::fromUtf8("e [°]"), YFit::Symmetric, 1.0)
+          .at(0, 1),
+  };
+  ChartsPanel before(table);
+  CHECK(before.chartCount() == 2);
+  CHECK_FALSE(before.hasChart(ChartId::HumanTorque));
+
+  table.push_back(ChartSpec(ChartId::HumanTorque, "Torque row")
+                      .trace({Channel::HumanTorque_Nm, Qt::red})
+                      .axis(QString::fromUtf8("τk [N·m]"), YFit::Free, 2.0)
+                      .at(1, 0));
+  ChartsPanel panel(table);
+  panel.resize(900, 600);
+  panel.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&panel));
+  REQUIRE(panel.chartCount() == 3);
+  REQUIRE(panel.hasChart(ChartId::HumanTorque));
+  LiveChart* added = panel.chart(ChartId::HumanTorque);
+  CHECK(panel.legend(ChartId::HumanTorque)->title() == "Torque row");
+  CHECK(added->yAxis()->titleText() == QString::fromUtf8("τk [N·m]"));
+  CHECK(panel.legend(ChartId::HumanTorque)->entries() == QStringList{QString::fromUtf8("τk")});
+  // In the grid cell its row names, visible beside the others.
+  auto* grid = qobject_cast<QGridLayout*>(panel.chartGrid()->layout());
+  REQUIRE(grid);
+  QLayoutItem* cell = grid->itemAtPosition(1, 0);
+  REQUIRE(cell);
+  CHECK(cell->widget() == panel.chartFrame(ChartId::HumanTorque));
+  CHECK(added->isVisible());
+  // Only the bottom row keeps the "t [s]" title.
+  CHECK(added->xAxis()->titleText() == "t [s]");
+  CHECK(panel.chart(ChartId::Angle)->xAxis()->labelFormat().endsWith(" s"));
+
+  // It draws the channel its row names: a ramp of torque 0..9 N m over 10 s.
+  RunHistory history(1 << 14);
+  for (int n = 0; n <= 10000; ++n) {
+    Sample r{};
+    r.t_s = n * 1e-3;
+    r.human_torque_Nm = 9.0 * r.t_s / 10.0;
+    r.current_A = -3.0;
+    history.append(r);
+  }
+  panel.setMainHistory(&history, "ramp");
+  panel.setView(ChartsPanel::View::Whole);
+  REQUIRE(panel.redraw(false));
+  CHECK(panel.mainPointCount(ChartId::HumanTorque) > 100);
+  CHECK(added->yMax() >= 9.0);
+  CHECK(added->yMin() <= 0.0);
+  CHECK(added->yMax() < 30.0);  // fitted to the torque, not to something else
+}
+
+TEST_CASE("the human-torque chart shows a run's torque", "[channels]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.resize(1024, 700);
+  w.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  QString error;
+  REQUIRE(w.selectProfile("spastic-adult", &error));
+  w.setDuration_s(4.0);
+  w.setSpeedFactor(0.0);
+  auto* bar = w.findChild<QToolBar*>("runToolBar");
+  REQUIRE(bar);
+  QTest::mouseClick(bar->widgetForAction(w.startAction()), Qt::LeftButton);
+  REQUIRE(
+      test::waitUntil([&] { return w.bridge().state() == EngineBridge::State::Finished; }, 30000));
+  test::spin(100);
+
+  ChartsPanel* charts = w.charts();
+  REQUIRE(charts->hasChart(ChartId::HumanTorque));
+  // At 1024x700 it shares the bottom-right cell with the live metrics: its tab shows it.
+  QTabBar* tab_bar = charts->findChild<QTabBar*>("sharedChartTabs");
+  REQUIRE(tab_bar);
+  int tab = -1;
+  for (int i = 0; i < tab_bar->count(); ++i) {
+    if (tab_bar->tabText(i).startsWith("Human torque")) tab = i;
+  }
+  REQUIRE(tab >= 0);
+  QTest::mouseClick(tab_bar, Qt::LeftButton, {}, tab_bar->tabRect(tab).center());
+  REQUIRE(test::waitUntil([&] { return tab_bar->currentIndex() == tab; }, 2000));
+  // It is the page on top of the cell: what is under the middle of the cell is the chart.
+  QWidget* frame = charts->chartFrame(ChartId::HumanTorque);
+  const QPoint middle = frame->mapTo(&w, frame->rect().center());
+  QWidget* under = w.childAt(middle);
+  REQUIRE(under);
+  CHECK((under == frame || frame->isAncestorOf(under)));
+  test::spin(100);
+
+  // The run's own torque: its extremes (from the run history) are inside the fitted axis, and
+  // the spastic reflex made it non-zero.
+  double lo = 0.0, hi = 0.0;
+  for (double t = 0.0; t <= 4.0; t += 0.002) {
+    const auto v = w.history().valueAt(t);
+    REQUIRE(v);
+    const float tau = v->values[static_cast<std::size_t>(channelIndex(Channel::HumanTorque_Nm))];
+    lo = std::min(lo, static_cast<double>(tau));
+    hi = std::max(hi, static_cast<double>(tau));
+  }
+  REQUIRE(std::max(-lo, hi) > 0.1);  // N m
+  LiveChart* chart = charts->chart(ChartId::HumanTorque);
+  CHECK(charts->mainPointCount(ChartId::HumanTorque) > 100);
+  CHECK(chart->yMin() <= lo);
+  CHECK(chart->yMax() >= hi);
+  CHECK(chart->yMax() - chart->yMin() < 4.0 * std::max(hi - lo, 2.0));
+
+  // Hovering it reads the torque at the pointer, with its unit.
+  const QRectF plot = chart->chart()->plotArea();
+  QTest::mouseMove(chart->viewport(), plot.center().toPoint());
+  REQUIRE(test::waitUntil([&] { return charts->readoutText().contains(QString::fromUtf8("τk ")); },
+                          2000));
+  CHECK(charts->readoutText().contains(QString::fromUtf8(" N·m")));
+}
