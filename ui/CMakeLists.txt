@@ -34,6 +34,7 @@ add_library(kjosim_ui STATIC
   src/chart_legend.cpp
   src/chart_table.cpp
   src/charts_panel.cpp
+  src/charts_panel_side.cpp
   src/compare.cpp
   src/controller_panel.cpp
   src/edit_history.cpp
