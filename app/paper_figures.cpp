@@ -194,7 +194,7 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
   // Figs. 5-9: the paper scenario (and its variants) through the closed loop.
   Scenario base;
   base.profile = profile;
-  const DerivedPlant plant = derivePlant(profile);
+  const PlantParameters plant = derivePlant(profile);
   Scenario matched = base;
   matched.controller.Mbar = plant.normalised_inertia;
   Scenario sign = base;

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   std::vector<Sample> rows;
   Simulation sim(sc);
   while (sim.advance()) rows.push_back(sim.sample());
-  const Plant plant(makePlantParams(sc.profile), nullptr);  // reference-adult: no human torque
+  const Plant plant(derivePlant(sc.profile), nullptr);  // reference-adult: no human torque
   const double dt_s = sc.run.dt_s / static_cast<double>(sc.run.substeps);
 
   double best_ns = 1e300, sink = 0.0;

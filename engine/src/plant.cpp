@@ -5,9 +5,9 @@
 
 namespace kjosim {
 
-PlantParams makePlantParams(const Profile& profile) {
-  const DerivedPlant d = derivePlant(profile);
-  PlantParams p{};
+PlantParameters derivePlant(const Profile& profile) {
+  const PlantParameters d = derivePlant(profile);
+  PlantParameters p{};
   p.inertia_kgm2 = d.inertia_kgm2;
   p.viscous_Nms_per_rad = d.viscous_Nms_per_rad;
   p.coulomb_Nm = d.coulomb_Nm;
@@ -19,7 +19,7 @@ PlantParams makePlantParams(const Profile& profile) {
   return p;
 }
 
-double stopTorque(const PlantParams& p, double theta, double omega) {
+double stopTorque(const PlantParameters& p, double theta, double omega) {
   // Unilateral: the stop can push back but never pulls (no sticking when leaving it).
   if (theta < p.theta_min_rad) {
     return std::max(0.0, p.stop_stiffness_Nm_per_rad * (p.theta_min_rad - theta) -
@@ -32,7 +32,7 @@ double stopTorque(const PlantParams& p, double theta, double omega) {
   return 0.0;
 }
 
-Plant::Plant(PlantParams params, const HumanTorque* human_torque)
+Plant::Plant(PlantParameters params, const HumanTorque* human_torque)
     : params_(params),
       human_(human_torque && human_torque->active() ? human_torque : nullptr),
       inv_inertia_(1.0 / params.inertia_kgm2),
@@ -100,7 +100,7 @@ class GravityTable {
 
 PlantState Plant::integrate(double t, const PlantState& x0, double i, double dt, long long substeps,
                             double cos0, double sin0) const {
-  const PlantParams& p = params_;
+  const PlantParameters& p = params_;
   // theta'' = motor + g cos(theta) - kc sgn(omega) - kv omega + extra / J, all per J.
   const double motor = p.km_Nm_per_A * i * inv_inertia_;
   const double kc = p.coulomb_Nm * inv_inertia_;

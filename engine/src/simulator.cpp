@@ -110,7 +110,7 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
       (run.continuous ? std::max(run.duration_s, kContinuousHorizon_s) : run.duration_s) + 2.0 * h_;
   derived_ = derivePlant(scenario_.profile);
   human_ = std::make_unique<HumanTorque>(scenario_.profile.human_torque, horizon_s);
-  plant_ = std::make_unique<Plant>(makePlantParams(scenario_.profile), human_.get());
+  plant_ = std::make_unique<Plant>(derivePlant(scenario_.profile), human_.get());
   trajectory_ = makeTrajectory(scenario_.trajectory);
   const ControllerParams& cp = scenario_.controller;
   Eigen::VectorXd psi0 = nominalEstimate(cp, derived_, human_->constantPart());

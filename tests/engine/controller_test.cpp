@@ -288,7 +288,7 @@ TEST_CASE("Lyapunov function does not increase beyond the discretisation", "[con
     sc.run.duration_s = 10.0;
     sc.run.theta0_deg = 45.0;
     sc.run.omega0_deg_s = 30.0 * 2 * M_PI * 0.16;  // theta_d'(0)
-    const DerivedPlant d = derivePlant(sc.profile);
+    const PlantParameters d = derivePlant(sc.profile);
     const Eigen::VectorXd psi = nominalEstimate(sc.controller, d, 0.0);
     double worst = 0.0, previous = -1.0;
     bool first = true;

@@ -26,7 +26,7 @@ TEST_CASE("At rest with zero current the shank settles at 90 deg", "[plant]") {
   Profile profile = test::referenceAdult();
   SECTION("viscous damping only: exactly at 90 deg") {
     profile.overrides.coulomb_Nm = 0.0;
-    const Plant plant(makePlantParams(profile), nullptr);
+    const Plant plant(derivePlant(profile), nullptr);
     for (double start_deg : {10.0, 60.0, 115.0}) {
       const PlantState end = simulate(plant, {start_deg * kDeg, 0.0}, 0.0, 60.0, 1e-3);
       CHECK(end.theta_rad / kDeg == Approx(90.0).margin(1e-3));
@@ -34,7 +34,7 @@ TEST_CASE("At rest with zero current the shank settles at 90 deg", "[plant]") {
     }
   }
   SECTION("with Coulomb friction: at rest within the stiction band A / tau_g of 90 deg") {
-    const PlantParams p = makePlantParams(profile);
+    const PlantParameters p = derivePlant(profile);
     const Plant plant(p, nullptr);
     const double band_deg = std::asin(p.coulomb_Nm / p.gravity_Nm) / kDeg;  // ~2.4 deg
     for (double start_deg : {10.0, 60.0, 115.0}) {
@@ -51,7 +51,7 @@ TEST_CASE("Mechanical stops hold the shank at the ends of [0, 120] deg", "[plant
   // the overshoot is bounded by energy, 1/2 k d^2 <= T (20 deg + d), and the shank comes to rest
   // at the static deflection T / k (less the gravity and friction that help it back).
   const Profile profile = test::referenceAdult();
-  const PlantParams p = makePlantParams(profile);
+  const PlantParameters p = derivePlant(profile);
   const Plant plant(p, nullptr);
   const double i_max = profile.drive.i_max_A;
   const double drive_Nm = p.km_Nm_per_A * i_max;
@@ -97,7 +97,7 @@ TEST_CASE("Energy balance with friction off", "[plant]") {
   Profile profile = test::referenceAdult();
   profile.overrides.coulomb_Nm = 0.0;
   profile.overrides.viscous_Nms_per_rad = 0.0;
-  const PlantParams p = makePlantParams(profile);
+  const PlantParameters p = derivePlant(profile);
   const Plant plant(p, nullptr);
   const double current = -0.3;  // constant motor torque -2.4 N m: equilibrium near 78.5 deg
   // E = kinetic + gravity potential - work of the constant motor torque.
@@ -119,7 +119,7 @@ TEST_CASE("Energy balance with friction off", "[plant]") {
   CHECK(worst < 1e-9 * p.gravity_Nm);        // RK4 at 0.1 ms: error O(dt^4)
   SECTION("with friction the energy only decreases") {
     Profile damped = test::referenceAdult();
-    const PlantParams q = makePlantParams(damped);
+    const PlantParameters q = derivePlant(damped);
     const Plant lossy(q, nullptr);
     auto energy_q = [&](const PlantState& s) {
       return 0.5 * q.inertia_kgm2 * s.omega_rad_s * s.omega_rad_s -
@@ -138,7 +138,7 @@ TEST_CASE("Energy balance with friction off", "[plant]") {
 
 TEST_CASE("Derivatives follow the plant equation term by term", "[plant]") {
   const Profile profile = test::referenceAdult();
-  const PlantParams p = makePlantParams(profile);
+  const PlantParameters p = derivePlant(profile);
   HumanTorqueData constant;
   constant.mode = HumanTorqueMode::Constant;
   constant.constant_Nm = 1.5;
@@ -177,7 +177,7 @@ TEST_CASE("integrate() equals a textbook RK4 over derivatives() to rounding", "[
   spasm.mode = HumanTorqueMode::Constant;
   spasm.constant_Nm = 1.5;
   const HumanTorque human(spasm, 100.0);
-  const PlantParams p = makePlantParams(profile);
+  const PlantParameters p = derivePlant(profile);
   const Plant bare(p, nullptr), with_human(p, &human);
   struct Case {
     const char* what;

@@ -38,7 +38,7 @@ TEST_CASE("Same inputs, bit-identical output", "[simulator]") {
 
 TEST_CASE("The default scenario is physically sensible", "[simulator]") {
   const Scenario sc = test::defaultScenario();
-  const DerivedPlant d = derivePlant(sc.profile);
+  const PlantParameters d = derivePlant(sc.profile);
   double late_max_error = 0.0, first_error = -1.0, worst_after_start = 0.0;
   long long rows = 0;
   // Whole periods of the sinusoid (T = 1/0.16 = 6.25 s) after the start-up: [7.5, 20) s.

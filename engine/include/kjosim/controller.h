@@ -71,7 +71,7 @@ double reachingTimeBound(const ControllerParams& p, double s0);
 double switchingValue(const ControllerParams& p, double s, double t_s);
 
 /// The true parameter vector psi for the regressor (SPEC §2), from the plant.
-Eigen::VectorXd nominalEstimate(const ControllerParams& p, const DerivedPlant& plant,
+Eigen::VectorXd nominalEstimate(const ControllerParams& p, const PlantParameters& plant,
                                 double constant_human_torque_Nm);
 
 struct ControlOutput {

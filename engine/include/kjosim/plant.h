@@ -21,7 +21,7 @@ struct PlantState {
   double omega_rad_s = 0.0;
 };
 
-struct PlantParams {
+struct PlantParameters {
   double inertia_kgm2;
   double viscous_Nms_per_rad;
   double coulomb_Nm;
@@ -34,10 +34,10 @@ struct PlantParams {
   double theta_max_rad = 2.0943951023931953;  // 120 deg
 };
 
-PlantParams makePlantParams(const Profile& profile);
+PlantParameters derivePlant(const Profile& profile);
 
 /// Torque of the mechanical stops in N m (0 inside the range).
-double stopTorque(const PlantParams& p, double theta_rad, double omega_rad_s);
+double stopTorque(const PlantParameters& p, double theta_rad, double omega_rad_s);
 
 /// tanh(u), skipping the call where it rounds to exactly +-1 (|u| >= 19.07): same bits.
 inline double saturatingTanh(double u) {
@@ -51,8 +51,8 @@ inline double smoothSign(double x, double width) {
 
 class Plant {
  public:
-  Plant(PlantParams params, const HumanTorque* human_torque);
-  const PlantParams& params() const { return params_; }
+  Plant(PlantParameters params, const HumanTorque* human_torque);
+  const PlantParameters& params() const { return params_; }
 
   /// d/dt [theta, omega] for a held current i_A at time t_s.
   PlantState derivatives(double t_s, const PlantState& x, double current_A) const;
@@ -84,7 +84,7 @@ class Plant {
   /// theta'' at state (theta, omega) with cos(theta) given (derivatives(), the reference form).
   double acceleration(double t_s, double theta, double omega, double cos_theta,
                       double current_A) const {
-    const PlantParams& p = params_;
+    const PlantParameters& p = params_;
     double torque = p.km_Nm_per_A * current_A - p.coulomb_Nm * smoothSign(omega) -
                     p.viscous_Nms_per_rad * omega + p.gravity_Nm * cos_theta;
     torque += extraTorque(t_s, theta, omega);
@@ -101,7 +101,7 @@ class Plant {
     return torque;
   }
 
-  PlantParams params_;
+  PlantParameters params_;
   const HumanTorque* human_;  // null when there is no human torque
   double inv_inertia_;
   double inv_smoothing_;  // 1 / friction_smoothing_rad_s
