@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "kjosim/control_law.h"
 #include "kjosim/io.h"
 #include "kjosim/recorder.h"
 #include "kjosim/simulator.h"
@@ -58,9 +59,22 @@ struct RunOptions {
   std::string out_csv, metrics_json;
 };
 
-/// The controller parameters reachable with --set, by the SPEC's names.
-const std::vector<std::string> kSettableNames = {"rho", "k",  "alpha", "Mbar",  "lambda", "beta",
-                                                 "eta", "mu", "gamma", "chi_n", "phi",    "i_max"};
+/// The controller parameters reachable with --set: every law's gains (the table of laws), then
+/// the drive's current limit.
+const std::vector<std::string>& settableNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = controllerGainNames();
+    n.emplace_back("i_max");
+    return n;
+  }();
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& names, const char* separator) {
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : separator) + n;
+  return list;
+}
 
 std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
   const ProfileDirs dirs = defaultProfileDirs();
@@ -95,7 +109,14 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
           {"", std::string("--") + flag, "must be " + list + " (got \"" + token + "\")"});
     }
   };
-  pick(kControllerTypeNames, o.controller, "controller", sc.controller.type);
+  if (!o.controller.empty()) {
+    if (const ControlLawInfo* law = findControlLaw(o.controller)) {
+      sc.controller.type = law->type;
+    } else {
+      problems.push_back({"", "--controller",
+                          "must be " + controlLawTokens("|") + " (got \"" + o.controller + "\")"});
+    }
+  }
   pick(kSwitchingNames, o.switching, "switching", sc.controller.switching);
   pick(kRegressorNames, o.regressor, "regressor", sc.controller.regressor);
   pick(kInitialEstimateNames, o.psi0, "psi0", sc.controller.psi0);
@@ -114,10 +135,10 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
       problems.push_back({"", "--set " + s, "must be NAME=VALUE"});
       continue;
     }
-    if (std::find(kSettableNames.begin(), kSettableNames.end(), name) == kSettableNames.end()) {
-      std::string list;
-      for (const auto& n : kSettableNames) list += (list.empty() ? "" : " ") + n;
-      problems.push_back({"", "--set " + name, "unknown parameter (known: " + list + ")"});
+    const auto& settable = settableNames();
+    if (std::find(settable.begin(), settable.end(), name) == settable.end()) {
+      problems.push_back(
+          {"", "--set " + name, "unknown parameter (known: " + joined(settable, " ") + ")"});
       continue;
     }
     const std::string text = s.substr(eq + 1);
@@ -277,7 +298,7 @@ int main(int argc, char** argv) {
   run->add_option("--session", ro.session, "Session JSON (profile + trajectory + settings)");
   run->add_option("--profile", ro.profile, "Profile NAME (bundled or user) or FILE.json");
   run->add_option("--trajectory", ro.trajectory, "Trajectory FILE.json or FILE.csv");
-  run->add_option("--controller", ro.controller, "ffoasmc | itsmc | ismc");
+  run->add_option("--controller", ro.controller, controlLawTokens(" | "));
   run->add_option("--duration", ro.duration_s, "Simulated time, s (default 20)");
   run->add_option("--dt", ro.dt_s, "Control period, s (default 0.001)");
   run->add_option("--substeps", ro.substeps, "RK4 substeps per period (default 10)");
@@ -285,9 +306,7 @@ int main(int argc, char** argv) {
   run->add_option("--regressor", ro.regressor, "paper | extended");
   run->add_option("--psi0", ro.psi0, "zero | nominal");
   run->add_option("--fractional", ro.fractional, "fast | reference");
-  run->add_option("--set", ro.sets,
-                  "NAME=VALUE for rho k alpha Mbar lambda beta eta mu gamma chi_n phi i_max")
-      ->take_all();
+  run->add_option("--set", ro.sets, "NAME=VALUE for " + joined(settableNames(), " "))->take_all();
   run->add_option("--out", ro.out_csv, "Write every control step to FILE.csv");
   run->add_option("--metrics", ro.metrics_json, "Also write the metrics JSON to FILE.json");
 

@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "kjosim/control_law.h"
 #include "kjosim/metrics.h"
 #include "kjosim/ui/compare.h"
 #include "kjosim/ui/main_window.h"
@@ -169,12 +170,13 @@ int main(int argc, char** argv) {
     auto queue = std::make_shared<std::vector<std::pair<ControllerType, SwitchingFunction>>>();
     for (const QString& item : parser.value(compare).split(',', Qt::SkipEmptyParts)) {
       const QStringList parts = item.split(':');
-      const int type = indexOf(kControllerTypeNames, parts.value(0));
+      const ControlLawInfo* law = findControlLaw(parts.value(0).toStdString());
       const int sw = parts.size() > 1 ? indexOf(kSwitchingNames, parts.value(1)) : 0;
-      if (type < 0 || sw < 0 || parts.size() > 2) {
-        return fail("--compare must be a list of ffoasmc|itsmc|ismc[:pseudo|sign|sat|tanh]");
+      if (!law || sw < 0 || parts.size() > 2) {
+        return fail(QString::fromStdString("--compare must be a list of " + controlLawTokens("|") +
+                                           "[:pseudo|sign|sat|tanh]"));
       }
-      queue->emplace_back(static_cast<ControllerType>(type), static_cast<SwitchingFunction>(sw));
+      queue->emplace_back(law->type, static_cast<SwitchingFunction>(sw));
     }
     comparisons_wanted = static_cast<int>(queue->size());
     auto next = [&window, queue] {

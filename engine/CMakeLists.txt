@@ -1,5 +1,6 @@
 # kjosim_engine: C++17 + Eigen + nlohmann::json. No Qt.
 add_library(kjosim_engine
+  src/control_laws.cpp
   src/controller.cpp
   src/controller_changes.cpp
   src/fractional.cpp
@@ -12,6 +13,7 @@ add_library(kjosim_engine
   src/recorder.cpp
   src/schema.cpp
   src/simulator.cpp
+  src/sliding_mode_laws.cpp
   src/trajectory.cpp
   src/verdict.cpp
 )

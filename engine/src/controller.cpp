@@ -1,23 +1,40 @@
 #include "kjosim/controller.h"
 
-#include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <string>
+
+#include "kjosim/control_law.h"
 
 namespace kjosim {
 
 namespace {
-double sig(double x, double a) {
-  return std::copysign(std::pow(std::fabs(x), a), x);
+/// "ffoasmc (fractional, the paper's) | itsmc (integer terminal) | ..." from the table.
+const std::string& typeHelp() {
+  static const std::string help = [] {
+    std::string h;
+    for (const ControlLawInfo& law : controlLaws()) {
+      h += (h.empty() ? "" : " | ") + std::string(law.token) + " (" + std::string(law.description) +
+           ")";
+    }
+    return h;
+  }();
+  return help;
 }
-double sgn(double x) {
-  return static_cast<double>((x > 0.0) - (x < 0.0));
+
+void visitType(FieldVisitor& v, ControllerType& type) {
+  static const std::vector<std::string_view> tokens = [] {
+    std::vector<std::string_view> t;
+    for (const ControlLawInfo& law : controlLaws()) t.push_back(law.token);
+    return t;
+  }();
+  std::string token(controlLaw(type).token);
+  v.choice(ChoiceSpec{"type", tokens, typeHelp()}, token);
+  if (const ControlLawInfo* law = findControlLaw(token)) type = law->type;
 }
 }  // namespace
 
 void visitFields(FieldVisitor& v, ControllerParams& p) {
-  visitChoice(v, "type", kControllerTypeNames, p.type,
-              "ffoasmc (fractional, the paper's) | itsmc (integer terminal) | ismc (linear)");
+  visitType(v, p.type);
   v.number(
       {"rho", "1/s", 0.0, 1000.0, true, false, "Linear reaching gain: pulls s to 0 at rate rho"},
       p.rho);
@@ -61,6 +78,10 @@ void visitFields(FieldVisitor& v, ControllerParams& p) {
   v.number({"sign_smoothing_rad_s", "rad/s", 1e-6, 1.0, false, false,
             "Width of tanh(w / width), the sgn(w) column of the regressor"},
            p.sign_smoothing_rad_s);
+  // The fields a single law brings with it (its row of the table).
+  for (const ControlLawInfo& law : controlLaws()) {
+    if (law.visit_own_fields) law.visit_own_fields(v, p);
+  }
 }
 
 double reachingTimeBound(const ControllerParams& p, double s0) {
@@ -72,23 +93,7 @@ double reachingTimeBound(const ControllerParams& p, double s0) {
                             (std::pow(2.0, 0.5 * (1.0 + l)) * p.mu));
 }
 
-double switchingValue(const ControllerParams& p, double s, double t) {
-  switch (p.switching) {
-    case SwitchingFunction::PseudoSign: {
-      // chi(t) = 1/(1 + t^n); n = 2 (the default) without a pow() call.
-      const double tn = p.chi_n == 2.0 ? t * t : std::pow(t, p.chi_n);
-      const double chi = 1.0 / (1.0 + tn);
-      return s / (std::fabs(s) + chi);
-    }
-    case SwitchingFunction::Sign:
-      return sgn(s);
-    case SwitchingFunction::Sat:
-      return std::clamp(s / p.phi, -1.0, 1.0);
-    case SwitchingFunction::Tanh:
-      return std::tanh(s / p.phi);
-  }
-  return sgn(s);
-}
+// switchingValue(): with the sliding-mode laws (sliding_mode_laws.cpp).
 
 Eigen::VectorXd nominalEstimate(const ControllerParams& p, const DerivedPlant& d,
                                 double constant_human_torque_Nm) {
@@ -102,54 +107,21 @@ Eigen::VectorXd nominalEstimate(const ControllerParams& p, const DerivedPlant& d
   return psi;
 }
 
-Controller::Controller(const ControllerParams& params, double step_s, FractionalMethod method,
-                       SoeSettings soe, Eigen::VectorXd psi0)
-    : params_(params), h_(step_s) {
-  if (static_cast<std::size_t>(psi0.size()) != regressorSize()) {
-    throw std::invalid_argument("initial estimate has the wrong size for the regressor");
-  }
-  state_.psi_hat = std::move(psi0);
-  if (params_.type == ControllerType::Ffoasmc) {
-    state_.memory = makeFractionalMemory(method, params_.beta, step_s, soe);
-  }
-}
+Controller::Controller(const ControllerParams& params, const ControlLawContext& context)
+    : params_(params),
+      law_(controlLaw(params.type).make(params, context)),
+      state_(&law_->state()) {}
 
-std::size_t Controller::regressorSize() const {
-  return params_.regressor == RegressorKind::Extended ? 5 : 4;
+Controller::~Controller() = default;
+
+void Controller::setGains(const ControllerParams& params) {
+  params_ = params;
+  law_->setGains(params_);
 }
 
 ControlOutput Controller::update(double t, const PlantState& x, const Reference& r,
                                  double cos_theta) {
-  const ControllerParams& p = params_;
-  const double e = r.angle_rad - x.theta_rad;
-  const double de = r.velocity_rad_s - x.omega_rad_s;
-  double s = 0.0, feed = 0.0;
-  switch (p.type) {
-    case ControllerType::Ffoasmc: {
-      state_.memory->push(sig(e, p.alpha));
-      s = de + p.k * state_.memory->integral();
-      feed = p.k * state_.memory->derivative();
-      break;
-    }
-    case ControllerType::Itsmc:
-      s = de + p.k * sig(e, p.alpha);
-      feed = p.k * p.alpha *
-             std::pow(std::max(std::fabs(e), p.itsmc_error_floor_rad), p.alpha - 1.0) * de;
-      break;
-    case ControllerType::Ismc:
-      s = de + p.k * e;
-      feed = p.k * de;
-      break;
-  }
-  const double accel_r = r.acceleration_rad_s2 + feed;
-  const double u = accel_r + p.rho * s + p.mu * sig(s, p.lambda) + p.eta * switchingValue(p, s, t);
-  Eigen::Matrix<double, 5, 1> y;
-  y << x.omega_rad_s, cos_theta, smoothSign(x.omega_rad_s, p.sign_smoothing_rad_s), 1.0, accel_r;
-  const Eigen::Index m = state_.psi_hat.size();
-  const double command = p.Mbar * u + y.head(m).dot(state_.psi_hat);
-  // Adaptive law (19), explicit Euler at the control rate.
-  state_.psi_hat += (h_ * p.gamma / p.Mbar * s) * y.head(m);
-  return {command, s, e, accel_r};
+  return law_->update(t, x, r, cos_theta);
 }
 
 }  // namespace kjosim

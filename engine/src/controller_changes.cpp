@@ -5,43 +5,46 @@
 #include <set>
 #include <utility>
 
+#include "kjosim/control_law.h"
 #include "kjosim/schema.h"
 
 namespace kjosim {
 
 namespace {
-// The numeric ControllerParams fields that may change between two control steps.
-const std::vector<std::string> kNumberNames = {"rho",
-                                               "k",
-                                               "alpha",
-                                               "Mbar",
-                                               "lambda",
-                                               "eta",
-                                               "mu",
-                                               "gamma",
-                                               "chi_n",
-                                               "phi",
-                                               "itsmc_error_floor_rad",
-                                               "sign_smoothing_rad_s"};
+// The one number that can only change between runs (the fractional memory is built from it).
+constexpr std::string_view kBetweenRunsNumber = "beta";
+
+/// Every numeric ControllerParams field, {key, address}, in the order of visitFields.
+class NumberFields final : public NumericFieldVisitor {
+ public:
+  std::vector<std::pair<std::string_view, double*>> fields;
+  void number(const NumberSpec& s, double& v) override { fields.emplace_back(s.key, &v); }
+  void optionalNumber(const NumberSpec&, std::optional<double>&) override {}
+  void integer(const IntegerSpec&, long long&) override {}
+};
 
 double* numberField(ControllerParams& p, const std::string& name) {
-  const std::pair<const char*, double*> fields[] = {
-      {"rho", &p.rho},
-      {"k", &p.k},
-      {"alpha", &p.alpha},
-      {"Mbar", &p.Mbar},
-      {"lambda", &p.lambda},
-      {"eta", &p.eta},
-      {"mu", &p.mu},
-      {"gamma", &p.gamma},
-      {"chi_n", &p.chi_n},
-      {"phi", &p.phi},
-      {"itsmc_error_floor_rad", &p.itsmc_error_floor_rad},
-      {"sign_smoothing_rad_s", &p.sign_smoothing_rad_s}};
-  for (const auto& [key, ptr] : fields) {
-    if (name == key) return ptr;
+  NumberFields walk;
+  visitFields(walk, p);
+  for (const auto& [key, ptr] : walk.fields) {
+    if (key == name && key != kBetweenRunsNumber) return ptr;
   }
   return nullptr;
+}
+
+/// The numeric fields that may change between two control steps, in visitFields order.
+const std::vector<std::string>& liveNumberNames() {
+  static const std::vector<std::string> names = [] {
+    NumberFields walk;
+    ControllerParams p;
+    visitFields(walk, p);
+    std::vector<std::string> n;
+    for (const auto& field : walk.fields) {
+      if (field.first != kBetweenRunsNumber) n.emplace_back(field.first);
+    }
+    return n;
+  }();
+  return names;
 }
 
 std::string knownList() {
@@ -56,21 +59,21 @@ std::string ControllerChange::valueText() const {
 }
 
 const std::vector<std::string>& controllerChangeNames() {
+  // The laws' gains (as --set lists them), the drive's limit, the other live numbers, the token.
   static const std::vector<std::string> names = [] {
-    std::vector<std::string> n = {"rho",
-                                  "k",
-                                  "alpha",
-                                  "Mbar",
-                                  "lambda",
-                                  "eta",
-                                  "mu",
-                                  "gamma",
-                                  "chi_n",
-                                  "phi",
-                                  "i_max",
-                                  "itsmc_error_floor_rad",
-                                  "sign_smoothing_rad_s",
-                                  "switching"};
+    const std::vector<std::string>& gains = controllerGainNames();
+    auto isGain = [&](const std::string& n) {
+      return std::find(gains.begin(), gains.end(), n) != gains.end();
+    };
+    std::vector<std::string> n;
+    for (const std::string& g : liveNumberNames()) {
+      if (isGain(g)) n.push_back(g);
+    }
+    n.emplace_back("i_max");
+    for (const std::string& g : liveNumberNames()) {
+      if (!isGain(g)) n.push_back(g);
+    }
+    n.emplace_back("switching");
     return n;
   }();
   return names;
@@ -78,7 +81,7 @@ const std::vector<std::string>& controllerChangeNames() {
 
 std::string applyControllerChange(const ControllerChange& c, ControllerParams& params,
                                   Profile& profile) {
-  if (c.name == "beta")
+  if (c.name == kBetweenRunsNumber)
     return "beta can only change between runs (the fractional memory depends on it)";
   if (c.name == "switching") {
     for (std::size_t i = 0; i < kSwitchingNames.size(); ++i) {
@@ -110,9 +113,13 @@ std::vector<ControllerChange> diffControllerParams(const ControllerParams& from,
                                                    const ControllerParams& to, double t_s) {
   std::vector<ControllerChange> out;
   ControllerParams a = from, b = to;
-  for (const std::string& name : kNumberNames) {
-    const double va = *numberField(a, name), vb = *numberField(b, name);
-    if (va != vb) out.push_back({t_s, name, vb, {}});
+  NumberFields fa, fb;
+  visitFields(fa, a);
+  visitFields(fb, b);
+  for (std::size_t i = 0; i < fa.fields.size(); ++i) {
+    const auto& [name, va] = fa.fields[i];
+    const double vb = *fb.fields[i].second;
+    if (name != kBetweenRunsNumber && *va != vb) out.push_back({t_s, std::string(name), vb, {}});
   }
   if (a.switching != b.switching) {
     out.push_back({t_s, "switching", 0.0,

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "kjosim/control_law.h"
+
 namespace kjosim {
 
 namespace {
@@ -115,8 +117,9 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
   const ControllerParams& cp = scenario_.controller;
   Eigen::VectorXd psi0 = nominalEstimate(cp, derived_, human_->constantPart());
   if (cp.psi0 == InitialEstimate::Zero) psi0.setZero();
-  controller_ = std::make_unique<Controller>(cp, h_, run.fractional,
-                                             SoeSettings{run.soe_tolerance, horizon_s}, psi0);
+  controller_ = std::make_unique<Controller>(
+      cp, ControlLawContext{h_, run.fractional, SoeSettings{run.soe_tolerance, horizon_s},
+                            std::move(psi0), derived_});
   state_ = {run.theta0_deg * kDeg, run.omega0_deg_s * kDeg};
   planned_steps_ = static_cast<long long>(std::llround(run.duration_s / h_)) + 1;
   bound_.note = "not evaluated (a probe of the first steps)";
@@ -134,11 +137,15 @@ ReachingTimeBound Simulation::boundFromFirstSteps(const Scenario& scenario) {
       std::remove_if(changes.begin(), changes.end(),
                      [&](const ControllerChange& c) { return c.t_s > first.run.duration_s; }),
       changes.end());
-  Simulation probe(first, ProbeTag{});
   const ControllerParams& cp = scenario.controller;
-  const bool fractional = cp.type == ControllerType::Ffoasmc;
+  const ReachingBoundUse& use = controlLaw(cp.type).reaching_bound;  // the law says how it applies
   ReachingTimeBound b;
-  const int rows = fractional ? 2 : 1;
+  if (!use.applies) {
+    b.note = std::string(use.note);
+    return b;
+  }
+  Simulation probe(first, ProbeTag{});
+  const int rows = use.after_steps + 1;
   for (int n = 0; n < rows; ++n) {
     if (!probe.advance()) {
       b.note = "n/a: the first control step already fails" +
@@ -160,9 +167,7 @@ ReachingTimeBound Simulation::boundFromFirstSteps(const Scenario& scenario) {
   }
   b.bound_s = b.t_start_s + reachingTimeBound(cp, b.s_start);
   b.note = "paper Lemma 1 (Eq. 37) from s = " + rounded(b.s_start) + " rad/s" + at +
-           (fractional ? ", the surface after the first control step (k I^(1-beta)[g] has "
-                         "already risen to nearly k g(0) there; s(0) would understate it)"
-                       : "");
+           std::string(use.note);
   const double M = probe.plant().normalised_inertia;
   if (cp.regressor == RegressorKind::Paper && std::fabs(cp.Mbar - M) > 1e-3 * M) {
     b.note += "; it holds for a matched model (Mbar = M); here Mbar = " + formatNumber(cp.Mbar) +

@@ -1,6 +1,7 @@
 // Controllers (SPEC §2): the control law term by term, the Lyapunov function, the Caputo
 // start-up, the finite-time bound and chattering.
 #include "kjosim/controller.h"
+#include "kjosim/control_law.h"
 
 #include <cmath>
 
@@ -32,7 +33,7 @@ TEST_CASE("One step of each controller matches the control law by hand", "[contr
 
   SECTION("ISMC: s = e' + k e") {
     p.type = ControllerType::Ismc;
-    Controller c(p, h, FractionalMethod::Fast, {}, psi0);
+    Controller c(p, ControlLawContext{h, FractionalMethod::Fast, {}, psi0, {}});
     const ControlOutput out = c.update(0.0, x, r);
     const double s = de + p.k * e;
     CHECK(out.s == Approx(s));
@@ -42,7 +43,7 @@ TEST_CASE("One step of each controller matches the control law by hand", "[contr
   }
   SECTION("ITSMC: s = e' + k sig(e)^alpha") {
     p.type = ControllerType::Itsmc;
-    Controller c(p, h, FractionalMethod::Fast, {}, psi0);
+    Controller c(p, ControlLawContext{h, FractionalMethod::Fast, {}, psi0, {}});
     const ControlOutput out = c.update(0.0, x, r);
     const double s = de + p.k * sig(e, p.alpha);
     CHECK(out.s == Approx(s));
@@ -50,7 +51,7 @@ TEST_CASE("One step of each controller matches the control law by hand", "[contr
     CHECK(out.command_A == Approx(p.Mbar * (r.acceleration_rad_s2 + feed + reach(s)) + y_psi));
   }
   SECTION("FFOASMC at t = 0: the integral and the Caputo derivative of g are 0") {
-    Controller c(p, h, FractionalMethod::Fast, {}, psi0);
+    Controller c(p, ControlLawContext{h, FractionalMethod::Fast, {}, psi0, {}});
     const ControlOutput out = c.update(0.0, x, r);
     CHECK(out.s == Approx(de));
     CHECK(out.command_A == Approx(p.Mbar * (r.acceleration_rad_s2 + reach(de)) + y_psi));
@@ -60,7 +61,7 @@ TEST_CASE("One step of each controller matches the control law by hand", "[contr
     p.regressor = RegressorKind::Extended;
     Eigen::VectorXd psi5(5);
     psi5 << 0.1, -1.0, 0.05, 0.02, -2.0;
-    Controller c(p, h, FractionalMethod::Fast, {}, psi5);
+    Controller c(p, ControlLawContext{h, FractionalMethod::Fast, {}, psi5, {}});
     const ControlOutput out = c.update(0.0, x, r);
     const double s = de + p.k * e;
     const double accel_r = r.acceleration_rad_s2 + p.k * de;
@@ -165,7 +166,7 @@ TEST_CASE("FFOASMC after t = 0: s and k D^beta[g] equal the exact fractional ope
       p.eta = 0.0;  // keep the check on s and the feed term
       Eigen::VectorXd psi0(4);
       psi0 << 0.3, -1.2, 0.04, 0.1;
-      Controller ctl(p, h, method, {1e-10, 10.0}, psi0);
+      Controller ctl(p, ControlLawContext{h, method, {1e-10, 10.0}, psi0, {}});
       ReferenceFractionalMemory ref(beta, h);
       const double gam = 1.0 - beta;
       double worst_s = 0.0, worst_feed = 0.0, worst_ref = 0.0;
@@ -211,8 +212,10 @@ TEST_CASE("FFOASMC approaches ITSMC as beta -> 1", "[controller]") {
     p.beta = beta;
     ControllerParams pi = p;
     pi.type = ControllerType::Itsmc;
-    Controller ff(p, h, FractionalMethod::Reference, {}, Eigen::VectorXd::Zero(4));
-    Controller it(pi, h, FractionalMethod::Reference, {}, Eigen::VectorXd::Zero(4));
+    Controller ff(
+        p, ControlLawContext{h, FractionalMethod::Reference, {}, Eigen::VectorXd::Zero(4), {}});
+    Controller it(
+        pi, ControlLawContext{h, FractionalMethod::Reference, {}, Eigen::VectorXd::Zero(4), {}});
     double worst_s = 0.0, worst_feed = 0.0;
     for (int n = 0; n <= 3000; ++n) {
       const double t = n * h;
@@ -257,7 +260,8 @@ TEST_CASE("ITSMC: negative errors and the |e| floor of k alpha |e|^(alpha-1) e'"
   // (at 2e-5 itself it would be 8.705506). e = 0: no division by zero, the floor again.
   for (const Case c : {Case{-0.3, 0.1, 0.3}, Case{-0.3, -0.25, 0.3}, Case{2e-5, 0.4, 1e-4},
                        Case{-2e-5, -0.4, 1e-4}, Case{0.0, 0.4, 1e-4}}) {
-    Controller ctl(p, h, FractionalMethod::Fast, {}, Eigen::VectorXd::Zero(4));
+    Controller ctl(p,
+                   ControlLawContext{h, FractionalMethod::Fast, {}, Eigen::VectorXd::Zero(4), {}});
     const Reference r{0.5, 0.2, 0.3};
     const PlantState x{r.angle_rad - c.e, r.velocity_rad_s - c.de};
     const ControlOutput out = ctl.update(0.5, x, r);
@@ -328,8 +332,11 @@ TEST_CASE("Caputo derivative: no current spike at start-up", "[controller]") {
   // Replay the controller on the simulated measurements to read its k D^beta[g] term.
   const auto trajectory = makeTrajectory(sc.trajectory);
   // Same SOE horizon as the simulation (duration + 2 h), hence the same exponentials.
-  Controller replay(p, h, FractionalMethod::Fast, {sc.run.soe_tolerance, sc.run.duration_s + 2 * h},
-                    Eigen::VectorXd::Zero(4));
+  Controller replay(p, ControlLawContext{h,
+                                         FractionalMethod::Fast,
+                                         {sc.run.soe_tolerance, sc.run.duration_s + 2 * h},
+                                         Eigen::VectorXd::Zero(4),
+                                         derivePlant(sc.profile)});
   Simulation sim(sc);
   double worst_feed = 0.0, worst_jump_A = 0.0, previous_cmd = 0.0;
   for (int n = 0; n < 200 && sim.advance(); ++n) {

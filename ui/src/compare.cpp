@@ -11,6 +11,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kjosim/control_law.h"
 #include "kjosim/paper.h"
 #include "kjosim/ui/labels.h"
 #include "kjosim/ui/metrics_panel.h"
@@ -19,11 +20,11 @@
 namespace kjosim::ui {
 
 QString controllerLabel(const ControllerParams& p) {
-  static const char* types[] = {"FFOASMC", "ITSMC", "ISMC"};
   static const char* switching[] = {"pseudo-sign", "sign", "sat", "tanh"};
-  QString label = QString("%1, %2").arg(types[static_cast<int>(p.type)],
-                                        switching[static_cast<int>(p.switching)]);
-  if (p.regressor == RegressorKind::Extended) label += ", ext.";
+  const ControlLawInfo& law = controlLaw(p.type);
+  QString label = QString::fromUtf8(law.label.data(), static_cast<int>(law.label.size()));
+  if (law.uses("switching")) label += QString(", ") + switching[static_cast<int>(p.switching)];
+  if (law.uses("regressor") && p.regressor == RegressorKind::Extended) label += ", ext.";
   return label;
 }
 
@@ -110,8 +111,9 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   custom->addWidget(new QLabel("<b>Or choose</b>", this), 0, 0, 1, 2);
   custom->addWidget(new QLabel("Controller", this), 1, 0);
   type_ = new QComboBox(this);
-  for (auto name : kControllerTypeNames) {
-    const QString token = QString::fromUtf8(name.data(), static_cast<int>(name.size()));
+  type_->setObjectName("compareController");
+  for (const ControlLawInfo& law : controlLaws()) {
+    const QString token = QString::fromUtf8(law.token.data(), static_cast<int>(law.token.size()));
     type_->addItem(choiceLabel("type", token), token);
   }
   custom->addWidget(type_, 1, 1);
@@ -119,10 +121,18 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   switching_ = new QComboBox(this);
   switching_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   switching_->setMinimumContentsLength(14);
+  switching_->setObjectName("compareSwitching");
   for (auto name : kSwitchingNames) {
     const QString token = QString::fromUtf8(name.data(), static_cast<int>(name.size()));
     switching_->addItem(choiceLabel("switching", token), token);
   }
+  // A law without a switching function leaves the choice off rather than pretend to use it.
+  auto switchingInUse = [this] {
+    const ControlLawInfo* law = findControlLaw(type_->currentData().toString().toStdString());
+    switching_->setEnabled(law && law->uses("switching"));
+  };
+  connect(type_, &QComboBox::currentIndexChanged, this, switchingInUse);
+  switchingInUse();
   custom->addWidget(switching_, 2, 1);
   custom->setColumnStretch(1, 1);
   layout->addLayout(custom);
@@ -178,8 +188,9 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   connect(chattering_, &QPushButton::clicked, this,
           [request] { request(ControllerType::Ffoasmc, SwitchingFunction::Sign); });
   connect(add_, &QPushButton::clicked, this, [this, request] {
-    request(static_cast<ControllerType>(type_->currentIndex()),
-            static_cast<SwitchingFunction>(switching_->currentIndex()));
+    const ControlLawInfo* law = findControlLaw(type_->currentData().toString().toStdString());
+    if (!law) return;
+    request(law->type, static_cast<SwitchingFunction>(switching_->currentIndex()));
   });
   connect(clear_, &QPushButton::clicked, this, &ComparePanel::clearRequested);
   setColumns({});

@@ -10,6 +10,7 @@
 #include <QStyle>
 #include <QVBoxLayout>
 
+#include "kjosim/control_law.h"
 #include "kjosim/ui/field_form.h"
 
 namespace kjosim::ui {
@@ -226,12 +227,39 @@ void ControllerPanel::applyPending() {
 void ControllerPanel::updateVisibility() {
   const QString type = controller_form_->text("type");
   const QString sw = controller_form_->text("switching");
+  const ControlLawInfo* law = findControlLaw(type.toStdString());
+  // Every field but the type: shown when the chosen law reads it (its row of the table of laws).
+  static const std::vector<std::string> keys = [] {
+    struct Keys final : FieldVisitor {
+      std::vector<std::string> k;
+      void number(const NumberSpec& s, double&) override { k.emplace_back(s.key); }
+      void optionalNumber(const NumberSpec& s, std::optional<double>&) override {
+        k.emplace_back(s.key);
+      }
+      void integer(const IntegerSpec& s, long long&) override { k.emplace_back(s.key); }
+      void flag(std::string_view key, bool&, std::string_view) override { k.emplace_back(key); }
+      void text(const TextSpec& s, std::string&) override { k.emplace_back(s.key); }
+      void choice(const ChoiceSpec& s, std::string&) override { k.emplace_back(s.key); }
+      void table(const TableSpec& s, std::vector<std::vector<double>>&) override {
+        k.emplace_back(s.key);
+      }
+      void require(std::initializer_list<std::string_view>) override {}
+      bool beginObject(std::string_view, std::string_view) override { return true; }
+      void endObject() override {}
+    } walk;
+    ControllerParams p;
+    visitFields(walk, p);
+    return walk.k;
+  }();
   FieldForm* f = controller_form_;
-  f->setRowVisible("beta", type == "ffoasmc");
-  f->setRowVisible("alpha", type != "ismc");
-  f->setRowVisible("itsmc_error_floor_rad", type == "itsmc");
-  f->setRowVisible("chi_n", sw == "pseudo");
-  f->setRowVisible("phi", sw == "sat" || sw == "tanh");
+  for (const std::string& key : keys) {
+    if (key == "type") continue;
+    bool shown = !law || law->uses(key);
+    // Rows that matter only with one switching function.
+    if (key == "chi_n") shown = shown && sw == "pseudo";
+    if (key == "phi") shown = shown && (sw == "sat" || sw == "tanh");
+    f->setRowVisible(QString::fromStdString(key), shown);
+  }
 }
 
 }  // namespace kjosim::ui

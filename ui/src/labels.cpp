@@ -2,6 +2,8 @@
 
 #include <QHash>
 
+#include "kjosim/control_law.h"
+
 namespace kjosim::ui {
 
 namespace {
@@ -113,6 +115,13 @@ QString fieldLabel(const QString& path, const QString& context) {
   if (auto it = map.find(path); it != map.end()) return *it;
   const QString key = path.section('.', -1);
   if (auto it = map.find(key); it != map.end()) return *it;
+  // A field a control law brings with it (its row of the table of laws names it).
+  for (const ControlLawInfo& law : controlLaws()) {
+    for (const auto& [field, label] : law.field_labels) {
+      if (key.toStdString() == field)
+        return QString::fromUtf8(label.data(), static_cast<int>(label.size()));
+    }
+  }
   QString text = key;
   text.replace('_', ' ');
   if (!text.isEmpty()) text[0] = text[0].toUpper();
@@ -153,9 +162,6 @@ QString prettyMessage(const QString& message) {
 
 QString choiceLabel(const QString& key, const QString& token) {
   static const QHash<QString, QString> map = {
-      {"type.ffoasmc", "FFOASMC  fractional (paper)"},
-      {"type.itsmc", "ITSMC  integer terminal"},
-      {"type.ismc", "ISMC  integer linear"},
       {"switching.pseudo", "Pseudo-sign s/(|s|+χ(t))  (chattering avoidance)"},
       {"switching.sign", "sign(s)  (chatters)"},
       {"switching.sat", "sat(s/φ)  boundary layer"},
@@ -176,8 +182,14 @@ QString choiceLabel(const QString& key, const QString& token) {
       {"type.ramp_hold", "Ramp and hold"},
       {"type.csv", "Recorded (CSV)"},
   };
-  const QString k = key.section('.', -1) + "." + token;
-  if (auto it = map.find(k); it != map.end()) return *it;
+  const QString last = key.section('.', -1);
+  // The controller's type: the choice labels of the table of laws.
+  if (last == "type" && key.section('.', 0, 0) != "trajectory") {
+    if (const ControlLawInfo* law = findControlLaw(token.toStdString()))
+      return QString::fromUtf8(law->choice_label.data(),
+                               static_cast<int>(law->choice_label.size()));
+  }
+  if (auto it = map.find(last + "." + token); it != map.end()) return *it;
   return token;
 }
 

@@ -1,6 +1,7 @@
-// Sliding-mode controllers of SPEC §2: FFOASMC (fractional surface) and the integer-order
-// baselines ITSMC (terminal surface) and ISMC (linear surface). All share the reaching law and
-// the adaptive law:
+// Controllers of docs/model.md §2: the parameters, what one step outputs, and Controller, the
+// owner of one control law (kjosim/control_law.h: the interface, the table of laws and how to
+// add one). The sliding-mode laws FFOASMC (fractional surface) and the integer-order baselines
+// ITSMC (terminal surface) and ISMC (linear surface) share the reaching and the adaptive law:
 //
 //   e = theta_d - theta,  g = sig(e)^alpha
 //   FFOASMC: s = e' + k I^(1-beta)[g],  u = theta_d'' + k D^beta[g] + reach(s)       (15), (18)
@@ -13,8 +14,8 @@
 // +-i_max by the simulator. The controller runs at a fixed period h; psi_hat is integrated by
 // explicit Euler at that rate.
 //
-// Parameters (ControllerParams) are immutable during a run; the mutable state lives in
-// ControllerState. One thread owns a Controller.
+// Parameters (ControllerParams) are configuration: they change only through setGains(), between
+// two steps; the mutable state (ControllerState) belongs to the law. One thread owns a Controller.
 #pragma once
 
 #include <cmath>
@@ -31,9 +32,9 @@
 
 namespace kjosim {
 
+/// The control laws, in the order of the table controlLaws() (kjosim/control_law.h), which holds
+/// their tokens, labels and parameters.
 enum class ControllerType { Ffoasmc, Itsmc, Ismc };
-inline constexpr std::array<std::string_view, 3> kControllerTypeNames = {"ffoasmc", "itsmc",
-                                                                         "ismc"};
 enum class SwitchingFunction { PseudoSign, Sign, Sat, Tanh };
 inline constexpr std::array<std::string_view, 4> kSwitchingNames = {"pseudo", "sign", "sat",
                                                                     "tanh"};
@@ -76,7 +77,7 @@ Eigen::VectorXd nominalEstimate(const ControllerParams& p, const DerivedPlant& p
 
 struct ControlOutput {
   double command_A;  // f before saturation
-  double s;          // sliding surface
+  double s;          // sliding surface, rad/s (a law without one reports its own: see its class)
   double error_rad;
   double regressor_accel;  // th_r'' = theta_d'' + k D^beta[g] (the 5th regressor column)
 };
@@ -86,16 +87,23 @@ struct ControllerState {
   std::unique_ptr<FractionalMemory> memory;  // FFOASMC only
 };
 
+class ControlLaw;
+struct ControlLawContext;
+
 class Controller {
  public:
-  /// step_s: control period h; soe: tolerance and horizon of the fast fractional path.
-  Controller(const ControllerParams& params, double step_s, FractionalMethod method,
-             SoeSettings soe, Eigen::VectorXd psi0);
+  /// Builds the law of params.type (controlLaws()) from the control period, the fractional
+  /// settings, psi_hat(0) and the nominal plant in `context`.
+  Controller(const ControllerParams& params, const ControlLawContext& context);
+  ~Controller();
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
   const ControllerParams& params() const { return params_; }
   /// Replaces the gains (the caller checks that type, beta and regressor are unchanged).
-  void setGains(const ControllerParams& params) { params_ = params; }
-  const ControllerState& state() const { return state_; }
-  std::size_t regressorSize() const;
+  void setGains(const ControllerParams& params);
+  const ControllerState& state() const { return *state_; }
+  /// Entries of psi_hat (the psi columns of a recording).
+  std::size_t regressorSize() const { return static_cast<std::size_t>(state_->psi_hat.size()); }
 
   /// Computes the command at t_s from the measured state and the reference, then advances
   /// psi_hat by one period. Call exactly once per control period, t_s = n h.
@@ -108,8 +116,8 @@ class Controller {
 
  private:
   ControllerParams params_;
-  double h_;
-  ControllerState state_;
+  std::unique_ptr<ControlLaw> law_;
+  const ControllerState* state_;  // the law's, stable for its lifetime
 };
 
 }  // namespace kjosim

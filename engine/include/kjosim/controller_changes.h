@@ -7,11 +7,12 @@
 // each applied change with that t_n, so a session carrying the record reproduces the run bit for
 // bit (t_n written with shortest round-trip digits reads back as the same double).
 //
-// Names are those of `kjosim-cli run --set`: rho k alpha Mbar lambda eta mu gamma chi_n phi and
-// i_max (the drive's current limit, A), plus the other live-changeable controller fields
-// itsmc_error_floor_rad and sign_smoothing_rad_s, and "switching" whose value is a token
-// (pseudo | sign | sat | tanh). beta (and the type, regressor, psi0) can only change between
-// runs. Pure functions; any thread.
+// Names are those of `kjosim-cli run --set`: the laws' gains (controllerGainNames(), from the
+// table of laws: rho k alpha Mbar lambda eta mu gamma chi_n phi ...) and i_max (the drive's
+// current limit, A), plus the other live-changeable numeric controller fields (e.g.
+// itsmc_error_floor_rad, sign_smoothing_rad_s), and "switching" whose value is a token
+// (pseudo | sign | sat | tanh). All come from visitFields(ControllerParams). beta (and the type,
+// regressor, psi0) can only change between runs. Pure functions; any thread.
 #pragma once
 
 #include <string>

@@ -6,7 +6,8 @@
 //
 // CompareRunner owns one std::thread per job; it builds the RunHistory there and hands it over
 // through a queued finished() signal. Its methods are for the UI thread; destruction cancels
-// and joins. ComparePanel is a UI-thread widget.
+// and joins. ComparePanel is a UI-thread widget; its controller choices and labels come from the
+// table of control laws (kjosim/control_law.h).
 #pragma once
 
 #include <QList>
@@ -37,7 +38,9 @@ struct CompareResult {
   QString error;  // the scenario could not run
 };
 
-/// "ITSMC, pseudo-sign" style label of a controller choice.
+/// "ITSMC, pseudo-sign" style label of a controller choice: the law's label, then the switching
+/// function and ", ext." for the extended regressor where the law uses them (the label alone
+/// for a law without either).
 QString controllerLabel(const ControllerParams& params);
 
 class CompareRunner : public QObject {
@@ -76,6 +79,10 @@ class ComparePanel : public QWidget {
   QTableWidget* table() const { return table_; }
   QPushButton* fractionalVsIntegerButton() const { return fractional_vs_integer_; }
   QPushButton* chatteringButton() const { return chattering_; }
+  /// "Or choose": the controller (one item per law of the table), its switching function, Add.
+  QComboBox* controllerChoice() const { return type_; }
+  QComboBox* switchingChoice() const { return switching_; }
+  QPushButton* addButton() const { return add_; }
   /// The verdicts on the paper's claims for the runs in the table (hidden when none applies).
   QLabel* claimVerdicts() const { return claim_verdicts_; }
 

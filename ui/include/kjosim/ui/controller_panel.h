@@ -1,5 +1,6 @@
-// Controller panel: FFOASMC / ITSMC / ISMC with every SPEC parameter (default, unit, tooltip and
-// reset from ControllerParams{}), the switching function, regressor and ψ̂(0); the digital
+// Controller panel: the control laws of the table (kjosim/control_law.h) with every parameter
+// (default, unit, tooltip and reset from ControllerParams{}); only the rows the chosen law reads
+// are shown (its row of the table), e.g. the switching function, regressor and ψ̂(0); the digital
 // implementation (control period, RK4 substeps, initial state, fractional method); and the Ts
 // bound for the current settings. During a run a gain edit is a deliberate act: it is sent to
 // the engine only on Enter, on leaving the field, on picking a choice or with the Apply button,
