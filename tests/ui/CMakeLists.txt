@@ -11,6 +11,7 @@ add_executable(kjosim_ui_tests
   stress_test.cpp
   soak_test.cpp
   compare_claims_test.cpp
+  compare_runner_test.cpp
   run_controls_test.cpp
   layout_test.cpp
   verdict_test.cpp
@@ -23,7 +24,7 @@ set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
 
 foreach(room sample_ring run_history live_chart engine_bridge profile_store main_window recovery
-             stress_bridge stress_window soak compare_claims run_controls layout verdict_ui
+             stress_bridge stress_window soak compare_claims compare_runner run_controls layout verdict_ui
              stop_keys session_files undo recovery_files)
   add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")
   set_tests_properties(ui.${room} PROPERTIES
@@ -36,6 +37,8 @@ endforeach()
 # The bridge stress test drives the bridge without an event loop (no receivers, no queued
 # events), so it is TSan-clean too; the window stress test is not (Qt's own internals).
 set_tests_properties(ui.sample_ring ui.engine_bridge ui.stress_bridge PROPERTIES LABELS tsan)
+# The comparison runner's worker never calls into Qt (a UI-thread timer takes its result).
+set_tests_properties(ui.compare_runner PROPERTIES LABELS tsan)
 # Soak: the full simulated hour in a normal build (a few seconds); sanitizer builds run 10
 # minutes of it, which still covers the bounded-memory window (minute 6 onwards).
 if(KJOSIM_SANITIZE)

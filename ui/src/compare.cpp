@@ -28,7 +28,10 @@ QString controllerLabel(const ControllerParams& p) {
   return label;
 }
 
-CompareRunner::CompareRunner(QObject* parent) : QObject(parent) {}
+CompareRunner::CompareRunner(QObject* parent) : QObject(parent) {
+  poll_.setInterval(kPollInterval);
+  connect(&poll_, &QTimer::timeout, this, &CompareRunner::deliver);
+}
 
 CompareRunner::~CompareRunner() {
   cancel_ = true;
@@ -43,10 +46,11 @@ bool CompareRunner::run(const Scenario& scenario, const QString& label) {
   if (busy_) return false;
   join();
   busy_ = true;
+  label_ = label;
   cancel_ = false;
-  thread_ = std::thread([this, scenario, label] {
-    CompareResult r;
-    r.label = label;
+  thread_ = std::thread([this, scenario] {
+    // Engine only: the outcome goes into the mailbox, the UI thread takes it from there.
+    Outcome r;
     try {
       Simulation sim(scenario);
       r.history = std::make_shared<RunHistory>();
@@ -54,20 +58,36 @@ bool CompareRunner::run(const Scenario& scenario, const QString& label) {
       r.metrics = sim.metrics();
       r.fault = sim.fault();
     } catch (const std::invalid_argument& e) {
-      r.error = QString::fromStdString(e.what());
+      r.error = e.what();
     }
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      result_ = std::move(r);
-    }
-    busy_ = false;
-    emit finished();  // queued to the UI thread
+    std::lock_guard<std::mutex> lock(mutex_);
+    outcome_ = std::move(r);
   });
+  poll_.start();
   return true;
 }
 
+void CompareRunner::deliver() {
+  std::optional<Outcome> done;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done.swap(outcome_);
+  }
+  if (!done) return;
+  join();  // the worker has left its last statement: returns at once
+  poll_.stop();
+  CompareResult r;
+  r.label = label_;
+  r.history = std::move(done->history);
+  r.metrics = std::move(done->metrics);
+  r.fault = std::move(done->fault);
+  r.error = QString::fromStdString(done->error);
+  result_ = std::move(r);
+  busy_ = false;
+  emit finished();
+}
+
 std::optional<CompareResult> CompareRunner::take() {
-  std::lock_guard<std::mutex> lock(mutex_);
   std::optional<CompareResult> out;
   out.swap(result_);
   return out;

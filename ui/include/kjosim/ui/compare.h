@@ -4,20 +4,27 @@
 // with vs without chattering avoidance) on the runs at hand, and the panel states each verdict
 // under the table in the words of docs/paper-claims.md (kjosim/paper.h).
 //
-// CompareRunner owns one std::thread per job; it builds the RunHistory there and hands it over
-// through a queued finished() signal. Its methods are for the UI thread; destruction cancels
-// and joins. ComparePanel is a UI-thread widget; its controller choices and labels come from the
-// table of control laws (kjosim/control_law.h).
+// CompareRunner owns one std::thread per job; it builds the RunHistory there. The worker never
+// calls into Qt (no emit, no posted event: Qt's queued-event synchronisation is invisible to
+// ThreadSanitizer, the reason EngineBridge uses a mailbox too): it leaves its outcome in a
+// mutex-guarded mailbox that a UI-thread QTimer empties every kPollInterval while a job exists;
+// that timer joins the worker and emits finished(), so every signal of CompareRunner is emitted
+// on the UI thread. Its methods are for the UI thread; destruction cancels and joins.
+// ComparePanel is a UI-thread widget; its controller choices and labels come from the table of
+// control laws (kjosim/control_law.h).
 #pragma once
 
 #include <QList>
 #include <QObject>
 #include <QString>
+#include <QTimer>
 #include <QWidget>
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include "kjosim/simulator.h"
@@ -39,8 +46,8 @@ struct CompareResult {
 };
 
 /// "ITSMC, pseudo-sign" style label of a controller choice: the law's label, then the switching
-/// function and ", ext." for the extended regressor where the law uses them (the label alone
-/// for a law without either).
+/// function and ", ext." for the extended regressor where the law uses them ("PD + gravity
+/// comp." alone for a law without either).
 QString controllerLabel(const ControllerParams& params);
 
 class CompareRunner : public QObject {
@@ -50,22 +57,38 @@ class CompareRunner : public QObject {
   explicit CompareRunner(QObject* parent = nullptr);
   ~CompareRunner() override;
 
+  /// How often the UI thread looks into the mailbox while a job exists.
+  static constexpr std::chrono::milliseconds kPollInterval{10};
+
   /// Runs `scenario` (must have a fixed duration) in the background. False if one is running.
   bool run(const Scenario& scenario, const QString& label);
-  bool busy() const { return busy_.load(); }
+  /// True from run() until finished() is emitted (on the UI thread).
+  bool busy() const { return busy_; }
   /// The result of the finished job (once).
   std::optional<CompareResult> take();
 
  signals:
+  /// Emitted on the UI thread once the job's result is ready for take().
   void finished();
 
  private:
+  /// What the worker hands over: engine types and std::string only (no Qt on the worker).
+  struct Outcome {
+    std::shared_ptr<RunHistory> history;
+    RunMetrics metrics;
+    std::optional<Fault> fault;
+    std::string error;  // the scenario could not run
+  };
   void join();
+  void deliver();  // UI thread (poll_): the outcome, if there, becomes the result; finished()
   std::thread thread_;
-  std::atomic<bool> busy_{false};
+  bool busy_ = false;  // UI thread only
+  QString label_;      // of the running job
   std::atomic<bool> cancel_{false};
-  std::mutex mutex_;
-  std::optional<CompareResult> result_;
+  std::mutex mutex_;  // guards outcome_ (worker -> UI thread)
+  std::optional<Outcome> outcome_;
+  std::optional<CompareResult> result_;  // UI thread only
+  QTimer poll_;
 };
 
 class ComparePanel : public QWidget {
