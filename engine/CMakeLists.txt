@@ -3,6 +3,7 @@ add_library(kjosim_engine
   src/control_laws.cpp
   src/controller.cpp
   src/controller_changes.cpp
+  src/control_law_pd.cpp
   src/fractional.cpp
   src/human_torque.cpp
   src/io.cpp

@@ -11,6 +11,8 @@ namespace laws {
 std::unique_ptr<ControlLaw> makeFfoasmc(const ControllerParams&, const ControlLawContext&);
 std::unique_ptr<ControlLaw> makeItsmc(const ControllerParams&, const ControlLawContext&);
 std::unique_ptr<ControlLaw> makeIsmc(const ControllerParams&, const ControlLawContext&);
+std::unique_ptr<ControlLaw> makePdGravity(const ControllerParams&, const ControlLawContext&);
+void visitPdGravityFields(FieldVisitor&, ControllerParams&);
 }  // namespace laws
 
 namespace {
@@ -54,6 +56,19 @@ std::vector<ControlLawInfo> makeTable() {
                slidingModeSettings(),
                {true, 0, {}},
                laws::makeIsmc});
+  t.push_back({ControllerType::Pd,
+               "pd",
+               "PD + gravity comp.",
+               "PD with gravity compensation, no sliding mode",
+               "PD + gravity comp.  (commercial baseline)",
+               {"Kp", "Kd"},
+               {},
+               {false, 0,
+                "n/a: Lemma 1 holds for the sliding-mode laws; PD + gravity comp. has no reaching "
+                "law (its s = e' + (Kp/Kd) e is a filtered tracking error)"},
+               laws::makePdGravity,
+               laws::visitPdGravityFields,
+               {{"Kp", "Kp  proportional gain"}, {"Kd", "Kd  derivative gain"}}});
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (static_cast<std::size_t>(t[i].type) != i) throw std::logic_error("law table out of order");
   }

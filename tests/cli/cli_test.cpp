@@ -235,11 +235,11 @@ TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") 
       {"frobnicate",
        "kjosim-cli: unknown command 'frobnicate' (commands: run, validate, profiles, schema, "
        "paper)"},
-      {"run --controller pid", "--controller: must be ffoasmc|itsmc|ismc (got \"pid\")"},
+      {"run --controller pid", "--controller: must be ffoasmc|itsmc|ismc|pd (got \"pid\")"},
       {"run --set rho", "--set rho: must be NAME=VALUE"},
       {"run --set zeta=1",
        "--set zeta: unknown parameter (known: rho k alpha Mbar lambda beta eta mu gamma chi_n phi "
-       "i_max)"},
+       "Kp Kd i_max)"},
       {"run --set rho=abc", "--set rho: value must be a number (got \"abc\")"},
       {"run --set rho=-2", "--set rho: must be > 0 and <= 1000 1/s (got -2)"},
       {"run --set i_max=0", "--set i_max: must be > 0 and <= 100 A (got 0)"},

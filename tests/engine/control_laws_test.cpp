@@ -7,6 +7,7 @@
 #include <set>
 
 #include "kjosim/controller_changes.h"
+#include "kjosim/plant.h"
 #include "test_support.h"
 
 using namespace kjosim;
@@ -98,13 +99,14 @@ TEST_CASE("the sliding-mode laws' rows", "[control_laws]") {
 
 TEST_CASE("the names the CLI and the live changes list come from the table, in file order",
           "[control_laws]") {
-  CHECK(joined(controllerGainNames()) == "rho k alpha Mbar lambda beta eta mu gamma chi_n phi");
+  CHECK(joined(controllerGainNames()) ==
+        "rho k alpha Mbar lambda beta eta mu gamma chi_n phi Kp Kd");
   // The live-change names: the gains but beta, the drive's limit, the other numbers, the token
   // (the order of the "known:" list in messages).
   CHECK(joined(controllerChangeNames()) ==
-        "rho k alpha Mbar lambda eta mu gamma chi_n phi i_max itsmc_error_floor_rad "
+        "rho k alpha Mbar lambda eta mu gamma chi_n phi Kp Kd i_max itsmc_error_floor_rad "
         "sign_smoothing_rad_s switching");
-  CHECK(controlLawTokens("|") == "ffoasmc|itsmc|ismc");
+  CHECK(controlLawTokens("|") == "ffoasmc|itsmc|ismc|pd");
 }
 
 TEST_CASE("every law's token round-trips through a session file", "[control_laws]") {
@@ -129,4 +131,109 @@ TEST_CASE("every law's token round-trips through a session file", "[control_laws
   CHECK_FALSE(parseSession(json, "session.json", {}, problems).has_value());
   REQUIRE_FALSE(problems.empty());
   CHECK(problems.front().str().find("ffoasmc") != std::string::npos);
+}
+
+// ---------------------------------------------------------------------------------------------
+// PD + gravity compensation: i = (Kp e + Kd e' - tau_g cos(theta)) / km (control_law_pd.cpp).
+
+TEST_CASE("the PD row: its own two gains, no sliding-mode field, no Lemma 1 bound",
+          "[control_laws]") {
+  const ControlLawInfo& pd = controlLaw(ControllerType::Pd);
+  CHECK(pd.token == "pd");
+  CHECK(pd.label == "PD + gravity comp.");
+  CHECK(pd.gains == Keys{"Kp", "Kd"});
+  CHECK(pd.settings.empty());
+  for (const char* sliding : {"rho", "k", "Mbar", "gamma", "switching", "regressor", "psi0"})
+    CHECK_FALSE(pd.uses(sliding));
+  CHECK_FALSE(pd.reaching_bound.applies);
+  CHECK(pd.visit_own_fields != nullptr);
+  // Its fields in the file and the schema, after the shared ones, with their units and rules.
+  ControllerParams p;
+  CHECK(p.Kp == 60.0);
+  CHECK(p.Kd == 6.0);
+  CHECK(setNumberField(p, "Kp", 75.0).empty());
+  CHECK(p.Kp == 75.0);
+  CHECK_FALSE(setNumberField(p, "Kd", 0.0).empty());  // Kd > 0: s = e' + (Kp/Kd) e
+  const auto keys = controllerKeys();
+  CHECK(keys[keys.size() - 2] == "Kp");
+  CHECK(keys.back() == "Kd");
+}
+
+TEST_CASE("PD + gravity comp. against a hand computation of i", "[control_laws]") {
+  const Profile profile = test::referenceAdult();
+  const DerivedPlant plant = derivePlant(profile);
+  ControllerParams p;
+  p.type = ControllerType::Pd;
+  p.Kp = 50.0;
+  p.Kd = 4.0;
+  // The psi0 handed in (5 entries here) is not the PD's: it keeps its own fixed estimate.
+  Controller c(
+      p, ControlLawContext{1e-3, FractionalMethod::Fast, {}, Eigen::VectorXd::Ones(5), plant});
+  REQUIRE(c.regressorSize() == 4);
+  // reference-adult: tau_g = (m1 k1 l1 + m3 k2 l3) g, km = 8 N m/A (docs/model.md §1.1).
+  const double m1 = 0.061 * 70.0, l1 = 0.246 * 1.70;
+  const double tau_g = (m1 * 0.606 * l1 + 0.8 * 0.5 * 0.35) * 9.81, km = 8.0;
+  REQUIRE(plant.gravity_Nm == Approx(tau_g).epsilon(1e-12));
+  struct Case {
+    double theta, omega, theta_d, omega_d;
+  };
+  for (const Case k : {Case{0.0, 0.0, M_PI / 4, 0.0}, Case{0.5, 0.2, 0.8, 0.3},
+                       Case{1.2, -0.4, 1.0, 0.1}, Case{2.0, 1.5, 2.0, 1.5}}) {
+    CAPTURE(k.theta, k.omega, k.theta_d, k.omega_d);
+    const double e = k.theta_d - k.theta, de = k.omega_d - k.omega;
+    const double i = (50.0 * e + 4.0 * de - tau_g * std::cos(k.theta)) / km;
+    const ControlOutput out = c.update(0.1, {k.theta, k.omega}, {k.theta_d, k.omega_d, 7.0});
+    CHECK(out.command_A == Approx(i).epsilon(1e-12));
+    CHECK(out.error_rad == e);
+    CHECK(out.s == Approx(de + 50.0 / 4.0 * e).margin(1e-15));
+    CHECK(out.regressor_accel == 7.0);  // no feed-forward of theta_d''
+  }
+  // The estimate it shows is the one it uses, and it never adapts.
+  CHECK(c.state().psi_hat(0) == 0.0);
+  CHECK(c.state().psi_hat(1) == Approx(-tau_g / km).epsilon(1e-12));
+  CHECK(c.state().psi_hat(2) == 0.0);
+  CHECK(c.state().psi_hat(3) == 0.0);
+  CHECK(c.state().memory == nullptr);
+}
+
+TEST_CASE("PD + gravity comp. holds the shank still on the reference (the sign of tau_g)",
+          "[control_laws]") {
+  // At rest on the reference the command must cancel gravity: theta'' = 0 in the true plant.
+  const Profile profile = test::referenceAdult();
+  const Plant plant(makePlantParams(profile), nullptr);
+  ControllerParams p;
+  p.type = ControllerType::Pd;
+  Controller c(
+      p, ControlLawContext{
+             1e-3, FractionalMethod::Fast, {}, Eigen::VectorXd::Zero(4), derivePlant(profile)});
+  for (double deg : {0.0, 30.0, 60.0, 110.0}) {
+    CAPTURE(deg);
+    const PlantState x{deg * M_PI / 180.0, 0.0};
+    const double i = c.update(0.0, x, {x.theta_rad, 0.0, 0.0}).command_A;
+    CHECK(std::fabs(plant.derivatives(0.0, x, i).omega_rad_s) < 1e-12);
+  }
+}
+
+TEST_CASE("PD + gravity comp. tracks the default sinusoid on reference-adult", "[control_laws]") {
+  Scenario sc = test::defaultScenario();  // 20 s, theta(0) = 0, 45 deg below the reference
+  sc.controller.type = ControllerType::Pd;
+  double sum_sq = 0.0, worst = 0.0;
+  long long n = 0;
+  const RunMetrics m = test::runWith(sc, [&](const Sample& r) {
+    if (r.t_s < 2.0) return;  // the start-up from 45 deg of error
+    sum_sq += r.error_rad * r.error_rad;
+    worst = std::max(worst, std::fabs(r.error_rad));
+    ++n;
+  });
+  const double late_rms = std::sqrt(sum_sq / static_cast<double>(n));
+  // Measured with Kp = 60, Kd = 6: 0.0132 rad RMS and 0.0165 rad max after 2 s, 0.056 rad RMS
+  // over the whole run, 4.79 A peak (docs/engine.md "Control laws"). Bounds with ~50 % margin.
+  CHECK(late_rms < 0.02);
+  CHECK(worst < 0.025);
+  CHECK(m.rms_error_rad < 0.07);
+  CHECK(m.peak_current_A < 6.0);
+  CHECK(m.saturation_time_s == 0.0);
+  CHECK_FALSE(m.ts_bound_s.has_value());  // Lemma 1 does not apply
+  CHECK(m.ts_bound_note.find("n/a: Lemma 1 holds for the sliding-mode laws") == 0);
+  CHECK(m.verdict.level == VerdictLevel::Ok);
 }

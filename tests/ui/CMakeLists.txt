@@ -12,6 +12,7 @@ add_executable(kjosim_ui_tests
   soak_test.cpp
   compare_claims_test.cpp
   compare_runner_test.cpp
+  control_laws_ui_test.cpp
   run_controls_test.cpp
   layout_test.cpp
   verdict_test.cpp
@@ -24,7 +25,7 @@ set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
 
 foreach(room sample_ring run_history live_chart engine_bridge profile_store main_window recovery
-             stress_bridge stress_window soak compare_claims compare_runner run_controls layout verdict_ui
+             stress_bridge stress_window soak compare_claims compare_runner control_laws_ui run_controls layout verdict_ui
              stop_keys session_files undo recovery_files)
   add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")
   set_tests_properties(ui.${room} PROPERTIES

@@ -34,7 +34,7 @@ namespace kjosim {
 
 /// The control laws, in the order of the table controlLaws() (kjosim/control_law.h), which holds
 /// their tokens, labels and parameters.
-enum class ControllerType { Ffoasmc, Itsmc, Ismc };
+enum class ControllerType { Ffoasmc, Itsmc, Ismc, Pd };
 enum class SwitchingFunction { PseudoSign, Sign, Sat, Tanh };
 inline constexpr std::array<std::string_view, 4> kSwitchingNames = {"pseudo", "sign", "sat",
                                                                     "tanh"};
@@ -61,6 +61,9 @@ struct ControllerParams {
   InitialEstimate psi0 = InitialEstimate::Zero;
   double itsmc_error_floor_rad = 1e-4;  // |e| floor in k alpha |e|^(alpha-1) e' (ITSMC)
   double sign_smoothing_rad_s = 1e-3;   // sgn(w) in the regressor ~ tanh(w / this)
+  // PD + gravity comp. (engine/src/control_law_pd.cpp); defaults measured in docs/engine.md.
+  double Kp = 60.0;  // proportional gain, N m/rad
+  double Kd = 6.0;   // derivative gain, N m s/rad
 };
 
 void visitFields(FieldVisitor& v, ControllerParams& params);
