@@ -95,7 +95,7 @@ double reachingTimeBound(const ControllerParams& p, double s0) {
 
 // switchingValue(): with the sliding-mode laws (sliding_mode_laws.cpp).
 
-Eigen::VectorXd nominalEstimate(const ControllerParams& p, const DerivedPlant& d,
+Eigen::VectorXd nominalEstimate(const ControllerParams& p, const PlantParameters& d,
                                 double constant_human_torque_Nm) {
   const bool extended = p.regressor == RegressorKind::Extended;
   Eigen::VectorXd psi(extended ? 5 : 4);

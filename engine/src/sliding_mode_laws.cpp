@@ -43,7 +43,7 @@ class SlidingModeLaw : public ControlLaw {
     const double e = r.angle_rad - x.theta_rad;
     const double de = r.velocity_rad_s - x.omega_rad_s;
     const Surface surface = static_cast<Law*>(this)->surface(e, de);
-    const double s = surface.s;
+    const double s = surface.surface_rad_s;
     const double accel_r = r.acceleration_rad_s2 + surface.feed;
     const double u =
         accel_r + p.rho * s + p.mu * sig(s, p.lambda) + p.eta * switchingValue(p, s, t);

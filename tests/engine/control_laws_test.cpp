@@ -161,7 +161,7 @@ TEST_CASE("the PD row: its own two gains, no sliding-mode field, no Lemma 1 boun
 
 TEST_CASE("PD + gravity comp. against a hand computation of i", "[control_laws]") {
   const Profile profile = test::referenceAdult();
-  const DerivedPlant plant = derivePlant(profile);
+  const PlantParameters plant = derivePlant(profile);
   ControllerParams p;
   p.type = ControllerType::Pd;
   p.Kp = 50.0;
@@ -185,7 +185,7 @@ TEST_CASE("PD + gravity comp. against a hand computation of i", "[control_laws]"
     const ControlOutput out = c.update(0.1, {k.theta, k.omega}, {k.theta_d, k.omega_d, 7.0});
     CHECK(out.command_A == Approx(i).epsilon(1e-12));
     CHECK(out.error_rad == e);
-    CHECK(out.s == Approx(de + 50.0 / 4.0 * e).margin(1e-15));
+    CHECK(out.surface_rad_s == Approx(de + 50.0 / 4.0 * e).margin(1e-15));
     CHECK(out.regressor_accel == 7.0);  // no feed-forward of theta_d''
   }
   // The estimate it shows is the one it uses, and it never adapts.

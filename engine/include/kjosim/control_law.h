@@ -34,8 +34,8 @@ struct ControlLawContext {
   double step_s = 1e-3;  // control period h, s
   FractionalMethod fractional = FractionalMethod::Fast;
   SoeSettings soe{};
-  Eigen::VectorXd psi0;  // initial estimates psi_hat(0), regressorSize() entries
-  DerivedPlant plant{};  // the profile's nominal plant (tau_g, km, ...)
+  Eigen::VectorXd psi0;     // initial estimates psi_hat(0), regressorSize() entries
+  PlantParameters plant{};  // the profile's nominal plant (tau_g, km, ...)
 };
 
 /// One control law. update() runs on the hot path (one virtual call per control step): it must
