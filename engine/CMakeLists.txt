@@ -1,7 +1,9 @@
 # kjosim_engine: C++17 + Eigen + nlohmann::json. No Qt.
 add_library(kjosim_engine
+  src/control_laws.cpp
   src/controller.cpp
   src/controller_changes.cpp
+  src/control_law_pd.cpp
   src/fractional.cpp
   src/human_torque.cpp
   src/file_io.cpp
@@ -21,6 +23,7 @@ add_library(kjosim_engine
   src/simulator.cpp
   src/study.cpp
   src/study_io.cpp
+  src/sliding_mode_laws.cpp
   src/trajectory.cpp
   src/verdict.cpp
 )
