@@ -10,6 +10,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/edit_history.h
   include/kjosim/ui/engine_bridge.h
   include/kjosim/ui/field_form.h
+  include/kjosim/ui/frame_meter.h
   include/kjosim/ui/labels.h
   include/kjosim/ui/live_chart.h
   include/kjosim/ui/main_window.h
@@ -19,15 +20,22 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/profile_panel.h
   include/kjosim/ui/profile_store.h
   include/kjosim/ui/recording_recovery.h
+  include/kjosim/ui/recovery_bar.h
+  include/kjosim/ui/run_controller.h
   include/kjosim/ui/run_controls_text.h
   include/kjosim/ui/run_history.h
+  include/kjosim/ui/run_tool_bar.h
   include/kjosim/ui/sample_ring.h
+  include/kjosim/ui/scenario_model.h
+  include/kjosim/ui/scenario_views.h
   include/kjosim/ui/start_angle_default.h
   include/kjosim/ui/toolbar_fitter.h
   include/kjosim/ui/session_document.h
+  include/kjosim/ui/setup_files.h
   include/kjosim/ui/trajectory_panel.h
   include/kjosim/ui/typing_guard.h
   include/kjosim/ui/verdict_banner.h
+  include/kjosim/ui/window_chrome.h
   src/chart_events.cpp
   src/chart_legend.cpp
   src/charts_panel.cpp
@@ -36,6 +44,7 @@ add_library(kjosim_ui STATIC
   src/edit_history.cpp
   src/engine_bridge.cpp
   src/field_form.cpp
+  src/frame_meter.cpp
   src/labels.cpp
   src/live_chart.cpp
   src/main_window.cpp
@@ -45,15 +54,22 @@ add_library(kjosim_ui STATIC
   src/profile_panel.cpp
   src/profile_store.cpp
   src/recording_recovery.cpp
+  src/recovery_bar.cpp
+  src/run_controller.cpp
   src/run_controls_text.cpp
   src/run_history.cpp
+  src/run_tool_bar.cpp
   src/sample_ring.cpp
+  src/scenario_model.cpp
+  src/scenario_views.cpp
   src/start_angle_default.cpp
   src/toolbar_fitter.cpp
   src/session_document.cpp
+  src/setup_files.cpp
   src/trajectory_panel.cpp
   src/typing_guard.cpp
   src/verdict_banner.cpp
+  src/window_chrome.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
 )
 set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)

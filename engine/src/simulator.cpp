@@ -88,8 +88,19 @@ std::string Fault::message() const {
                                : " is not a finite number");
 }
 
-Simulation::Simulation(const Scenario& scenario) : Simulation(scenario, ProbeTag{}) {
+Simulation::Simulation(const Scenario& scenario)
+    : Simulation(throwIfInvalid(scenario), ProbeTag{}) {
   bound_ = boundFromFirstSteps(scenario_);
+}
+
+const Scenario& Simulation::throwIfInvalid(const Scenario& scenario) {
+  const auto problems = checkScenario(scenario);
+  if (!problems.empty()) {
+    std::string all;
+    for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
+    throw std::invalid_argument(all);
+  }
+  return scenario;
 }
 
 Simulation::Simulation(const Scenario& scenario, ProbeTag)
@@ -99,12 +110,8 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
       substeps_(scenario.run.substeps),
       metrics_(scenario.run.dt_s, scenario.run.reach_tolerance, scenario.run.reach_hold_s),
       judge_(scenario.profile.clinical, scenario.profile.drive.i_max_A, scenario.run.dt_s) {
-  const auto problems = checkScenario(scenario_);
-  if (!problems.empty()) {
-    std::string all;
-    for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
-    throw std::invalid_argument(all);
-  }
+  // Checked by the caller: the public constructor, or the probe of a checked scenario (its
+  // first steps are a shorter run of the same setup, so they pass the same checks).
   const RunSettings& run = scenario_.run;
   const double horizon_s =
       (run.continuous ? std::max(run.duration_s, kContinuousHorizon_s) : run.duration_s) + 2.0 * h_;
@@ -179,6 +186,10 @@ ReachingTimeBound reachingTimeBound(const Scenario& scenario) {
     b.note = "n/a: the scenario cannot run (" + problems.front() + ")";
     return b;
   }
+  return Simulation::boundFromFirstSteps(scenario);
+}
+
+ReachingTimeBound reachingTimeBoundOfChecked(const Scenario& scenario) {
   return Simulation::boundFromFirstSteps(scenario);
 }
 

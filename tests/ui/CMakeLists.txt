@@ -18,13 +18,16 @@ add_executable(kjosim_ui_tests
   session_files_test.cpp
   undo_test.cpp
   recovery_files_test.cpp
+  scenario_model_test.cpp
+  run_controller_test.cpp
 )
 set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
 
 foreach(room sample_ring run_history live_chart engine_bridge profile_store main_window recovery
              stress_bridge stress_window soak compare_claims run_controls layout verdict_ui
-             stop_keys session_files undo recovery_files)
+             stop_keys session_files undo recovery_files scenario_model
+             run_controller)
   add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")
   set_tests_properties(ui.${room} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
@@ -48,4 +51,5 @@ endif()
 # hundreds of real-time transitions; the run-controls and verdict tests time live runs too: the
 # same reason, run alone too. The layout tests measure geometry (no timing): they run in parallel.
 set_tests_properties(ui.main_window ui.engine_bridge ui.stress_bridge ui.stress_window
-                     ui.stop_keys ui.run_controls ui.verdict_ui PROPERTIES RUN_SERIAL TRUE)
+                     ui.stop_keys ui.run_controls ui.verdict_ui ui.scenario_model ui.run_controller
+                     PROPERTIES RUN_SERIAL TRUE)

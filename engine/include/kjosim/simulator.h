@@ -73,6 +73,10 @@ struct ReachingTimeBound {
 /// The bound for a scenario (validates it first: an invalid scenario gives "n/a" with its first
 /// problem). Runs the first control step(s) of the scenario; cheap (no full-length buffers).
 ReachingTimeBound reachingTimeBound(const Scenario& scenario);
+/// The same bound for a scenario the caller has just checked (checkScenario() returned no
+/// problems), without a second check: the GUI's scenario model checks once per edit and then
+/// asks for the bound here. Calling it with an invalid scenario is undefined.
+ReachingTimeBound reachingTimeBoundOfChecked(const Scenario& scenario);
 
 /// One control step, the row of the CSV (SPEC §5).
 struct Sample {
@@ -181,10 +185,13 @@ class Simulation {
   VerdictJudge judge_;
 
   struct ProbeTag {};  // without a bound of its own (the probe of the first steps)
-  Simulation(const Scenario& scenario, ProbeTag);
+  Simulation(const Scenario& scenario, ProbeTag);  // `scenario` already checked
+  /// `scenario`, or std::invalid_argument with every problem of checkScenario().
+  static const Scenario& throwIfInvalid(const Scenario& scenario);
   /// The bound of a scenario that checkScenario() accepted.
   static ReachingTimeBound boundFromFirstSteps(const Scenario& scenario);
   friend ReachingTimeBound reachingTimeBound(const Scenario& scenario);
+  friend ReachingTimeBound reachingTimeBoundOfChecked(const Scenario& scenario);
 };
 
 /// Runs a scenario to its end without recording (tests, benchmarks).

@@ -1,39 +1,37 @@
 // The main window: setup tabs (patient, exercise, controller, compare) beside the live charts
-// and metrics, run controls in the tool bar. It wires one Scenario from the panels, validates it
-// on every edit (Start is disabled with the reason while anything is invalid), runs it on the
-// EngineBridge's thread and drains the sample ring on a 30 Hz frame timer into a bounded
-// RunHistory for the charts, while the full-rate rows go to a CSV recording on disk.
+// and metrics, run controls in the tool bar. It builds the widgets and wires them: the setup
+// panels are views of one ScenarioModel (checked once per edit; Start is disabled with the
+// reason while anything is invalid), the run, its recording, the comparisons and the recovery
+// of an interrupted session belong to a RunController, whose rows a 25 Hz frame timer drains
+// into the charts; SetupFiles opens and saves the session files.
 //
 // UI thread only. Closing the window stops and joins the engine and comparison threads.
 #pragma once
 
-#include <QElapsedTimer>
-#include <QList>
 #include <QMainWindow>
 #include <QString>
 #include <QTimer>
-#include <array>
-#include <memory>
-#include <vector>
 
 #include "kjosim/io.h"
 #include "kjosim/simulator.h"
 #include "kjosim/ui/charts_panel.h"
 #include "kjosim/ui/compare.h"
 #include "kjosim/ui/engine_bridge.h"
-#include "kjosim/ui/recording_recovery.h"
+#include "kjosim/ui/frame_meter.h"
+#include "kjosim/ui/recovery_bar.h"
+#include "kjosim/ui/run_controller.h"
 #include "kjosim/ui/run_history.h"
+#include "kjosim/ui/scenario_model.h"
+#include "kjosim/ui/scenario_views.h"
+#include "kjosim/ui/setup_files.h"
 
 class QAction;
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
-class QLockFile;
-class QPushButton;
 class QSplitter;
 class QTabWidget;
-class QToolButton;
 
 namespace kjosim::ui {
 
@@ -41,10 +39,11 @@ class ControllerPanel;
 class EditHistory;
 class MetricsPanel;
 class ProblemBanner;
-class VerdictBanner;
-class SessionDocument;
 class ProfilePanel;
+class RunToolBar;
+class SessionDocument;
 class TrajectoryPanel;
+class VerdictBanner;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -63,17 +62,30 @@ class MainWindow : public QMainWindow {
 
   // --- scenario ---
   /// The scenario the panels describe now (may be invalid: see scenarioProblems()).
-  Scenario scenario() const;
+  Scenario scenario() const { return model_->scenario(); }
   /// Everything that keeps Start disabled, one line each ("profile.patient.height_m: ...").
-  QStringList scenarioProblems() const { return problems_; }
-  void setScenario(const Scenario& scenario, const QString& origin);
-  bool selectProfile(const QString& name_or_path, QString* error);
-  bool loadTrajectoryFile(const QString& path, QString* error);
-  bool loadSessionFile(const QString& path, QString* error);
-  bool saveSessionFile(const QString& path, QString* error);
+  QStringList scenarioProblems() const { return model_->problems(); }
+  ScenarioModel* scenarioModel() const { return model_; }
+  void setScenario(const Scenario& scenario, const QString& origin) {
+    views_->show(scenario, origin);
+  }
+  bool selectProfile(const QString& name_or_path, QString* error) {
+    return files_->selectProfile(name_or_path, error);
+  }
+  bool loadTrajectoryFile(const QString& path, QString* error) {
+    return files_->loadTrajectoryFile(path, error);
+  }
+  bool loadSessionFile(const QString& path, QString* error) {
+    return files_->loadSessionFile(path, error);
+  }
+  bool saveSessionFile(const QString& path, QString* error) {
+    return files_->saveSessionFile(path, error);
+  }
   /// The last run as a session: its starting setup plus every change applied during it, so
   /// kjosim-cli run --session reproduces it (File > Save run as session).
-  bool saveRunAsSession(const QString& path, QString* error);
+  bool saveRunAsSession(const QString& path, QString* error) {
+    return run_->saveRunAsSession(path, error);
+  }
   /// The setup now is the starting point: nothing to undo, not modified (after the command line).
   void markSetupUnmodified();
   /// Scripted quits (--quit-after) close without asking.
@@ -83,7 +95,7 @@ class MainWindow : public QMainWindow {
 
   // --- run controls (what the buttons and shortcuts do) ---
   void startRun();
-  void togglePause();
+  void togglePause() { run_->togglePause(); }
   void singleStep();
   void emergencyStop();
   void resetRun();
@@ -91,16 +103,19 @@ class MainWindow : public QMainWindow {
   void setSpeedFactor(double factor);
   void setContinuous(bool continuous);
   void setDuration_s(double duration_s);
-  void requestComparison(ControllerType type, SwitchingFunction switching);
-  void clearComparisons();
-  bool exportCsv(const QString& path, QString* error);
+  void requestComparison(ControllerType type, SwitchingFunction switching) {
+    run_->requestComparison(type, switching);
+  }
+  void clearComparisons() { run_->clearComparisons(); }
+  bool exportCsv(const QString& path, QString* error) { return files_->exportCsv(path, error); }
   bool exportChartPng(ChartId id, const QString& path);
   bool exportAllChartsPng(const QString& path);
   /// "patient", "exercise", "controller" or "compare".
   bool showTab(const QString& name);
 
   // --- for tests and scripted checks ---
-  EngineBridge& bridge() { return bridge_; }
+  RunController* runController() const { return run_; }
+  EngineBridge& bridge() { return run_->bridge(); }
   ChartsPanel* charts() const { return charts_; }
   MetricsPanel* metricsPanel() const { return metrics_panel_; }
   VerdictBanner* verdictBanner() const { return verdict_banner_; }
@@ -113,21 +128,23 @@ class MainWindow : public QMainWindow {
   QAction* stepAction() const { return step_; }
   QAction* stopAction() const { return stop_; }
   QAction* resetAction() const { return reset_; }
-  const RunHistory& history() const { return history_; }
-  int overlayCount() const { return overlays_.size(); }
+  const RunHistory& history() const { return run_->history(); }
+  int overlayCount() const { return static_cast<int>(run_->comparisons().size()); }
   QString problemBannerText() const;
   /// The run notice under the problem banner (emergency stop, falling behind real time), or "".
   QString runNoticeText() const;
   /// The offer for a recording left by an interrupted session, or "" when none is pending.
-  QString recoveryBannerText() const;
+  QString recoveryBannerText() const { return recovery_bar_->text(); }
   /// What the banner's buttons do: keep the pending recording as CSV / delete it; then the next.
-  bool keepInterruptedRecording(QString* kept_path, QString* error);
-  bool discardInterruptedRecording(QString* error);
+  bool keepInterruptedRecording(QString* kept_path, QString* error) {
+    return run_->keepInterrupted(kept_path, error);
+  }
+  bool discardInterruptedRecording(QString* error) { return run_->discardInterrupted(error); }
   /// Frames actually redrawn since the window was created, and over which wall time.
-  long long framesDrawn() const { return frames_drawn_; }
+  long long framesDrawn() const { return frames_.count(); }
   /// Frames per second over the last ~5 s of drawing (0 when fewer than two frames).
-  double recentRedrawRate_Hz() const;
-  double framesElapsed_s() const { return frame_clock_.elapsed() / 1000.0; }
+  double recentRedrawRate_Hz() const { return frames_.recentRate_Hz(); }
+  double framesElapsed_s() const { return frames_.elapsed_s(); }
   /// No saved window state was found (show it maximized).
   bool firstStart() const { return first_start_; }
   /// Forces one frame now (drain + redraw), as the timer would.
@@ -143,49 +160,25 @@ class MainWindow : public QMainWindow {
  private:
   void beginRun(bool paused);
   void buildActions();
-  void buildToolBar();
   void buildMenus();
-  void validate();
+  void connectRun();
+  void onProblemsChanged();
   void onStateChanged(EngineBridge::State state);
-  void onComparisonFinished();
-  void onControllerEdited();
   void updateActions();
   void updateMetrics();
-  void updateCompareTable();
-  void saveSettings();
-  void restoreSettings();
-  QString newRecordingPath();
-  void removeRecording();
-  void updateRunNotice();
-  void showNextRecovery();
-  bool confirmClose();
-  void openRecent(int kind, const QString& path);
+  void updateCompareTable() { compare_panel_->setColumns(run_->compareColumns()); }
+  void showStatus(const QString& text, int timeout_ms);
 
   Options options_;
-  EngineBridge bridge_;
-  CompareRunner compare_runner_;
-  RunHistory history_;
-  std::vector<Sample> drained_;
-  QList<Overlay> overlays_;
-  QList<RunMetrics> overlay_metrics_;
-  QString main_label_;
-  RunSettings run_settings_;  // of the current/last run
-  QString recording_;
-  std::unique_ptr<QLockFile> recording_lock_;  // held while recording_ is ours
-  QList<PartialRecording> interrupted_;        // found at startup, offered one at a time
-  QString stop_notice_;                        // until the next start or reset
-  QString lag_notice_;                         // while the engine falls behind
-  QStringList problems_;
-  bool has_run_ = false;
+  RunController* run_ = nullptr;    // the run, its recording, comparisons, recovery
+  ScenarioModel* model_ = nullptr;  // the scenario and its problems; the panels are its views
+  ScenarioViews* views_ = nullptr;  // panels <-> model
+  SetupFiles* files_ = nullptr;     // session files, recent files, export
   bool first_start_ = false;
-  EngineBridge::State shown_state_ = EngineBridge::State::Idle;
-  bool validating_ = false;
 
   QTimer frame_timer_;
-  QElapsedTimer frame_clock_;
+  FrameMeter frames_;
   QElapsedTimer metrics_clock_;
-  long long frames_drawn_ = 0;
-  std::array<qint64, 256> frame_times_ms_{};  // ring of the last frames' times
 
   QTabWidget* tabs_ = nullptr;
   QSplitter* splitter_ = nullptr;
@@ -198,28 +191,17 @@ class MainWindow : public QMainWindow {
   ProblemBanner* banner_ = nullptr;
   VerdictBanner* verdict_banner_ = nullptr;
   QLabel* run_notice_ = nullptr;
-  QWidget* recovery_bar_ = nullptr;
-  QLabel* recovery_label_ = nullptr;
-  QPushButton* recovery_keep_ = nullptr;
-  QPushButton* recovery_restore_ = nullptr;
-  QLabel* time_label_ = nullptr;
-  QLabel* state_label_ = nullptr;
+  RecoveryBar* recovery_bar_ = nullptr;
+  RunToolBar* tool_bar_ = nullptr;
   QComboBox* speed_ = nullptr;
   QDoubleSpinBox* duration_ = nullptr;
   QCheckBox* continuous_ = nullptr;
-  QToolButton* stop_button_ = nullptr;
   QAction* start_ = nullptr;
   QAction* pause_ = nullptr;
   QAction* step_ = nullptr;
   QAction* stop_ = nullptr;
   QAction* reset_ = nullptr;
-  QAction* open_session_ = nullptr;
-  QAction* save_session_ = nullptr;
-  QAction* save_session_as_ = nullptr;
-  QAction* export_csv_ = nullptr;
   QAction* export_png_ = nullptr;
-  QAction* save_run_session_ = nullptr;
-  std::vector<ControllerChange> schedule_;  // controller_changes of a loaded session
   EditHistory* edit_history_ = nullptr;
   SessionDocument* document_ = nullptr;
 };
