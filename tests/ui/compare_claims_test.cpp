@@ -13,15 +13,10 @@
 
 using namespace kjosim;
 using namespace kjosim::ui;
+using test::runEnded;
 using test::waitUntil;
 
 namespace {
-
-bool runEnded(MainWindow& w) {
-  const auto s = w.bridge().state();
-  return s == EngineBridge::State::Finished || s == EngineBridge::State::Stopped ||
-         s == EngineBridge::State::Faulted;
-}
 
 RunMetrics headless(const Scenario& sc) {
   Simulation sim(sc);
@@ -46,10 +41,8 @@ QString clickAndWait(MainWindow& w, QPushButton* button) {
 
 TEST_CASE("the claim buttons state the paper-claims table's verdicts on the runs shown",
           "[compare_claims]") {
-  QTemporaryDir dir;
-  MainWindow w(test::windowOptions(dir));
-  w.resize(1280, 800);
-  w.show();
+  test::ShownWindow shown({1280, 800});
+  MainWindow& w = shown.window;
   REQUIRE(w.showTab("compare"));
   w.setSpeedFactor(0.0);  // max speed: the paper's 20 s scenario in well under a second
   w.startAction()->trigger();

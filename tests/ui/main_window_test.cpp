@@ -26,6 +26,7 @@
 
 using namespace kjosim;
 using namespace kjosim::ui;
+using test::runEnded;
 using test::spin;
 using test::waitUntil;
 
@@ -36,12 +37,6 @@ QString metricText(const RunMetrics& m, const QString& key) {
     if (r.key == key) return r.value;
   }
   return {};
-}
-
-bool runEnded(MainWindow& w) {
-  const auto s = w.bridge().state();
-  return s == EngineBridge::State::Finished || s == EngineBridge::State::Stopped ||
-         s == EngineBridge::State::Faulted;
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
-// Helpers shared by the GUI tests: event-loop waits with a deadline, the default scenario, and
-// window options that keep every file in a temporary folder.
+// Helpers shared by the GUI tests: event-loop waits with a deadline, the default scenario,
+// window options that keep every file in a temporary folder, and a shown window set up that way.
 #pragma once
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QSize>
 #include <QTemporaryDir>
 #include <QThread>
 #include <functional>
@@ -57,5 +58,23 @@ inline MainWindow::Options windowOptions(const QTemporaryDir& dir) {
   o.confirm_close = false;  // no modal question when a test closes a window it edited
   return o;
 }
+
+/// The run of `w` ended (finished, stopped or aborted).
+inline bool runEnded(MainWindow& w) {
+  const auto s = w.bridge().state();
+  return s == EngineBridge::State::Finished || s == EngineBridge::State::Stopped ||
+         s == EngineBridge::State::Faulted;
+}
+
+/// A main window with its files in a temporary folder, resized to `size` (if given) and shown:
+/// the set-up of the window tests. `dir` outlives `window` (declared first).
+struct ShownWindow {
+  explicit ShownWindow(QSize size = {}) : window(windowOptions(dir)) {
+    if (size.isValid()) window.resize(size);
+    window.show();
+  }
+  QTemporaryDir dir;
+  MainWindow window;
+};
 
 }  // namespace kjosim::ui::test

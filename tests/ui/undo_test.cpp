@@ -68,9 +68,8 @@ void press(QWidget* w, Qt::Key key, Qt::KeyboardModifiers mods) {
 }  // namespace
 
 TEST_CASE("typing into a field is one undo step; Ctrl+Z and Ctrl+Shift+Z", "[undo]") {
-  QTemporaryDir dir;
-  MainWindow window(windowOptions(dir));
-  window.show();
+  ShownWindow shown;
+  MainWindow& window = shown.window;
   REQUIRE(QTest::qWaitForWindowExposed(&window));
   window.activateWindow();
   REQUIRE(QTest::qWaitForWindowActive(&window));
@@ -150,9 +149,8 @@ TEST_CASE("typing into a field is one undo step; Ctrl+Z and Ctrl+Shift+Z", "[und
 }
 
 TEST_CASE("undo is disabled while a run locks the form; the Edit menu has it", "[undo]") {
-  QTemporaryDir dir;
-  MainWindow window(windowOptions(dir));
-  window.show();
+  ShownWindow shown;
+  MainWindow& window = shown.window;
   REQUIRE(QTest::qWaitForWindowExposed(&window));
   window.activateWindow();
   REQUIRE(QTest::qWaitForWindowActive(&window));

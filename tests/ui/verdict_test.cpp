@@ -22,16 +22,11 @@
 
 using namespace kjosim;
 using namespace kjosim::ui;
+using test::runEnded;
 using test::spin;
 using test::waitUntil;
 
 namespace {
-
-bool runEnded(MainWindow& w) {
-  const auto s = w.bridge().state();
-  return s == EngineBridge::State::Finished || s == EngineBridge::State::Stopped ||
-         s == EngineBridge::State::Faulted;
-}
 
 /// Clicks the tool bar button of an action with the mouse.
 void clickToolButton(MainWindow& w, QAction* action) {
@@ -69,10 +64,8 @@ QPushButton* buttonWithText(QWidget* parent, const QString& start) {
 
 TEST_CASE("the banner gives the verdict live and final; the limits are edited in the form",
           "[verdict_ui]") {
-  QTemporaryDir dir;
-  MainWindow w(test::windowOptions(dir));
-  w.resize(1280, 800);
-  w.show();
+  test::ShownWindow shown({1280, 800});
+  MainWindow& w = shown.window;
   VerdictBanner* banner = w.verdictBanner();
   REQUIRE(banner);
   REQUIRE_FALSE(banner->hasVerdict());
@@ -141,10 +134,8 @@ TEST_CASE("the banner gives the verdict live and final; the limits are edited in
 
 TEST_CASE("the compare table has a verdict row and marks the better value per row",
           "[verdict_ui]") {
-  QTemporaryDir dir;
-  MainWindow w(test::windowOptions(dir));
-  w.resize(1280, 800);
-  w.show();
+  test::ShownWindow shown({1280, 800});
+  MainWindow& w = shown.window;
   w.setDuration_s(4.0);
   w.setSpeedFactor(0.0);
   clickToolButton(w, w.startAction());
@@ -185,7 +176,7 @@ TEST_CASE("the compare table has a verdict row and marks the better value per ro
   CHECK_FALSE(t->item(ts_row, 0)->text().startsWith(QString::fromUtf8("✓")));
 
   // The exported charts carry the verdict in a band above them, in the verdict's colour.
-  const QString png = dir.path() + "/charts.png";
+  const QString png = shown.dir.path() + "/charts.png";
   REQUIRE(w.exportAllChartsPng(png));
   const QImage image(png);
   const QSize grid = w.charts()->chartGrid()->size();
@@ -195,10 +186,8 @@ TEST_CASE("the compare table has a verdict row and marks the better value per ro
 
 TEST_CASE("the Ts bound is never 0 s for a start at rest: a value from s(h), or n/a with why",
           "[verdict_ui]") {
-  QTemporaryDir dir;
-  MainWindow w(test::windowOptions(dir));
-  w.resize(1280, 800);
-  w.show();
+  test::ShownWindow shown({1280, 800});
+  MainWindow& w = shown.window;
   QString error;
   REQUIRE(w.loadTrajectoryFile(
       QString::fromStdString(profileDirs().bundled) + "/trajectories/seated-extension.json",
