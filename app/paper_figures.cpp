@@ -194,7 +194,7 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
   // Figs. 5-9: the paper scenario (and its variants) through the closed loop.
   Scenario base;
   base.profile = profile;
-  const DerivedPlant plant = derivePlant(profile);
+  const PlantParameters plant = derivePlant(profile);
   Scenario matched = base;
   matched.controller.Mbar = plant.normalised_inertia;
   Scenario sign = base;
@@ -214,12 +214,12 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
     pseudo_metrics = runRows(base, [&](const Sample& x) {
       const Sample& m = rows_matched.at(n++);
       f5.row({x.t_s, x.theta_d_rad, x.theta_rad, x.omega_d_rad_s, x.omega_rad_s});
-      f6.row({x.t_s, x.s, x.error_rad, m.s, m.error_rad});
+      f6.row({x.t_s, x.surface_rad_s, x.error_rad, m.surface_rad_s, m.error_rad});
       f8.row({x.t_s, x.psi[0], x.psi[1], x.psi[2], x.psi[3]});
       f9.row({x.t_s, x.current_A, x.current_cmd_A});
       if (x.t_s >= 10.0) {  // after the start-up transient, as in docs/paper-claims.md
         late_max_e_rad = std::max(late_max_e_rad, std::abs(x.error_rad));
-        late_max_s = std::max(late_max_s, std::abs(x.s));
+        late_max_s = std::max(late_max_s, std::abs(x.surface_rad_s));
         late_max_e_matched_rad = std::max(late_max_e_matched_rad, std::abs(m.error_rad));
       }
       if (std::abs(x.current_cmd_A) > peak_cmd_A) {
@@ -228,7 +228,9 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
       }
     });
     CsvFile f7(dir / "fig7_sign.csv", "t_s,s,error_rad");
-    sign_metrics = runRows(sign, [&](const Sample& x) { f7.row({x.t_s, x.s, x.error_rad}); });
+    sign_metrics = runRows(sign, [&](const Sample& x) {
+      f7.row({x.t_s, x.surface_rad_s, x.error_rad});
+    });
   }
   const std::string M = fig(plant.normalised_inertia);
   const std::string paper_scenario =

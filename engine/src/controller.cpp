@@ -90,7 +90,7 @@ double switchingValue(const ControllerParams& p, double s, double t) {
   return sgn(s);
 }
 
-Eigen::VectorXd nominalEstimate(const ControllerParams& p, const DerivedPlant& d,
+Eigen::VectorXd nominalEstimate(const ControllerParams& p, const PlantParameters& d,
                                 double constant_human_torque_Nm) {
   const bool extended = p.regressor == RegressorKind::Extended;
   Eigen::VectorXd psi(extended ? 5 : 4);

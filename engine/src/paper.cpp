@@ -52,7 +52,7 @@ RunStats runStats(const Scenario& sc, double late_from_s) {
     sum_sq += x.error_rad * x.error_rad;
     ++n;
     r.late_max_error_rad = std::max(r.late_max_error_rad, std::abs(x.error_rad));
-    r.late_max_abs_s = std::max(r.late_max_abs_s, std::abs(x.s));
+    r.late_max_abs_s = std::max(r.late_max_abs_s, std::abs(x.surface_rad_s));
   }
   if (sim.fault()) throw std::runtime_error("paper claims: " + sim.fault()->message());
   r.metrics = sim.metrics();

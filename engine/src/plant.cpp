@@ -6,7 +6,7 @@
 namespace kjosim {
 
 PlantParams makePlantParams(const Profile& profile) {
-  const DerivedPlant d = derivePlant(profile);
+  const PlantParameters d = derivePlant(profile);
   PlantParams p{};
   p.inertia_kgm2 = d.inertia_kgm2;
   p.viscous_Nms_per_rad = d.viscous_Nms_per_rad;

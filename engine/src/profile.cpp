@@ -4,8 +4,8 @@
 
 namespace kjosim {
 
-DerivedPlant derivePlant(const Profile& p) {
-  DerivedPlant d{};
+PlantParameters derivePlant(const Profile& p) {
+  PlantParameters d{};
   const PatientData& pt = p.patient;
   d.shank_mass_kg = pt.shank_mass_kg.value_or(kShankMassRatio * pt.body_mass_kg);
   d.shank_length_m = pt.shank_length_m.value_or(kShankLengthRatio * pt.height_m);
@@ -131,7 +131,7 @@ void visitFields(FieldVisitor& v, Profile& p) {
 
 std::vector<std::string> checkConsistency(const Profile& p) {
   std::vector<std::string> out;
-  const DerivedPlant d = derivePlant(p);
+  const PlantParameters d = derivePlant(p);
   if (d.shank_mass_kg > 0.15 * p.patient.body_mass_kg) {
     out.push_back("patient.shank_mass_kg: must be at most 15 % of the body mass (got " +
                   formatNumber(d.shank_mass_kg) + " kg of " + formatNumber(p.patient.body_mass_kg) +

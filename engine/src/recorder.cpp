@@ -28,8 +28,9 @@ std::string csvHeader(std::size_t regressor_size) {
 }
 
 void appendCsvRow(std::string& out, const Sample& r, std::size_t regressor_size) {
-  const double fields[] = {r.t_s,       r.theta_d_rad, r.theta_rad, r.omega_d_rad_s, r.omega_rad_s,
-                           r.error_rad, r.s,           r.current_A, r.current_cmd_A};
+  const double fields[] = {r.t_s,           r.theta_d_rad, r.theta_rad,
+                           r.omega_d_rad_s, r.omega_rad_s, r.error_rad,
+                           r.surface_rad_s, r.current_A,   r.current_cmd_A};
   for (double v : fields) {
     appendNumber(out, v);
     out.push_back(',');

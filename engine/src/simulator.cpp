@@ -153,7 +153,7 @@ ReachingTimeBound Simulation::boundFromFirstSteps(const Scenario& scenario) {
       return b;
     }
   }
-  b.s_start = probe.sample().s;
+  b.s_start = probe.sample().surface_rad_s;
   b.t_start_s = probe.sample().t_s;
   auto rounded = [](double v) { return formatNumber(std::round(v * 1e4) / 1e4 + 0.0); };
   const std::string at = " at t = " + formatNumber(b.t_start_s) + " s";
@@ -301,7 +301,7 @@ bool Simulation::computeRow(bool drive_off) {
     return false;
   };
   if (!std::isfinite(out.command_A)) return fail("current_cmd_A", out.command_A);
-  if (!std::isfinite(out.s)) return fail("s", out.s);
+  if (!std::isfinite(out.surface_rad_s)) return fail("s", out.surface_rad_s);
   const Eigen::VectorXd& psi_next = controller_->state().psi_hat;
   for (Eigen::Index j = 0; !drive_off && j < psi_next.size(); ++j) {
     if (!std::isfinite(psi_next(j)) || std::fabs(psi_next(j)) > kMaxAbsPsi) {
@@ -321,14 +321,14 @@ bool Simulation::computeRow(bool drive_off) {
   row.omega_d_rad_s = ref.velocity_rad_s;
   row.omega_rad_s = state_.omega_rad_s;
   row.error_rad = out.error_rad;
-  row.s = out.s;
+  row.surface_rad_s = out.surface_rad_s;
   row.current_A = current;
   row.current_cmd_A = drive_off ? 0.0 : out.command_A;
   row.human_torque_Nm = plant_->humanTorque(t, state_);
   row.saturated = !drive_off && std::fabs(out.command_A) > i_max;
   row.stop_contact = plant_->inContactWithStop(state_);
   row.emergency_stop = drive_off;
-  metrics_.add(t, row.error_rad, row.s, current, row.saturated, row.stop_contact);
+  metrics_.add(t, row.error_rad, row.surface_rad_s, current, row.saturated, row.stop_contact);
   judge_.add(t, row.theta_rad, row.error_rad, current, row.saturated, row.stop_contact);
   return true;
 }

@@ -37,7 +37,7 @@ TEST_CASE("a scheduled change applies from the first row at or after its time", 
   long long first_different = -1;
   while (sim.advance()) {
     REQUIRE(reference.advance());
-    if (first_different < 0 && sim.sample().s != reference.sample().s)
+    if (first_different < 0 && sim.sample().surface_rad_s != reference.sample().surface_rad_s)
       first_different = sim.stepsDone() - 1;
   }
   // 1.2345 s is not a control instant: the change applies at t = 1.235 s (row 1235).
@@ -150,7 +150,7 @@ TEST_CASE("emergencyStop(): a zero-current row one control period after the last
   // The state reached under the last command, not a copy of the last row.
   CHECK(stop.theta_rad != last.theta_rad);
   CHECK(stop.theta_d_rad != last.theta_d_rad);
-  CHECK(std::isfinite(stop.s));
+  CHECK(std::isfinite(stop.surface_rad_s));
   CHECK(sim.emergencyStopped());
   CHECK_FALSE(sim.advance());
   CHECK_FALSE(sim.emergencyStop());

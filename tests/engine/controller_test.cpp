@@ -35,7 +35,7 @@ TEST_CASE("One step of each controller matches the control law by hand", "[contr
     Controller c(p, h, FractionalMethod::Fast, {}, psi0);
     const ControlOutput out = c.update(0.0, x, r);
     const double s = de + p.k * e;
-    CHECK(out.s == Approx(s));
+    CHECK(out.surface_rad_s == Approx(s));
     CHECK(out.command_A == Approx(p.Mbar * (r.acceleration_rad_s2 + p.k * de + reach(s)) + y_psi));
     // Adaptive law: psi += h Gamma / Mbar * Y^T s.
     CHECK(c.state().psi_hat(1) == Approx(-1.0 + h * p.gamma / p.Mbar * y[1] * s));
@@ -45,14 +45,14 @@ TEST_CASE("One step of each controller matches the control law by hand", "[contr
     Controller c(p, h, FractionalMethod::Fast, {}, psi0);
     const ControlOutput out = c.update(0.0, x, r);
     const double s = de + p.k * sig(e, p.alpha);
-    CHECK(out.s == Approx(s));
+    CHECK(out.surface_rad_s == Approx(s));
     const double feed = p.k * p.alpha * std::pow(e, p.alpha - 1) * de;
     CHECK(out.command_A == Approx(p.Mbar * (r.acceleration_rad_s2 + feed + reach(s)) + y_psi));
   }
   SECTION("FFOASMC at t = 0: the integral and the Caputo derivative of g are 0") {
     Controller c(p, h, FractionalMethod::Fast, {}, psi0);
     const ControlOutput out = c.update(0.0, x, r);
-    CHECK(out.s == Approx(de));
+    CHECK(out.surface_rad_s == Approx(de));
     CHECK(out.command_A == Approx(p.Mbar * (r.acceleration_rad_s2 + reach(de)) + y_psi));
   }
   SECTION("extended regressor: fifth column th_r'' = theta_d'' + k D^beta[g]") {
@@ -184,10 +184,10 @@ TEST_CASE("FFOASMC after t = 0: s and k D^beta[g] equal the exact fractional ope
         const double derivative = a * std::pow(t, 1.0 - beta) / std::tgamma(2.0 - beta);
         if (n % 250 != 0 || n == 0) continue;  // later times: 0.25 s ... 3 s
         ++checked;
-        worst_s = std::max(worst_s, std::fabs(out.s - (de + p.k * integral)));
+        worst_s = std::max(worst_s, std::fabs(out.surface_rad_s - (de + p.k * integral)));
         worst_feed = std::max(worst_feed, std::fabs(out.regressor_accel -
                                                     (r.acceleration_rad_s2 + p.k * derivative)));
-        worst_ref = std::max(worst_ref, std::fabs(out.s - (de + p.k * ref.integral())) +
+        worst_ref = std::max(worst_ref, std::fabs(out.surface_rad_s - (de + p.k * ref.integral())) +
                                             std::fabs(out.regressor_accel - r.acceleration_rad_s2 -
                                                       p.k * ref.derivative()));
       }
@@ -221,7 +221,7 @@ TEST_CASE("FFOASMC approaches ITSMC as beta -> 1", "[controller]") {
       const PlantState x{r.angle_rad - e, -de};
       const ControlOutput a = ff.update(t, x, r), b = it.update(t, x, r);
       if (t < 1.0) continue;
-      worst_s = std::max(worst_s, std::fabs(a.s - b.s));
+      worst_s = std::max(worst_s, std::fabs(a.surface_rad_s - b.surface_rad_s));
       worst_feed = std::max(worst_feed, std::fabs(a.regressor_accel - b.regressor_accel));
     }
     *feed_gap = worst_feed;
@@ -263,10 +263,10 @@ TEST_CASE("ITSMC: negative errors and the |e| floor of k alpha |e|^(alpha-1) e'"
     const ControlOutput out = ctl.update(0.5, x, r);
     const double s = c.de + p.k * sig(c.e, p.alpha);
     const double feed = p.k * p.alpha * std::pow(c.floored_abs_e, p.alpha - 1.0) * c.de;
-    CAPTURE(c.e, c.de, out.s, out.regressor_accel);
+    CAPTURE(c.e, c.de, out.surface_rad_s, out.regressor_accel);
     REQUIRE(std::isfinite(out.command_A));
     CHECK(out.error_rad == Approx(c.e).margin(1e-15));
-    CHECK(out.s == Approx(s).margin(1e-12));
+    CHECK(out.surface_rad_s == Approx(s).margin(1e-12));
     CHECK(out.regressor_accel == Approx(r.acceleration_rad_s2 + feed).margin(1e-12));
     CHECK(out.command_A == Approx(p.Mbar * (r.acceleration_rad_s2 + feed + reach(s))).margin(1e-9));
   }
@@ -288,14 +288,15 @@ TEST_CASE("Lyapunov function does not increase beyond the discretisation", "[con
     sc.run.duration_s = 10.0;
     sc.run.theta0_deg = 45.0;
     sc.run.omega0_deg_s = 30.0 * 2 * M_PI * 0.16;  // theta_d'(0)
-    const DerivedPlant d = derivePlant(sc.profile);
+    const PlantParameters d = derivePlant(sc.profile);
     const Eigen::VectorXd psi = nominalEstimate(sc.controller, d, 0.0);
     double worst = 0.0, previous = -1.0;
     bool first = true;
     test::runWith(sc, [&](const Sample& row) {
       Eigen::VectorXd tilde(4);
       for (int j = 0; j < 4; ++j) tilde(j) = row.psi[j] - psi(j);
-      const double v = 0.5 * row.s * row.s + 0.5 * tilde.squaredNorm() / sc.controller.gamma;
+      const double v = 0.5 * row.surface_rad_s * row.surface_rad_s +
+                       0.5 * tilde.squaredNorm() / sc.controller.gamma;
       REQUIRE_FALSE(row.saturated);
       REQUIRE_FALSE(row.stop_contact);
       if (first) *v_start = v;

@@ -9,7 +9,7 @@
 using namespace kjosim;
 
 TEST_CASE("reference-adult derives the SPEC's plant values", "[profile]") {
-  const DerivedPlant d = derivePlant(test::referenceAdult());
+  const PlantParameters d = derivePlant(test::referenceAdult());
   // SPEC §1.1 prints these rounded to three digits.
   CHECK(d.shank_mass_kg == Approx(4.27).margin(0.005));
   CHECK(d.shank_length_m == Approx(0.418).margin(0.0005));
@@ -27,7 +27,7 @@ TEST_CASE("Measured values and derived overrides replace the estimates", "[profi
   Profile p = test::referenceAdult();
   p.patient.shank_mass_kg = 5.0;
   p.patient.shank_length_m = 0.45;
-  DerivedPlant d = derivePlant(p);
+  PlantParameters d = derivePlant(p);
   CHECK(d.shank_mass_kg == 5.0);
   CHECK(d.shank_inertia_kgm2 == Approx(5.0 * std::pow(0.735 * 0.45, 2)));
   p.patient.shank_inertia_kgm2 = 0.5;
@@ -106,7 +106,7 @@ TEST_CASE("Winter's derivation for every bundled profile, against the table", "[
     CHECK(p->orthosis.com_ratio == r.k2);
     CHECK(p->orthosis.inertia_kgm2 == r.jeq_kgm2);
     CHECK(p->drive.km_Nm_per_A == r.km);
-    const DerivedPlant d = derivePlant(*p);
+    const PlantParameters d = derivePlant(*p);
     CHECK(d.shank_mass_kg == Approx(r.m1_kg).epsilon(1e-8));
     CHECK(d.shank_length_m == Approx(r.l1_m).epsilon(1e-8));
     CHECK(d.shank_com_ratio == Approx(0.606).epsilon(1e-12));

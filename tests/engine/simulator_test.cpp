@@ -38,7 +38,7 @@ TEST_CASE("Same inputs, bit-identical output", "[simulator]") {
 
 TEST_CASE("The default scenario is physically sensible", "[simulator]") {
   const Scenario sc = test::defaultScenario();
-  const DerivedPlant d = derivePlant(sc.profile);
+  const PlantParameters d = derivePlant(sc.profile);
   double late_max_error = 0.0, first_error = -1.0, worst_after_start = 0.0;
   long long rows = 0;
   // Whole periods of the sinusoid (T = 1/0.16 = 6.25 s) after the start-up: [7.5, 20) s.
@@ -179,7 +179,7 @@ TEST_CASE("All controllers run the default scenario; reference and fast paths ag
   Simulation a(sc), b(ref);
   double worst_s = 0.0;
   while (a.advance() && b.advance())
-    worst_s = std::max(worst_s, std::fabs(a.sample().s - b.sample().s));
+    worst_s = std::max(worst_s, std::fabs(a.sample().surface_rad_s - b.sample().surface_rad_s));
   CHECK(worst_s < 1e-7);
 }
 
@@ -304,10 +304,10 @@ TEST_CASE("A recorded CSV reads back to the run's numbers, column by column", "[
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
     REQUIRE(cells.size() == 9 + 5 + 4);
-    const double expected[] = {
-        r.t_s,       r.theta_d_rad, r.theta_rad, r.omega_d_rad_s, r.omega_rad_s,
-        r.error_rad, r.s,           r.current_A, r.current_cmd_A, r.psi[0],
-        r.psi[1],    r.psi[2],      r.psi[3],    r.psi[4],        r.human_torque_Nm};
+    const double expected[] = {r.t_s,           r.theta_d_rad, r.theta_rad,      r.omega_d_rad_s,
+                               r.omega_rad_s,   r.error_rad,   r.surface_rad_s,  r.current_A,
+                               r.current_cmd_A, r.psi[0],      r.psi[1],         r.psi[2],
+                               r.psi[3],        r.psi[4],      r.human_torque_Nm};
     for (std::size_t c = 0; c < std::size(expected); ++c) {
       CAPTURE(n, c, cells[c]);
       // Shortest round-trip digits: the text reads back to the same double, bit for bit.

@@ -29,7 +29,7 @@ TEST_CASE("One simulated hour at 1 kHz: bounded memory, sane metrics", "[soak]")
   Scenario sc = test::defaultScenario();
   sc.run.duration_s = 3600.0;
   sc.controller.regressor = RegressorKind::Extended;  // the longest-lived state: 5 estimates
-  const DerivedPlant d = derivePlant(sc.profile);
+  const PlantParameters d = derivePlant(sc.profile);
   const double psi5_true = d.normalised_inertia - sc.controller.Mbar;  // 0.0567 - 5 = -4.943
   Simulation sim(sc);
   std::string rows;  // each row formatted as for a recording, then dropped (no 900 MB file)
@@ -39,7 +39,7 @@ TEST_CASE("One simulated hour at 1 kHz: bounded memory, sane metrics", "[soak]")
     rows.clear();
     appendCsvRow(rows, sim.sample(), sim.regressorSize());
     const Sample& r = sim.sample();
-    REQUIRE(std::isfinite(r.s));
+    REQUIRE(std::isfinite(r.surface_rad_s));
     if (r.t_s >= 540.0 && r.t_s <= 600.0)
       early_error = std::max(early_error, std::fabs(r.error_rad));
     if (r.t_s >= 3540.0) late_error = std::max(late_error, std::fabs(r.error_rad));

@@ -364,7 +364,7 @@ TEST_CASE("Ts bound from the surface FFOASMC drives: s(h), checked against the c
   CHECK(*b.bound_s == Approx(kStep_s + reachingTimeBound(cp, s_h)).epsilon(1e-12));
   CHECK(*b.bound_s == Approx(4.7274).margin(1e-3));
   // s(0) = e'(0) alone would have promised less time than the controller needs to be given.
-  CHECK(*b.bound_s > reachingTimeBound(cp, row0.s) + 0.2);
+  CHECK(*b.bound_s > reachingTimeBound(cp, row0.surface_rad_s) + 0.2);
   CHECK_THAT(b.note, Catch::Contains("after the first control step"));
   CHECK_THAT(b.note, Catch::Contains("matched model"));
   // The metrics carry the same value and words.
@@ -385,8 +385,9 @@ TEST_CASE("Ts bound: an exercise that starts at rest from 90 deg off is no longe
   sc.run.theta0_deg = 0.0;  // s(0) = e'(0) = 0: the old bound read "0.000 s"
   Simulation sim(sc);
   REQUIRE(sim.advance());
-  CHECK(sim.sample().s == 0.0);
-  CHECK(reachingTimeBound(sc.controller, sim.sample().s) == 0.0);  // the closed form's answer
+  CHECK(sim.sample().surface_rad_s == 0.0);
+  CHECK(reachingTimeBound(sc.controller, sim.sample().surface_rad_s) ==
+        0.0);  // the closed form's answer
   const ReachingTimeBound b = reachingTimeBound(sc);
   REQUIRE(b.bound_s);
   CHECK(*b.bound_s > 1.0);

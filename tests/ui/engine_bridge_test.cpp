@@ -57,10 +57,10 @@ TEST_CASE("a run on the engine thread equals the headless run", "[engine_bridge]
   REQUIRE(rows.size() == static_cast<std::size_t>(sim.plannedSteps()));
   bool identical = true;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    identical = identical && rows[i].t_s == expected[i].t_s &&
-                rows[i].theta_rad == expected[i].theta_rad &&
-                rows[i].current_A == expected[i].current_A && rows[i].s == expected[i].s &&
-                rows[i].psi == expected[i].psi;
+    identical =
+        identical && rows[i].t_s == expected[i].t_s && rows[i].theta_rad == expected[i].theta_rad &&
+        rows[i].current_A == expected[i].current_A &&
+        rows[i].surface_rad_s == expected[i].surface_rad_s && rows[i].psi == expected[i].psi;
   }
   REQUIRE(identical);
   const RunMetrics got = bridge.metrics(), want = runToEnd(sc);

@@ -199,7 +199,7 @@ TEST_CASE("a session's controller_changes replay in the window as in the engine,
   sc.controller_changes = {{0.75, "k", 2.5, {}}, {1.5, "switching", 0.0, "sign"}};
   const QString file = dir.path() + "/changes.json";
   QString error;
-  REQUIRE(writeFileAtomically(file, QByteArray::fromStdString(sessionToJson(sc)), &error));
+  REQUIRE(writeFileMakingDirs(file, QByteArray::fromStdString(sessionToJson(sc)), &error));
   REQUIRE(w.loadSessionFile(file, &error));
   REQUIRE(w.scenario().controller_changes == sc.controller_changes);
   w.setSpeedFactor(0.0);

@@ -323,7 +323,7 @@ void ProfilePanel::showModeFields() {
 
 void ProfilePanel::updateDerived() {
   const Profile p = profile();
-  const DerivedPlant d = derivePlant(p);
+  const PlantParameters d = derivePlant(p);
   const QString sq = QString::fromUtf8("²");
   // Computed from the form as it is: say so when that input is invalid (issue 8 item 9).
   const bool stale = !problems().isEmpty() || !checkConsistency(p).empty();

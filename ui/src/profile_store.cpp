@@ -48,7 +48,7 @@ QString uniqueUserProfilePath(const ProfileDirs& dirs, const QString& name) {
   return path;
 }
 
-bool writeFileAtomically(const QString& path, const QByteArray& content, QString* error,
+bool writeFileMakingDirs(const QString& path, const QByteArray& content, QString* error,
                          qint64 fail_after_bytes) {
   auto fail = [&](const QString& why) {
     if (error) *error = path + ": " + why;
@@ -85,7 +85,7 @@ bool saveProfile(const QString& path, const Profile& profile, const ProfileDirs&
     if (error) *error = "not saved: " + QString::fromStdString(problems.front());
     return false;
   }
-  return writeFileAtomically(path, QByteArray::fromStdString(profileToJson(profile)), error,
+  return writeFileMakingDirs(path, QByteArray::fromStdString(profileToJson(profile)), error,
                              fail_after_bytes);
 }
 

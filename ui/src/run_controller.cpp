@@ -85,7 +85,7 @@ QString RunController::start(const Scenario& sc, double speed, bool paused) {
   setNotices({}, {});
   bridge_.setSpeed(speed);
   // The setup beside the recording: a crash leaves both, and the recovery names and restores it.
-  writeFileAtomically(recordingSessionPath(recording_),
+  writeFileMakingDirs(recordingSessionPath(recording_),
                       QByteArray::fromStdString(sessionToJson(sc)), nullptr);
   const QString err = bridge_.start(sc, recording_, paused);
   if (!err.isEmpty()) {
@@ -236,7 +236,7 @@ bool RunController::exportCsv(const QString& path, QString* error) {
 bool RunController::saveRunAsSession(const QString& path, QString* error) {
   if (!has_run_ && error) *error = "There is no run to save yet.";
   const Scenario sc = bridge_.runAsScenario();  // its start + every change applied in it
-  return has_run_ && writeFileAtomically(path, QByteArray::fromStdString(sessionToJson(sc)), error);
+  return has_run_ && writeFileMakingDirs(path, QByteArray::fromStdString(sessionToJson(sc)), error);
 }
 
 // --- recordings of an interrupted session -------------------------------------------------------

@@ -13,7 +13,7 @@ ChannelValues toChannels(const Sample& r) {
   return {static_cast<float>(r.theta_d_rad * kRadToDeg),
           static_cast<float>(r.theta_rad * kRadToDeg),
           static_cast<float>(r.error_rad * kRadToDeg),
-          static_cast<float>(r.s),
+          static_cast<float>(r.surface_rad_s),
           static_cast<float>(r.current_A),
           static_cast<float>(r.psi[0]),
           static_cast<float>(r.psi[1]),

@@ -137,7 +137,7 @@ bool SetupFiles::saveSessionFile(const QString& path, QString* error) {
       *error = "Not saved: the scenario is not valid (" + p_.model->problems().front() + ")";
     return false;
   }
-  if (!writeFileAtomically(path, QByteArray::fromStdString(sessionToJson(p_.model->scenario())),
+  if (!writeFileMakingDirs(path, QByteArray::fromStdString(sessionToJson(p_.model->scenario())),
                            error))
     return false;
   p_.history->markSaved();

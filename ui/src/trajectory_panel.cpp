@@ -618,7 +618,7 @@ QString TrajectoryPanel::saveFile(const QString& path) {
   TrajectorySpec s = spec();
   s.csv_file.clear();  // samples are written inline, so the file stands on its own
   QString error;
-  if (!writeFileAtomically(path, QByteArray::fromStdString(trajectoryToJson(s)), &error))
+  if (!writeFileMakingDirs(path, QByteArray::fromStdString(trajectoryToJson(s)), &error))
     return error;
   return {};
 }

@@ -71,12 +71,12 @@ double reachingTimeBound(const ControllerParams& p, double s0);
 double switchingValue(const ControllerParams& p, double s, double t_s);
 
 /// The true parameter vector psi for the regressor (SPEC §2), from the plant.
-Eigen::VectorXd nominalEstimate(const ControllerParams& p, const DerivedPlant& plant,
+Eigen::VectorXd nominalEstimate(const ControllerParams& p, const PlantParameters& plant,
                                 double constant_human_torque_Nm);
 
 struct ControlOutput {
-  double command_A;  // f before saturation
-  double s;          // sliding surface
+  double command_A;      // f before saturation
+  double surface_rad_s;  // sliding surface
   double error_rad;
   double regressor_accel;  // th_r'' = theta_d'' + k D^beta[g] (the 5th regressor column)
 };

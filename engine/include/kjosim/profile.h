@@ -56,7 +56,7 @@ struct MotionLimits {
 };
 
 /// Mechanical stops and the regularised sign of the plant (SPEC §1).
-struct PlantModelData {
+struct StopFrictionData {
   double stop_stiffness_Nm_per_rad = 500.0;
   double stop_damping_Nms_per_rad = 5.0;
   double friction_smoothing_rad_s = 1e-3;  // sgn(w) ~ tanh(w / this)
@@ -71,12 +71,12 @@ struct Profile {
   DerivedOverrides overrides;
   HumanTorqueData human_torque;
   MotionLimits limits;
-  PlantModelData plant;
+  StopFrictionData plant;
   ClinicalLimits clinical;  // the run's verdict limits; in the file's "limits" object too
 };
 
 /// The plant parameters of SPEC §1, in SI units.
-struct DerivedPlant {
+struct PlantParameters {
   double shank_mass_kg;
   double shank_length_m;
   double shank_com_ratio;
@@ -96,7 +96,7 @@ constexpr double kShankLengthRatio = 0.246;
 constexpr double kShankComRatio = 0.606;
 constexpr double kShankGyrationRatio = 0.735;
 
-DerivedPlant derivePlant(const Profile& profile);
+PlantParameters derivePlant(const Profile& profile);
 
 /// The field list of a profile (see schema.h).
 void visitFields(FieldVisitor& v, Profile& profile);

@@ -86,7 +86,7 @@ struct Sample {
   double omega_d_rad_s;
   double omega_rad_s;
   double error_rad;
-  double s;
+  double surface_rad_s;
   double current_A;           // applied (after saturation)
   double current_cmd_A;       // commanded f
   std::array<double, 5> psi;  // psi_hat used at t (psi[4] only with the extended regressor)
@@ -147,7 +147,7 @@ class Simulation {
   const std::vector<ControllerChange>& appliedChanges() const { return applied_changes_; }
 
   const Scenario& scenario() const { return scenario_; }
-  const DerivedPlant& plant() const { return derived_; }
+  const PlantParameters& plant() const { return derived_; }
   std::size_t regressorSize() const { return controller_->regressorSize(); }
   std::optional<double> tsBound_s() const { return bound_.bound_s; }
   const ReachingTimeBound& reachingBound() const { return bound_; }
@@ -161,7 +161,7 @@ class Simulation {
   bool computeRow(bool drive_off);
   void applyScheduledChanges(double t_s);
   Scenario scenario_;
-  DerivedPlant derived_;
+  PlantParameters derived_;
   std::unique_ptr<HumanTorque> human_;
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Trajectory> trajectory_;

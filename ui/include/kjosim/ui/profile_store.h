@@ -31,7 +31,7 @@ QString uniqueUserProfilePath(const ProfileDirs& dirs, const QString& name);
 /// Writes content to path through QSaveFile (temporary file + rename on commit). On failure
 /// returns false with the reason, and the previous file, if any, is untouched.
 /// fail_after_bytes >= 0 is for tests: the write stops there as if the disk were full.
-bool writeFileAtomically(const QString& path, const QByteArray& content, QString* error,
+bool writeFileMakingDirs(const QString& path, const QByteArray& content, QString* error,
                          qint64 fail_after_bytes = -1);
 
 /// Saves a profile as JSON (profileToJson). Refuses an invalid profile (checkFields /
