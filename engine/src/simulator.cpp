@@ -90,8 +90,15 @@ std::string Fault::message() const {
                                : " is not a finite number");
 }
 
-Simulation::Simulation(const Scenario& scenario) : Simulation(scenario, ProbeTag{}) {
+Simulation::Simulation(const Scenario& scenario)
+    : Simulation(throwIfInvalid(scenario), ProbeTag{}) {
   bound_ = boundFromFirstSteps(scenario_);
+}
+
+const Scenario& Simulation::throwIfInvalid(const Scenario& scenario) {
+  const auto problems = checkScenario(scenario);
+  if (!problems.empty()) throw std::invalid_argument(joinProblems(problems, "; "));
+  return scenario;
 }
 
 Simulation::Simulation(const Scenario& scenario, ProbeTag)
@@ -101,8 +108,8 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
       substeps_(scenario.run.substeps),
       metrics_(scenario.run.dt_s, scenario.run.reach_tolerance, scenario.run.reach_hold_s),
       judge_(scenario.profile.clinical, scenario.profile.drive.i_max_A, scenario.run.dt_s) {
-  const auto problems = checkScenario(scenario_);
-  if (!problems.empty()) throw std::invalid_argument(joinProblems(problems, "; "));
+  // Checked by the caller: the public constructor, or the probe of a checked scenario (its
+  // first steps are a shorter run of the same setup, so they pass the same checks).
   const RunSettings& run = scenario_.run;
   const double horizon_s =
       (run.continuous ? std::max(run.duration_s, kContinuousHorizon_s) : run.duration_s) + 2.0 * h_;
@@ -180,6 +187,10 @@ ReachingTimeBound reachingTimeBound(const Scenario& scenario) {
     b.note = "n/a: the scenario cannot run (" + problems.front().str() + ")";
     return b;
   }
+  return Simulation::boundFromFirstSteps(scenario);
+}
+
+ReachingTimeBound reachingTimeBoundOfChecked(const Scenario& scenario) {
   return Simulation::boundFromFirstSteps(scenario);
 }
 
