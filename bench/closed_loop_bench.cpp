@@ -1,5 +1,5 @@
-// The full closed loop on the default scenario (SPEC §5): control steps per second with and
-// without CSV recording, per-step cost late vs early in a 1e6-step run, peak RSS.
+// The full closed loop on the default scenario (docs/model.md §5): control steps per second with
+// and without CSV recording, per-step cost late vs early in a 1e6-step run, peak RSS.
 //   build/default/bench/closed_loop_bench [--quick]
 #include <cstdio>
 #include <cstring>

@@ -1,6 +1,6 @@
 // Fractional operators alone: reference (full memory) vs fast (sum of exponentials) path.
-// Prints ns/step for both operators together, the error against the exact values of SPEC §3
-// (g(t) = t, which both schemes reproduce exactly, so what remains is the kernel approximation
+// Prints ns/step for both operators together, the error against the exact values of docs/model.md
+// §3 (g(t) = t, which both schemes reproduce exactly, so what remains is the kernel approximation
 // and rounding), and the number of exponentials K.
 //   build/default/bench/fractional_bench [--quick]
 #include <cmath>

@@ -1,4 +1,4 @@
-// Controllers (SPEC §2): the control law term by term, the Lyapunov function, the Caputo
+// Controllers (docs/model.md §2): the control law term by term, the Lyapunov function, the Caputo
 // start-up, the finite-time bound and chattering.
 #include "kjosim/controller.h"
 #include "kjosim/control_law.h"

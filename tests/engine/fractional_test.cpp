@@ -1,5 +1,5 @@
-// Fractional operators against exact values (SPEC §3), measured convergence orders, fractional
-// relaxation (Mittag-Leffler), and the fast path against the full-memory reference.
+// Fractional operators against exact values (docs/model.md §3), measured convergence orders,
+// fractional relaxation (Mittag-Leffler), and the fast path against the full-memory reference.
 #include "kjosim/fractional.h"
 
 #include <catch2/catch.hpp>
@@ -32,7 +32,7 @@ double exactI(double beta, double p) {
 
 }  // namespace
 
-TEST_CASE("SPEC §3 exact values at t = 1 (beta = 0.99)", "[fractional]") {
+TEST_CASE("Exact values of docs/model.md §3 at t = 1 (beta = 0.99)", "[fractional]") {
   // Linear g is reproduced exactly by both schemes (piecewise-linear interpolation), so these
   // hold to rounding on a coarse grid; t^2 needs a fine grid (error O(h^(2-beta))).
   for (auto method : {FractionalMethod::Reference, FractionalMethod::Fast}) {
@@ -89,7 +89,8 @@ TEST_CASE("Measured convergence orders within 0.25 of theory", "[fractional]") {
 }
 
 TEST_CASE("Relaxation D^a y = -y follows the Mittag-Leffler function", "[fractional]") {
-  // Implicit L1: D_(n+1) = local y_(n+1) + rest = -y_(n+1). Exact y(1) = E_a(-1) (SPEC §3).
+  // Implicit L1: D_(n+1) = local y_(n+1) + rest = -y_(n+1). Exact y(1) = E_a(-1) (docs/model.md
+  // §3).
   const std::pair<double, double> cases[] = {{0.5, 0.4275835761558070},
                                              {0.7, 0.3996119781155994},
                                              {0.9, 0.3760660214246419},

@@ -1,4 +1,4 @@
-// Human torque modes (SPEC §1.2): values, signs, seeded reproducibility.
+// Human torque modes (docs/model.md §1.2): values, signs, seeded reproducibility.
 #include "kjosim/human_torque.h"
 
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Run metrics (SPEC §5) on synthetic signals with known answers.
+// Run metrics (docs/model.md §5) on synthetic signals with known answers.
 #include "kjosim/metrics.h"
 
 #include <catch2/catch.hpp>

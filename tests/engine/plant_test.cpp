@@ -1,4 +1,4 @@
-// Plant: gravity equilibrium, mechanical stops, energy balance (SPEC §1).
+// Plant: gravity equilibrium, mechanical stops, energy balance (docs/model.md §1).
 #include "kjosim/plant.h"
 
 #include <cmath>
@@ -46,10 +46,11 @@ TEST_CASE("At rest with zero current the shank settles at 90 deg", "[plant]") {
 }
 
 TEST_CASE("Mechanical stops hold the shank at the ends of [0, 120] deg", "[plant]") {
-  // The stops are a spring-damper (SPEC defaults 500 N m/rad, 5 N m s/rad): they hold the shank
-  // at the range end up to their deflection. Driven at full current from 20 deg inside the range,
-  // the overshoot is bounded by energy, 1/2 k d^2 <= T (20 deg + d), and the shank comes to rest
-  // at the static deflection T / k (less the gravity and friction that help it back).
+  // The stops are a spring-damper (defaults of docs/model.md §6: 500 N m/rad, 5 N m s/rad): they
+  // hold the shank at the range end up to their deflection. Driven at full current from 20 deg
+  // inside the range, the overshoot is bounded by energy, 1/2 k d^2 <= T (20 deg + d), and the
+  // shank comes to rest at the static deflection T / k (less the gravity and friction that help it
+  // back).
   const Profile profile = test::referenceAdult();
   const PlantParameters p = derivePlant(profile);
   const Plant plant(p, nullptr);

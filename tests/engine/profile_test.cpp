@@ -1,4 +1,4 @@
-// Profile derivation (SPEC §1.1, Winter's table) and overrides.
+// Profile derivation (docs/model.md §1.1, Winter's table) and overrides.
 #include "kjosim/profile.h"
 
 #include <filesystem>
@@ -8,9 +8,9 @@
 
 using namespace kjosim;
 
-TEST_CASE("reference-adult derives the SPEC's plant values", "[profile]") {
+TEST_CASE("reference-adult derives the plant values of docs/model.md §1.1", "[profile]") {
   const PlantParameters d = derivePlant(test::referenceAdult());
-  // SPEC §1.1 prints these rounded to three digits.
+  // docs/model.md §1.1 prints these rounded to three digits.
   CHECK(d.shank_mass_kg == Approx(4.27).margin(0.005));
   CHECK(d.shank_length_m == Approx(0.418).margin(0.0005));
   CHECK(d.shank_inertia_kgm2 == Approx(0.403).margin(0.0005));
@@ -56,8 +56,8 @@ TEST_CASE("Cross-field consistency rules", "[profile]") {
 }
 
 TEST_CASE("Winter's derivation for every bundled profile, against the table", "[profile]") {
-  // Winter, Table 4.1 (SPEC §1.1): shank+foot mass 0.061 x body mass, length 0.246 x height,
-  // centre of mass 0.606 x length from the knee, radius of gyration 0.735 x length; then
+  // Winter, Table 4.1 (docs/model.md §1.1): shank+foot mass 0.061 x body mass, length 0.246 x
+  // height, centre of mass 0.606 x length from the knee, radius of gyration 0.735 x length; then
   //   Jk = m1 (0.735 l1)^2, J = Jk + Jeq_ex, B = fvk + fvex, A = fsk + fsex,
   //   tau_g = (m1 0.606 l1 + m3 k2 l3) 9.81, M = J / km.
   // The inputs are the bundled files' numbers; the derived columns were computed by hand

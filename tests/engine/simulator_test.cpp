@@ -124,7 +124,8 @@ TEST_CASE("A matched model tracks far better: the paper's gap, shown", "[simulat
 TEST_CASE("All controllers run the default scenario; reference and fast paths agree",
           "[simulator]") {
   // Independent references for the RMS error over 10 s (10001 rows), from e0 = pi/4:
-  //  - upper: the ideal closed loop of SPEC §2 (exact model, no current limit), integrated here
+  //  - upper: the ideal closed loop of docs/model.md §2 (exact model, no current limit), integrated
+  //  here
   //    by explicit Euler at 0.1 ms: s' = -rho s - mu sig(s)^lambda - eta s/(|s| + chi(t)) and
   //    e' = s - k sigma(e), with sigma(e) = e (ISMC) or sig(e)^alpha (ITSMC; FFOASMC with
   //    beta = 0.99 is within 1 % of it), s(0) = e'(0) + k sigma(e0). The plant's real M = 0.057
@@ -224,7 +225,8 @@ TEST_CASE("Gains change between steps; state-bearing parameters are refused", "[
   CHECK_THAT(sim.applyControllerParams(p), Catch::StartsWith("eta: must be >= 0"));
 }
 
-TEST_CASE("CSV recording: SPEC columns, partial file until commit", "[recorder]") {
+TEST_CASE("CSV recording: the columns of docs/model.md §5, partial file until commit",
+          "[recorder]") {
   CHECK(csvHeader(4) ==
         "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
         "psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact,emergency_stop\n");

@@ -22,9 +22,9 @@ double rssKiB() {
 }  // namespace
 
 TEST_CASE("One simulated hour at 1 kHz: bounded memory, sane metrics", "[soak]") {
-  // The extended regressor (SPEC §2, beyond the paper) estimates psi_5 = M - Mbar, the term the
-  // paper's regressor leaves out. Over the hour it keeps learning, so the tracking error and
-  // the distance of psi_5 from its true value must keep falling: minute 59-60 is compared with
+  // The extended regressor (docs/model.md §2, beyond the paper) estimates psi_5 = M - Mbar, the
+  // term the paper's regressor leaves out. Over the hour it keeps learning, so the tracking error
+  // and the distance of psi_5 from its true value must keep falling: minute 59-60 is compared with
   // minute 9-10 of the same run (the reference), with the factors stated below.
   Scenario sc = test::defaultScenario();
   sc.run.duration_s = 3600.0;

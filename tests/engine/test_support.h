@@ -17,7 +17,7 @@ inline Profile referenceAdult() {
   return *p;
 }
 
-/// SPEC default scenario: reference-adult, paper sinusoid, FFOASMC, 20 s at 1 ms.
+/// The default scenario (docs/model.md §6): reference-adult, paper sinusoid, FFOASMC, 20 s at 1 ms.
 inline Scenario defaultScenario() {
   Scenario sc;
   sc.profile = referenceAdult();

@@ -1,4 +1,4 @@
-// Trajectories (SPEC §4): analytic derivatives, minimum-jerk waypoints, ramp-and-hold, CSV
+// Trajectories (docs/model.md §4): analytic derivatives, minimum-jerk waypoints, ramp-and-hold, CSV
 // spline, and the limit checks with their messages.
 #include "kjosim/trajectory.h"
 

@@ -266,7 +266,7 @@ TEST_CASE("an emergency stop ends the run with a zero-current row at the next co
   lines.removeLast();  // after the final newline
   REQUIRE(lines.size() == static_cast<int>(rows.size()) + 1);
   const QList<QByteArray> fields = lines.back().split(',');
-  REQUIRE(fields.value(7) == "0");  // current_A (SPEC §5 column 8)
+  REQUIRE(fields.value(7) == "0");  // current_A (docs/model.md §5 column 8)
   REQUIRE(fields.value(8) == "0");  // current_cmd_A
   REQUIRE(fields.back() == "1");    // emergency_stop
   REQUIRE(lines[lines.size() - 2].split(',').back() == "0");

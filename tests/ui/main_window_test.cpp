@@ -94,7 +94,7 @@ TEST_CASE("a run from the controls fills every chart and matches a headless run"
   REQUIRE(w.charts()->view() == ChartsPanel::View::Whole);  // finished: the whole run
   REQUIRE(w.resetAction()->isEnabled());
 
-  // Export: the full-rate recording, SPEC §5 columns.
+  // Export: the full-rate recording, docs/model.md §5 columns.
   const QString csv = dir.path() + "/export.csv";
   QString error;
   REQUIRE(w.exportCsv(csv, &error));

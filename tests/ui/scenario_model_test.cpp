@@ -118,7 +118,7 @@ TEST_CASE("the model alone: a batch is one check; problems split by panel", "[sc
   CHECK(model.counts().checks == 2);
   CHECK(model.counts().bounds == 1);
   REQUIRE_FALSE(model.valid());
-  CHECK_FALSE(model.inlineProblems().trajectory.isEmpty());
+  CHECK_FALSE(model.inlineProblems().trajectory.empty());
   // A form problem hides the engine's problems of the same section (they judge a stale value).
   model.setTrajectory(far, {"amplitude_deg: not a number"});
   CHECK(model.problems().front() == "trajectory.amplitude_deg: not a number");

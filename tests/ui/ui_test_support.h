@@ -39,7 +39,7 @@ inline void spin(int ms) {
   }
 }
 
-/// reference-adult + the paper sinusoid + FFOASMC defaults (SPEC §5).
+/// reference-adult + the paper sinusoid + FFOASMC defaults (docs/model.md §5).
 inline Scenario defaultScenario() {
   Scenario sc;
   Problems problems;

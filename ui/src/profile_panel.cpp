@@ -73,7 +73,7 @@ ProfilePanel::ProfilePanel(const ProfileDirs& dirs, QWidget* parent)
   derived_->setWordWrap(true);
   derived_->setTextFormat(Qt::RichText);
   derived_->setToolTip(
-      "Plant parameters of SPEC §1 derived from the values below (Winter's "
+      "Plant parameters (the model: docs/model.md §1), derived from the values below (Winter's "
       "anthropometric table), or the direct values when given");
   layout->addWidget(derived_);
 

@@ -74,7 +74,7 @@ double reachingTimeBound(const ControllerParams& p, double s0);
 /// sgn replacement chosen by the parameters, at time t_s.
 double switchingValue(const ControllerParams& p, double s, double t_s);
 
-/// The true parameter vector psi for the regressor (SPEC §2), from the plant.
+/// The true parameter vector psi for the regressor (docs/model.md §2), from the plant.
 Eigen::VectorXd nominalEstimate(const ControllerParams& p, const PlantParameters& plant,
                                 double constant_human_torque_Nm);
 

@@ -1,5 +1,5 @@
 // Human knee torque tau_k(t, theta, omega): the patient's own effort or resistance, seen by the
-// controller as a disturbance (SPEC §1.2). Deterministic: spasm onsets come from a seeded
+// controller as a disturbance (docs/model.md §1.2). Deterministic: spasm onsets come from a seeded
 // generator whose sequence is fixed by the C++ standard (mt19937_64).
 //
 // A HumanTorque is immutable after construction; any thread may call torque().

@@ -1,4 +1,4 @@
-// Run metrics of SPEC §5, accumulated step by step in O(1) memory.
+// Run metrics of docs/model.md §5, accumulated step by step in O(1) memory.
 //
 // The measured reaching time is the first t with |s| <= tolerance that stays so for hold_s;
 // errors "after reach" are accumulated from that candidate time on and kept once confirmed.

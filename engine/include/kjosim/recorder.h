@@ -1,6 +1,6 @@
-// CSV recording of a run (SPEC §5 columns, SI units, '.' decimals, shortest round-trip digits
-// so the file is deterministic and exact). The recorder writes to "<path>.partial" and renames
-// to <path> only on commit(), so an aborted or crashed run never leaves a file that looks
+// CSV recording of a run (docs/model.md §5 columns, SI units, '.' decimals, shortest round-trip
+// digits so the file is deterministic and exact). The recorder writes to "<path>.partial" and
+// renames to <path> only on commit(), so an aborted or crashed run never leaves a file that looks
 // complete. Rows are buffered and written in 256 KiB blocks; flush() forces them out (the GUI calls
 // it at least once a second). One thread owns a recorder.
 #pragma once

@@ -1,5 +1,5 @@
-// The fixed-step closed loop (SPEC §2.2): at every control period h the controller reads the
-// state, computes a current command, the drive clips it to +-i_max, and the plant is integrated
+// The fixed-step closed loop (docs/model.md §2.2): at every control period h the controller reads
+// the state, computes a current command, the drive clips it to +-i_max, and the plant is integrated
 // over the period by RK4 with the current held (zero-order hold).
 //
 // A Scenario (profile -> trajectory -> controller -> run settings) is wired into a Simulation in
@@ -80,7 +80,7 @@ ReachingTimeBound reachingTimeBound(const Scenario& scenario);
 /// asks for the bound here. Calling it with an invalid scenario is undefined.
 ReachingTimeBound reachingTimeBoundOfChecked(const Scenario& scenario);
 
-/// One control step, the row of the CSV (SPEC §5).
+/// One control step, the row of the CSV (docs/model.md §5).
 struct Sample {
   double t_s;
   double theta_d_rad;

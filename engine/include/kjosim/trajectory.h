@@ -1,4 +1,4 @@
-// Desired knee trajectories designed by the therapist (SPEC §4): sinusoid, minimum-jerk
+// Desired knee trajectories designed by the therapist (docs/model.md §4): sinusoid, minimum-jerk
 // waypoints, ramp-and-hold exercises and CSV import. Every type supplies theta_d and its first
 // two derivatives analytically (CSV: a clamped cubic spline, C2 inside the data, at rest after).
 //

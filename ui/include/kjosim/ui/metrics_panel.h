@@ -1,4 +1,4 @@
-// The live run metrics of SPEC §5 beside the charts, in display units (angles in degrees).
+// The live run metrics of docs/model.md §5 beside the charts, in display units (angles in degrees).
 // metricRows() is the single formatting of a RunMetrics, shared with the comparison table so
 // both always agree with each other and with a headless run.
 //

@@ -1,5 +1,5 @@
-// Trajectory designer (SPEC §4): the type and its parameters (generated form), waypoints in a
-// table and as draggable points on the preview, and a preview of θd over the run with the
+// Trajectory designer (docs/model.md §4): the type and its parameters (generated form), waypoints
+// in a table and as draggable points on the preview, and a preview of θd over the run with the
 // 0–120° band and a mark wherever a range, velocity or acceleration limit of the current profile
 // is broken, with the message. Load/save JSON, import CSV, bundled examples.
 //
