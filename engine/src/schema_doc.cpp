@@ -2,11 +2,25 @@
 // generated from visitFields().
 #include <set>
 
+#include "kjosim/controller_changes.h"
 #include "kjosim/io.h"
 
 namespace kjosim {
 
 namespace {
+
+/// The names a controller change may carry, from the one list of them (controller_changes.h).
+std::string changeNames() {
+  std::string out;
+  for (const std::string& n : controllerChangeNames()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+std::string switchingTokens() {
+  std::string out;
+  for (std::string_view t : kSwitchingNames) out += (out.empty() ? "" : "|") + std::string(t);
+  return out;
+}
 
 // Documentation rows through visitFields().
 class DocWriter final : public FieldVisitor {
@@ -107,9 +121,10 @@ std::string schemaMarkdown() {
       "`[[t_s, name, value], ...]`, e.g. `[[4.979, \"k\", 1.5], [9.5, \"switching\", "
       "\"sign\"]]`. Each takes effect from the first control instant t_n = n dt_s >= t_s (the GUI "
       "records the exact t_n of a live change, so the session reproduces the run bit for bit). "
-      "name: the `--set` names rho k alpha Mbar lambda eta mu gamma chi_n phi i_max, or "
-      "itsmc_error_floor_rad, sign_smoothing_rad_s, switching (value pseudo|sign|sat|tanh); beta "
-      "can only change between runs. Rules: value within the field's rule, 0 <= t_s <= "
+      "name: one of " +
+      changeNames() + " (switching takes " + switchingTokens() +
+      "); beta, the controller type, the regressor and "
+      "psi0 can only change between runs. Rules: value within the field's rule, 0 <= t_s <= "
       "duration_s, times never decrease, one change per name and time.\n";
   appendTable<ControllerParams>(out, "\n### controller");
   appendTable<RunSettings>(out, "\n### run");
