@@ -1,6 +1,7 @@
 // Internals shared by the engine's file readers and writers (io_*.cpp, profile_folders.cpp,
-// session_io.cpp): the JSON type, the format version, and the field walkers that read and write
-// a config struct through its visitFields(). Private to the engine (not installed, no Qt).
+// session_io.cpp, study_io.cpp, study_results_io.cpp): the JSON type, the format version, the
+// message helpers, and the field walkers that read and write a config struct through its
+// visitFields(). Private to the engine (not installed, no Qt).
 // Pure functions; reentrant, any thread.
 #pragma once
 
@@ -23,6 +24,8 @@ constexpr int kFormatVersion = 1;
 std::string shortJson(const Json& j);
 /// "a number", "text", "a list"... for "must be X (got Y)" messages.
 std::string typeName(const Json& j);
+/// Levenshtein distance, for "did you mean" suggestions.
+std::size_t editDistance(std::string_view a, std::string_view b);
 /// Parses a JSON object; reports invalid JSON, duplicate keys and a non-object root.
 std::optional<Json> parseJson(const std::string& text, const std::string& file, Problems& problems);
 /// Checks "kind" (required) and "version" (optional, must be kFormatVersion).
