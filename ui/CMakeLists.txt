@@ -49,6 +49,7 @@ add_library(kjosim_ui STATIC
   src/edit_history.cpp
   src/engine_bridge.cpp
   src/field_form.cpp
+  src/field_form_builder.cpp
   src/frame_meter.cpp
   src/labels.cpp
   src/live_chart.cpp
