@@ -236,7 +236,9 @@ TEST_CASE("study: a faulting run is reported, the study completes", "[study-cli]
 }
 
 TEST_CASE("study: Ctrl-C cancels cleanly and writes nothing", "[study-cli]") {
-  write("long.json", studyJson("", "[]", 600.0));
+  // Runs of 3600 s (3.6e6 steps, over a second each even on a fast machine): the signal comes
+  // 0.7 s after the start, before any run can finish, whatever the machine's speed.
+  write("long.json", studyJson("", "[]", 3600.0));
   const Result r =
       kjosim::test::runShell(workDir(), "{ " + kEnv +
                                             "'" KJOSIM_CLI
