@@ -4,7 +4,7 @@
 // control period and owns what it remembers between periods (psi_hat, the fractional memory). The
 // sliding-mode laws (FFOASMC, ITSMC, ISMC) differ only in their surface s and its feed-forward;
 // they share the reaching law and the adaptive law (engine/src/sliding_mode_laws.cpp). A law
-// without a sliding surface reports its own s (see ControlOutput::s and docs/engine.md
+// without a sliding surface reports its own s (see ControlOutput::surface_rad_s and docs/engine.md
 // "Control laws").
 //
 // The table controlLaws() is the only list of laws: the session file's `controller.type` tokens,
