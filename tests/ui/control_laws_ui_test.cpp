@@ -19,6 +19,7 @@
 
 using namespace kjosim;
 using namespace kjosim::ui;
+using test::runEnded;
 using test::waitUntil;
 
 namespace {
@@ -41,12 +42,6 @@ bool rowShown(FieldForm* form, const char* key) {
   QWidget* editor = form->editor(key);
   REQUIRE(editor != nullptr);
   return editor->isVisibleTo(form);
-}
-
-bool runEnded(MainWindow& w) {
-  const auto s = w.bridge().state();
-  return s == EngineBridge::State::Finished || s == EngineBridge::State::Stopped ||
-         s == EngineBridge::State::Faulted;
 }
 
 }  // namespace

@@ -40,6 +40,7 @@
 
 using namespace kjosim;
 using namespace kjosim::ui;
+using test::runEnded;
 using test::spin;
 using test::waitUntil;
 
@@ -53,12 +54,6 @@ void showSmall(MainWindow& w) {
   w.show();
   REQUIRE(QTest::qWaitForWindowExposed(&w));
   spin(50);
-}
-
-bool runEnded(MainWindow& w) {
-  const auto s = w.bridge().state();
-  return s == EngineBridge::State::Finished || s == EngineBridge::State::Stopped ||
-         s == EngineBridge::State::Faulted;
 }
 
 /// Runs the scenario to its end at max speed from the Start button (duration `seconds`).
