@@ -1,7 +1,7 @@
 // kjosim-cli: the headless runner over kjosim_engine.
 //
 //   kjosim-cli run [options]        simulate, metrics JSON on stdout, optional CSV
-//   kjosim-cli validate FILE...     check profiles, trajectories, sessions, trajectory CSV
+//   kjosim-cli validate FILE...     check profiles, trajectories, sessions, studies, trajectory CSV
 //   kjosim-cli profiles             list bundled and user profiles
 //   kjosim-cli schema               every file field with unit and rule (Markdown)
 //   kjosim-cli paper --out DIR      the paper's claims checked, data + figures of Figs. 3-9
@@ -252,7 +252,7 @@ int validateCommand(const std::vector<std::string>& files) {
         // Invalid JSON explains itself; otherwise the kind is missing or unknown.
         Problems parse;
         parseProfile(*text, file, parse);
-        const std::string kinds = "\"profile\", \"trajectory\" or \"session\"";
+        const std::string kinds = "\"profile\", \"trajectory\", \"session\" or \"study\"";
         if (!parse.empty() && parse.front().where != "kind") {
           problems.push_back(parse.front());
         } else if (kind.empty()) {
@@ -318,7 +318,7 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> files;
   CLI::App* validate =
-      app.add_subcommand("validate", "Check profile, trajectory and session files");
+      app.add_subcommand("validate", "Check profile, trajectory, session and study files");
   validate->add_option("FILE", files, "Files to check")->required();
   CLI::App* profiles = app.add_subcommand("profiles", "List bundled and user profiles");
   CLI::App* schema = app.add_subcommand("schema", "Print every file field with unit and rule");

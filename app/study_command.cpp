@@ -196,7 +196,7 @@ int studyCommand(const StudyOptions& o) {
   if (!writeOutputs(o.out_dir, *study, samples, result.results, result.envelope, shard_text,
                     problems))
     return report(problems);
-  std::cout << studyVerdictWords(*study, result.results) << "\n";
+  std::cout << studyVerdictWords(*study, samples, result.results) << "\n";
   return kExitOk;
 }
 
@@ -246,7 +246,7 @@ int studyMergeCommand(const StudyOptions& o) {
   const StudySamples samples = sampleStudy(*study);
   if (!writeOutputs(o.out_dir, *study, samples, results, envelope, "", problems))
     return report(problems);
-  std::cout << studyVerdictWords(*study, results) << "\n";
+  std::cout << studyVerdictWords(*study, samples, results) << "\n";
   return kExitOk;
 }
 

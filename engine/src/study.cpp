@@ -323,6 +323,7 @@ MemberResult resultOf(long long run, const RunMetrics& m, const std::optional<Fa
     r.reasons += (r.reasons.empty() ? "" : " | ") + reason.text;
     if (first && reason.level == r.level) {
       r.first_t_s = reason.t_s;
+      r.kind = reason.what;
       first = false;
     }
   }
@@ -336,6 +337,7 @@ MemberResult resultOfInvalid(long long run, const std::string& why) {
   r.metrics[kStudyMetricNames.size() - 1] = 0.0;  // aborted at t = 0: it never started
   r.level = VerdictLevel::NotOk;
   r.reasons = "cannot run: " + why;
+  r.kind = kCannotRunReason;
   return r;
 }
 

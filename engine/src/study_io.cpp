@@ -11,26 +11,61 @@ namespace kjosim {
 namespace fs = std::filesystem;
 using namespace io_detail;
 
+void visitFields(FieldVisitor& v, Study& st) {
+  v.require({"members"});
+  v.text({"name", 80, "Shown in the summary and the GUI"}, st.name);
+  v.text({"description", 2000, "What the study asks, in words"}, st.description);
+  v.integer({"members", 1, kMaxStudyMembers,
+             "Population size, member 0 included: member 0 is always the base scenario itself, "
+             "unchanged"},
+            st.members);
+  long long seed = static_cast<long long>(std::min<std::uint64_t>(st.seed, kMaxStudySeed));
+  v.integer({"seed", 0, kMaxStudySeed,
+             "Seed of the population: the same file gives the same members on any machine"},
+            seed);
+  st.seed = static_cast<std::uint64_t>(seed);
+  visitChoice(v, "sampling", kStudySamplingNames, st.sampling,
+              "lhs: Latin hypercube (each variation's range cut into members - 1 equally likely "
+              "strata, one member in each); random: plain Monte Carlo");
+  v.flag({"spasm_seeds",
+          "Give every member but 0 its own human_torque.seed (random spasm onsets); needs the "
+          "base profile's human_torque.mode spasm and no listed spasm_onsets_s"},
+         st.spasm_seeds);
+  v.number({"envelope_bin_s", "s", 0.0, 86400.0, true, false,
+            "Width of the envelope's time bins; at least the run's dt_s, at most its duration_s"},
+           st.envelope_bin_s);
+}
+
+void visitFields(FieldVisitor& v, StudyVariation& var) {
+  v.require({"field"});
+  v.text({"field", 200,
+          "Dotted path of a numeric profile field (patient.body_mass_kg, drive.km_Nm_per_A, ...)"},
+         var.field);
+  v.number({"percent", "%", 0.0, 100.0, true, false,
+            "Vary the field by +- this share of its nominal value; or give \"range\": [low, high] "
+            "in the field's unit instead (exactly one of the two; both ends within the field's "
+            "rule)"},
+           var.percent);
+  visitChoice(v, "distribution", kStudyDistributionNames, var.distribution,
+              "uniform over the range, or normal: centred on the nominal value (percent) or the "
+              "middle of the range, truncated to the range");
+  v.number({"sigmas", "", 0.5, 6.0, false, false,
+            "normal only: the half-range is this many standard deviations"},
+           var.sigmas);
+}
+
+void visitFields(FieldVisitor& v, StudyGridAxis& axis) {
+  v.require({"name"});
+  v.text({"name", 64,
+          "A key of the session's controller object; with \"values\": a list of 1 to 100 "
+          "numbers for a gain (each within its rule) or tokens for a choice (type, switching, "
+          "regressor, psi0)"},
+         axis.name);
+}
+
 namespace {
 
 // --- reading --------------------------------------------------------------------------------
-
-/// Checks the keys of an object against a list, with "did you mean" for near misses.
-void checkKeys(const Json& obj, const std::vector<std::string>& known, const std::string& file,
-               const std::string& prefix, Problems& problems) {
-  for (auto it = obj.begin(); it != obj.end(); ++it) {
-    if (std::find(known.begin(), known.end(), it.key()) != known.end()) continue;
-    std::string best;
-    std::size_t best_d = 3;
-    for (const auto& k : known) {
-      const std::size_t d = editDistance(k, it.key());
-      if (d < best_d) best_d = d, best = k;
-    }
-    problems.push_back(
-        {file, prefix + it.key(),
-         best.empty() ? "unknown field" : "unknown field (did you mean \"" + best + "\"?)"});
-  }
-}
 
 struct Reader {
   const std::string& file;
@@ -40,22 +75,6 @@ struct Reader {
   }
   void wrongType(const std::string& where, const std::string& expected, const Json& got) {
     add(where, "must be " + expected + " (got " + typeName(got) + " " + shortJson(got) + ")");
-  }
-  bool integer(const Json& j, const std::string& where, long long lo, long long hi,
-               long long& out) {
-    if (!j.is_number_integer() && !j.is_number_unsigned()) {
-      wrongType(where, "a whole number", j);
-      return false;
-    }
-    const bool huge = j.is_number_unsigned() && j.get<unsigned long long>() > 9e18;
-    const long long v = huge ? hi : j.get<long long>();
-    if (huge || v < lo || v > hi) {
-      add(where, "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                     " (got " + shortJson(j) + ")");
-      return false;
-    }
-    out = v;
-    return true;
   }
   bool number(const Json& j, const std::string& where, const NumberSpec& spec, double& out) {
     if (!j.is_number()) {
@@ -70,38 +89,6 @@ struct Reader {
     }
     out = v;
     return true;
-  }
-  bool text(const Json& j, const std::string& where, std::size_t max, std::string& out) {
-    if (!j.is_string()) {
-      wrongType(where, "text", j);
-      return false;
-    }
-    const auto& s = j.get_ref<const std::string&>();
-    if (s.size() > max) {
-      add(where, "must be at most " + std::to_string(max) + " characters (got " +
-                     std::to_string(s.size()) + ")");
-      return false;
-    }
-    out = s;
-    return true;
-  }
-  template <std::size_t N, class Enum>
-  bool choice(const Json& j, const std::string& where, const std::array<std::string_view, N>& names,
-              Enum& out) {
-    std::string list;
-    for (auto n : names) list += (list.empty() ? "\"" : ", \"") + std::string(n) + "\"";
-    if (!j.is_string()) {
-      wrongType(where, "one of " + list, j);
-      return false;
-    }
-    for (std::size_t i = 0; i < N; ++i) {
-      if (names[i] == j.get<std::string>()) {
-        out = static_cast<Enum>(i);
-        return true;
-      }
-    }
-    add(where, "must be one of " + list + " (got " + shortJson(j) + ")");
-    return false;
   }
 };
 
@@ -125,12 +112,10 @@ void readVariation(const Json& j, const std::string& where, const Profile& base,
                    std::vector<StudyVariation>& out) {
   if (!j.is_object()) return rd.wrongType(where, "an object {\"field\": ..., ...}", j);
   const std::size_t before = rd.problems.size();
-  checkKeys(j, {"field", "percent", "range", "distribution", "sigmas", "notes"}, rd.file,
-            where + ".", rd.problems);
   StudyVariation v;
-  auto f = j.find("field");
-  if (f == j.end()) return rd.add(where + ".field", "is missing (required)");
-  if (!rd.text(*f, where + ".field", 200, v.field)) return;
+  if (!readFields(j, rd.file, where, rd.problems, [&](FieldVisitor& fv) { visitFields(fv, v); },
+                  {"range", "notes"}))
+    return;
   const FieldRef ref = findProfileField(base, v.field);
   if (!ref.found) {
     const std::string near = closestPaths(v.field, profileFieldPaths());
@@ -149,8 +134,6 @@ void readVariation(const Json& j, const std::string& where, const Profile& base,
                   "[low, high], not both or neither");
   if (p != j.end()) {
     v.relative = true;
-    if (!rd.number(*p, where + ".percent", {"percent", "%", 0.0, 100.0, true, false}, v.percent))
-      return;
     if (ref.optional && !ref.has_value)
       return rd.add(where + ".percent",
                     "the base profile derives " + v.field +
@@ -180,14 +163,8 @@ void readVariation(const Json& j, const std::string& where, const Profile& base,
                         unit + ", but it " + rule + " (got " + formatNumber(x) + ")");
     }
   }
-  if (auto d = j.find("distribution"); d != j.end()) {
-    if (!rd.choice(*d, where + ".distribution", kStudyDistributionNames, v.distribution)) return;
-  }
-  if (auto s = j.find("sigmas"); s != j.end()) {
-    if (v.distribution != StudyDistribution::Normal)
-      return rd.add(where + ".sigmas", "only applies to \"distribution\": \"normal\"");
-    if (!rd.number(*s, where + ".sigmas", {"sigmas", "", 0.5, 6.0, false, false}, v.sigmas)) return;
-  }
+  if (j.contains("sigmas") && v.distribution != StudyDistribution::Normal)
+    return rd.add(where + ".sigmas", "only applies to \"distribution\": \"normal\"");
   if (rd.problems.size() == before) out.push_back(std::move(v));
 }
 
@@ -195,11 +172,10 @@ void readGridAxis(const Json& j, const std::string& where, Reader& rd,
                   std::vector<StudyGridAxis>& out) {
   if (!j.is_object()) return rd.wrongType(where, "an object {\"name\": ..., \"values\": [...]}", j);
   const std::size_t before = rd.problems.size();
-  checkKeys(j, {"name", "values"}, rd.file, where + ".", rd.problems);
   StudyGridAxis axis;
-  auto n = j.find("name");
-  if (n == j.end()) return rd.add(where + ".name", "is missing (required)");
-  if (!rd.text(*n, where + ".name", 64, axis.name)) return;
+  if (!readFields(j, rd.file, where, rd.problems, [&](FieldVisitor& fv) { visitFields(fv, axis); },
+                  {"values"}))
+    return;
   const ControllerFieldRef ref = findControllerField(axis.name);
   if (!ref.found) {
     return rd.add(where + ".name", "is not a controller parameter (got \"" + axis.name +
@@ -211,9 +187,10 @@ void readGridAxis(const Json& j, const std::string& where, Reader& rd,
   axis.choice = ref.choice;
   auto vals = j.find("values");
   if (vals == j.end()) return rd.add(where + ".values", "is missing (required)");
-  if (!vals->is_array() || vals->empty() || vals->size() > 100)
-    return rd.add(where + ".values",
-                  "must be a list of 1 to 100 values (got " + shortJson(*vals) + ")");
+  if (!vals->is_array() || vals->empty() || vals->size() > kMaxStudyGridValues)
+    return rd.add(where + ".values", "must be a list of 1 to " +
+                                         std::to_string(kMaxStudyGridValues) + " values (got " +
+                                         shortJson(*vals) + ")");
   for (std::size_t i = 0; i < vals->size(); ++i) {
     const Json& e = (*vals)[i];
     const std::string w = where + ".values[" + std::to_string(i) + "]";
@@ -258,15 +235,9 @@ std::optional<Study> parseStudy(const std::string& text, const std::string& file
   if (auto v = j->find("version");
       v != j->end() && (!v->is_number_integer() || v->get<long long>() != kFormatVersion))
     rd.add("version", "must be 1 (got " + shortJson(*v) + ")");
-  checkKeys(*j,
-            {"kind", "version", "notes", "name", "description", "base", "members", "seed",
-             "sampling", "variations", "spasm_seeds", "grid", "envelope_bin_s"},
-            file, "", problems);
   Study st;
-  if (auto n = j->find("name"); n != j->end()) rd.text(*n, "name", 80, st.name);
-  if (auto d = j->find("description"); d != j->end())
-    rd.text(*d, "description", 2000, st.description);
-
+  readFields(*j, file, "", problems, [&](FieldVisitor& v) { visitFields(v, st); },
+             {"kind", "version", "notes", "base", "variations", "grid"});
   // The base scenario: a session file (relative to the study file) or an inline session.
   auto b = j->find("base");
   const fs::path folder = fs::path(file).parent_path();
@@ -293,25 +264,6 @@ std::optional<Study> parseStudy(const std::string& text, const std::string& file
     have_base = false;
   }
 
-  if (auto m = j->find("members"); m != j->end()) {
-    rd.integer(*m, "members", 1, kMaxStudyMembers, st.members);
-  } else {
-    rd.add("members", "is missing (required): how many variations, member 0 the nominal one");
-  }
-  if (auto s = j->find("seed"); s != j->end()) {
-    long long seed = 1;
-    if (rd.integer(*s, "seed", 0, 9007199254740991LL, seed))
-      st.seed = static_cast<std::uint64_t>(seed);
-  }
-  if (auto s = j->find("sampling"); s != j->end())
-    rd.choice(*s, "sampling", kStudySamplingNames, st.sampling);
-  if (auto s = j->find("spasm_seeds"); s != j->end()) {
-    if (!s->is_boolean()) {
-      rd.wrongType("spasm_seeds", "true or false", *s);
-    } else {
-      st.spasm_seeds = s->get<bool>();
-    }
-  }
   if (!have_base) return std::nullopt;  // the rest is checked against the base
 
   if (st.spasm_seeds) {
@@ -337,15 +289,15 @@ std::optional<Study> parseStudy(const std::string& text, const std::string& file
     }
   }
   if (auto g = j->find("grid"); g != j->end()) {
-    if (!g->is_array() || g->size() > 4) {
-      rd.add("grid", "must be a list of at most 4 axes {\"name\": ..., \"values\": [...]} (got " +
-                         shortJson(*g) + ")");
+    if (!g->is_array() || g->size() > kMaxStudyGridAxes) {
+      rd.add("grid", "must be a list of at most " + std::to_string(kMaxStudyGridAxes) +
+                         " axes {\"name\": ..., \"values\": [...]} (got " + shortJson(*g) + ")");
     } else {
       for (std::size_t i = 0; i < g->size(); ++i)
         readGridAxis((*g)[i], "grid[" + std::to_string(i) + "]", rd, st.grid);
     }
   }
-  if (auto e = j->find("envelope_bin_s"); e != j->end()) {
+  if (auto e = j->find("envelope_bin_s"); e != j->end() && problems.size() == before) {
     rd.number(*e, "envelope_bin_s",
               {"envelope_bin_s", "s", st.base.run.dt_s, st.base.run.duration_s, false, false},
               st.envelope_bin_s);
@@ -404,40 +356,28 @@ std::optional<Study> loadStudy(const std::string& path, const ProfileDirs& dirs,
 }
 
 std::string studyToJson(const Study& st) {
-  Json j = Json::object();
+  Json j = toJsonObject(st);
   j["kind"] = "study";
   j["version"] = kFormatVersion;
-  j["name"] = st.name;
-  j["description"] = st.description;
   j["base"] = Json::parse(sessionToJson(st.base));
-  j["members"] = st.members;
-  j["seed"] = st.seed;
-  j["sampling"] = std::string(kStudySamplingNames[static_cast<std::size_t>(st.sampling)]);
   Json vars = Json::array();
   for (const auto& v : st.variations) {
-    Json o = Json::object();
-    o["field"] = v.field;
-    if (v.relative) {
-      o["percent"] = v.percent;
-    } else {
+    Json o = toJsonObject(v);
+    if (!v.relative) {
+      o.erase("percent");
       o["range"] = Json::array({v.low, v.high});
     }
-    o["distribution"] =
-        std::string(kStudyDistributionNames[static_cast<std::size_t>(v.distribution)]);
-    if (v.distribution == StudyDistribution::Normal) o["sigmas"] = v.sigmas;
+    if (v.distribution != StudyDistribution::Normal) o.erase("sigmas");
     vars.push_back(std::move(o));
   }
   j["variations"] = std::move(vars);
-  j["spasm_seeds"] = st.spasm_seeds;
   Json grid = Json::array();
   for (const auto& a : st.grid) {
-    Json o = Json::object();
-    o["name"] = a.name;
+    Json o = toJsonObject(a);
     o["values"] = a.choice ? Json(a.tokens) : Json(a.values);
     grid.push_back(std::move(o));
   }
   j["grid"] = std::move(grid);
-  j["envelope_bin_s"] = st.envelope_bin_s;
   return j.dump(2) + "\n";
 }
 

@@ -63,7 +63,7 @@ std::string membersHeader(const Study& st) {
   for (const auto& v : st.variations) h += "," + v.field;
   for (const auto& a : st.grid) h += ",controller." + a.name;
   for (auto m : kStudyMetricNames) h += "," + std::string(m);
-  return h + ",verdict,first_t_s,reasons";
+  return h + ",verdict,first_t_s,first_reason,reasons";
 }
 
 /// The columns of a run that follow from the study alone (run .. grid values).
@@ -86,7 +86,7 @@ std::string membersCsv(const Study& st, const StudySamples& samples,
     out += rowPrefix(st, samples, r.run);
     for (double v : r.metrics) out += "," + num(v);
     out += "," + std::string(verdictToken(r.level)) + "," + formatNumber(r.first_t_s) + "," +
-           csvField(r.reasons) + "\n";
+           r.kind + "," + csvField(r.reasons) + "\n";
   }
   return out;
 }
@@ -102,7 +102,7 @@ bool parseMembersCsv(const std::string& text, const std::string& file, const Stu
     return false;
   }
   const std::size_t prefix_cols = 4 + st.variations.size() + st.grid.size();
-  const std::size_t cols = prefix_cols + kStudyMetricNames.size() + 3;
+  const std::size_t cols = prefix_cols + kStudyMetricNames.size() + 4;
   while (std::getline(in, line)) {
     ++line_no;
     const std::string where = "line " + std::to_string(line_no);
@@ -144,7 +144,8 @@ bool parseMembersCsv(const std::string& text, const std::string& file, const Stu
       return false;
     }
     r.first_t_s = std::strtod(f[prefix_cols + kStudyMetricNames.size() + 1].c_str(), nullptr);
-    r.reasons = f[prefix_cols + kStudyMetricNames.size() + 2];
+    r.kind = f[prefix_cols + kStudyMetricNames.size() + 2];
+    r.reasons = f[prefix_cols + kStudyMetricNames.size() + 3];
   }
   return true;
 }
@@ -191,30 +192,6 @@ Json settingsObject(const Study& st, long long g) {
 
 }  // namespace
 
-std::string studyVerdictWords(const Study& st, const std::vector<MemberResult>& results) {
-  long long n[3] = {0, 0, 0}, total = 0;
-  for (const auto& r : results) {
-    if (r.ran()) ++n[static_cast<int>(r.level)], ++total;
-  }
-  if (total == 0) return "No run was made.";
-  std::string s = (n[0] == total ? "OK in all " : "OK in " + std::to_string(n[0]) + " of ") +
-                  std::to_string(total) + " runs";
-  if (n[1]) s += "; caution in " + std::to_string(n[1]);
-  if (n[2]) s += "; not OK in " + std::to_string(n[2]);
-  const long long w = worstRun(results);
-  if (w >= 0 && results[static_cast<std::size_t>(w)].level != VerdictLevel::Ok) {
-    const MemberResult& r = results[static_cast<std::size_t>(w)];
-    std::string first = r.reasons.substr(0, r.reasons.find(" | "));
-    s += ". Worst: " +
-         (st.grid.empty()
-              ? "member " + std::to_string(w)
-              : "run " + std::to_string(w) + " (member " + std::to_string(w % st.members) +
-                    ", grid point " + std::to_string(w / st.members) + ")") +
-         ": " + first;
-  }
-  return s + ".";
-}
-
 std::string summaryJson(const Study& st, const StudySamples& samples,
                         const std::vector<MemberResult>& results, const std::string& shard) {
   std::vector<const MemberResult*> rows;
@@ -231,7 +208,7 @@ std::string summaryJson(const Study& st, const StudySamples& samples,
   j["grid_points"] = st.gridPoints();
   const Json counts = levelCounts(rows);
   j["verdict"] = counts["verdict"];
-  j["summary"] = studyVerdictWords(st, results);
+  j["summary"] = studyVerdictWords(st, samples, results);
   for (const char* k : {"runs", "ok", "caution", "not_ok", "pass_rate"}) j[k] = counts[k];
   Json grid = Json::array();
   for (long long g = 0; g < st.gridPoints(); ++g) {

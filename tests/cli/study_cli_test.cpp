@@ -260,6 +260,14 @@ TEST_CASE("study: validate checks study files; the progress line shows on a term
   const Result bad = cli("validate bad.json");
   CHECK(bad.code == 2);
   CHECK_THAT(bad.err, Catch::Contains("bad.json: base: is missing (required)"));
+  write("kindless.json", R"({"members": 3})");
+  CHECK_THAT(cli("validate kindless.json").err,
+             Catch::Contains("kind: is missing (required): must be \"profile\", \"trajectory\", "
+                             "\"session\" or \"study\""));
+  // Not a terminal: no progress line (every other test here runs without one).
+  const Result quiet = cli("study s.json --out quiet");
+  CHECK(quiet.code == 0);
+  CHECK(quiet.err.find("runs/s") == std::string::npos);
   // script(1) gives the command a pseudo-terminal: stderr is then a terminal.
   if (std::system("command -v script >/dev/null 2>&1") != 0) return;
   const Result tty = kjosim::test::runShell(
@@ -267,4 +275,33 @@ TEST_CASE("study: validate checks study files; the progress line shows on a term
   CHECK(tty.code == 0);
   CHECK_THAT(tty.out, Catch::Contains("study: 20/20 runs, "));
   CHECK_THAT(tty.out, Catch::Contains(" s left"));
+}
+
+TEST_CASE("study: kjosim-cli schema lists the study fields from the table the reader checks",
+          "[study-cli]") {
+  const Result schema = cli("schema");
+  REQUIRE(schema.code == 0);
+  const std::string& doc = schema.out;
+  CHECK_THAT(doc, Catch::Contains("## Study (`\"kind\": \"study\"`)"));
+  CHECK_THAT(doc,
+             Catch::Contains("| `members` | whole number |  | 1 to 100000; **required** | 100 |"));
+  CHECK_THAT(doc, Catch::Contains("| `sampling` | choice |  | one of lhs, random | lhs |"));
+  CHECK_THAT(doc, Catch::Contains("| `percent` | number | % | > 0 and <= 100 % | 0 |"));
+  CHECK_THAT(doc, Catch::Contains("| `sigmas` | number |  | >= 0.5 and <= 6 | 2 |"));
+  CHECK_THAT(doc, Catch::Contains("| `name` | text |  | at most 64 characters; **required** |"));
+  // The rules the table shows are the ones a file is refused by.
+  std::string text = studyJson();
+  text.replace(text.find("\"members\": 10"), 13, "\"members\": 100001");
+  write("many.json", text);
+  CHECK_THAT(cli("validate many.json").err,
+             Catch::Contains("many.json: members: must be a whole number from 1 to 100000 (got "
+                             "100001)"));
+  text = studyJson();
+  text.replace(text.find("\"sampling\"") == std::string::npos ? text.find("\"seed\"")
+                                                              : text.find("\"sampling\""),
+               6, "\"sampling\": \"sobol\", \"seed\"");
+  write("sobol.json", text);
+  CHECK_THAT(cli("validate sobol.json").err,
+             Catch::Contains("sobol.json: sampling: must be one of \"lhs\", \"random\" (got "
+                             "\"sobol\")"));
 }

@@ -92,13 +92,24 @@ struct Study {
   long long envelopeBins() const;
 };
 
+/// The study file's own fields (name, description, members, seed, sampling, spasm_seeds,
+/// envelope_bin_s), a variation's and a grid axis's: the one table the reader (study_io.h), the
+/// writer and `kjosim-cli schema` walk. `base`, a variation's `range` and an axis's `values`
+/// are structured and read beside it (docs/studies.md).
+void visitFields(FieldVisitor& v, Study& study);
+void visitFields(FieldVisitor& v, StudyVariation& variation);
+void visitFields(FieldVisitor& v, StudyGridAxis& axis);
+
 /// Limits a study file is held to (refused beyond them).
 inline constexpr long long kMaxStudyMembers = 100000;
 inline constexpr long long kMaxStudyRuns = 1000000;
 inline constexpr double kMaxStudySteps = 2e10;  // runs x steps per run
 inline constexpr std::size_t kMaxStudyVariations = 32;
 inline constexpr long long kMaxStudyGridPoints = 1000;
-inline constexpr long long kMaxEnvelopeCells = 4000000;  // grid points x bins (memory bound)
+inline constexpr std::size_t kMaxStudyGridAxes = 4;
+inline constexpr std::size_t kMaxStudyGridValues = 100;         // values per axis
+inline constexpr long long kMaxStudySeed = 9007199254740991LL;  // 2^53 - 1: exact in JSON
+inline constexpr long long kMaxEnvelopeCells = 4000000;         // grid points x bins (memory bound)
 
 /// The sampled population: values[m][v] of variation v for member m (member 0 nominal), and the
 /// human_torque.seed of each member.
@@ -170,8 +181,14 @@ struct MemberResult {
   VerdictLevel level = VerdictLevel::Ok;
   std::string reasons;     // the verdict's reasons, " | "-separated ("" when OK)
   double first_t_s = 0.0;  // time of the first reason of the worst level (0 if OK)
+  /// Machine-readable kind of that first reason: its VerdictReason::what ("current_limit",
+  /// "chattering", "abort", ...; verdict.h), kCannotRunReason for a run that could not be built,
+  /// "" when OK. The plain-words summary groups runs by it (members.csv `first_reason`).
+  std::string kind;
   bool ran() const { return run >= 0; }
 };
+inline constexpr const char* kCannotRunReason = "cannot_run";
+
 /// Metrics row of a finished (or faulted) Simulation; `error` when it could not be built.
 MemberResult resultOf(long long run, const RunMetrics& metrics, const std::optional<Fault>& fault);
 MemberResult resultOfInvalid(long long run, const std::string& why);
