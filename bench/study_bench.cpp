@@ -1,9 +1,13 @@
 // Population studies (issue 11): the bundled 200-member rehearsal of the seated extension
 // (profiles/studies/seated-extension-rehearsal.json: 20 s at dt 1 ms, 4·10⁶ steps) at --jobs 1
 // and 2 in one run (scaling), its per-core throughput against a lone Simulation of the same
-// member 0 scenario and of closed_loop_bench's default scenario, and peak RSS.
+// member 0 scenario and of closed_loop_bench's default scenario, and peak RSS. Wall and CPU
+// time both: on a shared machine CPU time is the steadier throughput figure, wall time the
+// only scaling figure.
 //   build/default/bench/study_bench [--quick] [--members N]
 //   build/default/bench/study_bench --rss MEMBERS DURATION_S   (memory of a large short study)
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -29,12 +33,50 @@ Study rehearsal() {
   return *st;
 }
 
-double loneStepsPerSecond(const Scenario& sc) {
-  Simulation sim(sc);
-  const double t0 = bench::nowSeconds();
-  while (sim.advance()) {
-  }
-  return static_cast<double>(sim.stepsDone()) / (bench::nowSeconds() - t0);
+/// CPU seconds (user + system) of this process so far: on a shared machine the figure that
+/// other jobs disturb least (wall time also counts the time the scheduler gave to others).
+double cpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct Timing {
+  double wall_s = 0.0, cpu_s = 0.0;
+};
+
+template <class F>
+Timing timed(F&& f) {
+  const double w0 = bench::nowSeconds(), c0 = cpuSeconds();
+  f();
+  return {bench::nowSeconds() - w0, cpuSeconds() - c0};
+}
+
+/// Every run of the study as a lone Simulation, one after the other on this thread (no
+/// envelope, no results): the work of the study without the study's machinery.
+Timing loneRuns(const Study& st, long long& steps) {
+  const StudySamples samples = sampleStudy(st);
+  steps = 0;
+  return timed([&] {
+    for (long long r = 0; r < st.runs(); ++r) {
+      Simulation sim(memberScenario(st, samples, r));
+      while (sim.advance()) {
+      }
+      steps += sim.stepsDone();
+    }
+  });
+}
+
+double loneStepsPerCpuSecond(const Scenario& sc) {
+  long long steps = 0;
+  const Timing t = timed([&] {
+    Simulation sim(sc);
+    while (sim.advance()) {
+    }
+    steps = sim.stepsDone();
+  });
+  return static_cast<double>(steps) / t.cpu_s;
 }
 
 }  // namespace
@@ -63,35 +105,49 @@ int main(int argc, char** argv) {
   std::printf("Study: %s\n%lld runs x %lld steps = %.3g steps (dt %g ms, %g s)\n\n",
               st.name.c_str(), st.runs(), st.stepsPerRun(), steps, st.base.run.dt_s * 1e3,
               st.base.run.duration_s);
-  std::printf("| jobs | wall s | runs/s | steps/s | steps/s per job |\n|---|---|---|---|---|\n");
-  double wall[3] = {0, 0, 0};
+  std::printf(
+      "| jobs | wall s | CPU s | runs/s | steps/s (wall) | steps per CPU s |\n"
+      "|---|---|---|---|---|---|\n");
+  Timing t[3];
   std::string csv1;
   for (unsigned jobs : {1u, 2u}) {
     StudyRunOptions o;
     o.jobs = jobs;
-    const double t0 = bench::nowSeconds();
-    const StudyRunResult r = runStudy(st, o);
-    wall[jobs] = bench::nowSeconds() - t0;
+    StudyRunResult r;
+    t[jobs] = timed([&] { r = runStudy(st, o); });
     const std::string csv = membersCsv(st, sampleStudy(st), r.results);
     if (jobs == 1) csv1 = csv;
     if (jobs == 2 && csv != csv1) std::printf("members.csv differs between jobs 1 and 2!\n");
-    std::printf("| %u | %.3f | %.1f | %.3g | %.3g |\n", jobs, wall[jobs],
-                static_cast<double>(st.runs()) / wall[jobs], steps / wall[jobs],
-                steps / wall[jobs] / jobs);
+    std::printf("| %u | %.3f | %.3f | %.1f | %.3g | %.3g |\n", jobs, t[jobs].wall_s, t[jobs].cpu_s,
+                static_cast<double>(st.runs()) / t[jobs].wall_s, steps / t[jobs].wall_s,
+                steps / t[jobs].cpu_s);
   }
-  std::printf("\nScaling jobs 2 / jobs 1: %.2fx\n", wall[1] / wall[2]);
-  const StudySamples s = sampleStudy(st);
-  const double lone = loneStepsPerSecond(memberScenario(st, s, 0));
+  std::printf("\nScaling jobs 2 / jobs 1 (wall): %.2fx\n", t[1].wall_s / t[2].wall_s);
+  long long lone_steps = 0;
+  const Timing lone = loneRuns(st, lone_steps);
+  std::printf(
+      "The same %lld runs as lone Simulations on one thread: %.3f s wall, %.3f s CPU, %.3g steps "
+      "per CPU s; the study at jobs 1: %.0f %% of that throughput (per CPU s)\n",
+      st.runs(), lone.wall_s, lone.cpu_s, static_cast<double>(lone_steps) / lone.cpu_s,
+      100.0 * lone.cpu_s / t[1].cpu_s);
+  {
+    const StudySamples samples = sampleStudy(st);
+    const Timing setup = timed([&] {
+      for (long long r = 0; r < st.runs(); ++r) Simulation sim(memberScenario(st, samples, r));
+    });
+    std::printf(
+        "Setting up the %lld runs alone (scenario, checks, Ts bound, kernel; no step): %.3f s CPU, "
+        "%.2f ms per run\n",
+        st.runs(), setup.cpu_s, 1e3 * setup.cpu_s / static_cast<double>(st.runs()));
+  }
   Scenario def;
   Problems problems;
   def.profile = *resolveProfile("reference-adult", defaultProfileDirs(), problems);
-  const double lone_default = loneStepsPerSecond(def);
-  std::printf(
-      "Lone Simulation, member 0 (seated extension): %.3g steps/s; study at jobs 1: %.0f %% of "
-      "it\n",
-      lone, 100.0 * steps / wall[1] / lone);
-  std::printf("Lone Simulation, closed_loop_bench's default scenario: %.3g steps/s\n",
-              lone_default);
+  const StudySamples s = sampleStudy(st);
+  std::printf("Lone Simulation, member 0 (seated extension): %.3g steps per CPU s\n",
+              loneStepsPerCpuSecond(memberScenario(st, s, 0)));
+  std::printf("Lone Simulation, closed_loop_bench's default scenario: %.3g steps per CPU s\n",
+              loneStepsPerCpuSecond(def));
   std::printf("Peak RSS of this process: %.1f MiB\n", bench::peakRssMiB());
   return 0;
 }

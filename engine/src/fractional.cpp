@@ -1,7 +1,10 @@
 #include "kjosim/fractional.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -113,15 +116,10 @@ AffineDerivative ReferenceFractionalMemory::nextDerivative() const {
 
 // ---------------------------------------------------------------- sum of exponentials
 
-SumOfExponentials fitPowerKernel(double beta, double delta_s, double horizon_s, double tolerance) {
-  checkOrder(beta, delta_s);
-  if (!(horizon_s > delta_s) || !std::isfinite(horizon_s)) {
-    throw std::invalid_argument("SOE horizon must be finite and greater than the step");
-  }
-  if (!(tolerance >= 1e-14 && tolerance <= 1e-2)) {
-    throw std::invalid_argument("SOE tolerance must be in [1e-14, 1e-2], got " +
-                                std::to_string(tolerance));
-  }
+namespace {
+
+SumOfExponentials fitPowerKernelOnce(double beta, double delta_s, double horizon_s,
+                                     double tolerance) {
   // t^-beta = 1/Gamma(beta) int_R exp(-t e^u + beta u) du, discretised by the trapezoid rule in u,
   // which converges geometrically for this analytic integrand. Tails are cut at tolerance/4:
   //  lower: int_{-inf}^{u0} e^{beta u} du = e^{beta u0}/beta  <= tol/4 * Gamma(beta) T^-beta
@@ -216,6 +214,35 @@ SumOfExponentials fitPowerKernel(double beta, double delta_s, double horizon_s, 
     return best;
   }
   throw std::runtime_error("sum-of-exponentials fit did not reach the tolerance");
+}
+
+}  // namespace
+
+SumOfExponentials fitPowerKernel(double beta, double delta_s, double horizon_s, double tolerance) {
+  checkOrder(beta, delta_s);
+  if (!(horizon_s > delta_s) || !std::isfinite(horizon_s)) {
+    throw std::invalid_argument("SOE horizon must be finite and greater than the step");
+  }
+  if (!(tolerance >= 1e-14 && tolerance <= 1e-2)) {
+    throw std::invalid_argument("SOE tolerance must be in [1e-14, 1e-2], got " +
+                                std::to_string(tolerance));
+  }
+  // The fit is a pure function of its four arguments and costs a few milliseconds (the error
+  // search evaluates the kernel on a dense grid for every candidate), as much as ~2000 control
+  // steps: every run of a study asks for the same kernel, so fits are kept, per process, under
+  // a lock (any thread may call). The cached copy is the same bits as a new fit.
+  static std::mutex mutex;
+  static std::map<std::array<double, 4>, SumOfExponentials> cache;
+  constexpr std::size_t kMaxCached = 64;  // distinct (beta, h, horizon, tolerance) kept
+  const std::array<double, 4> key = {beta, delta_s, horizon_s, tolerance};
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  SumOfExponentials fit = fitPowerKernelOnce(beta, delta_s, horizon_s, tolerance);
+  std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() < kMaxCached) cache.emplace(key, fit);
+  return fit;
 }
 
 SoeFractionalMemory::SoeFractionalMemory(double beta, double step_s, SoeSettings settings)

@@ -454,8 +454,8 @@ MemberResult runStudyMember(const Study& study, const StudySamples& samples, lon
     for (std::size_t k = 0; k < 3; ++k) {
       if (in_bin == 0 || std::fabs(v[k]) > std::fabs(peak[k])) peak[k] = v[k];
     }
-    ++in_bin;
-    if (++n % spb == 0) {
+    ++n;
+    if (++in_bin == spb) {  // a count, not n % spb: no integer division per step
       flush();
       ++bin;
     }

@@ -246,7 +246,16 @@ std::optional<Study> parseStudy(const std::string& text, const std::string& file
     rd.add("base", "is missing (required): a session file or an inline session object");
   } else if (b->is_string()) {
     const std::string path = (folder / b->get<std::string>()).string();
-    if (auto sc = loadSession(path, dirs, problems)) st.base = *sc, have_base = true;
+    const std::size_t at = problems.size();
+    if (auto sc = loadSession(path, dirs, problems)) {
+      st.base = *sc, have_base = true;
+    } else {  // say which field led there: the session's own problems follow
+      problems.insert(problems.begin() + static_cast<std::ptrdiff_t>(at),
+                      {file, "base",
+                       "the session file " + path +
+                           " (relative to this study file) is not "
+                           "usable:"});
+    }
   } else if (b->is_object()) {
     Json session = *b;
     if (!session.contains("kind")) session["kind"] = "session";
@@ -356,9 +365,11 @@ std::optional<Study> loadStudy(const std::string& path, const ProfileDirs& dirs,
 }
 
 std::string studyToJson(const Study& st) {
-  Json j = toJsonObject(st);
+  Json j = Json::object();
   j["kind"] = "study";
   j["version"] = kFormatVersion;
+  const Json fields = toJsonObject(st);  // the table's fields, in its order
+  for (auto it = fields.begin(); it != fields.end(); ++it) j[it.key()] = *it;
   j["base"] = Json::parse(sessionToJson(st.base));
   Json vars = Json::array();
   for (const auto& v : st.variations) {

@@ -187,6 +187,9 @@ TEST_CASE("study: bad study files and options are refused with exit 2", "[study-
   const std::vector<Case> cases = {
       {R"({"kind": "study", "members": 3})", "", "bad.json: base: is missing (required)"},
       {R"({"kind": "profile"})", "", "bad.json: kind: must be \"study\" (got \"profile\")"},
+      {R"({"kind": "study", "members": 3, "base": "nosuch.json"})", "",
+       "bad.json: base: the session file nosuch.json (relative to this study file) is not "
+       "usable:\nnosuch.json: cannot be read"},
       {"{\"kind\": \"study\",", "", "bad.json: is not valid JSON"},
       {studyJson().replace(studyJson().find("\"seed\""), 6, "\"sede\""), "",
        "bad.json: sede: unknown field (did you mean \"seed\"?)"},
