@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "kjosim/fractional.h"
 #include "kjosim/study.h"
 #include "kjosim/study_io.h"
 #include "test_support.h"
@@ -367,4 +368,19 @@ TEST_CASE("A member whose sampled profile breaks a cross-field rule is a result"
   }
   CHECK(refused >= 3);  // the range below 66.7 kg is 84 % of it
   CHECK_THAT(membersCsv(st, s, r.results), Catch::Contains("cannot run: "));
+}
+
+TEST_CASE("The kernel fit every run of a study asks for is the same bits when kept", "[study]") {
+  // fitPowerKernel() keeps its fits per process (a study's runs all ask for the same one); a
+  // kept fit must be the fit itself, and other arguments must get their own.
+  const SumOfExponentials a = fitPowerKernel(0.99, 1e-3, 20.0, 1e-10);
+  const SumOfExponentials b = fitPowerKernel(0.99, 1e-3, 20.0, 1e-10);
+  CHECK(a.rate == b.rate);
+  CHECK(a.weight == b.weight);
+  CHECK(a.max_relative_error == b.max_relative_error);
+  const SumOfExponentials longer = fitPowerKernel(0.99, 1e-3, 1000.0, 1e-10);
+  CHECK(longer.rate.size() > a.rate.size());  // a longer horizon needs more exponentials
+  const SumOfExponentials other_beta = fitPowerKernel(0.5, 1e-3, 20.0, 1e-10);
+  CHECK(other_beta.weight != a.weight);
+  CHECK_THROWS_AS(fitPowerKernel(0.99, 1e-3, std::nan(""), 1e-10), std::invalid_argument);
 }
