@@ -120,8 +120,10 @@ class Phases {
     } catch (const std::exception&) {
       return;
     }
+    // The peak speed over one span of the exercise, sampled at 5 ms (at most 20 000 samples).
     const double span = std::min(traj_->span_s(), st.base.run.duration_s);
-    for (double t = 0.0; t <= span; t += 0.005)
+    const double step = std::max(0.005, span / 20000.0);
+    for (double t = 0.0; t <= span; t += step)
       peak_deg_s_ = std::max(peak_deg_s_, std::fabs(traj_->sample(t).velocity_rad_s) * kRadToDeg);
   }
   std::string at(double t_s) const {
@@ -183,6 +185,10 @@ std::string sharedWords(const Study& st, const StudySamples& samples,
         const auto k = static_cast<long long>(
             std::count_if(vb.begin(), vb.end(), [&](double x) { return beyond(x, t); }));
         const long long p = countGood(t);
+        // Only a statement that may be made: not all, at least two thirds, few OK runs beyond.
+        if (k == static_cast<long long>(vb.size()) ||
+            3 * k < 2 * static_cast<long long>(vb.size()) || static_cast<double>(p) > 0.2 * n_good)
+          continue;
         const double score = static_cast<double>(k) / n_bad - static_cast<double>(p) / n_good;
         if (score > most.score + 1e-12) most = {d, above, t, k, p, score};
       }
@@ -193,9 +199,7 @@ std::string sharedWords(const Study& st, const StudySamples& samples,
   if (have_all && static_cast<double>(all.p) <= 0.2 * n_good) {
     s = &all;
     lead = bad.size() == 1 ? "with " : "all of them with ";
-  } else if (most.k < static_cast<long long>(bad.size()) &&
-             3 * most.k >= 2 * static_cast<long long>(bad.size()) &&
-             static_cast<double>(most.p) <= 0.2 * n_good) {
+  } else if (most.score >= 0.0) {
     s = &most;
     lead =
         "most of them (" + std::to_string(most.k) + " of " + std::to_string(bad.size()) + ") with ";

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -120,6 +121,10 @@ TEST_CASE("study: the same bytes at --jobs 1 and --jobs 2", "[study-cli]") {
   CHECK(rows[0].at("patient.body_mass_kg") == "70");  // member 0: the nominal profile
   CHECK(rows[10].at("controller.rho") == "4");
   CHECK_THAT(slurp(workDir() / "j1" / "summary.json"), Catch::Contains("\"complete\": true"));
+  // The plain-words verdict on stdout is summary.json's "summary", word for word.
+  const auto summary = nlohmann::json::parse(slurp(workDir() / "j1" / "summary.json"));
+  CHECK(a.out == summary.at("summary").get<std::string>() + "\n");
+  CHECK_THAT(a.out, Catch::StartsWith("Safe in "));  // a grid: the line over all runs first
 }
 
 TEST_CASE("study-merge: three shards = the unsharded study, byte for byte", "[study-cli]") {
