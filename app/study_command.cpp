@@ -13,6 +13,7 @@
 #include "kjosim/io.h"
 #include "kjosim/study.h"
 #include "kjosim/study_io.h"
+#include "study_shards_check.h"
 
 namespace kjosim::cli {
 namespace {
@@ -139,6 +140,7 @@ StudyCommands addStudyCommands(CLI::App& app, StudyOptions& o) {
   c.study->add_option("--shard", o.shard, "Run only shard K of N (runs r with r % N = K - 1)");
   c.study->add_option("--export-member", o.export_member,
                       "Write DIR/member-ID.json, the session of run ID, without running");
+  addEmitOptions(*c.study, o.emit);
   c.merge = app.add_subcommand("study-merge",
                                "Combine the folders of a study's shards into the whole study");
   c.merge->add_option("DIR", o.merge_dirs, "Shard folders (kjosim-cli study --shard K/N)")
@@ -154,6 +156,10 @@ int studyCommand(const StudyOptions& o) {
   if (!shard) return report(problems);
   auto study = loadStudy(o.file, defaultProfileDirs(), problems);
   if (!study) return report(problems);
+  if (!o.emit.kind.empty()) {
+    const int code = emitStudy(o.emit, *study, o.out_dir, o.jobs, problems);
+    return code == kExitOk ? code : report(problems);
+  }
   if (!prepareOutDir(o.out_dir, problems)) return report(problems);
   const StudySamples samples = sampleStudy(*study);
   if (o.export_member != -1) {
@@ -202,6 +208,7 @@ int studyCommand(const StudyOptions& o) {
 
 int studyMergeCommand(const StudyOptions& o) {
   Problems problems;
+  if (!checkShardFolders(o.merge_dirs, defaultProfileDirs(), problems)) return report(problems);
   std::optional<Study> study;
   std::string study_text;
   std::vector<MemberResult> results;

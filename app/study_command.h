@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "study_emit.h"
+
 namespace CLI {
 class App;
 }
@@ -20,6 +22,7 @@ struct StudyOptions {
   std::string shard;                    // --shard K/N; "" = the whole study
   long long export_member = -1;         // --export-member ID: write that run's session only
   std::vector<std::string> merge_dirs;  // study-merge DIR...
+  EmitOptions emit;                     // --emit slurm|parallel --shards N (study_emit.h)
 };
 
 struct StudyCommands {

@@ -45,3 +45,14 @@ target_compile_definitions(study_cli_test PRIVATE
 add_dependencies(study_cli_test kjosim-cli)
 add_test(NAME cli.study COMMAND study_cli_test)
 set_tests_properties(cli.study PROPERTIES TIMEOUT 300)
+# kjosim-cli study --emit slurm|parallel (the scripts run task by task, GNU Parallel with a
+# failing shard) and study-merge's refusals; the real one-node Slurm cluster is
+# tools/cluster-check.sh.
+add_executable(study_emit_test study_emit_test.cpp)
+target_link_libraries(study_emit_test PRIVATE kjosim_catch_main kjosim_warnings)
+target_compile_definitions(study_emit_test PRIVATE
+  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
+  KJOSIM_TEST_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
+add_dependencies(study_emit_test kjosim-cli)
+add_test(NAME cli.study_emit COMMAND study_emit_test)
+set_tests_properties(cli.study_emit PROPERTIES TIMEOUT 300)

@@ -1,0 +1,284 @@
+// `kjosim-cli study --emit slurm|parallel` and the refusals of `study-merge` (docs/cluster.md),
+// run as a user runs them: the emitted scripts' #SBATCH lines and overrides, the Slurm scripts
+// run task by task as Slurm runs them (SLURM_ARRAY_TASK_ID = the shard number) and merged to the
+// unsharded study's bytes, the GNU Parallel script with a failing shard and --resume-failed,
+// missing / duplicate / mismatched / corrupt shards refused by name, and a CLI without Qt.
+// The real one-node Slurm cluster is tools/cluster-check.sh (a CI stage of tools/dev.sh test).
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../support/process.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Result = kjosim::test::ProcessResult;
+using kjosim::test::slurp;
+
+const fs::path& workDir() {
+  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-emit-test");
+  return dir;
+}
+
+const std::string kEnv =
+    "KJOSIM_PROFILES_DIR='" KJOSIM_TEST_PROFILES_DIR "' KJOSIM_USER_DIR=/nonexistent ";
+
+Result sh(const std::string& command) {
+  return kjosim::test::runShell(workDir(), kEnv + command);
+}
+Result cli(const std::string& args) {
+  return sh("'" KJOSIM_CLI "' " + args);
+}
+
+void write(const fs::path& name, const std::string& text) {
+  std::ofstream(workDir() / name) << text;
+}
+
+/// A short study: `members` members x the rho grid points of `duration_s` runs of the seated
+/// extension.
+std::string studyJson(const std::string& name = "emit test", long long members = 12,
+                      double duration_s = 0.5, const std::string& rho_values = "[2, 4]") {
+  return R"({"kind": "study", "name": ")" + name + R"(", "members": )" + std::to_string(members) +
+         R"(, "seed": 3,
+    "base": {"profile": "reference-adult",
+             "trajectory": ")" KJOSIM_TEST_PROFILES_DIR R"(/trajectories/seated-extension.json",
+             "run": {"duration_s": )" +
+         std::to_string(duration_s) + R"(, "theta0_deg": 90}},
+    "variations": [{"field": "patient.body_mass_kg", "percent": 15, "distribution": "normal"},
+                   {"field": "patient.knee_coulomb_Nm", "percent": 30}],
+    "grid": [{"name": "rho", "values": )" +
+         rho_values + R"(}], "envelope_bin_s": 0.05})";
+}
+
+const std::vector<std::string> kCompared = {"members.csv", "summary.json", "envelope.csv",
+                                            "worst-session.json"};
+
+void requireSameStudy(const fs::path& a, const fs::path& b) {
+  for (const auto& f : kCompared) {
+    INFO(f);
+    REQUIRE(fs::exists(workDir() / a / f));
+    CHECK(slurp(workDir() / a / f) == slurp(workDir() / b / f));
+  }
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+}  // namespace
+
+TEST_CASE("study --emit slurm: the array, the merge job, submit.sh and their #SBATCH lines",
+          "[study-emit]") {
+  write("s.json", studyJson());
+  const Result r =
+      cli("study s.json --emit slurm --shards 4 --jobs 2 --out sl --sbatch partition=short "
+          "--sbatch --time=02:00:00 --sbatch account=rehab --setup 'export KJOSIM_SITE=1'");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(contains(r.out, "submit with: bash "));
+  const std::string array = slurp(workDir() / "sl" / "study.sbatch");
+  const std::string merge = slurp(workDir() / "sl" / "merge.sbatch");
+  const std::string submit = slurp(workDir() / "sl" / "submit.sh");
+  CHECK(contains(array, "#SBATCH --array=1-4\n"));
+  CHECK(contains(array, "#SBATCH --cpus-per-task=2\n"));
+  CHECK(contains(array, "#SBATCH --time=02:00:00\n"));  // overridden: one --time line only
+  CHECK_FALSE(contains(array, "#SBATCH --time=0-"));
+  CHECK(contains(array, "#SBATCH --partition=short\n"));
+  CHECK(contains(array, "#SBATCH --account=rehab\n"));
+  CHECK(contains(array,
+                 "#SBATCH --output=" + (workDir() / "sl").string() + "/logs/shard-%a-job%A.out\n"));
+  CHECK(contains(array, "--shard \"${SLURM_ARRAY_TASK_ID}/4\""));
+  CHECK(contains(array, "\nexport KJOSIM_SITE=1\n"));
+  // The merge job shares the site's lines, not the array's time and cores.
+  CHECK(contains(merge, "#SBATCH --partition=short\n"));
+  CHECK(contains(merge, "#SBATCH --account=rehab\n"));
+  CHECK(contains(merge, "#SBATCH --cpus-per-task=1\n"));
+  CHECK(contains(merge, "#SBATCH --time=0-00:10:00\n"));
+  CHECK(contains(merge, "study-merge \"${shards[@]}\""));
+  CHECK(contains(submit, "--dependency=afterok:\"$array_id\""));
+  CHECK(contains(submit, "echo \"array job: $array_id"));
+  CHECK(contains(submit, "echo \"merge job: $merge_id"));
+  CHECK((fs::status(workDir() / "sl" / "submit.sh").permissions() & fs::perms::owner_exec) !=
+        fs::perms::none);
+  CHECK(fs::is_directory(workDir() / "sl" / "logs"));  // Slurm does not make --output's folder
+  for (const char* f : {"study.sbatch", "merge.sbatch", "submit.sh"}) {
+    INFO(f);
+    CHECK(sh(std::string("bash -n sl/") + f).code == 0);
+  }
+  // The time estimate: 10^5 members of 20 s (20 001 steps) in 10 shards on 1 core each:
+  // 10^4 runs x 20 001 steps / 1e6 steps/s x 3 + 60 s = 660.03 s -> 12 minutes.
+  write("big.json", studyJson("big", 100000, 20.0, "[2]"));
+  REQUIRE(cli("study big.json --emit slurm --shards 10 --out big").code == 0);
+  CHECK(contains(slurp(workDir() / "big" / "study.sbatch"), "#SBATCH --time=0-00:12:00\n"));
+  // On 4 cores each the estimate falls under the 5-minute floor.
+  REQUIRE(cli("study big.json --emit slurm --shards 10 --jobs 4 --out big4").code == 0);
+  CHECK(contains(slurp(workDir() / "big4" / "study.sbatch"), "#SBATCH --time=0-00:05:00\n"));
+}
+
+TEST_CASE("study --emit slurm: the tasks run as Slurm runs them merge to the unsharded bytes",
+          "[study-emit]") {
+  write("s.json", studyJson());
+  REQUIRE(cli("study s.json --out whole").code == 0);
+  REQUIRE(cli("study s.json --emit slurm --shards 3 --out run").code == 0);
+  for (int k = 1; k <= 3; ++k) {
+    // What slurmd does for task K: runs the script with SLURM_ARRAY_TASK_ID=K in another folder.
+    const Result t =
+        sh("cd / && SLURM_ARRAY_TASK_ID=" + std::to_string(k) + " SLURM_CPUS_PER_TASK=1 bash '" +
+           (workDir() / "run").string() + "/study.sbatch'");
+    INFO(t.err);
+    REQUIRE(t.code == 0);
+  }
+  const Result m = sh("cd / && bash '" + (workDir() / "run").string() + "/merge.sbatch'");
+  INFO(m.err);
+  REQUIRE(m.code == 0);
+  requireSameStudy("run/merged", "whole");
+  // The shards ran the emitted, self-contained study.json: moving the original changes nothing.
+  CHECK(slurp(workDir() / "run" / "study.json") == slurp(workDir() / "whole" / "study.json"));
+}
+
+TEST_CASE("study --emit parallel: a failing shard halts, --resume-failed finishes the rest",
+          "[study-emit]") {
+  write("s.json", studyJson());
+  REQUIRE(cli("study s.json --out whole").code == 0);
+  const Result r = cli("study s.json --emit parallel --shards 4 --out par --hosts :");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(contains(r.out, "parallel --joblog \"$dir/parallel.joblog\" --halt now,fail=1"));
+  CHECK(contains(r.out, "--sshlogin ':'"));
+  CHECK(contains(r.out, "--shard {}/4 --jobs 1 --out \"$dir/shards/{}\" ::: $(seq 1 4)"));
+  CHECK(sh("bash -n par/parallel.sh").code == 0);
+  if (sh("command -v parallel").code != 0) {
+    WARN(
+        "GNU Parallel is not installed: the emitted script was not run (tools/cluster-check.sh "
+        "installs it and runs it)");
+    return;
+  }
+  std::ofstream(workDir() / "par" / "shards" / "3");  // a file where shard 3's folder goes
+  const Result failed = sh("bash par/parallel.sh");
+  CHECK(failed.code != 0);
+  CHECK_FALSE(fs::exists(workDir() / "par" / "merged" / "summary.json"));
+  fs::remove(workDir() / "par" / "shards" / "3");
+  const Result resumed = sh("bash par/parallel.sh --resume-failed");
+  INFO(resumed.err);
+  REQUIRE(resumed.code == 0);
+  requireSameStudy("par/merged", "whole");
+  // Every shard succeeded exactly once in the joblog (Seq, Host, ..., Exitval is column 7):
+  // --resume-failed reran the failed and unfinished shards, not the finished ones.
+  std::istringstream joblog(slurp(workDir() / "par" / "parallel.joblog"));
+  std::map<std::string, int> succeeded;
+  std::string line;
+  std::getline(joblog, line);
+  while (std::getline(joblog, line)) {
+    std::vector<std::string> cols;
+    std::istringstream fields(line);
+    for (std::string col; std::getline(fields, col, '\t');) cols.push_back(col);
+    REQUIRE(cols.size() == 9);
+    if (cols[6] == "0") ++succeeded[cols[0]];
+  }
+  CHECK(succeeded == std::map<std::string, int>{{"1", 1}, {"2", 1}, {"3", 1}, {"4", 1}});
+}
+
+TEST_CASE("study --emit: bad options are refused with exit 2", "[study-emit]") {
+  write("s.json", studyJson());
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"--emit slurm --shards 0", "--shards: must be a number of shards from 1 to 24"},
+      {"--emit slurm --shards 25", "--shards: must be a number of shards from 1 to 24"},
+      {"--emit slurm",
+       "--shards: must be a number of shards from 1 to 24 (the study's runs, at "
+       "most 10000) (got 0)"},
+      {"--emit pbs --shards 2", "--emit: pbs not in {slurm,parallel}"},
+      {"--emit slurm --shards 2 --shard 1/2", "excludes"},
+      {"--shards 2", "--shards requires --emit"},
+      {"--emit slurm --shards 2 --hosts a,b", "--hosts: is for --emit parallel"},
+      {"--emit parallel --shards 2 --sbatch time=1", "--sbatch: is for --emit slurm"},
+      {"--emit slurm --shards 2 --sbatch =1", "--sbatch: must be KEY=VALUE"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.args);
+    const Result r = cli("study s.json --out bad-out " + c.args);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains(c.message));
+    CHECK_FALSE(fs::exists(workDir() / "bad-out" / "study.sbatch"));
+  }
+}
+
+TEST_CASE("study-merge refuses missing, duplicate, mismatched and corrupt shards, naming them",
+          "[study-emit]") {
+  write("s.json", studyJson());
+  write("other.json", studyJson("another study"));
+  REQUIRE(cli("study s.json --out whole").code == 0);
+  for (int k = 1; k <= 4; ++k) {
+    const std::string ks = std::to_string(k);
+    REQUIRE(cli("study s.json --shard " + ks + "/4 --out m" + ks).code == 0);
+  }
+  REQUIRE(cli("study other.json --shard 2/4 --out other2").code == 0);
+  REQUIRE(cli("study s.json --shard 2/3 --out third2").code == 0);
+  REQUIRE(cli("study-merge m4 m2 m1 m3 --out merged").code == 0);
+  requireSameStudy("merged", "whole");
+
+  const auto refused = [](const std::string& dirs) {
+    const Result r = cli("study-merge " + dirs + " --out refused");
+    CHECK(r.code == 2);
+    CHECK_FALSE(fs::exists(workDir() / "refused" / "summary.json"));
+    return r.err;
+  };
+  SECTION("missing shards are named") {
+    const std::string err = refused("m1 m3");
+    CHECK_THAT(err, Catch::Contains("shards 2/4, 4/4 are missing: 12 of 24 runs are in none of "
+                                    "the folders (first: run 1)"));
+  }
+  SECTION("a shard given twice is named, with both folders") {
+    const std::string err = refused("m1 m2 m3 m4 ./m2");
+    CHECK_THAT(err, Catch::Contains("./m2: is shard 2/4 again (so is m2): run 1 appears twice"));
+  }
+  SECTION("a shard of another study, or of another split, is named") {
+    CHECK_THAT(refused("m1 other2 m3 m4"),
+               Catch::Contains("other2/study.json: is another study than m1/study.json "
+                               "(\"another study\", not \"emit test\")"));
+    CHECK_THAT(refused("m1 third2 m3 m4"),
+               Catch::Contains("the folders are shards of different splits"));
+  }
+  SECTION("an unfinished shard (no summary.json) is named") {
+    fs::remove(workDir() / "m3" / "summary.json");
+    CHECK_THAT(refused("m1 m2 m3 m4"),
+               Catch::Contains("m3: is not a finished shard: summary.json is missing"));
+  }
+  SECTION("a garbled metric is found (strtod alone would read 0.0123x as 0.0123)") {
+    std::string members = slurp(workDir() / "m2" / "members.csv");
+    // The first row's rms_error_rad (after run, member, grid, seed, 2 varied values, rho).
+    std::size_t at = members.find('\n') + 1;
+    for (int col = 0; col < 8; ++col) at = members.find(',', at) + 1;
+    members.insert(members.find(',', at), "x");
+    write("m2/members.csv", members);
+    CHECK_THAT(refused("m1 m2 m3 m4"), Catch::Contains("m2/members.csv: is corrupt (shard 2/4)"));
+  }
+  SECTION("a cut file is found") {
+    const std::string state = slurp(workDir() / "m4" / "envelope-state.csv");
+    write("m4/envelope-state.csv", state.substr(0, state.size() - 3));
+    CHECK_THAT(refused("m1 m2 m3 m4"), Catch::Contains("m4/envelope-state.csv"));
+    const std::string members = slurp(workDir() / "m1" / "members.csv");
+    write("m1/members.csv", members.substr(0, members.rfind('\n', members.size() - 2) + 1));
+    CHECK_THAT(refused("m1 m2 m3 m4"),
+               Catch::Contains("m1/members.csv: is corrupt (shard 1/4): it lacks 1 of the "
+                               "shard's runs"));
+  }
+}
+
+TEST_CASE("kjosim-cli links no Qt: a compute node needs no GUI libraries", "[study-emit]") {
+  const Result r = sh("ldd '" KJOSIM_CLI "'");
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  CHECK(contains(r.out, "libc.so"));  // ldd did list the libraries
+  CHECK_FALSE(contains(r.out, "libQt"));
+  CHECK_FALSE(contains(r.out, "libGL"));
+}
