@@ -146,7 +146,7 @@ int emitSlurm(const EmitOptions& o, const Study& st, const std::string& cli, con
   const std::string time_note =
       "# --time: " + std::to_string(shardRunsMax(st, o.shards)) + " runs x " +
       std::to_string(st.stepsPerRun()) + " steps at " + formatNumber(kStudyStepsPerCoreSecond) +
-      " steps/s per core on " + std::to_string(jobs) + " cores, x " +
+      " steps/s per core on " + std::to_string(jobs) + (jobs == 1 ? " core, x " : " cores, x ") +
       formatNumber(kTimeSafetyFactor) + ", + " + formatNumber(kTaskStartSeconds) +
       " s (docs/cluster.md); cpus-per-task is the shard's --jobs.\n";
   const std::string study_sbatch =
@@ -190,8 +190,9 @@ int emitSlurm(const EmitOptions& o, const Study& st, const std::string& cli, con
       !writeScript(dir / "submit.sh", submit, true, problems))
     return kExitInvalid;
   std::cout << "wrote " << d << "/study.sbatch (" << n << " tasks x " << jobs
-            << " cores, --time=" << slurmDuration(limit_s) << " each), " << d << "/merge.sbatch, "
-            << d << "/submit.sh\nsubmit with: bash " << shellQuote(d) << "/submit.sh\n";
+            << (jobs == 1 ? " core" : " cores") << ", --time=" << slurmDuration(limit_s)
+            << " each), " << d << "/merge.sbatch, " << d << "/submit.sh\nsubmit with: bash "
+            << shellQuote(d) << "/submit.sh\n";
   return kExitOk;
 }
 
@@ -219,10 +220,11 @@ int emitParallel(const EmitOptions& o, const Study& st, const std::string& cli, 
       mergeCommand(cli, o.shards);
   if (!writeScript(dir / "parallel.sh", script, true, problems)) return kExitInvalid;
   std::cout << "wrote " << d << "/parallel.sh: " << n << " shards x " << jobs
-            << " cores, then the merge into " << d << "/merged\ndir=" << shellQuote(d) << "\n"
-            << line << "\nrun with: bash " << shellQuote(d)
-            << "/parallel.sh  (after a failure: bash " << shellQuote(d)
-            << "/parallel.sh --resume-failed)\n";
+            << (jobs == 1 ? " core" : " cores") << ", then the merge into " << d
+            << "/merged\ndir=" << shellQuote(d) << "\n"
+            << line << "\nrun with: bash " << shellQuote(d + "/parallel.sh")
+            << "  (after a failure: bash " << shellQuote(d + "/parallel.sh")
+            << " --resume-failed)\n";
   return kExitOk;
 }
 
