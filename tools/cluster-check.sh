@@ -58,7 +58,7 @@ marked_pids() {
 }
 
 # A zombie is not alive: an orphan's zombie waits for pid 1 to reap it, which may never come.
-# The jobs' processes: marked too (SBATCH_EXPORT below), but started by neither daemon's pid.
+# Marked processes that are not the daemons: the jobs' (see submit.sh below), slurmscriptd.
 marked_jobs() {
   local pid
   for pid in $(marked_pids); do
@@ -80,7 +80,9 @@ teardown() {
   if [ -n "${SLURM_CONF:-}" ] && alive "${pids[1]:-0}"; then
     timeout 5 scancel --user="$(id -un)" 2>/dev/null || true
     local until=$(($(date +%s%N) + 3000000000))
-    while [ -n "$(marked_jobs)" ] && [ "$(date +%s%N)" -lt "$until" ]; do sleep 0.1; done
+    while [ -n "$(timeout 5 squeue -h -o %i 2>/dev/null)" ] && [ "$(date +%s%N)" -lt "$until" ]; do
+      sleep 0.1
+    done
   fi
   for ((i = ${#pids[@]} - 1; i >= 0; i--)); do
     alive "${pids[i]}" && kill -TERM "${pids[i]}" 2>/dev/null || true
@@ -115,6 +117,7 @@ teardown() {
   exit "$code"
 }
 trap teardown EXIT
+trap 'echo "cluster-check: FAILED at line $LINENO: $BASH_COMMAND" >&2' ERR
 trap 'exit 130' INT TERM
 
 # Runs until `cond` succeeds (polled every 0.5 s) or the deadline passes.
@@ -237,9 +240,10 @@ job_pending_reason() { [ "$(job_field "$1" Reason)" = "$2" ]; }
 slurm_dir="$tmp/slurm"
 timeout 30 "$cli" study "$study" --emit slurm --shards 4 --out "$slurm_dir" >/dev/null
 : >"$slurm_dir/shards/3"  # a file where task 3's folder goes: `study` exits 2
-# The jobs carry the mark too, so that the teardown can check none of them is left.
-export SBATCH_EXPORT="ALL,$mark"
-ids="$(timeout 20 bash "$slurm_dir/submit.sh")"
+# sbatch hands its environment, the mark included, to the jobs: so the teardown can check that
+# none of them is left. (Not SBATCH_EXPORT=ALL,...: that makes slurmd load root's login
+# environment for every job, 3 s each on a loaded machine.)
+ids="$(env "$mark" timeout 20 bash "$slurm_dir/submit.sh")"
 array_id="$(sed -nE 's/^array job: ([0-9]+).*/\1/p' <<<"$ids")"
 merge_id="$(sed -nE 's/^merge job: ([0-9]+).*/\1/p' <<<"$ids")"
 [ -n "$array_id" ] && [ -n "$merge_id" ] || fail "submit.sh printed no job ids: $ids"
@@ -253,7 +257,7 @@ say "array $array_id: tasks 1 2 4 completed, 3 failed; merge $merge_id held (Dep
 
 timeout 5 scancel "$merge_id"
 rm "$slurm_dir/shards/3"
-ids="$(timeout 20 bash "$slurm_dir/submit.sh" 3)"
+ids="$(env "$mark" timeout 20 bash "$slurm_dir/submit.sh" 3)"
 array_id="$(sed -nE 's/^array job: ([0-9]+).*/\1/p' <<<"$ids")"
 merge_id="$(sed -nE 's/^merge job: ([0-9]+).*/\1/p' <<<"$ids")"
 wait_for 30 "merge job $merge_id" job_done "$merge_id"
@@ -266,13 +270,13 @@ say "task 3 resubmitted alone ($array_id), merge $merge_id: byte-identical to th
 par_dir="$tmp/parallel"
 timeout 30 "$cli" study "$study" --emit parallel --shards 4 --out "$par_dir" >/dev/null
 : >"$par_dir/shards/2"
-if timeout 60 bash "$par_dir/parallel.sh" >"$tmp/log/parallel-1.out" 2>&1; then
+if env "$mark" timeout 60 bash "$par_dir/parallel.sh" >"$tmp/log/parallel-1.out" 2>&1; then
   fail "parallel.sh succeeded with shard 2 made to fail"
 fi
 [ ! -e "$par_dir/merged/summary.json" ] || fail "parallel.sh merged after a failed shard"
 ok_before="$(awk -F'\t' 'NR > 1 && $7 == 0 { print $1 }' "$par_dir/parallel.joblog" | sort | tr '\n' ' ')"
 rm "$par_dir/shards/2"
-timeout 60 bash "$par_dir/parallel.sh" --resume-failed >"$tmp/log/parallel-2.out" 2>&1 ||
+env "$mark" timeout 60 bash "$par_dir/parallel.sh" --resume-failed >"$tmp/log/parallel-2.out" 2>&1 ||
   fail "parallel.sh --resume-failed: $(tail -n 3 "$tmp/log/parallel-2.out")"
 compare "$par_dir/merged"
 # Each shard succeeded exactly once: --resume-failed did not rerun the finished ones.

@@ -97,6 +97,7 @@ case "${1:-}" in
     stage "AddressSanitizer + UndefinedBehaviorSanitizer suite" sanitized_suite
     stage "ThreadSanitizer suite" thread_suite
     stage "fuzzing" fuzz_all "${KJOSIM_FUZZ_SECONDS:-30}"
+    stage "Slurm + GNU Parallel cluster" bash tools/cluster-check.sh "$build_dir/app/kjosim-cli"
     ;;
   fuzz)
     install_missing "${check_packages[@]}"
