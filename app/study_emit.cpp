@@ -192,7 +192,7 @@ int emitSlurm(const EmitOptions& o, const Study& st, const std::string& cli, con
   std::cout << "wrote " << d << "/study.sbatch (" << n << " tasks x " << jobs
             << (jobs == 1 ? " core" : " cores") << ", --time=" << slurmDuration(limit_s)
             << " each), " << d << "/merge.sbatch, " << d << "/submit.sh\nsubmit with: bash "
-            << shellQuote(d) << "/submit.sh\n";
+            << shellQuote(d + "/submit.sh") << "\n";
   return kExitOk;
 }
 
