@@ -85,12 +85,13 @@ teardown() {
     done
   fi
   for ((i = ${#pids[@]} - 1; i >= 0; i--)); do
-    alive "${pids[i]}" && kill -TERM "${pids[i]}" 2>/dev/null || true
+    if alive "${pids[i]}"; then kill -TERM "${pids[i]}" 2>/dev/null || true; fi
   done
   for pid in $(marked_jobs); do kill -TERM "$pid" 2>/dev/null || true; done
   local deadline=$(($(date +%s%N) + 5000000000))
   while [ "$(date +%s%N)" -lt "$deadline" ]; do
     left=()
+    # shellcheck disable=SC2046  # one pid per word
     for pid in $(printf '%s\n' "${pids[@]}" $(marked_pids) | sort -u); do
       alive "$pid" && left+=("$pid")
     done
@@ -246,7 +247,7 @@ timeout 30 "$cli" study "$study" --emit slurm --shards 4 --out "$slurm_dir" >/de
 ids="$(env "$mark" timeout 20 bash "$slurm_dir/submit.sh")"
 array_id="$(sed -nE 's/^array job: ([0-9]+).*/\1/p' <<<"$ids")"
 merge_id="$(sed -nE 's/^merge job: ([0-9]+).*/\1/p' <<<"$ids")"
-[ -n "$array_id" ] && [ -n "$merge_id" ] || fail "submit.sh printed no job ids: $ids"
+if [ -z "$array_id" ] || [ -z "$merge_id" ]; then fail "submit.sh printed no job ids: $ids"; fi
 wait_for 30 "array job $array_id" job_done "$array_id"
 states="$(timeout 5 scontrol -o show job "$array_id" |
   sed -nE 's/.*ArrayTaskId=([0-9]+) .*JobState=([A-Z_]+).*/\1:\2/p' | sort | tr '\n' ' ')"

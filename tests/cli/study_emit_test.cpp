@@ -128,10 +128,11 @@ TEST_CASE("study --emit slurm: the tasks run as Slurm runs them merge to the uns
   REQUIRE(cli("study s.json --out whole").code == 0);
   REQUIRE(cli("study s.json --emit slurm --shards 3 --out run").code == 0);
   for (int k = 1; k <= 3; ++k) {
-    // What slurmd does for task K: runs the script with SLURM_ARRAY_TASK_ID=K in another folder.
-    const Result t =
-        sh("cd / && SLURM_ARRAY_TASK_ID=" + std::to_string(k) + " SLURM_CPUS_PER_TASK=1 bash '" +
-           (workDir() / "run").string() + "/study.sbatch'");
+    // What slurmd does for task K: runs the script with SLURM_ARRAY_TASK_ID=K in another
+    // folder; no profile folder either: a task reads only the binary and study.json.
+    const Result t = sh("cd / && SLURM_ARRAY_TASK_ID=" + std::to_string(k) +
+                        " SLURM_CPUS_PER_TASK=1 KJOSIM_PROFILES_DIR=/nonexistent bash '" +
+                        (workDir() / "run").string() + "/study.sbatch'");
     INFO(t.err);
     REQUIRE(t.code == 0);
   }
@@ -139,7 +140,7 @@ TEST_CASE("study --emit slurm: the tasks run as Slurm runs them merge to the uns
   INFO(m.err);
   REQUIRE(m.code == 0);
   requireSameStudy("run/merged", "whole");
-  // The shards ran the emitted, self-contained study.json: moving the original changes nothing.
+  // The shards ran the emitted, self-contained study.json, which reads back to itself.
   CHECK(slurp(workDir() / "run" / "study.json") == slurp(workDir() / "whole" / "study.json"));
 }
 
