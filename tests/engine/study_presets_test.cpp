@@ -1,0 +1,170 @@
+// Study presets (kjosim/study_presets.h): the list, and a preset applied to a profile gives only
+// variations the study reader accepts for it, with the reader's reasons for the rest.
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "kjosim/study_io.h"
+#include "kjosim/study_presets.h"
+#include "test_support.h"
+
+using namespace kjosim;
+
+namespace {
+
+Profile bundled(const std::string& name) {
+  Problems problems;
+  auto p = loadProfile(std::string(KJOSIM_TEST_PROFILES_DIR) + "/" + name + ".json", problems);
+  REQUIRE(p.has_value());
+  return *p;
+}
+
+StudyRequest requestFor(const Profile& profile, const StudyPreset& preset) {
+  StudyRequest r;
+  r.base = test::defaultScenario();
+  r.base.profile = profile;
+  r.base.run.duration_s = 1.0;
+  r.variations = preset.variations;
+  r.spasm_seeds = preset.spasm_seeds;
+  r.members = 20;
+  return r;
+}
+
+bool uses(const PreparedStudy& s, const std::string& field) {
+  for (const auto& v : s.used) {
+    if (v.field == field) return true;
+  }
+  return false;
+}
+
+std::string skippedWhy(const PreparedStudy& s, const std::string& field) {
+  for (const auto& k : s.skipped) {
+    if (k.variation.field == field) return k.why;
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("the presets: typical uncertainty, day to day, custom last; every field exists",
+          "[study_presets]") {
+  const auto& presets = studyPresets();
+  REQUIRE(presets.size() == 3);
+  CHECK(presets[0].token == "table-uncertainty");
+  CHECK(presets[1].token == "day-to-day");
+  CHECK(presets.back().token == "custom");
+  CHECK(presets.back().variations.empty());
+  CHECK(findStudyPreset("day-to-day") == &presets[1]);
+  CHECK(findStudyPreset("nope") == nullptr);
+  const Profile p = test::referenceAdult();
+  for (const auto& preset : presets) {
+    for (const auto& v : preset.variations) {
+      INFO(v.field);
+      CHECK(findProfileField(p, v.field).found);
+      CHECK(v.percent > 0.0);
+      CHECK(v.percent <= 100.0);
+    }
+  }
+}
+
+TEST_CASE("typical uncertainty on the reference adult is the bundled rehearsal's population",
+          "[study_presets]") {
+  Problems problems;
+  ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, ""};
+  const auto bundled_study =
+      loadStudy(std::string(KJOSIM_TEST_PROFILES_DIR) + "/studies/seated-extension-rehearsal.json",
+                dirs, problems);
+  REQUIRE(bundled_study.has_value());
+  StudyRequest r;
+  r.base = bundled_study->base;
+  r.variations = findStudyPreset("table-uncertainty")->variations;
+  r.members = bundled_study->members;
+  r.seed = bundled_study->seed;
+  const PreparedStudy s = prepareStudy(r);
+  REQUIRE(s.problems.empty());
+  REQUIRE(s.study.has_value());
+  REQUIRE(s.study->variations.size() == bundled_study->variations.size());
+  for (std::size_t i = 0; i < s.study->variations.size(); ++i) {
+    const auto& a = s.study->variations[i];
+    const auto& b = bundled_study->variations[i];
+    INFO(a.field);
+    CHECK(a.field == b.field);
+    CHECK(a.low == b.low);
+    CHECK(a.high == b.high);
+    CHECK(a.distribution == b.distribution);
+  }
+  CHECK(sampleStudy(*s.study).values == sampleStudy(*bundled_study).values);
+  // The fields the reference adult derives are left out with the reader's reason.
+  CHECK(skippedWhy(s, "patient.shank_mass_kg").find("derives") != std::string::npos);
+  CHECK(skippedWhy(s, "overrides.inertia_kgm2").find("derives") != std::string::npos);
+  CHECK_FALSE(s.spasm_seeds);
+}
+
+TEST_CASE("a value the profile gives is varied; a zero value or inactive mode is skipped",
+          "[study_presets]") {
+  Profile p = test::referenceAdult();
+  p.patient.shank_mass_kg = 4.0;  // measured: no longer 0.061 x body mass
+  p.patient.knee_coulomb_Nm = 0.0;
+  const PreparedStudy s = prepareStudy(requestFor(p, *findStudyPreset("table-uncertainty")));
+  REQUIRE(s.study.has_value());
+  CHECK(uses(s, "patient.shank_mass_kg"));
+  CHECK(skippedWhy(s, "patient.knee_coulomb_Nm").find("is 0") != std::string::npos);
+  CHECK_FALSE(uses(s, "patient.knee_coulomb_Nm"));
+  for (const auto& v : s.study->variations) CHECK(v.field != "patient.knee_coulomb_Nm");
+
+  // Day to day on the spastic adult: spasticity varies, the tremor (another mode) does not.
+  const PreparedStudy d =
+      prepareStudy(requestFor(bundled("spastic-adult"), *findStudyPreset("day-to-day")));
+  REQUIRE(d.study.has_value());
+  CHECK(uses(d, "human_torque.spastic_gain_Nms_per_rad"));
+  CHECK(uses(d, "human_torque.spastic_threshold_deg_s"));
+  CHECK(skippedWhy(d, "human_torque.amplitude_Nm").find("sinusoid") != std::string::npos);
+  CHECK_FALSE(d.spasm_seeds);
+  CHECK(d.spasm_seeds_skipped.find("spasm") != std::string::npos);
+}
+
+TEST_CASE("day to day with random spasms draws seeds; listed onsets are refused by the reader",
+          "[study_presets]") {
+  Profile p = bundled("spasm-episodes");
+  PreparedStudy s = prepareStudy(requestFor(p, *findStudyPreset("day-to-day")));
+  REQUIRE(s.study.has_value());
+  CHECK(s.spasm_seeds);
+  CHECK(s.study->spasm_seeds);
+  CHECK(uses(s, "human_torque.spasm_amplitude_Nm"));
+  const StudySamples samples = sampleStudy(*s.study);
+  CHECK(samples.seeds[1] != samples.seeds[2]);
+
+  p.human_torque.spasm_onsets_s = {{2.0}, {5.0}};
+  s = prepareStudy(requestFor(p, *findStudyPreset("day-to-day")));
+  REQUIRE(s.study.has_value());
+  CHECK_FALSE(s.study->spasm_seeds);
+  CHECK(s.spasm_seeds_skipped.find("lists its spasm onsets") != std::string::npos);
+}
+
+TEST_CASE("what keeps a study from running is a problem, not a skipped variation",
+          "[study_presets]") {
+  StudyRequest r = requestFor(test::referenceAdult(), *findStudyPreset("table-uncertainty"));
+  r.base.run.continuous = true;
+  PreparedStudy s = prepareStudy(r);
+  CHECK_FALSE(s.study.has_value());
+  REQUIRE_FALSE(s.problems.empty());
+  CHECK(s.problems.front().where == "base.run.continuous");
+
+  r = requestFor(test::referenceAdult(), *findStudyPreset("custom"));
+  r.variations = {{"patient.body_mass_kg", 0.0}, {"patient.height_m", 10.0}};
+  r.members = kMaxStudyMembers + 1;
+  s = prepareStudy(r);
+  CHECK_FALSE(s.study.has_value());
+  CHECK(skippedWhy(s, "patient.body_mass_kg").find("must be > 0") != std::string::npos);
+  CHECK(uses(s, "patient.height_m"));
+  REQUIRE_FALSE(s.problems.empty());
+  CHECK(s.problems.front().where == "members");
+
+  // The request's file reads back as a study file with every variation as asked.
+  r.members = 5;
+  Problems problems;
+  r.variations = {{"patient.height_m", 10.0}};
+  const auto st = parseStudy(studyRequestJson(r), "x", ProfileDirs{}, problems);
+  CHECK(problems.empty());
+  REQUIRE(st.has_value());
+  CHECK(st->variations.size() == 1);
+}
