@@ -4,7 +4,8 @@
 //   kjosim [--profile P] [--trajectory T] [--session S] [--autostart] [--quit-after SECONDS]
 //          [--quit-at-end]
 //          [--speed 0.1|0.5|1|2|10|max] [--continuous] [--duration SECONDS]
-//          [--tab patient|exercise|controller|compare] [--compare CONTROLLER[:SWITCHING],...]
+//          [--tab patient|exercise|controller|compare|rehearse] [--compare
+//          CONTROLLER[:SWITCHING],...]
 //
 // --quit-after prints one JSON line on stdout before quitting (simulated time, redraw rate and
 // the run's metrics) so demos and scripted checks can drive the real application; with
@@ -118,7 +119,7 @@ int main(int argc, char** argv) {
                                       "Run until stopped instead of a fixed duration.");
   const QCommandLineOption duration("duration", "Simulated time of a fixed run, s.", "SECONDS");
   const QCommandLineOption tab(
-      "tab", "Setup tab to show: patient, exercise, controller or compare.", "NAME");
+      "tab", "Setup tab to show: patient, exercise, controller, compare or rehearse.", "NAME");
   const QCommandLineOption compare(
       "compare", "When the run ends, add comparison runs, e.g. itsmc or itsmc,ffoasmc:sign.",
       "CONTROLLER[:SWITCHING],...");
@@ -162,7 +163,7 @@ int main(int argc, char** argv) {
     window.setSpeedFactor(factor);
   }
   if (parser.isSet(tab) && !window.showTab(parser.value(tab))) {
-    return fail("--tab must be patient, exercise, controller or compare");
+    return fail("--tab must be patient, exercise, controller, compare or rehearse");
   }
   int comparisons_wanted = 0;
   if (parser.isSet(compare)) {

@@ -23,6 +23,8 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/profile_store.h
   include/kjosim/ui/recording_recovery.h
   include/kjosim/ui/recovery_bar.h
+  include/kjosim/ui/rehearse_fields.h
+  include/kjosim/ui/rehearse_panel.h
   include/kjosim/ui/run_controller.h
   include/kjosim/ui/run_controls_text.h
   include/kjosim/ui/run_history.h
@@ -31,6 +33,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/scenario_model.h
   include/kjosim/ui/scenario_views.h
   include/kjosim/ui/start_angle_default.h
+  include/kjosim/ui/study_runner.h
   include/kjosim/ui/toolbar_fitter.h
   include/kjosim/ui/session_document.h
   include/kjosim/ui/setup_files.h
@@ -61,6 +64,8 @@ add_library(kjosim_ui STATIC
   src/profile_store.cpp
   src/recording_recovery.cpp
   src/recovery_bar.cpp
+  src/rehearse_fields.cpp
+  src/rehearse_panel.cpp
   src/run_controller.cpp
   src/run_controls_text.cpp
   src/run_history.cpp
@@ -69,6 +74,7 @@ add_library(kjosim_ui STATIC
   src/scenario_model.cpp
   src/scenario_views.cpp
   src/start_angle_default.cpp
+  src/study_runner.cpp
   src/toolbar_fitter.cpp
   src/session_document.cpp
   src/setup_files.cpp

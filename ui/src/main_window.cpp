@@ -27,6 +27,7 @@
 #include "kjosim/ui/notice_strip.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/recovery_bar.h"
+#include "kjosim/ui/rehearse_panel.h"
 #include "kjosim/ui/run_controller.h"
 #include "kjosim/ui/run_controls_text.h"
 #include "kjosim/ui/run_tool_bar.h"
@@ -48,7 +49,7 @@ namespace kjosim::ui {
 
 namespace {
 
-const QStringList kTabNames = {"patient", "exercise", "controller", "compare"};
+const QStringList kTabNames = {"patient", "exercise", "controller", "compare", "rehearse"};
 static_assert(RunController::kMaxComparisons == ChartsPanel::kMaxOverlays);
 
 }  // namespace
@@ -139,6 +140,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   document_ = new SessionDocument(this, options_.remember_settings, this);
   views_ = new ScenarioViews(
       model_, {profile_panel_, trajectory_panel_, controller_panel_, duration_, continuous_}, this);
+  addRehearseTab(tabs_, model_, views_, run_);  // after Compare; its results view: rehearse_panel.h
   connect(model_, &ScenarioModel::problemsChanged, this, &MainWindow::onProblemsChanged);
   connect(edit_history_, &EditHistory::restored, views_, &ScenarioViews::pullAll);
   connect(edit_history_, &EditHistory::modifiedChanged, document_, &SessionDocument::setModified);

@@ -151,6 +151,22 @@ bool saveWithVerdict(const QPixmap& charts, const EngineBridge* bridge, const QS
   return withVerdictHeader(charts, judgedMetrics(*bridge).verdict, context).save(path, "PNG");
 }
 
+QString verdictStyleSheet(VerdictLevel level, const QString& frame) {
+  const LevelLook lk = look(level);
+  return QString(
+             "QFrame#%4 { background: %1; border: 1px solid %2;"
+             " border-left: 6px solid %2; border-radius: 4px; }"
+             " QLabel { color: #1A1A1A; background: transparent; border: none; }"
+             " QLabel#verdictChip { background: %2; color: %3; border-radius: 4px;"
+             " padding: 2px 6px; }")
+      .arg(lk.band_bg, lk.chip_bg, lk.chip_fg, frame);
+}
+
+QString verdictChipText(VerdictLevel level) {
+  const LevelLook lk = look(level);
+  return QString::fromUtf8(lk.symbol) + " " + QString::fromUtf8(lk.word);
+}
+
 // ---------------------------------------------------------------------------------------------
 VerdictBanner::VerdictBanner(QWidget* parent) : QFrame(parent) {
   setObjectName("verdictBanner");
@@ -204,16 +220,9 @@ void VerdictBanner::showVerdict(const Verdict& verdict, const QString& context) 
   context_ = context;
   has_verdict_ = true;
   if (restyle) {
-    const LevelLook lk = look(verdict.level);
-    setStyleSheet(QString("QFrame#verdictBanner { background: %1; border: 1px solid %2;"
-                          " border-left: 6px solid %2; border-radius: 4px; }"
-                          " QLabel { color: #1A1A1A; background: transparent; border: none; }"
-                          " QLabel#verdictChip { background: %2; color: %3; border-radius: 4px;"
-                          " padding: 2px 6px; }")
-                      .arg(lk.band_bg, lk.chip_bg, lk.chip_fg));
+    setStyleSheet(verdictStyleSheet(verdict.level, "verdictBanner"));
   }
-  const LevelLook lk = look(verdict.level);
-  chip_->setText(QString::fromUtf8(lk.symbol) + " " + QString::fromUtf8(lk.word));
+  chip_->setText(verdictChipText(verdict.level));
   const QString full = verdictPlainText(verdict);
   setToolTip(full);
   setAccessibleName("Run verdict");

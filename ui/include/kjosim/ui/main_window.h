@@ -110,7 +110,7 @@ class MainWindow : public QMainWindow {
   bool exportCsv(const QString& path, QString* error) { return files_->exportCsv(path, error); }
   bool exportChartPng(ChartId id, const QString& path);
   bool exportAllChartsPng(const QString& path);
-  /// "patient", "exercise", "controller" or "compare".
+  /// "patient", "exercise", "controller", "compare" or "rehearse".
   bool showTab(const QString& name);
 
   // --- for tests and scripted checks ---

@@ -31,6 +31,12 @@ RunMetrics judgedMetrics(const EngineBridge& bridge);
 QString verdictHeadline(const Verdict& verdict);
 QString verdictPlainText(const Verdict& verdict);
 
+/// The banner's look for a level, as a style sheet for the QFrame named `frame` and its
+/// QLabel#verdictChip (the Rehearse tab's study verdict uses it too), and the chip's symbol and
+/// word ("\u2714 OK").
+QString verdictStyleSheet(VerdictLevel level, const QString& frame);
+QString verdictChipText(VerdictLevel level);
+
 /// `charts` with the verdict (headline, reasons, summary) drawn in a band above them.
 QImage withVerdictHeader(const QPixmap& charts, const Verdict& verdict, const QString& context);
 /// Saves `charts` as PNG, with the verdict of `bridge`'s run above them (none: no run yet).
