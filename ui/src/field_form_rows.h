@@ -61,6 +61,7 @@ struct FieldForm::Row {
   void setText(const QString& t) {
     if (auto* e = qobject_cast<QLineEdit*>(editor)) {
       e->setText(t);
+      e->setCursorPosition(0);  // a long value (a sampled 67.58666282443797) shows its start
     } else if (auto* c = qobject_cast<QComboBox*>(editor)) {
       const int i = c->findData(t);
       if (i >= 0) c->setCurrentIndex(i);

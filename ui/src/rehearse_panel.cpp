@@ -13,6 +13,7 @@
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QTabWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <climits>
@@ -67,7 +68,8 @@ QString memberValues(const FinishedStudy& f, long long m) {
         fieldWords(v.field) + " " + number(values[i]) + (unit.isEmpty() ? "" : " ") + unit;
     if (v.nominal != 0.0) {
       const double pct = 100.0 * (values[i] / v.nominal - 1.0);
-      text += QString(" (%1%2 %)").arg(pct >= 0 ? "+" : "").arg(QString::number(pct, 'f', 1));
+      const QString size = QString::number(std::fabs(pct), 'f', 1);
+      text += QString(" (%1%2 %)").arg(pct >= 0 ? QString("+") : QString::fromUtf8("\u2212"), size);
     }
     parts << text;
   }
@@ -175,8 +177,11 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   // The verdict, first and big, in the run verdict banner's colours and words.
   verdict_ = new QFrame(page);
   verdict_->setObjectName("studyVerdict");
-  auto* vrow = new QHBoxLayout(verdict_);
-  vrow->setContentsMargins(8, 6, 8, 6);
+  // Chip and title on one row, the words under them at the full width (fewer lines).
+  auto* vbox = new QVBoxLayout(verdict_);
+  vbox->setContentsMargins(8, 6, 8, 6);
+  vbox->setSpacing(4);
+  auto* vrow = new QHBoxLayout();
   vrow->setSpacing(10);
   chip_ = new QLabel(verdict_);
   chip_->setObjectName("verdictChip");
@@ -187,8 +192,13 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   chip_->setFont(chip_font);
   chip_->setFixedWidth(
       QFontMetrics(chip_font).horizontalAdvance(QString::fromUtf8("\u2716 CAUTION")) + 24);
-  vrow->addWidget(chip_, 0, Qt::AlignTop);
-  auto* vtext = new QVBoxLayout();
+  vrow->addWidget(chip_);
+  auto* head = new QLabel("Rehearsal verdict", verdict_);
+  QFont bold = head->font();
+  bold.setBold(true);
+  head->setFont(bold);
+  vrow->addWidget(head, 1);
+  vbox->addLayout(vrow);
   verdict_words_ = new QLabel(verdict_);
   verdict_words_->setObjectName("studyVerdictWords");
   verdict_words_->setWordWrap(true);
@@ -200,9 +210,8 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   verdict_words_->setFont(big);
   verdict_context_ = new QLabel(verdict_);
   verdict_context_->setWordWrap(true);
-  vtext->addWidget(verdict_words_);
-  vtext->addWidget(verdict_context_);
-  vrow->addLayout(vtext, 1);
+  vbox->addWidget(verdict_words_);
+  vbox->addWidget(verdict_context_);
   layout->addWidget(verdict_);
   auto* after = new QHBoxLayout();
   worst_ = new QPushButton("Open worst case", page);
@@ -210,8 +219,11 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   worst_->setToolTip(
       "Loads the worst variation into the Patient, Exercise and Controller tabs as a normal "
       "run: press Start to watch it. Edit > Undo returns to the studied patient.");
-  after->addWidget(worst_);
-  after->addStretch(1);
+  after->addWidget(worst_, 0, Qt::AlignTop);
+  worst_values_ = new QLabel(page);
+  worst_values_->setObjectName("hint");
+  worst_values_->setWordWrap(true);
+  after->addWidget(worst_values_, 1);
   layout->addLayout(after);
   stale_note_ = new QLabel(page);
   stale_note_->setObjectName("rehearseStale");
@@ -337,7 +349,8 @@ void RehearsePanel::refreshPlan() {
     if (s.spasm_seeds) varied << "the spasm onsets (random onsets per variation)";
     QStringList skipped;
     for (const auto& k : s.skipped)
-      skipped << fieldWords(k.variation.field) + ": " + prettyMessage(qs(k.why));
+      skipped << fieldWords(k.variation.field) + ": " +
+                     prettyMessage(qs(k.why)).replace(qs(k.variation.field), "it");
     if (!s.spasm_seeds_skipped.empty())
       skipped << "Spasm onsets: " + prettyMessage(qs(s.spasm_seeds_skipped));
     const int n = static_cast<int>(s.used.size());
@@ -441,7 +454,8 @@ void RehearsePanel::onFinished(std::shared_ptr<const FinishedStudy> study) {
                                 .arg(f.jobs));
     showStudyVerdict();
     results_host_->setVisible(results_slot_->count() > 0);
-    page_scroll_->ensureWidgetVisible(worst_);  // the verdict and its button in view
+    // The verdict and its button in view, once the new words are laid out.
+    QTimer::singleShot(0, this, [this] { page_scroll_->ensureWidgetVisible(worst_, 8, 8); });
   }
   updateStale();
   updateButtons();
@@ -459,6 +473,7 @@ void RehearsePanel::showIdleVerdict(const QString& text) {
   verdict_words_->setText(text);
   verdict_context_->clear();
   verdict_context_->hide();
+  worst_values_->clear();
 }
 
 void RehearsePanel::showStudyVerdict() {
@@ -471,16 +486,16 @@ void RehearsePanel::showStudyVerdict() {
   chip_->setText(verdictChipText(level));
   verdict_words_->setText(qs(studyVerdictWords(f.study, f.result.results)));
   const double run_s = f.study.base.run.duration_s;
-  QString context = QString("%1 variations of %2 · runs of %3 s · seed %4 · %5")
-                        .arg(f.study.members)
-                        .arg(qs(f.study.base.profile.name))
-                        .arg(number(run_s))
-                        .arg(f.study.seed)
-                        .arg(preset_->currentText());
+  const QString context = QString("%1 variations of %2 · runs of %3 s · seed %4")
+                              .arg(f.study.members)
+                              .arg(qs(f.study.base.profile.name))
+                              .arg(number(run_s))
+                              .arg(f.study.seed);
   const long long w = worstRun(f.result.results);
-  if (w >= 0 && f.result.results[static_cast<std::size_t>(w)].level != VerdictLevel::Ok &&
-      !f.study.variations.empty())
-    context += "\nWorst case (" + QString::number(w) + "): " + memberValues(f, w % f.study.members);
+  worst_values_->setText(w >= 0 && !f.study.variations.empty()
+                             ? QString("Member %1: ").arg(w % f.study.members) +
+                                   memberValues(f, w % f.study.members)
+                             : QString());
   verdict_context_->setText(context);
   verdict_context_->show();
 }

@@ -144,6 +144,7 @@ class RehearsePanel : public QWidget {
   QLabel* verdict_words_ = nullptr;
   QLabel* verdict_context_ = nullptr;
   QPushButton* worst_ = nullptr;
+  QLabel* worst_values_ = nullptr;  // the worst member's varied values
   QLabel* stale_note_ = nullptr;
   QWidget* results_host_ = nullptr;
   QVBoxLayout* results_slot_ = nullptr;

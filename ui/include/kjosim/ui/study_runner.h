@@ -48,7 +48,7 @@ class StudyRunner : public QObject {
   ~StudyRunner() override;
 
   /// How often the UI thread looks into the mailbox while a study runs.
-  static constexpr std::chrono::milliseconds kPollInterval{20};
+  static constexpr std::chrono::milliseconds kPollInterval{10};
 
   /// Runs `study` on `jobs` threads (0: every core). False if one is running.
   bool start(const Study& study, unsigned jobs = 0);
