@@ -26,6 +26,7 @@ add_executable(kjosim_ui_tests
   scenario_model_test.cpp
   run_controller_test.cpp
   rehearse_panel_test.cpp
+  rehearse_runner_test.cpp
 )
 set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
@@ -33,7 +34,7 @@ target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test 
 foreach(room sample_ring run_history live_chart channels engine_bridge profile_store main_window recovery
              stress_bridge stress_window soak compare_claims compare_runner control_laws_ui run_controls
              layout verdict_ui stop_keys session_files undo recovery_files field_variants problem_rows
-             scenario_model run_controller rehearse)
+             scenario_model run_controller rehearse rehearse_runner)
   add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")
   set_tests_properties(ui.${room} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
@@ -47,6 +48,8 @@ endforeach()
 set_tests_properties(ui.sample_ring ui.engine_bridge ui.stress_bridge PROPERTIES LABELS tsan)
 # The comparison runner's worker never calls into Qt (a UI-thread timer takes its result).
 set_tests_properties(ui.compare_runner PROPERTIES LABELS tsan)
+# The study runner's threads never call into Qt either (a UI-thread timer reads their mailbox).
+set_tests_properties(ui.rehearse_runner PROPERTIES LABELS tsan RUN_SERIAL TRUE)
 # Soak: the full simulated hour in a normal build (a few seconds); sanitizer builds run 10
 # minutes of it, which still covers the bounded-memory window (minute 6 onwards).
 if(KJOSIM_SANITIZE)
