@@ -227,6 +227,7 @@ TEST_CASE("Open worst case loads that variation as a normal run in the Patient t
   REQUIRE(mass);
   INFO("Body mass field: " << mass->text().toStdString() << ", expected " << expected_kg);
   CHECK(mass->text().toDouble() == Approx(expected_kg).epsilon(1e-9));
+  CHECK(mass->cursorPosition() == 0);  // the field shows "67.58…", not the tail of the digits
   CHECK(w.scenario().profile.patient.body_mass_kg == Approx(expected_kg).epsilon(1e-9));
   CHECK(w.scenarioProblems().isEmpty());
   CHECK(w.startAction()->isEnabled());
