@@ -4,8 +4,8 @@
 //   kjosim [--profile P] [--trajectory T] [--session S] [--autostart] [--quit-after SECONDS]
 //          [--quit-at-end]
 //          [--speed 0.1|0.5|1|2|10|max] [--continuous] [--duration SECONDS]
-//          [--tab patient|exercise|controller|compare|rehearse] [--compare
-//          CONTROLLER[:SWITCHING],...]
+//          [--tab patient|exercise|controller|compare|rehearse]
+//          [--compare CONTROLLER[:SWITCHING],...]
 //
 // --quit-after prints one JSON line on stdout before quitting (simulated time, redraw rate and
 // the run's metrics) so demos and scripted checks can drive the real application; with
