@@ -16,6 +16,7 @@ set(KJOSIM_ENGINE_TESTS
   schema_test
   study_test
   study_words_test
+  study_presets_test
   problems_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
