@@ -484,7 +484,7 @@ void RehearsePanel::showStudyVerdict() {
   }
   verdict_->setStyleSheet(verdictStyleSheet(level, "studyVerdict"));
   chip_->setText(verdictChipText(level));
-  verdict_words_->setText(qs(studyVerdictWords(f.study, f.result.results)));
+  verdict_words_->setText(qs(studyVerdictWords(f.study, f.samples, f.result.results)));
   const double run_s = f.study.base.run.duration_s;
   const QString context = QString("%1 variations of %2 · runs of %3 s · seed %4")
                               .arg(f.study.members)
