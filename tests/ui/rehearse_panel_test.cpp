@@ -124,8 +124,9 @@ TEST_CASE("a small rehearsal runs to its end and says its verdict in words", "[r
   CHECK(panel->progressBar()->maximum() == 20);
   const QString words = panel->verdictText()->text();
   INFO(words.toStdString());
-  CHECK(words.toStdString() == studyVerdictWords(emitted->study, emitted->result.results));
-  CHECK(words.contains(" runs"));
+  CHECK(words.toStdString() ==
+        studyVerdictWords(emitted->study, emitted->samples, emitted->result.results));
+  CHECK(words.contains("likely variations of this patient"));
   CHECK(words.contains("20"));
   const QString chip = panel->verdictChip()->text();
   CHECK((chip.contains("OK") || chip.contains("CAUTION")));
