@@ -39,8 +39,12 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# Where the bundled profiles live when running from the build tree.
+include(GNUInstallDirs)
+# The bundled profiles of the source tree, for tests that name a file in it. The programs do not
+# compile it in: they find their data through kjosim/data_location.h, which recognises the build
+# tree by this marker file (its first line: the source folder, the build tree's data root).
 set(KJOSIM_BUNDLED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/profiles")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/kjosim-build-tree.txt" "${CMAKE_CURRENT_SOURCE_DIR}\n")
 
 add_subdirectory(engine)
 if(KJOSIM_BUILD_GUI)
@@ -57,3 +61,7 @@ endif()
 if(KJOSIM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# cmake --install and the Debian package (docs/packaging.md).
+include(cmake/install.cmake)
+include(cmake/packaging.cmake)

@@ -12,13 +12,16 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cli_man_page.h"
 #include "kjosim/control_law.h"
+#include "kjosim/data_location.h"
 #include "kjosim/io.h"
 #include "kjosim/recorder.h"
 #include "kjosim/simulator.h"
@@ -287,7 +290,14 @@ int profilesCommand() {
                 e.bundled ? "bundled" : "user", p.patient.body_mass_kg, p.patient.height_m,
                 p.drive.km_Nm_per_A, p.drive.i_max_A, p.name.c_str());
   }
-  std::printf("\nbundled: %s\nuser:    %s\n", dirs.bundled.c_str(), dirs.user.c_str());
+  // Where each WHERE came from: the folder and the rule of kjosim/data_location.h that found it.
+  const DataLocation data = locateData();
+  std::printf("\nbundled: %s (%s)\nuser:    %s (%s)\n",
+              dirs.bundled.empty() ? "(none)" : dirs.bundled.c_str(), data.describe().c_str(),
+              dirs.user.c_str(),
+              std::getenv("KJOSIM_USER_DIR") && *std::getenv("KJOSIM_USER_DIR")
+                  ? "from $KJOSIM_USER_DIR"
+                  : "your profiles; set $KJOSIM_USER_DIR to use another folder");
   return kExitOk;
 }
 
@@ -297,7 +307,7 @@ int main(int argc, char** argv) {
   CLI::App app{"KJO Sim headless runner: the knee-orthosis FFOASMC simulator without the GUI.",
                "kjosim-cli"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "kjosim-cli 0.1.0");
+  app.set_version_flag("--version", "kjosim-cli " KJOSIM_VERSION);
 
   RunOptions ro;
   CLI::App* run = app.add_subcommand("run", "Simulate a scenario; metrics JSON on stdout");
@@ -327,6 +337,11 @@ int main(int argc, char** argv) {
   kjosim::cli::StudyOptions study_options;
   const auto study = kjosim::cli::addStudyCommands(app, study_options);
 
+  // The manual page, from these very definitions (the build writes kjosim-cli.1 with it).
+  if (argc == 2 && std::string(argv[1]) == "--help-man") {
+    std::cout << kjosim::cli::manPage(app, KJOSIM_VERSION);
+    return kExitOk;
+  }
   if (argc > 1 && argv[1][0] != '-') {
     const std::string command = argv[1];
     if (command != "run" && command != "validate" && command != "profiles" && command != "schema" &&
@@ -341,7 +356,7 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return kExitOk;
   } catch (const CLI::CallForVersion&) {
-    std::cout << "kjosim-cli 0.1.0\n";
+    std::cout << "kjosim-cli " KJOSIM_VERSION "\n";
     return kExitOk;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) {

@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gui_options.h"
 #include "kjosim/control_law.h"
 #include "kjosim/metrics.h"
 #include "kjosim/ui/compare.h"
@@ -82,51 +83,43 @@ QString takeSessionArgument(int& argc, char** argv, bool* present) {
   return file;
 }
 
+void setApplicationNames() {
+  // These names make QStandardPaths::AppDataLocation = ~/.local/share/KJOSim/kjosim, the folder
+  // above the user profiles that the engine's defaultProfileDirs() computes for GUI and CLI.
+  QCoreApplication::setOrganizationName(kjosim::kOrganisationName);
+  QCoreApplication::setApplicationName(kjosim::kApplicationName);
+  QCoreApplication::setApplicationVersion(KJOSIM_VERSION);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bool session_given = false;
   const QString session_file = takeSessionArgument(argc, argv, &session_given);
-  QApplication app(argc, argv);
-  // These names make QStandardPaths::AppDataLocation = ~/.local/share/KJOSim/kjosim, the folder
-  // above the user profiles that the engine's defaultProfileDirs() computes for GUI and CLI.
-  QCoreApplication::setOrganizationName(kjosim::kOrganisationName);
-  QCoreApplication::setApplicationName(kjosim::kApplicationName);
-  QCoreApplication::setApplicationVersion("0.1.0");
-  QApplication::setApplicationDisplayName("KJO Sim");
-
+  kjosim::app::GuiOptions opts;  // the one definition of the options: --help and kjosim(1)
   QCommandLineParser parser;
-  parser.setApplicationDescription(
-      "KJO Sim: a powered knee-joint orthosis and its FFOASMC controller.");
-  parser.addHelpOption();
-  parser.addVersionOption();
-  const QCommandLineOption profile({"profile", "p"}, "Profile NAME (bundled or user) or FILE.json.",
-                                   "P");
-  const QCommandLineOption trajectory({"trajectory", "t"}, "Trajectory FILE.json or FILE.csv.",
-                                      "T");
-  const QCommandLineOption session(
-      {"session", "s"}, "Session FILE.json (profile + trajectory + controller + run).", "S");
-  const QCommandLineOption autostart("autostart", "Start the run as soon as the window is shown.");
-  const QCommandLineOption quit_after(
-      "quit-after", "Quit after SECONDS of wall time, printing a JSON summary.", "SECONDS");
-  const QCommandLineOption quit_at_end(
-      "quit-at-end",
-      "Quit as soon as the run and its --compare runs have ended, printing the JSON summary "
-      "(--quit-after is then a deadline).");
-  const QCommandLineOption speed("speed", "Run speed: 0.1, 0.5, 1, 2, 10 or max.", "X");
-  const QCommandLineOption continuous("continuous",
-                                      "Run until stopped instead of a fixed duration.");
-  const QCommandLineOption duration("duration", "Simulated time of a fixed run, s.", "SECONDS");
-  const QCommandLineOption tab(
-      "tab", "Setup tab to show: patient, exercise, controller or compare.", "NAME");
-  const QCommandLineOption compare(
-      "compare", "When the run ends, add comparison runs, e.g. itsmc or itsmc,ffoasmc:sign.",
-      "CONTROLLER[:SWITCHING],...");
-  for (const auto& o : {profile, trajectory, session, autostart, quit_after, quit_at_end, speed,
-                        continuous, duration, tab, compare}) {
-    parser.addOption(o);
-  }
+  opts.addTo(parser);
+  if (kjosim::app::wantsTextOnly(argc, argv)) {
+    // --help, --version and --help-man must work on a machine without a display (a package
+    // build, an ssh session): QApplication would abort there for want of a platform plugin, so
+    // these are parsed with a QCoreApplication, which needs none.
+    QCoreApplication core(argc, argv);
+    setApplicationNames();
+    parser.process(core);  // prints --help / --version and exits (or an error, exit 1)
+    if (parser.isSet(opts.help_man)) {
+      std::cout << opts.manPage(KJOSIM_VERSION);
+      return 0;
+    }
+  }  // a "-v" that was an option's value: on to the window
+  QApplication app(argc, argv);
+  setApplicationNames();
+  QApplication::setApplicationDisplayName("KJO Sim");
   parser.process(app);
+  const QCommandLineOption &profile = opts.profile, &trajectory = opts.trajectory,
+                           &autostart = opts.autostart, &quit_after = opts.quit_after,
+                           &quit_at_end = opts.quit_at_end, &speed = opts.speed,
+                           &continuous = opts.continuous, &duration = opts.duration,
+                           &tab = opts.tab, &compare = opts.compare;
 
   kjosim::ui::installStyle();
   kjosim::ui::MainWindow::Options options;

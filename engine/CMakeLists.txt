@@ -30,7 +30,10 @@ add_library(kjosim_engine
 )
 target_include_directories(kjosim_engine PUBLIC include)
 target_link_libraries(kjosim_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json kjosim_warnings)
-target_compile_definitions(kjosim_engine PRIVATE KJOSIM_BUNDLED_DIR="${KJOSIM_BUNDLED_DIR}")
+# The data lookup (kjosim/data_location.h) finds an installed share/kjosim relative to the
+# executable: only this relative path is compiled in, no folder of the build machine.
+file(RELATIVE_PATH KJOSIM_BINDIR_TO_DATADIR "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}")
+target_compile_definitions(kjosim_engine PRIVATE KJOSIM_BINDIR_TO_DATADIR="${KJOSIM_BINDIR_TO_DATADIR}")
 set_target_properties(kjosim_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # '#pragma omp simd' vectorises the fractional history's reductions (no OpenMP runtime needed);
 # libm calls need not set errno (same results, fewer instructions around each call).

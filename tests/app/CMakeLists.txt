@@ -10,3 +10,16 @@ add_test(NAME app.gui_cli_agreement COMMAND gui_cli_agreement_test)
 set_tests_properties(app.gui_cli_agreement PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
   TIMEOUT 300 LABELS long_numerics)
+
+# kjosim(1) and kjosim-cli(1) against --help (both programs, every command), the installed
+# pages' bytes, man's warnings; --help / --version of the GUI with no display.
+add_executable(man_page_test man_page_test.cpp)
+target_link_libraries(man_page_test PRIVATE kjosim_catch_main kjosim_warnings)
+target_compile_definitions(man_page_test PRIVATE
+  KJOSIM_GUI="$<TARGET_FILE:kjosim>"
+  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
+  KJOSIM_MAN_DIR="${PROJECT_BINARY_DIR}/app"
+  KJOSIM_VERSION="${PROJECT_VERSION}")
+add_dependencies(man_page_test kjosim kjosim-cli kjosim_man_pages)
+add_test(NAME app.man_pages COMMAND man_page_test)
+set_tests_properties(app.man_pages PROPERTIES TIMEOUT 120)

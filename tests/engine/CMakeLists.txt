@@ -16,6 +16,7 @@ set(KJOSIM_ENGINE_TESTS
   schema_test
   study_test
   problems_test
+  data_location_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)

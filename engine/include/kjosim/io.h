@@ -42,8 +42,9 @@ struct ProfileDirs {
   std::string user;     // $KJOSIM_USER_DIR, else <XDG data home>/KJOSim/kjosim/profiles
 };
 /// The folders of the CLI and the GUI alike: the one place the user folder is computed.
-/// bundled: $KJOSIM_PROFILES_DIR, else the build's profiles/. user: $KJOSIM_USER_DIR, else
-/// $XDG_DATA_HOME (or $HOME/.local/share) + "/KJOSim/kjosim/profiles", which is Qt's
+/// bundled: locateData().profiles (kjosim/data_location.h: $KJOSIM_PROFILES_DIR,
+/// $KJOSIM_DATA_DIR, the build tree, the install prefix, in that order). user: $KJOSIM_USER_DIR,
+/// else $XDG_DATA_HOME (or $HOME/.local/share) + "/KJOSim/kjosim/profiles", which is Qt's
 /// QStandardPaths::AppDataLocation + "/profiles" under kOrganisationName / kApplicationName
 /// (tests/ui/profile_store_test.cpp checks that equality). Reads the environment on each call.
 ProfileDirs defaultProfileDirs();
