@@ -4,6 +4,7 @@
 #   bash tools/dev.sh test   install what is missing, build, run the whole test suite (what CI runs)
 #   bash tools/dev.sh build  install and build only
 #   bash tools/dev.sh fuzz [SECONDS]   run each libFuzzer parser target (default 60 s each)
+#   bash tools/dev.sh package  build the Debian package build/default/kjosim_<version>_amd64.deb
 # `test` runs, in order: the Release suite; the suite again under AddressSanitizer +
 # UndefinedBehaviorSanitizer (without the tests labelled long_numerics: the paper's long runs and
 # the GUI/CLI agreement, minutes at -O0 over code the rest of the suite already runs under the
@@ -22,9 +23,12 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev catch2
   fonts-dejavu-core
   gnuplot-nox python3
+  librsvg2-bin
 )
 # Only for `test` and `fuzz`: the sanitizer and fuzzing toolchain.
 check_packages=(clang libclang-rt-14-dev)
+# Only for `package` and its check: CPack's dpkg-shlibdeps, and the package's checkers.
+package_packages=(dpkg-dev lintian desktop-file-utils appstream file man-db)
 
 install_missing() {
   local missing=()
@@ -85,6 +89,13 @@ fuzz_all() {
   done
 }
 
+package() {  # the Debian package from the Release build (docs/packaging.md)
+  build
+  rm -f "$build_dir"/kjosim_*.deb
+  (cd "$build_dir" && cpack -G DEB)
+  ls -l "$build_dir"/kjosim_*_amd64.deb
+}
+
 case "${1:-}" in
   build)
     install_missing
@@ -97,10 +108,15 @@ case "${1:-}" in
     stage "AddressSanitizer + UndefinedBehaviorSanitizer suite" sanitized_suite
     stage "ThreadSanitizer suite" thread_suite
     stage "fuzzing" fuzz_all "${KJOSIM_FUZZ_SECONDS:-30}"
+    install_missing "${package_packages[@]}" && stage "Debian package: build, lintian, install, run, remove" bash tools/package-check.sh "$build_dir"
     ;;
   fuzz)
     install_missing "${check_packages[@]}"
     fuzz_all "${2:-60}"
+    ;;
+  package)
+    install_missing "${package_packages[@]}"
+    package
     ;;
   gui)
     install_missing
@@ -108,7 +124,7 @@ case "${1:-}" in
     exec "$build_dir/app/kjosim" "${@:2}"
     ;;
   *)
-    echo "usage: bash tools/dev.sh gui|test|build|fuzz [SECONDS]" >&2
+    echo "usage: bash tools/dev.sh gui|test|build|package|fuzz [SECONDS]" >&2
     exit 2
     ;;
 esac
