@@ -45,3 +45,12 @@ target_compile_definitions(study_cli_test PRIVATE
 add_dependencies(study_cli_test kjosim-cli)
 add_test(NAME cli.study COMMAND study_cli_test)
 set_tests_properties(cli.study PROPERTIES TIMEOUT 300)
+# kjosim-cli profiles names the folder of the bundled profiles and the rule that found it.
+add_executable(profiles_source_test profiles_source_test.cpp)
+target_link_libraries(profiles_source_test PRIVATE kjosim_catch_main kjosim_warnings)
+target_compile_definitions(profiles_source_test PRIVATE
+  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
+  KJOSIM_TEST_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
+add_dependencies(profiles_source_test kjosim-cli)
+add_test(NAME cli.profiles_source COMMAND profiles_source_test)
+set_tests_properties(cli.profiles_source PROPERTIES TIMEOUT 120)

@@ -1,0 +1,55 @@
+// `kjosim-cli profiles` says where the bundled profiles came from: the folder and the rule of
+// kjosim/data_location.h that found it (build tree, $KJOSIM_DATA_DIR, $KJOSIM_PROFILES_DIR), and
+// a run reads its profile from that folder.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../support/process.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path& workDir() {
+  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-profiles-source-test");
+  return dir;
+}
+
+kjosim::test::ProcessResult profiles(const std::string& env) {
+  return kjosim::test::runShell(workDir(), "env -u KJOSIM_PROFILES_DIR -u KJOSIM_DATA_DIR " + env +
+                                               " KJOSIM_USER_DIR=/nonexistent '" KJOSIM_CLI
+                                               "' profiles");
+}
+
+}  // namespace
+
+TEST_CASE("profiles: the build tree's profiles, found through the marker", "[cli][data]") {
+  const auto r = profiles("");
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("reference-adult        bundled"));
+  CHECK_THAT(r.out, Catch::Contains("\nbundled: " + fs::path(KJOSIM_TEST_PROFILES_DIR).string() +
+                                    " (build tree: the source folder named in "));
+  CHECK_THAT(r.out, Catch::Contains("kjosim-build-tree.txt)\n"));
+}
+
+TEST_CASE("profiles: $KJOSIM_DATA_DIR and $KJOSIM_PROFILES_DIR say so", "[cli][data]") {
+  const fs::path data = workDir() / "data";
+  fs::create_directories(data / "profiles");
+  fs::copy_file(fs::path(KJOSIM_TEST_PROFILES_DIR) / "paediatric.json",
+                data / "profiles" / "only-child.json", fs::copy_options::overwrite_existing);
+  auto r = profiles("KJOSIM_DATA_DIR='" + data.string() + "'");
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("only-child             bundled"));
+  CHECK_THAT(r.out, !Catch::Contains("reference-adult"));
+  CHECK_THAT(r.out, Catch::Contains("\nbundled: " + (data / "profiles").string() +
+                                    " (from $KJOSIM_DATA_DIR=" + data.string() + ")\n"));
+  r = profiles("KJOSIM_PROFILES_DIR='" + (data / "profiles").string() + "' KJOSIM_DATA_DIR=/x");
+  CHECK_THAT(r.out, Catch::Contains(" (from $KJOSIM_PROFILES_DIR)\n"));
+  // A set but empty data folder: nothing listed, and the footer names it (no silent fallback).
+  r = profiles("KJOSIM_DATA_DIR=/nonexistent-kjosim-data");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, !Catch::Contains(" bundled "));
+  CHECK_THAT(r.out, Catch::Contains("bundled: /nonexistent-kjosim-data/profiles"));
+}
