@@ -18,6 +18,7 @@ set(KJOSIM_ENGINE_TESTS
   study_words_test
   study_presets_test
   problems_test
+  data_location_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)
