@@ -24,6 +24,7 @@ add_library(kjosim_engine
   src/study.cpp
   src/study_io.cpp
   src/study_results_io.cpp
+  src/study_stats.cpp
   src/sliding_mode_laws.cpp
   src/trajectory.cpp
   src/verdict.cpp
