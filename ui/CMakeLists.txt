@@ -31,6 +31,11 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/scenario_model.h
   include/kjosim/ui/scenario_views.h
   include/kjosim/ui/start_angle_default.h
+  include/kjosim/ui/study_fan_chart.h
+  include/kjosim/ui/study_heat_map.h
+  include/kjosim/ui/study_percentile_table.h
+  include/kjosim/ui/study_results_view.h
+  include/kjosim/ui/study_scatter.h
   include/kjosim/ui/toolbar_fitter.h
   include/kjosim/ui/session_document.h
   include/kjosim/ui/setup_files.h
@@ -69,6 +74,11 @@ add_library(kjosim_ui STATIC
   src/scenario_model.cpp
   src/scenario_views.cpp
   src/start_angle_default.cpp
+  src/study_fan_chart.cpp
+  src/study_heat_map.cpp
+  src/study_percentile_table.cpp
+  src/study_results_view.cpp
+  src/study_scatter.cpp
   src/toolbar_fitter.cpp
   src/session_document.cpp
   src/setup_files.cpp

@@ -1,0 +1,82 @@
+// The scatter of a study: one point per run of a grid point, a varied profile value (x) against
+// a metric (y), coloured by the run's verdict (OK blue, caution orange, not OK vermillion:
+// the verdict banner's Okabe-Ito colours).
+//
+// What it shows first (chooseScatter(), documented in docs/gui.md "Study results"):
+//  - the metric: with both passing and failing runs, the metric that best tells them apart --
+//    of the judged metrics (peak current, time at the current limit, chattering, max error
+//    after reaching, time at a stop, RMS error) the one with the largest rank separation
+//    (Mann-Whitney AUC: the chance that a failing run has the larger value) between the runs
+//    that are not OK (caution or not OK) and the OK ones; otherwise (all OK or none) the RMS
+//    error;
+//  - the variation: the one with the largest |Spearman rank correlation| with that metric.
+// Both can be changed in the two drop-downs above the chart.
+//
+// x is in percent of the nominal value for a ±percent variation, else in the field's unit.
+//
+// UI thread only (chooseScatter: any thread).
+#pragma once
+
+#include <QWidget>
+#include <vector>
+
+#include "kjosim/study.h"
+
+class QComboBox;
+class QLabel;
+class QScatterSeries;
+
+namespace kjosim::ui {
+
+class ChartLegend;
+class LiveChart;
+
+struct ScatterChoice {
+  int variation = -1;       // index into Study::variations; -1: the study varies nothing
+  std::size_t metric = 0;   // kStudyMetricNames index
+  double correlation = 0;   // Spearman's rho of the variation with the metric (NaN: undefined)
+  bool by_failure = false;  // the metric was picked as the one separating failing runs
+};
+ScatterChoice chooseScatter(const Study& study, const StudySamples& samples,
+                            const std::vector<MemberResult>& results, long long grid_point);
+/// Spearman's rho of variation v with metric column k over the runs of a grid point.
+double scatterCorrelation(const Study& study, const StudySamples& samples,
+                          const std::vector<MemberResult>& results, long long grid_point, int v,
+                          std::size_t metric);
+
+class StudyScatter : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit StudyScatter(QWidget* parent = nullptr);
+  /// Keeps pointers to the data until the next call or clearScatter(); the owner keeps them.
+  void showResults(const Study& study, const StudySamples& samples,
+                   const std::vector<MemberResult>& results, long long grid_point);
+  void clearScatter();
+
+  /// What is shown (tests).
+  int variation() const;
+  std::size_t metric() const;
+  QComboBox* variationBox() const { return variation_box_; }
+  QComboBox* metricBox() const { return metric_box_; }
+  /// Points per verdict level (0 OK, 1 caution, 2 not OK), display units.
+  QList<QPointF> points(int level) const;
+  LiveChart* chart() const { return chart_; }
+  QString note() const;
+
+ private:
+  void redraw();
+  const Study* study_ = nullptr;
+  const StudySamples* samples_ = nullptr;
+  const std::vector<MemberResult>* results_ = nullptr;
+  long long grid_point_ = 0;
+  QComboBox* variation_box_ = nullptr;
+  QComboBox* metric_box_ = nullptr;
+  QLabel* note_ = nullptr;
+  LiveChart* chart_ = nullptr;
+  ChartLegend* legend_ = nullptr;
+  QScatterSeries* dots_[3] = {nullptr, nullptr, nullptr};
+  bool filling_ = false;
+};
+
+}  // namespace kjosim::ui
