@@ -40,8 +40,10 @@ StudyFanChart::StudyFanChart(Signal signal, QWidget* parent) : QWidget(parent), 
   band_->attachAxis(chart_->yAxis());
   band_->setProperty("inLegend", true);
   median_trace_ = chart_->addTrace("median", palette::kBlue, Qt::SolidLine, 2.0);
-  nominal_trace_ =
-      chart_->addTrace(utf8("nominal run (member 0)"), palette::kBlack, Qt::DashLine, 1.3);
+  // Under the median (layer 0) and a little transparent: a chattering nominal current is a
+  // dense block of min/max strokes that would otherwise hide the band and the median.
+  nominal_trace_ = chart_->addTrace(utf8("nominal run (member 0)"), QColor(0, 0, 0, 170),
+                                    Qt::DashLine, 1.0, true, 0);
   if (!error) {
     plus_limit_ = chart_->addHorizontalLine(8.0, utf8("±i_max = 8 A"), palette::kVermillion, true);
     minus_limit_ = chart_->addHorizontalLine(-8.0, "", palette::kVermillion, false);

@@ -62,8 +62,11 @@ class HeatMapCanvas final : public QWidget {
     const int left = row_label_w + 10;
     const int top = fm.height() + 6;  // the row axis title
     const int bottom = 2 * fm.height() + 10 + legendHeight();
-    return QRect(left, top, std::max(10, width() - left - 6),
-                 std::max(10, height() - top - bottom));
+    // Cells at most 150 x 64 px: on a wide window the map stays a compact block, read at a glance.
+    const int cols = std::max(1, owner_->columns()), rows = std::max(1, owner_->rows());
+    const int w = std::clamp(width() - left - 6, 10, cols * 150);
+    const int h = std::clamp(height() - top - bottom, 10, rows * 64);
+    return QRect(left, top, w, h);
   }
   QRect cellRect(int c, int r) const {
     const QRect a = cellArea();
@@ -117,7 +120,7 @@ class HeatMapCanvas final : public QWidget {
                  axisTitle(owner_->rowAxis()) + QString::fromUtf8("  ↓"));
     p.setFont(font());
     // The colour scale.
-    const int ly = height() - legendHeight() + 4;
+    const int ly = area.bottom() + 2 * fm.height() + 12;
     const QRect bar(area.left(), ly + fm.height() + 2, std::min(area.width(), 240), 10);
     p.drawText(QRect(area.left(), ly, width() - area.left(), fm.height()),
                Qt::AlignLeft | Qt::AlignVCenter, "Pass rate (share of OK runs at the point)");
@@ -165,8 +168,13 @@ StudyHeatMap::StudyHeatMap(QWidget* parent) : QWidget(parent) {
   row_box_ = new QComboBox(this);
   row_box_->setObjectName("heatMapRows");
   row_box_->setToolTip("The grid setting down (rows)");
+  for (QComboBox* box : {column_box_, row_box_}) {
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    box->setMinimumContentsLength(24);
+  }
   auto* form = new QFormLayout();
   form->setContentsMargins(4, 0, 4, 0);
+  form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);  // not 1500 px wide
   form->addRow("Across", column_box_);
   form->addRow("Down", row_box_);
   fixed_layout_ = new QGridLayout();

@@ -298,14 +298,20 @@ void StudyResultsView::showGridPoint() {
   error_chart_->showEnvelope(st, data_->result.envelope, grid_point_, i_max_A, startup_s);
   current_chart_->showEnvelope(st, data_->result.envelope, grid_point_, i_max_A, startup_s);
   const GridPassCount& c = data_->passes[static_cast<std::size_t>(grid_point_)];
-  fan_note_->setText(
-      QString::fromUtf8("Band: 5–95 % of the %1 runs%2 (each run's peak in every %3 s); line: "
-                        "their median; dashed: the nominal run (member 0%4). Error scale from "
-                        "%5 s (the start-up is clipped).")
-          .arg(c.runs)
+  const double bin_s = static_cast<double>(st.stepsPerBin()) * st.base.run.dt_s;
+  fan_note_->setText(QString::fromUtf8("Band 5–95 %, line median of %1 runs%2; dashed: nominal run")
+                         .arg(c.runs)
+                         .arg(st.grid.empty() ? QString() : QString(" here")));
+  fan_note_->setToolTip(
+      QString::fromUtf8("Per %1 s bin, each run contributes its peak in the bin (signed), so a "
+                        "short current spike is not averaged away;\nthe band holds the middle "
+                        "90 % of the runs%2, the line is their median.\nThe dashed line is the "
+                        "nominal run (member 0: %3).\nThe error scale is fitted from %4 s on (the "
+                        "start-up, which the verdict also leaves out, is clipped).")
+          .arg(bin_s, 0, 'g', 3)
           .arg(st.grid.empty() ? QString() : QString(" at this grid point"))
-          .arg(static_cast<double>(st.stepsPerBin()) * st.base.run.dt_s, 0, 'g', 3)
-          .arg(st.grid.empty() ? QString(", the base scenario") : QString(", these settings"))
+          .arg(st.grid.empty() ? QString("the base scenario, unchanged")
+                               : QString("the base scenario with these settings"))
           .arg(startup_s, 0, 'g', 3));
   scatter_->showResults(st, data_->samples, data_->result.results, grid_point_);
   startNominal();

@@ -116,7 +116,7 @@ StudyScatter::StudyScatter(QWidget* parent) : QWidget(parent) {
   fitComboPopup(metric_box_);
   for (QComboBox* box : {variation_box_, metric_box_}) {
     box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    box->setMinimumContentsLength(12);
+    box->setMinimumContentsLength(24);
   }
   note_ = new QLabel(this);
   note_->setWordWrap(true);
@@ -148,6 +148,7 @@ StudyScatter::StudyScatter(QWidget* parent) : QWidget(parent) {
   legend_ = new ChartLegend(chart_->chart(), this);
   auto* form = new QFormLayout();
   form->setContentsMargins(4, 0, 4, 0);
+  form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);  // not 1500 px wide
   form->addRow("Varied value", variation_box_);
   form->addRow("Metric", metric_box_);
   auto* layout = new QVBoxLayout(this);
