@@ -1,6 +1,7 @@
 // The study results view's scatter (what matters most) and pass-rate map (grid studies),
 // driven with the mouse and the keyboard.
 #include <QComboBox>
+#include <QImage>
 #include <QTabWidget>
 #include <QTest>
 #include <catch2/catch.hpp>
@@ -40,6 +41,7 @@ const RanStudy& gridStudy() {
 /// Every cell's rate and settings against summary.json's "grid" list.
 void checkCells(const StudyHeatMap& map, const nlohmann::json& summary, const Study& st) {
   REQUIRE(map.columns() > 0);
+  const QImage painted = map.canvas()->grab().toImage();
   for (int c = 0; c < map.columns(); ++c) {
     for (int row = 0; row < map.rows(); ++row) {
       const long long g = map.cellGridPoint(c, row);
@@ -47,6 +49,9 @@ void checkCells(const StudyHeatMap& map, const nlohmann::json& summary, const St
       const nlohmann::json& point = summary["grid"][static_cast<std::size_t>(g)];
       INFO("cell " << c << "," << row << " grid point " << g);
       CHECK(map.cellRate(c, row) == point["pass_rate"].get<double>());
+      // What is painted: the cell's colour on the scale (a corner, away from the label).
+      const QPoint corner = map.cellRect(c, row).topLeft() + QPoint(4, 4);
+      CHECK(painted.pixelColor(corner) == passRateColour(point["pass_rate"].get<double>()));
       const QString expected =
           QString("%1 %").arg(std::lround(100.0 * point["pass_rate"].get<double>()));
       CHECK(map.cellText(c, row).startsWith(expected + "\n"));

@@ -35,16 +35,18 @@ void shoot(QWidget& w, const QString& name) {
   w.grab().save(dir + "/" + name + ".png");
 }
 
-const RanStudy& twentyMembers() {
-  static const RanStudy r = runSmallStudy(smallStudy(20, 3.0));
+/// 23 members: p5 and p95 are then ranks 2 and 22 of nearest rank (ceil), which rounding or
+/// interpolating would not give.
+const RanStudy& smallRehearsal() {
+  static const RanStudy r = runSmallStudy(smallStudy(23, 3.0));
   return r;
 }
 }  // namespace
 
 TEST_CASE("fan charts draw the envelope's median and 5-95 % band per bin over the nominal run",
           "[study_results]") {
-  const RanStudy& r = twentyMembers();
-  REQUIRE(r.result.runs_done == 20);
+  const RanStudy& r = smallRehearsal();
+  REQUIRE(r.result.runs_done == 23);
   StudyResultsView view;
   view.resize(400, 620);
   view.show();
@@ -100,7 +102,7 @@ TEST_CASE("fan charts draw the envelope's median and 5-95 % band per bin over th
 
 TEST_CASE("the percentile table shows summary.json's p5/p50/p95/max in the metrics panel's words",
           "[study_results]") {
-  const RanStudy& r = twentyMembers();
+  const RanStudy& r = smallRehearsal();
   StudyResultsView view;
   view.resize(420, 620);
   view.show();
@@ -160,7 +162,7 @@ TEST_CASE("the percentile table shows summary.json's p5/p50/p95/max in the metri
 
 TEST_CASE("stale results say so, clear empties the view, the window shows the same results",
           "[study_results]") {
-  const RanStudy& r = twentyMembers();
+  const RanStudy& r = smallRehearsal();
   StudyResultsView view;
   view.resize(400, 600);
   view.show();

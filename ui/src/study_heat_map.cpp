@@ -320,6 +320,10 @@ QString StudyHeatMap::cellText(int column, int row) const {
   return QString("%1 %\n%2/%3").arg(std::lround(100.0 * c.rate())).arg(c.ok).arg(c.runs);
 }
 
+QRect StudyHeatMap::cellRect(int column, int row) const {
+  return canvas_->cellRect(column, row);
+}
+
 QPoint StudyHeatMap::cellCentre(int column, int row) const {
   return canvas_->cellRect(column, row).center();
 }

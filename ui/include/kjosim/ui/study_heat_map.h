@@ -55,6 +55,7 @@ class StudyHeatMap : public QWidget {
   QString cellText(int column, int row) const;
   /// Centre of a cell in the canvas's coordinates, and the canvas (for mouse clicks in tests).
   QPoint cellCentre(int column, int row) const;
+  QRect cellRect(int column, int row) const;
   QWidget* canvas() const;
 
  signals:
