@@ -2,7 +2,10 @@
 // driven with the mouse and the keyboard.
 #include <QComboBox>
 #include <QImage>
+#include <QScrollBar>
+#include <QTabBar>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QTest>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -197,4 +200,54 @@ TEST_CASE("the pass-rate map shows each grid point's pass rate and re-slices by 
   CHECK(view.gridPoint() == 0);
   CHECK(view.currentChart()->median()[10].y() == r.result.envelope.at(0, 10, 1).quantile(0.5));
   shoot(view, "study-results-map-clicked-420x640");
+}
+
+TEST_CASE("at the side pane's width of a 1024x700 window nothing is cut", "[study_results]") {
+  // The side pane is 390 px at least (main_window.cpp) and ~420 px at 1024x700.
+  const RanStudy& r = gridStudy();
+  StudyResultsView view;
+  view.resize(390, 560);
+  view.show();
+  view.showResults(r.study, r.samples, r.result);
+  QTabBar* bar = view.pages()->tabBar();
+  for (int i = 0; i < bar->count(); ++i) {
+    INFO("tab " << bar->tabText(i).toStdString());
+    CHECK(bar->tabRect(i).right() < bar->width());  // all four tabs, no scroll arrows
+  }
+  for (int i = 0; i < view.pages()->count(); ++i) {
+    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(i).center());
+    REQUIRE(view.pages()->currentIndex() == i);
+    spin(20);
+    QWidget* page = view.pages()->currentWidget();
+    CHECK(page->width() >= 380);
+    CHECK(page->height() >= 300);
+  }
+  // The percentile table fits without a horizontal scroll bar; the numbers are not elided.
+  QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(1).center());
+  spin(20);
+  const QTableWidget* table = view.findChild<QTableWidget*>("studyPercentiles");
+  REQUIRE(table);
+  int sum_px = 0;
+  for (int col = 0; col < table->columnCount(); ++col) sum_px += table->columnWidth(col);
+  INFO("columns " << sum_px << " px in a viewport of " << table->viewport()->width() << " px");
+  CHECK(sum_px <= table->viewport()->width());
+  CHECK(table->horizontalScrollBar()->maximum() == 0);
+  for (int row = 0; row < table->rowCount(); ++row) {
+    for (int col = 1; col < table->columnCount(); ++col) {
+      const QString text = table->item(row, col)->text();
+      CHECK(table->fontMetrics().horizontalAdvance(text) < table->columnWidth(col));
+    }
+  }
+  // The pass-rate cells are large enough for their two lines of text.
+  QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(3).center());
+  spin(20);
+  const StudyHeatMap* map = view.heatMap();
+  const QFontMetrics fm(map->canvas()->font());
+  for (int c = 0; c < map->columns(); ++c) {
+    for (int row = 0; row < map->rows(); ++row) {
+      CHECK(map->cellRect(c, row).height() >= 2 * fm.height());
+      CHECK(map->cellRect(c, row).width() > fm.horizontalAdvance("100 %"));
+      CHECK(map->cellRect(c, row).bottom() < map->canvas()->height());
+    }
+  }
 }

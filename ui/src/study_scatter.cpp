@@ -199,10 +199,18 @@ void StudyScatter::showResults(const Study& study, const StudySamples& samples,
   filling_ = false;
   redraw();
   if (choice.variation >= 0) {
+    long long ok = 0, ran = 0;
+    for (const MemberResult& r : results) {
+      if (!r.ran() || r.run / study.members != grid_point) continue;
+      ++ran;
+      ok += r.level == VerdictLevel::Ok ? 1 : 0;
+    }
     const QString why =
-        choice.by_failure
-            ? QString("the metric that best separates the runs that are not OK from the OK ones")
-            : QString("no run failed here (or every run did): the RMS error");
+        choice.by_failure ? QString(
+                                "the metric that best separates the runs that are not OK "
+                                "from the OK ones")
+        : ok == ran ? QString("every run here is OK, so the RMS error")
+                    : QString("no run here is OK, so nothing separates them: the RMS error");
     note_->setText(
         QString::fromUtf8("Shown first: %1 vs %2 — %3; of the varied values it has "
                           "the strongest rank correlation with it (ρ = %4).")
