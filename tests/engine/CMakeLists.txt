@@ -15,6 +15,7 @@ set(KJOSIM_ENGINE_TESTS
   profile_test
   schema_test
   study_test
+  study_stats_test
   problems_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})

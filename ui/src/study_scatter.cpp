@@ -198,6 +198,7 @@ void StudyScatter::showResults(const Study& study, const StudySamples& samples,
       std::max(0, metric_box_->findData(static_cast<qulonglong>(choice.metric))));
   filling_ = false;
   redraw();
+  if (choice.variation < 0) note_->setText("This study varies no profile value: nothing to plot.");
   if (choice.variation >= 0) {
     long long ok = 0, ran = 0;
     for (const MemberResult& r : results) {
