@@ -26,6 +26,7 @@ add_library(kjosim_engine
   src/study_presets.cpp
   src/study_results_io.cpp
   src/study_words.cpp
+  src/study_stats.cpp
   src/sliding_mode_laws.cpp
   src/trajectory.cpp
   src/verdict.cpp

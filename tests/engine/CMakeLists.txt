@@ -17,6 +17,7 @@ set(KJOSIM_ENGINE_TESTS
   study_test
   study_words_test
   study_presets_test
+  study_stats_test
   problems_test
   data_location_test
 )

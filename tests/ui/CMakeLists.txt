@@ -27,14 +27,17 @@ add_executable(kjosim_ui_tests
   run_controller_test.cpp
   rehearse_panel_test.cpp
   rehearse_runner_test.cpp
+  study_results_view_test.cpp
+  study_results_map_test.cpp
 )
 set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
+target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2
+  nlohmann_json::nlohmann_json kjosim_warnings)
 
 foreach(room sample_ring run_history live_chart channels engine_bridge profile_store main_window recovery
              stress_bridge stress_window soak compare_claims compare_runner control_laws_ui run_controls
              layout verdict_ui stop_keys session_files undo recovery_files field_variants problem_rows
-             scenario_model run_controller rehearse rehearse_runner)
+             scenario_model run_controller rehearse rehearse_runner study_results)
   add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")
   set_tests_properties(ui.${room} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"

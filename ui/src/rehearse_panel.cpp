@@ -27,6 +27,7 @@
 #include "kjosim/ui/run_controller.h"
 #include "kjosim/ui/scenario_model.h"
 #include "kjosim/ui/scenario_views.h"
+#include "kjosim/ui/study_results_view.h"
 #include "kjosim/ui/verdict_banner.h"
 
 namespace kjosim::ui {
@@ -548,6 +549,16 @@ RehearsePanel* addRehearseTab(QTabWidget* tabs, ScenarioModel* model, ScenarioVi
                               RunController* run) {
   auto* panel = new RehearsePanel(model, tabs);
   tabs->addTab(panel, "Rehearse");
+  auto* view = new StudyResultsView(panel);
+  panel->setResultsView(view);
+  // Direct connections (no metatype for queued ones): both live on the UI thread.
+  QObject::connect(panel, &RehearsePanel::studyFinished, view,
+                   [view](const std::shared_ptr<const FinishedStudy>& f) {
+                     view->showResults(f->study, f->samples, f->result);
+                   });
+  // Connected after the panel's own slot, so panel->stale() is already up to date.
+  QObject::connect(model, &ScenarioModel::scenarioChanged, view,
+                   [panel, view] { view->setStale(panel->stale()); });
   QObject::connect(run, &RunController::stateChanged, panel,
                    [panel, run] { panel->setMainRunActive(run->active()); });
   QObject::connect(panel, &RehearsePanel::openScenarioRequested, views,
