@@ -27,6 +27,7 @@
 #include "kjosim/ui/main_window.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/rehearse_panel.h"
+#include "kjosim/ui/study_results_view.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -136,22 +137,35 @@ TEST_CASE("a small rehearsal runs to its end and says its verdict in words", "[r
   CHECK_FALSE(panel->stale());
   CHECK(panel->staleText()->isHidden());
 
+  // The results view under the verdict shows this study (the tab wires it in addRehearseTab).
+  auto* view = panel->findChild<StudyResultsView*>();
+  REQUIRE(view);
+  CHECK(view->isVisible());
+  CHECK(view->hasResults());
+  CHECK_FALSE(view->isStale());
+
   // An edit of the scenario after the study marks the shown result stale; undoing it clears it.
   w.setDuration_s(3.0);
   spin(20);
   CHECK(panel->stale());
+  CHECK(view->isStale());
   CHECK(panel->staleText()->isVisible());
   CHECK(panel->staleText()->text().startsWith("Stale"));
   w.setDuration_s(2.0);
   spin(20);
   CHECK_FALSE(panel->stale());
+  CHECK_FALSE(view->isStale());
 }
 
 TEST_CASE("Cancel stops a rehearsal within 100 ms and the UI thread never stalls", "[rehearse]") {
   test::ShownWindow s(QSize(1024, 700));
   MainWindow& w = s.window;
-  RehearsePanel* panel = openRehearseTab(w);  // 200 variations of the 20 s default exercise
+  // 5000 variations of the 20 s default exercise: minutes of work even on a fast, quiet machine
+  // (200 took 1.5 s there, so the study ended before the five windows below).
+  RehearsePanel* panel = openRehearseTab(w);
   REQUIRE(panel->membersBox()->value() == 200);
+  typeInto(panel->membersBox(), "5000");
+  REQUIRE(panel->membersBox()->value() == 5000);
   // The UI thread's longest gap between two ticks of a 5 ms timer while the study runs.
   QElapsedTimer gap_clock;
   qint64 max_gap_ms = 0;
@@ -195,7 +209,7 @@ TEST_CASE("Cancel stops a rehearsal within 100 ms and the UI thread never stalls
   CHECK(median_gap_ms < 100);
   REQUIRE(panel->shown());
   CHECK(panel->shown()->result.cancelled);
-  CHECK(panel->shown()->result.runs_done < 200);
+  CHECK(panel->shown()->result.runs_done < 5000);
   CHECK(panel->verdictText()->text().startsWith("Cancelled after"));
   CHECK_FALSE(panel->worstCaseButton()->isEnabled());
   // Run again: it starts (nothing left over from the cancelled one).
