@@ -25,11 +25,6 @@ if(KJOSIM_NATIVE)
   # AVX-512 kernels (not our code), so those are not errors in this build.
   target_compile_options(kjosim_warnings INTERFACE -march=native -Wno-array-bounds -Wno-maybe-uninitialized)
 endif()
-if(KJOSIM_BUILD_FUZZ)
-  # Coverage instrumentation for libFuzzer in all our code; the fuzz executables add the driver.
-  target_compile_options(kjosim_warnings INTERFACE -fsanitize=fuzzer-no-link)
-  target_link_options(kjosim_warnings INTERFACE -fsanitize=fuzzer-no-link)
-endif()
 if(KJOSIM_SANITIZE)
   target_compile_options(kjosim_warnings INTERFACE -fsanitize=${KJOSIM_SANITIZE} -fno-omit-frame-pointer
                                                    -fno-sanitize-recover=all)
@@ -43,6 +38,15 @@ find_package(nlohmann_json 3.10 REQUIRED)
 set(KJOSIM_BUNDLED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/profiles")
 
 add_subdirectory(engine)
+if(KJOSIM_BUILD_FUZZ)
+  # libFuzzer's coverage instrumentation in the code the fuzz targets run: the engine (all the
+  # parsers) and the targets themselves (tests/fuzz). The UI and the test executables of the same
+  # build are not instrumented: they share the engine library, and with it they are the
+  # sanitizer suite (tools/dev.sh), so the engine is compiled once for both. Without libFuzzer's
+  # driver the coverage callbacks are the sanitizer runtime's no-ops.
+  target_compile_options(kjosim_engine PRIVATE -fsanitize=fuzzer-no-link)
+  target_link_options(kjosim_engine INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 if(KJOSIM_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Test)
   add_subdirectory(ui)

@@ -16,3 +16,15 @@ add_test(NAME docs.links COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-links.sh
 add_test(NAME docs.links_selftest
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs/check_links_test.sh
           ${PROJECT_SOURCE_DIR}/tools/check-links.sh)
+
+# Sanitizer builds run every test but those labelled long_numerics (tools/dev.sh, ctest preset
+# `debug`), so they do not build the executables only those tests run: the paper's claims, the
+# paper command's test and the GUI/CLI agreement test with the GUI app it starts. `cmake --build
+# ... --target NAME` still builds any of them on request.
+if(KJOSIM_SANITIZE)
+  foreach(name paper_claims_test paper_cli_test gui_cli_agreement_test kjosim)
+    if(TARGET ${name})
+      set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+    endif()
+  endforeach()
+endif()

@@ -3,12 +3,21 @@
 #   bash tools/dev.sh gui    install what is missing, build, start the GUI on the default scenario
 #   bash tools/dev.sh test   install what is missing, build, run the whole test suite (what CI runs)
 #   bash tools/dev.sh build  install and build only
-#   bash tools/dev.sh fuzz [SECONDS]   run each libFuzzer parser target (default 60 s each)
-# `test` runs, in order: the Release suite; the suite again under AddressSanitizer +
-# UndefinedBehaviorSanitizer (without the tests labelled long_numerics: the paper's long runs and
-# the GUI/CLI agreement, minutes at -O0 over code the rest of the suite already runs under the
-# sanitizers); the threaded tests under ThreadSanitizer; every fuzz target for
-# KJOSIM_FUZZ_SECONDS (default 30) seconds. Each stage prints its wall time.
+#   bash tools/dev.sh fuzz [SECONDS]   build and run each libFuzzer parser target (default 60 s each)
+# `test` runs these stages in order, each a `stage` line below (build only what the stage runs):
+#   Release build      everything (app, CLI, tests, benchmarks), g++ -O3
+#   Release tests      every ctest entry
+#   sanitizer build    one clang build (-O1, line tables only, lld, asserts on): the test
+#                      executables with AddressSanitizer + UndefinedBehaviorSanitizer and, from
+#                      the same engine library, the libFuzzer parser targets (preset `debug`);
+#                      not the executables of the tests labelled long_numerics (the paper's long
+#                      runs and the GUI/CLI agreement: minutes under ASan over code the rest of
+#                      the suite already runs there), nor the GUI app only those tests start
+#   sanitizer tests    every ctest entry but those labelled long_numerics
+#   fuzzing            each parser target for KJOSIM_FUZZ_SECONDS (default 30) seconds from its
+#                      seed corpus, two at a time (one per core)
+#   ThreadSanitizer    the UI test executable only (clang -O1), its tests labelled tsan
+# Each stage prints its wall time and the CPU time (user + sys) of everything it ran.
 # Dependencies come from Debian packages only; nothing is downloaded from anywhere else.
 set -euo pipefail
 
@@ -24,7 +33,7 @@ packages=(
   gnuplot-nox python3
 )
 # Only for `test` and `fuzz`: the sanitizer and fuzzing toolchain.
-check_packages=(clang libclang-rt-14-dev)
+check_packages=(clang libclang-rt-14-dev lld)
 
 install_missing() {
   local missing=()
@@ -44,19 +53,17 @@ build() {
   cmake --build --preset default
 }
 
-stage() {  # stage NAME COMMAND...: runs and reports the wall time
-  local name="$1" start
+stage() {  # stage NAME COMMAND...: runs it and reports its wall time and CPU time
+  local name="$1"
   shift
-  start=$(date +%s)
   echo "== dev.sh: $name"
-  "$@"
-  echo "== dev.sh: $name done in $(($(date +%s) - start)) s"
+  local TIMEFORMAT="== dev.sh: $name done in %0R s (CPU: %0U s user + %0S s sys)"
+  time "$@"
 }
 
-sanitized_suite() {
+sanitizer_build() {  # the ASan + UBSan test executables and the fuzz targets: one configure
   cmake --preset debug >/dev/null
   cmake --build --preset debug
-  ctest --preset debug -j2
 }
 
 thread_suite() {
@@ -65,24 +72,40 @@ thread_suite() {
   TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ctest --preset tsan -j2 -L tsan
 }
 
-fuzz_all() {
-  local seconds="$1"
-  cmake --preset fuzz >/dev/null
-  cmake --build --preset fuzz
+fuzz_one() {  # fuzz_one TARGET SECONDS: fuzz from a copy of the seed corpus, output in its log
+  local target="$1" seconds="$2"
+  local corpus="build/debug/fuzz/corpus/$target" findings="build/debug/fuzz/findings/$target"
+  rm -rf "$corpus" "$findings" && mkdir -p "$corpus" "$findings"
+  cp tests/fuzz/corpus/"$target"/* "$corpus"/
+  "build/debug/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -max_len=8192 \
+    -dict=tests/fuzz/json.dict -artifact_prefix="$findings/" -print_final_stats=1 \
+    "$corpus" >"build/debug/fuzz/$target.log" 2>&1 || true
+}
+
+fuzz_all() {  # fuzz_all SECONDS: every parser target, two at a time (one per core)
+  local seconds="$1" failed=0
+  cmake --preset debug >/dev/null
+  cmake --build --preset debug --target fuzz_profile fuzz_trajectory fuzz_session fuzz_csv
+  mkdir -p build/debug/fuzz
+  for pair in "profile trajectory" "session csv"; do
+    for target in $pair; do fuzz_one "$target" "$seconds" & done
+    wait
+  done
   for target in profile trajectory session csv; do
-    # Work on a copy of the seed corpus; new findings land in build/fuzz/findings/<target>.
-    local corpus="build/fuzz/corpus/$target" findings="build/fuzz/findings/$target"
-    rm -rf "$corpus" && mkdir -p "$corpus" "$findings"
-    cp tests/fuzz/corpus/"$target"/* "$corpus"/
     echo "fuzz_$target: ${seconds} s"
-    "build/fuzz/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -max_len=8192 \
-      -dict=tests/fuzz/json.dict -artifact_prefix="$findings/" -print_final_stats=1 \
-      "$corpus" 2>&1 | grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)|ERROR|SUMMARY" || true
-    if compgen -G "$findings/*" >/dev/null; then
-      echo "fuzz_$target found a failing input in $findings: copy it to tests/fuzz/crashes/$target/" >&2
-      return 1
+    grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)|ERROR|SUMMARY" \
+      "build/debug/fuzz/$target.log" || true
+    # New findings land in build/debug/fuzz/findings/<target>.
+    if compgen -G "build/debug/fuzz/findings/$target/*" >/dev/null; then
+      echo "fuzz_$target found a failing input in build/debug/fuzz/findings/$target:" \
+        "copy it to tests/fuzz/crashes/$target/" >&2
+      failed=1
+    elif ! grep -q "^Done " "build/debug/fuzz/$target.log"; then
+      echo "fuzz_$target did not run to its end: see build/debug/fuzz/$target.log" >&2
+      failed=1
     fi
   done
+  return "$failed"
 }
 
 case "${1:-}" in
@@ -94,9 +117,10 @@ case "${1:-}" in
     install_missing "${check_packages[@]}"
     stage "Release build" build
     stage "Release tests" ctest --preset default -j2
-    stage "AddressSanitizer + UndefinedBehaviorSanitizer suite" sanitized_suite
-    stage "ThreadSanitizer suite" thread_suite
+    stage "sanitizer build (ASan + UBSan tests, fuzz targets)" sanitizer_build
+    stage "ASan + UBSan tests" ctest --preset debug -j2
     stage "fuzzing" fuzz_all "${KJOSIM_FUZZ_SECONDS:-30}"
+    stage "ThreadSanitizer suite" thread_suite
     ;;
   fuzz)
     install_missing "${check_packages[@]}"

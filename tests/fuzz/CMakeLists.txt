@@ -3,6 +3,9 @@
 add_library(kjosim_fuzz_targets STATIC fuzz_targets.cpp)
 target_link_libraries(kjosim_fuzz_targets PUBLIC kjosim_engine PRIVATE kjosim_warnings)
 target_compile_definitions(kjosim_fuzz_targets PRIVATE KJOSIM_FUZZ_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
+if(KJOSIM_BUILD_FUZZ)
+  target_compile_options(kjosim_fuzz_targets PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 add_executable(fuzz_replay replay_main.cpp)
 target_link_libraries(fuzz_replay PRIVATE kjosim_fuzz_targets kjosim_warnings)
