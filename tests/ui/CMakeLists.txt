@@ -1,18 +1,23 @@
 # Offscreen GUI tests (QT_QPA_PLATFORM=offscreen): one executable, one ctest entry per room.
-add_executable(kjosim_ui_tests
+# The sources of the rooms that ThreadSanitizer checks (label tsan, below) are also the
+# executable kjosim_ui_thread_tests, the only one the `tsan` preset builds.
+set(KJOSIM_UI_THREAD_TEST_SOURCES
   ui_test_main.cpp
   sample_ring_test.cpp
+  engine_bridge_test.cpp
+  stress_test.cpp
+  compare_runner_test.cpp
+)
+add_executable(kjosim_ui_tests
+  ${KJOSIM_UI_THREAD_TEST_SOURCES}
   run_history_test.cpp
   live_chart_test.cpp
   channels_test.cpp
-  engine_bridge_test.cpp
   profile_store_test.cpp
   main_window_test.cpp
   safety_test.cpp
-  stress_test.cpp
   soak_test.cpp
   compare_claims_test.cpp
-  compare_runner_test.cpp
   control_laws_ui_test.cpp
   run_controls_test.cpp
   layout_test.cpp
@@ -26,14 +31,24 @@ add_executable(kjosim_ui_tests
   scenario_model_test.cpp
   run_controller_test.cpp
 )
-set_target_properties(kjosim_ui_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(kjosim_ui_tests PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
+add_executable(kjosim_ui_thread_tests EXCLUDE_FROM_ALL ${KJOSIM_UI_THREAD_TEST_SOURCES})
+foreach(exe kjosim_ui_tests kjosim_ui_thread_tests)
+  set_target_properties(${exe} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${exe} PRIVATE kjosim_ui kjosim_engine Qt6::Test Catch2::Catch2 kjosim_warnings)
+endforeach()
 
+set(KJOSIM_UI_TSAN_ROOMS sample_ring engine_bridge stress_bridge compare_runner)
 foreach(room sample_ring run_history live_chart channels engine_bridge profile_store main_window recovery
              stress_bridge stress_window soak compare_claims compare_runner control_laws_ui run_controls
              layout verdict_ui stop_keys session_files undo recovery_files field_variants problem_rows
              scenario_model run_controller)
-  add_test(NAME ui.${room} COMMAND kjosim_ui_tests "[${room}]")
+  # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
+  # from the same test sources, so that build compiles 5 test files, not every room's.
+  set(exe kjosim_ui_tests)
+  if(KJOSIM_SANITIZE STREQUAL "thread" AND room IN_LIST KJOSIM_UI_TSAN_ROOMS)
+    set(exe kjosim_ui_thread_tests)
+  endif()
+  add_test(NAME ui.${room} COMMAND ${exe} "[${room}]")
   set_tests_properties(ui.${room} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
     TIMEOUT 180)
@@ -43,9 +58,11 @@ endforeach()
 # so its own event posting and paint thread pool show up as false reports.
 # The bridge stress test drives the bridge without an event loop (no receivers, no queued
 # events), so it is TSan-clean too; the window stress test is not (Qt's own internals).
-set_tests_properties(ui.sample_ring ui.engine_bridge ui.stress_bridge PROPERTIES LABELS tsan)
 # The comparison runner's worker never calls into Qt (a UI-thread timer takes its result).
-set_tests_properties(ui.compare_runner PROPERTIES LABELS tsan)
+# KJOSIM_UI_TSAN_ROOMS (above) lists these rooms.
+foreach(room ${KJOSIM_UI_TSAN_ROOMS})
+  set_tests_properties(ui.${room} PROPERTIES LABELS tsan)
+endforeach()
 # Soak: the full simulated hour in a normal build (a few seconds); sanitizer builds run 10
 # minutes of it, which still covers the bounded-memory window (minute 6 onwards).
 if(KJOSIM_SANITIZE)
