@@ -438,7 +438,11 @@ std::pair<double, double> ChartsPanel::xRange() const {
 bool ChartsPanel::redraw(bool new_rows) {
   if (!dirty_ && !new_rows) return false;
   dirty_ = false;
-  const auto [x0, x1] = xRange();
+  // Not a structured binding: the lambda below captures x1, which C++17 does not allow for a
+  // binding (GCC accepts it as an extension, clang refuses it).
+  const std::pair<double, double> x_range = xRange();
+  const double x0 = x_range.first;
+  const double x1 = x_range.second;
   // About two points (min, max) per two pixel columns of the widest chart: the envelope of a
   // chattering current survives, and a frame stays a few milliseconds.
   int columns = 25;
