@@ -32,8 +32,9 @@ packages=(
   fonts-dejavu-core
   gnuplot-nox python3
 )
-# Only for `test` and `fuzz`: the sanitizer and fuzzing toolchain.
-check_packages=(clang libclang-rt-14-dev lld)
+# Only for `test` and `fuzz`: the sanitizer and fuzzing toolchain (clang, its sanitizer runtimes,
+# the lld linker, and llvm for llvm-symbolizer: file:line in sanitizer reports).
+check_packages=(clang libclang-rt-14-dev lld llvm)
 
 install_missing() {
   local missing=()
