@@ -10,7 +10,6 @@
 using namespace kjosim;
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
 double sig(double x, double a) {
   return std::copysign(std::pow(std::fabs(x), a), x);
 }
