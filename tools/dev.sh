@@ -22,7 +22,8 @@
 #   fuzzing            each parser target for KJOSIM_FUZZ_SECONDS (default 30) seconds from its
 #                      seed corpus, two at a time (one per core)
 #   ThreadSanitizer    clang -O1 (preset `tsan`): only kjosim_ui_thread_tests (the engine, the
-#                      UI library and the test sources of the rooms labelled tsan); those rooms
+#                      UI library and the test sources of the rooms labelled tsan), and runs
+#                      those rooms
 # Each stage prints its wall time and the CPU time (user + sys) of everything it ran.
 # Dependencies come from Debian packages only; nothing is downloaded from anywhere else.
 set -euo pipefail
