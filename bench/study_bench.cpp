@@ -1,7 +1,8 @@
 // Population studies (issue 11): the bundled 200-member rehearsal of the seated extension
 // (profiles/studies/seated-extension-rehearsal.json: 20 s at dt 1 ms, 4·10⁶ steps) at --jobs 1
 // and 2 in one run (scaling), its per-core throughput against a lone Simulation of the same
-// member 0 scenario and of closed_loop_bench's default scenario, and peak RSS. Wall and CPU
+// member 0 scenario and of closed_loop_bench's default scenario (and the same population on that
+// scenario), and peak RSS. Wall and CPU
 // time both: on a shared machine CPU time is the steadier throughput figure, wall time the
 // only scaling figure.
 //   build/default/bench/study_bench [--quick] [--members N]
@@ -146,8 +147,27 @@ int main(int argc, char** argv) {
   const StudySamples s = sampleStudy(st);
   std::printf("Lone Simulation, member 0 (seated extension): %.3g steps per CPU s\n",
               loneStepsPerCpuSecond(memberScenario(st, s, 0)));
+  const double lone_default = loneStepsPerCpuSecond(def);
   std::printf("Lone Simulation, closed_loop_bench's default scenario: %.3g steps per CPU s\n",
-              loneStepsPerCpuSecond(def));
+              lone_default);
+  {
+    // The same population on closed_loop_bench's own scenario (the paper's sinusoid, 20 s): the
+    // per-core comparison with that bench on equal work. The seated extension costs more per step
+    // (its holds keep |omega| small, where the friction's tanh runs in every RK4 stage).
+    Study on_default = st;
+    on_default.base.trajectory = def.trajectory;
+    on_default.base.run = def.run;
+    on_default.base.run.duration_s = st.base.run.duration_s;
+    StudyRunOptions o;
+    o.jobs = 1;
+    const Timing td = timed([&] { runStudy(on_default, o); });
+    const double steps_default =
+        static_cast<double>(on_default.runs()) * static_cast<double>(on_default.stepsPerRun());
+    std::printf(
+        "The same population on that default scenario at jobs 1: %.3f s CPU, %.3g steps per CPU "
+        "s, %.0f %% of the lone default Simulation\n",
+        td.cpu_s, steps_default / td.cpu_s, 100.0 * steps_default / td.cpu_s / lone_default);
+  }
   std::printf("Peak RSS of this process: %.1f MiB\n", bench::peakRssMiB());
   return 0;
 }

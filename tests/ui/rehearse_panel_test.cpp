@@ -27,6 +27,8 @@
 #include "kjosim/ui/main_window.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/rehearse_panel.h"
+#include "kjosim/ui/study_fan_chart.h"
+#include "kjosim/ui/study_heat_map.h"
 #include "kjosim/ui/study_results_view.h"
 #include "ui_test_support.h"
 
@@ -143,6 +145,9 @@ TEST_CASE("a small rehearsal runs to its end and says its verdict in words", "[r
   CHECK(view->isVisible());
   CHECK(view->hasResults());
   CHECK_FALSE(view->isStale());
+  // The Charts page shows, not the (gridless) pass-rate page drawn over it.
+  CHECK(view->errorChart()->isVisible());
+  CHECK_FALSE(view->heatMap()->isVisible());
 
   // An edit of the scenario after the study marks the shown result stale; undoing it clears it.
   w.setDuration_s(3.0);

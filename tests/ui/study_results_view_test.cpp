@@ -1,12 +1,15 @@
 // The study results view (ui/…/study_results_view.h): the fan charts against the engine's
 // envelope, the percentile table against summary.json, the nominal run, stale/clear, the window.
+#include <QApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QLabel>
 #include <QPushButton>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QTest>
 #include <QValueAxis>
+#include <QWheelEvent>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -172,7 +175,21 @@ TEST_CASE("stale results say so, clear empties the view, the window shows the sa
   CHECK(view.hasResults());
   // No grid: no grid point choice, no pass-rate map page.
   CHECK_FALSE(view.gridPointBox()->isVisible());
-  CHECK_FALSE(view.pages()->isTabVisible(view.pages()->indexOf(view.heatMap())));
+  CHECK(view.pages()->indexOf(view.heatMap()) < 0);
+  // What a user sees: the Charts page, not the map's page on top of it (a tab hidden with
+  // setTabVisible left its page drawn over the Charts page in the real window).
+  CHECK(view.pages()->currentWidget()->isVisible());
+  CHECK(view.errorChart()->isVisible());
+  CHECK_FALSE(view.heatMap()->isVisible());
+  // A wheel turned over the page tabs (as when scrolling the Rehearse tab) walks the tabs there
+  // are: never onto a map page that a study without a grid does not have.
+  QTabBar* bar = view.pages()->tabBar();
+  for (int turn = 0; turn < 6; ++turn) {
+    QWheelEvent wheel(QPointF(10, 5), bar->mapToGlobal(QPointF(10, 5)), QPoint(), QPoint(0, -120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(bar, &wheel);
+    CHECK_FALSE(view.heatMap()->isVisible());
+  }
   view.setStale(true);
   const QLabel* note = view.findChild<QLabel*>("studyStaleNote");
   REQUIRE(note);

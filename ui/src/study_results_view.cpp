@@ -212,9 +212,20 @@ void StudyResultsView::clear() {
   table_->clearResults();
   scatter_->clearScatter();
   heat_map_->clearMap();
-  pages_->setTabVisible(pages_->indexOf(map_page_), false);
+  showMapPage(false);
   setStale(false);
   if (window_view_) window_view_->clear();
+}
+
+void StudyResultsView::showMapPage(bool shown) {
+  // Removed, not hidden with setTabVisible: a wheel turned over the tab bar (scrolling the
+  // Rehearse tab) selects hidden tabs too, and drew the empty map over the Charts page.
+  const int index = pages_->indexOf(map_page_);
+  if (shown && index < 0) {
+    pages_->addTab(map_page_, "Pass rate");
+  } else if (!shown && index >= 0) {
+    pages_->removeTab(index);
+  }
 }
 
 void StudyResultsView::setStale(bool stale) {
@@ -270,7 +281,7 @@ void StudyResultsView::showData(std::shared_ptr<const Data> data) {
         QString::fromUtf8("%1 · OK %2/%3").arg(settings.join(", ")).arg(c.ok).arg(c.runs));
   }
   fitComboPopup(grid_box_);
-  pages_->setTabVisible(pages_->indexOf(map_page_), grid);
+  showMapPage(grid);
   if (grid) {
     heat_map_->showResults(st, results);
   } else {

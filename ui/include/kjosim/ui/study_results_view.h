@@ -77,6 +77,7 @@ class StudyResultsView : public QWidget {
   struct Data;
   void showData(std::shared_ptr<const Data> data);
   void showGridPoint();
+  void showMapPage(bool shown);  // the pass-rate page: on the tab bar only for a grid
   void startNominal();
   void openWindow();
   std::shared_ptr<const Data> data_;
