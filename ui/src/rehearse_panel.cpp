@@ -184,15 +184,7 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   vbox->setSpacing(4);
   auto* vrow = new QHBoxLayout();
   vrow->setSpacing(10);
-  chip_ = new QLabel(verdict_);
-  chip_->setObjectName("verdictChip");
-  chip_->setAlignment(Qt::AlignCenter);
-  QFont chip_font = chip_->font();
-  chip_font.setBold(true);
-  chip_font.setPointSizeF(chip_font.pointSizeF() * 1.15);
-  chip_->setFont(chip_font);
-  chip_->setFixedWidth(
-      QFontMetrics(chip_font).horizontalAdvance(QString::fromUtf8("\u2716 CAUTION")) + 24);
+  chip_ = makeVerdictChip(verdict_);
   vrow->addWidget(chip_);
   auto* head = new QLabel("Rehearsal verdict", verdict_);
   QFont bold = head->font();

@@ -167,23 +167,28 @@ QString verdictChipText(VerdictLevel level) {
   return QString::fromUtf8(lk.symbol) + " " + QString::fromUtf8(lk.word);
 }
 
+QLabel* makeVerdictChip(QWidget* parent) {
+  auto* chip = new QLabel(parent);
+  chip->setObjectName("verdictChip");
+  chip->setAlignment(Qt::AlignCenter);
+  QFont chip_font = chip->font();
+  chip_font.setBold(true);
+  chip_font.setPointSizeF(chip_font.pointSizeF() * 1.15);
+  chip->setFont(chip_font);
+  // Wide enough for the longest word, so the text beside it never shifts.
+  chip->setFixedWidth(
+      QFontMetrics(chip_font).horizontalAdvance(QString::fromUtf8("\u2716 CAUTION")) + 24);
+  return chip;
+}
+
 // ---------------------------------------------------------------------------------------------
 VerdictBanner::VerdictBanner(QWidget* parent) : QFrame(parent) {
   setObjectName("verdictBanner");
   auto* row = new QHBoxLayout(this);
   row->setContentsMargins(8, 4, 8, 4);
   row->setSpacing(10);
-  chip_ = new QLabel(this);
-  chip_->setObjectName("verdictChip");
-  chip_->setAlignment(Qt::AlignCenter);
-  QFont chip_font = chip_->font();
-  chip_font.setBold(true);
-  chip_font.setPointSizeF(chip_font.pointSizeF() * 1.15);
-  chip_->setFont(chip_font);
-  // Wide enough for the longest word, so the text beside it never shifts.
-  chip_->setFixedWidth(
-      QFontMetrics(chip_font).horizontalAdvance(QString::fromUtf8("\u2716 CAUTION")) + 24);
-  chip_->setMinimumHeight(QFontMetrics(chip_font).height() + 10);
+  chip_ = makeVerdictChip(this);
+  chip_->setMinimumHeight(QFontMetrics(chip_->font()).height() + 10);
   row->addWidget(chip_, 0, Qt::AlignTop);
   auto* text = new QVBoxLayout();
   text->setContentsMargins(0, 0, 0, 0);

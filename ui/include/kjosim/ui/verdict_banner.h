@@ -36,6 +36,9 @@ QString verdictPlainText(const Verdict& verdict);
 /// word ("\u2714 OK").
 QString verdictStyleSheet(VerdictLevel level, const QString& frame);
 QString verdictChipText(VerdictLevel level);
+/// The verdict chip ("OK", "CAUTION", "NOT OK"): bold, a fixed width that fits the longest
+/// word, so the text beside it never shifts. The run banner and the rehearsal verdict use it.
+QLabel* makeVerdictChip(QWidget* parent);
 
 /// `charts` with the verdict (headline, reasons, summary) drawn in a band above them.
 QImage withVerdictHeader(const QPixmap& charts, const Verdict& verdict, const QString& context);
