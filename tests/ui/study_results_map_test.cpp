@@ -101,10 +101,10 @@ TEST_CASE("the scatter shows the variation that matters most, coloured by verdic
   // Body mass (+-40 %) dominates the friction (+-1 %) whatever the metric: the second variation.
   CHECK(s->variation() == 1);
   const double rho_mass =
-      scatterCorrelation(r.study, r.samples, r.result.results, 0, 1, s->metric());
+      scatterCorrelation(r.study, r.samples, r.result.results, 0, 1, s->shownMetric());
   const double rho_friction =
-      scatterCorrelation(r.study, r.samples, r.result.results, 0, 0, s->metric());
-  INFO("metric " << kStudyMetricNames[s->metric()] << " rho mass " << rho_mass << " friction "
+      scatterCorrelation(r.study, r.samples, r.result.results, 0, 0, s->shownMetric());
+  INFO("metric " << kStudyMetricNames[s->shownMetric()] << " rho mass " << rho_mass << " friction "
                  << rho_friction);
   CHECK(std::fabs(rho_mass) > 0.6);
   CHECK(std::fabs(rho_mass) > 2.0 * std::fabs(rho_friction));

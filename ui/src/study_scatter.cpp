@@ -226,7 +226,7 @@ int StudyScatter::variation() const {
   return variation_box_->currentIndex();
 }
 
-std::size_t StudyScatter::metric() const {
+std::size_t StudyScatter::shownMetric() const {
   return static_cast<std::size_t>(metric_box_->currentData().toULongLong());
 }
 
@@ -246,7 +246,7 @@ void StudyScatter::redraw() {
     return;
   }
   const StudyVariation& var = study_->variations[static_cast<std::size_t>(v)];
-  const std::size_t k = metric();
+  const std::size_t k = shownMetric();
   QList<QPointF> pts[3];
   double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
   for (const MemberResult& r : *results_) {

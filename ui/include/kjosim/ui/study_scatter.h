@@ -56,7 +56,7 @@ class StudyScatter : public QWidget {
 
   /// What is shown (tests).
   int variation() const;
-  std::size_t metric() const;
+  std::size_t shownMetric() const;  // not metric(): QWidget::metric(PaintDeviceMetric) is virtual
   QComboBox* variationBox() const { return variation_box_; }
   QComboBox* metricBox() const { return metric_box_; }
   /// Points per verdict level (0 OK, 1 caution, 2 not OK), display units.
