@@ -41,6 +41,7 @@ bool StudyRunner::start(const Study& study, unsigned jobs) {
     mail_outcome_.reset();
   }
   clock_.start();
+  last_progress_ms_ = -1;
   thread_ = std::thread([this, study, jobs] {
 #ifdef __linux__
     // Below the UI thread (nice +5; runStudy's workers, started from here, inherit it): the
@@ -104,7 +105,12 @@ void StudyRunner::poll() {
     }
     outcome.swap(mail_outcome_);
   }
-  if (progress) emit progressed(done_, total_);
+  const qint64 now_ms = clock_.elapsed();
+  if (progress && (outcome || last_progress_ms_ < 0 ||
+                   now_ms - last_progress_ms_ >= kProgressInterval.count())) {
+    last_progress_ms_ = now_ms;
+    emit progressed(done_, total_);
+  }
   if (!outcome) return;
   join();  // the worker has left its last statement: returns at once
   poll_.stop();

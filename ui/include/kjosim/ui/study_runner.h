@@ -49,6 +49,9 @@ class StudyRunner : public QObject {
 
   /// How often the UI thread looks into the mailbox while a study runs.
   static constexpr std::chrono::milliseconds kPollInterval{10};
+  /// progressed() at most this often: each one repaints the tab (its bar, its words), and on a
+  /// 2-core machine a repaint every few ms took a tenth of a core from the study itself.
+  static constexpr std::chrono::milliseconds kProgressInterval{100};
 
   /// Runs `study` on `jobs` threads (0: every core). False if one is running.
   bool start(const Study& study, unsigned jobs = 0);
@@ -83,6 +86,7 @@ class StudyRunner : public QObject {
   bool busy_ = false;
   long long done_ = 0, total_ = 0;
   QElapsedTimer clock_;
+  qint64 last_progress_ms_ = -1;  // clock_ time of the last progressed(); -1: none yet
   double last_elapsed_s_ = 0.0;
   QTimer poll_;
 };
