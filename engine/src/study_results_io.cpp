@@ -10,6 +10,7 @@
 
 #include "io_internal.h"
 #include "kjosim/study_io.h"
+#include "kjosim/study_stats.h"
 
 namespace kjosim {
 
@@ -154,13 +155,6 @@ bool parseMembersCsv(const std::string& text, const std::string& file, const Stu
 
 namespace {
 
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  const auto rank = std::max<std::size_t>(
-      1, static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size()))));
-  return v[std::min(rank, v.size()) - 1];
-}
-
 Json levelCounts(const std::vector<const MemberResult*>& rows) {
   long long n[3] = {0, 0, 0};
   for (const auto* r : rows) ++n[static_cast<int>(r->level)];
@@ -226,17 +220,15 @@ std::string summaryJson(const Study& st, const StudySamples& samples,
   j["grid"] = std::move(grid);
   Json metrics = Json::object();
   for (std::size_t k = 0; k < kStudyMetricNames.size(); ++k) {
-    std::vector<double> v;
-    for (const auto* r : rows) {
-      if (!std::isnan(r->metrics[k])) v.push_back(r->metrics[k]);
-    }
+    // The one nearest-rank rule (study_stats.h), which the GUI's percentile table shows too.
+    const MetricPercentiles m = metricPercentiles(st, results, k);
     Json o = Json::object();
-    o["count"] = v.size();
-    if (!v.empty()) {
-      o["p5"] = percentile(v, 5);
-      o["p50"] = percentile(v, 50);
-      o["p95"] = percentile(v, 95);
-      o["max"] = *std::max_element(v.begin(), v.end());
+    o["count"] = m.count;
+    if (m.count > 0) {
+      o["p5"] = m.p5;
+      o["p50"] = m.p50;
+      o["p95"] = m.p95;
+      o["max"] = m.max;
     }
     metrics[std::string(kStudyMetricNames[k])] = std::move(o);
   }
