@@ -6,9 +6,11 @@
 //   kjosim-cli schema               every file field with unit and rule (Markdown)
 //   kjosim-cli paper --out DIR      the paper's claims checked, data + figures of Figs. 3-9
 //   kjosim-cli study FILE --out DIR a population study (docs/studies.md); study-merge DIR...
+//   kjosim-cli tune --out FILE      tune the gains for this patient (docs/tuning.md)
 //
 // Exit codes: 0 success; 2 bad usage or invalid input (one line per problem on stderr);
-// 3 run aborted (NaN or divergence), with the time and the signal that failed.
+// 3 run aborted (NaN or divergence), with the time and the signal that failed; tune: 4 the best
+// set found misses the target or a check (written), 130 cancelled (also study).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -28,6 +30,7 @@
 #include "kjosim/study_io.h"
 #include "paper_figures.h"
 #include "study_command.h"
+#include "tune_command.h"
 
 namespace {
 
@@ -336,6 +339,8 @@ int main(int argc, char** argv) {
   CLI::App* paper = kjosim::cli::addPaperCommand(app, paper_options);
   kjosim::cli::StudyOptions study_options;
   const auto study = kjosim::cli::addStudyCommands(app, study_options);
+  kjosim::cli::TuneCliOptions tune_options;
+  CLI::App* tune = kjosim::cli::addTuneCommand(app, tune_options);
 
   // The manual page, from these very definitions (the build writes kjosim-cli.1 with it).
   if (argc == 2 && std::string(argv[1]) == "--help-man") {
@@ -345,9 +350,10 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-') {
     const std::string command = argv[1];
     if (command != "run" && command != "validate" && command != "profiles" && command != "schema" &&
-        command != "paper" && command != "study" && command != "study-merge") {
-      return usageError("unknown command '" + command +
-                        "' (commands: run, validate, profiles, schema, paper, study, study-merge)");
+        command != "paper" && command != "study" && command != "study-merge" && command != "tune") {
+      return usageError(
+          "unknown command '" + command +
+          "' (commands: run, validate, profiles, schema, paper, study, study-merge, tune)");
     }
   }
   try {
@@ -372,6 +378,7 @@ int main(int argc, char** argv) {
     if (*paper) return kjosim::cli::paperCommand(paper_options);
     if (*study.study) return kjosim::cli::studyCommand(study_options);
     if (*study.merge) return kjosim::cli::studyMergeCommand(study_options);
+    if (*tune) return kjosim::cli::tuneCommand(tune_options);
     if (*schema) {
       std::cout << schemaMarkdown();
       return kExitOk;

@@ -29,10 +29,15 @@ add_library(kjosim_engine
   src/study_stats.cpp
   src/sliding_mode_laws.cpp
   src/trajectory.cpp
+  src/tune.cpp
+  src/tune_io.cpp
   src/verdict.cpp
 )
 target_include_directories(kjosim_engine PUBLIC include)
-target_link_libraries(kjosim_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json kjosim_warnings)
+# The gain tuner's optimisers (kjosim/tune.h): Debian's libnlopt-cxx-dev, found by its CMake
+# config (cmake/nlopt_cxx/NLoptConfig.cmake, target NLopt::nlopt_cxx).
+find_package(NLopt 2.7 CONFIG REQUIRED NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
+target_link_libraries(kjosim_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt_cxx kjosim_warnings)
 # The data lookup (kjosim/data_location.h) finds an installed share/kjosim relative to the
 # executable: only this relative path is compiled in, no folder of the build machine.
 file(RELATIVE_PATH KJOSIM_BINDIR_TO_DATADIR "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}")
