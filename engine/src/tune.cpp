@@ -162,11 +162,18 @@ struct Stage {
 
 struct Evaluation {
   std::vector<double> values;  // the parameter values, in box order
+  ControllerParams params;     // as evaluated (the long check may change the switching function)
   double cost = std::numeric_limits<double>::infinity();
-  double rms_deg = 0.0;
-  bool pass = false, with_margin = false;
-  int failed_stage = -1;  // -1: none
+  double rms_deg = 0.0;        // nominal: the cost of a passing set
+  double worst_rms_deg = 0.0;  // over every run of the short stages: what the target holds for
+  bool pass = false;           // every short stage (nominal, robust, variations) passed
+  bool with_margin = false;    // and with the margin on every limit
+  int failed_stage = -1;       // -1: none
   TuneRunFigures nominal;
+  int long_state = 0;  // 0 not checked, 1 holds, -1 fails
+  TuneRunFigures long_figures;
+  std::string switching_note;
+  bool accepted(bool long_enabled) const { return pass && (!long_enabled || long_state == 1); }
 };
 
 std::string joinWords(const std::vector<std::string>& v, const char* sep) {
@@ -181,6 +188,19 @@ std::string fmt(double v, int precision = 3) {
   o << v;
   return o.str();
 }
+
+std::string switchingName(SwitchingFunction f) {
+  return std::string(kSwitchingNames[static_cast<std::size_t>(f)]);
+}
+
+// The long check's fallbacks: switching functions whose boundary layer does not decay.
+constexpr std::pair<SwitchingFunction, double> kFallbacks[] = {{SwitchingFunction::Sat, 0.05},
+                                                               {SwitchingFunction::Sat, 0.2},
+                                                               {SwitchingFunction::Tanh, 0.05},
+                                                               {SwitchingFunction::Tanh, 0.2}};
+constexpr int kMaxSearchFallbackTries = 12;  // during the search (a bound on its cost)
+constexpr int kMaxFinalLongCandidates = 5;   // passing sets tried over a long session at the end
+constexpr double kLongFailPenalty = 50;      // cost added to a set that fails the long session
 
 class Tuner {
  public:
@@ -204,10 +224,12 @@ class Tuner {
   Clock::time_point start_;
   Limits limits_{};
   std::vector<Stage> stages_;
+  std::optional<Scenario> long_scenario_;  // set when the long check applies
   std::map<std::vector<double>, Evaluation> seen_;
   std::optional<Evaluation> best_;
   std::string stage_name_ = "before";
   bool stop_target_ = false;
+  int fallback_tries_ = 0;
   nlopt::opt* active_ = nullptr;
 
   ControllerParams paramsOf(const std::vector<double>& values) const {
@@ -215,6 +237,7 @@ class Tuner {
     for (std::size_t i = 0; i < opt_.box.size(); ++i) setNumberField(p, opt_.box[i].key, values[i]);
     return p;
   }
+  bool longEnabled() const { return long_scenario_.has_value(); }
 
   void buildStages();
   std::vector<TuneRunFigures> runStage(const Stage& st, const ControllerParams& p) {
@@ -223,7 +246,23 @@ class Tuner {
     res_.runs += static_cast<long long>(scs.size());
     return runBatch(scs, opt_, jobs_);
   }
+  /// The short stages, fail fast: fills pass, with_margin, failed_stage, nominal, rms, cost.
+  void evaluateShort(Evaluation& ev);
   Evaluation evaluate(const std::vector<double>& values);
+  TuneRunFigures runLong(const ControllerParams& p) {
+    Scenario s = *long_scenario_;
+    s.controller = p;
+    ++res_.runs;
+    return tuneRunFigures(s, opt_, opt_.cancel);
+  }
+  bool longHolds(const TuneRunFigures& f) const { return judge(f, limits_, 0.0).pass; }
+  /// The long check of a set that passes the short stages: holds as it is, or with a fallback
+  /// switching function (which must pass the short stages again, and the target when
+  /// `need_target`). Updates ev (params, figures, note, long_state, cost).
+  void checkLong(Evaluation& ev, bool need_target, int* tries_left);
+  bool meetsTarget(const Evaluation& ev) const {
+    return ev.pass && ev.with_margin && ev.worst_rms_deg <= opt_.target_rms_deg;
+  }
   double objective(const std::vector<double>& u);
   void report();
   void optimise(nlopt::algorithm algorithm, long long evals, std::vector<double>& u);
@@ -231,12 +270,11 @@ class Tuner {
                                             const std::vector<std::string>& labels,
                                             const std::vector<TuneRunFigures>& figures) const;
   std::vector<TuneConstraint> fullCheck(const ControllerParams& p, bool* passes);
-  void longSession();
+  void keep(const Evaluation& ev);
 
   static double objectiveThunk(const std::vector<double>& u, std::vector<double>&, void* data) {
     return static_cast<Tuner*>(data)->objective(u);
   }
-  friend TuneResult kjosim::tuneController(const Scenario&, const TuneOptions&);
 };
 
 void Tuner::buildStages() {
@@ -281,24 +319,38 @@ void Tuner::buildStages() {
       stages_.push_back(var);
     }
   }
+  if (opt_.long_session_s > 0.0) {
+    Scenario sc = base_;
+    sc.run.duration_s = std::max(sc.run.duration_s, opt_.long_session_s);
+    sc.run.continuous = false;
+    const FieldProblems problems = checkScenario(sc);
+    if (problems.empty()) {
+      long_scenario_ = sc;
+    } else {
+      res_.switching_note = "No long-session check: the exercise cannot run " +
+                            fmt(opt_.long_session_s) + " s (" + problems.front().str() + ").";
+    }
+  }
 }
 
-Evaluation Tuner::evaluate(const std::vector<double>& values) {
-  Evaluation ev;
-  ev.values = values;
-  const ControllerParams p = paramsOf(values);
+void Tuner::evaluateShort(Evaluation& ev) {
   const int n_stages = static_cast<int>(stages_.size());
+  ev.pass = false;
+  ev.with_margin = true;
   for (int s = 0; s < n_stages; ++s) {
-    const std::vector<TuneRunFigures> figs = runStage(stages_[static_cast<std::size_t>(s)], p);
+    const std::vector<TuneRunFigures> figs =
+        runStage(stages_[static_cast<std::size_t>(s)], ev.params);
     if (cancelled(opt_.cancel)) {
       ev.failed_stage = s;
       ev.cost = std::numeric_limits<double>::infinity();
-      return ev;
+      return;
     }
     bool pass = true, margin = true;
     double violation = 0.0;
     for (const auto& f : figs) {
       const Judgement j = judge(f, limits_, opt_.margin);
+      if (s == 0) ev.worst_rms_deg = 0.0;
+      ev.worst_rms_deg = std::max(ev.worst_rms_deg, f.rms_error_deg);
       pass = pass && j.pass;
       margin = margin && j.with_margin;
       violation += j.violation;
@@ -308,25 +360,100 @@ Evaluation Tuner::evaluate(const std::vector<double>& values) {
       ev.rms_deg = figs.front().rms_error_deg;
       if (!figs.front().ran || figs.front().aborted || !std::isfinite(ev.rms_deg)) {
         ev.failed_stage = 0;
+        ev.with_margin = false;
         ev.cost = kAbortCost;
-        return ev;
+        return;
       }
     }
     const double rms = std::min(ev.rms_deg, kMaxRmsCost_deg);
     if (!pass) {
       ev.failed_stage = s;
+      ev.with_margin = false;
       ev.cost = rms + kStagePenalty * (n_stages - s) + std::min(violation, 50.0);
-      return ev;
+      return;
     }
-    ev.with_margin = (s == 0 ? true : ev.with_margin) && margin;
+    ev.with_margin = ev.with_margin && margin;
   }
+  ev.failed_stage = -1;
   ev.pass = true;
   ev.cost = ev.rms_deg;
+}
+
+void Tuner::checkLong(Evaluation& ev, bool need_target, int* tries_left) {
+  if (!longEnabled() || ev.long_state != 0 || !ev.pass) return;
+  const std::string saved_stage = stage_name_;
+  stage_name_ = "long session";
+  report();
+  ev.long_figures = runLong(ev.params);
+  const std::string len = fmt(long_scenario_->run.duration_s) + " s";
+  const std::string sw = switchingName(ev.params.switching);
+  if (cancelled(opt_.cancel)) {
+    stage_name_ = saved_stage;
+    return;
+  }
+  if (longHolds(ev.long_figures)) {
+    ev.long_state = 1;
+    ev.switching_note = "The tuned set holds over a " + len + " session with the " + sw +
+                        " switching function (chattering " +
+                        fmt(ev.long_figures.chattering_A_per_s) + " A/s); kept.";
+    stage_name_ = saved_stage;
+    return;
+  }
+  const TuneRunFigures failed = ev.long_figures;
+  const std::string why =
+      "Over a " + len + " session the " + sw + " switching function gives " +
+      (failed.aborted ? std::string("an aborted run")
+                      : "chattering " + fmt(failed.chattering_A_per_s) + " A/s, peak current " +
+                            fmt(failed.peak_current_A) + " A, verdict " +
+                            std::string(verdictWords(failed.verdict)));
+  // The paper's pseudo-sign tends to sign as chi(t) -> 0: a boundary layer that does not decay
+  // may hold where it chatters.
+  const bool decaying = ev.params.switching == SwitchingFunction::PseudoSign ||
+                        ev.params.switching == SwitchingFunction::Sign;
+  stage_name_ = "switching";
+  for (const auto& [fn, phi] : kFallbacks) {
+    if (!decaying || *tries_left <= 0 || cancelled(opt_.cancel)) break;
+    --*tries_left;
+    Evaluation alt = ev;
+    alt.params.switching = fn;
+    alt.params.phi = phi;
+    alt.long_figures = runLong(alt.params);
+    if (!longHolds(alt.long_figures)) continue;
+    evaluateShort(alt);
+    if (!alt.pass || (need_target && !meetsTarget(alt))) continue;
+    alt.long_state = 1;
+    alt.switching_note = why + "; switched to " + switchingName(fn) + " with phi = " + fmt(phi) +
+                         " rad/s, which holds there (chattering " +
+                         fmt(alt.long_figures.chattering_A_per_s) + " A/s) and passes every check.";
+    ev = alt;
+    stage_name_ = saved_stage;
+    return;
+  }
+  stage_name_ = saved_stage;
+  ev.long_figures = failed;
+  ev.long_state = -1;
+  ev.switching_note = why + (decaying ? "; no sat or tanh boundary layer tried held there" : "") +
+                      ": the set fails the long session.";
+  ev.cost = ev.rms_deg + kLongFailPenalty;
+}
+
+Evaluation Tuner::evaluate(const std::vector<double>& values) {
+  Evaluation ev;
+  ev.values = values;
+  ev.params = paramsOf(values);
+  evaluateShort(ev);
+  if (meetsTarget(ev) && !cancelled(opt_.cancel)) {
+    int tries = kMaxSearchFallbackTries - fallback_tries_;
+    const int before = tries;
+    checkLong(ev, true, &tries);
+    fallback_tries_ += before - tries;
+  }
   return ev;
 }
 
 double Tuner::objective(const std::vector<double>& u) {
-  if (cancelled(opt_.cancel)) {
+  // NLopt may go on evaluating (CRS2 fills its population) after force_stop: nothing runs then.
+  if (stop_target_ || cancelled(opt_.cancel) || res_.candidates >= opt_.budget) {
     if (active_) active_->force_stop();
     return best_ ? best_->cost : kAbortCost;
   }
@@ -337,8 +464,9 @@ double Tuner::objective(const std::vector<double>& u) {
   Evaluation ev = it != seen_.end() ? it->second : evaluate(values);
   if (it == seen_.end() && !cancelled(opt_.cancel)) seen_.emplace(values, ev);
   if (!cancelled(opt_.cancel) && (!best_ || ev.cost < best_->cost)) best_ = ev;
-  if (ev.pass && ev.with_margin && ev.rms_deg <= opt_.target_rms_deg) {
+  if (meetsTarget(ev) && ev.accepted(longEnabled())) {
     stop_target_ = true;
+    best_ = ev;
     if (active_) active_->force_stop();
   }
   if (res_.candidates >= opt_.budget && active_) active_->force_stop();
@@ -368,7 +496,7 @@ void Tuner::optimise(nlopt::algorithm algorithm, long long evals, std::vector<do
   o.set_upper_bounds(std::vector<double>(u.size(), 1.0));
   o.set_min_objective(&Tuner::objectiveThunk, this);
   o.set_maxeval(static_cast<int>(std::min<long long>(evals, std::numeric_limits<int>::max())));
-  if (algorithm == nlopt::LN_BOBYQA) {
+  if (algorithm != nlopt::GN_CRS2_LM) {
     o.set_initial_step(0.1);
     o.set_xtol_rel(1e-4);
   }
@@ -380,8 +508,7 @@ void Tuner::optimise(nlopt::algorithm algorithm, long long evals, std::vector<do
   } catch (const std::invalid_argument&) {
   }
   active_ = nullptr;
-  // Continue from the best point found so far (NLopt's u is its own best, ours may differ only
-  // by the rounding of the values).
+  // Go on from our best point (NLopt's differs from it at most by the rounding of the values).
   if (best_) {
     for (std::size_t i = 0; i < u.size(); ++i) u[i] = toUnit(opt_.box[i], best_->values[i]);
   }
@@ -442,99 +569,18 @@ std::vector<TuneConstraint> Tuner::fullCheck(const ControllerParams& p, bool* pa
   return all;
 }
 
-void Tuner::longSession() {
-  if (opt_.long_session_s <= 0.0 || cancelled(opt_.cancel)) return;
-  Scenario sc = base_;
-  sc.run.duration_s = std::max(sc.run.duration_s, opt_.long_session_s);
-  sc.run.continuous = false;
-  const FieldProblems problems = checkScenario(sc);
-  if (!problems.empty()) {
-    res_.switching_note = "No long-session check: the exercise cannot run " +
-                          fmt(opt_.long_session_s) + " s (" + problems.front().str() + ").";
-    return;
-  }
-  stage_name_ = "long session";
-  report();
-  auto longCheck = [&](const ControllerParams& p) {
-    Scenario s = sc;
-    s.controller = p;
-    ++res_.runs;
-    const TuneRunFigures f = tuneRunFigures(s, opt_, opt_.cancel);
-    return std::make_pair(f, constraintsOf("long session", {"long session"}, {f}));
-  };
-  auto [figs, cons] = longCheck(res_.after);
-  auto ok = [](const std::vector<TuneConstraint>& c) {
-    return std::all_of(c.begin(), c.end(), [](const TuneConstraint& x) { return x.ok; });
-  };
-  const std::string len = fmt(sc.run.duration_s) + " s";
-  const std::string sw =
-      std::string(kSwitchingNames[static_cast<std::size_t>(res_.after.switching)]);
-  if (ok(cons) || cancelled(opt_.cancel)) {
-    res_.constraints.insert(res_.constraints.end(), cons.begin(), cons.end());
-    res_.switching_note = "The tuned set holds over a " + len + " session with the " + sw +
-                          " switching function (chattering " + fmt(figs.chattering_A_per_s) +
-                          " A/s); kept.";
-    return;
-  }
-  // The set chatters or breaks down over a long session: try switching functions that do not
-  // decay (the paper's pseudo-sign tends to sign as chi(t) -> 0).
-  stage_name_ = "switching";
-  report();
-  const std::string why =
-      "Over a " + len + " session the " + sw + " switching function gives " +
-      (figs.aborted ? std::string("an aborted run")
-                    : "chattering " + fmt(figs.chattering_A_per_s) + " A/s, peak current " +
-                          fmt(figs.peak_current_A) + " A, verdict " +
-                          std::string(verdictWords(figs.verdict)));
-  const SwitchingFunction options_sw[] = {SwitchingFunction::Sat, SwitchingFunction::Tanh};
-  const double phis[] = {0.01, 0.03, 0.1, 0.3};
-  for (SwitchingFunction candidate : options_sw) {
-    for (double phi : phis) {
-      if (cancelled(opt_.cancel)) return;
-      ControllerParams p = res_.after;
-      p.switching = candidate;
-      p.phi = phi;
-      auto [f2, c2] = longCheck(p);
-      if (!ok(c2)) continue;
-      bool passes = false;
-      auto short_checks = fullCheck(p, &passes);
-      if (!passes) continue;
-      const TuneRunFigures nominal = tuneRunFigures(
-          [&] {
-            Scenario s = base_;
-            s.controller = p;
-            return s;
-          }(),
-          opt_);
-      ++res_.runs;
-      res_.after = p;
-      res_.after_figures = nominal;
-      res_.constraints = short_checks;
-      res_.constraints.insert(res_.constraints.end(), c2.begin(), c2.end());
-      res_.passes = true;
-      res_.switching_note = why + "; switched to " +
-                            std::string(kSwitchingNames[static_cast<std::size_t>(candidate)]) +
-                            " with phi = " + fmt(phi) + " rad/s, which holds there (chattering " +
-                            fmt(f2.chattering_A_per_s) + " A/s) and passes every check.";
-      return;
-    }
-  }
-  res_.constraints.insert(res_.constraints.end(), cons.begin(), cons.end());
-  res_.passes = false;
-  res_.switching_note = why + "; no sat or tanh boundary layer (phi 0.01-0.3 rad/s) held both " +
-                        "the short checks and the long session: the set is kept but fails there.";
+void Tuner::keep(const Evaluation& ev) {
+  res_.after = ev.params;
+  res_.after_figures = ev.nominal;
+  if (!ev.switching_note.empty()) res_.switching_note = ev.switching_note;
 }
 
 void Tuner::run() {
   const std::size_t n = opt_.box.size();
   // Before: the session's own gains.
-  {
-    Scenario sc = base_;
-    ++res_.runs;
-    res_.before_figures = tuneRunFigures(sc, opt_, opt_.cancel);
-    res_.before_metrics = runToEnd(sc);
-    ++res_.runs;
-  }
+  res_.before_figures = tuneRunFigures(base_, opt_, opt_.cancel);
+  res_.before_metrics = runToEnd(base_);
+  res_.runs += 2;
   report();
   // Start: the session's values (clamped into the box) with a matched Mbar = J/km of the
   // nominal plant when Mbar is tuned (the model the adaptive law's Lemma 1 holds for).
@@ -552,7 +598,7 @@ void Tuner::run() {
   optimise(nlopt::GN_CRS2_LM, std::min(global, opt_.budget), u);
   stage_name_ = "local";
   optimise(n >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX, opt_.budget - res_.candidates, u);
-  // A local stage that converged early leaves budget: restart the global stage from the best.
+  // A local stage that converged early leaves budget: the global stage again.
   while (!stop_target_ && !cancelled(opt_.cancel) && res_.candidates < opt_.budget) {
     const long long before = res_.candidates;
     stage_name_ = "global";
@@ -570,25 +616,53 @@ void Tuner::run() {
     res_.after_metrics = res_.before_metrics;
     return;
   }
-  res_.after = paramsOf(best_->values);
-  res_.after_figures = best_->nominal;
   if (res_.cancelled) {
+    keep(*best_);
     res_.passes = best_->pass;
-    Scenario sc = base_;
-    sc.controller = res_.after;
     res_.after_metrics = res_.before_metrics;  // not run again after a cancel
     return;
   }
+  // The kept set: the best one that also holds over a long session (searched among the best
+  // passing sets when the search did not stop on an accepted one).
+  Evaluation kept = *best_;
+  if (longEnabled() && !kept.accepted(true)) {
+    std::vector<Evaluation> passing;
+    for (const auto& [values, ev] : seen_)
+      if (ev.pass && ev.long_state != -1) passing.push_back(ev);
+    std::stable_sort(passing.begin(), passing.end(),
+                     [](const Evaluation& a, const Evaluation& b) { return a.cost < b.cost; });
+    if (passing.size() > static_cast<std::size_t>(kMaxFinalLongCandidates))
+      passing.resize(static_cast<std::size_t>(kMaxFinalLongCandidates));
+    for (Evaluation& ev : passing) {
+      int tries = static_cast<int>(std::size(kFallbacks));
+      checkLong(ev, false, &tries);
+      if (cancelled(opt_.cancel)) break;
+      if (ev.long_state == 1) {
+        kept = ev;
+        break;
+      }
+      if (kept.long_state == 0) kept = ev;  // the best passing set, with its long failure
+    }
+  }
+  keep(kept);
   stage_name_ = "checking";
   report();
   bool passes = false;
   res_.constraints = fullCheck(res_.after, &passes);
+  if (longEnabled()) {
+    const TuneRunFigures lf = kept.long_state != 0 ? kept.long_figures : runLong(res_.after);
+    auto c = constraintsOf("long session", {"long session"}, {lf});
+    res_.constraints.insert(res_.constraints.end(), c.begin(), c.end());
+    passes = passes && longHolds(lf);
+  }
   res_.passes = passes;
-  longSession();
+  res_.cancelled = cancelled(opt_.cancel);
   Scenario sc = base_;
   sc.controller = res_.after;
   res_.after_metrics = runToEnd(sc);
   ++res_.runs;
+  stage_name_ = "done";
+  report();
 }
 
 std::string keyList(const std::vector<std::string_view>& keys) {

@@ -16,14 +16,18 @@
 // variation of the current per second after start-up) <= the profile's limit; and the run's
 // verdict OK. A candidate that fails costs a penalty above every passing one (the later the
 // failing stage, the lower). The search stops early once a candidate passes every stage with
-// `margin` headroom on each limit and its RMS error is at or below target_rms_deg: accuracy
-// below that is more than the device can use (docs/tuning.md).
+// `margin` headroom on each limit, its RMS error is at or below target_rms_deg in every run of
+// the stages (the nominal and each checked plant), and it holds over the long session (below):
+// accuracy below that is more than the device can use (docs/tuning.md).
 //
-// The set kept (the best passing one, else the least failing one) is then checked over a long
-// session (long_session_s, default 300 s). If it chatters there (the paper's pseudo-sign decays
-// as chi(t) -> 0), the tuner tries sat and tanh switching with a few boundary layers, keeps the
-// first that passes the nominal and robust stages and the long session, and says so in
-// TuneResult::switching_note.
+// Long session: a set that would stop the search is first run over long_session_s (default
+// 300 s). If it fails there with a decaying switching function (the paper's pseudo-sign tends
+// to sign as chi(t) -> 0, and chatters), sat and then tanh with phi = 0.05 and 0.2 rad/s are
+// tried (at most 12 tries per search); the first that holds there and passes every short stage
+// (and the target) replaces it, and TuneResult::switching_note says so. A set that still fails
+// costs a penalty and the search goes on. When the search ends without such a set, up to 5 of
+// the best passing sets are tried the same way and the first that holds is kept (else the best
+// one, marked as failing the long session).
 //
 // Determinism: the same base scenario, options and seed give the same result, bit for bit,
 // whatever `jobs` is (a batch's results are kept by run index, never by which worker finished
