@@ -855,8 +855,8 @@ TuneResult tuneController(const Scenario& base, const TuneOptions& options) {
   res.target_met = res.passes && res.after_figures.rms_error_deg <= options.target_rms_deg;
   const std::string rms_after = fmt(res.after_figures.rms_error_deg) + " deg";
   const std::string rms_before = fmt(res.before_figures.rms_error_deg) + " deg";
-  const std::string used = std::to_string(res.candidates) + " candidates, " +
-                           std::to_string(res.runs) + " runs, " + fmt(res.wall_s, 2) + " s";
+  const std::string used =
+      std::to_string(res.candidates) + " candidates, " + std::to_string(res.runs) + " runs";
   if (res.cancelled) {
     res.message = "Cancelled after " + used + "; the best set so far (RMS error " + rms_after +
                   (res.passes ? ", passing the checks so far" : ", not passing every check") +
