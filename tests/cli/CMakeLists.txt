@@ -65,3 +65,12 @@ target_compile_definitions(profiles_source_test PRIVATE
 add_dependencies(profiles_source_test kjosim-cli)
 add_test(NAME cli.profiles_source COMMAND profiles_source_test)
 set_tests_properties(cli.profiles_source PROPERTIES TIMEOUT 120)
+# kjosim-cli tune: the tuned session and report, --jobs determinism, bad input, exit 4, Ctrl-C.
+add_executable(tune_cli_test tune_cli_test.cpp)
+target_link_libraries(tune_cli_test PRIVATE kjosim_catch_main kjosim_warnings)
+target_compile_definitions(tune_cli_test PRIVATE
+  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
+  KJOSIM_TEST_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
+add_dependencies(tune_cli_test kjosim-cli)
+add_test(NAME cli.tune COMMAND tune_cli_test)
+set_tests_properties(cli.tune PROPERTIES TIMEOUT 300)

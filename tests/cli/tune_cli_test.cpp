@@ -1,0 +1,157 @@
+// `kjosim-cli tune` as a user runs it: the tuned session (run again by `kjosim-cli run`) and its
+// report beside it, the same bytes at --jobs 1 and 2, bad input refused (exit 2, nothing
+// written) with clear messages, an impossible target (exit 4, the best set written), Ctrl-C a
+// clean cancel that writes nothing (exit 130). Short sessions (4 s) and small budgets.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "../support/process.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Result = kjosim::test::ProcessResult;
+using kjosim::test::slurp;
+
+const fs::path& workDir() {
+  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-tune-test");
+  return dir;
+}
+
+const std::string kEnv =
+    "KJOSIM_PROFILES_DIR='" KJOSIM_TEST_PROFILES_DIR "' KJOSIM_USER_DIR=/nonexistent ";
+
+Result cli(const std::string& args) {
+  return kjosim::test::runShell(workDir(), kEnv + "'" KJOSIM_CLI "' " + args);
+}
+
+/// A 4 s session of the reference adult on the paper sinusoid (the paper's gains).
+void writeShortSession() {
+  std::ofstream(workDir() / "short.json")
+      << R"({"kind": "session", "profile": "reference-adult", "trajectory": ")" KJOSIM_TEST_PROFILES_DIR
+         R"(/trajectories/paper-sinusoid.json", "run": {"duration_s": 4}})";
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+}  // namespace
+
+TEST_CASE("tune: writes a tuned session that run reads, and its report; same bytes at any --jobs",
+          "[tune-cli]") {
+  writeShortSession();
+  const std::string common = "tune --session short.json --budget 40 --long-session 8 ";
+  const Result a = cli(common + "--jobs 1 --out a.json");
+  INFO(a.err);
+  INFO(a.out);
+  REQUIRE(a.code == 0);
+  CHECK(contains(a.out, "Tuned: RMS error after start-up"));
+  CHECK(contains(a.out, "wrote a.json and a.report.json"));
+  CHECK(a.err.empty());  // no progress line: stderr is not a terminal
+  const Result b = cli(common + "--jobs 2 --out b.json");
+  REQUIRE(b.code == 0);
+  CHECK(slurp(workDir() / "a.json") == slurp(workDir() / "b.json"));
+
+  const auto session = nlohmann::json::parse(slurp(workDir() / "a.json"));
+  CHECK(session["kind"] == "session");
+  const auto report = nlohmann::json::parse(slurp(workDir() / "a.report.json"));
+  CHECK(report["kind"] == "tune_report");
+  CHECK(report["session_file"] == "a.json");
+  CHECK(report["target_met"] == true);
+  CHECK(report["seed"] == 1);
+  CHECK(report["variations"] == "table-uncertainty");
+  CHECK(report["box"].size() == 8);
+  CHECK(report["after"]["controller"] == session["controller"]);
+  CHECK(report["constraints"].size() == 20);  // 5 limits x (nominal, robust, variations, long)
+  for (const auto& c : report["constraints"]) CHECK(c["ok"] == true);
+  // Everything but the wall time is the same at both thread counts.
+  auto b_report = nlohmann::json::parse(slurp(workDir() / "b.report.json"));
+  auto a_report = report;
+  a_report.erase("wall_s");
+  b_report.erase("wall_s");
+  b_report["session_file"] = "a.json";
+  CHECK(a_report == b_report);
+
+  // kjosim-cli run on the tuned session: the tuner's nominal figures are that run's.
+  const Result run = cli("run --session a.json");
+  REQUIRE(run.code == 0);
+  const auto metrics = nlohmann::json::parse(run.out);
+  CHECK(metrics["verdict"] == "ok");
+  CHECK(report["after"]["figures"]["verdict"] == "ok");
+}
+
+TEST_CASE("tune: bad input is refused with exit 2 and nothing written", "[tune-cli]") {
+  writeShortSession();
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      {"--budget 0", "the budget must be at least 1 candidate (got 0)"},
+      {"--param rhoo=1:10", "parameter \"rhoo\": unknown (did you mean \"rho\"?)"},
+      {"--param rho=10:1", "parameter \"rho\": the low bound must be below the high bound"},
+      {"--param rho=1", "--param rho=1: must be KEY=LOW:HIGH with two numbers"},
+      {"--param eta=0:1", "parameter \"eta\": a log-scaled bound must be > 0"},
+      {"--fix Mbar --fix rho --fix k --fix gamma --fix eta --fix mu --fix lambda --fix beta",
+       "nothing to tune: the box of parameters is empty"},
+      {"--fix Kp", "--fix Kp: not in the box"},
+      {"--target-deg 0", "the target RMS error must be > 0 deg"},
+      {"--variations yesterday", "unknown variation set \"yesterday\""},
+      {"--controller fuzzy", "--controller: must be"},
+  };
+  for (const Case& c : cases) {
+    const Result r = cli("tune --session short.json " + c.args + " --out bad.json");
+    INFO(c.args);
+    INFO(r.err);
+    CHECK(r.code == 2);
+    CHECK(contains(r.err, c.message));
+    CHECK_FALSE(fs::exists(workDir() / "bad.json"));
+    CHECK_FALSE(fs::exists(workDir() / "bad.report.json"));
+  }
+  const Result no_dir = cli("tune --session short.json --out nowhere/t.json");
+  CHECK(no_dir.code == 2);
+  CHECK(contains(no_dir.err, "folder nowhere does not exist"));
+  const Result no_out = cli("tune --session short.json");
+  CHECK(no_out.code == 2);
+  CHECK(contains(no_out.err, "--out is required"));
+  // The help names the exit codes.
+  const Result help = cli("tune --help");
+  CHECK(help.code == 0);
+  CHECK(contains(help.out, "Exit 0 tuned; 4 target or a check missed"));
+}
+
+TEST_CASE("tune: an impossible target exits 4 with the best set written and a clear message",
+          "[tune-cli]") {
+  writeShortSession();
+  const Result r = cli(
+      "tune --session short.json --budget 5 --target-deg 0.000001 --long-session 0 --variations "
+      "none --out best.json");
+  INFO(r.err);
+  CHECK(r.code == 4);
+  CHECK((contains(r.out, "Target not met") || contains(r.out, "No set found")));
+  REQUIRE(fs::exists(workDir() / "best.json"));
+  const auto report = nlohmann::json::parse(slurp(workDir() / "best.report.json"));
+  CHECK(report["target_met"] == false);
+  CHECK(report["stopped_because"] == "budget");
+  CHECK(report["candidates"] == 5);
+  CHECK(cli("run --session best.json").code == 0);
+}
+
+TEST_CASE("tune: Ctrl-C cancels cleanly, exit 130, nothing written", "[tune-cli]") {
+  writeShortSession();
+  const Result r = kjosim::test::runShell(
+      workDir(), "{ " + kEnv +
+                     "'" KJOSIM_CLI
+                     "' tune --session short.json --budget 100000 --target-deg 0.000001 "
+                     "--out cancelled.json & pid=$!; sleep 1; kill -INT $pid; wait $pid; }");
+  INFO(r.err);
+  CHECK(r.code == 130);
+  CHECK(contains(r.err, "tuning cancelled after"));
+  CHECK(contains(r.err, "nothing written to cancelled.json"));
+  CHECK_FALSE(fs::exists(workDir() / "cancelled.json"));
+  CHECK_FALSE(fs::exists(workDir() / "cancelled.report.json"));
+}
