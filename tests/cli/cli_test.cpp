@@ -234,7 +234,7 @@ TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") 
       {"run --bogus", "kjosim-cli: The following argument was not expected: --bogus"},
       {"frobnicate",
        "kjosim-cli: unknown command 'frobnicate' (commands: run, validate, profiles, schema, "
-       "paper, study, study-merge)"},
+       "paper, study, study-merge, tune)"},
       {"run --controller pid", "--controller: must be ffoasmc|itsmc|ismc|pd (got \"pid\")"},
       {"run --set rho", "--set rho: must be NAME=VALUE"},
       {"run --set zeta=1",
