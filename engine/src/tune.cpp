@@ -619,7 +619,7 @@ void Tuner::run() {
   if (res_.cancelled) {
     keep(*best_);
     res_.passes = best_->pass;
-    res_.after_metrics = res_.before_metrics;  // not run again after a cancel
+    res_.after_metrics = RunMetrics{};  // not run after a cancel (steps = 0)
     return;
   }
   // The kept set: the best one that also holds over a long session (searched among the best

@@ -342,6 +342,30 @@ TEST_CASE(
   CHECK(tuneReportJson(a, sc, "t.json") != tuneReportJson(c, sc, "t.json"));
 }
 
+TEST_CASE("tune: two tunings at once on two threads give what each gives alone", "[tune]") {
+  // NLopt's random numbers are per thread (seeded on the tuning thread), so concurrent tunings
+  // (the GUI's worker next to a CLI test, two patients) do not disturb each other.
+  Scenario sc = shortScenario(3.0);
+  TuneOptions o;
+  o.box = defaultTuneBox(ControllerType::Ffoasmc);
+  o.budget = 8;
+  o.target_rms_deg = 1e-6;
+  o.long_session_s = 0.0;
+  o.variations = "none";
+  o.jobs = 1;
+  TuneOptions o2 = o;
+  o2.seed = 5;
+  TuneResult alone1 = tuneController(sc, o), alone2 = tuneController(sc, o2);
+  TuneResult both1, both2;
+  std::thread t1([&] { both1 = tuneController(sc, o); });
+  std::thread t2([&] { both2 = tuneController(sc, o2); });
+  t1.join();
+  t2.join();
+  for (TuneResult* r : {&alone1, &alone2, &both1, &both2}) r->wall_s = 0.0;
+  CHECK(tuneReportJson(alone1, sc, "t.json") == tuneReportJson(both1, sc, "t.json"));
+  CHECK(tuneReportJson(alone2, sc, "t.json") == tuneReportJson(both2, sc, "t.json"));
+}
+
 TEST_CASE("tune: the default box of every law is its gains, and valid", "[tune]") {
   for (const ControlLawInfo& law : controlLaws()) {
     const auto box = defaultTuneBox(law.type);

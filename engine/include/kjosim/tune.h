@@ -123,7 +123,8 @@ struct TuneRunFigures {
 
 struct TuneResult {
   ControllerParams before, after;
-  RunMetrics before_metrics, after_metrics;  // the nominal run's full metrics
+  RunMetrics before_metrics, after_metrics;  // the nominal run's full metrics (after_metrics
+                                             // is empty, steps = 0, when cancelled)
   TuneRunFigures before_figures, after_figures;
   std::vector<TuneConstraint> constraints;  // of `after`, every stage (no fail fast)
   bool passes = false;                      // every constraint ok
