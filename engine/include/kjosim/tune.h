@@ -35,9 +35,10 @@
 //
 // Thread: tuneController() blocks the calling thread, which runs NLopt and calls `progress`
 // (never from a worker); the runs of a batch are on worker threads the call starts and joins.
-// `cancel` may be set from any thread (or a signal handler); the call then returns within
-// about a millisecond of simulated work per worker, with the best set so far and cancelled =
-// true (no long-session check). Any number of tunings may run at once on different threads.
+// `cancel` may be set from any thread (or a signal handler): every run checks it every
+// kCancelCheckSteps control steps (about a millisecond of computing), and the call returns the
+// best set so far with cancelled = true (no further checks). Any number of tunings may run at
+// once on different threads.
 #pragma once
 
 #include <atomic>
