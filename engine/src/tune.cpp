@@ -386,30 +386,35 @@ void Tuner::checkLong(Evaluation& ev, bool need_target, int* tries_left) {
   report();
   ev.long_figures = runLong(ev.params);
   const std::string len = fmt(long_scenario_->run.duration_s) + " s";
-  const std::string sw = switchingName(ev.params.switching);
+  // A law without a switching function (PD) has nothing to switch.
+  const bool switches = controlLaw(ev.params.type).uses("switching");
+  const std::string sw =
+      switches ? " with the " + switchingName(ev.params.switching) + " switching function" : "";
   if (cancelled(opt_.cancel)) {
     stage_name_ = saved_stage;
     return;
   }
   if (longHolds(ev.long_figures)) {
     ev.long_state = 1;
-    ev.switching_note = "The tuned set holds over a " + len + " session with the " + sw +
-                        " switching function (chattering " +
+    ev.switching_note = "The tuned set holds over a " + len + " session" + sw + " (chattering " +
                         fmt(ev.long_figures.chattering_A_per_s) + " A/s); kept.";
     stage_name_ = saved_stage;
     return;
   }
   const TuneRunFigures failed = ev.long_figures;
   const std::string why =
-      "Over a " + len + " session the " + sw + " switching function gives " +
+      "Over a " + len + " session " +
+      (switches ? "the " + switchingName(ev.params.switching) + " switching function"
+                : std::string("the set")) +
+      " gives " +
       (failed.aborted ? std::string("an aborted run")
                       : "chattering " + fmt(failed.chattering_A_per_s) + " A/s, peak current " +
                             fmt(failed.peak_current_A) + " A, verdict " +
                             std::string(verdictWords(failed.verdict)));
   // The paper's pseudo-sign tends to sign as chi(t) -> 0: a boundary layer that does not decay
   // may hold where it chatters.
-  const bool decaying = ev.params.switching == SwitchingFunction::PseudoSign ||
-                        ev.params.switching == SwitchingFunction::Sign;
+  const bool decaying = switches && (ev.params.switching == SwitchingFunction::PseudoSign ||
+                                     ev.params.switching == SwitchingFunction::Sign);
   stage_name_ = "switching";
   for (const auto& [fn, phi] : kFallbacks) {
     if (!decaying || *tries_left <= 0 || cancelled(opt_.cancel)) break;

@@ -366,6 +366,22 @@ TEST_CASE("tune: two tunings at once on two threads give what each gives alone",
   CHECK(tuneReportJson(alone2, sc, "t.json") == tuneReportJson(both2, sc, "t.json"));
 }
 
+TEST_CASE("tune: a law without a switching function keeps it out of the long-session note",
+          "[tune]") {
+  Scenario sc = shortScenario(4.0);
+  sc.controller.type = ControllerType::Pd;
+  TuneOptions o;
+  o.box = defaultTuneBox(ControllerType::Pd);
+  o.budget = 30;
+  o.long_session_s = 8.0;
+  o.variations = "none";
+  const TuneResult r = tuneController(sc, o);
+  INFO(r.message);
+  CHECK_FALSE(r.switching_note.empty());
+  CHECK_FALSE(contains(r.switching_note, "switching"));
+  CHECK(r.after.switching == sc.controller.switching);
+}
+
 TEST_CASE("tune: the default box of every law is its gains, and valid", "[tune]") {
   for (const ControlLawInfo& law : controlLaws()) {
     const auto box = defaultTuneBox(law.type);
