@@ -6,7 +6,7 @@ target_link_libraries(kjosim-cli PRIVATE kjosim_engine CLI11::CLI11 kjosim_warni
 target_compile_definitions(kjosim-cli PRIVATE KJOSIM_VERSION="${PROJECT_VERSION}")
 
 if(KJOSIM_BUILD_GUI AND TARGET kjosim_ui)
-  add_executable(kjosim kjosim_gui.cpp gui_options.cpp man_page.cpp)
+  add_executable(kjosim kjosim_gui.cpp gui_options.cpp man_page.cpp report_command.cpp)
   target_link_libraries(kjosim PRIVATE kjosim_ui kjosim_engine CLI11::CLI11 kjosim_warnings)
   target_compile_definitions(kjosim PRIVATE KJOSIM_VERSION="${PROJECT_VERSION}")
 endif()

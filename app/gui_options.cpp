@@ -21,8 +21,8 @@ man::Option toMan(const QCommandLineOption& o) {
 }  // namespace
 
 std::vector<QCommandLineOption> GuiOptions::all() const {
-  return {profile, trajectory, session,  autostart, quit_after, quit_at_end,
-          speed,   continuous, duration, tab,       compare,    help_man};
+  return {profile,    trajectory, session, autostart, quit_after, quit_at_end, speed,
+          continuous, duration,   tab,     compare,   report,     help_man};
 }
 
 void GuiOptions::addTo(QCommandLineParser& parser) {
@@ -46,7 +46,11 @@ std::string GuiOptions::manPage(const std::string& version) const {
       "the options choose another; the same engine runs headless as kjosim-cli(1).",
       "With --quit-after the app prints one JSON line on stdout before quitting (simulated "
       "time, redraw rate and the run's metrics), so scripts can drive the real application.",
-      "Exit status: 0 ok; 2 bad arguments or an input that cannot be loaded (reason on stderr).",
+      "With --report the app writes the clinic report of the --session run as a PDF (header, "
+      "verdict, patient, exercise, controller, charts, metrics, comparisons, the session file "
+      "as an appendix) and exits without showing a window; the PDF appears whole or not at all.",
+      "Exit status: 0 ok; 2 bad arguments or an input that cannot be loaded (reason on stderr; "
+      "with --report nothing is written); 1 the report could not be written.",
       "Qt's own options (-platform, -display, -style, ...) are accepted too; --help-all lists "
       "them."};
   page.sections.push_back(description);

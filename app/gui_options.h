@@ -31,6 +31,11 @@ struct GuiOptions {
   QCommandLineOption compare{
       "compare", "When the run ends, add comparison runs, e.g. itsmc or itsmc,ffoasmc:sign.",
       "CONTROLLER[:SWITCHING],..."};
+  QCommandLineOption report{
+      "report",
+      "Write the clinic report (PDF) of the --session run to OUT.pdf and exit, without a "
+      "window (offscreen; with the --compare runs if given).",
+      "OUT.pdf"};
   /// Prints kjosim(1) in roff and exits; hidden from --help (the build uses it).
   QCommandLineOption help_man = [] {
     QCommandLineOption o("help-man", "Print the manual page (roff) and exit.");

@@ -6,11 +6,13 @@
 //          [--speed 0.1|0.5|1|2|10|max] [--continuous] [--duration SECONDS]
 //          [--tab patient|exercise|controller|compare|rehearse]
 //          [--compare CONTROLLER[:SWITCHING],...]
+//   kjosim --session S --report OUT.pdf [--compare ...]   (headless: app/report_command.h)
 //
 // --quit-after prints one JSON line on stdout before quitting (simulated time, redraw rate and
 // the run's metrics) so demos and scripted checks can drive the real application; with
 // --quit-at-end it does so as soon as the run (and its --compare runs) ended.
-// Exit codes: 0 ok; 2 bad arguments or an input that cannot be loaded (reason on stderr).
+// Exit codes: 0 ok; 2 bad arguments or an input that cannot be loaded (reason on stderr);
+// 1 the --report PDF could not be written.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -28,6 +30,7 @@
 #include "kjosim/ui/compare.h"
 #include "kjosim/ui/main_window.h"
 #include "kjosim/ui/profile_store.h"
+#include "report_command.h"
 
 namespace {
 
@@ -112,6 +115,10 @@ int main(int argc, char** argv) {
       return 0;
     }
   }  // a "-v" that was an option's value: on to the window
+  // A report shows no window: no display needed (batch use), unless -platform says otherwise.
+  if (kjosim::app::wantsReport(argc, argv) && !kjosim::app::choosesPlatform(argc, argv)) {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+  }
   QApplication app(argc, argv);
   setApplicationNames();
   QApplication::setApplicationDisplayName("KJO Sim");
@@ -121,6 +128,20 @@ int main(int argc, char** argv) {
                            &quit_at_end = opts.quit_at_end, &speed = opts.speed,
                            &continuous = opts.continuous, &duration = opts.duration,
                            &tab = opts.tab, &compare = opts.compare;
+
+  if (parser.isSet(opts.report)) {
+    // The report describes the session file as it is (its fingerprint is of its bytes): options
+    // that would change the scenario are refused rather than silently left out of the record.
+    for (const QCommandLineOption* o : {&profile, &trajectory, &duration, &continuous}) {
+      if (parser.isSet(*o)) {
+        return fail("--report reports the session file as it is: --" + o->names().front() +
+                    " cannot be combined with it (edit the session instead)");
+      }
+    }
+    if (!session_given || session_file.isEmpty()) return fail("--report needs --session FILE.json");
+    return kjosim::app::runReportCommand(
+        {session_file, parser.value(opts.report), parser.value(compare)});
+  }
 
   kjosim::ui::installStyle();
   kjosim::ui::MainWindow::Options options;

@@ -39,6 +39,7 @@ packages=(
   fonts-dejavu-core
   gnuplot-nox python3
   librsvg2-bin
+  poppler-utils
 )
 # Only for `test` and `fuzz`: the sanitizer and fuzzing toolchain (clang, its sanitizer runtimes,
 # the lld linker, and llvm for llvm-symbolizer: file:line in sanitizer reports).

@@ -23,6 +23,8 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/profile_store.h
   include/kjosim/ui/recording_recovery.h
   include/kjosim/ui/recovery_bar.h
+  include/kjosim/ui/report.h
+  include/kjosim/ui/report_painter.h
   include/kjosim/ui/rehearse_fields.h
   include/kjosim/ui/rehearse_panel.h
   include/kjosim/ui/run_controller.h
@@ -69,6 +71,10 @@ add_library(kjosim_ui STATIC
   src/profile_store.cpp
   src/recording_recovery.cpp
   src/recovery_bar.cpp
+  src/report.cpp
+  src/report_painter.cpp
+  src/report_sections.cpp
+  src/report_sections.h
   src/rehearse_fields.cpp
   src/rehearse_panel.cpp
   src/run_controller.cpp
@@ -101,3 +107,19 @@ find_package(Threads REQUIRED)
 target_link_libraries(kjosim_ui
   PUBLIC kjosim_engine Qt6::Widgets Qt6::Charts Threads::Threads
   PRIVATE kjosim_warnings)
+
+# The report's header names the build: the version and the git revision at configure time
+# ("unknown" outside a git checkout, e.g. a source tarball).
+find_package(Git QUIET)
+set(KJOSIM_GIT_REVISION "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND "${GIT_EXECUTABLE}" describe --always --dirty --abbrev=12
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" OUTPUT_VARIABLE kjosim_git_out
+    RESULT_VARIABLE kjosim_git_rc ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(kjosim_git_rc EQUAL 0 AND kjosim_git_out)
+    set(KJOSIM_GIT_REVISION "${kjosim_git_out}")
+  endif()
+endif()
+set_source_files_properties(src/report.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+  COMPILE_DEFINITIONS
+  "KJOSIM_VERSION=\"${PROJECT_VERSION}\";KJOSIM_GIT_REVISION=\"${KJOSIM_GIT_REVISION}\"")

@@ -167,6 +167,11 @@ QString verdictChipText(VerdictLevel level) {
   return QString::fromUtf8(lk.symbol) + " " + QString::fromUtf8(lk.word);
 }
 
+VerdictColours verdictColours(VerdictLevel level) {
+  const LevelLook lk = look(level);
+  return {QColor(lk.chip_bg), QColor(lk.chip_fg), QColor(lk.band_bg)};
+}
+
 QLabel* makeVerdictChip(QWidget* parent) {
   auto* chip = new QLabel(parent);
   chip->setObjectName("verdictChip");

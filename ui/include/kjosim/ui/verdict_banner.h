@@ -11,6 +11,7 @@
 // UI thread only.
 #pragma once
 
+#include <QColor>
 #include <QFrame>
 #include <QImage>
 #include <QString>
@@ -36,6 +37,12 @@ QString verdictPlainText(const Verdict& verdict);
 /// word ("\u2714 OK").
 QString verdictStyleSheet(VerdictLevel level, const QString& frame);
 QString verdictChipText(VerdictLevel level);
+/// The chip's background and text colours and the band's background for a level (the PDF
+/// report draws the same look, report.h).
+struct VerdictColours {
+  QColor chip_bg, chip_fg, band_bg;
+};
+VerdictColours verdictColours(VerdictLevel level);
 /// The verdict chip ("OK", "CAUTION", "NOT OK"): bold, a fixed width that fits the longest
 /// word, so the text beside it never shifts. The run banner and the rehearsal verdict use it.
 QLabel* makeVerdictChip(QWidget* parent);

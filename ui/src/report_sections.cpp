@@ -1,0 +1,363 @@
+// What each section of the clinic report shows, from the same code as the window: the verdict
+// banner's words, the labels of the forms, the law table, the chart table through ChartsPanel,
+// the trajectory preview and metricRows().
+#include "report_sections.h"
+
+#include <QFileInfo>
+#include <cmath>
+
+#include "kjosim/control_law.h"
+#include "kjosim/io.h"
+#include "kjosim/schema.h"
+#include "kjosim/trajectory.h"
+#include "kjosim/ui/charts_panel.h"
+#include "kjosim/ui/compare.h"
+#include "kjosim/ui/labels.h"
+#include "kjosim/ui/metrics_panel.h"
+#include "kjosim/ui/trajectory_preview.h"
+#include "kjosim/ui/verdict_banner.h"
+
+namespace kjosim::ui {
+
+namespace {
+
+constexpr double kRadToDeg = 57.295779513082320876798;
+constexpr double kChartHeight_mm = 66.0;  // three charts and their legends on a page
+constexpr double kPreviewHeight_mm = 62.0;
+
+QString qs(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
+}
+
+QString number(double v) {
+  return QString::number(v, 'g', 6);
+}
+
+QString withUnit(const QString& value, std::string_view unit) {
+  const QString u = prettyUnit(unit);
+  if (u.isEmpty()) return value;
+  return u == QString::fromUtf8("°") ? value + u : value + " " + u;
+}
+
+/// Every field of a configuration object as {label, "value unit"} rows, in visitFields() order,
+/// with the forms' labels; a field of another variant than the object's chosen one is left out
+/// (only_for), as the forms hide it. Nested objects get their group title as a prefix.
+class FieldRows final : public FieldVisitor {
+ public:
+  FieldRows(QString prefix, QString context) : context_(std::move(context)) {
+    path_.push_back(std::move(prefix));
+    chosen_.emplace_back();
+  }
+  std::vector<std::pair<QString, QString>> rows;
+  /// Only these keys (empty: all).
+  std::vector<std::string> only;
+
+  void number(const NumberSpec& s, double& v) override {
+    add(s.key, s.only_for, withUnit(kjosim::ui::number(v), s.unit));
+  }
+  void optionalNumber(const NumberSpec& s, std::optional<double>& v) override {
+    if (v) add(s.key, s.only_for, withUnit(kjosim::ui::number(*v), s.unit));
+  }
+  void integer(const IntegerSpec& s, long long& v) override {
+    add(s.key, s.only_for, QString::number(v));
+  }
+  void flag(const FlagSpec& s, bool& v) override { add(s.key, s.only_for, v ? "yes" : "no"); }
+  void text(const TextSpec& s, std::string& v) override {
+    if (!v.empty()) add(s.key, s.only_for, QString::fromStdString(v));
+  }
+  void choice(const ChoiceSpec& s, std::string& token) override {
+    chosen_.back().push_back(token);
+    add(s.key, s.only_for, choiceLabel(qs(s.key), QString::fromStdString(token)));
+  }
+  void table(const TableSpec& s, std::vector<std::vector<double>>& table_rows) override {
+    QStringList cells;
+    for (const auto& r : table_rows) {
+      QStringList values;
+      for (double x : r) values << kjosim::ui::number(x);
+      cells << "(" + values.join(", ") + ")";
+    }
+    QStringList units;
+    for (const NumberSpec& c : s.columns) units << prettyUnit(c.unit);
+    add(s.key, s.only_for, cells.join(" ") + "  [" + units.join(", ") + "]");
+  }
+  void require(std::initializer_list<std::string_view>) override {}
+  bool beginObject(std::string_view key, std::string_view) override {
+    path_.push_back(path_.back().isEmpty() ? qs(key) : path_.back() + "." + qs(key));
+    chosen_.emplace_back();
+    return true;
+  }
+  void endObject() override {
+    path_.pop_back();
+    chosen_.pop_back();
+  }
+
+ private:
+  void add(std::string_view key, std::string_view only_for, const QString& value) {
+    if (!only.empty() && std::find(only.begin(), only.end(), std::string(key)) == only.end())
+      return;
+    if (!only_for.empty()) {
+      const auto& c = chosen_.back();
+      if (std::find(c.begin(), c.end(), std::string(only_for)) == c.end()) return;
+    }
+    const QString path = path_.back().isEmpty() ? qs(key) : path_.back() + "." + qs(key);
+    rows.emplace_back(fieldLabel(path, context_), value);
+  }
+  std::vector<QString> path_;
+  std::vector<std::vector<std::string>> chosen_;
+  QString context_;
+};
+
+/// The chart table in one column: each chart full width on the page (the window's grid has two).
+std::vector<ChartSpec> oneColumn() {
+  std::vector<ChartSpec> charts = defaultCharts();
+  for (std::size_t i = 0; i < charts.size(); ++i) charts[i].at(static_cast<int>(i), 0);
+  return charts;
+}
+
+}  // namespace
+
+ReportContent::ReportContent(const ReportInputs& inputs) : in_(inputs) {
+  const ReportRun& run = *in_.run;
+  main_label_ = controllerLabel(in_.scenario.controller);
+  charts_ = std::make_unique<ChartsPanel>(oneColumn());
+  // Laid out and "visible" without a window on screen, so render() paints it as shown.
+  charts_->setAttribute(Qt::WA_DontShowOnScreen);
+  charts_->setMainHistory(run.history.get(), main_label_);
+  QList<Overlay> overlays;
+  for (const ComparisonInput& c : in_.comparisons) {
+    if (overlays.size() < ChartsPanel::kMaxOverlays) overlays.append({c.run->history, c.label});
+  }
+  charts_->setOverlays(overlays);
+  charts_->setRegressorSize(run.regressor_size);
+  charts_->setCurrentLimit_A(in_.scenario.profile.drive.i_max_A);
+  charts_->setSurfaceMarkers(run.metrics.ts_bound_s, run.metrics.reaching_time_s);
+  charts_->setRunEvents(run.applied_changes, run.stop_s);
+  charts_->resize(800, 2400);
+  charts_->show();
+  charts_->setView(ChartsPanel::View::Whole);
+
+  preview_ = std::make_unique<TrajectoryPreview>();
+  preview_->setAttribute(Qt::WA_DontShowOnScreen);
+  std::unique_ptr<Trajectory> tr = makeTrajectory(in_.scenario.trajectory);
+  const double window_s = in_.scenario.run.duration_s;
+  QList<QPointF> marks;
+  for (const LimitViolation& v :
+       findViolations(*tr, in_.scenario.profile.limits, window_s, 1e-3, 400)) {
+    marks.append(QPointF(v.t_s, tr->sample(v.t_s).angle_rad * kRadToDeg));
+  }
+  preview_->showTrajectory(tr.get(), window_s, marks);
+  preview_->resize(700, 240);
+  preview_->show();
+}
+
+ReportContent::~ReportContent() = default;
+
+void ReportContent::draw(ReportPainter& page) {
+  header(page);
+  verdict(page);
+  patient(page);
+  exercise(page);
+  controller(page);
+  charts(page);
+  metrics(page);
+  comparisons(page);
+  for (const ReportSection& s : in_.extra_sections) {
+    page.heading(s.title);
+    if (s.draw) s.draw(page);
+  }
+  appendix(page);
+}
+
+void ReportContent::header(ReportPainter& page) {
+  page.paragraph("KJO Sim \u2014 report of a simulated run", 18.0, true);
+  const Profile& p = in_.scenario.profile;
+  const QString file =
+      in_.session_file_name.isEmpty() ? QString("(not saved)") : in_.session_file_name;
+  page.keyValueTable({
+      {"Product", "KJO Sim " + reportVersionText()},
+      {"Report created", in_.created.toString("yyyy-MM-dd HH:mm:ss t")},
+      {"Patient id (pseudonymous)", QString::fromStdString(p.patient.id)},
+      {"Profile", QString::fromStdString(p.name)},
+      {"Session file", file},
+      {"Session fingerprint (SHA-256)", sessionFingerprint(in_.session_json)},
+  });
+}
+
+void ReportContent::verdict(ReportPainter& page) {
+  const ReportRun& run = *in_.run;
+  const Verdict& v = run.metrics.verdict;
+  page.heading("Verdict", 35.0);
+  // The banner's own words: headline, one line per reason with its time, the summary.
+  QStringList lines = verdictPlainText(v).split('\n');
+  const QString headline = lines.takeFirst() + "  \u00B7  " + main_label_;
+  if (run.fault) lines << QString::fromStdString(run.fault->message());
+  const VerdictColours c = verdictColours(v.level);
+  page.banner(verdictChipText(v.level), c.chip_bg, c.chip_fg, c.band_bg, headline, lines);
+  page.paragraph(QString("Judged against the limits of the profile \u201C%1\u201D over %2 s of "
+                         "simulated time.")
+                     .arg(QString::fromStdString(in_.scenario.profile.name))
+                     .arg(QString::number(run.history->endTime_s(), 'f', 3)));
+}
+
+void ReportContent::patient(ReportPainter& page) {
+  Profile p = in_.scenario.profile;
+  page.heading("Patient and orthosis", 40.0);
+  if (!p.description.empty()) page.paragraph(QString::fromStdString(p.description));
+  FieldRows fields("", "profile.");
+  visitFields(fields, p);
+  page.keyValueTable(fields.rows);
+  const PlantParameters d = derivePlant(p);
+  page.subheading("Derived plant (docs/model.md \u00A71)", 40.0);
+  page.table(
+      {"Quantity", "Symbol", "Value"},
+      {
+          {"Total inertia about the knee", "J", withUnit(number(d.inertia_kgm2), "kg m^2")},
+          {"Viscous friction", "B", withUnit(number(d.viscous_Nms_per_rad), "N m s/rad")},
+          {"Coulomb friction", "A", withUnit(number(d.coulomb_Nm), "N m")},
+          {"Gravity torque amplitude", QString::fromUtf8("τg"),
+           withUnit(number(d.gravity_Nm), "N m")},
+          {"Motor torque constant (at the knee)", "km", withUnit(number(d.km_Nm_per_A), "N m/A")},
+          {"Normalised inertia", "M = J / km", withUnit(number(d.normalised_inertia), "A s^2/rad")},
+          {"Shank and foot mass", "m1", withUnit(number(d.shank_mass_kg), "kg")},
+          {"Shank length", "l1", withUnit(number(d.shank_length_m), "m")},
+      },
+      {0.5, 0.2, 0.3});
+}
+
+void ReportContent::exercise(ReportPainter& page) {
+  TrajectorySpec t = in_.scenario.trajectory;
+  page.heading("Exercise", kPreviewHeight_mm + 10.0);
+  page.paragraph(
+      QString::fromUtf8("Desired knee angle θd over the run, inside the allowed 0–120° band; a "
+                        "mark would show where the exercise breaks the patient's speed or "
+                        "acceleration limit (%1).")
+          .arg(preview_->markCount() == 0 ? QString("none does")
+                                          : QString("%1 marks").arg(preview_->markCount())),
+      8.5);
+  page.drawWidget(preview_.get(), kPreviewHeight_mm);
+  FieldRows fields("", "trajectory.");
+  visitFields(fields, t);
+  RunSettings run = in_.scenario.run;
+  FieldRows run_fields("run", "run.");
+  visitFields(run_fields, run);
+  for (auto& r : run_fields.rows) fields.rows.push_back(r);
+  page.keyValueTable(fields.rows);
+}
+
+void ReportContent::controller(ReportPainter& page) {
+  ControllerParams params = in_.scenario.controller;
+  const ControlLawInfo& law = controlLaw(params.type);
+  page.heading("Controller", 40.0);
+  page.paragraph(qs(law.label) + QString::fromUtf8(" — ") + qs(law.description) + ". " +
+                 main_label_ + ".");
+  FieldRows gains("", "controller.");
+  for (std::string_view g : law.gains) gains.only.emplace_back(g);
+  visitFields(gains, params);
+  page.subheading("Gains", 20.0);
+  page.keyValueTable(gains.rows);
+  FieldRows settings("", "controller.");
+  for (std::string_view s : law.settings) settings.only.emplace_back(s);
+  visitFields(settings, params);
+  if (!settings.rows.empty()) {
+    page.subheading("Settings", 20.0);
+    page.keyValueTable(settings.rows);
+  }
+  const std::vector<ControllerChange>& changes = in_.run->applied_changes;
+  if (!changes.empty()) {
+    page.subheading("Changes during the run", 20.0);
+    std::vector<QStringList> rows;
+    for (const ControllerChange& c : changes) {
+      rows.push_back({QString::number(c.t_s, 'f', 3) + " s",
+                      fieldLabel(QString::fromStdString(c.name), "controller."),
+                      QString::fromStdString(c.valueText())});
+    }
+    page.table({"From", "Gain", "New value"}, rows, {0.25, 0.45, 0.3});
+  }
+}
+
+void ReportContent::charts(ReportPainter& page) {
+  const RunHistory& h = *in_.run->history;
+  page.heading("Charts over the whole run", kChartHeight_mm + 10.0);
+  QString intro = QString("0 to %1 s, the main run (%2) solid")
+                      .arg(QString::number(h.endTime_s(), 'f', 1), main_label_);
+  if (!in_.comparisons.empty())
+    intro += ", the comparison runs dashed (named under the first chart)";
+  page.paragraph(intro + ".", 8.5);
+  for (int i = 0; i < charts_->chartCount(); ++i) {
+    page.ensureSpace(kChartHeight_mm);
+    QWidget* frame = charts_->chartAt(i)->parentWidget();
+    const QSize size(static_cast<int>(std::lround(page.contentWidth())),
+                     static_cast<int>(std::lround(page.mm(kChartHeight_mm))));
+    frame->resize(size);
+    charts_->markDirty();
+    charts_->redraw(false);  // decimated to this plot width
+    page.drawWidget(frame, kChartHeight_mm);
+  }
+}
+
+void ReportContent::metrics(ReportPainter& page) {
+  const RunMetrics& m = in_.run->metrics;
+  page.heading("Metrics", 60.0);
+  std::vector<QStringList> rows;
+  rows.push_back({"Simulated time", QString::number(in_.run->history->endTime_s(), 'f', 3) + " s",
+                  "Length of the run"});
+  for (const MetricRow& r : metricRows(m)) {
+    QString help = r.help;
+    help.replace('\n', ' ');
+    rows.push_back({r.label, r.value, help});
+  }
+  page.table({"Metric", "Value", "What it measures"}, rows, {0.28, 0.17, 0.55}, false);
+}
+
+void ReportContent::comparisons(ReportPainter& page) {
+  if (in_.comparisons.empty()) return;
+  page.heading("Comparisons", 40.0);
+  page.paragraph(
+      "The same patient, exercise and run with another controller; their lines are drawn dashed "
+      "over the charts above. Metrics side by side (the same formatting as the window):",
+      8.5);
+  QStringList header{"Metric", main_label_ + " (main)"};
+  std::vector<QList<MetricRow>> columns{metricRows(in_.run->metrics)};
+  std::vector<const Verdict*> verdicts{&in_.run->metrics.verdict};
+  for (const ComparisonInput& c : in_.comparisons) {
+    header << c.label;
+    columns.push_back(metricRows(c.run->metrics));
+    verdicts.push_back(&c.run->metrics.verdict);
+  }
+  std::vector<QStringList> rows;
+  QStringList verdict_row{"Verdict"};
+  for (const Verdict* v : verdicts) verdict_row << qs(verdictWords(v->level));
+  rows.push_back(verdict_row);
+  for (int r = 0; r < columns[0].size(); ++r) {
+    QStringList row{columns[0][r].label};
+    for (const auto& col : columns) row << col[r].value;
+    rows.push_back(row);
+  }
+  const double first = 0.3, rest = (1.0 - first) / static_cast<double>(columns.size());
+  std::vector<double> widths{first};
+  for (std::size_t i = 0; i < columns.size(); ++i) widths.push_back(rest);
+  page.table(header, rows, widths, true);
+}
+
+void ReportContent::appendix(ReportPainter& page) {
+  page.newPage();
+  page.heading("Appendix: the session file", 20.0);
+  const QString fp = sessionFingerprint(in_.session_json);
+  page.paragraph(
+      QString("To rerun: copy the text below into a file (pdftotext -layout gives it back), then "
+              "kjosim --session FILE.json, or kjosim-cli run --session FILE.json. The original "
+              "file's SHA-256 is %1.")
+          .arg(fp),
+      8.0);
+  page.monospace(QString::fromUtf8(in_.session_json));
+  // A session that names a bundled or user profile or a trajectory file depends on files
+  // outside the report: the resolved, self-contained session follows, so the report alone is
+  // enough to rerun.
+  const QByteArray self_contained = QByteArray::fromStdString(sessionToJson(in_.scenario));
+  if (self_contained != in_.session_json) {
+    page.subheading("The same session, self-contained (every file it names written out)", 10.0);
+    page.monospace(QString::fromUtf8(self_contained));
+  }
+}
+
+}  // namespace kjosim::ui
