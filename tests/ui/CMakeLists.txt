@@ -34,6 +34,7 @@ add_executable(kjosim_ui_tests
   rehearse_panel_test.cpp
   study_results_view_test.cpp
   study_results_map_test.cpp
+  report_test.cpp
 )
 add_executable(kjosim_ui_thread_tests EXCLUDE_FROM_ALL ${KJOSIM_UI_THREAD_TEST_SOURCES})
 foreach(exe kjosim_ui_tests kjosim_ui_thread_tests)
@@ -46,7 +47,7 @@ set(KJOSIM_UI_TSAN_ROOMS sample_ring engine_bridge stress_bridge compare_runner 
 foreach(room sample_ring run_history live_chart channels engine_bridge profile_store main_window recovery
              stress_bridge stress_window soak compare_claims compare_runner control_laws_ui run_controls
              layout verdict_ui stop_keys session_files undo recovery_files field_variants problem_rows
-             scenario_model run_controller rehearse rehearse_runner study_results)
+             scenario_model run_controller rehearse rehearse_runner study_results report)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)

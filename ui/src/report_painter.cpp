@@ -19,7 +19,9 @@ const QColor kShade(240, 242, 245);
 /// `text` broken into lines no wider than `width` (device units) in `font`, on `device`;
 /// explicit newlines are kept. Long words are broken anywhere (QTextOption::WrapAnywhere after
 /// a word that does not fit), so nothing is ever clipped at the margin.
-QStringList wrapLines(const QString& text, const QFont& font, QPaintDevice* device, double width) {
+/// keep_indent: leading spaces stay (the appendix's JSON keeps its indentation).
+QStringList wrapLines(const QString& text, const QFont& font, QPaintDevice* device, double width,
+                      bool keep_indent = false) {
   QStringList out;
   for (const QString& para : text.split('\n')) {
     if (para.isEmpty()) {
@@ -31,9 +33,22 @@ QStringList wrapLines(const QString& text, const QFont& font, QPaintDevice* devi
     option.setWrapMode(QTextOption::WrapAtWordBoundaryOrAnywhere);
     layout.setTextOption(option);
     layout.beginLayout();
+    QString carried;  // spaces a verbatim line was broken at
     for (QTextLine line = layout.createLine(); line.isValid(); line = layout.createLine()) {
       line.setLineWidth(width);
-      out << para.mid(line.textStart(), line.textLength()).trimmed();
+      const QString piece = para.mid(line.textStart(), line.textLength());
+      if (!keep_indent) {
+        out << piece.trimmed();
+      } else {
+        // Verbatim text: a line broken to fit goes on after a mark, so that a reader (or a
+        // script: sed -z 's/\n↪//g') joins it back. The spaces it was broken at begin the
+        // continuation (after the mark), not end this line, where text extractors drop them.
+        int end = static_cast<int>(piece.size());
+        while (end > 0 && piece[end - 1] == ' ') --end;
+        out << (line.textStart() > 0 ? QString::fromUtf8("↪") : QString()) + carried +
+                   piece.left(end);
+        carried = piece.mid(end);
+      }
     }
     layout.endLayout();
   }
@@ -69,6 +84,9 @@ double ReportPainter::remaining_mm() const {
 QFont ReportPainter::font(double point_size, bool bold) const {
   QFont f("DejaVu Sans");
   f.setStyleHint(QFont::SansSerif);
+  // Qt 6.4's PDF engine places shaped combining marks about a line too high (the hat of ψ̂
+  // floated over the row above); unshaped, the font's own mark offsets put it on its letter.
+  f.setStyleStrategy(QFont::PreferNoShaping);
   f.setPointSizeF(point_size);
   f.setBold(bold);
   return f;
@@ -160,9 +178,10 @@ void ReportPainter::paragraph(const QString& text, double point_size, bool bold,
 void ReportPainter::monospace(const QString& text, double point_size) {
   QFont f("DejaVu Sans Mono");
   f.setStyleHint(QFont::Monospace);
+  f.setStyleStrategy(QFont::PreferNoShaping);
   f.setPointSizeF(point_size);
   const QFontMetricsF fm(f, &device_);
-  for (const QString& line : wrapLines(text, f, &device_, contentWidth())) {
+  for (const QString& line : wrapLines(text, f, &device_, contentWidth(), true)) {
     ensureSpace(fm.lineSpacing() / mm(1.0));
     painter_.setFont(f);
     painter_.setPen(kInk);
@@ -217,8 +236,8 @@ void ReportPainter::table(const QStringList& header, const std::vector<QStringLi
       const bool right = right_align_numbers && c > 0;
       double ly = y_ + pad * 0.6;
       for (const QString& line : wrapped[static_cast<std::size_t>(c)]) {
-        painter_.drawText(QRectF(x + pad, ly, w - 2 * pad, fm.lineSpacing()),
-                          (right ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignVCenter, line);
+        const double tx = right ? x + w - pad - fm.horizontalAdvance(line) : x + pad;
+        painter_.drawText(QPointF(tx, ly + fm.ascent()), line);
         ly += fm.lineSpacing();
       }
       x += w;

@@ -3,7 +3,12 @@
 // the trajectory preview and metricRows().
 #include "report_sections.h"
 
+#include <QAbstractAxis>
+#include <QChart>
+#include <QChartView>
 #include <QFileInfo>
+#include <QLabel>
+#include <QLegend>
 #include <cmath>
 
 #include "kjosim/control_law.h"
@@ -49,6 +54,8 @@ class FieldRows final : public FieldVisitor {
     chosen_.emplace_back();
   }
   std::vector<std::pair<QString, QString>> rows;
+  /// The object each row belongs to (its first path component, "" at the top).
+  std::vector<QString> groups;
   /// Only these keys (empty: all).
   std::vector<std::string> only;
 
@@ -101,11 +108,34 @@ class FieldRows final : public FieldVisitor {
     }
     const QString path = path_.back().isEmpty() ? qs(key) : path_.back() + "." + qs(key);
     rows.emplace_back(fieldLabel(path, context_), value);
+    groups.push_back(path_.size() > 1 ? path_[1].section('.', 0, 0) : QString());
   }
   std::vector<QString> path_;
   std::vector<std::vector<std::string>> chosen_;
   QString context_;
 };
+
+QFont unshaped(QFont f) {
+  f.setStyleStrategy(QFont::PreferNoShaping);  // see ReportPainter::font(): Qt 6.4's PDF marks
+  return f;
+}
+
+/// A chart of the window prepared for paper: its text unshaped (the hat of ψ̂ on its letter, see
+/// ReportPainter::font()) and room above the plot for the top tick label, which the window's
+/// 2 px margin lets the view's edge cut in half.
+void prepareForPaper(QChartView* view) {
+  QChart* c = view->chart();
+  c->setMargins(QMargins(4, 8, 8, 2));
+  c->setTitleFont(unshaped(c->titleFont()));
+  c->legend()->setFont(unshaped(c->legend()->font()));
+  for (QAbstractAxis* a : c->axes()) {
+    a->setTitleFont(unshaped(a->titleFont()));
+    a->setLabelsFont(unshaped(a->labelsFont()));
+  }
+  if (QWidget* frame = view->parentWidget()) {
+    for (QLabel* l : frame->findChildren<QLabel*>()) l->setFont(unshaped(l->font()));
+  }
+}
 
 /// The chart table in one column: each chart full width on the page (the window's grid has two).
 std::vector<ChartSpec> oneColumn() {
@@ -132,12 +162,15 @@ ReportContent::ReportContent(const ReportInputs& inputs) : in_(inputs) {
   charts_->setCurrentLimit_A(in_.scenario.profile.drive.i_max_A);
   charts_->setSurfaceMarkers(run.metrics.ts_bound_s, run.metrics.reaching_time_s);
   charts_->setRunEvents(run.applied_changes, run.stop_s);
+  for (int i = 0; i < charts_->chartCount(); ++i) prepareForPaper(charts_->chartAt(i));
   charts_->resize(800, 2400);
   charts_->show();
   charts_->setView(ChartsPanel::View::Whole);
 
   preview_ = std::make_unique<TrajectoryPreview>();
   preview_->setAttribute(Qt::WA_DontShowOnScreen);
+  prepareForPaper(preview_.get());
+  preview_->setBackgroundBrush(Qt::white);  // the view's grey window colour around the chart
   std::unique_ptr<Trajectory> tr = makeTrajectory(in_.scenario.trajectory);
   const double window_s = in_.scenario.run.duration_s;
   QList<QPointF> marks;
@@ -179,8 +212,9 @@ void ReportContent::header(ReportPainter& page) {
       {"Patient id (pseudonymous)", QString::fromStdString(p.patient.id)},
       {"Profile", QString::fromStdString(p.name)},
       {"Session file", file},
-      {"Session fingerprint (SHA-256)", sessionFingerprint(in_.session_json)},
   });
+  // Whole, on one line (a wrapped hash cannot be searched for or compared at a glance).
+  page.monospace("Session fingerprint (SHA-256): " + sessionFingerprint(in_.session_json), 7.5);
 }
 
 void ReportContent::verdict(ReportPainter& page) {
@@ -205,7 +239,16 @@ void ReportContent::patient(ReportPainter& page) {
   if (!p.description.empty()) page.paragraph(QString::fromStdString(p.description));
   FieldRows fields("", "profile.");
   visitFields(fields, p);
-  page.keyValueTable(fields.rows);
+  // One table per object of the profile (patient, orthosis, drive, ...), as the Patient tab
+  // groups them; the name and description are above already.
+  for (std::size_t i = 0; i < fields.rows.size();) {
+    const QString group = fields.groups[i];
+    std::vector<std::pair<QString, QString>> rows;
+    for (; i < fields.rows.size() && fields.groups[i] == group; ++i) rows.push_back(fields.rows[i]);
+    if (group.isEmpty()) continue;
+    page.subheading(groupTitle(group), 12.0);
+    page.keyValueTable(rows);
+  }
   const PlantParameters d = derivePlant(p);
   page.subheading("Derived plant (docs/model.md \u00A71)", 40.0);
   page.table(
@@ -277,6 +320,7 @@ void ReportContent::controller(ReportPainter& page) {
 
 void ReportContent::charts(ReportPainter& page) {
   const RunHistory& h = *in_.run->history;
+  page.newPage();  // three charts a page, whole pages
   page.heading("Charts over the whole run", kChartHeight_mm + 10.0);
   QString intro = QString("0 to %1 s, the main run (%2) solid")
                       .arg(QString::number(h.endTime_s(), 'f', 1), main_label_);
@@ -344,11 +388,13 @@ void ReportContent::appendix(ReportPainter& page) {
   page.heading("Appendix: the session file", 20.0);
   const QString fp = sessionFingerprint(in_.session_json);
   page.paragraph(
-      QString("To rerun: copy the text below into a file (pdftotext -layout gives it back), then "
-              "kjosim --session FILE.json, or kjosim-cli run --session FILE.json. The original "
-              "file's SHA-256 is %1.")
-          .arg(fp),
+      QString::fromUtf8(
+          "To rerun: copy the session below into a file FILE.json (pdftotext -layout gives it "
+          "back; leave out the page footers; a line broken to fit the page goes on after ↪ "
+          "on the next line: join them, e.g. sed -z 's/\\n↪//g'), then run kjosim --session "
+          "FILE.json, or kjosim-cli run --session FILE.json. The original file's SHA-256:"),
       8.0);
+  page.monospace(fp, 7.5);
   page.monospace(QString::fromUtf8(in_.session_json));
   // A session that names a bundled or user profile or a trajectory file depends on files
   // outside the report: the resolved, self-contained session follows, so the report alone is
