@@ -23,3 +23,15 @@ target_compile_definitions(man_page_test PRIVATE
 add_dependencies(man_page_test kjosim kjosim-cli kjosim_man_pages)
 add_test(NAME app.man_pages COMMAND man_page_test)
 set_tests_properties(app.man_pages PROPERTIES TIMEOUT 120)
+
+# kjosim --session S --report OUT.pdf headless (no display), read back with poppler-utils.
+add_executable(report_cli_test report_cli_test.cpp)
+target_link_libraries(report_cli_test PRIVATE kjosim_ui kjosim_engine kjosim_catch_main
+  nlohmann_json::nlohmann_json kjosim_warnings)
+target_compile_definitions(report_cli_test PRIVATE
+  KJOSIM_GUI="$<TARGET_FILE:kjosim>"
+  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
+  KJOSIM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(report_cli_test kjosim kjosim-cli)
+add_test(NAME app.report_cli COMMAND report_cli_test)
+set_tests_properties(app.report_cli PROPERTIES TIMEOUT 180)

@@ -191,7 +191,7 @@ TEST_CASE("the report's sections come in the issue's order, charts as vectors", 
   }
   // The comparison's column: its label and its metrics as metricRows() prints them.
   const QString label = controllerLabel(cmp.scenario.controller);
-  CHECK(words.contains(label));
+  CHECK(words.contains("Comparison 1 " + label));
   const ReportRun cmp_run = rerunForReport(cmp.scenario);
   const ReportRun main_run = rerunForReport(in.scenario);
   CHECK(words.contains("RMS error " + metricRows(main_run.metrics)[0].value + " " +

@@ -360,14 +360,21 @@ void ReportContent::comparisons(ReportPainter& page) {
       "The same patient, exercise and run with another controller; their lines are drawn dashed "
       "over the charts above. Metrics side by side (the same formatting as the window):",
       8.5);
-  QStringList header{"Metric", main_label_ + " (main)"};
+  // Short column titles, the runs named once above the table (a controller label wrapped in a
+  // narrow column reads badly and cannot be searched for).
+  QStringList header{"Metric", "Main run"};
+  std::vector<std::pair<QString, QString>> names{{"Main run", main_label_}};
   std::vector<QList<MetricRow>> columns{metricRows(in_.run->metrics)};
   std::vector<const Verdict*> verdicts{&in_.run->metrics.verdict};
-  for (const ComparisonInput& c : in_.comparisons) {
-    header << c.label;
+  for (std::size_t i = 0; i < in_.comparisons.size(); ++i) {
+    const ComparisonInput& c = in_.comparisons[i];
+    const QString title = QString("Comparison %1").arg(i + 1);
+    header << title;
+    names.emplace_back(title, c.label);
     columns.push_back(metricRows(c.run->metrics));
     verdicts.push_back(&c.run->metrics.verdict);
   }
+  page.keyValueTable(names);
   std::vector<QStringList> rows;
   QStringList verdict_row{"Verdict"};
   for (const Verdict* v : verdicts) verdict_row << qs(verdictWords(v->level));
