@@ -85,7 +85,8 @@ class FieldRows final : public FieldVisitor {
     }
     QStringList units;
     for (const NumberSpec& c : s.columns) units << prettyUnit(c.unit);
-    add(s.key, s.only_for, cells.join(" ") + "  [" + units.join(", ") + "]");
+    add(s.key, s.only_for,
+        cells.isEmpty() ? QString("none") : cells.join(" ") + "  [" + units.join(", ") + "]");
   }
   void require(std::initializer_list<std::string_view>) override {}
   bool beginObject(std::string_view key, std::string_view) override {
