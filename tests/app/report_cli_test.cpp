@@ -6,6 +6,7 @@
 // with the reason and exit 2 leaving no file at all, and be enough on its own to rerun: the
 // session copied out of its appendix gives kjosim-cli the same metrics, bit for bit.
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -233,6 +234,43 @@ TEST_CASE("kjosim --report refuses an invalid session with the reason and writes
   // --report without --session.
   CHECK(report("--report '" + pdf.string() + "'").code == 2);
   CHECK(filesIn(out).empty());
+}
+
+TEST_CASE("kjosim --report killed at any moment leaves a whole report or none", "[report_cli]") {
+  // A crash (kill -9) at twelve moments spread over the command's run time: the report at the
+  // path is then the earlier whole one, or the new whole one, never a part.
+  const fs::path dir = workDir() / "killed";
+  fs::create_directories(dir);
+  write(dir / "s.json", kDefaultSession);
+  const std::string args =
+      "--session '" + (dir / "s.json").string() + "' --report '" + (dir / "r.pdf").string() + "'";
+  const auto t0 = std::chrono::steady_clock::now();
+  REQUIRE(report(args).code == 0);
+  const double full_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string whole = slurp(dir / "r.pdf");
+  int replaced = 0;
+  for (int i = 0; i <= 11; ++i) {
+    const double delay_s = full_s * 1.1 * i / 11.0;
+    INFO("killed after " << delay_s << " s of " << full_s << " s");
+    write(workDir() / "killer.sh", "'" KJOSIM_GUI "' " + args + " &\npid=$!\nsleep " +
+                                       std::to_string(delay_s) +
+                                       "\nkill -9 $pid 2>/dev/null\nwait $pid\nexit 0\n");
+    REQUIRE(run("sh '" + (workDir() / "killer.sh").string() + "'").code == 0);
+    REQUIRE(fs::exists(dir / "r.pdf"));
+    const std::string now = slurp(dir / "r.pdf");
+    CHECK(now.rfind("%PDF-", 0) == 0);
+    CHECK(now.find("%%EOF", now.size() - 16) != std::string::npos);
+    CHECK(run("pdfinfo '" + (dir / "r.pdf").string() + "' >/dev/null").code == 0);
+    replaced += now != whole;
+    // Only the session and the report are visible; a killed write may leave its hidden
+    // temporary file (".r.pdf.tmp-XXXXXX"), never anything named like a report.
+    for (const std::string& name : filesIn(dir)) {
+      CHECK((name == "s.json" || name == "r.pdf" || name.rfind(".r.pdf.tmp-", 0) == 0));
+    }
+  }
+  // The reports differ by their creation time: some of the later runs got to the end.
+  CHECK(replaced > 0);
 }
 
 TEST_CASE("kjosim --help lists --report", "[report_cli]") {

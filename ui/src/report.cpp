@@ -94,6 +94,9 @@ QByteArray renderReport(const ReportInputs& inputs_in, QString* error, int* page
     return fail(QString::fromStdString(e.what()));
   }
   if (!inputs.run->history) return fail("the run has no history to chart");
+  for (const ComparisonInput& c : inputs.comparisons) {
+    if (!c.run->history) return fail("the comparison " + c.label + " has no history to chart");
+  }
 
   ReportContent content(inputs);  // the widgets (charts, preview), built once for both passes
   const QString fingerprint = sessionFingerprint(inputs.session_json);
