@@ -40,6 +40,7 @@ packages=(
   gnuplot-nox python3
   librsvg2-bin
   libnlopt-cxx-dev
+  poppler-utils
 )
 # Only for `test` and `fuzz`: the sanitizer and fuzzing toolchain (clang, its sanitizer runtimes,
 # the lld linker, and llvm for llvm-symbolizer: file:line in sanitizer reports).
