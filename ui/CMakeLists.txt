@@ -44,9 +44,14 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/setup_files.h
   include/kjosim/ui/trajectory_panel.h
   include/kjosim/ui/trajectory_preview.h
+  include/kjosim/ui/tune_box_editor.h
+  include/kjosim/ui/tune_panel.h
+  include/kjosim/ui/tune_runner.h
+  include/kjosim/ui/tune_tables.h
   include/kjosim/ui/typing_guard.h
   include/kjosim/ui/verdict_banner.h
   include/kjosim/ui/window_chrome.h
+  include/kjosim/ui/worker_mailbox.h
   src/chart_events.cpp
   src/chart_legend.cpp
   src/chart_table.cpp
@@ -90,9 +95,14 @@ add_library(kjosim_ui STATIC
   src/setup_files.cpp
   src/trajectory_panel.cpp
   src/trajectory_preview.cpp
+  src/tune_box_editor.cpp
+  src/tune_panel.cpp
+  src/tune_runner.cpp
+  src/tune_tables.cpp
   src/typing_guard.cpp
   src/verdict_banner.cpp
   src/window_chrome.cpp
+  src/worker_mailbox.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
 )
 set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)

@@ -8,6 +8,7 @@ set(KJOSIM_UI_THREAD_TEST_SOURCES
   stress_test.cpp
   compare_runner_test.cpp
   rehearse_runner_test.cpp
+  tune_runner_test.cpp
 )
 add_executable(kjosim_ui_tests
   ${KJOSIM_UI_THREAD_TEST_SOURCES}
@@ -34,6 +35,7 @@ add_executable(kjosim_ui_tests
   rehearse_panel_test.cpp
   study_results_view_test.cpp
   study_results_map_test.cpp
+  tune_panel_test.cpp
 )
 add_executable(kjosim_ui_thread_tests EXCLUDE_FROM_ALL ${KJOSIM_UI_THREAD_TEST_SOURCES})
 foreach(exe kjosim_ui_tests kjosim_ui_thread_tests)
@@ -42,11 +44,13 @@ foreach(exe kjosim_ui_tests kjosim_ui_thread_tests)
     nlohmann_json::nlohmann_json kjosim_warnings)
 endforeach()
 
-set(KJOSIM_UI_TSAN_ROOMS sample_ring engine_bridge stress_bridge compare_runner rehearse_runner)
+set(KJOSIM_UI_TSAN_ROOMS sample_ring engine_bridge stress_bridge compare_runner rehearse_runner
+                          tune_runner)
 foreach(room sample_ring run_history live_chart channels engine_bridge profile_store main_window recovery
              stress_bridge stress_window soak compare_claims compare_runner control_laws_ui run_controls
              layout verdict_ui stop_keys session_files undo recovery_files field_variants problem_rows
-             scenario_model run_controller rehearse rehearse_runner study_results)
+             scenario_model run_controller rehearse rehearse_runner study_results tune_runner
+             tune_panel)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)
@@ -70,6 +74,8 @@ foreach(room ${KJOSIM_UI_TSAN_ROOMS})
 endforeach()
 # The study runner's threads never call into Qt either (a UI-thread timer reads their mailbox).
 set_tests_properties(ui.rehearse_runner PROPERTIES RUN_SERIAL TRUE)
+# The tune runner's neither (same mailbox); it and the Tune page time Cancel with every core busy.
+set_tests_properties(ui.tune_runner ui.tune_panel PROPERTIES RUN_SERIAL TRUE)
 # Soak: the full simulated hour in a normal build (a few seconds); sanitizer builds run 10
 # minutes of it, which still covers the bounded-memory window (minute 6 onwards).
 if(KJOSIM_SANITIZE)

@@ -35,6 +35,11 @@ OverlayLook overlayLook(const QString& label) {
   if (switching == "sign") look.style = Qt::DotLine;
   if (switching == "sat") look.style = Qt::DashDotLine;
   if (switching == "tanh") look.style = Qt::DashDotDotLine;
+  // The tuning's nominal runs (tune_panel.h): before in grey dashes, tuned in a solid bluish
+  // green, so neither reads as a controller comparison (the "reached" marker's green is a
+  // vertical line on the surface chart only).
+  if (label == "before tuning") look = {palette::kGrey, Qt::DashLine};
+  if (label == "tuned") look = {palette::kGreen, Qt::SolidLine};
   return look;
 }
 QString fmt(double v, int decimals) {

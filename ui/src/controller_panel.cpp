@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QStackedWidget>
 #include <QStyle>
 #include <QVBoxLayout>
 
@@ -16,11 +17,29 @@
 namespace kjosim::ui {
 
 ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
-  auto* outer = new QVBoxLayout(this);
+  // Two pages in the tab: the gains, and the tuning page (setTunePage) that "Tune for this
+  // patient…" opens in their place, so the charts beside the tab stay in view for its overlay.
+  pages_ = new QStackedWidget(this);
+  auto* stack_layout = new QVBoxLayout(this);
+  stack_layout->setContentsMargins(0, 0, 0, 0);
+  stack_layout->addWidget(pages_);
+  auto* gains_page = new QWidget(pages_);
+  pages_->addWidget(gains_page);
+  auto* outer = new QVBoxLayout(gains_page);
   outer->setContentsMargins(8, 8, 8, 8);
+  auto* title_row = new QHBoxLayout();
   auto* title = new QLabel("Controller", this);
   title->setObjectName("panelTitle");
-  outer->addWidget(title);
+  title_row->addWidget(title, 1);
+  tune_ = new QPushButton(QString::fromUtf8("Tune for this patient…"), this);
+  tune_->setObjectName("tuneButton");
+  tune_->setToolTip(
+      "Search gains that track this patient and exercise within the target and keep every limit "
+      "on nearby plants too. Nothing changes until you click Apply there.");
+  tune_->setEnabled(false);  // until a tuning page is there
+  title_row->addWidget(tune_, 0, Qt::AlignRight);
+  outer->addLayout(title_row);
+  connect(tune_, &QPushButton::clicked, this, [this] { showTunePage(true); });
 
   ts_bound_ = new QLabel(this);
   ts_bound_->setObjectName("derivedBox");
@@ -129,6 +148,28 @@ QStringList ControllerPanel::problems() const {
 void ControllerPanel::setParams(const ControllerParams& params) {
   controller_form_->setValues(params);
   updateVisibility();
+}
+
+void ControllerPanel::replaceParams(const ControllerParams& params) {
+  setParams(params);
+  emit paramsReplaced();
+  emit controllerEdited();
+}
+
+void ControllerPanel::setTunePage(QWidget* page) {
+  if (tune_page_) return;  // one tuning page per panel
+  tune_page_ = page;
+  pages_->addWidget(page);
+  tune_->setEnabled(true);
+}
+
+void ControllerPanel::showTunePage(bool shown) {
+  if (!tune_page_) return;
+  pages_->setCurrentIndex(shown ? 1 : 0);
+}
+
+bool ControllerPanel::tunePageShown() const {
+  return tune_page_ && pages_->currentIndex() == 1;
 }
 
 void ControllerPanel::setRunSettings(const RunSettings& run) {

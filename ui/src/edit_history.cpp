@@ -111,6 +111,8 @@ EditHistory::EditHistory(ProfilePanel* profile, TrajectoryPanel* trajectory,
           [this](int index) { onChanged(QString("trajectory.drag.%1").arg(index)); });
   connect(profile_, &ProfilePanel::changed, this, [this] { onChanged({}); });
   connect(trajectory_, &TrajectoryPanel::changed, this, [this] { onChanged({}); });
+  // A tuned set applied (ControllerPanel::replaceParams): one step of its own, never merged.
+  connect(controller_, &ControllerPanel::paramsReplaced, this, [this] { onChanged({}); });
   // Leaving a field (focus out, Enter) or releasing a dragged point ends that edit.
   for (FieldForm* form : {profile_->form(), trajectory_->form(), controller_->controllerForm(),
                           controller_->runForm()}) {

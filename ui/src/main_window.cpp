@@ -37,6 +37,7 @@
 #include "kjosim/ui/setup_files.h"
 #include "kjosim/ui/start_angle_default.h"
 #include "kjosim/ui/trajectory_panel.h"
+#include "kjosim/ui/tune_panel.h"
 #include "kjosim/ui/typing_guard.h"
 #include "kjosim/ui/verdict_banner.h"
 #include "kjosim/ui/window_chrome.h"
@@ -141,6 +142,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   views_ = new ScenarioViews(
       model_, {profile_panel_, trajectory_panel_, controller_panel_, duration_, continuous_}, this);
   addRehearseTab(tabs_, model_, views_, run_);  // after Compare; its results view: rehearse_panel.h
+  addTunePage(controller_panel_, model_, run_);  // "Tune for this patient…": tune_panel.h
   connect(model_, &ScenarioModel::problemsChanged, this, &MainWindow::onProblemsChanged);
   connect(edit_history_, &EditHistory::restored, views_, &ScenarioViews::pullAll);
   connect(edit_history_, &EditHistory::modifiedChanged, document_, &SessionDocument::setModified);

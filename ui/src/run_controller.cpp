@@ -196,6 +196,19 @@ void RunController::onComparisonDone() {
       result->label, result->fault ? QString::fromStdString(result->fault->message()) : QString());
 }
 
+void RunController::addComparison(const Comparison& comparison) {
+  for (int i = 0; i < comparisons_.size(); ++i) {
+    if (comparisons_[i].label == comparison.label) {
+      comparisons_.removeAt(i);
+      break;
+    }
+  }
+  if (comparisons_.size() >= kMaxComparisons) comparisons_.removeFirst();
+  comparisons_.append(comparison);
+  emit comparisonsChanged();
+  emit comparisonFinished(comparison.label, {});
+}
+
 void RunController::clearComparisons() {
   comparisons_.clear();
   emit comparisonsChanged();

@@ -5,6 +5,8 @@
 // bound for the current settings. During a run a gain edit is a deliberate act: it is sent to
 // the engine only on Enter, on leaving the field, on picking a choice or with the Apply button,
 // never keystroke by keystroke; the panel says what is pending, applied, or refused and why.
+// "Tune for this patient…" opens the tuning page (setTunePage, tune_panel.h) in the tab in
+// place of the gains; replaceParams() is how a tuned set comes in: one edit of the setup.
 //
 // UI thread only.
 #pragma once
@@ -21,6 +23,7 @@
 
 class QLabel;
 class QPushButton;
+class QStackedWidget;
 
 namespace kjosim::ui {
 
@@ -38,6 +41,15 @@ class ControllerPanel : public QWidget {
   RunSettings runSettings(RunSettings base) const;
   QStringList problems() const;  // "controller.rho: ...", "run.dt_s: ..."
   void setParams(const ControllerParams& params);
+  /// The gains replaced as one edit of the setup (a tuned set applied): the form shows
+  /// `params`, then paramsReplaced() (the edit history records one step) and controllerEdited().
+  void replaceParams(const ControllerParams& params);
+  /// The page "Tune for this patient…" shows in the tab (the panel takes it; once).
+  void setTunePage(QWidget* page);
+  /// The tuning page instead of the gains (false: back to the gains).
+  void showTunePage(bool shown);
+  bool tunePageShown() const;
+  QPushButton* tuneButton() const { return tune_; }
   void setRunSettings(const RunSettings& run);
   /// Scenario problems for "controller." / "run." fields, shown inline (prefix removed).
   void setExternalProblems(const FieldProblems& controller, const FieldProblems& run);
@@ -61,6 +73,8 @@ class ControllerPanel : public QWidget {
 
  signals:
   void controllerEdited();
+  /// replaceParams(): the gains were replaced from outside the form, as one edit.
+  void paramsReplaced();
   void runSettingsEdited();
   /// While a run is active: the user confirmed these changes (t_s unset: the engine stamps it).
   void changesCommitted(const std::vector<kjosim::ControllerChange>& changes);
@@ -72,6 +86,9 @@ class ControllerPanel : public QWidget {
   QLabel* ts_bound_ = nullptr;
   QLabel* live_note_ = nullptr;
   QPushButton* apply_ = nullptr;
+  QPushButton* tune_ = nullptr;
+  QStackedWidget* pages_ = nullptr;
+  QWidget* tune_page_ = nullptr;
   bool run_active_ = false;
   ControllerParams in_force_;  // the gains last sent to the running session
 };

@@ -85,6 +85,10 @@ class RunController : public QObject {
   /// the main run got. False (nothing started) without a main run or while one is computing.
   bool requestComparison(ControllerType type, SwitchingFunction switching);
   bool comparing() const { return compare_runner_.busy(); }
+  /// A run made elsewhere (the tuning's before and after, tune_panel.h) drawn and tabled as a
+  /// comparison: it replaces a comparison of the same label, else the oldest goes beyond
+  /// kMaxComparisons. Emits comparisonsChanged() and comparisonFinished() like a comparison run.
+  void addComparison(const Comparison& comparison);
   void clearComparisons();
   const QList<Comparison>& comparisons() const { return comparisons_; }
   /// The compare table: the main run (judged with its emergency stop), then the comparisons.
