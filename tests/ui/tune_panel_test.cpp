@@ -136,7 +136,7 @@ TEST_CASE("a small tuning shows progress and its checks; Apply is one undo step"
   CHECK(progress_signals >= 1);
   CHECK(panel->progressBar()->value() == r.candidates);
   CHECK(panel->progressBar()->maximum() == 10);
-  CHECK(panel->progressText()->text().contains(QString("%1 candidates").arg(r.candidates)));
+  CHECK(panel->progressText()->text().contains(QString("%1 candidate").arg(r.candidates)));
   // The result: chip, words, the tables filled with units.
   CHECK(panel->messageText()->text().contains("Tuned"));
   QTableWidget* checks = panel->constraintTable();

@@ -2,6 +2,8 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
+#include <QEvent>
 #include <QFormLayout>
 #include <QFrame>
 #include <QHBoxLayout>
@@ -10,6 +12,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QTimer>
@@ -68,6 +71,22 @@ bool sameGains(const ControllerParams& a, const ControllerParams& b) {
   return a.type == b.type && diffControllerParams(a, b, 0.0).empty() && a.beta == b.beta &&
          a.regressor == b.regressor && a.psi0 == b.psi0;
 }
+
+/// A spin box or drop-down of the scrolling page takes the wheel only once it has the focus: a
+/// wheel turned to scroll the page over it scrolls the page (it changed the budget on the way).
+class WheelToPage : public QObject {
+ public:
+  WheelToPage(QScrollArea* page, QObject* parent) : QObject(parent), page_(page) {}
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    auto* w = qobject_cast<QWidget*>(watched);
+    if (event->type() != QEvent::Wheel || !w || w->hasFocus()) return false;
+    QCoreApplication::sendEvent(page_->verticalScrollBar(), event);
+    return true;
+  }
+
+ private:
+  QScrollArea* page_;
+};
 
 constexpr long long kDefaultBudget = 600;  // the CLI's default
 constexpr double kLongSession_s = 300.0;   // the long-session check
@@ -166,6 +185,13 @@ TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), m
   form->addRow(long_session_);
   layout->addLayout(form);
 
+  auto* wheel = new WheelToPage(page_scroll_, this);
+  for (QWidget* w : {static_cast<QWidget*>(budget_), static_cast<QWidget*>(seed_),
+                     static_cast<QWidget*>(variations_)}) {
+    w->setFocusPolicy(Qt::StrongFocus);  // not by the wheel
+    w->installEventFilter(wheel);
+  }
+
   auto* buttons = new QHBoxLayout();
   start_ = new QPushButton("Start tuning", page);
   start_->setObjectName("tuneStart");
@@ -238,12 +264,16 @@ TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), m
   gains_ = makeTuneTable(page, "tuneGains");
   figures_ = makeTuneTable(page, "tuneFigures");
   constraints_ = makeTuneTable(page, "tuneConstraints");
-  layout->addWidget(new QLabel("<b>Gains</b>", page));
-  layout->addWidget(gains_);
-  layout->addWidget(new QLabel("<b>Nominal run, before and after</b>", page));
-  layout->addWidget(figures_);
-  layout->addWidget(new QLabel("<b>Every check of the tuned set</b>", page));
-  layout->addWidget(constraints_);
+  const std::pair<const char*, QTableWidget*> sections[] = {
+      {"<b>Gains</b>", gains_},
+      {"<b>Nominal run, before and after</b>", figures_},
+      {"<b>Every check of the tuned set</b>", constraints_}};
+  for (const auto& [words, table] : sections) {
+    auto* heading = new QLabel(words, page);
+    headings_.push_back(heading);
+    layout->addWidget(heading);
+    layout->addWidget(table);
+  }
   switching_note_ = new QLabel(page);
   switching_note_->setObjectName("tuneSwitchingNote");
   switching_note_->setWordWrap(true);
@@ -361,9 +391,10 @@ void TunePanel::onFinished(std::shared_ptr<const FinishedTuning> tuning) {
   applied.controller = r.after;
   applied_json_ = sessionToJson(applied);
   progress_->setValue(static_cast<int>(std::min<long long>(r.candidates, progress_->maximum())));
-  progress_text_->setText(QString("%1%2 candidates · %3 runs · %4")
+  progress_text_->setText(QString("%1%2 candidate%3 · %4 runs · %5")
                               .arg(r.cancelled ? "Cancelled after " : "")
                               .arg(r.candidates)
+                              .arg(r.candidates == 1 ? "" : "s")
                               .arg(r.runs)
                               .arg(duration(shown_->wall_s)));
   showResult();
@@ -381,6 +412,7 @@ void TunePanel::showResult() {
         "Check the box and the target, then press Start tuning. The tuned gains, their checks "
         "and Apply appear here; the charts show the nominal run before and after.");
     for (QTableWidget* t : {gains_, figures_, constraints_}) fitTuneTable(t, 0);
+    for (QLabel* h : headings_) h->hide();
     switching_note_->clear();
     return;
   }
@@ -407,6 +439,7 @@ void TunePanel::showResult() {
   fillGainsTable(gains_, shown_->base.controller, r);
   fillFiguresTable(figures_, shown_->base, shown_->options, r);
   fillConstraintTable(constraints_, r);
+  for (QLabel* h : headings_) h->setVisible(!r.invalid);
   switching_note_->setText(r.switching_note.empty() ? QString()
                                                     : "Long session: " + qs(r.switching_note));
 }

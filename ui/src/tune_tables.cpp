@@ -1,8 +1,11 @@
 #include "kjosim/ui/tune_tables.h"
 
+#include <QEvent>
 #include <QHeaderView>
+#include <QResizeEvent>
 #include <QStringList>
 #include <QTableWidget>
+#include <QTimer>
 #include <cmath>
 
 #include "kjosim/ui/compare.h"
@@ -45,6 +48,27 @@ void finish(QTableWidget* t) {
   fitTuneTable(t, t->rowCount());
 }
 
+/// Rows follow the width the layout gives the table: the wrapped words get their lines (rows
+/// sized before the table had its width were one line high and elided the check names).
+class FitRowsOnResize : public QObject {
+ public:
+  using QObject::QObject;
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    auto* t = static_cast<QTableWidget*>(watched);
+    const auto* resize =
+        event->type() == QEvent::Resize ? static_cast<QResizeEvent*>(event) : nullptr;
+    // After the table has handled it (its header stretches then), and only for a new width:
+    // the height this sets comes back as a resize of the same width.
+    if (resize && resize->size().width() != resize->oldSize().width()) {
+      QTimer::singleShot(0, t, [t] {
+        t->resizeRowsToContents();
+        fitTuneTable(t, t->rowCount());
+      });
+    }
+    return false;
+  }
+};
+
 QString verdictWord(VerdictLevel level) {
   static const char* words[] = {"OK", "caution", "not OK"};
   return words[static_cast<int>(level)];
@@ -60,6 +84,8 @@ QTableWidget* makeTuneTable(QWidget* parent, const QString& object_name) {
   t->setFocusPolicy(Qt::NoFocus);
   t->verticalHeader()->hide();
   t->setWordWrap(true);
+  t->setTextElideMode(Qt::ElideNone);
+  t->installEventFilter(new FitRowsOnResize(t));
   t->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   t->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   t->setSizeAdjustPolicy(QAbstractScrollArea::AdjustIgnored);
@@ -161,7 +187,8 @@ void fillConstraintTable(QTableWidget* t, const TuneResult& r) {
     t->setItem(i, 0, cell(prettyMessage(qs(c.name))));
     t->setItem(i, 1, cell(constraintValueText(c.value, c.unit), Qt::AlignRight));
     t->setItem(i, 2, cell(constraintValueText(c.limit, c.unit), Qt::AlignRight));
-    const double pct = 100.0 * c.margin;
+    // A limit of 0 (no aborted run, verdict OK) has no headroom to speak of.
+    const double pct = c.limit != 0.0 ? 100.0 * c.margin : NAN;
     t->setItem(i, 3,
                cell(std::isfinite(pct) ? QString("%1%2 %")
                                              .arg(pct >= 0 ? "+" : QString::fromUtf8("\u2212"))

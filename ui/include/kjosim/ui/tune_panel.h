@@ -31,6 +31,7 @@
 #include <QWidget>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "kjosim/tune.h"
 #include "kjosim/ui/tune_runner.h"
@@ -148,6 +149,7 @@ class TunePanel : public QWidget {
   QTableWidget* gains_ = nullptr;
   QTableWidget* figures_ = nullptr;
   QTableWidget* constraints_ = nullptr;
+  std::vector<QLabel*> headings_;  // of the three tables: shown with a result
   QLabel* switching_note_ = nullptr;
   QPushButton* apply_ = nullptr;
   QLabel* apply_note_ = nullptr;
