@@ -18,41 +18,43 @@ void visitPdGravityFields(FieldVisitor&, ControllerParams&);
 namespace {
 /// What the sliding-mode laws read besides their gains (sliding_mode_laws.cpp), then `extra`.
 std::vector<std::string_view> slidingModeSettings(std::vector<std::string_view> extra = {}) {
-  std::vector<std::string_view> s = {"switching", "regressor", "psi0", "sign_smoothing_rad_s"};
+  std::vector<std::string_view> s = {"switching", "regressor", "psi0", "adaptation_when_saturated",
+                                     "sign_smoothing_rad_s"};
   s.insert(s.end(), extra.begin(), extra.end());
   return s;
 }
 
 std::vector<ControlLawInfo> makeTable() {
   std::vector<ControlLawInfo> t;
+  t.push_back({ControllerType::Ffoasmc,
+               "ffoasmc",
+               "FFOASMC",
+               "fractional, the paper's",
+               "FFOASMC  fractional (paper)",
+               {"rho", "k", "alpha", "Mbar", "lambda", "beta", "eta", "mu", "gamma", "chi_n",
+                "chi_min", "phi"},
+               slidingModeSettings(),
+               // I^(1-beta)[g] rises like t^(1-beta): s(0) = e'(0) would understate the surface.
+               {true, 1,
+                ", the surface after the first control step (k I^(1-beta)[g] has already risen "
+                "to nearly k g(0) there; s(0) would understate it)"},
+               laws::makeFfoasmc});
   t.push_back(
-      {ControllerType::Ffoasmc,
-       "ffoasmc",
-       "FFOASMC",
-       "fractional, the paper's",
-       "FFOASMC  fractional (paper)",
-       {"rho", "k", "alpha", "Mbar", "lambda", "beta", "eta", "mu", "gamma", "chi_n", "phi"},
-       slidingModeSettings(),
-       // I^(1-beta)[g] rises like t^(1-beta): s(0) = e'(0) would understate the surface.
-       {true, 1,
-        ", the surface after the first control step (k I^(1-beta)[g] has already risen "
-        "to nearly k g(0) there; s(0) would understate it)"},
-       laws::makeFfoasmc});
-  t.push_back({ControllerType::Itsmc,
-               "itsmc",
-               "ITSMC",
-               "integer terminal",
-               "ITSMC  integer terminal",
-               {"rho", "k", "alpha", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "phi"},
-               slidingModeSettings({"itsmc_error_floor_rad"}),
-               {true, 0, {}},
-               laws::makeItsmc});
+      {ControllerType::Itsmc,
+       "itsmc",
+       "ITSMC",
+       "integer terminal",
+       "ITSMC  integer terminal",
+       {"rho", "k", "alpha", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "chi_min", "phi"},
+       slidingModeSettings({"itsmc_error_floor_rad"}),
+       {true, 0, {}},
+       laws::makeItsmc});
   t.push_back({ControllerType::Ismc,
                "ismc",
                "ISMC",
                "linear",
                "ISMC  integer linear",
-               {"rho", "k", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "phi"},
+               {"rho", "k", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "chi_min", "phi"},
                slidingModeSettings(),
                {true, 0, {}},
                laws::makeIsmc});

@@ -63,6 +63,10 @@ void visitFields(FieldVisitor& v, ControllerParams& p) {
   v.number({"chi_n", "", 2.0, 20.0, false, false,
             "Exponent n of chi(t) = 1/(1 + t^n) in the pseudo-sign (paper Remark 1)"},
            p.chi_n);
+  v.number({"chi_min", "rad/s", 0.0, 1.0, false, false,
+            "Floor of chi(t) in the pseudo-sign, chi = max(chi_min, 1/(1 + t^n)): keeps a "
+            "boundary layer in long sessions (beyond the paper; 0 = the paper)"},
+           p.chi_min);
   visitChoice(
       v, "switching", kSwitchingNames, p.switching,
       "pseudo (paper Remark 1; becomes sign as chi(t) decays in long runs) | sign (chatters) | "
@@ -72,6 +76,10 @@ void visitFields(FieldVisitor& v, ControllerParams& p) {
               "paper (4 columns) | extended (adds th_r'' to estimate M - Mbar; beyond the paper)");
   visitChoice(v, "psi0", kInitialEstimateNames, p.psi0,
               "Initial estimates: zero (the paper) or the profile's nominal values");
+  visitChoice(v, "adaptation_when_saturated", kSaturatedAdaptationNames,
+              p.adaptation_when_saturated,
+              "continue (the paper: adapt also on a command the drive clipped) | freeze (beyond "
+              "the paper: psi_hat held on every period with |f| > i_max)");
   v.number({"itsmc_error_floor_rad", "rad", 0.0, 0.1, true, false,
             "ITSMC: |e| floor in k alpha |e|^(alpha-1) e' (guards the singularity)"},
            p.itsmc_error_floor_rad);
@@ -117,6 +125,10 @@ Controller::~Controller() = default;
 void Controller::setGains(const ControllerParams& params) {
   params_ = params;
   law_->setGains(params_);
+}
+
+void Controller::setCurrentLimit(double i_max_A) {
+  law_->setCurrentLimit(i_max_A);
 }
 
 ControlOutput Controller::update(double t, const PlantState& x, const Reference& r,

@@ -125,8 +125,8 @@ std::string schemaMarkdown() {
       "records the exact t_n of a live change, so the session reproduces the run bit for bit). "
       "name: one of " +
       changeNames() + " (switching takes " + switchingTokens() +
-      "); beta, the controller type, the regressor and "
-      "psi0 can only change between runs. Rules: value within the field's rule, 0 <= t_s <= "
+      "); beta, the controller type, the regressor, psi0 and adaptation_when_saturated can "
+      "only change between runs. Rules: value within the field's rule, 0 <= t_s <= "
       "duration_s, times never decrease, one change per name and time.\n";
   appendTable<ControllerParams>(out, "\n### controller");
   appendTable<RunSettings>(out, "\n### run");

@@ -122,7 +122,7 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
   if (cp.psi0 == InitialEstimate::Zero) psi0.setZero();
   controller_ = std::make_unique<Controller>(
       cp, ControlLawContext{h_, run.fractional, SoeSettings{run.soe_tolerance, horizon_s},
-                            std::move(psi0), derived_});
+                            std::move(psi0), derived_, scenario_.profile.drive.i_max_A});
   state_ = {run.theta0_deg * kDeg, run.omega0_deg_s * kDeg};
   planned_steps_ = static_cast<long long>(std::llround(run.duration_s / h_)) + 1;
   bound_.note = "not evaluated (a probe of the first steps)";
@@ -215,6 +215,8 @@ std::string Simulation::applyControllerParams(const ControllerParams& p) {
     return "beta can only change between runs (the fractional memory depends on it)";
   if (p.regressor != now.regressor) return "the regressor can only change between runs";
   if (p.psi0 != now.psi0) return "the initial estimate only matters at the start of a run";
+  if (p.adaptation_when_saturated != now.adaptation_when_saturated)
+    return "the adaptation while saturated can only change between runs";
   ControllerParams copy = p;
   const auto problems = checkFields(copy);
   if (!problems.empty()) return problems.front().str();
@@ -230,6 +232,7 @@ std::string Simulation::applyControllerChanges(const std::vector<ControllerChang
   controller_->setGains(params);
   scenario_.controller = params;
   scenario_.profile.drive.i_max_A = profile.drive.i_max_A;
+  controller_->setCurrentLimit(profile.drive.i_max_A);
   const double t = time_s();
   for (ControllerChange c : changes) {
     c.t_s = t;

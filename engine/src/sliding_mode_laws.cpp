@@ -30,7 +30,7 @@ template <class Law>
 class SlidingModeLaw : public ControlLaw {
  public:
   SlidingModeLaw(const ControllerParams& params, const ControlLawContext& context)
-      : p_(params), h_(context.step_s) {
+      : p_(params), h_(context.step_s), i_max_A_(context.current_limit_A) {
     const std::size_t size = params.regressor == RegressorKind::Extended ? 5 : 4;
     if (static_cast<std::size_t>(context.psi0.size()) != size) {
       throw std::invalid_argument("initial estimate has the wrong size for the regressor");
@@ -51,17 +51,22 @@ class SlidingModeLaw : public ControlLaw {
     y << x.omega_rad_s, cos_theta, smoothSign(x.omega_rad_s, p.sign_smoothing_rad_s), 1.0, accel_r;
     const Eigen::Index m = state_.psi_hat.size();
     const double command = p.Mbar * u + y.head(m).dot(state_.psi_hat);
-    // Adaptive law (19), explicit Euler at the control rate.
-    state_.psi_hat += (h_ * p.gamma / p.Mbar * s) * y.head(m);
+    // Adaptive law (19), explicit Euler at the control rate; with `freeze` not on a period whose
+    // command the drive clips (the same |f| > i_max test as the recorded `saturated`, §9).
+    const bool frozen =
+        p.adaptation_when_saturated == SaturatedAdaptation::Freeze && std::fabs(command) > i_max_A_;
+    if (!frozen) state_.psi_hat += (h_ * p.gamma / p.Mbar * s) * y.head(m);
     return {command, s, e, accel_r};
   }
 
   void setGains(const ControllerParams& params) final { p_ = params; }
+  void setCurrentLimit(double i_max_A) final { i_max_A_ = i_max_A; }
   const ControllerState& state() const final { return state_; }
 
  protected:
   ControllerParams p_;
   double h_;
+  double i_max_A_;  // the drive's limit: |command| above it is clipped
   ControllerState state_;
 };
 
@@ -104,7 +109,8 @@ double switchingValue(const ControllerParams& p, double s, double t) {
     case SwitchingFunction::PseudoSign: {
       // chi(t) = 1/(1 + t^n); n = 2 (the default) without a pow() call.
       const double tn = p.chi_n == 2.0 ? t * t : std::pow(t, p.chi_n);
-      const double chi = 1.0 / (1.0 + tn);
+      // The floor chi_min (beyond the paper) keeps a boundary layer; 0 leaves the paper's chi.
+      const double chi = std::max(p.chi_min, 1.0 / (1.0 + tn));
       return s / (std::fabs(s) + chi);
     }
     case SwitchingFunction::Sign:

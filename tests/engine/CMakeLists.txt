@@ -20,6 +20,8 @@ set(KJOSIM_ENGINE_TESTS
   study_stats_test
   problems_test
   data_location_test
+  long_session_test
+  saturated_adaptation_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)

@@ -31,7 +31,8 @@ std::vector<std::string> controllerKeys() {
   return walk.keys;
 }
 
-const Keys kSlidingSettings = {"switching", "regressor", "psi0", "sign_smoothing_rad_s"};
+const Keys kSlidingSettings = {"switching", "regressor", "psi0", "adaptation_when_saturated",
+                               "sign_smoothing_rad_s"};
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -71,7 +72,8 @@ TEST_CASE("the sliding-mode laws' rows", "[control_laws]") {
   CHECK(f.token == "ffoasmc");
   CHECK(f.label == "FFOASMC");
   CHECK(f.gains ==
-        Keys{"rho", "k", "alpha", "Mbar", "lambda", "beta", "eta", "mu", "gamma", "chi_n", "phi"});
+        Keys{"rho", "k", "alpha", "Mbar", "lambda", "beta", "eta", "mu", "gamma", "chi_n", "chi_min",
+             "phi"});
   CHECK(f.settings == kSlidingSettings);
   CHECK(f.reaching_bound.applies);
   CHECK(f.reaching_bound.after_steps == 1);  // s(h): I^(1-beta)[g] has risen by then
@@ -80,16 +82,17 @@ TEST_CASE("the sliding-mode laws' rows", "[control_laws]") {
   CHECK(i.token == "itsmc");
   CHECK(i.label == "ITSMC");
   CHECK(i.gains ==
-        Keys{"rho", "k", "alpha", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "phi"});
+        Keys{"rho", "k", "alpha", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "chi_min", "phi"});
   CHECK(i.settings ==
-        Keys{"switching", "regressor", "psi0", "sign_smoothing_rad_s", "itsmc_error_floor_rad"});
+        Keys{"switching", "regressor", "psi0", "adaptation_when_saturated", "sign_smoothing_rad_s",
+             "itsmc_error_floor_rad"});
   CHECK(i.reaching_bound.applies);
   CHECK(i.reaching_bound.after_steps == 0);
 
   const ControlLawInfo& l = controlLaw(ControllerType::Ismc);
   CHECK(l.token == "ismc");
   CHECK(l.label == "ISMC");
-  CHECK(l.gains == Keys{"rho", "k", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "phi"});
+  CHECK(l.gains == Keys{"rho", "k", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "chi_min", "phi"});
   CHECK(l.settings == kSlidingSettings);
   CHECK(l.reaching_bound.applies);
   CHECK(l.reaching_bound.after_steps == 0);
@@ -100,11 +103,11 @@ TEST_CASE("the sliding-mode laws' rows", "[control_laws]") {
 TEST_CASE("the names the CLI and the live changes list come from the table, in file order",
           "[control_laws]") {
   CHECK(joined(controllerGainNames()) ==
-        "rho k alpha Mbar lambda beta eta mu gamma chi_n phi Kp Kd");
+        "rho k alpha Mbar lambda beta eta mu gamma chi_n chi_min phi Kp Kd");
   // The live-change names: the gains but beta, the drive's limit, the other numbers, the token
   // (the order of the "known:" list in messages).
   CHECK(joined(controllerChangeNames()) ==
-        "rho k alpha Mbar lambda eta mu gamma chi_n phi Kp Kd i_max itsmc_error_floor_rad "
+        "rho k alpha Mbar lambda eta mu gamma chi_n chi_min phi Kp Kd i_max itsmc_error_floor_rad "
         "sign_smoothing_rad_s switching");
   CHECK(controlLawTokens("|") == "ffoasmc|itsmc|ismc|pd");
 }

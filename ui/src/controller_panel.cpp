@@ -207,6 +207,8 @@ void ControllerPanel::applyPending() {
     later = "beta can only change between runs (the fractional memory depends on it)";
   if (p.regressor != in_force_.regressor) later = "the regressor can only change between runs";
   if (p.psi0 != in_force_.psi0) later = "the initial estimate only matters at the start of a run";
+  if (p.adaptation_when_saturated != in_force_.adaptation_when_saturated)
+    later = "the adaptation while saturated can only change between runs";
   const auto changes = diffControllerParams(in_force_, p, 0.0);
   apply_->setEnabled(false);
   if (!later.isEmpty() && changes.empty()) {

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -36,6 +37,9 @@ struct ControlLawContext {
   SoeSettings soe{};
   Eigen::VectorXd psi0;     // initial estimates psi_hat(0), regressorSize() entries
   PlantParameters plant{};  // the profile's nominal plant (tau_g, km, ...)
+  /// The drive's current limit i_max, A: a command with |f| > i_max is clipped by the drive (the
+  /// sliding-mode laws' adaptation_when_saturated = freeze reads it). Infinite: never clipped.
+  double current_limit_A = std::numeric_limits<double>::infinity();
 };
 
 /// One control law. update() runs on the hot path (one virtual call per control step): it must
@@ -50,6 +54,9 @@ class ControlLaw {
   /// Replaces the live-changeable gains (the caller checked that type, beta, regressor and psi0
   /// are unchanged).
   virtual void setGains(const ControllerParams& params) = 0;
+  /// The drive's current limit changed during the run (ControlLawContext::current_limit_A); a
+  /// law that does not read it ignores it.
+  virtual void setCurrentLimit(double /*i_max_A*/) {}
   /// psi_hat in force for the next update (always a fixed size for a law; its address is stable
   /// for the law's lifetime) and the fractional memory (FFOASMC only, else null).
   virtual const ControllerState& state() const = 0;

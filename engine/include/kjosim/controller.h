@@ -42,6 +42,11 @@ enum class RegressorKind { Paper, Extended };
 inline constexpr std::array<std::string_view, 2> kRegressorNames = {"paper", "extended"};
 enum class InitialEstimate { Zero, Nominal };
 inline constexpr std::array<std::string_view, 2> kInitialEstimateNames = {"zero", "nominal"};
+/// What the adaptive law does on a control period whose command the drive clipped (|f| > i_max):
+/// Continue adapting on the surface it did not get (the paper), or Freeze psi_hat for that period
+/// (beyond the paper: no adaptation on a command the motor did not deliver). docs/model.md §9.
+enum class SaturatedAdaptation { Continue, Freeze };
+inline constexpr std::array<std::string_view, 2> kSaturatedAdaptationNames = {"continue", "freeze"};
 
 struct ControllerParams {
   ControllerType type = ControllerType::Ffoasmc;
@@ -55,10 +60,14 @@ struct ControllerParams {
   double mu = 1.0;      // finite-time reaching gain (not given in the paper: our choice)
   double gamma = 3.0;   // adaptation gain, Gamma = gamma I
   double chi_n = 2.0;   // exponent n of chi(t) = 1/(1 + t^n) in the pseudo-sign
+  // Floor of chi(t), rad/s: chi = max(chi_min, 1/(1 + t^n)), so the pseudo-sign keeps a boundary
+  // layer in long sessions (beyond the paper; 0 = the paper's decaying chi, bit for bit).
+  double chi_min = 0.0;
   SwitchingFunction switching = SwitchingFunction::PseudoSign;
   double phi = 0.01;  // boundary layer width of sat and tanh, rad/s
   RegressorKind regressor = RegressorKind::Paper;
   InitialEstimate psi0 = InitialEstimate::Zero;
+  SaturatedAdaptation adaptation_when_saturated = SaturatedAdaptation::Continue;
   double itsmc_error_floor_rad = 1e-4;  // |e| floor in k alpha |e|^(alpha-1) e' (ITSMC)
   double sign_smoothing_rad_s = 1e-3;   // sgn(w) in the regressor ~ tanh(w / this)
   // PD + gravity comp. (engine/src/control_law_pd.cpp); defaults measured in docs/engine.md.
@@ -105,6 +114,9 @@ class Controller {
   const ControllerParams& params() const { return params_; }
   /// Replaces the gains (the caller checks that type, beta and regressor are unchanged).
   void setGains(const ControllerParams& params);
+  /// The drive's current limit i_max changed (A): the law's test "the drive clipped this
+  /// command" follows it from the next update on.
+  void setCurrentLimit(double i_max_A);
   const ControllerState& state() const { return *state_; }
   /// Entries of psi_hat (the psi columns of a recording).
   std::size_t regressorSize() const { return static_cast<std::size_t>(state_->psi_hat.size()); }
