@@ -22,6 +22,7 @@
 #include "cli_man_page.h"
 #include "kjosim/control_law.h"
 #include "kjosim/data_location.h"
+#include "kjosim/device_presets.h"
 #include "kjosim/io.h"
 #include "kjosim/recorder.h"
 #include "kjosim/simulator.h"
@@ -59,6 +60,7 @@ std::optional<std::size_t> indexOf(const std::array<std::string_view, N>& names,
 
 struct RunOptions {
   std::string session, profile, trajectory, controller, switching, regressor, psi0, fractional;
+  std::string device, device_parts, saturated_adaptation;
   std::optional<double> duration_s, dt_s;
   std::optional<long long> substeps;
   std::vector<std::string> sets;
@@ -104,6 +106,24 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
     if (!tr) return std::nullopt;
     sc.trajectory = *tr;
   }
+  // The device preset before the other flags: --controller, --switching, --set ... refine it.
+  if (o.device.empty() && !o.device_parts.empty())
+    problems.push_back({"", "--device-parts", "needs --device (the preset the parts are of)"});
+  if (!o.device.empty()) {
+    if (const DevicePreset* preset = findDevicePreset(o.device)) {
+      std::vector<std::string> parts;
+      for (std::size_t at = 0; !o.device_parts.empty() && at <= o.device_parts.size();) {
+        const std::size_t comma = std::min(o.device_parts.find(',', at), o.device_parts.size());
+        parts.push_back(o.device_parts.substr(at, comma - at));
+        at = comma + 1;
+      }
+      for (const FieldProblem& p : applyDevicePreset(*preset, sc, parts))
+        problems.push_back({"", "--device " + o.device, p.str()});
+    } else {
+      problems.push_back(
+          {"", "--device", "must be " + devicePresetTokens("|") + " (got \"" + o.device + "\")"});
+    }
+  }
   auto pick = [&](const auto& names, const std::string& token, const char* flag, auto& target) {
     if (token.empty()) return;
     if (auto i = indexOf(names, token)) {
@@ -127,6 +147,8 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
   pick(kRegressorNames, o.regressor, "regressor", sc.controller.regressor);
   pick(kInitialEstimateNames, o.psi0, "psi0", sc.controller.psi0);
   pick(kFractionalMethodNames, o.fractional, "fractional", sc.run.fractional);
+  pick(kSaturatedAdaptationNames, o.saturated_adaptation, "adaptation-when-saturated",
+       sc.controller.adaptation_when_saturated);
   auto setRun = [&](const char* key, const char* flag, double value) {
     const std::string err = setNumberField(sc.run, key, value);
     if (!err.empty()) problems.push_back({"", flag, err});
@@ -322,6 +344,13 @@ int main(int argc, char** argv) {
   run->add_option("--regressor", ro.regressor, "paper | extended");
   run->add_option("--psi0", ro.psi0, "zero | nominal");
   run->add_option("--fractional", ro.fractional, "fast | reference");
+  run->add_option("--adaptation-when-saturated", ro.saturated_adaptation,
+                  "continue (the paper) | freeze (no adaptation on a clipped command)");
+  run->add_option("--device", ro.device,
+                  devicePresetTokens(" | ") +
+                      ": realism preset applied before the other flags (docs/device.md)");
+  run->add_option("--device-parts", ro.device_parts,
+                  "PART,PART...: only these parts of the --device preset (e.g. sensing,drive)");
   run->add_option("--set", ro.sets, "NAME=VALUE for " + joined(settableNames(), " "))->take_all();
   run->add_option("--out", ro.out_csv, "Write every control step to FILE.csv");
   run->add_option("--metrics", ro.metrics_json, "Also write the metrics JSON to FILE.json");

@@ -23,6 +23,7 @@ add_library(kjosim_engine
   src/simulator.cpp
   src/study.cpp
   src/study_io.cpp
+  src/device_presets.cpp
   src/study_presets.cpp
   src/study_results_io.cpp
   src/study_words.cpp

@@ -22,6 +22,7 @@ set(KJOSIM_ENGINE_TESTS
   data_location_test
   long_session_test
   saturated_adaptation_test
+  device_presets_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)
