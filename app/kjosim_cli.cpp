@@ -65,12 +65,22 @@ struct RunOptions {
   std::string out_csv, metrics_json;
 };
 
+/// The profile's device settings reachable with --set under their own keys (docs/model.md §9):
+/// the drive's current loop and the sensing section.
+const std::vector<std::string>& deviceSettingNames() {
+  static const std::vector<std::string> names = {"current_bandwidth_Hz", "encoder_counts_per_rev",
+                                                 "angle_noise_deg",      "noise_seed",
+                                                 "velocity_filter_Hz",   "delay_periods"};
+  return names;
+}
+
 /// The controller parameters reachable with --set: every law's gains (the table of laws), then
-/// the drive's current limit.
+/// the drive's current limit and the device settings.
 const std::vector<std::string>& settableNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = controllerGainNames();
     n.emplace_back("i_max");
+    for (const auto& d : deviceSettingNames()) n.push_back(d);
     return n;
   }();
   return names;
@@ -159,7 +169,10 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
       problems.push_back({"", "--set " + name, "value must be a number (got \"" + text + "\")"});
       continue;
     }
+    const auto& device = deviceSettingNames();
+    const bool of_profile = std::find(device.begin(), device.end(), name) != device.end();
     const std::string err = name == "i_max" ? setNumberField(sc.profile, "i_max_A", value)
+                            : of_profile    ? setNumberField(sc.profile, name, value)
                                             : setNumberField(sc.controller, name, value);
     if (!err.empty()) problems.push_back({"", "--set " + name, err});
   }

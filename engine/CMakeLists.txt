@@ -14,6 +14,7 @@ add_library(kjosim_engine
   src/metrics.cpp
   src/plant.cpp
   src/problem.cpp
+  src/device.cpp
   src/profile.cpp
   src/profile_folders.cpp
   src/recorder.cpp

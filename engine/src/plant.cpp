@@ -84,11 +84,11 @@ class GravityTable {
 };
 }  // namespace
 
-PlantState Plant::integrate(double t, const PlantState& x0, double i, double dt, long long substeps,
-                            double cos0, double sin0) const {
+template <class Motor>
+PlantState Plant::integrateWith(double t, const PlantState& x0, Motor motor_of, double dt,
+                                long long substeps, double cos0, double sin0) const {
   const PlantParameters& p = params_;
   // theta'' = motor + g cos(theta) - kc sgn(omega) - kv omega + extra / J, all per J.
-  const double motor = p.km_Nm_per_A * i * inv_inertia_;
   const double kc = p.coulomb_Nm * inv_inertia_;
   const double kv = p.viscous_Nms_per_rad * inv_inertia_;
   const double half = 0.5 * dt, sixth = dt / 6.0;
@@ -122,7 +122,7 @@ PlantState Plant::integrate(double t, const PlantState& x0, double i, double dt,
     const double y_even = static_cast<double>(2 * k) * grid;
     const double y_odd = y_even + grid, y_next = y_even + 2.0 * grid;
     const Gravity g_odd = gravity.at(y_odd), g_next = gravity.at(y_next);
-    const double fixed = motor - kv * omega;
+    const double fixed = motor_of(k) - kv * omega;
     const double e_mid = e1 + half * W, e_end = e1 + dt * W;
 
     const double w1 = omega;
@@ -150,6 +150,22 @@ PlantState Plant::integrate(double t, const PlantState& x0, double i, double dt,
     g_even = g_next;
   }
   return {theta, omega};
+}
+
+PlantState Plant::integrate(double t, const PlantState& x0, double i, double dt, long long substeps,
+                            double cos0, double sin0) const {
+  const double motor = params_.km_Nm_per_A * i * inv_inertia_;
+  return integrateWith(
+      t, x0, [motor](long long) { return motor; }, dt, substeps, cos0, sin0);
+}
+
+PlantState Plant::integrate(double t, const PlantState& x0, const double* i, double dt,
+                            long long substeps, double cos0, double sin0) const {
+  const double km = params_.km_Nm_per_A;
+  const double inv_j = inv_inertia_;
+  // The same rounding as the held-current path: km i / J evaluated as (km i) / J.
+  return integrateWith(
+      t, x0, [i, km, inv_j](long long k) { return km * i[k] * inv_j; }, dt, substeps, cos0, sin0);
 }
 
 bool Plant::inContactWithStop(const PlantState& x) const {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "kjosim/device.h"
+
 namespace kjosim {
 
 PlantParameters derivePlant(const Profile& p) {
@@ -86,6 +88,15 @@ void visitFields(FieldVisitor& v, Profile& p) {
              p.drive.km_Nm_per_A);
     v.number({"i_max_A", "A", 0.0, 100.0, true, false, "Current limit of the drive"},
              p.drive.i_max_A);
+    v.number({"current_bandwidth_Hz", "Hz", 0.0, 1e5, false, false,
+              "Bandwidth of the current loop, a first-order lag before the +-i_max clamp; "
+              "0 = ideal (the command appears at once)"},
+             p.drive.current_bandwidth_Hz);
+    v.endObject();
+  }
+  if (v.beginObject("sensing",
+                    "The joint sensor and velocity estimate the controller sees (all 0 = ideal)")) {
+    visitFields(v, p.sensing);
     v.endObject();
   }
   if (v.beginObject("overrides", "Direct values that replace the derived plant parameters")) {

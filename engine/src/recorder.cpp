@@ -23,8 +23,19 @@ std::string csvHeader(std::size_t regressor_size) {
       "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
       "psi_1,psi_2,psi_3,psi_4";
   if (regressor_size > 4) h += ",psi_5";
-  h += ",tau_k_Nm,saturated,stop_contact,emergency_stop\n";
+  h += ",tau_k_Nm,saturated,stop_contact,emergency_stop,theta_meas_rad,omega_meas_rad_s\n";
   return h;
+}
+
+bool isRunCsvHeader(const std::string& line) {
+  static const std::string measured = ",theta_meas_rad,omega_meas_rad_s\n";
+  for (std::size_t size : {4, 5}) {
+    std::string h = csvHeader(size);
+    if (line == h) return true;
+    h.replace(h.size() - measured.size(), measured.size(), "\n");
+    if (line == h) return true;
+  }
+  return false;
 }
 
 void appendCsvRow(std::string& out, const Sample& r, std::size_t regressor_size) {
@@ -46,6 +57,10 @@ void appendCsvRow(std::string& out, const Sample& r, std::size_t regressor_size)
   out.push_back(r.stop_contact ? '1' : '0');
   out.push_back(',');
   out.push_back(r.emergency_stop ? '1' : '0');
+  out.push_back(',');  // the measured signals (docs/model.md §9), after the older columns
+  appendNumber(out, r.theta_meas_rad);
+  out.push_back(',');
+  appendNumber(out, r.omega_meas_rad_s);
   out.push_back('\n');
 }
 

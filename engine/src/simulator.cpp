@@ -124,6 +124,9 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
       cp, ControlLawContext{h_, run.fractional, SoeSettings{run.soe_tolerance, horizon_s},
                             std::move(psi0), derived_});
   state_ = {run.theta0_deg * kDeg, run.omega0_deg_s * kDeg};
+  const Profile& pr = scenario_.profile;  // docs/model.md §9: only a non-ideal device is modelled
+  if (!sensingIsIdeal(pr.sensing) || !driveIsIdeal(pr.drive))
+    device_ = std::make_unique<Device>(pr.sensing, pr.drive, h_, substeps_, state_);
   planned_steps_ = static_cast<long long>(std::llround(run.duration_s / h_)) + 1;
   bound_.note = "not evaluated (a probe of the first steps)";
 }
@@ -258,8 +261,12 @@ bool Simulation::advance() {
   applyScheduledChanges(timeOf(n_));
   if (!computeRow(false)) return false;
   const double t = sample_.t_s;
-  state_ = plant_->integrate(t, state_, sample_.current_A, h_ / static_cast<double>(substeps_),
-                             substeps_, cos_theta_, sin_theta_);
+  const double dt_s = h_ / static_cast<double>(substeps_);
+  const double* lagged_A = device_ ? device_->substepCurrents() : nullptr;  // per substep
+  state_ = lagged_A
+               ? plant_->integrate(t, state_, lagged_A, dt_s, substeps_, cos_theta_, sin_theta_)
+               : plant_->integrate(t, state_, sample_.current_A, dt_s, substeps_, cos_theta_,
+                                   sin_theta_);
   ++n_;
   const double t_next = timeOf(n_);
   if (!std::isfinite(state_.theta_rad) || std::fabs(state_.theta_rad) > kMaxAbsTheta_rad) {
@@ -294,7 +301,15 @@ bool Simulation::computeRow(bool drive_off) {
   // One sincos for the controller's regressor and the plant's gravity term (advance()).
   cos_theta_ = std::cos(state_.theta_rad);
   sin_theta_ = std::sin(state_.theta_rad);
-  const ControlOutput out = controller_->update(t, state_, ref, cos_theta_);
+  // The controller sees the sensor's reading, the plant keeps the truth (docs/model.md §9).
+  PlantState measured = state_;
+  double cos_measured = cos_theta_;
+  const bool sensed = device_ && !device_->sensingIdeal();
+  if (sensed) {
+    measured = device_->measure(state_);
+    cos_measured = std::cos(measured.theta_rad);
+  }
+  const ControlOutput out = controller_->update(t, measured, ref, cos_measured);
 
   auto fail = [&](const char* signal, double value, double limit = 0.0) {
     fault_ = Fault{t, signal, value, limit};
@@ -315,13 +330,16 @@ bool Simulation::computeRow(bool drive_off) {
     }
   }
   const double i_max = scenario_.profile.drive.i_max_A;
-  const double current = drive_off ? 0.0 : std::clamp(out.command_A, -i_max, i_max);
+  const double current = drive_off ? 0.0
+                         : device_
+                             ? device_->startPeriod(device_->driveReference(out.command_A), i_max)
+                             : std::clamp(out.command_A, -i_max, i_max);
   row.t_s = t;
   row.theta_d_rad = ref.angle_rad;
   row.theta_rad = state_.theta_rad;
   row.omega_d_rad_s = ref.velocity_rad_s;
   row.omega_rad_s = state_.omega_rad_s;
-  row.error_rad = out.error_rad;
+  row.error_rad = sensed ? ref.angle_rad - state_.theta_rad : out.error_rad;  // the true error
   row.surface_rad_s = out.surface_rad_s;
   row.current_A = current;
   row.current_cmd_A = drive_off ? 0.0 : out.command_A;
@@ -329,6 +347,8 @@ bool Simulation::computeRow(bool drive_off) {
   row.saturated = !drive_off && std::fabs(out.command_A) > i_max;
   row.stop_contact = plant_->inContactWithStop(state_);
   row.emergency_stop = drive_off;
+  row.theta_meas_rad = measured.theta_rad;
+  row.omega_meas_rad_s = measured.omega_rad_s;
   metrics_.add(t, row.error_rad, row.surface_rad_s, current, row.saturated, row.stop_contact);
   judge_.add(t, row.theta_rad, row.error_rad, current, row.saturated, row.stop_contact);
   return true;

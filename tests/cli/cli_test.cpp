@@ -69,7 +69,8 @@ TEST_CASE("run: the default scenario, metrics on stdout and in --metrics, CSV", 
   std::getline(csv, header);
   CHECK(header ==
         "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,"
-        "current_cmd_A,psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact,emergency_stop");
+        "current_cmd_A,psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact,emergency_stop,"
+        "theta_meas_rad,omega_meas_rad_s");  // the measured signals (docs/model.md §9) last
   std::string row;
   std::getline(csv, row);
   CHECK_THAT(row, Catch::StartsWith("0,0.7853981633974483,0,"));
@@ -166,10 +167,24 @@ TEST_CASE("run: every option and every --set name changes the field it names", "
       {"--switching tanh --set phi=0.05", [](Scenario& s) { s.controller.phi = 0.05; },
        [](Scenario& s) { s.controller.switching = SwitchingFunction::Tanh; }},
       {"--set i_max=6", [](Scenario& s) { s.profile.drive.i_max_A = 6; }},
+      // The device settings of docs/model.md §9 (profile.drive / profile.sensing).
+      {"--set current_bandwidth_Hz=500",
+       [](Scenario& s) { s.profile.drive.current_bandwidth_Hz = 500; }},
+      {"--set encoder_counts_per_rev=4096",
+       [](Scenario& s) { s.profile.sensing.encoder_counts_per_rev = 4096; }},
+      {"--set angle_noise_deg=0.02", [](Scenario& s) { s.profile.sensing.angle_noise_deg = 0.02; }},
+      {"--set angle_noise_deg=0.02 --set noise_seed=5",
+       [](Scenario& s) { s.profile.sensing.noise_seed = 5; },
+       [](Scenario& s) { s.profile.sensing.angle_noise_deg = 0.02; }},
+      {"--set velocity_filter_Hz=50",
+       [](Scenario& s) { s.profile.sensing.velocity_filter_Hz = 50; }},
+      {"--set delay_periods=1", [](Scenario& s) { s.profile.sensing.delay_periods = 1; }},
   };
   // Every --set name of the CLI's list has its case above.
-  for (const char* name : {"rho", "k", "alpha", "Mbar", "lambda", "beta", "eta", "mu", "gamma",
-                           "chi_n", "phi", "i_max"}) {
+  for (const char* name :
+       {"rho", "k", "alpha", "Mbar", "lambda", "beta", "eta", "mu", "gamma", "chi_n", "phi",
+        "i_max", "current_bandwidth_Hz", "encoder_counts_per_rev", "angle_noise_deg", "noise_seed",
+        "velocity_filter_Hz", "delay_periods"}) {
     CAPTURE(name);
     CHECK(std::any_of(cases.begin(), cases.end(), [&](const Case& c) {
       return c.args.find(std::string("--set ") + name + "=") != std::string::npos;
@@ -239,7 +254,10 @@ TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") 
       {"run --set rho", "--set rho: must be NAME=VALUE"},
       {"run --set zeta=1",
        "--set zeta: unknown parameter (known: rho k alpha Mbar lambda beta eta mu gamma chi_n phi "
-       "Kp Kd i_max)"},
+       "Kp Kd i_max current_bandwidth_Hz encoder_counts_per_rev angle_noise_deg noise_seed "
+       "velocity_filter_Hz delay_periods)"},
+      {"run --set delay_periods=2",
+       "--set delay_periods: must be a whole number from 0 to 1 (got 2)"},
       {"run --set rho=abc", "--set rho: value must be a number (got \"abc\")"},
       {"run --set rho=-2", "--set rho: must be > 0 and <= 1000 1/s (got -2)"},
       {"run --set i_max=0", "--set i_max: must be > 0 and <= 100 A (got 0)"},

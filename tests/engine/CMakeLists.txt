@@ -20,6 +20,7 @@ set(KJOSIM_ENGINE_TESTS
   study_stats_test
   problems_test
   data_location_test
+  device_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)

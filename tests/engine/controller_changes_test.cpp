@@ -3,6 +3,7 @@
 // a session, validated like every other file field; the stop row strictly after the last row.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "kjosim/controller_changes.h"
@@ -158,5 +159,12 @@ TEST_CASE("emergencyStop(): a zero-current row one control period after the last
   CHECK(sim.metrics().duration_s == Approx(1.234).epsilon(1e-12));
   std::string row;
   appendCsvRow(row, stop, 4);
-  CHECK(row.substr(row.size() - 7) == ",0,0,1\n");  // saturated, stop_contact, emergency_stop
+  // saturated, stop_contact, emergency_stop, then the measured angle and velocity (§9).
+  std::vector<std::string> cells;
+  std::stringstream cells_in(row.substr(0, row.size() - 1));
+  for (std::string c; std::getline(cells_in, c, ',');) cells.push_back(c);
+  REQUIRE(cells.size() >= 5);
+  CHECK(cells[cells.size() - 5] + cells[cells.size() - 4] + cells[cells.size() - 3] == "001");
+  CHECK(std::strtod(cells[cells.size() - 2].c_str(), nullptr) == stop.theta_meas_rad);
+  CHECK(std::strtod(cells.back().c_str(), nullptr) == stop.omega_meas_rad_s);
 }

@@ -67,7 +67,7 @@ PartialRecording inspectPartialRecording(const QString& path) {
     offset += block.size();
   }
   const std::string header = first_line.toStdString();
-  r.has_header = lines > 0 && (header == csvHeader(4) || header == csvHeader(5));
+  r.has_header = lines > 0 && isRunCsvHeader(header);
   r.rows = r.has_header ? lines - 1 : 0;
   const QString side = recordingSessionPath(committedName(path));
   if (QFile::exists(side)) {

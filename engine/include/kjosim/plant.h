@@ -62,6 +62,11 @@ class Plant {
   PlantState integrate(double t_s, const PlantState& x, double current_A, double dt_s,
                        long long substeps, double cos_theta, double sin_theta) const;
 
+  /// The same with a current of its own held over each substep (current_A[k] over substep k, k <
+  /// substeps): the drive's current loop of docs/model.md §9.
+  PlantState integrate(double t_s, const PlantState& x, const double* current_A, double dt_s,
+                       long long substeps, double cos_theta, double sin_theta) const;
+
   /// True when the state touches a stop (theta outside the free range).
   bool inContactWithStop(const PlantState& x) const;
 
@@ -87,6 +92,11 @@ class Plant {
     if (human_) torque += human_->torque(t_s, theta, omega);
     return torque;
   }
+
+  /// integrate() with motor(k) = km i_k / J, the motor's acceleration over substep k.
+  template <class Motor>
+  PlantState integrateWith(double t_s, const PlantState& x, Motor motor, double dt_s,
+                           long long substeps, double cos_theta, double sin_theta) const;
 
   PlantParameters params_;
   const HumanTorque* human_;  // null when there is no human torque

@@ -39,6 +39,17 @@ struct OrthosisData {
 struct DriveData {
   double km_Nm_per_A = 8.0;  // joint-side torque constant
   double i_max_A = 8.0;      // current limit of the drive
+  // Current loop as a first-order lag before the clamp (docs/model.md §9); 0 = ideal.
+  double current_bandwidth_Hz = 0.0;
+};
+
+/// The joint sensor as the controller sees it (docs/model.md §9, device.h); all off = ideal.
+struct SensingData {
+  double encoder_counts_per_rev = 0.0;  // counts per joint revolution, 0 = no quantisation
+  double angle_noise_deg = 0.0;         // standard deviation of additive noise, 0 = none
+  long long noise_seed = 1;             // std::mt19937_64 seed of the noise
+  double velocity_filter_Hz = 0.0;      // cutoff of the velocity estimate, 0 = exact velocity
+  long long delay_periods = 0;          // 0, or 1: the command acts one control period late
 };
 
 /// Direct values that replace the derived plant values (docs/model.md §1.1).
@@ -68,6 +79,7 @@ struct Profile {
   PatientData patient;
   OrthosisData orthosis;
   DriveData drive;
+  SensingData sensing;
   DerivedOverrides overrides;
   HumanTorqueData human_torque;
   MotionLimits limits;

@@ -16,6 +16,10 @@ namespace kjosim {
 /// The CSV header for a regressor of 4 or 5 columns.
 std::string csvHeader(std::size_t regressor_size);
 
+/// True for the header line (with its newline) of a run recording of a 4 or 5 column regressor,
+/// today's or the one before the measured columns theta_meas_rad, omega_meas_rad_s were added.
+bool isRunCsvHeader(const std::string& line);
+
 /// Appends one row (with newline) to out.
 void appendCsvRow(std::string& out, const Sample& row, std::size_t regressor_size);
 

@@ -16,6 +16,7 @@
 
 #include "kjosim/controller.h"
 #include "kjosim/controller_changes.h"
+#include "kjosim/device.h"
 #include "kjosim/human_torque.h"
 #include "kjosim/metrics.h"
 #include "kjosim/plant.h"
@@ -89,13 +90,17 @@ struct Sample {
   double omega_rad_s;
   double error_rad;
   double surface_rad_s;
-  double current_A;           // applied (after saturation)
+  double current_A;           // delivered at t (after delay, current lag and saturation)
   double current_cmd_A;       // commanded f
   std::array<double, 5> psi;  // psi_hat used at t (psi[4] only with the extended regressor)
   double human_torque_Nm;
   bool saturated;
   bool stop_contact;
   bool emergency_stop;  // the row of Simulation::emergencyStop(): drive disabled, 0 A
+  // What the controller read at t (docs/model.md §9); equal to theta_rad, omega_rad_s when the
+  // profile's sensing is ideal. error_rad above is always the true error theta_d - theta.
+  double theta_meas_rad;
+  double omega_meas_rad_s;
 };
 
 /// Why a run stopped early.
@@ -168,6 +173,7 @@ class Simulation {
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Trajectory> trajectory_;
   std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Device> device_;  // null when sensing and drive are ideal (docs/model.md §9)
   PlantState state_;
   double h_;
   double rate_Hz_;  // 1/h if it is a whole number, else 0
