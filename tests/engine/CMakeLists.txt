@@ -23,6 +23,7 @@ set(KJOSIM_ENGINE_TESTS
   long_session_test
   saturated_adaptation_test
   device_presets_test
+  device_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)
