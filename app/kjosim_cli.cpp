@@ -59,7 +59,8 @@ std::optional<std::size_t> indexOf(const std::array<std::string_view, N>& names,
 
 struct RunOptions {
   std::string session, profile, trajectory, controller, switching, regressor, psi0, fractional;
-  std::optional<double> duration_s, dt_s;
+  std::string start;  // paper | approach (run.start)
+  std::optional<double> duration_s, dt_s, approach_s;
   std::optional<long long> substeps;
   std::vector<std::string> sets;
   std::string out_csv, metrics_json;
@@ -127,6 +128,7 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
   pick(kRegressorNames, o.regressor, "regressor", sc.controller.regressor);
   pick(kInitialEstimateNames, o.psi0, "psi0", sc.controller.psi0);
   pick(kFractionalMethodNames, o.fractional, "fractional", sc.run.fractional);
+  pick(kStartModeNames, o.start, "start", sc.run.start);
   auto setRun = [&](const char* key, const char* flag, double value) {
     const std::string err = setNumberField(sc.run, key, value);
     if (!err.empty()) problems.push_back({"", flag, err});
@@ -134,6 +136,7 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
   if (o.duration_s) setRun("duration_s", "--duration", *o.duration_s);
   if (o.dt_s) setRun("dt_s", "--dt", *o.dt_s);
   if (o.substeps) setRun("substeps", "--substeps", static_cast<double>(*o.substeps));
+  if (o.approach_s) setRun("approach_s", "--approach", *o.approach_s);
   for (const std::string& s : o.sets) {
     const auto eq = s.find('=');
     const std::string name = s.substr(0, eq);
@@ -322,6 +325,11 @@ int main(int argc, char** argv) {
   run->add_option("--regressor", ro.regressor, "paper | extended");
   run->add_option("--psi0", ro.psi0, "zero | nominal");
   run->add_option("--fractional", ro.fractional, "fast | reference");
+  run->add_option("--start", ro.start,
+                  "paper (theta0, the exercise from t = 0; default) | approach (from the "
+                  "profile's rest angle, a minimum-jerk approach first)");
+  run->add_option("--approach", ro.approach_s,
+                  "Approach duration with --start approach, s (default 3; part of --duration)");
   run->add_option("--set", ro.sets, "NAME=VALUE for " + joined(settableNames(), " "))->take_all();
   run->add_option("--out", ro.out_csv, "Write every control step to FILE.csv");
   run->add_option("--metrics", ro.metrics_json, "Also write the metrics JSON to FILE.json");

@@ -11,6 +11,7 @@ add_library(kjosim_engine
   src/io_documents.cpp
   src/io_json.cpp
   src/paper.cpp
+  src/approach.cpp
   src/metrics.cpp
   src/plant.cpp
   src/problem.cpp

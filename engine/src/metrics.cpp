@@ -100,6 +100,12 @@ std::string metricsToJson(const RunMetrics& m, double wall_time_s) {
   nlohmann::ordered_json reasons = nlohmann::ordered_json::array();
   for (const auto& r : m.verdict.reasons) reasons.push_back(r.text);
   j["verdict_reasons"] = reasons;
+  // With start = approach: the verdict judges from the end of the approach (a paper start's
+  // output stays as it was: its start-up is the profile's limits.startup_s).
+  if (m.verdict.startup_is_approach) {
+    j["start"] = "approach";
+    j["judged_from_s"] = m.verdict.startup_end_s;
+  }
   return j.dump();
 }
 

@@ -58,6 +58,10 @@ void visitFields(FieldVisitor& v, Profile& p) {
     v.number({"knee_coulomb_Nm", "N m", 0.0, 20.0, false, false,
               "Solid (Coulomb) friction of the knee, fsk"},
              pt.knee_coulomb_Nm);
+    v.number({"rest_angle_deg", "deg", 0.0, 120.0, false, false,
+              "Knee angle at rest, seated in the device before it moves (shank hanging: 90); "
+              "where a run with start = approach begins"},
+             pt.rest_angle_deg);
     v.endObject();
   }
   if (v.beginObject("orthosis", "The lower (moving) part of the orthosis")) {

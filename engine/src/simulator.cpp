@@ -34,6 +34,13 @@ void visitFields(FieldVisitor& v, RunSettings& r) {
   v.number({"theta0_deg", "deg", 0.0, 120.0, false, false, "Initial knee angle"}, r.theta0_deg);
   v.number({"omega0_deg_s", "deg/s", -500.0, 500.0, false, false, "Initial knee velocity"},
            r.omega0_deg_s);
+  visitChoice(v, "start", kStartModeNames, r.start,
+              "paper (theta0_deg, the exercise from t = 0) | approach (from the profile's rest "
+              "angle, a minimum-jerk approach of approach_s to the exercise's first point)");
+  v.number({"approach_s", "s", 0.0, 600.0, true, false,
+            "start = approach: duration of the approach (part of duration_s; the exercise "
+            "starts after it)"},
+           r.approach_s);
   visitChoice(v, "fractional", kFractionalMethodNames, r.fractional,
               "fast (sum of exponentials, O(1) per step) | reference (full memory, O(n))");
   v.number({"soe_tolerance", "", 1e-14, 1e-2, false, false,
@@ -45,6 +52,38 @@ void visitFields(FieldVisitor& v, RunSettings& r) {
   v.number(
       {"reach_hold_s", "s", 0.0, 100.0, false, false, "How long |s| must stay below the tolerance"},
       r.reach_hold_s);
+}
+
+double exerciseStart_s(const RunSettings& run) {
+  return run.start == StartMode::Approach ? run.approach_s : 0.0;
+}
+
+namespace {
+/// The clinical limits the verdict applies: with start = approach the start-up is the approach
+/// (judged from its end, docs/model.md §9.2), else the profile's limits.startup_s.
+ClinicalLimits startupLimits(const Scenario& sc) {
+  ClinicalLimits limits = sc.profile.clinical;
+  if (sc.run.start == StartMode::Approach) limits.startup_s = sc.run.approach_s;
+  return limits;
+}
+
+/// The scenario as the simulation runs it: with start = approach the knee starts seated at rest
+/// at the profile's rest angle (theta0_deg and omega0_deg_s then say so).
+Scenario withStartUp(const Scenario& sc) {
+  Scenario out = sc;
+  if (sc.run.start == StartMode::Approach) {
+    out.run.theta0_deg = sc.profile.patient.rest_angle_deg;
+    out.run.omega0_deg_s = 0.0;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<Trajectory> makeRunTrajectory(const Scenario& sc, double from_rad) {
+  auto exercise = makeTrajectory(sc.trajectory);
+  if (sc.run.start == StartMode::Paper) return exercise;
+  return std::make_unique<ApproachTrajectory>(std::move(exercise), from_rad, sc.run.approach_s);
 }
 
 FieldProblems checkScenario(const Scenario& sc) {
@@ -74,9 +113,25 @@ FieldProblems checkScenario(const Scenario& sc) {
               "");
   try {
     const auto tr = makeTrajectory(sc.trajectory);
-    const double duration = r.continuous ? std::numeric_limits<double>::infinity() : r.duration_s;
+    const double start_s = exerciseStart_s(r);
+    const double duration = r.continuous ? std::numeric_limits<double>::infinity()
+                                         : std::max(r.duration_s - start_s, 0.0);
     for (const auto& v : checkLimits(*tr, sc.profile.limits, duration, r.dt_s)) {
       out.push_back({"trajectory", v.message, ""});
+    }
+    if (r.start == StartMode::Approach) {
+      // From the rest angle; the run starts from the angle measured there, which differs only
+      // by the sensor's error. Times in run time; a breach at the junction is the exercise's.
+      const auto run_tr = makeRunTrajectory(sc, sc.profile.patient.rest_angle_deg * kDeg);
+      for (const auto& v : checkLimits(*run_tr, sc.profile.limits, start_s, r.dt_s)) {
+        if (v.t_s < start_s - 1e-9) {
+          out.push_back({"run.approach_s",
+                         "the approach from the " +
+                             formatNumber(sc.profile.patient.rest_angle_deg) +
+                             " deg rest angle breaks a limit (lengthen it): " + v.message,
+                         formatNumber(r.approach_s)});
+        }
+      }
     }
   } catch (const std::invalid_argument& e) {
     out.push_back({"trajectory", e.what(), ""});
@@ -102,12 +157,13 @@ const Scenario& Simulation::throwIfInvalid(const Scenario& scenario) {
 }
 
 Simulation::Simulation(const Scenario& scenario, ProbeTag)
-    : scenario_(scenario),
+    : scenario_(withStartUp(scenario)),
       h_(scenario.run.dt_s),
       rate_Hz_(std::fabs(1.0 / h_ - std::round(1.0 / h_)) < 1e-9 ? std::round(1.0 / h_) : 0.0),
       substeps_(scenario.run.substeps),
       metrics_(scenario.run.dt_s, scenario.run.reach_tolerance, scenario.run.reach_hold_s),
-      judge_(scenario.profile.clinical, scenario.profile.drive.i_max_A, scenario.run.dt_s) {
+      judge_(startupLimits(scenario), scenario.profile.drive.i_max_A, scenario.run.dt_s,
+             scenario.run.start == StartMode::Approach) {
   // Checked by the caller: the public constructor, or the probe of a checked scenario (its
   // first steps are a shorter run of the same setup, so they pass the same checks).
   const RunSettings& run = scenario_.run;
@@ -116,7 +172,6 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
   derived_ = derivePlant(scenario_.profile);
   human_ = std::make_unique<HumanTorque>(scenario_.profile.human_torque, horizon_s);
   plant_ = std::make_unique<Plant>(derived_, human_.get());
-  trajectory_ = makeTrajectory(scenario_.trajectory);
   const ControllerParams& cp = scenario_.controller;
   Eigen::VectorXd psi0 = nominalEstimate(cp, derived_, human_->constantPart());
   if (cp.psi0 == InitialEstimate::Zero) psi0.setZero();
@@ -126,6 +181,13 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
   state_ = {run.theta0_deg * kDeg, run.omega0_deg_s * kDeg};
   planned_steps_ = static_cast<long long>(std::llround(run.duration_s / h_)) + 1;
   bound_.note = "not evaluated (a probe of the first steps)";
+  // Start-up (docs/model.md §9.2): from the angle the device measures at t = 0 (the sensors
+  // exist by now), the approach, then the exercise; with start = paper the exercise itself.
+  trajectory_ = makeRunTrajectory(scenario_, measuredStartAngle_rad());
+}
+
+double Simulation::measuredStartAngle_rad() const {
+  return state_.theta_rad;
 }
 
 ReachingTimeBound Simulation::boundFromFirstSteps(const Scenario& scenario) {

@@ -72,8 +72,9 @@ std::string formatTime_s(double t_s) {
   return fixed(t_s, std::fabs(t_s) < 10.0 ? 3 : 2) + " s";
 }
 
-VerdictJudge::VerdictJudge(const ClinicalLimits& limits, double i_max_A, double step_s)
-    : limits_(limits), i_max_A_(i_max_A), h_(step_s) {}
+VerdictJudge::VerdictJudge(const ClinicalLimits& limits, double i_max_A, double step_s,
+                           bool startup_is_approach)
+    : limits_(limits), i_max_A_(i_max_A), h_(step_s), approach_(startup_is_approach) {}
 
 void VerdictJudge::closeWindow() {
   if (window_ < 0) return;
@@ -163,6 +164,8 @@ Verdict VerdictJudge::verdict(bool run_ended) const {
   Verdict v;
   v.final = run_ended;
   v.judged_until_s = last_t_;
+  v.startup_end_s = limits_.startup_s;
+  v.startup_is_approach = approach_;
   const ClinicalLimits& L = limits_;
   const double margin = 1.0 + 0.01 * L.caution_margin_percent;
   auto add = [&](VerdictLevel level, std::string what, double t_s, std::string text) {
@@ -186,7 +189,9 @@ Verdict VerdictJudge::verdict(bool run_ended) const {
             (L.max_stop_contact_s > 0.0 ? ", " + brief(L.max_stop_contact_s) + " s allowed" : "") +
             ")");
   }
-  const std::string startup = "after start-up (" + brief(L.startup_s) + " s)";
+  // The start-up in words: the profile's start-up time, or the device's approach.
+  const std::string startup_name = approach_ ? "the approach" : "start-up";
+  const std::string startup = "after " + startup_name + " (" + brief(L.startup_s) + " s)";
   if (judged_n_ > 0) {
     const double max_e_deg = max_e_rad_ * kRadToDeg;
     if (first_above_e_t_) {
@@ -240,9 +245,9 @@ Verdict VerdictJudge::verdict(bool run_ended) const {
               " A/s in the second from " + formatTime_s(copy.worst_window_t_) + ", above the " +
               brief(L.max_chattering_A_per_s) + " A/s limit (first in the second from " +
               formatTime_s(*copy.first_burst_t_) + "; " + fixed(chattering, 1) +
-              " A/s over the whole run after start-up)");
+              " A/s over the whole run after " + startup_name + ")");
     }
-    v.summary = std::string(run_ended ? "After" : "So far, after") + " start-up (from " +
+    v.summary = std::string(run_ended ? "After " : "So far, after ") + startup_name + " (from " +
                 formatTime_s(judged_from_t_) + "): max |error| " + deg(max_e_rad_) + " (limit " +
                 brief(L.max_error_deg) + "\xC2\xB0), peak current " + fixed(peak_i_, 2) +
                 " A (limit " + brief(i_limit_A) + " A), " + formatTime_s(limit_time_s_) +
@@ -254,11 +259,13 @@ Verdict VerdictJudge::verdict(bool run_ended) const {
   } else if (run_ended && n_ > 0 && !abort_t_) {
     add(VerdictLevel::Caution, "short_run", last_t_,
         "The run ended at " + formatTime_s(last_t_) + ", within the " + brief(L.startup_s) +
-            " s start-up: the tracking was not judged");
-    v.summary = "Ended within the start-up (" + brief(L.startup_s) + " s): not judged.";
+            (approach_ ? " s approach" : " s start-up") + ": the tracking was not judged");
+    v.summary =
+        std::string(approach_ ? "Ended within the approach (" : "Ended within the start-up (") +
+        brief(L.startup_s) + " s): not judged.";
   } else {
-    v.summary = "Start-up (first " + brief(L.startup_s) + " s): judged from " + brief(L.startup_s) +
-                " s on.";
+    v.summary = std::string(approach_ ? "Approach" : "Start-up") + " (first " + brief(L.startup_s) +
+                " s): judged from " + brief(L.startup_s) + " s on.";
   }
 
   std::stable_sort(v.reasons.begin(), v.reasons.end(),

@@ -1,5 +1,6 @@
 # One test executable per engine header (STYLE: tests mirror the tree).
 set(KJOSIM_ENGINE_TESTS
+  approach_test
   control_laws_test
   controller_test
   controller_changes_test

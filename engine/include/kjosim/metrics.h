@@ -62,7 +62,8 @@ class MetricsAccumulator {
 };
 
 /// Metrics as the JSON object of the CLI contract (one line). After the contract's keys:
-/// ..., duration_s, ts_bound_note, verdict ("ok" | "caution" | "not_ok"), verdict_reasons.
+/// ..., duration_s, ts_bound_note, verdict ("ok" | "caution" | "not_ok"), verdict_reasons; with
+/// start = approach also start ("approach") and judged_from_s (the end of the approach).
 std::string metricsToJson(const RunMetrics& m, double wall_time_s);
 
 }  // namespace kjosim

@@ -25,6 +25,9 @@ struct PatientData {
   std::optional<double> shank_inertia_kgm2;  // about the knee axis
   double knee_viscous_Nms_per_rad = 0.5;     // fvk
   double knee_coulomb_Nm = 0.3;              // fsk
+  // Knee angle at which this patient sits in the device before it moves (seated, shank
+  // hanging: 90 deg); where a run with start = approach begins (docs/model.md §9.2).
+  double rest_angle_deg = 90.0;
 };
 
 struct OrthosisData {

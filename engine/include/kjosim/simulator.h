@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "kjosim/approach.h"
 #include "kjosim/controller.h"
 #include "kjosim/controller_changes.h"
 #include "kjosim/human_torque.h"
@@ -30,11 +31,17 @@ inline constexpr std::array<std::string_view, 2> kFractionalMethodNames = {"fast
 
 struct RunSettings {
   double duration_s = 20.0;
-  bool continuous = false;  // run until stopped (GUI); duration then only sizes buffers
-  double dt_s = 1e-3;       // control period h
-  long long substeps = 10;  // RK4 substeps per period
-  double theta0_deg = 0.0;
-  double omega0_deg_s = 0.0;
+  bool continuous = false;    // run until stopped (GUI); duration then only sizes buffers
+  double dt_s = 1e-3;         // control period h
+  long long substeps = 10;    // RK4 substeps per period
+  double theta0_deg = 0.0;    // start = paper only
+  double omega0_deg_s = 0.0;  // start = paper only
+  // paper: theta(0) = theta0_deg and the exercise from t = 0 (the paper's scenario); approach:
+  // theta(0) = the profile's patient.rest_angle_deg at rest, approach_s of minimum-jerk approach
+  // to the exercise's first point, then the exercise shifted by approach_s (approach.h). The run
+  // lasts duration_s in all (the approach included); its time axis starts at the approach.
+  StartMode start = StartMode::Paper;
+  double approach_s = 3.0;
   FractionalMethod fractional = FractionalMethod::Fast;
   double soe_tolerance = 1e-10;
   double reach_tolerance = 1e-3;  // |s| threshold of the measured reaching time
@@ -42,6 +49,10 @@ struct RunSettings {
 };
 
 void visitFields(FieldVisitor& v, RunSettings& run);
+
+/// When the exercise starts in run time: approach_s with start = approach, else 0 s. The
+/// verdict's start-up then ends there (docs/model.md §9.2).
+double exerciseStart_s(const RunSettings& run);
 
 struct Scenario {
   Profile profile;
@@ -57,6 +68,12 @@ struct Scenario {
 /// ("profile.patient.body_mass_kg", "run.duration_s", "controller_changes[1]", "trajectory").
 /// Empty when the scenario may run.
 FieldProblems checkScenario(const Scenario& scenario);
+
+/// The reference the controller follows over a run, in run time: the exercise itself with
+/// start = paper; with start = approach the minimum-jerk approach from from_rad (the angle
+/// measured at t = 0) followed by the exercise shifted by approach_s. Throws
+/// std::invalid_argument (the rule broken) for an invalid trajectory spec.
+std::unique_ptr<Trajectory> makeRunTrajectory(const Scenario& scenario, double from_rad);
 
 /// The Lemma 1 bound (paper Eq. 37) on the reaching time, evaluated from the surface the
 /// controller actually drives: for FFOASMC s(h) after the first control step, because
@@ -162,6 +179,9 @@ class Simulation {
   /// Returns false and sets fault_ when the row cannot be computed.
   bool computeRow(bool drive_off);
   void applyScheduledChanges(double t_s);
+  /// The knee angle the device measures at t = 0, which the approach starts from: the one place
+  /// the start-up reads the angle (today the true angle; the sensed angle once sensing exists).
+  double measuredStartAngle_rad() const;
   Scenario scenario_;
   PlantParameters derived_;
   std::unique_ptr<HumanTorque> human_;

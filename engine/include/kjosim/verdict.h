@@ -70,6 +70,8 @@ struct Verdict {
   std::string summary;                 // one plain-words line, also when OK
   bool final = false;                  // false: the verdict so far of a run still going
   double judged_until_s = 0.0;         // time of the last step seen
+  double startup_end_s = 0.0;          // judged from this time on (the start-up excluded)
+  bool startup_is_approach = false;    // the start-up is the device's approach (start = approach)
 };
 
 std::string_view verdictToken(VerdictLevel level);
@@ -78,7 +80,10 @@ std::string_view verdictWords(VerdictLevel level);
 class VerdictJudge {
  public:
   /// i_max_A: the drive's current limit; step_s: the control period h (time per row).
-  VerdictJudge(const ClinicalLimits& limits, double i_max_A, double step_s);
+  /// startup_is_approach: limits.startup_s is the device's approach (start = approach), and the
+  /// reasons say "after the approach" instead of "after start-up".
+  VerdictJudge(const ClinicalLimits& limits, double i_max_A, double step_s,
+               bool startup_is_approach = false);
 
   /// One control step at t_s (rows in time order, one per control period), as in the CSV row:
   /// error and angle in rad, applied current in A, saturated = the command was clipped.
@@ -96,6 +101,7 @@ class VerdictJudge {
  private:
   ClinicalLimits limits_;
   double i_max_A_, h_;
+  bool approach_;
   long long n_ = 0;
   double last_t_ = 0.0;
   // After start-up.
