@@ -12,7 +12,6 @@ namespace kjosim::ui {
 namespace {
 constexpr double kRadToDeg = 57.295779513082320876798;
 const QString kKey = "theta0_deg";
-const QString kStartKey = "start";
 
 bool isPaperSinusoid(const TrajectorySpec& s) {
   const TrajectorySpec paper;
@@ -25,7 +24,6 @@ bool isPaperSinusoid(const TrajectorySpec& s) {
 StartAngleDefault::StartAngleDefault(TrajectoryPanel* trajectory, FieldForm* run_form)
     : QObject(trajectory), trajectory_(trajectory), run_form_(run_form) {
   last_auto_ = run_form_->text(kKey);
-  last_auto_start_ = run_form_->text(kStartKey);
   connect(trajectory_, &TrajectoryPanel::changed, this, &StartAngleDefault::follow);
   follow();
 }
@@ -42,29 +40,12 @@ std::optional<double> StartAngleDefault::defaultTheta0_deg(const TrajectorySpec&
   }
 }
 
-StartMode StartAngleDefault::defaultStart(const TrajectorySpec& spec) {
-  return isPaperSinusoid(spec) ? StartMode::Paper : StartMode::Approach;
-}
-
 bool StartAngleDefault::userSet() const {
   return run_form_->text(kKey) != last_auto_;
 }
 
-bool StartAngleDefault::userSetStart() const {
-  return run_form_->text(kStartKey) != last_auto_start_;
-}
-
 void StartAngleDefault::follow() {
-  if (!trajectory_->problems().isEmpty()) return;
-  if (!userSetStart()) {
-    const QString start(
-        kStartModeNames[static_cast<std::size_t>(defaultStart(trajectory_->spec()))].data());
-    if (start != run_form_->text(kStartKey)) {
-      last_auto_start_ = start;
-      run_form_->setText(kStartKey, start);  // an edit of the run form: undoable like a pick
-    }
-  }
-  if (userSet()) return;
+  if (userSet() || !trajectory_->problems().isEmpty()) return;
   const auto want = defaultTheta0_deg(trajectory_->spec());
   if (!want) return;
   const QString text = QString::fromStdString(formatNumber(*want));
