@@ -10,6 +10,12 @@ namespace {
 // The typical device (docs/device.md "The typical device": the data-sheet reasoning for each).
 std::vector<DeviceSetting> typicalSettings() {
   return {
+      {"encoder", "profile.sensing.encoder_counts_per_rev", "4096"},
+      {"noise", "profile.sensing.angle_noise_deg", "0.02"},
+      {"velocity_filter", "profile.sensing.velocity_filter_Hz", "50"},
+      {"delay", "profile.sensing.delay_periods", "1"},
+      {"current_lag", "profile.drive.current_bandwidth_Hz", "500"},
+      {"approach", "run.start", "approach"},
       {"chi_floor", "controller.chi_min", "0.01"},
       {"freeze", "controller.adaptation_when_saturated", "freeze"},
   };

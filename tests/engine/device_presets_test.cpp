@@ -16,6 +16,12 @@ struct Documented {
   std::string part, path, value;
 };
 const std::vector<Documented> kDocumentedTypical = {
+    {"encoder", "profile.sensing.encoder_counts_per_rev", "4096"},
+    {"noise", "profile.sensing.angle_noise_deg", "0.02"},
+    {"velocity_filter", "profile.sensing.velocity_filter_Hz", "50"},
+    {"delay", "profile.sensing.delay_periods", "1"},
+    {"current_lag", "profile.drive.current_bandwidth_Hz", "500"},
+    {"approach", "run.start", "approach"},
     {"chi_floor", "controller.chi_min", "0.01"},
     {"freeze", "controller.adaptation_when_saturated", "freeze"},
 };
@@ -54,6 +60,12 @@ TEST_CASE("typical applies exactly the documented values, and nothing else", "[d
     CHECK(scenarioFieldText(sc, d.path) == d.value);
     CHECK(scenarioFieldText(base, d.path) != d.value);  // each setting changes something
   }
+  CHECK(sc.profile.sensing.encoder_counts_per_rev == 4096.0);
+  CHECK(sc.profile.sensing.angle_noise_deg == 0.02);
+  CHECK(sc.profile.sensing.velocity_filter_Hz == 50.0);
+  CHECK(sc.profile.sensing.delay_periods == 1);
+  CHECK(sc.profile.drive.current_bandwidth_Hz == 500.0);
+  CHECK(sc.run.start == StartMode::Approach);
   CHECK(sc.controller.chi_min == 0.01);
   CHECK(sc.controller.adaptation_when_saturated == SaturatedAdaptation::Freeze);
   CHECK(matchingDevicePreset(sc) == &typical);
