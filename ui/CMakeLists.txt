@@ -17,6 +17,8 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/live_chart.h
   include/kjosim/ui/main_window.h
   include/kjosim/ui/metrics_panel.h
+  include/kjosim/ui/device_preset_box.h
+  include/kjosim/ui/long_session_notice.h
   include/kjosim/ui/notice_strip.h
   include/kjosim/ui/problem_words.h
   include/kjosim/ui/profile_panel.h
@@ -63,6 +65,8 @@ add_library(kjosim_ui STATIC
   src/live_chart.cpp
   src/main_window.cpp
   src/metrics_panel.cpp
+  src/device_preset_box.cpp
+  src/long_session_notice.cpp
   src/notice_strip.cpp
   src/problem_words.cpp
   src/profile_panel.cpp

@@ -34,6 +34,8 @@ add_executable(kjosim_ui_tests
   rehearse_panel_test.cpp
   study_results_view_test.cpp
   study_results_map_test.cpp
+  long_session_ui_test.cpp
+  device_preset_ui_test.cpp
 )
 add_executable(kjosim_ui_thread_tests EXCLUDE_FROM_ALL ${KJOSIM_UI_THREAD_TEST_SOURCES})
 foreach(exe kjosim_ui_tests kjosim_ui_thread_tests)
@@ -46,7 +48,8 @@ set(KJOSIM_UI_TSAN_ROOMS sample_ring engine_bridge stress_bridge compare_runner 
 foreach(room sample_ring run_history live_chart channels engine_bridge profile_store main_window recovery
              stress_bridge stress_window soak compare_claims compare_runner control_laws_ui run_controls
              layout verdict_ui stop_keys session_files undo recovery_files field_variants problem_rows
-             scenario_model run_controller rehearse rehearse_runner study_results)
+             scenario_model run_controller rehearse rehearse_runner study_results
+             long_session_ui device_preset_ui)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)
@@ -83,5 +86,5 @@ endif()
 # same reason, run alone too. The layout tests measure geometry (no timing): they run in parallel.
 set_tests_properties(ui.main_window ui.engine_bridge ui.stress_bridge ui.stress_window
                      ui.stop_keys ui.run_controls ui.verdict_ui ui.scenario_model ui.run_controller
-                     ui.rehearse
+                     ui.rehearse ui.long_session_ui ui.device_preset_ui
                      PROPERTIES RUN_SERIAL TRUE)

@@ -259,7 +259,7 @@ void ControllerPanel::updateVisibility() {
     if (key == "type") continue;
     bool shown = !law || law->uses(key);
     // Rows that matter only with one switching function.
-    if (key == "chi_n") shown = shown && sw == "pseudo";
+    if (key == "chi_n" || key == "chi_min") shown = shown && sw == "pseudo";
     if (key == "phi") shown = shown && (sw == "sat" || sw == "tanh");
     f->setRowVisible(QString::fromStdString(key), shown);
   }

@@ -22,7 +22,9 @@
 #include <algorithm>
 
 #include "kjosim/ui/controller_panel.h"
+#include "kjosim/ui/device_preset_box.h"
 #include "kjosim/ui/edit_history.h"
+#include "kjosim/ui/long_session_notice.h"
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/notice_strip.h"
 #include "kjosim/ui/profile_panel.h"
@@ -113,6 +115,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   profile_panel_ = new ProfilePanel(options_.dirs, tabs_);
   trajectory_panel_ = new TrajectoryPanel(options_.dirs, tabs_);
   controller_panel_ = new ControllerPanel(tabs_);
+  notices->addNotice(new LongSessionNotice(model_, run_, controller_panel_, central));
+  new DevicePresetBox(model_, profile_panel_, controller_panel_);  // in the Patient tab
   new StartAngleDefault(trajectory_panel_, controller_panel_->runForm());
   compare_panel_ = new ComparePanel(tabs_);
   tabs_->addTab(profile_panel_, "1  Patient");

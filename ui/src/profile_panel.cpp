@@ -306,6 +306,7 @@ void ProfilePanel::setEditable(bool editable) {
   form_->setEditable(editable);
   list_->setEnabled(editable);
   updateButtons();
+  emit editableChanged(editable);
 }
 
 void ProfilePanel::onEdited() {

@@ -151,6 +151,7 @@ bool RunController::drain() {
   drained_.clear();
   bridge_.samples().popInto(drained_);
   for (const Sample& s : drained_) history_.append(s);
+  if (!drained_.empty()) emit rowsDrained(drained_);
   // Falling behind wall-clock x speed: said while it lasts, with the speed achieved.
   QString lag;
   if (bridge_.state() == State::Running && bridge_.fallingBehind()) {

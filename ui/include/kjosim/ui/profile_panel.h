@@ -56,6 +56,7 @@ class ProfilePanel : public QWidget {
   /// Scenario problems about the profile (without the "profile." prefix) shown inline.
   void setExternalProblems(const FieldProblems& problems);
   void setEditable(bool editable);
+  bool isEditable() const { return editable_; }
 
   QString currentPath() const { return path_; }
   /// What the drop-down shows ("Spastic adult  (bundled)", "Mine  (from session)").
@@ -76,6 +77,8 @@ class ProfilePanel : public QWidget {
   void message(const QString& text);
   /// The user picked a profile file in the drop-down (for the recent files).
   void profileChosen(const QString& path);
+  /// setEditable() changed it (a run started or ended).
+  void editableChanged(bool editable);
 
  private:
   void onSelected(int index);

@@ -111,6 +111,8 @@ class RunController : public QObject {
   /// dropped).
   void stateChanged(kjosim::ui::EngineBridge::State state);
   void runNoticeChanged(const QString& text);
+  /// The rows drain() just moved into history(), in time order (emitted only when there are any).
+  void rowsDrained(const std::vector<kjosim::Sample>& rows);
   /// The comparisons were added to or cleared.
   void comparisonsChanged();
   /// comparing() changed.
