@@ -24,6 +24,7 @@
 #include "cli_man_page.h"
 #include "kjosim/control_law.h"
 #include "kjosim/data_location.h"
+#include "kjosim/device_presets.h"
 #include "kjosim/io.h"
 #include "kjosim/recorder.h"
 #include "kjosim/simulator.h"
@@ -62,18 +63,30 @@ std::optional<std::size_t> indexOf(const std::array<std::string_view, N>& names,
 
 struct RunOptions {
   std::string session, profile, trajectory, controller, switching, regressor, psi0, fractional;
-  std::optional<double> duration_s, dt_s;
+  std::string device, device_parts, saturated_adaptation;
+  std::string start;  // paper | approach (run.start)
+  std::optional<double> duration_s, dt_s, approach_s;
   std::optional<long long> substeps;
   std::vector<std::string> sets;
   std::string out_csv, metrics_json;
 };
 
+/// The profile's device settings reachable with --set under their own keys (docs/model.md §9):
+/// the drive's current loop and the sensing section.
+const std::vector<std::string>& deviceSettingNames() {
+  static const std::vector<std::string> names = {"current_bandwidth_Hz", "encoder_counts_per_rev",
+                                                 "angle_noise_deg",      "noise_seed",
+                                                 "velocity_filter_Hz",   "delay_periods"};
+  return names;
+}
+
 /// The controller parameters reachable with --set: every law's gains (the table of laws), then
-/// the drive's current limit.
+/// the drive's current limit and the device settings.
 const std::vector<std::string>& settableNames() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = controllerGainNames();
     n.emplace_back("i_max");
+    for (const auto& d : deviceSettingNames()) n.push_back(d);
     return n;
   }();
   return names;
@@ -107,6 +120,24 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
     if (!tr) return std::nullopt;
     sc.trajectory = *tr;
   }
+  // The device preset before the other flags: --controller, --switching, --set ... refine it.
+  if (o.device.empty() && !o.device_parts.empty())
+    problems.push_back({"", "--device-parts", "needs --device (the preset the parts are of)"});
+  if (!o.device.empty()) {
+    if (const DevicePreset* preset = findDevicePreset(o.device)) {
+      std::vector<std::string> parts;
+      for (std::size_t at = 0; !o.device_parts.empty() && at <= o.device_parts.size();) {
+        const std::size_t comma = std::min(o.device_parts.find(',', at), o.device_parts.size());
+        parts.push_back(o.device_parts.substr(at, comma - at));
+        at = comma + 1;
+      }
+      for (const FieldProblem& p : applyDevicePreset(*preset, sc, parts))
+        problems.push_back({"", "--device " + o.device, p.str()});
+    } else {
+      problems.push_back(
+          {"", "--device", "must be " + devicePresetTokens("|") + " (got \"" + o.device + "\")"});
+    }
+  }
   auto pick = [&](const auto& names, const std::string& token, const char* flag, auto& target) {
     if (token.empty()) return;
     if (auto i = indexOf(names, token)) {
@@ -130,6 +161,9 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
   pick(kRegressorNames, o.regressor, "regressor", sc.controller.regressor);
   pick(kInitialEstimateNames, o.psi0, "psi0", sc.controller.psi0);
   pick(kFractionalMethodNames, o.fractional, "fractional", sc.run.fractional);
+  pick(kSaturatedAdaptationNames, o.saturated_adaptation, "adaptation-when-saturated",
+       sc.controller.adaptation_when_saturated);
+  pick(kStartModeNames, o.start, "start", sc.run.start);
   auto setRun = [&](const char* key, const char* flag, double value) {
     const std::string err = setNumberField(sc.run, key, value);
     if (!err.empty()) problems.push_back({"", flag, err});
@@ -137,6 +171,7 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
   if (o.duration_s) setRun("duration_s", "--duration", *o.duration_s);
   if (o.dt_s) setRun("dt_s", "--dt", *o.dt_s);
   if (o.substeps) setRun("substeps", "--substeps", static_cast<double>(*o.substeps));
+  if (o.approach_s) setRun("approach_s", "--approach", *o.approach_s);
   for (const std::string& s : o.sets) {
     const auto eq = s.find('=');
     const std::string name = s.substr(0, eq);
@@ -162,7 +197,10 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
       problems.push_back({"", "--set " + name, "value must be a number (got \"" + text + "\")"});
       continue;
     }
+    const auto& device = deviceSettingNames();
+    const bool of_profile = std::find(device.begin(), device.end(), name) != device.end();
     const std::string err = name == "i_max" ? setNumberField(sc.profile, "i_max_A", value)
+                            : of_profile    ? setNumberField(sc.profile, name, value)
                                             : setNumberField(sc.controller, name, value);
     if (!err.empty()) problems.push_back({"", "--set " + name, err});
   }
@@ -325,6 +363,18 @@ int main(int argc, char** argv) {
   run->add_option("--regressor", ro.regressor, "paper | extended");
   run->add_option("--psi0", ro.psi0, "zero | nominal");
   run->add_option("--fractional", ro.fractional, "fast | reference");
+  run->add_option("--adaptation-when-saturated", ro.saturated_adaptation,
+                  "continue (the paper) | freeze (no adaptation on a clipped command)");
+  run->add_option("--device", ro.device,
+                  devicePresetTokens(" | ") +
+                      ": realism preset applied before the other flags (docs/device.md)");
+  run->add_option("--device-parts", ro.device_parts,
+                  "PART,PART...: only these parts of the --device preset (e.g. sensing,drive)");
+  run->add_option("--start", ro.start,
+                  "paper (theta0, the exercise from t = 0; default) | approach (from the "
+                  "profile's rest angle, a minimum-jerk approach first)");
+  run->add_option("--approach", ro.approach_s,
+                  "Approach duration with --start approach, s (default 3; part of --duration)");
   run->add_option("--set", ro.sets, "NAME=VALUE for " + joined(settableNames(), " "))->take_all();
   run->add_option("--out", ro.out_csv, "Write every control step to FILE.csv");
   run->add_option("--metrics", ro.metrics_json, "Also write the metrics JSON to FILE.json");

@@ -11,9 +11,11 @@ add_library(kjosim_engine
   src/io_documents.cpp
   src/io_json.cpp
   src/paper.cpp
+  src/approach.cpp
   src/metrics.cpp
   src/plant.cpp
   src/problem.cpp
+  src/device.cpp
   src/profile.cpp
   src/profile_folders.cpp
   src/recorder.cpp
@@ -23,6 +25,7 @@ add_library(kjosim_engine
   src/simulator.cpp
   src/study.cpp
   src/study_io.cpp
+  src/device_presets.cpp
   src/study_presets.cpp
   src/study_results_io.cpp
   src/study_words.cpp

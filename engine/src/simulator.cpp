@@ -34,6 +34,13 @@ void visitFields(FieldVisitor& v, RunSettings& r) {
   v.number({"theta0_deg", "deg", 0.0, 120.0, false, false, "Initial knee angle"}, r.theta0_deg);
   v.number({"omega0_deg_s", "deg/s", -500.0, 500.0, false, false, "Initial knee velocity"},
            r.omega0_deg_s);
+  visitChoice(v, "start", kStartModeNames, r.start,
+              "paper (theta0_deg, the exercise from t = 0) | approach (from the profile's rest "
+              "angle, a minimum-jerk approach of approach_s to the exercise's first point)");
+  v.number({"approach_s", "s", 0.0, 600.0, true, false,
+            "start = approach: duration of the approach (part of duration_s; the exercise "
+            "starts after it)"},
+           r.approach_s);
   visitChoice(v, "fractional", kFractionalMethodNames, r.fractional,
               "fast (sum of exponentials, O(1) per step) | reference (full memory, O(n))");
   v.number({"soe_tolerance", "", 1e-14, 1e-2, false, false,
@@ -45,6 +52,38 @@ void visitFields(FieldVisitor& v, RunSettings& r) {
   v.number(
       {"reach_hold_s", "s", 0.0, 100.0, false, false, "How long |s| must stay below the tolerance"},
       r.reach_hold_s);
+}
+
+double exerciseStart_s(const RunSettings& run) {
+  return run.start == StartMode::Approach ? run.approach_s : 0.0;
+}
+
+namespace {
+/// The clinical limits the verdict applies: with start = approach the start-up is the approach
+/// (judged from its end, docs/model.md §9.2), else the profile's limits.startup_s.
+ClinicalLimits startupLimits(const Scenario& sc) {
+  ClinicalLimits limits = sc.profile.clinical;
+  if (sc.run.start == StartMode::Approach) limits.startup_s = sc.run.approach_s;
+  return limits;
+}
+
+/// The scenario as the simulation runs it: with start = approach the knee starts seated at rest
+/// at the profile's rest angle (theta0_deg and omega0_deg_s then say so).
+Scenario withStartUp(const Scenario& sc) {
+  Scenario out = sc;
+  if (sc.run.start == StartMode::Approach) {
+    out.run.theta0_deg = sc.profile.patient.rest_angle_deg;
+    out.run.omega0_deg_s = 0.0;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<Trajectory> makeRunTrajectory(const Scenario& sc, double from_rad) {
+  auto exercise = makeTrajectory(sc.trajectory);
+  if (sc.run.start == StartMode::Paper) return exercise;
+  return std::make_unique<ApproachTrajectory>(std::move(exercise), from_rad, sc.run.approach_s);
 }
 
 FieldProblems checkScenario(const Scenario& sc) {
@@ -74,9 +113,25 @@ FieldProblems checkScenario(const Scenario& sc) {
               "");
   try {
     const auto tr = makeTrajectory(sc.trajectory);
-    const double duration = r.continuous ? std::numeric_limits<double>::infinity() : r.duration_s;
+    const double start_s = exerciseStart_s(r);
+    const double duration = r.continuous ? std::numeric_limits<double>::infinity()
+                                         : std::max(r.duration_s - start_s, 0.0);
     for (const auto& v : checkLimits(*tr, sc.profile.limits, duration, r.dt_s)) {
       out.push_back({"trajectory", v.message, ""});
+    }
+    if (r.start == StartMode::Approach) {
+      // From the rest angle; the run starts from the angle measured there, which differs only
+      // by the sensor's error. Times in run time; a breach at the junction is the exercise's.
+      const auto run_tr = makeRunTrajectory(sc, sc.profile.patient.rest_angle_deg * kDeg);
+      for (const auto& v : checkLimits(*run_tr, sc.profile.limits, start_s, r.dt_s)) {
+        if (v.t_s < start_s - 1e-9) {
+          out.push_back({"run.approach_s",
+                         "the approach from the " +
+                             formatNumber(sc.profile.patient.rest_angle_deg) +
+                             " deg rest angle breaks a limit (lengthen it): " + v.message,
+                         formatNumber(r.approach_s)});
+        }
+      }
     }
   } catch (const std::invalid_argument& e) {
     out.push_back({"trajectory", e.what(), ""});
@@ -102,12 +157,13 @@ const Scenario& Simulation::throwIfInvalid(const Scenario& scenario) {
 }
 
 Simulation::Simulation(const Scenario& scenario, ProbeTag)
-    : scenario_(scenario),
+    : scenario_(withStartUp(scenario)),
       h_(scenario.run.dt_s),
       rate_Hz_(std::fabs(1.0 / h_ - std::round(1.0 / h_)) < 1e-9 ? std::round(1.0 / h_) : 0.0),
       substeps_(scenario.run.substeps),
       metrics_(scenario.run.dt_s, scenario.run.reach_tolerance, scenario.run.reach_hold_s),
-      judge_(scenario.profile.clinical, scenario.profile.drive.i_max_A, scenario.run.dt_s) {
+      judge_(startupLimits(scenario), scenario.profile.drive.i_max_A, scenario.run.dt_s,
+             scenario.run.start == StartMode::Approach) {
   // Checked by the caller: the public constructor, or the probe of a checked scenario (its
   // first steps are a shorter run of the same setup, so they pass the same checks).
   const RunSettings& run = scenario_.run;
@@ -116,16 +172,25 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
   derived_ = derivePlant(scenario_.profile);
   human_ = std::make_unique<HumanTorque>(scenario_.profile.human_torque, horizon_s);
   plant_ = std::make_unique<Plant>(derived_, human_.get());
-  trajectory_ = makeTrajectory(scenario_.trajectory);
   const ControllerParams& cp = scenario_.controller;
   Eigen::VectorXd psi0 = nominalEstimate(cp, derived_, human_->constantPart());
   if (cp.psi0 == InitialEstimate::Zero) psi0.setZero();
   controller_ = std::make_unique<Controller>(
       cp, ControlLawContext{h_, run.fractional, SoeSettings{run.soe_tolerance, horizon_s},
-                            std::move(psi0), derived_});
+                            std::move(psi0), derived_, scenario_.profile.drive.i_max_A});
   state_ = {run.theta0_deg * kDeg, run.omega0_deg_s * kDeg};
+  const Profile& pr = scenario_.profile;  // docs/model.md §9: only a non-ideal device is modelled
+  if (!sensingIsIdeal(pr.sensing) || !driveIsIdeal(pr.drive))
+    device_ = std::make_unique<Device>(pr.sensing, pr.drive, h_, substeps_, state_);
   planned_steps_ = static_cast<long long>(std::llround(run.duration_s / h_)) + 1;
   bound_.note = "not evaluated (a probe of the first steps)";
+  // Start-up (docs/model.md §9.2): from the angle the device measures at t = 0 (the sensors
+  // exist by now), the approach, then the exercise; with start = paper the exercise itself.
+  trajectory_ = makeRunTrajectory(scenario_, measuredStartAngle_rad());
+}
+
+double Simulation::measuredStartAngle_rad() const {
+  return state_.theta_rad;
 }
 
 ReachingTimeBound Simulation::boundFromFirstSteps(const Scenario& scenario) {
@@ -215,6 +280,8 @@ std::string Simulation::applyControllerParams(const ControllerParams& p) {
     return "beta can only change between runs (the fractional memory depends on it)";
   if (p.regressor != now.regressor) return "the regressor can only change between runs";
   if (p.psi0 != now.psi0) return "the initial estimate only matters at the start of a run";
+  if (p.adaptation_when_saturated != now.adaptation_when_saturated)
+    return "the adaptation while saturated can only change between runs";
   ControllerParams copy = p;
   const auto problems = checkFields(copy);
   if (!problems.empty()) return problems.front().str();
@@ -230,6 +297,7 @@ std::string Simulation::applyControllerChanges(const std::vector<ControllerChang
   controller_->setGains(params);
   scenario_.controller = params;
   scenario_.profile.drive.i_max_A = profile.drive.i_max_A;
+  controller_->setCurrentLimit(profile.drive.i_max_A);
   const double t = time_s();
   for (ControllerChange c : changes) {
     c.t_s = t;
@@ -258,8 +326,12 @@ bool Simulation::advance() {
   applyScheduledChanges(timeOf(n_));
   if (!computeRow(false)) return false;
   const double t = sample_.t_s;
-  state_ = plant_->integrate(t, state_, sample_.current_A, h_ / static_cast<double>(substeps_),
-                             substeps_, cos_theta_, sin_theta_);
+  const double dt_s = h_ / static_cast<double>(substeps_);
+  const double* lagged_A = device_ ? device_->substepCurrents() : nullptr;  // per substep
+  state_ = lagged_A
+               ? plant_->integrate(t, state_, lagged_A, dt_s, substeps_, cos_theta_, sin_theta_)
+               : plant_->integrate(t, state_, sample_.current_A, dt_s, substeps_, cos_theta_,
+                                   sin_theta_);
   ++n_;
   const double t_next = timeOf(n_);
   if (!std::isfinite(state_.theta_rad) || std::fabs(state_.theta_rad) > kMaxAbsTheta_rad) {
@@ -294,7 +366,15 @@ bool Simulation::computeRow(bool drive_off) {
   // One sincos for the controller's regressor and the plant's gravity term (advance()).
   cos_theta_ = std::cos(state_.theta_rad);
   sin_theta_ = std::sin(state_.theta_rad);
-  const ControlOutput out = controller_->update(t, state_, ref, cos_theta_);
+  // The controller sees the sensor's reading, the plant keeps the truth (docs/model.md §9).
+  PlantState measured = state_;
+  double cos_measured = cos_theta_;
+  const bool sensed = device_ && !device_->sensingIdeal();
+  if (sensed) {
+    measured = device_->measure(state_);
+    cos_measured = std::cos(measured.theta_rad);
+  }
+  const ControlOutput out = controller_->update(t, measured, ref, cos_measured);
 
   auto fail = [&](const char* signal, double value, double limit = 0.0) {
     fault_ = Fault{t, signal, value, limit};
@@ -315,13 +395,16 @@ bool Simulation::computeRow(bool drive_off) {
     }
   }
   const double i_max = scenario_.profile.drive.i_max_A;
-  const double current = drive_off ? 0.0 : std::clamp(out.command_A, -i_max, i_max);
+  const double current = drive_off ? 0.0
+                         : device_
+                             ? device_->startPeriod(device_->driveReference(out.command_A), i_max)
+                             : std::clamp(out.command_A, -i_max, i_max);
   row.t_s = t;
   row.theta_d_rad = ref.angle_rad;
   row.theta_rad = state_.theta_rad;
   row.omega_d_rad_s = ref.velocity_rad_s;
   row.omega_rad_s = state_.omega_rad_s;
-  row.error_rad = out.error_rad;
+  row.error_rad = sensed ? ref.angle_rad - state_.theta_rad : out.error_rad;  // the true error
   row.surface_rad_s = out.surface_rad_s;
   row.current_A = current;
   row.current_cmd_A = drive_off ? 0.0 : out.command_A;
@@ -329,6 +412,8 @@ bool Simulation::computeRow(bool drive_off) {
   row.saturated = !drive_off && std::fabs(out.command_A) > i_max;
   row.stop_contact = plant_->inContactWithStop(state_);
   row.emergency_stop = drive_off;
+  row.theta_meas_rad = measured.theta_rad;
+  row.omega_meas_rad_s = measured.omega_rad_s;
   metrics_.add(t, row.error_rad, row.surface_rad_s, current, row.saturated, row.stop_contact);
   judge_.add(t, row.theta_rad, row.error_rad, current, row.saturated, row.stop_contact);
   return true;

@@ -1,5 +1,6 @@
 # One test executable per engine header (STYLE: tests mirror the tree).
 set(KJOSIM_ENGINE_TESTS
+  approach_test
   control_laws_test
   controller_test
   controller_changes_test
@@ -21,6 +22,10 @@ set(KJOSIM_ENGINE_TESTS
   problems_test
   data_location_test
   tune_test
+  long_session_test
+  saturated_adaptation_test
+  device_presets_test
+  device_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)

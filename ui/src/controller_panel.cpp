@@ -248,6 +248,8 @@ void ControllerPanel::applyPending() {
     later = "beta can only change between runs (the fractional memory depends on it)";
   if (p.regressor != in_force_.regressor) later = "the regressor can only change between runs";
   if (p.psi0 != in_force_.psi0) later = "the initial estimate only matters at the start of a run";
+  if (p.adaptation_when_saturated != in_force_.adaptation_when_saturated)
+    later = "the adaptation while saturated can only change between runs";
   const auto changes = diffControllerParams(in_force_, p, 0.0);
   apply_->setEnabled(false);
   if (!later.isEmpty() && changes.empty()) {
@@ -298,7 +300,7 @@ void ControllerPanel::updateVisibility() {
     if (key == "type") continue;
     bool shown = !law || law->uses(key);
     // Rows that matter only with one switching function.
-    if (key == "chi_n") shown = shown && sw == "pseudo";
+    if (key == "chi_n" || key == "chi_min") shown = shown && sw == "pseudo";
     if (key == "phi") shown = shown && (sw == "sat" || sw == "tanh");
     f->setRowVisible(QString::fromStdString(key), shown);
   }

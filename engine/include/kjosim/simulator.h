@@ -14,8 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "kjosim/approach.h"
 #include "kjosim/controller.h"
 #include "kjosim/controller_changes.h"
+#include "kjosim/device.h"
 #include "kjosim/human_torque.h"
 #include "kjosim/metrics.h"
 #include "kjosim/plant.h"
@@ -30,11 +32,17 @@ inline constexpr std::array<std::string_view, 2> kFractionalMethodNames = {"fast
 
 struct RunSettings {
   double duration_s = 20.0;
-  bool continuous = false;  // run until stopped (GUI); duration then only sizes buffers
-  double dt_s = 1e-3;       // control period h
-  long long substeps = 10;  // RK4 substeps per period
-  double theta0_deg = 0.0;
-  double omega0_deg_s = 0.0;
+  bool continuous = false;    // run until stopped (GUI); duration then only sizes buffers
+  double dt_s = 1e-3;         // control period h
+  long long substeps = 10;    // RK4 substeps per period
+  double theta0_deg = 0.0;    // start = paper only
+  double omega0_deg_s = 0.0;  // start = paper only
+  // paper: theta(0) = theta0_deg and the exercise from t = 0 (the paper's scenario); approach:
+  // theta(0) = the profile's patient.rest_angle_deg at rest, approach_s of minimum-jerk approach
+  // to the exercise's first point, then the exercise shifted by approach_s (approach.h). The run
+  // lasts duration_s in all (the approach included); its time axis starts at the approach.
+  StartMode start = StartMode::Paper;
+  double approach_s = 3.0;
   FractionalMethod fractional = FractionalMethod::Fast;
   double soe_tolerance = 1e-10;
   double reach_tolerance = 1e-3;  // |s| threshold of the measured reaching time
@@ -42,6 +50,10 @@ struct RunSettings {
 };
 
 void visitFields(FieldVisitor& v, RunSettings& run);
+
+/// When the exercise starts in run time: approach_s with start = approach, else 0 s. The
+/// verdict's start-up then ends there (docs/model.md §9.2).
+double exerciseStart_s(const RunSettings& run);
 
 struct Scenario {
   Profile profile;
@@ -57,6 +69,12 @@ struct Scenario {
 /// ("profile.patient.body_mass_kg", "run.duration_s", "controller_changes[1]", "trajectory").
 /// Empty when the scenario may run.
 FieldProblems checkScenario(const Scenario& scenario);
+
+/// The reference the controller follows over a run, in run time: the exercise itself with
+/// start = paper; with start = approach the minimum-jerk approach from from_rad (the angle
+/// measured at t = 0) followed by the exercise shifted by approach_s. Throws
+/// std::invalid_argument (the rule broken) for an invalid trajectory spec.
+std::unique_ptr<Trajectory> makeRunTrajectory(const Scenario& scenario, double from_rad);
 
 /// The Lemma 1 bound (paper Eq. 37) on the reaching time, evaluated from the surface the
 /// controller actually drives: for FFOASMC s(h) after the first control step, because
@@ -89,13 +107,17 @@ struct Sample {
   double omega_rad_s;
   double error_rad;
   double surface_rad_s;
-  double current_A;           // applied (after saturation)
+  double current_A;           // delivered at t (after delay, current lag and saturation)
   double current_cmd_A;       // commanded f
   std::array<double, 5> psi;  // psi_hat used at t (psi[4] only with the extended regressor)
   double human_torque_Nm;
   bool saturated;
   bool stop_contact;
   bool emergency_stop;  // the row of Simulation::emergencyStop(): drive disabled, 0 A
+  // What the controller read at t (docs/model.md §9); equal to theta_rad, omega_rad_s when the
+  // profile's sensing is ideal. error_rad above is always the true error theta_d - theta.
+  double theta_meas_rad;
+  double omega_meas_rad_s;
 };
 
 /// Why a run stopped early.
@@ -162,12 +184,16 @@ class Simulation {
   /// Returns false and sets fault_ when the row cannot be computed.
   bool computeRow(bool drive_off);
   void applyScheduledChanges(double t_s);
+  /// The knee angle the device measures at t = 0, which the approach starts from: the one place
+  /// the start-up reads the angle (today the true angle; the sensed angle once sensing exists).
+  double measuredStartAngle_rad() const;
   Scenario scenario_;
   PlantParameters derived_;
   std::unique_ptr<HumanTorque> human_;
   std::unique_ptr<Plant> plant_;
   std::unique_ptr<Trajectory> trajectory_;
   std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Device> device_;  // null when sensing and drive are ideal (docs/model.md §9)
   PlantState state_;
   double h_;
   double rate_Hz_;  // 1/h if it is a whole number, else 0
