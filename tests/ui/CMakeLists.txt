@@ -23,6 +23,7 @@ add_executable(kjosim_ui_tests
   run_controls_test.cpp
   layout_test.cpp
   verdict_test.cpp
+  approach_ui_test.cpp
   stop_keys_test.cpp
   session_files_test.cpp
   undo_test.cpp
@@ -44,7 +45,7 @@ endforeach()
 
 set(KJOSIM_UI_TSAN_ROOMS sample_ring engine_bridge stress_bridge compare_runner rehearse_runner)
 foreach(room sample_ring run_history live_chart channels engine_bridge profile_store main_window recovery
-             stress_bridge stress_window soak compare_claims compare_runner control_laws_ui run_controls
+             stress_bridge stress_window soak compare_claims compare_runner control_laws_ui run_controls approach_ui
              layout verdict_ui stop_keys session_files undo recovery_files field_variants problem_rows
              scenario_model run_controller rehearse rehearse_runner study_results)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built

@@ -193,6 +193,8 @@ TEST_CASE("the Ts bound is never 0 s for a start at rest: a value from s(h), or 
       QString::fromStdString(profileDirs().bundled) + "/trajectories/seated-extension.json",
       &error));
   FieldForm* run_form = w.controllerPanel()->runForm();
+  // The seated exercise starts with the device's approach by default; this case is about θ(0).
+  REQUIRE(run_form->setText("start", "paper"));
   // From full extension, 90 deg below the exercise's start at rest: s(0) = 0, yet far off.
   typeInto(run_form, "theta0_deg", "0");
   const QString from_rest = w.controllerPanel()->tsBoundText();

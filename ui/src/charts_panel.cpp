@@ -81,7 +81,8 @@ ChartsPanel::ChartsPanel(std::vector<ChartSpec> charts, QWidget* parent) : QWidg
   startup_box_->setChecked(true);
   startup_box_->setToolTip(
       "The tracking-error chart fits its scale to the run after the start-up transient\n"
-      "(until the measured reaching time, else the Ts bound, else 2 s), so a large initial\n"
+      "(the device's approach when the run starts with one; else until the measured reaching\n"
+      "time, else the Ts bound, else 2 s), so a large initial\n"
       "error does not hide the steady tracking. The start is still drawn (clipped).\n"
       "Untick to fit the whole run.");
   bar->addWidget(startup_box_);
@@ -322,9 +323,20 @@ void ChartsPanel::applyCurrentLimit() {
 }
 
 double ChartsPanel::startupEnd_s() const {
+  if (approach_end_s_) return *approach_end_s_;  // the verdict's start-up too (model.md §9.2)
   if (reached_s_) return *reached_s_;
   if (ts_bound_s_ && *ts_bound_s_ > 0.0) return *ts_bound_s_;
   return 2.0;
+}
+
+void ChartsPanel::setApproach(std::optional<double> end_s) {
+  if (end_s == approach_end_s_) return;
+  approach_end_s_ = end_s;
+  for (Built& b : charts_) {
+    b.chart->setBand(end_s ? std::optional<std::pair<double, double>>({0.0, *end_s}) : std::nullopt,
+                     "approach");
+  }
+  dirty_ = true;
 }
 
 bool ChartsPanel::errorScaleAfterStartup() const {

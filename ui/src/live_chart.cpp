@@ -34,6 +34,7 @@ class TraceLayer final : public QGraphicsItem {
     const double sx = plot.width() / (x1 - x0), sy = plot.height() / (y1 - y0);
     painter->save();
     painter->setClipRect(plot);
+    if (owner_->time_band_) paintBand(painter, plot, x0, sx);
     painter->setRenderHint(QPainter::Antialiasing, true);
     QPolygonF poly;
     for (int layer = 0; layer <= 1; ++layer) {
@@ -66,6 +67,22 @@ class TraceLayer final : public QGraphicsItem {
   }
 
  private:
+  /// The band under the traces: a light fill over its time range, its word at the top left.
+  void paintBand(QPainter* painter, const QRectF& plot, double x0, double sx) const {
+    const double left = std::max(plot.left(), plot.left() + (owner_->time_band_->first - x0) * sx);
+    const double right =
+        std::min(plot.right(), plot.left() + (owner_->time_band_->second - x0) * sx);
+    if (!(right > left)) return;
+    const QRectF r(QPointF(left, plot.top()), QPointF(right, plot.bottom()));
+    painter->fillRect(r, QColor(240, 228, 66, 60));  // palette::kYellow, light
+    if (owner_->time_band_label_.isEmpty()) return;
+    QFont f = painter->font();
+    f.setPointSizeF(std::max(7.0, f.pointSizeF() - 1.0));
+    painter->setFont(f);
+    painter->setPen(QColor(110, 100, 20));
+    painter->drawText(r.adjusted(3.0, 1.0, 0.0, 0.0), Qt::AlignLeft | Qt::AlignTop,
+                      owner_->time_band_label_);
+  }
   LiveChart* owner_;
 };
 
@@ -252,6 +269,13 @@ void LiveChart::setVerticalMarker(QLineSeries* marker, std::optional<double> t_s
   if (marker->name() != name) marker->setName(name);
   setSeriesVisible(marker, t_s.has_value());
   updateReferenceLines();
+}
+
+void LiveChart::setBand(std::optional<std::pair<double, double>> t_range_s, const QString& label) {
+  if (time_band_ == t_range_s && time_band_label_ == label) return;
+  time_band_ = t_range_s;
+  time_band_label_ = label;
+  if (layer_) layer_->update();
 }
 
 void LiveChart::updateReferenceLines() {

@@ -331,6 +331,8 @@ void MainWindow::beginRun(bool paused) {
   charts_->setRegressorSize(run_->bridge().regressorSize());
   charts_->setCurrentLimit_A(sc.profile.drive.i_max_A);
   charts_->setSurfaceMarkers(run_->bridge().tsBound_s(), std::nullopt);
+  charts_->setApproach(sc.run.start == StartMode::Approach ? std::optional(sc.run.approach_s)
+                                                           : std::nullopt);
   charts_->setView(ChartsPanel::View::Follow);
   metrics_panel_->clear("Running");
   verdict_banner_->clear(true);
@@ -353,6 +355,7 @@ void MainWindow::emergencyStop() {
 void MainWindow::resetRun() {
   run_->reset();
   charts_->setSurfaceMarkers(std::nullopt, std::nullopt);
+  charts_->setApproach(std::nullopt);
   charts_->setView(ChartsPanel::View::Follow);
   charts_->markDirty();
   charts_->redraw(false);

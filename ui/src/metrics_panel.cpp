@@ -92,6 +92,21 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   const int value_width_px = valueWidth_px(time_->fontMetrics());
   time_->setFixedSize(value_width_px, time_->fontMetrics().height() + 2);
   grid->addWidget(time_, r++, 1);
+  // What the verdict leaves out: the device's approach, or the profile's start-up time.
+  judged_label_ = new QLabel("Judged from", this);
+  judged_label_->setWordWrap(true);
+  judged_ = new QLabel(this);
+  judged_->setObjectName("metricValue");
+  judged_->ensurePolished();
+  judged_->setFixedSize(value_width_px, judged_->fontMetrics().height() + 2);
+  const QString judged_help =
+      "The verdict judges the run from this time on. With Start = approach the start-up is\n"
+      "the device's approach from the rest angle (the whole approach is left out); with\n"
+      "Start = paper it is the profile's start-up time (limits.startup_s).";
+  judged_label_->setToolTip(judged_help);
+  judged_->setToolTip(judged_help);
+  grid->addWidget(judged_label_, r, 0);
+  grid->addWidget(judged_, r++, 1);
   for (const MetricRow& row : metricRows(RunMetrics{})) {
     auto* label = new QLabel(row.label, this);
     label->setWordWrap(true);  // a narrow panel wraps the name, never cuts the value
@@ -116,6 +131,9 @@ void MetricsPanel::showMetrics(const RunMetrics& metrics, double sim_time_s,
                                const QString& status) {
   status_->setText("<b>Live metrics</b> · " + status.toHtmlEscaped());
   time_->setText(fixed(sim_time_s, 3) + " s");
+  judged_label_->setText(metrics.verdict.startup_is_approach ? "Judged from (end of the approach)"
+                                                             : "Judged from (after start-up)");
+  judged_->setText(fixed(metrics.verdict.startup_end_s, 3) + " s");
   for (const MetricRow& row : metricRows(metrics)) {
     if (QLabel* l = values_.value(row.key)) {
       l->setText(row.value);
@@ -127,6 +145,8 @@ void MetricsPanel::showMetrics(const RunMetrics& metrics, double sim_time_s,
 void MetricsPanel::clear(const QString& status) {
   status_->setText("<b>Live metrics</b> · " + status.toHtmlEscaped());
   time_->setText(QString::fromUtf8("—"));
+  judged_label_->setText("Judged from");
+  judged_->setText(QString::fromUtf8("—"));
   for (QLabel* l : values_) l->setText(QString::fromUtf8("—"));
 }
 
@@ -141,6 +161,14 @@ void MetricsPanel::showTime(double sim_time_s) {
 
 QString MetricsPanel::timeText() const {
   return time_->text();
+}
+
+QString MetricsPanel::judgedFromLabel() const {
+  return judged_label_->text();
+}
+
+QString MetricsPanel::judgedFromText() const {
+  return judged_->text();
 }
 
 }  // namespace kjosim::ui

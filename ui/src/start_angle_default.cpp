@@ -1,5 +1,6 @@
 #include "kjosim/ui/start_angle_default.h"
 
+#include <QComboBox>
 #include <cmath>
 #include <stdexcept>
 
@@ -12,6 +13,7 @@ namespace kjosim::ui {
 namespace {
 constexpr double kRadToDeg = 57.295779513082320876798;
 const QString kKey = "theta0_deg";
+const QString kStartKey = "start";
 
 bool isPaperSinusoid(const TrajectorySpec& s) {
   const TrajectorySpec paper;
@@ -24,6 +26,11 @@ bool isPaperSinusoid(const TrajectorySpec& s) {
 StartAngleDefault::StartAngleDefault(TrajectoryPanel* trajectory, FieldForm* run_form)
     : QObject(trajectory), trajectory_(trajectory), run_form_(run_form) {
   last_auto_ = run_form_->text(kKey);
+  last_auto_start_ = run_form_->text(kStartKey);
+  // A start the user picks is theirs even when it equals what the rule last wrote (activated:
+  // user input only, never a programmatic change).
+  if (auto* combo = qobject_cast<QComboBox*>(run_form_->editor(kStartKey)))
+    connect(combo, &QComboBox::activated, this, [this] { user_start_ = true; });
   connect(trajectory_, &TrajectoryPanel::changed, this, &StartAngleDefault::follow);
   follow();
 }
@@ -40,12 +47,29 @@ std::optional<double> StartAngleDefault::defaultTheta0_deg(const TrajectorySpec&
   }
 }
 
+StartMode StartAngleDefault::defaultStart(const TrajectorySpec& spec) {
+  return isPaperSinusoid(spec) ? StartMode::Paper : StartMode::Approach;
+}
+
 bool StartAngleDefault::userSet() const {
   return run_form_->text(kKey) != last_auto_;
 }
 
+bool StartAngleDefault::userSetStart() const {
+  return user_start_ || run_form_->text(kStartKey) != last_auto_start_;
+}
+
 void StartAngleDefault::follow() {
-  if (userSet() || !trajectory_->problems().isEmpty()) return;
+  if (!trajectory_->problems().isEmpty()) return;
+  if (!userSetStart()) {
+    const QString start(
+        kStartModeNames[static_cast<std::size_t>(defaultStart(trajectory_->spec()))].data());
+    if (start != run_form_->text(kStartKey)) {
+      last_auto_start_ = start;
+      run_form_->setText(kStartKey, start);  // an edit of the run form: undoable like a pick
+    }
+  }
+  if (userSet()) return;
   const auto want = defaultTheta0_deg(trajectory_->spec());
   if (!want) return;
   const QString text = QString::fromStdString(formatNumber(*want));

@@ -71,8 +71,13 @@ class ChartsPanel : public QWidget {
   /// The error chart's y scale leaves out the start-up transient (t < startupEnd_s()).
   bool errorScaleAfterStartup() const;
   void setErrorScaleAfterStartup(bool on);
-  /// End of the start-up transient: the measured reaching time, else the Ts bound, else 2 s.
+  /// End of the start-up transient: the end of the device's approach when the run has one,
+  /// else the measured reaching time, else the Ts bound, else 2 s.
   double startupEnd_s() const;
+  /// The run's approach [0, end_s] (start = approach), shaded and labelled "approach" on every
+  /// chart; nullopt: none (a paper start).
+  void setApproach(std::optional<double> end_s);
+  std::optional<double> approachEnd_s() const { return approach_end_s_; }
   void setView(View view);
   View view() const { return view_; }
   void setWindow_s(double window_s);
@@ -161,6 +166,7 @@ class ChartsPanel : public QWidget {
   QLabel* readout_ = nullptr;
   QCheckBox* startup_box_ = nullptr;
   std::optional<double> ts_bound_s_, reached_s_;
+  std::optional<double> approach_end_s_;
   QDoubleSpinBox* window_box_ = nullptr;
   QPushButton* follow_button_ = nullptr;
   QPushButton* whole_button_ = nullptr;

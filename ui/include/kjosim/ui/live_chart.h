@@ -64,6 +64,11 @@ class LiveChart : public QChartView {
   QLineSeries* addVerticalMarker(const QString& name, const QColor& color, Qt::PenStyle style);
   void setVerticalMarker(QLineSeries* marker, std::optional<double> t_s, const QString& name);
   void setSeriesVisible(QLineSeries* series, bool visible);
+  /// A shaded time band [t0, t1] with a word at its top left (the device's approach), painted
+  /// under the traces; nullopt removes it.
+  void setBand(std::optional<std::pair<double, double>> t_range_s, const QString& label);
+  std::optional<std::pair<double, double>> band() const { return time_band_; }
+  QString bandLabel() const { return time_band_label_; }
 
   void setXRange(double t0_s, double t1_s);
   void setYRange(double lo, double hi);
@@ -123,6 +128,8 @@ class LiveChart : public QChartView {
   };
   QList<Trace> traces_;
   QGraphicsItem* layer_ = nullptr;
+  std::optional<std::pair<double, double>> time_band_;
+  QString time_band_label_;
 
   QValueAxis* x_axis_;
   QValueAxis* y_axis_;  // the QCategoryAxis below

@@ -45,6 +45,10 @@ class MetricsPanel : public QWidget {
   void showTime(double sim_time_s);
   /// The "Simulated time" value shown ("3.210 s").
   QString timeText() const;
+  /// What the verdict leaves out, as the row shows it: its name ("Judged from (end of the
+  /// approach)" or "Judged from (after start-up)") and its time ("3.000 s").
+  QString judgedFromLabel() const;
+  QString judgedFromText() const;
   /// The value labels (tests check that no value is cut).
   QList<QLabel*> valueLabels() const { return values_.values(); }
   /// Width of the value column: the widest value a day-long run prints, in this font.
@@ -53,6 +57,8 @@ class MetricsPanel : public QWidget {
  private:
   QLabel* status_ = nullptr;
   QLabel* time_ = nullptr;
+  QLabel* judged_label_ = nullptr;  // the verdict's start-up (model.md §9.2)
+  QLabel* judged_ = nullptr;
   QHash<QString, QLabel*> values_;
 };
 

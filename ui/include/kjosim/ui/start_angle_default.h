@@ -3,8 +3,14 @@
 // with a 90° error and a current spike at the limit. Rule: whenever the exercise changes, θ(0)
 // follows the exercise's first angle θd(0) -- except for the paper's sinusoid (θ(0) = 0°, the
 // paper's initial condition, so the default scenario stays the paper's) and except once the
-// user (or a loaded session) has put another value into the θ(0) field. Until the engine has
-// a start-up approach, this keeps the first seconds of a run meaningful.
+// user (or a loaded session) has put another value into the θ(0) field.
+//
+// The run's start (docs/model.md §9.2) follows the exercise the same way: `approach` (the
+// device moves the knee from the patient's rest angle to the exercise's first point, as a real
+// orthosis does) for every exercise other than the paper's sinusoid, the bundled ones included;
+// `paper` for the paper's sinusoid, so the default scenario stays the paper's. The change is an
+// edit of the run form (one more step on the undo stack), and a start the user (or a loaded
+// session) chose is never overwritten.
 //
 // UI thread only; a child of the trajectory panel.
 #pragma once
@@ -13,6 +19,7 @@
 #include <QString>
 #include <optional>
 
+#include "kjosim/approach.h"
 #include "kjosim/trajectory.h"
 
 namespace kjosim::ui {
@@ -30,12 +37,18 @@ class StartAngleDefault : public QObject {
   static std::optional<double> defaultTheta0_deg(const TrajectorySpec& spec);
   /// Whether the θ(0) field holds a value the rule did not put there.
   bool userSet() const;
+  /// The start this rule wants for `spec`: paper for the paper's sinusoid, else approach.
+  static StartMode defaultStart(const TrajectorySpec& spec);
+  /// Whether the start field holds a value the rule did not put there.
+  bool userSetStart() const;
 
  private:
   void follow();
   TrajectoryPanel* trajectory_;
   FieldForm* run_form_;
-  QString last_auto_;  // the text this rule last wrote (initially the form's default)
+  QString last_auto_;        // the θ(0) text this rule last wrote (initially the form's)
+  QString last_auto_start_;  // the start token this rule last wrote (initially the form's)
+  bool user_start_ = false;  // the user picked a start in its combo box
 };
 
 }  // namespace kjosim::ui
