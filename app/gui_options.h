@@ -36,6 +36,16 @@ struct GuiOptions {
       "Write the clinic report (PDF) of the --session run to OUT.pdf and exit, without a "
       "window (offscreen; with the --compare runs if given).",
       "OUT.pdf"};
+  QCommandLineOption study{
+      "study",
+      "With --report: add the rehearsal of the study folder DIR (what kjosim-cli study --out "
+      "wrote): pass rate, verdict, worst member, fan charts.",
+      "DIR"};
+  QCommandLineOption tune_report{
+      "tune-report",
+      "With --report: add the tuning before/after of FILE (the tuned.report.json of kjosim-cli "
+      "tune): gains, figures, every constraint.",
+      "FILE"};
   /// Prints kjosim(1) in roff and exits; hidden from --help (the build uses it).
   QCommandLineOption help_man = [] {
     QCommandLineOption o("help-man", "Print the manual page (roff) and exit.");

@@ -6,7 +6,8 @@
 //          [--speed 0.1|0.5|1|2|10|max] [--continuous] [--duration SECONDS]
 //          [--tab patient|exercise|controller|compare|rehearse]
 //          [--compare CONTROLLER[:SWITCHING],...]
-//   kjosim --session S --report OUT.pdf [--compare ...]   (headless: app/report_command.h)
+//   kjosim --session S --report OUT.pdf [--compare ...] [--study DIR] [--tune-report FILE]
+//          (headless: app/report_command.h)
 //
 // --quit-after prints one JSON line on stdout before quitting (simulated time, redraw rate and
 // the run's metrics) so demos and scripted checks can drive the real application; with
@@ -139,8 +140,17 @@ int main(int argc, char** argv) {
       }
     }
     if (!session_given || session_file.isEmpty()) return fail("--report needs --session FILE.json");
-    return kjosim::app::runReportCommand(
-        {session_file, parser.value(opts.report), parser.value(compare)});
+    for (const QCommandLineOption* o : {&opts.study, &opts.tune_report}) {
+      if (parser.isSet(*o) && parser.value(*o).isEmpty())
+        return fail("--" + o->names().front() + " needs a " + o->valueName());
+    }
+    return kjosim::app::runReportCommand({session_file, parser.value(opts.report),
+                                          parser.value(compare), parser.value(opts.study),
+                                          parser.value(opts.tune_report)});
+  }
+  for (const QCommandLineOption* o : {&opts.study, &opts.tune_report}) {
+    if (parser.isSet(*o))
+      return fail("--" + o->names().front() + " adds a section to a report: give --report OUT.pdf");
   }
 
   kjosim::ui::installStyle();

@@ -8,6 +8,7 @@
 #include "kjosim/control_law.h"
 #include "kjosim/io.h"
 #include "kjosim/ui/compare.h"
+#include "kjosim/ui/export_report.h"
 #include "kjosim/ui/profile_store.h"
 #include "kjosim/ui/report.h"
 
@@ -104,6 +105,8 @@ int runReportCommand(const ReportCommand& c) {
     in.comparisons.push_back(std::move(cmp));
   }
   QString error;
+  if (!addReportSectionsFromFiles(in, c.study_dir, c.tune_report, &error))
+    return fail(kExitInvalid, error);  // --study / --tune-report refused: nothing written
   if (!writeReport(in, c.output_pdf, &error)) {
     return fail(kExitNotWritten, c.output_pdf + ": report not written: " + error);
   }

@@ -15,6 +15,8 @@ struct ReportCommand {
   QString session_file;  // required
   QString output_pdf;    // required
   QString compare;       // "itsmc,ffoasmc:sign" or ""
+  QString study_dir;     // --study: a kjosim-cli study folder (the rehearsal section), or ""
+  QString tune_report;   // --tune-report: a tuned.report.json (the tuning section), or ""
 };
 
 /// Exit status of the command: 0 written; 2 the session (or an argument) is invalid, nothing

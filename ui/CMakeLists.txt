@@ -27,6 +27,9 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/report_painter.h
   include/kjosim/ui/rehearse_fields.h
   include/kjosim/ui/rehearse_panel.h
+  include/kjosim/ui/export_report.h
+  include/kjosim/ui/report_study.h
+  include/kjosim/ui/report_tuning.h
   include/kjosim/ui/run_controller.h
   include/kjosim/ui/run_controls_text.h
   include/kjosim/ui/run_history.h
@@ -77,6 +80,9 @@ add_library(kjosim_ui STATIC
   src/report_sections.h
   src/rehearse_fields.cpp
   src/rehearse_panel.cpp
+  src/export_report.cpp
+  src/report_study.cpp
+  src/report_tuning.cpp
   src/run_controller.cpp
   src/run_controls_text.cpp
   src/run_history.cpp

@@ -34,6 +34,7 @@ add_executable(kjosim_ui_tests
   rehearse_panel_test.cpp
   study_results_view_test.cpp
   study_results_map_test.cpp
+  report_sections_test.cpp
 )
 add_executable(kjosim_ui_thread_tests EXCLUDE_FROM_ALL ${KJOSIM_UI_THREAD_TEST_SOURCES})
 foreach(exe kjosim_ui_tests kjosim_ui_thread_tests)
@@ -85,3 +86,10 @@ set_tests_properties(ui.main_window ui.engine_bridge ui.stress_bridge ui.stress_
                      ui.stop_keys ui.run_controls ui.verdict_ui ui.scenario_model ui.run_controller
                      ui.rehearse
                      PROPERTIES RUN_SERIAL TRUE)
+
+# The clinic report's rehearsal and tuning sections and File > Export report… (issue 15); needs
+# pdftotext and pdfimages (poppler-utils).
+add_test(NAME ui.report_sections COMMAND kjosim_ui_tests "[report_sections]")
+set_tests_properties(ui.report_sections PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
+  TIMEOUT 240)

@@ -23,6 +23,7 @@
 
 #include "kjosim/ui/controller_panel.h"
 #include "kjosim/ui/edit_history.h"
+#include "kjosim/ui/export_report.h"
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/notice_strip.h"
 #include "kjosim/ui/profile_panel.h"
@@ -271,6 +272,7 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   file->addAction(files_->exportCsvAction());
   file->addAction(export_png_);
+  file->addAction(makeExportReportAction(this));  // and the verdict banner's button
   file->addSeparator();
   file->addAction("Quit", QKeySequence::Quit, this, &QWidget::close);
   QMenu* edit = menuBar()->addMenu("&Edit");

@@ -24,6 +24,7 @@
 #include "kjosim/ui/labels.h"
 #include "kjosim/ui/problem_words.h"
 #include "kjosim/ui/rehearse_fields.h"
+#include "kjosim/ui/report_study.h"
 #include "kjosim/ui/run_controller.h"
 #include "kjosim/ui/scenario_model.h"
 #include "kjosim/ui/scenario_views.h"
@@ -55,26 +56,6 @@ QString duration(double s) {
   if (s < 60.0) return QString::number(std::lround(s)) + " s";
   const long m = std::lround(s) / 60, rest = std::lround(s) % 60;
   return QString("%1 min %2 s").arg(m).arg(rest);
-}
-
-/// "Body mass 81.2 kg (+16 %)" for each varied value of member `m`.
-QString memberValues(const FinishedStudy& f, long long m) {
-  QStringList parts;
-  const auto& values = f.samples.values[static_cast<std::size_t>(m)];
-  for (std::size_t i = 0; i < f.study.variations.size() && i < values.size(); ++i) {
-    const StudyVariation& v = f.study.variations[i];
-    const FieldRef ref = findProfileField(f.study.base.profile, v.field);
-    const QString unit = prettyUnit(ref.spec.unit);
-    QString text =
-        fieldWords(v.field) + " " + number(values[i]) + (unit.isEmpty() ? "" : " ") + unit;
-    if (v.nominal != 0.0) {
-      const double pct = 100.0 * (values[i] / v.nominal - 1.0);
-      const QString size = QString::number(std::fabs(pct), 'f', 1);
-      text += QString(" (%1%2 %)").arg(pct >= 0 ? QString("+") : QString::fromUtf8("\u2212"), size);
-    }
-    parts << text;
-  }
-  return parts.join(", ");
 }
 
 }  // namespace
@@ -487,7 +468,7 @@ void RehearsePanel::showStudyVerdict() {
   const long long w = worstRun(f.result.results);
   worst_values_->setText(w >= 0 && !f.study.variations.empty()
                              ? QString("Member %1: ").arg(w % f.study.members) +
-                                   memberValues(f, w % f.study.members)
+                                   memberValuesText(f.study, f.samples, w % f.study.members)
                              : QString());
   verdict_context_->setText(context);
   verdict_context_->show();
@@ -531,7 +512,8 @@ void RehearsePanel::openWorstCase() {
           "Undo returns to the studied patient.")
           .arg(m)
           .arg(f.study.members)
-          .arg(f.study.variations.empty() ? QString() : ": " + memberValues(f, m));
+          .arg(f.study.variations.empty() ? QString()
+                                          : ": " + memberValuesText(f.study, f.samples, m));
   worst_json_ = sessionToJson(sc);
   emit openScenarioRequested(sc, origin);
   updateStale();

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QPainter>
 #include <QPixmap>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "kjosim/ui/engine_bridge.h"
@@ -190,6 +191,7 @@ QLabel* makeVerdictChip(QWidget* parent) {
 VerdictBanner::VerdictBanner(QWidget* parent) : QFrame(parent) {
   setObjectName("verdictBanner");
   auto* row = new QHBoxLayout(this);
+  row_ = row;
   row->setContentsMargins(8, 4, 8, 4);
   row->setSpacing(10);
   chip_ = makeVerdictChip(this);
@@ -222,6 +224,17 @@ VerdictBanner::VerdictBanner(QWidget* parent) : QFrame(parent) {
   row->addLayout(text, 1);
   setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
   clear(false);
+}
+
+void VerdictBanner::setReportAction(QAction* action) {
+  if (!report_button_) {
+    report_button_ = new QToolButton(this);
+    report_button_->setObjectName("verdictReportButton");
+    report_button_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    report_button_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
+    row_->addWidget(report_button_, 0, Qt::AlignVCenter);
+  }
+  report_button_->setDefaultAction(action);
 }
 
 void VerdictBanner::showVerdict(const Verdict& verdict, const QString& context) {

@@ -18,8 +18,11 @@
 
 #include "kjosim/metrics.h"
 
+class QAction;
+class QHBoxLayout;
 class QLabel;
 class QPixmap;
+class QToolButton;
 
 namespace kjosim::ui {
 
@@ -62,6 +65,10 @@ class VerdictBanner : public QFrame {
   void showVerdict(const Verdict& verdict, const QString& context);
   /// No verdict: a neutral banner saying that a run just started, or that none has yet.
   void clear(bool run_started);
+  /// Puts a button for `action` (File > Export report…) at the banner's right end, beside the
+  /// verdict it reports; the button follows the action (text, tooltip, enabled).
+  void setReportAction(QAction* action);
+  QToolButton* reportButton() const { return report_button_; }
 
   bool hasVerdict() const { return has_verdict_; }
   VerdictLevel level() const { return verdict_.level; }
@@ -78,6 +85,8 @@ class VerdictBanner : public QFrame {
   QLabel* chip_ = nullptr;
   QLabel* headline_ = nullptr;
   QLabel* details_ = nullptr;
+  QHBoxLayout* row_ = nullptr;
+  QToolButton* report_button_ = nullptr;
   Verdict verdict_;
   QString context_;
   bool has_verdict_ = false;

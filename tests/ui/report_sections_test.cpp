@@ -1,0 +1,462 @@
+// The rehearsal and tuning sections of the clinic report (issue 15) and its export from the
+// window: a study folder as kjosim-cli study writes it read back (and refused when it is not a
+// finished study), a tuning report read back (and refused), the PDF's text (pdftotext) holding
+// the pass rate, the verdict words, the worst member and every constraint row, the fan charts as
+// vectors (their labels are text, no image in the PDF), and File > Export report… driven by its
+// shortcut and by the button beside the verdict, with the file name typed into the file dialog.
+#include <catch2/catch.hpp>
+
+#include <QAbstractButton>
+#include <QDate>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProcess>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSpinBox>
+#include <QTabBar>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QToolButton>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "kjosim/io.h"
+#include "kjosim/study_io.h"
+#include "kjosim/tune.h"
+#include "kjosim/tune_io.h"
+#include "kjosim/ui/export_report.h"
+#include "kjosim/ui/main_window.h"
+#include "kjosim/ui/rehearse_panel.h"
+#include "kjosim/ui/report.h"
+#include "kjosim/ui/report_study.h"
+#include "kjosim/ui/report_tuning.h"
+#include "kjosim/ui/verdict_banner.h"
+#include "study_results_support.h"
+#include "ui_test_support.h"
+
+using namespace kjosim;
+using namespace kjosim::ui;
+using test::waitUntil;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+void writeText(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+/// The files `kjosim-cli study` writes (app/study_command.cpp), made by the same engine writers.
+void writeStudyFolder(const fs::path& dir, const Study& st, const StudySamples& samples,
+                      const StudyRunResult& r, const std::string& shard = "") {
+  fs::create_directories(dir);
+  writeText(dir / "study.json", studyToJson(st));
+  writeText(dir / "members.csv", membersCsv(st, samples, r.results));
+  writeText(dir / "envelope.csv", envelopeCsv(st, r.envelope));
+  writeText(dir / "envelope-state.csv", envelopeStateCsv(r.envelope));
+  writeText(dir / "summary.json", summaryJson(st, samples, r.results, shard));
+}
+
+/// A small real study (mixed OK / caution / not OK, test::smallStudy), run once per test binary.
+struct RanStudy {
+  Study study;
+  StudySamples samples;
+  StudyRunResult result;
+};
+const RanStudy& ranStudy() {
+  static const RanStudy r = [] {
+    RanStudy out;
+    out.study = test::smallStudy(20, 3.0);
+    out.samples = sampleStudy(out.study);
+    StudyRunOptions o;
+    o.jobs = 2;
+    out.result = runStudy(out.study, o);
+    return out;
+  }();
+  return r;
+}
+
+/// pdftotext of the whole file.
+QString pdfText(const QString& pdf) {
+  QProcess p;
+  p.start("pdftotext", {pdf, "-"});
+  REQUIRE(p.waitForFinished(30000));
+  REQUIRE(p.exitCode() == 0);
+  return QString::fromUtf8(p.readAllStandardOutput());
+}
+/// Without any white space: pdftotext puts a space between two runs of text only when their gap
+/// looks like one ("5 °" right-aligned may come out as "5°"), so long texts and table rows are
+/// compared with the spaces taken out of both.
+/// Ligatures (the PDF's "ﬁ") are compared as their letters (compatibility normalisation).
+QString squeezed(const QString& text) {
+  QString out = text.normalized(QString::NormalizationForm_KC);
+  out.remove(QRegularExpression("\\s+"));
+  return out;
+}
+/// The PDF's text holds `needle` (both squeezed).
+bool has(const QString& pdf_text, const QString& needle) {
+  return squeezed(pdf_text).contains(squeezed(needle));
+}
+
+/// Lines of `pdfimages -list` after its two header lines: the raster images in the PDF.
+int pdfImageCount(const QString& pdf) {
+  QProcess p;
+  p.start("pdfimages", {"-list", pdf});
+  REQUIRE(p.waitForFinished(30000));
+  const QStringList lines =
+      QString::fromUtf8(p.readAllStandardOutput()).split('\n', Qt::SkipEmptyParts);
+  return static_cast<int>(lines.size()) - 2;
+}
+
+ReportInputs inputsFor(const Scenario& sc) {
+  ReportInputs in;
+  in.scenario = sc;
+  in.session_json = QByteArray::fromStdString(sessionToJson(sc));
+  in.session_file_name = "test.json";
+  return in;
+}
+
+/// A real tuning of the default scenario with a small budget (no long session), run once.
+const TuneResult& ranTuning() {
+  static const TuneResult r = [] {
+    Scenario sc = test::defaultScenario();
+    sc.run.duration_s = 6.0;
+    TuneOptions o;
+    o.box = defaultTuneBox(sc.controller.type);
+    o.budget = 6;
+    o.long_session_s = 0.0;
+    o.variation_members = 2;
+    o.jobs = 2;
+    return tuneController(sc, o);
+  }();
+  return r;
+}
+
+/// Answers the next modal dialog: a QFileDialog by typing `path` into its file name field and
+/// pressing Enter; reports the default name it offered in *offered.
+void answerFileDialog(const QString& path, QString* offered) {
+  auto* poll = new QTimer;
+  poll->setInterval(20);
+  QObject::connect(poll, &QTimer::timeout, poll, [poll, path, offered] {
+    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+    if (!dialog || !dialog->isVisible()) return;
+    poll->stop();
+    poll->deleteLater();
+    auto* name = dialog->findChild<QLineEdit*>("fileNameEdit");
+    if (offered && name) *offered = name->text();
+    if (name) {
+      name->setFocus();
+      name->selectAll();
+      QTest::keyClicks(name, path);
+      QTest::keyClick(name, Qt::Key_Return);
+    }
+    if (dialog->isVisible()) {  // the completer may have taken the Return key
+      dialog->selectFile(path);
+      QMetaObject::invokeMethod(dialog, "accept");
+    }
+  });
+  poll->start();
+}
+
+/// Answers the next message box: keeps its text in the returned string and clicks its first
+/// button with the mouse (the box is modal: the test's key press returns once it is gone).
+std::shared_ptr<QString> answerMessageBox() {
+  auto text = std::make_shared<QString>();
+  auto* poll = new QTimer;
+  poll->setInterval(20);
+  QObject::connect(poll, &QTimer::timeout, poll, [poll, text] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box || !box->isVisible()) return;
+    poll->stop();
+    poll->deleteLater();
+    *text = box->text();
+    if (QAbstractButton* ok = box->buttons().value(0)) QTest::mouseClick(ok, Qt::LeftButton);
+  });
+  poll->start();
+  return text;
+}
+
+void runToEnd(MainWindow& w) {
+  w.setSpeedFactor(0.0);
+  w.startRun();
+  REQUIRE(waitUntil([&] { return test::runEnded(w); }, 60000));
+  w.processFrame();
+}
+
+}  // namespace
+
+TEST_CASE("a study folder reads back as the study that ran; other folders are refused",
+          "[report_sections]") {
+  const RanStudy& r = ranStudy();
+  QTemporaryDir tmp;
+  const fs::path dir = fs::path(tmp.path().toStdString()) / "study";
+  writeStudyFolder(dir, r.study, r.samples, r.result);
+
+  Problems problems;
+  const auto loaded = loadReportStudy(dir.string(), problems);
+  INFO((problems.empty() ? std::string() : problems.front().str()));
+  REQUIRE(loaded);
+  CHECK(loaded->study.members == 20);
+  CHECK(loaded->result.runs_done == 20);
+  for (std::size_t i = 0; i < r.result.results.size(); ++i) {
+    CHECK(loaded->result.results[i].level == r.result.results[i].level);
+    CHECK(loaded->result.results[i].reasons == r.result.results[i].reasons);
+  }
+  // The envelope's exact cells: the fan chart draws the same band as the GUI did.
+  for (long long b = 0; b < r.study.envelopeBins(); b += 7) {
+    CHECK(loaded->result.envelope.at(0, b, 1).quantile(0.95) ==
+          r.result.envelope.at(0, b, 1).quantile(0.95));
+  }
+  CHECK(loaded->words == studyVerdictWords(r.study, r.samples, r.result.results));
+  const StudyPassCount c = studyPassCount(*loaded);
+  CHECK(c.runs == 20);
+  CHECK(c.ok + c.caution + c.not_ok == 20);
+  CHECK(c.ok > 0);
+  CHECK(c.not_ok > 0);  // smallStudy mixes the three levels
+
+  SECTION("not a folder") {
+    problems.clear();
+    CHECK_FALSE(loadReportStudy((dir / "nope").string(), problems));
+    REQUIRE(problems.size() == 1);
+    CHECK_THAT(problems[0].str(), Catch::Contains("is not a folder"));
+  }
+  SECTION("no summary.json: not a finished study") {
+    fs::remove(dir / "summary.json");
+    problems.clear();
+    CHECK_FALSE(loadReportStudy(dir.string(), problems));
+    REQUIRE(problems.size() == 1);
+    CHECK_THAT(problems[0].str(), Catch::Contains("summary.json: is missing"));
+  }
+  SECTION("one shard of a study that was not merged") {
+    writeText(dir / "summary.json", summaryJson(r.study, r.samples, r.result.results, "1/2"));
+    problems.clear();
+    CHECK_FALSE(loadReportStudy(dir.string(), problems));
+    REQUIRE(problems.size() == 1);
+    CHECK_THAT(problems[0].str(), Catch::Contains("shard 1/2") && Catch::Contains("study-merge"));
+  }
+  SECTION("runs missing from members.csv") {
+    std::vector<MemberResult> some = r.result.results;
+    some[3].run = -1;
+    writeText(dir / "members.csv", membersCsv(r.study, r.samples, some));
+    problems.clear();
+    CHECK_FALSE(loadReportStudy(dir.string(), problems));
+    REQUIRE(problems.size() == 1);
+    CHECK_THAT(problems[0].str(), Catch::Contains("holds 19 of the study's 20 runs"));
+  }
+  SECTION("a damaged members.csv") {
+    writeText(dir / "members.csv", "run,nonsense\n");
+    problems.clear();
+    CHECK_FALSE(loadReportStudy(dir.string(), problems));
+    REQUIRE_FALSE(problems.empty());
+    CHECK_THAT(problems[0].str(), Catch::Contains("members.csv"));
+  }
+}
+
+TEST_CASE("the rehearsal section prints the pass rate, the verdict words and the worst member",
+          "[report_sections]") {
+  const RanStudy& r = ranStudy();
+  QTemporaryDir tmp;
+  const fs::path dir = fs::path(tmp.path().toStdString()) / "study";
+  writeStudyFolder(dir, r.study, r.samples, r.result);
+  Problems problems;
+  auto loaded = loadReportStudy(dir.string(), problems);
+  REQUIRE(loaded);
+  const auto study = std::make_shared<const ReportStudy>(std::move(*loaded));
+  ReportInputs in = inputsFor(study->study.base);
+  in.extra_sections.push_back(studyReportSection(study));
+  const QString pdf = tmp.path() + "/study.pdf";
+  QString error;
+  REQUIRE(writeReport(in, pdf, &error));
+  const QString text = pdfText(pdf);
+
+  const StudyPassCount c = studyPassCount(*study);
+  CHECK(has(text, "Rehearsal over likely variations of the patient"));
+  CHECK(has(text, "Pass rate " + passRateText(c)));
+  CHECK(has(text, (QString::fromStdString(study->words))));
+  // The worst member and why: its number and each reason, as members.csv has them.
+  const long long w = worstRun(study->result.results);
+  REQUIRE(w >= 0);
+  const MemberResult& worst = study->result.results[static_cast<std::size_t>(w)];
+  CHECK(has(text, QString("member %1 (run %1)").arg(w)));
+  for (const QString& reason : QString::fromStdString(worst.reasons).split(" | ")) {
+    INFO(reason.toStdString());
+    CHECK(has(text, reason));
+  }
+  CHECK(has(text, (memberValuesText(study->study, study->samples, w))));
+  // The fan charts are drawn, as vectors: their titles, axis units and legends are text.
+  CHECK(has(text, QString::fromUtf8("Tracking error e = θd − θ")));
+  CHECK(has(text, QString::fromUtf8("5–95 % of runs")));
+  CHECK(has(text, QString::fromUtf8("nominal run (member 0)")));
+  CHECK(has(text, "i [A]"));
+  CHECK(pdfImageCount(pdf) == 0);
+  // The percentile table, as the Rehearse tab prints it.
+  CHECK(has(text, "Metrics over the runs"));
+  CHECK(has(text, "RMS error"));
+}
+
+TEST_CASE(
+    "a tuning report reads back; its section lists every constraint with value, limit "
+    "and margin",
+    "[report_sections]") {
+  const TuneResult& tuned = ranTuning();
+  REQUIRE_FALSE(tuned.invalid);
+  REQUIRE_FALSE(tuned.constraints.empty());
+  QTemporaryDir tmp;
+  const std::string file = (tmp.path() + "/tuned.report.json").toStdString();
+  Scenario base = test::defaultScenario();
+  base.run.duration_s = 6.0;
+  writeText(file, tuneReportJson(tuned, base, "tuned.json"));
+
+  Problems problems;
+  auto loaded = loadReportTuning(file, problems);
+  INFO((problems.empty() ? std::string() : problems.front().str()));
+  REQUIRE(loaded);
+  REQUIRE(loaded->report.result.constraints.size() == tuned.constraints.size());
+  const auto tuning = std::make_shared<const ReportTuning>(std::move(*loaded));
+  Scenario after = base;
+  after.controller = tuned.after;
+  ReportInputs in = inputsFor(after);
+  in.extra_sections.push_back(tuningReportSection(tuning));
+  const QString pdf = tmp.path() + "/tuning.pdf";
+  QString error;
+  REQUIRE(writeReport(in, pdf, &error));
+  const QString text = pdfText(pdf);
+  CHECK(has(text, "Tuning of the controller: before and after"));
+  CHECK(has(text, (QString::fromStdString(tuned.message))));
+  CHECK(has(text, "Gains before and after"));
+  for (const TuneConstraint& c : tuned.constraints) {
+    INFO(c.name);
+    CHECK(has(text, (QString::fromStdString(c.name))));
+    // The row: value, limit, margin side by side (pdftotext reads a table row left to right).
+    QString row = constraintValueText(c.value, c.unit) + " " + constraintValueText(c.limit, c.unit);
+    if (c.limit != 0.0) row += " " + marginText(c.margin);
+    CHECK(has(text, row));
+  }
+  CHECK(has(text, QString("%1 simulation runs for %2 candidate gain sets")
+                      .arg(tuned.runs)
+                      .arg(tuned.candidates)));
+
+  SECTION("refused: not a file, not a tuning report") {
+    problems.clear();
+    CHECK_FALSE(loadReportTuning(file + ".missing", problems));
+    REQUIRE(problems.size() == 1);
+    CHECK_THAT(problems[0].str(), Catch::Contains("is not a file"));
+    const std::string other = (tmp.path() + "/session.json").toStdString();
+    writeText(other, sessionToJson(base));
+    problems.clear();
+    CHECK_FALSE(loadReportTuning(other, problems));
+    CHECK_FALSE(problems.empty());
+  }
+}
+
+TEST_CASE("File > Export report… (Ctrl+Shift+E) writes the run's report to the typed name",
+          "[report_sections]") {
+  test::ShownWindow s(QSize(1280, 800));
+  MainWindow& w = s.window;
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  w.setDuration_s(3.0);
+  runToEnd(w);
+  const QString pdf = s.dir.path() + "/typed.pdf";
+  QString offered;
+  answerFileDialog(pdf, &offered);
+  QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier | Qt::ShiftModifier);
+  REQUIRE(waitUntil([&] { return QFileInfo::exists(pdf); }, 30000));
+  CHECK(offered == QString::fromStdString(w.scenario().profile.patient.id) + "-" +
+                       QDate::currentDate().toString("yyyy-MM-dd") + ".pdf");
+  const QString text = pdfText(pdf);
+  CHECK(has(text, QString::fromStdString(w.scenario().profile.patient.id)));
+  CHECK(has(text, w.verdictBanner()->chipText().section(' ', 1)));
+  CHECK_FALSE(has(text, "Rehearsal over likely variations"));  // none was run
+}
+
+TEST_CASE("the button beside the verdict exports the rehearsal too; a stale one is left out",
+          "[report_sections]") {
+  test::ShownWindow s(QSize(1280, 800));
+  MainWindow& w = s.window;
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  w.setDuration_s(2.0);
+  runToEnd(w);
+  // A small rehearsal through the Rehearse tab: the tab clicked, the members typed, Run clicked.
+  auto* tabs = w.findChild<QTabWidget*>("setupTabs");
+  REQUIRE(tabs);
+  QTabBar* bar = tabs->tabBar();
+  QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(4).center());
+  auto* panel = w.findChild<RehearsePanel*>();
+  REQUIRE(panel);
+  REQUIRE(waitUntil([&] { return panel->isVisible(); }, 2000));
+  panel->membersBox()->setFocus();
+  QTest::keyClick(panel->membersBox(), Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(panel->membersBox(), "12");
+  QTest::keyClick(panel->membersBox(), Qt::Key_Tab);
+  REQUIRE(panel->membersBox()->value() == 12);
+  INFO(panel->planText()->text().toStdString());
+  REQUIRE(waitUntil([&] { return panel->runButton()->isEnabled(); }, 5000));
+  QTest::mouseClick(panel->runButton(), Qt::LeftButton);
+  REQUIRE(waitUntil([&] { return panel->shown() && !panel->runner()->busy(); }, 60000));
+  REQUIRE_FALSE(panel->stale());
+
+  QToolButton* button = w.verdictBanner()->reportButton();
+  REQUIRE(button);
+  REQUIRE(button->isVisible());
+  const QString pdf = s.dir.path() + "/rehearsal.pdf";
+  answerFileDialog(pdf, nullptr);
+  QTest::mouseClick(button, Qt::LeftButton);
+  REQUIRE(waitUntil([&] { return QFileInfo::exists(pdf); }, 30000));
+  const QString text = pdfText(pdf);
+  ReportStudy shown = reportStudyOf(*panel->shown());
+  CHECK(has(text, "Rehearsal over likely variations of the patient"));
+  CHECK(has(text, "Pass rate " + passRateText(studyPassCount(shown))));
+  CHECK(has(text, (panel->verdictText()->text())));
+
+  // An edit of the setup makes the rehearsal stale: the next report leaves it out.
+  w.setDuration_s(2.5);
+  REQUIRE(waitUntil([&] { return panel->stale(); }, 2000));
+  const QString pdf2 = s.dir.path() + "/edited.pdf";
+  answerFileDialog(pdf2, nullptr);
+  QTest::mouseClick(button, Qt::LeftButton);
+  REQUIRE(waitUntil([&] { return QFileInfo::exists(pdf2); }, 30000));
+  CHECK_FALSE(has(pdfText(pdf2), "Rehearsal over likely variations"));
+}
+
+TEST_CASE("Export report… refuses a run that is still going, and says why a write failed",
+          "[report_sections]") {
+  test::ShownWindow s(QSize(1280, 800));
+  MainWindow& w = s.window;
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  w.setDuration_s(60.0);
+  w.setSpeedFactor(1.0);
+  w.startRun();
+  REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Running; }, 5000));
+  const auto refused = answerMessageBox();
+  QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier | Qt::ShiftModifier);
+  REQUIRE(waitUntil([&] { return !refused->isEmpty(); }, 20000));
+  CHECK_THAT(refused->toStdString(), Catch::Contains("still going or paused"));
+  // The message box took the focus: the window is active again before the next key press.
+  w.activateWindow();
+  REQUIRE(QTest::qWaitForWindowActive(&w));
+  QTest::keyClick(&w, Qt::Key_Escape);  // the emergency stop ends the run
+  REQUIRE(waitUntil([&] { return test::runEnded(w); }, 5000));
+
+  // The disk fills up while the report is written: a message box says so, no file is left.
+  setReportWriteHookForTests([](long long* fail_after_bytes) {
+    *fail_after_bytes = 100;
+    return false;
+  });
+  const QString pdf = s.dir.path() + "/full.pdf";
+  answerFileDialog(pdf, nullptr);
+  const auto failed = answerMessageBox();
+  QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier | Qt::ShiftModifier);
+  REQUIRE(waitUntil([&] { return !failed->isEmpty(); }, 30000));
+  setReportWriteHookForTests({});
+  CHECK_THAT(failed->toStdString(), Catch::Contains("The report was not written"));
+  CHECK_FALSE(QFileInfo::exists(pdf));
+  CHECK(QDir(s.dir.path()).entryList({"*.pdf*"}, QDir::Files).isEmpty());
+}
