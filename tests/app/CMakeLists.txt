@@ -23,3 +23,18 @@ target_compile_definitions(man_page_test PRIVATE
 add_dependencies(man_page_test kjosim kjosim-cli kjosim_man_pages)
 add_test(NAME app.man_pages COMMAND man_page_test)
 set_tests_properties(app.man_pages PROPERTIES TIMEOUT 120)
+
+# kjosim --report with --study DIR and --tune-report FILE (issue 15): the real kjosim-cli study /
+# tune outputs in the PDF (pdftotext), refusals with exit 2 and no PDF.
+add_executable(report_sections_cli_test report_sections_cli_test.cpp)
+target_link_libraries(report_sections_cli_test PRIVATE kjosim_catch_main nlohmann_json::nlohmann_json
+  kjosim_warnings)
+target_compile_definitions(report_sections_cli_test PRIVATE
+  KJOSIM_GUI="$<TARGET_FILE:kjosim>"
+  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
+  KJOSIM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(report_sections_cli_test kjosim kjosim-cli)
+add_test(NAME app.report_sections COMMAND report_sections_cli_test)
+set_tests_properties(app.report_sections PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
+  TIMEOUT 300)

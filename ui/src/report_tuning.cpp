@@ -172,7 +172,8 @@ void TuningSectionPainter::figures(ReportPainter& page) const {
   };
   page.subheading("The nominal run before and after", 30.0);
   page.table({"Figure", "Before", "After"}, rows, {0.5, 0.25, 0.25});
-  if (!a.verdict_summary.empty()) page.paragraph("After: " + qs(a.verdict_summary), 8.5);
+  if (!a.verdict_summary.empty())
+    page.paragraph("Verdict of the tuned set: " + qs(a.verdict_summary), 8.5);
 }
 
 void TuningSectionPainter::constraints(ReportPainter& page) const {

@@ -15,6 +15,7 @@ QString shortcutHelpText() {
       "F / W\tfollow live / whole run\nAlt+1…4\tsetup tabs\n"
       "Ctrl+O / Ctrl+S\topen / save session\nCtrl+Shift+S\tsave session as\n"
       "Ctrl+Z / Ctrl+Shift+Z\tundo / redo a setup edit\nCtrl+E\texport the run as CSV\n"
+      "Ctrl+Shift+E\texport the clinic report (PDF)\n"
       "Enter\tapply an edited gain to the running session");
 }
 
