@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <QAbstractButton>
+#include <QCheckBox>
 #include <QDate>
 #include <QDir>
 #include <QFileDialog>
@@ -32,12 +33,15 @@
 #include "kjosim/study_io.h"
 #include "kjosim/tune.h"
 #include "kjosim/tune_io.h"
+#include "kjosim/ui/controller_panel.h"
 #include "kjosim/ui/export_report.h"
 #include "kjosim/ui/main_window.h"
 #include "kjosim/ui/rehearse_panel.h"
 #include "kjosim/ui/report.h"
 #include "kjosim/ui/report_study.h"
 #include "kjosim/ui/report_tuning.h"
+#include "kjosim/ui/tune_panel.h"
+#include "kjosim/ui/tune_tables.h"
 #include "kjosim/ui/verdict_banner.h"
 #include "study_results_support.h"
 #include "ui_test_support.h"
@@ -459,4 +463,61 @@ TEST_CASE("Export report… refuses a run that is still going, and says why a wr
   CHECK_THAT(failed->toStdString(), Catch::Contains("The report was not written"));
   CHECK_FALSE(QFileInfo::exists(pdf));
   CHECK(QDir(s.dir.path()).entryList({"*.pdf*"}, QDir::Files).isEmpty());
+}
+
+TEST_CASE("a tuning applied in the Controller tab is in the window's report", "[report_sections]") {
+  test::ShownWindow s(QSize(1280, 800));
+  MainWindow& w = s.window;
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  w.setDuration_s(4.0);
+  // Controller tab, "Tune for this patient…", a budget of 10 typed, the long session unticked.
+  auto* tabs = w.findChild<QTabWidget*>("setupTabs");
+  REQUIRE(tabs);
+  QTabBar* bar = tabs->tabBar();
+  int index = -1;
+  for (int i = 0; i < bar->count(); ++i) {
+    if (bar->tabText(i).contains("Controller")) index = i;
+  }
+  REQUIRE(index >= 0);
+  QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(index).center());
+  ControllerPanel* controller = w.controllerPanel();
+  REQUIRE(waitUntil([&] { return controller->isVisible(); }, 2000));
+  QTest::mouseClick(controller->tuneButton(), Qt::LeftButton);
+  auto* panel = controller->findChild<TunePanel*>();
+  REQUIRE(panel);
+  REQUIRE(waitUntil([&] { return panel->isVisible(); }, 2000));
+  panel->budgetBox()->setFocus();
+  QTest::keyClick(panel->budgetBox(), Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(panel->budgetBox(), "10");
+  QTest::keyClick(panel->budgetBox(), Qt::Key_Tab);
+  REQUIRE(panel->budgetBox()->value() == 10);
+  QTest::mouseClick(panel->longSessionCheck(), Qt::LeftButton);
+  REQUIRE_FALSE(panel->longSessionCheck()->isChecked());
+  QTest::mouseClick(panel->startButton(), Qt::LeftButton);
+  REQUIRE(waitUntil([&] { return panel->shown() && !panel->runner()->busy(); }, 60000));
+  const TuneResult r = panel->shown()->result;
+  INFO(r.message);
+  REQUIRE(r.passes);  // a 4 s paper sinusoid reaches the target in a few candidates
+  REQUIRE(panel->applyButton()->isEnabled());
+  QTest::mouseClick(panel->applyButton(), Qt::LeftButton);
+  REQUIRE(waitUntil([&] { return panel->applied(); }, 2000));
+
+  const QString pdf = s.dir.path() + "/tuned.pdf";
+  answerFileDialog(pdf, nullptr);
+  w.activateWindow();
+  REQUIRE(QTest::qWaitForWindowActive(&w));
+  QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier | Qt::ShiftModifier);
+  REQUIRE(waitUntil([&] { return QFileInfo::exists(pdf); }, 30000));
+  const QString text = pdfText(pdf);
+  CHECK(has(text, "Tuning of the controller: before and after"));
+  CHECK(has(text, "the tuning applied in this session"));
+  CHECK(has(text, QString::fromStdString(r.message)));
+  REQUIRE_FALSE(r.constraints.empty());
+  for (const TuneConstraint& c : r.constraints) {
+    INFO(c.name);
+    CHECK(has(text, QString::fromStdString(c.name)));  // a long name wraps in its cell
+    QString row = constraintValueText(c.value, c.unit) + " " + constraintValueText(c.limit, c.unit);
+    if (c.limit != 0.0) row += " " + marginText(c.margin);
+    CHECK(has(text, row));
+  }
 }

@@ -19,6 +19,7 @@
 #include "kjosim/ui/report_study.h"
 #include "kjosim/ui/report_tuning.h"
 #include "kjosim/ui/session_document.h"
+#include "kjosim/ui/tune_panel.h"
 #include "kjosim/ui/verdict_banner.h"
 
 namespace kjosim::ui {
@@ -42,6 +43,22 @@ std::optional<ReportTuning> tuningBesideSession(const QString& session_file,
   tuned.controller = tuning->report.result.after;
   if (sessionToJson(tuned) != sessionToJson(scenario)) return std::nullopt;
   return tuning;
+}
+
+/// The tuning of the Controller tab's tuning panel, when its tuned set is what the Controller tab
+/// has now (applied, not edited since): as a report file would hold it (tuneReportJson read
+/// back by parseTuneReport, so the GUI and a file give the same section).
+std::optional<ReportTuning> appliedTuning(MainWindow& window) {
+  auto* panel = window.findChild<TunePanel*>();
+  if (!panel || !panel->shown() || !panel->applied()) return std::nullopt;
+  const FinishedTuning& t = *panel->shown();
+  Problems problems;
+  auto report = parseTuneReport(tuneReportJson(t.result, t.base, ""), "", problems);
+  if (!report) return std::nullopt;
+  ReportTuning out;
+  out.report = std::move(*report);
+  out.source = "the tuning applied in this session (Controller tab > Tune for this patient)";
+  return out;
 }
 
 }  // namespace
@@ -121,7 +138,10 @@ std::optional<ReportInputs> windowReportInputs(MainWindow& window, QString* erro
           studyReportSection(std::make_shared<const ReportStudy>(reportStudyOf(*study))));
     }
   }
-  if (auto tuning = tuningBesideSession(file, in.scenario)) {
+  if (auto tuning = appliedTuning(window)) {
+    in.extra_sections.push_back(
+        tuningReportSection(std::make_shared<const ReportTuning>(std::move(*tuning))));
+  } else if (auto tuning = tuningBesideSession(file, in.scenario)) {
     in.extra_sections.push_back(
         tuningReportSection(std::make_shared<const ReportTuning>(std::move(*tuning))));
   }

@@ -7,6 +7,7 @@
 #include "kjosim/control_law.h"
 #include "kjosim/io.h"
 #include "kjosim/ui/labels.h"
+#include "kjosim/ui/tune_tables.h"
 
 namespace kjosim::ui {
 
@@ -251,17 +252,6 @@ QString marginText(double margin) {
   const double pct = 100.0 * margin;
   const QString size = QString::number(std::fabs(pct), 'f', std::fabs(pct) < 10.0 ? 1 : 0);
   return (pct < 0 ? QString::fromUtf8("\u2212") : QString("+")) + size + " %";
-}
-
-QString constraintValueText(double value, const std::string& unit) {
-  if (unit == "level") {
-    const int level = static_cast<int>(std::lround(value));
-    if (level >= 0 && level <= 2) return qs(verdictWords(static_cast<VerdictLevel>(level)));
-    return number(value);
-  }
-  if (unit == "runs") return QString::number(std::lround(value));
-  const QString u = unit == "deg" ? QString::fromUtf8("°") : prettyUnit(unit);
-  return minus(number(value)) + (u.isEmpty() ? QString() : " " + u);
 }
 
 ReportSection tuningReportSection(std::shared_ptr<const ReportTuning> tuning,

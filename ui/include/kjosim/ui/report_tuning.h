@@ -35,8 +35,8 @@ std::optional<ReportTuning> loadReportTuning(const std::string& path, Problems& 
 
 /// "+34 %", "−12 %": a constraint's margin (a fraction of its limit) as the report prints it.
 QString marginText(double margin);
-/// A value with its unit as tuned.report.json names it ("deg" -> "°", "level" -> OK/Caution/…).
-QString constraintValueText(double value, const std::string& unit);
+// A constraint's value and limit are printed by constraintValueText() (tune_tables.h), the
+// Tune page's own formatter, so a row reads in the report as in the window.
 
 /// The tuning section (ReportInputs::extra_sections). report_scenario (given for a file): the
 /// report's own scenario; when its controller is not the tuned set, the section says so first.
