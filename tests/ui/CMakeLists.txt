@@ -37,6 +37,7 @@ add_executable(kjosim_ui_tests
   study_results_view_test.cpp
   study_results_map_test.cpp
   report_test.cpp
+  report_sections_test.cpp
   tune_panel_test.cpp
   long_session_ui_test.cpp
   device_preset_ui_test.cpp
@@ -95,3 +96,10 @@ set_tests_properties(ui.main_window ui.engine_bridge ui.stress_bridge ui.stress_
                      ui.stop_keys ui.run_controls ui.verdict_ui ui.scenario_model ui.run_controller
                      ui.rehearse ui.long_session_ui ui.device_preset_ui
                      PROPERTIES RUN_SERIAL TRUE)
+
+# The clinic report's rehearsal and tuning sections and File > Export report… (issue 15); needs
+# pdftotext and pdfimages (poppler-utils).
+add_test(NAME ui.report_sections COMMAND kjosim_ui_tests "[report_sections]")
+set_tests_properties(ui.report_sections PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
+  TIMEOUT 240)
