@@ -1,6 +1,8 @@
 // The full closed loop on the default scenario (docs/model.md §5): control steps per second with
-// and without CSV recording, per-step cost late vs early in a 1e6-step run, peak RSS.
+// and without CSV recording, every device realism part on vs the ideal loop (docs/model.md §9),
+// per-step cost late vs early in a 1e6-step run, peak RSS.
 //   build/default/bench/closed_loop_bench [--quick]
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -56,6 +58,28 @@ int main(int argc, char** argv) {
       std::printf("| %g ms | 20 s | %s | %.3g | %.0f |\n", dt * 1e3, record ? "CSV" : "none", rate,
                   rate * dt);
     }
+  }
+  // Device realism (docs/model.md §9): per-step cost with every sensing and drive part on vs the
+  // ideal loop, min over repeats of a 100 s run at 1 ms (interleaved, so load hits both alike).
+  {
+    Scenario ideal = defaultScenario();
+    ideal.run.duration_s = 100.0;
+    Scenario real = ideal;
+    real.profile.sensing.encoder_counts_per_rev = 4096;
+    real.profile.sensing.angle_noise_deg = 0.02;
+    real.profile.sensing.velocity_filter_Hz = 50;
+    real.profile.sensing.delay_periods = 1;
+    real.profile.drive.current_bandwidth_Hz = 500;
+    double best_ideal = 0.0, best_real = 0.0;  // steps/s, the best run of each
+    for (int r = 0; r < std::max(repeats, 3); ++r) {
+      best_ideal = std::max(best_ideal, stepsPerSecond(ideal, ""));
+      best_real = std::max(best_real, stepsPerSecond(real, ""));
+    }
+    std::printf(
+        "\nDevice realism, 1 ms, 100 s, min of %d: ideal loop %.1f ns/step; every sensing and "
+        "drive part on (4096 counts/rev, 0.02 deg noise, 50 Hz velocity filter, 1 period delay, "
+        "500 Hz current loop) %.1f ns/step: %.3fx\n",
+        std::max(repeats, 3), 1e9 / best_ideal, 1e9 / best_real, best_ideal / best_real);
   }
   // Cost per step must not grow with n: time the first and last 10 % of a 1e6-step run.
   Scenario sc = defaultScenario();

@@ -17,6 +17,17 @@ constexpr double kMaxAbsTheta_rad = 10.0;
 constexpr double kMaxAbsOmega_rad_s = 1000.0;
 constexpr double kMaxAbsPsi = 1e6;
 
+/// cos(theta_m) from cos, sin of the true angle theta (docs/model.md §9): the measured angle is
+/// within counts and noise of it, so the series in d = theta_m - theta to d^4 suffices (error <
+/// d^5/120 < 1e-17 for |d| <= 1e-3); std::cos beyond.
+double cosNear(double theta_m, double theta, double cos_theta, double sin_theta) {
+  const double d = theta_m - theta;
+  if (std::fabs(d) > 1e-3) return std::cos(theta_m);
+  constexpr double k6 = 1.0 / 6, k24 = 1.0 / 24;
+  const double d2 = d * d;
+  return cos_theta * (1.0 - d2 * (0.5 - d2 * k24)) - sin_theta * (d * (1.0 - d2 * k6));
+}
+
 /// A fault in the verdict's words (the time is said by the verdict).
 std::string divergenceWords(const Fault& f) {
   return "the simulation diverged (" + f.signal + " = " + formatNumber(f.value) +
@@ -307,7 +318,7 @@ bool Simulation::computeRow(bool drive_off) {
   const bool sensed = device_ && !device_->sensingIdeal();
   if (sensed) {
     measured = device_->measure(state_);
-    cos_measured = std::cos(measured.theta_rad);
+    cos_measured = cosNear(measured.theta_rad, state_.theta_rad, cos_theta_, sin_theta_);
   }
   const ControlOutput out = controller_->update(t, measured, ref, cos_measured);
 

@@ -3,11 +3,13 @@
 // system), and every part off = the ideal loop, bit for bit.
 #include "kjosim/device.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <vector>
 
+#include "kjosim/control_law.h"
 #include "kjosim/io.h"
 #include "kjosim/recorder.h"
 #include "test_support.h"
@@ -364,4 +366,40 @@ TEST_CASE("A run's CSV read as a trajectory takes theta_rad, not theta_meas_rad"
   const auto tr = makeTrajectory(*spec);
   for (std::size_t n = 0; n < rows.size(); n += 37)
     CHECK(tr->sample(rows[n].t_s).angle_rad == Approx(rows[n].theta_rad).epsilon(0).margin(1e-12));
+}
+
+TEST_CASE("The controller sees only the measured signals, the plant keeps the truth", "[device]") {
+  // Replay the controller on the rows' measured columns: the same commands. Replayed on the true
+  // state it computes other ones, so the measurement is what it was fed.
+  Scenario sc = shortDefault(0.5);
+  sc.profile.sensing.encoder_counts_per_rev = 4096;
+  sc.profile.sensing.angle_noise_deg = 0.02;
+  sc.profile.sensing.velocity_filter_Hz = 50;
+  const ControllerParams& p = sc.controller;
+  const double h = sc.run.dt_s;
+  const auto trajectory = makeTrajectory(sc.trajectory);
+  auto replayer = [&] {
+    return Controller(p, ControlLawContext{h,
+                                           FractionalMethod::Fast,
+                                           {sc.run.soe_tolerance, sc.run.duration_s + 2 * h},
+                                           Eigen::VectorXd::Zero(4),
+                                           derivePlant(sc.profile)});
+  };
+  Controller on_measured = replayer(), on_truth = replayer();
+  std::size_t differ = 0, n = 0;
+  for (const Sample& row : rowsOf(sc)) {
+    CAPTURE(n++);
+    const Reference ref = trajectory->sample(row.t_s);
+    const ControlOutput m =
+        on_measured.update(row.t_s, {row.theta_meas_rad, row.omega_meas_rad_s}, ref);
+    const ControlOutput t = on_truth.update(row.t_s, {row.theta_rad, row.omega_rad_s}, ref);
+    // cos(theta_m) in the simulator comes from the true angle's cos and sin (a series in the
+    // small difference): equal to std::cos to rounding.
+    REQUIRE(m.command_A == Approx(row.current_cmd_A).epsilon(1e-9).margin(1e-9));
+    REQUIRE(m.surface_rad_s == Approx(row.surface_rad_s).epsilon(1e-9).margin(1e-9));
+    differ += std::fabs(t.command_A - row.current_cmd_A) > 1e-6;
+    // The recorded error is the true one.
+    REQUIRE(row.error_rad == ref.angle_rad - row.theta_rad);
+  }
+  CHECK(differ > n / 2);
 }
