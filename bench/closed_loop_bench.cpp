@@ -1,11 +1,14 @@
 // The full closed loop on the default scenario (docs/model.md §5): control steps per second with
 // and without CSV recording, every device realism part on vs the ideal loop (docs/model.md §9),
 // per-step cost late vs early in a 1e6-step run, peak RSS.
-//   build/default/bench/closed_loop_bench [--quick]
+//   build/default/bench/closed_loop_bench [--quick | --device (the device realism table only)]
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
+#include <iterator>
+#include <vector>
 
 #include "bench_util.h"
 #include "kjosim/io.h"
@@ -40,47 +43,91 @@ double stepsPerSecond(const Scenario& sc, const std::string& csv_path) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const bool device_only = argc > 1 && std::strcmp(argv[1], "--device") == 0;
   const int repeats = quick ? 1 : 5;
   const std::string csv = (std::filesystem::temp_directory_path() / "kjosim-bench.csv").string();
-  std::printf(
-      "Closed loop, default scenario (reference-adult, paper sinusoid, FFOASMC, fast path,\n"
-      "10 RK4 substeps), median of %d runs\n\n",
-      repeats);
-  std::printf("| dt | simulated | recording | steps/s | x real time |\n|---|---|---|---|---|\n");
-  for (double dt : {1e-3, 1e-4}) {
-    Scenario sc = defaultScenario();
-    sc.run.dt_s = dt;
-    sc.run.duration_s = 20.0;
-    for (bool record : {false, true}) {
-      std::vector<double> rates;
-      for (int r = 0; r < repeats; ++r) rates.push_back(stepsPerSecond(sc, record ? csv : ""));
-      const double rate = bench::median(rates);
-      std::printf("| %g ms | 20 s | %s | %.3g | %.0f |\n", dt * 1e3, record ? "CSV" : "none", rate,
-                  rate * dt);
+  if (!device_only) {
+    std::printf(
+        "Closed loop, default scenario (reference-adult, paper sinusoid, FFOASMC, fast path,\n"
+        "10 RK4 substeps), median of %d runs\n\n",
+        repeats);
+    std::printf("| dt | simulated | recording | steps/s | x real time |\n|---|---|---|---|---|\n");
+    for (double dt : {1e-3, 1e-4}) {
+      Scenario sc = defaultScenario();
+      sc.run.dt_s = dt;
+      sc.run.duration_s = 20.0;
+      for (bool record : {false, true}) {
+        std::vector<double> rates;
+        for (int r = 0; r < repeats; ++r) rates.push_back(stepsPerSecond(sc, record ? csv : ""));
+        const double rate = bench::median(rates);
+        std::printf("| %g ms | 20 s | %s | %.3g | %.0f |\n", dt * 1e3, record ? "CSV" : "none",
+                    rate, rate * dt);
+      }
     }
   }
-  // Device realism (docs/model.md §9): per-step cost with every sensing and drive part on vs the
-  // ideal loop, min over repeats of a 100 s run at 1 ms (interleaved, so load hits both alike).
+  // Device realism (docs/model.md §9): per-step cost of each sensing and drive part and of all
+  // together vs the ideal loop, 100 s at 1 ms, the best of 10 runs of each, interleaved so that
+  // load from other processes hits every variant alike.
   {
-    Scenario ideal = defaultScenario();
-    ideal.run.duration_s = 100.0;
-    Scenario real = ideal;
-    real.profile.sensing.encoder_counts_per_rev = 4096;
-    real.profile.sensing.angle_noise_deg = 0.02;
-    real.profile.sensing.velocity_filter_Hz = 50;
-    real.profile.sensing.delay_periods = 1;
-    real.profile.drive.current_bandwidth_Hz = 500;
-    double best_ideal = 0.0, best_real = 0.0;  // steps/s, the best run of each
-    for (int r = 0; r < std::max(repeats, 3); ++r) {
-      best_ideal = std::max(best_ideal, stepsPerSecond(ideal, ""));
-      best_real = std::max(best_real, stepsPerSecond(real, ""));
+    struct Variant {
+      const char* name;
+      void (*set)(Profile&);
+    };
+    const Variant variants[] = {
+        {"ideal loop", [](Profile&) {}},
+        {"encoder 4096 counts/rev", [](Profile& p) { p.sensing.encoder_counts_per_rev = 4096; }},
+        {"noise 0.02 deg", [](Profile& p) { p.sensing.angle_noise_deg = 0.02; }},
+        {"velocity filter 50 Hz", [](Profile& p) { p.sensing.velocity_filter_Hz = 50; }},
+        {"delay 1 period", [](Profile& p) { p.sensing.delay_periods = 1; }},
+        {"current loop 500 Hz", [](Profile& p) { p.drive.current_bandwidth_Hz = 500; }},
+        {"every realism part on",
+         [](Profile& p) {
+           p.sensing.encoder_counts_per_rev = 4096;
+           p.sensing.angle_noise_deg = 0.02;
+           p.sensing.velocity_filter_Hz = 50;
+           p.sensing.delay_periods = 1;
+           p.drive.current_bandwidth_Hz = 500;
+         }},
+    };
+    constexpr int kVariants = static_cast<int>(std::size(variants));
+    std::vector<Scenario> scenarios;
+    for (const Variant& v : variants) {
+      Scenario sc = defaultScenario();
+      sc.run.duration_s = 100.0;
+      v.set(sc.profile);
+      scenarios.push_back(sc);
+    }
+    // Process CPU time, not wall time: on a shared machine a run that waits for a core would
+    // otherwise count the wait (the ratio is what matters, and both sides run the same way).
+    auto cpuRate = [](const Scenario& sc) {
+      Simulation sim(sc);
+      timespec a{}, b{};
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &a);
+      while (sim.advance()) {
+      }
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &b);
+      const double s = static_cast<double>(b.tv_sec - a.tv_sec) +
+                       1e-9 * static_cast<double>(b.tv_nsec - a.tv_nsec);
+      return static_cast<double>(sim.stepsDone()) / s;
+    };
+    std::vector<double> best(kVariants, 0.0);  // steps per CPU second, the best run of each
+    const int runs = quick ? 3 : 10;
+    for (int r = 0; r < runs; ++r) {
+      for (int i = 0; i < kVariants; ++i)
+        best[static_cast<std::size_t>(i)] =
+            std::max(best[static_cast<std::size_t>(i)], cpuRate(scenarios[i]));
     }
     std::printf(
-        "\nDevice realism, 1 ms, 100 s, min of %d: ideal loop %.1f ns/step; every sensing and "
-        "drive part on (4096 counts/rev, 0.02 deg noise, 50 Hz velocity filter, 1 period delay, "
-        "500 Hz current loop) %.1f ns/step: %.3fx\n",
-        std::max(repeats, 3), 1e9 / best_ideal, 1e9 / best_real, best_ideal / best_real);
+        "\nDevice realism (docs/model.md §9), 1 ms, 100 s, best of %d runs each, CPU time\n\n",
+        runs);
+    std::printf("| device | CPU ns/step | x ideal |\n|---|---|---|\n");
+    for (int i = 0; i < kVariants; ++i) {
+      std::printf("| %s | %.1f | %.3f |\n", variants[i].name,
+                  1e9 / best[static_cast<std::size_t>(i)],
+                  best[0] / best[static_cast<std::size_t>(i)]);
+    }
   }
+  if (device_only) return 0;
   // Cost per step must not grow with n: time the first and last 10 % of a 1e6-step run.
   Scenario sc = defaultScenario();
   sc.run.duration_s = 1000.0;  // 1e6 steps at 1 ms
