@@ -40,6 +40,8 @@ Sample distinctSample() {
   r.current_cmd_A = 0.88;
   r.psi = {1.1, 1.2, 1.3, 1.4, 1.5};
   r.human_torque_Nm = 2.5;
+  r.theta_meas_rad = 0.23;
+  r.omega_meas_rad_s = 0.45;
   return r;
 }
 
@@ -59,6 +61,8 @@ TEST_CASE("every channel reads its own Sample field, in its display unit", "[cha
       {"psi_4", 1.4},
       {"psi_5", 1.5},
       {"human_torque_Nm", 2.5},
+      {"theta_meas_deg", 0.23 * kDeg},
+      {"omega_meas_deg_s", 0.45 * kDeg},
   };
   REQUIRE(expected.size() == static_cast<std::size_t>(kChannelCount));
   const ChannelValues v = toChannels(r);

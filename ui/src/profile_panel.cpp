@@ -80,7 +80,7 @@ ProfilePanel::ProfilePanel(const ProfileDirs& dirs, QWidget* parent)
   form_ = new FieldForm(this);
   FieldForm::Options options;
   options.hidden = {"description"};
-  options.collapsed = {"overrides", "plant"};
+  options.collapsed = {"overrides", "plant", "sensing"};
   options.context = "profile.";
   form_->build(Profile{}, options);
   auto* scroll = new QScrollArea(this);

@@ -29,6 +29,8 @@ enum class Channel : int {
   Psi4,
   Psi5,
   HumanTorque_Nm,
+  AngleMeas_deg,
+  VelocityMeas_deg_s,
 };
 
 struct ChannelSpec {
@@ -72,6 +74,11 @@ inline constexpr ChannelSpec kChannels[] = {
      [](const Sample& r) { return r.psi[4]; }, 3, 4},
     {Channel::HumanTorque_Nm, "human_torque_Nm", "τk", "τk", "N·m",
      [](const Sample& r) { return r.human_torque_Nm; }, 2, -1},
+    // What the controller read (docs/model.md §9): the true state when sensing is ideal.
+    {Channel::AngleMeas_deg, "theta_meas_deg", "θm", "θm measured", "°",
+     [](const Sample& r) { return r.theta_meas_rad * channels_detail::kRadToDeg; }, 2, -1},
+    {Channel::VelocityMeas_deg_s, "omega_meas_deg_s", "θ̇m", "θ̇m measured", "°/s",
+     [](const Sample& r) { return r.omega_meas_rad_s * channels_detail::kRadToDeg; }, 1, -1},
 };
 // clang-format on
 
