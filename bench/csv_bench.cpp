@@ -37,7 +37,9 @@ int main(int argc, char** argv) {
              0.0,
              false,
              false,
-             false};
+             false,
+             0.77 + 0.5 * std::sin(t - 0.01),  // theta_meas_rad: ideal sensing, = theta_rad
+             0.49 * std::cos(t)};              // omega_meas_rad_s
         rec.write(s);
       }
       rec.commit();
