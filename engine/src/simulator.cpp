@@ -201,6 +201,8 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
 }
 
 double Simulation::measuredStartAngle_rad() const {
+  // The encoder's count at t = 0 (its noise is not drawn here: the run's draws stay the same).
+  if (device_ && !device_->sensingIdeal()) return device_->quantise(state_.theta_rad);
   return state_.theta_rad;
 }
 

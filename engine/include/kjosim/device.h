@@ -106,6 +106,9 @@ class Device {
   bool driveIdeal() const { return !loop_; }
   bool delayed() const { return delayed_; }
   PlantState measure(const PlantState& truth) { return sensor_.measure(truth); }
+  /// The encoder's reading of an angle without a noise draw (a peek that leaves the noise
+  /// sequence of the run as it is).
+  double quantise(double theta_rad) const { return sensor_.quantise(theta_rad); }
   /// The reference the drive acts on over [t_n, t_(n+1)) given the controller's command at t_n:
   /// the command itself, or with delay_periods = 1 the command of t_(n-1) (0 A at t_0).
   double driveReference(double command_A) {

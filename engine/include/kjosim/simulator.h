@@ -185,7 +185,7 @@ class Simulation {
   bool computeRow(bool drive_off);
   void applyScheduledChanges(double t_s);
   /// The knee angle the device measures at t = 0, which the approach starts from: the one place
-  /// the start-up reads the angle (today the true angle; the sensed angle once sensing exists).
+  /// the start-up reads the angle (the encoder's count when sensing is on, without noise).
   double measuredStartAngle_rad() const;
   Scenario scenario_;
   PlantParameters derived_;
