@@ -74,6 +74,7 @@ add_library(kjosim_ui STATIC
   src/labels.cpp
   src/live_chart.cpp
   src/main_window.cpp
+  src/main_window_exports.cpp
   src/metrics_panel.cpp
   src/device_preset_box.cpp
   src/long_session_notice.cpp

@@ -24,8 +24,8 @@
 #include "kjosim/ui/controller_panel.h"
 #include "kjosim/ui/device_preset_box.h"
 #include "kjosim/ui/edit_history.h"
-#include "kjosim/ui/long_session_notice.h"
 #include "kjosim/ui/export_report.h"
+#include "kjosim/ui/long_session_notice.h"
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/notice_strip.h"
 #include "kjosim/ui/profile_panel.h"
@@ -469,18 +469,6 @@ void MainWindow::updateMetrics() {
   metrics_panel_->showMetrics(m, history().empty() ? 0.0 : history().endTime_s(),
                               status + "  ·  " + run_->mainLabel());
   charts_->setSurfaceMarkers(bridge.tsBound_s(), m.reaching_time_s);
-}
-
-// ---------------------------------------------------------------------------------------------
-bool MainWindow::exportChartPng(ChartId id, const QString& path) {
-  return saveWithVerdict(charts_->chartFrame(id)->grab(),
-                         run_->hasRun() ? &run_->bridge() : nullptr, run_->mainLabel(),
-                         path);  // with its legend and the verdict band
-}
-
-bool MainWindow::exportAllChartsPng(const QString& path) {
-  return saveWithVerdict(charts_->chartGrid()->grab(), run_->hasRun() ? &run_->bridge() : nullptr,
-                         run_->mainLabel(), path);
 }
 
 bool MainWindow::showTab(const QString& name) {
