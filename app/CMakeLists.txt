@@ -1,7 +1,7 @@
 find_package(CLI11 2.1 REQUIRED)
 
 add_executable(kjosim-cli kjosim_cli.cpp paper_figures.cpp study_command.cpp
-  study_emit.cpp study_shards_check.cpp tune_command.cpp cli_man_page.cpp man_page.cpp)
+  study_emit.cpp study_shards_check.cpp tune_command.cpp device_option.cpp cli_man_page.cpp man_page.cpp)
 target_link_libraries(kjosim-cli PRIVATE kjosim_engine CLI11::CLI11 kjosim_warnings)
 target_compile_definitions(kjosim-cli PRIVATE KJOSIM_VERSION="${PROJECT_VERSION}")
 

@@ -22,9 +22,9 @@
 #include <vector>
 
 #include "cli_man_page.h"
+#include "device_option.h"
 #include "kjosim/control_law.h"
 #include "kjosim/data_location.h"
-#include "kjosim/device_presets.h"
 #include "kjosim/io.h"
 #include "kjosim/recorder.h"
 #include "kjosim/simulator.h"
@@ -63,8 +63,9 @@ std::optional<std::size_t> indexOf(const std::array<std::string_view, N>& names,
 
 struct RunOptions {
   std::string session, profile, trajectory, controller, switching, regressor, psi0, fractional;
-  std::string device, device_parts, saturated_adaptation;
-  std::string start;  // paper | approach (run.start)
+  std::string saturated_adaptation;
+  cli::DeviceCliOptions device;  // --device, --device-parts
+  std::string start;             // paper | approach (run.start)
   std::optional<double> duration_s, dt_s, approach_s;
   std::optional<long long> substeps;
   std::vector<std::string> sets;
@@ -121,23 +122,7 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
     sc.trajectory = *tr;
   }
   // The device preset before the other flags: --controller, --switching, --set ... refine it.
-  if (o.device.empty() && !o.device_parts.empty())
-    problems.push_back({"", "--device-parts", "needs --device (the preset the parts are of)"});
-  if (!o.device.empty()) {
-    if (const DevicePreset* preset = findDevicePreset(o.device)) {
-      std::vector<std::string> parts;
-      for (std::size_t at = 0; !o.device_parts.empty() && at <= o.device_parts.size();) {
-        const std::size_t comma = std::min(o.device_parts.find(',', at), o.device_parts.size());
-        parts.push_back(o.device_parts.substr(at, comma - at));
-        at = comma + 1;
-      }
-      for (const FieldProblem& p : applyDevicePreset(*preset, sc, parts))
-        problems.push_back({"", "--device " + o.device, p.str()});
-    } else {
-      problems.push_back(
-          {"", "--device", "must be " + devicePresetTokens("|") + " (got \"" + o.device + "\")"});
-    }
-  }
+  cli::applyDeviceOptions(o.device, sc, problems);
   auto pick = [&](const auto& names, const std::string& token, const char* flag, auto& target) {
     if (token.empty()) return;
     if (auto i = indexOf(names, token)) {
@@ -365,11 +350,7 @@ int main(int argc, char** argv) {
   run->add_option("--fractional", ro.fractional, "fast | reference");
   run->add_option("--adaptation-when-saturated", ro.saturated_adaptation,
                   "continue (the paper) | freeze (no adaptation on a clipped command)");
-  run->add_option("--device", ro.device,
-                  devicePresetTokens(" | ") +
-                      ": realism preset applied before the other flags (docs/device.md)");
-  run->add_option("--device-parts", ro.device_parts,
-                  "PART,PART...: only these parts of the --device preset (e.g. sensing,drive)");
+  cli::addDeviceOptions(*run, ro.device);
   run->add_option("--start", ro.start,
                   "paper (theta0, the exercise from t = 0; default) | approach (from the "
                   "profile's rest angle, a minimum-jerk approach first)");

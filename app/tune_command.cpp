@@ -128,6 +128,10 @@ std::optional<Scenario> scenarioOf(const TuneCliOptions& o, Problems& problems) 
     if (!tr) return std::nullopt;
     sc.trajectory = *tr;
   }
+  // The device first, as `run` does: the tuner then judges every candidate on the device's loop,
+  // and the tuned session carries the device settings (it is the base with new gains).
+  applyDeviceOptions(o.device, sc, problems);
+  if (!problems.empty()) return std::nullopt;
   if (!o.controller.empty()) {
     if (const ControlLawInfo* law = findControlLaw(o.controller)) {
       sc.controller.type = law->type;
@@ -189,6 +193,7 @@ CLI::App* addTuneCommand(CLI::App& app, TuneCliOptions& o) {
   c->add_option("--profile", o.profile, "Profile NAME (bundled or user) or FILE.json");
   c->add_option("--trajectory", o.trajectory, "Trajectory FILE.json or FILE.csv");
   c->add_option("--controller", o.controller, controlLawTokens(" | "));
+  addDeviceOptions(*c, o.device);
   c->add_option("--budget", o.budget, "Candidates at most (default 600)");
   c->add_option("--jobs", o.jobs, "Worker threads (default: every core)");
   c->add_option("--target-deg", o.target_deg,

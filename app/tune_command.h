@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "device_option.h"
+
 namespace CLI {
 class App;
 }
@@ -16,6 +18,7 @@ namespace kjosim::cli {
 
 struct TuneCliOptions {
   std::string session, profile, trajectory, controller;
+  DeviceCliOptions device;  // applied to the base scenario before tuning (docs/tuning.md)
   std::optional<long long> budget;
   unsigned jobs = 0;
   std::optional<double> target_deg;

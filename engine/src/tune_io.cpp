@@ -6,6 +6,7 @@
 
 #include "io_internal.h"
 #include "kjosim/control_law.h"
+#include "kjosim/device_presets.h"
 #include "kjosim/io.h"
 
 namespace kjosim {
@@ -148,6 +149,16 @@ std::string tuneReportJson(const TuneResult& r, const Scenario& base,
   j["profile"] = base.profile.name;
   j["trajectory"] = base.trajectory.name;
   j["controller"] = std::string(controlLaw(base.controller.type).token);
+  // The device the candidates were judged on: the preset the base scenario matches ("custom"
+  // when none) and every field a preset sets, as the base holds it.
+  Json device = Json::object();
+  const DevicePreset* preset = matchingDevicePreset(base);
+  device["preset"] = preset ? std::string(preset->token) : std::string("custom");
+  Json settings = Json::object();
+  for (const DeviceSetting& d : devicePresets().back().settings)
+    settings[d.path] = scenarioFieldText(base, d.path).value_or("");
+  device["settings"] = std::move(settings);
+  j["device"] = std::move(device);
   j["message"] = r.message;
   j["target_met"] = r.target_met;
   j["passes"] = r.passes;
@@ -209,6 +220,13 @@ std::optional<TuneReport> parseTuneReport(const std::string& text, const std::st
   rep.profile_name = rd.text(j, "", "profile");
   rep.trajectory_name = rd.text(j, "", "trajectory");
   rep.controller = rd.text(j, "", "controller");
+  if (const auto d = j.find("device"); d != j.end() && d->is_object()) {
+    // Reports before the device option have no "device": the ideal loop.
+    rep.device = rd.text(*d, "device", "preset");
+    if (const auto s = d->find("settings"); s != d->end() && s->is_object())
+      for (auto it = s->begin(); it != s->end(); ++it)
+        if (it->is_string()) rep.device_settings.emplace_back(it.key(), it->get<std::string>());
+  }
   const ControlLawInfo* law = findControlLaw(rep.controller);
   if (!law && problems.size() == before_count)
     rd.fail("", "controller",

@@ -155,3 +155,76 @@ TEST_CASE("tune: Ctrl-C cancels cleanly, exit 130, nothing written", "[tune-cli]
   CHECK_FALSE(fs::exists(workDir() / "cancelled.json"));
   CHECK_FALSE(fs::exists(workDir() / "cancelled.report.json"));
 }
+
+TEST_CASE("tune --device: tunes on the device's loop, the tuned session carries the device",
+          "[tune-cli]") {
+  // 8 s: the typical device's 3 s approach, then 5 s of the exercise judged.
+  std::ofstream(workDir() / "short8.json")
+      << R"({"kind": "session", "profile": "reference-adult", "trajectory": ")" KJOSIM_TEST_PROFILES_DIR
+         R"(/trajectories/paper-sinusoid.json", "run": {"duration_s": 8}})";
+  const Result r = cli(
+      "tune --session short8.json --device typical --budget 3 --long-session 0 --variations none "
+      "--out dev.json");
+  INFO(r.err);
+  INFO(r.out);
+  REQUIRE((r.code == 0 || r.code == 4));  // written either way; the figures say which
+  const auto session = nlohmann::json::parse(slurp(workDir() / "dev.json"));
+  CHECK(session["profile"]["sensing"]["encoder_counts_per_rev"] == 4096.0);
+  CHECK(session["profile"]["sensing"]["angle_noise_deg"] == 0.02);
+  CHECK(session["profile"]["drive"]["current_bandwidth_Hz"] == 500.0);
+  CHECK(session["run"]["start"] == "approach");
+  CHECK(session["controller"]["chi_min"] == 0.01);
+  CHECK(session["controller"]["adaptation_when_saturated"] == "freeze");
+  const auto report = nlohmann::json::parse(slurp(workDir() / "dev.report.json"));
+  CHECK(report["device"]["preset"] == "typical");
+  CHECK(report["device"]["settings"]["profile.sensing.velocity_filter_Hz"] == "50");
+  // The candidates were judged on the device: the paper's gains chatter there (thousands of
+  // A/s from the encoder and the noise), as `run --device typical` says.
+  CHECK(report["before"]["figures"]["chattering_A_per_s"].get<double>() > 100.0);
+
+  // The session alone reproduces the tuned run: the same metrics as with --device typical on
+  // top (nothing of the device is missing from the file), and the tuner's verdict.
+  auto plain = nlohmann::json::parse(cli("run --session dev.json").out);
+  auto again = nlohmann::json::parse(cli("run --session dev.json --device typical").out);
+  plain.erase("wall_time_s");
+  again.erase("wall_time_s");
+  CHECK(plain == again);
+  CHECK(plain["verdict"] == report["after"]["figures"]["verdict"]);
+  CHECK(plain["start"] == "approach");
+  // On the ideal loop (no --device) the same gains give another run: the device is in the file.
+  auto ideal = nlohmann::json::parse(cli("run --session dev.json --device ideal").out);
+  CHECK(ideal["chattering_index_A_per_s"] != plain["chattering_index_A_per_s"]);
+
+  // --device ideal keeps the paper's loop: no device fields set in the tuned session.
+  const Result i =
+      cli("tune --session short.json --device ideal --budget 2 --long-session 0 --variations none "
+          "--out ideal.json");
+  REQUIRE((i.code == 0 || i.code == 4));
+  const auto ideal_report = nlohmann::json::parse(slurp(workDir() / "ideal.report.json"));
+  CHECK(ideal_report["device"]["preset"] == "ideal");
+  CHECK(nlohmann::json::parse(slurp(workDir() / "ideal.json"))["run"]["start"] == "paper");
+}
+
+TEST_CASE("tune --device: bad device options are refused with exit 2 and nothing written",
+          "[tune-cli]") {
+  writeShortSession();
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      {"--device real", "--device: must be ideal|typical (got \"real\")"},
+      {"--device-parts encoder", "--device-parts: needs --device"},
+      {"--device typical --device-parts encodr", "--device typical"},
+  };
+  for (const Case& c : cases) {
+    const Result r = cli("tune --session short.json " + c.args + " --out baddev.json");
+    INFO(c.args);
+    INFO(r.err);
+    CHECK(r.code == 2);
+    CHECK(contains(r.err, c.message));
+    CHECK_FALSE(fs::exists(workDir() / "baddev.json"));
+  }
+  const Result help = cli("tune --help");
+  CHECK(contains(help.out, "--device"));
+  CHECK(contains(help.out, "--device-parts"));
+}

@@ -11,6 +11,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "kjosim/problem.h"
 #include "kjosim/tune.h"
@@ -24,6 +26,11 @@ struct TuneReport {
   std::string session_file;  // the tuned session written beside it (file name as written)
   std::string profile_name, trajectory_name;
   std::string controller;  // the law's token, "ffoasmc"
+  // The device the tuning judged candidates on (docs/device.md): "ideal", "typical" or "custom"
+  // ("" in a report from before the device option), and each preset field's value as the base
+  // scenario held it ({"profile.sensing.encoder_counts_per_rev", "4096"}, ...).
+  std::string device;
+  std::vector<std::pair<std::string, std::string>> device_settings;
 };
 
 /// The report of a tuning of `base` whose tuned session is `session_file` (stored as given).

@@ -1,0 +1,30 @@
+// The `--device PRESET [--device-parts PART,...]` options of `kjosim-cli run` and `tune`
+// (docs/device.md): one registration and one application, so both commands read the same
+// presets the same way. Called on main()'s one thread.
+#pragma once
+
+#include <string>
+
+#include "kjosim/problem.h"
+#include "kjosim/simulator.h"
+
+namespace CLI {
+class App;
+}
+
+namespace kjosim::cli {
+
+struct DeviceCliOptions {
+  std::string device;  // "" (the scenario as given), "ideal", "typical"
+  std::string parts;   // "sensing,drive": only these parts of the preset ("" = every part)
+};
+
+/// Registers --device and --device-parts on `command`, filling `options`.
+void addDeviceOptions(CLI::App& command, DeviceCliOptions& options);
+
+/// Writes the preset (its named parts only, when given) into `scenario`; one problem per unknown
+/// preset, unknown part, or --device-parts without --device. Apply it before the other flags so
+/// that --controller, --set ... refine the preset.
+void applyDeviceOptions(const DeviceCliOptions& options, Scenario& scenario, Problems& problems);
+
+}  // namespace kjosim::cli
