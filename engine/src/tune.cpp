@@ -133,6 +133,17 @@ struct Judgement {
   double violation = 0.0;
 };
 
+/// How far a ratio value/limit breaks its limit: r - 1 up to 10 times the limit, then growing
+/// with log(r) without a cap. Graded all the way, so that among sets which all break a limit by
+/// far (a device's encoder makes the chattering hundreds of times its limit) the search still
+/// sees which one is nearer: a capped penalty is flat there and the search wanders blind.
+double violationOf(double r) {
+  if (!std::isfinite(r)) return 10.0;
+  if (r <= 1.0) return 0.0;
+  if (r <= 11.0) return r - 1.0;
+  return 10.0 + std::log(r / 11.0);
+}
+
 Judgement judge(const TuneRunFigures& f, const Limits& lim, double margin) {
   Judgement j;
   if (!f.ran || f.aborted) {
@@ -146,7 +157,7 @@ Judgement judge(const TuneRunFigures& f, const Limits& lim, double margin) {
   for (double r : ratios) {
     if (!(r <= 1.0)) within = false;
     if (!(r <= 1.0 - margin)) headroom = false;
-    j.violation += std::isfinite(r) ? std::min(std::max(0.0, r - 1.0), 10.0) : 10.0;
+    j.violation += violationOf(r);
   }
   if (f.verdict != VerdictLevel::Ok) j.violation += f.verdict == VerdictLevel::NotOk ? 1.0 : 0.5;
   j.pass = within && f.verdict == VerdictLevel::Ok;
@@ -369,7 +380,9 @@ void Tuner::evaluateShort(Evaluation& ev) {
     if (!pass) {
       ev.failed_stage = s;
       ev.with_margin = false;
-      ev.cost = rms + kStagePenalty * (n_stages - s) + std::min(violation, 50.0);
+      // Graded beyond 50 too (log), for the same reason as violationOf().
+      const double graded = violation <= 50.0 ? violation : 50.0 + std::log(violation / 50.0);
+      ev.cost = rms + kStagePenalty * (n_stages - s) + graded;
       return;
     }
     ev.with_margin = ev.with_margin && margin;
@@ -793,7 +806,11 @@ Scenario scaledPlantScenario(const Scenario& base, double mass_factor, double fr
 TuneRunFigures tuneRunFigures(const Scenario& scenario, const TuneOptions& options,
                               const std::atomic<bool>* cancel) {
   TuneRunFigures f;
-  const double startup_s = scenario.profile.clinical.startup_s;
+  // The start-up as the verdict takes it: with start = approach it is the approach (docs/model.md
+  // §9.2), so the tuner judges the exercise, not the device's approach to it.
+  const double startup_s = scenario.run.start == StartMode::Approach
+                               ? exerciseStart_s(scenario.run)
+                               : scenario.profile.clinical.startup_s;
   const double rms_from_s = options.rms_after_s >= 0.0 ? options.rms_after_s : startup_s;
   std::optional<Simulation> sim;
   try {
