@@ -6,16 +6,25 @@
 #   bash tools/device-table.sh saturation     adaptation while saturated: continue vs freeze
 #   bash tools/device-table.sh long-session   chattering of a 300 s session, chi_min 0 vs 0.01
 #   bash tools/device-table.sh exercises      the typical device on every bundled exercise
+#   bash tools/device-table.sh tuned-device   the ideal-loop set next to the sets tuned with the device on
+#   bash tools/device-table.sh noise-floor    chattering against the velocity gain M̄·ρ on the device
 # Each row names the kjosim-cli command that produced it. `kjosim-cli` must be on PATH (check-docs.sh
 # puts the built one there); run from the repository root.
 set -euo pipefail
-export DEVICE_TABLE="${1:?usage: device-table.sh parts-paper|parts-tuned|saturation|long-session|exercises}"
+export DEVICE_TABLE="${1:?usage: device-table.sh parts-paper|parts-tuned|saturation|long-session|exercises|tuned-device|noise-floor}"
 exec python3 - <<'PY'
 import csv, json, math, os, subprocess, tempfile
 
 # The set `kjosim-cli tune` found for the default scenario on the ideal loop (docs/device.md).
 TUNED = ("--switching sat --set rho=15.26 k=1.896 Mbar=0.3296 lambda=0.77 beta=0.8652 "
          "eta=0.05486 mu=0.2098 gamma=27.39 phi=0.05")
+# The best sets `kjosim-cli tune --device typical` found (docs/device.md "Tuned with the device
+# on"): the default exercise, and the seated extension (--trajectory ...seated-extension.json).
+DEVICE_TUNED = ("--set rho=59.06 k=24.49 Mbar=0.01628 lambda=0.9159 beta=0.5398 eta=0.03297 "
+                "mu=0.1211 gamma=0.01")
+DEVICE_TUNED_SEATED = ("--set rho=92.42 k=11.64 Mbar=0.01268 lambda=0.99 beta=0.5917 "
+                       "eta=0.01428 mu=0.06586 gamma=0.01557")
+SEATED = "--trajectory profiles/trajectories/seated-extension.json"
 PARTS = ["encoder", "noise", "velocity_filter", "delay", "current_lag", "approach", "chi_floor",
          "freeze"]
 AFTER_S = 5.0  # start-up over in every row: 3 s approach + the verdict's 2 s, or 2 s of a paper start
@@ -102,6 +111,34 @@ with tempfile.TemporaryDirectory() as tmp:
             print("| %s | %.3f | %.2f | %s | %s |" % (
                 ex.split("/")[-1] if ex else "default (paper sinusoid)", rms, m["peak_current_A"],
                 m["verdict"], label(args)))
+    elif table == "tuned-device":
+        print("| gain set | loop | RMS error after start-up (deg) | chattering after start-up (A/s) | peak current (A) | verdict | command |")
+        print("|---|---|---|---|---|---|---|")
+        cases = [("tuned on the ideal loop", "ideal", TUNED),
+                 ("tuned on the ideal loop", "typical device", TUNED + " --device typical"),
+                 ("tuned with the device on", "ideal", DEVICE_TUNED),
+                 ("tuned with the device on", "typical device", DEVICE_TUNED + " --device typical"),
+                 ("tuned with the device on, seated extension", "ideal", SEATED + " " + DEVICE_TUNED_SEATED),
+                 ("tuned with the device on, seated extension", "typical device",
+                  SEATED + " " + DEVICE_TUNED_SEATED + " --device typical")]
+        for name, loop, args in cases:
+            m, r = run(args, tmp)
+            # After start-up as the verdict and the tuner take it: the end of the approach with
+            # the device, 2 s after a paper start on the ideal loop.
+            rms, _, chat = window(r, m.get("judged_from_s", 2.0))
+            print("| %s | %s | %.3f | %.2f | %.2f | %s | %s |" % (
+                name, loop, rms, chat, m["peak_current_A"], m["verdict"], label(args)))
+    elif table == "noise-floor":
+        print("| M̄ (A·s²/rad) | ρ (1/s) | velocity gain M̄·ρ (A·s/rad) | RMS error after start-up (deg) | chattering after start-up (A/s) | command |")
+        print("|---|---|---|---|---|---|")
+        # k, gamma, eta, mu at the floor of their range: only M̄·ρ·ė feeds the sensor's noise in.
+        for mbar, rho in (("0.057", "0.01"), ("0.057", "0.3"), ("0.057", "1"), ("0.057", "10")):
+            args = ("--device typical --set Mbar=%s rho=%s k=0.01 gamma=0.0001 eta=0.001 mu=0.0001"
+                    % (mbar, rho))
+            m, r = run(args, tmp)
+            rms, _, chat = window(r, m["judged_from_s"])
+            print("| %s | %s | %.4g | %.3f | %.2f | %s |" % (
+                mbar, rho, float(mbar) * float(rho), rms, chat, label(args)))
     else:
         raise SystemExit("device-table.sh: unknown table " + table)
 PY

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The 14-plant table of a tuned session (docs/tuning.md "Figures"), with kjosim-cli run only:
 #
-#   tools/tune-check.sh TUNED.json [--long S]
+#   tools/tune-check.sh TUNED.json [--long S] [--device ideal|typical]
 #
 # Plants: the 6 bundled profiles with the tuned controller, and 8 variants of the session's own
 # profile: moving mass -20 % / +20 % (body mass, orthosis mass and orthosis inertia scaled, so J
@@ -10,21 +10,29 @@
 # (default 300 s). Each run is judged on what issue 13 asks: RMS error after 2 s <= 0.25 deg,
 # peak |current| after 0.5 s <= 0.8 i_max, chattering (total variation of the current per
 # second after 2 s) <= 5 A/s; the verdict is shown beside. Figures come from the run's CSV.
+# With start = approach (the typical device) "after 2 s" is after the approach instead, from
+# the run's judged_from_s, as the verdict and the tuner take it.
+#
+# --device D passes `--device D` to every run: a session tuned with `tune --device typical`
+# carries the device in its own profile, which the 6 bundled profiles would replace by the ideal
+# loop; --device typical puts the device on every plant (and checks an ideal-loop set on it).
 #
 # Environment: KJOSIM_CLI (default build/default/app/kjosim-cli), KJOSIM_PROFILES_DIR (default
 # profiles/ of this tree). Exit 0 when at least 12 of the 14 plants and the long run pass.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 if [[ $# -lt 1 ]]; then
-  echo "usage: tools/tune-check.sh TUNED.json [--long S]" >&2
+  echo "usage: tools/tune-check.sh TUNED.json [--long S] [--device ideal|typical]" >&2
   exit 2
 fi
 tuned="$1"
 shift
 long_s=300
+device=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --long) long_s="$2"; shift 2 ;;
+    --device) device="$2"; shift 2 ;;
     *) echo "tune-check: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -33,10 +41,10 @@ export KJOSIM_PROFILES_DIR="${KJOSIM_PROFILES_DIR:-$here/profiles}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-python3 - "$tuned" "$long_s" "$work" <<'EOF'
+python3 - "$tuned" "$long_s" "$work" "$device" <<'EOF'
 import csv, json, math, os, subprocess, sys
 
-tuned, long_s, work = sys.argv[1], float(sys.argv[2]), sys.argv[3]
+tuned, long_s, work, device = sys.argv[1], float(sys.argv[2]), sys.argv[3], sys.argv[4]
 cli = os.environ["KJOSIM_CLI"]
 profiles_dir = os.environ["KJOSIM_PROFILES_DIR"]
 session = json.load(open(tuned))
@@ -48,11 +56,15 @@ def figures(sess, name, duration=None):
     args = [cli, "run", "--session", path, "--out", out]
     if duration:
         args += ["--duration", str(duration)]
+    if device:
+        args += ["--device", device]
     p = subprocess.run(args, capture_output=True, text=True)
     if p.returncode != 0:
         return dict(name=name, rms=math.inf, peak=math.inf, chat=math.inf, verdict="aborted",
                     imax=sess["profile"]["drive"]["i_max_A"])
-    verdict = json.loads(p.stdout)["verdict"]
+    metrics = json.loads(p.stdout)
+    verdict = metrics["verdict"]
+    after_s = metrics.get("judged_from_s", 2.0)  # the end of the approach, else 2 s
     se2 = n = 0
     peak = 0.0
     var = 0.0
@@ -61,7 +73,7 @@ def figures(sess, name, duration=None):
     with open(out) as f:
         for row in csv.DictReader(f):
             t = float(row["t_s"]); e = math.degrees(float(row["error_rad"])); i = float(row["current_A"])
-            if t >= 2.0:
+            if t >= after_s:
                 se2 += e * e; n += 1
                 if last is not None: var += abs(i - last)
                 last = i
@@ -105,7 +117,7 @@ def variant(mass, fric):
 for m, f in [(0.8, 1), (1.2, 1), (1, 0.8), (1, 1.2), (0.8, 0.8), (0.8, 1.2), (1.2, 0.8), (1.2, 1.2)]:
     rows.append(variant(m, f))
 
-print("%-32s %10s %12s %9s %12s %8s  %s" % ("plant", "RMS>2s deg", "peak>0.5s A", "0.8imax A",
+print("%-32s %10s %12s %9s %12s %8s  %s" % ("plant", "RMS deg", "peak>0.5s A", "0.8imax A",
                                             "chatter A/s", "verdict", "pass"))
 for r in rows:
     print("%-32s %10.4f %12.3f %9.2f %12.3f %8s  %s" % (r["name"], r["rms"], r["peak"], 0.8 * r["imax"],

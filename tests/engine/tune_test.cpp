@@ -115,6 +115,36 @@ TEST_CASE("tune: the figures are the run's, after start-up, as tools/tune-check.
   CHECK(f.rms_error_deg < 3.0);
 }
 
+TEST_CASE("tune: with start = approach the figures count from the end of the approach", "[tune]") {
+  // As the verdict (docs/model.md §9.2): the approach is the start-up, so a device's session is
+  // judged on the exercise, not on the last second of its approach from the rest angle.
+  Scenario sc = shortScenario(7.0);
+  sc.run.start = StartMode::Approach;
+  sc.run.approach_s = 3.0;
+  const TuneRunFigures f = tuneRunFigures(sc, TuneOptions{});
+  double se2 = 0.0, max_e = 0.0, variation = 0.0, last = 0.0, t0 = -1.0, t1 = 0.0;
+  long long n = 0;
+  Simulation sim(sc);
+  while (sim.advance()) {
+    const Sample& s = sim.sample();
+    const double e = std::fabs(s.error_rad) * 180.0 / kPi;
+    if (s.t_s >= 3.0) {
+      se2 += e * e;
+      ++n;
+      max_e = std::max(max_e, e);
+      if (t0 >= 0.0) variation += std::fabs(s.current_A - last);
+      if (t0 < 0.0) t0 = s.t_s;
+      t1 = s.t_s;
+      last = s.current_A;
+    }
+  }
+  REQUIRE(f.ran);
+  CHECK(sim.metrics().verdict.startup_end_s == 3.0);
+  CHECK(f.rms_error_deg == Approx(std::sqrt(se2 / static_cast<double>(n))).epsilon(1e-12));
+  CHECK(f.max_error_deg == Approx(max_e).epsilon(1e-12));
+  CHECK(f.chattering_A_per_s == Approx(variation / (t1 - t0)).epsilon(1e-12));
+}
+
 TEST_CASE("tune: plant variants scale J and tau_g with the mass, B and A with the friction",
           "[tune]") {
   const Scenario sc = shortScenario();

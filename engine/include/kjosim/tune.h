@@ -86,7 +86,7 @@ struct TuneOptions {
   double mass_percent = 20.0;                    // robust stage: moving mass -/+ this
   double friction_percent = 20.0;                // and friction -/+ this
   double dt_factor = 2.0;                        // and the control period times this
-  double rms_after_s = -1.0;      // cost from this time on; < 0: the profile's startup_s
+  double rms_after_s = -1.0;      // cost from this time on; < 0: the end of start-up (below)
   double current_after_s = 0.5;   // peak current judged from this time on
   double long_session_s = 300.0;  // the kept set's long check; 0: none
   unsigned jobs = 0;              // worker threads; 0 = std::thread::hardware_concurrency()
@@ -115,7 +115,8 @@ struct TuneRunFigures {
   bool ran = false;
   bool aborted = false;
   double rms_error_deg = 0.0;       // after rms_after_s
-  double max_error_deg = 0.0;       // after the profile's startup_s
+  double max_error_deg = 0.0;       // after start-up: the profile's startup_s, or with start =
+                                    // approach the end of the approach (as the verdict)
   double peak_current_A = 0.0;      // after current_after_s
   double chattering_A_per_s = 0.0;  // total variation of the current per s after startup_s
   VerdictLevel verdict = VerdictLevel::Ok;
