@@ -50,7 +50,8 @@ TEST_CASE("Device: typical picked with the keyboard, undone in one step", "[devi
 
   // One Ctrl+Z: every setting back to the ideal loop.
   window.editHistory()->flush();
-  window.activateWindow();
+  window.activateWindow();  // a shortcut reaches only the active window (offscreen: not at once)
+  REQUIRE(QTest::qWaitForWindowActive(&window));
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
   REQUIRE(waitUntil([&] { return holds(window, "ideal"); }, 2000));
   CHECK(combo->currentText() == "Ideal (the paper)");

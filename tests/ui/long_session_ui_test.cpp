@@ -70,6 +70,10 @@ TEST_CASE("the notice before a run: shown for a continuous pseudo-sign session, 
   REQUIRE(continuous->isChecked());
   REQUIRE(waitUntil([&] { return !notice->isHidden(); }, 2000));
   CHECK(notice->text().contains("chatters more the longer it runs"));
+  // The history merges edits until a field is confirmed; a checkbox toggle is not such a
+  // confirmation, so seal it here: the fix below is then an undo step of its own.
+  window.editHistory()->flush();
+  window.editHistory()->seal();
 
   // One click: the χ floor is typed into the Controller tab.
   FieldForm* form = window.controllerPanel()->controllerForm();
@@ -78,7 +82,8 @@ TEST_CASE("the notice before a run: shown for a continuous pseudo-sign session, 
   CHECK(window.scenario().controller.chi_min == 0.01);
   CHECK(waitUntil([&] { return notice->isHidden(); }, 2000));
   // Edit > Undo (Ctrl+Z) takes it back, and the warning returns.
-  window.activateWindow();
+  window.activateWindow();  // a shortcut reaches only the active window (offscreen: not at once)
+  REQUIRE(QTest::qWaitForWindowActive(&window));
   window.editHistory()->flush();
   QTest::keyClick(&window, Qt::Key_Z, Qt::ControlModifier);
   CHECK(waitUntil([&] { return form->text("chi_min") == "0"; }, 2000));

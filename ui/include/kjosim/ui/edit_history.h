@@ -63,6 +63,9 @@ class EditHistory : public QObject {
   bool isModified() const;
   /// Records a change still waiting for its event to end (before a save, in tests).
   void flush();
+  /// Ends the current step: the next change starts an undo step of its own (a field confirmed
+  /// with Enter or focus-out does this; a ticked box does not).
+  void seal();
 
   Snapshot snapshot() const;
 
@@ -76,7 +79,6 @@ class EditHistory : public QObject {
   bool eventFilter(QObject* watched, QEvent* event) override;
   void onChanged(const QString& field);
   void restore(const Snapshot& s);
-  void seal();
   void updateActions();
 
   ProfilePanel* profile_;
