@@ -253,7 +253,8 @@ TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") 
       {"run --controller pid", "--controller: must be ffoasmc|itsmc|ismc|pd (got \"pid\")"},
       {"run --set rho", "--set rho: must be NAME=VALUE"},
       {"run --set zeta=1",
-       "--set zeta: unknown parameter (known: rho k alpha Mbar lambda beta eta mu gamma chi_n phi "
+       "--set zeta: unknown parameter (known: rho k alpha Mbar lambda beta eta mu gamma chi_n "
+       "chi_min phi "
        "Kp Kd i_max current_bandwidth_Hz encoder_counts_per_rev angle_noise_deg noise_seed "
        "velocity_filter_Hz delay_periods)"},
       {"run --set delay_periods=2",
