@@ -3,7 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 
+#include "kjosim/data_location.h"
 #include "kjosim/device_presets.h"
+#include "kjosim/io.h"
 
 namespace kjosim::cli {
 
@@ -33,6 +35,32 @@ void applyDeviceOptions(const DeviceCliOptions& o, Scenario& sc, Problems& probl
   }
   for (const FieldProblem& p : applyDevicePreset(*preset, sc, parts))
     problems.push_back({"", "--device " + o.device, p.str()});
+}
+
+std::optional<Scenario> baseScenario(const std::string& session, const std::string& profile,
+                                     const std::string& trajectory, Problems& problems) {
+  const ProfileDirs dirs = defaultProfileDirs();
+  Scenario sc;
+  if (!session.empty()) {
+    auto loaded = loadSession(session, dirs, problems);
+    if (!loaded) return std::nullopt;
+    sc = *loaded;
+  } else {
+    auto p = resolveProfile("reference-adult", dirs, problems);
+    if (!p) return std::nullopt;
+    sc.profile = *p;
+  }
+  if (!profile.empty()) {
+    auto p = resolveProfile(profile, dirs, problems);
+    if (!p) return std::nullopt;
+    sc.profile = *p;
+  }
+  if (!trajectory.empty()) {
+    auto tr = loadTrajectory(trajectory, problems);
+    if (!tr) return std::nullopt;
+    sc.trajectory = *tr;
+  }
+  return sc;
 }
 
 }  // namespace kjosim::cli

@@ -3,6 +3,7 @@
 // presets the same way. Called on main()'s one thread.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "kjosim/problem.h"
@@ -13,6 +14,11 @@ class App;
 }
 
 namespace kjosim::cli {
+
+/// The scenario `run` and `tune` start from: --session FILE, else the reference adult with the
+/// paper's exercise; then --profile and --trajectory replace their parts ("" = not given).
+std::optional<Scenario> baseScenario(const std::string& session, const std::string& profile,
+                                     const std::string& trajectory, Problems& problems);
 
 struct DeviceCliOptions {
   std::string device;  // "" (the scenario as given), "ideal", "typical"

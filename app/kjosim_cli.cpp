@@ -100,27 +100,9 @@ std::string joined(const std::vector<std::string>& names, const char* separator)
 }
 
 std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
-  const ProfileDirs dirs = defaultProfileDirs();
-  Scenario sc;
-  if (!o.session.empty()) {
-    auto loaded = loadSession(o.session, dirs, problems);
-    if (!loaded) return std::nullopt;
-    sc = *loaded;
-  } else {
-    auto profile = resolveProfile("reference-adult", dirs, problems);
-    if (!profile) return std::nullopt;
-    sc.profile = *profile;
-  }
-  if (!o.profile.empty()) {
-    auto profile = resolveProfile(o.profile, dirs, problems);
-    if (!profile) return std::nullopt;
-    sc.profile = *profile;
-  }
-  if (!o.trajectory.empty()) {
-    auto tr = loadTrajectory(o.trajectory, problems);
-    if (!tr) return std::nullopt;
-    sc.trajectory = *tr;
-  }
+  auto base = cli::baseScenario(o.session, o.profile, o.trajectory, problems);
+  if (!base) return std::nullopt;
+  Scenario sc = std::move(*base);
   // The device preset before the other flags: --controller, --switching, --set ... refine it.
   cli::applyDeviceOptions(o.device, sc, problems);
   auto pick = [&](const auto& names, const std::string& token, const char* flag, auto& target) {

@@ -107,27 +107,9 @@ std::vector<TuneParameter> boxOf(const TuneCliOptions& o, ControllerType type,
 }
 
 std::optional<Scenario> scenarioOf(const TuneCliOptions& o, Problems& problems) {
-  const ProfileDirs dirs = defaultProfileDirs();
-  Scenario sc;
-  if (!o.session.empty()) {
-    auto loaded = loadSession(o.session, dirs, problems);
-    if (!loaded) return std::nullopt;
-    sc = *loaded;
-  } else {
-    auto profile = resolveProfile("reference-adult", dirs, problems);
-    if (!profile) return std::nullopt;
-    sc.profile = *profile;
-  }
-  if (!o.profile.empty()) {
-    auto profile = resolveProfile(o.profile, dirs, problems);
-    if (!profile) return std::nullopt;
-    sc.profile = *profile;
-  }
-  if (!o.trajectory.empty()) {
-    auto tr = loadTrajectory(o.trajectory, problems);
-    if (!tr) return std::nullopt;
-    sc.trajectory = *tr;
-  }
+  auto base = baseScenario(o.session, o.profile, o.trajectory, problems);
+  if (!base) return std::nullopt;
+  Scenario sc = std::move(*base);
   // The device first, as `run` does: the tuner then judges every candidate on the device's loop,
   // and the tuned session carries the device settings (it is the base with new gains).
   applyDeviceOptions(o.device, sc, problems);
