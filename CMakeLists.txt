@@ -14,6 +14,15 @@ option(KJOSIM_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(KJOSIM_BUILD_BENCH "Build the benchmark executables" ON)
 set(KJOSIM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
 option(KJOSIM_BUILD_FUZZ "Build the libFuzzer parser targets (needs clang)" OFF)
+# ccache, when the machine has it, makes rebuilds and a second checkout's build cheap; it does not
+# change what is compiled. KJOSIM_CCACHE=OFF turns it off.
+option(KJOSIM_CCACHE "Compile through ccache when it is installed" ON)
+if(KJOSIM_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(KJOSIM_CCACHE_PROGRAM ccache)
+  if(KJOSIM_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${KJOSIM_CCACHE_PROGRAM}")
+  endif()
+endif()
 option(KJOSIM_NATIVE "Optimise for this machine's CPU (-march=native); results then differ in the last bits between CPUs" OFF)
 
 # Our own code: warnings are errors. Third-party headers come in as SYSTEM includes.
