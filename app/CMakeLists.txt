@@ -1,8 +1,17 @@
 find_package(CLI11 2.1 REQUIRED)
 
+# The text of the scripts `study --emit` writes, apart from the CLI so that the fuzz target of
+# their quoting (tests/fuzz, target emit) links it alone.
+add_library(kjosim_cli_scripts STATIC script_text.cpp study_scripts.cpp)
+target_include_directories(kjosim_cli_scripts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kjosim_cli_scripts PUBLIC kjosim_engine PRIVATE kjosim_warnings)
+if(KJOSIM_BUILD_FUZZ)
+  target_compile_options(kjosim_cli_scripts PRIVATE -fsanitize=fuzzer-no-link)
+endif()
+
 add_executable(kjosim-cli kjosim_cli.cpp paper_figures.cpp study_command.cpp
   study_emit.cpp study_shards_check.cpp tune_command.cpp device_option.cpp cli_man_page.cpp man_page.cpp)
-target_link_libraries(kjosim-cli PRIVATE kjosim_engine CLI11::CLI11 kjosim_warnings)
+target_link_libraries(kjosim-cli PRIVATE kjosim_cli_scripts kjosim_engine CLI11::CLI11 kjosim_warnings)
 target_compile_definitions(kjosim-cli PRIVATE KJOSIM_VERSION="${PROJECT_VERSION}")
 
 if(KJOSIM_BUILD_GUI AND TARGET kjosim_ui)

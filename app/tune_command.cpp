@@ -215,10 +215,16 @@ int tuneCommand(const TuneCliOptions& o) {
   const fs::path out(o.out);
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
   std::error_code ec;
+  // Both files are checked before tuning: exit 2 writes neither (the report was once found a
+  // folder only after the session had been written).
+  const std::string report_path = tuneReportPathFor(o.out);
   if (!fs::is_directory(dir, ec))
     issues.push_back("--out " + o.out + ": folder " + dir.string() + " does not exist");
   else if (fs::is_directory(out, ec))
     issues.push_back("--out " + o.out + ": is a folder");
+  else if (fs::is_directory(report_path, ec))
+    issues.push_back("--out " + o.out + ": its report " + report_path +
+                     " would go where a folder is (rename the folder or choose another --out)");
   for (const std::string& p : checkTuneOptions(*base, options)) issues.push_back(p);
   if (!issues.empty()) return report(issues);
 
@@ -242,7 +248,6 @@ int tuneCommand(const TuneCliOptions& o) {
   }
   Scenario tuned = *base;
   tuned.controller = result.after;
-  const std::string report_path = tuneReportPathFor(o.out);
   std::string err;
   if (!writeFileAtomically(o.out, sessionToJson(tuned), &err) ||
       !writeFileAtomically(report_path, tuneReportJson(result, *base, out.filename().string()),

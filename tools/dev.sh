@@ -3,7 +3,7 @@
 #   bash tools/dev.sh gui    install what is missing, build, start the GUI on the default scenario
 #   bash tools/dev.sh test   install what is missing, build, run the whole test suite (what CI runs)
 #   bash tools/dev.sh build  install and build only
-#   bash tools/dev.sh fuzz [SECONDS]   build and run each libFuzzer parser target (default 60 s each)
+#   bash tools/dev.sh fuzz [SECONDS]   build and run each libFuzzer target (default 60 s each)
 #   bash tools/dev.sh package  build the Debian package build/default/kjosim_<version>_amd64.deb
 # `test` runs these stages in order, each a `stage` line below (build only what the stage runs):
 #   Release build      everything (app, CLI, tests, benchmarks), g++ -O3
@@ -19,7 +19,8 @@
 #                      runs and the GUI/CLI agreement: minutes under ASan over code the rest of
 #                      the suite already runs there), nor the GUI app only those tests start
 #   sanitizer tests    every ctest entry but those labelled long_numerics
-#   fuzzing            each parser target for KJOSIM_FUZZ_SECONDS (default 30) seconds from its
+#   fuzzing            each target (the parsers, the emitted scripts' quoting) for
+#                      KJOSIM_FUZZ_SECONDS (default 30) seconds from its
 #                      seed corpus, two at a time (one per core)
 #   ThreadSanitizer    clang -O1 (preset `tsan`): only kjosim_ui_thread_tests (the engine, the
 #                      UI library and the test sources of the rooms labelled tsan), and runs
@@ -90,21 +91,23 @@ fuzz_one() {  # fuzz_one TARGET SECONDS: fuzz from a copy of the seed corpus, ou
   local corpus="build/debug/fuzz/corpus/$target" findings="build/debug/fuzz/findings/$target"
   rm -rf "$corpus" "$findings" && mkdir -p "$corpus" "$findings"
   cp tests/fuzz/corpus/"$target"/* "$corpus"/
+  local dict=tests/fuzz/json.dict
+  if [ -f "tests/fuzz/$target.dict" ]; then dict="tests/fuzz/$target.dict"; fi
   "build/debug/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -max_len=8192 \
-    -dict=tests/fuzz/json.dict -artifact_prefix="$findings/" -print_final_stats=1 \
+    -dict="$dict" -artifact_prefix="$findings/" -print_final_stats=1 \
     "$corpus" >"build/debug/fuzz/$target.log" 2>&1 || true
 }
 
-fuzz_all() {  # fuzz_all SECONDS: every parser target, two at a time (one per core)
+fuzz_all() {  # fuzz_all SECONDS: every target, two at a time (one per core)
   local seconds="$1" failed=0
   cmake --preset debug >/dev/null
-  cmake --build --preset debug --target fuzz_profile fuzz_trajectory fuzz_session fuzz_csv
+  cmake --build --preset debug --target fuzz_profile fuzz_trajectory fuzz_session fuzz_csv fuzz_emit
   mkdir -p build/debug/fuzz
-  for pair in "profile trajectory" "session csv"; do
+  for pair in "profile trajectory" "session csv" "emit"; do
     for target in $pair; do fuzz_one "$target" "$seconds" & done
     wait
   done
-  for target in profile trajectory session csv; do
+  for target in profile trajectory session csv emit; do
     echo "fuzz_$target: ${seconds} s"
     grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)|ERROR|SUMMARY" \
       "build/debug/fuzz/$target.log" || true

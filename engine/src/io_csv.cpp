@@ -54,10 +54,11 @@ std::optional<TrajectorySpec> parseTrajectoryCsv(const std::string& text, const 
           a_col = static_cast<int>(c), scale = 1.0;
       }
       if (t_col < 0 || a_col < 0) {
+        // Not a trajectory CSV (perhaps not a CSV at all: any file can be named as csv_file),
+        // so none of its text is quoted back.
         addp(line_no,
-             "the header must name a time column t_s and an angle column theta_deg or "
-             "theta_rad (got \"" +
-                 line.substr(0, 60) + "\")");
+             "the first line must be a header naming a time column t_s and an angle column "
+             "theta_deg or theta_rad (it names neither: is this a trajectory CSV?)");
         return std::nullopt;
       }
       columns = fields.size();
@@ -78,7 +79,7 @@ std::optional<TrajectorySpec> parseTrajectoryCsv(const std::string& text, const 
       const auto res = std::from_chars(b, e, v[k]);
       if (f.empty() || res.ec != std::errc() || res.ptr != e || !std::isfinite(v[k])) {
         addp(line_no, std::string(k == 0 ? "t_s" : "angle") + ": not a finite number (got \"" +
-                          f.substr(0, 30) + "\")");
+                          excerpt(f, 30) + "\")");
         ok = false;
         break;
       }

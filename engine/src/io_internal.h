@@ -22,6 +22,9 @@ constexpr int kFormatVersion = 1;
 
 /// j.dump(), cut to 40 characters for messages.
 std::string shortJson(const Json& j);
+/// At most `max_chars` characters of `text` (UTF-8, never cut inside a character), with "..."
+/// when cut: the most of a file's own text a message quotes.
+std::string excerpt(std::string_view text, std::size_t max_chars);
 /// "a number", "text", "a list"... for "must be X (got Y)" messages.
 std::string typeName(const Json& j);
 /// Levenshtein distance, for "did you mean" suggestions.

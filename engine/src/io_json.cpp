@@ -82,7 +82,7 @@ class JsonReader final : public FieldVisitor {
     if (!j->is_string()) return wrongType(spec.key, "one of " + options(spec), *j);
     const auto& s = j->get_ref<const std::string&>();
     if (std::find(spec.options.begin(), spec.options.end(), s) == spec.options.end()) {
-      return add(spec.key, "must be one of " + options(spec) + " (got \"" + s + "\")");
+      return add(spec.key, "must be one of " + options(spec) + " (got \"" + excerpt(s, 40) + "\")");
     }
     token = s;
   }
@@ -184,7 +184,7 @@ class JsonReader final : public FieldVisitor {
           best = k;
         }
       }
-      add(it.key(),
+      add(excerpt(it.key(), 60),
           best.empty() ? "unknown field" : "unknown field (did you mean \"" + best + "\"?)");
     }
     // After the unknown keys: a misspelt key usually explains the missing one.
@@ -279,10 +279,19 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+std::string excerpt(std::string_view text, std::size_t max_chars) {
+  std::size_t chars = 0, i = 0, cut = std::string_view::npos;
+  for (; i < text.size(); ++i) {
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) continue;  // inside a character
+    if (chars == max_chars - 3) cut = i;
+    if (++chars > max_chars) break;
+  }
+  if (chars <= max_chars) return std::string(text);
+  return std::string(text.substr(0, cut)) + "...";
+}
+
 std::string shortJson(const Json& j) {
-  std::string s = j.dump();
-  if (s.size() > 40) s = s.substr(0, 37) + "...";
-  return s;
+  return excerpt(j.dump(), 40);
 }
 
 std::string typeName(const Json& j) {
@@ -323,6 +332,10 @@ std::optional<Json> parseJson(const std::string& text, const std::string& file,
     std::string what = e.what();
     const auto pos = what.find("] ");
     if (pos != std::string::npos) what = what.substr(pos + 2);
+    // nlohmann ends with "; last read: '<the token>'", which can be a whole line of whatever
+    // file was named (a password file given as a session): line and column are enough.
+    const auto last = what.find("; last read: ");
+    if (last != std::string::npos) what.erase(last);
     problems.push_back({file, "", "is not valid JSON: " + what});
     return std::nullopt;
   }

@@ -117,7 +117,16 @@ std::string schemaMarkdown() {
   appendTable<TrajectorySpec>(out, "\n## Trajectory (`\"kind\": \"trajectory\"`)");
   out +=
       "\n## Session (`\"kind\": \"session\"`): `profile` (name, path or object), "
-      "`trajectory` (path or object), `controller`, `run`, `controller_changes`\n";
+      "`trajectory` (path or object), `controller`, `run`, `controller_changes`\n\n"
+      "Paths inside files are read relative to the folder of the file that holds them, never "
+      "of the folder the program runs in: a session's `profile` given as a path (it holds a "
+      "`/` or ends in `.json`; otherwise it names a bundled or own profile) and its "
+      "`trajectory` path relative to the session, a trajectory's `csv_file` relative to the "
+      "trajectory file (or to the session, for a trajectory written inline in it), a study's "
+      "`base` relative to the study. An absolute path is taken as it is, so a file shared with "
+      "you can name any file your account may read; only regular files are read, and one that "
+      "is not of the expected kind is refused without quoting its text "
+      "([robustness.md](robustness.md)).\n";
   out +=
       "\n### controller_changes\n\nOptional list of changes during the run, "
       "`[[t_s, name, value], ...]`, e.g. `[[4.979, \"k\", 1.5], [9.5, \"switching\", "

@@ -60,7 +60,7 @@ std::optional<Scenario> parseSession(const std::string& text, const std::string&
     static const std::set<std::string> known = {"kind",    "version",           "notes",
                                                 "profile", "trajectory",        "controller",
                                                 "run",     "controller_changes"};
-    if (!known.count(it.key())) problems.push_back({file, it.key(), "unknown field"});
+    if (!known.count(it.key())) problems.push_back({file, excerpt(it.key(), 60), "unknown field"});
   }
   // Profile: a bundled/user name, a path relative to the session, or an inline object.
   if (auto p = j->find("profile"); p == j->end()) {

@@ -74,3 +74,7 @@ target_compile_definitions(tune_cli_test PRIVATE
 add_dependencies(tune_cli_test kjosim-cli)
 add_test(NAME cli.tune COMMAND tune_cli_test)
 set_tests_properties(cli.tune PROPERTIES TIMEOUT 300)
+# The emitted scripts' quoting function and text check (app/script_text.h), with real bash.
+add_executable(script_text_test script_text_test.cpp)
+target_link_libraries(script_text_test PRIVATE kjosim_cli_scripts kjosim_catch_main kjosim_warnings)
+add_test(NAME cli.script_text COMMAND script_text_test)

@@ -283,3 +283,107 @@ TEST_CASE("kjosim-cli links no Qt: a compute node needs no GUI libraries", "[stu
   CHECK_FALSE(contains(r.out, "libQt"));
   CHECK_FALSE(contains(r.out, "libGL"));
 }
+
+/// The emitted Slurm scripts in `dir` hold no text of a hostile name (PWNED, " touch"): every
+/// header line a comment with all six #SBATCH lines of the array, `bash -n` clean.
+void requireCleanSlurmScripts(const std::string& dir) {
+  for (const char* f : {"study.sbatch", "merge.sbatch", "submit.sh"}) {
+    INFO(f);
+    const std::string text = slurp(workDir() / dir / f);
+    // (The job name may keep "touch" as a word of letters; no command can come with it.)
+    CHECK_FALSE(contains(text, " touch"));
+    CHECK_FALSE(contains(text, "PWNED"));
+    CHECK(sh("bash -n " + dir + "/" + f).code == 0);
+  }
+  const std::string array = slurp(workDir() / dir / "study.sbatch");
+  const std::string head = array.substr(0, array.find("\nset -euo pipefail\n"));
+  std::istringstream lines(head);
+  int sbatch_lines = 0;
+  for (std::string line; std::getline(lines, line);) {
+    INFO(line);
+    CHECK(line.rfind('#', 0) == 0);
+    if (line.rfind("#SBATCH ", 0) == 0) ++sbatch_lines;
+    if (line.rfind("#SBATCH --job-name=", 0) == 0)
+      CHECK(line.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789._-", 19) ==
+            std::string::npos);
+  }
+  CHECK(sbatch_lines == 6);
+}
+
+TEST_CASE("study --emit: no text of the study file becomes a shell line (issue 22, item 1)",
+          "[study-emit][hostile]") {
+  // A collaborator's study whose name holds shell syntax: before the fix the name stood raw in
+  // a `# Study "..."` comment of every script.
+  write("n.json",
+        studyJson(R"(x'; touch PWNED-q; ' \" $(touch PWNED-sub) `touch PWNED-bt` {=1=})"));
+  const Result r = cli("study n.json --emit slurm --shards 2 --out inj");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  requireCleanSlurmScripts("inj");
+  const Result t = sh("SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=1 bash inj/study.sbatch");
+  INFO(t.err);
+  CHECK(t.code == 0);
+  for (const char* canary : {"PWNED-q", "PWNED-sub", "PWNED-bt"})
+    CHECK_FALSE(fs::exists(workDir() / canary));
+  // The reported case: a newline in the name made `touch` a shell line and sbatch ignore every
+  // #SBATCH line after it. The study file is refused (a name holds no control character), or,
+  // if it is read, the scripts hold none of it.
+  write("nl.json", studyJson(R"(x\ntouch PWNED-nl\n#\r\u2028)"));
+  const Result nl = cli("study nl.json --emit slurm --shards 2 --out inj-nl");
+  INFO(nl.err);
+  if (nl.code == 0) {
+    requireCleanSlurmScripts("inj-nl");
+    CHECK(sh("SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=1 bash inj-nl/study.sbatch").code == 0);
+  } else {
+    CHECK(nl.code == 2);
+    CHECK_FALSE(fs::exists(workDir() / "inj-nl"));
+  }
+  CHECK_FALSE(fs::exists(workDir() / "PWNED-nl"));
+}
+
+TEST_CASE("study --emit: paths and values a script cannot hold literally are refused first",
+          "[study-emit][hostile]") {
+  write("s.json", studyJson());
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      // GNU Parallel would run the Perl in {= =} when parallel.sh ran (item 2).
+      {R"(--emit parallel --shards 2 --out './pp{=system("touch PWNED")=}')",
+       "--out: holds '{' at character"},
+      {"--emit parallel --shards 2 --out 'pp{}'", "GNU Parallel reads '{' and '}'"},
+      {"--emit parallel --shards 2 --out pp --cli '/opt/k{}/kjosim-cli'", "--cli: holds '{'"},
+      {"--emit parallel --shards 2 --out pp --hosts 'a{=1=}'", "--hosts: holds '{'"},
+      {"--emit slurm --shards 2 --out \"$(printf 'nl\\nx')\"",
+       "--out: holds a line feed (U+000A) at character"},
+      {"--emit parallel --shards 2 --out \"$(printf 'cr\\rx')\"", "a carriage return (U+000D)"},
+      {"--emit slurm --shards 2 --out \"$(printf 'bidi\\342\\200\\256x')\"",
+       "a bidi control (U+202E)"},
+      {"--emit slurm --shards 2 --out 'with space'",
+       "an #SBATCH --output line cannot hold it (choose a folder without white space"},
+      {"--emit slurm --shards 2 --out 'pct%j'", "--out: holds '%' at character"},
+      // --sbatch KEY alone: only for sbatch's flags (item 11).
+      {"--emit slurm --shards 2 --out sb --sbatch partition",
+       "--partition needs a value: write --sbatch partition=VALUE"},
+      {"--emit slurm --shards 2 --out sb --sbatch 'part ition=x'", "--sbatch: must be KEY=VALUE"},
+      {"--emit slurm --shards 2 --out sb --sbatch \"$(printf 'comment=a\\rb')\"",
+       "--sbatch: must be KEY=VALUE"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.args);
+    const Result r = cli("study s.json " + c.args);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains(c.message));
+  }
+  // Refused before anything is written: no folder, no study.json, no script.
+  for (const char* dir : {"pp{}", "with space", "pct%j", "sb"}) {
+    INFO(dir);
+    CHECK_FALSE(fs::exists(workDir() / dir));
+  }
+  CHECK_FALSE(fs::exists(workDir() / "PWNED"));
+  // A flag of sbatch's goes without a value; a path with braces is fine for Slurm.
+  const Result flag = cli("study s.json --emit slurm --shards 2 --out 'fl{a}g' --sbatch exclusive");
+  INFO(flag.err);
+  REQUIRE(flag.code == 0);
+  CHECK(contains(slurp(workDir() / "fl{a}g" / "study.sbatch"), "\n#SBATCH --exclusive\n"));
+}

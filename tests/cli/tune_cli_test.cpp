@@ -115,6 +115,13 @@ TEST_CASE("tune: bad input is refused with exit 2 and nothing written", "[tune-c
   const Result no_dir = cli("tune --session short.json --out nowhere/t.json");
   CHECK(no_dir.code == 2);
   CHECK(contains(no_dir.err, "folder nowhere does not exist"));
+  // Issue 22, item 11: the report's path a folder was found only after the session had been
+  // written; both are checked before tuning now.
+  fs::create_directories(workDir() / "dirrep.report.json");
+  const Result report_dir = cli("tune --session short.json --budget 2 --out dirrep.json");
+  CHECK(report_dir.code == 2);
+  CHECK(contains(report_dir.err, "its report dirrep.report.json would go where a folder is"));
+  CHECK_FALSE(fs::exists(workDir() / "dirrep.json"));
   const Result no_out = cli("tune --session short.json");
   CHECK(no_out.code == 2);
   CHECK(contains(no_out.err, "--out is required"));

@@ -212,7 +212,8 @@ TEST_CASE("Every trajectory rule has a message", "[io]") {
 
 TEST_CASE("Every trajectory CSV rule has a message with its line", "[io]") {
   const std::vector<BadInput> cases = {
-      {"no header", "0,10\n1,20\n", "line 1", "the header must name a time column t_s"},
+      {"no header", "0,10\n1,20\n", "line 1",
+       "the first line must be a header naming a time column t_s"},
       {"no data", "t_s,theta_deg\n0,10\n", "", "needs at least 2 data rows (got 1)"},
       {"comma decimal", "t_s,theta_deg\n0,10\n0,5,20\n", "line 3",
        "has 3 fields, the header has 2"},
@@ -244,6 +245,49 @@ TEST_CASE("Every trajectory CSV rule has a message with its line", "[io]") {
       loadTrajectory(writeFile("ok.csv", "t_s,theta_deg,extra\r\n0,10,x\r\n1,20,y\r\n"), p);
   REQUIRE(ok);
   CHECK(ok->samples[1][1] == Approx(20 * M_PI / 180));
+}
+
+TEST_CASE("Messages quote no more of a file than a short excerpt, and none of a foreign one",
+          "[io][hostile]") {
+  // Issue 22, item 8: a trajectory naming a password file as its csv_file printed
+  // `got "root:*:20228:..."`; a file starting with '"' had its whole first line printed.
+  const std::string secret = "root:*:20228:0:99999:7:::\ndaemon:*:20228:0:99999:7:::\n";
+  const std::string shadow = writeFile("shadow", secret);
+  Problems p;
+  CHECK_FALSE(loadTrajectory(
+      writeFile("leak.json",
+                R"({"kind": "trajectory", "type": "csv", "csv_file": ")" + shadow + R"("})"),
+      p));
+  REQUIRE_FALSE(p.empty());
+  for (const auto& problem : p) {
+    INFO(problem.str());
+    CHECK(problem.str().find("root") == std::string::npos);
+    CHECK(problem.str().find("20228") == std::string::npos);
+  }
+  CHECK_THAT(p.back().what, Catch::Contains("is this a trajectory CSV?"));
+
+  p.clear();
+  const std::string line = "\"secret-token-0123456789 and the rest of a long first line\n";
+  CHECK_FALSE(loadProfile(writeFile("quoted.json", line), p));
+  REQUIRE(p.size() == 1);
+  CHECK_THAT(p[0].what, Catch::StartsWith("is not valid JSON: parse error at line "));
+  CHECK(p[0].str().find("secret") == std::string::npos);
+
+  // A file of ours: a short excerpt, cut between characters (never inside a UTF-8 sequence).
+  p.clear();
+  std::string long_choice;
+  for (int i = 0; i < 200; ++i) long_choice += "\u00e9";  // é, 2 bytes each
+  CHECK_FALSE(loadTrajectory(
+      writeFile("choice.json", R"({"kind": "trajectory", "type": ")" + long_choice + R"("})"), p));
+  REQUIRE_FALSE(p.empty());
+  std::string cut;
+  for (int i = 0; i < 37; ++i) cut += "\xc3\xa9";
+  CHECK_THAT(p[0].what, Catch::EndsWith("(got \"" + cut + "...\")"));
+  p.clear();
+  CHECK_FALSE(loadProfile(
+      writeFile("key.json", R"({"kind": "profile", ")" + std::string(5000, 'k') + R"(": 1})"), p));
+  REQUIRE_FALSE(p.empty());
+  CHECK(p[0].where == std::string(57, 'k') + "...");
 }
 
 TEST_CASE("Every session rule has a message", "[io]") {

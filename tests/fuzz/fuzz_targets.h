@@ -1,4 +1,5 @@
-// libFuzzer entry points for every parser (profile, trajectory, session JSON; trajectory CSV).
+// libFuzzer entry points for every parser (profile, trajectory, session JSON; trajectory CSV)
+// and for the quoting of the scripts `study --emit` writes.
 // Each target also checks properties that must hold for any input it accepts: what loads,
 // saves and loads again unchanged; a valid trajectory builds and its limits can be checked;
 // a valid session simulates without crashing. A violated property aborts (a finding).
@@ -15,4 +16,6 @@ int profileTarget(const std::uint8_t* data, std::size_t size);
 int trajectoryTarget(const std::uint8_t* data, std::size_t size);
 int sessionTarget(const std::uint8_t* data, std::size_t size);
 int csvTarget(const std::uint8_t* data, std::size_t size);
+/// The emitted cluster scripts' quoting (fuzz_emit.cpp): runs bash, so slower per input.
+int emitTarget(const std::uint8_t* data, std::size_t size);
 }  // namespace kjosim::fuzz

@@ -12,7 +12,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s profile|trajectory|session|csv DIR...\n", argv[0]);
+    std::fprintf(stderr, "usage: %s profile|trajectory|session|csv|emit DIR...\n", argv[0]);
     return 2;
   }
   using Target = int (*)(const std::uint8_t*, std::size_t);
@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
                         : name == "trajectory" ? kjosim::fuzz::trajectoryTarget
                         : name == "session"    ? kjosim::fuzz::sessionTarget
                         : name == "csv"        ? kjosim::fuzz::csvTarget
+                        : name == "emit"       ? kjosim::fuzz::emitTarget
                                                : nullptr;
   if (!target) {
     std::fprintf(stderr, "unknown target %s\n", argv[1]);
