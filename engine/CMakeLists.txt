@@ -27,6 +27,7 @@ add_library(kjosim_engine
   src/study_io.cpp
   src/device_presets.cpp
   src/study_presets.cpp
+  src/study_folder.cpp
   src/study_results_io.cpp
   src/study_words.cpp
   src/study_stats.cpp

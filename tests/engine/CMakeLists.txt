@@ -19,6 +19,7 @@ set(KJOSIM_ENGINE_TESTS
   study_words_test
   study_presets_test
   study_stats_test
+  study_folder_test
   problems_test
   data_location_test
   tune_test
