@@ -202,10 +202,21 @@ void readGridAxis(const Json& j, const std::string& where, Reader& rd,
         rd.add(w, "must be one of " + list + " (got " + shortJson(e) + ")");
         continue;
       }
+      // A repeated value would run the same grid points twice and count them twice.
+      if (std::find(axis.tokens.begin(), axis.tokens.end(), e.get<std::string>()) !=
+          axis.tokens.end()) {
+        rd.add(w, "value \"" + e.get<std::string>() + "\" of " + axis.name + " appears twice");
+        continue;
+      }
       axis.tokens.push_back(e.get<std::string>());
     } else {
       double v = 0.0;
-      if (rd.number(e, w, ref.spec, v)) axis.values.push_back(v);
+      if (!rd.number(e, w, ref.spec, v)) continue;
+      if (std::find(axis.values.begin(), axis.values.end(), v) != axis.values.end()) {
+        rd.add(w, "value " + formatNumber(v) + " of " + axis.name + " appears twice");
+        continue;
+      }
+      axis.values.push_back(v);
     }
   }
   if (rd.problems.size() == before) out.push_back(std::move(axis));
