@@ -7,11 +7,13 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
 #include "kjosim/io.h"
 #include "kjosim/study.h"
+#include "kjosim/study_folder.h"
 #include "kjosim/study_io.h"
 #include "study_shards_check.h"
 
@@ -36,10 +38,10 @@ int report(const Problems& problems) {
   return kExitInvalid;
 }
 
-/// The output folder: made if missing (its parent must exist).
+/// The folder of --export-member: made if missing (its parent must exist).
 bool prepareOutDir(const std::string& dir, Problems& problems) {
   if (dir.empty()) {
-    problems.push_back({"", "--out", "is required: the folder for the study's files"});
+    problems.push_back({"", "--out", "is required: the folder for the member's session"});
     return false;
   }
   std::error_code ec;
@@ -55,6 +57,20 @@ bool prepareOutDir(const std::string& dir, Problems& problems) {
   return true;
 }
 
+/// --out of study and study-merge: refused before any run when the folder could not be
+/// replaced by a study folder at the end (a file, a link, a folder of other files).
+bool checkOutDir(const std::string& dir, Problems& problems) {
+  if (dir.empty()) {
+    problems.push_back({"", "--out", "is required: the folder for the study's files"});
+    return false;
+  }
+  if (const std::string why = studyFolderRefusal(dir); !why.empty()) {
+    problems.push_back({dir, "", why});
+    return false;
+  }
+  return true;
+}
+
 bool writeFile(const fs::path& path, const std::string& content, Problems& problems) {
   std::string err;
   if (writeFileAtomically(path.string(), content, &err)) return true;
@@ -62,19 +78,66 @@ bool writeFile(const fs::path& path, const std::string& content, Problems& probl
   return false;
 }
 
-/// Every file of a study folder; summary.json last, so a folder with it is whole.
+/// For tests only: KJOSIM_TEST_FAIL_WRITE=NAME:BYTES makes the write of the study file NAME
+/// stop after BYTES bytes as if the disk were full (tests/cli/study_integrity_test.cpp).
+std::optional<StudyWriteFault> testWriteFault() {
+  const char* env = std::getenv("KJOSIM_TEST_FAIL_WRITE");
+  if (env == nullptr) return std::nullopt;
+  const std::string text(env);
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos) return std::nullopt;
+  return StudyWriteFault{text.substr(0, colon), std::atoll(text.c_str() + colon + 1)};
+}
+
+/// Every file of a study folder, written whole or not at all (kjosim/study_folder.h): a
+/// failure part-way leaves DIR as it was.
 bool writeOutputs(const std::string& dir, const Study& st, const StudySamples& samples,
                   const std::vector<MemberResult>& results, const StudyEnvelope& envelope,
                   const std::string& shard, Problems& problems) {
-  const fs::path d(dir);
-  bool ok = writeFile(d / "study.json", studyToJson(st), problems) &&
-            writeFile(d / "members.csv", membersCsv(st, samples, results), problems) &&
-            writeFile(d / "envelope.csv", envelopeCsv(st, envelope), problems) &&
-            writeFile(d / "envelope-state.csv", envelopeStateCsv(envelope), problems);
+  std::vector<StudyFile> files = {{"study.json", studyToJson(st)},
+                                  {"members.csv", membersCsv(st, samples, results)},
+                                  {"envelope.csv", envelopeCsv(st, envelope)},
+                                  {"envelope-state.csv", envelopeStateCsv(envelope)}};
   const long long worst = worstRun(results);
-  if (ok && worst >= 0)
-    ok = writeFile(d / "worst-session.json", memberSessionJson(st, samples, worst), problems);
-  return ok && writeFile(d / "summary.json", summaryJson(st, samples, results, shard), problems);
+  if (worst >= 0) files.push_back({"worst-session.json", memberSessionJson(st, samples, worst)});
+  files.push_back({"summary.json", summaryJson(st, samples, results, shard)});
+  const auto fault = testWriteFault();
+  return writeStudyFolder(dir, files, problems, fault ? &*fault : nullptr);
+}
+
+/// True when `inner` is `outer` or lies inside it (canonical paths, whole components).
+bool within(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
+    if (o->empty()) continue;  // a trailing separator
+    if (i == inner.end() || *i != *o) return false;
+  }
+  return true;
+}
+
+/// study-merge's --out must not be, be inside or hold an input folder: the merged folder
+/// replaces --out whole, which would remove (or grow into) a shard being read.
+bool checkMergeOut(const std::string& out, const std::vector<std::string>& inputs,
+                   Problems& problems) {
+  const std::size_t before = problems.size();
+  std::error_code ec;
+  const fs::path o = fs::weakly_canonical(out, ec);
+  if (ec) return true;  // the folder write names the problem
+  for (const std::string& in : inputs) {
+    const fs::path i = fs::weakly_canonical(in, ec);
+    if (ec) continue;
+    const char* what = i == o         ? "is the input folder "
+                       : within(i, o) ? "holds the input folder "
+                       : within(o, i) ? "is inside the input folder "
+                                      : nullptr;
+    if (what != nullptr) {
+      problems.push_back({"", "--out",
+                          out + " " + what + in +
+                              ": the merged study replaces --out whole; give a new folder "
+                              "outside the shards"});
+    }
+  }
+  return problems.size() == before;
 }
 
 std::optional<StudyShard> parseShard(const std::string& text, Problems& problems) {
@@ -138,8 +201,13 @@ StudyCommands addStudyCommands(CLI::App& app, StudyOptions& o) {
       ->required();
   c.study->add_option("--jobs", o.jobs, "Worker threads (default: every core)");
   c.study->add_option("--shard", o.shard, "Run only shard K of N (runs r with r % N = K - 1)");
-  c.study->add_option("--export-member", o.export_member,
-                      "Write DIR/member-ID.json, the session of run ID, without running");
+  c.study->add_option_function<long long>(
+      "--export-member",
+      [&o](long long id) {
+        o.export_member = id;
+        o.export_member_given = true;
+      },
+      "Write DIR/member-ID.json, the session of run ID, without running");
   addEmitOptions(*c.study, o.emit);
   c.merge = app.add_subcommand("study-merge",
                                "Combine the folders of a study's shards into the whole study");
@@ -156,19 +224,36 @@ int studyCommand(const StudyOptions& o) {
   if (!shard) return report(problems);
   auto study = loadStudy(o.file, defaultProfileDirs(), problems);
   if (!study) return report(problems);
+  if (o.export_member_given && (!o.shard.empty() || !o.emit.kind.empty())) {
+    // It runs nothing, and its ID is a run of the whole study: a shard or an emit would be
+    // silently ignored, so the combination is refused rather than guessed at.
+    problems.push_back({"", "--export-member",
+                        std::string("cannot be combined with ") +
+                            (o.shard.empty() ? "--emit" : "--shard") +
+                            " (it writes one run's session without running; the ID is a run "
+                            "of the whole study)"});
+    return report(problems);
+  }
+  if (shard->count > study->runs()) {
+    problems.push_back({"", "--shard",
+                        "N must be at most the study's " + std::to_string(study->runs()) +
+                            " runs, so that every shard has runs (got \"" + o.shard + "\"; shard " +
+                            std::to_string(study->runs() + 1) + " would run nothing)"});
+    return report(problems);
+  }
   if (!o.emit.kind.empty()) {
     const int code = emitStudy(o.emit, *study, o.out_dir, o.jobs, problems);
     return code == kExitOk ? code : report(problems);
   }
-  if (!prepareOutDir(o.out_dir, problems)) return report(problems);
   const StudySamples samples = sampleStudy(*study);
-  if (o.export_member != -1) {
+  if (o.export_member_given) {
     if (o.export_member >= study->runs() || o.export_member < 0) {
       problems.push_back({"", "--export-member",
                           "must be a run from 0 to " + std::to_string(study->runs() - 1) +
                               " (got " + std::to_string(o.export_member) + ")"});
       return report(problems);
     }
+    if (!prepareOutDir(o.out_dir, problems)) return report(problems);
     const fs::path path =
         fs::path(o.out_dir) / ("member-" + std::to_string(o.export_member) + ".json");
     if (!writeFile(path, memberSessionJson(*study, samples, o.export_member), problems))
@@ -176,6 +261,7 @@ int studyCommand(const StudyOptions& o) {
     std::cout << path.string() << "\n";
     return kExitOk;
   }
+  if (!checkOutDir(o.out_dir, problems)) return report(problems);
 
   StudyRunOptions run;
   run.jobs = o.jobs;
@@ -208,35 +294,30 @@ int studyCommand(const StudyOptions& o) {
 
 int studyMergeCommand(const StudyOptions& o) {
   Problems problems;
-  if (!checkShardFolders(o.merge_dirs, defaultProfileDirs(), problems)) return report(problems);
+  if (!checkMergeOut(o.out_dir, o.merge_dirs, problems) || !checkOutDir(o.out_dir, problems))
+    return report(problems);
+  std::vector<ShardFolderText> shards;
+  if (!checkShardFolders(o.merge_dirs, defaultProfileDirs(), problems, &shards))
+    return report(problems);
   std::optional<Study> study;
-  std::string study_text;
   std::vector<MemberResult> results;
   StudyEnvelope envelope;
-  for (const std::string& dir : o.merge_dirs) {
-    const fs::path d(dir);
-    const auto text = readTextFile((d / "study.json").string(), problems);
-    if (!text) return report(problems);
+  // The texts the check verified (against their manifests), not a second read of the files.
+  for (const ShardFolderText& shard : shards) {
+    const fs::path d(shard.dir);
     if (!study) {
-      study = parseStudy(*text, (d / "study.json").string(), defaultProfileDirs(), problems);
+      study = parseStudy(shard.study, (d / "study.json").string(), defaultProfileDirs(), problems);
       if (!study) return report(problems);
-      study_text = *text;
       results.resize(static_cast<std::size_t>(study->runs()));
       envelope = StudyEnvelope(study->gridPoints(), study->envelopeBins());
-    } else if (*text != study_text) {
-      problems.push_back({(d / "study.json").string(), "",
-                          "is another study than " + o.merge_dirs.front() + "/study.json"});
-      return report(problems);
     }
-    const auto members = readTextFile((d / "members.csv").string(), problems);
-    const auto state = readTextFile((d / "envelope-state.csv").string(), problems);
-    if (!members || !state) return report(problems);
     StudyEnvelope part(study->gridPoints(), study->envelopeBins());
-    if (!parseMembersCsv(*members, (d / "members.csv").string(), *study, results, problems) ||
-        !parseEnvelopeState(*state, (d / "envelope-state.csv").string(), part, problems))
+    if (!parseMembersCsv(shard.members, (d / "members.csv").string(), *study, results, problems) ||
+        !parseEnvelopeState(shard.state, (d / "envelope-state.csv").string(), part, problems))
       return report(problems);
     envelope.merge(part);
   }
+  if (!study) return report(problems);
   long long missing = 0, first_missing = -1;
   for (std::size_t r = 0; r < results.size(); ++r) {
     if (results[r].ran()) continue;
@@ -249,7 +330,6 @@ int studyMergeCommand(const StudyOptions& o) {
                             std::to_string(first_missing) + "); give every shard"});
     return report(problems);
   }
-  if (!prepareOutDir(o.out_dir, problems)) return report(problems);
   const StudySamples samples = sampleStudy(*study);
   if (!writeOutputs(o.out_dir, *study, samples, results, envelope, "", problems))
     return report(problems);

@@ -20,7 +20,8 @@ struct StudyOptions {
   std::string out_dir;                  // --out DIR
   unsigned jobs = 0;                    // --jobs N; 0 = every core
   std::string shard;                    // --shard K/N; "" = the whole study
-  long long export_member = -1;         // --export-member ID: write that run's session only
+  long long export_member = 0;          // --export-member ID: write that run's session only
+  bool export_member_given = false;     // whether --export-member was given (any ID, even -1)
   std::vector<std::string> merge_dirs;  // study-merge DIR...
   EmitOptions emit;                     // --emit slurm|parallel --shards N (study_emit.h)
 };

@@ -1,5 +1,6 @@
 #include "study_shards_check.h"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <map>
@@ -7,6 +8,7 @@
 #include <set>
 
 #include "kjosim/study.h"
+#include "kjosim/study_folder.h"
 #include "kjosim/study_io.h"
 
 namespace kjosim::cli {
@@ -16,7 +18,7 @@ namespace fs = std::filesystem;
 
 struct Folder {
   std::string dir;
-  std::string study_text, members, state, summary;
+  std::string study_text, members, state, summary, manifest;
   long long k = 0, n = 0;  // the shard K/N its summary.json says (1/1: a whole study); 0: none
   bool usable = true;      // complete, of the first folder's study, not corrupt
   std::string label() const { return std::to_string(k) + "/" + std::to_string(n); }
@@ -101,10 +103,55 @@ void checkContent(Folder& f, const Study& st, const StudySamples& samples,
   for (auto& r : local) r = MemberResult{};
 }
 
+/// Checks every file the folder's manifest lists against its line count and checksum: finds a
+/// cut or edited file that still reads as a valid one (head -n 20 of envelope-state.csv).
+void checkManifest(Folder& f, Problems& problems) {
+  const fs::path d(f.dir);
+  const auto manifest = parseStudyManifest(f.manifest, (d / kStudyManifestName).string(), problems);
+  if (!manifest) {
+    f.usable = false;
+    return;
+  }
+  const std::string writer = f.n > 1 ? "the shard" : "the study";
+  const std::string rerun = f.n > 1 ? "rerun shard " + f.label() : "rerun the study";
+  const std::map<std::string, const std::string*> held = {{"study.json", &f.study_text},
+                                                          {"members.csv", &f.members},
+                                                          {"envelope-state.csv", &f.state},
+                                                          {"summary.json", &f.summary}};
+  for (const auto& [name, text] : held) {
+    const bool listed_file = std::any_of(manifest->begin(), manifest->end(),
+                                         [&, n = name](const auto& e) { return e.name == n; });
+    if (!listed_file) {
+      problems.push_back({(d / kStudyManifestName).string(), "",
+                          "does not list " + name + " (edited file); " + rerun});
+      f.usable = false;
+    }
+  }
+  for (const StudyManifestEntry& e : *manifest) {
+    std::optional<std::string> content;
+    if (const auto it = held.find(e.name); it != held.end()) {
+      content = *it->second;
+    } else {
+      Problems unread;
+      content = readTextFile((d / e.name).string(), unread);
+      if (!content) {
+        problems.push_back(
+            {(d / e.name).string(), "", "cannot be read, but " + writer + " wrote it; " + rerun});
+        f.usable = false;
+        continue;
+      }
+    }
+    if (const std::string why = studyManifestMismatch(e, *content, writer); !why.empty()) {
+      problems.push_back({(d / e.name).string(), "", why + "; " + rerun});
+      f.usable = false;
+    }
+  }
+}
+
 }  // namespace
 
 bool checkShardFolders(const std::vector<std::string>& dirs, const ProfileDirs& profile_dirs,
-                       Problems& problems) {
+                       Problems& problems, std::vector<ShardFolderText>* verified) {
   const std::size_t before = problems.size();
   std::vector<Folder> folders;
   for (const std::string& dir : dirs) {
@@ -118,7 +165,8 @@ bool checkShardFolders(const std::vector<std::string>& dirs, const ProfileDirs& 
     for (auto [name, text] : {std::pair{"study.json", &f.study_text},
                               {"members.csv", &f.members},
                               {"envelope-state.csv", &f.state},
-                              {"summary.json", &f.summary}}) {
+                              {"summary.json", &f.summary},
+                              {kStudyManifestName, &f.manifest}}) {
       Problems unread;
       const fs::path path = fs::path(dir) / name;
       const auto content =
@@ -129,7 +177,10 @@ bool checkShardFolders(const std::vector<std::string>& dirs, const ProfileDirs& 
         problems.push_back({dir, "",
                             std::string("is not a finished shard: ") + name +
                                 (fs::exists(path, ec) ? " cannot be read" : " is missing") +
-                                " (its job failed or is still running?)"});
+                                (name == std::string(kStudyManifestName)
+                                     ? " (its job failed, or a kjosim-cli older than the "
+                                       "manifest wrote it: rerun the shard)"
+                                     : " (its job failed or is still running?)")});
         f.usable = false;
       }
     }
@@ -171,6 +222,7 @@ bool checkShardFolders(const std::vector<std::string>& dirs, const ProfileDirs& 
       continue;
     }
     checkContent(f, *study, samples, local, problems);
+    if (f.usable) checkManifest(f, problems);
     if (const auto it = seen.find(f.label()); it != seen.end()) {
       problems.push_back({f.dir, "",
                           "is shard " + f.label() + " again (so is " + it->second->dir + "): run " +
@@ -206,7 +258,11 @@ bool checkShardFolders(const std::vector<std::string>& dirs, const ProfileDirs& 
                "); give every shard (rerun the missing ones, docs/cluster.md)"});
     }
   }
-  return problems.size() == before;
+  if (problems.size() != before) return false;
+  if (verified != nullptr) {
+    for (const auto& f : folders) verified->push_back({f.dir, f.study_text, f.members, f.state});
+  }
+  return true;
 }
 
 }  // namespace kjosim::cli

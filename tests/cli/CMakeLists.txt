@@ -45,6 +45,16 @@ target_compile_definitions(study_cli_test PRIVATE
 add_dependencies(study_cli_test kjosim-cli)
 add_test(NAME cli.study COMMAND study_cli_test)
 set_tests_properties(cli.study PROPERTIES TIMEOUT 300)
+# kjosim-cli study / study-merge against failing writes and hostile folders and files: whole or
+# nothing, no foreign folder replaced, cut or edited shard files refused (issue 22).
+add_executable(study_integrity_test study_integrity_test.cpp)
+target_link_libraries(study_integrity_test PRIVATE kjosim_catch_main kjosim_warnings)
+target_compile_definitions(study_integrity_test PRIVATE
+  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
+  KJOSIM_TEST_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
+add_dependencies(study_integrity_test kjosim-cli)
+add_test(NAME cli.study_integrity COMMAND study_integrity_test)
+set_tests_properties(cli.study_integrity PROPERTIES TIMEOUT 300)
 # kjosim-cli study --emit slurm|parallel (the scripts run task by task, GNU Parallel with a
 # failing shard) and study-merge's refusals; the real one-node Slurm cluster is
 # tools/cluster-check.sh.
