@@ -83,6 +83,14 @@ mode_t newFolderMode(const fs::path& parent, const std::string& base) {
   return mode;
 }
 
+/// DIR as an absolute path without "." or ".." parts or a trailing separator ("out/" is "out").
+fs::path normalTarget(const std::string& dir) {
+  std::error_code ec;
+  fs::path p = fs::absolute(dir, ec).lexically_normal();
+  if (!p.has_filename()) p = p.parent_path();
+  return p;
+}
+
 void syncFolder(const fs::path& dir) {
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
   if (fd < 0) return;
@@ -183,7 +191,13 @@ bool isStudyFileName(const std::string& name) {
 std::string studyFolderRefusal(const std::string& dir) {
   std::error_code ec;
   const auto st = fs::symlink_status(dir, ec);
-  if (ec || !fs::exists(st)) return "";
+  if (ec || !fs::exists(st)) {
+    // Found before a long study runs, not when its files are written at the end.
+    const fs::path parent = normalTarget(dir).parent_path();
+    return fs::is_directory(parent, ec)
+               ? ""
+               : "cannot be made: its folder " + parent.string() + " does not exist";
+  }
   if (fs::is_symlink(st))
     return "is a symbolic link: give the folder itself (a study folder is replaced whole, "
            "never through a link)";
@@ -209,9 +223,7 @@ bool writeStudyFolder(const std::string& dir, const std::vector<StudyFile>& file
   };
   if (dir.empty()) return fail("is not a folder name");
   std::error_code ec;
-  fs::path target = fs::absolute(dir, ec).lexically_normal();
-  if (ec) return fail("cannot be resolved: " + ec.message());
-  if (!target.has_filename()) target = target.parent_path();  // "out/" is "out"
+  const fs::path target = normalTarget(dir);
   if (!target.has_filename() || target == target.root_path())
     return fail("cannot be a study folder (the root)");
   if (const std::string why = studyFolderRefusal(target.string()); !why.empty()) return fail(why);

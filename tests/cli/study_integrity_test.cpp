@@ -159,6 +159,9 @@ TEST_CASE("a folder that is not a study folder is never replaced", "[study-integ
   REQUIRE(cli("study a.json --out whole").code == 0);
   CHECK_THAT(cli("study-merge whole --out home").err,
              Catch::Contains("home: is not a kjosim study folder"));
+  // A missing parent is found before the study runs, not after.
+  CHECK_THAT(cli("study a.json --out nosuch/out").err,
+             Catch::Contains("nosuch/out: cannot be made: its folder"));
   fs::create_directory(workDir() / "empty");
   CHECK(cli("study a.json --out empty").code == 0);
   CHECK(fs::exists(workDir() / "empty" / "summary.json"));

@@ -140,4 +140,7 @@ TEST_CASE("a folder of other files, a file or a link is never replaced", "[study
   CHECK_FALSE(writeStudyFolder((workDir() / "no" / "such").string(), kFiles, q));
   CHECK_THAT(q.at(0).str(), Catch::Contains("does not exist"));
   CHECK(studyFolderRefusal((workDir() / "empty-does-not-exist").string()).empty());
+  CHECK(studyFolderRefusal((workDir() / "new" / "").string()).empty());
+  CHECK_THAT(studyFolderRefusal((workDir() / "no" / "such").string()),
+             Catch::StartsWith("cannot be made: its folder"));
 }
