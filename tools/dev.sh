@@ -32,9 +32,12 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 build_dir="build/default"
+# ccache (CMakeLists.txt uses it when installed): paths relative to this checkout and no hash
+# of the build folder, so a second clone (CI's, a worktree) reuses what this machine compiled.
+export CCACHE_BASEDIR="$here" CCACHE_NOHASHDIR=1
 
 packages=(
-  cmake make g++ pkg-config
+  cmake make g++ pkg-config ccache
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libxkbcommon-dev
   libeigen3-dev nlohmann-json3-dev libcli11-dev catch2
   fonts-dejavu-core
