@@ -48,7 +48,7 @@ int reportProblems(const Problems& problems) {
 }
 
 int usageError(const std::string& message) {
-  std::cerr << "kjosim-cli: " << message << "\nRun 'kjosim-cli --help' for usage.\n";
+  std::cerr << "kjosim-cli: " << printableText(message) << "\nRun 'kjosim-cli --help' for usage.\n";
   return kExitInvalid;
 }
 
@@ -274,7 +274,7 @@ int validateCommand(const std::vector<std::string>& files) {
       }
     }
     if (problems.empty()) {
-      std::cout << file << ": ok (" << summary << ")\n";
+      std::cout << printableText(file + ": ok (" + summary + ")") << "\n";
     } else {
       all_ok = false;
       reportProblems(problems);

@@ -48,7 +48,7 @@ int indexOf(const std::array<std::string_view, N>& names, const QString& token) 
 }
 
 int fail(const QString& message) {
-  std::cerr << "kjosim: " << message.toStdString() << "\n";
+  std::cerr << "kjosim: " << kjosim::printableText(message.toStdString()) << "\n";
   return kExitInvalid;
 }
 
@@ -230,8 +230,8 @@ int main(int argc, char** argv) {
     QTimer::singleShot(0, &window, [&window] {
       window.startRun();
       if (!window.scenarioProblems().isEmpty()) {
-        std::cerr << "kjosim: cannot start: " << window.scenarioProblems().front().toStdString()
-                  << "\n";
+        std::cerr << "kjosim: cannot start: "
+                  << kjosim::printableText(window.scenarioProblems().front().toStdString()) << "\n";
       }
     });
   }

@@ -21,7 +21,8 @@ constexpr int kExitNotWritten = 1;
 constexpr int kExitInvalid = 2;
 
 int fail(int code, const QString& message) {
-  std::cerr << "kjosim: " << message.toStdString() << "\n";
+  // Messages quote the session's text (and paths): nothing raw reaches the terminal.
+  std::cerr << "kjosim: " << printableText(message.toStdString()) << "\n";
   return code;
 }
 

@@ -32,7 +32,7 @@ extern "C" void onTuneInterrupt(int) {
 }
 
 int report(const std::vector<std::string>& problems) {
-  for (const auto& p : problems) std::cerr << "kjosim-cli tune: " << p << "\n";
+  for (const auto& p : problems) std::cerr << "kjosim-cli tune: " << printableText(p) << "\n";
   return kExitInvalid;
 }
 

@@ -58,6 +58,12 @@ std::string ControllerChange::valueText() const {
   return name == "switching" ? token : formatNumber(value);
 }
 
+std::string controllerChangeCountProblem(std::size_t count) {
+  if (count <= kMaxControllerChanges) return {};
+  return std::to_string(count) + " changes; a session holds at most " +
+         std::to_string(kMaxControllerChanges);
+}
+
 const std::vector<std::string>& controllerChangeNames() {
   // The laws' gains (as --set lists them), the drive's limit, the other live numbers, the token.
   static const std::vector<std::string> names = [] {
@@ -132,6 +138,10 @@ FieldProblems checkControllerChanges(const std::vector<ControllerChange>& change
                                      const ControllerParams& initial, const Profile& profile,
                                      double duration_s, bool continuous) {
   FieldProblems out;
+  if (std::string too_many = controllerChangeCountProblem(changes.size()); !too_many.empty()) {
+    out.push_back({"controller_changes", std::move(too_many), ""});
+    return out;  // each change costs a check; refused whole, no need to look at them
+  }
   ControllerParams params = initial;
   Profile prof = profile;
   std::set<std::string> names_at_t;

@@ -70,10 +70,7 @@ class JsonReader final : public FieldVisitor {
     if (!j) return;
     if (!j->is_string()) return wrongType(spec.key, "text", *j);
     const auto& s = j->get_ref<const std::string&>();
-    if (s.size() > spec.max_length) {
-      return add(spec.key, "must be at most " + std::to_string(spec.max_length) +
-                               " characters (got " + std::to_string(s.size()) + ")");
-    }
+    if (const std::string rule = checkText(spec, s); !rule.empty()) return add(spec.key, rule);
     value = s;
   }
   void choice(const ChoiceSpec& spec, std::string& token) override {

@@ -1,13 +1,37 @@
 #include "kjosim/problem.h"
 
+#include <cstdio>
+
+#include "kjosim/schema.h"
+
 namespace kjosim {
+
+std::string printableText(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t start = i;
+    const std::optional<char32_t> c = decodeCharacter(text, i);
+    char code[16];
+    if (!c) {
+      std::snprintf(code, sizeof code, "\\x{%02X}", static_cast<unsigned char>(text[start]));
+      out += code;
+    } else if (isForbiddenCharacter(*c)) {
+      std::snprintf(code, sizeof code, "\\u{%X}", static_cast<unsigned>(*c));
+      out += code;
+    } else {
+      out.append(text, start, i - start);
+    }
+  }
+  return out;
+}
 
 std::string FieldProblem::message() const {
   return value.empty() ? rule : rule + " (" + value_label + " " + value + ")";
 }
 
 std::string FieldProblem::str() const {
-  return path.empty() ? message() : path + ": " + message();
+  return printableText(path.empty() ? message() : path + ": " + message());
 }
 
 std::string FieldProblem::section() const {
@@ -49,7 +73,7 @@ std::string joinProblems(const FieldProblems& problems, std::string_view separat
 std::string Problem::str() const {
   std::string s = file;
   if (!where.empty()) s += (s.empty() ? "" : ": ") + where;
-  return s + (s.empty() ? "" : ": ") + what;
+  return printableText(s + (s.empty() ? "" : ": ") + what);
 }
 
 Problem inFile(const FieldProblem& problem, const std::string& file, std::string_view prefix) {

@@ -112,7 +112,12 @@ std::string schemaMarkdown() {
       "`\"notes\"` "
       "object. Unknown keys, duplicate keys, wrong types, values out of range, missing required "
       "fields, files over 10 MiB and files that are not UTF-8 are refused with a message naming "
-      "the file, the field and the rule.\n\n";
+      "the file, the field and the rule. Text lengths count characters (UTF-8 code points), not "
+      "bytes, and no text field may hold a control character (U+0000-U+001F, tab and newline "
+      "included; U+007F; U+0080-U+009F) or a bidi control (U+061C, U+200E, U+200F, "
+      "U+202A-U+202E, U+2066-U+2069): they could drive a terminal or make a name read "
+      "differently from what it holds. Messages that quote a file write such characters as "
+      "`\\u{1B}`.\n\n";
   appendTable<Profile>(out, "## Profile (`\"kind\": \"profile\"`)");
   appendTable<TrajectorySpec>(out, "\n## Trajectory (`\"kind\": \"trajectory\"`)");
   out +=
@@ -127,7 +132,10 @@ std::string schemaMarkdown() {
       changeNames() + " (switching takes " + switchingTokens() +
       "); beta, the controller type, the regressor, psi0 and adaptation_when_saturated can "
       "only change between runs. Rules: value within the field's rule, 0 <= t_s <= "
-      "duration_s, times never decrease, one change per name and time.\n";
+      "duration_s, times never decrease, one change per name and time; at most " +
+      std::to_string(kMaxControllerChanges) +
+      " changes (a clinician's hand changes in a session are far fewer; more is refused at "
+      "load, and a live change in the GUI that would pass it is refused with the reason).\n";
   appendTable<ControllerParams>(out, "\n### controller");
   appendTable<RunSettings>(out, "\n### run");
   out +=

@@ -20,6 +20,10 @@ std::vector<ControllerChange> controllerChangesFromJson(const Json& j, const std
     problems.push_back({file, "controller_changes", "must be a list of [t_s, name, value]"});
     return out;
   }
+  if (std::string too_many = controllerChangeCountProblem(j.size()); !too_many.empty()) {
+    problems.push_back({file, "controller_changes", std::move(too_many)});
+    return out;  // before reading them: refused whole, fast
+  }
   for (std::size_t i = 0; i < j.size(); ++i) {
     const Json& e = j[i];
     const std::string where = "controller_changes[" + std::to_string(i) + "]";

@@ -302,6 +302,18 @@ std::string Simulation::applyControllerParams(const ControllerParams& p) {
 }
 
 std::string Simulation::applyControllerChanges(const std::vector<ControllerChange>& changes) {
+  // The scheduled changes still to come keep their room: they were checked and cannot be refused.
+  const std::size_t scheduled_left = scenario_.controller_changes.size() - next_scheduled_;
+  if (applied_changes_.size() + scheduled_left + changes.size() > kMaxControllerChanges) {
+    return "this run holds " + std::to_string(applied_changes_.size() + scheduled_left) +
+           " controller changes, and a session holds at most " +
+           std::to_string(kMaxControllerChanges) +
+           ": the gains stay as they are; start a new run to change them again";
+  }
+  return applyChanges(changes);
+}
+
+std::string Simulation::applyChanges(const std::vector<ControllerChange>& changes) {
   ControllerParams params = controller_->params();
   Profile profile = scenario_.profile;
   for (const ControllerChange& c : changes) {
@@ -325,8 +337,8 @@ void Simulation::applyScheduledChanges(double t) {
   std::vector<ControllerChange> due;
   while (next_scheduled_ < schedule.size() && schedule[next_scheduled_].t_s <= t)
     due.push_back(schedule[next_scheduled_++]);
-  // Checked by checkScenario() in the constructor, so this cannot be refused.
-  applyControllerChanges(due);
+  // Checked by checkScenario() in the constructor (the count too), so this cannot be refused.
+  applyChanges(due);
 }
 
 std::size_t Simulation::fractionalExponentials() const {

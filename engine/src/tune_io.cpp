@@ -80,7 +80,16 @@ class Reader {
       fail(path, key, "must be text (got " + io_detail::typeName(*v) + ")");
       return "";
     }
-    return v->get<std::string>();
+    return checkedText(v->get_ref<const std::string&>(), path, key);
+  }
+  /// The report's texts reach the PDF and the terminal: the rule of every text field, with no
+  /// length of its own (messages and summaries are the program's, only the characters matter).
+  std::string checkedText(const std::string& s, const std::string& path, const std::string& key) {
+    if (const std::string rule = checkText({key, s.size()}, s); !rule.empty()) {
+      fail(path, key, rule);
+      return "";
+    }
+    return s;
   }
   const Json* array(const Json& j, const std::string& path, const char* key) {
     const Json* v = get(j, path, key);
@@ -225,7 +234,9 @@ std::optional<TuneReport> parseTuneReport(const std::string& text, const std::st
     rep.device = rd.text(*d, "device", "preset");
     if (const auto s = d->find("settings"); s != d->end() && s->is_object())
       for (auto it = s->begin(); it != s->end(); ++it)
-        if (it->is_string()) rep.device_settings.emplace_back(it.key(), it->get<std::string>());
+        if (it->is_string())
+          rep.device_settings.emplace_back(
+              it.key(), rd.checkedText(it->get<std::string>(), "device.settings", it.key()));
   }
   const ControlLawInfo* law = findControlLaw(rep.controller);
   if (!law && problems.size() == before_count)
@@ -247,7 +258,7 @@ std::optional<TuneReport> parseTuneReport(const std::string& text, const std::st
   if (const Json* f = rd.array(j, "", "variation_fields")) {
     for (const Json& x : *f) {
       if (x.is_string())
-        r.variation_fields.push_back(x.get<std::string>());
+        r.variation_fields.push_back(rd.checkedText(x.get<std::string>(), "", "variation_fields"));
       else
         rd.fail("", "variation_fields", "must be a list of field paths");
     }

@@ -237,6 +237,33 @@ TEST_CASE("run --session: the GUI's session file", "[cli]") {
   CHECK(slurp(workDir() / "session.csv") == runInProcess(sc).csv);
 }
 
+TEST_CASE("validate: hostile text is refused and never printed raw", "[cli]") {
+  // ESC sequences, a bidi override, C1, NUL and newlines in names, ids, keys, a change's name
+  // and a token: refused, and the messages quoting them escape each as \u{...}.
+  write("hostile-p.json", R"({"kind": "profile", "name": "\u001b]0;owned\u0007x",
+    "patient": {"id": "\u202eevil", "body_mass_kg": 70, "height_m": 1.7,
+                "\u001b[2Jkey\u009b": 1}})");
+  write("hostile-s.json", R"({"kind": "session", "profile": "reference-adult",
+    "trajectory": {"type": "sinusoid", "name": "a\u0000b\nc"},
+    "controller": {"switching": "\u001b[31msign"},
+    "controller_changes": [[1, "k\u001b[0m\u202e", 1.5], [2, "switching", "\u009b1m"]]})");
+  const Result r = cli("validate hostile-p.json hostile-s.json");
+  CHECK(r.code == 2);
+  const std::string all = r.out + r.err;
+  INFO(all);
+  for (const char c : all) CHECK((static_cast<unsigned char>(c) >= 0x20 || c == '\n'));
+  CHECK(all.find("\x7f") == std::string::npos);
+  CHECK(all.find("\xC2\x9B") == std::string::npos);      // C1 CSI
+  CHECK(all.find("\xE2\x80\xAE") == std::string::npos);  // U+202E
+  CHECK(all.find("hostile-p.json: patient.id: must not contain control or bidi-override "
+                 "characters (U+202E at character 1)") != std::string::npos);
+  CHECK(all.find("hostile-p.json: name: must not contain control or bidi-override characters "
+                 "(U+001B at character 1)") != std::string::npos);
+  CHECK(all.find("\\u{1B}[2Jkey\\u{9B}: unknown field") != std::string::npos);
+  CHECK(all.find("hostile-s.json: trajectory.name: must not contain control or bidi-override "
+                 "characters (U+0000 at character 2)") != std::string::npos);
+}
+
 TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") {
   struct Case {
     std::string args, expected_line;

@@ -26,6 +26,7 @@ set(KJOSIM_ENGINE_TESTS
   saturated_adaptation_test
   device_presets_test
   device_test
+  text_fields_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)

@@ -15,6 +15,7 @@
 // regressor, psi0) can only change between runs. Pure functions; any thread.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,16 @@ struct ControllerChange {
   }
 };
 
+/// The most changes a run (and so a session) may hold, scheduled and live together. A clinician
+/// changes gains by hand a few times to a few dozen times in a session; 1000 is far above that
+/// (one change every 4 s for an hour), yet keeps what every reader of a session does per change
+/// (the checks, the report's table and chart marks) small. A session with more is refused at
+/// load; a live change that would pass it is refused with the reason (the run keeps going).
+constexpr std::size_t kMaxControllerChanges = 1000;
+
+/// "20000 changes; a session holds at most 1000", or "" when `count` is within the cap.
+std::string controllerChangeCountProblem(std::size_t count);
+
 /// Every name a change may carry, in the order of `--set` (then the extra fields).
 const std::vector<std::string>& controllerChangeNames();
 
@@ -51,7 +62,8 @@ std::vector<ControllerChange> diffControllerParams(const ControllerParams& from,
 /// Checks a schedule against the run it belongs to: known names, finite values within each
 /// field's rule (applied in order from the initial parameters), 0 <= t_s <= duration_s (any
 /// t_s >= 0 for a continuous run), times that never decrease, and no name twice at one time.
-/// One FieldProblem per problem, path "controller_changes[i]".
+/// One FieldProblem per problem, path "controller_changes[i]"; more than kMaxControllerChanges
+/// is one problem at "controller_changes" and nothing else is checked.
 FieldProblems checkControllerChanges(const std::vector<ControllerChange>& changes,
                                      const ControllerParams& initial, const Profile& profile,
                                      double duration_s, bool continuous);

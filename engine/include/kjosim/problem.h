@@ -31,7 +31,8 @@ struct FieldProblem {
 
   /// "rule (got value)", or the rule alone without a value: what a form row shows.
   std::string message() const;
-  /// "path: rule (got value)", or message() when the path is empty: what the CLI shows.
+  /// "path: rule (got value)", or message() when the path is empty: what the CLI shows
+  /// (through printableText()).
   std::string str() const;
   /// The first component of the path ("profile" of "profile.patient.body_mass_kg").
   std::string section() const;
@@ -52,7 +53,14 @@ void appendUnder(FieldProblems& out, const FieldProblems& problems, std::string_
 /// str() of each, joined with `separator`.
 std::string joinProblems(const FieldProblems& problems, std::string_view separator);
 
-/// One validation problem of a file; str() is "file: where: what".
+/// `text` safe to print on a terminal or in a list: each control character (C0 including tab
+/// and newline, DEL, C1), bidi control (U+061C, U+200E/F, U+202A-E, U+2066-9) and byte that is
+/// not UTF-8 written as "\u{1B}" ("\x{FF}" for a stray byte); printable text, "é" included, is
+/// kept. Messages quote file text (a key, a name, a token), and a file must not be able to drive
+/// the terminal or reorder a line. Idempotent: its output holds nothing it would escape.
+std::string printableText(std::string_view text);
+
+/// One validation problem of a file; str() is "file: where: what", through printableText().
 struct Problem {
   std::string file;
   std::string where;  // dotted field path, "line 12", or "" for the whole file

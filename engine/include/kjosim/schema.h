@@ -147,12 +147,13 @@ std::string setNumberField(T& object, std::string_view key, double value) {
   return setter.error();
 }
 
-/// Checks every numeric field of an object against its rule: one FieldProblem {dotted path, rule,
-/// value} per broken rule, in field order.
+/// Checks every numeric and text field of an object against its rule: one FieldProblem {dotted
+/// path, rule, value} per broken rule, in field order.
 class RangeChecker final : public NumericFieldVisitor {
  public:
   FieldProblems problems;
   void number(const NumberSpec& spec, double& value) override;
+  void text(const TextSpec& spec, std::string& value) override;
   void optionalNumber(const NumberSpec& spec, std::optional<double>& value) override {
     if (value) number(spec, *value);
   }
@@ -176,6 +177,30 @@ FieldProblems checkFields(T object) {
 
 /// Checks a value against a spec; returns the broken rule as text, or "" if it holds.
 std::string checkNumber(const NumberSpec& spec, double value);
+
+/// The character (code point) of UTF-8 text at byte `i`, moving `i` past it; none, moving one
+/// byte, when no valid sequence starts there.
+std::optional<char32_t> decodeCharacter(std::string_view utf8, std::size_t& i);
+/// A control character (C0 including tab and newline, DEL, C1 U+0080-U+009F) or a bidi control
+/// (U+061C, U+200E, U+200F, U+202A-U+202E, U+2066-U+2069).
+bool isForbiddenCharacter(char32_t c);
+/// The characters of `utf8` (code points; a byte that starts no valid sequence counts as one).
+std::size_t characterCount(std::string_view utf8);
+
+/// A character no text field may hold, and where it is.
+struct ForbiddenCharacter {
+  char32_t code_point;
+  std::size_t position;  // 1-based, in characters
+};
+/// The first forbidden character (isForbiddenCharacter, or a byte that is not UTF-8) in `utf8`,
+/// or none. These can drive a terminal or make a name read differently from what it holds
+/// ("\u202Eevil" shows "live"), so names, ids and descriptions refuse them.
+std::optional<ForbiddenCharacter> findForbiddenCharacter(std::string_view utf8);
+
+/// Checks a text against a spec: at most max_length characters (not bytes), no forbidden
+/// character. Returns the broken rule with what was found, e.g. "must not contain control or
+/// bidi-override characters (U+202E at character 1)", or "" if it holds.
+std::string checkText(const TextSpec& spec, std::string_view value);
 
 /// Human-readable range, e.g. "> 0 and <= 300 kg".
 std::string describeRange(const NumberSpec& spec);

@@ -164,7 +164,8 @@ class Simulation {
   /// type, beta, regressor or psi0 is refused: returns the reason, or "" when applied.
   std::string applyControllerParams(const ControllerParams& params);
   /// Applies live changes (their t_s is ignored) from the next row on, all or none: returns ""
-  /// or the reason of the first refused one. Applied changes are recorded at time_s().
+  /// or the reason of the first refused one. Applied changes are recorded at time_s(). Refused
+  /// when the run would then hold more than kMaxControllerChanges (applied, scheduled and these).
   std::string applyControllerChanges(const std::vector<ControllerChange>& changes);
   /// Every change applied so far (scheduled and live), with the time of the first row that used
   /// it. A session with these as `controller_changes` reproduces this run.
@@ -184,6 +185,8 @@ class Simulation {
   /// Returns false and sets fault_ when the row cannot be computed.
   bool computeRow(bool drive_off);
   void applyScheduledChanges(double t_s);
+  /// applyControllerChanges() without the cap (the scheduled ones, counted at the start).
+  std::string applyChanges(const std::vector<ControllerChange>& changes);
   /// The knee angle the device measures at t = 0, which the approach starts from: the one place
   /// the start-up reads the angle (the encoder's count when sensing is on, without noise).
   double measuredStartAngle_rad() const;
