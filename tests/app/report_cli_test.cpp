@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../support/process.h"
+#include "kjosim/controller_changes.h"
 #include "kjosim/io.h"
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/report.h"
@@ -234,6 +235,52 @@ TEST_CASE("kjosim --report refuses an invalid session with the reason and writes
   // --report without --session.
   CHECK(report("--report '" + pdf.string() + "'").code == 2);
   CHECK(filesIn(out).empty());
+}
+
+TEST_CASE("kjosim --report: many controller changes are refused fast or summarised, bounded",
+          "[report_cli]") {
+  // Before the cap and the merged chart marks, 2000 changes took 2-3 s and 20 000 ran past
+  // 100 s at 1.2 GB (every chart mark re-laid out its siblings): now a session over the cap is
+  // refused at load, and one at the cap is a report of bounded size and time.
+  const fs::path dir = workDir() / "changes";
+  fs::create_directories(dir);
+  const auto session = [](std::size_t n) {
+    std::string changes;
+    for (std::size_t i = 0; i < n; ++i) {
+      changes += (i ? ",\n[" : "[") + std::to_string(0.01 * static_cast<double>(i)) + ", \"k\", " +
+                 (i % 2 ? "1.5" : "1.6") + "]";
+    }
+    return std::string(R"({"kind": "session", "version": 1, "profile": "reference-adult",
+ "trajectory": {"type": "sinusoid", "offset_deg": 45, "amplitude_deg": 30, "frequency_Hz": 0.16},
+ "run": {"duration_s": 12}, "controller_changes": [)") +
+           changes + "]}\n";
+  };
+  using Clock = std::chrono::steady_clock;
+  const fs::path too_many = dir / "too-many.json", at_cap = dir / "at-cap.json";
+  write(too_many, session(20000));
+  write(at_cap, session(kjosim::kMaxControllerChanges));
+  const fs::path refused_pdf = dir / "refused.pdf", pdf = dir / "at-cap.pdf";
+  auto t0 = Clock::now();
+  const ProcessResult refused =
+      report("--session '" + too_many.string() + "' --report '" + refused_pdf.string() + "'");
+  const double refused_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  CHECK(refused.code == 2);
+  CHECK(refused.err.find("too-many.json: controller_changes: 20000 changes; a session holds at "
+                         "most 1000") != std::string::npos);
+  CHECK_FALSE(fs::exists(refused_pdf));
+  CHECK(refused_s < 5.0);  // refused before anything runs (0.1 s unloaded)
+
+  t0 = Clock::now();
+  const ProcessResult r =
+      report("--session '" + at_cap.string() + "' --report '" + pdf.string() + "'");
+  const double report_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(report_s < 15.0);  // about 1.5 s unloaded
+  const std::string text = words(pdf);
+  CHECK(text.find("… and 950 more changes") != std::string::npos);
+  CHECK(text.find("marked in at most 40 groups") != std::string::npos);
+  CHECK(fs::file_size(pdf) < 3'000'000);
 }
 
 TEST_CASE("kjosim --report killed at any moment leaves a whole report or none", "[report_cli]") {

@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QLegend>
+#include <algorithm>
 #include <cmath>
 
 #include "kjosim/control_law.h"
@@ -29,6 +30,7 @@ namespace {
 constexpr double kRadToDeg = 57.295779513082320876798;
 constexpr double kChartHeight_mm = 66.0;  // three charts and their legends on a page
 constexpr double kPreviewHeight_mm = 62.0;
+constexpr std::size_t kReportChangeRows = 50;  // rows of the changes table; the rest counted
 
 QString qs(std::string_view s) {
   return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
@@ -310,12 +312,26 @@ void ReportContent::controller(ReportPainter& page) {
   if (!changes.empty()) {
     page.subheading("Changes during the run", 20.0);
     std::vector<QStringList> rows;
-    for (const ControllerChange& c : changes) {
+    // The first ones only: the table stays a page or so however long the list (the session
+    // in the appendix holds them all).
+    const std::size_t shown = std::min(changes.size(), kReportChangeRows);
+    for (std::size_t i = 0; i < shown; ++i) {
+      const ControllerChange& c = changes[i];
       rows.push_back({QString::number(c.t_s, 'f', 3) + " s",
                       fieldLabel(QString::fromStdString(c.name), "controller."),
                       QString::fromStdString(c.valueText())});
     }
     page.table({"From", "Gain", "New value"}, rows, {0.25, 0.45, 0.3});
+    if (shown < changes.size()) {
+      page.paragraph(QString::fromUtf8("… and %1 more changes, from t = %2 s to %3 s (all in "
+                                       "the session file, in the appendix). On the charts they "
+                                       "are marked in at most %4 groups.")
+                         .arg(changes.size() - shown)
+                         .arg(QString::number(changes[shown].t_s, 'f', 3),
+                              QString::number(changes.back().t_s, 'f', 3))
+                         .arg(ChartsPanel::kMaxChangeMarks),
+                     8.5);
+    }
   }
 }
 

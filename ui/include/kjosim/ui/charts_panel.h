@@ -63,7 +63,11 @@ class ChartsPanel : public QWidget {
   void setRegressorSize(std::size_t columns);
   void setCurrentLimit_A(double i_max_A);
   void setSurfaceMarkers(std::optional<double> ts_bound_s, std::optional<double> reached_s);
-  /// Marks every applied controller change and the emergency stop (if any) on every chart.
+  /// At most this many change marks on a chart: more changes are marked in groups.
+  static constexpr std::size_t kMaxChangeMarks = 40;
+  /// Marks every applied controller change and the emergency stop (if any) on every chart; more
+  /// than kMaxChangeMarks changes are marked in at most that many groups ("12 changes", one
+  /// per equal stretch of their time span), each at its first change.
   /// After a stop the automatic views end a little after the stop time, so the drop to 0 A is
   /// inside the plot, not on its last pixel column.
   void setRunEvents(const std::vector<ControllerChange>& changes, std::optional<double> stop_s);
