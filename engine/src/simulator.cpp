@@ -305,10 +305,9 @@ std::string Simulation::applyControllerChanges(const std::vector<ControllerChang
   // The scheduled changes still to come keep their room: they were checked and cannot be refused.
   const std::size_t scheduled_left = scenario_.controller_changes.size() - next_scheduled_;
   if (applied_changes_.size() + scheduled_left + changes.size() > kMaxControllerChanges) {
-    return "this run holds " + std::to_string(applied_changes_.size() + scheduled_left) +
-           " controller changes, and a session holds at most " +
-           std::to_string(kMaxControllerChanges) +
-           ": the gains stay as they are; start a new run to change them again";
+    return "this run already holds " + std::to_string(applied_changes_.size() + scheduled_left) +
+           " controller changes, the most a session can hold (" +
+           std::to_string(kMaxControllerChanges) + ")";
   }
   return applyChanges(changes);
 }

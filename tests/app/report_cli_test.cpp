@@ -247,8 +247,10 @@ TEST_CASE("kjosim --report: many controller changes are refused fast or summaris
   const auto session = [](std::size_t n) {
     std::string changes;
     for (std::size_t i = 0; i < n; ++i) {
-      changes += (i ? ",\n[" : "[") + std::to_string(0.01 * static_cast<double>(i)) + ", \"k\", " +
-                 (i % 2 ? "1.5" : "1.6") + "]";
+      // Within the first 10 s of the 12 s run: valid but for their number.
+      changes += (i ? ",\n[" : "[") +
+                 std::to_string(10.0 / static_cast<double>(n) * static_cast<double>(i)) +
+                 ", \"k\", " + (i % 2 ? "1.5" : "1.6") + "]";
     }
     return std::string(R"({"kind": "session", "version": 1, "profile": "reference-adult",
  "trajectory": {"type": "sinusoid", "offset_deg": 45, "amplitude_deg": 30, "frequency_Hz": 0.16},

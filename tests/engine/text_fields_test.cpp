@@ -211,8 +211,7 @@ TEST_CASE("live changes stop at the cap, the scheduled ones keep their room", "[
   }
   CHECK(applied == kMaxControllerChanges - 10);
   CHECK(reason ==
-        "this run holds 1000 controller changes, and a session holds at most 1000: the gains "
-        "stay as they are; start a new run to change them again");
+        "this run already holds 1000 controller changes, the most a session can hold (1000)");
   while (sim.advance()) {
   }
   CHECK(sim.appliedChanges().size() == kMaxControllerChanges);  // the 10 scheduled ones ran
