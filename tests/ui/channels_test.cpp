@@ -232,3 +232,31 @@ TEST_CASE("the human-torque chart shows a run's torque", "[channels]") {
                           2000));
   CHECK(charts->readoutText().contains(QString::fromUtf8(" N·m")));
 }
+
+TEST_CASE("many controller changes are marked in at most kMaxChangeMarks groups", "[channels]") {
+  // One scene item per mark and chart, each re-laid out with its siblings: 20 000 marks made a
+  // report run past 100 s. A few changes keep one mark each; more are grouped, all counted.
+  ChartsPanel panel;
+  std::vector<ControllerChange> changes;
+  for (int i = 0; i < 3; ++i) changes.push_back({0.5 * i, "k", 1.5, {}});
+  panel.setRunEvents(changes, 9.0);
+  const ChartEventMarkers& m = panel.eventMarkers(ChartId::Current);
+  REQUIRE(m.events().size() == 4);  // three changes and the stop
+  CHECK(m.events().front().label == "k 1.5");
+
+  changes.clear();
+  for (std::size_t i = 0; i < kMaxControllerChanges; ++i)
+    changes.push_back({0.01 * static_cast<double>(i), i % 2 ? "k" : "rho", 1.5, {}});
+  panel.setRunEvents(changes, std::nullopt);
+  const QList<ChartEvent>& events = panel.eventMarkers(ChartId::Current).events();
+  REQUIRE(events.size() <= static_cast<qsizetype>(ChartsPanel::kMaxChangeMarks));
+  REQUIRE(events.size() >= static_cast<qsizetype>(ChartsPanel::kMaxChangeMarks) - 1);
+  int counted = 0;
+  for (const ChartEvent& e : events) {
+    REQUIRE(e.label.endsWith(" changes"));
+    counted += e.label.section(' ', 0, 0).toInt();
+  }
+  CHECK(counted == static_cast<int>(kMaxControllerChanges));
+  CHECK(events.front().t_s == 0.0);
+  CHECK(events.front().tooltip.contains("of 1000 in the run"));
+}
