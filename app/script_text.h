@@ -16,9 +16,9 @@ namespace kjosim::cli {
 std::string shellQuote(std::string_view s);
 
 /// Why `s` may not appear in an emitted script at all, or "" when it may: it is not UTF-8, or
-/// it holds a control character (C0 incl. newline and tab, DEL, C1), a line or paragraph
-/// separator (U+2028, U+2029) or a bidi control (U+061C, U+200E, U+200F, U+202A-U+202E,
-/// U+2066-U+2069), which would make the script read differently from what runs; or one of the
+/// it holds a character no text field may hold (isForbiddenCharacter in kjosim/schema.h: C0
+/// incl. newline and tab, DEL, C1, the bidi controls), which would make the script read
+/// differently from what runs, or a line or paragraph separator (U+2028, U+2029); or one of the
 /// ASCII characters in `refused` (what the context gives a meaning: "{}" for GNU Parallel's
 /// replacement strings, "%" for Slurm's file name patterns). The reason names the character and
 /// its position in characters, e.g. "holds a line feed (U+000A) at character 3".

@@ -57,6 +57,12 @@ std::optional<char32_t> decodeCharacter(std::string_view s, std::size_t& i) {
     }
     cp = (cp << 6) | (byte(i + k) & 0x3F);
   }
+  // Overlong forms (C0 AF would read as '/'), surrogates and values past U+10FFFF are not UTF-8.
+  const char32_t min_of_len[] = {0, 0, 0x80, 0x800, 0x10000};
+  if (cp < min_of_len[len] || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF) {
+    ++i;
+    return std::nullopt;
+  }
   i += len;
   return cp;
 }

@@ -179,7 +179,7 @@ FieldProblems checkFields(T object) {
 std::string checkNumber(const NumberSpec& spec, double value);
 
 /// The character (code point) of UTF-8 text at byte `i`, moving `i` past it; none, moving one
-/// byte, when no valid sequence starts there.
+/// byte, when no valid sequence starts there (overlong forms and surrogates are not valid).
 std::optional<char32_t> decodeCharacter(std::string_view utf8, std::size_t& i);
 /// A control character (C0 including tab and newline, DEL, C1 U+0080-U+009F) or a bidi control
 /// (U+061C, U+200E, U+200F, U+202A-U+202E, U+2066-U+2069).
