@@ -6,6 +6,9 @@
 #include <charconv>
 #include <cstring>
 
+#include "file_ops.h"
+#include "kjosim/io.h"
+
 namespace kjosim {
 
 namespace {
@@ -66,9 +69,27 @@ void appendCsvRow(std::string& out, const Sample& r, std::size_t regressor_size)
 
 CsvRecorder::CsvRecorder(std::string path, std::size_t regressor_size)
     : path_(std::move(path)), regressor_size_(regressor_size) {
-  file_ = std::fopen(partialPath().c_str(), "wb");
+  std::string why;
+  int fd = -1;
+  switch (inspectWriteTarget(path_, &why)) {
+    case WriteTarget::Refused:
+      error_ = path_ + ": cannot be written: " + why;
+      return;
+    case WriteTarget::Stream:  // /dev/null, a terminal, a FIFO: rows go there directly
+      direct_ = true;
+      fd = file_ops::openStream(path_, &why);
+      if (fd < 0) error_ = path_ + ": cannot be written: " + why;
+      break;
+    case WriteTarget::File:  // a planted link or file at the .partial name is not followed
+      fd = file_ops::createExclusive(partialPath(), &why);
+      if (fd < 0) error_ = partialPath() + ": cannot be written: " + why;
+      break;
+  }
+  if (fd < 0) return;
+  file_ = ::fdopen(fd, "wb");
   if (!file_) {
-    error_ = partialPath() + ": cannot be written: " + std::strerror(errno);
+    error_ = writtenPath() + ": cannot be written: " + std::strerror(errno);
+    ::close(fd);
     return;
   }
   buffer_.reserve(kBlockBytes + 4096);
@@ -88,7 +109,7 @@ void CsvRecorder::flush() {
   if (!file_ || buffer_.empty()) return;
   if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size() ||
       std::fflush(file_) != 0) {
-    if (error_.empty()) error_ = partialPath() + ": write failed: " + std::strerror(errno);
+    if (error_.empty()) error_ = writtenPath() + ": write failed: " + std::strerror(errno);
   }
   buffer_.clear();
 }
@@ -97,16 +118,23 @@ bool CsvRecorder::close() {
   if (!file_) return error_.empty();
   flush();
   if (std::fclose(file_) != 0 && error_.empty()) {
-    error_ = partialPath() + ": close failed: " + std::strerror(errno);
+    error_ = writtenPath() + ": close failed: " + std::strerror(errno);
   }
   file_ = nullptr;
   return error_.empty();
 }
 
 bool CsvRecorder::commit() {
+  if (file_ && !direct_ && error_.empty()) {
+    flush();
+    if (error_.empty() && ::fsync(::fileno(file_)) != 0)
+      error_ = partialPath() + ": sync failed: " + std::strerror(errno);
+  }
   if (!close()) return false;
-  if (std::rename(partialPath().c_str(), path_.c_str()) != 0) {
-    error_ = path_ + ": rename failed: " + std::strerror(errno);
+  if (direct_) return true;
+  std::string why;
+  if (!file_ops::renameOverRegular(partialPath(), path_, &why)) {
+    error_ = path_ + ": " + why + " (the rows are in " + partialPath() + ")";
     return false;
   }
   return true;
@@ -114,8 +142,10 @@ bool CsvRecorder::commit() {
 
 std::string CsvRecorder::keepAs(const std::string& suffix) {
   close();
+  if (direct_) return path_;
   const std::string target = path_ + suffix;
-  if (std::rename(partialPath().c_str(), target.c_str()) != 0) return partialPath();
+  std::string why;  // a link or node planted at target is left alone: the rows stay in .partial
+  if (!file_ops::renameOverRegular(partialPath(), target, &why)) return partialPath();
   return target;
 }
 

@@ -20,8 +20,14 @@ namespace kjosim {
 constexpr std::size_t kMaxInputBytes = 10 * 1024 * 1024;  // larger files are refused
 
 /// Reads a whole text file (size limit, UTF-8 check). Returns nullopt and adds a problem on
-/// failure.
+/// failure. Anything but a regular file (a FIFO, a device, a socket; a symbolic link to one) is
+/// refused before it is opened, so a FIFO with no writer cannot make a reader hang.
 std::optional<std::string> readTextFile(const std::string& path, Problems& problems);
+
+/// "" if path names a regular file (directly or through symbolic links), else why it may not be
+/// read: "cannot be read: no such file", "is a folder, not a file", "is not a regular file (a
+/// FIFO); kjosim reads only regular files". For readers that open the file themselves (QFile).
+std::string whyNotReadable(const std::string& path);
 
 std::optional<Profile> parseProfile(const std::string& text, const std::string& file,
                                     Problems& problems);
@@ -79,12 +85,53 @@ std::string profileToJson(const Profile& profile);
 std::string trajectoryToJson(const TrajectorySpec& spec);
 std::string sessionToJson(const Scenario& scenario);
 
-/// Writes via a temporary file in the same folder, fsync and rename: the one atomic writer of the
-/// project (the GUI's writeFileMakingDirs calls it too). The folder must exist. Returns false
-/// with "path: reason" on failure; the old file, if any, is then untouched and no temporary file
-/// is left. fail_after_bytes >= 0 is for tests: the write stops there as if the disk were full.
+/// How an output path is written (inspectWriteTarget): the rules of every writer of the project.
+enum class WriteTarget {
+  File,     // nothing there yet, or a regular file: a temporary file is renamed over it
+  Stream,   // a character device (/dev/null, a terminal) or a FIFO, directly or through a
+            // symbolic link the user named: written in place, never replaced
+  Refused,  // a folder, a block device, a socket, or a symbolic link to a file or to nothing:
+            // kjosim neither replaces a link nor writes through it to a file
+};
+/// Classifies path (lstat, then stat of a symbolic link). For Refused, *why says why
+/// ("is a folder", "is a block device; ...").
+WriteTarget inspectWriteTarget(const std::string& path, std::string* why = nullptr);
+
+/// Writes a File target via a temporary file in the same folder (created exclusively by mkstemp),
+/// fsync and rename: the one atomic writer of the project (the GUI's writeFileMakingDirs calls it
+/// too). A Stream target is opened without creating or truncating anything (a FIFO with O_NONBLOCK:
+/// no reader is an error, never a wait) and written in place; a Refused one is refused. The folder
+/// must exist. Every write, the fsync and the close are checked (/dev/full fails with "no space
+/// left on device"). Returns false with "path: reason" on failure; the old file, if any, is then
+/// untouched and no temporary file is left. fail_after_bytes >= 0 is for tests: the write stops
+/// there as if the disk were full.
 bool writeFileAtomically(const std::string& path, const std::string& content, std::string* error,
                          long long fail_after_bytes = -1);
+
+/// A file written in pieces by the rules of writeFileAtomically (for outputs too large to hold in
+/// memory). Nothing appears under path before commit(); the destructor of an uncommitted writer
+/// removes its temporary file. One thread owns a writer.
+class FileWriter {
+ public:
+  explicit FileWriter(std::string path);
+  ~FileWriter();
+  FileWriter(const FileWriter&) = delete;
+  FileWriter& operator=(const FileWriter&) = delete;
+  bool ok() const { return fd_ >= 0 && error_.empty(); }
+  /// "path: reason" after a failure.
+  const std::string& error() const { return error_; }
+  bool write(const char* data, std::size_t size);
+  bool write(const std::string& bytes) { return write(bytes.data(), bytes.size()); }
+  /// fsync, close and rename into place (a Stream target: close). False with error() on failure.
+  bool commit();
+
+ private:
+  void fail(const std::string& what);
+  std::string path_;
+  std::string temp_;  // "" for a Stream target
+  int fd_ = -1;
+  std::string error_;
+};
 
 /// Markdown table of every field of every file kind, generated from visitFields().
 std::string schemaMarkdown();

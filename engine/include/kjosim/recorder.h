@@ -1,8 +1,12 @@
 // CSV recording of a run (docs/model.md §5 columns, SI units, '.' decimals, shortest round-trip
 // digits so the file is deterministic and exact). The recorder writes to "<path>.partial" and
 // renames to <path> only on commit(), so an aborted or crashed run never leaves a file that looks
-// complete. Rows are buffered and written in 256 KiB blocks; flush() forces them out (the GUI calls
-// it at least once a second). One thread owns a recorder.
+// complete. The .partial file is created exclusively (a planted link or file at that name is
+// removed, never written through) and renamed only over a regular file. A character device or
+// FIFO as <path> (/dev/null) is written directly, never replaced; a folder, a block device or a
+// symbolic link to a file is refused (the rules of writeFileAtomically, kjosim/io.h). Rows are
+// buffered and written in 256 KiB blocks; flush() forces them out (the GUI calls it at least once
+// a second). One thread owns a recorder.
 #pragma once
 
 #include <cstdio>
@@ -33,9 +37,11 @@ class CsvRecorder {
   bool ok() const { return file_ != nullptr && error_.empty(); }
   const std::string& error() const { return error_; }
   void write(const Sample& row);
-  /// Flushes, closes and renames <path>.partial to <path>.
+  /// Flushes, fsyncs, closes and renames <path>.partial to <path> (a device or FIFO: closes).
   bool commit();
-  /// Flushes, closes and renames the partial file to <path><suffix>; returns that name.
+  /// Flushes, closes and renames the partial file to <path><suffix>; returns that name. If
+  /// something other than a regular file is there, the rows stay in partialPath(), returned. A
+  /// device or FIFO target: returns <path>, where the rows went.
   std::string keepAs(const std::string& suffix);
   std::string partialPath() const { return path_ + ".partial"; }
   /// Writes buffered rows to the file and to the OS.
@@ -43,7 +49,9 @@ class CsvRecorder {
 
  private:
   bool close();
+  std::string writtenPath() const { return direct_ ? path_ : partialPath(); }
   std::string path_;
+  bool direct_ = false;  // <path> is a device or FIFO, written in place
   std::size_t regressor_size_;
   std::FILE* file_ = nullptr;
   std::string buffer_;
