@@ -185,11 +185,12 @@ int runCommand(const RunOptions& o) {
     if (path.empty()) continue;
     const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : ".";
     std::error_code ec;
+    std::string why;  // refused before the run, not after it (kjosim/io.h: WriteTarget)
     if (!fs::is_directory(dir, ec)) {
       problems.push_back(
           {path, "", "cannot be written: folder " + dir.string() + " does not exist"});
-    } else if (fs::is_directory(path, ec)) {
-      problems.push_back({path, "", "cannot be written: it is a folder"});
+    } else if (inspectWriteTarget(path, &why) == WriteTarget::Refused) {
+      problems.push_back({path, "", "cannot be written: " + why});
     }
   }
   if (!problems.empty()) return reportProblems(problems);

@@ -6,8 +6,8 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <sstream>
@@ -35,22 +35,39 @@ struct Figure {
   std::string script;  // gnuplot commands; the PNG is name + ".png"
 };
 
+/// A figure's data file, written by the project's file rules (kjosim/io.h FileWriter: a
+/// temporary file renamed into place, never through a planted link). A failure is added to
+/// `failed` when the file is committed, at the end of its scope.
 class CsvFile {
  public:
-  CsvFile(const fs::path& path, const std::string& header) : out_(path) { out_ << header << "\n"; }
+  CsvFile(const fs::path& path, const std::string& header, std::vector<std::string>& failed)
+      : out_(path.string()), failed_(failed), buffer_(header + "\n") {}
+  ~CsvFile() {
+    if (std::uncaught_exceptions() > exceptions_) return;  // a failed run: no half file
+    if (!out_.write(buffer_) || !out_.commit()) failed_.push_back(out_.error());
+  }
+  CsvFile(const CsvFile&) = delete;
+  CsvFile& operator=(const CsvFile&) = delete;
   void row(std::initializer_list<double> values) {
     bool first = true;
     for (double v : values) {
-      if (!first) out_ << ',';
-      out_ << formatNumber(v);
+      if (!first) buffer_ += ',';
+      buffer_ += formatNumber(v);
       first = false;
     }
-    out_ << '\n';
+    buffer_ += '\n';
+    if (buffer_.size() >= kBlockBytes) {
+      out_.write(buffer_);
+      buffer_.clear();
+    }
   }
-  bool ok() { return static_cast<bool>(out_.flush()); }
 
  private:
-  std::ofstream out_;
+  static constexpr std::size_t kBlockBytes = 256 * 1024;
+  FileWriter out_;
+  std::vector<std::string>& failed_;
+  std::string buffer_;
+  int exceptions_ = std::uncaught_exceptions();
 };
 
 /// Runs a scenario and hands every row to `each`; throws on a fault.
@@ -93,7 +110,8 @@ int runGnuplot(const fs::path& dir, const std::string& script) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 
-std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile) {
+std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile,
+                                    std::vector<std::string>& failed) {
   const FigureParams fp;
   std::vector<Figure> figs;
   const std::string num_k = formatNumber(fp.fig3_k), num_a = formatNumber(fp.fig3_alpha),
@@ -103,7 +121,7 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
   {
     const auto f3 = paper::slidingModeErrorDynamics(
         fp.fig3_k, fp.fig3_alpha, fp.fig3_beta, fp.fig3_e0_rad, fp.fig3_step_s, fp.fig3_duration_s);
-    CsvFile csv(dir / "fig3_sliding_mode_error.csv", "t_s,e_integer_rad,e_fractional_rad");
+    CsvFile csv(dir / "fig3_sliding_mode_error.csv", "t_s,e_integer_rad,e_fractional_rad", failed);
     for (std::size_t i = 0; i < f3.t_s.size(); ++i)
       csv.row({f3.t_s[i], f3.integer_rad[i], f3.fractional_rad[i]});
     const double from = fp.fig3_layer_from_s;
@@ -145,7 +163,8 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
                                    fp.fig4_start_b, fp.fig4_step_s, fp.fig4_duration_s);
     CsvFile csv(dir / "fig4_decay_2d.csv",
                 "t_s,a_e1_integer,a_e2_integer,a_e1_fractional,a_e2_fractional,b_e1_integer,"
-                "b_e2_integer,b_e1_fractional,b_e2_fractional");
+                "b_e2_integer,b_e1_fractional,b_e2_fractional",
+                failed);
     for (std::size_t i = 0; i < f4.t_s.size(); i += 10) {  // every 10 ms
       csv.row({f4.t_s[i], f4.integer[0][0][i], f4.integer[0][1][i], f4.fractional[0][0][i],
                f4.fractional[0][1][i], f4.integer[1][0][i], f4.integer[1][1][i],
@@ -205,11 +224,12 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
   double late_max_e_rad = 0.0, late_max_s = 0.0, late_max_e_matched_rad = 0.0;  // t >= 10 s
   runRows(matched, [&](const Sample& x) { rows_matched.push_back(x); });
   {
-    CsvFile f5(dir / "fig5_position.csv", "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s");
+    CsvFile f5(dir / "fig5_position.csv", "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s",
+               failed);
     CsvFile f6(dir / "fig6_surface_error.csv",
-               "t_s,s,error_rad,s_matched_Mbar,error_matched_Mbar_rad");
-    CsvFile f8(dir / "fig8_estimates.csv", "t_s,psi_1,psi_2,psi_3,psi_4");
-    CsvFile f9(dir / "fig9_current.csv", "t_s,current_A,current_cmd_A");
+               "t_s,s,error_rad,s_matched_Mbar,error_matched_Mbar_rad", failed);
+    CsvFile f8(dir / "fig8_estimates.csv", "t_s,psi_1,psi_2,psi_3,psi_4", failed);
+    CsvFile f9(dir / "fig9_current.csv", "t_s,current_A,current_cmd_A", failed);
     std::size_t n = 0;
     pseudo_metrics = runRows(base, [&](const Sample& x) {
       const Sample& m = rows_matched.at(n++);
@@ -227,7 +247,7 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile)
         peak_cmd_t_s = x.t_s;
       }
     });
-    CsvFile f7(dir / "fig7_sign.csv", "t_s,s,error_rad");
+    CsvFile f7(dir / "fig7_sign.csv", "t_s,s,error_rad", failed);
     sign_metrics = runRows(sign, [&](const Sample& x) {
       f7.row({x.t_s, x.surface_rad_s, x.error_rad});
     });
@@ -426,7 +446,12 @@ int paperCommand(const PaperOptions& o) {
     std::cerr << o.out_dir << ": cannot be written: not a folder and cannot be created\n";
     return kExitInvalid;
   }
-  const std::vector<Figure> figs = writeFigureData(dir, *profile);
+  std::vector<std::string> failed;  // "path: reason" of each file that could not be written
+  auto writeOrNote = [&failed](const fs::path& path, const std::string& text) {
+    std::string err;
+    if (!writeFileAtomically(path.string(), text, &err)) failed.push_back(err);
+  };
+  const std::vector<Figure> figs = writeFigureData(dir, *profile, failed);
   std::ostringstream readme;
   readme << "# The paper's Figures 3 to 9, regenerated by KJO Sim\n\n"
          << "Written by `kjosim-cli paper --out DIR`. Each figure has its data (`.csv`, SI units, "
@@ -438,13 +463,19 @@ int paperCommand(const PaperOptions& o) {
            << "Files: `" << f.csv << "`, `" << f.name << ".gp`, `" << f.name << ".png`\n\n"
            << "**Caption.** " << f.caption << "\n\n**What differs from the paper.** " << f.differs
            << "\n";
-    std::ofstream(dir / (f.name + ".gp")) << f.script;
+    writeOrNote(dir / (f.name + ".gp"), f.script);
   }
-  std::ofstream(dir / "README.md") << readme.str();
-  std::ofstream(dir / "claims.md") << "# The paper's claims, checked\n\n" << table;
+  writeOrNote(dir / "README.md", readme.str());
+  writeOrNote(dir / "claims.md", "# The paper's claims, checked\n\n" + table);
+  if (!failed.empty()) {
+    for (const std::string& why : failed) std::cerr << "kjosim-cli paper: " << why << "\n";
+    return kExitInvalid;
+  }
 
   int drawn = 0;
   for (const Figure& f : figs) {
+    // gnuplot opens "<name>.png" itself and would write through a link planted there.
+    if (fs::is_symlink(dir / (f.name + ".png"), ec)) fs::remove(dir / (f.name + ".png"), ec);
     const int rc = runGnuplot(dir, f.name + ".gp");
     if (rc == 127) {
       std::cerr << "kjosim-cli paper: gnuplot was not found, so no PNG was drawn. The data "

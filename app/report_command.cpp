@@ -55,6 +55,9 @@ int runReportCommand(const ReportCommand& c) {
   using namespace kjosim::ui;
   if (c.session_file.isEmpty()) return fail(kExitInvalid, "--report needs --session FILE.json");
   if (c.output_pdf.isEmpty()) return fail(kExitInvalid, "--report needs an OUT.pdf");
+  // Checked before opening: a FIFO with no writer would make open() wait for ever.
+  if (const std::string why = whyNotReadable(c.session_file.toStdString()); !why.empty())
+    return fail(kExitInvalid, c.session_file + ": " + QString::fromStdString(why));
   QFile file(c.session_file);
   if (!file.open(QIODevice::ReadOnly)) {
     return fail(kExitInvalid, c.session_file + ": cannot read: " + file.errorString());

@@ -217,8 +217,11 @@ int tuneCommand(const TuneCliOptions& o) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
     issues.push_back("--out " + o.out + ": folder " + dir.string() + " does not exist");
-  else if (fs::is_directory(out, ec))
-    issues.push_back("--out " + o.out + ": is a folder");
+  else if (std::string why; inspectWriteTarget(o.out, &why) == WriteTarget::Refused)
+    issues.push_back("--out " + o.out + ": " + why);  // before the tuning, not after it
+  // A device or FIFO (/dev/null) takes the session, but the report is not put beside it: that
+  // would create "/dev/null.report.json", a file the user did not name.
+  const bool out_is_stream = inspectWriteTarget(o.out) == WriteTarget::Stream;
   for (const std::string& p : checkTuneOptions(*base, options)) issues.push_back(p);
   if (!issues.empty()) return report(issues);
 
@@ -245,14 +248,18 @@ int tuneCommand(const TuneCliOptions& o) {
   const std::string report_path = tuneReportPathFor(o.out);
   std::string err;
   if (!writeFileAtomically(o.out, sessionToJson(tuned), &err) ||
-      !writeFileAtomically(report_path, tuneReportJson(result, *base, out.filename().string()),
-                           &err))
+      (!out_is_stream &&
+       !writeFileAtomically(report_path, tuneReportJson(result, *base, out.filename().string()),
+                            &err)))
     return report(std::vector<std::string>{err});
   std::cout << result.message << "\n";
   std::cout << "before: " << formatFigures(result.before_figures) << "\n";
   std::cout << "after:  " << formatFigures(result.after_figures) << "\n";
   if (!result.switching_note.empty()) std::cout << result.switching_note << "\n";
-  std::cout << "wrote " << o.out << " and " << report_path << "\n";
+  if (out_is_stream)
+    std::cout << "wrote " << o.out << "; no report: --out is a device or FIFO, not a file\n";
+  else
+    std::cout << "wrote " << o.out << " and " << report_path << "\n";
   return result.target_met ? kExitOk : kExitTuneTargetMissed;
 }
 

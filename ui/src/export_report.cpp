@@ -120,8 +120,9 @@ std::optional<ReportInputs> windowReportInputs(MainWindow& window, QString* erro
   // The session printed and fingerprinted: the session file's own bytes when they describe the
   // reported run (the fingerprint then matches the file on disk), else the run as a session.
   in.session_json = QByteArray::fromStdString(sessionToJson(in.scenario));
-  QFile f(file);
-  if (!file.isEmpty() && f.open(QIODevice::ReadOnly)) {
+  QFile f(file);  // not a FIFO or device: open() could wait for ever (kjosim/io.h)
+  if (!file.isEmpty() && whyNotReadable(file.toStdString()).empty() &&
+      f.open(QIODevice::ReadOnly)) {
     const QByteArray bytes = f.readAll();
     Problems problems;
     const auto parsed =

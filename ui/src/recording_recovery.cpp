@@ -8,6 +8,7 @@
 #include <QLockFile>
 #include <algorithm>
 
+#include "kjosim/io.h"
 #include "kjosim/recorder.h"
 
 namespace kjosim::ui {
@@ -47,8 +48,8 @@ PartialRecording inspectPartialRecording(const QString& path) {
   r.path = path;
   const QFileInfo info(path);
   r.modified = info.lastModified();
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) return r;
+  QFile f(path);  // only a regular file: a FIFO planted in the folder would block open()
+  if (!whyNotReadable(path.toStdString()).empty() || !f.open(QIODevice::ReadOnly)) return r;
   // Count newlines in blocks: an hour at 1 kHz is a few hundred MB, read once.
   long long lines = 0;
   qint64 offset = 0;
@@ -73,7 +74,8 @@ PartialRecording inspectPartialRecording(const QString& path) {
   if (QFile::exists(side)) {
     r.session_path = side;
     QFile sf(side);
-    if (sf.open(QIODevice::ReadOnly) && sf.size() < (1 << 24)) {
+    if (whyNotReadable(side.toStdString()).empty() && sf.open(QIODevice::ReadOnly) &&
+        sf.size() < (1 << 24)) {
       const QJsonObject o = QJsonDocument::fromJson(sf.readAll()).object();
       r.patient = o.value("profile").toObject().value("name").toString();
       r.exercise = o.value("trajectory").toObject().value("name").toString();

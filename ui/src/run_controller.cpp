@@ -3,9 +3,9 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
-#include <QSaveFile>
 #include <algorithm>
 
+#include "kjosim/io.h"
 #include "kjosim/ui/profile_store.h"
 #include "kjosim/ui/verdict_banner.h"
 
@@ -234,16 +234,16 @@ bool RunController::exportCsv(const QString& path, QString* error) {
   if (source.isEmpty()) return fail("The recording is not available: " + bridge_.recordingError());
   QFile in(source);
   if (!in.open(QIODevice::ReadOnly)) return fail(source + ": " + in.errorString());
-  QSaveFile out(path);
-  if (!out.open(QIODevice::WriteOnly)) return fail(path + ": " + out.errorString());
-  while (!in.atEnd()) {
+  // The project's writer rules (kjosim/io.h): a temporary file renamed over a regular file only,
+  // a device written in place, a link refused; an uncommitted writer leaves nothing.
+  FileWriter out(path.toStdString());
+  while (out.ok() && !in.atEnd()) {
     const QByteArray block = in.read(1 << 20);
-    if (out.write(block) != block.size()) {
-      out.cancelWriting();
-      return fail(path + ": " + out.errorString());
-    }
+    if (block.isEmpty() && in.error() != QFile::NoError)
+      return fail(source + ": " + in.errorString());
+    out.write(block.constData(), static_cast<std::size_t>(block.size()));
   }
-  if (!out.commit()) return fail(path + ": " + out.errorString());
+  if (!out.commit()) return fail(QString::fromStdString(out.error()));
   return true;
 }
 

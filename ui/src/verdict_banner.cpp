@@ -1,6 +1,7 @@
 #include "kjosim/ui/verdict_banner.h"
 
 #include <QApplication>
+#include <QBuffer>
 #include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -9,6 +10,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "kjosim/io.h"
 #include "kjosim/ui/engine_bridge.h"
 
 namespace kjosim::ui {
@@ -148,8 +150,17 @@ QImage withVerdictHeader(const QPixmap& charts, const Verdict& v, const QString&
 
 bool saveWithVerdict(const QPixmap& charts, const EngineBridge* bridge, const QString& context,
                      const QString& path) {
-  if (!bridge) return charts.save(path, "PNG");
-  return withVerdictHeader(charts, judgedMetrics(*bridge).verdict, context).save(path, "PNG");
+  // Encoded in memory, then written by the project's writer: QPixmap::save would follow a link
+  // planted at path and leave a half file on a full disk.
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  const bool encoded =
+      bridge
+          ? withVerdictHeader(charts, judgedMetrics(*bridge).verdict, context).save(&buffer, "PNG")
+          : charts.save(&buffer, "PNG");
+  std::string err;
+  return encoded && writeFileAtomically(path.toStdString(), png.toStdString(), &err);
 }
 
 QString verdictStyleSheet(VerdictLevel level, const QString& frame) {
