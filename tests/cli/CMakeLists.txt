@@ -74,3 +74,13 @@ target_compile_definitions(tune_cli_test PRIVATE
 add_dependencies(tune_cli_test kjosim-cli)
 add_test(NAME cli.tune COMMAND tune_cli_test)
 set_tests_properties(cli.tune PROPERTIES TIMEOUT 300)
+# kjosim-cli against hostile paths: planted links at the recorder's names, a link as the output,
+# devices and FIFOs as outputs and inputs (issue 22; docs/robustness.md).
+add_executable(hostile_paths_test hostile_paths_test.cpp)
+target_link_libraries(hostile_paths_test PRIVATE kjosim_catch_main kjosim_warnings)
+target_compile_definitions(hostile_paths_test PRIVATE
+  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
+  KJOSIM_TEST_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
+add_dependencies(hostile_paths_test kjosim-cli)
+add_test(NAME cli.hostile_paths COMMAND hostile_paths_test)
+set_tests_properties(cli.hostile_paths PROPERTIES TIMEOUT 300)

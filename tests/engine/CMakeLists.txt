@@ -7,6 +7,7 @@ set(KJOSIM_ENGINE_TESTS
   fractional_test
   human_torque_test
   io_test
+  file_io_test
   metrics_test
   simulator_test
   soak_test
