@@ -105,7 +105,7 @@ TEST_CASE("run --out/--metrics on a character device: written in place, never re
   const Result r = cli(kShortRun + "--out " + null + " --metrics " + null);
   INFO(r.err);
   CHECK(r.code == 0);
-  CHECK_THAT(r.out, Catch::Contains("\"steps\": 201"));
+  CHECK_THAT(r.out, Catch::Contains("\"steps\":201"));
   CHECK(isKind(null, S_IFCHR));
   CHECK_FALSE(fs::exists(fs::symlink_status(null + ".partial")));
 }
