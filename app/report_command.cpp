@@ -56,7 +56,9 @@ int runReportCommand(const ReportCommand& c) {
   if (c.session_file.isEmpty()) return fail(kExitInvalid, "--report needs --session FILE.json");
   if (c.output_pdf.isEmpty()) return fail(kExitInvalid, "--report needs an OUT.pdf");
   // Checked before opening: a FIFO with no writer would make open() wait for ever.
-  if (const std::string why = whyNotReadable(c.session_file.toStdString()); !why.empty())
+  // (A missing file is left to QFile's own "cannot read" message.)
+  if (const std::string why = whyNotReadable(c.session_file.toStdString());
+      !why.empty() && QFileInfo::exists(c.session_file))
     return fail(kExitInvalid, c.session_file + ": " + QString::fromStdString(why));
   QFile file(c.session_file);
   if (!file.open(QIODevice::ReadOnly)) {
