@@ -215,6 +215,9 @@ int tuneCommand(const TuneCliOptions& o) {
   const fs::path out(o.out);
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
   std::error_code ec;
+  // Both files are checked before tuning: exit 2 writes neither (the report was once found a
+  // folder only after the session had been written).
+  const std::string report_path = tuneReportPathFor(o.out);
   if (!fs::is_directory(dir, ec))
     issues.push_back("--out " + o.out + ": folder " + dir.string() + " does not exist");
   else if (std::string why; inspectWriteTarget(o.out, &why) == WriteTarget::Refused)
@@ -222,6 +225,9 @@ int tuneCommand(const TuneCliOptions& o) {
   // A device or FIFO (/dev/null) takes the session, but the report is not put beside it: that
   // would create "/dev/null.report.json", a file the user did not name.
   const bool out_is_stream = inspectWriteTarget(o.out) == WriteTarget::Stream;
+  if (!out_is_stream && fs::is_directory(report_path, ec))
+    issues.push_back("--out " + o.out + ": its report " + report_path +
+                     " would go where a folder is (rename the folder or choose another --out)");
   for (const std::string& p : checkTuneOptions(*base, options)) issues.push_back(p);
   if (!issues.empty()) return report(issues);
 
@@ -245,7 +251,6 @@ int tuneCommand(const TuneCliOptions& o) {
   }
   Scenario tuned = *base;
   tuned.controller = result.after;
-  const std::string report_path = tuneReportPathFor(o.out);
   std::string err;
   if (!writeFileAtomically(o.out, sessionToJson(tuned), &err) ||
       (!out_is_stream &&
