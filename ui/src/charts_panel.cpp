@@ -13,6 +13,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
+
+#include "kjosim/ui/tune_panel.h"
 
 namespace kjosim::ui {
 
@@ -24,22 +28,27 @@ namespace {
 struct OverlayLook {
   QColor color;
   Qt::PenStyle style;
+  QString words;  // "reddish purple, dotted": how the report names the line
 };
 OverlayLook overlayLook(const QString& label) {
   // label = controllerLabel(): "ITSMC, sign" / "FFOASMC, pseudo-sign, ext."
-  const QString type = label.section(", ", 0, 0);
-  const QString switching = label.section(", ", 1, 1);
-  OverlayLook look{palette::kVermillion, Qt::DashLine};
-  if (type == "ITSMC") look.color = palette::kPurple;
-  if (type == "ISMC") look.color = palette::kSkyBlue;
-  if (switching == "sign") look.style = Qt::DotLine;
-  if (switching == "sat") look.style = Qt::DashDotLine;
-  if (switching == "tanh") look.style = Qt::DashDotDotLine;
   // The tuning's nominal runs (tune_panel.h): before in grey dashes, tuned in a solid bluish
   // green, so neither reads as a controller comparison (the "reached" marker's green is a
-  // vertical line on the surface chart only).
-  if (label == "before tuning") look = {palette::kGrey, Qt::DashLine};
-  if (label == "tuned") look = {palette::kGreen, Qt::SolidLine};
+  // vertical line on the surface chart only); the best set of a failed tuning is dashed green.
+  if (label == kBeforeTuningLabel) return {palette::kGrey, Qt::DashLine, "grey, dashed"};
+  if (label == kTunedLabel) return {palette::kGreen, Qt::SolidLine, "bluish green, solid"};
+  if (isUntunedBestSetLabel(label)) return {palette::kGreen, Qt::DashLine, "bluish green, dashed"};
+  const QString type = label.section(", ", 0, 0);
+  const QString switching = label.section(", ", 1, 1);
+  OverlayLook look{palette::kVermillion, Qt::DashLine, "vermillion"};
+  if (type == "ITSMC") look = {palette::kPurple, Qt::DashLine, "reddish purple"};
+  if (type == "ISMC") look = {palette::kSkyBlue, Qt::DashLine, "sky blue"};
+  QString dash = "dashed";
+  if (switching == "sign") std::tie(look.style, dash) = std::pair(Qt::DotLine, "dotted");
+  if (switching == "sat") std::tie(look.style, dash) = std::pair(Qt::DashDotLine, "dash-dot");
+  if (switching == "tanh")
+    std::tie(look.style, dash) = std::pair(Qt::DashDotDotLine, "dash-dot-dot");
+  look.words += ", " + dash;
   return look;
 }
 QString fmt(double v, int decimals) {
@@ -58,6 +67,10 @@ QString withUnit(const ChannelSpec& ch, float value) {
 constexpr Channel kComparedReadout[] = {Channel::Error_deg, Channel::Current_A};
 
 }  // namespace
+
+QString overlayLineWords(const QString& label) {
+  return overlayLook(label).words;
+}
 
 ChartsPanel::ChartsPanel(QWidget* parent) : ChartsPanel(defaultCharts(), parent) {}
 

@@ -169,6 +169,7 @@ QString prettyMessage(const QString& message) {
   m.replace("deg/s^2", QString::fromUtf8("°/s²"));
   m.replace("deg/s", QString::fromUtf8("°/s"));
   m.replace(" deg", QString::fromUtf8("°"));
+  m.replace(" -> ", QString::fromUtf8(" → "));
   return m;
 }
 

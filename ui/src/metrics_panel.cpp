@@ -127,13 +127,26 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   clear("Ready");
 }
 
+MetricRow judgedFromRow(const Verdict& verdict) {
+  MetricRow row;
+  row.key = "judged_from";
+  row.label = verdict.startup_is_approach ? "Judged from (end of the approach)"
+                                          : "Judged from (after start-up)";
+  row.value = fixed(verdict.startup_end_s, 3) + " s";
+  row.help = verdict.startup_is_approach
+                 ? "The verdict leaves out the device's approach from the rest angle"
+                 : "The verdict leaves out the profile's start-up time (Start-up (not judged))";
+  row.number = verdict.startup_end_s;
+  return row;
+}
+
 void MetricsPanel::showMetrics(const RunMetrics& metrics, double sim_time_s,
                                const QString& status) {
   status_->setText("<b>Live metrics</b> · " + status.toHtmlEscaped());
   time_->setText(fixed(sim_time_s, 3) + " s");
-  judged_label_->setText(metrics.verdict.startup_is_approach ? "Judged from (end of the approach)"
-                                                             : "Judged from (after start-up)");
-  judged_->setText(fixed(metrics.verdict.startup_end_s, 3) + " s");
+  const MetricRow judged = judgedFromRow(metrics.verdict);
+  judged_label_->setText(judged.label);
+  judged_->setText(judged.value);
   for (const MetricRow& row : metricRows(metrics)) {
     if (QLabel* l = values_.value(row.key)) {
       l->setText(row.value);

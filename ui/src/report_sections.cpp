@@ -4,13 +4,17 @@
 #include "report_sections.h"
 
 #include <QAbstractAxis>
+#include <QAreaSeries>
 #include <QChart>
 #include <QChartView>
 #include <QFileInfo>
 #include <QLabel>
 #include <QLegend>
+#include <QLineSeries>
+#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "kjosim/control_law.h"
 #include "kjosim/io.h"
@@ -58,6 +62,8 @@ class FieldRows final : public FieldVisitor {
   std::vector<std::pair<QString, QString>> rows;
   /// The object each row belongs to (its first path component, "" at the top).
   std::vector<QString> groups;
+  /// Each row's key path ("limits.startup_s").
+  std::vector<QString> paths;
   /// Only these keys (empty: all).
   std::vector<std::string> only;
 
@@ -72,7 +78,8 @@ class FieldRows final : public FieldVisitor {
   }
   void flag(const FlagSpec& s, bool& v) override { add(s.key, s.only_for, v ? "yes" : "no"); }
   void text(const TextSpec& s, std::string& v) override {
-    if (!v.empty()) add(s.key, s.only_for, QString::fromStdString(v));
+    // Degrees as everywhere else in the report ("90 deg" -> "90°"); the appendix keeps the file.
+    if (!v.empty()) add(s.key, s.only_for, prettyMessage(QString::fromStdString(v)));
   }
   void choice(const ChoiceSpec& s, std::string& token) override {
     chosen_.back().push_back(token);
@@ -111,6 +118,7 @@ class FieldRows final : public FieldVisitor {
     }
     const QString path = path_.back().isEmpty() ? qs(key) : path_.back() + "." + qs(key);
     rows.emplace_back(fieldLabel(path, context_), value);
+    paths.push_back(path);
     groups.push_back(path_.size() > 1 ? path_[1].section('.', 0, 0) : QString());
   }
   std::vector<QString> path_;
@@ -140,6 +148,17 @@ void prepareForPaper(QChartView* view) {
   }
 }
 
+/// The run's approach [0, end] (start = approach), or nullopt with a paper start: the same
+/// time the verdict judges from (exerciseStart_s).
+std::optional<double> approachEnd_s(const RunSettings& run) {
+  if (run.start != StartMode::Approach) return std::nullopt;
+  return exerciseStart_s(run);
+}
+
+QString seconds(double t_s) {
+  return QString::number(t_s, 'g', 6) + " s";
+}
+
 /// The chart table in one column: each chart full width on the page (the window's grid has two).
 std::vector<ChartSpec> oneColumn() {
   std::vector<ChartSpec> charts = defaultCharts();
@@ -165,6 +184,7 @@ ReportContent::ReportContent(const ReportInputs& inputs) : in_(inputs) {
   charts_->setCurrentLimit_A(in_.scenario.profile.drive.i_max_A);
   charts_->setSurfaceMarkers(run.metrics.ts_bound_s, run.metrics.reaching_time_s);
   charts_->setRunEvents(run.applied_changes, run.stop_s);
+  charts_->setApproach(approachEnd_s(in_.scenario.run));  // shaded as in the window
   for (int i = 0; i < charts_->chartCount(); ++i) prepareForPaper(charts_->chartAt(i));
   charts_->resize(800, 2400);
   charts_->show();
@@ -174,7 +194,10 @@ ReportContent::ReportContent(const ReportInputs& inputs) : in_(inputs) {
   preview_->setAttribute(Qt::WA_DontShowOnScreen);
   prepareForPaper(preview_.get());
   preview_->setBackgroundBrush(Qt::white);  // the view's grey window colour around the chart
-  std::unique_ptr<Trajectory> tr = makeTrajectory(in_.scenario.trajectory);
+  // The reference the run follows, on the run's time axis: the approach from the rest angle
+  // (shaded, as on the charts), then the exercise.
+  std::unique_ptr<Trajectory> tr =
+      makeRunTrajectory(in_.scenario, in_.scenario.profile.patient.rest_angle_deg / kRadToDeg);
   const double window_s = in_.scenario.run.duration_s;
   QList<QPointF> marks;
   for (const LimitViolation& v :
@@ -182,6 +205,19 @@ ReportContent::ReportContent(const ReportInputs& inputs) : in_(inputs) {
     marks.append(QPointF(v.t_s, tr->sample(v.t_s).angle_rad * kRadToDeg));
   }
   preview_->showTrajectory(tr.get(), window_s, marks);
+  if (const std::optional<double> end_s = approachEnd_s(in_.scenario.run)) {
+    QChart* c = preview_->chart();
+    auto* low = new QLineSeries(c);
+    auto* high = new QLineSeries(c);
+    low->append({QPointF(0.0, -1e3), QPointF(*end_s, -1e3)});
+    high->append({QPointF(0.0, 1e3), QPointF(*end_s, 1e3)});
+    auto* band = new QAreaSeries(high, low);
+    band->setName("approach (not judged)");
+    band->setBrush(QColor(240, 228, 66, 60));  // the charts' approach band (LiveChart::setBand)
+    band->setPen(Qt::NoPen);
+    c->addSeries(band);
+    for (QAbstractAxis* a : c->axes()) band->attachAxis(a);
+  }
   preview_->resize(700, 240);
   preview_->show();
 }
@@ -230,18 +266,32 @@ void ReportContent::verdict(ReportPainter& page) {
   if (run.fault) lines << QString::fromStdString(run.fault->message());
   const VerdictColours c = verdictColours(v.level);
   page.banner(verdictChipText(v.level), c.chip_bg, c.chip_fg, c.band_bg, headline, lines);
+  const MetricRow judged = judgedFromRow(v);
   page.paragraph(QString("Judged against the limits of the profile \u201C%1\u201D over %2 s of "
-                         "simulated time.")
+                         "simulated time. %3 %4%5.")
                      .arg(QString::fromStdString(in_.scenario.profile.name))
-                     .arg(QString::number(run.history->endTime_s(), 'f', 3)));
+                     .arg(QString::number(run.history->endTime_s(), 'f', 3))
+                     .arg(judged.label, judged.value)
+                     .arg(v.startup_is_approach
+                              ? QString(": the device's approach before it is not judged")
+                              : QString(": the start-up before it is not judged")));
 }
 
 void ReportContent::patient(ReportPainter& page) {
   Profile p = in_.scenario.profile;
   page.heading("Patient and orthosis", 40.0);
-  if (!p.description.empty()) page.paragraph(QString::fromStdString(p.description));
+  if (!p.description.empty()) page.paragraph(prettyMessage(QString::fromStdString(p.description)));
   FieldRows fields("", "profile.");
   visitFields(fields, p);
+  // With the approach the verdict's start-up is the approach, not this field: print the time
+  // the verdict used (one source: the verdict's own startup_end_s).
+  const Verdict& v = in_.run->metrics.verdict;
+  for (std::size_t i = 0; i < fields.rows.size(); ++i) {
+    if (fields.paths[i] == "limits.startup_s" && v.startup_is_approach) {
+      fields.rows[i].second = seconds(v.startup_end_s) + " (the approach; " +
+                              seconds(p.clinical.startup_s) + " with a paper start)";
+    }
+  }
   // One table per object of the profile (patient, orthosis, drive, ...), as the Patient tab
   // groups them; the name and description are above already.
   for (std::size_t i = 0; i < fields.rows.size();) {
@@ -273,12 +323,19 @@ void ReportContent::patient(ReportPainter& page) {
 void ReportContent::exercise(ReportPainter& page) {
   TrajectorySpec t = in_.scenario.trajectory;
   page.heading("Exercise", kPreviewHeight_mm + 10.0);
+  const std::optional<double> approach_s = approachEnd_s(in_.scenario.run);
+  const QString clock = approach_s
+                            ? QString::fromUtf8(
+                                  " on the run's time axis: the device's approach from the rest "
+                                  "angle (shaded, 0–%1, not judged), then the exercise")
+                                  .arg(seconds(*approach_s))
+                            : QString();
   page.paragraph(
-      QString::fromUtf8("Desired knee angle θd over the run, inside the allowed 0–120° band; a "
-                        "mark would show where the exercise breaks the patient's speed or "
-                        "acceleration limit (%1).")
-          .arg(preview_->markCount() == 0 ? QString("none does")
-                                          : QString("%1 marks").arg(preview_->markCount())),
+      QString::fromUtf8("Desired knee angle θd over the run%1, inside the allowed 0–120° band; "
+                        "a mark would show where it breaks the patient's speed or acceleration "
+                        "limit (%2).")
+          .arg(clock, preview_->markCount() == 0 ? QString("none does")
+                                                 : QString("%1 marks").arg(preview_->markCount())),
       8.5);
   page.drawWidget(preview_.get(), kPreviewHeight_mm);
   FieldRows fields("", "trajectory.");
@@ -337,12 +394,18 @@ void ReportContent::controller(ReportPainter& page) {
 
 void ReportContent::charts(ReportPainter& page) {
   const RunHistory& h = *in_.run->history;
-  page.newPage();  // three charts a page, whole pages
+  // No forced page break: the heading keeps with the first chart, and each chart starts a page
+  // only when it does not fit (a break before them left a page half empty).
   page.heading("Charts over the whole run", kChartHeight_mm + 10.0);
-  QString intro = QString("0 to %1 s, the main run (%2) solid")
+  QString intro = QString("0 to %1 s, the main run (%2) in solid lines")
                       .arg(QString::number(h.endTime_s(), 'f', 1), main_label_);
   if (!in_.comparisons.empty())
-    intro += ", the comparison runs dashed (named under the first chart)";
+    intro +=
+        "; each comparison in its own line, named under the first chart and under "
+        "Comparisons";
+  if (const std::optional<double> a = approachEnd_s(in_.scenario.run))
+    intro +=
+        QString::fromUtf8("; the device's approach (0–%1) shaded: not judged").arg(seconds(*a));
   page.paragraph(intro + ".", 8.5);
   for (int i = 0; i < charts_->chartCount(); ++i) {
     page.ensureSpace(kChartHeight_mm);
@@ -362,6 +425,8 @@ void ReportContent::metrics(ReportPainter& page) {
   std::vector<QStringList> rows;
   rows.push_back({"Simulated time", QString::number(in_.run->history->endTime_s(), 'f', 3) + " s",
                   "Length of the run"});
+  const MetricRow judged = judgedFromRow(m.verdict);
+  rows.push_back({judged.label, judged.value, judged.help});
   for (const MetricRow& r : metricRows(m)) {
     QString help = r.help;
     help.replace('\n', ' ');
@@ -374,20 +439,23 @@ void ReportContent::comparisons(ReportPainter& page) {
   if (in_.comparisons.empty()) return;
   page.heading("Comparisons", 40.0);
   page.paragraph(
-      "The same patient, exercise and run with another controller; their lines are drawn dashed "
-      "over the charts above. Metrics side by side (the same formatting as the window):",
+      "The same patient, exercise and run with another controller (or gain set); each is drawn "
+      "over the charts above in the line named here. Metrics side by side (the same formatting "
+      "as the window):",
       8.5);
   // Short column titles, the runs named once above the table (a controller label wrapped in a
   // narrow column reads badly and cannot be searched for).
   QStringList header{"Metric", "Main run"};
-  std::vector<std::pair<QString, QString>> names{{"Main run", main_label_}};
+  std::vector<std::pair<QString, QString>> names{
+      {"Main run", main_label_ + QString::fromUtf8(" — solid lines")}};
   std::vector<QList<MetricRow>> columns{metricRows(in_.run->metrics)};
   std::vector<const Verdict*> verdicts{&in_.run->metrics.verdict};
   for (std::size_t i = 0; i < in_.comparisons.size(); ++i) {
     const ComparisonInput& c = in_.comparisons[i];
     const QString title = QString("Comparison %1").arg(i + 1);
     header << title;
-    names.emplace_back(title, c.label);
+    names.emplace_back(title,
+                       c.label + QString::fromUtf8(" — ") + overlayLineWords(c.label) + " line");
     columns.push_back(metricRows(c.run->metrics));
     verdicts.push_back(&c.run->metrics.verdict);
   }
@@ -408,8 +476,7 @@ void ReportContent::comparisons(ReportPainter& page) {
 }
 
 void ReportContent::appendix(ReportPainter& page) {
-  page.newPage();
-  page.heading("Appendix: the session file", 20.0);
+  page.heading("Appendix: the session file", 40.0);
   const QString fp = sessionFingerprint(in_.session_json);
   page.paragraph(
       QString::fromUtf8(

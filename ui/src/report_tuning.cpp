@@ -30,6 +30,16 @@ QString gainNumber(double v) {
   if (!std::isfinite(v)) return QString::fromUtf8("—");
   return QString::number(v, 'g', 6);
 }
+/// The tuner's words (kjosim/tune.h: ASCII, for the CLI too) as the rest of the report writes
+/// them: "2.38 deg -> 0.145 deg" reads "2.38° → 0.145°".
+QString printed(std::string_view words) {
+  return prettyMessage(qs(words));
+}
+/// What the kept set is called: "tuned" only when it passes every check.
+QString keptSetName(const TuneResult& r) {
+  if (r.cancelled) return "the best set so far (the tuning was cancelled)";
+  return r.passes ? QString("the tuned set") : QString("the best set found (the tuning failed)");
+}
 QString minus(QString text) {
   if (text.startsWith('-')) text.replace(0, 1, QString::fromUtf8("\u2212"));
   return text;
@@ -96,10 +106,12 @@ void TuningSectionPainter::draw(ReportPainter& page) const {
     Scenario tuned = *against_;
     tuned.controller = t_->report.result.after;
     if (sessionToJson(tuned) != sessionToJson(*against_)) {
-      page.paragraph(
-          "Note: the run of this report does not use the tuned set below (its controller "
-          "differs from the \u201Cafter\u201D column); the figures are the tuner's own.",
-          0.0, true, QColor(170, 60, 0));
+      const TuneResult& r = t_->report.result;
+      const QString column = r.passes && !r.cancelled ? "After" : "Best set found";
+      page.paragraph("Note: the run of this report does not use " + keptSetName(r) +
+                         " below (its controller differs from the \u201C" + column +
+                         "\u201D column); the figures are the tuner's own.",
+                     0.0, true, QColor(170, 60, 0));
     }
   }
   summary(page);
@@ -111,7 +123,12 @@ void TuningSectionPainter::draw(ReportPainter& page) const {
 
 void TuningSectionPainter::summary(ReportPainter& page) const {
   const TuneResult& r = t_->report.result;
-  page.paragraph(qs(r.message), 11.0, true, r.passes ? QColor(0, 110, 80) : QColor(170, 60, 0));
+  // A failed tuning says so first, in plain words: its best set is not a tuned set.
+  const QString failed = r.passes || r.cancelled
+                             ? QString()
+                             : QString("The tuning failed: no set passes every check. ");
+  page.paragraph(failed + printed(r.message), 11.0, true,
+                 r.passes ? QColor(0, 110, 80) : QColor(170, 60, 0));
   std::vector<std::pair<QString, QString>> rows;
   rows.emplace_back("From", t_->source);
   const ControlLawInfo* law = findControlLaw(t_->report.controller);
@@ -123,7 +140,7 @@ void TuningSectionPainter::summary(ReportPainter& page) const {
     rows.emplace_back("Tuned session", qs(t_->report.session_file));
   rows.emplace_back("Every constraint holds",
                     r.passes ? QString("yes") : QString("no: see the constraints below"));
-  if (!r.switching_note.empty()) rows.emplace_back("Long session", qs(r.switching_note));
+  if (!r.switching_note.empty()) rows.emplace_back("Long session", printed(r.switching_note));
   page.keyValueTable(rows);
 }
 
@@ -156,7 +173,8 @@ void TuningSectionPainter::gains(ReportPainter& page) const {
                     qs(kSwitchingNames[static_cast<int>(r.after.switching)]), QString()});
   }
   page.subheading("Gains before and after", 30.0);
-  page.table({"Gain", "Before", "After", "Unit"}, rows, {0.46, 0.2, 0.2, 0.14});
+  const QString kept = r.passes && !r.cancelled ? "After" : "Best set found";
+  page.table({"Gain", "Before", kept, "Unit"}, rows, {0.46, 0.2, 0.2, 0.14});
 }
 
 void TuningSectionPainter::figures(ReportPainter& page) const {
@@ -174,7 +192,7 @@ void TuningSectionPainter::figures(ReportPainter& page) const {
   page.subheading("The nominal run before and after", 30.0);
   page.table({"Figure", "Before", "After"}, rows, {0.5, 0.25, 0.25});
   if (!a.verdict_summary.empty())
-    page.paragraph("Verdict of the tuned set: " + qs(a.verdict_summary), 8.5);
+    page.paragraph("Verdict of " + keptSetName(r) + ": " + printed(a.verdict_summary), 8.5);
 }
 
 void TuningSectionPainter::constraints(ReportPainter& page) const {
@@ -186,11 +204,12 @@ void TuningSectionPainter::constraints(ReportPainter& page) const {
                     c.limit != 0.0 ? marginText(c.margin) : QString::fromUtf8("—"),
                     c.ok ? QString::fromUtf8("\u2714 holds") : QString::fromUtf8("\u2716 broken")});
   }
-  page.subheading("Constraints of the tuned set", 30.0);
+  page.subheading("Constraints of " + keptSetName(r), 30.0);
   page.paragraph(
-      "Each limit checked on the tuned gains, stage by stage (nominal; robust: twice the control "
-      "period, moving mass and friction changed; the variation set; the long session). Margin: "
-      "the headroom as a share of the limit.",
+      "Each limit checked on " + keptSetName(r) +
+          ", stage by stage (nominal; robust: twice the control period, moving mass and "
+          "friction changed; the variation set; the long session). Margin: the headroom as a "
+          "share of the limit.",
       8.5);
   page.table({"Constraint", "Value", "Limit", "Margin", ""}, rows, {0.48, 0.13, 0.13, 0.11, 0.15});
 }

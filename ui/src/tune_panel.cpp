@@ -516,6 +516,16 @@ void TunePanel::apply() {
   updateState();
 }
 
+QString tunedRunLabel(const TuneResult& result) {
+  if (result.cancelled) return "best set so far (tuning cancelled)";
+  if (!result.passes) return "best set found (tuning failed: no set passes every check)";
+  return kTunedLabel;
+}
+
+bool isUntunedBestSetLabel(const QString& label) {
+  return label.startsWith("best set ") && label.contains("(tuning ");
+}
+
 TunePanel* addTunePage(ControllerPanel* controller, ScenarioModel* model, RunController* run) {
   auto* panel = new TunePanel(model, controller);
   controller->setTunePage(panel);
@@ -535,7 +545,8 @@ TunePanel* addTunePage(ControllerPanel* controller, ScenarioModel* model, RunCon
       [run](const std::shared_ptr<const FinishedTuning>& t) {
         if (t->before)
           run->addComparison({t->before, kBeforeTuningLabel, t->result.before_metrics});
-        if (t->after) run->addComparison({t->after, kTunedLabel, t->result.after_metrics});
+        if (t->after)
+          run->addComparison({t->after, tunedRunLabel(t->result), t->result.after_metrics});
       });
   return panel;
 }

@@ -46,6 +46,10 @@ struct Overlay {
   QString label;  // e.g. "ITSMC, sign"
 };
 
+/// How a comparison line with this label is drawn, in words ("reddish purple, dotted",
+/// "bluish green, solid"): the report names each line with it, so text and charts agree.
+QString overlayLineWords(const QString& label);
+
 class ChartsPanel : public QWidget {
   Q_OBJECT
 

@@ -15,7 +15,8 @@ QString fieldLabel(const QString& path, const QString& context = {});
 QString groupTitle(const QString& key);
 /// Display form of a schema unit: "kg m^2" -> "kg·m²", "deg/s" -> "°/s".
 QString prettyUnit(std::string_view unit);
-/// An engine message with degree units written as a therapist reads them ("deg/s^2" -> "°/s²").
+/// An engine message with degree units written as a therapist reads them ("deg/s^2" -> "°/s²",
+/// "2.38 deg -> 0.145 deg" -> "2.38° → 0.145°").
 QString prettyMessage(const QString& message);
 /// Display text of a choice token ("ffoasmc" -> "FFOASMC (fractional, paper)").
 QString choiceLabel(const QString& key, const QString& token);

@@ -31,6 +31,10 @@ struct MetricRow {
 
 /// The metrics as display rows, in a fixed order.
 QList<MetricRow> metricRows(const RunMetrics& metrics);
+/// Where the verdict judges from (the one source: verdict.startup_end_s), as the metrics panel
+/// and the report print it: "Judged from (end of the approach)" / "Judged from (after
+/// start-up)", "3.000 s".
+MetricRow judgedFromRow(const Verdict& verdict);
 
 class MetricsPanel : public QWidget {
   Q_OBJECT

@@ -57,6 +57,12 @@ class TuneBoxEditor;
 /// The overlay labels of the tuning's nominal runs (ChartsPanel draws them in their own look).
 inline const QString kBeforeTuningLabel = "before tuning";
 inline const QString kTunedLabel = "tuned";
+/// The overlay label of the tuning's kept set: kTunedLabel only when it passes every check; a
+/// failed or cancelled tuning's best set is not called tuned ("best set found (tuning failed:
+/// no set passes every check)", "best set so far (tuning cancelled)").
+QString tunedRunLabel(const TuneResult& result);
+/// The label is tunedRunLabel()'s for a tuning that did not pass (drawn unlike a tuned set).
+bool isUntunedBestSetLabel(const QString& label);
 
 class TunePanel : public QWidget {
   Q_OBJECT
