@@ -98,7 +98,7 @@ std::shared_ptr<ReportTuning> failedTuning(const Scenario& base) {
       "robust: peak current after 0.5 s. Widen the box or raise the budget; RMS error 2.38 deg "
       "-> 0.145 deg.";
   r.switching_note = "Over a 300 s session the error stays under 1.5 deg.";
-  for (int i = 0; i < 24; ++i) {  // a long table, so the section runs over a page
+  for (int i = 0; i < 24; ++i) {
     r.constraints.push_back(
         {"robust: check " + std::to_string(i), "robust", 1.0, 2.0, 0.5, i != 3, "A"});
   }
@@ -177,12 +177,28 @@ TEST_CASE("comparisons are named with the line they are drawn in; a failed tunin
   const QString body = words.left(words.indexOf("Appendix: the session file"));
   CHECK_FALSE(body.contains(QRegularExpression("\\d deg\\b")));
   CHECK_FALSE(body.contains(" -> "));
+}
 
-  // No page nearly empty: every page but the last is filled at least half way down.
-  const std::vector<double> fill = pageFill(pdf);
-  REQUIRE(fill.size() >= 6);
-  for (std::size_t p = 0; p + 1 < fill.size(); ++p) {
-    INFO("page " << p + 1 << " of " << fill.size() << " filled to " << fill[p]);
-    CHECK(fill[p] >= 0.5);
+TEST_CASE("no page of the report is left nearly empty", "[report]") {
+  // Sections of several lengths (a tuning with 0 to 40 constraints) end anywhere on a page;
+  // the next section may not start on a fresh page and leave the rest of this one blank.
+  for (int constraints : {-1, 0, 10, 20, 30, 40}) {
+    ReportInputs in = approachInputs();
+    if (constraints >= 0) {
+      auto tuning = failedTuning(in.scenario);
+      tuning->report.result.constraints.resize(static_cast<std::size_t>(constraints));
+      in.extra_sections.push_back(tuningReportSection(tuning, in.scenario));
+    }
+    QTemporaryDir dir;
+    const QString pdf = dir.path() + "/pages.pdf";
+    QString error;
+    REQUIRE(writeReport(in, pdf, &error));
+    const std::vector<double> fill = pageFill(pdf);
+    REQUIRE(fill.size() >= 6);
+    for (std::size_t p = 0; p + 1 < fill.size(); ++p) {
+      INFO("constraints " << constraints << ": page " << p + 1 << " of " << fill.size()
+                          << " filled to " << fill[p]);
+      CHECK(fill[p] >= 0.5);
+    }
   }
 }
