@@ -1,13 +1,15 @@
 // The study's verdict in plain words (studyVerdictWords, study_io.h): how many runs are safe,
 // the failing runs grouped by the kind of their first reason (MemberResult::kind, the verdict's
-// VerdictReason::what) with their typical time, the phase of the exercise then, and what the
-// failing runs share in the varied values. Pure functions of the results: the same words for a
-// study and for the merge of its shards.
+// VerdictReason::what) with their typical time, the phase of the run's reference then (on the
+// run's clock: the start-up approach comes first), and what the failing runs share in the
+// varied values. Pure functions of the results: the same words for a study and for the merge of
+// its shards.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 
+#include "kjosim/simulator.h"
 #include "kjosim/study_io.h"
 #include "kjosim/trajectory.h"
 
@@ -110,24 +112,33 @@ double median(std::vector<double> v) {
   return v[(v.size() - 1) / 2];
 }
 
-/// The reference at t: "during the fast flexion", "during the extension", "during the hold
-/// at 20°" (knee angle grows with flexion, docs/model.md §8).
+/// The reference at run time t: "during the fast flexion", "during the extension", "during the
+/// hold at 20°" (knee angle grows with flexion, docs/model.md §8), "during the approach". The
+/// times are run times (MemberResult::first_t_s), so the reference is the run's own
+/// (makeRunTrajectory): with start = approach the exercise begins at the approach's end.
 class Phases {
  public:
   explicit Phases(const Study& st) {
+    const Scenario& sc = st.base;
     try {
-      traj_ = makeTrajectory(st.base.trajectory);
+      // From the rest angle, as the device measures it with ideal sensing: the approach's shape
+      // differs by an encoder count at most, which no phase word can tell.
+      traj_ = makeRunTrajectory(sc, sc.profile.patient.rest_angle_deg / kRadToDeg);
     } catch (const std::exception&) {
       return;
     }
-    // The peak speed over one span of the exercise, sampled at 5 ms (at most 20 000 samples).
-    const double span = std::min(traj_->span_s(), st.base.run.duration_s);
+    exercise_from_s_ = exerciseStart_s(sc.run);
+    // The exercise's peak speed over one span, sampled at 5 ms (at most 20 000 samples); the
+    // approach is not the exercise and does not set what "fast" means.
+    const double span = std::min(traj_->span_s() - exercise_from_s_, sc.run.duration_s);
     const double step = std::max(0.005, span / 20000.0);
     for (double t = 0.0; t <= span; t += step)
-      peak_deg_s_ = std::max(peak_deg_s_, std::fabs(traj_->sample(t).velocity_rad_s) * kRadToDeg);
+      peak_deg_s_ = std::max(
+          peak_deg_s_, std::fabs(traj_->sample(exercise_from_s_ + t).velocity_rad_s) * kRadToDeg);
   }
   std::string at(double t_s) const {
     if (!traj_ || peak_deg_s_ <= 0.0) return "";
+    if (t_s < exercise_from_s_) return "during the approach";
     const Reference r = traj_->sample(t_s);
     const double v = r.velocity_rad_s * kRadToDeg;
     if (std::fabs(v) < std::max(1.0, 0.05 * peak_deg_s_))
@@ -138,6 +149,7 @@ class Phases {
 
  private:
   std::unique_ptr<Trajectory> traj_;
+  double exercise_from_s_ = 0.0;
   double peak_deg_s_ = 0.0;
 };
 

@@ -146,6 +146,51 @@ TEST_CASE("Study words: groups by reason kind, typical time, phase, what they sh
   }
 }
 
+TEST_CASE("Study words: the phase is the run's, the start-up approach first", "[study-words]") {
+  // The seated extension (90° -> 20° in 2.5 s, hold 1 s, back to 90° in 2.5 s, rest 2 s) with
+  // waypoint 2 at 40°, as the issue's user had it (90° -> 40° in 2.5 s, 40° -> 20° in 1 s, back
+  // to 90° in 2.5 s: the way up is the fastest, 52.5 °/s at its peak). With start = approach
+  // (3 s) the exercise begins at run time 3 s, so at 4.0 s it is 1.0 s into its first segment:
+  // θd ≈ 74° falling at 35 °/s, an extension. On the exercise's own clock 4.0 s is on the way
+  // back up (a flexion): what the words said.
+  Problems problems;
+  const auto spec = loadTrajectory(
+      std::string(KJOSIM_TEST_PROFILES_DIR) + "/trajectories/seated-extension.json", problems);
+  REQUIRE(spec);
+  Study st = tenMembers();
+  st.variations.clear();
+  st.members = 1;
+  st.base.trajectory = *spec;
+  st.base.trajectory.waypoints[1][1] = 40.0;
+  st.base.run.duration_s = 10.0;
+  StudySamples one;
+  one.values = {{}};
+  one.seeds = {0};
+  auto words = [&](double t_s) {
+    return studyVerdictWords(st, one, {result(0, VerdictLevel::Caution, "chattering", t_s)});
+  };
+  const std::string at4 = "at t \xE2\x89\x88 4.0 s.";
+  SECTION("start = approach: run time 4.0 s is the extension, 1.5 s the approach") {
+    st.base.run.start = StartMode::Approach;
+    st.base.run.approach_s = 3.0;
+    const auto run =
+        makeRunTrajectory(st.base, st.base.profile.patient.rest_angle_deg * M_PI / 180);
+    REQUIRE(run->sample(4.0).velocity_rad_s < 0.0);  // θd falls: an extension
+    CHECK(words(4.0) ==
+          "Safe for 0 of 1 run; in 1 (caution), the current chatters during the extension " + at4);
+    CHECK_THAT(words(1.5), Catch::Contains("the current chatters during the approach at t"));
+    // 7.0 s of the run is 4.0 s of the exercise: on the way back up, at 41 % of the peak speed.
+    CHECK_THAT(words(7.0), Catch::Contains("during the flexion at t"));
+  }
+  SECTION("start = paper: the exercise's clock is the run's") {
+    st.base.run.start = StartMode::Paper;
+    CHECK(words(4.0) ==
+          "Safe for 0 of 1 run; in 1 (caution), the current chatters during the flexion " + at4);
+    CHECK_THAT(words(1.0), Catch::Contains("during the extension at t"));
+    CHECK_THAT(words(4.7), Catch::Contains("during the fast flexion at t"));
+  }
+}
+
 TEST_CASE("Study words: a grid is described per grid point", "[study-words]") {
   Study st = tenMembers();
   st.members = 5;

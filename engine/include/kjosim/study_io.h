@@ -46,7 +46,8 @@ std::string memberSessionJson(const Study& study, const StudySamples& samples, l
 /// of 200 likely variations of this patient; in 6 (not OK), the drive reaches its current limit
 /// during the fast flexion at t ≈ 3.3 s, all of them with body mass above +12 %". Runs that are
 /// not OK or caution are grouped by MemberResult::kind (largest group first, at most three
-/// shown), with the median first_t_s, the exercise's phase then, and the varied value they
+/// shown), with the median first_t_s, the phase of the run's reference then (run time: "during
+/// the approach" before the exercise starts with start = approach), and the varied value they
 /// share against the OK runs when a threshold holds for all (or most, with the count) of them.
 /// With a grid: a first line over all runs, then one line per grid point ("ρ = 3, M̄ = 1: safe
 /// for 38 of 40 variations; ..."). Lines are separated by '\n'.
