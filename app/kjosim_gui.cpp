@@ -12,6 +12,8 @@
 // --quit-after prints one JSON line on stdout before quitting (simulated time, redraw rate and
 // the run's metrics) so demos and scripted checks can drive the real application; with
 // --quit-at-end it does so as soon as the run (and its --compare runs) ended.
+// Options are for this run: --speed and --tab are not kept as the next start's speed and tab, and a
+// run that quits by itself (--quit-after, --quit-at-end, --report) writes no settings at all.
 // Exit codes: 0 ok; 2 bad arguments or an input that cannot be loaded (reason on stderr);
 // 1 the --report PDF could not be written.
 #include <QApplication>
@@ -155,6 +157,9 @@ int main(int argc, char** argv) {
 
   kjosim::ui::installStyle();
   kjosim::ui::MainWindow::Options options;
+  // A run that quits by itself is a script's: it leaves the settings as it found them (the
+  // window state, the recent files), so a demo or a test does not change the user's next start.
+  options.save_settings = !parser.isSet(quit_at_end) && !parser.isSet(quit_after);
   options.dirs = kjosim::ui::profileDirs();
   options.recordings_dir =
       QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/recordings";

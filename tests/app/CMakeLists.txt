@@ -50,3 +50,14 @@ add_test(NAME app.report_sections COMMAND report_sections_cli_test)
 set_tests_properties(app.report_sections PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles"
   TIMEOUT 300)
+
+# A scripted kjosim run (--quit-at-end, --quit-after) leaves the settings file byte for byte as
+# it found it; with KJOSIM_USER_DIR the settings live there (issue 23 item 10).
+add_executable(gui_settings_test gui_settings_test.cpp)
+target_link_libraries(gui_settings_test PRIVATE kjosim_catch_main kjosim_warnings)
+target_compile_definitions(gui_settings_test PRIVATE
+  KJOSIM_GUI="$<TARGET_FILE:kjosim>"
+  KJOSIM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(gui_settings_test kjosim)
+add_test(NAME app.gui_settings COMMAND gui_settings_test)
+set_tests_properties(app.gui_settings PROPERTIES TIMEOUT 120)

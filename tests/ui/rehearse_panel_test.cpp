@@ -5,6 +5,7 @@
 // into the Patient tab, refusal of an invalid or continuous scenario, and a stale result.
 #include <catch2/catch.hpp>
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -327,4 +328,32 @@ TEST_CASE("an invalid or continuous scenario is refused with the reason", "[rehe
   REQUIRE(prepared.study);
   REQUIRE(prepared.study->variations.size() == 1);
   CHECK(prepared.study->variations[0].field == "patient.body_mass_kg");
+}
+
+TEST_CASE("Quit (Ctrl+Q) closes the study results window with the main window", "[rehearse]") {
+  test::ShownWindow s(QSize(1024, 700));
+  MainWindow& w = s.window;
+  RehearsePanel* panel = smallStudy(w, 4);
+  click(panel->runButton());
+  REQUIRE(waitUntil([&] { return !panel->runner()->busy(); }, 60000));
+  auto* view = panel->findChild<StudyResultsView*>();
+  REQUIRE(view);
+  click(view->openWindowButton());
+  REQUIRE(view->windowView());
+  QWidget* results = view->windowView()->window();
+  REQUIRE(results != &w);
+  REQUIRE(waitUntil([&] { return results->isVisible(); }, 2000));
+  // Back to the main window, as a user clicks it, then File > Quit by its shortcut.
+  w.activateWindow();
+  REQUIRE(QTest::qWaitForWindowActive(&w));
+  QTest::keyClick(&w, Qt::Key_Q, Qt::ControlModifier);
+  REQUIRE(waitUntil([&] { return !w.isVisible(); }, 2000));
+  // No window of the app is left on screen (the process would run on behind it).
+  QStringList visible;
+  for (QWidget* top : QApplication::topLevelWidgets()) {
+    if (top->isVisible()) visible << top->objectName() + " " + top->windowTitle();
+  }
+  INFO(visible.join("; ").toStdString());
+  CHECK(visible.isEmpty());
+  CHECK_FALSE(results->isVisible());
 }

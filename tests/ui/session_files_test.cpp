@@ -1,6 +1,7 @@
 // Session files as a user handles them: File > Open session (Ctrl+O and the file dialog), the
-// profile drop-down afterwards, recent files, the window title with its modified mark, and the
-// question before quitting with unsaved edits or a paused run.
+// profile drop-down afterwards, recent files, the window title with its modified mark, the
+// question before quitting or opening another session with unsaved edits or a paused run, what
+// the status bar says a session does not restore, and the settings file (what is kept, where).
 #include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
@@ -15,6 +16,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -26,6 +28,7 @@
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/main_window.h"
 #include "kjosim/ui/profile_panel.h"
+#include "kjosim/ui/run_tool_bar.h"
 #include "kjosim/ui/session_document.h"
 #include "ui_test_support.h"
 
@@ -277,5 +280,126 @@ TEST_CASE("closing with unsaved edits or a paused run asks: Save / Discard / Can
     answerMessageBox("End the run and quit", nullptr);
     CHECK(window->close());
     CHECK(window->bridge().state() == EngineBridge::State::Stopped);
+  }
+}
+
+namespace {
+
+/// File > Open recent's entry for `path` (the menu rebuilt as when it opens).
+QAction* recentEntry(MainWindow& window, const QString& path) {
+  QMenu* recent = window.document()->recentMenu();
+  emit recent->aboutToShow();
+  for (QAction* act : recent->actions()) {
+    if (act->data().toString() == QFileInfo(path).absoluteFilePath()) return act;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("opening a session over unsaved edits asks as Quit does: Save / Discard / Cancel",
+          "[session_files]") {
+  QTemporaryDir dir;
+  auto window = std::make_unique<MainWindow>(asking(dir));
+  window->show();
+  REQUIRE(QTest::qWaitForWindowExposed(window.get()));
+  const QString a = dir.path() + "/a.json", b = dir.path() + "/b.json";
+  QString error;
+  REQUIRE(window->saveSessionFile(b, &error));  // body mass as the profile has it
+  REQUIRE(window->saveSessionFile(a, &error));
+  const double mass_b = window->scenario().profile.patient.body_mass_kg;
+  auto* mass =
+      qobject_cast<QLineEdit*>(window->profilePanel()->form()->editor("patient.body_mass_kg"));
+  typeInto(mass, "85");
+  REQUIRE(window->isWindowModified());  // "a.json* — KJO Sim"
+
+  SECTION("Open recent, Cancel: nothing opens, the edit stays") {
+    QAction* pick = recentEntry(*window, b);
+    REQUIRE(pick != nullptr);
+    QString asked;
+    answerMessageBox("Cancel", &asked);
+    pick->trigger();
+    CHECK(asked.contains("a.json has unsaved changes"));
+    CHECK(window->windowTitle().startsWith("a.json"));
+    CHECK(window->isWindowModified());
+    CHECK(window->scenario().profile.patient.body_mass_kg == 85.0);
+  }
+  SECTION("Open recent, Open without saving: the other session, a.json left as it was") {
+    answerMessageBox("Open without saving", nullptr);
+    recentEntry(*window, b)->trigger();
+    CHECK(window->windowTitle().startsWith("b.json"));
+    CHECK(window->scenario().profile.patient.body_mass_kg == mass_b);
+    Problems problems;
+    CHECK(loadSession(a.toStdString(), profileDirs(), problems)->profile.patient.body_mass_kg ==
+          mass_b);
+    // Item 14: the status bar says what a session does not bring back.
+    const QString status = window->statusBar()->currentMessage();
+    CHECK(status.startsWith("Setup restored from b.json."));
+    CHECK(status.contains("Verdict, rehearsal and tuning are not stored in a session"));
+  }
+  SECTION("Ctrl+O, Save: the edit is saved into a.json, then the dialog opens b.json") {
+    answerMessageBox("Save", nullptr);
+    answerFileDialog(b);
+    window->activateWindow();
+    REQUIRE(QTest::qWaitForWindowActive(window.get()));
+    QTest::keyClick(window.get(), Qt::Key_O, Qt::ControlModifier);
+    REQUIRE(waitUntil([&] { return window->windowTitle().startsWith("b.json"); }, 5000));
+    Problems problems;
+    CHECK(loadSession(a.toStdString(), profileDirs(), problems)->profile.patient.body_mass_kg ==
+          85.0);
+    CHECK(window->scenario().profile.patient.body_mass_kg == mass_b);
+  }
+  SECTION("nothing unsaved: opens at once, no question") {
+    QString error2;
+    REQUIRE(window->saveSessionFile(a, &error2));
+    REQUIRE_FALSE(window->isWindowModified());
+    recentEntry(*window, b)->trigger();  // a question here would block: the test would hang
+    CHECK(window->windowTitle().startsWith("b.json"));
+  }
+}
+
+TEST_CASE("the settings keep what the user chose, not an option of one run, in KJOSIM_USER_DIR",
+          "[session_files][settings]") {
+  QTemporaryDir dir, user;
+  const QByteArray saved_user_dir = qgetenv("KJOSIM_USER_DIR");
+  qputenv("KJOSIM_USER_DIR", user.path().toLocal8Bit());
+  struct Restore {
+    QByteArray value;
+    ~Restore() { qputenv("KJOSIM_USER_DIR", value); }
+  } restore{saved_user_dir};
+  MainWindow::Options o = windowOptions(dir);
+  o.remember_settings = true;
+  const QString file = user.path() + "/kjosim.conf";
+  int picked = -1;
+  {
+    MainWindow w(o);
+    w.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&w));
+    // The user picks the next speed with the keyboard in the tool bar's drop-down.
+    QComboBox* speed = w.findChild<RunToolBar*>()->speedBox();
+    speed->setFocus();
+    const int before = speed->currentIndex();
+    QTest::keyClick(speed, before + 1 < speed->count() ? Qt::Key_Down : Qt::Key_Up);
+    picked = speed->currentIndex();
+    REQUIRE(picked != before);
+    REQUIRE(w.close());
+  }
+  REQUIRE(QFile::exists(file));
+  CHECK(QSettings(file, QSettings::IniFormat).value("run/speed_index").toInt() == picked);
+  {
+    // The next start restores it; --speed max and --tab (setSpeedFactor, showTab) are for that
+    // run only.
+    MainWindow w(o);
+    w.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&w));
+    QComboBox* speed = w.findChild<RunToolBar*>()->speedBox();
+    CHECK(speed->currentIndex() == picked);
+    const int tab = QSettings(file, QSettings::IniFormat).value("window/tab").toInt();
+    w.setSpeedFactor(0.0);
+    REQUIRE(w.showTab("rehearse"));
+    REQUIRE(w.close());
+    QSettings s(file, QSettings::IniFormat);
+    CHECK(s.value("run/speed_index").toInt() == picked);
+    CHECK(s.value("window/tab").toInt() == tab);
   }
 }

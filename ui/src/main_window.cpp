@@ -7,7 +7,6 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
-#include <QFile>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QKeySequence>
@@ -45,10 +44,6 @@
 #include "kjosim/ui/verdict_banner.h"
 #include "kjosim/ui/window_chrome.h"
 
-static void initKjosimResources() {
-  Q_INIT_RESOURCE(kjosim);
-}
-
 namespace kjosim::ui {
 
 namespace {
@@ -57,13 +52,6 @@ const QStringList kTabNames = {"patient", "exercise", "controller", "compare", "
 static_assert(RunController::kMaxComparisons == ChartsPanel::kMaxOverlays);
 
 }  // namespace
-
-void installStyle() {
-  initKjosimResources();
-  QFile qss(":/kjosim/style.qss");
-  if (qss.open(QIODevice::ReadOnly)) qApp->setStyleSheet(QString::fromUtf8(qss.readAll()));
-  qApp->setWindowIcon(QIcon(":/kjosim/icons/kjosim.png"));
-}
 
 MainWindow::MainWindow(const Options& options, QWidget* parent)
     : QMainWindow(parent), options_(options) {
@@ -144,6 +132,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   edit_history_ = new EditHistory(profile_panel_, trajectory_panel_, controller_panel_, duration_,
                                   continuous_, this);
   document_ = new SessionDocument(this, options_.remember_settings, this);
+  document_->setReadOnly(!options_.save_settings);
   views_ = new ScenarioViews(
       model_, {profile_panel_, trajectory_panel_, controller_panel_, duration_, continuous_}, this);
   addRehearseTab(tabs_, model_, views_, run_);  // after Compare; its results view: rehearse_panel.h
@@ -154,6 +143,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   files_ = new SetupFiles(
       {this, model_, views_, edit_history_, document_, profile_panel_, trajectory_panel_, run_},
       options_.dirs, this);
+  files_->setConfirm(options_.confirm_close);
   connect(files_, &SetupFiles::message, this, &MainWindow::showStatus);
   buildMenus();
   statusBar()->showMessage("Pick a patient, shape the exercise, press Start (Space).");
@@ -181,6 +171,9 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 
   if (options_.remember_settings)
     first_start_ = !restoreWindowSettings({this, splitter_, tabs_, charts_, speed_});
+  // A speed the user picks, or any later tab, is a choice to keep (an option's is not).
+  connect(speed_, &QComboBox::activated, this, [this] { kept_speed_index_ = -1; });
+  connect(tabs_, &QTabWidget::currentChanged, this, [this] { kept_tab_ = -1; });
   views_->pullAll();
   updateActions();
   updateCompareTable();
@@ -280,7 +273,8 @@ void MainWindow::buildMenus() {
   file->addAction(export_png_);
   file->addAction(makeExportReportAction(this));  // and the verdict banner's button
   file->addSeparator();
-  file->addAction("Quit", QKeySequence::Quit, this, &QWidget::close);
+  // Ctrl+Q everywhere: QKeySequence::Quit is empty on Windows and on the offscreen platform.
+  file->addAction("Quit", QKeySequence(Qt::CTRL | Qt::Key_Q), this, &QWidget::close);
   QMenu* edit = menuBar()->addMenu("&Edit");
   edit->addAction(edit_history_->undoAction());
   edit->addAction(edit_history_->redoAction());
@@ -378,6 +372,7 @@ void MainWindow::resetRun() {
 void MainWindow::setSpeedFactor(double factor) {
   const int i = speed_->findData(factor);
   if (i >= 0) {
+    if (kept_speed_index_ < 0) kept_speed_index_ = speed_->currentIndex();
     speed_->setCurrentIndex(i);
   } else {
     run_->setSpeed(factor);
@@ -474,7 +469,9 @@ void MainWindow::updateMetrics() {
 bool MainWindow::showTab(const QString& name) {
   const int i = kTabNames.indexOf(name);
   if (i < 0) return false;
+  const int kept = kept_tab_ >= 0 ? kept_tab_ : tabs_->currentIndex();
   tabs_->setCurrentIndex(i);
+  kept_tab_ = kept;  // after the change, which clears it
   return true;
 }
 
@@ -486,7 +483,11 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   }
   frame_timer_.stop();
   run_->bridge().stop();  // joins the engine thread
-  if (options_.remember_settings) saveWindowSettings({this, splitter_, tabs_, charts_, speed_});
+  if (options_.remember_settings && options_.save_settings)
+    saveWindowSettings({this, splitter_, tabs_, charts_, speed_},
+                       kept_speed_index_ >= 0 ? kept_speed_index_ : speed_->currentIndex(),
+                       kept_tab_ >= 0 ? kept_tab_ : tabs_->currentIndex());
+  closeOwnedWindows(this);  // Quit closes the study results window too
   event->accept();
 }
 

@@ -8,6 +8,8 @@
 #include <QPushButton>
 #include <QSettings>
 
+#include "kjosim/ui/window_chrome.h"
+
 namespace kjosim::ui {
 
 namespace {
@@ -26,8 +28,8 @@ SessionDocument::SessionDocument(QMainWindow* window, bool remember, QObject* pa
   menu_ = new QMenu("Open recent", window);
   menu_->setObjectName("recentMenu");
   if (remember_) {
-    QSettings s;
-    for (int k = 0; k < 3; ++k) recent_[k] = s.value(kKeys[k]).toStringList();
+    const auto s = openSettings();
+    for (int k = 0; k < 3; ++k) recent_[k] = s->value(kKeys[k]).toStringList();
   }
   connect(menu_, &QMenu::aboutToShow, this, &SessionDocument::rebuildMenu);
   rebuildMenu();
@@ -69,9 +71,8 @@ QStringList SessionDocument::recent(Kind kind) const {
 }
 
 void SessionDocument::store(Kind kind) {
-  if (!remember_) return;
-  QSettings s;
-  s.setValue(kKeys[index(kind)], recent_[index(kind)]);
+  if (!remember_ || read_only_) return;
+  openSettings()->setValue(kKeys[index(kind)], recent_[index(kind)]);
 }
 
 void SessionDocument::rebuildMenu() {
@@ -104,6 +105,39 @@ void SessionDocument::rebuildMenu() {
   menu_->setToolTipsVisible(true);
 }
 
+QString SessionDocument::unsavedWords() const {
+  return file_.isEmpty() ? QString("The setup has changes that are not saved in a session.")
+                         : QString("%1 has unsaved changes.").arg(QFileInfo(file_).fileName());
+}
+
+SessionDocument::CloseAnswer SessionDocument::askBeforeReplace(const QString& what) {
+  if (!modified_) return CloseAnswer::Close;
+  QMessageBox box(window_);
+  box.setObjectName("askBeforeReplace");
+  box.setIcon(QMessageBox::Warning);
+  box.setWindowTitle("Open " + what + "?");
+  box.setText(unsavedWords());
+  // Said because it is so: opening resets the edit history (Ctrl+Z cannot bring the edits back).
+  box.setInformativeText("Opening " + what +
+                         " replaces the setup, and Edit > Undo cannot bring these changes "
+                         "back. Save the session first?");
+  box.setStandardButtons(QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  box.setDefaultButton(QMessageBox::Save);
+  box.button(QMessageBox::Discard)->setText("Open without saving");
+  return answerOf(box.exec());
+}
+
+SessionDocument::CloseAnswer SessionDocument::answerOf(int button) {
+  switch (button) {
+    case QMessageBox::Save:
+      return CloseAnswer::Save;
+    case QMessageBox::Discard:
+      return CloseAnswer::Close;
+    default:
+      return CloseAnswer::Cancel;
+  }
+}
+
 SessionDocument::CloseAnswer SessionDocument::askBeforeClose(bool paused, double paused_at_s) {
   if (!modified_ && !paused) return CloseAnswer::Close;
   QMessageBox box(window_);
@@ -111,10 +145,7 @@ SessionDocument::CloseAnswer SessionDocument::askBeforeClose(bool paused, double
   box.setIcon(QMessageBox::Warning);
   box.setWindowTitle("Quit KJO Sim?");
   QStringList why;
-  if (modified_) {
-    why << (file_.isEmpty() ? QString("The setup has changes that are not saved in a session.")
-                            : QString("%1 has unsaved changes.").arg(QFileInfo(file_).fileName()));
-  }
+  if (modified_) why << unsavedWords();
   if (paused) {
     why << QString(
                "A run is paused at t = %1 s; quitting ends it (its recording is deleted "
@@ -132,14 +163,7 @@ SessionDocument::CloseAnswer SessionDocument::askBeforeClose(bool paused, double
     box.button(QMessageBox::Discard)->setText("End the run and quit");
     box.setDefaultButton(QMessageBox::Cancel);
   }
-  switch (box.exec()) {
-    case QMessageBox::Save:
-      return CloseAnswer::Save;
-    case QMessageBox::Discard:
-      return CloseAnswer::Close;
-    default:
-      return CloseAnswer::Cancel;
-  }
+  return answerOf(box.exec());
 }
 
 }  // namespace kjosim::ui

@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QKeySequence>
 #include <QMessageBox>
 
@@ -23,6 +24,7 @@ SetupFiles::SetupFiles(const Parts& parts, const ProfileDirs& dirs, QObject* par
   save_ = new QAction(QString::fromUtf8("Save session…"), p_.window);
   save_->setShortcut(QKeySequence::Save);
   connect(open_, &QAction::triggered, this, [this] {
+    if (!confirmReplace()) return;
     const QString path =
         QFileDialog::getOpenFileName(p_.window, "Open session", QString(), "Session (*.json)");
     QString error;
@@ -77,6 +79,7 @@ void SetupFiles::openRecent(int kind, const QString& path) {
   QString error;
   bool ok = false;
   if (static_cast<SessionDocument::Kind>(kind) == SessionDocument::Kind::Session) {
+    if (!confirmReplace()) return;
     ok = loadSessionFile(path, &error);
   } else if (p_.run->active()) {
     error = "A run is active: stop it to change the patient or the exercise.";
@@ -127,7 +130,12 @@ bool SetupFiles::loadSessionFile(const QString& path, QString* error) {
   p_.history->reset();
   p_.document->setFile(path);
   p_.document->addRecent(SessionDocument::Kind::Session, path);
-  emit message("Session loaded: " + path, 8000);
+  // A session is a setup: what was computed from one is not in it, and the user should not
+  // look for it (docs/gui.md "Sessions keep the setup, not its results").
+  emit message("Setup restored from " + QFileInfo(path).fileName() +
+                   ". Verdict, rehearsal and tuning are not stored in a session: press Start "
+                   "(or Rehearse, Tune) to get them.",
+               20000);
   return true;
 }
 
@@ -158,6 +166,29 @@ bool SetupFiles::confirmClose() {
     case SessionDocument::CloseAnswer::Save:
       break;
   }
+  return saveBeforeLeaving();
+}
+
+bool SetupFiles::confirmReplace() {
+  if (p_.run->active()) {
+    QMessageBox::warning(p_.window, "Not opened",
+                         "A run is active: stop it to open another session.");
+    return false;
+  }
+  if (!confirm_) return true;
+  p_.history->flush();
+  switch (p_.document->askBeforeReplace("another session")) {
+    case SessionDocument::CloseAnswer::Cancel:
+      return false;
+    case SessionDocument::CloseAnswer::Close:
+      return true;
+    case SessionDocument::CloseAnswer::Save:
+      break;
+  }
+  return saveBeforeLeaving();
+}
+
+bool SetupFiles::saveBeforeLeaving() {
   QString path = p_.document->file();
   if (path.isEmpty())
     path =

@@ -191,9 +191,7 @@ StudyResultsView::StudyResultsView(QWidget* parent) : QWidget(parent) {
   clear();
 }
 
-StudyResultsView::~StudyResultsView() {
-  delete window_;  // a top-level window without a parent: ours to delete
-}
+StudyResultsView::~StudyResultsView() = default;  // the window is a child: deleted with us
 
 void StudyResultsView::clear() {
   nominal_.reset();
@@ -347,7 +345,9 @@ bool StudyResultsView::nominalReady() const {
 void StudyResultsView::openWindow() {
   if (!data_) return;
   if (!window_) {
-    window_ = new QWidget(nullptr, Qt::Window);
+    // A window of its own, but a child of this view (so of the main window): it goes with the
+    // main window (MainWindow::closeEvent closes the windows it owns) and is deleted with it.
+    window_ = new QWidget(this, Qt::Window);
     window_->setObjectName("studyResultsWindow");
     window_->setAttribute(Qt::WA_DeleteOnClose, false);
     auto* layout = new QVBoxLayout(window_);

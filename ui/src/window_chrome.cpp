@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QFile>
 #include <QKeySequence>
 #include <QMainWindow>
 #include <QMenuBar>
@@ -15,7 +16,18 @@
 #include "kjosim/ui/charts_panel.h"
 #include "kjosim/ui/run_controls_text.h"
 
+static void initKjosimResources() {
+  Q_INIT_RESOURCE(kjosim);  // outside any namespace, as Qt's macro requires
+}
+
 namespace kjosim::ui {
+
+void installStyle() {
+  initKjosimResources();
+  QFile qss(":/kjosim/style.qss");
+  if (qss.open(QIODevice::ReadOnly)) qApp->setStyleSheet(QString::fromUtf8(qss.readAll()));
+  qApp->setWindowIcon(QIcon(":/kjosim/icons/kjosim.png"));
+}
 
 void addViewAndHelpMenus(const WindowParts& p) {
   QMainWindow* w = p.window;
@@ -43,18 +55,37 @@ void addViewAndHelpMenus(const WindowParts& p) {
   });
 }
 
-void saveWindowSettings(const WindowParts& p) {
-  QSettings s;
+namespace {
+/// The folder of the profiles' variable (the engine's defaultProfileDirs() reads it too), or "".
+QString userDirSetting() {
+  return qEnvironmentVariable("KJOSIM_USER_DIR");
+}
+}  // namespace
+
+QString settingsFilePath() {
+  const QString user_dir = userDirSetting();
+  return user_dir.isEmpty() ? QSettings().fileName() : user_dir + "/kjosim.conf";
+}
+
+std::unique_ptr<QSettings> openSettings() {
+  if (userDirSetting().isEmpty()) return std::make_unique<QSettings>();
+  return std::make_unique<QSettings>(settingsFilePath(), QSettings::IniFormat);
+}
+
+void saveWindowSettings(const WindowParts& p, int speed_index, int tab_index) {
+  const auto settings = openSettings();
+  QSettings& s = *settings;
   s.setValue("window/geometry", p.window->saveGeometry());
   s.setValue("window/state", p.window->saveState());
   s.setValue("window/splitter", p.splitter->saveState());
-  s.setValue("window/tab", p.tabs->currentIndex());
+  s.setValue("window/tab", tab_index);
   s.setValue("charts/window_s", p.charts->window_s());
-  s.setValue("run/speed_index", p.speed->currentIndex());
+  s.setValue("run/speed_index", speed_index);
 }
 
 bool restoreWindowSettings(const WindowParts& p) {
-  QSettings s;
+  const auto settings = openSettings();
+  QSettings& s = *settings;
   bool saved = true;
   if (s.contains("window/geometry")) {
     p.window->restoreGeometry(s.value("window/geometry").toByteArray());
@@ -70,6 +101,18 @@ bool restoreWindowSettings(const WindowParts& p) {
   p.speed->setCurrentIndex(
       std::clamp(s.value("run/speed_index", 2).toInt(), 0, p.speed->count() - 1));
   return saved;
+}
+
+void closeOwnedWindows(QWidget* owner) {
+  for (QWidget* w : QApplication::topLevelWidgets()) {
+    if (w == owner || !w->isVisible()) continue;
+    for (QObject* o = w->parent(); o; o = o->parent()) {
+      if (o == owner) {
+        w->close();
+        break;
+      }
+    }
+  }
 }
 
 }  // namespace kjosim::ui

@@ -54,8 +54,9 @@ class MainWindow : public QMainWindow {
   struct Options {
     ProfileDirs dirs;
     QString recordings_dir;         // full-rate CSV recordings of the runs
-    bool remember_settings = true;  // restore and save window state with QSettings
-    bool confirm_close = true;      // ask before closing with unsaved edits or a paused run
+    bool remember_settings = true;  // restore and save window state (settingsFilePath())
+    bool save_settings = true;      // false: restore but write nothing (a scripted run)
+    bool confirm_close = true;      // ask before closing or opening a session over unsaved edits
   };
   explicit MainWindow(const Options& options, QWidget* parent = nullptr);
   ~MainWindow() override;
@@ -89,7 +90,10 @@ class MainWindow : public QMainWindow {
   /// The setup now is the starting point: nothing to undo, not modified (after the command line).
   void markSetupUnmodified();
   /// Scripted quits (--quit-after) close without asking.
-  void setConfirmClose(bool confirm) { options_.confirm_close = confirm; }
+  void setConfirmClose(bool confirm) {
+    options_.confirm_close = confirm;
+    files_->setConfirm(confirm);
+  }
   EditHistory* editHistory() const { return edit_history_; }
   SessionDocument* document() const { return document_; }
 
@@ -99,7 +103,7 @@ class MainWindow : public QMainWindow {
   void singleStep();
   void emergencyStop();
   void resetRun();
-  /// 0 = max.
+  /// 0 = max. For this run only: the speed the settings keep is the one the user picks.
   void setSpeedFactor(double factor);
   void setContinuous(bool continuous);
   void setDuration_s(double duration_s);
@@ -110,7 +114,8 @@ class MainWindow : public QMainWindow {
   bool exportCsv(const QString& path, QString* error) { return files_->exportCsv(path, error); }
   bool exportChartPng(ChartId id, const QString& path);
   bool exportAllChartsPng(const QString& path);
-  /// "patient", "exercise", "controller", "compare" or "rehearse".
+  /// "patient", "exercise", "controller", "compare" or "rehearse". For this start only: the
+  /// settings keep the tab shown when the window closes only if it changed since.
   bool showTab(const QString& name);
 
   // --- for tests and scripted checks ---
@@ -175,6 +180,10 @@ class MainWindow : public QMainWindow {
   ScenarioViews* views_ = nullptr;  // panels <-> model
   SetupFiles* files_ = nullptr;     // session files, recent files, export
   bool first_start_ = false;
+  // The speed and tab the settings had, while an option of this run (setSpeedFactor, showTab)
+  // shows another and the user has not chosen since; -1: save what is shown.
+  int kept_speed_index_ = -1;
+  int kept_tab_ = -1;
 
   QTimer frame_timer_;
   FrameMeter frames_;
@@ -206,7 +215,8 @@ class MainWindow : public QMainWindow {
   SessionDocument* document_ = nullptr;
 };
 
-/// Loads the bundled style sheet and resources; call once after the QApplication exists.
+/// Loads the bundled style sheet and resources; call once after the QApplication exists
+/// (window_chrome.cpp).
 void installStyle();
 
 }  // namespace kjosim::ui

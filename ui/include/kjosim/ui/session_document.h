@@ -1,10 +1,12 @@
 // The session as a document of the main window: its file (window title "name.json* — KJO Sim"
 // via setWindowFilePath / setWindowModified), the recent files of the File menu (sessions,
 // profiles, exercises; newest first, at most kMaxRecent each, files that are gone are dropped),
-// and the question before the window closes with unsaved edits or a paused run.
+// and the question before the window closes with unsaved edits or a paused run, or before
+// another session replaces a setup with unsaved edits (the same Save / Discard / Cancel).
 //
-// Recent files persist in QSettings ("recent/sessions", "recent/profiles", "recent/exercises")
-// only when `remember` is true (tests and scripted runs keep them in memory).
+// Recent files persist in the settings file (openSettings(): "recent/sessions",
+// "recent/profiles", "recent/exercises") only when `remember` is true (tests keep them in
+// memory); with setReadOnly (a run that quits by itself) they are read but never written.
 //
 // UI thread only.
 #pragma once
@@ -35,6 +37,8 @@ class SessionDocument : public QObject {
   void setModified(bool modified);
   bool isModified() const { return modified_; }
 
+  /// Read the recent files but never write them (a scripted run leaves the settings alone).
+  void setReadOnly(bool read_only) { read_only_ = read_only; }
   void addRecent(Kind kind, const QString& path);
   QStringList recent(Kind kind) const;
   /// "Open recent": one section per kind; rebuilt whenever it is about to show.
@@ -43,6 +47,9 @@ class SessionDocument : public QObject {
   /// Asks (Save / Discard / Cancel) when the setup has unsaved edits or a run is paused at
   /// paused_at_s; Close when there is nothing to ask.
   CloseAnswer askBeforeClose(bool paused, double paused_at_s);
+  /// Asks (Save / Open without saving / Cancel) before `what` ("another session") replaces a
+  /// setup with unsaved edits; Close (go on) when there is nothing to ask.
+  CloseAnswer askBeforeReplace(const QString& what);
 
  signals:
   void openRecent(kjosim::ui::SessionDocument::Kind kind, const QString& path);
@@ -51,9 +58,12 @@ class SessionDocument : public QObject {
   void updateTitle();
   void rebuildMenu();
   void store(Kind kind);
+  QString unsavedWords() const;
+  static CloseAnswer answerOf(int button);
 
   QMainWindow* window_;
   bool remember_;
+  bool read_only_ = false;
   QString file_;
   bool modified_ = false;
   std::array<QStringList, 3> recent_;

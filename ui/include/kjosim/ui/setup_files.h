@@ -1,8 +1,9 @@
 // The setup's files, for the window: open and save a session (the File menu's actions with their
 // dialogs), pick a profile by name or path, load an exercise file, open a recent file, and the
-// save offered before the window closes. A session loaded goes into the panels through the
-// ScenarioViews (one check); a session saved is the ScenarioModel's scenario, only when valid.
-// Also the run's files: save the run as a session, export its recording as CSV.
+// save offered before the window closes or another session replaces the setup. A session loaded
+// goes into the panels through the ScenarioViews (one check); a session saved is the
+// ScenarioModel's scenario, only when valid. Also the run's files: save the run as a session,
+// export its recording as CSV.
 //
 // UI thread only. Dialogs and warnings are parented to the window.
 #pragma once
@@ -57,6 +58,11 @@ class SetupFiles : public QObject {
   /// Before the window closes: asks about unsaved edits or a paused run, saves if asked.
   /// False: do not close.
   bool confirmClose();
+  /// Before a session replaces the setup (File > Open session, Open recent): refuses during a
+  /// run, asks about unsaved edits (unless asking is off), saves if asked. False: do not open.
+  bool confirmReplace();
+  /// Whether to ask before discarding edits (off in tests and for a scripted quit).
+  void setConfirm(bool confirm) { confirm_ = confirm; }
   /// The run's full-rate recording copied to `path` (says so in the status bar).
   bool exportCsv(const QString& path, QString* error);
 
@@ -64,8 +70,10 @@ class SetupFiles : public QObject {
   void message(const QString& text, int timeout_ms);
 
  private:
+  bool saveBeforeLeaving();  // the question's Save: the session's file or a new one
   Parts p_;
   ProfileDirs dirs_;
+  bool confirm_ = true;
   QAction* open_ = nullptr;
   QAction* save_ = nullptr;
   QAction* save_as_ = nullptr;

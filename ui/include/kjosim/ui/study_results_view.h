@@ -7,7 +7,8 @@
 //
 // The view keeps its own copy of the study, the samples and the results (so the caller may
 // discard them); "Open in a window" shows the same results in a separate, resizable window
-// (the side pane is ~400 px wide at 1024x700). The nominal run (member 0 at the shown grid
+// (the side pane is ~400 px wide at 1024x700), a child of the view: it closes with the main
+// window and is deleted with the view. The nominal run (member 0 at the shown grid
 // point: the base scenario with that point's settings) is simulated on the UI thread in slices
 // of at most 4 ms per event-loop turn (a 20 s run at 1 ms takes ~50 ms in all), so the UI
 // never stalls; the fan charts show the band at once and the nominal line when it is done.

@@ -1,14 +1,20 @@
-// The main window's parts that hold no state of their own: the View and Help menus, and the
-// window state kept between sessions in QSettings (geometry, dock state, splitter, tab, chart
-// window, speed).
+// The main window's parts that hold no state of their own: the View and Help menus, the
+// window state kept between sessions in the settings file (geometry, dock state, splitter, tab,
+// chart window, speed), the one place that file is named, and the closing of the windows the
+// main window owns.
 //
 // UI thread only.
 #pragma once
 
+#include <QString>
+#include <memory>
+
 class QComboBox;
 class QMainWindow;
+class QSettings;
 class QSplitter;
 class QTabWidget;
+class QWidget;
 
 namespace kjosim::ui {
 
@@ -23,11 +29,23 @@ struct WindowParts {
   QComboBox* speed = nullptr;
 };
 
+/// The settings file: $KJOSIM_USER_DIR/kjosim.conf when that variable is set (the folder a
+/// test, a script or a second user chose: nothing of theirs lands in the user's config folder),
+/// else QSettings' own place for the application's names (~/.config/KJOSim/kjosim.conf).
+QString settingsFilePath();
+/// The settings of settingsFilePath(), for the window state and the recent files.
+std::unique_ptr<QSettings> openSettings();
+
 /// View (Follow live F, Whole run W, Alt+1..4 for the tabs) and Help (shortcuts, about).
 void addViewAndHelpMenus(const WindowParts& parts);
-void saveWindowSettings(const WindowParts& parts);
+/// Saves the window state; the speed and the tab saved are the given indexes (what the user
+/// chose, which may differ from what an option of this run shows).
+void saveWindowSettings(const WindowParts& parts, int speed_index, int tab_index);
 /// Restores what saveWindowSettings() kept; false when nothing was saved (first start: the
 /// window then covers the screen's available area).
 bool restoreWindowSettings(const WindowParts& parts);
+/// Closes every visible top-level window whose parent chain leads to `owner` (Quit closes the
+/// study results window with the main window).
+void closeOwnedWindows(QWidget* owner);
 
 }  // namespace kjosim::ui
