@@ -53,6 +53,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/trajectory_preview.h
   include/kjosim/ui/tune_box_editor.h
   include/kjosim/ui/tune_panel.h
+  include/kjosim/ui/tuning_device_notice.h
   include/kjosim/ui/tune_runner.h
   include/kjosim/ui/tune_tables.h
   include/kjosim/ui/typing_guard.h
@@ -114,6 +115,7 @@ add_library(kjosim_ui STATIC
   src/trajectory_preview.cpp
   src/tune_box_editor.cpp
   src/tune_panel.cpp
+  src/tuning_device_notice.cpp
   src/tune_runner.cpp
   src/tune_tables.cpp
   src/typing_guard.cpp

@@ -165,6 +165,25 @@ Judgement judge(const TuneRunFigures& f, const Limits& lim, double margin) {
   return j;
 }
 
+/// The checks a run breaks, in TuneFailureCount's words; "verdict" only when no limit broke (a
+/// broken limit makes the verdict not OK too: the limit is the cause to name).
+void addBrokenChecks(const TuneRunFigures& f, const Limits& lim, std::vector<std::string>& out) {
+  auto add = [&](const char* check) {
+    if (std::find(out.begin(), out.end(), check) == out.end()) out.emplace_back(check);
+  };
+  if (!f.ran || f.aborted) {
+    add("aborted runs");
+    return;
+  }
+  const bool error = !(f.max_error_deg <= lim.max_error_deg);
+  const bool current = !(f.peak_current_A <= lim.max_current_A);
+  const bool chattering = !(f.chattering_A_per_s <= lim.max_chattering_A_per_s);
+  if (error) add("max error after start-up");
+  if (current) add("peak current");
+  if (chattering) add("chattering after start-up");
+  if (!error && !current && !chattering && f.verdict != VerdictLevel::Ok) add("verdict");
+}
+
 struct Stage {
   std::string name;
   std::vector<Scenario> scenarios;  // controller replaced per candidate
@@ -175,11 +194,12 @@ struct Evaluation {
   std::vector<double> values;  // the parameter values, in box order
   ControllerParams params;     // as evaluated (the long check may change the switching function)
   double cost = std::numeric_limits<double>::infinity();
-  double rms_deg = 0.0;        // nominal: the cost of a passing set
-  double worst_rms_deg = 0.0;  // over every run of the short stages: what the target holds for
-  bool pass = false;           // every short stage (nominal, robust, variations) passed
-  bool with_margin = false;    // and with the margin on every limit
-  int failed_stage = -1;       // -1: none
+  double rms_deg = 0.0;             // nominal: the cost of a passing set
+  double worst_rms_deg = 0.0;       // over every run of the short stages: what the target holds for
+  bool pass = false;                // every short stage (nominal, robust, variations) passed
+  bool with_margin = false;         // and with the margin on every limit
+  int failed_stage = -1;            // -1: none
+  std::vector<std::string> broken;  // the checks that broke in the failed stage
   TuneRunFigures nominal;
   int long_state = 0;  // 0 not checked, 1 holds, -1 fails
   TuneRunFigures long_figures;
@@ -242,6 +262,7 @@ class Tuner {
   bool stop_target_ = false;
   int fallback_tries_ = 0;
   nlopt::opt* active_ = nullptr;
+  std::map<std::pair<std::string, std::string>, long long> failures_;  // {check, stage}: count
 
   ControllerParams paramsOf(const std::vector<double>& values) const {
     ControllerParams p = base_.controller;
@@ -283,6 +304,17 @@ class Tuner {
   std::vector<TuneConstraint> fullCheck(const ControllerParams& p, bool* passes);
   void keep(const Evaluation& ev);
 
+ public:
+  /// The failure counts, most candidates first (then by check and stage: a stable order).
+  std::vector<TuneFailureCount> failureCounts() const {
+    std::vector<TuneFailureCount> out;
+    for (const auto& [key, n] : failures_) out.push_back({key.first, key.second, n});
+    std::stable_sort(out.begin(), out.end(),
+                     [](const auto& a, const auto& b) { return a.candidates > b.candidates; });
+    return out;
+  }
+
+ private:
   static double objectiveThunk(const std::vector<double>& u, std::vector<double>&, void* data) {
     return static_cast<Tuner*>(data)->objective(u);
   }
@@ -366,10 +398,15 @@ void Tuner::evaluateShort(Evaluation& ev) {
       margin = margin && j.with_margin;
       violation += j.violation;
     }
+    if (!pass) {
+      ev.broken.clear();
+      for (const auto& f : figs) addBrokenChecks(f, limits_, ev.broken);
+    }
     if (s == 0) {
       ev.nominal = figs.front();
       ev.rms_deg = figs.front().rms_error_deg;
       if (!figs.front().ran || figs.front().aborted || !std::isfinite(ev.rms_deg)) {
+        if (ev.broken.empty()) ev.broken = {"aborted runs"};  // a NaN error aborts it too
         ev.failed_stage = 0;
         ev.with_margin = false;
         ev.cost = kAbortCost;
@@ -465,6 +502,15 @@ Evaluation Tuner::evaluate(const std::vector<double>& values) {
     const int before = tries;
     checkLong(ev, true, &tries);
     fallback_tries_ += before - tries;
+  }
+  if (!cancelled(opt_.cancel)) {
+    ++res_.evaluated;
+    if (!ev.pass && ev.failed_stage >= 0) {
+      for (const std::string& check : ev.broken)
+        ++failures_[{check, stages_[static_cast<std::size_t>(ev.failed_stage)].name}];
+    } else if (ev.long_state == -1) {
+      ++failures_[{"long session", "long session"}];
+    }
   }
   return ev;
 }
@@ -683,6 +729,49 @@ void Tuner::run() {
   report();
 }
 
+/// After a search without a passing set: the check that broke most often, where, and the next
+/// step that addresses it (docs/tuning.md "When no set is found").
+std::string nextStepWords(const Scenario& base, const TuneResult& r) {
+  if (r.failures.empty()) return "Widen the box or raise the budget.";
+  const TuneFailureCount& f = r.failures.front();
+  const std::string where = f.stage == "nominal"  ? "on the nominal patient"
+                            : f.stage == "robust" ? "on a robust plant (\xC2\xB1mass or friction, "
+                                                    "or a longer control period)"
+                            : f.stage == "variations" ? "on a member of the variation set"
+                                                      : "over the long session";
+  // Smoother switching, from what the setup has now: a χ floor first, then a boundary layer.
+  const ControllerParams& c = base.controller;
+  const ControlLawInfo& law = controlLaw(c.type);
+  std::string smooth = "lower the box's high bounds";
+  if (law.uses("switching")) {
+    const bool decaying =
+        c.switching == SwitchingFunction::PseudoSign || c.switching == SwitchingFunction::Sign;
+    if (decaying && law.uses("chi_min") && c.chi_min == 0.0)
+      smooth = "set a \xCF\x87 floor (chi_min, e.g. 0.01 rad/s) or the sat switching function";
+    else if (decaying)
+      smooth = "choose the sat switching function (boundary layer phi 0.05 to 0.2 rad/s)";
+    else
+      smooth = "widen the boundary layer phi or lower the box's high bounds";
+  }
+  std::string next;
+  if (f.check == "chattering after start-up" || f.check == "long session") {
+    next = smooth + ", then tune again";
+  } else if (f.check == "peak current") {
+    next = "make the exercise slower (more time between its points) or lower the box's high bounds";
+  } else if (f.check == "max error after start-up") {
+    next = "widen the box (higher high bounds) or make the exercise slower";
+  } else if (f.check == "aborted runs") {
+    next = "lower the box's high bounds or shorten the control period";
+  } else {
+    next = "its reasons are in the checks; a slower exercise or a wider box may pass";
+  }
+  const std::string what = f.check == "long session"
+                               ? "a set that passed the short checks failed the long session"
+                               : "the " + f.check + " check failed " + where;
+  return "Most often (" + std::to_string(f.candidates) + " of " + std::to_string(r.evaluated) +
+         " sets tried) " + what + ": " + next + ".";
+}
+
 std::string keyList(const std::vector<std::string_view>& keys) {
   std::string s;
   for (auto k : keys) s += (s.empty() ? "" : " ") + std::string(k);
@@ -873,6 +962,7 @@ TuneResult tuneController(const Scenario& base, const TuneOptions& options) {
   }
   Tuner tuner(base, options, res);
   tuner.run();
+  res.failures = tuner.failureCounts();
   res.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   res.target_met = res.passes && res.after_figures.rms_error_deg <= options.target_rms_deg;
   const std::string rms_after = fmt(res.after_figures.rms_error_deg) + " deg";
@@ -898,7 +988,7 @@ TuneResult tuneController(const Scenario& base, const TuneOptions& options) {
       if (!c.ok) failed += (failed.empty() ? "" : ", ") + c.name;
     res.message = "No set found that passes every check (" + used +
                   "); the best found fails: " + (failed.empty() ? "the long session" : failed) +
-                  ". Widen the box or raise the budget; its RMS error is " + rms_after + ".";
+                  "; its RMS error is " + rms_after + ". " + nextStepWords(base, res);
   }
   return res;
 }

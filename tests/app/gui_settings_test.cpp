@@ -55,9 +55,9 @@ TEST_CASE("a scripted run leaves the settings as it found them, in KJOSIM_USER_D
           "[gui_settings]") {
   fs::create_directories(userDir());
   const fs::path session = workDir() / "S.json";
-  write(
-      session,
-      R"({"kind": "session", "version": 1, "profile": "reference-adult", "run": {"duration_s": 1.0}})");
+  write(session, R"({"kind": "session", "version": 1, "profile": "reference-adult",
+    "trajectory": ")" KJOSIM_TEST_SOURCE_DIR R"(/profiles/trajectories/paper-sinusoid.json",
+    "run": {"duration_s": 1.0}})");
   const fs::path other = workDir() / "other.json";
   write(other, slurp(session));
   const fs::path settings = userDir() / "kjosim.conf";

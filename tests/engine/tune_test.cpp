@@ -219,6 +219,64 @@ TEST_CASE("tune: a candidate that fails the nominal run is not checked further (
   }
   CHECK(nominal_failed);
   CHECK(r.constraints.size() == 10);  // 5 limits x 2 stages
+  // What failed most often, where, and what to do next (issue 23 item 13): every evaluated
+  // candidate failed on the nominal patient.
+  CHECK(r.evaluated == evaluated);
+  REQUIRE_FALSE(r.failures.empty());
+  const TuneFailureCount& most = r.failures.front();
+  CHECK(most.stage == "nominal");
+  CHECK(most.candidates == evaluated);
+  for (const TuneFailureCount& f : r.failures) CHECK(f.candidates <= most.candidates);
+  CHECK(contains(r.message, "Most often (" + std::to_string(most.candidates) + " of " +
+                                std::to_string(evaluated) + " sets tried) the " + most.check +
+                                " check failed on the nominal patient: "));
+  if (most.check == "chattering after start-up")
+    CHECK(contains(r.message,
+                   "set a \xCF\x87 floor (chi_min, e.g. 0.01 rad/s) or the sat "
+                   "switching function, then tune again."));
+  else
+    CHECK(most.check == "aborted runs");
+}
+
+TEST_CASE("tune: no set found says which check failed most often and the next step", "[tune]") {
+  // High k and rho at a 5 ms control period: the loop samples too slowly for the switching, so
+  // every candidate of this narrow box chatters (and peaks) on the nominal run, and the words
+  // say to smooth the switching.
+  Scenario sc = shortScenario(4.0);
+  sc.run.dt_s = 5e-3;
+  TuneOptions o = nominalOnly({{"k", 90.0, 100.0, true}, {"rho", 200.0, 300.0, true}}, 4);
+  const TuneResult r = tuneController(sc, o);
+  INFO(r.message);
+  REQUIRE_FALSE(r.passes);
+  REQUIRE_FALSE(r.failures.empty());
+  CHECK(r.failures.front().stage == "nominal");
+  CHECK(r.failures.front().candidates == r.evaluated);
+  CHECK(contains(r.message, "No set found that passes every check"));
+  CHECK(contains(r.message, " sets tried) the " + r.failures.front().check +
+                                " check failed on the nominal patient: "));
+  // The chattering and the peak current break in every candidate (a tie: by the check's name).
+  CHECK(r.failures.front().check == "chattering after start-up");
+  CHECK(contains(r.message,
+                 "set a \xCF\x87 floor (chi_min, e.g. 0.01 rad/s) or the sat "
+                 "switching function, then tune again."));
+  // With a χ floor already set (the typical device has one), the next step is a boundary layer.
+  Scenario floored = sc;
+  floored.controller.chi_min = 0.01;
+  const TuneResult f = tuneController(floored, o);
+  INFO(f.message);
+  if (!f.passes && !f.failures.empty() && f.failures.front().check == "chattering after start-up")
+    CHECK(contains(f.message, "choose the sat switching function (boundary layer phi"));
+  CHECK_FALSE(contains(f.message, "set a \xCF\x87 floor"));
+  // A law without a switching function is not told to change it.
+  sc.controller.type = ControllerType::Pd;
+  o.box = {{"Kp", 900.0, 1000.0, true}, {"Kd", 90.0, 100.0, true}};
+  const TuneResult pd = tuneController(sc, o);
+  INFO(pd.message);
+  REQUIRE_FALSE(pd.invalid);
+  if (!pd.passes) {
+    CHECK(contains(pd.message, "Most often ("));
+    CHECK_FALSE(contains(pd.message, "switching function"));
+  }
 }
 
 TEST_CASE("tune: the default check passes a tuned set on every stage, with each margin", "[tune]") {

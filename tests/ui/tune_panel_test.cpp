@@ -3,10 +3,12 @@
 // Start / Cancel / Apply clicked, Ctrl+Z pressed. Checks the progress and the result tables of a
 // small tuning, that nothing changes until Apply, that Apply is one undo step and Undo gives the
 // gains before back exactly, the before/after overlay on the charts, a stale result, Cancel
-// within a fraction of a second with the best set so far, and a bad box refused before starting.
+// within a fraction of a second with the best set so far, a bad box refused before starting, and
+// a device switched on after Apply: the tuning no longer applies, and "Tune again" tunes with it.
 #include <catch2/catch.hpp>
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
@@ -22,11 +24,13 @@
 #include "kjosim/io.h"
 #include "kjosim/schema.h"
 #include "kjosim/ui/controller_panel.h"
+#include "kjosim/ui/device_preset_box.h"
 #include "kjosim/ui/edit_history.h"
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/main_window.h"
 #include "kjosim/ui/tune_box_editor.h"
 #include "kjosim/ui/tune_panel.h"
+#include "kjosim/ui/tuning_device_notice.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -295,4 +299,54 @@ TEST_CASE("an invalid or continuous setup keeps Start disabled, in words", "[tun
   w.setContinuous(false);
   CHECK(panel->startButton()->isEnabled());
   CHECK_FALSE(panel->refusalText()->isVisible());
+}
+
+TEST_CASE("a device switched on after Apply: the tuning no longer applies, tune again with it",
+          "[tune_panel]") {
+  test::ShownWindow s(QSize(1024, 700));
+  MainWindow& w = s.window;
+  TunePanel* panel = smallTuning(w, 10);
+  auto* notice = w.findChild<TuningDeviceNotice*>();
+  REQUIRE(notice);
+  click(panel->startButton());
+  REQUIRE(waitUntil([&] { return !panel->runner()->busy(); }, 60000));
+  REQUIRE(panel->shown());
+  REQUIRE(panel->shown()->result.passes);
+  click(panel->applyButton());
+  spin(50);
+  REQUIRE(panel->applied());
+  CHECK(notice->isHidden());  // tuned with the device the setup has
+
+  // The Patient tab's Device choice, with the keyboard: the typical device.
+  auto* device = w.findChild<DevicePresetBox*>();
+  REQUIRE(device);
+  QComboBox* combo = device->combo();
+  w.showTab("patient");
+  REQUIRE(waitUntil([&] { return combo->isVisible(); }, 2000));
+  combo->setFocus();
+  QTest::keyClick(combo, Qt::Key_Down);
+  REQUIRE(combo->currentText() == "Typical device");
+  spin(20);
+  // Said where the user is (the notice strip above the charts), and on the Tune page.
+  REQUIRE(notice->isVisible());
+  const QString words = notice->text();
+  INFO(words.toStdString());
+  CHECK(words.contains("The tuning no longer applies"));
+  CHECK(words.contains("tuned with Ideal (the paper)"));
+  CHECK(words.contains("now has Typical device"));
+  CHECK(panel->stale());
+  CHECK(panel->staleText()->text().startsWith("Stale: the device changed after this tuning"));
+  CHECK_FALSE(panel->applyButton()->isEnabled());
+
+  // "Tune again with this device": the Tune page opens and tunes the setup with the device.
+  click(notice->tuneAgainButton());
+  CHECK(w.controllerPanel()->tunePageShown());
+  CHECK(panel->isVisible());
+  CHECK(panel->runner()->busy());
+  REQUIRE(waitUntil([&] { return !panel->runner()->busy(); }, 120000));
+  REQUIRE(panel->shown());
+  CHECK(sameDevice(panel->shown()->base, w.scenario()));
+  CHECK(deviceName(panel->shown()->base) == "Typical device");
+  CHECK(notice->isHidden());
+  CHECK_FALSE(panel->stale());
 }

@@ -40,6 +40,7 @@
 #include "kjosim/ui/start_angle_default.h"
 #include "kjosim/ui/trajectory_panel.h"
 #include "kjosim/ui/tune_panel.h"
+#include "kjosim/ui/tuning_device_notice.h"
 #include "kjosim/ui/typing_guard.h"
 #include "kjosim/ui/verdict_banner.h"
 #include "kjosim/ui/window_chrome.h"
@@ -136,7 +137,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   views_ = new ScenarioViews(
       model_, {profile_panel_, trajectory_panel_, controller_panel_, duration_, continuous_}, this);
   addRehearseTab(tabs_, model_, views_, run_);  // after Compare; its results view: rehearse_panel.h
-  addTunePage(controller_panel_, model_, run_);  // "Tune for this patient…": tune_panel.h
+  TunePanel* tune = addTunePage(controller_panel_, model_, run_);  // tune_panel.h
+  notices->addNotice(new TuningDeviceNotice(model_, tune, controller_panel_, tabs_, central));
   connect(model_, &ScenarioModel::problemsChanged, this, &MainWindow::onProblemsChanged);
   connect(edit_history_, &EditHistory::restored, views_, &ScenarioViews::pullAll);
   connect(edit_history_, &EditHistory::modifiedChanged, document_, &SessionDocument::setModified);

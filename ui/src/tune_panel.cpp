@@ -32,6 +32,7 @@
 #include "kjosim/ui/scenario_model.h"
 #include "kjosim/ui/tune_box_editor.h"
 #include "kjosim/ui/tune_tables.h"
+#include "kjosim/ui/tuning_device_notice.h"
 #include "kjosim/ui/verdict_banner.h"
 
 namespace kjosim::ui {
@@ -454,7 +455,12 @@ void TunePanel::updateState() {
     applied_ = now == applied_json_ && !sameGains(shown_->base.controller, shown_->result.after);
     stale_ = now != shown_->base_json && !applied_;
   }
-  if (stale_) {
+  if (stale_ && !sameDevice(shown_->base, model_->scenario())) {
+    stale_note_->setText(QString("Stale: the device changed after this tuning (tuned with %1, the "
+                                 "setup now has %2). These gains were not checked with it: "
+                                 "Start tuning again to tune with this device.")
+                             .arg(deviceName(shown_->base), deviceName(model_->scenario())));
+  } else if (stale_) {
     stale_note_->setText(
         "Stale: the patient, exercise or controller changed after this tuning started. Start it "
         "again to tune the setup as it is now (Edit > Undo may also return to it).");

@@ -123,6 +123,17 @@ struct TuneRunFigures {
   std::string verdict_summary;
 };
 
+/// Which check the candidates failed on, for the words after a search that found no set: each
+/// candidate evaluated (a distinct parameter set) counts once for every check that broke in
+/// the stage where it failed (a limit broken by one of that stage's runs, or the long session).
+struct TuneFailureCount {
+  std::string check;  // "aborted runs", "max error after start-up", "peak current",
+                      // "chattering after start-up", "verdict" (not OK with every limit
+                      // held), "long session"
+  std::string stage;  // "nominal", "robust", "variations", "long session"
+  long long candidates = 0;
+};
+
 struct TuneResult {
   ControllerParams before, after;
   RunMetrics before_metrics, after_metrics;  // the nominal run's full metrics (after_metrics
@@ -137,6 +148,8 @@ struct TuneResult {
   bool invalid = false;        // checkTuneOptions() refused; `message` lists why
   std::string message;         // plain words: what was found, or why it could not be
   std::string switching_note;  // the long-session choice, "" when no long check was made
+  std::vector<TuneFailureCount> failures;  // most candidates first (ties: by check, stage name)
+  long long evaluated = 0;                 // distinct candidates run (the cache answers repeats)
   // What was asked (for the report).
   std::vector<TuneParameter> box;
   std::string variations;
