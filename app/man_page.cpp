@@ -93,7 +93,7 @@ std::vector<Section> commonSections(const std::string& other_program) {
   env.options = {
       {{"KJOSIM_DATA_DIR"}, "", "Data folder holding profiles/ (overrides the built-in lookup)."},
       {{"KJOSIM_PROFILES_DIR"}, "", "The bundled profiles folder itself (overrides everything)."},
-      {{"KJOSIM_USER_DIR"}, "", "Your profiles folder."},
+      {{"KJOSIM_USER_DIR"}, "", "Your profiles folder (and kjosim's settings file, kjosim.conf)."},
       {{"XDG_DATA_HOME"}, "", "Base of the default user profiles folder."}};
   Section files{"Files", {}, {}, {}};
   files.options = {
