@@ -7,6 +7,9 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -18,6 +21,8 @@
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/main_window.h"
 #include "kjosim/ui/profile_panel.h"
+#include "kjosim/ui/rehearse_panel.h"
+#include "kjosim/ui/study_runner.h"
 #include "kjosim/ui/trajectory_panel.h"
 #include "ui_test_support.h"
 
@@ -179,4 +184,82 @@ TEST_CASE("undo is disabled while a run locks the form; the Edit menu has it", "
   CHECK(window.editHistory()->undoAction()->isEnabled());
   press(&window, Qt::Key_Z, Qt::ControlModifier);
   CHECK(window.scenario().profile.patient.body_mass_kg == 70.0);
+}
+
+namespace {
+
+/// Double-clicks a waypoint cell, types `text` and presses Enter, as a user edits the table.
+void typeIntoCell(QTableWidget* table, int row, int column, const QString& text) {
+  const QRect cell = table->visualItemRect(table->item(row, column));
+  QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+  QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+  QCoreApplication::processEvents();
+  QWidget* editor = QApplication::focusWidget();
+  REQUIRE(editor != nullptr);
+  QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(editor, text);
+  QTest::keyClick(editor, Qt::Key_Return);
+  QCoreApplication::processEvents();
+}
+
+QString undoText(MainWindow& w) {
+  return w.editHistory()->undoAction()->text();
+}
+
+}  // namespace
+
+TEST_CASE("each undo step is named in the form's words and undoes exactly that step", "[undo]") {
+  ShownWindow shown(QSize(1280, 800));
+  MainWindow& window = shown.window;
+  REQUIRE(QTest::qWaitForWindowExposed(&window));
+  window.activateWindow();
+  REQUIRE(QTest::qWaitForWindowActive(&window));
+  QString error;
+  REQUIRE(window.loadTrajectoryFile(
+      QString::fromStdString(profileDirs().bundled) + "/trajectories/seated-extension.json",
+      &error));
+  window.setDuration_s(4.0);
+  window.editHistory()->flush();
+  // A rehearsal of this setup, to open its worst case later (20 runs of 4 s).
+  window.showTab("rehearse");
+  auto* rehearse = window.findChild<RehearsePanel*>();
+  REQUIRE(rehearse != nullptr);
+  rehearse->membersBox()->setValue(20);
+  QTest::mouseClick(rehearse->runButton(), Qt::LeftButton);
+  REQUIRE(waitUntil([&] { return rehearse->shown() && !rehearse->runner()->busy(); }, 60000));
+
+  const double mass0_kg = window.scenario().profile.patient.body_mass_kg;
+  window.showTab("patient");
+  typeInto(field(window.profilePanel()->form(), "patient.body_mass_kg"), "85");
+  CHECK(undoText(window) == QString::fromUtf8("Undo Body mass %1 → 85 kg")
+                                .arg(QString::fromStdString(formatNumber(mass0_kg))));
+
+  // The last waypoint's angle, typed into its cell (a cell the exercise's table refills too).
+  window.showTab("exercise");
+  QTableWidget* table = window.trajectoryPanel()->waypointTable();
+  const int last = table->rowCount() - 1;
+  REQUIRE(table->item(last, 1)->text() == "90");
+  typeIntoCell(table, last, 1, "85");
+  REQUIRE(window.scenario().trajectory.waypoints.back().at(1) == 85.0);
+  CHECK(undoText(window) == QString::fromUtf8("Undo Waypoint %1 angle 90 → 85°").arg(last + 1));
+
+  window.showTab("rehearse");
+  QTest::mouseClick(rehearse->worstCaseButton(), Qt::LeftButton);
+  spin(20);
+  REQUIRE(window.scenario().profile.name.rfind("Worst case", 0) == 0);
+  CHECK(undoText(window) == "Undo Open worst case");
+
+  // Edit > Undo (the menu's action) takes back the worst case only: the edits before it stay.
+  window.editHistory()->undoAction()->trigger();
+  spin(20);
+  CHECK(window.scenario().profile.name.rfind("Worst case", 0) != 0);
+  CHECK(window.scenario().profile.patient.body_mass_kg == 85.0);
+  CHECK(window.scenario().trajectory.waypoints.back().at(1) == 85.0);
+  CHECK(undoText(window) == QString::fromUtf8("Undo Waypoint %1 angle 90 → 85°").arg(last + 1));
+  window.editHistory()->undoAction()->trigger();
+  CHECK(window.scenario().trajectory.waypoints.back().at(1) == 90.0);
+  CHECK(window.scenario().profile.patient.body_mass_kg == 85.0);
+  CHECK(undoText(window).startsWith("Undo Body mass"));
+  CHECK(window.editHistory()->redoAction()->text() ==
+        QString::fromUtf8("Redo Waypoint %1 angle 90 → 85°").arg(last + 1));
 }

@@ -14,26 +14,42 @@
 
 #include "kjosim/io.h"
 #include "kjosim/ui/controller_panel.h"
+#include "kjosim/ui/edit_words.h"
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/trajectory_panel.h"
 
 namespace kjosim::ui {
 
+namespace {
+Scenario setupOf(const EditHistory::Snapshot& s) {
+  return Scenario{s.profile.shown, s.trajectory, s.controller, s.run, {}};
+}
+}  // namespace
+
 class EditHistory::Command : public QUndoCommand {
  public:
-  Command(EditHistory* owner, Snapshot before, Snapshot after, QString field, bool mergeable)
+  /// `name`: what the user did when it was one action ("Open worst case"); else the words come
+  /// from the fields that changed.
+  Command(EditHistory* owner, Snapshot before, Snapshot after, QString field, bool mergeable,
+          QString name)
       : owner_(owner),
         before_(std::move(before)),
         after_(std::move(after)),
         field_(std::move(field)),
-        mergeable_(mergeable) {
-    setText(describe(field_));
+        mergeable_(mergeable),
+        name_(std::move(name)) {
+    describe();
   }
   int id() const override { return 1; }
   bool mergeWith(const QUndoCommand* other) override {
     const auto* o = static_cast<const Command*>(other);
-    if (!o->mergeable_ || o->field_ != field_ || field_.isEmpty()) return false;
+    // Keystrokes into one field merge, and only while they change nothing but that field (a
+    // pick or a load in between is a step of its own even if it rewrote the same field).
+    if (!o->mergeable_ || o->field_ != field_ || field_.isEmpty() || !name_.isEmpty() ||
+        o->paths_ != paths_)
+      return false;
     after_ = o->after_;
+    describe();
     return true;
   }
   void undo() override { owner_->restore(before_); }
@@ -46,14 +62,19 @@ class EditHistory::Command : public QUndoCommand {
   }
 
  private:
-  static QString describe(const QString& field) {
-    if (field.isEmpty()) return "change of the setup";
-    return "edit of " + field;
+  void describe() {
+    const SetupChange change = describeSetupChange(setupOf(before_), setupOf(after_));
+    paths_ = change.paths;
+    QString words = !name_.isEmpty() ? name_ : change.words;
+    if (words.isEmpty()) words = "change of the setup";  // e.g. only the profile's file
+    setText(words);
   }
   EditHistory* owner_;
   Snapshot before_, after_;
   QString field_;
   bool mergeable_;
+  QString name_;
+  QStringList paths_;
   bool first_redo_ = true;
 };
 
@@ -102,17 +123,19 @@ EditHistory::EditHistory(ProfilePanel* profile, TrajectoryPanel* trajectory,
   connect(controller_->runForm(), &FieldForm::edited, this, field("run."));
   connect(duration_, &QDoubleSpinBox::valueChanged, this, [this] { onChanged("run.duration_s"); });
   connect(continuous_, &QCheckBox::toggled, this, [this] { onChanged("run.continuous"); });
+  // A cell edited is complete in itself (no field name: never merged); a table the panel fills
+  // anew (an exercise loaded) is the panel's change, not an edit of its last cell.
   connect(trajectory_->waypointTable(), &QTableWidget::itemChanged, this,
           [this](QTableWidgetItem* item) {
-            if (item)
-              onChanged(QString("trajectory.waypoints.%1.%2").arg(item->row()).arg(item->column()));
+            if (item) onChanged({});
           });
   connect(trajectory_->preview(), &TrajectoryPreview::handleMoved, this,
           [this](int index) { onChanged(QString("trajectory.drag.%1").arg(index)); });
   connect(profile_, &ProfilePanel::changed, this, [this] { onChanged({}); });
   connect(trajectory_, &TrajectoryPanel::changed, this, [this] { onChanged({}); });
   // A tuned set applied (ControllerPanel::replaceParams): one step of its own, never merged.
-  connect(controller_, &ControllerPanel::paramsReplaced, this, [this] { onChanged({}); });
+  connect(controller_, &ControllerPanel::paramsReplaced, this,
+          [this] { nameStep("Apply tuned gains"); });
   // Leaving a field (focus out, Enter) or releasing a dragged point ends that edit.
   for (FieldForm* form : {profile_->form(), trajectory_->form(), controller_->controllerForm(),
                           controller_->runForm()}) {
@@ -174,18 +197,27 @@ void EditHistory::onChanged(const QString& field) {
   updateActions();  // Undo is available at once, before the change is recorded
 }
 
+void EditHistory::nameStep(const QString& words) {
+  if (restoring_) return;
+  pending_name_ = words;
+  if (!flush_timer_.isActive()) flush_timer_.start();
+  updateActions();
+}
+
 void EditHistory::flush() {
   flush_timer_.stop();
   const QString field = pending_field_;
+  const QString name = pending_name_;
   pending_field_.clear();
+  pending_name_.clear();
   if (restoring_) return;
   Snapshot now = snapshot();
   if (now.fingerprint == current_.fingerprint) return;  // no change after all
-  const bool mergeable = !sealed_ && !field.isEmpty();
-  sealed_ = field.isEmpty();  // a load or pick is complete in itself
+  const bool mergeable = !sealed_ && !field.isEmpty() && name.isEmpty();
+  sealed_ = field.isEmpty() || !name.isEmpty();  // a load, pick or named action is complete
   Snapshot before = std::move(current_);
   current_ = now;
-  stack_->push(new Command(this, std::move(before), std::move(now), field, mergeable));
+  stack_->push(new Command(this, std::move(before), std::move(now), field, mergeable, name));
 }
 
 void EditHistory::restore(const Snapshot& s) {
@@ -205,6 +237,7 @@ void EditHistory::restore(const Snapshot& s) {
   restoring_ = false;
   flush_timer_.stop();
   pending_field_.clear();
+  pending_name_.clear();
   current_ = snapshot();
   sealed_ = true;
   emit restored();
@@ -223,6 +256,7 @@ void EditHistory::seal() {
 void EditHistory::reset() {
   flush_timer_.stop();
   pending_field_.clear();
+  pending_name_.clear();
   stack_->clear();
   current_ = snapshot();
   sealed_ = true;

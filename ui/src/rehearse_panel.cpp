@@ -537,7 +537,7 @@ RehearsePanel* addRehearseTab(QTabWidget* tabs, ScenarioModel* model, ScenarioVi
                    [panel, run] { panel->setMainRunActive(run->active()); });
   QObject::connect(panel, &RehearsePanel::openScenarioRequested, views,
                    [tabs, views](const Scenario& sc, const QString& origin) {
-                     views->show(sc, origin);
+                     views->show(sc, origin, "Open worst case");
                      tabs->setCurrentIndex(0);  // the Patient tab: the variant's values
                    });
   return panel;

@@ -6,7 +6,10 @@
 // existed.
 //
 // One field edit is one command: the keystrokes typed into one field merge until the field is
-// left (focus out, Enter) or another field is edited. While a run locks the form (setLocked),
+// left (focus out, Enter) or another field is edited; anything else (a pick, a load, a cell, a
+// named action) is a command of its own. Each command is labelled with what the user did in the
+// forms' words (edit_words.h: "Body mass 70 → 85 kg"), or with the action's own name
+// (nameStep: "Open worst case"), and undoes exactly that. While a run locks the form (setLocked),
 // Undo and Redo are disabled. The stack's clean state is "as loaded or saved": isModified()
 // and modifiedChanged() drive the window title's modified mark.
 //
@@ -66,6 +69,9 @@ class EditHistory : public QObject {
   /// Ends the current step: the next change starts an undo step of its own (a field confirmed
   /// with Enter or focus-out does this; a ticked box does not).
   void seal();
+  /// The change made in this event (not yet recorded) is one step of its own called `words`
+  /// ("Open worst case", "Apply tuned gains"); flush() first to keep earlier edits apart.
+  void nameStep(const QString& words);
 
   Snapshot snapshot() const;
 
@@ -92,6 +98,7 @@ class EditHistory : public QObject {
   QTimer flush_timer_;      // records the change once the event that caused it is handled
   Snapshot current_;        // the setup as last recorded
   QString pending_field_;   // the form field whose edit() announced the next change
+  QString pending_name_;    // the user action that made the next change (nameStep)
   bool sealed_ = true;      // the top command takes no more keystrokes
   bool restoring_ = false;  // panels emit while undo/redo writes them: not new edits
   bool locked_ = false;

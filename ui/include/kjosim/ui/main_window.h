@@ -67,7 +67,7 @@ class MainWindow : public QMainWindow {
   QStringList scenarioProblems() const { return model_->problems(); }
   ScenarioModel* scenarioModel() const { return model_; }
   void setScenario(const Scenario& scenario, const QString& origin) {
-    views_->show(scenario, origin);
+    views_->show(scenario, origin, "Restore the setup");
   }
   bool selectProfile(const QString& name_or_path, QString* error) {
     return files_->selectProfile(name_or_path, error);

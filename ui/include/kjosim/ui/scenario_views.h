@@ -36,8 +36,15 @@ class ScenarioViews : public QObject {
 
   /// Reads every panel into the model (one check): at start-up and after undo / redo.
   void pullAll();
-  /// Shows `scenario` in the panels (the profile with `origin` as where it came from).
-  void show(const Scenario& scenario, const QString& origin);
+  /// Shows `scenario` in the panels (the profile with `origin` as where it came from); `step`
+  /// names the user's action for Edit > Undo ("Open worst case").
+  void show(const Scenario& scenario, const QString& origin, const QString& step = {});
+
+ signals:
+  /// Before show() writes the panels (edits typed before are their own step) and after it.
+  void aboutToShow();
+  void shown(const QString& step);
+
 
  private:
   void pullProfile();
