@@ -4,6 +4,8 @@
 // the choice. Real key presses and clicks on the real widgets.
 #include <QComboBox>
 #include <QLineEdit>
+#include <QMenu>
+#include <QToolButton>
 #include <QTest>
 #include <catch2/catch.hpp>
 
@@ -12,6 +14,7 @@
 #include "kjosim/ui/device_preset_box.h"
 #include "kjosim/ui/edit_history.h"
 #include "kjosim/ui/field_form.h"
+#include "kjosim/ui/trajectory_panel.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -92,4 +95,32 @@ TEST_CASE("Device: an edit away from the preset shows a custom device; a run loc
   REQUIRE(waitUntil([&] { return !combo->isEnabled(); }, 5000));
   REQUIRE(waitUntil([&] { return runEnded(window); }, 30000));
   CHECK(waitUntil([&] { return combo->isEnabled(); }, 5000));
+}
+
+TEST_CASE("Device: picking an exercise keeps the device the user had", "[device_preset_ui]") {
+  ShownWindow shown;
+  MainWindow& window = shown.window;
+  REQUIRE(window.showTab("exercise"));
+  auto* box = window.findChild<DevicePresetBox*>();
+  REQUIRE(box != nullptr);
+  REQUIRE(box->combo()->currentText() == "Ideal (the paper)");
+  QAction* pick = nullptr;
+  for (QToolButton* b : window.trajectoryPanel()->findChildren<QToolButton*>()) {
+    if (b->text() != "Examples") continue;
+    for (QAction* a : b->menu()->actions())
+      if (a->text().contains("Seated knee extension")) pick = a;
+  }
+  REQUIRE(pick != nullptr);
+  pick->trigger();  // the Examples menu's entry, as clicked
+  spin(20);
+  // The exercise brings its own start (the approach): an exercise, not a device, choice.
+  REQUIRE(window.scenario().run.start == StartMode::Approach);
+  CHECK(box->combo()->currentText() == "Ideal (the paper)");
+  CHECK(box->combo()->findText("Custom device (edited)") < 0);
+  // The typical device on the same exercise is still the typical device.
+  REQUIRE(window.showTab("patient"));
+  box->combo()->setFocus();
+  QTest::keyClick(box->combo(), Qt::Key_Down);
+  REQUIRE(waitUntil([&] { return holds(window, "typical"); }, 2000));
+  CHECK(box->combo()->currentText() == "Typical device");
 }

@@ -11,6 +11,7 @@
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/scenario_model.h"
+#include "kjosim/ui/start_angle_default.h"
 
 namespace kjosim::ui {
 
@@ -53,7 +54,18 @@ DevicePresetBox::DevicePresetBox(ScenarioModel* model, ProfilePanel* profile,
 }
 
 QString DevicePresetBox::matchedToken() const {
-  const DevicePreset* p = matchingDevicePreset(model_->scenario());
+  const Scenario& sc = model_->scenario();
+  const DevicePreset* p = matchingDevicePreset(sc);
+  // Picking an exercise sets its own start (start_angle_default.h: the approach for every
+  // exercise but the paper's sinusoid); a start that is the exercise's default says nothing
+  // about the device, so it matches either preset.
+  if (!p && sc.run.start == StartAngleDefault::defaultStart(sc.trajectory)) {
+    for (const DevicePreset& preset : devicePresets()) {
+      Scenario with_its_start = sc;
+      applyDevicePreset(preset, with_its_start, {"approach"});
+      if (matchingDevicePreset(with_its_start) == &preset) p = &preset;
+    }
+  }
   return p ? QString::fromUtf8(p->token.data(), static_cast<int>(p->token.size())) : QString();
 }
 
