@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <QComboBox>
+#include <QMouseEvent>
 #include <QFile>
 #include <QImage>
 #include <QMenu>
@@ -19,6 +20,7 @@
 #include "kjosim/ui/main_window.h"
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/trajectory_panel.h"
+#include "kjosim/ui/trajectory_preview.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -185,4 +187,61 @@ TEST_CASE("The approach is shaded and labelled on every chart, θd drawn through
   CHECK_FALSE(angle->band());
   CHECK(w.metricsPanel()->judgedFromLabel() == "Judged from (after start-up)");
   CHECK(w.metricsPanel()->judgedFromText() == "2.000 s");
+}
+
+TEST_CASE("The exercise preview is on the run's clock: the approach first, shaded",
+          "[approach_ui]") {
+  test::ShownWindow shown({1280, 800});
+  MainWindow& w = shown.window;
+  REQUIRE(w.showTab("exercise"));
+  QAction* pick = exampleAction(w, "Seated knee extension");
+  REQUIRE(pick);
+  pick->trigger();
+  spin(30);
+  w.setDuration_s(12.0);
+  spin(30);
+  REQUIRE(w.scenario().run.start == StartMode::Approach);
+  const double approach_s = w.scenario().run.approach_s;
+  TrajectoryPreview* preview = w.trajectoryPanel()->preview();
+  CHECK(preview->exerciseStart_s() == approach_s);
+  CHECK(preview->chart()->title().contains("approach"));
+  // Waypoint 2 (2.5 s, 20° in the exercise) is drawn where the run reaches it: 3 s later.
+  QChart* chart = preview->chart();
+  const QPointF drawn = chart->mapToValue(
+      chart->mapFromScene(preview->mapToScene(preview->handlePosition(1).toPoint())));
+  CHECK(drawn.x() == Approx(2.5 + approach_s).margin(0.1));
+  CHECK(drawn.y() == Approx(20.0).margin(1.0));
+  // A paper start: the exercise from t = 0 again.
+  chooseStart(w.controllerPanel()->runForm(), "paper");
+  CHECK(preview->exerciseStart_s() == 0.0);
+  const QPointF paper = chart->mapToValue(
+      chart->mapFromScene(preview->mapToScene(preview->handlePosition(1).toPoint())));
+  CHECK(paper.x() == Approx(2.5).margin(0.1));
+}
+
+TEST_CASE("A waypoint dragged straight up keeps its time", "[approach_ui]") {
+  test::ShownWindow shown({1280, 800});
+  MainWindow& w = shown.window;
+  REQUIRE(w.showTab("exercise"));
+  QAction* pick = exampleAction(w, "Seated knee extension");
+  REQUIRE(pick);
+  pick->trigger();
+  spin(30);
+  TrajectoryPreview* preview = w.trajectoryPanel()->preview();
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  QWidget* viewport = preview->viewport();
+  // Grabbed a little right of its centre, as a hand does, and moved straight up.
+  const QPoint grab = preview->handlePosition(3).toPoint() + QPoint(4, 0);  // viewport coords
+  const double t0_s = w.scenario().trajectory.waypoints.at(3).at(0);
+  QTest::mousePress(viewport, Qt::LeftButton, {}, grab);
+  for (int dy = 5; dy <= 40; dy += 5) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(grab + QPoint(0, -dy)),
+                     viewport->mapToGlobal(QPointF(grab + QPoint(0, -dy))), Qt::NoButton,
+                     Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(viewport, &move);
+  }
+  QTest::mouseRelease(viewport, Qt::LeftButton, {}, grab + QPoint(0, -40));
+  spin(30);
+  CHECK(w.scenario().trajectory.waypoints.at(3).at(0) == t0_s);
+  CHECK(w.scenario().trajectory.waypoints.at(3).at(1) > 90.0);  // it did move up
 }

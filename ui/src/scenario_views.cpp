@@ -5,6 +5,7 @@
 
 #include "kjosim/ui/controller_panel.h"
 #include "kjosim/ui/profile_panel.h"
+#include "kjosim/ui/run_reference.h"
 #include "kjosim/ui/scenario_model.h"
 #include "kjosim/ui/trajectory_panel.h"
 
@@ -53,7 +54,8 @@ void ScenarioViews::pullAll() {
   pullController();
 }
 
-void ScenarioViews::show(const Scenario& sc, const QString& origin) {
+void ScenarioViews::show(const Scenario& sc, const QString& origin, const QString& step) {
+  emit aboutToShow();
   ScenarioModel::Batch batch(model_);  // one check at the end, not one per panel
   p_.profile->setProfile(sc.profile, {}, origin);
   p_.trajectory->setSpec(sc.trajectory);
@@ -63,11 +65,13 @@ void ScenarioViews::show(const Scenario& sc, const QString& origin) {
   p_.continuous->setChecked(sc.run.continuous);
   model_->setSchedule(sc.controller_changes);
   pullAll();
+  emit shown(step);
 }
 
 void ScenarioViews::showProblems() {
   const Scenario& sc = model_->scenario();
   p_.trajectory->setCheckContext(sc.profile.limits, sc.run.duration_s, sc.run.continuous);
+  p_.trajectory->setRunStart(approachEnd_s(sc.run), sc.profile.patient.rest_angle_deg);
   const ScenarioModel::InlineProblems& in = model_->inlineProblems();
   p_.profile->setExternalProblems(in.profile);
   p_.controller->setExternalProblems(in.controller, in.run);

@@ -24,6 +24,7 @@
 #include "kjosim/ui/labels.h"
 #include "kjosim/ui/live_chart.h"
 #include "kjosim/ui/profile_store.h"
+#include "kjosim/ui/run_reference.h"
 
 namespace kjosim::ui {
 
@@ -233,6 +234,13 @@ void TrajectoryPanel::restoreSpec(const TrajectorySpec& spec) {
   emit changed();
 }
 
+void TrajectoryPanel::setRunStart(std::optional<double> approach_s, double rest_angle_deg) {
+  if (approach_s == approach_s_ && rest_angle_deg == rest_angle_deg_) return;
+  approach_s_ = approach_s;
+  rest_angle_deg_ = rest_angle_deg;
+  updatePreview();
+}
+
 void TrajectoryPanel::setCheckContext(const MotionLimits& limits, double duration_s,
                                       bool continuous) {
   if (limits.max_velocity_deg_s == limits_.max_velocity_deg_s &&
@@ -405,7 +413,19 @@ void TrajectoryPanel::updatePreview() {
     if (!lines.contains(e)) lines << e;
   }
   lines.removeDuplicates();
-  preview_->showTrajectory(tr.get(), window_s, marks);
+  // Drawn on the run's clock: the approach first (shaded), the exercise after it.
+  preview_->setApproach(approach_s_);
+  std::unique_ptr<Trajectory> run_reference;
+  if (tr && approach_s_) {
+    Scenario sc;
+    sc.trajectory = s;
+    sc.run.start = StartMode::Approach;
+    sc.run.approach_s = *approach_s_;
+    sc.profile.patient.rest_angle_deg = rest_angle_deg_;
+    run_reference = runReference(sc);
+    if (continuous_) window_s += *approach_s_;  // a fixed run's duration holds the approach
+  }
+  preview_->showTrajectory(run_reference ? run_reference.get() : tr.get(), window_s, marks);
   QList<QPointF> handles;
   if (s.type == TrajectoryType::Waypoints) {
     for (const auto& w : s.waypoints) {

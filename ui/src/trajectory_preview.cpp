@@ -56,6 +56,13 @@ TrajectoryPreview::TrajectoryPreview(QWidget* parent) : QChartView(new QChart(),
   band_->setName(QString::fromUtf8("allowed 0–120°"));
   band_->setBrush(QColor(0, 158, 115, 30));
   band_->setPen(QPen(QColor(0, 158, 115, 110), 1.0));
+  approach_low_ = new QLineSeries(c);
+  approach_high_ = new QLineSeries(c);
+  approach_ = new QAreaSeries(approach_high_, approach_low_);
+  approach_->setName("approach (start-up, not the exercise)");
+  approach_->setBrush(QColor(240, 228, 66, 70));  // the run charts' approach band
+  approach_->setPen(Qt::NoPen);
+  approach_->setVisible(false);
   theta_ = new QLineSeries(c);
   theta_->setName(QString::fromUtf8("θd"));
   QPen pen(palette::kBlue);
@@ -76,7 +83,7 @@ TrajectoryPreview::TrajectoryPreview(QWidget* parent) : QChartView(new QChart(),
   handle_pen.setWidthF(2.5);
   handles_->setPen(handle_pen);
   for (QAbstractSeries* s :
-       std::initializer_list<QAbstractSeries*>{band_, theta_, marks_, handles_}) {
+       std::initializer_list<QAbstractSeries*>{band_, approach_, theta_, marks_, handles_}) {
     s->setProperty("inLegend", s == band_ || s == theta_);
     c->addSeries(s);
     s->attachAxis(x_axis_);
@@ -109,14 +116,30 @@ void TrajectoryPreview::showTrajectory(const Trajectory* trajectory, double wind
     }
   }
   theta_->replace(pts);
-  marks_->replace(marks);
+  QList<QPointF> shifted;
+  for (const QPointF& m : marks) shifted.append(QPointF(m.x() + shift_s_, m.y()));
+  marks_->replace(shifted);
   marks_->setProperty("inLegend", !marks.isEmpty());  // no "limit broken" entry without marks
-  y_axis_->setRange(std::floor(std::min(-10.0, lo - 5.0) / 10.0) * 10.0,
-                    std::ceil(std::max(130.0, hi + 5.0) / 10.0) * 10.0);
+  const double y0 = std::floor(std::min(-10.0, lo - 5.0) / 10.0) * 10.0;
+  const double y1 = std::ceil(std::max(130.0, hi + 5.0) / 10.0) * 10.0;
+  y_axis_->setRange(y0, y1);
+  approach_low_->replace({QPointF(0.0, y0), QPointF(shift_s_, y0)});
+  approach_high_->replace({QPointF(0.0, y1), QPointF(shift_s_, y1)});
+}
+
+void TrajectoryPreview::setApproach(std::optional<double> approach_s) {
+  shift_s_ = approach_s.value_or(0.0);
+  approach_->setVisible(shift_s_ > 0.0);
+  approach_->setProperty("inLegend", shift_s_ > 0.0);
+  chart()->setTitle(shift_s_ > 0.0
+                        ? QString::fromUtf8("Preview of θd over the run (start-up approach shaded)")
+                        : QString::fromUtf8("Preview of θd over the run"));
 }
 
 void TrajectoryPreview::setHandles(const QList<QPointF>& handles) {
-  handles_->replace(handles);
+  QList<QPointF> shifted;
+  for (const QPointF& h : handles) shifted.append(QPointF(h.x() + shift_s_, h.y()));
+  handles_->replace(shifted);
   handles_->setVisible(!handles.isEmpty());
   handles_->setProperty("inLegend", !handles.isEmpty());
 }
@@ -126,7 +149,8 @@ int TrajectoryPreview::markCount() const {
 }
 
 QPointF TrajectoryPreview::valueToWidget(const QPointF& value) const {
-  const QPointF in_chart = chart()->mapToPosition(value, handles_);
+  const QPointF in_chart =
+      chart()->mapToPosition(QPointF(value.x() + shift_s_, value.y()), handles_);
   return mapFromScene(chart()->mapToScene(in_chart));
 }
 
@@ -137,7 +161,7 @@ QPointF TrajectoryPreview::widgetToValue(const QPointF& pos) const {
 
 QPointF TrajectoryPreview::handlePosition(int index) const {
   if (index < 0 || index >= handles_->count()) return {};
-  return valueToWidget(handles_->at(index));
+  return mapFromScene(chart()->mapToScene(chart()->mapToPosition(handles_->at(index), handles_)));
 }
 
 void TrajectoryPreview::mousePressEvent(QMouseEvent* event) {
@@ -145,7 +169,7 @@ void TrajectoryPreview::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton && handles_->isVisible()) {
     double best = 14.0;  // px: how close a press must be to grab a handle
     for (int i = 0; i < handles_->count(); ++i) {
-      const QPointF p = valueToWidget(handles_->at(i));
+      const QPointF p = handlePosition(i);
       const double d = std::hypot(p.x() - event->position().x(), p.y() - event->position().y());
       if (d < best) {
         best = d;
@@ -153,18 +177,30 @@ void TrajectoryPreview::mousePressEvent(QMouseEvent* event) {
       }
     }
   }
-  if (dragging_ >= 0) setCursor(Qt::ClosedHandCursor);
+  if (dragging_ >= 0) {
+    setCursor(Qt::ClosedHandCursor);
+    press_pos_ = event->position();
+    const QPointF h = handles_->at(dragging_);
+    press_value_ = QPointF(h.x() - shift_s_, h.y());
+  }
   event->accept();
 }
 
 void TrajectoryPreview::mouseMoveEvent(QMouseEvent* event) {
   if (dragging_ >= 0) {
+    // Snapped to the lines through where the drag started: within kSnap_px of the start's
+    // time (or angle) the waypoint keeps it, so one dragged straight up keeps its time though
+    // no hand moves exactly straight; further away the drag is free.
+    constexpr double kSnap_px = 6.0;
+    const QPointF d = event->position() - press_pos_;
     const QPointF v = widgetToValue(event->position());
-    emit handleMoved(dragging_, v.x(), v.y());
+    const double t = std::abs(d.x()) <= kSnap_px ? press_value_.x() : v.x() - shift_s_;
+    const double a = std::abs(d.y()) <= kSnap_px ? press_value_.y() : v.y();
+    emit handleMoved(dragging_, t, a);
   } else if (handles_->isVisible()) {
     bool near = false;
     for (int i = 0; i < handles_->count() && !near; ++i) {
-      const QPointF p = valueToWidget(handles_->at(i));
+      const QPointF p = handlePosition(i);
       near = std::hypot(p.x() - event->position().x(), p.y() - event->position().y()) < 14.0;
     }
     setCursor(near ? Qt::OpenHandCursor : Qt::ArrowCursor);

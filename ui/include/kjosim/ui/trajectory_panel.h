@@ -45,6 +45,9 @@ class TrajectoryPanel : public QWidget {
   void restoreSpec(const TrajectorySpec& spec);
   /// The limits and run length the preview checks against (profile limits, run duration).
   void setCheckContext(const MotionLimits& limits, double duration_s, bool continuous);
+  /// How the run starts (the preview draws the run's time axis): the approach's duration with
+  /// start = approach (nullopt: a paper start) and the rest angle it starts from.
+  void setRunStart(std::optional<double> approach_s, double rest_angle_deg);
   /// Scenario problems about the trajectory, shown in the message box.
   /// The scenario-level problems of the exercise (checkScenario's "trajectory" ones, see
   /// problemsUnder), listed under the preview.
@@ -94,6 +97,8 @@ class TrajectoryPanel : public QWidget {
   MotionLimits limits_;
   double duration_s_ = 20.0;
   bool continuous_ = false;
+  std::optional<double> approach_s_;
+  double rest_angle_deg_ = 90.0;
   QStringList external_problems_;
   QStringList violation_messages_;
   bool filling_table_ = false;

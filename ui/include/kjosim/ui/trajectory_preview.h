@@ -1,5 +1,8 @@
 // Preview of the desired knee angle θd for the trajectory designer: the 0–120° band, a mark at
 // each limit violation, and waypoint handles the user drags (the panel moves the waypoint).
+// Its time axis is the run's: with a start-up approach the exercise begins at the approach's end
+// (shaded "approach"); handles and marks are given and reported in exercise time. A drag snaps
+// to the lines through its start, so a waypoint dragged straight up keeps its time.
 //
 // UI thread only.
 #pragma once
@@ -7,6 +10,7 @@
 #include <QChartView>
 #include <QList>
 #include <QPointF>
+#include <optional>
 
 #include "kjosim/trajectory.h"
 
@@ -23,13 +27,18 @@ class TrajectoryPreview : public QChartView {
 
  public:
   explicit TrajectoryPreview(QWidget* parent = nullptr);
-  /// Redraws θd of `trajectory` over [0, window_s]; marks at the violation times.
+  /// Redraws θd of `trajectory` (the run's reference, run time) over [0, window_s]; marks at the
+  /// violation times (exercise time).
   void showTrajectory(const Trajectory* trajectory, double window_s, const QList<QPointF>& marks);
+  /// The exercise starts at `approach_s` of the run (shaded), or at 0 (nullopt: a paper start).
+  /// Call before showTrajectory().
+  void setApproach(std::optional<double> approach_s);
+  double exerciseStart_s() const { return shift_s_; }
   /// Waypoint handles (t_s, angle_deg); empty hides them.
   void setHandles(const QList<QPointF>& handles);
   int markCount() const;
   QPointF handlePosition(int index) const;  // widget coordinates, for tests
-  QPointF valueToWidget(const QPointF& value) const;
+  QPointF valueToWidget(const QPointF& value) const;  // (t_s, angle_deg) in exercise time
 
  signals:
   /// A handle was dragged to (t_s, angle_deg).
@@ -50,7 +59,13 @@ class TrajectoryPreview : public QChartView {
   QScatterSeries* handles_ = nullptr;
   QValueAxis* x_axis_ = nullptr;
   QValueAxis* y_axis_ = nullptr;
+  QLineSeries* approach_low_ = nullptr;
+  QLineSeries* approach_high_ = nullptr;
+  QAreaSeries* approach_ = nullptr;
+  double shift_s_ = 0.0;  // exercise time 0 in run time
   int dragging_ = -1;
+  QPointF press_pos_;     // where the drag started (widget)
+  QPointF press_value_;   // the handle's (t_s, angle_deg) then, exercise time
 };
 
 }  // namespace kjosim::ui
