@@ -10,6 +10,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/compare.h
   include/kjosim/ui/controller_panel.h
   include/kjosim/ui/edit_history.h
+  include/kjosim/ui/edit_words.h
   include/kjosim/ui/engine_bridge.h
   include/kjosim/ui/field_form.h
   include/kjosim/ui/frame_meter.h
@@ -20,6 +21,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/device_preset_box.h
   include/kjosim/ui/long_session_notice.h
   include/kjosim/ui/notice_strip.h
+  include/kjosim/ui/previous_run_mark.h
   include/kjosim/ui/problem_words.h
   include/kjosim/ui/profile_panel.h
   include/kjosim/ui/profile_store.h
@@ -35,6 +37,7 @@ add_library(kjosim_ui STATIC
   include/kjosim/ui/run_controller.h
   include/kjosim/ui/run_controls_text.h
   include/kjosim/ui/run_history.h
+  include/kjosim/ui/run_reference.h
   include/kjosim/ui/run_tool_bar.h
   include/kjosim/ui/sample_ring.h
   include/kjosim/ui/scenario_model.h
@@ -67,6 +70,7 @@ add_library(kjosim_ui STATIC
   src/compare.cpp
   src/controller_panel.cpp
   src/edit_history.cpp
+  src/edit_words.cpp
   src/engine_bridge.cpp
   src/field_form.cpp
   src/field_form_builder.cpp
@@ -79,6 +83,7 @@ add_library(kjosim_ui STATIC
   src/device_preset_box.cpp
   src/long_session_notice.cpp
   src/notice_strip.cpp
+  src/previous_run_mark.cpp
   src/problem_words.cpp
   src/profile_panel.cpp
   src/profile_store.cpp
@@ -96,6 +101,7 @@ add_library(kjosim_ui STATIC
   src/run_controller.cpp
   src/run_controls_text.cpp
   src/run_history.cpp
+  src/run_reference.cpp
   src/run_tool_bar.cpp
   src/sample_ring.cpp
   src/scenario_model.cpp

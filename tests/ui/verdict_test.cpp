@@ -12,6 +12,7 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include "kjosim/ui/charts_panel.h"
 #include "kjosim/ui/controller_panel.h"
 #include "kjosim/ui/field_form.h"
 #include "kjosim/ui/main_window.h"
@@ -161,7 +162,7 @@ TEST_CASE("the compare table has a verdict row and marks the better value per ro
   for (int r = 0; r < t->rowCount(); ++r) {
     const QString label = t->verticalHeaderItem(r)->text();
     if (label == "Chattering index") chattering_row = r;
-    if (label == "Max |error|") max_error_row = r;
+    if (label.startsWith("Max |error|")) max_error_row = r;
     if (label.startsWith("Ts bound")) ts_row = r;
   }
   REQUIRE(chattering_row > 0);
@@ -211,4 +212,54 @@ TEST_CASE("the Ts bound is never 0 s for a start at rest: a value from s(h), or 
   REQUIRE(waitUntil([&] { return runEnded(w); }, 30000));
   spin(100);
   CHECK(w.metricsPanel()->value("ts_bound") == "n/a");
+}
+
+TEST_CASE("a verdict and curves of another setup say so; undo back to the run's setup clears it",
+          "[verdict_ui]") {
+  test::ShownWindow shown({1280, 800});
+  MainWindow& w = shown.window;
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  w.activateWindow();
+  REQUIRE(QTest::qWaitForWindowActive(&w));
+  VerdictBanner* banner = w.verdictBanner();
+  ChartsPanel* charts = w.charts();
+  // Before any run: θd of the setup shown is on the knee chart.
+  CHECK(charts->nextReferencePointCount(ChartId::Angle) > 0);
+  w.setDuration_s(3.0);
+  w.setSpeedFactor(0.0);
+  clickToolButton(w, w.startAction());
+  REQUIRE(waitUntil([&] { return runEnded(w); }, 30000));
+  spin(100);
+  REQUIRE(banner->hasVerdict());
+  const QString headline = banner->headlineText();
+  CHECK_FALSE(banner->isStale());
+  CHECK_FALSE(headline.startsWith(VerdictBanner::kStaleWords));
+  CHECK(charts->nextReferencePointCount(ChartId::Angle) == 0);
+  const QString title = charts->chart(ChartId::Angle)->chart()->title();
+
+  // A gain typed: the verdict shown is of the gains before.
+  w.showTab("controller");
+  typeInto(w.controllerPanel()->controllerForm(), "k", "3");
+  CHECK(banner->isStale());
+  CHECK(banner->headlineText().startsWith(VerdictBanner::kStaleWords));
+  CHECK(banner->chipText() == verdictChipText(banner->level()));  // the old word, greyed
+  CHECK(charts->chart(ChartId::Angle)->chart()->title().contains("previous setup"));
+  CHECK(charts->nextReferencePointCount(ChartId::Angle) > 0);
+
+  // Ctrl+Z: the setup is the run's again (compared, not counted).
+  QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+  spin(20);
+  CHECK_FALSE(banner->isStale());
+  CHECK(banner->headlineText() == headline);
+  CHECK(charts->chart(ChartId::Angle)->chart()->title() == title);
+  CHECK(charts->nextReferencePointCount(ChartId::Angle) == 0);
+
+  // Another exercise: stale again, and its θd (with the approach first) before Start.
+  QString error;
+  REQUIRE(w.loadTrajectoryFile(
+      QString::fromStdString(profileDirs().bundled) + "/trajectories/seated-extension.json",
+      &error));
+  spin(20);
+  CHECK(banner->isStale());
+  CHECK(charts->nextReferencePointCount(ChartId::Angle) > 0);
 }

@@ -54,6 +54,11 @@ QString withUnit(const ChannelSpec& ch, float value) {
   return unit == QString::fromUtf8("°") ? v + unit : v + " " + unit;
 }
 
+QString readoutHint() {
+  return QString::fromUtf8(
+      "Hover: read values · drag: zoom · right-drag: pan · wheel: zoom · double-click: whole run");
+}
+
 // What the readout prints of each comparison run, after its label.
 constexpr Channel kComparedReadout[] = {Channel::Error_deg, Channel::Current_A};
 
@@ -72,8 +77,7 @@ ChartsPanel::ChartsPanel(std::vector<ChartSpec> charts, QWidget* parent) : QWidg
   bar->setSpacing(8);
   readout_ = new QLabel(this);
   readout_->setObjectName("readout");
-  readout_->setText(QString::fromUtf8(
-      "Hover: read values · drag: zoom · right-drag: pan · wheel: zoom · double-click: whole run"));
+  readout_->setText(readoutHint());
   // Its own row of two fixed lines, wrapping: at 1024 px one line beside the buttons cut the
   // values; fixed, so a longer readout never moves the charts under the pointer.
   readout_->setWordWrap(true);
@@ -155,6 +159,13 @@ void ChartsPanel::buildChart(Built& b) {
     for (const Line& l : b.main_lines) {
       if (l.channel == compared.front()->channel) b.renamed_trace = l.trace;
     }
+  }
+  // θd of the setup in the tabs before its first run (setNextReference), under the run's lines.
+  for (const Line& l : b.main_lines) {
+    if (l.channel != Channel::AngleRef_deg || b.next_trace >= 0) continue;
+    b.next_trace = chart->addTrace(QString::fromUtf8("θd of the setup shown"), palette::kGrey,
+                                   Qt::DashLine, 1.5, false, 0);
+    chart->setTraceVisible(b.next_trace, false);
   }
   if (spec.reaching_markers) {
     b.ts_marker = chart->addVerticalMarker("Ts bound", palette::kOrange, Qt::DashLine);
@@ -249,6 +260,28 @@ void ChartsPanel::setMainHistory(const RunHistory* history, const QString& label
   main_ = history;
   main_label_ = label;
   dirty_ = true;
+  readout_->setText(readoutHint());  // the values read were of the run before
+  readout_->setToolTip({});
+}
+
+void ChartsPanel::setStaleNote(const QString& note) {
+  for (Built& b : charts_)
+    b.chart->chart()->setTitle(note.isEmpty() ? b.spec.title : b.spec.title + "  (" + note + ")");
+}
+
+void ChartsPanel::setNextReference(const QList<QPointF>& theta_d_deg) {
+  next_reference_ = theta_d_deg;
+  for (Built& b : charts_) {
+    if (b.next_trace < 0) continue;
+    b.chart->setTracePoints(b.next_trace, theta_d_deg);
+    b.chart->setTraceVisible(b.next_trace, !theta_d_deg.isEmpty());
+  }
+  dirty_ = true;
+}
+
+int ChartsPanel::nextReferencePointCount(ChartId id) const {
+  const Built& b = charts_[indexOf(id)];
+  return b.next_trace < 0 ? 0 : b.chart->tracePointCount(b.next_trace);
 }
 
 void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
@@ -453,6 +486,7 @@ void ChartsPanel::setManualRange(double t0_s, double t1_s) {
 
 double ChartsPanel::dataEnd_s() const {
   double end = main_ && !main_->empty() ? main_->endTime_s() : 0.0;
+  if (!next_reference_.isEmpty()) end = std::max(end, next_reference_.back().x());
   for (const Overlay& o : overlays_) {
     if (o.history && !o.history->empty()) end = std::max(end, o.history->endTime_s());
   }
@@ -476,6 +510,9 @@ std::pair<double, double> ChartsPanel::xRange() const {
     case View::Follow:
       break;
   }
+  // Before a run: the whole next run's θd.
+  if ((!main_ || main_->empty()) && !next_reference_.isEmpty())
+    return {0.0, std::max(1.0, next_reference_.back().x())};
   const double end = past_stop(main_ && !main_->empty() ? main_->endTime_s() : 0.0, window);
   if (end <= window) return {0.0, window};
   return {end - window, end};
@@ -484,6 +521,7 @@ std::pair<double, double> ChartsPanel::xRange() const {
 bool ChartsPanel::redraw(bool new_rows) {
   if (!dirty_ && !new_rows) return false;
   dirty_ = false;
+  if (!main_ || main_->empty()) readout_->setText(readoutHint());  // a reset run's values went
   // Not a structured binding: the lambda below captures x1, which C++17 does not allow for a
   // binding (GCC accepts it as an extension, clang refuses it).
   const std::pair<double, double> x_range = xRange();

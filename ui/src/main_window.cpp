@@ -28,6 +28,7 @@
 #include "kjosim/ui/long_session_notice.h"
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/notice_strip.h"
+#include "kjosim/ui/previous_run_mark.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/recovery_bar.h"
 #include "kjosim/ui/rehearse_panel.h"
@@ -148,8 +149,13 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
       model_, {profile_panel_, trajectory_panel_, controller_panel_, duration_, continuous_}, this);
   addRehearseTab(tabs_, model_, views_, run_);  // after Compare; its results view: rehearse_panel.h
   addTunePage(controller_panel_, model_, run_);  // "Tune for this patient…": tune_panel.h
+  new PreviousRunMark(model_, run_, verdict_banner_, charts_, this);  // previous_run_mark.h
   connect(model_, &ScenarioModel::problemsChanged, this, &MainWindow::onProblemsChanged);
   connect(edit_history_, &EditHistory::restored, views_, &ScenarioViews::pullAll);
+  connect(views_, &ScenarioViews::aboutToShow, edit_history_, &EditHistory::flush);
+  connect(views_, &ScenarioViews::shown, edit_history_, [this](const QString& step) {
+    if (!step.isEmpty()) edit_history_->nameStep(step);
+  });
   connect(edit_history_, &EditHistory::modifiedChanged, document_, &SessionDocument::setModified);
   files_ = new SetupFiles(
       {this, model_, views_, edit_history_, document_, profile_panel_, trajectory_panel_, run_},
@@ -369,6 +375,7 @@ void MainWindow::resetRun() {
   charts_->redraw(false);
   metrics_panel_->clear("Ready");
   verdict_banner_->clear(false);
+  findChild<PreviousRunMark*>()->update();  // no run now: θd of the setup shown
   tool_bar_->clearTime();
   tool_bar_->showState(EngineBridge::State::Idle);
   updateActions();

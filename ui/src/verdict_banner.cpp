@@ -248,12 +248,23 @@ void VerdictBanner::setReportAction(QAction* action) {
   report_button_->setDefaultAction(action);
 }
 
+namespace {
+/// No verdict, or one of another setup: grey, so no colour claims anything about the setup shown.
+QString neutralStyleSheet() {
+  return "QFrame#verdictBanner { background: #F4F6F8; border: 1px solid #C9CFD6;"
+         " border-left: 6px solid #C9CFD6; border-radius: 4px; }"
+         " QLabel { color: #3A4148; background: transparent; border: none; }"
+         " QLabel#verdictChip { background: #E4E7EB; color: #3A4148; border-radius: 4px;"
+         " padding: 2px 6px; }";
+}
+}  // namespace
+
 void VerdictBanner::showVerdict(const Verdict& verdict, const QString& context) {
   const bool restyle = !has_verdict_ || verdict.level != verdict_.level;
   verdict_ = verdict;
   context_ = context;
   has_verdict_ = true;
-  if (restyle) {
+  if (restyle && !stale_) {
     setStyleSheet(verdictStyleSheet(verdict.level, "verdictBanner"));
   }
   chip_->setText(verdictChipText(verdict.level));
@@ -271,20 +282,28 @@ void VerdictBanner::clear(bool run_started) {
                                  "No run yet: the verdict (OK / caution / not OK against the "
                                  "patient's limits) appears here as soon as a run starts.");
   has_verdict_ = false;
+  stale_ = false;
   verdict_ = Verdict{};
   context_.clear();
-  setStyleSheet(
-      "QFrame#verdictBanner { background: #F4F6F8; border: 1px solid #C9CFD6;"
-      " border-left: 6px solid #C9CFD6; border-radius: 4px; }"
-      " QLabel { color: #3A4148; background: transparent; border: none; }"
-      " QLabel#verdictChip { background: #E4E7EB; color: #3A4148; border-radius: 4px;"
-      " padding: 2px 6px; }");
+  setStyleSheet(neutralStyleSheet());
   chip_->setText(QString::fromUtf8("\u2014"));
   headline_->setText("Run verdict");
   details_->setText(text);
   setToolTip(text);
   setAccessibleName("Run verdict");
   setAccessibleDescription(text);
+  layoutDetails();
+}
+
+void VerdictBanner::setStale(bool stale) {
+  if (stale == stale_) return;
+  stale_ = stale;
+  if (!has_verdict_) return;
+  setStyleSheet(stale_ ? neutralStyleSheet() : verdictStyleSheet(verdict_.level, "verdictBanner"));
+  const QString full = stale_ ? kStaleWords + ".\n" + verdictPlainText(verdict_)
+                              : verdictPlainText(verdict_);
+  setToolTip(full);
+  setAccessibleDescription(full);
   layoutDetails();
 }
 
@@ -305,6 +324,7 @@ void VerdictBanner::layoutDetails() {
   details_->setWordWrap(false);
   QString head = verdictHeadline(verdict_);
   if (!context_.isEmpty()) head += "  \u00B7  " + context_;
+  if (stale_) head = kStaleWords + ":  " + head;
   headline_->setText(fmb.elidedText(head, Qt::ElideRight, width));
   // One reason (or, when OK, the summary) gets both lines; two or more get a line each.
   QStringList lines;

@@ -82,6 +82,13 @@ class ChartsPanel : public QWidget {
   /// chart; nullopt: none (a paper start).
   void setApproach(std::optional<double> end_s);
   std::optional<double> approachEnd_s() const { return approach_end_s_; }
+  /// The run drawn is of another setup than the tabs show: `note` in every chart's title ("":
+  /// it is the setup shown).
+  void setStaleNote(const QString& note);
+  /// θd of the setup shown over its run (run time), dashed grey on the charts that draw θd, under
+  /// the run's lines; empty removes it. Before a run the views span it.
+  void setNextReference(const QList<QPointF>& theta_d_deg);
+  int nextReferencePointCount(ChartId id) const;
   void setView(View view);
   View view() const { return view_; }
   void setWindow_s(double window_s);
@@ -138,6 +145,7 @@ class ChartsPanel : public QWidget {
     QLineSeries* ts_marker = nullptr;              // spec.reaching_markers only
     QLineSeries* reach_marker = nullptr;
     int renamed_trace = -1;  // the main line named after its run when compared; -1 none
+    int next_trace = -1;     // θd of the setup shown (setNextReference); -1 none
   };
   void build(const std::vector<ChartSpec>& charts);
   void buildChart(Built& b);
@@ -171,6 +179,7 @@ class ChartsPanel : public QWidget {
   QCheckBox* startup_box_ = nullptr;
   std::optional<double> ts_bound_s_, reached_s_;
   std::optional<double> approach_end_s_;
+  QList<QPointF> next_reference_;
   QDoubleSpinBox* window_box_ = nullptr;
   QPushButton* follow_button_ = nullptr;
   QPushButton* whole_button_ = nullptr;

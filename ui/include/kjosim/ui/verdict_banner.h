@@ -65,6 +65,12 @@ class VerdictBanner : public QFrame {
   void showVerdict(const Verdict& verdict, const QString& context);
   /// No verdict: a neutral banner saying that a run just started, or that none has yet.
   void clear(bool run_started);
+  /// The verdict shown is of another setup than the one in the tabs: grey, and the headline
+  /// says so first (kStaleWords); false when the setup is the run's again.
+  void setStale(bool stale);
+  bool isStale() const { return stale_; }
+  inline static const QString kStaleWords =
+      QString::fromUtf8("From the previous setup \u2014 press Start");
   /// Puts a button for `action` (File > Export report…) at the banner's right end, beside the
   /// verdict it reports; the button follows the action (text, tooltip, enabled).
   void setReportAction(QAction* action);
@@ -90,6 +96,7 @@ class VerdictBanner : public QFrame {
   Verdict verdict_;
   QString context_;
   bool has_verdict_ = false;
+  bool stale_ = false;
 };
 
 }  // namespace kjosim::ui
