@@ -8,7 +8,10 @@
 #include <QAction>
 #include <QDir>
 #include <QFile>
+#include <QLabel>
 #include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -390,4 +393,36 @@ TEST_CASE("a session saves and loads as one JSON file", "[main_window]") {
   REQUIRE(fresh.loadSessionFile(path, &error));
   REQUIRE(sessionToJson(fresh.scenario()) == sessionToJson(*loaded));
   REQUIRE(fresh.scenarioProblems().isEmpty());
+}
+
+TEST_CASE("Help > Keyboard shortcuts lines keys and actions up in a table", "[main_window]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  w.show();
+  QAction* help = nullptr;
+  for (QAction* menu : w.menuBar()->actions()) {
+    if (!menu->menu()) continue;
+    for (QAction* a : menu->menu()->actions())
+      if (a->text() == "Keyboard shortcuts") help = a;
+  }
+  REQUIRE(help);
+  QString text;
+  Qt::TextFormat format = Qt::PlainText;
+  QTimer::singleShot(50, [&] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box) return;
+    auto* label = box->findChild<QLabel*>("qt_msgbox_label");
+    if (label) {
+      text = label->text();
+      format = label->textFormat();
+    }
+    box->accept();
+  });
+  help->trigger();  // modal: returns when the timer closed it
+  // One row per shortcut, key and action in their own cells (tabs did not align them).
+  CHECK(text.startsWith("<table"));
+  CHECK(text.count("<tr>") == 12);
+  CHECK(text.contains("<b>Ctrl+Z / Ctrl+Shift+Z</b></td><td>undo / redo a setup edit"));
+  CHECK_FALSE(text.contains('\t'));
+  CHECK(format != Qt::PlainText);
 }

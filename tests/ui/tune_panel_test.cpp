@@ -296,3 +296,20 @@ TEST_CASE("an invalid or continuous setup keeps Start disabled, in words", "[tun
   CHECK(panel->startButton()->isEnabled());
   CHECK_FALSE(panel->refusalText()->isVisible());
 }
+
+TEST_CASE("a tuning that stops before its budget says so and why", "[tune_panel]") {
+  test::ShownWindow s(QSize(1280, 800));
+  MainWindow& w = s.window;
+  TunePanel* panel = smallTuning(w, 600);
+  typeInto(panel->targetEdit(), "50");  // any passing set meets it: the search stops at once
+  click(panel->startButton());
+  REQUIRE(waitUntil([&] { return !panel->runner()->busy(); }, 120000));
+  REQUIRE(panel->shown());
+  const TuneResult& r = panel->shown()->result;
+  REQUIRE(r.candidates < 600);
+  CHECK(panel->progressBar()->value() == panel->progressBar()->maximum());  // full, not 3 of 600
+  CHECK(panel->progressBar()->text().contains("stopped early"));
+  CHECK(panel->progressText()->text().startsWith("Stopped early ("));
+  if (r.stopped_because == "target")
+    CHECK(panel->progressText()->text().contains("the target error was reached"));
+}

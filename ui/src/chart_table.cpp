@@ -38,14 +38,14 @@ std::vector<ChartSpec> buildCharts() {
                         .at(0, 1);
   error.y.fit_after_startup = true;
 
-  ChartSpec surface = ChartSpec(ChartId::Surface, "Sliding surface s")
+  ChartSpec surface = ChartSpec(ChartId::Surface, "Combined error s (sliding surface)")
                           .trace({Channel::Surface_rad_s, palette::kBlue})
                           .axis("s [rad/s]", YFit::Symmetric, 0.05)
                           .at(1, 0);
   surface.reaching_markers = true;
 
   ChartSpec estimates =
-      ChartSpec(ChartId::Estimates, utf8("Adaptive estimates ψ̂"))
+      ChartSpec(ChartId::Estimates, "What the controller learned (estimates)")
           .trace({Channel::Psi1, palette::kBlue})
           .trace({Channel::Psi2, palette::kOrange})
           .trace({Channel::Psi3, palette::kGreen})
@@ -61,7 +61,7 @@ std::vector<ChartSpec> buildCharts() {
               "well."))
           .at(2, 0);
   estimates.y.title_extended = utf8("ψ̂ [A; ψ̂₁ A·s/rad; ψ̂₅ A·s²/rad]");
-  estimates.readout_group = utf8("ψ̂");
+  estimates.readout_group = "estimates";  // no combining hat: it fell on a neighbour at 1024 px
 
   return {
       angle,

@@ -25,16 +25,18 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
        m.rms_error_after_reach_rad ? deg(*m.rms_error_after_reach_rad) : QString::fromUtf8("—"),
        "RMS of e from the measured reaching time on (steady tracking)",
        m.rms_error_after_reach_rad.value_or(nan)});
-  rows.append({"max_error", "Max |error|", deg(m.max_error_rad),
-               "Largest |e| over the run (includes the start)", m.max_error_rad});
+  rows.append({"max_error", "Max |error| incl. start-up (not judged)", deg(m.max_error_rad),
+               "Largest |e| over the whole run, the start-up included; the verdict judges only\n"
+               "after the start-up (see Judged from)",
+               m.max_error_rad});
   // Not reached counts as the worst reaching time.
   rows.append({"reaching_time", "Reaching time (measured)",
                m.reaching_time_s ? fixed(*m.reaching_time_s, 3) + " s" : QString("not reached"),
                "First time |s| fell below the tolerance and stayed there",
                m.reaching_time_s.value_or(std::numeric_limits<double>::infinity())});
-  rows.append({"ts_bound", "Ts bound (paper Eq. 37)",
+  rows.append({"ts_bound", "Reaching time the theory promises",
                m.ts_bound_s ? fixed(*m.ts_bound_s, 3) + " s" : QString("n/a"),
-               "The longest time the paper's theory (its Eq. 37) allows the controller to bring\n"
+               "Ts bound (paper Eq. 37): the longest time the paper's theory allows the controller to bring\n"
                "the sliding surface s to zero, under the paper's assumptions (matched model,\n"
                "bounded disturbance, no current limit). A promise of the theory: compare it with\n"
                "the measured reaching time above.\n" +

@@ -8,15 +8,29 @@
 namespace kjosim::ui {
 
 QString shortcutHelpText() {
-  return QString::fromUtf8(
-      "Space\tstart / pause / resume (not while the focus is in a field or on a control)\n"
-      "Ctrl+→\tsingle step (paused; from rest it starts paused at t = 0)\n"
-      "Esc, F12\temergency stop (from anywhere)\nCtrl+R\treset\n"
-      "F / W\tfollow live / whole run\nAlt+1…4\tsetup tabs\n"
-      "Ctrl+O / Ctrl+S\topen / save session\nCtrl+Shift+S\tsave session as\n"
-      "Ctrl+Z / Ctrl+Shift+Z\tundo / redo a setup edit\nCtrl+E\texport the run as CSV\n"
-      "Ctrl+Shift+E\texport the clinic report (PDF)\n"
-      "Enter\tapply an edited gain to the running session");
+  // A table, not tab stops: in a proportional font tabs after keys of different widths landed
+  // in different columns.
+  static const char* const kRows[][2] = {
+      {"Space", "start / pause / resume (not while the focus is in a field or on a control)"},
+      {"Ctrl+→", "single step (paused; from rest it starts paused at t = 0)"},
+      {"Esc, F12", "emergency stop (from anywhere)"},
+      {"Ctrl+R", "reset"},
+      {"F / W", "follow live / whole run"},
+      {"Alt+1…4", "setup tabs"},
+      {"Ctrl+O / Ctrl+S", "open / save session"},
+      {"Ctrl+Shift+S", "save session as"},
+      {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo a setup edit"},
+      {"Ctrl+E", "export the run as CSV"},
+      {"Ctrl+Shift+E", "export the clinic report (PDF)"},
+      {"Enter", "apply an edited gain to the running session"},
+  };
+  QString html = "<table cellspacing=\"0\" cellpadding=\"3\">";
+  for (const auto& row : kRows) {
+    html += "<tr><td style=\"white-space:nowrap\"><b>" +
+            QString::fromUtf8(row[0]).toHtmlEscaped() + "</b></td><td>" +
+            QString::fromUtf8(row[1]).toHtmlEscaped() + "</td></tr>";
+  }
+  return html + "</table>";
 }
 
 QString pausedStatusText(double t_s) {

@@ -359,6 +359,7 @@ void TunePanel::startTuning() {
   runner_->start(model_->scenario(), o);
   progress_->setRange(0, static_cast<int>(std::min<long long>(o.budget, INT_MAX)));
   progress_->setValue(0);
+  progress_->setFormat("%v of %m candidates");
   progress_->setTextVisible(true);
   progress_text_->setText("Starting: the nominal run of the gains as they are.");
   updateState();
@@ -390,9 +391,22 @@ void TunePanel::onFinished(std::shared_ptr<const FinishedTuning> tuning) {
   Scenario applied = shown_->base;
   applied.controller = r.after;
   applied_json_ = sessionToJson(applied);
-  progress_->setValue(static_cast<int>(std::min<long long>(r.candidates, progress_->maximum())));
+  const long long budget = progress_->maximum();
+  progress_->setValue(static_cast<int>(std::min<long long>(r.candidates, budget)));
+  // Fewer candidates than the budget: the bar is full and says why it stopped, not "3 of 600".
+  QString early;
+  if (r.candidates < budget && !r.invalid) {
+    const QString why = r.stopped_because == "target"      ? "the target error was reached"
+                        : r.stopped_because == "converged" ? "the search converged"
+                        : r.cancelled                      ? "cancelled"
+                                                           : QString::fromStdString(r.stopped_because);
+    early = QString("Stopped early (%1) after ").arg(why);
+    progress_->setRange(0, static_cast<int>(std::max<long long>(1, r.candidates)));
+    progress_->setValue(progress_->maximum());
+    progress_->setFormat(QString("stopped early: %1 of %2 candidates").arg(r.candidates).arg(budget));
+  }
   progress_text_->setText(QString("%1%2 candidate%3 · %4 runs · %5")
-                              .arg(r.cancelled ? "Cancelled after " : "")
+                              .arg(early)
                               .arg(r.candidates)
                               .arg(r.candidates == 1 ? "" : "s")
                               .arg(r.runs)
