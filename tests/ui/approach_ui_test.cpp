@@ -5,10 +5,10 @@
 #include <catch2/catch.hpp>
 
 #include <QComboBox>
-#include <QMouseEvent>
 #include <QFile>
 #include <QImage>
 #include <QMenu>
+#include <QMouseEvent>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolBar>

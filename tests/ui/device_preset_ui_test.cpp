@@ -5,8 +5,8 @@
 #include <QComboBox>
 #include <QLineEdit>
 #include <QMenu>
-#include <QToolButton>
 #include <QTest>
+#include <QToolButton>
 #include <catch2/catch.hpp>
 
 #include "kjosim/device_presets.h"

@@ -395,7 +395,7 @@ TEST_CASE("a session saves and loads as one JSON file", "[main_window]") {
   REQUIRE(fresh.scenarioProblems().isEmpty());
 }
 
-TEST_CASE("Help > Keyboard shortcuts lines keys and actions up in a table", "[main_window]") {
+TEST_CASE("the keyboard shortcuts help lines keys and actions up in a table", "[main_window]") {
   QTemporaryDir dir;
   MainWindow w(test::windowOptions(dir));
   w.show();

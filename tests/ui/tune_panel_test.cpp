@@ -134,8 +134,10 @@ TEST_CASE("a small tuning shows progress and its checks; Apply is one undo step"
 
   // Progress was shown: the bar, the figures, the best cost.
   CHECK(progress_signals >= 1);
-  CHECK(panel->progressBar()->value() == r.candidates);
   CHECK(panel->progressBar()->maximum() == 10);
+  // Done: the bar is full, and says so when the search stopped before its budget.
+  CHECK(panel->progressBar()->value() == 10);
+  if (r.candidates < 10) CHECK(panel->progressBar()->text().contains("stopped early"));
   CHECK(panel->progressText()->text().contains(QString("%1 candidate").arg(r.candidates)));
   // The result: chip, words, the tables filled with units.
   CHECK(panel->messageText()->text().contains("Tuned"));

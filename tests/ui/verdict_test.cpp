@@ -163,7 +163,7 @@ TEST_CASE("the compare table has a verdict row and marks the better value per ro
     const QString label = t->verticalHeaderItem(r)->text();
     if (label == "Chattering index") chattering_row = r;
     if (label.startsWith("Max |error|")) max_error_row = r;
-    if (label.startsWith("Ts bound")) ts_row = r;
+    if (label == "Reaching time the theory promises") ts_row = r;  // the Ts bound
   }
   REQUIRE(chattering_row > 0);
   CHECK(t->item(chattering_row, 0)->text().startsWith(QString::fromUtf8("✓ ")));

@@ -43,11 +43,12 @@ class EditHistory::Command : public QUndoCommand {
   int id() const override { return 1; }
   bool mergeWith(const QUndoCommand* other) override {
     const auto* o = static_cast<const Command*>(other);
-    // Keystrokes into one field merge, and only while they change nothing but that field (a
-    // pick or a load in between is a step of its own even if it rewrote the same field).
-    if (!o->mergeable_ || o->field_ != field_ || field_.isEmpty() || !name_.isEmpty() ||
-        o->paths_ != paths_)
-      return false;
+    // Keystrokes into one field merge, and only while they change nothing this step did not
+    // (a field's default may follow the first keystroke: the exercise's start).
+    if (!o->mergeable_ || o->field_ != field_ || field_.isEmpty() || !name_.isEmpty()) return false;
+    for (const QString& p : o->paths_) {
+      if (!paths_.contains(p)) return false;
+    }
     after_ = o->after_;
     describe();
     return true;

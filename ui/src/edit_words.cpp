@@ -35,15 +35,11 @@ class Flatten final : public FieldVisitor {
   }
   std::vector<Entry> entries;
 
-  void number(const NumberSpec& s, double& v) override {
-    add(s.key, qs(formatNumber(v)), s.unit);
-  }
+  void number(const NumberSpec& s, double& v) override { add(s.key, qs(formatNumber(v)), s.unit); }
   void optionalNumber(const NumberSpec& s, std::optional<double>& v) override {
     add(s.key, v ? qs(formatNumber(*v)) : QString("auto"), v ? s.unit : std::string_view{});
   }
-  void integer(const IntegerSpec& s, long long& v) override {
-    add(s.key, QString::number(v), {});
-  }
+  void integer(const IntegerSpec& s, long long& v) override { add(s.key, QString::number(v), {}); }
   void flag(const FlagSpec& s, bool& v) override { add(s.key, v ? "on" : "off", {}); }
   void text(const TextSpec& s, std::string& v) override {
     add(s.key, QString::fromUtf8("“") + QString::fromStdString(v) + QString::fromUtf8("”"), {});
@@ -56,9 +52,8 @@ class Flatten final : public FieldVisitor {
     entries.push_back({table, fieldLabel(table, context_), QString::number(rows.size()), {}});
     for (std::size_t r = 0; r < rows.size(); ++r) {
       for (std::size_t c = 0; c < rows[r].size() && c < s.columns.size(); ++c) {
-        entries.push_back({QString("%1.%2.%3").arg(table).arg(r).arg(c),
-                           qs(s.columns[c].key), qs(formatNumber(rows[r][c])),
-                           s.columns[c].unit});
+        entries.push_back({QString("%1.%2.%3").arg(table).arg(r).arg(c), qs(s.columns[c].key),
+                           qs(formatNumber(rows[r][c])), s.columns[c].unit});
       }
     }
   }
@@ -82,9 +77,7 @@ class Flatten final : public FieldVisitor {
 
 std::vector<Entry> flatten(Scenario sc) {
   std::vector<Entry> all;
-  auto take = [&all](Flatten& f) {
-    all.insert(all.end(), f.entries.begin(), f.entries.end());
-  };
+  auto take = [&all](Flatten& f) { all.insert(all.end(), f.entries.begin(), f.entries.end()); };
   Flatten profile("profile", {});
   visitFields(profile, sc.profile);
   take(profile);

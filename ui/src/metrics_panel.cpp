@@ -36,7 +36,8 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
                m.reaching_time_s.value_or(std::numeric_limits<double>::infinity())});
   rows.append({"ts_bound", "Reaching time the theory promises",
                m.ts_bound_s ? fixed(*m.ts_bound_s, 3) + " s" : QString("n/a"),
-               "Ts bound (paper Eq. 37): the longest time the paper's theory allows the controller to bring\n"
+               "Ts bound (paper Eq. 37): the longest time the paper's theory allows the controller "
+               "to bring\n"
                "the sliding surface s to zero, under the paper's assumptions (matched model,\n"
                "bounded disturbance, no current limit). A promise of the theory: compare it with\n"
                "the measured reaching time above.\n" +

@@ -26,9 +26,8 @@ QString shortcutHelpText() {
   };
   QString html = "<table cellspacing=\"0\" cellpadding=\"3\">";
   for (const auto& row : kRows) {
-    html += "<tr><td style=\"white-space:nowrap\"><b>" +
-            QString::fromUtf8(row[0]).toHtmlEscaped() + "</b></td><td>" +
-            QString::fromUtf8(row[1]).toHtmlEscaped() + "</td></tr>";
+    html += "<tr><td style=\"white-space:nowrap\"><b>" + QString::fromUtf8(row[0]).toHtmlEscaped() +
+            "</b></td><td>" + QString::fromUtf8(row[1]).toHtmlEscaped() + "</td></tr>";
   }
   return html + "</table>";
 }

@@ -395,15 +395,17 @@ void TunePanel::onFinished(std::shared_ptr<const FinishedTuning> tuning) {
   progress_->setValue(static_cast<int>(std::min<long long>(r.candidates, budget)));
   // Fewer candidates than the budget: the bar is full and says why it stopped, not "3 of 600".
   QString early;
-  if (r.candidates < budget && !r.invalid) {
-    const QString why = r.stopped_because == "target"      ? "the target error was reached"
-                        : r.stopped_because == "converged" ? "the search converged"
-                        : r.cancelled                      ? "cancelled"
-                                                           : QString::fromStdString(r.stopped_because);
+  if (r.cancelled) {
+    early = "Cancelled after ";
+  } else if (r.candidates < budget && !r.invalid) {
+    const QString why = r.stopped_because == "target" ? "the target error was reached"
+                        : r.stopped_because == "converged"
+                            ? "the search converged"
+                            : QString::fromStdString(r.stopped_because);
     early = QString("Stopped early (%1) after ").arg(why);
-    progress_->setRange(0, static_cast<int>(std::max<long long>(1, r.candidates)));
     progress_->setValue(progress_->maximum());
-    progress_->setFormat(QString("stopped early: %1 of %2 candidates").arg(r.candidates).arg(budget));
+    progress_->setFormat(
+        QString("stopped early: %1 of %2 candidates").arg(r.candidates).arg(budget));
   }
   progress_text_->setText(QString("%1%2 candidate%3 · %4 runs · %5")
                               .arg(early)

@@ -300,8 +300,8 @@ void VerdictBanner::setStale(bool stale) {
   stale_ = stale;
   if (!has_verdict_) return;
   setStyleSheet(stale_ ? neutralStyleSheet() : verdictStyleSheet(verdict_.level, "verdictBanner"));
-  const QString full = stale_ ? kStaleWords + ".\n" + verdictPlainText(verdict_)
-                              : verdictPlainText(verdict_);
+  const QString full =
+      stale_ ? kStaleWords + ".\n" + verdictPlainText(verdict_) : verdictPlainText(verdict_);
   setToolTip(full);
   setAccessibleDescription(full);
   layoutDetails();

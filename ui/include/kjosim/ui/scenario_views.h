@@ -45,7 +45,6 @@ class ScenarioViews : public QObject {
   void aboutToShow();
   void shown(const QString& step);
 
-
  private:
   void pullProfile();
   void pullTrajectory();

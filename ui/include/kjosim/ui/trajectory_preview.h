@@ -37,7 +37,7 @@ class TrajectoryPreview : public QChartView {
   /// Waypoint handles (t_s, angle_deg); empty hides them.
   void setHandles(const QList<QPointF>& handles);
   int markCount() const;
-  QPointF handlePosition(int index) const;  // widget coordinates, for tests
+  QPointF handlePosition(int index) const;            // widget coordinates, for tests
   QPointF valueToWidget(const QPointF& value) const;  // (t_s, angle_deg) in exercise time
 
  signals:
@@ -64,8 +64,8 @@ class TrajectoryPreview : public QChartView {
   QAreaSeries* approach_ = nullptr;
   double shift_s_ = 0.0;  // exercise time 0 in run time
   int dragging_ = -1;
-  QPointF press_pos_;     // where the drag started (widget)
-  QPointF press_value_;   // the handle's (t_s, angle_deg) then, exercise time
+  QPointF press_pos_;    // where the drag started (widget)
+  QPointF press_value_;  // the handle's (t_s, angle_deg) then, exercise time
 };
 
 }  // namespace kjosim::ui
