@@ -138,8 +138,10 @@ TEST_CASE("a small tuning shows progress and its checks; Apply is one undo step"
 
   // Progress was shown: the bar, the figures, the best cost.
   CHECK(progress_signals >= 1);
-  CHECK(panel->progressBar()->value() == r.candidates);
   CHECK(panel->progressBar()->maximum() == 10);
+  // Done: the bar is full, and says so when the search stopped before its budget.
+  CHECK(panel->progressBar()->value() == 10);
+  if (r.candidates < 10) CHECK(panel->progressBar()->text().contains("stopped early"));
   CHECK(panel->progressText()->text().contains(QString("%1 candidate").arg(r.candidates)));
   // The result: chip, words, the tables filled with units.
   CHECK(panel->messageText()->text().contains("Tuned"));
@@ -349,4 +351,21 @@ TEST_CASE("a device switched on after Apply: the tuning no longer applies, tune 
   CHECK(deviceName(panel->shown()->base) == "Typical device");
   CHECK(notice->isHidden());
   CHECK_FALSE(panel->stale());
+}
+
+TEST_CASE("a tuning that stops before its budget says so and why", "[tune_panel]") {
+  test::ShownWindow s(QSize(1280, 800));
+  MainWindow& w = s.window;
+  TunePanel* panel = smallTuning(w, 600);
+  typeInto(panel->targetEdit(), "50");  // any passing set meets it: the search stops at once
+  click(panel->startButton());
+  REQUIRE(waitUntil([&] { return !panel->runner()->busy(); }, 120000));
+  REQUIRE(panel->shown());
+  const TuneResult& r = panel->shown()->result;
+  REQUIRE(r.candidates < 600);
+  CHECK(panel->progressBar()->value() == panel->progressBar()->maximum());  // full, not 3 of 600
+  CHECK(panel->progressBar()->text().contains("stopped early"));
+  CHECK(panel->progressText()->text().startsWith("Stopped early ("));
+  if (r.stopped_because == "target")
+    CHECK(panel->progressText()->text().contains("the target error was reached"));
 }

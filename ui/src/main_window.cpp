@@ -27,6 +27,7 @@
 #include "kjosim/ui/long_session_notice.h"
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/notice_strip.h"
+#include "kjosim/ui/previous_run_mark.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/recovery_bar.h"
 #include "kjosim/ui/rehearse_panel.h"
@@ -139,8 +140,13 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   addRehearseTab(tabs_, model_, views_, run_);  // after Compare; its results view: rehearse_panel.h
   TunePanel* tune = addTunePage(controller_panel_, model_, run_);  // tune_panel.h
   notices->addNotice(new TuningDeviceNotice(model_, tune, controller_panel_, tabs_, central));
+  new PreviousRunMark(model_, run_, verdict_banner_, charts_, this);  // previous_run_mark.h
   connect(model_, &ScenarioModel::problemsChanged, this, &MainWindow::onProblemsChanged);
   connect(edit_history_, &EditHistory::restored, views_, &ScenarioViews::pullAll);
+  connect(views_, &ScenarioViews::aboutToShow, edit_history_, &EditHistory::flush);
+  connect(views_, &ScenarioViews::shown, edit_history_, [this](const QString& step) {
+    if (!step.isEmpty()) edit_history_->nameStep(step);
+  });
   connect(edit_history_, &EditHistory::modifiedChanged, document_, &SessionDocument::setModified);
   files_ = new SetupFiles(
       {this, model_, views_, edit_history_, document_, profile_panel_, trajectory_panel_, run_},
@@ -365,6 +371,7 @@ void MainWindow::resetRun() {
   charts_->redraw(false);
   metrics_panel_->clear("Ready");
   verdict_banner_->clear(false);
+  findChild<PreviousRunMark*>()->update();  // no run now: θd of the setup shown
   tool_bar_->clearTime();
   tool_bar_->showState(EngineBridge::State::Idle);
   updateActions();
