@@ -7,7 +7,6 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
-#include <QFile>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QKeySequence>
@@ -28,6 +27,7 @@
 #include "kjosim/ui/long_session_notice.h"
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/notice_strip.h"
+#include "kjosim/ui/previous_run_mark.h"
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/recovery_bar.h"
 #include "kjosim/ui/rehearse_panel.h"
@@ -41,13 +41,10 @@
 #include "kjosim/ui/start_angle_default.h"
 #include "kjosim/ui/trajectory_panel.h"
 #include "kjosim/ui/tune_panel.h"
+#include "kjosim/ui/tuning_device_notice.h"
 #include "kjosim/ui/typing_guard.h"
 #include "kjosim/ui/verdict_banner.h"
 #include "kjosim/ui/window_chrome.h"
-
-static void initKjosimResources() {
-  Q_INIT_RESOURCE(kjosim);
-}
 
 namespace kjosim::ui {
 
@@ -57,13 +54,6 @@ const QStringList kTabNames = {"patient", "exercise", "controller", "compare", "
 static_assert(RunController::kMaxComparisons == ChartsPanel::kMaxOverlays);
 
 }  // namespace
-
-void installStyle() {
-  initKjosimResources();
-  QFile qss(":/kjosim/style.qss");
-  if (qss.open(QIODevice::ReadOnly)) qApp->setStyleSheet(QString::fromUtf8(qss.readAll()));
-  qApp->setWindowIcon(QIcon(":/kjosim/icons/kjosim.png"));
-}
 
 MainWindow::MainWindow(const Options& options, QWidget* parent)
     : QMainWindow(parent), options_(options) {
@@ -144,16 +134,24 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   edit_history_ = new EditHistory(profile_panel_, trajectory_panel_, controller_panel_, duration_,
                                   continuous_, this);
   document_ = new SessionDocument(this, options_.remember_settings, this);
+  document_->setReadOnly(!options_.save_settings);
   views_ = new ScenarioViews(
       model_, {profile_panel_, trajectory_panel_, controller_panel_, duration_, continuous_}, this);
   addRehearseTab(tabs_, model_, views_, run_);  // after Compare; its results view: rehearse_panel.h
-  addTunePage(controller_panel_, model_, run_);  // "Tune for this patient…": tune_panel.h
+  TunePanel* tune = addTunePage(controller_panel_, model_, run_);  // tune_panel.h
+  notices->addNotice(new TuningDeviceNotice(model_, tune, controller_panel_, tabs_, central));
+  new PreviousRunMark(model_, run_, verdict_banner_, charts_, this);  // previous_run_mark.h
   connect(model_, &ScenarioModel::problemsChanged, this, &MainWindow::onProblemsChanged);
   connect(edit_history_, &EditHistory::restored, views_, &ScenarioViews::pullAll);
+  connect(views_, &ScenarioViews::aboutToShow, edit_history_, &EditHistory::flush);
+  connect(views_, &ScenarioViews::shown, edit_history_, [this](const QString& step) {
+    if (!step.isEmpty()) edit_history_->nameStep(step);
+  });
   connect(edit_history_, &EditHistory::modifiedChanged, document_, &SessionDocument::setModified);
   files_ = new SetupFiles(
       {this, model_, views_, edit_history_, document_, profile_panel_, trajectory_panel_, run_},
       options_.dirs, this);
+  files_->setConfirm(options_.confirm_close);
   connect(files_, &SetupFiles::message, this, &MainWindow::showStatus);
   buildMenus();
   statusBar()->showMessage("Pick a patient, shape the exercise, press Start (Space).");
@@ -181,6 +179,9 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
 
   if (options_.remember_settings)
     first_start_ = !restoreWindowSettings({this, splitter_, tabs_, charts_, speed_});
+  // A speed the user picks, or any later tab, is a choice to keep (an option's is not).
+  connect(speed_, &QComboBox::activated, this, [this] { kept_speed_index_ = -1; });
+  connect(tabs_, &QTabWidget::currentChanged, this, [this] { kept_tab_ = -1; });
   views_->pullAll();
   updateActions();
   updateCompareTable();
@@ -280,7 +281,8 @@ void MainWindow::buildMenus() {
   file->addAction(export_png_);
   file->addAction(makeExportReportAction(this));  // and the verdict banner's button
   file->addSeparator();
-  file->addAction("Quit", QKeySequence::Quit, this, &QWidget::close);
+  // Ctrl+Q everywhere: QKeySequence::Quit is empty on Windows and on the offscreen platform.
+  file->addAction("Quit", QKeySequence(Qt::CTRL | Qt::Key_Q), this, &QWidget::close);
   QMenu* edit = menuBar()->addMenu("&Edit");
   edit->addAction(edit_history_->undoAction());
   edit->addAction(edit_history_->redoAction());
@@ -369,6 +371,7 @@ void MainWindow::resetRun() {
   charts_->redraw(false);
   metrics_panel_->clear("Ready");
   verdict_banner_->clear(false);
+  findChild<PreviousRunMark*>()->update();  // no run now: θd of the setup shown
   tool_bar_->clearTime();
   tool_bar_->showState(EngineBridge::State::Idle);
   updateActions();
@@ -378,6 +381,7 @@ void MainWindow::resetRun() {
 void MainWindow::setSpeedFactor(double factor) {
   const int i = speed_->findData(factor);
   if (i >= 0) {
+    if (kept_speed_index_ < 0) kept_speed_index_ = speed_->currentIndex();
     speed_->setCurrentIndex(i);
   } else {
     run_->setSpeed(factor);
@@ -474,7 +478,9 @@ void MainWindow::updateMetrics() {
 bool MainWindow::showTab(const QString& name) {
   const int i = kTabNames.indexOf(name);
   if (i < 0) return false;
+  const int kept = kept_tab_ >= 0 ? kept_tab_ : tabs_->currentIndex();
   tabs_->setCurrentIndex(i);
+  kept_tab_ = kept;  // after the change, which clears it
   return true;
 }
 
@@ -486,7 +492,11 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   }
   frame_timer_.stop();
   run_->bridge().stop();  // joins the engine thread
-  if (options_.remember_settings) saveWindowSettings({this, splitter_, tabs_, charts_, speed_});
+  if (options_.remember_settings && options_.save_settings)
+    saveWindowSettings({this, splitter_, tabs_, charts_, speed_},
+                       kept_speed_index_ >= 0 ? kept_speed_index_ : speed_->currentIndex(),
+                       kept_tab_ >= 0 ? kept_tab_ : tabs_->currentIndex());
+  closeOwnedWindows(this);  // Quit closes the study results window too
   event->accept();
 }
 

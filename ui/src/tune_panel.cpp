@@ -32,6 +32,7 @@
 #include "kjosim/ui/scenario_model.h"
 #include "kjosim/ui/tune_box_editor.h"
 #include "kjosim/ui/tune_tables.h"
+#include "kjosim/ui/tuning_device_notice.h"
 #include "kjosim/ui/verdict_banner.h"
 
 namespace kjosim::ui {
@@ -359,6 +360,7 @@ void TunePanel::startTuning() {
   runner_->start(model_->scenario(), o);
   progress_->setRange(0, static_cast<int>(std::min<long long>(o.budget, INT_MAX)));
   progress_->setValue(0);
+  progress_->setFormat("%v of %m candidates");
   progress_->setTextVisible(true);
   progress_text_->setText("Starting: the nominal run of the gains as they are.");
   updateState();
@@ -390,9 +392,24 @@ void TunePanel::onFinished(std::shared_ptr<const FinishedTuning> tuning) {
   Scenario applied = shown_->base;
   applied.controller = r.after;
   applied_json_ = sessionToJson(applied);
-  progress_->setValue(static_cast<int>(std::min<long long>(r.candidates, progress_->maximum())));
+  const long long budget = progress_->maximum();
+  progress_->setValue(static_cast<int>(std::min<long long>(r.candidates, budget)));
+  // Fewer candidates than the budget: the bar is full and says why it stopped, not "3 of 600".
+  QString early;
+  if (r.cancelled) {
+    early = "Cancelled after ";
+  } else if (r.candidates < budget && !r.invalid) {
+    const QString why = r.stopped_because == "target" ? "the target error was reached"
+                        : r.stopped_because == "converged"
+                            ? "the search converged"
+                            : QString::fromStdString(r.stopped_because);
+    early = QString("Stopped early (%1) after ").arg(why);
+    progress_->setValue(progress_->maximum());
+    progress_->setFormat(
+        QString("stopped early: %1 of %2 candidates").arg(r.candidates).arg(budget));
+  }
   progress_text_->setText(QString("%1%2 candidate%3 · %4 runs · %5")
-                              .arg(r.cancelled ? "Cancelled after " : "")
+                              .arg(early)
                               .arg(r.candidates)
                               .arg(r.candidates == 1 ? "" : "s")
                               .arg(r.runs)
@@ -454,7 +471,12 @@ void TunePanel::updateState() {
     applied_ = now == applied_json_ && !sameGains(shown_->base.controller, shown_->result.after);
     stale_ = now != shown_->base_json && !applied_;
   }
-  if (stale_) {
+  if (stale_ && !sameDevice(shown_->base, model_->scenario())) {
+    stale_note_->setText(QString("Stale: the device changed after this tuning (tuned with %1, the "
+                                 "setup now has %2). These gains were not checked with it: "
+                                 "Start tuning again to tune with this device.")
+                             .arg(deviceName(shown_->base), deviceName(model_->scenario())));
+  } else if (stale_) {
     stale_note_->setText(
         "Stale: the patient, exercise or controller changed after this tuning started. Start it "
         "again to tune the setup as it is now (Edit > Undo may also return to it).");
