@@ -124,7 +124,8 @@ TEST_CASE("the report shades the approach on its charts and preview and judges f
   // The preview is on the run's time axis, the approach shaded and in its legend.
   const QString exercise = between(words, "Exercise", "Controller");
   CHECK(exercise.contains("on the run's time axis"));
-  CHECK(exercise.contains("approach (not judged)"));
+  CHECK(exercise.contains(
+      QString::fromUtf8("Preview of θd over the run (start-up approach shaded)")));
   // One judged-from time: the verdict's (the end of the approach), also in the limits table.
   CHECK(words.contains("Judged from (end of the approach) 3.000 s"));
   CHECK(words.contains("Start-up (not judged) 3 s (the approach; 2 s with a paper start)"));

@@ -4,14 +4,11 @@
 #include "report_sections.h"
 
 #include <QAbstractAxis>
-#include <QAreaSeries>
 #include <QChart>
 #include <QChartView>
 #include <QFileInfo>
 #include <QLabel>
 #include <QLegend>
-#include <QLineSeries>
-#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -24,6 +21,7 @@
 #include "kjosim/ui/compare.h"
 #include "kjosim/ui/labels.h"
 #include "kjosim/ui/metrics_panel.h"
+#include "kjosim/ui/run_reference.h"
 #include "kjosim/ui/trajectory_preview.h"
 #include "kjosim/ui/verdict_banner.h"
 
@@ -148,13 +146,6 @@ void prepareForPaper(QChartView* view) {
   }
 }
 
-/// The run's approach [0, end] (start = approach), or nullopt with a paper start: the same
-/// time the verdict judges from (exerciseStart_s).
-std::optional<double> approachEnd_s(const RunSettings& run) {
-  if (run.start != StartMode::Approach) return std::nullopt;
-  return exerciseStart_s(run);
-}
-
 QString seconds(double t_s) {
   return QString::number(t_s, 'g', 6) + " s";
 }
@@ -194,30 +185,20 @@ ReportContent::ReportContent(const ReportInputs& inputs) : in_(inputs) {
   preview_->setAttribute(Qt::WA_DontShowOnScreen);
   prepareForPaper(preview_.get());
   preview_->setBackgroundBrush(Qt::white);  // the view's grey window colour around the chart
-  // The reference the run follows, on the run's time axis: the approach from the rest angle
-  // (shaded, as on the charts), then the exercise.
-  std::unique_ptr<Trajectory> tr =
-      makeRunTrajectory(in_.scenario, in_.scenario.profile.patient.rest_angle_deg / kRadToDeg);
+  // The reference the run follows, on the run's time axis (the window's preview, run_reference.h):
+  // the approach from the rest angle (shaded, as on the charts), then the exercise.
+  const std::unique_ptr<Trajectory> tr = runReference(in_.scenario);
   const double window_s = in_.scenario.run.duration_s;
-  QList<QPointF> marks;
-  for (const LimitViolation& v :
-       findViolations(*tr, in_.scenario.profile.limits, window_s, 1e-3, 400)) {
-    marks.append(QPointF(v.t_s, tr->sample(v.t_s).angle_rad * kRadToDeg));
+  const double shift_s = approachEnd_s(in_.scenario.run).value_or(0.0);
+  QList<QPointF> marks;  // in exercise time, as the preview takes them
+  if (tr) {
+    for (const LimitViolation& v :
+         findViolations(*tr, in_.scenario.profile.limits, window_s, 1e-3, 400)) {
+      marks.append(QPointF(v.t_s - shift_s, tr->sample(v.t_s).angle_rad * kRadToDeg));
+    }
   }
+  preview_->setApproach(approachEnd_s(in_.scenario.run));
   preview_->showTrajectory(tr.get(), window_s, marks);
-  if (const std::optional<double> end_s = approachEnd_s(in_.scenario.run)) {
-    QChart* c = preview_->chart();
-    auto* low = new QLineSeries(c);
-    auto* high = new QLineSeries(c);
-    low->append({QPointF(0.0, -1e3), QPointF(*end_s, -1e3)});
-    high->append({QPointF(0.0, 1e3), QPointF(*end_s, 1e3)});
-    auto* band = new QAreaSeries(high, low);
-    band->setName("approach (not judged)");
-    band->setBrush(QColor(240, 228, 66, 60));  // the charts' approach band (LiveChart::setBand)
-    band->setPen(Qt::NoPen);
-    c->addSeries(band);
-    for (QAbstractAxis* a : c->axes()) band->attachAxis(a);
-  }
   preview_->resize(700, 240);
   preview_->show();
 }
