@@ -8,8 +8,10 @@
 //    scale after start-up; comparison colours fixed per controller.
 #include <catch2/catch.hpp>
 
+#include <QAbstractScrollArea>
 #include <QAction>
 #include <QApplication>
+#include <QChart>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
@@ -428,4 +430,61 @@ TEST_CASE("drop-downs show every choice in full; hard words explain themselves o
   }
   CHECK(ts);
   CHECK(episodes);
+}
+
+namespace {
+
+/// `child`'s rectangle is wholly inside every scroll viewport above it and inside the window.
+bool window_contains(const QWidget& window, const QWidget* child) {
+  return window.rect().contains(inWindow(child));
+}
+
+bool fullyVisible(const QWidget* child) {
+  const QRect r = inWindow(child);
+  if (!child->isVisible() || !child->window()->rect().contains(r)) return false;
+  for (const QWidget* p = child->parentWidget(); p; p = p->parentWidget()) {
+    if (auto* area = qobject_cast<const QAbstractScrollArea*>(p)) {
+      if (!inWindow(area->viewport()).contains(r)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("the waypoint table shows three rows and both buttons at 1024x700 and 1920x1080",
+          "[layout]") {
+  for (const QSize size : {QSize(kSmallW, kSmallH), QSize(1920, 1080)}) {
+    INFO("window " << size.width() << "x" << size.height());
+    QTemporaryDir dir;
+    MainWindow w(test::windowOptions(dir));
+    w.resize(size);
+    w.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&w));
+    w.showTab("exercise");
+    TrajectoryPanel* panel = w.trajectoryPanel();
+    panel->form()->setText("type", "waypoints");
+    spin(100);
+    REQUIRE(w.height() <= size.height());
+    auto* table = panel->findChild<QTableWidget*>("waypointTable");
+    REQUIRE(table);
+    while (table->rowCount() < 5) QTest::mouseClick(button(panel, "Add point"), Qt::LeftButton);
+    spin(50);
+    // Three rows wholly in the table's viewport, and the viewport wholly on screen.
+    CHECK(fullyVisible(table->viewport()));
+    const int third_bottom = table->rowViewportPosition(2) + table->rowHeight(2);
+    CHECK(third_bottom <= table->viewport()->height());
+    for (const QString& text : {QString("Add point"), QString("Remove point")}) {
+      INFO(text.toStdString());
+      QPushButton* b = button(panel, text);
+      REQUIRE(b);
+      CHECK(fullyVisible(b));
+    }
+    // The preview below still has a plot to drag in, its ticks and the limit messages.
+    CHECK(panel->preview()->chart()->plotArea().height() >= 60);
+    CHECK(fullyVisible(panel->preview()));
+    auto* messages = panel->findChild<QLabel*>("limitMessages");
+    REQUIRE(messages);
+    CHECK(window_contains(w, messages->parentWidget()->parentWidget()));
+  }
 }

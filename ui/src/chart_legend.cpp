@@ -52,6 +52,12 @@ ChartLegend::ChartLegend(QChart* chart, QWidget* parent) : QLabel(parent), chart
 
 void ChartLegend::refresh() {
   chart_->legend()->setVisible(false);
+  // A title set on the chart since (a stale note, the preview's approach) moves up here too:
+  // drawn in the chart as well, it took the plot ~25 px at 1024x700 and read twice.
+  if (!chart_->title().isEmpty()) {
+    title_ = chart_->title();
+    chart_->setTitle(QString());
+  }
   QStringList entries, html;
   QList<QColor> colors;
   for (QLegendMarker* m : chart_->legend()->markers()) {

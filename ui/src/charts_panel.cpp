@@ -278,8 +278,10 @@ void ChartsPanel::setMainHistory(const RunHistory* history, const QString& label
 }
 
 void ChartsPanel::setStaleNote(const QString& note) {
-  for (Built& b : charts_)
+  for (Built& b : charts_) {
     b.chart->chart()->setTitle(note.isEmpty() ? b.spec.title : b.spec.title + "  (" + note + ")");
+    if (b.legend) b.legend->refresh();  // the title leads the legend, not the plot
+  }
 }
 
 void ChartsPanel::setNextReference(const QList<QPointF>& theta_d_deg) {

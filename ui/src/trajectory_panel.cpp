@@ -84,7 +84,12 @@ TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
 
   auto* splitter = new QSplitter(Qt::Vertical, this);
   splitter->setChildrenCollapsible(false);
-  auto* top = new QWidget(splitter);
+  // Upper part: the form (scrolling) and the waypoint table under it, outside the scroll area
+  // (inside, the area sized its content by the table's size hint and cut the table).
+  auto* upper = new QWidget(splitter);
+  auto* upper_layout = new QVBoxLayout(upper);
+  upper_layout->setContentsMargins(0, 0, 0, 0);
+  auto* top = new QWidget(upper);
   auto* top_layout = new QVBoxLayout(top);
   top_layout->setContentsMargins(0, 0, 0, 0);
   form_ = new FieldForm(top);
@@ -94,36 +99,43 @@ TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
   form_->build(TrajectorySpec{}, options);
   top_layout->addWidget(form_);
 
-  waypoint_box_ = new QWidget(top);
-  auto* wp = new QVBoxLayout(waypoint_box_);
+  // The table and its buttons side by side: at 1024x700 a caption row and a button row under
+  // the table left it one visible row and the buttons out of view (issue 23 item 8).
+  waypoint_box_ = new QWidget(upper);
+  auto* wp = new QHBoxLayout(waypoint_box_);
   wp->setContentsMargins(0, 0, 0, 0);
-  auto* wp_label =
-      new QLabel("Waypoints: minimum-jerk moves, at rest at each point", waypoint_box_);
-  wp_label->setWordWrap(true);
-  wp->addWidget(wp_label);
   table_ = new QTableWidget(0, 2, waypoint_box_);
+  table_->setObjectName("waypointTable");
   table_->setHorizontalHeaderLabels({"t [s]", QString::fromUtf8("θ [°]")});
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->verticalHeader()->setDefaultSectionSize(24);
-  table_->setMinimumHeight(110);
-  table_->setToolTip("Time and knee angle of each waypoint; the first time must be 0");
-  wp->addWidget(table_);
-  auto* wp_buttons = new QHBoxLayout();
+  table_->setToolTip(
+      "Waypoints: time and knee angle of each point (minimum-jerk moves, at rest at each "
+      "point); the first time must be 0");
+  // Room for the header and three rows: the table scrolls beyond them.
+  table_->ensurePolished();
+  table_->setMinimumHeight(table_->horizontalHeader()->sizeHint().height() + 3 * 24 +
+                           2 * table_->frameWidth() + 2);
+  wp->addWidget(table_, 1);
+  auto* wp_side = new QVBoxLayout();
   add_row_ = new QPushButton("Add point", waypoint_box_);
   remove_row_ = new QPushButton("Remove point", waypoint_box_);
-  wp_buttons->addWidget(add_row_);
-  wp_buttons->addWidget(remove_row_);
-  wp_buttons->addStretch(1);
-  wp->addLayout(wp_buttons);
-  top_layout->addWidget(waypoint_box_);
+  wp_side->addWidget(add_row_);
+  wp_side->addWidget(remove_row_);
+  // The caption ("minimum-jerk moves, at rest at each point") is the table's tooltip: wrapped
+  // beside the buttons its minimum height took the table's rows (the type reads "min. jerk").
+  wp_side->addStretch(1);
+  wp->addLayout(wp_side);
   csv_info_ = new QLabel(top);
   csv_info_->setWordWrap(true);
   top_layout->addWidget(csv_info_);
   top_layout->addStretch(1);
-  auto* scroll = new QScrollArea(splitter);
+  auto* scroll = form_scroll_ = new QScrollArea(upper);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setWidget(top);
+  upper_layout->addWidget(scroll, 1);
+  upper_layout->addWidget(waypoint_box_);
 
   auto* bottom = new QWidget(splitter);
   auto* bottom_layout = new QVBoxLayout(bottom);
@@ -147,9 +159,9 @@ TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
   message_scroll->setFrameShape(QFrame::NoFrame);
   message_scroll->setWidget(messages_);
   messages_->ensurePolished();
-  message_scroll->setFixedHeight(3 * messages_->fontMetrics().lineSpacing() + 16);
+  message_scroll->setFixedHeight(2 * messages_->fontMetrics().lineSpacing() + 12);
   bottom_layout->addWidget(message_scroll);
-  splitter->addWidget(scroll);
+  splitter->addWidget(upper);
   splitter->addWidget(bottom);
   splitter->setStretchFactor(0, 2);
   splitter->setStretchFactor(1, 3);
@@ -352,6 +364,11 @@ void TrajectoryPanel::updateTypeRows() {
   form_->showOnlyMode("", type);
   waypoint_box_->setVisible(type == "waypoints");
   csv_info_->setVisible(type == "csv");
+  // With waypoints the form (name, type, repeat) is no taller than its rows, so the table gets
+  // the rest; at 1024x700 the form scrolls rather than the table. Other types scroll their
+  // longer forms as before.
+  form_scroll_->setMaximumHeight(type == "waypoints" ? form_->sizeHint().height()
+                                                     : QWIDGETSIZE_MAX);
   if (type == "csv") {
     const auto& s = base_.samples;
     csv_info_->setText(s.empty()

@@ -91,7 +91,7 @@ TrajectoryPreview::TrajectoryPreview(QWidget* parent) : QChartView(new QChart(),
   }
   setRenderHint(QPainter::Antialiasing, true);
   setMouseTracking(true);
-  setMinimumHeight(150);  // with the waypoint table above, it fits a 700 px screen
+  setMinimumHeight(130);  // with the waypoint table (three rows) above, it fits a 700 px screen
 }
 
 void TrajectoryPreview::showTrajectory(const Trajectory* trajectory, double window_s,

@@ -22,6 +22,7 @@ class QLabel;
 class QLineSeries;
 class QPushButton;
 class QScatterSeries;
+class QScrollArea;
 class QTableWidget;
 class QToolButton;
 class QValueAxis;
@@ -82,6 +83,7 @@ class TrajectoryPanel : public QWidget {
   ProfileDirs dirs_;
   FieldForm* form_ = nullptr;
   QWidget* waypoint_box_ = nullptr;
+  QScrollArea* form_scroll_ = nullptr;  // the form and the waypoint table, over the preview
   QTableWidget* table_ = nullptr;
   QPushButton* add_row_ = nullptr;
   QPushButton* remove_row_ = nullptr;
