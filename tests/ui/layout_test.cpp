@@ -21,6 +21,8 @@
 #include <QMenu>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QStyle>
+#include <QStyleOptionComboBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -486,5 +488,33 @@ TEST_CASE("the waypoint table shows three rows and both buttons at 1024x700 and 
     auto* messages = panel->findChild<QLabel*>("limitMessages");
     REQUIRE(messages);
     CHECK(window_contains(w, messages->parentWidget()->parentWidget()));
+  }
+}
+
+TEST_CASE("no drop-down's text is cut at 1024x700 or 1920x1080", "[layout]") {
+  for (const QSize size : {QSize(kSmallW, kSmallH), QSize(1920, 1080)}) {
+    QTemporaryDir dir;
+    MainWindow w(test::windowOptions(dir));
+    w.resize(size);
+    w.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&w));
+    for (const char* tab : {"patient", "exercise", "controller", "compare", "rehearse"}) {
+      w.showTab(tab);
+      spin(50);
+      for (QComboBox* box : w.findChildren<QComboBox*>()) {
+        if (!box->isVisible() || box->isEditable()) continue;
+        // The text area of the closed box, as the style draws it.
+        QStyleOptionComboBox opt;
+        opt.initFrom(box);
+        opt.editable = false;
+        opt.currentText = box->currentText();
+        const QRect field = box->style()->subControlRect(QStyle::CC_ComboBox, &opt,
+                                                         QStyle::SC_ComboBoxEditField, box);
+        INFO("window " << size.width() << "x" << size.height() << ", tab " << tab << ", box '"
+                       << box->objectName().toStdString() << "' text '"
+                       << box->currentText().toStdString() << "' field " << field.width());
+        CHECK(box->fontMetrics().horizontalAdvance(box->currentText()) <= field.width());
+      }
+    }
   }
 }

@@ -247,16 +247,30 @@ TEST_CASE("Open worst case loads that variation as a normal run in the Patient t
   auto* mass = qobject_cast<QLineEdit*>(w.profilePanel()->form()->editor("patient.body_mass_kg"));
   REQUIRE(mass);
   INFO("Body mass field: " << mass->text().toStdString() << ", expected " << expected_kg);
-  CHECK(mass->text().toDouble() == Approx(expected_kg).epsilon(1e-9));
-  CHECK(mass->cursorPosition() == 0);  // the field shows "67.58…", not the tail of the digits
-  CHECK(w.scenario().profile.patient.body_mass_kg == Approx(expected_kg).epsilon(1e-9));
+  // To 4 significant digits, as the panel prints them, and whole in its box: the sampled value
+  // (13 digits) was cut in the field (issue 23 item 8).
+  const QString four = QString::number(expected_kg, 'g', 4);
+  CHECK(mass->text() == four);
+  CHECK(mass->fontMetrics().horizontalAdvance(mass->text()) <= mass->contentsRect().width());
+  CHECK(w.scenario().profile.patient.body_mass_kg == four.toDouble());
+  for (const StudyVariation& v : f.study.variations) {
+    INFO(v.field);
+    const FieldRef ref = findProfileField(w.scenario().profile, v.field);
+    REQUIRE(ref.found);
+    CHECK(QString::number(ref.value, 'g', 4).toDouble() == ref.value);  // ≤ 4 digits
+    if (auto* edit = qobject_cast<QLineEdit*>(
+            w.profilePanel()->form()->editor(QString::fromStdString(v.field)))) {
+      CHECK(edit->fontMetrics().horizontalAdvance(edit->text()) <= edit->contentsRect().width());
+    }
+  }
   CHECK(w.scenarioProblems().isEmpty());
   CHECK(w.startAction()->isEnabled());
   CHECK(panel->stale());
   CHECK(panel->staleText()->text().contains("worst case"));
-  // The same member, run alone, is what the study ran (memberScenario's bits).
+  // The same member as the study ran it, to 4 significant digits.
   const Scenario member = memberScenario(f.study, f.samples, worst);
-  CHECK(w.scenario().profile.orthosis.inertia_kgm2 == member.profile.orthosis.inertia_kgm2);
+  CHECK(w.scenario().profile.orthosis.inertia_kgm2 ==
+        Approx(member.profile.orthosis.inertia_kgm2).epsilon(1e-3));
   // Edit > Undo returns to the studied patient, and the result is not stale any more.
   QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
   spin(20);

@@ -60,8 +60,9 @@ class FieldForm::Builder final : public PathVisitor {
   void choice(const ChoiceSpec& spec, std::string& token) override {
     if (Row* r = add(spec.key, Kind::Choice, {}, spec.help, spec.only_for)) {
       auto* c = new QComboBox(form_);
-      c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-      c->setMinimumContentsLength(14);
+      // As wide as its longest choice: a 14-character box cut "Pseudo-sign s/(|s|+χ(t))
+      // (chattering avoidance)" even at 1920 px (issue 23 item 8); the labels beside it wrap.
+      c->setSizeAdjustPolicy(QComboBox::AdjustToContents);
       for (const auto& option : spec.options)
         c->addItem(choiceLabel(r->path, qs(option)), qs(option));
       c->setCurrentIndex(std::max(0, c->findData(qs(token))));

@@ -504,11 +504,23 @@ void RehearsePanel::openWorstCase() {
   if (w < 0) return;
   Scenario sc = memberScenario(f.study, f.samples, w);
   const long long m = w % f.study.members;
+  // The varied values to 4 significant digits, as the panel prints them ("Body mass 78.19 kg"):
+  // the sampled 78.187951623742 was cut in its field and means nothing clinically. A value
+  // whose rounding the checks refuse (at a bound) is kept as sampled.
+  const auto& values = f.samples.values.at(static_cast<std::size_t>(m));
+  for (std::size_t i = 0; i < f.study.variations.size() && i < values.size(); ++i) {
+    Scenario rounded = sc;
+    const std::string& field = f.study.variations[i].field;
+    if (setProfileField(rounded.profile, field, QString::number(values[i], 'g', 4).toDouble()) &&
+        checkScenario(rounded).empty()) {
+      sc = rounded;
+    }
+  }
   QString name = QString("Worst case %1 · ").arg(w) + qs(f.study.base.profile.name);
   sc.profile.name = name.left(80).toStdString();  // the profile's name rule: 80 characters
   const QString origin =
       QString(
-          "Worst case of the rehearsal (variation %1 of %2%3). Edit > "
+          "Worst case of the rehearsal (variation %1 of %2%3; to 4 significant digits). Edit > "
           "Undo returns to the studied patient.")
           .arg(m)
           .arg(f.study.members)
