@@ -40,6 +40,7 @@
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/start_angle_default.h"
 #include "kjosim/ui/trajectory_panel.h"
+#include "kjosim/ui/verdict_banner.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -517,4 +518,54 @@ TEST_CASE("no drop-down's text is cut at 1024x700 or 1920x1080", "[layout]") {
       }
     }
   }
+}
+
+TEST_CASE("at 1024x700 the verdict's cut reasons can be read in full with Details", "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showSmall(w);
+  Verdict v;
+  v.level = VerdictLevel::NotOk;
+  v.final = true;
+  for (int i = 0; i < 3; ++i) {
+    VerdictReason r;
+    r.level = VerdictLevel::NotOk;
+    r.what = "error";
+    r.t_s = 4.0 + i;
+    r.text =
+        "Tracking error above the patient's limit after the approach: " + std::to_string(6 + i) +
+        ".5 deg against 5 deg allowed, for 1.2 s of the exercise, " + "reason number " +
+        std::to_string(i + 1) + " of three";
+    v.reasons.push_back(r);
+  }
+  v.summary = "Not OK: three reasons.";
+  VerdictBanner* banner = w.verdictBanner();
+  banner->showVerdict(v, "FFOASMC, pseudo-sign");
+  spin(50);
+  REQUIRE(banner->detailText().contains(QString::fromUtf8("…")));  // cut on the two lines
+  QToolButton* details = banner->detailsButton();
+  REQUIRE(details);
+  CHECK(inWindow(details).right() < kSmallW);
+  REQUIRE(details->isEnabled());
+  QTest::mouseClick(details, Qt::LeftButton);
+  spin(50);
+  QFrame* popup = banner->detailsPopup();
+  REQUIRE(popup);
+  CHECK(popup->isVisible());
+  auto* text = popup->findChild<QLabel*>("verdictDetailsText");
+  REQUIRE(text);
+  for (const VerdictReason& r : v.reasons) {
+    INFO(r.text);
+    CHECK(text->text().simplified().contains(QString::fromStdString(r.text).simplified()));
+  }
+  // Wrapped, all of it inside the popup: nothing cut there.
+  CHECK(text->wordWrap());
+  CHECK(text->heightForWidth(text->width()) <= text->height());
+  CHECK(popup->geometry().contains(text->geometry().translated(popup->pos()).topLeft()));
+  QTest::keyClick(popup, Qt::Key_Escape);
+  spin(20);
+  CHECK_FALSE(popup->isVisible());
+  // No verdict, nothing to detail.
+  banner->clear(false);
+  CHECK_FALSE(details->isEnabled());
 }

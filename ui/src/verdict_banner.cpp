@@ -233,8 +233,40 @@ VerdictBanner::VerdictBanner(QWidget* parent) : QFrame(parent) {
   text->addWidget(headline_);
   text->addWidget(details_);
   row->addLayout(text, 1);
+  details_button_ = new QToolButton(this);
+  details_button_->setObjectName("verdictDetailsButton");
+  details_button_->setText(QString::fromUtf8("Details…"));
+  details_button_->setToolTip("Every reason of the verdict in full");
+  details_button_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
+  row->addWidget(details_button_, 0, Qt::AlignVCenter);
+  connect(details_button_, &QToolButton::clicked, this, &VerdictBanner::showDetails);
   setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
   clear(false);
+}
+
+void VerdictBanner::showDetails() {
+  if (!details_popup_) {
+    details_popup_ = new QFrame(this, Qt::Popup);
+    details_popup_->setObjectName("verdictDetailsPopup");
+    details_popup_->setFrameShape(QFrame::StyledPanel);
+    auto* box = new QVBoxLayout(details_popup_);
+    box->setContentsMargins(10, 8, 10, 8);
+    details_full_ = new QLabel(details_popup_);
+    details_full_->setObjectName("verdictDetailsText");
+    details_full_->setTextFormat(Qt::PlainText);
+    details_full_->setWordWrap(true);
+    details_full_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    box->addWidget(details_full_);
+  }
+  details_full_->setText(toolTip());  // the full text, as the tooltip and the report have it
+  const int width = std::max(360, this->width());
+  details_popup_->ensurePolished();
+  details_full_->ensurePolished();           // its font (heightForWidth) as it will be shown
+  details_full_->setFixedWidth(width - 24);  // the popup's margins and frame
+  details_full_->setFixedHeight(details_full_->heightForWidth(width - 24));
+  details_popup_->adjustSize();
+  details_popup_->move(mapToGlobal(QPoint(0, height())));
+  details_popup_->show();
 }
 
 void VerdictBanner::setReportAction(QAction* action) {
@@ -313,6 +345,7 @@ void VerdictBanner::resizeEvent(QResizeEvent* event) {
 }
 
 void VerdictBanner::layoutDetails() {
+  details_button_->setEnabled(has_verdict_);
   const int width = std::max(40, details_->contentsRect().width());
   const QFontMetrics fm = details_->fontMetrics(), fmb = headline_->fontMetrics();
   if (!has_verdict_) {

@@ -75,6 +75,12 @@ class VerdictBanner : public QFrame {
   /// verdict it reports; the button follows the action (text, tooltip, enabled).
   void setReportAction(QAction* action);
   QToolButton* reportButton() const { return report_button_; }
+  /// "Details": every reason in full, wrapped, in a popup under the banner (the two lines
+  /// elide them at a narrow width); enabled while a verdict is shown.
+  QToolButton* detailsButton() const { return details_button_; }
+  /// The popup of detailsButton(), or nullptr before the first click (tests).
+  QFrame* detailsPopup() const { return details_popup_; }
+  void showDetails();
 
   bool hasVerdict() const { return has_verdict_; }
   VerdictLevel level() const { return verdict_.level; }
@@ -93,6 +99,9 @@ class VerdictBanner : public QFrame {
   QLabel* details_ = nullptr;
   QHBoxLayout* row_ = nullptr;
   QToolButton* report_button_ = nullptr;
+  QToolButton* details_button_ = nullptr;
+  QFrame* details_popup_ = nullptr;
+  QLabel* details_full_ = nullptr;
   Verdict verdict_;
   QString context_;
   bool has_verdict_ = false;
