@@ -14,6 +14,7 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include "kjosim/ui/chart_legend.h"
 #include "kjosim/ui/charts_panel.h"
 #include "kjosim/ui/controller_panel.h"
 #include "kjosim/ui/field_form.h"
@@ -204,7 +205,10 @@ TEST_CASE("The exercise preview is on the run's clock: the approach first, shade
   const double approach_s = w.scenario().run.approach_s;
   TrajectoryPreview* preview = w.trajectoryPanel()->preview();
   CHECK(preview->exerciseStart_s() == approach_s);
-  CHECK(preview->chart()->title().contains("approach"));
+  // The title leads the preview's legend above the plot (ChartLegend takes it from the chart).
+  auto* preview_legend = w.trajectoryPanel()->findChild<ChartLegend*>();
+  REQUIRE(preview_legend);
+  CHECK(preview_legend->title().contains("approach"));
   // Waypoint 2 (2.5 s, 20° in the exercise) is drawn where the run reaches it: 3 s later.
   QChart* chart = preview->chart();
   const QPointF drawn = chart->mapToValue(

@@ -12,6 +12,7 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include "kjosim/ui/chart_legend.h"
 #include "kjosim/ui/charts_panel.h"
 #include "kjosim/ui/controller_panel.h"
 #include "kjosim/ui/field_form.h"
@@ -235,7 +236,7 @@ TEST_CASE("a verdict and curves of another setup say so; undo back to the run's 
   CHECK_FALSE(banner->isStale());
   CHECK_FALSE(headline.startsWith(VerdictBanner::kStaleWords));
   CHECK(charts->nextReferencePointCount(ChartId::Angle) == 0);
-  const QString title = charts->chart(ChartId::Angle)->chart()->title();
+  const QString title = charts->legend(ChartId::Angle)->title();
 
   // A gain typed: the verdict shown is of the gains before.
   w.showTab("controller");
@@ -243,7 +244,7 @@ TEST_CASE("a verdict and curves of another setup say so; undo back to the run's 
   CHECK(banner->isStale());
   CHECK(banner->headlineText().startsWith(VerdictBanner::kStaleWords));
   CHECK(banner->chipText() == verdictChipText(banner->level()));  // the old word, greyed
-  CHECK(charts->chart(ChartId::Angle)->chart()->title().contains("previous setup"));
+  CHECK(charts->legend(ChartId::Angle)->title().contains("previous setup"));
   CHECK(charts->nextReferencePointCount(ChartId::Angle) > 0);
 
   // Ctrl+Z: the setup is the run's again (compared, not counted).
@@ -251,7 +252,7 @@ TEST_CASE("a verdict and curves of another setup say so; undo back to the run's 
   spin(20);
   CHECK_FALSE(banner->isStale());
   CHECK(banner->headlineText() == headline);
-  CHECK(charts->chart(ChartId::Angle)->chart()->title() == title);
+  CHECK(charts->legend(ChartId::Angle)->title() == title);
   CHECK(charts->nextReferencePointCount(ChartId::Angle) == 0);
 
   // Another exercise: stale again, and its θd (with the approach first) before Start.
