@@ -15,6 +15,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QGraphicsItem>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
@@ -29,6 +30,7 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include "kjosim/ui/chart_events.h"
 #include "kjosim/ui/chart_legend.h"
 #include "kjosim/ui/charts_panel.h"
 #include "kjosim/ui/compare.h"
@@ -38,6 +40,7 @@
 #include "kjosim/ui/main_window.h"
 #include "kjosim/ui/metrics_panel.h"
 #include "kjosim/ui/profile_panel.h"
+#include "kjosim/ui/run_history.h"
 #include "kjosim/ui/start_angle_default.h"
 #include "kjosim/ui/trajectory_panel.h"
 #include "kjosim/ui/verdict_banner.h"
@@ -568,4 +571,51 @@ TEST_CASE("at 1024x700 the verdict's cut reasons can be read in full with Detail
   // No verdict, nothing to detail.
   banner->clear(false);
   CHECK_FALSE(details->isEnabled());
+}
+
+TEST_CASE("at 1024x700 run-event labels never overlap each other or the approach's word",
+          "[layout]") {
+  ChartsPanel panel;
+  panel.resize(560, 600);  // the charts' share of a 1024x700 window
+  panel.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&panel));
+  Scenario sc = test::defaultScenario();
+  sc.run.start = StartMode::Approach;
+  sc.run.duration_s = 20.0;
+  RunHistory history;
+  Simulation sim(sc);
+  while (sim.advance()) history.append(sim.sample());
+  panel.setMainHistory(&history, "FFOASMC");
+  panel.setApproach(3.0);
+  // A change inside the approach's word, two changes and the STOP within 0.1 s (as a user who
+  // changes k twice and presses STOP), and one alone later.
+  std::vector<ControllerChange> changes{
+      {0.3, "k", 2.0, {}}, {8.0, "k", 2.5, {}}, {8.03, "rho", 4.0, {}}, {15.0, "k", 1.5, {}}};
+  panel.setRunEvents(changes, 8.06);
+  panel.setView(ChartsPanel::View::Whole);
+  panel.markDirty();
+  panel.redraw(false);
+  spin(50);
+  for (int c = 0; c < panel.chartCount(); ++c) {
+    LiveChart* chart = panel.chartAt(c);
+    const ChartEventMarkers& markers = panel.eventMarkers(panel.specAt(c).id);
+    const QList<QRectF> labels = markers.labelRects();
+    REQUIRE(labels.size() == markers.events().size());
+    const QRectF word = chart->bandLabelRect();
+    INFO("chart " << panel.specAt(c).title.toStdString());
+    // "approach" is drawn whole, though the band (3 of 20 s) is narrower than the word here.
+    REQUIRE_FALSE(word.isEmpty());
+    CHECK(word.width() >= QFontMetricsF(chart->bandLabelFont()).horizontalAdvance("approach"));
+    int shown = 0;
+    for (int i = 0; i < labels.size(); ++i) {
+      if (labels[i].isEmpty()) continue;
+      ++shown;
+      INFO("label " << markers.events()[i].label.toStdString());
+      CHECK_FALSE(labels[i].intersects(word));
+      for (int j = i + 1; j < labels.size(); ++j) CHECK_FALSE(labels[i].intersects(labels[j]));
+    }
+    CHECK(shown >= 3);  // the lone ones and at least one of the bunch keep their label
+    // A dropped label is still in its line's tooltip.
+    for (QGraphicsItem* item : markers.items()) CHECK_FALSE(item->toolTip().isEmpty());
+  }
 }

@@ -5,6 +5,7 @@
 #include <QGraphicsItem>
 #include <QPainter>
 #include <QValueAxis>
+#include <algorithm>
 
 #include "kjosim/ui/live_chart.h"
 
@@ -26,9 +27,23 @@ class EventLineItem final : public QGraphicsItem {
     setPos(x, top);
     height_ = height;
   }
+  /// Which row of labels at the top of the plot this one is on; -1: none (it would overlap
+  /// another, so it is left to the tooltip).
+  void setLabelRow(int row) {
+    prepareGeometryChange();
+    row_ = row;
+    update();
+  }
+  int labelRow() const { return row_; }
+  /// The label's box in item coordinates at `row` (width of its text, one line high).
+  QRectF labelRect(int row) const {
+    const QFontMetrics fm(labelFont());
+    return QRectF(3, 1 + row * (fm.height() + 1), fm.horizontalAdvance(event_.label) + 3,
+                  fm.height());
+  }
   QRectF boundingRect() const override {
-    const QFontMetrics fm(font());
-    const qreal label_w = fm.horizontalAdvance(event_.label) + 6;
+    const QFontMetrics fm(labelFont());
+    const qreal label_w = row_ >= 0 ? fm.horizontalAdvance(event_.label) + 6 : 0.0;
     return QRectF(-kHalfWidth, 0, kHalfWidth * 2 + label_w, height_);
   }
   QPainterPath shape() const override {
@@ -45,23 +60,28 @@ class EventLineItem final : public QGraphicsItem {
     pen.setStyle(stop ? Qt::SolidLine : Qt::DashLine);
     painter->setPen(pen);
     painter->drawLine(QPointF(0, 0), QPointF(0, height_));
-    QFont f = font();
-    f.setBold(stop);
-    painter->setFont(f);
+    if (row_ < 0) return;
+    painter->setFont(labelFont());
     painter->setPen(pen.color());
-    painter->drawText(QPointF(3, QFontMetrics(f).ascent() + 1), event_.label);
+    const QRectF r = labelRect(row_);
+    painter->drawText(QPointF(r.left(), r.top() + QFontMetrics(labelFont()).ascent()),
+                      event_.label);
   }
 
  private:
-  static QFont font() {
+  QFont labelFont() const {
     QFont f;
     f.setPointSizeF(8.0);
+    f.setBold(event_.kind == ChartEvent::Kind::Stop);  // measured as drawn
     return f;
   }
   static constexpr qreal kHalfWidth = 3.5;
   ChartEvent event_;
   qreal height_ = 0;
+  int row_ = 0;
 };
+
+constexpr int kLabelRows = 2;  // rows of labels at the top of the plot before one is dropped
 
 }  // namespace
 
@@ -87,7 +107,16 @@ void ChartEventMarkers::reposition() {
   const QList<QAbstractAxis*> axes = chart_->chart()->axes(Qt::Horizontal);
   auto* x = axes.isEmpty() ? nullptr : qobject_cast<QValueAxis*>(axes.front());
   const QRectF plot = chart_->chart()->plotArea();
-  for (int i = 0; i < events_.size(); ++i) {
+  // Labels are placed left to right, each on the first row where it overlaps no label (nor the
+  // approach band's word) already there; with no free row it is dropped, its line and tooltip
+  // stay ("k 2" and "STOP" 0.05 s apart read "k 2.STOP").
+  std::vector<QRectF> taken;  // chart coordinates
+  if (const QRectF word = chart_->bandLabelRect(); !word.isEmpty()) taken.push_back(word);
+  std::vector<int> order(items_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [this](int a, int b) { return events_[a].t_s < events_[b].t_s; });
+  for (int i : order) {
     auto* item = static_cast<EventLineItem*>(items_[static_cast<std::size_t>(i)]);
     const double t = events_[i].t_s;
     const bool inside = x && x->max() > x->min() && t >= x->min() && t <= x->max();
@@ -95,7 +124,29 @@ void ChartEventMarkers::reposition() {
     if (!inside) continue;
     const qreal px = plot.left() + (t - x->min()) / (x->max() - x->min()) * plot.width();
     item->setGeometry(px, plot.top(), plot.height());
+    int row = -1;
+    for (int r = 0; r < kLabelRows && row < 0; ++r) {
+      const QRectF box = item->labelRect(r).translated(px, plot.top());
+      bool free = box.right() <= plot.right() + 20;  // a little past the plot's edge is fine
+      for (const QRectF& other : taken) free = free && !other.intersects(box);
+      if (free) {
+        row = r;
+        taken.push_back(box);
+      }
+    }
+    item->setLabelRow(row);
   }
+}
+
+QList<QRectF> ChartEventMarkers::labelRects() const {
+  QList<QRectF> out;
+  for (QGraphicsItem* g : items_) {
+    auto* item = static_cast<EventLineItem*>(g);
+    out.append(item->isVisible() && item->labelRow() >= 0
+                   ? item->labelRect(item->labelRow()).translated(item->pos())
+                   : QRectF());
+  }
+  return out;
 }
 
 }  // namespace kjosim::ui

@@ -75,13 +75,11 @@ class TraceLayer final : public QGraphicsItem {
     if (!(right > left)) return;
     const QRectF r(QPointF(left, plot.top()), QPointF(right, plot.bottom()));
     painter->fillRect(r, QColor(240, 228, 66, 60));  // palette::kYellow, light
-    if (owner_->time_band_label_.isEmpty()) return;
-    QFont f = painter->font();
-    f.setPointSizeF(std::max(7.0, f.pointSizeF() - 1.0));
-    painter->setFont(f);
+    const QRectF word = owner_->bandLabelRect();
+    if (word.isEmpty()) return;
+    painter->setFont(owner_->bandLabelFont());
     painter->setPen(QColor(110, 100, 20));
-    painter->drawText(r.adjusted(3.0, 1.0, 0.0, 0.0), Qt::AlignLeft | Qt::AlignTop,
-                      owner_->time_band_label_);
+    painter->drawText(word, Qt::AlignLeft | Qt::AlignTop, owner_->time_band_label_);
   }
   LiveChart* owner_;
 };
@@ -276,6 +274,28 @@ void LiveChart::setBand(std::optional<std::pair<double, double>> t_range_s, cons
   time_band_ = t_range_s;
   time_band_label_ = label;
   if (layer_) layer_->update();
+}
+
+QFont LiveChart::bandLabelFont() const {
+  QFont f = font();
+  f.setPointSizeF(std::max(7.0, f.pointSizeF() - 1.0));
+  return f;
+}
+
+QRectF LiveChart::bandLabelRect() const {
+  if (!time_band_ || time_band_label_.isEmpty()) return {};
+  const QRectF plot = chart()->plotArea();
+  const double x0 = xMin(), x1 = xMax();
+  if (plot.isEmpty() || !(x1 > x0)) return {};
+  const double sx = plot.width() / (x1 - x0);
+  const double left = std::max(plot.left(), plot.left() + (time_band_->first - x0) * sx);
+  const double right = std::min(plot.right(), plot.left() + (time_band_->second - x0) * sx);
+  const QFontMetricsF fm(bandLabelFont());
+  const QRectF word(left + 3.0, plot.top() + 1.0, fm.horizontalAdvance(time_band_label_),
+                    fm.height());
+  // Drawn whole, past the band's edge when the band is narrower than the word (clipped to the
+  // band it read "appr" at 1024 px); only a band off the plot or a plot too narrow drops it.
+  return right > left && word.right() <= plot.right() ? word : QRectF();
 }
 
 void LiveChart::updateReferenceLines() {

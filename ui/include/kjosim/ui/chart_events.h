@@ -9,6 +9,7 @@
 
 #include <QColor>
 #include <QList>
+#include <QRectF>
 #include <QString>
 #include <vector>
 
@@ -42,6 +43,9 @@ class ChartEventMarkers {
   void reposition();
   /// The line items, in the order of events() (tests: position, tooltip, visibility).
   const std::vector<QGraphicsItem*>& items() const { return items_; }
+  /// Each event's label box in chart coordinates, in the order of events(); an empty rect for
+  /// a line off the axis or whose label was dropped (it would have overlapped another).
+  QList<QRectF> labelRects() const;
 
  private:
   LiveChart* chart_;

@@ -69,6 +69,12 @@ class LiveChart : public QChartView {
   void setBand(std::optional<std::pair<double, double>> t_range_s, const QString& label);
   std::optional<std::pair<double, double>> band() const { return time_band_; }
   QString bandLabel() const { return time_band_label_; }
+  /// Where the band's word is drawn (chart coordinates), or an empty rect when it is not (no
+  /// band on the plot): whole, past the band's edge if the band is narrower than the word
+  /// (clipped to the band it read "appr"). The run event labels keep clear of it
+  /// (chart_events.h).
+  QRectF bandLabelRect() const;
+  QFont bandLabelFont() const;
 
   void setXRange(double t0_s, double t1_s);
   void setYRange(double lo, double hi);
