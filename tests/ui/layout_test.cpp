@@ -43,6 +43,7 @@
 #include "kjosim/ui/run_history.h"
 #include "kjosim/ui/start_angle_default.h"
 #include "kjosim/ui/trajectory_panel.h"
+#include "kjosim/ui/tune_box_editor.h"
 #include "kjosim/ui/verdict_banner.h"
 #include "ui_test_support.h"
 
@@ -617,5 +618,42 @@ TEST_CASE("at 1024x700 run-event labels never overlap each other or the approach
     CHECK(shown >= 3);  // the lone ones and at least one of the bunch keep their label
     // A dropped label is still in its line's tooltip.
     for (QGraphicsItem* item : markers.items()) CHECK_FALSE(item->toolTip().isEmpty());
+  }
+}
+
+TEST_CASE("at 1024x700 Apply's tuned values do not reflow the tuning box", "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showSmall(w);
+  w.showTab("controller");
+  auto* controller = w.findChild<ControllerPanel*>();
+  REQUIRE(controller);
+  controller->showTunePage(true);  // what "Tune for this patient…" opens
+  spin(50);
+  auto* editor = w.findChild<TuneBoxEditor*>();
+  REQUIRE(editor);
+  REQUIRE(editor->isVisible());
+  ControllerParams params = w.scenario().controller;
+  auto geometry = [&] {
+    std::vector<QRect> out;
+    for (const QString& key : editor->keys()) out.push_back(inWindow(editor->currentLabel(key)));
+    for (QLabel* l : editor->findChildren<QLabel*>()) out.push_back(l->geometry());
+    return out;
+  };
+  const std::vector<QRect> before = geometry();
+  // A tuned set as the tuner returns it: values with all their digits.
+  params.rho = 79.30161234567;
+  params.Mbar = 0.0130948123456;
+  params.k = 3.0234987654;
+  params.eta = 0.50117281;
+  editor->showCurrent(params);
+  spin(50);
+  CHECK(geometry() == before);
+  for (const QString& key : editor->keys()) {
+    QLabel* now = editor->currentLabel(key);
+    INFO(key.toStdString() << ": " << now->text().toStdString());
+    const QString value = now->text().section(' ', 0, 0);
+    CHECK(QString::number(value.toDouble(), 'g', 4) == value);  // ≤ 4 significant digits
+    CHECK(now->fontMetrics().horizontalAdvance(now->text()) <= now->contentsRect().width());
   }
 }

@@ -16,6 +16,11 @@ namespace {
 QString number(double v) {
   return QString::number(v, 'g', 6);
 }
+/// The "now" column: the Controller tab's value to 4 significant digits with its unit (the
+/// bounds, typed, keep 6).
+QString nowText(double v, const QString& unit) {
+  return QString::number(v, 'g', 4) + (unit.isEmpty() ? "" : " " + unit);
+}
 
 /// A typed bound: a decimal comma accepted (as in every form of the GUI).
 bool parseBound(const QString& text, double* out) {
@@ -122,6 +127,10 @@ void TuneBoxEditor::showLaw(const ControllerParams& params, bool force) {
                           " between low and high. Unticked: it keeps the value the Controller "
                           "tab has now.");
     row.now = new QLabel(this);
+    // As wide as any value it may show (4 significant digits), so Apply's tuned values do not
+    // widen the column and rewrap the names beside it into 3-4 lines (issue 23 item 8).
+    row.now->setMinimumWidth(
+        row.now->fontMetrics().horizontalAdvance(nowText(-0.0001234, row.unit)));
     row.low = new QLineEdit(number(p.low), this);
     row.low->setObjectName("low_" + key);
     row.high = new QLineEdit(number(p.high), this);
@@ -161,8 +170,7 @@ void TuneBoxEditor::showCurrent(const ControllerParams& params) {
   for (Row& row : rows_) {
     double v = 0.0;
     const bool found = controllerNumber(params, row.defaults.key, &v);
-    row.now->setText(found ? number(v) + (row.unit.isEmpty() ? "" : " " + row.unit)
-                           : QString::fromUtf8("\u2014"));
+    row.now->setText(found ? nowText(v, row.unit) : QString::fromUtf8("\u2014"));
   }
 }
 
