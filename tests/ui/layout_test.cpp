@@ -473,7 +473,7 @@ TEST_CASE("the waypoint table shows three rows and both buttons at 1024x700 and 
     panel->form()->setText("type", "waypoints");
     spin(100);
     REQUIRE(w.height() <= size.height());
-    auto* table = panel->findChild<QTableWidget*>("waypointTable");
+    auto* table = panel->findChild<QTableWidget*>();  // the waypoint table
     REQUIRE(table);
     while (table->rowCount() < 5) QTest::mouseClick(button(panel, "Add point"), Qt::LeftButton);
     spin(50);
