@@ -2,6 +2,7 @@
 // button, message), one row per field that visitFields() names. GUI thread only.
 #include <QCheckBox>
 #include <QComboBox>
+#include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -15,6 +16,20 @@
 #include "kjosim/ui/labels.h"
 
 namespace kjosim::ui {
+
+namespace {
+/// The wheel scrolls the form, not the choice under the pointer: a full-width drop-down under
+/// a scrolling wheel changed its choice on the way (a clicked, focused one still takes it).
+class WheelScrollsForm final : public QObject {
+ public:
+  using QObject::QObject;
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() != QEvent::Wheel || static_cast<QWidget*>(watched)->hasFocus()) return false;
+    event->ignore();  // on to the scroll area
+    return true;
+  }
+};
+}  // namespace
 
 class FieldForm::Builder final : public PathVisitor {
  public:
@@ -60,13 +75,14 @@ class FieldForm::Builder final : public PathVisitor {
   void choice(const ChoiceSpec& spec, std::string& token) override {
     if (Row* r = add(spec.key, Kind::Choice, {}, spec.help, spec.only_for)) {
       auto* c = new QComboBox(form_);
-      // As wide as its longest choice: a 14-character box cut "Pseudo-sign s/(|s|+χ(t))
-      // (chattering avoidance)" even at 1920 px (issue 23 item 8); the labels beside it wrap.
+      // As wide as its longest choice (issue 23 item 8), on a row of its own (place()).
       c->setSizeAdjustPolicy(QComboBox::AdjustToContents);
       for (const auto& option : spec.options)
         c->addItem(choiceLabel(r->path, qs(option)), qs(option));
       c->setCurrentIndex(std::max(0, c->findData(qs(token))));
       fitComboPopup(c);
+      c->setFocusPolicy(Qt::StrongFocus);
+      c->installEventFilter(new WheelScrollsForm(c));
       r->editor = c;
       QObject::connect(c, &QComboBox::currentIndexChanged, form_, [f = form_, p = r->path] {
         f->onEdited(p);
@@ -179,18 +195,30 @@ class FieldForm::Builder final : public PathVisitor {
   void place(Row* r) {
     QGridLayout* g = current_->grid;
     const int i = current_->next_row;
-    current_->next_row += 2;
-    g->addWidget(r->label, i, 0);
-    const bool wide = r->kind == Kind::Choice || r->kind == Kind::Text || r->kind == Kind::List;
-    if (wide && r->unit->text().isEmpty()) {
-      g->addWidget(r->editor, i, 1, 1, 2);
+    const bool wide = r->kind == Kind::Text || r->kind == Kind::List;
+    if (r->kind == Kind::Choice) {
+      // A drop-down under its label, the form's whole width: beside the label its longest
+      // choice ("Pseudo-sign s/(|s|+χ(t))  (chattering avoidance)") was cut even at 1920 px,
+      // and as wide as that choice it squeezed every label of the form into 3-4 lines.
+      current_->next_row += 3;
+      g->addWidget(r->label, i, 0, 1, 3);
+      g->addWidget(r->editor, i + 1, 0, 1, 3);
       r->unit->hide();
+      g->addWidget(r->reset, i + 1, 3);
+      g->addWidget(r->message, i + 2, 0, 1, 4);
     } else {
-      g->addWidget(r->editor, i, 1);
-      g->addWidget(r->unit, i, 2);
+      current_->next_row += 2;
+      g->addWidget(r->label, i, 0);
+      if (wide && r->unit->text().isEmpty()) {
+        g->addWidget(r->editor, i, 1, 1, 2);
+        r->unit->hide();
+      } else {
+        g->addWidget(r->editor, i, 1);
+        g->addWidget(r->unit, i, 2);
+      }
+      g->addWidget(r->reset, i, 3);
+      g->addWidget(r->message, i + 1, 0, 1, 4);
     }
-    g->addWidget(r->reset, i, 3);
-    g->addWidget(r->message, i + 1, 0, 1, 4);
     r->label->setBuddy(r->editor);
     QString tip = r->help;
     if (r->kind == Kind::Number || r->kind == Kind::OptionalNumber || r->kind == Kind::List) {
