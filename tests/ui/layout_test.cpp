@@ -520,6 +520,13 @@ TEST_CASE("no drop-down's text is cut at 1024x700 or 1920x1080", "[layout]") {
                        << box->currentText().toStdString() << "' field " << field.width());
         CHECK(box->fontMetrics().horizontalAdvance(box->currentText()) <= field.width());
       }
+      // ... and the form labels beside the fields keep to two lines (a wide drop-down in the
+      // editor column squeezed them into three or four).
+      for (QLabel* label : w.findChildren<QLabel*>()) {
+        if (!label->isVisible() || !label->buddy() || !label->wordWrap()) continue;
+        INFO("tab " << tab << ", label '" << label->text().toStdString() << "'");
+        CHECK(label->height() <= 2 * label->fontMetrics().lineSpacing() + 6);
+      }
     }
   }
 }
