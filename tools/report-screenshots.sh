@@ -3,7 +3,9 @@
 # programs: kjosim --report (headless) on three sessions -- the default scenario, the
 # spasm-episodes profile for 30 s (its first spasm is at 21 s) with an ITSMC comparison, and the
 # seated extension with the bundled rehearsal (kjosim-cli study) -- and on the tuned session of
-# `kjosim-cli tune` with its tuned.report.json (only the tuning section's pages are kept).
+# `kjosim-cli tune` with its tuned.report.json (only the tuning section's pages are kept), and
+# the seated extension from the rest angle (Start = approach: the band on the exercise preview
+# and on every chart; the pages from the preview to the charts are kept).
 # pdftoppm -png -r 70: one PNG per page. Builds nothing: run it after a build.
 #   bash tools/report-screenshots.sh [BUILD_DIR]        (default build/default)
 set -euo pipefail
@@ -28,6 +30,8 @@ session() {  # NAME PROFILE TRAJECTORY RUN
 }
 session default reference-adult paper-sinusoid.json '{ "duration_s": 20 }'
 session spasm-episodes spasm-episodes paper-sinusoid.json '{ "duration_s": 30 }'
+session approach reference-adult seated-extension.json \
+  '{ "duration_s": 20.0, "start": "approach", "approach_s": 3.0 }'
 session seated-extension reference-adult seated-extension.json \
   '{ "duration_s": 20.0, "dt_s": 0.001, "theta0_deg": 90.0 }'
 "$cli" study "$root/profiles/studies/seated-extension-rehearsal.json" --out rehearsal >/dev/null
@@ -36,6 +40,7 @@ session seated-extension reference-adult seated-extension.json \
 "$gui" --session spasm-episodes.json --compare itsmc --report report-spasm-compare.pdf
 "$gui" --session seated-extension.json --study rehearsal --report report-rehearsal.pdf
 "$gui" --session tuned.json --tune-report tuned.report.json --report report-tuning.pdf
+"$gui" --session approach.json --report report-approach.pdf
 rm -f "$out"/report-*.png
 for name in report-default report-spasm-compare report-rehearsal; do
   pdftoppm -png -r 70 "$name.pdf" "$out/$name"
@@ -48,4 +53,13 @@ last="$(for p in $(seq "$first" 99); do
   pdftotext -f "$p" -l "$p" report-tuning.pdf - | grep -q "Appendix: the session file" && echo "$((p - 1))" && break
 done)"
 pdftoppm -png -r 70 -f "$first" -l "$last" report-tuning.pdf "$out/report-tuning"
+# The approach: the pages from the exercise preview to the end of the charts.
+pages() { seq 1 "$(pdfinfo "$1" | awk '/^Pages:/ {print $2}')"; }
+first="$(for p in $(pages report-approach.pdf); do
+  pdftotext -f "$p" -l "$p" report-approach.pdf - | grep -q "Preview of θd" && echo "$p" && break
+done)"
+last="$(for p in $(pages report-approach.pdf); do
+  pdftotext -f "$p" -l "$p" report-approach.pdf - | grep -q "^Metrics$" && echo "$p" && break
+done)"
+pdftoppm -png -r 70 -f "$first" -l "$last" report-approach.pdf "$out/report-approach"
 ls "$out"/report-*.png
