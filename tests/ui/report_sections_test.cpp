@@ -35,6 +35,7 @@
 #include "kjosim/tune_io.h"
 #include "kjosim/ui/controller_panel.h"
 #include "kjosim/ui/export_report.h"
+#include "kjosim/ui/labels.h"
 #include "kjosim/ui/main_window.h"
 #include "kjosim/ui/rehearse_panel.h"
 #include "kjosim/ui/report.h"
@@ -334,7 +335,7 @@ TEST_CASE(
   REQUIRE(writeReport(in, pdf, &error));
   const QString text = pdfText(pdf);
   CHECK(has(text, "Tuning of the controller: before and after"));
-  CHECK(has(text, (QString::fromStdString(tuned.message))));
+  CHECK(has(text, prettyMessage(QString::fromStdString(tuned.message))));  // ° and →
   CHECK(has(text, "Gains before and after"));
   for (const TuneConstraint& c : tuned.constraints) {
     INFO(c.name);
@@ -511,7 +512,7 @@ TEST_CASE("a tuning applied in the Controller tab is in the window's report", "[
   const QString text = pdfText(pdf);
   CHECK(has(text, "Tuning of the controller: before and after"));
   CHECK(has(text, "the tuning applied in this session"));
-  CHECK(has(text, QString::fromStdString(r.message)));
+  CHECK(has(text, prettyMessage(QString::fromStdString(r.message))));  // ° and →
   REQUIRE_FALSE(r.constraints.empty());
   for (const TuneConstraint& c : r.constraints) {
     INFO(c.name);

@@ -232,7 +232,9 @@ TEST_CASE("Cancel stops the tuning within a fraction of a second with the best s
   CHECK(panel->messageText()->text().size() > 0);
   CHECK(panel->constraintTable()->rowCount() == static_cast<int>(r.constraints.size()));
   // The best set so far is drawn and offered only if it passes every check; nothing changed.
-  CHECK(overlayLabels(w).contains(kTunedLabel));
+  // It is not called tuned (issue 23 item 7).
+  CHECK(overlayLabels(w).contains(QString("best set so far (tuning cancelled)")));
+  CHECK_FALSE(overlayLabels(w).contains(kTunedLabel));
   CHECK(panel->applyButton()->isEnabled() == r.passes);
   CHECK(controllerJson(w.scenario().controller) == before);
   CHECK(panel->startButton()->isEnabled());  // a new tuning may start
