@@ -186,6 +186,52 @@ TEST_CASE("Chattering: the issue's +-5 A switching for 1.5 s is not OK, with the
   CHECK_THAT(r.text, Catch::Contains("worst 8006 A/s in the second from 3.000 s"));
 }
 
+TEST_CASE("Chattering: the first whole second above the limit is the one with rate > the limit",
+          "[verdict]") {
+  // Limit 5 A/s (the default), start-up 2 s, rows every 1 ms to 10 s: the windows are the
+  // seconds [2 + w, 3 + w), each holding the pairs whose first row lies in it, and a window's
+  // rate is its sum |di| over the 1.000 s its pairs cover. The current is 1 A but for one-row
+  // spikes (up and back: twice the spike's height of variation, both pairs in the spike's
+  // window), so each window's rate is exact in binary: no rounding at any comparison.
+  auto spikes = [](long long first_ms, int count, double height_A) {
+    return [=](long long k) {
+      return k >= first_ms && k < first_ms + 10 * count && (k - first_ms) % 10 == 5 ? height_A
+                                                                                    : 0.0;
+    };
+  };
+  auto judged = [](const std::vector<std::function<double(long long)>>& parts) {
+    return run(10.0,
+               [&](double t) {
+                 Row r = startUp(t);
+                 const long long k = std::llround(t * 1000);
+                 for (const auto& part : parts) r.current_A += part(k);
+                 return r;
+               })
+        .verdict(true);
+  };
+  SECTION("6 A/s in [3 s, 4 s) is the first, though far below the worst second's 90 A/s") {
+    // [3, 4): 3 spikes of 1 A = 6 A/s, above 5 but under twice it; [5, 6): 45 spikes = 90 A/s.
+    // Whole run: (6 + 90) A over the 8 s after start-up = 12.0 A/s, above the limit.
+    const Verdict v = judged({spikes(3000, 3, 1.0), spikes(5000, 45, 1.0)});
+    REQUIRE(v.reasons.size() == 1);
+    const VerdictReason& r = v.reasons[0];
+    CHECK(r.what == "chattering");
+    CHECK(r.level == VerdictLevel::NotOk);  // 12 A/s is beyond 5 A/s x 1.5
+    CHECK(r.t_s == 3.0);
+    CHECK_THAT(r.text, Catch::StartsWith("Current chattering 12.0 A/s after start-up"));
+    CHECK_THAT(r.text, Catch::Contains("(first above it in the second from 3.000 s; worst "
+                                       "90.0 A/s in the second from 5.000 s)"));
+  }
+  SECTION("a second at exactly the limit is not above it: the next one, at 6 A/s, is first") {
+    // [3, 4): 5 spikes of 0.5 A = 5 A/s exactly; [4, 5): 6 A/s; [5, 6): 90 A/s.
+    const Verdict v = judged({spikes(3000, 5, 0.5), spikes(4000, 3, 1.0), spikes(5000, 45, 1.0)});
+    REQUIRE(v.reasons.size() == 1);
+    CHECK(v.reasons[0].what == "chattering");
+    CHECK(v.reasons[0].t_s == 4.0);
+    CHECK_THAT(v.reasons[0].text, Catch::Contains("first above it in the second from 4.000 s"));
+  }
+}
+
 TEST_CASE("Stop contact anywhere in the run and an abort are not OK", "[verdict]") {
   SECTION("the knee at the 0 deg stop at 1.2 s (inside start-up: still counted)") {
     const Verdict v = run(10.0, [](double t) {
