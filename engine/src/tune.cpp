@@ -18,6 +18,7 @@
 #include "kjosim/control_law.h"
 #include "kjosim/study.h"
 #include "kjosim/study_presets.h"
+#include "tune_judge.h"
 
 namespace kjosim {
 
@@ -114,25 +115,6 @@ std::vector<TuneRunFigures> runBatch(const std::vector<Scenario>& scenarios,
   return out;
 }
 
-/// The limits a run is held to (the profile's clinical limits).
-struct Limits {
-  double max_error_deg, max_current_A, max_chattering_A_per_s;
-};
-
-Limits limitsOf(const Scenario& sc) {
-  const ClinicalLimits& c = sc.profile.clinical;
-  return {c.max_error_deg, c.max_current_percent / 100.0 * sc.profile.drive.i_max_A,
-          c.max_chattering_A_per_s};
-}
-
-/// Relative violation of the run's limits (0 when all hold), and whether each holds with
-/// `margin` headroom.
-struct Judgement {
-  bool pass = false;
-  bool with_margin = false;
-  double violation = 0.0;
-};
-
 /// How far a ratio value/limit breaks its limit: r - 1 up to 10 times the limit, then growing
 /// with log(r) without a cap. Graded all the way, so that among sets which all break a limit by
 /// far (a device's encoder makes the chattering hundreds of times its limit) the search still
@@ -142,6 +124,16 @@ double violationOf(double r) {
   if (r <= 1.0) return 0.0;
   if (r <= 11.0) return r - 1.0;
   return 10.0 + std::log(r / 11.0);
+}
+
+}  // namespace
+
+namespace tune_detail {
+
+Limits limitsOf(const Scenario& sc) {
+  const ClinicalLimits& c = sc.profile.clinical;
+  return {c.max_error_deg, c.max_current_percent / 100.0 * sc.profile.drive.i_max_A,
+          c.max_chattering_A_per_s};
 }
 
 Judgement judge(const TuneRunFigures& f, const Limits& lim, double margin) {
@@ -164,6 +156,15 @@ Judgement judge(const TuneRunFigures& f, const Limits& lim, double margin) {
   j.with_margin = j.pass && headroom;
   return j;
 }
+
+}  // namespace tune_detail
+
+namespace {
+
+using tune_detail::judge;
+using tune_detail::Judgement;
+using tune_detail::Limits;
+using tune_detail::limitsOf;
 
 /// The checks a run breaks, in TuneFailureCount's words; "verdict" only when no limit broke (a
 /// broken limit makes the verdict not OK too: the limit is the cause to name).

@@ -13,6 +13,7 @@
 #include "kjosim/control_law.h"
 #include "kjosim/tune_io.h"
 #include "test_support.h"
+#include "tune_judge.h"
 
 namespace kjosim {
 namespace {
@@ -170,6 +171,44 @@ TEST_CASE("tune: plant variants scale J and tau_g with the mass, B and A with th
   CHECK(w.gravity_Nm == Approx(v.gravity_Nm).epsilon(1e-12));
   CHECK(w.viscous_Nms_per_rad == Approx(v.viscous_Nms_per_rad).epsilon(1e-12));
   CHECK(w.coulomb_Nm == Approx(v.coulomb_Nm).epsilon(1e-12));
+}
+
+TEST_CASE("tune: a run whose only broken limit is the chattering fails the judgement", "[tune]") {
+  // The default profile's limits: 5 deg, 80 % of 8 A, 5 A/s.
+  const tune_detail::Limits limits = tune_detail::limitsOf(shortScenario());
+  CHECK(limits.max_error_deg == 5.0);
+  CHECK(limits.max_current_A == Approx(6.4));
+  CHECK(limits.max_chattering_A_per_s == 5.0);
+  // Hand-built figures: error and current at half their limits, the verdict OK, so that the
+  // chattering figure alone decides (in a real run a chattering that breaks its limit makes the
+  // verdict say so too, and hides the figure's own check).
+  TuneRunFigures f;
+  f.ran = true;
+  f.max_error_deg = 2.5;
+  f.peak_current_A = 3.2;
+  f.verdict = VerdictLevel::Ok;
+  const double margin = 0.1;
+  SECTION("7.5 A/s, 1.5 times the limit: fails, by 0.5") {
+    f.chattering_A_per_s = 7.5;
+    const tune_detail::Judgement j = tune_detail::judge(f, limits, margin);
+    CHECK_FALSE(j.pass);
+    CHECK_FALSE(j.with_margin);
+    CHECK(j.violation == Approx(0.5));
+  }
+  SECTION("4.75 A/s, 95 % of the limit: passes, without the 10 % headroom") {
+    f.chattering_A_per_s = 4.75;
+    const tune_detail::Judgement j = tune_detail::judge(f, limits, margin);
+    CHECK(j.pass);
+    CHECK_FALSE(j.with_margin);
+    CHECK(j.violation == 0.0);
+  }
+  SECTION("2.5 A/s: passes with the headroom") {
+    f.chattering_A_per_s = 2.5;
+    const tune_detail::Judgement j = tune_detail::judge(f, limits, margin);
+    CHECK(j.pass);
+    CHECK(j.with_margin);
+    CHECK(j.violation == 0.0);
+  }
 }
 
 TEST_CASE("tune: a candidate that fails the nominal run is not checked further (fail fast)",
