@@ -9,9 +9,16 @@ if(KJOSIM_BUILD_FUZZ)
   target_compile_options(kjosim_cli_scripts PRIVATE -fsanitize=fuzzer-no-link)
 endif()
 
+# The prologue every command shares (cli_common.h: exit codes, Ctrl-C, shared option parsers),
+# a library of its own so that tests/cli/cli_common_test.cpp links it alone.
+add_library(kjosim_cli_common STATIC cli_common.cpp)
+target_include_directories(kjosim_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(kjosim_cli_common PUBLIC kjosim_engine PRIVATE kjosim_warnings)
+
 add_executable(kjosim-cli kjosim_cli.cpp paper_figures.cpp study_command.cpp
   study_emit.cpp study_shards_check.cpp tune_command.cpp device_option.cpp cli_man_page.cpp man_page.cpp)
-target_link_libraries(kjosim-cli PRIVATE kjosim_cli_scripts kjosim_engine CLI11::CLI11 kjosim_warnings)
+target_link_libraries(kjosim-cli PRIVATE kjosim_cli_common kjosim_cli_scripts kjosim_engine
+  CLI11::CLI11 kjosim_warnings)
 target_compile_definitions(kjosim-cli PRIVATE KJOSIM_VERSION="${PROJECT_VERSION}")
 
 if(KJOSIM_BUILD_GUI AND TARGET kjosim_ui)

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_common.h"
 #include "cli_man_page.h"
 #include "device_option.h"
 #include "kjosim/control_law.h"
@@ -38,14 +39,10 @@ namespace {
 using namespace kjosim;
 namespace fs = std::filesystem;
 
-constexpr int kExitOk = 0;
-constexpr int kExitInvalid = 2;
-constexpr int kExitAborted = 3;
-
-int reportProblems(const Problems& problems) {
-  for (const auto& p : problems) std::cerr << p.str() << "\n";
-  return kExitInvalid;
-}
+using cli::kExitAborted;
+using cli::kExitInvalid;
+using cli::kExitOk;
+using cli::reportProblems;
 
 int usageError(const std::string& message) {
   std::cerr << "kjosim-cli: " << printableText(message) << "\nRun 'kjosim-cli --help' for usage.\n";
@@ -116,14 +113,7 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
           {"", std::string("--") + flag, "must be " + list + " (got \"" + token + "\")"});
     }
   };
-  if (!o.controller.empty()) {
-    if (const ControlLawInfo* law = findControlLaw(o.controller)) {
-      sc.controller.type = law->type;
-    } else {
-      problems.push_back({"", "--controller",
-                          "must be " + controlLawTokens("|") + " (got \"" + o.controller + "\")"});
-    }
-  }
+  cli::applyControllerOption(o.controller, sc, problems);  // a problem, then the other flags
   pick(kSwitchingNames, o.switching, "switching", sc.controller.switching);
   pick(kRegressorNames, o.regressor, "regressor", sc.controller.regressor);
   pick(kInitialEstimateNames, o.psi0, "psi0", sc.controller.psi0);
@@ -153,17 +143,12 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
       continue;
     }
     const std::string text = s.substr(eq + 1);
-    double value = 0.0;
-    std::size_t used = 0;
-    try {
-      value = std::stod(text, &used);
-    } catch (...) {
-      used = 0;
-    }
-    if (used == 0 || used != text.size()) {
+    const std::optional<double> number = cli::parseWholeNumber(text);
+    if (!number) {
       problems.push_back({"", "--set " + name, "value must be a number (got \"" + text + "\")"});
       continue;
     }
+    const double value = *number;
     const auto& device = deviceSettingNames();
     const bool of_profile = std::find(device.begin(), device.end(), name) != device.end();
     const std::string err = name == "i_max" ? setNumberField(sc.profile, "i_max_A", value)

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <vector>
 
+#include "cli_common.h"
 #include "kjosim/io.h"
 #include "kjosim/paper.h"
 #include "kjosim/schema.h"
@@ -23,9 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using kjosim::paper::FigureParams;
-
-constexpr int kExitOk = 0;
-constexpr int kExitInvalid = 2;
 
 /// One figure: its data file, gnuplot script, caption and what differs from the paper.
 struct Figure {
@@ -426,10 +424,7 @@ int paperCommand(const PaperOptions& o) {
   }
   Problems problems;
   const auto profile = resolveProfile("reference-adult", defaultProfileDirs(), problems);
-  if (!profile) {
-    for (const auto& p : problems) std::cerr << p.str() << "\n";
-    return kExitInvalid;
-  }
+  if (!profile) return reportProblems(problems);
   std::vector<paper::NamedProfile> others;  // the other bundled patients (robustness row)
   for (const auto& e : listProfiles(defaultProfileDirs()))
     if (e.bundled && e.profile && e.name != "reference-adult")

@@ -3,14 +3,13 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 
+#include "cli_common.h"
 #include "kjosim/io.h"
 #include "kjosim/study.h"
 #include "kjosim/study_folder.h"
@@ -21,22 +20,6 @@ namespace kjosim::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr int kExitOk = 0;
-constexpr int kExitInvalid = 2;
-constexpr int kExitCancelled = 130;  // the shell's code for "ended by SIGINT"
-
-std::atomic<bool> g_cancel{false};  // lock-free: set from the signal handler
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void onInterrupt(int) {
-  g_cancel.store(true);
-}
-
-int report(const Problems& problems) {
-  for (const auto& p : problems) std::cerr << p.str() << "\n";
-  return kExitInvalid;
-}
 
 /// The folder of --export-member: made if missing (its parent must exist).
 bool prepareOutDir(const std::string& dir, Problems& problems) {
@@ -221,9 +204,9 @@ StudyCommands addStudyCommands(CLI::App& app, StudyOptions& o) {
 int studyCommand(const StudyOptions& o) {
   Problems problems;
   const auto shard = parseShard(o.shard, problems);
-  if (!shard) return report(problems);
+  if (!shard) return reportProblems(problems);
   auto study = loadStudy(o.file, defaultProfileDirs(), problems);
-  if (!study) return report(problems);
+  if (!study) return reportProblems(problems);
   if (o.export_member_given && (!o.shard.empty() || !o.emit.kind.empty())) {
     // It runs nothing, and its ID is a run of the whole study: a shard or an emit would be
     // silently ignored, so the combination is refused rather than guessed at.
@@ -232,18 +215,18 @@ int studyCommand(const StudyOptions& o) {
                             (o.shard.empty() ? "--emit" : "--shard") +
                             " (it writes one run's session without running; the ID is a run "
                             "of the whole study)"});
-    return report(problems);
+    return reportProblems(problems);
   }
   if (shard->count > study->runs()) {
     problems.push_back({"", "--shard",
                         "N must be at most the study's " + std::to_string(study->runs()) +
                             " runs, so that every shard has runs (got \"" + o.shard + "\"; shard " +
                             std::to_string(study->runs() + 1) + " would run nothing)"});
-    return report(problems);
+    return reportProblems(problems);
   }
   if (!o.emit.kind.empty()) {
     const int code = emitStudy(o.emit, *study, o.out_dir, o.jobs, problems);
-    return code == kExitOk ? code : report(problems);
+    return code == kExitOk ? code : reportProblems(problems);
   }
   const StudySamples samples = sampleStudy(*study);
   if (o.export_member_given) {
@@ -251,32 +234,28 @@ int studyCommand(const StudyOptions& o) {
       problems.push_back({"", "--export-member",
                           "must be a run from 0 to " + std::to_string(study->runs() - 1) +
                               " (got " + std::to_string(o.export_member) + ")"});
-      return report(problems);
+      return reportProblems(problems);
     }
-    if (!prepareOutDir(o.out_dir, problems)) return report(problems);
+    if (!prepareOutDir(o.out_dir, problems)) return reportProblems(problems);
     const fs::path path =
         fs::path(o.out_dir) / ("member-" + std::to_string(o.export_member) + ".json");
     if (!writeFile(path, memberSessionJson(*study, samples, o.export_member), problems))
-      return report(problems);
+      return reportProblems(problems);
     std::cout << path.string() << "\n";
     return kExitOk;
   }
-  if (!checkOutDir(o.out_dir, problems)) return report(problems);
+  if (!checkOutDir(o.out_dir, problems)) return reportProblems(problems);
 
   StudyRunOptions run;
   run.jobs = o.jobs;
   run.shard = *shard;
-  run.cancel = &g_cancel;
   ProgressLine line(::isatty(STDERR_FILENO) == 1);
   run.progress = [&line](long long done, long long total) { line.update(done, total); };
-  g_cancel = false;
-  struct sigaction action {
-  }, previous{};
-  action.sa_handler = onInterrupt;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, &previous);
-  StudyRunResult result = runStudy(*study, run);
-  sigaction(SIGINT, &previous, nullptr);
+  StudyRunResult result = [&] {
+    const CancelOnInterrupt interrupt;  // Ctrl-C cancels the runs only, not the writing
+    run.cancel = interrupt.flag();
+    return runStudy(*study, run);
+  }();
   line.end();
   if (result.cancelled) {
     std::cerr << "kjosim-cli: study cancelled after " << result.runs_done
@@ -287,7 +266,7 @@ int studyCommand(const StudyOptions& o) {
       shard->count > 1 ? std::to_string(shard->index) + "/" + std::to_string(shard->count) : "";
   if (!writeOutputs(o.out_dir, *study, samples, result.results, result.envelope, shard_text,
                     problems))
-    return report(problems);
+    return reportProblems(problems);
   std::cout << studyVerdictWords(*study, samples, result.results) << "\n";
   return kExitOk;
 }
@@ -295,10 +274,10 @@ int studyCommand(const StudyOptions& o) {
 int studyMergeCommand(const StudyOptions& o) {
   Problems problems;
   if (!checkMergeOut(o.out_dir, o.merge_dirs, problems) || !checkOutDir(o.out_dir, problems))
-    return report(problems);
+    return reportProblems(problems);
   std::vector<ShardFolderText> shards;
   if (!checkShardFolders(o.merge_dirs, defaultProfileDirs(), problems, &shards))
-    return report(problems);
+    return reportProblems(problems);
   std::optional<Study> study;
   std::vector<MemberResult> results;
   StudyEnvelope envelope;
@@ -307,17 +286,17 @@ int studyMergeCommand(const StudyOptions& o) {
     const fs::path d(shard.dir);
     if (!study) {
       study = parseStudy(shard.study, (d / "study.json").string(), defaultProfileDirs(), problems);
-      if (!study) return report(problems);
+      if (!study) return reportProblems(problems);
       results.resize(static_cast<std::size_t>(study->runs()));
       envelope = StudyEnvelope(study->gridPoints(), study->envelopeBins());
     }
     StudyEnvelope part(study->gridPoints(), study->envelopeBins());
     if (!parseMembersCsv(shard.members, (d / "members.csv").string(), *study, results, problems) ||
         !parseEnvelopeState(shard.state, (d / "envelope-state.csv").string(), part, problems))
-      return report(problems);
+      return reportProblems(problems);
     envelope.merge(part);
   }
-  if (!study) return report(problems);
+  if (!study) return reportProblems(problems);
   long long missing = 0, first_missing = -1;
   for (std::size_t r = 0; r < results.size(); ++r) {
     if (results[r].ran()) continue;
@@ -328,11 +307,11 @@ int studyMergeCommand(const StudyOptions& o) {
                         std::to_string(missing) + " of " + std::to_string(results.size()) +
                             " runs are in none of the folders (first: run " +
                             std::to_string(first_missing) + "); give every shard"});
-    return report(problems);
+    return reportProblems(problems);
   }
   const StudySamples samples = sampleStudy(*study);
   if (!writeOutputs(o.out_dir, *study, samples, results, envelope, "", problems))
-    return report(problems);
+    return reportProblems(problems);
   std::cout << studyVerdictWords(*study, samples, results) << "\n";
   return kExitOk;
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cli_common.h"
 #include "kjosim/io.h"
 #include "kjosim/study_io.h"
 
@@ -13,8 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitOk = 0;
-constexpr int kExitInvalid = 2;
 constexpr long long kMaxShards = 10000;  // parseShard's bound for --shard K/N
 
 bool writeScript(const fs::path& path, const std::string& text, bool executable,

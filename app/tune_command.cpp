@@ -3,13 +3,12 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "cli_common.h"
 #include "kjosim/control_law.h"
 #include "kjosim/io.h"
 #include "kjosim/tune.h"
@@ -20,35 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitOk = 0;
-constexpr int kExitInvalid = 2;
-constexpr int kExitCancelled = 130;  // the shell's code for "ended by SIGINT"
-
-std::atomic<bool> g_cancel{false};  // lock-free: set from the signal handler
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void onTuneInterrupt(int) {
-  g_cancel.store(true);
-}
-
 int report(const std::vector<std::string>& problems) {
   for (const auto& p : problems) std::cerr << "kjosim-cli tune: " << printableText(p) << "\n";
   return kExitInvalid;
-}
-
-int report(const Problems& problems) {
-  for (const auto& p : problems) std::cerr << p.str() << "\n";
-  return kExitInvalid;
-}
-
-std::optional<double> parseNumber(const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (...) {
-  }
-  return std::nullopt;
 }
 
 /// The box: the law's default, less --fix keys, with --param KEY=LOW:HIGH[:log|:lin] replacing
@@ -85,9 +58,9 @@ std::vector<TuneParameter> boxOf(const TuneCliOptions& o, ControllerType type,
       }
     }
     const auto colon = rest.find(':');
-    const auto low = parseNumber(rest.substr(0, colon));
+    const auto low = parseWholeNumber(rest.substr(0, colon));
     const auto high =
-        colon == std::string::npos ? std::nullopt : parseNumber(rest.substr(colon + 1));
+        colon == std::string::npos ? std::nullopt : parseWholeNumber(rest.substr(colon + 1));
     if (!low || !high) {
       problems.push_back("--param " + text + ": must be KEY=LOW:HIGH with two numbers");
       continue;
@@ -114,15 +87,7 @@ std::optional<Scenario> scenarioOf(const TuneCliOptions& o, Problems& problems) 
   // and the tuned session carries the device settings (it is the base with new gains).
   applyDeviceOptions(o.device, sc, problems);
   if (!problems.empty()) return std::nullopt;
-  if (!o.controller.empty()) {
-    if (const ControlLawInfo* law = findControlLaw(o.controller)) {
-      sc.controller.type = law->type;
-    } else {
-      problems.push_back({"", "--controller",
-                          "must be " + controlLawTokens("|") + " (got \"" + o.controller + "\")"});
-      return std::nullopt;
-    }
-  }
+  if (!applyControllerOption(o.controller, sc, problems)) return std::nullopt;
   return sc;
 }
 
@@ -199,7 +164,7 @@ CLI::App* addTuneCommand(CLI::App& app, TuneCliOptions& o) {
 int tuneCommand(const TuneCliOptions& o) {
   Problems problems;
   auto base = scenarioOf(o, problems);
-  if (!base) return report(problems);
+  if (!base) return reportProblems(problems);
   std::vector<std::string> issues;
   TuneOptions options;
   options.box = boxOf(o, base->controller.type, issues);
@@ -233,15 +198,11 @@ int tuneCommand(const TuneCliOptions& o) {
 
   ProgressLine line(::isatty(STDERR_FILENO) == 1);
   options.progress = [&line](const TuneProgress& p) { line.update(p); };
-  options.cancel = &g_cancel;
-  g_cancel = false;
-  struct sigaction action {
-  }, previous{};
-  action.sa_handler = onTuneInterrupt;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, &previous);
-  const TuneResult result = tuneController(*base, options);
-  sigaction(SIGINT, &previous, nullptr);
+  const TuneResult result = [&] {
+    const CancelOnInterrupt interrupt;  // Ctrl-C cancels the tuning only, not what follows
+    options.cancel = interrupt.flag();
+    return tuneController(*base, options);
+  }();
   line.end();
   if (result.invalid) return report(std::vector<std::string>{result.message});
   if (result.cancelled) {
@@ -265,7 +226,7 @@ int tuneCommand(const TuneCliOptions& o) {
     std::cout << "wrote " << o.out << "; no report: --out is a device or FIFO, not a file\n";
   else
     std::cout << "wrote " << o.out << " and " << report_path << "\n";
-  return result.target_met ? kExitOk : kExitTuneTargetMissed;
+  return result.target_met ? kExitOk : kExitTargetMissed;
 }
 
 }  // namespace kjosim::cli

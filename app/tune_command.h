@@ -33,12 +33,10 @@ struct TuneCliOptions {
 /// Registers `tune` on `app`, filling `options`.
 CLI::App* addTuneCommand(CLI::App& app, TuneCliOptions& options);
 
-/// Exit codes (also in the command's help and docs/tuning.md): 0 tuned, the target met and every
-/// check passed; 4 the best set found is written but it misses the target or a check (the
-/// message says which); 2 bad usage or invalid input, nothing written; 130 cancelled (Ctrl-C),
+/// Exit codes (cli_common.h; also in the command's help and docs/tuning.md): 0 tuned, the target
+/// met and every check passed; 4 the best set found is written but it misses the target or a check
+/// (the message says which); 2 bad usage or invalid input, nothing written; 130 cancelled (Ctrl-C),
 /// nothing written.
 int tuneCommand(const TuneCliOptions& options);
-
-inline constexpr int kExitTuneTargetMissed = 4;
 
 }  // namespace kjosim::cli
