@@ -27,6 +27,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cli_common.h"
 #include "gui_options.h"
 #include "kjosim/control_law.h"
 #include "kjosim/metrics.h"
@@ -39,7 +40,7 @@ namespace {
 
 using namespace kjosim;
 
-constexpr int kExitInvalid = 2;
+using cli::kExitInvalid;
 
 template <std::size_t N>
 int indexOf(const std::array<std::string_view, N>& names, const QString& token) {

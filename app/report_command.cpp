@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string_view>
 
+#include "cli_common.h"
 #include "kjosim/control_law.h"
 #include "kjosim/io.h"
 #include "kjosim/ui/compare.h"
@@ -16,9 +17,9 @@ namespace kjosim::app {
 
 namespace {
 
-constexpr int kExitWritten = 0;
-constexpr int kExitNotWritten = 1;
-constexpr int kExitInvalid = 2;
+using cli::kExitInvalid;
+using cli::kExitNotWritten;
+using cli::kExitOk;
 
 int fail(int code, const QString& message) {
   // Messages quote the session's text (and paths): nothing raw reaches the terminal.
@@ -116,7 +117,7 @@ int runReportCommand(const ReportCommand& c) {
   if (!writeReport(in, c.output_pdf, &error)) {
     return fail(kExitNotWritten, c.output_pdf + ": report not written: " + error);
   }
-  return kExitWritten;
+  return kExitOk;  // the PDF written
 }
 
 }  // namespace kjosim::app
