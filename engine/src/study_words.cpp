@@ -242,9 +242,26 @@ std::string countOf(long long n, long long total) {
   return n == total && total > 1 ? "all " + std::to_string(total) : std::to_string(n);
 }
 
-/// The words for one population (the whole study, or one grid point): "safe for 194 of 200
-/// <noun>; in 6 (not OK), the drive reaches its current limit during the fast flexion at
-/// t ≈ 3.3 s, all of them with body mass above +12 %".
+/// How many runs are fully OK, with cautions and not OK, so the words agree with the verdict chip
+/// (the worst level): "0 of 200 likely variations of this patient are fully OK, 200 with
+/// cautions, none not OK"; "all 10 ... are fully OK" when every run is.
+std::string levelCountsWords(const std::vector<const MemberResult*>& runs, const std::string& noun,
+                             const std::string& nouns) {
+  long long n[3] = {0, 0, 0};
+  for (const auto* r : runs) ++n[static_cast<int>(r->level)];
+  const auto total = static_cast<long long>(runs.size());
+  if (n[0] == total)
+    return total == 1 ? "the one " + noun + " is fully OK"
+                      : "all " + std::to_string(total) + " " + nouns + " are fully OK";
+  auto count = [](long long k) { return k == 0 ? std::string("none") : std::to_string(k); };
+  return std::to_string(n[0]) + " of " + std::to_string(total) + " " + (total == 1 ? noun : nouns) +
+         (n[0] == 1 ? " is" : " are") + " fully OK, " + count(n[1]) + " with cautions, " +
+         count(n[2]) + " not OK";
+}
+
+/// The words for one population (the whole study, or one grid point): "194 of 200 <nouns> are
+/// fully OK, 6 with cautions, none not OK; in 6 (caution), the current chatters during the fast
+/// flexion at t ≈ 3.3 s, all of them with body mass above +12 %".
 std::string populationWords(const Study& st, const StudySamples& samples, const Phases& phases,
                             const std::vector<const MemberResult*>& runs, const std::string& noun,
                             const std::string& nouns) {
@@ -258,13 +275,7 @@ std::string populationWords(const Study& st, const StudySamples& samples, const 
     }
   }
   const auto total = static_cast<long long>(runs.size());
-  const auto ok = static_cast<long long>(good.size());
-  std::string s = "safe for ";
-  if (ok == total) {
-    s += total == 1 ? "the one " + noun : "all " + std::to_string(total) + " " + nouns;
-  } else {
-    s += std::to_string(ok) + " of " + std::to_string(total) + " " + (total == 1 ? noun : nouns);
-  }
+  std::string s = levelCountsWords(runs, noun, nouns);
   // Largest group first; then the worse level; then by kind (a stable order).
   std::vector<std::pair<std::string, std::vector<const MemberResult*>>> groups(by_kind.begin(),
                                                                                by_kind.end());
@@ -349,28 +360,27 @@ std::string studyVerdictWords(const Study& st, const StudySamples& samples,
     }
     return t;
   };
-  long long ok = 0, points = 0;
-  std::string all_safe;
-  long long n_all_safe = 0;
+  long long points = 0;
+  std::string all_ok;
+  long long n_all_ok = 0;
   for (long long g = 0; g < st.gridPoints(); ++g) {
     const auto& rows = at[static_cast<std::size_t>(g)];
     if (rows.empty()) continue;
     ++points;
-    const auto k = std::count_if(rows.begin(), rows.end(), [](const MemberResult* r) {
-      return r->level == VerdictLevel::Ok;
-    });
-    ok += k;
-    if (k == static_cast<long long>(rows.size())) {
-      all_safe += (all_safe.empty() ? "" : "; ") + settingsText(g);
-      ++n_all_safe;
+    if (std::all_of(rows.begin(), rows.end(),
+                    [](const MemberResult* r) { return r->level == VerdictLevel::Ok; })) {
+      all_ok += (all_ok.empty() ? "" : "; ") + settingsText(g);
+      ++n_all_ok;
     }
   }
-  std::string s = "Safe in " + std::to_string(ok) + " of " + std::to_string(ran.size()) +
-                  " runs (" + std::to_string(points) + " grid points \xC3\x97 " +
-                  std::to_string(st.members) + " " + (st.members == 1 ? noun : nouns) + "); ";
-  s += n_all_safe == 0 ? std::string("no grid point is safe for every one.")
-                       : "safe for every one at " + std::to_string(n_all_safe) + " grid point" +
-                             (n_all_safe == 1 ? "" : "s") + ": " + all_safe + ".";
+  // "8 of 10 runs (2 grid points × 5 likely variations of this patient) are fully OK, ...".
+  const std::string runs_of = "runs (" + std::to_string(points) + " grid points \xC3\x97 " +
+                              std::to_string(st.members) + " " + (st.members == 1 ? noun : nouns) +
+                              ")";
+  std::string s = capitalised(levelCountsWords(ran, "run", runs_of)) + "; ";
+  s += n_all_ok == 0 ? std::string("no grid point has every one fully OK.")
+                     : "every one is fully OK at " + std::to_string(n_all_ok) + " grid point" +
+                           (n_all_ok == 1 ? "" : "s") + ": " + all_ok + ".";
   for (long long g = 0; g < st.gridPoints(); ++g) {
     const auto& rows = at[static_cast<std::size_t>(g)];
     if (rows.empty()) continue;

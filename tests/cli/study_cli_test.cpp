@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -124,7 +125,8 @@ TEST_CASE("study: the same bytes at --jobs 1 and --jobs 2", "[study-cli]") {
   // The plain-words verdict on stdout is summary.json's "summary", word for word.
   const auto summary = nlohmann::json::parse(slurp(workDir() / "j1" / "summary.json"));
   CHECK(a.out == summary.at("summary").get<std::string>() + "\n");
-  CHECK_THAT(a.out, Catch::StartsWith("Safe in "));  // a grid: the line over all runs first
+  // A grid: the line over all runs first, its counts per level.
+  CHECK(std::regex_search(a.out, std::regex(R"(^(All 20|\d+ of 20) runs \(\d+ grid points)")));
 }
 
 TEST_CASE("study-merge: three shards = the unsharded study, byte for byte", "[study-cli]") {

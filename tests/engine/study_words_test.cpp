@@ -70,7 +70,17 @@ TEST_CASE("Study words: groups by reason kind, typical time, phase, what they sh
   for (long long m = 0; m < 10; ++m) r.push_back(result(m));
 
   SECTION("all OK") {
-    CHECK(studyVerdictWords(st, s, r) == "Safe for all 10 likely variations of this patient.");
+    CHECK(studyVerdictWords(st, s, r) == "All 10 likely variations of this patient are fully OK.");
+  }
+  SECTION("every run with a caution: the words say so, as the chip does (issue 23 item 12)") {
+    for (long long m = 0; m < 10; ++m)
+      r[static_cast<std::size_t>(m)] =
+          result(m, VerdictLevel::Caution, "chattering", 19.0 + 0.01 * static_cast<double>(m));
+    // Before: "Safe for 0 of 10 ..." beside an amber Caution chip, as if every run failed.
+    CHECK_THAT(studyVerdictWords(st, s, r),
+               Catch::StartsWith("0 of 10 likely variations of this patient are fully OK, 10 "
+                                 "with cautions, none not OK; in all 10 (caution), the current "
+                                 "chatters during the fast flexion at t \xE2\x89\x88 19 s"));
   }
   SECTION("three at the current limit, all heavy; one chattering, the only low-friction one") {
     r[6] = result(6, VerdictLevel::NotOk, "current_limit", 3.25);
@@ -79,12 +89,13 @@ TEST_CASE("Study words: groups by reason kind, typical time, phase, what they sh
     r[3] = result(3, VerdictLevel::Caution, "chattering", 19.02);
     // Paper sinusoid: at 3.31 s the reference extends near its peak speed; at 19 s it flexes.
     CHECK(studyVerdictWords(st, s, r) ==
-          "Safe for 6 of 10 likely variations of this patient; in 3 (not OK), the drive reaches "
-          "its current limit during the fast extension at t \xE2\x89\x88 3.3 s, all of them with "
+          "6 of 10 likely variations of this patient are fully OK, 1 with cautions, 3 not OK; in 3 "
+          "(not OK), the drive reaches its current limit during the fast extension at t "
+          "\xE2\x89\x88 3.3 s, all of them with "
           "body mass above +12 %; in 1 (caution), the current chatters during the fast flexion "
           "at t \xE2\x89\x88 19 s, with knee coulomb friction below 0.23 N m.");
     // The two-argument form samples the study itself: only the samples differ here.
-    CHECK(studyVerdictWords(st, r).rfind("Safe for 6 of 10 likely variations", 0) == 0);
+    CHECK(studyVerdictWords(st, r).rfind("6 of 10 likely variations", 0) == 0);
   }
   SECTION("most of them: one of four failing runs is light; times spread; mixed levels") {
     r[6] = result(6, VerdictLevel::NotOk, "error", 2.5);
@@ -92,7 +103,8 @@ TEST_CASE("Study words: groups by reason kind, typical time, phase, what they sh
     r[8] = result(8, VerdictLevel::Caution, "error", 12.0);
     r[1] = result(1, VerdictLevel::NotOk, "error", 2.2);
     CHECK(studyVerdictWords(st, s, r) ==
-          "Safe for 6 of 10 likely variations of this patient; in 4 (3 not OK, 1 caution), the "
+          "6 of 10 likely variations of this patient are fully OK, 1 with cautions, 3 not OK; in 4 "
+          "(3 not OK, 1 caution), the "
           "tracking error goes above its limit at t \xE2\x89\x88 2.5 s (median; from 2.2 s to "
           "12 s), most of them (3 of 4) with body mass above +12 %.");
   }
@@ -105,7 +117,8 @@ TEST_CASE("Study words: groups by reason kind, typical time, phase, what they sh
     // Coulomb 0.30 .. 0.38; of the OK runs (0.2213 .. 0.33) only 0.33 is above 0.3. At 4.2 s
     // the sinusoid extends at half its peak speed: not "fast".
     CHECK(studyVerdictWords(st, s, r) ==
-          "Safe for 5 of 10 likely variations of this patient; in 5 (not OK), the knee reaches a "
+          "5 of 10 likely variations of this patient are fully OK, none with cautions, 5 not OK; "
+          "in 5 (not OK), the knee reaches a "
           "mechanical stop during the extension at t \xE2\x89\x88 4.2 s, all of them with knee "
           "coulomb friction above 0.29 N m, the nominal patient among them.");
   }
@@ -115,7 +128,8 @@ TEST_CASE("Study words: groups by reason kind, typical time, phase, what they sh
     // Body mass -14 and +14.9 %: every OK run lies between; Coulomb 0.25 and 0.29: 7 of the 8 OK
     // runs lie above 0.25, 2 of 8 (more than a fifth) below 0.29.
     CHECK(studyVerdictWords(st, s, r) ==
-          "Safe for 8 of 10 likely variations of this patient; in 2 (not OK), the tracking error "
+          "8 of 10 likely variations of this patient are fully OK, none with cautions, 2 not OK; "
+          "in 2 (not OK), the tracking error "
           "goes above its limit during the flexion at t \xE2\x89\x88 5.0 s.");
   }
   SECTION("a run that cannot be built has no time; groups beyond three are counted") {
@@ -125,8 +139,9 @@ TEST_CASE("Study words: groups by reason kind, typical time, phase, what they sh
     r[4] = result(4, VerdictLevel::Caution, "short_run", 0.5);
     r[5] = result(5, VerdictLevel::Caution, "short_run", 0.5);
     const std::string w = studyVerdictWords(st, s, r);
-    CHECK_THAT(w, Catch::StartsWith("Safe for 5 of 10 likely variations of this patient; in 2 "
-                                    "(caution), the run ends within start-up"));
+    CHECK_THAT(w, Catch::StartsWith("5 of 10 likely variations of this patient are fully OK, 3 "
+                                    "with cautions, 2 not OK; in 2 (caution), the run ends "
+                                    "within start-up"));
     CHECK_THAT(w, Catch::Contains("; in 1 (not OK), the run is aborted during"));
     CHECK_THAT(w, Catch::Contains("; in 1 (not OK), the sampled profile breaks a profile rule "
                                   "and cannot run, with body mass below "));
@@ -141,7 +156,8 @@ TEST_CASE("Study words: groups by reason kind, typical time, phase, what they sh
     one.seeds = {0};
     std::vector<MemberResult> r1 = {result(0, VerdictLevel::NotOk, "current_limit", 2.1)};
     CHECK(studyVerdictWords(plain, one, r1) ==
-          "Safe for 0 of 1 run; in 1 (not OK), the drive reaches its current limit during the "
+          "0 of 1 run are fully OK, none with cautions, 1 not OK; in 1 (not OK), the drive reaches "
+          "its current limit during the "
           "extension at t \xE2\x89\x88 2.1 s.");
   }
 }
@@ -177,7 +193,9 @@ TEST_CASE("Study words: the phase is the run's, the start-up approach first", "[
         makeRunTrajectory(st.base, st.base.profile.patient.rest_angle_deg * M_PI / 180);
     REQUIRE(run->sample(4.0).velocity_rad_s < 0.0);  // θd falls: an extension
     CHECK(words(4.0) ==
-          "Safe for 0 of 1 run; in 1 (caution), the current chatters during the extension " + at4);
+          "0 of 1 run are fully OK, 1 with cautions, none not OK; in 1 (caution), the current "
+          "chatters during the extension " +
+              at4);
     CHECK_THAT(words(1.5), Catch::Contains("the current chatters during the approach at t"));
     // 7.0 s of the run is 4.0 s of the exercise: on the way back up, at 41 % of the peak speed.
     CHECK_THAT(words(7.0), Catch::Contains("during the flexion at t"));
@@ -185,7 +203,9 @@ TEST_CASE("Study words: the phase is the run's, the start-up approach first", "[
   SECTION("start = paper: the exercise's clock is the run's") {
     st.base.run.start = StartMode::Paper;
     CHECK(words(4.0) ==
-          "Safe for 0 of 1 run; in 1 (caution), the current chatters during the flexion " + at4);
+          "0 of 1 run are fully OK, 1 with cautions, none not OK; in 1 (caution), the current "
+          "chatters during the flexion " +
+              at4);
     CHECK_THAT(words(1.0), Catch::Contains("during the extension at t"));
     CHECK_THAT(words(4.7), Catch::Contains("during the fast flexion at t"));
   }
@@ -208,12 +228,14 @@ TEST_CASE("Study words: a grid is described per grid point", "[study-words]") {
   r[3] = result(3, VerdictLevel::NotOk, "current_limit", 3.3);
   r[4] = result(4, VerdictLevel::NotOk, "current_limit", 3.4);
   CHECK(studyVerdictWords(st, s, r) ==
-        "Safe in 8 of 10 runs (2 grid points \xC3\x97 5 likely variations of this patient); safe "
-        "for every one at 1 grid point: \xCF\x81 = 5, M\xCC\x84 = 1.\n"
-        "\xCF\x81 = 3, M\xCC\x84 = 1: safe for 3 of 5 variations; in 2 (not OK), the drive "
+        "8 of 10 runs (2 grid points \xC3\x97 5 likely variations of this patient) are fully OK, "
+        "none with cautions, 2 not OK; every one is fully OK at 1 grid point: \xCF\x81 = 5, "
+        "M\xCC\x84 = 1.\n"
+        "\xCF\x81 = 3, M\xCC\x84 = 1: 3 of 5 variations are fully OK, none with cautions, 2 not "
+        "OK; in 2 (not OK), the drive "
         "reaches its current limit during the fast extension at t \xE2\x89\x88 3.3 s, all of "
         "them with body mass above +12 %.\n"
-        "\xCF\x81 = 5, M\xCC\x84 = 1: safe for all 5 variations.");
+        "\xCF\x81 = 5, M\xCC\x84 = 1: all 5 variations are fully OK.");
 }
 
 TEST_CASE("Study words on the bundled rehearsal: every claim holds for its runs",
@@ -228,13 +250,16 @@ TEST_CASE("Study words on the bundled rehearsal: every claim holds for its runs"
   const StudySamples s = sampleStudy(*st);
   const std::string words = studyVerdictWords(*st, s, run.results);
   INFO(words);
-  long long ok = 0;
-  for (const auto& r : run.results) ok += r.level == VerdictLevel::Ok;
-  const std::string head = ok == st->runs()
-                               ? "Safe for all " + std::to_string(ok) + " likely variations"
-                               : "Safe for " + std::to_string(ok) + " of " +
-                                     std::to_string(st->runs()) + " likely variations";
-  CHECK_THAT(words, Catch::StartsWith(head + " of this patient"));
+  long long n[3] = {0, 0, 0};
+  for (const auto& r : run.results) ++n[static_cast<int>(r.level)];
+  auto count = [](long long k) { return k == 0 ? std::string("none") : std::to_string(k); };
+  const std::string head =
+      n[0] == st->runs()
+          ? "All " + std::to_string(n[0]) + " likely variations of this patient are fully OK"
+          : std::to_string(n[0]) + " of " + std::to_string(st->runs()) +
+                " likely variations of this patient " + (n[0] == 1 ? "is" : "are") + " fully OK, " +
+                count(n[1]) + " with cautions, " + count(n[2]) + " not OK";
+  CHECK_THAT(words, Catch::StartsWith(head));
   // Every "in N (...), <kind words>" group: N runs of that kind; every "all of them with
   // body mass above +X %" holds for each of them.
   const std::regex group(R"(; in (all )?(\d+) \(([^)]*)\), ([^;]*))");

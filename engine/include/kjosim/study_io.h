@@ -42,15 +42,17 @@ bool parseEnvelopeState(const std::string& text, const std::string& file, StudyE
 /// A session file that reruns run `run` alone (kjosim-cli run --session).
 std::string memberSessionJson(const Study& study, const StudySamples& samples, long long run);
 
-/// The study's verdict in plain words (summary.json `summary`, the CLI's stdout): "Safe for 194
-/// of 200 likely variations of this patient; in 6 (not OK), the drive reaches its current limit
-/// during the fast flexion at t ≈ 3.3 s, all of them with body mass above +12 %". Runs that are
+/// The study's verdict in plain words (summary.json `summary`, the CLI's stdout): "194 of 200
+/// likely variations of this patient are fully OK, none with cautions, 6 not OK; in 6 (not OK),
+/// the drive reaches its current limit during the fast flexion at t ≈ 3.3 s, all of them with
+/// body mass above +12 %" (the counts per level first, so the words agree with the study's
+/// worst level, the chip beside them; "All 200 ... are fully OK." when every run is). Runs that are
 /// not OK or caution are grouped by MemberResult::kind (largest group first, at most three
 /// shown), with the median first_t_s, the phase of the run's reference then (run time: "during
 /// the approach" before the exercise starts with start = approach), and the varied value they
 /// share against the OK runs when a threshold holds for all (or most, with the count) of them.
-/// With a grid: a first line over all runs, then one line per grid point ("ρ = 3, M̄ = 1: safe
-/// for 38 of 40 variations; ..."). Lines are separated by '\n'.
+/// With a grid: a first line over all runs, then one line per grid point ("ρ = 3, M̄ = 1: 38 of
+/// 40 variations are fully OK, 2 with cautions, none not OK; ..."). Lines are separated by '\n'.
 std::string studyVerdictWords(const Study& study, const StudySamples& samples,
                               const std::vector<MemberResult>& results);
 /// The same, sampling the study again (cheap: the samples are a few numbers per member).
