@@ -15,6 +15,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -30,6 +31,7 @@
 #include "kjosim/ui/profile_panel.h"
 #include "kjosim/ui/run_tool_bar.h"
 #include "kjosim/ui/session_document.h"
+#include "kjosim/ui/window_chrome.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -402,4 +404,39 @@ TEST_CASE("the settings keep what the user chose, not an option of one run, in K
     CHECK(s.value("run/speed_index").toInt() == picked);
     CHECK(s.value("window/tab").toInt() == tab);
   }
+}
+
+TEST_CASE("the window reopens where it was: save, restore, save again gives the same place",
+          "[session_files]") {
+  // It came back 20 px lower on every start (issue 23 item 11): the frame's position was saved
+  // and restored as if the frame's size were known, which it is not before the window is shown.
+  QTemporaryDir dir;
+  QSettings s(dir.filePath("kjosim.conf"), QSettings::IniFormat);
+  QWidget first;
+  first.setGeometry(140, 90, 900, 620);
+  first.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&first));
+  const QRect place = first.geometry();
+  saveWindowPlace(s, &first);
+  const QVariant saved = s.value("window/rect");
+  CHECK(saved.toRect() == place);
+  for (int start = 1; start <= 3; ++start) {
+    INFO("start " << start << " saved " << saved.toRect().x() << "," << saved.toRect().y());
+    QWidget next;
+    REQUIRE(restoreWindowPlace(s, &next));
+    next.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&next));
+    INFO("restored " << next.geometry().x() << "," << next.geometry().y() << " "
+                     << next.geometry().width() << "x" << next.geometry().height());
+    CHECK(next.geometry() == place);
+    CHECK(next.frameGeometry().topLeft() == first.frameGeometry().topLeft());
+    saveWindowPlace(s, &next);
+    CHECK(s.value("window/rect") == saved);
+    CHECK_FALSE(s.value("window/maximized").toBool());
+  }
+  // A place on a screen no longer there comes back on the primary screen, not off it.
+  s.setValue("window/rect", QRect(-30000, -30000, 800, 600));
+  QWidget lost;
+  REQUIRE(restoreWindowPlace(s, &lost));
+  CHECK(QGuiApplication::primaryScreen()->availableGeometry().intersects(lost.geometry()));
 }

@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QFile>
+#include <QGuiApplication>
 #include <QKeySequence>
 #include <QMainWindow>
 #include <QMenuBar>
@@ -72,10 +73,40 @@ std::unique_ptr<QSettings> openSettings() {
   return std::make_unique<QSettings>(settingsFilePath(), QSettings::IniFormat);
 }
 
+void saveWindowPlace(QSettings& s, const QWidget* window) {
+  // normalGeometry() is the client rectangle the window returns to from maximised; it is empty
+  // for a window never shown (then its geometry is the one to keep).
+  const QRect normal = window->normalGeometry();
+  s.setValue("window/rect", normal.isValid() ? normal : window->geometry());
+  s.setValue("window/maximized", window->isMaximized());
+  s.remove("window/geometry");  // the frame-based bytes of before (they carried the drift)
+}
+
+bool restoreWindowPlace(QSettings& s, QWidget* window) {
+  QRect rect = s.value("window/rect").toRect();
+  if (!rect.isValid()) return false;
+  // On a screen that is still there as it is; else moved (and shrunk) onto the primary one.
+  const QList<QScreen*> screens = QGuiApplication::screens();
+  const bool on_a_screen = std::any_of(screens.begin(), screens.end(), [&](const QScreen* screen) {
+    return screen->availableGeometry().intersects(rect);
+  });
+  if (!on_a_screen) {
+    if (const QScreen* primary = QGuiApplication::primaryScreen()) {
+      const QRect area = primary->availableGeometry();
+      rect.setSize(rect.size().boundedTo(area.size()));
+      rect.moveTopLeft(area.topLeft());
+    }
+  }
+  window->setGeometry(rect);  // the client rectangle: no frame added or guessed
+  if (s.value("window/maximized", false).toBool())
+    window->setWindowState(window->windowState() | Qt::WindowMaximized);
+  return true;
+}
+
 void saveWindowSettings(const WindowParts& p, int speed_index, int tab_index) {
   const auto settings = openSettings();
   QSettings& s = *settings;
-  s.setValue("window/geometry", p.window->saveGeometry());
+  saveWindowPlace(s, p.window);
   s.setValue("window/state", p.window->saveState());
   s.setValue("window/splitter", p.splitter->saveState());
   s.setValue("window/tab", tab_index);
@@ -86,12 +117,14 @@ void saveWindowSettings(const WindowParts& p, int speed_index, int tab_index) {
 bool restoreWindowSettings(const WindowParts& p) {
   const auto settings = openSettings();
   QSettings& s = *settings;
-  bool saved = true;
-  if (s.contains("window/geometry")) {
-    p.window->restoreGeometry(s.value("window/geometry").toByteArray());
-  } else if (QScreen* screen = QApplication::primaryScreen()) {
-    p.window->setGeometry(screen->availableGeometry());  // first start (also without a WM)
-    saved = false;
+  bool saved = restoreWindowPlace(s, p.window);
+  if (!saved && s.contains("window/geometry")) {
+    p.window->restoreGeometry(s.value("window/geometry").toByteArray());  // saved before
+    saved = true;
+  }
+  if (!saved) {
+    if (QScreen* screen = QApplication::primaryScreen())
+      p.window->setGeometry(screen->availableGeometry());  // first start (also without a WM)
   }
   p.window->restoreState(s.value("window/state").toByteArray());
   if (s.contains("window/splitter"))

@@ -44,6 +44,17 @@ void saveWindowSettings(const WindowParts& parts, int speed_index, int tab_index
 /// Restores what saveWindowSettings() kept; false when nothing was saved (first start: the
 /// window then covers the screen's available area).
 bool restoreWindowSettings(const WindowParts& parts);
+
+/// The window's place as saved: its normal (not maximised) geometry without the frame
+/// ("window/rect") and whether it is maximised ("window/maximized"). Not saveGeometry(): that
+/// keeps the frame's position and restoreGeometry() moves the frame there, so where the frame
+/// size is not known yet (X11 before the window manager decorates it, or without one) the
+/// window came back a title bar lower on every start (issue 23 item 11). Saving then restoring
+/// then saving again writes the same values.
+void saveWindowPlace(QSettings& settings, const QWidget* window);
+/// Puts the window where saveWindowPlace() found it (inside a screen's available area: a rect
+/// saved on a screen no longer there is moved onto the primary one). False when nothing is saved.
+bool restoreWindowPlace(QSettings& settings, QWidget* window);
 /// Closes every visible top-level window whose parent chain leads to `owner` (Quit closes the
 /// study results window with the main window).
 void closeOwnedWindows(QWidget* owner);
