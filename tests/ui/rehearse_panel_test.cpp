@@ -295,6 +295,17 @@ TEST_CASE("an invalid or continuous scenario is refused with the reason", "[rehe
   CHECK(panel->runButton()->isEnabled());
   CHECK(panel->refusalText()->isHidden());
 
+  // The plan names what varies and, grouped by reason, what of the choice does not apply (it
+  // said "8 fields vary; 8 of this choice do not apply", issue 23 item 12).
+  const QString plan = panel->planText()->text();
+  INFO(plan.toStdString());
+  CHECK(plan.startsWith("Varied for this patient: 8 fields (Body mass, Height, "));
+  CHECK(
+      plan.contains("Not varied: 8 of the 16 fields of this choice, as they do not apply to "
+                    "this patient: "));
+  CHECK(plan.contains("8 worked out by the profile from others (Shank + foot mass "));
+  CHECK_FALSE(plan.contains("do not apply (hover"));
+
   // Custom: nothing ticked is refused; a field the profile derives is listed as not varied.
   QComboBox* preset = panel->presetChoice();
   const int custom = preset->findData("custom");
@@ -322,6 +333,9 @@ TEST_CASE("an invalid or continuous scenario is refused with the reason", "[rehe
   REQUIRE(shank->isChecked());
   CHECK_FALSE(panel->runButton()->isEnabled());  // derived: still nothing varies
   CHECK(panel->planText()->toolTip().contains("derives"));
+  CHECK(panel->planText()->text().startsWith(
+      "Varied for this patient: no field. Not varied: the one field of this choice, as it does "
+      "not apply to this patient: 1 worked out by the profile from others (Shank + foot mass "));
   QTest::mouseClick(body, Qt::LeftButton, {}, QPoint(6, body->height() / 2));
   CHECK(panel->runButton()->isEnabled());
   const PreparedStudy prepared = panel->prepared();

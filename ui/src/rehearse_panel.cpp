@@ -8,6 +8,7 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMap>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
@@ -58,7 +59,52 @@ QString duration(double s) {
   return QString("%1 min %2 s").arg(m).arg(rest);
 }
 
+/// Why a field of the choice is left out, in a few words for the plan line (the study reader's
+/// full reason is on the hover).
+QString skipGroup(const SkippedVariation& k) {
+  if (k.why.rfind("acts only when", 0) == 0) return "not used by this patient's own-torque model";
+  if (k.why.find("derives") != std::string::npos) return "worked out by the profile from others";
+  if (k.why.find(" is 0") != std::string::npos) return "zero for this patient (± % of 0 is 0)";
+  return "refused for this profile";
+}
+
 }  // namespace
+
+QString rehearsalPlanWords(const PreparedStudy& s) {
+  // What varies, by name; then what of the choice does not and why, grouped by reason.
+  QStringList varied;
+  for (const auto& v : s.used) varied << fieldWords(v.field);
+  const int n = static_cast<int>(s.used.size());
+  QString plan = n == 0 ? QString("Varied for this patient: no field")
+                        : QString("Varied for this patient: %1 field%2 (%3)")
+                              .arg(n)
+                              .arg(n == 1 ? "" : "s")
+                              .arg(varied.join(", "));
+  if (s.spasm_seeds) plan += ", and the spasm onsets";
+  plan += ".";
+  if (!s.skipped.empty()) {
+    QStringList order;
+    QMap<QString, QStringList> by_why;
+    for (const auto& k : s.skipped) {
+      const QString why = skipGroup(k);
+      if (!by_why.contains(why)) order << why;
+      by_why[why] << fieldWords(k.variation.field);
+    }
+    QStringList groups;
+    for (const QString& why : order)
+      groups << QString("%1 %2 (%3)").arg(by_why[why].size()).arg(why, by_why[why].join(", "));
+    const int k = static_cast<int>(s.skipped.size());
+    plan += (k + n == 1 ? QString(" Not varied: the one field of this choice, as it does not "
+                                  "apply to this patient: ")
+                        : QString(" Not varied: %1 of the %2 fields of this choice, as they do "
+                                  "not apply to this patient: ")
+                              .arg(k)
+                              .arg(k + n)) +
+            groups.join("; ") + ".";
+  }
+  if (!s.spasm_seeds_skipped.empty()) plan += " The spasm onsets are not varied (hover for why).";
+  return plan;
+}
 
 RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
     : QWidget(parent), model_(model) {
@@ -327,17 +373,7 @@ void RehearsePanel::refreshPlan() {
                      prettyMessage(qs(k.why)).replace(qs(k.variation.field), "it");
     if (!s.spasm_seeds_skipped.empty())
       skipped << "Spasm onsets: " + prettyMessage(qs(s.spasm_seeds_skipped));
-    const int n = static_cast<int>(s.used.size());
-    plan = QString("For this patient %1 field%2 var%3")
-               .arg(n)
-               .arg(n == 1 ? "" : "s")
-               .arg(n == 1 ? "ies" : "y");
-    if (s.spasm_seeds) plan += ", and the spasm onsets";
-    if (!skipped.isEmpty())
-      plan += QString("; %1 of this choice do%2 not apply")
-                  .arg(skipped.size())
-                  .arg(skipped.size() == 1 ? "es" : "");
-    plan += " (hover for the list).";
+    plan = rehearsalPlanWords(s) + " Hover for each one's ± % and reason.";
     skipped_tip = "Varied:\n" + (varied.isEmpty() ? QString("nothing") : varied.join("\n"));
     if (!skipped.isEmpty())
       skipped_tip += "\n\nNot varied for this profile:\n" + skipped.join("\n");

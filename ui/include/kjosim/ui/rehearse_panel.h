@@ -48,6 +48,12 @@ class RunController;
 class ScenarioModel;
 class ScenarioViews;
 
+/// The plan line under the choice: what varies for this patient by name, then how many fields of
+/// the choice do not apply and why, grouped ("Varied for this patient: 8 fields (body mass,
+/// ...). Not varied: 8 of the 16 fields of this choice, as they do not apply to this patient:
+/// 4 worked out by the profile from others (shank mass, ...); ...").
+QString rehearsalPlanWords(const PreparedStudy& prepared);
+
 class RehearsePanel : public QWidget {
   Q_OBJECT
 
