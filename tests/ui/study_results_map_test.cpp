@@ -9,6 +9,7 @@
 #include <QTest>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "kjosim/study_io.h"
@@ -97,7 +98,21 @@ TEST_CASE("the scatter shows the variation that matters most, coloured by verdic
   for (const MemberResult& m : r.result.results) ++levels[static_cast<int>(m.level)];
   REQUIRE(levels[0] > 0);
   REQUIRE(levels[0] < 20);
-  CHECK(s->note().contains("separates"));
+  // The metric shown first is the check the most failing runs fail, with its limit line.
+  std::map<std::string, long long> kinds;
+  for (const MemberResult& m : r.result.results)
+    if (m.level != VerdictLevel::Ok) ++kinds[m.kind];
+  const auto most = std::max_element(
+      kinds.begin(), kinds.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  INFO("most often: " << most->first << " (" << most->second << ")");
+  // Here: the peak current, at i_max in every run's start-up, the same in all: nothing to plot.
+  const ScatterChoice c = chooseScatter(r.study, r.samples, r.result.results, 0);
+  CHECK(c.flat_metric == std::size_t{6});  // peak_current_A
+  CHECK(s->note().startsWith("Shown first: "));
+  CHECK(s->note().contains("the metric that best tells"));
+  CHECK(s->note().contains("has the same whole-run value in every run"));
+  const double limit = scatterLimit(r.study, s->shownMetric());
+  CHECK((std::isnan(limit) ? std::isnan(s->limitShown()) : s->limitShown() == limit));
   // Body mass (+-40 %) dominates the friction (+-1 %) whatever the metric: the second variation.
   CHECK(s->variation() == 1);
   const double rho_mass =
@@ -250,4 +265,32 @@ TEST_CASE("at the side pane's width of a 1024x700 window nothing is cut", "[stud
       CHECK(map->cellRect(c, row).bottom() < map->canvas()->height());
     }
   }
+}
+
+TEST_CASE("with no run fully OK the scatter shows the failing check, not the RMS error",
+          "[study_results]") {
+  // Every run a caution for chattering (issue 23 item 12: "Safe for 0 of 200" and a scatter of
+  // the RMS error with a garbled caption).
+  RanStudy r = runSmallStudy(smallStudy(20, 3.0));
+  for (MemberResult& m : r.result.results) {
+    m.level = VerdictLevel::Caution;
+    m.kind = "chattering";
+  }
+  const ScatterChoice c = chooseScatter(r.study, r.samples, r.result.results, 0);
+  CHECK(kStudyMetricNames[c.metric] == "chattering_index_A_per_s");
+  CHECK(c.by_failure);
+  CHECK(c.failing == 20);
+  StudyScatter s;
+  s.resize(500, 500);
+  s.show();
+  s.showResults(r.study, r.samples, r.result.results, 0);
+  CHECK(kStudyMetricNames[s.shownMetric()] == "chattering_index_A_per_s");
+  CHECK(s.limitShown() == r.study.base.profile.clinical.max_chattering_A_per_s);
+  CHECK(s.chart()->yAxis()->titleText() == "Chattering index [A/s]");
+  INFO(s.note().toStdString());
+  CHECK(
+      s.note().startsWith("Shown first: chattering, the check the runs fail most often here "
+                          "(the first reason of 20 of the 20 runs that are not fully OK, out "
+                          "of 20)."));
+  CHECK_FALSE(s.note().contains("nothing separates"));
 }

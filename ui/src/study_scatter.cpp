@@ -3,11 +3,13 @@
 #include <QComboBox>
 #include <QFormLayout>
 #include <QLabel>
+#include <QLineSeries>
 #include <QScatterSeries>
 #include <QToolTip>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "kjosim/study_stats.h"
 #include "kjosim/ui/chart_legend.h"
@@ -34,6 +36,29 @@ std::vector<std::size_t> failureMetrics() {
                         "max_error_after_reach_rad", "stop_contact_time_s", "rms_error_rad"})
     out.push_back(metricIndex(n));
   return out;
+}
+
+/// The metric column a verdict reason kind is about (verdict.h's ids), or npos for a kind no
+/// column measures (an abort, a run that could not be built or ended within start-up).
+std::size_t metricOfKind(const std::string& kind) {
+  if (kind == "current_limit") return metricIndex("saturation_time_s");
+  if (kind == "current") return metricIndex("peak_current_A");
+  if (kind == "error") return metricIndex("max_error_after_reach_rad");
+  if (kind == "chattering" || kind == "chattering_burst")
+    return metricIndex("chattering_index_A_per_s");
+  if (kind == "stop_contact") return metricIndex("stop_contact_time_s");
+  return std::string::npos;
+}
+
+/// The check's name in words, for the caption.
+QString checkWords(std::size_t k) {
+  const std::string_view n = kStudyMetricNames[k];
+  if (n == "saturation_time_s") return "time at the current limit";
+  if (n == "peak_current_A") return "peak current";
+  if (n == "max_error_after_reach_rad") return "tracking error";
+  if (n == "chattering_index_A_per_s") return "chattering";
+  if (n == "stop_contact_time_s") return "time at a mechanical stop";
+  return studyMetricLabel(k);
 }
 
 std::vector<const MemberResult*> runsAt(const Study& st, const std::vector<MemberResult>& results,
@@ -84,15 +109,40 @@ ScatterChoice chooseScatter(const Study& st, const StudySamples& samples,
   ScatterChoice c;
   c.metric = metricIndex("rms_error_rad");
   const auto runs = runsAt(st, results, g);
+  // The check the runs fail most often (what decides their verdict); a tie goes to the first of
+  // failureMetrics().
+  std::vector<long long> failing(kStudyMetricNames.size(), 0);
+  for (const MemberResult* r : runs) {
+    if (r->level == VerdictLevel::Ok) continue;
+    if (const std::size_t k = metricOfKind(r->kind); k != std::string::npos) ++failing[k];
+  }
+  for (std::size_t k : failureMetrics()) {
+    if (failing[k] > c.failing) c.failing = failing[k], c.metric = k, c.by_failure = true;
+  }
   const bool some_fail = std::any_of(runs.begin(), runs.end(),
                                      [](const auto* r) { return r->level != VerdictLevel::Ok; });
   const bool some_pass = std::any_of(runs.begin(), runs.end(),
                                      [](const auto* r) { return r->level == VerdictLevel::Ok; });
-  if (some_fail && some_pass) {
+  // A check whose whole-run value is the same for every run (peak current at i_max during the
+  // start-up) cannot show anything: then the metric that separates best.
+  if (c.by_failure) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const MemberResult* r : runs) {
+      if (std::isnan(r->metrics[c.metric])) continue;
+      lo = std::min(lo, r->metrics[c.metric]), hi = std::max(hi, r->metrics[c.metric]);
+    }
+    if (!(hi - lo > 1e-9 * std::max(1.0, std::fabs(hi)))) {
+      c.flat_metric = c.metric;
+      c.by_failure = false;
+      c.metric = metricIndex("rms_error_rad");
+    }
+  }
+  if (!c.by_failure && some_fail && some_pass) {
+    // Failing for reasons no column measures (aborts): the metric that tells them apart best.
     double best = 0.5;
     for (std::size_t k : failureMetrics()) {
       const double auc = failureSeparation(runs, k);
-      if (auc > best + 1e-12) best = auc, c.metric = k, c.by_failure = true;
+      if (auc > best + 1e-12) best = auc, c.metric = k, c.separating = true;
     }
   }
   double best = -1.0;
@@ -102,6 +152,17 @@ ScatterChoice chooseScatter(const Study& st, const StudySamples& samples,
     if (a > best) best = a, c.variation = v, c.correlation = rho;
   }
   return c;
+}
+
+double scatterLimit(const Study& st, std::size_t k) {
+  const ClinicalLimits& L = st.base.profile.clinical;
+  const std::string_view n = kStudyMetricNames[k];
+  if (n == "saturation_time_s") return L.max_current_limit_time_s;
+  if (n == "peak_current_A") return 0.01 * L.max_current_percent * st.base.profile.drive.i_max_A;
+  if (n == "max_error_after_reach_rad") return L.max_error_deg;  // shown in degrees
+  if (n == "chattering_index_A_per_s") return L.max_chattering_A_per_s;
+  if (n == "stop_contact_time_s") return L.max_stop_contact_s;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 StudyScatter::StudyScatter(QWidget* parent) : QWidget(parent) {
@@ -145,6 +206,7 @@ StudyScatter::StudyScatter(QWidget* parent) : QWidget(parent) {
     });
     dots_[l] = s;
   }
+  limit_line_ = chart_->addHorizontalLine(0.0, "limit", palette::kVermillion, true);
   legend_ = new ChartLegend(chart_->chart(), this);
   auto* form = new QFormLayout();
   form->setContentsMargins(4, 0, 4, 0);
@@ -177,6 +239,7 @@ void StudyScatter::clearScatter() {
   variation_box_->clear();
   filling_ = false;
   for (auto* s : dots_) s->clear();
+  chart_->setSeriesVisible(limit_line_, false);
   note_->setText(QString());
   legend_->refresh();
 }
@@ -206,20 +269,53 @@ void StudyScatter::showResults(const Study& study, const StudySamples& samples,
       ++ran;
       ok += r.level == VerdictLevel::Ok ? 1 : 0;
     }
-    const QString why =
-        choice.by_failure ? QString(
-                                "the metric that best separates the runs that are not OK "
-                                "from the OK ones")
-        : ok == ran ? QString("every run here is OK, so the RMS error")
-                    : QString("no run here is OK, so nothing separates them: the RMS error");
-    note_->setText(
-        QString::fromUtf8("Shown first: %1 vs %2 — %3; of the varied values it has "
-                          "the strongest rank correlation with it (ρ = %4).")
-            .arg(fieldLabel(QString::fromStdString(
-                     study.variations[static_cast<std::size_t>(choice.variation)].field)),
-                 studyMetricLabel(choice.metric), why)
-            .arg(choice.correlation, 0, 'f', 2));
+    const QString metric = studyMetricLabel(choice.metric);
+    const QString variation = fieldLabel(
+        QString::fromStdString(study.variations[static_cast<std::size_t>(choice.variation)].field));
+    QString why;
+    if (choice.by_failure) {
+      why = QString(
+                "Shown first: %1, the check the runs fail most often here (the first "
+                "reason of %2 of the %3 runs that are not fully OK, out of %4).")
+                .arg(checkWords(choice.metric))
+                .arg(choice.failing)
+                .arg(ran - ok)
+                .arg(ran);
+      const std::string_view n = kStudyMetricNames[choice.metric];
+      if (n == "chattering_index_A_per_s" || n == "peak_current_A" || n == "saturation_time_s")
+        why +=
+            " The dots are over the whole run, start-up included; the verdict compares the "
+            "line with the values after the start-up (and chattering per second too), so a "
+            "dot below the line may still be a caution.";
+      if (n == "max_error_after_reach_rad")
+        why +=
+            " The dots are from the reaching time on; the verdict judges from the end of "
+            "the start-up.";
+    } else if (choice.separating) {
+      why = QString(
+                "Shown first: %1, the metric that best tells the runs that are not OK from "
+                "the OK ones.")
+                .arg(metric);
+      if (choice.flat_metric != std::string::npos)
+        why += QString(
+                   " (The check failed most often, %1, has the same whole-run value in "
+                   "every run: nothing to plot.)")
+                   .arg(checkWords(choice.flat_metric));
+    } else {
+      why = ok == ran ? QString("Every run here is fully OK: shown first, the RMS error.")
+                      : QString("Shown first: the RMS error (no measured check failed).");
+    }
+    note_->setText(why + QString::fromUtf8(" Across: %1, the varied value most closely related "
+                                           "to it (rank correlation ρ = %2).")
+                             .arg(variation)
+                             .arg(choice.correlation, 0, 'f', 2));
   }
+}
+
+double StudyScatter::limitShown() const {
+  return limit_line_->isVisible() && !limit_line_->points().isEmpty()
+             ? limit_line_->points().front().y()
+             : std::numeric_limits<double>::quiet_NaN();
 }
 
 int StudyScatter::variation() const {
@@ -276,6 +372,18 @@ void StudyScatter::redraw() {
   const QString y_unit = studyMetricUnit(k);
   chart_->yAxis()->setTitleText(studyMetricLabel(k) +
                                 (y_unit.isEmpty() ? QString() : " [" + y_unit + "]"));
+  // The verdict's limit of this metric, kept in view.
+  const double limit = scatterLimit(*study_, k);
+  chart_->setSeriesVisible(limit_line_, std::isfinite(limit));
+  if (std::isfinite(limit)) {
+    chart_->setHorizontalLine(limit_line_, limit);
+    limit_line_->setName(QString("limit %1%2")
+                             .arg(limit, 0, 'g', 4)
+                             .arg(y_unit.isEmpty()
+                                      ? QString()
+                                      : (y_unit == QString::fromUtf8("°") ? "" : " ") + y_unit));
+    if (std::isfinite(y_hi)) y_hi = std::max(y_hi, limit), y_lo = std::min(y_lo, limit);
+  }
   if (std::isfinite(x_lo)) {
     const double pad_x = std::max(1e-9, 0.05 * (x_hi - x_lo));
     chart_->setXRange(x_lo - pad_x, x_hi + pad_x);

@@ -3,12 +3,11 @@
 // the verdict banner's Okabe-Ito colours).
 //
 // What it shows first (chooseScatter(), documented in docs/gui.md "Study results"):
-//  - the metric: with both passing and failing runs, the metric that best tells them apart --
-//    of the judged metrics (peak current, time at the current limit, chattering, max error
-//    after reaching, time at a stop, RMS error) the one with the largest rank separation
-//    (Mann-Whitney AUC: the chance that a failing run has the larger value) between the runs
-//    that are not OK (caution or not OK) and the OK ones; otherwise (all OK or none) the RMS
-//    error;
+//  - the metric: the check the most runs fail (the kind of their verdict's first reason:
+//    time at the current limit, peak current, tracking error after reaching, chattering, time
+//    at a stop), with its limit as a line; when the failing runs fail for no measured check
+//    (aborts) the metric with the largest rank separation (Mann-Whitney AUC) between failing
+//    and OK runs; when every run is OK, the RMS error;
 //  - the variation: the one with the largest |Spearman rank correlation| with that metric.
 // Both can be changed in the two drop-downs above the chart.
 //
@@ -18,12 +17,14 @@
 #pragma once
 
 #include <QWidget>
+#include <string>
 #include <vector>
 
 #include "kjosim/study.h"
 
 class QComboBox;
 class QLabel;
+class QLineSeries;
 class QScatterSeries;
 
 namespace kjosim::ui {
@@ -35,8 +36,15 @@ struct ScatterChoice {
   int variation = -1;       // index into Study::variations; -1: the study varies nothing
   std::size_t metric = 0;   // kStudyMetricNames index
   double correlation = 0;   // Spearman's rho of the variation with the metric (NaN: undefined)
-  bool by_failure = false;  // the metric was picked as the one separating failing runs
+  bool by_failure = false;  // the metric is the check the most runs fail (`failing` of them)
+  long long failing = 0;    // runs whose first reason is that check
+  bool separating = false;  // no check measured: the metric separating failing runs best
+  // The check failed most often when its value is the same in every run (npos otherwise).
+  std::size_t flat_metric = std::string::npos;
 };
+/// The metric's limit in display units (the profile's clinical limits: the verdict's), or NaN
+/// for a metric the verdict does not judge.
+double scatterLimit(const Study& study, std::size_t metric);
 ScatterChoice chooseScatter(const Study& study, const StudySamples& samples,
                             const std::vector<MemberResult>& results, long long grid_point);
 /// Spearman's rho of variation v with metric column k over the runs of a grid point.
@@ -63,6 +71,8 @@ class StudyScatter : public QWidget {
   QList<QPointF> points(int level) const;
   LiveChart* chart() const { return chart_; }
   QString note() const;
+  /// The limit line shown (NaN: none, the metric is not judged).
+  double limitShown() const;
 
  private:
   void redraw();
@@ -76,6 +86,7 @@ class StudyScatter : public QWidget {
   LiveChart* chart_ = nullptr;
   ChartLegend* legend_ = nullptr;
   QScatterSeries* dots_[3] = {nullptr, nullptr, nullptr};
+  QLineSeries* limit_line_ = nullptr;
   bool filling_ = false;
 };
 
