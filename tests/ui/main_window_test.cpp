@@ -94,6 +94,24 @@ TEST_CASE("a run from the controls fills every chart and matches a headless run"
     INFO(r.key.toStdString());
     REQUIRE(w.metricsPanel()->value(r.key) == r.value);
   }
+  // What is judged comes first (issue 23 item 12): the verdict's values after the start-up, with
+  // their limits, above the whole run's, "Max |error| incl. start-up (not judged)" among those.
+  CHECK(w.metricsPanel()->judgedValuesText().toStdString() == shown.verdict.summary);
+  CHECK_THAT(w.metricsPanel()->judgedValuesText().toStdString(),
+             Catch::Contains("max |error|") && Catch::Contains("(limit"));
+  const auto* judged_head = w.metricsPanel()->findChild<QLabel*>("judgedHeading");
+  const auto* whole_head = w.metricsPanel()->findChild<QLabel*>("unjudgedHeading");
+  const auto* judged_values = w.metricsPanel()->findChild<QLabel*>("judgedValues");
+  REQUIRE(judged_head);
+  REQUIRE(whole_head);
+  REQUIRE(judged_values);
+  QLabel* max_error = nullptr;
+  for (auto* l : w.metricsPanel()->findChildren<QLabel*>())
+    if (l->text() == "Max |error| incl. start-up (not judged)") max_error = l;
+  REQUIRE(max_error);
+  CHECK(judged_head->y() < judged_values->y());
+  CHECK(judged_values->y() < whole_head->y());
+  CHECK(whole_head->y() < max_error->y());
   REQUIRE(w.charts()->view() == ChartsPanel::View::Whole);  // finished: the whole run
   REQUIRE(w.resetAction()->isEnabled());
 

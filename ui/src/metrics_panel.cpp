@@ -110,6 +110,24 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   judged_->setToolTip(judged_help);
   grid->addWidget(judged_label_, r, 0);
   grid->addWidget(judged_, r++, 1);
+  // What is judged first (issue 23 item 12): the values the verdict uses, after the start-up,
+  // with their limits, in the verdict's own words; the whole run's metrics below, not judged.
+  auto* judged_head = new QLabel("<b>What the verdict judges</b>", this);
+  judged_head->setObjectName("judgedHeading");
+  grid->addWidget(judged_head, r++, 0, 1, 2);
+  judged_values_ = new QLabel(this);
+  judged_values_->setObjectName("judgedValues");
+  judged_values_->setWordWrap(true);
+  judged_values_->setTextFormat(Qt::PlainText);
+  judged_values_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  judged_values_->setToolTip(
+      "The values the verdict compares with the patient's clinical limits: from the end of\n"
+      "the start-up on (time at a mechanical stop: over the whole run)");
+  grid->addWidget(judged_values_, r++, 0, 1, 2);
+  auto* whole_head = new QLabel("<b>Whole run</b> (start-up included; not judged)", this);
+  whole_head->setObjectName("unjudgedHeading");
+  whole_head->setWordWrap(true);
+  grid->addWidget(whole_head, r++, 0, 1, 2);
   for (const MetricRow& row : metricRows(RunMetrics{})) {
     auto* label = new QLabel(row.label, this);
     label->setWordWrap(true);  // a narrow panel wraps the name, never cuts the value
@@ -137,6 +155,7 @@ void MetricsPanel::showMetrics(const RunMetrics& metrics, double sim_time_s,
   judged_label_->setText(metrics.verdict.startup_is_approach ? "Judged from (end of the approach)"
                                                              : "Judged from (after start-up)");
   judged_->setText(fixed(metrics.verdict.startup_end_s, 3) + " s");
+  judged_values_->setText(QString::fromStdString(metrics.verdict.summary));
   for (const MetricRow& row : metricRows(metrics)) {
     if (QLabel* l = values_.value(row.key)) {
       l->setText(row.value);
@@ -150,6 +169,7 @@ void MetricsPanel::clear(const QString& status) {
   time_->setText(QString::fromUtf8("—"));
   judged_label_->setText("Judged from");
   judged_->setText(QString::fromUtf8("—"));
+  judged_values_->setText(QString::fromUtf8("—"));
   for (QLabel* l : values_) l->setText(QString::fromUtf8("—"));
 }
 
@@ -168,6 +188,10 @@ QString MetricsPanel::timeText() const {
 
 QString MetricsPanel::judgedFromLabel() const {
   return judged_label_->text();
+}
+
+QString MetricsPanel::judgedValuesText() const {
+  return judged_values_->text();
 }
 
 QString MetricsPanel::judgedFromText() const {

@@ -49,6 +49,10 @@ class MetricsPanel : public QWidget {
   /// approach)" or "Judged from (after start-up)") and its time ("3.000 s").
   QString judgedFromLabel() const;
   QString judgedFromText() const;
+  /// The judged values first, under "What the verdict judges" (the verdict's summary: max
+  /// |error|, peak current, time at the current limit, chattering after the start-up, with their
+  /// limits); the whole run's rows follow under "Whole run (... not judged)".
+  QString judgedValuesText() const;
   /// The value labels (tests check that no value is cut).
   QList<QLabel*> valueLabels() const { return values_.values(); }
   /// Width of the value column: the widest value a day-long run prints, in this font.
@@ -59,6 +63,7 @@ class MetricsPanel : public QWidget {
   QLabel* time_ = nullptr;
   QLabel* judged_label_ = nullptr;  // the verdict's start-up (model.md §9.2)
   QLabel* judged_ = nullptr;
+  QLabel* judged_values_ = nullptr;  // the verdict's summary: what it judges, with the limits
   QHash<QString, QLabel*> values_;
 };
 
