@@ -45,7 +45,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 include(GNUInstallDirs)
 # The bundled profiles of the source tree, for tests that name a file in it. The programs do not
-# compile it in: they find their data through kjosim/data_location.h, which recognises the build
+# compile it in: they find their data through engine/io/data_location.h, which recognises the build
 # tree by this marker file (its first line: the source folder, the build tree's data root).
 set(KJOSIM_BUNDLED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/profiles")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/kjosim-build-tree.txt" "${CMAKE_CURRENT_SOURCE_DIR}\n")

@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "kjosim/control_law.h"
+#include "engine/control/control_law.h"
 
 namespace kjosim::cli {
 namespace {

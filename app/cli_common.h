@@ -9,8 +9,8 @@
 #include <optional>
 #include <string>
 
-#include "kjosim/problem.h"
-#include "kjosim/simulator.h"
+#include "engine/run/simulator.h"
+#include "engine/schema/problem.h"
 
 namespace kjosim::cli {
 
@@ -46,7 +46,7 @@ int reportProblems(const Problems& problems);
 /// The whole of `text` read as a number (std::stod; no trailing characters), else nullopt.
 std::optional<double> parseWholeNumber(const std::string& text);
 
-/// --controller TOKEN of run and tune: the law of the table of laws (kjosim/control_law.h)
+/// --controller TOKEN of run and tune: the law of the table of laws (engine/control/control_law.h)
 /// into scenario.controller.type. "" (not given) leaves it; an unknown token adds a problem
 /// naming the tokens and returns false.
 bool applyControllerOption(const std::string& token, Scenario& scenario, Problems& problems);

@@ -3,9 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 
-#include "kjosim/data_location.h"
-#include "kjosim/device_presets.h"
-#include "kjosim/io.h"
+#include "engine/io/data_location.h"
+#include "engine/io/io.h"
+#include "engine/run/device_presets.h"
 
 namespace kjosim::cli {
 

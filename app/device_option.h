@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "kjosim/problem.h"
-#include "kjosim/simulator.h"
+#include "engine/run/simulator.h"
+#include "engine/schema/problem.h"
 
 namespace CLI {
 class App;

@@ -24,12 +24,12 @@
 #include "cli_common.h"
 #include "cli_man_page.h"
 #include "device_option.h"
-#include "kjosim/control_law.h"
-#include "kjosim/data_location.h"
-#include "kjosim/io.h"
-#include "kjosim/recorder.h"
-#include "kjosim/simulator.h"
-#include "kjosim/study_io.h"
+#include "engine/control/control_law.h"
+#include "engine/io/data_location.h"
+#include "engine/io/io.h"
+#include "engine/io/recorder.h"
+#include "engine/run/simulator.h"
+#include "engine/study/study_io.h"
 #include "paper_figures.h"
 #include "study_command.h"
 #include "tune_command.h"
@@ -170,7 +170,7 @@ int runCommand(const RunOptions& o) {
     if (path.empty()) continue;
     const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : ".";
     std::error_code ec;
-    std::string why;  // refused before the run, not after it (kjosim/io.h: WriteTarget)
+    std::string why;  // refused before the run, not after it (engine/io/io.h: WriteTarget)
     if (!fs::is_directory(dir, ec)) {
       problems.push_back(
           {path, "", "cannot be written: folder " + dir.string() + " does not exist"});
@@ -284,7 +284,7 @@ int profilesCommand() {
                 e.bundled ? "bundled" : "user", p.patient.body_mass_kg, p.patient.height_m,
                 p.drive.km_Nm_per_A, p.drive.i_max_A, p.name.c_str());
   }
-  // Where each WHERE came from: the folder and the rule of kjosim/data_location.h that found it.
+  // Where each WHERE came from: the folder and the rule of engine/io/data_location.h that found it.
   const DataLocation data = locateData();
   std::printf("\nbundled: %s (%s)\nuser:    %s (%s)\n",
               dirs.bundled.empty() ? "(none)" : dirs.bundled.c_str(), data.describe().c_str(),

@@ -28,13 +28,13 @@
 #include <vector>
 
 #include "cli_common.h"
+#include "engine/control/control_law.h"
+#include "engine/run/metrics.h"
 #include "gui_options.h"
-#include "kjosim/control_law.h"
-#include "kjosim/metrics.h"
-#include "kjosim/ui/compare.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/profile_store.h"
 #include "report_command.h"
+#include "ui/run/compare.h"
+#include "ui/setup/profile_store.h"
+#include "ui/window/main_window.h"
 
 namespace {
 

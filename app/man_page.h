@@ -37,7 +37,7 @@ struct Page {
 std::string render(const Page& page);
 
 /// The sections both programs share: where the data comes from (the order of
-/// kjosim/data_location.h), the environment, the files, and SEE ALSO.
+/// engine/io/data_location.h), the environment, the files, and SEE ALSO.
 std::vector<Section> commonSections(const std::string& other_program);
 
 }  // namespace kjosim::man

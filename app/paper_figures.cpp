@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "cli_common.h"
-#include "kjosim/io.h"
-#include "kjosim/paper.h"
-#include "kjosim/schema.h"
-#include "kjosim/simulator.h"
+#include "engine/io/io.h"
+#include "engine/paper/paper.h"
+#include "engine/run/simulator.h"
+#include "engine/schema/schema.h"
 
 namespace kjosim::cli {
 namespace {
@@ -33,7 +33,7 @@ struct Figure {
   std::string script;  // gnuplot commands; the PNG is name + ".png"
 };
 
-/// A figure's data file, written by the project's file rules (kjosim/io.h FileWriter: a
+/// A figure's data file, written by the project's file rules (engine/io/io.h FileWriter: a
 /// temporary file renamed into place, never through a planted link). A failure is added to
 /// `failed` when the file is committed, at the end of its scope.
 class CsvFile {

@@ -6,12 +6,12 @@
 #include <string_view>
 
 #include "cli_common.h"
-#include "kjosim/control_law.h"
-#include "kjosim/io.h"
-#include "kjosim/ui/compare.h"
-#include "kjosim/ui/export_report.h"
-#include "kjosim/ui/profile_store.h"
-#include "kjosim/ui/report.h"
+#include "engine/control/control_law.h"
+#include "engine/io/io.h"
+#include "ui/report/report.h"
+#include "ui/run/compare.h"
+#include "ui/setup/profile_store.h"
+#include "ui/window/export_report.h"
 
 namespace kjosim::app {
 

@@ -1,6 +1,6 @@
 // kjosim --session S.json --report OUT.pdf: the clinic report of a session, headless (no window;
 // main() selects the offscreen platform before the QApplication exists). The session is run to
-// its end (kjosim/ui/report.h: deterministic, so the report matches any other run of it), with
+// its end (ui/report/report.h: deterministic, so the report matches any other run of it), with
 // the --compare runs if given, and the PDF is written atomically.
 //
 // Main thread, with a QApplication (offscreen).

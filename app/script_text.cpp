@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <optional>
 
-#include "kjosim/schema.h"
+#include "engine/schema/schema.h"
 
 namespace kjosim::cli {
 

@@ -16,7 +16,7 @@ namespace kjosim::cli {
 std::string shellQuote(std::string_view s);
 
 /// Why `s` may not appear in an emitted script at all, or "" when it may: it is not UTF-8, or
-/// it holds a character no text field may hold (isForbiddenCharacter in kjosim/schema.h: C0
+/// it holds a character no text field may hold (isForbiddenCharacter in engine/schema/schema.h: C0
 /// incl. newline and tab, DEL, C1, the bidi controls), which would make the script read
 /// differently from what runs, or a line or paragraph separator (U+2028, U+2029); or one of the
 /// ASCII characters in `refused` (what the context gives a meaning: "{}" for GNU Parallel's

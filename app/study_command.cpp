@@ -10,10 +10,10 @@
 #include <iostream>
 
 #include "cli_common.h"
-#include "kjosim/io.h"
-#include "kjosim/study.h"
-#include "kjosim/study_folder.h"
-#include "kjosim/study_io.h"
+#include "engine/io/io.h"
+#include "engine/study/study.h"
+#include "engine/study/study_folder.h"
+#include "engine/study/study_io.h"
 #include "study_shards_check.h"
 
 namespace kjosim::cli {
@@ -72,7 +72,7 @@ std::optional<StudyWriteFault> testWriteFault() {
   return StudyWriteFault{text.substr(0, colon), std::atoll(text.c_str() + colon + 1)};
 }
 
-/// Every file of a study folder, written whole or not at all (kjosim/study_folder.h): a
+/// Every file of a study folder, written whole or not at all (engine/study/study_folder.h): a
 /// failure part-way leaves DIR as it was.
 bool writeOutputs(const std::string& dir, const Study& st, const StudySamples& samples,
                   const std::vector<MemberResult>& results, const StudyEnvelope& envelope,

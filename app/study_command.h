@@ -1,7 +1,7 @@
 // `kjosim-cli study` and `kjosim-cli study-merge` (docs/studies.md): a population study run on
 // all cores, its members.csv, summary.json, envelope.csv and worst-session.json, and the merge
 // of shards run separately. Called from kjosim_cli.cpp's main() on its one thread; the study's
-// workers are runStudy()'s (kjosim/study.h). SIGINT during a study sets the cancel flag.
+// workers are runStudy()'s (engine/study/study.h). SIGINT during a study sets the cancel flag.
 #pragma once
 
 #include <string>

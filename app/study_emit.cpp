@@ -6,8 +6,8 @@
 #include <iostream>
 
 #include "cli_common.h"
-#include "kjosim/io.h"
-#include "kjosim/study_io.h"
+#include "engine/io/io.h"
+#include "engine/study/study_io.h"
 
 namespace kjosim::cli {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "kjosim/problem.h"
-#include "kjosim/study.h"
+#include "engine/schema/problem.h"
+#include "engine/study/study.h"
 #include "study_scripts.h"
 
 namespace CLI {

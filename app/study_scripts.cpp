@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "kjosim/io.h"
+#include "engine/io/io.h"
 #include "script_text.h"
 
 namespace kjosim::cli {

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "kjosim/problem.h"
-#include "kjosim/study.h"
+#include "engine/schema/problem.h"
+#include "engine/study/study.h"
 
 namespace kjosim::cli {
 

@@ -7,9 +7,9 @@
 #include <optional>
 #include <set>
 
-#include "kjosim/study.h"
-#include "kjosim/study_folder.h"
-#include "kjosim/study_io.h"
+#include "engine/study/study.h"
+#include "engine/study/study_folder.h"
+#include "engine/study/study_io.h"
 
 namespace kjosim::cli {
 namespace {

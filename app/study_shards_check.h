@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "kjosim/io.h"
+#include "engine/io/io.h"
 
 namespace kjosim::cli {
 

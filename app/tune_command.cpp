@@ -9,10 +9,10 @@
 #include <iostream>
 
 #include "cli_common.h"
-#include "kjosim/control_law.h"
-#include "kjosim/io.h"
-#include "kjosim/tune.h"
-#include "kjosim/tune_io.h"
+#include "engine/control/control_law.h"
+#include "engine/io/io.h"
+#include "engine/tune/tune.h"
+#include "engine/tune/tune_io.h"
 
 namespace kjosim::cli {
 namespace {

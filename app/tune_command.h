@@ -1,4 +1,4 @@
-// `kjosim-cli tune` (docs/tuning.md): the robust gain tuner of kjosim/tune.h on one scenario,
+// `kjosim-cli tune` (docs/tuning.md): the robust gain tuner of engine/tune/tune.h on one scenario,
 // writing the tuned session and tuned.report.json beside it. Called from kjosim_cli.cpp's main()
 // on its one thread; the tuner's workers are its own. SIGINT during a tuning sets the cancel
 // flag.

@@ -10,10 +10,10 @@
 #include <cstring>
 
 #include "bench_util.h"
-#include "kjosim/io.h"
-#include "kjosim/simulator.h"
-#include "kjosim/ui/charts_panel.h"
-#include "kjosim/ui/run_history.h"
+#include "engine/io/io.h"
+#include "engine/run/simulator.h"
+#include "ui/run/charts_panel.h"
+#include "ui/run/run_history.h"
 
 using namespace kjosim;
 

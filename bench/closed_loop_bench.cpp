@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "bench_util.h"
-#include "kjosim/io.h"
-#include "kjosim/recorder.h"
-#include "kjosim/simulator.h"
+#include "engine/io/io.h"
+#include "engine/io/recorder.h"
+#include "engine/run/simulator.h"
 
 using namespace kjosim;
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "bench_util.h"
-#include "kjosim/recorder.h"
+#include "engine/io/recorder.h"
 
 using namespace kjosim;
 

@@ -9,9 +9,9 @@
 #include <map>
 
 #include "bench_util.h"
-#include "kjosim/fractional.h"
-#include "kjosim/io.h"
-#include "kjosim/simulator.h"
+#include "engine/control/fractional.h"
+#include "engine/io/io.h"
+#include "engine/run/simulator.h"
 
 using namespace kjosim;
 

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "bench_util.h"
-#include "kjosim/io.h"
-#include "kjosim/plant.h"
-#include "kjosim/simulator.h"
+#include "engine/io/io.h"
+#include "engine/model/plant.h"
+#include "engine/run/simulator.h"
 
 using namespace kjosim;
 

@@ -1,4 +1,4 @@
-// The clinic report of a 20 s run (kjosim/ui/report.h): wall time of writeReport() as the
+// The clinic report of a 20 s run (ui/report/report.h): wall time of writeReport() as the
 // headless `kjosim --session S --report OUT.pdf` calls it (the run, both layout passes, the
 // atomic write), and of its parts. Issue 15 asks <= 3 s on the 2-core machine. Offscreen unless
 // QT_QPA_PLATFORM says otherwise. The first report also pays for the fonts; the figure is the
@@ -14,8 +14,8 @@
 #include <string>
 
 #include "bench_util.h"
-#include "kjosim/io.h"
-#include "kjosim/ui/report.h"
+#include "engine/io/io.h"
+#include "ui/report/report.h"
 
 using namespace kjosim;
 

@@ -15,9 +15,9 @@
 #include <string>
 
 #include "bench_util.h"
-#include "kjosim/io.h"
-#include "kjosim/study.h"
-#include "kjosim/study_io.h"
+#include "engine/io/io.h"
+#include "engine/study/study.h"
+#include "engine/study/study_io.h"
 
 using namespace kjosim;
 

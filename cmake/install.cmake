@@ -6,7 +6,7 @@
 #   share/icons/hicolor/scalable/apps/kjosim.svg and <N>x<N>/apps/kjosim.png
 #   share/man/man1/kjosim.1.gz, kjosim-cli.1.gz
 #   share/doc/kjosim/copyright, changelog.gz (Debian policy)
-# The programs find share/kjosim relative to themselves (kjosim/data_location.h), so the prefix
+# The programs find share/kjosim relative to themselves (engine/io/data_location.h), so the prefix
 # may be anything, and moved. docs/packaging.md has the decisions.
 
 set(CMAKE_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS

@@ -1,48 +1,50 @@
 # kjosim_engine: C++17 + Eigen + nlohmann::json. No Qt.
 add_library(kjosim_engine
-  src/control_laws.cpp
-  src/controller.cpp
-  src/controller_changes.cpp
-  src/control_law_pd.cpp
-  src/fractional.cpp
-  src/human_torque.cpp
-  src/file_io.cpp
-  src/io_csv.cpp
-  src/io_documents.cpp
-  src/io_json.cpp
-  src/paper.cpp
-  src/approach.cpp
-  src/metrics.cpp
-  src/plant.cpp
-  src/problem.cpp
-  src/device.cpp
-  src/profile.cpp
-  src/profile_folders.cpp
-  src/recorder.cpp
-  src/schema.cpp
-  src/schema_doc.cpp
-  src/session_io.cpp
-  src/simulator.cpp
-  src/study.cpp
-  src/study_io.cpp
-  src/device_presets.cpp
-  src/study_presets.cpp
-  src/study_folder.cpp
-  src/study_results_io.cpp
-  src/study_words.cpp
-  src/study_stats.cpp
-  src/sliding_mode_laws.cpp
-  src/trajectory.cpp
-  src/tune.cpp
-  src/tune_io.cpp
-  src/verdict.cpp
+  control/control_laws.cpp
+  control/controller.cpp
+  control/controller_changes.cpp
+  control/control_law_pd.cpp
+  control/fractional.cpp
+  model/human_torque.cpp
+  io/file_io.cpp
+  io/io_csv.cpp
+  io/io_documents.cpp
+  io/io_json.cpp
+  paper/paper.cpp
+  model/approach.cpp
+  run/metrics.cpp
+  model/plant.cpp
+  schema/problem.cpp
+  model/device.cpp
+  model/profile.cpp
+  io/profile_folders.cpp
+  io/recorder.cpp
+  schema/schema.cpp
+  study/schema_doc.cpp
+  io/session_io.cpp
+  run/simulator.cpp
+  study/study.cpp
+  study/study_io.cpp
+  run/device_presets.cpp
+  study/study_presets.cpp
+  study/study_folder.cpp
+  study/study_results_io.cpp
+  study/study_words.cpp
+  study/study_stats.cpp
+  control/sliding_mode_laws.cpp
+  model/trajectory.cpp
+  tune/tune.cpp
+  tune/tune_io.cpp
+  model/verdict.cpp
 )
-target_include_directories(kjosim_engine PUBLIC include)
-# The gain tuner's optimisers (kjosim/tune.h): Debian's libnlopt-cxx-dev, found by its CMake
+# Includes name the file from the repository root ("engine/run/simulator.h"): the include line
+# says the folder, and the folders are the architecture (docs/architecture.md).
+target_include_directories(kjosim_engine PUBLIC ${PROJECT_SOURCE_DIR})
+# The gain tuner's optimisers (engine/tune/tune.h): Debian's libnlopt-cxx-dev, found by its CMake
 # config (cmake/nlopt_cxx/NLoptConfig.cmake, target NLopt::nlopt_cxx).
 find_package(NLopt 2.7 CONFIG REQUIRED NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
 target_link_libraries(kjosim_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt_cxx kjosim_warnings)
-# The data lookup (kjosim/data_location.h) finds an installed share/kjosim relative to the
+# The data lookup (engine/io/data_location.h) finds an installed share/kjosim relative to the
 # executable: only this relative path is compiled in, no folder of the build machine.
 file(RELATIVE_PATH KJOSIM_BINDIR_TO_DATADIR "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}")
 target_compile_definitions(kjosim_engine PRIVATE KJOSIM_BINDIR_TO_DATADIR="${KJOSIM_BINDIR_TO_DATADIR}")

@@ -17,6 +17,13 @@ add_test(NAME docs.links_selftest
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs/check_links_test.sh
           ${PROJECT_SOURCE_DIR}/tools/check-links.sh)
 
+# Every include of engine/ and ui/ keeps to the folder table of docs/architecture.md
+# (tools/check-layers.sh); the self-test plants each kind of breach in a copy and sees it refused.
+add_test(NAME docs.layers COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-layers.sh)
+add_test(NAME docs.layers_selftest
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs/check_layers_test.sh
+          ${PROJECT_SOURCE_DIR}/tools/check-layers.sh)
+
 # Sanitizer builds run every test but those labelled long_numerics (tools/dev.sh, ctest preset
 # `debug`), so they do not build the executables only those tests run: the paper's claims, the
 # paper command's test and the GUI/CLI agreement test with the GUI app it starts. `cmake --build

@@ -16,11 +16,11 @@
 #include <vector>
 
 #include "../support/process.h"
-#include "kjosim/controller_changes.h"
-#include "kjosim/io.h"
-#include "kjosim/ui/metrics_panel.h"
-#include "kjosim/ui/report.h"
-#include "kjosim/ui/verdict_banner.h"
+#include "engine/control/controller_changes.h"
+#include "engine/io/io.h"
+#include "ui/report/report.h"
+#include "ui/run/metrics_panel.h"
+#include "ui/run/verdict_banner.h"
 
 namespace fs = std::filesystem;
 using kjosim::test::ProcessResult;

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <csignal>
 
-#include "kjosim/control_law.h"
+#include "engine/control/control_law.h"
 
 namespace {
 

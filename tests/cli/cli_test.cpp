@@ -13,9 +13,9 @@
 #include <sstream>
 #include <string>
 
-#include "kjosim/io.h"
-#include "kjosim/recorder.h"
-#include "kjosim/simulator.h"
+#include "engine/io/io.h"
+#include "engine/io/recorder.h"
+#include "engine/run/simulator.h"
 
 #include "../support/process.h"
 

@@ -10,9 +10,9 @@
 #include <fstream>
 #include <string>
 
-#include "kjosim/io.h"
-#include "kjosim/recorder.h"
-#include "kjosim/simulator.h"
+#include "engine/io/io.h"
+#include "engine/io/recorder.h"
+#include "engine/run/simulator.h"
 
 namespace fs = std::filesystem;
 using namespace kjosim;

@@ -1,5 +1,5 @@
 // `kjosim-cli profiles` says where the bundled profiles came from: the folder and the rule of
-// kjosim/data_location.h that found it (build tree, $KJOSIM_DATA_DIR, $KJOSIM_PROFILES_DIR), and
+// engine/io/data_location.h that found it (build tree, $KJOSIM_DATA_DIR, $KJOSIM_PROFILES_DIR), and
 // a run reads its profile from that folder.
 #include <catch2/catch.hpp>
 #include <filesystem>

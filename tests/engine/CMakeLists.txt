@@ -38,8 +38,6 @@ foreach(name ${KJOSIM_ENGINE_TESTS})
   set_tests_properties(engine.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
-# The tuner's judgement of one run (engine/src/tune_judge.h, internal to the engine).
-target_include_directories(tune_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 
 # The paper's claims (docs/paper-claims.md), one test case per row.
 add_executable(paper_claims_test paper_claims_test.cpp)

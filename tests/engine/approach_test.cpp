@@ -2,14 +2,14 @@
 // closed form and an independent linear solve, the C2 junction with the exercise, the run from
 // the rest angle (the acceptance figure), the verdict judged from the end of the
 // approach, the checks and the files.
-#include "kjosim/approach.h"
+#include "engine/model/approach.h"
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <filesystem>
 
-#include "kjosim/io.h"
-#include "kjosim/simulator.h"
+#include "engine/io/io.h"
+#include "engine/run/simulator.h"
 #include "test_support.h"
 
 using namespace kjosim;

@@ -1,13 +1,13 @@
-// The table of control laws (kjosim/control_law.h): each row, the names every reader takes from
-// it, and the laws' tokens through a session file.
-#include "kjosim/control_law.h"
+// The table of control laws (engine/control/control_law.h): each row, the names every reader takes
+// from it, and the laws' tokens through a session file.
+#include "engine/control/control_law.h"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
-#include "kjosim/controller_changes.h"
-#include "kjosim/plant.h"
+#include "engine/control/controller_changes.h"
+#include "engine/model/plant.h"
 #include "test_support.h"
 
 using namespace kjosim;
@@ -71,9 +71,8 @@ TEST_CASE("the sliding-mode laws' rows", "[control_laws]") {
   const ControlLawInfo& f = controlLaw(ControllerType::Ffoasmc);
   CHECK(f.token == "ffoasmc");
   CHECK(f.label == "FFOASMC");
-  CHECK(f.gains ==
-        Keys{"rho", "k", "alpha", "Mbar", "lambda", "beta", "eta", "mu", "gamma", "chi_n", "chi_min",
-             "phi"});
+  CHECK(f.gains == Keys{"rho", "k", "alpha", "Mbar", "lambda", "beta", "eta", "mu", "gamma",
+                        "chi_n", "chi_min", "phi"});
   CHECK(f.settings == kSlidingSettings);
   CHECK(f.reaching_bound.applies);
   CHECK(f.reaching_bound.after_steps == 1);  // s(h): I^(1-beta)[g] has risen by then
@@ -81,18 +80,18 @@ TEST_CASE("the sliding-mode laws' rows", "[control_laws]") {
   const ControlLawInfo& i = controlLaw(ControllerType::Itsmc);
   CHECK(i.token == "itsmc");
   CHECK(i.label == "ITSMC");
-  CHECK(i.gains ==
-        Keys{"rho", "k", "alpha", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "chi_min", "phi"});
-  CHECK(i.settings ==
-        Keys{"switching", "regressor", "psi0", "adaptation_when_saturated", "sign_smoothing_rad_s",
-             "itsmc_error_floor_rad"});
+  CHECK(i.gains == Keys{"rho", "k", "alpha", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n",
+                        "chi_min", "phi"});
+  CHECK(i.settings == Keys{"switching", "regressor", "psi0", "adaptation_when_saturated",
+                           "sign_smoothing_rad_s", "itsmc_error_floor_rad"});
   CHECK(i.reaching_bound.applies);
   CHECK(i.reaching_bound.after_steps == 0);
 
   const ControlLawInfo& l = controlLaw(ControllerType::Ismc);
   CHECK(l.token == "ismc");
   CHECK(l.label == "ISMC");
-  CHECK(l.gains == Keys{"rho", "k", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "chi_min", "phi"});
+  CHECK(l.gains ==
+        Keys{"rho", "k", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "chi_min", "phi"});
   CHECK(l.settings == kSlidingSettings);
   CHECK(l.reaching_bound.applies);
   CHECK(l.reaching_bound.after_steps == 0);

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
-#include "kjosim/controller_changes.h"
-#include "kjosim/recorder.h"
+#include "engine/control/controller_changes.h"
+#include "engine/io/recorder.h"
 #include "test_support.h"
 
 using namespace kjosim;

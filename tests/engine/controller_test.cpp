@@ -1,7 +1,7 @@
 // Controllers (docs/model.md §2): the control law term by term, the Lyapunov function, the Caputo
 // start-up, the finite-time bound and chattering.
-#include "kjosim/controller.h"
-#include "kjosim/control_law.h"
+#include "engine/control/controller.h"
+#include "engine/control/control_law.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// The data lookup of kjosim/data_location.h: its documented order ($KJOSIM_PROFILES_DIR,
+// The data lookup of engine/io/data_location.h: its documented order ($KJOSIM_PROFILES_DIR,
 // $KJOSIM_DATA_DIR, the build tree's marker, the install prefix relative to the executable) on
 // folders laid out as a build tree and as an installed prefix, and the real process's answer.
 #include <unistd.h>
@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "kjosim/data_location.h"
-#include "kjosim/io.h"
+#include "engine/io/data_location.h"
+#include "engine/io/io.h"
 
 namespace fs = std::filesystem;
 using namespace kjosim;

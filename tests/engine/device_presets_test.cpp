@@ -1,11 +1,11 @@
-// Device presets (kjosim/device_presets.h, docs/device.md): "typical" applies exactly the values
-// docs/device.md documents, "ideal" is the paper's loop bit for bit, and the default scenario and
-// every bundled exercise run with the typical device.
-#include "kjosim/device_presets.h"
+// Device presets (engine/run/device_presets.h, docs/device.md): "typical" applies exactly the
+// values docs/device.md documents, "ideal" is the paper's loop bit for bit, and the default
+// scenario and every bundled exercise run with the typical device.
+#include "engine/run/device_presets.h"
 
 #include <filesystem>
 
-#include "kjosim/io.h"
+#include "engine/io/io.h"
 #include "test_support.h"
 
 using namespace kjosim;

@@ -1,7 +1,7 @@
 // The device between controller and plant (docs/model.md §9, device.h): each part against an
 // expectation computed here independently (closed forms, a fine integration of the continuous
 // system), and every part off = the ideal loop, bit for bit.
-#include "kjosim/device.h"
+#include "engine/model/device.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,9 @@
 #include <fstream>
 #include <vector>
 
-#include "kjosim/control_law.h"
-#include "kjosim/io.h"
-#include "kjosim/recorder.h"
+#include "engine/control/control_law.h"
+#include "engine/io/io.h"
+#include "engine/io/recorder.h"
 #include "test_support.h"
 
 using namespace kjosim;

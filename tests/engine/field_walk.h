@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "kjosim/schema.h"
+#include "engine/schema/schema.h"
 
 namespace kjosim::test {
 

@@ -1,4 +1,4 @@
-// The writer and reader rules of kjosim/io.h against hostile paths (issue 22, items 3, 4, 10): a
+// The writer and reader rules of engine/io/io.h against hostile paths (issue 22, items 3, 4, 10): a
 // link planted at a temporary name is not followed, a link as the target is refused, a device is
 // written in place and never replaced, /dev/full fails, a FIFO with no reader or writer is refused
 // at once (never a hang), a folder or socket is refused. Calls that could hang run in a child
@@ -22,8 +22,8 @@
 #include <string>
 #include <thread>
 
-#include "kjosim/io.h"
-#include "kjosim/recorder.h"
+#include "engine/io/io.h"
+#include "engine/io/recorder.h"
 
 using namespace kjosim;
 namespace fs = std::filesystem;

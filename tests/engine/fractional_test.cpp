@@ -1,6 +1,6 @@
 // Fractional operators against exact values (docs/model.md §3), measured convergence orders,
 // fractional relaxation (Mittag-Leffler), and the fast path against the full-memory reference.
-#include "kjosim/fractional.h"
+#include "engine/control/fractional.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Human torque modes (docs/model.md §1.2): values, signs, seeded reproducibility.
-#include "kjosim/human_torque.h"
+#include "engine/model/human_torque.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

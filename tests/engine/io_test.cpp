@@ -1,6 +1,6 @@
 // Validation of every input (profile, trajectory, session JSON; trajectory CSV): each rule has a
 // bad file and the message the user reads. Plus atomic writes and round trips.
-#include "kjosim/io.h"
+#include "engine/io/io.h"
 
 #include <sys/stat.h>
 #include <unistd.h>

@@ -5,8 +5,8 @@
 // the applied current per second, here over a window of the run, from the rows themselves.
 #include <cmath>
 
-#include "kjosim/control_law.h"
-#include "kjosim/controller.h"
+#include "engine/control/control_law.h"
+#include "engine/control/controller.h"
 #include "test_support.h"
 
 using namespace kjosim;

@@ -1,5 +1,5 @@
 // Run metrics (docs/model.md §5) on synthetic signals with known answers.
-#include "kjosim/metrics.h"
+#include "engine/run/metrics.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

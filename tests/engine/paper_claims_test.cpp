@@ -6,7 +6,7 @@
 #include <cmath>
 #include <map>
 
-#include "kjosim/paper.h"
+#include "engine/paper/paper.h"
 #include "test_support.h"
 
 using namespace kjosim;

@@ -1,5 +1,5 @@
 // Plant: gravity equilibrium, mechanical stops, energy balance (docs/model.md §1).
-#include "kjosim/plant.h"
+#include "engine/model/plant.h"
 
 #include <cmath>
 

@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "kjosim/io.h"
-#include "kjosim/simulator.h"
+#include "engine/io/io.h"
+#include "engine/run/simulator.h"
 #include "test_support.h"
 
 using namespace kjosim;

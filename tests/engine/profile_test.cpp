@@ -1,5 +1,5 @@
 // Profile derivation (docs/model.md §1.1, Winter's table) and overrides.
-#include "kjosim/profile.h"
+#include "engine/model/profile.h"
 
 #include <filesystem>
 #include <set>

@@ -5,8 +5,8 @@
 // of the recording, and a second run of the same scenario.
 #include <cmath>
 
-#include "kjosim/control_law.h"
-#include "kjosim/controller.h"
+#include "engine/control/control_law.h"
+#include "engine/control/controller.h"
 #include "test_support.h"
 
 using namespace kjosim;

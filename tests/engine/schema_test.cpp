@@ -7,9 +7,9 @@
 #include <set>
 #include <string>
 
-#include "kjosim/human_torque.h"
-#include "kjosim/schema.h"
-#include "kjosim/trajectory.h"
+#include "engine/model/human_torque.h"
+#include "engine/model/trajectory.h"
+#include "engine/schema/schema.h"
 
 using namespace kjosim;
 

@@ -1,12 +1,12 @@
 // The closed loop: determinism, the default scenario's physics, faults, recording.
-#include "kjosim/simulator.h"
+#include "engine/run/simulator.h"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "kjosim/recorder.h"
+#include "engine/io/recorder.h"
 #include "test_support.h"
 
 using namespace kjosim;

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "kjosim/recorder.h"
+#include "engine/io/recorder.h"
 #include "test_support.h"
 
 using namespace kjosim;

@@ -1,5 +1,5 @@
-// kjosim/study_folder.h: FNV-1a 64 against its published values, the manifest read back and its
-// mismatch messages, and a study folder written whole or not at all (an injected write failure
+// engine/study/study_folder.h: FNV-1a 64 against its published values, the manifest read back and
+// its mismatch messages, and a study folder written whole or not at all (an injected write failure
 // leaves the old folder byte-identical and no temporary behind; a folder of other files, a
 // file or a link is never replaced).
 #include <catch2/catch.hpp>
@@ -9,7 +9,7 @@
 #include <iterator>
 #include <map>
 
-#include "kjosim/study_folder.h"
+#include "engine/study/study_folder.h"
 
 using namespace kjosim;
 namespace fs = std::filesystem;

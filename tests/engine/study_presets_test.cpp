@@ -1,10 +1,10 @@
-// Study presets (kjosim/study_presets.h): the list, and a preset applied to a profile gives only
-// variations the study reader accepts for it, with the reader's reasons for the rest.
+// Study presets (engine/study/study_presets.h): the list, and a preset applied to a profile gives
+// only variations the study reader accepts for it, with the reader's reasons for the rest.
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "kjosim/study_io.h"
-#include "kjosim/study_presets.h"
+#include "engine/study/study_io.h"
+#include "engine/study/study_presets.h"
 #include "test_support.h"
 
 using namespace kjosim;

@@ -1,10 +1,10 @@
-// kjosim/study_stats.h: the nearest-rank percentile (summary.json's rule), ranks and Spearman's
-// rho, and a metrics row back as RunMetrics.
+// engine/study/study_stats.h: the nearest-rank percentile (summary.json's rule), ranks and
+// Spearman's rho, and a metrics row back as RunMetrics.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 
-#include "kjosim/study_stats.h"
+#include "engine/study/study_stats.h"
 
 using namespace kjosim;
 

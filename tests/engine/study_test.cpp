@@ -1,4 +1,4 @@
-// Population studies (kjosim/study.h, study_io.h): sampling, dotted field paths, the runner's
+// Population studies (engine/study/study.h, study_io.h): sampling, dotted field paths, the runner's
 // determinism at any thread count, shards, the envelope's exact merge, cancellation, faults as
 // results, and study files refused with clear messages.
 #include <catch2/catch.hpp>
@@ -8,9 +8,9 @@
 #include <set>
 #include <thread>
 
-#include "kjosim/fractional.h"
-#include "kjosim/study.h"
-#include "kjosim/study_io.h"
+#include "engine/control/fractional.h"
+#include "engine/study/study.h"
+#include "engine/study/study_io.h"
 #include "test_support.h"
 
 using namespace kjosim;

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "kjosim/study.h"
-#include "kjosim/study_io.h"
+#include "engine/study/study.h"
+#include "engine/study/study_io.h"
 #include "test_support.h"
 
 using namespace kjosim;

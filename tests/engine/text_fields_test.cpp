@@ -5,12 +5,12 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "kjosim/io.h"
-#include "kjosim/problem.h"
-#include "kjosim/schema.h"
-#include "kjosim/simulator.h"
-#include "kjosim/study_io.h"
-#include "kjosim/tune_io.h"
+#include "engine/io/io.h"
+#include "engine/run/simulator.h"
+#include "engine/schema/problem.h"
+#include "engine/schema/schema.h"
+#include "engine/study/study_io.h"
+#include "engine/tune/tune_io.h"
 #include "test_support.h"
 
 using namespace kjosim;

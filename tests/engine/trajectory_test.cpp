@@ -1,6 +1,6 @@
 // Trajectories (docs/model.md §4): analytic derivatives, minimum-jerk waypoints, ramp-and-hold, CSV
 // spline, and the limit checks with their messages.
-#include "kjosim/trajectory.h"
+#include "engine/model/trajectory.h"
 
 #include <cmath>
 

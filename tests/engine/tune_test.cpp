@@ -1,19 +1,19 @@
-// The gain tuner (kjosim/tune.h) and its report file (kjosim/tune_io.h): a problem whose optimum
-// is known in closed form (the matched Mbar = J/km on a frictionless plant with exact
+// The gain tuner (engine/tune/tune.h) and its report file (engine/tune/tune_io.h): a problem whose
+// optimum is known in closed form (the matched Mbar = J/km on a frictionless plant with exact
 // compensation), the figures and constraints it judges by, fail-fast stages, cancellation, bad
 // input, determinism at any thread count, and the report's round trip. Short runs and small
 // budgets: seconds, also under ASan.
-#include "kjosim/tune.h"
+#include "engine/tune/tune.h"
 
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
 #include <thread>
 
-#include "kjosim/control_law.h"
-#include "kjosim/tune_io.h"
+#include "engine/control/control_law.h"
+#include "engine/tune/tune_io.h"
+#include "engine/tune/tune_judge.h"
 #include "test_support.h"
-#include "tune_judge.h"
 
 namespace kjosim {
 namespace {

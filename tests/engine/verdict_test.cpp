@@ -1,11 +1,11 @@
 // The run verdict (verdict.h) on hand-built runs whose breaches and their times are known, and
 // the Lemma 1 bound evaluated from the surface the controller drives (simulator.h).
-#include "kjosim/verdict.h"
+#include "engine/model/verdict.h"
 
 #include <cmath>
 #include <functional>
 
-#include "kjosim/io.h"
+#include "engine/io/io.h"
 #include "test_support.h"
 
 using namespace kjosim;

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "../engine/field_walk.h"
-#include "kjosim/io.h"
-#include "kjosim/simulator.h"
+#include "engine/io/io.h"
+#include "engine/run/simulator.h"
 
 namespace kjosim::fuzz {
 

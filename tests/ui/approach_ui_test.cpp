@@ -14,14 +14,14 @@
 #include <QToolBar>
 #include <QToolButton>
 
-#include "kjosim/ui/chart_legend.h"
-#include "kjosim/ui/charts_panel.h"
-#include "kjosim/ui/controller_panel.h"
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/metrics_panel.h"
-#include "kjosim/ui/trajectory_panel.h"
-#include "kjosim/ui/trajectory_preview.h"
+#include "ui/run/charts_panel.h"
+#include "ui/run/metrics_panel.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/field_form.h"
+#include "ui/setup/trajectory_panel.h"
+#include "ui/setup/trajectory_preview.h"
+#include "ui/widgets/chart_legend.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

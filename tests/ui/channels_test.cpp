@@ -12,11 +12,11 @@
 #include <map>
 #include <string>
 
-#include "kjosim/ui/channels.h"
-#include "kjosim/ui/chart_table.h"
-#include "kjosim/ui/charts_panel.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/run_history.h"
+#include "ui/run/channels.h"
+#include "ui/run/chart_table.h"
+#include "ui/run/charts_panel.h"
+#include "ui/run/run_history.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

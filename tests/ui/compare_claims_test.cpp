@@ -7,8 +7,8 @@
 #include <QTest>
 #include <catch2/catch.hpp>
 
-#include "kjosim/paper.h"
-#include "kjosim/ui/main_window.h"
+#include "engine/paper/paper.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

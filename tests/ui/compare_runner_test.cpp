@@ -7,7 +7,7 @@
 #include <atomic>
 #include <catch2/catch.hpp>
 
-#include "kjosim/ui/compare.h"
+#include "ui/run/compare.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

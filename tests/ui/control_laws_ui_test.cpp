@@ -10,11 +10,11 @@
 #include <QTest>
 #include <catch2/catch.hpp>
 
-#include "kjosim/control_law.h"
-#include "kjosim/ui/compare.h"
-#include "kjosim/ui/controller_panel.h"
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/main_window.h"
+#include "engine/control/control_law.h"
+#include "ui/run/compare.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/field_form.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -1,4 +1,4 @@
-// The Patient tab's Device choice (ui/include/kjosim/ui/device_preset_box.h): picking "Typical
+// The Patient tab's Device choice (ui/setup/device_preset_box.h): picking "Typical
 // device" with the keyboard writes every setting of the preset into its field, Edit > Undo takes
 // the whole preset back in one step, an edit away from it shows "Custom device", and a run locks
 // the choice. Real key presses and clicks on the real widgets.
@@ -9,12 +9,12 @@
 #include <QToolButton>
 #include <catch2/catch.hpp>
 
-#include "kjosim/device_presets.h"
-#include "kjosim/ui/controller_panel.h"
-#include "kjosim/ui/device_preset_box.h"
-#include "kjosim/ui/edit_history.h"
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/trajectory_panel.h"
+#include "engine/run/device_presets.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/device_preset_box.h"
+#include "ui/setup/edit_history.h"
+#include "ui/setup/field_form.h"
+#include "ui/setup/trajectory_panel.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <vector>
 
-#include "kjosim/recorder.h"
-#include "kjosim/ui/engine_bridge.h"
+#include "engine/io/recorder.h"
+#include "ui/run/engine_bridge.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -9,10 +9,10 @@
 #include <QTest>
 #include <cstdlib>
 
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/profile_panel.h"
-#include "kjosim/ui/profile_store.h"
-#include "kjosim/ui/trajectory_panel.h"
+#include "ui/setup/field_form.h"
+#include "ui/setup/profile_panel.h"
+#include "ui/setup/profile_store.h"
+#include "ui/setup/trajectory_panel.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -4,7 +4,7 @@
 #include <QStringList>
 #include <cmath>
 
-#include "kjosim/ui/live_chart.h"
+#include "ui/widgets/live_chart.h"
 
 using kjosim::ui::LiveChart;
 

@@ -1,4 +1,4 @@
-// The long-session warning (issue 14, part 4; ui/include/kjosim/ui/long_session_notice.h): shown
+// The long-session warning (issue 14, part 4; ui/run/long_session_notice.h): shown
 // for a continuous session with the paper's decaying pseudo-sign, with the chattering of the first
 // and the latest 10 s while it runs; its button sets the χ floor as an undoable edit before a run
 // and as a live change during one. Driven with real clicks and keys.
@@ -9,10 +9,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "kjosim/ui/controller_panel.h"
-#include "kjosim/ui/edit_history.h"
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/long_session_notice.h"
+#include "ui/run/long_session_notice.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/edit_history.h"
+#include "ui/setup/field_form.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

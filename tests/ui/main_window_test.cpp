@@ -17,14 +17,14 @@
 #include <QTest>
 #include <QTimer>
 
-#include "kjosim/recorder.h"
-#include "kjosim/ui/charts_panel.h"
-#include "kjosim/ui/controller_panel.h"
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/metrics_panel.h"
-#include "kjosim/ui/profile_panel.h"
-#include "kjosim/ui/trajectory_panel.h"
+#include "engine/io/recorder.h"
+#include "ui/run/charts_panel.h"
+#include "ui/run/metrics_panel.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/field_form.h"
+#include "ui/setup/profile_panel.h"
+#include "ui/setup/trajectory_panel.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -7,9 +7,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/profile_panel.h"
+#include "ui/setup/field_form.h"
+#include "ui/setup/profile_panel.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

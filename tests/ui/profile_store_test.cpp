@@ -8,7 +8,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
-#include "kjosim/ui/profile_store.h"
+#include "ui/setup/profile_store.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -14,10 +14,10 @@
 #include <QUrl>
 #include <catch2/catch.hpp>
 
-#include "kjosim/io.h"
-#include "kjosim/recorder.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/recording_recovery.h"
+#include "engine/io/io.h"
+#include "engine/io/recorder.h"
+#include "ui/run/recording_recovery.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -23,14 +23,14 @@
 #include <memory>
 #include <vector>
 
-#include "kjosim/study_io.h"
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/profile_panel.h"
-#include "kjosim/ui/rehearse_panel.h"
-#include "kjosim/ui/study_fan_chart.h"
-#include "kjosim/ui/study_heat_map.h"
-#include "kjosim/ui/study_results_view.h"
+#include "engine/study/study_io.h"
+#include "ui/rehearse/rehearse_panel.h"
+#include "ui/rehearse/study_fan_chart.h"
+#include "ui/rehearse/study_heat_map.h"
+#include "ui/rehearse/study_results_view.h"
+#include "ui/setup/field_form.h"
+#include "ui/setup/profile_panel.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -7,9 +7,9 @@
 #include <QThread>
 #include <memory>
 
-#include "kjosim/study_io.h"
-#include "kjosim/study_presets.h"
-#include "kjosim/ui/study_runner.h"
+#include "engine/study/study_io.h"
+#include "engine/study/study_presets.h"
+#include "ui/rehearse/study_runner.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -1,4 +1,4 @@
-// The clinic report (kjosim/ui/report.h) read back as a reader of the PDF would: pdftotext for
+// The clinic report (ui/report/report.h) read back as a reader of the PDF would: pdftotext for
 // the words, pdfinfo for the pages, pdfimages for "no screenshots". The numbers and the verdict
 // must be the window's own, word for word: the test runs the real window on the same session
 // (the Start button, max speed) and compares what its metrics panel and verdict banner show.
@@ -12,14 +12,14 @@
 #include <QToolButton>
 #include <catch2/catch.hpp>
 
-#include "kjosim/control_law.h"
-#include "kjosim/io.h"
-#include "kjosim/ui/chart_table.h"
-#include "kjosim/ui/compare.h"
-#include "kjosim/ui/labels.h"
-#include "kjosim/ui/metrics_panel.h"
-#include "kjosim/ui/report.h"
-#include "kjosim/ui/verdict_banner.h"
+#include "engine/control/control_law.h"
+#include "engine/io/io.h"
+#include "ui/report/report.h"
+#include "ui/run/chart_table.h"
+#include "ui/run/compare.h"
+#include "ui/run/metrics_panel.h"
+#include "ui/run/verdict_banner.h"
+#include "ui/widgets/labels.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -9,11 +9,11 @@
 #include <QTemporaryDir>
 #include <catch2/catch.hpp>
 
-#include "kjosim/io.h"
-#include "kjosim/ui/chart_table.h"
-#include "kjosim/ui/report.h"
-#include "kjosim/ui/report_tuning.h"
-#include "kjosim/ui/tune_panel.h"
+#include "engine/io/io.h"
+#include "ui/report/report.h"
+#include "ui/report/report_tuning.h"
+#include "ui/run/chart_table.h"
+#include "ui/tune/tune_panel.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -8,8 +8,8 @@
 #include <QTemporaryDir>
 #include <catch2/catch.hpp>
 
-#include "kjosim/ui/recording_recovery.h"
-#include "kjosim/ui/run_controller.h"
+#include "ui/run/recording_recovery.h"
+#include "ui/run/run_controller.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

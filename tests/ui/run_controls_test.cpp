@@ -20,12 +20,12 @@
 #include <QValueAxis>
 #include <catch2/catch.hpp>
 
-#include "kjosim/io.h"
-#include "kjosim/recorder.h"
-#include "kjosim/ui/charts_panel.h"
-#include "kjosim/ui/controller_panel.h"
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/metrics_panel.h"
+#include "engine/io/io.h"
+#include "engine/io/recorder.h"
+#include "ui/run/charts_panel.h"
+#include "ui/run/metrics_panel.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/field_form.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "kjosim/ui/run_history.h"
+#include "ui/run/run_history.h"
 
 using kjosim::Sample;
 using kjosim::ui::Channel;

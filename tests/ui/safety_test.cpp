@@ -11,9 +11,9 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 
-#include "kjosim/recorder.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/recording_recovery.h"
+#include "engine/io/recorder.h"
+#include "ui/run/recording_recovery.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -6,7 +6,7 @@
 #include <thread>
 #include <vector>
 
-#include "kjosim/ui/sample_ring.h"
+#include "ui/run/sample_ring.h"
 
 using kjosim::Sample;
 using kjosim::ui::SampleRing;

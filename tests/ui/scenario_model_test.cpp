@@ -10,11 +10,11 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 
-#include "kjosim/ui/controller_panel.h"
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/profile_panel.h"
-#include "kjosim/ui/scenario_model.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/field_form.h"
+#include "ui/setup/profile_panel.h"
+#include "ui/setup/scenario_model.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -25,13 +25,13 @@
 #include <fstream>
 #include <memory>
 
-#include "kjosim/io.h"
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/profile_panel.h"
-#include "kjosim/ui/run_tool_bar.h"
-#include "kjosim/ui/session_document.h"
-#include "kjosim/ui/window_chrome.h"
+#include "engine/io/io.h"
+#include "ui/run/run_tool_bar.h"
+#include "ui/setup/field_form.h"
+#include "ui/setup/profile_panel.h"
+#include "ui/window/main_window.h"
+#include "ui/window/session_document.h"
+#include "ui/window/window_chrome.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

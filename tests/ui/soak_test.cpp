@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <thread>
 
-#include "kjosim/ui/engine_bridge.h"
-#include "kjosim/ui/run_history.h"
+#include "ui/run/engine_bridge.h"
+#include "ui/run/run_history.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -12,9 +12,9 @@
 #include <QToolButton>
 #include <functional>
 
-#include "kjosim/ui/engine_bridge.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/run_history.h"
+#include "ui/run/engine_bridge.h"
+#include "ui/run/run_history.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -14,8 +14,8 @@
 #include <chrono>
 #include <thread>
 
-#include "kjosim/ui/engine_bridge.h"
-#include "kjosim/ui/main_window.h"
+#include "ui/run/engine_bridge.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

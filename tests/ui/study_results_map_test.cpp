@@ -12,14 +12,14 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "kjosim/study_io.h"
-#include "kjosim/study_stats.h"
-#include "kjosim/ui/live_chart.h"
-#include "kjosim/ui/study_fan_chart.h"
-#include "kjosim/ui/study_heat_map.h"
-#include "kjosim/ui/study_results_view.h"
-#include "kjosim/ui/study_scatter.h"
+#include "engine/study/study_io.h"
+#include "engine/study/study_stats.h"
 #include "study_results_support.h"
+#include "ui/rehearse/study_fan_chart.h"
+#include "ui/rehearse/study_heat_map.h"
+#include "ui/rehearse/study_results_view.h"
+#include "ui/rehearse/study_scatter.h"
+#include "ui/widgets/live_chart.h"
 
 using namespace kjosim;
 using namespace kjosim::ui;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "kjosim/study.h"
+#include "engine/study/study.h"
 #include "ui_test_support.h"
 
 namespace kjosim::ui::test {

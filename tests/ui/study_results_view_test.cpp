@@ -1,4 +1,4 @@
-// The study results view (ui/…/study_results_view.h): the fan charts against the engine's
+// The study results view (ui/rehearse/study_results_view.h): the fan charts against the engine's
 // envelope, the percentile table against summary.json, the nominal run, stale/clear, the window.
 #include <QApplication>
 #include <QComboBox>
@@ -14,14 +14,14 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "kjosim/study_io.h"
-#include "kjosim/ui/chart_legend.h"
-#include "kjosim/ui/live_chart.h"
-#include "kjosim/ui/study_fan_chart.h"
-#include "kjosim/ui/study_heat_map.h"
-#include "kjosim/ui/study_percentile_table.h"
-#include "kjosim/ui/study_results_view.h"
+#include "engine/study/study_io.h"
 #include "study_results_support.h"
+#include "ui/rehearse/study_fan_chart.h"
+#include "ui/rehearse/study_heat_map.h"
+#include "ui/rehearse/study_percentile_table.h"
+#include "ui/rehearse/study_results_view.h"
+#include "ui/widgets/chart_legend.h"
+#include "ui/widgets/live_chart.h"
 
 using namespace kjosim;
 using namespace kjosim::ui;

@@ -21,16 +21,16 @@
 #include <QTest>
 #include <QUndoStack>
 
-#include "kjosim/io.h"
-#include "kjosim/schema.h"
-#include "kjosim/ui/controller_panel.h"
-#include "kjosim/ui/device_preset_box.h"
-#include "kjosim/ui/edit_history.h"
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/tune_box_editor.h"
-#include "kjosim/ui/tune_panel.h"
-#include "kjosim/ui/tuning_device_notice.h"
+#include "engine/io/io.h"
+#include "engine/schema/schema.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/device_preset_box.h"
+#include "ui/setup/edit_history.h"
+#include "ui/setup/field_form.h"
+#include "ui/tune/tune_box_editor.h"
+#include "ui/tune/tune_panel.h"
+#include "ui/tune/tuning_device_notice.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

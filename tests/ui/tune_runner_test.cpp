@@ -9,9 +9,9 @@
 #include <QThread>
 #include <memory>
 
-#include "kjosim/io.h"
-#include "kjosim/tune.h"
-#include "kjosim/ui/tune_runner.h"
+#include "engine/io/io.h"
+#include "engine/tune/tune.h"
+#include "ui/tune/tune_runner.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

@@ -10,10 +10,10 @@
 #include <functional>
 #include <stdexcept>
 
-#include "kjosim/io.h"
-#include "kjosim/simulator.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/profile_store.h"
+#include "engine/io/io.h"
+#include "engine/run/simulator.h"
+#include "ui/setup/profile_store.h"
+#include "ui/window/main_window.h"
 
 namespace kjosim::ui::test {
 

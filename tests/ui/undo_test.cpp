@@ -16,14 +16,14 @@
 #include <QUndoStack>
 #include <catch2/catch.hpp>
 
-#include "kjosim/ui/controller_panel.h"
-#include "kjosim/ui/edit_history.h"
-#include "kjosim/ui/field_form.h"
-#include "kjosim/ui/main_window.h"
-#include "kjosim/ui/profile_panel.h"
-#include "kjosim/ui/rehearse_panel.h"
-#include "kjosim/ui/study_runner.h"
-#include "kjosim/ui/trajectory_panel.h"
+#include "ui/rehearse/rehearse_panel.h"
+#include "ui/rehearse/study_runner.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/edit_history.h"
+#include "ui/setup/field_form.h"
+#include "ui/setup/profile_panel.h"
+#include "ui/setup/trajectory_panel.h"
+#include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;

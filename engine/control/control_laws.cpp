@@ -1,0 +1,141 @@
+// The table of control laws (engine/control/control_law.h): the one place that lists them.
+#include <algorithm>
+#include <stdexcept>
+
+#include "engine/control/control_law.h"
+
+namespace kjosim {
+
+// Each law's factory (and own fields) live in its own file.
+namespace laws {
+std::unique_ptr<ControlLaw> makeFfoasmc(const ControllerParams&, const ControlLawContext&);
+std::unique_ptr<ControlLaw> makeItsmc(const ControllerParams&, const ControlLawContext&);
+std::unique_ptr<ControlLaw> makeIsmc(const ControllerParams&, const ControlLawContext&);
+std::unique_ptr<ControlLaw> makePdGravity(const ControllerParams&, const ControlLawContext&);
+void visitPdGravityFields(FieldVisitor&, ControllerParams&);
+}  // namespace laws
+
+namespace {
+/// What the sliding-mode laws read besides their gains (sliding_mode_laws.cpp), then `extra`.
+std::vector<std::string_view> slidingModeSettings(std::vector<std::string_view> extra = {}) {
+  std::vector<std::string_view> s = {"switching", "regressor", "psi0", "adaptation_when_saturated",
+                                     "sign_smoothing_rad_s"};
+  s.insert(s.end(), extra.begin(), extra.end());
+  return s;
+}
+
+std::vector<ControlLawInfo> makeTable() {
+  std::vector<ControlLawInfo> t;
+  t.push_back({ControllerType::Ffoasmc,
+               "ffoasmc",
+               "FFOASMC",
+               "fractional, the paper's",
+               "FFOASMC  fractional (paper)",
+               {"rho", "k", "alpha", "Mbar", "lambda", "beta", "eta", "mu", "gamma", "chi_n",
+                "chi_min", "phi"},
+               slidingModeSettings(),
+               // I^(1-beta)[g] rises like t^(1-beta): s(0) = e'(0) would understate the surface.
+               {true, 1,
+                ", the surface after the first control step (k I^(1-beta)[g] has already risen "
+                "to nearly k g(0) there; s(0) would understate it)"},
+               laws::makeFfoasmc});
+  t.push_back(
+      {ControllerType::Itsmc,
+       "itsmc",
+       "ITSMC",
+       "integer terminal",
+       "ITSMC  integer terminal",
+       {"rho", "k", "alpha", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "chi_min", "phi"},
+       slidingModeSettings({"itsmc_error_floor_rad"}),
+       {true, 0, {}},
+       laws::makeItsmc});
+  t.push_back({ControllerType::Ismc,
+               "ismc",
+               "ISMC",
+               "linear",
+               "ISMC  integer linear",
+               {"rho", "k", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "chi_min", "phi"},
+               slidingModeSettings(),
+               {true, 0, {}},
+               laws::makeIsmc});
+  t.push_back({ControllerType::Pd,
+               "pd",
+               "PD + gravity comp.",
+               "PD with gravity compensation, no sliding mode",
+               "PD + gravity comp.  (commercial baseline)",
+               {"Kp", "Kd"},
+               {},
+               {false, 0,
+                "n/a: Lemma 1 holds for the sliding-mode laws; PD + gravity comp. has no reaching "
+                "law (its s = e' + (Kp/Kd) e is a filtered tracking error)"},
+               laws::makePdGravity,
+               laws::visitPdGravityFields,
+               {{"Kp", "Kp  proportional gain"}, {"Kd", "Kd  derivative gain"}}});
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (static_cast<std::size_t>(t[i].type) != i) throw std::logic_error("law table out of order");
+  }
+  return t;
+}
+
+/// The numeric keys of visitFields(ControllerParams), in order.
+class NumberKeys final : public NumericFieldVisitor {
+ public:
+  std::vector<std::string> keys;
+  void number(const NumberSpec& s, double&) override { keys.emplace_back(s.key); }
+  void optionalNumber(const NumberSpec& s, std::optional<double>&) override {
+    keys.emplace_back(s.key);
+  }
+  void integer(const IntegerSpec& s, long long&) override { keys.emplace_back(s.key); }
+};
+}  // namespace
+
+bool ControlLawInfo::uses(std::string_view key) const {
+  return std::find(gains.begin(), gains.end(), key) != gains.end() ||
+         std::find(settings.begin(), settings.end(), key) != settings.end();
+}
+
+const std::vector<ControlLawInfo>& controlLaws() {
+  static const std::vector<ControlLawInfo> table = makeTable();
+  return table;
+}
+
+const ControlLawInfo& controlLaw(ControllerType type) {
+  return controlLaws().at(static_cast<std::size_t>(type));
+}
+
+const ControlLawInfo* findControlLaw(std::string_view token) {
+  for (const ControlLawInfo& law : controlLaws()) {
+    if (law.token == token) return &law;
+  }
+  return nullptr;
+}
+
+std::string controlLawTokens(std::string_view separator) {
+  std::string out;
+  for (const ControlLawInfo& law : controlLaws()) {
+    if (!out.empty()) out += separator;
+    out += law.token;
+  }
+  return out;
+}
+
+const std::vector<std::string>& controllerGainNames() {
+  static const std::vector<std::string> names = [] {
+    NumberKeys walk;
+    ControllerParams p;
+    visitFields(walk, p);
+    std::vector<std::string> out;
+    for (const std::string& key : walk.keys) {
+      for (const ControlLawInfo& law : controlLaws()) {
+        if (std::find(law.gains.begin(), law.gains.end(), key) != law.gains.end()) {
+          out.push_back(key);
+          break;
+        }
+      }
+    }
+    return out;
+  }();
+  return names;
+}
+
+}  // namespace kjosim

@@ -1,0 +1,71 @@
+// Controller changes during a run: "at t_s, set NAME to VALUE" (a session's `controller_changes`,
+// or a gain the user applied in the GUI while the run was going).
+//
+// The controller's parameters are configuration (const during a control step, STYLE); a change
+// is applied *between* two control steps: before the row at the first control instant
+// t_n = n h >= t_s, so that row and every later one use the new value. The simulation records
+// each applied change with that t_n, so a session carrying the record reproduces the run bit for
+// bit (t_n written with shortest round-trip digits reads back as the same double).
+//
+// Names are those of `kjosim-cli run --set`: the laws' gains (controllerGainNames(), from the
+// table of laws: rho k alpha Mbar lambda eta mu gamma chi_n phi ...) and i_max (the drive's
+// current limit, A), plus the other live-changeable numeric controller fields (e.g.
+// itsmc_error_floor_rad, sign_smoothing_rad_s), and "switching" whose value is a token
+// (pseudo | sign | sat | tanh). All come from visitFields(ControllerParams). beta (and the type,
+// regressor, psi0) can only change between runs. Pure functions; any thread.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "engine/control/controller.h"
+#include "engine/model/profile.h"
+
+namespace kjosim {
+
+struct ControllerChange {
+  double t_s = 0.0;    // simulated time the change takes effect from, s
+  std::string name;    // see the header comment
+  double value = 0.0;  // the new value, in the field's unit (numbers)
+  std::string token;   // the new token for "switching" (value unused)
+  /// "1.5" or "sign".
+  std::string valueText() const;
+  bool operator==(const ControllerChange& o) const {
+    return t_s == o.t_s && name == o.name && value == o.value && token == o.token;
+  }
+};
+
+/// The most changes a run (and so a session) may hold, scheduled and live together. A clinician
+/// changes gains by hand a few times to a few dozen times in a session; 1000 is far above that
+/// (one change every 4 s for an hour), yet keeps what every reader of a session does per change
+/// (the checks, the report's table and chart marks) small. A session with more is refused at
+/// load; a live change that would pass it is refused with the reason (the run keeps going).
+constexpr std::size_t kMaxControllerChanges = 1000;
+
+/// "20000 changes; a session holds at most 1000", or "" when `count` is within the cap.
+std::string controllerChangeCountProblem(std::size_t count);
+
+/// Every name a change may carry, in the order of `--set` (then the extra fields).
+const std::vector<std::string>& controllerChangeNames();
+
+/// Applies one change (its time is ignored) to the parameters and the drive. Returns "" when
+/// applied, else the reason (unknown name, beta, a value that breaks the field's rule); nothing
+/// is changed then.
+std::string applyControllerChange(const ControllerChange& change, ControllerParams& params,
+                                  Profile& profile);
+
+/// The changes that turn `from` into `to` (live-changeable fields only), all at t_s.
+std::vector<ControllerChange> diffControllerParams(const ControllerParams& from,
+                                                   const ControllerParams& to, double t_s);
+
+/// Checks a schedule against the run it belongs to: known names, finite values within each
+/// field's rule (applied in order from the initial parameters), 0 <= t_s <= duration_s (any
+/// t_s >= 0 for a continuous run), times that never decrease, and no name twice at one time.
+/// One FieldProblem per problem, path "controller_changes[i]"; more than kMaxControllerChanges
+/// is one problem at "controller_changes" and nothing else is checked.
+FieldProblems checkControllerChanges(const std::vector<ControllerChange>& changes,
+                                     const ControllerParams& initial, const Profile& profile,
+                                     double duration_s, bool continuous);
+
+}  // namespace kjosim

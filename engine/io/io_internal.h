@@ -1,0 +1,70 @@
+// Internals shared by the engine's file readers and writers (io_*.cpp, profile_folders.cpp,
+// session_io.cpp, study_io.cpp, study_results_io.cpp): the JSON type, the format version, the
+// message helpers, and the field walkers that read and write a config struct through its
+// visitFields(). Private to the engine (not installed, no Qt).
+// Pure functions; reentrant, any thread.
+#pragma once
+
+#include <functional>
+#include <initializer_list>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "engine/io/io.h"
+
+namespace kjosim::io_detail {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kFormatVersion = 1;
+
+/// j.dump(), cut to 40 characters for messages.
+std::string shortJson(const Json& j);
+/// At most `max_chars` characters of `text` (UTF-8, never cut inside a character), with "..."
+/// when cut: the most of a file's own text a message quotes.
+std::string excerpt(std::string_view text, std::size_t max_chars);
+/// "a number", "text", "a list"... for "must be X (got Y)" messages.
+std::string typeName(const Json& j);
+/// Levenshtein distance, for "did you mean" suggestions.
+std::size_t editDistance(std::string_view a, std::string_view b);
+/// Parses a JSON object; reports invalid JSON, duplicate keys and a non-object root.
+std::optional<Json> parseJson(const std::string& text, const std::string& file, Problems& problems);
+/// Checks "kind" (required) and "version" (optional, must be kFormatVersion).
+bool checkHeader(const Json& j, const std::string& kind, const std::string& file,
+                 Problems& problems);
+
+/// Reads the fields that `visit` names from j, collecting problems (unknown keys with "did you
+/// mean", missing required keys, types, ranges). root_path prefixes the field paths.
+bool readFields(const Json& j, const std::string& file, const std::string& root_path,
+                Problems& problems, const std::function<void(FieldVisitor&)>& visit,
+                std::initializer_list<std::string_view> extra_keys);
+template <class T>
+bool readInto(const Json& j, const std::string& file, const std::string& root_path,
+              Problems& problems, T& target, std::initializer_list<std::string_view> extra_keys) {
+  return readFields(
+      j, file, root_path, problems, [&](FieldVisitor& v) { visitFields(v, target); }, extra_keys);
+}
+
+/// Writes the fields that `visit` names as a JSON object.
+Json writeFields(const std::function<void(FieldVisitor&)>& visit);
+template <class T>
+Json toJsonObject(const T& value) {
+  T copy = value;
+  return writeFields([&](FieldVisitor& v) { visitFields(v, copy); });
+}
+
+/// "prefix.key", or either alone when the other is empty.
+std::string joinPath(const std::string& prefix, const std::string& key);
+std::string fileStem(const std::string& path);
+
+/// A profile / trajectory object (a file's root, or a session's inline object under prefix).
+std::optional<Profile> profileFromJson(const Json& j, const std::string& file,
+                                       const std::string& prefix, Problems& problems);
+std::optional<TrajectorySpec> trajectoryFromJson(const Json& j, const std::string& file,
+                                                 const std::string& prefix, Problems& problems);
+/// A trajectory as saved: only the fields of its type, a CSV trajectory self-contained.
+Json trajectoryObject(const TrajectorySpec& spec);
+
+}  // namespace kjosim::io_detail

@@ -1,0 +1,150 @@
+// Sessions: a profile (name, file or inline), a trajectory (file or inline), the controller, the
+// run settings and scheduled controller changes, read from and written to JSON.
+#include <filesystem>
+#include <set>
+
+#include "engine/io/io_internal.h"
+
+namespace kjosim {
+
+namespace fs = std::filesystem;
+using namespace io_detail;
+
+namespace {
+// `controller_changes`: [[t_s, "name", value], ...]; value is a number, or a token for
+// "switching". Shape problems here; names, ranges and times in checkControllerChanges().
+std::vector<ControllerChange> controllerChangesFromJson(const Json& j, const std::string& file,
+                                                        Problems& problems) {
+  std::vector<ControllerChange> out;
+  if (!j.is_array()) {
+    problems.push_back({file, "controller_changes", "must be a list of [t_s, name, value]"});
+    return out;
+  }
+  if (std::string too_many = controllerChangeCountProblem(j.size()); !too_many.empty()) {
+    problems.push_back({file, "controller_changes", std::move(too_many)});
+    return out;  // before reading them: refused whole, fast
+  }
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const Json& e = j[i];
+    const std::string where = "controller_changes[" + std::to_string(i) + "]";
+    if (!e.is_array() || e.size() != 3 || !e[0].is_number() || !e[1].is_string() ||
+        !(e[2].is_number() || e[2].is_string())) {
+      problems.push_back({file, where, "must be [t_s, name, value] (got " + e.dump() + ")"});
+      continue;
+    }
+    ControllerChange c;
+    c.t_s = e[0].get<double>();
+    c.name = e[1].get<std::string>();
+    if (c.name == "switching") {
+      if (!e[2].is_string()) {
+        problems.push_back({file, where, "switching takes a token: pseudo|sign|sat|tanh"});
+        continue;
+      }
+      c.token = e[2].get<std::string>();
+    } else if (!e[2].is_number()) {
+      problems.push_back({file, where, c.name + " must be a number (got " + e[2].dump() + ")"});
+      continue;
+    } else {
+      c.value = e[2].get<double>();
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+}  // namespace
+
+std::optional<Scenario> parseSession(const std::string& text, const std::string& file,
+                                     const ProfileDirs& dirs, Problems& problems) {
+  const auto j = parseJson(text, file, problems);
+  if (!j || !checkHeader(*j, "session", file, problems)) return std::nullopt;
+  const std::size_t before = problems.size();
+  const fs::path base = fs::path(file).parent_path();
+  Scenario sc;
+  for (auto it = j->begin(); it != j->end(); ++it) {
+    static const std::set<std::string> known = {"kind",    "version",           "notes",
+                                                "profile", "trajectory",        "controller",
+                                                "run",     "controller_changes"};
+    if (!known.count(it.key())) problems.push_back({file, excerpt(it.key(), 60), "unknown field"});
+  }
+  // Profile: a bundled/user name, a path relative to the session, or an inline object.
+  if (auto p = j->find("profile"); p == j->end()) {
+    problems.push_back({file, "profile", "is missing (required)"});
+  } else if (p->is_string()) {
+    std::string name = p->get<std::string>();
+    if (name.find('/') != std::string::npos ||
+        (name.size() > 5 && name.substr(name.size() - 5) == ".json")) {
+      name = (base / name).string();
+    }
+    if (auto prof = resolveProfile(name, dirs, problems)) sc.profile = *prof;
+  } else if (p->is_object()) {
+    if (auto prof = profileFromJson(*p, file, "profile", problems)) sc.profile = *prof;
+  } else {
+    problems.push_back({file, "profile", "must be a profile name, a file path or an object"});
+  }
+  if (auto t = j->find("trajectory"); t == j->end()) {
+    problems.push_back({file, "trajectory", "is missing (required)"});
+  } else if (t->is_string()) {
+    if (auto tr = loadTrajectory((base / t->get<std::string>()).string(), problems))
+      sc.trajectory = *tr;
+  } else if (t->is_object()) {
+    if (auto tr = trajectoryFromJson(*t, file, "trajectory", problems)) {
+      sc.trajectory = *tr;
+      if (tr->type == TrajectoryType::Csv && !tr->csv_file.empty()) {
+        const fs::path csv = base / tr->csv_file;
+        if (auto csv_text = readTextFile(csv.string(), problems)) {
+          if (auto data = parseTrajectoryCsv(*csv_text, csv.string(), problems))
+            sc.trajectory.samples = data->samples;
+        }
+      }
+    }
+  } else {
+    problems.push_back({file, "trajectory", "must be a file path or an object"});
+  }
+  for (const char* key : {"controller", "run"}) {
+    auto c = j->find(key);
+    if (c == j->end()) continue;
+    if (!c->is_object()) {
+      problems.push_back({file, key, "must be an object { ... }"});
+      continue;
+    }
+    if (std::string(key) == "controller") {
+      readInto(*c, file, key, problems, sc.controller, {});
+    } else {
+      readInto(*c, file, key, problems, sc.run, {});
+    }
+  }
+  if (auto c = j->find("controller_changes"); c != j->end())
+    sc.controller_changes = controllerChangesFromJson(*c, file, problems);
+  if (problems.size() != before) return std::nullopt;
+  for (const FieldProblem& p : checkScenario(sc)) problems.push_back(inFile(p, file, ""));
+  if (problems.size() != before) return std::nullopt;
+  return sc;
+}
+
+std::optional<Scenario> loadSession(const std::string& path, const ProfileDirs& dirs,
+                                    Problems& problems) {
+  const auto text = readTextFile(path, problems);
+  if (!text) return std::nullopt;
+  return parseSession(*text, path, dirs, problems);
+}
+
+std::string sessionToJson(const Scenario& sc) {
+  Json j = Json::object();
+  j["kind"] = "session";
+  j["version"] = kFormatVersion;
+  j["profile"] = toJsonObject(sc.profile);
+  j["trajectory"] = trajectoryObject(sc.trajectory);
+  j["controller"] = toJsonObject(sc.controller);
+  j["run"] = toJsonObject(sc.run);
+  if (!sc.controller_changes.empty()) {
+    Json changes = Json::array();
+    for (const ControllerChange& c : sc.controller_changes) {
+      changes.push_back(c.name == "switching" ? Json::array({c.t_s, c.name, c.token})
+                                              : Json::array({c.t_s, c.name, c.value}));
+    }
+    j["controller_changes"] = std::move(changes);
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace kjosim

@@ -1,0 +1,455 @@
+#include "engine/run/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "engine/control/control_law.h"
+
+namespace kjosim {
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kContinuousHorizon_s = 86400.0;
+// Divergence limits: far outside anything the stops allow, so only a broken run reaches them.
+constexpr double kMaxAbsTheta_rad = 10.0;
+constexpr double kMaxAbsOmega_rad_s = 1000.0;
+constexpr double kMaxAbsPsi = 1e6;
+
+/// cos(theta_m) from cos, sin of the true angle theta (docs/model.md §9): the measured angle is
+/// within counts and noise of it, so the series in d = theta_m - theta to d^4 suffices (error <
+/// d^5/120 < 1e-17 for |d| <= 1e-3); std::cos beyond.
+double cosNear(double theta_m, double theta, double cos_theta, double sin_theta) {
+  const double d = theta_m - theta;
+  if (std::fabs(d) > 1e-3) return std::cos(theta_m);
+  constexpr double k6 = 1.0 / 6, k24 = 1.0 / 24;
+  const double d2 = d * d;
+  return cos_theta * (1.0 - d2 * (0.5 - d2 * k24)) - sin_theta * (d * (1.0 - d2 * k6));
+}
+
+/// A fault in the verdict's words (the time is said by the verdict).
+std::string divergenceWords(const Fault& f) {
+  return "the simulation diverged (" + f.signal + " = " + formatNumber(f.value) +
+         (std::isfinite(f.value) ? ", beyond +-" + formatNumber(f.limit) + ")"
+                                 : ", not a finite number)");
+}
+}  // namespace
+
+void visitFields(FieldVisitor& v, RunSettings& r) {
+  v.number({"duration_s", "s", 0.0, 86400.0, true, false, "Simulated time of a fixed run"},
+           r.duration_s);
+  v.flag({"continuous", "Run until stopped (GUI); the duration is then ignored"}, r.continuous);
+  v.number({"dt_s", "s", 5e-5, 1e-2, false, false, "Control period h (zero-order hold)"}, r.dt_s);
+  v.integer({"substeps", 1, 1000, "RK4 substeps of the plant per control period"}, r.substeps);
+  v.number({"theta0_deg", "deg", 0.0, 120.0, false, false, "Initial knee angle"}, r.theta0_deg);
+  v.number({"omega0_deg_s", "deg/s", -500.0, 500.0, false, false, "Initial knee velocity"},
+           r.omega0_deg_s);
+  visitChoice(v, "start", kStartModeNames, r.start,
+              "paper (theta0_deg, the exercise from t = 0) | approach (from the profile's rest "
+              "angle, a minimum-jerk approach of approach_s to the exercise's first point)");
+  v.number({"approach_s", "s", 0.0, 600.0, true, false,
+            "start = approach: duration of the approach (part of duration_s; the exercise "
+            "starts after it)"},
+           r.approach_s);
+  visitChoice(v, "fractional", kFractionalMethodNames, r.fractional,
+              "fast (sum of exponentials, O(1) per step) | reference (full memory, O(n))");
+  v.number({"soe_tolerance", "", 1e-14, 1e-2, false, false,
+            "Relative error of the sum-of-exponentials kernel on [h, horizon]"},
+           r.soe_tolerance);
+  v.number({"reach_tolerance", "rad/s", 0.0, 10.0, true, false,
+            "|s| below which the surface counts as reached"},
+           r.reach_tolerance);
+  v.number(
+      {"reach_hold_s", "s", 0.0, 100.0, false, false, "How long |s| must stay below the tolerance"},
+      r.reach_hold_s);
+}
+
+double exerciseStart_s(const RunSettings& run) {
+  return run.start == StartMode::Approach ? run.approach_s : 0.0;
+}
+
+namespace {
+/// The clinical limits the verdict applies: with start = approach the start-up is the approach
+/// (judged from its end, docs/model.md §9.2), else the profile's limits.startup_s.
+ClinicalLimits startupLimits(const Scenario& sc) {
+  ClinicalLimits limits = sc.profile.clinical;
+  if (sc.run.start == StartMode::Approach) limits.startup_s = sc.run.approach_s;
+  return limits;
+}
+
+/// The scenario as the simulation runs it: with start = approach the knee starts seated at rest
+/// at the profile's rest angle (theta0_deg and omega0_deg_s then say so).
+Scenario withStartUp(const Scenario& sc) {
+  Scenario out = sc;
+  if (sc.run.start == StartMode::Approach) {
+    out.run.theta0_deg = sc.profile.patient.rest_angle_deg;
+    out.run.omega0_deg_s = 0.0;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<Trajectory> makeRunTrajectory(const Scenario& sc, double from_rad) {
+  auto exercise = makeTrajectory(sc.trajectory);
+  if (sc.run.start == StartMode::Paper) return exercise;
+  return std::make_unique<ApproachTrajectory>(std::move(exercise), from_rad, sc.run.approach_s);
+}
+
+FieldProblems checkScenario(const Scenario& sc) {
+  // Field ranges first (a scenario built in code or in the GUI never went through a file).
+  FieldProblems out;
+  appendUnder(out, checkFields(sc.profile), "profile");
+  appendUnder(out, checkFields(sc.controller), "controller");
+  appendUnder(out, checkFields(sc.run), "run");
+  if (!out.empty()) return out;
+  appendUnder(out, checkConsistency(sc.profile), "profile");
+  const RunSettings& r = sc.run;
+  const double steps = r.duration_s / r.dt_s;
+  if (!r.continuous && steps > 1e9) {
+    out.push_back({"run.duration_s", "more than 1e9 control steps", formatNumber(steps),
+                   "duration / dt_s ="});
+  }
+  if (sc.controller.type == ControllerType::Ffoasmc &&
+      sc.run.fractional == FractionalMethod::Reference && (r.continuous || steps > 2e5)) {
+    out.push_back({"run.fractional",
+                   "the full-memory reference path is O(n) per step; use it for runs of at most "
+                   "2e5 steps",
+                   formatNumber(steps)});
+  }
+  appendUnder(out,
+              checkControllerChanges(sc.controller_changes, sc.controller, sc.profile, r.duration_s,
+                                     r.continuous),
+              "");
+  try {
+    const auto tr = makeTrajectory(sc.trajectory);
+    const double start_s = exerciseStart_s(r);
+    const double duration = r.continuous ? std::numeric_limits<double>::infinity()
+                                         : std::max(r.duration_s - start_s, 0.0);
+    for (const auto& v : checkLimits(*tr, sc.profile.limits, duration, r.dt_s)) {
+      out.push_back({"trajectory", v.message, ""});
+    }
+    if (r.start == StartMode::Approach) {
+      // From the rest angle; the run starts from the angle measured there, which differs only
+      // by the sensor's error. Times in run time; a breach at the junction is the exercise's.
+      const auto run_tr = makeRunTrajectory(sc, sc.profile.patient.rest_angle_deg * kDeg);
+      for (const auto& v : checkLimits(*run_tr, sc.profile.limits, start_s, r.dt_s)) {
+        if (v.t_s < start_s - 1e-9) {
+          out.push_back({"run.approach_s",
+                         "the approach from the " +
+                             formatNumber(sc.profile.patient.rest_angle_deg) +
+                             " deg rest angle breaks a limit (lengthen it): " + v.message,
+                         formatNumber(r.approach_s)});
+        }
+      }
+    }
+  } catch (const std::invalid_argument& e) {
+    out.push_back({"trajectory", e.what(), ""});
+  }
+  return out;
+}
+
+std::string Fault::message() const {
+  return "run aborted at t = " + formatNumber(t_s) + " s: " + signal + " = " + formatNumber(value) +
+         (std::isfinite(value) ? " is beyond the divergence limit of +-" + formatNumber(limit)
+                               : " is not a finite number");
+}
+
+Simulation::Simulation(const Scenario& scenario)
+    : Simulation(throwIfInvalid(scenario), ProbeTag{}) {
+  bound_ = boundFromFirstSteps(scenario_);
+}
+
+const Scenario& Simulation::throwIfInvalid(const Scenario& scenario) {
+  const auto problems = checkScenario(scenario);
+  if (!problems.empty()) throw std::invalid_argument(joinProblems(problems, "; "));
+  return scenario;
+}
+
+Simulation::Simulation(const Scenario& scenario, ProbeTag)
+    : scenario_(withStartUp(scenario)),
+      h_(scenario.run.dt_s),
+      rate_Hz_(std::fabs(1.0 / h_ - std::round(1.0 / h_)) < 1e-9 ? std::round(1.0 / h_) : 0.0),
+      substeps_(scenario.run.substeps),
+      metrics_(scenario.run.dt_s, scenario.run.reach_tolerance, scenario.run.reach_hold_s),
+      judge_(startupLimits(scenario), scenario.profile.drive.i_max_A, scenario.run.dt_s,
+             scenario.run.start == StartMode::Approach) {
+  // Checked by the caller: the public constructor, or the probe of a checked scenario (its
+  // first steps are a shorter run of the same setup, so they pass the same checks).
+  const RunSettings& run = scenario_.run;
+  const double horizon_s =
+      (run.continuous ? std::max(run.duration_s, kContinuousHorizon_s) : run.duration_s) + 2.0 * h_;
+  derived_ = derivePlant(scenario_.profile);
+  human_ = std::make_unique<HumanTorque>(scenario_.profile.human_torque, horizon_s);
+  plant_ = std::make_unique<Plant>(derived_, human_.get());
+  const ControllerParams& cp = scenario_.controller;
+  Eigen::VectorXd psi0 = nominalEstimate(cp, derived_, human_->constantPart());
+  if (cp.psi0 == InitialEstimate::Zero) psi0.setZero();
+  controller_ = std::make_unique<Controller>(
+      cp, ControlLawContext{h_, run.fractional, SoeSettings{run.soe_tolerance, horizon_s},
+                            std::move(psi0), derived_, scenario_.profile.drive.i_max_A});
+  state_ = {run.theta0_deg * kDeg, run.omega0_deg_s * kDeg};
+  const Profile& pr = scenario_.profile;  // docs/model.md §9: only a non-ideal device is modelled
+  if (!sensingIsIdeal(pr.sensing) || !driveIsIdeal(pr.drive))
+    device_ = std::make_unique<Device>(pr.sensing, pr.drive, h_, substeps_, state_);
+  planned_steps_ = static_cast<long long>(std::llround(run.duration_s / h_)) + 1;
+  bound_.note = "not evaluated (a probe of the first steps)";
+  // Start-up (docs/model.md §9.2): from the angle the device measures at t = 0 (the sensors
+  // exist by now), the approach, then the exercise; with start = paper the exercise itself.
+  trajectory_ = makeRunTrajectory(scenario_, measuredStartAngle_rad());
+}
+
+double Simulation::measuredStartAngle_rad() const {
+  // The encoder's count at t = 0 (its noise is not drawn here: the run's draws stay the same).
+  if (device_ && !device_->sensingIdeal()) return device_->quantise(state_.theta_rad);
+  return state_.theta_rad;
+}
+
+ReachingTimeBound Simulation::boundFromFirstSteps(const Scenario& scenario) {
+  // The same scenario for two control steps: the surface the controller drives, computed by the
+  // very code that drives it (no second formula for s to keep in step with the controller).
+  Scenario first = scenario;
+  first.run.continuous = false;
+  first.run.duration_s = 2.0 * first.run.dt_s;
+  // Changes scheduled after the probe's end play no part in its first steps.
+  auto& changes = first.controller_changes;
+  changes.erase(
+      std::remove_if(changes.begin(), changes.end(),
+                     [&](const ControllerChange& c) { return c.t_s > first.run.duration_s; }),
+      changes.end());
+  const ControllerParams& cp = scenario.controller;
+  const ReachingBoundUse& use = controlLaw(cp.type).reaching_bound;  // the law says how it applies
+  ReachingTimeBound b;
+  if (!use.applies) {
+    b.note = std::string(use.note);
+    return b;
+  }
+  Simulation probe(first, ProbeTag{});
+  const int rows = use.after_steps + 1;
+  for (int n = 0; n < rows; ++n) {
+    if (!probe.advance()) {
+      b.note = "n/a: the first control step already fails" +
+               (probe.fault() ? " (" + probe.fault()->message() + ")" : std::string());
+      return b;
+    }
+  }
+  b.s_start = probe.sample().surface_rad_s;
+  b.t_start_s = probe.sample().t_s;
+  auto rounded = [](double v) { return formatNumber(std::round(v * 1e4) / 1e4 + 0.0); };
+  const std::string at = " at t = " + formatNumber(b.t_start_s) + " s";
+  if (std::fabs(b.s_start) <= scenario.run.reach_tolerance) {
+    b.note = "n/a: the run starts on the sliding surface (|s| = " + rounded(std::fabs(b.s_start)) +
+             " rad/s" + at + ", within the reaching tolerance of " +
+             formatNumber(scenario.run.reach_tolerance) +
+             " rad/s); Lemma 1 then promises only \"reached at once\", not that the surface "
+             "is held: see the measured reaching time";
+    return b;
+  }
+  b.bound_s = b.t_start_s + reachingTimeBound(cp, b.s_start);
+  b.note = "paper Lemma 1 (Eq. 37) from s = " + rounded(b.s_start) + " rad/s" + at +
+           std::string(use.note);
+  const double M = probe.plant().normalised_inertia;
+  if (cp.regressor == RegressorKind::Paper && std::fabs(cp.Mbar - M) > 1e-3 * M) {
+    b.note += "; it holds for a matched model (Mbar = M); here Mbar = " + formatNumber(cp.Mbar) +
+              " and M = " + formatNumber(std::round(M * 1e4) / 1e4) +
+              ", so the measured reaching time may exceed it";
+  }
+  return b;
+}
+
+ReachingTimeBound reachingTimeBound(const Scenario& scenario) {
+  const auto problems = checkScenario(scenario);
+  if (!problems.empty()) {
+    ReachingTimeBound b;
+    b.note = "n/a: the scenario cannot run (" + problems.front().str() + ")";
+    return b;
+  }
+  return Simulation::boundFromFirstSteps(scenario);
+}
+
+ReachingTimeBound reachingTimeBoundOfChecked(const Scenario& scenario) {
+  return Simulation::boundFromFirstSteps(scenario);
+}
+
+RunMetrics Simulation::metrics() const {
+  // After an emergency stop the controller is off: psi_hat is the one in force at the stop row.
+  const bool stop_row = stopped_ && stop_psi_.size() > 0;
+  RunMetrics m =
+      metrics_.snapshot(stop_row ? stop_psi_ : controller_->state().psi_hat, bound_.bound_s);
+  m.ts_bound_note = bound_.note;
+  m.verdict = judge_.verdict(fault_.has_value() || stopped_ || finished());
+  return m;
+}
+
+double Simulation::timeOf(long long n) const {
+  return rate_Hz_ > 0.0 ? static_cast<double>(n) / rate_Hz_ : static_cast<double>(n) * h_;
+}
+
+std::string Simulation::applyControllerParams(const ControllerParams& p) {
+  const ControllerParams& now = controller_->params();
+  if (p.type != now.type) return "the controller type can only change between runs";
+  if (p.beta != now.beta)
+    return "beta can only change between runs (the fractional memory depends on it)";
+  if (p.regressor != now.regressor) return "the regressor can only change between runs";
+  if (p.psi0 != now.psi0) return "the initial estimate only matters at the start of a run";
+  if (p.adaptation_when_saturated != now.adaptation_when_saturated)
+    return "the adaptation while saturated can only change between runs";
+  ControllerParams copy = p;
+  const auto problems = checkFields(copy);
+  if (!problems.empty()) return problems.front().str();
+  return applyControllerChanges(diffControllerParams(now, p, time_s()));
+}
+
+std::string Simulation::applyControllerChanges(const std::vector<ControllerChange>& changes) {
+  // The scheduled changes still to come keep their room: they were checked and cannot be refused.
+  const std::size_t scheduled_left = scenario_.controller_changes.size() - next_scheduled_;
+  if (applied_changes_.size() + scheduled_left + changes.size() > kMaxControllerChanges) {
+    return "this run already holds " + std::to_string(applied_changes_.size() + scheduled_left) +
+           " controller changes, the most a session can hold (" +
+           std::to_string(kMaxControllerChanges) + ")";
+  }
+  return applyChanges(changes);
+}
+
+std::string Simulation::applyChanges(const std::vector<ControllerChange>& changes) {
+  ControllerParams params = controller_->params();
+  Profile profile = scenario_.profile;
+  for (const ControllerChange& c : changes) {
+    if (const std::string err = applyControllerChange(c, params, profile); !err.empty()) return err;
+  }
+  controller_->setGains(params);
+  scenario_.controller = params;
+  scenario_.profile.drive.i_max_A = profile.drive.i_max_A;
+  controller_->setCurrentLimit(profile.drive.i_max_A);
+  const double t = time_s();
+  for (ControllerChange c : changes) {
+    c.t_s = t;
+    applied_changes_.push_back(std::move(c));
+  }
+  return {};
+}
+
+void Simulation::applyScheduledChanges(double t) {
+  const auto& schedule = scenario_.controller_changes;
+  if (next_scheduled_ >= schedule.size() || schedule[next_scheduled_].t_s > t) return;
+  std::vector<ControllerChange> due;
+  while (next_scheduled_ < schedule.size() && schedule[next_scheduled_].t_s <= t)
+    due.push_back(schedule[next_scheduled_++]);
+  // Checked by checkScenario() in the constructor (the count too), so this cannot be refused.
+  applyChanges(due);
+}
+
+std::size_t Simulation::fractionalExponentials() const {
+  const auto* soe = dynamic_cast<const SoeFractionalMemory*>(controller_->state().memory.get());
+  return soe ? soe->exponentials() : 0;
+}
+
+bool Simulation::advance() {
+  if (fault_ || stopped_ || finished()) return false;
+  applyScheduledChanges(timeOf(n_));
+  if (!computeRow(false)) return false;
+  const double t = sample_.t_s;
+  const double dt_s = h_ / static_cast<double>(substeps_);
+  const double* lagged_A = device_ ? device_->substepCurrents() : nullptr;  // per substep
+  state_ = lagged_A
+               ? plant_->integrate(t, state_, lagged_A, dt_s, substeps_, cos_theta_, sin_theta_)
+               : plant_->integrate(t, state_, sample_.current_A, dt_s, substeps_, cos_theta_,
+                                   sin_theta_);
+  ++n_;
+  const double t_next = timeOf(n_);
+  if (!std::isfinite(state_.theta_rad) || std::fabs(state_.theta_rad) > kMaxAbsTheta_rad) {
+    fault_ = Fault{t_next, "theta_rad", state_.theta_rad, kMaxAbsTheta_rad};
+  } else if (!std::isfinite(state_.omega_rad_s) ||
+             std::fabs(state_.omega_rad_s) > kMaxAbsOmega_rad_s) {
+    fault_ = Fault{t_next, "omega_rad_s", state_.omega_rad_s, kMaxAbsOmega_rad_s};
+  }
+  if (fault_) judge_.abort(fault_->t_s, divergenceWords(*fault_));
+  return true;  // row n is good even if the state at t_(n+1) is not
+}
+
+bool Simulation::emergencyStop() {
+  if (n_ == 0 || fault_ || stopped_ || finished()) {
+    stopped_ = stopped_ || (n_ == 0 && !fault_);
+    return false;
+  }
+  stop_psi_ = controller_->state().psi_hat;  // in force at the stop row; not adapted after it
+  stopped_ = true;
+  if (!computeRow(true)) return false;
+  ++n_;
+  return true;
+}
+
+bool Simulation::computeRow(bool drive_off) {
+  const double t = timeOf(n_);
+  const Reference ref = trajectory_->sample(t);
+  Sample& row = sample_;
+  const Eigen::VectorXd& psi = controller_->state().psi_hat;
+  row.psi.fill(0.0);
+  for (Eigen::Index j = 0; j < psi.size(); ++j) row.psi[static_cast<std::size_t>(j)] = psi(j);
+  // One sincos for the controller's regressor and the plant's gravity term (advance()).
+  cos_theta_ = std::cos(state_.theta_rad);
+  sin_theta_ = std::sin(state_.theta_rad);
+  // The controller sees the sensor's reading, the plant keeps the truth (docs/model.md §9).
+  PlantState measured = state_;
+  double cos_measured = cos_theta_;
+  const bool sensed = device_ && !device_->sensingIdeal();
+  if (sensed) {
+    measured = device_->measure(state_);
+    cos_measured = cosNear(measured.theta_rad, state_.theta_rad, cos_theta_, sin_theta_);
+  }
+  const ControlOutput out = controller_->update(t, measured, ref, cos_measured);
+
+  auto fail = [&](const char* signal, double value, double limit = 0.0) {
+    fault_ = Fault{t, signal, value, limit};
+    judge_.abort(t, divergenceWords(*fault_));
+    return false;
+  };
+  if (!std::isfinite(out.command_A)) return fail("current_cmd_A", out.command_A);
+  if (!std::isfinite(out.surface_rad_s)) return fail("s", out.surface_rad_s);
+  const Eigen::VectorXd& psi_next = controller_->state().psi_hat;
+  for (Eigen::Index j = 0; !drive_off && j < psi_next.size(); ++j) {
+    if (!std::isfinite(psi_next(j)) || std::fabs(psi_next(j)) > kMaxAbsPsi) {
+      return fail(j == 0   ? "psi_1"
+                  : j == 1 ? "psi_2"
+                  : j == 2 ? "psi_3"
+                  : j == 3 ? "psi_4"
+                           : "psi_5",
+                  psi_next(j), kMaxAbsPsi);
+    }
+  }
+  const double i_max = scenario_.profile.drive.i_max_A;
+  const double current = drive_off ? 0.0
+                         : device_
+                             ? device_->startPeriod(device_->driveReference(out.command_A), i_max)
+                             : std::clamp(out.command_A, -i_max, i_max);
+  row.t_s = t;
+  row.theta_d_rad = ref.angle_rad;
+  row.theta_rad = state_.theta_rad;
+  row.omega_d_rad_s = ref.velocity_rad_s;
+  row.omega_rad_s = state_.omega_rad_s;
+  row.error_rad = sensed ? ref.angle_rad - state_.theta_rad : out.error_rad;  // the true error
+  row.surface_rad_s = out.surface_rad_s;
+  row.current_A = current;
+  row.current_cmd_A = drive_off ? 0.0 : out.command_A;
+  row.human_torque_Nm = plant_->humanTorque(t, state_);
+  row.saturated = !drive_off && std::fabs(out.command_A) > i_max;
+  row.stop_contact = plant_->inContactWithStop(state_);
+  row.emergency_stop = drive_off;
+  row.theta_meas_rad = measured.theta_rad;
+  row.omega_meas_rad_s = measured.omega_rad_s;
+  metrics_.add(t, row.error_rad, row.surface_rad_s, current, row.saturated, row.stop_contact);
+  judge_.add(t, row.theta_rad, row.error_rad, current, row.saturated, row.stop_contact);
+  return true;
+}
+
+RunMetrics runToEnd(const Scenario& scenario, std::optional<Fault>* fault) {
+  if (scenario.run.continuous) throw std::invalid_argument("runToEnd needs a fixed duration");
+  Simulation sim(scenario);
+  while (sim.advance()) {
+  }
+  if (fault) *fault = sim.fault();
+  return sim.metrics();
+}
+
+}  // namespace kjosim

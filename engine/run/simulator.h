@@ -1,0 +1,231 @@
+// The fixed-step closed loop (docs/model.md §2.2): at every control period h the controller reads
+// the state, computes a current command, the drive clips it to +-i_max, and the plant is integrated
+// over the period by RK4 with the current held (zero-order hold).
+//
+// A Scenario (profile -> trajectory -> controller -> run settings) is wired into a Simulation in
+// one place, Simulation's constructor. A Simulation is owned and stepped by one thread; it does
+// no I/O. Same scenario, same bits: there is no time, randomness or threading inside.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/control/controller.h"
+#include "engine/control/controller_changes.h"
+#include "engine/model/approach.h"
+#include "engine/model/device.h"
+#include "engine/model/human_torque.h"
+#include "engine/model/plant.h"
+#include "engine/model/profile.h"
+#include "engine/model/trajectory.h"
+#include "engine/model/verdict.h"
+#include "engine/run/metrics.h"
+#include "engine/schema/schema.h"
+
+namespace kjosim {
+
+inline constexpr std::array<std::string_view, 2> kFractionalMethodNames = {"fast", "reference"};
+
+struct RunSettings {
+  double duration_s = 20.0;
+  bool continuous = false;    // run until stopped (GUI); duration then only sizes buffers
+  double dt_s = 1e-3;         // control period h
+  long long substeps = 10;    // RK4 substeps per period
+  double theta0_deg = 0.0;    // start = paper only
+  double omega0_deg_s = 0.0;  // start = paper only
+  // paper: theta(0) = theta0_deg and the exercise from t = 0 (the paper's scenario); approach:
+  // theta(0) = the profile's patient.rest_angle_deg at rest, approach_s of minimum-jerk approach
+  // to the exercise's first point, then the exercise shifted by approach_s (approach.h). The run
+  // lasts duration_s in all (the approach included); its time axis starts at the approach.
+  StartMode start = StartMode::Paper;
+  double approach_s = 3.0;
+  FractionalMethod fractional = FractionalMethod::Fast;
+  double soe_tolerance = 1e-10;
+  double reach_tolerance = 1e-3;  // |s| threshold of the measured reaching time
+  double reach_hold_s = 0.5;      // |s| must stay below it this long
+};
+
+void visitFields(FieldVisitor& v, RunSettings& run);
+
+/// When the exercise starts in run time: approach_s with start = approach, else 0 s. The
+/// verdict's start-up then ends there (docs/model.md §9.2).
+double exerciseStart_s(const RunSettings& run);
+
+struct Scenario {
+  Profile profile;
+  TrajectorySpec trajectory;
+  ControllerParams controller;
+  RunSettings run;
+  /// Changes applied during the run, in time order (see controller_changes.h); empty: none.
+  std::vector<ControllerChange> controller_changes;
+};
+
+/// Cross-checks of a scenario: trajectory limits for this profile over the run, parameter
+/// combinations. One FieldProblem per broken rule, paths from the scenario's root
+/// ("profile.patient.body_mass_kg", "run.duration_s", "controller_changes[1]", "trajectory").
+/// Empty when the scenario may run.
+FieldProblems checkScenario(const Scenario& scenario);
+
+/// The reference the controller follows over a run, in run time: the exercise itself with
+/// start = paper; with start = approach the minimum-jerk approach from from_rad (the angle
+/// measured at t = 0) followed by the exercise shifted by approach_s. Throws
+/// std::invalid_argument (the rule broken) for an invalid trajectory spec.
+std::unique_ptr<Trajectory> makeRunTrajectory(const Scenario& scenario, double from_rad);
+
+/// The Lemma 1 bound (paper Eq. 37) on the reaching time, evaluated from the surface the
+/// controller actually drives: for FFOASMC s(h) after the first control step, because
+/// I^(1-beta)[g] rises like t^(1-beta) and has nearly reached its full weight k g(0) within that
+/// step (s(0) = e'(0) would understate it); for ITSMC and ISMC s(0), which has no such jump.
+/// Not applicable (bound_s absent) when that surface value is already within the reaching
+/// tolerance: the run starts on the surface, Lemma 1 then promises only "reached at once",
+/// which says nothing about staying there (see the measured reaching time).
+struct ReachingTimeBound {
+  std::optional<double> bound_s;  // time of the run by which |s| reaches 0, s (= t_start + Ts)
+  double s_start = 0.0;           // the surface value it is evaluated from, rad/s
+  double t_start_s = 0.0;         // the time of that value, s
+  std::string note;               // plain words: what it is evaluated from, or why n/a
+};
+
+/// The bound for a scenario (validates it first: an invalid scenario gives "n/a" with its first
+/// problem). Runs the first control step(s) of the scenario; cheap (no full-length buffers).
+ReachingTimeBound reachingTimeBound(const Scenario& scenario);
+/// The same bound for a scenario the caller has just checked (checkScenario() returned no
+/// problems), without a second check: the GUI's scenario model checks once per edit and then
+/// asks for the bound here. Calling it with an invalid scenario is undefined.
+ReachingTimeBound reachingTimeBoundOfChecked(const Scenario& scenario);
+
+/// One control step, the row of the CSV (docs/model.md §5).
+struct Sample {
+  double t_s;
+  double theta_d_rad;
+  double theta_rad;
+  double omega_d_rad_s;
+  double omega_rad_s;
+  double error_rad;
+  double surface_rad_s;
+  double current_A;           // delivered at t (after delay, current lag and saturation)
+  double current_cmd_A;       // commanded f
+  std::array<double, 5> psi;  // psi_hat used at t (psi[4] only with the extended regressor)
+  double human_torque_Nm;
+  bool saturated;
+  bool stop_contact;
+  bool emergency_stop;  // the row of Simulation::emergencyStop(): drive disabled, 0 A
+  // What the controller read at t (docs/model.md §9); equal to theta_rad, omega_rad_s when the
+  // profile's sensing is ideal. error_rad above is always the true error theta_d - theta.
+  double theta_meas_rad;
+  double omega_meas_rad_s;
+};
+
+/// Why a run stopped early.
+struct Fault {
+  double t_s;
+  std::string signal;  // e.g. "theta_rad", "current_cmd_A"
+  double value;
+  double limit;  // divergence limit on |value| (unused when value is not finite)
+  std::string message() const;
+};
+
+class Simulation {
+ public:
+  /// Throws std::invalid_argument if checkScenario() reports problems.
+  explicit Simulation(const Scenario& scenario);
+
+  /// Computes row n at t_n = n h and integrates the plant to t_(n+1). Returns false (and
+  /// leaves the last good row in sample()) when the run faults; see fault().
+  bool advance();
+  const Sample& sample() const { return sample_; }
+  const std::optional<Fault>& fault() const { return fault_; }
+  /// The metrics so far, with the verdict so far (final once the run has finished or faulted).
+  RunMetrics metrics() const;
+
+  /// Number of rows a fixed-duration run produces (t = 0, h, ..., duration).
+  long long plannedSteps() const { return planned_steps_; }
+  long long stepsDone() const { return n_; }
+  double time_s() const { return timeOf(n_); }
+  bool finished() const { return !scenario_.run.continuous && n_ >= planned_steps_; }
+
+  /// Emergency stop: the run ends at the next control instant t = time_s(). The row there is
+  /// computed like any other (the plant state reached under the last command, the reference,
+  /// error and surface at t), except that the drive is disabled: current_A = current_cmd_A = 0,
+  /// saturated = false, emergency_stop = true. It goes into sample() and the metrics; the plant
+  /// is not integrated further and advance() returns false from then on. So the stop row's time
+  /// is strictly after the last row's (one control period). Returns false, adding no row, when
+  /// no step was computed yet (nothing was ever commanded), or the run already faulted, finished
+  /// or stopped.
+  bool emergencyStop();
+  bool emergencyStopped() const { return stopped_; }
+
+  /// Changes the controller's gains between steps. Only numbers that need no new state may
+  /// change (rho k alpha Mbar lambda eta mu gamma chi_n phi, switching function); a change of
+  /// type, beta, regressor or psi0 is refused: returns the reason, or "" when applied.
+  std::string applyControllerParams(const ControllerParams& params);
+  /// Applies live changes (their t_s is ignored) from the next row on, all or none: returns ""
+  /// or the reason of the first refused one. Applied changes are recorded at time_s(). Refused
+  /// when the run would then hold more than kMaxControllerChanges (applied, scheduled and these).
+  std::string applyControllerChanges(const std::vector<ControllerChange>& changes);
+  /// Every change applied so far (scheduled and live), with the time of the first row that used
+  /// it. A session with these as `controller_changes` reproduces this run.
+  const std::vector<ControllerChange>& appliedChanges() const { return applied_changes_; }
+
+  const Scenario& scenario() const { return scenario_; }
+  const PlantParameters& plant() const { return derived_; }
+  std::size_t regressorSize() const { return controller_->regressorSize(); }
+  std::optional<double> tsBound_s() const { return bound_.bound_s; }
+  const ReachingTimeBound& reachingBound() const { return bound_; }
+  std::size_t fractionalExponentials() const;
+
+ private:
+  /// t_n = n h, computed as n / rate when 1/h is a whole number so that t prints exactly.
+  double timeOf(long long n) const;
+  /// Computes row n into sample_ (the controller runs); with drive_off the current is 0 A.
+  /// Returns false and sets fault_ when the row cannot be computed.
+  bool computeRow(bool drive_off);
+  void applyScheduledChanges(double t_s);
+  /// applyControllerChanges() without the cap (the scheduled ones, counted at the start).
+  std::string applyChanges(const std::vector<ControllerChange>& changes);
+  /// The knee angle the device measures at t = 0, which the approach starts from: the one place
+  /// the start-up reads the angle (the encoder's count when sensing is on, without noise).
+  double measuredStartAngle_rad() const;
+  Scenario scenario_;
+  PlantParameters derived_;
+  std::unique_ptr<HumanTorque> human_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<Trajectory> trajectory_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Device> device_;  // null when sensing and drive are ideal (docs/model.md §9)
+  PlantState state_;
+  double h_;
+  double rate_Hz_;  // 1/h if it is a whole number, else 0
+  long long substeps_;
+  long long n_ = 0;
+  long long planned_steps_;
+  ReachingTimeBound bound_;
+  Sample sample_{};
+  std::optional<Fault> fault_;
+  MetricsAccumulator metrics_;
+  std::size_t next_scheduled_ = 0;  // index into scenario_.controller_changes
+  std::vector<ControllerChange> applied_changes_;
+  bool stopped_ = false;
+  double cos_theta_ = 1.0, sin_theta_ = 0.0;  // of the state at the last computed row
+  Eigen::VectorXd stop_psi_;  // psi_hat in force at the stop row (the controller is off after it)
+
+  VerdictJudge judge_;
+
+  struct ProbeTag {};  // without a bound of its own (the probe of the first steps)
+  Simulation(const Scenario& scenario, ProbeTag);  // `scenario` already checked
+  /// `scenario`, or std::invalid_argument with every problem of checkScenario().
+  static const Scenario& throwIfInvalid(const Scenario& scenario);
+  /// The bound of a scenario that checkScenario() accepted.
+  static ReachingTimeBound boundFromFirstSteps(const Scenario& scenario);
+  friend ReachingTimeBound reachingTimeBound(const Scenario& scenario);
+  friend ReachingTimeBound reachingTimeBoundOfChecked(const Scenario& scenario);
+};
+
+/// Runs a scenario to its end without recording (tests, benchmarks).
+RunMetrics runToEnd(const Scenario& scenario, std::optional<Fault>* fault = nullptr);
+
+}  // namespace kjosim

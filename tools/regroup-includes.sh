@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# Temporary (the feature-folder regrouping of issue 24): rewrites the old include lines
+# ("kjosim/x.h", "kjosim/ui/x.h") of the given files, or of every tracked C++ file, to the
+# folders. Removed once every branch is merged.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+files=("$@"); [ ${#files[@]} -gt 0 ] || mapfile -t files < <(git ls-files "*.h" "*.cpp")
+sed -i -E \
+  -e 's|#include [<"]field_form_rows\.h[>"]|#include "ui/setup/field_form_rows.h"|' \
+  -e 's|#include [<"]file_ops\.h[>"]|#include "engine/io/file_ops.h"|' \
+  -e 's|#include [<"]io_internal\.h[>"]|#include "engine/io/io_internal.h"|' \
+  -e 's|#include [<"]kjosim/approach\.h[>"]|#include "engine/model/approach.h"|' \
+  -e 's|#include [<"]kjosim/control_law\.h[>"]|#include "engine/control/control_law.h"|' \
+  -e 's|#include [<"]kjosim/controller\.h[>"]|#include "engine/control/controller.h"|' \
+  -e 's|#include [<"]kjosim/controller_changes\.h[>"]|#include "engine/control/controller_changes.h"|' \
+  -e 's|#include [<"]kjosim/data_location\.h[>"]|#include "engine/io/data_location.h"|' \
+  -e 's|#include [<"]kjosim/device\.h[>"]|#include "engine/model/device.h"|' \
+  -e 's|#include [<"]kjosim/device_presets\.h[>"]|#include "engine/run/device_presets.h"|' \
+  -e 's|#include [<"]kjosim/fractional\.h[>"]|#include "engine/control/fractional.h"|' \
+  -e 's|#include [<"]kjosim/human_torque\.h[>"]|#include "engine/model/human_torque.h"|' \
+  -e 's|#include [<"]kjosim/io\.h[>"]|#include "engine/io/io.h"|' \
+  -e 's|#include [<"]kjosim/metrics\.h[>"]|#include "engine/run/metrics.h"|' \
+  -e 's|#include [<"]kjosim/paper\.h[>"]|#include "engine/paper/paper.h"|' \
+  -e 's|#include [<"]kjosim/plant\.h[>"]|#include "engine/model/plant.h"|' \
+  -e 's|#include [<"]kjosim/problem\.h[>"]|#include "engine/schema/problem.h"|' \
+  -e 's|#include [<"]kjosim/profile\.h[>"]|#include "engine/model/profile.h"|' \
+  -e 's|#include [<"]kjosim/recorder\.h[>"]|#include "engine/io/recorder.h"|' \
+  -e 's|#include [<"]kjosim/schema\.h[>"]|#include "engine/schema/schema.h"|' \
+  -e 's|#include [<"]kjosim/simulator\.h[>"]|#include "engine/run/simulator.h"|' \
+  -e 's|#include [<"]kjosim/study\.h[>"]|#include "engine/study/study.h"|' \
+  -e 's|#include [<"]kjosim/study_folder\.h[>"]|#include "engine/study/study_folder.h"|' \
+  -e 's|#include [<"]kjosim/study_io\.h[>"]|#include "engine/study/study_io.h"|' \
+  -e 's|#include [<"]kjosim/study_presets\.h[>"]|#include "engine/study/study_presets.h"|' \
+  -e 's|#include [<"]kjosim/study_stats\.h[>"]|#include "engine/study/study_stats.h"|' \
+  -e 's|#include [<"]kjosim/trajectory\.h[>"]|#include "engine/model/trajectory.h"|' \
+  -e 's|#include [<"]kjosim/tune\.h[>"]|#include "engine/tune/tune.h"|' \
+  -e 's|#include [<"]kjosim/tune_io\.h[>"]|#include "engine/tune/tune_io.h"|' \
+  -e 's|#include [<"]kjosim/ui/channels\.h[>"]|#include "ui/run/channels.h"|' \
+  -e 's|#include [<"]kjosim/ui/chart_events\.h[>"]|#include "ui/widgets/chart_events.h"|' \
+  -e 's|#include [<"]kjosim/ui/chart_legend\.h[>"]|#include "ui/widgets/chart_legend.h"|' \
+  -e 's|#include [<"]kjosim/ui/chart_table\.h[>"]|#include "ui/run/chart_table.h"|' \
+  -e 's|#include [<"]kjosim/ui/charts_panel\.h[>"]|#include "ui/run/charts_panel.h"|' \
+  -e 's|#include [<"]kjosim/ui/combo_fit\.h[>"]|#include "ui/widgets/combo_fit.h"|' \
+  -e 's|#include [<"]kjosim/ui/compare\.h[>"]|#include "ui/run/compare.h"|' \
+  -e 's|#include [<"]kjosim/ui/controller_panel\.h[>"]|#include "ui/setup/controller_panel.h"|' \
+  -e 's|#include [<"]kjosim/ui/device_preset_box\.h[>"]|#include "ui/setup/device_preset_box.h"|' \
+  -e 's|#include [<"]kjosim/ui/edit_history\.h[>"]|#include "ui/setup/edit_history.h"|' \
+  -e 's|#include [<"]kjosim/ui/edit_words\.h[>"]|#include "ui/setup/edit_words.h"|' \
+  -e 's|#include [<"]kjosim/ui/engine_bridge\.h[>"]|#include "ui/run/engine_bridge.h"|' \
+  -e 's|#include [<"]kjosim/ui/export_report\.h[>"]|#include "ui/window/export_report.h"|' \
+  -e 's|#include [<"]kjosim/ui/field_form\.h[>"]|#include "ui/setup/field_form.h"|' \
+  -e 's|#include [<"]kjosim/ui/frame_meter\.h[>"]|#include "ui/widgets/frame_meter.h"|' \
+  -e 's|#include [<"]kjosim/ui/labels\.h[>"]|#include "ui/widgets/labels.h"|' \
+  -e 's|#include [<"]kjosim/ui/live_chart\.h[>"]|#include "ui/widgets/live_chart.h"|' \
+  -e 's|#include [<"]kjosim/ui/long_session_notice\.h[>"]|#include "ui/run/long_session_notice.h"|' \
+  -e 's|#include [<"]kjosim/ui/main_window\.h[>"]|#include "ui/window/main_window.h"|' \
+  -e 's|#include [<"]kjosim/ui/metrics_panel\.h[>"]|#include "ui/run/metrics_panel.h"|' \
+  -e 's|#include [<"]kjosim/ui/notice_strip\.h[>"]|#include "ui/widgets/notice_strip.h"|' \
+  -e 's|#include [<"]kjosim/ui/previous_run_mark\.h[>"]|#include "ui/run/previous_run_mark.h"|' \
+  -e 's|#include [<"]kjosim/ui/problem_words\.h[>"]|#include "ui/widgets/problem_words.h"|' \
+  -e 's|#include [<"]kjosim/ui/profile_panel\.h[>"]|#include "ui/setup/profile_panel.h"|' \
+  -e 's|#include [<"]kjosim/ui/profile_store\.h[>"]|#include "ui/setup/profile_store.h"|' \
+  -e 's|#include [<"]kjosim/ui/recording_recovery\.h[>"]|#include "ui/run/recording_recovery.h"|' \
+  -e 's|#include [<"]kjosim/ui/recovery_bar\.h[>"]|#include "ui/run/recovery_bar.h"|' \
+  -e 's|#include [<"]kjosim/ui/rehearse_fields\.h[>"]|#include "ui/rehearse/rehearse_fields.h"|' \
+  -e 's|#include [<"]kjosim/ui/rehearse_panel\.h[>"]|#include "ui/rehearse/rehearse_panel.h"|' \
+  -e 's|#include [<"]kjosim/ui/report\.h[>"]|#include "ui/report/report.h"|' \
+  -e 's|#include [<"]kjosim/ui/report_painter\.h[>"]|#include "ui/report/report_painter.h"|' \
+  -e 's|#include [<"]kjosim/ui/report_study\.h[>"]|#include "ui/report/report_study.h"|' \
+  -e 's|#include [<"]kjosim/ui/report_tuning\.h[>"]|#include "ui/report/report_tuning.h"|' \
+  -e 's|#include [<"]kjosim/ui/run_controller\.h[>"]|#include "ui/run/run_controller.h"|' \
+  -e 's|#include [<"]kjosim/ui/run_controls_text\.h[>"]|#include "ui/run/run_controls_text.h"|' \
+  -e 's|#include [<"]kjosim/ui/run_history\.h[>"]|#include "ui/run/run_history.h"|' \
+  -e 's|#include [<"]kjosim/ui/run_reference\.h[>"]|#include "ui/setup/run_reference.h"|' \
+  -e 's|#include [<"]kjosim/ui/run_tool_bar\.h[>"]|#include "ui/run/run_tool_bar.h"|' \
+  -e 's|#include [<"]kjosim/ui/sample_ring\.h[>"]|#include "ui/run/sample_ring.h"|' \
+  -e 's|#include [<"]kjosim/ui/scenario_model\.h[>"]|#include "ui/setup/scenario_model.h"|' \
+  -e 's|#include [<"]kjosim/ui/scenario_views\.h[>"]|#include "ui/setup/scenario_views.h"|' \
+  -e 's|#include [<"]kjosim/ui/session_document\.h[>"]|#include "ui/window/session_document.h"|' \
+  -e 's|#include [<"]kjosim/ui/setup_files\.h[>"]|#include "ui/window/setup_files.h"|' \
+  -e 's|#include [<"]kjosim/ui/start_angle_default\.h[>"]|#include "ui/setup/start_angle_default.h"|' \
+  -e 's|#include [<"]kjosim/ui/study_fan_chart\.h[>"]|#include "ui/rehearse/study_fan_chart.h"|' \
+  -e 's|#include [<"]kjosim/ui/study_heat_map\.h[>"]|#include "ui/rehearse/study_heat_map.h"|' \
+  -e 's|#include [<"]kjosim/ui/study_percentile_table\.h[>"]|#include "ui/rehearse/study_percentile_table.h"|' \
+  -e 's|#include [<"]kjosim/ui/study_results_view\.h[>"]|#include "ui/rehearse/study_results_view.h"|' \
+  -e 's|#include [<"]kjosim/ui/study_runner\.h[>"]|#include "ui/rehearse/study_runner.h"|' \
+  -e 's|#include [<"]kjosim/ui/study_scatter\.h[>"]|#include "ui/rehearse/study_scatter.h"|' \
+  -e 's|#include [<"]kjosim/ui/toolbar_fitter\.h[>"]|#include "ui/widgets/toolbar_fitter.h"|' \
+  -e 's|#include [<"]kjosim/ui/trajectory_panel\.h[>"]|#include "ui/setup/trajectory_panel.h"|' \
+  -e 's|#include [<"]kjosim/ui/trajectory_preview\.h[>"]|#include "ui/setup/trajectory_preview.h"|' \
+  -e 's|#include [<"]kjosim/ui/tune_box_editor\.h[>"]|#include "ui/tune/tune_box_editor.h"|' \
+  -e 's|#include [<"]kjosim/ui/tune_panel\.h[>"]|#include "ui/tune/tune_panel.h"|' \
+  -e 's|#include [<"]kjosim/ui/tune_runner\.h[>"]|#include "ui/tune/tune_runner.h"|' \
+  -e 's|#include [<"]kjosim/ui/tune_tables\.h[>"]|#include "ui/tune/tune_tables.h"|' \
+  -e 's|#include [<"]kjosim/ui/tuning_device_notice\.h[>"]|#include "ui/tune/tuning_device_notice.h"|' \
+  -e 's|#include [<"]kjosim/ui/typing_guard\.h[>"]|#include "ui/widgets/typing_guard.h"|' \
+  -e 's|#include [<"]kjosim/ui/verdict_banner\.h[>"]|#include "ui/run/verdict_banner.h"|' \
+  -e 's|#include [<"]kjosim/ui/window_chrome\.h[>"]|#include "ui/window/window_chrome.h"|' \
+  -e 's|#include [<"]kjosim/ui/worker_mailbox\.h[>"]|#include "ui/widgets/worker_mailbox.h"|' \
+  -e 's|#include [<"]kjosim/verdict\.h[>"]|#include "engine/model/verdict.h"|' \
+  -e 's|#include [<"]report_sections\.h[>"]|#include "ui/report/report_sections.h"|' \
+  -e 's|#include [<"]tune_judge\.h[>"]|#include "engine/tune/tune_judge.h"|' \
+  "${files[@]}"

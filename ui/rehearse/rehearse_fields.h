@@ -1,0 +1,49 @@
+// The Rehearse tab's "custom" list: one tickable row with its ± % for every numeric field of the
+// profile, in the schema's order (profileFieldPaths(), the same walk the study reader uses) under
+// its section's title, labelled with labels.cpp's words: no second hand-written list of fields.
+//
+// UI thread only.
+#pragma once
+
+#include <QString>
+#include <QWidget>
+#include <string>
+#include <vector>
+
+#include "engine/study/study.h"
+#include "engine/study/study_presets.h"
+
+class QCheckBox;
+class QDoubleSpinBox;
+
+namespace kjosim::ui {
+
+/// "Body mass 81.2 kg (+16 %), …": the varied values of member `member` against the nominal.
+QString memberValuesText(const Study& study, const StudySamples& samples, long long member);
+
+class RehearseFieldList : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit RehearseFieldList(QWidget* parent = nullptr);
+  /// The ticked rows, in the schema's order.
+  std::vector<PresetVariation> variations() const;
+  /// Ticks exactly the fields of `variations` with their percentages (no changed() signal).
+  void setVariations(const std::vector<PresetVariation>& variations);
+  /// The row of a field ("patient.body_mass_kg"), or nullptr.
+  QCheckBox* check(const QString& path) const;
+  QDoubleSpinBox* percent(const QString& path) const;
+
+ signals:
+  void changed();
+
+ private:
+  struct Row {
+    std::string path;
+    QCheckBox* check = nullptr;
+    QDoubleSpinBox* percent = nullptr;
+  };
+  std::vector<Row> rows_;
+};
+
+}  // namespace kjosim::ui

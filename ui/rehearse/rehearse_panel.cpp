@@ -1,0 +1,593 @@
+#include "ui/rehearse/rehearse_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QFrame>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMap>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+#include "engine/io/io.h"
+#include "engine/study/study_io.h"
+#include "ui/rehearse/rehearse_fields.h"
+#include "ui/rehearse/study_results_view.h"
+#include "ui/run/run_controller.h"
+#include "ui/run/verdict_banner.h"
+#include "ui/setup/scenario_model.h"
+#include "ui/setup/scenario_views.h"
+#include "ui/widgets/labels.h"
+#include "ui/widgets/problem_words.h"
+
+namespace kjosim::ui {
+
+namespace {
+
+QString qs(const std::string& s) {
+  return QString::fromStdString(s);
+}
+QString qs(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
+}
+
+QString number(double v) {
+  return QString::number(v, 'g', 4);
+}
+
+QString fieldWords(const std::string& path) {
+  return fieldLabel(qs(path));
+}
+
+/// "12 s", "1 min 5 s": a time left or taken, as a therapist reads it.
+QString duration(double s) {
+  if (s < 10.0) return QString::number(s, 'f', 1) + " s";
+  if (s < 60.0) return QString::number(std::lround(s)) + " s";
+  const long m = std::lround(s) / 60, rest = std::lround(s) % 60;
+  return QString("%1 min %2 s").arg(m).arg(rest);
+}
+
+/// Why a field of the choice is left out, in a few words for the plan line (the study reader's
+/// full reason is on the hover).
+QString skipGroup(const SkippedVariation& k) {
+  if (k.why.rfind("acts only when", 0) == 0) return "not used by this patient's own-torque model";
+  if (k.why.find("derives") != std::string::npos) return "worked out by the profile from others";
+  if (k.why.find(" is 0") != std::string::npos) return "zero for this patient (± % of 0 is 0)";
+  return "refused for this profile";
+}
+
+}  // namespace
+
+QString rehearsalPlanWords(const PreparedStudy& s) {
+  // What varies, by name; then what of the choice does not and why, grouped by reason.
+  QStringList varied;
+  for (const auto& v : s.used) varied << fieldWords(v.field);
+  const int n = static_cast<int>(s.used.size());
+  QString plan = n == 0 ? QString("Varied for this patient: no field")
+                        : QString("Varied for this patient: %1 field%2 (%3)")
+                              .arg(n)
+                              .arg(n == 1 ? "" : "s")
+                              .arg(varied.join(", "));
+  if (s.spasm_seeds) plan += ", and the spasm onsets";
+  plan += ".";
+  if (!s.skipped.empty()) {
+    QStringList order;
+    QMap<QString, QStringList> by_why;
+    for (const auto& k : s.skipped) {
+      const QString why = skipGroup(k);
+      if (!by_why.contains(why)) order << why;
+      by_why[why] << fieldWords(k.variation.field);
+    }
+    QStringList groups;
+    for (const QString& why : order)
+      groups << QString("%1 %2 (%3)").arg(by_why[why].size()).arg(why, by_why[why].join(", "));
+    const int k = static_cast<int>(s.skipped.size());
+    plan += (k + n == 1 ? QString(" Not varied: the one field of this choice, as it does not "
+                                  "apply to this patient: ")
+                        : QString(" Not varied: %1 of the %2 fields of this choice, as they do "
+                                  "not apply to this patient: ")
+                              .arg(k)
+                              .arg(k + n)) +
+            groups.join("; ") + ".";
+  }
+  if (!s.spasm_seeds_skipped.empty()) plan += " The spasm onsets are not varied (hover for why).";
+  return plan;
+}
+
+RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
+    : QWidget(parent), model_(model) {
+  setObjectName("rehearsePanel");
+  runner_ = new StudyRunner(this);
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  // Everything scrolls as one page: at 1024x700 nothing is clipped, the verdict stays near Run.
+  auto* scroll = new QScrollArea(this);
+  page_scroll_ = scroll;
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  outer->addWidget(scroll);
+  auto* page = new QWidget(scroll);
+  scroll->setWidget(page);
+  auto* layout = new QVBoxLayout(page);
+  layout->setContentsMargins(8, 8, 8, 8);
+  layout->setSpacing(6);
+
+  auto* title = new QLabel("Rehearse the exercise", page);
+  title->setObjectName("panelTitle");
+  layout->addWidget(title);
+  auto* intro = new QLabel(
+      "Runs this patient, exercise and controller over many likely variations of the patient "
+      "and judges every run. Variation 0 is the profile as it is.",
+      page);
+  intro->setWordWrap(true);
+  layout->addWidget(intro);
+
+  auto* form = new QFormLayout();
+  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  preset_ = new QComboBox(page);
+  preset_->setObjectName("rehearsePreset");
+  for (const StudyPreset& p : studyPresets()) preset_->addItem(qs(p.label), qs(p.token));
+  preset_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  preset_->setMinimumContentsLength(12);
+  form->addRow("What varies", preset_);
+  members_ = new QSpinBox(page);
+  members_->setObjectName("rehearseMembers");
+  members_->setRange(1, static_cast<int>(kMaxStudyMembers));
+  members_->setValue(200);
+  members_->setSuffix(" variations");
+  members_->setToolTip(QString("How many likely patients, the profile itself included (1 to %1)")
+                           .arg(kMaxStudyMembers));
+  seed_ = new QSpinBox(page);
+  seed_->setObjectName("rehearseSeed");
+  seed_->setRange(0, INT_MAX);
+  seed_->setValue(1);
+  seed_->setToolTip("The same seed gives the same variations, here and in kjosim-cli study");
+  auto* counts = new QHBoxLayout();
+  counts->addWidget(members_, 2);
+  counts->addWidget(new QLabel("Seed", page));
+  counts->addWidget(seed_, 1);
+  form->addRow("How many", counts);
+  layout->addLayout(form);
+  description_ = new QLabel(page);
+  description_->setObjectName("hint");
+  description_->setWordWrap(true);
+  layout->addWidget(description_);
+  fields_ = new RehearseFieldList(page);
+  layout->addWidget(fields_);
+  connect(fields_, &RehearseFieldList::changed, this, [this] {
+    plan_dirty_ = true;
+    refreshPlan();
+  });
+  plan_ = new QLabel(page);
+  plan_->setObjectName("rehearsePlan");
+  plan_->setWordWrap(true);
+  plan_->setTextFormat(Qt::PlainText);
+  layout->addWidget(plan_);
+
+  auto* buttons = new QHBoxLayout();
+  run_ = new QPushButton("Run rehearsal", page);
+  run_->setObjectName("rehearseRun");
+  run_->setDefault(true);
+  cancel_ = new QPushButton("Cancel", page);
+  cancel_->setObjectName("rehearseCancel");
+  buttons->addWidget(run_, 1);
+  buttons->addWidget(cancel_);
+  layout->addLayout(buttons);
+  refusal_ = new QLabel(page);
+  refusal_->setObjectName("rehearseRefusal");
+  refusal_->setWordWrap(true);
+  refusal_->setStyleSheet("color: #8A3B00; font-weight: bold;");
+  layout->addWidget(refusal_);
+  progress_ = new QProgressBar(page);
+  progress_->setObjectName("rehearseProgress");
+  progress_->setFormat("%v of %m runs");
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  progress_->setTextVisible(false);  // "0 of 1 runs" would mean nothing before the first run
+  layout->addWidget(progress_);
+  progress_text_ = new QLabel(page);
+  progress_text_->setObjectName("hint");
+  layout->addWidget(progress_text_);
+
+  // The verdict, first and big, in the run verdict banner's colours and words.
+  verdict_ = new QFrame(page);
+  verdict_->setObjectName("studyVerdict");
+  // Chip and title on one row, the words under them at the full width (fewer lines).
+  auto* vbox = new QVBoxLayout(verdict_);
+  vbox->setContentsMargins(8, 6, 8, 6);
+  vbox->setSpacing(4);
+  auto* vrow = new QHBoxLayout();
+  vrow->setSpacing(10);
+  chip_ = makeVerdictChip(verdict_);
+  vrow->addWidget(chip_);
+  auto* head = new QLabel("Rehearsal verdict", verdict_);
+  QFont bold = head->font();
+  bold.setBold(true);
+  head->setFont(bold);
+  vrow->addWidget(head, 1);
+  vbox->addLayout(vrow);
+  verdict_words_ = new QLabel(verdict_);
+  verdict_words_->setObjectName("studyVerdictWords");
+  verdict_words_->setWordWrap(true);
+  verdict_words_->setTextFormat(Qt::PlainText);
+  verdict_words_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  QFont big = verdict_words_->font();
+  big.setBold(true);
+  big.setPointSizeF(big.pointSizeF() * 1.1);
+  verdict_words_->setFont(big);
+  verdict_context_ = new QLabel(verdict_);
+  verdict_context_->setWordWrap(true);
+  vbox->addWidget(verdict_words_);
+  vbox->addWidget(verdict_context_);
+  layout->addWidget(verdict_);
+  auto* after = new QHBoxLayout();
+  worst_ = new QPushButton("Open worst case", page);
+  worst_->setObjectName("rehearseWorst");
+  worst_->setToolTip(
+      "Loads the worst variation into the Patient, Exercise and Controller tabs as a normal "
+      "run: press Start to watch it. Edit > Undo returns to the studied patient.");
+  after->addWidget(worst_, 0, Qt::AlignTop);
+  worst_values_ = new QLabel(page);
+  worst_values_->setObjectName("hint");
+  worst_values_->setWordWrap(true);
+  after->addWidget(worst_values_, 1);
+  layout->addLayout(after);
+  stale_note_ = new QLabel(page);
+  stale_note_->setObjectName("rehearseStale");
+  stale_note_->setWordWrap(true);
+  stale_note_->setStyleSheet("color: #7A5B00; font-weight: bold;");
+  stale_note_->hide();
+  layout->addWidget(stale_note_);
+
+  results_host_ = new QWidget(page);
+  results_host_->setObjectName("studyResultsSlot");
+  results_slot_ = new QVBoxLayout(results_host_);
+  results_slot_->setContentsMargins(0, 0, 0, 0);
+  results_host_->hide();
+  layout->addWidget(results_host_, 1);
+  layout->addStretch(0);
+
+  connect(preset_, &QComboBox::currentIndexChanged, this, &RehearsePanel::presetChosen);
+  connect(members_, &QSpinBox::valueChanged, this, [this] {
+    plan_dirty_ = true;
+    refreshPlan();
+  });
+  connect(run_, &QPushButton::clicked, this, &RehearsePanel::startStudy);
+  connect(cancel_, &QPushButton::clicked, runner_, &StudyRunner::cancel);
+  connect(worst_, &QPushButton::clicked, this, &RehearsePanel::openWorstCase);
+  connect(runner_, &StudyRunner::progressed, this, &RehearsePanel::onProgress);
+  connect(runner_, &StudyRunner::finished, this, &RehearsePanel::onFinished);
+  connect(model_, &ScenarioModel::scenarioChanged, this, &RehearsePanel::scenarioChanged);
+  presetChosen();
+  showIdleVerdict(
+      "No rehearsal yet: choose what varies and press Run rehearsal. The verdict for the whole "
+      "population appears here.");
+}
+
+RehearsePanel::~RehearsePanel() = default;  // the runner (a child) cancels and joins
+
+QCheckBox* RehearsePanel::customCheck(const QString& path) const {
+  return fields_->check(path);
+}
+
+QDoubleSpinBox* RehearsePanel::customPercent(const QString& path) const {
+  return fields_->percent(path);
+}
+
+void RehearsePanel::setResultsView(QWidget* view) {
+  results_slot_->addWidget(view);
+  results_host_->setVisible(shown_ && !shown_->result.cancelled);
+}
+
+void RehearsePanel::setMainRunActive(bool active) {
+  main_run_active_ = active;
+  plan_dirty_ = true;
+  refreshPlan();
+}
+
+bool RehearsePanel::chosenSpasmSeeds() const {
+  const StudyPreset* p = findStudyPreset(preset_->currentData().toString().toStdString());
+  return p && p->spasm_seeds;
+}
+
+std::vector<PresetVariation> RehearsePanel::chosenVariations() const {
+  const StudyPreset* p = findStudyPreset(preset_->currentData().toString().toStdString());
+  if (p && p->token != "custom") return p->variations;
+  return fields_->variations();
+}
+
+void RehearsePanel::presetChosen() {
+  const StudyPreset* p = findStudyPreset(preset_->currentData().toString().toStdString());
+  const bool custom = p && p->token == "custom";
+  if (custom) {
+    // Custom starts from what the preset shown before would vary here, so it is edited, not
+    // retyped.
+    const StudyPreset& before = studyPresets()[static_cast<std::size_t>(last_preset_)];
+    if (before.token != "custom") {
+      StudyRequest r;
+      r.base = model_->scenario();
+      r.variations = before.variations;
+      fields_->setVariations(prepareStudy(r).used);
+    }
+  }
+  last_preset_ = preset_->currentIndex();
+  description_->setText(p ? qs(p->description) : QString());
+  fields_->setVisible(custom);
+  plan_dirty_ = true;
+  refreshPlan();
+}
+
+PreparedStudy RehearsePanel::prepared() const {
+  StudyRequest r;
+  r.base = model_->scenario();
+  r.variations = chosenVariations();
+  r.spasm_seeds = chosenSpasmSeeds();
+  r.members = members_->value();
+  r.seed = static_cast<std::uint64_t>(seed_->value());
+  r.name = "Rehearsal: " + preset_->currentText().toStdString();
+  return prepareStudy(r);
+}
+
+void RehearsePanel::scenarioChanged() {
+  plan_dirty_ = true;
+  if (isVisible()) refreshPlan();
+}
+
+void RehearsePanel::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (plan_dirty_) refreshPlan();
+}
+
+void RehearsePanel::refreshPlan() {
+  if (!plan_dirty_) return;
+  plan_dirty_ = false;
+  updateStale();
+  QString refusal;
+  QString plan;
+  QString skipped_tip;
+  if (!model_->valid()) {
+    refusal = "Cannot rehearse: " + problemInWords(model_->problems().front());
+  } else {
+    const PreparedStudy s = prepared();
+    // One short line (the preset's description says what and why); the list on hover.
+    QStringList varied;
+    for (const auto& v : s.used)
+      varied << fieldWords(v.field) + QString::fromUtf8(" ±") + number(v.percent) + " %";
+    if (s.spasm_seeds) varied << "the spasm onsets (random onsets per variation)";
+    QStringList skipped;
+    for (const auto& k : s.skipped)
+      skipped << fieldWords(k.variation.field) + ": " +
+                     prettyMessage(qs(k.why)).replace(qs(k.variation.field), "it");
+    if (!s.spasm_seeds_skipped.empty())
+      skipped << "Spasm onsets: " + prettyMessage(qs(s.spasm_seeds_skipped));
+    plan = rehearsalPlanWords(s) + " Hover for each one's ± % and reason.";
+    skipped_tip = "Varied:\n" + (varied.isEmpty() ? QString("nothing") : varied.join("\n"));
+    if (!skipped.isEmpty())
+      skipped_tip += "\n\nNot varied for this profile:\n" + skipped.join("\n");
+    if (!s.problems.empty()) {
+      const Problem& p = s.problems.front();
+      std::string where = p.where;
+      if (where.rfind("base.", 0) == 0) where = where.substr(5);
+      refusal = "Cannot rehearse: " + problemInWords(qs(where + ": " + p.what));
+    } else if (s.used.empty() && !s.spasm_seeds) {
+      refusal = "Cannot rehearse: nothing varies. Tick at least one field.";
+    } else if (main_run_active_) {
+      refusal =
+          "The run in progress must end first (Stop, or let it finish): a rehearsal uses "
+          "every core.";
+    }
+  }
+  plan_->setText(plan);
+  plan_->setToolTip(skipped_tip);
+  refusal_->setText(refusal);
+  refusal_->setVisible(!refusal.isEmpty());
+  plan_ok_ = refusal.isEmpty();
+  updateButtons();
+}
+
+void RehearsePanel::updateButtons() {
+  const bool busy = runner_->busy();
+  run_->setEnabled(!busy && plan_ok_);
+  run_->setToolTip(plan_ok_ ? QString("Runs every variation on every core") : refusal_->text());
+  cancel_->setEnabled(busy);
+  preset_->setEnabled(!busy);
+  members_->setEnabled(!busy);
+  seed_->setEnabled(!busy);
+  fields_->setEnabled(!busy);
+  worst_->setEnabled(!busy && !main_run_active_ && shown_ && !shown_->result.cancelled &&
+                     worstRun(shown_->result.results) >= 0);
+}
+
+void RehearsePanel::startStudy() {
+  plan_dirty_ = true;
+  refreshPlan();
+  if (!plan_ok_ || runner_->busy()) return;
+  const PreparedStudy s = prepared();
+  if (!s.study) return;
+  studied_json_ = sessionToJson(model_->scenario());
+  worst_json_.clear();
+  shown_.reset();
+  results_host_->hide();
+  stale_ = false;
+  stale_note_->hide();
+  progress_->setRange(0, static_cast<int>(std::min<long long>(s.study->runs(), INT_MAX)));
+  progress_->setValue(0);
+  progress_->setTextVisible(true);
+  progress_text_->setText("Starting…");
+  runner_->start(*s.study, 0);  // every core
+  showIdleVerdict(QString("Running %1 variations…").arg(s.study->runs()));
+  updateButtons();
+}
+
+void RehearsePanel::onProgress(long long done, long long total) {
+  progress_->setMaximum(static_cast<int>(std::min<long long>(total, INT_MAX)));
+  progress_->setValue(static_cast<int>(std::min<long long>(done, INT_MAX)));
+  const double left = runner_->remaining_s();
+  progress_text_->setText(
+      QString("%1 of %2 runs · %3 elapsed%4")
+          .arg(done)
+          .arg(total)
+          .arg(duration(runner_->elapsed_s()))
+          .arg(left >= 0 ? QString(" · about %1 left").arg(duration(left)) : QString()));
+}
+
+void RehearsePanel::onFinished(std::shared_ptr<const FinishedStudy> study) {
+  shown_ = std::move(study);
+  const FinishedStudy& f = *shown_;
+  progress_->setValue(static_cast<int>(std::min<long long>(f.result.runs_done, INT_MAX)));
+  if (f.result.cancelled) {
+    progress_text_->setText(QString("Cancelled after %1 of %2 runs (%3).")
+                                .arg(f.result.runs_done)
+                                .arg(f.study.runs())
+                                .arg(duration(f.wall_s)));
+    showIdleVerdict(QString("Cancelled after %1 of %2 runs: no verdict (a rehearsal judges the "
+                            "whole population).")
+                        .arg(f.result.runs_done)
+                        .arg(f.study.runs()));
+  } else {
+    progress_text_->setText(QString("%1 runs in %2 on %3 cores.")
+                                .arg(f.result.runs_done)
+                                .arg(duration(f.wall_s))
+                                .arg(f.jobs));
+    showStudyVerdict();
+    results_host_->setVisible(results_slot_->count() > 0);
+    // The verdict and its button in view, once the new words are laid out.
+    QTimer::singleShot(0, this, [this] { page_scroll_->ensureWidgetVisible(worst_, 8, 8); });
+  }
+  updateStale();
+  updateButtons();
+  if (!f.result.cancelled) emit studyFinished(shown_);
+}
+
+void RehearsePanel::showIdleVerdict(const QString& text) {
+  verdict_->setStyleSheet(
+      "QFrame#studyVerdict { background: #F4F6F8; border: 1px solid #C9CFD6;"
+      " border-left: 6px solid #C9CFD6; border-radius: 4px; }"
+      " QLabel { color: #3A4148; background: transparent; border: none; }"
+      " QLabel#verdictChip { background: #E4E7EB; color: #3A4148; border-radius: 4px;"
+      " padding: 2px 6px; }");
+  chip_->setText(QString::fromUtf8("\u2014"));
+  verdict_words_->setText(text);
+  verdict_context_->clear();
+  verdict_context_->hide();
+  worst_values_->clear();
+}
+
+void RehearsePanel::showStudyVerdict() {
+  const FinishedStudy& f = *shown_;
+  VerdictLevel level = VerdictLevel::Ok;
+  for (const auto& r : f.result.results) {
+    if (r.ran()) level = std::max(level, r.level);
+  }
+  verdict_->setStyleSheet(verdictStyleSheet(level, "studyVerdict"));
+  chip_->setText(verdictChipText(level));
+  verdict_words_->setText(qs(studyVerdictWords(f.study, f.samples, f.result.results)));
+  const double run_s = f.study.base.run.duration_s;
+  const QString context = QString("%1 variations of %2 · runs of %3 s · seed %4")
+                              .arg(f.study.members)
+                              .arg(qs(f.study.base.profile.name))
+                              .arg(number(run_s))
+                              .arg(f.study.seed);
+  const long long w = worstRun(f.result.results);
+  worst_values_->setText(w >= 0 && !f.study.variations.empty()
+                             ? QString("Member %1: ").arg(w % f.study.members) +
+                                   memberValuesText(f.study, f.samples, w % f.study.members)
+                             : QString());
+  verdict_context_->setText(context);
+  verdict_context_->show();
+}
+
+void RehearsePanel::updateStale() {
+  if (!shown_ || studied_json_.empty()) {
+    stale_ = false;
+    stale_note_->hide();
+    return;
+  }
+  const std::string now = sessionToJson(model_->scenario());
+  stale_ = now != studied_json_;
+  if (!stale_) {
+    stale_note_->hide();
+  } else if (!worst_json_.empty() && now == worst_json_) {
+    stale_note_->setText(
+        "The setup tabs show the worst case; this result is for the patient studied. Edit > "
+        "Undo returns to it.");
+    stale_note_->show();
+  } else {
+    stale_note_->setText(
+        "Stale: the patient, exercise or controller changed after this rehearsal. Run it again "
+        "for a verdict on the setup as it is now.");
+    stale_note_->show();
+  }
+}
+
+void RehearsePanel::openWorstCase() {
+  if (!shown_ || shown_->result.cancelled || main_run_active_) return;
+  const FinishedStudy& f = *shown_;
+  const long long w = worstRun(f.result.results);
+  if (w < 0) return;
+  Scenario sc = memberScenario(f.study, f.samples, w);
+  const long long m = w % f.study.members;
+  // The varied values to 4 significant digits, as the panel prints them ("Body mass 78.19 kg"):
+  // the sampled 78.187951623742 was cut in its field and means nothing clinically. A value
+  // whose rounding the checks refuse (at a bound) is kept as sampled.
+  const auto& values = f.samples.values.at(static_cast<std::size_t>(m));
+  for (std::size_t i = 0; i < f.study.variations.size() && i < values.size(); ++i) {
+    Scenario rounded = sc;
+    const std::string& field = f.study.variations[i].field;
+    if (setProfileField(rounded.profile, field, QString::number(values[i], 'g', 4).toDouble()) &&
+        checkScenario(rounded).empty()) {
+      sc = rounded;
+    }
+  }
+  QString name = QString("Worst case %1 · ").arg(w) + qs(f.study.base.profile.name);
+  sc.profile.name = name.left(80).toStdString();  // the profile's name rule: 80 characters
+  const QString origin =
+      QString(
+          "Worst case of the rehearsal (variation %1 of %2%3; to 4 significant digits). Edit > "
+          "Undo returns to the studied patient.")
+          .arg(m)
+          .arg(f.study.members)
+          .arg(f.study.variations.empty() ? QString()
+                                          : ": " + memberValuesText(f.study, f.samples, m));
+  worst_json_ = sessionToJson(sc);
+  emit openScenarioRequested(sc, origin);
+  updateStale();
+}
+
+RehearsePanel* addRehearseTab(QTabWidget* tabs, ScenarioModel* model, ScenarioViews* views,
+                              RunController* run) {
+  auto* panel = new RehearsePanel(model, tabs);
+  tabs->addTab(panel, "Rehearse");
+  auto* view = new StudyResultsView(panel);
+  panel->setResultsView(view);
+  // Direct connections (no metatype for queued ones): both live on the UI thread.
+  QObject::connect(panel, &RehearsePanel::studyFinished, view,
+                   [view](const std::shared_ptr<const FinishedStudy>& f) {
+                     view->showResults(f->study, f->samples, f->result);
+                   });
+  // Connected after the panel's own slot, so panel->stale() is already up to date.
+  QObject::connect(model, &ScenarioModel::scenarioChanged, view,
+                   [panel, view] { view->setStale(panel->stale()); });
+  QObject::connect(run, &RunController::stateChanged, panel,
+                   [panel, run] { panel->setMainRunActive(run->active()); });
+  QObject::connect(panel, &RehearsePanel::openScenarioRequested, views,
+                   [tabs, views](const Scenario& sc, const QString& origin) {
+                     views->show(sc, origin, "Open worst case");
+                     tabs->setCurrentIndex(0);  // the Patient tab: the variant's values
+                   });
+  return panel;
+}
+
+}  // namespace kjosim::ui

@@ -1,0 +1,47 @@
+// The contents of the clinic report (report.h), section by section, drawn through a
+// ReportPainter. Private to kjosim_ui: report.cpp builds one ReportContent per report and draws
+// it twice (page counting, then for real).
+//
+// UI thread only.
+#pragma once
+
+#include <QString>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "ui/report/report.h"
+
+namespace kjosim::ui {
+
+class ChartsPanel;
+class TrajectoryPreview;
+
+class ReportContent {
+ public:
+  /// `inputs` has its run and every comparison's run filled in (renderReport does that).
+  explicit ReportContent(const ReportInputs& inputs);
+  ~ReportContent();
+  ReportContent(const ReportContent&) = delete;
+  ReportContent& operator=(const ReportContent&) = delete;
+
+  void draw(ReportPainter& page);
+
+ private:
+  void header(ReportPainter& page);
+  void verdict(ReportPainter& page);
+  void patient(ReportPainter& page);
+  void exercise(ReportPainter& page);
+  void controller(ReportPainter& page);
+  void charts(ReportPainter& page);
+  void metrics(ReportPainter& page);
+  void comparisons(ReportPainter& page);
+  void appendix(ReportPainter& page);
+
+  const ReportInputs& in_;
+  QString main_label_;
+  std::unique_ptr<ChartsPanel> charts_;
+  std::unique_ptr<TrajectoryPreview> preview_;
+};
+
+}  // namespace kjosim::ui

@@ -1,0 +1,448 @@
+#include "ui/report/report_study.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "engine/study/study_io.h"
+#include "ui/rehearse/rehearse_fields.h"
+#include "ui/rehearse/study_fan_chart.h"
+#include "ui/rehearse/study_percentile_table.h"
+#include "ui/rehearse/study_runner.h"
+#include "ui/report/report_painter.h"
+#include "ui/run/verdict_banner.h"
+#include "ui/widgets/labels.h"
+#include "ui/widgets/live_chart.h"
+
+namespace kjosim::ui {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+QString qs(const std::string& s) {
+  return QString::fromStdString(s);
+}
+
+QString number(double v) {
+  return QString::number(v, 'g', 4);
+}
+
+constexpr double kRadToDeg = 57.295779513082320876798;
+constexpr double kFanChartHeight_mm = 64.0;  // as the run's charts (report_sections.cpp): legible
+/// Points of the nominal line: min and max per chunk of steps, about two per point column of a
+/// chart the width of the page (the Rehearse tab decimates the same way).
+constexpr long long kNominalChunks = 1500;
+
+/// Member 0 at `grid_point` (the base scenario with that point's settings), simulated to its end
+/// (or its fault) and decimated to min/max per chunk, in time order: the fan charts' dashed
+/// line, as the Rehearse tab draws it (study_results_view.cpp). Display units: ° and A.
+struct NominalLines {
+  QList<QPointF> error_deg, current_A;
+};
+NominalLines simulateNominal(const Study& study, const StudySamples& samples,
+                             long long grid_point) {
+  NominalLines out;
+  std::unique_ptr<Simulation> sim;
+  try {
+    sim = std::make_unique<Simulation>(memberScenario(study, samples, grid_point * study.members));
+  } catch (const std::exception&) {
+    return out;  // a nominal scenario that cannot run: the charts show the band only
+  }
+  const long long chunk = std::max(1LL, sim->plannedSteps() / kNominalChunks);
+  struct Chunk {
+    QPointF lo{0, INFINITY}, hi{0, -INFINITY};
+    void add(double t, double v) {
+      if (v < lo.y()) lo = {t, v};
+      if (v > hi.y()) hi = {t, v};
+    }
+    void flush(QList<QPointF>& points) {
+      if (!std::isfinite(lo.y())) return;
+      if (lo.x() <= hi.x()) {
+        points << lo;
+        if (hi != lo) points << hi;
+      } else {
+        points << hi << lo;
+      }
+      *this = Chunk();
+    }
+  } error, current;
+  long long in_chunk = 0;
+  while (!sim->finished() && sim->advance()) {
+    const Sample& s = sim->sample();
+    error.add(s.t_s, s.error_rad * kRadToDeg);
+    current.add(s.t_s, s.current_A);
+    if (++in_chunk >= chunk) {
+      error.flush(out.error_deg);
+      current.flush(out.current_A);
+      in_chunk = 0;
+    }
+  }
+  error.flush(out.error_deg);
+  current.flush(out.current_A);
+  return out;
+}
+
+QString levelWords(VerdictLevel level) {
+  const std::string_view w = verdictWords(level);
+  return QString::fromUtf8(w.data(), static_cast<int>(w.size()));
+}
+
+/// "Body mass ±15 % (uniform)", "Drive current limit 6 to 8 A (normal, ±2σ)".
+QString variationText(const Study& study, const StudyVariation& v) {
+  QString text = fieldLabel(qs(v.field));
+  if (v.relative) {
+    text += QString::fromUtf8(" ±%1 %").arg(number(v.percent));
+  } else {
+    const FieldRef ref = findProfileField(study.base.profile, v.field);
+    const QString unit = prettyUnit(ref.spec.unit);
+    text += QString(" %1 to %2%3")
+                .arg(number(v.low), number(v.high), unit.isEmpty() ? QString() : " " + unit);
+  }
+  text += v.distribution == StudyDistribution::Uniform
+              ? QString(" (uniform)")
+              : QString::fromUtf8(" (normal, range = ±%1σ)").arg(number(v.sigmas));
+  return text;
+}
+
+/// Draws one study: the widgets (fan charts, percentile table) and the nominal run are made once,
+/// so the report's two passes draw the same thing and the run is simulated once.
+class StudySectionPainter {
+ public:
+  StudySectionPainter(std::shared_ptr<const ReportStudy> study, std::optional<Scenario> against)
+      : s_(std::move(study)), against_(std::move(against)) {}
+  void draw(ReportPainter& page);
+
+ private:
+  void prepare();
+  void verdict(ReportPainter& page) const;
+  void setup(ReportPainter& page) const;
+  void worst(ReportPainter& page) const;
+  void fanCharts(ReportPainter& page) const;
+  void percentiles(ReportPainter& page) const;
+  void grid(ReportPainter& page) const;
+  std::shared_ptr<const ReportStudy> s_;
+  std::optional<Scenario> against_;
+  bool prepared_ = false;
+  long long grid_point_ = 0;
+  std::unique_ptr<StudyFanChart> error_chart_, current_chart_;
+  std::unique_ptr<StudyPercentileTable> table_;
+};
+
+void StudySectionPainter::prepare() {
+  if (prepared_) return;
+  prepared_ = true;
+  const Study& st = s_->study;
+  const long long w = worstRun(s_->result.results);
+  grid_point_ = w >= 0 ? w / st.members : 0;  // the grid point the Rehearse tab shows first
+  const double i_max_A = st.base.profile.drive.i_max_A;
+  const double startup_s = st.base.profile.clinical.startup_s;
+  const NominalLines nominal = simulateNominal(st, s_->samples, grid_point_);
+  error_chart_ = std::make_unique<StudyFanChart>(StudyFanChart::Signal::Error);
+  current_chart_ = std::make_unique<StudyFanChart>(StudyFanChart::Signal::Current);
+  for (StudyFanChart* c : {error_chart_.get(), current_chart_.get()}) {
+    // Laid out and "visible" without a window on screen, so render() paints it as shown.
+    c->setAttribute(Qt::WA_DontShowOnScreen);
+    // Room above the plot for the top tick label (LiveChart's 2 px would cut it in half).
+    c->chart()->chart()->setMargins(QMargins(4, 8, 6, 2));
+    c->showEnvelope(st, s_->result.envelope, grid_point_, i_max_A, startup_s);
+    c->resize(800, 300);
+    c->show();
+  }
+  error_chart_->showNominal(nominal.error_deg);
+  current_chart_->showNominal(nominal.current_A);
+  table_ = std::make_unique<StudyPercentileTable>();
+  table_->showResults(st, s_->result.results);
+}
+
+void StudySectionPainter::draw(ReportPainter& page) {
+  prepare();
+  if (against_) {
+    const QStringList differ = scenarioDifferences(s_->study.base, *against_);
+    if (!differ.isEmpty()) {
+      page.paragraph(
+          "Note: this rehearsal was made on another setup than the run of this report "
+          "(it differs in: " +
+              differ.join(", ") + "). Its figures are of the study's own setup.",
+          0.0, true, QColor(170, 60, 0));
+    }
+  }
+  verdict(page);
+  setup(page);
+  worst(page);
+  fanCharts(page);
+  percentiles(page);
+  grid(page);
+}
+
+void StudySectionPainter::verdict(ReportPainter& page) const {
+  const StudyPassCount c = studyPassCount(*s_);
+  const VerdictColours look = verdictColours(c.level);
+  const QStringList lines = qs(s_->words).split('\n', Qt::SkipEmptyParts);
+  page.banner(verdictChipText(c.level), look.chip_bg, look.chip_fg, look.band_bg,
+              "Pass rate " + passRateText(c), lines);
+}
+
+void StudySectionPainter::setup(ReportPainter& page) const {
+  const Study& st = s_->study;
+  std::vector<std::pair<QString, QString>> rows;
+  rows.emplace_back("Study", qs(st.name));
+  rows.emplace_back("From", s_->source);
+  QString sampling =
+      st.sampling == StudySampling::LatinHypercube ? QString("Latin hypercube") : QString("random");
+  rows.emplace_back("Variations of the patient",
+                    QString("%1 (member 0 is the patient as set up; %2 sampling, seed %3)")
+                        .arg(st.members)
+                        .arg(sampling)
+                        .arg(st.seed));
+  QStringList varied;
+  for (const StudyVariation& v : st.variations) varied << variationText(st, v);
+  if (st.spasm_seeds) varied << "the spasm onsets (random onsets per variation)";
+  rows.emplace_back("Varied", varied.isEmpty() ? QString("nothing") : varied.join("\n"));
+  if (!st.grid.empty()) {
+    QStringList axes;
+    for (const StudyGridAxis& a : st.grid) {
+      QStringList values;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        values << (a.choice ? qs(a.tokens[i]) : number(a.values[i]));
+      axes << fieldLabel(qs(a.name), "controller.") + ": " + values.join(", ");
+    }
+    rows.emplace_back("Controller grid",
+                      QString("%1 points: ").arg(st.gridPoints()) + axes.join("; "));
+  }
+  rows.emplace_back("Runs", QString("%1, each %2 s at a control period of %3 ms")
+                                .arg(st.runs())
+                                .arg(number(st.base.run.duration_s))
+                                .arg(number(st.base.run.dt_s * 1000.0)));
+  rows.emplace_back("Judged", QString("by each run's verdict against the patient's limits, "
+                                      "after the first %1 s (start-up)")
+                                  .arg(number(st.base.profile.clinical.startup_s)));
+  page.keyValueTable(rows);
+}
+
+void StudySectionPainter::worst(ReportPainter& page) const {
+  const Study& st = s_->study;
+  const long long w = worstRun(s_->result.results);
+  if (w < 0) return;
+  const MemberResult& r = s_->result.results[static_cast<std::size_t>(w)];
+  const long long member = w % st.members;
+  page.subheading("Worst member and why", 30.0);
+  std::vector<std::pair<QString, QString>> rows;
+  QString which = QString("member %1 (run %2)").arg(member).arg(w);
+  const std::vector<std::string> settings = gridSettings(st, w / st.members);
+  if (!settings.empty()) {
+    QStringList parts;
+    for (const std::string& t : settings) parts << qs(t);
+    which += ", controller " + parts.join(", ");
+  }
+  rows.emplace_back("Worst run", which);
+  if (!st.variations.empty())
+    rows.emplace_back("Its variation", memberValuesText(st, s_->samples, member));
+  rows.emplace_back("Verdict", levelWords(r.level));
+  QStringList why;
+  for (const QString& reason : qs(r.reasons).split(" | ", Qt::SkipEmptyParts)) why << reason;
+  rows.emplace_back("Why",
+                    why.isEmpty() ? QString("every limit held (all runs are OK)") : why.join("\n"));
+  if (r.level != VerdictLevel::Ok)
+    rows.emplace_back("First at", QString("t = %1 s").arg(number(r.first_t_s)));
+  rows.emplace_back("To rerun it",
+                    s_->source.startsWith("study folder")
+                        ? QString("kjosim-cli run --session worst-session.json (in the folder)")
+                        : QString("Open worst case in the Rehearse tab"));
+  page.keyValueTable(rows);
+}
+
+void StudySectionPainter::fanCharts(ReportPainter& page) const {
+  const Study& st = s_->study;
+  const StudyPassCount c = studyPassCount(*s_, grid_point_);
+  const double bin_s = static_cast<double>(st.stepsPerBin()) * st.base.run.dt_s;
+  page.subheading("Fan charts", 2 * kFanChartHeight_mm);
+  QString where;
+  if (!st.grid.empty()) {
+    QStringList parts;
+    for (const std::string& t : gridSettings(st, grid_point_)) parts << qs(t);
+    where = QString(" at the worst run's grid point (%1)").arg(parts.join(", "));
+  }
+  page.paragraph(
+      QString::fromUtf8("Band: the middle 90 % (5–95 %) of the %1 runs%2, line: their median; "
+                        "dashed: the nominal run (member 0). Per %3 s bin each run contributes "
+                        "its peak in the bin, so a short spike is not averaged away. The error "
+                        "scale is fitted from %4 s on (the start-up, clipped).")
+          .arg(c.runs)
+          .arg(where)
+          .arg(number(bin_s))
+          .arg(number(st.base.profile.clinical.startup_s)),
+      8.5);
+  page.drawWidget(error_chart_.get(), kFanChartHeight_mm);
+  page.drawWidget(current_chart_.get(), kFanChartHeight_mm);
+}
+
+void StudySectionPainter::percentiles(ReportPainter& page) const {
+  page.subheading("Metrics over the runs", 40.0);
+  page.paragraph(
+      "Percentiles over every run (nearest rank), each printed as the metrics table prints a "
+      "single run's value.",
+      8.5);
+  std::vector<QStringList> rows;
+  for (int r = 0; r < table_->rowCount(); ++r) {
+    QStringList row;
+    for (int c = 0; c < table_->columnCount(); ++c) {
+      const QTableWidgetItem* item = table_->item(r, c);
+      row << (item ? item->text() : QString());
+    }
+    rows.push_back(row);
+  }
+  page.table({"Metric", "p5", "median", "p95", "max"}, rows, {0.4, 0.15, 0.15, 0.15, 0.15});
+}
+
+void StudySectionPainter::grid(ReportPainter& page) const {
+  const Study& st = s_->study;
+  if (st.grid.empty()) return;
+  page.subheading("Pass rate per controller setting", 30.0);
+  std::vector<QStringList> rows;
+  for (long long g = 0; g < st.gridPoints(); ++g) {
+    QStringList parts;
+    for (const std::string& t : gridSettings(st, g)) parts << qs(t);
+    const StudyPassCount c = studyPassCount(*s_, g);
+    rows.push_back({parts.join(", "), QString::number(c.runs), QString::number(c.ok),
+                    QString::number(c.caution), QString::number(c.not_ok),
+                    QString::number(100.0 * c.passRate(), 'f', 1) + " %"});
+  }
+  page.table({"Settings", "Runs", "OK", "Caution", "Not OK", "Pass rate"}, rows,
+             {0.4, 0.12, 0.12, 0.12, 0.12, 0.12});
+}
+
+}  // namespace
+
+std::optional<ReportStudy> loadReportStudy(const std::string& dir, Problems& problems) {
+  const fs::path d(dir);
+  std::error_code ec;
+  if (!fs::is_directory(d, ec)) {
+    problems.push_back({dir, "", "is not a folder (give the --out folder of kjosim-cli study)"});
+    return std::nullopt;
+  }
+  // summary.json is written last: without it the folder is not a finished study.
+  const std::string summary_path = (d / "summary.json").string();
+  if (!fs::exists(d / "summary.json", ec)) {
+    problems.push_back({summary_path, "",
+                        "is missing: not the folder of a finished study (kjosim-cli study "
+                        "writes it last)"});
+    return std::nullopt;
+  }
+  const auto summary_text = readTextFile(summary_path, problems);
+  if (!summary_text) return std::nullopt;
+  QJsonParseError json_error{};
+  const QJsonDocument summary_doc =
+      QJsonDocument::fromJson(QByteArray::fromStdString(*summary_text), &json_error);
+  const QJsonObject summary = summary_doc.object();
+  if (json_error.error != QJsonParseError::NoError || !summary_doc.isObject() ||
+      summary.value("kind").toString() != "study-summary") {
+    problems.push_back({summary_path, "", "is not a study summary (\"kind\": \"study-summary\")"});
+    return std::nullopt;
+  }
+  if (!summary.value("complete").toBool()) {
+    const QString shard = summary.value("shard").toString();
+    problems.push_back({summary_path, "complete",
+                        shard.isEmpty()
+                            ? std::string("is false: the study did not run to its end")
+                            : "is false: this folder is shard " + shard.toStdString() +
+                                  " of a study; merge the shards with kjosim-cli study-merge"});
+    return std::nullopt;
+  }
+  const std::string study_path = (d / "study.json").string();
+  const auto study_text = readTextFile(study_path, problems);
+  if (!study_text) return std::nullopt;
+  auto study = parseStudy(*study_text, study_path, defaultProfileDirs(), problems);
+  if (!study) return std::nullopt;
+
+  ReportStudy out;
+  out.study = std::move(*study);
+  out.samples = sampleStudy(out.study);
+  const std::string members_path = (d / "members.csv").string();
+  const std::string state_path = (d / "envelope-state.csv").string();
+  const auto members = readTextFile(members_path, problems);
+  const auto state = readTextFile(state_path, problems);
+  if (!members || !state) return std::nullopt;
+  out.result.results.resize(static_cast<std::size_t>(out.study.runs()));
+  out.result.envelope = StudyEnvelope(out.study.gridPoints(), out.study.envelopeBins());
+  if (!parseMembersCsv(*members, members_path, out.study, out.result.results, problems) ||
+      !parseEnvelopeState(*state, state_path, out.result.envelope, problems))
+    return std::nullopt;
+  for (const MemberResult& r : out.result.results) {
+    if (r.ran()) ++out.result.runs_done;
+  }
+  if (out.result.runs_done != out.study.runs()) {
+    problems.push_back({members_path, "",
+                        "holds " + std::to_string(out.result.runs_done) + " of the study's " +
+                            std::to_string(out.study.runs()) + " runs"});
+    return std::nullopt;
+  }
+  out.words = summary.value("summary").toString().toStdString();
+  if (out.words.empty()) out.words = studyVerdictWords(out.study, out.samples, out.result.results);
+  out.source = QString("study folder %1").arg(qs(fs::absolute(d, ec).lexically_normal().string()));
+  return out;
+}
+
+ReportStudy reportStudyOf(const FinishedStudy& finished) {
+  ReportStudy out;
+  out.study = finished.study;
+  out.samples = finished.samples;
+  out.result = finished.result;
+  out.words = studyVerdictWords(out.study, out.samples, out.result.results);
+  out.source = "the Rehearse tab of this session";
+  return out;
+}
+
+StudyPassCount studyPassCount(const ReportStudy& s, long long grid_point) {
+  StudyPassCount c;
+  for (const MemberResult& r : s.result.results) {
+    if (!r.ran() || (grid_point >= 0 && r.run / s.study.members != grid_point)) continue;
+    ++c.runs;
+    if (r.level == VerdictLevel::Ok) ++c.ok;
+    if (r.level == VerdictLevel::Caution) ++c.caution;
+    if (r.level == VerdictLevel::NotOk) ++c.not_ok;
+    c.level = std::max(c.level, r.level);
+  }
+  return c;
+}
+
+QString passRateText(const StudyPassCount& c) {
+  return QString("%1 % (%2 of %3 runs OK, %4 caution, %5 not OK)")
+      .arg(QString::number(100.0 * c.passRate(), 'f', c.ok == c.runs || c.ok == 0 ? 0 : 1))
+      .arg(c.ok)
+      .arg(c.runs)
+      .arg(c.caution)
+      .arg(c.not_ok);
+}
+
+QStringList scenarioDifferences(const Scenario& a, const Scenario& b) {
+  const std::string b_json = sessionToJson(b);
+  QStringList out;
+  auto differs = [&](auto take) {
+    Scenario mixed = b;  // b with one part of a: equal to b exactly when that part is the same
+    take(mixed);
+    return sessionToJson(mixed) != b_json;
+  };
+  if (differs([&](Scenario& m) { m.profile = a.profile; })) out << "patient";
+  if (differs([&](Scenario& m) { m.trajectory = a.trajectory; })) out << "exercise";
+  if (differs([&](Scenario& m) {
+        m.controller = a.controller;
+        m.controller_changes = a.controller_changes;
+      }))
+    out << "controller";
+  if (differs([&](Scenario& m) { m.run = a.run; })) out << "run settings";
+  return out;
+}
+
+ReportSection studyReportSection(std::shared_ptr<const ReportStudy> study,
+                                 std::optional<Scenario> report_scenario) {
+  auto painter =
+      std::make_shared<StudySectionPainter>(std::move(study), std::move(report_scenario));
+  return {"Rehearsal over likely variations of the patient",
+          [painter](ReportPainter& page) { painter->draw(page); }};
+}
+
+}  // namespace kjosim::ui

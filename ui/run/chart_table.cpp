@@ -1,0 +1,98 @@
+#include "ui/run/chart_table.h"
+
+#include "ui/widgets/live_chart.h"
+
+namespace kjosim::ui {
+
+namespace {
+
+QString utf8(const char* s) {
+  return QString::fromUtf8(s);
+}
+
+ChartSpec& fixedAxis(ChartSpec& c, double lo, double hi, double tick_interval) {
+  c.y.fixed_lo = lo;
+  c.y.fixed_hi = hi;
+  c.y.tick_interval = tick_interval;
+  return c;
+}
+
+std::vector<ChartSpec> buildCharts() {
+  using Ref = ReferenceLineSpec;
+  using P = Qt::PenStyle;
+  const Ref::Value kConst = Ref::Value::Constant;
+
+  ChartSpec angle = ChartSpec(ChartId::Angle, "Knee angle")
+                        .trace({Channel::AngleRef_deg, palette::kBlack, P::DashLine, 1.3, false})
+                        .trace({Channel::Angle_deg, palette::kBlue, P::SolidLine, 2.0})
+                        .axis(utf8("θ [°]"), YFit::Fixed)
+                        .line({kConst, 0.0, utf8("stops 0°, 120°"), palette::kGrey})
+                        .line({kConst, 120.0, "", palette::kGrey})
+                        .at(0, 0);
+  fixedAxis(angle, -5.0, 125.0, 30.0);  // the 0-120 degree range of motion with a little air
+  angle.names_comparisons = true;
+
+  ChartSpec error = ChartSpec(ChartId::Error, utf8("Tracking error  e = θd − θ"))
+                        .trace({Channel::Error_deg, palette::kBlue})
+                        .axis(utf8("e [°]"), YFit::Symmetric, 1.0)
+                        .at(0, 1);
+  error.y.fit_after_startup = true;
+
+  ChartSpec surface = ChartSpec(ChartId::Surface, "Combined error s (sliding surface)")
+                          .trace({Channel::Surface_rad_s, palette::kBlue})
+                          .axis("s [rad/s]", YFit::Symmetric, 0.05)
+                          .at(1, 0);
+  surface.reaching_markers = true;
+
+  ChartSpec estimates =
+      ChartSpec(ChartId::Estimates, "What the controller learned (estimates)")
+          .trace({Channel::Psi1, palette::kBlue})
+          .trace({Channel::Psi2, palette::kOrange})
+          .trace({Channel::Psi3, palette::kGreen})
+          .trace({Channel::Psi4, palette::kPurple})
+          .trace({Channel::Psi5, palette::kSkyBlue})
+          .axis(utf8("ψ̂ [A; ψ̂₁ A·s/rad]"), YFit::Free, 0.5)
+          .tooltip(utf8(
+              "ψ̂ (\"psi hat\") are the controller's running estimates of what it does not know "
+              "about\nthe leg and the orthosis -- friction, gravity and the patient's own "
+              "torque, each divided\nby the motor's torque constant, so in amperes. The "
+              "controller learns them during the run\nand uses them to add the current these "
+              "effects need. They need not settle at the true\nvalues for the knee to track "
+              "well."))
+          .at(2, 0);
+  estimates.y.title_extended = utf8("ψ̂ [A; ψ̂₁ A·s/rad; ψ̂₅ A·s²/rad]");
+  estimates.readout_group = "estimates";  // no combining hat: it fell on a neighbour at 1024 px
+
+  return {
+      angle,
+      error,
+      surface,
+      ChartSpec(ChartId::Current, "Motor current i")
+          .trace({Channel::Current_A, palette::kBlue})
+          .axis("i [A]", YFit::CurrentLimit)
+          .line({Ref::Value::PlusCurrentLimit, 0.0, utf8("±i_max = %1 A"), palette::kVermillion,
+                 true})
+          .line({Ref::Value::MinusCurrentLimit, 0.0, "", palette::kVermillion})
+          .at(1, 1),
+      estimates,
+      // docs/model.md §1.2: the patient's own knee torque, a disturbance the controller does
+      // not measure.
+      ChartSpec(ChartId::HumanTorque, utf8("Human torque τk"))
+          .trace({Channel::HumanTorque_Nm, palette::kBlue})
+          .axis(utf8("τk [N·m]"), YFit::Free, 2.0)
+          .tooltip(utf8("The patient's own knee torque τk (the profile's human-torque model: "
+                        "effort, tremor,\nspasms, spasticity), in the direction of the motor's "
+                        "positive torque (towards larger θ).\nThe controller does not measure "
+                        "it; the CSV column is human_torque_Nm."))
+          .at(2, 1),
+  };
+}
+
+}  // namespace
+
+const std::vector<ChartSpec>& defaultCharts() {
+  static const std::vector<ChartSpec> charts = buildCharts();
+  return charts;
+}
+
+}  // namespace kjosim::ui

@@ -1,0 +1,317 @@
+#include "ui/run/compare.h"
+
+#include <QComboBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/control/control_law.h"
+#include "engine/paper/paper.h"
+#include "ui/run/metrics_panel.h"
+#include "ui/run/verdict_banner.h"
+#include "ui/widgets/labels.h"
+
+namespace kjosim::ui {
+
+QString controllerLabel(const ControllerParams& p) {
+  static const char* switching[] = {"pseudo-sign", "sign", "sat", "tanh"};
+  const ControlLawInfo& law = controlLaw(p.type);
+  QString label = QString::fromUtf8(law.label.data(), static_cast<int>(law.label.size()));
+  if (law.uses("switching")) label += QString(", ") + switching[static_cast<int>(p.switching)];
+  if (law.uses("regressor") && p.regressor == RegressorKind::Extended) label += ", ext.";
+  return label;
+}
+
+CompareRunner::CompareRunner(QObject* parent) : QObject(parent) {
+  poll_.setInterval(kPollInterval);
+  connect(&poll_, &QTimer::timeout, this, &CompareRunner::deliver);
+}
+
+CompareRunner::~CompareRunner() {
+  cancel_ = true;
+  join();
+}
+
+void CompareRunner::join() {
+  if (thread_.joinable()) thread_.join();
+}
+
+bool CompareRunner::run(const Scenario& scenario, const QString& label) {
+  if (busy_) return false;
+  join();
+  busy_ = true;
+  label_ = label;
+  cancel_ = false;
+  thread_ = std::thread([this, scenario] {
+    // Engine only: the outcome goes into the mailbox, the UI thread takes it from there.
+    Outcome r;
+    try {
+      Simulation sim(scenario);
+      r.history = std::make_shared<RunHistory>();
+      while (!cancel_ && sim.advance()) r.history->append(sim.sample());
+      r.metrics = sim.metrics();
+      r.fault = sim.fault();
+    } catch (const std::invalid_argument& e) {
+      r.error = e.what();
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    outcome_ = std::move(r);
+  });
+  poll_.start();
+  return true;
+}
+
+void CompareRunner::deliver() {
+  std::optional<Outcome> done;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done.swap(outcome_);
+  }
+  if (!done) return;
+  join();  // the worker has left its last statement: returns at once
+  poll_.stop();
+  CompareResult r;
+  r.label = label_;
+  r.history = std::move(done->history);
+  r.metrics = std::move(done->metrics);
+  r.fault = std::move(done->fault);
+  r.error = QString::fromStdString(done->error);
+  result_ = std::move(r);
+  busy_ = false;
+  emit finished();
+}
+
+std::optional<CompareResult> CompareRunner::take() {
+  std::optional<CompareResult> out;
+  out.swap(result_);
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(8, 8, 8, 8);
+  layout->setSpacing(6);
+  auto* title = new QLabel("Compare controllers", this);
+  title->setObjectName("panelTitle");
+  layout->addWidget(title);
+  auto* intro = new QLabel(
+      "Reruns the same patient and exercise with another controller and draws it dashed over the "
+      "charts, with the metrics side by side.",
+      this);
+  intro->setWordWrap(true);
+  layout->addWidget(intro);
+
+  // The claim sentences and verdict words are the paper-claims table's (engine/paper/paper.h).
+  auto* presets = new QLabel("<b>Check two of the paper's claims</b>", this);
+  layout->addWidget(presets);
+  fractional_vs_integer_ = new QPushButton("Fractional vs integer order (add ITSMC)", this);
+  fractional_vs_integer_->setToolTip(
+      QString::fromUtf8("Adds ITSMC (the β → 1 surface, same gains, reaching and adaptive laws) "
+                        "and judges on these two runs “%1” and “%2”: holds or does not hold, "
+                        "as in the paper-claims table.")
+          .arg(QString::fromUtf8(paper::kFractionalChatteringClaim),
+               QString::fromUtf8(paper::kFractionalTrackingClaim)));
+  chattering_ = new QPushButton("Without chattering avoidance (add sign(s))", this);
+  chattering_->setToolTip(
+      QString::fromUtf8("Adds the same controller with sign(s) instead of the pseudo-sign (paper "
+                        "Fig. 7) and judges on these two runs “%1”: holds or does not hold, as in "
+                        "the paper-claims table.")
+          .arg(QString::fromUtf8(paper::kPseudoSignClaim)));
+  layout->addWidget(fractional_vs_integer_);
+  layout->addWidget(chattering_);
+
+  auto* custom = new QGridLayout();
+  custom->addWidget(new QLabel("<b>Or choose</b>", this), 0, 0, 1, 2);
+  custom->addWidget(new QLabel("Controller", this), 1, 0);
+  type_ = new QComboBox(this);
+  type_->setObjectName("compareController");
+  for (const ControlLawInfo& law : controlLaws()) {
+    const QString token = QString::fromUtf8(law.token.data(), static_cast<int>(law.token.size()));
+    type_->addItem(choiceLabel("type", token), token);
+  }
+  custom->addWidget(type_, 1, 1);
+  custom->addWidget(new QLabel("Switching", this), 2, 0);
+  switching_ = new QComboBox(this);
+  switching_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  switching_->setMinimumContentsLength(14);
+  switching_->setObjectName("compareSwitching");
+  for (auto name : kSwitchingNames) {
+    const QString token = QString::fromUtf8(name.data(), static_cast<int>(name.size()));
+    switching_->addItem(choiceLabel("switching", token), token);
+  }
+  // A law without a switching function leaves the choice off rather than pretend to use it.
+  auto switchingInUse = [this] {
+    const ControlLawInfo* law = findControlLaw(type_->currentData().toString().toStdString());
+    switching_->setEnabled(law && law->uses("switching"));
+  };
+  connect(type_, &QComboBox::currentIndexChanged, this, switchingInUse);
+  switchingInUse();
+  custom->addWidget(switching_, 2, 1);
+  custom->setColumnStretch(1, 1);
+  layout->addLayout(custom);
+  auto* buttons = new QHBoxLayout();
+  add_ = new QPushButton("Add comparison run", this);
+  clear_ = new QPushButton("Clear comparisons", this);
+  buttons->addWidget(add_);
+  buttons->addWidget(clear_);
+  buttons->addStretch(1);
+  layout->addLayout(buttons);
+  note_ = new QLabel(this);
+  note_->setObjectName("hint");
+  note_->setWordWrap(true);
+  note_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  // Two lines reserved: the note coming and going never moves the table (issue 8 item 4).
+  note_->ensurePolished();
+  note_->setFixedHeight(2 * note_->fontMetrics().lineSpacing() + 4);
+  layout->addWidget(note_);
+
+  table_ = new QTableWidget(this);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSelectionMode(QAbstractItemView::NoSelection);
+  table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Columns as wide as their values and a horizontal scroll bar when they do not fit: a
+  // stretched column elided "not reached" to "not …" at 1024 px (issue 8 item 2).
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(false);
+  table_->setTextElideMode(Qt::ElideNone);
+  table_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
+  table_->horizontalHeader()->setDefaultAlignment(Qt::AlignCenter);
+  table_->setObjectName("compareTable");
+  table_->setWordWrap(true);
+  layout->addWidget(table_, 1);
+  claim_verdicts_ = new QLabel(this);
+  claim_verdicts_->setObjectName("claimVerdicts");
+  claim_verdicts_->setWordWrap(true);
+  claim_verdicts_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  claim_verdicts_->hide();
+  layout->addWidget(claim_verdicts_);
+  auto* legend = new QLabel(
+      QString::fromUtf8("✓ in bold: the better run in each row. Lower is better for every row "
+                        "(errors, reaching time, current, time at the limit, chattering, ∫ i² dt, "
+                        "time at a stop; for the verdict OK < caution < not OK); the Ts bound is "
+                        "a promise, not a result, and is not compared."),
+      this);
+  legend->setObjectName("hint");
+  legend->setWordWrap(true);
+  layout->addWidget(legend);
+
+  auto request = [this](ControllerType t, SwitchingFunction s) { emit compareRequested(t, s); };
+  connect(fractional_vs_integer_, &QPushButton::clicked, this,
+          [request] { request(ControllerType::Itsmc, SwitchingFunction::PseudoSign); });
+  connect(chattering_, &QPushButton::clicked, this,
+          [request] { request(ControllerType::Ffoasmc, SwitchingFunction::Sign); });
+  connect(add_, &QPushButton::clicked, this, [this, request] {
+    const ControlLawInfo* law = findControlLaw(type_->currentData().toString().toStdString());
+    if (!law) return;
+    request(law->type, static_cast<SwitchingFunction>(switching_->currentIndex()));
+  });
+  connect(clear_, &QPushButton::clicked, this, &ComparePanel::clearRequested);
+  setColumns({});
+}
+
+void ComparePanel::setColumns(const QList<QPair<QString, RunMetrics>>& columns) {
+  // Row 0 is the verdict; the metric rows follow (metricRows(), the metrics panel's order).
+  constexpr int kVerdictRow = 0, kFirstMetricRow = 1;
+  const QList<MetricRow> names = metricRows(RunMetrics{});
+  table_->clear();
+  table_->setRowCount(kFirstMetricRow + names.size());
+  table_->setColumnCount(std::max<int>(1, columns.size()));
+  QStringList headers;
+  for (const auto& c : columns) {
+    QString h = c.first;
+    h.replace(", ", "\n");  // "FFOASMC\npseudo-sign": narrow columns, whole words
+    h.replace(" (main)", "\n(main)");
+    headers << h;
+  }
+  if (columns.isEmpty()) headers << "Main run";
+  table_->setHorizontalHeaderLabels(headers);
+  QStringList row_labels{"Verdict"};
+  for (const MetricRow& r : names) row_labels << r.label;
+  table_->setVerticalHeaderLabels(row_labels);
+  // Each row's numbers, to mark the better run (lower is better for every row).
+  QVector<QVector<double>> numbers(kFirstMetricRow + names.size(), QVector<double>(columns.size()));
+  for (int c = 0; c < columns.size(); ++c) {
+    const Verdict& v = columns[c].second.verdict;
+    // Words and a tint (never colour alone); the check mark is kept for "the better run".
+    static const char* words[] = {"OK", "Caution", "Not OK"};
+    static const char* tints[] = {"#E6F5EF", "#FFF4DC", "#FDEBD9"};
+    auto* verdict = new QTableWidgetItem(QString::fromUtf8(words[static_cast<int>(v.level)]));
+    verdict->setToolTip(verdictPlainText(v));
+    verdict->setBackground(QColor(tints[static_cast<int>(v.level)]));
+    verdict->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    table_->setItem(kVerdictRow, c, verdict);
+    numbers[kVerdictRow][c] = static_cast<double>(v.level);
+    const QList<MetricRow> rows = metricRows(columns[c].second);
+    for (int r = 0; r < rows.size(); ++r) {
+      auto* item = new QTableWidgetItem(rows[r].value);
+      item->setToolTip(rows[r].help);
+      item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      table_->setItem(kFirstMetricRow + r, c, item);
+      numbers[kFirstMetricRow + r][c] = rows[r].number;
+    }
+  }
+  for (int r = 0; r < numbers.size() && columns.size() > 1; ++r) {
+    double best = std::numeric_limits<double>::quiet_NaN(), worst = best;
+    for (double x : numbers[r]) {
+      if (std::isnan(x)) continue;
+      best = std::isnan(best) ? x : std::min(best, x);
+      worst = std::isnan(worst) ? x : std::max(worst, x);
+    }
+    if (std::isnan(best) || best == worst) continue;  // nothing to choose between
+    // Judged on what is shown: values that read the same are marked alike, and a row whose
+    // values all read the same is not marked.
+    QString best_text, worst_text;
+    for (int c = 0; c < columns.size(); ++c) {
+      if (numbers[r][c] == best) best_text = table_->item(r, c)->text();
+      if (numbers[r][c] == worst) worst_text = table_->item(r, c)->text();
+    }
+    if (best_text == worst_text) continue;
+    for (int c = 0; c < columns.size(); ++c) {
+      QTableWidgetItem* item = table_->item(r, c);
+      if (item->text() != best_text) continue;
+      QFont bold = item->font();
+      bold.setBold(true);
+      item->setFont(bold);
+      item->setText(QString::fromUtf8("✓ ") + item->text());
+      item->setToolTip(item->toolTip() + "\n(the better value in this row: lower is better)");
+    }
+  }
+  clear_->setEnabled(columns.size() > 1);
+  showClaimVerdicts(columns);
+}
+
+void ComparePanel::showClaimVerdicts(const QList<QPair<QString, RunMetrics>>& columns) {
+  // A claim is judged when the main run is FFOASMC with the pseudo-sign and a comparison
+  // differs from it only in what the claim is about (the labels say so: controllerLabel()).
+  QStringList lines;
+  const QString fractional = "FFOASMC, pseudo-sign";
+  if (!columns.isEmpty() && columns.front().first.startsWith(fractional)) {
+    QString rest = columns.front().first.mid(fractional.size());  // ", ext." and " (main)"
+    rest.chop(QString(" (main)").size());
+    const RunMetrics& main = columns.front().second;
+    for (int c = 1; c < columns.size(); ++c) {
+      if (columns[c].first == "ITSMC, pseudo-sign" + rest) {
+        lines << QString::fromStdString(paper::judgeFractionalVsInteger(main, columns[c].second));
+      } else if (columns[c].first == "FFOASMC, sign" + rest) {
+        lines << QString::fromStdString(paper::judgePseudoSignVsSign(main, columns[c].second));
+      }
+    }
+  }
+  lines.removeDuplicates();
+  claim_verdicts_->setText(lines.join("\n"));
+  claim_verdicts_->setVisible(!lines.isEmpty());
+}
+
+void ComparePanel::setBusy(bool busy, const QString& note) {
+  for (QPushButton* b : {add_, fractional_vs_integer_, chattering_}) b->setEnabled(!busy);
+  note_->setText(note);
+}
+
+}  // namespace kjosim::ui

@@ -1,0 +1,214 @@
+#include "ui/run/metrics_panel.h"
+
+#include <QGridLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+#include <algorithm>
+
+namespace kjosim::ui {
+
+namespace {
+constexpr double kRadToDeg = 57.295779513082320876798;
+QString fixed(double v, int decimals) {
+  return QString::number(v, 'f', decimals);
+}
+}  // namespace
+
+QList<MetricRow> metricRows(const RunMetrics& m) {
+  auto deg = [](double rad) { return fixed(rad * kRadToDeg, 3) + QString::fromUtf8(" °"); };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  QList<MetricRow> rows;
+  rows.append({"rms_error", "RMS error", deg(m.rms_error_rad),
+               "Root mean square of e = θd − θ over the run", m.rms_error_rad});
+  rows.append(
+      {"rms_error_after_reach", "RMS error after reaching",
+       m.rms_error_after_reach_rad ? deg(*m.rms_error_after_reach_rad) : QString::fromUtf8("—"),
+       "RMS of e from the measured reaching time on (steady tracking)",
+       m.rms_error_after_reach_rad.value_or(nan)});
+  rows.append({"max_error", "Max |error| incl. start-up (not judged)", deg(m.max_error_rad),
+               "Largest |e| over the whole run, the start-up included; the verdict judges only\n"
+               "after the start-up (see Judged from)",
+               m.max_error_rad});
+  // Not reached counts as the worst reaching time.
+  rows.append({"reaching_time", "Reaching time (measured)",
+               m.reaching_time_s ? fixed(*m.reaching_time_s, 3) + " s" : QString("not reached"),
+               "First time |s| fell below the tolerance and stayed there",
+               m.reaching_time_s.value_or(std::numeric_limits<double>::infinity())});
+  rows.append({"ts_bound", "Reaching time the theory promises",
+               m.ts_bound_s ? fixed(*m.ts_bound_s, 3) + " s" : QString("n/a"),
+               "Ts bound (paper Eq. 37): the longest time the paper's theory allows the controller "
+               "to bring\n"
+               "the sliding surface s to zero, under the paper's assumptions (matched model,\n"
+               "bounded disturbance, no current limit). A promise of the theory: compare it with\n"
+               "the measured reaching time above.\n" +
+                   QString::fromStdString(m.ts_bound_note),
+               nan});
+  rows.append({"peak_current", "Peak |current|", fixed(m.peak_current_A, 2) + " A",
+               "Largest applied |i|", m.peak_current_A});
+  // Time and count in two rows: "0.007 s (1×)" read as a speed (issue 8 item 9).
+  rows.append({"saturation_time", "Time at the current limit", fixed(m.saturation_time_s, 3) + " s",
+               "Total time the commanded current exceeded ±i_max and the drive clipped it",
+               m.saturation_time_s});
+  rows.append({"saturation_events", "Current-limit episodes", QString::number(m.saturation_events),
+               "How many separate times the current was clipped at ±i_max\n"
+               "(one episode = from reaching the limit until leaving it)",
+               static_cast<double>(m.saturation_events)});
+  rows.append({"chattering", "Chattering index", fixed(m.chattering_index_A_per_s, 2) + " A/s",
+               "Total variation of the current per second, Σ|i(n+1) − i(n)| / T",
+               m.chattering_index_A_per_s});
+  rows.append({"current_sq", QString::fromUtf8("∫ i² dt"),
+               fixed(m.current_sq_integral_A2s, 2) + QString::fromUtf8(" A²·s"),
+               "Integral of the squared current: proportional to the winding losses",
+               m.current_sq_integral_A2s});
+  rows.append({"stop_time", "Time at a mechanical stop", fixed(m.stop_contact_time_s, 3) + " s",
+               "Time the knee touched the 0° or 120° stop", m.stop_contact_time_s});
+  return rows;
+}
+
+int MetricsPanel::valueWidth_px(const QFontMetrics& fm) {
+  int w = 0;
+  for (const char* widest : {"0000000.00 A²·s", "not reached", "00000.000 s", "000.000 °"})
+    w = std::max(w, fm.horizontalAdvance(QString::fromUtf8(widest)));
+  return w + 8;
+}
+
+MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName("metricsPanel");
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(10, 4, 10, 4);
+  outer->setSpacing(2);
+  status_ = new QLabel(this);
+  status_->setObjectName("runStatus");
+  status_->setWordWrap(true);
+  outer->addWidget(status_);
+  auto* grid = new QGridLayout();
+  grid->setHorizontalSpacing(12);
+  grid->setVerticalSpacing(0);
+  int r = 0;
+  grid->addWidget(new QLabel("Simulated time", this), r, 0);
+  time_ = new QLabel(this);
+  time_->setObjectName("metricValue");
+  time_->ensurePolished();
+  // Fixed size: metrics change five times a second; a fixed label never re-lays out the window.
+  // Wide enough for the widest value a day-long run can print (not more: at 1024 px the panel
+  // is ~270 px wide, and a wider value column cut the values, issue 8 item 2).
+  const int value_width_px = valueWidth_px(time_->fontMetrics());
+  time_->setFixedSize(value_width_px, time_->fontMetrics().height() + 2);
+  grid->addWidget(time_, r++, 1);
+  // What the verdict leaves out: the device's approach, or the profile's start-up time.
+  judged_label_ = new QLabel("Judged from", this);
+  judged_label_->setWordWrap(true);
+  judged_ = new QLabel(this);
+  judged_->setObjectName("metricValue");
+  judged_->ensurePolished();
+  judged_->setFixedSize(value_width_px, judged_->fontMetrics().height() + 2);
+  const QString judged_help =
+      "The verdict judges the run from this time on. With Start = approach the start-up is\n"
+      "the device's approach from the rest angle (the whole approach is left out); with\n"
+      "Start = paper it is the profile's start-up time (limits.startup_s).";
+  judged_label_->setToolTip(judged_help);
+  judged_->setToolTip(judged_help);
+  grid->addWidget(judged_label_, r, 0);
+  grid->addWidget(judged_, r++, 1);
+  // What is judged first (issue 23 item 12): the values the verdict uses, after the start-up,
+  // with their limits, in the verdict's own words; the whole run's metrics below, not judged.
+  auto* judged_head = new QLabel("<b>What the verdict judges</b>", this);
+  judged_head->setObjectName("judgedHeading");
+  grid->addWidget(judged_head, r++, 0, 1, 2);
+  judged_values_ = new QLabel(this);
+  judged_values_->setObjectName("judgedValues");
+  judged_values_->setWordWrap(true);
+  judged_values_->setTextFormat(Qt::PlainText);
+  judged_values_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  judged_values_->setToolTip(
+      "The values the verdict compares with the patient's clinical limits: from the end of\n"
+      "the start-up on (time at a mechanical stop: over the whole run)");
+  grid->addWidget(judged_values_, r++, 0, 1, 2);
+  auto* whole_head = new QLabel("<b>Whole run</b> (start-up included; not judged)", this);
+  whole_head->setObjectName("unjudgedHeading");
+  whole_head->setWordWrap(true);
+  grid->addWidget(whole_head, r++, 0, 1, 2);
+  for (const MetricRow& row : metricRows(RunMetrics{})) {
+    auto* label = new QLabel(row.label, this);
+    label->setWordWrap(true);  // a narrow panel wraps the name, never cuts the value
+    label->setToolTip(row.help);
+    auto* value = new QLabel(this);
+    value->setObjectName("metricValue");
+    value->setToolTip(row.help);
+    value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    value->ensurePolished();
+    value->setFixedSize(value_width_px, value->fontMetrics().height() + 2);
+    grid->addWidget(label, r, 0);
+    grid->addWidget(value, r++, 1);
+    values_.insert(row.key, value);
+  }
+  grid->setColumnStretch(0, 1);
+  outer->addLayout(grid);
+  outer->addStretch(1);
+  clear("Ready");
+}
+
+MetricRow judgedFromRow(const Verdict& verdict) {
+  MetricRow row;
+  row.key = "judged_from";
+  row.label = verdict.startup_is_approach ? "Judged from (end of the approach)"
+                                          : "Judged from (after start-up)";
+  row.value = fixed(verdict.startup_end_s, 3) + " s";
+  row.help = verdict.startup_is_approach
+                 ? "The verdict leaves out the device's approach from the rest angle"
+                 : "The verdict leaves out the profile's start-up time (Start-up (not judged))";
+  row.number = verdict.startup_end_s;
+  return row;
+}
+
+void MetricsPanel::showMetrics(const RunMetrics& metrics, double sim_time_s,
+                               const QString& status) {
+  status_->setText("<b>Live metrics</b> · " + status.toHtmlEscaped());
+  time_->setText(fixed(sim_time_s, 3) + " s");
+  const MetricRow judged = judgedFromRow(metrics.verdict);
+  judged_label_->setText(judged.label);
+  judged_->setText(judged.value);
+  judged_values_->setText(QString::fromStdString(metrics.verdict.summary));
+  for (const MetricRow& row : metricRows(metrics)) {
+    if (QLabel* l = values_.value(row.key)) {
+      l->setText(row.value);
+      if (l->toolTip() != row.help) l->setToolTip(row.help);  // the Ts bound's reason
+    }
+  }
+}
+
+void MetricsPanel::clear(const QString& status) {
+  status_->setText("<b>Live metrics</b> · " + status.toHtmlEscaped());
+  time_->setText(QString::fromUtf8("—"));
+  judged_label_->setText("Judged from");
+  judged_->setText(QString::fromUtf8("—"));
+  judged_values_->setText(QString::fromUtf8("—"));
+  for (QLabel* l : values_) l->setText(QString::fromUtf8("—"));
+}
+
+QString MetricsPanel::value(const QString& key) const {
+  const QLabel* l = values_.value(key);
+  return l ? l->text() : QString();
+}
+
+void MetricsPanel::showTime(double sim_time_s) {
+  time_->setText(fixed(sim_time_s, 3) + " s");
+}
+
+QString MetricsPanel::timeText() const {
+  return time_->text();
+}
+
+QString MetricsPanel::judgedFromLabel() const {
+  return judged_label_->text();
+}
+
+QString MetricsPanel::judgedValuesText() const {
+  return judged_values_->text();
+}
+
+QString MetricsPanel::judgedFromText() const {
+  return judged_->text();
+}
+
+}  // namespace kjosim::ui

@@ -1,0 +1,389 @@
+#include "ui/run/verdict_banner.h"
+
+#include <QApplication>
+#include <QBuffer>
+#include <QFontMetrics>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPainter>
+#include <QPixmap>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include "engine/io/io.h"
+#include "ui/run/engine_bridge.h"
+
+namespace kjosim::ui {
+
+namespace {
+
+struct LevelLook {
+  const char* symbol;
+  const char* word;
+  const char* chip_bg;  // Okabe-Ito: bluish green, orange, vermillion (safe for colour blindness)
+  const char* chip_fg;
+  const char* band_bg;
+};
+
+LevelLook look(VerdictLevel level) {
+  switch (level) {
+    case VerdictLevel::Ok:
+      return {"\u2714", "OK", "#009E73", "#FFFFFF", "#E6F5EF"};
+    case VerdictLevel::Caution:
+      return {"\u26A0", "CAUTION", "#E69F00", "#1A1A1A", "#FFF4DC"};
+    case VerdictLevel::NotOk:
+      return {"\u2716", "NOT OK", "#D55E00", "#FFFFFF", "#FDEBD9"};
+  }
+  return {"", "", "#E4E7EB", "#333333", "#F4F6F8"};
+}
+
+QString qs(const std::string& s) {
+  return QString::fromStdString(s);
+}
+
+/// `text` word-wrapped into at most two lines of `width` pixels, the second elided if needed.
+QStringList twoLines(const QString& text, const QFontMetrics& fm, int width) {
+  const QStringList words = text.split(' ', Qt::SkipEmptyParts);
+  QString first;
+  int i = 0;
+  for (; i < words.size(); ++i) {
+    const QString candidate = first.isEmpty() ? words[i] : first + ' ' + words[i];
+    if (!first.isEmpty() && fm.horizontalAdvance(candidate) > width) break;
+    first = candidate;
+  }
+  const QString rest = words.mid(i).join(' ');
+  QStringList lines{fm.elidedText(first, Qt::ElideRight, width)};
+  if (!rest.isEmpty()) lines << fm.elidedText(rest, Qt::ElideRight, width);
+  return lines;
+}
+
+QString reasonLine(const VerdictReason& r) {
+  return QString::fromUtf8(look(r.level).symbol) + " " + qs(r.text);
+}
+
+/// On the banner the time leads, so that it stays visible when the line is elided.
+QString bannerLine(const VerdictReason& r) {
+  return QString::fromUtf8(look(r.level).symbol) + " " + qs(formatTime_s(r.t_s)) + " \u00B7 " +
+         qs(r.text);
+}
+
+}  // namespace
+
+RunMetrics judgedMetrics(const EngineBridge& bridge) {
+  RunMetrics m = bridge.metrics();
+  if (bridge.state() == EngineBridge::State::Stopped) {
+    m.verdict.final = true;
+    if (bridge.emergencyStopped()) {
+      m.verdict =
+          withEmergencyStop(m.verdict, bridge.simTime_s(), bridge.scenario().run.continuous);
+    }
+  }
+  return m;
+}
+
+QString verdictHeadline(const Verdict& v) {
+  const QString words = QString::fromUtf8(verdictWords(v.level).data());
+  const int n = static_cast<int>(v.reasons.size());
+  QString why;
+  if (n == 0) {
+    why = v.judged_until_s > 0.0 || v.final ? "within every limit" : "nothing judged yet";
+  } else {
+    int not_ok = 0;
+    for (const auto& r : v.reasons) not_ok += r.level == VerdictLevel::NotOk;
+    why = QString("%1 reason%2").arg(n).arg(n == 1 ? "" : "s");
+    if (not_ok > 0 && not_ok < n)
+      why += QString(" (%1 not OK, %2 caution)").arg(not_ok).arg(n - not_ok);
+  }
+  return (v.final ? QString("Run verdict: ") : QString("Verdict so far (running): ")) + words +
+         QString::fromUtf8(" — ") + why;
+}
+
+QString verdictPlainText(const Verdict& v) {
+  QString text = verdictHeadline(v);
+  for (const auto& r : v.reasons) text += "\n" + reasonLine(r);
+  if (!v.summary.empty()) text += "\n" + qs(v.summary);
+  return text;
+}
+
+QImage withVerdictHeader(const QPixmap& charts, const Verdict& v, const QString& context) {
+  const QImage body = charts.toImage();
+  QFont font = QApplication::font();
+  QFont bold = font;
+  bold.setBold(true);
+  const QFontMetrics fm(font), fmb(bold);
+  const int pad = 10, width = std::max(body.width(), 480);
+  const LevelLook lk = look(v.level);
+  const QString chip = QString::fromUtf8(lk.symbol) + " " + QString::fromUtf8(lk.word);
+  const int chip_w = fmb.horizontalAdvance(chip) + 2 * pad;
+  const int text_x = pad + chip_w + pad, text_w = width - text_x - pad;
+  const QString headline = verdictHeadline(v) + (context.isEmpty() ? "" : "  ·  " + context);
+  QStringList lines;
+  for (const auto& r : v.reasons) lines << reasonLine(r);
+  if (!v.summary.empty()) lines << qs(v.summary);
+  const QString details = lines.join("\n");
+  const QRect head_rect = fmb.boundingRect(QRect(0, 0, text_w, 10000), Qt::TextWordWrap, headline);
+  const QRect det_rect = fm.boundingRect(QRect(0, 0, text_w, 10000), Qt::TextWordWrap, details);
+  const int band = pad + head_rect.height() + 4 + det_rect.height() + pad;
+
+  QImage out(width, band + body.height(), QImage::Format_ARGB32_Premultiplied);
+  out.fill(Qt::white);
+  QPainter p(&out);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.fillRect(QRect(0, 0, width, band), QColor(lk.band_bg));
+  p.fillRect(QRect(0, band - 3, width, 3), QColor(lk.chip_bg));
+  const QRect chip_rect(pad, pad, chip_w, fmb.height() + 8);
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(lk.chip_bg));
+  p.drawRoundedRect(chip_rect, 4, 4);
+  p.setPen(QColor(lk.chip_fg));
+  p.setFont(bold);
+  p.drawText(chip_rect, Qt::AlignCenter, chip);
+  p.setPen(QColor("#1A1A1A"));
+  p.drawText(QRect(text_x, pad, text_w, head_rect.height()), Qt::TextWordWrap, headline);
+  p.setFont(font);
+  p.drawText(QRect(text_x, pad + head_rect.height() + 4, text_w, det_rect.height()),
+             Qt::TextWordWrap, details);
+  p.drawImage(0, band, body);
+  p.end();
+  return out;
+}
+
+bool saveWithVerdict(const QPixmap& charts, const EngineBridge* bridge, const QString& context,
+                     const QString& path) {
+  // Encoded in memory, then written by the project's writer: QPixmap::save would follow a link
+  // planted at path and leave a half file on a full disk.
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  const bool encoded =
+      bridge
+          ? withVerdictHeader(charts, judgedMetrics(*bridge).verdict, context).save(&buffer, "PNG")
+          : charts.save(&buffer, "PNG");
+  std::string err;
+  return encoded && writeFileAtomically(path.toStdString(), png.toStdString(), &err);
+}
+
+QString verdictStyleSheet(VerdictLevel level, const QString& frame) {
+  const LevelLook lk = look(level);
+  return QString(
+             "QFrame#%4 { background: %1; border: 1px solid %2;"
+             " border-left: 6px solid %2; border-radius: 4px; }"
+             " QLabel { color: #1A1A1A; background: transparent; border: none; }"
+             " QLabel#verdictChip { background: %2; color: %3; border-radius: 4px;"
+             " padding: 2px 6px; }")
+      .arg(lk.band_bg, lk.chip_bg, lk.chip_fg, frame);
+}
+
+QString verdictChipText(VerdictLevel level) {
+  const LevelLook lk = look(level);
+  return QString::fromUtf8(lk.symbol) + " " + QString::fromUtf8(lk.word);
+}
+
+VerdictColours verdictColours(VerdictLevel level) {
+  const LevelLook lk = look(level);
+  return {QColor(lk.chip_bg), QColor(lk.chip_fg), QColor(lk.band_bg)};
+}
+
+QLabel* makeVerdictChip(QWidget* parent) {
+  auto* chip = new QLabel(parent);
+  chip->setObjectName("verdictChip");
+  chip->setAlignment(Qt::AlignCenter);
+  QFont chip_font = chip->font();
+  chip_font.setBold(true);
+  chip_font.setPointSizeF(chip_font.pointSizeF() * 1.15);
+  chip->setFont(chip_font);
+  // Wide enough for the longest word, so the text beside it never shifts.
+  chip->setFixedWidth(
+      QFontMetrics(chip_font).horizontalAdvance(QString::fromUtf8("\u2716 CAUTION")) + 24);
+  return chip;
+}
+
+// ---------------------------------------------------------------------------------------------
+VerdictBanner::VerdictBanner(QWidget* parent) : QFrame(parent) {
+  setObjectName("verdictBanner");
+  auto* row = new QHBoxLayout(this);
+  row_ = row;
+  row->setContentsMargins(8, 4, 8, 4);
+  row->setSpacing(10);
+  chip_ = makeVerdictChip(this);
+  chip_->setMinimumHeight(QFontMetrics(chip_->font()).height() + 10);
+  row->addWidget(chip_, 0, Qt::AlignTop);
+  auto* text = new QVBoxLayout();
+  text->setContentsMargins(0, 0, 0, 0);
+  text->setSpacing(1);
+  headline_ = new QLabel(this);
+  headline_->setObjectName("verdictHeadline");
+  QFont bold = headline_->font();
+  bold.setBold(true);
+  headline_->setFont(bold);
+  headline_->setTextFormat(Qt::PlainText);
+  headline_->setFixedHeight(QFontMetrics(bold).height() + 2);
+  details_ = new QLabel(this);
+  details_->setObjectName("verdictDetails");
+  details_->setTextFormat(Qt::PlainText);
+  details_->setWordWrap(false);
+  details_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  // Two lines, always: the height never depends on the verdict (nothing below moves).
+  details_->setFixedHeight(2 * details_->fontMetrics().lineSpacing() + 2);
+  // The labels may be narrower than their text (elided to fit): never widen the window.
+  for (QLabel* l : {headline_, details_}) {
+    l->setMinimumWidth(1);
+    l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  }
+  text->addWidget(headline_);
+  text->addWidget(details_);
+  row->addLayout(text, 1);
+  details_button_ = new QToolButton(this);
+  details_button_->setObjectName("verdictDetailsButton");
+  details_button_->setText(QString::fromUtf8("Details…"));
+  details_button_->setToolTip("Every reason of the verdict in full");
+  details_button_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
+  row->addWidget(details_button_, 0, Qt::AlignVCenter);
+  connect(details_button_, &QToolButton::clicked, this, &VerdictBanner::showDetails);
+  setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  clear(false);
+}
+
+void VerdictBanner::showDetails() {
+  if (!details_popup_) {
+    details_popup_ = new QFrame(this, Qt::Popup);
+    details_popup_->setObjectName("verdictDetailsPopup");
+    details_popup_->setFrameShape(QFrame::StyledPanel);
+    auto* box = new QVBoxLayout(details_popup_);
+    box->setContentsMargins(10, 8, 10, 8);
+    details_full_ = new QLabel(details_popup_);
+    details_full_->setObjectName("verdictDetailsText");
+    details_full_->setTextFormat(Qt::PlainText);
+    details_full_->setWordWrap(true);
+    details_full_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    box->addWidget(details_full_);
+  }
+  details_full_->setText(toolTip());  // the full text, as the tooltip and the report have it
+  const int width = std::max(360, this->width());
+  details_popup_->ensurePolished();
+  details_full_->ensurePolished();           // its font (heightForWidth) as it will be shown
+  details_full_->setFixedWidth(width - 24);  // the popup's margins and frame
+  details_full_->setFixedHeight(details_full_->heightForWidth(width - 24));
+  details_popup_->adjustSize();
+  details_popup_->move(mapToGlobal(QPoint(0, height())));
+  details_popup_->show();
+}
+
+void VerdictBanner::setReportAction(QAction* action) {
+  if (!report_button_) {
+    report_button_ = new QToolButton(this);
+    report_button_->setObjectName("verdictReportButton");
+    report_button_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    report_button_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
+    row_->addWidget(report_button_, 0, Qt::AlignVCenter);
+  }
+  report_button_->setDefaultAction(action);
+}
+
+namespace {
+/// No verdict, or one of another setup: grey, so no colour claims anything about the setup shown.
+QString neutralStyleSheet() {
+  return "QFrame#verdictBanner { background: #F4F6F8; border: 1px solid #C9CFD6;"
+         " border-left: 6px solid #C9CFD6; border-radius: 4px; }"
+         " QLabel { color: #3A4148; background: transparent; border: none; }"
+         " QLabel#verdictChip { background: #E4E7EB; color: #3A4148; border-radius: 4px;"
+         " padding: 2px 6px; }";
+}
+}  // namespace
+
+void VerdictBanner::showVerdict(const Verdict& verdict, const QString& context) {
+  const bool restyle = !has_verdict_ || verdict.level != verdict_.level;
+  verdict_ = verdict;
+  context_ = context;
+  has_verdict_ = true;
+  if (restyle && !stale_) {
+    setStyleSheet(verdictStyleSheet(verdict.level, "verdictBanner"));
+  }
+  chip_->setText(verdictChipText(verdict.level));
+  const QString full = verdictPlainText(verdict);
+  setToolTip(full);
+  setAccessibleName("Run verdict");
+  setAccessibleDescription(full);
+  layoutDetails();
+}
+
+void VerdictBanner::clear(bool run_started) {
+  const QString text = run_started
+                           ? QString("Running: the verdict so far appears here within a moment.")
+                           : QString(
+                                 "No run yet: the verdict (OK / caution / not OK against the "
+                                 "patient's limits) appears here as soon as a run starts.");
+  has_verdict_ = false;
+  stale_ = false;
+  verdict_ = Verdict{};
+  context_.clear();
+  setStyleSheet(neutralStyleSheet());
+  chip_->setText(QString::fromUtf8("\u2014"));
+  headline_->setText("Run verdict");
+  details_->setText(text);
+  setToolTip(text);
+  setAccessibleName("Run verdict");
+  setAccessibleDescription(text);
+  layoutDetails();
+}
+
+void VerdictBanner::setStale(bool stale) {
+  if (stale == stale_) return;
+  stale_ = stale;
+  if (!has_verdict_) return;
+  setStyleSheet(stale_ ? neutralStyleSheet() : verdictStyleSheet(verdict_.level, "verdictBanner"));
+  const QString full =
+      stale_ ? kStaleWords + ".\n" + verdictPlainText(verdict_) : verdictPlainText(verdict_);
+  setToolTip(full);
+  setAccessibleDescription(full);
+  layoutDetails();
+}
+
+void VerdictBanner::resizeEvent(QResizeEvent* event) {
+  QFrame::resizeEvent(event);
+  layoutDetails();
+}
+
+void VerdictBanner::layoutDetails() {
+  details_button_->setEnabled(has_verdict_);
+  const int width = std::max(40, details_->contentsRect().width());
+  const QFontMetrics fm = details_->fontMetrics(), fmb = headline_->fontMetrics();
+  if (!has_verdict_) {
+    // The idle text: wrapped over the two lines.
+    details_->setWordWrap(true);
+    headline_->setText(fmb.elidedText("Run verdict", Qt::ElideRight, width));
+    return;
+  }
+  details_->setWordWrap(false);
+  QString head = verdictHeadline(verdict_);
+  if (!context_.isEmpty()) head += "  \u00B7  " + context_;
+  if (stale_) head = kStaleWords + ":  " + head;
+  headline_->setText(fmb.elidedText(head, Qt::ElideRight, width));
+  // One reason (or, when OK, the summary) gets both lines; two or more get a line each.
+  QStringList lines;
+  const int n = static_cast<int>(verdict_.reasons.size());
+  if (n == 0) {
+    lines = twoLines(qs(verdict_.summary), fm, width);
+  } else if (n == 1) {
+    lines = twoLines(bannerLine(verdict_.reasons[0]), fm, width);
+  } else {
+    lines << fm.elidedText(bannerLine(verdict_.reasons[0]), Qt::ElideRight, width);
+    const QString more = n > 2 ? QString("  (+%1 more)").arg(n - 2) : QString();
+    lines << fm.elidedText(bannerLine(verdict_.reasons[1]), Qt::ElideRight,
+                           width - fm.horizontalAdvance(more)) +
+                 more;
+  }
+  details_->setText(lines.join("\n"));
+}
+
+QString VerdictBanner::chipText() const {
+  return chip_->text();
+}
+QString VerdictBanner::headlineText() const {
+  return headline_->text();
+}
+QString VerdictBanner::detailText() const {
+  return details_->text();
+}
+
+}  // namespace kjosim::ui

@@ -1,0 +1,101 @@
+// Private to FieldForm (field_form.cpp, field_form_builder.cpp): the row and section records
+// of the form, and the path bookkeeping its visitors share. GUI thread only.
+#pragma once
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QGridLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QString>
+#include <QToolButton>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ui/setup/field_form.h"
+
+namespace kjosim::ui {
+
+namespace field_form_detail {
+
+inline QString qs(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
+}
+inline QString qs(const std::string& s) {
+  return QString::fromStdString(s);
+}
+inline QString num(double v) {
+  return qs(formatNumber(v));
+}
+
+}  // namespace field_form_detail
+
+using namespace field_form_detail;
+
+enum class Kind { Number, OptionalNumber, Integer, Flag, Text, Choice, List };
+
+struct FieldForm::Row {
+  QString path;
+  Kind kind;
+  NumberSpec number{};
+  IntegerSpec integer{};
+  QString help;
+  QString only_for;  // the spec's variant token, "" = every variant (showOnlyMode)
+  QLabel* label = nullptr;
+  QWidget* editor = nullptr;
+  QLabel* unit = nullptr;
+  QToolButton* reset = nullptr;
+  QLabel* message = nullptr;
+  QString reset_text;
+  QString own_problem;
+  QString external_problem;
+  bool visible = true;
+
+  QString text() const {
+    if (auto* e = qobject_cast<QLineEdit*>(editor)) return e->text();
+    if (auto* c = qobject_cast<QComboBox*>(editor)) return c->currentData().toString();
+    if (auto* b = qobject_cast<QCheckBox*>(editor)) return b->isChecked() ? "1" : "0";
+    return {};
+  }
+  void setText(const QString& t) {
+    if (auto* e = qobject_cast<QLineEdit*>(editor)) {
+      e->setText(t);
+      e->setCursorPosition(0);  // a long value (a sampled 67.58666282443797) shows its start
+    } else if (auto* c = qobject_cast<QComboBox*>(editor)) {
+      const int i = c->findData(t);
+      if (i >= 0) c->setCurrentIndex(i);
+    } else if (auto* b = qobject_cast<QCheckBox*>(editor)) {
+      b->setChecked(t == "1" || t == "true");
+    }
+  }
+};
+
+struct FieldForm::Section {
+  QString key;
+  QToolButton* header = nullptr;
+  QWidget* body = nullptr;
+  QGridLayout* grid = nullptr;
+  int next_row = 0;
+};
+
+/// Shared path bookkeeping of the visitors.
+class PathVisitor : public FieldVisitor {
+ public:
+  void require(std::initializer_list<std::string_view>) override {}
+  bool beginObject(std::string_view key, std::string_view) override {
+    stack_.push_back(qs(key));
+    return true;
+  }
+  void endObject() override { stack_.pop_back(); }
+
+ protected:
+  QString path(std::string_view key) const {
+    QString p;
+    for (const QString& s : stack_) p += s + ".";
+    return p + qs(key);
+  }
+  std::vector<QString> stack_;
+};
+
+}  // namespace kjosim::ui

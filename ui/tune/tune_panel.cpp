@@ -1,0 +1,576 @@
+#include "ui/tune/tune_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QEvent>
+#include <QFormLayout>
+#include <QFrame>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+#include "engine/control/control_law.h"
+#include "engine/control/controller_changes.h"
+#include "engine/io/io.h"
+#include "engine/study/study_presets.h"
+#include "ui/run/compare.h"
+#include "ui/run/run_controller.h"
+#include "ui/run/verdict_banner.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/scenario_model.h"
+#include "ui/tune/tune_box_editor.h"
+#include "ui/tune/tune_tables.h"
+#include "ui/tune/tuning_device_notice.h"
+#include "ui/widgets/labels.h"
+
+namespace kjosim::ui {
+
+namespace {
+
+QString qs(const std::string& s) {
+  return QString::fromStdString(s);
+}
+QString qs(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
+}
+
+/// "4.1 s", "1 min 5 s".
+QString duration(double s) {
+  if (s < 10.0) return QString::number(s, 'f', 1) + " s";
+  if (s < 60.0) return QString::number(std::lround(s)) + " s";
+  const long m = std::lround(s) / 60, rest = std::lround(s) % 60;
+  return QString("%1 min %2 s").arg(m).arg(rest);
+}
+
+QString stageWords(const std::string& stage) {
+  if (stage == "before") return "checking the gains as they are";
+  if (stage == "global") return "global search";
+  if (stage == "local") return "local refinement";
+  if (stage == "long session") return "checking a long session";
+  if (stage == "switching") return "choosing a switching function that holds";
+  if (stage == "done") return "done";
+  return qs(stage);
+}
+
+QString degrees(double v) {
+  return QString::number(v, 'g', 3) + QString::fromUtf8("°");
+}
+
+bool sameGains(const ControllerParams& a, const ControllerParams& b) {
+  return a.type == b.type && diffControllerParams(a, b, 0.0).empty() && a.beta == b.beta &&
+         a.regressor == b.regressor && a.psi0 == b.psi0;
+}
+
+/// A spin box or drop-down of the scrolling page takes the wheel only once it has the focus: a
+/// wheel turned to scroll the page over it scrolls the page (it changed the budget on the way).
+class WheelToPage : public QObject {
+ public:
+  WheelToPage(QScrollArea* page, QObject* parent) : QObject(parent), page_(page) {}
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    auto* w = qobject_cast<QWidget*>(watched);
+    if (event->type() != QEvent::Wheel || !w || w->hasFocus()) return false;
+    QCoreApplication::sendEvent(page_->verticalScrollBar(), event);
+    return true;
+  }
+
+ private:
+  QScrollArea* page_;
+};
+
+constexpr long long kDefaultBudget = 600;  // the CLI's default
+constexpr double kLongSession_s = 300.0;   // the long-session check
+
+}  // namespace
+
+TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), model_(model) {
+  setObjectName("tunePanel");
+  runner_ = new TuneRunner(this);
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  // One scrolling page: at 1024x700 nothing is clipped; the result follows Start.
+  page_scroll_ = new QScrollArea(this);
+  page_scroll_->setWidgetResizable(true);
+  page_scroll_->setFrameShape(QFrame::NoFrame);
+  page_scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  outer->addWidget(page_scroll_);
+  auto* page = new QWidget(page_scroll_);
+  page_scroll_->setWidget(page);
+  auto* layout = new QVBoxLayout(page);
+  layout->setContentsMargins(8, 8, 8, 8);
+  layout->setSpacing(6);
+
+  auto* head = new QHBoxLayout();
+  back_ = new QPushButton(QString::fromUtf8("‹ Gains"), page);
+  back_->setObjectName("tuneBack");
+  back_->setToolTip("Back to the controller's gains (the tuning goes on meanwhile)");
+  head->addWidget(back_, 0);
+  auto* title = new QLabel("Tune for this patient", page);
+  title->setObjectName("panelTitle");
+  head->addWidget(title, 1);
+  layout->addLayout(head);
+  intro_ = new QLabel(page);
+  intro_->setWordWrap(true);
+  layout->addWidget(intro_);
+
+  auto* box_title = new QLabel("<b>What is tuned</b>", page);
+  layout->addWidget(box_title);
+  box_ = new TuneBoxEditor(page);
+  layout->addWidget(box_);
+  reset_box_ = new QPushButton("Default box", page);
+  reset_box_->setObjectName("tuneResetBox");
+  reset_box_->setToolTip("Every parameter ticked, with the tuner's default bounds for this law");
+  auto* reset_row = new QHBoxLayout();
+  reset_row->addStretch(1);
+  reset_row->addWidget(reset_box_);
+  layout->addLayout(reset_row);
+
+  auto* form = new QFormLayout();
+  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  target_ = new QLineEdit("0.25", page);
+  target_->setObjectName("tuneTarget");
+  target_->setToolTip(
+      "The search stops once a set tracks with this RMS error after start-up and keeps every "
+      "limit with margin: a smaller error is more than the device's sensors can tell.");
+  auto* target_row = new QHBoxLayout();
+  target_row->addWidget(target_, 1);
+  target_row->addWidget(new QLabel(QString::fromUtf8("° RMS after start-up"), page));
+  form->addRow("Target", target_row);
+  budget_ = new QSpinBox(page);
+  budget_->setObjectName("tuneBudget");
+  budget_->setRange(1, 100000);
+  budget_->setValue(static_cast<int>(kDefaultBudget));
+  budget_->setSuffix(" candidates");
+  budget_->setToolTip("At most this many gain sets are tried (each a few runs)");
+  form->addRow("Budget", budget_);
+  variations_ = new QComboBox(page);
+  variations_->setObjectName("tuneVariations");
+  for (const StudyPreset& p : studyPresets()) {
+    if (p.token == "custom") continue;  // a tuning takes a preset (or none), not a custom list
+    variations_->addItem(qs(p.label), qs(p.token));
+    variations_->setItemData(variations_->count() - 1, qs(p.description), Qt::ToolTipRole);
+  }
+  variations_->addItem("None (nominal, 2 × control period, ±20 % mass and friction)", "none");
+  variations_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  variations_->setMinimumContentsLength(12);
+  variations_->setToolTip(
+      "Besides the nominal patient, every candidate must pass at twice the control period, at "
+      "±20 % mass and friction, and on members of this variation set");
+  form->addRow("Also pass on", variations_);
+  seed_ = new QSpinBox(page);
+  seed_->setObjectName("tuneSeed");
+  seed_->setRange(0, INT_MAX);
+  seed_->setValue(1);
+  seed_->setToolTip(
+      "The same setup, box and seed give the same tuned gains (also in kjosim-cli "
+      "tune)");
+  form->addRow("Seed", seed_);
+  long_session_ = new QCheckBox(
+      QString("Check the kept set over a %1 s session").arg(kLongSession_s, 0, 'f', 0), page);
+  long_session_->setObjectName("tuneLongSession");
+  long_session_->setChecked(true);
+  long_session_->setToolTip(
+      "The paper's pseudo-sign can decay into chattering in long sessions; if it does, the tuner "
+      "picks a switching function that holds and says so");
+  form->addRow(long_session_);
+  layout->addLayout(form);
+
+  auto* wheel = new WheelToPage(page_scroll_, this);
+  for (QWidget* w : {static_cast<QWidget*>(budget_), static_cast<QWidget*>(seed_),
+                     static_cast<QWidget*>(variations_)}) {
+    w->setFocusPolicy(Qt::StrongFocus);  // not by the wheel
+    w->installEventFilter(wheel);
+  }
+
+  auto* buttons = new QHBoxLayout();
+  start_ = new QPushButton("Start tuning", page);
+  start_->setObjectName("tuneStart");
+  cancel_ = new QPushButton("Cancel", page);
+  cancel_->setObjectName("tuneCancel");
+  buttons->addWidget(start_, 1);
+  buttons->addWidget(cancel_);
+  layout->addLayout(buttons);
+  refusal_ = new QLabel(page);
+  refusal_->setObjectName("tuneRefusal");
+  refusal_->setWordWrap(true);
+  refusal_->setTextFormat(Qt::PlainText);
+  refusal_->setStyleSheet("color: #8A3B00; font-weight: bold;");
+  layout->addWidget(refusal_);
+  progress_ = new QProgressBar(page);
+  progress_->setObjectName("tuneProgress");
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  progress_->setFormat("%v of %m candidates");
+  progress_->setTextVisible(false);
+  layout->addWidget(progress_);
+  progress_text_ = new QLabel(page);
+  progress_text_->setObjectName("tuneProgressText");
+  progress_text_->setWordWrap(true);
+  layout->addWidget(progress_text_);
+
+  // The result: a chip and the tuner's words first, then the tables, then Apply.
+  result_ = new QFrame(page);
+  result_->setObjectName("tuneResult");
+  auto* rbox = new QVBoxLayout(result_);
+  rbox->setContentsMargins(8, 6, 8, 6);
+  rbox->setSpacing(4);
+  auto* rrow = new QHBoxLayout();
+  chip_ = makeVerdictChip(result_);
+  rrow->addWidget(chip_);
+  headline_ = new QLabel(result_);
+  QFont bold = headline_->font();
+  bold.setBold(true);
+  headline_->setFont(bold);
+  headline_->setWordWrap(true);
+  rrow->addWidget(headline_, 1);
+  rbox->addLayout(rrow);
+  message_ = new QLabel(result_);
+  message_->setObjectName("tuneMessage");
+  message_->setWordWrap(true);
+  message_->setTextFormat(Qt::PlainText);
+  message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  rbox->addWidget(message_);
+  layout->addWidget(result_);
+  stale_note_ = new QLabel(page);
+  stale_note_->setObjectName("tuneStale");
+  stale_note_->setWordWrap(true);
+  stale_note_->setStyleSheet("color: #7A5B00; font-weight: bold;");
+  stale_note_->hide();
+  layout->addWidget(stale_note_);
+  auto* apply_row = new QHBoxLayout();
+  apply_ = new QPushButton("Apply the tuned gains", page);
+  apply_->setObjectName("tuneApply");
+  apply_->setToolTip(
+      "Puts the tuned gains into the Controller tab as one edit: Edit > Undo returns to the "
+      "gains before");
+  apply_->setEnabled(false);
+  apply_row->addWidget(apply_, 0, Qt::AlignTop);
+  apply_note_ = new QLabel(page);
+  apply_note_->setObjectName("hint");
+  apply_note_->setWordWrap(true);
+  apply_row->addWidget(apply_note_, 1);
+  layout->addLayout(apply_row);
+
+  gains_ = makeTuneTable(page, "tuneGains");
+  figures_ = makeTuneTable(page, "tuneFigures");
+  constraints_ = makeTuneTable(page, "tuneConstraints");
+  const std::pair<const char*, QTableWidget*> sections[] = {
+      {"<b>Gains</b>", gains_},
+      {"<b>Nominal run, before and after</b>", figures_},
+      {"<b>Every check of the tuned set</b>", constraints_}};
+  for (const auto& [words, table] : sections) {
+    auto* heading = new QLabel(words, page);
+    headings_.push_back(heading);
+    layout->addWidget(heading);
+    layout->addWidget(table);
+  }
+  switching_note_ = new QLabel(page);
+  switching_note_->setObjectName("tuneSwitchingNote");
+  switching_note_->setWordWrap(true);
+  layout->addWidget(switching_note_);
+  layout->addStretch(1);
+
+  connect(back_, &QPushButton::clicked, this, &TunePanel::backRequested);
+  connect(reset_box_, &QPushButton::clicked, this,
+          [this] { box_->showLaw(model_->scenario().controller, true); });
+  connect(start_, &QPushButton::clicked, this, &TunePanel::startTuning);
+  connect(cancel_, &QPushButton::clicked, runner_, &TuneRunner::cancel);
+  connect(apply_, &QPushButton::clicked, this, &TunePanel::apply);
+  connect(runner_, &TuneRunner::progressed, this, &TunePanel::onProgress);
+  connect(runner_, &TuneRunner::finished, this, &TunePanel::onFinished);
+  connect(model_, &ScenarioModel::scenarioChanged, this, &TunePanel::scenarioChanged);
+  connect(box_, &TuneBoxEditor::edited, this, [this] {
+    start_refusal_.clear();
+    updateState();
+  });
+  scenarioChanged();
+  showResult();
+}
+
+TunePanel::~TunePanel() = default;  // the runner (a child) cancels and joins
+
+TuneOptions TunePanel::options(QStringList* problems) const {
+  TuneOptions o;
+  QStringList bad;
+  o.box = box_->read(&bad);
+  if (o.box.empty() && bad.isEmpty())
+    bad << "Nothing is ticked: tick at least one parameter to tune.";
+  QString t = target_->text().trimmed();
+  t.replace(',', '.');
+  bool ok = false;
+  o.target_rms_deg = t.toDouble(&ok);
+  if (!ok || !std::isfinite(o.target_rms_deg) || o.target_rms_deg <= 0.0)
+    bad << QString::fromUtf8("The target must be an RMS error above 0° (got \"%1\")")
+               .arg(target_->text());
+  o.budget = budget_->value();
+  o.variations = variations_->currentData().toString().toStdString();
+  o.seed = static_cast<std::uint64_t>(seed_->value());
+  o.long_session_s = long_session_->isChecked() ? kLongSession_s : 0.0;
+  if (bad.isEmpty()) {
+    // The engine's own rules for this setup (keys the law reads, the fields' ranges, ...).
+    for (const std::string& p : checkTuneOptions(model_->scenario(), o))
+      bad << prettyMessage(qs(p));
+  }
+  if (problems) *problems = bad;
+  return o;
+}
+
+void TunePanel::setMainRunActive(bool active) {
+  main_run_active_ = active;
+  updateState();
+}
+
+void TunePanel::scenarioChanged() {
+  const Scenario& sc = model_->scenario();
+  if (!runner_->busy()) box_->showLaw(sc.controller);
+  box_->showCurrent(sc.controller);
+  const ControlLawInfo& law = controlLaw(sc.controller.type);
+  intro_->setText(
+      QString("Searches the gains of %1 for this patient and exercise. Every candidate must also "
+              "pass at twice the control period, at ±20 % mass and friction and on the variation "
+              "set below. The charts then show the nominal run before and after. Nothing changes "
+              "until you click Apply.")
+          .arg(qs(law.label)));
+  start_refusal_.clear();
+  updateState();
+}
+
+void TunePanel::startTuning() {
+  if (runner_->busy()) return;
+  start_refusal_.clear();
+  if (!model_->valid() || model_->scenario().run.continuous || main_run_active_) return;
+  QStringList problems;
+  const TuneOptions o = options(&problems);
+  if (!problems.isEmpty()) {
+    start_refusal_ = problems.join("\n");
+    updateState();
+    return;
+  }
+  runner_->start(model_->scenario(), o);
+  progress_->setRange(0, static_cast<int>(std::min<long long>(o.budget, INT_MAX)));
+  progress_->setValue(0);
+  progress_->setFormat("%v of %m candidates");
+  progress_->setTextVisible(true);
+  progress_text_->setText("Starting: the nominal run of the gains as they are.");
+  updateState();
+}
+
+void TunePanel::onProgress(const TuneProgress& p) {
+  progress_->setValue(static_cast<int>(std::min<long long>(p.candidates, progress_->maximum())));
+  QString best;
+  if (p.candidates > 0) {
+    best = p.best_passes ? QString("best so far %1 RMS, passes every check (cost %2)")
+                               .arg(degrees(p.best_rms_deg))
+                               .arg(p.best_cost, 0, 'g', 4)
+                         : QString("best so far %1 RMS, still breaks a limit (cost %2)")
+                               .arg(degrees(p.best_rms_deg))
+                               .arg(p.best_cost, 0, 'g', 4);
+  }
+  progress_text_->setText(QString("%1 · candidate %2 of %3 · %4 runs · %5%6")
+                              .arg(stageWords(p.stage))
+                              .arg(p.candidates)
+                              .arg(p.budget)
+                              .arg(p.runs)
+                              .arg(duration(p.elapsed_s))
+                              .arg(best.isEmpty() ? QString() : QString::fromUtf8(" · ") + best));
+}
+
+void TunePanel::onFinished(std::shared_ptr<const FinishedTuning> tuning) {
+  shown_ = std::move(tuning);
+  const TuneResult& r = shown_->result;
+  Scenario applied = shown_->base;
+  applied.controller = r.after;
+  applied_json_ = sessionToJson(applied);
+  const long long budget = progress_->maximum();
+  progress_->setValue(static_cast<int>(std::min<long long>(r.candidates, budget)));
+  // Fewer candidates than the budget: the bar is full and says why it stopped, not "3 of 600".
+  QString early;
+  if (r.cancelled) {
+    early = "Cancelled after ";
+  } else if (r.candidates < budget && !r.invalid) {
+    const QString why = r.stopped_because == "target" ? "the target error was reached"
+                        : r.stopped_because == "converged"
+                            ? "the search converged"
+                            : QString::fromStdString(r.stopped_because);
+    early = QString("Stopped early (%1) after ").arg(why);
+    progress_->setValue(progress_->maximum());
+    progress_->setFormat(
+        QString("stopped early: %1 of %2 candidates").arg(r.candidates).arg(budget));
+  }
+  progress_text_->setText(QString("%1%2 candidate%3 · %4 runs · %5")
+                              .arg(early)
+                              .arg(r.candidates)
+                              .arg(r.candidates == 1 ? "" : "s")
+                              .arg(r.runs)
+                              .arg(duration(shown_->wall_s)));
+  showResult();
+  updateState();
+  if (!r.invalid) emit tuningFinished(shown_);
+  QTimer::singleShot(0, this, [this] { page_scroll_->ensureWidgetVisible(apply_, 8, 8); });
+}
+
+void TunePanel::showResult() {
+  if (!shown_) {
+    result_->setStyleSheet(idleResultStyle());
+    chip_->setText(QString::fromUtf8("\u2014"));
+    headline_->setText("No tuning yet");
+    message_->setText(
+        "Check the box and the target, then press Start tuning. The tuned gains, their checks "
+        "and Apply appear here; the charts show the nominal run before and after.");
+    for (QTableWidget* t : {gains_, figures_, constraints_}) fitTuneTable(t, 0);
+    for (QLabel* h : headings_) h->hide();
+    switching_note_->clear();
+    return;
+  }
+  const TuneResult& r = shown_->result;
+  const VerdictLevel level =
+      r.passes ? (r.target_met ? VerdictLevel::Ok : VerdictLevel::Caution) : VerdictLevel::NotOk;
+  result_->setStyleSheet(r.invalid ? idleResultStyle() : verdictStyleSheet(level, "tuneResult"));
+  chip_->setText(r.invalid ? QString::fromUtf8("\u2014") : verdictChipText(level));
+  QString head;
+  if (r.invalid) {
+    head = "Not tuned";
+  } else if (r.cancelled) {
+    head = r.passes ? "Cancelled: the best set so far passes every check"
+                    : "Cancelled: the best set so far breaks a limit";
+  } else if (r.target_met) {
+    head = "Tuned: the target is met and every check passes";
+  } else if (r.passes) {
+    head = "Every check passes, the target is not met";
+  } else {
+    head = "No set found that passes every check";
+  }
+  headline_->setText(head + QString::fromUtf8(" · ") + controllerLabel(r.after));
+  message_->setText(prettyMessage(qs(r.message)));
+  fillGainsTable(gains_, shown_->base.controller, r);
+  fillFiguresTable(figures_, shown_->base, shown_->options, r);
+  fillConstraintTable(constraints_, r);
+  for (QLabel* h : headings_) h->setVisible(!r.invalid);
+  switching_note_->setText(r.switching_note.empty() ? QString()
+                                                    : "Long session: " + qs(r.switching_note));
+}
+
+void TunePanel::updateState() {
+  const bool busy = runner_->busy();
+  // The result against the setup as it is now.
+  stale_ = false;
+  applied_ = false;
+  if (shown_ && !shown_->result.invalid) {
+    const std::string now = sessionToJson(model_->scenario());
+    applied_ = now == applied_json_ && !sameGains(shown_->base.controller, shown_->result.after);
+    stale_ = now != shown_->base_json && !applied_;
+  }
+  if (stale_ && !sameDevice(shown_->base, model_->scenario())) {
+    stale_note_->setText(QString("Stale: the device changed after this tuning (tuned with %1, the "
+                                 "setup now has %2). These gains were not checked with it: "
+                                 "Start tuning again to tune with this device.")
+                             .arg(deviceName(shown_->base), deviceName(model_->scenario())));
+  } else if (stale_) {
+    stale_note_->setText(
+        "Stale: the patient, exercise or controller changed after this tuning started. Start it "
+        "again to tune the setup as it is now (Edit > Undo may also return to it).");
+  }
+  stale_note_->setVisible(stale_);
+
+  QString why_not;  // why Apply is disabled
+  if (!shown_) {
+    why_not = "Nothing to apply yet.";
+  } else if (shown_->result.invalid) {
+    why_not = "Nothing to apply: the tuning could not run.";
+  } else if (applied_) {
+    why_not =
+        "Applied: the Controller tab has the tuned gains. Edit > Undo returns to the "
+        "gains before.";
+  } else if (stale_) {
+    why_not = "Not offered: the result is for the setup as it was when the tuning started.";
+  } else if (!shown_->result.passes) {
+    why_not = "Not offered: this set breaks a limit (see the checks below).";
+  } else if (sameGains(shown_->base.controller, shown_->result.after)) {
+    why_not = "The gains as they are were the best found: nothing to apply.";
+  } else if (main_run_active_) {
+    why_not = "Stop the run first: the setup does not change during a run.";
+  } else if (busy) {
+    why_not = "A new tuning is running.";
+  }
+  apply_->setEnabled(why_not.isEmpty());
+  apply_note_->setText(why_not.isEmpty()
+                           ? QString("One edit of the Controller tab: Edit > Undo returns to the "
+                                     "gains before.")
+                           : why_not);
+
+  box_->setEditable(!busy);
+  for (QWidget* w : {static_cast<QWidget*>(target_), static_cast<QWidget*>(budget_),
+                     static_cast<QWidget*>(variations_), static_cast<QWidget*>(seed_),
+                     static_cast<QWidget*>(long_session_), static_cast<QWidget*>(reset_box_)})
+    w->setEnabled(!busy);
+  // What keeps Start disabled, said at once; the box and target are checked when it is clicked.
+  QString blocked;
+  if (!model_->valid())
+    blocked = "Cannot tune: " + model_->problems().front();
+  else if (model_->scenario().run.continuous)
+    blocked =
+        "Cannot tune a continuous run: set a duration in the tool bar (the error is "
+        "judged over the run).";
+  else if (main_run_active_)
+    blocked = "A run is active: the tuning waits for it to end (it takes every core).";
+  start_->setEnabled(!busy && blocked.isEmpty());
+  cancel_->setEnabled(busy);
+  const QString refusal = busy ? QString() : start_refusal_.isEmpty() ? blocked : start_refusal_;
+  refusal_->setText(refusal);
+  refusal_->setVisible(!refusal.isEmpty());
+}
+
+void TunePanel::apply() {
+  updateState();
+  if (!apply_->isEnabled() || !shown_) return;
+  emit applyRequested(shown_->result.after);
+  updateState();
+}
+
+QString tunedRunLabel(const TuneResult& result) {
+  if (result.cancelled) return "best set so far (tuning cancelled)";
+  if (!result.passes) return "best set found (tuning failed: no set passes every check)";
+  return kTunedLabel;
+}
+
+bool isUntunedBestSetLabel(const QString& label) {
+  return label.startsWith("best set ") && label.contains("(tuning ");
+}
+
+TunePanel* addTunePage(ControllerPanel* controller, ScenarioModel* model, RunController* run) {
+  auto* panel = new TunePanel(model, controller);
+  controller->setTunePage(panel);
+  QObject::connect(panel, &TunePanel::backRequested, controller,
+                   [controller] { controller->showTunePage(false); });
+  // Apply: the tuned set into the Controller tab as one edit (the edit history records it,
+  // ScenarioViews reads it into the model); the tab then shows the gains it has now.
+  QObject::connect(
+      panel, &TunePanel::applyRequested, controller,
+      [controller](const ControllerParams& params) { controller->replaceParams(params); });
+  QObject::connect(run, &RunController::stateChanged, panel,
+                   [panel, run] { panel->setMainRunActive(run->active()); });
+  // Before and after on the charts: the two nominal runs as comparisons of their own labels
+  // (a new tuning replaces the last one's; a new Start clears them like every comparison).
+  QObject::connect(
+      panel, &TunePanel::tuningFinished, run,
+      [run](const std::shared_ptr<const FinishedTuning>& t) {
+        if (t->before)
+          run->addComparison({t->before, kBeforeTuningLabel, t->result.before_metrics});
+        if (t->after)
+          run->addComparison({t->after, tunedRunLabel(t->result), t->result.after_metrics});
+      });
+  return panel;
+}
+
+}  // namespace kjosim::ui

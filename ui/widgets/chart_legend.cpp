@@ -1,0 +1,108 @@
+#include "ui/widgets/chart_legend.h"
+
+#include <QAreaSeries>
+#include <QChart>
+#include <QFontMetrics>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QScatterSeries>
+#include <QXYSeries>
+#include <algorithm>
+
+namespace kjosim::ui {
+
+namespace {
+/// A short stroke drawn in text, in the line's dash pattern.
+QString swatch(Qt::PenStyle style) {
+  switch (style) {
+    case Qt::DashLine:
+      return QString::fromUtf8("╍╍");
+    case Qt::DotLine:
+      return QString::fromUtf8("┈┈");
+    case Qt::DashDotLine:
+    case Qt::DashDotDotLine:
+      return QString::fromUtf8("━·");
+    default:
+      return QString::fromUtf8("━━");
+  }
+}
+/// Escaped, with non-breaking spaces and hyphens: "pseudo-sign" broke at its hyphen.
+QString unbreakable(const QString& text) {
+  QString t = text.toHtmlEscaped();
+  t.replace(' ', "&nbsp;");
+  t.replace('-', QChar(0x2011));
+  return t;
+}
+}  // namespace
+
+ChartLegend::ChartLegend(QChart* chart, QWidget* parent) : QLabel(parent), chart_(chart) {
+  setObjectName("chartLegend");
+  setWordWrap(true);
+  setTextFormat(Qt::RichText);
+  setAlignment(Qt::AlignHCenter | Qt::AlignTop);
+  setStyleSheet(
+      "QLabel#chartLegend { background: white; font-size: 8pt; padding: 2px 4px 0 4px; }");
+  chart_->legend()->setVisible(false);
+  // The chart's title leads the legend (one block above the plot): on a 700 px screen a title
+  // row plus a legend row left too little height for the y tick labels.
+  title_ = chart_->title();
+  chart_->setTitle(QString());
+  refresh();
+}
+
+void ChartLegend::refresh() {
+  chart_->legend()->setVisible(false);
+  // A title set on the chart since (a stale note, the preview's approach) moves up here too:
+  // drawn in the chart as well, it took the plot ~25 px at 1024x700 and read twice.
+  if (!chart_->title().isEmpty()) {
+    title_ = chart_->title();
+    chart_->setTitle(QString());
+  }
+  QStringList entries, html;
+  QList<QColor> colors;
+  for (QLegendMarker* m : chart_->legend()->markers()) {
+    // LiveChart marks its series "inLegend" (a hidden QLegend reports its markers invisible).
+    const QVariant in_legend = m->series() ? m->series()->property("inLegend") : QVariant();
+    const bool shown = in_legend.isValid() ? in_legend.toBool() : m->isVisible();
+    if (!shown || m->label().isEmpty()) continue;
+    if (m->series() && !m->series()->isVisible()) continue;
+    const auto* xy = qobject_cast<const QXYSeries*>(m->series());
+    QPen pen = xy ? xy->pen() : m->pen();
+    QString mark = swatch(pen.style());
+    if (const auto* dots = qobject_cast<const QScatterSeries*>(m->series())) {
+      const bool hollow = dots->color() == QColor(Qt::white);  // e.g. the waypoint handles
+      mark = QString::fromUtf8(hollow ? "○" : "●");
+      pen.setColor(hollow ? dots->borderColor() : dots->color());
+    } else if (const auto* area = qobject_cast<const QAreaSeries*>(m->series())) {
+      mark = QString::fromUtf8("■");
+      QColor fill = area->brush().color();
+      fill.setAlpha(255);
+      pen.setColor(fill.lighter(130));
+    }
+    entries << m->label();
+    // No break inside an entry ("pseudo-sign" broke at its hyphen): only between entries.
+    html << QString(
+                "<span style=\"white-space:nowrap\"><span style=\"color:%1\">%2</span>"
+                "&nbsp;%3</span>")
+                .arg(pen.color().name(), mark, unbreakable(m->label()));
+    colors << pen.color();
+  }
+  if (entries == entries_ && html == entry_html_) return;
+  entries_ = entries;
+  colors_ = colors;
+  entry_html_ = html;
+  const QString title = title_.isEmpty() ? QString()
+                                         : "<span style=\"white-space:nowrap\"><b>" +
+                                               unbreakable(title_) + "</b></span>&nbsp; &nbsp;";
+  setText(title + html.join(" &nbsp; "));
+}
+
+int ChartLegend::widestEntry_px() const {
+  const QFontMetrics fm(font());
+  int widest = 0;
+  for (const QString& e : entries_)
+    widest = std::max(widest, fm.horizontalAdvance(QString::fromUtf8("━━ ") + e));
+  return widest;
+}
+
+}  // namespace kjosim::ui

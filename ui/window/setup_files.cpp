@@ -1,0 +1,209 @@
+#include "ui/window/setup_files.h"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QKeySequence>
+#include <QMessageBox>
+
+#include "ui/run/run_controller.h"
+#include "ui/setup/edit_history.h"
+#include "ui/setup/profile_panel.h"
+#include "ui/setup/profile_store.h"
+#include "ui/setup/scenario_model.h"
+#include "ui/setup/scenario_views.h"
+#include "ui/setup/trajectory_panel.h"
+#include "ui/window/session_document.h"
+
+namespace kjosim::ui {
+
+SetupFiles::SetupFiles(const Parts& parts, const ProfileDirs& dirs, QObject* parent)
+    : QObject(parent), p_(parts), dirs_(dirs) {
+  open_ = new QAction(QString::fromUtf8("Open session…"), p_.window);
+  open_->setShortcut(QKeySequence::Open);
+  save_ = new QAction(QString::fromUtf8("Save session…"), p_.window);
+  save_->setShortcut(QKeySequence::Save);
+  connect(open_, &QAction::triggered, this, [this] {
+    if (!confirmReplace()) return;
+    const QString path =
+        QFileDialog::getOpenFileName(p_.window, "Open session", QString(), "Session (*.json)");
+    QString error;
+    if (!path.isEmpty() && !loadSessionFile(path, &error))
+      QMessageBox::warning(p_.window, "Session not loaded", error);
+  });
+  // Save writes the session's own file when there is one; Save as always asks for a name.
+  save_as_ = new QAction(QString::fromUtf8("Save session as…"), p_.window);
+  save_as_->setShortcut(QKeySequence::SaveAs);
+  for (QAction* a : {save_, save_as_}) {
+    connect(a, &QAction::triggered, this, [this, as = a == save_as_] {
+      const QString path = !as && !p_.document->file().isEmpty()
+                               ? p_.document->file()
+                               : QFileDialog::getSaveFileName(p_.window, "Save session",
+                                                              "session.json", "Session (*.json)");
+      QString error;
+      if (!path.isEmpty() && !saveSessionFile(path, &error))
+        QMessageBox::warning(p_.window, "Session not saved", error);
+    });
+  }
+  save_run_ = new QAction(QString::fromUtf8("Save run as session…"), p_.window);
+  connect(save_run_, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(p_.window, "Save run as session", "run.json",
+                                                      "Session (*.json)");
+    QString error;
+    if (!path.isEmpty() && !p_.run->saveRunAsSession(path, &error))
+      QMessageBox::warning(p_.window, "Session not saved", error);
+  });
+  export_csv_ = new QAction(QString::fromUtf8("Export run as CSV…"), p_.window);
+  export_csv_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  connect(export_csv_, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(  // the GUI shows degrees, the CSV is SI
+        p_.window, "Export run (SI units: angles in rad, velocities in rad/s)", "run.csv",
+        "CSV, SI units: angles in rad (*.csv)");
+    QString error;
+    if (!path.isEmpty() && !exportCsv(path, &error))
+      QMessageBox::warning(p_.window, "Not exported", error);
+  });
+  connect(p_.document, &SessionDocument::openRecent, this,
+          [this](SessionDocument::Kind k, const QString& path) {
+            openRecent(static_cast<int>(k), path);
+          });
+  connect(p_.profile, &ProfilePanel::profileChosen, this, [this](const QString& path) {
+    p_.document->addRecent(SessionDocument::Kind::Profile, path);
+  });
+  connect(p_.trajectory, &TrajectoryPanel::fileLoaded, this, [this](const QString& path) {
+    p_.document->addRecent(SessionDocument::Kind::Exercise, path);
+  });
+}
+
+void SetupFiles::openRecent(int kind, const QString& path) {
+  QString error;
+  bool ok = false;
+  if (static_cast<SessionDocument::Kind>(kind) == SessionDocument::Kind::Session) {
+    if (!confirmReplace()) return;
+    ok = loadSessionFile(path, &error);
+  } else if (p_.run->active()) {
+    error = "A run is active: stop it to change the patient or the exercise.";
+  } else if (static_cast<SessionDocument::Kind>(kind) == SessionDocument::Kind::Profile) {
+    ok = selectProfile(path, &error);
+  } else {
+    ok = loadTrajectoryFile(path, &error);
+  }
+  if (!ok) QMessageBox::warning(p_.window, "Not opened", error);
+}
+
+bool SetupFiles::selectProfile(const QString& name_or_path, QString* error) {
+  if (p_.profile->selectProfile(name_or_path)) {
+    p_.document->addRecent(SessionDocument::Kind::Profile, p_.profile->currentPath());
+    return true;
+  }
+  Problems problems;
+  std::string resolved;
+  const auto p = resolveProfile(name_or_path.toStdString(), dirs_, problems, &resolved);
+  if (!p) {
+    if (error)
+      *error = problems.empty() ? "unknown profile " + name_or_path
+                                : QString::fromStdString(problems.front().str());
+    return false;
+  }
+  p_.profile->setProfile(*p, QString::fromStdString(resolved),
+                         "Profile file: " + QString::fromStdString(resolved));
+  p_.document->addRecent(SessionDocument::Kind::Profile, QString::fromStdString(resolved));
+  return true;
+}
+
+bool SetupFiles::loadTrajectoryFile(const QString& path, QString* error) {
+  const QString err = p_.trajectory->loadFile(path);
+  if (error) *error = err;
+  return err.isEmpty();
+}
+
+bool SetupFiles::loadSessionFile(const QString& path, QString* error) {
+  Problems problems;
+  const auto sc = loadSession(path.toStdString(), dirs_, problems);
+  if (!sc) {
+    QStringList lines;
+    for (const auto& p : problems) lines << QString::fromStdString(p.str());
+    if (error) *error = lines.join("\n");
+    return false;
+  }
+  p_.views->show(*sc, "From session " + path + " (use Save as to keep the profile)");
+  p_.history->reset();
+  p_.document->setFile(path);
+  p_.document->addRecent(SessionDocument::Kind::Session, path);
+  // A session is a setup: what was computed from one is not in it, and the user should not
+  // look for it (docs/gui.md "Sessions keep the setup, not its results").
+  emit message("Setup restored from " + QFileInfo(path).fileName() +
+                   ". Verdict, rehearsal and tuning are not stored in a session: press Start "
+                   "(or Rehearse, Tune) to get them.",
+               20000);
+  return true;
+}
+
+bool SetupFiles::saveSessionFile(const QString& path, QString* error) {
+  if (!p_.model->valid()) {
+    if (error)
+      *error = "Not saved: the scenario is not valid (" + p_.model->problems().front() + ")";
+    return false;
+  }
+  if (!writeFileMakingDirs(path, QByteArray::fromStdString(sessionToJson(p_.model->scenario())),
+                           error))
+    return false;
+  p_.history->markSaved();
+  p_.document->setFile(path);
+  p_.document->addRecent(SessionDocument::Kind::Session, path);
+  emit message("Session saved: " + path + "  (kjosim-cli run --session accepts it)", 8000);
+  return true;
+}
+
+bool SetupFiles::confirmClose() {
+  p_.history->flush();
+  const bool paused = p_.run->state() == EngineBridge::State::Paused;
+  switch (p_.document->askBeforeClose(paused, p_.run->bridge().simTime_s())) {
+    case SessionDocument::CloseAnswer::Cancel:
+      return false;
+    case SessionDocument::CloseAnswer::Close:
+      return true;
+    case SessionDocument::CloseAnswer::Save:
+      break;
+  }
+  return saveBeforeLeaving();
+}
+
+bool SetupFiles::confirmReplace() {
+  if (p_.run->active()) {
+    QMessageBox::warning(p_.window, "Not opened",
+                         "A run is active: stop it to open another session.");
+    return false;
+  }
+  if (!confirm_) return true;
+  p_.history->flush();
+  switch (p_.document->askBeforeReplace("another session")) {
+    case SessionDocument::CloseAnswer::Cancel:
+      return false;
+    case SessionDocument::CloseAnswer::Close:
+      return true;
+    case SessionDocument::CloseAnswer::Save:
+      break;
+  }
+  return saveBeforeLeaving();
+}
+
+bool SetupFiles::saveBeforeLeaving() {
+  QString path = p_.document->file();
+  if (path.isEmpty())
+    path =
+        QFileDialog::getSaveFileName(p_.window, "Save session", "session.json", "Session (*.json)");
+  QString error;
+  if (path.isEmpty()) return false;
+  if (saveSessionFile(path, &error)) return true;
+  QMessageBox::warning(p_.window, "Session not saved", error);
+  return false;
+}
+
+bool SetupFiles::exportCsv(const QString& path, QString* error) {
+  if (!p_.run->exportCsv(path, error)) return false;
+  emit message("Exported the full-rate run (SI units, rad) to " + path, 8000);
+  return true;
+}
+
+}  // namespace kjosim::ui

@@ -1,0 +1,151 @@
+#include "ui/window/window_chrome.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QFile>
+#include <QGuiApplication>
+#include <QKeySequence>
+#include <QMainWindow>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScreen>
+#include <QSettings>
+#include <QSplitter>
+#include <QTabWidget>
+#include <algorithm>
+
+#include "ui/run/charts_panel.h"
+#include "ui/run/run_controls_text.h"
+
+static void initKjosimResources() {
+  Q_INIT_RESOURCE(kjosim);  // outside any namespace, as Qt's macro requires
+}
+
+namespace kjosim::ui {
+
+void installStyle() {
+  initKjosimResources();
+  QFile qss(":/kjosim/style.qss");
+  if (qss.open(QIODevice::ReadOnly)) qApp->setStyleSheet(QString::fromUtf8(qss.readAll()));
+  qApp->setWindowIcon(QIcon(":/kjosim/icons/kjosim.png"));
+}
+
+void addViewAndHelpMenus(const WindowParts& p) {
+  QMainWindow* w = p.window;
+  QMenu* view = w->menuBar()->addMenu("&View");
+  ChartsPanel* charts = p.charts;
+  view->addAction("Follow live", QKeySequence(Qt::Key_F), w,
+                  [charts] { charts->setView(ChartsPanel::View::Follow); });
+  view->addAction("Whole run", QKeySequence(Qt::Key_W), w,
+                  [charts] { charts->setView(ChartsPanel::View::Whole); });
+  view->addSeparator();
+  QTabWidget* tabs = p.tabs;
+  for (int i = 0; i < tabs->count(); ++i) {
+    view->addAction(tabs->tabText(i).trimmed(), QKeySequence(Qt::ALT | (Qt::Key_1 + i)), w,
+                    [tabs, i] { tabs->setCurrentIndex(i); });
+  }
+  QMenu* help = w->menuBar()->addMenu("&Help");
+  help->addAction("Keyboard shortcuts", w,
+                  [w] { QMessageBox::information(w, "Keyboard shortcuts", shortcutHelpText()); });
+  help->addAction("About KJO Sim", w, [w] {
+    QMessageBox::about(w, "About KJO Sim",
+                       "KJO Sim 0.1 — a simulator of a powered knee-joint orthosis with the "
+                       "fast finite-time fractional-order adaptive sliding-mode controller "
+                       "(Azizi et al., Mathematics 2023, 11(21), 4511).\n\nFor training and "
+                       "research; not a medical device.");
+  });
+}
+
+namespace {
+/// The folder of the profiles' variable (the engine's defaultProfileDirs() reads it too), or "".
+QString userDirSetting() {
+  return qEnvironmentVariable("KJOSIM_USER_DIR");
+}
+}  // namespace
+
+QString settingsFilePath() {
+  const QString user_dir = userDirSetting();
+  return user_dir.isEmpty() ? QSettings().fileName() : user_dir + "/kjosim.conf";
+}
+
+std::unique_ptr<QSettings> openSettings() {
+  if (userDirSetting().isEmpty()) return std::make_unique<QSettings>();
+  return std::make_unique<QSettings>(settingsFilePath(), QSettings::IniFormat);
+}
+
+void saveWindowPlace(QSettings& s, const QWidget* window) {
+  // normalGeometry() is the client rectangle the window returns to from maximised; it is empty
+  // for a window never shown (then its geometry is the one to keep).
+  const QRect normal = window->normalGeometry();
+  s.setValue("window/rect", normal.isValid() ? normal : window->geometry());
+  s.setValue("window/maximized", window->isMaximized());
+  s.remove("window/geometry");  // the frame-based bytes of before (they carried the drift)
+}
+
+bool restoreWindowPlace(QSettings& s, QWidget* window) {
+  QRect rect = s.value("window/rect").toRect();
+  if (!rect.isValid()) return false;
+  // On a screen that is still there as it is; else moved (and shrunk) onto the primary one.
+  const QList<QScreen*> screens = QGuiApplication::screens();
+  const bool on_a_screen = std::any_of(screens.begin(), screens.end(), [&](const QScreen* screen) {
+    return screen->availableGeometry().intersects(rect);
+  });
+  if (!on_a_screen) {
+    if (const QScreen* primary = QGuiApplication::primaryScreen()) {
+      const QRect area = primary->availableGeometry();
+      rect.setSize(rect.size().boundedTo(area.size()));
+      rect.moveTopLeft(area.topLeft());
+    }
+  }
+  window->setGeometry(rect);  // the client rectangle: no frame added or guessed
+  if (s.value("window/maximized", false).toBool())
+    window->setWindowState(window->windowState() | Qt::WindowMaximized);
+  return true;
+}
+
+void saveWindowSettings(const WindowParts& p, int speed_index, int tab_index) {
+  const auto settings = openSettings();
+  QSettings& s = *settings;
+  saveWindowPlace(s, p.window);
+  s.setValue("window/state", p.window->saveState());
+  s.setValue("window/splitter", p.splitter->saveState());
+  s.setValue("window/tab", tab_index);
+  s.setValue("charts/window_s", p.charts->window_s());
+  s.setValue("run/speed_index", speed_index);
+}
+
+bool restoreWindowSettings(const WindowParts& p) {
+  const auto settings = openSettings();
+  QSettings& s = *settings;
+  bool saved = restoreWindowPlace(s, p.window);
+  if (!saved && s.contains("window/geometry")) {
+    p.window->restoreGeometry(s.value("window/geometry").toByteArray());  // saved before
+    saved = true;
+  }
+  if (!saved) {
+    if (QScreen* screen = QApplication::primaryScreen())
+      p.window->setGeometry(screen->availableGeometry());  // first start (also without a WM)
+  }
+  p.window->restoreState(s.value("window/state").toByteArray());
+  if (s.contains("window/splitter"))
+    p.splitter->restoreState(s.value("window/splitter").toByteArray());
+  p.tabs->setCurrentIndex(s.value("window/tab", 0).toInt());
+  p.charts->setWindow_s(s.value("charts/window_s", 10.0).toDouble());
+  p.speed->setCurrentIndex(
+      std::clamp(s.value("run/speed_index", 2).toInt(), 0, p.speed->count() - 1));
+  return saved;
+}
+
+void closeOwnedWindows(QWidget* owner) {
+  for (QWidget* w : QApplication::topLevelWidgets()) {
+    if (w == owner || !w->isVisible()) continue;
+    for (QObject* o = w->parent(); o; o = o->parent()) {
+      if (o == owner) {
+        w->close();
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace kjosim::ui
