@@ -34,6 +34,11 @@ add_library(kjosim_engine
   control/sliding_mode_laws.cpp
   model/trajectory.cpp
   tune/tune.cpp
+  tune/tune_candidates.cpp
+  tune/tune_judge.cpp
+  tune/tune_options.cpp
+  tune/tune_runs.cpp
+  tune/tune_search.cpp
   tune/tune_io.cpp
   model/verdict.cpp
 )

@@ -1,8 +1,11 @@
-// The tuner's judgement of one run (tune.cpp): the run's figures held to the profile's limits,
-// pass or fail, the headroom, and the graded violation the search minimises. Internal to
-// kjosim_engine (not under include/kjosim), declared here so that tests/engine/tune_test.cpp
-// can hold it on hand-built figures. Pure functions: any thread.
+// The tuner's judgement of one run: the run's figures held to the profile's limits, pass or
+// fail, the headroom, the graded violation the search minimises, and the checks a run broke.
+// Internal to kjosim_engine, declared here so that tests/engine/tune_test.cpp can hold it on
+// hand-built figures. Pure functions: any thread.
 #pragma once
+
+#include <string>
+#include <vector>
 
 #include "engine/tune/tune.h"
 
@@ -26,5 +29,11 @@ struct Judgement {
 
 /// One run judged: max error, peak current and chattering against `limits`, and the verdict.
 Judgement judge(const TuneRunFigures& figures, const Limits& limits, double margin);
+
+/// Adds to `out` the checks the run breaks, in TuneFailureCount's words, each once; "verdict"
+/// only when no limit broke (a broken limit makes the verdict not OK too: the limit is the cause
+/// to name).
+void addBrokenChecks(const TuneRunFigures& figures, const Limits& limits,
+                     std::vector<std::string>& out);
 
 }  // namespace kjosim::tune_detail
