@@ -24,6 +24,9 @@ add_library(kjosim_engine
   io/session_io.cpp
   run/simulator.cpp
   study/study.cpp
+  study/study_envelope.cpp
+  study/study_runs.cpp
+  study/study_sampling.cpp
   study/study_io.cpp
   run/device_presets.cpp
   study/study_presets.cpp
