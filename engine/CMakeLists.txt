@@ -13,6 +13,7 @@ add_library(kjosim_engine
   paper/paper.cpp
   model/approach.cpp
   run/metrics.cpp
+  run/parallel_runs.cpp
   model/plant.cpp
   schema/problem.cpp
   model/device.cpp

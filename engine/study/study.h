@@ -40,6 +40,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/run/parallel_runs.h"
 #include "engine/run/simulator.h"
 
 namespace kjosim {
@@ -269,7 +270,7 @@ struct StudyRunOptions {
   std::function<void(long long done, long long total)> progress;
 };
 inline constexpr long long kCancelCheckSteps = 2048;
-inline constexpr unsigned kMaxStudyJobs = 256;  // more threads than this are not started
+inline constexpr unsigned kMaxStudyJobs = kMaxParallelWorkers;  // more are not started
 
 struct StudyRunResult {
   std::vector<MemberResult> results;  // one per run of the study, by run index; other shards'

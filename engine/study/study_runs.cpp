@@ -1,13 +1,12 @@
-// The study's runner (study.h): one run as the study does it, the shard's runs on worker
-// threads, the metrics row of each and the worst run.
+// The study's runner (study.h): one run as the study does it, the shard's runs on the worker
+// pool (engine/run/parallel_runs.h), the metrics row of each and the worst run.
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 #include <tuple>
 
+#include "engine/run/parallel_runs.h"
 #include "engine/study/study.h"
 
 namespace kjosim {
@@ -117,51 +116,34 @@ StudyRunResult runStudy(const Study& study, const StudyRunOptions& options) {
   }
   StudyRunResult out;
   out.results.resize(static_cast<std::size_t>(study.runs()));
-  unsigned jobs = options.jobs ? options.jobs : std::thread::hardware_concurrency();
-  jobs = std::min(jobs, kMaxStudyJobs);
-  jobs = std::max(
-      1u, std::min<unsigned>(jobs, static_cast<unsigned>(std::max<std::size_t>(1, todo.size()))));
+  const unsigned jobs = parallelWorkers(options.jobs, todo.size());
   const long long grid_points = study.gridPoints(), bins = study.envelopeBins();
-  std::vector<StudyEnvelope> local(jobs);  // one per worker, merged at the end (exact)
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stopped{false};
-  std::mutex progress_mutex;
-  long long done = 0;
-  const long long total = static_cast<long long>(todo.size());
-  auto work = [&](unsigned w) {
-    local[w] = StudyEnvelope(grid_points, bins);
-    for (;;) {
-      if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
-        stopped = true;
-        return;
-      }
-      const std::size_t i = next.fetch_add(1);
-      if (i >= todo.size()) return;
-      const long long run = todo[i];
-      // A cancelled run leaves partial bins in local[w]: the study is then not complete and
-      // its envelope is not reported.
-      MemberResult r = runStudyMember(study, samples, run, &local[w], options.cancel);
-      if (!r.ran()) {
-        stopped = true;
-        return;
-      }
-      out.results[static_cast<std::size_t>(run)] = std::move(r);  // own slot: no data race
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      if (options.progress) options.progress(done, total);
-    }
-  };
-  std::vector<std::thread> threads;
-  for (unsigned w = 1; w < jobs; ++w) threads.emplace_back(work, w);
-  work(0);
-  for (auto& t : threads) t.join();
-  out.cancelled = stopped.load();
+  // One envelope per worker, merged at the end (exact: counts in fixed cells, min and max).
+  std::vector<StudyEnvelope> local(jobs, StudyEnvelope(grid_points, bins));
+  ParallelRunsOptions pool;
+  pool.workers = jobs;
+  pool.cancel = options.cancel;
+  if (options.progress) {
+    pool.progress = [&](std::size_t done, std::size_t total) {
+      options.progress(static_cast<long long>(done), static_cast<long long>(total));
+    };
+  }
+  const ParallelRunsOutcome ran = runParallel(todo.size(), pool, [&](std::size_t i, unsigned w) {
+    const long long run = todo[i];
+    // A cancelled run leaves partial bins in local[w]: the study is then not complete and its
+    // envelope is not reported.
+    MemberResult r = runStudyMember(study, samples, run, &local[w], options.cancel);
+    if (!r.ran()) return false;
+    out.results[static_cast<std::size_t>(run)] = std::move(r);  // own slot: no data race
+    return true;
+  });
+  out.cancelled = ran.stopped;
   // A cancelled study reports no envelope (and returns at once: no merge of partial bins).
   if (!out.cancelled) {
     out.envelope = std::move(local[0]);
     for (std::size_t w = 1; w < local.size(); ++w) out.envelope.merge(local[w]);
   }
-  out.runs_done = done;
+  out.runs_done = static_cast<long long>(ran.done);
   return out;
 }
 

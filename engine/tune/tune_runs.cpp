@@ -1,10 +1,11 @@
 // The tuner's candidate runs (tune.h, tuner.h): the figures of one run as the tuner
-// judges it, the scaled plants of the robust stage, and a batch of runs on worker threads.
+// judges it, the scaled plants of the robust stage, and a batch of runs on the worker pool
+// (engine/run/parallel_runs.h).
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <thread>
 
+#include "engine/run/parallel_runs.h"
 #include "engine/study/study.h"
 #include "engine/tune/tuner.h"
 
@@ -20,31 +21,16 @@ using tune_detail::cancelled;
 
 namespace tune_detail {
 
-unsigned resolveJobs(unsigned jobs) {
-  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
-  return std::min(jobs, kMaxStudyJobs);
-}
-
-/// Runs every scenario of a batch, results by index (never by finishing order).
 std::vector<TuneRunFigures> runBatch(const std::vector<Scenario>& scenarios,
-                                     const TuneOptions& options, unsigned jobs) {
+                                     const TuneOptions& options) {
   std::vector<TuneRunFigures> out(scenarios.size());
-  const unsigned threads = std::min<unsigned>(jobs, static_cast<unsigned>(scenarios.size()));
-  if (threads <= 1) {
-    for (std::size_t i = 0; i < scenarios.size(); ++i)
-      out[i] = tuneRunFigures(scenarios[i], options, options.cancel);
-    return out;
-  }
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i = next++; i < scenarios.size(); i = next++)
-      out[i] = tuneRunFigures(scenarios[i], options, options.cancel);
-  };
-  std::vector<std::thread> pool;
-  pool.reserve(threads - 1);
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  ParallelRunsOptions pool;
+  pool.workers = parallelWorkers(options.jobs, scenarios.size());
+  // No cancel here: each run checks options.cancel itself, and a cancelled batch is dropped.
+  runParallel(scenarios.size(), pool, [&](std::size_t i, unsigned) {
+    out[i] = tuneRunFigures(scenarios[i], options, options.cancel);
+    return true;
+  });
   return out;
 }
 

@@ -33,12 +33,10 @@ inline bool cancelled(const std::atomic<bool>* cancel) {
   return cancel != nullptr && cancel->load(std::memory_order_relaxed);
 }
 
-/// `jobs` as asked (0: the hardware's threads), at most kMaxStudyJobs.
-unsigned resolveJobs(unsigned jobs);
-
-/// Runs every scenario of a batch, results by index (never by finishing order).
+/// Runs every scenario of a batch on options.jobs workers, results by index (never by finishing
+/// order).
 std::vector<TuneRunFigures> runBatch(const std::vector<Scenario>& scenarios,
-                                     const TuneOptions& options, unsigned jobs);
+                                     const TuneOptions& options);
 
 /// v printed with `precision` significant digits (the tuner's words).
 std::string fmt(double v, int precision = 3);
@@ -70,11 +68,7 @@ struct Evaluation {
 class Tuner {
  public:
   Tuner(const Scenario& base, const TuneOptions& options, TuneResult& result)
-      : base_(base),
-        opt_(options),
-        res_(result),
-        jobs_(resolveJobs(options.jobs)),
-        start_(Clock::now()) {
+      : base_(base), opt_(options), res_(result), start_(Clock::now()) {
     limits_ = limitsOf(base);
     buildStages();
   }
@@ -85,7 +79,6 @@ class Tuner {
   const Scenario& base_;
   const TuneOptions& opt_;
   TuneResult& res_;
-  unsigned jobs_;
   Clock::time_point start_;
   Limits limits_{};
   std::vector<Stage> stages_;
@@ -110,7 +103,7 @@ class Tuner {
     std::vector<Scenario> scs = st.scenarios;
     for (auto& sc : scs) sc.controller = p;
     res_.runs += static_cast<long long>(scs.size());
-    return runBatch(scs, opt_, jobs_);
+    return runBatch(scs, opt_);
   }
   /// The short stages, fail fast: fills pass, with_margin, failed_stage, nominal, rms, cost.
   void evaluateShort(Evaluation& ev);

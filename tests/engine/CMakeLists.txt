@@ -24,6 +24,7 @@ set(KJOSIM_ENGINE_TESTS
   problems_test
   data_location_test
   tune_test
+  parallel_runs_test
   long_session_test
   saturated_adaptation_test
   device_presets_test
