@@ -10,10 +10,10 @@ namespace {
 
 /// Walks visitFields() keeping the dotted path; finds, reads or sets the numeric field at one
 /// path, or lists every numeric path.
-class PathVisitor final : public NumericFieldVisitor {
+class ProfilePathVisitor final : public NumericFieldVisitor {
  public:
   enum class Mode { Find, Set, List };
-  PathVisitor(Mode mode, std::string path, double value = 0.0)
+  ProfilePathVisitor(Mode mode, std::string path, double value = 0.0)
       : mode_(mode), target_(std::move(path)), value_(value) {}
   FieldRef ref;
   std::vector<std::string> paths;
@@ -119,20 +119,20 @@ long long Study::envelopeBins() const {
 
 FieldRef findProfileField(const Profile& profile, const std::string& path) {
   Profile copy = profile;
-  PathVisitor v(PathVisitor::Mode::Find, path);
+  ProfilePathVisitor v(ProfilePathVisitor::Mode::Find, path);
   visitFields(v, copy);
   return v.ref;
 }
 
 bool setProfileField(Profile& profile, const std::string& path, double value) {
-  PathVisitor v(PathVisitor::Mode::Set, path, value);
+  ProfilePathVisitor v(ProfilePathVisitor::Mode::Set, path, value);
   visitFields(v, profile);
   return v.ref.found;
 }
 
 std::vector<std::string> profileFieldPaths() {
   Profile p;
-  PathVisitor v(PathVisitor::Mode::List, "");
+  ProfilePathVisitor v(ProfilePathVisitor::Mode::List, "");
   visitFields(v, p);
   return v.paths;
 }

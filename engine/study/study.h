@@ -1,4 +1,4 @@
-// Population studies (issue 11): one base scenario x a population of variations of the profile x
+// Population studies: one base scenario x a population of variations of the profile x
 // an optional grid of controller settings, every run an ordinary Simulation, judged by its
 // verdict (verdict.h) and summarised.
 //

@@ -1,4 +1,4 @@
-// Robust gain tuning (issue 13, docs/tuning.md): the chosen controller's parameters (Mbar
+// Robust gain tuning (docs/tuning.md): the chosen controller's parameters (Mbar
 // included) searched by NLopt's derivative-free optimisers, a global stage (CRS2 with local
 // mutation) and then a local one (BOBYQA) from its best point, both in the unit cube of the
 // (log-)scaled box. Not a hand-written optimiser.

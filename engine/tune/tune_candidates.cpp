@@ -134,10 +134,10 @@ void Tuner::evaluateShort(Evaluation& ev) {
 }
 
 void Tuner::checkLong(Evaluation& ev, bool need_target, int* tries_left) {
-  if (!longEnabled() || ev.long_state != 0 || !ev.pass) return;
+  if (!longEnabled() || ev.long_check != LongCheck::NotRun || !ev.pass) return;
   const std::string saved_stage = stage_name_;
   stage_name_ = "long session";
-  report();
+  postProgress();
   ev.long_figures = runLong(ev.params);
   const std::string len = fmt(long_scenario_->run.duration_s) + " s";
   // A law without a switching function (PD) has nothing to switch.
@@ -149,7 +149,7 @@ void Tuner::checkLong(Evaluation& ev, bool need_target, int* tries_left) {
     return;
   }
   if (longHolds(ev.long_figures)) {
-    ev.long_state = 1;
+    ev.long_check = LongCheck::Holds;
     ev.switching_note = "The tuned set holds over a " + len + " session" + sw + " (chattering " +
                         fmt(ev.long_figures.chattering_A_per_s) + " A/s); kept.";
     stage_name_ = saved_stage;
@@ -180,7 +180,7 @@ void Tuner::checkLong(Evaluation& ev, bool need_target, int* tries_left) {
     if (!longHolds(alt.long_figures)) continue;
     evaluateShort(alt);
     if (!alt.pass || (need_target && !meetsTarget(alt))) continue;
-    alt.long_state = 1;
+    alt.long_check = LongCheck::Holds;
     alt.switching_note = why + "; switched to " + switchingName(fn) + " with phi = " + fmt(phi) +
                          " rad/s, which holds there (chattering " +
                          fmt(alt.long_figures.chattering_A_per_s) + " A/s) and passes every check.";
@@ -190,7 +190,7 @@ void Tuner::checkLong(Evaluation& ev, bool need_target, int* tries_left) {
   }
   stage_name_ = saved_stage;
   ev.long_figures = failed;
-  ev.long_state = -1;
+  ev.long_check = LongCheck::Fails;
   ev.switching_note = why + (decaying ? "; no sat or tanh boundary layer tried held there" : "") +
                       ": the set fails the long session.";
   ev.cost = ev.rms_deg + kLongFailPenalty;
@@ -212,7 +212,7 @@ Evaluation Tuner::evaluate(const std::vector<double>& values) {
     if (!ev.pass && ev.failed_stage >= 0) {
       for (const std::string& check : ev.broken)
         ++failures_[{check, stages_[static_cast<std::size_t>(ev.failed_stage)].name}];
-    } else if (ev.long_state == -1) {
+    } else if (ev.long_check == LongCheck::Fails) {
       ++failures_[{"long session", "long session"}];
     }
   }

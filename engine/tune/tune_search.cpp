@@ -89,11 +89,11 @@ double Tuner::objective(const std::vector<double>& u) {
     if (active_) active_->force_stop();
   }
   if (res_.candidates >= opt_.budget && active_) active_->force_stop();
-  report();
+  postProgress();
   return std::isfinite(ev.cost) ? ev.cost : kAbortCost;
 }
 
-void Tuner::report() {
+void Tuner::postProgress() {
   if (!opt_.progress) return;
   TuneProgress p;
   p.candidates = res_.candidates;
@@ -145,7 +145,7 @@ void Tuner::run() {
   res_.before_figures = tuneRunFigures(base_, opt_, opt_.cancel);
   res_.before_metrics = runToEnd(base_);
   res_.runs += 2;
-  report();
+  postProgress();
   // Start: the session's values (clamped into the box) with a matched Mbar = J/km of the
   // nominal plant when Mbar is tuned (the model the adaptive law's Lemma 1 holds for).
   std::vector<double> u(n);
@@ -192,7 +192,7 @@ void Tuner::run() {
   if (longEnabled() && !kept.accepted(true)) {
     std::vector<Evaluation> passing;
     for (const auto& [values, ev] : seen_)
-      if (ev.pass && ev.long_state != -1) passing.push_back(ev);
+      if (ev.pass && ev.long_check != LongCheck::Fails) passing.push_back(ev);
     std::stable_sort(passing.begin(), passing.end(),
                      [](const Evaluation& a, const Evaluation& b) { return a.cost < b.cost; });
     if (passing.size() > static_cast<std::size_t>(kMaxFinalLongCandidates))
@@ -201,20 +201,22 @@ void Tuner::run() {
       int tries = static_cast<int>(std::size(kFallbacks));
       checkLong(ev, false, &tries);
       if (cancelled(opt_.cancel)) break;
-      if (ev.long_state == 1) {
+      if (ev.long_check == LongCheck::Holds) {
         kept = ev;
         break;
       }
-      if (kept.long_state == 0) kept = ev;  // the best passing set, with its long failure
+      if (kept.long_check == LongCheck::NotRun)
+        kept = ev;  // the best passing set, with its long failure
     }
   }
   keep(kept);
   stage_name_ = "checking";
-  report();
+  postProgress();
   bool passes = false;
   res_.constraints = fullCheck(res_.after, &passes);
   if (longEnabled()) {
-    const TuneRunFigures lf = kept.long_state != 0 ? kept.long_figures : runLong(res_.after);
+    const TuneRunFigures lf =
+        kept.long_check != LongCheck::NotRun ? kept.long_figures : runLong(res_.after);
     auto c = constraintsOf("long session", {"long session"}, {lf});
     res_.constraints.insert(res_.constraints.end(), c.begin(), c.end());
     passes = passes && longHolds(lf);
@@ -226,7 +228,7 @@ void Tuner::run() {
   res_.after_metrics = runToEnd(sc);
   ++res_.runs;
   stage_name_ = "done";
-  report();
+  postProgress();
 }
 
 }  // namespace kjosim::tune_detail

@@ -48,6 +48,9 @@ struct Stage {
   std::vector<std::string> labels;  // per scenario, for constraint names
 };
 
+/// The long-session check of a set: not run yet, holds there, or fails there.
+enum class LongCheck { NotRun, Holds, Fails };
+
 struct Evaluation {
   std::vector<double> values;  // the parameter values, in box order
   ControllerParams params;     // as evaluated (the long check may change the switching function)
@@ -59,10 +62,12 @@ struct Evaluation {
   int failed_stage = -1;            // -1: none
   std::vector<std::string> broken;  // the checks that broke in the failed stage
   TuneRunFigures nominal;
-  int long_state = 0;  // 0 not checked, 1 holds, -1 fails
+  LongCheck long_check = LongCheck::NotRun;
   TuneRunFigures long_figures;
   std::string switching_note;
-  bool accepted(bool long_enabled) const { return pass && (!long_enabled || long_state == 1); }
+  bool accepted(bool long_enabled) const {
+    return pass && (!long_enabled || long_check == LongCheck::Holds);
+  }
 };
 
 class Tuner {
@@ -117,13 +122,14 @@ class Tuner {
   bool longHolds(const TuneRunFigures& f) const { return judge(f, limits_, 0.0).pass; }
   /// The long check of a set that passes the short stages: holds as it is, or with a fallback
   /// switching function (which must pass the short stages again, and the target when
-  /// `need_target`). Updates ev (params, figures, note, long_state, cost).
+  /// `need_target`). Updates ev (params, figures, note, long_check, cost).
   void checkLong(Evaluation& ev, bool need_target, int* tries_left);
   bool meetsTarget(const Evaluation& ev) const {
     return ev.pass && ev.with_margin && ev.worst_rms_deg <= opt_.target_rms_deg;
   }
   double objective(const std::vector<double>& u);
-  void report();
+  /// Calls TuneOptions::progress (when set) with the search as it stands; on the caller's thread.
+  void postProgress();
   void optimise(nlopt::algorithm algorithm, long long evals, std::vector<double>& u);
   std::vector<TuneConstraint> constraintsOf(const std::string& stage,
                                             const std::vector<std::string>& labels,
