@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QFile>
+#include <QFont>
 #include <QGuiApplication>
 #include <QKeySequence>
 #include <QMainWindow>
@@ -25,6 +26,12 @@ namespace kjosim::ui {
 
 void installStyle() {
   initKjosimResources();
+  // Qt 6.4's shaping puts a combining mark the font has no anchor for (the hat of ψ̂, the bar
+  // of M̄) a line or more above its letter: over the chart title above the estimates' legend,
+  // or clipped away. Unshaped, the font's own mark offsets put it on its letter.
+  QFont font = QApplication::font();
+  font.setStyleStrategy(QFont::PreferNoShaping);
+  QApplication::setFont(font);
   QFile qss(":/kjosim/style.qss");
   if (qss.open(QIODevice::ReadOnly)) qApp->setStyleSheet(QString::fromUtf8(qss.readAll()));
   qApp->setWindowIcon(QIcon(":/kjosim/icons/kjosim.png"));
