@@ -4,15 +4,22 @@
 // drawn in (a tuned set is solid, so "dashed" may not be said of every comparison); a failed
 // tuning's best set is never called tuned; one judged-from time; ° and → as everywhere else; no
 // page left nearly empty.
+#include <QLineSeries>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "engine/io/io.h"
+#include "engine/model/trajectory.h"
 #include "ui/report/report.h"
+#include "ui/report/report_sections.h"
 #include "ui/report/report_tuning.h"
 #include "ui/run/chart_table.h"
+#include "ui/setup/run_reference.h"
+#include "ui/setup/trajectory_preview.h"
 #include "ui/tune/tune_panel.h"
 #include "ui_test_support.h"
 
@@ -130,6 +137,32 @@ TEST_CASE("the report shades the approach on its charts and preview and judges f
   CHECK(words.contains("Judged from (end of the approach) 3.000 s"));
   CHECK(words.contains("Start-up (not judged) 3 s (the approach; 2 s with a paper start)"));
   CHECK_FALSE(words.contains("Start-up (not judged) 2 s"));
+}
+
+TEST_CASE("the report's preview draws the θd the run follows, on the run's clock", "[report]") {
+  // Issue 23 item 6: a waypoint at 2.46 s of the exercise is reached at about 5.5 s of the run;
+  // the preview drew the exercise from t = 0 under the shaded approach.
+  ReportInputs in = approachInputs();
+  in.run = rerunForReport(in.scenario);
+  const ReportContent content(in);
+  const QLineSeries* theta = nullptr;
+  for (QAbstractSeries* s : content.preview().chart()->series()) {
+    if (s->name() == QString::fromUtf8("θd")) theta = qobject_cast<const QLineSeries*>(s);
+  }
+  REQUIRE(theta);
+  REQUIRE(theta->count() > 100);
+  CHECK(content.preview().exerciseStart_s() == 3.0);
+  constexpr double kDegPerRad = 57.29577951308232;
+  const std::unique_ptr<Trajectory> run = runReference(in.scenario);
+  const std::unique_ptr<Trajectory> exercise = makeTrajectory(in.scenario.trajectory);
+  double worst_deg = 0.0, exercise_apart_deg = 0.0;
+  for (const QPointF& p : theta->points()) {
+    worst_deg = std::max(worst_deg, std::fabs(p.y() - run->sample(p.x()).angle_rad * kDegPerRad));
+    exercise_apart_deg = std::max(
+        exercise_apart_deg, std::fabs(p.y() - exercise->sample(p.x()).angle_rad * kDegPerRad));
+  }
+  CHECK(worst_deg < 1e-3);           // the run's reference, point for point (float rounding)
+  CHECK(exercise_apart_deg > 10.0);  // which is not the exercise on its own clock
 }
 
 TEST_CASE("comparisons are named with the line they are drawn in; a failed tuning is not tuned",

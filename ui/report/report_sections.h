@@ -26,6 +26,8 @@ class ReportContent {
   ReportContent& operator=(const ReportContent&) = delete;
 
   void draw(ReportPainter& page);
+  /// The exercise preview as drawn on the report's page (tests).
+  const TrajectoryPreview& preview() const { return *preview_; }
 
  private:
   void header(ReportPainter& page);
