@@ -18,12 +18,14 @@
 #include <QTimer>
 
 #include "engine/io/recorder.h"
+#include "ui/run/chart_table.h"
 #include "ui/run/charts_panel.h"
 #include "ui/run/metrics_panel.h"
 #include "ui/setup/controller_panel.h"
 #include "ui/setup/field_form.h"
 #include "ui/setup/profile_panel.h"
 #include "ui/setup/trajectory_panel.h"
+#include "ui/widgets/chart_legend.h"
 #include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
@@ -443,4 +445,38 @@ TEST_CASE("the keyboard shortcuts help lines keys and actions up in a table", "[
   CHECK(text.contains("<b>Ctrl+Z / Ctrl+Shift+Z</b></td><td>undo / redo a setup edit"));
   CHECK_FALSE(text.contains('\t'));
   CHECK(format != Qt::PlainText);
+}
+
+TEST_CASE("each tab's first screen names things in the user's words, the paper's after them",
+          "[main_window]") {
+  // Issue 23 item 12: "sliding surface", "ψ̂", "Ts bound (paper Eq. 37)", "Regressor", "SOE
+  // kernel tolerance" and "M̄" led the labels a new user reads first.
+  test::ShownWindow shown({1280, 800});
+  MainWindow& w = shown.window;
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  w.setDuration_s(2.0);
+  w.setSpeedFactor(0.0);
+  w.startAction()->trigger();
+  REQUIRE(waitUntil([&] { return runEnded(w); }, 30000));
+  spin(100);
+  const QStringList code_words = {
+      "Regressor",       "regressor",         "SOE", "kernel", "Eq. 37", QString::fromUtf8("ψ̂"),
+      "Sliding surface", "Adaptive estimates"};
+  for (const QString tab : {"patient", "controller"}) {
+    REQUIRE(w.showTab(tab));
+    spin(50);
+    int read = 0;
+    for (QLabel* label : w.findChildren<QLabel*>()) {
+      if (!label->isVisible()) continue;
+      // A legend names its curves by symbol and meaning ("ψ̂₁ B/km"); its title is the words.
+      const auto* legend = qobject_cast<ChartLegend*>(label);
+      const QString text = legend ? legend->title() : label->text();
+      INFO(tab.toStdString() << " tab: '" << text.toStdString() << "'");
+      for (const QString& word : code_words) CHECK_FALSE(text.contains(word));
+      CHECK_FALSE(text.startsWith(QString::fromUtf8("M̄")));
+      ++read;
+    }
+    CHECK(read > 30);
+  }
+  CHECK(w.charts()->legend(ChartId::Surface)->title().startsWith("Combined error"));
 }

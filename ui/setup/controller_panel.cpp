@@ -193,14 +193,16 @@ void ControllerPanel::setTsBound(const ReachingTimeBound& bound) {
                                    .arg(bound.t_start_s)
                              : QString("from s(0) = %1 rad/s").arg(bound.s_start, 0, 'f', 3);
     ts_bound_->setText(
-        QString("<b>Ts bound</b> (paper Eq. 37) for these settings: <b>%1 s</b><br>%2")
+        QString("<b>Reaching time the theory promises</b> (Ts bound) for these settings: "
+                "<b>%1 s</b><br>%2")
             .arg(*bound.bound_s, 0, 'f', 3)
             .arg(from.toHtmlEscaped()));
   } else {
     // "n/a: the run starts on the sliding surface (...)": the reason up to its details.
     QString reason = note.startsWith("n/a: ") ? note.mid(5) : note;
     reason = reason.section(" (", 0, 0);
-    ts_bound_->setText(QString::fromUtf8("<b>Ts bound</b>: <b>n/a</b> — ") +
+    ts_bound_->setText(QString::fromUtf8("<b>Reaching time the theory promises</b> (Ts bound): "
+                                         "<b>n/a</b> — ") +
                        reason.toHtmlEscaped());
   }
   ts_bound_->setToolTip("Finite-time bound on the reaching time (paper Lemma 1, Eq. 37): " + note);
