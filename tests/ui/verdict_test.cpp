@@ -245,6 +245,9 @@ TEST_CASE("a verdict and curves of another setup say so; undo back to the run's 
   CHECK(banner->headlineText().startsWith(VerdictBanner::kStaleWords));
   CHECK(banner->chipText() == verdictChipText(banner->level()));  // the old word, greyed
   CHECK(charts->legend(ChartId::Angle)->title().contains("previous setup"));
+  // ...as the user reads it: every chart's title line says so (its spaces unbreakable).
+  for (int c = 0; c < static_cast<int>(defaultCharts().size()); ++c)
+    CHECK(charts->legend(static_cast<ChartId>(c))->text().contains("previous&nbsp;setup"));
   CHECK(charts->nextReferencePointCount(ChartId::Angle) > 0);
 
   // Ctrl+Z: the setup is the run's again (compared, not counted).
@@ -253,6 +256,7 @@ TEST_CASE("a verdict and curves of another setup say so; undo back to the run's 
   CHECK_FALSE(banner->isStale());
   CHECK(banner->headlineText() == headline);
   CHECK(charts->legend(ChartId::Angle)->title() == title);
+  CHECK_FALSE(charts->legend(ChartId::Angle)->text().contains("previous&nbsp;setup"));
   CHECK(charts->nextReferencePointCount(ChartId::Angle) == 0);
 
   // Another exercise: stale again, and its θd (with the approach first) before Start.

@@ -87,7 +87,9 @@ void ChartLegend::refresh() {
                 .arg(pen.color().name(), mark, unbreakable(m->label()));
     colors << pen.color();
   }
-  if (entries == entries_ && html == entry_html_) return;
+  // The title counts too: a stale note set on an unchanged legend was kept but never shown.
+  if (entries == entries_ && html == entry_html_ && title_ == shown_title_) return;
+  shown_title_ = title_;
   entries_ = entries;
   colors_ = colors;
   entry_html_ = html;

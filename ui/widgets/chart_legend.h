@@ -34,6 +34,7 @@ class ChartLegend : public QLabel {
  private:
   QChart* chart_;
   QString title_;
+  QString shown_title_;  // the title in the label's text
   QStringList entries_;
   QStringList entry_html_;
   QList<QColor> colors_;
