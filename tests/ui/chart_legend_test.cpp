@@ -4,9 +4,9 @@
 #include <QRegularExpression>
 #include <catch2/catch.hpp>
 
-#include "kjosim/ui/chart_legend.h"
-#include "kjosim/ui/chart_table.h"
-#include "kjosim/ui/charts_panel.h"
+#include "ui/run/chart_table.h"
+#include "ui/run/charts_panel.h"
+#include "ui/widgets/chart_legend.h"
 
 using namespace kjosim::ui;
 
