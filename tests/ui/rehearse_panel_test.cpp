@@ -14,6 +14,7 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
 #include <QSpinBox>
 #include <QTabBar>
 #include <QTabWidget>
@@ -371,6 +372,12 @@ TEST_CASE("Quit (Ctrl+Q) closes the study results window with the main window", 
   QWidget* results = view->windowView()->window();
   REQUIRE(results != &w);
   REQUIRE(waitUntil([&] { return results->isVisible(); }, 2000));
+  // Inside the screen with room for a frame (720 px tall cut its lower chart at 1024x700).
+  const QRect screen_px = results->screen()->availableGeometry();
+  INFO("results " << results->width() << "x" << results->height() << " on a screen of "
+                  << screen_px.width() << "x" << screen_px.height());
+  CHECK(results->height() <= screen_px.height() - 40);
+  CHECK(results->width() <= screen_px.width());
   // Back to the main window, as a user clicks it, then File > Quit by its shortcut.
   w.activateWindow();
   REQUIRE(QTest::qWaitForWindowActive(&w));

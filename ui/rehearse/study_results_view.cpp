@@ -5,6 +5,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QTabWidget>
 #include <QTimer>
@@ -355,7 +356,12 @@ void StudyResultsView::openWindow() {
     window_view_ = new StudyResultsView(window_);
     window_view_->window_button_->hide();
     layout->addWidget(window_view_);
-    window_->resize(1000, 720);
+    // Inside the screen, less room for the window manager's frame: at 720 px it ran past a
+    // 700 px screen's bottom and cut the time axis of the lower chart.
+    QSize size_px(1000, 720);
+    if (const QScreen* screen = window()->screen())
+      size_px = size_px.boundedTo(screen->availableGeometry().size() - QSize(16, 40));
+    window_->resize(size_px);
   }
   window_->setWindowTitle(
       QString("Study results: %1 — KJO Sim").arg(QString::fromStdString(data_->study.name)));
