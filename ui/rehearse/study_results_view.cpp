@@ -1,13 +1,11 @@
 #include "ui/rehearse/study_results_view.h"
 
 #include <QComboBox>
-#include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QTabWidget>
-#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -18,13 +16,12 @@
 #include "ui/rehearse/study_scatter.h"
 #include "ui/widgets/combo_fit.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/worker_mailbox.h"
 
 namespace kjosim::ui {
 
 namespace {
 constexpr double kRadToDeg = 57.295779513082320876798;
-/// Work per event-loop turn of the nominal run: well under the 100 ms the UI may stall.
-constexpr qint64 kNominalSlice_ms = 4;
 /// Points of the nominal line: min and max per chunk, about two per pixel column of a wide chart.
 constexpr long long kNominalChunks = 1500;
 }  // namespace
@@ -36,75 +33,87 @@ struct StudyResultsView::Data {
   std::vector<GridPassCount> passes;
 };
 
-/// Simulates member 0 at one grid point in slices on the UI thread, decimated to min/max per
-/// chunk of steps (in time order), for the two fan charts.
-class NominalRun : public QObject {
+/// Simulates member 0 at one grid point on a BackgroundJob (worker_mailbox.h), decimated to
+/// min/max per chunk of steps (in time order), for the two fan charts. Destroying it abandons
+/// the run (cancels and joins: the run checks the flag every step) and calls nothing.
+class NominalRun {
  public:
-  NominalRun(const Scenario& scenario, std::function<void(QList<QPointF>, QList<QPointF>)> done)
-      : done_(std::move(done)) {
-    try {
-      sim_ = std::make_unique<Simulation>(scenario);
-    } catch (const std::exception&) {
-      return;  // a nominal scenario that cannot run: the charts show the band only
-    }
-    chunk_ = std::max(1LL, sim_->plannedSteps() / kNominalChunks);
-    connect(&timer_, &QTimer::timeout, this, [this] { slice(); });
-    timer_.start(0);
+  using Lines = std::function<void(QList<QPointF>, QList<QPointF>)>;
+  NominalRun(const Scenario& scenario, Lines done)
+      : done_(std::move(done)), job_({{}, [this](Outcome out) { deliver(std::move(out)); }}) {
+    job_.start([scenario](Job::Context& job) { return simulate(scenario, job); });
   }
   bool finished() const { return finished_; }
 
  private:
+  struct Point {
+    double t_s = 0.0, value = 0.0;
+  };
+  struct Outcome {
+    bool ran = false;  // false: the nominal scenario cannot run (the charts show the band only)
+    std::vector<Point> error_deg, current_A;
+  };
+  using Job = BackgroundJob<Nothing, Outcome>;
   struct Chunk {
-    QPointF lo{0, INFINITY}, hi{0, -INFINITY};
+    Point lo{0.0, INFINITY}, hi{0.0, -INFINITY};
     void add(double t, double v) {
-      if (v < lo.y()) lo = {t, v};
-      if (v > hi.y()) hi = {t, v};
+      if (v < lo.value) lo = {t, v};
+      if (v > hi.value) hi = {t, v};
     }
-    void flush(QList<QPointF>& out) {
-      if (!std::isfinite(lo.y())) return;
-      if (lo.x() <= hi.x()) {
-        out << lo;
-        if (hi != lo) out << hi;
+    void flush(std::vector<Point>& out) {
+      if (!std::isfinite(lo.value)) return;
+      const bool same = lo.t_s == hi.t_s && lo.value == hi.value;
+      if (lo.t_s <= hi.t_s) {
+        out.push_back(lo);
+        if (!same) out.push_back(hi);
       } else {
-        out << hi << lo;
+        out.push_back(hi);
+        out.push_back(lo);
       }
       *this = Chunk();
     }
   };
-  void slice() {
-    QElapsedTimer clock;
-    clock.start();
-    bool more = true;
-    while (more && clock.elapsed() < kNominalSlice_ms) {
-      for (int i = 0; i < 256; ++i) {
-        if (sim_->finished() || !sim_->advance()) {  // done, or faulted (the rows so far)
-          more = false;
-          break;
-        }
-        const Sample& s = sim_->sample();
-        error_.add(s.t_s, s.error_rad * kRadToDeg);
-        current_.add(s.t_s, s.current_A);
-        if (++in_chunk_ >= chunk_) {
-          error_.flush(error_points_);
-          current_.flush(current_points_);
-          in_chunk_ = 0;
-        }
+  static Outcome simulate(const Scenario& scenario, const Job::Context& job) {
+    Outcome out;
+    std::unique_ptr<Simulation> sim;
+    try {
+      sim = std::make_unique<Simulation>(scenario);
+    } catch (const std::exception&) {
+      return out;
+    }
+    const long long chunk = std::max(1LL, sim->plannedSteps() / kNominalChunks);
+    long long in_chunk = 0;
+    Chunk error, current;
+    // Until done, or faulted (the rows so far).
+    while (!job.abandoned() && !sim->finished() && sim->advance()) {
+      const Sample& s = sim->sample();
+      error.add(s.t_s, s.error_rad * kRadToDeg);
+      current.add(s.t_s, s.current_A);
+      if (++in_chunk >= chunk) {
+        error.flush(out.error_deg);
+        current.flush(out.current_A);
+        in_chunk = 0;
       }
     }
-    if (more) return;
-    timer_.stop();
-    error_.flush(error_points_);
-    current_.flush(current_points_);
-    finished_ = true;
-    done_(error_points_, current_points_);
+    error.flush(out.error_deg);
+    current.flush(out.current_A);
+    out.ran = true;
+    return out;
   }
-  std::unique_ptr<Simulation> sim_;
-  std::function<void(QList<QPointF>, QList<QPointF>)> done_;
-  QTimer timer_;
-  long long chunk_ = 1, in_chunk_ = 0;
-  Chunk error_, current_;
-  QList<QPointF> error_points_, current_points_;
+  static QList<QPointF> points(const std::vector<Point>& line) {
+    QList<QPointF> out;
+    out.reserve(static_cast<qsizetype>(line.size()));
+    for (const Point& p : line) out << QPointF(p.t_s, p.value);
+    return out;
+  }
+  void deliver(Outcome out) {  // UI thread
+    if (!out.ran) return;
+    finished_ = true;
+    done_(points(out.error_deg), points(out.current_A));
+  }
+  Lines done_;
   bool finished_ = false;
+  Job job_;  // last: destroyed (joined) first
 };
 
 StudyResultsView::StudyResultsView(QWidget* parent) : QWidget(parent) {

@@ -9,9 +9,10 @@
 // discard them); "Open in a window" shows the same results in a separate, resizable window
 // (the side pane is ~400 px wide at 1024x700), a child of the view: it closes with the main
 // window and is deleted with the view. The nominal run (member 0 at the shown grid
-// point: the base scenario with that point's settings) is simulated on the UI thread in slices
-// of at most 4 ms per event-loop turn (a 20 s run at 1 ms takes ~50 ms in all), so the UI
-// never stalls; the fan charts show the band at once and the nominal line when it is done.
+// point: the base scenario with that point's settings) is simulated on a background job
+// (worker_mailbox.h; a 20 s run at 1 ms takes ~50 ms), so the UI never waits for it; the fan
+// charts show the band at once and the nominal line when it is done. Choosing another grid
+// point, clearing or destroying the view abandons a nominal run still going.
 //
 // UI thread only.
 #pragma once
@@ -55,7 +56,7 @@ class StudyResultsView : public QWidget {
   /// point of the study's worst run.
   long long gridPoint() const { return grid_point_; }
   void setGridPoint(long long grid_point);
-  /// The nominal run's line is drawn (it is simulated after showResults, in slices).
+  /// The nominal run's line is drawn (it is simulated after showResults, in the background).
   bool nominalReady() const;
 
   // The parts (tests, screenshots).

@@ -28,62 +28,37 @@ QString controllerLabel(const ControllerParams& p) {
   return label;
 }
 
-CompareRunner::CompareRunner(QObject* parent) : QObject(parent) {
-  poll_.setInterval(kPollInterval);
-  connect(&poll_, &QTimer::timeout, this, &CompareRunner::deliver);
-}
+CompareRunner::CompareRunner(QObject* parent)
+    : QObject(parent), job_({{}, [this](Outcome done) { deliver(std::move(done)); }}) {}
 
-CompareRunner::~CompareRunner() {
-  cancel_ = true;
-  join();
-}
-
-void CompareRunner::join() {
-  if (thread_.joinable()) thread_.join();
-}
+CompareRunner::~CompareRunner() = default;  // job_ abandons the run: cancels and joins
 
 bool CompareRunner::run(const Scenario& scenario, const QString& label) {
-  if (busy_) return false;
-  join();
-  busy_ = true;
+  if (job_.busy()) return false;
   label_ = label;
-  cancel_ = false;
-  thread_ = std::thread([this, scenario] {
-    // Engine only: the outcome goes into the mailbox, the UI thread takes it from there.
+  return job_.start([scenario](Job::Context& job) {
     Outcome r;
     try {
       Simulation sim(scenario);
       r.history = std::make_shared<RunHistory>();
-      while (!cancel_ && sim.advance()) r.history->append(sim.sample());
+      while (!job.cancelled() && sim.advance()) r.history->append(sim.sample());
       r.metrics = sim.metrics();
       r.fault = sim.fault();
     } catch (const std::invalid_argument& e) {
       r.error = e.what();
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    outcome_ = std::move(r);
+    return r;
   });
-  poll_.start();
-  return true;
 }
 
-void CompareRunner::deliver() {
-  std::optional<Outcome> done;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    done.swap(outcome_);
-  }
-  if (!done) return;
-  join();  // the worker has left its last statement: returns at once
-  poll_.stop();
+void CompareRunner::deliver(Outcome done) {
   CompareResult r;
   r.label = label_;
-  r.history = std::move(done->history);
-  r.metrics = std::move(done->metrics);
-  r.fault = std::move(done->fault);
-  r.error = QString::fromStdString(done->error);
+  r.history = std::move(done.history);
+  r.metrics = std::move(done.metrics);
+  r.fault = std::move(done.fault);
+  r.error = QString::fromStdString(done.error);
   result_ = std::move(r);
-  busy_ = false;
   emit finished();
 }
 

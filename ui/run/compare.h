@@ -4,12 +4,10 @@
 // with vs without chattering avoidance) on the runs at hand, and the panel states each verdict
 // under the table in the words of docs/paper-claims.md (engine/paper/paper.h).
 //
-// CompareRunner owns one std::thread per job; it builds the RunHistory there. The worker never
-// calls into Qt (no emit, no posted event: Qt's queued-event synchronisation is invisible to
-// ThreadSanitizer, the reason EngineBridge uses a mailbox too): it leaves its outcome in a
-// mutex-guarded mailbox that a UI-thread QTimer empties every kPollInterval while a job exists;
-// that timer joins the worker and emits finished(), so every signal of CompareRunner is emitted
-// on the UI thread. Its methods are for the UI thread; destruction cancels and joins.
+// CompareRunner runs one job at a time as a BackgroundJob (worker_mailbox.h): the RunHistory is
+// built on the job's thread at nice +5, which never calls into Qt; finished() is emitted on the
+// UI thread. Its methods are for the UI thread; destruction cancels and joins, and no signal
+// follows it.
 // ComparePanel is a UI-thread widget; its controller choices and labels come from the table of
 // control laws (engine/control/control_law.h).
 #pragma once
@@ -17,18 +15,15 @@
 #include <QList>
 #include <QObject>
 #include <QString>
-#include <QTimer>
 #include <QWidget>
-#include <atomic>
 #include <chrono>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "engine/run/simulator.h"
 #include "ui/run/run_history.h"
+#include "ui/widgets/worker_mailbox.h"
 
 class QComboBox;
 class QLabel;
@@ -52,18 +47,26 @@ QString controllerLabel(const ControllerParams& params);
 
 class CompareRunner : public QObject {
   Q_OBJECT
+  /// What the job hands over: engine types and std::string only (no Qt on the job's thread).
+  struct Outcome {
+    std::shared_ptr<RunHistory> history;
+    RunMetrics metrics;
+    std::optional<Fault> fault;
+    std::string error;  // the scenario could not run
+  };
+  using Job = BackgroundJob<Nothing, Outcome>;
 
  public:
   explicit CompareRunner(QObject* parent = nullptr);
   ~CompareRunner() override;
 
   /// How often the UI thread looks into the mailbox while a job exists.
-  static constexpr std::chrono::milliseconds kPollInterval{10};
+  static constexpr std::chrono::milliseconds kPollInterval = Job::kPollInterval;
 
   /// Runs `scenario` (must have a fixed duration) in the background. False if one is running.
   bool run(const Scenario& scenario, const QString& label);
   /// True from run() until finished() is emitted (on the UI thread).
-  bool busy() const { return busy_; }
+  bool busy() const { return job_.busy(); }
   /// The result of the finished job (once).
   std::optional<CompareResult> take();
 
@@ -72,23 +75,10 @@ class CompareRunner : public QObject {
   void finished();
 
  private:
-  /// What the worker hands over: engine types and std::string only (no Qt on the worker).
-  struct Outcome {
-    std::shared_ptr<RunHistory> history;
-    RunMetrics metrics;
-    std::optional<Fault> fault;
-    std::string error;  // the scenario could not run
-  };
-  void join();
-  void deliver();  // UI thread (poll_): the outcome, if there, becomes the result; finished()
-  std::thread thread_;
-  bool busy_ = false;  // UI thread only
-  QString label_;      // of the running job
-  std::atomic<bool> cancel_{false};
-  std::mutex mutex_;  // guards outcome_ (worker -> UI thread)
-  std::optional<Outcome> outcome_;
+  void deliver(Outcome done);  // UI thread (the job's outcome): becomes the result; finished()
+  QString label_;              // of the running job
   std::optional<CompareResult> result_;  // UI thread only
-  QTimer poll_;
+  Job job_;
 };
 
 class ComparePanel : public QWidget {

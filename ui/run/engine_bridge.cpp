@@ -6,12 +6,6 @@
 #include <limits>
 #include <stdexcept>
 
-#ifdef __linux__
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
-
 namespace kjosim::ui {
 
 using Clock = std::chrono::steady_clock;
@@ -182,18 +176,13 @@ QString EngineBridge::recordingError() const {
 
 void EngineBridge::setState(State s) {
   state_ = s;
-  std::lock_guard<std::mutex> lock(notice_mutex_);
-  notices_.push_back(Notice{true, s, {}, 0.0});
+  notices_.postNotice(Notice{true, s, {}, 0.0});
 }
 
 void EngineBridge::deliverNotices() {
-  std::vector<Notice> notices;
-  {
-    std::lock_guard<std::mutex> lock(notice_mutex_);
-    notices.swap(notices_);
-  }
+  const auto mail = notices_.take();
   bool ended = false;
-  for (const Notice& n : notices) {
+  for (const Notice& n : mail.notices) {
     if (n.is_state) {
       ended = n.state == State::Finished || n.state == State::Faulted || n.state == State::Stopped;
       emit stateChanged(n.state);
@@ -235,9 +224,8 @@ void EngineBridge::applyPendingParams() {
     scenario_.profile.drive.i_max_A = sim_->scenario().profile.drive.i_max_A;
     applied_changes_ = sim_->appliedChanges();
   }
-  std::lock_guard<std::mutex> lock(notice_mutex_);
   for (const std::string& reason : reasons)
-    notices_.push_back(Notice{false, State::Idle, reason, sim_->time_s()});
+    notices_.postNotice(Notice{false, State::Idle, reason, sim_->time_s()});
 }
 
 void EngineBridge::pushStopRow() {
@@ -295,11 +283,9 @@ bool EngineBridge::stepOnce() {
 }
 
 void EngineBridge::threadMain() {
-#ifdef __linux__
-  // Below the UI thread (nice +5, this thread only): at max speed the engine keeps a core busy,
-  // and the UI thread and Qt's painting helpers must still get one at once.
-  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 5);
-#endif
+  // Below the UI thread: at max speed the engine keeps a core busy, and the UI thread and Qt's
+  // painting helpers must still get one at once.
+  lowerWorkerPriority();
   bool paused = state_.load() == State::Paused;
   double speed = speed_.load();
   Clock::time_point anchor_wall = Clock::now();

@@ -6,10 +6,11 @@
 //
 //  - Engine -> UI: every row goes into samples() (SPSC ring, no lock); metrics, simulated time
 //    and the state are published under a short lock / in atomics. The engine thread never calls
-//    into Qt: state changes and gain results go into a mailbox (std::mutex) that a UI-thread
-//    timer empties every kNoticeInterval while a run's thread exists, emitting stateChanged()
-//    and controllerParamsApplied() there. (Qt's own queued signals synchronise through futexes
-//    ThreadSanitizer cannot see, so every cross-thread emit was a reported race.)
+//    into Qt: state changes and gain results are notices in the GUI's one WorkerMailbox
+//    (worker_mailbox.h), which a UI-thread timer empties every kNoticeInterval while a run's
+//    thread exists, emitting stateChanged() and controllerParamsApplied() there, in order.
+//    (Qt's own queued signals synchronise through futexes ThreadSanitizer cannot see, so every
+//    cross-thread emit was a reported race.) The thread runs at nice +5 (lowerWorkerPriority).
 //  - UI -> engine: pause/resume/step/stop/speed and gain changes are posted (atomics and one
 //    pending slot) and applied between two control steps; the engine never waits on the UI.
 //  - Emergency stop: stop() of an active run ends it at once through Simulation::emergencyStop():
@@ -40,6 +41,7 @@
 #include "engine/io/recorder.h"
 #include "engine/run/simulator.h"
 #include "ui/run/sample_ring.h"
+#include "ui/widgets/worker_mailbox.h"
 
 namespace kjosim::ui {
 
@@ -173,8 +175,7 @@ class EngineBridge : public QObject {
     std::string params_reason;  // !is_state: "" when the gains are in force
     double at_time_s = 0.0;
   };
-  std::mutex notice_mutex_;
-  std::vector<Notice> notices_;
+  WorkerMailbox<Nothing, Nothing, Notice> notices_;
   QTimer notice_timer_;
 
   mutable std::mutex shared_mutex_;  // guards the members below

@@ -24,87 +24,48 @@ std::shared_ptr<const RunHistory> nominalRun(const Scenario& scenario,
 
 }  // namespace
 
-TuneRunner::TuneRunner(QObject* parent) : QObject(parent) {
-  poll_.setInterval(kPollInterval);
-  connect(&poll_, &QTimer::timeout, this, &TuneRunner::poll);
-}
+TuneRunner::TuneRunner(QObject* parent)
+    : QObject(parent),
+      job_({[this](const TuneProgress& p) {
+              progress_ = p;
+              emit progressed(progress_);
+            },
+            [this](std::shared_ptr<FinishedTuning> done) { finish(std::move(done)); }}) {}
 
-TuneRunner::~TuneRunner() {
-  quit_ = true;
-  cancel_ = true;
-  join();
-}
-
-void TuneRunner::join() {
-  if (thread_.joinable()) thread_.join();
-}
+TuneRunner::~TuneRunner() = default;  // job_ abandons the tuning: cancels and joins
 
 bool TuneRunner::start(const Scenario& base, const TuneOptions& options) {
-  if (busy_) return false;
-  join();  // the last tuning's thread has left its last statement (its outcome was taken)
-  busy_ = true;
-  cancel_ = false;
-  quit_ = false;
+  if (job_.busy()) return false;
   progress_ = TuneProgress{};
   progress_.budget = options.budget;
-  progress_pending_ = false;
-  mailbox_.clear();
-  throttle_.restart();
-  clock_.start();
   TuneOptions asked = options;
   asked.cancel = nullptr;
   asked.progress = nullptr;
-  thread_ = std::thread([this, base, asked] {
-    lowerWorkerPriority();  // the tuner's batch workers, started from here, inherit it
+  return job_.start([base, asked](Job::Context& job) {
     const auto t0 = std::chrono::steady_clock::now();
     auto out = std::make_shared<FinishedTuning>();
     out->base = base;
     out->base_json = sessionToJson(base);
     out->options = asked;
-    out->before = nominalRun(base, quit_);
+    // Cancel ends the search only (the kept set still gets its overlay run); abandon all runs.
+    out->before = nominalRun(base, job.abandonFlag());
     TuneOptions run = asked;
-    run.cancel = &cancel_;
-    run.progress = [this](const TuneProgress& p) { mailbox_.postProgress(p); };
+    run.cancel = &job.cancelFlag();
+    run.progress = [&job](const TuneProgress& p) { job.postProgress(p); };
     out->result = tuneController(base, run);
     if (!out->result.invalid) {
       Scenario tuned = base;
       tuned.controller = out->result.after;
-      out->after = nominalRun(tuned, quit_);
+      out->after = nominalRun(tuned, job.abandonFlag());
     }
     out->wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    mailbox_.postOutcome(std::move(out));
+    return out;
   });
-  poll_.start();
-  return true;
 }
 
-void TuneRunner::cancel() {
-  cancel_ = true;
-}
-
-double TuneRunner::elapsed_s() const {
-  return busy_ ? static_cast<double>(clock_.nsecsElapsed()) * 1e-9 : last_elapsed_s_;
-}
-
-void TuneRunner::poll() {
-  auto mail = mailbox_.take();
-  if (mail.progress) {
-    progress_ = *mail.progress;
-    progress_pending_ = true;
-  }
-  // A report held back by the throttle is shown at a later poll, so the last figures appear.
-  if (progress_pending_ && throttle_.due(clock_.elapsed(), mail.outcome.has_value())) {
-    progress_pending_ = false;
-    emit progressed(progress_);
-  }
-  if (!mail.outcome) return;
-  join();  // the worker has left its last statement: returns at once
-  poll_.stop();
-  last_elapsed_s_ = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
-  std::shared_ptr<FinishedTuning> done = std::move(*mail.outcome);
+void TuneRunner::finish(std::shared_ptr<FinishedTuning> done) {
   progress_.candidates = done->result.candidates;
   progress_.runs = done->result.runs;
-  busy_ = false;
   emit finished(std::shared_ptr<const FinishedTuning>(std::move(done)));
 }
 

@@ -3,16 +3,14 @@
 // the gains before and after as chart histories (the before/after overlay).
 //
 // Guarantees:
-// - start() returns at once: the tuning happens on a std::thread of its own at nice +5 (the
-//   tuner's batch workers, started from it, inherit that), so the UI thread always gets a core.
-// - The worker threads never call into Qt: progress and the outcome go into a WorkerMailbox
-//   (worker_mailbox.h) that a UI-thread QTimer reads every kPollInterval while a tuning runs;
-//   that timer emits progressed() (at most every kProgressInterval) and finished(), so every
-//   signal is emitted on the UI thread.
-// - cancel() only sets the atomic the tuner checks every 2048 control steps per worker: it never
+// - A BackgroundJob (worker_mailbox.h): start() returns at once; the tuning runs on a thread of
+//   its own at nice +5 (the tuner's batch workers, started from it, inherit that) and never
+//   calls into Qt; progressed() (at most every kProgressInterval) and finished() are emitted on
+//   the UI thread.
+// - cancel() only sets the flag the tuner checks every 2048 control steps per worker: it never
 //   blocks; finished() follows with result.cancelled set and the best set found so far, after
 //   one nominal run of that set for the overlay (~0.1 s for a 20 s exercise). The destructor
-//   stops that run too and joins (a few milliseconds).
+//   stops that run too and joins (a few milliseconds); no signal follows it.
 // - The "before" history is the nominal run of the gains as they were, made before the search
 //   starts; the "after" one the nominal run of the kept set. Both are the engine's Simulation of
 //   the scenario tuned (the same bits as a Start of it would give).
@@ -20,14 +18,10 @@
 // Methods: UI thread only.
 #pragma once
 
-#include <QElapsedTimer>
 #include <QObject>
-#include <QTimer>
-#include <atomic>
 #include <chrono>
 #include <memory>
 #include <string>
-#include <thread>
 
 #include "engine/run/simulator.h"
 #include "engine/tune/tune.h"
@@ -48,27 +42,28 @@ struct FinishedTuning {
 
 class TuneRunner : public QObject {
   Q_OBJECT
+  using Job = BackgroundJob<TuneProgress, std::shared_ptr<FinishedTuning>>;
 
  public:
   explicit TuneRunner(QObject* parent = nullptr);
   ~TuneRunner() override;
 
   /// How often the UI thread looks into the mailbox while a tuning runs.
-  static constexpr std::chrono::milliseconds kPollInterval{10};
+  static constexpr std::chrono::milliseconds kPollInterval = Job::kPollInterval;
   /// progressed() at most this often (ten times a second).
-  static constexpr std::chrono::milliseconds kProgressInterval{100};
+  static constexpr std::chrono::milliseconds kProgressInterval = Job::kProgressInterval;
 
   /// Tunes `base` with `options` (their cancel and progress are the runner's). False if one is
   /// running. The options are not checked here: tuneController() refuses bad ones (invalid).
   bool start(const Scenario& base, const TuneOptions& options);
   /// Asks the search to stop; returns at once (finished() follows).
-  void cancel();
+  void cancel() { job_.cancel(); }
   /// From start() until finished() is emitted.
-  bool busy() const { return busy_; }
+  bool busy() const { return job_.busy(); }
   /// The last progress shown (UI thread).
   const TuneProgress& progress() const { return progress_; }
   /// Seconds since start() (of the last tuning once it ended).
-  double elapsed_s() const;
+  double elapsed_s() const { return job_.elapsed_s(); }
 
  signals:
   /// The newest progress (UI thread, at most every kProgressInterval).
@@ -77,21 +72,10 @@ class TuneRunner : public QObject {
   void finished(std::shared_ptr<const kjosim::ui::FinishedTuning> tuning);
 
  private:
-  void poll();  // UI thread (poll_)
-  void join();
+  void finish(std::shared_ptr<FinishedTuning> done);  // UI thread (the job's outcome)
 
-  std::thread thread_;
-  std::atomic<bool> cancel_{false};  // the search (Cancel)
-  std::atomic<bool> quit_{false};    // everything, the overlay runs too (destructor)
-  WorkerMailbox<TuneProgress, std::shared_ptr<FinishedTuning>> mailbox_;
-  // UI thread only:
-  bool busy_ = false;
-  TuneProgress progress_;
-  bool progress_pending_ = false;  // progress_ not yet emitted
-  ProgressThrottle throttle_{kProgressInterval};
-  QElapsedTimer clock_;
-  double last_elapsed_s_ = 0.0;
-  QTimer poll_;
+  TuneProgress progress_;  // UI thread only
+  Job job_;
 };
 
 }  // namespace kjosim::ui
