@@ -47,6 +47,7 @@ add_library(kjosim_ui STATIC
   rehearse/study_fan_chart.h
   rehearse/study_heat_map.h
   rehearse/study_percentile_table.h
+  rehearse/study_nominal.h
   rehearse/study_results_view.h
   rehearse/study_scatter.h
   widgets/toolbar_fitter.h
@@ -112,6 +113,7 @@ add_library(kjosim_ui STATIC
   rehearse/study_fan_chart.cpp
   rehearse/study_heat_map.cpp
   rehearse/study_percentile_table.cpp
+  rehearse/study_nominal.cpp
   rehearse/study_results_view.cpp
   rehearse/study_scatter.cpp
   widgets/toolbar_fitter.cpp

@@ -12,6 +12,7 @@
 
 #include "ui/rehearse/study_fan_chart.h"
 #include "ui/rehearse/study_heat_map.h"
+#include "ui/rehearse/study_nominal.h"
 #include "ui/rehearse/study_percentile_table.h"
 #include "ui/rehearse/study_scatter.h"
 #include "ui/widgets/combo_fit.h"
@@ -20,12 +21,6 @@
 
 namespace kjosim::ui {
 
-namespace {
-constexpr double kRadToDeg = 57.295779513082320876798;
-/// Points of the nominal line: min and max per chunk, about two per pixel column of a wide chart.
-constexpr long long kNominalChunks = 1500;
-}  // namespace
-
 struct StudyResultsView::Data {
   Study study;
   StudySamples samples;
@@ -33,83 +28,25 @@ struct StudyResultsView::Data {
   std::vector<GridPassCount> passes;
 };
 
-/// Simulates member 0 at one grid point on a BackgroundJob (worker_mailbox.h), decimated to
-/// min/max per chunk of steps (in time order), for the two fan charts. Destroying it abandons
-/// the run (cancels and joins: the run checks the flag every step) and calls nothing.
+/// The nominal run (study_nominal.h) on a BackgroundJob (worker_mailbox.h), for the two fan
+/// charts. Destroying it abandons the run (cancels and joins: the run checks the flag every
+/// step) and calls nothing.
 class NominalRun {
  public:
   using Lines = std::function<void(QList<QPointF>, QList<QPointF>)>;
   NominalRun(const Scenario& scenario, Lines done)
-      : done_(std::move(done)), job_({{}, [this](Outcome out) { deliver(std::move(out)); }}) {
-    job_.start([scenario](Job::Context& job) { return simulate(scenario, job); });
+      : done_(std::move(done)), job_({{}, [this](NominalLines out) { deliver(std::move(out)); }}) {
+    job_.start(
+        [scenario](Job::Context& job) { return simulateNominal(scenario, &job.abandonFlag()); });
   }
   bool finished() const { return finished_; }
 
  private:
-  struct Point {
-    double t_s = 0.0, value = 0.0;
-  };
-  struct Outcome {
-    bool ran = false;  // false: the nominal scenario cannot run (the charts show the band only)
-    std::vector<Point> error_deg, current_A;
-  };
-  using Job = BackgroundJob<Nothing, Outcome>;
-  struct Chunk {
-    Point lo{0.0, INFINITY}, hi{0.0, -INFINITY};
-    void add(double t, double v) {
-      if (v < lo.value) lo = {t, v};
-      if (v > hi.value) hi = {t, v};
-    }
-    void flush(std::vector<Point>& out) {
-      if (!std::isfinite(lo.value)) return;
-      const bool same = lo.t_s == hi.t_s && lo.value == hi.value;
-      if (lo.t_s <= hi.t_s) {
-        out.push_back(lo);
-        if (!same) out.push_back(hi);
-      } else {
-        out.push_back(hi);
-        out.push_back(lo);
-      }
-      *this = Chunk();
-    }
-  };
-  static Outcome simulate(const Scenario& scenario, const Job::Context& job) {
-    Outcome out;
-    std::unique_ptr<Simulation> sim;
-    try {
-      sim = std::make_unique<Simulation>(scenario);
-    } catch (const std::exception&) {
-      return out;
-    }
-    const long long chunk = std::max(1LL, sim->plannedSteps() / kNominalChunks);
-    long long in_chunk = 0;
-    Chunk error, current;
-    // Until done, or faulted (the rows so far).
-    while (!job.abandoned() && !sim->finished() && sim->advance()) {
-      const Sample& s = sim->sample();
-      error.add(s.t_s, s.error_rad * kRadToDeg);
-      current.add(s.t_s, s.current_A);
-      if (++in_chunk >= chunk) {
-        error.flush(out.error_deg);
-        current.flush(out.current_A);
-        in_chunk = 0;
-      }
-    }
-    error.flush(out.error_deg);
-    current.flush(out.current_A);
-    out.ran = true;
-    return out;
-  }
-  static QList<QPointF> points(const std::vector<Point>& line) {
-    QList<QPointF> out;
-    out.reserve(static_cast<qsizetype>(line.size()));
-    for (const Point& p : line) out << QPointF(p.t_s, p.value);
-    return out;
-  }
-  void deliver(Outcome out) {  // UI thread
-    if (!out.ran) return;
+  using Job = BackgroundJob<Nothing, NominalLines>;
+  void deliver(NominalLines out) {  // UI thread
+    if (!out.ran) return;           // a nominal scenario that cannot run: the band only
     finished_ = true;
-    done_(points(out.error_deg), points(out.current_A));
+    done_(chartPoints(out.error_deg), chartPoints(out.current_A));
   }
   Lines done_;
   bool finished_ = false;

@@ -10,6 +10,7 @@
 #include "engine/study/study_io.h"
 #include "ui/rehearse/rehearse_fields.h"
 #include "ui/rehearse/study_fan_chart.h"
+#include "ui/rehearse/study_nominal.h"
 #include "ui/rehearse/study_percentile_table.h"
 #include "ui/rehearse/study_runner.h"
 #include "ui/report/report_painter.h"
@@ -31,61 +32,7 @@ QString number(double v) {
   return QString::number(v, 'g', 4);
 }
 
-constexpr double kRadToDeg = 57.295779513082320876798;
 constexpr double kFanChartHeight_mm = 64.0;  // as the run's charts (report_sections.cpp): legible
-/// Points of the nominal line: min and max per chunk of steps, about two per point column of a
-/// chart the width of the page (the Rehearse tab decimates the same way).
-constexpr long long kNominalChunks = 1500;
-
-/// Member 0 at `grid_point` (the base scenario with that point's settings), simulated to its end
-/// (or its fault) and decimated to min/max per chunk, in time order: the fan charts' dashed
-/// line, as the Rehearse tab draws it (study_results_view.cpp). Display units: ° and A.
-struct NominalLines {
-  QList<QPointF> error_deg, current_A;
-};
-NominalLines simulateNominal(const Study& study, const StudySamples& samples,
-                             long long grid_point) {
-  NominalLines out;
-  std::unique_ptr<Simulation> sim;
-  try {
-    sim = std::make_unique<Simulation>(memberScenario(study, samples, grid_point * study.members));
-  } catch (const std::exception&) {
-    return out;  // a nominal scenario that cannot run: the charts show the band only
-  }
-  const long long chunk = std::max(1LL, sim->plannedSteps() / kNominalChunks);
-  struct Chunk {
-    QPointF lo{0, INFINITY}, hi{0, -INFINITY};
-    void add(double t, double v) {
-      if (v < lo.y()) lo = {t, v};
-      if (v > hi.y()) hi = {t, v};
-    }
-    void flush(QList<QPointF>& points) {
-      if (!std::isfinite(lo.y())) return;
-      if (lo.x() <= hi.x()) {
-        points << lo;
-        if (hi != lo) points << hi;
-      } else {
-        points << hi << lo;
-      }
-      *this = Chunk();
-    }
-  } error, current;
-  long long in_chunk = 0;
-  while (!sim->finished() && sim->advance()) {
-    const Sample& s = sim->sample();
-    error.add(s.t_s, s.error_rad * kRadToDeg);
-    current.add(s.t_s, s.current_A);
-    if (++in_chunk >= chunk) {
-      error.flush(out.error_deg);
-      current.flush(out.current_A);
-      in_chunk = 0;
-    }
-  }
-  error.flush(out.error_deg);
-  current.flush(out.current_A);
-  return out;
-}
-
 QString levelWords(VerdictLevel level) {
   const std::string_view w = verdictWords(level);
   return QString::fromUtf8(w.data(), static_cast<int>(w.size()));
@@ -140,7 +87,9 @@ void StudySectionPainter::prepare() {
   grid_point_ = w >= 0 ? w / st.members : 0;  // the grid point the Rehearse tab shows first
   const double i_max_A = st.base.profile.drive.i_max_A;
   const double startup_s = st.base.profile.clinical.startup_s;
-  const NominalLines nominal = simulateNominal(st, s_->samples, grid_point_);
+  // Member 0 at the grid point, as the Rehearse tab draws it (study_nominal.h).
+  const NominalLines nominal =
+      simulateNominal(memberScenario(st, s_->samples, grid_point_ * st.members));
   error_chart_ = std::make_unique<StudyFanChart>(StudyFanChart::Signal::Error);
   current_chart_ = std::make_unique<StudyFanChart>(StudyFanChart::Signal::Current);
   for (StudyFanChart* c : {error_chart_.get(), current_chart_.get()}) {
@@ -152,8 +101,8 @@ void StudySectionPainter::prepare() {
     c->resize(800, 300);
     c->show();
   }
-  error_chart_->showNominal(nominal.error_deg);
-  current_chart_->showNominal(nominal.current_A);
+  error_chart_->showNominal(chartPoints(nominal.error_deg));
+  current_chart_->showNominal(chartPoints(nominal.current_A));
   table_ = std::make_unique<StudyPercentileTable>();
   table_->showResults(st, s_->result.results);
 }
