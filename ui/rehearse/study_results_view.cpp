@@ -1,34 +1,26 @@
 #include "ui/rehearse/study_results_view.h"
 
 #include <QComboBox>
-#include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QScreen>
 #include <QScrollArea>
 #include <QTabWidget>
-#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
 #include "ui/rehearse/study_fan_chart.h"
 #include "ui/rehearse/study_heat_map.h"
+#include "ui/rehearse/study_nominal.h"
 #include "ui/rehearse/study_percentile_table.h"
 #include "ui/rehearse/study_scatter.h"
 #include "ui/widgets/combo_fit.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/worker_mailbox.h"
 
 namespace kjosim::ui {
-
-namespace {
-constexpr double kRadToDeg = 57.295779513082320876798;
-/// Work per event-loop turn of the nominal run: well under the 100 ms the UI may stall.
-constexpr qint64 kNominalSlice_ms = 4;
-/// Points of the nominal line: min and max per chunk, about two per pixel column of a wide chart.
-constexpr long long kNominalChunks = 1500;
-}  // namespace
 
 struct StudyResultsView::Data {
   Study study;
@@ -37,75 +29,29 @@ struct StudyResultsView::Data {
   std::vector<GridPassCount> passes;
 };
 
-/// Simulates member 0 at one grid point in slices on the UI thread, decimated to min/max per
-/// chunk of steps (in time order), for the two fan charts.
-class NominalRun : public QObject {
+/// The nominal run (study_nominal.h) on a BackgroundJob (worker_mailbox.h), for the two fan
+/// charts. Destroying it abandons the run (cancels and joins: the run checks the flag every
+/// step) and calls nothing.
+class NominalRun {
  public:
-  NominalRun(const Scenario& scenario, std::function<void(QList<QPointF>, QList<QPointF>)> done)
-      : done_(std::move(done)) {
-    try {
-      sim_ = std::make_unique<Simulation>(scenario);
-    } catch (const std::exception&) {
-      return;  // a nominal scenario that cannot run: the charts show the band only
-    }
-    chunk_ = std::max(1LL, sim_->plannedSteps() / kNominalChunks);
-    connect(&timer_, &QTimer::timeout, this, [this] { slice(); });
-    timer_.start(0);
+  using Lines = std::function<void(QList<QPointF>, QList<QPointF>)>;
+  NominalRun(const Scenario& scenario, Lines done)
+      : done_(std::move(done)), job_({{}, [this](NominalLines out) { deliver(std::move(out)); }}) {
+    job_.start(
+        [scenario](Job::Context& job) { return simulateNominal(scenario, &job.abandonFlag()); });
   }
   bool finished() const { return finished_; }
 
  private:
-  struct Chunk {
-    QPointF lo{0, INFINITY}, hi{0, -INFINITY};
-    void add(double t, double v) {
-      if (v < lo.y()) lo = {t, v};
-      if (v > hi.y()) hi = {t, v};
-    }
-    void flush(QList<QPointF>& out) {
-      if (!std::isfinite(lo.y())) return;
-      if (lo.x() <= hi.x()) {
-        out << lo;
-        if (hi != lo) out << hi;
-      } else {
-        out << hi << lo;
-      }
-      *this = Chunk();
-    }
-  };
-  void slice() {
-    QElapsedTimer clock;
-    clock.start();
-    bool more = true;
-    while (more && clock.elapsed() < kNominalSlice_ms) {
-      for (int i = 0; i < 256; ++i) {
-        if (sim_->finished() || !sim_->advance()) {  // done, or faulted (the rows so far)
-          more = false;
-          break;
-        }
-        const Sample& s = sim_->sample();
-        error_.add(s.t_s, s.error_rad * kRadToDeg);
-        current_.add(s.t_s, s.current_A);
-        if (++in_chunk_ >= chunk_) {
-          error_.flush(error_points_);
-          current_.flush(current_points_);
-          in_chunk_ = 0;
-        }
-      }
-    }
-    if (more) return;
-    timer_.stop();
-    error_.flush(error_points_);
-    current_.flush(current_points_);
+  using Job = BackgroundJob<Nothing, NominalLines>;
+  void deliver(NominalLines out) {  // UI thread
+    if (!out.ran) return;           // a nominal scenario that cannot run: the band only
     finished_ = true;
-    done_(error_points_, current_points_);
+    done_(chartPoints(out.error_deg), chartPoints(out.current_A));
   }
-  std::unique_ptr<Simulation> sim_;
-  std::function<void(QList<QPointF>, QList<QPointF>)> done_;
-  QTimer timer_;
-  long long chunk_ = 1, in_chunk_ = 0;
-  Chunk error_, current_;
-  QList<QPointF> error_points_, current_points_;
+  Lines done_;
   bool finished_ = false;
+  Job job_;  // last: destroyed (joined) first
 };
 
 StudyResultsView::StudyResultsView(QWidget* parent) : QWidget(parent) {
