@@ -1,9 +1,11 @@
 # kjosim_engine: C++17 + Eigen + nlohmann::json. No Qt.
+# A control law is its own file, control/control_law_<token>.cpp: built without a line here.
+file(GLOB KJOSIM_CONTROL_LAWS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/control/control_law_*.cpp)
 add_library(kjosim_engine
+  ${KJOSIM_CONTROL_LAWS}
   control/control_laws.cpp
   control/controller.cpp
   control/controller_changes.cpp
-  control/control_law_pd.cpp
   control/fractional.cpp
   model/human_torque.cpp
   io/file_io.cpp

@@ -9,9 +9,10 @@
 //
 // The table controlLaws() is the only list of laws: the session file's `controller.type` tokens,
 // the CLI's --controller help and message, the --set names, the GUI's controller rows and choice
-// labels and Compare's choices all read it. Adding a law: its class and factory in a new
-// engine/src/control_law_<token>.cpp, its row in engine/control/control_laws.cpp, its enum value
-// and its own parameters in engine/control/controller.h.
+// labels, Compare's choices, the overlay colours and the tuner's default box all read it. Adding
+// a law: its class and factory in a new engine/control/control_law_<token>.cpp (built by the
+// folder's glob), its row in engine/control/control_laws.cpp, its enum value and its own
+// parameters in engine/control/controller.h.
 //
 // Thread: the table is immutable (any thread). A ControlLaw is owned and stepped by one thread.
 #pragma once
@@ -69,6 +70,22 @@ struct ReachingBoundUse {
   std::string_view note = {};  // appended to the bound's note (applies), or the "n/a: ..." reason
 };
 
+/// How the GUI draws a comparison run of this law: its colour names the law (an Okabe-Ito colour;
+/// blue, bluish green, orange and grey are kept for the main run, markers and the tuning), the dash
+/// names the switching function. The engine has no Qt: the colour is red, green, blue 0-255.
+struct LawChartStyle {
+  int red = 213, green = 94, blue = 0;
+  std::string_view words = "vermillion";  // how the report names the colour
+};
+
+/// One gain's search range for the tuner (docs/tuning.md): [low, high] in the field's unit,
+/// searched on a log scale or linearly.
+struct GainBounds {
+  std::string_view key;
+  double low = 0.0, high = 0.0;
+  bool log_scale = true;
+};
+
 /// One row of the table of laws.
 struct ControlLawInfo {
   ControllerType type;            // its index in controlLaws()
@@ -88,6 +105,9 @@ struct ControlLawInfo {
   void (*visit_own_fields)(FieldVisitor& v, ControllerParams& params) = nullptr;
   /// GUI labels of those own fields, {key, label}.
   std::vector<std::pair<std::string_view, std::string_view>> field_labels = {};
+  LawChartStyle chart = {};
+  /// The tuner's default box (defaultTuneBox): the gains it searches, in this order. Never empty.
+  std::vector<GainBounds> tune_box = {};
 
   /// Whether the law reads the field `key` (a gain or a setting).
   bool uses(std::string_view key) const;

@@ -24,6 +24,23 @@ std::vector<std::string_view> slidingModeSettings(std::vector<std::string_view> 
   return s;
 }
 
+/// The sliding-mode laws' tuning box: decades around the paper's values; Mbar reaches down to
+/// 0.005 A s^2/rad because the bundled plants have M = J/km between 0.02 and 0.1 (the paper's
+/// Mbar = 5 is 50-200 x that); the powers and the fractional order linearly in their stable ranges.
+std::vector<GainBounds> slidingModeBox(bool with_beta) {
+  std::vector<GainBounds> box = {{"Mbar", 0.005, 5.0, true},  {"rho", 0.3, 300.0, true},
+                                 {"k", 0.3, 100.0, true},     {"gamma", 0.01, 30.0, true},
+                                 {"eta", 0.001, 1.0, true},   {"mu", 0.01, 30.0, true},
+                                 {"lambda", 0.5, 0.99, false}};
+  if (with_beta) box.push_back({"beta", 0.5, 0.99, false});
+  return box;
+}
+
+// Overlay colours (Okabe-Ito): FFOASMC and PD share vermillion, as before the table held them.
+constexpr LawChartStyle kVermillion{213, 94, 0, "vermillion"};
+constexpr LawChartStyle kReddishPurple{204, 121, 167, "reddish purple"};
+constexpr LawChartStyle kSkyBlue{86, 180, 233, "sky blue"};
+
 std::vector<ControlLawInfo> makeTable() {
   std::vector<ControlLawInfo> t;
   t.push_back({ControllerType::Ffoasmc,
@@ -38,7 +55,11 @@ std::vector<ControlLawInfo> makeTable() {
                {true, 1,
                 ", the surface after the first control step (k I^(1-beta)[g] has already risen "
                 "to nearly k g(0) there; s(0) would understate it)"},
-               laws::makeFfoasmc});
+               laws::makeFfoasmc,
+               nullptr,
+               {},
+               kVermillion,
+               slidingModeBox(true)});
   t.push_back(
       {ControllerType::Itsmc,
        "itsmc",
@@ -48,7 +69,11 @@ std::vector<ControlLawInfo> makeTable() {
        {"rho", "k", "alpha", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "chi_min", "phi"},
        slidingModeSettings({"itsmc_error_floor_rad"}),
        {true, 0, {}},
-       laws::makeItsmc});
+       laws::makeItsmc,
+       nullptr,
+       {},
+       kReddishPurple,
+       slidingModeBox(false)});
   t.push_back({ControllerType::Ismc,
                "ismc",
                "ISMC",
@@ -57,7 +82,11 @@ std::vector<ControlLawInfo> makeTable() {
                {"rho", "k", "Mbar", "lambda", "eta", "mu", "gamma", "chi_n", "chi_min", "phi"},
                slidingModeSettings(),
                {true, 0, {}},
-               laws::makeIsmc});
+               laws::makeIsmc,
+               nullptr,
+               {},
+               kSkyBlue,
+               slidingModeBox(false)});
   t.push_back({ControllerType::Pd,
                "pd",
                "PD + gravity comp.",
@@ -70,7 +99,9 @@ std::vector<ControlLawInfo> makeTable() {
                 "law (its s = e' + (Kp/Kd) e is a filtered tracking error)"},
                laws::makePdGravity,
                laws::visitPdGravityFields,
-               {{"Kp", "Kp  proportional gain"}, {"Kd", "Kd  derivative gain"}}});
+               {{"Kp", "Kp  proportional gain"}, {"Kd", "Kd  derivative gain"}},
+               kVermillion,
+               {{"Kp", 5.0, 500.0, true}, {"Kd", 0.5, 50.0, true}}});
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (static_cast<std::size_t>(t[i].type) != i) throw std::logic_error("law table out of order");
   }

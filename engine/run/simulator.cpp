@@ -111,7 +111,8 @@ FieldProblems checkScenario(const Scenario& sc) {
     out.push_back({"run.duration_s", "more than 1e9 control steps", formatNumber(steps),
                    "duration / dt_s ="});
   }
-  if (sc.controller.type == ControllerType::Ffoasmc &&
+  // The law with a fractional memory is the one that reads beta (its row of the table of laws).
+  if (controlLaw(sc.controller.type).uses("beta") &&
       sc.run.fractional == FractionalMethod::Reference && (r.continuous || steps > 2e5)) {
     out.push_back({"run.fractional",
                    "the full-memory reference path is O(n) per step; use it for runs of at most "

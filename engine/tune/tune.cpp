@@ -784,19 +784,10 @@ std::string keyList(const std::vector<std::string_view>& keys) {
 // --- public --------------------------------------------------------------------------------
 
 std::vector<TuneParameter> defaultTuneBox(ControllerType type) {
-  // Decades around the paper's values; Mbar reaches down to 0.005 A s^2/rad because the
-  // bundled plants have M = J/km between 0.02 and 0.1 (the paper's Mbar = 5 is 50-200 x that).
-  static const std::vector<TuneParameter> all = {
-      {"Mbar", 0.005, 5.0, true},   {"rho", 0.3, 300.0, true},  {"k", 0.3, 100.0, true},
-      {"gamma", 0.01, 30.0, true},  {"eta", 0.001, 1.0, true},  {"mu", 0.01, 30.0, true},
-      {"lambda", 0.5, 0.99, false}, {"beta", 0.5, 0.99, false}, {"Kp", 5.0, 500.0, true},
-      {"Kd", 0.5, 50.0, true},
-  };
-  const ControlLawInfo& law = controlLaw(type);
+  // The law's row holds its box (engine/control/control_laws.cpp).
   std::vector<TuneParameter> box;
-  for (const auto& p : all) {
-    if (std::find(law.gains.begin(), law.gains.end(), p.key) != law.gains.end()) box.push_back(p);
-  }
+  for (const GainBounds& b : controlLaw(type).tune_box)
+    box.push_back({std::string(b.key), b.low, b.high, b.log_scale});
   return box;
 }
 

@@ -111,6 +111,31 @@ TEST_CASE("the names the CLI and the live changes list come from the table, in f
   CHECK(controlLawTokens("|") == "ffoasmc|itsmc|ismc|pd");
 }
 
+TEST_CASE("the table holds each law's tuning box and overlay colour", "[control_laws]") {
+  std::set<std::string_view> words;
+  for (const ControlLawInfo& law : controlLaws()) {
+    CAPTURE(law.token);
+    REQUIRE_FALSE(law.tune_box.empty());
+    for (const GainBounds& b : law.tune_box) {
+      CAPTURE(b.key);
+      CHECK(std::find(law.gains.begin(), law.gains.end(), b.key) != law.gains.end());
+      CHECK(b.low > 0.0);
+      CHECK(b.high > b.low);
+    }
+    CHECK_FALSE(law.chart.words.empty());
+    words.insert(law.chart.words);
+  }
+  // The box the tuner searched before the table held it, in the same order.
+  std::string box;
+  for (const GainBounds& b : controlLaw(ControllerType::Ffoasmc).tune_box)
+    box += (box.empty() ? "" : " ") + std::string(b.key);
+  CHECK(box == "Mbar rho k gamma eta mu lambda beta");
+  CHECK(controlLaw(ControllerType::Itsmc).chart.words == "reddish purple");
+  CHECK(controlLaw(ControllerType::Ismc).chart.words == "sky blue");
+  // FFOASMC and PD share vermillion; every other law has a colour of its own.
+  CHECK(words.size() == controlLaws().size() - 1);
+}
+
 TEST_CASE("every law's token round-trips through a session file", "[control_laws]") {
   for (const ControlLawInfo& law : controlLaws()) {
     CAPTURE(law.token);
@@ -157,8 +182,10 @@ TEST_CASE("the PD row: its own two gains, no sliding-mode field, no Lemma 1 boun
   CHECK(p.Kp == 75.0);
   CHECK_FALSE(setNumberField(p, "Kd", 0.0).empty());  // Kd > 0: s = e' + (Kp/Kd) e
   const auto keys = controllerKeys();
-  CHECK(keys[keys.size() - 2] == "Kp");
-  CHECK(keys.back() == "Kd");
+  const auto kp = std::find(keys.begin(), keys.end(), "Kp");
+  REQUIRE(kp + 1 < keys.end());
+  CHECK(kp[1] == "Kd");
+  CHECK(kp > std::find(keys.begin(), keys.end(), "sign_smoothing_rad_s"));  // the last shared one
 }
 
 TEST_CASE("PD + gravity comp. against a hand computation of i", "[control_laws]") {

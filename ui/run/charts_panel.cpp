@@ -16,6 +16,7 @@
 #include <tuple>
 #include <utility>
 
+#include "engine/control/control_law.h"
 #include "ui/tune/tune_panel.h"
 
 namespace kjosim::ui {
@@ -38,11 +39,16 @@ OverlayLook overlayLook(const QString& label) {
   if (label == kBeforeTuningLabel) return {palette::kGrey, Qt::DashLine, "grey, dashed"};
   if (label == kTunedLabel) return {palette::kGreen, Qt::SolidLine, "bluish green, solid"};
   if (isUntunedBestSetLabel(label)) return {palette::kGreen, Qt::DashLine, "bluish green, dashed"};
+  // The colour is the law's (its row of the table of laws), found by the label's first part.
   const QString type = label.section(", ", 0, 0);
   const QString switching = label.section(", ", 1, 1);
-  OverlayLook look{palette::kVermillion, Qt::DashLine, "vermillion"};
-  if (type == "ITSMC") look = {palette::kPurple, Qt::DashLine, "reddish purple"};
-  if (type == "ISMC") look = {palette::kSkyBlue, Qt::DashLine, "sky blue"};
+  LawChartStyle style = controlLaw(ControllerType::Ffoasmc).chart;
+  for (const ControlLawInfo& law : controlLaws()) {
+    if (type == QString::fromUtf8(law.label.data(), static_cast<int>(law.label.size())))
+      style = law.chart;
+  }
+  OverlayLook look{QColor(style.red, style.green, style.blue), Qt::DashLine,
+                   QString::fromUtf8(style.words.data(), static_cast<int>(style.words.size()))};
   QString dash = "dashed";
   if (switching == "sign") std::tie(look.style, dash) = std::pair(Qt::DotLine, "dotted");
   if (switching == "sat") std::tie(look.style, dash) = std::pair(Qt::DashDotLine, "dash-dot");
