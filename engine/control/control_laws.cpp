@@ -13,6 +13,8 @@ std::unique_ptr<ControlLaw> makeItsmc(const ControllerParams&, const ControlLawC
 std::unique_ptr<ControlLaw> makeIsmc(const ControllerParams&, const ControlLawContext&);
 std::unique_ptr<ControlLaw> makePdGravity(const ControllerParams&, const ControlLawContext&);
 void visitPdGravityFields(FieldVisitor&, ControllerParams&);
+std::unique_ptr<ControlLaw> makeSuperTwisting(const ControllerParams&, const ControlLawContext&);
+void visitSuperTwistingFields(FieldVisitor&, ControllerParams&);
 }  // namespace laws
 
 namespace {
@@ -40,6 +42,8 @@ std::vector<GainBounds> slidingModeBox(bool with_beta) {
 constexpr LawChartStyle kVermillion{213, 94, 0, "vermillion"};
 constexpr LawChartStyle kReddishPurple{204, 121, 167, "reddish purple"};
 constexpr LawChartStyle kSkyBlue{86, 180, 233, "sky blue"};
+// Okabe-Ito's yellow (240, 228, 66) darkened to read on white; black is the reference line.
+constexpr LawChartStyle kDarkYellow{160, 130, 0, "dark yellow"};
 
 std::vector<ControlLawInfo> makeTable() {
   std::vector<ControlLawInfo> t;
@@ -102,6 +106,25 @@ std::vector<ControlLawInfo> makeTable() {
                {{"Kp", "Kp  proportional gain"}, {"Kd", "Kd  derivative gain"}},
                kVermillion,
                {{"Kp", 5.0, 500.0, true}, {"Kd", 0.5, 50.0, true}}});
+  t.push_back(
+      {ControllerType::Sta,
+       "sta",
+       "STA",
+       "super-twisting, second-order sliding mode",
+       "STA  super-twisting (2nd-order sliding mode)",
+       {"k", "Mbar", "sta_k1", "sta_k2"},
+       {},
+       {false, 0,
+        "n/a: Lemma 1 holds for the paper's reaching law; STA's finite-time reaching has "
+        "its own bound (not computed)"},
+       laws::makeSuperTwisting,
+       laws::visitSuperTwistingFields,
+       {{"sta_k1", "k1  super-twisting gain"}, {"sta_k2", "k2  super-twisting integral gain"}},
+       kDarkYellow,
+       {{"Mbar", 0.005, 5.0, true},
+        {"k", 0.3, 100.0, true},
+        {"sta_k1", 0.1, 10.0, true},
+        {"sta_k2", 2.0, 200.0, true}}});
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (static_cast<std::size_t>(t[i].type) != i) throw std::logic_error("law table out of order");
   }

@@ -34,7 +34,7 @@ namespace kjosim {
 
 /// The control laws, in the order of the table controlLaws() (engine/control/control_law.h), which
 /// holds their tokens, labels and parameters.
-enum class ControllerType { Ffoasmc, Itsmc, Ismc, Pd };
+enum class ControllerType { Ffoasmc, Itsmc, Ismc, Pd, Sta };
 enum class SwitchingFunction { PseudoSign, Sign, Sat, Tanh };
 inline constexpr std::array<std::string_view, 4> kSwitchingNames = {"pseudo", "sign", "sat",
                                                                     "tanh"};
@@ -73,6 +73,10 @@ struct ControllerParams {
   // PD + gravity comp. (engine/control/control_law_pd.cpp); defaults measured in docs/engine.md.
   double Kp = 60.0;  // proportional gain, N m/rad
   double Kd = 6.0;   // derivative gain, N m s/rad
+  // STA, super-twisting (engine/control/control_law_sta.cpp); defaults chosen in docs/model.md
+  // §2.1.
+  double sta_k1 = 1.0;   // gain of k1 sig(s)^(1/2), A/(rad/s)^0.5
+  double sta_k2 = 20.0;  // gain of the integral v' = k2 sgn(s), A/s
 };
 
 void visitFields(FieldVisitor& v, ControllerParams& params);

@@ -136,6 +136,11 @@ TEST_CASE("run: every option and every --set name changes the field it names", "
   const std::vector<Case> cases = {
       {"--controller itsmc", [](Scenario& s) { s.controller.type = ControllerType::Itsmc; }},
       {"--controller ismc", [](Scenario& s) { s.controller.type = ControllerType::Ismc; }},
+      {"--controller sta", [](Scenario& s) { s.controller.type = ControllerType::Sta; }},
+      {"--controller sta --set sta_k1=2", [](Scenario& s) { s.controller.sta_k1 = 2; },
+       [](Scenario& s) { s.controller.type = ControllerType::Sta; }},
+      {"--controller sta --set sta_k2=40", [](Scenario& s) { s.controller.sta_k2 = 40; },
+       [](Scenario& s) { s.controller.type = ControllerType::Sta; }},
       {"--duration 0.25", [](Scenario& s) { s.run.duration_s = 0.25; }},
       {"--dt 0.0005", [](Scenario& s) { s.run.dt_s = 0.0005; }},
       {"--substeps 4", [](Scenario& s) { s.run.substeps = 4; }},
@@ -181,10 +186,27 @@ TEST_CASE("run: every option and every --set name changes the field it names", "
       {"--set delay_periods=1", [](Scenario& s) { s.profile.sensing.delay_periods = 1; }},
   };
   // Every --set name of the CLI's list has its case above.
-  for (const char* name :
-       {"rho", "k", "alpha", "Mbar", "lambda", "beta", "eta", "mu", "gamma", "chi_n", "phi",
-        "i_max", "current_bandwidth_Hz", "encoder_counts_per_rev", "angle_noise_deg", "noise_seed",
-        "velocity_filter_Hz", "delay_periods"}) {
+  const char* const set_names[] = {"rho",
+                                   "k",
+                                   "alpha",
+                                   "Mbar",
+                                   "lambda",
+                                   "beta",
+                                   "eta",
+                                   "mu",
+                                   "gamma",
+                                   "chi_n",
+                                   "phi",
+                                   "sta_k1",
+                                   "sta_k2",
+                                   "i_max",
+                                   "current_bandwidth_Hz",
+                                   "encoder_counts_per_rev",
+                                   "angle_noise_deg",
+                                   "noise_seed",
+                                   "velocity_filter_Hz",
+                                   "delay_periods"};
+  for (const char* name : set_names) {
     CAPTURE(name);
     CHECK(std::any_of(cases.begin(), cases.end(), [&](const Case& c) {
       return c.args.find(std::string("--set ") + name + "=") != std::string::npos;
@@ -277,12 +299,13 @@ TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") 
       {"frobnicate",
        "kjosim-cli: unknown command 'frobnicate' (commands: run, validate, profiles, schema, "
        "paper, study, study-merge, tune)"},
-      {"run --controller pid", "--controller: must be ffoasmc|itsmc|ismc|pd (got \"pid\")"},
+      {"run --controller pid", "--controller: must be ffoasmc|itsmc|ismc|pd|sta (got \"pid\")"},
       {"run --set rho", "--set rho: must be NAME=VALUE"},
       {"run --set zeta=1",
        "--set zeta: unknown parameter (known: rho k alpha Mbar lambda beta eta mu gamma chi_n "
        "chi_min phi "
-       "Kp Kd i_max current_bandwidth_Hz encoder_counts_per_rev angle_noise_deg noise_seed "
+       "Kp Kd sta_k1 sta_k2 i_max current_bandwidth_Hz encoder_counts_per_rev angle_noise_deg "
+       "noise_seed "
        "velocity_filter_Hz delay_periods)"},
       {"run --set delay_periods=2",
        "--set delay_periods: must be a whole number from 0 to 1 (got 2)"},

@@ -102,13 +102,14 @@ TEST_CASE("the sliding-mode laws' rows", "[control_laws]") {
 TEST_CASE("the names the CLI and the live changes list come from the table, in file order",
           "[control_laws]") {
   CHECK(joined(controllerGainNames()) ==
-        "rho k alpha Mbar lambda beta eta mu gamma chi_n chi_min phi Kp Kd");
+        "rho k alpha Mbar lambda beta eta mu gamma chi_n chi_min phi Kp Kd sta_k1 sta_k2");
   // The live-change names: the gains but beta, the drive's limit, the other numbers, the token
   // (the order of the "known:" list in messages).
   CHECK(joined(controllerChangeNames()) ==
-        "rho k alpha Mbar lambda eta mu gamma chi_n chi_min phi Kp Kd i_max itsmc_error_floor_rad "
+        "rho k alpha Mbar lambda eta mu gamma chi_n chi_min phi Kp Kd sta_k1 sta_k2 i_max "
+        "itsmc_error_floor_rad "
         "sign_smoothing_rad_s switching");
-  CHECK(controlLawTokens("|") == "ffoasmc|itsmc|ismc|pd");
+  CHECK(controlLawTokens("|") == "ffoasmc|itsmc|ismc|pd|sta");
 }
 
 TEST_CASE("the table holds each law's tuning box and overlay colour", "[control_laws]") {
@@ -265,4 +266,152 @@ TEST_CASE("PD + gravity comp. tracks the default sinusoid on reference-adult", "
   CHECK_FALSE(m.ts_bound_s.has_value());  // Lemma 1 does not apply
   CHECK(m.ts_bound_note.find("n/a: Lemma 1 holds for the sliding-mode laws") == 0);
   CHECK(m.verdict.level == VerdictLevel::Ok);
+}
+
+// ---------------------------------------------------------------------------------------------
+// STA, super-twisting: f = Mbar (theta_d'' + k e') + k1 sig(s)^(1/2) + v, v' = k2 sgn(s),
+// s = e' + k e (control_law_sta.cpp, docs/model.md §2.1).
+
+namespace {
+ControllerParams staParams() {
+  ControllerParams p;
+  p.type = ControllerType::Sta;
+  p.k = 2.0;
+  p.Mbar = 0.5;
+  p.sta_k1 = 3.0;
+  p.sta_k2 = 40.0;
+  return p;
+}
+ControlLawContext staContext() {
+  return {1e-3,
+          FractionalMethod::Fast,
+          {},
+          Eigen::VectorXd::Zero(4),
+          derivePlant(test::referenceAdult())};
+}
+}  // namespace
+
+TEST_CASE("the STA row: ISMC's surface gains and its own two, no Lemma 1 bound", "[control_laws]") {
+  const ControlLawInfo& sta = controlLaw(ControllerType::Sta);
+  CHECK(sta.token == "sta");
+  CHECK(sta.label == "STA");
+  CHECK(sta.gains == Keys{"k", "Mbar", "sta_k1", "sta_k2"});
+  CHECK(sta.settings.empty());  // no switching function, regressor or adaptation
+  CHECK_FALSE(sta.uses("switching"));
+  CHECK_FALSE(sta.reaching_bound.applies);
+  ControllerParams p;
+  CHECK(p.sta_k1 == 1.0);
+  CHECK(p.sta_k2 == 20.0);
+  CHECK(setNumberField(p, "sta_k2", 35.0).empty());
+  CHECK(p.sta_k2 == 35.0);
+  CHECK_FALSE(setNumberField(p, "sta_k1", 0.0).empty());  // k1 > 0
+}
+
+TEST_CASE("STA against a hand computation: the continuous term, then v integrating h k2 sgn(s)",
+          "[control_laws]") {
+  Controller c(staParams(), staContext());
+  REQUIRE(c.regressorSize() == 4);
+  const double h = 1e-3;
+  // e = 0.3 rad, e' = 0.2 rad/s: s = 0.2 + 2 * 0.3 = 0.8 rad/s; feed-forward 0.5 (1.5 + 2 * 0.2).
+  const PlantState x{0.2, 0.1};
+  const Reference r{0.5, 0.3, 1.5};
+  const double s = 0.8, ff = 0.5 * (1.5 + 2.0 * 0.2), cont = 3.0 * std::sqrt(s);
+  for (int n = 0; n < 5; ++n) {
+    CAPTURE(n);
+    const ControlOutput out = c.update(n * h, x, r);
+    CHECK(out.surface_rad_s == Approx(s).epsilon(1e-12));
+    CHECK(out.error_rad == Approx(0.3).epsilon(1e-12));
+    CHECK(out.regressor_accel == Approx(1.5 + 2.0 * 0.2).epsilon(1e-12));
+    // v(n) = n h k2: the integral grows by 0.04 A a period while s > 0.
+    CHECK(out.command_A == Approx(ff + cont + n * h * 40.0).epsilon(1e-12));
+  }
+  // s < 0 (the error turned): the continuous term turns at once, v now falls by h k2.
+  const PlantState y{0.8, 0.3};  // e = -0.3, e' = 0: s = -0.6
+  const double v5 = 5 * h * 40.0;
+  CHECK(c.update(5 * h, y, r).command_A ==
+        Approx(0.5 * 1.5 - 3.0 * std::sqrt(0.6) + v5).epsilon(1e-12));
+  CHECK(c.update(6 * h, y, r).command_A ==
+        Approx(0.5 * 1.5 - 3.0 * std::sqrt(0.6) + v5 - h * 40.0).epsilon(1e-12));
+  CHECK(c.state().psi_hat.isZero());  // no estimate, never adapted
+  CHECK(c.state().memory == nullptr);
+}
+
+TEST_CASE("STA: a live gain change keeps v, a new controller starts from v = 0", "[control_laws]") {
+  const double h = 1e-3;
+  const PlantState x{0.2, 0.1};
+  const Reference r{0.5, 0.3, 1.5};
+  const double ff = 0.5 * (1.5 + 2.0 * 0.2), cont = 3.0 * std::sqrt(0.8);
+  Controller c(staParams(), staContext());
+  for (int n = 0; n < 10; ++n) c.update(n * h, x, r);  // v = 10 h k2 = 0.4 A
+  ControllerParams doubled = staParams();
+  doubled.sta_k2 = 80.0;
+  c.setGains(doubled);
+  // v is kept (no step in the current); it grows at the new rate from here.
+  CHECK(c.update(10 * h, x, r).command_A == Approx(ff + cont + 0.4).epsilon(1e-12));
+  CHECK(c.update(11 * h, x, r).command_A == Approx(ff + cont + 0.4 + h * 80.0).epsilon(1e-12));
+  // The integral belongs to the law: a new run's controller starts from v(0) = 0.
+  Controller fresh(staParams(), staContext());
+  CHECK(fresh.update(0.0, x, r).command_A == Approx(ff + cont).epsilon(1e-12));
+}
+
+namespace {
+struct LateRun {
+  RunMetrics m;
+  double late_rms_rad = 0.0, late_max_step_A = 0.0;
+};
+/// Runs sc; the RMS error and the largest change of the command from one period to the next,
+/// both over t >= from_s.
+LateRun runLate(const Scenario& sc, double from_s) {
+  LateRun out;
+  double sum_sq = 0.0, last_A = 0.0;
+  long long n = 0;
+  out.m = test::runWith(sc, [&](const Sample& x) {
+    if (x.t_s >= from_s) {
+      sum_sq += x.error_rad * x.error_rad;
+      ++n;
+      out.late_max_step_A = std::max(out.late_max_step_A, std::fabs(x.current_cmd_A - last_A));
+    }
+    last_A = x.current_cmd_A;
+  });
+  out.late_rms_rad = std::sqrt(sum_sq / static_cast<double>(n));
+  return out;
+}
+}  // namespace
+
+TEST_CASE("STA tracks the paper's sinusoid and the seated extension without saturating",
+          "[control_laws]") {
+  Scenario sinusoid = test::defaultScenario();  // 20 s from theta(0) = 0, 45 deg of error
+  sinusoid.controller.type = ControllerType::Sta;
+  Scenario seated = sinusoid;
+  Problems problems;
+  const auto tr = loadTrajectory(
+      std::string(KJOSIM_TEST_PROFILES_DIR) + "/trajectories/seated-extension.json", problems);
+  REQUIRE(tr.has_value());
+  seated.trajectory = *tr;
+  // Measured with the defaults k1 = 1, k2 = 20: RMS error after 10 s 0.0027 deg (sinusoid) and
+  // 0.0069 deg (seated extension), peak command 5.3 A and 1.5 A (docs/model.md §2.1).
+  for (const Scenario& sc : {sinusoid, seated}) {
+    CAPTURE(sc.trajectory.name);
+    const LateRun r = runLate(sc, 10.0);
+    CHECK(r.late_rms_rad * 57.29577951308232 < 0.05);
+    CHECK(r.m.saturation_time_s == 0.0);
+    CHECK(r.m.peak_current_A < 6.0);
+    REQUIRE(r.m.reaching_time_s.has_value());
+    CHECK(*r.m.reaching_time_s < 5.0);
+    CHECK_FALSE(r.m.ts_bound_s.has_value());  // Lemma 1 does not apply
+  }
+}
+
+TEST_CASE("STA's current is continuous: it chatters far less than ISMC with sign(s)",
+          "[control_laws]") {
+  Scenario sta = test::defaultScenario(), ismc_sign = test::defaultScenario();
+  sta.controller.type = ControllerType::Sta;
+  ismc_sign.controller.type = ControllerType::Ismc;
+  ismc_sign.controller.switching = SwitchingFunction::Sign;
+  const LateRun s = runLate(sta, 10.0), i = runLate(ismc_sign, 10.0);
+  // Today 16 A/s against 91 A/s over the run; after 10 s the largest step of the command from
+  // one period to the next is about h k2 for STA, the jump 2 Mbar eta = 1 A for sign(s).
+  CHECK(s.m.chattering_index_A_per_s < 0.3 * i.m.chattering_index_A_per_s);
+  CHECK(s.late_max_step_A < 0.1);
+  CHECK(i.late_max_step_A > 0.5);
 }

@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include "engine/control/control_law.h"
+#include "ui/run/charts_panel.h"
 #include "ui/run/compare.h"
 #include "ui/setup/controller_panel.h"
 #include "ui/setup/field_form.h"
@@ -126,4 +127,23 @@ TEST_CASE("PD + gravity comp. as the comparison controller in Compare", "[contro
   }
   const QString verdict = table->item(0, 1)->text();
   CHECK(verdict.contains(sim.metrics().verdict.level == VerdictLevel::Ok ? "OK" : "Caution"));
+}
+
+TEST_CASE("STA in Compare: listed from the table, no switching choice, its own line colour",
+          "[control_laws_ui]") {
+  ComparePanel panel;
+  QComboBox* choice = panel.controllerChoice();
+  REQUIRE(choice->count() == static_cast<int>(controlLaws().size()));
+  const int sta = choice->findData("sta");
+  REQUIRE(sta >= 0);
+  CHECK(choice->itemText(sta) == "STA  super-twisting (2nd-order sliding mode)");
+  choice->setCurrentIndex(sta);
+  CHECK_FALSE(panel.switchingChoice()->isEnabled());  // STA has no switching function
+  // The overlay's colour is the row's; the label "STA" (controllerLabel) carries no switching.
+  ControllerParams p;
+  p.type = ControllerType::Sta;
+  CHECK(controllerLabel(p) == "STA");
+  CHECK(overlayLineWords(controllerLabel(p)) == "dark yellow, dashed");
+  CHECK(overlayLineWords("ITSMC, sign") == "reddish purple, dotted");
+  CHECK(overlayLineWords("PD + gravity comp.") == "vermillion, dashed");
 }
