@@ -13,6 +13,7 @@ add_library(kjosim_engine
   io/io_documents.cpp
   io/io_json.cpp
   paper/paper.cpp
+  paper/paper_claims.cpp
   model/approach.cpp
   run/metrics.cpp
   model/plant.cpp

@@ -3,8 +3,9 @@
 //
 // checkPaperClaims() runs the paper's scenario (reference-adult, the paper's sinusoid, its gains,
 // 20 s at 1 ms) and the variants each claim needs (ITSMC, ISMC, sign(s), M̄ = M, an exact model,
-// 200 s sessions), and judges every claim: holds, does not hold, or holds only when a condition
-// is met. The words of each claim and verdict are written once here; docs/paper-claims.md, the
+// 200 s sessions, the super-twisting baseline), and judges every claim, one function a claim in a
+// table (engine/paper/paper_claims.cpp): holds, does not hold, or holds only when a condition is
+// met. The words of each claim and verdict are written once here; docs/paper-claims.md, the
 // CLI (`kjosim-cli paper`) and the GUI's Compare buttons all print them from here.
 //
 // Pure functions, no I/O, no shared state: any thread may call them.

@@ -215,6 +215,25 @@ TEST_CASE("claim: FFOASMC beats ISMC, and ITSMC only in chattering", "[paper_cla
   CHECK(claim("better_than_integer").verdict == ClaimVerdict::HoldsOnlyWhen);
 }
 
+TEST_CASE("claim: FFOASMC chatters less than super-twisting only at STA's default gains",
+          "[paper_claims]") {
+  Scenario sta = paperScenario(), sta_sinusoid = paperScenario();
+  sta.controller.type = sta_sinusoid.controller.type = ControllerType::Sta;
+  sta_sinusoid.controller.sta_k1 = 0.5;  // A/(rad/s)^0.5
+  sta_sinusoid.controller.sta_k2 = 4.0;  // A/s: just enough for this sinusoid
+  const Late f = run(paperScenario(), 10.0), s = run(sta, 10.0), l = run(sta_sinusoid, 10.0);
+  // Today 3.04 A/s against 16.2 A/s (defaults k1 = 1, k2 = 20) and 2.44 A/s (k1 = 0.5, k2 = 4).
+  CHECK(f.m.chattering_index_A_per_s < 0.5 * s.m.chattering_index_A_per_s);
+  CHECK(l.m.chattering_index_A_per_s < 0.95 * f.m.chattering_index_A_per_s);
+  // STA tracks far better at both (today 0.0027 and 0.0023 deg RMS after 10 s, FFOASMC 1.67).
+  CHECK(s.rms_rad < 0.01 * f.rms_rad);
+  CHECK(l.rms_rad < 0.01 * f.rms_rad);
+  CHECK(s.m.saturation_time_s == 0.0);
+  const paper::ClaimCheck& c = claim("less_than_super_twisting");
+  CHECK(c.verdict == ClaimVerdict::HoldsOnlyWhen);
+  CHECK_THAT(c.command, Catch::Contains("--controller sta --set sta_k1=0.5 sta_k2=4"));
+}
+
 TEST_CASE("claim: the current is bounded because the drive clips it", "[paper_claims]") {
   const Profile p = test::referenceAdult();
   const Late r = run(paperScenario(), 10.0);
@@ -240,9 +259,9 @@ TEST_CASE("claim: stable under other patients and their knee torque, as bounded 
 
 TEST_CASE("paper claims: every row has a claim, a source, figures and a command",
           "[paper_claims]") {
-  REQUIRE(paper::checkPaperClaims(test::referenceAdult()).size() == 11);  // no patients: no row
+  REQUIRE(paper::checkPaperClaims(test::referenceAdult()).size() == 12);  // no patients: no row
   const auto claims = paper::checkPaperClaims(test::referenceAdult(), otherPatients());
-  REQUIRE(claims.size() == 12);
+  REQUIRE(claims.size() == 13);
   for (const auto& c : claims) {
     INFO(c.id);
     CHECK_FALSE(c.claim.empty());
