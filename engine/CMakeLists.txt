@@ -19,6 +19,7 @@ add_library(kjosim_engine
   model/profile.cpp
   io/profile_folders.cpp
   io/recorder.cpp
+  schema/field_index.cpp
   schema/schema.cpp
   study/schema_doc.cpp
   io/session_io.cpp

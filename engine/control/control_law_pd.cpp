@@ -57,11 +57,15 @@ std::unique_ptr<ControlLaw> makePdGravity(const ControllerParams& p, const Contr
 }
 
 void visitPdGravityFields(FieldVisitor& v, ControllerParams& p) {
-  v.number({"Kp", "N m/rad", 0.0, 1000.0, true, false,
-            "Proportional gain of PD + gravity comp.: joint torque per rad of error"},
+  v.number(NumberSpec{"Kp", "N m/rad", 0.0, 1000.0, true, false,
+                      "Proportional gain of PD + gravity comp.: joint torque per rad of error"}
+               .asLive()
+               .tunedWithin({5.0, 500.0, TuneScale::Log, 8}),
            p.Kp);
-  v.number({"Kd", "N m s/rad", 0.0, 100.0, true, false,
-            "Derivative gain of PD + gravity comp.: joint torque per rad/s of error rate"},
+  v.number(NumberSpec{"Kd", "N m s/rad", 0.0, 100.0, true, false,
+                      "Derivative gain of PD + gravity comp.: joint torque per rad/s of error rate"}
+               .asLive()
+               .tunedWithin({0.5, 50.0, TuneScale::Log, 9}),
            p.Kd);
 }
 }  // namespace laws

@@ -28,63 +28,102 @@ void visitType(FieldVisitor& v, ControllerType& type) {
     return t;
   }();
   std::string token(controlLaw(type).token);
-  v.choice(ChoiceSpec{"type", tokens, typeHelp()}, token);
+  v.choice(ChoiceSpec{"type",
+                      tokens,
+                      typeHelp(),
+                      {},
+                      FieldTraits{false, "the controller type can only change between runs"}},
+           token);
   if (const ControlLawInfo* law = findControlLaw(token)) type = law->type;
 }
 }  // namespace
 
+// Live: every number but beta and the switching choice may change during a run. Tuning bounds:
+// decades around the paper's values, box positions Mbar 0, rho 1, k 2, gamma 3, eta 4, mu 5,
+// lambda 6, beta 7 (the search's dimensions; Kp 8 and Kd 9 in control_law_pd.cpp). Mbar reaches
+// down to 0.005 A s^2/rad because the bundled plants have M = J/km between 0.02 and 0.1.
 void visitFields(FieldVisitor& v, ControllerParams& p) {
   visitType(v, p.type);
-  v.number(
-      {"rho", "1/s", 0.0, 1000.0, true, false, "Linear reaching gain: pulls s to 0 at rate rho"},
-      p.rho);
-  v.number({"k", "", 0.0, 100.0, true, false,
-            "Surface gain: how hard the error term shapes the sliding surface"},
+  v.number(NumberSpec{"rho", "1/s", 0.0, 1000.0, true, false,
+                      "Linear reaching gain: pulls s to 0 at rate rho"}
+               .asLive()
+               .tunedWithin({0.3, 300.0, TuneScale::Log, 1}),
+           p.rho);
+  v.number(NumberSpec{"k", "", 0.0, 100.0, true, false,
+                      "Surface gain: how hard the error term shapes the sliding surface"}
+               .asLive()
+               .tunedWithin({0.3, 100.0, TuneScale::Log, 2}),
            p.k);
-  v.number({"alpha", "", 0.0, 1.0, true, false,
-            "Power of the error in g = sig(e)^alpha (< 1: finite-time convergence)"},
+  v.number(NumberSpec{"alpha", "", 0.0, 1.0, true, false,
+                      "Power of the error in g = sig(e)^alpha (< 1: finite-time convergence)"}
+               .asLive(),
            p.alpha);
-  v.number({"Mbar", "A s^2/rad", 0.0, 1000.0, true, false,
-            "Nominal normalised inertia M = J/km assumed by the controller"},
+  v.number(NumberSpec{"Mbar", "A s^2/rad", 0.0, 1000.0, true, false,
+                      "Nominal normalised inertia M = J/km assumed by the controller"}
+               .asLive()
+               .tunedWithin({0.005, 5.0, TuneScale::Log, 0}),
            p.Mbar);
-  v.number({"lambda", "", 0.0, 1.0, true, true,
-            "Power of the finite-time reaching term mu sig(s)^lambda"},
+  v.number(NumberSpec{"lambda", "", 0.0, 1.0, true, true,
+                      "Power of the finite-time reaching term mu sig(s)^lambda"}
+               .asLive()
+               .tunedWithin({0.5, 0.99, TuneScale::Linear, 6}),
            p.lambda);
-  v.number({"beta", "", 0.0, 1.0, true, true,
-            "Fractional order: u uses D^beta, the surface I^(1-beta); 1 = integer order"},
+  v.number(NumberSpec{"beta", "", 0.0, 1.0, true, true,
+                      "Fractional order: u uses D^beta, the surface I^(1-beta); 1 = integer order"}
+               .asFixed("beta can only change between runs (the fractional memory depends on it)")
+               .tunedWithin({0.5, 0.99, TuneScale::Linear, 7}),
            p.beta);
-  v.number({"eta", "", 0.0, 100.0, false, false, "Switching gain: robustness margin"}, p.eta);
-  v.number({"mu", "", 0.0, 1000.0, true, false,
-            "Finite-time reaching gain (the paper gives none; our default 1)"},
+  v.number(NumberSpec{"eta", "", 0.0, 100.0, false, false, "Switching gain: robustness margin"}
+               .asLive()
+               .tunedWithin({0.001, 1.0, TuneScale::Log, 4}),
+           p.eta);
+  v.number(NumberSpec{"mu", "", 0.0, 1000.0, true, false,
+                      "Finite-time reaching gain (the paper gives none; our default 1)"}
+               .asLive()
+               .tunedWithin({0.01, 30.0, TuneScale::Log, 5}),
            p.mu);
-  v.number({"gamma", "", 0.0, 1e4, false, false,
-            "Adaptation gain, Gamma = gamma I: how fast the estimates move"},
+  v.number(NumberSpec{"gamma", "", 0.0, 1e4, false, false,
+                      "Adaptation gain, Gamma = gamma I: how fast the estimates move"}
+               .asLive()
+               .tunedWithin({0.01, 30.0, TuneScale::Log, 3}),
            p.gamma);
-  v.number({"chi_n", "", 2.0, 20.0, false, false,
-            "Exponent n of chi(t) = 1/(1 + t^n) in the pseudo-sign (paper Remark 1)"},
+  v.number(NumberSpec{"chi_n", "", 2.0, 20.0, false, false,
+                      "Exponent n of chi(t) = 1/(1 + t^n) in the pseudo-sign (paper Remark 1)"}
+               .asLive(),
            p.chi_n);
-  v.number({"chi_min", "rad/s", 0.0, 1.0, false, false,
-            "Floor of chi(t) in the pseudo-sign, chi = max(chi_min, 1/(1 + t^n)): keeps a "
-            "boundary layer in long sessions (beyond the paper; 0 = the paper)"},
-           p.chi_min);
+  v.number(
+      NumberSpec{"chi_min", "rad/s", 0.0, 1.0, false, false,
+                 "Floor of chi(t) in the pseudo-sign, chi = max(chi_min, 1/(1 + t^n)): keeps a "
+                 "boundary layer in long sessions (beyond the paper; 0 = the paper)"}
+          .asLive(),
+      p.chi_min);
   visitChoice(
       v, "switching", kSwitchingNames, p.switching,
       "pseudo (paper Remark 1; becomes sign as chi(t) decays in long runs) | sign (chatters) | "
-      "sat | tanh (boundary layers that stay, for long sessions)");
-  v.number({"phi", "rad/s", 0.0, 10.0, true, false, "Boundary layer width of sat and tanh"}, p.phi);
+      "sat | tanh (boundary layers that stay, for long sessions)",
+      FieldTraits{true});
+  v.number(
+      NumberSpec{"phi", "rad/s", 0.0, 10.0, true, false, "Boundary layer width of sat and tanh"}
+          .asLive(),
+      p.phi);
   visitChoice(v, "regressor", kRegressorNames, p.regressor,
-              "paper (4 columns) | extended (adds th_r'' to estimate M - Mbar; beyond the paper)");
+              "paper (4 columns) | extended (adds th_r'' to estimate M - Mbar; beyond the paper)",
+              FieldTraits{false, "the regressor can only change between runs"});
   visitChoice(v, "psi0", kInitialEstimateNames, p.psi0,
-              "Initial estimates: zero (the paper) or the profile's nominal values");
+              "Initial estimates: zero (the paper) or the profile's nominal values",
+              FieldTraits{false, "the initial estimate only matters at the start of a run"});
   visitChoice(v, "adaptation_when_saturated", kSaturatedAdaptationNames,
               p.adaptation_when_saturated,
               "continue (the paper: adapt also on a command the drive clipped) | freeze (beyond "
-              "the paper: psi_hat held on every period with |f| > i_max)");
-  v.number({"itsmc_error_floor_rad", "rad", 0.0, 0.1, true, false,
-            "ITSMC: |e| floor in k alpha |e|^(alpha-1) e' (guards the singularity)"},
+              "the paper: psi_hat held on every period with |f| > i_max)",
+              FieldTraits{false, "the adaptation while saturated can only change between runs"});
+  v.number(NumberSpec{"itsmc_error_floor_rad", "rad", 0.0, 0.1, true, false,
+                      "ITSMC: |e| floor in k alpha |e|^(alpha-1) e' (guards the singularity)"}
+               .asLive(),
            p.itsmc_error_floor_rad);
-  v.number({"sign_smoothing_rad_s", "rad/s", 1e-6, 1.0, false, false,
-            "Width of tanh(w / width), the sgn(w) column of the regressor"},
+  v.number(NumberSpec{"sign_smoothing_rad_s", "rad/s", 1e-6, 1.0, false, false,
+                      "Width of tanh(w / width), the sgn(w) column of the regressor"}
+               .asLive(),
            p.sign_smoothing_rad_s);
   // The fields a single law brings with it (its row of the table).
   for (const ControlLawInfo& law : controlLaws()) {

@@ -90,8 +90,10 @@ void visitFields(FieldVisitor& v, Profile& p) {
     v.number({"km_Nm_per_A", "N m/A", 0.0, 100.0, true, false,
               "Joint-side torque constant (motor constant x gear ratio x efficiency)"},
              p.drive.km_Nm_per_A);
-    v.number({"i_max_A", "A", 0.0, 100.0, true, false, "Current limit of the drive"},
-             p.drive.i_max_A);
+    // Live: a session may change the drive's limit during a run (controller_changes "i_max").
+    v.number(
+        NumberSpec{"i_max_A", "A", 0.0, 100.0, true, false, "Current limit of the drive"}.asLive(),
+        p.drive.i_max_A);
     v.number({"current_bandwidth_Hz", "Hz", 0.0, 1e5, false, false,
               "Bandwidth of the current loop, a first-order lag before the +-i_max clamp; "
               "0 = ideal (the command appears at once)"},

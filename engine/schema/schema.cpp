@@ -111,71 +111,31 @@ std::string checkText(const TextSpec& spec, std::string_view value) {
   return {};
 }
 
-std::string RangeChecker::prefix() const {
+std::string FieldPathVisitor::pathOf(std::string_view key) const {
   std::string p;
-  for (const auto& s : path_) p += s + ".";
-  return p;
-}
-
-bool RangeChecker::beginObject(std::string_view key, std::string_view) {
-  path_.emplace_back(key);
-  return true;
+  for (const auto& s : stack_) p += s + ".";
+  return p + std::string(key);
 }
 
 void RangeChecker::number(const NumberSpec& spec, double& value) {
   const std::string rule = checkNumber(spec, value);
   if (!rule.empty()) {
-    problems.push_back({prefix() + std::string(spec.key), rule, formatNumber(value)});
+    problems.push_back({pathOf(spec.key), rule, formatNumber(value)});
   }
 }
 
 void RangeChecker::text(const TextSpec& spec, std::string& value) {
   const std::string rule = checkText(spec, value);
-  if (!rule.empty()) problems.push_back({prefix() + std::string(spec.key), rule, ""});
+  if (!rule.empty()) problems.push_back({pathOf(spec.key), rule, ""});
 }
 
 void RangeChecker::integer(const IntegerSpec& spec, long long& value) {
   if (value < spec.min || value > spec.max) {
-    problems.push_back({prefix() + std::string(spec.key),
+    problems.push_back({pathOf(spec.key),
                         "must be a whole number from " + std::to_string(spec.min) + " to " +
                             std::to_string(spec.max),
                         std::to_string(value)});
   }
-}
-
-bool NumberSetter::matches(std::string_view key) {
-  keys_.emplace_back(key);
-  return !found_ && key == key_;
-}
-
-void NumberSetter::number(const NumberSpec& spec, double& value) {
-  if (!matches(spec.key)) return;
-  found_ = true;
-  error_ = checkNumber(spec, value_);
-  if (error_.empty()) {
-    value = value_;
-  } else {
-    error_ += " (got " + formatNumber(value_) + ")";
-  }
-}
-
-void NumberSetter::optionalNumber(const NumberSpec& spec, std::optional<double>& value) {
-  double v = value.value_or(0.0);
-  const bool was_found = found_;
-  number(spec, v);
-  if (!was_found && found_ && error_.empty()) value = v;
-}
-
-void NumberSetter::integer(const IntegerSpec& spec, long long& value) {
-  if (!matches(spec.key)) return;
-  found_ = true;
-  if (!(value_ == std::floor(value_)) || value_ < static_cast<double>(spec.min) ||
-      value_ > static_cast<double>(spec.max)) {
-    error_ = "must be a whole number from " + std::to_string(spec.min) + " to " +
-             std::to_string(spec.max) + " (got " + formatNumber(value_) + ")";
-    return;
-  }
-  value = static_cast<long long>(value_);
 }
 
 }  // namespace kjosim

@@ -784,19 +784,21 @@ std::string keyList(const std::vector<std::string_view>& keys) {
 // --- public --------------------------------------------------------------------------------
 
 std::vector<TuneParameter> defaultTuneBox(ControllerType type) {
-  // Decades around the paper's values; Mbar reaches down to 0.005 A s^2/rad because the
-  // bundled plants have M = J/km between 0.02 and 0.1 (the paper's Mbar = 5 is 50-200 x that).
-  static const std::vector<TuneParameter> all = {
-      {"Mbar", 0.005, 5.0, true},   {"rho", 0.3, 300.0, true},  {"k", 0.3, 100.0, true},
-      {"gamma", 0.01, 30.0, true},  {"eta", 0.001, 1.0, true},  {"mu", 0.01, 30.0, true},
-      {"lambda", 0.5, 0.99, false}, {"beta", 0.5, 0.99, false}, {"Kp", 5.0, 500.0, true},
-      {"Kd", 0.5, 50.0, true},
-  };
+  // The law's gains that carry tuning bounds (FieldTraits::tune, declared with each gain's spec),
+  // in their box positions.
   const ControlLawInfo& law = controlLaw(type);
-  std::vector<TuneParameter> box;
-  for (const auto& p : all) {
-    if (std::find(law.gains.begin(), law.gains.end(), p.key) != law.gains.end()) box.push_back(p);
+  std::vector<std::pair<int, TuneParameter>> ranked;
+  for (const FieldEntry& e : FieldIndex<ControllerParams>::get().entries()) {
+    if (!e.traits.tune || std::find(law.gains.begin(), law.gains.end(), e.key) == law.gains.end())
+      continue;
+    const TuneBounds& b = *e.traits.tune;
+    ranked.push_back(
+        {b.box_position, {std::string(e.key), b.low, b.high, b.scale == TuneScale::Log}});
   }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<TuneParameter> box;
+  for (auto& r : ranked) box.push_back(std::move(r.second));
   return box;
 }
 

@@ -16,6 +16,7 @@ set(KJOSIM_ENGINE_TESTS
   plant_test
   profile_test
   schema_test
+  field_index_test
   study_test
   study_words_test
   study_presets_test
