@@ -77,16 +77,6 @@ std::vector<ControlLawInfo> makeTable() {
   return t;
 }
 
-/// The numeric keys of visitFields(ControllerParams), in order.
-class NumberKeys final : public NumericFieldVisitor {
- public:
-  std::vector<std::string> keys;
-  void number(const NumberSpec& s, double&) override { keys.emplace_back(s.key); }
-  void optionalNumber(const NumberSpec& s, std::optional<double>&) override {
-    keys.emplace_back(s.key);
-  }
-  void integer(const IntegerSpec& s, long long&) override { keys.emplace_back(s.key); }
-};
 }  // namespace
 
 bool ControlLawInfo::uses(std::string_view key) const {
@@ -121,14 +111,12 @@ std::string controlLawTokens(std::string_view separator) {
 
 const std::vector<std::string>& controllerGainNames() {
   static const std::vector<std::string> names = [] {
-    NumberKeys walk;
-    ControllerParams p;
-    visitFields(walk, p);
     std::vector<std::string> out;
-    for (const std::string& key : walk.keys) {
+    for (const FieldEntry& e : FieldIndex<ControllerParams>::get().entries()) {
+      if (!e.numeric()) continue;
       for (const ControlLawInfo& law : controlLaws()) {
-        if (std::find(law.gains.begin(), law.gains.end(), key) != law.gains.end()) {
-          out.push_back(key);
+        if (std::find(law.gains.begin(), law.gains.end(), e.key) != law.gains.end()) {
+          out.push_back(e.path);
           break;
         }
       }

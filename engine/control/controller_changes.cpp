@@ -11,40 +11,16 @@
 namespace kjosim {
 
 namespace {
-// The one number that can only change between runs (the fractional memory is built from it).
-constexpr std::string_view kBetweenRunsNumber = "beta";
-
-/// Every numeric ControllerParams field, {key, address}, in the order of visitFields.
-class NumberFields final : public NumericFieldVisitor {
- public:
-  std::vector<std::pair<std::string_view, double*>> fields;
-  void number(const NumberSpec& s, double& v) override { fields.emplace_back(s.key, &v); }
-  void optionalNumber(const NumberSpec&, std::optional<double>&) override {}
-  void integer(const IntegerSpec&, long long&) override {}
-};
-
-double* numberField(ControllerParams& p, const std::string& name) {
-  NumberFields walk;
-  visitFields(walk, p);
-  for (const auto& [key, ptr] : walk.fields) {
-    if (key == name && key != kBetweenRunsNumber) return ptr;
-  }
-  return nullptr;
+const FieldIndex<ControllerParams>& controllerFields() {
+  return FieldIndex<ControllerParams>::get();
 }
 
-/// The numeric fields that may change between two control steps, in visitFields order.
-const std::vector<std::string>& liveNumberNames() {
-  static const std::vector<std::string> names = [] {
-    NumberFields walk;
-    ControllerParams p;
-    visitFields(walk, p);
-    std::vector<std::string> n;
-    for (const auto& field : walk.fields) {
-      if (field.first != kBetweenRunsNumber) n.emplace_back(field.first);
-    }
-    return n;
-  }();
-  return names;
+/// A number that may change between two control steps (FieldTraits::live).
+bool isLiveNumber(const FieldEntry& e) {
+  return e.kind == FieldKind::Number && e.traits.live;
+}
+bool isLiveChoice(const FieldEntry& e) {
+  return e.kind == FieldKind::Choice && e.traits.live;
 }
 
 std::string knownList() {
@@ -72,14 +48,16 @@ const std::vector<std::string>& controllerChangeNames() {
       return std::find(gains.begin(), gains.end(), n) != gains.end();
     };
     std::vector<std::string> n;
-    for (const std::string& g : liveNumberNames()) {
-      if (isGain(g)) n.push_back(g);
+    for (const FieldEntry& e : controllerFields().entries()) {
+      if (isLiveNumber(e) && isGain(e.path)) n.push_back(e.path);
     }
     n.emplace_back("i_max");
-    for (const std::string& g : liveNumberNames()) {
-      if (!isGain(g)) n.push_back(g);
+    for (const FieldEntry& e : controllerFields().entries()) {
+      if (isLiveNumber(e) && !isGain(e.path)) n.push_back(e.path);
     }
-    n.emplace_back("switching");
+    for (const FieldEntry& e : controllerFields().entries()) {
+      if (isLiveChoice(e)) n.push_back(e.path);
+    }
     return n;
   }();
   return names;
@@ -87,51 +65,44 @@ const std::vector<std::string>& controllerChangeNames() {
 
 std::string applyControllerChange(const ControllerChange& c, ControllerParams& params,
                                   Profile& profile) {
-  if (c.name == kBetweenRunsNumber)
-    return "beta can only change between runs (the fractional memory depends on it)";
-  if (c.name == "switching") {
-    for (std::size_t i = 0; i < kSwitchingNames.size(); ++i) {
-      if (kSwitchingNames[i] == c.token) {
-        params.switching = static_cast<SwitchingFunction>(i);
-        return {};
-      }
-    }
-    return "switching must be pseudo|sign|sat|tanh (got \"" + c.token + "\")";
+  const FieldEntry* field = controllerFields().find(c.name);
+  if (field && field->kind == FieldKind::Number && !field->traits.live)
+    return betweenRunsMessage(*field);
+  if (field && isLiveChoice(*field)) {
+    const std::string err = controllerFields().setText(params, *field, c.token);
+    return err.empty() ? err : c.name + " " + err;
   }
   if (!std::isfinite(c.value)) return c.name + " must be a finite number";
   if (c.name == "i_max") {
-    Profile copy = profile;
-    const std::string err = setNumberField(copy, "i_max_A", c.value);
-    if (!err.empty()) return "i_max " + err;
-    profile = std::move(copy);
-    return {};
+    const FieldIndex<Profile>& profile_fields = FieldIndex<Profile>::get();
+    const std::string err =
+        profile_fields.setNumber(profile, *profile_fields.find("drive.i_max_A"), c.value);
+    return err.empty() ? err : "i_max " + err;
   }
-  if (!numberField(params, c.name))
+  if (!field || !isLiveNumber(*field))
     return "unknown parameter \"" + c.name + "\" (known: " + knownList() + ")";
-  ControllerParams copy = params;
-  const std::string err = setNumberField(copy, c.name, c.value);
-  if (!err.empty()) return c.name + " " + err;
-  params = copy;
-  return {};
+  const std::string err = controllerFields().setNumber(params, *field, c.value);
+  return err.empty() ? err : c.name + " " + err;
 }
 
 std::vector<ControllerChange> diffControllerParams(const ControllerParams& from,
                                                    const ControllerParams& to, double t_s) {
+  // The live numbers in field order, then the live choices (the order files and the GUI keep).
   std::vector<ControllerChange> out;
-  ControllerParams a = from, b = to;
-  NumberFields fa, fb;
-  visitFields(fa, a);
-  visitFields(fb, b);
-  for (std::size_t i = 0; i < fa.fields.size(); ++i) {
-    const auto& [name, va] = fa.fields[i];
-    const double vb = *fb.fields[i].second;
-    if (name != kBetweenRunsNumber && *va != vb) out.push_back({t_s, std::string(name), vb, {}});
+  const FieldIndex<ControllerParams>& index = controllerFields();
+  for (const FieldEntry& e : index.entries()) {
+    if (isLiveNumber(e) && !index.same(from, to, e))
+      out.push_back({t_s, e.path, *index.number(to, e), {}});
   }
-  if (a.switching != b.switching) {
-    out.push_back({t_s, "switching", 0.0,
-                   std::string(kSwitchingNames[static_cast<std::size_t>(b.switching)])});
+  for (const FieldEntry& e : index.entries()) {
+    if (isLiveChoice(e) && !index.same(from, to, e))
+      out.push_back({t_s, e.path, 0.0, index.text(to, e)});
   }
   return out;
+}
+
+bool sameControllerSettings(const ControllerParams& a, const ControllerParams& b) {
+  return differingFields(a, b).empty();
 }
 
 FieldProblems checkControllerChanges(const std::vector<ControllerChange>& changes,

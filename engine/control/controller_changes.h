@@ -7,12 +7,12 @@
 // each applied change with that t_n, so a session carrying the record reproduces the run bit for
 // bit (t_n written with shortest round-trip digits reads back as the same double).
 //
-// Names are those of `kjosim-cli run --set`: the laws' gains (controllerGainNames(), from the
-// table of laws: rho k alpha Mbar lambda eta mu gamma chi_n phi ...) and i_max (the drive's
-// current limit, A), plus the other live-changeable numeric controller fields (e.g.
-// itsmc_error_floor_rad, sign_smoothing_rad_s), and "switching" whose value is a token
-// (pseudo | sign | sat | tanh). All come from visitFields(ControllerParams). beta (and the type,
-// regressor, psi0) can only change between runs. Pure functions; any thread.
+// Names: the controller's live fields (FieldTraits::live in visitFields(ControllerParams), read
+// through the field index): the laws' gains but beta (controllerGainNames(): rho k alpha Mbar
+// lambda eta mu gamma chi_n phi ...), i_max (the drive's current limit, A), the other live
+// numbers (e.g. itsmc_error_floor_rad, sign_smoothing_rad_s), and "switching" whose value is a
+// token (pseudo | sign | sat | tanh). The fields that are not live (type, beta, regressor, psi0,
+// adaptation_when_saturated) can only change between runs. Pure functions; any thread.
 #pragma once
 
 #include <cstddef>
@@ -55,9 +55,14 @@ const std::vector<std::string>& controllerChangeNames();
 std::string applyControllerChange(const ControllerChange& change, ControllerParams& params,
                                   Profile& profile);
 
-/// The changes that turn `from` into `to` (live-changeable fields only), all at t_s.
+/// The changes that turn `from` into `to` (the live fields only, FieldTraits::live: the numbers
+/// in field order, then `switching`), all at t_s.
 std::vector<ControllerChange> diffControllerParams(const ControllerParams& from,
                                                    const ControllerParams& to, double t_s);
+
+/// Whether two parameter sets are the same in every field, live or not (the Tune page: is the
+/// tuned set the one the controller has?).
+bool sameControllerSettings(const ControllerParams& a, const ControllerParams& b);
 
 /// Checks a schedule against the run it belongs to: known names, finite values within each
 /// field's rule (applied in order from the initial parameters), 0 <= t_s <= duration_s (any

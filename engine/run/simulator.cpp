@@ -288,13 +288,8 @@ double Simulation::timeOf(long long n) const {
 
 std::string Simulation::applyControllerParams(const ControllerParams& p) {
   const ControllerParams& now = controller_->params();
-  if (p.type != now.type) return "the controller type can only change between runs";
-  if (p.beta != now.beta)
-    return "beta can only change between runs (the fractional memory depends on it)";
-  if (p.regressor != now.regressor) return "the regressor can only change between runs";
-  if (p.psi0 != now.psi0) return "the initial estimate only matters at the start of a run";
-  if (p.adaptation_when_saturated != now.adaptation_when_saturated)
-    return "the adaptation while saturated can only change between runs";
+  // The fields that are not live (FieldTraits::live) wait for the next run: the first one said.
+  if (const auto later = betweenRunsReasons(now, p); !later.empty()) return later.front();
   ControllerParams copy = p;
   const auto problems = checkFields(copy);
   if (!problems.empty()) return problems.front().str();

@@ -168,3 +168,48 @@ TEST_CASE("emergencyStop(): a zero-current row one control period after the last
   CHECK(std::strtod(cells[cells.size() - 2].c_str(), nullptr) == stop.theta_meas_rad);
   CHECK(std::strtod(cells.back().c_str(), nullptr) == stop.omega_meas_rad_s);
 }
+
+TEST_CASE("the fields that wait for the next run are refused with one message each, live or file",
+          "[changes]") {
+  // The simulator's rule: the fields that are not live (FieldTraits::live) cannot change during
+  // a run; the first one that differs is said, in field order.
+  Simulation sim(test::defaultScenario());
+  ControllerParams p = test::defaultScenario().controller;
+  p.adaptation_when_saturated = SaturatedAdaptation::Freeze;
+  CHECK(sim.applyControllerParams(p) ==
+        "the adaptation while saturated can only change between runs");
+  p.psi0 = InitialEstimate::Nominal;
+  CHECK(sim.applyControllerParams(p) == "the initial estimate only matters at the start of a run");
+  p = test::defaultScenario().controller;
+  p.beta = 0.8;
+  CHECK(sim.applyControllerParams(p) ==
+        "beta can only change between runs (the fractional memory depends on it)");
+  Profile profile;
+  CHECK(applyControllerChange({0.0, "beta", 0.8, {}}, p, profile) ==
+        "beta can only change between runs (the fractional memory depends on it)");
+  p = test::defaultScenario().controller;
+  p.rho = 4.0;
+  p.switching = SwitchingFunction::Sat;
+  CHECK(sim.applyControllerParams(p).empty());
+}
+
+TEST_CASE("two parameter sets are the same only when every field is, live or not", "[changes]") {
+  // The Tune page offers Apply only when the tuned set differs from the controller's: a set that
+  // differs in a field that waits for the next run (adaptation_when_saturated, the simulator
+  // refuses it during a run like beta and psi0) is a different set.
+  const ControllerParams a;
+  ControllerParams b = a;
+  CHECK(sameControllerSettings(a, b));
+  b.adaptation_when_saturated = SaturatedAdaptation::Freeze;
+  CHECK(diffControllerParams(a, b, 0.0).empty());  // not a live change...
+  CHECK_FALSE(sameControllerSettings(a, b));       // ...but another set
+  for (auto change : {+[](ControllerParams& p) { p.beta = 0.8; },
+                      +[](ControllerParams& p) { p.psi0 = InitialEstimate::Nominal; },
+                      +[](ControllerParams& p) { p.regressor = RegressorKind::Extended; },
+                      +[](ControllerParams& p) { p.type = ControllerType::Ismc; },
+                      +[](ControllerParams& p) { p.Kd = 7.0; }}) {
+    ControllerParams c = a;
+    change(c);
+    CHECK_FALSE(sameControllerSettings(a, c));
+  }
+}

@@ -242,14 +242,9 @@ void ControllerPanel::applyPending() {
     return;
   }
   // Fields the engine cannot change mid-run: said once, used at the next Start.
-  QString later;
-  if (p.type != in_force_.type) later = "the controller type can only change between runs";
-  if (p.beta != in_force_.beta)
-    later = "beta can only change between runs (the fractional memory depends on it)";
-  if (p.regressor != in_force_.regressor) later = "the regressor can only change between runs";
-  if (p.psi0 != in_force_.psi0) later = "the initial estimate only matters at the start of a run";
-  if (p.adaptation_when_saturated != in_force_.adaptation_when_saturated)
-    later = "the adaptation while saturated can only change between runs";
+  // The same words as the engine's refusal (betweenRunsReasons: the fields that are not live).
+  const std::vector<std::string> reasons = betweenRunsReasons(in_force_, p);
+  const QString later = reasons.empty() ? QString() : QString::fromStdString(reasons.front());
   const auto changes = diffControllerParams(in_force_, p, 0.0);
   apply_->setEnabled(false);
   if (!later.isEmpty() && changes.empty()) {

@@ -68,11 +68,6 @@ QString degrees(double v) {
   return QString::number(v, 'g', 3) + QString::fromUtf8("°");
 }
 
-bool sameGains(const ControllerParams& a, const ControllerParams& b) {
-  return a.type == b.type && diffControllerParams(a, b, 0.0).empty() && a.beta == b.beta &&
-         a.regressor == b.regressor && a.psi0 == b.psi0;
-}
-
 /// A spin box or drop-down of the scrolling page takes the wheel only once it has the focus: a
 /// wheel turned to scroll the page over it scrolls the page (it changed the budget on the way).
 class WheelToPage : public QObject {
@@ -468,7 +463,8 @@ void TunePanel::updateState() {
   applied_ = false;
   if (shown_ && !shown_->result.invalid) {
     const std::string now = sessionToJson(model_->scenario());
-    applied_ = now == applied_json_ && !sameGains(shown_->base.controller, shown_->result.after);
+    applied_ = now == applied_json_ &&
+               !sameControllerSettings(shown_->base.controller, shown_->result.after);
     stale_ = now != shown_->base_json && !applied_;
   }
   if (stale_ && !sameDevice(shown_->base, model_->scenario())) {
@@ -496,7 +492,7 @@ void TunePanel::updateState() {
     why_not = "Not offered: the result is for the setup as it was when the tuning started.";
   } else if (!shown_->result.passes) {
     why_not = "Not offered: this set breaks a limit (see the checks below).";
-  } else if (sameGains(shown_->base.controller, shown_->result.after)) {
+  } else if (sameControllerSettings(shown_->base.controller, shown_->result.after)) {
     why_not = "The gains as they are were the best found: nothing to apply.";
   } else if (main_run_active_) {
     why_not = "Stop the run first: the setup does not change during a run.";
