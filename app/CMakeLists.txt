@@ -11,7 +11,7 @@ endif()
 
 # The prologue every command shares (cli_common.h: exit codes, Ctrl-C, shared option parsers),
 # a library of its own so that tests/cli/cli_common_test.cpp links it alone.
-add_library(kjosim_cli_common STATIC cli_common.cpp)
+add_library(kjosim_cli_common STATIC cli_common.cpp set_option.cpp)
 target_include_directories(kjosim_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kjosim_cli_common PUBLIC kjosim_engine PRIVATE kjosim_warnings)
 

@@ -31,6 +31,7 @@
 #include "engine/run/simulator.h"
 #include "engine/study/study_io.h"
 #include "paper_figures.h"
+#include "set_option.h"
 #include "study_command.h"
 #include "tune_command.h"
 
@@ -69,33 +70,6 @@ struct RunOptions {
   std::string out_csv, metrics_json;
 };
 
-/// The profile's device settings reachable with --set under their own keys (docs/model.md §9):
-/// the drive's current loop and the sensing section.
-const std::vector<std::string>& deviceSettingNames() {
-  static const std::vector<std::string> names = {"current_bandwidth_Hz", "encoder_counts_per_rev",
-                                                 "angle_noise_deg",      "noise_seed",
-                                                 "velocity_filter_Hz",   "delay_periods"};
-  return names;
-}
-
-/// The controller parameters reachable with --set: every law's gains (the table of laws), then
-/// the drive's current limit and the device settings.
-const std::vector<std::string>& settableNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n = controllerGainNames();
-    n.emplace_back("i_max");
-    for (const auto& d : deviceSettingNames()) n.push_back(d);
-    return n;
-  }();
-  return names;
-}
-
-std::string joined(const std::vector<std::string>& names, const char* separator) {
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : separator) + n;
-  return list;
-}
-
 std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
   auto base = cli::baseScenario(o.session, o.profile, o.trajectory, problems);
   if (!base) return std::nullopt;
@@ -129,33 +103,7 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
   if (o.dt_s) setRun("dt_s", "--dt", *o.dt_s);
   if (o.substeps) setRun("substeps", "--substeps", static_cast<double>(*o.substeps));
   if (o.approach_s) setRun("approach_s", "--approach", *o.approach_s);
-  for (const std::string& s : o.sets) {
-    const auto eq = s.find('=');
-    const std::string name = s.substr(0, eq);
-    if (eq == std::string::npos || name.empty()) {
-      problems.push_back({"", "--set " + s, "must be NAME=VALUE"});
-      continue;
-    }
-    const auto& settable = settableNames();
-    if (std::find(settable.begin(), settable.end(), name) == settable.end()) {
-      problems.push_back(
-          {"", "--set " + name, "unknown parameter (known: " + joined(settable, " ") + ")"});
-      continue;
-    }
-    const std::string text = s.substr(eq + 1);
-    const std::optional<double> number = cli::parseWholeNumber(text);
-    if (!number) {
-      problems.push_back({"", "--set " + name, "value must be a number (got \"" + text + "\")"});
-      continue;
-    }
-    const double value = *number;
-    const auto& device = deviceSettingNames();
-    const bool of_profile = std::find(device.begin(), device.end(), name) != device.end();
-    const std::string err = name == "i_max" ? setNumberField(sc.profile, "i_max_A", value)
-                            : of_profile    ? setNumberField(sc.profile, name, value)
-                                            : setNumberField(sc.controller, name, value);
-    if (!err.empty()) problems.push_back({"", "--set " + name, err});
-  }
+  for (const std::string& s : o.sets) cli::applySetOption(s, sc, problems);
   if (!problems.empty()) return std::nullopt;
   for (const FieldProblem& p : checkScenario(sc)) problems.push_back({"", "scenario", p.str()});
   if (!problems.empty()) return std::nullopt;
@@ -324,7 +272,7 @@ int main(int argc, char** argv) {
                   "profile's rest angle, a minimum-jerk approach first)");
   run->add_option("--approach", ro.approach_s,
                   "Approach duration with --start approach, s (default 3; part of --duration)");
-  run->add_option("--set", ro.sets, "NAME=VALUE for " + joined(settableNames(), " "))->take_all();
+  run->add_option("--set", ro.sets, cli::setOptionHelp())->take_all();
   run->add_option("--out", ro.out_csv, "Write every control step to FILE.csv");
   run->add_option("--metrics", ro.metrics_json, "Also write the metrics JSON to FILE.json");
 

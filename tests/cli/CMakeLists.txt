@@ -99,6 +99,6 @@ add_executable(script_text_test script_text_test.cpp)
 target_link_libraries(script_text_test PRIVATE kjosim_cli_scripts kjosim_catch_main kjosim_warnings)
 add_test(NAME cli.script_text COMMAND script_text_test)
 # The CLI prologue (app/cli_common.h): Ctrl-C guard and its restore, the shared option parsers.
-add_executable(cli_common_test cli_common_test.cpp)
+add_executable(cli_common_test cli_common_test.cpp set_option_test.cpp)
 target_link_libraries(cli_common_test PRIVATE kjosim_cli_common kjosim_catch_main kjosim_warnings)
 add_test(NAME cli.cli_common COMMAND cli_common_test)

@@ -179,6 +179,10 @@ TEST_CASE("run: every option and every --set name changes the field it names", "
       {"--set velocity_filter_Hz=50",
        [](Scenario& s) { s.profile.sensing.velocity_filter_Hz = 50; }},
       {"--set delay_periods=1", [](Scenario& s) { s.profile.sensing.delay_periods = 1; }},
+      // Dotted paths: the controller's under controller., the profile's as in its files.
+      {"--set controller.k=2", [](Scenario& s) { s.controller.k = 2; }},
+      {"--set orthosis.coulomb_Nm=1.5", [](Scenario& s) { s.profile.orthosis.coulomb_Nm = 1.5; }},
+      {"--set patient.body_mass_kg=90", [](Scenario& s) { s.profile.patient.body_mass_kg = 90; }},
   };
   // Every --set name of the CLI's list has its case above.
   for (const char* name :
@@ -280,10 +284,10 @@ TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") 
       {"run --controller pid", "--controller: must be ffoasmc|itsmc|ismc|pd (got \"pid\")"},
       {"run --set rho", "--set rho: must be NAME=VALUE"},
       {"run --set zeta=1",
-       "--set zeta: unknown parameter (known: rho k alpha Mbar lambda beta eta mu gamma chi_n "
-       "chi_min phi "
-       "Kp Kd i_max current_bandwidth_Hz encoder_counts_per_rev angle_noise_deg noise_seed "
-       "velocity_filter_Hz delay_periods)"},
+       "--set zeta: unknown parameter. NAME is a path below, or its last part where no other "
+       "field has it:\n  controller.   rho k alpha Mbar"},
+      {"run --set coulomb_Nm=1",
+       "--set coulomb_Nm: is ambiguous: name orthosis.coulomb_Nm or overrides.coulomb_Nm"},
       {"run --set delay_periods=2",
        "--set delay_periods: must be a whole number from 0 to 1 (got 2)"},
       {"run --set rho=abc", "--set rho: value must be a number (got \"abc\")"},

@@ -1,0 +1,136 @@
+#include "set_option.h"
+
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "cli_common.h"
+
+namespace kjosim::cli {
+
+namespace {
+
+constexpr std::string_view kControllerPrefix = "controller.";
+// The scheduled changes' name of the drive's limit (controller_changes.h), kept for --set too.
+constexpr std::string_view kCurrentLimitAlias = "i_max";
+constexpr std::string_view kCurrentLimitPath = "drive.i_max_A";
+constexpr std::size_t kLineWidth = 100;
+
+bool settable(const FieldEntry& e) {
+  return e.settable();
+}
+
+/// A settable field of the scenario: which object it is in, its entry, its name on the command
+/// line.
+struct Target {
+  bool controller = false;
+  const FieldEntry* entry = nullptr;
+  std::string name;  // "controller.k", "orthosis.coulomb_Nm"
+};
+
+Target controllerTarget(const FieldEntry* e) {
+  return {true, e, std::string(kControllerPrefix) + e->path};
+}
+Target profileTarget(const FieldEntry* e) {
+  return {false, e, e->path};
+}
+
+/// The field `name` names, or the candidates of an ambiguous key (none: unknown).
+std::vector<Target> resolve(const std::string& name) {
+  const auto& controller = FieldIndex<ControllerParams>::get();
+  const auto& profile = FieldIndex<Profile>::get();
+  if (name == kCurrentLimitAlias) return {profileTarget(profile.find(kCurrentLimitPath))};
+  if (name.rfind(kControllerPrefix, 0) == 0) {
+    const FieldEntry* e = controller.find(name.substr(kControllerPrefix.size()));
+    if (e && e->settable()) return {controllerTarget(e)};
+    return {};
+  }
+  if (const FieldEntry* e = profile.find(name); e && e->settable()) return {profileTarget(e)};
+  // A bare key: the one settable field of either object that has it.
+  std::vector<Target> out;
+  const FieldMatch c = controller.match(name, settable), p = profile.match(name, settable);
+  if (c.entry && c.entry->key == name) out.push_back(controllerTarget(c.entry));
+  for (const FieldEntry* e : c.candidates) out.push_back(controllerTarget(e));
+  if (p.entry && p.entry->key == name) out.push_back(profileTarget(p.entry));
+  for (const FieldEntry* e : p.candidates) out.push_back(profileTarget(e));
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> settableNameLines() {
+  // Groups in field order: the controller first, then each object of the profile.
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+  auto add = [&](const std::string& group, std::string_view key) {
+    if (groups.empty() || groups.back().first != group) groups.push_back({group, {}});
+    groups.back().second.emplace_back(key);
+  };
+  for (const FieldEntry& e : FieldIndex<ControllerParams>::get().entries()) {
+    if (e.settable()) add(std::string(kControllerPrefix), e.path);
+  }
+  for (const FieldEntry& e : FieldIndex<Profile>::get().entries()) {
+    if (!e.settable()) continue;
+    const std::size_t dot = e.path.rfind('.');
+    add(dot == std::string::npos ? std::string() : e.path.substr(0, dot + 1), e.key);
+  }
+  std::size_t width = 0;
+  for (const auto& g : groups) width = std::max(width, g.first.size());
+  std::vector<std::string> out;
+  for (const auto& [group, keys] : groups) {
+    std::string line = "  " + group + std::string(width - group.size(), ' ');
+    const std::size_t indent = line.size();
+    for (const std::string& k : keys) {
+      if (line.size() > indent && line.size() + 1 + k.size() > kLineWidth) {
+        out.push_back(line);
+        line = std::string(indent, ' ');
+      }
+      line += " " + k;
+    }
+    out.push_back(line);
+  }
+  out.emplace_back("  and i_max for drive.i_max_A");
+  return out;
+}
+
+std::string setOptionHelp() {
+  return "NAME=VALUE: a number of the controller (controller.k, or k) or of the profile "
+         "(orthosis.coulomb_Nm, sensing.angle_noise_deg, i_max); a key alone names the one field "
+         "that has it. An unknown name lists them all.";
+}
+
+void applySetOption(const std::string& argument, Scenario& sc, Problems& problems) {
+  const auto eq = argument.find('=');
+  const std::string name = argument.substr(0, eq);
+  if (eq == std::string::npos || name.empty()) {
+    problems.push_back({"", "--set " + argument, "must be NAME=VALUE"});
+    return;
+  }
+  const std::vector<Target> targets = resolve(name);
+  if (targets.empty()) {
+    // One line a problem: a message never carries a line break (Problem::str escapes it).
+    problems.push_back({"", "--set " + name,
+                        "unknown parameter. NAME is a path below, or its last part where no "
+                        "other field has it:"});
+    for (std::string& line : settableNameLines()) problems.push_back({"", "", std::move(line)});
+    return;
+  }
+  if (targets.size() > 1) {
+    std::string list;
+    for (const Target& t : targets) list += (list.empty() ? "" : " or ") + t.name;
+    problems.push_back({"", "--set " + name, "is ambiguous: name " + list});
+    return;
+  }
+  const std::string text = argument.substr(eq + 1);
+  const std::optional<double> number = parseWholeNumber(text);
+  if (!number) {
+    problems.push_back({"", "--set " + name, "value must be a number (got \"" + text + "\")"});
+    return;
+  }
+  const Target& t = targets.front();
+  const std::string err =
+      t.controller ? FieldIndex<ControllerParams>::get().setNumber(sc.controller, *t.entry, *number)
+                   : FieldIndex<Profile>::get().setNumber(sc.profile, *t.entry, *number);
+  if (!err.empty()) problems.push_back({"", "--set " + name, err});
+}
+
+}  // namespace kjosim::cli
