@@ -21,125 +21,36 @@ std::vector<DeviceSetting> typicalSettings() {
   };
 }
 
-/// Walks a scenario's fields with their dotted paths ("profile.drive.i_max_A"), and reads or
-/// writes the one at `path`.
-class PathField final : public FieldVisitor {
- public:
-  PathField(std::string_view path, const std::string* write) : path_(path), write_(write) {}
+/// One field of a scenario by its dotted path ("profile.drive.i_max_A"): found, its value as
+/// text (before a write), the rule a write broke.
+struct PathField {
   bool found = false;
-  std::string value_text;  // the value read (before a write)
-  std::string error;       // the rule a write broke
-
-  void setPrefix(std::string_view root) { stack_ = {std::string(root)}; }
-  void number(const NumberSpec& s, double& v) override {
-    if (!at(s.key)) return;
-    value_text = formatNumber(v);
-    if (!write_) return;
-    const auto parsed = parse(*write_);
-    if (!parsed) {
-      error = "must be a number (got \"" + *write_ + "\")";
-    } else if (const std::string rule = checkNumber(s, *parsed); !rule.empty()) {
-      error = rule + " (got " + *write_ + ")";
-    } else {
-      v = *parsed;
-    }
-  }
-  void optionalNumber(const NumberSpec& s, std::optional<double>& v) override {
-    if (!at(s.key)) return;
-    value_text = v ? formatNumber(*v) : "";
-    if (!write_) return;
-    if (write_->empty()) {
-      v.reset();
-      return;
-    }
-    double value = v.value_or(0.0);
-    number(s, value);
-    if (error.empty()) v = value;
-  }
-  void integer(const IntegerSpec& s, long long& v) override {
-    if (!at(s.key)) return;
-    value_text = std::to_string(v);
-    if (!write_) return;
-    const auto parsed = parse(*write_);
-    if (!parsed || *parsed != std::floor(*parsed) || *parsed < static_cast<double>(s.min) ||
-        *parsed > static_cast<double>(s.max)) {
-      error = "must be a whole number from " + std::to_string(s.min) + " to " +
-              std::to_string(s.max) + " (got \"" + *write_ + "\")";
-    } else {
-      v = static_cast<long long>(*parsed);
-    }
-  }
-  void flag(const FlagSpec& s, bool& v) override {
-    if (!at(s.key)) return;
-    value_text = v ? "true" : "false";
-    if (!write_) return;
-    if (*write_ == "true" || *write_ == "false") {
-      v = *write_ == "true";
-    } else {
-      error = "must be true or false (got \"" + *write_ + "\")";
-    }
-  }
-  void text(const TextSpec& s, std::string& v) override {
-    if (!at(s.key)) return;
-    value_text = v;
-    if (write_) v = *write_;
-  }
-  void choice(const ChoiceSpec& s, std::string& token) override {
-    if (!at(s.key)) return;
-    value_text = token;
-    if (!write_) return;
-    for (std::string_view o : s.options) {
-      if (o == *write_) {
-        token = *write_;
-        return;
-      }
-    }
-    std::string list;
-    for (std::string_view o : s.options) list += (list.empty() ? "" : "|") + std::string(o);
-    error = "must be " + list + " (got \"" + *write_ + "\")";
-  }
-  void table(const TableSpec& s, std::vector<std::vector<double>>&) override { at(s.key); }
-  void require(std::initializer_list<std::string_view>) override {}
-  bool beginObject(std::string_view key, std::string_view) override {
-    stack_.emplace_back(key);
-    return true;
-  }
-  void endObject() override { stack_.pop_back(); }
-
- private:
-  static std::optional<double> parse(const std::string& s) {
-    if (s.empty()) return std::nullopt;
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size() || !std::isfinite(v)) return std::nullopt;
-    return v;
-  }
-  bool at(std::string_view key) {
-    if (found) return false;
-    std::string p;
-    for (const std::string& part : stack_) p += part + ".";
-    p += key;
-    found = p == path_;
-    return found;
-  }
-  std::string path_;
-  const std::string* write_;
-  std::vector<std::string> stack_;
+  std::string value_text;
+  std::string error;
 };
+
+/// Reads (write == nullptr) or writes the field of `object` at `path` if the path is in `root`.
+template <class T>
+bool visitPathIn(T& object, std::string_view root, std::string_view path, const std::string* write,
+                 PathField& f) {
+  if (path.size() <= root.size() || path.compare(0, root.size(), root) != 0 ||
+      path[root.size()] != '.')
+    return false;
+  const FieldIndex<T>& index = FieldIndex<T>::get();
+  const FieldEntry* e = index.find(path.substr(root.size() + 1));
+  if (!e) return false;
+  f.found = true;
+  f.value_text = index.text(object, *e);
+  if (write) f.error = index.setText(object, *e, *write);
+  return true;
+}
 
 /// Reads (write == nullptr) or writes one field of the scenario; found false for an unknown path.
 PathField visitPath(Scenario& sc, std::string_view path, const std::string* write) {
-  PathField f(path, write);
-  f.setPrefix("profile");
-  visitFields(f, sc.profile);
-  if (!f.found) {
-    f.setPrefix("controller");
-    visitFields(f, sc.controller);
-  }
-  if (!f.found) {
-    f.setPrefix("run");
-    visitFields(f, sc.run);
-  }
+  PathField f;
+  visitPathIn(sc.profile, "profile", path, write, f) ||
+      visitPathIn(sc.controller, "controller", path, write, f) ||
+      visitPathIn(sc.run, "run", path, write, f);
   return f;
 }
 

@@ -6,6 +6,7 @@
 
 #include "engine/control/control_law.h"
 #include "engine/io/io.h"
+#include "ui/tune/tune_box_editor.h"
 #include "ui/tune/tune_tables.h"
 #include "ui/widgets/labels.h"
 
@@ -43,30 +44,6 @@ QString keptSetName(const TuneResult& r) {
 QString minus(QString text) {
   if (text.startsWith('-')) text.replace(0, 1, QString::fromUtf8("\u2212"));
   return text;
-}
-
-/// A ControllerParams number by its key, with its unit (visitFields(ControllerParams): the one
-/// table of the fields), for the gains before and after.
-class ControllerNumbers : public NumericFieldVisitor {
- public:
-  struct Value {
-    double value = 0.0;
-    std::string unit;
-  };
-  std::map<std::string, Value, std::less<>> values;
-  void number(const NumberSpec& spec, double& value) override {
-    values[std::string(spec.key)] = {value, std::string(spec.unit)};
-  }
-  void optionalNumber(const NumberSpec& spec, std::optional<double>& value) override {
-    if (value) values[std::string(spec.key)] = {*value, std::string(spec.unit)};
-  }
-  void integer(const IntegerSpec&, long long&) override {}
-};
-
-ControllerNumbers numbersOf(ControllerParams params) {
-  ControllerNumbers v;
-  visitFields(v, params);
-  return v;
 }
 
 /// TuneResult::stopped_because in words.
@@ -146,7 +123,6 @@ void TuningSectionPainter::summary(ReportPainter& page) const {
 
 void TuningSectionPainter::gains(ReportPainter& page) const {
   const TuneResult& r = t_->report.result;
-  const ControllerNumbers before = numbersOf(r.before), after = numbersOf(r.after);
   // The law's gains, then whatever else the box tuned (Mbar, ...), each once.
   std::vector<std::string> keys;
   auto add = [&keys](std::string key) {
@@ -159,13 +135,15 @@ void TuningSectionPainter::gains(ReportPainter& page) const {
   for (const TuneParameter& p : r.box) add(p.key);
   std::vector<QStringList> rows;
   for (const std::string& k : keys) {
-    const auto b = before.values.find(k), a = after.values.find(k);
-    if (b == before.values.end() || a == after.values.end()) continue;
+    double b = 0.0, a = 0.0;
+    std::string unit_text;
+    if (!controllerNumber(r.before, k, &b, &unit_text) || !controllerNumber(r.after, k, &a))
+      continue;
     bool tuned = false;
     for (const TuneParameter& p : r.box) tuned = tuned || p.key == k;
-    const QString unit = prettyUnit(a->second.unit);
+    const QString unit = prettyUnit(unit_text);
     rows.push_back({fieldLabel(qs(k), "controller.") + (tuned ? QString() : QString(" (kept)")),
-                    minus(gainNumber(b->second.value)), minus(gainNumber(a->second.value)),
+                    minus(gainNumber(b)), minus(gainNumber(a)),
                     unit.isEmpty() ? QString::fromUtf8("—") : unit});
   }
   if (r.before.switching != r.after.switching) {

@@ -105,12 +105,12 @@ class FieldForm::Builder final : public PathVisitor {
   }
   bool beginObject(std::string_view key, std::string_view help) override {
     PathVisitor::beginObject(key, help);
-    if (stack_.size() == 1) section(qs(key), qs(help));
+    if (depth() == 1) section(qs(key), qs(help));
     return true;
   }
   void endObject() override {
     PathVisitor::endObject();
-    if (stack_.empty()) section("");
+    if (depth() == 0) section("");
   }
 
  private:

@@ -79,23 +79,10 @@ struct FieldForm::Section {
   int next_row = 0;
 };
 
-/// Shared path bookkeeping of the visitors.
-class PathVisitor : public FieldVisitor {
- public:
-  void require(std::initializer_list<std::string_view>) override {}
-  bool beginObject(std::string_view key, std::string_view) override {
-    stack_.push_back(qs(key));
-    return true;
-  }
-  void endObject() override { stack_.pop_back(); }
-
+/// Shared path bookkeeping of the visitors: the dotted paths of the field index (schema.h).
+class PathVisitor : public FieldPathVisitor {
  protected:
-  QString path(std::string_view key) const {
-    QString p;
-    for (const QString& s : stack_) p += s + ".";
-    return p + qs(key);
-  }
-  std::vector<QString> stack_;
+  QString path(std::string_view key) const { return qs(pathOf(key)); }
 };
 
 }  // namespace kjosim::ui

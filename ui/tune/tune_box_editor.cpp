@@ -37,33 +37,11 @@ bool parseBound(const QString& text, double* out) {
 
 bool controllerNumber(const ControllerParams& params, const std::string& key, double* value,
                       std::string* unit) {
-  struct Find final : FieldVisitor {
-    const std::string& key;
-    bool found = false;
-    double value = 0.0;
-    std::string unit;
-    explicit Find(const std::string& k) : key(k) {}
-    void number(const NumberSpec& s, double& v) override {
-      if (s.key != key) return;
-      found = true;
-      value = v;
-      unit = std::string(s.unit);
-    }
-    void optionalNumber(const NumberSpec&, std::optional<double>&) override {}
-    void integer(const IntegerSpec&, long long&) override {}
-    void flag(const FlagSpec&, bool&) override {}
-    void text(const TextSpec&, std::string&) override {}
-    void choice(const ChoiceSpec&, std::string&) override {}
-    void table(const TableSpec&, std::vector<std::vector<double>>&) override {}
-    void require(std::initializer_list<std::string_view>) override {}
-    bool beginObject(std::string_view, std::string_view) override { return true; }
-    void endObject() override {}
-  } find(key);
-  ControllerParams copy = params;  // visitFields takes a mutable struct; nothing is written
-  visitFields(find, copy);
-  if (!find.found) return false;
-  if (value) *value = find.value;
-  if (unit) *unit = find.unit;
+  const FieldIndex<ControllerParams>& index = FieldIndex<ControllerParams>::get();
+  const FieldEntry* e = index.find(key);
+  if (!e || e->kind != FieldKind::Number) return false;
+  if (value) *value = index.number(params, *e).value_or(0.0);
+  if (unit) *unit = std::string(e->number.unit);
   return true;
 }
 
