@@ -25,6 +25,9 @@ add_library(kjosim_engine
   io/session_io.cpp
   run/simulator.cpp
   study/study.cpp
+  study/study_envelope.cpp
+  study/study_runs.cpp
+  study/study_sampling.cpp
   study/study_io.cpp
   run/device_presets.cpp
   study/study_presets.cpp
@@ -35,6 +38,11 @@ add_library(kjosim_engine
   control/sliding_mode_laws.cpp
   model/trajectory.cpp
   tune/tune.cpp
+  tune/tune_candidates.cpp
+  tune/tune_judge.cpp
+  tune/tune_options.cpp
+  tune/tune_runs.cpp
+  tune/tune_search.cpp
   tune/tune_io.cpp
   model/verdict.cpp
 )
