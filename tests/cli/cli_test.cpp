@@ -26,20 +26,9 @@ namespace {
 using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
-const fs::path& workDir() {
-  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-cli-test");
-  return dir;
-}
-
-// Runs kjosim-cli with args (a shell fragment) in the work folder, with a private user folder.
-Result cli(const std::string& args) {
-  return kjosim::test::runShell(workDir(), "KJOSIM_USER_DIR='" + (workDir() / "user").string() +
-                                               "' '" KJOSIM_CLI "' " + args);
-}
-
-void write(const std::string& name, const std::string& text) {
-  std::ofstream(workDir() / name) << text;
-}
+// kjosim-cli in the work folder, with a private user folder.
+const kjosim::test::CliFolder work("kjosim-cli-test", KJOSIM_CLI, "",
+                                   kjosim::test::CliFolder::UserDir::Private);
 
 std::size_t lines(const std::string& s) {
   return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
@@ -48,7 +37,7 @@ std::size_t lines(const std::string& s) {
 }  // namespace
 
 TEST_CASE("run: the default scenario, metrics on stdout and in --metrics, CSV", "[cli]") {
-  const Result r = cli("run --out run.csv --metrics m.json");
+  const Result r = work.cli("run --out run.csv --metrics m.json");
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK(r.err.empty());
@@ -63,8 +52,8 @@ TEST_CASE("run: the default scenario, metrics on stdout and in --metrics, CSV", 
              Catch::Contains("chattering burst") && Catch::Contains("second from 19.00 s"));
   CHECK(m["peak_current_A"].get<double>() == Approx(8.0));
   CHECK(m["final_psi"].size() == 4);
-  CHECK(nlohmann::json::parse(slurp(workDir() / "m.json")) == m);
-  std::istringstream csv(slurp(workDir() / "run.csv"));
+  CHECK(nlohmann::json::parse(slurp(work.dir() / "m.json")) == m);
+  std::istringstream csv(slurp(work.dir() / "run.csv"));
   std::string header;
   std::getline(csv, header);
   CHECK(header ==
@@ -74,14 +63,14 @@ TEST_CASE("run: the default scenario, metrics on stdout and in --metrics, CSV", 
   std::string row;
   std::getline(csv, row);
   CHECK_THAT(row, Catch::StartsWith("0,0.7853981633974483,0,"));
-  CHECK(lines(slurp(workDir() / "run.csv")) == 20002);
-  CHECK_FALSE(fs::exists(workDir() / "run.csv.partial"));
+  CHECK(lines(slurp(work.dir() / "run.csv")) == 20002);
+  CHECK_FALSE(fs::exists(work.dir() / "run.csv.partial"));
 }
 
 TEST_CASE("run: two runs give identical bytes", "[cli]") {
-  REQUIRE(cli("run --duration 5 --out a.csv --switching sign").code == 0);
-  REQUIRE(cli("run --duration 5 --out b.csv --switching sign").code == 0);
-  CHECK(slurp(workDir() / "a.csv") == slurp(workDir() / "b.csv"));
+  REQUIRE(work.cli("run --duration 5 --out a.csv --switching sign").code == 0);
+  REQUIRE(work.cli("run --duration 5 --out b.csv --switching sign").code == 0);
+  CHECK(slurp(work.dir() / "a.csv") == slurp(work.dir() / "b.csv"));
 }
 
 namespace {
@@ -196,17 +185,17 @@ TEST_CASE("run: every option and every --set name changes the field it names", "
     if (c.context) c.context(without), c.context(with);
     c.set(with);
     const InProcess expected = runInProcess(with), unchanged = runInProcess(without);
-    fs::remove(workDir() / "opt.csv");
+    fs::remove(work.dir() / "opt.csv");
     const std::string duration =
         c.args.find("--duration") == std::string::npos ? "--duration 0.3 " : "";
-    const Result r = cli("run " + duration + c.args + " --out opt.csv --metrics opt.json");
+    const Result r = work.cli("run " + duration + c.args + " --out opt.csv --metrics opt.json");
     CAPTURE(r.err);
     REQUIRE(r.code == 0);
     auto m = nlohmann::json::parse(r.out);
     m.erase("wall_time_s");
-    CHECK(slurp(workDir() / "opt.csv") == expected.csv);
+    CHECK(slurp(work.dir() / "opt.csv") == expected.csv);
     CHECK(m == expected.metrics);
-    auto file_metrics = nlohmann::json::parse(slurp(workDir() / "opt.json"));
+    auto file_metrics = nlohmann::json::parse(slurp(work.dir() / "opt.json"));
     file_metrics.erase("wall_time_s");
     CHECK(file_metrics == m);  // --metrics writes the same object
     CHECK(expected.csv != unchanged.csv);
@@ -214,10 +203,10 @@ TEST_CASE("run: every option and every --set name changes the field it names", "
 }
 
 TEST_CASE("run --session: the GUI's session file", "[cli]") {
-  write("session.json", R"({"kind": "session", "version": 1, "profile": "paediatric",
+  work.write("session.json", R"({"kind": "session", "version": 1, "profile": "paediatric",
     "trajectory": {"type": "waypoints", "waypoints": [[0, 40], [3, 80], [6, 40]], "repeat": true},
     "controller": {"type": "itsmc"}, "run": {"duration_s": 3}})");
-  const Result r = cli("run --session session.json --out session.csv");
+  const Result r = work.cli("run --session session.json --out session.csv");
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK(nlohmann::json::parse(r.out)["steps"] == 3001);
@@ -229,25 +218,26 @@ TEST_CASE("run --session: the GUI's session file", "[cli]") {
   sc.trajectory.repeat = true;
   sc.controller.type = kjosim::ControllerType::Itsmc;
   sc.run.duration_s = 3;
-  CHECK(slurp(workDir() / "session.csv") == runInProcess(sc).csv);
+  CHECK(slurp(work.dir() / "session.csv") == runInProcess(sc).csv);
   // Flags override the session.
-  REQUIRE(cli("run --session session.json --duration 1 --set rho=4 --out session.csv").code == 0);
+  REQUIRE(work.cli("run --session session.json --duration 1 --set rho=4 --out session.csv").code ==
+          0);
   sc.run.duration_s = 1;
   sc.controller.rho = 4;
-  CHECK(slurp(workDir() / "session.csv") == runInProcess(sc).csv);
+  CHECK(slurp(work.dir() / "session.csv") == runInProcess(sc).csv);
 }
 
 TEST_CASE("validate: hostile text is refused and never printed raw", "[cli]") {
   // ESC sequences, a bidi override, C1, NUL and newlines in names, ids, keys, a change's name
   // and a token: refused, and the messages quoting them escape each as \u{...}.
-  write("hostile-p.json", R"({"kind": "profile", "name": "\u001b]0;owned\u0007x",
+  work.write("hostile-p.json", R"({"kind": "profile", "name": "\u001b]0;owned\u0007x",
     "patient": {"id": "\u202eevil", "body_mass_kg": 70, "height_m": 1.7,
                 "\u001b[2Jkey\u009b": 1}})");
-  write("hostile-s.json", R"({"kind": "session", "profile": "reference-adult",
+  work.write("hostile-s.json", R"({"kind": "session", "profile": "reference-adult",
     "trajectory": {"type": "sinusoid", "name": "a\u0000b\nc"},
     "controller": {"switching": "\u001b[31msign"},
     "controller_changes": [[1, "k\u001b[0m\u202e", 1.5], [2, "switching", "\u009b1m"]]})");
-  const Result r = cli("validate hostile-p.json hostile-s.json");
+  const Result r = work.cli("validate hostile-p.json hostile-s.json");
   CHECK(r.code == 2);
   const std::string all = r.out + r.err;
   INFO(all);
@@ -268,10 +258,10 @@ TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") 
   struct Case {
     std::string args, expected_line;
   };
-  write("bad-profile.json",
-        R"({"kind": "profile", "name": "x", "patient": {"body_mass_kg": -3, "height_m": 10},
+  work.write("bad-profile.json",
+             R"({"kind": "profile", "name": "x", "patient": {"body_mass_kg": -3, "height_m": 10},
     "orthosis": {}, "drive": {"km_Nm_per_A": 0, "i_max_A": 8}})");
-  write("bad-traj.csv", "t_s,theta_deg\n0,10\n0.5,x\n");
+  work.write("bad-traj.csv", "t_s,theta_deg\n0,10\n0.5,x\n");
   const std::vector<Case> cases = {
       {"run --bogus", "kjosim-cli: The following argument was not expected: --bogus"},
       {"frobnicate",
@@ -307,48 +297,48 @@ TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") 
   };
   for (const auto& c : cases) {
     CAPTURE(c.args);
-    const Result r = cli(c.args);
+    const Result r = work.cli(c.args);
     CAPTURE(r.err);
     CHECK(r.code == 2);
     CHECK(r.out.empty());
     CHECK_THAT(r.err, Catch::Contains(c.expected_line));
   }
   // All problems of a file at once, one line each.
-  const Result r = cli("run --profile bad-profile.json");
+  const Result r = work.cli("run --profile bad-profile.json");
   CHECK(lines(r.err) == 3);
   CHECK_THAT(r.err, Catch::Contains("patient.height_m: must be >= 0.8 and <= 2.3 m (got 10)"));
   CHECK_THAT(r.err, Catch::Contains("drive.km_Nm_per_A: must be > 0 and <= 100 N m/A (got 0)"));
 }
 
 TEST_CASE("Run aborted: exit 3, time and signal, no complete-looking CSV", "[cli]") {
-  fs::remove(workDir() / "abort.csv");
-  const Result r = cli(
+  fs::remove(work.dir() / "abort.csv");
+  const Result r = work.cli(
       "run --set gamma=10000 --set Mbar=0.001 --set i_max=100 --out abort.csv --metrics am.json");
   CHECK(r.code == 3);
   CHECK(r.out.empty());
   CHECK_THAT(r.err, Catch::StartsWith("kjosim-cli: run aborted at t = 0.084 s: psi_2 = "));
   CHECK_THAT(r.err,
              Catch::Contains("rows recorded up to then are in abort.csv.aborted (not abort.csv)"));
-  CHECK_FALSE(fs::exists(workDir() / "abort.csv"));
-  CHECK_FALSE(fs::exists(workDir() / "am.json"));
-  CHECK(lines(slurp(workDir() / "abort.csv.aborted")) == 1 + 84);
+  CHECK_FALSE(fs::exists(work.dir() / "abort.csv"));
+  CHECK_FALSE(fs::exists(work.dir() / "am.json"));
+  CHECK(lines(slurp(work.dir() / "abort.csv.aborted")) == 1 + 84);
 }
 
 TEST_CASE("validate and profiles", "[cli]") {
-  Result r =
-      cli("validate '" KJOSIM_TEST_PROFILES_DIR "/reference-adult.json' '" KJOSIM_TEST_PROFILES_DIR
-          "/trajectories/paper-sinusoid.json' '" KJOSIM_TEST_PROFILES_DIR
-          "/trajectories/recorded-swing.csv'");
+  Result r = work.cli("validate '" KJOSIM_TEST_PROFILES_DIR
+                      "/reference-adult.json' '" KJOSIM_TEST_PROFILES_DIR
+                      "/trajectories/paper-sinusoid.json' '" KJOSIM_TEST_PROFILES_DIR
+                      "/trajectories/recorded-swing.csv'");
   INFO(r.err);
   CHECK(r.code == 0);
   CHECK(lines(r.out) == 3);
   CHECK_THAT(r.out,
              Catch::Contains("reference-adult.json: ok (profile \"Reference adult (paper §5)\")"));
-  write("fast.json", R"({"kind": "trajectory", "type": "sinusoid", "frequency_Hz": 2})");
-  write("nokind.json", R"({"name": "x"})");
-  write("session-bad.json",
-        R"({"kind": "session", "profile": "reference-adult", "trajectory": "fast.json"})");
-  r = cli(
+  work.write("fast.json", R"({"kind": "trajectory", "type": "sinusoid", "frequency_Hz": 2})");
+  work.write("nokind.json", R"({"name": "x"})");
+  work.write("session-bad.json",
+             R"({"kind": "session", "profile": "reference-adult", "trajectory": "fast.json"})");
+  r = work.cli(
       "validate fast.json nokind.json session-bad.json bad-profile.json '" KJOSIM_TEST_PROFILES_DIR
       "/paediatric.json'");
   CHECK(r.code == 2);
@@ -360,35 +350,36 @@ TEST_CASE("validate and profiles", "[cli]") {
   CHECK_THAT(r.err,
              Catch::Contains(
                  "session-bad.json: trajectory: velocity 377.0 deg/s exceeds the 180 deg/s limit"));
-  r = cli("profiles");
+  r = work.cli("profiles");
   CHECK(r.code == 0);
   for (const char* name :
        {"reference-adult", "small-elderly", "large-adult", "paediatric", "spastic-adult"}) {
     CHECK_THAT(r.out, Catch::Contains(name));
   }
-  fs::create_directories(workDir() / "user");
-  write("user/my-patient.json", slurp(fs::path(KJOSIM_TEST_PROFILES_DIR) / "small-elderly.json"));
-  write("user/broken.json", "{");
-  r = cli("profiles");
+  fs::create_directories(work.dir() / "user");
+  work.write("user/my-patient.json",
+             slurp(fs::path(KJOSIM_TEST_PROFILES_DIR) / "small-elderly.json"));
+  work.write("user/broken.json", "{");
+  r = work.cli("profiles");
   CHECK_THAT(r.out, Catch::Contains("my-patient             user"));
   CHECK_THAT(r.out, Catch::Contains("broken                 user     invalid:"));
-  CHECK(cli("run --profile my-patient --duration 1").code == 0);
-  CHECK(cli("--help").code == 0);
-  const std::string schema = cli("schema").out;
+  CHECK(work.cli("run --profile my-patient --duration 1").code == 0);
+  CHECK(work.cli("--help").code == 0);
+  const std::string schema = work.cli("schema").out;
   CHECK_THAT(schema, Catch::Contains("| `patient.body_mass_kg` |"));
   // docs/schema.md is this output; regenerate it with `kjosim-cli schema > docs/schema.md`.
   CHECK(schema == slurp(fs::path(KJOSIM_TEST_PROFILES_DIR) / ".." / "docs" / "schema.md"));
 }
 
 TEST_CASE("run: the verdict and its reasons close the metrics JSON", "[cli]") {
-  const Result ok = cli("run --duration 5");
+  const Result ok = work.cli("run --duration 5");
   REQUIRE(ok.code == 0);
   // The contract's keys keep their order; the verdict comes after all of them.
   CHECK(ok.out.find("\"duration_s\":") < ok.out.find("\"ts_bound_note\":"));
   CHECK(ok.out.find("\"ts_bound_note\":") < ok.out.find("\"verdict\":\"ok\""));
   CHECK(ok.out.find("\"verdict\":") < ok.out.find("\"verdict_reasons\":[]"));
   // The plain sign chatters (paper Fig. 7): not OK, said with the time it began.
-  const Result sign = cli("run --duration 5 --switching sign");
+  const Result sign = work.cli("run --duration 5 --switching sign");
   REQUIRE(sign.code == 0);
   const auto m = nlohmann::json::parse(sign.out);
   CHECK(m["verdict"] == "not_ok");

@@ -1,33 +1,28 @@
 // kjosim-cli run --session applies a session's controller_changes: a run whose gains were changed
 // live (as the GUI's engine thread does, between two steps) and the CLI run of the session that
 // records those changes give byte-identical CSV files.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "engine/io/io.h"
 #include "engine/io/recorder.h"
 #include "engine/run/simulator.h"
 
+#include "../support/process.h"
+
 namespace fs = std::filesystem;
 using namespace kjosim;
 
+using kjosim::test::slurp;
+
 namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
+const kjosim::test::CliFolder work("kjosim-cli-changes", KJOSIM_CLI, "",
+                                   kjosim::test::CliFolder::UserDir::Private);
 }  // namespace
 
 TEST_CASE("kjosim-cli run --session replays recorded live changes bit for bit", "[cli][changes]") {
-  char tmpl[] = "/tmp/kjosim-cli-changes-XXXXXX";
-  REQUIRE(mkdtemp(tmpl) != nullptr);
-  const fs::path dir(tmpl);
+  const fs::path& dir = work.dir();
   Problems problems;
   auto profile =
       loadProfile(std::string(KJOSIM_TEST_PROFILES_DIR) + "/spastic-adult.json", problems);
@@ -54,13 +49,9 @@ TEST_CASE("kjosim-cli run --session replays recorded live changes bit for bit", 
   std::string err;
   REQUIRE(writeFileAtomically((dir / "s.json").string(), sessionToJson(session), &err));
 
-  const std::string cmd =
-      "cd '" + dir.string() + "' && KJOSIM_USER_DIR='" + (dir / "user").string() +
-      "' '" KJOSIM_CLI "' run --session s.json --out run.csv >out.txt 2>err.txt";
-  const int status = std::system(cmd.c_str());
-  REQUIRE(WIFEXITED(status));
-  INFO(slurp(dir / "err.txt"));
-  REQUIRE(WEXITSTATUS(status) == 0);
+  const kjosim::test::ProcessResult r = work.cli("run --session s.json --out run.csv");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
   const std::string cli_csv = slurp(dir / "run.csv");
   CHECK(cli_csv.size() == live_csv.size());
   CHECK(cli_csv == live_csv);
@@ -68,10 +59,7 @@ TEST_CASE("kjosim-cli run --session replays recorded live changes bit for bit", 
   // Without the changes the CLI run differs (the comparison is not vacuous).
   session.controller_changes.clear();
   REQUIRE(writeFileAtomically((dir / "plain.json").string(), sessionToJson(session), &err));
-  const std::string plain =
-      "cd '" + dir.string() + "' && KJOSIM_USER_DIR='" + (dir / "user").string() +
-      "' '" KJOSIM_CLI "' run --session plain.json --out plain.csv >/dev/null 2>&1";
-  REQUIRE(std::system(plain.c_str()) == 0);
+  REQUIRE(work.cli("run --session plain.json --out plain.csv").code == 0);
   CHECK(slurp(dir / "plain.csv") != live_csv);
   fs::remove_all(dir);
 }

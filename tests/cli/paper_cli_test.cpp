@@ -22,14 +22,7 @@ namespace {
 using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
-const fs::path& workDir() {
-  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-paper-test");
-  return dir;
-}
-
-Result cli(const std::string& env, const std::string& args) {
-  return kjosim::test::runShell(workDir(), env + " '" KJOSIM_CLI "' " + args);
-}
+const kjosim::test::CliFolder work("kjosim-paper-test", KJOSIM_CLI);
 
 bool haveGnuplot() {
   return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
@@ -112,11 +105,11 @@ const double kPi = 3.141592653589793;
 
 TEST_CASE("paper --out: data, scripts, figures, captions and claims of Figs. 3-9", "[paper]") {
   // One run for the files and the --claims table (a sanitizer build is slow).
-  const Result r = cli("", "paper --claims --out figs");
+  const Result r = work.cli("paper --claims --out figs");
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK_THAT(r.out, Catch::StartsWith("| claim of the paper |"));
-  const fs::path dir = workDir() / "figs";
+  const fs::path dir = work.dir() / "figs";
 
   const Csv f3 = readCsv(dir / "fig3_sliding_mode_error.csv", "t_s,e_integer_rad,e_fractional_rad");
   CHECK(f3.rows.size() == 10001);  // 10 s at 1 ms
@@ -199,11 +192,11 @@ TEST_CASE("paper --out: data, scripts, figures, captions and claims of Figs. 3-9
 
 TEST_CASE("paper --out without gnuplot: the CSVs, and a message saying how to draw them",
           "[paper]") {
-  const Result r = cli("KJOSIM_GNUPLOT=/nonexistent/gnuplot", "paper --out nognuplot");
+  const Result r = work.cli("paper --out nognuplot", "KJOSIM_GNUPLOT=/nonexistent/gnuplot");
   REQUIRE(r.code == 0);
   CHECK_THAT(r.err, Catch::Contains("gnuplot was not found, so no PNG was drawn"));
   CHECK_THAT(r.err, Catch::Contains("apt-get install gnuplot-nox"));
-  const fs::path dir = workDir() / "nognuplot";
+  const fs::path dir = work.dir() / "nognuplot";
   for (const char* csv :
        {"fig3_sliding_mode_error.csv", "fig4_decay_2d.csv", "fig5_position.csv",
         "fig6_surface_error.csv", "fig7_sign.csv", "fig8_estimates.csv", "fig9_current.csv"}) {
@@ -214,7 +207,7 @@ TEST_CASE("paper --out without gnuplot: the CSVs, and a message saying how to dr
 }
 
 TEST_CASE("paper: neither --out nor --claims is a usage error", "[paper]") {
-  const Result none = cli("", "paper");
+  const Result none = work.cli("paper");
   CHECK(none.code == 2);
   CHECK_THAT(none.err, Catch::Contains("give --out DIR"));
 }

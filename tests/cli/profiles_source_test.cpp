@@ -12,15 +12,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path& workDir() {
-  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-profiles-source-test");
-  return dir;
-}
+// Without the data variables of the environment the test runs in: each case sets its own.
+const kjosim::test::CliFolder work("kjosim-profiles-source-test", KJOSIM_CLI,
+                                   "env -u KJOSIM_PROFILES_DIR -u KJOSIM_DATA_DIR ");
 
 kjosim::test::ProcessResult profiles(const std::string& env) {
-  return kjosim::test::runShell(workDir(), "env -u KJOSIM_PROFILES_DIR -u KJOSIM_DATA_DIR " + env +
-                                               " KJOSIM_USER_DIR=/nonexistent '" KJOSIM_CLI
-                                               "' profiles");
+  return work.cli("profiles", env + " KJOSIM_USER_DIR=/nonexistent");
 }
 
 }  // namespace
@@ -35,7 +32,7 @@ TEST_CASE("profiles: the build tree's profiles, found through the marker", "[cli
 }
 
 TEST_CASE("profiles: $KJOSIM_DATA_DIR and $KJOSIM_PROFILES_DIR say so", "[cli][data]") {
-  const fs::path data = workDir() / "data";
+  const fs::path data = work.dir() / "data";
   fs::create_directories(data / "profiles");
   fs::copy_file(fs::path(KJOSIM_TEST_PROFILES_DIR) / "paediatric.json",
                 data / "profiles" / "only-child.json", fs::copy_options::overwrite_existing);

@@ -23,21 +23,8 @@ namespace {
 using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
-const fs::path& workDir() {
-  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-study-test");
-  return dir;
-}
-
-const std::string kEnv =
-    "KJOSIM_PROFILES_DIR='" KJOSIM_TEST_PROFILES_DIR "' KJOSIM_USER_DIR=/nonexistent ";
-
-Result cli(const std::string& args) {
-  return kjosim::test::runShell(workDir(), kEnv + "'" KJOSIM_CLI "' " + args);
-}
-
-void write(const std::string& name, const std::string& text) {
-  std::ofstream(workDir() / name) << text;
-}
+const std::string& kEnv = kjosim::test::kBundledProfilesOnly;
+const kjosim::test::CliFolder work("kjosim-study-test", KJOSIM_CLI, kEnv);
 
 /// A short study (0.5 s runs) of 10 members x 2 grid points.
 std::string studyJson(const std::string& extra_base = "",
@@ -104,73 +91,74 @@ double jsonNumber(const std::string& json, const std::string& key) {
 }  // namespace
 
 TEST_CASE("study: the same bytes at --jobs 1 and --jobs 2", "[study-cli]") {
-  write("s.json", studyJson());
-  const Result a = cli("study s.json --jobs 1 --out j1");
+  work.write("s.json", studyJson());
+  const Result a = work.cli("study s.json --jobs 1 --out j1");
   INFO(a.err);
   REQUIRE(a.code == 0);
   CHECK(a.err.find('\r') == std::string::npos);  // no progress line: stderr is not a terminal
   CHECK_THAT(a.out, Catch::Contains("runs"));
-  REQUIRE(cli("study s.json --jobs 2 --out j2").code == 0);
+  REQUIRE(work.cli("study s.json --jobs 2 --out j2").code == 0);
   for (const auto& f : kOutputs) {
     INFO(f);
-    REQUIRE(fs::exists(workDir() / "j1" / f));
-    CHECK(slurp(workDir() / "j1" / f) == slurp(workDir() / "j2" / f));
+    REQUIRE(fs::exists(work.dir() / "j1" / f));
+    CHECK(slurp(work.dir() / "j1" / f) == slurp(work.dir() / "j2" / f));
   }
-  const auto rows = readMembers(workDir() / "j1" / "members.csv");
+  const auto rows = readMembers(work.dir() / "j1" / "members.csv");
   REQUIRE(rows.size() == 20);
   CHECK(rows[0].at("member") == "0");
   CHECK(rows[0].at("patient.body_mass_kg") == "70");  // member 0: the nominal profile
   CHECK(rows[10].at("controller.rho") == "4");
-  CHECK_THAT(slurp(workDir() / "j1" / "summary.json"), Catch::Contains("\"complete\": true"));
+  CHECK_THAT(slurp(work.dir() / "j1" / "summary.json"), Catch::Contains("\"complete\": true"));
   // The plain-words verdict on stdout is summary.json's "summary", word for word.
-  const auto summary = nlohmann::json::parse(slurp(workDir() / "j1" / "summary.json"));
+  const auto summary = nlohmann::json::parse(slurp(work.dir() / "j1" / "summary.json"));
   CHECK(a.out == summary.at("summary").get<std::string>() + "\n");
   // A grid: the line over all runs first, its counts per level.
   CHECK(std::regex_search(a.out, std::regex(R"(^(All 20|\d+ of 20) runs \(\d+ grid points)")));
 }
 
 TEST_CASE("study-merge: three shards = the unsharded study, byte for byte", "[study-cli]") {
-  write("s.json", studyJson());
-  REQUIRE(cli("study s.json --jobs 2 --out whole").code == 0);
+  work.write("s.json", studyJson());
+  REQUIRE(work.cli("study s.json --jobs 2 --out whole").code == 0);
   for (int k = 1; k <= 3; ++k) {
-    const Result r = cli("study s.json --jobs 2 --shard " + std::to_string(k) + "/3 --out shard" +
-                         std::to_string(k));
+    const Result r = work.cli("study s.json --jobs 2 --shard " + std::to_string(k) +
+                              "/3 --out shard" + std::to_string(k));
     INFO(r.err);
     REQUIRE(r.code == 0);
-    CHECK_THAT(slurp(workDir() / ("shard" + std::to_string(k)) / "summary.json"),
+    CHECK_THAT(slurp(work.dir() / ("shard" + std::to_string(k)) / "summary.json"),
                Catch::Contains("\"complete\": false"));
   }
-  const Result m = cli("study-merge shard3 shard1 shard2 --out merged");
+  const Result m = work.cli("study-merge shard3 shard1 shard2 --out merged");
   INFO(m.err);
   REQUIRE(m.code == 0);
   for (const auto& f : kOutputs) {
     INFO(f);
-    CHECK(slurp(workDir() / "merged" / f) == slurp(workDir() / "whole" / f));
+    CHECK(slurp(work.dir() / "merged" / f) == slurp(work.dir() / "whole" / f));
   }
   // A missing shard is refused, naming the first missing run.
-  const Result partial = cli("study-merge shard1 shard2 --out partial");
+  const Result partial = work.cli("study-merge shard1 shard2 --out partial");
   CHECK(partial.code == 2);
   CHECK_THAT(partial.err, Catch::Contains("runs are in none of the folders (first: run 2)"));
   // So is a shard given twice, and a shard of another study.
-  CHECK_THAT(cli("study-merge shard1 shard1 --out twice").err, Catch::Contains("appears twice"));
-  write("other.json", studyJson("", R"([{"name": "rho", "values": [2, 5]}])"));
-  REQUIRE(cli("study other.json --shard 2/3 --out other2").code == 0);
-  CHECK_THAT(cli("study-merge shard1 other2 shard3 --out mixed").err,
+  CHECK_THAT(work.cli("study-merge shard1 shard1 --out twice").err,
+             Catch::Contains("appears twice"));
+  work.write("other.json", studyJson("", R"([{"name": "rho", "values": [2, 5]}])"));
+  REQUIRE(work.cli("study other.json --shard 2/3 --out other2").code == 0);
+  CHECK_THAT(work.cli("study-merge shard1 other2 shard3 --out mixed").err,
              Catch::Contains("is another study than shard1/study.json"));
 }
 
 TEST_CASE("study: worst-session.json and --export-member rerun with the same metrics",
           "[study-cli]") {
-  write("s.json", studyJson());
-  REQUIRE(cli("study s.json --out w").code == 0);
-  const auto rows = readMembers(workDir() / "w" / "members.csv");
-  const std::string summary = slurp(workDir() / "w" / "summary.json");
+  work.write("s.json", studyJson());
+  REQUIRE(work.cli("study s.json --out w").code == 0);
+  const auto rows = readMembers(work.dir() / "w" / "members.csv");
+  const std::string summary = slurp(work.dir() / "w" / "summary.json");
   const long long worst = static_cast<long long>(jsonNumber(summary, "run"));
-  REQUIRE(cli("study s.json --export-member 13 --out w").code == 0);
+  REQUIRE(work.cli("study s.json --export-member 13 --out w").code == 0);
   for (const auto& [run, session] : std::vector<std::pair<long long, std::string>>{
            {worst, "w/worst-session.json"}, {13, "w/member-13.json"}}) {
     INFO(session);
-    const Result r = cli("run --session " + session);
+    const Result r = work.cli("run --session " + session);
     REQUIRE(r.code == 0);
     const auto& row = rows[static_cast<std::size_t>(run)];
     REQUIRE(row.at("run") == std::to_string(run));
@@ -182,7 +170,7 @@ TEST_CASE("study: worst-session.json and --export-member rerun with the same met
     }
     CHECK_THAT(r.out, Catch::Contains("\"verdict\":\"" + row.at("verdict") + "\""));
   }
-  const Result bad = cli("study s.json --export-member 20 --out w");
+  const Result bad = work.cli("study s.json --export-member 20 --out w");
   CHECK(bad.code == 2);
   CHECK_THAT(bad.err, Catch::Contains("--export-member: must be a run from 0 to 19 (got 20)"));
 }
@@ -208,15 +196,15 @@ TEST_CASE("study: bad study files and options are refused with exit 2", "[study-
   };
   for (const auto& c : cases) {
     INFO(c.message);
-    write("bad.json", c.file_text);
-    const Result r = cli("study bad.json --out bad-out " + c.args);
+    work.write("bad.json", c.file_text);
+    const Result r = work.cli("study bad.json --out bad-out " + c.args);
     CHECK(r.code == 2);
     CHECK_THAT(r.err, Catch::Contains(c.message));
-    CHECK_FALSE(fs::exists(workDir() / "bad-out" / "summary.json"));
+    CHECK_FALSE(fs::exists(work.dir() / "bad-out" / "summary.json"));
   }
-  CHECK(cli("study nonexistent.json --out x").err.find("nonexistent.json: cannot be read") !=
+  CHECK(work.cli("study nonexistent.json --out x").err.find("nonexistent.json: cannot be read") !=
         std::string::npos);
-  CHECK(cli("study bad.json").code == 2);  // --out is required
+  CHECK(work.cli("study bad.json").code == 2);  // --out is required
 }
 
 TEST_CASE("study: a faulting run is reported, the study completes", "[study-cli]") {
@@ -227,11 +215,11 @@ TEST_CASE("study: a faulting run is reported, the study completes", "[study-cli]
   text.replace(text.find("\"members\": 10"), 13, "\"members\": 2 ");
   text.replace(text.find("{\"field\": \"drive.km_Nm_per_A\", \"range\": [7.6, 8.4]}"), 51,
                "{\"field\": \"drive.i_max_A\", \"range\": [90.0, 100.0]}");
-  write("fault.json", text);
-  const Result r = cli("study fault.json --out f");
+  work.write("fault.json", text);
+  const Result r = work.cli("study fault.json --out f");
   INFO(r.err);
   REQUIRE(r.code == 0);
-  const auto rows = readMembers(workDir() / "f" / "members.csv");
+  const auto rows = readMembers(work.dir() / "f" / "members.csv");
   REQUIRE(rows.size() == 4);
   bool aborted = false;
   for (const auto& row : rows) {
@@ -242,46 +230,46 @@ TEST_CASE("study: a faulting run is reported, the study completes", "[study-cli]
     }
   }
   CHECK(aborted);
-  CHECK_THAT(slurp(workDir() / "f" / "summary.json"), Catch::Contains("\"verdict\": \"not_ok\""));
+  CHECK_THAT(slurp(work.dir() / "f" / "summary.json"), Catch::Contains("\"verdict\": \"not_ok\""));
 }
 
 TEST_CASE("study: Ctrl-C cancels cleanly and writes nothing", "[study-cli]") {
   // Runs of 3600 s (3.6e6 steps, over a second each even on a fast machine): the signal comes
   // 0.7 s after the start, before any run can finish, whatever the machine's speed.
-  write("long.json", studyJson("", "[]", 3600.0));
+  work.write("long.json", studyJson("", "[]", 3600.0));
   const Result r =
-      kjosim::test::runShell(workDir(), "{ " + kEnv +
-                                            "'" KJOSIM_CLI
-                                            "' study long.json --jobs 2 --out cancelled & "
-                                            "pid=$!; sleep 0.7; kill -INT $pid; wait $pid; }");
+      kjosim::test::runShell(work.dir(), "{ " + kEnv +
+                                             "'" KJOSIM_CLI
+                                             "' study long.json --jobs 2 --out cancelled & "
+                                             "pid=$!; sleep 0.7; kill -INT $pid; wait $pid; }");
   CHECK(r.code == 130);
   CHECK_THAT(r.err, Catch::Contains("study cancelled after 0 runs; nothing written"));
-  CHECK_FALSE(fs::exists(workDir() / "cancelled" / "members.csv"));
-  CHECK_FALSE(fs::exists(workDir() / "cancelled" / "summary.json"));
+  CHECK_FALSE(fs::exists(work.dir() / "cancelled" / "members.csv"));
+  CHECK_FALSE(fs::exists(work.dir() / "cancelled" / "summary.json"));
 }
 
 TEST_CASE("study: validate checks study files; the progress line shows on a terminal",
           "[study-cli]") {
-  write("s.json", studyJson());
-  const Result ok = cli("validate s.json");
+  work.write("s.json", studyJson());
+  const Result ok = work.cli("validate s.json");
   CHECK(ok.code == 0);
   CHECK_THAT(ok.out, Catch::Contains("s.json: ok (study \"cli test\", 20 runs)"));
-  write("bad.json", R"({"kind": "study", "members": 3})");
-  const Result bad = cli("validate bad.json");
+  work.write("bad.json", R"({"kind": "study", "members": 3})");
+  const Result bad = work.cli("validate bad.json");
   CHECK(bad.code == 2);
   CHECK_THAT(bad.err, Catch::Contains("bad.json: base: is missing (required)"));
-  write("kindless.json", R"({"members": 3})");
-  CHECK_THAT(cli("validate kindless.json").err,
+  work.write("kindless.json", R"({"members": 3})");
+  CHECK_THAT(work.cli("validate kindless.json").err,
              Catch::Contains("kind: is missing (required): must be \"profile\", \"trajectory\", "
                              "\"session\" or \"study\""));
   // Not a terminal: no progress line (every other test here runs without one).
-  const Result quiet = cli("study s.json --out quiet");
+  const Result quiet = work.cli("study s.json --out quiet");
   CHECK(quiet.code == 0);
   CHECK(quiet.err.find("runs/s") == std::string::npos);
   // script(1) gives the command a pseudo-terminal: stderr is then a terminal.
   if (std::system("command -v script >/dev/null 2>&1") != 0) return;
   const Result tty = kjosim::test::runShell(
-      workDir(), "script -qec \"" + kEnv + "'" KJOSIM_CLI "' study s.json --out tty\" /dev/null");
+      work.dir(), "script -qec \"" + kEnv + "'" KJOSIM_CLI "' study s.json --out tty\" /dev/null");
   CHECK(tty.code == 0);
   CHECK_THAT(tty.out, Catch::Contains("study: 20/20 runs, "));
   CHECK_THAT(tty.out, Catch::Contains(" s left"));
@@ -289,7 +277,7 @@ TEST_CASE("study: validate checks study files; the progress line shows on a term
 
 TEST_CASE("study: kjosim-cli schema lists the study fields from the table the reader checks",
           "[study-cli]") {
-  const Result schema = cli("schema");
+  const Result schema = work.cli("schema");
   REQUIRE(schema.code == 0);
   const std::string& doc = schema.out;
   CHECK_THAT(doc, Catch::Contains("## Study (`\"kind\": \"study\"`)"));
@@ -302,16 +290,16 @@ TEST_CASE("study: kjosim-cli schema lists the study fields from the table the re
   // The rules the table shows are the ones a file is refused by.
   std::string text = studyJson();
   text.replace(text.find("\"members\": 10"), 13, "\"members\": 100001");
-  write("many.json", text);
-  CHECK_THAT(cli("validate many.json").err,
+  work.write("many.json", text);
+  CHECK_THAT(work.cli("validate many.json").err,
              Catch::Contains("many.json: members: must be a whole number from 1 to 100000 (got "
                              "100001)"));
   text = studyJson();
   text.replace(text.find("\"sampling\"") == std::string::npos ? text.find("\"seed\"")
                                                               : text.find("\"sampling\""),
                6, "\"sampling\": \"sobol\", \"seed\"");
-  write("sobol.json", text);
-  CHECK_THAT(cli("validate sobol.json").err,
+  work.write("sobol.json", text);
+  CHECK_THAT(work.cli("validate sobol.json").err,
              Catch::Contains("sobol.json: sampling: must be one of \"lhs\", \"random\" (got "
                              "\"sobol\")"));
 }

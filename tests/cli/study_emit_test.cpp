@@ -22,24 +22,8 @@ namespace {
 using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
-const fs::path& workDir() {
-  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-emit-test");
-  return dir;
-}
-
-const std::string kEnv =
-    "KJOSIM_PROFILES_DIR='" KJOSIM_TEST_PROFILES_DIR "' KJOSIM_USER_DIR=/nonexistent ";
-
-Result sh(const std::string& command) {
-  return kjosim::test::runShell(workDir(), kEnv + command);
-}
-Result cli(const std::string& args) {
-  return sh("'" KJOSIM_CLI "' " + args);
-}
-
-void write(const fs::path& name, const std::string& text) {
-  std::ofstream(workDir() / name) << text;
-}
+const kjosim::test::CliFolder work("kjosim-emit-test", KJOSIM_CLI,
+                                   kjosim::test::kBundledProfilesOnly);
 
 /// A short study: `members` members x the rho grid points of `duration_s` runs of the seated
 /// extension.
@@ -63,8 +47,8 @@ const std::vector<std::string> kCompared = {"members.csv", "summary.json", "enve
 void requireSameStudy(const fs::path& a, const fs::path& b) {
   for (const auto& f : kCompared) {
     INFO(f);
-    REQUIRE(fs::exists(workDir() / a / f));
-    CHECK(slurp(workDir() / a / f) == slurp(workDir() / b / f));
+    REQUIRE(fs::exists(work.dir() / a / f));
+    CHECK(slurp(work.dir() / a / f) == slurp(work.dir() / b / f));
   }
 }
 
@@ -76,24 +60,24 @@ bool contains(const std::string& text, const std::string& part) {
 
 TEST_CASE("study --emit slurm: the array, the merge job, submit.sh and their #SBATCH lines",
           "[study-emit]") {
-  write("s.json", studyJson());
-  const Result r =
-      cli("study s.json --emit slurm --shards 4 --jobs 2 --out sl --sbatch partition=short "
-          "--sbatch --time=02:00:00 --sbatch account=rehab --setup 'export KJOSIM_SITE=1'");
+  work.write("s.json", studyJson());
+  const Result r = work.cli(
+      "study s.json --emit slurm --shards 4 --jobs 2 --out sl --sbatch partition=short "
+      "--sbatch --time=02:00:00 --sbatch account=rehab --setup 'export KJOSIM_SITE=1'");
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK(contains(r.out, "submit with: bash "));
-  const std::string array = slurp(workDir() / "sl" / "study.sbatch");
-  const std::string merge = slurp(workDir() / "sl" / "merge.sbatch");
-  const std::string submit = slurp(workDir() / "sl" / "submit.sh");
+  const std::string array = slurp(work.dir() / "sl" / "study.sbatch");
+  const std::string merge = slurp(work.dir() / "sl" / "merge.sbatch");
+  const std::string submit = slurp(work.dir() / "sl" / "submit.sh");
   CHECK(contains(array, "#SBATCH --array=1-4\n"));
   CHECK(contains(array, "#SBATCH --cpus-per-task=2\n"));
   CHECK(contains(array, "#SBATCH --time=02:00:00\n"));  // overridden: one --time line only
   CHECK_FALSE(contains(array, "#SBATCH --time=0-"));
   CHECK(contains(array, "#SBATCH --partition=short\n"));
   CHECK(contains(array, "#SBATCH --account=rehab\n"));
-  CHECK(contains(array,
-                 "#SBATCH --output=" + (workDir() / "sl").string() + "/logs/shard-%a-job%A.out\n"));
+  CHECK(contains(
+      array, "#SBATCH --output=" + (work.dir() / "sl").string() + "/logs/shard-%a-job%A.out\n"));
   CHECK(contains(array, "--shard \"${SLURM_ARRAY_TASK_ID}/4\""));
   CHECK(contains(array, "\nexport KJOSIM_SITE=1\n"));
   // The merge job shares the site's lines, not the array's time and cores.
@@ -105,74 +89,74 @@ TEST_CASE("study --emit slurm: the array, the merge job, submit.sh and their #SB
   CHECK(contains(submit, "--dependency=afterok:\"$array_id\""));
   CHECK(contains(submit, "echo \"array job: $array_id"));
   CHECK(contains(submit, "echo \"merge job: $merge_id"));
-  CHECK((fs::status(workDir() / "sl" / "submit.sh").permissions() & fs::perms::owner_exec) !=
+  CHECK((fs::status(work.dir() / "sl" / "submit.sh").permissions() & fs::perms::owner_exec) !=
         fs::perms::none);
-  CHECK(fs::is_directory(workDir() / "sl" / "logs"));  // Slurm does not make --output's folder
+  CHECK(fs::is_directory(work.dir() / "sl" / "logs"));  // Slurm does not make --output's folder
   for (const char* f : {"study.sbatch", "merge.sbatch", "submit.sh"}) {
     INFO(f);
-    CHECK(sh(std::string("bash -n sl/") + f).code == 0);
+    CHECK(work.sh(std::string("bash -n sl/") + f).code == 0);
   }
   // The time estimate: 10^5 members of 20 s (20 001 steps) in 10 shards on 1 core each:
   // 10^4 runs x 20 001 steps / 1e6 steps/s x 3 + 60 s = 660.03 s -> 12 minutes.
-  write("big.json", studyJson("big", 100000, 20.0, "[2]"));
-  REQUIRE(cli("study big.json --emit slurm --shards 10 --out big").code == 0);
-  CHECK(contains(slurp(workDir() / "big" / "study.sbatch"), "#SBATCH --time=0-00:12:00\n"));
+  work.write("big.json", studyJson("big", 100000, 20.0, "[2]"));
+  REQUIRE(work.cli("study big.json --emit slurm --shards 10 --out big").code == 0);
+  CHECK(contains(slurp(work.dir() / "big" / "study.sbatch"), "#SBATCH --time=0-00:12:00\n"));
   // On 4 cores each the estimate falls under the 5-minute floor.
-  REQUIRE(cli("study big.json --emit slurm --shards 10 --jobs 4 --out big4").code == 0);
-  CHECK(contains(slurp(workDir() / "big4" / "study.sbatch"), "#SBATCH --time=0-00:05:00\n"));
+  REQUIRE(work.cli("study big.json --emit slurm --shards 10 --jobs 4 --out big4").code == 0);
+  CHECK(contains(slurp(work.dir() / "big4" / "study.sbatch"), "#SBATCH --time=0-00:05:00\n"));
 }
 
 TEST_CASE("study --emit slurm: the tasks run as Slurm runs them merge to the unsharded bytes",
           "[study-emit]") {
-  write("s.json", studyJson());
-  REQUIRE(cli("study s.json --out whole").code == 0);
-  REQUIRE(cli("study s.json --emit slurm --shards 3 --out run").code == 0);
+  work.write("s.json", studyJson());
+  REQUIRE(work.cli("study s.json --out whole").code == 0);
+  REQUIRE(work.cli("study s.json --emit slurm --shards 3 --out run").code == 0);
   for (int k = 1; k <= 3; ++k) {
     // What slurmd does for task K: runs the script with SLURM_ARRAY_TASK_ID=K in another
     // folder; no profile folder either: a task reads only the binary and study.json.
-    const Result t = sh("cd / && SLURM_ARRAY_TASK_ID=" + std::to_string(k) +
-                        " SLURM_CPUS_PER_TASK=1 KJOSIM_PROFILES_DIR=/nonexistent bash '" +
-                        (workDir() / "run").string() + "/study.sbatch'");
+    const Result t = work.sh("cd / && SLURM_ARRAY_TASK_ID=" + std::to_string(k) +
+                             " SLURM_CPUS_PER_TASK=1 KJOSIM_PROFILES_DIR=/nonexistent bash '" +
+                             (work.dir() / "run").string() + "/study.sbatch'");
     INFO(t.err);
     REQUIRE(t.code == 0);
   }
-  const Result m = sh("cd / && bash '" + (workDir() / "run").string() + "/merge.sbatch'");
+  const Result m = work.sh("cd / && bash '" + (work.dir() / "run").string() + "/merge.sbatch'");
   INFO(m.err);
   REQUIRE(m.code == 0);
   requireSameStudy("run/merged", "whole");
   // The shards ran the emitted, self-contained study.json, which reads back to itself.
-  CHECK(slurp(workDir() / "run" / "study.json") == slurp(workDir() / "whole" / "study.json"));
+  CHECK(slurp(work.dir() / "run" / "study.json") == slurp(work.dir() / "whole" / "study.json"));
 }
 
 TEST_CASE("study --emit parallel: a failing shard halts, --resume-failed finishes the rest",
           "[study-emit]") {
-  write("s.json", studyJson());
-  REQUIRE(cli("study s.json --out whole").code == 0);
-  const Result r = cli("study s.json --emit parallel --shards 4 --out par --hosts :");
+  work.write("s.json", studyJson());
+  REQUIRE(work.cli("study s.json --out whole").code == 0);
+  const Result r = work.cli("study s.json --emit parallel --shards 4 --out par --hosts :");
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK(contains(r.out, "parallel --joblog \"$dir/parallel.joblog\" --halt now,fail=1"));
   CHECK(contains(r.out, "--sshlogin ':'"));
   CHECK(contains(r.out, "--shard {}/4 --jobs 1 --out \"$dir/shards/{}\" ::: $(seq 1 4)"));
-  CHECK(sh("bash -n par/parallel.sh").code == 0);
-  if (sh("command -v parallel").code != 0) {
+  CHECK(work.sh("bash -n par/parallel.sh").code == 0);
+  if (work.sh("command -v parallel").code != 0) {
     WARN(
         "GNU Parallel is not installed: the emitted script was not run (tools/cluster-check.sh "
         "installs it and runs it)");
     return;
   }
-  std::ofstream(workDir() / "par" / "shards" / "3");  // a file where shard 3's folder goes
-  const Result failed = sh("bash par/parallel.sh");
+  std::ofstream(work.dir() / "par" / "shards" / "3");  // a file where shard 3's folder goes
+  const Result failed = work.sh("bash par/parallel.sh");
   CHECK(failed.code != 0);
-  CHECK_FALSE(fs::exists(workDir() / "par" / "merged" / "summary.json"));
-  fs::remove(workDir() / "par" / "shards" / "3");
-  const Result resumed = sh("bash par/parallel.sh --resume-failed");
+  CHECK_FALSE(fs::exists(work.dir() / "par" / "merged" / "summary.json"));
+  fs::remove(work.dir() / "par" / "shards" / "3");
+  const Result resumed = work.sh("bash par/parallel.sh --resume-failed");
   INFO(resumed.err);
   REQUIRE(resumed.code == 0);
   requireSameStudy("par/merged", "whole");
   // Every shard succeeded exactly once in the joblog (Seq, Host, ..., Exitval is column 7):
   // --resume-failed reran the failed and unfinished shards, not the finished ones.
-  std::istringstream joblog(slurp(workDir() / "par" / "parallel.joblog"));
+  std::istringstream joblog(slurp(work.dir() / "par" / "parallel.joblog"));
   std::map<std::string, int> succeeded;
   std::string line;
   std::getline(joblog, line);
@@ -187,7 +171,7 @@ TEST_CASE("study --emit parallel: a failing shard halts, --resume-failed finishe
 }
 
 TEST_CASE("study --emit: bad options are refused with exit 2", "[study-emit]") {
-  write("s.json", studyJson());
+  work.write("s.json", studyJson());
   struct Case {
     std::string args, message;
   };
@@ -206,31 +190,31 @@ TEST_CASE("study --emit: bad options are refused with exit 2", "[study-emit]") {
   };
   for (const auto& c : cases) {
     INFO(c.args);
-    const Result r = cli("study s.json --out bad-out " + c.args);
+    const Result r = work.cli("study s.json --out bad-out " + c.args);
     CHECK(r.code == 2);
     CHECK_THAT(r.err, Catch::Contains(c.message));
-    CHECK_FALSE(fs::exists(workDir() / "bad-out" / "study.sbatch"));
+    CHECK_FALSE(fs::exists(work.dir() / "bad-out" / "study.sbatch"));
   }
 }
 
 TEST_CASE("study-merge refuses missing, duplicate, mismatched and corrupt shards, naming them",
           "[study-emit]") {
-  write("s.json", studyJson());
-  write("other.json", studyJson("another study"));
-  REQUIRE(cli("study s.json --out whole").code == 0);
+  work.write("s.json", studyJson());
+  work.write("other.json", studyJson("another study"));
+  REQUIRE(work.cli("study s.json --out whole").code == 0);
   for (int k = 1; k <= 4; ++k) {
     const std::string ks = std::to_string(k);
-    REQUIRE(cli("study s.json --shard " + ks + "/4 --out m" + ks).code == 0);
+    REQUIRE(work.cli("study s.json --shard " + ks + "/4 --out m" + ks).code == 0);
   }
-  REQUIRE(cli("study other.json --shard 2/4 --out other2").code == 0);
-  REQUIRE(cli("study s.json --shard 2/3 --out third2").code == 0);
-  REQUIRE(cli("study-merge m4 m2 m1 m3 --out merged").code == 0);
+  REQUIRE(work.cli("study other.json --shard 2/4 --out other2").code == 0);
+  REQUIRE(work.cli("study s.json --shard 2/3 --out third2").code == 0);
+  REQUIRE(work.cli("study-merge m4 m2 m1 m3 --out merged").code == 0);
   requireSameStudy("merged", "whole");
 
   const auto refused = [](const std::string& dirs) {
-    const Result r = cli("study-merge " + dirs + " --out refused");
+    const Result r = work.cli("study-merge " + dirs + " --out refused");
     CHECK(r.code == 2);
-    CHECK_FALSE(fs::exists(workDir() / "refused" / "summary.json"));
+    CHECK_FALSE(fs::exists(work.dir() / "refused" / "summary.json"));
     return r.err;
   };
   SECTION("missing shards are named") {
@@ -250,25 +234,25 @@ TEST_CASE("study-merge refuses missing, duplicate, mismatched and corrupt shards
                Catch::Contains("the folders are shards of different splits"));
   }
   SECTION("an unfinished shard (no summary.json) is named") {
-    fs::remove(workDir() / "m3" / "summary.json");
+    fs::remove(work.dir() / "m3" / "summary.json");
     CHECK_THAT(refused("m1 m2 m3 m4"),
                Catch::Contains("m3: is not a finished shard: summary.json is missing"));
   }
   SECTION("a garbled metric is found (strtod alone would read 0.0123x as 0.0123)") {
-    std::string members = slurp(workDir() / "m2" / "members.csv");
+    std::string members = slurp(work.dir() / "m2" / "members.csv");
     // The first row's rms_error_rad (after run, member, grid, seed, 2 varied values, rho).
     std::size_t at = members.find('\n') + 1;
     for (int col = 0; col < 8; ++col) at = members.find(',', at) + 1;
     members.insert(members.find(',', at), "x");
-    write("m2/members.csv", members);
+    work.write("m2/members.csv", members);
     CHECK_THAT(refused("m1 m2 m3 m4"), Catch::Contains("m2/members.csv: is corrupt (shard 2/4)"));
   }
   SECTION("a cut file is found") {
-    const std::string state = slurp(workDir() / "m4" / "envelope-state.csv");
-    write("m4/envelope-state.csv", state.substr(0, state.size() - 3));
+    const std::string state = slurp(work.dir() / "m4" / "envelope-state.csv");
+    work.write("m4/envelope-state.csv", state.substr(0, state.size() - 3));
     CHECK_THAT(refused("m1 m2 m3 m4"), Catch::Contains("m4/envelope-state.csv"));
-    const std::string members = slurp(workDir() / "m1" / "members.csv");
-    write("m1/members.csv", members.substr(0, members.rfind('\n', members.size() - 2) + 1));
+    const std::string members = slurp(work.dir() / "m1" / "members.csv");
+    work.write("m1/members.csv", members.substr(0, members.rfind('\n', members.size() - 2) + 1));
     CHECK_THAT(refused("m1 m2 m3 m4"),
                Catch::Contains("m1/members.csv: is corrupt (shard 1/4): it lacks 1 of the "
                                "shard's runs"));
@@ -276,7 +260,7 @@ TEST_CASE("study-merge refuses missing, duplicate, mismatched and corrupt shards
 }
 
 TEST_CASE("kjosim-cli links no Qt: a compute node needs no GUI libraries", "[study-emit]") {
-  const Result r = sh("ldd '" KJOSIM_CLI "'");
+  const Result r = work.sh("ldd '" KJOSIM_CLI "'");
   INFO(r.out);
   REQUIRE(r.code == 0);
   CHECK(contains(r.out, "libc.so"));  // ldd did list the libraries
@@ -289,13 +273,13 @@ TEST_CASE("kjosim-cli links no Qt: a compute node needs no GUI libraries", "[stu
 void requireCleanSlurmScripts(const std::string& dir) {
   for (const char* f : {"study.sbatch", "merge.sbatch", "submit.sh"}) {
     INFO(f);
-    const std::string text = slurp(workDir() / dir / f);
+    const std::string text = slurp(work.dir() / dir / f);
     // (The job name may keep "touch" as a word of letters; no command can come with it.)
     CHECK_FALSE(contains(text, " touch"));
     CHECK_FALSE(contains(text, "PWNED"));
-    CHECK(sh("bash -n " + dir + "/" + f).code == 0);
+    CHECK(work.sh("bash -n " + dir + "/" + f).code == 0);
   }
-  const std::string array = slurp(workDir() / dir / "study.sbatch");
+  const std::string array = slurp(work.dir() / dir / "study.sbatch");
   const std::string head = array.substr(0, array.find("\nset -euo pipefail\n"));
   std::istringstream lines(head);
   int sbatch_lines = 0;
@@ -314,36 +298,37 @@ TEST_CASE("study --emit: no text of the study file becomes a shell line (issue 2
           "[study-emit][hostile]") {
   // A collaborator's study whose name holds shell syntax: before the fix the name stood raw in
   // a `# Study "..."` comment of every script.
-  write("n.json",
-        studyJson(R"(x'; touch PWNED-q; ' \" $(touch PWNED-sub) `touch PWNED-bt` {=1=})"));
-  const Result r = cli("study n.json --emit slurm --shards 2 --out inj");
+  work.write("n.json",
+             studyJson(R"(x'; touch PWNED-q; ' \" $(touch PWNED-sub) `touch PWNED-bt` {=1=})"));
+  const Result r = work.cli("study n.json --emit slurm --shards 2 --out inj");
   INFO(r.err);
   REQUIRE(r.code == 0);
   requireCleanSlurmScripts("inj");
-  const Result t = sh("SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=1 bash inj/study.sbatch");
+  const Result t = work.sh("SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=1 bash inj/study.sbatch");
   INFO(t.err);
   CHECK(t.code == 0);
   for (const char* canary : {"PWNED-q", "PWNED-sub", "PWNED-bt"})
-    CHECK_FALSE(fs::exists(workDir() / canary));
+    CHECK_FALSE(fs::exists(work.dir() / canary));
   // The reported case: a newline in the name made `touch` a shell line and sbatch ignore every
   // #SBATCH line after it. The study file is refused (a name holds no control character), or,
   // if it is read, the scripts hold none of it.
-  write("nl.json", studyJson(R"(x\ntouch PWNED-nl\n#\r\u2028)"));
-  const Result nl = cli("study nl.json --emit slurm --shards 2 --out inj-nl");
+  work.write("nl.json", studyJson(R"(x\ntouch PWNED-nl\n#\r\u2028)"));
+  const Result nl = work.cli("study nl.json --emit slurm --shards 2 --out inj-nl");
   INFO(nl.err);
   if (nl.code == 0) {
     requireCleanSlurmScripts("inj-nl");
-    CHECK(sh("SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=1 bash inj-nl/study.sbatch").code == 0);
+    CHECK(work.sh("SLURM_ARRAY_TASK_ID=1 SLURM_CPUS_PER_TASK=1 bash inj-nl/study.sbatch").code ==
+          0);
   } else {
     CHECK(nl.code == 2);
-    CHECK_FALSE(fs::exists(workDir() / "inj-nl"));
+    CHECK_FALSE(fs::exists(work.dir() / "inj-nl"));
   }
-  CHECK_FALSE(fs::exists(workDir() / "PWNED-nl"));
+  CHECK_FALSE(fs::exists(work.dir() / "PWNED-nl"));
 }
 
 TEST_CASE("study --emit: paths and values a script cannot hold literally are refused first",
           "[study-emit][hostile]") {
-  write("s.json", studyJson());
+  work.write("s.json", studyJson());
   struct Case {
     std::string args, message;
   };
@@ -371,19 +356,20 @@ TEST_CASE("study --emit: paths and values a script cannot hold literally are ref
   };
   for (const auto& c : cases) {
     INFO(c.args);
-    const Result r = cli("study s.json " + c.args);
+    const Result r = work.cli("study s.json " + c.args);
     CHECK(r.code == 2);
     CHECK_THAT(r.err, Catch::Contains(c.message));
   }
   // Refused before anything is written: no folder, no study.json, no script.
   for (const char* dir : {"pp{}", "with space", "pct%j", "sb"}) {
     INFO(dir);
-    CHECK_FALSE(fs::exists(workDir() / dir));
+    CHECK_FALSE(fs::exists(work.dir() / dir));
   }
-  CHECK_FALSE(fs::exists(workDir() / "PWNED"));
+  CHECK_FALSE(fs::exists(work.dir() / "PWNED"));
   // A flag of sbatch's goes without a value; a path with braces is fine for Slurm.
-  const Result flag = cli("study s.json --emit slurm --shards 2 --out 'fl{a}g' --sbatch exclusive");
+  const Result flag =
+      work.cli("study s.json --emit slurm --shards 2 --out 'fl{a}g' --sbatch exclusive");
   INFO(flag.err);
   REQUIRE(flag.code == 0);
-  CHECK(contains(slurp(workDir() / "fl{a}g" / "study.sbatch"), "\n#SBATCH --exclusive\n"));
+  CHECK(contains(slurp(work.dir() / "fl{a}g" / "study.sbatch"), "\n#SBATCH --exclusive\n"));
 }

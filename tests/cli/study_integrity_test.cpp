@@ -21,21 +21,8 @@ namespace {
 using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
-const fs::path& workDir() {
-  static const fs::path dir = kjosim::test::makeWorkDir("kjosim-integrity-test");
-  return dir;
-}
-
-const std::string kEnv =
-    "KJOSIM_PROFILES_DIR='" KJOSIM_TEST_PROFILES_DIR "' KJOSIM_USER_DIR=/nonexistent ";
-
-Result cli(const std::string& args, const std::string& env = "") {
-  return kjosim::test::runShell(workDir(), kEnv + env + " '" KJOSIM_CLI "' " + args);
-}
-
-void write(const fs::path& name, const std::string& text) {
-  std::ofstream(workDir() / name) << text;
-}
+const kjosim::test::CliFolder work("kjosim-integrity-test", KJOSIM_CLI,
+                                   kjosim::test::kBundledProfilesOnly);
 
 /// 10 members x 2 rho values of 0.5 s runs: 20 runs, 10 bins, so envelope-state.csv has
 /// about 60 lines.
@@ -55,7 +42,7 @@ std::string studyJson(long long seed = 5, const std::string& grid = R"([{"name":
 /// Every file of a folder by name, with its bytes.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> out;
-  for (const auto& e : fs::directory_iterator(workDir() / dir))
+  for (const auto& e : fs::directory_iterator(work.dir() / dir))
     out[e.path().filename().string()] = slurp(e.path());
   return out;
 }
@@ -63,7 +50,7 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
 /// Names in the work folder that start with ".NAME." (the temporaries of a folder write).
 std::vector<std::string> leftovers(const std::string& name) {
   std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(workDir())) {
+  for (const auto& e : fs::directory_iterator(work.dir())) {
     const std::string f = e.path().filename().string();
     if (f.rfind("." + name + ".", 0) == 0) out.push_back(f);
   }
@@ -81,16 +68,16 @@ std::string lines(const std::string& text, std::size_t from, std::size_t count) 
 }  // namespace
 
 TEST_CASE("a failed write over a complete study leaves it byte-identical", "[study-integrity]") {
-  write("a.json", studyJson(5));
-  write("b.json", studyJson(6));  // another population: every file would differ
-  REQUIRE(cli("study a.json --out old").code == 0);
+  work.write("a.json", studyJson(5));
+  work.write("b.json", studyJson(6));  // another population: every file would differ
+  REQUIRE(work.cli("study a.json --out old").code == 0);
   const auto before = snapshot("old");
   REQUIRE(before.count("summary.json"));
   REQUIRE(before.count("manifest.json"));
   // Part-way (members.csv, the second file), the last study file and the manifest itself.
   for (const std::string fault : {"members.csv:100", "summary.json:10", "manifest.json:5"}) {
     INFO(fault);
-    const Result r = cli("study b.json --out old", "KJOSIM_TEST_FAIL_WRITE=" + fault);
+    const Result r = work.cli("study b.json --out old", "KJOSIM_TEST_FAIL_WRITE=" + fault);
     CHECK(r.code == 2);
     CHECK_THAT(r.err, Catch::Contains("old: cannot be written (" +
                                       fault.substr(0, fault.find(':')) + ": write failed"));
@@ -99,38 +86,39 @@ TEST_CASE("a failed write over a complete study leaves it byte-identical", "[stu
     CHECK(leftovers("old").empty());
   }
   // Without the fault the new study replaces the old one whole.
-  REQUIRE(cli("study b.json --out old").code == 0);
+  REQUIRE(work.cli("study b.json --out old").code == 0);
   CHECK(snapshot("old").at("members.csv") != before.at("members.csv"));
   CHECK(leftovers("old").empty());
 }
 
 TEST_CASE("a failed write into a new folder, or of a merge, leaves nothing", "[study-integrity]") {
-  write("a.json", studyJson(5));
-  const Result r = cli("study a.json --out fresh", "KJOSIM_TEST_FAIL_WRITE=envelope.csv:50");
+  work.write("a.json", studyJson(5));
+  const Result r = work.cli("study a.json --out fresh", "KJOSIM_TEST_FAIL_WRITE=envelope.csv:50");
   CHECK(r.code == 2);
-  CHECK_FALSE(fs::exists(workDir() / "fresh"));
+  CHECK_FALSE(fs::exists(work.dir() / "fresh"));
   CHECK(leftovers("fresh").empty());
 
   for (int k = 1; k <= 2; ++k) {
     const std::string ks = std::to_string(k);
-    REQUIRE(cli("study a.json --shard " + ks + "/2 --out s" + ks).code == 0);
+    REQUIRE(work.cli("study a.json --shard " + ks + "/2 --out s" + ks).code == 0);
   }
-  const Result m = cli("study-merge s1 s2 --out merged", "KJOSIM_TEST_FAIL_WRITE=summary.json:10");
+  const Result m =
+      work.cli("study-merge s1 s2 --out merged", "KJOSIM_TEST_FAIL_WRITE=summary.json:10");
   CHECK(m.code == 2);
-  CHECK_FALSE(fs::exists(workDir() / "merged"));
+  CHECK_FALSE(fs::exists(work.dir() / "merged"));
   CHECK(leftovers("merged").empty());
-  REQUIRE(cli("study-merge s1 s2 --out merged").code == 0);
-  CHECK(fs::exists(workDir() / "merged" / "manifest.json"));
+  REQUIRE(work.cli("study-merge s1 s2 --out merged").code == 0);
+  CHECK(fs::exists(work.dir() / "merged" / "manifest.json"));
 }
 
 TEST_CASE("a new study replaces the old folder whole: no stale member-ID.json",
           "[study-integrity]") {
-  write("a.json", studyJson(5));
-  REQUIRE(cli("study a.json --out st").code == 0);
-  REQUIRE(cli("study a.json --export-member 17 --out st").code == 0);
-  REQUIRE(fs::exists(workDir() / "st" / "member-17.json"));
-  REQUIRE(cli("study a.json --out st").code == 0);
-  CHECK_FALSE(fs::exists(workDir() / "st" / "member-17.json"));
+  work.write("a.json", studyJson(5));
+  REQUIRE(work.cli("study a.json --out st").code == 0);
+  REQUIRE(work.cli("study a.json --export-member 17 --out st").code == 0);
+  REQUIRE(fs::exists(work.dir() / "st" / "member-17.json"));
+  REQUIRE(work.cli("study a.json --out st").code == 0);
+  CHECK_FALSE(fs::exists(work.dir() / "st" / "member-17.json"));
   std::set<std::string> names;
   for (const auto& [name, text] : snapshot("st")) names.insert(name);
   CHECK(names == std::set<std::string>{"envelope-state.csv", "envelope.csv", "manifest.json",
@@ -139,60 +127,60 @@ TEST_CASE("a new study replaces the old folder whole: no stale member-ID.json",
 }
 
 TEST_CASE("a folder that is not a study folder is never replaced", "[study-integrity]") {
-  write("a.json", studyJson(5));
-  fs::create_directory(workDir() / "home");
-  write("home/notes.txt", "my notes\n");
-  const Result r = cli("study a.json --out home");
+  work.write("a.json", studyJson(5));
+  fs::create_directory(work.dir() / "home");
+  work.write("home/notes.txt", "my notes\n");
+  const Result r = work.cli("study a.json --out home");
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("home: is not a kjosim study folder: it holds notes.txt"));
-  CHECK(slurp(workDir() / "home" / "notes.txt") == "my notes\n");
-  CHECK_FALSE(fs::exists(workDir() / "home" / "summary.json"));
+  CHECK(slurp(work.dir() / "home" / "notes.txt") == "my notes\n");
+  CHECK_FALSE(fs::exists(work.dir() / "home" / "summary.json"));
   // A subfolder makes it not a study folder either; so does a link in its place.
-  fs::create_directories(workDir() / "withsub" / "data");
-  CHECK_THAT(cli("study a.json --out withsub").err,
+  fs::create_directories(work.dir() / "withsub" / "data");
+  CHECK_THAT(work.cli("study a.json --out withsub").err,
              Catch::Contains("withsub: is not a kjosim study folder: it holds data/"));
-  fs::create_directory(workDir() / "real");
-  fs::create_directory_symlink("real", workDir() / "link");
-  CHECK_THAT(cli("study a.json --out link").err, Catch::Contains("link: is a symbolic link"));
-  CHECK(fs::is_empty(workDir() / "real"));
+  fs::create_directory(work.dir() / "real");
+  fs::create_directory_symlink("real", work.dir() / "link");
+  CHECK_THAT(work.cli("study a.json --out link").err, Catch::Contains("link: is a symbolic link"));
+  CHECK(fs::is_empty(work.dir() / "real"));
   // The merge is refused the same way, and an empty folder is fine.
-  REQUIRE(cli("study a.json --out whole").code == 0);
-  CHECK_THAT(cli("study-merge whole --out home").err,
+  REQUIRE(work.cli("study a.json --out whole").code == 0);
+  CHECK_THAT(work.cli("study-merge whole --out home").err,
              Catch::Contains("home: is not a kjosim study folder"));
   // A missing parent is found before the study runs, not after.
-  CHECK_THAT(cli("study a.json --out nosuch/out").err,
+  CHECK_THAT(work.cli("study a.json --out nosuch/out").err,
              Catch::Contains("nosuch/out: cannot be made: its folder"));
-  fs::create_directory(workDir() / "empty");
-  CHECK(cli("study a.json --out empty").code == 0);
-  CHECK(fs::exists(workDir() / "empty" / "summary.json"));
+  fs::create_directory(work.dir() / "empty");
+  CHECK(work.cli("study a.json --out empty").code == 0);
+  CHECK(fs::exists(work.dir() / "empty" / "summary.json"));
 }
 
 TEST_CASE("study-merge refuses a cut or edited shard file, naming it and the shard",
           "[study-integrity]") {
-  write("a.json", studyJson(5));
+  work.write("a.json", studyJson(5));
   for (int k = 1; k <= 4; ++k) {
     const std::string ks = std::to_string(k);
-    REQUIRE(cli("study a.json --shard " + ks + "/4 --out p" + ks).code == 0);
+    REQUIRE(work.cli("study a.json --shard " + ks + "/4 --out p" + ks).code == 0);
   }
-  REQUIRE(cli("study-merge p1 p2 p3 p4 --out ok").code == 0);
-  const std::string state = slurp(workDir() / "p4" / "envelope-state.csv");
+  REQUIRE(work.cli("study-merge p1 p2 p3 p4 --out ok").code == 0);
+  const std::string state = slurp(work.dir() / "p4" / "envelope-state.csv");
   const auto total = std::count(state.begin(), state.end(), '\n');
   REQUIRE(total > 21);
   const auto refused = [](const std::string& out) {
-    const Result r = cli("study-merge p1 p2 p3 p4 --out " + out);
+    const Result r = work.cli("study-merge p1 p2 p3 p4 --out " + out);
     CHECK(r.code == 2);
-    CHECK_FALSE(fs::exists(workDir() / out));
+    CHECK_FALSE(fs::exists(work.dir() / out));
     return r.err;
   };
   SECTION("head -n 20 of envelope-state.csv (it still reads as a valid envelope)") {
-    write("p4/envelope-state.csv", lines(state, 0, 20));
+    work.write("p4/envelope-state.csv", lines(state, 0, 20));
     CHECK_THAT(refused("cut"),
                Catch::Contains("p4/envelope-state.csv: has 20 lines but the shard "
                                "wrote " +
                                std::to_string(total) + " (cut or edited file); rerun shard 4/4"));
   }
   SECTION("one line deleted") {
-    write("p4/envelope-state.csv", lines(state, 0, 5) + lines(state, 6, total - 6));
+    work.write("p4/envelope-state.csv", lines(state, 0, 5) + lines(state, 6, total - 6));
     CHECK_THAT(refused("deleted"),
                Catch::Contains("p4/envelope-state.csv: has " + std::to_string(total - 1) +
                                " lines but the shard wrote " + std::to_string(total)));
@@ -216,38 +204,38 @@ TEST_CASE("study-merge refuses a cut or edited shard file, naming it and the sha
       at = end + 1;
     }
     REQUIRE(done);
-    write("p4/envelope-state.csv", edited);
+    work.write("p4/envelope-state.csv", edited);
     CHECK_THAT(refused("edited"),
                Catch::Contains("p4/envelope-state.csv: is not the file the shard wrote: its "
                                "checksum (FNV-1a 64) differs (edited file); rerun shard 4/4"));
   }
   SECTION("a shard without its manifest (written last) is unfinished") {
-    fs::remove(workDir() / "p2" / "manifest.json");
+    fs::remove(work.dir() / "p2" / "manifest.json");
     CHECK_THAT(refused("nomanifest"),
                Catch::Contains("p2: is not a finished shard: manifest.json is missing"));
   }
   SECTION("a cut envelope.csv, which the merge does not read, is found too") {
-    const std::string env = slurp(workDir() / "p3" / "envelope.csv");
-    write("p3/envelope.csv", lines(env, 0, 3));
+    const std::string env = slurp(work.dir() / "p3" / "envelope.csv");
+    work.write("p3/envelope.csv", lines(env, 0, 3));
     CHECK_THAT(refused("envcut"), Catch::Contains("p3/envelope.csv: has 3 lines but the shard"));
   }
 }
 
 TEST_CASE("study-merge --out may not be, be inside or hold an input folder", "[study-integrity]") {
-  write("a.json", studyJson(5));
+  work.write("a.json", studyJson(5));
   for (int k = 1; k <= 2; ++k) {
     const std::string ks = std::to_string(k);
-    REQUIRE(cli("study a.json --shard " + ks + "/2 --out q" + ks).code == 0);
+    REQUIRE(work.cli("study a.json --shard " + ks + "/2 --out q" + ks).code == 0);
   }
   const auto before = snapshot("q1");
   for (const auto& [out, what] : std::vector<std::pair<std::string, std::string>>{
            {"q1", "q1 is the input folder q1"},
            {"./q1/", "./q1/ is the input folder q1"},
            {"q1/merged", "q1/merged is inside the input folder q1"},
-           {"../" + workDir().filename().string(),
-            "../" + workDir().filename().string() + " holds the input folder q1"}}) {
+           {"../" + work.dir().filename().string(),
+            "../" + work.dir().filename().string() + " holds the input folder q1"}}) {
     INFO(out);
-    const Result r = cli("study-merge q1 q2 --out " + out);
+    const Result r = work.cli("study-merge q1 q2 --out " + out);
     CHECK(r.code == 2);
     CHECK_THAT(r.err, Catch::Contains("--out: " + what));
     CHECK(snapshot("q1") == before);
@@ -256,7 +244,7 @@ TEST_CASE("study-merge --out may not be, be inside or hold an input folder", "[s
 
 TEST_CASE("--export-member, --shard and grid values out of their rules are refused",
           "[study-integrity]") {
-  write("a.json", studyJson(5));
+  work.write("a.json", studyJson(5));
   struct Case {
     std::string args, message;
   };
@@ -268,18 +256,18 @@ TEST_CASE("--export-member, --shard and grid values out of their rules are refus
            {"--shard 2/21", "--shard: N must be at most the study's 20 runs"},
        }) {
     INFO(c.args);
-    const Result r = cli("study a.json --out refused " + c.args);
+    const Result r = work.cli("study a.json --out refused " + c.args);
     CHECK(r.code == 2);
     CHECK_THAT(r.err, Catch::Contains(c.message));
-    CHECK_FALSE(fs::exists(workDir() / "refused"));
+    CHECK_FALSE(fs::exists(work.dir() / "refused"));
   }
-  write("dup.json", studyJson(5, R"([{"name": "rho", "values": [1, 1]}])"));
-  Result r = cli("study dup.json --out refused");
+  work.write("dup.json", studyJson(5, R"([{"name": "rho", "values": [1, 1]}])"));
+  Result r = work.cli("study dup.json --out refused");
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("dup.json: grid[0].values[1]: value 1 of rho appears twice"));
-  write("dup2.json",
-        studyJson(5, R"([{"name": "switching", "values": ["sat", "pseudo", "sat"]}])"));
-  r = cli("validate dup2.json");
+  work.write("dup2.json",
+             studyJson(5, R"([{"name": "switching", "values": ["sat", "pseudo", "sat"]}])"));
+  r = work.cli("validate dup2.json");
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("grid[0].values[2]: value \"sat\" of switching appears twice"));
 }

@@ -1,6 +1,8 @@
 // Test support for the tests that run the real executables (kjosim-cli, kjosim) as a script
 // would: a private work folder per test executable, a shell command with its stdout, stderr and
-// exit code captured. Catch2 REQUIREs inside, so call from a test case.
+// exit code captured, and CliFolder, the prologue of every CLI test (the folder, the program
+// and the variables it runs with). Catch2 REQUIREs inside, so call from a test case, on the
+// test's one thread.
 #pragma once
 
 #include <sys/wait.h>
@@ -11,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 
 namespace kjosim::test {
 
@@ -42,5 +45,57 @@ inline ProcessResult runShell(const std::filesystem::path& dir, const std::strin
   REQUIRE(WIFEXITED(status));
   return {WEXITSTATUS(status), slurp(out), slurp(err)};
 }
+
+#ifdef KJOSIM_TEST_PROFILES_DIR
+/// What most CLI tests run with: the bundled profiles of the source tree and no user folder, so
+/// nothing of the machine's own profiles is read (ends with a space: a command follows).
+inline const std::string kBundledProfilesOnly =
+    "KJOSIM_PROFILES_DIR='" KJOSIM_TEST_PROFILES_DIR "' KJOSIM_USER_DIR=/nonexistent ";
+#endif
+
+/// One test executable's work folder and its program run inside it as a script would: the
+/// folder /tmp/<prefix>-XXXXXX is made at the first use and kept for inspection.
+class CliFolder {
+ public:
+  enum class UserDir {
+    AsEnvSays,  // the variables given (or the machine's) say where the user folder is
+    Private,    // KJOSIM_USER_DIR=<folder>/user: a user folder of the test's own
+  };
+  /// `program`: the executable's path (KJOSIM_CLI); `env`: variable assignments before every
+  /// command, ending with a space ("" for none); `launcher`: before the program, e.g.
+  /// "timeout 60" (exit 124 on a hang).
+  CliFolder(std::string prefix, std::string program, std::string env = "",
+            UserDir user = UserDir::AsEnvSays, std::string launcher = "")
+      : prefix_(std::move(prefix)),
+        program_(std::move(program)),
+        env_(std::move(env)),
+        user_(user),
+        launcher_(std::move(launcher)) {}
+
+  const std::filesystem::path& dir() const {
+    if (dir_.empty()) dir_ = makeWorkDir(prefix_);
+    return dir_;
+  }
+  /// `command` (a shell fragment) in the folder, after the folder's variables.
+  ProcessResult sh(const std::string& command) const {
+    std::string env = env_;
+    if (user_ == UserDir::Private) env += "KJOSIM_USER_DIR='" + (dir() / "user").string() + "' ";
+    return runShell(dir(), env + command);
+  }
+  /// The program with `args` (a shell fragment); `env`: more variables for this call only.
+  ProcessResult cli(const std::string& args, const std::string& env = "") const {
+    return sh(env + " " + launcher_ + " '" + program_ + "' " + args);
+  }
+  /// `text` as the file `name` of the folder.
+  void write(const std::filesystem::path& name, const std::string& text) const {
+    std::ofstream(dir() / name) << text;
+  }
+
+ private:
+  std::string prefix_, program_, env_;
+  UserDir user_;
+  std::string launcher_;
+  mutable std::filesystem::path dir_;  // made at the first dir()
+};
 
 }  // namespace kjosim::test
