@@ -63,11 +63,13 @@ add_library(kjosim_ui STATIC
   run/verdict_banner.h
   window/window_chrome.h
   widgets/worker_mailbox.h
+  widgets/job_page.h
   widgets/chart_events.cpp
   widgets/chart_legend.cpp
   run/chart_table.cpp
   run/charts_panel.cpp
   run/charts_panel_side.cpp
+  widgets/job_page.cpp
   run/compare.cpp
   setup/controller_panel.cpp
   setup/edit_history.cpp

@@ -28,6 +28,7 @@
 #include "ui/run/verdict_banner.h"
 #include "ui/setup/scenario_model.h"
 #include "ui/setup/scenario_views.h"
+#include "ui/widgets/job_page.h"
 #include "ui/widgets/labels.h"
 #include "ui/widgets/problem_words.h"
 
@@ -48,14 +49,6 @@ QString number(double v) {
 
 QString fieldWords(const std::string& path) {
   return fieldLabel(qs(path));
-}
-
-/// "12 s", "1 min 5 s": a time left or taken, as a therapist reads it.
-QString duration(double s) {
-  if (s < 10.0) return QString::number(s, 'f', 1) + " s";
-  if (s < 60.0) return QString::number(std::lround(s)) + " s";
-  const long m = std::lround(s) / 60, rest = std::lround(s) % 60;
-  return QString("%1 min %2 s").arg(m).arg(rest);
 }
 
 /// Why a field of the choice is left out, in a few words for the plan line (the study reader's
@@ -109,33 +102,15 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
     : QWidget(parent), model_(model) {
   setObjectName("rehearsePanel");
   runner_ = new StudyRunner(this);
-  auto* outer = new QVBoxLayout(this);
-  outer->setContentsMargins(0, 0, 0, 0);
-  // Everything scrolls as one page: at 1024x700 nothing is clipped, the verdict stays near Run.
-  auto* scroll = new QScrollArea(this);
-  page_scroll_ = scroll;
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  outer->addWidget(scroll);
-  auto* page = new QWidget(scroll);
-  scroll->setWidget(page);
-  auto* layout = new QVBoxLayout(page);
-  layout->setContentsMargins(8, 8, 8, 8);
-  layout->setSpacing(6);
-
-  auto* title = new QLabel("Rehearse the exercise", page);
-  title->setObjectName("panelTitle");
-  layout->addWidget(title);
-  auto* intro = new QLabel(
+  JobPage job(this);
+  page_scroll_ = job.scroll();
+  QWidget* page = job.page();
+  job.addTitle("Rehearse the exercise");
+  job.addText(
       "Runs this patient, exercise and controller over many likely variations of the patient "
-      "and judges every run. Variation 0 is the profile as it is.",
-      page);
-  intro->setWordWrap(true);
-  layout->addWidget(intro);
+      "and judges every run. Variation 0 is the profile as it is.");
 
-  auto* form = new QFormLayout();
-  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  QFormLayout* form = job.addForm();
   preset_ = new QComboBox(page);
   preset_->setObjectName("rehearsePreset");
   for (const StudyPreset& p : studyPresets()) preset_->addItem(qs(p.label), qs(p.token));
@@ -159,106 +134,57 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   counts->addWidget(new QLabel("Seed", page));
   counts->addWidget(seed_, 1);
   form->addRow("How many", counts);
-  layout->addLayout(form);
-  description_ = new QLabel(page);
-  description_->setObjectName("hint");
-  description_->setWordWrap(true);
-  layout->addWidget(description_);
+  description_ = job.addText({}, "hint");
   fields_ = new RehearseFieldList(page);
-  layout->addWidget(fields_);
-  connect(fields_, &RehearseFieldList::changed, this, [this] {
-    plan_dirty_ = true;
-    refreshPlan();
-  });
-  plan_ = new QLabel(page);
-  plan_->setObjectName("rehearsePlan");
-  plan_->setWordWrap(true);
+  job.layout()->addWidget(fields_);
+  plan_ = job.addText({}, "rehearsePlan");
   plan_->setTextFormat(Qt::PlainText);
-  layout->addWidget(plan_);
 
-  auto* buttons = new QHBoxLayout();
-  run_ = new QPushButton("Run rehearsal", page);
-  run_->setObjectName("rehearseRun");
+  const JobPage::RunControls controls =
+      job.addRunControls("rehearse", "rehearseRun", "Run rehearsal", "%v of %m runs");
+  run_ = controls.run;
   run_->setDefault(true);
-  cancel_ = new QPushButton("Cancel", page);
-  cancel_->setObjectName("rehearseCancel");
-  buttons->addWidget(run_, 1);
-  buttons->addWidget(cancel_);
-  layout->addLayout(buttons);
-  refusal_ = new QLabel(page);
-  refusal_->setObjectName("rehearseRefusal");
-  refusal_->setWordWrap(true);
-  refusal_->setStyleSheet("color: #8A3B00; font-weight: bold;");
-  layout->addWidget(refusal_);
-  progress_ = new QProgressBar(page);
-  progress_->setObjectName("rehearseProgress");
-  progress_->setFormat("%v of %m runs");
-  progress_->setRange(0, 1);
-  progress_->setValue(0);
-  progress_->setTextVisible(false);  // "0 of 1 runs" would mean nothing before the first run
-  layout->addWidget(progress_);
-  progress_text_ = new QLabel(page);
+  cancel_ = controls.cancel;
+  refusal_ = controls.refusal;
+  progress_ = controls.progress;
+  progress_text_ = controls.progress_text;
   progress_text_->setObjectName("hint");
-  layout->addWidget(progress_text_);
 
   // The verdict, first and big, in the run verdict banner's colours and words.
-  verdict_ = new QFrame(page);
-  verdict_->setObjectName("studyVerdict");
-  // Chip and title on one row, the words under them at the full width (fewer lines).
-  auto* vbox = new QVBoxLayout(verdict_);
-  vbox->setContentsMargins(8, 6, 8, 6);
-  vbox->setSpacing(4);
-  auto* vrow = new QHBoxLayout();
-  vrow->setSpacing(10);
-  chip_ = makeVerdictChip(verdict_);
-  vrow->addWidget(chip_);
-  auto* head = new QLabel("Rehearsal verdict", verdict_);
-  QFont bold = head->font();
-  bold.setBold(true);
-  head->setFont(bold);
-  vrow->addWidget(head, 1);
-  vbox->addLayout(vrow);
-  verdict_words_ = new QLabel(verdict_);
-  verdict_words_->setObjectName("studyVerdictWords");
-  verdict_words_->setWordWrap(true);
-  verdict_words_->setTextFormat(Qt::PlainText);
-  verdict_words_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  const JobPage::ResultBox box =
+      job.addResultBox("studyVerdict", "studyVerdictWords", makeVerdictChip(page));
+  verdict_ = box.frame;
+  chip_ = box.chip;
+  box.head_row->setSpacing(10);
+  box.headline->setText("Rehearsal verdict");
+  verdict_words_ = box.words;
   QFont big = verdict_words_->font();
   big.setBold(true);
   big.setPointSizeF(big.pointSizeF() * 1.1);
   verdict_words_->setFont(big);
   verdict_context_ = new QLabel(verdict_);
   verdict_context_->setWordWrap(true);
-  vbox->addWidget(verdict_words_);
-  vbox->addWidget(verdict_context_);
-  layout->addWidget(verdict_);
-  auto* after = new QHBoxLayout();
+  box.layout->addWidget(verdict_context_);
   worst_ = new QPushButton("Open worst case", page);
   worst_->setObjectName("rehearseWorst");
   worst_->setToolTip(
       "Loads the worst variation into the Patient, Exercise and Controller tabs as a normal "
       "run: press Start to watch it. Edit > Undo returns to the studied patient.");
-  after->addWidget(worst_, 0, Qt::AlignTop);
-  worst_values_ = new QLabel(page);
-  worst_values_->setObjectName("hint");
-  worst_values_->setWordWrap(true);
-  after->addWidget(worst_values_, 1);
-  layout->addLayout(after);
-  stale_note_ = new QLabel(page);
-  stale_note_->setObjectName("rehearseStale");
-  stale_note_->setWordWrap(true);
-  stale_note_->setStyleSheet("color: #7A5B00; font-weight: bold;");
-  stale_note_->hide();
-  layout->addWidget(stale_note_);
+  worst_values_ = job.addActionRow(worst_);
+  stale_note_ = job.addStaleNote("rehearseStale");
 
   results_host_ = new QWidget(page);
   results_host_->setObjectName("studyResultsSlot");
   results_slot_ = new QVBoxLayout(results_host_);
   results_slot_->setContentsMargins(0, 0, 0, 0);
   results_host_->hide();
-  layout->addWidget(results_host_, 1);
-  layout->addStretch(0);
+  job.layout()->addWidget(results_host_, 1);
+  job.layout()->addStretch(0);
 
+  connect(fields_, &RehearseFieldList::changed, this, [this] {
+    plan_dirty_ = true;
+    refreshPlan();
+  });
   connect(preset_, &QComboBox::currentIndexChanged, this, &RehearsePanel::presetChosen);
   connect(members_, &QSpinBox::valueChanged, this, [this] {
     plan_dirty_ = true;
@@ -439,8 +365,8 @@ void RehearsePanel::onProgress(long long done, long long total) {
       QString("%1 of %2 runs · %3 elapsed%4")
           .arg(done)
           .arg(total)
-          .arg(duration(runner_->elapsed_s()))
-          .arg(left >= 0 ? QString(" · about %1 left").arg(duration(left)) : QString()));
+          .arg(durationWords(runner_->elapsed_s()))
+          .arg(left >= 0 ? QString(" · about %1 left").arg(durationWords(left)) : QString()));
 }
 
 void RehearsePanel::onFinished(std::shared_ptr<const FinishedStudy> study) {
@@ -451,7 +377,7 @@ void RehearsePanel::onFinished(std::shared_ptr<const FinishedStudy> study) {
     progress_text_->setText(QString("Cancelled after %1 of %2 runs (%3).")
                                 .arg(f.result.runs_done)
                                 .arg(f.study.runs())
-                                .arg(duration(f.wall_s)));
+                                .arg(durationWords(f.wall_s)));
     showIdleVerdict(QString("Cancelled after %1 of %2 runs: no verdict (a rehearsal judges the "
                             "whole population).")
                         .arg(f.result.runs_done)
@@ -459,7 +385,7 @@ void RehearsePanel::onFinished(std::shared_ptr<const FinishedStudy> study) {
   } else {
     progress_text_->setText(QString("%1 runs in %2 on %3 cores.")
                                 .arg(f.result.runs_done)
-                                .arg(duration(f.wall_s))
+                                .arg(durationWords(f.wall_s))
                                 .arg(f.jobs));
     showStudyVerdict();
     results_host_->setVisible(results_slot_->count() > 0);

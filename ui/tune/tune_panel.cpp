@@ -2,8 +2,6 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QCoreApplication>
-#include <QEvent>
 #include <QFormLayout>
 #include <QFrame>
 #include <QHBoxLayout>
@@ -12,7 +10,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
-#include <QScrollBar>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QTimer>
@@ -33,6 +30,7 @@
 #include "ui/tune/tune_box_editor.h"
 #include "ui/tune/tune_tables.h"
 #include "ui/tune/tuning_device_notice.h"
+#include "ui/widgets/job_page.h"
 #include "ui/widgets/labels.h"
 
 namespace kjosim::ui {
@@ -44,14 +42,6 @@ QString qs(const std::string& s) {
 }
 QString qs(std::string_view s) {
   return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
-}
-
-/// "4.1 s", "1 min 5 s".
-QString duration(double s) {
-  if (s < 10.0) return QString::number(s, 'f', 1) + " s";
-  if (s < 60.0) return QString::number(std::lround(s)) + " s";
-  const long m = std::lround(s) / 60, rest = std::lround(s) % 60;
-  return QString("%1 min %2 s").arg(m).arg(rest);
 }
 
 QString stageWords(const std::string& stage) {
@@ -73,22 +63,6 @@ bool sameGains(const ControllerParams& a, const ControllerParams& b) {
          a.regressor == b.regressor && a.psi0 == b.psi0;
 }
 
-/// A spin box or drop-down of the scrolling page takes the wheel only once it has the focus: a
-/// wheel turned to scroll the page over it scrolls the page (it changed the budget on the way).
-class WheelToPage : public QObject {
- public:
-  WheelToPage(QScrollArea* page, QObject* parent) : QObject(parent), page_(page) {}
-  bool eventFilter(QObject* watched, QEvent* event) override {
-    auto* w = qobject_cast<QWidget*>(watched);
-    if (event->type() != QEvent::Wheel || !w || w->hasFocus()) return false;
-    QCoreApplication::sendEvent(page_->verticalScrollBar(), event);
-    return true;
-  }
-
- private:
-  QScrollArea* page_;
-};
-
 constexpr long long kDefaultBudget = 600;  // the CLI's default
 constexpr double kLongSession_s = 300.0;   // the long-session check
 
@@ -97,47 +71,27 @@ constexpr double kLongSession_s = 300.0;   // the issue's long-session check
 TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), model_(model) {
   setObjectName("tunePanel");
   runner_ = new TuneRunner(this);
-  auto* outer = new QVBoxLayout(this);
-  outer->setContentsMargins(0, 0, 0, 0);
-  // One scrolling page: at 1024x700 nothing is clipped; the result follows Start.
-  page_scroll_ = new QScrollArea(this);
-  page_scroll_->setWidgetResizable(true);
-  page_scroll_->setFrameShape(QFrame::NoFrame);
-  page_scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  outer->addWidget(page_scroll_);
-  auto* page = new QWidget(page_scroll_);
-  page_scroll_->setWidget(page);
-  auto* layout = new QVBoxLayout(page);
-  layout->setContentsMargins(8, 8, 8, 8);
-  layout->setSpacing(6);
-
-  auto* head = new QHBoxLayout();
+  JobPage job(this);
+  page_scroll_ = job.scroll();
+  QWidget* page = job.page();
   back_ = new QPushButton(QString::fromUtf8("‹ Gains"), page);
   back_->setObjectName("tuneBack");
   back_->setToolTip("Back to the controller's gains (the tuning goes on meanwhile)");
-  head->addWidget(back_, 0);
-  auto* title = new QLabel("Tune for this patient", page);
-  title->setObjectName("panelTitle");
-  head->addWidget(title, 1);
-  layout->addLayout(head);
-  intro_ = new QLabel(page);
-  intro_->setWordWrap(true);
-  layout->addWidget(intro_);
+  job.addTitle("Tune for this patient", back_);
+  intro_ = job.addText();
 
-  auto* box_title = new QLabel("<b>What is tuned</b>", page);
-  layout->addWidget(box_title);
+  job.layout()->addWidget(new QLabel("<b>What is tuned</b>", page));
   box_ = new TuneBoxEditor(page);
-  layout->addWidget(box_);
+  job.layout()->addWidget(box_);
   reset_box_ = new QPushButton("Default box", page);
   reset_box_->setObjectName("tuneResetBox");
   reset_box_->setToolTip("Every parameter ticked, with the tuner's default bounds for this law");
   auto* reset_row = new QHBoxLayout();
   reset_row->addStretch(1);
   reset_row->addWidget(reset_box_);
-  layout->addLayout(reset_row);
+  job.layout()->addLayout(reset_row);
 
-  auto* form = new QFormLayout();
-  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  QFormLayout* form = job.addForm();
   target_ = new QLineEdit("0.25", page);
   target_->setObjectName("tuneTarget");
   target_->setToolTip(
@@ -184,83 +138,31 @@ TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), m
       "The paper's pseudo-sign can decay into chattering in long sessions; if it does, the tuner "
       "picks a switching function that holds and says so");
   form->addRow(long_session_);
-  layout->addLayout(form);
+  job.wheelScrollsPage({budget_, seed_, variations_});
 
-  auto* wheel = new WheelToPage(page_scroll_, this);
-  for (QWidget* w : {static_cast<QWidget*>(budget_), static_cast<QWidget*>(seed_),
-                     static_cast<QWidget*>(variations_)}) {
-    w->setFocusPolicy(Qt::StrongFocus);  // not by the wheel
-    w->installEventFilter(wheel);
-  }
-
-  auto* buttons = new QHBoxLayout();
-  start_ = new QPushButton("Start tuning", page);
-  start_->setObjectName("tuneStart");
-  cancel_ = new QPushButton("Cancel", page);
-  cancel_->setObjectName("tuneCancel");
-  buttons->addWidget(start_, 1);
-  buttons->addWidget(cancel_);
-  layout->addLayout(buttons);
-  refusal_ = new QLabel(page);
-  refusal_->setObjectName("tuneRefusal");
-  refusal_->setWordWrap(true);
-  refusal_->setTextFormat(Qt::PlainText);
-  refusal_->setStyleSheet("color: #8A3B00; font-weight: bold;");
-  layout->addWidget(refusal_);
-  progress_ = new QProgressBar(page);
-  progress_->setObjectName("tuneProgress");
-  progress_->setRange(0, 1);
-  progress_->setValue(0);
-  progress_->setFormat("%v of %m candidates");
-  progress_->setTextVisible(false);
-  layout->addWidget(progress_);
-  progress_text_ = new QLabel(page);
-  progress_text_->setObjectName("tuneProgressText");
-  progress_text_->setWordWrap(true);
-  layout->addWidget(progress_text_);
+  const JobPage::RunControls controls =
+      job.addRunControls("tune", "tuneStart", "Start tuning", "%v of %m candidates");
+  start_ = controls.run;
+  cancel_ = controls.cancel;
+  refusal_ = controls.refusal;
+  progress_ = controls.progress;
+  progress_text_ = controls.progress_text;
 
   // The result: a chip and the tuner's words first, then the tables, then Apply.
-  result_ = new QFrame(page);
-  result_->setObjectName("tuneResult");
-  auto* rbox = new QVBoxLayout(result_);
-  rbox->setContentsMargins(8, 6, 8, 6);
-  rbox->setSpacing(4);
-  auto* rrow = new QHBoxLayout();
-  chip_ = makeVerdictChip(result_);
-  rrow->addWidget(chip_);
-  headline_ = new QLabel(result_);
-  QFont bold = headline_->font();
-  bold.setBold(true);
-  headline_->setFont(bold);
-  headline_->setWordWrap(true);
-  rrow->addWidget(headline_, 1);
-  rbox->addLayout(rrow);
-  message_ = new QLabel(result_);
-  message_->setObjectName("tuneMessage");
-  message_->setWordWrap(true);
-  message_->setTextFormat(Qt::PlainText);
-  message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  rbox->addWidget(message_);
-  layout->addWidget(result_);
-  stale_note_ = new QLabel(page);
-  stale_note_->setObjectName("tuneStale");
-  stale_note_->setWordWrap(true);
-  stale_note_->setStyleSheet("color: #7A5B00; font-weight: bold;");
-  stale_note_->hide();
-  layout->addWidget(stale_note_);
-  auto* apply_row = new QHBoxLayout();
+  const JobPage::ResultBox box =
+      job.addResultBox("tuneResult", "tuneMessage", makeVerdictChip(page));
+  result_ = box.frame;
+  chip_ = box.chip;
+  headline_ = box.headline;
+  message_ = box.words;
+  stale_note_ = job.addStaleNote("tuneStale");
   apply_ = new QPushButton("Apply the tuned gains", page);
   apply_->setObjectName("tuneApply");
   apply_->setToolTip(
       "Puts the tuned gains into the Controller tab as one edit: Edit > Undo returns to the "
       "gains before");
   apply_->setEnabled(false);
-  apply_row->addWidget(apply_, 0, Qt::AlignTop);
-  apply_note_ = new QLabel(page);
-  apply_note_->setObjectName("hint");
-  apply_note_->setWordWrap(true);
-  apply_row->addWidget(apply_note_, 1);
-  layout->addLayout(apply_row);
+  apply_note_ = job.addActionRow(apply_);
 
   gains_ = makeTuneTable(page, "tuneGains");
   figures_ = makeTuneTable(page, "tuneFigures");
@@ -272,14 +174,11 @@ TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), m
   for (const auto& [words, table] : sections) {
     auto* heading = new QLabel(words, page);
     headings_.push_back(heading);
-    layout->addWidget(heading);
-    layout->addWidget(table);
+    job.layout()->addWidget(heading);
+    job.layout()->addWidget(table);
   }
-  switching_note_ = new QLabel(page);
-  switching_note_->setObjectName("tuneSwitchingNote");
-  switching_note_->setWordWrap(true);
-  layout->addWidget(switching_note_);
-  layout->addStretch(1);
+  switching_note_ = job.addText({}, "tuneSwitchingNote");
+  job.layout()->addStretch(1);
 
   connect(back_, &QPushButton::clicked, this, &TunePanel::backRequested);
   connect(reset_box_, &QPushButton::clicked, this,
@@ -382,7 +281,7 @@ void TunePanel::onProgress(const TuneProgress& p) {
                               .arg(p.candidates)
                               .arg(p.budget)
                               .arg(p.runs)
-                              .arg(duration(p.elapsed_s))
+                              .arg(durationWords(p.elapsed_s))
                               .arg(best.isEmpty() ? QString() : QString::fromUtf8(" · ") + best));
 }
 
@@ -413,7 +312,7 @@ void TunePanel::onFinished(std::shared_ptr<const FinishedTuning> tuning) {
                               .arg(r.candidates)
                               .arg(r.candidates == 1 ? "" : "s")
                               .arg(r.runs)
-                              .arg(duration(shown_->wall_s)));
+                              .arg(durationWords(shown_->wall_s)));
   showResult();
   updateState();
   if (!r.invalid) emit tuningFinished(shown_);
