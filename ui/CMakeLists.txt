@@ -64,11 +64,14 @@ add_library(kjosim_ui STATIC
   window/window_chrome.h
   widgets/worker_mailbox.h
   widgets/job_page.h
+  run/change_marks.h
   widgets/chart_events.cpp
   widgets/chart_legend.cpp
   run/chart_table.cpp
   run/charts_panel.cpp
   run/charts_panel_side.cpp
+  run/charts_panel_setup.cpp
+  run/change_marks.cpp
   widgets/job_page.cpp
   run/compare.cpp
   setup/controller_panel.cpp

@@ -16,6 +16,7 @@
 #include <tuple>
 #include <utility>
 
+#include "ui/run/change_marks.h"
 #include "ui/tune/tune_panel.h"
 
 namespace kjosim::ui {
@@ -173,13 +174,7 @@ void ChartsPanel::buildChart(Built& b) {
       if (l.channel == compared.front()->channel) b.renamed_trace = l.trace;
     }
   }
-  // θd of the setup in the tabs before its first run (setNextReference), under the run's lines.
-  for (const Line& l : b.main_lines) {
-    if (l.channel != Channel::AngleRef_deg || b.next_trace >= 0) continue;
-    b.next_trace = chart->addTrace(QString::fromUtf8("θd of the setup shown"), palette::kGrey,
-                                   Qt::DashLine, 1.5, false, 0);
-    chart->setTraceVisible(b.next_trace, false);
-  }
+  addSetupTrace(b);
   if (spec.reaching_markers) {
     b.ts_marker = chart->addVerticalMarker("Ts bound", palette::kOrange, Qt::DashLine);
     b.reach_marker = chart->addVerticalMarker("reached", palette::kGreen, Qt::SolidLine);
@@ -275,28 +270,6 @@ void ChartsPanel::setMainHistory(const RunHistory* history, const QString& label
   dirty_ = true;
   readout_->setText(readoutHint());  // the values read were of the run before
   readout_->setToolTip({});
-}
-
-void ChartsPanel::setStaleNote(const QString& note) {
-  for (Built& b : charts_) {
-    b.chart->chart()->setTitle(note.isEmpty() ? b.spec.title : b.spec.title + "  (" + note + ")");
-    if (b.legend) b.legend->refresh();  // the title leads the legend, not the plot
-  }
-}
-
-void ChartsPanel::setNextReference(const QList<QPointF>& theta_d_deg) {
-  next_reference_ = theta_d_deg;
-  for (Built& b : charts_) {
-    if (b.next_trace < 0) continue;
-    b.chart->setTracePoints(b.next_trace, theta_d_deg);
-    b.chart->setTraceVisible(b.next_trace, !theta_d_deg.isEmpty());
-  }
-  dirty_ = true;
-}
-
-int ChartsPanel::nextReferencePointCount(ChartId id) const {
-  const Built& b = charts_[indexOf(id)];
-  return b.next_trace < 0 ? 0 : b.chart->tracePointCount(b.next_trace);
 }
 
 void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
@@ -424,48 +397,7 @@ void ChartsPanel::refreshLegends() {
 }
 void ChartsPanel::setRunEvents(const std::vector<ControllerChange>& changes,
                                std::optional<double> stop_s) {
-  QList<ChartEvent> events;
-  if (changes.size() <= kMaxChangeMarks) {
-    for (const ControllerChange& c : changes) {
-      const QString name = QString::fromStdString(c.name),
-                    value = QString::fromStdString(c.valueText());
-      events.append({ChartEvent::Kind::Change, c.t_s, name + " " + value,
-                     QString("%1 = %2 from t = %3 s (applied during the run)")
-                         .arg(name, value, fmt(c.t_s, 3))});
-    }
-  } else {
-    // Many changes: one mark per stretch of 1/kMaxChangeMarks of their time span, so the marks
-    // (one scene item per chart each, a label drawn in the PDF) stay few and readable.
-    const double t0_s = changes.front().t_s, span_s = changes.back().t_s - t0_s;
-    std::size_t first = 0;
-    for (std::size_t i = 1; i <= changes.size(); ++i) {
-      const auto stretch = [&](std::size_t k) {
-        return span_s > 0.0 ? std::min<std::size_t>(
-                                  static_cast<std::size_t>((changes[k].t_s - t0_s) / span_s *
-                                                           static_cast<double>(kMaxChangeMarks)),
-                                  kMaxChangeMarks - 1)
-                            : 0;
-      };
-      if (i < changes.size() && stretch(i) == stretch(first)) continue;
-      const double from_s = changes[first].t_s, to_s = changes[i - 1].t_s;
-      const QString count = QString::number(i - first);
-      events.append({ChartEvent::Kind::Change, from_s,
-                     i - first == 1 ? QString::fromStdString(changes[first].name + " " +
-                                                             changes[first].valueText())
-                                    : count + " changes",
-                     QString("%1 controller change(s) from t = %2 s to %3 s (of %4 in the run, "
-                             "marked in at most %5 groups)")
-                         .arg(count, fmt(from_s, 3), fmt(to_s, 3))
-                         .arg(changes.size())
-                         .arg(kMaxChangeMarks)});
-      first = i;
-    }
-  }
-  if (stop_s) {
-    events.append(
-        {ChartEvent::Kind::Stop, *stop_s, "STOP",
-         QString("Emergency stop at t = %1 s: motor current set to 0 A").arg(fmt(*stop_s, 3))});
-  }
+  const QList<ChartEvent> events = runEventMarks(changes, stop_s);
   if (stop_s != stop_s_) {
     stop_s_ = stop_s;
     dirty_ = true;

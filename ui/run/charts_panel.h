@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "engine/control/controller_changes.h"
+#include "ui/run/change_marks.h"
 #include "ui/run/chart_table.h"
 #include "ui/run/run_history.h"
 #include "ui/widgets/chart_events.h"
@@ -68,7 +69,7 @@ class ChartsPanel : public QWidget {
   void setCurrentLimit_A(double i_max_A);
   void setSurfaceMarkers(std::optional<double> ts_bound_s, std::optional<double> reached_s);
   /// At most this many change marks on a chart: more changes are marked in groups.
-  static constexpr std::size_t kMaxChangeMarks = 40;
+  static constexpr std::size_t kMaxChangeMarks = ui::kMaxChangeMarks;
   /// Marks every applied controller change and the emergency stop (if any) on every chart; more
   /// than kMaxChangeMarks changes are marked in at most that many groups ("12 changes", one
   /// per equal stretch of their time span), each at its first change.
@@ -153,6 +154,7 @@ class ChartsPanel : public QWidget {
   };
   void build(const std::vector<ChartSpec>& charts);
   void buildChart(Built& b);
+  void addSetupTrace(Built& b);  // θd of the setup shown (charts_panel_setup.cpp)
   std::size_t indexOf(ChartId id) const;
   bool lineVisible(const Line& line) const;
   void applyCurrentLimit();
