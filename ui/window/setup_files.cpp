@@ -158,15 +158,7 @@ bool SetupFiles::saveSessionFile(const QString& path, QString* error) {
 bool SetupFiles::confirmClose() {
   p_.history->flush();
   const bool paused = p_.run->state() == EngineBridge::State::Paused;
-  switch (p_.document->askBeforeClose(paused, p_.run->bridge().simTime_s())) {
-    case SessionDocument::CloseAnswer::Cancel:
-      return false;
-    case SessionDocument::CloseAnswer::Close:
-      return true;
-    case SessionDocument::CloseAnswer::Save:
-      break;
-  }
-  return saveBeforeLeaving();
+  return followAnswer(p_.document->askBeforeClose(paused, p_.run->bridge().simTime_s()));
 }
 
 bool SetupFiles::confirmReplace() {
@@ -177,7 +169,11 @@ bool SetupFiles::confirmReplace() {
   }
   if (!confirm_) return true;
   p_.history->flush();
-  switch (p_.document->askBeforeReplace("another session")) {
+  return followAnswer(p_.document->askBeforeReplace("another session"));
+}
+
+bool SetupFiles::followAnswer(SessionDocument::CloseAnswer answer) {
+  switch (answer) {
     case SessionDocument::CloseAnswer::Cancel:
       return false;
     case SessionDocument::CloseAnswer::Close:
@@ -185,10 +181,7 @@ bool SetupFiles::confirmReplace() {
     case SessionDocument::CloseAnswer::Save:
       break;
   }
-  return saveBeforeLeaving();
-}
-
-bool SetupFiles::saveBeforeLeaving() {
+  // Save: the session's own file, else a name asked for; not leaving unless it was written.
   QString path = p_.document->file();
   if (path.isEmpty())
     path =

@@ -12,6 +12,7 @@
 #include <QString>
 
 #include "engine/io/io.h"
+#include "ui/window/session_document.h"
 
 class QAction;
 class QWidget;
@@ -23,7 +24,6 @@ class ProfilePanel;
 class RunController;
 class ScenarioModel;
 class ScenarioViews;
-class SessionDocument;
 class TrajectoryPanel;
 
 class SetupFiles : public QObject {
@@ -70,7 +70,9 @@ class SetupFiles : public QObject {
   void message(const QString& text, int timeout_ms);
 
  private:
-  bool saveBeforeLeaving();  // the question's Save: the session's file or a new one
+  /// What the question before leaving the setup said: Cancel stays (false), Close leaves (true),
+  /// Save saves to the session's file or a new one and leaves only once it is written.
+  bool followAnswer(SessionDocument::CloseAnswer answer);
   Parts p_;
   ProfileDirs dirs_;
   bool confirm_ = true;
