@@ -33,6 +33,7 @@
 #include "engine/study/study_io.h"
 #include "engine/tune/tune.h"
 #include "engine/tune/tune_io.h"
+#include "report_test_support.h"
 #include "study_results_support.h"
 #include "ui/rehearse/rehearse_fields.h"
 #include "ui/rehearse/rehearse_panel.h"
@@ -92,11 +93,7 @@ const RanStudy& ranStudy() {
 
 /// pdftotext of the whole file.
 QString pdfText(const QString& pdf) {
-  QProcess p;
-  p.start("pdftotext", {pdf, "-"});
-  REQUIRE(p.waitForFinished(30000));
-  REQUIRE(p.exitCode() == 0);
-  return QString::fromUtf8(p.readAllStandardOutput());
+  return test::poppler("pdftotext", {pdf, "-"});
 }
 /// Without any white space: pdftotext puts a space between two runs of text only when their gap
 /// looks like one ("5 °" right-aligned may come out as "5°"), so long texts and table rows are
@@ -123,11 +120,7 @@ int pdfImageCount(const QString& pdf) {
 }
 
 ReportInputs inputsFor(const Scenario& sc) {
-  ReportInputs in;
-  in.scenario = sc;
-  in.session_json = QByteArray::fromStdString(sessionToJson(sc));
-  in.session_file_name = "test.json";
-  return in;
+  return test::inputsFor(sc, "test.json");
 }
 
 /// A real tuning of the default scenario with a small budget (no long session), run once.

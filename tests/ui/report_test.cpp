@@ -14,6 +14,7 @@
 
 #include "engine/control/control_law.h"
 #include "engine/io/io.h"
+#include "report_test_support.h"
 #include "ui/report/report.h"
 #include "ui/run/chart_table.h"
 #include "ui/run/compare.h"
@@ -27,24 +28,6 @@ using namespace kjosim::ui;
 using namespace kjosim::ui::test;
 
 namespace {
-
-/// Output of a poppler tool (pdftotext, pdfinfo, pdfimages) on `pdf`.
-QString poppler(const QString& tool, const QStringList& args) {
-  QProcess p;
-  p.start(tool, args);
-  REQUIRE(p.waitForFinished(30000));
-  REQUIRE(p.exitCode() == 0);
-  return QString::fromUtf8(p.readAllStandardOutput());
-}
-
-/// The text of the PDF with every run of white space made one space (a wrapped line and an
-/// unwrapped one read the same).
-QString pdfWords(const QString& pdf, int page = 0) {
-  QStringList args;
-  if (page > 0) args << "-f" << QString::number(page) << "-l" << QString::number(page);
-  args << pdf << "-";
-  return poppler("pdftotext", args).simplified();
-}
 
 int pdfPages(const QString& pdf) {
   for (const QString& line : poppler("pdfinfo", {pdf}).split('\n')) {
@@ -60,11 +43,7 @@ QByteArray readAll(const QString& path) {
 
 /// The default scenario as a session file's bytes, and the inputs of its report.
 ReportInputs defaultInputs() {
-  ReportInputs in;
-  in.scenario = defaultScenario();
-  in.session_json = QByteArray::fromStdString(sessionToJson(in.scenario));
-  in.session_file_name = "default.json";
-  return in;
+  return inputsFor(defaultScenario(), "default.json");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include "engine/io/io.h"
+#include "report_test_support.h"
 #include "ui/report/report.h"
 #include "ui/report/report_tuning.h"
 #include "ui/run/chart_table.h"
@@ -19,21 +20,11 @@
 using namespace kjosim;
 using namespace kjosim::ui;
 using kjosim::ui::test::defaultScenario;
+using kjosim::ui::test::inputsFor;
+using kjosim::ui::test::pdfWords;
+using kjosim::ui::test::poppler;
 
 namespace {
-
-QString poppler(const QString& tool, const QStringList& args) {
-  QProcess p;
-  p.start(tool, args);
-  REQUIRE(p.waitForFinished(30000));
-  REQUIRE(p.exitCode() == 0);
-  return QString::fromUtf8(p.readAllStandardOutput());
-}
-
-/// The PDF's text, every run of white space one space.
-QString pdfWords(const QString& pdf) {
-  return poppler("pdftotext", {pdf, "-"}).simplified();
-}
 
 /// The PDF's text between two headings (the first `from` on, up to the next `to`).
 QString between(const QString& words, const QString& from, const QString& to) {
@@ -74,14 +65,11 @@ std::vector<double> pageFill(const QString& pdf) {
 }
 
 ReportInputs approachInputs() {
-  ReportInputs in;
-  in.scenario = defaultScenario();
-  in.scenario.run.start = StartMode::Approach;
-  in.scenario.run.approach_s = 3.0;
-  in.scenario.profile.clinical.startup_s = 2.0;  // the profile's start-up: not what is judged
-  in.session_json = QByteArray::fromStdString(sessionToJson(in.scenario));
-  in.session_file_name = "approach.json";
-  return in;
+  Scenario sc = defaultScenario();
+  sc.run.start = StartMode::Approach;
+  sc.run.approach_s = 3.0;
+  sc.profile.clinical.startup_s = 2.0;  // the profile's start-up: not what is judged
+  return inputsFor(sc, "approach.json");
 }
 
 /// A tuning that found no set passing every check, as the tuner reports it (ASCII words).
