@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "engine/io/io_internal.h"
+#include "engine/run/signals.h"
 
 namespace kjosim {
 
@@ -46,11 +47,14 @@ std::optional<TrajectorySpec> parseTrajectoryCsv(const std::string& text, const 
       start = comma + 1;
     }
     if (t_col < 0) {  // header
+      // A run's recording reads back as a trajectory: its time and true angle columns.
+      const char* run_time = signalSpec(Signal::Time).column;
+      const char* run_angle = signalSpec(Signal::Angle).column;
       for (std::size_t c = 0; c < fields.size(); ++c) {
-        if (fields[c] == "t_s" || fields[c] == "time_s") t_col = static_cast<int>(c);
+        if (fields[c] == run_time || fields[c] == "time_s") t_col = static_cast<int>(c);
         if (fields[c] == "theta_deg" || fields[c] == "angle_deg")
           a_col = static_cast<int>(c), scale = 3.14159265358979323846 / 180.0;
-        if (fields[c] == "theta_rad" || fields[c] == "angle_rad")
+        if (fields[c] == run_angle || fields[c] == "angle_rad")
           a_col = static_cast<int>(c), scale = 1.0;
       }
       if (t_col < 0 || a_col < 0) {

@@ -13,58 +13,24 @@ namespace kjosim {
 
 namespace {
 constexpr std::size_t kBlockBytes = 256 * 1024;
+}  // namespace
 
-void appendNumber(std::string& out, double v) {
+void recorder_detail::appendNumber(std::string& out, double v) {
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip, locale-free
   out.append(buf, res.ptr);
 }
-}  // namespace
 
 std::string csvHeader(std::size_t regressor_size) {
-  std::string h =
-      "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
-      "psi_1,psi_2,psi_3,psi_4";
-  if (regressor_size > 4) h += ",psi_5";
-  h += ",tau_k_Nm,saturated,stop_contact,emergency_stop,theta_meas_rad,omega_meas_rad_s\n";
-  return h;
+  return csvHeaderOf<kSignals>(regressor_size);
 }
 
 bool isRunCsvHeader(const std::string& line) {
-  static const std::string measured = ",theta_meas_rad,omega_meas_rad_s\n";
-  for (std::size_t size : {4, 5}) {
-    std::string h = csvHeader(size);
-    if (line == h) return true;
-    h.replace(h.size() - measured.size(), measured.size(), "\n");
-    if (line == h) return true;
-  }
-  return false;
+  return isRunCsvHeaderOf<kSignals>(line);
 }
 
 void appendCsvRow(std::string& out, const Sample& r, std::size_t regressor_size) {
-  const double fields[] = {r.t_s,           r.theta_d_rad, r.theta_rad,
-                           r.omega_d_rad_s, r.omega_rad_s, r.error_rad,
-                           r.surface_rad_s, r.current_A,   r.current_cmd_A};
-  for (double v : fields) {
-    appendNumber(out, v);
-    out.push_back(',');
-  }
-  for (std::size_t j = 0; j < regressor_size; ++j) {
-    appendNumber(out, r.psi[j]);
-    out.push_back(',');
-  }
-  appendNumber(out, r.human_torque_Nm);
-  out.push_back(',');
-  out.push_back(r.saturated ? '1' : '0');
-  out.push_back(',');
-  out.push_back(r.stop_contact ? '1' : '0');
-  out.push_back(',');
-  out.push_back(r.emergency_stop ? '1' : '0');
-  out.push_back(',');  // the measured signals (docs/model.md §9), after the older columns
-  appendNumber(out, r.theta_meas_rad);
-  out.push_back(',');
-  appendNumber(out, r.omega_meas_rad_s);
-  out.push_back('\n');
+  appendCsvRowOf<kSignals>(out, r, regressor_size);
 }
 
 CsvRecorder::CsvRecorder(std::string path, std::size_t regressor_size)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/control/control_law.h"
+#include "engine/run/signals.h"
 
 namespace kjosim {
 
@@ -359,10 +360,11 @@ bool Simulation::advance() {
   ++n_;
   const double t_next = timeOf(n_);
   if (!std::isfinite(state_.theta_rad) || std::fabs(state_.theta_rad) > kMaxAbsTheta_rad) {
-    fault_ = Fault{t_next, "theta_rad", state_.theta_rad, kMaxAbsTheta_rad};
+    fault_ = Fault{t_next, signalSpec(Signal::Angle).column, state_.theta_rad, kMaxAbsTheta_rad};
   } else if (!std::isfinite(state_.omega_rad_s) ||
              std::fabs(state_.omega_rad_s) > kMaxAbsOmega_rad_s) {
-    fault_ = Fault{t_next, "omega_rad_s", state_.omega_rad_s, kMaxAbsOmega_rad_s};
+    fault_ =
+        Fault{t_next, signalSpec(Signal::Velocity).column, state_.omega_rad_s, kMaxAbsOmega_rad_s};
   }
   if (fault_) judge_.abort(fault_->t_s, divergenceWords(*fault_));
   return true;  // row n is good even if the state at t_(n+1) is not
@@ -405,17 +407,14 @@ bool Simulation::computeRow(bool drive_off) {
     judge_.abort(t, divergenceWords(*fault_));
     return false;
   };
-  if (!std::isfinite(out.command_A)) return fail("current_cmd_A", out.command_A);
-  if (!std::isfinite(out.surface_rad_s)) return fail("s", out.surface_rad_s);
+  if (!std::isfinite(out.command_A))
+    return fail(signalSpec(Signal::CurrentCommand).column, out.command_A);
+  if (!std::isfinite(out.surface_rad_s))
+    return fail(signalSpec(Signal::Surface).column, out.surface_rad_s);
   const Eigen::VectorXd& psi_next = controller_->state().psi_hat;
   for (Eigen::Index j = 0; !drive_off && j < psi_next.size(); ++j) {
     if (!std::isfinite(psi_next(j)) || std::fabs(psi_next(j)) > kMaxAbsPsi) {
-      return fail(j == 0   ? "psi_1"
-                  : j == 1 ? "psi_2"
-                  : j == 2 ? "psi_3"
-                  : j == 3 ? "psi_4"
-                           : "psi_5",
-                  psi_next(j), kMaxAbsPsi);
+      return fail(psiSignal(static_cast<std::size_t>(j)).column, psi_next(j), kMaxAbsPsi);
     }
   }
   const double i_max = scenario_.profile.drive.i_max_A;

@@ -98,7 +98,8 @@ ReachingTimeBound reachingTimeBound(const Scenario& scenario);
 /// asks for the bound here. Calling it with an invalid scenario is undefined.
 ReachingTimeBound reachingTimeBoundOfChecked(const Scenario& scenario);
 
-/// One control step, the row of the CSV (docs/model.md §5).
+/// One control step's values. What each is called, its unit, and whether it is a CSV column or a
+/// chart channel is its row in kSignals (engine/run/signals.h), which reads it from here.
 struct Sample {
   double t_s;
   double theta_d_rad;
@@ -123,7 +124,7 @@ struct Sample {
 /// Why a run stopped early.
 struct Fault {
   double t_s;
-  std::string signal;  // e.g. "theta_rad", "current_cmd_A"
+  std::string signal;  // the signal's CSV column (signals.h), e.g. "theta_rad", "current_cmd_A"
   double value;
   double limit;  // divergence limit on |value| (unused when value is not finite)
   std::string message() const;

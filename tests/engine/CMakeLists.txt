@@ -10,6 +10,7 @@ set(KJOSIM_ENGINE_TESTS
   file_io_test
   metrics_test
   simulator_test
+  signals_test
   soak_test
   trajectory_test
   verdict_test
@@ -38,6 +39,8 @@ foreach(name ${KJOSIM_ENGINE_TESTS})
   set_tests_properties(engine.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
+# The signal table's test reads the docs that list its columns (docs/model.md §5, README.md).
+target_compile_definitions(signals_test PRIVATE KJOSIM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The paper's claims (docs/paper-claims.md), one test case per row.
 add_executable(paper_claims_test paper_claims_test.cpp)
