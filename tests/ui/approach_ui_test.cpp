@@ -157,7 +157,7 @@ TEST_CASE("The approach is shaded and labelled on every chart, θd drawn through
   // θd through the approach: from the 90° rest angle to the sinusoid's 45° at 3 s, as the
   // engine's run reference says.
   const auto ref = makeRunTrajectory(w.scenario(), 90.0 * M_PI / 180.0);
-  const QList<QPointF> pts = w.history().decimate(Channel::AngleRef_deg, 0.0, 3.0, 60);
+  const QList<QPointF> pts = w.history().decimate(Signal::AngleRef, 0.0, 3.0, 60);
   REQUIRE(pts.size() > 20);
   for (const QPointF& p : pts) {
     if (p.x() < 0.0 || p.x() > 6.0) continue;

@@ -1,7 +1,7 @@
-// The channel table and the chart table (channels.h, chart_table.h): every channel reads its own
-// Sample field in its display unit; every built chart carries its table row's axis title and
-// unit; the human-torque chart (one row of the table) draws a run's torque; and a row added to a
-// table is a chart in the panel.
+// The chart channels (channels.h: the signal table's kChart rows) and the chart table
+// (chart_table.h): every channel reads its own Sample field in its display unit; every built chart
+// carries its table row's axis title and unit; the human-torque chart (one row of the table) draws
+// a run's torque; and a row added to a table is a chart in the panel.
 #include <catch2/catch.hpp>
 
 #include <QGridLayout>
@@ -49,30 +49,31 @@ Sample distinctSample() {
 
 TEST_CASE("every channel reads its own Sample field, in its display unit", "[channels]") {
   const Sample r = distinctSample();
+  // By CSV column: the value the charts draw (degrees for angles), by hand.
   const std::map<std::string, double> expected = {
-      {"theta_d_deg", 0.11 * kDeg},
-      {"theta_deg", 0.22 * kDeg},
-      {"error_deg", 0.055 * kDeg},
-      {"surface_rad_s", 0.66},
+      {"theta_d_rad", 0.11 * kDeg},
+      {"theta_rad", 0.22 * kDeg},
+      {"error_rad", 0.055 * kDeg},
+      {"s", 0.66},
       {"current_A", 0.77},
       {"psi_1", 1.1},
       {"psi_2", 1.2},
       {"psi_3", 1.3},
       {"psi_4", 1.4},
       {"psi_5", 1.5},
-      {"human_torque_Nm", 2.5},
-      {"theta_meas_deg", 0.23 * kDeg},
-      {"omega_meas_deg_s", 0.45 * kDeg},
+      {"tau_k_Nm", 2.5},
+      {"theta_meas_rad", 0.23 * kDeg},
+      {"omega_meas_rad_s", 0.45 * kDeg},
   };
   REQUIRE(expected.size() == static_cast<std::size_t>(kChannelCount));
   const ChannelValues v = toChannels(r);
   for (int c = 0; c < kChannelCount; ++c) {
-    const ChannelSpec& ch = kChannels[c];
-    INFO("channel " << ch.name);
-    REQUIRE(expected.count(ch.name) == 1);
-    CHECK(ch.read(r) == Approx(expected.at(ch.name)).epsilon(1e-12));
-    CHECK(v[static_cast<std::size_t>(c)] == Approx(expected.at(ch.name)).epsilon(1e-6));
-    CHECK(&channelSpec(ch.key) == &ch);
+    const SignalSpec& ch = signalSpec(kChannels[static_cast<std::size_t>(c)]);
+    INFO("channel " << ch.column);
+    REQUIRE(expected.count(ch.column) == 1);
+    CHECK(displayValue(ch, r) == Approx(expected.at(ch.column)).epsilon(1e-12));
+    CHECK(v[static_cast<std::size_t>(c)] == Approx(expected.at(ch.column)).epsilon(1e-6));
+    CHECK(channelIndex(ch.key) == c);
   }
   // What RunHistory keeps is what the table reads.
   RunHistory h(64);
@@ -80,6 +81,27 @@ TEST_CASE("every channel reads its own Sample field, in its display unit", "[cha
   const auto at = h.valueAt(r.t_s);
   REQUIRE(at);
   CHECK(at->values == v);
+}
+
+TEST_CASE("the channels are the signal table's chart rows, in its order", "[channels]") {
+  int c = 0;
+  for (const SignalSpec& s : kSignals) {
+    INFO("signal " << s.column);
+    CHECK(isChannel(s.key) == ((s.flags & kChart) != 0));
+    CHECK(channelIndex(s.key) == (isChannel(s.key) ? c++ : -1));
+  }
+  CHECK(c == kChannelCount);
+  // Every trace of the default charts draws a channel (a non-channel has no RunHistory column).
+  for (const ChartSpec& chart : defaultCharts()) {
+    for (const TraceSpec& t : chart.traces) CHECK(isChannel(t.channel));
+  }
+  // The torque chart's tooltip names the CSV column the recorder writes.
+  bool named = false;
+  for (const ChartSpec& chart : defaultCharts()) {
+    if (chart.id == ChartId::HumanTorque)
+      named = chart.legend_tooltip.contains("column is tau_k_Nm.");
+  }
+  CHECK(named);
 }
 
 TEST_CASE("each chart carries its table row: title, axis unit, lines", "[channels]") {
@@ -95,7 +117,7 @@ TEST_CASE("each chart carries its table row: title, axis unit, lines", "[channel
     CHECK(panel.legend(spec.id)->title() == spec.title);
     CHECK(chart->yAxis()->titleText() == spec.y.title);
     for (const TraceSpec& t : spec.traces) {
-      const QString unit = QString::fromUtf8(channelSpec(t.channel).unit);
+      const QString unit = QString::fromUtf8(signalSpec(t.channel).display_unit);
       if (!unit.isEmpty()) CHECK(chart->yAxis()->titleText().contains("[" + unit + "]"));
     }
     // The time axis says seconds: in its title (bottom row) or in every label.
@@ -117,10 +139,10 @@ TEST_CASE("each chart carries its table row: title, axis unit, lines", "[channel
 TEST_CASE("a row added to a chart table is one more chart of the panel", "[channels]") {
   std::vector<ChartSpec> table = {
       ChartSpec(ChartId::Angle, "Angle only")
-          .trace({Channel::Angle_deg, Qt::blue})
+          .trace({Signal::Angle, Qt::blue})
           .axis(QString::fromUtf8("θ [°]"), YFit::Free, 1.0),
       ChartSpec(ChartId::Error, "Error only")
-          .trace({Channel::Error_deg, Qt::blue})
+          .trace({Signal::Error, Qt::blue})
           .axis(QString::fromUtf8("e [°]"), YFit::Symmetric, 1.0)
           .at(0, 1),
   };
@@ -129,7 +151,7 @@ TEST_CASE("a row added to a chart table is one more chart of the panel", "[chann
   CHECK_FALSE(before.hasChart(ChartId::HumanTorque));
 
   table.push_back(ChartSpec(ChartId::HumanTorque, "Torque row")
-                      .trace({Channel::HumanTorque_Nm, Qt::red})
+                      .trace({Signal::HumanTorque, Qt::red})
                       .axis(QString::fromUtf8("τk [N·m]"), YFit::Free, 2.0)
                       .at(1, 0));
   ChartsPanel panel(table);
@@ -214,7 +236,7 @@ TEST_CASE("the human-torque chart shows a run's torque", "[channels]") {
   for (double t = 0.0; t <= 4.0; t += 0.002) {
     const auto v = w.history().valueAt(t);
     REQUIRE(v);
-    const float tau = v->values[static_cast<std::size_t>(channelIndex(Channel::HumanTorque_Nm))];
+    const float tau = v->values[static_cast<std::size_t>(channelIndex(Signal::HumanTorque))];
     lo = std::min(lo, static_cast<double>(tau));
     hi = std::max(hi, static_cast<double>(tau));
   }

@@ -7,7 +7,8 @@
 #include "ui/run/run_history.h"
 
 using kjosim::Sample;
-using kjosim::ui::Channel;
+using kjosim::Signal;
+using kjosim::ui::channelIndex;
 using kjosim::ui::RunHistory;
 
 namespace {
@@ -29,7 +30,7 @@ TEST_CASE("decimation keeps the min and max of every pixel column", "[run_histor
     if (i == 4321) current = -6.25;  // and a dip
     h.append(rowAt(t, current));
   }
-  const auto pts = h.decimate(Channel::Current_A, 0.0, 20.0, 400);
+  const auto pts = h.decimate(Signal::Current, 0.0, 20.0, 400);
   REQUIRE(pts.size() <= 2 * 400 + 4);
   REQUIRE(pts.size() >= 400);
   double lo = 1e9, hi = -1e9;
@@ -42,15 +43,15 @@ TEST_CASE("decimation keeps the min and max of every pixel column", "[run_histor
   REQUIRE(lo == Approx(-6.25));
 
   // A narrow zoom gets the raw rows.
-  const auto raw = h.decimate(Channel::Current_A, 10.0, 10.1, 400);
+  const auto raw = h.decimate(Signal::Current, 10.0, 10.1, 400);
   REQUIRE(raw.size() >= 100);
   REQUIRE(raw.size() <= 104);
 
   const auto v = h.valueAt(12.345);
   REQUIRE(v);
   REQUIRE(v->exact);
-  REQUIRE(v->values[static_cast<int>(Channel::Current_A)] == Approx(7.5));
-  REQUIRE(v->values[static_cast<int>(Channel::Angle_deg)] ==
+  REQUIRE(v->values[channelIndex(Signal::Current)] == Approx(7.5));
+  REQUIRE(v->values[channelIndex(Signal::Angle)] ==
           Approx(std::sin(12.345) * 57.29577951308232).epsilon(1e-6));
 }
 
@@ -69,7 +70,7 @@ TEST_CASE("memory stays bounded over an hour of rows", "[run_history]") {
   REQUIRE(h.bucketWidth_s() < 2.0);
 
   // The whole hour still draws, from the overview, and keeps the spike at t = 1000 s.
-  const auto whole = h.decimate(Channel::Current_A, 0.0, 3600.0, 800);
+  const auto whole = h.decimate(Signal::Current, 0.0, 3600.0, 800);
   REQUIRE(whole.size() <= 2 * 800 + 4);
   const double column_s = 3600.0 / 800;  // the line starts and ends within one pixel column
   REQUIRE(whole.front().x() <= column_s);

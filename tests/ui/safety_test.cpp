@@ -110,10 +110,10 @@ TEST_CASE("the emergency stop cuts the motor current to 0 A and says so", "[main
   const auto last = w.history().valueAt(t_stop + 1.0);
   REQUIRE(last);
   REQUIRE(last->t_s == t_stop);
-  REQUIRE(last->values[static_cast<int>(Channel::Current_A)] == 0.0f);
+  REQUIRE(last->values[channelIndex(Signal::Current)] == 0.0f);
   const auto before = w.history().valueAt(t_stop - 0.001);
   REQUIRE(before);
-  REQUIRE(before->values[static_cast<int>(Channel::Current_A)] != 0.0f);
+  REQUIRE(before->values[channelIndex(Signal::Current)] != 0.0f);
   REQUIRE(w.charts()->mainPointCount(ChartId::Current) > 0);
   // The exported recording ends with the same row.
   QString error;

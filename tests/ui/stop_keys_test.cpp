@@ -54,7 +54,7 @@ void checkStopsTheRun(const std::function<void(MainWindow&)>& press) {
   const auto last = w.history().valueAt(t_stop + 1.0);
   REQUIRE(last);
   CHECK(last->t_s == t_stop);
-  CHECK(last->values[static_cast<int>(Channel::Current_A)] == 0.0f);
+  CHECK(last->values[channelIndex(Signal::Current)] == 0.0f);
   w.close();
 }
 

@@ -23,8 +23,8 @@ std::vector<ChartSpec> buildCharts() {
   const Ref::Value kConst = Ref::Value::Constant;
 
   ChartSpec angle = ChartSpec(ChartId::Angle, "Knee angle")
-                        .trace({Channel::AngleRef_deg, palette::kBlack, P::DashLine, 1.3, false})
-                        .trace({Channel::Angle_deg, palette::kBlue, P::SolidLine, 2.0})
+                        .trace({Signal::AngleRef, palette::kBlack, P::DashLine, 1.3, false})
+                        .trace({Signal::Angle, palette::kBlue, P::SolidLine, 2.0})
                         .axis(utf8("θ [°]"), YFit::Fixed)
                         .line({kConst, 0.0, utf8("stops 0°, 120°"), palette::kGrey})
                         .line({kConst, 120.0, "", palette::kGrey})
@@ -33,24 +33,24 @@ std::vector<ChartSpec> buildCharts() {
   angle.names_comparisons = true;
 
   ChartSpec error = ChartSpec(ChartId::Error, utf8("Tracking error  e = θd − θ"))
-                        .trace({Channel::Error_deg, palette::kBlue})
+                        .trace({Signal::Error, palette::kBlue})
                         .axis(utf8("e [°]"), YFit::Symmetric, 1.0)
                         .at(0, 1);
   error.y.fit_after_startup = true;
 
   ChartSpec surface = ChartSpec(ChartId::Surface, "Combined error s (sliding surface)")
-                          .trace({Channel::Surface_rad_s, palette::kBlue})
+                          .trace({Signal::Surface, palette::kBlue})
                           .axis("s [rad/s]", YFit::Symmetric, 0.05)
                           .at(1, 0);
   surface.reaching_markers = true;
 
   ChartSpec estimates =
       ChartSpec(ChartId::Estimates, "What the controller learned (estimates)")
-          .trace({Channel::Psi1, palette::kBlue})
-          .trace({Channel::Psi2, palette::kOrange})
-          .trace({Channel::Psi3, palette::kGreen})
-          .trace({Channel::Psi4, palette::kPurple})
-          .trace({Channel::Psi5, palette::kSkyBlue})
+          .trace({Signal::Psi1, palette::kBlue})
+          .trace({Signal::Psi2, palette::kOrange})
+          .trace({Signal::Psi3, palette::kGreen})
+          .trace({Signal::Psi4, palette::kPurple})
+          .trace({Signal::Psi5, palette::kSkyBlue})
           .axis(utf8("ψ̂ [A; ψ̂₁ A·s/rad]"), YFit::Free, 0.5)
           .tooltip(utf8(
               "ψ̂ (\"psi hat\") are the controller's running estimates of what it does not know "
@@ -68,7 +68,7 @@ std::vector<ChartSpec> buildCharts() {
       error,
       surface,
       ChartSpec(ChartId::Current, "Motor current i")
-          .trace({Channel::Current_A, palette::kBlue})
+          .trace({Signal::Current, palette::kBlue})
           .axis("i [A]", YFit::CurrentLimit)
           .line({Ref::Value::PlusCurrentLimit, 0.0, utf8("±i_max = %1 A"), palette::kVermillion,
                  true})
@@ -78,12 +78,13 @@ std::vector<ChartSpec> buildCharts() {
       // docs/model.md §1.2: the patient's own knee torque, a disturbance the controller does
       // not measure.
       ChartSpec(ChartId::HumanTorque, utf8("Human torque τk"))
-          .trace({Channel::HumanTorque_Nm, palette::kBlue})
+          .trace({Signal::HumanTorque, palette::kBlue})
           .axis(utf8("τk [N·m]"), YFit::Free, 2.0)
           .tooltip(utf8("The patient's own knee torque τk (the profile's human-torque model: "
                         "effort, tremor,\nspasms, spasticity), in the direction of the motor's "
                         "positive torque (towards larger θ).\nThe controller does not measure "
-                        "it; the CSV column is human_torque_Nm."))
+                        "it; the CSV column is %1.")
+                       .arg(utf8(signalSpec(Signal::HumanTorque).column)))
           .at(2, 1),
   };
 }

@@ -22,7 +22,7 @@ enum class ChartId { Angle, Error, Surface, Current, Estimates, HumanTorque };
 
 /// One line of the main run.
 struct TraceSpec {
-  Channel channel;
+  Signal channel;
   QColor color;
   Qt::PenStyle style = Qt::SolidLine;
   double width_px = 1.5;

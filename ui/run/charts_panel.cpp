@@ -56,9 +56,9 @@ QString fmt(double v, int decimals) {
 }
 
 /// "12.3°", "0.123 rad/s": a channel's value with its unit, as the readout prints it.
-QString withUnit(const ChannelSpec& ch, float value) {
-  const QString unit = QString::fromUtf8(ch.unit);
-  const QString v = fmt(value, ch.readout_decimals);
+QString withUnit(const SignalSpec& ch, float value) {
+  const QString unit = QString::fromUtf8(ch.display_unit);
+  const QString v = fmt(value, ch.decimals);
   if (unit.isEmpty()) return v;
   return unit == QString::fromUtf8("°") ? v + unit : v + " " + unit;
 }
@@ -69,7 +69,7 @@ QString readoutHint() {
 }
 
 // What the readout prints of each comparison run, after its label.
-constexpr Channel kComparedReadout[] = {Channel::Error_deg, Channel::Current_A};
+constexpr Signal kComparedReadout[] = {Signal::Error, Signal::Current};
 
 }  // namespace
 
@@ -163,8 +163,8 @@ void ChartsPanel::buildChart(Built& b) {
   }
   std::vector<const TraceSpec*> compared;
   for (const TraceSpec& t : spec.traces) {
-    const ChannelSpec& ch = channelSpec(t.channel);
-    const int id = chart->addTrace(QString::fromUtf8(ch.legend), t.color, t.style, t.width_px);
+    const SignalSpec& ch = signalSpec(t.channel);
+    const int id = chart->addTrace(QString::fromUtf8(ch.label), t.color, t.style, t.width_px);
     b.main_lines.push_back({id, t.channel, ch.regressor_column, t.color});
     if (t.compared) compared.push_back(&t);
   }
@@ -175,7 +175,7 @@ void ChartsPanel::buildChart(Built& b) {
   }
   // θd of the setup in the tabs before its first run (setNextReference), under the run's lines.
   for (const Line& l : b.main_lines) {
-    if (l.channel != Channel::AngleRef_deg || b.next_trace >= 0) continue;
+    if (l.channel != Signal::AngleRef || b.next_trace >= 0) continue;
     b.next_trace = chart->addTrace(QString::fromUtf8("θd of the setup shown"), palette::kGrey,
                                    Qt::DashLine, 1.5, false, 0);
     chart->setTraceVisible(b.next_trace, false);
@@ -188,7 +188,7 @@ void ChartsPanel::buildChart(Built& b) {
   b.overlay_lines.resize(kMaxOverlays);
   for (auto& lines : b.overlay_lines) {
     for (const TraceSpec* t : compared) {
-      const int regressor_column = channelSpec(t->channel).regressor_column;
+      const int regressor_column = signalSpec(t->channel).regressor_column;
       // One compared line: the comparison's own colour, as thick as the main run's, named (in
       // the chart that names comparisons: four copies of a name took the charts' height on a
       // small screen). Several: the traces' colours, thinner, unnamed.
@@ -322,7 +322,7 @@ void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
       }
       b.chart->setTraceName(
           b.renamed_trace,
-          overlays_.isEmpty() ? QString::fromUtf8(channelSpec(main->channel).legend) : main_label_);
+          overlays_.isEmpty() ? QString::fromUtf8(signalSpec(main->channel).label) : main_label_);
     }
   }
   refreshLegends();
@@ -632,12 +632,12 @@ void ChartsPanel::showReadout(double t_s) {
     if (!b.spec.readout_group.isEmpty()) text += "   " + b.spec.readout_group;
     for (const Line& l : b.main_lines) {
       if (!lineVisible(l)) continue;
-      const ChannelSpec& ch = channelSpec(l.channel);
+      const SignalSpec& ch = signalSpec(l.channel);
       const float value = x[static_cast<std::size_t>(channelIndex(l.channel))];
       if (b.spec.readout_group.isEmpty()) {
         text += "   " + QString::fromUtf8(ch.symbol) + " " + withUnit(ch, value);
       } else {
-        text += " " + fmt(value, ch.readout_decimals);
+        text += " " + fmt(value, ch.decimals);
       }
     }
   }
@@ -645,8 +645,8 @@ void ChartsPanel::showReadout(double t_s) {
   for (const Overlay& o : overlays_) {
     if (const auto w = o.history ? o.history->valueAt(t_s) : std::nullopt) {
       QStringList parts;
-      for (Channel c : kComparedReadout) {
-        const ChannelSpec& ch = channelSpec(c);
+      for (Signal c : kComparedReadout) {
+        const SignalSpec& ch = signalSpec(c);
         parts << QString::fromUtf8(ch.symbol) + " " +
                      withUnit(ch, w->values[static_cast<std::size_t>(channelIndex(c))]);
       }

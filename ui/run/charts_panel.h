@@ -131,7 +131,7 @@ class ChartsPanel : public QWidget {
  private:
   struct Line {
     int trace;  // LiveChart trace id
-    Channel channel;
+    Signal channel;
     int regressor_column;  // -1, or the psi column (drawn only when the regressor has it)
     QColor color;          // the table's colour of the line
   };

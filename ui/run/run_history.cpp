@@ -9,9 +9,8 @@ namespace kjosim::ui {
 namespace {
 template <std::size_t... I>
 ChannelValues readChannels(const Sample& r, std::index_sequence<I...>) {
-  // kChannels is constexpr: each accessor is a direct, inlinable call, as the hand-written
-  // initialiser list it replaces was.
-  return {static_cast<float>(kChannels[I].read(r))...};
+  // kChannels and kSignals are constexpr: each accessor is a direct, inlinable call.
+  return {static_cast<float>(displayValue(signalSpec(kChannels[I]), r))...};
 }
 }  // namespace
 
@@ -108,7 +107,7 @@ std::size_t RunHistory::lowerBound(double t_s) const {
   return lo;
 }
 
-QList<QPointF> RunHistory::decimate(Channel channel, double t0_s, double t1_s, int columns) const {
+QList<QPointF> RunHistory::decimate(Signal channel, double t0_s, double t1_s, int columns) const {
   return std::move(decimateChannels(channelBit(channel), t0_s, t1_s,
                                     columns)[static_cast<std::size_t>(channelIndex(channel))]);
 }

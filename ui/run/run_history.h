@@ -48,7 +48,7 @@ class RunHistory {
   /// About two points per column over [t0_s, t1_s] (plus one neighbour each side so the line
   /// reaches the plot edges). Full-rate rows when the range is still in the recent store,
   /// overview buckets otherwise.
-  QList<QPointF> decimate(Channel channel, double t0_s, double t1_s, int columns) const;
+  QList<QPointF> decimate(Signal channel, double t0_s, double t1_s, int columns) const;
   /// The same for every channel whose bit (channelBit(channel)) is set in mask, in one pass.
   std::array<QList<QPointF>, kChannelCount> decimateChannels(unsigned mask, double t0_s,
                                                              double t1_s, int columns) const;
