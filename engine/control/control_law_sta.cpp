@@ -58,12 +58,14 @@ std::unique_ptr<ControlLaw> makeSuperTwisting(const ControllerParams& p,
 }
 
 void visitSuperTwistingFields(FieldVisitor& v, ControllerParams& p) {
-  v.number({"sta_k1", "A/(rad/s)^0.5", 0.0, 100.0, true, false,
-            "STA: gain of the continuous term k1 sig(s)^(1/2)"},
+  v.number(NumberSpec{"sta_k1", "A/(rad/s)^0.5", 0.0, 100.0, true, false,
+                      "STA: gain of the continuous term k1 sig(s)^(1/2)"}
+               .asLive(),
            p.sta_k1);
-  v.number({"sta_k2", "A/s", 0.0, 1000.0, true, false,
-            "STA: gain of the integral v' = k2 sgn(s); must exceed how fast the unmodelled "
-            "current changes"},
+  v.number(NumberSpec{"sta_k2", "A/s", 0.0, 1000.0, true, false,
+                      "STA: gain of the integral v' = k2 sgn(s); must exceed how fast the "
+                      "unmodelled current changes"}
+               .asLive(),
            p.sta_k2);
 }
 }  // namespace laws

@@ -38,10 +38,8 @@ void visitType(FieldVisitor& v, ControllerType& type) {
 }
 }  // namespace
 
-// Live: every number but beta and the switching choice may change during a run. Tuning bounds:
-// decades around the paper's values, box positions Mbar 0, rho 1, k 2, gamma 3, eta 4, mu 5,
-// lambda 6, beta 7 (the search's dimensions; Kp 8 and Kd 9 in control_law_pd.cpp). Mbar reaches
-// down to 0.005 A s^2/rad because the bundled plants have M = J/km between 0.02 and 0.1.
+// Live: every number but beta and the switching choice may change during a run. The tuner's
+// default bounds are each law's row of the table of laws (control_laws.cpp).
 void visitFields(FieldVisitor& v, ControllerParams& p) {
   visitType(v, p.type);
   v.number(NumberSpec{"rho", "1/s", 0.0, 1000.0, true, false,

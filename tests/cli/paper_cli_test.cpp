@@ -185,7 +185,7 @@ TEST_CASE("paper --out: data, scripts, figures, captions and claims of Figs. 3-9
   }
   const std::string claims = slurp(dir / "claims.md");
   CHECK(claims == "# The paper's claims, checked\n\n" + r.out);         // the same table
-  CHECK(std::count(claims.begin(), claims.end(), '\n') == 2 + 2 + 12);  // title, blank, table
+  CHECK(std::count(claims.begin(), claims.end(), '\n') == 2 + 2 + 13);  // title, blank, table
   CHECK_THAT(claims, Catch::Contains("**does not hold**"));
   CHECK_THAT(claims, Catch::Contains("**holds only when"));
 }
