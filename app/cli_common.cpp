@@ -1,5 +1,7 @@
 #include "cli_common.h"
 
+#include <cstdarg>
+#include <cstdio>
 #include <iostream>
 
 #include "engine/control/control_law.h"
@@ -56,6 +58,29 @@ bool applyControllerOption(const std::string& token, Scenario& sc, Problems& pro
   problems.push_back(
       {"", "--controller", "must be " + controlLawTokens("|") + " (got \"" + token + "\")"});
   return false;
+}
+
+void ProgressLine::show(bool last, const char* format, ...) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (!last && now - last_ < std::chrono::milliseconds(100)) return;
+  last_ = now;
+  std::fputc('\r', stderr);
+  va_list args;
+  va_start(args, format);
+  std::vfprintf(stderr, format, args);
+  va_end(args);
+  std::fputs("   ", stderr);  // over the tail of a longer line before
+  std::fflush(stderr);
+  shown_ = true;
+}
+
+double ProgressLine::elapsed_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void ProgressLine::end() {
+  if (shown_) std::fprintf(stderr, "\n");
 }
 
 }  // namespace kjosim::cli

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <optional>
 #include <string>
@@ -37,6 +38,25 @@ class CancelOnInterrupt {
 
  private:
   struct sigaction previous_ {};
+};
+
+/// A long job's progress on one terminal line of stderr, rewritten in place ("\r…"), at most 10
+/// times a second; end() closes the line if one was shown. Disabled (e.g. stderr not a
+/// terminal), it prints nothing. The thread that reports progress calls it, one call at a time.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled) {}
+  /// printf-style text of the line; shown when 100 ms have passed since the last one, or when
+  /// `last` (the final count, so a finished job always shows its end).
+  void show(bool last, const char* format, ...) __attribute__((format(printf, 3, 4)));
+  /// Seconds since construction.
+  double elapsed_s() const;
+  void end();
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
 };
 
 /// Writes each problem on its own line to stderr ("file: field: rule (got value)") and

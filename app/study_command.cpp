@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -145,33 +144,6 @@ std::optional<StudyShard> parseShard(const std::string& text, Problems& problems
   return s;
 }
 
-/// "120/200 runs, 85.3 runs/s, 0.9 s left" on one terminal line, at most 10 times a second.
-class ProgressLine {
- public:
-  explicit ProgressLine(bool enabled) : enabled_(enabled) {}
-  void update(long long done, long long total) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
-    const double left = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
-    std::fprintf(stderr, "\rstudy: %lld/%lld runs, %.1f runs/s, %.1f s left   ", done, total, rate,
-                 left);
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void end() {
-    if (shown_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool enabled_;
-  bool shown_ = false;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
-};
-
 }  // namespace
 
 StudyCommands addStudyCommands(CLI::App& app, StudyOptions& o) {
@@ -250,7 +222,14 @@ int studyCommand(const StudyOptions& o) {
   run.jobs = o.jobs;
   run.shard = *shard;
   ProgressLine line(::isatty(STDERR_FILENO) == 1);
-  run.progress = [&line](long long done, long long total) { line.update(done, total); };
+  // "120/200 runs, 85.3 runs/s, 0.9 s left"
+  run.progress = [&line](long long done, long long total) {
+    const double elapsed_s = line.elapsed_s();
+    const double rate = elapsed_s > 0 ? static_cast<double>(done) / elapsed_s : 0.0;
+    const double left_s = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+    line.show(done >= total, "study: %lld/%lld runs, %.1f runs/s, %.1f s left", done, total, rate,
+              left_s);
+  };
   StudyRunResult result = [&] {
     const CancelOnInterrupt interrupt;  // Ctrl-C cancels the runs only, not the writing
     run.cancel = interrupt.flag();

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -91,33 +90,6 @@ std::optional<Scenario> scenarioOf(const TuneCliOptions& o, Problems& problems) 
   return sc;
 }
 
-/// "tune: 12/600 candidates, 40 runs, best 0.31 deg (passes), 1.2 s [global]" on one terminal
-/// line, at most 10 times a second.
-class ProgressLine {
- public:
-  explicit ProgressLine(bool enabled) : enabled_(enabled) {}
-  void update(const TuneProgress& p) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
-    std::fprintf(stderr,
-                 "\rtune: %lld/%lld candidates, %lld runs, best %.3g deg (%s), %.1f s [%s]   ",
-                 p.candidates, p.budget, p.runs, p.best_rms_deg,
-                 p.best_passes ? "passes" : "fails a check", p.elapsed_s, p.stage.c_str());
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void end() {
-    if (shown_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool enabled_;
-  bool shown_ = false;
-  std::chrono::steady_clock::time_point last_{};
-};
-
 std::string formatFigures(const TuneRunFigures& f) {
   char buf[200];
   std::snprintf(buf, sizeof buf,
@@ -197,7 +169,12 @@ int tuneCommand(const TuneCliOptions& o) {
   if (!issues.empty()) return report(issues);
 
   ProgressLine line(::isatty(STDERR_FILENO) == 1);
-  options.progress = [&line](const TuneProgress& p) { line.update(p); };
+  // "tune: 12/600 candidates, 40 runs, best 0.31 deg (passes), 1.2 s [global]"
+  options.progress = [&line](const TuneProgress& p) {
+    line.show(false, "tune: %lld/%lld candidates, %lld runs, best %.3g deg (%s), %.1f s [%s]",
+              p.candidates, p.budget, p.runs, p.best_rms_deg,
+              p.best_passes ? "passes" : "fails a check", p.elapsed_s, p.stage.c_str());
+  };
   const TuneResult result = [&] {
     const CancelOnInterrupt interrupt;  // Ctrl-C cancels the tuning only, not what follows
     options.cancel = interrupt.flag();
