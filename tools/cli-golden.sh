@@ -19,7 +19,7 @@ run() { # NAME ARGS...: stdout, stderr (paths made relative) and exit code of on
 run schema schema
 run profiles profiles
 run paper-claims paper --claims
-for c in ffoasmc itsmc ismc pd; do
+for c in ffoasmc itsmc ismc pd sta; do
   run "run-$c" run --profile reference-adult --trajectory trajectories/seated-extension.json \
     --controller "$c" --duration 6 --out "$out/run-$c.csv"
 done

@@ -1,5 +1,6 @@
-# kjosim_cli_test(TARGET TEST [RUNS_CLI] [LIBS lib...] [SOURCES more.cpp...] [TIMEOUT s] [LABELS label]):
-# the test executable TARGET from TARGET.cpp (and SOURCES), linked with LIBS and the Catch2 main, as the ctest TEST.
+# kjosim_cli_test(TARGET TEST [RUNS_CLI] [LIBS lib...] [SOURCES more.cpp...] [TIMEOUT s]
+#                 [LABELS label]): the test executable TARGET from TARGET.cpp (and SOURCES),
+# linked with LIBS and the Catch2 main, as the ctest TEST.
 # RUNS_CLI: it runs the real kjosim-cli (KJOSIM_CLI, its path, built first) on the bundled
 # profiles (KJOSIM_TEST_PROFILES_DIR).
 function(kjosim_cli_test target test)
