@@ -229,8 +229,8 @@ std::string formatNumber(double value);
 // --- the field index ----------------------------------------------------------------------
 //
 // Every field of a configuration type, found once from its visitFields(), with its dotted path,
-// spec, traits (FieldTraits: live, tuning bounds, settable) and get/set on an instance. Every
-// lookup of a field by path or key goes through it, not through a visitor of its own. An index
+// spec, traits (FieldTraits: live, settable) and get/set on an instance. A lookup of a field by
+// path or key goes through it, not through a visitor of its own. An index
 // is built on first use and immutable afterwards: any thread may use it.
 
 enum class FieldKind { Number, OptionalNumber, Integer, Flag, Text, Choice, Table };
