@@ -15,7 +15,7 @@ while IFS='|' read -r _ folder _ may _; do
   allowed[$folder]=$(grep -oE '`(engine|ui)/[a-z_]+`' <<<"$may" | tr -d '`' | tr '\n' ' ' || true)
 done < <(grep -E '^\| `(engine|ui)/[a-z_]+` \|' "$doc")
 [ ${#allowed[@]} -gt 0 ] || { echo "check-layers: no folder table in $doc" >&2; exit 2; }
-# Exceptions: - `ui/run/charts_panel.cpp` → `ui/tune/tune_panel.h`: why
+# Exceptions, if the doc lists any: - `ui/a/file.cpp` → `ui/b/header.h`: why
 mapfile -t exceptions < <(grep -oE '^- `[a-z_/]+\.(h|cpp)` → `[a-z_/]+\.h`' "$doc" |
   sed -E 's/^- `([^`]+)` → `([^`]+)`/\1 \2/')
 bad=0

@@ -60,6 +60,7 @@ add_library(kjosim_ui STATIC
   tune/tuning_device_notice.h
   tune/tune_runner.h
   tune/tune_tables.h
+  widgets/tuning_overlay_labels.h
   widgets/typing_guard.h
   run/verdict_banner.h
   window/window_chrome.h

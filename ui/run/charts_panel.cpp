@@ -18,7 +18,7 @@
 
 #include "engine/control/control_law.h"
 #include "ui/run/change_marks.h"
-#include "ui/tune/tune_panel.h"
+#include "ui/widgets/tuning_overlay_labels.h"
 
 namespace kjosim::ui {
 

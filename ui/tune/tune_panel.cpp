@@ -434,13 +434,9 @@ void TunePanel::apply() {
 }
 
 QString tunedRunLabel(const TuneResult& result) {
-  if (result.cancelled) return "best set so far (tuning cancelled)";
-  if (!result.passes) return "best set found (tuning failed: no set passes every check)";
+  if (result.cancelled) return kCancelledTuningBestSetLabel;
+  if (!result.passes) return kFailedTuningBestSetLabel;
   return kTunedLabel;
-}
-
-bool isUntunedBestSetLabel(const QString& label) {
-  return label.startsWith("best set ") && label.contains("(tuning ");
 }
 
 TunePanel* addTunePage(ControllerPanel* controller, ScenarioModel* model, RunController* run) {

@@ -35,6 +35,7 @@
 
 #include "engine/tune/tune.h"
 #include "ui/tune/tune_runner.h"
+#include "ui/widgets/tuning_overlay_labels.h"
 
 class QCheckBox;
 class QComboBox;
@@ -54,15 +55,9 @@ class RunController;
 class ScenarioModel;
 class TuneBoxEditor;
 
-/// The overlay labels of the tuning's nominal runs (ChartsPanel draws them in their own look).
-inline const QString kBeforeTuningLabel = "before tuning";
-inline const QString kTunedLabel = "tuned";
-/// The overlay label of the tuning's kept set: kTunedLabel only when it passes every check; a
-/// failed or cancelled tuning's best set is not called tuned ("best set found (tuning failed:
-/// no set passes every check)", "best set so far (tuning cancelled)").
+/// The overlay label of the tuning's kept set (tuning_overlay_labels.h): kTunedLabel only when
+/// it passes every check; a failed or cancelled tuning's best set is not called tuned.
 QString tunedRunLabel(const TuneResult& result);
-/// The label is tunedRunLabel()'s for a tuning that did not pass (drawn unlike a tuned set).
-bool isUntunedBestSetLabel(const QString& label);
 
 class TunePanel : public QWidget {
   Q_OBJECT
