@@ -44,6 +44,7 @@ add_executable(kjosim_ui_tests
   long_session_ui_test.cpp
   device_preset_ui_test.cpp
   chart_legend_test.cpp
+  layout_fit_test.cpp
 )
 add_executable(kjosim_ui_thread_tests EXCLUDE_FROM_ALL ${KJOSIM_UI_THREAD_TEST_SOURCES})
 foreach(exe kjosim_ui_tests kjosim_ui_thread_tests)

@@ -6,6 +6,7 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QScatterSeries>
+#include <QTextBoundaryFinder>
 #include <QXYSeries>
 #include <algorithm>
 
@@ -26,13 +27,25 @@ QString swatch(Qt::PenStyle style) {
       return QString::fromUtf8("━━");
   }
 }
-/// Escaped, with non-breaking spaces and hyphens: "pseudo-sign" broke at its hyphen.
+/// Escaped, with non-breaking spaces and hyphens, and a word joiner (U+2060) at every other
+/// place a line may break: the lines may break only outside it. "pseudo-sign" broke at its
+/// hyphen, "−τg/km" after the slash (Qt's rich text ignores white-space:nowrap).
 QString unbreakable(const QString& text) {
-  QString t = text.toHtmlEscaped();
-  t.replace(' ', "&nbsp;");
+  QString t = text;
+  t.replace(' ', QChar(0x00A0));
   t.replace('-', QChar(0x2011));
-  return t;
+  QString joined;
+  QTextBoundaryFinder breaks(QTextBoundaryFinder::Line, t);
+  qsizetype from = 0;
+  for (qsizetype at = breaks.toNextBoundary(); at > 0; at = breaks.toNextBoundary()) {
+    joined += t.mid(from, at - from).toHtmlEscaped();
+    if (at < t.size()) joined += QChar(0x2060);
+    from = at;
+  }
+  joined.replace(QChar(0x00A0), "&nbsp;");
+  return joined;
 }
+
 }  // namespace
 
 ChartLegend::ChartLegend(QChart* chart, QWidget* parent) : QLabel(parent), chart_(chart) {
@@ -83,8 +96,8 @@ void ChartLegend::refresh() {
     // No break inside an entry ("pseudo-sign" broke at its hyphen): only between entries.
     html << QString(
                 "<span style=\"white-space:nowrap\"><span style=\"color:%1\">%2</span>"
-                "&nbsp;%3</span>")
-                .arg(pen.color().name(), mark, unbreakable(m->label()));
+                "&#x2060;%3</span>")
+                .arg(pen.color().name(), unbreakable(mark + ' '), unbreakable(m->label()));
     colors << pen.color();
   }
   // The title counts too: a stale note set on an unchanged legend was kept but never shown.
@@ -97,6 +110,22 @@ void ChartLegend::refresh() {
                                          : "<span style=\"white-space:nowrap\"><b>" +
                                                unbreakable(title_) + "</b></span>&nbsp; &nbsp;";
   setText(title + html.join(" &nbsp; "));
+}
+
+QSize ChartLegend::minimumSizeHint() const {
+  const QSize hint = QLabel::minimumSizeHint();
+  if (width() <= 0) return hint;
+  return {hint.width(), std::max(hint.height(), heightForWidth(width()))};
+}
+
+void ChartLegend::resizeEvent(QResizeEvent* event) {
+  QLabel::resizeEvent(event);
+  // A new width may wrap onto another number of lines: the layout asks the minimum again.
+  const int wrapped = heightForWidth(width());
+  if (wrapped != wrapped_height_px_) {
+    wrapped_height_px_ = wrapped;
+    updateGeometry();
+  }
 }
 
 int ChartLegend::widestEntry_px() const {

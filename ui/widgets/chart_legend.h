@@ -30,8 +30,16 @@ class ChartLegend : public QLabel {
   QList<QColor> entryColors() const { return colors_; }
   /// Widest single entry in pixels (swatch + name): what must fit the label's width.
   int widestEntry_px() const;
+  /// As tall as the wrapped lines at the current width: a layout reserves them, so the chart
+  /// below is made shorter instead of pushed past its cell (at 1024x700 a legend on three lines
+  /// pushed the time labels out of sight).
+  QSize minimumSizeHint() const override;
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
+  int wrapped_height_px_ = -1;  // heightForWidth(width()) the layout was last told of
   QChart* chart_;
   QString title_;
   QString shown_title_;  // the title in the label's text

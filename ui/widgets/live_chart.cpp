@@ -151,7 +151,9 @@ LiveChart::LiveChart(const QString& title, const QString& y_title, QWidget* pare
   // vertical (crisp without it) and repainted every frame; the trace layer antialiases the data.
   setRenderHint(QPainter::Antialiasing, false);
   setMouseTracking(true);
-  setMinimumSize(240, 128);  // three rows of charts with their legends fit a 700 px screen
+  // Three rows of charts with legends of up to four lines fit a 700 px screen; the legend's
+  // lines are reserved first (ChartLegend::minimumSizeHint) and the plot gets the rest.
+  setMinimumSize(240, 88);
 
   cursor_ = addSeries("cursor", QColor(120, 120, 120, 160), Qt::SolidLine, 1.0, false);
   band_ = new QRubberBand(QRubberBand::Rectangle, this);
