@@ -3,6 +3,7 @@
 // comparisons added with the Compare page's buttons.
 //  - every chart's time labels are inside what the chart shows, with legends on several lines;
 //  - no legend entry breaks inside its label ("−τg/" + "km");
+//  - the Compare page's table shows its result rows, not only its header;
 #include <catch2/catch.hpp>
 
 #include <QChart>
@@ -176,4 +177,21 @@ TEST_CASE("no legend entry breaks inside its label", "[layout]") {
       }
     }
   }
+}
+
+TEST_CASE("the Compare page's table shows its result rows at 1024x700", "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  showCompared(w, QSize(1024, 700));
+  CHECK(w.height() <= 700);
+  QTableWidget* table = w.comparePanel()->table();
+  REQUIRE(w.comparePanel()->claimVerdicts()->isVisible());  // the tallest the page gets
+  REQUIRE(table->rowCount() > 4);
+  const QRect shown = shownRect(table->viewport());
+  INFO("table viewport " << table->viewport()->height() << " px, shown " << shown.height()
+                         << " px; rows 0-2 end at "
+                         << table->rowViewportPosition(2) + table->rowHeight(2));
+  CHECK(shown == inWindow(table->viewport(), table->viewport()->rect()));
+  // The verdict and the first two metrics: whole rows in view.
+  CHECK(table->rowViewportPosition(2) + table->rowHeight(2) <= table->viewport()->height());
 }

@@ -6,6 +6,8 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
@@ -136,16 +138,17 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   clear_ = new QPushButton("Clear comparisons", this);
   buttons->addWidget(add_);
   buttons->addWidget(clear_);
-  buttons->addStretch(1);
-  layout->addLayout(buttons);
   note_ = new QLabel(this);
   note_->setObjectName("hint");
   note_->setWordWrap(true);
-  note_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
-  // Two lines reserved: the note coming and going never moves the table (issue 8 item 4).
+  note_->setAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+  // Beside the buttons, two lines reserved: the note coming and going never moves the table
+  // (issue 8 item 4), and at 1024x700 a row of its own left the table no room for its rows.
   note_->ensurePolished();
-  note_->setFixedHeight(2 * note_->fontMetrics().lineSpacing() + 4);
-  layout->addWidget(note_);
+  note_->setFixedHeight(2 * note_->fontMetrics().lineSpacing() + 2);
+  note_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  buttons->addWidget(note_, 1);
+  layout->addLayout(buttons);
 
   table_ = new QTableWidget(this);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -161,20 +164,42 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   table_->setObjectName("compareTable");
   table_->setWordWrap(true);
   layout->addWidget(table_, 1);
-  claim_verdicts_ = new QLabel(this);
+  const QString better = QString::fromUtf8(
+      "✓ in bold: the better run in each row. Lower is better for every row (errors, reaching "
+      "time, current, time at the limit, chattering, ∫ i² dt, time at a stop; for the verdict "
+      "OK < caution < not OK); the Ts bound is a promise, not a result, and is not compared.");
+  table_->setToolTip(better);
+  // At 1024x700 the table keeps its header and the verdict with two metrics in view, and the
+  // verdicts on the claims scroll in at least three lines: their eight lines left the table
+  // only its header.
+  table_->ensurePolished();
+  const int header_px =
+      3 * table_->fontMetrics().lineSpacing() + 8;  // "FFOASMC/pseudo-sign/(main)"
+  table_->setMinimumHeight(header_px + 3 * table_->verticalHeader()->defaultSectionSize() +
+                           2 * table_->frameWidth() +
+                           table_->style()->pixelMetric(QStyle::PM_ScrollBarExtent));
+  claims_scroll_ = new QScrollArea(this);
+  claims_scroll_->setWidgetResizable(true);
+  claims_scroll_->setFrameShape(QFrame::NoFrame);
+  claims_scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  claim_verdicts_ = new QLabel(claims_scroll_);
   claim_verdicts_->setObjectName("claimVerdicts");
   claim_verdicts_->setWordWrap(true);
+  claim_verdicts_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
   claim_verdicts_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  claims_scroll_->setWidget(claim_verdicts_);
+  claims_scroll_->setMinimumHeight(3 * claim_verdicts_->fontMetrics().lineSpacing() + 4);
   claim_verdicts_->hide();
-  layout->addWidget(claim_verdicts_);
+  claims_scroll_->hide();
+  layout->addWidget(claims_scroll_);
+  // One line under the table, the whole rule on hover: four lines of it left the table's rows
+  // no room at 1024x700.
   auto* legend = new QLabel(
-      QString::fromUtf8("✓ in bold: the better run in each row. Lower is better for every row "
-                        "(errors, reaching time, current, time at the limit, chattering, ∫ i² dt, "
-                        "time at a stop; for the verdict OK < caution < not OK); the Ts bound is "
-                        "a promise, not a result, and is not compared."),
+      QString::fromUtf8("✓ in bold: the better run in a row (lower is better; hover for more)"),
       this);
   legend->setObjectName("hint");
   legend->setWordWrap(true);
+  legend->setToolTip(better);
   layout->addWidget(legend);
 
   auto request = [this](ControllerType t, SwitchingFunction s) { emit compareRequested(t, s); };
@@ -282,6 +307,7 @@ void ComparePanel::showClaimVerdicts(const QList<QPair<QString, RunMetrics>>& co
   lines.removeDuplicates();
   claim_verdicts_->setText(lines.join("\n"));
   claim_verdicts_->setVisible(!lines.isEmpty());
+  claims_scroll_->setVisible(!lines.isEmpty());
 }
 
 void ComparePanel::setBusy(bool busy, const QString& note) {

@@ -28,6 +28,7 @@
 class QComboBox;
 class QLabel;
 class QPushButton;
+class QScrollArea;
 class QTableWidget;
 
 namespace kjosim::ui {
@@ -113,6 +114,7 @@ class ComparePanel : public QWidget {
   QLabel* note_ = nullptr;
   QTableWidget* table_ = nullptr;
   QLabel* claim_verdicts_ = nullptr;
+  QScrollArea* claims_scroll_ = nullptr;  // holds claim_verdicts_
   void showClaimVerdicts(const QList<QPair<QString, RunMetrics>>& columns);
 };
 
