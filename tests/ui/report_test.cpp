@@ -111,9 +111,9 @@ TEST_CASE("the report says what the window says: patient id, verdict, every metr
     CHECK(page.contains(QString("page %1 of %2").arg(p).arg(pages)));
     CHECK(page.contains("Simulation \u2014 not a clinical guarantee"));
     CHECK(page.contains(sha.left(8) + QString::fromUtf8("\u2026") + sha.right(8)));
-    // No empty page: more on it than the footer (note, fingerprint, page number). The last page
-    // may hold only the tail of the appendix's session file (JSON lines of few words).
-    if (p < pages) CHECK(page.size() > 150 + 100);
+    // No empty page: more on it than the footer (note, fingerprint, page number), the last one
+    // too (it held only the tail of the appendix's session file once the STA gains were added).
+    CHECK(page.size() > 150 + 100);
   }
 }
 

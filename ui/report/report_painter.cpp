@@ -181,8 +181,22 @@ void ReportPainter::monospace(const QString& text, double point_size) {
   f.setStyleStrategy(QFont::PreferNoShaping);
   f.setPointSizeF(point_size);
   const QFontMetricsF fm(f, &device_);
-  for (const QString& line : wrapLines(text, f, &device_, contentWidth(), true)) {
-    ensureSpace(fm.lineSpacing() / mm(1.0));
+  QStringList lines = wrapLines(text, f, &device_, contentWidth(), true);
+  // A file's final newline is no line: drawn, it took a page of its own (the appendix's page 8).
+  while (!lines.isEmpty() && lines.back().isEmpty()) lines.removeLast();
+  const int count = static_cast<int>(lines.size());
+  const double line_mm = fm.lineSpacing() / mm(1.0);
+  int break_before = -1;  // the line a page starts with early, so no page holds only a tail
+  for (int i = 0; i < count; ++i) {
+    const QString& line = lines[i];
+    const int fit = static_cast<int>(remaining_mm() / line_mm);
+    if (break_before < 0 && fit < count - i && count - i - fit < kMinTailLines)
+      break_before = std::max(i, count - kMinTailLines);
+    if (i == break_before) {
+      newPage();
+    } else {
+      ensureSpace(line_mm);
+    }
     painter_.setFont(f);
     painter_.setPen(kInk);
     painter_.drawText(QPointF(left(), y_ + fm.ascent()), line);

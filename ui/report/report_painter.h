@@ -67,8 +67,10 @@ class ReportPainter {
   /// A filled, coloured band with a chip word and text beside it (the verdict block).
   void banner(const QString& chip, const QColor& chip_bg, const QColor& chip_fg,
               const QColor& band_bg, const QString& headline, const QStringList& lines);
-  /// Monospaced small text, wrapped at the content width (the session appendix).
+  /// Monospaced small text, wrapped at the content width (the session appendix). Split across
+  /// pages, the next page gets at least kMinTailLines of it; trailing empty lines are left out.
   void monospace(const QString& text, double point_size = 6.5);
+  static constexpr int kMinTailLines = 6;
   /// Vertical space.
   void space(double mm_amount);
 
