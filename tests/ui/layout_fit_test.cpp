@@ -4,6 +4,8 @@
 //  - every chart's time labels are inside what the chart shows, with legends on several lines;
 //  - no legend entry breaks inside its label ("−τg/" + "km");
 //  - the Compare page's table shows its result rows, not only its header;
+//  - the Controller tab leaves no empty band under the Ts bound, and a run's Apply box does not
+//    move the gains.
 #include <catch2/catch.hpp>
 
 #include <QChart>
@@ -21,6 +23,8 @@
 
 #include "ui/run/charts_panel.h"
 #include "ui/run/compare.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/field_form.h"
 #include "ui/widgets/chart_legend.h"
 #include "ui/window/main_window.h"
 #include "ui_test_support.h"
@@ -65,11 +69,17 @@ void addComparison(MainWindow& w, QPushButton* b) {
 
 /// A shown window of `size` after a 4 s run and three comparisons (the most the charts draw):
 /// ITSMC, FFOASMC with sign(s), and super-twisting chosen in the drop-down.
-void showCompared(MainWindow& w, QSize size) {
+/// Shows `w` at `size` with `tab` in front and lets every layout settle.
+void showAt(MainWindow& w, QSize size, const QString& tab) {
   w.resize(size);
   w.show();
   REQUIRE(QTest::qWaitForWindowExposed(&w));
+  w.showTab(tab);
   spin(50);
+}
+
+void showCompared(MainWindow& w, QSize size) {
+  showAt(w, size, "patient");
   runToEnd(w, 4.0);
   w.showTab("compare");
   ComparePanel* compare = w.comparePanel();
@@ -194,4 +204,32 @@ TEST_CASE("the Compare page's table shows its result rows at 1024x700", "[layout
   CHECK(shown == inWindow(table->viewport(), table->viewport()->rect()));
   // The verdict and the first two metrics: whole rows in view.
   CHECK(table->rowViewportPosition(2) + table->rowHeight(2) <= table->viewport()->height());
+}
+
+TEST_CASE("the Controller tab has no empty band under the Ts bound", "[layout]") {
+  for (const QSize size : {QSize(1024, 700), QSize(1280, 800)}) {
+    QTemporaryDir dir;
+    MainWindow w(test::windowOptions(dir));
+    showAt(w, size, "controller");
+    ControllerPanel* panel = w.controllerPanel();
+    auto* ts_bound = panel->findChild<QLabel*>("derivedBox");
+    auto* gains = panel->findChild<FieldForm*>();
+    REQUIRE(ts_bound);
+    REQUIRE(gains);
+    const int gap_px =
+        inWindow(gains, gains->rect()).top() - inWindow(ts_bound, ts_bound->rect()).bottom();
+    INFO(size.width() << "x" << size.height() << ": " << gap_px << " px from the Ts bound to the "
+                      << "gains");
+    CHECK(gap_px <= 16);  // layout spacing, not a reserved band (it was ~60 px)
+    // A run shows Apply and its note under the gains: the gains stay where they are.
+    const QRect gains_before = inWindow(gains, gains->rect());
+    w.setContinuous(true);
+    w.startRun();
+    REQUIRE(waitUntil([&] { return w.bridge().simTime_s() > 0.05; }, 10000));
+    spin(50);
+    CHECK(panel->applyButton()->isVisible());
+    CHECK(inWindow(gains, gains->rect()).topLeft() == gains_before.topLeft());
+    w.emergencyStop();
+    spin(30);
+  }
 }

@@ -51,9 +51,11 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
       "gains -- a promise under the paper's assumptions (bounded disturbance, no current\n"
       "limit), not a measurement. The run's measured reaching time is in the live metrics.");
   outer->addWidget(ts_bound_);
-  // The note and Apply come and go during a run inside a box of fixed height, so the gains
-  // below never move under the pointer when a run starts or a gain is edited (issue 8 item 4).
-  auto* live_box = new QWidget(this);
+  // The note and Apply come and go during a run inside a box of fixed height under the gains,
+  // shown while a run is active: the gains above it never move under the pointer when a run
+  // starts or a gain is edited (issue 8 item 4), and between runs it leaves no empty band
+  // under the Ts bound (~60 px at 1024x700).
+  auto* live_box = live_box_ = new QWidget(this);
   live_box->setObjectName("liveBox");
   auto* live_row = new QHBoxLayout(live_box);
   live_row->setContentsMargins(0, 0, 0, 0);
@@ -76,7 +78,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   live_note_->ensurePolished();
   live_box->setFixedHeight(
       std::max(2 * live_note_->fontMetrics().lineSpacing() + 16, apply_->sizeHint().height() + 4));
-  outer->addWidget(live_box);
+  live_box->hide();
   connect(apply_, &QPushButton::clicked, this, &ControllerPanel::applyPending);
 
   auto* content = new QWidget(this);
@@ -103,6 +105,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setWidget(content);
   outer->addWidget(scroll, 1);
+  outer->addWidget(live_box);
 
   connect(controller_form_, &FieldForm::edited, this, [this] {
     updateVisibility();
@@ -224,6 +227,7 @@ void ControllerPanel::setRunActive(bool active) {
   run_form_->setEditable(!active);
   if (active && !run_active_) in_force_ = params();
   run_active_ = active;
+  live_box_->setVisible(active);
   apply_->setVisible(active);
   apply_->setEnabled(false);
   if (!active) setLiveNote({}, false);

@@ -84,6 +84,7 @@ class ControllerPanel : public QWidget {
   FieldForm* controller_form_ = nullptr;
   FieldForm* run_form_ = nullptr;
   QLabel* ts_bound_ = nullptr;
+  QWidget* live_box_ = nullptr;  // live_note_ and apply_, shown while a run is active
   QLabel* live_note_ = nullptr;
   QPushButton* apply_ = nullptr;
   QPushButton* tune_ = nullptr;
