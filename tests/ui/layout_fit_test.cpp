@@ -4,6 +4,7 @@
 //  - every chart's time labels are inside what the chart shows, with legends on several lines;
 //  - no legend entry breaks inside its label ("−τg/" + "km");
 //  - the Compare page's table shows its result rows, not only its header;
+//  - no law's comparison colour is near the colour of a chart's limit line or marker;
 //  - the Controller tab leaves no empty band under the Ts bound, and a run's Apply box does not
 //    move the gains.
 #include <catch2/catch.hpp>
@@ -21,6 +22,7 @@
 #include <QTextLayout>
 #include <QToolBar>
 
+#include "engine/control/control_law.h"
 #include "ui/run/charts_panel.h"
 #include "ui/run/compare.h"
 #include "ui/setup/controller_panel.h"
@@ -231,5 +233,28 @@ TEST_CASE("the Controller tab has no empty band under the Ts bound", "[layout]")
     CHECK(inWindow(gains, gains->rect()).topLeft() == gains_before.topLeft());
     w.emergencyStop();
     spin(30);
+  }
+}
+
+TEST_CASE("no law's comparison colour is near a chart's limit line or marker", "[layout]") {
+  // The sliding surface's Ts bound was orange and super-twisting's comparison dark yellow: two
+  // dashed lines of nearly one colour; the current limit was FFOASMC's vermillion.
+  ChartsPanel panel;
+  panel.setSurfaceMarkers(4.7, 1.0);
+  for (const ChartId id : {ChartId::Surface, ChartId::Current}) {
+    const ChartLegend* legend = panel.legend(id);
+    for (int e = 0; e < legend->entries().size(); ++e) {
+      const QString name = legend->entries()[e];
+      if (!name.startsWith("Ts bound") && !name.startsWith(QString::fromUtf8("±i_max"))) continue;
+      const QColor mark = legend->entryColors()[e];
+      for (const ControlLawInfo& law : controlLaws()) {
+        const double distance =
+            std::hypot(mark.red() - law.chart.red, mark.green() - law.chart.green,
+                       mark.blue() - law.chart.blue);
+        INFO("'" << name.toStdString() << "' " << mark.name().toStdString() << " and " << law.label
+                 << " (" << law.chart.words << "): " << distance);
+        CHECK(distance > 120.0);  // RGB distance; orange vs dark yellow was 76
+      }
+    }
   }
 }

@@ -70,9 +70,9 @@ std::vector<ChartSpec> buildCharts() {
       ChartSpec(ChartId::Current, "Motor current i")
           .trace({Signal::Current, palette::kBlue})
           .axis("i [A]", YFit::CurrentLimit)
-          .line({Ref::Value::PlusCurrentLimit, 0.0, utf8("±i_max = %1 A"), palette::kVermillion,
-                 true})
-          .line({Ref::Value::MinusCurrentLimit, 0.0, "", palette::kVermillion})
+          // Black: vermillion is FFOASMC's and PD's comparison colour (the law table).
+          .line({Ref::Value::PlusCurrentLimit, 0.0, utf8("±i_max = %1 A"), palette::kBlack, true})
+          .line({Ref::Value::MinusCurrentLimit, 0.0, "", palette::kBlack})
           .at(1, 1),
       estimates,
       // docs/model.md §1.2: the patient's own knee torque, a disturbance the controller does

@@ -26,7 +26,8 @@ namespace {
 
 // A comparison run's look depends on what it is, not on the order it was added (issue 8 item
 // 15): the colour names the controller, the dash the switching function. The main run is blue;
-// green is kept for the "reached" marker and orange for the Ts bound, so no overlay uses them.
+// green is kept for the "reached" marker; the Ts bound and the current limit are black, which
+// no law's colour is near (orange read as super-twisting's dark yellow).
 struct OverlayLook {
   QColor color;
   Qt::PenStyle style;
@@ -182,7 +183,7 @@ void ChartsPanel::buildChart(Built& b) {
   }
   addSetupTrace(b);
   if (spec.reaching_markers) {
-    b.ts_marker = chart->addVerticalMarker("Ts bound", palette::kOrange, Qt::DashLine);
+    b.ts_marker = chart->addVerticalMarker("Ts bound", palette::kBlack, Qt::DashDotLine);
     b.reach_marker = chart->addVerticalMarker("reached", palette::kGreen, Qt::SolidLine);
   }
   // Comparison lines exist from the start (hidden) so a comparison never rebuilds a chart.
