@@ -44,10 +44,11 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 include(GNUInstallDirs)
-# The bundled profiles of the source tree, for tests that name a file in it. The programs do not
-# compile it in: they find their data through engine/io/data_location.h, which recognises the build
-# tree by this marker file (its first line: the source folder, the build tree's data root).
-set(KJOSIM_BUNDLED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/profiles")
+# The build tree's marker (its first line: the source folder, the build tree's data root). Nothing
+# compiles a path of this machine in: the programs find their data through
+# engine/io/data_location.h and the tests their files and programs through
+# tests/support/test_paths.h, both by this file (and compile commands stay the same in every
+# checkout, so a fresh clone hits the compiler cache).
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/kjosim-build-tree.txt" "${CMAKE_CURRENT_SOURCE_DIR}\n")
 
 add_subdirectory(engine)

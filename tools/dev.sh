@@ -35,6 +35,9 @@ build_dir="build/default"
 # ccache (CMakeLists.txt uses it when installed): paths relative to this checkout and no hash
 # of the build folder, so a second clone (CI's, a worktree) reuses what this machine compiled.
 export CCACHE_BASEDIR="$here" CCACHE_NOHASHDIR=1
+# rcc writes each resource file's mtime into qrc_*.cpp; a fresh clone's files are all new, so
+# without a fixed date that object would never come from the cache (the resources never read it).
+export QT_RCC_SOURCE_DATE_OVERRIDE=1
 
 packages=(
   cmake make g++ pkg-config ccache

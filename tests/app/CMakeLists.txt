@@ -1,10 +1,6 @@
 # Runs the real GUI executable (offscreen) beside the real CLI on the same session files.
 add_executable(gui_cli_agreement_test gui_cli_agreement_test.cpp)
 target_link_libraries(gui_cli_agreement_test PRIVATE kjosim_engine kjosim_catch_main kjosim_warnings)
-target_compile_definitions(gui_cli_agreement_test PRIVATE
-  KJOSIM_GUI="$<TARGET_FILE:kjosim>"
-  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
-  KJOSIM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gui_cli_agreement_test kjosim kjosim-cli)
 add_test(NAME app.gui_cli_agreement COMMAND gui_cli_agreement_test)
 set_tests_properties(app.gui_cli_agreement PROPERTIES
@@ -16,9 +12,6 @@ set_tests_properties(app.gui_cli_agreement PROPERTIES
 add_executable(man_page_test man_page_test.cpp)
 target_link_libraries(man_page_test PRIVATE kjosim_catch_main kjosim_warnings)
 target_compile_definitions(man_page_test PRIVATE
-  KJOSIM_GUI="$<TARGET_FILE:kjosim>"
-  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
-  KJOSIM_MAN_DIR="${PROJECT_BINARY_DIR}/app"
   KJOSIM_VERSION="${PROJECT_VERSION}")
 add_dependencies(man_page_test kjosim kjosim-cli kjosim_man_pages)
 add_test(NAME app.man_pages COMMAND man_page_test)
@@ -28,10 +21,6 @@ set_tests_properties(app.man_pages PROPERTIES TIMEOUT 120)
 add_executable(report_cli_test report_cli_test.cpp)
 target_link_libraries(report_cli_test PRIVATE kjosim_ui kjosim_engine kjosim_catch_main
   nlohmann_json::nlohmann_json kjosim_warnings)
-target_compile_definitions(report_cli_test PRIVATE
-  KJOSIM_GUI="$<TARGET_FILE:kjosim>"
-  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
-  KJOSIM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(report_cli_test kjosim kjosim-cli)
 add_test(NAME app.report_cli COMMAND report_cli_test)
 set_tests_properties(app.report_cli PROPERTIES TIMEOUT 180)
@@ -41,10 +30,6 @@ set_tests_properties(app.report_cli PROPERTIES TIMEOUT 180)
 add_executable(report_sections_cli_test report_sections_cli_test.cpp)
 target_link_libraries(report_sections_cli_test PRIVATE kjosim_catch_main nlohmann_json::nlohmann_json
   kjosim_warnings)
-target_compile_definitions(report_sections_cli_test PRIVATE
-  KJOSIM_GUI="$<TARGET_FILE:kjosim>"
-  KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
-  KJOSIM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(report_sections_cli_test kjosim kjosim-cli)
 add_test(NAME app.report_sections COMMAND report_sections_cli_test)
 set_tests_properties(app.report_sections PROPERTIES
@@ -55,9 +40,6 @@ set_tests_properties(app.report_sections PROPERTIES
 # it found it; with KJOSIM_USER_DIR the settings live there (issue 23 item 10).
 add_executable(gui_settings_test gui_settings_test.cpp)
 target_link_libraries(gui_settings_test PRIVATE kjosim_catch_main kjosim_warnings)
-target_compile_definitions(gui_settings_test PRIVATE
-  KJOSIM_GUI="$<TARGET_FILE:kjosim>"
-  KJOSIM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gui_settings_test kjosim)
 add_test(NAME app.gui_settings COMMAND gui_settings_test)
 set_tests_properties(app.gui_settings PROPERTIES TIMEOUT 120)

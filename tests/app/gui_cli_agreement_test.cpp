@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -88,7 +89,7 @@ struct Variant {
 };
 
 std::vector<Variant> variants() {
-  const fs::path src = KJOSIM_TEST_SOURCE_DIR;
+  const fs::path src = kjosim::test::sourceDir();
   const fs::path tr = src / "profiles" / "trajectories";
   std::vector<std::string> trajectories;
   for (const char* f : {"slow-cpm.json", "seated-extension.json", "flexion-hold.json",
@@ -162,11 +163,12 @@ TEST_CASE("kjosim --session runs the session's scenario: GUI metrics == CLI metr
   for (const Variant& v : variants()) {
     const fs::path file = workDir() / (v.name + ".json");
     std::ofstream(file) << v.session.dump(2);
-    const Result cli = run(KJOSIM_CLI, "run --session '" + file.string() + "'");
+    const Result cli = run(kjosim::test::cliProgram(), "run --session '" + file.string() + "'");
     // The deadline is generous; --quit-at-end prints as soon as the run has ended.
-    const Result gui = run(KJOSIM_GUI, "--session '" + file.string() +
-                                           "' --autostart --speed max --quit-after 120 "
-                                           "--quit-at-end");
+    const Result gui =
+        run(kjosim::test::guiProgram(), "--session '" + file.string() +
+                                            "' --autostart --speed max --quit-after 120 "
+                                            "--quit-at-end");
     INFO("session " << v.name << "\n"
                     << v.session.dump() << "\nCLI stderr: " << cli.err
                     << "\nGUI stderr: " << gui.err);
@@ -193,34 +195,37 @@ TEST_CASE("kjosim --session F --autostart --quit-after N, literally, on a short 
   // speed take even on a loaded machine, and the state says the run had ended.
   json s = {{"kind", "session"}, {"version", 1}, {"profile", "paediatric"}};
   s["trajectory"] =
-      (fs::path(KJOSIM_TEST_SOURCE_DIR) / "profiles" / "trajectories" / "seated-extension.json")
+      (fs::path(kjosim::test::sourceDir()) / "profiles" / "trajectories" / "seated-extension.json")
           .string();
   s["controller"] = {{"type", "itsmc"}, {"switching", "tanh"}, {"k", 1.5}};
   s["run"] = {{"duration_s", 2.0}, {"dt_s", 2e-3}, {"theta0_deg", 90.0}};
   const fs::path file = workDir() / "literal.json";
   std::ofstream(file) << s.dump(2);
-  const Result cli = run(KJOSIM_CLI, "run --session '" + file.string() + "'");
+  const Result cli = run(kjosim::test::cliProgram(), "run --session '" + file.string() + "'");
   REQUIRE(cli.code == 0);
   const Result gui =
-      run(KJOSIM_GUI, "--session '" + file.string() + "' --autostart --speed max --quit-after 8");
+      run(kjosim::test::guiProgram(),
+          "--session '" + file.string() + "' --autostart --speed max --quit-after 8");
   INFO("GUI stderr: " << gui.err);
   REQUIRE(gui.code == 0);
   const json summary = guiSummary(gui.out);
   REQUIRE(summary.at("state") == "Finished");
   requireSameMetrics(json::parse(cli.out), summary.at("metrics"), "literal");
   // The short forms reach the GUI too.
-  const Result gui_eq = run(KJOSIM_GUI, "--session='" + file.string() +
-                                            "' --autostart --speed max --quit-after 60 "
-                                            "--quit-at-end");
+  const Result gui_eq =
+      run(kjosim::test::guiProgram(), "--session='" + file.string() +
+                                          "' --autostart --speed max --quit-after 60 "
+                                          "--quit-at-end");
   REQUIRE(gui_eq.code == 0);
   requireSameMetrics(json::parse(cli.out), guiSummary(gui_eq.out).at("metrics"), "--session=");
 }
 
 TEST_CASE("kjosim --session with a missing file fails like the CLI", "[app]") {
-  const Result gui = run(KJOSIM_GUI, "--session does-not-exist.json --quit-after 5");
+  const Result gui =
+      run(kjosim::test::guiProgram(), "--session does-not-exist.json --quit-after 5");
   CHECK(gui.code == 2);
   CHECK(gui.err.find("does-not-exist.json") != std::string::npos);
-  const Result empty = run(KJOSIM_GUI, "--session= --quit-after 5");
+  const Result empty = run(kjosim::test::guiProgram(), "--session= --quit-after 5");
   CHECK(empty.code == 2);
 }
 
@@ -234,8 +239,8 @@ TEST_CASE("the process exits promptly once the window has closed", "[app]") {
     const fs::path home = workDir() / "home";
     const std::string cmd = "cd '" + workDir().string() + "' && XDG_CONFIG_HOME='" +
                             (home / "config").string() + "' XDG_CACHE_HOME='" +
-                            (home / "cache").string() + "' '" KJOSIM_GUI "' " + args +
-                            " 2>/dev/null";
+                            (home / "cache").string() + "' '" + kjosim::test::guiProgram() + "' " +
+                            args + " 2>/dev/null";
     FILE* p = popen(cmd.c_str(), "r");
     REQUIRE(p != nullptr);
     char line[8192];

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 using kjosim::test::ProcessResult;
@@ -30,11 +31,11 @@ fs::path configDir() {
 
 ProcessResult gui(const std::string& args) {
   return kjosim::test::runShell(
-      workDir(), "QT_QPA_PLATFORM=offscreen KJOSIM_PROFILES_DIR='" KJOSIM_TEST_SOURCE_DIR
-                 "/profiles' KJOSIM_USER_DIR='" +
-                     userDir().string() + "' XDG_CONFIG_HOME='" + configDir().string() +
-                     "' XDG_CACHE_HOME='" + (workDir() / "cache").string() + "' XDG_DATA_HOME='" +
-                     (workDir() / "data").string() + "' '" KJOSIM_GUI "' " + args);
+      workDir(), "QT_QPA_PLATFORM=offscreen KJOSIM_PROFILES_DIR='" + kjosim::test::sourceDir() +
+                     "/profiles' KJOSIM_USER_DIR='" + userDir().string() + "' XDG_CONFIG_HOME='" +
+                     configDir().string() + "' XDG_CACHE_HOME='" + (workDir() / "cache").string() +
+                     "' XDG_DATA_HOME='" + (workDir() / "data").string() + "' '" +
+                     kjosim::test::guiProgram() + "' " + args);
 }
 
 void write(const fs::path& p, const std::string& text) {
@@ -56,7 +57,8 @@ TEST_CASE("a scripted run leaves the settings as it found them, in KJOSIM_USER_D
   fs::create_directories(userDir());
   const fs::path session = workDir() / "S.json";
   write(session, R"({"kind": "session", "version": 1, "profile": "reference-adult",
-    "trajectory": ")" KJOSIM_TEST_SOURCE_DIR R"(/profiles/trajectories/paper-sinusoid.json",
+    "trajectory": ")" +
+                     kjosim::test::sourceDir() + R"(/profiles/trajectories/paper-sinusoid.json",
     "run": {"duration_s": 1.0}})");
   const fs::path other = workDir() / "other.json";
   write(other, slurp(session));

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace {
 
@@ -91,14 +92,14 @@ std::string gunzip(const std::string& path) {
 }  // namespace
 
 TEST_CASE("kjosim --help, --version and --help-man need no display", "[man]") {
-  const ProcessResult help = headless(KJOSIM_GUI, "--help");
+  const ProcessResult help = headless(kjosim::test::guiProgram(), "--help");
   INFO(help.err);
   CHECK(help.code == 0);
   CHECK_THAT(help.out, Catch::Contains("--autostart"));
-  const ProcessResult version = headless(KJOSIM_GUI, "--version");
+  const ProcessResult version = headless(kjosim::test::guiProgram(), "--version");
   CHECK(version.code == 0);
   CHECK(version.out == "kjosim " KJOSIM_VERSION "\n");
-  const ProcessResult man = headless(KJOSIM_GUI, "--help-man");
+  const ProcessResult man = headless(kjosim::test::guiProgram(), "--help-man");
   CHECK(man.code == 0);
   CHECK_THAT(man.out, Catch::StartsWith(".TH \"KJOSIM\" 1"));
   // The hidden generator option is not advertised.
@@ -106,18 +107,18 @@ TEST_CASE("kjosim --help, --version and --help-man need no display", "[man]") {
 }
 
 TEST_CASE("kjosim(1) lists exactly the options kjosim --help lists", "[man]") {
-  const std::string help = headless(KJOSIM_GUI, "--help").out;
-  const std::string roff = headless(KJOSIM_GUI, "--help-man").out;
+  const std::string help = headless(kjosim::test::guiProgram(), "--help").out;
+  const std::string roff = headless(kjosim::test::guiProgram(), "--help-man").out;
   const std::set<std::string> from_help = helpOptions(help);
   REQUIRE(from_help.count("--quit-after") == 1);
   REQUIRE(from_help.count("-p") == 1);
   CHECK(manOptions(roff, ".SH \"OPTIONS\"") == from_help);
-  CHECK(gunzip(KJOSIM_MAN_DIR "/kjosim.1.gz") == roff);  // the page the build installs
+  CHECK(gunzip(kjosim::test::manDir() + "/kjosim.1.gz") == roff);  // the page the build installs
 }
 
 TEST_CASE("kjosim-cli(1) lists every option of the program and of each command", "[man]") {
-  const std::string roff = headless(KJOSIM_CLI, "--help-man").out;
-  const std::string help = headless(KJOSIM_CLI, "--help").out;
+  const std::string roff = headless(kjosim::test::cliProgram(), "--help-man").out;
+  const std::string help = headless(kjosim::test::cliProgram(), "--help").out;
   CHECK(manOptions(roff, ".SH \"OPTIONS\"") == helpOptions(help));
   // The commands: the "Subcommands:" block of --help.
   std::set<std::string> commands;
@@ -130,7 +131,7 @@ TEST_CASE("kjosim-cli(1) lists every option of the program and of each command",
   for (const std::string& command : commands) {
     INFO(command);
     const std::set<std::string> from_help =
-        helpOptions(headless(KJOSIM_CLI, command + " --help").out);
+        helpOptions(headless(kjosim::test::cliProgram(), command + " --help").out);
     CHECK(from_help.count("--help") == 1);
     // Headings are roff text too: '-' is written \-.
     const std::string title = std::regex_replace(command, std::regex("-"), "\\-");
@@ -138,7 +139,7 @@ TEST_CASE("kjosim-cli(1) lists every option of the program and of each command",
   }
   CHECK(manOptions(roff, ".SS \"validate\"").count("FILE") == 1);
   CHECK(manOptions(roff, ".SS \"run\"").count("--set") == 1);
-  CHECK(gunzip(KJOSIM_MAN_DIR "/kjosim-cli.1.gz") == roff);
+  CHECK(gunzip(kjosim::test::manDir() + "/kjosim-cli.1.gz") == roff);
 }
 
 TEST_CASE("man renders both pages without a warning", "[man]") {
@@ -147,7 +148,8 @@ TEST_CASE("man renders both pages without a warning", "[man]") {
     // What lintian runs: warnings go to stderr.
     const ProcessResult r = headless(
         "env", std::string("LC_ALL=C.UTF-8 MANROFFSEQ= MANWIDTH=80 man --warnings -E UTF-8 -l "
-                           "-Tutf8 -Z '" KJOSIM_MAN_DIR "/") +
+                           "-Tutf8 -Z '" +
+                           kjosim::test::manDir() + "/") +
                    page + "'");
     CHECK(r.code == 0);
     CHECK(r.err.empty());

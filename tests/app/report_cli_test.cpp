@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 #include "engine/control/controller_changes.h"
 #include "engine/io/io.h"
 #include "ui/report/report.h"
@@ -39,14 +40,14 @@ ProcessResult run(const std::string& command) {
   const fs::path home = workDir() / "home";
   return kjosim::test::runShell(
       workDir(), "env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM KJOSIM_PROFILES_DIR='" +
-                     std::string(KJOSIM_TEST_SOURCE_DIR) + "/profiles' KJOSIM_USER_DIR='" +
+                     kjosim::test::sourceDir() + "/profiles' KJOSIM_USER_DIR='" +
                      (home / "user").string() + "' XDG_CONFIG_HOME='" + (home / "config").string() +
                      "' XDG_CACHE_HOME='" + (home / "cache").string() + "' XDG_DATA_HOME='" +
                      (home / "data").string() + "' " + command);
 }
 
 ProcessResult report(const std::string& args) {
-  return run("'" KJOSIM_GUI "' " + args);
+  return run("'" + kjosim::test::guiProgram() + "' " + args);
 }
 
 void write(const fs::path& p, const std::string& text) {
@@ -79,7 +80,7 @@ std::vector<std::string> filesIn(const fs::path& dir) {
 /// The bundled profile's pseudonymous id, from its file.
 std::string patientId(const std::string& profile) {
   const auto j = nlohmann::json::parse(
-      slurp(fs::path(KJOSIM_TEST_SOURCE_DIR) / "profiles" / (profile + ".json")));
+      slurp(fs::path(kjosim::test::sourceDir()) / "profiles" / (profile + ".json")));
   return j.at("patient").at("id").get<std::string>();
 }
 
@@ -105,9 +106,8 @@ TEST_CASE("kjosim --report writes the report of a session headless", "[report_cl
 
   // What the window would show for this session: the GUI's own formatting functions.
   kjosim::Problems problems;
-  const auto sc =
-      kjosim::parseSession(kDefaultSession, session.string(),
-                           {std::string(KJOSIM_TEST_SOURCE_DIR) + "/profiles", ""}, problems);
+  const auto sc = kjosim::parseSession(kDefaultSession, session.string(),
+                                       {kjosim::test::sourceDir() + "/profiles", ""}, problems);
   REQUIRE(sc);
   const kjosim::ui::ReportRun expected = kjosim::ui::rerunForReport(*sc);
   const std::string text = words(pdf);
@@ -159,9 +159,10 @@ TEST_CASE("kjosim --report writes the report of a session headless", "[report_cl
     }
     const fs::path copied = dir / "copied.json";
     write(copied, copy + "\n");
-    const ProcessResult from_copy = run("'" KJOSIM_CLI "' run --session '" + copied.string() + "'");
+    const ProcessResult from_copy =
+        run("'" + kjosim::test::cliProgram() + "' run --session '" + copied.string() + "'");
     const ProcessResult from_file =
-        run("'" KJOSIM_CLI "' run --session '" + session.string() + "'");
+        run("'" + kjosim::test::cliProgram() + "' run --session '" + session.string() + "'");
     REQUIRE(from_copy.code == 0);
     REQUIRE(from_file.code == 0);
     auto metrics = [](const std::string& out) {
@@ -300,8 +301,8 @@ TEST_CASE("kjosim --report killed at any moment leaves a whole report or none", 
   for (int i = 0; i <= 11; ++i) {
     const double delay_s = full_s * 1.5 * i / 11.0;  // the last ones may end before the kill
     INFO("killed after " << delay_s << " s of " << full_s << " s");
-    write(workDir() / "killer.sh", "'" KJOSIM_GUI "' " + args + " &\npid=$!\nsleep " +
-                                       std::to_string(delay_s) +
+    write(workDir() / "killer.sh", "'" + kjosim::test::guiProgram() + "' " + args +
+                                       " &\npid=$!\nsleep " + std::to_string(delay_s) +
                                        "\nkill -9 $pid 2>/dev/null\nwait $pid\nexit 0\n");
     REQUIRE(run("sh '" + (workDir() / "killer.sh").string() + "'").code == 0);
     REQUIRE(fs::exists(dir / "r.pdf"));

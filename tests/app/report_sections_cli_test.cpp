@@ -10,6 +10,7 @@
 #include <string>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 using kjosim::test::ProcessResult;
@@ -66,27 +67,30 @@ struct Inputs {
 const Inputs& inputs() {
   static const Inputs in = [] {
     Inputs i;
-    auto study = nlohmann::json::parse(slurp(fs::path(KJOSIM_TEST_SOURCE_DIR) /
+    auto study = nlohmann::json::parse(slurp(fs::path(kjosim::test::sourceDir()) /
                                              "profiles/studies/seated-extension-rehearsal.json"));
     study["members"] = 12;
     study["base"]["run"]["duration_s"] = 4.0;
     study["base"]["trajectory"] =
-        (fs::path(KJOSIM_TEST_SOURCE_DIR) / "profiles/trajectories/seated-extension.json").string();
+        (fs::path(kjosim::test::sourceDir()) / "profiles/trajectories/seated-extension.json")
+            .string();
     const fs::path file = workDir() / "short-study.json";
     std::ofstream(file) << study.dump(2);
     i.study_dir = workDir() / "study";
-    const ProcessResult s = run(
-        KJOSIM_CLI, "study '" + file.string() + "' --jobs 2 --out '" + i.study_dir.string() + "'");
+    const ProcessResult s =
+        run(kjosim::test::cliProgram(),
+            "study '" + file.string() + "' --jobs 2 --out '" + i.study_dir.string() + "'");
     INFO(s.err);
     REQUIRE(s.code == 0);
     const ProcessResult m =
-        run(KJOSIM_CLI, "study '" + file.string() + "' --out '" + (workDir() / "m0").string() +
-                            "' --export-member 0");
+        run(kjosim::test::cliProgram(), "study '" + file.string() + "' --out '" +
+                                            (workDir() / "m0").string() + "' --export-member 0");
     REQUIRE(m.code == 0);
     i.session = workDir() / "m0" / "member-0.json";
-    const ProcessResult t = run(KJOSIM_CLI, "tune --session '" + i.session.string() +
-                                                "' --budget 6 --jobs 2 --long-session 0 --out '" +
-                                                (workDir() / "tuned.json").string() + "'");
+    const ProcessResult t =
+        run(kjosim::test::cliProgram(), "tune --session '" + i.session.string() +
+                                            "' --budget 6 --jobs 2 --long-session 0 --out '" +
+                                            (workDir() / "tuned.json").string() + "'");
     INFO(t.err);
     REQUIRE((t.code == 0 || t.code == 4));  // 4: the target missed, the best set written
     i.tune_report = workDir() / "tuned.report.json";
@@ -102,9 +106,10 @@ TEST_CASE("--study and --tune-report add the rehearsal and the tuning to the rep
           "[report_sections_cli]") {
   const Inputs& in = inputs();
   const fs::path pdf = workDir() / "with-sections.pdf";
-  const ProcessResult r = run(KJOSIM_GUI, "--session '" + in.session.string() + "' --report '" +
-                                              pdf.string() + "' --study '" + in.study_dir.string() +
-                                              "' --tune-report '" + in.tune_report.string() + "'");
+  const ProcessResult r =
+      run(kjosim::test::guiProgram(), "--session '" + in.session.string() + "' --report '" +
+                                          pdf.string() + "' --study '" + in.study_dir.string() +
+                                          "' --tune-report '" + in.tune_report.string() + "'");
   INFO(r.err);
   REQUIRE(r.code == 0);
   const std::string words = pdfWords(pdf);
@@ -132,8 +137,9 @@ TEST_CASE("a folder or file that is not a study or a tuning report is refused: e
   const fs::path pdf = workDir() / "refused.pdf";
   auto refused = [&](const std::string& extra, const std::string& why) {
     fs::remove(pdf);
-    const ProcessResult r = run(KJOSIM_GUI, "--session '" + in.session.string() + "' --report '" +
-                                                pdf.string() + "' " + extra);
+    const ProcessResult r =
+        run(kjosim::test::guiProgram(),
+            "--session '" + in.session.string() + "' --report '" + pdf.string() + "' " + extra);
     INFO(extra);
     INFO(r.err);
     CHECK(r.code == 2);
@@ -146,7 +152,8 @@ TEST_CASE("a folder or file that is not a study or a tuning report is refused: e
   refused("--tune-report '" + in.session.string() + "'", "member-0.json");
   refused("--study ''", "--study needs a DIR");
   // Without --report there is nothing to add a section to.
-  const ProcessResult r = run(KJOSIM_GUI, "--study '" + in.study_dir.string() + "'");
+  const ProcessResult r =
+      run(kjosim::test::guiProgram(), "--study '" + in.study_dir.string() + "'");
   CHECK(r.code == 2);
   CHECK(r.err.find("give --report OUT.pdf") != std::string::npos);
 }

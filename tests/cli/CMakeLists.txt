@@ -1,16 +1,13 @@
 # kjosim_cli_test(TARGET TEST [RUNS_CLI] [LIBS lib...] [SOURCES more.cpp...] [TIMEOUT s]
 #                 [LABELS label]): the test executable TARGET from TARGET.cpp (and SOURCES),
 # linked with LIBS and the Catch2 main, as the ctest TEST.
-# RUNS_CLI: it runs the real kjosim-cli (KJOSIM_CLI, its path, built first) on the bundled
-# profiles (KJOSIM_TEST_PROFILES_DIR).
+# RUNS_CLI: it runs the real kjosim-cli (built first) on the bundled profiles; the test finds both
+# through tests/support/test_paths.h.
 function(kjosim_cli_test target test)
   cmake_parse_arguments(PARSE_ARGV 2 ARG "RUNS_CLI" "TIMEOUT;LABELS" "LIBS;SOURCES")
   add_executable(${target} ${target}.cpp ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} kjosim_catch_main kjosim_warnings)
   if(ARG_RUNS_CLI)
-    target_compile_definitions(${target} PRIVATE
-      KJOSIM_CLI="$<TARGET_FILE:kjosim-cli>"
-      KJOSIM_TEST_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
     add_dependencies(${target} kjosim-cli)
   endif()
   add_test(NAME ${test} COMMAND ${target})

@@ -18,6 +18,7 @@
 #include "engine/run/simulator.h"
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -27,7 +28,7 @@ using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
 // kjosim-cli in the work folder, with a private user folder.
-const kjosim::test::CliFolder work("kjosim-cli-test", KJOSIM_CLI, "",
+const kjosim::test::CliFolder work("kjosim-cli-test", kjosim::test::cliProgram(), "",
                                    kjosim::test::CliFolder::UserDir::Private);
 
 std::size_t lines(const std::string& s) {
@@ -92,15 +93,14 @@ InProcess runInProcess(const kjosim::Scenario& sc) {
 
 kjosim::Profile bundledProfile(const std::string& name) {
   kjosim::Problems problems;
-  auto p =
-      kjosim::loadProfile(std::string(KJOSIM_TEST_PROFILES_DIR) + "/" + name + ".json", problems);
+  auto p = kjosim::loadProfile(kjosim::test::bundledProfilesDir() + "/" + name + ".json", problems);
   REQUIRE(p);
   return *p;
 }
 
 kjosim::TrajectorySpec bundledTrajectory(const std::string& file) {
   kjosim::Problems problems;
-  auto t = kjosim::loadTrajectory(std::string(KJOSIM_TEST_PROFILES_DIR) + "/trajectories/" + file,
+  auto t = kjosim::loadTrajectory(kjosim::test::bundledProfilesDir() + "/trajectories/" + file,
                                   problems);
   REQUIRE(t);
   return *t;
@@ -142,11 +142,11 @@ TEST_CASE("run: every option and every --set name changes the field it names", "
       {"--fractional reference",
        [](Scenario& s) { s.run.fractional = FractionalMethod::Reference; }},
       {"--profile small-elderly", [](Scenario& s) { s.profile = bundledProfile("small-elderly"); }},
-      {"--profile '" KJOSIM_TEST_PROFILES_DIR "/large-adult.json'",
+      {"--profile '" + kjosim::test::bundledProfilesDir() + "/large-adult.json'",
        [](Scenario& s) { s.profile = bundledProfile("large-adult"); }},
-      {"--trajectory '" KJOSIM_TEST_PROFILES_DIR "/trajectories/slow-cpm.json'",
+      {"--trajectory '" + kjosim::test::bundledProfilesDir() + "/trajectories/slow-cpm.json'",
        [](Scenario& s) { s.trajectory = bundledTrajectory("slow-cpm.json"); }},
-      {"--trajectory '" KJOSIM_TEST_PROFILES_DIR "/trajectories/recorded-swing.csv'",
+      {"--trajectory '" + kjosim::test::bundledProfilesDir() + "/trajectories/recorded-swing.csv'",
        [](Scenario& s) { s.trajectory = bundledTrajectory("recorded-swing.csv"); }},
       {"--set rho=4", [](Scenario& s) { s.controller.rho = 4; }},
       {"--set k=2", [](Scenario& s) { s.controller.k = 2; }},
@@ -351,10 +351,10 @@ TEST_CASE("Run aborted: exit 3, time and signal, no complete-looking CSV", "[cli
 }
 
 TEST_CASE("validate and profiles", "[cli]") {
-  Result r = work.cli("validate '" KJOSIM_TEST_PROFILES_DIR
-                      "/reference-adult.json' '" KJOSIM_TEST_PROFILES_DIR
-                      "/trajectories/paper-sinusoid.json' '" KJOSIM_TEST_PROFILES_DIR
-                      "/trajectories/recorded-swing.csv'");
+  Result r =
+      work.cli("validate '" + kjosim::test::bundledProfilesDir() + "/reference-adult.json' '" +
+               kjosim::test::bundledProfilesDir() + "/trajectories/paper-sinusoid.json' '" +
+               kjosim::test::bundledProfilesDir() + "/trajectories/recorded-swing.csv'");
   INFO(r.err);
   CHECK(r.code == 0);
   CHECK(lines(r.out) == 3);
@@ -364,9 +364,8 @@ TEST_CASE("validate and profiles", "[cli]") {
   work.write("nokind.json", R"({"name": "x"})");
   work.write("session-bad.json",
              R"({"kind": "session", "profile": "reference-adult", "trajectory": "fast.json"})");
-  r = work.cli(
-      "validate fast.json nokind.json session-bad.json bad-profile.json '" KJOSIM_TEST_PROFILES_DIR
-      "/paediatric.json'");
+  r = work.cli("validate fast.json nokind.json session-bad.json bad-profile.json '" +
+               kjosim::test::bundledProfilesDir() + "/paediatric.json'");
   CHECK(r.code == 2);
   CHECK_THAT(r.out, Catch::Contains("paediatric.json: ok"));
   CHECK_THAT(r.err, Catch::Contains("fast.json: velocity 377.0 deg/s exceeds the 180 deg/s limit "
@@ -384,7 +383,7 @@ TEST_CASE("validate and profiles", "[cli]") {
   }
   fs::create_directories(work.dir() / "user");
   work.write("user/my-patient.json",
-             slurp(fs::path(KJOSIM_TEST_PROFILES_DIR) / "small-elderly.json"));
+             slurp(fs::path(kjosim::test::bundledProfilesDir()) / "small-elderly.json"));
   work.write("user/broken.json", "{");
   r = work.cli("profiles");
   CHECK_THAT(r.out, Catch::Contains("my-patient             user"));
@@ -394,7 +393,8 @@ TEST_CASE("validate and profiles", "[cli]") {
   const std::string schema = work.cli("schema").out;
   CHECK_THAT(schema, Catch::Contains("| `patient.body_mass_kg` |"));
   // docs/schema.md is this output; regenerate it with `kjosim-cli schema > docs/schema.md`.
-  CHECK(schema == slurp(fs::path(KJOSIM_TEST_PROFILES_DIR) / ".." / "docs" / "schema.md"));
+  CHECK(schema ==
+        slurp(fs::path(kjosim::test::bundledProfilesDir()) / ".." / "docs" / "schema.md"));
 }
 
 TEST_CASE("run: the verdict and its reasons close the metrics JSON", "[cli]") {

@@ -10,6 +10,7 @@
 #include "engine/run/simulator.h"
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 using namespace kjosim;
@@ -17,15 +18,14 @@ using namespace kjosim;
 using kjosim::test::slurp;
 
 namespace {
-const kjosim::test::CliFolder work("kjosim-cli-changes", KJOSIM_CLI, "",
+const kjosim::test::CliFolder work("kjosim-cli-changes", kjosim::test::cliProgram(), "",
                                    kjosim::test::CliFolder::UserDir::Private);
 }  // namespace
 
 TEST_CASE("kjosim-cli run --session replays recorded live changes bit for bit", "[cli][changes]") {
   const fs::path& dir = work.dir();
   Problems problems;
-  auto profile =
-      loadProfile(std::string(KJOSIM_TEST_PROFILES_DIR) + "/spastic-adult.json", problems);
+  auto profile = loadProfile(kjosim::test::bundledProfilesDir() + "/spastic-adult.json", problems);
   REQUIRE(profile);
   Scenario sc;
   sc.profile = *profile;

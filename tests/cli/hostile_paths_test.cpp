@@ -14,6 +14,7 @@
 #include <string>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -23,8 +24,9 @@ using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
 // kjosim-cli under a 60 s deadline (exit 124 if it hangs), with private folders.
-const kjosim::test::CliFolder work("kjosim-hostile-paths-test", KJOSIM_CLI,
-                                   "KJOSIM_PROFILES_DIR='" KJOSIM_TEST_PROFILES_DIR "' ",
+const kjosim::test::CliFolder work("kjosim-hostile-paths-test", kjosim::test::cliProgram(),
+                                   "KJOSIM_PROFILES_DIR='" + kjosim::test::bundledProfilesDir() +
+                                       "' ",
                                    kjosim::test::CliFolder::UserDir::Private, "timeout 60");
 
 bool isKind(const fs::path& p, mode_t kind) {
@@ -125,8 +127,9 @@ TEST_CASE("run --out on a FIFO with no reader: refused at once, still a FIFO", "
 
 TEST_CASE("tune --out on a device: the session goes there, no report beside it", "[hostile]") {
   std::ofstream(work.dir() / "short.json")
-      << R"({"kind": "session", "profile": "reference-adult", "trajectory": ")" KJOSIM_TEST_PROFILES_DIR
-         R"(/trajectories/paper-sinusoid.json", "run": {"duration_s": 2}})";
+      << R"({"kind": "session", "profile": "reference-adult", "trajectory": ")" +
+             kjosim::test::bundledProfilesDir() +
+             R"(/trajectories/paper-sinusoid.json", "run": {"duration_s": 2}})";
   const std::string null = device("null", 3);
   const Result r = work.cli("tune --session short.json --budget 4 --long-session 4 --out " + null);
   INFO(r.err);
@@ -163,8 +166,9 @@ TEST_CASE("run and tune --out /dev/null as root: /dev/null stays a character dev
   CHECK(isKind("/dev/null", S_IFCHR));
   CHECK_FALSE(fs::exists(fs::symlink_status("/dev/null.partial")));
   std::ofstream(work.dir() / "short2.json")
-      << R"({"kind": "session", "profile": "reference-adult", "trajectory": ")" KJOSIM_TEST_PROFILES_DIR
-         R"(/trajectories/paper-sinusoid.json", "run": {"duration_s": 2}})";
+      << R"({"kind": "session", "profile": "reference-adult", "trajectory": ")" +
+             kjosim::test::bundledProfilesDir() +
+             R"(/trajectories/paper-sinusoid.json", "run": {"duration_s": 2}})";
   const Result t =
       work.cli("tune --session short2.json --budget 4 --long-session 4 --out /dev/null");
   INFO(t.err);

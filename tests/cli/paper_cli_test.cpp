@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -22,7 +23,7 @@ namespace {
 using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
-const kjosim::test::CliFolder work("kjosim-paper-test", KJOSIM_CLI);
+const kjosim::test::CliFolder work("kjosim-paper-test", kjosim::test::cliProgram());
 
 bool haveGnuplot() {
   return std::system("command -v gnuplot >/dev/null 2>&1") == 0;

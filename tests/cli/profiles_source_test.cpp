@@ -7,13 +7,14 @@
 #include <string>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 // Without the data variables of the environment the test runs in: each case sets its own.
-const kjosim::test::CliFolder work("kjosim-profiles-source-test", KJOSIM_CLI,
+const kjosim::test::CliFolder work("kjosim-profiles-source-test", kjosim::test::cliProgram(),
                                    "env -u KJOSIM_PROFILES_DIR -u KJOSIM_DATA_DIR ");
 
 kjosim::test::ProcessResult profiles(const std::string& env) {
@@ -26,15 +27,16 @@ TEST_CASE("profiles: the build tree's profiles, found through the marker", "[cli
   const auto r = profiles("");
   REQUIRE(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("reference-adult        bundled"));
-  CHECK_THAT(r.out, Catch::Contains("\nbundled: " + fs::path(KJOSIM_TEST_PROFILES_DIR).string() +
-                                    " (build tree: the source folder named in "));
+  CHECK_THAT(r.out,
+             Catch::Contains("\nbundled: " + fs::path(kjosim::test::bundledProfilesDir()).string() +
+                             " (build tree: the source folder named in "));
   CHECK_THAT(r.out, Catch::Contains("kjosim-build-tree.txt)\n"));
 }
 
 TEST_CASE("profiles: $KJOSIM_DATA_DIR and $KJOSIM_PROFILES_DIR say so", "[cli][data]") {
   const fs::path data = work.dir() / "data";
   fs::create_directories(data / "profiles");
-  fs::copy_file(fs::path(KJOSIM_TEST_PROFILES_DIR) / "paediatric.json",
+  fs::copy_file(fs::path(kjosim::test::bundledProfilesDir()) / "paediatric.json",
                 data / "profiles" / "only-child.json", fs::copy_options::overwrite_existing);
   auto r = profiles("KJOSIM_DATA_DIR='" + data.string() + "'");
   REQUIRE(r.code == 0);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -24,7 +25,7 @@ using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
 const std::string& kEnv = kjosim::test::kBundledProfilesOnly;
-const kjosim::test::CliFolder work("kjosim-study-test", KJOSIM_CLI, kEnv);
+const kjosim::test::CliFolder work("kjosim-study-test", kjosim::test::cliProgram(), kEnv);
 
 /// A short study (0.5 s runs) of 10 members x 2 grid points.
 std::string studyJson(const std::string& extra_base = "",
@@ -33,7 +34,7 @@ std::string studyJson(const std::string& extra_base = "",
   return std::string(R"({"kind": "study", "name": "cli test", "members": 10, "seed": 5,
     "base": {"profile": "reference-adult",
              "trajectory": ")") +
-         KJOSIM_TEST_PROFILES_DIR + R"(/trajectories/seated-extension.json",
+         kjosim::test::bundledProfilesDir() + R"(/trajectories/seated-extension.json",
              "run": {"duration_s": )" +
          std::to_string(duration_s) + R"(, "theta0_deg": 90})" + extra_base + R"(},
     "variations": [{"field": "patient.body_mass_kg", "percent": 15, "distribution": "normal"},
@@ -238,8 +239,7 @@ TEST_CASE("study: Ctrl-C cancels cleanly and writes nothing", "[study-cli]") {
   // 0.7 s after the start, before any run can finish, whatever the machine's speed.
   work.write("long.json", studyJson("", "[]", 3600.0));
   const Result r =
-      kjosim::test::runShell(work.dir(), "{ " + kEnv +
-                                             "'" KJOSIM_CLI
+      kjosim::test::runShell(work.dir(), "{ " + kEnv + "'" + kjosim::test::cliProgram() +
                                              "' study long.json --jobs 2 --out cancelled & "
                                              "pid=$!; sleep 0.7; kill -INT $pid; wait $pid; }");
   CHECK(r.code == 130);
@@ -268,8 +268,9 @@ TEST_CASE("study: validate checks study files; the progress line shows on a term
   CHECK(quiet.err.find("runs/s") == std::string::npos);
   // script(1) gives the command a pseudo-terminal: stderr is then a terminal.
   if (std::system("command -v script >/dev/null 2>&1") != 0) return;
-  const Result tty = kjosim::test::runShell(
-      work.dir(), "script -qec \"" + kEnv + "'" KJOSIM_CLI "' study s.json --out tty\" /dev/null");
+  const Result tty = kjosim::test::runShell(work.dir(), "script -qec \"" + kEnv + "'" +
+                                                            kjosim::test::cliProgram() +
+                                                            "' study s.json --out tty\" /dev/null");
   CHECK(tty.code == 0);
   CHECK_THAT(tty.out, Catch::Contains("study: 20/20 runs, "));
   CHECK_THAT(tty.out, Catch::Contains(" s left"));

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -22,7 +23,7 @@ namespace {
 using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
-const kjosim::test::CliFolder work("kjosim-emit-test", KJOSIM_CLI,
+const kjosim::test::CliFolder work("kjosim-emit-test", kjosim::test::cliProgram(),
                                    kjosim::test::kBundledProfilesOnly);
 
 /// A short study: `members` members x the rho grid points of `duration_s` runs of the seated
@@ -32,7 +33,8 @@ std::string studyJson(const std::string& name = "emit test", long long members =
   return R"({"kind": "study", "name": ")" + name + R"(", "members": )" + std::to_string(members) +
          R"(, "seed": 3,
     "base": {"profile": "reference-adult",
-             "trajectory": ")" KJOSIM_TEST_PROFILES_DIR R"(/trajectories/seated-extension.json",
+             "trajectory": ")" +
+         kjosim::test::bundledProfilesDir() + R"(/trajectories/seated-extension.json",
              "run": {"duration_s": )" +
          std::to_string(duration_s) + R"(, "theta0_deg": 90}},
     "variations": [{"field": "patient.body_mass_kg", "percent": 15, "distribution": "normal"},
@@ -260,7 +262,7 @@ TEST_CASE("study-merge refuses missing, duplicate, mismatched and corrupt shards
 }
 
 TEST_CASE("kjosim-cli links no Qt: a compute node needs no GUI libraries", "[study-emit]") {
-  const Result r = work.sh("ldd '" KJOSIM_CLI "'");
+  const Result r = work.sh("ldd '" + kjosim::test::cliProgram() + "'");
   INFO(r.out);
   REQUIRE(r.code == 0);
   CHECK(contains(r.out, "libc.so"));  // ldd did list the libraries

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -21,7 +22,7 @@ namespace {
 using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
-const kjosim::test::CliFolder work("kjosim-integrity-test", KJOSIM_CLI,
+const kjosim::test::CliFolder work("kjosim-integrity-test", kjosim::test::cliProgram(),
                                    kjosim::test::kBundledProfilesOnly);
 
 /// 10 members x 2 rho values of 0.5 s runs: 20 runs, 10 bins, so envelope-state.csv has
@@ -31,7 +32,8 @@ std::string studyJson(long long seed = 5, const std::string& grid = R"([{"name":
   return R"({"kind": "study", "name": "integrity test", "members": 10, "seed": )" +
          std::to_string(seed) + R"(,
     "base": {"profile": "reference-adult",
-             "trajectory": ")" KJOSIM_TEST_PROFILES_DIR R"(/trajectories/seated-extension.json",
+             "trajectory": ")" +
+         kjosim::test::bundledProfilesDir() + R"(/trajectories/seated-extension.json",
              "run": {"duration_s": 0.5, "theta0_deg": 90}},
     "variations": [{"field": "patient.body_mass_kg", "percent": 15},
                    {"field": "patient.knee_coulomb_Nm", "percent": 30}],

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "../support/process.h"
+#include "../support/test_paths.h"
 
 namespace fs = std::filesystem;
 
@@ -18,13 +19,14 @@ using Result = kjosim::test::ProcessResult;
 using kjosim::test::slurp;
 
 const std::string& kEnv = kjosim::test::kBundledProfilesOnly;
-const kjosim::test::CliFolder work("kjosim-tune-test", KJOSIM_CLI, kEnv);
+const kjosim::test::CliFolder work("kjosim-tune-test", kjosim::test::cliProgram(), kEnv);
 
 /// A 4 s session of the reference adult on the paper sinusoid (the paper's gains).
 void writeShortSession() {
   std::ofstream(work.dir() / "short.json")
-      << R"({"kind": "session", "profile": "reference-adult", "trajectory": ")" KJOSIM_TEST_PROFILES_DIR
-         R"(/trajectories/paper-sinusoid.json", "run": {"duration_s": 4}})";
+      << R"({"kind": "session", "profile": "reference-adult", "trajectory": ")" +
+             kjosim::test::bundledProfilesDir() +
+             R"(/trajectories/paper-sinusoid.json", "run": {"duration_s": 4}})";
 }
 
 bool contains(const std::string& text, const std::string& part) {
@@ -142,8 +144,7 @@ TEST_CASE("tune: an impossible target exits 4 with the best set written and a cl
 TEST_CASE("tune: Ctrl-C cancels cleanly, exit 130, nothing written", "[tune-cli]") {
   writeShortSession();
   const Result r = kjosim::test::runShell(
-      work.dir(), "{ " + kEnv +
-                      "'" KJOSIM_CLI
+      work.dir(), "{ " + kEnv + "'" + kjosim::test::cliProgram() +
                       "' tune --session short.json --budget 100000 --target-deg 0.000001 "
                       "--out cancelled.json & pid=$!; sleep 1; kill -INT $pid; wait $pid; }");
   INFO(r.err);
@@ -158,8 +159,9 @@ TEST_CASE("tune --device: tunes on the device's loop, the tuned session carries 
           "[tune-cli]") {
   // 8 s: the typical device's 3 s approach, then 5 s of the exercise judged.
   std::ofstream(work.dir() / "short8.json")
-      << R"({"kind": "session", "profile": "reference-adult", "trajectory": ")" KJOSIM_TEST_PROFILES_DIR
-         R"(/trajectories/paper-sinusoid.json", "run": {"duration_s": 8}})";
+      << R"({"kind": "session", "profile": "reference-adult", "trajectory": ")" +
+             kjosim::test::bundledProfilesDir() +
+             R"(/trajectories/paper-sinusoid.json", "run": {"duration_s": 8}})";
   const Result r = work.cli(
       "tune --session short8.json --device typical --budget 3 --long-session 0 --variations none "
       "--out dev.json");

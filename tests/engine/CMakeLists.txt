@@ -36,18 +36,13 @@ set(KJOSIM_ENGINE_TESTS
 foreach(name ${KJOSIM_ENGINE_TESTS})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE kjosim_engine kjosim_catch_main kjosim_warnings)
-  target_compile_definitions(${name} PRIVATE KJOSIM_TEST_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
   add_test(NAME engine.${name} COMMAND ${name})
   set_tests_properties(engine.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
-# The signal table's test reads the docs that list its columns (docs/model.md §5, README.md).
-target_compile_definitions(signals_test PRIVATE KJOSIM_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
 # The paper's claims (docs/paper-claims.md), one test case per row.
 add_executable(paper_claims_test paper_claims_test.cpp)
 target_link_libraries(paper_claims_test PRIVATE kjosim_engine kjosim_catch_main kjosim_warnings)
-target_compile_definitions(paper_claims_test PRIVATE KJOSIM_TEST_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
 add_test(NAME engine.paper_claims COMMAND paper_claims_test)
 # Six 200 s sessions among its runs (label long_numerics: not in the sanitizer suite).
 set_tests_properties(engine.paper_claims PROPERTIES TIMEOUT 900 LABELS long_numerics)

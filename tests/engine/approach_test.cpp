@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "../support/test_paths.h"
 #include "engine/io/io.h"
 #include "engine/run/simulator.h"
 #include "test_support.h"
@@ -216,14 +217,16 @@ TEST_CASE("Bad start-up values are refused with the field and the rule", "[appro
   Problems problems;
   const std::string session = R"({"kind": "session", "version": 1, "profile": "reference-adult",
     "trajectory": {"type": "sinusoid"}, "run": {"start": "aproach"}})";
-  CHECK_FALSE(parseSession(session, "s.json", ProfileDirs{KJOSIM_TEST_PROFILES_DIR, ""}, problems));
+  CHECK_FALSE(parseSession(session, "s.json", ProfileDirs{kjosim::test::bundledProfilesDir(), ""},
+                           problems));
   REQUIRE_FALSE(problems.empty());
   CHECK_THAT(problems.front().str(), Contains("run.start"));
   CHECK_THAT(problems.front().str(), Contains("approach"));
   problems.clear();
   const std::string typo = R"({"kind": "session", "version": 1, "profile": "reference-adult",
     "trajectory": {"type": "sinusoid"}, "run": {"aproach_s": 4}})";
-  CHECK_FALSE(parseSession(typo, "s.json", ProfileDirs{KJOSIM_TEST_PROFILES_DIR, ""}, problems));
+  CHECK_FALSE(
+      parseSession(typo, "s.json", ProfileDirs{kjosim::test::bundledProfilesDir(), ""}, problems));
   REQUIRE_FALSE(problems.empty());
   CHECK_THAT(problems.front().str(), Contains("did you mean \"approach_s\""));
   // --set style: the numeric setter finds the run's and the profile's fields by key.
@@ -243,7 +246,7 @@ TEST_CASE("Session files keep start, approach_s and the rest angle", "[approach]
   CHECK_THAT(text, Contains("\"start\": \"approach\""));
   Problems problems;
   const auto back =
-      parseSession(text, "s.json", ProfileDirs{KJOSIM_TEST_PROFILES_DIR, ""}, problems);
+      parseSession(text, "s.json", ProfileDirs{kjosim::test::bundledProfilesDir(), ""}, problems);
   REQUIRE(problems.empty());
   REQUIRE(back);
   CHECK(back->run.start == StartMode::Approach);
@@ -251,9 +254,10 @@ TEST_CASE("Session files keep start, approach_s and the rest angle", "[approach]
   CHECK(back->profile.patient.rest_angle_deg == 80.0);
   CHECK(sessionToJson(*back) == text);
   // A file without the fields (every file written before them) starts the paper's way at 90 deg.
-  const auto old = parseSession(R"({"kind": "session", "version": 1, "profile": "reference-adult",
+  const auto old =
+      parseSession(R"({"kind": "session", "version": 1, "profile": "reference-adult",
                                 "trajectory": {"type": "sinusoid"}})",
-                                "s.json", ProfileDirs{KJOSIM_TEST_PROFILES_DIR, ""}, problems);
+                   "s.json", ProfileDirs{kjosim::test::bundledProfilesDir(), ""}, problems);
   REQUIRE(old);
   CHECK(old->run.start == StartMode::Paper);
   CHECK(old->profile.patient.rest_angle_deg == 90.0);
@@ -262,7 +266,7 @@ TEST_CASE("Session files keep start, approach_s and the rest angle", "[approach]
 TEST_CASE("Every bundled exercise on every bundled profile: no saturation in the approach",
           "[approach]") {
   namespace fs = std::filesystem;
-  const std::string dir = KJOSIM_TEST_PROFILES_DIR;
+  const std::string dir = kjosim::test::bundledProfilesDir();
   int pairs = 0;
   for (const auto& pf : fs::directory_iterator(dir)) {
     if (pf.path().extension() != ".json") continue;

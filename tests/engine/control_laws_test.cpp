@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "../support/test_paths.h"
 #include "engine/control/controller_changes.h"
 #include "engine/model/plant.h"
 #include "test_support.h"
@@ -385,7 +386,7 @@ TEST_CASE("STA tracks the paper's sinusoid and the seated extension without satu
   Scenario seated = sinusoid;
   Problems problems;
   const auto tr = loadTrajectory(
-      std::string(KJOSIM_TEST_PROFILES_DIR) + "/trajectories/seated-extension.json", problems);
+      kjosim::test::bundledProfilesDir() + "/trajectories/seated-extension.json", problems);
   REQUIRE(tr.has_value());
   seated.trajectory = *tr;
   // Measured with the defaults k1 = 1, k2 = 20: RMS error after 10 s 0.0027 deg (sinusoid) and

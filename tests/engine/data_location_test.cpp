@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "../support/test_paths.h"
 #include "engine/io/data_location.h"
 #include "engine/io/io.h"
 
@@ -98,7 +99,7 @@ TEST_CASE("data lookup: this test program finds the source tree through the mark
   unsetenv("KJOSIM_DATA_DIR");
   const DataLocation loc = locateData();
   CHECK(loc.origin == DataOrigin::build_tree);
-  CHECK(fs::equivalent(loc.profiles, KJOSIM_TEST_PROFILES_DIR));
+  CHECK(fs::equivalent(loc.profiles, kjosim::test::bundledProfilesDir()));
   CHECK(defaultProfileDirs().bundled == loc.profiles);
   setenv("KJOSIM_DATA_DIR", at("prefix/share/kjosim").c_str(), 1);
   CHECK(defaultProfileDirs().bundled == at("prefix/share/kjosim/profiles"));

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "../support/test_paths.h"
 #include "engine/io/io.h"
 #include "test_support.h"
 
@@ -132,8 +133,7 @@ TEST_CASE("the default scenario and every bundled exercise run with the typical 
           "[device_presets]") {
   namespace fs = std::filesystem;
   std::vector<std::string> exercises = {""};  // "": the default scenario
-  for (const auto& e :
-       fs::directory_iterator(std::string(KJOSIM_TEST_PROFILES_DIR) + "/trajectories"))
+  for (const auto& e : fs::directory_iterator(kjosim::test::bundledProfilesDir() + "/trajectories"))
     exercises.push_back(e.path().string());
   std::sort(exercises.begin(), exercises.end());
   REQUIRE(exercises.size() >= 6);

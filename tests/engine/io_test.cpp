@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/test_paths.h"
 #include "field_walk.h"
 #include "test_support.h"
 
@@ -291,7 +292,7 @@ TEST_CASE("Messages quote no more of a file than a short excerpt, and none of a 
 }
 
 TEST_CASE("Every session rule has a message", "[io]") {
-  const ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, (tempDir() / "user").string()};
+  const ProfileDirs dirs{kjosim::test::bundledProfilesDir(), (tempDir() / "user").string()};
   const std::string good = R"({"kind": "session", "profile": "reference-adult",
       "trajectory": {"type": "sinusoid"}, "controller": {"rho": 4}, "run": {"duration_s": 5}})";
   auto load = [&](const std::string& path, Problems& p) {
@@ -349,7 +350,7 @@ TEST_CASE("Every session rule has a message", "[io]") {
 }
 
 TEST_CASE("Sessions round-trip and the schema documents every field", "[io]") {
-  const ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, ""};
+  const ProfileDirs dirs{kjosim::test::bundledProfilesDir(), ""};
   Scenario sc = test::defaultScenario();
   sc.controller.switching = SwitchingFunction::Tanh;
   sc.trajectory.type = TrajectoryType::Waypoints;
@@ -397,7 +398,7 @@ TEST_CASE("Atomic writes leave the old file intact on failure", "[io]") {
 
 TEST_CASE("Bundled data: every file is valid and every profile runs the default scenario", "[io]") {
   // The full default scenario (paper sinusoid, FFOASMC, 20 s at 1 ms: ~20 ms of CPU each).
-  const ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, ""};
+  const ProfileDirs dirs{kjosim::test::bundledProfilesDir(), ""};
   const auto entries = listProfiles(dirs);
   CHECK(entries.size() >= 5);
   for (const auto& e : entries) {
@@ -426,7 +427,7 @@ TEST_CASE("Bundled data: every file is valid and every profile runs the default 
     CHECK(late_max < 0.25 * early_max);
   }
   for (const auto& f :
-       fs::directory_iterator(fs::path(KJOSIM_TEST_PROFILES_DIR) / "trajectories")) {
+       fs::directory_iterator(fs::path(kjosim::test::bundledProfilesDir()) / "trajectories")) {
     CAPTURE(f.path().string());
     Problems p;
     const auto tr = loadTrajectory(f.path().string(), p);
@@ -527,7 +528,7 @@ TEST_CASE("A trajectory of each type with every field changed round-trips field 
 }
 
 TEST_CASE("A session with every field changed round-trips field by field", "[io]") {
-  const ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, ""};
+  const ProfileDirs dirs{kjosim::test::bundledProfilesDir(), ""};
   Scenario sc;
   sc.profile = everyFieldChangedProfile();
   sc.trajectory = everyFieldChangedTrajectory(TrajectoryType::Waypoints);

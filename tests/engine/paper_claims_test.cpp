@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "../support/test_paths.h"
 #include "engine/paper/paper.h"
 #include "test_support.h"
 
@@ -23,7 +24,7 @@ std::vector<paper::NamedProfile> otherPatients() {
   std::vector<paper::NamedProfile> out;
   for (const char* name : kOtherPatients) {
     Problems problems;
-    auto p = loadProfile(std::string(KJOSIM_TEST_PROFILES_DIR) + "/" + name + ".json", problems);
+    auto p = loadProfile(kjosim::test::bundledProfilesDir() + "/" + name + ".json", problems);
     REQUIRE(p.has_value());
     out.emplace_back(name, *p);
   }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 
+#include "../support/test_paths.h"
 #include "test_support.h"
 
 using namespace kjosim;
@@ -82,7 +83,7 @@ TEST_CASE("Winter's derivation for every bundled profile, against the table", "[
        0.43296, 0.48183092, 13.6199524, 0.066478865},
   };
   std::set<std::string> bundled;
-  for (const auto& f : std::filesystem::directory_iterator(KJOSIM_TEST_PROFILES_DIR)) {
+  for (const auto& f : std::filesystem::directory_iterator(kjosim::test::bundledProfilesDir())) {
     if (f.path().extension() == ".json") bundled.insert(f.path().stem().string());
   }
   CHECK(bundled.size() == std::size(table));  // a new bundled profile needs its row here
@@ -91,7 +92,7 @@ TEST_CASE("Winter's derivation for every bundled profile, against the table", "[
     REQUIRE(bundled.count(r.name) == 1);
     Problems problems;
     const auto p =
-        loadProfile(std::string(KJOSIM_TEST_PROFILES_DIR) + "/" + r.name + ".json", problems);
+        loadProfile(kjosim::test::bundledProfilesDir() + "/" + r.name + ".json", problems);
     REQUIRE(p);
     // The file still holds the table's inputs and no measured overrides.
     CHECK(p->patient.body_mass_kg == r.body_kg);

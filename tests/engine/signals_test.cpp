@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/test_paths.h"
 #include "engine/io/recorder.h"
 
 using namespace kjosim;
@@ -158,7 +159,7 @@ TEST_CASE("the table's rows: unique ASCII columns, psi in regressor order, flags
 }
 
 TEST_CASE("docs/model.md §5 and the README list the table's columns, in order", "[signals]") {
-  std::ifstream model(std::string(KJOSIM_TEST_SOURCE_DIR) + "/docs/model.md");
+  std::ifstream model(kjosim::test::sourceDir() + "/docs/model.md");
   REQUIRE(model);
   std::stringstream text;
   text << model.rdbuf();
@@ -181,7 +182,7 @@ TEST_CASE("docs/model.md §5 and the README list the table's columns, in order",
     if (s.flags & kCsv) in_table.push_back(s.column);
   CHECK(listed == in_table);
 
-  std::ifstream readme(std::string(KJOSIM_TEST_SOURCE_DIR) + "/README.md");
+  std::ifstream readme(kjosim::test::sourceDir() + "/README.md");
   REQUIRE(readme);
   std::string header = csvHeader(4);
   header.pop_back();

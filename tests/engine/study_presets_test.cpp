@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "../support/test_paths.h"
 #include "engine/study/study_io.h"
 #include "engine/study/study_presets.h"
 #include "test_support.h"
@@ -13,7 +14,7 @@ namespace {
 
 Profile bundled(const std::string& name) {
   Problems problems;
-  auto p = loadProfile(std::string(KJOSIM_TEST_PROFILES_DIR) + "/" + name + ".json", problems);
+  auto p = loadProfile(kjosim::test::bundledProfilesDir() + "/" + name + ".json", problems);
   REQUIRE(p.has_value());
   return *p;
 }
@@ -69,9 +70,9 @@ TEST_CASE("the presets: typical uncertainty, day to day, custom last; every fiel
 TEST_CASE("typical uncertainty on the reference adult is the bundled rehearsal's population",
           "[study_presets]") {
   Problems problems;
-  ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, ""};
+  ProfileDirs dirs{kjosim::test::bundledProfilesDir(), ""};
   const auto bundled_study =
-      loadStudy(std::string(KJOSIM_TEST_PROFILES_DIR) + "/studies/seated-extension-rehearsal.json",
+      loadStudy(kjosim::test::bundledProfilesDir() + "/studies/seated-extension-rehearsal.json",
                 dirs, problems);
   REQUIRE(bundled_study.has_value());
   StudyRequest r;

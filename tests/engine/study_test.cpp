@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "../support/test_paths.h"
 #include "engine/control/fractional.h"
 #include "engine/study/study.h"
 #include "engine/study/study_io.h"
@@ -44,9 +45,9 @@ Study smallStudy(long long members = 9) {
 
 std::string parseErrors(const std::string& text) {
   Problems problems;
-  ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, "/nonexistent"};
+  ProfileDirs dirs{kjosim::test::bundledProfilesDir(), "/nonexistent"};
   const auto st =
-      parseStudy(text, std::string(KJOSIM_TEST_PROFILES_DIR) + "/studies/t.json", dirs, problems);
+      parseStudy(text, kjosim::test::bundledProfilesDir() + "/studies/t.json", dirs, problems);
   std::string all;
   for (const auto& p : problems) all += p.str() + "\n";
   if (st) CHECK(problems.empty());
@@ -274,9 +275,9 @@ TEST_CASE("Study files: a valid one reads, studyToJson reads back the same", "[s
           {"name": "switching", "values": ["pseudo", "sat"]}])");
   CHECK(parseErrors(text).empty());
   Problems problems;
-  ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, "/nonexistent"};
+  ProfileDirs dirs{kjosim::test::bundledProfilesDir(), "/nonexistent"};
   const auto st =
-      parseStudy(text, std::string(KJOSIM_TEST_PROFILES_DIR) + "/studies/t.json", dirs, problems);
+      parseStudy(text, kjosim::test::bundledProfilesDir() + "/studies/t.json", dirs, problems);
   REQUIRE(st);
   CHECK(st->gridPoints() == 4);
   CHECK(st->variations[0].low == Approx(59.5));
@@ -290,7 +291,7 @@ TEST_CASE("Study files: a valid one reads, studyToJson reads back the same", "[s
 }
 
 TEST_CASE("Study files: bad ones are refused with the field, the rule and the value", "[study]") {
-  const std::string f = std::string(KJOSIM_TEST_PROFILES_DIR) + "/studies/t.json: ";
+  const std::string f = kjosim::test::bundledProfilesDir() + "/studies/t.json: ";
   CHECK_THAT(parseErrors(R"({"kind": "study", "members": 5})"),
              Catch::Contains(f + "base: is missing (required)"));
   CHECK_THAT(parseErrors(studyText(R"("membres": 4)")),

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "../support/test_paths.h"
 #include "engine/study/study.h"
 #include "engine/study/study_io.h"
 #include "test_support.h"
@@ -171,7 +172,7 @@ TEST_CASE("Study words: the phase is the run's, the start-up approach first", "[
   // back up (a flexion): what the words said.
   Problems problems;
   const auto spec = loadTrajectory(
-      std::string(KJOSIM_TEST_PROFILES_DIR) + "/trajectories/seated-extension.json", problems);
+      kjosim::test::bundledProfilesDir() + "/trajectories/seated-extension.json", problems);
   REQUIRE(spec);
   Study st = tenMembers();
   st.variations.clear();
@@ -241,9 +242,9 @@ TEST_CASE("Study words: a grid is described per grid point", "[study-words]") {
 TEST_CASE("Study words on the bundled rehearsal: every claim holds for its runs",
           "[study-words][bundled]") {
   Problems problems;
-  const ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, "/nonexistent"};
+  const ProfileDirs dirs{kjosim::test::bundledProfilesDir(), "/nonexistent"};
   const auto st =
-      loadStudy(std::string(KJOSIM_TEST_PROFILES_DIR) + "/studies/seated-extension-rehearsal.json",
+      loadStudy(kjosim::test::bundledProfilesDir() + "/studies/seated-extension-rehearsal.json",
                 dirs, problems);
   REQUIRE(st);
   const StudyRunResult run = runStudy(*st, {});

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "../support/test_paths.h"
 #include "engine/io/io.h"
 #include "engine/run/simulator.h"
 
@@ -11,7 +12,7 @@ namespace kjosim::test {
 
 inline Profile referenceAdult() {
   Problems problems;
-  auto p = loadProfile(std::string(KJOSIM_TEST_PROFILES_DIR) + "/reference-adult.json", problems);
+  auto p = loadProfile(bundledProfilesDir() + "/reference-adult.json", problems);
   REQUIRE(problems.empty());
   REQUIRE(p.has_value());
   return *p;

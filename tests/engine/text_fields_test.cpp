@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "../support/test_paths.h"
 #include "engine/io/io.h"
 #include "engine/run/simulator.h"
 #include "engine/schema/problem.h"
@@ -104,7 +105,7 @@ TEST_CASE("every file type's text fields are checked: trajectory, session, study
   CHECK(problems.front().str() == "t.json: name: " + found);
 
   problems.clear();
-  const ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, "/nonexistent"};
+  const ProfileDirs dirs{kjosim::test::bundledProfilesDir(), "/nonexistent"};
   CHECK_FALSE(parseSession(R"({"kind": "session", "profile": {"name": "P", "description": ")" +
                                rlo + R"(", "patient": {"body_mass_kg": 70, "height_m": 1.7},
                                "orthosis": {"mass_kg": 0.8},
@@ -166,7 +167,7 @@ TEST_CASE("printableText escapes what could drive a terminal, keeps the rest", "
 }
 
 TEST_CASE("a session holds at most kMaxControllerChanges changes", "[text][changes]") {
-  const ProfileDirs dirs{KJOSIM_TEST_PROFILES_DIR, "/nonexistent"};
+  const ProfileDirs dirs{kjosim::test::bundledProfilesDir(), "/nonexistent"};
   const auto session = [](std::size_t n) {
     std::string changes;
     for (std::size_t i = 0; i < n; ++i)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "../support/test_paths.h"
 #include "engine/io/io.h"
 #include "test_support.h"
 
@@ -425,7 +426,7 @@ TEST_CASE("Ts bound: an exercise that starts at rest from 90 deg off is no longe
   Scenario sc = test::defaultScenario();
   Problems problems;
   auto tr = loadTrajectory(
-      std::string(KJOSIM_TEST_PROFILES_DIR) + "/trajectories/seated-extension.json", problems);
+      kjosim::test::bundledProfilesDir() + "/trajectories/seated-extension.json", problems);
   REQUIRE(tr);
   sc.trajectory = *tr;
   sc.run.theta0_deg = 0.0;  // s(0) = e'(0) = 0: the old bound read "0.000 s"

@@ -2,7 +2,6 @@
 # With -DKJOSIM_BUILD_FUZZ=ON and clang: libFuzzer executables fuzz_<target> (tools/dev.sh fuzz).
 add_library(kjosim_fuzz_targets STATIC fuzz_targets.cpp fuzz_emit.cpp)
 target_link_libraries(kjosim_fuzz_targets PUBLIC kjosim_engine kjosim_cli_scripts PRIVATE kjosim_warnings)
-target_compile_definitions(kjosim_fuzz_targets PRIVATE KJOSIM_FUZZ_PROFILES_DIR="${KJOSIM_BUNDLED_DIR}")
 if(KJOSIM_BUILD_FUZZ)
   target_compile_options(kjosim_fuzz_targets PRIVATE -fsanitize=fuzzer-no-link)
 endif()

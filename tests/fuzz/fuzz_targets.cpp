@@ -7,6 +7,7 @@
 #include <string>
 
 #include "../engine/field_walk.h"
+#include "../support/test_paths.h"
 #include "engine/io/io.h"
 #include "engine/run/simulator.h"
 
@@ -90,15 +91,16 @@ int trajectoryTarget(const std::uint8_t* data, std::size_t size) {
 }
 
 int sessionTarget(const std::uint8_t* data, std::size_t size) {
-  const ProfileDirs dirs{KJOSIM_FUZZ_PROFILES_DIR, ""};
+  const ProfileDirs dirs{kjosim::test::bundledProfilesDir(), ""};
   Problems problems;
-  const auto sc =
-      parseSession(text(data, size), KJOSIM_FUZZ_PROFILES_DIR "/fuzz-session.json", dirs, problems);
+  const auto sc = parseSession(
+      text(data, size), kjosim::test::bundledProfilesDir() + "/fuzz-session.json", dirs, problems);
   require(sc.has_value() == problems.empty(), "session: result and problems disagree");
   if (!sc) return 0;
   const std::string saved = sessionToJson(*sc);
   Problems again;
-  const auto back = parseSession(saved, KJOSIM_FUZZ_PROFILES_DIR "/fuzz-session.json", dirs, again);
+  const auto back =
+      parseSession(saved, kjosim::test::bundledProfilesDir() + "/fuzz-session.json", dirs, again);
   require(back.has_value(), "session: a saved session does not load again");
   requireSameFields(test::collectFields(sc->profile), test::collectFields(back->profile), {},
                     "session: a profile field changed in save/load");

@@ -14,6 +14,7 @@
 #include <iterator>
 #include <string>
 #include <utility>
+#include "test_paths.h"
 
 namespace kjosim::test {
 
@@ -46,12 +47,10 @@ inline ProcessResult runShell(const std::filesystem::path& dir, const std::strin
   return {WEXITSTATUS(status), slurp(out), slurp(err)};
 }
 
-#ifdef KJOSIM_TEST_PROFILES_DIR
 /// What most CLI tests run with: the bundled profiles of the source tree and no user folder, so
 /// nothing of the machine's own profiles is read (ends with a space: a command follows).
 inline const std::string kBundledProfilesOnly =
-    "KJOSIM_PROFILES_DIR='" KJOSIM_TEST_PROFILES_DIR "' KJOSIM_USER_DIR=/nonexistent ";
-#endif
+    "KJOSIM_PROFILES_DIR='" + bundledProfilesDir() + "' KJOSIM_USER_DIR=/nonexistent ";
 
 /// One test executable's work folder and its program run inside it as a script would: the
 /// folder /tmp/<prefix>-XXXXXX is made at the first use and kept for inspection.
@@ -61,7 +60,7 @@ class CliFolder {
     AsEnvSays,  // the variables given (or the machine's) say where the user folder is
     Private,    // KJOSIM_USER_DIR=<folder>/user: a user folder of the test's own
   };
-  /// `program`: the executable's path (KJOSIM_CLI); `env`: variable assignments before every
+  /// `program`: the executable's path (cliProgram()); `env`: variable assignments before every
   /// command, ending with a space ("" for none); `launcher`: before the program, e.g.
   /// "timeout 60" (exit 124 on a hang).
   CliFolder(std::string prefix, std::string program, std::string env = "",
