@@ -15,6 +15,7 @@
 #include "ui/setup/edit_history.h"
 #include "ui/setup/field_form.h"
 #include "ui/setup/trajectory_panel.h"
+#include "ui/tune/tuning_device_notice.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -117,10 +118,14 @@ TEST_CASE("Device: picking an exercise keeps the device the user had", "[device_
   REQUIRE(window.scenario().run.start == StartMode::Approach);
   CHECK(box->combo()->currentText() == "Ideal (the paper)");
   CHECK(box->combo()->findText("Custom device (edited)") < 0);
+  // The tuning's stale-device notice names the device by the same rule (it said "a custom
+  // device" for this ideal loop on a seated exercise).
+  CHECK(deviceName(window.scenario()) == "Ideal (the paper)");
   // The typical device on the same exercise is still the typical device.
   REQUIRE(window.showTab("patient"));
   box->combo()->setFocus();
   QTest::keyClick(box->combo(), Qt::Key_Down);
   REQUIRE(waitUntil([&] { return holds(window, "typical"); }, 2000));
   CHECK(box->combo()->currentText() == "Typical device");
+  CHECK(deviceName(window.scenario()) == "Typical device");
 }

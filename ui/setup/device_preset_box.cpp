@@ -53,19 +53,19 @@ DevicePresetBox::DevicePresetBox(ScenarioModel* model, ProfilePanel* profile,
   showMatch();
 }
 
-QString DevicePresetBox::matchedToken() const {
-  const Scenario& sc = model_->scenario();
+const DevicePreset* shownDevicePreset(const Scenario& sc) {
   const DevicePreset* p = matchingDevicePreset(sc);
-  // Picking an exercise sets its own start (start_angle_default.h: the approach for every
-  // exercise but the paper's sinusoid); a start that is the exercise's default says nothing
-  // about the device, so it matches either preset.
-  if (!p && sc.run.start == StartAngleDefault::defaultStart(sc.trajectory)) {
-    for (const DevicePreset& preset : devicePresets()) {
-      Scenario with_its_start = sc;
-      applyDevicePreset(preset, with_its_start, {"approach"});
-      if (matchingDevicePreset(with_its_start) == &preset) p = &preset;
-    }
+  if (p || sc.run.start != StartAngleDefault::defaultStart(sc.trajectory)) return p;
+  for (const DevicePreset& preset : devicePresets()) {
+    Scenario with_its_start = sc;
+    applyDevicePreset(preset, with_its_start, {"approach"});
+    if (matchingDevicePreset(with_its_start) == &preset) return &preset;
   }
+  return nullptr;
+}
+
+QString DevicePresetBox::matchedToken() const {
+  const DevicePreset* p = shownDevicePreset(model_->scenario());
   return p ? QString::fromUtf8(p->token.data(), static_cast<int>(p->token.size())) : QString();
 }
 

@@ -24,8 +24,8 @@ class ControllerPanel;
 class ScenarioModel;
 class TunePanel;
 
-/// "Ideal (the paper)", "Typical device" or "a custom device": the device preset `scenario`
-/// matches, in the Device choice's words.
+/// "Ideal (the paper)", "Typical device" or "a custom device": the preset the Device choice
+/// shows for `scenario` (shownDevicePreset()), in its words.
 QString deviceName(const Scenario& scenario);
 /// Whether two setups have the same device: every setting a device preset writes is equal.
 bool sameDevice(const Scenario& a, const Scenario& b);
