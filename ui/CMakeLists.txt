@@ -98,6 +98,7 @@ add_library(kjosim_ui STATIC
   run/recording_recovery.cpp
   run/recovery_bar.cpp
   report/report.cpp
+  report/report_version.cpp
   report/report_painter.cpp
   report/report_sections.cpp
   report/report_sections.h
@@ -146,7 +147,8 @@ target_link_libraries(kjosim_ui
   PRIVATE kjosim_warnings)
 
 # The report's header names the build: the version and the git revision at configure time
-# ("unknown" outside a git checkout, e.g. a source tarball).
+# ("unknown" outside a git checkout, e.g. a source tarball), compiled into one small file only
+# (a new commit then recompiles that file, not the report writer).
 find_package(Git QUIET)
 set(KJOSIM_GIT_REVISION "unknown")
 if(GIT_FOUND)
@@ -157,6 +159,6 @@ if(GIT_FOUND)
     set(KJOSIM_GIT_REVISION "${kjosim_git_out}")
   endif()
 endif()
-set_source_files_properties(report/report.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+set_source_files_properties(report/report_version.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
   COMPILE_DEFINITIONS
   "KJOSIM_VERSION=\"${PROJECT_VERSION}\";KJOSIM_GIT_REVISION=\"${KJOSIM_GIT_REVISION}\"")

@@ -16,13 +16,6 @@
 #include "ui/report/report_sections.h"
 #include "ui/run/compare.h"
 
-#ifndef KJOSIM_VERSION
-#define KJOSIM_VERSION "unknown"
-#endif
-#ifndef KJOSIM_GIT_REVISION
-#define KJOSIM_GIT_REVISION "unknown"
-#endif
-
 namespace kjosim::ui {
 
 namespace {
@@ -41,11 +34,6 @@ int reportDpi() {
 }
 
 }  // namespace
-
-QString reportVersionText() {
-  return QString("%1 (git %2)")
-      .arg(QString::fromUtf8(KJOSIM_VERSION), QString::fromUtf8(KJOSIM_GIT_REVISION));
-}
 
 QString sessionFingerprint(const QByteArray& session_json) {
   return QString::fromLatin1(
