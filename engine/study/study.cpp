@@ -1,5 +1,6 @@
-// Study basics (study.h): the study's sizes, the dotted paths into visitFields() that a
-// variation and a grid axis name, and the scenario of one run (member x grid point).
+// Study basics (study.h): the study's sizes, the profile and controller fields that a variation
+// and a grid axis name (looked up in the field index), and the scenario of one run (member x grid
+// point).
 #include "engine/study/study.h"
 
 #include <algorithm>
@@ -8,93 +9,27 @@ namespace kjosim {
 
 namespace {
 
-/// Walks visitFields() keeping the dotted path; finds, reads or sets the numeric field at one
-/// path, or lists every numeric path.
-class ProfilePathVisitor final : public NumericFieldVisitor {
- public:
-  enum class Mode { Find, Set, List };
-  ProfilePathVisitor(Mode mode, std::string path, double value = 0.0)
-      : mode_(mode), target_(std::move(path)), value_(value) {}
-  FieldRef ref;
-  std::vector<std::string> paths;
+/// A number or an optional number: what a variation may vary (a whole number, the spasm seed,
+/// is not; see spasm_seeds).
+bool isVariable(const FieldEntry& e) {
+  return e.kind == FieldKind::Number || e.kind == FieldKind::OptionalNumber;
+}
 
-  void number(const NumberSpec& spec, double& value) override {
-    if (!matches(spec.key)) return;
-    ref.found = true;
-    ref.spec = spec;
-    ref.has_value = true;
-    ref.value = value;
-    if (mode_ == Mode::Set) value = value_;
-  }
-  void optionalNumber(const NumberSpec& spec, std::optional<double>& value) override {
-    if (!matches(spec.key)) return;
-    ref.found = true;
-    ref.optional = true;
-    ref.spec = spec;
-    ref.has_value = value.has_value();
-    ref.value = value.value_or(0.0);
-    if (mode_ == Mode::Set) value = value_;
-  }
-  void integer(const IntegerSpec&, long long&) override {}  // seeds: see spasm_seeds
-  bool beginObject(std::string_view key, std::string_view) override {
-    path_.emplace_back(key);
-    return true;
-  }
-  void endObject() override { path_.pop_back(); }
+/// The variable profile field at a dotted path, or null.
+const FieldEntry* profileEntry(const std::string& path) {
+  const FieldEntry* e = FieldIndex<Profile>::get().find(path);
+  return e && isVariable(*e) ? e : nullptr;
+}
 
- private:
-  bool matches(std::string_view key) {
-    std::string full;
-    for (const auto& p : path_) full += p + ".";
-    full += std::string(key);
-    if (mode_ == Mode::List) {
-      paths.push_back(full);
-      return false;
-    }
-    return !ref.found && full == target_;
-  }
-  Mode mode_;
-  std::string target_;
-  double value_;
-  std::vector<std::string> path_;
-};
-
-/// Finds a controller field by key: numbers and choices.
-class ControllerKeyVisitor final : public FieldVisitor {
- public:
-  ControllerKeyVisitor(std::string key, const std::string* token = nullptr)
-      : key_(std::move(key)), token_(token) {}
-  ControllerFieldRef ref;
-  bool set = false;
-  void number(const NumberSpec& spec, double&) override {
-    if (spec.key != key_ || ref.found) return;
-    ref.found = true;
-    ref.spec = spec;
-  }
-  void optionalNumber(const NumberSpec&, std::optional<double>&) override {}
-  void integer(const IntegerSpec&, long long&) override {}
-  void flag(const FlagSpec&, bool&) override {}
-  void text(const TextSpec&, std::string&) override {}
-  void choice(const ChoiceSpec& spec, std::string& token) override {
-    if (spec.key != key_ || ref.found) return;
-    ref.found = true;
-    ref.choice = true;
-    for (auto o : spec.options) ref.options.emplace_back(o);
-    if (token_ &&
-        std::find(spec.options.begin(), spec.options.end(), *token_) != spec.options.end()) {
-      token = *token_;
-      set = true;
-    }
-  }
-  void table(const TableSpec&, std::vector<std::vector<double>>&) override {}
-  void require(std::initializer_list<std::string_view>) override {}
-  bool beginObject(std::string_view, std::string_view) override { return true; }
-  void endObject() override {}
-
- private:
-  std::string key_;
-  const std::string* token_;
-};
+/// The number or choice controller field a grid axis names (a key, or a dotted path), or null.
+const FieldEntry* controllerEntry(const std::string& name) {
+  return FieldIndex<ControllerParams>::get()
+      .match(name,
+             [](const FieldEntry& e) {
+               return e.kind == FieldKind::Number || e.kind == FieldKind::Choice;
+             })
+      .entry;
+}
 
 }  // namespace
 
@@ -118,37 +53,47 @@ long long Study::envelopeBins() const {
 }
 
 FieldRef findProfileField(const Profile& profile, const std::string& path) {
-  Profile copy = profile;
-  ProfilePathVisitor v(ProfilePathVisitor::Mode::Find, path);
-  visitFields(v, copy);
-  return v.ref;
+  FieldRef ref;
+  const FieldEntry* e = profileEntry(path);
+  if (!e) return ref;
+  const std::optional<double> value = FieldIndex<Profile>::get().number(profile, *e);
+  ref.found = true;
+  ref.optional = e->kind == FieldKind::OptionalNumber;
+  ref.has_value = value.has_value();
+  ref.value = value.value_or(0.0);
+  ref.spec = e->number;
+  return ref;
 }
 
 bool setProfileField(Profile& profile, const std::string& path, double value) {
-  ProfilePathVisitor v(ProfilePathVisitor::Mode::Set, path, value);
-  visitFields(v, profile);
-  return v.ref.found;
+  const FieldEntry* e = profileEntry(path);
+  return e && FieldIndex<Profile>::get().setNumber(profile, *e, value).empty();
 }
 
 std::vector<std::string> profileFieldPaths() {
-  Profile p;
-  ProfilePathVisitor v(ProfilePathVisitor::Mode::List, "");
-  visitFields(v, p);
-  return v.paths;
+  std::vector<std::string> paths;
+  for (const FieldEntry& e : FieldIndex<Profile>::get().entries()) {
+    if (isVariable(e)) paths.push_back(e.path);
+  }
+  return paths;
 }
 
 ControllerFieldRef findControllerField(const std::string& key) {
-  ControllerParams p;
-  ControllerKeyVisitor v(key);
-  visitFields(v, p);
-  return v.ref;
+  ControllerFieldRef ref;
+  const FieldEntry* e = controllerEntry(key);
+  if (!e) return ref;
+  ref.found = true;
+  ref.choice = e->kind == FieldKind::Choice;
+  ref.spec = e->number;
+  ref.options.assign(e->options.begin(), e->options.end());
+  return ref;
 }
 
 bool setControllerChoice(ControllerParams& params, const std::string& key,
                          const std::string& token) {
-  ControllerKeyVisitor v(key, &token);
-  visitFields(v, params);
-  return v.set;
+  const FieldIndex<ControllerParams>& index = FieldIndex<ControllerParams>::get();
+  const FieldEntry* e = controllerEntry(key);
+  return e && e->kind == FieldKind::Choice && index.setText(params, *e, token).empty();
 }
 
 std::vector<std::string> gridSettings(const Study& study, long long grid_point) {

@@ -128,8 +128,9 @@ void applyGridPoint(const Study& study, long long grid_point, ControllerParams& 
 /// The scenario of run r (member r % members at grid point r / members).
 Scenario memberScenario(const Study& study, const StudySamples& samples, long long run);
 
-// --- dotted paths into visitFields() -------------------------------------------------------
+// --- the fields a study names: lookups in the field index (FieldIndex) -----------------------
 
+/// A numeric profile field and its value in one profile.
 struct FieldRef {
   bool found = false;
   bool optional = false;  // an optionalNumber
@@ -137,14 +138,15 @@ struct FieldRef {
   double value = 0.0;
   NumberSpec spec{};  // key/unit/help views point into the static specs of visitFields()
 };
-/// The numeric profile field at `path` ("patient.body_mass_kg"); found = false if none.
+/// The numeric profile field (a number or an optional number, not the whole-number seed) at the
+/// dotted path `path` ("patient.body_mass_kg"); found = false if none.
 FieldRef findProfileField(const Profile& profile, const std::string& path);
-/// Sets it (the caller has checked the value against the rule).
+/// Sets it if `value` keeps its rule; false (profile unchanged) if no such field or it does not.
 bool setProfileField(Profile& profile, const std::string& path, double value);
-/// Every numeric profile field's dotted path (for messages).
+/// Every numeric profile field's dotted path, in the schema's order.
 std::vector<std::string> profileFieldPaths();
 
-/// A ControllerParams field by key: a number (spec) or a choice (options).
+/// A ControllerParams field by key (or dotted path): a number (spec) or a choice (options).
 struct ControllerFieldRef {
   bool found = false;
   bool choice = false;
