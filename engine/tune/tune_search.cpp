@@ -17,31 +17,13 @@ constexpr double kGlobalShare = 0.6;        // of the budget for the global stag
 constexpr int kSignificantDigits = 4;       // tuned values are rounded to this (readable files)
 constexpr int kMaxFinalLongCandidates = 5;  // passing sets tried over a long session at the end
 
-/// Numeric value of a ControllerParams field by key.
-class NumberGetter final : public NumericFieldVisitor {
- public:
-  explicit NumberGetter(std::string_view key) : key_(key) {}
-  void number(const NumberSpec& spec, double& value) override {
-    if (!found && spec.key == key_) {
-      found = true;
-      value_ = value;
-    }
-  }
-  void optionalNumber(const NumberSpec&, std::optional<double>&) override {}
-  void integer(const IntegerSpec&, long long&) override {}
-  bool found = false;
-  double value() const { return value_; }
-
- private:
-  std::string key_;
-  double value_ = 0.0;
-};
-
+/// The value of the number field `key` of a ControllerParams (0 if it has none: the options'
+/// check refuses such a box).
 double controllerValue(const ControllerParams& p, const std::string& key) {
-  NumberGetter g(key);
-  ControllerParams copy = p;
-  visitFields(g, copy);
-  return g.value();
+  const FieldIndex<ControllerParams>& index = FieldIndex<ControllerParams>::get();
+  const FieldEntry* e =
+      index.match(key, [](const FieldEntry& f) { return f.kind == FieldKind::Number; }).entry;
+  return e ? index.number(p, *e).value_or(0.0) : 0.0;
 }
 
 /// v to kSignificantDigits digits, as the nearest double of that decimal (prints short).
