@@ -270,36 +270,15 @@ void ControllerPanel::updateVisibility() {
   const QString sw = controller_form_->text("switching");
   const ControlLawInfo* law = findControlLaw(type.toStdString());
   // Every field but the type: shown when the chosen law reads it (its row of the table of laws).
-  static const std::vector<std::string> keys = [] {
-    struct Keys final : FieldVisitor {
-      std::vector<std::string> k;
-      void number(const NumberSpec& s, double&) override { k.emplace_back(s.key); }
-      void optionalNumber(const NumberSpec& s, std::optional<double>&) override {
-        k.emplace_back(s.key);
-      }
-      void integer(const IntegerSpec& s, long long&) override { k.emplace_back(s.key); }
-      void flag(const FlagSpec& s, bool&) override { k.emplace_back(s.key); }
-      void text(const TextSpec& s, std::string&) override { k.emplace_back(s.key); }
-      void choice(const ChoiceSpec& s, std::string&) override { k.emplace_back(s.key); }
-      void table(const TableSpec& s, std::vector<std::vector<double>>&) override {
-        k.emplace_back(s.key);
-      }
-      void require(std::initializer_list<std::string_view>) override {}
-      bool beginObject(std::string_view, std::string_view) override { return true; }
-      void endObject() override {}
-    } walk;
-    ControllerParams p;
-    visitFields(walk, p);
-    return walk.k;
-  }();
   FieldForm* f = controller_form_;
-  for (const std::string& key : keys) {
+  for (const FieldEntry& e : FieldIndex<ControllerParams>::get().entries()) {
+    const std::string_view key = e.key;
     if (key == "type") continue;
     bool shown = !law || law->uses(key);
     // Rows that matter only with one switching function.
     if (key == "chi_n" || key == "chi_min") shown = shown && sw == "pseudo";
     if (key == "phi") shown = shown && (sw == "sat" || sw == "tanh");
-    f->setRowVisible(QString::fromStdString(key), shown);
+    f->setRowVisible(QString::fromUtf8(key.data(), static_cast<int>(key.size())), shown);
   }
 }
 
