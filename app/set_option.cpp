@@ -5,55 +5,17 @@
 #include <vector>
 
 #include "cli_common.h"
+#include "engine/control/scenario_fields.h"
 
 namespace kjosim::cli {
 
 namespace {
 
 constexpr std::string_view kControllerPrefix = "controller.";
-// The scheduled changes' name of the drive's limit (controller_changes.h), kept for --set too.
-constexpr std::string_view kCurrentLimitAlias = "i_max";
-constexpr std::string_view kCurrentLimitPath = "drive.i_max_A";
 constexpr std::size_t kLineWidth = 100;
 
 bool settable(const FieldEntry& e) {
   return e.settable();
-}
-
-/// A settable field of the scenario: which object it is in, its entry, its name on the command
-/// line.
-struct Target {
-  bool controller = false;
-  const FieldEntry* entry = nullptr;
-  std::string name;  // "controller.k", "orthosis.coulomb_Nm"
-};
-
-Target controllerTarget(const FieldEntry* e) {
-  return {true, e, std::string(kControllerPrefix) + e->path};
-}
-Target profileTarget(const FieldEntry* e) {
-  return {false, e, e->path};
-}
-
-/// The field `name` names, or the candidates of an ambiguous key (none: unknown).
-std::vector<Target> resolve(const std::string& name) {
-  const auto& controller = FieldIndex<ControllerParams>::get();
-  const auto& profile = FieldIndex<Profile>::get();
-  if (name == kCurrentLimitAlias) return {profileTarget(profile.find(kCurrentLimitPath))};
-  if (name.rfind(kControllerPrefix, 0) == 0) {
-    const FieldEntry* e = controller.find(name.substr(kControllerPrefix.size()));
-    if (e && e->settable()) return {controllerTarget(e)};
-    return {};
-  }
-  if (const FieldEntry* e = profile.find(name); e && e->settable()) return {profileTarget(e)};
-  // A bare key: the one settable field of either object that has it.
-  std::vector<Target> out;
-  const FieldMatch c = controller.match(name, settable), p = profile.match(name, settable);
-  if (c.entry && c.entry->key == name) out.push_back(controllerTarget(c.entry));
-  for (const FieldEntry* e : c.candidates) out.push_back(controllerTarget(e));
-  if (p.entry && p.entry->key == name) out.push_back(profileTarget(p.entry));
-  for (const FieldEntry* e : p.candidates) out.push_back(profileTarget(e));
-  return out;
 }
 
 }  // namespace
@@ -105,7 +67,7 @@ void applySetOption(const std::string& argument, Scenario& sc, Problems& problem
     problems.push_back({"", "--set " + argument, "must be NAME=VALUE"});
     return;
   }
-  const std::vector<Target> targets = resolve(name);
+  const std::vector<ScenarioField> targets = resolveScenarioField(name, {settable, settable});
   if (targets.empty()) {
     // One line a problem: a message never carries a line break (Problem::str escapes it).
     problems.push_back({"", "--set " + name,
@@ -115,9 +77,7 @@ void applySetOption(const std::string& argument, Scenario& sc, Problems& problem
     return;
   }
   if (targets.size() > 1) {
-    std::string list;
-    for (const Target& t : targets) list += (list.empty() ? "" : " or ") + t.name;
-    problems.push_back({"", "--set " + name, "is ambiguous: name " + list});
+    problems.push_back({"", "--set " + name, ambiguousFieldMessage(targets)});
     return;
   }
   const std::string text = argument.substr(eq + 1);
@@ -126,7 +86,7 @@ void applySetOption(const std::string& argument, Scenario& sc, Problems& problem
     problems.push_back({"", "--set " + name, "value must be a number (got \"" + text + "\")"});
     return;
   }
-  const Target& t = targets.front();
+  const ScenarioField& t = targets.front();
   const std::string err =
       t.controller ? FieldIndex<ControllerParams>::get().setNumber(sc.controller, *t.entry, *number)
                    : FieldIndex<Profile>::get().setNumber(sc.profile, *t.entry, *number);

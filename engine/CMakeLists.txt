@@ -6,6 +6,7 @@ add_library(kjosim_engine
   control/control_laws.cpp
   control/controller.cpp
   control/controller_changes.cpp
+  control/scenario_fields.cpp
   control/fractional.cpp
   model/human_torque.cpp
   io/file_io.cpp

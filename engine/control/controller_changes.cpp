@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "engine/control/control_law.h"
+#include "engine/control/scenario_fields.h"
 #include "engine/schema/schema.h"
 
 namespace kjosim {
@@ -23,6 +24,19 @@ bool isLiveChoice(const FieldEntry& e) {
   return e.kind == FieldKind::Choice && e.traits.live;
 }
 
+/// What a change may name: a number or a choice of the controller (a field that is not live is
+/// found, to be told why it waits), and the drive's current limit.
+bool changeableController(const FieldEntry& e) {
+  return e.kind == FieldKind::Number || e.kind == FieldKind::Choice;
+}
+bool changeableProfile(const FieldEntry& e) {
+  return e.path == kCurrentLimitPath;
+}
+
+std::vector<ScenarioField> resolveChangeName(const std::string& name) {
+  return resolveScenarioField(name, {changeableController, changeableProfile});
+}
+
 std::string knownList() {
   std::string list;
   for (const auto& n : controllerChangeNames()) list += (list.empty() ? "" : " ") + n;
@@ -30,8 +44,14 @@ std::string knownList() {
 }
 }  // namespace
 
+std::string canonicalChangeName(const std::string& name) {
+  const std::vector<ScenarioField> found = resolveChangeName(name);
+  if (found.size() != 1) return name;
+  return found.front().controller ? found.front().entry->path : std::string(kCurrentLimitName);
+}
+
 std::string ControllerChange::valueText() const {
-  return name == "switching" ? token : formatNumber(value);
+  return canonicalChangeName(name) == "switching" ? token : formatNumber(value);
 }
 
 std::string controllerChangeCountProblem(std::size_t count) {
@@ -65,7 +85,9 @@ const std::vector<std::string>& controllerChangeNames() {
 
 std::string applyControllerChange(const ControllerChange& c, ControllerParams& params,
                                   Profile& profile) {
-  const FieldEntry* field = controllerFields().find(c.name);
+  const std::vector<ScenarioField> targets = resolveChangeName(c.name);
+  const ScenarioField* target = targets.size() == 1 ? &targets.front() : nullptr;
+  const FieldEntry* field = target && target->controller ? target->entry : nullptr;
   if (field && field->kind == FieldKind::Number && !field->traits.live)
     return betweenRunsMessage(*field);
   if (field && isLiveChoice(*field)) {
@@ -73,12 +95,11 @@ std::string applyControllerChange(const ControllerChange& c, ControllerParams& p
     return err.empty() ? err : c.name + " " + err;
   }
   if (!std::isfinite(c.value)) return c.name + " must be a finite number";
-  if (c.name == "i_max") {
-    const FieldIndex<Profile>& profile_fields = FieldIndex<Profile>::get();
-    const std::string err =
-        profile_fields.setNumber(profile, *profile_fields.find("drive.i_max_A"), c.value);
-    return err.empty() ? err : "i_max " + err;
+  if (target && !target->controller) {
+    const std::string err = FieldIndex<Profile>::get().setNumber(profile, *target->entry, c.value);
+    return err.empty() ? err : c.name + " " + err;
   }
+  if (targets.size() > 1) return c.name + " " + ambiguousFieldMessage(targets);
   if (!field || !isLiveNumber(*field))
     return "unknown parameter \"" + c.name + "\" (known: " + knownList() + ")";
   const std::string err = controllerFields().setNumber(params, *field, c.value);
@@ -135,7 +156,7 @@ FieldProblems checkControllerChanges(const std::vector<ControllerChange>& change
       }
       if (c.t_s > before) names_at_t.clear();
     }
-    if (!names_at_t.insert(c.name).second) {
+    if (!names_at_t.insert(canonicalChangeName(c.name)).second) {
       out.push_back({where, c.name + " is changed twice at t = " + formatNumber(c.t_s) + " s", ""});
       continue;
     }

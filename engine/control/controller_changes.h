@@ -12,7 +12,10 @@
 // lambda eta mu gamma chi_n phi ...), i_max (the drive's current limit, A), the other live
 // numbers (e.g. itsmc_error_floor_rad, sign_smoothing_rad_s), and "switching" whose value is a
 // token (pseudo | sign | sat | tanh). The fields that are not live (type, beta, regressor, psi0,
-// adaptation_when_saturated) can only change between runs. Pure functions; any thread.
+// adaptation_when_saturated) can only change between runs. A name may also be written as
+// `kjosim-cli run --set` takes it (scenario_fields.h): "controller.rho", "drive.i_max_A", a key
+// alone where one changeable field has it; canonicalChangeName() gives the name above. Pure
+// functions; any thread.
 #pragma once
 
 #include <cstddef>
@@ -26,7 +29,7 @@ namespace kjosim {
 
 struct ControllerChange {
   double t_s = 0.0;    // simulated time the change takes effect from, s
-  std::string name;    // see the header comment
+  std::string name;    // see the header comment; a session file's is canonicalChangeName()
   double value = 0.0;  // the new value, in the field's unit (numbers)
   std::string token;   // the new token for "switching" (value unused)
   /// "1.5" or "sign".
@@ -48,6 +51,11 @@ std::string controllerChangeCountProblem(std::size_t count);
 
 /// Every name a change may carry, in the order of `--set` (then the extra fields).
 const std::vector<std::string>& controllerChangeNames();
+
+/// The name of controllerChangeNames() (or of a field that is not live) that `name` names
+/// ("controller.rho" -> "rho", "drive.i_max_A" -> "i_max"); `name` itself when it names no
+/// field, or several.
+std::string canonicalChangeName(const std::string& name);
 
 /// Applies one change (its time is ignored) to the parameters and the drive. Returns "" when
 /// applied, else the reason (unknown name, beta, a value that breaks the field's rule); nothing

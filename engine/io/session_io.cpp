@@ -34,7 +34,7 @@ std::vector<ControllerChange> controllerChangesFromJson(const Json& j, const std
     }
     ControllerChange c;
     c.t_s = e[0].get<double>();
-    c.name = e[1].get<std::string>();
+    c.name = canonicalChangeName(e[1].get<std::string>());
     if (c.name == "switching") {
       if (!e[2].is_string()) {
         problems.push_back({file, where, "switching takes a token: pseudo|sign|sat|tanh"});

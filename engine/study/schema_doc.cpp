@@ -139,7 +139,8 @@ std::string schemaMarkdown() {
       "records the exact t_n of a live change, so the session reproduces the run bit for bit). "
       "name: one of " +
       changeNames() + " (switching takes " + switchingTokens() +
-      "); beta, the controller type, the regressor, psi0 and adaptation_when_saturated can "
+      "), or the same name as `kjosim-cli run --set` takes it (controller.rho, drive.i_max_A); "
+      "beta, the controller type, the regressor, psi0 and adaptation_when_saturated can "
       "only change between runs. Rules: value within the field's rule, 0 <= t_s <= "
       "duration_s, times never decrease, one change per name and time; at most " +
       std::to_string(kMaxControllerChanges) +

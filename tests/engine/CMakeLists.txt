@@ -4,6 +4,7 @@ set(KJOSIM_ENGINE_TESTS
   control_laws_test
   controller_test
   controller_changes_test
+  scenario_fields_test
   fractional_test
   human_torque_test
   io_test

@@ -213,3 +213,49 @@ TEST_CASE("two parameter sets are the same only when every field is, live or not
     CHECK_FALSE(sameControllerSettings(a, c));
   }
 }
+
+TEST_CASE("a schedule names a field as --set does: a dotted path, or a key one field has",
+          "[changes]") {
+  // One lookup (scenario_fields.h) for --set and the schedule: "controller.rho" and
+  // "drive.i_max_A" are the names --set takes; the file keeps the short name.
+  const std::string head = sessionToJson(shortScenario(2.0));
+  auto read = [&](const std::string& changes, std::string& problems_text) {
+    std::string text = head;
+    text.insert(text.rfind('}'), ",\n  \"controller_changes\": " + changes + "\n");
+    Problems problems;
+    auto sc = parseSession(text, "s.json", {}, problems);
+    for (const auto& p : problems) problems_text += p.str() + "\n";
+    return sc;
+  };
+  std::string problems;  // two names for the drive's limit at one time: one name, twice
+  read("[[0.5, \"drive.i_max_A\", 5], [0.5, \"i_max_A\", 6]]", problems);
+  CHECK(problems == "s.json: controller_changes[1]: i_max is changed twice at t = 0.5 s\n");
+  std::string clean;
+  const auto ok = read(
+      "[[0.5, \"controller.rho\", 4], [0.5, \"drive.i_max_A\", 5], "
+      "[1, \"controller.switching\", \"tanh\"], [1, \"k\", 2]]",
+      clean);
+  REQUIRE(ok);
+  CHECK(clean.empty());
+  REQUIRE(ok->controller_changes.size() == 4);
+  CHECK(ok->controller_changes[0] == ControllerChange{0.5, "rho", 4.0, {}});
+  CHECK(ok->controller_changes[1] == ControllerChange{0.5, "i_max", 5.0, {}});
+  CHECK(ok->controller_changes[2] == ControllerChange{1.0, "switching", 0.0, "tanh"});
+  CHECK(ok->controller_changes[3] == ControllerChange{1.0, "k", 2.0, {}});
+  ControllerParams params;
+  Profile profile;
+  CHECK(applyControllerChange({0.0, "controller.rho", 3.5, {}}, params, profile).empty());
+  CHECK(params.rho == 3.5);
+  CHECK(applyControllerChange({0.0, "drive.i_max_A", 4.5, {}}, params, profile).empty());
+  CHECK(profile.drive.i_max_A == 4.5);
+  CHECK(applyControllerChange({0.0, "controller.beta", 0.8, {}}, params, profile) ==
+        "beta can only change between runs (the fractional memory depends on it)");
+  // Not a field a change may reach: unknown, with the list of the names it may carry.
+  for (const char* name : {"controller.nonsense", "orthosis.coulomb_Nm", "coulomb_Nm"}) {
+    CAPTURE(name);
+    CHECK_THAT(applyControllerChange({0.0, name, 1.0, {}}, params, profile),
+               Catch::StartsWith("unknown parameter \"" + std::string(name) + "\" (known: rho k"));
+  }
+  CHECK(canonicalChangeName("controller.k") == "k");
+  CHECK(canonicalChangeName("nonsense") == "nonsense");
+}
