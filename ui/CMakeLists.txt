@@ -23,6 +23,7 @@ add_library(kjosim_ui STATIC
   widgets/notice_strip.h
   run/previous_run_mark.h
   widgets/problem_words.h
+  widgets/qt_text.h
   setup/profile_panel.h
   setup/profile_store.h
   run/recording_recovery.h

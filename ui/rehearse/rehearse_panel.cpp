@@ -31,17 +31,11 @@
 #include "ui/widgets/job_page.h"
 #include "ui/widgets/labels.h"
 #include "ui/widgets/problem_words.h"
+#include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
 
 namespace {
-
-QString qs(const std::string& s) {
-  return QString::fromStdString(s);
-}
-QString qs(std::string_view s) {
-  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
-}
 
 QString number(double v) {
   return QString::number(v, 'g', 4);

@@ -24,6 +24,7 @@
 #include "ui/setup/run_reference.h"
 #include "ui/setup/trajectory_preview.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
 
@@ -33,10 +34,6 @@ constexpr double kRadToDeg = 57.295779513082320876798;
 constexpr double kChartHeight_mm = 66.0;  // three charts and their legends on a page
 constexpr double kPreviewHeight_mm = 62.0;
 constexpr std::size_t kReportChangeRows = 50;  // rows of the changes table; the rest counted
-
-QString qs(std::string_view s) {
-  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
-}
 
 QString number(double v) {
   return QString::number(v, 'g', 6);

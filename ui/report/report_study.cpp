@@ -17,16 +17,13 @@
 #include "ui/run/verdict_banner.h"
 #include "ui/widgets/labels.h"
 #include "ui/widgets/live_chart.h"
+#include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-QString qs(const std::string& s) {
-  return QString::fromStdString(s);
-}
 
 QString number(double v) {
   return QString::number(v, 'g', 4);

@@ -9,6 +9,7 @@
 #include "ui/tune/tune_box_editor.h"
 #include "ui/tune/tune_tables.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
 
@@ -16,12 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-QString qs(const std::string& s) {
-  return QString::fromStdString(s);
-}
-QString qs(std::string_view s) {
-  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
-}
 QString number(double v) {
   if (!std::isfinite(v)) return QString::fromUtf8("—");
   return QString::number(v, 'g', 4);

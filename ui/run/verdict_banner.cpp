@@ -12,6 +12,7 @@
 
 #include "engine/io/io.h"
 #include "ui/run/engine_bridge.h"
+#include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
 
@@ -35,10 +36,6 @@ LevelLook look(VerdictLevel level) {
       return {"\u2716", "NOT OK", "#D55E00", "#FFFFFF", "#FDEBD9"};
   }
   return {"", "", "#E4E7EB", "#333333", "#F4F6F8"};
-}
-
-QString qs(const std::string& s) {
-  return QString::fromStdString(s);
 }
 
 /// `text` word-wrapped into at most two lines of `width` pixels, the second elided if needed.

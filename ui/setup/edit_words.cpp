@@ -4,14 +4,11 @@
 
 #include "engine/schema/schema.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
 
 namespace {
-
-QString qs(std::string_view s) {
-  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
-}
 
 QString withUnit(const QString& value, std::string_view unit) {
   const QString u = prettyUnit(unit);

@@ -14,17 +14,12 @@
 #include <vector>
 
 #include "ui/setup/field_form.h"
+#include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
 
 namespace field_form_detail {
 
-inline QString qs(std::string_view s) {
-  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
-}
-inline QString qs(const std::string& s) {
-  return QString::fromStdString(s);
-}
 inline QString num(double v) {
   return qs(formatNumber(v));
 }

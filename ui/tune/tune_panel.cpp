@@ -32,17 +32,11 @@
 #include "ui/tune/tuning_device_notice.h"
 #include "ui/widgets/job_page.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
 
 namespace {
-
-QString qs(const std::string& s) {
-  return QString::fromStdString(s);
-}
-QString qs(std::string_view s) {
-  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
-}
 
 QString stageWords(const std::string& stage) {
   if (stage == "before") return "checking the gains as they are";

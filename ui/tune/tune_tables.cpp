@@ -11,14 +11,11 @@
 #include "ui/run/compare.h"
 #include "ui/tune/tune_box_editor.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
 
 namespace {
-
-QString qs(const std::string& s) {
-  return QString::fromStdString(s);
-}
 
 QString number(double v) {
   return QString::number(v, 'g', 4);
