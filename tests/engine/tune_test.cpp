@@ -45,6 +45,34 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+/// The figures tuneRunFigures() must give for `sc`, computed here from the samples: RMS and
+/// maximum |error| in degrees and the current's total variation per second from `from_s` on,
+/// the peak |current| from 0.5 s on (as tools/tune-check.sh computes them).
+struct ExpectedFigures {
+  double rms_error_deg = 0.0, max_error_deg = 0.0, peak_current_A = 0.0, chattering_A_per_s = 0.0;
+  Simulation sim;
+  explicit ExpectedFigures(const Scenario& sc, double from_s) : sim(sc) {
+    double se2 = 0.0, variation = 0.0, last = 0.0, t0 = -1.0, t1 = 0.0;
+    long long n = 0;
+    while (sim.advance()) {
+      const Sample& s = sim.sample();
+      const double e = std::fabs(s.error_rad) * 180.0 / kPi;
+      if (s.t_s >= from_s) {
+        se2 += e * e;
+        ++n;
+        max_error_deg = std::max(max_error_deg, e);
+        if (t0 >= 0.0) variation += std::fabs(s.current_A - last);
+        if (t0 < 0.0) t0 = s.t_s;
+        t1 = s.t_s;
+        last = s.current_A;
+      }
+      if (s.t_s >= 0.5) peak_current_A = std::max(peak_current_A, std::fabs(s.current_A));
+    }
+    rms_error_deg = std::sqrt(se2 / static_cast<double>(n));
+    chattering_A_per_s = variation / (t1 - t0);
+  }
+};
+
 }  // namespace
 
 TEST_CASE("tune: the matched Mbar = J/km is found on a frictionless, exactly compensated plant",
@@ -87,30 +115,14 @@ TEST_CASE("tune: the figures are the run's, after start-up, as tools/tune-check.
   const Scenario sc = shortScenario(6.0);
   TuneOptions o;
   const TuneRunFigures f = tuneRunFigures(sc, o);
-  double se2 = 0.0, max_e = 0.0, peak = 0.0, variation = 0.0, last = 0.0, t0 = -1.0, t1 = 0.0;
-  long long n = 0;
-  Simulation sim(sc);
-  while (sim.advance()) {
-    const Sample& s = sim.sample();
-    const double e = std::fabs(s.error_rad) * 180.0 / kPi;
-    if (s.t_s >= 2.0) {
-      se2 += e * e;
-      ++n;
-      max_e = std::max(max_e, e);
-      if (t0 >= 0.0) variation += std::fabs(s.current_A - last);
-      if (t0 < 0.0) t0 = s.t_s;
-      t1 = s.t_s;
-      last = s.current_A;
-    }
-    if (s.t_s >= 0.5) peak = std::max(peak, std::fabs(s.current_A));
-  }
+  const ExpectedFigures x(sc, 2.0);
   CHECK(f.ran);
   CHECK_FALSE(f.aborted);
-  CHECK(f.rms_error_deg == Approx(std::sqrt(se2 / static_cast<double>(n))).epsilon(1e-12));
-  CHECK(f.max_error_deg == Approx(max_e).epsilon(1e-12));
-  CHECK(f.peak_current_A == Approx(peak).epsilon(1e-12));
-  CHECK(f.chattering_A_per_s == Approx(variation / (t1 - t0)).epsilon(1e-12));
-  CHECK(f.verdict == sim.metrics().verdict.level);
+  CHECK(f.rms_error_deg == Approx(x.rms_error_deg).epsilon(1e-12));
+  CHECK(f.max_error_deg == Approx(x.max_error_deg).epsilon(1e-12));
+  CHECK(f.peak_current_A == Approx(x.peak_current_A).epsilon(1e-12));
+  CHECK(f.chattering_A_per_s == Approx(x.chattering_A_per_s).epsilon(1e-12));
+  CHECK(f.verdict == x.sim.metrics().verdict.level);
   // The paper's gains on the reference adult: 1.5-2.5 deg RMS after start-up (issue 13).
   CHECK(f.rms_error_deg > 1.0);
   CHECK(f.rms_error_deg < 3.0);
@@ -123,27 +135,12 @@ TEST_CASE("tune: with start = approach the figures count from the end of the app
   sc.run.start = StartMode::Approach;
   sc.run.approach_s = 3.0;
   const TuneRunFigures f = tuneRunFigures(sc, TuneOptions{});
-  double se2 = 0.0, max_e = 0.0, variation = 0.0, last = 0.0, t0 = -1.0, t1 = 0.0;
-  long long n = 0;
-  Simulation sim(sc);
-  while (sim.advance()) {
-    const Sample& s = sim.sample();
-    const double e = std::fabs(s.error_rad) * 180.0 / kPi;
-    if (s.t_s >= 3.0) {
-      se2 += e * e;
-      ++n;
-      max_e = std::max(max_e, e);
-      if (t0 >= 0.0) variation += std::fabs(s.current_A - last);
-      if (t0 < 0.0) t0 = s.t_s;
-      t1 = s.t_s;
-      last = s.current_A;
-    }
-  }
+  const ExpectedFigures x(sc, 3.0);
   REQUIRE(f.ran);
-  CHECK(sim.metrics().verdict.startup_end_s == 3.0);
-  CHECK(f.rms_error_deg == Approx(std::sqrt(se2 / static_cast<double>(n))).epsilon(1e-12));
-  CHECK(f.max_error_deg == Approx(max_e).epsilon(1e-12));
-  CHECK(f.chattering_A_per_s == Approx(variation / (t1 - t0)).epsilon(1e-12));
+  CHECK(x.sim.metrics().verdict.startup_end_s == 3.0);
+  CHECK(f.rms_error_deg == Approx(x.rms_error_deg).epsilon(1e-12));
+  CHECK(f.max_error_deg == Approx(x.max_error_deg).epsilon(1e-12));
+  CHECK(f.chattering_A_per_s == Approx(x.chattering_A_per_s).epsilon(1e-12));
 }
 
 TEST_CASE("tune: plant variants scale J and tau_g with the mass, B and A with the friction",
