@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "engine/run/parallel_runs.h"
+#include "engine/run/signals.h"
 #include "engine/run/simulator.h"
 
 namespace kjosim {
@@ -225,7 +226,10 @@ class EnvelopeStats {
   std::vector<std::uint32_t> cells_;  // empty until the first add (most bins of a shard are)
 };
 
-inline constexpr std::array<std::string_view, 3> kEnvelopeSignals = {"error_rad", "current_A", "s"};
+/// The signals a study's envelope keeps per bin (their peak by magnitude), in its order: rows of
+/// the signal table (engine/run/signals.h), whose CSV column names them in envelope.csv.
+inline constexpr std::array<Signal, 3> kEnvelopeSignals = {Signal::Error, Signal::Current,
+                                                           Signal::Surface};
 
 /// Stats per grid point x bin x signal.
 class StudyEnvelope {

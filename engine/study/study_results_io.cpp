@@ -270,7 +270,8 @@ double stepTime(const Study& st, long long n) {
 std::string envelopeCsv(const Study& st, const StudyEnvelope& env) {
   std::string out = "grid,t_s,count";
   for (auto s : kEnvelopeSignals) {
-    for (const char* q : {"min", "p5", "p50", "p95", "max"}) out += "," + std::string(s) + "_" + q;
+    for (const char* q : {"min", "p5", "p50", "p95", "max"})
+      out += "," + std::string(signalSpec(s).column) + "_" + q;
   }
   out += "\n";
   const long long spb = st.stepsPerBin();

@@ -74,7 +74,7 @@ MemberResult runStudyMember(const Study& study, const StudySamples& samples, lon
     return resultOfInvalid(run, e.what());
   }
   const long long spb = study.stepsPerBin(), grid = run / study.members;
-  std::array<double, 3> peak{};
+  std::array<double, kEnvelopeSignals.size()> peak{};
   long long bin = 0, in_bin = 0;
   auto flush = [&] {
     if (envelope && in_bin > 0) {
@@ -85,9 +85,9 @@ MemberResult runStudyMember(const Study& study, const StudySamples& samples, lon
   long long n = 0;
   while (sim->advance()) {
     const Sample& s = sim->sample();
-    const double v[3] = {s.error_rad, s.current_A, s.surface_rad_s};
-    for (std::size_t k = 0; k < 3; ++k) {
-      if (in_bin == 0 || std::fabs(v[k]) > std::fabs(peak[k])) peak[k] = v[k];
+    for (std::size_t k = 0; k < peak.size(); ++k) {
+      const double v = signalSpec(kEnvelopeSignals[k]).read(s);
+      if (in_bin == 0 || std::fabs(v) > std::fabs(peak[k])) peak[k] = v;
     }
     ++n;
     if (++in_bin == spb) {  // a count, not n % spb: no integer division per step

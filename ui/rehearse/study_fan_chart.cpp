@@ -13,7 +13,6 @@
 namespace kjosim::ui {
 
 namespace {
-constexpr double kRadToDeg = 57.295779513082320876798;
 QString utf8(const char* s) {
   return QString::fromUtf8(s);
 }
@@ -74,8 +73,10 @@ void StudyFanChart::clearChart() {
 
 void StudyFanChart::showEnvelope(const Study& study, const StudyEnvelope& envelope,
                                  long long grid_point, double i_max_A, double startup_s) {
-  const std::size_t signal = signal_ == Signal::Error ? 0 : 1;  // kEnvelopeSignals order
-  const double scale = signal_ == Signal::Error ? kRadToDeg : 1.0;
+  const auto place = std::find(kEnvelopeSignals.begin(), kEnvelopeSignals.end(), signal_);
+  if (place == kEnvelopeSignals.end()) return;  // not a signal the envelope keeps
+  const auto signal = static_cast<std::size_t>(place - kEnvelopeSignals.begin());
+  const double scale = signalSpec(signal_).display_per_unit;  // SI to the unit on screen
   const double bin_s = static_cast<double>(study.stepsPerBin()) * study.base.run.dt_s;
   duration_s_ = study.base.run.duration_s;
   startup_s_ = startup_s;

@@ -29,7 +29,8 @@ class StudyFanChart : public QWidget {
   Q_OBJECT
 
  public:
-  enum class Signal { Error, Current };
+  /// A row of the signal table that the envelope keeps (kEnvelopeSignals): Error or Current.
+  using Signal = kjosim::Signal;
   explicit StudyFanChart(Signal signal, QWidget* parent = nullptr);
 
   /// The band and median of grid point `grid_point`; i_max_A: the drive's limit (current chart);
