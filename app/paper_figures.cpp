@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -16,6 +17,7 @@
 #include "cli_common.h"
 #include "engine/io/io.h"
 #include "engine/paper/paper.h"
+#include "engine/run/signals.h"
 #include "engine/run/simulator.h"
 #include "engine/schema/schema.h"
 
@@ -46,7 +48,7 @@ class CsvFile {
   }
   CsvFile(const CsvFile&) = delete;
   CsvFile& operator=(const CsvFile&) = delete;
-  void row(std::initializer_list<double> values) {
+  void row(const std::vector<double>& values) {
     bool first = true;
     for (double v : values) {
       if (!first) buffer_ += ',';
@@ -67,6 +69,30 @@ class CsvFile {
   std::string buffer_;
   int exceptions_ = std::uncaught_exceptions();
 };
+
+// The figures' columns that are signals of the run, named and read by the signal table.
+constexpr std::array kFig5Signals = {Signal::Time, Signal::AngleRef, Signal::Angle,
+                                     Signal::VelocityRef, Signal::Velocity};
+constexpr std::array kFig7Signals = {Signal::Time, Signal::Surface, Signal::Error};  // fig6 too
+constexpr std::array kFig8Signals = {Signal::Time, Signal::Psi1, Signal::Psi2, Signal::Psi3,
+                                     Signal::Psi4};
+constexpr std::array kFig9Signals = {Signal::Time, Signal::Current, Signal::CurrentCommand};
+
+/// "t_s,s,error_rad": the signals' CSV columns.
+template <std::size_t N>
+std::string signalColumns(const std::array<Signal, N>& signals) {
+  std::string out;
+  for (Signal s : signals) out += (out.empty() ? "" : ",") + std::string(signalSpec(s).column);
+  return out;
+}
+
+/// The signals' values in a row, in their SI units.
+template <std::size_t N>
+std::vector<double> signalValues(const Sample& x, const std::array<Signal, N>& signals) {
+  std::vector<double> out;
+  for (Signal s : signals) out.push_back(signalSpec(s).read(x));
+  return out;
+}
 
 /// Runs a scenario and hands every row to `each`; throws on a fault.
 RunMetrics runRows(const Scenario& sc, const std::function<void(const Sample&)>& each) {
@@ -222,19 +248,20 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile,
   double late_max_e_rad = 0.0, late_max_s = 0.0, late_max_e_matched_rad = 0.0;  // t >= 10 s
   runRows(matched, [&](const Sample& x) { rows_matched.push_back(x); });
   {
-    CsvFile f5(dir / "fig5_position.csv", "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s",
-               failed);
+    CsvFile f5(dir / "fig5_position.csv", signalColumns(kFig5Signals), failed);
     CsvFile f6(dir / "fig6_surface_error.csv",
-               "t_s,s,error_rad,s_matched_Mbar,error_matched_Mbar_rad", failed);
-    CsvFile f8(dir / "fig8_estimates.csv", "t_s,psi_1,psi_2,psi_3,psi_4", failed);
-    CsvFile f9(dir / "fig9_current.csv", "t_s,current_A,current_cmd_A", failed);
+               signalColumns(kFig7Signals) + ",s_matched_Mbar,error_matched_Mbar_rad", failed);
+    CsvFile f8(dir / "fig8_estimates.csv", signalColumns(kFig8Signals), failed);
+    CsvFile f9(dir / "fig9_current.csv", signalColumns(kFig9Signals), failed);
     std::size_t n = 0;
     pseudo_metrics = runRows(base, [&](const Sample& x) {
       const Sample& m = rows_matched.at(n++);
-      f5.row({x.t_s, x.theta_d_rad, x.theta_rad, x.omega_d_rad_s, x.omega_rad_s});
-      f6.row({x.t_s, x.surface_rad_s, x.error_rad, m.surface_rad_s, m.error_rad});
-      f8.row({x.t_s, x.psi[0], x.psi[1], x.psi[2], x.psi[3]});
-      f9.row({x.t_s, x.current_A, x.current_cmd_A});
+      f5.row(signalValues(x, kFig5Signals));
+      std::vector<double> f6_row = signalValues(x, kFig7Signals);
+      f6_row.insert(f6_row.end(), {m.surface_rad_s, m.error_rad});
+      f6.row(f6_row);
+      f8.row(signalValues(x, kFig8Signals));
+      f9.row(signalValues(x, kFig9Signals));
       if (x.t_s >= 10.0) {  // after the start-up transient, as in docs/paper-claims.md
         late_max_e_rad = std::max(late_max_e_rad, std::abs(x.error_rad));
         late_max_s = std::max(late_max_s, std::abs(x.surface_rad_s));
@@ -245,10 +272,8 @@ std::vector<Figure> writeFigureData(const fs::path& dir, const Profile& profile,
         peak_cmd_t_s = x.t_s;
       }
     });
-    CsvFile f7(dir / "fig7_sign.csv", "t_s,s,error_rad", failed);
-    sign_metrics = runRows(sign, [&](const Sample& x) {
-      f7.row({x.t_s, x.surface_rad_s, x.error_rad});
-    });
+    CsvFile f7(dir / "fig7_sign.csv", signalColumns(kFig7Signals), failed);
+    sign_metrics = runRows(sign, [&](const Sample& x) { f7.row(signalValues(x, kFig7Signals)); });
   }
   const std::string M = fig(plant.normalised_inertia);
   const std::string paper_scenario =
