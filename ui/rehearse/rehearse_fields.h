@@ -1,5 +1,5 @@
 // The Rehearse tab's "custom" list: one tickable row with its ± % for every numeric field of the
-// profile, in the schema's order (profileFieldPaths(), the same walk the study reader uses) under
+// profile, in the schema's order (profileFieldPaths(), the field index the study reader uses) under
 // its section's title, labelled with labels.cpp's words: no second hand-written list of fields.
 //
 // UI thread only.
