@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "engine/run/parallel_runs.h"
+#include "engine/run/signals.h"
 #include "engine/run/simulator.h"
 
 namespace kjosim {
@@ -128,8 +129,9 @@ void applyGridPoint(const Study& study, long long grid_point, ControllerParams& 
 /// The scenario of run r (member r % members at grid point r / members).
 Scenario memberScenario(const Study& study, const StudySamples& samples, long long run);
 
-// --- dotted paths into visitFields() -------------------------------------------------------
+// --- the fields a study names: lookups in the field index (FieldIndex) -----------------------
 
+/// A numeric profile field and its value in one profile.
 struct FieldRef {
   bool found = false;
   bool optional = false;  // an optionalNumber
@@ -137,14 +139,15 @@ struct FieldRef {
   double value = 0.0;
   NumberSpec spec{};  // key/unit/help views point into the static specs of visitFields()
 };
-/// The numeric profile field at `path` ("patient.body_mass_kg"); found = false if none.
+/// The numeric profile field (a number or an optional number, not the whole-number seed) at the
+/// dotted path `path` ("patient.body_mass_kg"); found = false if none.
 FieldRef findProfileField(const Profile& profile, const std::string& path);
-/// Sets it (the caller has checked the value against the rule).
+/// Sets it if `value` keeps its rule; false (profile unchanged) if no such field or it does not.
 bool setProfileField(Profile& profile, const std::string& path, double value);
-/// Every numeric profile field's dotted path (for messages).
+/// Every numeric profile field's dotted path, in the schema's order.
 std::vector<std::string> profileFieldPaths();
 
-/// A ControllerParams field by key: a number (spec) or a choice (options).
+/// A ControllerParams field by key (or dotted path): a number (spec) or a choice (options).
 struct ControllerFieldRef {
   bool found = false;
   bool choice = false;
@@ -223,7 +226,10 @@ class EnvelopeStats {
   std::vector<std::uint32_t> cells_;  // empty until the first add (most bins of a shard are)
 };
 
-inline constexpr std::array<std::string_view, 3> kEnvelopeSignals = {"error_rad", "current_A", "s"};
+/// The signals a study's envelope keeps per bin (their peak by magnitude), in its order: rows of
+/// the signal table (engine/run/signals.h), whose CSV column names them in envelope.csv.
+inline constexpr std::array<Signal, 3> kEnvelopeSignals = {Signal::Error, Signal::Current,
+                                                           Signal::Surface};
 
 /// Stats per grid point x bin x signal.
 class StudyEnvelope {
