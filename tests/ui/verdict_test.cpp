@@ -237,6 +237,7 @@ TEST_CASE("a verdict and curves of another setup say so; undo back to the run's 
   CHECK_FALSE(headline.startsWith(VerdictBanner::kStaleWords));
   CHECK(charts->nextReferencePointCount(ChartId::Angle) == 0);
   const QString title = charts->legend(ChartId::Angle)->title();
+  CHECK_FALSE(w.metricsPanel()->statusText().contains("previous setup"));
 
   // A gain typed: the verdict shown is of the gains before.
   w.showTab("controller");
@@ -249,6 +250,8 @@ TEST_CASE("a verdict and curves of another setup say so; undo back to the run's 
   for (int c = 0; c < static_cast<int>(defaultCharts().size()); ++c)
     CHECK(charts->legend(static_cast<ChartId>(c))->text().contains("previous&nbsp;setup"));
   CHECK(charts->nextReferencePointCount(ChartId::Angle) > 0);
+  // The live metrics are the run's too: their status line says so (it did not).
+  CHECK(w.metricsPanel()->statusText().contains("previous setup"));
 
   // Ctrl+Z: the setup is the run's again (compared, not counted).
   QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
@@ -258,6 +261,7 @@ TEST_CASE("a verdict and curves of another setup say so; undo back to the run's 
   CHECK(charts->legend(ChartId::Angle)->title() == title);
   CHECK_FALSE(charts->legend(ChartId::Angle)->text().contains("previous&nbsp;setup"));
   CHECK(charts->nextReferencePointCount(ChartId::Angle) == 0);
+  CHECK_FALSE(w.metricsPanel()->statusText().contains("previous setup"));
 
   // Another exercise: stale again, and its θd (with the approach first) before Start.
   QString error;

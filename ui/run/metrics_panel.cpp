@@ -161,9 +161,29 @@ MetricRow judgedFromRow(const Verdict& verdict) {
   return row;
 }
 
+void MetricsPanel::showStatus() {
+  QString html = "<b>Live metrics</b> · " + status_words_.toHtmlEscaped();
+  if (!stale_note_.isEmpty())
+    html += " <span style=\"color:#8a6d00\">(" + stale_note_.toHtmlEscaped() + ")</span>";
+  status_->setText(html);
+}
+
+void MetricsPanel::setStaleNote(const QString& note) {
+  if (note == stale_note_) return;
+  stale_note_ = note;
+  showStatus();
+}
+
+QString MetricsPanel::statusText() const {
+  QString text = QString::fromUtf8("Live metrics · ") + status_words_;
+  if (!stale_note_.isEmpty()) text += " (" + stale_note_ + ")";
+  return text;
+}
+
 void MetricsPanel::showMetrics(const RunMetrics& metrics, double sim_time_s,
                                const QString& status) {
-  status_->setText("<b>Live metrics</b> · " + status.toHtmlEscaped());
+  status_words_ = status;
+  showStatus();
   time_->setText(fixed(sim_time_s, 3) + " s");
   const MetricRow judged = judgedFromRow(metrics.verdict);
   judged_label_->setText(judged.label);
@@ -178,7 +198,8 @@ void MetricsPanel::showMetrics(const RunMetrics& metrics, double sim_time_s,
 }
 
 void MetricsPanel::clear(const QString& status) {
-  status_->setText("<b>Live metrics</b> · " + status.toHtmlEscaped());
+  status_words_ = status;
+  showStatus();
   time_->setText(QString::fromUtf8("—"));
   judged_label_->setText("Judged from");
   judged_->setText(QString::fromUtf8("—"));

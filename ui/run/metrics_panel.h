@@ -57,13 +57,21 @@ class MetricsPanel : public QWidget {
   /// |error|, peak current, time at the current limit, chattering after the start-up, with their
   /// limits); the whole run's rows follow under "Whole run (... not judged)".
   QString judgedValuesText() const;
+  /// A note after the status, e.g. "previous setup — press Start" while the tabs show another
+  /// setup than the run's ("" clears it; previous_run_mark.h).
+  void setStaleNote(const QString& note);
+  /// The status line as shown, as plain text ("Live metrics · Finished · …").
+  QString statusText() const;
   /// The value labels (tests check that no value is cut).
   QList<QLabel*> valueLabels() const { return values_.values(); }
   /// Width of the value column: the widest value a day-long run prints, in this font.
   static int valueWidth_px(const QFontMetrics& fm);
 
  private:
+  void showStatus();
   QLabel* status_ = nullptr;
+  QString status_words_;  // the run's state and controller ("Finished · FFOASMC, …")
+  QString stale_note_;
   QLabel* time_ = nullptr;
   QLabel* judged_label_ = nullptr;  // the verdict's start-up (model.md §9.2)
   QLabel* judged_ = nullptr;

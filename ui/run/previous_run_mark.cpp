@@ -4,6 +4,7 @@
 
 #include "engine/io/io.h"
 #include "ui/run/charts_panel.h"
+#include "ui/run/metrics_panel.h"
 #include "ui/run/run_controller.h"
 #include "ui/run/verdict_banner.h"
 #include "ui/setup/run_reference.h"
@@ -16,8 +17,13 @@ constexpr double kContinuousPreview_s = 20.0;  // a run until stopped: its first
 }
 
 PreviousRunMark::PreviousRunMark(ScenarioModel* model, RunController* run, VerdictBanner* banner,
-                                 ChartsPanel* charts, QObject* parent)
-    : QObject(parent), model_(model), run_(run), banner_(banner), charts_(charts) {
+                                 ChartsPanel* charts, MetricsPanel* metrics, QObject* parent)
+    : QObject(parent),
+      model_(model),
+      run_(run),
+      banner_(banner),
+      charts_(charts),
+      metrics_(metrics) {
   connect(model_, &ScenarioModel::scenarioChanged, this, &PreviousRunMark::update);
   connect(run_, &RunController::stateChanged, this, &PreviousRunMark::update);
   update();
@@ -29,8 +35,9 @@ void PreviousRunMark::update() {
   // The bridge's scenario has the gains in force at the end: live changes are the run's own.
   stale_ = ended && sessionToJson(run_->bridge().scenario()) != sessionToJson(shown);
   banner_->setStale(stale_);
-  charts_->setStaleNote(stale_ ? QString::fromUtf8("previous setup \u2014 press Start")
-                               : QString());
+  const QString note = stale_ ? QString::fromUtf8("previous setup \u2014 press Start") : QString();
+  charts_->setStaleNote(note);
+  metrics_->setStaleNote(note);
   if ((!run_->hasRun() || stale_) && model_->valid()) {
     const double end_s = shown.run.continuous
                              ? std::max(kContinuousPreview_s, 2.0 * shown.run.approach_s)

@@ -1,5 +1,6 @@
 // Marks what the window shows of the last run as "from the previous setup — press Start" (the
-// verdict banner greyed with those words first, every chart's title) whenever the setup in the
+// verdict banner greyed with those words first, every chart's title, the live metrics' status
+// line) whenever the setup in the
 // tabs differs from the one that run used, and clears the mark when an undo brings that setup
 // back: it compares the setups (their session JSON), not edit counts. Until the next Start it
 // also draws θd of the setup shown, in run time with its approach, on the charts that draw θd
@@ -13,6 +14,7 @@
 namespace kjosim::ui {
 
 class ChartsPanel;
+class MetricsPanel;
 class RunController;
 class ScenarioModel;
 class VerdictBanner;
@@ -22,7 +24,7 @@ class PreviousRunMark : public QObject {
 
  public:
   PreviousRunMark(ScenarioModel* model, RunController* run, VerdictBanner* banner,
-                  ChartsPanel* charts, QObject* parent = nullptr);
+                  ChartsPanel* charts, MetricsPanel* metrics, QObject* parent = nullptr);
   /// The last run (ended) is of another setup than the tabs show.
   bool stale() const { return stale_; }
   /// Looks again (the model or the run changed; a reset).
@@ -33,6 +35,7 @@ class PreviousRunMark : public QObject {
   RunController* run_;
   VerdictBanner* banner_;
   ChartsPanel* charts_;
+  MetricsPanel* metrics_;
   bool stale_ = false;
 };
 

@@ -15,7 +15,6 @@
 #include <QMessageBox>
 #include <QSplitter>
 #include <QStatusBar>
-#include <QStyle>
 #include <QTabWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -140,7 +139,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   addRehearseTab(tabs_, model_, views_, run_);  // after Compare; its results view: rehearse_panel.h
   TunePanel* tune = addTunePage(controller_panel_, model_, run_);  // tune_panel.h
   notices->addNotice(new TuningDeviceNotice(model_, tune, controller_panel_, tabs_, central));
-  new PreviousRunMark(model_, run_, verdict_banner_, charts_, this);  // previous_run_mark.h
+  new PreviousRunMark(model_, run_, verdict_banner_, charts_, metrics_panel_, this);
   connect(model_, &ScenarioModel::problemsChanged, this, &MainWindow::onProblemsChanged);
   connect(edit_history_, &EditHistory::restored, views_, &ScenarioViews::pullAll);
   connect(views_, &ScenarioViews::aboutToShow, edit_history_, &EditHistory::flush);
@@ -229,7 +228,6 @@ void MainWindow::connectRun() {
           });
 }
 
-// ---------------------------------------------------------------------------------------------
 void MainWindow::buildActions() {
   tool_bar_ = new RunToolBar(this);
   addToolBar(tool_bar_);
@@ -291,7 +289,6 @@ void MainWindow::buildMenus() {
   addViewAndHelpMenus({this, splitter_, tabs_, charts_, speed_});
 }
 
-// ---------------------------------------------------------------------------------------------
 void MainWindow::onProblemsChanged() {
   const QStringList& problems = model_->problems();
   if (problems.isEmpty()) {
@@ -315,7 +312,6 @@ void MainWindow::markSetupUnmodified() {
   edit_history_->reset();
 }
 
-// ---------------------------------------------------------------------------------------------
 void MainWindow::startRun() {
   if (run_->active()) {
     if (run_->state() == EngineBridge::State::Paused) run_->togglePause();
@@ -484,7 +480,6 @@ bool MainWindow::showTab(const QString& name) {
   return true;
 }
 
-// ---------------------------------------------------------------------------------------------
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (options_.confirm_close && !files_->confirmClose()) {
     event->ignore();
