@@ -24,6 +24,7 @@ add_executable(kjosim_ui_tests
   control_laws_ui_test.cpp
   run_controls_test.cpp
   layout_test.cpp
+  layout_small_test.cpp
   verdict_test.cpp
   approach_ui_test.cpp
   stop_keys_test.cpp
