@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <QApplication>
+#include <QChart>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -31,6 +32,7 @@
 #include "ui/rehearse/study_results_view.h"
 #include "ui/setup/field_form.h"
 #include "ui/setup/profile_panel.h"
+#include "ui/widgets/live_chart.h"
 #include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
@@ -150,6 +152,12 @@ TEST_CASE("a small rehearsal runs to its end and says its verdict in words", "[r
   // The Charts page shows, not the (gridless) pass-rate page drawn over it.
   CHECK(view->errorChart()->isVisible());
   CHECK_FALSE(view->heatMap()->isVisible());
+  // Each fan chart keeps a plot tall enough for its tick and time labels at 1024x700 (the error
+  // chart was squeezed until its time labels read "…").
+  for (StudyFanChart* fan : {view->errorChart(), view->currentChart()}) {
+    INFO(fan->chart()->chart()->plotArea().height());
+    CHECK(fan->chart()->chart()->plotArea().height() >= 80.0);
+  }
 
   // An edit of the scenario after the study marks the shown result stale; undoing it clears it.
   w.setDuration_s(3.0);

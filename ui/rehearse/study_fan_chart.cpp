@@ -13,6 +13,11 @@
 namespace kjosim::ui {
 
 namespace {
+// The plot, its tick labels and the time-axis title: the app's charts may shrink to 88 px (three
+// rows on a 700 px screen), but in the scrolled side pane that squeezed the error chart until
+// its time labels read "…" at 1024x700.
+constexpr int kMinChartHeight_px = 180;
+
 QString utf8(const char* s) {
   return QString::fromUtf8(s);
 }
@@ -22,6 +27,7 @@ StudyFanChart::StudyFanChart(Signal signal, QWidget* parent) : QWidget(parent), 
   const bool error = signal == Signal::Error;
   chart_ = new LiveChart(error ? utf8("Tracking error  e = θd − θ") : utf8("Motor current i"),
                          error ? utf8("e [°]") : QString("i [A]"), this);
+  chart_->setMinimumHeight(kMinChartHeight_px);
   QChart* c = chart_->chart();
   // The band first, so the lines are painted over it (the trace layer is above every series).
   band_lower_ = new QLineSeries(this);
