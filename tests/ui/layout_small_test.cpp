@@ -3,26 +3,15 @@
 // tuning box after Apply. The rest of the layout tests: layout_test.cpp, layout_fit_test.cpp.
 #include <catch2/catch.hpp>
 
-#include <QAbstractScrollArea>
-#include <QAction>
-#include <QApplication>
-#include <QChart>
-#include <QCheckBox>
 #include <QComboBox>
-#include <QDir>
 #include <QGraphicsItem>
-#include <QHeaderView>
 #include <QLabel>
-#include <QLineEdit>
-#include <QMenu>
 #include <QPushButton>
-#include <QScrollArea>
 #include <QStyle>
 #include <QStyleOptionComboBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QToolBar>
 #include <QToolButton>
 
 #include "layout_support.h"
@@ -46,16 +35,12 @@
 using namespace kjosim;
 using namespace kjosim::ui;
 using test::button;
-using test::compareTable;
 using test::fullyVisible;
 using test::inWindow;
 using test::kSmallH;
 using test::kSmallW;
-using test::runEnded;
-using test::runToEnd;
 using test::showSmall;
 using test::spin;
-using test::waitUntil;
 using test::window_contains;
 
 TEST_CASE("the waypoint table shows three rows and both buttons at 1024x700 and 1920x1080",

@@ -8,22 +8,14 @@
 //    scale after start-up; comparison colours fixed per controller.
 #include <catch2/catch.hpp>
 
-#include <QAbstractScrollArea>
 #include <QAction>
-#include <QApplication>
-#include <QChart>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDir>
-#include <QGraphicsItem>
-#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QPushButton>
 #include <QScrollArea>
-#include <QStyle>
-#include <QStyleOptionComboBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -52,16 +44,13 @@ using namespace kjosim;
 using namespace kjosim::ui;
 using test::button;
 using test::compareTable;
-using test::fullyVisible;
 using test::inWindow;
 using test::kSmallH;
 using test::kSmallW;
-using test::runEnded;
 using test::runToEnd;
 using test::showSmall;
 using test::spin;
 using test::waitUntil;
-using test::window_contains;
 
 TEST_CASE("at 1024x700 the window fits and every tool-bar item is reachable", "[layout]") {
   QTemporaryDir dir;
