@@ -139,7 +139,9 @@ std::optional<std::string> scenarioFieldText(const Scenario& scenario, std::stri
   return f.value_text;
 }
 
-const DevicePreset* matchingDevicePreset(const Scenario& scenario) {
+namespace {
+/// The preset whose every setting `scenario` holds, start included.
+const DevicePreset* exactDevicePreset(const Scenario& scenario) {
   for (const DevicePreset& p : devicePresets()) {
     bool all = true;
     for (const DeviceSetting& s : p.settings) {
@@ -147,6 +149,27 @@ const DevicePreset* matchingDevicePreset(const Scenario& scenario) {
       if (!now || *now != s.value) all = false;
     }
     if (all) return &p;
+  }
+  return nullptr;
+}
+}  // namespace
+
+StartMode exerciseDefaultStart(const TrajectorySpec& spec) {
+  const TrajectorySpec paper;
+  const bool paper_sinusoid =
+      spec.type == TrajectoryType::Sinusoid && spec.offset_deg == paper.offset_deg &&
+      spec.amplitude_deg == paper.amplitude_deg && spec.frequency_Hz == paper.frequency_Hz &&
+      spec.phase_deg == paper.phase_deg;
+  return paper_sinusoid ? StartMode::Paper : StartMode::Approach;
+}
+
+const DevicePreset* matchingDevicePreset(const Scenario& scenario) {
+  if (const DevicePreset* p = exactDevicePreset(scenario)) return p;
+  if (scenario.run.start != exerciseDefaultStart(scenario.trajectory)) return nullptr;
+  for (const DevicePreset& preset : devicePresets()) {
+    Scenario with_its_start = scenario;
+    applyDevicePreset(preset, with_its_start, {"approach"});
+    if (exactDevicePreset(with_its_start) == &preset) return &preset;
   }
   return nullptr;
 }

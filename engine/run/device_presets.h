@@ -55,7 +55,13 @@ FieldProblems applyDevicePreset(const DevicePreset& preset, Scenario& scenario,
 /// The value of a scenario field as text ("4096", "freeze", "true"), or nullopt for an unknown
 /// path. Numbers in their shortest round-trip form (formatNumber).
 std::optional<std::string> scenarioFieldText(const Scenario& scenario, std::string_view path);
-/// The preset whose every setting the scenario holds, or nullptr (a custom device).
+/// The start an exercise brings with it (the GUI sets it when an exercise is picked): `paper` for
+/// the paper's sinusoid, so the default scenario stays the paper's, else `approach`.
+StartMode exerciseDefaultStart(const TrajectorySpec& spec);
+/// The preset whose every setting the scenario holds, or nullptr (a custom device). A start that
+/// is the exercise's own default (exerciseDefaultStart) matches either preset: picking an
+/// exercise is not a choice of device. The GUI's Device choice, its stale-tuning notice and the
+/// tuner's report all name the device by this rule.
 const DevicePreset* matchingDevicePreset(const Scenario& scenario);
 
 }  // namespace kjosim

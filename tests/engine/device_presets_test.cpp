@@ -155,3 +155,21 @@ TEST_CASE("the default scenario and every bundled exercise run with the typical 
     CHECK(std::isfinite(m.rms_error_rad));
   }
 }
+
+TEST_CASE("an exercise's own start names no device; another start does", "[device_presets]") {
+  Scenario sc = test::defaultScenario();
+  CHECK(exerciseDefaultStart(sc.trajectory) == StartMode::Paper);
+  sc.trajectory.type = TrajectoryType::RampHold;  // any exercise but the paper's sinusoid
+  REQUIRE(exerciseDefaultStart(sc.trajectory) == StartMode::Approach);
+  // The ideal loop on it, with the approach the exercise brings: still the ideal device (the
+  // tuner's report and the GUI's stale-tuning notice said "custom").
+  sc.run.start = StartMode::Approach;
+  CHECK(matchingDevicePreset(sc) == findDevicePreset("ideal"));
+  // The typical device with the exercise's start is typical, as before.
+  REQUIRE(applyDevicePreset(*findDevicePreset("typical"), sc).empty());
+  CHECK(matchingDevicePreset(sc) == findDevicePreset("typical"));
+  // On the paper's sinusoid the approach is not its own start: ideal values with it are custom.
+  Scenario paper = test::defaultScenario();
+  paper.run.start = StartMode::Approach;
+  CHECK(matchingDevicePreset(paper) == nullptr);
+}

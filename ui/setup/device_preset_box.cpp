@@ -11,7 +11,6 @@
 #include "ui/setup/field_form.h"
 #include "ui/setup/profile_panel.h"
 #include "ui/setup/scenario_model.h"
-#include "ui/setup/start_angle_default.h"
 
 namespace kjosim::ui {
 
@@ -53,19 +52,8 @@ DevicePresetBox::DevicePresetBox(ScenarioModel* model, ProfilePanel* profile,
   showMatch();
 }
 
-const DevicePreset* shownDevicePreset(const Scenario& sc) {
-  const DevicePreset* p = matchingDevicePreset(sc);
-  if (p || sc.run.start != StartAngleDefault::defaultStart(sc.trajectory)) return p;
-  for (const DevicePreset& preset : devicePresets()) {
-    Scenario with_its_start = sc;
-    applyDevicePreset(preset, with_its_start, {"approach"});
-    if (matchingDevicePreset(with_its_start) == &preset) return &preset;
-  }
-  return nullptr;
-}
-
 QString DevicePresetBox::matchedToken() const {
-  const DevicePreset* p = shownDevicePreset(model_->scenario());
+  const DevicePreset* p = matchingDevicePreset(model_->scenario());
   return p ? QString::fromUtf8(p->token.data(), static_cast<int>(p->token.size())) : QString();
 }
 

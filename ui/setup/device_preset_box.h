@@ -15,7 +15,6 @@ class QLabel;
 
 namespace kjosim {
 struct DevicePreset;
-struct Scenario;
 }  // namespace kjosim
 
 namespace kjosim::ui {
@@ -23,13 +22,6 @@ namespace kjosim::ui {
 class ControllerPanel;
 class ProfilePanel;
 class ScenarioModel;
-
-/// The preset the Device choice shows for `sc`, or nullptr (a custom device). As
-/// matchingDevicePreset(), except that a start which is the exercise's own default (the approach
-/// for every exercise but the paper's sinusoid, start_angle_default.h) matches either preset:
-/// picking an exercise is not a choice of device. Every GUI place that names the device (the
-/// choice, the tuning's stale-device notice) asks this one rule.
-const DevicePreset* shownDevicePreset(const Scenario& sc);
 
 class DevicePresetBox : public QWidget {
   Q_OBJECT

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/io/io.h"
+#include "engine/run/device_presets.h"
 #include "ui/setup/field_form.h"
 #include "ui/setup/trajectory_panel.h"
 
@@ -14,13 +15,6 @@ namespace {
 constexpr double kRadToDeg = 57.295779513082320876798;
 const QString kKey = "theta0_deg";
 const QString kStartKey = "start";
-
-bool isPaperSinusoid(const TrajectorySpec& s) {
-  const TrajectorySpec paper;
-  return s.type == TrajectoryType::Sinusoid && s.offset_deg == paper.offset_deg &&
-         s.amplitude_deg == paper.amplitude_deg && s.frequency_Hz == paper.frequency_Hz &&
-         s.phase_deg == paper.phase_deg;
-}
 }  // namespace
 
 StartAngleDefault::StartAngleDefault(TrajectoryPanel* trajectory, FieldForm* run_form)
@@ -36,7 +30,7 @@ StartAngleDefault::StartAngleDefault(TrajectoryPanel* trajectory, FieldForm* run
 }
 
 std::optional<double> StartAngleDefault::defaultTheta0_deg(const TrajectorySpec& spec) {
-  if (isPaperSinusoid(spec)) return 0.0;
+  if (exerciseDefaultStart(spec) == StartMode::Paper) return 0.0;  // the paper's θ(0)
   try {
     const auto tr = makeTrajectory(spec);
     const double a = tr->sample(0.0).angle_rad * kRadToDeg;
@@ -48,7 +42,7 @@ std::optional<double> StartAngleDefault::defaultTheta0_deg(const TrajectorySpec&
 }
 
 StartMode StartAngleDefault::defaultStart(const TrajectorySpec& spec) {
-  return isPaperSinusoid(spec) ? StartMode::Paper : StartMode::Approach;
+  return exerciseDefaultStart(spec);
 }
 
 bool StartAngleDefault::userSet() const {

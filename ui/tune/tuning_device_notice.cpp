@@ -7,14 +7,13 @@
 
 #include "engine/run/device_presets.h"
 #include "ui/setup/controller_panel.h"
-#include "ui/setup/device_preset_box.h"
 #include "ui/setup/scenario_model.h"
 #include "ui/tune/tune_panel.h"
 
 namespace kjosim::ui {
 
 QString deviceName(const Scenario& scenario) {
-  const DevicePreset* p = shownDevicePreset(scenario);
+  const DevicePreset* p = matchingDevicePreset(scenario);
   return p ? QString::fromUtf8(p->label.data(), static_cast<int>(p->label.size()))
            : QString("a custom device");
 }

@@ -25,7 +25,7 @@ class ScenarioModel;
 class TunePanel;
 
 /// "Ideal (the paper)", "Typical device" or "a custom device": the preset the Device choice
-/// shows for `scenario` (shownDevicePreset()), in its words.
+/// shows for `scenario` (matchingDevicePreset()), in its words.
 QString deviceName(const Scenario& scenario);
 /// Whether two setups have the same device: every setting a device preset writes is equal.
 bool sameDevice(const Scenario& a, const Scenario& b);
