@@ -9,6 +9,7 @@ add_library(kjosim_engine
   control/scenario_fields.cpp
   control/fractional.cpp
   model/human_torque.cpp
+  model/leg_geometry.cpp
   io/file_io.cpp
   io/io_csv.cpp
   io/io_documents.cpp
