@@ -68,6 +68,7 @@ add_library(kjosim_ui STATIC
   widgets/worker_mailbox.h
   widgets/job_page.h
   run/change_marks.h
+  leg/replay.h
   widgets/chart_events.cpp
   widgets/chart_legend.cpp
   run/chart_table.cpp
@@ -75,6 +76,7 @@ add_library(kjosim_ui STATIC
   run/charts_panel_side.cpp
   run/charts_panel_setup.cpp
   run/change_marks.cpp
+  leg/replay.cpp
   widgets/job_page.cpp
   run/compare.cpp
   setup/controller_panel.cpp

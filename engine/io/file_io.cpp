@@ -160,6 +160,11 @@ std::string whyNotReadable(const std::string& path) {
 }
 
 std::optional<std::string> readTextFile(const std::string& path, Problems& problems) {
+  return readTextFile(path, problems, kMaxInputBytes);
+}
+
+std::optional<std::string> readTextFile(const std::string& path, Problems& problems,
+                                        std::size_t max_bytes) {
   // Checked before opening: open() of a FIFO with no writer would wait for ever.
   if (const std::string why = whyNotReadable(path); !why.empty()) {
     problems.push_back({path, "", why});
@@ -190,9 +195,11 @@ std::optional<std::string> readTextFile(const std::string& path, Problems& probl
     }
     if (n == 0) break;
     text.append(buf, static_cast<std::size_t>(n));
-    if (text.size() > kMaxInputBytes) {
+    if (text.size() > max_bytes) {
       ::close(fd);
-      problems.push_back({path, "", "is larger than 10 MiB; input files are limited to 10 MiB"});
+      const std::string mib = std::to_string(max_bytes >> 20) + " MiB";
+      problems.push_back(
+          {path, "", "is larger than " + mib + "; input files are limited to " + mib});
       return std::nullopt;
     }
   }

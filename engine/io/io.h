@@ -23,6 +23,10 @@ constexpr std::size_t kMaxInputBytes = 10 * 1024 * 1024;  // larger files are re
 /// failure. Anything but a regular file (a FIFO, a device, a socket; a symbolic link to one) is
 /// refused before it is opened, so a FIFO with no writer cannot make a reader hang.
 std::optional<std::string> readTextFile(const std::string& path, Problems& problems);
+/// The same with another size limit (a whole MiB count): a run recording read back for replay is
+/// larger than any input file.
+std::optional<std::string> readTextFile(const std::string& path, Problems& problems,
+                                        std::size_t max_bytes);
 
 /// "" if path names a regular file (directly or through symbolic links), else why it may not be
 /// read: "cannot be read: no such file", "is a folder, not a file", "is not a regular file (a

@@ -164,7 +164,12 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   worst_->setToolTip(
       "Loads the worst variation into the Patient, Exercise and Controller tabs as a normal "
       "run: press Start to watch it. Edit > Undo returns to the studied patient.");
-  worst_values_ = job.addActionRow(worst_);
+  replay_ = new QPushButton("Replay in the leg view", page);
+  replay_->setObjectName("rehearseReplayWorst");
+  replay_->setToolTip(
+      "Plays the worst variation back in the Leg tab, with its own patient, without changing "
+      "the setup tabs");
+  worst_values_ = job.addActionRow({worst_, replay_});
   stale_note_ = job.addStaleNote("rehearseStale");
 
   results_host_ = new QWidget(page);
@@ -187,6 +192,9 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   connect(run_, &QPushButton::clicked, this, &RehearsePanel::startStudy);
   connect(cancel_, &QPushButton::clicked, runner_, &StudyRunner::cancel);
   connect(worst_, &QPushButton::clicked, this, &RehearsePanel::openWorstCase);
+  connect(replay_, &QPushButton::clicked, this, [this] {
+    if (const auto w = worstCase()) emit replayScenarioRequested(w->scenario, w->label);
+  });
   connect(runner_, &StudyRunner::progressed, this, &RehearsePanel::onProgress);
   connect(runner_, &StudyRunner::finished, this, &RehearsePanel::onFinished);
   connect(model_, &ScenarioModel::scenarioChanged, this, &RehearsePanel::scenarioChanged);
@@ -328,6 +336,7 @@ void RehearsePanel::updateButtons() {
   fields_->setEnabled(!busy);
   worst_->setEnabled(!busy && !main_run_active_ && shown_ && !shown_->result.cancelled &&
                      worstRun(shown_->result.results) >= 0);
+  replay_->setEnabled(worst_->isEnabled());
 }
 
 void RehearsePanel::startStudy() {
@@ -452,11 +461,11 @@ void RehearsePanel::updateStale() {
   }
 }
 
-void RehearsePanel::openWorstCase() {
-  if (!shown_ || shown_->result.cancelled || main_run_active_) return;
+std::optional<RehearsePanel::WorstCase> RehearsePanel::worstCase() const {
+  if (!shown_ || shown_->result.cancelled || main_run_active_) return std::nullopt;
   const FinishedStudy& f = *shown_;
   const long long w = worstRun(f.result.results);
-  if (w < 0) return;
+  if (w < 0) return std::nullopt;
   Scenario sc = memberScenario(f.study, f.samples, w);
   const long long m = w % f.study.members;
   // The varied values to 4 significant digits, as the panel prints them ("Body mass 78.19 kg"):
@@ -481,8 +490,14 @@ void RehearsePanel::openWorstCase() {
           .arg(f.study.members)
           .arg(f.study.variations.empty() ? QString()
                                           : ": " + memberValuesText(f.study, f.samples, m));
-  worst_json_ = sessionToJson(sc);
-  emit openScenarioRequested(sc, origin);
+  return WorstCase{sc, origin, QString("Worst case %1 of the rehearsal").arg(w)};
+}
+
+void RehearsePanel::openWorstCase() {
+  const auto w = worstCase();
+  if (!w) return;
+  worst_json_ = sessionToJson(w->scenario);
+  emit openScenarioRequested(w->scenario, w->origin);
   updateStale();
 }
 

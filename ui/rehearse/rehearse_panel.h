@@ -25,6 +25,7 @@
 #include <QString>
 #include <QWidget>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "engine/study/study_presets.h"
@@ -104,6 +105,8 @@ class RehearsePanel : public QWidget {
   void studyFinished(std::shared_ptr<const kjosim::ui::FinishedStudy> study);
   /// "Open worst case": show this scenario in the setup tabs (origin: where it came from).
   void openScenarioRequested(const kjosim::Scenario& scenario, const QString& origin);
+  /// "Replay in the leg view": play this scenario (the worst case) back in the Leg tab.
+  void replayScenarioRequested(const kjosim::Scenario& scenario, const QString& label);
 
  protected:
   void showEvent(QShowEvent* event) override;
@@ -118,6 +121,14 @@ class RehearsePanel : public QWidget {
   void showIdleVerdict(const QString& text);
   void showStudyVerdict();
   void updateStale();
+  /// The worst member of the study shown, its varied values rounded as the panel prints them;
+  /// none while a main run is active or without a (finished) study.
+  struct WorstCase {
+    Scenario scenario;
+    QString origin;  // the words "Open worst case" shows with it
+    QString label;   // "Worst case 17 of the rehearsal"
+  };
+  std::optional<WorstCase> worstCase() const;
   void openWorstCase();
   std::vector<PresetVariation> chosenVariations() const;
   bool chosenSpasmSeeds() const;
@@ -151,6 +162,7 @@ class RehearsePanel : public QWidget {
   QLabel* verdict_words_ = nullptr;
   QLabel* verdict_context_ = nullptr;
   QPushButton* worst_ = nullptr;
+  QPushButton* replay_ = nullptr;
   QLabel* worst_values_ = nullptr;  // the worst member's varied values
   QLabel* stale_note_ = nullptr;
   QWidget* results_host_ = nullptr;

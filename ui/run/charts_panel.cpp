@@ -149,10 +149,8 @@ ChartsPanel::ChartsPanel(std::vector<ChartSpec> charts, QWidget* parent) : QWidg
     LiveChart* chart = b.chart;
     connect(chart, &LiveChart::zoomRequested, this, &ChartsPanel::setManualRange);
     connect(chart, &LiveChart::resetViewRequested, this, [this] { setView(View::Whole); });
-    connect(chart, &LiveChart::hovered, this, &ChartsPanel::showReadout);
-    connect(chart, &LiveChart::hoverLeft, this, [this] {
-      for (const Built& c : charts_) c.chart->setCursorTime(std::nullopt);
-    });
+    connect(chart, &LiveChart::hovered, this, [this](double t_s) { hoverAt(t_s); });
+    connect(chart, &LiveChart::hoverLeft, this, [this] { hoverAt(std::nullopt); });
     const ChartId id = b.spec.id;
     connect(chart, &LiveChart::exportRequested, this,
             [this, id] { emit exportChartRequested(id); });

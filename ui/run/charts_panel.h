@@ -118,6 +118,10 @@ class ChartsPanel : public QWidget {
   const ChartSpec& specAt(int index) const { return charts_[static_cast<std::size_t>(index)].spec; }
   /// Shows the tab holding this chart when it shares its cell with the side widget.
   void showChart(ChartId id);
+  /// The shared cursor: a line at t on every chart and the readout of t; nullopt hides it. The
+  /// leg view's replay moves it; hovering a chart moves it too (and emits cursorMoved()).
+  void setCursorTime(std::optional<double> t_s);
+  std::optional<double> cursorTime() const { return cursor_t_s_; }
   /// Points currently given to the main-run series of a chart (tests, checks).
   int mainPointCount(ChartId id) const;
   int overlayPointCount(ChartId id, int overlay) const;
@@ -128,6 +132,8 @@ class ChartsPanel : public QWidget {
   void viewChanged(kjosim::ui::ChartsPanel::View view);
   void exportChartRequested(kjosim::ui::ChartId id);
   void windowChanged(double window_s);
+  /// The pointer hovers a chart at t (the leg view shows the pose there); nullopt: it left.
+  void cursorMoved(std::optional<double> t_s);
 
  private:
   struct Line {
@@ -159,6 +165,7 @@ class ChartsPanel : public QWidget {
   bool lineVisible(const Line& line) const;
   void applyCurrentLimit();
   void showReadout(double t_s);
+  void hoverAt(std::optional<double> t_s);  // a chart's hover: the cursor, then cursorMoved()
   void setManualRange(double t0_s, double t1_s);
   std::pair<double, double> xRange() const;
   double dataEnd_s() const;
@@ -166,6 +173,7 @@ class ChartsPanel : public QWidget {
   void refreshLegends();
   std::vector<Built> charts_;
   std::optional<double> stop_s_;
+  std::optional<double> cursor_t_s_;
   // The side widget's tabs, when it shares a chart's cell (else all null).
   QWidget* shared_cell_ = nullptr;
   QTabBar* shared_tabs_ = nullptr;

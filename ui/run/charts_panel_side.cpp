@@ -1,4 +1,5 @@
-// ChartsPanel: where the side widget (the live metrics) goes in the grid the chart table built.
+// ChartsPanel: where the side widget (the live metrics) goes in the grid the chart table built,
+// and the cursor the charts share with the leg view.
 #include <QGridLayout>
 #include <QScrollArea>
 #include <QStackedLayout>
@@ -66,6 +67,20 @@ void ChartsPanel::showChart(ChartId id) {
   if (!shared_pages_) return;
   const int tab = shared_pages_->indexOf(charts_[indexOf(id)].frame);
   if (tab >= 0) shared_tabs_->setCurrentIndex(tab);
+}
+
+void ChartsPanel::setCursorTime(std::optional<double> t_s) {
+  cursor_t_s_ = t_s;
+  if (t_s) {
+    showReadout(*t_s);
+  } else {
+    for (const Built& c : charts_) c.chart->setCursorTime(std::nullopt);
+  }
+}
+
+void ChartsPanel::hoverAt(std::optional<double> t_s) {
+  setCursorTime(t_s);
+  emit cursorMoved(t_s);
 }
 
 }  // namespace kjosim::ui

@@ -35,7 +35,11 @@ void RunHistory::clear() {
 }
 
 void RunHistory::append(const Sample& sample) {
-  const Row row{sample.t_s, toChannels(sample)};
+  appendValues(sample.t_s, toChannels(sample));
+}
+
+void RunHistory::appendValues(double t_s, const ChannelValues& values) {
+  const Row row{t_s, values};
   if (rows_ == 0) start_t_s_ = row.t_s;
   end_t_s_ = row.t_s;
   ++rows_;

@@ -32,6 +32,8 @@ class RunHistory {
   explicit RunHistory(std::size_t recent_rows = kDefaultRecentRows);
 
   void append(const Sample& row);
+  /// A row given as channel values in display units (a recorded CSV read back for replay).
+  void appendValues(double t_s, const ChannelValues& values);
   /// Allocates the full-rate store for `rows` rows (at most its capacity) now, so that a run
   /// never waits on a reallocation (and its page faults) in mid-flight.
   void reserve(std::size_t rows);

@@ -154,9 +154,9 @@ QLabel* JobPage::addStaleNote(const QString& name) {
   return note;
 }
 
-QLabel* JobPage::addActionRow(QPushButton* button) {
+QLabel* JobPage::addActionRow(std::initializer_list<QPushButton*> buttons) {
   auto* row = new QHBoxLayout();
-  row->addWidget(button, 0, Qt::AlignTop);
+  for (QPushButton* button : buttons) row->addWidget(button, 0, Qt::AlignTop);
   QLabel* note = wrappedLabel(page_, "hint");
   row->addWidget(note, 1);
   layout_->addLayout(row);

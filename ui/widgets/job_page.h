@@ -73,7 +73,9 @@ class JobPage {
   /// The stale mark (dark yellow, bold, wrapped), hidden.
   QLabel* addStaleNote(const QString& name);
   /// What the result offers: a button and its note (hint words, wrapped) beside it.
-  QLabel* addActionRow(QPushButton* button);
+  QLabel* addActionRow(QPushButton* button) { return addActionRow({button}); }
+  /// The same with several buttons side by side, in this order.
+  QLabel* addActionRow(std::initializer_list<QPushButton*> buttons);
 
   /// These spin boxes and drop-downs take the wheel only once they have the focus: a wheel
   /// turned to scroll the page over one scrolls the page (it changed a budget on the way).
