@@ -68,6 +68,9 @@ add_library(kjosim_ui STATIC
   widgets/worker_mailbox.h
   widgets/job_page.h
   run/change_marks.h
+  leg/leg_scene.h
+  leg/leg_painter.h
+  leg/leg_view.h
   widgets/chart_events.cpp
   widgets/chart_legend.cpp
   run/chart_table.cpp
@@ -138,6 +141,9 @@ add_library(kjosim_ui STATIC
   run/verdict_banner.cpp
   window/window_chrome.cpp
   widgets/worker_mailbox.cpp
+  leg/leg_scene.cpp
+  leg/leg_painter.cpp
+  leg/leg_view.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
 )
 set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)
