@@ -30,6 +30,7 @@ add_library(kjosim_ui STATIC
   run/recovery_bar.h
   report/report.h
   report/report_painter.h
+  report/report_poses.h
   rehearse/rehearse_fields.h
   rehearse/rehearse_panel.h
   window/export_report.h
@@ -104,6 +105,7 @@ add_library(kjosim_ui STATIC
   report/report.cpp
   report/report_version.cpp
   report/report_painter.cpp
+  report/report_poses.cpp
   report/report_sections.cpp
   report/report_sections.h
   rehearse/rehearse_fields.cpp

@@ -41,6 +41,7 @@ add_executable(kjosim_ui_tests
   report_test.cpp
   report_sections_test.cpp
   report_words_test.cpp
+  report_poses_test.cpp
   tune_panel_test.cpp
   long_session_ui_test.cpp
   device_preset_ui_test.cpp

@@ -287,16 +287,19 @@ void drawStops(QPainter& p, const LegLayout& layout, const LegScene& scene, cons
                   hit ? std::max(4.0, 0.016 * s) : 2.0, Qt::SolidLine, Qt::FlatCap));
     p.drawLine(layout.toPixel({r0 * d.x_m, r0 * d.y_m}), layout.toPixel({r1 * d.x_m, r1 * d.y_m}));
     const QString deg = QString::number(std::lround(th * kRadToDeg)) + QString::fromUtf8("°");
-    const double rl = r1 + 0.06 * scene.leg.shank_m;
     QFont f = p.font();
     f.setBold(hit);
     p.setFont(f);
-    // 0° above its tick (the shank lies on it at the stop), 120° beyond its tick's end.
-    const QPointF at =
-        i == 0 ? layout.toPixel({b.range_r, 0.0}) - QPointF(0, QFontMetricsF(f).height())
-               : layout.toPixel({rl * d.x_m, rl * d.y_m});
-    drawLabel(p, at, hit ? "stop " + deg : deg, hit ? palette::kVermillion : QColor(70, 70, 70),
-              layout.rect());
+    const QString text = hit ? "stop " + deg : deg;
+    // 0° above its tick (the shank lies on it at the stop); the other beyond its tick's end, by
+    // half the label's extent along the tick.
+    const QFontMetricsF fm(f);
+    const QPointF u(d.x_m, -d.y_m);  // the tick's direction on screen
+    const double reach =
+        0.5 * (fm.horizontalAdvance(text) * std::abs(u.x()) + fm.height() * std::abs(u.y())) + 3.0;
+    const QPointF at = i == 0 ? layout.toPixel({b.range_r, 0.0}) - QPointF(0, fm.height())
+                              : layout.toPixel({r1 * d.x_m, r1 * d.y_m}) + reach * u;
+    drawLabel(p, at, text, hit ? palette::kVermillion : QColor(70, 70, 70), layout.rect());
     f.setBold(false);
     p.setFont(f);
   }

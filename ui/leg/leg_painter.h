@@ -87,7 +87,7 @@ struct LegFigure {
   QPointF knee_px, ankle_px, toe_px;
   std::optional<QPointF> ghost_ankle_px;
   LegArcArrow motor;            // km i: |i| / i_max of kFullSweep_rad, calm blue to vermillion
-  LegArcArrow human;            // τk, on the same scale (km i_max is a full sweep)
+  LegArcArrow human;            // τk, the same scale (km i_max a full sweep), at least 25°
   bool external_shown = false;  // τext at the ankle, tangential, tail at the ankle
   QPointF external_tail_px, external_head_px;
   std::optional<QPointF> drag_pointer_px;

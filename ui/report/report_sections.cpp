@@ -1,6 +1,6 @@
 // What each section of the clinic report shows, from the same code as the window: the verdict
 // banner's words, the labels of the forms, the law table, the chart table through ChartsPanel,
-// the trajectory preview and metricRows().
+// the trajectory preview, the leg view's painter (the pose strip) and metricRows().
 #include "ui/report/report_sections.h"
 
 #include <QAbstractAxis>
@@ -17,6 +17,7 @@
 #include "engine/io/io.h"
 #include "engine/model/trajectory.h"
 #include "engine/schema/schema.h"
+#include "ui/report/report_poses.h"
 #include "ui/run/charts_panel.h"
 #include "ui/run/compare.h"
 #include "ui/run/metrics_panel.h"
@@ -209,6 +210,7 @@ void ReportContent::draw(ReportPainter& page) {
   exercise(page);
   controller(page);
   charts(page);
+  poses(page);
   metrics(page);
   comparisons(page);
   for (const ReportSection& s : in_.extra_sections) {
@@ -395,6 +397,11 @@ void ReportContent::charts(ReportPainter& page) {
     charts_->redraw(false);  // decimated to this plot width
     page.drawWidget(frame, kChartHeight_mm);
   }
+}
+
+void ReportContent::poses(ReportPainter& page) {
+  page.heading("Poses at the moments that matter", 70.0);
+  drawPoseStrip(page, in_.scenario, *in_.run);
 }
 
 void ReportContent::metrics(ReportPainter& page) {

@@ -36,6 +36,7 @@ class ReportContent {
   void exercise(ReportPainter& page);
   void controller(ReportPainter& page);
   void charts(ReportPainter& page);
+  void poses(ReportPainter& page);
   void metrics(ReportPainter& page);
   void comparisons(ReportPainter& page);
   void appendix(ReportPainter& page);
