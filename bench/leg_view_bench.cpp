@@ -76,8 +76,9 @@ int main(int argc, char** argv) {
     view.setScene(scene);
     view.resize(size);
     ui::LegPaintOptions options;
-    options.font = view.font();
-    options.font.setPointSizeF(std::max(9.0, options.font.pointSizeF()));
+    QFont font = view.font();
+    font.setPointSizeF(std::max(9.0, font.pointSizeF()));
+    options.setFont(font);
     const ui::LegLayout layout(scene, QRectF(QPointF(0, 0), QSizeF(size)), options.font);
     for (int path = 0; path < 2; ++path) {
       std::vector<double> ms;
@@ -132,8 +133,9 @@ int main(int argc, char** argv) {
       for (const Shot& s : shots) {
         QImage image(size, QImage::Format_ARGB32_Premultiplied);
         ui::LegPaintOptions options;
-        options.font = QApplication::font();
-        options.font.setPointSizeF(std::max(9.0, options.font.pointSizeF()));
+        QFont font = QApplication::font();
+        font.setPointSizeF(std::max(9.0, font.pointSizeF()));
+        options.setFont(font);
         options.drag_pointer_m = s.drag;
         QPainter p(&image);
         ui::paintLeg(p, ui::LegLayout(scene, QRectF(QPointF(0, 0), QSizeF(size)), options.font),

@@ -247,6 +247,12 @@ TEST_CASE("the words of a pose", "[leg]") {
   CHECK(t.current == QString::fromUtf8("i −8.0 A, 100 % of i_max — at the limit"));
   CHECK(t.human == QString::fromUtf8("τk 2.5 N·m"));
   CHECK(t.external == QString::fromUtf8("τext −5.0 N·m"));
+  CHECK(t.stops[0] == QString::fromUtf8("0°"));
+  CHECK(t.stops[1] == QString::fromUtf8("120°"));
+  pose.theta_rad = scene.theta_max_rad + 0.01;
+  pose.stop_contact = true;
+  CHECK(legTexts(scene, pose).stops[1] == QString::fromUtf8("stop 120°"));
+  CHECK(legTexts(scene, pose).stops[0] == QString::fromUtf8("0°"));
   pose.drive_off = true;
   pose.current_A = 0.0;
   CHECK(legTexts(scene, pose).current == "Drive off (emergency stop)");

@@ -259,7 +259,7 @@ void drawRanges(QPainter& p, const LegLayout& layout, const LegScene& scene, con
 }
 
 void drawStops(QPainter& p, const LegLayout& layout, const LegScene& scene, const LegFigure& fig,
-               const Body& b) {
+               const Body& b, const LegTexts& texts, const LegPaintOptions& options) {
   const double s = layout.pixelsPerMetre();
   for (int i = 0; i < 2; ++i) {
     const double th = i == 0 ? scene.theta_min_rad : scene.theta_max_rad;
@@ -286,11 +286,9 @@ void drawStops(QPainter& p, const LegLayout& layout, const LegScene& scene, cons
     p.setPen(QPen(hit ? palette::kVermillion : QColor(90, 90, 90),
                   hit ? std::max(4.0, 0.016 * s) : 2.0, Qt::SolidLine, Qt::FlatCap));
     p.drawLine(layout.toPixel({r0 * d.x_m, r0 * d.y_m}), layout.toPixel({r1 * d.x_m, r1 * d.y_m}));
-    const QString deg = QString::number(std::lround(th * kRadToDeg)) + QString::fromUtf8("°");
-    QFont f = p.font();
-    f.setBold(hit);
+    const QFont& f = hit ? options.bold : options.font;
     p.setFont(f);
-    const QString text = hit ? "stop " + deg : deg;
+    const QString& text = texts.stops[i];
     // 0° above its tick (the shank lies on it at the stop); the other beyond its tick's end, by
     // half the label's extent along the tick.
     const QFontMetricsF fm(f);
@@ -300,12 +298,23 @@ void drawStops(QPainter& p, const LegLayout& layout, const LegScene& scene, cons
     const QPointF at = i == 0 ? layout.toPixel({b.range_r, 0.0}) - QPointF(0, fm.height())
                               : layout.toPixel({r1 * d.x_m, r1 * d.y_m}) + reach * u;
     drawLabel(p, at, text, hit ? palette::kVermillion : QColor(70, 70, 70), layout.rect());
-    f.setBold(false);
-    p.setFont(f);
   }
+  p.setFont(options.font);
+}
+
+/// The stop in contact: 0 the extension stop, 1 the flexion stop, -1 none.
+int stopInContact(const LegScene& scene, const LegPose& pose) {
+  if (!pose.stop_contact) return -1;
+  return pose.theta_rad < 0.5 * (scene.theta_min_rad + scene.theta_max_rad) ? 0 : 1;
 }
 
 }  // namespace
+
+void LegPaintOptions::setFont(const QFont& f) {
+  font = f;
+  bold = f;
+  bold.setBold(true);
+}
 
 QColor currentColour(double fraction) {
   if (fraction >= 0.98) return palette::kVermillion;
@@ -339,6 +348,13 @@ LegTexts legTexts(const LegScene& scene, const LegPose& pose) {
     t.human = QString::fromUtf8("τk %1 N·m").arg(signedNumber(pose.human_torque_Nm, 1));
   if (std::abs(pose.external_torque_Nm) >= kShownTorque_Nm)
     t.external = QString::fromUtf8("τext %1 N·m").arg(signedNumber(pose.external_torque_Nm, 1));
+  const int hit = stopInContact(scene, pose);
+  for (int i = 0; i < 2; ++i) {
+    const double th = i == 0 ? scene.theta_min_rad : scene.theta_max_rad;
+    t.stops[i] =
+        QString::fromUtf8("%1%2°").arg(hit == i ? "stop " : "").arg(std::lround(th * kRadToDeg));
+  }
+  t.ghost = QString::fromUtf8("θd");
   return t;
 }
 
@@ -398,8 +414,7 @@ LegFigure legFigure(const LegLayout& layout, const LegScene& scene, const LegPos
     const SagittalPoint d = shankDirection(th);
     f.stop_mark_px[i] = layout.toPixel({b.range_r * d.x_m, b.range_r * d.y_m});
   }
-  if (pose.stop_contact)
-    f.stop_hit = pose.theta_rad < 0.5 * (scene.theta_min_rad + scene.theta_max_rad) ? 0 : 1;
+  f.stop_hit = stopInContact(scene, pose);
   if (options.drag_pointer_m) f.drag_pointer_px = layout.toPixel(*options.drag_pointer_m);
   return f;
 }
@@ -468,7 +483,7 @@ void paintLegPose(QPainter& p, const LegLayout& layout, const LegScene& scene, c
   p.setPen(Qt::NoPen);
   p.drawEllipse(fig.knee_px, kr, kr);  // the knee joins thigh and shank
   drawOrthosis(p, layout, scene.leg, b, pose.theta_rad, pose.drive_off);
-  drawStops(p, layout, scene, fig, b);
+  drawStops(p, layout, scene, fig, b, texts, options);
   drawArcArrow(p, layout, fig.human, fig.stroke_px);
   drawArcArrow(p, layout, fig.motor, fig.stroke_px);
 
@@ -494,7 +509,7 @@ void paintLegPose(QPainter& p, const LegLayout& layout, const LegScene& scene, c
       std::abs(*pose.theta_d_rad - pose.theta_rad) > 6.0 / kRadToDeg) {
     const QPointF out = *fig.ghost_ankle_px - fig.knee_px;
     const double len = std::hypot(out.x(), out.y());
-    drawLabel(p, *fig.ghost_ankle_px + out / std::max(1.0, len) * 14.0, QString::fromUtf8("θd"),
+    drawLabel(p, *fig.ghost_ankle_px + out / std::max(1.0, len) * 14.0, texts.ghost,
               QColor(60, 60, 60), layout.rect());
   }
 
@@ -509,9 +524,7 @@ void paintLegPose(QPainter& p, const LegLayout& layout, const LegScene& scene, c
     p.drawText(line1, Qt::AlignRight | Qt::AlignVCenter, texts.human);
   }
   const double frac = scene.i_max_A > 0.0 ? std::abs(pose.current_A) / scene.i_max_A : 0.0;
-  QFont strong = options.font;
-  strong.setBold(pose.drive_off || frac >= 0.70);
-  p.setFont(strong);
+  p.setFont(pose.drive_off || frac >= 0.70 ? options.bold : options.font);
   p.setPen(pose.drive_off || frac >= 0.98 ? palette::kVermillion : QColor(Qt::black));
   p.drawText(line2, Qt::AlignLeft | Qt::AlignVCenter, texts.current);
   p.restore();

@@ -35,11 +35,16 @@ struct LegTexts {
   QString current;   // "i 3.2 A, 40 % of i_max", or "Drive off (emergency stop)"
   QString human;     // "τk 2.1 N·m" ("" when τk is 0 at two decimals)
   QString external;  // "τext 5.0 N·m" ("" when τext is 0 at two decimals)
+  QString stops[2];  // "0°", "120°"; "stop 120°" for the stop in contact
+  QString ghost;     // "θd", beside the ghost's ankle
 };
 LegTexts legTexts(const LegScene& scene, const LegPose& pose);
 
 struct LegPaintOptions {
+  /// Sets font and its bold twin (made once here, not in every paint).
+  void setFont(const QFont& f);
   QFont font;  // every word's font (the layout's text band is two of its lines)
+  QFont bold;  // the same, bold: a stop in contact, a high current, the drive off
   /// While dragging: the pointer in the sagittal frame, drawn with the spring line to the ankle.
   std::optional<SagittalPoint> drag_pointer_m;
   /// The pose's words made earlier (legTexts()); nullptr: paintLeg() makes them.

@@ -65,7 +65,7 @@ void LegView::relayout() const {
   ensurePolished();  // the style sheet's font, which sets the text band
   QFont f = font();
   f.setPointSizeF(std::max(9.0, f.pointSizeF()));  // readable in the small chart cell
-  options_.font = f;
+  options_.setFont(f);
   layout_ = LegLayout(scene_, QRectF(rect()), f);
   background_ = QImage();  // made again by the next paint, at the device's pixel ratio
 }

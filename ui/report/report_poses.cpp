@@ -111,7 +111,7 @@ void drawPoseStrip(ReportPainter& page, const Scenario& scenario, const ReportRu
       8.0);
   const LegScene scene = legScene(scenario);
   LegPaintOptions options;
-  options.font = page.font(7.0);
+  options.setFont(page.font(7.0));
   const double gap = page.mm(3.0);
   const double cell_w = (page.contentWidth() - (kPerRow - 1) * gap) / kPerRow;
   const double cell_h = page.mm(kCellHeight_mm), caption_h = page.mm(kCaptionHeight_mm);
