@@ -164,10 +164,18 @@ TEST_CASE("a press on the drawn shank starts a drag, a press beside it does noth
   QTest::keyClick(&s.view, Qt::Key_Escape);
   CHECK(released == 2);
   CHECK(!s.view.dragging());
+  // The pointer leaving the view lets go.
+  QTest::mousePress(&s.view, Qt::LeftButton, {}, on_shank);
+  CHECK(s.view.dragging());
+  QTest::mouseMove(&s.view, QPoint(s.view.width() + 20, on_shank.y()));
+  CHECK(released == 3);
+  CHECK(!s.view.dragging());
+  QTest::mouseRelease(&s.view, Qt::LeftButton, {}, QPoint(s.view.width() + 20, on_shank.y()));
+  CHECK(released == 3);  // once
   // Touch switched off mid-drag lets go as well.
   QTest::mousePress(&s.view, Qt::LeftButton, {}, on_shank);
   s.view.setTouchEnabled(false);
-  CHECK(released == 3);
+  CHECK(released == 4);
 }
 
 TEST_CASE("hovering the shank offers the hand and says what a drag does", "[leg]") {
