@@ -30,6 +30,7 @@ add_library(kjosim_ui STATIC
   run/recovery_bar.h
   report/report.h
   report/report_painter.h
+  report/report_poses.h
   rehearse/rehearse_fields.h
   rehearse/rehearse_panel.h
   window/export_report.h
@@ -68,6 +69,9 @@ add_library(kjosim_ui STATIC
   widgets/worker_mailbox.h
   widgets/job_page.h
   run/change_marks.h
+  leg/leg_scene.h
+  leg/leg_painter.h
+  leg/leg_view.h
   leg/replay.h
   widgets/chart_events.cpp
   widgets/chart_legend.cpp
@@ -103,6 +107,7 @@ add_library(kjosim_ui STATIC
   report/report.cpp
   report/report_version.cpp
   report/report_painter.cpp
+  report/report_poses.cpp
   report/report_sections.cpp
   report/report_sections.h
   rehearse/rehearse_fields.cpp
@@ -140,6 +145,9 @@ add_library(kjosim_ui STATIC
   run/verdict_banner.cpp
   window/window_chrome.cpp
   widgets/worker_mailbox.cpp
+  leg/leg_scene.cpp
+  leg/leg_painter.cpp
+  leg/leg_view.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
 )
 set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)
