@@ -8,6 +8,7 @@ add_library(kjosim_engine
   control/controller_changes.cpp
   control/scenario_fields.cpp
   control/fractional.cpp
+  model/external_torque.cpp
   model/human_torque.cpp
   model/leg_geometry.cpp
   io/file_io.cpp

@@ -140,13 +140,7 @@ FieldProblems checkControllerChanges(const std::vector<ControllerChange>& change
   for (std::size_t i = 0; i < changes.size(); ++i) {
     const ControllerChange& c = changes[i];
     const std::string where = "controller_changes[" + std::to_string(i) + "]";
-    if (!std::isfinite(c.t_s) || c.t_s < 0.0 || (!continuous && c.t_s > duration_s)) {
-      out.push_back({where,
-                     "t_s must be within the run, 0 to " +
-                         (continuous ? std::string("any time") : formatNumber(duration_s) + " s"),
-                     formatNumber(c.t_s) + " s"});
-      continue;
-    }
+    if (!checkRunTime(out, where, c.t_s, duration_s, continuous)) continue;
     if (i > 0) {
       const double before = changes[i - 1].t_s;
       if (c.t_s < before) {

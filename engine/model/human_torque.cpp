@@ -53,6 +53,11 @@ void visitFields(FieldVisitor& v, HumanTorqueData& d) {
            d.spastic_threshold_deg_s);
 }
 
+double spasmPulse_Nm(double amplitude_Nm, double duration_s, double age_s) {
+  const double x = std::sin(kPi * age_s / duration_s);
+  return amplitude_Nm * x * x;
+}
+
 HumanTorque::HumanTorque(const HumanTorqueData& data, double horizon_s)
     : data_(data),
       omega_s_(2.0 * kPi * data.frequency_Hz),
@@ -94,8 +99,7 @@ double HumanTorque::torque(double t, double /*theta_rad*/, double omega) const {
         --it;
         const double age = t - *it;
         if (age >= data_.spasm_duration_s) break;
-        const double x = std::sin(kPi * age / data_.spasm_duration_s);
-        tau += data_.spasm_amplitude_Nm * x * x;
+        tau += spasmPulse_Nm(data_.spasm_amplitude_Nm, data_.spasm_duration_s, age);
       }
       return tau;
     }

@@ -38,6 +38,11 @@ struct HumanTorqueData {
 
 void visitFields(FieldVisitor& v, HumanTorqueData& data);
 
+/// One spasm pulse age_s after its onset: amplitude_Nm sin^2(pi age_s / duration_s), N m, for age_s
+/// in [0, duration_s) (the caller checks the range). The one formula of the profile's pulses and
+/// of a spasm pressed during a run (external_torque.h).
+double spasmPulse_Nm(double amplitude_Nm, double duration_s, double age_s);
+
 class HumanTorque {
  public:
   /// horizon_s: how far ahead random spasm onsets are generated.

@@ -1,5 +1,6 @@
 #include "engine/schema/problem.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "engine/schema/schema.h"
@@ -24,6 +25,16 @@ std::string printableText(std::string_view text) {
     }
   }
   return out;
+}
+
+bool checkRunTime(FieldProblems& out, const std::string& path, double t_s, double duration_s,
+                  bool continuous) {
+  if (std::isfinite(t_s) && t_s >= 0.0 && (continuous || t_s <= duration_s)) return true;
+  out.push_back({path,
+                 "t_s must be within the run, 0 to " +
+                     (continuous ? std::string("any time") : formatNumber(duration_s) + " s"),
+                 formatNumber(t_s) + " s"});
+  return false;
 }
 
 std::string FieldProblem::message() const {

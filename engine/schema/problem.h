@@ -60,6 +60,12 @@ std::string joinProblems(const FieldProblems& problems, std::string_view separat
 /// the terminal or reorder a line. Idempotent: its output holds nothing it would escape.
 std::string printableText(std::string_view text);
 
+/// The rule of a scheduled row's time (controller_changes, external_torque): within the run,
+/// 0 <= t_s <= duration_s, any t_s >= 0 when continuous. True when t_s keeps it; else false, with
+/// the problem at `path` added to `out`.
+bool checkRunTime(FieldProblems& out, const std::string& path, double t_s, double duration_s,
+                  bool continuous);
+
 /// One validation problem of a file; str() is "file: where: what", through printableText().
 struct Problem {
   std::string file;

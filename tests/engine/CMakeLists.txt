@@ -7,6 +7,7 @@ set(KJOSIM_ENGINE_TESTS
   scenario_fields_test
   fractional_test
   human_torque_test
+  external_torque_test
   leg_geometry_test
   io_test
   file_io_test
