@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
              false,
              false,
              0.77 + 0.5 * std::sin(t - 0.01),  // theta_meas_rad: ideal sensing, = theta_rad
-             0.49 * std::cos(t)};              // omega_meas_rad_s
+             0.49 * std::cos(t),               // omega_meas_rad_s
+             0.0};                             // external_torque_Nm: no push
         rec.write(s);
       }
       rec.commit();

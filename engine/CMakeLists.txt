@@ -31,6 +31,7 @@ add_library(kjosim_engine
   study/schema_doc.cpp
   io/session_io.cpp
   run/simulator.cpp
+  run/simulator_external_torque.cpp
   study/study.cpp
   study/study_envelope.cpp
   study/study_runs.cpp

@@ -99,7 +99,8 @@ void appendCsvRowOf(std::string& out, const Sample& row, std::size_t regressor_s
 std::string csvHeader(std::size_t regressor_size);
 
 /// True for the header line (with its newline) of a run recording of a 4 or 5 column regressor,
-/// today's or the one before the measured columns theta_meas_rad, omega_meas_rad_s were added.
+/// today's or one of the generations before it: without tau_ext_Nm, and without the measured
+/// columns theta_meas_rad, omega_meas_rad_s too.
 bool isRunCsvHeader(const std::string& line);
 
 /// Appends one row of kSignals (with newline) to out.

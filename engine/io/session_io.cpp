@@ -1,5 +1,6 @@
 // Sessions: a profile (name, file or inline), a trajectory (file or inline), the controller, the
-// run settings and scheduled controller changes, read from and written to JSON.
+// run settings, scheduled controller changes and the external torque, read from and written to
+// JSON.
 #include <filesystem>
 #include <set>
 
@@ -11,19 +12,29 @@ namespace fs = std::filesystem;
 using namespace io_detail;
 
 namespace {
+/// Whether a session's list `key` is a list within its count cap (count_problem, "" within it);
+/// else the problem is added. Checked before a row is read: a hostile file is refused whole, fast.
+bool isListWithinCap(const Json& j, const char* key, const char* not_a_list,
+                     std::string count_problem, const std::string& file, Problems& problems) {
+  if (!j.is_array()) {
+    problems.push_back({file, key, not_a_list});
+    return false;
+  }
+  if (!count_problem.empty()) {
+    problems.push_back({file, key, std::move(count_problem)});
+    return false;
+  }
+  return true;
+}
+
 // `controller_changes`: [[t_s, "name", value], ...]; value is a number, or a token for
 // "switching". Shape problems here; names, ranges and times in checkControllerChanges().
 std::vector<ControllerChange> controllerChangesFromJson(const Json& j, const std::string& file,
                                                         Problems& problems) {
   std::vector<ControllerChange> out;
-  if (!j.is_array()) {
-    problems.push_back({file, "controller_changes", "must be a list of [t_s, name, value]"});
+  if (!isListWithinCap(j, "controller_changes", "must be a list of [t_s, name, value]",
+                       controllerChangeCountProblem(j.size()), file, problems))
     return out;
-  }
-  if (std::string too_many = controllerChangeCountProblem(j.size()); !too_many.empty()) {
-    problems.push_back({file, "controller_changes", std::move(too_many)});
-    return out;  // before reading them: refused whole, fast
-  }
   for (std::size_t i = 0; i < j.size(); ++i) {
     const Json& e = j[i];
     const std::string where = "controller_changes[" + std::to_string(i) + "]";
@@ -51,6 +62,50 @@ std::vector<ControllerChange> controllerChangesFromJson(const Json& j, const std
   }
   return out;
 }
+
+// `external_torque`: [[t_s, torque_Nm], ...]. Shape problems here; times and sizes in
+// checkExternalTorque().
+std::vector<ExternalTorqueRow> externalTorqueFromJson(const Json& j, const std::string& file,
+                                                      Problems& problems) {
+  std::vector<ExternalTorqueRow> out;
+  if (!isListWithinCap(j, "external_torque", "must be a list of [t_s, torque_Nm] rows",
+                       externalTorqueCountProblem(j.size()), file, problems))
+    return out;
+  out.reserve(j.size());
+  std::size_t refused = 0;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const Json& e = j[i];
+    if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number()) {
+      // A few named; a file of a million broken rows is not a million lines of messages.
+      if (++refused <= 10) {
+        problems.push_back(
+            {file, "external_torque[" + std::to_string(i) + "]",
+             "each row must be [t_s, torque_Nm], two numbers (got " + shortJson(e) + ")"});
+      }
+      continue;
+    }
+    out.push_back({e[0].get<double>(), e[1].get<double>()});
+  }
+  if (refused > 10) {
+    problems.push_back({file, "external_torque",
+                        std::to_string(refused - 10) + " more rows are not [t_s, torque_Nm]"});
+  }
+  return out;
+}
+
+/// The rows one a line ("    [t_s,torque_Nm],"): a pretty-printed row takes four lines, and a
+/// session must hold kMaxExternalTorqueRows within the readers' 10 MiB.
+std::string externalTorqueText(const std::vector<ExternalTorqueRow>& rows) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    out += i == 0 ? "\n    [" : ",\n    [";
+    out += Json(rows[i].t_s).dump();
+    out += ',';
+    out += Json(rows[i].torque_Nm).dump();
+    out += ']';
+  }
+  return out + "\n  ]";
+}
 }  // namespace
 
 std::optional<Scenario> parseSession(const std::string& text, const std::string& file,
@@ -61,9 +116,10 @@ std::optional<Scenario> parseSession(const std::string& text, const std::string&
   const fs::path base = fs::path(file).parent_path();
   Scenario sc;
   for (auto it = j->begin(); it != j->end(); ++it) {
-    static const std::set<std::string> known = {"kind",    "version",           "notes",
-                                                "profile", "trajectory",        "controller",
-                                                "run",     "controller_changes"};
+    static const std::set<std::string> known = {
+        "kind",           "version",    "notes", "profile",
+        "trajectory",     "controller", "run",   "controller_changes",
+        "external_torque"};
     if (!known.count(it.key())) problems.push_back({file, excerpt(it.key(), 60), "unknown field"});
   }
   // Profile: a bundled/user name, a path relative to the session, or an inline object.
@@ -115,6 +171,8 @@ std::optional<Scenario> parseSession(const std::string& text, const std::string&
   }
   if (auto c = j->find("controller_changes"); c != j->end())
     sc.controller_changes = controllerChangesFromJson(*c, file, problems);
+  if (auto e = j->find("external_torque"); e != j->end())
+    sc.external_torque = externalTorqueFromJson(*e, file, problems);
   if (problems.size() != before) return std::nullopt;
   for (const FieldProblem& p : checkScenario(sc)) problems.push_back(inFile(p, file, ""));
   if (problems.size() != before) return std::nullopt;
@@ -144,7 +202,12 @@ std::string sessionToJson(const Scenario& sc) {
     }
     j["controller_changes"] = std::move(changes);
   }
-  return j.dump(2) + "\n";
+  std::string text = j.dump(2);
+  if (!sc.external_torque.empty()) {  // last, absent when empty (older sessions keep their bytes)
+    text.erase(text.size() - 2);      // the object's "\n}"
+    text += ",\n  \"external_torque\": " + externalTorqueText(sc.external_torque) + "\n}";
+  }
+  return text + "\n";
 }
 
 }  // namespace kjosim

@@ -28,9 +28,10 @@ double Plant::humanTorque(double t, const PlantState& x) const {
   return human_ ? human_->torque(t, x.theta_rad, x.omega_rad_s) : 0.0;
 }
 
-PlantState Plant::derivatives(double t, const PlantState& x, double current_A) const {
-  return {x.omega_rad_s,
-          acceleration(t, x.theta_rad, x.omega_rad_s, std::cos(x.theta_rad), current_A)};
+PlantState Plant::derivatives(double t, const PlantState& x, double current_A,
+                              double external_torque_Nm) const {
+  return {x.omega_rad_s, acceleration(t, x.theta_rad, x.omega_rad_s, std::cos(x.theta_rad),
+                                      current_A, external_torque_Nm)};
 }
 
 PlantState Plant::rk4Step(double t, const PlantState& x, double i, double dt) const {
@@ -166,6 +167,22 @@ PlantState Plant::integrate(double t, const PlantState& x0, const double* i, dou
   // The same rounding as the held-current path: km i / J evaluated as (km i) / J.
   return integrateWith(
       t, x0, [i, km, inv_j](long long k) { return km * i[k] * inv_j; }, dt, substeps, cos0, sin0);
+}
+
+PlantState Plant::integrate(double t, const PlantState& x0, double i, double tau_ext, double dt,
+                            long long substeps, double cos0, double sin0) const {
+  const double motor = (params_.km_Nm_per_A * i + tau_ext) * inv_inertia_;
+  return integrateWith(
+      t, x0, [motor](long long) { return motor; }, dt, substeps, cos0, sin0);
+}
+
+PlantState Plant::integrate(double t, const PlantState& x0, const double* i, double tau_ext,
+                            double dt, long long substeps, double cos0, double sin0) const {
+  const double km = params_.km_Nm_per_A;
+  const double inv_j = inv_inertia_;
+  return integrateWith(
+      t, x0, [i, km, tau_ext, inv_j](long long k) { return (km * i[k] + tau_ext) * inv_j; }, dt,
+      substeps, cos0, sin0);
 }
 
 bool Plant::inContactWithStop(const PlantState& x) const {

@@ -1,6 +1,9 @@
 // Shank + orthosis plant (docs/model.md §1, paper Eq. 7-10):
 //
-//   J theta'' + B theta' - tau_g cos(theta) = km i + tau_k - A sgn(theta') + tau_stop
+//   J theta'' + B theta' - tau_g cos(theta) = km i + tau_k + tau_ext - A sgn(theta') + tau_stop
+//
+// tau_ext is the external torque of docs/model.md §10 (external_torque.h), held over a control
+// period; the integrators without it are the plant with tau_ext = 0, bit for bit as before it.
 //
 // theta = 0 full extension, pi/2 hanging, 2pi/3 maximum flexion. sgn is regularised as
 // tanh(omega / friction_smoothing). Outside [theta_min, theta_max] a unilateral spring-damper
@@ -41,8 +44,9 @@ class Plant {
   Plant(PlantParameters params, const HumanTorque* human_torque);
   const PlantParameters& params() const { return params_; }
 
-  /// d/dt [theta, omega] for a held current i_A at time t_s.
-  PlantState derivatives(double t_s, const PlantState& x, double current_A) const;
+  /// d/dt [theta, omega] for a held current i_A (and external torque, N m) at time t_s.
+  PlantState derivatives(double t_s, const PlantState& x, double current_A,
+                         double external_torque_Nm = 0.0) const;
 
   /// One classical RK4 step of length dt_s with the current held (zero-order hold).
   PlantState rk4Step(double t_s, const PlantState& x, double current_A, double dt_s) const;
@@ -67,6 +71,15 @@ class Plant {
   PlantState integrate(double t_s, const PlantState& x, const double* current_A, double dt_s,
                        long long substeps, double cos_theta, double sin_theta) const;
 
+  /// The two integrators above with an external torque tau_ext (N m) held over every substep
+  /// beside km i: the motor's term becomes (km i + tau_ext) / J. Called only with tau_ext != 0;
+  /// with 0 the simulation calls the ones above, so a run without a push keeps its bits.
+  PlantState integrate(double t_s, const PlantState& x, double current_A, double external_torque_Nm,
+                       double dt_s, long long substeps, double cos_theta, double sin_theta) const;
+  PlantState integrate(double t_s, const PlantState& x, const double* current_A,
+                       double external_torque_Nm, double dt_s, long long substeps, double cos_theta,
+                       double sin_theta) const;
+
   /// True when the state touches a stop (theta outside the free range).
   bool inContactWithStop(const PlantState& x) const;
 
@@ -74,12 +87,13 @@ class Plant {
 
  private:
   /// theta'' at state (theta, omega) with cos(theta) given (derivatives(), the reference form).
-  double acceleration(double t_s, double theta, double omega, double cos_theta,
-                      double current_A) const {
+  double acceleration(double t_s, double theta, double omega, double cos_theta, double current_A,
+                      double external_torque_Nm) const {
     const PlantParameters& p = params_;
     double torque = p.km_Nm_per_A * current_A - p.coulomb_Nm * smoothSign(omega) -
                     p.viscous_Nms_per_rad * omega + p.gravity_Nm * cos_theta;
     torque += extraTorque(t_s, theta, omega);
+    torque += external_torque_Nm;
     return torque * inv_inertia_;
   }
   /// tanh(omega / width) with the reciprocal precomputed (a division sat on the critical path).

@@ -43,6 +43,7 @@ enum class Signal : int {
   EmergencyStop,
   AngleMeasured,
   VelocityMeasured,
+  ExternalTorque,
 };
 
 /// What a row takes part in (SignalSpec::flags).
@@ -67,8 +68,8 @@ struct SignalSpec {
   /// has it.
   int regressor_column;
   /// The CSV header generation the column came with: 0 the first header, 1 the measured signals
-  /// (docs/model.md §9). A header without the columns of later generations is an older
-  /// recording, still accepted.
+  /// (docs/model.md §9), 2 the external torque (§10). A header without the columns of later
+  /// generations is an older recording, still accepted.
   int csv_generation;
 };
 
@@ -123,6 +124,9 @@ inline constexpr SignalSpec kSignals[] = {
      [](const Sample& r) { return r.theta_meas_rad; }, signals_detail::kCsvChart, 2, -1, 1},
     {Signal::VelocityMeasured, "omega_meas_rad_s", "rad/s", "θ̇m", "θ̇m measured", "°/s", signals_detail::kRadToDeg,
      [](const Sample& r) { return r.omega_meas_rad_s; }, signals_detail::kCsvChart, 1, -1, 1},
+    // The push on the knee beside τk (docs/model.md §10): a session's schedule and the live inputs.
+    {Signal::ExternalTorque, "tau_ext_Nm", "N·m", "τext", "τext push", "N·m", 1.0,
+     [](const Sample& r) { return r.external_torque_Nm; }, signals_detail::kCsvChart, 2, -1, 2},
 };
 // clang-format on
 

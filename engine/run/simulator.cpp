@@ -124,6 +124,7 @@ FieldProblems checkScenario(const Scenario& sc) {
               checkControllerChanges(sc.controller_changes, sc.controller, sc.profile, r.duration_s,
                                      r.continuous),
               "");
+  appendUnder(out, checkExternalTorque(sc.external_torque, r.duration_s, r.continuous), "");
   try {
     const auto tr = makeTrajectory(sc.trajectory);
     const double start_s = exerciseStart_s(r);
@@ -196,6 +197,7 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
   if (!sensingIsIdeal(pr.sensing) || !driveIsIdeal(pr.drive))
     device_ = std::make_unique<Device>(pr.sensing, pr.drive, h_, substeps_, state_);
   planned_steps_ = static_cast<long long>(std::llround(run.duration_s / h_)) + 1;
+  leg_ = legGeometry(pr);
   bound_.note = "not evaluated (a probe of the first steps)";
   // Start-up (docs/model.md §9.2): from the angle the device measures at t = 0 (the sensors
   // exist by now), the approach, then the exercise; with start = paper the exercise itself.
@@ -220,6 +222,10 @@ ReachingTimeBound Simulation::boundFromFirstSteps(const Scenario& scenario) {
       std::remove_if(changes.begin(), changes.end(),
                      [&](const ControllerChange& c) { return c.t_s > first.run.duration_s; }),
       changes.end());
+  auto& pushes = first.external_torque;
+  pushes.erase(std::upper_bound(pushes.begin(), pushes.end(), first.run.duration_s,
+                                [](double t, const ExternalTorqueRow& r) { return t < r.t_s; }),
+               pushes.end());
   const ControllerParams& cp = scenario.controller;
   const ReachingBoundUse& use = controlLaw(cp.type).reaching_bound;  // the law says how it applies
   ReachingTimeBound b;
@@ -349,10 +355,18 @@ bool Simulation::advance() {
   const double t = sample_.t_s;
   const double dt_s = h_ / static_cast<double>(substeps_);
   const double* lagged_A = device_ ? device_->substepCurrents() : nullptr;  // per substep
-  state_ = lagged_A
-               ? plant_->integrate(t, state_, lagged_A, dt_s, substeps_, cos_theta_, sin_theta_)
-               : plant_->integrate(t, state_, sample_.current_A, dt_s, substeps_, cos_theta_,
-                                   sin_theta_);
+  const double tau_ext = sample_.external_torque_Nm;
+  if (tau_ext == 0.0) {  // the plant without a push, bit for bit as before tau_ext existed
+    state_ = lagged_A
+                 ? plant_->integrate(t, state_, lagged_A, dt_s, substeps_, cos_theta_, sin_theta_)
+                 : plant_->integrate(t, state_, sample_.current_A, dt_s, substeps_, cos_theta_,
+                                     sin_theta_);
+  } else {
+    state_ = lagged_A ? plant_->integrate(t, state_, lagged_A, tau_ext, dt_s, substeps_, cos_theta_,
+                                          sin_theta_)
+                      : plant_->integrate(t, state_, sample_.current_A, tau_ext, dt_s, substeps_,
+                                          cos_theta_, sin_theta_);
+  }
   ++n_;
   const double t_next = timeOf(n_);
   if (!std::isfinite(state_.theta_rad) || std::fabs(state_.theta_rad) > kMaxAbsTheta_rad) {
@@ -413,6 +427,9 @@ bool Simulation::computeRow(bool drive_off) {
       return fail(psiSignal(static_cast<std::size_t>(j)).column, psi_next(j), kMaxAbsPsi);
     }
   }
+  // The hand does not let go when the drive stops: the stop row's tau_ext is computed as any
+  // other's (docs/model.md §10).
+  row.external_torque_Nm = externalTorqueAt(t, ref);
   const double i_max = scenario_.profile.drive.i_max_A;
   const double current = drive_off ? 0.0
                          : device_

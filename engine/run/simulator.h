@@ -18,6 +18,7 @@
 #include "engine/control/controller_changes.h"
 #include "engine/model/approach.h"
 #include "engine/model/device.h"
+#include "engine/model/external_torque.h"
 #include "engine/model/human_torque.h"
 #include "engine/model/plant.h"
 #include "engine/model/profile.h"
@@ -62,11 +63,16 @@ struct Scenario {
   RunSettings run;
   /// Changes applied during the run, in time order (see controller_changes.h); empty: none.
   std::vector<ControllerChange> controller_changes;
+  /// The external torque's schedule (external_torque.h: zero-order hold, times strictly
+  /// increasing); empty: none. (The initializer lets a brace-initialised Scenario that names
+  /// the fields before it leave this one empty without a warning.)
+  std::vector<ExternalTorqueRow> external_torque = {};
 };
 
 /// Cross-checks of a scenario: trajectory limits for this profile over the run, parameter
 /// combinations. One FieldProblem per broken rule, paths from the scenario's root
-/// ("profile.patient.body_mass_kg", "run.duration_s", "controller_changes[1]", "trajectory").
+/// ("profile.patient.body_mass_kg", "run.duration_s", "controller_changes[1]",
+/// "external_torque[0]", "trajectory").
 /// Empty when the scenario may run.
 FieldProblems checkScenario(const Scenario& scenario);
 
@@ -119,6 +125,9 @@ struct Sample {
   // profile's sensing is ideal. error_rad above is always the true error theta_d - theta.
   double theta_meas_rad;
   double omega_meas_rad_s;
+  // tau_ext of row n (docs/model.md §10): the schedule's row in force plus the live inputs at
+  // t_n, clipped to +-kMaxExternalTorque_Nm, held over the control period from t_n.
+  double external_torque_Nm;
 };
 
 /// Why a run stopped early.
@@ -172,6 +181,29 @@ class Simulation {
   /// it. A session with these as `controller_changes` reproduces this run.
   const std::vector<ControllerChange>& appliedChanges() const { return applied_changes_; }
 
+  /// Live external torque (docs/model.md §10), called between steps by the thread that steps the
+  /// run: each acts from the next row on, its torque computed at every row from the state there,
+  /// and added to the scheduled one. The drag: the pointer in the sagittal frame of
+  /// leg_geometry.h, nullopt (or a point that is not finite) releases it.
+  void setDragPointer(std::optional<SagittalPoint> pointer_m);
+  /// A spasm of the profile's shape (spasmPulseTorque_Nm) starting at the next row; presses
+  /// while others are still running add up (at most kMaxLiveSpasms at once; more are ignored).
+  void startSpasm(bool flexor);
+  /// Patient resists / helps with |size_Nm| while held; Effort::None lets go.
+  void setEffort(Effort effort, double size_Nm);
+  /// The drag's spring (defaults otherwise); one with a value that is not finite or < 0 is
+  /// ignored.
+  void setDragSpring(const DragSpring& spring);
+  /// The tau_ext each row used, as rows {t_n, tau}: a row only when the value changes from the
+  /// row before (a first row only when the first value is not 0; a release records its 0). A
+  /// scenario with these as `external_torque` and no live input reproduces this run bit for bit.
+  const std::vector<ExternalTorqueRow>& appliedExternalTorque() const { return applied_torque_; }
+  /// True once the live inputs were released because the record would pass
+  /// kMaxExternalTorqueRows (with room kept for the schedule's rows still to come and the
+  /// release's row): the live setters are ignored from then on; the schedule still applies.
+  bool externalTorqueRecordFull() const { return live_refused_; }
+  static constexpr std::size_t kMaxLiveSpasms = 8;
+
   const Scenario& scenario() const { return scenario_; }
   const PlantParameters& plant() const { return derived_; }
   std::size_t regressorSize() const { return controller_->regressorSize(); }
@@ -186,6 +218,12 @@ class Simulation {
   /// Returns false and sets fault_ when the row cannot be computed.
   bool computeRow(bool drive_off);
   void applyScheduledChanges(double t_s);
+  /// Row n's tau_ext at t_s (the schedule's row in force plus the live inputs at the state and
+  /// reference there, clipped), recorded in applied_torque_ when it changes.
+  double externalTorqueAt(double t_s, const Reference& ref);
+  bool liveInputActive() const {
+    return drag_pointer_.has_value() || !spasm_starts_.empty() || effort_ != Effort::None;
+  }
   /// applyControllerChanges() without the cap (the scheduled ones, counted at the start).
   std::string applyChanges(const std::vector<ControllerChange>& changes);
   /// The knee angle the device measures at t = 0, which the approach starts from: the one place
@@ -211,6 +249,23 @@ class Simulation {
   std::size_t next_scheduled_ = 0;  // index into scenario_.controller_changes
   std::vector<ControllerChange> applied_changes_;
   bool stopped_ = false;
+  // External torque (docs/model.md §10).
+  std::size_t next_torque_row_ = 0;  // index into scenario_.external_torque
+  double scheduled_torque_Nm_ = 0.0;
+  std::vector<ExternalTorqueRow> applied_torque_;
+  double recorded_torque_Nm_ = 0.0;  // the value of the last row of applied_torque_, or 0
+  LegGeometry leg_;
+  DragSpring drag_spring_;
+  std::optional<SagittalPoint> drag_pointer_;
+  struct LiveSpasm {
+    double start_s;
+    bool flexor;
+  };
+  std::vector<LiveSpasm> spasm_starts_;
+  Effort effort_ = Effort::None;
+  double effort_size_Nm_ = 0.0;
+  double effort_direction_ = 1.0;  // effortTorque_Nm's held sign
+  bool live_refused_ = false;
   double cos_theta_ = 1.0, sin_theta_ = 0.0;  // of the state at the last computed row
   Eigen::VectorXd stop_psi_;  // psi_hat in force at the stop row (the controller is off after it)
 

@@ -4,6 +4,7 @@
 
 #include "engine/control/controller_changes.h"
 #include "engine/io/io.h"
+#include "engine/model/external_torque.h"
 #include "engine/study/study.h"
 
 namespace kjosim {
@@ -122,7 +123,8 @@ std::string schemaMarkdown() {
   appendTable<TrajectorySpec>(out, "\n## Trajectory (`\"kind\": \"trajectory\"`)");
   out +=
       "\n## Session (`\"kind\": \"session\"`): `profile` (name, path or object), "
-      "`trajectory` (path or object), `controller`, `run`, `controller_changes`\n\n"
+      "`trajectory` (path or object), `controller`, `run`, `controller_changes`, "
+      "`external_torque`\n\n"
       "Paths inside files are read relative to the folder of the file that holds them, never "
       "of the folder the program runs in: a session's `profile` given as a path (it holds a "
       "`/` or ends in `.json`; otherwise it names a bundled or own profile) and its "
@@ -146,6 +148,22 @@ std::string schemaMarkdown() {
       std::to_string(kMaxControllerChanges) +
       " changes (a clinician's hand changes in a session are far fewer; more is refused at "
       "load, and a live change in the GUI that would pass it is refused with the reason).\n";
+  out +=
+      "\n### external_torque\n\nOptional list of external torques on the knee during the run, "
+      "`[[t_s, torque_Nm], ...]`, e.g. `[[2.5, 8], [3.1, 0]]`: a push of 8 N m towards flexion "
+      "(+ flexes, - extends) from 2.5 s to 3.1 s, added to the plant beside the patient's own "
+      "torque ([model.md](model.md) §10). Zero-order hold: each row holds from the first control "
+      "instant t_n = n dt_s >= t_s until the next row's; a row with 0 ends a push. The GUI "
+      "records what its live inputs gave (a drag of the shank, Spasm now, Patient resists / "
+      "helps) as rows at the exact t_n, one for each control period in which the value changed, "
+      "so the session reproduces the run bit for bit. Rules: finite numbers, |torque_Nm| <= " +
+      formatNumber(kMaxExternalTorque_Nm) +
+      " N m, 0 <= t_s <= duration_s (any t_s >= 0 for a continuous run), times strictly "
+      "increasing; at most " +
+      std::to_string(kMaxExternalTorqueRows) +
+      " rows (200 s of a drag recorded at 1 kHz, within the 10 MiB a file may hold; more is "
+      "refused at load, and the GUI lets go of its live inputs before a run's record would pass "
+      "it). Written one row a line, and left out when empty.\n";
   appendTable<ControllerParams>(out, "\n### controller");
   appendTable<RunSettings>(out, "\n### run");
   out +=

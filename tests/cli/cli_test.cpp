@@ -60,7 +60,8 @@ TEST_CASE("run: the default scenario, metrics on stdout and in --metrics, CSV", 
   CHECK(header ==
         "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,"
         "current_cmd_A,psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact,emergency_stop,"
-        "theta_meas_rad,omega_meas_rad_s");  // the measured signals (docs/model.md §9) last
+        "theta_meas_rad,omega_meas_rad_s,tau_ext_Nm");  // the measured signals (docs/model.md
+                                                        // §9), then the external torque (§10)
   std::string row;
   std::getline(csv, row);
   CHECK_THAT(row, Catch::StartsWith("0,0.7853981633974483,0,"));

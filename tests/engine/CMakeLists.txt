@@ -8,6 +8,7 @@ set(KJOSIM_ENGINE_TESTS
   fractional_test
   human_torque_test
   external_torque_test
+  simulator_external_torque_test
   leg_geometry_test
   io_test
   file_io_test

@@ -14,26 +14,16 @@ using namespace kjosim;
 
 namespace {
 
-Scenario shortScenario(double duration_s = 3.0) {
-  Scenario sc = test::defaultScenario();
-  sc.run.duration_s = duration_s;
-  return sc;
-}
-
-std::string csvOf(Simulation& sim) {
-  std::string csv = csvHeader(sim.regressorSize());
-  while (sim.advance()) appendCsvRow(csv, sim.sample(), sim.regressorSize());
-  REQUIRE_FALSE(sim.fault());
-  return csv;
-}
+using test::csvOfRun;
+using test::shortDefaultScenario;
 
 }  // namespace
 
 TEST_CASE("a scheduled change applies from the first row at or after its time", "[changes]") {
-  Scenario sc = shortScenario();
+  Scenario sc = shortDefaultScenario();
   sc.controller_changes = {{1.2345, "k", 1.2, {}}, {2.0, "switching", 0.0, "sign"}};
   Simulation sim(sc);
-  Scenario plain = shortScenario();
+  Scenario plain = shortDefaultScenario();
   Simulation reference(plain);
   long long first_different = -1;
   while (sim.advance()) {
@@ -53,7 +43,7 @@ TEST_CASE("a scheduled change applies from the first row at or after its time", 
 TEST_CASE("live changes recorded by the engine, saved as a session, reproduce the run bit for bit",
           "[changes]") {
   // GUI-style: the bridge applies the user's changes between two steps of a running Simulation.
-  Scenario sc = shortScenario();
+  Scenario sc = shortDefaultScenario();
   Simulation live(sc);
   std::string live_csv = csvHeader(live.regressorSize());
   while (live.advance()) {
@@ -81,16 +71,16 @@ TEST_CASE("live changes recorded by the engine, saved as a session, reproduce th
   REQUIRE(loaded);
   CHECK(loaded->controller_changes == live.appliedChanges());
   Simulation replay(*loaded);
-  const std::string replay_csv = csvOf(replay);
+  const std::string replay_csv = csvOfRun(replay);
   CHECK(replay_csv.size() == live_csv.size());
   CHECK(replay_csv == live_csv);  // identical bytes: shortest round-trip digits of every value
   // And the changes did change the run.
   Simulation plain(sc);
-  CHECK(csvOf(plain) != live_csv);
+  CHECK(csvOfRun(plain) != live_csv);
 }
 
 TEST_CASE("a session's controller_changes are validated like any other field", "[changes]") {
-  const std::string head = sessionToJson(shortScenario(2.0));
+  const std::string head = sessionToJson(shortDefaultScenario(2.0));
   auto withChanges = [&](const std::string& changes) {
     std::string text = head;
     text.insert(text.rfind('}'), ",\n  \"controller_changes\": " + changes + "\n");
@@ -131,7 +121,7 @@ TEST_CASE("a session's controller_changes are validated like any other field", "
 
 TEST_CASE("emergencyStop(): a zero-current row one control period after the last row",
           "[changes][stop]") {
-  Scenario sc = shortScenario();
+  Scenario sc = shortDefaultScenario();
   Simulation sim(sc);
   CHECK_FALSE(Simulation(sc).emergencyStop());  // nothing commanded yet: no row
   for (int i = 0; i < 1234; ++i) REQUIRE(sim.advance());
@@ -159,14 +149,16 @@ TEST_CASE("emergencyStop(): a zero-current row one control period after the last
   CHECK(sim.metrics().duration_s == Approx(1.234).epsilon(1e-12));
   std::string row;
   appendCsvRow(row, stop, 4);
-  // saturated, stop_contact, emergency_stop, then the measured angle and velocity (§9).
+  // saturated, stop_contact, emergency_stop, the measured angle and velocity (§9), then the
+  // external torque (§10).
   std::vector<std::string> cells;
   std::stringstream cells_in(row.substr(0, row.size() - 1));
   for (std::string c; std::getline(cells_in, c, ',');) cells.push_back(c);
-  REQUIRE(cells.size() >= 5);
-  CHECK(cells[cells.size() - 5] + cells[cells.size() - 4] + cells[cells.size() - 3] == "001");
-  CHECK(std::strtod(cells[cells.size() - 2].c_str(), nullptr) == stop.theta_meas_rad);
-  CHECK(std::strtod(cells.back().c_str(), nullptr) == stop.omega_meas_rad_s);
+  REQUIRE(cells.size() >= 6);
+  CHECK(cells[cells.size() - 6] + cells[cells.size() - 5] + cells[cells.size() - 4] == "001");
+  CHECK(std::strtod(cells[cells.size() - 3].c_str(), nullptr) == stop.theta_meas_rad);
+  CHECK(std::strtod(cells[cells.size() - 2].c_str(), nullptr) == stop.omega_meas_rad_s);
+  CHECK(cells.back() == "0");
 }
 
 TEST_CASE("the fields that wait for the next run are refused with one message each, live or file",
@@ -218,7 +210,7 @@ TEST_CASE("a schedule names a field as --set does: a dotted path, or a key one f
           "[changes]") {
   // One lookup (scenario_fields.h) for --set and the schedule: "controller.rho" and
   // "drive.i_max_A" are the names --set takes; the file keeps the short name.
-  const std::string head = sessionToJson(shortScenario(2.0));
+  const std::string head = sessionToJson(shortDefaultScenario(2.0));
   auto read = [&](const std::string& changes, std::string& problems_text) {
     std::string text = head;
     text.insert(text.rfind('}'), ",\n  \"controller_changes\": " + changes + "\n");

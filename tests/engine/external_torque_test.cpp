@@ -1,6 +1,7 @@
 // The external torque's pure functions (engine/model/external_torque.h): the drag spring's
 // direction, damper and cap; the spasm pressed now against the profile's pulse; the effort's
-// sign and its hold; the schedule's checks.
+// sign and its hold; the schedule's checks; and the cap's claim that a push of
+// kMaxExternalTorque_Nm into a stop keeps the plant stable.
 #include "engine/model/external_torque.h"
 
 #include <catch2/catch.hpp>
@@ -154,4 +155,35 @@ TEST_CASE("a schedule's rows: finite, within the cap and the run, times strictly
   CHECK(over[0].path == "external_torque");
   CHECK_THAT(over[0].rule, Catch::Contains("a session holds at most 200000"));
   CHECK(externalTorqueCountProblem(kMaxExternalTorqueRows).empty());
+}
+
+TEST_CASE("a push of the largest torque into either stop for a whole run keeps the plant stable",
+          "[external_torque]") {
+  // The cap's reason (external_torque.h): the closed loop at the default step stays finite and
+  // the stop's spring holds the shank about tau / k_stop beyond it (17 deg at 150 N m and the
+  // bundled 500 N m/rad), its first overshoot at most about twice that.
+  for (const char* name : {"reference-adult", "paediatric"}) {
+    for (double tau : {kMaxExternalTorque_Nm, -kMaxExternalTorque_Nm}) {
+      INFO(name << ", tau_ext = " << tau << " N m");
+      Problems problems;
+      Scenario sc;
+      sc.profile = *loadProfile(test::bundledProfilesDir() + "/" + name + ".json", problems);
+      sc.external_torque = {{0.0, tau}};
+      double lowest = 10.0, highest = -10.0, fastest = 0.0;
+      Simulation sim(sc);
+      while (sim.advance()) {
+        lowest = std::min(lowest, sim.sample().theta_rad);
+        highest = std::max(highest, sim.sample().theta_rad);
+        fastest = std::max(fastest, std::fabs(sim.sample().omega_rad_s));
+        REQUIRE(sim.sample().external_torque_Nm == tau);
+      }
+      REQUIRE_FALSE(sim.fault());
+      const PlantParameters& p = sim.plant();
+      const double into_stop = std::fabs(tau) / p.stop_stiffness_Nm_per_rad;
+      CHECK(lowest > p.theta_min_rad - 2.5 * into_stop);
+      CHECK(highest < p.theta_max_rad + 2.5 * into_stop);
+      CHECK(fastest < 100.0);            // rad/s, far below the divergence limit of 1000
+      CHECK(sim.sample().stop_contact);  // held at the stop, the drive pushing back
+    }
+  }
 }

@@ -40,6 +40,7 @@ Sample distinctSample() {
   r.emergency_stop = true;
   r.theta_meas_rad = 0.23;
   r.omega_meas_rad_s = 0.45;
+  r.external_torque_Nm = -12.5;
   return r;
 }
 
@@ -60,22 +61,31 @@ constexpr std::array<SignalSpec, kTestRows> withTimeInMilliseconds() {
                       kCsv | kChart,
                       0,
                       -1,
-                      2};
+                      3};
   return t;
 }
 constexpr std::array<SignalSpec, kTestRows> kTestSignals = withTimeInMilliseconds();
 
 }  // namespace
 
-TEST_CASE("the CSV header, as every recording since the measured columns has it", "[signals]") {
+TEST_CASE("the CSV header, as every recording since the external torque has it", "[signals]") {
   CHECK(csvHeader(4) ==
         "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
         "psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact,emergency_stop,theta_meas_rad,"
-        "omega_meas_rad_s\n");
+        "omega_meas_rad_s,tau_ext_Nm\n");
   CHECK(csvHeader(5) ==
         "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
         "psi_1,psi_2,psi_3,psi_4,psi_5,tau_k_Nm,saturated,stop_contact,emergency_stop,"
-        "theta_meas_rad,omega_meas_rad_s\n");
+        "theta_meas_rad,omega_meas_rad_s,tau_ext_Nm\n");
+  // The external torque's row: after every column of the generations before it.
+  const SignalSpec& ext = signalSpec(Signal::ExternalTorque);
+  CHECK(std::string(ext.column) == "tau_ext_Nm");
+  CHECK(std::string(ext.unit) == "N·m");
+  CHECK(std::string(ext.symbol) == "τext");
+  CHECK(ext.flags == (kCsv | kChart));
+  CHECK(ext.decimals == 2);
+  CHECK(ext.csv_generation == 2);
+  CHECK(&ext == &kSignals[kSignalCount - 1]);
 }
 
 TEST_CASE("one CSV row, byte for byte", "[signals]") {
@@ -84,16 +94,29 @@ TEST_CASE("one CSV row, byte for byte", "[signals]") {
   appendCsvRow(out, r, 4);
   CHECK(out ==
         "x1.25,0.11,0.22,-0.33,0.44,0.30000000000000004,0.66,7.5,-8,1.1,1.2,1.3,1.4,2.5e-07,1,0,1,"
-        "0.23,0.45\n");
+        "0.23,0.45,-12.5\n");
   out.clear();
   appendCsvRow(out, r, 5);
   CHECK(out ==
         "1.25,0.11,0.22,-0.33,0.44,0.30000000000000004,0.66,7.5,-8,1.1,1.2,1.3,1.4,1.5,2.5e-07,1,0,"
-        "1,0.23,0.45\n");
+        "1,0.23,0.45,-12.5\n");
 }
 
-TEST_CASE("a run recording's header: today's, or the one before the measured columns",
-          "[signals]") {
+TEST_CASE(
+    "a run recording's header: today's, or one before the external torque or the measured "
+    "columns",
+    "[signals]") {
+  const std::string gen1_4 =
+      "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
+      "psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact,emergency_stop,theta_meas_rad,"
+      "omega_meas_rad_s\n";
+  const std::string gen1_5 =
+      "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
+      "psi_1,psi_2,psi_3,psi_4,psi_5,tau_k_Nm,saturated,stop_contact,emergency_stop,"
+      "theta_meas_rad,omega_meas_rad_s\n";
+  CHECK(csvHeaderOf<kSignals>(4, 1) == gen1_4);
+  CHECK(isRunCsvHeader(gen1_4));
+  CHECK(isRunCsvHeader(gen1_5));
   const std::string older4 =
       "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
       "psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact,emergency_stop\n";
@@ -108,6 +131,7 @@ TEST_CASE("a run recording's header: today's, or the one before the measured col
   std::string h = csvHeader(4);
   CHECK_FALSE(isRunCsvHeader(h.substr(0, h.size() - 1)));
   CHECK_FALSE(isRunCsvHeader(older4.substr(0, older4.size() - 1) + ",theta_meas_rad\n"));
+  CHECK_FALSE(isRunCsvHeader(older4.substr(0, older4.size() - 1) + ",tau_ext_Nm\n"));
   CHECK_FALSE(isRunCsvHeader("t_s,theta_rad\n"));
   CHECK_FALSE(isRunCsvHeader(""));
   h.replace(h.find("psi_4"), 5, "psi_5");

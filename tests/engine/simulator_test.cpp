@@ -230,7 +230,8 @@ TEST_CASE("CSV recording: the columns of docs/model.md §5, partial file until c
   CHECK(csvHeader(4) ==
         "t_s,theta_d_rad,theta_rad,omega_d_rad_s,omega_rad_s,error_rad,s,current_A,current_cmd_A,"
         "psi_1,psi_2,psi_3,psi_4,tau_k_Nm,saturated,stop_contact,emergency_stop,theta_meas_rad,"
-        "omega_meas_rad_s\n");  // the measured signals (docs/model.md §9) after the older columns
+        "omega_meas_rad_s,tau_ext_Nm\n");  // the measured signals (docs/model.md §9), then the
+                                           // external torque (§10), after the older columns
   CHECK_THAT(csvHeader(5), Catch::Contains("psi_4,psi_5,tau_k_Nm"));
   const std::string path = "/tmp/kjosim-recorder-test.csv";
   std::filesystem::remove(path);
@@ -306,7 +307,7 @@ TEST_CASE("A recorded CSV reads back to the run's numbers, column by column", "[
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    REQUIRE(cells.size() == 9 + 5 + 4 + 2);
+    REQUIRE(cells.size() == 9 + 5 + 4 + 2 + 1);
     const double expected[] = {r.t_s,           r.theta_d_rad, r.theta_rad,      r.omega_d_rad_s,
                                r.omega_rad_s,   r.error_rad,   r.surface_rad_s,  r.current_A,
                                r.current_cmd_A, r.psi[0],      r.psi[1],         r.psi[2],
@@ -321,6 +322,7 @@ TEST_CASE("A recorded CSV reads back to the run's numbers, column by column", "[
     CHECK(cells[17] == (r.emergency_stop ? "1" : "0"));
     CHECK(std::strtod(cells[18].c_str(), nullptr) == r.theta_meas_rad);
     CHECK(std::strtod(cells[19].c_str(), nullptr) == r.omega_meas_rad_s);
+    CHECK(std::strtod(cells[20].c_str(), nullptr) == r.external_torque_Nm);
     stops += r.emergency_stop;
     saturated += r.saturated;
     contact += r.stop_contact;

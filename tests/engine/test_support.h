@@ -6,6 +6,7 @@
 
 #include "../support/test_paths.h"
 #include "engine/io/io.h"
+#include "engine/io/recorder.h"
 #include "engine/run/simulator.h"
 
 namespace kjosim::test {
@@ -23,6 +24,21 @@ inline Scenario defaultScenario() {
   Scenario sc;
   sc.profile = referenceAdult();
   return sc;
+}
+
+/// The default scenario, shortened to duration_s.
+inline Scenario shortDefaultScenario(double duration_s = 3.0) {
+  Scenario sc = defaultScenario();
+  sc.run.duration_s = duration_s;
+  return sc;
+}
+
+/// The CSV text of a run to its end (header and every row); fails the test on a fault.
+inline std::string csvOfRun(Simulation& sim) {
+  std::string csv = csvHeader(sim.regressorSize());
+  while (sim.advance()) appendCsvRow(csv, sim.sample(), sim.regressorSize());
+  REQUIRE_FALSE(sim.fault());
+  return csv;
 }
 
 /// Runs a scenario and calls f(sample) for every row; fails the test on a fault.

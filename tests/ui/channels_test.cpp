@@ -42,6 +42,7 @@ Sample distinctSample() {
   r.human_torque_Nm = 2.5;
   r.theta_meas_rad = 0.23;
   r.omega_meas_rad_s = 0.45;
+  r.external_torque_Nm = -3.5;
   return r;
 }
 
@@ -64,6 +65,7 @@ TEST_CASE("every channel reads its own Sample field, in its display unit", "[cha
       {"tau_k_Nm", 2.5},
       {"theta_meas_rad", 0.23 * kDeg},
       {"omega_meas_rad_s", 0.45 * kDeg},
+      {"tau_ext_Nm", -3.5},
   };
   REQUIRE(expected.size() == static_cast<std::size_t>(kChannelCount));
   const ChannelValues v = toChannels(r);

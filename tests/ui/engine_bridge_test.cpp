@@ -268,10 +268,10 @@ TEST_CASE("an emergency stop ends the run with a zero-current row at the next co
   const QList<QByteArray> fields = lines.back().split(',');
   REQUIRE(fields.value(7) == "0");  // current_A (docs/model.md §5 column 8)
   REQUIRE(fields.value(8) == "0");  // current_cmd_A
-  // emergency_stop, before the two measured columns of docs/model.md §9.
-  REQUIRE(fields.value(fields.size() - 3) == "1");
+  // emergency_stop, before the two measured columns of docs/model.md §9 and tau_ext_Nm (§10).
+  REQUIRE(fields.value(fields.size() - 4) == "1");
   const QList<QByteArray> before_fields = lines[lines.size() - 2].split(',');
-  REQUIRE(before_fields.value(before_fields.size() - 3) == "0");
+  REQUIRE(before_fields.value(before_fields.size() - 4) == "0");
 
   // A run that ends by itself is not an emergency stop, and a second stop() changes nothing.
   sc.run.continuous = false;
