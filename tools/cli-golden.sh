@@ -25,6 +25,14 @@ for c in ffoasmc itsmc ismc pd sta; do
 done
 run run-device run --profile spastic-adult --trajectory trajectories/paper-sinusoid.json \
   --device typical --start approach --duration 8 --set k=3 rho=2 --out "$out/run-device.csv"
+# A session with external_torque (pushes held until the next row), and one that breaks its rules.
+traj="$here/profiles/trajectories/seated-extension.json"
+printf '{"kind": "session", "profile": "reference-adult", "trajectory": "%s", "run": {"duration_s": 4}, "external_torque": [[0.5, 8], [1.2, 0], [2.0004, -5.5], [2.6, 0]]}' \
+  "$traj" >"$out/pushed-session.json"
+run run-pushed run --session "$out/pushed-session.json" --out "$out/run-pushed.csv"
+printf '{"kind": "session", "profile": "reference-adult", "trajectory": "%s", "run": {"duration_s": 4}, "external_torque": [[1, 8], [0.5, 0], [5, 1], [2, 400]]}' \
+  "$traj" >"$out/bad-pushes.json"
+run validate-bad-pushes validate "$out/bad-pushes.json"
 run run-bad-set run --set nonsense=1
 run run-bad-profile run --profile /nonexistent.json
 run validate-all validate reference-adult.json spastic-adult.json trajectories/seated-extension.json studies/seated-extension-rehearsal.json

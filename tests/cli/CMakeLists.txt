@@ -38,6 +38,10 @@ endif()
 # A live-changed run and the CLI run of its recorded session: identical bytes.
 kjosim_cli_test(controller_changes_cli_test cli.controller_changes RUNS_CLI LIBS kjosim_engine
   TIMEOUT 300)
+# kjosim-cli run --session with external_torque (a live push replayed bit for bit), validate's
+# words for its broken rules.
+kjosim_cli_test(external_torque_cli_test cli.external_torque RUNS_CLI LIBS kjosim_engine
+  TIMEOUT 300)
 # kjosim-cli study / study-merge: determinism, shards, worst-session reruns, bad files, cancel.
 kjosim_cli_test(study_cli_test cli.study RUNS_CLI TIMEOUT 300)
 # kjosim-cli study / study-merge against failing writes and hostile folders and files: whole or

@@ -108,6 +108,8 @@ int sessionTarget(const std::uint8_t* data, std::size_t size) {
                     "session: a controller field changed in save/load");
   requireSameFields(test::collectFields(sc->run), test::collectFields(back->run), {},
                     "session: a run field changed in save/load");
+  require(back->external_torque == sc->external_torque,
+          "session: the external torque changed in save/load");
   // A valid session must simulate without crashing: a few hundred steps, faults allowed.
   Scenario short_run = *sc;
   short_run.run.continuous = false;
