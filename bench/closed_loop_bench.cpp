@@ -1,8 +1,11 @@
 // The full closed loop on the default scenario (docs/model.md §5): control steps per second with
 // and without CSV recording, every device realism part on vs the ideal loop (docs/model.md §9),
+// the cost of the external torque (§10: a scheduled push, a live drag's dragTorque_Nm per row),
 // per-step cost late vs early in a 1e6-step run, peak RSS.
-//   build/default/bench/closed_loop_bench [--quick | --device (the device realism table only)]
+//   build/default/bench/closed_loop_bench [--quick | --device (the device realism table only) |
+//                                          --push (the external torque table only)]
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -39,12 +42,83 @@ double stepsPerSecond(const Scenario& sc, const std::string& csv_path) {
   return static_cast<double>(sim.stepsDone()) / elapsed;
 }
 
+/// Process CPU time, s: on a shared machine a run that waits for a core would otherwise count the
+/// wait (the ratios are what matter, and every variant runs the same way).
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// Steps per CPU second of a run of sc; between steps, live(sim) (the engine thread's commands).
+template <class Live>
+double cpuRate(const Scenario& sc, Live live) {
+  Simulation sim(sc);
+  const double a = cpuSeconds();
+  while (sim.advance()) live(sim);
+  return static_cast<double>(sim.stepsDone()) / (cpuSeconds() - a);
+}
+
+/// The external torque's cost (docs/model.md §10), 100 s at 1 ms, best of `runs` interleaved: the
+/// loop without a push, with a scheduled one (the plant's tau_ext path), with a live drag whose
+/// pointer follows 10 cm ahead of the ankle, moved every 16 periods as a mouse would
+/// (dragTorque_Nm and a record row every period, as the GUI's drag), and dragTorque_Nm alone.
+void externalTorqueTable(const Scenario& base, int runs) {
+  Scenario pushed = base;
+  pushed.external_torque = {{0.0, 3.0}};
+  const LegGeometry leg = legGeometry(base.profile);
+  auto none = [](Simulation&) {};
+  auto drag = [&leg](Simulation& sim) {
+    if (sim.stepsDone() % 16 != 1) return;  // the pointer moves at a mouse's ~60 Hz
+    const double theta = sim.sample().theta_rad;
+    const SagittalPoint a = anklePoint(leg, theta);
+    sim.setDragPointer(SagittalPoint{a.x_m - 0.1 * std::sin(theta), a.y_m - 0.1 * std::cos(theta)});
+  };
+  double plain = 0.0, scheduled = 0.0, dragged = 0.0;
+  for (int r = 0; r < runs; ++r) {
+    plain = std::max(plain, cpuRate(base, none));
+    scheduled = std::max(scheduled, cpuRate(pushed, none));
+    dragged = std::max(dragged, cpuRate(base, drag));
+  }
+  const DragSpring spring;
+  double best_ns = 1e9, sink = 0.0;
+  for (int r = 0; r < runs; ++r) {
+    constexpr int kCalls = 1000000;
+    const double a = cpuSeconds();
+    for (int i = 0; i < kCalls; ++i) {
+      const double theta = 1e-6 * i;
+      sink += dragTorque_Nm(spring, leg, {0.1, -0.4}, theta, 0.5);
+    }
+    best_ns = std::min(best_ns, 1e9 * (cpuSeconds() - a) / kCalls);
+  }
+  std::printf(
+      "\nExternal torque (docs/model.md §10), 1 ms, 100 s, best of %d runs each, CPU time\n\n",
+      runs);
+  std::printf("| external torque | CPU ns/step | x no push | x real time |\n|---|---|---|---|\n");
+  const struct {
+    const char* name;
+    double rate;
+  } rows[] = {{"none", plain}, {"scheduled 3 N m", scheduled}, {"live drag, every row", dragged}};
+  for (const auto& row : rows) {
+    std::printf("| %s | %.1f | %.3f | %.0f |\n", row.name, 1e9 / row.rate, plain / row.rate,
+                row.rate * 1e-3);
+  }
+  std::printf("dragTorque_Nm alone: %.1f ns a call (checksum %.3g)\n", best_ns, sink);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const bool device_only = argc > 1 && std::strcmp(argv[1], "--device") == 0;
+  const bool push_only = argc > 1 && std::strcmp(argv[1], "--push") == 0;
   const int repeats = quick ? 1 : 5;
+  if (push_only) {
+    Scenario sc = defaultScenario();
+    sc.run.duration_s = 100.0;
+    externalTorqueTable(sc, 5);
+    return 0;
+  }
   const std::string csv = (std::filesystem::temp_directory_path() / "kjosim-bench.csv").string();
   if (!device_only) {
     std::printf(
@@ -97,25 +171,12 @@ int main(int argc, char** argv) {
       v.set(sc.profile);
       scenarios.push_back(sc);
     }
-    // Process CPU time, not wall time: on a shared machine a run that waits for a core would
-    // otherwise count the wait (the ratio is what matters, and both sides run the same way).
-    auto cpuRate = [](const Scenario& sc) {
-      Simulation sim(sc);
-      timespec a{}, b{};
-      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &a);
-      while (sim.advance()) {
-      }
-      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &b);
-      const double s = static_cast<double>(b.tv_sec - a.tv_sec) +
-                       1e-9 * static_cast<double>(b.tv_nsec - a.tv_nsec);
-      return static_cast<double>(sim.stepsDone()) / s;
-    };
     std::vector<double> best(kVariants, 0.0);  // steps per CPU second, the best run of each
     const int runs = quick ? 3 : 10;
     for (int r = 0; r < runs; ++r) {
       for (int i = 0; i < kVariants; ++i)
         best[static_cast<std::size_t>(i)] =
-            std::max(best[static_cast<std::size_t>(i)], cpuRate(scenarios[i]));
+            std::max(best[static_cast<std::size_t>(i)], cpuRate(scenarios[i], [](Simulation&) {}));
     }
     std::printf(
         "\nDevice realism (docs/model.md §9), 1 ms, 100 s, best of %d runs each, CPU time\n\n",
@@ -128,6 +189,11 @@ int main(int argc, char** argv) {
     }
   }
   if (device_only) return 0;
+  {
+    Scenario pushes = defaultScenario();
+    pushes.run.duration_s = 100.0;
+    externalTorqueTable(pushes, quick ? 3 : 5);
+  }
   // Cost per step must not grow with n: time the first and last 10 % of a 1e6-step run.
   Scenario sc = defaultScenario();
   sc.run.duration_s = 1000.0;  // 1e6 steps at 1 ms
