@@ -8,6 +8,7 @@ add_library(kjosim_engine
   control/controller_changes.cpp
   control/scenario_fields.cpp
   control/fractional.cpp
+  model/external_torque.cpp
   model/human_torque.cpp
   model/leg_geometry.cpp
   io/file_io.cpp
@@ -30,6 +31,7 @@ add_library(kjosim_engine
   study/schema_doc.cpp
   io/session_io.cpp
   run/simulator.cpp
+  run/simulator_external_torque.cpp
   study/study.cpp
   study/study_envelope.cpp
   study/study_runs.cpp
