@@ -1,6 +1,7 @@
 // The fixed-step closed loop (docs/model.md §2.2): at every control period h the controller reads
 // the state, computes a current command, the drive clips it to +-i_max, and the plant is integrated
-// over the period by RK4 with the current held (zero-order hold).
+// over the period by RK4 with the current held (zero-order hold), and so is the period's external
+// torque (docs/model.md §10: the scenario's schedule plus the live inputs, recorded).
 //
 // A Scenario (profile -> trajectory -> controller -> run settings) is wired into a Simulation in
 // one place, Simulation's constructor. A Simulation is owned and stepped by one thread; it does
