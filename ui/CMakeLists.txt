@@ -73,6 +73,8 @@ add_library(kjosim_ui STATIC
   leg/leg_painter.h
   leg/leg_view.h
   leg/replay.h
+  leg/leg_panel.h
+  window/leg_tab.h
   widgets/chart_events.cpp
   widgets/chart_legend.cpp
   run/chart_table.cpp
@@ -81,6 +83,8 @@ add_library(kjosim_ui STATIC
   run/charts_panel_setup.cpp
   run/change_marks.cpp
   leg/replay.cpp
+  leg/leg_panel.cpp
+  window/leg_tab.cpp
   widgets/job_page.cpp
   run/compare.cpp
   setup/controller_panel.cpp

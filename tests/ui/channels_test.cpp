@@ -97,11 +97,11 @@ TEST_CASE("the channels are the signal table's chart rows, in its order", "[chan
   for (const ChartSpec& chart : defaultCharts()) {
     for (const TraceSpec& t : chart.traces) CHECK(isChannel(t.channel));
   }
-  // The torque chart's tooltip names the CSV column the recorder writes.
+  // The torque chart's tooltip names the CSV columns the recorder writes.
   bool named = false;
   for (const ChartSpec& chart : defaultCharts()) {
     if (chart.id == ChartId::HumanTorque)
-      named = chart.legend_tooltip.contains("column is tau_k_Nm.");
+      named = chart.legend_tooltip.contains("columns are tau_k_Nm and tau_ext_Nm.");
   }
   CHECK(named);
 }
@@ -219,7 +219,7 @@ TEST_CASE("the human-torque chart shows a run's torque", "[channels]") {
   REQUIRE(tab_bar);
   int tab = -1;
   for (int i = 0; i < tab_bar->count(); ++i) {
-    if (tab_bar->tabText(i).startsWith("Human torque")) tab = i;
+    if (tab_bar->tabText(i).startsWith("Torques")) tab = i;
   }
   REQUIRE(tab >= 0);
   QTest::mouseClick(tab_bar, Qt::LeftButton, {}, tab_bar->tabRect(tab).center());

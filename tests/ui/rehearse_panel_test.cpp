@@ -104,11 +104,12 @@ RehearsePanel* smallStudy(MainWindow& w, int members) {
 TEST_CASE("a small rehearsal runs to its end and says its verdict in words", "[rehearse]") {
   test::ShownWindow s(QSize(1024, 700));
   MainWindow& w = s.window;
-  // All five setup tabs are on the bar at the smallest size (none behind a scroll arrow).
+  // All six setup tabs are on the bar at the smallest size (none behind a scroll arrow).
   QTabBar* bar = setupTabBar(w);
-  REQUIRE(bar->count() == 5);
-  CHECK(bar->tabRect(4).right() <= bar->width());
-  CHECK(bar->tabText(4) == "Rehearse");
+  REQUIRE(bar->count() == 6);
+  CHECK(bar->tabRect(5).right() <= bar->width());
+  CHECK(bar->tabText(3) == "Leg");
+  CHECK(bar->tabText(5) == "Rehearse");
 
   RehearsePanel* panel = smallStudy(w, 20);
   std::shared_ptr<const FinishedStudy> emitted;

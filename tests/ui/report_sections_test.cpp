@@ -387,7 +387,9 @@ TEST_CASE("the button beside the verdict exports the rehearsal too; a stale one 
   auto* tabs = w.findChild<QTabWidget*>("setupTabs");
   REQUIRE(tabs);
   QTabBar* bar = tabs->tabBar();
-  QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(4).center());
+  int rehearse_tab = 0;
+  while (rehearse_tab < bar->count() && bar->tabText(rehearse_tab) != "Rehearse") ++rehearse_tab;
+  QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(rehearse_tab).center());
   auto* panel = w.findChild<RehearsePanel*>();
   REQUIRE(panel);
   REQUIRE(waitUntil([&] { return panel->isVisible(); }, 2000));

@@ -57,6 +57,7 @@ ReportRun rerunForReport(const Scenario& scenario) {
   run.metrics = sim.metrics();
   run.metrics.verdict.final = true;
   run.applied_changes = sim.appliedChanges();
+  extendPushSpans(run.pushes, sim.appliedExternalTorque(), 0);
   run.fault = sim.fault();
   run.regressor_size = sim.regressorSize();
   return run;

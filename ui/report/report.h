@@ -25,6 +25,7 @@
 #include "engine/control/controller_changes.h"
 #include "engine/run/simulator.h"
 #include "ui/report/report_painter.h"
+#include "ui/run/change_marks.h"
 #include "ui/run/run_history.h"
 
 namespace kjosim::ui {
@@ -34,6 +35,7 @@ struct ReportRun {
   std::shared_ptr<const RunHistory> history;
   RunMetrics metrics;  // final; an emergency stop already in the verdict (judgedMetrics())
   std::vector<ControllerChange> applied_changes;  // marked on the charts
+  std::vector<PushSpan> pushes;                   // the pushes on the knee, marked too
   std::optional<double> stop_s;                   // emergency stop time, if any
   std::optional<Fault> fault;                     // the run diverged, if it did
   std::size_t regressor_size = 4;                 // psi columns (the estimates chart)

@@ -172,7 +172,7 @@ ReportContent::ReportContent(const ReportInputs& inputs) : in_(inputs) {
   charts_->setRegressorSize(run.regressor_size);
   charts_->setCurrentLimit_A(in_.scenario.profile.drive.i_max_A);
   charts_->setSurfaceMarkers(run.metrics.ts_bound_s, run.metrics.reaching_time_s);
-  charts_->setRunEvents(run.applied_changes, run.stop_s);
+  charts_->setRunEvents(run.applied_changes, run.stop_s, run.pushes);
   charts_->setApproach(approachEnd_s(in_.scenario.run));  // shaded as in the window
   for (int i = 0; i < charts_->chartCount(); ++i) prepareForPaper(charts_->chartAt(i));
   charts_->resize(800, 2400);

@@ -2,6 +2,7 @@
 
 #include <QString>
 #include <algorithm>
+#include <cmath>
 
 namespace kjosim::ui {
 
@@ -13,8 +14,63 @@ QString fmt(double v, int decimals) {
 
 }  // namespace
 
+void extendPushSpans(std::vector<PushSpan>& spans, const std::vector<ExternalTorqueRow>& rows,
+                     std::size_t from) {
+  for (std::size_t i = from; i < rows.size(); ++i) {
+    const ExternalTorqueRow& r = rows[i];
+    const bool open = !spans.empty() && !spans.back().end_s;
+    if (r.torque_Nm == 0.0) {
+      if (open) spans.back().end_s = r.t_s;
+      continue;
+    }
+    if (!open) spans.push_back({r.t_s, std::nullopt, 0.0});
+    if (std::abs(r.torque_Nm) > std::abs(spans.back().peak_Nm)) spans.back().peak_Nm = r.torque_Nm;
+  }
+}
+
+namespace {
+
+QString pushWords(const PushSpan& p) {
+  return QString::fromUtf8("Push on the knee from t = %1 s%2, peak %3 N·m (%4)")
+      .arg(fmt(p.start_s, 3), p.end_s ? " to " + fmt(*p.end_s, 3) + " s" : QString(" on"),
+           fmt(p.peak_Nm, 1), p.peak_Nm > 0.0 ? "towards flexion" : "towards extension");
+}
+
+void appendPushMarks(QList<ChartEvent>& events, const std::vector<PushSpan>& pushes) {
+  if (pushes.empty()) return;
+  if (pushes.size() <= kMaxChangeMarks) {
+    for (const PushSpan& p : pushes) {
+      events.append({ChartEvent::Kind::Change, p.start_s,
+                     QString::fromUtf8("push %1 N·m").arg(fmt(p.peak_Nm, 1)), pushWords(p)});
+    }
+    return;
+  }
+  // Many pushes: one mark per stretch of 1/kMaxChangeMarks of their time span.
+  const double t0_s = pushes.front().start_s, span_s = pushes.back().start_s - t0_s;
+  auto stretch = [&](std::size_t k) {
+    return span_s > 0.0 ? std::min<std::size_t>(
+                              static_cast<std::size_t>((pushes[k].start_s - t0_s) / span_s *
+                                                       static_cast<double>(kMaxChangeMarks)),
+                              kMaxChangeMarks - 1)
+                        : 0;
+  };
+  std::size_t first = 0;
+  for (std::size_t i = 1; i <= pushes.size(); ++i) {
+    if (i < pushes.size() && stretch(i) == stretch(first)) continue;
+    events.append({ChartEvent::Kind::Change, pushes[first].start_s,
+                   QString("%1 pushes").arg(i - first),
+                   QString("%1 push(es) from t = %2 s to %3 s (of %4 in the run)")
+                       .arg(i - first)
+                       .arg(fmt(pushes[first].start_s, 3), fmt(pushes[i - 1].start_s, 3))
+                       .arg(pushes.size())});
+    first = i;
+  }
+}
+
+}  // namespace
+
 QList<ChartEvent> runEventMarks(const std::vector<ControllerChange>& changes,
-                                std::optional<double> stop_s) {
+                                std::optional<double> stop_s, const std::vector<PushSpan>& pushes) {
   QList<ChartEvent> events;
   if (changes.size() <= kMaxChangeMarks) {
     for (const ControllerChange& c : changes) {
@@ -51,6 +107,7 @@ QList<ChartEvent> runEventMarks(const std::vector<ControllerChange>& changes,
       first = i;
     }
   }
+  appendPushMarks(events, pushes);
   if (stop_s) {
     events.append(
         {ChartEvent::Kind::Stop, *stop_s, "STOP",

@@ -77,14 +77,17 @@ std::vector<ChartSpec> buildCharts() {
       estimates,
       // docs/model.md §1.2: the patient's own knee torque, a disturbance the controller does
       // not measure.
-      ChartSpec(ChartId::HumanTorque, utf8("Human torque τk"))
+      ChartSpec(ChartId::HumanTorque, utf8("Torques τk, τext"))
           .trace({Signal::HumanTorque, palette::kBlue})
-          .axis(utf8("τk [N·m]"), YFit::Free, 2.0)
+          .trace({Signal::ExternalTorque, palette::kPurple})
+          .axis(utf8("τ [N·m]"), YFit::Free, 2.0)
           .tooltip(utf8("The patient's own knee torque τk (the profile's human-torque model: "
-                        "effort, tremor,\nspasms, spasticity), in the direction of the motor's "
-                        "positive torque (towards larger θ).\nThe controller does not measure "
-                        "it; the CSV column is %1.")
-                       .arg(utf8(signalSpec(Signal::HumanTorque).column)))
+                        "effort, tremor,\nspasms, spasticity) and the pushes of the Leg tab τext "
+                        "(a drag, Spasm now, Resists / Helps),\nin the direction of the motor's "
+                        "positive torque (towards larger θ). The controller measures neither;\n"
+                        "the CSV columns are %1 and %2.")
+                       .arg(utf8(signalSpec(Signal::HumanTorque).column),
+                            utf8(signalSpec(Signal::ExternalTorque).column)))
           .at(2, 1),
   };
 }

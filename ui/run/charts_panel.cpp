@@ -401,8 +401,8 @@ void ChartsPanel::refreshLegends() {
   }
 }
 void ChartsPanel::setRunEvents(const std::vector<ControllerChange>& changes,
-                               std::optional<double> stop_s) {
-  const QList<ChartEvent> events = runEventMarks(changes, stop_s);
+                               std::optional<double> stop_s, const std::vector<PushSpan>& pushes) {
+  const QList<ChartEvent> events = runEventMarks(changes, stop_s, pushes);
   if (stop_s != stop_s_) {
     stop_s_ = stop_s;
     dirty_ = true;

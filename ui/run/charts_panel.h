@@ -75,7 +75,9 @@ class ChartsPanel : public QWidget {
   /// per equal stretch of their time span), each at its first change.
   /// After a stop the automatic views end a little after the stop time, so the drop to 0 A is
   /// inside the plot, not on its last pixel column.
-  void setRunEvents(const std::vector<ControllerChange>& changes, std::optional<double> stop_s);
+  /// The run's pushes on the knee (PushSpan) are marked too, after the changes.
+  void setRunEvents(const std::vector<ControllerChange>& changes, std::optional<double> stop_s,
+                    const std::vector<PushSpan>& pushes = {});
   const ChartEventMarkers& eventMarkers(ChartId id) const { return *charts_[indexOf(id)].markers; }
   /// The error chart's y scale leaves out the start-up transient (t < startupEnd_s()).
   bool errorScaleAfterStartup() const;

@@ -63,6 +63,9 @@ QString EngineBridge::start(const Scenario& scenario, const QString& recording_p
     applied_changes_.clear();
     pending_params_.reset();
     pending_changes_.clear();
+    pending_touch_.clear();
+    applied_torque_.clear();
+    push_spans_.clear();
     recording_path_ = recording_path;
     recording_file_ = recorder ? QString::fromStdString(recorder->partialPath()) : QString();
     recording_error_.clear();
@@ -137,10 +140,81 @@ void EngineBridge::requestControllerChanges(const std::vector<ControllerChange>&
   wakeThread();
 }
 
+void EngineBridge::setDragPointer(std::optional<SagittalPoint> pointer_m) {
+  Touch t;
+  t.kind = Touch::Kind::Drag;
+  t.pointer_m = pointer_m;
+  postTouch(t);
+}
+
+void EngineBridge::startSpasm(bool flexor) {
+  Touch t;
+  t.kind = Touch::Kind::Spasm;
+  t.flexor = flexor;
+  postTouch(t);
+}
+
+void EngineBridge::setEffort(Effort effort, double size_Nm) {
+  Touch t;
+  t.kind = Touch::Kind::Effort;
+  t.effort = effort;
+  t.size_Nm = size_Nm;
+  postTouch(t);
+}
+
+void EngineBridge::postTouch(const Touch& touch) {
+  if (!runActive()) return;
+  {
+    std::lock_guard<std::mutex> lock(shared_mutex_);
+    // Of drag moves posted between two wake-ups only the newest counts: replace it.
+    if (touch.kind == Touch::Kind::Drag && touch.pointer_m && !pending_touch_.empty() &&
+        pending_touch_.back().kind == Touch::Kind::Drag && pending_touch_.back().pointer_m) {
+      pending_touch_.back() = touch;
+    } else {
+      pending_touch_.push_back(touch);
+    }
+  }
+  touch_pending_ = true;
+  wakeThread();
+}
+
+void EngineBridge::applyPendingTouch() {
+  if (!touch_pending_.exchange(false)) return;
+  std::vector<Touch> touches;
+  {
+    std::lock_guard<std::mutex> lock(shared_mutex_);
+    touches.swap(pending_touch_);
+  }
+  for (const Touch& t : touches) {
+    switch (t.kind) {
+      case Touch::Kind::Drag:
+        sim_->setDragPointer(t.pointer_m);
+        break;
+      case Touch::Kind::Spasm:
+        sim_->startSpasm(t.flexor);
+        break;
+      case Touch::Kind::Effort:
+        sim_->setEffort(t.effort, t.size_Nm);
+        break;
+    }
+  }
+}
+
+std::vector<ExternalTorqueRow> EngineBridge::appliedExternalTorque() const {
+  std::lock_guard<std::mutex> lock(shared_mutex_);
+  return applied_torque_;
+}
+
+std::vector<PushSpan> EngineBridge::pushSpans() const {
+  std::lock_guard<std::mutex> lock(shared_mutex_);
+  return push_spans_;
+}
+
 Scenario EngineBridge::runAsScenario() const {
   std::lock_guard<std::mutex> lock(shared_mutex_);
   Scenario sc = start_scenario_;
   sc.controller_changes = applied_changes_;
+  sc.external_torque = applied_torque_;
   return sc;
 }
 
@@ -204,6 +278,12 @@ void EngineBridge::publish() {
     scenario_.controller = sim_->scenario().controller;
     scenario_.profile.drive.i_max_A = sim_->scenario().profile.drive.i_max_A;
   }
+  // Only the rows new since the last publish (a drag adds one per control period).
+  const std::vector<ExternalTorqueRow>& torque = sim_->appliedExternalTorque();
+  const std::size_t known = applied_torque_.size();
+  applied_torque_.insert(applied_torque_.end(), torque.begin() + static_cast<std::ptrdiff_t>(known),
+                         torque.end());
+  extendPushSpans(push_spans_, applied_torque_, known);
 }
 
 void EngineBridge::applyPendingParams() {
@@ -310,6 +390,7 @@ void EngineBridge::threadMain() {
       return;
     }
     applyPendingParams();
+    applyPendingTouch();
 
     if (pause_requested_) {
       if (!paused) {

@@ -39,7 +39,10 @@
 #include <vector>
 
 #include "engine/io/recorder.h"
+#include "engine/model/external_torque.h"
+#include "engine/model/leg_geometry.h"
 #include "engine/run/simulator.h"
+#include "ui/run/change_marks.h"
 #include "ui/run/sample_ring.h"
 #include "ui/widgets/worker_mailbox.h"
 
@@ -90,6 +93,14 @@ class EngineBridge : public QObject {
   /// Applies these changes (all or none) between two steps, recorded at the time of the next
   /// row; the result arrives as controllerParamsApplied(). Queued requests apply in order.
   void requestControllerChanges(const std::vector<ControllerChange>& changes);
+  /// Touch (the leg view): the hand's and the patient's pushes on the knee, applied between two
+  /// steps (the next wake-up) in the order posted; the simulation computes every row's τext from
+  /// them and records it (appliedExternalTorque(), runAsScenario()'s external_torque). Ignored
+  /// when no run is active. The pointer is in the leg's sagittal frame (leg_geometry.h); nullopt
+  /// releases the drag.
+  void setDragPointer(std::optional<SagittalPoint> pointer_m);
+  void startSpasm(bool flexor);
+  void setEffort(Effort effort, double size_Nm);
   /// Wall time of stepping per wake-up (default kStepBudget). A budget of 0 leaves 16 steps per
   /// wake-up: tests use it to make the engine fall behind real time on any machine.
   void setStepBudget(std::chrono::microseconds budget);
@@ -123,6 +134,11 @@ class EngineBridge : public QObject {
   /// Every change applied in the current/last run so far (refreshed with the metrics, and at
   /// once when a live change is applied).
   std::vector<ControllerChange> appliedChanges() const;
+  /// The τext rows of the current/last run so far (refreshed with the metrics): a session with
+  /// them as external_torque reproduces the pushes.
+  std::vector<ExternalTorqueRow> appliedExternalTorque() const;
+  /// The pushes in those rows (what the charts mark), kept up to date with them.
+  std::vector<PushSpan> pushSpans() const;
   /// The run's Lemma 1 bound (absent when not applicable; metrics().ts_bound_note says why).
   std::optional<double> tsBound_s() const { return ts_bound_s_; }
   std::size_t regressorSize() const { return regressor_size_; }
@@ -146,6 +162,9 @@ class EngineBridge : public QObject {
   void setState(State s);  // engine thread: the atomic now, the signal via the mailbox
   void deliverNotices();   // UI thread (notice_timer_)
   void applyPendingParams();
+  struct Touch;
+  void postTouch(const Touch& touch);
+  void applyPendingTouch();  // engine thread
   void joinThread();
   void wakeThread();
 
@@ -158,6 +177,7 @@ class EngineBridge : public QObject {
   std::atomic<bool> pause_requested_{false};
   std::atomic<int> steps_requested_{0};
   std::atomic<bool> params_pending_{false};
+  std::atomic<bool> touch_pending_{false};
   std::atomic<double> speed_{1.0};
   std::atomic<double> sim_time_s_{0.0};
   std::atomic<long long> steps_done_{0};
@@ -186,7 +206,18 @@ class EngineBridge : public QObject {
   std::vector<std::vector<ControllerChange>> pending_changes_;
   Scenario start_scenario_;
   std::vector<ControllerChange> applied_changes_;
-  QString recording_path_;  // the committed name
+  /// One touch input as posted (kind tells which members count).
+  struct Touch {
+    enum class Kind { Drag, Spasm, Effort } kind = Kind::Drag;
+    std::optional<SagittalPoint> pointer_m;
+    bool flexor = true;
+    Effort effort = Effort::None;
+    double size_Nm = 0.0;
+  };
+  std::vector<Touch> pending_touch_;
+  std::vector<ExternalTorqueRow> applied_torque_;  // the simulation's record, copied by publish()
+  std::vector<PushSpan> push_spans_;               // of applied_torque_
+  QString recording_path_;                         // the committed name
   QString recording_file_;
   QString recording_error_;
   std::optional<double> ts_bound_s_;  // set before the thread starts, then read-only

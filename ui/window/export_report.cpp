@@ -96,6 +96,7 @@ std::optional<ReportInputs> windowReportInputs(MainWindow& window, QString* erro
     r.history = std::make_shared<const RunHistory>(run.history());
     r.metrics = judgedMetrics(bridge);
     r.applied_changes = bridge.appliedChanges();
+    r.pushes = bridge.pushSpans();
     if (bridge.emergencyStopped()) r.stop_s = bridge.simTime_s();
     r.fault = bridge.fault();
     r.regressor_size = bridge.regressorSize();

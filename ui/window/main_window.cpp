@@ -19,6 +19,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "ui/leg/leg_panel.h"
 #include "ui/rehearse/rehearse_panel.h"
 #include "ui/run/long_session_notice.h"
 #include "ui/run/metrics_panel.h"
@@ -41,6 +42,7 @@
 #include "ui/widgets/notice_strip.h"
 #include "ui/widgets/typing_guard.h"
 #include "ui/window/export_report.h"
+#include "ui/window/leg_tab.h"
 #include "ui/window/session_document.h"
 #include "ui/window/setup_files.h"
 #include "ui/window/window_chrome.h"
@@ -49,7 +51,7 @@ namespace kjosim::ui {
 
 namespace {
 
-const QStringList kTabNames = {"patient", "exercise", "controller", "compare", "rehearse"};
+const QStringList kTabNames = {"patient", "exercise", "controller", "leg", "compare", "rehearse"};
 static_assert(RunController::kMaxComparisons == ChartsPanel::kMaxOverlays);
 
 }  // namespace
@@ -110,9 +112,9 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   new DevicePresetBox(model_, profile_panel_, controller_panel_);  // in the Patient tab
   new StartAngleDefault(trajectory_panel_, controller_panel_->runForm());
   compare_panel_ = new ComparePanel(tabs_);
-  tabs_->addTab(profile_panel_, "1  Patient");
-  tabs_->addTab(trajectory_panel_, "2  Exercise");
-  tabs_->addTab(controller_panel_, "3  Controller");
+  tabs_->addTab(profile_panel_, "1 Patient");
+  tabs_->addTab(trajectory_panel_, "2 Exercise");
+  tabs_->addTab(controller_panel_, "3 Controller");
   tabs_->addTab(compare_panel_, "Compare");
   tabs_->setMinimumWidth(390);
 
@@ -136,8 +138,9 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   document_->setReadOnly(!options_.save_settings);
   views_ = new ScenarioViews(
       model_, {profile_panel_, trajectory_panel_, controller_panel_, duration_, continuous_}, this);
-  addRehearseTab(tabs_, model_, views_, run_);  // after Compare; its results view: rehearse_panel.h
-  TunePanel* tune = addTunePage(controller_panel_, model_, run_);  // tune_panel.h
+  RehearsePanel* rehearse = addRehearseTab(tabs_, model_, views_, run_);  // after Compare
+  leg_panel_ = addLegTab(tabs_, 3, model_, run_, charts_, rehearse, &frame_timer_);  // after 3
+  TunePanel* tune = addTunePage(controller_panel_, model_, run_);                    // tune_panel.h
   notices->addNotice(new TuningDeviceNotice(model_, tune, controller_panel_, tabs_, central));
   new PreviousRunMark(model_, run_, verdict_banner_, charts_, metrics_panel_, this);
   connect(model_, &ScenarioModel::problemsChanged, this, &MainWindow::onProblemsChanged);
@@ -211,12 +214,10 @@ void MainWindow::connectRun() {
   connect(run_, &RunController::comparisonFailed, this,
           [this](const QString& e) { showStatus("Comparison not run: " + e, 10000); });
   connect(run_, &RunController::comparisonsChanged, this, [this] {
-    QList<Overlay> overlays;
-    for (const RunController::Comparison& c : run_->comparisons())
-      overlays.append({c.history, c.label});
-    charts_->setOverlays(overlays);
+    refreshOverlays();
     updateCompareTable();
   });
+  connect(leg_panel_, &LegPanel::chartOverlayChanged, this, &MainWindow::refreshOverlays);
   connect(run_, &RunController::comparisonFinished, this,
           [this](const QString& label, const QString& fault) {
             charts_->setView(ChartsPanel::View::Whole);
@@ -450,11 +451,23 @@ void MainWindow::processFrame() {
   charts_->setRunEvents(has_run ? bridge.appliedChanges() : std::vector<ControllerChange>{},
                         has_run && bridge.emergencyStopped()
                             ? std::optional<double>(bridge.simTime_s())
-                            : std::nullopt);
+                            : std::nullopt,
+                        has_run ? bridge.pushSpans() : std::vector<PushSpan>{});
   if (charts_->redraw(new_rows)) frames_.tick();
   // Metrics 5 times a second while running, at once otherwise (same time as the tool bar).
   const bool running = bridge.state() == EngineBridge::State::Running;
   if (new_rows && (metrics_clock_.elapsed() >= 200 || !running)) updateMetrics();
+}
+
+void MainWindow::refreshOverlays() {
+  // The comparisons, then what the Leg tab replays when the charts do not draw it (a worst
+  // case, a recording), dashed like a comparison (at most ChartsPanel::kMaxOverlays in all).
+  QList<Overlay> overlays;
+  for (const RunController::Comparison& c : run_->comparisons())
+    overlays.append({c.history, c.label});
+  if (const auto replayed = leg_panel_->chartOverlay()) overlays.append(*replayed);
+  charts_->setOverlays(overlays);
+  charts_->markDirty();
 }
 
 void MainWindow::updateMetrics() {

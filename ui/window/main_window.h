@@ -37,6 +37,7 @@ namespace kjosim::ui {
 
 class ControllerPanel;
 class EditHistory;
+class LegPanel;
 class MetricsPanel;
 class ProblemBanner;
 class ProfilePanel;
@@ -171,6 +172,7 @@ class MainWindow : public QMainWindow {
   void onStateChanged(EngineBridge::State state);
   void updateActions();
   void updateMetrics();
+  void refreshOverlays();  // the comparisons and the Leg tab's replay over the charts
   void updateCompareTable() { compare_panel_->setColumns(run_->compareColumns()); }
   void showStatus(const QString& text, int timeout_ms);
 
@@ -195,6 +197,7 @@ class MainWindow : public QMainWindow {
   TrajectoryPanel* trajectory_panel_ = nullptr;
   ControllerPanel* controller_panel_ = nullptr;
   ComparePanel* compare_panel_ = nullptr;
+  LegPanel* leg_panel_ = nullptr;
   ChartsPanel* charts_ = nullptr;
   MetricsPanel* metrics_panel_ = nullptr;
   ProblemBanner* banner_ = nullptr;
