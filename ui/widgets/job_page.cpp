@@ -158,8 +158,15 @@ QLabel* JobPage::addActionRow(std::initializer_list<QPushButton*> buttons) {
   auto* row = new QHBoxLayout();
   for (QPushButton* button : buttons) row->addWidget(button, 0, Qt::AlignTop);
   QLabel* note = wrappedLabel(page_, "hint");
-  row->addWidget(note, 1);
-  layout_->addLayout(row);
+  if (buttons.size() == 1) {
+    row->addWidget(note, 1);
+    layout_->addLayout(row);
+  } else {
+    // Several buttons leave the note too narrow beside them (a word per line): it goes under.
+    row->addStretch(1);
+    layout_->addLayout(row);
+    layout_->addWidget(note);
+  }
   return note;
 }
 

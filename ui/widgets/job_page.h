@@ -74,7 +74,7 @@ class JobPage {
   QLabel* addStaleNote(const QString& name);
   /// What the result offers: a button and its note (hint words, wrapped) beside it.
   QLabel* addActionRow(QPushButton* button) { return addActionRow({button}); }
-  /// The same with several buttons side by side, in this order.
+  /// The same with several buttons side by side, in this order, and the note under them.
   QLabel* addActionRow(std::initializer_list<QPushButton*> buttons);
 
   /// These spin boxes and drop-downs take the wheel only once they have the focus: a wheel
