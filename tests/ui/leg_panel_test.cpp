@@ -295,6 +295,22 @@ TEST_CASE("the replay draws the recorded angle at the replayed time", "[leg_pane
     w.charts()->redraw(false);
     CHECK(w.charts()->overlayPointCount(kjosim::ui::ChartId::Angle, 0) > 0);
     CHECK_FALSE(chartOverlayOf(panel, "This run"));
+    // A second recording replaces the first: one entry of each kind.
+    panel->replayRecording(csv_path, w.scenario());
+    REQUIRE(waitUntil([&] { return panel->statusLabel()->text().startsWith("Replaying"); }, 10000));
+    int recordings = 0;
+    for (int i = 0; i < panel->sourceBox()->count(); ++i)
+      recordings += panel->sourceBox()->itemText(i).startsWith("Recording") ? 1 : 0;
+    CHECK(recordings == 1);
+  }
+  SECTION("a comparison, offered after This run, is on the charts already") {
+    w.requestComparison(kjosim::ControllerType::Itsmc, kjosim::SwitchingFunction::Sign);
+    REQUIRE(waitUntil([&] { return panel->sourceBox()->count() == 2; }, 20000));
+    CHECK(panel->sourceBox()->itemText(0) == "This run");
+    CHECK(panel->sourceBox()->itemText(1).startsWith("Comparison: ITSMC"));
+    CHECK_FALSE(chartOverlayOf(panel, panel->sourceBox()->itemText(1)));
+    replayTo(panel, 1);
+    CHECK(panel->clock().time_s() == Approx(1.0).margin(1e-9));
   }
 }
 

@@ -9,6 +9,7 @@
 #include <QPushButton>
 #include <QSlider>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -166,10 +167,8 @@ const ReplaySource* LegPanel::replaySource() const {
 }
 
 std::optional<Overlay> LegPanel::chartOverlay() const {
-  const int i = source_box_->currentIndex();
-  const bool on_charts = this_run_ >= 0 && i >= this_run_ && i <= this_run_ + comparisons_;
   const ReplaySource* s = replaySource();
-  if (!s || on_charts) return std::nullopt;
+  if (!s || s->onCharts()) return std::nullopt;
   return Overlay{s->history, s->label};
 }
 
@@ -239,14 +238,24 @@ void LegPanel::showSetup(const Scenario& scenario) {
   view_->setPose(pose);
 }
 
-void LegPanel::forgetRun() {
-  if (this_run_ >= 0) {
-    sources_.erase(sources_.begin() + this_run_, sources_.begin() + this_run_ + 1 + comparisons_);
-    source_box_->clear();
-    for (const ReplaySource& s : sources_) source_box_->addItem(s.label);
-    this_run_ = -1;
-    comparisons_ = 0;
+void LegPanel::dropSources(std::initializer_list<ReplaySource::Kind> kinds) {
+  const QString current = source_box_->currentText();
+  for (int i = static_cast<int>(sources_.size()) - 1; i >= 0; --i) {
+    if (std::find(kinds.begin(), kinds.end(), sources_[i].kind) != kinds.end())
+      sources_.removeAt(i);
   }
+  refillSourceBox(std::max(0, source_box_->findText(current)));
+}
+
+void LegPanel::refillSourceBox(int select) {
+  const QSignalBlocker block(source_box_);
+  source_box_->clear();
+  for (const ReplaySource& s : sources_) source_box_->addItem(s.label);
+  source_box_->setCurrentIndex(std::min(select, static_cast<int>(sources_.size()) - 1));
+}
+
+void LegPanel::forgetRun() {
+  dropSources({ReplaySource::Kind::ThisRun, ReplaySource::Kind::Comparison});
   if (mode_ == Mode::Replay && !replaySource()) setMode(Mode::Setup);
   if (mode_ == Mode::Replay) chooseSource(source_box_->currentIndex());
   if (mode_ == Mode::Live) setMode(Mode::Setup);
@@ -260,7 +269,6 @@ void LegPanel::startLive(const Scenario& scenario, const RunHistory* history) {
   live_history_ = history;
   live_row_.reset();
   hovering_chart_ = false;
-  paused_ = false;
   scene_ = legScene(scenario);
   view_->setScene(scene_);
   const HumanTorqueData& shape = scenario.profile.human_torque;
@@ -284,26 +292,21 @@ void LegPanel::showLiveRows(const std::vector<Sample>& rows) {
   if (!hovering_chart_) view_->setPose(legPose(*live_row_));
 }
 
-void LegPanel::setLivePaused(bool paused) {
-  paused_ = paused;
-}
-
 void LegPanel::endLive(const RunHistory* history, std::optional<double> stop_s) {
   if (mode_ != Mode::Live) return;
   if (view_->dragging()) emit dragReleased();
   setMode(Mode::Setup);  // touch off (an effort held is released)
   if (!history || history->empty()) return;
   ReplaySource source;
+  source.kind = ReplaySource::Kind::ThisRun;
   source.label = "This run";
   // Borrowed: the run controller keeps the history until the next run, which ends this
   // replay first (startLive()).
   source.history = std::shared_ptr<const RunHistory>(history, [](const RunHistory*) {});
   source.scenario = live_scenario_;
   source.stop_s = stop_s;
-  this_run_ = 0;
   sources_.prepend(source);
-  source_box_->insertItem(0, source.label);
-  source_box_->setCurrentIndex(0);
+  refillSourceBox(0);
   chooseSource(0);
   // The pose where the run ended, not its start.
   clock_.seek(clock_.end_s());
@@ -312,43 +315,32 @@ void LegPanel::endLive(const RunHistory* history, std::optional<double> stop_s) 
 
 void LegPanel::setComparisons(
     const QList<QPair<QString, std::shared_ptr<const RunHistory>>>& runs) {
-  if (this_run_ < 0) return;  // offered with "This run" (their patient and exercise)
-  const ReplaySource& main = sources_[this_run_];
-  const Scenario scenario = main.scenario;
-  sources_.erase(sources_.begin() + this_run_ + 1, sources_.begin() + this_run_ + 1 + comparisons_);
-  comparisons_ = 0;
+  // Offered with "This run" (their patient and exercise), right after it.
+  if (sources_.isEmpty() || sources_.front().kind != ReplaySource::Kind::ThisRun) return;
+  const Scenario scenario = sources_.front().scenario;
+  const QString current = source_box_->currentText();
+  dropSources({ReplaySource::Kind::Comparison});
+  int at = 1;
   for (const auto& run : runs) {
     if (!run.second) continue;
     ReplaySource s;
+    s.kind = ReplaySource::Kind::Comparison;
     s.label = "Comparison: " + run.first;
     s.history = run.second;
     s.scenario = scenario;
-    sources_.insert(this_run_ + 1 + comparisons_, s);
-    ++comparisons_;
+    sources_.insert(at++, s);
   }
-  const int current = source_box_->currentIndex();
-  source_box_->clear();
-  for (const ReplaySource& s : sources_) source_box_->addItem(s.label);
-  source_box_->setCurrentIndex(std::min(current, static_cast<int>(sources_.size()) - 1));
+  refillSourceBox(0);
+  const QSignalBlocker block(source_box_);
+  source_box_->setCurrentIndex(std::max(0, source_box_->findText(current)));
 }
 
 void LegPanel::addSource(ReplaySource source, bool select) {
   // A second load of the same kind replaces the first (one worst case, one recording).
-  for (int i = 0; i < sources_.size(); ++i) {
-    if (i == this_run_ || (i > this_run_ && i <= this_run_ + comparisons_ && this_run_ >= 0))
-      continue;
-    if (sources_[i].label.startsWith("Worst case") == source.label.startsWith("Worst case")) {
-      sources_.removeAt(i);
-      source_box_->removeItem(i);
-      break;
-    }
-  }
+  dropSources({source.kind});
   sources_.append(std::move(source));
-  source_box_->addItem(sources_.back().label);
-  if (select) {
-    source_box_->setCurrentIndex(static_cast<int>(sources_.size()) - 1);
-    chooseSource(source_box_->currentIndex());
-  }
+  refillSourceBox(select ? static_cast<int>(sources_.size()) - 1 : source_box_->currentIndex());
+  if (select) chooseSource(source_box_->currentIndex());
 }
 
 void LegPanel::replay(ReplaySource source) {
@@ -435,6 +427,7 @@ void LegPanel::loadInBackground(const QString& what, ReplaySource pending, Job::
 
 void LegPanel::replayScenario(const Scenario& scenario, const QString& label) {
   ReplaySource pending;
+  pending.kind = ReplaySource::Kind::WorstCase;
   pending.label = label;
   pending.scenario = scenario;
   loadInBackground("Running " + label + " for the replay…", pending, [scenario](Job::Context& job) {
@@ -451,6 +444,7 @@ void LegPanel::replayScenario(const Scenario& scenario, const QString& label) {
 
 void LegPanel::replayRecording(const QString& path, const Scenario& setup) {
   ReplaySource pending;
+  pending.kind = ReplaySource::Kind::Recording;
   pending.label = "Recording: " + QFileInfo(path).fileName();
   pending.scenario = setup;
   loadInBackground("Reading " + QFileInfo(path).fileName() + "…", pending,

@@ -58,10 +58,9 @@ class LegPanel : public QWidget {
   void startLive(const Scenario& scenario, const RunHistory* history);
   /// The rows drained this frame (the newest is shown unless a chart is hovered).
   void showLiveRows(const std::vector<Sample>& rows);
-  /// Paused runs keep touch on (a push applies from the next step); an ended run turns it off
-  /// and offers itself for replay ("This run", `history` borrowed from the run controller: valid
+  /// An ended run turns touch off (a paused one keeps it: a push applies from the next step) and
+  /// offers itself for replay ("This run", `history` borrowed from the run controller: valid
   /// until the next run starts, which ends the replay first).
-  void setLivePaused(bool paused);
   void endLive(const RunHistory* history, std::optional<double> stop_s);
   /// The run was reset (its history cleared): "This run" and its comparisons go, back to Setup.
   void forgetRun();
@@ -122,6 +121,9 @@ class LegPanel : public QWidget {
   void showReplayTime(double t_s, bool from_charts = false);
   void chooseSource(int index);
   void addSource(ReplaySource source, bool select);
+  /// Removes the sources of these kinds; the drop-down follows sources_.
+  void dropSources(std::initializer_list<ReplaySource::Kind> kinds);
+  void refillSourceBox(int select);
   void refreshReplayBar();
   void effortButton(Effort effort, bool down);
   void loadInBackground(const QString& what, ReplaySource pending, Job::Work work);
@@ -146,11 +148,9 @@ class LegPanel : public QWidget {
   const RunHistory* live_history_ = nullptr;
   std::optional<Sample> live_row_;
   bool hovering_chart_ = false;
-  bool paused_ = false;
   Effort effort_ = Effort::None;
-  QList<ReplaySource> sources_;  // the combo's entries, in its order
-  int this_run_ = -1;            // the index of "This run" in sources_, or -1
-  int comparisons_ = 0;          // how many comparisons follow it
+  QList<ReplaySource> sources_;  // the combo's entries, in its order: This run and its
+                                 // comparisons first, then a worst case and a recording
   ReplayClock clock_;
   QElapsedTimer wall_;
   ReplaySource pending_;  // the label and scenario of the load running

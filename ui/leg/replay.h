@@ -23,6 +23,11 @@
 namespace kjosim::ui {
 
 struct ReplaySource {
+  /// Where it comes from: the run just finished and its comparisons are drawn on the charts
+  /// already; a worst case or a recording is not (the window overlays it while it is replayed).
+  enum class Kind { ThisRun, Comparison, WorstCase, Recording };
+  Kind kind = Kind::ThisRun;
+  bool onCharts() const { return kind == Kind::ThisRun || kind == Kind::Comparison; }
   QString label;  // what the panel names it: "This run", "Comparison: ITSMC, sign", a file name
   std::shared_ptr<const RunHistory> history;
   Scenario scenario;             // the patient and exercise drawn (a CSV: the setup shown)

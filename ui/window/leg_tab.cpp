@@ -36,9 +36,8 @@ LegPanel* addLegTab(QTabWidget* tabs, int index, ScenarioModel* model, RunContro
           const int shown = tabs->currentIndex();
           if (shown == kPatientTab || shown == kExerciseTab) tabs->setCurrentWidget(panel);
         }
-        if (active) {
-          panel->setLivePaused(state == EngineBridge::State::Paused);
-        } else if (state == EngineBridge::State::Idle) {
+        if (active) return;  // paused or running: touch stays on (a push waits for the step)
+        if (state == EngineBridge::State::Idle) {
           panel->forgetRun();
         } else {
           // Queued: after the window's own slot has drained the run's last rows into the
