@@ -10,6 +10,8 @@ add_library(kjosim_engine
   control/fractional.cpp
   model/external_torque.cpp
   model/human_torque.cpp
+  model/identification.cpp
+  identify/recording.cpp
   model/leg_geometry.cpp
   io/file_io.cpp
   io/io_csv.cpp
@@ -59,8 +61,10 @@ add_library(kjosim_engine
 target_include_directories(kjosim_engine PUBLIC ${PROJECT_SOURCE_DIR})
 # The gain tuner's optimisers (engine/tune/tune.h): Debian's libnlopt-cxx-dev, found by its CMake
 # config (cmake/nlopt_cxx/NLoptConfig.cmake, target NLopt::nlopt_cxx).
+# SHA-256 of a recording (engine/identify/recording.h): Debian's libssl-dev.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(NLopt 2.7 CONFIG REQUIRED NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
-target_link_libraries(kjosim_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt_cxx kjosim_warnings)
+target_link_libraries(kjosim_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt_cxx OpenSSL::Crypto kjosim_warnings)
 # The data lookup (engine/io/data_location.h) finds an installed share/kjosim relative to the
 # executable: only this relative path is compiled in, no folder of the build machine.
 file(RELATIVE_PATH KJOSIM_BINDIR_TO_DATADIR "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_DATADIR}")

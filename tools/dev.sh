@@ -46,7 +46,7 @@ packages=(
   fonts-dejavu-core
   gnuplot-nox python3
   librsvg2-bin
-  libnlopt-cxx-dev
+  libnlopt-cxx-dev libssl-dev
   poppler-utils
 )
 # Only for `test` and `fuzz`: the sanitizer and fuzzing toolchain (clang, its sanitizer runtimes,

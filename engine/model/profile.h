@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/model/human_torque.h"
+#include "engine/model/identification.h"
 #include "engine/model/verdict.h"
 #include "engine/schema/schema.h"
 
@@ -88,6 +89,9 @@ struct Profile {
   MotionLimits limits;
   StopFrictionData plant;   // the file's "plant" object (key kept)
   ClinicalLimits clinical;  // the run's verdict limits; in the file's "limits" object too
+  // Where the overrides came from, when a recording was identified (identification.h); outside
+  // visitFields(Profile): the file's "identification" object, read and written by engine/io.
+  std::optional<IdentificationRecord> identification;
 };
 
 /// Everything the plant of docs/model.md §1 integrates, in SI units, and the anthropometric
