@@ -11,7 +11,9 @@ add_library(kjosim_engine
   model/external_torque.cpp
   model/human_torque.cpp
   model/identification.cpp
+  identify/identify.cpp
   identify/recording.cpp
+  identify/zero_phase.cpp
   model/leg_geometry.cpp
   io/file_io.cpp
   io/io_csv.cpp

@@ -53,8 +53,9 @@ struct ParameterFit {
   const char* symbol;  // "J", "B", "A", "τg"
   const char* unit;    // "kg·m²", "N·m·s/rad", "N·m", "N·m"
   double value = 0.0;
-  double std_error = 0.0;  // of the estimate
-  double low = 0.0;        // 95 % interval
+  double std_error = 0.0;   // of the estimate (correlated residuals allowed for)
+  double systematic = 0.0;  // the bound of what the recording cannot decide (see identify.cpp)
+  double low = 0.0;         // 95 % interval: value -+ (1.96 std_error + systematic)
   double high = 0.0;
 };
 

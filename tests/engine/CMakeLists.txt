@@ -35,6 +35,7 @@ set(KJOSIM_ENGINE_TESTS
   saturated_adaptation_test
   device_presets_test
   device_test
+  identify_test
   text_fields_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
