@@ -124,6 +124,53 @@ std::string missingMotion(const std::vector<double>& theta, const std::vector<do
   return {};
 }
 
+// A burst in the residual: a second of the recording whose residual RMS is over 4 times the
+// median second's. A spasm, the patient's effort or a bump on the cuff is a torque the model has
+// no term for; the fit still runs, but the user is told where to look. "" when there is none.
+std::string residualBurst(const Eigen::VectorXd& e, const std::vector<long long>& rows,
+                          const std::vector<double>& t_s, double km) {
+  std::vector<double> sums, times;
+  std::vector<long long> counts;
+  double block_start = -1e300;
+  for (std::size_t j = 0; j < rows.size(); ++j) {
+    const double t = t_s[static_cast<std::size_t>(rows[j])];
+    if (t >= block_start + 1.0) {
+      block_start = t;
+      sums.push_back(0.0);
+      counts.push_back(0);
+      times.push_back(t);
+    }
+    sums.back() += e(static_cast<Eigen::Index>(j)) * e(static_cast<Eigen::Index>(j));
+    ++counts.back();
+  }
+  std::vector<double> rms;
+  for (std::size_t b = 0; b < sums.size(); ++b) {
+    if (counts[b] >= 100)
+      rms.push_back(std::sqrt(sums[b] / static_cast<double>(counts[b])));
+    else
+      rms.push_back(0.0);
+  }
+  if (rms.size() < 5) return {};
+  std::vector<double> sorted = rms;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  std::size_t worst = 0;
+  int bursts = 0;
+  for (std::size_t b = 0; b < rms.size(); ++b) {
+    if (rms[b] > 4.0 * median) ++bursts;
+    if (rms[b] > rms[worst]) worst = b;
+  }
+  if (bursts == 0) return {};
+  return "the current departs from the model in " + std::to_string(bursts) +
+         (bursts == 1 ? " second" : " seconds") +
+         " of the recording (the worst from t = " + fmt(times[worst], 1) + " s, " +
+         fmt(rms[worst] / km * 1e3, 0) + " mA RMS against " + fmt(median / km * 1e3, 0) +
+         " mA in a typical second): a spasm, the patient's own effort or a bump on the cuff is "
+         "a torque the model has no term for; fit a window without it (--from, --to) or record "
+         "again with the patient relaxed";
+}
+
 // The long-run covariance of the score sum sum_t phi_t e_t (Newey-West, Bartlett weights): the
 // filter makes neighbouring residuals alike, so the textbook sigma^2 (Phi^T Phi)^-1 would be too
 // narrow. Computed on every `stride`-th row (the sum of autocovariances at multiples of the
@@ -455,6 +502,8 @@ IdentifyOutcome identifyPlant(const Recording& rec, const IdentifyOptions& o,
                            " % of the current's variation (R² " + fmt(fit.r_squared) +
                            "): was the patient relaxed? spasms, effort or a loose cuff break it");
   }
+  if (const std::string burst = residualBurst(e, rows, rec.t_s, o.km_Nm_per_A); !burst.empty())
+    fit.warnings.push_back(burst);
   const double used_s = static_cast<double>(fit.samples_used) * h;
   if (used_s < 20.0) {
     fit.warnings.push_back("only " + fmt(used_s, 1) +

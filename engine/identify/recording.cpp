@@ -95,7 +95,7 @@ std::optional<Recording> parseRecordingCsv(const std::string& text, const std::s
     if (!have_header) {
       have_header = true;
       width = fields.size();
-      const bool run_csv = isRunCsvHeader(line);
+      const bool run_csv = isRunCsvHeader(line + "\n");
       rec.time_column = !columns.time.empty() ? columns.time : signalSpec(Signal::Time).column;
       rec.current_column =
           !columns.current.empty() ? columns.current : signalSpec(Signal::Current).column;

@@ -36,6 +36,7 @@ set(KJOSIM_ENGINE_TESTS
   device_presets_test
   device_test
   identify_test
+  recording_test
   text_fields_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})

@@ -108,7 +108,21 @@ TEST_CASE("every bundled profile's plant is recovered from the identification se
     CHECK(out.fit->r_squared > 0.999);
     CHECK(out.fit->condition_number < 10.0);
     CHECK(out.fit->samples_used > out.fit->samples_total / 2);
+    CHECK(out.fit->warnings.empty());
   }
+}
+
+TEST_CASE("spasms during the recording are pointed at, not fitted silently", "[identify]") {
+  Problems problems;
+  auto profile = loadProfile(test::bundledProfilesDir() + "/spasm-episodes.json", problems);
+  REQUIRE(profile);
+  Scenario sc = sessionFor(*profile, 1);
+  sc.profile.human_torque = profile->human_torque;  // its spasms on: not relaxed
+  const IdentifyOutcome out = identifyPlant(recordingInMemory(sc), identifyOptionsFor(sc.profile));
+  REQUIRE(out.fit);
+  REQUIRE(out.fit->warnings.size() == 1);
+  CHECK_THAT(out.fit->warnings[0], Catch::Contains("departs from the model") &&
+                                       Catch::Contains("a spasm") && Catch::Contains("--from"));
 }
 
 TEST_CASE("the 95 % intervals contain the true values in at least 90 % of 50 noise draws",
