@@ -1,6 +1,7 @@
 #include "fuzz_targets.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 
 #include "../engine/field_walk.h"
 #include "../support/test_paths.h"
+#include "engine/identify/identify.h"
 #include "engine/io/io.h"
 #include "engine/run/simulator.h"
 
@@ -126,6 +128,26 @@ int csvTarget(const std::uint8_t* data, std::size_t size) {
   const auto t = parseTrajectoryCsv(text(data, size), "fuzz.csv", problems);
   require(t.has_value() == problems.empty(), "csv: result and problems disagree");
   if (t) exercise(*t);
+  return 0;
+}
+
+int recordingTarget(const std::uint8_t* data, std::size_t size) {
+  Problems problems;
+  const auto rec = parseRecordingCsv(text(data, size), "fuzz.csv", {}, problems);
+  require(rec.has_value() == problems.empty(), "recording: result and problems disagree");
+  if (!rec) return 0;
+  require(rec->t_s.size() == rec->theta_rad.size() && rec->t_s.size() == rec->current_A.size(),
+          "recording: columns of different lengths");
+  // Whatever the numbers, the estimator gives a fit or says why not, and never throws.
+  IdentifyOptions options = identifyOptionsFor(Profile{});
+  options.startup_s = 0.0;  // short inputs: fit from the first row
+  const IdentifyOutcome out = identifyPlant(*rec, options);
+  require(out.fit.has_value() == out.refusal.empty(), "identify: fit and refusal disagree");
+  if (out.fit) {
+    for (const ParameterFit& p : out.fit->parameters)
+      require(std::isfinite(p.value) && p.low <= p.value && p.value <= p.high,
+              "identify: an estimate outside its interval");
+  }
   return 0;
 }
 

@@ -1,4 +1,5 @@
-// libFuzzer entry points for every parser (profile, trajectory, session JSON; trajectory CSV)
+// libFuzzer entry points for every parser (profile, trajectory, session JSON; trajectory CSV;
+// a device recording)
 // and for the quoting of the scripts `study --emit` writes.
 // Each target also checks properties that must hold for any input it accepts: what loads,
 // saves and loads again unchanged; a valid trajectory builds and its limits can be checked;
@@ -16,6 +17,8 @@ int profileTarget(const std::uint8_t* data, std::size_t size);
 int trajectoryTarget(const std::uint8_t* data, std::size_t size);
 int sessionTarget(const std::uint8_t* data, std::size_t size);
 int csvTarget(const std::uint8_t* data, std::size_t size);
+/// A device recording (engine/identify/recording.h) and, when it reads, its identification.
+int recordingTarget(const std::uint8_t* data, std::size_t size);
 /// The emitted cluster scripts' quoting (fuzz_emit.cpp): runs bash, so slower per input.
 int emitTarget(const std::uint8_t* data, std::size_t size);
 }  // namespace kjosim::fuzz

@@ -12,7 +12,8 @@
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s profile|trajectory|session|csv|emit DIR...\n", argv[0]);
+    std::fprintf(stderr, "usage: %s profile|trajectory|session|csv|recording|emit DIR...\n",
+                 argv[0]);
     return 2;
   }
   using Target = int (*)(const std::uint8_t*, std::size_t);
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
                         : name == "trajectory" ? kjosim::fuzz::trajectoryTarget
                         : name == "session"    ? kjosim::fuzz::sessionTarget
                         : name == "csv"        ? kjosim::fuzz::csvTarget
+                        : name == "recording"  ? kjosim::fuzz::recordingTarget
                         : name == "emit"       ? kjosim::fuzz::emitTarget
                                                : nullptr;
   if (!target) {
