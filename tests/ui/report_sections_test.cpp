@@ -51,6 +51,7 @@
 
 using namespace kjosim;
 using namespace kjosim::ui;
+using test::answerFileDialog;
 using test::waitUntil;
 
 namespace {
@@ -137,32 +138,6 @@ const TuneResult& ranTuning() {
     return tuneController(sc, o);
   }();
   return r;
-}
-
-/// Answers the next modal dialog: a QFileDialog by typing `path` into its file name field and
-/// pressing Enter; reports the default name it offered in *offered.
-void answerFileDialog(const QString& path, QString* offered) {
-  auto* poll = new QTimer;
-  poll->setInterval(20);
-  QObject::connect(poll, &QTimer::timeout, poll, [poll, path, offered] {
-    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
-    if (!dialog || !dialog->isVisible()) return;
-    poll->stop();
-    poll->deleteLater();
-    auto* name = dialog->findChild<QLineEdit*>("fileNameEdit");
-    if (offered && name) *offered = name->text();
-    if (name) {
-      name->setFocus();
-      name->selectAll();
-      QTest::keyClicks(name, path);
-      QTest::keyClick(name, Qt::Key_Return);
-    }
-    if (dialog->isVisible()) {  // the completer may have taken the Return key
-      dialog->selectFile(path);
-      QMetaObject::invokeMethod(dialog, "accept");
-    }
-  });
-  poll->start();
 }
 
 /// Answers the next message box: keeps its text in the returned string and clicks its first

@@ -40,30 +40,6 @@ using namespace kjosim::ui::test;
 
 namespace {
 
-/// Answers the next file dialog by typing `path` into its file name field and pressing Enter,
-/// as a user would. Polls until the dialog is up (it is modal: the test's call blocks).
-void answerFileDialog(const QString& path) {
-  auto* poll = new QTimer;
-  poll->setInterval(20);
-  QObject::connect(poll, &QTimer::timeout, poll, [poll, path] {
-    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
-    if (!dialog || !dialog->isVisible()) return;
-    poll->stop();
-    poll->deleteLater();
-    if (auto* name = dialog->findChild<QLineEdit*>("fileNameEdit")) {
-      name->setFocus();
-      name->selectAll();
-      QTest::keyClicks(name, path);
-      QTest::keyClick(name, Qt::Key_Return);
-    }
-    if (dialog->isVisible()) {  // the completer may have taken the Return key
-      dialog->selectFile(path);
-      QMetaObject::invokeMethod(dialog, "accept");
-    }
-  });
-  poll->start();
-}
-
 void writeText(const QString& path, const std::string& text) {
   std::ofstream(path.toStdString()) << text;
 }

@@ -1,12 +1,18 @@
 // Helpers shared by the GUI tests: event-loop waits with a deadline, the default scenario,
-// window options that keep every file in a temporary folder, and a shown window set up that way.
+// window options that keep every file in a temporary folder, a shown window set up that way, and
+// a file dialog answered as a user types into it.
 #pragma once
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QFileDialog>
+#include <QLineEdit>
 #include <QSize>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QThread>
+#include <QTimer>
 #include <functional>
 #include <stdexcept>
 
@@ -76,5 +82,31 @@ struct ShownWindow {
   QTemporaryDir dir;
   MainWindow window;
 };
+
+/// Answers the next modal dialog: a QFileDialog by typing `path` into its file name field and
+/// pressing Enter; reports the default name it offered in *offered.
+inline void answerFileDialog(const QString& path, QString* offered = nullptr) {
+  auto* poll = new QTimer;
+  poll->setInterval(20);
+  QObject::connect(poll, &QTimer::timeout, poll, [poll, path, offered] {
+    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+    if (!dialog || !dialog->isVisible()) return;
+    poll->stop();
+    poll->deleteLater();
+    auto* name = dialog->findChild<QLineEdit*>("fileNameEdit");
+    if (offered && name) *offered = name->text();
+    if (name) {
+      name->setFocus();
+      name->selectAll();
+      QTest::keyClicks(name, path);
+      QTest::keyClick(name, Qt::Key_Return);
+    }
+    if (dialog->isVisible()) {  // the completer may have taken the Return key
+      dialog->selectFile(path);
+      QMetaObject::invokeMethod(dialog, "accept");
+    }
+  });
+  poll->start();
+}
 
 }  // namespace kjosim::ui::test
