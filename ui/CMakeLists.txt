@@ -75,6 +75,12 @@ add_library(kjosim_ui STATIC
   leg/replay.h
   leg/leg_panel.h
   window/leg_tab.h
+  identify/identify_dialog.h
+  identify/identify_entry.h
+  identify/identify_results.h
+  identify/identify_runner.h
+  identify/recording_picker.h
+  identify/trace_points.h
   widgets/chart_events.cpp
   widgets/chart_legend.cpp
   run/chart_table.cpp
@@ -152,6 +158,12 @@ add_library(kjosim_ui STATIC
   leg/leg_scene.cpp
   leg/leg_painter.cpp
   leg/leg_view.cpp
+  identify/identify_dialog.cpp
+  identify/identify_entry.cpp
+  identify/identify_results.cpp
+  identify/identify_runner.cpp
+  identify/recording_picker.cpp
+  identify/trace_points.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
 )
 set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)

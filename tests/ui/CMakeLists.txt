@@ -51,6 +51,7 @@ add_executable(kjosim_ui_tests
   leg_view_test.cpp
   replay_test.cpp
   leg_panel_test.cpp
+  identify_dialog_test.cpp
 )
 # leg_panel_test reruns the GUI's pushed runs with the real kjosim-cli.
 add_dependencies(kjosim_ui_tests kjosim-cli)
@@ -68,7 +69,7 @@ foreach(room sample_ring run_history live_chart channels engine_bridge profile_s
              layout verdict_ui stop_keys session_files undo recovery_files field_variants problem_rows
              scenario_model run_controller rehearse rehearse_runner study_results report
              tune_runner tune_panel long_session_ui device_preset_ui chart_legend
-             worker_mailbox leg replay leg_panel)
+             worker_mailbox leg replay leg_panel identify)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)
