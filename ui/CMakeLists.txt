@@ -36,6 +36,7 @@ add_library(kjosim_ui STATIC
   window/export_report.h
   report/report_study.h
   report/report_tuning.h
+  report/report_identification.h
   run/run_controller.h
   run/run_controls_text.h
   run/run_history.h
@@ -125,6 +126,7 @@ add_library(kjosim_ui STATIC
   window/export_report.cpp
   report/report_study.cpp
   report/report_tuning.cpp
+  report/report_identification.cpp
   run/run_controller.cpp
   run/run_controls_text.cpp
   run/run_history.cpp

@@ -52,6 +52,7 @@ add_executable(kjosim_ui_tests
   replay_test.cpp
   leg_panel_test.cpp
   identify_dialog_test.cpp
+  report_identification_test.cpp
 )
 # leg_panel_test reruns the GUI's pushed runs with the real kjosim-cli.
 add_dependencies(kjosim_ui_tests kjosim-cli)

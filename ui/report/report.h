@@ -6,7 +6,8 @@
 // gain (the law table), the charts over the whole run (the window's chart table and ChartsPanel,
 // rendered as vectors), the poses at the moments that matter (the leg view's painter,
 // report_poses.h), the metrics table (metricRows(), the GUI's own formatting), the
-// comparisons if any (overlaid on the charts and side by side), the extra sections (rehearsal,
+// comparisons if any (overlaid on the charts and side by side), the identification the profile's
+// plant came from if it carries one (report_identification.h), the extra sections (rehearsal,
 // tuning), and the session file itself as an appendix in small type. Every page has a footer:
 // "page n of m", "Simulation - not a clinical guarantee" and the fingerprint (SHA-256 of the
 // session file's bytes, abbreviated). See docs/report.md.

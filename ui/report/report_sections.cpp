@@ -17,6 +17,7 @@
 #include "engine/io/io.h"
 #include "engine/model/trajectory.h"
 #include "engine/schema/schema.h"
+#include "ui/report/report_identification.h"
 #include "ui/report/report_poses.h"
 #include "ui/run/charts_panel.h"
 #include "ui/run/compare.h"
@@ -127,9 +128,19 @@ QFont unshaped(QFont f) {
   return f;
 }
 
-/// A chart of the window prepared for paper: its text unshaped (the hat of ψ̂ on its letter, see
-/// ReportPainter::font()) and room above the plot for the top tick label, which the window's
-/// 2 px margin lets the view's edge cut in half.
+QString seconds(double t_s) {
+  return QString::number(t_s, 'g', 6) + " s";
+}
+
+/// The chart table in one column: each chart full width on the page (the window's grid has two).
+std::vector<ChartSpec> oneColumn() {
+  std::vector<ChartSpec> charts = defaultCharts();
+  for (std::size_t i = 0; i < charts.size(); ++i) charts[i].at(static_cast<int>(i), 0);
+  return charts;
+}
+
+}  // namespace
+
 void prepareForPaper(QChartView* view) {
   QChart* c = view->chart();
   c->setMargins(QMargins(4, 8, 8, 2));
@@ -143,19 +154,6 @@ void prepareForPaper(QChartView* view) {
     for (QLabel* l : frame->findChildren<QLabel*>()) l->setFont(unshaped(l->font()));
   }
 }
-
-QString seconds(double t_s) {
-  return QString::number(t_s, 'g', 6) + " s";
-}
-
-/// The chart table in one column: each chart full width on the page (the window's grid has two).
-std::vector<ChartSpec> oneColumn() {
-  std::vector<ChartSpec> charts = defaultCharts();
-  for (std::size_t i = 0; i < charts.size(); ++i) charts[i].at(static_cast<int>(i), 0);
-  return charts;
-}
-
-}  // namespace
 
 ReportContent::ReportContent(const ReportInputs& inputs) : in_(inputs) {
   const ReportRun& run = *in_.run;
@@ -199,6 +197,7 @@ ReportContent::ReportContent(const ReportInputs& inputs) : in_(inputs) {
   preview_->showTrajectory(tr.get(), window_s, marks);
   preview_->resize(700, 240);
   preview_->show();
+  identification_ = identificationReportSection(in_.scenario.profile);
 }
 
 ReportContent::~ReportContent() = default;
@@ -213,6 +212,10 @@ void ReportContent::draw(ReportPainter& page) {
   poses(page);
   metrics(page);
   comparisons(page);
+  if (identification_) {  // the profile's plant came from a recording
+    page.heading(identification_->title);
+    identification_->draw(page);
+  }
   for (const ReportSection& s : in_.extra_sections) {
     page.heading(s.title);
     if (s.draw) s.draw(page);

@@ -7,15 +7,23 @@
 
 #include <QString>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "ui/report/report.h"
 
+class QChartView;
+
 namespace kjosim::ui {
 
 class ChartsPanel;
 class TrajectoryPreview;
+
+/// A chart of the window prepared for paper: its text unshaped (the hat of ψ̂ on its letter, see
+/// ReportPainter::font()) and room above the plot for the top tick label, which the window's
+/// 2 px margin lets the view's edge cut in half.
+void prepareForPaper(QChartView* view);
 
 class ReportContent {
  public:
@@ -45,6 +53,7 @@ class ReportContent {
   QString main_label_;
   std::unique_ptr<ChartsPanel> charts_;
   std::unique_ptr<TrajectoryPreview> preview_;
+  std::optional<ReportSection> identification_;  // the profile's, when it carries one
 };
 
 }  // namespace kjosim::ui
