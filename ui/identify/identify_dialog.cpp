@@ -115,7 +115,7 @@ IdentifyDialog::IdentifyDialog(ScenarioModel* model, ScenarioViews* views, Profi
   window_row->addStretch(1);
   left_layout->addLayout(window_row);
   auto* fit_row = new QHBoxLayout();
-  fit_ = new QPushButton("Fit", left);
+  fit_ = new QPushButton("&Fit", left);
   fit_->setObjectName("fitButton");
   fit_->setMinimumWidth(110);
   fit_->setEnabled(false);
@@ -136,39 +136,37 @@ IdentifyDialog::IdentifyDialog(ScenarioModel* model, ScenarioViews* views, Profi
   fit_row->addStretch(0);
   left_layout->addLayout(fit_row);
 
-  // Right: the result and what it offers (scrolls on a small screen).
+  // Right: the result (scrolls on a small screen).
   auto* scroll = new QScrollArea(split);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  auto* right = new QWidget(scroll);
-  auto* right_layout = new QVBoxLayout(right);
-  right_layout->setContentsMargins(4, 0, 0, 0);
-  results_ = new IdentifyResults(right);
-  right_layout->addWidget(results_, 1);
-  auto* actions = new QHBoxLayout();
-  save_ = new QPushButton(QString::fromUtf8("Save as profile…"), right);
-  save_->setObjectName("identifySave");
-  save_->setToolTip("Write the session's profile with the estimates as its direct values");
-  use_ = new QPushButton("Use for this patient", right);
-  use_->setObjectName("identifyUse");
-  use_->setToolTip("Put the estimates into the Patient tab (Edit > Undo takes them back)");
-  actions->addWidget(save_);
-  actions->addWidget(use_);
-  actions->addStretch(1);
-  right_layout->addLayout(actions);
-  action_note_ = new QLabel(right);
-  action_note_->setObjectName("identifyNote");
-  action_note_->setWordWrap(true);
-  right_layout->addWidget(action_note_);
-  scroll->setWidget(right);
+  results_ = new IdentifyResults(scroll);
+  results_->setContentsMargins(4, 0, 0, 0);
+  scroll->setWidget(results_);
   split->addWidget(left);
   split->addWidget(scroll);
-  split->setStretchFactor(0, 1);
-  split->setStretchFactor(1, 1);
+  split->setStretchFactor(0, 4);
+  split->setStretchFactor(1, 5);
   layout->addWidget(split, 1);
+
+  // What the result offers, always in sight beside Close.
+  auto* actions = new QHBoxLayout();
+  save_ = new QPushButton(QString::fromUtf8("&Save as profile…"), this);
+  save_->setObjectName("identifySave");
+  save_->setToolTip("Write the session's profile with the estimates as its direct values");
+  use_ = new QPushButton("&Use for this patient", this);
+  use_->setObjectName("identifyUse");
+  use_->setToolTip("Put the estimates into the Patient tab (Edit > Undo takes them back)");
+  action_note_ = new QLabel(this);
+  action_note_->setObjectName("identifyNote");
+  action_note_->setWordWrap(true);
   auto* close = new QDialogButtonBox(QDialogButtonBox::Close, this);
-  layout->addWidget(close);
+  actions->addWidget(save_);
+  actions->addWidget(use_);
+  actions->addWidget(action_note_, 1);
+  actions->addWidget(close);
+  layout->addLayout(actions);
 
   connect(close, &QDialogButtonBox::rejected, this, &QDialog::reject);
   connect(picker_, &RecordingPicker::recordingRead, this, &IdentifyDialog::showRecording);

@@ -14,7 +14,7 @@ const char* kDialogProperty = "kjosimIdentifyDialog";
 
 QPushButton* addIdentifyButton(ProfilePanel* profile, ScenarioModel* model, ScenarioViews* views,
                                const ProfileDirs& dirs) {
-  auto* button = new QPushButton(QString::fromUtf8("Identify from a recording…"), profile);
+  auto* button = new QPushButton(QString::fromUtf8("&Identify from a recording…"), profile);
   button->setObjectName("identifyButton");
   button->setToolTip(
       "Measure this patient's J, B, A and τg from a device recording of the knee angle and the "

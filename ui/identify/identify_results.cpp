@@ -81,13 +81,14 @@ IdentifyResults::IdentifyResults(QWidget* parent) : QWidget(parent) {
   table_ = new QTableWidget(4, 5, this);
   table_->setObjectName("fitTable");
   table_->setHorizontalHeaderLabels(
-      {"Parameter", "This profile", "Estimate", QString::fromUtf8("95 % interval"), "Unit"});
+      {"", "This profile", "Estimate", QString::fromUtf8("95 % interval"), "Unit"});
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionMode(QAbstractItemView::NoSelection);
   table_->setFocusPolicy(Qt::NoFocus);
+  table_->setWordWrap(false);  // a wrapped interval read as three numbers
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
+  table_->horizontalHeader()->setStretchLastSection(true);
   table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   layout->addWidget(table_);
@@ -105,14 +106,16 @@ IdentifyResults::IdentifyResults(QWidget* parent) : QWidget(parent) {
 
   fit_chart_ = new LiveChart("Current: measured and predicted (filtered)", "i [A]", this);
   fit_chart_->setObjectName("fitChart");
-  fit_chart_->setMinimumHeight(170);
+  fit_chart_->setMinimumHeight(160);
   measured_ = fit_chart_->addTrace("measured", palette::kBlack, Qt::SolidLine, 1.2);
   predicted_ =
       fit_chart_->addTrace("predicted by the fit", palette::kVermillion, Qt::DashLine, 1.2);
   residual_chart_ = new LiveChart("Residual (measured − predicted)", "i [A]", this);
   residual_chart_->setObjectName("residualChart");
-  residual_chart_->setMinimumHeight(120);
+  residual_chart_->setMinimumHeight(110);
   residual_ = residual_chart_->addTrace("residual", palette::kBlue, Qt::SolidLine, 1.0, false);
+  // "20 s" under the ticks, no title row: the residual chart is too short for both.
+  for (LiveChart* c : {fit_chart_, residual_chart_}) c->setCompactTimeAxis();
   layout->addWidget(fit_chart_, 3);
   layout->addWidget(residual_chart_, 2);
   clear();
