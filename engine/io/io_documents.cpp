@@ -58,6 +58,42 @@ void checkTrajectorySpec(const TrajectorySpec& s, const std::string& file,
   }
 }
 
+/// The profile's "identification" object (identification.h): its fields by the schema walk, then
+/// the rule a field's range cannot say, that each interval holds its estimate.
+std::optional<IdentificationRecord> identificationFromJson(const Json& j, const std::string& file,
+                                                           const std::string& path,
+                                                           Problems& problems) {
+  if (!j.is_object()) {
+    problems.push_back({file, path,
+                        "must be an object { ... } (got " + typeName(j) + " " + shortJson(j) +
+                            "): the record kjosim-cli identify writes"});
+    return std::nullopt;
+  }
+  IdentificationRecord r;
+  if (!readInto(j, file, path, problems, r, {})) return std::nullopt;
+  const std::size_t before = problems.size();
+  const std::pair<const char*, const IdentifiedValue*> values[] = {
+      {"inertia_kgm2", &r.inertia_kgm2},
+      {"viscous_Nms_per_rad", &r.viscous_Nms_per_rad},
+      {"coulomb_Nm", &r.coulomb_Nm},
+      {"gravity_Nm", &r.gravity_Nm}};
+  for (const auto& [key, v] : values) {
+    if (!(v->low <= v->value && v->value <= v->high)) {
+      problems.push_back({file, joinPath(path, key),
+                          "the 95 % interval [low, high] must hold the value (got value " +
+                              formatNumber(v->value) + ", interval [" + formatNumber(v->low) +
+                              ", " + formatNumber(v->high) + "])"});
+    }
+  }
+  if (!(r.from_s <= r.to_s)) {
+    problems.push_back({file, joinPath(path, "to_s"),
+                        "the window must end at or after its start (got from_s " +
+                            formatNumber(r.from_s) + " s, to_s " + formatNumber(r.to_s) + " s)"});
+  }
+  if (problems.size() != before) return std::nullopt;
+  return r;
+}
+
 // Keeps a saved trajectory readable: only the fields of its own type.
 void pruneTrajectory(Json& j, TrajectoryType type) {
   static const std::vector<std::string> by_type[4] = {
@@ -86,11 +122,17 @@ std::string fileStem(const std::string& path) {
 std::optional<Profile> profileFromJson(const Json& j, const std::string& file,
                                        const std::string& prefix, Problems& problems) {
   Profile p;
-  if (!readInto(j, file, prefix, problems, p, {"kind", "version", "notes"})) return std::nullopt;
+  if (!readInto(j, file, prefix, problems, p, {"kind", "version", "notes", "identification"}))
+    return std::nullopt;
   if (auto notes = j.find("notes"); notes != j.end() && !notes->is_object()) {
     problems.push_back({file, joinPath(prefix, "notes"),
                         "must be an object of explanations {\"field\": \"text\"}"});
     return std::nullopt;
+  }
+  if (auto id = j.find("identification"); id != j.end()) {
+    p.identification =
+        identificationFromJson(*id, file, joinPath(prefix, "identification"), problems);
+    if (!p.identification) return std::nullopt;
   }
   const auto issues = checkConsistency(p);
   for (const FieldProblem& issue : issues) problems.push_back(inFile(issue, file, prefix));
@@ -120,6 +162,13 @@ std::optional<TrajectorySpec> trajectoryFromJson(const Json& j, const std::strin
   }
   if (problems.size() != before) return std::nullopt;
   return s;
+}
+
+Json profileObject(const Profile& profile) {
+  Json j = toJsonObject(profile);
+  // Last, and only when there is one: a table-based profile keeps its bytes.
+  if (profile.identification) j["identification"] = toJsonObject(*profile.identification);
+  return j;
 }
 
 Json trajectoryObject(const TrajectorySpec& spec) {
@@ -175,7 +224,7 @@ std::string profileToJson(const Profile& profile) {
   Json j = Json::object();
   j["kind"] = "profile";
   j["version"] = kFormatVersion;
-  const Json body = toJsonObject(profile);
+  const Json body = profileObject(profile);
   for (const auto& [k, v] : body.items()) j[k] = v;
   return j.dump(2) + "\n";
 }

@@ -64,6 +64,8 @@ std::optional<Profile> profileFromJson(const Json& j, const std::string& file,
                                        const std::string& prefix, Problems& problems);
 std::optional<TrajectorySpec> trajectoryFromJson(const Json& j, const std::string& file,
                                                  const std::string& prefix, Problems& problems);
+/// A profile as saved: its fields, then its "identification" object when it has one.
+Json profileObject(const Profile& profile);
 /// A trajectory as saved: only the fields of its type, a CSV trajectory self-contained.
 Json trajectoryObject(const TrajectorySpec& spec);
 

@@ -190,7 +190,7 @@ std::string sessionToJson(const Scenario& sc) {
   Json j = Json::object();
   j["kind"] = "session";
   j["version"] = kFormatVersion;
-  j["profile"] = toJsonObject(sc.profile);
+  j["profile"] = profileObject(sc.profile);
   j["trajectory"] = trajectoryObject(sc.trajectory);
   j["controller"] = toJsonObject(sc.controller);
   j["run"] = toJsonObject(sc.run);

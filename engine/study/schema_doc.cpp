@@ -5,6 +5,7 @@
 #include "engine/control/controller_changes.h"
 #include "engine/io/io.h"
 #include "engine/model/external_torque.h"
+#include "engine/model/identification.h"
 #include "engine/study/study.h"
 
 namespace kjosim {
@@ -93,6 +94,17 @@ class DocWriter final : public FieldVisitor {
   std::set<std::string> required_;
 };
 
+// The profile's "identification" object, documented under its own key.
+struct ProfileIdentification {
+  IdentificationRecord record;
+};
+void visitFields(FieldVisitor& v, ProfileIdentification& p) {
+  if (v.beginObject("identification", "Where the overrides came from")) {
+    visitFields(v, p.record);
+    v.endObject();
+  }
+}
+
 template <class T>
 void appendTable(std::string& out, const std::string& heading) {
   out += heading +
@@ -120,6 +132,18 @@ std::string schemaMarkdown() {
       "differently from what it holds. Messages that quote a file write such characters as "
       "`\\u{1B}`.\n\n";
   appendTable<Profile>(out, "## Profile (`\"kind\": \"profile\"`)");
+  out +=
+      "\n### identification\n\nOptional: what `kjosim-cli identify` (or the Patient tab's "
+      "\"Identify from a recording...\") fitted the profile's `overrides` to, kept so that anyone "
+      "can tell where its plant values came from (docs/identification.md). A "
+      "profile made from the tables has none, and its file has no such key. It is a record, not "
+      "a setting: the Patient form, `kjosim-cli run --set` and the study's fields do not list "
+      "it. Each of `inertia_kgm2`, `viscous_Nms_per_rad`, `coulomb_Nm` and `gravity_Nm` is "
+      "{`value`, `low`, `high`}, the estimate and its 95 % interval, which must hold the value "
+      "(low <= value <= high); the window must end at or after its start (from_s <= to_s). The "
+      "study preset `identified-uncertainty` ([studies.md](studies.md)) varies the overrides "
+      "within these intervals, and is offered only for a profile that carries this object.";
+  appendTable<ProfileIdentification>(out, "");
   appendTable<TrajectorySpec>(out, "\n## Trajectory (`\"kind\": \"trajectory\"`)");
   out +=
       "\n## Session (`\"kind\": \"session\"`): `profile` (name, path or object), "
