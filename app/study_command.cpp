@@ -9,10 +9,12 @@
 #include <iostream>
 
 #include "cli_common.h"
+#include "device_option.h"
 #include "engine/io/io.h"
 #include "engine/study/study.h"
 #include "engine/study/study_folder.h"
 #include "engine/study/study_io.h"
+#include "engine/study/study_presets.h"
 #include "study_shards_check.h"
 
 namespace kjosim::cli {
@@ -144,6 +146,56 @@ std::optional<StudyShard> parseShard(const std::string& text, Problems& problems
   return s;
 }
 
+/// The study of `study --preset`: the scenario as `run` builds it, over the preset's variations
+/// for its profile, read back by the study reader as the Rehearse tab's is (prepareStudy). What
+/// the preset cannot vary for this profile is said on stdout.
+std::optional<Study> presetStudy(const StudyOptions& o, Problems& problems) {
+  if (!o.file.empty()) {
+    problems.push_back({"", "--preset",
+                        "cannot be combined with a study FILE (" + o.file +
+                            "): the file says what varies; give one or the other"});
+    return std::nullopt;
+  }
+  const StudyPreset* preset = findStudyPreset(o.preset);
+  if (!preset || preset->token == "custom") {
+    std::string tokens;
+    for (const StudyPreset& p : studyPresets())
+      if (p.token != "custom") tokens += (tokens.empty() ? "" : ", ") + std::string(p.token);
+    problems.push_back(
+        {"", "--preset", "must be one of " + tokens + " (got \"" + o.preset + "\")"});
+    return std::nullopt;
+  }
+  auto base = baseScenario(o.session, o.profile, o.trajectory, problems);
+  if (!base) return std::nullopt;
+  if (const std::string why = presetRefusal(*preset, base->profile); !why.empty()) {
+    problems.push_back({"", "--preset", why});
+    return std::nullopt;
+  }
+  StudyRequest request;
+  request.base = std::move(*base);
+  request.variations = presetVariations(*preset, request.base.profile);
+  request.spasm_seeds = preset->spasm_seeds;
+  if (o.members) request.members = *o.members;
+  if (o.seed) {
+    if (*o.seed < 0) {
+      problems.push_back({"", "--seed", "must be >= 0 (got " + std::to_string(*o.seed) + ")"});
+      return std::nullopt;
+    }
+    request.seed = static_cast<std::uint64_t>(*o.seed);
+  }
+  request.name = "Rehearsal: " + std::string(preset->label);
+  PreparedStudy prepared = prepareStudy(request);
+  if (!prepared.study) {
+    for (Problem& p : prepared.problems) problems.push_back(std::move(p));
+    return std::nullopt;
+  }
+  for (const SkippedVariation& k : prepared.skipped)
+    std::cout << printableText("not varied: " + k.variation.field + ": " + k.why) << "\n";
+  if (!prepared.spasm_seeds_skipped.empty())
+    std::cout << printableText("spasm onsets not varied: " + prepared.spasm_seeds_skipped) << "\n";
+  return std::move(prepared.study);
+}
+
 }  // namespace
 
 StudyCommands addStudyCommands(CLI::App& app, StudyOptions& o) {
@@ -151,7 +203,18 @@ StudyCommands addStudyCommands(CLI::App& app, StudyOptions& o) {
   c.study = app.add_subcommand(
       "study",
       "Run a population study: members.csv, summary.json, envelope.csv, worst-session.json");
-  c.study->add_option("FILE", o.file, "Study FILE.json (\"kind\": \"study\")")->required();
+  c.study->add_option("FILE", o.file, "Study FILE.json (\"kind\": \"study\"); or --preset");
+  c.study->add_option("--preset", o.preset,
+                      "Rehearse a scenario over a preset instead of a FILE: table-uncertainty | "
+                      "day-to-day | identified-uncertainty (an identified profile's intervals)");
+  c.study->add_option("--session", o.session, "With --preset: the session to rehearse");
+  c.study->add_option("--profile", o.profile,
+                      "With --preset: profile NAME (bundled or user) or FILE.json");
+  c.study->add_option("--trajectory", o.trajectory,
+                      "With --preset: trajectory FILE.json or FILE.csv");
+  c.study->add_option("--members", o.members,
+                      "With --preset: variations, the profile itself included (default 200)");
+  c.study->add_option("--seed", o.seed, "With --preset: seed of the variations (default 1)");
   c.study->add_option("--out", o.out_dir, "Folder for the study's files (made if missing)")
       ->required();
   c.study->add_option("--jobs", o.jobs, "Worker threads (default: every core)");
@@ -177,7 +240,18 @@ int studyCommand(const StudyOptions& o) {
   Problems problems;
   const auto shard = parseShard(o.shard, problems);
   if (!shard) return reportProblems(problems);
-  auto study = loadStudy(o.file, defaultProfileDirs(), problems);
+  const bool scenario_given = !o.session.empty() || !o.profile.empty() || !o.trajectory.empty() ||
+                              o.members.has_value() || o.seed.has_value();
+  if (o.preset.empty() && (o.file.empty() || scenario_given)) {
+    problems.push_back({"", "study",
+                        o.file.empty()
+                            ? "needs a study FILE, or --preset with the scenario to rehearse"
+                            : "--session, --profile, --trajectory, --members and --seed go with "
+                              "--preset (a study FILE names its own base and members)"});
+    return reportProblems(problems);
+  }
+  auto study = o.preset.empty() ? loadStudy(o.file, defaultProfileDirs(), problems)
+                                : presetStudy(o, problems);
   if (!study) return reportProblems(problems);
   if (o.export_member_given && (!o.shard.empty() || !o.emit.kind.empty())) {
     // It runs nothing, and its ID is a run of the whole study: a shard or an emit would be

@@ -125,7 +125,8 @@ CLI::App* addTuneCommand(CLI::App& app, TuneCliOptions& o) {
       ->take_all();
   c->add_option("--variations", o.variations,
                 "Study preset each candidate is also checked on: table-uncertainty | day-to-day | "
-                "none (default table-uncertainty)");
+                "identified-uncertainty (an identified profile's intervals) | none (default "
+                "table-uncertainty)");
   c->add_option("--long-session", o.long_session_s,
                 "Length of the tuned set's long check, s (default 300; 0: none)");
   c->add_option("--out", o.out, "The tuned session FILE.json (report: FILE.report.json)")

@@ -2,6 +2,8 @@
 // study file reader, so its rules are applied once, in study_io.cpp.
 #include "engine/study/study_presets.h"
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "engine/io/io.h"
@@ -65,14 +67,28 @@ std::vector<StudyPreset> makePresets() {
                       {"human_torque.spasm_amplitude_Nm", 30, kUniform, 2},
                   },
                   true};
+  // Identified: the plant values were fitted to this patient's own recording (kjosim-cli
+  // identify); what is left unknown is the fit's own uncertainty, its 95 % intervals.
+  StudyPreset identified{"identified-uncertainty",
+                         "Identified uncertainty (from the device recording)",
+                         "The plant values fitted to this patient's recording: inertia, viscous "
+                         "and solid friction and gravity torque, each within its identified 95 % "
+                         "interval (normal, the interval as ±1.96 σ).",
+                         {},
+                         false,
+                         true};
   StudyPreset custom{"custom", "Custom", "The fields you tick, each by its own ± %.", {}, false};
-  return {table, day, custom};
+  return {table, day, identified, custom};
 }
 
 Json variationJson(const PresetVariation& v) {
   Json o = Json::object();
   o["field"] = v.field;
-  o["percent"] = v.percent;
+  if (v.range) {
+    o["range"] = Json::array({(*v.range)[0], (*v.range)[1]});
+  } else {
+    o["percent"] = v.percent;
+  }
   if (v.distribution == kNormal) {
     o["distribution"] = "normal";
     o["sigmas"] = v.sigmas;
@@ -136,6 +152,48 @@ const StudyPreset* findStudyPreset(std::string_view token) {
     if (p.token == token) return &p;
   }
   return nullptr;
+}
+
+std::string presetRefusal(const StudyPreset& preset, const Profile& profile) {
+  if (!preset.from_identification || profile.identification) return "";
+  return "the preset \"" + std::string(preset.token) + "\" needs a profile identified from a " +
+         "device recording, and \"" + profile.name +
+         "\" has none (its plant values come from tables): identify it first with kjosim-cli " +
+         "identify RECORDING.csv --profile BASE --out FILE.json, or choose another preset";
+}
+
+std::vector<PresetVariation> presetVariations(const StudyPreset& preset, const Profile& profile) {
+  if (!preset.from_identification) return preset.variations;
+  if (!profile.identification) return {};
+  const IdentificationRecord& id = *profile.identification;
+  // The estimator's intervals are estimate +- 1.96 standard errors: a normal with 1.96 sigmas over
+  // the interval is the fit's own sampling distribution, cut at its 95 % ends.
+  constexpr double kSigmasOf95 = 1.959963984540054;
+  const std::pair<const char*, const IdentifiedValue*> fields[] = {
+      {"overrides.inertia_kgm2", &id.inertia_kgm2},
+      {"overrides.viscous_Nms_per_rad", &id.viscous_Nms_per_rad},
+      {"overrides.coulomb_Nm", &id.coulomb_Nm},
+      {"overrides.gravity_Nm", &id.gravity_Nm}};
+  std::vector<PresetVariation> out;
+  for (const auto& [path, value] : fields) {
+    // An interval may reach past the field's own range (friction below 0 when it is small and
+    // poorly determined): the part inside it is sampled, as no member may break the range.
+    const FieldRef ref = findProfileField(profile, path);
+    double low = value->low, high = value->high;
+    if (ref.found) {
+      const double min = ref.spec.min_open ? std::nextafter(ref.spec.min, HUGE_VAL) : ref.spec.min;
+      const double max = ref.spec.max_open ? std::nextafter(ref.spec.max, -HUGE_VAL) : ref.spec.max;
+      low = std::clamp(low, min, max);
+      high = std::clamp(high, min, max);
+    }
+    PresetVariation v;
+    v.field = path;
+    v.distribution = kNormal;
+    v.sigmas = kSigmasOf95;
+    v.range = std::array<double, 2>{low, high};
+    out.push_back(v);
+  }
+  return out;
 }
 
 std::string studyRequestJson(const StudyRequest& request) {

@@ -14,6 +14,7 @@
 // Pure functions and constant data; any thread.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,26 +26,43 @@
 
 namespace kjosim {
 
-/// One varied field of a preset: nominal x (1 +- percent / 100).
+/// One varied field of a preset: nominal x (1 +- percent / 100), or over `range` when it is set.
 struct PresetVariation {
   std::string field;      // dotted profile path, "patient.body_mass_kg"
   double percent = 10.0;  // 0 < percent <= 100 (the reader's rule)
   StudyDistribution distribution = StudyDistribution::Uniform;
-  double sigmas = 2.0;  // normal only: the +-percent band is this many standard deviations
+  double sigmas = 2.0;  // normal only: the band (+-percent or the range) is this many sigmas
+  // [low, high] in the field's unit instead of the percentage (the study file's "range"): the
+  // identified preset's 95 % intervals.
+  std::optional<std::array<double, 2>> range = std::nullopt;
 };
 
 struct StudyPreset {
-  std::string_view token;                   // "table-uncertainty", "day-to-day", "custom"
-  std::string_view label;                   // what the chooser shows
-  std::string_view description;             // one or two plain sentences: what varies and why
+  std::string_view token;        // "table-uncertainty", "day-to-day", "identified-uncertainty"
+  std::string_view label;        // what the chooser shows
+  std::string_view description;  // one or two plain sentences: what varies and why
   std::vector<PresetVariation> variations;  // every field it may vary, in sampling order
   bool spasm_seeds = false;  // random spasm onsets per member, when the profile has them
+  // Its variations are the profile's identified intervals (presetVariations), not a list of its
+  // own: it applies only to a profile that carries an identification (presetRefusal).
+  bool from_identification = false;
 };
 
 /// The presets, "custom" (no variations of its own) last.
 const std::vector<StudyPreset>& studyPresets();
 /// nullptr if no preset has that token.
 const StudyPreset* findStudyPreset(std::string_view token);
+
+/// "" when `preset` can vary `profile`, else why not, as the user reads it (the identified preset
+/// on a profile without an identification). The CLI's study and tune and the Rehearse tab ask it.
+std::string presetRefusal(const StudyPreset& preset, const Profile& profile);
+inline bool presetApplies(const StudyPreset& preset, const Profile& profile) {
+  return presetRefusal(preset, profile).empty();
+}
+/// What `preset` varies for `profile`: its own list, or for the identified preset the four
+/// overrides (J, B, A, tau_g), each normal over its 95 % interval taken as +-1.96 sigma and
+/// clipped to the field's own range (docs/studies.md); empty when presetRefusal is not "".
+std::vector<PresetVariation> presetVariations(const StudyPreset& preset, const Profile& profile);
 
 /// What the user asks for: a base scenario and what to vary over how many members.
 struct StudyRequest {

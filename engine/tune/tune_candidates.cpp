@@ -50,7 +50,7 @@ void Tuner::buildStages() {
     const StudyPreset* preset = findStudyPreset(opt_.variations);
     StudyRequest req;
     req.base = base_;
-    req.variations = preset->variations;
+    req.variations = presetVariations(*preset, base_.profile);
     req.members = opt_.variation_members + 1;
     req.seed = opt_.seed;
     req.name = "Tuning variations";

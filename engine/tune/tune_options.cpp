@@ -50,6 +50,9 @@ std::vector<std::string> checkTuneOptions(const Scenario& base, const TuneOption
         tokens += std::string(tokens.empty() ? "" : ", ") + std::string(p.token);
     out.push_back("unknown variation set \"" + o.variations + "\" (known: " + tokens + ", none)");
   }
+  if (const StudyPreset* preset = findStudyPreset(o.variations);
+      preset && !presetApplies(*preset, base.profile))
+    out.push_back(presetRefusal(*preset, base.profile));
   if (o.variations == "custom")
     out.push_back("the variation set \"custom\" has no fields of its own: name a preset or none");
   if (o.variation_members < 0 || o.variation_members > 100)

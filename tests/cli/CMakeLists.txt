@@ -44,6 +44,9 @@ kjosim_cli_test(external_torque_cli_test cli.external_torque RUNS_CLI LIBS kjosi
   TIMEOUT 300)
 # kjosim-cli study / study-merge: determinism, shards, worst-session reruns, bad files, cancel.
 kjosim_cli_test(study_cli_test cli.study RUNS_CLI TIMEOUT 300)
+# kjosim-cli study --preset (a session rehearsed over a preset) and the identified preset's
+# refusal for a table-based profile in study and tune.
+kjosim_cli_test(study_preset_cli_test cli.study_preset RUNS_CLI LIBS kjosim_engine TIMEOUT 300)
 # kjosim-cli study / study-merge against failing writes and hostile folders and files: whole or
 # nothing, no foreign folder replaced, cut or edited shard files refused (issue 22).
 kjosim_cli_test(study_integrity_test cli.study_integrity RUNS_CLI TIMEOUT 300)

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "../support/identified_profile.h"
 #include "../support/test_paths.h"
 #include "engine/study/study_io.h"
 #include "engine/study/study_presets.h"
@@ -24,7 +25,7 @@ StudyRequest requestFor(const Profile& profile, const StudyPreset& preset) {
   r.base = test::defaultScenario();
   r.base.profile = profile;
   r.base.run.duration_s = 1.0;
-  r.variations = preset.variations;
+  r.variations = presetVariations(preset, profile);
   r.spasm_seeds = preset.spasm_seeds;
   r.members = 20;
   return r;
@@ -44,14 +45,20 @@ std::string skippedWhy(const PreparedStudy& s, const std::string& field) {
   return "";
 }
 
+Profile identifiedAdult() {
+  return test_profiles::withIdentification(test::referenceAdult());
+}
+
 }  // namespace
 
-TEST_CASE("the presets: typical uncertainty, day to day, custom last; every field exists",
+TEST_CASE("the presets: typical uncertainty, day to day, identified, custom last; fields exist",
           "[study_presets]") {
   const auto& presets = studyPresets();
-  REQUIRE(presets.size() == 3);
+  REQUIRE(presets.size() == 4);
   CHECK(presets[0].token == "table-uncertainty");
   CHECK(presets[1].token == "day-to-day");
+  CHECK(presets[2].token == "identified-uncertainty");
+  CHECK(presets[2].variations.empty());  // the profile's intervals, not a list of its own
   CHECK(presets.back().token == "custom");
   CHECK(presets.back().variations.empty());
   CHECK(findStudyPreset("day-to-day") == &presets[1]);
@@ -168,4 +175,67 @@ TEST_CASE("what keeps a study from running is a problem, not a skipped variation
   CHECK(problems.empty());
   REQUIRE(st.has_value());
   CHECK(st->variations.size() == 1);
+}
+
+TEST_CASE("identified uncertainty varies the four overrides over their identified intervals",
+          "[study_presets]") {
+  const StudyPreset& preset = *findStudyPreset("identified-uncertainty");
+  const Profile p = identifiedAdult();
+  CHECK(presetApplies(preset, p));
+  const PreparedStudy s = prepareStudy(requestFor(p, preset));
+  REQUIRE(s.problems.empty());
+  REQUIRE(s.study.has_value());
+  CHECK(s.skipped.empty());
+  const IdentificationRecord& id = *p.identification;
+  const std::pair<std::string, IdentifiedValue> expected[] = {
+      {"overrides.inertia_kgm2", id.inertia_kgm2},
+      {"overrides.viscous_Nms_per_rad", id.viscous_Nms_per_rad},
+      {"overrides.coulomb_Nm", id.coulomb_Nm},
+      {"overrides.gravity_Nm", id.gravity_Nm}};
+  REQUIRE(s.study->variations.size() == 4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const StudyVariation& v = s.study->variations[i];
+    INFO(v.field);
+    CHECK(v.field == expected[i].first);
+    CHECK_FALSE(v.relative);
+    // The bounds are the interval, bit for bit (a JSON number round-trips exactly).
+    CHECK(v.low == expected[i].second.low);
+    CHECK(v.high == expected[i].second.high);
+    CHECK(v.nominal == expected[i].second.value);  // member 0: the estimates
+    CHECK(v.distribution == StudyDistribution::Normal);
+    CHECK(v.sigmas == Approx(1.96).epsilon(1e-3));  // the interval as +-1.96 sigma
+  }
+  const StudySamples samples = sampleStudy(*s.study);
+  for (std::size_t m = 1; m < samples.values.size(); ++m) {
+    for (std::size_t d = 0; d < 4; ++d) {
+      CHECK(samples.values[m][d] >= s.study->variations[d].low);
+      CHECK(samples.values[m][d] <= s.study->variations[d].high);
+    }
+  }
+
+  // An interval past the field's own range is clipped to it: no member has negative friction.
+  Profile wide = p;
+  wide.identification->coulomb_Nm = {0.05, -0.2, 0.3};
+  wide.overrides.coulomb_Nm = 0.05;
+  const auto vars = presetVariations(preset, wide);
+  REQUIRE(vars.size() == 4);
+  REQUIRE(vars[2].range.has_value());
+  CHECK((*vars[2].range)[0] == 0.0);
+  CHECK((*vars[2].range)[1] == 0.3);
+  CHECK(prepareStudy(requestFor(wide, preset)).skipped.empty());
+}
+
+TEST_CASE("identified uncertainty is refused for a profile without an identification",
+          "[study_presets]") {
+  const StudyPreset& preset = *findStudyPreset("identified-uncertainty");
+  const Profile p = test::referenceAdult();
+  CHECK_FALSE(presetApplies(preset, p));
+  const std::string why = presetRefusal(preset, p);
+  CHECK_THAT(why, Catch::Contains("\"" + p.name + "\" has none"));
+  CHECK_THAT(why, Catch::Contains("kjosim-cli identify"));
+  CHECK(presetVariations(preset, p).empty());
+  // The other presets apply to every profile.
+  for (const StudyPreset& other : studyPresets()) {
+    if (&other != &preset) CHECK(presetApplies(other, p));
+  }
 }

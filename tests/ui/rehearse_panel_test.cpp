@@ -25,6 +25,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/io/io.h"
 #include "engine/study/study_io.h"
 #include "ui/rehearse/rehearse_panel.h"
 #include "ui/rehearse/study_fan_chart.h"
@@ -400,4 +401,43 @@ TEST_CASE("Quit (Ctrl+Q) closes the study results window with the main window", 
   INFO(visible.join("; ").toStdString());
   CHECK(visible.isEmpty());
   CHECK_FALSE(results->isVisible());
+}
+
+TEST_CASE("identified uncertainty is listed only for a profile that carries an identification",
+          "[rehearse]") {
+  test::ShownWindow s(QSize(1024, 700));
+  MainWindow& w = s.window;
+  RehearsePanel* panel = openRehearseTab(w);
+  QComboBox* preset = panel->presetChoice();
+  CHECK(preset->findData("identified-uncertainty") < 0);  // the reference adult: tables
+  CHECK(preset->findData("table-uncertainty") >= 0);
+  CHECK(panel->presetNote()->isVisible());
+  CHECK(panel->presetNote()->text().contains("Identify from a recording"));
+
+  // The same adult identified (as kjosim-cli identify writes it), chosen in the Patient tab.
+  test::selectIdentifiedAdult(w, s.dir);
+  QString why;
+  openRehearseTab(w);
+  const int identified = preset->findData("identified-uncertainty");
+  REQUIRE(identified >= 0);
+  CHECK(preset->findData("custom") == preset->count() - 1);
+  CHECK_FALSE(panel->presetNote()->isVisible());
+  preset->setCurrentIndex(identified);
+  const PreparedStudy prepared = panel->prepared();
+  REQUIRE(prepared.study);
+  REQUIRE(prepared.study->variations.size() == 4);
+  CHECK(prepared.study->variations[0].field == "overrides.inertia_kgm2");
+  CHECK(prepared.study->variations[0].low == 0.40);
+  CHECK(prepared.study->variations[3].high == 12.0);
+  CHECK(panel->runButton()->isEnabled());
+  INFO(panel->planText()->toolTip().toStdString());
+  CHECK(panel->planText()->toolTip().contains("0.4 to 0.42"));  // the interval, not a ± %
+
+  // Back to the table-based adult: the identified preset goes, the choice falls back.
+  REQUIRE(w.selectProfile("reference-adult", &why));
+  openRehearseTab(w);
+  CHECK(preset->findData("identified-uncertainty") < 0);
+  CHECK(preset->currentData().toString() == "table-uncertainty");
+  CHECK(panel->presetNote()->isVisible());
+  CHECK(panel->prepared().study->variations.size() == 8);
 }

@@ -371,3 +371,28 @@ TEST_CASE("a tuning that stops before its budget says so and why", "[tune_panel]
   if (r.stopped_because == "target")
     CHECK(panel->progressText()->text().contains("the target error was reached"));
 }
+
+TEST_CASE("the variation choice lists identified uncertainty only for an identified profile",
+          "[tune_panel]") {
+  test::ShownWindow s(QSize(1024, 700));
+  MainWindow& w = s.window;
+  TunePanel* panel = openTunePage(w);
+  QComboBox* choice = panel->variationChoice();
+  CHECK(choice->findData("identified-uncertainty") < 0);
+  CHECK(choice->currentData().toString() == "table-uncertainty");
+  CHECK(choice->itemData(choice->count() - 1).toString() == "none");
+
+  test::selectIdentifiedAdult(w, s.dir);
+  QString why;
+  const int identified = choice->findData("identified-uncertainty");
+  REQUIRE(identified >= 0);
+  CHECK(choice->currentData().toString() == "table-uncertainty");  // the choice is kept
+  choice->setCurrentIndex(identified);
+  QStringList problems;
+  CHECK(panel->options(&problems).variations == "identified-uncertainty");
+  CHECK(problems.isEmpty());
+
+  REQUIRE(w.selectProfile("reference-adult", &why));
+  CHECK(choice->findData("identified-uncertainty") < 0);
+  CHECK(choice->currentData().toString() == "table-uncertainty");
+}

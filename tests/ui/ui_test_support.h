@@ -1,6 +1,9 @@
 // Helpers shared by the GUI tests: event-loop waits with a deadline, the default scenario,
-// window options that keep every file in a temporary folder, and a shown window set up that way.
+// window options that keep every file in a temporary folder, a shown window set up that way, and
+// an identified profile chosen in it.
 #pragma once
+
+#include <catch2/catch.hpp>
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -10,6 +13,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "../support/identified_profile.h"
 #include "engine/io/io.h"
 #include "engine/run/simulator.h"
 #include "ui/setup/profile_store.h"
@@ -76,5 +80,17 @@ struct ShownWindow {
   QTemporaryDir dir;
   MainWindow window;
 };
+
+/// Chooses in `w`'s Patient tab the reference adult as `kjosim-cli identify` leaves it (its
+/// overrides and identification record, tests/support/identified_profile.h), saved in `dir`.
+inline void selectIdentifiedAdult(MainWindow& w, const QTemporaryDir& dir) {
+  Profile p = test_profiles::withIdentification(defaultScenario().profile);
+  p.name = "Identified adult";
+  const QString file = dir.path() + "/identified-adult.json";
+  std::string error;
+  REQUIRE(writeFileAtomically(file.toStdString(), profileToJson(p), &error));
+  QString why;
+  REQUIRE(w.selectProfile(file, &why));
+}
 
 }  // namespace kjosim::ui::test

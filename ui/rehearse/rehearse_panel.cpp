@@ -12,6 +12,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QTimer>
@@ -107,7 +108,6 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   QFormLayout* form = job.addForm();
   preset_ = new QComboBox(page);
   preset_->setObjectName("rehearsePreset");
-  for (const StudyPreset& p : studyPresets()) preset_->addItem(qs(p.label), qs(p.token));
   preset_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   preset_->setMinimumContentsLength(12);
   form->addRow("What varies", preset_);
@@ -128,6 +128,10 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   counts->addWidget(new QLabel("Seed", page));
   counts->addWidget(seed_, 1);
   form->addRow("How many", counts);
+  preset_note_ = job.addText(
+      "Identified uncertainty (the intervals of a fit to the device's recording) is offered once "
+      "this patient's profile is identified: Patient tab, Identify from a recording…",
+      "hint");
   description_ = job.addText({}, "hint");
   fields_ = new RehearseFieldList(page);
   job.layout()->addWidget(fields_);
@@ -198,6 +202,7 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   connect(runner_, &StudyRunner::progressed, this, &RehearsePanel::onProgress);
   connect(runner_, &StudyRunner::finished, this, &RehearsePanel::onFinished);
   connect(model_, &ScenarioModel::scenarioChanged, this, &RehearsePanel::scenarioChanged);
+  syncPresetList();
   presetChosen();
   showIdleVerdict(
       "No rehearsal yet: choose what varies and press Run rehearsal. The verdict for the whole "
@@ -232,8 +237,28 @@ bool RehearsePanel::chosenSpasmSeeds() const {
 
 std::vector<PresetVariation> RehearsePanel::chosenVariations() const {
   const StudyPreset* p = findStudyPreset(preset_->currentData().toString().toStdString());
-  if (p && p->token != "custom") return p->variations;
+  if (p && p->token != "custom") return presetVariations(*p, model_->scenario().profile);
   return fields_->variations();
+}
+
+void RehearsePanel::syncPresetList() {
+  const Profile& profile = model_->scenario().profile;
+  QStringList tokens;
+  for (const StudyPreset& p : studyPresets())
+    if (presetApplies(p, profile)) tokens << qs(p.token);
+  QStringList listed;
+  for (int i = 0; i < preset_->count(); ++i) listed << preset_->itemData(i).toString();
+  preset_note_->setVisible(tokens.size() < static_cast<int>(studyPresets().size()));
+  if (listed == tokens) return;
+  const QString chosen = preset_->currentData().toString();
+  {
+    const QSignalBlocker quiet(preset_);
+    preset_->clear();
+    for (const StudyPreset& p : studyPresets())
+      if (presetApplies(p, profile)) preset_->addItem(qs(p.label), qs(p.token));
+    preset_->setCurrentIndex(std::max(0, preset_->findData(chosen)));
+  }
+  if (preset_->currentData().toString() != chosen && !chosen.isEmpty()) presetChosen();
 }
 
 void RehearsePanel::presetChosen() {
@@ -242,15 +267,15 @@ void RehearsePanel::presetChosen() {
   if (custom) {
     // Custom starts from what the preset shown before would vary here, so it is edited, not
     // retyped.
-    const StudyPreset& before = studyPresets()[static_cast<std::size_t>(last_preset_)];
-    if (before.token != "custom") {
+    const StudyPreset* before = findStudyPreset(last_preset_);
+    if (before && before->token != "custom") {
       StudyRequest r;
       r.base = model_->scenario();
-      r.variations = before.variations;
+      r.variations = presetVariations(*before, r.base.profile);
       fields_->setVariations(prepareStudy(r).used);
     }
   }
-  last_preset_ = preset_->currentIndex();
+  last_preset_ = preset_->currentData().toString().toStdString();
   description_->setText(p ? qs(p->description) : QString());
   fields_->setVisible(custom);
   plan_dirty_ = true;
@@ -269,6 +294,7 @@ PreparedStudy RehearsePanel::prepared() const {
 }
 
 void RehearsePanel::scenarioChanged() {
+  syncPresetList();
   plan_dirty_ = true;
   if (isVisible()) refreshPlan();
 }
@@ -292,7 +318,10 @@ void RehearsePanel::refreshPlan() {
     // One short line (the preset's description says what and why); the list on hover.
     QStringList varied;
     for (const auto& v : s.used)
-      varied << fieldWords(v.field) + QString::fromUtf8(" ±") + number(v.percent) + " %";
+      varied << fieldWords(v.field) +
+                    (v.range
+                         ? QString(" %1 to %2").arg(number((*v.range)[0]), number((*v.range)[1]))
+                         : QString::fromUtf8(" ±") + number(v.percent) + " %");
     if (s.spasm_seeds) varied << "the spasm onsets (random onsets per variation)";
     QStringList skipped;
     for (const auto& k : s.skipped)

@@ -1,11 +1,12 @@
 // The Rehearse tab (issue 11): the exercise as set up in the other tabs, run over a population of
 // likely variations of the patient, judged run by run, and the verdict first, in plain words.
 //
-// - What varies: a preset of engine/study/study_presets.h or "custom" (a tickable row with its ± %
-// for
-//   every numeric profile field, from the schema walk; the labels are labels.cpp's). What the
-//   preset cannot vary for this profile (a derived or zero value, a field of another human-torque
-//   mode) is listed with the study reader's reason (prepareStudy()).
+// - What varies: a preset of engine/study/study_presets.h or "custom" (a tickable row with its
+//   ± % for every numeric profile field, from the schema walk; the labels are labels.cpp's). A
+//   preset is listed only when it applies to the patient's profile (presetApplies: "identified
+//   uncertainty" once the profile carries an identification; a note says so otherwise). What
+//   the preset cannot vary for this profile (a derived or zero value, a field of another
+//   human-torque mode) is listed with the study reader's reason (prepareStudy()).
 // - Run builds the Study from the ScenarioModel's scenario (checked by the study reader) and
 //   runs it with a StudyRunner on every core; a progress bar with runs done / total and the time
 //   left, and Cancel. The UI thread never waits for the study.
@@ -81,6 +82,8 @@ class RehearsePanel : public QWidget {
 
   // --- the widgets (tests, screenshots) ---
   QComboBox* presetChoice() const { return preset_; }
+  /// Why a preset is not listed for this profile (the identified one), hidden when all are.
+  QLabel* presetNote() const { return preset_note_; }
   QSpinBox* membersBox() const { return members_; }
   QSpinBox* seedBox() const { return seed_; }
   QPushButton* runButton() const { return run_; }
@@ -113,6 +116,7 @@ class RehearsePanel : public QWidget {
 
  private:
   void presetChosen();
+  void syncPresetList();  // the presets that apply to the profile, the choice kept if it still does
   void scenarioChanged();
   void refreshPlan();  // what varies, what not and why, whether Run may start
   void startStudy();
@@ -143,9 +147,10 @@ class RehearsePanel : public QWidget {
   bool plan_dirty_ = true;
   bool plan_ok_ = false;
   bool main_run_active_ = false;
-  int last_preset_ = 0;
+  std::string last_preset_;  // the token chosen before the current one
 
   QComboBox* preset_ = nullptr;
+  QLabel* preset_note_ = nullptr;
   QLabel* description_ = nullptr;
   QLabel* plan_ = nullptr;
   RehearseFieldList* fields_ = nullptr;  // the custom list

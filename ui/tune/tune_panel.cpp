@@ -10,6 +10,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QTimer>
@@ -99,12 +100,6 @@ TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), m
   form->addRow("Budget", budget_);
   variations_ = new QComboBox(page);
   variations_->setObjectName("tuneVariations");
-  for (const StudyPreset& p : studyPresets()) {
-    if (p.token == "custom") continue;  // a tuning takes a preset (or none), not a custom list
-    variations_->addItem(qs(p.label), qs(p.token));
-    variations_->setItemData(variations_->count() - 1, qs(p.description), Qt::ToolTipRole);
-  }
-  variations_->addItem("None (nominal, 2 × control period, ±20 % mass and friction)", "none");
   variations_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   variations_->setMinimumContentsLength(12);
   variations_->setToolTip(
@@ -219,7 +214,27 @@ void TunePanel::setMainRunActive(bool active) {
   updateState();
 }
 
+void TunePanel::syncVariationList() {
+  // The presets that apply to this profile (the identified one needs an identification), then
+  // none; a tuning takes a preset (or none), not a custom list.
+  const Profile& profile = model_->scenario().profile;
+  std::vector<const StudyPreset*> presets;
+  for (const StudyPreset& p : studyPresets())
+    if (p.token != "custom" && presetApplies(p, profile)) presets.push_back(&p);
+  if (variations_->count() == static_cast<int>(presets.size()) + 1) return;
+  const QSignalBlocker quiet(variations_);
+  const QVariant chosen = variations_->currentData();
+  variations_->clear();
+  for (const StudyPreset* p : presets) {
+    variations_->addItem(qs(p->label), qs(p->token));
+    variations_->setItemData(variations_->count() - 1, qs(p->description), Qt::ToolTipRole);
+  }
+  variations_->addItem("None (nominal, 2 × control period, ±20 % mass and friction)", "none");
+  variations_->setCurrentIndex(std::max(0, variations_->findData(chosen)));
+}
+
 void TunePanel::scenarioChanged() {
+  syncVariationList();
   const Scenario& sc = model_->scenario();
   if (!runner_->busy()) box_->showLaw(sc.controller);
   box_->showCurrent(sc.controller);

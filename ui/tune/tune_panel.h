@@ -113,6 +113,7 @@ class TunePanel : public QWidget {
   void scenarioChanged();
   void startTuning();
   void onProgress(const TuneProgress& p);
+  void syncVariationList();  // the presets that apply to the profile, and none
   void onFinished(std::shared_ptr<const FinishedTuning> tuning);
   void showResult();
   void updateState();  // stale / applied marks, Apply and Start enabled, refusal words
