@@ -42,7 +42,8 @@ std::string manPage(const CLI::App& app, const std::string& version) {
   description.paragraphs.push_back(
       "Exit status: 0 success; 2 bad usage or invalid input, one line per problem on stderr "
       "naming the file, the field or CSV line, the rule and the value; 3 run aborted (NaN or "
-      "divergence); 130 study cancelled.");
+      "divergence); 4 tune: the best set found misses the target or a check (written); 130 "
+      "study, tune or identify cancelled.");
   page.sections.push_back(description);
   page.sections.push_back({"Options", {}, optionsOf(app), {}});
   man::Section commands{"Commands", {}, {}, {}};

@@ -7,10 +7,11 @@
 //   kjosim-cli paper --out DIR      the paper's claims checked, data + figures of Figs. 3-9
 //   kjosim-cli study FILE --out DIR a population study (docs/studies.md); study-merge DIR...
 //   kjosim-cli tune --out FILE      tune the gains for this patient (docs/tuning.md)
+//   kjosim-cli identify REC.csv --profile BASE --out FILE   the plant from a device recording
 //
 // Exit codes: 0 success; 2 bad usage or invalid input (one line per problem on stderr);
 // 3 run aborted (NaN or divergence), with the time and the signal that failed; tune: 4 the best
-// set found misses the target or a check (written), 130 cancelled (also study).
+// set found misses the target or a check (written), 130 cancelled (also study and identify).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -30,6 +31,7 @@
 #include "engine/io/recorder.h"
 #include "engine/run/simulator.h"
 #include "engine/study/study_io.h"
+#include "identify_command.h"
 #include "paper_figures.h"
 #include "set_option.h"
 #include "study_command.h"
@@ -288,6 +290,8 @@ int main(int argc, char** argv) {
   const auto study = kjosim::cli::addStudyCommands(app, study_options);
   kjosim::cli::TuneCliOptions tune_options;
   CLI::App* tune = kjosim::cli::addTuneCommand(app, tune_options);
+  kjosim::cli::IdentifyCliOptions identify_options;
+  CLI::App* identify = kjosim::cli::addIdentifyCommand(app, identify_options);
 
   // The manual page, from these very definitions (the build writes kjosim-cli.1 with it).
   if (argc == 2 && std::string(argv[1]) == "--help-man") {
@@ -297,10 +301,11 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-') {
     const std::string command = argv[1];
     if (command != "run" && command != "validate" && command != "profiles" && command != "schema" &&
-        command != "paper" && command != "study" && command != "study-merge" && command != "tune") {
-      return usageError(
-          "unknown command '" + command +
-          "' (commands: run, validate, profiles, schema, paper, study, study-merge, tune)");
+        command != "paper" && command != "study" && command != "study-merge" && command != "tune" &&
+        command != "identify") {
+      return usageError("unknown command '" + command +
+                        "' (commands: run, validate, profiles, schema, paper, study, study-merge, "
+                        "tune, identify)");
     }
   }
   try {
@@ -326,6 +331,7 @@ int main(int argc, char** argv) {
     if (*study.study) return kjosim::cli::studyCommand(study_options);
     if (*study.merge) return kjosim::cli::studyMergeCommand(study_options);
     if (*tune) return kjosim::cli::tuneCommand(tune_options);
+    if (*identify) return kjosim::cli::identifyCommand(identify_options);
     if (*schema) {
       std::cout << schemaMarkdown();
       return kExitOk;

@@ -12,6 +12,7 @@ add_library(kjosim_engine
   model/human_torque.cpp
   model/identification.cpp
   identify/identify.cpp
+  identify/identify_io.cpp
   identify/recording.cpp
   identify/zero_phase.cpp
   model/leg_geometry.cpp

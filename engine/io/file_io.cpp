@@ -144,6 +144,13 @@ bool renameOverRegular(const std::string& from, const std::string& to, std::stri
 
 }  // namespace file_ops
 
+std::string reportPathBeside(const std::string& path) {
+  const std::string ext = ".json";
+  if (path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0)
+    return path.substr(0, path.size() - ext.size()) + ".report.json";
+  return path + ".report.json";
+}
+
 std::string whyNotReadable(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {

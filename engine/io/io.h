@@ -112,6 +112,10 @@ WriteTarget inspectWriteTarget(const std::string& path, std::string* why = nullp
 bool writeFileAtomically(const std::string& path, const std::string& content, std::string* error,
                          long long fail_after_bytes = -1);
 
+/// Where a report goes beside the file it describes: "t.json" -> "t.report.json", any other name
+/// gains ".report.json" (the tuner's tuned.report.json, identify's identified.report.json).
+std::string reportPathBeside(const std::string& path);
+
 /// A file written in pieces by the rules of writeFileAtomically (for outputs too large to hold in
 /// memory). Nothing appears under path before commit(); the destructor of an uncommitted writer
 /// removes its temporary file. One thread owns a writer.

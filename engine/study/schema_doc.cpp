@@ -135,7 +135,7 @@ std::string schemaMarkdown() {
   out +=
       "\n### identification\n\nOptional: what `kjosim-cli identify` (or the Patient tab's "
       "\"Identify from a recording...\") fitted the profile's `overrides` to, kept so that anyone "
-      "can tell where its plant values came from (docs/identification.md). A "
+      "can tell where its plant values came from ([identification.md](identification.md)). A "
       "profile made from the tables has none, and its file has no such key. It is a record, not "
       "a setting: the Patient form, `kjosim-cli run --set` and the study's fields do not list "
       "it. Each of `inertia_kgm2`, `viscous_Nms_per_rad`, `coulomb_Nm` and `gravity_Nm` is "

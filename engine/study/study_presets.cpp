@@ -166,8 +166,8 @@ std::vector<PresetVariation> presetVariations(const StudyPreset& preset, const P
   if (!preset.from_identification) return preset.variations;
   if (!profile.identification) return {};
   const IdentificationRecord& id = *profile.identification;
-  // The estimator's intervals are estimate +- 1.96 standard errors: a normal with 1.96 sigmas over
-  // the interval is the fit's own sampling distribution, cut at its 95 % ends.
+  // An interval is the estimator's 95 % band about its estimate: a normal with the band as +-1.96
+  // sigma puts most members near the estimate and reaches the band's ends (docs/studies.md).
   constexpr double kSigmasOf95 = 1.959963984540054;
   const std::pair<const char*, const IdentifiedValue*> fields[] = {
       {"overrides.inertia_kgm2", &id.inertia_kgm2},

@@ -142,11 +142,7 @@ TuneRunFigures figuresFrom(const Json& j, const std::string& path, Reader& r) {
 }  // namespace
 
 std::string tuneReportPathFor(const std::string& session_path) {
-  const std::string ext = ".json";
-  if (session_path.size() > ext.size() &&
-      session_path.compare(session_path.size() - ext.size(), ext.size(), ext) == 0)
-    return session_path.substr(0, session_path.size() - ext.size()) + ".report.json";
-  return session_path + ".report.json";
+  return reportPathBeside(session_path);
 }
 
 std::string tuneReportJson(const TuneResult& r, const Scenario& base,

@@ -47,6 +47,13 @@ kjosim_cli_test(study_cli_test cli.study RUNS_CLI TIMEOUT 300)
 # kjosim-cli study --preset (a session rehearsed over a preset) and the identified preset's
 # refusal for a table-based profile in study and tune.
 kjosim_cli_test(study_preset_cli_test cli.study_preset RUNS_CLI LIBS kjosim_engine TIMEOUT 300)
+# kjosim-cli identify on a recording of the bundled identification session: the profile and its
+# report, a generic CSV, a window, bad files and options, planted links; and the chain identify ->
+# study --preset identified-uncertainty -> tune -> kjosim --report (the GUI program, batch).
+kjosim_cli_test(identify_cli_test cli.identify RUNS_CLI LIBS kjosim_engine TIMEOUT 300)
+if(TARGET kjosim)
+  add_dependencies(identify_cli_test kjosim)
+endif()
 # kjosim-cli study / study-merge against failing writes and hostile folders and files: whole or
 # nothing, no foreign folder replaced, cut or edited shard files refused (issue 22).
 kjosim_cli_test(study_integrity_test cli.study_integrity RUNS_CLI TIMEOUT 300)

@@ -293,7 +293,7 @@ TEST_CASE("Bad usage and invalid input: exit 2, one line per problem", "[cli]") 
       {"run --bogus", "kjosim-cli: The following argument was not expected: --bogus"},
       {"frobnicate",
        "kjosim-cli: unknown command 'frobnicate' (commands: run, validate, profiles, schema, "
-       "paper, study, study-merge, tune)"},
+       "paper, study, study-merge, tune, identify)"},
       {"run --controller pid", "--controller: must be ffoasmc|itsmc|ismc|pd|sta (got \"pid\")"},
       {"run --set rho", "--set rho: must be NAME=VALUE"},
       {"run --set zeta=1",
