@@ -313,5 +313,5 @@ TEST_CASE("Every bundled exercise on every bundled profile: no saturation in the
       CHECK(hold_saturated == saturated);
     }
   }
-  CHECK(pairs == 6 * 5);
+  CHECK(pairs == 6 * 6);
 }
