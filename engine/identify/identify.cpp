@@ -204,6 +204,7 @@ Matrix4 scoreCovariance(const Matrix& phi, const Eigen::VectorXd& e,
 // the unfiltered one does (docs/identification.md, "The filter").
 struct Filtered {
   std::vector<double> omega, alpha, sign, cosine, current, current_rate;
+  std::vector<double> omega_wide;  // the velocity the sign is taken from (unfiltered by fc)
 };
 
 Filtered filterAt(const Recording& rec, double h, double fc) {
@@ -216,11 +217,12 @@ Filtered filterAt(const Recording& rec, double h, double fc) {
     f.alpha[k] = (theta_f[k + 1] - 2.0 * theta_f[k] + theta_f[k - 1]) / (h * h);
   // The sign of the velocity from a wider low-pass: the fit's own would move the zero crossings
   // (it attenuates the faster tones), and the sign column is filtered afterwards anyway.
-  const std::vector<double> omega_sign =
+  f.omega_wide =
       centralDerivative(zeroPhaseLowPass(rec.theta_rad, h, std::min(4.0 * fc, 0.2 / h)), h);
   std::vector<double> sign(n), cosine(n);
   for (std::size_t k = 0; k < n; ++k) {
-    sign[k] = omega_sign[k] > 0.0 ? 1.0 : omega_sign[k] < 0.0 ? -1.0 : 0.0;
+    const double w = f.omega_wide[k];
+    sign[k] = w > 0.0 ? 1.0 : w < 0.0 ? -1.0 : 0.0;
     cosine[k] = std::cos(rec.theta_rad[k]);
   }
   f.sign = zeroPhaseLowPass(sign, h, fc);
@@ -259,6 +261,45 @@ Vector4 solveScaled(const Problem4& p, double* condition) {
         std::sqrt(gram.eigenvalues().maxCoeff() / std::max(gram.eigenvalues().minCoeff(), 1e-300));
   }
   return scaled.colPivHouseholderQr().solve(p.y).cwiseQuotient(scale);
+}
+
+// A damping that grows with speed: the fit again with a fifth column, the speed above the used
+// samples' median speed (with the motion's sign), through the same filter. A relaxed knee needs
+// none (its coefficient stays near 0); a stretch reflex above a threshold speed, or a patient
+// resisting fast motion, needs one, and B alone then holds it. "" when the extra damping is under
+// a quarter of B.
+std::string speedDependence(const Problem4& p, const Filtered& f,
+                            const std::vector<long long>& rows, double h, double fc,
+                            double viscous) {
+  std::vector<double> speeds;
+  for (long long k : rows) speeds.push_back(std::abs(f.omega[static_cast<std::size_t>(k)]));
+  std::nth_element(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(speeds.size() / 2),
+                   speeds.end());
+  const double median_rad_s = speeds[speeds.size() / 2];
+  std::vector<double> excess(f.omega_wide.size());
+  for (std::size_t k = 0; k < excess.size(); ++k) {
+    const double w = f.omega_wide[k];
+    excess[k] = std::max(std::abs(w) - median_rad_s, 0.0) * (w > 0.0 ? 1.0 : -1.0);
+  }
+  const std::vector<double> excess_f = zeroPhaseLowPass(excess, h, fc);
+  Eigen::MatrixXd phi(p.phi.rows(), kParams + 1);
+  phi.leftCols(kParams) = p.phi;
+  for (Eigen::Index j = 0; j < phi.rows(); ++j)
+    phi(j, kParams) = excess_f[static_cast<std::size_t>(rows[static_cast<std::size_t>(j)])];
+  const Eigen::VectorXd scale = phi.colwise().norm().transpose();
+  if (!(scale(kParams) > 0.0)) return {};
+  const Eigen::VectorXd beta = (phi * scale.cwiseInverse().asDiagonal())
+                                   .colPivHouseholderQr()
+                                   .solve(p.y)
+                                   .cwiseQuotient(scale);
+  const double extra = beta(kParams);
+  if (!(extra > 0.25 * viscous) || !(extra > 0.05)) return {};
+  return "the damping grows with speed: above " + fmt(median_rad_s * kRadToDeg, 0) +
+         " deg/s the knee resists " + fmt(extra, 2) +
+         " N m s/rad more than the fit's B = " + fmt(viscous, 2) +
+         " N m s/rad. A stretch reflex (spasticity) or the patient resisting fast motion does "
+         "this; B then holds it, which is what the controller meets at these speeds but not the "
+         "passive knee";
 }
 
 }  // namespace
@@ -504,6 +545,8 @@ IdentifyOutcome identifyPlant(const Recording& rec, const IdentifyOptions& o,
   }
   if (const std::string burst = residualBurst(e, rows, rec.t_s, o.km_Nm_per_A); !burst.empty())
     fit.warnings.push_back(burst);
+  if (const std::string reflex = speedDependence(problem, f, rows, h, fc, beta(1)); !reflex.empty())
+    fit.warnings.push_back(reflex);
   const double used_s = static_cast<double>(fit.samples_used) * h;
   if (used_s < 20.0) {
     fit.warnings.push_back("only " + fmt(used_s, 1) +

@@ -112,6 +112,26 @@ TEST_CASE("every bundled profile's plant is recovered from the identification se
   }
 }
 
+TEST_CASE("a stretch reflex during the recording is named, with its size", "[identify]") {
+  Problems problems;
+  auto profile = loadProfile(test::bundledProfilesDir() + "/spastic-adult.json", problems);
+  REQUIRE(profile);
+  Scenario sc = sessionFor(*profile, 1);
+  sc.profile.human_torque = profile->human_torque;  // its reflex on: 1.5 N m s/rad above 25 deg/s
+  const IdentifyOutcome out = identifyPlant(recordingInMemory(sc), identifyOptionsFor(sc.profile));
+  REQUIRE(out.fit);
+  CHECK(out.fit->r_squared > 0.999);                // the fit alone looks fine
+  CHECK(out.fit->parameters[1].value > 1.5 * 1.4);  // and B holds the reflex
+  REQUIRE(out.fit->warnings.size() == 1);
+  const std::string& w = out.fit->warnings[0];
+  CHECK_THAT(w, Catch::Contains("the damping grows with speed") &&
+                    Catch::Contains("stretch reflex (spasticity)"));
+  // "... the knee resists X N m s/rad more ...": X within 20 % of the reflex's 1.5.
+  const std::size_t at = w.find("resists ");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::stod(w.substr(at + 8)) == Approx(1.5).epsilon(0.2));
+}
+
 TEST_CASE("spasms during the recording are pointed at, not fitted silently", "[identify]") {
   Problems problems;
   auto profile = loadProfile(test::bundledProfilesDir() + "/spasm-episodes.json", problems);
