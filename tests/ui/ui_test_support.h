@@ -1,7 +1,9 @@
 // Helpers shared by the GUI tests: event-loop waits with a deadline, the default scenario,
 // window options that keep every file in a temporary folder, a shown window set up that way, and
-// a file dialog answered as a user types into it.
+// an identified profile chosen in it, and a file dialog answered as a user types into it.
 #pragma once
+
+#include <catch2/catch.hpp>
 
 #include <QApplication>
 #include <QCoreApplication>
@@ -16,6 +18,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "../support/identified_profile.h"
 #include "engine/io/io.h"
 #include "engine/run/simulator.h"
 #include "ui/setup/profile_store.h"
@@ -82,6 +85,18 @@ struct ShownWindow {
   QTemporaryDir dir;
   MainWindow window;
 };
+
+/// Chooses in `w`'s Patient tab the reference adult as `kjosim-cli identify` leaves it (its
+/// overrides and identification record, tests/support/identified_profile.h), saved in `dir`.
+inline void selectIdentifiedAdult(MainWindow& w, const QTemporaryDir& dir) {
+  Profile p = test_profiles::withIdentification(defaultScenario().profile);
+  p.name = "Identified adult";
+  const QString file = dir.path() + "/identified-adult.json";
+  std::string error;
+  REQUIRE(writeFileAtomically(file.toStdString(), profileToJson(p), &error));
+  QString why;
+  REQUIRE(w.selectProfile(file, &why));
+}
 
 /// Answers the next modal dialog: a QFileDialog by typing `path` into its file name field and
 /// pressing Enter; reports the default name it offered in *offered.
