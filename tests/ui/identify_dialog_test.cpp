@@ -180,6 +180,10 @@ TEST_CASE("Save as profile… writes a profile that reloads with the estimates",
   CHECK(*loaded->overrides.coulomb_Nm == Approx(*want.overrides.coulomb_Nm));
   CHECK(*loaded->overrides.gravity_Nm == Approx(*want.overrides.gravity_Nm));
   CHECK(loaded->name == want.name);
+  REQUIRE(loaded->identification);  // the record goes with the profile's file
+  CHECK(loaded->identification->recording_sha256 == dialog->picker()->recording()->sha256);
+  CHECK(loaded->identification->inertia_kgm2.low == Approx(want.identification->inertia_kgm2.low));
+  CHECK(loaded->identification->fit_trace.size() == want.identification->fit_trace.size());
   CHECK(profileToJson(*loaded) == profileToJson(want));  // the writer's own round trip
 }
 
