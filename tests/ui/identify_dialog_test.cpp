@@ -33,16 +33,6 @@ using ui::test::waitUntil;
 
 namespace {
 
-/// Picks `text` in a drop-down with the keyboard (Home, then Down until it is current).
-void chooseInCombo(QComboBox* combo, const QString& text) {
-  REQUIRE(combo->findText(text) >= 0);
-  combo->setFocus();
-  QTest::keyClick(combo, Qt::Key_Home);
-  for (int k = 0; k < combo->count() && combo->currentText() != text; ++k)
-    QTest::keyClick(combo, Qt::Key_Down);
-  REQUIRE(combo->currentText() == text);
-}
-
 /// The run CSV rewritten as another device's log: its own column names and order, the angle
 /// in degrees, a column the fit does not read.
 void writeForeignCsv(const std::string& run_csv, const std::string& path) {
@@ -205,10 +195,10 @@ TEST_CASE("a CSV of other columns is read with the columns picked in the drop-do
   auto* amps = dialog->findChild<QComboBox*>("columnCurrent");
   REQUIRE(time->isVisible());
   CHECK(time->count() == 4);  // the header's names
-  chooseInCombo(time, "time");
-  chooseInCombo(theta, "knee_deg");
-  chooseInCombo(unit, QString::fromUtf8("°"));
-  chooseInCombo(amps, "motor_amps");
+  ui::test::chooseInCombo(time, time->findText("time"));
+  ui::test::chooseInCombo(theta, theta->findText("knee_deg"));
+  ui::test::chooseInCombo(unit, unit->findText(QString::fromUtf8("°")));
+  ui::test::chooseInCombo(amps, amps->findText("motor_amps"));
   QTest::mouseClick(button(dialog, "recordingRead"), Qt::LeftButton);
   REQUIRE(dialog->picker()->recording());
   CHECK(dialog->picker()->recording()->theta_column == "knee_deg");

@@ -4,6 +4,7 @@
 // from the Patient tab's button. Catch2 REQUIREs inside, so call from a test case.
 #pragma once
 
+#include <QComboBox>
 #include <QCoreApplication>
 #include <QPushButton>
 #include <QTest>
@@ -85,6 +86,16 @@ inline void typeRecordingPath(IdentifyDialog* dialog, const QString& path) {
   QTest::keyClicks(edit, path);
   QTest::keyClick(edit, Qt::Key_Return);
   QCoreApplication::processEvents();
+}
+
+/// Picks item `index` of a drop-down with the keyboard (Home, then Down until it is current).
+inline void chooseInCombo(QComboBox* combo, int index) {
+  REQUIRE(index >= 0);
+  combo->setFocus();
+  QTest::keyClick(combo, Qt::Key_Home);
+  for (int k = 0; k < combo->count() && combo->currentIndex() != index; ++k)
+    QTest::keyClick(combo, Qt::Key_Down);
+  REQUIRE(combo->currentIndex() == index);
 }
 
 /// Clicks Fit and waits for the fit's end.
