@@ -11,6 +11,7 @@ add_library(kjosim_engine
   model/external_torque.cpp
   model/human_torque.cpp
   model/identification.cpp
+  identify/fit_parts.cpp
   identify/identify.cpp
   identify/identify_io.cpp
   identify/recording.cpp
