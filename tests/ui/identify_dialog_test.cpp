@@ -132,7 +132,16 @@ TEST_CASE("a run recording is fitted; Use for this patient is one undo step", "[
   CHECK(undo->count() == steps + 1);
   CHECK(undo->undoText() == "Use identified plant");
 
-  // The dialog closed, Ctrl+Z in the main window (Edit > Undo) restores the profile as it was.
+  // Ctrl+Z in the dialog (Edit > Undo is one of its actions) restores the profile as it was.
+  QTest::keyClick(dialog, Qt::Key_Z, Qt::ControlModifier);
+  ui::test::spin(50);
+  CHECK_FALSE(w.scenario().profile.identification);
+  CHECK(profileToJson(w.scenario().profile) == profileToJson(truth));
+
+  // Used again, the dialog closed: Ctrl+Z in the main window does the same.
+  QTest::mouseClick(button(dialog, "identifyUse"), Qt::LeftButton);
+  ui::test::spin(50);
+  REQUIRE(w.scenario().profile.identification);
   dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Close)->click();
   REQUIRE(waitUntil([&] { return !dialog->isVisible(); }, 2000));
   w.activateWindow();

@@ -1,5 +1,6 @@
 #include "ui/identify/identify_entry.h"
 
+#include <QAction>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -13,7 +14,7 @@ const char* kDialogProperty = "kjosimIdentifyDialog";
 }
 
 QPushButton* addIdentifyButton(ProfilePanel* profile, ScenarioModel* model, ScenarioViews* views,
-                               const ProfileDirs& dirs) {
+                               const ProfileDirs& dirs, QAction* undo) {
   auto* button = new QPushButton(QString::fromUtf8("&Identify from a recording…"), profile);
   button->setObjectName("identifyButton");
   button->setToolTip(
@@ -26,6 +27,7 @@ QPushButton* addIdentifyButton(ProfilePanel* profile, ScenarioModel* model, Scen
     auto* dialog = identifyDialogOf(button);
     if (!dialog) {
       dialog = new IdentifyDialog(model, views, profile, dirs, profile->window());
+      if (undo) dialog->addAction(undo);
       button->setProperty(kDialogProperty, QVariant::fromValue<QObject*>(dialog));
     }
     dialog->show();

@@ -7,6 +7,7 @@
 
 #include "engine/io/io.h"
 
+class QAction;
 class QPushButton;
 
 namespace kjosim::ui {
@@ -17,8 +18,10 @@ class ScenarioModel;
 class ScenarioViews;
 
 /// Puts the button into `profile`'s panel; returns it (its objectName is "identifyButton").
+/// `undo` (Edit > Undo) is added to the dialog too, so Ctrl+Z there takes back "Use for this
+/// patient" without going back to the main window.
 QPushButton* addIdentifyButton(ProfilePanel* profile, ScenarioModel* model, ScenarioViews* views,
-                               const ProfileDirs& dirs);
+                               const ProfileDirs& dirs, QAction* undo = nullptr);
 /// The dialog the button opened, or null before the first click.
 IdentifyDialog* identifyDialogOf(QPushButton* button);
 

@@ -140,7 +140,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   views_ = new ScenarioViews(
       model_, {profile_panel_, trajectory_panel_, controller_panel_, duration_, continuous_}, this);
   RehearsePanel* rehearse = addRehearseTab(tabs_, model_, views_, run_);  // after Compare
-  addIdentifyButton(profile_panel_, model_, views_, options_.dirs);       // identify_entry.h
+  addIdentifyButton(profile_panel_, model_, views_, options_.dirs, edit_history_->undoAction());
   leg_panel_ = addLegTab(tabs_, 3, model_, run_, charts_, rehearse, &frame_timer_);  // after 3
   TunePanel* tune = addTunePage(controller_panel_, model_, run_);                    // tune_panel.h
   notices->addNotice(new TuningDeviceNotice(model_, tune, controller_panel_, tabs_, central));
