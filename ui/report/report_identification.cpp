@@ -140,6 +140,7 @@ void IdentificationSectionPainter::draw(ReportPainter& page) const {
     page.paragraph("The record holds no fit trace: there is no chart to draw.", 8.5);
     return;
   }
+  page.ensureSpace(kFitChartHeight_mm + 20.0);  // the words stay with their chart
   page.paragraph(
       QString::fromUtf8("The current the model predicts with these estimates (vermillion, "
                         "dashed) over the measured one (black), and the residual under "
