@@ -152,6 +152,59 @@ TEST_CASE("a run recording is fitted; Use for this patient is one undo step", "[
   CHECK(profileToJson(w.scenario().profile) == profileToJson(truth));
 }
 
+TEST_CASE("the window is typed into its spin boxes or dragged across a chart", "[identify]") {
+  ui::test::ShownWindow s(QSize(1280, 800));
+  MainWindow& w = s.window;
+  IdentifyDialog* dialog = ui::test::openIdentifyDialog(w);
+  ui::test::typeRecordingPath(dialog, QString::fromStdString(ui::test::identificationRecording()));
+  auto* from = dialog->findChild<QDoubleSpinBox*>("fitFrom");
+  auto* to = dialog->findChild<QDoubleSpinBox*>("fitTo");
+  auto* angle = dialog->findChild<LiveChart*>("recordingAngleChart");
+  const double t_end = to->value();
+
+  // A left-drag across the angle chart, from a quarter to a half of its plot.
+  const QRectF plot = angle->chart()->plotArea();
+  const auto at = [&](double share) {
+    return angle->mapFromScene(
+        angle->chart()->mapToScene(QPointF(plot.left() + share * plot.width(), plot.center().y())));
+  };
+  QTest::mousePress(angle->viewport(), Qt::LeftButton, {}, at(0.25));
+  QTest::mouseMove(angle->viewport(), at(0.4));
+  QTest::mouseRelease(angle->viewport(), Qt::LeftButton, {}, at(0.5));
+  const double span = angle->xMax() - angle->xMin();
+  CHECK(from->value() == Approx(angle->xMin() + 0.25 * span).margin(0.02 * span));
+  CHECK(to->value() == Approx(angle->xMin() + 0.5 * span).margin(0.02 * span));
+  CHECK(angle->band());  // the window is shaded
+  // A right-drag pans: the window stays.
+  const double kept = from->value();
+  QTest::mousePress(angle->viewport(), Qt::RightButton, {}, at(0.6));
+  QTest::mouseMove(angle->viewport(), at(0.7));
+  QTest::mouseRelease(angle->viewport(), Qt::RightButton, {}, at(0.7));
+  CHECK(from->value() == kept);
+
+  // Typed: 10 s to 30 s, and the fit is of that window.
+  from->setFocus();
+  QTest::keyClick(from, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(from, "10");
+  QTest::keyClick(from, Qt::Key_Tab);
+  QTest::keyClick(to, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(to, "30");
+  QTest::keyClick(to, Qt::Key_Tab);
+  CHECK(from->value() == 10.0);
+  CHECK(to->value() == 30.0);
+  ui::test::clickFit(dialog);
+  REQUIRE(dialog->identified());
+  REQUIRE(dialog->identified()->identification);
+  CHECK(dialog->identified()->identification->from_s == Approx(10.0).margin(0.01));
+  CHECK(dialog->identified()->identification->to_s == Approx(30.0).margin(0.01));
+  CHECK(label(dialog, "fitFigures")->text().contains(QString::fromUtf8("window 10–30 s")));
+
+  // A double-click on a chart takes the whole recording again.
+  QTest::mouseDClick(angle->viewport(), Qt::LeftButton, {}, at(0.5));
+  CHECK(to->value() == t_end);
+  CHECK_FALSE(angle->band());
+}
+
 TEST_CASE("Save as profile… writes a profile that reloads with the estimates", "[identify]") {
   ui::test::ShownWindow s(QSize(1280, 800));
   MainWindow& w = s.window;

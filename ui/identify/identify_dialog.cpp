@@ -92,8 +92,12 @@ IdentifyDialog::IdentifyDialog(ScenarioModel* model, ScenarioViews* views, Profi
     c->setMinimumHeight(150);
     c->setToolTip("Drag across the chart to pick the window to fit; double-click for all of it");
     left_layout->addWidget(c, 1);
-    connect(c, &LiveChart::zoomRequested, this,
-            [this](double t0_s, double t1_s) { setWindow(t0_s, t1_s); });
+    connect(c, &LiveChart::zoomRequested, this, [this, c](double t0_s, double t1_s) {
+      // A right-drag pans: it asks for the whole shown span moved, which is no window.
+      const double shown_s = c->xMax() - c->xMin();
+      if (std::fabs((t1_s - t0_s) - shown_s) <= 1e-9 * shown_s) return;
+      setWindow(t0_s, t1_s);
+    });
     connect(c, &LiveChart::resetViewRequested, this, [this] {
       if (recording_) setWindow(recording_->t_s.front(), recording_->t_s.back());
     });
