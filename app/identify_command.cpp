@@ -171,7 +171,13 @@ int identifyCommand(const IdentifyCliOptions& o) {
   const auto base = resolveProfile(o.profile, defaultProfileDirs(), problems);
   if (!base) return reportProblems(problems);
   const auto recording = loadRecording(o.recording, columns, problems);
-  if (!recording) return reportProblems(problems);
+  if (!recording) {
+    for (Problem& p : problems) {
+      if (p.what.rfind("the header has no column", 0) == 0)
+        p.what += "; name the columns with --columns t=COL,theta=COL,current=COL";
+    }
+    return reportProblems(problems);
+  }
   IdentifyOptions options = identifyOptionsFor(*base);
   options.from_s = o.from_s;
   options.to_s = o.to_s;

@@ -123,10 +123,9 @@ std::optional<Recording> parseRecordingCsv(const std::string& text, const std::s
         if (col < 0) missing += (missing.empty() ? "" : ", ") + excerpt(*name, 40);
       }
       if (!missing.empty()) {
-        problems.push_back({file, "line " + std::to_string(line_no),
-                            "the header has no column " + missing +
-                                " (it has: " + headerList(fields) +
-                                "); name the columns with --columns t=COL,theta=COL,current=COL"});
+        problems.push_back(
+            {file, "line " + std::to_string(line_no),
+             "the header has no column " + missing + " (it has: " + headerList(fields) + ")"});
         return std::nullopt;
       }
       continue;

@@ -46,7 +46,8 @@ inline constexpr std::size_t kMaxRecordingRows = 4000000;
 
 /// Reads a recording from CSV text. On a problem (no header, a missing column, a field that is
 /// not a finite number, time not increasing, too few rows) returns nullopt with problems that
-/// name the line or the column.
+/// name the line or the column. A missing column's problem says "the header has no column …
+/// (it has: …)": how to name them is the caller's (`--columns` in the CLI, choices in the GUI).
 std::optional<Recording> parseRecordingCsv(const std::string& text, const std::string& file,
                                            const RecordingColumns& columns, Problems& problems);
 /// Reads the file (a regular file, at most 512 MiB) and fills `sha256`.

@@ -226,7 +226,7 @@ std::string profileToJson(const Profile& profile) {
   j["version"] = kFormatVersion;
   const Json body = profileObject(profile);
   for (const auto& [k, v] : body.items()) j[k] = v;
-  return j.dump(2) + "\n";
+  return rowsOneALine(j.dump(2), "fit_trace") + "\n";
 }
 
 std::string trajectoryToJson(const TrajectorySpec& spec) {

@@ -25,6 +25,9 @@ std::string shortJson(const Json& j);
 /// At most `max_chars` characters of `text` (UTF-8, never cut inside a character), with "..."
 /// when cut: the most of a file's own text a message quotes.
 std::string excerpt(std::string_view text, std::size_t max_chars);
+/// `text` (a dump(2) of a document) with every array under `"key": [` written one row a line,
+/// `[a, b, c]`, instead of a number a line: a profile's 400-row fit_trace stays 400 lines.
+std::string rowsOneALine(std::string text, std::string_view key);
 /// "a number", "text", "a list"... for "must be X (got Y)" messages.
 std::string typeName(const Json& j);
 /// Levenshtein distance, for "did you mean" suggestions.

@@ -287,6 +287,31 @@ std::string excerpt(std::string_view text, std::size_t max_chars) {
   return std::string(text.substr(0, cut)) + "...";
 }
 
+std::string rowsOneALine(std::string text, std::string_view key) {
+  const std::string marker = "\"" + std::string(key) + "\": [";
+  std::size_t at = 0;
+  while ((at = text.find(marker, at)) != std::string::npos) {
+    const std::size_t open = at + marker.size() - 1;
+    std::size_t close = open;
+    for (int depth = 0; close < text.size(); ++close) {
+      if (text[close] == '[') ++depth;
+      if (text[close] == ']' && --depth == 0) break;
+    }
+    if (close >= text.size()) break;
+    const Json rows = Json::parse(text.substr(open, close - open + 1));
+    const std::size_t line = text.rfind('\n', at);
+    const std::string indent(at - (line == std::string::npos ? 0 : line + 1), ' ');
+    std::string out = "[";
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      out += (r ? ",\n" : "\n") + indent + "  " + rows[r].dump(-1, ' ', false);
+    }
+    out += rows.empty() ? "]" : "\n" + indent + "]";
+    text.replace(open, close - open + 1, out);
+    at = open + out.size();
+  }
+  return text;
+}
+
 std::string shortJson(const Json& j) {
   return excerpt(j.dump(), 40);
 }

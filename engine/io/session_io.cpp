@@ -202,7 +202,7 @@ std::string sessionToJson(const Scenario& sc) {
     }
     j["controller_changes"] = std::move(changes);
   }
-  std::string text = j.dump(2);
+  std::string text = rowsOneALine(j.dump(2), "fit_trace");
   if (!sc.external_torque.empty()) {  // last, absent when empty (older sessions keep their bytes)
     text.erase(text.size() - 2);      // the object's "\n}"
     text += ",\n  \"external_torque\": " + externalTorqueText(sc.external_torque) + "\n}";

@@ -99,6 +99,13 @@ TEST_CASE("the identification round-trips through a profile file and a session's
   REQUIRE(session->profile.identification.has_value());
   CHECK(recordText(session->profile) == recordText(p));
   CHECK(sessionToJson(*session) == sessionToJson(sc));
+  // The fit's chart one row a line, in both files (400 rows, not 2000 lines of one number).
+  CHECK_THAT(text, Catch::Contains(
+                       "    \"fit_trace\": [\n      [3.0,0.5,0.51],\n      [3.5,0.7,0.69]\n    ]"));
+  CHECK_THAT(
+      sessionToJson(sc),
+      Catch::Contains(
+          "      \"fit_trace\": [\n        [3.0,0.5,0.51],\n        [3.5,0.7,0.69]\n      ]"));
 }
 
 TEST_CASE("a bad value inside the identification is named by its field path",

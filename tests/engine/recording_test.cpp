@@ -82,7 +82,7 @@ TEST_CASE("a bad recording is refused with the line or the column", "[recording]
   CHECK_THAT(message(""), Catch::Contains("has no header line"));
   CHECK_THAT(message(rows("t_s,angle,amps", 200, good)),
              Catch::Contains("the header has no column theta_rad, current_A") &&
-                 Catch::Contains("(it has: t_s, angle, amps)") && Catch::Contains("--columns"));
+                 Catch::Contains("(it has: t_s, angle, amps)"));
   CHECK_THAT(
       message(rows("t_s,theta_rad,current_A", 200,
                    [&](int k) { return k == 50 ? std::string("0.05,abc,0.1") : good(k); })),
