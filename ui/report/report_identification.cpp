@@ -87,7 +87,10 @@ void IdentificationSectionPainter::draw(ReportPainter& page) const {
           "This profile's plant values J, B, A and τg were measured from a device recording of "
           "the knee angle and the motor current (a least-squares fit of the model, the patient "
           "relaxed; docs/identification.md), not taken from the population tables. The 95 % "
-          "intervals assume white residuals."),
+          "intervals allow for correlated residuals and for what the recording cannot decide "
+          "(the current's timing within a sample, the filter's cutoff), not for what the model "
+          "lacks (joint stiffness, backlash, a torque constant off its data sheet) or for a "
+          "patient who was not relaxed."),
       8.5);
   page.keyValueTable({
       {"Recording", qs(id.recording)},
