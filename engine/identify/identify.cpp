@@ -66,6 +66,17 @@ std::vector<std::uint8_t> dilate(const std::vector<std::uint8_t>& flags, long lo
   return out;
 }
 
+// The first `count` characters of UTF-8 text (a text field's limit counts characters, and a cut
+// must not split one).
+std::string leadingCharacters(const std::string& text, std::size_t count) {
+  std::size_t end = 0, seen = 0;
+  while (end < text.size()) {
+    if ((static_cast<unsigned char>(text[end]) & 0xC0) != 0x80 && seen++ == count) break;
+    ++end;
+  }
+  return text.substr(0, end);
+}
+
 }  // namespace
 
 const char* leftOutName(LeftOut reason) {
@@ -375,7 +386,7 @@ Profile identifiedProfile(const Profile& base, const IdentificationRecord& r) {
   p.overrides.gravity_Nm = r.gravity_Nm.value;
   p.identification = r;
   const std::string suffix = " (identified)";
-  p.name = base.name.substr(0, 80 - suffix.size()) + suffix;
+  p.name = leadingCharacters(base.name, 80 - suffix.size()) + suffix;
   const auto value = [](const IdentifiedValue& v, const char* unit) {
     return fmt(v.value, 4) + " " + unit + " (" + fmt(v.low, 4) + " to " + fmt(v.high, 4) + ")";
   };
@@ -387,7 +398,7 @@ Profile identifiedProfile(const Profile& base, const IdentificationRecord& r) {
       ", tau_g = " + value(r.gravity_Nm, "N m") + " (95 % intervals); R^2 " + fmt(r.r_squared, 4) +
       ", residual " + fmt(r.residual_rms_A, 4) + " A RMS, " + std::to_string(r.samples_used) +
       " samples used. Base profile: " + base.name + ".";
-  p.description = d.substr(0, 2000);
+  p.description = leadingCharacters(d, 2000);
   return p;
 }
 

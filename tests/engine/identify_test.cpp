@@ -378,6 +378,13 @@ TEST_CASE("the identified profile carries the estimates, the record and where th
   CHECK_THAT(p.description, Catch::Contains("knee-2026-12-24.csv") &&
                                 Catch::Contains("2026-12-24") && Catch::Contains("aaaaaaaa"));
   CHECK(checkFields(p).empty());
+  // A long name of non-ASCII letters is cut between characters, within the name's 80.
+  Profile umlauts = sc.profile;
+  umlauts.name = "";
+  for (int k = 0; k < 70; ++k) umlauts.name += "\xC3\xBC";  // 70 u-umlauts, 140 bytes
+  const Profile cut = identifiedProfile(umlauts, r);
+  CHECK(checkFields(cut).empty());
+  CHECK(cut.name.size() == 2 * 67 + std::string(" (identified)").size());
 }
 
 TEST_CASE("the zero-phase low-pass keeps a slow tone's phase and a straight line", "[identify]") {
