@@ -248,7 +248,7 @@ IdentifyOutcome identifyPlant(const Recording& rec, const IdentifyOptions& o,
   const Matrix4 cov = bread * scoreCovariance(phi, e, rows, stride, lags) * bread;
   // What the recording cannot decide, as bounds added to the statistical interval: where in its
   // period a current sample lies (the fit with the current half a sample earlier and later) and
-  // the cutoff (the fit at 1.5 times lower and higher cutoffs, on the same rows): half of each
+  // the cutoff (the fit at half and twice the cutoff, on the same rows): half of each
   // spread. Without them the intervals of a long clean recording are narrower than these effects.
   const Vector4 early = solveScaled(problemOf(f, rows, o.km_Nm_per_A, h, -0.5), nullptr);
   const Vector4 late = solveScaled(problemOf(f, rows, o.km_Nm_per_A, h, 0.5), nullptr);
