@@ -209,12 +209,7 @@ int identifyCommand(const IdentifyCliOptions& o) {
                           "the identified profile would not be valid: " + p.where + ": " + p.what});
     return reportProblems(problems);
   }
-  const std::string theta_unit =
-      columns.theta_unit ? (*columns.theta_unit == AngleUnit::Degree ? "deg" : "rad")
-      : recording->theta_column.size() > 4 &&
-              recording->theta_column.compare(recording->theta_column.size() - 4, 4, "_deg") == 0
-          ? "deg"
-          : "rad";
+  const std::string theta_unit = recording->theta_unit == AngleUnit::Degree ? "deg" : "rad";
   const std::string report = identifyReportJson(
       fit, record, {&*recording, theta_unit, &*base, fs::path(o.out).filename().string()});
   std::string err;

@@ -2,9 +2,7 @@
 
 #include <openssl/evp.h>
 
-#include <charconv>
 #include <cmath>
-#include <sstream>
 
 #include "engine/io/io_internal.h"
 #include "engine/io/recorder.h"
@@ -17,23 +15,6 @@ using namespace io_detail;
 namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-constexpr std::size_t kMaxReported = 20;
-
-std::vector<std::string> splitFields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    std::string f =
-        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    const auto a = f.find_first_not_of(" \t\"");
-    const auto b = f.find_last_not_of(" \t\"");
-    fields.push_back(a == std::string::npos ? "" : f.substr(a, b - a + 1));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
 
 int columnOf(const std::vector<std::string>& header, const std::string& name) {
   for (std::size_t c = 0; c < header.size(); ++c) {
@@ -73,29 +54,24 @@ std::string sha256Hex(const std::string& bytes) {
 std::optional<Recording> parseRecordingCsv(const std::string& text, const std::string& file,
                                            const RecordingColumns& columns, Problems& problems) {
   const std::size_t before = problems.size();
-  std::size_t errors = 0;
-  auto addp = [&](std::size_t line, std::string what) {
-    if (errors++ < kMaxReported)
-      problems.push_back({file, "line " + std::to_string(line), std::move(what)});
+  LineProblems line_problems(file, problems);
+  const auto addp = [&](std::size_t line, std::string what) {
+    line_problems.add(line, std::move(what));
   };
   Recording rec;
   rec.file = file;
   int t_col = -1, a_col = -1, i_col = -1, sat_col = -1, stop_col = -1;
   double scale = 1.0;
-  std::size_t width = 0, line_no = 0;
+  std::size_t width = 0;
   bool have_header = false;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto first = line.find_first_not_of(" \t");
-    if (first == std::string::npos || line[first] == '#') continue;
-    const std::vector<std::string> fields = splitFields(line);
+  CsvLines lines(text);
+  while (lines.next()) {
+    const std::size_t line_no = lines.lineNumber();
+    const std::vector<std::string>& fields = lines.fields();
     if (!have_header) {
       have_header = true;
       width = fields.size();
-      const bool run_csv = isRunCsvHeader(line + "\n");
+      const bool run_csv = isRunCsvHeader(lines.line() + "\n");
       rec.time_column = !columns.time.empty() ? columns.time : signalSpec(Signal::Time).column;
       rec.current_column =
           !columns.current.empty() ? columns.current : signalSpec(Signal::Current).column;
@@ -109,9 +85,9 @@ std::optional<Recording> parseRecordingCsv(const std::string& text, const std::s
       t_col = columnOf(fields, rec.time_column);
       a_col = columnOf(fields, rec.theta_column);
       i_col = columnOf(fields, rec.current_column);
-      const AngleUnit unit = columns.theta_unit.value_or(
+      rec.theta_unit = columns.theta_unit.value_or(
           endsWith(rec.theta_column, "_deg") ? AngleUnit::Degree : AngleUnit::Radian);
-      scale = unit == AngleUnit::Degree ? kDegToRad : 1.0;
+      scale = rec.theta_unit == AngleUnit::Degree ? kDegToRad : 1.0;
       if (run_csv) {
         sat_col = columnOf(fields, signalSpec(Signal::Saturated).column);
         stop_col = columnOf(fields, signalSpec(Signal::StopContact).column);
@@ -141,10 +117,7 @@ std::optional<Recording> parseRecordingCsv(const std::string& text, const std::s
     bool ok = true;
     for (int k = 0; k < 3 && ok; ++k) {
       const std::string& f = fields[static_cast<std::size_t>(cols[k])];
-      const char* b = f.data();
-      const char* e = f.data() + f.size();
-      const auto res = std::from_chars(b, e, v[k]);
-      if (f.empty() || res.ec != std::errc() || res.ptr != e || !std::isfinite(v[k])) {
+      if (!finiteNumber(f, v[k])) {
         addp(line_no, "column " + excerpt(*names[k], 40) + ": not a finite number (got \"" +
                           excerpt(f, 30) + "\")");
         ok = false;
@@ -174,10 +147,7 @@ std::optional<Recording> parseRecordingCsv(const std::string& text, const std::s
         {file, "", "has no header line (expected column names, e.g. t_s,theta_rad,current_A)"});
     return std::nullopt;
   }
-  if (errors > kMaxReported) {
-    problems.push_back(
-        {file, "", "... and " + std::to_string(errors - kMaxReported) + " more problems"});
-  }
+  line_problems.finish();
   if (problems.size() == before && rec.t_s.size() < 100) {
     problems.push_back({file, "",
                         "needs at least 100 data rows to identify from (got " +

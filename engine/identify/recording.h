@@ -33,6 +33,7 @@ struct Recording {
   std::string file;    // the path it was read from, for messages
   std::string sha256;  // lowercase hex SHA-256 of the file's bytes
   std::string time_column, theta_column, current_column;  // the columns read
+  AngleUnit theta_unit = AngleUnit::Radian;               // what the angle column was read in
   std::vector<double> t_s;
   std::vector<double> theta_rad;
   std::vector<double> current_A;

@@ -1,4 +1,5 @@
-// Trajectory CSV files: a header naming t_s and theta_deg / theta_rad, then one sample a line.
+// Trajectory CSV files: a header naming t_s and theta_deg / theta_rad, then one sample a line;
+// and the line splitting, number parsing and problem cap every CSV reader shares (io_internal.h).
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -11,14 +12,57 @@ namespace kjosim {
 namespace fs = std::filesystem;
 using namespace io_detail;
 
+namespace io_detail {
+
+bool CsvLines::next() {
+  while (std::getline(in_, line_)) {
+    ++line_no_;
+    if (!line_.empty() && line_.back() == '\r') line_.pop_back();
+    const auto first = line_.find_first_not_of(" \t");
+    if (first == std::string::npos || line_[first] == '#') continue;
+    fields_.clear();
+    std::size_t start = 0;
+    while (true) {
+      const auto comma = line_.find(',', start);
+      const std::string_view f = std::string_view(line_).substr(
+          start, comma == std::string::npos ? std::string::npos : comma - start);
+      const auto a = f.find_first_not_of(" \t\"");
+      const auto b = f.find_last_not_of(" \t\"");
+      fields_.emplace_back(a == std::string::npos ? std::string_view() : f.substr(a, b - a + 1));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    return true;
+  }
+  return false;
+}
+
+bool finiteNumber(const std::string& field, double& value) {
+  const char* b = field.data();
+  const char* e = field.data() + field.size();
+  const auto res = std::from_chars(b, e, value);
+  return !field.empty() && res.ec == std::errc() && res.ptr == e && std::isfinite(value);
+}
+
+void LineProblems::add(std::size_t line, std::string what) {
+  if (count_++ < kMaxReported)
+    out_.push_back({file_, "line " + std::to_string(line), std::move(what)});
+}
+
+void LineProblems::finish() {
+  if (count_ > kMaxReported)
+    out_.push_back(
+        {file_, "", "... and " + std::to_string(count_ - kMaxReported) + " more problems"});
+}
+
+}  // namespace io_detail
+
 std::optional<TrajectorySpec> parseTrajectoryCsv(const std::string& text, const std::string& file,
                                                  Problems& problems) {
-  constexpr std::size_t kMaxReported = 20;
   const std::size_t before = problems.size();
-  std::size_t errors = 0;
-  auto addp = [&](std::size_t line, std::string what) {
-    if (errors++ < kMaxReported)
-      problems.push_back({file, "line " + std::to_string(line), std::move(what)});
+  LineProblems line_problems(file, problems);
+  const auto addp = [&](std::size_t line, std::string what) {
+    line_problems.add(line, std::move(what));
   };
   TrajectorySpec spec;
   spec.type = TrajectoryType::Csv;
@@ -26,26 +70,11 @@ std::optional<TrajectorySpec> parseTrajectoryCsv(const std::string& text, const 
   spec.csv_file = file;
   int t_col = -1, a_col = -1;
   double scale = 1.0;
-  std::size_t columns = 0, line_no = 0;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto first = line.find_first_not_of(" \t");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::vector<std::string> fields;
-    std::size_t start = 0;
-    while (true) {
-      const auto comma = line.find(',', start);
-      std::string f =
-          line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-      const auto a = f.find_first_not_of(" \t\"");
-      const auto b = f.find_last_not_of(" \t\"");
-      fields.push_back(a == std::string::npos ? "" : f.substr(a, b - a + 1));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
+  std::size_t columns = 0;
+  CsvLines lines(text);
+  while (lines.next()) {
+    const std::size_t line_no = lines.lineNumber();
+    const std::vector<std::string>& fields = lines.fields();
     if (t_col < 0) {  // header
       // A run's recording reads back as a trajectory: its time and true angle columns.
       const char* run_time = signalSpec(Signal::Time).column;
@@ -78,10 +107,7 @@ std::optional<TrajectorySpec> parseTrajectoryCsv(const std::string& text, const 
     bool ok = true;
     for (int k = 0; k < 2; ++k) {
       const std::string& f = fields[static_cast<std::size_t>(cols[k])];
-      const char* b = f.data();
-      const char* e = f.data() + f.size();
-      const auto res = std::from_chars(b, e, v[k]);
-      if (f.empty() || res.ec != std::errc() || res.ptr != e || !std::isfinite(v[k])) {
+      if (!finiteNumber(f, v[k])) {
         addp(line_no, std::string(k == 0 ? "t_s" : "angle") + ": not a finite number (got \"" +
                           excerpt(f, 30) + "\")");
         ok = false;
@@ -110,10 +136,7 @@ std::optional<TrajectorySpec> parseTrajectoryCsv(const std::string& text, const 
     problems.push_back({file, "", "has no header line (expected t_s,theta_deg or t_s,theta_rad)"});
     return std::nullopt;
   }
-  if (errors > kMaxReported) {
-    problems.push_back(
-        {file, "", "... and " + std::to_string(errors - kMaxReported) + " more problems"});
-  }
+  line_problems.finish();
   if (problems.size() == before && spec.samples.size() < 2) {
     problems.push_back(
         {file, "", "needs at least 2 data rows (got " + std::to_string(spec.samples.size()) + ")"});

@@ -9,8 +9,10 @@
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "engine/io/io.h"
 
@@ -61,6 +63,44 @@ Json toJsonObject(const T& value) {
 /// "prefix.key", or either alone when the other is empty.
 std::string joinPath(const std::string& prefix, const std::string& key);
 std::string fileStem(const std::string& path);
+
+/// The lines of CSV text a reader looks at, in order: a trailing CR stripped, blank lines and
+/// `#` comments skipped, each split at its commas into fields trimmed of blanks and double
+/// quotes. The readers of trajectory CSVs and device recordings share it.
+class CsvLines {
+ public:
+  explicit CsvLines(const std::string& text) : in_(text) {}
+  /// The next line that holds data or a header; false at the end.
+  bool next();
+  std::size_t lineNumber() const { return line_no_; }  // 1-based, counting every line
+  const std::string& line() const { return line_; }
+  const std::vector<std::string>& fields() const { return fields_; }
+
+ private:
+  std::istringstream in_;
+  std::string line_;
+  std::vector<std::string> fields_;
+  std::size_t line_no_ = 0;
+};
+
+/// True, with `value` set, when the whole field is one finite number (std::from_chars: no sign
+/// "+", no blanks, no "nan" or "inf").
+bool finiteNumber(const std::string& field, double& value);
+
+/// A CSV reader's problems by line: the first 20 are kept, the rest counted and told as one
+/// "... and N more problems" by finish().
+class LineProblems {
+ public:
+  LineProblems(std::string file, Problems& problems) : file_(std::move(file)), out_(problems) {}
+  void add(std::size_t line, std::string what);
+  void finish();
+
+ private:
+  static constexpr std::size_t kMaxReported = 20;
+  std::string file_;
+  Problems& out_;
+  std::size_t count_ = 0;
+};
 
 /// A profile / trajectory object (a file's root, or a session's inline object under prefix).
 std::optional<Profile> profileFromJson(const Json& j, const std::string& file,
