@@ -46,7 +46,7 @@ int main() {
               rec->t_s.size(), static_cast<double>(csv.size()) / (1 << 20));
   std::printf("| step | median wall time |\n|---|---|\n");
   std::printf("| read the CSV and its SHA-256 (5 runs) | %.3f s |\n", read_s);
-  std::printf("| identifyPlant (9 runs; 5 fits, 3 filter sets) | %.3f s |\n\n", fit_s);
+  std::printf("| identifyPlant (9 runs; 6 fits, 3 filter sets) | %.3f s |\n\n", fit_s);
 
   const PlantParameters truth = derivePlant(sc->profile);
   const double values[4] = {truth.inertia_kgm2, truth.viscous_Nms_per_rad, truth.coulomb_Nm,

@@ -72,8 +72,9 @@ struct PlantFit {
   long long samples_used = 0;
   std::array<long long, static_cast<int>(LeftOut::Count)> left_out{};  // by reason
   std::vector<std::string> warnings;  // doubtful but not refused (e.g. a short recording)
-  // For the fit chart: every row's time, filtered current, predicted current (NaN where left
-  // out) and whether it was used.
+  // For the fit chart: every row's time, filtered current, predicted current (NaN only within
+  // the filter's edge at either end: a row left out for another reason is still predicted) and
+  // whether it was used.
   std::vector<double> t_s, measured_A, predicted_A;
   std::vector<std::uint8_t> used;
 };
