@@ -93,19 +93,6 @@ std::vector<ExternalTorqueRow> externalTorqueFromJson(const Json& j, const std::
   return out;
 }
 
-/// The rows one a line ("    [t_s,torque_Nm],"): a pretty-printed row takes four lines, and a
-/// session must hold kMaxExternalTorqueRows within the readers' 10 MiB.
-std::string externalTorqueText(const std::vector<ExternalTorqueRow>& rows) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    out += i == 0 ? "\n    [" : ",\n    [";
-    out += Json(rows[i].t_s).dump();
-    out += ',';
-    out += Json(rows[i].torque_Nm).dump();
-    out += ']';
-  }
-  return out + "\n  ]";
-}
 }  // namespace
 
 std::optional<Scenario> parseSession(const std::string& text, const std::string& file,
@@ -202,12 +189,14 @@ std::string sessionToJson(const Scenario& sc) {
     }
     j["controller_changes"] = std::move(changes);
   }
-  std::string text = rowsOneALine(j.dump(2), "fit_trace");
   if (!sc.external_torque.empty()) {  // last, absent when empty (older sessions keep their bytes)
-    text.erase(text.size() - 2);      // the object's "\n}"
-    text += ",\n  \"external_torque\": " + externalTorqueText(sc.external_torque) + "\n}";
+    Json rows = Json::array();
+    for (const ExternalTorqueRow& r : sc.external_torque) rows.push_back({r.t_s, r.torque_Nm});
+    j["external_torque"] = std::move(rows);
   }
-  return text + "\n";
+  // Tables one row a line: a pretty-printed row takes four lines, and a session must hold
+  // kMaxExternalTorqueRows within the readers' 10 MiB.
+  return rowsOneALine(rowsOneALine(j.dump(2), "fit_trace"), "external_torque") + "\n";
 }
 
 }  // namespace kjosim

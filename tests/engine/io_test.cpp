@@ -545,3 +545,25 @@ TEST_CASE("A session with every field changed round-trips field by field", "[io]
   checkSameFields(test::collectFields(back->controller), test::collectFields(sc.controller));
   checkSameFields(test::collectFields(back->run), test::collectFields(sc.run));
 }
+
+TEST_CASE("a session's external torque is written one row a line and its largest fits the reader",
+          "[io]") {
+  Scenario sc = test::defaultScenario();
+  sc.external_torque = {{0.5, 2.0}, {1.25, -3.5}};
+  const std::string small = sessionToJson(sc);
+  CHECK_THAT(small, Catch::EndsWith(
+                        "  \"external_torque\": [\n    [0.5,2.0],\n    [1.25,-3.5]\n  ]\n}\n"));
+  sc.external_torque.clear();
+  sc.run.duration_s = 0.001 * static_cast<double>(kMaxExternalTorqueRows) + 1.0;
+  for (std::size_t k = 0; k < kMaxExternalTorqueRows; ++k)
+    sc.external_torque.push_back(
+        {0.001 * static_cast<double>(k) + 0.0001, k % 2 ? -149.875 : 149.875});
+  const std::string text = sessionToJson(sc);
+  CHECK(text.size() < kMaxInputBytes);
+  Problems problems;
+  const auto back = parseSession(text, "big.json", ProfileDirs{}, problems);
+  INFO((problems.empty() ? "" : problems.front().str()));
+  REQUIRE(back);
+  CHECK(back->external_torque.size() == kMaxExternalTorqueRows);
+  CHECK(sessionToJson(*back) == text);
+}
