@@ -59,9 +59,10 @@ inline constexpr std::array<std::string_view, 3> kVerdictWords = {"OK", "Caution
 
 struct VerdictReason {
   VerdictLevel level = VerdictLevel::Caution;
-  std::string what;  // stable id: "error", "current", "current_limit", "chattering", ...
-  double t_s = 0.0;  // when it (first) happened
-  std::string text;  // plain words with the time, e.g. "Motor current at its 8 A limit ..."
+  std::string what;        // stable id: "error", "current", "current_limit", "chattering", ...
+  double t_s = 0.0;        // when it (first) happened
+  std::string text;        // plain words with the time, e.g. "Motor current at its 8 A limit ..."
+  std::string where = {};  // a protocol run: the place (describePlace), "block 2 (...), set 3, ..."
 };
 
 struct Verdict {

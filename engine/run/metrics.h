@@ -8,10 +8,13 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/model/verdict.h"
 
 namespace kjosim {
+
+struct BlockMetrics;
 
 struct RunMetrics {
   double rms_error_rad = 0.0;
@@ -35,6 +38,24 @@ struct RunMetrics {
   long long steps = 0;
   double duration_s = 0.0;
   Verdict verdict;  // the run judged against the profile's clinical limits (verdict.h)
+  /// A protocol run: one entry per block of the plan, in order (empty otherwise).
+  std::vector<BlockMetrics> blocks;
+};
+
+/// A part of a protocol run (a block or one of its sets) judged on its own: the rows with t in
+/// [t_begin_s, t_end_s) of run time, by a fresh MetricsAccumulator and VerdictJudge whose
+/// start-up ends at max(the run's start-up end, t_begin_s). `ran`: the run reached the part
+/// (metrics and verdict then cover the rows it ran, final when the part or the run ended).
+struct PartMetrics {
+  double t_begin_s = 0.0, t_end_s = 0.0;  // run time
+  bool ran = false;
+  RunMetrics metrics;  // its own `blocks` empty
+};
+
+struct BlockMetrics {
+  std::string name;
+  PartMetrics whole;
+  std::vector<PartMetrics> sets;
 };
 
 class MetricsAccumulator {

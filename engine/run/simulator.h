@@ -23,6 +23,7 @@
 #include "engine/model/human_torque.h"
 #include "engine/model/plant.h"
 #include "engine/model/profile.h"
+#include "engine/model/protocol.h"
 #include "engine/model/trajectory.h"
 #include "engine/model/verdict.h"
 #include "engine/run/metrics.h"
@@ -68,7 +69,19 @@ struct Scenario {
   /// increasing); empty: none. (The initializer lets a brace-initialised Scenario that names
   /// the fields before it leave this one empty without a warning.)
   std::vector<ExternalTorqueRow> external_torque = {};
+  /// A therapy protocol (protocol.h): when set, the run follows its expanded reference instead
+  /// of `trajectory` (which then holds the first block's exercise, for what shows one), from the
+  /// exercise start on, and run.duration_s is the approach plus the plan (fitRunToProtocol).
+  std::optional<ProtocolSpec> protocol = {};
 };
+
+/// With a protocol: run.duration_s set to exerciseStart_s + the plan's duration, continuous off,
+/// `trajectory` to the first block's exercise. Nothing without one, or when it cannot expand
+/// (checkScenario then says why).
+void fitRunToProtocol(Scenario& scenario);
+
+/// The plan of the scenario's protocol, or null without one (or when it cannot expand).
+std::shared_ptr<const ProtocolPlan> protocolPlanOf(const Scenario& scenario);
 
 /// Cross-checks of a scenario: trajectory limits for this profile over the run, parameter
 /// combinations. One FieldProblem per broken rule, paths from the scenario's root
@@ -77,7 +90,8 @@ struct Scenario {
 /// Empty when the scenario may run.
 FieldProblems checkScenario(const Scenario& scenario);
 
-/// The reference the controller follows over a run, in run time: the exercise itself with
+/// The reference the controller follows over a run, in run time (a protocol's plan instead of the
+/// exercise when the scenario has one): the exercise itself with
 /// start = paper; with start = approach the minimum-jerk approach from from_rad (the angle
 /// measured at t = 0) followed by the exercise shifted by approach_s. Throws
 /// std::invalid_argument (the rule broken) for an invalid trajectory spec.
@@ -203,6 +217,19 @@ class Simulation {
   /// kMaxExternalTorqueRows (with room kept for the schedule's rows still to come and the
   /// release's row): the live setters are ignored from then on; the schedule still applies.
   bool externalTorqueRecordFull() const { return live_refused_; }
+
+  /// A protocol run (Scenario::protocol): skips what the therapist asked to (skipAhead), from
+  /// the next row on; the run then ends earlier (plannedSteps() shrinks). Returns "" when
+  /// applied, else why not ("not a protocol run", "during the approach", "no rest to skip here",
+  /// "the session has ended"). The per-block metrics follow the new plan.
+  std::string skipProtocol(ProtocolSkip what);
+  /// The plan in force (changed by skips), or null without a protocol.
+  std::shared_ptr<const ProtocolPlan> protocolPlan() const { return plan_; }
+  struct AppliedSkip {
+    double t_s;  // run time of the first row of the new plan
+    ProtocolSkip what;
+  };
+  const std::vector<AppliedSkip>& appliedSkips() const { return applied_skips_; }
   static constexpr std::size_t kMaxLiveSpasms = 8;
 
   const Scenario& scenario() const { return scenario_; }
@@ -271,6 +298,24 @@ class Simulation {
   Eigen::VectorXd stop_psi_;  // psi_hat in force at the stop row (the controller is off after it)
 
   VerdictJudge judge_;
+
+  // Protocol runs (simulator_protocol.cpp): the plan, and the metrics and judge of the block and
+  // the set in progress; finished parts are kept as BlockMetrics.
+  std::shared_ptr<const ProtocolPlan> plan_;
+  std::vector<AppliedSkip> applied_skips_;
+  struct PartRun {
+    MetricsAccumulator metrics;
+    VerdictJudge judge;
+    double t_begin_s, t_end_s;  // run time
+  };
+  std::optional<PartRun> block_run_, set_run_;  // the block and the set in progress
+  int block_ = -1, set_ = -1;                   // their indices in the plan (-1: none yet)
+  std::vector<BlockMetrics> parts_;             // one per block of the plan, filled as parts end
+  double protocol_start_s_ = 0.0;               // run time of protocol time 0
+  void startProtocol();
+  void feedParts(const Sample& row);
+  void closeParts(bool run_ended);
+  void fillProtocolMetrics(RunMetrics& m) const;
 
   struct ProbeTag {};  // without a bound of its own (the probe of the first steps)
   Simulation(const Scenario& scenario, ProbeTag);  // `scenario` already checked
