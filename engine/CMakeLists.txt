@@ -24,6 +24,8 @@ add_library(kjosim_engine
   paper/paper.cpp
   paper/paper_claims.cpp
   model/approach.cpp
+  model/protocol.cpp
+  model/protocol_reference.cpp
   run/metrics.cpp
   run/parallel_runs.cpp
   model/plant.cpp
@@ -38,6 +40,7 @@ add_library(kjosim_engine
   io/session_io.cpp
   run/simulator.cpp
   run/simulator_external_torque.cpp
+  run/simulator_protocol.cpp
   study/study.cpp
   study/study_envelope.cpp
   study/study_runs.cpp

@@ -15,6 +15,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string_view>
 
 #include "engine/model/trajectory.h"
@@ -30,15 +31,21 @@ inline constexpr std::array<std::string_view, 2> kStartModeNames = {"paper", "ap
 class MinimumJerkApproach {
  public:
   MinimumJerkApproach(double from_rad, const Reference& to, double duration_s);
+  /// The general quintic: q(0), q'(0), q''(0) = `from` (a move between two parts of a protocol
+  /// that may both be moving, protocol.h).
+  MinimumJerkApproach(const Reference& from, const Reference& to, double duration_s);
   Reference sample(double t_s) const;
   double duration_s() const { return T_; }
-  /// Times in [0, T] where |velocity| or |acceleration| can peak: the ends, the zeros of the
-  /// jerk (a quadratic, exact) and of the acceleration (a cubic, bracketed and bisected).
+  /// Times in [0, T] where the angle, |velocity| or |acceleration| can peak: the ends and the
+  /// zeros of the velocity, the acceleration and the jerk (exact from rest; else bracketed on a
+  /// fine grid and bisected).
   void criticalTimes(std::vector<double>& out) const;
 
  private:
   double T_;
   std::array<double, 6> c_{};  // q(t) = sum c_k (t / T)^k
+  // The general quintic returns its end state exactly from T on (a protocol's junctions).
+  std::optional<Reference> end_;
 };
 
 /// The approach followed by the exercise shifted by the approach's duration: sample(t) is the

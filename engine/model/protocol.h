@@ -152,12 +152,15 @@ ProtocolPlan expandProtocol(const ProtocolSpec& spec, const Profile& profile);
 
 /// The plan after a skip at protocol time t_s: from t_s a move from the reference there to the
 /// start of what comes next, and the rest of the plan shifted by the time saved. Rest: to the
-/// next set's exercise (from a rest or the move into or out of it); Set: to the rest after the
+/// next set's exercise (from a rest or the move into it); Set: to the rest after the
 /// current set, or the next block's lead-in when there is no rest; Session: a move to rest at
 /// the angle of t_s, and the end. The plan unchanged when there is nothing to skip (a rest skip
 /// outside a rest, anything after the end); compare duration_s() or segments().
 ProtocolPlan skipAhead(const ProtocolPlan& plan, double t_s, ProtocolSkip what,
                        const MotionLimits& limits);
+/// Why skipAhead at t_s would change nothing ("no rest to skip here ...", "the session has
+/// ended"), or "" when it skips.
+std::string skipRefusal(const ProtocolPlan& plan, double t_s, ProtocolSkip what);
 
 /// Minutes and seconds of a time, "14:32" (h:mm:ss from an hour on), rounded down to the second.
 std::string clockText(double t_s);

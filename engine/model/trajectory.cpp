@@ -287,6 +287,8 @@ std::unique_ptr<Trajectory> makeTrajectory(const TrajectorySpec& s) {
 
 namespace {
 
+constexpr double kAngleRounding_deg = 1e-9;
+
 enum Breach { kBelow, kAbove, kSpeed, kAccel, kNotFinite, kBreachKinds };
 
 // Samples the trajectory and calls on(kind, t, value, limit) for every breach; stops when on()
@@ -326,8 +328,10 @@ void scanLimits(const Trajectory& tr, const MotionLimits& lim, double duration_s
     if (!std::isfinite(a) || !std::isfinite(v) || !std::isfinite(acc)) {
       go = on(kNotFinite, t, a, 0.0);
     } else {
-      if (a < 0.0) go = go && on(kBelow, t, a, 0.0);
-      if (a > kMaxAngleDeg) go = go && on(kAbove, t, a, kMaxAngleDeg);
+      // Rounding is not a breach: a sinusoid that touches 0 deg (offset = amplitude) computes
+      // -4e-15 deg at its lowest point, and "-0.00 deg is below 0" helps nobody.
+      if (a < -kAngleRounding_deg) go = go && on(kBelow, t, a, 0.0);
+      if (a > kMaxAngleDeg + kAngleRounding_deg) go = go && on(kAbove, t, a, kMaxAngleDeg);
       if (std::fabs(v) > vmax) go = go && on(kSpeed, t, v, vmax);
       if (std::fabs(acc) > amax) go = go && on(kAccel, t, acc, amax);
     }

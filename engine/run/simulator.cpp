@@ -7,6 +7,7 @@
 
 #include "engine/control/control_law.h"
 #include "engine/run/signals.h"
+#include "engine/run/simulator_internal.h"
 
 namespace kjosim {
 
@@ -93,6 +94,10 @@ Scenario withStartUp(const Scenario& sc) {
 }  // namespace
 
 std::unique_ptr<Trajectory> makeRunTrajectory(const Scenario& sc, double from_rad) {
+  if (sc.protocol) {
+    const ProtocolPlan plan = expandProtocol(*sc.protocol, sc.profile);
+    return runTrajectoryOver(sc.run, plan.sharedReference(), from_rad);
+  }
   auto exercise = makeTrajectory(sc.trajectory);
   if (sc.run.start == StartMode::Paper) return exercise;
   return std::make_unique<ApproachTrajectory>(std::move(exercise), from_rad, sc.run.approach_s);
@@ -125,8 +130,15 @@ FieldProblems checkScenario(const Scenario& sc) {
                                      r.continuous),
               "");
   appendUnder(out, checkExternalTorque(sc.external_torque, r.duration_s, r.continuous), "");
+  std::shared_ptr<const ProtocolPlan> plan;
+  if (sc.protocol) {
+    appendUnder(out, checkProtocolScenario(sc, &plan), "");
+    if (!plan) return out;
+  }
   try {
-    const auto tr = makeTrajectory(sc.trajectory);
+    const std::unique_ptr<Trajectory> tr =
+        plan ? runTrajectoryOver(RunSettings{}, plan->sharedReference(), 0.0)
+             : makeTrajectory(sc.trajectory);
     const double start_s = exerciseStart_s(r);
     const double duration = r.continuous ? std::numeric_limits<double>::infinity()
                                          : std::max(r.duration_s - start_s, 0.0);
@@ -201,7 +213,14 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
   bound_.note = "not evaluated (a probe of the first steps)";
   // Start-up (docs/model.md §9.2): from the angle the device measures at t = 0 (the sensors
   // exist by now), the approach, then the exercise; with start = paper the exercise itself.
-  trajectory_ = makeRunTrajectory(scenario_, measuredStartAngle_rad());
+  start_angle_rad_ = measuredStartAngle_rad();
+  if (scenario_.protocol) {
+    plan_ = std::make_shared<const ProtocolPlan>(expandProtocol(*scenario_.protocol, pr));
+    trajectory_ = runTrajectoryOver(run, plan_->sharedReference(), start_angle_rad_);
+    startProtocol();
+  } else {
+    trajectory_ = makeRunTrajectory(scenario_, start_angle_rad_);
+  }
 }
 
 double Simulation::measuredStartAngle_rad() const {
@@ -287,6 +306,7 @@ RunMetrics Simulation::metrics() const {
       metrics_.snapshot(stop_row ? stop_psi_ : controller_->state().psi_hat, bound_.bound_s);
   m.ts_bound_note = bound_.note;
   m.verdict = judge_.verdict(fault_.has_value() || stopped_ || finished());
+  if (plan_) fillProtocolMetrics(m);
   return m;
 }
 
@@ -377,6 +397,7 @@ bool Simulation::advance() {
         Fault{t_next, signalSpec(Signal::Velocity).column, state_.omega_rad_s, kMaxAbsOmega_rad_s};
   }
   if (fault_) judge_.abort(fault_->t_s, divergenceWords(*fault_));
+  if (fault_ && plan_) abortParts(fault_->t_s, divergenceWords(*fault_));
   return true;  // row n is good even if the state at t_(n+1) is not
 }
 
@@ -415,6 +436,7 @@ bool Simulation::computeRow(bool drive_off) {
   auto fail = [&](const char* signal, double value, double limit = 0.0) {
     fault_ = Fault{t, signal, value, limit};
     judge_.abort(t, divergenceWords(*fault_));
+    if (plan_) abortParts(t, divergenceWords(*fault_));
     return false;
   };
   if (!std::isfinite(out.command_A))
@@ -452,6 +474,7 @@ bool Simulation::computeRow(bool drive_off) {
   row.omega_meas_rad_s = measured.omega_rad_s;
   metrics_.add(t, row.error_rad, row.surface_rad_s, current, row.saturated, row.stop_contact);
   judge_.add(t, row.theta_rad, row.error_rad, current, row.saturated, row.stop_contact);
+  if (plan_) feedParts(row);
   return true;
 }
 

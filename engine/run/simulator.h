@@ -310,11 +310,17 @@ class Simulation {
   };
   std::optional<PartRun> block_run_, set_run_;  // the block and the set in progress
   int block_ = -1, set_ = -1;                   // their indices in the plan (-1: none yet)
-  std::vector<BlockMetrics> parts_;             // one per block of the plan, filled as parts end
-  double protocol_start_s_ = 0.0;               // run time of protocol time 0
+  std::vector<BlockMetrics> parts_;  // one per block of the plan: windows, finished parts' metrics
+  Eigen::VectorXd part_psi_;         // psi_hat after the last row fed to the parts
+  double protocol_start_s_ = 0.0;    // run time of protocol time 0
+  double start_angle_rad_ = 0.0;     // the angle the run's approach starts from
   void startProtocol();
+  void copyPartWindows();
+  PartRun newPart(const PartMetrics& window) const;
+  RunMetrics partMetrics(const PartRun& part, bool ended) const;
   void feedParts(const Sample& row);
-  void closeParts(bool run_ended);
+  void abortParts(double t_s, const std::string& what);
+  void closeParts(bool ended);
   void fillProtocolMetrics(RunMetrics& m) const;
 
   struct ProbeTag {};  // without a bound of its own (the probe of the first steps)

@@ -37,6 +37,7 @@ set(KJOSIM_ENGINE_TESTS
   device_presets_test
   device_test
   identify_test
+  protocol_test
   recording_test
   text_fields_test
 )

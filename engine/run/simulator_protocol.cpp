@@ -1,0 +1,224 @@
+// Simulation's protocol runs (protocol.h, docs/protocols.md): the expanded reference, the
+// metrics and verdict of each block and set, and the therapist's skips.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/run/simulator.h"
+#include "engine/run/simulator_internal.h"
+
+namespace kjosim {
+
+namespace {
+/// A Trajectory that shares the plan's reference (the run's trajectory owns its exercise).
+class SharedReference final : public Trajectory {
+ public:
+  explicit SharedReference(std::shared_ptr<const Trajectory> t) : t_(std::move(t)) {}
+  Reference sample(double t_s) const override { return t_->sample(t_s); }
+  double span_s() const override { return t_->span_s(); }
+  bool periodic() const override { return false; }
+  void criticalTimes(double window_s, std::vector<double>& out) const override {
+    t_->criticalTimes(window_s, out);
+  }
+
+ private:
+  std::shared_ptr<const Trajectory> t_;
+};
+}  // namespace
+
+std::unique_ptr<Trajectory> runTrajectoryOver(const RunSettings& run,
+                                              std::shared_ptr<const Trajectory> reference,
+                                              double from_rad) {
+  auto exercise = std::make_unique<SharedReference>(std::move(reference));
+  if (run.start == StartMode::Paper) return exercise;
+  return std::make_unique<ApproachTrajectory>(std::move(exercise), from_rad, run.approach_s);
+}
+
+std::shared_ptr<const ProtocolPlan> protocolPlanOf(const Scenario& sc) {
+  if (!sc.protocol) return nullptr;
+  try {
+    return std::make_shared<const ProtocolPlan>(expandProtocol(*sc.protocol, sc.profile));
+  } catch (const std::invalid_argument&) {
+    return nullptr;
+  }
+}
+
+void fitRunToProtocol(Scenario& sc) {
+  const auto plan = protocolPlanOf(sc);
+  if (!plan) return;
+  sc.run.continuous = false;
+  sc.run.duration_s = exerciseStart_s(sc.run) + plan->duration_s();
+  sc.trajectory = sc.protocol->blocks.front().exercise;
+}
+
+FieldProblems checkProtocolScenario(const Scenario& sc, std::shared_ptr<const ProtocolPlan>* plan) {
+  FieldProblems out;
+  for (auto p : checkProtocol(*sc.protocol, sc.profile)) {
+    p.path = "protocol." + p.path;
+    out.push_back(std::move(p));
+  }
+  if (!out.empty()) return out;
+  *plan = protocolPlanOf(sc);
+  if (sc.run.continuous) {
+    out.push_back({"run.continuous", "a protocol run has the protocol's length", "true"});
+  }
+  const double wanted_s = exerciseStart_s(sc.run) + (*plan)->duration_s();
+  if (std::fabs(sc.run.duration_s - wanted_s) > 1e-6 * std::max(1.0, wanted_s)) {
+    out.push_back({"run.duration_s",
+                   "must be the approach plus the protocol, " + formatNumber(wanted_s) + " s",
+                   formatNumber(sc.run.duration_s)});
+  }
+  return out;
+}
+
+void Simulation::startProtocol() {
+  protocol_start_s_ = exerciseStart_s(scenario_.run);
+  parts_.assign(plan_->blocks().size(), BlockMetrics{});
+  for (std::size_t b = 0; b < parts_.size(); ++b) {
+    parts_[b].name = plan_->blocks()[b].name;
+    parts_[b].sets.assign(plan_->blocks()[b].sets.size(), PartMetrics{});
+  }
+  copyPartWindows();
+}
+
+void Simulation::copyPartWindows() {
+  // Run time; the first block and its first set begin with the run (the approach included).
+  auto run_t = [&](double t_protocol) { return protocol_start_s_ + t_protocol; };
+  for (std::size_t b = 0; b < parts_.size(); ++b) {
+    const ProtocolBlockPlan& bp = plan_->blocks()[b];
+    parts_[b].whole.t_begin_s = b == 0 ? 0.0 : run_t(bp.t_begin_s);
+    parts_[b].whole.t_end_s = run_t(bp.t_end_s);
+    for (std::size_t k = 0; k < bp.sets.size(); ++k) {
+      PartMetrics& sp = parts_[b].sets[k];
+      sp.t_begin_s = b == 0 && k == 0 ? 0.0 : run_t(bp.sets[k].t_begin_s);
+      sp.t_end_s = run_t(bp.sets[k].t_end_s);
+    }
+  }
+  if (block_run_) block_run_->t_end_s = parts_[static_cast<std::size_t>(block_)].whole.t_end_s;
+  if (set_run_) {
+    set_run_->t_end_s =
+        parts_[static_cast<std::size_t>(block_)].sets[static_cast<std::size_t>(set_)].t_end_s;
+  }
+}
+
+Simulation::PartRun Simulation::newPart(const PartMetrics& window) const {
+  ClinicalLimits limits = scenario_.profile.clinical;
+  const double startup_end_s =
+      scenario_.run.start == StartMode::Approach ? scenario_.run.approach_s : limits.startup_s;
+  limits.startup_s = std::max(startup_end_s, window.t_begin_s);
+  return PartRun{
+      MetricsAccumulator(h_, scenario_.run.reach_tolerance, scenario_.run.reach_hold_s),
+      VerdictJudge(limits, scenario_.profile.drive.i_max_A, h_,
+                   scenario_.run.start == StartMode::Approach && window.t_begin_s == 0.0),
+      window.t_begin_s, window.t_end_s};
+}
+
+RunMetrics Simulation::partMetrics(const PartRun& part, bool ended) const {
+  RunMetrics m = part.metrics.snapshot(part_psi_, std::nullopt);
+  m.ts_bound_note = "n/a (a part of a protocol run)";
+  m.verdict = part.judge.verdict(ended);
+  return m;
+}
+
+void Simulation::feedParts(const Sample& row) {
+  const double t = row.t_s;
+  const int blocks = static_cast<int>(parts_.size());
+  // The last block, and its last set, hold every row to the end of the run.
+  auto lastBlock = [&] { return block_ == blocks - 1; };
+  while (block_ + 1 < blocks && t >= parts_[static_cast<std::size_t>(block_ + 1)].whole.t_begin_s) {
+    closeParts(true);
+    ++block_;
+    set_ = -1;
+    const PartMetrics& w = parts_[static_cast<std::size_t>(block_)].whole;
+    if (t < w.t_end_s || lastBlock()) block_run_.emplace(newPart(w));
+  }
+  if (!block_run_) return;
+  auto& sets = parts_[static_cast<std::size_t>(block_)].sets;
+  const int n_sets = static_cast<int>(sets.size());
+  if (set_run_ && t >= set_run_->t_end_s && !(lastBlock() && set_ == n_sets - 1)) {
+    sets[static_cast<std::size_t>(set_)].metrics = partMetrics(*set_run_, true);
+    sets[static_cast<std::size_t>(set_)].ran = true;
+    set_run_.reset();
+  }
+  while (set_ + 1 < n_sets && t >= sets[static_cast<std::size_t>(set_ + 1)].t_begin_s) {
+    ++set_;
+    const PartMetrics& w = sets[static_cast<std::size_t>(set_)];
+    if (t < w.t_end_s || (lastBlock() && set_ == n_sets - 1)) {
+      set_run_.emplace(newPart(w));
+      break;
+    }
+  }
+  for (PartRun* part : {block_run_ ? &*block_run_ : nullptr, set_run_ ? &*set_run_ : nullptr}) {
+    if (!part) continue;
+    part->metrics.add(t, row.error_rad, row.surface_rad_s, row.current_A, row.saturated,
+                      row.stop_contact);
+    part->judge.add(t, row.theta_rad, row.error_rad, row.current_A, row.saturated,
+                    row.stop_contact);
+  }
+  part_psi_ = controller_->state().psi_hat;  // after this row's update: the next row's estimate
+}
+
+void Simulation::abortParts(double t_s, const std::string& what) {
+  if (block_run_) block_run_->judge.abort(t_s, what);
+  if (set_run_) set_run_->judge.abort(t_s, what);
+}
+
+void Simulation::closeParts(bool ended) {
+  if (block_ < 0) return;
+  BlockMetrics& bm = parts_[static_cast<std::size_t>(block_)];
+  if (set_run_) {
+    bm.sets[static_cast<std::size_t>(set_)].metrics = partMetrics(*set_run_, ended);
+    bm.sets[static_cast<std::size_t>(set_)].ran = true;
+    set_run_.reset();
+  }
+  if (block_run_) {
+    bm.whole.metrics = partMetrics(*block_run_, ended);
+    bm.whole.ran = true;
+    block_run_.reset();
+  }
+}
+
+void Simulation::fillProtocolMetrics(RunMetrics& m) const {
+  const bool ended = fault_.has_value() || stopped_ || finished();
+  m.blocks = parts_;
+  if (block_ >= 0) {
+    BlockMetrics& bm = m.blocks[static_cast<std::size_t>(block_)];
+    if (block_run_) {
+      bm.whole.metrics = partMetrics(*block_run_, ended);
+      bm.whole.ran = true;
+    }
+    if (set_run_) {
+      bm.sets[static_cast<std::size_t>(set_)].metrics = partMetrics(*set_run_, ended);
+      bm.sets[static_cast<std::size_t>(set_)].ran = true;
+    }
+  }
+  auto place = [&](Verdict& v) {
+    for (VerdictReason& r : v.reasons) r.where = describePlace(*plan_, r.t_s, protocol_start_s_);
+  };
+  place(m.verdict);
+  for (BlockMetrics& b : m.blocks) {
+    place(b.whole.metrics.verdict);
+    for (PartMetrics& s : b.sets) place(s.metrics.verdict);
+  }
+}
+
+std::string Simulation::skipProtocol(ProtocolSkip what) {
+  if (!plan_) return "not a protocol run";
+  if (fault_ || stopped_ || finished()) return "the session has ended";
+  const double t = time_s();  // the next row's time: the new plan starts there
+  const double t_protocol = t - protocol_start_s_;
+  if (t_protocol < 0.0) {
+    return "during the approach (the session starts at t = " + clockText(protocol_start_s_) + ")";
+  }
+  if (auto why = skipRefusal(*plan_, t_protocol, what); !why.empty()) return why;
+  plan_ = std::make_shared<const ProtocolPlan>(
+      skipAhead(*plan_, t_protocol, what, scenario_.profile.limits));
+  trajectory_ = runTrajectoryOver(scenario_.run, plan_->sharedReference(), start_angle_rad_);
+  scenario_.run.duration_s = protocol_start_s_ + plan_->duration_s();
+  planned_steps_ = static_cast<long long>(std::llround(scenario_.run.duration_s / h_)) + 1;
+  copyPartWindows();
+  applied_skips_.push_back({t, what});
+  return "";
+}
+
+}  // namespace kjosim
