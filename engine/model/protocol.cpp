@@ -14,7 +14,10 @@ namespace kjosim {
 namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr double kMaxAngle_deg = 120.0;
-/// Moves stay within this share of the profile's velocity and acceleration limits.
+/// Moves are gentle, as a device's transitions are: peaks of at most 30 deg/s and 60 deg/s^2
+/// (a 60 deg move then takes 3.75 s), and within half the profile's limits when those are lower.
+constexpr double kMovePeakVelocity_deg_s = 30.0;
+constexpr double kMovePeakAcceleration_deg_s2 = 60.0;
 constexpr double kMoveShareOfLimits = 0.5;
 /// Two ends closer than this (rad, rad/s, rad/s^2) need no move between them.
 constexpr double kSameState = 1e-12;
@@ -46,13 +49,16 @@ std::pair<double, double> cycleRange(const Trajectory& ex) {
   return {lo, hi};
 }
 
-/// A move from one state to another that stays inside 0-120 deg and within half the motion
-/// limits: the rest-to-rest estimate first, lengthened by a quarter until it fits (at most 40
+/// A move from one state to another that stays inside 0-120 deg and within the move peaks: the
+/// rest-to-rest estimate first, lengthened by a quarter until it fits (at most 40
 /// times, ~7500x). Throws when none fits.
 MinimumJerkApproach fittingMove(const Reference& from, const Reference& to,
                                 const MotionLimits& limits) {
-  const double v_max = kMoveShareOfLimits * limits.max_velocity_deg_s * kDeg;
-  const double a_max = kMoveShareOfLimits * limits.max_acceleration_deg_s2 * kDeg;
+  const double v_max =
+      std::min(kMovePeakVelocity_deg_s, kMoveShareOfLimits * limits.max_velocity_deg_s) * kDeg;
+  const double a_max =
+      std::min(kMovePeakAcceleration_deg_s2, kMoveShareOfLimits * limits.max_acceleration_deg_s2) *
+      kDeg;
   const double d = std::fabs(to.angle_rad - from.angle_rad);
   // Rest to rest over d: peak velocity 1.875 d / T, peak acceleration 5.7735 d / T^2.
   double T = std::max({kMinMove_s, 1.875 * d / v_max, std::sqrt(5.7735 * d / a_max)});
@@ -71,7 +77,7 @@ MinimumJerkApproach fittingMove(const Reference& from, const Reference& to,
   }
   throw std::invalid_argument("no move from " + formatNumber(from.angle_rad / kDeg) + " deg to " +
                               formatNumber(to.angle_rad / kDeg) +
-                              " deg stays inside 0-120 deg and half the motion limits");
+                              " deg stays inside 0-120 deg, 30 deg/s and 60 deg/s^2");
 }
 
 /// What a block's set k does to its exercise.

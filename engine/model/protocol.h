@@ -14,9 +14,9 @@
 //    the profile's rest angle after a move there), and moves to the next set's first point;
 //  - every move is a minimum-jerk quintic (the start-up approach's, approach.h) from the
 //    position, velocity and acceleration where it starts to those where it ends, so the
-//    reference is C2 at every junction; a move lasts long enough that it stays within half the
-//    profile's velocity and acceleration limits (at least kMinMove_s), and none is inserted where
-//    the two ends already agree;
+//    reference is C2 at every junction; a move lasts long enough that it stays within 30 deg/s and
+//    60 deg/s^2 (half the profile's limits when lower; at least kMinMove_s), and none is inserted
+//    where the two ends already agree;
 //  - the session ends with a move to rest at the last angle.
 //
 // Plain data and immutable plans; any thread may use them.
