@@ -21,6 +21,7 @@ add_library(kjosim_engine
   io/io_csv.cpp
   io/io_documents.cpp
   io/io_json.cpp
+  io/motion_io.cpp
   paper/paper.cpp
   paper/paper_claims.cpp
   model/approach.cpp

@@ -63,7 +63,8 @@ std::optional<Profile> loadProfile(const std::string& path, Problems& problems);
 /// A bundled or user profile by name, or a file path (anything with '/' or ending in .json).
 std::optional<Profile> resolveProfile(const std::string& name_or_path, const ProfileDirs& dirs,
                                       Problems& problems, std::string* resolved_path = nullptr);
-/// A trajectory JSON or CSV file (by extension).
+/// A trajectory JSON, CSV or OpenSim motion file (.mot/.sto: knee_angle_r, motion_io.h), by
+/// extension.
 std::optional<TrajectorySpec> loadTrajectory(const std::string& path, Problems& problems);
 
 struct ProfileEntry {

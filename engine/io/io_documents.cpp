@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "engine/io/io_internal.h"
+#include "engine/io/motion_io.h"
 
 namespace kjosim {
 
@@ -208,6 +209,11 @@ std::optional<TrajectorySpec> loadTrajectory(const std::string& path, Problems& 
   if (!text) return std::nullopt;
   const std::string ext = fs::path(path).extension().string();
   if (ext == ".csv" || ext == ".CSV") return parseTrajectoryCsv(*text, path, problems);
+  if (ext == ".mot" || ext == ".sto") {
+    auto motion = parseMotionFile(*text, path, MotionImportOptions{}, problems);
+    if (!motion) return std::nullopt;
+    return std::move(motion->spec);
+  }
   auto spec = parseTrajectory(*text, path, problems);
   if (spec && spec->type == TrajectoryType::Csv && !spec->csv_file.empty()) {
     const fs::path csv = fs::path(path).parent_path() / spec->csv_file;

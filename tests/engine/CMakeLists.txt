@@ -11,6 +11,7 @@ set(KJOSIM_ENGINE_TESTS
   simulator_external_torque_test
   leg_geometry_test
   io_test
+  motion_io_test
   identification_io_test
   file_io_test
   metrics_test
