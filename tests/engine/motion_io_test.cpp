@@ -10,6 +10,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "engine/io/sto_recorder.h"
+#include "test_support.h"
+
 namespace {
 
 using namespace kjosim;
@@ -174,5 +177,48 @@ TEST_CASE("loadMotionFile refuses a FIFO, and loadTrajectory reads .mot and .sto
     REQUIRE(spec);
     CHECK(spec->samples.size() == 3);
   }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("A run exported as .sto reads back with the motion reader as the run's angles") {
+  char tmpl[] = "/tmp/kjosim-sto-test-XXXXXX";
+  REQUIRE(mkdtemp(tmpl) != nullptr);
+  const fs::path dir(tmpl);
+  const std::string path = (dir / "run.sto").string();
+  Scenario sc = test::shortDefaultScenario(0.5);
+  Simulation sim(sc);
+  std::vector<Sample> rows;
+  {
+    StoRecorder sto(path, sim.plannedSteps(), "kjosim run");
+    REQUIRE(sto.ok());
+    while (sim.advance()) {
+      sto.write(sim.sample());
+      rows.push_back(sim.sample());
+    }
+    REQUIRE(sto.commit());
+  }
+  for (const char* column : {"knee_angle_r", "knee_angle_r_desired"}) {
+    Problems problems;
+    const auto m = loadMotionFile(path, {column, false}, problems);
+    for (const Problem& p : problems) UNSCOPED_INFO(p.str());
+    REQUIRE(m);
+    REQUIRE(m->spec.samples.size() == rows.size());
+    for (std::size_t i = 0; i < rows.size(); i += 97) {
+      const double want =
+          std::string(column) == "knee_angle_r" ? rows[i].theta_rad : rows[i].theta_d_rad;
+      CHECK(m->spec.samples[i][0] == rows[i].t_s);
+      // Degrees and back: a few ulps of the angle.
+      CHECK(m->spec.samples[i][1] == Approx(want).epsilon(1e-14));
+    }
+  }
+  // A run that writes fewer rows than the header announced leaves nothing behind.
+  const std::string short_path = (dir / "short.sto").string();
+  {
+    StoRecorder sto(short_path, 10, "kjosim run");
+    sto.write(rows.front());
+    CHECK_FALSE(sto.commit());
+    CHECK(sto.error().find("the header says 10") != std::string::npos);
+  }
+  CHECK_FALSE(fs::exists(short_path));
   fs::remove_all(dir);
 }
