@@ -22,6 +22,7 @@ add_library(kjosim_engine
   io/io_documents.cpp
   io/io_json.cpp
   io/motion_io.cpp
+  io/protocol_io.cpp
   io/sto_recorder.cpp
   paper/paper.cpp
   paper/paper_claims.cpp

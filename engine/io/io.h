@@ -67,6 +67,14 @@ std::optional<Profile> resolveProfile(const std::string& name_or_path, const Pro
 /// extension.
 std::optional<TrajectorySpec> loadTrajectory(const std::string& path, Problems& problems);
 
+/// The bundled trajectories (profiles/trajectories/*.json of dirs.bundled) by file stem, sorted.
+std::vector<std::string> bundledTrajectoryNames(const ProfileDirs& dirs);
+/// A bundled trajectory by its name (the file stem, e.g. "slow-cpm"); unknown names are refused
+/// with the list of known ones.
+std::optional<TrajectorySpec> resolveBundledTrajectory(const std::string& name,
+                                                       const ProfileDirs& dirs, Problems& problems,
+                                                       std::string* resolved_path = nullptr);
+
 struct ProfileEntry {
   std::string name;  // file stem
   std::string path;
@@ -83,7 +91,8 @@ std::optional<Scenario> loadSession(const std::string& path, const ProfileDirs& 
 std::optional<Scenario> parseSession(const std::string& text, const std::string& file,
                                      const ProfileDirs& dirs, Problems& problems);
 
-/// Detects the kind of a JSON file from its "kind" field ("profile", "trajectory", "session").
+/// Detects the kind of a JSON file from its "kind" field ("profile", "trajectory", "session",
+/// "study", "protocol"...): the field as written, "" when there is none.
 std::string detectKind(const std::string& text);
 
 std::string profileToJson(const Profile& profile);

@@ -56,6 +56,9 @@ void checkTrajectorySpec(const TrajectorySpec& s, const std::string& file,
       }
       rowsIncreasing(s.samples, "samples");
       break;
+    case TrajectoryType::Motion:
+      if (s.samples.size() < 2) addp("motion_file", "is missing (required for type \"motion\")");
+      break;
   }
 }
 
@@ -97,12 +100,13 @@ std::optional<IdentificationRecord> identificationFromJson(const Json& j, const 
 
 // Keeps a saved trajectory readable: only the fields of its own type.
 void pruneTrajectory(Json& j, TrajectoryType type) {
-  static const std::vector<std::string> by_type[4] = {
+  static const std::vector<std::string> by_type[5] = {
       {"offset_deg", "amplitude_deg", "frequency_Hz", "phase_deg"},
       {"waypoints", "repeat"},
       {"start_deg", "target_deg", "ramp_s", "hold_s", "rest_s", "repetitions"},
-      {"csv_file", "samples"}};
-  for (int t = 0; t < 4; ++t) {
+      {"csv_file", "samples"},
+      {"motion_file", "column", "clip"}};
+  for (int t = 0; t < 5; ++t) {
     if (t == static_cast<int>(type)) continue;
     for (const auto& k : by_type[t]) j.erase(k);
   }
@@ -158,7 +162,9 @@ std::optional<TrajectorySpec> trajectoryFromJson(const Json& j, const std::strin
     return std::nullopt;
   }
   const std::size_t before = problems.size();
-  if (!(s.type == TrajectoryType::Csv && !s.csv_file.empty())) {
+  // A file named here is read, and checked, by its own reader (loadTrajectoryFiles).
+  if (!(s.type == TrajectoryType::Csv && !s.csv_file.empty()) &&
+      !(s.type == TrajectoryType::Motion && !s.motion_file.empty())) {
     checkTrajectorySpec(s, file, prefix, problems);
   }
   if (problems.size() != before) return std::nullopt;
@@ -172,10 +178,31 @@ Json profileObject(const Profile& profile) {
   return j;
 }
 
+bool loadTrajectoryFiles(TrajectorySpec& spec, const fs::path& base, Problems& problems) {
+  if (spec.type == TrajectoryType::Csv && !spec.csv_file.empty()) {
+    const fs::path csv = base / spec.csv_file;
+    const auto csv_text = readTextFile(csv.string(), problems);
+    if (!csv_text) return false;
+    auto data = parseTrajectoryCsv(*csv_text, csv.string(), problems);
+    if (!data) return false;
+    spec.samples = std::move(data->samples);
+  }
+  if (spec.type == TrajectoryType::Motion && !spec.motion_file.empty()) {
+    auto motion = loadMotionFile((base / spec.motion_file).string(),
+                                 {spec.motion_column, spec.motion_clip}, problems);
+    if (!motion) return false;
+    spec.samples = std::move(motion->spec.samples);
+  }
+  return true;
+}
+
 Json trajectoryObject(const TrajectorySpec& spec) {
-  Json j = toJsonObject(spec);
-  pruneTrajectory(j, spec.type);
-  if (spec.type == TrajectoryType::Csv) {
+  // A saved motion trajectory is its samples, as a csv one: it stands on its own.
+  TrajectorySpec saved = spec;
+  if (saved.type == TrajectoryType::Motion) saved.type = TrajectoryType::Csv;
+  Json j = toJsonObject(saved);
+  pruneTrajectory(j, saved.type);
+  if (saved.type == TrajectoryType::Csv) {
     // A saved CSV trajectory is self-contained.
     j.erase("csv_file");
   }
@@ -215,14 +242,8 @@ std::optional<TrajectorySpec> loadTrajectory(const std::string& path, Problems& 
     return std::move(motion->spec);
   }
   auto spec = parseTrajectory(*text, path, problems);
-  if (spec && spec->type == TrajectoryType::Csv && !spec->csv_file.empty()) {
-    const fs::path csv = fs::path(path).parent_path() / spec->csv_file;
-    const auto csv_text = readTextFile(csv.string(), problems);
-    if (!csv_text) return std::nullopt;
-    auto data = parseTrajectoryCsv(*csv_text, csv.string(), problems);
-    if (!data) return std::nullopt;
-    spec->samples = std::move(data->samples);
-  }
+  if (spec && !loadTrajectoryFiles(*spec, fs::path(path).parent_path(), problems))
+    return std::nullopt;
   return spec;
 }
 

@@ -5,6 +5,7 @@
 // Pure functions; reentrant, any thread.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
@@ -107,6 +108,24 @@ std::optional<Profile> profileFromJson(const Json& j, const std::string& file,
                                        const std::string& prefix, Problems& problems);
 std::optional<TrajectorySpec> trajectoryFromJson(const Json& j, const std::string& file,
                                                  const std::string& prefix, Problems& problems);
+/// A session's or protocol's "profile" value: a bundled or user name, a path relative to `base`
+/// (it holds a '/' or ends in .json), or an inline object.
+std::optional<Profile> profileFromValue(const Json& p, const std::string& file,
+                                        const std::filesystem::path& base, const ProfileDirs& dirs,
+                                        Problems& problems);
+/// A trajectory value at `path` of a file: a path relative to `base` (JSON, CSV or motion file),
+/// or an inline object whose csv_file is read relative to `base`.
+std::optional<TrajectorySpec> trajectoryFromValue(const Json& t, const std::string& file,
+                                                  const std::string& path,
+                                                  const std::filesystem::path& base,
+                                                  Problems& problems);
+/// The "controller" and "run" objects of a session or protocol object into sc (absent: kept).
+void readControllerAndRun(const Json& j, const std::string& file, Scenario& sc, Problems& problems);
+/// Reads the file a trajectory names (a csv type's csv_file, a motion type's motion_file with
+/// its column and clip), relative to `base`, into its samples; false (problems added) when the
+/// file cannot be used. Nothing to read: true.
+bool loadTrajectoryFiles(TrajectorySpec& spec, const std::filesystem::path& base,
+                         Problems& problems);
 /// A profile as saved: its fields, then its "identification" object when it has one.
 Json profileObject(const Profile& profile);
 /// A trajectory as saved: only the fields of its type, a CSV trajectory self-contained.

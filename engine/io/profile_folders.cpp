@@ -158,6 +158,38 @@ std::optional<Profile> resolveProfile(const std::string& name, const ProfileDirs
   return loadProfile(path, problems);
 }
 
+std::vector<std::string> bundledTrajectoryNames(const ProfileDirs& dirs) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  const fs::path dir = fs::path(dirs.bundled) / "trajectories";
+  if (dirs.bundled.empty() || !fs::is_directory(dir, ec)) return names;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code type_ec;
+    if (it->is_regular_file(type_ec) && it->path().extension() == ".json")
+      names.push_back(it->path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::optional<TrajectorySpec> resolveBundledTrajectory(const std::string& name,
+                                                       const ProfileDirs& dirs, Problems& problems,
+                                                       std::string* resolved) {
+  const fs::path path = fs::path(dirs.bundled) / "trajectories" / (name + ".json");
+  std::error_code ec;  // a name too long for a file name is just not a trajectory
+  if (dirs.bundled.empty() || name.find('/') != std::string::npos ||
+      !fs::is_regular_file(path, ec)) {
+    std::string known;
+    for (const auto& n : bundledTrajectoryNames(dirs)) known += (known.empty() ? "" : ", ") + n;
+    problems.push_back({excerpt(name, 60), "",
+                        "is not a bundled trajectory (known: " + known +
+                            "); a file is named by a path with its extension"});
+    return std::nullopt;
+  }
+  if (resolved) *resolved = path.string();
+  return loadTrajectory(path.string(), problems);
+}
+
 std::vector<ProfileEntry> listProfiles(const ProfileDirs& dirs) {
   std::vector<ProfileEntry> out;
   for (int pass = 0; pass < 2; ++pass) {

@@ -95,6 +95,56 @@ std::vector<ExternalTorqueRow> externalTorqueFromJson(const Json& j, const std::
 
 }  // namespace
 
+namespace io_detail {
+
+std::optional<Profile> profileFromValue(const Json& p, const std::string& file,
+                                        const fs::path& base, const ProfileDirs& dirs,
+                                        Problems& problems) {
+  if (p.is_string()) {
+    std::string name = p.get<std::string>();
+    if (name.find('/') != std::string::npos ||
+        (name.size() > 5 && name.substr(name.size() - 5) == ".json")) {
+      name = (base / name).string();
+    }
+    return resolveProfile(name, dirs, problems);
+  }
+  if (p.is_object()) return profileFromJson(p, file, "profile", problems);
+  problems.push_back({file, "profile", "must be a profile name, a file path or an object"});
+  return std::nullopt;
+}
+
+std::optional<TrajectorySpec> trajectoryFromValue(const Json& t, const std::string& file,
+                                                  const std::string& path, const fs::path& base,
+                                                  Problems& problems) {
+  if (t.is_string()) return loadTrajectory((base / t.get<std::string>()).string(), problems);
+  if (!t.is_object()) {
+    problems.push_back({file, path, "must be a file path or an object"});
+    return std::nullopt;
+  }
+  auto tr = trajectoryFromJson(t, file, path, problems);
+  if (tr && !loadTrajectoryFiles(*tr, base, problems)) return std::nullopt;
+  return tr;
+}
+
+void readControllerAndRun(const Json& j, const std::string& file, Scenario& sc,
+                          Problems& problems) {
+  for (const char* key : {"controller", "run"}) {
+    auto c = j.find(key);
+    if (c == j.end()) continue;
+    if (!c->is_object()) {
+      problems.push_back({file, key, "must be an object { ... }"});
+      continue;
+    }
+    if (std::string(key) == "controller") {
+      readInto(*c, file, key, problems, sc.controller, {});
+    } else {
+      readInto(*c, file, key, problems, sc.run, {});
+    }
+  }
+}
+
+}  // namespace io_detail
+
 std::optional<Scenario> parseSession(const std::string& text, const std::string& file,
                                      const ProfileDirs& dirs, Problems& problems) {
   const auto j = parseJson(text, file, problems);
@@ -109,53 +159,17 @@ std::optional<Scenario> parseSession(const std::string& text, const std::string&
         "external_torque"};
     if (!known.count(it.key())) problems.push_back({file, excerpt(it.key(), 60), "unknown field"});
   }
-  // Profile: a bundled/user name, a path relative to the session, or an inline object.
   if (auto p = j->find("profile"); p == j->end()) {
     problems.push_back({file, "profile", "is missing (required)"});
-  } else if (p->is_string()) {
-    std::string name = p->get<std::string>();
-    if (name.find('/') != std::string::npos ||
-        (name.size() > 5 && name.substr(name.size() - 5) == ".json")) {
-      name = (base / name).string();
-    }
-    if (auto prof = resolveProfile(name, dirs, problems)) sc.profile = *prof;
-  } else if (p->is_object()) {
-    if (auto prof = profileFromJson(*p, file, "profile", problems)) sc.profile = *prof;
-  } else {
-    problems.push_back({file, "profile", "must be a profile name, a file path or an object"});
+  } else if (auto prof = profileFromValue(*p, file, base, dirs, problems)) {
+    sc.profile = *prof;
   }
   if (auto t = j->find("trajectory"); t == j->end()) {
     problems.push_back({file, "trajectory", "is missing (required)"});
-  } else if (t->is_string()) {
-    if (auto tr = loadTrajectory((base / t->get<std::string>()).string(), problems))
-      sc.trajectory = *tr;
-  } else if (t->is_object()) {
-    if (auto tr = trajectoryFromJson(*t, file, "trajectory", problems)) {
-      sc.trajectory = *tr;
-      if (tr->type == TrajectoryType::Csv && !tr->csv_file.empty()) {
-        const fs::path csv = base / tr->csv_file;
-        if (auto csv_text = readTextFile(csv.string(), problems)) {
-          if (auto data = parseTrajectoryCsv(*csv_text, csv.string(), problems))
-            sc.trajectory.samples = data->samples;
-        }
-      }
-    }
-  } else {
-    problems.push_back({file, "trajectory", "must be a file path or an object"});
+  } else if (auto tr = trajectoryFromValue(*t, file, "trajectory", base, problems)) {
+    sc.trajectory = *tr;
   }
-  for (const char* key : {"controller", "run"}) {
-    auto c = j->find(key);
-    if (c == j->end()) continue;
-    if (!c->is_object()) {
-      problems.push_back({file, key, "must be an object { ... }"});
-      continue;
-    }
-    if (std::string(key) == "controller") {
-      readInto(*c, file, key, problems, sc.controller, {});
-    } else {
-      readInto(*c, file, key, problems, sc.run, {});
-    }
-  }
+  readControllerAndRun(*j, file, sc, problems);
   if (auto c = j->find("controller_changes"); c != j->end())
     sc.controller_changes = controllerChangesFromJson(*c, file, problems);
   if (auto e = j->find("external_torque"); e != j->end())

@@ -174,7 +174,8 @@ void visitFields(FieldVisitor& v, TrajectorySpec& s) {
   v.text({"name", 80, "Name shown in the trajectory list"}, s.name);
   v.text({"description", 2000, "What the exercise is for"}, s.description);
   visitChoice(v, "type", kTrajectoryTypeNames, s.type,
-              "sinusoid | waypoints (minimum-jerk) | ramp_hold | csv");
+              "sinusoid | waypoints (minimum-jerk) | ramp_hold | csv | motion (an OpenSim "
+              "motion file's knee column)");
   v.number({"offset_deg", "deg", 0.0, 120.0, false, false, "sinusoid: mean knee angle", "sinusoid"},
            s.offset_deg);
   v.number({"amplitude_deg", "deg", 0.0, 60.0, false, false, "sinusoid: amplitude", "sinusoid"},
@@ -220,6 +221,13 @@ void visitFields(FieldVisitor& v, TrajectorySpec& s) {
        "csv: inline samples [[t_s, angle_rad], ...] (instead of csv_file)",
        "csv"},
       s.samples);
+  v.text(
+      {"motion_file", 4096, "motion: OpenSim .mot or .sto file (flexion = -knee angle)", "motion"},
+      s.motion_file);
+  v.text({"column", 80, "motion: the knee column (knee_angle_r or knee_angle_l)", "motion"},
+         s.motion_column);
+  v.flag({"clip", "motion: clip samples outside 0-120 deg instead of refusing the file", "motion"},
+         s.motion_clip);
 }
 
 std::unique_ptr<Trajectory> makeTrajectory(const TrajectorySpec& s) {
@@ -272,7 +280,8 @@ std::unique_ptr<Trajectory> makeTrajectory(const TrajectorySpec& s) {
       }
       return std::make_unique<MinimumJerkPath>(std::move(t), std::move(a), s.repetitions == 0);
     }
-    case TrajectoryType::Csv: {
+    case TrajectoryType::Csv:
+    case TrajectoryType::Motion: {  // a motion file's samples, loaded by its reader
       increasing(s.samples, "samples");
       std::vector<double> t, y;
       for (const auto& r : s.samples) {

@@ -22,9 +22,9 @@ struct Reference {
   double acceleration_rad_s2 = 0.0;
 };
 
-enum class TrajectoryType { Sinusoid, Waypoints, RampHold, Csv };
-inline constexpr std::array<std::string_view, 4> kTrajectoryTypeNames = {"sinusoid", "waypoints",
-                                                                         "ramp_hold", "csv"};
+enum class TrajectoryType { Sinusoid, Waypoints, RampHold, Csv, Motion };
+inline constexpr std::array<std::string_view, 5> kTrajectoryTypeNames = {
+    "sinusoid", "waypoints", "ramp_hold", "csv", "motion"};
 
 struct TrajectorySpec {
   std::string name = "Paper sinusoid";
@@ -51,6 +51,12 @@ struct TrajectorySpec {
   // csv: rows [t_s, angle_rad] (read from a CSV file or given inline).
   std::string csv_file;  // relative to the JSON file that names it
   std::vector<std::vector<double>> samples;
+  // motion: a knee column of an OpenSim .mot/.sto file (engine/io/motion_io.h), relative to the
+  // JSON file that names it; its samples (flexion = -knee angle) are loaded into `samples` and
+  // the trajectory is then the csv type's spline.
+  std::string motion_file;
+  std::string motion_column = "knee_angle_r";
+  bool motion_clip = false;  // clip samples outside 0-120 deg instead of refusing the file
 };
 
 void visitFields(FieldVisitor& v, TrajectorySpec& spec);

@@ -12,6 +12,7 @@ set(KJOSIM_ENGINE_TESTS
   leg_geometry_test
   io_test
   motion_io_test
+  protocol_io_test
   identification_io_test
   file_io_test
   metrics_test

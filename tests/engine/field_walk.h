@@ -132,18 +132,19 @@ class FieldPerturber final : public FieldVisitor {
 /// The trajectory fields that belong to one type (index = TrajectoryType): a saved trajectory
 /// keeps only its own type's (and csv_file never: a saved CSV trajectory is self-contained).
 inline const std::vector<std::string>& trajectoryFieldsOfType(int type) {
-  static const std::vector<std::string> by_type[4] = {
+  static const std::vector<std::string> by_type[5] = {
       {"offset_deg", "amplitude_deg", "frequency_Hz", "phase_deg"},
       {"waypoints", "repeat"},
       {"start_deg", "target_deg", "ramp_s", "hold_s", "rest_s", "repetitions"},
-      {"samples"}};
+      {"samples"},
+      {"motion_file", "column", "clip"}};
   return by_type[type];
 }
 
 /// Keys a saved trajectory of `type` does not keep.
 inline std::vector<std::string> trajectoryFieldsNotKept(int type) {
   std::vector<std::string> out = {"csv_file"};
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 5; ++k) {
     if (k == type) continue;
     const auto& list = trajectoryFieldsOfType(k);
     out.insert(out.end(), list.begin(), list.end());

@@ -222,3 +222,49 @@ TEST_CASE("A run exported as .sto reads back with the motion reader as the run's
   CHECK_FALSE(fs::exists(short_path));
   fs::remove_all(dir);
 }
+
+TEST_CASE("A trajectory of type motion names its file and column, beside it or in a session") {
+  char tmpl[] = "/tmp/kjosim-motion-type-XXXXXX";
+  REQUIRE(mkdtemp(tmpl) != nullptr);
+  const fs::path dir(tmpl);
+  std::ofstream((dir / "walk.mot").string()) << kOldMot;
+  std::ofstream((dir / "left.json").string())
+      << R"({"kind": "trajectory", "type": "motion", "motion_file": "walk.mot",
+             "column": "knee_angle_l"})";
+  Problems problems;
+  const auto spec = loadTrajectory((dir / "left.json").string(), problems);
+  for (const Problem& p : problems) UNSCOPED_INFO(p.str());
+  REQUIRE(spec);
+  CHECK(spec->type == TrajectoryType::Motion);
+  REQUIRE(spec->samples.size() == 3);
+  CHECK(spec->samples[0][1] == Approx(60.0 * kDeg).margin(1e-12));
+  CHECK_NOTHROW(makeTrajectory(*spec));
+  // Saved, it stands on its own: the csv type with the samples.
+  const std::string saved = trajectoryToJson(*spec);
+  CHECK(saved.find("\"type\": \"csv\"") != std::string::npos);
+  CHECK(saved.find("motion_file") == std::string::npos);
+  // Inline in a session, the file is relative to the session (a slow curve: within the limits).
+  std::ofstream((dir / "slow.mot").string())
+      << "slow\ninDegrees=yes\nendheader\ntime\tknee_angle_r\n0\t-5\n3\t-30\n6\t-5\n";
+  std::ofstream((dir / "s.json").string())
+      << R"({"kind": "session", "profile": "reference-adult", "trajectory": {"type": "motion",
+             "motion_file": "slow.mot"}})";
+  const auto sc =
+      loadSession((dir / "s.json").string(), {test::bundledProfilesDir(), ""}, problems);
+  for (const Problem& p : problems) UNSCOPED_INFO(p.str());
+  REQUIRE(sc);
+  CHECK(sc->trajectory.samples[0][1] == Approx(5.0 * kDeg).margin(1e-12));
+  // The named column missing: the knee columns are listed.
+  std::ofstream((dir / "bad.json").string())
+      << R"({"kind": "trajectory", "type": "motion", "motion_file": "walk.mot", "column": "x"})";
+  Problems bad;
+  CHECK_FALSE(loadTrajectory((dir / "bad.json").string(), bad));
+  REQUIRE_FALSE(bad.empty());
+  CHECK(bad.front().str().find("knee columns found: knee_angle_r, knee_angle_l") !=
+        std::string::npos);
+  Problems none;
+  CHECK_FALSE(parseTrajectory(R"({"kind": "trajectory", "type": "motion"})", "m.json", none));
+  REQUIRE_FALSE(none.empty());
+  CHECK(none.front().str().find("motion_file: is missing") != std::string::npos);
+  fs::remove_all(dir);
+}

@@ -81,8 +81,9 @@ void checkAgreement(const VariantCollector& c, const std::set<std::string>& expe
 
 TEST_CASE("trajectory fields name their type in only_for, and their help agrees", "[schema]") {
   const VariantCollector c = collect<TrajectorySpec>();
-  checkAgreement(c, {"sinusoid", "waypoints", "ramp_hold", "csv"});
+  checkAgreement(c, {"sinusoid", "waypoints", "ramp_hold", "csv", "motion"});
   CHECK(c.fields.at("offset_deg").only_for == "sinusoid");
+  CHECK(c.fields.at("motion_file").only_for == "motion");
   CHECK(c.fields.at("repeat").only_for == "waypoints");
   CHECK(c.fields.at("repetitions").only_for == "ramp_hold");
   CHECK(c.fields.at("samples").only_for == "csv");
