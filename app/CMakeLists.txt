@@ -16,7 +16,7 @@ target_include_directories(kjosim_cli_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(kjosim_cli_common PUBLIC kjosim_engine PRIVATE kjosim_warnings)
 
 add_executable(kjosim-cli kjosim_cli.cpp paper_figures.cpp study_command.cpp
-  study_emit.cpp study_shards_check.cpp tune_command.cpp identify_command.cpp device_option.cpp cli_man_page.cpp man_page.cpp)
+  study_emit.cpp study_shards_check.cpp tune_command.cpp identify_command.cpp device_option.cpp protocol_table.cpp cli_man_page.cpp man_page.cpp)
 target_link_libraries(kjosim-cli PRIVATE kjosim_cli_common kjosim_cli_scripts kjosim_engine
   CLI11::CLI11 kjosim_warnings)
 target_compile_definitions(kjosim-cli PRIVATE KJOSIM_VERSION="${PROJECT_VERSION}")

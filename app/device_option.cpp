@@ -2,9 +2,13 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <filesystem>
+#include <iostream>
 
 #include "engine/io/data_location.h"
 #include "engine/io/io.h"
+#include "engine/io/motion_io.h"
+#include "engine/io/protocol_io.h"
 #include "engine/run/device_presets.h"
 
 namespace kjosim::cli {
@@ -60,6 +64,47 @@ std::optional<Scenario> baseScenario(const std::string& session, const std::stri
     if (!tr) return std::nullopt;
     sc.trajectory = *tr;
   }
+  return sc;
+}
+
+void addProtocolOption(CLI::App& command, ScenarioSource& source) {
+  command.add_option("--protocol", source.protocol,
+                     "Therapy protocol FILE.json: the whole session of blocks, sets and rests "
+                     "(docs/protocols.md); instead of --session/--profile/--trajectory");
+}
+
+std::optional<Scenario> baseScenario(const ScenarioSource& source, Problems& problems) {
+  const std::string ext = std::filesystem::path(source.trajectory).extension().string();
+  const bool motion = ext == ".mot" || ext == ".sto";
+  if ((!source.column.empty() || source.clip) && !motion) {
+    problems.push_back({"", source.clip ? "--clip" : "--column",
+                        "applies to an OpenSim motion file: --trajectory FILE.mot or FILE.sto"});
+    return std::nullopt;
+  }
+  if (!source.protocol.empty()) {
+    for (const auto& [flag, value] :
+         {std::pair<const char*, const std::string&>{"--session", source.session},
+          {"--profile", source.profile},
+          {"--trajectory", source.trajectory}}) {
+      if (!value.empty()) {
+        problems.push_back({"", flag,
+                            "cannot be combined with --protocol (the protocol names its base "
+                            "and its exercises)"});
+      }
+    }
+    if (!problems.empty()) return std::nullopt;
+    return loadProtocol(source.protocol, defaultProfileDirs(), problems);
+  }
+  auto sc = baseScenario(source.session, source.profile, motion ? "" : source.trajectory, problems);
+  if (!sc || !motion) return sc;
+  MotionImportOptions options;
+  if (!source.column.empty()) options.column = source.column;
+  options.clip = source.clip;
+  auto imported = loadMotionFile(source.trajectory, options, problems);
+  if (!imported) return std::nullopt;
+  for (const std::string& note : imported->notes)
+    std::cerr << "kjosim-cli: " << printableText(source.trajectory + ": " + note) << "\n";
+  sc->trajectory = std::move(imported->spec);
   return sc;
 }
 

@@ -20,6 +20,20 @@ namespace kjosim::cli {
 std::optional<Scenario> baseScenario(const std::string& session, const std::string& profile,
                                      const std::string& trajectory, Problems& problems);
 
+/// Where a command's scenario comes from: the options above, or --protocol FILE (a therapy
+/// protocol, engine/io/protocol_io.h: it gives the profile, the exercises and the run's length,
+/// so --session, --profile and --trajectory are refused beside it). A --trajectory FILE.mot or
+/// .sto is imported with --column (default knee_angle_r) and --clip; what the import did is
+/// printed on stderr.
+struct ScenarioSource {
+  std::string session, profile, trajectory, protocol;
+  std::string column;  // --column: the motion file's knee column ("" = knee_angle_r)
+  bool clip = false;   // --clip: samples outside 0-120 deg clipped instead of refused
+};
+std::optional<Scenario> baseScenario(const ScenarioSource& source, Problems& problems);
+/// Registers --protocol on `command` (run, tune), filling source.protocol.
+void addProtocolOption(CLI::App& command, ScenarioSource& source);
+
 struct DeviceCliOptions {
   std::string device;  // "" (the scenario as given), "ideal", "typical"
   std::string parts;   // "sensing,drive": only these parts of the preset ("" = every part)

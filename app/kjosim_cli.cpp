@@ -1,7 +1,7 @@
 // kjosim-cli: the headless runner over kjosim_engine.
 //
 //   kjosim-cli run [options]        simulate, metrics JSON on stdout, optional CSV
-//   kjosim-cli validate FILE...     check profiles, trajectories, sessions, studies, trajectory CSV
+//   kjosim-cli validate FILE...     check profiles, trajectories, sessions, protocols, studies, CSV
 //   kjosim-cli profiles             list bundled and user profiles
 //   kjosim-cli schema               every file field with unit and rule (Markdown)
 //   kjosim-cli paper --out DIR      the paper's claims checked, data + figures of Figs. 3-9
@@ -28,11 +28,14 @@
 #include "engine/control/control_law.h"
 #include "engine/io/data_location.h"
 #include "engine/io/io.h"
+#include "engine/io/protocol_io.h"
 #include "engine/io/recorder.h"
+#include "engine/io/sto_recorder.h"
 #include "engine/run/simulator.h"
 #include "engine/study/study_io.h"
 #include "identify_command.h"
 #include "paper_figures.h"
+#include "protocol_table.h"
 #include "set_option.h"
 #include "study_command.h"
 #include "tune_command.h"
@@ -62,7 +65,8 @@ std::optional<std::size_t> indexOf(const std::array<std::string_view, N>& names,
 }
 
 struct RunOptions {
-  std::string session, profile, trajectory, controller, switching, regressor, psi0, fractional;
+  cli::ScenarioSource source;  // --session, --profile, --trajectory (--column, --clip), --protocol
+  std::string controller, switching, regressor, psi0, fractional;
   std::string saturated_adaptation;
   cli::DeviceCliOptions device;  // --device, --device-parts
   std::string start;             // paper | approach (run.start)
@@ -73,7 +77,13 @@ struct RunOptions {
 };
 
 std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
-  auto base = cli::baseScenario(o.session, o.profile, o.trajectory, problems);
+  if (!o.source.protocol.empty() && o.duration_s) {
+    problems.push_back({"", "--duration",
+                        "cannot be combined with --protocol (the run lasts the "
+                        "protocol's plan)"});
+    return std::nullopt;
+  }
+  auto base = cli::baseScenario(o.source, problems);
   if (!base) return std::nullopt;
   Scenario sc = std::move(*base);
   // The device preset before the other flags: --controller, --switching, --set ... refine it.
@@ -107,6 +117,7 @@ std::optional<Scenario> buildScenario(const RunOptions& o, Problems& problems) {
   if (o.approach_s) setRun("approach_s", "--approach", *o.approach_s);
   for (const std::string& s : o.sets) cli::applySetOption(s, sc, problems);
   if (!problems.empty()) return std::nullopt;
+  fitRunToProtocol(sc);  // a protocol: --start and --approach change the run's length
   for (const FieldProblem& p : checkScenario(sc)) problems.push_back({"", "scenario", p.str()});
   if (!problems.empty()) return std::nullopt;
   return sc;
@@ -132,13 +143,20 @@ int runCommand(const RunOptions& o) {
 
   const auto start = std::chrono::steady_clock::now();
   Simulation sim(*sc);
+  // --out FILE.sto: OpenSim storage; anything else the CSV recording. Both stream.
+  const bool sto = fs::path(o.out_csv).extension() == ".sto";
   std::optional<CsvRecorder> recorder;
-  if (!o.out_csv.empty()) {
+  std::optional<StoRecorder> sto_recorder;
+  if (!o.out_csv.empty() && sto) {
+    sto_recorder.emplace(o.out_csv, sim.plannedSteps(), "kjosim-cli run");
+    if (!sto_recorder->ok()) return reportProblems({{"", "", sto_recorder->error()}});
+  } else if (!o.out_csv.empty()) {
     recorder.emplace(o.out_csv, sim.regressorSize());
     if (!recorder->ok()) return reportProblems({{"", "", recorder->error()}});
   }
   while (sim.advance()) {
     if (recorder) recorder->write(sim.sample());
+    if (sto_recorder) sto_recorder->write(sim.sample());
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -149,15 +167,20 @@ int runCommand(const RunOptions& o) {
       std::cerr << "kjosim-cli: the " << sim.stepsDone() << " rows recorded up to then are in "
                 << kept << " (not " << o.out_csv << ")\n";
     }
+    if (sto_recorder) std::cerr << "kjosim-cli: nothing written to " << o.out_csv << "\n";
     return kExitAborted;
   }
   if (recorder && !recorder->commit()) return reportProblems({{"", "", recorder->error()}});
-  const std::string json = metricsToJson(sim.metrics(), wall_s);
+  if (sto_recorder && !sto_recorder->commit())
+    return reportProblems({{"", "", sto_recorder->error()}});
+  const RunMetrics metrics = sim.metrics();
+  const std::string json = metricsToJson(metrics, wall_s);
   if (!o.metrics_json.empty()) {
     std::string err;
     if (!writeFileAtomically(o.metrics_json, json + "\n", &err))
       return reportProblems({{"", "", err}});
   }
+  for (const std::string& row : cli::blockTable(metrics)) std::cerr << printableText(row) << "\n";
   std::cout << json << "\n";
   return kExitOk;
 }
@@ -176,6 +199,11 @@ int validateCommand(const std::vector<std::string>& files) {
           problems.push_back({file, "", v.message + " (default limits)"});
         }
       }
+    } else if (ext == ".mot" || ext == ".sto") {
+      if (auto tr = loadTrajectory(file, problems)) {
+        summary = "OpenSim motion file, " + std::to_string(tr->samples.size()) +
+                  " samples of knee_angle_r";
+      }
     } else if (auto text = readTextFile(file, problems)) {
       const std::string kind = detectKind(*text);
       if (kind == "profile") {
@@ -192,6 +220,12 @@ int validateCommand(const std::vector<std::string>& files) {
           summary = "session: profile \"" + sc->profile.name + "\", trajectory \"" +
                     sc->trajectory.name + "\"";
         }
+      } else if (kind == "protocol") {
+        if (auto sc = parseProtocol(*text, file, dirs, problems)) {
+          summary = "protocol \"" + sc->protocol->name + "\", " +
+                    std::to_string(sc->protocol->blocks.size()) + " blocks, " +
+                    clockText(sc->run.duration_s) + " with the approach";
+        }
       } else if (kind == "study") {
         if (auto st = parseStudy(*text, file, dirs, problems))
           summary = "study \"" + st->name + "\", " + std::to_string(st->runs()) + " runs";
@@ -199,7 +233,8 @@ int validateCommand(const std::vector<std::string>& files) {
         // Invalid JSON explains itself; otherwise the kind is missing or unknown.
         Problems parse;
         parseProfile(*text, file, parse);
-        const std::string kinds = "\"profile\", \"trajectory\", \"session\" or \"study\"";
+        const std::string kinds =
+            "\"profile\", \"trajectory\", \"session\", \"protocol\" or \"study\"";
         if (!parse.empty() && parse.front().where != "kind") {
           problems.push_back(parse.front());
         } else if (kind.empty()) {
@@ -255,9 +290,15 @@ int main(int argc, char** argv) {
 
   RunOptions ro;
   CLI::App* run = app.add_subcommand("run", "Simulate a scenario; metrics JSON on stdout");
-  run->add_option("--session", ro.session, "Session JSON (profile + trajectory + settings)");
-  run->add_option("--profile", ro.profile, "Profile NAME (bundled or user) or FILE.json");
-  run->add_option("--trajectory", ro.trajectory, "Trajectory FILE.json or FILE.csv");
+  run->add_option("--session", ro.source.session, "Session JSON (profile + trajectory + settings)");
+  run->add_option("--profile", ro.source.profile, "Profile NAME (bundled or user) or FILE.json");
+  run->add_option("--trajectory", ro.source.trajectory,
+                  "Trajectory FILE.json, FILE.csv or OpenSim motion FILE.mot / FILE.sto");
+  run->add_option("--column", ro.source.column,
+                  "The knee column of a --trajectory FILE.mot/.sto (default knee_angle_r)");
+  run->add_flag("--clip", ro.source.clip,
+                "Clip a motion file's samples outside 0-120 deg instead of refusing them");
+  cli::addProtocolOption(*run, ro.source);
   run->add_option("--controller", ro.controller, controlLawTokens(" | "));
   run->add_option("--duration", ro.duration_s, "Simulated time, s (default 20)");
   run->add_option("--dt", ro.dt_s, "Control period, s (default 0.001)");
@@ -275,12 +316,14 @@ int main(int argc, char** argv) {
   run->add_option("--approach", ro.approach_s,
                   "Approach duration with --start approach, s (default 3; part of --duration)");
   run->add_option("--set", ro.sets, cli::setOptionHelp())->take_all();
-  run->add_option("--out", ro.out_csv, "Write every control step to FILE.csv");
+  run->add_option("--out", ro.out_csv,
+                  "Write every control step to FILE.csv (FILE.sto: OpenSim storage of the knee "
+                  "angle, the desired angle and the current)");
   run->add_option("--metrics", ro.metrics_json, "Also write the metrics JSON to FILE.json");
 
   std::vector<std::string> files;
-  CLI::App* validate =
-      app.add_subcommand("validate", "Check profile, trajectory, session and study files");
+  CLI::App* validate = app.add_subcommand(
+      "validate", "Check profile, trajectory, session, protocol and study files");
   validate->add_option("FILE", files, "Files to check")->required();
   CLI::App* profiles = app.add_subcommand("profiles", "List bundled and user profiles");
   CLI::App* schema = app.add_subcommand("schema", "Print every file field with unit and rule");

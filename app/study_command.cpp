@@ -165,7 +165,10 @@ std::optional<Study> presetStudy(const StudyOptions& o, Problems& problems) {
         {"", "--preset", "must be one of " + tokens + " (got \"" + o.preset + "\")"});
     return std::nullopt;
   }
-  auto base = baseScenario(o.session, o.profile, o.trajectory, problems);
+  ScenarioSource source;
+  source.session = o.session, source.profile = o.profile, source.trajectory = o.trajectory;
+  source.protocol = o.protocol;
+  auto base = baseScenario(source, problems);
   if (!base) return std::nullopt;
   if (const std::string why = presetRefusal(*preset, base->profile); !why.empty()) {
     problems.push_back({"", "--preset", why});
@@ -212,6 +215,8 @@ StudyCommands addStudyCommands(CLI::App& app, StudyOptions& o) {
                       "With --preset: profile NAME (bundled or user) or FILE.json");
   c.study->add_option("--trajectory", o.trajectory,
                       "With --preset: trajectory FILE.json or FILE.csv");
+  c.study->add_option("--protocol", o.protocol,
+                      "With --preset: a therapy protocol FILE.json, the whole session rehearsed");
   c.study->add_option("--members", o.members,
                       "With --preset: variations, the profile itself included (default 200)");
   c.study->add_option("--seed", o.seed, "With --preset: seed of the variations (default 1)");
@@ -241,13 +246,14 @@ int studyCommand(const StudyOptions& o) {
   const auto shard = parseShard(o.shard, problems);
   if (!shard) return reportProblems(problems);
   const bool scenario_given = !o.session.empty() || !o.profile.empty() || !o.trajectory.empty() ||
-                              o.members.has_value() || o.seed.has_value();
+                              !o.protocol.empty() || o.members.has_value() || o.seed.has_value();
   if (o.preset.empty() && (o.file.empty() || scenario_given)) {
     problems.push_back({"", "study",
                         o.file.empty()
                             ? "needs a study FILE, or --preset with the scenario to rehearse"
-                            : "--session, --profile, --trajectory, --members and --seed go with "
-                              "--preset (a study FILE names its own base and members)"});
+                            : "--session, --profile, --trajectory, --protocol, --members and "
+                              "--seed go with --preset (a study FILE names its own base and "
+                              "members)"});
     return reportProblems(problems);
   }
   auto study = o.preset.empty() ? loadStudy(o.file, defaultProfileDirs(), problems)

@@ -18,9 +18,10 @@ namespace kjosim::cli {
 
 struct StudyOptions {
   std::string file;  // FILE.json, "kind": "study"; "" with --preset
-  // --preset TOKEN rehearses a scenario (--session / --profile / --trajectory, as `run` reads
-  // them) over a study preset, as the Rehearse tab does, instead of a study file.
-  std::string session, profile, trajectory, preset;
+  // --preset TOKEN rehearses a scenario (--session / --profile / --trajectory, or --protocol:
+  // a whole therapy session, as `run` reads them) over a study preset, as the Rehearse tab
+  // does, instead of a study file.
+  std::string session, profile, trajectory, protocol, preset;
   std::optional<long long> members, seed;  // of the preset's study (default 200 and 1)
   std::string out_dir;                     // --out DIR
   unsigned jobs = 0;                       // --jobs N; 0 = every core

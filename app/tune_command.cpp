@@ -10,6 +10,7 @@
 #include "cli_common.h"
 #include "engine/control/control_law.h"
 #include "engine/io/io.h"
+#include "engine/io/protocol_io.h"
 #include "engine/tune/tune.h"
 #include "engine/tune/tune_io.h"
 
@@ -79,7 +80,10 @@ std::vector<TuneParameter> boxOf(const TuneCliOptions& o, ControllerType type,
 }
 
 std::optional<Scenario> scenarioOf(const TuneCliOptions& o, Problems& problems) {
-  auto base = baseScenario(o.session, o.profile, o.trajectory, problems);
+  ScenarioSource source;
+  source.session = o.session, source.profile = o.profile, source.trajectory = o.trajectory;
+  source.protocol = o.protocol;
+  auto base = baseScenario(source, problems);
   if (!base) return std::nullopt;
   Scenario sc = std::move(*base);
   // The device first, as `run` does: the tuner then judges every candidate on the device's loop,
@@ -111,6 +115,9 @@ CLI::App* addTuneCommand(CLI::App& app, TuneCliOptions& o) {
   c->add_option("--session", o.session, "Session JSON to tune (default: the reference adult)");
   c->add_option("--profile", o.profile, "Profile NAME (bundled or user) or FILE.json");
   c->add_option("--trajectory", o.trajectory, "Trajectory FILE.json or FILE.csv");
+  c->add_option("--protocol", o.protocol,
+                "Therapy protocol FILE.json: tune for the whole session, judged by its worst "
+                "block (writes the tuned protocol)");
   c->add_option("--controller", o.controller, controlLawTokens(" | "));
   addDeviceOptions(*c, o.device);
   c->add_option("--budget", o.budget, "Candidates at most (default 600)");
@@ -191,7 +198,9 @@ int tuneCommand(const TuneCliOptions& o) {
   Scenario tuned = *base;
   tuned.controller = result.after;
   std::string err;
-  if (!writeFileAtomically(o.out, sessionToJson(tuned), &err) ||
+  const std::string tuned_json =
+      tuned.protocol ? selfContainedProtocolJson(tuned) : sessionToJson(tuned);
+  if (!writeFileAtomically(o.out, tuned_json, &err) ||
       (!out_is_stream &&
        !writeFileAtomically(report_path, tuneReportJson(result, *base, out.filename().string()),
                             &err)))

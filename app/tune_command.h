@@ -18,6 +18,7 @@ namespace kjosim::cli {
 
 struct TuneCliOptions {
   std::string session, profile, trajectory, controller;
+  std::string protocol;     // --protocol FILE: tune for a whole therapy session (its worst block)
   DeviceCliOptions device;  // applied to the base scenario before tuning (docs/tuning.md)
   std::optional<long long> budget;
   unsigned jobs = 0;
@@ -27,7 +28,8 @@ struct TuneCliOptions {
   std::vector<std::string> fixed;   // KEYs left out of the default box
   std::string variations = "table-uncertainty";
   std::optional<double> long_session_s;
-  std::string out;  // the tuned session FILE.json (the report: FILE.report.json)
+  std::string out;  // the tuned session FILE.json (a protocol's: the tuned protocol; the report:
+                    // FILE.report.json)
 };
 
 /// Registers `tune` on `app`, filling `options`.

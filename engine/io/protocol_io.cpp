@@ -187,9 +187,7 @@ std::string protocolToJson(const Scenario& sc) {
 std::string selfContainedProtocolJson(const Scenario& scenario) {
   Scenario copy = scenario;
   if (copy.protocol) {
-    for (ProtocolBlock& b : copy.protocol->blocks) {
-      if (looksLikePath(b.exercise_ref)) b.exercise_ref.clear();
-    }
+    for (ProtocolBlock& b : copy.protocol->blocks) b.exercise_ref.clear();
   }
   return protocolToJson(copy);
 }

@@ -25,8 +25,8 @@ std::optional<Scenario> loadProtocol(const std::string& path, const ProfileDirs&
 /// block's exercise by its exercise_ref when it has one, else inline. parseProtocol of the text
 /// (beside the same files) gives the scenario back.
 std::string protocolToJson(const Scenario& scenario);
-/// protocolToJson() with every exercise that came from a file written inline (bundled names
-/// kept): a protocol that reads back from any folder (a study's, the tuner's output).
+/// protocolToJson() with every exercise written inline: a protocol that reads back from any
+/// folder and without the bundled data (a study's base, the tuner's output).
 std::string selfContainedProtocolJson(const Scenario& scenario);
 
 }  // namespace kjosim

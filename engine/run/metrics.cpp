@@ -72,6 +72,52 @@ RunMetrics MetricsAccumulator::snapshot(const Eigen::VectorXd& psi,
   return m;
 }
 
+namespace {
+
+using OrderedJson = nlohmann::ordered_json;
+
+/// A protocol run's reasons as objects with their place; any other run's as their text alone.
+OrderedJson reasonsJson(const Verdict& verdict, bool with_where) {
+  OrderedJson reasons = OrderedJson::array();
+  for (const auto& r : verdict.reasons) {
+    if (!with_where) {
+      reasons.push_back(r.text);
+      continue;
+    }
+    OrderedJson o;
+    o["level"] = std::string(verdictToken(r.level));
+    o["what"] = r.what;
+    o["t_s"] = r.t_s;
+    o["where"] = r.where;
+    o["text"] = r.text;
+    reasons.push_back(std::move(o));
+  }
+  return reasons;
+}
+
+/// A block or set of a protocol run: its time span, whether it ran, its verdict and the metrics
+/// a therapist compares block by block (errors in degrees).
+OrderedJson partJson(const PartMetrics& p) {
+  constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+  const RunMetrics& m = p.metrics;
+  OrderedJson j;
+  j["t_begin_s"] = p.t_begin_s;
+  j["t_end_s"] = p.t_end_s;
+  j["ran"] = p.ran;
+  j["verdict"] = std::string(verdictToken(m.verdict.level));
+  j["verdict_reasons"] = reasonsJson(m.verdict, true);
+  j["rms_error_deg"] = m.rms_error_rad * kDegPerRad;
+  j["max_error_deg"] = m.max_error_rad * kDegPerRad;
+  j["peak_current_A"] = m.peak_current_A;
+  j["saturation_time_s"] = m.saturation_time_s;
+  j["stop_contact_time_s"] = m.stop_contact_time_s;
+  j["chattering_index_A_per_s"] = m.chattering_index_A_per_s;
+  j["steps"] = m.steps;
+  return j;
+}
+
+}  // namespace
+
 std::string metricsToJson(const RunMetrics& m, double wall_time_s) {
   nlohmann::ordered_json j;
   auto opt = [](const std::optional<double>& v) {
@@ -97,14 +143,27 @@ std::string metricsToJson(const RunMetrics& m, double wall_time_s) {
   j["duration_s"] = m.duration_s;
   j["ts_bound_note"] = m.ts_bound_note;
   j["verdict"] = std::string(verdictToken(m.verdict.level));
-  nlohmann::ordered_json reasons = nlohmann::ordered_json::array();
-  for (const auto& r : m.verdict.reasons) reasons.push_back(r.text);
-  j["verdict_reasons"] = reasons;
+  // A protocol run's reasons carry their place (block, set, rep, clock); other runs keep the text.
+  j["verdict_reasons"] = reasonsJson(m.verdict, !m.blocks.empty());
   // With start = approach: the verdict judges from the end of the approach (a paper start's
   // output stays as it was: its start-up is the profile's limits.startup_s).
   if (m.verdict.startup_is_approach) {
     j["start"] = "approach";
     j["judged_from_s"] = m.verdict.startup_end_s;
+  }
+  if (!m.blocks.empty()) {  // a protocol run only: every other output keeps its bytes
+    OrderedJson blocks = OrderedJson::array();
+    for (const BlockMetrics& b : m.blocks) {
+      OrderedJson o;
+      o["name"] = b.name;
+      const OrderedJson whole = partJson(b.whole);
+      for (const auto& [k, v] : whole.items()) o[k] = v;
+      OrderedJson sets = OrderedJson::array();
+      for (const PartMetrics& s : b.sets) sets.push_back(partJson(s));
+      o["sets"] = std::move(sets);
+      blocks.push_back(std::move(o));
+    }
+    j["blocks"] = std::move(blocks);
   }
   return j.dump();
 }

@@ -84,7 +84,11 @@ class MetricsAccumulator {
 
 /// Metrics as the JSON object of the CLI contract (one line). After the contract's keys:
 /// ..., duration_s, ts_bound_note, verdict ("ok" | "caution" | "not_ok"), verdict_reasons; with
-/// start = approach also start ("approach") and judged_from_s (the end of the approach).
+/// start = approach also start ("approach") and judged_from_s (the end of the approach). A
+/// protocol run (blocks not empty): verdict_reasons are objects {level, what, t_s, where, text},
+/// and `blocks` is last, one object per block {name, t_begin_s, t_end_s, ran, verdict,
+/// verdict_reasons, rms_error_deg, max_error_deg, peak_current_A, saturation_time_s,
+/// stop_contact_time_s, chattering_index_A_per_s, steps, sets: [the same without name]}.
 std::string metricsToJson(const RunMetrics& m, double wall_time_s);
 
 }  // namespace kjosim

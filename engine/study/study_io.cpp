@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "engine/io/io_internal.h"
+#include "engine/io/protocol_io.h"
 #include "engine/study/study_io.h"
 
 namespace kjosim {
@@ -248,12 +249,33 @@ std::optional<Study> parseStudy(const std::string& text, const std::string& file
     rd.add("version", "must be 1 (got " + shortJson(*v) + ")");
   Study st;
   readFields(*j, file, "", problems, [&](FieldVisitor& v) { visitFields(v, st); },
-             {"kind", "version", "notes", "base", "variations", "grid"});
-  // The base scenario: a session file (relative to the study file) or an inline session.
+             {"kind", "version", "notes", "base", "protocol", "variations", "grid"});
+  // The base scenario: a session file (relative to the study file) or an inline session; or a
+  // protocol file or object under "protocol" (the whole therapy session rehearsed).
   auto b = j->find("base");
+  const auto protocol = j->find("protocol");
   const fs::path folder = fs::path(file).parent_path();
   bool have_base = false;
-  if (b == j->end()) {
+  if (b != j->end() && protocol != j->end()) {
+    rd.add("protocol", "give either base (a session) or protocol, not both");
+  } else if (protocol != j->end()) {
+    Problems inner;
+    std::optional<Scenario> sc;
+    if (protocol->is_string()) {
+      sc = loadProtocol((folder / protocol->get<std::string>()).string(), dirs, inner);
+    } else if (protocol->is_object()) {
+      Json p = *protocol;
+      if (!p.contains("kind")) p["kind"] = "protocol";
+      sc = parseProtocol(p.dump(), file, dirs, inner);
+    } else {
+      rd.wrongType("protocol", "a protocol file path or an inline protocol object", *protocol);
+    }
+    if (sc) st.base = std::move(*sc), have_base = true;
+    for (auto& p : inner) {
+      if (p.file == file) p.where = joinWhere("protocol", p.where);
+      problems.push_back(std::move(p));
+    }
+  } else if (b == j->end()) {
     rd.add("base", "is missing (required): a session file or an inline session object");
   } else if (b->is_string()) {
     const std::string path = (folder / b->get<std::string>()).string();
@@ -368,6 +390,16 @@ std::optional<Study> parseStudy(const std::string& text, const std::string& file
   return st;
 }
 
+std::pair<std::string, std::string> studyBaseJson(const Scenario& base) {
+  Json j;
+  if (base.protocol) {
+    j = Json::parse(selfContainedProtocolJson(base));
+  } else {
+    j = Json::parse(sessionToJson(base));
+  }
+  return {base.protocol ? "protocol" : "base", j.dump(2)};
+}
+
 std::optional<Study> loadStudy(const std::string& path, const ProfileDirs& dirs,
                                Problems& problems) {
   const auto text = readTextFile(path, problems);
@@ -381,7 +413,8 @@ std::string studyToJson(const Study& st) {
   j["version"] = kFormatVersion;
   const Json fields = toJsonObject(st);  // the table's fields, in its order
   for (auto it = fields.begin(); it != fields.end(); ++it) j[it.key()] = *it;
-  j["base"] = Json::parse(sessionToJson(st.base));
+  const auto [base_key, base_json] = studyBaseJson(st.base);
+  j[base_key] = Json::parse(base_json);
   Json vars = Json::array();
   for (const auto& v : st.variations) {
     Json o = toJsonObject(v);

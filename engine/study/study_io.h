@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/io/io.h"
@@ -20,6 +21,11 @@ std::optional<Study> loadStudy(const std::string& path, const ProfileDirs& dirs,
 /// The study as a self-contained study file (the base session inline): reads back to the
 /// same Study, so a shard folder carries everything study-merge needs.
 std::string studyToJson(const Study& study);
+
+/// How a study file names its base scenario: {"base", the session's JSON}, or for a scenario
+/// with a protocol {"protocol", the protocol's JSON with its exercises inline, so that it reads
+/// back from any folder}.
+std::pair<std::string, std::string> studyBaseJson(const Scenario& base);
 
 /// One row per run; `results` indexed by run, rows only for runs that ran.
 std::string membersCsv(const Study& study, const StudySamples& samples,

@@ -102,10 +102,11 @@ std::string studyJsonWith(const StudyRequest& r, const std::vector<PresetVariati
   j["kind"] = "study";
   j["version"] = 1;
   j["name"] = r.name.size() > 80 ? r.name.substr(0, 80) : r.name;
-  Json base = Json::parse(sessionToJson(r.base));
+  const auto [base_key, base_json] = studyBaseJson(r.base);
+  Json base = Json::parse(base_json);
   base.erase("kind");
   base.erase("version");
-  j["base"] = std::move(base);
+  j[base_key] = std::move(base);
   j["members"] = r.members;
   j["seed"] = r.seed;
   j["sampling"] = "lhs";

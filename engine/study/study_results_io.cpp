@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "engine/io/io_internal.h"
+#include "engine/io/protocol_io.h"
 #include "engine/study/study_io.h"
 #include "engine/study/study_stats.h"
 
@@ -361,7 +362,10 @@ bool parseEnvelopeState(const std::string& text, const std::string& file, StudyE
 }
 
 std::string memberSessionJson(const Study& st, const StudySamples& samples, long long run) {
-  return sessionToJson(memberScenario(st, samples, run));
+  const Scenario sc = memberScenario(st, samples, run);
+  // A protocol study's member is a protocol file (its base and blocks), read back by run
+  // --protocol.
+  return sc.protocol ? selfContainedProtocolJson(sc) : sessionToJson(sc);
 }
 
 }  // namespace kjosim

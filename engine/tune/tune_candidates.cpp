@@ -66,7 +66,11 @@ void Tuner::buildStages() {
       stages_.push_back(var);
     }
   }
-  if (opt_.long_session_s > 0.0) {
+  if (opt_.long_session_s > 0.0 && base_.protocol) {
+    // A protocol runs as planned: the whole session is its own long check.
+    res_.switching_note =
+        "No long-session check: a protocol runs its whole session in every stage.";
+  } else if (opt_.long_session_s > 0.0) {
     Scenario sc = base_;
     sc.run.duration_s = std::max(sc.run.duration_s, opt_.long_session_s);
     sc.run.continuous = false;

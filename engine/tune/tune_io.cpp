@@ -153,6 +153,12 @@ std::string tuneReportJson(const TuneResult& r, const Scenario& base,
   j["session_file"] = session_file;
   j["profile"] = base.profile.name;
   j["trajectory"] = base.trajectory.name;
+  if (base.protocol) {  // a protocol's report only: other reports keep their bytes
+    j["protocol"] = base.protocol->name;
+    j["judged_by"] =
+        "the worst block: every run's figures and verdict are those of its block with the worst "
+        "verdict, of those the highest RMS error";
+  }
   j["controller"] = std::string(controlLaw(base.controller.type).token);
   // The device the candidates were judged on: the preset the base scenario matches ("custom"
   // when none) and every field a preset sets, as the base holds it.

@@ -47,6 +47,33 @@ Scenario scaledPlantScenario(const Scenario& base, double mass_factor, double fr
   return sc;
 }
 
+namespace {
+
+/// A protocol run judged by its worst block (docs/tuning.md): the block with the worst verdict,
+/// of those the one with the highest RMS error, gives the figures the search and the checks
+/// read, so a gain set that is fine on average but fails one exercise is not taken for good.
+void judgeWorstBlock(const RunMetrics& m, TuneRunFigures& f) {
+  const BlockMetrics* worst = nullptr;
+  for (const BlockMetrics& b : m.blocks) {
+    if (!b.whole.ran) continue;
+    const RunMetrics& bm = b.whole.metrics;
+    if (!worst || bm.verdict.level > worst->whole.metrics.verdict.level ||
+        (bm.verdict.level == worst->whole.metrics.verdict.level &&
+         bm.rms_error_rad > worst->whole.metrics.rms_error_rad))
+      worst = &b;
+  }
+  if (!worst) return;
+  const RunMetrics& bm = worst->whole.metrics;
+  f.rms_error_deg = bm.rms_error_rad * kRadToDeg;
+  f.max_error_deg = bm.max_error_rad * kRadToDeg;
+  f.peak_current_A = bm.peak_current_A;
+  f.chattering_A_per_s = bm.chattering_index_A_per_s;
+  f.verdict = bm.verdict.level;
+  f.verdict_summary = "worst block " + worst->name + ": " + bm.verdict.summary;
+}
+
+}  // namespace
+
 TuneRunFigures tuneRunFigures(const Scenario& scenario, const TuneOptions& options,
                               const std::atomic<bool>* cancel) {
   TuneRunFigures f;
@@ -95,6 +122,7 @@ TuneRunFigures tuneRunFigures(const Scenario& scenario, const TuneOptions& optio
   const RunMetrics m = sim->metrics();
   f.verdict = f.aborted ? VerdictLevel::NotOk : m.verdict.level;
   f.verdict_summary = f.aborted ? sim->fault()->message() : m.verdict.summary;
+  if (!f.aborted && !m.blocks.empty()) judgeWorstBlock(m, f);
   return f;
 }
 

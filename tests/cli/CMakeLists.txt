@@ -72,3 +72,6 @@ kjosim_cli_test(hostile_paths_test cli.hostile_paths RUNS_CLI TIMEOUT 300)
 kjosim_cli_test(script_text_test cli.script_text LIBS kjosim_cli_scripts)
 # The CLI prologue (app/cli_common.h): Ctrl-C guard and its restore, the shared option parsers.
 kjosim_cli_test(cli_common_test cli.cli_common LIBS kjosim_cli_common SOURCES set_option_test.cpp)
+
+# Protocols and OpenSim motion files from the command line: bad files, run --protocol, .mot/.sto.
+kjosim_cli_test(protocol_cli_test cli.protocol RUNS_CLI TIMEOUT 300)

@@ -372,7 +372,8 @@ TEST_CASE("validate and profiles", "[cli]") {
   CHECK_THAT(r.err, Catch::Contains("fast.json: velocity 377.0 deg/s exceeds the 180 deg/s limit "
                                     "at t = 0.000 s (default limits"));
   CHECK_THAT(r.err, Catch::Contains("nokind.json: kind: is missing (required): must be "
-                                    "\"profile\", \"trajectory\", \"session\" or \"study\""));
+                                    "\"profile\", \"trajectory\", \"session\", \"protocol\" "
+                                    "or \"study\""));
   CHECK_THAT(r.err,
              Catch::Contains(
                  "session-bad.json: trajectory: velocity 377.0 deg/s exceeds the 180 deg/s limit"));

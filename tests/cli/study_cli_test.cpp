@@ -261,7 +261,7 @@ TEST_CASE("study: validate checks study files; the progress line shows on a term
   work.write("kindless.json", R"({"members": 3})");
   CHECK_THAT(work.cli("validate kindless.json").err,
              Catch::Contains("kind: is missing (required): must be \"profile\", \"trajectory\", "
-                             "\"session\" or \"study\""));
+                             "\"session\", \"protocol\" or \"study\""));
   // Not a terminal: no progress line (every other test here runs without one).
   const Result quiet = work.cli("study s.json --out quiet");
   CHECK(quiet.code == 0);
