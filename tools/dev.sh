@@ -107,13 +107,13 @@ fuzz_one() {  # fuzz_one TARGET SECONDS: fuzz from a copy of the seed corpus, ou
 fuzz_all() {  # fuzz_all SECONDS: every target, two at a time (one per core)
   local seconds="$1" failed=0
   cmake --preset debug >/dev/null
-  cmake --build --preset debug --target fuzz_profile fuzz_trajectory fuzz_session fuzz_csv fuzz_recording fuzz_emit
+  cmake --build --preset debug --target fuzz_profile fuzz_trajectory fuzz_session fuzz_protocol fuzz_csv fuzz_motion fuzz_recording fuzz_emit
   mkdir -p build/debug/fuzz
-  for pair in "profile trajectory" "session csv" "recording emit"; do
+  for pair in "profile trajectory" "session protocol" "csv motion" "recording emit"; do
     for target in $pair; do fuzz_one "$target" "$seconds" & done
     wait
   done
-  for target in profile trajectory session csv recording emit; do
+  for target in profile trajectory session protocol csv motion recording emit; do
     echo "fuzz_$target: ${seconds} s"
     grep -E "^(Done|stat::number_of_executed_units|stat::peak_rss_mb)|ERROR|SUMMARY" \
       "build/debug/fuzz/$target.log" || true

@@ -8,7 +8,7 @@ endif()
 
 add_executable(fuzz_replay replay_main.cpp)
 target_link_libraries(fuzz_replay PRIVATE kjosim_fuzz_targets kjosim_warnings)
-foreach(target profile trajectory session csv recording emit)
+foreach(target profile trajectory session protocol csv motion recording emit)
   add_test(NAME fuzz.replay_${target}
            COMMAND fuzz_replay ${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}
                    ${CMAKE_CURRENT_SOURCE_DIR}/crashes/${target})
@@ -16,7 +16,7 @@ foreach(target profile trajectory session csv recording emit)
 endforeach()
 
 if(KJOSIM_BUILD_FUZZ)
-  foreach(target profile trajectory session csv recording emit)
+  foreach(target profile trajectory session protocol csv motion recording emit)
     add_executable(fuzz_${target} fuzz_main.cpp)
     target_compile_definitions(fuzz_${target} PRIVATE KJOSIM_FUZZ_TARGET=${target}Target)
     target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -11,6 +11,8 @@
 #include "../support/test_paths.h"
 #include "engine/identify/identify.h"
 #include "engine/io/io.h"
+#include "engine/io/motion_io.h"
+#include "engine/io/protocol_io.h"
 #include "engine/run/simulator.h"
 
 namespace kjosim::fuzz {
@@ -80,6 +82,7 @@ int trajectoryTarget(const std::uint8_t* data, std::size_t size) {
   require(t.has_value() == problems.empty(), "trajectory: result and problems disagree");
   if (!t) return 0;
   if (t->type == TrajectoryType::Csv && !t->csv_file.empty()) return 0;  // refers to a file
+  if (t->type == TrajectoryType::Motion && !t->motion_file.empty()) return 0;
   const std::string saved = trajectoryToJson(*t);
   Problems again;
   const auto back = parseTrajectory(saved, "saved.json", again);
@@ -120,6 +123,32 @@ int sessionTarget(const std::uint8_t* data, std::size_t size) {
   Simulation sim(short_run);
   while (sim.advance()) {
   }
+  return 0;
+}
+
+int protocolTarget(const std::uint8_t* data, std::size_t size) {
+  const ProfileDirs dirs{kjosim::test::bundledProfilesDir(), ""};
+  const std::string file = kjosim::test::bundledProfilesDir() + "/protocols/fuzz-protocol.json";
+  Problems problems;
+  const auto sc = parseProtocol(text(data, size), file, dirs, problems);
+  require(sc.has_value() == problems.empty(), "protocol: result and problems disagree");
+  if (!sc) return 0;
+  require(sc->protocol.has_value(), "protocol: a protocol file read without its protocol");
+  const std::string saved = protocolToJson(*sc);
+  Problems again;
+  const auto back = parseProtocol(saved, file, dirs, again);
+  require(back.has_value(), "protocol: a saved protocol does not load again");
+  require(protocolToJson(*back) == saved, "protocol: save/load is not a fixed point");
+  require(back->run.duration_s == sc->run.duration_s, "protocol: the run's length changed");
+  return 0;
+}
+
+int motionTarget(const std::uint8_t* data, std::size_t size) {
+  Problems problems;
+  const auto m = parseMotionFile(text(data, size), "fuzz.mot", MotionImportOptions{}, problems);
+  require(m.has_value() == problems.empty(), "motion: result and problems disagree");
+  if (m) exercise(m->spec);
+  motionKneeColumns(text(data, size));
   return 0;
 }
 

@@ -12,7 +12,8 @@
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s profile|trajectory|session|csv|recording|emit DIR...\n",
+    std::fprintf(stderr,
+                 "usage: %s profile|trajectory|session|protocol|csv|motion|recording|emit DIR...\n",
                  argv[0]);
     return 2;
   }
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   const Target target = name == "profile"      ? kjosim::fuzz::profileTarget
                         : name == "trajectory" ? kjosim::fuzz::trajectoryTarget
                         : name == "session"    ? kjosim::fuzz::sessionTarget
+                        : name == "protocol"   ? kjosim::fuzz::protocolTarget
+                        : name == "motion"     ? kjosim::fuzz::motionTarget
                         : name == "csv"        ? kjosim::fuzz::csvTarget
                         : name == "recording"  ? kjosim::fuzz::recordingTarget
                         : name == "emit"       ? kjosim::fuzz::emitTarget
