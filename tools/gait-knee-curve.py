@@ -8,7 +8,8 @@ loading-response flexion of about 18 deg at 15 % of the stride, back to about 5 
 stance (40 %), then pre-swing flexion through toe-off (about 38 deg at 62 %) to the swing peak of
 about 63 deg at 72 %, and extension again before the next heel strike. The key points below are
 read off that description, not measured data; a smooth periodic curve (six harmonics, fitted by
-least squares) goes through them, sampled at 100 Hz over a 1.1 s stride. The file starts at the
+least squares) goes through them, sampled at 100 Hz over a 1.1 s stride slowed to 40 % of its
+pace (2.75 s). The file starts at the
 terminal-stance minimum (where the knee is nearly still), not at heel strike, so the exercise
 starts and ends at rest on the curve; 0.05 s held at each end (the knee nearly still there) bring
 the spline's curvature at its ends to almost nothing, so the moves that join two repetitions
@@ -21,6 +22,10 @@ import os
 import sys
 
 STRIDE_S = 1.1
+# Written at 40 % of walking pace (a 2.75 s stride): at full pace the curve asks for about
+# 330 deg/s and 4400 deg/s^2, beyond the usual motion limits (180 deg/s, 1000 deg/s^2), which
+# every bundled exercise keeps; a protocol's speed_*_percent plays it faster where a profile allows.
+PACE = 0.4
 HOLD_S = 0.05  # held at each end
 RATE_HZ = 100
 HARMONICS = 6
@@ -63,7 +68,7 @@ def main():
     ata = [[sum(r[i] * r[j] for r in rows) for j in range(n)] for i in range(n)]
     aty = [sum(r[i] * y for r, y in zip(rows, ys)) for i in range(n)]
     coef = solve(ata, aty)
-    samples = round(STRIDE_S * RATE_HZ)
+    samples = round(STRIDE_S / PACE * RATE_HZ)
     curve = lambda x: sum(c * b for c, b in zip(coef, basis(x)))
     # The stance minimum between 30 % and 50 % of the stride, to a thousandth of the stride.
     start = min((k / 1000.0 for k in range(300, 501)), key=curve)
