@@ -54,11 +54,16 @@ std::pair<double, double> cycleRange(const Trajectory& ex) {
 /// times, ~7500x). Throws when none fits.
 MinimumJerkApproach fittingMove(const Reference& from, const Reference& to,
                                 const MotionLimits& limits) {
-  const double v_max =
-      std::min(kMovePeakVelocity_deg_s, kMoveShareOfLimits * limits.max_velocity_deg_s) * kDeg;
-  const double a_max =
-      std::min(kMovePeakAcceleration_deg_s2, kMoveShareOfLimits * limits.max_acceleration_deg_s2) *
-      kDeg;
+  // A move that starts or ends faster than the peaks (an exercise ending in full swing) may
+  // reach a quarter more than that speed or acceleration, no more (its quintic overshoots its
+  // ends a little); the whole plan is checked against the profile's limits afterwards.
+  const double v_max = std::max(
+      {std::min(kMovePeakVelocity_deg_s, kMoveShareOfLimits * limits.max_velocity_deg_s) * kDeg,
+       1.25 * std::fabs(from.velocity_rad_s), 1.25 * std::fabs(to.velocity_rad_s)});
+  const double a_max = std::max(
+      {std::min(kMovePeakAcceleration_deg_s2, kMoveShareOfLimits * limits.max_acceleration_deg_s2) *
+           kDeg,
+       std::fabs(from.acceleration_rad_s2), std::fabs(to.acceleration_rad_s2)});
   const double d = std::fabs(to.angle_rad - from.angle_rad);
   // Rest to rest over d: peak velocity 1.875 d / T, peak acceleration 5.7735 d / T^2.
   double T = std::max({kMinMove_s, 1.875 * d / v_max, std::sqrt(5.7735 * d / a_max)});
@@ -168,6 +173,7 @@ class Expander {
     const double length = static_cast<double>(reps) * rep_s;
     piece.t_begin_s = t_;
     piece.t_end_s = t_ + length;
+    piece.tau_end = static_cast<double>(reps) * piece.cycle_s;
     last_ = ProtocolReference::sampleAt(piece, length);
     out_.pieces.push_back(piece);
     out_.segments.push_back({ProtocolPhase::Exercise, index, set, t_, t_ + length, reps, rep_s});
@@ -403,7 +409,11 @@ ProtocolPlan skipAhead(const ProtocolPlan& plan, double t_s, ProtocolSkip what,
     out.segments.push_back(segs[k]);
     out.pieces.push_back(pieces[k]);
   }
-  if (!out.segments.empty()) out.segments.back().t_end_s = out.pieces.back().t_end_s = t_s;
+  if (!out.segments.empty()) {
+    Piece& cut = out.pieces.back();
+    cut.tau_end = cut.speed * (t_s - cut.t_begin_s);  // where the cut piece stops
+    out.segments.back().t_end_s = cut.t_end_s = t_s;
+  }
   const Reference from = plan.reference().sample(t_s);
   const Reference to = j < segs.size() ? ProtocolReference::sampleAt(pieces[j], 0.0)
                                        : Reference{from.angle_rad, 0.0, 0.0};

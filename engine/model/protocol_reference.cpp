@@ -42,7 +42,11 @@ ProtocolReference::Piece ProtocolReference::holdPiece(double t_begin_s, double t
 Reference ProtocolReference::sampleAt(const Piece& p, double local_s) {
   switch (p.kind) {
     case Piece::Kind::Exercise: {
-      double tau = p.speed * std::max(local_s, 0.0);
+      // At the end exactly the exercise's own end: speed * (cycle / speed) may round below the
+      // cycle, inside a spline's last interval instead of at its end.
+      double tau = p.tau_end >= 0.0 && local_s >= p.t_end_s - p.t_begin_s
+                       ? p.tau_end
+                       : p.speed * std::max(local_s, 0.0);
       // Only past a whole cycle: the end of a one-cycle piece is the cycle's end, not its start.
       if (p.wrap && tau > p.cycle_s) tau = std::fmod(tau, p.cycle_s);
       const Reference q = p.exercise->sample(tau);

@@ -23,6 +23,7 @@ class ProtocolReference final : public Trajectory {
     std::shared_ptr<const Trajectory> exercise;
     double speed = 1.0, low_rad = 0.0, scale = 1.0, cycle_s = 0.0;
     bool wrap = false;
+    double tau_end = -1.0;  // the exercise time at the piece's end, exactly (< 0: speed * length)
     std::optional<MinimumJerkApproach> move;  // Move: local time from t_begin_s
     double angle_rad = 0.0;                   // Hold
   };

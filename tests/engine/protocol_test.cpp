@@ -500,3 +500,39 @@ TEST_CASE("The checks: what cannot expand says why, with its path", "[protocol]"
   for (const auto& p : checkScenario(sc)) length = length || p.path == "run.duration_s";
   CHECK(length);
 }
+
+TEST_CASE("An open CSV exercise repeats through moves at any speed", "[protocol]") {
+  // Half a 1.6 s swing, 50 -> 10 deg: a spline that starts and ends accelerating hard inside its
+  // data (over 200 deg/s^2, beyond the 60 deg/s^2 of a gentle move), at rest outside it. Played
+  // at 80-110 % its end time rounds; the move between two reps starts from the end exactly.
+  TrajectorySpec swing;
+  swing.name = "Swing";
+  swing.type = TrajectoryType::Csv;
+  for (int i = 0; i <= 16; ++i) {
+    const double t = 0.05 * i;
+    swing.samples.push_back({t, (30.0 + 20.0 * std::cos(2.0 * M_PI * t / 1.6)) * kDeg});
+  }
+  REQUIRE(std::fabs(makeTrajectory(swing)->sample(1e-6).acceleration_rad_s2) / kDeg > 200.0);
+  const Profile profile = test::referenceAdult();
+  ProtocolSpec spec;
+  ProtocolBlock b = block(swing, 4, 3, 2.0);
+  b.speed_first_percent = 80.0;
+  b.speed_last_percent = 110.0;
+  spec.blocks = {b};
+  REQUIRE(checkProtocol(spec, profile).empty());
+  const ProtocolPlan plan = expandProtocol(spec, profile);
+  CHECK(checkLimits(plan.reference(), profile.limits, plan.duration_s(), 1e-3).empty());
+  int moves = 0;
+  for (const auto& s : plan.segments()) moves += s.phase == ProtocolPhase::Move;
+  // Two between the three reps of each set, one out of each of the 3 rests (into a rest and at
+  // the end none: the exercise ends at rest where the hold is).
+  CHECK(moves == 4 * 2 + 3);
+  // Every exercise segment ends at the exercise's end (10 deg, at rest), whatever its speed.
+  const auto& pieces = static_cast<const ProtocolReference&>(plan.reference()).pieces();
+  for (const auto& p : pieces) {
+    if (p.kind != ProtocolReference::Piece::Kind::Exercise) continue;
+    const Reference end = ProtocolReference::sampleAt(p, p.t_end_s - p.t_begin_s);
+    CHECK(end.angle_rad == Approx(10.0 * kDeg));
+    CHECK(end.acceleration_rad_s2 == 0.0);
+  }
+}
