@@ -24,6 +24,18 @@ namespace {
 Scenario setupOf(const EditHistory::Snapshot& s) {
   return Scenario{s.profile.shown, s.trajectory, s.controller, s.run, {}};
 }
+
+/// Every field of a protocol as text (equal protocols, equal text).
+std::string protocolFingerprint(const std::optional<ProtocolSpec>& spec) {
+  if (!spec) return "-";
+  std::string out = spec->name + "\n" + spec->description + "\n";
+  const FieldIndex<ProtocolBlock>& index = FieldIndex<ProtocolBlock>::get();
+  for (const ProtocolBlock& b : spec->blocks) {
+    for (const FieldEntry& e : index.entries()) out += index.text(b, e) + ",";
+    out += b.exercise_ref + "\n" + trajectoryToJson(b.exercise) + "\n";
+  }
+  return out;
+}
 }  // namespace
 
 class EditHistory::Command : public QUndoCommand {
@@ -67,6 +79,8 @@ class EditHistory::Command : public QUndoCommand {
     const SetupChange change = describeSetupChange(setupOf(before_), setupOf(after_));
     paths_ = change.paths;
     QString words = !name_.isEmpty() ? name_ : change.words;
+    if (words.isEmpty() && owner_->protocol_.words)
+      words = owner_->protocol_.words(before_.protocol, after_.protocol);
     if (words.isEmpty()) words = "change of the setup";  // e.g. only the profile's file
     setText(words);
   }
@@ -183,9 +197,11 @@ EditHistory::Snapshot EditHistory::snapshot() const {
   run.duration_s = duration_->value();
   run.continuous = continuous_->isChecked();
   s.run = controller_->runSettings(run);
+  if (protocol_.get) s.protocol = protocol_.get();
   const Scenario sc{s.profile.shown, s.trajectory, s.controller, s.run, {}};
   s.fingerprint = sessionToJson(sc) + "\n" + profileToJson(s.profile.loaded) + "\n" +
-                  s.profile.path.toStdString() + (s.profile.modified ? "\n*" : "\n");
+                  s.profile.path.toStdString() + (s.profile.modified ? "\n*" : "\n") +
+                  protocolFingerprint(s.protocol);
   return s;
 }
 
@@ -235,6 +251,8 @@ void EditHistory::restore(const Snapshot& s) {
   controller_->setRunSettings(s.run);
   duration_->setValue(s.run.duration_s);
   continuous_->setChecked(s.run.continuous);
+  if (protocol_.set && protocolFingerprint(now.protocol) != protocolFingerprint(s.protocol))
+    protocol_.set(s.protocol);
   restoring_ = false;
   flush_timer_.stop();
   pending_field_.clear();
@@ -242,6 +260,11 @@ void EditHistory::restore(const Snapshot& s) {
   current_ = snapshot();
   sealed_ = true;
   emit restored();
+}
+
+void EditHistory::setProtocolPart(ProtocolPart part) {
+  protocol_ = std::move(part);
+  current_ = snapshot();  // the protocol as it is now is the start of its history
 }
 
 void EditHistory::setLocked(bool locked) {

@@ -11,7 +11,8 @@
 // forms' words (edit_words.h: "Body mass 70 → 85 kg"), or with the action's own name
 // (nameStep: "Open worst case"), and undoes exactly that. While a run locks the form (setLocked),
 // Undo and Redo are disabled. The stack's clean state is "as loaded or saved": isModified()
-// and modifiedChanged() drive the window title's modified mark.
+// and modifiedChanged() drive the window title's modified mark. A part of the setup kept outside
+// these panels (the Protocol tab's protocol) joins through setProtocolPart().
 //
 // UI thread only.
 #pragma once
@@ -19,7 +20,9 @@
 #include <QObject>
 #include <QString>
 #include <QTimer>
+#include <functional>
 #include <memory>
+#include <optional>
 
 #include "engine/control/controller.h"
 #include "engine/model/trajectory.h"
@@ -45,8 +48,9 @@ class EditHistory : public QObject {
     ProfilePanel::State profile;
     TrajectorySpec trajectory;
     ControllerParams controller;
-    RunSettings run;          // the form's, with duration_s and continuous of the run controls
-    std::string fingerprint;  // equal setups have equal fingerprints
+    RunSettings run;  // the form's, with duration_s and continuous of the run controls
+    std::optional<ProtocolSpec> protocol;  // the protocol part's (setProtocolPart)
+    std::string fingerprint;               // equal setups have equal fingerprints
   };
 
   EditHistory(ProfilePanel* profile, TrajectoryPanel* trajectory, ControllerPanel* controller,
@@ -75,6 +79,19 @@ class EditHistory : public QObject {
 
   Snapshot snapshot() const;
 
+  /// The protocol, edited outside the panels: read into every snapshot, written back by undo and
+  /// redo (set), its changes named by `words` (before, after) when the fields' words say nothing.
+  struct ProtocolPart {
+    std::function<std::optional<ProtocolSpec>()> get;
+    std::function<void(const std::optional<ProtocolSpec>&)> set;
+    std::function<QString(const std::optional<ProtocolSpec>&, const std::optional<ProtocolSpec>&)>
+        words;
+  };
+  void setProtocolPart(ProtocolPart part);
+  /// The protocol part changed: `field` names the field typed into (keystrokes merge), "" for a
+  /// change complete in itself (a block added, moved, removed).
+  void protocolEdited(const QString& field) { onChanged(field); }
+
  signals:
   void modifiedChanged(bool modified);
   /// Undo or redo put the panels back (validate the scenario again).
@@ -90,6 +107,7 @@ class EditHistory : public QObject {
   ProfilePanel* profile_;
   TrajectoryPanel* trajectory_;
   ControllerPanel* controller_;
+  ProtocolPart protocol_;
   QDoubleSpinBox* duration_;
   QCheckBox* continuous_;
   QUndoStack* stack_;

@@ -18,6 +18,19 @@ QString bundledTrajectoryDir(const ProfileDirs& dirs) {
   return QString::fromStdString(dirs.bundled) + "/trajectories";
 }
 
+QList<BundledTrajectory> bundledTrajectories(const ProfileDirs& dirs) {
+  QList<BundledTrajectory> out;
+  const QDir dir(bundledTrajectoryDir(dirs));
+  for (const QFileInfo& f : dir.entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
+    Problems problems;
+    BundledTrajectory t{f.completeBaseName(), f.absoluteFilePath(),
+                        loadTrajectory(f.absoluteFilePath().toStdString(), problems)};
+    if (t.spec) t.name = QString::fromStdString(t.spec->name);
+    out.append(std::move(t));
+  }
+  return out;
+}
+
 bool isBundledPath(const QString& path, const ProfileDirs& dirs) {
   if (dirs.bundled.empty() || path.isEmpty()) return false;
   const QString bundled = QFileInfo(QString::fromStdString(dirs.bundled)).absoluteFilePath();

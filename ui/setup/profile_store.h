@@ -6,10 +6,13 @@
 #pragma once
 
 #include <QByteArray>
+#include <QList>
 #include <QString>
+#include <optional>
 
 #include "engine/io/io.h"
 #include "engine/model/profile.h"
+#include "engine/model/trajectory.h"
 
 namespace kjosim::ui {
 
@@ -20,6 +23,15 @@ QString userProfileDir();
 ProfileDirs profileDirs();
 /// Bundled example trajectories (<bundled>/trajectories).
 QString bundledTrajectoryDir(const ProfileDirs& dirs);
+/// One bundled example exercise: its name (the file's "name", else its base name), its file and,
+/// when the file reads, its spec.
+struct BundledTrajectory {
+  QString name;
+  QString path;
+  std::optional<TrajectorySpec> spec;
+};
+/// The bundled example exercises (*.json in bundledTrajectoryDir), by file name.
+QList<BundledTrajectory> bundledTrajectories(const ProfileDirs& dirs);
 
 /// True if path is inside the bundled folder (such files are never written).
 bool isBundledPath(const QString& path, const ProfileDirs& dirs);

@@ -25,7 +25,8 @@ QStringList merged(const QStringList& field_problems, const FieldProblems& engin
 /// The engine's problems by the panel that shows them, each relative to its panel's object.
 ScenarioModel::InlineProblems splitByPanel(const FieldProblems& engine_problems) {
   return {problemsUnder(engine_problems, "profile"), problemsUnder(engine_problems, "controller"),
-          problemsUnder(engine_problems, "run"), problemsUnder(engine_problems, "trajectory")};
+          problemsUnder(engine_problems, "run"), problemsUnder(engine_problems, "trajectory"),
+          problemsUnder(engine_problems, "protocol")};
 }
 
 }  // namespace
@@ -35,14 +36,14 @@ ScenarioModel::ScenarioModel(QObject* parent) : QObject(parent) {
 }
 
 void ScenarioModel::setProfile(const Profile& profile, const QStringList& field_problems) {
-  scenario_.profile = profile;
+  edited_.profile = profile;
   profile_field_problems_.clear();
   for (const QString& p : field_problems) profile_field_problems_ << "profile." + p;
   changed();
 }
 
 void ScenarioModel::setTrajectory(const TrajectorySpec& spec, const QStringList& field_problems) {
-  scenario_.trajectory = spec;
+  edited_.trajectory = spec;
   trajectory_field_problems_.clear();
   for (const QString& p : field_problems) trajectory_field_problems_ << "trajectory." + p;
   changed();
@@ -50,24 +51,29 @@ void ScenarioModel::setTrajectory(const TrajectorySpec& spec, const QStringList&
 
 void ScenarioModel::setController(const ControllerParams& params, const RunSettings& run,
                                   const QStringList& field_problems) {
-  scenario_.controller = params;
-  const double duration_s = scenario_.run.duration_s;  // the run controls' own
-  const bool continuous = scenario_.run.continuous;
-  scenario_.run = run;
-  scenario_.run.duration_s = duration_s;
-  scenario_.run.continuous = continuous;
+  edited_.controller = params;
+  const double duration_s = edited_.run.duration_s;  // the run controls' own
+  const bool continuous = edited_.run.continuous;
+  edited_.run = run;
+  edited_.run.duration_s = duration_s;
+  edited_.run.continuous = continuous;
   controller_field_problems_ = field_problems;
   changed();
 }
 
 void ScenarioModel::setRunLength(double duration_s, bool continuous) {
-  scenario_.run.duration_s = duration_s;
-  scenario_.run.continuous = continuous;
+  edited_.run.duration_s = duration_s;
+  edited_.run.continuous = continuous;
   changed();
 }
 
 void ScenarioModel::setSchedule(const std::vector<ControllerChange>& changes) {
-  scenario_.controller_changes = changes;
+  edited_.controller_changes = changes;
+  changed();
+}
+
+void ScenarioModel::setProtocol(const std::optional<ProtocolSpec>& protocol) {
+  edited_.protocol = protocol;
   changed();
 }
 
@@ -90,6 +96,8 @@ void ScenarioModel::recompute() {
   QStringList field_problems = profile_field_problems_;
   field_problems << trajectory_field_problems_ << controller_field_problems_;
   ++counts_.checks;
+  scenario_ = edited_;
+  fitRunToProtocol(scenario_);  // nothing without a protocol
   const FieldProblems engine_problems = checkScenario(scenario_);
   problems_ = merged(field_problems, engine_problems);
   inline_ = splitByPanel(engine_problems);

@@ -3,7 +3,9 @@
 // write their part in (setProfile, setTrajectory, ...); each write is checked once
 // (checkScenario) and, when the scenario is valid, its bound computed once
 // (reachingTimeBoundOfChecked); then the views hear problemsChanged() and boundChanged(). A batch
-// (beginBatch / endBatch, or Batch) writes several parts with one check at its end.
+// (beginBatch / endBatch, or Batch) writes several parts with one check at its end. With a
+// protocol (the Protocol tab's), scenario() is what a run of it runs: fitRunToProtocol() of what
+// the panels wrote (edited()).
 //
 // Widget-free; UI thread only (it is a QObject living there and is not locked).
 #pragma once
@@ -11,6 +13,7 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <optional>
 #include <vector>
 
 #include "engine/run/simulator.h"
@@ -33,11 +36,15 @@ class ScenarioModel : public QObject {
     FieldProblems controller;  // "controller."
     FieldProblems run;         // "run."
     FieldProblems trajectory;  // "trajectory"
+    FieldProblems protocol;    // "protocol"
   };
 
   explicit ScenarioModel(QObject* parent = nullptr);
 
+  /// What Start runs: edited(), fitted to its protocol when it has one.
   const Scenario& scenario() const { return scenario_; }
+  /// What the panels wrote (the run length of the run controls, the Exercise tab's exercise).
+  const Scenario& edited() const { return edited_; }
   /// Everything that keeps Start disabled, one line each ("profile.patient.height_m: ...").
   const QStringList& problems() const { return problems_; }
   bool valid() const { return problems_.isEmpty(); }
@@ -59,6 +66,8 @@ class ScenarioModel : public QObject {
   void setRunLength(double duration_s, bool continuous);
   /// The controller changes of a loaded session (replayed with every Start).
   void setSchedule(const std::vector<ControllerChange>& changes);
+  /// The protocol run instead of the exercise (nullopt: the exercise).
+  void setProtocol(const std::optional<ProtocolSpec>& protocol);
 
   /// Writes between beginBatch() and endBatch() are checked once, at the outermost endBatch().
   void beginBatch();
@@ -85,7 +94,8 @@ class ScenarioModel : public QObject {
   void changed();
   void recompute();
 
-  Scenario scenario_;
+  Scenario edited_;    // the panels' parts
+  Scenario scenario_;  // edited_, fitted to its protocol (recompute())
   QStringList profile_field_problems_;
   QStringList trajectory_field_problems_;
   QStringList controller_field_problems_;

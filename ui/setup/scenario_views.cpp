@@ -69,7 +69,7 @@ void ScenarioViews::show(const Scenario& sc, const QString& origin, const QStrin
 }
 
 void ScenarioViews::showProblems() {
-  const Scenario& sc = model_->scenario();
+  const Scenario& sc = model_->edited();  // the Exercise tab's run, not a protocol's
   p_.trajectory->setCheckContext(sc.profile.limits, sc.run.duration_s, sc.run.continuous);
   p_.trajectory->setRunStart(approachEnd_s(sc.run), sc.profile.patient.rest_angle_deg);
   const ScenarioModel::InlineProblems& in = model_->inlineProblems();

@@ -58,12 +58,8 @@ TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
   examples_->setPopupMode(QToolButton::InstantPopup);
   examples_->setToolTip("Bundled example exercises");
   auto* menu = new QMenu(examples_);
-  QDir dir(bundledTrajectoryDir(dirs_));
-  for (const QFileInfo& f : dir.entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
-    Problems problems;
-    const auto spec = loadTrajectory(f.absoluteFilePath().toStdString(), problems);
-    const QString name = spec ? QString::fromStdString(spec->name) : f.completeBaseName();
-    menu->addAction(name, this, [this, path = f.absoluteFilePath()] {
+  for (const BundledTrajectory& t : bundledTrajectories(dirs_)) {
+    menu->addAction(t.name, this, [this, path = t.path] {
       const QString err = loadFile(path);
       emit message(err.isEmpty() ? "Loaded " + path : err);
     });

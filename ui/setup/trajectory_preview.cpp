@@ -19,36 +19,43 @@ constexpr double kRadToDeg = 57.295779513082320876798;
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
-TrajectoryPreview::TrajectoryPreview(QWidget* parent) : QChartView(new QChart(), parent) {
-  QChart* c = chart();
+PreviewAxes stylePreviewChart(QChart* c, const QFont& font, const QString& title) {
   c->setAnimationOptions(QChart::NoAnimation);
   c->setBackgroundRoundness(0);
   c->setMargins(QMargins(4, 2, 6, 2));
-  c->setTitle(QString::fromUtf8("Preview of θd over the run"));
-  QFont bold = font();
+  c->setTitle(title);
+  QFont bold = font;
   bold.setBold(true);
   c->setTitleFont(bold);
-  QFont small = font();
-  small.setPointSizeF(std::max(7.5, font().pointSizeF() - 1.0));
+  QFont small = font;
+  small.setPointSizeF(std::max(7.5, font.pointSizeF() - 1.0));
   c->legend()->setFont(small);
   c->legend()->setAlignment(Qt::AlignTop);
   c->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
-  x_axis_ = new QValueAxis(c);
-  x_axis_->setTitleText("t [s]");
-  y_axis_ = new QValueAxis(c);
-  y_axis_->setTitleText(QString::fromUtf8("θd [°]"));
-  y_axis_->setRange(-10.0, 130.0);
-  y_axis_->setTickType(QValueAxis::TicksDynamic);
-  y_axis_->setTickAnchor(0.0);
-  y_axis_->setTickInterval(30.0);
-  for (QValueAxis* a : {x_axis_, y_axis_}) {
+  PreviewAxes axes{new QValueAxis(c), new QValueAxis(c)};
+  axes.x->setTitleText("t [s]");
+  axes.y->setTitleText(QString::fromUtf8("θd [°]"));
+  axes.y->setRange(-10.0, 130.0);
+  axes.y->setTickType(QValueAxis::TicksDynamic);
+  axes.y->setTickAnchor(0.0);
+  axes.y->setTickInterval(30.0);
+  for (QValueAxis* a : {axes.x, axes.y}) {
     a->setLabelsFont(small);
     a->setTitleFont(small);
     a->setGridLineColor(QColor(225, 228, 232));
     a->setLabelFormat("%.3g");
   }
-  c->addAxis(x_axis_, Qt::AlignBottom);
-  c->addAxis(y_axis_, Qt::AlignLeft);
+  c->addAxis(axes.x, Qt::AlignBottom);
+  c->addAxis(axes.y, Qt::AlignLeft);
+  return axes;
+}
+
+TrajectoryPreview::TrajectoryPreview(QWidget* parent) : QChartView(new QChart(), parent) {
+  QChart* c = chart();
+  const PreviewAxes axes =
+      stylePreviewChart(c, font(), QString::fromUtf8("Preview of θd over the run"));
+  x_axis_ = axes.x;
+  y_axis_ = axes.y;
 
   band_low_ = new QLineSeries(c);
   band_high_ = new QLineSeries(c);

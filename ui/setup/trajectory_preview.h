@@ -21,6 +21,14 @@ class QValueAxis;
 
 namespace kjosim::ui {
 
+/// The look of a θd preview (this one's, the protocol's): no animation, a bold title, small axis
+/// fonts, t [s] under it and θd [°] over -10..130° with a tick every 30°, both added to `chart`.
+struct PreviewAxes {
+  QValueAxis* x;
+  QValueAxis* y;
+};
+PreviewAxes stylePreviewChart(QChart* chart, const QFont& font, const QString& title);
+
 /// θd preview with the allowed band, violation marks and draggable waypoint handles.
 class TrajectoryPreview : public QChartView {
   Q_OBJECT

@@ -58,6 +58,16 @@ const QHash<QString, QString>& labels() {
       {"limits.max_velocity_deg_s", "Max. exercise speed"},
       {"limits.max_acceleration_deg_s2", "Max. exercise acceleration"},
       {"limits.startup_s", "Start-up (not judged)"},
+      // A protocol block (the Protocol tab, context "protocol.")
+      {"protocol.name", "Block name"},
+      {"protocol.sets", "Sets"},
+      {"protocol.reps", "Reps a set"},
+      {"protocol.rest_s", "Rest"},
+      {"protocol.rest", "At rest"},
+      {"protocol.speed_first_percent", "Speed set 1"},
+      {"protocol.speed_last_percent", "Speed last"},
+      {"protocol.range_step_deg", "Range step"},
+      {"protocol.range_max_deg", "Range limit"},
       {"limits.max_error_deg", "Verdict: max. tracking error"},
       {"limits.max_current_percent", "Verdict: max. current (% of i_max)"},
       {"limits.max_current_limit_time_s", "Verdict: time at the current limit"},
@@ -198,6 +208,10 @@ QString choiceLabel(const QString& key, const QString& token) {
       {"type.waypoints", "Waypoints (min. jerk)"},
       {"type.ramp_hold", "Ramp and hold"},
       {"type.csv", "Recorded (CSV)"},
+      {"rest.hold", "hold the angle"},
+      {"rest.return_to_rest", "return to rest"},
+      {"rest.hold", "Hold the last angle"},
+      {"rest.return_to_rest", "Return to rest and hold"},
   };
   const QString last = key.section('.', -1);
   // The controller's type: the choice labels of the table of laws.
