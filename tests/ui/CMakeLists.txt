@@ -11,6 +11,7 @@ set(KJOSIM_UI_THREAD_TEST_SOURCES
   tune_runner_test.cpp
   worker_mailbox_test.cpp
   identify_runner_test.cpp
+  protocol_bridge_test.cpp
 )
 add_executable(kjosim_ui_tests
   ${KJOSIM_UI_THREAD_TEST_SOURCES}
@@ -66,14 +67,14 @@ foreach(exe kjosim_ui_tests kjosim_ui_thread_tests)
 endforeach()
 
 set(KJOSIM_UI_TSAN_ROOMS sample_ring engine_bridge stress_bridge compare_runner rehearse_runner
-                          tune_runner worker_mailbox identify_runner)
+                          tune_runner worker_mailbox identify_runner protocol_bridge)
 foreach(room sample_ring run_history live_chart channels engine_bridge profile_store main_window recovery
              stress_bridge stress_window soak compare_claims compare_runner control_laws_ui run_controls approach_ui
              layout verdict_ui stop_keys session_files undo recovery_files field_variants problem_rows
              scenario_model run_controller rehearse rehearse_runner study_results report
              tune_runner tune_panel long_session_ui device_preset_ui chart_legend
              worker_mailbox leg replay leg_panel identify identify_chain
-             identify_runner)
+             identify_runner protocol_bridge)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)

@@ -98,6 +98,8 @@ class ChartsPanel : public QWidget {
   int nextReferencePointCount(ChartId id) const;
   void setView(View view);
   View view() const { return view_; }
+  /// The Manual view of [t0_s, t1_s] of run time (a chart's zoom, a protocol block's window).
+  void setManualRange(double t0_s, double t1_s);
   void setWindow_s(double window_s);
   double window_s() const;
   /// The widget shown beside the charts (the live metrics): in the first grid cell no chart
@@ -168,7 +170,6 @@ class ChartsPanel : public QWidget {
   void applyCurrentLimit();
   void showReadout(double t_s);
   void hoverAt(std::optional<double> t_s);  // a chart's hover: the cursor, then cursorMoved()
-  void setManualRange(double t0_s, double t1_s);
   std::pair<double, double> xRange() const;
   double dataEnd_s() const;
 

@@ -54,6 +54,7 @@ QString EngineBridge::start(const Scenario& scenario, const QString& recording_p
   falling_behind_ = false;
   ts_bound_s_ = sim->tsBound_s();
   regressor_size_ = sim->regressorSize();
+  protocol_start_s_ = exerciseStart_s(scenario.run);
   {
     std::lock_guard<std::mutex> lock(shared_mutex_);
     metrics_ = sim->metrics();
@@ -63,6 +64,8 @@ QString EngineBridge::start(const Scenario& scenario, const QString& recording_p
     applied_changes_.clear();
     pending_params_.reset();
     pending_changes_.clear();
+    pending_skips_.clear();
+    plan_ = sim->protocolPlan();
     pending_touch_.clear();
     applied_torque_.clear();
     push_spans_.clear();
@@ -138,6 +141,21 @@ void EngineBridge::requestControllerChanges(const std::vector<ControllerChange>&
   }
   params_pending_ = true;
   wakeThread();
+}
+
+void EngineBridge::requestProtocolSkip(ProtocolSkip what) {
+  if (!runActive()) return;
+  {
+    std::lock_guard<std::mutex> lock(shared_mutex_);
+    pending_skips_.push_back(what);
+  }
+  params_pending_ = true;  // the same wake-up and the same slot between two steps as gains
+  wakeThread();
+}
+
+std::shared_ptr<const ProtocolPlan> EngineBridge::protocolPlan() const {
+  std::lock_guard<std::mutex> lock(shared_mutex_);
+  return plan_;
 }
 
 void EngineBridge::setDragPointer(std::optional<SagittalPoint> pointer_m) {
@@ -260,6 +278,8 @@ void EngineBridge::deliverNotices() {
     if (n.is_state) {
       ended = n.state == State::Finished || n.state == State::Faulted || n.state == State::Stopped;
       emit stateChanged(n.state);
+    } else if (n.skip) {
+      emit protocolSkipped(QString::fromStdString(n.params_reason), *n.skip, n.at_time_s);
     } else {
       emit controllerParamsApplied(QString::fromStdString(n.params_reason), n.at_time_s);
     }
@@ -290,10 +310,20 @@ void EngineBridge::applyPendingParams() {
   if (!params_pending_.exchange(false)) return;
   std::optional<ControllerParams> params;
   std::vector<std::vector<ControllerChange>> changes;
+  std::vector<ProtocolSkip> skips;
   {
     std::lock_guard<std::mutex> lock(shared_mutex_);
     params.swap(pending_params_);
     changes.swap(pending_changes_);
+    skips.swap(pending_skips_);
+  }
+  for (const ProtocolSkip what : skips) {
+    const std::string reason = sim_->skipProtocol(what);
+    {
+      std::lock_guard<std::mutex> lock(shared_mutex_);
+      plan_ = sim_->protocolPlan();  // immutable: the UI thread may keep it
+    }
+    notices_.postNotice(Notice{false, State::Idle, reason, sim_->time_s(), what});
   }
   std::vector<std::string> reasons;
   if (params) reasons.push_back(sim_->applyControllerParams(*params));

@@ -11,8 +11,9 @@
 //    thread exists, emitting stateChanged() and controllerParamsApplied() there, in order.
 //    (Qt's own queued signals synchronise through futexes ThreadSanitizer cannot see, so every
 //    cross-thread emit was a reported race.) The thread runs at nice +5 (lowerWorkerPriority).
-//  - UI -> engine: pause/resume/step/stop/speed and gain changes are posted (atomics and one
-//    pending slot) and applied between two control steps; the engine never waits on the UI.
+//  - UI -> engine: pause/resume/step/stop/speed, gain changes and a protocol's skips are posted
+//    (atomics and pending slots) and applied between two control steps; the engine never waits
+//    on the UI. A skip's answer (and the plan after it) comes back as a notice.
 //  - Emergency stop: stop() of an active run ends it at once through Simulation::emergencyStop():
 //    one last row at the next control instant with the drive disabled (0 A, emergency_stop = 1)
 //    goes to the ring, the recording and the metrics: every consumer sees the current cut to zero.
@@ -99,6 +100,10 @@ class EngineBridge : public QObject {
   /// when no run is active. The pointer is in the leg's sagittal frame (leg_geometry.h); nullopt
   /// releases the drag.
   void setDragPointer(std::optional<SagittalPoint> pointer_m);
+  /// A protocol run: skips the rest, the set or the rest of the session between two steps
+  /// (Simulation::skipProtocol); the answer arrives as protocolSkipped(). Ignored when no run
+  /// is active.
+  void requestProtocolSkip(ProtocolSkip what);
   void startSpasm(bool flexor);
   void setEffort(Effort effort, double size_Nm);
   /// Wall time of stepping per wake-up (default kStepBudget). A budget of 0 leaves 16 steps per
@@ -141,6 +146,10 @@ class EngineBridge : public QObject {
   std::vector<PushSpan> pushSpans() const;
   /// The run's Lemma 1 bound (absent when not applicable; metrics().ts_bound_note says why).
   std::optional<double> tsBound_s() const { return ts_bound_s_; }
+  /// The plan of the current/last protocol run in force (a skip replaces it), or null.
+  std::shared_ptr<const ProtocolPlan> protocolPlan() const;
+  /// Run time of the plan's t = 0 (the approach's length, or 0).
+  double protocolStart_s() const { return protocol_start_s_; }
   std::size_t regressorSize() const { return regressor_size_; }
   /// The recording of the current/last run: "<path>.partial" while it runs (flushed on pause),
   /// the committed path after a finish or stop, "<path>.aborted" after a fault.
@@ -152,6 +161,8 @@ class EngineBridge : public QObject {
   void stateChanged(kjosim::ui::EngineBridge::State state);
   /// reason is "" when the new gains are in force.
   void controllerParamsApplied(const QString& reason, double at_time_s);
+  /// reason is "" when the skip was applied from at_time_s on (protocolPlan() is the new plan).
+  void protocolSkipped(const QString& reason, kjosim::ProtocolSkip what, double at_time_s);
 
  private:
   void threadMain();
@@ -192,8 +203,9 @@ class EngineBridge : public QObject {
   struct Notice {
     bool is_state = true;
     State state = State::Idle;
-    std::string params_reason;  // !is_state: "" when the gains are in force
+    std::string params_reason;  // !is_state: "" when the gains (or the skip) are in force
     double at_time_s = 0.0;
+    std::optional<ProtocolSkip> skip = {};  // the answer to a skip, not to gains
   };
   WorkerMailbox<Nothing, Nothing, Notice> notices_;
   QTimer notice_timer_;
@@ -204,6 +216,8 @@ class EngineBridge : public QObject {
   Scenario scenario_;
   std::optional<ControllerParams> pending_params_;
   std::vector<std::vector<ControllerChange>> pending_changes_;
+  std::vector<ProtocolSkip> pending_skips_;
+  std::shared_ptr<const ProtocolPlan> plan_;  // the run's plan in force
   Scenario start_scenario_;
   std::vector<ControllerChange> applied_changes_;
   /// One touch input as posted (kind tells which members count).
@@ -222,6 +236,7 @@ class EngineBridge : public QObject {
   QString recording_error_;
   std::optional<double> ts_bound_s_;  // set before the thread starts, then read-only
   std::size_t regressor_size_ = 4;    // idem
+  double protocol_start_s_ = 0.0;     // idem
 };
 
 }  // namespace kjosim::ui

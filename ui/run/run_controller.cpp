@@ -70,8 +70,10 @@ void RunController::removeRecording() {
   recording_.clear();
 }
 
-QString RunController::start(const Scenario& sc, double speed, bool paused) {
-  bridge_.stop();  // joins a previous, finished run
+QString RunController::start(const Scenario& scenario, double speed, bool paused) {
+  Scenario sc = scenario;
+  fitRunToProtocol(sc);  // a protocol runs its whole plan (nothing without one)
+  bridge_.stop();        // joins a previous, finished run
   removeRecording();
   history_.clear();
   drained_.clear();

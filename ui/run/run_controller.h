@@ -65,8 +65,9 @@ class RunController : public QObject {
   QString recordingPath() const { return recording_; }
 
   // --- the run ---
-  /// Starts `scenario` (already checked) at `speed` (0 = max), paused at t = 0 if asked: the
-  /// previous run, its recording and the comparisons are dropped. "" or why it did not start.
+  /// Starts `scenario` (already checked; with a protocol, fitRunToProtocol-ed) at `speed` (0 =
+  /// max), paused at t = 0 if asked: the previous run, its recording and the comparisons are
+  /// dropped. "" or why it did not start.
   QString start(const Scenario& scenario, double speed, bool paused);
   void togglePause();
   /// One control step (the run must be paused).
