@@ -82,6 +82,15 @@ add_library(kjosim_ui STATIC
   identify/identify_runner.h
   identify/recording_picker.h
   identify/trace_points.h
+  protocol/motion_import_dialog.h
+  protocol/protocol_files.h
+  protocol/protocol_panel.h
+  protocol/protocol_preview.h
+  protocol/protocol_results.h
+  protocol/protocol_run_strip.h
+  protocol/protocol_timeline.h
+  protocol/protocol_words.h
+  window/protocol_tab.h
   widgets/chart_events.cpp
   widgets/chart_legend.cpp
   run/chart_table.cpp
@@ -166,6 +175,15 @@ add_library(kjosim_ui STATIC
   identify/identify_runner.cpp
   identify/recording_picker.cpp
   identify/trace_points.cpp
+  protocol/motion_import_dialog.cpp
+  protocol/protocol_files.cpp
+  protocol/protocol_panel.cpp
+  protocol/protocol_preview.cpp
+  protocol/protocol_results.cpp
+  protocol/protocol_run_strip.cpp
+  protocol/protocol_timeline.cpp
+  protocol/protocol_words.cpp
+  window/protocol_tab.cpp
   ${PROJECT_SOURCE_DIR}/resources/kjosim.qrc
 )
 set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)

@@ -56,6 +56,8 @@ add_executable(kjosim_ui_tests
   identify_dialog_test.cpp
   identify_chain_test.cpp
   report_identification_test.cpp
+  protocol_tab_test.cpp
+  protocol_timeline_test.cpp
 )
 # leg_panel_test reruns the GUI's pushed runs with the real kjosim-cli.
 add_dependencies(kjosim_ui_tests kjosim-cli)
@@ -74,7 +76,7 @@ foreach(room sample_ring run_history live_chart channels engine_bridge profile_s
              scenario_model run_controller rehearse rehearse_runner study_results report
              tune_runner tune_panel long_session_ui device_preset_ui chart_legend
              worker_mailbox leg replay leg_panel identify identify_chain
-             identify_runner protocol_bridge)
+             identify_runner protocol_bridge protocol_tab protocol_timeline)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)
@@ -100,6 +102,8 @@ endforeach()
 set_tests_properties(ui.rehearse_runner PROPERTIES RUN_SERIAL TRUE)
 # The tune runner's neither (same mailbox); it and the Tune page time Cancel with every core busy.
 set_tests_properties(ui.tune_runner ui.tune_panel PROPERTIES RUN_SERIAL TRUE)
+# The protocol tab runs a session live (its rest is skipped while it runs): alone too.
+set_tests_properties(ui.protocol_tab PROPERTIES RUN_SERIAL TRUE)
 # The chain of issue 26 rehearses and tunes (every core) after its fit: alone too.
 set_tests_properties(ui.identify_chain PROPERTIES RUN_SERIAL TRUE)
 # Soak: the full simulated hour in a normal build (a few seconds); sanitizer builds run 10

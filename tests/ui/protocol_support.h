@@ -12,10 +12,21 @@
 
 namespace kjosim::ui::test {
 
-/// The default scenario with a protocol: blocks of the paper sinusoid, each `sets` x `reps` with
-/// `rest_s` between sets (the second block, if any, at 80 -> 120 % speed), the run fitted to it.
+/// The bundled exercise the protocol tests use: it starts and ends at rest, so the moves between
+/// its sets need no more than the protocol's gentle move limits (the paper sinusoid starts at
+/// 30.2 deg/s, above them).
+inline QString protocolTestExercisePath() {
+  return QString::fromStdString(profileDirs().bundled) + "/trajectories/seated-extension.json";
+}
+
+/// The default scenario with a protocol: blocks of the seated extension, each `sets` x `reps`
+/// with `rest_s` between sets (the second block, if any, at 80 -> 120 % speed), the run fitted.
 inline Scenario protocolScenario(int blocks, long long sets, long long reps, double rest_s) {
   Scenario sc = defaultScenario();
+  Problems problems;
+  const auto exercise = loadTrajectory(protocolTestExercisePath().toStdString(), problems);
+  if (!exercise) throw std::runtime_error("seated-extension.json not found");
+  sc.trajectory = *exercise;
   ProtocolSpec spec;
   spec.name = "Test session";
   for (int b = 0; b < blocks; ++b) {

@@ -52,7 +52,8 @@ namespace kjosim::ui {
 
 namespace {
 
-const QStringList kTabNames = {"patient", "exercise", "controller", "leg", "compare", "rehearse"};
+const QStringList kTabNames = {"patient", "exercise", "controller", "leg",
+                               "compare", "rehearse", "protocol"};
 static_assert(RunController::kMaxComparisons == ChartsPanel::kMaxOverlays);
 
 }  // namespace
@@ -145,6 +146,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   TunePanel* tune = addTunePage(controller_panel_, model_, run_);                    // tune_panel.h
   notices->addNotice(new TuningDeviceNotice(model_, tune, controller_panel_, tabs_, central));
   new PreviousRunMark(model_, run_, verdict_banner_, charts_, metrics_panel_, this);
+  protocol_ = addProtocolTab({this, tabs_, splitter_, model_, views_, edit_history_, run_, charts_},
+                             options_.dirs);
   connect(model_, &ScenarioModel::problemsChanged, this, &MainWindow::onProblemsChanged);
   connect(edit_history_, &EditHistory::restored, views_, &ScenarioViews::pullAll);
   connect(views_, &ScenarioViews::aboutToShow, edit_history_, &EditHistory::flush);
@@ -276,6 +279,7 @@ void MainWindow::buildMenus() {
   file->addAction(files_->saveSessionAction());
   file->addAction(files_->saveSessionAsAction());
   file->addAction(files_->saveRunSessionAction());
+  file->addActions({protocol_.open, protocol_.save});
   file->addMenu(document_->recentMenu());
   file->addSeparator();
   file->addAction(files_->exportCsvAction());

@@ -23,6 +23,7 @@
 #include "ui/setup/scenario_model.h"
 #include "ui/setup/scenario_views.h"
 #include "ui/widgets/frame_meter.h"
+#include "ui/window/protocol_tab.h"
 #include "ui/window/setup_files.h"
 
 class QAction;
@@ -115,8 +116,8 @@ class MainWindow : public QMainWindow {
   bool exportCsv(const QString& path, QString* error) { return files_->exportCsv(path, error); }
   bool exportChartPng(ChartId id, const QString& path);
   bool exportAllChartsPng(const QString& path);
-  /// "patient", "exercise", "controller", "compare" or "rehearse". For this start only: the
-  /// settings keep the tab shown when the window closes only if it changed since.
+  /// "patient", "exercise", "controller", "leg", "compare", "rehearse" or "protocol". For this
+  /// start only: the settings keep the tab shown when the window closes only if it changed since.
   bool showTab(const QString& name);
 
   // --- for tests and scripted checks ---
@@ -129,6 +130,7 @@ class MainWindow : public QMainWindow {
   TrajectoryPanel* trajectoryPanel() const { return trajectory_panel_; }
   ControllerPanel* controllerPanel() const { return controller_panel_; }
   ComparePanel* comparePanel() const { return compare_panel_; }
+  const ProtocolTab& protocolTab() const { return protocol_; }
   QAction* startAction() const { return start_; }
   QAction* pauseAction() const { return pause_; }
   QAction* stepAction() const { return step_; }
@@ -216,6 +218,7 @@ class MainWindow : public QMainWindow {
   QAction* export_png_ = nullptr;
   EditHistory* edit_history_ = nullptr;
   SessionDocument* document_ = nullptr;
+  ProtocolTab protocol_;
 };
 
 /// Loads the bundled style sheet and resources; call once after the QApplication exists

@@ -1,0 +1,160 @@
+#include "ui/window/protocol_tab.h"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include "ui/protocol/protocol_files.h"
+#include "ui/protocol/protocol_panel.h"
+#include "ui/protocol/protocol_results.h"
+#include "ui/protocol/protocol_run_strip.h"
+#include "ui/protocol/protocol_timeline.h"
+#include "ui/protocol/protocol_words.h"
+#include "ui/run/charts_panel.h"
+#include "ui/run/run_controller.h"
+#include "ui/run/verdict_banner.h"
+#include "ui/setup/edit_history.h"
+#include "ui/setup/scenario_model.h"
+#include "ui/setup/scenario_views.h"
+
+namespace kjosim::ui {
+
+namespace {
+
+/// The strip above the charts: the splitter's charts cell becomes strip + charts.
+ProtocolRunStrip* addRunStrip(const ProtocolTabParts& p) {
+  auto* column = new QWidget();
+  auto* layout = new QVBoxLayout(column);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  auto* strip = new ProtocolRunStrip(p.run, column);
+  const int at = p.splitter->indexOf(p.charts);
+  p.splitter->replaceWidget(at, column);
+  layout->addWidget(strip);
+  layout->addWidget(p.charts, 1);
+  for (QAction* a : {strip->skipRestAction(), strip->skipSetAction(), strip->stopSessionAction()})
+    p.window->addAction(a);
+  return strip;
+}
+
+/// The charts zoomed to a block's window (run time), and the block outlined in both timelines.
+void showBlockWindow(const ProtocolTabParts& p, ProtocolTab t, int block) {
+  const auto plan = p.run->bridge().protocolPlan();
+  if (!plan || block < 0 || block >= static_cast<int>(plan->blocks().size())) return;
+  const ProtocolBlockPlan& b = plan->blocks()[static_cast<std::size_t>(block)];
+  const double start_s = p.run->bridge().protocolStart_s();
+  p.charts->setManualRange(start_s + b.t_begin_s, start_s + b.t_end_s);
+  t.strip->timeline()->setSelectedBlock(block);
+}
+
+}  // namespace
+
+bool openProtocolInto(const ProtocolTabParts& p, ProtocolPanel* panel, const QString& path,
+                      const ProfileDirs& dirs, QString* error) {
+  QStringList problems;
+  const auto sc = openProtocolFile(path, dirs, &problems);
+  if (!sc || !sc->protocol) {
+    if (error) *error = problems.isEmpty() ? "not a protocol: " + path : problems.join("\n");
+    return false;
+  }
+  Scenario setup = *sc;
+  setup.protocol.reset();  // the panels' part; the protocol goes to its tab in the same step
+  p.views->show(setup, "From protocol " + path,
+                "Open protocol " + QString::fromStdString(sc->protocol->name));
+  panel->setProtocol(sc->protocol);
+  p.history->protocolEdited({});
+  return true;
+}
+
+ProtocolTab addProtocolTab(const ProtocolTabParts& p, const ProfileDirs& dirs) {
+  ProtocolTab t;
+  t.panel = new ProtocolPanel(p.model, dirs, p.tabs);
+  const int index = p.tabs->addTab(t.panel, "Protocol");
+  p.tabs->setTabToolTip(index, "A therapy session: blocks of exercises in sets, reps and rests");
+  t.strip = addRunStrip(p);
+  ProtocolPanel* panel = t.panel;
+
+  p.history->setProtocolPart(
+      {[panel] { return panel->protocol(); },
+       [panel](const std::optional<ProtocolSpec>& s) { panel->setProtocol(s); },
+       &protocolEditWords});
+  QObject::connect(panel, &ProtocolPanel::edited, p.history, &EditHistory::protocolEdited);
+  QObject::connect(panel, &ProtocolPanel::fieldFinished, p.history, &EditHistory::seal);
+  // Ctrl+Z in a field of the tab undoes the setup, as in the other tabs' forms.
+  for (QLineEdit* e : panel->findChildren<QLineEdit*>()) e->installEventFilter(p.history);
+  QObject::connect(panel, &ProtocolPanel::bundledRequested, panel,
+                   [p, panel, dirs](const QString& path) {
+                     QString error;
+                     if (!openProtocolInto(p, panel, path, dirs, &error))
+                       QMessageBox::warning(p.window, "Not opened", error);
+                   });
+
+  t.open = new QAction(QString::fromUtf8("Open protocol…"), p.window);
+  QObject::connect(t.open, &QAction::triggered, panel, [p, panel, dirs] {
+    if (p.run->active()) return;
+    const QString path = QFileDialog::getOpenFileName(p.window, "Open protocol", QString(),
+                                                      "Protocol (*.json);;All files (*)");
+    QString error;
+    if (!path.isEmpty() && !openProtocolInto(p, panel, path, dirs, &error))
+      QMessageBox::warning(p.window, "Not opened", error);
+  });
+  t.save = new QAction(QString::fromUtf8("Save protocol as…"), p.window);
+  QObject::connect(t.save, &QAction::triggered, panel, [p, panel] {
+    if (!p.model->scenario().protocol) {
+      QMessageBox::information(p.window, "No protocol",
+                               "Tick \"Run this protocol\" in the Protocol tab first.");
+      return;
+    }
+    const QString path = QFileDialog::getSaveFileName(
+        p.window, "Save protocol", QString::fromStdString(panel->spec().name) + ".json",
+        "Protocol (*.json)");
+    QString error;
+    if (!path.isEmpty() && !saveProtocolFile(path, p.model->scenario(), &error))
+      QMessageBox::warning(p.window, "Not saved", error);
+  });
+
+  // The run: the tab locked while it goes, the strip and the results live.
+  ProtocolRunStrip* strip = t.strip;
+  auto results = [p, panel] {
+    if (!p.run->hasRun() || !p.run->bridge().protocolPlan()) {
+      panel->results()->clearResults("Run the protocol to see the results per block.");
+      return;
+    }
+    panel->results()->showResults(judgedMetrics(p.run->bridge()).blocks);
+  };
+  QObject::connect(p.run, &RunController::stateChanged, panel,
+                   [p, panel, strip, results](EngineBridge::State state) {
+                     const bool active = state == EngineBridge::State::Running ||
+                                         state == EngineBridge::State::Paused;
+                     panel->setEditable(!active);
+                     strip->refresh();
+                     results();
+                     if (active && p.run->bridge().protocolPlan())
+                       panel->lowerTabs()->setCurrentWidget(panel->results());
+                   });
+  // 5 times a second while running: the strip and the table (a frame redraws the charts).
+  auto* tick = new QTimer(panel);
+  tick->setInterval(200);
+  QObject::connect(tick, &QTimer::timeout, panel, [p, strip, results] {
+    if (!p.run->active()) return;
+    strip->refresh();
+    results();
+  });
+  tick->start();
+  QObject::connect(&p.run->bridge(), &EngineBridge::protocolSkipped, panel, results);
+  QObject::connect(panel->results(), &ProtocolResults::blockSelected, panel,
+                   [p, t](int block) { showBlockWindow(p, t, block); });
+  QObject::connect(strip, &ProtocolRunStrip::blockClicked, panel, [p, t](int block) {
+    t.panel->results()->selectRow(block);
+    showBlockWindow(p, t, block);
+  });
+  return t;
+}
+
+}  // namespace kjosim::ui
