@@ -136,6 +136,7 @@ add_library(kjosim_ui STATIC
   report/report_study.cpp
   report/report_tuning.cpp
   report/report_identification.cpp
+  report/report_protocol.cpp
   run/run_controller.cpp
   run/run_controls_text.cpp
   run/run_history.cpp

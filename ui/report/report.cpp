@@ -60,6 +60,7 @@ ReportRun rerunForReport(const Scenario& scenario) {
   extendPushSpans(run.pushes, sim.appliedExternalTorque(), 0);
   run.fault = sim.fault();
   run.regressor_size = sim.regressorSize();
+  run.protocol_plan = sim.protocolPlan();
   return run;
 }
 

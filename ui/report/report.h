@@ -7,10 +7,11 @@
 // rendered as vectors), the poses at the moments that matter (the leg view's painter,
 // report_poses.h), the metrics table (metricRows(), the GUI's own formatting), the
 // comparisons if any (overlaid on the charts and side by side), the identification the profile's
-// plant came from if it carries one (report_identification.h), the extra sections (rehearsal,
-// tuning), and the session file itself as an appendix in small type. Every page has a footer:
-// "page n of m", "Simulation - not a clinical guarantee" and the fingerprint (SHA-256 of the
-// session file's bytes, abbreviated). See docs/report.md.
+// plant came from if it carries one (report_identification.h), for a protocol run the session
+// (its timeline, the verdict table per block and each block's charts: report_protocol.cpp), the
+// extra sections (rehearsal, tuning), and the session file itself as an appendix in small type.
+// Every page has a footer: "page n of m", "Simulation - not a clinical guarantee" and the
+// fingerprint (SHA-256 of the session file's bytes, abbreviated). See docs/report.md.
 //
 // UI thread only (it builds and renders widgets); needs a QApplication (offscreen is fine).
 #pragma once
@@ -40,6 +41,8 @@ struct ReportRun {
   std::optional<double> stop_s;                   // emergency stop time, if any
   std::optional<Fault> fault;                     // the run diverged, if it did
   std::size_t regressor_size = 4;                 // psi columns (the estimates chart)
+  /// A protocol run: the plan in force at its end (skips applied), else null.
+  std::shared_ptr<const ProtocolPlan> protocol_plan = {};
 };
 
 /// Runs `scenario` to its end, headless and deterministic (the same bits every time: a 20 s run

@@ -211,6 +211,7 @@ void ReportContent::draw(ReportPainter& page) {
   charts(page);
   poses(page);
   metrics(page);
+  protocol(page);
   comparisons(page);
   if (identification_) {  // the profile's plant came from a recording
     page.heading(identification_->title);

@@ -47,6 +47,7 @@ class ReportContent {
   void poses(ReportPainter& page);
   void metrics(ReportPainter& page);
   void comparisons(ReportPainter& page);
+  void protocol(ReportPainter& page);  // report_protocol.cpp; nothing without a protocol run
   void appendix(ReportPainter& page);
 
   const ReportInputs& in_;

@@ -100,6 +100,7 @@ std::optional<ReportInputs> windowReportInputs(MainWindow& window, QString* erro
     if (bridge.emergencyStopped()) r.stop_s = bridge.simTime_s();
     r.fault = bridge.fault();
     r.regressor_size = bridge.regressorSize();
+    r.protocol_plan = bridge.protocolPlan();
     in.run = std::move(r);
     for (const RunController::Comparison& c : run.comparisons()) {
       ComparisonInput ci;
