@@ -29,9 +29,9 @@ ProtocolRunStrip::ProtocolRunStrip(RunController* run, QWidget* parent)
   place_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   note_ = new QLabel(this);
   note_->setObjectName("protocolSkipNote");
-  note_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-  row->addWidget(place_, 3);
-  row->addWidget(note_, 2);
+  note_->hide();  // shown with a skip's answer; the place has the row until then
+  row->addWidget(place_, 1);
+  row->addWidget(note_);
   struct Button {
     QPushButton** button;
     QAction** action;
@@ -74,6 +74,7 @@ void ProtocolRunStrip::skip(ProtocolSkip what) {
 void ProtocolRunStrip::onSkipped(const QString& reason, ProtocolSkip what, double at_s) {
   static const char* kWords[] = {"the rest", "the set", "the rest of the session"};
   const char* words = kWords[static_cast<int>(what)];
+  note_->show();
   if (reason.isEmpty()) {
     note_->setStyleSheet({});
     note_->setText(QString("Skipped %1 at %2").arg(words, QString::fromStdString(clockText(at_s))));
@@ -89,12 +90,16 @@ void ProtocolRunStrip::refresh() {
   std::shared_ptr<const ProtocolPlan> plan = run_->hasRun() ? bridge.protocolPlan() : nullptr;
   if (!plan) {
     if (plan_) note_->clear();
+    note_->hide();
     plan_.reset();
     hide();
     return;
   }
   if (plan != plan_) {
-    if (!plan_) note_->clear();
+    if (!plan_) {
+      note_->clear();
+      note_->hide();
+    }
     plan_ = plan;
     timeline_->setPlan(plan_);
   }
