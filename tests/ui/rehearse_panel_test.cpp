@@ -105,9 +105,10 @@ RehearsePanel* smallStudy(MainWindow& w, int members) {
 TEST_CASE("a small rehearsal runs to its end and says its verdict in words", "[rehearse]") {
   test::ShownWindow s(QSize(1024, 700));
   MainWindow& w = s.window;
-  // All six setup tabs are on the bar at the smallest size (none behind a scroll arrow).
+  // The six setup tabs are on the bar at the smallest size (none behind a scroll arrow); the
+  // Protocol tab, the seventh, is behind it there.
   QTabBar* bar = setupTabBar(w);
-  REQUIRE(bar->count() == 6);
+  REQUIRE(bar->count() == 7);
   CHECK(bar->tabRect(5).right() <= bar->width());
   CHECK(bar->tabText(3) == "Leg");
   CHECK(bar->tabText(5) == "Rehearse");

@@ -27,17 +27,12 @@ namespace kjosim::ui {
 
 namespace {
 
-/// The strip above the charts: the splitter's charts cell becomes strip + charts.
+/// The strip above the charts (and the tabs): a row of the window's central layout over the
+/// splitter, hidden unless a protocol runs, so no other layout changes.
 ProtocolRunStrip* addRunStrip(const ProtocolTabParts& p) {
-  auto* column = new QWidget();
-  auto* layout = new QVBoxLayout(column);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->setSpacing(2);
-  auto* strip = new ProtocolRunStrip(p.run, column);
-  const int at = p.splitter->indexOf(p.charts);
-  p.splitter->replaceWidget(at, column);
-  layout->addWidget(strip);
-  layout->addWidget(p.charts, 1);
+  auto* strip = new ProtocolRunStrip(p.run, p.splitter->parentWidget());
+  auto* box = qobject_cast<QVBoxLayout*>(p.splitter->parentWidget()->layout());
+  box->insertWidget(box->indexOf(p.splitter), strip);
   for (QAction* a : {strip->skipRestAction(), strip->skipSetAction(), strip->stopSessionAction()})
     p.window->addAction(a);
   return strip;
