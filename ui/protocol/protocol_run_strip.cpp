@@ -15,23 +15,27 @@ namespace kjosim::ui {
 ProtocolRunStrip::ProtocolRunStrip(RunController* run, QWidget* parent)
     : QFrame(parent), run_(run) {
   setObjectName("protocolRunStrip");
-  auto* layout = new QVBoxLayout(this);
+  // One row: the timeline, and beside it the place in words over the buttons. The strip sits
+  // above the tabs and charts and every pixel of its height is taken from them (1024x700).
+  auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(4, 2, 4, 2);
-  layout->setSpacing(2);
+  layout->setSpacing(8);
   timeline_ = new ProtocolTimeline(this);
-  timeline_->setFixedHeight(50);  // above the charts: every pixel is taken from them
-  layout->addWidget(timeline_);
+  timeline_->setFixedHeight(48);
+  layout->addWidget(timeline_, 1);
+  auto* side = new QVBoxLayout();
+  side->setSpacing(2);
   auto* row = new QHBoxLayout();
   row->setSpacing(6);
   place_ = new QLabel(this);
   place_->setObjectName("protocolPlace");
-  place_->setMinimumWidth(120);
+  place_->setMinimumWidth(260);
   place_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   note_ = new QLabel(this);
   note_->setObjectName("protocolSkipNote");
   note_->hide();  // shown with a skip's answer; the place has the row until then
-  row->addWidget(place_, 1);
-  row->addWidget(note_);
+  side->addWidget(place_);
+  side->addWidget(note_);
   struct Button {
     QPushButton** button;
     QAction** action;
@@ -60,7 +64,8 @@ ProtocolRunStrip::ProtocolRunStrip(RunController* run, QWidget* parent)
   }
   stop_session_->setToolTip(stop_session_->toolTip() +
                             ": the device moves to rest and the run ends (Esc stops at once)");
-  layout->addLayout(row);
+  side->addLayout(row);
+  layout->addLayout(side);
   connect(timeline_, &ProtocolTimeline::blockClicked, this, &ProtocolRunStrip::blockClicked);
   connect(&run_->bridge(), &EngineBridge::protocolSkipped, this, &ProtocolRunStrip::onSkipped);
   hide();
