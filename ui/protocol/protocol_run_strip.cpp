@@ -35,7 +35,7 @@ ProtocolRunStrip::ProtocolRunStrip(RunController* run, QWidget* parent)
   note_->setObjectName("protocolSkipNote");
   note_->hide();  // shown with a skip's answer; the place has the row until then
   side->addWidget(place_);
-  side->addWidget(note_);
+  row->addWidget(note_);  // beside the buttons: the strip keeps its two lines
   struct Button {
     QPushButton** button;
     QAction** action;

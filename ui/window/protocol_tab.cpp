@@ -143,6 +143,10 @@ ProtocolTab addProtocolTab(const ProtocolTabParts& p, const ProfileDirs& dirs) {
   });
   tick->start();
   QObject::connect(&p.run->bridge(), &EngineBridge::protocolSkipped, panel, results);
+  // The grey θd of the setup drawn ahead of the run is the plan before the skip: no longer what
+  // the run follows.
+  QObject::connect(&p.run->bridge(), &EngineBridge::protocolSkipped, panel,
+                   [p] { p.charts->setNextReference({}); });
   QObject::connect(panel->results(), &ProtocolResults::blockSelected, panel,
                    [p, t](int block) { showBlockWindow(p, t, block); });
   QObject::connect(strip, &ProtocolRunStrip::blockClicked, panel, [p, t](int block) {
