@@ -8,6 +8,8 @@
 
 #include <QAction>
 #include <QCheckBox>
+#include <QDir>
+#include <QFile>
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
@@ -49,6 +51,12 @@ TEST_CASE("a protocol built in the tab, undone, run, a rest skipped", "[protocol
   CHECK(panel->useBox()->isChecked());
   REQUIRE(w.scenario().protocol);
   CHECK(w.scenario().protocol->blocks.at(0).exercise.name == w.scenario().trajectory.name);
+  // Save session would keep one exercise and lose the blocks: refused, with the way to keep them.
+  const QString session_path = QDir::temp().filePath("kjosim-protocol-tab-session.json");
+  QFile::remove(session_path);
+  CHECK_FALSE(w.saveSessionFile(session_path, &error));
+  CHECK(error.contains("Save protocol as"));
+  CHECK_FALSE(QFile::exists(session_path));
 
   auto* sets = qobject_cast<QSpinBox*>(panel->fieldEditor("sets"));
   auto* reps = qobject_cast<QSpinBox*>(panel->fieldEditor("reps"));

@@ -36,6 +36,12 @@ SetupFiles::SetupFiles(const Parts& parts, const ProfileDirs& dirs, QObject* par
   save_as_->setShortcut(QKeySequence::SaveAs);
   for (QAction* a : {save_, save_as_}) {
     connect(a, &QAction::triggered, this, [this, as = a == save_as_] {
+      if (p_.model->scenario().protocol) {  // refused before a file is picked (saveSessionFile)
+        QString why;
+        saveSessionFile(QString(), &why);
+        QMessageBox::warning(p_.window, "Session not saved", why);
+        return;
+      }
       const QString path = !as && !p_.document->file().isEmpty()
                                ? p_.document->file()
                                : QFileDialog::getSaveFileName(p_.window, "Save session",
@@ -140,6 +146,16 @@ bool SetupFiles::loadSessionFile(const QString& path, QString* error) {
 }
 
 bool SetupFiles::saveSessionFile(const QString& path, QString* error) {
+  // A session file holds one exercise: written from a protocol's setup it would keep the first
+  // block's exercise for the whole session's length and lose the blocks, silently.
+  if (p_.model->scenario().protocol) {
+    if (error)
+      *error =
+          "Not saved as a session: this setup runs a protocol, and a session file keeps one "
+          "exercise. File > Save protocol as… keeps the blocks with the profile, controller "
+          "and run (or untick Run this protocol to save the exercise alone).";
+    return false;
+  }
   if (!p_.model->valid()) {
     if (error)
       *error = "Not saved: the scenario is not valid (" + p_.model->problems().front() + ")";
