@@ -31,6 +31,9 @@ TEST_CASE("a protocol run's report has the session, its blocks and their charts"
   CHECK(words.contains("Peak current"));
   CHECK(words.contains("Block 1 · Block 1"));
   CHECK(words.contains("Block 2 · Block 2"));
+  // To rerun a protocol run the report gives the protocol, not a one-exercise session.
+  CHECK(words.contains("Appendix: the protocol file"));
+  CHECK(words.contains("kjosim-cli run --protocol FILE.json"));
 
   // The heading is on the page of the timeline's words and of the table (kept together).
   const int pages = kjosim::ui::test::poppler("pdfinfo", {pdf})

@@ -465,20 +465,26 @@ void ReportContent::comparisons(ReportPainter& page) {
 }
 
 void ReportContent::appendix(ReportPainter& page) {
-  page.heading("Appendix: the session file", 40.0);
+  const bool protocol = in_.scenario.protocol.has_value();
+  page.heading(protocol ? "Appendix: the protocol file" : "Appendix: the session file", 40.0);
   const QString fp = sessionFingerprint(in_.session_json);
+  const QString how = protocol ? "File > Open protocol in kjosim, or kjosim-cli run --protocol "
+                                 "FILE.json. Its SHA-256:"
+                               : "kjosim --session FILE.json, or kjosim-cli run --session "
+                                 "FILE.json. The original file's SHA-256:";
   page.paragraph(
       QString::fromUtf8(
-          "To rerun: copy the session below into a file FILE.json (pdftotext -layout gives it "
+          "To rerun: copy the %1 below into a file FILE.json (pdftotext -layout gives it "
           "back; leave out the page footers; a line broken to fit the page goes on after ↪ "
-          "on the next line: join them, e.g. sed -z 's/\\n↪//g'), then run kjosim --session "
-          "FILE.json, or kjosim-cli run --session FILE.json. The original file's SHA-256:"),
+          "on the next line: join them, e.g. sed -z 's/\\n↪//g'), then run %2")
+          .arg(protocol ? "protocol" : "session", how),
       8.0);
   page.monospace(fp, 7.5);
   page.monospace(QString::fromUtf8(in_.session_json));
   // A session that names a bundled or user profile or a trajectory file depends on files
   // outside the report: the resolved, self-contained session follows, so the report alone is
   // enough to rerun.
+  if (protocol) return;  // already written out, every exercise inline
   const QByteArray self_contained = QByteArray::fromStdString(sessionToJson(in_.scenario));
   if (self_contained != in_.session_json) {
     page.subheading("The same session, self-contained (every file it names written out)", 10.0);

@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "engine/io/io.h"
+#include "engine/io/protocol_io.h"
 #include "engine/tune/tune_io.h"
 #include "ui/rehearse/rehearse_panel.h"
 #include "ui/report/report_study.h"
@@ -121,9 +122,11 @@ std::optional<ReportInputs> windowReportInputs(MainWindow& window, QString* erro
   }
   // The session printed and fingerprinted: the session file's own bytes when they describe the
   // reported run (the fingerprint then matches the file on disk), else the run as a session.
-  in.session_json = QByteArray::fromStdString(sessionToJson(in.scenario));
+  // A protocol run prints its protocol (a session file would hold one exercise), written out.
+  in.session_json = QByteArray::fromStdString(
+      in.scenario.protocol ? selfContainedProtocolJson(in.scenario) : sessionToJson(in.scenario));
   QFile f(file);  // not a FIFO or device: open() could wait for ever (engine/io/io.h)
-  if (!file.isEmpty() && whyNotReadable(file.toStdString()).empty() &&
+  if (!in.scenario.protocol && !file.isEmpty() && whyNotReadable(file.toStdString()).empty() &&
       f.open(QIODevice::ReadOnly)) {
     const QByteArray bytes = f.readAll();
     Problems problems;
