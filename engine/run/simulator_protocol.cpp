@@ -124,8 +124,14 @@ void Simulation::feedParts(const Sample& row) {
   const double t = row.t_s;
   const int blocks = static_cast<int>(parts_.size());
   // The last block, and its last set, hold every row to the end of the run.
-  auto lastBlock = [&] { return block_ == blocks - 1; };
-  while (block_ + 1 < blocks && t >= parts_[static_cast<std::size_t>(block_ + 1)].whole.t_begin_s) {
+  // The last block that runs (a Stop session leaves the later ones with empty windows at the
+  // end, never opened), and its last set, hold every row to the end of the run.
+  int last = blocks - 1;
+  while (last > 0 && !(parts_[static_cast<std::size_t>(last)].whole.t_end_s >
+                       parts_[static_cast<std::size_t>(last)].whole.t_begin_s))
+    --last;
+  auto lastBlock = [&] { return block_ == last; };
+  while (block_ < last && t >= parts_[static_cast<std::size_t>(block_ + 1)].whole.t_begin_s) {
     closeParts(true);
     ++block_;
     set_ = -1;

@@ -536,3 +536,25 @@ TEST_CASE("An open CSV exercise repeats through moves at any speed", "[protocol]
     CHECK(end.acceleration_rad_s2 == 0.0);
   }
 }
+
+TEST_CASE("Stop session in a run: the blocks never reached did not run", "[protocol]") {
+  Simulation sim(protocolScenario(threeBlocks()));
+  while (sim.time_s() < sim.scenario().run.approach_s + 12.0 && sim.advance()) {
+  }
+  REQUIRE(sim.skipProtocol(ProtocolSkip::Session).empty());
+  while (sim.advance()) {
+  }
+  REQUIRE_FALSE(sim.fault());
+  const RunMetrics m = sim.metrics();
+  REQUIRE(m.blocks.size() == 4);
+  CHECK(m.blocks[0].whole.ran);
+  long long steps = 0;
+  for (std::size_t b = 0; b < m.blocks.size(); ++b) {
+    INFO("block " << b + 1);
+    if (b > 0) CHECK_FALSE(m.blocks[b].whole.ran);
+    steps += m.blocks[b].whole.metrics.steps;
+  }
+  CHECK(steps == m.steps);  // the stop's move and the last row are block 1's
+  CHECK(m.blocks[0].sets[0].ran);
+  CHECK_FALSE(m.blocks[0].sets[1].ran);
+}
