@@ -69,7 +69,8 @@ TEST_CASE("a protocol built in the tab, undone, run, a rest skipped", "[protocol
   typeInto(rest, "600");
   w.editHistory()->flush();
   REQUIRE(w.scenario().protocol);
-  const ProtocolBlock& block = w.scenario().protocol->blocks.at(0);
+  const Scenario edited = w.scenario();  // a copy: the block below is a part of it
+  const ProtocolBlock& block = edited.protocol->blocks.at(0);
   CHECK(block.sets == 2);
   CHECK(block.reps == 1);
   CHECK(block.rest_s == 600.0);
