@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/io/io_internal.h"
+#include "engine/schema/units.h"
 
 namespace kjosim {
 
@@ -13,7 +14,6 @@ using namespace io_detail;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxFlexion_deg = 120.0;
 constexpr std::size_t kMaxMotionRows = 2000000;  // the samples table's own limit
 

@@ -2,11 +2,11 @@
 #include "engine/io/sto_recorder.h"
 
 #include "engine/io/recorder.h"
+#include "engine/schema/units.h"
 
 namespace kjosim {
 
 namespace {
-constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 constexpr std::size_t kBlockBytes = 256 * 1024;
 }  // namespace
 

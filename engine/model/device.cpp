@@ -3,12 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-namespace kjosim {
+#include "engine/schema/units.h"
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-}  // namespace
+namespace kjosim {
 
 void visitFields(FieldVisitor& v, SensingData& s) {
   v.number({"encoder_counts_per_rev", "counts/rev", 0.0, 1e9, false, false,
@@ -60,7 +57,7 @@ double NormalSource::next() {
 Sensor::Sensor(const SensingData& d, double period_s, const PlantState& initial)
     : q_rad_(d.encoder_counts_per_rev > 0.0 ? 2.0 * kPi / d.encoder_counts_per_rev : 0.0),
       inv_q_(d.encoder_counts_per_rev > 0.0 ? d.encoder_counts_per_rev / (2.0 * kPi) : 0.0),
-      sigma_rad_(d.angle_noise_deg * kDeg),
+      sigma_rad_(d.angle_noise_deg * kRadPerDeg),
       a_(std::exp(-2.0 * kPi * d.velocity_filter_Hz * period_s)),
       inv_h_(1.0 / period_s),
       filter_(d.velocity_filter_Hz > 0.0),

@@ -6,21 +6,21 @@
 #include <limits>
 #include <stdexcept>
 
+#include "engine/schema/units.h"
+
 namespace kjosim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 constexpr double kMaxAngleDeg = 120.0;
 
 class SinusoidTrajectory final : public Trajectory {
  public:
   explicit SinusoidTrajectory(const TrajectorySpec& s)
-      : offset_(s.offset_deg * kDeg),
-        amplitude_(s.amplitude_deg * kDeg),
+      : offset_(s.offset_deg * kRadPerDeg),
+        amplitude_(s.amplitude_deg * kRadPerDeg),
         omega_(2.0 * kPi * s.frequency_Hz),
-        phase_(s.phase_deg * kDeg),
+        phase_(s.phase_deg * kRadPerDeg),
         period_(1.0 / s.frequency_Hz) {}
   Reference sample(double t) const override {
     const double x = omega_ * t + phase_;
@@ -256,7 +256,7 @@ std::unique_ptr<Trajectory> makeTrajectory(const TrajectorySpec& s) {
       std::vector<double> t, a;
       for (const auto& r : s.waypoints) {
         t.push_back(r[0]);
-        a.push_back(r[1] * kDeg);
+        a.push_back(r[1] * kRadPerDeg);
       }
       return std::make_unique<MinimumJerkPath>(std::move(t), std::move(a), s.repeat);
     }
@@ -275,7 +275,7 @@ std::unique_ptr<Trajectory> makeTrajectory(const TrajectorySpec& s) {
           const double tp = static_cast<double>(c) * period + p[0];
           if (!t.empty() && tp <= t.back()) continue;  // zero hold or rest: no duplicate point
           t.push_back(tp);
-          a.push_back(p[1] * kDeg);
+          a.push_back(p[1] * kRadPerDeg);
         }
       }
       return std::make_unique<MinimumJerkPath>(std::move(t), std::move(a), s.repetitions == 0);
@@ -331,8 +331,8 @@ void scanLimits(const Trajectory& tr, const MotionLimits& lim, double duration_s
       ++i;
     }
     const Reference r = tr.sample(t);
-    const double a = r.angle_rad / kDeg, v = r.velocity_rad_s / kDeg,
-                 acc = r.acceleration_rad_s2 / kDeg;
+    const double a = r.angle_rad / kRadPerDeg, v = r.velocity_rad_s / kRadPerDeg,
+                 acc = r.acceleration_rad_s2 / kRadPerDeg;
     bool go = true;
     if (!std::isfinite(a) || !std::isfinite(v) || !std::isfinite(acc)) {
       go = on(kNotFinite, t, a, 0.0);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "engine/schema/units.h"
+
 namespace kjosim {
 
 MetricsAccumulator::MetricsAccumulator(double step_s, double reach_tolerance, double reach_hold_s)
@@ -98,7 +100,6 @@ OrderedJson reasonsJson(const Verdict& verdict, bool with_where) {
 /// A block or set of a protocol run: its time span, whether it ran, its verdict and the metrics
 /// a therapist compares block by block (errors in degrees).
 OrderedJson partJson(const PartMetrics& p) {
-  constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
   const RunMetrics& m = p.metrics;
   OrderedJson j;
   j["t_begin_s"] = p.t_begin_s;
