@@ -8,11 +8,11 @@
 
 #include "engine/model/approach.h"
 #include "engine/model/protocol_reference.h"
+#include "engine/schema/units.h"
 
 namespace kjosim {
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr double kMaxAngle_deg = 120.0;
 /// Moves are gentle, as a device's transitions are: peaks of at most 30 deg/s and 60 deg/s^2
 /// (a 60 deg move then takes 3.75 s), and within half the profile's limits when those are lower.
@@ -57,12 +57,13 @@ MinimumJerkApproach fittingMove(const Reference& from, const Reference& to,
   // A move that starts or ends faster than the peaks (an exercise ending in full swing) may
   // reach a quarter more than that speed or acceleration, no more (its quintic overshoots its
   // ends a little); the whole plan is checked against the profile's limits afterwards.
-  const double v_max = std::max(
-      {std::min(kMovePeakVelocity_deg_s, kMoveShareOfLimits * limits.max_velocity_deg_s) * kDeg,
-       1.25 * std::fabs(from.velocity_rad_s), 1.25 * std::fabs(to.velocity_rad_s)});
+  const double v_max =
+      std::max({std::min(kMovePeakVelocity_deg_s, kMoveShareOfLimits * limits.max_velocity_deg_s) *
+                    kRadPerDeg,
+                1.25 * std::fabs(from.velocity_rad_s), 1.25 * std::fabs(to.velocity_rad_s)});
   const double a_max = std::max(
       {std::min(kMovePeakAcceleration_deg_s2, kMoveShareOfLimits * limits.max_acceleration_deg_s2) *
-           kDeg,
+           kRadPerDeg,
        std::fabs(from.acceleration_rad_s2), std::fabs(to.acceleration_rad_s2)});
   const double d = std::fabs(to.angle_rad - from.angle_rad);
   // Rest to rest over d: peak velocity 1.875 d / T, peak acceleration 5.7735 d / T^2.
@@ -75,14 +76,16 @@ MinimumJerkApproach fittingMove(const Reference& from, const Reference& to,
     bool fits = true;
     for (double t : times) {
       const Reference r = move.sample(t);
-      fits = fits && r.angle_rad >= -1e-12 && r.angle_rad <= kMaxAngle_deg * kDeg + 1e-12 &&
+      fits = fits && r.angle_rad >= -1e-12 && r.angle_rad <= kMaxAngle_deg * kRadPerDeg + 1e-12 &&
              std::fabs(r.velocity_rad_s) <= v_max && std::fabs(r.acceleration_rad_s2) <= a_max;
     }
     if (fits) return move;
   }
-  throw std::invalid_argument("no move from " + formatNumber(from.angle_rad / kDeg) + " deg to " +
-                              formatNumber(to.angle_rad / kDeg) +
-                              " deg stays inside 0-120 deg, 30 deg/s and 60 deg/s^2");
+  throw std::invalid_argument("no move from " + formatNumber(from.angle_rad / kRadPerDeg) +
+                              " deg to " + formatNumber(to.angle_rad / kRadPerDeg) +
+                              " deg stays inside 0-120 deg, " +
+                              formatNumber(std::round(v_max / kRadPerDeg)) + " deg/s and " +
+                              formatNumber(std::round(a_max / kRadPerDeg)) + " deg/s^2");
 }
 
 /// What a block's set k does to its exercise.
@@ -96,9 +99,9 @@ SetShape setShape(const ProtocolBlock& b, long long k, double low_rad, double hi
   const double speed_percent =
       b.speed_first_percent + (b.speed_last_percent - b.speed_first_percent) * f;
   const double high_deg =
-      std::min(high_rad / kDeg + static_cast<double>(k) * b.range_step_deg, b.range_max_deg);
+      std::min(high_rad / kRadPerDeg + static_cast<double>(k) * b.range_step_deg, b.range_max_deg);
   const double scale =
-      high_rad > low_rad ? (high_deg * kDeg - low_rad) / (high_rad - low_rad) : 1.0;
+      high_rad > low_rad ? (high_deg * kRadPerDeg - low_rad) / (high_rad - low_rad) : 1.0;
   return {speed_percent / 100.0, low_rad, scale};
 }
 
@@ -129,16 +132,16 @@ class Expander {
       const SetShape shape = setShape(b, k, low, high);
       ProtocolSetPlan sp;
       sp.speed_percent = shape.speed * 100.0;
-      sp.low_deg = low / kDeg;
-      sp.high_deg = (low + (high - low) * shape.scale) / kDeg;
+      sp.low_deg = low / kRadPerDeg;
+      sp.high_deg = (low + (high - low) * shape.scale) / kRadPerDeg;
       sp.reps = b.reps;
       sp.rep_s = cycle_s / shape.speed;
       const Piece cycle = ProtocolReference::exercisePiece(
           ex, shape.speed, shape.low_rad, shape.scale, cycle_s, closes && !ex->periodic());
       if (closes) {
-        exercise(cycle, index, set, b.reps, sp.rep_s);
+        exercise(cycle, index, set, b.reps, sp.rep_s, 0);
       } else {
-        for (long long r = 0; r < b.reps; ++r) exercise(cycle, index, set, 1, sp.rep_s);
+        for (long long r = 0; r < b.reps; ++r) exercise(cycle, index, set, 1, sp.rep_s, r);
       }
       plan.sets.push_back(sp);
     }
@@ -158,7 +161,7 @@ class Expander {
   /// The rest after set `set` of block `index`: to rest and hold, unless there is no hold.
   void rest(const ProtocolBlock& b, int index, int set) {
     const double hold_rad =
-        b.rest == RestMode::Hold ? last_.angle_rad : profile_.patient.rest_angle_deg * kDeg;
+        b.rest == RestMode::Hold ? last_.angle_rad : profile_.patient.rest_angle_deg * kRadPerDeg;
     if (b.rest == RestMode::ReturnToRest || b.rest_s > 0.0)
       moveTo({hold_rad, 0.0, 0.0}, index, set);
     if (b.rest_s > 0.0) {
@@ -168,7 +171,8 @@ class Expander {
     }
   }
 
-  void exercise(Piece piece, int index, int set, long long reps, double rep_s) {
+  void exercise(Piece piece, int index, int set, long long reps, double rep_s,
+                long long first_rep) {
     moveTo(ProtocolReference::sampleAt(piece, 0.0), index, set);
     const double length = static_cast<double>(reps) * rep_s;
     piece.t_begin_s = t_;
@@ -176,7 +180,8 @@ class Expander {
     piece.tau_end = static_cast<double>(reps) * piece.cycle_s;
     last_ = ProtocolReference::sampleAt(piece, length);
     out_.pieces.push_back(piece);
-    out_.segments.push_back({ProtocolPhase::Exercise, index, set, t_, t_ + length, reps, rep_s});
+    out_.segments.push_back(
+        {ProtocolPhase::Exercise, index, set, t_, t_ + length, reps, rep_s, first_rep});
     t_ += length;
   }
 
@@ -302,7 +307,8 @@ void visitFields(FieldVisitor& v, ProtocolSpec& s) {
   v.text({"description", 4000, "Where the protocol's numbers come from"}, s.description);
 }
 
-FieldProblems checkProtocol(const ProtocolSpec& spec, const Profile& profile) {
+FieldProblems checkProtocol(const ProtocolSpec& spec, const Profile& profile,
+                            ProtocolPlan* plan_out) {
   FieldProblems out;
   for (auto& p : checkFields(spec)) out.push_back(p);
   if (spec.blocks.empty()) out.push_back({"blocks", "a protocol needs at least one block", "0"});
@@ -329,13 +335,13 @@ FieldProblems checkProtocol(const ProtocolSpec& spec, const Profile& profile) {
     if (b.range_step_deg > 0.0 && !(high > low + 1e-9)) {
       out.push_back({blockPath(i, "range_step_deg"),
                      "a range progression needs an exercise that moves (this one stays at " +
-                         formatNumber(low / kDeg) + " deg)",
+                         formatNumber(low / kRadPerDeg) + " deg)",
                      formatNumber(b.range_step_deg)});
     }
-    if (high > low + 1e-9 && !(b.range_max_deg * kDeg > low + 1e-9)) {
+    if (high > low + 1e-9 && !(b.range_max_deg * kRadPerDeg > low + 1e-9)) {
       out.push_back(
           {blockPath(i, "range_max_deg"),
-           "must be above the exercise's lowest angle (" + formatNumber(low / kDeg) + " deg)",
+           "must be above the exercise's lowest angle (" + formatNumber(low / kRadPerDeg) + " deg)",
            formatNumber(b.range_max_deg)});
     }
     if (!(ex->span_s() > 0.0)) {
@@ -357,12 +363,14 @@ FieldProblems checkProtocol(const ProtocolSpec& spec, const Profile& profile) {
   }
   if (!out.empty()) return out;
   try {
-    const ProtocolPlan plan = expandProtocol(spec, profile);
+    ProtocolPlan plan = expandProtocol(spec, profile);
     if (plan.duration_s() > kMaxProtocolDuration_s) {
       out.push_back(
           {"blocks",
            "the session lasts more than " + formatNumber(kMaxProtocolDuration_s / 3600.0) + " h",
            clockText(plan.duration_s())});
+    } else if (plan_out) {
+      *plan_out = std::move(plan);
     }
   } catch (const std::invalid_argument& e) {
     out.push_back({"blocks", e.what(), ""});
@@ -450,19 +458,19 @@ ProtocolPlace ProtocolPlan::locate(double t_s) const {
   ProtocolPlace p;
   p.session_left_s = std::max(duration_s_ - t_s, 0.0);
   if (segments_.empty() || t_s < 0.0 || !(t_s < duration_s_)) return p;
-  const ProtocolSegment& s = segments_[segmentAt(segments_, t_s)];
+  const std::size_t i = segmentAt(segments_, t_s);
+  const ProtocolSegment& s = segments_[i];
   p.block = s.block;
   p.set = s.set;
   p.phase = s.phase;
   if (s.phase == ProtocolPhase::Exercise && s.rep_s > 0.0) {
-    p.rep = std::min(static_cast<long long>(std::floor((t_s - s.t_begin_s) / s.rep_s)), s.reps - 1);
-    // A one-rep segment of an exercise that does not close: count the reps before it.
-    if (s.reps == 1) {
-      for (const ProtocolSegment& o : segments_) {
-        if (&o == &s) break;
-        if (o.block == s.block && o.set == s.set && o.phase == ProtocolPhase::Exercise) ++p.rep;
-      }
-    }
+    p.rep = s.first_rep +
+            std::min(static_cast<long long>(std::floor((t_s - s.t_begin_s) / s.rep_s)), s.reps - 1);
+  }
+  if (s.phase == ProtocolPhase::Move && i + 1 < segments_.size()) {
+    const ProtocolSegment& next = segments_[i + 1];
+    p.into_set =
+        next.phase == ProtocolPhase::Exercise && next.block == s.block && next.set == s.set;
   }
   p.block_left_s = std::max(blocks_[static_cast<std::size_t>(s.block)].t_end_s - t_s, 0.0);
   return p;
@@ -484,14 +492,9 @@ std::string describePlace(const ProtocolPlan& plan, double t_run_s, double start
     case ProtocolPhase::Rest:
       out += "rest after " + set;
       break;
-    case ProtocolPhase::Move: {
-      const auto& segs = plan.segments();
-      const std::size_t i = segmentAt(segs, t);
-      const bool into = i + 1 < segs.size() && segs[i + 1].phase == ProtocolPhase::Exercise &&
-                        segs[i + 1].block == p.block && segs[i + 1].set == p.set;
-      out += (into ? "move into " : "end of ") + set;
+    case ProtocolPhase::Move:
+      out += (p.into_set ? "move into " : "end of ") + set;
       break;
-    }
   }
   return out + at;
 }

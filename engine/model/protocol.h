@@ -85,9 +85,11 @@ struct ProtocolSegment {
   int block = 0;  // 0-based
   int set = 0;    // 0-based: the set it leads into or belongs to; a rest: the set before it
   double t_begin_s = 0.0, t_end_s = 0.0;
-  // Exercise: the cycles in it and one cycle's length at this set's speed.
+  // Exercise: the cycles in it and one cycle's length at this set's speed, and the set's cycles
+  // before it (an exercise that does not end as it starts has a segment a cycle).
   long long reps = 0;
   double rep_s = 0.0;
+  long long first_rep = 0;
 };
 
 /// One set as expanded.
@@ -111,7 +113,8 @@ struct ProtocolPlace {
   int set = -1;        // 0-based
   long long rep = -1;  // 0-based, in an exercise; -1 in a move or rest
   ProtocolPhase phase = ProtocolPhase::Move;
-  double block_left_s = 0.0;    // until the block's end
+  bool into_set = false;      // a move: it leads into its set (else it ends it: to a rest, the end)
+  double block_left_s = 0.0;  // until the block's end
   double session_left_s = 0.0;  // until the session's end
 };
 
@@ -143,8 +146,10 @@ class ProtocolPlan {
 /// "blocks[0].exercise", "blocks[2].range_max_deg", "blocks" ...): field ranges, empty or too
 /// many blocks, an exercise that cannot be built, a range progression over an exercise that does
 /// not move, a session over kMaxProtocolDuration_s. The motion limits of the expanded reference
-/// are checked with the scenario (checkScenario). Empty: expandProtocol() will succeed.
-FieldProblems checkProtocol(const ProtocolSpec& spec, const Profile& profile);
+/// are checked with the scenario (checkScenario). Empty: expandProtocol() will succeed, and the
+/// plan it built to check the length is in *plan when one is given (no second expansion).
+FieldProblems checkProtocol(const ProtocolSpec& spec, const Profile& profile,
+                            ProtocolPlan* plan = nullptr);
 
 /// The plan of a protocol that checkProtocol() accepted (throws std::invalid_argument with the
 /// first problem otherwise).

@@ -8,11 +8,11 @@
 #include "engine/control/control_law.h"
 #include "engine/run/signals.h"
 #include "engine/run/simulator_internal.h"
+#include "engine/schema/units.h"
 
 namespace kjosim {
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 constexpr double kContinuousHorizon_s = 86400.0;
 // Divergence limits: far outside anything the stops allow, so only a broken run reaches them.
 constexpr double kMaxAbsTheta_rad = 10.0;
@@ -71,14 +71,13 @@ double exerciseStart_s(const RunSettings& run) {
   return run.start == StartMode::Approach ? run.approach_s : 0.0;
 }
 
-namespace {
-/// The clinical limits the verdict applies: with start = approach the start-up is the approach
-/// (judged from its end, docs/model.md §9.2), else the profile's limits.startup_s.
 ClinicalLimits startupLimits(const Scenario& sc) {
   ClinicalLimits limits = sc.profile.clinical;
   if (sc.run.start == StartMode::Approach) limits.startup_s = sc.run.approach_s;
   return limits;
 }
+
+namespace {
 
 /// The scenario as the simulation runs it: with start = approach the knee starts seated at rest
 /// at the profile's rest angle (theta0_deg and omega0_deg_s then say so).
@@ -136,9 +135,10 @@ FieldProblems checkScenario(const Scenario& sc) {
     if (!plan) return out;
   }
   try {
-    const std::unique_ptr<Trajectory> tr =
-        plan ? runTrajectoryOver(RunSettings{}, plan->sharedReference(), 0.0)
-             : makeTrajectory(sc.trajectory);
+    // The exercise (or the protocol's plan) once; the approach check below runs over the same.
+    const std::shared_ptr<const Trajectory> tr =
+        plan ? plan->sharedReference()
+             : std::shared_ptr<const Trajectory>(makeTrajectory(sc.trajectory));
     const double start_s = exerciseStart_s(r);
     const double duration = r.continuous ? std::numeric_limits<double>::infinity()
                                          : std::max(r.duration_s - start_s, 0.0);
@@ -148,7 +148,7 @@ FieldProblems checkScenario(const Scenario& sc) {
     if (r.start == StartMode::Approach) {
       // From the rest angle; the run starts from the angle measured there, which differs only
       // by the sensor's error. Times in run time; a breach at the junction is the exercise's.
-      const auto run_tr = makeRunTrajectory(sc, sc.profile.patient.rest_angle_deg * kDeg);
+      const auto run_tr = runTrajectoryOver(r, tr, sc.profile.patient.rest_angle_deg * kRadPerDeg);
       for (const auto& v : checkLimits(*run_tr, sc.profile.limits, start_s, r.dt_s)) {
         if (v.t_s < start_s - 1e-9) {
           out.push_back({"run.approach_s",
@@ -204,7 +204,7 @@ Simulation::Simulation(const Scenario& scenario, ProbeTag)
   controller_ = std::make_unique<Controller>(
       cp, ControlLawContext{h_, run.fractional, SoeSettings{run.soe_tolerance, horizon_s},
                             std::move(psi0), derived_, scenario_.profile.drive.i_max_A});
-  state_ = {run.theta0_deg * kDeg, run.omega0_deg_s * kDeg};
+  state_ = {run.theta0_deg * kRadPerDeg, run.omega0_deg_s * kRadPerDeg};
   const Profile& pr = scenario_.profile;  // docs/model.md §9: only a non-ideal device is modelled
   if (!sensingIsIdeal(pr.sensing) || !driveIsIdeal(pr.drive))
     device_ = std::make_unique<Device>(pr.sensing, pr.drive, h_, substeps_, state_);
@@ -300,14 +300,16 @@ ReachingTimeBound reachingTimeBoundOfChecked(const Scenario& scenario) {
 }
 
 RunMetrics Simulation::metrics() const {
-  // After an emergency stop the controller is off: psi_hat is the one in force at the stop row.
-  const bool stop_row = stopped_ && stop_psi_.size() > 0;
-  RunMetrics m =
-      metrics_.snapshot(stop_row ? stop_psi_ : controller_->state().psi_hat, bound_.bound_s);
+  RunMetrics m = metrics_.snapshot(psiInForce(), bound_.bound_s);
   m.ts_bound_note = bound_.note;
   m.verdict = judge_.verdict(fault_.has_value() || stopped_ || finished());
   if (plan_) fillProtocolMetrics(m);
   return m;
+}
+
+const Eigen::VectorXd& Simulation::psiInForce() const {
+  // After an emergency stop the controller is off: psi_hat is the one in force at the stop row.
+  return stopped_ && stop_psi_.size() > 0 ? stop_psi_ : controller_->state().psi_hat;
 }
 
 double Simulation::timeOf(long long n) const {
@@ -396,8 +398,7 @@ bool Simulation::advance() {
     fault_ =
         Fault{t_next, signalSpec(Signal::Velocity).column, state_.omega_rad_s, kMaxAbsOmega_rad_s};
   }
-  if (fault_) judge_.abort(fault_->t_s, divergenceWords(*fault_));
-  if (fault_ && plan_) abortParts(fault_->t_s, divergenceWords(*fault_));
+  if (fault_) abortJudges(fault_->t_s, divergenceWords(*fault_));
   return true;  // row n is good even if the state at t_(n+1) is not
 }
 
@@ -435,8 +436,7 @@ bool Simulation::computeRow(bool drive_off) {
 
   auto fail = [&](const char* signal, double value, double limit = 0.0) {
     fault_ = Fault{t, signal, value, limit};
-    judge_.abort(t, divergenceWords(*fault_));
-    if (plan_) abortParts(t, divergenceWords(*fault_));
+    abortJudges(t, divergenceWords(*fault_));
     return false;
   };
   if (!std::isfinite(out.command_A))

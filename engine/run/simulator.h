@@ -310,17 +310,23 @@ class Simulation {
   };
   std::optional<PartRun> block_run_, set_run_;  // the block and the set in progress
   int block_ = -1, set_ = -1;                   // their indices in the plan (-1: none yet)
+  int last_block_ = -1;              // the last block with rows to come (holds the run's end)
   std::vector<BlockMetrics> parts_;  // one per block of the plan: windows, finished parts' metrics
-  Eigen::VectorXd part_psi_;         // psi_hat after the last row fed to the parts
   double protocol_start_s_ = 0.0;    // run time of protocol time 0
   double start_angle_rad_ = 0.0;     // the angle the run's approach starts from
   void startProtocol();
   void copyPartWindows();
   PartRun newPart(const PartMetrics& window) const;
-  RunMetrics partMetrics(const PartRun& part, bool ended) const;
+  RunMetrics partMetrics(const PartRun& part, const Eigen::VectorXd& psi, bool ended) const;
+  /// The estimate a row used (its psi columns).
+  Eigen::VectorXd rowPsi(const Sample& row) const;
+  /// The estimate in force now (the stop row's after an emergency stop).
+  const Eigen::VectorXd& psiInForce() const;
   void feedParts(const Sample& row);
-  void abortParts(double t_s, const std::string& what);
-  void closeParts(bool ended);
+  /// An abort (divergence) told to the run's judge and to the parts in progress.
+  void abortJudges(double t_s, const std::string& what);
+  void closeSet(const Eigen::VectorXd& psi);
+  void closeParts(const Eigen::VectorXd& psi);
   void fillProtocolMetrics(RunMetrics& m) const;
 
   struct ProbeTag {};  // without a bound of its own (the probe of the first steps)

@@ -13,6 +13,10 @@ std::unique_ptr<Trajectory> runTrajectoryOver(const RunSettings& run,
                                               std::shared_ptr<const Trajectory> reference,
                                               double from_rad);
 
+/// The clinical limits a run's verdict applies: with start = approach the start-up is the
+/// approach (judged from its end, docs/model.md §9.2), else the profile's limits.startup_s.
+ClinicalLimits startupLimits(const Scenario& scenario);
+
 /// The protocol's problems in a scenario (paths under "protocol."), the run's length against
 /// the plan; sets *plan when the protocol expands.
 FieldProblems checkProtocolScenario(const Scenario& scenario,

@@ -10,13 +10,14 @@
 namespace kjosim {
 
 namespace {
-/// A Trajectory that shares the plan's reference (the run's trajectory owns its exercise).
+/// A Trajectory that shares another (a protocol's plan, or the exercise checkScenario built
+/// once): the run's trajectory owns its exercise.
 class SharedReference final : public Trajectory {
  public:
   explicit SharedReference(std::shared_ptr<const Trajectory> t) : t_(std::move(t)) {}
   Reference sample(double t_s) const override { return t_->sample(t_s); }
   double span_s() const override { return t_->span_s(); }
-  bool periodic() const override { return false; }
+  bool periodic() const override { return t_->periodic(); }
   void criticalTimes(double window_s, std::vector<double>& out) const override {
     t_->criticalTimes(window_s, out);
   }
@@ -53,12 +54,13 @@ void fitRunToProtocol(Scenario& sc) {
 
 FieldProblems checkProtocolScenario(const Scenario& sc, std::shared_ptr<const ProtocolPlan>* plan) {
   FieldProblems out;
-  for (auto p : checkProtocol(*sc.protocol, sc.profile)) {
+  ProtocolPlan expanded;
+  for (auto p : checkProtocol(*sc.protocol, sc.profile, &expanded)) {
     p.path = "protocol." + p.path;
     out.push_back(std::move(p));
   }
   if (!out.empty()) return out;
-  *plan = protocolPlanOf(sc);
+  *plan = std::make_shared<const ProtocolPlan>(std::move(expanded));
   if (sc.run.continuous) {
     out.push_back({"run.continuous", "a protocol run has the protocol's length", "true"});
   }
@@ -94,6 +96,12 @@ void Simulation::copyPartWindows() {
       sp.t_end_s = run_t(bp.sets[k].t_end_s);
     }
   }
+  // The last block that runs (a Stop session leaves the later ones with empty windows at the
+  // end, never opened): it and its last set hold every row to the end of the run.
+  last_block_ = static_cast<int>(parts_.size()) - 1;
+  while (last_block_ > 0 && !(parts_[static_cast<std::size_t>(last_block_)].whole.t_end_s >
+                              parts_[static_cast<std::size_t>(last_block_)].whole.t_begin_s))
+    --last_block_;
   if (block_run_) block_run_->t_end_s = parts_[static_cast<std::size_t>(block_)].whole.t_end_s;
   if (set_run_) {
     set_run_->t_end_s =
@@ -102,10 +110,8 @@ void Simulation::copyPartWindows() {
 }
 
 Simulation::PartRun Simulation::newPart(const PartMetrics& window) const {
-  ClinicalLimits limits = scenario_.profile.clinical;
-  const double startup_end_s =
-      scenario_.run.start == StartMode::Approach ? scenario_.run.approach_s : limits.startup_s;
-  limits.startup_s = std::max(startup_end_s, window.t_begin_s);
+  ClinicalLimits limits = startupLimits(scenario_);  // the run's start-up, or the part's start
+  limits.startup_s = std::max(limits.startup_s, window.t_begin_s);
   return PartRun{
       MetricsAccumulator(h_, scenario_.run.reach_tolerance, scenario_.run.reach_hold_s),
       VerdictJudge(limits, scenario_.profile.drive.i_max_A, h_,
@@ -113,8 +119,9 @@ Simulation::PartRun Simulation::newPart(const PartMetrics& window) const {
       window.t_begin_s, window.t_end_s};
 }
 
-RunMetrics Simulation::partMetrics(const PartRun& part, bool ended) const {
-  RunMetrics m = part.metrics.snapshot(part_psi_, std::nullopt);
+RunMetrics Simulation::partMetrics(const PartRun& part, const Eigen::VectorXd& psi,
+                                   bool ended) const {
+  RunMetrics m = part.metrics.snapshot(psi, std::nullopt);
   m.ts_bound_note = "n/a (a part of a protocol run)";
   m.verdict = part.judge.verdict(ended);
   return m;
@@ -122,79 +129,76 @@ RunMetrics Simulation::partMetrics(const PartRun& part, bool ended) const {
 
 void Simulation::feedParts(const Sample& row) {
   const double t = row.t_s;
-  const int blocks = static_cast<int>(parts_.size());
-  // The last block, and its last set, hold every row to the end of the run.
-  // The last block that runs (a Stop session leaves the later ones with empty windows at the
-  // end, never opened), and its last set, hold every row to the end of the run.
-  int last = blocks - 1;
-  while (last > 0 && !(parts_[static_cast<std::size_t>(last)].whole.t_end_s >
-                       parts_[static_cast<std::size_t>(last)].whole.t_begin_s))
-    --last;
-  auto lastBlock = [&] { return block_ == last; };
-  while (block_ < last && t >= parts_[static_cast<std::size_t>(block_ + 1)].whole.t_begin_s) {
-    closeParts(true);
-    ++block_;
+  const bool last_set_of_run = [&] {
+    return block_ == last_block_ &&
+           set_ + 1 == static_cast<int>(parts_[static_cast<std::size_t>(block_)].sets.size());
+  }();
+  // A part that ends here is judged with the estimate this row uses: the one the part left.
+  if (block_ < last_block_ && t >= parts_[static_cast<std::size_t>(block_ + 1)].whole.t_begin_s) {
+    closeParts(rowPsi(row));
+    while (block_ < last_block_ &&
+           t >= parts_[static_cast<std::size_t>(block_ + 1)].whole.t_begin_s)
+      ++block_;  // past blocks a skip emptied
     set_ = -1;
-    const PartMetrics& w = parts_[static_cast<std::size_t>(block_)].whole;
-    if (t < w.t_end_s || lastBlock()) block_run_.emplace(newPart(w));
+    block_run_.emplace(newPart(parts_[static_cast<std::size_t>(block_)].whole));
+  } else if (set_run_ && t >= set_run_->t_end_s && !last_set_of_run) {
+    closeSet(rowPsi(row));
   }
   if (!block_run_) return;
   auto& sets = parts_[static_cast<std::size_t>(block_)].sets;
   const int n_sets = static_cast<int>(sets.size());
-  if (set_run_ && t >= set_run_->t_end_s && !(lastBlock() && set_ == n_sets - 1)) {
-    sets[static_cast<std::size_t>(set_)].metrics = partMetrics(*set_run_, true);
-    sets[static_cast<std::size_t>(set_)].ran = true;
-    set_run_.reset();
-  }
-  while (set_ + 1 < n_sets && t >= sets[static_cast<std::size_t>(set_ + 1)].t_begin_s) {
+  while (!set_run_ && set_ + 1 < n_sets &&
+         t >= sets[static_cast<std::size_t>(set_ + 1)].t_begin_s) {
     ++set_;
     const PartMetrics& w = sets[static_cast<std::size_t>(set_)];
-    if (t < w.t_end_s || (lastBlock() && set_ == n_sets - 1)) {
+    if (t < w.t_end_s || (block_ == last_block_ && set_ == n_sets - 1))
       set_run_.emplace(newPart(w));
-      break;
-    }
   }
-  for (PartRun* part : {block_run_ ? &*block_run_ : nullptr, set_run_ ? &*set_run_ : nullptr}) {
+  for (PartRun* part : {&*block_run_, set_run_ ? &*set_run_ : nullptr}) {
     if (!part) continue;
     part->metrics.add(t, row.error_rad, row.surface_rad_s, row.current_A, row.saturated,
                       row.stop_contact);
     part->judge.add(t, row.theta_rad, row.error_rad, row.current_A, row.saturated,
                     row.stop_contact);
   }
-  part_psi_ = controller_->state().psi_hat;  // after this row's update: the next row's estimate
 }
 
-void Simulation::abortParts(double t_s, const std::string& what) {
+Eigen::VectorXd Simulation::rowPsi(const Sample& row) const {
+  const auto n = static_cast<Eigen::Index>(regressorSize());
+  return Eigen::Map<const Eigen::VectorXd>(row.psi.data(), n);
+}
+
+void Simulation::abortJudges(double t_s, const std::string& what) {
+  judge_.abort(t_s, what);
   if (block_run_) block_run_->judge.abort(t_s, what);
   if (set_run_) set_run_->judge.abort(t_s, what);
 }
 
-void Simulation::closeParts(bool ended) {
+void Simulation::closeSet(const Eigen::VectorXd& psi) {
+  PartMetrics& s = parts_[static_cast<std::size_t>(block_)].sets[static_cast<std::size_t>(set_)];
+  s.metrics = partMetrics(*set_run_, psi, true);
+  s.ran = true;
+  set_run_.reset();
+}
+
+void Simulation::closeParts(const Eigen::VectorXd& psi) {
   if (block_ < 0) return;
-  BlockMetrics& bm = parts_[static_cast<std::size_t>(block_)];
-  if (set_run_) {
-    bm.sets[static_cast<std::size_t>(set_)].metrics = partMetrics(*set_run_, ended);
-    bm.sets[static_cast<std::size_t>(set_)].ran = true;
-    set_run_.reset();
-  }
-  if (block_run_) {
-    bm.whole.metrics = partMetrics(*block_run_, ended);
-    bm.whole.ran = true;
-    block_run_.reset();
-  }
+  if (set_run_) closeSet(psi);
+  PartMetrics& whole = parts_[static_cast<std::size_t>(block_)].whole;
+  whole.metrics = partMetrics(*block_run_, psi, true);
+  whole.ran = true;
+  block_run_.reset();
 }
 
 void Simulation::fillProtocolMetrics(RunMetrics& m) const {
   const bool ended = fault_.has_value() || stopped_ || finished();
   m.blocks = parts_;
-  if (block_ >= 0) {
+  if (block_run_) {  // the parts in progress, so far
     BlockMetrics& bm = m.blocks[static_cast<std::size_t>(block_)];
-    if (block_run_) {
-      bm.whole.metrics = partMetrics(*block_run_, ended);
-      bm.whole.ran = true;
-    }
+    bm.whole.metrics = partMetrics(*block_run_, psiInForce(), ended);
+    bm.whole.ran = true;
     if (set_run_) {
-      bm.sets[static_cast<std::size_t>(set_)].metrics = partMetrics(*set_run_, ended);
+      bm.sets[static_cast<std::size_t>(set_)].metrics = partMetrics(*set_run_, psiInForce(), ended);
       bm.sets[static_cast<std::size_t>(set_)].ran = true;
     }
   }

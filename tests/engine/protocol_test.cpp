@@ -454,6 +454,24 @@ TEST_CASE("Places in words, clock text", "[protocol]") {
   CHECK_THAT(describePlace(plan, 3.0 + rest.t_begin_s + 0.5, 3.0),
              Contains("block 1 (CPM), rest after set 1"));
   CHECK_THAT(describePlace(plan, 3.0 + plan.duration_s() + 1.0, 3.0), Contains("after the end"));
+  // The open exercise (block 4) has a segment a rep: the second one is rep 2, in either set.
+  int lift_segments = 0;
+  for (const auto& s : plan.segments()) {
+    if (s.block != 3 || s.phase != ProtocolPhase::Exercise) continue;
+    CHECK(plan.locate(0.5 * (s.t_begin_s + s.t_end_s)).rep == lift_segments % 2);
+    ++lift_segments;
+  }
+  CHECK(lift_segments == 4);
+  // A move into a set, and the move out of one (into the rest after it) are told apart.
+  const auto& segs = plan.segments();
+  for (std::size_t i = 1; i + 1 < segs.size(); ++i) {
+    if (segs[i].phase != ProtocolPhase::Move) continue;
+    const ProtocolPlace m = plan.locate(0.5 * (segs[i].t_begin_s + segs[i].t_end_s));
+    CHECK(m.into_set == (segs[i + 1].phase == ProtocolPhase::Exercise));
+    if (segs[i + 1].phase == ProtocolPhase::Rest) {
+      CHECK_THAT(describePlace(plan, 3.0 + segs[i].t_begin_s + 0.01, 3.0), Contains("end of set"));
+    }
+  }
   const ProtocolPlace p = plan.locate(plan.blocks()[1].sets[1].t_end_s - 0.5);
   CHECK(p.block == 1);
   CHECK(p.block_left_s ==

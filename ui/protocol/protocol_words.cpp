@@ -9,12 +9,16 @@ namespace {
 QString text(const std::string& s) {
   return QString::fromStdString(s);
 }
-/// A rest or a move in words ("rest after set 2 of 3", "move into set 3 of 3"); "" in an exercise.
+/// A rest or a move in words ("rest after set 2 of 3", "move into set 3 of 3", "end of set 3 of
+/// 3": the move out of it, ProtocolPlace::into_set); "" in an exercise.
 QString betweenSetsWords(const ProtocolPlace& place, int n_sets) {
   if (place.phase == ProtocolPhase::Rest)
     return QString("rest after set %1 of %2").arg(place.set + 1).arg(n_sets);
-  if (place.phase == ProtocolPhase::Move)
-    return QString("move into set %1 of %2").arg(place.set + 1).arg(n_sets);
+  if (place.phase == ProtocolPhase::Move) {
+    return QString(place.into_set ? "move into set %1 of %2" : "end of set %1 of %2")
+        .arg(place.set + 1)
+        .arg(n_sets);
+  }
   return {};
 }
 QString blockName(const ProtocolBlock& b) {
