@@ -67,6 +67,9 @@ add_library(kjosim_ui STATIC
   widgets/typing_guard.h
   run/verdict_banner.h
   window/window_chrome.h
+  window/view_mode.h
+  window/guide_dialog.h
+  window/accessible_names.h
   widgets/worker_mailbox.h
   widgets/job_page.h
   run/change_marks.h
@@ -166,6 +169,9 @@ add_library(kjosim_ui STATIC
   widgets/typing_guard.cpp
   run/verdict_banner.cpp
   window/window_chrome.cpp
+  window/view_mode.cpp
+  window/guide_dialog.cpp
+  window/accessible_names.cpp
   widgets/worker_mailbox.cpp
   leg/leg_scene.cpp
   leg/leg_painter.cpp

@@ -14,6 +14,9 @@ set(KJOSIM_UI_THREAD_TEST_SOURCES
   protocol_bridge_test.cpp
 )
 add_executable(kjosim_ui_tests
+  view_mode_test.cpp
+  guide_test.cpp
+  accessibility_test.cpp
   ${KJOSIM_UI_THREAD_TEST_SOURCES}
   run_history_test.cpp
   live_chart_test.cpp
@@ -77,7 +80,8 @@ foreach(room sample_ring run_history live_chart channels engine_bridge profile_s
              scenario_model run_controller rehearse rehearse_runner study_results report
              tune_runner tune_panel long_session_ui device_preset_ui chart_legend
              worker_mailbox leg replay leg_panel identify identify_chain
-             identify_runner protocol_bridge protocol_tab protocol_timeline report_protocol)
+             identify_runner protocol_bridge protocol_tab protocol_timeline report_protocol
+             view_mode guide accessibility)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)

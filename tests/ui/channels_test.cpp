@@ -17,6 +17,7 @@
 #include "ui/run/charts_panel.h"
 #include "ui/run/run_history.h"
 #include "ui/window/main_window.h"
+#include "ui/window/view_mode.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -119,7 +120,10 @@ TEST_CASE("each chart carries its table row: title, axis unit, lines", "[channel
     CHECK(panel.legend(spec.id)->title() == spec.title);
     CHECK(chart->yAxis()->titleText() == spec.y.title);
     for (const TraceSpec& t : spec.traces) {
-      const QString unit = QString::fromUtf8(signalSpec(t.channel).display_unit);
+      // The effort chart draws the current in % of its limit (TraceSpec::percent_of_current_limit).
+      const QString unit = t.percent_of_current_limit
+                               ? QString("% of limit")
+                               : QString::fromUtf8(signalSpec(t.channel).display_unit);
       if (!unit.isEmpty()) CHECK(chart->yAxis()->titleText().contains("[" + unit + "]"));
     }
     // The time axis says seconds: in its title (bottom row) or in every label.
@@ -198,6 +202,7 @@ TEST_CASE("a row added to a chart table is one more chart of the panel", "[chann
 TEST_CASE("the human-torque chart shows a run's torque", "[channels]") {
   QTemporaryDir dir;
   MainWindow w(test::windowOptions(dir));
+  w.viewMode()->setView(ChartView::Engineering);  // the torque chart is an engineering chart
   w.resize(1024, 700);
   w.show();
   REQUIRE(QTest::qWaitForWindowExposed(&w));

@@ -189,6 +189,7 @@ TEST_CASE("at 1024x700 run-event labels never overlap each other or the approach
   panel.redraw(false);
   spin(50);
   for (int c = 0; c < panel.chartCount(); ++c) {
+    if (!panel.chartShown(panel.specAt(c).id)) continue;  // the clinical view's effort chart
     LiveChart* chart = panel.chartAt(c);
     const ChartEventMarkers& markers = panel.eventMarkers(panel.specAt(c).id);
     const QList<QRectF> labels = markers.labelRects();

@@ -38,6 +38,7 @@
 #include "ui/widgets/chart_legend.h"
 #include "ui/widgets/live_chart.h"
 #include "ui/window/main_window.h"
+#include "ui/window/view_mode.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -115,13 +116,20 @@ TEST_CASE("at 1024x700 no metric value, legend entry or compare cell is cut", "[
   }
   CHECK(w.metricsPanel()->width() <= viewport_w);
 
-  // Legends: every entry (swatch + name) is narrower than its legend, which wraps between them.
-  for (int c = 0; c < kChartCount; ++c) {
-    ChartLegend* legend = w.charts()->legend(static_cast<ChartId>(c));
-    INFO("chart " << c << ": " << legend->entries().join(" | ").toStdString());
-    REQUIRE_FALSE(legend->entries().isEmpty());
-    CHECK(legend->widestEntry_px() <= legend->contentsRect().width());
-    CHECK(legend->height() >= legend->heightForWidth(legend->width()));
+  // Legends: every entry (swatch + name) is narrower than its legend, which wraps between them,
+  // in both views (the compare tab showed the engineering one).
+  for (const ChartView view : {ChartView::Engineering, ChartView::Clinical}) {
+    w.viewMode()->setView(view);
+    spin(100);
+    for (int c = 0; c < kChartCount; ++c) {
+      if (!w.charts()->chartShown(static_cast<ChartId>(c))) continue;
+      ChartLegend* legend = w.charts()->legend(static_cast<ChartId>(c));
+      INFO("view " << int(view) << ", chart " << c << ": "
+                   << legend->entries().join(" | ").toStdString());
+      REQUIRE_FALSE(legend->entries().isEmpty());
+      CHECK(legend->widestEntry_px() <= legend->contentsRect().width());
+      CHECK(legend->height() >= legend->heightForWidth(legend->width()));
+    }
   }
   CHECK(w.charts()->legend(ChartId::Angle)->entries().contains("FFOASMC, sign"));
 

@@ -441,7 +441,7 @@ TEST_CASE("the keyboard shortcuts help lines keys and actions up in a table", "[
   help->trigger();  // modal: returns when the timer closed it
   // One row per shortcut, key and action in their own cells (tabs did not align them).
   CHECK(text.startsWith("<table"));
-  CHECK(text.count("<tr>") == 12);
+  CHECK(text.count("<tr>") == 15);
   CHECK(text.contains("<b>Ctrl+Z / Ctrl+Shift+Z</b></td><td>undo / redo a setup edit"));
   CHECK_FALSE(text.contains('\t'));
   CHECK(format != Qt::PlainText);

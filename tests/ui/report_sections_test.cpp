@@ -47,6 +47,7 @@
 #include "ui/widgets/labels.h"
 #include "ui/window/export_report.h"
 #include "ui/window/main_window.h"
+#include "ui/window/view_mode.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -442,6 +443,9 @@ TEST_CASE("a tuning applied in the Controller tab is in the window's report", "[
   MainWindow& w = s.window;
   REQUIRE(QTest::qWaitForWindowExposed(&w));
   w.setDuration_s(4.0);
+  // The engineering view shows the Controller tab (the clinical one reaches tuning through a
+  // verdict's suggestion).
+  w.viewMode()->setView(ChartView::Engineering);
   // Controller tab, "Tune for this patient…", a budget of 10 typed, the long session unticked.
   auto* tabs = w.findChild<QTabWidget*>("setupTabs");
   REQUIRE(tabs);

@@ -154,6 +154,8 @@ TEST_CASE("a gain typed during a run is applied once, when confirmed, marked and
     REQUIRE(m.events().back().label == "STOP");
     REQUIRE(m.events().back().t_s == t_stop);
     QGraphicsItem* stop_line = m.items().back();
+    // Where it is drawn is checked on the charts the view shows (hidden ones keep no geometry).
+    if (!w.charts()->chartShown(static_cast<ChartId>(c))) continue;
     REQUIRE(stop_line->isVisible());
     auto* x = qobject_cast<QValueAxis*>(chart->chart()->axes(Qt::Horizontal).front());
     REQUIRE(x->max() > t_stop + 0.03 * t_stop);  // the drop is not on the last pixel column

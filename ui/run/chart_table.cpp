@@ -28,14 +28,19 @@ std::vector<ChartSpec> buildCharts() {
                         .axis(utf8("θ [°]"), YFit::Fixed)
                         .line({kConst, 0.0, utf8("stops 0°, 120°"), palette::kGrey})
                         .line({kConst, 120.0, "", palette::kGrey})
-                        .at(0, 0);
+                        .at(0, 0)
+                        .clinicalAt(0, 0);
   fixedAxis(angle, -5.0, 125.0, 30.0);  // the 0-120 degree range of motion with a little air
   angle.names_comparisons = true;
 
   ChartSpec error = ChartSpec(ChartId::Error, utf8("Tracking error  e = θd − θ"))
                         .trace({Signal::Error, palette::kBlue})
                         .axis(utf8("e [°]"), YFit::Symmetric, 1.0)
-                        .at(0, 1);
+                        .tooltip(utf8("How far the knee is from where the exercise wants it, "
+                                      "in degrees: the desired angle\nθd minus the knee's angle "
+                                      "θ. Positive: the knee lags behind a bending movement."))
+                        .at(0, 1)
+                        .clinicalAt(0, 1);
   error.y.fit_after_startup = true;
 
   ChartSpec surface = ChartSpec(ChartId::Surface, "Combined error s (sliding surface)")
@@ -63,6 +68,21 @@ std::vector<ChartSpec> buildCharts() {
   estimates.y.title_extended = utf8("ψ̂ [A; ψ̂₁ A·s/rad; ψ̂₅ A·s²/rad]");
   estimates.readout_group = "estimates";  // no combining hat: it fell on a neighbour at 1024 px
 
+  // The clinical view's current: |i| as a share of the drive's limit, the clinical limits'
+  // own unit (max_current_percent), so "how hard the motor works" reads without knowing i_max.
+  ChartSpec effort =
+      ChartSpec(ChartId::Effort, "Motor effort")
+          .trace({Signal::Current, palette::kBlue, P::SolidLine, 1.5, true, true, "effort"})
+          .axis("effort [% of limit]", YFit::Fixed)
+          .line({kConst, 100.0, "motor limit 100 %", palette::kBlack, true})
+          .tooltip(utf8("How hard the motor works: its current as a share of the drive's limit "
+                        "(100 % = i_max).\nNear 100 % the motor has nothing left to correct "
+                        "with; long stretches there mean the\nexercise asks more than the "
+                        "device can give this patient."))
+          .at(-1, -1)
+          .clinicalAt(1, 0);
+  fixedAxis(effort, 0.0, 110.0, 25.0);
+
   return {
       angle,
       error,
@@ -89,6 +109,7 @@ std::vector<ChartSpec> buildCharts() {
                        .arg(utf8(signalSpec(Signal::HumanTorque).column),
                             utf8(signalSpec(Signal::ExternalTorque).column)))
           .at(2, 1),
+      effort,
   };
 }
 

@@ -18,7 +18,10 @@ namespace kjosim::ui {
 
 /// Names the charts of the default table (tests, PNG export). A row of a test-local table may
 /// use any id; ChartsPanel::chart(id) gives the first chart with it.
-enum class ChartId { Angle, Error, Surface, Current, Estimates, HumanTorque };
+enum class ChartId { Angle, Error, Surface, Current, Estimates, HumanTorque, Effort };
+
+/// The window's two views of a run (view_mode.h): which charts each shows, and where.
+enum class ChartView { Clinical, Engineering };
 
 /// One line of the main run.
 struct TraceSpec {
@@ -31,6 +34,10 @@ struct TraceSpec {
   /// once there is a comparison; with several (the estimates) colours name the traces and only
   /// the dash tells runs apart.
   bool compared = true;
+  /// Drawn as |value| in percent of the drive's current limit (the motor's effort, 100 % = the
+  /// limit i_max) instead of the value itself: the clinical view's effort chart.
+  bool percent_of_current_limit = false;
+  QString name = {};  // the legend's name; "": the channel's label (signals.h)
 };
 
 /// How the y scale follows the data.
@@ -77,7 +84,9 @@ struct ChartSpec {
   /// The cursor readout: "" prints each channel as symbol, value and unit; otherwise this
   /// prefix and then the values (the estimates, whose units differ and sit on the axis).
   QString readout_group;
-  int row = 0, column = 0;  // cell of the panel's grid
+  int row = 0, column = 0;  // cell of the panel's grid in the engineering view (-1: not shown)
+  /// Cell in the clinical view; -1: not shown there (the control-engineering charts).
+  int clinical_row = -1, clinical_column = -1;
 
   // Chainable setters, so that a row of the table is one expression.
   ChartSpec(ChartId chart_id, QString chart_title) : id(chart_id), title(std::move(chart_title)) {}
@@ -103,6 +112,16 @@ struct ChartSpec {
     row = grid_row;
     column = grid_column;
     return *this;
+  }
+  ChartSpec& clinicalAt(int grid_row, int grid_column) {
+    clinical_row = grid_row;
+    clinical_column = grid_column;
+    return *this;
+  }
+  /// The cell in `view` (row -1: the view does not show this chart).
+  std::pair<int, int> cell(ChartView view) const {
+    return view == ChartView::Clinical ? std::pair{clinical_row, clinical_column}
+                                       : std::pair{row, column};
   }
 };
 

@@ -170,8 +170,10 @@ void ChartsPanel::buildChart(Built& b) {
   std::vector<const TraceSpec*> compared;
   for (const TraceSpec& t : spec.traces) {
     const SignalSpec& ch = signalSpec(t.channel);
-    const int id = chart->addTrace(QString::fromUtf8(ch.label), t.color, t.style, t.width_px);
-    b.main_lines.push_back({id, t.channel, ch.regressor_column, t.color});
+    const QString name = t.name.isEmpty() ? QString::fromUtf8(ch.label) : t.name;
+    const int id = chart->addTrace(name, t.color, t.style, t.width_px);
+    b.main_lines.push_back(
+        {id, t.channel, ch.regressor_column, t.color, t.percent_of_current_limit});
     if (t.compared) compared.push_back(&t);
   }
   if (compared.size() == 1) {
@@ -196,7 +198,7 @@ void ChartsPanel::buildChart(Built& b) {
                          ? chart->addTrace("", palette::kVermillion, Qt::DashLine, 2.0,
                                            spec.names_comparisons, 0)
                          : chart->addTrace("", t->color, Qt::DashLine, 1.5, false, 0);
-      lines.push_back({id, t->channel, regressor_column, t->color});
+      lines.push_back({id, t->channel, regressor_column, t->color, t->percent_of_current_limit});
       chart->setTraceVisible(id, false);
     }
   }
@@ -235,18 +237,7 @@ void ChartsPanel::build(const std::vector<ChartSpec>& charts) {
   grid_ = new QGridLayout(grid_widget_);
   grid_->setContentsMargins(0, 0, 0, 0);
   grid_->setSpacing(4);
-  for (const Built& b : charts_) {
-    grid_->addWidget(b.frame, b.spec.row, b.spec.column);
-    grid_rows_ = std::max(grid_rows_, b.spec.row + 1);
-    grid_columns_ = std::max(grid_columns_, b.spec.column + 1);
-  }
-  for (int r = 0; r < grid_rows_; ++r) grid_->setRowStretch(r, 1);
-  for (int c = 0; c < grid_columns_; ++c) grid_->setColumnStretch(c, 1);
-  // One time axis for all: its title under the bottom row, the others say "5 s" (their title
-  // rows were cut off on a 700 px screen).
-  for (Built& b : charts_) {
-    if (b.spec.row < grid_rows_ - 1) b.chart->setCompactTimeAxis();
-  }
+  layoutGrid();
   applyCurrentLimit();
   setRegressorSize(4);
 }
@@ -294,13 +285,12 @@ void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
     }
     // The main run needs a name in the legend as soon as it is compared with something.
     if (b.renamed_trace >= 0) {
-      const Line* main = nullptr;
-      for (const Line& l : b.main_lines) {
-        if (l.trace == b.renamed_trace) main = &l;
+      QString own;  // the table's name of the line
+      for (const TraceSpec& t : b.spec.traces) {
+        if (t.compared)
+          own = t.name.isEmpty() ? QString::fromUtf8(signalSpec(t.channel).label) : t.name;
       }
-      b.chart->setTraceName(
-          b.renamed_trace,
-          overlays_.isEmpty() ? QString::fromUtf8(signalSpec(main->channel).label) : main_label_);
+      b.chart->setTraceName(b.renamed_trace, overlays_.isEmpty() ? own : main_label_);
     }
   }
   refreshLegends();
@@ -512,14 +502,18 @@ bool ChartsPanel::redraw(bool new_rows) {
         if (chart->tracePointCount(line.trace) > 0) chart->setTracePoints(line.trace, {});
         return;
       }
-      QList<QPointF>& pts = points[static_cast<std::size_t>(channelIndex(line.channel))];
+      QList<QPointF> pts = points[static_cast<std::size_t>(channelIndex(line.channel))];
+      if (line.percent) {
+        const double per_A = i_max_A_ > 0.0 ? 100.0 / i_max_A_ : 0.0;
+        for (QPointF& p : pts) p.setY(std::abs(p.y()) * per_A);  // a copy: the A chart shares them
+      }
       for (const QPointF& p : pts) {
         if (p.x() >= fit_from && p.x() <= x1) {
           lo = std::min(lo, p.y());
           hi = std::max(hi, p.y());
         }
       }
-      chart->setTracePoints(line.trace, pts);  // implicitly shared: no copy of the points
+      chart->setTracePoints(line.trace, std::move(pts));  // implicitly shared unless a percent
     };
     for (const Line& l : b.main_lines) feed(main_points, l, main_ && lineVisible(l));
     for (int o = 0; o < overlays_.size(); ++o) {
@@ -566,12 +560,16 @@ void ChartsPanel::showReadout(double t_s) {
   // Every channel the charts draw, in chart order: "θd 12.3°   θ 11.9°   ...   ψ̂ 0.1 0.2 ...".
   QString text = QString("t = %1 s").arg(fmt(v->t_s, 3));
   for (const Built& b : charts_) {
+    if (!shown(b)) continue;
     if (!b.spec.readout_group.isEmpty()) text += "   " + b.spec.readout_group;
     for (const Line& l : b.main_lines) {
       if (!lineVisible(l)) continue;
       const SignalSpec& ch = signalSpec(l.channel);
       const float value = x[static_cast<std::size_t>(channelIndex(l.channel))];
-      if (b.spec.readout_group.isEmpty()) {
+      if (l.percent) {
+        const double percent = i_max_A_ > 0.0 ? std::abs(value) * 100.0 / i_max_A_ : 0.0;
+        text += QString("   effort %1 %").arg(fmt(percent, 0));
+      } else if (b.spec.readout_group.isEmpty()) {
         text += "   " + QString::fromUtf8(ch.symbol) + " " + withUnit(ch, value);
       } else {
         text += " " + fmt(value, ch.decimals);

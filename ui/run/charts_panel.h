@@ -122,6 +122,14 @@ class ChartsPanel : public QWidget {
   const ChartSpec& specAt(int index) const { return charts_[static_cast<std::size_t>(index)].spec; }
   /// Shows the tab holding this chart when it shares its cell with the side widget.
   void showChart(ChartId id);
+  /// Which charts are shown, and where (ChartSpec::cell): the clinical view shows the knee
+  /// angle, the error and the motor's effort beside the live metrics; the engineering view the
+  /// table's six charts. The charts of the other view are hidden, not dropped: their series
+  /// stay filled, so a switch shows them at once.
+  void setChartView(ChartView view);
+  ChartView chartView() const { return chart_view_; }
+  /// The chart is in a cell of the current view (hidden charts keep their data).
+  bool chartShown(ChartId id) const;
   /// The shared cursor: a line at t on every chart and the readout of t; nullopt hides it. The
   /// leg view's replay moves it; hovering a chart moves it too (and emits cursorMoved()).
   void setCursorTime(std::optional<double> t_s);
@@ -145,6 +153,7 @@ class ChartsPanel : public QWidget {
     Signal channel;
     int regressor_column;  // -1, or the psi column (drawn only when the regressor has it)
     QColor color;          // the table's colour of the line
+    bool percent = false;  // drawn as |value| in % of i_max (TraceSpec::percent_of_current_limit)
   };
   /// One chart of the table and what was built from its row.
   struct Built {
@@ -174,7 +183,12 @@ class ChartsPanel : public QWidget {
   double dataEnd_s() const;
 
   void refreshLegends();
+  void layoutGrid();  // every chart and the side widget into the current view's cells
+  bool shown(const Built& b) const { return b.spec.cell(chart_view_).first >= 0; }
   std::vector<Built> charts_;
+  ChartView chart_view_ = ChartView::Engineering;
+  QWidget* side_ = nullptr;  // the side widget's scroll area (setSideWidget)
+  int shared_chart_ = -1;    // the chart under the side widget's tabs, or -1
   std::optional<double> stop_s_;
   std::optional<double> cursor_t_s_;
   // The side widget's tabs, when it shares a chart's cell (else all null).

@@ -12,6 +12,59 @@ constexpr double kRadToDeg = 57.295779513082320876798;
 QString fixed(double v, int decimals) {
   return QString::number(v, 'f', decimals);
 }
+
+/// A metric in the therapist's words: its name, and what it means for the patient.
+struct PlainWords {
+  const char* key;
+  const char* name;
+  const char* meaning;
+};
+constexpr PlainWords kPlainWords[] = {
+    {"rms_error", "Typical tracking error",
+     "How far, on average, the knee was from where the exercise wanted it. Small values: the "
+     "patient's knee follows the planned movement closely."},
+    {"rms_error_after_reach", "Typical error once locked on",
+     "The average distance from the planned movement once the controller has caught up with "
+     "the exercise: the steady quality of the movement the patient feels."},
+    {"max_error", "Largest tracking error",
+     "The furthest the knee was from the planned movement, the first moments included. A large "
+     "value early on is the device catching up; later it means the knee was pulled off course."},
+    {"reaching_time", "Time to lock on",
+     "How long after the start the controller needed to follow the exercise closely. Before it "
+     "the movement may feel less smooth."},
+    {"ts_bound", "Lock-on time the theory promises",
+     "An engineering check of the controller's theory; it says nothing directly about the "
+     "patient."},
+    {"peak_current", "Motor effort, peak (A)",
+     "How hard the motor had to work at its hardest moment. Near the drive's limit it has no "
+     "reserve left to correct a push or a spasm."},
+    {"peak_effort", "Motor effort, peak",
+     "How hard the motor had to work at its hardest moment, as a share of what the drive can "
+     "give. Near 100 % it has no reserve left to correct a push or a spasm."},
+    {"saturation_time", "Time at the motor's limit",
+     "How long the motor gave all it could. Then it cannot hold the planned movement: the knee "
+     "lags behind or is pushed off course."},
+    {"saturation_events", "Times the motor hit its limit",
+     "How often the motor ran out of reserve. Each time the patient may feel the device give "
+     "way for a moment."},
+    {"chattering", "Motor buzz (chattering)",
+     "The motor's current changes direction rapidly: the patient feels it as a buzz or "
+     "vibration in the orthosis. Low values feel smooth."},
+    {"current_sq", "Motor heating",
+     "How much the motor's windings warm up and the battery drains: matters for long sessions "
+     "and small devices, not for the movement."},
+    {"stop_time", "Time against an end stop",
+     "How long the knee was pressed against the device's full-extension (0°) or flexion (120°) "
+     "stop. Any time here is uncomfortable and worth avoiding."},
+};
+
+const PlainWords& plainWords(const QString& key) {
+  for (const PlainWords& w : kPlainWords) {
+    if (key == QLatin1String(w.key)) return w;
+  }
+  static const PlainWords none{"", "", ""};
+  return none;
+}
 }  // namespace
 
 QList<MetricRow> metricRows(const RunMetrics& m) {
@@ -62,6 +115,36 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
                m.current_sq_integral_A2s});
   rows.append({"stop_time", "Time at a mechanical stop", fixed(m.stop_contact_time_s, 3) + " s",
                "Time the knee touched the 0° or 120° stop", m.stop_contact_time_s});
+  for (MetricRow& row : rows) {
+    const PlainWords& words = plainWords(row.key);
+    row.plain = QString::fromUtf8(words.name);
+    row.meaning = QString::fromUtf8(words.meaning);
+  }
+  return rows;
+}
+
+QList<MetricRow> clinicalMetricRows(const RunMetrics& m, double i_max_A) {
+  const QList<MetricRow> all = metricRows(m);
+  auto take = [&all](const char* key) {
+    for (MetricRow row : all) {
+      if (row.key == key) {
+        row.help = row.meaning + "\n\n" + row.label + ": " + row.help;
+        row.label = row.plain;
+        return row;
+      }
+    }
+    return MetricRow{};
+  };
+  QList<MetricRow> rows{take("rms_error"), take("max_error")};
+  const PlainWords& effort = plainWords("peak_effort");
+  const double percent = i_max_A > 0.0 ? 100.0 * m.peak_current_A / i_max_A : 0.0;
+  rows.append({"peak_effort", QString::fromUtf8(effort.name),
+               i_max_A > 0.0 ? fixed(percent, 0) + " %" : QString::fromUtf8("—"),
+               QString::fromUtf8(effort.meaning) +
+                   QString("\n\nPeak |current| %1 A of the drive's %2 A limit.")
+                       .arg(fixed(m.peak_current_A, 2), fixed(i_max_A, 1)),
+               percent, true, QString::fromUtf8(effort.name), QString::fromUtf8(effort.meaning)});
+  rows << take("saturation_time") << take("chattering") << take("stop_time");
   return rows;
 }
 
@@ -128,24 +211,70 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   whole_head->setObjectName("unjudgedHeading");
   whole_head->setWordWrap(true);
   grid->addWidget(whole_head, r++, 0, 1, 2);
-  for (const MetricRow& row : metricRows(RunMetrics{})) {
+  engineering_widgets_ = {judged_head, judged_values_, whole_head};
+  // One label and value per row; `into` gets the value labels by key, `widgets` both.
+  auto addRow = [&](const MetricRow& row, QHash<QString, QLabel*>& into,
+                    std::vector<QWidget*>& widgets) {
     auto* label = new QLabel(row.label, this);
     label->setWordWrap(true);  // a narrow panel wraps the name, never cuts the value
-    label->setToolTip(row.help);
     auto* value = new QLabel(this);
     value->setObjectName("metricValue");
-    value->setToolTip(row.help);
     value->setTextInteractionFlags(Qt::TextSelectableByMouse);
     value->ensurePolished();
     value->setFixedSize(value_width_px, value->fontMetrics().height() + 2);
+    value->setAccessibleName(row.plain.isEmpty() ? row.label : row.plain);
     grid->addWidget(label, r, 0);
     grid->addWidget(value, r++, 1);
-    values_.insert(row.key, value);
-  }
+    into.insert(row.key, value);
+    tips_.insert(value, label);
+    widgets.push_back(label);
+    widgets.push_back(value);
+  };
+  for (const MetricRow& row : metricRows(RunMetrics{})) addRow(row, values_, engineering_widgets_);
+  // The clinical view's rows: the same values in the therapist's words (clinicalMetricRows).
+  auto* clinical_head = new QLabel("<b>This run</b> (start-up included)", this);
+  clinical_head->setObjectName("clinicalHeading");
+  grid->addWidget(clinical_head, r++, 0, 1, 2);
+  clinical_widgets_ = {clinical_head};
+  for (const MetricRow& row : clinicalMetricRows(RunMetrics{}, 0.0))
+    addRow(row, clinical_values_, clinical_widgets_);
+  setTips(metricRows(RunMetrics{}), values_);
+  setTips(clinicalMetricRows(RunMetrics{}, 0.0), clinical_values_);
   grid->setColumnStretch(0, 1);
   outer->addLayout(grid);
   outer->addStretch(1);
+  setChartView(ChartView::Engineering);
   clear("Ready");
+}
+
+void MetricsPanel::setTips(const QList<MetricRow>& rows, const QHash<QString, QLabel*>& values) {
+  for (const MetricRow& row : rows) {
+    QLabel* value = values.value(row.key);
+    if (!value) continue;
+    // The engineering rows say what they measure, then what it means for the patient; the
+    // clinical rows (clinicalMetricRows) carry the meaning first already.
+    const QString tip = row.help.startsWith(row.meaning) || row.meaning.isEmpty()
+                            ? row.help
+                            : row.help + "\n\nFor the patient: " + row.meaning;
+    if (value->toolTip() == tip) continue;  // the Ts bound's reason changes; the rest do not
+    value->setToolTip(tip);
+    tips_.value(value)->setToolTip(tip);
+    value->setAccessibleDescription(tip);
+  }
+}
+
+void MetricsPanel::setChartView(ChartView view) {
+  view_ = view;
+  const bool clinical = view == ChartView::Clinical;
+  for (QWidget* w : engineering_widgets_) w->setVisible(!clinical);
+  for (QWidget* w : clinical_widgets_) w->setVisible(clinical);
+  judged_label_->setVisible(!clinical);
+  judged_->setVisible(!clinical);
+}
+
+QString MetricsPanel::clinicalValue(const QString& key) const {
+  const QLabel* l = clinical_values_.value(key);
+  return l ? l->text() : QString();
 }
 
 MetricRow judgedFromRow(const Verdict& verdict) {
@@ -189,12 +318,16 @@ void MetricsPanel::showMetrics(const RunMetrics& metrics, double sim_time_s,
   judged_label_->setText(judged.label);
   judged_->setText(judged.value);
   judged_values_->setText(QString::fromStdString(metrics.verdict.summary));
-  for (const MetricRow& row : metricRows(metrics)) {
-    if (QLabel* l = values_.value(row.key)) {
-      l->setText(row.value);
-      if (l->toolTip() != row.help) l->setToolTip(row.help);  // the Ts bound's reason
-    }
+  const QList<MetricRow> rows = metricRows(metrics);
+  for (const MetricRow& row : rows) {
+    if (QLabel* l = values_.value(row.key)) l->setText(row.value);
   }
+  setTips(rows, values_);
+  const QList<MetricRow> clinical = clinicalMetricRows(metrics, i_max_A_);
+  for (const MetricRow& row : clinical) {
+    if (QLabel* l = clinical_values_.value(row.key)) l->setText(row.value);
+  }
+  setTips(clinical, clinical_values_);
 }
 
 void MetricsPanel::clear(const QString& status) {
@@ -205,6 +338,7 @@ void MetricsPanel::clear(const QString& status) {
   judged_->setText(QString::fromUtf8("—"));
   judged_values_->setText(QString::fromUtf8("—"));
   for (QLabel* l : values_) l->setText(QString::fromUtf8("—"));
+  for (QLabel* l : clinical_values_) l->setText(QString::fromUtf8("—"));
 }
 
 QString MetricsPanel::value(const QString& key) const {

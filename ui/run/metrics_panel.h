@@ -10,8 +10,10 @@
 #include <QString>
 #include <QWidget>
 #include <limits>
+#include <vector>
 
 #include "engine/run/metrics.h"
+#include "ui/run/chart_table.h"
 
 class QFontMetrics;
 class QLabel;
@@ -27,10 +29,16 @@ struct MetricRow {
   // comparable, e.g. the Ts bound, which is a promise, not a performance) and its direction.
   double number = std::numeric_limits<double>::quiet_NaN();
   bool lower_is_better = true;
+  QString plain = {};    // the therapist's name: "Motor buzz (chattering)"
+  QString meaning = {};  // what it means for the patient (the panel's tooltips add it to `help`)
 };
 
-/// The metrics as display rows, in a fixed order.
+/// The metrics as display rows, in a fixed order; every row has its plain name and meaning.
 QList<MetricRow> metricRows(const RunMetrics& metrics);
+/// The clinical view's rows: the errors in degrees, the motor's peak effort in % of the drive's
+/// limit i_max_A, the time at that limit, the buzz and the time against a stop, each named in
+/// plain words (MetricRow::plain) with what it means for the patient first in its tooltip.
+QList<MetricRow> clinicalMetricRows(const RunMetrics& metrics, double i_max_A);
 /// Where the verdict judges from (the one source: verdict.startup_end_s), as the metrics panel
 /// and the report print it: "Judged from (end of the approach)" / "Judged from (after
 /// start-up)", "3.000 s".
@@ -45,6 +53,14 @@ class MetricsPanel : public QWidget {
   void clear(const QString& status);
   /// Text shown for a metric key (tests compare it with a headless run).
   QString value(const QString& key) const;
+  /// The clinical view's text for a clinicalMetricRows() key ("peak_effort": "45 %").
+  QString clinicalValue(const QString& key) const;
+  /// The drive's current limit the clinical rows give the motor's effort against.
+  void setCurrentLimit_A(double i_max_A) { i_max_A_ = i_max_A; }
+  /// The clinical view shows clinicalMetricRows() (plain words); the engineering view what the
+  /// verdict judges and every metric of metricRows(). Both stay filled.
+  void setChartView(ChartView view);
+  ChartView chartView() const { return view_; }
   /// Only the simulated time (every frame: the same time as the tool bar's readout).
   void showTime(double sim_time_s);
   /// The "Simulated time" value shown ("3.210 s").
@@ -69,7 +85,13 @@ class MetricsPanel : public QWidget {
 
  private:
   void showStatus();
+  void setTips(const QList<MetricRow>& rows, const QHash<QString, QLabel*>& values);
   QLabel* status_ = nullptr;
+  ChartView view_ = ChartView::Engineering;
+  double i_max_A_ = 0.0;
+  std::vector<QWidget*> engineering_widgets_, clinical_widgets_;
+  QHash<QString, QLabel*> clinical_values_;
+  QHash<const QLabel*, QLabel*> tips_;  // value label -> its name label (same tooltip)
   QString status_words_;  // the run's state and controller ("Finished · FFOASMC, …")
   QString stale_note_;
   QLabel* time_ = nullptr;

@@ -179,9 +179,9 @@ int LiveChart::addTrace(const QString& name, const QColor& color, Qt::PenStyle s
   return static_cast<int>(traces_.size()) - 1;
 }
 
-void LiveChart::setCompactTimeAxis() {
-  x_axis_->setTitleVisible(false);
-  x_axis_->setLabelFormat("%.3g s");
+void LiveChart::setCompactTimeAxis(bool compact) {
+  x_axis_->setTitleVisible(!compact);
+  x_axis_->setLabelFormat(compact ? "%.3g s" : "%.3g");
 }
 
 void LiveChart::setTracePoints(int trace, QList<QPointF> points) {

@@ -56,6 +56,8 @@ class LiveChart : public QChartView {
   /// Colour and dash of a trace (its legend entry follows).
   void setTracePen(int trace, const QColor& color, Qt::PenStyle style);
   int tracePointCount(int trace) const;
+  /// The points a trace was last given (tests read what is drawn).
+  const QList<QPointF>& tracePoints(int trace) const { return traces_[trace].points; }
   /// A horizontal reference line (limits); kept spanning the x range.
   QLineSeries* addHorizontalLine(double y, const QString& name, const QColor& color,
                                  bool in_legend = true);
@@ -91,8 +93,8 @@ class LiveChart : public QChartView {
   int plotColumns() const;
   void setCursorTime(std::optional<double> t_s);
   /// Drops the "t [s]" title row and writes the unit into the time labels ("5 s") instead:
-  /// on a 700 px screen the title row of the upper charts was cut off.
-  void setCompactTimeAxis();
+  /// on a 700 px screen the title row of the upper charts was cut off. false: the title back.
+  void setCompactTimeAxis(bool compact = true);
 
   /// The y tick labels, bottom to top.
   QStringList yTickLabels() const { return y_cat_->categoriesLabels(); }

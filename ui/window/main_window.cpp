@@ -21,6 +21,7 @@
 
 #include "ui/identify/identify_entry.h"
 #include "ui/leg/leg_panel.h"
+#include "ui/protocol/protocol_panel.h"
 #include "ui/rehearse/rehearse_panel.h"
 #include "ui/run/long_session_notice.h"
 #include "ui/run/metrics_panel.h"
@@ -42,10 +43,13 @@
 #include "ui/tune/tuning_device_notice.h"
 #include "ui/widgets/notice_strip.h"
 #include "ui/widgets/typing_guard.h"
+#include "ui/window/accessible_names.h"
 #include "ui/window/export_report.h"
+#include "ui/window/guide_dialog.h"
 #include "ui/window/leg_tab.h"
 #include "ui/window/session_document.h"
 #include "ui/window/setup_files.h"
+#include "ui/window/view_mode.h"
 #include "ui/window/window_chrome.h"
 
 namespace kjosim::ui {
@@ -160,6 +164,20 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
       options_.dirs, this);
   files_->setConfirm(options_.confirm_close);
   connect(files_, &SetupFiles::message, this, &MainWindow::showStatus);
+  view_mode_ = new ViewModeSwitch({menuBar(), tabs_, charts_, metrics_panel_, {compare_panel_}},
+                                  options_.remember_settings, options_.save_settings, this);
+  describePanels({{profile_panel_, "patient"},
+                  {trajectory_panel_, "exercise"},
+                  {controller_panel_, "controller"},
+                  {compare_panel_, "compare"},
+                  {leg_panel_, "leg"},
+                  {rehearse, "rehearse"},
+                  {protocol_.panel, "protocol"},
+                  {charts_, "charts"},
+                  {metrics_panel_, "metrics"},
+                  {verdict_banner_, "verdict"},
+                  {tool_bar_, "run"}});
+  nameUnlabelledControls(this);
   buildMenus();
   statusBar()->showMessage("Pick a patient, shape the exercise, press Start (Space).");
 
@@ -293,7 +311,7 @@ void MainWindow::buildMenus() {
   edit->addAction(edit_history_->redoAction());
   QMenu* run = menuBar()->addMenu("&Run");
   for (QAction* a : {start_, pause_, step_, stop_, reset_}) run->addAction(a);
-  addViewAndHelpMenus({this, splitter_, tabs_, charts_, speed_});
+  addViewAndHelpMenus({this, splitter_, tabs_, charts_, speed_, view_mode_});
 }
 
 void MainWindow::onProblemsChanged() {
@@ -343,6 +361,7 @@ void MainWindow::beginRun(bool paused) {
   charts_->setMainHistory(&run_->history(), run_->mainLabel());
   charts_->setRegressorSize(run_->bridge().regressorSize());
   charts_->setCurrentLimit_A(sc.profile.drive.i_max_A);
+  metrics_panel_->setCurrentLimit_A(sc.profile.drive.i_max_A);
   charts_->setSurfaceMarkers(run_->bridge().tsBound_s(), std::nullopt);
   charts_->setApproach(sc.run.start == StartMode::Approach ? std::optional(sc.run.approach_s)
                                                            : std::nullopt);
@@ -494,6 +513,7 @@ bool MainWindow::showTab(const QString& name) {
   const int i = kTabNames.indexOf(name);
   if (i < 0) return false;
   const int kept = kept_tab_ >= 0 ? kept_tab_ : tabs_->currentIndex();
+  view_mode_->revealTab(i);
   tabs_->setCurrentIndex(i);
   kept_tab_ = kept;  // after the change, which clears it
   return true;

@@ -46,6 +46,7 @@ class RunToolBar;
 class SessionDocument;
 class TrajectoryPanel;
 class VerdictBanner;
+class ViewModeSwitch;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -131,6 +132,8 @@ class MainWindow : public QMainWindow {
   ControllerPanel* controllerPanel() const { return controller_panel_; }
   ComparePanel* comparePanel() const { return compare_panel_; }
   const ProtocolTab& protocolTab() const { return protocol_; }
+  /// The Clinical / Engineering view switch (view_mode.h).
+  ViewModeSwitch* viewMode() const { return view_mode_; }
   QAction* startAction() const { return start_; }
   QAction* pauseAction() const { return pause_; }
   QAction* stepAction() const { return step_; }
@@ -219,6 +222,7 @@ class MainWindow : public QMainWindow {
   EditHistory* edit_history_ = nullptr;
   SessionDocument* document_ = nullptr;
   ProtocolTab protocol_;
+  ViewModeSwitch* view_mode_ = nullptr;
 };
 
 /// Loads the bundled style sheet and resources; call once after the QApplication exists

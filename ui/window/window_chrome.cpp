@@ -17,6 +17,8 @@
 
 #include "ui/run/charts_panel.h"
 #include "ui/run/run_controls_text.h"
+#include "ui/window/guide_dialog.h"
+#include "ui/window/view_mode.h"
 
 static void initKjosimResources() {
   Q_INIT_RESOURCE(kjosim);  // outside any namespace, as Qt's macro requires
@@ -40,6 +42,11 @@ void installStyle() {
 void addViewAndHelpMenus(const WindowParts& p) {
   QMainWindow* w = p.window;
   QMenu* view = w->menuBar()->addMenu("&View");
+  ViewModeSwitch* views = p.views;
+  if (views) {
+    views->addActions(view);
+    view->addSeparator();
+  }
   ChartsPanel* charts = p.charts;
   view->addAction("Follow live", QKeySequence(Qt::Key_F), w,
                   [charts] { charts->setView(ChartsPanel::View::Follow); });
@@ -49,9 +56,14 @@ void addViewAndHelpMenus(const WindowParts& p) {
   QTabWidget* tabs = p.tabs;
   for (int i = 0; i < tabs->count(); ++i) {
     view->addAction(tabs->tabText(i).trimmed(), QKeySequence(Qt::ALT | (Qt::Key_1 + i)), w,
-                    [tabs, i] { tabs->setCurrentIndex(i); });
+                    [tabs, views, i] {
+                      if (views) views->revealTab(i);
+                      tabs->setCurrentIndex(i);
+                    });
   }
   QMenu* help = w->menuBar()->addMenu("&Help");
+  addGuideActions(help, w);
+  help->addSeparator();
   help->addAction("Keyboard shortcuts", w,
                   [w] { QMessageBox::information(w, "Keyboard shortcuts", shortcutHelpText()); });
   help->addAction("About KJO Sim", w, [w] {

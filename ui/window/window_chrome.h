@@ -19,6 +19,7 @@ class QWidget;
 namespace kjosim::ui {
 
 class ChartsPanel;
+class ViewModeSwitch;
 
 /// The widgets whose state is saved.
 struct WindowParts {
@@ -27,6 +28,7 @@ struct WindowParts {
   QTabWidget* tabs = nullptr;
   ChartsPanel* charts = nullptr;
   QComboBox* speed = nullptr;
+  ViewModeSwitch* views = nullptr;  // the View menu's Clinical / Engineering (menus only)
 };
 
 /// The settings file: $KJOSIM_USER_DIR/kjosim.conf when that variable is set (the folder a
@@ -36,7 +38,8 @@ QString settingsFilePath();
 /// The settings of settingsFilePath(), for the window state and the recent files.
 std::unique_ptr<QSettings> openSettings();
 
-/// View (Follow live F, Whole run W, Alt+1..4 for the tabs) and Help (shortcuts, about).
+/// View (Clinical Ctrl+1 / Engineering Ctrl+2, Follow live F, Whole run W, Alt+1..7 for the
+/// tabs: a tab the clinical view hides switches to Engineering) and Help (shortcuts, about).
 void addViewAndHelpMenus(const WindowParts& parts);
 /// Saves the window state; the speed and the tab saved are the given indexes (what the user
 /// chose, which may differ from what an option of this run shows).
