@@ -21,8 +21,8 @@ man::Option toMan(const QCommandLineOption& o) {
 }  // namespace
 
 std::vector<QCommandLineOption> GuiOptions::all() const {
-  return {profile,  trajectory, session, autostart, quit_after, quit_at_end, speed,   continuous,
-          duration, tab,        compare, report,    study,      tune_report, help_man};
+  return {profile,  trajectory, session, autostart, quit_after, quit_at_end, speed,    continuous,
+          duration, tab,        compare, report,    study,      tune_report, language, help_man};
 }
 
 void GuiOptions::addTo(QCommandLineParser& parser) {

@@ -46,6 +46,11 @@ struct GuiOptions {
       "With --report: add the tuning before/after of FILE (the tuned.report.json of kjosim-cli "
       "tune): gains, figures, every constraint.",
       "FILE"};
+  QCommandLineOption language{
+      "language",
+      "Language of the window and the report: en, de (or pseudo, the development locale); "
+      "overrides View > Language and the system locale.",
+      "CODE"};
   /// Prints kjosim(1) in roff and exits; hidden from --help (the build uses it).
   QCommandLineOption help_man = [] {
     QCommandLineOption o("help-man", "Print the manual page (roff) and exit.");

@@ -8,6 +8,8 @@
 //          [--compare CONTROLLER[:SWITCHING],...]
 //   kjosim --session S --report OUT.pdf [--compare ...] [--study DIR] [--tune-report FILE]
 //          (headless: app/report_command.h)
+//   both with [--language en|de|pseudo]: over the View > Language setting and the system locale
+//          (ui/widgets/language.h)
 //
 // --quit-after prints one JSON line on stdout before quitting (simulated time, redraw rate and
 // the run's metrics) so demos and scripted checks can drive the real application; with
@@ -19,6 +21,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QTimer>
 #include <cstdio>
@@ -34,7 +37,9 @@
 #include "report_command.h"
 #include "ui/run/compare.h"
 #include "ui/setup/profile_store.h"
+#include "ui/widgets/language.h"
 #include "ui/window/main_window.h"
+#include "ui/window/window_chrome.h"
 
 namespace {
 
@@ -132,6 +137,14 @@ int main(int argc, char** argv) {
                            &quit_at_end = opts.quit_at_end, &speed = opts.speed,
                            &continuous = opts.continuous, &duration = opts.duration,
                            &tab = opts.tab, &compare = opts.compare;
+  // The language first: the report and every widget take their words when they are made.
+  const QString language = kjosim::ui::chooseLanguage(
+      parser.value(opts.language),
+      kjosim::ui::openSettings()->value(kjosim::ui::kLanguageSettingKey).toString());
+  if (!kjosim::ui::installLanguage(language)) {
+    return fail("--language must be one of " + kjosim::ui::languageCodes() + " (got \"" + language +
+                "\")");
+  }
 
   if (parser.isSet(opts.report)) {
     // The report describes the session file as it is (its fingerprint is of its bytes): options

@@ -17,7 +17,7 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY "optional")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS OFF)
 if(TARGET kjosim)
-  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-dejavu-core")
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-dejavu-core, qt6-translations-l10n")
 endif()
 # Synopsis, then the extended description (each line of it starts with a space in the control
 # file; CPack adds that).

@@ -8,6 +8,7 @@ add_subdirectory(fuzz)
 if(KJOSIM_BUILD_GUI AND TARGET kjosim_ui)
   add_subdirectory(ui)
   add_subdirectory(app)
+  add_subdirectory(i18n)
 endif()
 
 # Every link of every Markdown file stays inside the repository and names a file that exists

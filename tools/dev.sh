@@ -42,6 +42,7 @@ export QT_RCC_SOURCE_DATE_OVERRIDE=1
 packages=(
   cmake make g++ pkg-config ccache
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev libgl-dev libxkbcommon-dev
+  qt6-l10n-tools qt6-translations-l10n
   libeigen3-dev nlohmann-json3-dev libcli11-dev catch2
   fonts-dejavu-core
   gnuplot-nox python3

@@ -15,6 +15,7 @@ add_library(kjosim_ui STATIC
   setup/field_form.h
   widgets/frame_meter.h
   widgets/labels.h
+  widgets/language.h
   widgets/live_chart.h
   window/main_window.h
   run/metrics_panel.h
@@ -111,6 +112,7 @@ add_library(kjosim_ui STATIC
   setup/field_form_builder.cpp
   widgets/frame_meter.cpp
   widgets/labels.cpp
+  widgets/language.cpp
   widgets/live_chart.cpp
   window/main_window.cpp
   window/main_window_exports.cpp
@@ -189,6 +191,7 @@ add_library(kjosim_ui STATIC
 )
 set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(kjosim_ui PUBLIC ${PROJECT_SOURCE_DIR})
+include(${PROJECT_SOURCE_DIR}/i18n/translations.cmake)
 find_package(Threads REQUIRED)
 target_link_libraries(kjosim_ui
   PUBLIC kjosim_engine Qt6::Widgets Qt6::Charts Threads::Threads

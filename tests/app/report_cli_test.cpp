@@ -323,3 +323,41 @@ TEST_CASE("kjosim --help lists --report", "[report_cli]") {
   REQUIRE(r.code == 0);
   CHECK(r.out.find("--report <OUT.pdf>") != std::string::npos);
 }
+
+namespace {
+
+/// kjosim --language LANGUAGE --report PDF of the default session.
+ProcessResult reportInLanguage(const std::string& language, const fs::path& pdf) {
+  const fs::path session = workDir() / ("default-" + language + ".json");
+  write(session, kDefaultSession);
+  return report("--language " + language + " --session '" + session.string() + "' --report '" +
+                pdf.string() + "'");
+}
+
+}  // namespace
+
+TEST_CASE("kjosim --language de --report writes the report in German, Seite n von m",
+          "[report_cli]") {
+  const fs::path pdf = workDir() / "german.pdf";
+  const ProcessResult r = reportInLanguage("de", pdf);
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const int n = pages(pdf);
+  for (int p = 1; p <= n; ++p) {
+    INFO("page " << p);
+    const std::string text = words(pdf, p);
+    CHECK(text.find("Seite " + std::to_string(p) + " von " + std::to_string(n)) !=
+          std::string::npos);
+    CHECK(text.find("Simulation — keine klinische Garantie") != std::string::npos);
+  }
+}
+
+TEST_CASE("kjosim --language refuses an unknown language, naming the ones there are",
+          "[report_cli]") {
+  const fs::path pdf = workDir() / "unknown-language.pdf";
+  const ProcessResult r = reportInLanguage("xx", pdf);
+  CHECK(r.code == 2);
+  CHECK(r.err.find("--language must be one of en, de, pseudo (got \"xx\")") != std::string::npos);
+  CHECK_FALSE(fs::exists(pdf));
+  CHECK(report("--help").out.find("--language <CODE>") != std::string::npos);
+}

@@ -59,6 +59,7 @@ add_executable(kjosim_ui_tests
   protocol_tab_test.cpp
   protocol_timeline_test.cpp
   report_protocol_test.cpp
+  language_test.cpp
 )
 # leg_panel_test reruns the GUI's pushed runs with the real kjosim-cli.
 add_dependencies(kjosim_ui_tests kjosim-cli)
@@ -77,7 +78,8 @@ foreach(room sample_ring run_history live_chart channels engine_bridge profile_s
              scenario_model run_controller rehearse rehearse_runner study_results report
              tune_runner tune_panel long_session_ui device_preset_ui chart_legend
              worker_mailbox leg replay leg_panel identify identify_chain
-             identify_runner protocol_bridge protocol_tab protocol_timeline report_protocol)
+             identify_runner protocol_bridge protocol_tab protocol_timeline report_protocol
+             language)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)
@@ -122,6 +124,15 @@ set_tests_properties(ui.main_window ui.engine_bridge ui.stress_bridge ui.stress_
                      ui.stop_keys ui.run_controls ui.verdict_ui ui.scenario_model ui.run_controller
                      ui.rehearse ui.long_session_ui ui.device_preset_ui
                      PROPERTIES RUN_SERIAL TRUE)
+
+# The layout tests again in German and in the pseudo locale (every text ~40 % longer): nothing
+# may be cut at 1024x700 in a longer language either (docs/gui.md, "Languages").
+foreach(language de pseudo)
+  add_test(NAME ui.layout_${language} COMMAND kjosim_ui_tests "[layout]")
+  set_tests_properties(ui.layout_${language} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles;KJOSIM_TEST_LANGUAGE=${language}"
+    TIMEOUT 180)
+endforeach()
 
 # The clinic report's rehearsal and tuning sections and File > Export report… (issue 15); needs
 # pdftotext and pdfimages (poppler-utils).

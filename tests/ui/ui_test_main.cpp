@@ -1,7 +1,8 @@
 // Catch2 main for the GUI tests: one QApplication (offscreen unless told otherwise), test-mode
 // standard paths and a temporary user profile folder (the GUI takes it from the engine's
 // defaultProfileDirs(), not from Qt's test mode) so nothing touches the user's real settings or
-// profiles.
+// profiles. KJOSIM_TEST_LANGUAGE=de (or pseudo) runs the tests in that language, as
+// `kjosim --language` would (the layout tests' German and pseudo runs).
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
@@ -9,6 +10,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
+#include "ui/widgets/language.h"
 #include "ui/window/main_window.h"
 
 int main(int argc, char** argv) {
@@ -23,5 +25,8 @@ int main(int argc, char** argv) {
   QCoreApplication::setOrganizationName("KJOSim");
   QCoreApplication::setApplicationName("kjosim-tests");
   kjosim::ui::installStyle();
+  if (const QString language = qEnvironmentVariable("KJOSIM_TEST_LANGUAGE"); !language.isEmpty()) {
+    if (!kjosim::ui::installLanguage(language)) return 2;
+  }
   return Catch::Session().run(argc, argv);
 }

@@ -91,7 +91,9 @@ QByteArray renderReport(const ReportInputs& inputs_in, QString* error, int* page
   ReportContent content(inputs);  // the widgets (charts, preview), built once for both passes
   const QString fingerprint = sessionFingerprint(inputs.session_json);
   ReportFooter footer;
-  footer.fingerprint = "Session fingerprint (SHA-256) " + shortFingerprint(fingerprint);
+  footer.fingerprint =
+      QCoreApplication::translate("kjosim::ui::ReportPainter", "Session fingerprint (SHA-256) %1")
+          .arg(shortFingerprint(fingerprint));
 
   // Pass 1 counts the pages, pass 2 draws them with "page n of m"; both on the same kind of
   // writer, so text metrics and page breaks are identical.

@@ -118,8 +118,12 @@ void ReportPainter::drawFooter() {
   painter_.setPen(QColor(80, 86, 94));
   const QFontMetricsF fm(f, &device_);
   const QRectF line(left(), top + mm(1.5), contentWidth(), fm.height());
-  const QString page = page_count_ > 0 ? QString("page %1 of %2").arg(page_).arg(page_count_)
-                                       : QString("page %1").arg(page_);
+  const QString page =
+      page_count_ > 0
+          ? QCoreApplication::translate("kjosim::ui::ReportPainter", "page %1 of %2")
+                .arg(page_)
+                .arg(page_count_)
+          : QCoreApplication::translate("kjosim::ui::ReportPainter", "page %1").arg(page_);
   painter_.drawText(line, Qt::AlignLeft | Qt::AlignVCenter, footer_.note);
   painter_.drawText(line, Qt::AlignRight | Qt::AlignVCenter, page);
   painter_.drawText(line.translated(0, fm.height() * 1.15), Qt::AlignLeft | Qt::AlignVCenter,

@@ -15,6 +15,7 @@
 // UI thread only (widgets are rendered).
 #pragma once
 
+#include <QCoreApplication>
 #include <QFont>
 #include <QPainter>
 #include <QString>
@@ -29,7 +30,8 @@ namespace kjosim::ui {
 
 /// What the footer of each page says (besides "page n of m").
 struct ReportFooter {
-  QString note = "Simulation \u2014 not a clinical guarantee";
+  QString note = QCoreApplication::translate("kjosim::ui::ReportPainter",
+                                             "Simulation \u2014 not a clinical guarantee");
   QString fingerprint;  // e.g. "session SHA-256 3f2a…9b1c"
 };
 

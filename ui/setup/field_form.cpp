@@ -31,10 +31,13 @@ bool parseNumber(QString text, double* out) {
 
 bool parseList(const QString& text, std::vector<double>* out) {
   out->clear();
-  const QStringList parts = text.split(QRegularExpression("[;,\\s]+"), Qt::SkipEmptyParts);
-  for (const QString& p : parts) {
+  // Where the comma is the locale's decimal point ("1,5; 2"), only ';' and spaces separate.
+  const bool decimal_comma = QLocale().decimalPoint() == QLatin1String(",");
+  const QStringList parts =
+      text.split(QRegularExpression(decimal_comma ? "[;\\s]+" : "[;,\\s]+"), Qt::SkipEmptyParts);
+  for (QString p : parts) {
     bool ok = false;
-    const double v = p.toDouble(&ok);
+    const double v = p.replace(',', '.').toDouble(&ok);
     if (!ok || !std::isfinite(v)) return false;
     out->push_back(v);
   }
@@ -64,7 +67,7 @@ class FieldForm::Writer final : public PathVisitor {
     for (const auto& r : rows) {
       if (!r.empty()) parts << num(r[0]);
     }
-    put(spec.key, parts.join(", "));
+    put(spec.key, parts.join(listSeparator()));
   }
 
  private:

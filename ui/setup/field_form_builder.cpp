@@ -99,7 +99,7 @@ class FieldForm::Builder final : public PathVisitor {
       for (const auto& row : rows) {
         if (!row.empty()) parts << num(row[0]);
       }
-      auto* e = lineEdit(r, parts.join(", "));
+      auto* e = lineEdit(r, parts.join(listSeparator()));
       e->setPlaceholderText("none");
     }
   }

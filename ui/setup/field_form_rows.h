@@ -7,6 +7,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QString>
 #include <QToolButton>
 #include <string>
@@ -20,8 +21,19 @@ namespace kjosim::ui {
 
 namespace field_form_detail {
 
+/// A number as the locale writes it (QLocale's default: the language's, docs/gui.md): the
+/// engine's shortest exact text, its decimal point the locale's ("1,5" in German).
 inline QString num(double v) {
-  return qs(formatNumber(v));
+  QString text = qs(formatNumber(v));
+  const QString point = QLocale().decimalPoint();
+  if (point != QLatin1String(".")) text.replace('.', point);
+  return text;
+}
+
+/// What separates a list's numbers: ", ", or "; " where the comma is the decimal point.
+inline QString listSeparator() {
+  return QLocale().decimalPoint() == QLatin1String(",") ? QStringLiteral("; ")
+                                                        : QStringLiteral(", ");
 }
 
 }  // namespace field_form_detail

@@ -1,7 +1,9 @@
 #include "ui/window/window_chrome.h"
 
+#include <QActionGroup>
 #include <QApplication>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFile>
 #include <QFont>
 #include <QGuiApplication>
@@ -17,6 +19,7 @@
 
 #include "ui/run/charts_panel.h"
 #include "ui/run/run_controls_text.h"
+#include "ui/widgets/language.h"
 
 static void initKjosimResources() {
   Q_INIT_RESOURCE(kjosim);  // outside any namespace, as Qt's macro requires
@@ -37,13 +40,44 @@ void installStyle() {
   qApp->setWindowIcon(QIcon(":/kjosim/icons/kjosim.png"));
 }
 
+namespace {
+
+struct Chrome {
+  Q_DECLARE_TR_FUNCTIONS(kjosim::ui::WindowChrome)
+};
+
+/// View > Language: the system's language or one chosen, kept in the settings; it applies at
+/// the next start (the widgets take their words when they are made).
+void addLanguageMenu(QMenu* view, QMainWindow* w) {
+  QMenu* menu = view->addMenu(Chrome::tr("&Language"));
+  auto* group = new QActionGroup(menu);
+  const QString current = openSettings()->value(kLanguageSettingKey).toString();
+  auto add = [&](const QString& text, const QString& code) {
+    QAction* a = menu->addAction(text);
+    a->setCheckable(true);
+    a->setChecked(code == current || (code.isEmpty() && !findLanguage(current)));
+    group->addAction(a);
+    QObject::connect(a, &QAction::triggered, w, [w, code] {
+      openSettings()->setValue(kLanguageSettingKey, code);
+      QMessageBox::information(w, Chrome::tr("Language"),
+                               Chrome::tr("The language changes when KJO Sim starts next."));
+    });
+  };
+  add(Chrome::tr("System default"), QString());
+  for (const LanguageInfo& l : languages()) {
+    if (!l.development_only) add(l.native_name, l.code);
+  }
+}
+
+}  // namespace
+
 void addViewAndHelpMenus(const WindowParts& p) {
   QMainWindow* w = p.window;
-  QMenu* view = w->menuBar()->addMenu("&View");
+  QMenu* view = w->menuBar()->addMenu(Chrome::tr("&View"));
   ChartsPanel* charts = p.charts;
-  view->addAction("Follow live", QKeySequence(Qt::Key_F), w,
+  view->addAction(Chrome::tr("Follow live"), QKeySequence(Qt::Key_F), w,
                   [charts] { charts->setView(ChartsPanel::View::Follow); });
-  view->addAction("Whole run", QKeySequence(Qt::Key_W), w,
+  view->addAction(Chrome::tr("Whole run"), QKeySequence(Qt::Key_W), w,
                   [charts] { charts->setView(ChartsPanel::View::Whole); });
   view->addSeparator();
   QTabWidget* tabs = p.tabs;
@@ -51,15 +85,19 @@ void addViewAndHelpMenus(const WindowParts& p) {
     view->addAction(tabs->tabText(i).trimmed(), QKeySequence(Qt::ALT | (Qt::Key_1 + i)), w,
                     [tabs, i] { tabs->setCurrentIndex(i); });
   }
-  QMenu* help = w->menuBar()->addMenu("&Help");
-  help->addAction("Keyboard shortcuts", w,
-                  [w] { QMessageBox::information(w, "Keyboard shortcuts", shortcutHelpText()); });
-  help->addAction("About KJO Sim", w, [w] {
-    QMessageBox::about(w, "About KJO Sim",
-                       "KJO Sim 0.1 — a simulator of a powered knee-joint orthosis with the "
-                       "fast finite-time fractional-order adaptive sliding-mode controller "
-                       "(Azizi et al., Mathematics 2023, 11(21), 4511).\n\nFor training and "
-                       "research; not a medical device.");
+  view->addSeparator();
+  addLanguageMenu(view, w);
+  QMenu* help = w->menuBar()->addMenu(Chrome::tr("&Help"));
+  help->addAction(Chrome::tr("Keyboard shortcuts"), w, [w] {
+    QMessageBox::information(w, Chrome::tr("Keyboard shortcuts"), shortcutHelpText());
+  });
+  help->addAction(Chrome::tr("About KJO Sim"), w, [w] {
+    QMessageBox::about(w, Chrome::tr("About KJO Sim"),
+                       Chrome::tr("KJO Sim 0.1 — a simulator of a powered knee-joint orthosis "
+                                  "with the fast finite-time fractional-order adaptive "
+                                  "sliding-mode controller (Azizi et al., Mathematics 2023, "
+                                  "11(21), 4511).\n\nFor training and research; not a medical "
+                                  "device."));
   });
 }
 
