@@ -2,6 +2,1061 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>kjosim::field</name>
+    <message>
+        <source>Adaptation gain, Gamma = gamma I: how fast the estimates move</source>
+        <translation>Adaptionsverstärkung, Gamma = gamma I: wie schnell sich die Schätzwerte ändern</translation>
+    </message>
+    <message>
+        <source>Bandwidth of the current loop, a first-order lag before the +-i_max clamp; 0 = ideal (the command appears at once)</source>
+        <translation>Bandbreite des Stromregelkreises, eine Verzögerung erster Ordnung vor der Begrenzung auf ±i_max; 0 = ideal (der Sollwert wirkt sofort)</translation>
+    </message>
+    <message>
+        <source>Body mass</source>
+        <translation>Körpermasse</translation>
+    </message>
+    <message>
+        <source>Boundary layer width of sat and tanh</source>
+        <translation>Breite der Grenzschicht von sat und tanh</translation>
+    </message>
+    <message>
+        <source>Centre of mass from the knee as a fraction of l3, k2</source>
+        <translation>Schwerpunkt ab dem Knie als Anteil von l3, k2</translation>
+    </message>
+    <message>
+        <source>Centre of mass from the knee as a fraction of the length (default 0.606)</source>
+        <translation>Schwerpunkt ab dem Knie als Anteil der Länge (Vorgabe 0,606)</translation>
+    </message>
+    <message>
+        <source>Computation delay: 1 = the command computed at t_n acts from t_(n+1) for one period; 0 = at once</source>
+        <translation>Rechenverzögerung: 1 = der bei t_n berechnete Sollwert wirkt ab t_(n+1) eine Periode lang; 0 = sofort</translation>
+    </message>
+    <message>
+        <source>Control period h (zero-order hold)</source>
+        <translation>Regelperiode h (Halteglied nullter Ordnung)</translation>
+    </message>
+    <message>
+        <source>Current limit of the drive</source>
+        <translation>Stromgrenze des Antriebs</translation>
+    </message>
+    <message>
+        <source>Cutoff of the first-order low-pass on the encoder&apos;s backward difference that estimates the velocity; 0 = the exact velocity</source>
+        <translation>Grenzfrequenz des Tiefpasses erster Ordnung auf der Rückwärtsdifferenz des Drehgebers, die die Geschwindigkeit schätzt; 0 = die exakte Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Damping of the mechanical stops</source>
+        <translation>Dämpfung der mechanischen Anschläge</translation>
+    </message>
+    <message>
+        <source>Derivative gain of PD + gravity comp.: joint torque per rad/s of error rate</source>
+        <translation>D-Verstärkung von PD + Schwerkraftkomp.: Gelenkmoment je rad/s Fehleränderung</translation>
+    </message>
+    <message>
+        <source>Direct values that replace the derived plant parameters</source>
+        <translation>Direkte Werte, die die abgeleiteten Streckenparameter ersetzen</translation>
+    </message>
+    <message>
+        <source>Exponent n of chi(t) = 1/(1 + t^n) in the pseudo-sign (paper Remark 1)</source>
+        <translation>Exponent n von chi(t) = 1/(1 + t^n) in der Pseudo-Signumfunktion (Paper, Bemerkung 1)</translation>
+    </message>
+    <message>
+        <source>FFOASMC  fractional (paper)</source>
+        <translation>FFOASMC  fraktional (Paper)</translation>
+    </message>
+    <message>
+        <source>Finite-time reaching gain (the paper gives none; our default 1)</source>
+        <translation>Verstärkung des Erreichens in endlicher Zeit (das Paper nennt keine; unsere Vorgabe 1)</translation>
+    </message>
+    <message>
+        <source>Floor of chi(t) in the pseudo-sign, chi = max(chi_min, 1/(1 + t^n)): keeps a boundary layer in long sessions (beyond the paper; 0 = the paper)</source>
+        <translation>Untergrenze von chi(t) in der Pseudo-Signumfunktion, chi = max(chi_min, 1/(1 + t^n)): hält in langen Sitzungen eine Grenzschicht (über das Paper hinaus; 0 = wie im Paper)</translation>
+    </message>
+    <message>
+        <source>Fractional order: u uses D^beta, the surface I^(1-beta); 1 = integer order</source>
+        <translation>Fraktionale Ordnung: u nutzt D^beta, die Gleitfläche I^(1-beta); 1 = ganzzahlige Ordnung</translation>
+    </message>
+    <message>
+        <source>Gravity torque amplitude tau_g</source>
+        <translation>Amplitude des Schwerkraftmoments tau_g</translation>
+    </message>
+    <message>
+        <source>How long |s| must stay below the tolerance</source>
+        <translation>Wie lange |s| unter der Toleranz bleiben muss</translation>
+    </message>
+    <message>
+        <source>ISMC  integer linear</source>
+        <translation>ISMC  ganzzahlig linear</translation>
+    </message>
+    <message>
+        <source>ITSMC  integer terminal</source>
+        <translation>ITSMC  ganzzahlig terminal</translation>
+    </message>
+    <message>
+        <source>ITSMC: |e| floor in k alpha |e|^(alpha-1) e&apos; (guards the singularity)</source>
+        <translation>ITSMC: Untergrenze von |e| in k alpha |e|^(alpha-1) e&apos; (schützt vor der Singularität)</translation>
+    </message>
+    <message>
+        <source>Inertia about the knee incl. the reflected motor inertia, Jeq_ex</source>
+        <translation>Trägheitsmoment um das Knie einschl. der reflektierten Motorträgheit, Jeq_ex</translation>
+    </message>
+    <message>
+        <source>Initial estimates: zero (the paper) or the profile&apos;s nominal values</source>
+        <translation>Anfangsschätzwerte: null (Paper) oder die Nennwerte des Profils</translation>
+    </message>
+    <message>
+        <source>Initial knee angle</source>
+        <translation>Anfänglicher Kniewinkel</translation>
+    </message>
+    <message>
+        <source>Initial knee velocity</source>
+        <translation>Anfängliche Kniewinkelgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Joint encoder resolution, counts per joint revolution (a motor encoder: its counts x the gear ratio); 0 = ideal, no quantisation</source>
+        <translation>Auflösung des Gelenk-Drehgebers, Schritte je Gelenkumdrehung (Motor-Drehgeber: seine Schritte × Übersetzung); 0 = ideal, keine Quantisierung</translation>
+    </message>
+    <message>
+        <source>Joint-side torque constant (motor constant x gear ratio x efficiency)</source>
+        <translation>Gelenkseitige Drehmomentkonstante (Motorkonstante × Übersetzung × Wirkungsgrad)</translation>
+    </message>
+    <message>
+        <source>Kd  derivative gain</source>
+        <translation>Kd  D-Verstärkung</translation>
+    </message>
+    <message>
+        <source>Knee angle at rest, seated in the device before it moves (shank hanging: 90); where a run with start = approach begins</source>
+        <translation>Kniewinkel in Ruhe, sitzend in der Orthese, bevor sie sich bewegt (Unterschenkel hängend: 90); hier beginnt ein Lauf mit Start = Anfahrt</translation>
+    </message>
+    <message>
+        <source>Kp  proportional gain</source>
+        <translation>Kp  P-Verstärkung</translation>
+    </message>
+    <message>
+        <source>Largest allowed knee acceleration of a trajectory</source>
+        <translation>Größte erlaubte Kniewinkelbeschleunigung einer Übung</translation>
+    </message>
+    <message>
+        <source>Largest allowed knee speed of a trajectory</source>
+        <translation>Größte erlaubte Kniewinkelgeschwindigkeit einer Übung</translation>
+    </message>
+    <message>
+        <source>Length of the lower part, l3</source>
+        <translation>Länge des Unterteils, l3</translation>
+    </message>
+    <message>
+        <source>Limits for this patient: what a trajectory may ask, and what a run is judged against (verdict)</source>
+        <translation>Grenzen für diesen Patienten: was eine Übung verlangen darf und woran ein Lauf gemessen wird (Bewertung)</translation>
+    </message>
+    <message>
+        <source>Linear reaching gain: pulls s to 0 at rate rho</source>
+        <translation>Lineare Annäherungsverstärkung: zieht s mit der Rate rho gegen 0</translation>
+    </message>
+    <message>
+        <source>Mass of the lower part, m3</source>
+        <translation>Masse des Unterteils, m3</translation>
+    </message>
+    <message>
+        <source>Measured knee-to-ankle length (default 0.246 x height)</source>
+        <translation>Gemessene Länge Knie bis Knöchel (Vorgabe 0,246 × Körpergröße)</translation>
+    </message>
+    <message>
+        <source>Measured shank + foot inertia about the knee (default m1 (0.735 l1)^2)</source>
+        <translation>Gemessenes Trägheitsmoment von Unterschenkel + Fuß um das Knie (Vorgabe m1 (0,735 l1)^2)</translation>
+    </message>
+    <message>
+        <source>Measured shank + foot mass (default 0.061 x body mass)</source>
+        <translation>Gemessene Masse von Unterschenkel + Fuß (Vorgabe 0,061 × Körpermasse)</translation>
+    </message>
+    <message>
+        <source>Mechanical stops and friction model</source>
+        <translation>Mechanische Anschläge und Reibungsmodell</translation>
+    </message>
+    <message>
+        <source>Name shown in the profile list</source>
+        <translation>Name in der Profilliste</translation>
+    </message>
+    <message>
+        <source>Name shown in the trajectory list</source>
+        <translation>Name in der Übungsliste</translation>
+    </message>
+    <message>
+        <source>Nominal normalised inertia M = J/km assumed by the controller</source>
+        <translation>Vom Regler angenommene normierte Nennträgheit M = J/km</translation>
+    </message>
+    <message>
+        <source>PD + gravity comp.  (commercial baseline)</source>
+        <translation>PD + Schwerkraftkomp.  (kommerzielle Referenz)</translation>
+    </message>
+    <message>
+        <source>Power of the error in g = sig(e)^alpha (&lt; 1: finite-time convergence)</source>
+        <translation>Potenz des Fehlers in g = sig(e)^alpha (&lt; 1: Konvergenz in endlicher Zeit)</translation>
+    </message>
+    <message>
+        <source>Power of the finite-time reaching term mu sig(s)^lambda</source>
+        <translation>Potenz des Annäherungsterms endlicher Zeit mu sig(s)^lambda</translation>
+    </message>
+    <message>
+        <source>Proportional gain of PD + gravity comp.: joint torque per rad of error</source>
+        <translation>P-Verstärkung von PD + Schwerkraftkomp.: Gelenkmoment je rad Fehler</translation>
+    </message>
+    <message>
+        <source>Pseudonymous patient id (never a real name)</source>
+        <translation>Pseudonyme Patienten-ID (nie ein echter Name)</translation>
+    </message>
+    <message>
+        <source>RK4 substeps of the plant per control period</source>
+        <translation>RK4-Teilschritte der Strecke je Regelperiode</translation>
+    </message>
+    <message>
+        <source>Relative error of the sum-of-exponentials kernel on [h, horizon]</source>
+        <translation>Relativer Fehler des Summe-von-Exponentialfunktionen-Kerns auf [h, Horizont]</translation>
+    </message>
+    <message>
+        <source>Run until stopped (GUI); the duration is then ignored</source>
+        <translation>Laufen bis zum Stoppen (Oberfläche); die Dauer gilt dann nicht</translation>
+    </message>
+    <message>
+        <source>STA  super-twisting (2nd-order sliding mode)</source>
+        <translation>STA  Super-Twisting (Sliding Mode 2. Ordnung)</translation>
+    </message>
+    <message>
+        <source>STA: gain of the continuous term k1 sig(s)^(1/2)</source>
+        <translation>STA: Verstärkung des stetigen Terms k1 sig(s)^(1/2)</translation>
+    </message>
+    <message>
+        <source>STA: gain of the integral v&apos; = k2 sgn(s); must exceed how fast the unmodelled current changes</source>
+        <translation>STA: Verstärkung des Integrals v&apos; = k2 sgn(s); muss größer sein als die Änderungsrate des nicht modellierten Stroms</translation>
+    </message>
+    <message>
+        <source>Seed of the angle noise (same seed, same run)</source>
+        <translation>Startwert des Winkelrauschens (gleicher Startwert, gleicher Lauf)</translation>
+    </message>
+    <message>
+        <source>Simulated time of a fixed run</source>
+        <translation>Simulierte Zeit eines Laufs fester Dauer</translation>
+    </message>
+    <message>
+        <source>Solid (Coulomb) friction of the knee, fsk</source>
+        <translation>Coulomb-Reibung des Kniegelenks, fsk</translation>
+    </message>
+    <message>
+        <source>Solid friction of the orthosis joint, fsex</source>
+        <translation>Coulomb-Reibung des Orthesengelenks, fsex</translation>
+    </message>
+    <message>
+        <source>Standard deviation of additive angle noise before the encoder; 0 = none</source>
+        <translation>Standardabweichung des additiven Winkelrauschens vor dem Drehgeber; 0 = keines</translation>
+    </message>
+    <message>
+        <source>Standing height</source>
+        <translation>Körpergröße (stehend)</translation>
+    </message>
+    <message>
+        <source>Start-up: the run is judged from this time on (the approach to the reference is not the exercise)</source>
+        <translation>Anlaufphase: der Lauf wird ab dieser Zeit bewertet (das Heranführen an die Sollbahn ist nicht die Übung)</translation>
+    </message>
+    <message>
+        <source>Stiffness of the mechanical stops at 0 and 120 deg</source>
+        <translation>Steifigkeit der mechanischen Anschläge bei 0 und 120°</translation>
+    </message>
+    <message>
+        <source>Surface gain: how hard the error term shapes the sliding surface</source>
+        <translation>Flächenverstärkung: wie stark der Fehlerterm die Gleitfläche formt</translation>
+    </message>
+    <message>
+        <source>Switching gain: robustness margin</source>
+        <translation>Schaltverstärkung: Robustheitsreserve</translation>
+    </message>
+    <message>
+        <source>The BLDC drive</source>
+        <translation>Der BLDC-Antrieb</translation>
+    </message>
+    <message>
+        <source>The joint sensor and velocity estimate the controller sees (all 0 = ideal)</source>
+        <translation>Gelenksensor und Geschwindigkeitsschätzung, die der Regler sieht (alle 0 = ideal)</translation>
+    </message>
+    <message>
+        <source>The lower (moving) part of the orthosis</source>
+        <translation>Das untere (bewegte) Teil der Orthese</translation>
+    </message>
+    <message>
+        <source>The patient (pseudonymous)</source>
+        <translation>Der Patient (pseudonym)</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s own knee torque, a disturbance</source>
+        <translation>Das eigene Kniemoment des Patienten, eine Störgröße</translation>
+    </message>
+    <message>
+        <source>Total inertia J</source>
+        <translation>Gesamtträgheitsmoment J</translation>
+    </message>
+    <message>
+        <source>Total solid friction A</source>
+        <translation>Gesamte Coulomb-Reibung A</translation>
+    </message>
+    <message>
+        <source>Total viscous damping B</source>
+        <translation>Gesamte viskose Dämpfung B</translation>
+    </message>
+    <message>
+        <source>Verdict: a value up to this far beyond its limit is &apos;caution&apos;, further is &apos;not OK&apos;</source>
+        <translation>Bewertung: ein Wert bis so weit über seiner Grenze ist „Vorsicht“, darüber „nicht OK“</translation>
+    </message>
+    <message>
+        <source>Verdict: largest allowed chattering (total variation of the current per second) after start-up</source>
+        <translation>Bewertung: größtes erlaubtes Rattern (Gesamtvariation des Stroms je Sekunde) nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>Verdict: largest allowed |motor current| after start-up, in % of i_max</source>
+        <translation>Bewertung: größter erlaubter |Motorstrom| nach der Anlaufphase, in % von i_max</translation>
+    </message>
+    <message>
+        <source>Verdict: largest allowed |tracking error| after start-up</source>
+        <translation>Bewertung: größter erlaubter |Nachführfehler| nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>Verdict: time allowed at a mechanical stop (0 or 120 deg) over the whole run</source>
+        <translation>Bewertung: erlaubte Zeit an einem mechanischen Anschlag (0 oder 120°) im ganzen Lauf</translation>
+    </message>
+    <message>
+        <source>Verdict: time allowed at the current limit (+-i_max) after start-up</source>
+        <translation>Bewertung: erlaubte Zeit an der Stromgrenze (±i_max) nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>Viscous damping of the knee, fvk</source>
+        <translation>Viskose Dämpfung des Kniegelenks, fvk</translation>
+    </message>
+    <message>
+        <source>Viscous damping of the orthosis joint, fvex</source>
+        <translation>Viskose Dämpfung des Orthesengelenks, fvex</translation>
+    </message>
+    <message>
+        <source>What the exercise is for</source>
+        <translation>Wozu die Übung dient</translation>
+    </message>
+    <message>
+        <source>Who this profile represents and where its numbers come from</source>
+        <translation>Wen dieses Profil darstellt und woher seine Zahlen stammen</translation>
+    </message>
+    <message>
+        <source>Width of tanh(w / width), the sgn(w) column of the regressor</source>
+        <translation>Breite von tanh(w / Breite), der sgn(w)-Spalte des Regressors</translation>
+    </message>
+    <message>
+        <source>Width of the regularised sign tanh(w / width) of Coulomb friction</source>
+        <translation>Breite der geglätteten Signumfunktion tanh(w / Breite) der Coulomb-Reibung</translation>
+    </message>
+    <message>
+        <source>constant: the patient&apos;s steady torque (+ flexes the knee)</source>
+        <translation>konstant: das gleichbleibende Moment des Patienten (+ beugt das Knie)</translation>
+    </message>
+    <message>
+        <source>continue (the paper: adapt also on a command the drive clipped) | freeze (beyond the paper: psi_hat held on every period with |f| &gt; i_max)</source>
+        <translation>continue (Paper: auch bei einem vom Antrieb begrenzten Sollwert adaptieren) | freeze (über das Paper hinaus: psi_hat in jeder Periode mit |f| &gt; i_max halten)</translation>
+    </message>
+    <message>
+        <source>csv: file with columns t_s and theta_deg or theta_rad</source>
+        <translation>csv: Datei mit den Spalten t_s und theta_deg oder theta_rad</translation>
+    </message>
+    <message>
+        <source>csv: inline samples [[t_s, angle_rad], ...] (instead of csv_file)</source>
+        <translation>csv: eingebettete Werte [[t_s, angle_rad], ...] (statt csv_file)</translation>
+    </message>
+    <message>
+        <source>fast (sum of exponentials, O(1) per step) | reference (full memory, O(n))</source>
+        <translation>fast (Summe von Exponentialfunktionen, O(1) je Schritt) | reference (volles Gedächtnis, O(n))</translation>
+    </message>
+    <message>
+        <source>ffoasmc (fractional, the paper&apos;s) | itsmc (integer terminal) | ismc (linear) | pd (PD with gravity compensation, no sliding mode) | sta (super-twisting, second-order sliding mode)</source>
+        <translation>ffoasmc (fraktional, der des Papers) | itsmc (ganzzahlig terminal) | ismc (linear) | pd (PD mit Schwerkraftkompensation, kein Sliding Mode) | sta (Super-Twisting, Sliding Mode zweiter Ordnung)</translation>
+    </message>
+    <message>
+        <source>k1  super-twisting gain</source>
+        <translation>k1  Super-Twisting-Verstärkung</translation>
+    </message>
+    <message>
+        <source>k2  super-twisting integral gain</source>
+        <translation>k2  Super-Twisting-Integralverstärkung</translation>
+    </message>
+    <message>
+        <source>motion: OpenSim .mot or .sto file (flexion = -knee angle)</source>
+        <translation>motion: OpenSim-Datei .mot oder .sto (Beugung = −Kniewinkel)</translation>
+    </message>
+    <message>
+        <source>motion: clip samples outside 0-120 deg instead of refusing the file</source>
+        <translation>motion: Werte außerhalb 0–120° abschneiden, statt die Datei abzulehnen</translation>
+    </message>
+    <message>
+        <source>motion: the knee column (knee_angle_r or knee_angle_l)</source>
+        <translation>motion: die Kniespalte (knee_angle_r oder knee_angle_l)</translation>
+    </message>
+    <message>
+        <source>none | constant | sinusoid (tremor) | spasm (pulses) | spasticity (velocity-dependent resistance)</source>
+        <translation>none | constant | sinusoid (Tremor) | spasm (Impulse) | spasticity (geschwindigkeitsabhängiger Widerstand)</translation>
+    </message>
+    <message>
+        <source>paper (4 columns) | extended (adds th_r&apos;&apos; to estimate M - Mbar; beyond the paper)</source>
+        <translation>paper (4 Spalten) | extended (fügt th_r&apos;&apos; hinzu, um M − Mbar zu schätzen; über das Paper hinaus)</translation>
+    </message>
+    <message>
+        <source>paper (theta0_deg, the exercise from t = 0) | approach (from the profile&apos;s rest angle, a minimum-jerk approach of approach_s to the exercise&apos;s first point)</source>
+        <translation>paper (theta0_deg, die Übung ab t = 0) | approach (vom Ruhewinkel des Profils eine ruckminimale Anfahrt von approach_s zum ersten Punkt der Übung)</translation>
+    </message>
+    <message>
+        <source>pseudo (paper Remark 1; becomes sign as chi(t) decays in long runs) | sign (chatters) | sat | tanh (boundary layers that stay, for long sessions)</source>
+        <translation>pseudo (Paper, Bemerkung 1; wird zu sign, wenn chi(t) in langen Läufen abklingt) | sign (rattert) | sat | tanh (bleibende Grenzschichten, für lange Sitzungen)</translation>
+    </message>
+    <message>
+        <source>ramp_hold: angle to hold</source>
+        <translation>ramp_hold: zu haltender Winkel</translation>
+    </message>
+    <message>
+        <source>ramp_hold: duration of each ramp</source>
+        <translation>ramp_hold: Dauer jeder Rampe</translation>
+    </message>
+    <message>
+        <source>ramp_hold: number of cycles, 0 = for ever</source>
+        <translation>ramp_hold: Anzahl der Zyklen, 0 = endlos</translation>
+    </message>
+    <message>
+        <source>ramp_hold: resting angle</source>
+        <translation>ramp_hold: Ruhewinkel</translation>
+    </message>
+    <message>
+        <source>ramp_hold: time held at the target</source>
+        <translation>ramp_hold: Haltezeit am Ziel</translation>
+    </message>
+    <message>
+        <source>ramp_hold: time resting at the start</source>
+        <translation>ramp_hold: Pause am Anfang</translation>
+    </message>
+    <message>
+        <source>sinusoid | waypoints (minimum-jerk) | ramp_hold | csv | motion (an OpenSim motion file&apos;s knee column)</source>
+        <translation>sinusoid | waypoints (ruckminimal) | ramp_hold | csv | motion (die Kniespalte einer OpenSim-Bewegungsdatei)</translation>
+    </message>
+    <message>
+        <source>sinusoid: amplitude</source>
+        <translation>sinusoid: Amplitude</translation>
+    </message>
+    <message>
+        <source>sinusoid: frequency</source>
+        <translation>sinusoid: Frequenz</translation>
+    </message>
+    <message>
+        <source>sinusoid: frequency (pathological tremor is 3-12 Hz)</source>
+        <translation>sinusoid: Frequenz (pathologischer Tremor: 3–12 Hz)</translation>
+    </message>
+    <message>
+        <source>sinusoid: mean knee angle</source>
+        <translation>sinusoid: mittlerer Kniewinkel</translation>
+    </message>
+    <message>
+        <source>sinusoid: phase at t = 0</source>
+        <translation>sinusoid: Phase bei t = 0</translation>
+    </message>
+    <message>
+        <source>sinusoid: torque amplitude</source>
+        <translation>sinusoid: Momentamplitude</translation>
+    </message>
+    <message>
+        <source>spasm: duration of one sin^2 pulse</source>
+        <translation>spasm: Dauer eines sin²-Impulses</translation>
+    </message>
+    <message>
+        <source>spasm: mean rate of random onsets when none are listed</source>
+        <translation>spasm: mittlere Rate zufälliger Einsätze, wenn keine angegeben sind</translation>
+    </message>
+    <message>
+        <source>spasm: onset times [[t1], [t2], ...]; empty = random onsets at spasm_rate_per_min</source>
+        <translation>spasm: Einsatzzeiten [[t1], [t2], ...]; leer = zufällige Einsätze mit spasm_rate_per_min</translation>
+    </message>
+    <message>
+        <source>spasm: peak torque (+ flexor, - extensor spasm)</source>
+        <translation>spasm: Spitzenmoment (+ Beuger-, − Streckerspasmus)</translation>
+    </message>
+    <message>
+        <source>spasm: seed of the random onsets (same seed, same run)</source>
+        <translation>spasm: Startwert der zufälligen Einsätze (gleicher Startwert, gleicher Lauf)</translation>
+    </message>
+    <message>
+        <source>spasticity: knee speed at which the resistance starts, v_th</source>
+        <translation>spasticity: Kniewinkelgeschwindigkeit, ab der der Widerstand beginnt, v_th</translation>
+    </message>
+    <message>
+        <source>spasticity: resistance per rad/s above the threshold, K_sp</source>
+        <translation>spasticity: Widerstand je rad/s über der Schwelle, K_sp</translation>
+    </message>
+    <message>
+        <source>start = approach: duration of the approach (part of duration_s; the exercise starts after it)</source>
+        <translation>Start = Anfahrt: Dauer der Anfahrt (Teil von duration_s; die Übung beginnt danach)</translation>
+    </message>
+    <message>
+        <source>waypoints: [[t_s, angle_deg], ...], first t = 0, strictly increasing</source>
+        <translation>waypoints: [[t_s, angle_deg], ...], erstes t = 0, streng steigend</translation>
+    </message>
+    <message>
+        <source>waypoints: restart after the last point (last angle = first)</source>
+        <translation>waypoints: nach dem letzten Punkt neu beginnen (letzter Winkel = erster)</translation>
+    </message>
+    <message>
+        <source>|s| below which the surface counts as reached</source>
+        <translation>|s|, unter dem die Gleitfläche als erreicht gilt</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Profile name</source>
+        <translation>Profilname</translation>
+    </message>
+    <message>
+        <source>Exercise name</source>
+        <translation>Name der Übung</translation>
+    </message>
+    <message>
+        <source>Exercise type</source>
+        <translation>Art der Übung</translation>
+    </message>
+    <message>
+        <source>Patient ID</source>
+        <translation>Patienten-ID</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Körpergröße</translation>
+    </message>
+    <message>
+        <source>Shank + foot mass m₁</source>
+        <translation>Masse Unterschenkel + Fuß m₁</translation>
+    </message>
+    <message>
+        <source>Shank length l₁</source>
+        <translation>Unterschenkellänge l₁</translation>
+    </message>
+    <message>
+        <source>Shank centre of mass k₁</source>
+        <translation>Schwerpunkt Unterschenkel k₁</translation>
+    </message>
+    <message>
+        <source>Shank inertia Jk</source>
+        <translation>Trägheit Unterschenkel Jk</translation>
+    </message>
+    <message>
+        <source>Knee viscous friction fvk</source>
+        <translation>Viskose Reibung Knie fvk</translation>
+    </message>
+    <message>
+        <source>Knee solid friction fsk</source>
+        <translation>Coulomb-Reibung Knie fsk</translation>
+    </message>
+    <message>
+        <source>Lower-part mass m₃</source>
+        <translation>Masse Unterteil m₃</translation>
+    </message>
+    <message>
+        <source>Lower-part length l₃</source>
+        <translation>Länge Unterteil l₃</translation>
+    </message>
+    <message>
+        <source>Centre of mass k₂</source>
+        <translation>Schwerpunkt k₂</translation>
+    </message>
+    <message>
+        <source>Inertia Jeq_ex</source>
+        <translation>Trägheit Jeq_ex</translation>
+    </message>
+    <message>
+        <source>Viscous friction fvex</source>
+        <translation>Viskose Reibung fvex</translation>
+    </message>
+    <message>
+        <source>Solid friction fsex</source>
+        <translation>Coulomb-Reibung fsex</translation>
+    </message>
+    <message>
+        <source>Torque constant km</source>
+        <translation>Drehmomentkonstante km</translation>
+    </message>
+    <message>
+        <source>Current limit i_max</source>
+        <translation>Stromgrenze i_max</translation>
+    </message>
+    <message>
+        <source>Current-loop bandwidth</source>
+        <translation>Bandbreite Stromregelung</translation>
+    </message>
+    <message>
+        <source>Encoder resolution</source>
+        <translation>Drehgeber-Auflösung</translation>
+    </message>
+    <message>
+        <source>Angle noise (std. dev.)</source>
+        <translation>Winkelrauschen (Std.-Abw.)</translation>
+    </message>
+    <message>
+        <source>Noise seed</source>
+        <translation>Startwert Rauschen</translation>
+    </message>
+    <message>
+        <source>Velocity filter cutoff</source>
+        <translation>Grenzfrequenz Geschwindigkeitsfilter</translation>
+    </message>
+    <message>
+        <source>Computation delay (periods)</source>
+        <translation>Rechenverzögerung (Perioden)</translation>
+    </message>
+    <message>
+        <source>Total viscous friction B</source>
+        <translation>Gesamte viskose Reibung B</translation>
+    </message>
+    <message>
+        <source>Gravity torque τg</source>
+        <translation>Schwerkraftmoment τg</translation>
+    </message>
+    <message>
+        <source>Patient torque τk</source>
+        <translation>Patientenmoment τk</translation>
+    </message>
+    <message>
+        <source>Constant torque</source>
+        <translation>Konstantes Moment</translation>
+    </message>
+    <message>
+        <source>Tremor amplitude</source>
+        <translation>Tremor-Amplitude</translation>
+    </message>
+    <message>
+        <source>Tremor frequency</source>
+        <translation>Tremor-Frequenz</translation>
+    </message>
+    <message>
+        <source>Tremor phase</source>
+        <translation>Tremor-Phase</translation>
+    </message>
+    <message>
+        <source>Spasm onsets</source>
+        <translation>Spasmus-Einsätze</translation>
+    </message>
+    <message>
+        <source>Spasm peak torque</source>
+        <translation>Spasmus-Spitzenmoment</translation>
+    </message>
+    <message>
+        <source>Spasm duration</source>
+        <translation>Spasmus-Dauer</translation>
+    </message>
+    <message>
+        <source>Random spasm rate</source>
+        <translation>Rate zufälliger Spasmen</translation>
+    </message>
+    <message>
+        <source>Random seed</source>
+        <translation>Zufallsstartwert</translation>
+    </message>
+    <message>
+        <source>Spastic resistance K_sp</source>
+        <translation>Spastischer Widerstand K_sp</translation>
+    </message>
+    <message>
+        <source>Spastic threshold v_th</source>
+        <translation>Spastik-Schwelle v_th</translation>
+    </message>
+    <message>
+        <source>Rest angle (seated, device off)</source>
+        <translation>Ruhewinkel (sitzend, Orthese aus)</translation>
+    </message>
+    <message>
+        <source>Max. exercise speed</source>
+        <translation>Max. Übungsgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Max. exercise acceleration</source>
+        <translation>Max. Übungsbeschleunigung</translation>
+    </message>
+    <message>
+        <source>Start-up (not judged)</source>
+        <translation>Anlaufphase (nicht bewertet)</translation>
+    </message>
+    <message>
+        <source>Block name</source>
+        <translation>Name des Blocks</translation>
+    </message>
+    <message>
+        <source>Sets</source>
+        <translation>Sätze</translation>
+    </message>
+    <message>
+        <source>Reps a set</source>
+        <translation>Wiederholungen je Satz</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>At rest</source>
+        <translation>In der Pause</translation>
+    </message>
+    <message>
+        <source>Speed set 1</source>
+        <translation>Tempo Satz 1</translation>
+    </message>
+    <message>
+        <source>Speed last</source>
+        <translation>Tempo letzter Satz</translation>
+    </message>
+    <message>
+        <source>Range step</source>
+        <translation>Schritt Bewegungsumfang</translation>
+    </message>
+    <message>
+        <source>Range limit</source>
+        <translation>Grenze Bewegungsumfang</translation>
+    </message>
+    <message>
+        <source>Verdict: max. tracking error</source>
+        <translation>Bewertung: max. Nachführfehler</translation>
+    </message>
+    <message>
+        <source>Verdict: max. current (% of i_max)</source>
+        <translation>Bewertung: max. Motorstrom (% von i_max)</translation>
+    </message>
+    <message>
+        <source>Verdict: time at the current limit</source>
+        <translation>Bewertung: Zeit an der Stromgrenze</translation>
+    </message>
+    <message>
+        <source>Verdict: max. chattering</source>
+        <translation>Bewertung: max. Rattern</translation>
+    </message>
+    <message>
+        <source>Verdict: time at a stop</source>
+        <translation>Bewertung: Zeit am Anschlag</translation>
+    </message>
+    <message>
+        <source>Verdict: caution margin</source>
+        <translation>Bewertung: Vorsichtsspanne</translation>
+    </message>
+    <message>
+        <source>Stop stiffness</source>
+        <translation>Anschlagsteifigkeit</translation>
+    </message>
+    <message>
+        <source>Stop damping</source>
+        <translation>Anschlagdämpfung</translation>
+    </message>
+    <message>
+        <source>Friction sign smoothing</source>
+        <translation>Glättung des Reibungsvorzeichens</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>ρ  linear reaching gain</source>
+        <translation>ρ  lineare Annäherungsverstärkung</translation>
+    </message>
+    <message>
+        <source>k  surface gain</source>
+        <translation>k  Flächenverstärkung</translation>
+    </message>
+    <message>
+        <source>α  error power</source>
+        <translation>α  Fehlerexponent</translation>
+    </message>
+    <message>
+        <source>Nominal inertia M̄</source>
+        <translation>Nennträgheit M̄</translation>
+    </message>
+    <message>
+        <source>λ  reaching power</source>
+        <translation>λ  Annäherungsexponent</translation>
+    </message>
+    <message>
+        <source>β  fractional order</source>
+        <translation>β  fraktionale Ordnung</translation>
+    </message>
+    <message>
+        <source>η  switching gain</source>
+        <translation>η  Schaltverstärkung</translation>
+    </message>
+    <message>
+        <source>μ  finite-time gain</source>
+        <translation>μ  Endliche-Zeit-Verstärkung</translation>
+    </message>
+    <message>
+        <source>γ  adaptation gain (Γ = γI)</source>
+        <translation>γ  Adaptionsverstärkung (Γ = γI)</translation>
+    </message>
+    <message>
+        <source>n  of χ(t) = 1/(1+tⁿ)</source>
+        <translation>n  von χ(t) = 1/(1+tⁿ)</translation>
+    </message>
+    <message>
+        <source>χ floor  (beyond the paper)</source>
+        <translation>χ-Untergrenze  (über das Paper hinaus)</translation>
+    </message>
+    <message>
+        <source>Switching function</source>
+        <translation>Schaltfunktion</translation>
+    </message>
+    <message>
+        <source>φ  boundary layer</source>
+        <translation>φ  Grenzschicht</translation>
+    </message>
+    <message>
+        <source>What the controller learns</source>
+        <translation>Was der Regler lernt</translation>
+    </message>
+    <message>
+        <source>Starting estimates</source>
+        <translation>Anfangsschätzwerte</translation>
+    </message>
+    <message>
+        <source>Adaptation while saturated</source>
+        <translation>Adaption bei Begrenzung</translation>
+    </message>
+    <message>
+        <source>ITSMC |e| floor</source>
+        <translation>ITSMC |e|-Untergrenze</translation>
+    </message>
+    <message>
+        <source>sgn(θ̇) smoothing</source>
+        <translation>Glättung von sgn(θ̇)</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>Run until stopped</source>
+        <translation>Laufen bis zum Stoppen</translation>
+    </message>
+    <message>
+        <source>Control period h</source>
+        <translation>Regelperiode h</translation>
+    </message>
+    <message>
+        <source>RK4 substeps per period</source>
+        <translation>RK4-Teilschritte je Periode</translation>
+    </message>
+    <message>
+        <source>Initial angle θ(0)</source>
+        <translation>Anfangswinkel θ(0)</translation>
+    </message>
+    <message>
+        <source>Initial velocity θ̇(0)</source>
+        <translation>Anfangsgeschwindigkeit θ̇(0)</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Approach duration</source>
+        <translation>Dauer der Anfahrt</translation>
+    </message>
+    <message>
+        <source>Fractional operator</source>
+        <translation>Fraktionaler Operator</translation>
+    </message>
+    <message>
+        <source>Fractional memory accuracy</source>
+        <translation>Genauigkeit des fraktionalen Gedächtnisses</translation>
+    </message>
+    <message>
+        <source>Reached when |s| ≤</source>
+        <translation>Erreicht, wenn |s| ≤</translation>
+    </message>
+    <message>
+        <source>… and stays so for</source>
+        <translation>… und so bleibt für</translation>
+    </message>
+    <message>
+        <source>Mean angle</source>
+        <translation>Mittlerer Winkel</translation>
+    </message>
+    <message>
+        <source>Amplitude</source>
+        <translation>Amplitude</translation>
+    </message>
+    <message>
+        <source>Frequency</source>
+        <translation>Frequenz</translation>
+    </message>
+    <message>
+        <source>Phase</source>
+        <translation>Phase</translation>
+    </message>
+    <message>
+        <source>Repeat the sequence</source>
+        <translation>Folge wiederholen</translation>
+    </message>
+    <message>
+        <source>Rest angle</source>
+        <translation>Ruhewinkel</translation>
+    </message>
+    <message>
+        <source>Target angle</source>
+        <translation>Zielwinkel</translation>
+    </message>
+    <message>
+        <source>Ramp time</source>
+        <translation>Rampenzeit</translation>
+    </message>
+    <message>
+        <source>Hold time</source>
+        <translation>Haltezeit</translation>
+    </message>
+    <message>
+        <source>Rest time</source>
+        <translation>Pausenzeit</translation>
+    </message>
+    <message>
+        <source>Repetitions (0 = endless)</source>
+        <translation>Wiederholungen (0 = endlos)</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <source>Orthosis (lower part)</source>
+        <translation>Orthese (Unterteil)</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <translation>Antrieb</translation>
+    </message>
+    <message>
+        <source>Sensing (what the controller reads)</source>
+        <translation>Sensorik (was der Regler misst)</translation>
+    </message>
+    <message>
+        <source>Direct plant values (override the estimates)</source>
+        <translation>Direkte Streckenwerte (ersetzen die Schätzungen)</translation>
+    </message>
+    <message>
+        <source>Patient&apos;s own knee torque</source>
+        <translation>Eigenes Kniemoment des Patienten</translation>
+    </message>
+    <message>
+        <source>Exercise and verdict limits</source>
+        <translation>Grenzen der Übung und der Bewertung</translation>
+    </message>
+    <message>
+        <source>Pseudo-sign s/(|s|+χ(t))  (chattering avoidance)</source>
+        <translation>Pseudo-Signum s/(|s|+χ(t))  (vermeidet Rattern)</translation>
+    </message>
+    <message>
+        <source>sign(s)  (chatters)</source>
+        <translation>sign(s)  (rattert)</translation>
+    </message>
+    <message>
+        <source>sat(s/φ)  boundary layer</source>
+        <translation>sat(s/φ)  Grenzschicht</translation>
+    </message>
+    <message>
+        <source>tanh(s/φ)  boundary layer</source>
+        <translation>tanh(s/φ)  Grenzschicht</translation>
+    </message>
+    <message>
+        <source>Paper: [θ̇, cos θ, sgn θ̇, 1]</source>
+        <translation>Paper: [θ̇, cos θ, sgn θ̇, 1]</translation>
+    </message>
+    <message>
+        <source>Extended: + θ̈r  (beyond the paper)</source>
+        <translation>Erweitert: + θ̈r  (über das Paper hinaus)</translation>
+    </message>
+    <message>
+        <source>Zero (paper)</source>
+        <translation>Null (Paper)</translation>
+    </message>
+    <message>
+        <source>Nominal (from the profile)</source>
+        <translation>Nennwerte (aus dem Profil)</translation>
+    </message>
+    <message>
+        <source>Continue (paper)</source>
+        <translation>Weiter (Paper)</translation>
+    </message>
+    <message>
+        <source>Freeze while clipped  (beyond the paper)</source>
+        <translation>Anhalten während der Begrenzung  (über das Paper hinaus)</translation>
+    </message>
+    <message>
+        <source>Fast (sum of exponentials)</source>
+        <translation>Schnell (Summe von Exponentialfunktionen)</translation>
+    </message>
+    <message>
+        <source>Reference (full memory)</source>
+        <translation>Referenz (volles Gedächtnis)</translation>
+    </message>
+    <message>
+        <source>Paper: θ(0), exercise from t = 0</source>
+        <translation>Paper: θ(0), Übung ab t = 0</translation>
+    </message>
+    <message>
+        <source>Approach from the rest angle (device)</source>
+        <translation>Anfahrt vom Ruhewinkel (Orthese)</translation>
+    </message>
+    <message>
+        <source>None (relaxed)</source>
+        <translation>Keines (entspannt)</translation>
+    </message>
+    <message>
+        <source>Constant</source>
+        <translation>Konstant</translation>
+    </message>
+    <message>
+        <source>Tremor (sinusoid)</source>
+        <translation>Tremor (Sinus)</translation>
+    </message>
+    <message>
+        <source>Spasm pulses</source>
+        <translation>Spasmus-Impulse</translation>
+    </message>
+    <message>
+        <source>Spasticity (speed-dependent)</source>
+        <translation>Spastik (geschwindigkeitsabhängig)</translation>
+    </message>
+    <message>
+        <source>Sinusoid</source>
+        <translation>Sinus</translation>
+    </message>
+    <message>
+        <source>Waypoints (min. jerk)</source>
+        <translation>Stützpunkte (ruckminimal)</translation>
+    </message>
+    <message>
+        <source>Ramp and hold</source>
+        <translation>Rampe und Halten</translation>
+    </message>
+    <message>
+        <source>Recorded (CSV)</source>
+        <translation>Aufgezeichnet (CSV)</translation>
+    </message>
+    <message>
+        <source>hold the angle</source>
+        <translation>Winkel halten</translation>
+    </message>
+    <message>
+        <source>return to rest</source>
+        <translation>zurück in Ruhe</translation>
+    </message>
+    <message>
+        <source>Hold the last angle</source>
+        <translation>Letzten Winkel halten</translation>
+    </message>
+    <message>
+        <source>Return to rest and hold</source>
+        <translation>Zurück in Ruhe und halten</translation>
+    </message>
+</context>
+<context>
     <name>kjosim::ui::ReportPainter</name>
     <message>
         <source>Session fingerprint (SHA-256) %1</source>

@@ -15,6 +15,7 @@ add_library(kjosim_ui STATIC
   setup/field_form.h
   widgets/frame_meter.h
   widgets/labels.h
+  widgets/field_texts.h
   widgets/language.h
   widgets/live_chart.h
   window/main_window.h
@@ -112,6 +113,7 @@ add_library(kjosim_ui STATIC
   setup/field_form_builder.cpp
   widgets/frame_meter.cpp
   widgets/labels.cpp
+  widgets/field_texts.cpp
   widgets/language.cpp
   widgets/live_chart.cpp
   window/main_window.cpp

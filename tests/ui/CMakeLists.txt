@@ -126,9 +126,10 @@ set_tests_properties(ui.main_window ui.engine_bridge ui.stress_bridge ui.stress_
                      PROPERTIES RUN_SERIAL TRUE)
 
 # The layout tests again in German and in the pseudo locale (every text ~40 % longer): nothing
-# may be cut at 1024x700 in a longer language either (docs/gui.md, "Languages").
+# may be cut at 1024x700 in a longer language either (docs/gui.md, "Languages"). Not the cases
+# tagged [english], which read the English words.
 foreach(language de pseudo)
-  add_test(NAME ui.layout_${language} COMMAND kjosim_ui_tests "[layout]")
+  add_test(NAME ui.layout_${language} COMMAND kjosim_ui_tests "[layout]~[english]")
   set_tests_properties(ui.layout_${language} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles;KJOSIM_TEST_LANGUAGE=${language}"
     TIMEOUT 180)

@@ -7,9 +7,19 @@
 #include <QJsonObject>
 #include <QLineEdit>
 #include <QTest>
+#include <iostream>
+#include <set>
+#include <string>
+
+#include "engine/control/control_law.h"
+#include "engine/model/profile.h"
+#include "engine/model/trajectory.h"
+#include "engine/run/simulator.h"
 
 #include "ui/setup/controller_panel.h"
 #include "ui/setup/field_form.h"
+#include "ui/widgets/field_texts.h"
+#include "ui/widgets/labels.h"
 #include "ui/widgets/language.h"
 #include "ui_test_support.h"
 
@@ -89,4 +99,73 @@ TEST_CASE("a class's texts are found by its name with or without the namespace",
   CHECK(QCoreApplication::translate("kjosim::ui::ReportPainter", "page %1 of %2") ==
         "Seite %1 von %2");
   CHECK(QCoreApplication::translate("kjosim::ui::WindowChrome", "&View") == "&Ansicht");
+}
+
+namespace {
+
+/// Every help text of a visitFields walk (fields and sections).
+class HelpTexts final : public FieldVisitor {
+ public:
+  std::set<std::string> texts;
+  void number(const NumberSpec& s, double&) override { add(s.help); }
+  void optionalNumber(const NumberSpec& s, std::optional<double>&) override { add(s.help); }
+  void integer(const IntegerSpec& s, long long&) override { add(s.help); }
+  void flag(const FlagSpec& s, bool&) override { add(s.help); }
+  void text(const TextSpec& s, std::string&) override { add(s.help); }
+  void choice(const ChoiceSpec& s, std::string&) override { add(s.help); }
+  void table(const TableSpec& s, std::vector<std::vector<double>>&) override { add(s.help); }
+  void require(std::initializer_list<std::string_view>) override {}
+  bool beginObject(std::string_view, std::string_view help) override {
+    add(help);
+    return true;
+  }
+  void endObject() override {}
+  void add(std::string_view text) {
+    if (!text.empty()) texts.emplace(text);
+  }
+};
+
+/// The text as a C++ string literal (what field_texts.cpp lists).
+std::string literal(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+TEST_CASE("every help text and law label the forms show is listed for translation", "[language]") {
+  HelpTexts walk;
+  Profile profile;
+  TrajectorySpec trajectory;
+  ControllerParams controller;
+  RunSettings run;
+  visitFields(walk, profile);
+  visitFields(walk, trajectory);
+  visitFields(walk, controller);
+  visitFields(walk, run);
+  for (const ControlLawInfo& law : controlLaws()) {
+    walk.add(law.choice_label);
+    for (const auto& [field, label] : law.field_labels) walk.add(label);
+  }
+  std::set<std::string> listed;
+  for (const char* t : fieldTextsForTranslation()) listed.emplace(t);
+  std::string missing;
+  for (const std::string& t : walk.texts) {
+    if (!listed.count(t))
+      missing += "      QT_TRANSLATE_NOOP(\"kjosim::field\", " + literal(t) + "),\n";
+  }
+  // On stderr whole (Catch would wrap the lines), ready to paste into the list.
+  if (!missing.empty()) std::cerr << "add to ui/widgets/field_texts.cpp:\n" << missing;
+  CHECK(missing.empty());
+  // And the list is what the forms show in German: a text with its translation.
+  const LanguageScope german("de");
+  CHECK(fieldText("Body mass") != "Body mass");
 }

@@ -237,7 +237,9 @@ TEST_CASE("banners and notices appearing or going do not move the table or the b
   CHECK(inWindow(w.comparePanel()) == tabs_before);
 }
 
-TEST_CASE("problems read in words in the window and keep their key for the CLI", "[layout]") {
+// [english]: it reads the English words, so the German and pseudo runs of [layout] leave it out.
+TEST_CASE("problems read in words in the window and keep their key for the CLI",
+          "[layout][english]") {
   QTemporaryDir dir;
   MainWindow w(test::windowOptions(dir));
   showSmall(w);

@@ -121,7 +121,11 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   switching_->setObjectName("compareSwitching");
   for (auto name : kSwitchingNames) {
     const QString token = QString::fromUtf8(name.data(), static_cast<int>(name.size()));
-    switching_->addItem(choiceLabel("switching", token), token);
+    // The name in the box, its note ("  (chattering avoidance)") on hover: in this narrow
+    // column the whole label was cut in a language 40 % longer than English.
+    const QString label = choiceLabel("switching", token);
+    switching_->addItem(label.section("  (", 0, 0), token);
+    switching_->setItemData(switching_->count() - 1, label, Qt::ToolTipRole);
   }
   // A law without a switching function leaves the choice off rather than pretend to use it.
   auto switchingInUse = [this] {

@@ -105,7 +105,7 @@ class FieldForm::Builder final : public PathVisitor {
   }
   bool beginObject(std::string_view key, std::string_view help) override {
     PathVisitor::beginObject(key, help);
-    if (depth() == 1) section(qs(key), qs(help));
+    if (depth() == 1) section(qs(key), fieldText(help));
     return true;
   }
   void endObject() override {
@@ -157,7 +157,7 @@ class FieldForm::Builder final : public PathVisitor {
     auto row = std::make_unique<Row>();
     row->path = p;
     row->kind = kind;
-    row->help = qs(help);
+    row->help = fieldText(help);
     row->only_for = qs(only_for);
     row->label = new QLabel(fieldLabel(p, form_->options_.context), form_);
     row->label->setWordWrap(true);

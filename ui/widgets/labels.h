@@ -8,6 +8,10 @@
 
 namespace kjosim::ui {
 
+/// A text of the engine's schema or law table (a field's help, a law's label) in the installed
+/// language: the "kjosim::field" context, whose texts lupdate finds in field_texts.cpp (a test
+/// keeps that list complete); the text itself where there is no translation.
+QString fieldText(std::string_view text);
 /// Row label for a dotted field path such as "patient.body_mass_kg" or "rho". context (e.g.
 /// "trajectory.") picks a label where the same key means different things in different files.
 QString fieldLabel(const QString& path, const QString& context = {});
