@@ -2,6 +2,531 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>ControllerPanel</name>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>Tune for this patient…</source>
+        <translation>Für diesen Patienten abstimmen…</translation>
+    </message>
+    <message>
+        <source>Search gains that track this patient and exercise within the target and keep every limit on nearby plants too. Nothing changes until you click Apply there.</source>
+        <translation>Sucht Verstärkungen, die diesem Patienten und dieser Übung im Zielbereich folgen und jede Grenze auch bei ähnlichen Strecken einhalten. Nichts ändert sich, bevor Sie dort auf Übernehmen klicken.</translation>
+    </message>
+    <message>
+        <source>In plain words: the longest time the paper&apos;s theory (Lemma 1, Eq. 37) allows the
+controller to bring the sliding surface s from its start value s(0) to zero with these
+gains -- a promise under the paper&apos;s assumptions (bounded disturbance, no current
+limit), not a measurement. The run&apos;s measured reaching time is in the live metrics.</source>
+        <translation>Einfach gesagt: die längste Zeit, die die Theorie des Papers (Lemma 1, Gl. 37) dem
+Regler erlaubt, die Gleitfläche s von ihrem Startwert s(0) mit diesen Verstärkungen
+auf null zu bringen -- ein Versprechen unter den Annahmen des Papers (beschränkte Störung,
+keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-Kennzahlen.</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>Apply the edited gains to the running session now (Enter or leaving the field does the same). Each applied change is marked on the charts and recorded with its time.</source>
+        <translation>Die bearbeiteten Verstärkungen jetzt in die laufende Sitzung übernehmen (Enter oder Verlassen des Feldes tun dasselbe). Jede übernommene Änderung wird in den Diagrammen markiert und mit ihrer Zeit aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>Digital implementation and start state</source>
+        <translation>Digitale Umsetzung und Startzustand</translation>
+    </message>
+    <message>
+        <source>Edited, not applied yet: %1. Press Enter, leave the field or click Apply.</source>
+        <translation>Bearbeitet, noch nicht übernommen: %1. Enter drücken, das Feld verlassen oder Übernehmen klicken.</translation>
+    </message>
+    <message>
+        <source>from s = %L1 rad/s after the first control step (t = %L2 s)</source>
+        <translation>ab s = %L1 rad/s nach dem ersten Regelschritt (t = %L2 s)</translation>
+    </message>
+    <message>
+        <source>from s(0) = %L1 rad/s</source>
+        <translation>ab s(0) = %L1 rad/s</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Reaching time the theory promises&lt;/b&gt; (Ts bound) for these settings: &lt;b&gt;%L1 s&lt;/b&gt;&lt;br&gt;%2</source>
+        <translation>&lt;b&gt;Von der Theorie versprochene Erreichzeit&lt;/b&gt; (Ts-Schranke) für diese Einstellungen: &lt;b&gt;%L1 s&lt;/b&gt;&lt;br&gt;%2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Reaching time the theory promises&lt;/b&gt; (Ts bound): &lt;b&gt;n/a&lt;/b&gt; — %1</source>
+        <translation>&lt;b&gt;Von der Theorie versprochene Erreichzeit&lt;/b&gt; (Ts-Schranke): &lt;b&gt;entfällt&lt;/b&gt; — %1</translation>
+    </message>
+    <message>
+        <source>Finite-time bound on the reaching time (paper Lemma 1, Eq. 37): %1</source>
+        <translation>Schranke endlicher Zeit für die Erreichzeit (Paper, Lemma 1, Gl. 37): %1</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Nicht übernommen: %1</translation>
+    </message>
+    <message>
+        <source>Not applied to the running session: %1. It will be used at the next Start.</source>
+        <translation>Nicht in die laufende Sitzung übernommen: %1. Gilt beim nächsten Start.</translation>
+    </message>
+</context>
+<context>
+    <name>DevicePresetBox</name>
+    <message>
+        <source>Custom device (edited)</source>
+        <translation>Eigene Orthese (bearbeitet)</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Orthese</translation>
+    </message>
+    <message>
+        <source>What the orthosis&apos;s own sensors, drive and start-up add to the paper&apos;s ideal loop (docs/device.md):</source>
+        <translation>Was die eigenen Sensoren, der Antrieb und der Anlauf der Orthese zum idealen Regelkreis des Papers hinzufügen (docs/device.md):</translation>
+    </message>
+</context>
+<context>
+    <name>EditHistory</name>
+    <message>
+        <source>change of the setup</source>
+        <translation>Änderung der Einstellungen</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Rückgängig</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <source>Apply tuned gains</source>
+        <translation>Abgestimmte Verstärkungen übernehmen</translation>
+    </message>
+    <message>
+        <source>Undo %1</source>
+        <translation>Rückgängig: %1</translation>
+    </message>
+    <message>
+        <source>Redo %1</source>
+        <translation>Wiederholen: %1</translation>
+    </message>
+    <message>
+        <source>Stop the run to undo setup changes</source>
+        <translation>Den Lauf stoppen, um Änderungen rückgängig zu machen</translation>
+    </message>
+</context>
+<context>
+    <name>EditWords</name>
+    <message>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>ein</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>angle</source>
+        <translation>Winkel</translation>
+    </message>
+    <message>
+        <source>Waypoint %1 %2</source>
+        <translation>Stützpunkt %1 %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Add a waypoint (%n points)</source>
+        <translation>
+            <numerusform>Stützpunkt hinzufügen (%n Punkt)</numerusform>
+            <numerusform>Stützpunkt hinzufügen (%n Punkte)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove a waypoint (%n points)</source>
+        <translation>
+            <numerusform>Stützpunkt entfernen (%n Punkt)</numerusform>
+            <numerusform>Stützpunkt entfernen (%n Punkte)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Patient %1</source>
+        <translation>Patient %1</translation>
+    </message>
+    <message>
+        <source>Exercise %1</source>
+        <translation>Übung %1</translation>
+    </message>
+    <message>
+        <source>waypoints</source>
+        <translation>Stützpunkte</translation>
+    </message>
+    <message>
+        <source> and </source>
+        <translation> und </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n waypoints</source>
+        <translation>
+            <numerusform>%n Stützpunkt verschieben</numerusform>
+            <numerusform>%n Stützpunkte verschieben</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, %2 and %n more</source>
+        <translation>
+            <numerusform>%1, %2 und %n weiteres</numerusform>
+            <numerusform>%1, %2 und %n weitere</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>FieldForm</name>
+    <message>
+        <source>on</source>
+        <translation>ein</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <source>Reset to %1</source>
+        <translation>Zurücksetzen auf %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>Allowed: %1</source>
+        <translation>Erlaubt: %1</translation>
+    </message>
+    <message>
+        <source>Allowed: whole number from %1 to %2</source>
+        <translation>Erlaubt: ganze Zahl von %1 bis %2</translation>
+    </message>
+    <message>
+        <source>Leave empty to use the estimate.</source>
+        <translation>Leer lassen, um die Schätzung zu verwenden.</translation>
+    </message>
+</context>
+<context>
+    <name>ProfilePanel</name>
+    <message>
+        <source>Patient profile</source>
+        <translation>Patientenprofil</translation>
+    </message>
+    <message>
+        <source>Bundled profiles (read-only) and your own profiles</source>
+        <translation>Mitgelieferte Profile (schreibgeschützt) und Ihre eigenen Profile</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Speichern</translation>
+    </message>
+    <message>
+        <source>Save as…</source>
+        <translation>Speichern unter…</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplizieren</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>Write the changes to this user profile (atomically)</source>
+        <translation>Die Änderungen in dieses eigene Profil schreiben (atomar)</translation>
+    </message>
+    <message>
+        <source>Save as a new profile in your profile folder</source>
+        <translation>Als neues Profil in Ihrem Profilordner speichern</translation>
+    </message>
+    <message>
+        <source>Copy this profile into your profile folder to edit it</source>
+        <translation>Dieses Profil in Ihren Profilordner kopieren, um es zu bearbeiten</translation>
+    </message>
+    <message>
+        <source>Discard the changes</source>
+        <translation>Die Änderungen verwerfen</translation>
+    </message>
+    <message>
+        <source>Plant parameters (the model: docs/model.md §1), derived from the values below (Winter&apos;s anthropometric table), or the direct values when given</source>
+        <translation>Streckenparameter (das Modell: docs/model.md §1), abgeleitet aus den Werten unten (anthropometrische Tabelle nach Winter) oder die direkten Werte, wenn angegeben</translation>
+    </message>
+    <message>
+        <source>Profile saved to %1</source>
+        <translation>Profil gespeichert in %1</translation>
+    </message>
+    <message>
+        <source>Profile not saved</source>
+        <translation>Profil nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Save profile as</source>
+        <translation>Profil speichern unter</translation>
+    </message>
+    <message>
+        <source>Profile name:</source>
+        <translation>Profilname:</translation>
+    </message>
+    <message>
+        <source>Copy saved to %1</source>
+        <translation>Kopie gespeichert in %1</translation>
+    </message>
+    <message>
+        <source>Profile not duplicated</source>
+        <translation>Profil nicht dupliziert</translation>
+    </message>
+    <message>
+        <source>  (bundled)</source>
+        <translation>  (mitgeliefert)</translation>
+    </message>
+    <message>
+        <source>  (mine)</source>
+        <translation>  (eigenes)</translation>
+    </message>
+    <message>
+        <source>  invalid</source>
+        <translation>  ungültig</translation>
+    </message>
+    <message>
+        <source>Discard changes?</source>
+        <translation>Änderungen verwerfen?</translation>
+    </message>
+    <message>
+        <source>The profile has unsaved changes. Discard them?</source>
+        <translation>Das Profil hat ungespeicherte Änderungen. Verwerfen?</translation>
+    </message>
+    <message>
+        <source>Cannot read %1</source>
+        <translation>%1 kann nicht gelesen werden</translation>
+    </message>
+    <message>
+        <source>Bundled profile (read-only): %1</source>
+        <translation>Mitgeliefertes Profil (schreibgeschützt): %1</translation>
+    </message>
+    <message>
+        <source>Your profile: %1</source>
+        <translation>Ihr Profil: %1</translation>
+    </message>
+    <message>
+        <source>%1  (from session)</source>
+        <translation>%1  (aus der Sitzung)</translation>
+    </message>
+    <message>
+        <source>%1  (file)</source>
+        <translation>%1  (Datei)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Derived plant — not valid:&lt;/b&gt; computed from the fields marked ⚠; a run cannot use these values until they are fixed.</source>
+        <translation>&lt;b&gt;Abgeleitete Strecke — ungültig:&lt;/b&gt; berechnet aus den mit ⚠ markierten Feldern; ein Lauf kann diese Werte erst nach der Korrektur verwenden.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Derived plant&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Abgeleitete Strecke&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;J = %1 kg·m%2 &amp;nbsp; B = %3 N·m·s/rad &amp;nbsp; A = %4 N·m&lt;br&gt;τg = %5 N·m &amp;nbsp; M = J/km = %6 A·s%2/rad &amp;nbsp; peak torque %7 N·m</source>
+        <translation>&lt;br&gt;J = %1 kg·m%2 &amp;nbsp; B = %3 N·m·s/rad &amp;nbsp; A = %4 N·m&lt;br&gt;τg = %5 N·m &amp;nbsp; M = J/km = %6 A·s%2/rad &amp;nbsp; Spitzenmoment %7 N·m</translation>
+    </message>
+    <message>
+        <source>auto: %1</source>
+        <translation>auto: %1</translation>
+    </message>
+    <message>
+        <source>A run is active: stop it to edit the patient. Changes apply at the next Start.</source>
+        <translation>Ein Lauf ist aktiv: zum Bearbeiten des Patienten stoppen. Änderungen gelten beim nächsten Start.</translation>
+    </message>
+    <message>
+        <source>Fix the fields marked ⚠ to save or run this profile.</source>
+        <translation>Die mit ⚠ markierten Felder korrigieren, um dieses Profil zu speichern oder zu verwenden.</translation>
+    </message>
+    <message>
+        <source>Bundled profiles are read-only: edits are used for runs; Save as or Duplicate keeps them.</source>
+        <translation>Mitgelieferte Profile sind schreibgeschützt: Änderungen gelten für Läufe; Speichern unter oder Duplizieren behält sie.</translation>
+    </message>
+    <message>
+        <source>Bundled profiles are read-only: use Save as or Duplicate</source>
+        <translation>Mitgelieferte Profile sind schreibgeschützt: Speichern unter oder Duplizieren verwenden</translation>
+    </message>
+    <message>
+        <source>This profile is not a file yet: use Save as</source>
+        <translation>Dieses Profil ist noch keine Datei: Speichern unter verwenden</translation>
+    </message>
+    <message>
+        <source>%1 (copy)</source>
+        <translation>%1 (Kopie)</translation>
+    </message>
+</context>
+<context>
+    <name>ProfileStore</name>
+    <message>
+        <source>%1: cannot create the folder</source>
+        <translation>%1: der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>bundled profiles are read-only: use Save as or Duplicate</source>
+        <translation>mitgelieferte Profile sind schreibgeschützt: Speichern unter oder Duplizieren verwenden</translation>
+    </message>
+    <message>
+        <source>not saved: %1</source>
+        <translation>nicht gespeichert: %1</translation>
+    </message>
+</context>
+<context>
+    <name>TrajectoryPanel</name>
+    <message>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source>Examples</source>
+        <translation>Beispiele</translation>
+    </message>
+    <message>
+        <source>Bundled example exercises</source>
+        <translation>Mitgelieferte Beispielübungen</translation>
+    </message>
+    <message>
+        <source>Loaded %1</source>
+        <translation>%1 geladen</translation>
+    </message>
+    <message>
+        <source>Open…</source>
+        <translation>Öffnen…</translation>
+    </message>
+    <message>
+        <source>Load a trajectory JSON file, or import a CSV recording (t_s, theta_deg)</source>
+        <translation>Eine Übungsdatei (JSON) laden oder eine CSV-Aufzeichnung importieren (t_s, theta_deg)</translation>
+    </message>
+    <message>
+        <source>Import CSV…</source>
+        <translation>CSV importieren…</translation>
+    </message>
+    <message>
+        <source>Import a recorded knee angle: columns t_s and theta_deg (or theta_rad)</source>
+        <translation>Einen aufgezeichneten Kniewinkel importieren: Spalten t_s und theta_deg (oder theta_rad)</translation>
+    </message>
+    <message>
+        <source>Save as…</source>
+        <translation>Speichern unter…</translation>
+    </message>
+    <message>
+        <source>Save this exercise as a trajectory JSON file</source>
+        <translation>Diese Übung als JSON-Datei speichern</translation>
+    </message>
+    <message>
+        <source>Waypoints: time and knee angle of each point (minimum-jerk moves, at rest at each point); the first time must be 0</source>
+        <translation>Stützpunkte: Zeit und Kniewinkel jedes Punktes (ruckminimale Bewegungen, Stillstand an jedem Punkt); die erste Zeit muss 0 sein</translation>
+    </message>
+    <message>
+        <source>Add point</source>
+        <translation>Punkt hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove point</source>
+        <translation>Punkt entfernen</translation>
+    </message>
+    <message>
+        <source>Open trajectory</source>
+        <translation>Übung öffnen</translation>
+    </message>
+    <message>
+        <source>Trajectories (*.json *.csv)</source>
+        <translation>Übungen (*.json *.csv)</translation>
+    </message>
+    <message>
+        <source>Import knee-angle CSV</source>
+        <translation>Kniewinkel-CSV importieren</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Imported %1</source>
+        <translation>%1 importiert</translation>
+    </message>
+    <message>
+        <source>Save trajectory</source>
+        <translation>Übung speichern</translation>
+    </message>
+    <message>
+        <source>Trajectory JSON (*.json)</source>
+        <translation>Übung als JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>No recording loaded: use Import CSV.</source>
+        <translation>Keine Aufzeichnung geladen: CSV importieren verwenden.</translation>
+    </message>
+    <message>
+        <source>Recording: %1 samples over %L2 s%3, interpolated by a clamped cubic spline.</source>
+        <translation>Aufzeichnung: %1 Werte über %L2 s%3, interpoliert mit einem eingespannten kubischen Spline.</translation>
+    </message>
+    <message>
+        <source> from %1</source>
+        <translation> aus %1</translation>
+    </message>
+    <message>
+        <source>✓ Inside 0–120° and the patient&apos;s limits (%L1 °/s, %L2 °/s²).</source>
+        <translation>✓ Innerhalb 0–120° und der Grenzen des Patienten (%L1 °/s, %L2 °/s²).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;This exercise cannot be run:&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Diese Übung kann nicht ausgeführt werden:&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+</context>
+<context>
+    <name>TrajectoryPreview</name>
+    <message>
+        <source>Preview of θd over the run</source>
+        <translation>Vorschau von θd über den Lauf</translation>
+    </message>
+    <message>
+        <source>allowed 0–120°</source>
+        <translation>erlaubt 0–120°</translation>
+    </message>
+    <message>
+        <source>approach (start-up, not the exercise)</source>
+        <translation>Anfahrt (Anlauf, nicht die Übung)</translation>
+    </message>
+    <message>
+        <source>limit broken</source>
+        <translation>Grenze überschritten</translation>
+    </message>
+    <message>
+        <source>waypoint (drag)</source>
+        <translation>Stützpunkt (ziehen)</translation>
+    </message>
+    <message>
+        <source>Preview of θd over the run (start-up approach shaded)</source>
+        <translation>Vorschau von θd über den Lauf (Anfahrt schattiert)</translation>
+    </message>
+</context>
+<context>
     <name>kjosim::field</name>
     <message>
         <source>Adaptation gain, Gamma = gamma I: how fast the estimates move</source>

@@ -59,15 +59,17 @@ TEST_CASE("the waypoint table shows three rows and both buttons at 1024x700 and 
     REQUIRE(w.height() <= size.height());
     auto* table = panel->findChild<QTableWidget*>();  // the waypoint table
     REQUIRE(table);
-    while (table->rowCount() < 5) QTest::mouseClick(button(panel, "Add point"), Qt::LeftButton);
+    auto* add = panel->findChild<QPushButton*>("addWaypoint");
+    REQUIRE(add);
+    while (table->rowCount() < 5) QTest::mouseClick(add, Qt::LeftButton);
     spin(50);
     // Three rows wholly in the table's viewport, and the viewport wholly on screen.
     CHECK(fullyVisible(table->viewport()));
     const int third_bottom = table->rowViewportPosition(2) + table->rowHeight(2);
     CHECK(third_bottom <= table->viewport()->height());
-    for (const QString& text : {QString("Add point"), QString("Remove point")}) {
-      INFO(text.toStdString());
-      QPushButton* b = button(panel, text);
+    for (const char* name : {"addWaypoint", "removeWaypoint"}) {
+      INFO(name);
+      auto* b = panel->findChild<QPushButton*>(name);
       REQUIRE(b);
       CHECK(fullyVisible(b));
     }

@@ -279,7 +279,7 @@ TEST_CASE("theta(0) follows the exercise's first angle unless the user set it", 
   w.showTab("exercise");
   QToolButton* examples = nullptr;
   for (QToolButton* b : w.trajectoryPanel()->findChildren<QToolButton*>()) {
-    if (b->text() == "Examples") examples = b;
+    if (b->objectName() == "exerciseExamples") examples = b;
   }
   REQUIRE(examples);
   QAction* seated = nullptr;

@@ -28,14 +28,14 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   auto* outer = new QVBoxLayout(gains_page);
   outer->setContentsMargins(8, 8, 8, 8);
   auto* title_row = new QHBoxLayout();
-  auto* title = new QLabel("Controller", this);
+  auto* title = new QLabel(tr("Controller"), this);
   title->setObjectName("panelTitle");
   title_row->addWidget(title, 1);
-  tune_ = new QPushButton(QString::fromUtf8("Tune for this patient…"), this);
+  tune_ = new QPushButton(tr("Tune for this patient…"), this);
   tune_->setObjectName("tuneButton");
   tune_->setToolTip(
-      "Search gains that track this patient and exercise within the target and keep every limit "
-      "on nearby plants too. Nothing changes until you click Apply there.");
+      tr("Search gains that track this patient and exercise within the target and keep every "
+         "limit on nearby plants too. Nothing changes until you click Apply there."));
   tune_->setEnabled(false);  // until a tuning page is there
   title_row->addWidget(tune_, 0, Qt::AlignRight);
   outer->addLayout(title_row);
@@ -46,10 +46,10 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   ts_bound_->setWordWrap(true);
   ts_bound_->setTextFormat(Qt::RichText);
   ts_bound_->setToolTip(
-      "In plain words: the longest time the paper's theory (Lemma 1, Eq. 37) allows the\n"
-      "controller to bring the sliding surface s from its start value s(0) to zero with these\n"
-      "gains -- a promise under the paper's assumptions (bounded disturbance, no current\n"
-      "limit), not a measurement. The run's measured reaching time is in the live metrics.");
+      tr("In plain words: the longest time the paper's theory (Lemma 1, Eq. 37) allows the\n"
+         "controller to bring the sliding surface s from its start value s(0) to zero with these\n"
+         "gains -- a promise under the paper's assumptions (bounded disturbance, no current\n"
+         "limit), not a measurement. The run's measured reaching time is in the live metrics."));
   outer->addWidget(ts_bound_);
   // The note and Apply come and go during a run inside a box of fixed height under the gains,
   // shown while a run is active: the gains above it never move under the pointer when a run
@@ -63,11 +63,11 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   live_note_->setObjectName("liveNote");
   live_note_->setWordWrap(true);
   live_note_->hide();
-  apply_ = new QPushButton("Apply", this);
+  apply_ = new QPushButton(tr("Apply"), this);
   apply_->setObjectName("applyGains");
   apply_->setToolTip(
-      "Apply the edited gains to the running session now (Enter or leaving the field does the "
-      "same). Each applied change is marked on the charts and recorded with its time.");
+      tr("Apply the edited gains to the running session now (Enter or leaving the field does the "
+         "same). Each applied change is marked on the charts and recorded with its time."));
   apply_->setEnabled(false);
   apply_->hide();
   apply_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
@@ -89,7 +89,7 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
   controller_form_->setResetValues(ControllerParams{});
   layout->addWidget(controller_form_);
 
-  auto* run_box = new QGroupBox("Digital implementation and start state", content);
+  auto* run_box = new QGroupBox(tr("Digital implementation and start state"), content);
   auto* run_layout = new QVBoxLayout(run_box);
   run_form_ = new FieldForm(run_box);
   FieldForm::Options run_options;
@@ -116,8 +116,8 @@ ControllerPanel::ControllerPanel(QWidget* parent) : QWidget(parent) {
     if (!pending.empty()) {
       QStringList what;
       for (const auto& c : pending) what << QString::fromStdString(c.name + " = " + c.valueText());
-      setLiveNote("Edited, not applied yet: " + what.join(", ") +
-                      ". Press Enter, leave the field or click Apply.",
+      setLiveNote(tr("Edited, not applied yet: %1. Press Enter, leave the field or click Apply.")
+                      .arg(what.join(", ")),
                   false);
     }
   });
@@ -189,26 +189,24 @@ void ControllerPanel::setTsBound(const ReachingTimeBound& bound) {
   const QString note = QString::fromStdString(bound.note);
   if (bound.bound_s) {
     const QString from = bound.t_start_s > 0.0
-                             ? QString(
-                                   "from s = %1 rad/s after the first "
-                                   "control step (t = %2 s)")
+                             ? tr("from s = %L1 rad/s after the first "
+                                  "control step (t = %L2 s)")
                                    .arg(bound.s_start, 0, 'f', 3)
                                    .arg(bound.t_start_s)
-                             : QString("from s(0) = %1 rad/s").arg(bound.s_start, 0, 'f', 3);
-    ts_bound_->setText(
-        QString("<b>Reaching time the theory promises</b> (Ts bound) for these settings: "
-                "<b>%1 s</b><br>%2")
-            .arg(*bound.bound_s, 0, 'f', 3)
-            .arg(from.toHtmlEscaped()));
+                             : tr("from s(0) = %L1 rad/s").arg(bound.s_start, 0, 'f', 3);
+    ts_bound_->setText(tr("<b>Reaching time the theory promises</b> (Ts bound) for these settings: "
+                          "<b>%L1 s</b><br>%2")
+                           .arg(*bound.bound_s, 0, 'f', 3)
+                           .arg(from.toHtmlEscaped()));
   } else {
     // "n/a: the run starts on the sliding surface (...)": the reason up to its details.
     QString reason = note.startsWith("n/a: ") ? note.mid(5) : note;
     reason = reason.section(" (", 0, 0);
-    ts_bound_->setText(QString::fromUtf8("<b>Reaching time the theory promises</b> (Ts bound): "
-                                         "<b>n/a</b> — ") +
-                       reason.toHtmlEscaped());
+    ts_bound_->setText(tr("<b>Reaching time the theory promises</b> (Ts bound): <b>n/a</b> — %1")
+                           .arg(reason.toHtmlEscaped()));
   }
-  ts_bound_->setToolTip("Finite-time bound on the reaching time (paper Lemma 1, Eq. 37): " + note);
+  ts_bound_->setToolTip(
+      tr("Finite-time bound on the reaching time (paper Lemma 1, Eq. 37): %1").arg(note));
 }
 
 QString ControllerPanel::tsBoundText() const {
@@ -244,7 +242,7 @@ void ControllerPanel::applyPending() {
   ControllerParams p;
   for (const QString& s : controller_form_->read(p)) problems << s;
   if (!problems.isEmpty()) {
-    setLiveNote("Not applied: " + problems.front(), true);
+    setLiveNote(tr("Not applied: %1").arg(problems.front()), true);
     return;
   }
   // Fields the engine cannot change mid-run: said once, used at the next Start.
@@ -255,7 +253,7 @@ void ControllerPanel::applyPending() {
   apply_->setEnabled(false);
   if (!later.isEmpty() && changes.empty()) {
     setLiveNote(
-        "Not applied to the running session: " + later + ". It will be used at the next Start.",
+        tr("Not applied to the running session: %1. It will be used at the next Start.").arg(later),
         true);
     return;
   }

@@ -1,6 +1,7 @@
 #include "ui/setup/device_preset_box.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSignalBlocker>
@@ -15,8 +16,11 @@
 namespace kjosim::ui {
 
 namespace {
-const QString kCustom = QString::fromUtf8("Custom device (edited)");
+/// The entry for a device setup that no preset matches (made when asked: after the language).
+QString customText() {
+  return QCoreApplication::translate("DevicePresetBox", "Custom device (edited)");
 }
+}  // namespace
 
 DevicePresetBox::DevicePresetBox(ScenarioModel* model, ProfilePanel* profile,
                                  ControllerPanel* controller)
@@ -24,12 +28,12 @@ DevicePresetBox::DevicePresetBox(ScenarioModel* model, ProfilePanel* profile,
   setObjectName("devicePresetBox");
   auto* row = new QHBoxLayout(this);
   row->setContentsMargins(0, 0, 0, 0);
-  auto* label = new QLabel("Device", this);
+  auto* label = new QLabel(tr("Device"), this);
   combo_ = new QComboBox(this);
   combo_->setObjectName("devicePreset");
-  QString tip = QString::fromUtf8(
-      "What the orthosis's own sensors, drive and start-up add to the paper's ideal loop "
-      "(docs/device.md):");
+  QString tip =
+      tr("What the orthosis's own sensors, drive and start-up add to the paper's ideal loop "
+         "(docs/device.md):");
   for (const DevicePreset& p : devicePresets()) {
     combo_->addItem(QString::fromUtf8(p.label.data(), static_cast<int>(p.label.size())),
                     QString::fromUtf8(p.token.data(), static_cast<int>(p.token.size())));
@@ -75,10 +79,10 @@ void DevicePresetBox::apply(const DevicePreset& preset) {
 void DevicePresetBox::showMatch() {
   const QString token = matchedToken();
   const QSignalBlocker block(combo_);
-  const int custom = combo_->findText(kCustom);
+  const int custom = combo_->findText(customText());
   if (token.isEmpty()) {
-    if (custom < 0) combo_->addItem(kCustom, QString());
-    combo_->setCurrentIndex(combo_->findText(kCustom));
+    if (custom < 0) combo_->addItem(customText(), QString());
+    combo_->setCurrentIndex(combo_->findText(customText()));
   } else {
     if (custom >= 0) combo_->removeItem(custom);
     combo_->setCurrentIndex(combo_->findData(token));

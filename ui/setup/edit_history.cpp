@@ -3,6 +3,7 @@
 #include <QAbstractButton>
 #include <QAction>
 #include <QCheckBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QKeyEvent>
@@ -81,7 +82,9 @@ class EditHistory::Command : public QUndoCommand {
     QString words = !name_.isEmpty() ? name_ : change.words;
     if (words.isEmpty() && owner_->protocol_.words)
       words = owner_->protocol_.words(before_.protocol, after_.protocol);
-    if (words.isEmpty()) words = "change of the setup";  // e.g. only the profile's file
+    if (words.isEmpty())
+      words = QCoreApplication::translate("EditHistory",
+                                          "change of the setup");  // e.g. only the profile's file
     setText(words);
   }
   EditHistory* owner_;
@@ -103,9 +106,9 @@ EditHistory::EditHistory(ProfilePanel* profile, TrajectoryPanel* trajectory,
       duration_(duration),
       continuous_(continuous),
       stack_(new QUndoStack(this)) {
-  undo_ = new QAction("Undo", this);
+  undo_ = new QAction(tr("Undo"), this);
   undo_->setShortcut(QKeySequence::Undo);
-  redo_ = new QAction("Redo", this);
+  redo_ = new QAction(tr("Redo"), this);
   // Ctrl+Shift+Z everywhere (QKeySequence::Redo is Ctrl+Y on some platforms), Ctrl+Y too.
   redo_->setShortcuts(
       {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
@@ -150,7 +153,7 @@ EditHistory::EditHistory(ProfilePanel* profile, TrajectoryPanel* trajectory,
   connect(trajectory_, &TrajectoryPanel::changed, this, [this] { onChanged({}); });
   // A tuned set applied (ControllerPanel::replaceParams): one step of its own, never merged.
   connect(controller_, &ControllerPanel::paramsReplaced, this,
-          [this] { nameStep("Apply tuned gains"); });
+          [this] { nameStep(tr("Apply tuned gains")); });
   // Leaving a field (focus out, Enter) or releasing a dragged point ends that edit.
   for (FieldForm* form : {profile_->form(), trajectory_->form(), controller_->controllerForm(),
                           controller_->runForm()}) {
@@ -300,9 +303,9 @@ bool EditHistory::isModified() const {
 void EditHistory::updateActions() {
   undo_->setEnabled(!locked_ && (stack_->canUndo() || flush_timer_.isActive()));
   redo_->setEnabled(!locked_ && stack_->canRedo());
-  undo_->setText(stack_->canUndo() ? "Undo " + stack_->undoText() : QString("Undo"));
-  redo_->setText(stack_->canRedo() ? "Redo " + stack_->redoText() : QString("Redo"));
-  undo_->setToolTip(locked_ ? "Stop the run to undo setup changes" : undo_->text());
+  undo_->setText(stack_->canUndo() ? tr("Undo %1").arg(stack_->undoText()) : tr("Undo"));
+  redo_->setText(stack_->canRedo() ? tr("Redo %1").arg(stack_->redoText()) : tr("Redo"));
+  undo_->setToolTip(locked_ ? tr("Stop the run to undo setup changes") : undo_->text());
 }
 
 }  // namespace kjosim::ui

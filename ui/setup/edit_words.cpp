@@ -1,5 +1,6 @@
 #include "ui/setup/edit_words.h"
 
+#include <QCoreApplication>
 #include <vector>
 
 #include "engine/schema/schema.h"
@@ -34,10 +35,16 @@ class Flatten final : public FieldVisitor {
 
   void number(const NumberSpec& s, double& v) override { add(s.key, qs(formatNumber(v)), s.unit); }
   void optionalNumber(const NumberSpec& s, std::optional<double>& v) override {
-    add(s.key, v ? qs(formatNumber(*v)) : QString("auto"), v ? s.unit : std::string_view{});
+    add(s.key, v ? qs(formatNumber(*v)) : QCoreApplication::translate("EditWords", "auto"),
+        v ? s.unit : std::string_view{});
   }
   void integer(const IntegerSpec& s, long long& v) override { add(s.key, QString::number(v), {}); }
-  void flag(const FlagSpec& s, bool& v) override { add(s.key, v ? "on" : "off", {}); }
+  void flag(const FlagSpec& s, bool& v) override {
+    add(s.key,
+        v ? QCoreApplication::translate("EditWords", "on")
+          : QCoreApplication::translate("EditWords", "off"),
+        {});
+  }
   void text(const TextSpec& s, std::string& v) override {
     add(s.key, QString::fromUtf8("“") + QString::fromStdString(v) + QString::fromUtf8("”"), {});
   }
@@ -97,10 +104,13 @@ const QString kWaypoints = "trajectory.waypoints";
 QString waypointWords(int row, const std::vector<std::pair<const Entry*, const Entry*>>& cells) {
   QStringList parts;
   for (const auto& [b, a] : cells) {
-    const QString what = a->path.endsWith(".0") ? "time" : "angle";
+    const QString what = a->path.endsWith(".0") ? QCoreApplication::translate("EditWords", "time")
+                                                : QCoreApplication::translate("EditWords", "angle");
     parts << what + " " + b->value + kArrow + withUnit(a->value, a->unit);
   }
-  return QString("Waypoint %1 ").arg(row + 1) + parts.join(", ");
+  return QCoreApplication::translate("EditWords", "Waypoint %1 %2")
+      .arg(row + 1)
+      .arg(parts.join(", "));
 }
 
 }  // namespace
@@ -138,8 +148,10 @@ SetupChange describeSetupChange(const Scenario& before, const Scenario& after) {
   if (waypoint_rows_before != waypoint_rows_after) {
     change.paths << kWaypoints;
     change.words = waypoint_rows_after > waypoint_rows_before
-                       ? QString("Add a waypoint (%1 points)").arg(waypoint_rows_after)
-                       : QString("Remove a waypoint (%1 points)").arg(waypoint_rows_after);
+                       ? QCoreApplication::translate("EditWords", "Add a waypoint (%n points)",
+                                                     nullptr, waypoint_rows_after)
+                       : QCoreApplication::translate("EditWords", "Remove a waypoint (%n points)",
+                                                     nullptr, waypoint_rows_after);
   }
   std::vector<std::pair<const Entry*, const Entry*>> fields;
   std::vector<std::pair<const Entry*, const Entry*>> row_cells;
@@ -162,8 +174,12 @@ SetupChange describeSetupChange(const Scenario& before, const Scenario& after) {
   }
   if (!change.words.isEmpty()) return change;  // a row added or removed (the rest follows)
   if (fields.empty() && !row_cells.empty()) {
-    change.words = one_row ? waypointWords(row, row_cells)
-                           : QString("Move %1 waypoints").arg(change.paths.size());
+    const int moved = static_cast<int>(change.paths.size());
+    if (one_row) {
+      change.words = waypointWords(row, row_cells);
+    } else {
+      change.words = QCoreApplication::translate("EditWords", "Move %n waypoints", nullptr, moved);
+    }
     return change;
   }
   if (fields.size() == 1 && row_cells.empty()) {
@@ -175,13 +191,13 @@ SetupChange describeSetupChange(const Scenario& before, const Scenario& after) {
   // Many fields at once (a profile or an exercise picked, a whole setup): name the object.
   for (const auto& [o, n] : fields) {
     if (n->path == "profile.name") {
-      change.words = "Patient " + n->value;
+      change.words = QCoreApplication::translate("EditWords", "Patient %1").arg(n->value);
       return change;
     }
   }
   for (const auto& [o, n] : fields) {
     if (n->path == "trajectory.name" || n->path == "trajectory.type") {
-      change.words = "Exercise " + n->value;
+      change.words = QCoreApplication::translate("EditWords", "Exercise %1").arg(n->value);
       return change;
     }
   }
@@ -190,9 +206,14 @@ SetupChange describeSetupChange(const Scenario& before, const Scenario& after) {
     if (!labels.contains(pair.second->label)) labels << pair.second->label;
   }
   const int n = static_cast<int>(labels.size()) + (row_cells.empty() ? 0 : 1);
-  if (!row_cells.empty()) labels << "waypoints";
-  change.words = n <= 2 ? labels.join(" and ")
-                        : labels.mid(0, 2).join(", ") + QString(" and %1 more").arg(n - 2);
+  if (!row_cells.empty()) labels << QCoreApplication::translate("EditWords", "waypoints");
+  if (n <= 2) {
+    change.words = labels.join(QCoreApplication::translate("EditWords", " and "));
+  } else {
+    const int more = n - 2;
+    change.words = QCoreApplication::translate("EditWords", "%1, %2 and %n more", nullptr, more)
+                       .arg(labels[0], labels[1]);
+  }
   return change;
 }
 

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -78,10 +79,13 @@ class FieldForm::Writer final : public PathVisitor {
       r->reset_text = text;
       QString shown = text;
       if (r->kind == Kind::Choice) shown = choiceLabel(r->path, text);
-      if (r->kind == Kind::Flag) shown = text == "1" ? "on" : "off";
-      if (shown.isEmpty()) shown = "auto";
-      r->reset->setToolTip("Reset to " + shown +
-                           (r->unit->text().isEmpty() ? "" : " " + r->unit->text()));
+      if (r->kind == Kind::Flag)
+        shown = text == "1" ? QCoreApplication::translate("FieldForm", "on")
+                            : QCoreApplication::translate("FieldForm", "off");
+      if (shown.isEmpty()) shown = QCoreApplication::translate("FieldForm", "auto");
+      r->reset->setToolTip(
+          QCoreApplication::translate("FieldForm", "Reset to %1")
+              .arg(shown + (r->unit->text().isEmpty() ? "" : " " + r->unit->text())));
       return;
     }
     r->setText(text);

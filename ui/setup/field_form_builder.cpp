@@ -2,6 +2,7 @@
 // button, message), one row per field that visitFields() names. GUI thread only.
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
@@ -45,7 +46,7 @@ class FieldForm::Builder final : public PathVisitor {
     if (Row* r = add(spec.key, Kind::OptionalNumber, spec.unit, spec.help, spec.only_for)) {
       r->number = spec;
       auto* e = lineEdit(r, value ? num(*value) : QString());
-      e->setPlaceholderText("auto");
+      e->setPlaceholderText(QCoreApplication::translate("FieldForm", "auto"));
     }
   }
   void integer(const IntegerSpec& spec, long long& value) override {
@@ -100,7 +101,7 @@ class FieldForm::Builder final : public PathVisitor {
         if (!row.empty()) parts << num(row[0]);
       }
       auto* e = lineEdit(r, parts.join(listSeparator()));
-      e->setPlaceholderText("none");
+      e->setPlaceholderText(QCoreApplication::translate("FieldForm", "none"));
     }
   }
   bool beginObject(std::string_view key, std::string_view help) override {
@@ -222,12 +223,16 @@ class FieldForm::Builder final : public PathVisitor {
     r->label->setBuddy(r->editor);
     QString tip = r->help;
     if (r->kind == Kind::Number || r->kind == Kind::OptionalNumber || r->kind == Kind::List) {
-      tip += "\nAllowed: " + qs(describeRange(r->number));
-    } else if (r->kind == Kind::Integer) {
       tip +=
-          QString("\nAllowed: whole number from %1 to %2").arg(r->integer.min).arg(r->integer.max);
+          "\n" +
+          QCoreApplication::translate("FieldForm", "Allowed: %1").arg(qs(describeRange(r->number)));
+    } else if (r->kind == Kind::Integer) {
+      tip += "\n" + QCoreApplication::translate("FieldForm", "Allowed: whole number from %1 to %2")
+                        .arg(r->integer.min)
+                        .arg(r->integer.max);
     }
-    if (r->kind == Kind::OptionalNumber) tip += "\nLeave empty to use the estimate.";
+    if (r->kind == Kind::OptionalNumber)
+      tip += "\n" + QCoreApplication::translate("FieldForm", "Leave empty to use the estimate.");
     r->label->setToolTip(tip);
     r->editor->setToolTip(tip);
     r->editor->setProperty("baseToolTip", tip);

@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
@@ -19,8 +20,9 @@
 namespace kjosim::ui {
 
 namespace {
+/// In the language's number format ("0,453" in German); "C" and English as QString::number.
 QString fmt(double v, int digits = 3) {
-  return QString::number(v, 'g', digits);
+  return QLocale().toString(v, 'g', digits);
 }
 }  // namespace
 
@@ -31,12 +33,12 @@ ProfilePanel::ProfilePanel(const ProfileDirs& dirs, QWidget* parent)
   layout->setSpacing(6);
 
   auto* pick = new QVBoxLayout();  // the list under the title: full width for long names
-  auto* pick_label = new QLabel("Patient profile", this);
+  auto* pick_label = new QLabel(tr("Patient profile"), this);
   pick_label->setObjectName("panelTitle");
   list_ = new QComboBox(this);
   list_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   list_->setMinimumContentsLength(16);
-  list_->setToolTip("Bundled profiles (read-only) and your own profiles");
+  list_->setToolTip(tr("Bundled profiles (read-only) and your own profiles"));
   pick_label->setBuddy(list_);
   pick->addWidget(pick_label);
   pick->addWidget(list_, 1);
@@ -52,14 +54,14 @@ ProfilePanel::ProfilePanel(const ProfileDirs& dirs, QWidget* parent)
   layout->addWidget(description_);
 
   auto* buttons = new QHBoxLayout();
-  save_ = new QPushButton("Save", this);
-  save_as_ = new QPushButton(QString::fromUtf8("Save as…"), this);
-  duplicate_ = new QPushButton("Duplicate", this);
-  revert_ = new QPushButton("Revert", this);
-  save_->setToolTip("Write the changes to this user profile (atomically)");
-  save_as_->setToolTip("Save as a new profile in your profile folder");
-  duplicate_->setToolTip("Copy this profile into your profile folder to edit it");
-  revert_->setToolTip("Discard the changes");
+  save_ = new QPushButton(tr("Save"), this);
+  save_as_ = new QPushButton(tr("Save as…"), this);
+  duplicate_ = new QPushButton(tr("Duplicate"), this);
+  revert_ = new QPushButton(tr("Revert"), this);
+  save_->setToolTip(tr("Write the changes to this user profile (atomically)"));
+  save_as_->setToolTip(tr("Save as a new profile in your profile folder"));
+  duplicate_->setToolTip(tr("Copy this profile into your profile folder to edit it"));
+  revert_->setToolTip(tr("Discard the changes"));
   for (QPushButton* b : {save_, save_as_, duplicate_, revert_}) buttons->addWidget(b);
   buttons->addStretch(1);
   layout->addLayout(buttons);
@@ -73,8 +75,8 @@ ProfilePanel::ProfilePanel(const ProfileDirs& dirs, QWidget* parent)
   derived_->setWordWrap(true);
   derived_->setTextFormat(Qt::RichText);
   derived_->setToolTip(
-      "Plant parameters (the model: docs/model.md §1), derived from the values below (Winter's "
-      "anthropometric table), or the direct values when given");
+      tr("Plant parameters (the model: docs/model.md §1), derived from the values below (Winter's "
+         "anthropometric table), or the direct values when given"));
   layout->addWidget(derived_);
 
   form_ = new FieldForm(this);
@@ -97,22 +99,22 @@ ProfilePanel::ProfilePanel(const ProfileDirs& dirs, QWidget* parent)
   connect(form_, &FieldForm::edited, this, &ProfilePanel::onEdited);
   connect(save_, &QPushButton::clicked, this, [this] {
     const QString err = save();
-    emit message(err.isEmpty() ? "Profile saved to " + path_ : err);
-    if (!err.isEmpty()) QMessageBox::warning(this, "Profile not saved", err);
+    emit message(err.isEmpty() ? tr("Profile saved to %1").arg(path_) : err);
+    if (!err.isEmpty()) QMessageBox::warning(this, tr("Profile not saved"), err);
   });
   connect(save_as_, &QPushButton::clicked, this, [this] {
     bool ok = false;
-    const QString name = QInputDialog::getText(
-        this, "Save profile as", "Profile name:", QLineEdit::Normal, profile().name.c_str(), &ok);
+    const QString name = QInputDialog::getText(this, tr("Save profile as"), tr("Profile name:"),
+                                               QLineEdit::Normal, profile().name.c_str(), &ok);
     if (!ok || name.trimmed().isEmpty()) return;
     const QString err = saveAs(name.trimmed());
-    emit message(err.isEmpty() ? "Profile saved to " + path_ : err);
-    if (!err.isEmpty()) QMessageBox::warning(this, "Profile not saved", err);
+    emit message(err.isEmpty() ? tr("Profile saved to %1").arg(path_) : err);
+    if (!err.isEmpty()) QMessageBox::warning(this, tr("Profile not saved"), err);
   });
   connect(duplicate_, &QPushButton::clicked, this, [this] {
     const QString err = duplicate();
-    emit message(err.isEmpty() ? "Copy saved to " + path_ : err);
-    if (!err.isEmpty()) QMessageBox::warning(this, "Profile not duplicated", err);
+    emit message(err.isEmpty() ? tr("Copy saved to %1").arg(path_) : err);
+    if (!err.isEmpty()) QMessageBox::warning(this, tr("Profile not duplicated"), err);
   });
   connect(revert_, &QPushButton::clicked, this,
           [this] { loadIntoForm(loaded_, path_, origin_->text()); });
@@ -128,8 +130,8 @@ void ProfilePanel::reloadList(const QString& select_path) {
     const QString path = QString::fromStdString(e.path);
     QString text =
         e.profile ? QString::fromStdString(e.profile->name) : QString::fromStdString(e.name);
-    text += e.bundled ? "  (bundled)" : "  (mine)";
-    if (!e.profile) text += "  invalid";
+    text += e.bundled ? tr("  (bundled)") : tr("  (mine)");
+    if (!e.profile) text += tr("  invalid");
     list_->addItem(text, path);
     const int i = list_->count() - 1;
     list_->setItemData(i, e.profile ? path : QString::fromStdString(e.problem), Qt::ToolTipRole);
@@ -175,8 +177,9 @@ void ProfilePanel::onSelected(int index) {
   const QString path = list_->itemData(index).toString();
   if (path.isEmpty()) return;  // the session's own profile: already in the form
   if (modified_ && isVisible() &&
-      QMessageBox::question(this, "Discard changes?",
-                            "The profile has unsaved changes. Discard them?") != QMessageBox::Yes) {
+      QMessageBox::question(this, tr("Discard changes?"),
+                            tr("The profile has unsaved changes. Discard them?")) !=
+          QMessageBox::Yes) {
     selecting_ = true;
     list_->setCurrentIndex(list_->findData(path_));
     selecting_ = false;
@@ -185,7 +188,7 @@ void ProfilePanel::onSelected(int index) {
   Problems problems;
   auto p = loadProfile(path.toStdString(), problems);
   if (!p) {
-    emit message(problems.empty() ? "Cannot read " + path
+    emit message(problems.empty() ? tr("Cannot read %1").arg(path)
                                   : QString::fromStdString(problems.front().str()));
     return;
   }
@@ -193,7 +196,9 @@ void ProfilePanel::onSelected(int index) {
   selecting_ = true;
   removeUnlistedEntry();
   selecting_ = false;
-  loadIntoForm(*p, path, (bundled ? "Bundled profile (read-only): " : "Your profile: ") + path);
+  loadIntoForm(
+      *p, path,
+      (bundled ? tr("Bundled profile (read-only): %1") : tr("Your profile: %1")).arg(path));
 }
 
 void ProfilePanel::setProfile(const Profile& profile, const QString& path, const QString& origin) {
@@ -216,10 +221,10 @@ void ProfilePanel::setProfile(const Profile& profile, const QString& path, const
     }
   }
   if (i < 0) {
-    list_->insertItem(
-        0,
-        QString::fromStdString(profile.name) + (path.isEmpty() ? "  (from session)" : "  (file)"),
-        QString());
+    list_->insertItem(0,
+                      (path.isEmpty() ? tr("%1  (from session)") : tr("%1  (file)"))
+                          .arg(QString::fromStdString(profile.name)),
+                      QString());
     list_->setItemData(0, path.isEmpty() ? origin : path, Qt::ToolTipRole);
     i = 0;
   }
@@ -265,7 +270,8 @@ void ProfilePanel::restoreState(const State& state) {
   removeUnlistedEntry();
   int i = state.path.isEmpty() ? -1 : list_->findData(state.path);
   if (i < 0) {
-    list_->insertItem(0, QString::fromStdString(state.loaded.name) + "  (from session)", QString());
+    list_->insertItem(0, tr("%1  (from session)").arg(QString::fromStdString(state.loaded.name)),
+                      QString());
     i = 0;
   }
   list_->setCurrentIndex(i);
@@ -330,20 +336,21 @@ void ProfilePanel::updateDerived() {
   derived_->setProperty("stale", stale);
   derived_->style()->unpolish(derived_);
   derived_->style()->polish(derived_);
-  derived_->setText(
-      (stale ? QString::fromUtf8("<b>Derived plant — not valid:</b> computed from the fields "
-                                 "marked ⚠; a run cannot use these values until they are fixed.")
-             : QString("<b>Derived plant</b>")) +
-      QString::fromUtf8("<br>"
-                        "J = %1 kg·m%2 &nbsp; B = %3 N·m·s/rad &nbsp; A = %4 N·m<br>"
-                        "τg = %5 N·m &nbsp; M = J/km = %6 A·s%2/rad &nbsp; peak torque %7 N·m")
-          .arg(fmt(d.inertia_kgm2), sq, fmt(d.viscous_Nms_per_rad), fmt(d.coulomb_Nm),
-               fmt(d.gravity_Nm), fmt(d.normalised_inertia), fmt(d.km_Nm_per_A * p.drive.i_max_A)));
+  derived_->setText((stale ? tr("<b>Derived plant — not valid:</b> computed from the fields "
+                                "marked ⚠; a run cannot use these values until they are fixed.")
+                           : tr("<b>Derived plant</b>")) +
+                    tr("<br>"
+                       "J = %1 kg·m%2 &nbsp; B = %3 N·m·s/rad &nbsp; A = %4 N·m<br>"
+                       "τg = %5 N·m &nbsp; M = J/km = %6 A·s%2/rad &nbsp; peak torque %7 N·m")
+                        .arg(fmt(d.inertia_kgm2), sq, fmt(d.viscous_Nms_per_rad), fmt(d.coulomb_Nm),
+                             fmt(d.gravity_Nm), fmt(d.normalised_inertia),
+                             fmt(d.km_Nm_per_A * p.drive.i_max_A)));
   // Empty optional fields show the estimate they stand for.
-  form_->setPlaceholder("patient.shank_mass_kg", "auto: " + fmt(d.shank_mass_kg));
-  form_->setPlaceholder("patient.shank_length_m", "auto: " + fmt(d.shank_length_m));
-  form_->setPlaceholder("patient.shank_com_ratio", "auto: " + fmt(d.shank_com_ratio));
-  form_->setPlaceholder("patient.shank_inertia_kgm2", "auto: " + fmt(d.shank_inertia_kgm2));
+  form_->setPlaceholder("patient.shank_mass_kg", tr("auto: %1").arg(fmt(d.shank_mass_kg)));
+  form_->setPlaceholder("patient.shank_length_m", tr("auto: %1").arg(fmt(d.shank_length_m)));
+  form_->setPlaceholder("patient.shank_com_ratio", tr("auto: %1").arg(fmt(d.shank_com_ratio)));
+  form_->setPlaceholder("patient.shank_inertia_kgm2",
+                        tr("auto: %1").arg(fmt(d.shank_inertia_kgm2)));
 }
 
 void ProfilePanel::updateButtons() {
@@ -355,27 +362,27 @@ void ProfilePanel::updateButtons() {
   revert_->setEnabled(editable_ && modified_);
   if (!editable_) {
     locked_->setText(
-        "A run is active: stop it to edit the patient. Changes apply at the next Start.");
+        tr("A run is active: stop it to edit the patient. Changes apply at the next Start."));
   } else if (!valid) {
-    locked_->setText(QString::fromUtf8("Fix the fields marked ⚠ to save or run this profile."));
+    locked_->setText(tr("Fix the fields marked ⚠ to save or run this profile."));
   } else if (bundled) {
     locked_->setText(
-        "Bundled profiles are read-only: edits are used for runs; Save as or Duplicate keeps "
-        "them.");
+        tr("Bundled profiles are read-only: edits are used for runs; Save as or Duplicate keeps "
+           "them."));
   } else {
     locked_->clear();
   }
   locked_->setVisible(!locked_->text().isEmpty());
-  save_->setToolTip(bundled ? "Bundled profiles are read-only: use Save as or Duplicate"
-                            : "Write the changes to this user profile (atomically)");
+  save_->setToolTip(bundled ? tr("Bundled profiles are read-only: use Save as or Duplicate")
+                            : tr("Write the changes to this user profile (atomically)"));
 }
 
 QString ProfilePanel::save() {
-  if (path_.isEmpty()) return "This profile is not a file yet: use Save as";
+  if (path_.isEmpty()) return tr("This profile is not a file yet: use Save as");
   QString error;
   const Profile p = profile();
   if (!saveProfile(path_, p, dirs_, &error)) return error;
-  loadIntoForm(p, path_, "Your profile: " + path_);
+  loadIntoForm(p, path_, tr("Your profile: %1").arg(path_));
   return {};
 }
 
@@ -391,7 +398,7 @@ QString ProfilePanel::saveAs(const QString& name) {
 }
 
 QString ProfilePanel::duplicate() {
-  return saveAs(QString::fromStdString(profile().name) + " (copy)");
+  return saveAs(tr("%1 (copy)").arg(QString::fromStdString(profile().name)));
 }
 
 }  // namespace kjosim::ui

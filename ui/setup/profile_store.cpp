@@ -1,5 +1,6 @@
 #include "ui/setup/profile_store.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QRegularExpression>
@@ -58,7 +59,9 @@ QString uniqueUserProfilePath(const ProfileDirs& dirs, const QString& name) {
 bool writeFileMakingDirs(const QString& path, const QByteArray& content, QString* error,
                          qint64 fail_after_bytes) {
   if (!QDir().mkpath(QFileInfo(path).absolutePath())) {
-    if (error) *error = path + ": cannot create the folder";
+    if (error)
+      *error =
+          QCoreApplication::translate("ProfileStore", "%1: cannot create the folder").arg(path);
     return false;
   }
   std::string why;
@@ -71,13 +74,17 @@ bool writeFileMakingDirs(const QString& path, const QByteArray& content, QString
 bool saveProfile(const QString& path, const Profile& profile, const ProfileDirs& dirs,
                  QString* error, qint64 fail_after_bytes) {
   if (isBundledPath(path, dirs)) {
-    if (error) *error = "bundled profiles are read-only: use Save as or Duplicate";
+    if (error)
+      *error = QCoreApplication::translate(
+          "ProfileStore", "bundled profiles are read-only: use Save as or Duplicate");
     return false;
   }
   auto problems = checkFields(profile);
   appendUnder(problems, checkConsistency(profile), "");
   if (!problems.empty()) {
-    if (error) *error = "not saved: " + QString::fromStdString(problems.front().str());
+    if (error)
+      *error = QCoreApplication::translate("ProfileStore", "not saved: %1")
+                   .arg(QString::fromStdString(problems.front().str()));
     return false;
   }
   return writeFileMakingDirs(path, QByteArray::fromStdString(profileToJson(profile)), error,

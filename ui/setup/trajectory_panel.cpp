@@ -49,28 +49,29 @@ TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
   outer->setContentsMargins(8, 8, 8, 8);
   outer->setSpacing(6);
 
-  auto* title = new QLabel("Exercise", this);
+  auto* title = new QLabel(tr("Exercise"), this);
   title->setObjectName("panelTitle");
   outer->addWidget(title);
   auto* files = new QHBoxLayout();
   examples_ = new QToolButton(this);
-  examples_->setText("Examples");
+  examples_->setObjectName("exerciseExamples");
+  examples_->setText(tr("Examples"));
   examples_->setPopupMode(QToolButton::InstantPopup);
-  examples_->setToolTip("Bundled example exercises");
+  examples_->setToolTip(tr("Bundled example exercises"));
   auto* menu = new QMenu(examples_);
   for (const BundledTrajectory& t : bundledTrajectories(dirs_)) {
     menu->addAction(t.name, this, [this, path = t.path] {
       const QString err = loadFile(path);
-      emit message(err.isEmpty() ? "Loaded " + path : err);
+      emit message(err.isEmpty() ? tr("Loaded %1").arg(path) : err);
     });
   }
   examples_->setMenu(menu);
-  open_ = new QPushButton(QString::fromUtf8("Open…"), this);
-  open_->setToolTip("Load a trajectory JSON file, or import a CSV recording (t_s, theta_deg)");
-  import_ = new QPushButton(QString::fromUtf8("Import CSV…"), this);
-  import_->setToolTip("Import a recorded knee angle: columns t_s and theta_deg (or theta_rad)");
-  save_ = new QPushButton(QString::fromUtf8("Save as…"), this);
-  save_->setToolTip("Save this exercise as a trajectory JSON file");
+  open_ = new QPushButton(tr("Open…"), this);
+  open_->setToolTip(tr("Load a trajectory JSON file, or import a CSV recording (t_s, theta_deg)"));
+  import_ = new QPushButton(tr("Import CSV…"), this);
+  import_->setToolTip(tr("Import a recorded knee angle: columns t_s and theta_deg (or theta_rad)"));
+  save_ = new QPushButton(tr("Save as…"), this);
+  save_->setToolTip(tr("Save this exercise as a trajectory JSON file"));
   files->addWidget(examples_);
   files->addWidget(open_);
   files->addWidget(import_);
@@ -106,16 +107,18 @@ TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table_->verticalHeader()->setDefaultSectionSize(24);
   table_->setToolTip(
-      "Waypoints: time and knee angle of each point (minimum-jerk moves, at rest at each "
-      "point); the first time must be 0");
+      tr("Waypoints: time and knee angle of each point (minimum-jerk moves, at rest at each "
+         "point); the first time must be 0"));
   // Room for the header and three rows: the table scrolls beyond them.
   table_->ensurePolished();
   table_->setMinimumHeight(table_->horizontalHeader()->sizeHint().height() + 3 * 24 +
                            2 * table_->frameWidth() + 2);
   wp->addWidget(table_, 1);
   auto* wp_side = new QVBoxLayout();
-  add_row_ = new QPushButton("Add point", waypoint_box_);
-  remove_row_ = new QPushButton("Remove point", waypoint_box_);
+  add_row_ = new QPushButton(tr("Add point"), waypoint_box_);
+  remove_row_ = new QPushButton(tr("Remove point"), waypoint_box_);
+  add_row_->setObjectName("addWaypoint");
+  remove_row_->setObjectName("removeWaypoint");
   wp_side->addWidget(add_row_);
   wp_side->addWidget(remove_row_);
   // The caption ("minimum-jerk moves, at rest at each point") is the table's tooltip: wrapped
@@ -183,26 +186,26 @@ TrajectoryPanel::TrajectoryPanel(const ProfileDirs& dirs, QWidget* parent)
     onTableEdited();
   });
   connect(open_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open trajectory", QString(),
-                                                      "Trajectories (*.json *.csv)");
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open trajectory"), QString(),
+                                                      tr("Trajectories (*.json *.csv)"));
     if (path.isEmpty()) return;
     const QString err = loadFile(path);
-    emit message(err.isEmpty() ? "Loaded " + path : err);
+    emit message(err.isEmpty() ? tr("Loaded %1").arg(path) : err);
   });
   connect(import_, &QPushButton::clicked, this, [this] {
-    const QString path =
-        QFileDialog::getOpenFileName(this, "Import knee-angle CSV", QString(), "CSV (*.csv)");
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import knee-angle CSV"), QString(),
+                                                      tr("CSV (*.csv)"));
     if (path.isEmpty()) return;
     const QString err = loadFile(path);
-    emit message(err.isEmpty() ? "Imported " + path : err);
+    emit message(err.isEmpty() ? tr("Imported %1").arg(path) : err);
   });
   connect(save_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Save trajectory",
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save trajectory"),
                                                       QString::fromStdString(spec().name) + ".json",
-                                                      "Trajectory JSON (*.json)");
+                                                      tr("Trajectory JSON (*.json)"));
     if (path.isEmpty()) return;
     const QString err = saveFile(path);
-    emit message(err.isEmpty() ? "Saved " + path : err);
+    emit message(err.isEmpty() ? tr("Saved %1").arg(path) : err);
   });
 
   setSpec(TrajectorySpec{});
@@ -367,15 +370,15 @@ void TrajectoryPanel::updateTypeRows() {
                                                      : QWIDGETSIZE_MAX);
   if (type == "csv") {
     const auto& s = base_.samples;
-    csv_info_->setText(s.empty()
-                           ? "No recording loaded: use Import CSV."
-                           : QString("Recording: %1 samples over %2 s%3, interpolated by a "
-                                     "clamped cubic spline.")
-                                 .arg(s.size())
-                                 .arg(s.back()[0], 0, 'f', 2)
-                                 .arg(base_.csv_file.empty()
-                                          ? QString()
-                                          : " from " + QString::fromStdString(base_.csv_file)));
+    csv_info_->setText(
+        s.empty() ? tr("No recording loaded: use Import CSV.")
+                  : tr("Recording: %1 samples over %L2 s%3, interpolated by a "
+                       "clamped cubic spline.")
+                        .arg(s.size())
+                        .arg(s.back()[0], 0, 'f', 2)
+                        .arg(base_.csv_file.empty()
+                                 ? QString()
+                                 : tr(" from %1").arg(QString::fromStdString(base_.csv_file))));
   }
 }
 
@@ -450,12 +453,12 @@ void TrajectoryPanel::updatePreview() {
   if (lines.isEmpty()) {
     messages_->setProperty("ok", true);
     messages_->setText(
-        QString::fromUtf8("✓ Inside 0–120° and the patient's limits (%1 °/s, %2 °/s²).")
+        TrajectoryPanel::tr("✓ Inside 0–120° and the patient's limits (%L1 °/s, %L2 °/s²).")
             .arg(limits_.max_velocity_deg_s)
             .arg(limits_.max_acceleration_deg_s2));
   } else {
     messages_->setProperty("ok", false);
-    QString html = QString::fromUtf8("<b>This exercise cannot be run:</b>");
+    QString html = TrajectoryPanel::tr("<b>This exercise cannot be run:</b>");
     for (const QString& l : lines)
       html += QString::fromUtf8("<br>⚠ ") + prettyMessage(l).toHtmlEscaped();
     messages_->setText(html);
@@ -482,7 +485,7 @@ QString TrajectoryPanel::loadFile(const QString& path) {
 }
 
 QString TrajectoryPanel::saveFile(const QString& path) {
-  if (!problems().isEmpty()) return "Not saved: " + problems().front();
+  if (!problems().isEmpty()) return tr("Not saved: %1").arg(problems().front());
   TrajectorySpec s = spec();
   s.csv_file.clear();  // samples are written inline, so the file stands on its own
   QString error;

@@ -52,21 +52,20 @@ PreviewAxes stylePreviewChart(QChart* c, const QFont& font, const QString& title
 
 TrajectoryPreview::TrajectoryPreview(QWidget* parent) : QChartView(new QChart(), parent) {
   QChart* c = chart();
-  const PreviewAxes axes =
-      stylePreviewChart(c, font(), QString::fromUtf8("Preview of θd over the run"));
+  const PreviewAxes axes = stylePreviewChart(c, font(), tr("Preview of θd over the run"));
   x_axis_ = axes.x;
   y_axis_ = axes.y;
 
   band_low_ = new QLineSeries(c);
   band_high_ = new QLineSeries(c);
   band_ = new QAreaSeries(band_high_, band_low_);
-  band_->setName(QString::fromUtf8("allowed 0–120°"));
+  band_->setName(tr("allowed 0–120°"));
   band_->setBrush(QColor(0, 158, 115, 30));
   band_->setPen(QPen(QColor(0, 158, 115, 110), 1.0));
   approach_low_ = new QLineSeries(c);
   approach_high_ = new QLineSeries(c);
   approach_ = new QAreaSeries(approach_high_, approach_low_);
-  approach_->setName("approach (start-up, not the exercise)");
+  approach_->setName(tr("approach (start-up, not the exercise)"));
   approach_->setBrush(QColor(240, 228, 66, 70));  // the run charts' approach band
   approach_->setPen(Qt::NoPen);
   approach_->setVisible(false);
@@ -77,12 +76,12 @@ TrajectoryPreview::TrajectoryPreview(QWidget* parent) : QChartView(new QChart(),
   pen.setCosmetic(true);
   theta_->setPen(pen);
   marks_ = new QScatterSeries(c);
-  marks_->setName("limit broken");
+  marks_->setName(tr("limit broken"));
   marks_->setColor(palette::kVermillion);
   marks_->setBorderColor(palette::kVermillion);
   marks_->setMarkerSize(7.0);
   handles_ = new QScatterSeries(c);
-  handles_->setName("waypoint (drag)");
+  handles_->setName(tr("waypoint (drag)"));
   handles_->setColor(Qt::white);
   handles_->setBorderColor(palette::kBlue);
   handles_->setMarkerSize(13.0);
@@ -138,9 +137,8 @@ void TrajectoryPreview::setApproach(std::optional<double> approach_s) {
   shift_s_ = approach_s.value_or(0.0);
   approach_->setVisible(shift_s_ > 0.0);
   approach_->setProperty("inLegend", shift_s_ > 0.0);
-  chart()->setTitle(shift_s_ > 0.0
-                        ? QString::fromUtf8("Preview of θd over the run (start-up approach shaded)")
-                        : QString::fromUtf8("Preview of θd over the run"));
+  chart()->setTitle(shift_s_ > 0.0 ? tr("Preview of θd over the run (start-up approach shaded)")
+                                   : tr("Preview of θd over the run"));
 }
 
 void TrajectoryPreview::setHandles(const QList<QPointF>& handles) {
