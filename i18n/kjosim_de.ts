@@ -188,6 +188,53 @@ keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-K
     </message>
 </context>
 <context>
+    <name>ExportReport</name>
+    <message>
+        <source>the tuning applied in this session (Controller tab &gt; Tune for this patient)</source>
+        <translation>die in dieser Sitzung übernommene Abstimmung (Reiter Regler &gt; Für diesen Patienten abstimmen)</translation>
+    </message>
+    <message>
+        <source>The run is still going or paused: the report shows a whole run. Let it finish or stop it (Esc), then export the report.</source>
+        <translation>Der Lauf ist noch aktiv oder pausiert: der Bericht zeigt einen ganzen Lauf. Den Lauf beenden lassen oder stoppen (Esc), dann den Bericht exportieren.</translation>
+    </message>
+    <message>
+        <source>The setup is not valid, so there is no run to report: %1</source>
+        <translation>Die Einstellungen sind ungültig, es gibt also keinen Lauf für einen Bericht: %1</translation>
+    </message>
+    <message>
+        <source>Export report…</source>
+        <translation>Bericht exportieren…</translation>
+    </message>
+    <message>
+        <source>Report…</source>
+        <translation>Bericht…</translation>
+    </message>
+    <message>
+        <source>Export the clinic report (PDF, Ctrl+Shift+E): the verdict, the patient, the exercise, the controller, the charts and metrics, the comparisons, the rehearsal and the tuning</source>
+        <translation>Den klinischen Bericht exportieren (PDF, Strg+Umschalt+E): Bewertung, Patient, Übung, Regler, Diagramme und Kennzahlen, Vergleiche, Probelauf und Abstimmung</translation>
+    </message>
+    <message>
+        <source>Export report</source>
+        <translation>Bericht exportieren</translation>
+    </message>
+    <message>
+        <source>PDF report (*.pdf)</source>
+        <translation>PDF-Bericht (*.pdf)</translation>
+    </message>
+    <message>
+        <source>The report was not written.
+
+%1</source>
+        <translation>Der Bericht wurde nicht geschrieben.
+
+%1</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>Bericht geschrieben: %1</translation>
+    </message>
+</context>
+<context>
     <name>FieldForm</name>
     <message>
         <source>on</source>
@@ -220,6 +267,140 @@ keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-K
     <message>
         <source>Leave empty to use the estimate.</source>
         <translation>Leer lassen, um die Schätzung zu verwenden.</translation>
+    </message>
+</context>
+<context>
+    <name>LegTab</name>
+    <message>
+        <source>Leg</source>
+        <translation>Bein</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s leg in the orthosis: watch it, push it, replay it</source>
+        <translation>Das Bein des Patienten in der Orthese: beobachten, anstoßen, wiedergeben</translation>
+    </message>
+    <message>
+        <source>Replay a run recording</source>
+        <translation>Eine Laufaufzeichnung wiedergeben</translation>
+    </message>
+    <message>
+        <source>Run recordings (*.csv);;All files (*)</source>
+        <translation>Laufaufzeichnungen (*.csv);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>Restored from the interrupted session (use Save as to keep the profile)</source>
+        <translation>Aus der unterbrochenen Sitzung wiederhergestellt (Speichern unter behält das Profil)</translation>
+    </message>
+    <message>
+        <source>The setup of the interrupted run is restored (Ctrl+Z undoes it).</source>
+        <translation>Die Einstellungen des unterbrochenen Laufs sind wiederhergestellt (Strg+Z macht es rückgängig).</translation>
+    </message>
+    <message>
+        <source>1 Patient</source>
+        <translation>1 Patient</translation>
+    </message>
+    <message>
+        <source>2 Exercise</source>
+        <translation>2 Übung</translation>
+    </message>
+    <message>
+        <source>3 Controller</source>
+        <translation>3 Regler</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>Vergleich</translation>
+    </message>
+    <message>
+        <source>Pick a patient, shape the exercise, press Start (Space).</source>
+        <translation>Patient wählen, Übung gestalten, Start drücken (Leertaste).</translation>
+    </message>
+    <message>
+        <source>Save chart as PNG</source>
+        <translation>Diagramm als PNG speichern</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>PNG-Bild (*.png)</translation>
+    </message>
+    <message>
+        <source>Not saved</source>
+        <translation>Nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Could not write %1</source>
+        <translation>%1 konnte nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Comparison not run: %1</source>
+        <translation>Vergleich nicht gelaufen: %1</translation>
+    </message>
+    <message>
+        <source>Comparison added: %1</source>
+        <translation>Vergleich hinzugefügt: %1</translation>
+    </message>
+    <message>
+        <source>Comparison added: %1 — %2</source>
+        <translation>Vergleich hinzugefügt: %1 — %2</translation>
+    </message>
+    <message>
+        <source>Export charts as PNG…</source>
+        <translation>Diagramme als PNG exportieren…</translation>
+    </message>
+    <message>
+        <source>Export charts</source>
+        <translation>Diagramme exportieren</translation>
+    </message>
+    <message>
+        <source>Not exported</source>
+        <translation>Nicht exportiert</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Lauf</translation>
+    </message>
+    <message>
+        <source>Cannot start: %1</source>
+        <translation>Start nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>Läuft</translation>
+    </message>
+    <message>
+        <source>Running. Space pauses, Esc stops.</source>
+        <translation>Läuft. Leertaste pausiert, Esc stoppt.</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Bereit</translation>
+    </message>
+    <message>
+        <source>Run finished. Export it as CSV (Ctrl+E), or compare controllers.</source>
+        <translation>Lauf beendet. Als CSV exportieren (Strg+E) oder Regler vergleichen.</translation>
+    </message>
+    <message>
+        <source>Computing the comparison run…</source>
+        <translation>Der Vergleichslauf wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Run the main scenario first (Start): comparisons are drawn against it.</source>
+        <translation>Zuerst das Hauptszenario laufen lassen (Start): Vergleiche werden ihm gegenübergestellt.</translation>
     </message>
 </context>
 <context>
@@ -386,6 +567,251 @@ keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-K
     <message>
         <source>not saved: %1</source>
         <translation>nicht gespeichert: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolTab</name>
+    <message>
+        <source>not a protocol: %1</source>
+        <translation>kein Protokoll: %1</translation>
+    </message>
+    <message>
+        <source>From protocol %1</source>
+        <translation>Aus dem Protokoll %1</translation>
+    </message>
+    <message>
+        <source>Open protocol %1</source>
+        <translation>Protokoll %1 öffnen</translation>
+    </message>
+    <message>
+        <source>Protocol</source>
+        <translation>Protokoll</translation>
+    </message>
+    <message>
+        <source>A therapy session: blocks of exercises in sets, reps and rests</source>
+        <translation>Eine Therapiesitzung: Blöcke von Übungen in Sätzen, Wiederholungen und Pausen</translation>
+    </message>
+    <message>
+        <source>Not opened</source>
+        <translation>Nicht geöffnet</translation>
+    </message>
+    <message>
+        <source>Open protocol…</source>
+        <translation>Protokoll öffnen…</translation>
+    </message>
+    <message>
+        <source>Open protocol</source>
+        <translation>Protokoll öffnen</translation>
+    </message>
+    <message>
+        <source>Protocol (*.json);;All files (*)</source>
+        <translation>Protokoll (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Save protocol as…</source>
+        <translation>Protokoll speichern unter…</translation>
+    </message>
+    <message>
+        <source>No protocol</source>
+        <translation>Kein Protokoll</translation>
+    </message>
+    <message>
+        <source>Tick &quot;Run this protocol&quot; in the Protocol tab first.</source>
+        <translation>Zuerst im Reiter Protokoll „Dieses Protokoll ausführen“ ankreuzen.</translation>
+    </message>
+    <message>
+        <source>Save protocol</source>
+        <translation>Protokoll speichern</translation>
+    </message>
+    <message>
+        <source>Protocol (*.json)</source>
+        <translation>Protokoll (*.json)</translation>
+    </message>
+    <message>
+        <source>Not saved</source>
+        <translation>Nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Run the protocol to see the results per block.</source>
+        <translation>Das Protokoll laufen lassen, um die Ergebnisse je Block zu sehen.</translation>
+    </message>
+</context>
+<context>
+    <name>SessionDocument</name>
+    <message>
+        <source>Sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>Profiles</source>
+        <translation>Profile</translation>
+    </message>
+    <message>
+        <source>Exercises</source>
+        <translation>Übungen</translation>
+    </message>
+    <message>
+        <source>Open recent</source>
+        <translation>Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>Untitled session[*] — KJO Sim</source>
+        <translation>Unbenannte Sitzung[*] — KJO Sim</translation>
+    </message>
+    <message>
+        <source>%1[*] — KJO Sim</source>
+        <translation>%1[*] — KJO Sim</translation>
+    </message>
+    <message>
+        <source>No recent files</source>
+        <translation>Keine zuletzt geöffneten Dateien</translation>
+    </message>
+    <message>
+        <source>The setup has changes that are not saved in a session.</source>
+        <translation>Die Einstellungen haben Änderungen, die in keiner Sitzung gespeichert sind.</translation>
+    </message>
+    <message>
+        <source>%1 has unsaved changes.</source>
+        <translation>%1 hat ungespeicherte Änderungen.</translation>
+    </message>
+    <message>
+        <source>Open %1?</source>
+        <translation>Soll %1 geöffnet werden?</translation>
+    </message>
+    <message>
+        <source>Opening %1 replaces the setup, and Edit &gt; Undo cannot bring these changes back. Save the session first?</source>
+        <translation>Das Öffnen von %1 ersetzt die Einstellungen, und Bearbeiten &gt; Rückgängig kann diese Änderungen nicht zurückholen. Zuerst die Sitzung speichern?</translation>
+    </message>
+    <message>
+        <source>Open without saving</source>
+        <translation>Ohne Speichern öffnen</translation>
+    </message>
+    <message>
+        <source>Quit KJO Sim?</source>
+        <translation>KJO Sim beenden?</translation>
+    </message>
+    <message>
+        <source>A run is paused at t = %L1 s; quitting ends it (its recording is deleted unless exported).</source>
+        <translation>Ein Lauf ist bei t = %L1 s pausiert; Beenden beendet ihn (seine Aufzeichnung wird gelöscht, wenn sie nicht exportiert ist).</translation>
+    </message>
+    <message>
+        <source>Save the session before quitting?</source>
+        <translation>Die Sitzung vor dem Beenden speichern?</translation>
+    </message>
+    <message>
+        <source>Quit without saving</source>
+        <translation>Ohne Speichern beenden</translation>
+    </message>
+    <message>
+        <source>End the run and quit</source>
+        <translation>Lauf beenden und schließen</translation>
+    </message>
+</context>
+<context>
+    <name>SetupFiles</name>
+    <message>
+        <source>Open session…</source>
+        <translation>Sitzung öffnen…</translation>
+    </message>
+    <message>
+        <source>Save session…</source>
+        <translation>Sitzung speichern…</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>Sitzung öffnen</translation>
+    </message>
+    <message>
+        <source>Session (*.json)</source>
+        <translation>Sitzung (*.json)</translation>
+    </message>
+    <message>
+        <source>Session not loaded</source>
+        <translation>Sitzung nicht geladen</translation>
+    </message>
+    <message>
+        <source>Save session as…</source>
+        <translation>Sitzung speichern unter…</translation>
+    </message>
+    <message>
+        <source>Session not saved</source>
+        <translation>Sitzung nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Save session</source>
+        <translation>Sitzung speichern</translation>
+    </message>
+    <message>
+        <source>Save run as session…</source>
+        <translation>Lauf als Sitzung speichern…</translation>
+    </message>
+    <message>
+        <source>Save run as session</source>
+        <translation>Lauf als Sitzung speichern</translation>
+    </message>
+    <message>
+        <source>Export run as CSV…</source>
+        <translation>Lauf als CSV exportieren…</translation>
+    </message>
+    <message>
+        <source>Export run (SI units: angles in rad, velocities in rad/s)</source>
+        <translation>Lauf exportieren (SI-Einheiten: Winkel in rad, Geschwindigkeiten in rad/s)</translation>
+    </message>
+    <message>
+        <source>CSV, SI units: angles in rad (*.csv)</source>
+        <translation>CSV, SI-Einheiten: Winkel in rad (*.csv)</translation>
+    </message>
+    <message>
+        <source>Not exported</source>
+        <translation>Nicht exportiert</translation>
+    </message>
+    <message>
+        <source>A run is active: stop it to change the patient or the exercise.</source>
+        <translation>Ein Lauf ist aktiv: stoppen, um Patient oder Übung zu wechseln.</translation>
+    </message>
+    <message>
+        <source>Not opened</source>
+        <translation>Nicht geöffnet</translation>
+    </message>
+    <message>
+        <source>unknown profile %1</source>
+        <translation>unbekanntes Profil %1</translation>
+    </message>
+    <message>
+        <source>Profile file: %1</source>
+        <translation>Profildatei: %1</translation>
+    </message>
+    <message>
+        <source>From session %1 (use Save as to keep the profile)</source>
+        <translation>Aus der Sitzung %1 (Speichern unter behält das Profil)</translation>
+    </message>
+    <message>
+        <source>Setup restored from %1. Verdict, rehearsal and tuning are not stored in a session: press Start (or Rehearse, Tune) to get them.</source>
+        <translation>Einstellungen aus %1 wiederhergestellt. Bewertung, Probelauf und Abstimmung werden nicht in einer Sitzung gespeichert: Start (oder Probelauf, Abstimmen) drücken, um sie zu erhalten.</translation>
+    </message>
+    <message>
+        <source>Not saved as a session: this setup runs a protocol, and a session file keeps one exercise. File &gt; Save protocol as… keeps the blocks with the profile, controller and run (or untick Run this protocol to save the exercise alone).</source>
+        <translation>Nicht als Sitzung gespeichert: diese Einstellungen führen ein Protokoll aus, und eine Sitzungsdatei hält eine Übung. Datei &gt; Protokoll speichern unter… behält die Blöcke mit Profil, Regler und Lauf (oder „Dieses Protokoll ausführen“ abwählen, um nur die Übung zu speichern).</translation>
+    </message>
+    <message>
+        <source>Not saved: the scenario is not valid (%1)</source>
+        <translation>Nicht gespeichert: das Szenario ist ungültig (%1)</translation>
+    </message>
+    <message>
+        <source>Session saved: %1  (kjosim-cli run --session accepts it)</source>
+        <translation>Sitzung gespeichert: %1  (kjosim-cli run --session liest sie)</translation>
+    </message>
+    <message>
+        <source>A run is active: stop it to open another session.</source>
+        <translation>Ein Lauf ist aktiv: stoppen, um eine andere Sitzung zu öffnen.</translation>
+    </message>
+    <message>
+        <source>another session</source>
+        <translation>eine andere Sitzung</translation>
+    </message>
+    <message>
+        <source>Exported the full-rate run (SI units, rad) to %1</source>
+        <translation>Den Lauf in voller Abtastrate (SI-Einheiten, rad) exportiert nach %1</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
@@ -58,7 +59,9 @@ std::optional<ReportTuning> appliedTuning(MainWindow& window) {
   if (!report) return std::nullopt;
   ReportTuning out;
   out.report = std::move(*report);
-  out.source = "the tuning applied in this session (Controller tab > Tune for this patient)";
+  out.source = QCoreApplication::translate(
+      "ExportReport",
+      "the tuning applied in this session (Controller tab > Tune for this patient)");
   return out;
 }
 
@@ -87,9 +90,10 @@ std::optional<ReportInputs> windowReportInputs(MainWindow& window, QString* erro
       run.hasRun() && (bridge.state() == State::Finished || bridge.state() == State::Stopped ||
                        bridge.state() == State::Faulted);
   if (run.hasRun() && bridge.runActive())
-    return fail(
+    return fail(QCoreApplication::translate(
+        "ExportReport",
         "The run is still going or paused: the report shows a whole run. Let it finish or stop "
-        "it (Esc), then export the report.");
+        "it (Esc), then export the report."));
   // The window's run, when it is a run of the setup shown (not edited since it started).
   if (ended && sessionToJson(bridge.scenario()) == sessionToJson(shown)) {
     in.scenario = bridge.runAsScenario();
@@ -116,8 +120,9 @@ std::optional<ReportInputs> windowReportInputs(MainWindow& window, QString* erro
     }
   } else {
     if (!window.scenarioProblems().isEmpty())
-      return fail("The setup is not valid, so there is no run to report: " +
-                  window.scenarioProblems().front());
+      return fail(QCoreApplication::translate(
+                      "ExportReport", "The setup is not valid, so there is no run to report: %1")
+                      .arg(window.scenarioProblems().front()));
     in.scenario = shown;
   }
   // The session printed and fingerprinted: the session file's own bytes when they describe the
@@ -186,32 +191,41 @@ bool exportWindowReport(MainWindow& window, const QString& path, QString* error)
 }
 
 QAction* makeExportReportAction(MainWindow* window) {
-  auto* action = new QAction(QString::fromUtf8("Export report…"), window);
+  auto* action = new QAction(QCoreApplication::translate("ExportReport", "Export report…"), window);
   action->setObjectName("exportReportAction");
-  action->setIconText(QString::fromUtf8("Report…"));
+  action->setIconText(QCoreApplication::translate("ExportReport", "Report…"));
   action->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
-  action->setToolTip(
+  action->setToolTip(QCoreApplication::translate(
+      "ExportReport",
       "Export the clinic report (PDF, Ctrl+Shift+E): the verdict, the patient, the exercise, "
-      "the controller, the charts and metrics, the comparisons, the rehearsal and the tuning");
+      "the controller, the charts and metrics, the comparisons, the rehearsal and the tuning"));
   QObject::connect(action, &QAction::triggered, window, [window] {
     QString error;
     // Refuse before asking for a file name when there is nothing to report.
     if (!windowReportInputs(*window, &error)) {
-      QMessageBox::warning(window, "Export report", error);
+      QMessageBox::warning(window, QCoreApplication::translate("ExportReport", "Export report"),
+                           error);
       return;
     }
     QString folder = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
     if (folder.isEmpty() || !QDir(folder).exists()) folder = QDir::homePath();
     const QString name = defaultReportFileName(window->scenario(), QDate::currentDate());
-    QString path = QFileDialog::getSaveFileName(window, "Export report", folder + "/" + name,
-                                                "PDF report (*.pdf)");
+    QString path = QFileDialog::getSaveFileName(
+        window, QCoreApplication::translate("ExportReport", "Export report"), folder + "/" + name,
+        QCoreApplication::translate("ExportReport", "PDF report (*.pdf)"));
     if (path.isEmpty()) return;
     if (QFileInfo(path).suffix().isEmpty()) path += ".pdf";
     if (!exportWindowReport(*window, path, &error)) {
-      QMessageBox::warning(window, "Export report", "The report was not written.\n\n" + error);
+      QMessageBox::warning(
+          window, QCoreApplication::translate("ExportReport", "Export report"),
+          QCoreApplication::translate("ExportReport", "The report was not written.\n\n%1")
+              .arg(error));
       return;
     }
-    window->statusBar()->showMessage("Report written to " + QDir::toNativeSeparators(path), 10000);
+    window->statusBar()->showMessage(
+        QCoreApplication::translate("ExportReport", "Report written to %1")
+            .arg(QDir::toNativeSeparators(path)),
+        10000);
   });
   window->verdictBanner()->setReportAction(action);
   return action;

@@ -1,5 +1,6 @@
 #include "ui/window/leg_tab.h"
 
+#include <QCoreApplication>
 #include <QFileDialog>
 #include <QTabWidget>
 #include <QTimer>
@@ -21,8 +22,10 @@ constexpr int kExerciseTab = 1;
 LegPanel* addLegTab(QTabWidget* tabs, int index, ScenarioModel* model, RunController* run,
                     ChartsPanel* charts, RehearsePanel* rehearse, QTimer* frame) {
   auto* panel = new LegPanel(tabs);
-  tabs->insertTab(index, panel, "Leg");
-  tabs->setTabToolTip(index, "The patient's leg in the orthosis: watch it, push it, replay it");
+  tabs->insertTab(index, panel, QCoreApplication::translate("LegTab", "Leg"));
+  tabs->setTabToolTip(
+      index, QCoreApplication::translate(
+                 "LegTab", "The patient's leg in the orthosis: watch it, push it, replay it"));
   panel->showSetup(model->scenario());
 
   QObject::connect(model, &ScenarioModel::scenarioChanged, panel,
@@ -76,8 +79,9 @@ LegPanel* addLegTab(QTabWidget* tabs, int index, ScenarioModel* model, RunContro
                      tabs->setCurrentWidget(panel);
                    });
   QObject::connect(panel, &LegPanel::openRecordingRequested, panel, [panel, model] {
-    const QString path = QFileDialog::getOpenFileName(panel, "Replay a run recording", QString(),
-                                                      "Run recordings (*.csv);;All files (*)");
+    const QString path = QFileDialog::getOpenFileName(
+        panel, QCoreApplication::translate("LegTab", "Replay a run recording"), QString(),
+        QCoreApplication::translate("LegTab", "Run recordings (*.csv);;All files (*)"));
     if (!path.isEmpty()) panel->replayRecording(path, model->scenario());
   });
   QObject::connect(frame, &QTimer::timeout, panel, &LegPanel::frame);

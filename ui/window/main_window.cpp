@@ -96,8 +96,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   recovery_bar_ = new RecoveryBar(run_, options_.dirs, central);
   notices->addNotice(recovery_bar_);
   connect(recovery_bar_, &RecoveryBar::restoreRequested, this, [this](const Scenario& sc) {
-    setScenario(sc, "Restored from the interrupted session (use Save as to keep the profile)");
-    statusBar()->showMessage("The setup of the interrupted run is restored (Ctrl+Z undoes it).",
+    setScenario(sc, tr("Restored from the interrupted session (use Save as to keep the profile)"));
+    statusBar()->showMessage(tr("The setup of the interrupted run is restored (Ctrl+Z undoes it)."),
                              10000);
   });
   connect(recovery_bar_, &RecoveryBar::message, this,
@@ -114,10 +114,10 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   new DevicePresetBox(model_, profile_panel_, controller_panel_);  // in the Patient tab
   new StartAngleDefault(trajectory_panel_, controller_panel_->runForm());
   compare_panel_ = new ComparePanel(tabs_);
-  tabs_->addTab(profile_panel_, "1 Patient");
-  tabs_->addTab(trajectory_panel_, "2 Exercise");
-  tabs_->addTab(controller_panel_, "3 Controller");
-  tabs_->addTab(compare_panel_, "Compare");
+  tabs_->addTab(profile_panel_, tr("1 Patient"));
+  tabs_->addTab(trajectory_panel_, tr("2 Exercise"));
+  tabs_->addTab(controller_panel_, tr("3 Controller"));
+  tabs_->addTab(compare_panel_, tr("Compare"));
   tabs_->setMinimumWidth(390);
 
   charts_ = new ChartsPanel(splitter_);
@@ -161,7 +161,7 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   files_->setConfirm(options_.confirm_close);
   connect(files_, &SetupFiles::message, this, &MainWindow::showStatus);
   buildMenus();
-  statusBar()->showMessage("Pick a patient, shape the exercise, press Start (Space).");
+  statusBar()->showMessage(tr("Pick a patient, shape the exercise, press Start (Space)."));
 
   connectRun();
   connect(profile_panel_, &ProfilePanel::message, this,
@@ -171,10 +171,10 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   connect(compare_panel_, &ComparePanel::compareRequested, this, &MainWindow::requestComparison);
   connect(compare_panel_, &ComparePanel::clearRequested, this, &MainWindow::clearComparisons);
   connect(charts_, &ChartsPanel::exportChartRequested, this, [this](ChartId id) {
-    const QString path =
-        QFileDialog::getSaveFileName(this, "Save chart as PNG", "chart.png", "PNG image (*.png)");
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save chart as PNG"), "chart.png",
+                                                      tr("PNG image (*.png)"));
     if (!path.isEmpty() && !exportChartPng(id, path))
-      QMessageBox::warning(this, "Not saved", "Could not write " + path);
+      QMessageBox::warning(this, tr("Not saved"), tr("Could not write %1").arg(path));
   });
 
   frame_timer_.setInterval(kFrameInterval_ms);
@@ -217,7 +217,7 @@ void MainWindow::connectRun() {
           &EngineBridge::requestControllerChanges);
   connect(run_, &RunController::comparingChanged, this, &MainWindow::updateActions);
   connect(run_, &RunController::comparisonFailed, this,
-          [this](const QString& e) { showStatus("Comparison not run: " + e, 10000); });
+          [this](const QString& e) { showStatus(tr("Comparison not run: %1").arg(e), 10000); });
   connect(run_, &RunController::comparisonsChanged, this, [this] {
     refreshOverlays();
     updateCompareTable();
@@ -227,8 +227,8 @@ void MainWindow::connectRun() {
           [this](const QString& label, const QString& fault) {
             charts_->setView(ChartsPanel::View::Whole);
             charts_->redraw(false);
-            showStatus("Comparison added: " + label +
-                           (fault.isEmpty() ? QString() : QString::fromUtf8(" — ") + fault),
+            showStatus((fault.isEmpty() ? tr("Comparison added: %1").arg(label)
+                                        : tr("Comparison added: %1 — %2").arg(label, fault)),
                        10000);
             emit comparisonFinished(label);
           });
@@ -264,17 +264,17 @@ void MainWindow::buildActions() {
   connect(reset_, &QAction::triggered, this, &MainWindow::resetRun);
   for (QAction* a : {step_, stop_, reset_}) addAction(a);
 
-  export_png_ = new QAction(QString::fromUtf8("Export charts as PNG…"), this);
+  export_png_ = new QAction(tr("Export charts as PNG…"), this);
   connect(export_png_, &QAction::triggered, this, [this] {
-    const QString path =
-        QFileDialog::getSaveFileName(this, "Export charts", "charts.png", "PNG image (*.png)");
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export charts"), "charts.png",
+                                                      tr("PNG image (*.png)"));
     if (!path.isEmpty() && !exportAllChartsPng(path))
-      QMessageBox::warning(this, "Not exported", "Could not write " + path);
+      QMessageBox::warning(this, tr("Not exported"), tr("Could not write %1").arg(path));
   });
 }
 
 void MainWindow::buildMenus() {
-  QMenu* file = menuBar()->addMenu("&File");
+  QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(files_->openSessionAction());
   file->addAction(files_->saveSessionAction());
   file->addAction(files_->saveSessionAsAction());
@@ -287,11 +287,11 @@ void MainWindow::buildMenus() {
   file->addAction(makeExportReportAction(this));  // and the verdict banner's button
   file->addSeparator();
   // Ctrl+Q everywhere: QKeySequence::Quit is empty on Windows and on the offscreen platform.
-  file->addAction("Quit", QKeySequence(Qt::CTRL | Qt::Key_Q), this, &QWidget::close);
-  QMenu* edit = menuBar()->addMenu("&Edit");
+  file->addAction(tr("Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q), this, &QWidget::close);
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   edit->addAction(edit_history_->undoAction());
   edit->addAction(edit_history_->redoAction());
-  QMenu* run = menuBar()->addMenu("&Run");
+  QMenu* run = menuBar()->addMenu(tr("&Run"));
   for (QAction* a : {start_, pause_, step_, stop_, reset_}) run->addAction(a);
   addViewAndHelpMenus({this, splitter_, tabs_, charts_, speed_});
 }
@@ -330,13 +330,13 @@ void MainWindow::startRun() {
 void MainWindow::beginRun(bool paused) {
   views_->pullAll();  // what the panels show now, checked
   if (!model_->valid()) {
-    showStatus("Cannot start: " + model_->problems().front(), 10000);
+    showStatus(tr("Cannot start: %1").arg(model_->problems().front()), 10000);
     return;
   }
   const Scenario& sc = model_->scenario();
   const QString err = run_->start(sc, tool_bar_->speedFactor(), paused);
   if (!err.isEmpty()) {
-    showStatus("Cannot start: " + err, 10000);
+    showStatus(tr("Cannot start: %1").arg(err), 10000);
     return;
   }
   frames_.restart();  // the redraw rate is reported over the run
@@ -347,9 +347,9 @@ void MainWindow::beginRun(bool paused) {
   charts_->setApproach(sc.run.start == StartMode::Approach ? std::optional(sc.run.approach_s)
                                                            : std::nullopt);
   charts_->setView(ChartsPanel::View::Follow);
-  metrics_panel_->clear("Running");
+  metrics_panel_->clear(tr("Running"));
   verdict_banner_->clear(true);
-  showStatus("Running. Space pauses, Esc stops.", 5000);
+  showStatus(tr("Running. Space pauses, Esc stops."), 5000);
 }
 
 void MainWindow::singleStep() {
@@ -372,7 +372,7 @@ void MainWindow::resetRun() {
   charts_->setView(ChartsPanel::View::Follow);
   charts_->markDirty();
   charts_->redraw(false);
-  metrics_panel_->clear("Ready");
+  metrics_panel_->clear(tr("Ready"));
   verdict_banner_->clear(false);
   findChild<PreviousRunMark*>()->update();  // no run now: θd of the setup shown
   tool_bar_->clearTime();
@@ -415,13 +415,13 @@ void MainWindow::onStateChanged(EngineBridge::State state) {
   if (state == EngineBridge::State::Paused) {
     showStatus(pausedStatusText(history().empty() ? 0.0 : history().endTime_s()), 0);
   } else if (state == EngineBridge::State::Running) {
-    showStatus("Running. Space pauses, Esc stops.", 5000);
+    showStatus(tr("Running. Space pauses, Esc stops."), 5000);
   }
   if (!active && state != EngineBridge::State::Idle) {
     if (const auto f = run_->bridge().fault()) {
       showStatus(QString::fromStdString(f->message()), 0);
     } else if (state == EngineBridge::State::Finished) {
-      showStatus("Run finished. Export it as CSV (Ctrl+E), or compare controllers.", 10000);
+      showStatus(tr("Run finished. Export it as CSV (Ctrl+E), or compare controllers."), 10000);
     }
     emit runEnded(state);
   }
@@ -440,9 +440,9 @@ void MainWindow::updateActions() {
   const bool busy = run_->comparing();
   compare_panel_->setBusy(
       busy || !has_run,
-      busy      ? "Computing the comparison run…"
+      busy      ? tr("Computing the comparison run…")
       : has_run ? QString()
-                : "Run the main scenario first (Start): comparisons are drawn against it.");
+                : tr("Run the main scenario first (Start): comparisons are drawn against it."));
 }
 
 void MainWindow::processFrame() {

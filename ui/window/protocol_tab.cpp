@@ -1,5 +1,6 @@
 #include "ui/window/protocol_tab.h"
 
+#include <QCoreApplication>
 #include <QAction>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -55,13 +56,17 @@ bool openProtocolInto(const ProtocolTabParts& p, ProtocolPanel* panel, const QSt
   QStringList problems;
   const auto sc = openProtocolFile(path, dirs, &problems);
   if (!sc || !sc->protocol) {
-    if (error) *error = problems.isEmpty() ? "not a protocol: " + path : problems.join("\n");
+    if (error)
+      *error = problems.isEmpty()
+                   ? QCoreApplication::translate("ProtocolTab", "not a protocol: %1").arg(path)
+                   : problems.join("\n");
     return false;
   }
   Scenario setup = *sc;
   setup.protocol.reset();  // the panels' part; the protocol goes to its tab in the same step
-  p.views->show(setup, "From protocol " + path,
-                "Open protocol " + QString::fromStdString(sc->protocol->name));
+  p.views->show(setup, QCoreApplication::translate("ProtocolTab", "From protocol %1").arg(path),
+                QCoreApplication::translate("ProtocolTab", "Open protocol %1")
+                    .arg(QString::fromStdString(sc->protocol->name)));
   panel->setProtocol(sc->protocol);
   p.history->protocolEdited({});
   return true;
@@ -70,8 +75,10 @@ bool openProtocolInto(const ProtocolTabParts& p, ProtocolPanel* panel, const QSt
 ProtocolTab addProtocolTab(const ProtocolTabParts& p, const ProfileDirs& dirs) {
   ProtocolTab t;
   t.panel = new ProtocolPanel(p.model, dirs, p.tabs);
-  const int index = p.tabs->addTab(t.panel, "Protocol");
-  p.tabs->setTabToolTip(index, "A therapy session: blocks of exercises in sets, reps and rests");
+  const int index = p.tabs->addTab(t.panel, QCoreApplication::translate("ProtocolTab", "Protocol"));
+  p.tabs->setTabToolTip(
+      index, QCoreApplication::translate(
+                 "ProtocolTab", "A therapy session: blocks of exercises in sets, reps and rests"));
   t.strip = addRunStrip(p);
   ProtocolPanel* panel = t.panel;
 
@@ -83,42 +90,50 @@ ProtocolTab addProtocolTab(const ProtocolTabParts& p, const ProfileDirs& dirs) {
   QObject::connect(panel, &ProtocolPanel::fieldFinished, p.history, &EditHistory::seal);
   // Ctrl+Z in a field of the tab undoes the setup, as in the other tabs' forms.
   for (QLineEdit* e : panel->findChildren<QLineEdit*>()) e->installEventFilter(p.history);
-  QObject::connect(panel, &ProtocolPanel::bundledRequested, panel,
-                   [p, panel, dirs](const QString& path) {
-                     QString error;
-                     if (!openProtocolInto(p, panel, path, dirs, &error))
-                       QMessageBox::warning(p.window, "Not opened", error);
-                   });
+  QObject::connect(
+      panel, &ProtocolPanel::bundledRequested, panel, [p, panel, dirs](const QString& path) {
+        QString error;
+        if (!openProtocolInto(p, panel, path, dirs, &error))
+          QMessageBox::warning(p.window, QCoreApplication::translate("ProtocolTab", "Not opened"),
+                               error);
+      });
 
-  t.open = new QAction(QString::fromUtf8("Open protocol…"), p.window);
+  t.open = new QAction(QCoreApplication::translate("ProtocolTab", "Open protocol…"), p.window);
   QObject::connect(t.open, &QAction::triggered, panel, [p, panel, dirs] {
     if (p.run->active()) return;
-    const QString path = QFileDialog::getOpenFileName(p.window, "Open protocol", QString(),
-                                                      "Protocol (*.json);;All files (*)");
+    const QString path = QFileDialog::getOpenFileName(
+        p.window, QCoreApplication::translate("ProtocolTab", "Open protocol"), QString(),
+        QCoreApplication::translate("ProtocolTab", "Protocol (*.json);;All files (*)"));
     QString error;
     if (!path.isEmpty() && !openProtocolInto(p, panel, path, dirs, &error))
-      QMessageBox::warning(p.window, "Not opened", error);
+      QMessageBox::warning(p.window, QCoreApplication::translate("ProtocolTab", "Not opened"),
+                           error);
   });
-  t.save = new QAction(QString::fromUtf8("Save protocol as…"), p.window);
+  t.save = new QAction(QCoreApplication::translate("ProtocolTab", "Save protocol as…"), p.window);
   QObject::connect(t.save, &QAction::triggered, panel, [p, panel] {
     if (!p.model->scenario().protocol) {
-      QMessageBox::information(p.window, "No protocol",
-                               "Tick \"Run this protocol\" in the Protocol tab first.");
+      QMessageBox::information(
+          p.window, QCoreApplication::translate("ProtocolTab", "No protocol"),
+          QCoreApplication::translate("ProtocolTab",
+                                      "Tick \"Run this protocol\" in the Protocol tab first."));
       return;
     }
     const QString path = QFileDialog::getSaveFileName(
-        p.window, "Save protocol", QString::fromStdString(panel->spec().name) + ".json",
-        "Protocol (*.json)");
+        p.window, QCoreApplication::translate("ProtocolTab", "Save protocol"),
+        QString::fromStdString(panel->spec().name) + ".json",
+        QCoreApplication::translate("ProtocolTab", "Protocol (*.json)"));
     QString error;
     if (!path.isEmpty() && !saveProtocolFile(path, p.model->scenario(), &error))
-      QMessageBox::warning(p.window, "Not saved", error);
+      QMessageBox::warning(p.window, QCoreApplication::translate("ProtocolTab", "Not saved"),
+                           error);
   });
 
   // The run: the tab locked while it goes, the strip and the results live.
   ProtocolRunStrip* strip = t.strip;
   auto results = [p, panel] {
     if (!p.run->hasRun() || !p.run->bridge().protocolPlan()) {
-      panel->results()->clearResults("Run the protocol to see the results per block.");
+      panel->results()->clearResults(QCoreApplication::translate(
+          "ProtocolTab", "Run the protocol to see the results per block."));
       return;
     }
     panel->results()->showResults(judgedMetrics(p.run->bridge()).blocks);

@@ -15,7 +15,9 @@ namespace kjosim::ui {
 namespace {
 
 const char* const kKeys[] = {"recent/sessions", "recent/profiles", "recent/exercises"};
-const char* const kTitles[] = {"Sessions", "Profiles", "Exercises"};
+const char* const kTitles[] = {QT_TRANSLATE_NOOP("SessionDocument", "Sessions"),
+                               QT_TRANSLATE_NOOP("SessionDocument", "Profiles"),
+                               QT_TRANSLATE_NOOP("SessionDocument", "Exercises")};
 
 int index(SessionDocument::Kind kind) {
   return static_cast<int>(kind);
@@ -25,7 +27,7 @@ int index(SessionDocument::Kind kind) {
 
 SessionDocument::SessionDocument(QMainWindow* window, bool remember, QObject* parent)
     : QObject(parent), window_(window), remember_(remember) {
-  menu_ = new QMenu("Open recent", window);
+  menu_ = new QMenu(tr("Open recent"), window);
   menu_->setObjectName("recentMenu");
   if (remember_) {
     const auto s = openSettings();
@@ -49,9 +51,8 @@ void SessionDocument::setModified(bool modified) {
 void SessionDocument::updateTitle() {
   // "[*]" is where Qt shows the modified mark ("*") while windowModified is set.
   window_->setWindowFilePath(file_);
-  window_->setWindowTitle(file_.isEmpty()
-                              ? QString::fromUtf8("Untitled session[*] — KJO Sim")
-                              : QFileInfo(file_).fileName() + QString::fromUtf8("[*] — KJO Sim"));
+  window_->setWindowTitle(file_.isEmpty() ? tr("Untitled session[*] — KJO Sim")
+                                          : tr("%1[*] — KJO Sim").arg(QFileInfo(file_).fileName()));
   window_->setWindowModified(modified_);
 }
 
@@ -86,7 +87,7 @@ void SessionDocument::rebuildMenu() {
                list.end());
     if (list.size() != before) store(static_cast<Kind>(k));
     if (list.isEmpty()) continue;
-    menu_->addSection(kTitles[k]);
+    menu_->addSection(tr(kTitles[k]));
     for (int i = 0; i < list.size(); ++i) {
       const QString path = list[i];
       // &1 … &8: the first sessions get keyboard accelerators.
@@ -101,13 +102,13 @@ void SessionDocument::rebuildMenu() {
     }
     any = true;
   }
-  if (!any) menu_->addAction("No recent files")->setEnabled(false);
+  if (!any) menu_->addAction(tr("No recent files"))->setEnabled(false);
   menu_->setToolTipsVisible(true);
 }
 
 QString SessionDocument::unsavedWords() const {
-  return file_.isEmpty() ? QString("The setup has changes that are not saved in a session.")
-                         : QString("%1 has unsaved changes.").arg(QFileInfo(file_).fileName());
+  return file_.isEmpty() ? tr("The setup has changes that are not saved in a session.")
+                         : tr("%1 has unsaved changes.").arg(QFileInfo(file_).fileName());
 }
 
 SessionDocument::CloseAnswer SessionDocument::askBeforeReplace(const QString& what) {
@@ -115,15 +116,15 @@ SessionDocument::CloseAnswer SessionDocument::askBeforeReplace(const QString& wh
   QMessageBox box(window_);
   box.setObjectName("askBeforeReplace");
   box.setIcon(QMessageBox::Warning);
-  box.setWindowTitle("Open " + what + "?");
+  box.setWindowTitle(tr("Open %1?").arg(what));
   box.setText(unsavedWords());
   // Said because it is so: opening resets the edit history (Ctrl+Z cannot bring the edits back).
-  box.setInformativeText("Opening " + what +
-                         " replaces the setup, and Edit > Undo cannot bring these changes "
-                         "back. Save the session first?");
+  box.setInformativeText(tr("Opening %1 replaces the setup, and Edit > Undo cannot bring "
+                            "these changes back. Save the session first?")
+                             .arg(what));
   box.setStandardButtons(QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   box.setDefaultButton(QMessageBox::Save);
-  box.button(QMessageBox::Discard)->setText("Open without saving");
+  box.button(QMessageBox::Discard)->setText(tr("Open without saving"));
   return answerOf(box.exec());
 }
 
@@ -143,24 +144,23 @@ SessionDocument::CloseAnswer SessionDocument::askBeforeClose(bool paused, double
   QMessageBox box(window_);
   box.setObjectName("askBeforeClose");
   box.setIcon(QMessageBox::Warning);
-  box.setWindowTitle("Quit KJO Sim?");
+  box.setWindowTitle(tr("Quit KJO Sim?"));
   QStringList why;
   if (modified_) why << unsavedWords();
   if (paused) {
-    why << QString(
-               "A run is paused at t = %1 s; quitting ends it (its recording is deleted "
-               "unless exported).")
+    why << tr("A run is paused at t = %L1 s; quitting ends it (its recording is deleted "
+              "unless exported).")
                .arg(paused_at_s, 0, 'f', 3);
   }
   box.setText(why.join("\n"));
   if (modified_) {
-    box.setInformativeText("Save the session before quitting?");
+    box.setInformativeText(tr("Save the session before quitting?"));
     box.setStandardButtons(QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     box.setDefaultButton(QMessageBox::Save);
-    box.button(QMessageBox::Discard)->setText("Quit without saving");
+    box.button(QMessageBox::Discard)->setText(tr("Quit without saving"));
   } else {
     box.setStandardButtons(QMessageBox::Discard | QMessageBox::Cancel);
-    box.button(QMessageBox::Discard)->setText("End the run and quit");
+    box.button(QMessageBox::Discard)->setText(tr("End the run and quit"));
     box.setDefaultButton(QMessageBox::Cancel);
   }
   return answerOf(box.exec());
