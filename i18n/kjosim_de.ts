@@ -270,6 +270,333 @@ keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-K
     </message>
 </context>
 <context>
+    <name>IdentifyDialog</name>
+    <message>
+        <source>Identify the patient&apos;s plant from a recording</source>
+        <translation>Die Strecke des Patienten aus einer Aufzeichnung bestimmen</translation>
+    </message>
+    <message>
+        <source>From the device&apos;s log of the knee angle and the motor current while the relaxed patient&apos;s knee moves, the fit measures J, B, A and τg (docs/identification.md). Open a recording, pick the time window, press Fit.</source>
+        <translation>Aus dem Protokoll der Orthese von Kniewinkel und Motorstrom, während sich das Knie des entspannten Patienten bewegt, misst die Anpassung J, B, A und τg (docs/identification.md). Eine Aufzeichnung öffnen, das Zeitfenster wählen, Anpassen drücken.</translation>
+    </message>
+    <message>
+        <source>Knee angle</source>
+        <translation>Kniewinkel</translation>
+    </message>
+    <message>
+        <source>Motor current</source>
+        <translation>Motorstrom</translation>
+    </message>
+    <message>
+        <source>Drag across the chart to pick the window to fit; double-click for all of it</source>
+        <translation>Über das Diagramm ziehen, um das Fenster der Anpassung zu wählen; Doppelklick für alles</translation>
+    </message>
+    <message>
+        <source>Fit from</source>
+        <translation>Anpassen von</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <source>(or drag across a chart)</source>
+        <translation>(oder über ein Diagramm ziehen)</translation>
+    </message>
+    <message>
+        <source>&amp;Fit</source>
+        <translation>&amp;Anpassen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>&amp;Save as profile…</source>
+        <translation>Als Profil &amp;speichern…</translation>
+    </message>
+    <message>
+        <source>Write the session&apos;s profile with the estimates as its direct values</source>
+        <translation>Das Profil der Sitzung mit den Schätzwerten als direkten Werten schreiben</translation>
+    </message>
+    <message>
+        <source>&amp;Use for this patient</source>
+        <translation>Für diesen Patienten &amp;verwenden</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>Wird abgebrochen…</translation>
+    </message>
+    <message>
+        <source>Fitting…</source>
+        <translation>Wird angepasst…</translation>
+    </message>
+    <message>
+        <source>fit window</source>
+        <translation>Anpassungsfenster</translation>
+    </message>
+    <message>
+        <source>Identified from the recording %1</source>
+        <translation>Aus der Aufzeichnung %1 bestimmt</translation>
+    </message>
+    <message>
+        <source>Use identified plant</source>
+        <translation>Bestimmte Strecke verwenden</translation>
+    </message>
+    <message>
+        <source>The Patient tab now uses the identified plant. Edit &gt; Undo takes it back.</source>
+        <translation>Der Reiter Patient verwendet jetzt die bestimmte Strecke. Bearbeiten &gt; Rückgängig nimmt es zurück.</translation>
+    </message>
+    <message>
+        <source>There is no fit to save.</source>
+        <translation>Es gibt keine Anpassung zum Speichern.</translation>
+    </message>
+    <message>
+        <source>Save the identified profile</source>
+        <translation>Das bestimmte Profil speichern</translation>
+    </message>
+    <message>
+        <source>Profiles (*.json)</source>
+        <translation>Profile (*.json)</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Profile not saved</source>
+        <translation>Profil nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Saved to %1</source>
+        <translation>Gespeichert in %1</translation>
+    </message>
+    <message>
+        <source>Put the estimates into the Patient tab (Edit &gt; Undo takes them back)</source>
+        <translation>Die Schätzwerte in den Reiter Patient übernehmen (Bearbeiten &gt; Rückgängig nimmt sie zurück)</translation>
+    </message>
+    <message>
+        <source>A run is active: stop it to change the patient</source>
+        <translation>Ein Lauf ist aktiv: stoppen, um den Patienten zu ändern</translation>
+    </message>
+</context>
+<context>
+    <name>IdentifyEntry</name>
+    <message>
+        <source>&amp;Identify from a recording…</source>
+        <translation>Aus einer Aufzeichnung &amp;bestimmen…</translation>
+    </message>
+    <message>
+        <source>Measure this patient&apos;s J, B, A and τg from a device recording of the knee angle and the motor current (docs/identification.md)</source>
+        <translation>J, B, A und τg dieses Patienten aus einer Aufzeichnung von Kniewinkel und Motorstrom der Orthese messen (docs/identification.md)</translation>
+    </message>
+</context>
+<context>
+    <name>IdentifyResults</name>
+    <message>
+        <source>R² %1 · residual RMS %2 A · condition number %3 · cutoff %4 Hz (motion bandwidth %5 Hz) · window %6–%7 s
+Samples: %8 used of %9; left out: %10</source>
+        <translation>R² %1 · Residuum (RMS) %2 A · Konditionszahl %3 · Grenzfrequenz %4 Hz (Bewegungsbandbreite %5 Hz) · Fenster %6–%7 s
+Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>This profile</source>
+        <translation>Dieses Profil</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>Schätzwert</translation>
+    </message>
+    <message>
+        <source>95 % interval</source>
+        <translation>95-%-Intervall</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Current: measured and predicted (filtered)</source>
+        <translation>Strom: gemessen und vorhergesagt (gefiltert)</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <source>predicted by the fit</source>
+        <translation>von der Anpassung vorhergesagt</translation>
+    </message>
+    <message>
+        <source>Residual (measured − predicted)</source>
+        <translation>Residuum (gemessen − vorhergesagt)</translation>
+    </message>
+    <message>
+        <source>residual</source>
+        <translation>Residuum</translation>
+    </message>
+    <message>
+        <source>Press Fit to identify the plant from the window of the recording.</source>
+        <translation>Anpassen drücken, um die Strecke aus dem Fenster der Aufzeichnung zu bestimmen.</translation>
+    </message>
+    <message>
+        <source>The fit was cancelled.</source>
+        <translation>Die Anpassung wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <source>No fit: %1</source>
+        <translation>Keine Anpassung: %1</translation>
+    </message>
+</context>
+<context>
+    <name>LegPainter</name>
+    <message>
+        <source>at the limit</source>
+        <translation>an der Grenze</translation>
+    </message>
+    <message>
+        <source>high</source>
+        <comment>motor current</comment>
+        <translation>hoch</translation>
+    </message>
+    <message>
+        <source>Drive off (emergency stop)</source>
+        <translation>Antrieb aus (Not-Halt)</translation>
+    </message>
+    <message>
+        <source>i %1 A, %2 % of i_max</source>
+        <translation>i %1 A, %2 % von i_max</translation>
+    </message>
+    <message>
+        <source>stop %1°</source>
+        <translation>Anschlag %1°</translation>
+    </message>
+    <message>
+        <source>free range %1–%2°</source>
+        <translation>freier Bereich %1–%2°</translation>
+    </message>
+    <message>
+        <source>exercise %1–%2°</source>
+        <translation>Übung %1–%2°</translation>
+    </message>
+    <message>
+        <source>dashed: θd desired</source>
+        <translation>gestrichelt: θd Sollwert</translation>
+    </message>
+</context>
+<context>
+    <name>LegPanel</name>
+    <message>
+        <source>Spasm now</source>
+        <translation>Spasmus jetzt</translation>
+    </message>
+    <message>
+        <source>flexor</source>
+        <translation>Beuger</translation>
+    </message>
+    <message>
+        <source>extensor</source>
+        <translation>Strecker</translation>
+    </message>
+    <message>
+        <source>Flexor: the spasm bends the knee (θ grows); extensor: it straightens it</source>
+        <translation>Beuger: der Spasmus beugt das Knie (θ wächst); Strecker: er streckt es</translation>
+    </message>
+    <message>
+        <source>Patient resists</source>
+        <translation>Patient widersteht</translation>
+    </message>
+    <message>
+        <source>Hold: the patient pushes against the way the exercise moves, with the torque set on the right</source>
+        <translation>Halten: der Patient drückt gegen die Bewegungsrichtung der Übung, mit dem rechts eingestellten Moment</translation>
+    </message>
+    <message>
+        <source>Patient helps</source>
+        <translation>Patient hilft</translation>
+    </message>
+    <message>
+        <source>Hold: the patient pushes the way the exercise moves</source>
+        <translation>Halten: der Patient drückt in Bewegungsrichtung der Übung</translation>
+    </message>
+    <message>
+        <source>The size of the patient&apos;s push while Resists or Helps is held</source>
+        <translation>Die Stärke des Drückens, solange Widersteht oder Hilft gehalten wird</translation>
+    </message>
+    <message>
+        <source>What the slider plays back</source>
+        <translation>Was der Schieberegler wiedergibt</translation>
+    </message>
+    <message>
+        <source>Open recording…</source>
+        <translation>Aufzeichnung öffnen…</translation>
+    </message>
+    <message>
+        <source>Plays back a run recording (CSV) with the patient of the setup shown</source>
+        <translation>Gibt eine Laufaufzeichnung (CSV) mit dem Patienten der gezeigten Einstellungen wieder</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <source>The replayed time; the charts&apos; cursor follows</source>
+        <translation>Die wiedergegebene Zeit; der Cursor der Diagramme folgt</translation>
+    </message>
+    <message>
+        <source>Replay speed: simulated seconds per second</source>
+        <translation>Wiedergabetempo: simulierte Sekunden je Sekunde</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <comment>replay</comment>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Drag the shank to push it; Spasm now, or hold Resists / Helps. Every push is recorded with its time: Save run as session replays it.</source>
+        <translation>Den Unterschenkel ziehen, um ihn anzustoßen; Spasmus jetzt, oder Widersteht / Hilft halten. Jeder Stoß wird mit seiner Zeit aufgezeichnet: Lauf als Sitzung speichern gibt ihn wieder.</translation>
+    </message>
+    <message>
+        <source>Press Start to see the knee follow the exercise; push it while it runs.</source>
+        <translation>Start drücken, um das Knie der Übung folgen zu sehen; während des Laufs anstoßen.</translation>
+    </message>
+    <message>
+        <source>A spasm of this patient&apos;s shape now: %L1 N·m at its peak, %L2 s long (Patient tab, human torque)</source>
+        <translation>Ein Spasmus in der Form dieses Patienten, jetzt: %L1 N·m an der Spitze, %L2 s lang (Reiter Patient, Eigenmoment)</translation>
+    </message>
+    <message>
+        <source>This run</source>
+        <translation>Dieser Lauf</translation>
+    </message>
+    <message>
+        <source>Comparison: %1</source>
+        <translation>Vergleich: %1</translation>
+    </message>
+    <message>
+        <source>Replaying %1. The charts&apos; cursor follows the slider; hover a chart to see the knee at that time.</source>
+        <translation>Wiedergabe von %1. Der Cursor der Diagramme folgt dem Schieberegler; über einem Diagramm zeigt sich das Knie zu dieser Zeit.</translation>
+    </message>
+    <message>
+        <source>Running %1 for the replay…</source>
+        <translation>%1 läuft für die Wiedergabe…</translation>
+    </message>
+    <message>
+        <source>Recording: %1</source>
+        <translation>Aufzeichnung: %1</translation>
+    </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation>%1 wird gelesen…</translation>
+    </message>
+</context>
+<context>
     <name>LegTab</name>
     <message>
         <source>Leg</source>
@@ -286,6 +613,13 @@ keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-K
     <message>
         <source>Run recordings (*.csv);;All files (*)</source>
         <translation>Laufaufzeichnungen (*.csv);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
+    <name>LegView</name>
+    <message>
+        <source>Drag the shank to push</source>
+        <translation>Den Unterschenkel ziehen, um ihn anzustoßen</translation>
     </message>
 </context>
 <context>
@@ -634,6 +968,77 @@ keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-K
     <message>
         <source>Run the protocol to see the results per block.</source>
         <translation>Das Protokoll laufen lassen, um die Ergebnisse je Block zu sehen.</translation>
+    </message>
+</context>
+<context>
+    <name>RecordingPicker</name>
+    <message>
+        <source>The file could not be read.</source>
+        <translation>Die Datei konnte nicht gelesen werden.</translation>
+    </message>
+    <message>
+        <source>%1: cannot be opened (%2)</source>
+        <translation>%1: kann nicht geöffnet werden (%2)</translation>
+    </message>
+    <message>
+        <source>%1: has no header line (expected column names, e.g. t_s,theta_rad,current_A)</source>
+        <translation>%1: hat keine Kopfzeile (erwartet sind Spaltennamen, z. B. t_s,theta_rad,current_A)</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>a CSV file: the run CSV of KJO Sim or any CSV with a header</source>
+        <translation>eine CSV-Datei: die Lauf-CSV von KJO Sim oder jede CSV mit Kopfzeile</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>Winkel</translation>
+    </message>
+    <message>
+        <source>The unit of the angle column</source>
+        <translation>Die Einheit der Winkelspalte</translation>
+    </message>
+    <message>
+        <source>Current (A)</source>
+        <translation>Strom (A)</translation>
+    </message>
+    <message>
+        <source>Read</source>
+        <translation>Lesen</translation>
+    </message>
+    <message>
+        <source>Read the recording with these columns</source>
+        <translation>Die Aufzeichnung mit diesen Spalten lesen</translation>
+    </message>
+    <message>
+        <source>Open a recording</source>
+        <translation>Eine Aufzeichnung öffnen</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Not a run CSV of KJO Sim: name the columns that hold time, angle and current, then press Read.</source>
+        <translation>Keine Lauf-CSV von KJO Sim: die Spalten für Zeit, Winkel und Strom benennen, dann Lesen drücken.</translation>
+    </message>
+    <message>
+        <source>%1: %2 rows, %L3 s (angle %4, current %5)</source>
+        <translation>%1: %2 Zeilen, %L3 s (Winkel %4, Strom %5)</translation>
     </message>
 </context>
 <context>

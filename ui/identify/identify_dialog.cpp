@@ -59,16 +59,15 @@ IdentifyDialog::IdentifyDialog(ScenarioModel* model, ScenarioViews* views, Profi
                                const ProfileDirs& dirs, QWidget* parent)
     : QDialog(parent), model_(model), views_(views), profile_(profile), dirs_(dirs) {
   setObjectName("identifyDialog");
-  setWindowTitle(QString::fromUtf8("Identify the patient's plant from a recording"));
+  setWindowTitle(tr("Identify the patient's plant from a recording"));
   runner_ = new IdentifyRunner(this);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(8, 8, 8, 8);
   layout->setSpacing(6);
   auto* intro = new QLabel(
-      QString::fromUtf8(
-          "From the device's log of the knee angle and the motor current while the relaxed "
-          "patient's knee moves, the fit measures J, B, A and τg (docs/identification.md). Open "
-          "a recording, pick the time window, press Fit."),
+      tr("From the device's log of the knee angle and the motor current while the relaxed "
+         "patient's knee moves, the fit measures J, B, A and τg (docs/identification.md). Open "
+         "a recording, pick the time window, press Fit."),
       this);
   intro->setWordWrap(true);
   layout->addWidget(intro);
@@ -81,16 +80,17 @@ IdentifyDialog::IdentifyDialog(ScenarioModel* model, ScenarioViews* views, Profi
   auto* left = new QWidget(split);
   auto* left_layout = new QVBoxLayout(left);
   left_layout->setContentsMargins(0, 0, 4, 0);
-  angle_chart_ = new LiveChart("Knee angle", QString::fromUtf8("θ [°]"), left);
+  angle_chart_ = new LiveChart(tr("Knee angle"), QString::fromUtf8("θ [°]"), left);
   angle_chart_->setObjectName("recordingAngleChart");
   angle_trace_ =
       angle_chart_->addTrace(QString::fromUtf8("θ"), palette::kBlue, Qt::SolidLine, 1.2, false);
-  current_chart_ = new LiveChart("Motor current", "i [A]", left);
+  current_chart_ = new LiveChart(tr("Motor current"), "i [A]", left);
   current_chart_->setObjectName("recordingCurrentChart");
   current_trace_ = current_chart_->addTrace("i", palette::kOrange, Qt::SolidLine, 1.2, false);
   for (LiveChart* c : {angle_chart_, current_chart_}) {
     c->setMinimumHeight(150);
-    c->setToolTip("Drag across the chart to pick the window to fit; double-click for all of it");
+    c->setToolTip(
+        tr("Drag across the chart to pick the window to fit; double-click for all of it"));
     left_layout->addWidget(c, 1);
     connect(c, &LiveChart::zoomRequested, this, [this, c](double t0_s, double t1_s) {
       // A right-drag pans: it asks for the whole shown span moved, which is no window.
@@ -105,25 +105,25 @@ IdentifyDialog::IdentifyDialog(ScenarioModel* model, ScenarioViews* views, Profi
   auto* window_row = new QHBoxLayout();
   from_ = timeSpin(left, "fitFrom");
   to_ = timeSpin(left, "fitTo");
-  auto* from_label = new QLabel("Fit from", left);
-  auto* to_label = new QLabel("to", left);
+  auto* from_label = new QLabel(tr("Fit from"), left);
+  auto* to_label = new QLabel(tr("to"), left);
   from_label->setBuddy(from_);
   to_label->setBuddy(to_);
   window_row->addWidget(from_label);
   window_row->addWidget(from_);
   window_row->addWidget(to_label);
   window_row->addWidget(to_);
-  auto* drag_hint = new QLabel("(or drag across a chart)", left);
+  auto* drag_hint = new QLabel(tr("(or drag across a chart)"), left);
   drag_hint->setObjectName("hint");
   window_row->addWidget(drag_hint);
   window_row->addStretch(1);
   left_layout->addLayout(window_row);
   auto* fit_row = new QHBoxLayout();
-  fit_ = new QPushButton("&Fit", left);
+  fit_ = new QPushButton(tr("&Fit"), left);
   fit_->setObjectName("fitButton");
   fit_->setMinimumWidth(110);
   fit_->setEnabled(false);
-  cancel_ = new QPushButton("Cancel", left);
+  cancel_ = new QPushButton(tr("Cancel"), left);
   cancel_->setObjectName("fitCancel");
   cancel_->hide();
   busy_bar_ = new QProgressBar(left);
@@ -156,10 +156,10 @@ IdentifyDialog::IdentifyDialog(ScenarioModel* model, ScenarioViews* views, Profi
 
   // What the result offers, always in sight beside Close.
   auto* actions = new QHBoxLayout();
-  save_ = new QPushButton(QString::fromUtf8("&Save as profile…"), this);
+  save_ = new QPushButton(tr("&Save as profile…"), this);
   save_->setObjectName("identifySave");
-  save_->setToolTip("Write the session's profile with the estimates as its direct values");
-  use_ = new QPushButton("&Use for this patient", this);
+  save_->setToolTip(tr("Write the session's profile with the estimates as its direct values"));
+  use_ = new QPushButton(tr("&Use for this patient"), this);
   use_->setObjectName("identifyUse");
   use_->setToolTip("Put the estimates into the Patient tab (Edit > Undo takes them back)");
   action_note_ = new QLabel(this);
@@ -179,7 +179,7 @@ IdentifyDialog::IdentifyDialog(ScenarioModel* model, ScenarioViews* views, Profi
   connect(fit_, &QPushButton::clicked, this, &IdentifyDialog::startFit);
   connect(cancel_, &QPushButton::clicked, this, [this] {
     runner_->cancel();
-    busy_text_->setText(QString::fromUtf8("Cancelling…"));
+    busy_text_->setText(tr("Cancelling…"));
   });
   connect(runner_, &IdentifyRunner::finished, this, &IdentifyDialog::onFinished);
   connect(save_, &QPushButton::clicked, this, &IdentifyDialog::saveAs);
@@ -196,7 +196,7 @@ IdentifyDialog::IdentifyDialog(ScenarioModel* model, ScenarioViews* views, Profi
     if (!runner_->busy()) return;
     cancel_->show();
     busy_bar_->show();
-    busy_text_->setText(QString::fromUtf8("Fitting…"));
+    busy_text_->setText(tr("Fitting…"));
   });
 
   if (const QScreen* screen = this->screen()) {
@@ -263,7 +263,7 @@ void IdentifyDialog::showWindow() {
   for (LiveChart* c : {angle_chart_, current_chart_}) {
     c->setBand(whole ? std::nullopt
                      : std::optional<std::pair<double, double>>({from_->value(), to_->value()}),
-               "fit window");
+               tr("fit window"));
   }
   updateButtons();
 }
@@ -305,13 +305,14 @@ void IdentifyDialog::useForPatient() {
   if (!identified_ || !profile_->isEditable()) return;
   Scenario sc = model_->scenario();
   sc.profile = *identified_;
-  views_->show(sc, "Identified from the recording " + picker_->fileName(), "Use identified plant");
+  views_->show(sc, tr("Identified from the recording %1").arg(picker_->fileName()),
+               tr("Use identified plant"));
   action_note_->setText(
-      "The Patient tab now uses the identified plant. Edit > Undo takes it back.");
+      tr("The Patient tab now uses the identified plant. Edit > Undo takes it back."));
 }
 
 QString IdentifyDialog::saveIdentified(const QString& path) {
-  if (!identified_) return "There is no fit to save.";
+  if (!identified_) return tr("There is no fit to save.");
   QString error;
   if (!saveProfile(path, *identified_, dirs_, &error)) return error;
   return {};
@@ -320,16 +321,16 @@ QString IdentifyDialog::saveIdentified(const QString& path) {
 void IdentifyDialog::saveAs() {
   if (!identified_) return;
   const QString suggested = uniqueUserProfilePath(dirs_, qs(identified_->name));
-  const QString path = QFileDialog::getSaveFileName(this, "Save the identified profile", suggested,
-                                                    "Profiles (*.json)");
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save the identified profile"),
+                                                    suggested, tr("Profiles (*.json)"));
   if (path.isEmpty()) return;
   const QString error = saveIdentified(path);
   if (!error.isEmpty()) {
-    action_note_->setText("Not saved: " + error);
-    QMessageBox::warning(this, "Profile not saved", error);
+    action_note_->setText(tr("Not saved: %1").arg(error));
+    QMessageBox::warning(this, tr("Profile not saved"), error);
     return;
   }
-  action_note_->setText("Saved to " + path);
+  action_note_->setText(tr("Saved to %1").arg(path));
 }
 
 void IdentifyDialog::updateButtons() {
@@ -338,8 +339,8 @@ void IdentifyDialog::updateButtons() {
   save_->setEnabled(identified_.has_value() && !busy);
   use_->setEnabled(identified_.has_value() && !busy && profile_->isEditable());
   use_->setToolTip(profile_->isEditable()
-                       ? "Put the estimates into the Patient tab (Edit > Undo takes them back)"
-                       : "A run is active: stop it to change the patient");
+                       ? tr("Put the estimates into the Patient tab (Edit > Undo takes them back)")
+                       : tr("A run is active: stop it to change the patient"));
 }
 
 }  // namespace kjosim::ui

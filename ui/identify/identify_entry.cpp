@@ -1,6 +1,7 @@
 #include "ui/identify/identify_entry.h"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -15,11 +16,13 @@ const char* kDialogProperty = "kjosimIdentifyDialog";
 
 QPushButton* addIdentifyButton(ProfilePanel* profile, ScenarioModel* model, ScenarioViews* views,
                                const ProfileDirs& dirs, QAction* undo) {
-  auto* button = new QPushButton(QString::fromUtf8("&Identify from a recording…"), profile);
+  auto* button = new QPushButton(
+      QCoreApplication::translate("IdentifyEntry", "&Identify from a recording…"), profile);
   button->setObjectName("identifyButton");
-  button->setToolTip(
+  button->setToolTip(QCoreApplication::translate(
+      "IdentifyEntry",
       "Measure this patient's J, B, A and τg from a device recording of the knee angle and the "
-      "motor current (docs/identification.md)");
+      "motor current (docs/identification.md)"));
   // Under the profile list and the device choice (device_preset_box.h puts itself at 1).
   if (auto* layout = qobject_cast<QVBoxLayout*>(profile->layout())) layout->insertWidget(2, button);
   QObject::connect(profile, &ProfilePanel::editableChanged, button, &QPushButton::setEnabled);

@@ -1,5 +1,6 @@
 #include "ui/identify/identify_results.h"
 
+#include <QCoreApplication>
 #include <QHeaderView>
 #include <QLabel>
 #include <QScrollBar>
@@ -56,7 +57,8 @@ QString fitFiguresText(const PlantFit& fit) {
       left_out << QString("%1 %2").arg(n).arg(
           QString::fromUtf8(leftOutName(static_cast<LeftOut>(r))));
   }
-  return QString::fromUtf8(
+  return QCoreApplication::translate(
+             "IdentifyResults",
              "R² %1 · residual RMS %2 A · condition number %3 · cutoff %4 Hz (motion "
              "bandwidth %5 Hz) · window %6–%7 s\nSamples: %8 used of %9; left out: %10")
       .arg(QString::number(fit.r_squared, 'f', 4), fitNumber(fit.residual_rms_A),
@@ -64,7 +66,8 @@ QString fitFiguresText(const PlantFit& fit) {
            fitNumber(fit.motion_bandwidth_Hz), fitNumber(fit.from_s), fitNumber(fit.to_s))
       .arg(fit.samples_used)
       .arg(fit.samples_total)
-      .arg(left_out.isEmpty() ? QString("none") : left_out.join(", "));
+      .arg(left_out.isEmpty() ? QCoreApplication::translate("IdentifyResults", "none")
+                              : left_out.join(", "));
 }
 
 IdentifyResults::IdentifyResults(QWidget* parent) : QWidget(parent) {
@@ -81,7 +84,7 @@ IdentifyResults::IdentifyResults(QWidget* parent) : QWidget(parent) {
   table_ = new QTableWidget(4, 5, this);
   table_->setObjectName("fitTable");
   table_->setHorizontalHeaderLabels(
-      {"", "This profile", "Estimate", QString::fromUtf8("95 % interval"), "Unit"});
+      {"", tr("This profile"), tr("Estimate"), tr("95 % interval"), tr("Unit")});
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionMode(QAbstractItemView::NoSelection);
@@ -104,16 +107,16 @@ IdentifyResults::IdentifyResults(QWidget* parent) : QWidget(parent) {
   warnings_->setStyleSheet("color: #8a6d00;");
   layout->addWidget(warnings_);
 
-  fit_chart_ = new LiveChart("Current: measured and predicted (filtered)", "i [A]", this);
+  fit_chart_ = new LiveChart(tr("Current: measured and predicted (filtered)"), "i [A]", this);
   fit_chart_->setObjectName("fitChart");
   fit_chart_->setMinimumHeight(160);
-  measured_ = fit_chart_->addTrace("measured", palette::kBlack, Qt::SolidLine, 1.2);
+  measured_ = fit_chart_->addTrace(tr("measured"), palette::kBlack, Qt::SolidLine, 1.2);
   predicted_ =
-      fit_chart_->addTrace("predicted by the fit", palette::kVermillion, Qt::DashLine, 1.2);
-  residual_chart_ = new LiveChart("Residual (measured − predicted)", "i [A]", this);
+      fit_chart_->addTrace(tr("predicted by the fit"), palette::kVermillion, Qt::DashLine, 1.2);
+  residual_chart_ = new LiveChart(tr("Residual (measured − predicted)"), "i [A]", this);
   residual_chart_->setObjectName("residualChart");
   residual_chart_->setMinimumHeight(110);
-  residual_ = residual_chart_->addTrace("residual", palette::kBlue, Qt::SolidLine, 1.0, false);
+  residual_ = residual_chart_->addTrace(tr("residual"), palette::kBlue, Qt::SolidLine, 1.0, false);
   // "20 s" under the ticks, no title row: the residual chart is too short for both.
   for (LiveChart* c : {fit_chart_, residual_chart_}) c->setCompactTimeAxis();
   layout->addWidget(fit_chart_, 3);
@@ -126,7 +129,7 @@ void IdentifyResults::clear() {
   refusal_->hide();
   table_->clearContents();
   table_->setEnabled(false);
-  figures_->setText("Press Fit to identify the plant from the window of the recording.");
+  figures_->setText(tr("Press Fit to identify the plant from the window of the recording."));
   warnings_->hide();
   for (LiveChart* c : {fit_chart_, residual_chart_}) c->setEnabled(false);
   fit_chart_->setTracePoints(measured_, {});
@@ -137,8 +140,8 @@ void IdentifyResults::clear() {
 void IdentifyResults::showOutcome(const IdentifyOutcome& outcome, const Profile& profile) {
   clear();
   if (!outcome.fit) {
-    refusal_->setText(outcome.refusal == "cancelled" ? QString("The fit was cancelled.")
-                                                     : "No fit: " + qs(outcome.refusal));
+    refusal_->setText(outcome.refusal == "cancelled" ? tr("The fit was cancelled.")
+                                                     : tr("No fit: %1").arg(qs(outcome.refusal)));
     refusal_->show();
     figures_->clear();
     return;

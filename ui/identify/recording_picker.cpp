@@ -1,6 +1,7 @@
 #include "ui/identify/recording_picker.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -21,7 +22,9 @@ namespace {
 QString problemsText(const Problems& problems) {
   QStringList lines;
   for (const Problem& p : problems) lines << qs(p.str());
-  return lines.isEmpty() ? QString("The file could not be read.") : lines.join('\n');
+  return lines.isEmpty()
+             ? QCoreApplication::translate("RecordingPicker", "The file could not be read.")
+             : lines.join('\n');
 }
 
 /// The first column whose name contains one of `hints` (lower case), or -1.
@@ -40,7 +43,8 @@ CsvHeader readCsvHeader(const QString& path) {
   CsvHeader h;
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) {
-    h.problem = path + ": cannot be opened (" + file.errorString() + ")";
+    h.problem = QCoreApplication::translate("RecordingPicker", "%1: cannot be opened (%2)")
+                    .arg(path, file.errorString());
     return h;
   }
   // The header is among the first lines; a file of a single enormous line has none worth reading.
@@ -59,7 +63,10 @@ CsvHeader readCsvHeader(const QString& path) {
                 (h.columns.contains("t_s") && has_angle && h.columns.contains("current_A"));
     return h;
   }
-  h.problem = path + ": has no header line (expected column names, e.g. t_s,theta_rad,current_A)";
+  h.problem = QCoreApplication::translate(
+                  "RecordingPicker",
+                  "%1: has no header line (expected column names, e.g. t_s,theta_rad,current_A)")
+                  .arg(path);
   return h;
 }
 
@@ -67,14 +74,14 @@ RecordingPicker::RecordingPicker(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   auto* file_row = new QHBoxLayout();
-  auto* file_label = new QLabel("Recording", this);
+  auto* file_label = new QLabel(tr("Recording"), this);
   path_ = new QLineEdit(this);
   path_->setObjectName("recordingPath");
-  path_->setPlaceholderText("a CSV file: the run CSV of KJO Sim or any CSV with a header");
+  path_->setPlaceholderText(tr("a CSV file: the run CSV of KJO Sim or any CSV with a header"));
   file_label->setBuddy(path_);
-  browse_ = new QPushButton(QString::fromUtf8("Browse…"), this);
+  browse_ = new QPushButton(tr("Browse…"), this);
   browse_->setObjectName("recordingBrowse");
-  open_ = new QPushButton("Open", this);
+  open_ = new QPushButton(tr("Open"), this);
   open_->setObjectName("recordingOpen");
   file_row->addWidget(file_label);
   file_row->addWidget(path_, 1);
@@ -97,18 +104,18 @@ RecordingPicker::RecordingPicker(QWidget* parent) : QWidget(parent) {
     columns->addWidget(combo, 1);
     return combo;
   };
-  time_ = addCombo("Time (s)", "columnTime");
-  theta_ = addCombo("Angle", "columnTheta");
+  time_ = addCombo(tr("Time (s)"), "columnTime");
+  theta_ = addCombo(tr("Angle"), "columnTheta");
   unit_ = new QComboBox(columns_box_);
   unit_->setObjectName("columnThetaUnit");
   unit_->addItem("rad", static_cast<int>(AngleUnit::Radian));
   unit_->addItem(QString::fromUtf8("°"), static_cast<int>(AngleUnit::Degree));
-  unit_->setToolTip("The unit of the angle column");
+  unit_->setToolTip(tr("The unit of the angle column"));
   columns->addWidget(unit_);
-  current_ = addCombo("Current (A)", "columnCurrent");
-  read_ = new QPushButton("Read", columns_box_);
+  current_ = addCombo(tr("Current (A)"), "columnCurrent");
+  read_ = new QPushButton(tr("Read"), columns_box_);
   read_->setObjectName("recordingRead");
-  read_->setToolTip("Read the recording with these columns");
+  read_->setToolTip(tr("Read the recording with these columns"));
   columns->addWidget(read_);
   layout->addWidget(columns_box_);
   columns_box_->hide();
@@ -123,8 +130,8 @@ RecordingPicker::RecordingPicker(QWidget* parent) : QWidget(parent) {
   connect(path_, &QLineEdit::returnPressed, this, &RecordingPicker::onOpen);
   connect(read_, &QPushButton::clicked, this, &RecordingPicker::onRead);
   connect(browse_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open a recording", path_->text(),
-                                                      "CSV files (*.csv);;All files (*)");
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a recording"), path_->text(),
+                                                      tr("CSV files (*.csv);;All files (*)"));
     if (path.isEmpty()) return;
     path_->setText(path);
     onOpen();
@@ -157,8 +164,8 @@ void RecordingPicker::onOpen() {
   }
   showColumns(header);
   status_->setText(
-      "Not a run CSV of KJO Sim: name the columns that hold time, angle and "
-      "current, then press Read.");
+      tr("Not a run CSV of KJO Sim: name the columns that hold time, angle and "
+         "current, then press Read."));
 }
 
 void RecordingPicker::showColumns(const CsvHeader& header) {
@@ -195,7 +202,7 @@ void RecordingPicker::onRead() {
     return;
   }
   recording_ = std::make_shared<const Recording>(std::move(*rec));
-  status_->setText(QString("%1: %2 rows, %3 s (angle %4, current %5)")
+  status_->setText(tr("%1: %2 rows, %L3 s (angle %4, current %5)")
                        .arg(QFileInfo(pending_path_).fileName())
                        .arg(recording_->t_s.size())
                        .arg(recording_->t_s.back() - recording_->t_s.front(), 0, 'f', 1)

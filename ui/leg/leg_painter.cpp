@@ -1,5 +1,6 @@
 #include "ui/leg/leg_painter.h"
 
+#include <QCoreApplication>
 #include <QFontMetricsF>
 #include <QPainter>
 #include <algorithm>
@@ -323,8 +324,8 @@ QColor currentColour(double fraction) {
 }
 
 QString currentWord(double fraction) {
-  if (fraction >= 0.98) return "at the limit";
-  if (fraction >= 0.70) return "high";
+  if (fraction >= 0.98) return QCoreApplication::translate("LegPainter", "at the limit");
+  if (fraction >= 0.70) return QCoreApplication::translate("LegPainter", "high", "motor current");
   return QString();
 }
 
@@ -335,10 +336,10 @@ LegTexts legTexts(const LegScene& scene, const LegPose& pose) {
     t.angle += QString::fromUtf8("  e %1°").arg(
         signedNumber((*pose.theta_d_rad - pose.theta_rad) * kRadToDeg, 1));
   if (pose.drive_off) {
-    t.current = "Drive off (emergency stop)";
+    t.current = QCoreApplication::translate("LegPainter", "Drive off (emergency stop)");
   } else {
     const double f = scene.i_max_A > 0.0 ? std::abs(pose.current_A) / scene.i_max_A : 0.0;
-    t.current = QString("i %1 A, %2 % of i_max")
+    t.current = QCoreApplication::translate("LegPainter", "i %1 A, %2 % of i_max")
                     .arg(signedNumber(pose.current_A, 1))
                     .arg(std::lround(100.0 * f));
     const QString word = currentWord(f);
@@ -351,8 +352,9 @@ LegTexts legTexts(const LegScene& scene, const LegPose& pose) {
   const int hit = stopInContact(scene, pose);
   for (int i = 0; i < 2; ++i) {
     const double th = i == 0 ? scene.theta_min_rad : scene.theta_max_rad;
-    t.stops[i] =
-        QString::fromUtf8("%1%2°").arg(hit == i ? "stop " : "").arg(std::lround(th * kRadToDeg));
+    t.stops[i] = (hit == i ? QCoreApplication::translate("LegPainter", "stop %1°")
+                           : QString::fromUtf8("%1°"))
+                     .arg(std::lround(th * kRadToDeg));
   }
   t.ghost = QString::fromUtf8("θd");
   return t;
@@ -435,15 +437,15 @@ void paintLegScene(QPainter& p, const LegLayout& layout, const LegScene& scene,
   const QPointF tl = layout.toPixel({b.seat_back, -b.thigh_half - b.seat_thick});
   const QPointF br = layout.toPixel({b.seat_front - 0.02, layout.figureBox_m().top()});
   const QRectF free(tl.x() + 4, tl.y() + 4, br.x() - tl.x() - 4, br.y() - tl.y() - 4);
-  const QString lines[3] = {QString::fromUtf8("free range %1–%2°")
+  const QString lines[3] = {QCoreApplication::translate("LegPainter", "free range %1–%2°")
                                 .arg(std::lround(scene.theta_min_rad * kRadToDeg))
                                 .arg(std::lround(scene.theta_max_rad * kRadToDeg)),
                             scene.exercise_min_rad
-                                ? QString::fromUtf8("exercise %1–%2°")
+                                ? QCoreApplication::translate("LegPainter", "exercise %1–%2°")
                                       .arg(std::lround(*scene.exercise_min_rad * kRadToDeg))
                                       .arg(std::lround(*scene.exercise_max_rad * kRadToDeg))
                                 : QString(),
-                            QString::fromUtf8("dashed: θd desired")};
+                            QCoreApplication::translate("LegPainter", "dashed: θd desired")};
   double widest = 0.0;
   for (const QString& l : lines) widest = std::max(widest, fm.horizontalAdvance(l));
   if (widest <= free.width() && 3.0 * fm.lineSpacing() <= free.height()) {

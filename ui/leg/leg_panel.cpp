@@ -46,21 +46,21 @@ LegPanel::LegPanel(QWidget* parent) : QWidget(parent) {
   // Touch: what a hand or the patient does to the knee while the run goes on.
   auto* touch = new QGridLayout();
   touch->setHorizontalSpacing(6);
-  spasm_ = new QPushButton("Spasm now", this);
+  spasm_ = new QPushButton(tr("Spasm now"), this);
   spasm_->setObjectName("legSpasm");
   spasm_kind_ = new QComboBox(this);
   spasm_kind_->setObjectName("legSpasmKind");
-  spasm_kind_->addItems({"flexor", "extensor"});
+  spasm_kind_->addItems({tr("flexor"), tr("extensor")});
   spasm_kind_->setToolTip(
-      "Flexor: the spasm bends the knee (θ grows); extensor: it straightens it");
-  resist_ = new QPushButton("Patient resists", this);
+      tr("Flexor: the spasm bends the knee (θ grows); extensor: it straightens it"));
+  resist_ = new QPushButton(tr("Patient resists"), this);
   resist_->setObjectName("legResist");
   resist_->setToolTip(
-      "Hold: the patient pushes against the way the exercise moves, with the torque set on the "
-      "right");
-  help_ = new QPushButton("Patient helps", this);
+      tr("Hold: the patient pushes against the way the exercise moves, with the torque set on "
+         "the right"));
+  help_ = new QPushButton(tr("Patient helps"), this);
   help_->setObjectName("legHelp");
-  help_->setToolTip("Hold: the patient pushes the way the exercise moves");
+  help_->setToolTip(tr("Hold: the patient pushes the way the exercise moves"));
   effort_size_ = new QDoubleSpinBox(this);
   effort_size_->setObjectName("legEffortSize");
   effort_size_->setRange(0.5, 30.0);
@@ -68,7 +68,7 @@ LegPanel::LegPanel(QWidget* parent) : QWidget(parent) {
   effort_size_->setDecimals(1);
   effort_size_->setValue(5.0);
   effort_size_->setSuffix(QString::fromUtf8(" N·m"));
-  effort_size_->setToolTip("The size of the patient's push while Resists or Helps is held");
+  effort_size_->setToolTip(tr("The size of the patient's push while Resists or Helps is held"));
   touch->addWidget(spasm_, 0, 0);
   touch->addWidget(spasm_kind_, 0, 1);
   touch->addWidget(resist_, 1, 0);
@@ -81,27 +81,27 @@ LegPanel::LegPanel(QWidget* parent) : QWidget(parent) {
   auto* sources = new QHBoxLayout();
   source_box_ = new QComboBox(this);
   source_box_->setObjectName("legReplaySource");
-  source_box_->setToolTip("What the slider plays back");
+  source_box_->setToolTip(tr("What the slider plays back"));
   source_box_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   source_box_->setMinimumContentsLength(12);
-  open_csv_ = new QPushButton("Open recording…", this);
+  open_csv_ = new QPushButton(tr("Open recording…"), this);
   open_csv_->setObjectName("legOpenRecording");
-  open_csv_->setToolTip("Plays back a run recording (CSV) with the patient of the setup shown");
-  sources->addWidget(new QLabel("Replay", this));
+  open_csv_->setToolTip(tr("Plays back a run recording (CSV) with the patient of the setup shown"));
+  sources->addWidget(new QLabel(tr("Replay"), this));
   sources->addWidget(source_box_, 1);
   sources->addWidget(open_csv_);
   v->addLayout(sources);
   auto* bar = new QHBoxLayout();
-  play_ = new QPushButton("Play", this);
+  play_ = new QPushButton(tr("Play"), this);
   play_->setObjectName("legPlay");
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName("legReplaySlider");
-  slider_->setToolTip("The replayed time; the charts' cursor follows");
+  slider_->setToolTip(tr("The replayed time; the charts' cursor follows"));
   speed_box_ = new QComboBox(this);
   speed_box_->setObjectName("legReplaySpeed");
   for (double s : kSpeeds) speed_box_->addItem(QString::number(s) + QString::fromUtf8("×"), s);
   speed_box_->setCurrentIndex(3);  // 1×
-  speed_box_->setToolTip("Replay speed: simulated seconds per second");
+  speed_box_->setToolTip(tr("Replay speed: simulated seconds per second"));
   time_label_ = new QLabel(this);
   time_label_->setObjectName("legReplayTime");
   time_label_->setMinimumWidth(time_label_->fontMetrics().horizontalAdvance("000.00 s / 000.00 s"));
@@ -204,7 +204,7 @@ void LegPanel::effortButton(Effort effort, bool down) {
 void LegPanel::refreshReplayBar() {
   const bool replaying = mode_ == Mode::Replay;
   play_->setEnabled(replaying && clock_.end_s() > clock_.start_s());
-  play_->setText(clock_.playing() ? "Pause" : "Play");
+  play_->setText(clock_.playing() ? tr("Pause", "replay") : tr("Play"));
   slider_->setEnabled(replaying);
   speed_box_->setEnabled(replaying);
   source_box_->setEnabled(mode_ != Mode::Live && !sources_.isEmpty());
@@ -216,10 +216,10 @@ void LegPanel::refreshReplayBar() {
   }
   if (mode_ == Mode::Live) {
     status_->setText(
-        "Drag the shank to push it; Spasm now, or hold Resists / Helps. Every push is recorded "
-        "with its time: Save run as session replays it.");
+        tr("Drag the shank to push it; Spasm now, or hold Resists / Helps. Every push is "
+           "recorded with its time: Save run as session replays it."));
   } else if (mode_ == Mode::Setup && sources_.isEmpty()) {
-    status_->setText("Press Start to see the knee follow the exercise; push it while it runs.");
+    status_->setText(tr("Press Start to see the knee follow the exercise; push it while it runs."));
   }
 }
 
@@ -273,8 +273,8 @@ void LegPanel::startLive(const Scenario& scenario, const RunHistory* history) {
   view_->setScene(scene_);
   const HumanTorqueData& shape = scenario.profile.human_torque;
   spasm_kind_->setCurrentIndex(shape.spasm_amplitude_Nm < 0.0 ? 1 : 0);
-  spasm_->setToolTip(QString::fromUtf8("A spasm of this patient's shape now: %1 N·m at its peak, "
-                                       "%2 s long (Patient tab, human torque)")
+  spasm_->setToolTip(tr("A spasm of this patient's shape now: %L1 N·m at its peak, "
+                        "%L2 s long (Patient tab, human torque)")
                          .arg(std::abs(shape.spasm_amplitude_Nm))
                          .arg(shape.spasm_duration_s));
   clock_.setSpan(0.0, 0.0);
@@ -299,7 +299,7 @@ void LegPanel::endLive(const RunHistory* history, std::optional<double> stop_s) 
   if (!history || history->empty()) return;
   ReplaySource source;
   source.kind = ReplaySource::Kind::ThisRun;
-  source.label = "This run";
+  source.label = tr("This run");
   // Borrowed: the run controller keeps the history until the next run, which ends this
   // replay first (startLive()).
   source.history = std::shared_ptr<const RunHistory>(history, [](const RunHistory*) {});
@@ -325,7 +325,7 @@ void LegPanel::setComparisons(
     if (!run.second) continue;
     ReplaySource s;
     s.kind = ReplaySource::Kind::Comparison;
-    s.label = "Comparison: " + run.first;
+    s.label = tr("Comparison: %1").arg(run.first);
     s.history = run.second;
     s.scenario = scenario;
     sources_.insert(at++, s);
@@ -359,9 +359,9 @@ void LegPanel::chooseSource(int index) {
       static_cast<int>(std::lround((clock_.end_s() - clock_.start_s()) * kSliderSteps_per_s));
   slider_->setRange(0, steps);
   slider_->setPageStep(kSliderSteps_per_s);
-  status_->setText("Replaying " + s.label +
-                   ". The charts' cursor follows the slider; hover a chart to see the knee at "
-                   "that time.");
+  status_->setText(tr("Replaying %1. The charts' cursor follows the slider; hover a chart to see "
+                      "the knee at that time.")
+                       .arg(s.label));
   emit chartOverlayChanged();
   showReplayTime(clock_.time_s());
 }
@@ -430,24 +430,25 @@ void LegPanel::replayScenario(const Scenario& scenario, const QString& label) {
   pending.kind = ReplaySource::Kind::WorstCase;
   pending.label = label;
   pending.scenario = scenario;
-  loadInBackground("Running " + label + " for the replay…", pending, [scenario](Job::Context& job) {
-    Loaded out;
-    try {
-      out.history = runIntoHistory(scenario, [&job] { return job.cancelled(); });
-      if (!out.history) out.error = "The replay was cancelled.";
-    } catch (const std::invalid_argument& e) {
-      out.error = std::string("This case cannot run: ") + e.what();
-    }
-    return out;
-  });
+  loadInBackground(tr("Running %1 for the replay…").arg(label), pending,
+                   [scenario](Job::Context& job) {
+                     Loaded out;
+                     try {
+                       out.history = runIntoHistory(scenario, [&job] { return job.cancelled(); });
+                       if (!out.history) out.error = "The replay was cancelled.";
+                     } catch (const std::invalid_argument& e) {
+                       out.error = std::string("This case cannot run: ") + e.what();
+                     }
+                     return out;
+                   });
 }
 
 void LegPanel::replayRecording(const QString& path, const Scenario& setup) {
   ReplaySource pending;
   pending.kind = ReplaySource::Kind::Recording;
-  pending.label = "Recording: " + QFileInfo(path).fileName();
+  pending.label = tr("Recording: %1").arg(QFileInfo(path).fileName());
   pending.scenario = setup;
-  loadInBackground("Reading " + QFileInfo(path).fileName() + "…", pending,
+  loadInBackground(tr("Reading %1…").arg(QFileInfo(path).fileName()), pending,
                    [file = path.toStdString()](Job::Context& job) {
                      Loaded out;
                      out.history = readRunRecording(file, &out.stop_s, &out.error,

@@ -132,7 +132,7 @@ void LegView::mouseMoveEvent(QMouseEvent* event) {
     hovering_ = near;
     if (near) {
       setCursor(Qt::OpenHandCursor);
-      setToolTip("Drag the shank to push");
+      setToolTip(tr("Drag the shank to push"));
     } else {
       unsetCursor();
       setToolTip(QString());
