@@ -738,6 +738,29 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     </message>
 </context>
 <context>
+    <name>MotionImportDialog</name>
+    <message>
+        <source>OpenSim&apos;s gait models count knee flexion negative (knee_angle_r runs from about −120° to 10°). KJO Sim counts 0° = knee extended and flexion positive, so the imported angle is negated: −60° in the file is 60° of flexion here.</source>
+        <translation>Die Gangmodelle von OpenSim zählen die Kniebeugung negativ (knee_angle_r läuft von etwa −120° bis 10°). KJO Sim zählt 0° = Knie gestreckt und Beugung positiv, daher wird der importierte Winkel negiert: −60° in der Datei sind hier 60° Beugung.</translation>
+    </message>
+    <message>
+        <source>Import an OpenSim motion</source>
+        <translation>Eine OpenSim-Bewegung importieren</translation>
+    </message>
+    <message>
+        <source>Knee column</source>
+        <translation>Kniespalte</translation>
+    </message>
+    <message>
+        <source>Clip samples outside 0–120° (else refuse the file)</source>
+        <translation>Werte außerhalb 0–120° abschneiden (sonst die Datei ablehnen)</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>Importieren</translation>
+    </message>
+</context>
+<context>
     <name>ProfilePanel</name>
     <message>
         <source>Patient profile</source>
@@ -904,6 +927,225 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     </message>
 </context>
 <context>
+    <name>ProtocolFiles</name>
+    <message>
+        <source>no knee_angle column in the header of %1</source>
+        <translation>keine knee_angle-Spalte in der Kopfzeile von %1</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolPanel</name>
+    <message>
+        <source>Run this protocol</source>
+        <translation>Dieses Protokoll ausführen</translation>
+    </message>
+    <message>
+        <source>Start runs the whole session instead of the Exercise tab&apos;s exercise</source>
+        <translation>Start führt die ganze Sitzung aus statt der Übung im Reiter Übung</translation>
+    </message>
+    <message>
+        <source>The protocol&apos;s name (in its file, the report and the results)</source>
+        <translation>Der Name des Protokolls (in seiner Datei, im Bericht und in den Ergebnissen)</translation>
+    </message>
+    <message>
+        <source>Bundled</source>
+        <translation>Mitgeliefert</translation>
+    </message>
+    <message>
+        <source>Open a bundled protocol (File &gt; Open protocol… opens any)</source>
+        <translation>Ein mitgeliefertes Protokoll öffnen (Datei &gt; Protokoll öffnen… öffnet jedes)</translation>
+    </message>
+    <message>
+        <source>(none found)</source>
+        <translation>(keines gefunden)</translation>
+    </message>
+    <message>
+        <source>Add block</source>
+        <translation>Block hinzufügen</translation>
+    </message>
+    <message>
+        <source>Adds the Exercise tab&apos;s exercise; the arrow offers the bundled exercises, a trajectory file and an OpenSim motion</source>
+        <translation>Fügt die Übung des Reiters Übung hinzu; der Pfeil bietet die mitgelieferten Übungen, eine Übungsdatei und eine OpenSim-Bewegung</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Move the block earlier</source>
+        <translation>Den Block nach vorn schieben</translation>
+    </message>
+    <message>
+        <source>Move the block later</source>
+        <translation>Den Block nach hinten schieben</translation>
+    </message>
+    <message>
+        <source>Preview</source>
+        <translation>Vorschau</translation>
+    </message>
+    <message>
+        <source>Results per block</source>
+        <translation>Ergebnisse je Block</translation>
+    </message>
+    <message>
+        <source>Bundled exercise</source>
+        <translation>Mitgelieferte Übung</translation>
+    </message>
+    <message>
+        <source>The Exercise tab&apos;s exercise</source>
+        <translation>Die Übung des Reiters Übung</translation>
+    </message>
+    <message>
+        <source>Trajectory file (JSON or CSV)…</source>
+        <translation>Übungsdatei (JSON oder CSV)…</translation>
+    </message>
+    <message>
+        <source>OpenSim motion (.mot, .sto)…</source>
+        <translation>OpenSim-Bewegung (.mot, .sto)…</translation>
+    </message>
+    <message>
+        <source>Add an exercise</source>
+        <translation>Eine Übung hinzufügen</translation>
+    </message>
+    <message>
+        <source>Exercises (*.json *.csv);;All files (*)</source>
+        <translation>Übungen (*.json *.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Not added: %1</source>
+        <translation>Nicht hinzugefügt: %1</translation>
+    </message>
+    <message>
+        <source>Import an OpenSim motion</source>
+        <translation>Eine OpenSim-Bewegung importieren</translation>
+    </message>
+    <message>
+        <source>OpenSim motion (*.mot *.sto);;All files (*)</source>
+        <translation>OpenSim-Bewegung (*.mot *.sto);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Imported %1: %2</source>
+        <translation>%1 importiert: %2</translation>
+    </message>
+    <message>
+        <source>Add a block: the Exercise tab&apos;s exercise, a bundled one, a file or a motion</source>
+        <translation>Einen Block hinzufügen: die Übung des Reiters Übung, eine mitgelieferte, eine Datei oder eine Bewegung</translation>
+    </message>
+    <message>
+        <source>Fix the problems above to see the session</source>
+        <translation>Die Probleme oben beheben, um die Sitzung zu sehen</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolPreview</name>
+    <message>
+        <source>Preview of θd over the session</source>
+        <translation>Vorschau von θd über die Sitzung</translation>
+    </message>
+    <message>
+        <source>t in the session [min]</source>
+        <translation>t in der Sitzung [min]</translation>
+    </message>
+    <message>
+        <source>t in the session [s]</source>
+        <translation>t in der Sitzung [s]</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolResults</name>
+    <message>
+        <source>Block</source>
+        <translation>Block</translation>
+    </message>
+    <message>
+        <source>Sets</source>
+        <translation>Sätze</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>RMS e [°]</source>
+        <translation>RMS e [°]</translation>
+    </message>
+    <message>
+        <source>Max e [°]</source>
+        <translation>Max. e [°]</translation>
+    </message>
+    <message>
+        <source>Peak i [A]</source>
+        <translation>Spitze i [A]</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Bewertung</translation>
+    </message>
+    <message>
+        <source>RMS tracking error θd − θ, degrees</source>
+        <translation>Nachführfehler θd − θ (RMS), Grad</translation>
+    </message>
+    <message>
+        <source>Largest |θd − θ|, degrees</source>
+        <translation>Größtes |θd − θ|, Grad</translation>
+    </message>
+    <message>
+        <source>Peak |motor current|, ampere</source>
+        <translation>Spitze |Motorstrom|, Ampere</translation>
+    </message>
+    <message>
+        <source>Run the protocol to see the results per block.</source>
+        <translation>Das Protokoll laufen lassen, um die Ergebnisse je Block zu sehen.</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 von %2</translation>
+    </message>
+    <message>
+        <source>not reached</source>
+        <translation>nicht erreicht</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolRunStrip</name>
+    <message>
+        <source>Skip rest</source>
+        <translation>Pause überspringen</translation>
+    </message>
+    <message>
+        <source>Skip set</source>
+        <translation>Satz überspringen</translation>
+    </message>
+    <message>
+        <source>Stop session</source>
+        <translation>Sitzung stoppen</translation>
+    </message>
+    <message>
+        <source>%1: the device moves to rest and the run ends (Esc stops at once)</source>
+        <translation>%1: die Orthese fährt in Ruhe und der Lauf endet (Esc stoppt sofort)</translation>
+    </message>
+    <message>
+        <source>the rest</source>
+        <translation>die Pause</translation>
+    </message>
+    <message>
+        <source>the set</source>
+        <translation>den Satz</translation>
+    </message>
+    <message>
+        <source>the rest of the session</source>
+        <translation>den Rest der Sitzung</translation>
+    </message>
+    <message>
+        <source>Skipped %1 at %2</source>
+        <translation>%1 übersprungen bei %2</translation>
+    </message>
+    <message>
+        <source>Not skipped (%1): %2</source>
+        <translation>Nicht übersprungen (%1): %2</translation>
+    </message>
+</context>
+<context>
     <name>ProtocolTab</name>
     <message>
         <source>not a protocol: %1</source>
@@ -968,6 +1210,112 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     <message>
         <source>Run the protocol to see the results per block.</source>
         <translation>Das Protokoll laufen lassen, um die Ergebnisse je Block zu sehen.</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolTimeline</name>
+    <message>
+        <source>total %1</source>
+        <translation>gesamt %1</translation>
+    </message>
+    <message>
+        <source>No protocol</source>
+        <translation>Kein Protokoll</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolWords</name>
+    <message>
+        <source>rest after set %1 of %2</source>
+        <translation>Pause nach Satz %1 von %2</translation>
+    </message>
+    <message>
+        <source>move into set %1 of %2</source>
+        <translation>Bewegung in Satz %1 von %2</translation>
+    </message>
+    <message>
+        <source>end of set %1 of %2</source>
+        <translation>Ende von Satz %1 von %2</translation>
+    </message>
+    <message>
+        <source>%1 × %2 reps</source>
+        <translation>%1 × %2 Wdh.</translation>
+    </message>
+    <message>
+        <source>hold</source>
+        <translation>halten</translation>
+    </message>
+    <message>
+        <source>return to rest</source>
+        <translation>zurück in Ruhe</translation>
+    </message>
+    <message>
+        <source>, rest %L1 s (%2)</source>
+        <translation>, Pause %L1 s (%2)</translation>
+    </message>
+    <message>
+        <source>, speed %L1–%L2 %</source>
+        <translation>, Tempo %L1–%L2 %</translation>
+    </message>
+    <message>
+        <source>, +%L1° a set up to %L2°</source>
+        <translation>, +%L1° je Satz bis %L2°</translation>
+    </message>
+    <message>
+        <source>Session ended</source>
+        <translation>Sitzung beendet</translation>
+    </message>
+    <message>
+        <source>Approach · session %1 left</source>
+        <translation>Anfahrt · Sitzung noch %1</translation>
+    </message>
+    <message>
+        <source>set %1 of %2 · rep %3 of %4</source>
+        <translation>Satz %1 von %2 · Wdh. %3 von %4</translation>
+    </message>
+    <message>
+        <source>Block %1 of %2 (%3) · %4 · block %5 left · session %6 left</source>
+        <translation>Block %1 von %2 (%3) · %4 · Block noch %5 · Sitzung noch %6</translation>
+    </message>
+    <message>
+        <source>set %1 of %2, rep %3</source>
+        <translation>Satz %1 von %2, Wdh. %3</translation>
+    </message>
+    <message>
+        <source>Block %1 of %2 · %3 · %4 / %5 left</source>
+        <translation>Block %1 von %2 · %3 · noch %4 / %5</translation>
+    </message>
+    <message>
+        <source>Run the protocol</source>
+        <translation>Das Protokoll ausführen</translation>
+    </message>
+    <message>
+        <source>Run the exercise instead of the protocol</source>
+        <translation>Die Übung statt des Protokolls ausführen</translation>
+    </message>
+    <message>
+        <source>Protocol name</source>
+        <translation>Name des Protokolls</translation>
+    </message>
+    <message>
+        <source>Add block %1</source>
+        <translation>Block %1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove block %1</source>
+        <translation>Block %1 entfernen</translation>
+    </message>
+    <message>
+        <source>Move block %1 up</source>
+        <translation>Block %1 nach vorn</translation>
+    </message>
+    <message>
+        <source>%1 of block %2: %3 → %4</source>
+        <translation>%1 von Block %2: %3 → %4</translation>
+    </message>
+    <message>
+        <source>Exercise of block %1</source>
+        <translation>Übung von Block %1</translation>
     </message>
 </context>
 <context>

@@ -14,7 +14,7 @@
 namespace kjosim::ui {
 
 QString MotionImportDialog::conventionText() {
-  return QString::fromUtf8(
+  return tr(
       "OpenSim's gait models count knee flexion negative (knee_angle_r runs from about −120° "
       "to 10°). KJO Sim counts 0° = knee extended and flexion positive, so the imported angle "
       "is negated: −60° in the file is 60° of flexion here.");
@@ -22,7 +22,7 @@ QString MotionImportDialog::conventionText() {
 
 MotionImportDialog::MotionImportDialog(const QString& path, QWidget* parent)
     : QDialog(parent), path_(path) {
-  setWindowTitle("Import an OpenSim motion");
+  setWindowTitle(tr("Import an OpenSim motion"));
   setObjectName("motionImportDialog");
   auto* layout = new QVBoxLayout(this);
   auto* file = new QLabel("<b>" + QFileInfo(path).fileName().toHtmlEscaped() + "</b>", this);
@@ -36,9 +36,8 @@ MotionImportDialog::MotionImportDialog(const QString& path, QWidget* parent)
   column_->setObjectName("motionColumn");
   QString error;
   column_->addItems(motionFileKneeColumns(path, &error));
-  form->addRow("Knee column", column_);
-  clip_ =
-      new QCheckBox(QString::fromUtf8("Clip samples outside 0–120° (else refuse the file)"), this);
+  form->addRow(tr("Knee column"), column_);
+  clip_ = new QCheckBox(tr("Clip samples outside 0–120° (else refuse the file)"), this);
   form->addRow(QString(), clip_);
   layout->addLayout(form);
   problems_ = new QLabel(error, this);
@@ -48,7 +47,7 @@ MotionImportDialog::MotionImportDialog(const QString& path, QWidget* parent)
   problems_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(problems_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-  buttons->button(QDialogButtonBox::Ok)->setText("Import");
+  buttons->button(QDialogButtonBox::Ok)->setText(tr("Import"));
   buttons->button(QDialogButtonBox::Ok)->setEnabled(hasColumns());
   connect(buttons, &QDialogButtonBox::accepted, this, &MotionImportDialog::tryImport);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);

@@ -1,5 +1,6 @@
 #include "ui/protocol/protocol_files.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 
@@ -54,8 +55,10 @@ QStringList motionFileKneeColumns(const QString& path, QString* error) {
   }
   if (error) {
     *error = !problems.empty() ? lines(problems).join("\n")
-             : out.isEmpty()   ? "no knee_angle column in the header of " + path
-                               : QString();
+             : out.isEmpty()   ? QCoreApplication::translate(
+                                     "ProtocolFiles", "no knee_angle column in the header of %1")
+                                   .arg(path)
+                             : QString();
   }
   return out;
 }

@@ -68,23 +68,23 @@ ProtocolPanel::ProtocolPanel(ScenarioModel* model, const ProfileDirs& dirs, QWid
   // One row: on/off, the protocol's name, the bundled ones (the tab's title is the tab itself:
   // at 1024x700 every line here is taken from the preview).
   auto* head = new QHBoxLayout();
-  use_ = new QCheckBox("Run this protocol", body);
+  use_ = new QCheckBox(tr("Run this protocol"), body);
   use_->setObjectName("protocolUse");
-  use_->setToolTip("Start runs the whole session instead of the Exercise tab's exercise");
+  use_->setToolTip(tr("Start runs the whole session instead of the Exercise tab's exercise"));
   head->addWidget(use_);
   name_ = new QLineEdit(spec_.name.c_str(), body);
   name_->setObjectName("protocolName");
-  name_->setToolTip("The protocol's name (in its file, the report and the results)");
+  name_->setToolTip(tr("The protocol's name (in its file, the report and the results)"));
   head->addWidget(name_, 1);
   bundled_ = new QToolButton(body);
-  bundled_->setText("Bundled");
-  bundled_->setToolTip("Open a bundled protocol (File > Open protocol… opens any)");
+  bundled_->setText(tr("Bundled"));
+  bundled_->setToolTip(tr("Open a bundled protocol (File > Open protocol… opens any)"));
   bundled_->setPopupMode(QToolButton::InstantPopup);
   auto* bundled_menu = new QMenu(bundled_);
   for (const BundledProtocol& b : bundledProtocols(dirs_)) {
     bundled_menu->addAction(b.name, this, [this, path = b.path] { emit bundledRequested(path); });
   }
-  if (bundled_menu->isEmpty()) bundled_menu->addAction("(none found)")->setEnabled(false);
+  if (bundled_menu->isEmpty()) bundled_menu->addAction(tr("(none found)"))->setEnabled(false);
   bundled_->setMenu(bundled_menu);
   head->addWidget(bundled_);
   layout->addLayout(head);
@@ -100,10 +100,10 @@ ProtocolPanel::ProtocolPanel(ScenarioModel* model, const ProfileDirs& dirs, QWid
   auto* buttons = new QHBoxLayout();
   add_ = new QToolButton(body);
   add_->setObjectName("protocolAdd");
-  add_->setText("Add block");
+  add_->setText(tr("Add block"));
   add_->setToolTip(
-      "Adds the Exercise tab's exercise; the arrow offers the bundled exercises, "
-      "a trajectory file and an OpenSim motion");
+      tr("Adds the Exercise tab's exercise; the arrow offers the bundled exercises, "
+         "a trajectory file and an OpenSim motion"));
   add_->setPopupMode(QToolButton::MenuButtonPopup);
   add_menu_ = new QMenu(add_);
   add_->setMenu(add_menu_);
@@ -111,11 +111,11 @@ ProtocolPanel::ProtocolPanel(ScenarioModel* model, const ProfileDirs& dirs, QWid
   connect(add_, &QToolButton::clicked, this, [this] {
     addBlock(model_->edited().trajectory, {});  // the Exercise tab's exercise, inline
   });
-  remove_ = new QPushButton("Remove", body);
+  remove_ = new QPushButton(tr("Remove"), body);
   up_ = new QPushButton(QString::fromUtf8("▲"), body);
-  up_->setToolTip("Move the block earlier");
+  up_->setToolTip(tr("Move the block earlier"));
   down_ = new QPushButton(QString::fromUtf8("▼"), body);
-  down_->setToolTip("Move the block later");
+  down_->setToolTip(tr("Move the block later"));
   for (QPushButton* b : {up_, down_}) b->setFixedWidth(32);
   buttons->addWidget(add_);
   buttons->addWidget(remove_);
@@ -142,8 +142,8 @@ ProtocolPanel::ProtocolPanel(ScenarioModel* model, const ProfileDirs& dirs, QWid
   lower_ = new QTabWidget(body);
   preview_ = new ProtocolPreview(lower_);
   results_ = new ProtocolResults(lower_);
-  lower_->addTab(preview_, "Preview");
-  lower_->addTab(results_, "Results per block");
+  lower_->addTab(preview_, tr("Preview"));
+  lower_->addTab(results_, tr("Results per block"));
   lower_->setMinimumHeight(180);
   layout->addWidget(lower_, 1);
 
@@ -238,7 +238,7 @@ void ProtocolPanel::buildBlockFields(QWidget* box) {
 }
 
 void ProtocolPanel::fillAddMenu() {
-  QMenu* bundled = add_menu_->addMenu("Bundled exercise");
+  QMenu* bundled = add_menu_->addMenu(tr("Bundled exercise"));
   for (const BundledTrajectory& t : bundledTrajectories(dirs_)) {
     if (!t.spec) continue;
     // A bundled exercise is named in the protocol file by its file's base name.
@@ -248,17 +248,15 @@ void ProtocolPanel::fillAddMenu() {
           addBlock(s, ref);
         });
   }
-  add_menu_->addAction("The Exercise tab's exercise", this,
+  add_menu_->addAction(tr("The Exercise tab's exercise"), this,
                        [this] { addBlock(model_->edited().trajectory, {}); });
-  add_menu_->addAction(QString::fromUtf8("Trajectory file (JSON or CSV)…"), this,
-                       &ProtocolPanel::addFromFile);
-  add_menu_->addAction(QString::fromUtf8("OpenSim motion (.mot, .sto)…"), this,
-                       &ProtocolPanel::addFromMotion);
+  add_menu_->addAction(tr("Trajectory file (JSON or CSV)…"), this, &ProtocolPanel::addFromFile);
+  add_menu_->addAction(tr("OpenSim motion (.mot, .sto)…"), this, &ProtocolPanel::addFromMotion);
 }
 
 void ProtocolPanel::addFromFile() {
-  const QString path = QFileDialog::getOpenFileName(this, "Add an exercise", QString(),
-                                                    "Exercises (*.json *.csv);;All files (*)");
+  const QString path = QFileDialog::getOpenFileName(this, tr("Add an exercise"), QString(),
+                                                    tr("Exercises (*.json *.csv);;All files (*)"));
   if (path.isEmpty()) return;
   Problems problems;
   std::optional<TrajectorySpec> spec;
@@ -270,16 +268,17 @@ void ProtocolPanel::addFromFile() {
     spec = loadTrajectory(path.toStdString(), problems);
   }
   if (!spec) {
-    emit message("Not added: " +
-                 (problems.empty() ? path : QString::fromStdString(problems[0].str())));
+    emit message(tr("Not added: %1")
+                     .arg(problems.empty() ? path : QString::fromStdString(problems[0].str())));
     return;
   }
   addBlock(*spec, path.toStdString());
 }
 
 void ProtocolPanel::addFromMotion() {
-  const QString path = QFileDialog::getOpenFileName(this, "Import an OpenSim motion", QString(),
-                                                    "OpenSim motion (*.mot *.sto);;All files (*)");
+  const QString path =
+      QFileDialog::getOpenFileName(this, tr("Import an OpenSim motion"), QString(),
+                                   tr("OpenSim motion (*.mot *.sto);;All files (*)"));
   if (path.isEmpty()) return;
   MotionImportDialog dialog(path, this);
   if (dialog.exec() != QDialog::Accepted || !dialog.imported()) return;
@@ -288,7 +287,7 @@ void ProtocolPanel::addFromMotion() {
   addBlock(spec, {});  // inline: the column and the sign change are in the samples
   QStringList notes;
   for (const std::string& n : dialog.imported()->notes) notes << QString::fromStdString(n);
-  emit message("Imported " + QFileInfo(path).fileName() + ": " + notes.join("; "));
+  emit message(tr("Imported %1: %2").arg(QFileInfo(path).fileName(), notes.join("; ")));
 }
 
 void ProtocolPanel::addBlock(const TrajectorySpec& exercise, const std::string& ref) {
@@ -432,11 +431,11 @@ void ProtocolPanel::refreshPlan() {
   const Profile& profile = model_->edited().profile;
   own_problems_ = spec_.blocks.empty() ? FieldProblems{} : checkProtocol(spec_, profile);
   plan_.reset();
-  QString why = "Add a block: the Exercise tab's exercise, a bundled one, a file or a motion";
+  QString why = tr("Add a block: the Exercise tab's exercise, a bundled one, a file or a motion");
   if (!spec_.blocks.empty() && own_problems_.empty()) {
     plan_ = std::make_shared<const ProtocolPlan>(expandProtocol(spec_, profile));
   } else if (!spec_.blocks.empty()) {
-    why = "Fix the problems above to see the session";
+    why = tr("Fix the problems above to see the session");
   }
   timeline_->setPlan(plan_, why);
   preview_->setPlan(plan_);

@@ -19,8 +19,7 @@ constexpr int kSamplesPerColumn = 24;  // samples of the reference per column
 
 ProtocolPreview::ProtocolPreview(QWidget* parent) : QChartView(new QChart(), parent) {
   QChart* c = chart();
-  const PreviewAxes axes =
-      stylePreviewChart(c, font(), QString::fromUtf8("Preview of θd over the session"));
+  const PreviewAxes axes = stylePreviewChart(c, font(), tr("Preview of θd over the session"));
   x_axis_ = axes.x;
   y_axis_ = axes.y;
   x_axis_->setLabelFormat("%.4g");
@@ -55,7 +54,7 @@ void ProtocolPreview::setPlan(std::shared_ptr<const ProtocolPlan> plan, double t
   if (t1_s <= t0_s) t1_s = end_s;
   const bool minutes = t1_s - t0_s >= kMinutesFrom_s;
   const double unit = minutes ? 60.0 : 1.0;
-  x_axis_->setTitleText(minutes ? "t in the session [min]" : "t in the session [s]");
+  x_axis_->setTitleText(minutes ? tr("t in the session [min]") : tr("t in the session [s]"));
   x_axis_->setRange(t0_s / unit, std::max(t1_s, t0_s + 1e-3) / unit);
   x_axis_->applyNiceNumbers();  // ticks at whole minutes or seconds
   band_low_->replace({QPointF(t0_s / unit, 0.0), QPointF(t1_s / unit, 0.0)});

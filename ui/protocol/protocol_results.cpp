@@ -31,11 +31,11 @@ QString blockVerdictText(const Verdict& verdict) {
 
 ProtocolResults::ProtocolResults(QWidget* parent) : QTableWidget(0, kColumns, parent) {
   setObjectName("protocolResults");
-  setHorizontalHeaderLabels({"Block", "Sets", "Time", QString::fromUtf8("RMS e [°]"),
-                             QString::fromUtf8("Max e [°]"), "Peak i [A]", "Verdict"});
-  horizontalHeaderItem(kRms)->setToolTip(QString::fromUtf8("RMS tracking error θd − θ, degrees"));
-  horizontalHeaderItem(kMax)->setToolTip(QString::fromUtf8("Largest |θd − θ|, degrees"));
-  horizontalHeaderItem(kPeak)->setToolTip("Peak |motor current|, ampere");
+  setHorizontalHeaderLabels({tr("Block"), tr("Sets"), tr("Time"), tr("RMS e [°]"), tr("Max e [°]"),
+                             tr("Peak i [A]"), tr("Verdict")});
+  horizontalHeaderItem(kRms)->setToolTip(tr("RMS tracking error θd − θ, degrees"));
+  horizontalHeaderItem(kMax)->setToolTip(tr("Largest |θd − θ|, degrees"));
+  horizontalHeaderItem(kPeak)->setToolTip(tr("Peak |motor current|, ampere"));
   horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   horizontalHeader()->setStretchLastSection(true);
   verticalHeader()->hide();
@@ -50,7 +50,7 @@ ProtocolResults::ProtocolResults(QWidget* parent) : QTableWidget(0, kColumns, pa
     const PartMetrics& whole = blocks_[static_cast<std::size_t>(b)].whole;
     emit blockSelected(b, whole.t_begin_s, whole.t_end_s);
   });
-  clearResults("Run the protocol to see the results per block.");
+  clearResults(tr("Run the protocol to see the results per block."));
 }
 
 void ProtocolResults::clearResults(const QString& why) {
@@ -75,7 +75,7 @@ void ProtocolResults::showResults(const std::vector<BlockMetrics>& blocks) {
     auto* name = cell(QString("%1 %2").arg(b + 1).arg(QString::fromStdString(block.name)), false);
     name->setForeground(protocolBlockColour(b).darker(130));
     setItem(b, kBlock, name);
-    setItem(b, kSets, cell(QString("%1 of %2").arg(sets_ran).arg(block.sets.size())));
+    setItem(b, kSets, cell(tr("%1 of %2").arg(sets_ran).arg(block.sets.size())));
     setItem(b, kSpan,
             cell(QString::fromUtf8("%1–%2").arg(
                 QString::fromStdString(clockText(block.whole.t_begin_s)),
@@ -84,7 +84,7 @@ void ProtocolResults::showResults(const std::vector<BlockMetrics>& blocks) {
     setItem(b, kRms, cell(ran ? QString::number(m.rms_error_rad * kRadToDeg, 'f', 2) : "–"));
     setItem(b, kMax, cell(ran ? QString::number(m.max_error_rad * kRadToDeg, 'f', 2) : "–"));
     setItem(b, kPeak, cell(ran ? QString::number(m.peak_current_A, 'f', 2) : "–"));
-    const QString verdict = ran ? blockVerdictText(m.verdict) : QString("not reached");
+    const QString verdict = ran ? blockVerdictText(m.verdict) : tr("not reached");
     auto* v = cell(QString(verdict).replace('\n', QString::fromUtf8(" · ")), false);
     v->setToolTip(verdict);
     setItem(b, kVerdict, v);

@@ -44,26 +44,26 @@ ProtocolRunStrip::ProtocolRunStrip(RunController* run, QWidget* parent)
     ProtocolSkip what;
   };
   const Button buttons[] = {
-      {&skip_rest_, &skip_rest_action_, "Skip rest", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R),
-       ProtocolSkip::Rest},
-      {&skip_set_, &skip_set_action_, "Skip set", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N),
-       ProtocolSkip::Set},
-      {&stop_session_, &stop_session_action_, "Stop session",
+      {&skip_rest_, &skip_rest_action_, QT_TR_NOOP("Skip rest"),
+       QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R), ProtocolSkip::Rest},
+      {&skip_set_, &skip_set_action_, QT_TR_NOOP("Skip set"),
+       QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N), ProtocolSkip::Set},
+      {&stop_session_, &stop_session_action_, QT_TR_NOOP("Stop session"),
        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_X), ProtocolSkip::Session},
   };
   for (const Button& b : buttons) {
-    *b.action = new QAction(b.text, this);
+    *b.action = new QAction(tr(b.text), this);
     (*b.action)->setShortcut(b.keys);
     (*b.action)->setShortcutContext(Qt::WindowShortcut);
     connect(*b.action, &QAction::triggered, this, [this, what = b.what] { skip(what); });
-    *b.button = new QPushButton(b.text, this);
+    *b.button = new QPushButton(tr(b.text), this);
     (*b.button)->setToolTip(
-        QString("%1 (%2)").arg(b.text, b.keys.toString(QKeySequence::NativeText)));
+        QString("%1 (%2)").arg(tr(b.text), b.keys.toString(QKeySequence::NativeText)));
     connect(*b.button, &QPushButton::clicked, *b.action, &QAction::trigger);
     row->addWidget(*b.button);
   }
-  stop_session_->setToolTip(stop_session_->toolTip() +
-                            ": the device moves to rest and the run ends (Esc stops at once)");
+  stop_session_->setToolTip(tr("%1: the device moves to rest and the run ends (Esc stops at once)")
+                                .arg(stop_session_->toolTip()));
   side->addLayout(row);
   layout->addLayout(side);
   connect(timeline_, &ProtocolTimeline::blockClicked, this, &ProtocolRunStrip::blockClicked);
@@ -77,15 +77,16 @@ void ProtocolRunStrip::skip(ProtocolSkip what) {
 }
 
 void ProtocolRunStrip::onSkipped(const QString& reason, ProtocolSkip what, double at_s) {
-  static const char* kWords[] = {"the rest", "the set", "the rest of the session"};
-  const char* words = kWords[static_cast<int>(what)];
+  static const char* kWords[] = {QT_TR_NOOP("the rest"), QT_TR_NOOP("the set"),
+                                 QT_TR_NOOP("the rest of the session")};
+  const QString words = tr(kWords[static_cast<int>(what)]);
   note_->show();
   if (reason.isEmpty()) {
     note_->setStyleSheet({});
-    note_->setText(QString("Skipped %1 at %2").arg(words, QString::fromStdString(clockText(at_s))));
+    note_->setText(tr("Skipped %1 at %2").arg(words, QString::fromStdString(clockText(at_s))));
   } else {
     note_->setStyleSheet("color: #B03A00;");
-    note_->setText(QString("Not skipped (%1): %2").arg(words, reason));
+    note_->setText(tr("Not skipped (%1): %2").arg(words, reason));
   }
   refresh();
 }

@@ -90,7 +90,8 @@ int ProtocolTimeline::blockAt(const QPointF& pos) const {
 }
 
 QString ProtocolTimeline::totalText() const {
-  return plan_ ? "total " + QString::fromStdString(clockText(plan_->duration_s())) : QString();
+  return plan_ ? tr("total %1").arg(QString::fromStdString(clockText(plan_->duration_s())))
+               : QString();
 }
 
 void ProtocolTimeline::mousePressEvent(QMouseEvent* event) {
@@ -113,7 +114,7 @@ void ProtocolTimeline::paintEvent(QPaintEvent*) {
     p.fillRect(bar, QColor(238, 240, 243));
     p.setPen(QColor(90, 96, 104));
     p.drawText(bar.adjusted(4.0, 0.0, -4.0, 0.0), Qt::AlignCenter | Qt::TextWordWrap,
-               empty_text_.isEmpty() ? "No protocol" : empty_text_);
+               empty_text_.isEmpty() ? tr("No protocol") : empty_text_);
     return;
   }
   const std::vector<Drawn> drawn = drawnSegments();
