@@ -1706,6 +1706,451 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     </message>
 </context>
 <context>
+    <name>TuneBoxEditor</name>
+    <message>
+        <source>Tuned</source>
+        <translation>Abgestimmt</translation>
+    </message>
+    <message>
+        <source>now</source>
+        <translation>jetzt</translation>
+    </message>
+    <message>
+        <source>low</source>
+        <translation>unten</translation>
+    </message>
+    <message>
+        <source>high</source>
+        <translation>oben</translation>
+    </message>
+    <message>
+        <source>scale</source>
+        <translation>Skala</translation>
+    </message>
+    <message>
+        <source>Ticked: the tuner searches %1 between low and high. Unticked: it keeps the value the Controller tab has now.</source>
+        <translation>Angekreuzt: die Abstimmung sucht %1 zwischen unten und oben. Nicht angekreuzt: sie behält den Wert, den der Reiter Regler jetzt hat.</translation>
+    </message>
+    <message>
+        <source>Lowest value searched</source>
+        <translation>Kleinster gesuchter Wert</translation>
+    </message>
+    <message>
+        <source>Highest value searched</source>
+        <translation>Größter gesuchter Wert</translation>
+    </message>
+    <message>
+        <source>log</source>
+        <translation>log</translation>
+    </message>
+    <message>
+        <source>linear</source>
+        <translation>linear</translation>
+    </message>
+    <message>
+        <source>Searched in log(value): a factor of 10 is the same step anywhere in the range (both bounds above 0).</source>
+        <translation>Gesucht in log(Wert): ein Faktor 10 ist überall im Bereich derselbe Schritt (beide Grenzen über 0).</translation>
+    </message>
+    <message>
+        <source>Searched in equal steps of the value.</source>
+        <translation>Gesucht in gleichen Schritten des Wertes.</translation>
+    </message>
+</context>
+<context>
+    <name>TunePanel</name>
+    <message>
+        <source>checking the gains as they are</source>
+        <translation>die Verstärkungen so, wie sie sind, werden geprüft</translation>
+    </message>
+    <message>
+        <source>global search</source>
+        <translation>globale Suche</translation>
+    </message>
+    <message>
+        <source>local refinement</source>
+        <translation>lokale Verfeinerung</translation>
+    </message>
+    <message>
+        <source>checking a long session</source>
+        <translation>eine lange Sitzung wird geprüft</translation>
+    </message>
+    <message>
+        <source>choosing a switching function that holds</source>
+        <translation>eine Schaltfunktion, die hält, wird gewählt</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>fertig</translation>
+    </message>
+    <message>
+        <source>‹ Gains</source>
+        <translation>‹ Verstärkungen</translation>
+    </message>
+    <message>
+        <source>Back to the controller&apos;s gains (the tuning goes on meanwhile)</source>
+        <translation>Zurück zu den Verstärkungen des Reglers (die Abstimmung läuft weiter)</translation>
+    </message>
+    <message>
+        <source>Tune for this patient</source>
+        <translation>Für diesen Patienten abstimmen</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;What is tuned&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Was abgestimmt wird&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Default box</source>
+        <translation>Vorgabebereich</translation>
+    </message>
+    <message>
+        <source>Every parameter ticked, with the tuner&apos;s default bounds for this law</source>
+        <translation>Jeder Parameter angekreuzt, mit den Vorgabegrenzen der Abstimmung für dieses Regelgesetz</translation>
+    </message>
+    <message>
+        <source>The search stops once a set tracks with this RMS error after start-up and keeps every limit with margin: a smaller error is more than the device&apos;s sensors can tell.</source>
+        <translation>Die Suche endet, sobald ein Satz Verstärkungen mit diesem RMS-Fehler nach der Anlaufphase folgt und jede Grenze mit Reserve einhält: ein kleinerer Fehler ist mehr, als die Sensoren der Orthese unterscheiden können.</translation>
+    </message>
+    <message>
+        <source>° RMS after start-up</source>
+        <translation>° RMS nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <source> candidates</source>
+        <translation> Kandidaten</translation>
+    </message>
+    <message>
+        <source>At most this many gain sets are tried (each a few runs)</source>
+        <translation>Höchstens so viele Sätze Verstärkungen werden versucht (je einige Läufe)</translation>
+    </message>
+    <message>
+        <source>Budget</source>
+        <translation>Budget</translation>
+    </message>
+    <message>
+        <source>Besides the nominal patient, every candidate must pass at twice the control period, at ±20 % mass and friction, and on members of this variation set</source>
+        <translation>Außer beim Nennpatienten muss jeder Kandidat bei doppelter Regelperiode, bei ±20 % Masse und Reibung und bei den Mitgliedern dieser Variation bestehen</translation>
+    </message>
+    <message>
+        <source>Also pass on</source>
+        <translation>Auch bestehen bei</translation>
+    </message>
+    <message>
+        <source>The same setup, box and seed give the same tuned gains (also in kjosim-cli tune)</source>
+        <translation>Gleiche Einstellungen, gleicher Bereich und gleicher Startwert ergeben dieselben Verstärkungen (auch in kjosim-cli tune)</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>Check the kept set over a %L1 s session</source>
+        <translation>Den behaltenen Satz über eine Sitzung von %L1 s prüfen</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s pseudo-sign can decay into chattering in long sessions; if it does, the tuner picks a switching function that holds and says so</source>
+        <translation>Die Pseudo-Signumfunktion des Papers kann in langen Sitzungen zu Rattern zerfallen; dann wählt die Abstimmung eine Schaltfunktion, die hält, und sagt es</translation>
+    </message>
+    <message>
+        <source>Start tuning</source>
+        <translation>Abstimmung starten</translation>
+    </message>
+    <message>
+        <source>%v of %m candidates</source>
+        <translation>%v von %m Kandidaten</translation>
+    </message>
+    <message>
+        <source>Apply the tuned gains</source>
+        <translation>Die abgestimmten Verstärkungen übernehmen</translation>
+    </message>
+    <message>
+        <source>Puts the tuned gains into the Controller tab as one edit: Edit &gt; Undo returns to the gains before</source>
+        <translation>Übernimmt die abgestimmten Verstärkungen als eine Änderung in den Reiter Regler: Bearbeiten &gt; Rückgängig stellt die vorigen wieder her</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Gains&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Verstärkungen&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Nominal run, before and after&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Nennlauf, vorher und nachher&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Every check of the tuned set&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Jede Prüfung des abgestimmten Satzes&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Nothing is ticked: tick at least one parameter to tune.</source>
+        <translation>Nichts ist angekreuzt: mindestens einen Parameter zum Abstimmen ankreuzen.</translation>
+    </message>
+    <message>
+        <source>The target must be an RMS error above 0° (got &quot;%1&quot;)</source>
+        <translation>Das Ziel muss ein RMS-Fehler über 0° sein (erhalten „%1“)</translation>
+    </message>
+    <message>
+        <source>None (nominal, 2 × control period, ±20 % mass and friction)</source>
+        <translation>Keine (Nennwerte, 2 × Regelperiode, ±20 % Masse und Reibung)</translation>
+    </message>
+    <message>
+        <source>Searches the gains of %1 for this patient and exercise. Every candidate must also pass at twice the control period, at ±20 % mass and friction and on the variation set below. The charts then show the nominal run before and after. Nothing changes until you click Apply.</source>
+        <translation>Sucht die Verstärkungen von %1 für diesen Patienten und diese Übung. Jeder Kandidat muss auch bei doppelter Regelperiode, bei ±20 % Masse und Reibung und bei der Variation unten bestehen. Die Diagramme zeigen dann den Nennlauf vorher und nachher. Nichts ändert sich, bevor Sie auf Übernehmen klicken.</translation>
+    </message>
+    <message>
+        <source>Starting: the nominal run of the gains as they are.</source>
+        <translation>Start: der Nennlauf mit den Verstärkungen, wie sie sind.</translation>
+    </message>
+    <message>
+        <source>best so far %1 RMS, passes every check (cost %L2)</source>
+        <translation>bisher bester %1 RMS, besteht jede Prüfung (Kosten %L2)</translation>
+    </message>
+    <message>
+        <source>best so far %1 RMS, still breaks a limit (cost %L2)</source>
+        <translation>bisher bester %1 RMS, verletzt noch eine Grenze (Kosten %L2)</translation>
+    </message>
+    <message>
+        <source>%1 · candidate %2 of %3 · %4 runs · %5%6</source>
+        <translation>%1 · Kandidat %2 von %3 · %4 Läufe · %5%6</translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled after %n candidate(s) · %1 runs · %2</source>
+        <translation>
+            <numerusform>Abgebrochen nach %n Kandidat · %1 Läufe · %2</numerusform>
+            <numerusform>Abgebrochen nach %n Kandidaten · %1 Läufe · %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the target error was reached</source>
+        <translation>der Zielfehler wurde erreicht</translation>
+    </message>
+    <message>
+        <source>the search converged</source>
+        <translation>die Suche ist konvergiert</translation>
+    </message>
+    <message numerus="yes">
+        <source>Stopped early (%1) after %n candidate(s) · %2 runs · %3</source>
+        <translation>
+            <numerusform>Früh beendet (%1) nach %n Kandidat · %2 Läufe · %3</numerusform>
+            <numerusform>Früh beendet (%1) nach %n Kandidaten · %2 Läufe · %3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>stopped early: %1 of %2 candidates</source>
+        <translation>früh beendet: %1 von %2 Kandidaten</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n candidate(s) · %1 runs · %2</source>
+        <translation>
+            <numerusform>%n Kandidat · %1 Läufe · %2</numerusform>
+            <numerusform>%n Kandidaten · %1 Läufe · %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No tuning yet</source>
+        <translation>Noch keine Abstimmung</translation>
+    </message>
+    <message>
+        <source>Check the box and the target, then press Start tuning. The tuned gains, their checks and Apply appear here; the charts show the nominal run before and after.</source>
+        <translation>Bereich und Ziel prüfen, dann Abstimmung starten drücken. Die abgestimmten Verstärkungen, ihre Prüfungen und Übernehmen erscheinen hier; die Diagramme zeigen den Nennlauf vorher und nachher.</translation>
+    </message>
+    <message>
+        <source>Not tuned</source>
+        <translation>Nicht abgestimmt</translation>
+    </message>
+    <message>
+        <source>Cancelled: the best set so far passes every check</source>
+        <translation>Abgebrochen: der bisher beste Satz besteht jede Prüfung</translation>
+    </message>
+    <message>
+        <source>Cancelled: the best set so far breaks a limit</source>
+        <translation>Abgebrochen: der bisher beste Satz verletzt eine Grenze</translation>
+    </message>
+    <message>
+        <source>Tuned: the target is met and every check passes</source>
+        <translation>Abgestimmt: das Ziel ist erreicht und jede Prüfung bestanden</translation>
+    </message>
+    <message>
+        <source>Every check passes, the target is not met</source>
+        <translation>Jede Prüfung bestanden, das Ziel ist nicht erreicht</translation>
+    </message>
+    <message>
+        <source>No set found that passes every check</source>
+        <translation>Kein Satz gefunden, der jede Prüfung besteht</translation>
+    </message>
+    <message>
+        <source>Long session: %1</source>
+        <translation>Lange Sitzung: %1</translation>
+    </message>
+    <message>
+        <source>Stale: the device changed after this tuning (tuned with %1, the setup now has %2). These gains were not checked with it: Start tuning again to tune with this device.</source>
+        <translation>Veraltet: die Orthese hat sich nach dieser Abstimmung geändert (abgestimmt mit %1, die Einstellungen haben jetzt %2). Diese Verstärkungen wurden damit nicht geprüft: Abstimmung erneut starten, um mit dieser Orthese abzustimmen.</translation>
+    </message>
+    <message>
+        <source>Stale: the patient, exercise or controller changed after this tuning started. Start it again to tune the setup as it is now (Edit &gt; Undo may also return to it).</source>
+        <translation>Veraltet: Patient, Übung oder Regler haben sich nach dem Start dieser Abstimmung geändert. Erneut starten, um die jetzigen Einstellungen abzustimmen (Bearbeiten &gt; Rückgängig kann auch dorthin zurückführen).</translation>
+    </message>
+    <message>
+        <source>Nothing to apply yet.</source>
+        <translation>Noch nichts zu übernehmen.</translation>
+    </message>
+    <message>
+        <source>Nothing to apply: the tuning could not run.</source>
+        <translation>Nichts zu übernehmen: die Abstimmung konnte nicht laufen.</translation>
+    </message>
+    <message>
+        <source>Applied: the Controller tab has the tuned gains. Edit &gt; Undo returns to the gains before.</source>
+        <translation>Übernommen: der Reiter Regler hat die abgestimmten Verstärkungen. Bearbeiten &gt; Rückgängig stellt die vorigen wieder her.</translation>
+    </message>
+    <message>
+        <source>Not offered: the result is for the setup as it was when the tuning started.</source>
+        <translation>Nicht angeboten: das Ergebnis gilt für die Einstellungen beim Start der Abstimmung.</translation>
+    </message>
+    <message>
+        <source>Not offered: this set breaks a limit (see the checks below).</source>
+        <translation>Nicht angeboten: dieser Satz verletzt eine Grenze (siehe die Prüfungen unten).</translation>
+    </message>
+    <message>
+        <source>The gains as they are were the best found: nothing to apply.</source>
+        <translation>Die Verstärkungen, wie sie sind, waren die besten gefundenen: nichts zu übernehmen.</translation>
+    </message>
+    <message>
+        <source>Stop the run first: the setup does not change during a run.</source>
+        <translation>Zuerst den Lauf stoppen: die Einstellungen ändern sich nicht während eines Laufs.</translation>
+    </message>
+    <message>
+        <source>A new tuning is running.</source>
+        <translation>Eine neue Abstimmung läuft.</translation>
+    </message>
+    <message>
+        <source>One edit of the Controller tab: Edit &gt; Undo returns to the gains before.</source>
+        <translation>Eine Änderung des Reiters Regler: Bearbeiten &gt; Rückgängig stellt die vorigen Verstärkungen wieder her.</translation>
+    </message>
+    <message>
+        <source>Cannot tune: %1</source>
+        <translation>Abstimmung nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>Cannot tune a continuous run: set a duration in the tool bar (the error is judged over the run).</source>
+        <translation>Ein Dauerlauf kann nicht abgestimmt werden: in der Werkzeugleiste eine Dauer setzen (der Fehler wird über den Lauf bewertet).</translation>
+    </message>
+    <message>
+        <source>A run is active: the tuning waits for it to end (it takes every core).</source>
+        <translation>Ein Lauf ist aktiv: die Abstimmung wartet auf sein Ende (sie belegt jeden Prozessorkern).</translation>
+    </message>
+</context>
+<context>
+    <name>TuneTables</name>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>caution</source>
+        <translation>Vorsicht</translation>
+    </message>
+    <message>
+        <source>not OK</source>
+        <translation>nicht OK</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>vorher</translation>
+    </message>
+    <message>
+        <source>tuned</source>
+        <translation>abgestimmt</translation>
+    </message>
+    <message>
+        <source>Switching function</source>
+        <translation>Schaltfunktion</translation>
+    </message>
+    <message>
+        <source>Nominal run</source>
+        <translation>Nennlauf</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>RMS error after %1 s</source>
+        <translation>RMS-Fehler nach %1 s</translation>
+    </message>
+    <message>
+        <source>Max error after %1 s</source>
+        <translation>Max. Fehler nach %1 s</translation>
+    </message>
+    <message>
+        <source>Peak current after %1 s</source>
+        <translation>Spitzenstrom nach %1 s</translation>
+    </message>
+    <message>
+        <source>Chattering (change of current)</source>
+        <translation>Rattern (Stromänderung)</translation>
+    </message>
+    <message>
+        <source>Run verdict</source>
+        <translation>Bewertung des Laufs</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Prüfung</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>Grenze</translation>
+    </message>
+    <message>
+        <source>margin</source>
+        <translation>Reserve</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>ok</translation>
+    </message>
+    <message>
+        <source>Headroom: (limit − value) / limit, as a share of the limit; negative when broken</source>
+        <translation>Reserve: (Grenze − Wert) / Grenze, als Anteil der Grenze; negativ, wenn verletzt</translation>
+    </message>
+    <message>
+        <source>holds</source>
+        <translation>hält</translation>
+    </message>
+    <message>
+        <source>broken</source>
+        <translation>verletzt</translation>
+    </message>
+</context>
+<context>
+    <name>TuningDeviceNotice</name>
+    <message>
+        <source>a custom device</source>
+        <translation>eine eigene Orthese</translation>
+    </message>
+    <message>
+        <source>Tune again with this device</source>
+        <translation>Mit dieser Orthese neu abstimmen</translation>
+    </message>
+    <message>
+        <source>Opens the Tune page (Controller tab) and starts a tuning of the setup as it is now, with this device; Apply puts the new gains in as one undoable edit</source>
+        <translation>Öffnet die Seite Abstimmen (Reiter Regler) und startet eine Abstimmung der jetzigen Einstellungen mit dieser Orthese; Übernehmen setzt die neuen Verstärkungen als eine rückgängig machbare Änderung ein</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The tuning no longer applies:&lt;/b&gt; these gains were tuned with %1; the setup now has %2, which they were not checked with.</source>
+        <translation>&lt;b&gt;Die Abstimmung gilt nicht mehr:&lt;/b&gt; diese Verstärkungen wurden mit %1 abgestimmt; die Einstellungen haben jetzt %2, womit sie nicht geprüft wurden.</translation>
+    </message>
+</context>
+<context>
     <name>kjosim::field</name>
     <message>
         <source>Adaptation gain, Gamma = gamma I: how fast the estimates move</source>

@@ -14,6 +14,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # A new language: its code here, its .ts (see below) and its row in ui/widgets/language.cpp.
 set(KJOSIM_LANGUAGES de)
+# English is the source text; kjosim_en.ts holds only its plural forms ("%n candidate(s)" ->
+# "1 candidate", "2 candidates"), made by lupdate -pluralonly.
 # What lupdate reads: every source that shows words (the UI library and the GUI's own files).
 set(KJOSIM_TR_SOURCES
   ${PROJECT_SOURCE_DIR}/ui
@@ -26,7 +28,7 @@ set(KJOSIM_LUPDATE_OPTIONS -locations none -no-obsolete -silent CACHE INTERNAL "
 
 set(i18n_out "${CMAKE_CURRENT_BINARY_DIR}/i18n")
 file(MAKE_DIRECTORY "${i18n_out}")
-set(kjosim_ts_files "")
+set(kjosim_ts_files "${PROJECT_SOURCE_DIR}/i18n/kjosim_en.ts")
 foreach(lang ${KJOSIM_LANGUAGES})
   list(APPEND kjosim_ts_files "${PROJECT_SOURCE_DIR}/i18n/kjosim_${lang}.ts")
 endforeach()
@@ -52,8 +54,12 @@ qt_add_resources(kjosim_ui kjosim_translations PREFIX /i18n BASE "${i18n_out}"
 # sources (new texts unfinished, gone ones dropped), to translate in Linguist.
 set(lupdate_commands "")
 foreach(ts ${kjosim_ts_files})
-  list(APPEND lupdate_commands COMMAND ${KJOSIM_LUPDATE} ${KJOSIM_LUPDATE_OPTIONS} ${KJOSIM_TR_SOURCES}
-       -ts "${ts}")
+  set(only "")
+  if(ts MATCHES "_en\\.ts$")
+    set(only -pluralonly)
+  endif()
+  list(APPEND lupdate_commands COMMAND ${KJOSIM_LUPDATE} ${KJOSIM_LUPDATE_OPTIONS} ${only}
+       ${KJOSIM_TR_SOURCES} -ts "${ts}")
 endforeach()
 add_custom_target(kjosim_lupdate ${lupdate_commands}
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" COMMENT "lupdate: ${KJOSIM_LANGUAGES}" VERBATIM)

@@ -28,7 +28,11 @@ for ts in "${files[@]}"; do
     status=1
   fi
   cp "$ts" "$tmp/$name"
-  (cd "$src" && "$lupdate" "${options[@]}" "${sources[@]}" -ts "$tmp/$name") >/dev/null 2>&1
+  only=()
+  # English is the source: its file holds only the plural forms.
+  if [ "$name" = kjosim_en.ts ]; then only=(-pluralonly); fi
+  (cd "$src" && "$lupdate" "${options[@]}" "${only[@]}" "${sources[@]}" -ts "$tmp/$name") \
+    >/dev/null 2>&1
   if ! cmp -s "$ts" "$tmp/$name"; then
     echo "check_ts: $name is not up to date with the sources (build the target kjosim_lupdate," \
       "then translate what it marks unfinished in Linguist):" >&2

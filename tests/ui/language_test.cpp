@@ -52,7 +52,7 @@ TEST_CASE("--language, then the setting, then the system locale choose the langu
   CHECK(languageCodes() == "en, de, pseudo");
   for (const LanguageInfo& l : languages()) {
     INFO(l.code.toStdString());
-    CHECK((l.code == "en" || QFile::exists(":/i18n/kjosim_" + l.code + ".qm")));
+    CHECK(QFile::exists(":/i18n/kjosim_" + l.code + ".qm"));
   }
 }
 
@@ -99,6 +99,21 @@ TEST_CASE("a class's texts are found by its name with or without the namespace",
   CHECK(QCoreApplication::translate("kjosim::ui::ReportPainter", "page %1 of %2") ==
         "Seite %1 von %2");
   CHECK(QCoreApplication::translate("kjosim::ui::WindowChrome", "&View") == "&Ansicht");
+}
+
+TEST_CASE("plurals follow the count in English and in German", "[language]") {
+  const char* text = "%n candidate(s) · %1 runs · %2";
+  {
+    const LanguageScope english("en");  // the source's own plural forms (i18n/kjosim_en.ts)
+    CHECK(QCoreApplication::translate("TunePanel", text, nullptr, 1) ==
+          "1 candidate · %1 runs · %2");
+    CHECK(QCoreApplication::translate("TunePanel", text, nullptr, 3) ==
+          "3 candidates · %1 runs · %2");
+  }
+  const LanguageScope german("de");
+  CHECK(QCoreApplication::translate("TunePanel", text, nullptr, 1) == "1 Kandidat · %1 Läufe · %2");
+  CHECK(QCoreApplication::translate("TunePanel", text, nullptr, 3) ==
+        "3 Kandidaten · %1 Läufe · %2");
 }
 
 namespace {

@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
   QCoreApplication::setOrganizationName("KJOSim");
   QCoreApplication::setApplicationName("kjosim-tests");
   kjosim::ui::installStyle();
-  if (const QString language = qEnvironmentVariable("KJOSIM_TEST_LANGUAGE"); !language.isEmpty()) {
-    if (!kjosim::ui::installLanguage(language)) return 2;
-  }
+  QString language = qEnvironmentVariable("KJOSIM_TEST_LANGUAGE");
+  if (language.isEmpty()) language = "en";  // as kjosim starts: English with its plural forms
+  if (!kjosim::ui::installLanguage(language)) return 2;
   return Catch::Session().run(argc, argv);
 }

@@ -79,9 +79,10 @@ void TuneBoxEditor::showLaw(const ControllerParams& params, bool force) {
   type_ = params.type;
   built_ = true;
   int r = 0;
-  const char* heads[] = {"Tuned", "now", "low", "high", "scale"};
+  const char* heads[] = {QT_TR_NOOP("Tuned"), QT_TR_NOOP("now"), QT_TR_NOOP("low"),
+                         QT_TR_NOOP("high"), QT_TR_NOOP("scale")};
   for (int c = 0; c < 5; ++c) {
-    auto* head = new QLabel(heads[c], this);
+    auto* head = new QLabel(tr(heads[c]), this);
     head->setObjectName("hint");
     grid_->addWidget(head, r, c == 0 ? 0 : c + 1, 1, c == 0 ? 2 : 1);
   }
@@ -101,9 +102,9 @@ void TuneBoxEditor::showLaw(const ControllerParams& params, bool force) {
     row.words->setWordWrap(true);
     row.words->setBuddy(row.tuned);
     row.tuned->setChecked(true);
-    row.tuned->setToolTip("Ticked: the tuner searches " + row.label +
-                          " between low and high. Unticked: it keeps the value the Controller "
-                          "tab has now.");
+    row.tuned->setToolTip(tr("Ticked: the tuner searches %1 between low and high. Unticked: it "
+                             "keeps the value the Controller tab has now.")
+                              .arg(row.label));
     row.now = new QLabel(this);
     // As wide as any value it may show (4 significant digits), so Apply's tuned values do not
     // widen the column and rewrap the names beside it into 3-4 lines (issue 23 item 8).
@@ -118,14 +119,14 @@ void TuneBoxEditor::showLaw(const ControllerParams& params, bool force) {
       e->setMinimumWidth(54);
       connect(e, &QLineEdit::textEdited, this, &TuneBoxEditor::edited);
     }
-    row.low->setToolTip("Lowest value searched" +
+    row.low->setToolTip(tr("Lowest value searched") +
                         (row.unit.isEmpty() ? "" : " [" + row.unit + "]"));
-    row.high->setToolTip("Highest value searched" +
+    row.high->setToolTip(tr("Highest value searched") +
                          (row.unit.isEmpty() ? "" : " [" + row.unit + "]"));
-    row.scale = new QLabel(p.log_scale ? "log" : "linear", this);
-    row.scale->setToolTip(p.log_scale ? "Searched in log(value): a factor of 10 is the same step "
-                                        "anywhere in the range (both bounds above 0)."
-                                      : "Searched in equal steps of the value.");
+    row.scale = new QLabel(p.log_scale ? tr("log") : tr("linear"), this);
+    row.scale->setToolTip(p.log_scale ? tr("Searched in log(value): a factor of 10 is the same "
+                                           "step anywhere in the range (both bounds above 0).")
+                                      : tr("Searched in equal steps of the value."));
     connect(row.tuned, &QCheckBox::toggled, this, [this, low = row.low, high = row.high](bool on) {
       low->setEnabled(on && isEnabled());
       high->setEnabled(on && isEnabled());

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFormLayout>
 #include <QFrame>
 #include <QHBoxLayout>
@@ -40,12 +41,15 @@ namespace kjosim::ui {
 namespace {
 
 QString stageWords(const std::string& stage) {
-  if (stage == "before") return "checking the gains as they are";
-  if (stage == "global") return "global search";
-  if (stage == "local") return "local refinement";
-  if (stage == "long session") return "checking a long session";
-  if (stage == "switching") return "choosing a switching function that holds";
-  if (stage == "done") return "done";
+  if (stage == "before")
+    return QCoreApplication::translate("TunePanel", "checking the gains as they are");
+  if (stage == "global") return QCoreApplication::translate("TunePanel", "global search");
+  if (stage == "local") return QCoreApplication::translate("TunePanel", "local refinement");
+  if (stage == "long session")
+    return QCoreApplication::translate("TunePanel", "checking a long session");
+  if (stage == "switching")
+    return QCoreApplication::translate("TunePanel", "choosing a switching function that holds");
+  if (stage == "done") return QCoreApplication::translate("TunePanel", "done");
   return qs(stage);
 }
 
@@ -64,18 +68,19 @@ TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), m
   JobPage job(this);
   page_scroll_ = job.scroll();
   QWidget* page = job.page();
-  back_ = new QPushButton(QString::fromUtf8("‹ Gains"), page);
+  back_ = new QPushButton(tr("‹ Gains"), page);
   back_->setObjectName("tuneBack");
-  back_->setToolTip("Back to the controller's gains (the tuning goes on meanwhile)");
-  job.addTitle("Tune for this patient", back_);
+  back_->setToolTip(tr("Back to the controller's gains (the tuning goes on meanwhile)"));
+  job.addTitle(tr("Tune for this patient"), back_);
   intro_ = job.addText();
 
-  job.layout()->addWidget(new QLabel("<b>What is tuned</b>", page));
+  job.layout()->addWidget(new QLabel(tr("<b>What is tuned</b>"), page));
   box_ = new TuneBoxEditor(page);
   job.layout()->addWidget(box_);
-  reset_box_ = new QPushButton("Default box", page);
+  reset_box_ = new QPushButton(tr("Default box"), page);
   reset_box_->setObjectName("tuneResetBox");
-  reset_box_->setToolTip("Every parameter ticked, with the tuner's default bounds for this law");
+  reset_box_->setToolTip(
+      tr("Every parameter ticked, with the tuner's default bounds for this law"));
   auto* reset_row = new QHBoxLayout();
   reset_row->addStretch(1);
   reset_row->addWidget(reset_box_);
@@ -85,47 +90,47 @@ TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), m
   target_ = new QLineEdit("0.25", page);
   target_->setObjectName("tuneTarget");
   target_->setToolTip(
-      "The search stops once a set tracks with this RMS error after start-up and keeps every "
-      "limit with margin: a smaller error is more than the device's sensors can tell.");
+      tr("The search stops once a set tracks with this RMS error after start-up and keeps every "
+         "limit with margin: a smaller error is more than the device's sensors can tell."));
   auto* target_row = new QHBoxLayout();
   target_row->addWidget(target_, 1);
-  target_row->addWidget(new QLabel(QString::fromUtf8("° RMS after start-up"), page));
-  form->addRow("Target", target_row);
+  target_row->addWidget(new QLabel(tr("° RMS after start-up"), page));
+  form->addRow(tr("Target"), target_row);
   budget_ = new QSpinBox(page);
   budget_->setObjectName("tuneBudget");
   budget_->setRange(1, 100000);
   budget_->setValue(static_cast<int>(kDefaultBudget));
-  budget_->setSuffix(" candidates");
-  budget_->setToolTip("At most this many gain sets are tried (each a few runs)");
-  form->addRow("Budget", budget_);
+  budget_->setSuffix(tr(" candidates"));
+  budget_->setToolTip(tr("At most this many gain sets are tried (each a few runs)"));
+  form->addRow(tr("Budget"), budget_);
   variations_ = new QComboBox(page);
   variations_->setObjectName("tuneVariations");
   variations_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   variations_->setMinimumContentsLength(12);
   variations_->setToolTip(
-      "Besides the nominal patient, every candidate must pass at twice the control period, at "
-      "±20 % mass and friction, and on members of this variation set");
-  form->addRow("Also pass on", variations_);
+      tr("Besides the nominal patient, every candidate must pass at twice the control period, at "
+         "±20 % mass and friction, and on members of this variation set"));
+  form->addRow(tr("Also pass on"), variations_);
   seed_ = new QSpinBox(page);
   seed_->setObjectName("tuneSeed");
   seed_->setRange(0, INT_MAX);
   seed_->setValue(1);
   seed_->setToolTip(
-      "The same setup, box and seed give the same tuned gains (also in kjosim-cli "
-      "tune)");
-  form->addRow("Seed", seed_);
+      tr("The same setup, box and seed give the same tuned gains (also in kjosim-cli "
+         "tune)"));
+  form->addRow(tr("Seed"), seed_);
   long_session_ = new QCheckBox(
-      QString("Check the kept set over a %1 s session").arg(kLongSession_s, 0, 'f', 0), page);
+      tr("Check the kept set over a %L1 s session").arg(kLongSession_s, 0, 'f', 0), page);
   long_session_->setObjectName("tuneLongSession");
   long_session_->setChecked(true);
-  long_session_->setToolTip(
+  long_session_->setToolTip(tr(
       "The paper's pseudo-sign can decay into chattering in long sessions; if it does, the tuner "
-      "picks a switching function that holds and says so");
+      "picks a switching function that holds and says so"));
   form->addRow(long_session_);
   job.wheelScrollsPage({budget_, seed_, variations_});
 
   const JobPage::RunControls controls =
-      job.addRunControls("tune", "tuneStart", "Start tuning", "%v of %m candidates");
+      job.addRunControls("tune", "tuneStart", tr("Start tuning"), tr("%v of %m candidates"));
   start_ = controls.run;
   cancel_ = controls.cancel;
   refusal_ = controls.refusal;
@@ -140,21 +145,21 @@ TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), m
   headline_ = box.headline;
   message_ = box.words;
   stale_note_ = job.addStaleNote("tuneStale");
-  apply_ = new QPushButton("Apply the tuned gains", page);
+  apply_ = new QPushButton(tr("Apply the tuned gains"), page);
   apply_->setObjectName("tuneApply");
   apply_->setToolTip(
-      "Puts the tuned gains into the Controller tab as one edit: Edit > Undo returns to the "
-      "gains before");
+      tr("Puts the tuned gains into the Controller tab as one edit: Edit > Undo returns to the "
+         "gains before"));
   apply_->setEnabled(false);
   apply_note_ = job.addActionRow(apply_);
 
   gains_ = makeTuneTable(page, "tuneGains");
   figures_ = makeTuneTable(page, "tuneFigures");
   constraints_ = makeTuneTable(page, "tuneConstraints");
-  const std::pair<const char*, QTableWidget*> sections[] = {
-      {"<b>Gains</b>", gains_},
-      {"<b>Nominal run, before and after</b>", figures_},
-      {"<b>Every check of the tuned set</b>", constraints_}};
+  const std::pair<QString, QTableWidget*> sections[] = {
+      {tr("<b>Gains</b>"), gains_},
+      {tr("<b>Nominal run, before and after</b>"), figures_},
+      {tr("<b>Every check of the tuned set</b>"), constraints_}};
   for (const auto& [words, table] : sections) {
     auto* heading = new QLabel(words, page);
     headings_.push_back(heading);
@@ -188,14 +193,13 @@ TuneOptions TunePanel::options(QStringList* problems) const {
   QStringList bad;
   o.box = box_->read(&bad);
   if (o.box.empty() && bad.isEmpty())
-    bad << "Nothing is ticked: tick at least one parameter to tune.";
+    bad << tr("Nothing is ticked: tick at least one parameter to tune.");
   QString t = target_->text().trimmed();
   t.replace(',', '.');
   bool ok = false;
   o.target_rms_deg = t.toDouble(&ok);
   if (!ok || !std::isfinite(o.target_rms_deg) || o.target_rms_deg <= 0.0)
-    bad << QString::fromUtf8("The target must be an RMS error above 0° (got \"%1\")")
-               .arg(target_->text());
+    bad << tr("The target must be an RMS error above 0° (got \"%1\")").arg(target_->text());
   o.budget = budget_->value();
   o.variations = variations_->currentData().toString().toStdString();
   o.seed = static_cast<std::uint64_t>(seed_->value());
@@ -229,7 +233,7 @@ void TunePanel::syncVariationList() {
     variations_->addItem(qs(p->label), qs(p->token));
     variations_->setItemData(variations_->count() - 1, qs(p->description), Qt::ToolTipRole);
   }
-  variations_->addItem("None (nominal, 2 × control period, ±20 % mass and friction)", "none");
+  variations_->addItem(tr("None (nominal, 2 × control period, ±20 % mass and friction)"), "none");
   variations_->setCurrentIndex(std::max(0, variations_->findData(chosen)));
 }
 
@@ -240,10 +244,10 @@ void TunePanel::scenarioChanged() {
   box_->showCurrent(sc.controller);
   const ControlLawInfo& law = controlLaw(sc.controller.type);
   intro_->setText(
-      QString("Searches the gains of %1 for this patient and exercise. Every candidate must also "
-              "pass at twice the control period, at ±20 % mass and friction and on the variation "
-              "set below. The charts then show the nominal run before and after. Nothing changes "
-              "until you click Apply.")
+      tr("Searches the gains of %1 for this patient and exercise. Every candidate must also "
+         "pass at twice the control period, at ±20 % mass and friction and on the variation "
+         "set below. The charts then show the nominal run before and after. Nothing changes "
+         "until you click Apply.")
           .arg(qs(law.label)));
   start_refusal_.clear();
   updateState();
@@ -263,9 +267,9 @@ void TunePanel::startTuning() {
   runner_->start(model_->scenario(), o);
   progress_->setRange(0, static_cast<int>(std::min<long long>(o.budget, INT_MAX)));
   progress_->setValue(0);
-  progress_->setFormat("%v of %m candidates");
+  progress_->setFormat(tr("%v of %m candidates"));
   progress_->setTextVisible(true);
-  progress_text_->setText("Starting: the nominal run of the gains as they are.");
+  progress_text_->setText(tr("Starting: the nominal run of the gains as they are."));
   updateState();
 }
 
@@ -273,14 +277,14 @@ void TunePanel::onProgress(const TuneProgress& p) {
   progress_->setValue(static_cast<int>(std::min<long long>(p.candidates, progress_->maximum())));
   QString best;
   if (p.candidates > 0) {
-    best = p.best_passes ? QString("best so far %1 RMS, passes every check (cost %2)")
+    best = p.best_passes ? tr("best so far %1 RMS, passes every check (cost %L2)")
                                .arg(degrees(p.best_rms_deg))
                                .arg(p.best_cost, 0, 'g', 4)
-                         : QString("best so far %1 RMS, still breaks a limit (cost %2)")
+                         : tr("best so far %1 RMS, still breaks a limit (cost %L2)")
                                .arg(degrees(p.best_rms_deg))
                                .arg(p.best_cost, 0, 'g', 4);
   }
-  progress_text_->setText(QString("%1 · candidate %2 of %3 · %4 runs · %5%6")
+  progress_text_->setText(tr("%1 · candidate %2 of %3 · %4 runs · %5%6")
                               .arg(stageWords(p.stage))
                               .arg(p.candidates)
                               .arg(p.budget)
@@ -298,25 +302,22 @@ void TunePanel::onFinished(std::shared_ptr<const FinishedTuning> tuning) {
   const long long budget = progress_->maximum();
   progress_->setValue(static_cast<int>(std::min<long long>(r.candidates, budget)));
   // Fewer candidates than the budget: the bar is full and says why it stopped, not "3 of 600".
-  QString early;
+  const int candidates = static_cast<int>(r.candidates);
+  QString done;
   if (r.cancelled) {
-    early = "Cancelled after ";
+    done = tr("Cancelled after %n candidate(s) · %1 runs · %2", nullptr, candidates);
   } else if (r.candidates < budget && !r.invalid) {
-    const QString why = r.stopped_because == "target" ? "the target error was reached"
-                        : r.stopped_because == "converged"
-                            ? "the search converged"
-                            : QString::fromStdString(r.stopped_because);
-    early = QString("Stopped early (%1) after ").arg(why);
+    QString why = QString::fromStdString(r.stopped_because);
+    if (r.stopped_because == "target") why = tr("the target error was reached");
+    if (r.stopped_because == "converged") why = tr("the search converged");
+    done =
+        tr("Stopped early (%1) after %n candidate(s) · %2 runs · %3", nullptr, candidates).arg(why);
     progress_->setValue(progress_->maximum());
-    progress_->setFormat(
-        QString("stopped early: %1 of %2 candidates").arg(r.candidates).arg(budget));
+    progress_->setFormat(tr("stopped early: %1 of %2 candidates").arg(r.candidates).arg(budget));
+  } else {
+    done = tr("%n candidate(s) · %1 runs · %2", nullptr, candidates);
   }
-  progress_text_->setText(QString("%1%2 candidate%3 · %4 runs · %5")
-                              .arg(early)
-                              .arg(r.candidates)
-                              .arg(r.candidates == 1 ? "" : "s")
-                              .arg(r.runs)
-                              .arg(durationWords(shown_->wall_s)));
+  progress_text_->setText(done.arg(r.runs).arg(durationWords(shown_->wall_s)));
   showResult();
   updateState();
   if (!r.invalid) emit tuningFinished(shown_);
@@ -327,10 +328,10 @@ void TunePanel::showResult() {
   if (!shown_) {
     result_->setStyleSheet(idleResultStyle());
     chip_->setText(QString::fromUtf8("\u2014"));
-    headline_->setText("No tuning yet");
+    headline_->setText(tr("No tuning yet"));
     message_->setText(
-        "Check the box and the target, then press Start tuning. The tuned gains, their checks "
-        "and Apply appear here; the charts show the nominal run before and after.");
+        tr("Check the box and the target, then press Start tuning. The tuned gains, their checks "
+           "and Apply appear here; the charts show the nominal run before and after."));
     for (QTableWidget* t : {gains_, figures_, constraints_}) fitTuneTable(t, 0);
     for (QLabel* h : headings_) h->hide();
     switching_note_->clear();
@@ -343,16 +344,16 @@ void TunePanel::showResult() {
   chip_->setText(r.invalid ? QString::fromUtf8("\u2014") : verdictChipText(level));
   QString head;
   if (r.invalid) {
-    head = "Not tuned";
+    head = tr("Not tuned");
   } else if (r.cancelled) {
-    head = r.passes ? "Cancelled: the best set so far passes every check"
-                    : "Cancelled: the best set so far breaks a limit";
+    head = r.passes ? tr("Cancelled: the best set so far passes every check")
+                    : tr("Cancelled: the best set so far breaks a limit");
   } else if (r.target_met) {
-    head = "Tuned: the target is met and every check passes";
+    head = tr("Tuned: the target is met and every check passes");
   } else if (r.passes) {
-    head = "Every check passes, the target is not met";
+    head = tr("Every check passes, the target is not met");
   } else {
-    head = "No set found that passes every check";
+    head = tr("No set found that passes every check");
   }
   headline_->setText(head + QString::fromUtf8(" · ") + controllerLabel(r.after));
   message_->setText(prettyMessage(qs(r.message)));
@@ -360,8 +361,8 @@ void TunePanel::showResult() {
   fillFiguresTable(figures_, shown_->base, shown_->options, r);
   fillConstraintTable(constraints_, r);
   for (QLabel* h : headings_) h->setVisible(!r.invalid);
-  switching_note_->setText(r.switching_note.empty() ? QString()
-                                                    : "Long session: " + qs(r.switching_note));
+  switching_note_->setText(
+      r.switching_note.empty() ? QString() : tr("Long session: %1").arg(qs(r.switching_note)));
 }
 
 void TunePanel::updateState() {
@@ -376,41 +377,41 @@ void TunePanel::updateState() {
     stale_ = now != shown_->base_json && !applied_;
   }
   if (stale_ && !sameDevice(shown_->base, model_->scenario())) {
-    stale_note_->setText(QString("Stale: the device changed after this tuning (tuned with %1, the "
-                                 "setup now has %2). These gains were not checked with it: "
-                                 "Start tuning again to tune with this device.")
+    stale_note_->setText(tr("Stale: the device changed after this tuning (tuned with %1, the "
+                            "setup now has %2). These gains were not checked with it: "
+                            "Start tuning again to tune with this device.")
                              .arg(deviceName(shown_->base), deviceName(model_->scenario())));
   } else if (stale_) {
     stale_note_->setText(
-        "Stale: the patient, exercise or controller changed after this tuning started. Start it "
-        "again to tune the setup as it is now (Edit > Undo may also return to it).");
+        tr("Stale: the patient, exercise or controller changed after this tuning started. Start "
+           "it again to tune the setup as it is now (Edit > Undo may also return to it)."));
   }
   stale_note_->setVisible(stale_);
 
   QString why_not;  // why Apply is disabled
   if (!shown_) {
-    why_not = "Nothing to apply yet.";
+    why_not = tr("Nothing to apply yet.");
   } else if (shown_->result.invalid) {
-    why_not = "Nothing to apply: the tuning could not run.";
+    why_not = tr("Nothing to apply: the tuning could not run.");
   } else if (applied_) {
     why_not =
-        "Applied: the Controller tab has the tuned gains. Edit > Undo returns to the "
-        "gains before.";
+        tr("Applied: the Controller tab has the tuned gains. Edit > Undo returns to the "
+           "gains before.");
   } else if (stale_) {
-    why_not = "Not offered: the result is for the setup as it was when the tuning started.";
+    why_not = tr("Not offered: the result is for the setup as it was when the tuning started.");
   } else if (!shown_->result.passes) {
-    why_not = "Not offered: this set breaks a limit (see the checks below).";
+    why_not = tr("Not offered: this set breaks a limit (see the checks below).");
   } else if (sameControllerSettings(shown_->base.controller, shown_->result.after)) {
-    why_not = "The gains as they are were the best found: nothing to apply.";
+    why_not = tr("The gains as they are were the best found: nothing to apply.");
   } else if (main_run_active_) {
-    why_not = "Stop the run first: the setup does not change during a run.";
+    why_not = tr("Stop the run first: the setup does not change during a run.");
   } else if (busy) {
-    why_not = "A new tuning is running.";
+    why_not = tr("A new tuning is running.");
   }
   apply_->setEnabled(why_not.isEmpty());
   apply_note_->setText(why_not.isEmpty()
-                           ? QString("One edit of the Controller tab: Edit > Undo returns to the "
-                                     "gains before.")
+                           ? tr("One edit of the Controller tab: Edit > Undo returns to the "
+                                "gains before.")
                            : why_not);
 
   box_->setEditable(!busy);
@@ -421,13 +422,13 @@ void TunePanel::updateState() {
   // What keeps Start disabled, said at once; the box and target are checked when it is clicked.
   QString blocked;
   if (!model_->valid())
-    blocked = "Cannot tune: " + model_->problems().front();
+    blocked = tr("Cannot tune: %1").arg(model_->problems().front());
   else if (model_->scenario().run.continuous)
     blocked =
-        "Cannot tune a continuous run: set a duration in the tool bar (the error is "
-        "judged over the run).";
+        tr("Cannot tune a continuous run: set a duration in the tool bar (the error is "
+           "judged over the run).");
   else if (main_run_active_)
-    blocked = "A run is active: the tuning waits for it to end (it takes every core).";
+    blocked = tr("A run is active: the tuning waits for it to end (it takes every core).");
   start_->setEnabled(!busy && blocked.isEmpty());
   cancel_->setEnabled(busy);
   const QString refusal = busy ? QString() : start_refusal_.isEmpty() ? blocked : start_refusal_;

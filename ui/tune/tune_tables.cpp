@@ -1,5 +1,6 @@
 #include "ui/tune/tune_tables.h"
 
+#include <QCoreApplication>
 #include <QEvent>
 #include <QHeaderView>
 #include <QResizeEvent>
@@ -67,8 +68,10 @@ class FitRowsOnResize : public QObject {
 };
 
 QString verdictWord(VerdictLevel level) {
-  static const char* words[] = {"OK", "caution", "not OK"};
-  return words[static_cast<int>(level)];
+  static const char* words[] = {QT_TRANSLATE_NOOP("TuneTables", "OK"),
+                                QT_TRANSLATE_NOOP("TuneTables", "caution"),
+                                QT_TRANSLATE_NOOP("TuneTables", "not OK")};
+  return QCoreApplication::translate("TuneTables", words[static_cast<int>(level)]);
 }
 
 }  // namespace
@@ -111,7 +114,9 @@ QString constraintValueText(double value, const std::string& unit) {
 }
 
 void fillGainsTable(QTableWidget* t, const ControllerParams& before, const TuneResult& r) {
-  setHeader(t, {"Parameter", "before", "tuned"});
+  setHeader(t, {QCoreApplication::translate("TuneTables", "Parameter"),
+                QCoreApplication::translate("TuneTables", "before"),
+                QCoreApplication::translate("TuneTables", "tuned")});
   std::vector<std::pair<QString, std::pair<QString, QString>>> rows;
   for (const TuneParameter& p : r.box) {
     double b = 0.0, a = 0.0;
@@ -123,7 +128,8 @@ void fillGainsTable(QTableWidget* t, const ControllerParams& before, const TuneR
     rows.push_back({fieldLabel(qs(p.key)), {text(b), text(a)}});
   }
   if (before.switching != r.after.switching || before.phi != r.after.phi) {
-    rows.push_back({"Switching function", {controllerLabel(before), controllerLabel(r.after)}});
+    rows.push_back({QCoreApplication::translate("TuneTables", "Switching function"),
+                    {controllerLabel(before), controllerLabel(r.after)}});
   }
   t->setRowCount(static_cast<int>(rows.size()));
   for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
@@ -137,7 +143,9 @@ void fillGainsTable(QTableWidget* t, const ControllerParams& before, const TuneR
 
 void fillFiguresTable(QTableWidget* t, const Scenario& base, const TuneOptions& options,
                       const TuneResult& r) {
-  setHeader(t, {"Nominal run", "before", "tuned"});
+  setHeader(t, {QCoreApplication::translate("TuneTables", "Nominal run"),
+                QCoreApplication::translate("TuneTables", "before"),
+                QCoreApplication::translate("TuneTables", "tuned")});
   const double startup_s = base.profile.clinical.startup_s;
   const double rms_after_s = options.rms_after_s >= 0.0 ? options.rms_after_s : startup_s;
   const TuneRunFigures& b = r.before_figures;
@@ -148,19 +156,22 @@ void fillFiguresTable(QTableWidget* t, const Scenario& base, const TuneOptions& 
   };
   auto both = [](const TuneRunFigures& f, const QString& text) {
     if (!f.ran) return QString::fromUtf8("\u2014");
-    return f.aborted ? QString("aborted") : text;
+    return f.aborted ? QCoreApplication::translate("TuneTables", "aborted") : text;
   };
   const QString deg = QString::fromUtf8("°");
   std::vector<Row> rows = {
-      {QString("RMS error after %1 s").arg(number(rms_after_s)),
+      {QCoreApplication::translate("TuneTables", "RMS error after %1 s").arg(number(rms_after_s)),
        both(b, number(b.rms_error_deg) + deg), both(a, number(a.rms_error_deg) + deg)},
-      {QString("Max error after %1 s").arg(number(startup_s)),
+      {QCoreApplication::translate("TuneTables", "Max error after %1 s").arg(number(startup_s)),
        both(b, number(b.max_error_deg) + deg), both(a, number(a.max_error_deg) + deg)},
-      {QString("Peak current after %1 s").arg(number(options.current_after_s)),
+      {QCoreApplication::translate("TuneTables", "Peak current after %1 s")
+           .arg(number(options.current_after_s)),
        both(b, number(b.peak_current_A) + " A"), both(a, number(a.peak_current_A) + " A")},
-      {"Chattering (change of current)", both(b, number(b.chattering_A_per_s) + " A/s"),
+      {QCoreApplication::translate("TuneTables", "Chattering (change of current)"),
+       both(b, number(b.chattering_A_per_s) + " A/s"),
        both(a, number(a.chattering_A_per_s) + " A/s")},
-      {"Run verdict", both(b, verdictWord(b.verdict)), both(a, verdictWord(a.verdict))},
+      {QCoreApplication::translate("TuneTables", "Run verdict"), both(b, verdictWord(b.verdict)),
+       both(a, verdictWord(a.verdict))},
   };
   t->setRowCount(static_cast<int>(rows.size()));
   for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
@@ -175,9 +186,14 @@ void fillFiguresTable(QTableWidget* t, const Scenario& base, const TuneOptions& 
 }
 
 void fillConstraintTable(QTableWidget* t, const TuneResult& r) {
-  setHeader(t, {"Check", "value", "limit", "margin", "ok"});
-  t->horizontalHeaderItem(3)->setToolTip(
-      "Headroom: (limit − value) / limit, as a share of the limit; negative when broken");
+  setHeader(t, {QCoreApplication::translate("TuneTables", "Check"),
+                QCoreApplication::translate("TuneTables", "value"),
+                QCoreApplication::translate("TuneTables", "limit"),
+                QCoreApplication::translate("TuneTables", "margin"),
+                QCoreApplication::translate("TuneTables", "ok")});
+  t->horizontalHeaderItem(3)->setToolTip(QCoreApplication::translate(
+      "TuneTables",
+      "Headroom: (limit − value) / limit, as a share of the limit; negative when broken"));
   t->setRowCount(static_cast<int>(r.constraints.size()));
   for (int i = 0; i < static_cast<int>(r.constraints.size()); ++i) {
     const TuneConstraint& c = r.constraints[static_cast<std::size_t>(i)];
@@ -195,7 +211,8 @@ void fillConstraintTable(QTableWidget* t, const TuneResult& r) {
     auto* ok =
         cell(c.ok ? QString::fromUtf8("\u2714") : QString::fromUtf8("\u2716"), Qt::AlignCenter);
     ok->setForeground(c.ok ? QColor(0, 120, 90) : QColor(180, 60, 0));
-    ok->setToolTip(c.ok ? "holds" : "broken");
+    ok->setToolTip(c.ok ? QCoreApplication::translate("TuneTables", "holds")
+                        : QCoreApplication::translate("TuneTables", "broken"));
     t->setItem(i, 4, ok);
   }
   finish(t);

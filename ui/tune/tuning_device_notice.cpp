@@ -1,5 +1,6 @@
 #include "ui/tune/tuning_device_notice.h"
 
+#include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -15,7 +16,7 @@ namespace kjosim::ui {
 QString deviceName(const Scenario& scenario) {
   const DevicePreset* p = matchingDevicePreset(scenario);
   return p ? QString::fromUtf8(p->label.data(), static_cast<int>(p->label.size()))
-           : QString("a custom device");
+           : QCoreApplication::translate("TuningDeviceNotice", "a custom device");
 }
 
 bool sameDevice(const Scenario& a, const Scenario& b) {
@@ -36,11 +37,11 @@ TuningDeviceNotice::TuningDeviceNotice(ScenarioModel* model, TunePanel* tune,
   layout->setContentsMargins(10, 4, 6, 4);
   label_ = new QLabel(this);
   label_->setWordWrap(true);
-  again_ = new QPushButton("Tune again with this device", this);
+  again_ = new QPushButton(tr("Tune again with this device"), this);
   again_->setObjectName("tuneAgainWithDevice");
   again_->setToolTip(
-      "Opens the Tune page (Controller tab) and starts a tuning of the setup as it is now, "
-      "with this device; Apply puts the new gains in as one undoable edit");
+      tr("Opens the Tune page (Controller tab) and starts a tuning of the setup as it is now, "
+         "with this device; Apply puts the new gains in as one undoable edit"));
   layout->addWidget(label_, 1);
   layout->addWidget(again_);
   hide();
@@ -73,8 +74,8 @@ void TuningDeviceNotice::update() {
     hide();
     return;
   }
-  label_->setText(QString("<b>The tuning no longer applies:</b> these gains were tuned with %1; "
-                          "the setup now has %2, which they were not checked with.")
+  label_->setText(tr("<b>The tuning no longer applies:</b> these gains were tuned with %1; "
+                     "the setup now has %2, which they were not checked with.")
                       .arg(deviceName(shown->base), deviceName(now)));
   again_->setEnabled(!tune_->runner()->busy());
   show();

@@ -108,10 +108,11 @@ bool installLanguage(const QString& code) {
   if (qt) QCoreApplication::removeTranslator(qt.get());
   own.reset();
   qt.reset();
+  // English too: its file holds the plural forms of the source ("1 candidate").
+  own = std::make_unique<ProgramTranslator>();
+  if (own->loadFile(QStringLiteral(":/i18n/kjosim_%1.qm").arg(code)))
+    QCoreApplication::installTranslator(own.get());
   if (code != QLatin1String("en")) {
-    own = std::make_unique<ProgramTranslator>();
-    if (own->loadFile(QStringLiteral(":/i18n/kjosim_%1.qm").arg(code)))
-      QCoreApplication::installTranslator(own.get());
     // Qt's own words (dialog buttons, the file dialog), where the system ships them (Debian:
     // qt6-translations-l10n); without them those stay English.
     qt = std::make_unique<QTranslator>();

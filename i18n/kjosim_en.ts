@@ -1,0 +1,59 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en_US">
+<context>
+    <name>EditWords</name>
+    <message numerus="yes">
+        <source>Add a waypoint (%n points)</source>
+        <translation>
+            <numerusform>Add a waypoint (%n point)</numerusform>
+            <numerusform>Add a waypoint (%n points)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove a waypoint (%n points)</source>
+        <translation>
+            <numerusform>Remove a waypoint (%n point)</numerusform>
+            <numerusform>Remove a waypoint (%n points)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n waypoints</source>
+        <translation>
+            <numerusform>Move %n waypoint</numerusform>
+            <numerusform>Move %n waypoints</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, %2 and %n more</source>
+        <translation>
+            <numerusform>%1, %2 and %n more</numerusform>
+            <numerusform>%1, %2 and %n more</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>TunePanel</name>
+    <message numerus="yes">
+        <source>Cancelled after %n candidate(s) · %1 runs · %2</source>
+        <translation>
+            <numerusform>Cancelled after %n candidate · %1 runs · %2</numerusform>
+            <numerusform>Cancelled after %n candidates · %1 runs · %2</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Stopped early (%1) after %n candidate(s) · %2 runs · %3</source>
+        <translation>
+            <numerusform>Stopped early (%1) after %n candidate · %2 runs · %3</numerusform>
+            <numerusform>Stopped early (%1) after %n candidates · %2 runs · %3</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n candidate(s) · %1 runs · %2</source>
+        <translation>
+            <numerusform>%n candidate · %1 runs · %2</numerusform>
+            <numerusform>%n candidates · %1 runs · %2</numerusform>
+        </translation>
+    </message>
+</context>
+</TS>
