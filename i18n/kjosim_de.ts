@@ -453,6 +453,21 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     </message>
 </context>
 <context>
+    <name>JobPage</name>
+    <message>
+        <source>%L1 s</source>
+        <translation>%L1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+</context>
+<context>
     <name>LegPainter</name>
     <message>
         <source>at the limit</source>
@@ -623,6 +638,17 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     </message>
 </context>
 <context>
+    <name>LiveChart</name>
+    <message>
+        <source>Save chart as PNG…</source>
+        <translation>Diagramm als PNG speichern…</translation>
+    </message>
+    <message>
+        <source>Reset view</source>
+        <translation>Ansicht zurücksetzen</translation>
+    </message>
+</context>
+<context>
     <name>MainWindow</name>
     <message>
         <source>Restored from the interrupted session (use Save as to keep the profile)</source>
@@ -758,6 +784,74 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     <message>
         <source>Import</source>
         <translation>Importieren</translation>
+    </message>
+</context>
+<context>
+    <name>NoticeStrip</name>
+    <message>
+        <source>No problems or notices.</source>
+        <translation>Keine Probleme oder Hinweise.</translation>
+    </message>
+</context>
+<context>
+    <name>ProblemBanner</name>
+    <message>
+        <source>Start is disabled until this is fixed:
+%1</source>
+        <translation>Start ist gesperrt, bis dies behoben ist:
+%1</translation>
+    </message>
+    <message>
+        <source>Start is disabled until this is fixed: </source>
+        <translation>Start ist gesperrt, bis dies behoben ist: </translation>
+    </message>
+    <message>
+        <source>   … and %1 more (hover for the list)</source>
+        <translation>   … und %1 weitere (Liste beim Überfahren)</translation>
+    </message>
+</context>
+<context>
+    <name>ProblemWords</name>
+    <message>
+        <source>at least %1</source>
+        <translation>mindestens %1</translation>
+    </message>
+    <message>
+        <source>more than %1</source>
+        <translation>mehr als %1</translation>
+    </message>
+    <message>
+        <source>at most %1</source>
+        <translation>höchstens %1</translation>
+    </message>
+    <message>
+        <source>less than %1</source>
+        <translation>weniger als %1</translation>
+    </message>
+    <message>
+        <source>must be between %1 and %2</source>
+        <translation>muss zwischen %1 und %2 liegen</translation>
+    </message>
+    <message>
+        <source>must be %1 and %2</source>
+        <translation>muss %1 und %2 sein</translation>
+    </message>
+    <message>
+        <source>must be %1</source>
+        <translation>muss %1 sein</translation>
+    </message>
+    <message>
+        <source>%1 (got %2)</source>
+        <translation>%1 (erhalten: %2)</translation>
+    </message>
+    <message>
+        <source>Exercise:</source>
+        <translation>Übung:</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>field label, then its rule</comment>
+        <translation>%1 %2</translation>
     </message>
 </context>
 <context>

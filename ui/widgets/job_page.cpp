@@ -42,10 +42,10 @@ QLabel* wrappedLabel(QWidget* parent, const QString& name = {}) {
 }  // namespace
 
 QString durationWords(double s) {
-  if (s < 10.0) return QString::number(s, 'f', 1) + " s";
-  if (s < 60.0) return QString::number(std::lround(s)) + " s";
+  if (s < 10.0) return QCoreApplication::translate("JobPage", "%L1 s").arg(s, 0, 'f', 1);
+  if (s < 60.0) return QCoreApplication::translate("JobPage", "%L1 s").arg(std::lround(s));
   const long m = std::lround(s) / 60, rest = std::lround(s) % 60;
-  return QString("%1 min %2 s").arg(m).arg(rest);
+  return QCoreApplication::translate("JobPage", "%1 min %2 s").arg(m).arg(rest);
 }
 
 JobPage::JobPage(QWidget* panel) {
@@ -99,7 +99,7 @@ JobPage::RunControls JobPage::addRunControls(const QString& name, const QString&
   auto* buttons = new QHBoxLayout();
   c.run = new QPushButton(run_words, page_);
   c.run->setObjectName(run_name);
-  c.cancel = new QPushButton("Cancel", page_);
+  c.cancel = new QPushButton(QCoreApplication::translate("JobPage", "Cancel"), page_);
   c.cancel->setObjectName(name + "Cancel");
   buttons->addWidget(c.run, 1);
   buttons->addWidget(c.cancel);

@@ -486,8 +486,8 @@ void LiveChart::mouseReleaseEvent(QMouseEvent* event) {
     right_pressed_ = false;
     if (!panning_) {
       QMenu menu(this);
-      menu.addAction("Save chart as PNG…", this, &LiveChart::exportRequested);
-      menu.addAction("Reset view", this, &LiveChart::resetViewRequested);
+      menu.addAction(tr("Save chart as PNG…"), this, &LiveChart::exportRequested);
+      menu.addAction(tr("Reset view"), this, &LiveChart::resetViewRequested);
       menu.exec(event->globalPosition().toPoint());
     }
     panning_ = false;

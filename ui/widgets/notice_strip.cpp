@@ -19,7 +19,7 @@ NoticeStrip::NoticeStrip(QWidget* parent) : QWidget(parent) {
   layout_ = new QHBoxLayout(this);
   layout_->setContentsMargins(0, 0, 0, 0);
   layout_->setSpacing(6);
-  idle_ = new QLabel(QString::fromUtf8("No problems or notices."), this);
+  idle_ = new QLabel(tr("No problems or notices."), this);
   idle_->setObjectName("hint");
   idle_->setContentsMargins(10, 0, 0, 0);
   layout_->addWidget(idle_, 1);
@@ -67,7 +67,7 @@ void ProblemBanner::setProblems(const QStringList& problems) {
   QStringList lines;
   for (const QString& p : problems)
     lines << problemInWords(p) + "   [" + p.section(": ", 0, 0) + "]";
-  full_ = "Start is disabled until this is fixed:\n" + lines.join("\n");
+  full_ = tr("Start is disabled until this is fixed:\n%1").arg(lines.join("\n"));
   setToolTip(full_);
   relayoutText();
 }
@@ -82,7 +82,7 @@ void ProblemBanner::relayoutText() {
   bold.setBold(true);
   const QFontMetrics fm(bold);  // measured bold: never wider than what is painted
   const int width = std::max(40, contentsRect().width() - 2);
-  const QString head = QString::fromUtf8("Start is disabled until this is fixed: ");
+  const QString head = tr("Start is disabled until this is fixed: ");
   QStringList words;
   for (const QString& p : problems_) words << QString::fromUtf8("⚠ ") + problemInWords(p);
   QStringList html;
@@ -97,8 +97,7 @@ void ProblemBanner::relayoutText() {
       << "<b>" + head.toHtmlEscaped() + "</b>" +
              fm.elidedText(words[0], Qt::ElideRight, std::max(20, width - head_px)).toHtmlEscaped();
   if (n >= 2) {
-    const QString more =
-        n > 2 ? QString::fromUtf8("   … and %1 more (hover for the list)").arg(n - 2) : QString();
+    const QString more = n > 2 ? tr("   … and %1 more (hover for the list)").arg(n - 2) : QString();
     const int more_px = fm.horizontalAdvance(more);
     html << fm.elidedText(words[1], Qt::ElideRight, std::max(20, width - more_px)).toHtmlEscaped() +
                 more.toHtmlEscaped();

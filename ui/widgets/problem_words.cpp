@@ -1,5 +1,6 @@
 #include "ui/widgets/problem_words.h"
 
+#include <QCoreApplication>
 #include <QRegularExpression>
 #include <QStringList>
 
@@ -16,12 +17,12 @@ QString withUnit(const QString& number, const QString& unit) {
 }
 
 QString bound(const QString& op, const QString& number, const QString& unit) {
-  QString words;
-  if (op == ">=") words = "at least ";
-  if (op == ">") words = "more than ";
-  if (op == "<=") words = "at most ";
-  if (op == "<") words = "less than ";
-  return words + withUnit(number, unit);
+  const QString value = withUnit(number, unit);
+  if (op == ">=") return QCoreApplication::translate("ProblemWords", "at least %1").arg(value);
+  if (op == ">") return QCoreApplication::translate("ProblemWords", "more than %1").arg(value);
+  if (op == "<=") return QCoreApplication::translate("ProblemWords", "at most %1").arg(value);
+  if (op == "<") return QCoreApplication::translate("ProblemWords", "less than %1").arg(value);
+  return value;
 }
 
 }  // namespace
@@ -38,19 +39,23 @@ QString ruleInWords(const QString& rule) {
     unit = prettyUnit(m.captured(5).toStdString());
     got = m.captured(6);
     if (m.captured(1) == ">=" && m.captured(3) == "<=") {
-      out = "must be between " + m.captured(2) + " and " + withUnit(m.captured(4), unit);
+      out = QCoreApplication::translate("ProblemWords", "must be between %1 and %2")
+                .arg(m.captured(2), withUnit(m.captured(4), unit));
     } else {
-      out = "must be " + bound(m.captured(1), m.captured(2), QString()) + " and " +
-            bound(m.captured(3), m.captured(4), unit);
+      out = QCoreApplication::translate("ProblemWords", "must be %1 and %2")
+                .arg(bound(m.captured(1), m.captured(2), QString()),
+                     bound(m.captured(3), m.captured(4), unit));
     }
   } else if (const auto m1 = one.match(rule); m1.hasMatch()) {
     unit = prettyUnit(m1.captured(3).toStdString());
     got = m1.captured(4);
-    out = "must be " + bound(m1.captured(1), m1.captured(2), unit);
+    out = QCoreApplication::translate("ProblemWords", "must be %1")
+              .arg(bound(m1.captured(1), m1.captured(2), unit));
   } else {
     return prettyMessage(rule);
   }
-  if (!got.isEmpty()) out += " (got " + withUnit(got, unit) + ")";
+  if (!got.isEmpty())
+    out = QCoreApplication::translate("ProblemWords", "%1 (got %2)").arg(out, withUnit(got, unit));
   return out;
 }
 
@@ -64,7 +69,7 @@ QString problemInWords(const QString& problem) {
   const QString section = key.section('.', 0, 0);
   QString label;
   if (key == "trajectory") {
-    label = "Exercise:";
+    label = QCoreApplication::translate("ProblemWords", "Exercise:");
   } else if (sections.contains(section) && key.contains('.')) {
     const QString path = key.section('.', 1);
     label = fieldLabel(path, section == "trajectory" ? "trajectory." : QString());
@@ -72,7 +77,8 @@ QString problemInWords(const QString& problem) {
     label = fieldLabel(key);
   }
   label = label.simplified();  // "ρ  linear reaching gain" -> one space
-  return label + " " + ruleInWords(rest);
+  return QCoreApplication::translate("ProblemWords", "%1 %2", "field label, then its rule")
+      .arg(label, ruleInWords(rest));
 }
 
 }  // namespace kjosim::ui
