@@ -245,7 +245,9 @@ TEST_CASE("banners and notices appearing or going do not move the table or the b
   CHECK(inWindow(w.comparePanel()) == tabs_before);
 }
 
-TEST_CASE("problems read in words in the window and keep their key for the CLI", "[layout]") {
+// [english]: it reads the English words, so the German and pseudo runs of [layout] leave it out.
+TEST_CASE("problems read in words in the window and keep their key for the CLI",
+          "[layout][english]") {
   QTemporaryDir dir;
   MainWindow w(test::windowOptions(dir));
   showSmall(w);
@@ -285,7 +287,7 @@ TEST_CASE("theta(0) follows the exercise's first angle unless the user set it", 
   w.showTab("exercise");
   QToolButton* examples = nullptr;
   for (QToolButton* b : w.trajectoryPanel()->findChildren<QToolButton*>()) {
-    if (b->text() == "Examples") examples = b;
+    if (b->objectName() == "exerciseExamples") examples = b;
   }
   REQUIRE(examples);
   QAction* seated = nullptr;

@@ -1,0 +1,186 @@
+// The language (docs/gui.md, "Languages"): the choice between --language, the setting and the
+// system locale; numbers typed and shown in the language's format while the session file stays
+// "C" (a German user types "1,5" into a gain: 1.5 in the scenario and in the file); every field
+// label and help text of the forms has its entry for translation.
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLineEdit>
+#include <QTest>
+#include <iostream>
+#include <set>
+#include <string>
+
+#include "engine/control/control_law.h"
+#include "engine/model/profile.h"
+#include "engine/model/trajectory.h"
+#include "engine/run/simulator.h"
+
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/field_form.h"
+#include "ui/widgets/field_texts.h"
+#include "ui/widgets/labels.h"
+#include "ui/widgets/language.h"
+#include "ui_test_support.h"
+
+using namespace kjosim;
+using namespace kjosim::ui;
+using namespace kjosim::ui::test;
+
+namespace {
+
+/// Installs `code` for the scope, then the language the tests run in again.
+struct LanguageScope {
+  explicit LanguageScope(const QString& code) : before(installedLanguage()) {
+    REQUIRE(installLanguage(code));
+  }
+  ~LanguageScope() { installLanguage(before); }
+  QString before;
+};
+
+}  // namespace
+
+TEST_CASE("--language, then the setting, then the system locale choose the language",
+          "[language]") {
+  CHECK(chooseLanguage("de", "en") == "de");
+  CHECK(chooseLanguage("", "de") == "de");
+  CHECK(chooseLanguage("", "") == systemLanguage());
+  CHECK(chooseLanguage("", "xx") == systemLanguage());      // a setting no longer there
+  CHECK(chooseLanguage("", "pseudo") == systemLanguage());  // development only: --language
+  CHECK(chooseLanguage("xx", "de") == "xx");  // refused by installLanguage, named by main()
+  CHECK_FALSE(installLanguage("xx"));
+  CHECK(languageCodes() == "en, de, pseudo");
+  for (const LanguageInfo& l : languages()) {
+    INFO(l.code.toStdString());
+    CHECK(QFile::exists(":/i18n/kjosim_" + l.code + ".qm"));
+  }
+}
+
+TEST_CASE("in German a gain typed as 1,5 is 1.5, shown as 1,5 and saved as 1.5", "[language]") {
+  const LanguageScope german("de");
+  CHECK(QLocale().decimalPoint() == ",");
+  ShownWindow shown(QSize(1280, 800));
+  MainWindow& w = shown.window;
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  w.activateWindow();
+  w.showTab("controller");
+  auto* rho = qobject_cast<QLineEdit*>(w.controllerPanel()->controllerForm()->editor("rho"));
+  REQUIRE(rho);
+  REQUIRE(w.scenario().controller.rho != 1.5);
+  rho->setFocus(Qt::MouseFocusReason);
+  QTest::keyClick(rho, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(rho, "1,5");
+  QTest::keyClick(rho, Qt::Key_Return);
+  QCoreApplication::processEvents();
+  CHECK(w.scenario().controller.rho == 1.5);
+
+  const QString file = shown.dir.path() + "/german.json";
+  QString error;
+  REQUIRE(w.saveSessionFile(file, &error));
+  QFile f(file);
+  REQUIRE(f.open(QIODevice::ReadOnly));
+  const QByteArray bytes = f.readAll();
+  const QJsonObject controller = QJsonDocument::fromJson(bytes).object()["controller"].toObject();
+  CHECK(controller["rho"].toDouble() == 1.5);
+  CHECK(bytes.contains("\"rho\": 1.5"));
+
+  // Read back, the form writes the number in German again.
+  ShownWindow again(QSize(1280, 800));
+  REQUIRE(again.window.loadSessionFile(file, &error));
+  auto* shown_rho =
+      qobject_cast<QLineEdit*>(again.window.controllerPanel()->controllerForm()->editor("rho"));
+  REQUIRE(shown_rho);
+  CHECK(shown_rho->text() == "1,5");
+}
+
+TEST_CASE("a class's texts are found by its name with or without the namespace", "[language]") {
+  // lupdate files tr() of kjosim::ui::X under "X"; Qt asks for "kjosim::ui::X".
+  const LanguageScope german("de");
+  CHECK(QCoreApplication::translate("kjosim::ui::ReportPainter", "page %1 of %2") ==
+        "Seite %1 von %2");
+  CHECK(QCoreApplication::translate("kjosim::ui::WindowChrome", "&View") == "&Ansicht");
+}
+
+TEST_CASE("plurals follow the count in English and in German", "[language]") {
+  const char* text = "%n candidate(s) · %1 runs · %2";
+  {
+    const LanguageScope english("en");  // the source's own plural forms (i18n/kjosim_en.ts)
+    CHECK(QCoreApplication::translate("TunePanel", text, nullptr, 1) ==
+          "1 candidate · %1 runs · %2");
+    CHECK(QCoreApplication::translate("TunePanel", text, nullptr, 3) ==
+          "3 candidates · %1 runs · %2");
+  }
+  const LanguageScope german("de");
+  CHECK(QCoreApplication::translate("TunePanel", text, nullptr, 1) == "1 Kandidat · %1 Läufe · %2");
+  CHECK(QCoreApplication::translate("TunePanel", text, nullptr, 3) ==
+        "3 Kandidaten · %1 Läufe · %2");
+}
+
+namespace {
+
+/// Every help text of a visitFields walk (fields and sections).
+class HelpTexts final : public FieldVisitor {
+ public:
+  std::set<std::string> texts;
+  void number(const NumberSpec& s, double&) override { add(s.help); }
+  void optionalNumber(const NumberSpec& s, std::optional<double>&) override { add(s.help); }
+  void integer(const IntegerSpec& s, long long&) override { add(s.help); }
+  void flag(const FlagSpec& s, bool&) override { add(s.help); }
+  void text(const TextSpec& s, std::string&) override { add(s.help); }
+  void choice(const ChoiceSpec& s, std::string&) override { add(s.help); }
+  void table(const TableSpec& s, std::vector<std::vector<double>>&) override { add(s.help); }
+  void require(std::initializer_list<std::string_view>) override {}
+  bool beginObject(std::string_view, std::string_view help) override {
+    add(help);
+    return true;
+  }
+  void endObject() override {}
+  void add(std::string_view text) {
+    if (!text.empty()) texts.emplace(text);
+  }
+};
+
+/// The text as a C++ string literal (what field_texts.cpp lists).
+std::string literal(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+TEST_CASE("every help text and law label the forms show is listed for translation", "[language]") {
+  HelpTexts walk;
+  Profile profile;
+  TrajectorySpec trajectory;
+  ControllerParams controller;
+  RunSettings run;
+  visitFields(walk, profile);
+  visitFields(walk, trajectory);
+  visitFields(walk, controller);
+  visitFields(walk, run);
+  for (const ControlLawInfo& law : controlLaws()) {
+    walk.add(law.choice_label);
+    for (const auto& [field, label] : law.field_labels) walk.add(label);
+  }
+  std::set<std::string> listed;
+  for (const char* t : fieldTextsForTranslation()) listed.emplace(t);
+  std::string missing;
+  for (const std::string& t : walk.texts) {
+    if (!listed.count(t))
+      missing += "      QT_TRANSLATE_NOOP(\"kjosim::field\", " + literal(t) + "),\n";
+  }
+  // On stderr whole (Catch would wrap the lines), ready to paste into the list.
+  if (!missing.empty()) std::cerr << "add to ui/widgets/field_texts.cpp:\n" << missing;
+  CHECK(missing.empty());
+  // And the list is what the forms show in German: a text with its translation.
+  const LanguageScope german("de");
+  CHECK(fieldText("Body mass") != "Body mass");
+}
