@@ -270,6 +270,49 @@ keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-K
     </message>
 </context>
 <context>
+    <name>GuideDialog</name>
+    <message>
+        <source>Getting started with KJO Sim</source>
+        <translation>Erste Schritte mit KJO Sim</translation>
+    </message>
+    <message>
+        <source>Guide pages</source>
+        <translation>Seiten der Anleitung</translation>
+    </message>
+    <message>
+        <source>The pages of the guide; Enter or a click shows one</source>
+        <translation>Die Seiten der Anleitung; Eingabetaste oder ein Klick zeigt eine</translation>
+    </message>
+    <message>
+        <source>Guide page</source>
+        <translation>Seite der Anleitung</translation>
+    </message>
+    <message>
+        <source>Back</source>
+        <translation>Zurück</translation>
+    </message>
+    <message>
+        <source>The page before (Alt+Left)</source>
+        <translation>Die vorige Seite (Alt+Links)</translation>
+    </message>
+    <message>
+        <source>Contents</source>
+        <translation>Inhalt</translation>
+    </message>
+    <message>
+        <source>The guide&apos;s first page</source>
+        <translation>Die erste Seite der Anleitung</translation>
+    </message>
+    <message>
+        <source>&amp;Getting started</source>
+        <translation>&amp;Erste Schritte</translation>
+    </message>
+    <message>
+        <source>What is &amp;this?</source>
+        <translation>&amp;Was ist das?</translation>
+    </message>
+</context>
+<context>
     <name>IdentifyDialog</name>
     <message>
         <source>Identify the patient&apos;s plant from a recording</source>
@@ -2245,6 +2288,104 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     </message>
 </context>
 <context>
+    <name>ViewModeSwitch</name>
+    <message>
+        <source>&amp;Clinical view</source>
+        <translation>&amp;Klinische Ansicht</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s view: knee angle, error in degrees and the motor&apos;s effort in % of its
+limit, with the metrics in plain words</source>
+        <translation>Die Sicht des Patienten: Kniewinkel, Abweichung in Grad und die Motorauslastung in % der
+Grenze, die Kennwerte in einfachen Worten</translation>
+    </message>
+    <message>
+        <source>&amp;Engineering view</source>
+        <translation>&amp;Technische Ansicht</translation>
+    </message>
+    <message>
+        <source>Every control-engineering chart and field: the sliding surface s, the estimates ψ̂,
+the torques, the Ts bound, the derived plant and the Compare tab</source>
+        <translation>Alle regelungstechnischen Diagramme und Felder: die Gleitfläche s, die Schätzwerte ψ̂,
+die Drehmomente, die Ts-Schranke, die abgeleitete Strecke und der Reiter Vergleich</translation>
+    </message>
+    <message>
+        <source>Engineering view</source>
+        <translation>Technische Ansicht</translation>
+    </message>
+    <message>
+        <source>Clinical view</source>
+        <translation>Klinische Ansicht</translation>
+    </message>
+</context>
+<context>
+    <name>kjosim::AccessibleNames</name>
+    <message>
+        <source>Push torque</source>
+        <translation>Drehmoment des Stoßes</translation>
+    </message>
+    <message>
+        <source>The torque of Patient resists and Patient helps, in newton metres</source>
+        <translation>Das Drehmoment von »Patient widersteht« und »Patient hilft«, in Newtonmetern</translation>
+    </message>
+    <message>
+        <source>Run to replay</source>
+        <translation>Wiederzugebender Lauf</translation>
+    </message>
+    <message>
+        <source>This run, a comparison or an opened recording, shown in the leg view</source>
+        <translation>Dieser Lauf, ein Vergleich oder eine geöffnete Aufzeichnung, in der Beinansicht gezeigt</translation>
+    </message>
+    <message>
+        <source>Replay time</source>
+        <translation>Zeitpunkt der Wiedergabe</translation>
+    </message>
+    <message>
+        <source>The time of the run the leg view and the charts&apos; cursor show; arrow keys step, Page Up and Page Down jump</source>
+        <translation>Der Zeitpunkt des Laufs, den Beinansicht und Diagrammcursor zeigen; Pfeiltasten gehen schrittweise, Bild auf und Bild ab springen</translation>
+    </message>
+    <message>
+        <source>Number of patients</source>
+        <translation>Anzahl der Patienten</translation>
+    </message>
+    <message>
+        <source>How many likely patients the rehearsal runs, the profile itself included</source>
+        <translation>Wie viele wahrscheinliche Patienten die Erprobung durchrechnet, das Profil selbst eingeschlossen</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>The same seed gives the same patients, here and on the command line</source>
+        <translation>Derselbe Startwert ergibt dieselben Patienten, hier und auf der Kommandozeile</translation>
+    </message>
+    <message>
+        <source>Protocol name</source>
+        <translation>Name des Protokolls</translation>
+    </message>
+    <message>
+        <source>The protocol&apos;s name in its file, the report and the results</source>
+        <translation>Der Name des Protokolls in seiner Datei, im Bericht und in den Ergebnissen</translation>
+    </message>
+    <message>
+        <source>Blocks</source>
+        <translation>Blöcke</translation>
+    </message>
+    <message>
+        <source>The protocol&apos;s blocks in the order they run; the fields below edit the one selected</source>
+        <translation>Die Blöcke des Protokolls in der Reihenfolge ihres Ablaufs; die Felder darunter bearbeiten den gewählten</translation>
+    </message>
+    <message>
+        <source>Runs compared</source>
+        <translation>Verglichene Läufe</translation>
+    </message>
+    <message>
+        <source>The verdict and metrics of this run and each comparison, one column each</source>
+        <translation>Bewertung und Kennwerte dieses Laufs und jedes Vergleichs, je eine Spalte</translation>
+    </message>
+</context>
+<context>
     <name>kjosim::field</name>
     <message>
         <source>Adaptation gain, Gamma = gamma I: how fast the estimates move</source>
@@ -3297,6 +3438,113 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     <message>
         <source>Return to rest and hold</source>
         <translation>Zurück in Ruhe und halten</translation>
+    </message>
+</context>
+<context>
+    <name>kjosim::ui::PanelHelp</name>
+    <message>
+        <source>The patient</source>
+        <translation>Der Patient</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s profile: body mass, height, the knee&apos;s friction and the patient&apos;s own muscle activity, the device, and the clinical limits every run is judged against.</source>
+        <translation>Das Profil des Patienten: Körpermasse, Größe, die Reibung im Knie und die eigene Muskelaktivität, die Orthese und die klinischen Grenzen, an denen jeder Lauf gemessen wird.</translation>
+    </message>
+    <message>
+        <source>The exercise</source>
+        <translation>Die Übung</translation>
+    </message>
+    <message>
+        <source>The knee movement the orthosis should make, always inside 0–120°: a sine, waypoints you drag or type, a ramp and hold, or a recorded motion file.</source>
+        <translation>Die Kniebewegung, die die Orthese ausführen soll, immer innerhalb 0–120°: ein Sinus, Stützpunkte zum Ziehen oder Eintippen, Rampe und Halten oder eine aufgezeichnete Bewegungsdatei.</translation>
+    </message>
+    <message>
+        <source>The controller</source>
+        <translation>Der Regler</translation>
+    </message>
+    <message>
+        <source>The control law and its gains (engineering view). Tune for this patient searches for gains that suit the patient shown.</source>
+        <translation>Das Regelgesetz und seine Verstärkungen (technische Ansicht). »Für diesen Patienten abstimmen« sucht Verstärkungen, die zum gezeigten Patienten passen.</translation>
+    </message>
+    <message>
+        <source>Tune for this patient</source>
+        <translation>Für diesen Patienten abstimmen</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>Vergleich</translation>
+    </message>
+    <message>
+        <source>Runs the same exercise with another controller and draws it dashed over this run, for a side-by-side comparison (engineering view).</source>
+        <translation>Rechnet dieselbe Übung mit einem anderen Regler und zeichnet sie gestrichelt über diesen Lauf, zum direkten Vergleich (technische Ansicht).</translation>
+    </message>
+    <message>
+        <source>Your first run</source>
+        <translation>Ihr erster Lauf</translation>
+    </message>
+    <message>
+        <source>The leg</source>
+        <translation>Das Bein</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s leg as the orthosis moves it. Drag the shank to push the knee, or press Spasm now; replay a run with the slider.</source>
+        <translation>Das Bein des Patienten, wie die Orthese es bewegt. Ziehen Sie am Unterschenkel, um gegen das Knie zu drücken, oder drücken Sie »Spasmus jetzt«; mit dem Schieberegler wird ein Lauf wiedergegeben.</translation>
+    </message>
+    <message>
+        <source>Rehearse</source>
+        <translation>Erproben</translation>
+    </message>
+    <message>
+        <source>The same exercise for many patients like this one, on all cores: how many runs are OK, the worst case and the spread of every metric.</source>
+        <translation>Dieselbe Übung für viele Patienten wie diesen, auf allen Prozessorkernen: wie viele Läufe OK sind, der ungünstigste Fall und die Streuung jedes Kennwerts.</translation>
+    </message>
+    <message>
+        <source>Rehearse for many patients</source>
+        <translation>Für viele Patienten erproben</translation>
+    </message>
+    <message>
+        <source>The protocol</source>
+        <translation>Das Protokoll</translation>
+    </message>
+    <message>
+        <source>A whole therapy session: blocks of exercises with sets, repetitions, rests and progression, run one after the other with a verdict per block.</source>
+        <translation>Eine ganze Therapiesitzung: Übungsblöcke mit Sätzen, Wiederholungen, Pausen und Steigerung, nacheinander ausgeführt, mit einer Bewertung je Block.</translation>
+    </message>
+    <message>
+        <source>The charts</source>
+        <translation>Die Diagramme</translation>
+    </message>
+    <message>
+        <source>The run over time: the knee angle against the planned movement, the error in degrees and the motor&apos;s effort (clinical view), or every signal of the controller (engineering view). Hover to read values, drag to zoom, double-click for the whole run.</source>
+        <translation>Der Lauf über die Zeit: der Kniewinkel gegen die geplante Bewegung, die Abweichung in Grad und die Motorauslastung (klinische Ansicht) oder jedes Signal des Reglers (technische Ansicht). Zeigen Sie auf eine Stelle, um Werte abzulesen, ziehen Sie zum Vergrößern, Doppelklick zeigt den ganzen Lauf.</translation>
+    </message>
+    <message>
+        <source>The metrics</source>
+        <translation>Die Kennwerte</translation>
+    </message>
+    <message>
+        <source>The numbers of the run in plain words: how far the knee was from the movement, how hard the motor worked, how long at its limit, the motor&apos;s buzz. Hover a value for what it means for the patient.</source>
+        <translation>Die Zahlen des Laufs in einfachen Worten: wie weit das Knie von der Bewegung abwich, wie stark der Motor arbeitete, wie lange an seiner Grenze, das Brummen des Motors. Zeigen Sie auf einen Wert, um zu sehen, was er für den Patienten bedeutet.</translation>
+    </message>
+    <message>
+        <source>The verdict</source>
+        <translation>Die Bewertung</translation>
+    </message>
+    <message>
+        <source>OK, caution or not OK against the patient&apos;s clinical limits, with a symbol, the words and each reason with its time. Details lists the reasons and what to do next.</source>
+        <translation>OK, Vorsicht oder nicht OK gegenüber den klinischen Grenzen des Patienten, mit Symbol, Worten und jedem Grund mit seiner Zeit. »Details« nennt die Gründe und was als Nächstes zu tun ist.</translation>
+    </message>
+    <message>
+        <source>Run controls</source>
+        <translation>Laufsteuerung</translation>
+    </message>
+    <message>
+        <source>Start or pause (Space), one step (Ctrl+→), the emergency stop (Esc or F12, from anywhere), reset (Ctrl+R), the speed and the length of the run.</source>
+        <translation>Start oder Pause (Leertaste), ein Schritt (Strg+→), der Not-Halt (Esc oder F12, von überall), Zurücksetzen (Strg+R), die Geschwindigkeit und die Länge des Laufs.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2&lt;br&gt;&lt;i&gt;More: Help ▸ Getting started ▸ %3 (F1).&lt;/i&gt;</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2&lt;br&gt;&lt;i&gt;Mehr: Hilfe ▸ Erste Schritte ▸ %3 (F1).&lt;/i&gt;</translation>
     </message>
 </context>
 <context>

@@ -3,7 +3,8 @@
 # GUI is checked at (1024x700 is the smallest supported). Builds nothing: run it after a build.
 #   bash tools/screenshots.sh [BUILD_DIR] [DISPLAY_NUMBER]     (default build/default, :97)
 # Writes docs/screenshots/main-1024x700.png, main-1280x800.png, main-1920x1080.png (the default
-# scenario run to its end at max speed, then compared with ITSMC), compare-1024x700.png (the
+# scenario run to its end at max speed, then compared with ITSMC), clinical-{en,de}-1024x700.png
+# and -1920x1080.png (the clinical view in English and German), compare-1024x700.png (the
 # Compare tab, two comparisons) and designer-1024x700.png (the trajectory designer with a broken
 # limit). Needs Xvfb and ImageMagick's import. Fresh settings (XDG_CONFIG_HOME) for every shot.
 set -euo pipefail
@@ -40,6 +41,11 @@ shot() {
 
 for size in 1024x700 1280x800 1920x1080; do
   shot "$size" "main-$size.png" 8 --autostart --speed max --compare itsmc
+done
+# The clinical view (a first start's) in English and in German, the default run at its end.
+for size in 1024x700 1920x1080; do
+  shot "$size" "clinical-en-$size.png" 8 --autostart --speed max --language en
+  shot "$size" "clinical-de-$size.png" 8 --autostart --speed max --language de
 done
 shot 1024x700 compare-1024x700.png 8 --autostart --speed max --compare itsmc,ffoasmc:sign \
   --tab compare

@@ -17,6 +17,7 @@ add_executable(kjosim_ui_tests
   view_mode_test.cpp
   guide_test.cpp
   accessibility_test.cpp
+  keyboard_test.cpp
   ${KJOSIM_UI_THREAD_TEST_SOURCES}
   run_history_test.cpp
   live_chart_test.cpp
@@ -82,7 +83,7 @@ foreach(room sample_ring run_history live_chart channels engine_bridge profile_s
              tune_runner tune_panel long_session_ui device_preset_ui chart_legend
              worker_mailbox leg replay leg_panel identify identify_chain
              identify_runner protocol_bridge protocol_tab protocol_timeline report_protocol
-             language view_mode guide accessibility)
+             language view_mode guide accessibility keyboard)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)
@@ -135,6 +136,18 @@ foreach(language de pseudo)
   add_test(NAME ui.layout_${language} COMMAND kjosim_ui_tests "[layout]~[english]")
   set_tests_properties(ui.layout_${language} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles;KJOSIM_TEST_LANGUAGE=${language}"
+    TIMEOUT 180)
+endforeach()
+
+# The layout tests at 150 % and 200 % display scaling (issue 28 item 5): the smallest supported
+# window, 1024x700 device-independent pixels (1536x1050 and 2048x1400 on the screen), still cuts
+# nothing; Qt scales the fonts, the style's metrics and the charts' pens alike.
+set(KJOSIM_SCALE_PERCENTS 150 200)
+set(KJOSIM_SCALE_FACTORS 1.5 2)
+foreach(percent factor IN ZIP_LISTS KJOSIM_SCALE_PERCENTS KJOSIM_SCALE_FACTORS)
+  add_test(NAME ui.layout_scale${percent} COMMAND kjosim_ui_tests "[layout]")
+  set_tests_properties(ui.layout_scale${percent} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles;QT_SCALE_FACTOR=${factor}"
     TIMEOUT 180)
 endforeach()
 

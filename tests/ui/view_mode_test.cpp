@@ -159,6 +159,9 @@ TEST_CASE("the effort chart draws |i| in % of the drive's limit; the clinical me
   for (const QPointF& p : effort->tracePoints(0)) drawn_max = std::max(drawn_max, p.y());
   CHECK(drawn_max == Approx(100.0 * m.peak_current_A / i_max_A).margin(1e-3));
   for (const QPointF& p : effort->tracePoints(0)) CHECK(p.y() >= 0.0);
+  // The panel takes the final metrics on a frame after the end.
+  REQUIRE(waitUntil([&] { return w.metricsPanel()->clinicalValue("peak_effort").endsWith("%"); },
+                    5000));
   CHECK(w.metricsPanel()->clinicalValue("peak_effort") ==
         QString::number(100.0 * m.peak_current_A / i_max_A, 'f', 0) + " %");
   CHECK(w.metricsPanel()->clinicalValue("rms_error") == w.metricsPanel()->value("rms_error"));

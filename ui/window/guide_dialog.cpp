@@ -1,6 +1,7 @@
 #include "ui/window/guide_dialog.h"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QFile>
 #include <QHBoxLayout>
@@ -39,13 +40,13 @@ QString GuideDialog::pageFolder() {
 
 GuideDialog::GuideDialog(QWidget* parent) : QDialog(parent) {
   setObjectName("guideDialog");
-  setWindowTitle("Getting started with KJO Sim");
+  setWindowTitle(tr("Getting started with KJO Sim"));
   auto* outer = new QVBoxLayout(this);
   auto* row = new QHBoxLayout();
   list_ = new QListWidget(this);
   list_->setObjectName("guidePages");
-  list_->setAccessibleName("Guide pages");
-  list_->setAccessibleDescription("The pages of the guide; Enter or a click shows one");
+  list_->setAccessibleName(tr("Guide pages"));
+  list_->setAccessibleDescription(tr("The pages of the guide; Enter or a click shows one"));
   const QString folder = pageFolder();
   for (const QString& page : pages()) {
     auto* item = new QListWidgetItem(pageTitle(folder, page), list_);
@@ -54,18 +55,18 @@ GuideDialog::GuideDialog(QWidget* parent) : QDialog(parent) {
   list_->setMaximumWidth(list_->sizeHintForColumn(0) + 24);
   browser_ = new QTextBrowser(this);
   browser_->setObjectName("guideText");
-  browser_->setAccessibleName("Guide page");
+  browser_->setAccessibleName(tr("Guide page"));
   browser_->setOpenLinks(true);
   browser_->setOpenExternalLinks(false);  // offline: the guide links only to its own pages
   row->addWidget(list_);
   row->addWidget(browser_, 1);
   outer->addLayout(row, 1);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
-  QPushButton* back = buttons->addButton("Back", QDialogButtonBox::ActionRole);
+  QPushButton* back = buttons->addButton(tr("Back"), QDialogButtonBox::ActionRole);
   back->setShortcut(QKeySequence::Back);
-  back->setToolTip("The page before (Alt+Left)");
-  QPushButton* contents = buttons->addButton("Contents", QDialogButtonBox::ActionRole);
-  contents->setToolTip("The guide's first page");
+  back->setToolTip(tr("The page before (Alt+Left)"));
+  QPushButton* contents = buttons->addButton(tr("Contents"), QDialogButtonBox::ActionRole);
+  contents->setToolTip(tr("The guide's first page"));
   outer->addWidget(buttons);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::close);
   connect(back, &QPushButton::clicked, browser_, &QTextBrowser::backward);
@@ -109,57 +110,85 @@ QString panelHelpText(const QString& panel) {
     const char* page;  // the guide page, as Help ▸ Getting started lists it
   };
   static const Text kTexts[] = {
-      {"patient", "The patient",
-       "The patient's profile: body mass, height, the knee's friction and the patient's own "
-       "muscle activity, the device, and the clinical limits every run is judged against.",
-       "The patient"},
-      {"exercise", "The exercise",
-       "The knee movement the orthosis should make, always inside 0–120°: a sine, waypoints "
-       "you drag or type, a ramp and hold, or a recorded motion file.",
-       "The exercise"},
-      {"controller", "The controller",
-       "The control law and its gains (engineering view). Tune for this patient searches for "
-       "gains that suit the patient shown.",
-       "Tune for this patient"},
-      {"compare", "Compare",
-       "Runs the same exercise with another controller and draws it dashed over this run, for "
-       "a side-by-side comparison (engineering view).",
-       "Your first run"},
-      {"leg", "The leg",
-       "The patient's leg as the orthosis moves it. Drag the shank to push the knee, or press "
-       "Spasm now; replay a run with the slider.",
-       "Your first run"},
-      {"rehearse", "Rehearse",
-       "The same exercise for many patients like this one, on all cores: how many runs are OK, "
-       "the worst case and the spread of every metric.",
-       "Rehearse for many patients"},
-      {"protocol", "The protocol",
-       "A whole therapy session: blocks of exercises with sets, repetitions, rests and "
-       "progression, run one after the other with a verdict per block.",
-       "The exercise"},
-      {"charts", "The charts",
-       "The run over time: the knee angle against the planned movement, the error in degrees "
-       "and the motor's effort (clinical view), or every signal of the controller (engineering "
-       "view). Hover to read values, drag to zoom, double-click for the whole run.",
-       "Your first run"},
-      {"metrics", "The metrics",
-       "The numbers of the run in plain words: how far the knee was from the movement, how hard "
-       "the motor worked, how long at its limit, the motor's buzz. Hover a value for what it "
-       "means for the patient.",
-       "Your first run"},
-      {"verdict", "The verdict",
-       "OK, caution or not OK against the patient's clinical limits, with a symbol, the words "
-       "and each reason with its time. Details lists the reasons and what to do next.",
-       "Your first run"},
-      {"run", "Run controls",
-       "Start or pause (Space), one step (Ctrl+→), the emergency stop (Esc or F12, from "
-       "anywhere), reset (Ctrl+R), the speed and the length of the run.",
-       "Your first run"},
+      {"patient", QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "The patient"),
+       QT_TRANSLATE_NOOP(
+           "kjosim::ui::PanelHelp",
+           "The patient's profile: body mass, height, the knee's friction and the patient's own "
+           "muscle activity, the device, and the clinical limits every run is judged against."),
+       QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "The patient")},
+      {"exercise", QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "The exercise"),
+       QT_TRANSLATE_NOOP(
+           "kjosim::ui::PanelHelp",
+           "The knee movement the orthosis should make, always inside 0–120°: a sine, waypoints "
+           "you drag or type, a ramp and hold, or a recorded motion file."),
+       QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "The exercise")},
+      {"controller", QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "The controller"),
+       QT_TRANSLATE_NOOP(
+           "kjosim::ui::PanelHelp",
+           "The control law and its gains (engineering view). Tune for this patient searches for "
+           "gains that suit the patient shown."),
+       QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "Tune for this patient")},
+      {"compare", QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "Compare"),
+       QT_TRANSLATE_NOOP(
+           "kjosim::ui::PanelHelp",
+           "Runs the same exercise with another controller and draws it dashed over this run, for "
+           "a side-by-side comparison (engineering view)."),
+       QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "Your first run")},
+      {"leg", QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "The leg"),
+       QT_TRANSLATE_NOOP(
+           "kjosim::ui::PanelHelp",
+           "The patient's leg as the orthosis moves it. Drag the shank to push the knee, or press "
+           "Spasm now; replay a run with the slider."),
+       QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "Your first run")},
+      {"rehearse", QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "Rehearse"),
+       QT_TRANSLATE_NOOP(
+           "kjosim::ui::PanelHelp",
+           "The same exercise for many patients like this one, on all cores: how many runs are OK, "
+           "the worst case and the spread of every metric."),
+       QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "Rehearse for many patients")},
+      {"protocol", QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "The protocol"),
+       QT_TRANSLATE_NOOP(
+           "kjosim::ui::PanelHelp",
+           "A whole therapy session: blocks of exercises with sets, repetitions, rests and "
+           "progression, run one after the other with a verdict per block."),
+       QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "The exercise")},
+      {"charts", QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "The charts"),
+       QT_TRANSLATE_NOOP(
+           "kjosim::ui::PanelHelp",
+           "The run over time: the knee angle against the planned movement, the error in degrees "
+           "and the motor's effort (clinical view), or every signal of the controller (engineering "
+           "view). Hover to read values, drag to zoom, double-click for the whole run."),
+       QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "Your first run")},
+      {"metrics", QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "The metrics"),
+       QT_TRANSLATE_NOOP(
+           "kjosim::ui::PanelHelp",
+           "The numbers of the run in plain words: how far the knee was from the movement, how "
+           "hard "
+           "the motor worked, how long at its limit, the motor's buzz. Hover a value for what it "
+           "means for the patient."),
+       QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "Your first run")},
+      {"verdict", QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "The verdict"),
+       QT_TRANSLATE_NOOP(
+           "kjosim::ui::PanelHelp",
+           "OK, caution or not OK against the patient's clinical limits, with a symbol, the words "
+           "and each reason with its time. Details lists the reasons and what to do next."),
+       QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "Your first run")},
+      {"run", QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "Run controls"),
+       QT_TRANSLATE_NOOP(
+           "kjosim::ui::PanelHelp",
+           "Start or pause (Space), one step (Ctrl+→), the emergency stop (Esc or F12, from "
+           "anywhere), reset (Ctrl+R), the speed and the length of the run."),
+       QT_TRANSLATE_NOOP("kjosim::ui::PanelHelp", "Your first run")},
   };
   for (const Text& t : kTexts) {
     if (panel == QLatin1String(t.panel)) {
-      return QString("<b>%1</b><br>%2<br><i>More: Help ▸ Getting started ▸ %3 (F1).</i>")
-          .arg(QString::fromUtf8(t.title), QString::fromUtf8(t.text), QString::fromUtf8(t.page));
+      auto translated = [](const char* text) {
+        return QCoreApplication::translate("kjosim::ui::PanelHelp", text);
+      };
+      return QCoreApplication::translate(
+                 "kjosim::ui::PanelHelp",
+                 "<b>%1</b><br>%2<br><i>More: Help ▸ Getting started ▸ %3 (F1).</i>")
+          .arg(translated(t.title), translated(t.text), translated(t.page));
     }
   }
   return {};
@@ -172,7 +201,7 @@ void describePanels(const QList<PanelHelp>& panels) {
 }
 
 void addGuideActions(QMenu* help, QWidget* window) {
-  auto* guide = new QAction("&Getting started", help);
+  auto* guide = new QAction(GuideDialog::tr("&Getting started"), help);
   guide->setShortcut(QKeySequence::HelpContents);  // F1
   guide->setShortcutContext(Qt::ApplicationShortcut);
   QPointer<GuideDialog> dialog;
@@ -183,7 +212,7 @@ void addGuideActions(QMenu* help, QWidget* window) {
     dialog->activateWindow();
   });
   QAction* whats_this = QWhatsThis::createAction(help);
-  whats_this->setText("What is &this?");
+  whats_this->setText(GuideDialog::tr("What is &this?"));
   help->addAction(guide);
   help->addAction(whats_this);
 }

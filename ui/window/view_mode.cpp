@@ -31,18 +31,18 @@ ViewModeSwitch::ViewModeSwitch(const Parts& parts, bool remember, bool save, QOb
     : QObject(parent), parts_(parts), save_(save) {
   group_ = new QActionGroup(this);
   group_->setExclusive(true);
-  clinical_ = new QAction("&Clinical view", this);
+  clinical_ = new QAction(tr("&Clinical view"), this);
   clinical_->setCheckable(true);
   clinical_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_1));
   clinical_->setToolTip(
-      "The patient's view: knee angle, error in degrees and the motor's effort in % of its\n"
-      "limit, with the metrics in plain words");
-  engineering_ = new QAction("&Engineering view", this);
+      tr("The patient's view: knee angle, error in degrees and the motor's effort in % of its\n"
+         "limit, with the metrics in plain words"));
+  engineering_ = new QAction(tr("&Engineering view"), this);
   engineering_->setCheckable(true);
   engineering_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_2));
   engineering_->setToolTip(
-      "Every control-engineering chart and field: the sliding surface s, the estimates ψ̂,\n"
-      "the torques, the Ts bound, the derived plant and the Compare tab");
+      tr("Every control-engineering chart and field: the sliding surface s, the estimates ψ̂,\n"
+         "the torques, the Ts bound, the derived plant and the Compare tab"));
   group_->addAction(clinical_);
   group_->addAction(engineering_);
   connect(clinical_, &QAction::triggered, this, [this] { setView(ChartView::Clinical); });
@@ -95,7 +95,7 @@ void ViewModeSwitch::apply() {
   for (QWidget* derived : parts_.tabs->findChildren<QWidget*>("derivedBox"))
     derived->setVisible(!clinical);
   // One click to the other view, named for what it shows.
-  toggle_->setText(clinical ? "Engineering view" : "Clinical view");
+  toggle_->setText(clinical ? tr("Engineering view") : tr("Clinical view"));
   toggle_->setToolTip(
       (clinical ? engineering_ : clinical_)->toolTip() + " (" +
       (clinical ? engineering_ : clinical_)->shortcut().toString(QKeySequence::NativeText) + ")");
