@@ -1484,6 +1484,251 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     </message>
 </context>
 <context>
+    <name>RehearseFieldList</name>
+    <message>
+        <source>Tick what varies, each by ± % of the profile&apos;s value:</source>
+        <translation>Ankreuzen, was variiert, jeweils um ± % des Profilwerts:</translation>
+    </message>
+</context>
+<context>
+    <name>RehearsePanel</name>
+    <message>
+        <source>not used by this patient&apos;s own-torque model</source>
+        <translation>vom Eigenmoment-Modell dieses Patienten nicht verwendet</translation>
+    </message>
+    <message>
+        <source>worked out by the profile from others</source>
+        <translation>vom Profil aus anderen berechnet</translation>
+    </message>
+    <message>
+        <source>zero for this patient (± % of 0 is 0)</source>
+        <translation>null für diesen Patienten (± % von 0 ist 0)</translation>
+    </message>
+    <message>
+        <source>refused for this profile</source>
+        <translation>für dieses Profil abgelehnt</translation>
+    </message>
+    <message>
+        <source>Varied for this patient: no field, and the spasm onsets.</source>
+        <translation>Für diesen Patienten variiert: kein Feld, und die Spasmus-Einsätze.</translation>
+    </message>
+    <message>
+        <source>Varied for this patient: no field.</source>
+        <translation>Für diesen Patienten variiert: kein Feld.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Varied for this patient: %n field(s) (%1), and the spasm onsets.</source>
+        <translation>
+            <numerusform>Für diesen Patienten variiert: %n Feld (%1), und die Spasmus-Einsätze.</numerusform>
+            <numerusform>Für diesen Patienten variiert: %n Felder (%1), und die Spasmus-Einsätze.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Varied for this patient: %n field(s) (%1).</source>
+        <translation>
+            <numerusform>Für diesen Patienten variiert: %n Feld (%1).</numerusform>
+            <numerusform>Für diesen Patienten variiert: %n Felder (%1).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> Not varied: the one field of this choice, as it does not apply to this patient: %1.</source>
+        <translation> Nicht variiert: das eine Feld dieser Auswahl, da es für diesen Patienten nicht gilt: %1.</translation>
+    </message>
+    <message>
+        <source> Not varied: %1 of the %2 fields of this choice, as they do not apply to this patient: %3.</source>
+        <translation> Nicht variiert: %1 der %2 Felder dieser Auswahl, da sie für diesen Patienten nicht gelten: %3.</translation>
+    </message>
+    <message>
+        <source> The spasm onsets are not varied (hover for why).</source>
+        <translation> Die Spasmus-Einsätze werden nicht variiert (Grund beim Überfahren).</translation>
+    </message>
+    <message>
+        <source>Rehearse the exercise</source>
+        <translation>Die Übung im Probelauf prüfen</translation>
+    </message>
+    <message>
+        <source>Runs this patient, exercise and controller over many likely variations of the patient and judges every run. Variation 0 is the profile as it is.</source>
+        <translation>Lässt diesen Patienten, diese Übung und diesen Regler über viele wahrscheinliche Varianten des Patienten laufen und bewertet jeden Lauf. Variante 0 ist das Profil, wie es ist.</translation>
+    </message>
+    <message>
+        <source>What varies</source>
+        <translation>Was variiert</translation>
+    </message>
+    <message>
+        <source> variations</source>
+        <translation> Varianten</translation>
+    </message>
+    <message>
+        <source>How many likely patients, the profile itself included (1 to %1)</source>
+        <translation>Wie viele wahrscheinliche Patienten, das Profil selbst eingeschlossen (1 bis %1)</translation>
+    </message>
+    <message>
+        <source>The same seed gives the same variations, here and in kjosim-cli study</source>
+        <translation>Der gleiche Startwert ergibt dieselben Varianten, hier und in kjosim-cli study</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>How many</source>
+        <translation>Wie viele</translation>
+    </message>
+    <message>
+        <source>Identified uncertainty (the intervals of a fit to the device&apos;s recording) is offered once this patient&apos;s profile is identified: Patient tab, Identify from a recording…</source>
+        <translation>Die bestimmte Unsicherheit (die Intervalle einer Anpassung an die Aufzeichnung der Orthese) wird angeboten, sobald das Profil dieses Patienten bestimmt ist: Reiter Patient, Aus einer Aufzeichnung bestimmen…</translation>
+    </message>
+    <message>
+        <source>Run rehearsal</source>
+        <translation>Probelauf starten</translation>
+    </message>
+    <message>
+        <source>%v of %m runs</source>
+        <translation>%v von %m Läufen</translation>
+    </message>
+    <message>
+        <source>Rehearsal verdict</source>
+        <translation>Bewertung des Probelaufs</translation>
+    </message>
+    <message>
+        <source>Open worst case</source>
+        <translation>Schlechtesten Fall öffnen</translation>
+    </message>
+    <message>
+        <source>Loads the worst variation into the Patient, Exercise and Controller tabs as a normal run: press Start to watch it. Edit &gt; Undo returns to the studied patient.</source>
+        <translation>Lädt die schlechteste Variante als normalen Lauf in die Reiter Patient, Übung und Regler: Start drücken, um ihn anzusehen. Bearbeiten &gt; Rückgängig führt zum untersuchten Patienten zurück.</translation>
+    </message>
+    <message>
+        <source>Replay in the leg view</source>
+        <translation>In der Beinansicht wiedergeben</translation>
+    </message>
+    <message>
+        <source>Plays the worst variation back in the Leg tab, with its own patient, without changing the setup tabs</source>
+        <translation>Gibt die schlechteste Variante im Reiter Bein mit ihrem eigenen Patienten wieder, ohne die Einstellungsreiter zu ändern</translation>
+    </message>
+    <message>
+        <source>No rehearsal yet: choose what varies and press Run rehearsal. The verdict for the whole population appears here.</source>
+        <translation>Noch kein Probelauf: wählen, was variiert, und Probelauf starten drücken. Die Bewertung für die ganze Population erscheint hier.</translation>
+    </message>
+    <message>
+        <source>Cannot rehearse: %1</source>
+        <translation>Probelauf nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source> %1 to %2</source>
+        <translation> %1 bis %2</translation>
+    </message>
+    <message>
+        <source>the spasm onsets (random onsets per variation)</source>
+        <translation>die Spasmus-Einsätze (zufällige Einsätze je Variante)</translation>
+    </message>
+    <message>
+        <source>it</source>
+        <comment>the field</comment>
+        <translation>es</translation>
+    </message>
+    <message>
+        <source>Spasm onsets: %1</source>
+        <translation>Spasmus-Einsätze: %1</translation>
+    </message>
+    <message>
+        <source> Hover for each one&apos;s ± % and reason.</source>
+        <translation> Beim Überfahren: ± % und Grund jedes Feldes.</translation>
+    </message>
+    <message>
+        <source>Varied:
+%1</source>
+        <translation>Variiert:
+%1</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <source>
+
+Not varied for this profile:
+%1</source>
+        <translation>
+
+Für dieses Profil nicht variiert:
+%1</translation>
+    </message>
+    <message>
+        <source>Cannot rehearse: nothing varies. Tick at least one field.</source>
+        <translation>Probelauf nicht möglich: nichts variiert. Mindestens ein Feld ankreuzen.</translation>
+    </message>
+    <message>
+        <source>The run in progress must end first (Stop, or let it finish): a rehearsal uses every core.</source>
+        <translation>Der laufende Lauf muss zuerst enden (Stopp, oder enden lassen): ein Probelauf belegt jeden Prozessorkern.</translation>
+    </message>
+    <message>
+        <source>Runs every variation on every core</source>
+        <translation>Lässt jede Variante auf jedem Prozessorkern laufen</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>Start…</translation>
+    </message>
+    <message>
+        <source>Running %1 variations…</source>
+        <translation>%1 Varianten laufen…</translation>
+    </message>
+    <message>
+        <source>%1 of %2 runs · %3 elapsed%4</source>
+        <translation>%1 von %2 Läufen · %3 vergangen%4</translation>
+    </message>
+    <message>
+        <source> · about %1 left</source>
+        <translation> · noch etwa %1</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 of %2 runs (%3).</source>
+        <translation>Abgebrochen nach %1 von %2 Läufen (%3).</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 of %2 runs: no verdict (a rehearsal judges the whole population).</source>
+        <translation>Abgebrochen nach %1 von %2 Läufen: keine Bewertung (ein Probelauf bewertet die ganze Population).</translation>
+    </message>
+    <message>
+        <source>%1 runs in %2 on %3 cores.</source>
+        <translation>%1 Läufe in %2 auf %3 Prozessorkernen.</translation>
+    </message>
+    <message>
+        <source>%1 variations of %2 · runs of %3 s · seed %4</source>
+        <translation>%1 Varianten von %2 · Läufe von %3 s · Startwert %4</translation>
+    </message>
+    <message>
+        <source>Member %1: </source>
+        <translation>Variante %1: </translation>
+    </message>
+    <message>
+        <source>The setup tabs show the worst case; this result is for the patient studied. Edit &gt; Undo returns to it.</source>
+        <translation>Die Einstellungsreiter zeigen den schlechtesten Fall; dieses Ergebnis gilt für den untersuchten Patienten. Bearbeiten &gt; Rückgängig führt zu ihm zurück.</translation>
+    </message>
+    <message>
+        <source>Stale: the patient, exercise or controller changed after this rehearsal. Run it again for a verdict on the setup as it is now.</source>
+        <translation>Veraltet: Patient, Übung oder Regler haben sich nach diesem Probelauf geändert. Erneut starten für eine Bewertung der jetzigen Einstellungen.</translation>
+    </message>
+    <message>
+        <source>Worst case %1 · %2</source>
+        <translation>Schlechtester Fall %1 · %2</translation>
+    </message>
+    <message>
+        <source>Worst case of the rehearsal (variation %1 of %2%3; to 4 significant digits). Edit &gt; Undo returns to the studied patient.</source>
+        <translation>Schlechtester Fall des Probelaufs (Variante %1 von %2%3; auf 4 signifikante Stellen). Bearbeiten &gt; Rückgängig führt zum untersuchten Patienten zurück.</translation>
+    </message>
+    <message>
+        <source>Worst case %1 of the rehearsal</source>
+        <translation>Schlechtester Fall %1 des Probelaufs</translation>
+    </message>
+    <message>
+        <source>Rehearse</source>
+        <translation>Probelauf</translation>
+    </message>
+</context>
+<context>
     <name>SessionDocument</name>
     <message>
         <source>Sessions</source>
@@ -1659,6 +1904,289 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     <message>
         <source>Exported the full-rate run (SI units, rad) to %1</source>
         <translation>Den Lauf in voller Abtastrate (SI-Einheiten, rad) exportiert nach %1</translation>
+    </message>
+</context>
+<context>
+    <name>StudyFanChart</name>
+    <message>
+        <source>Tracking error  e = θd − θ</source>
+        <translation>Nachführfehler  e = θd − θ</translation>
+    </message>
+    <message>
+        <source>Motor current i</source>
+        <translation>Motorstrom i</translation>
+    </message>
+    <message>
+        <source>5–95 % of runs</source>
+        <translation>5–95 % der Läufe</translation>
+    </message>
+    <message>
+        <source>median</source>
+        <translation>Median</translation>
+    </message>
+    <message>
+        <source>nominal run (member 0)</source>
+        <translation>Nennlauf (Variante 0)</translation>
+    </message>
+</context>
+<context>
+    <name>StudyHeatMap</name>
+    <message>
+        <source>The grid setting across (columns)</source>
+        <translation>Die Gittereinstellung quer (Spalten)</translation>
+    </message>
+    <message>
+        <source>The grid setting down (rows)</source>
+        <translation>Die Gittereinstellung längs (Zeilen)</translation>
+    </message>
+    <message>
+        <source>Across</source>
+        <translation>Quer</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>Längs</translation>
+    </message>
+    <message>
+        <source>%1 at</source>
+        <translation>%1 bei</translation>
+    </message>
+    <message>
+        <source>No grid in this study</source>
+        <translation>Kein Gitter in dieser Studie</translation>
+    </message>
+    <message>
+        <source>Pass rate (share of OK runs at the point)</source>
+        <translation>Bestehensquote (Anteil der OK-Läufe am Punkt)</translation>
+    </message>
+</context>
+<context>
+    <name>StudyPercentileTable</name>
+    <message>
+        <source>p5</source>
+        <translation>p5</translation>
+    </message>
+    <message>
+        <source>median</source>
+        <translation>Median</translation>
+    </message>
+    <message>
+        <source>p95</source>
+        <translation>p95</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation>max.</translation>
+    </message>
+    <message>
+        <source>5th percentile over the runs (nearest rank): 95 % of the runs are at or above it</source>
+        <translation>5. Perzentil über die Läufe (nächster Rang): 95 % der Läufe liegen darauf oder darüber</translation>
+    </message>
+    <message>
+        <source>50th percentile (nearest rank): half of the runs are at or below it</source>
+        <translation>50. Perzentil (nächster Rang): die Hälfte der Läufe liegt darauf oder darunter</translation>
+    </message>
+    <message>
+        <source>95th percentile (nearest rank): 95 % of the runs are at or below it</source>
+        <translation>95. Perzentil (nächster Rang): 95 % der Läufe liegen darauf oder darunter</translation>
+    </message>
+    <message>
+        <source>The largest value of any run</source>
+        <translation>Der größte Wert aller Läufe</translation>
+    </message>
+    <message>
+        <source> (%1 of %2 runs)</source>
+        <translation> (%1 von %2 Läufen)</translation>
+    </message>
+    <message>
+        <source>
+No run of the study has a value.</source>
+        <translation>
+Kein Lauf der Studie hat einen Wert.</translation>
+    </message>
+</context>
+<context>
+    <name>StudyResultsView</name>
+    <message>
+        <source>⚠ These results are from an earlier setup: the patient, exercise or controller has changed since. Run the rehearsal again to update them.</source>
+        <translation>⚠ Diese Ergebnisse stammen von früheren Einstellungen: Patient, Übung oder Regler haben sich seitdem geändert. Den Probelauf erneut starten, um sie zu aktualisieren.</translation>
+    </message>
+    <message>
+        <source>Grid point</source>
+        <translation>Gitterpunkt</translation>
+    </message>
+    <message>
+        <source>The controller settings whose runs the charts and the scatter show
+(a click on a cell of the pass-rate map chooses it too)</source>
+        <translation>Die Reglereinstellungen, deren Läufe die Diagramme und die Streuung zeigen
+(ein Klick auf eine Zelle der Bestehensquote wählt sie auch)</translation>
+    </message>
+    <message>
+        <source>Open in a window</source>
+        <translation>In einem Fenster öffnen</translation>
+    </message>
+    <message>
+        <source>Show these results in a separate, larger window
+(it stays open beside the main window)</source>
+        <translation>Diese Ergebnisse in einem eigenen, größeren Fenster zeigen
+(es bleibt neben dem Hauptfenster offen)</translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation>Diagramme</translation>
+    </message>
+    <message>
+        <source>Percentiles</source>
+        <translation>Perzentile</translation>
+    </message>
+    <message>
+        <source>Scatter</source>
+        <translation>Streuung</translation>
+    </message>
+    <message>
+        <source>Pass rate</source>
+        <translation>Bestehensquote</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Study results&lt;/b&gt;&lt;br&gt;No study results yet: run a rehearsal to see the spread over the population here.</source>
+        <translation>&lt;b&gt;Ergebnisse der Studie&lt;/b&gt;&lt;br&gt;Noch keine Ergebnisse: einen Probelauf starten, um hier die Streuung über die Population zu sehen.</translation>
+    </message>
+    <message>
+        <source>%1 runs</source>
+        <translation>%1 Läufe</translation>
+    </message>
+    <message>
+        <source>%1 runs: %2 members × %3 grid points</source>
+        <translation>%1 Läufe: %2 Varianten × %3 Gitterpunkte</translation>
+    </message>
+    <message>
+        <source> (cancelled: %1 of %2 made)</source>
+        <translation> (abgebrochen: %1 von %2 gemacht)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Study results&lt;/b&gt; · %1&lt;br&gt;%2 · OK in %3 of %4</source>
+        <translation>&lt;b&gt;Ergebnisse der Studie&lt;/b&gt; · %1&lt;br&gt;%2 · OK in %3 von %4</translation>
+    </message>
+    <message>
+        <source>%1 · OK %2/%3</source>
+        <translation>%1 · OK %2/%3</translation>
+    </message>
+    <message>
+        <source>Band 5–95 %, line median of %1 runs%2; dashed: nominal run</source>
+        <translation>Band 5–95 %, Linie Median von %1 Läufen%2; gestrichelt: Nennlauf</translation>
+    </message>
+    <message>
+        <source> here</source>
+        <translation> hier</translation>
+    </message>
+    <message>
+        <source>Per %L1 s bin, each run contributes its peak in the bin (signed), so a short current spike is not averaged away;
+the band holds the middle 90 % of the runs%2, the line is their median.
+The dashed line is the nominal run (member 0: %3).
+The error scale is fitted from %L4 s on (the start-up, which the verdict also leaves out, is clipped).</source>
+        <translation>Je Intervall von %L1 s trägt jeder Lauf seine Spitze im Intervall bei (mit Vorzeichen), damit eine kurze Stromspitze nicht weggemittelt wird;
+das Band hält die mittleren 90 % der Läufe%2, die Linie ist ihr Median.
+Die gestrichelte Linie ist der Nennlauf (Variante 0: %3).
+Die Fehlerskala ist ab %L4 s angepasst (die Anlaufphase, die auch die Bewertung auslässt, ist abgeschnitten).</translation>
+    </message>
+    <message>
+        <source> at this grid point</source>
+        <translation> an diesem Gitterpunkt</translation>
+    </message>
+    <message>
+        <source>the base scenario, unchanged</source>
+        <translation>das Grundszenario, unverändert</translation>
+    </message>
+    <message>
+        <source>the base scenario with these settings</source>
+        <translation>das Grundszenario mit diesen Einstellungen</translation>
+    </message>
+    <message>
+        <source>Study results: %1 — KJO Sim</source>
+        <translation>Ergebnisse der Studie: %1 — KJO Sim</translation>
+    </message>
+</context>
+<context>
+    <name>StudyScatter</name>
+    <message>
+        <source>The varied value on the horizontal axis</source>
+        <translation>Der variierte Wert auf der waagrechten Achse</translation>
+    </message>
+    <message>
+        <source>The metric on the vertical axis</source>
+        <translation>Die Kennzahl auf der senkrechten Achse</translation>
+    </message>
+    <message>
+        <source>Runs by their verdict</source>
+        <translation>Läufe nach ihrer Bewertung</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>caution</source>
+        <translation>Vorsicht</translation>
+    </message>
+    <message>
+        <source>not OK</source>
+        <translation>nicht OK</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>Grenze</translation>
+    </message>
+    <message>
+        <source>Varied value</source>
+        <translation>Variierter Wert</translation>
+    </message>
+    <message>
+        <source>Metric</source>
+        <translation>Kennzahl</translation>
+    </message>
+    <message>
+        <source>This study varies no profile value: nothing to plot.</source>
+        <translation>Diese Studie variiert keinen Profilwert: nichts zu zeichnen.</translation>
+    </message>
+    <message>
+        <source>Shown first: %1, the check the runs fail most often here (the first reason of %2 of the %3 runs that are not fully OK, out of %4).</source>
+        <translation>Zuerst gezeigt: %1, die Prüfung, an der die Läufe hier am häufigsten scheitern (der erste Grund bei %2 der %3 nicht voll OK-Läufe, von %4).</translation>
+    </message>
+    <message>
+        <source> The dots are over the whole run, start-up included; the verdict compares the line with the values after the start-up (and chattering per second too), so a dot below the line may still be a caution.</source>
+        <translation> Die Punkte gelten für den ganzen Lauf, die Anlaufphase eingeschlossen; die Bewertung vergleicht die Linie mit den Werten nach der Anlaufphase (und Rattern je Sekunde auch), daher kann ein Punkt unter der Linie trotzdem „Vorsicht“ sein.</translation>
+    </message>
+    <message>
+        <source> The dots are from the reaching time on; the verdict judges from the end of the start-up.</source>
+        <translation> Die Punkte gelten ab der Erreichzeit; die Bewertung urteilt ab dem Ende der Anlaufphase.</translation>
+    </message>
+    <message>
+        <source>Shown first: %1, the metric that best tells the runs that are not OK from the OK ones.</source>
+        <translation>Zuerst gezeigt: %1, die Kennzahl, die die nicht-OK-Läufe am besten von den OK-Läufen trennt.</translation>
+    </message>
+    <message>
+        <source> (The check failed most often, %1, has the same whole-run value in every run: nothing to plot.)</source>
+        <translation> (Die am häufigsten verletzte Prüfung, %1, hat in jedem Lauf denselben Wert über den ganzen Lauf: nichts zu zeichnen.)</translation>
+    </message>
+    <message>
+        <source>Every run here is fully OK: shown first, the RMS error.</source>
+        <translation>Jeder Lauf hier ist voll OK: zuerst gezeigt der RMS-Fehler.</translation>
+    </message>
+    <message>
+        <source>Shown first: the RMS error (no measured check failed).</source>
+        <translation>Zuerst gezeigt: der RMS-Fehler (keine gemessene Prüfung verletzt).</translation>
+    </message>
+    <message>
+        <source> Across: %1, the varied value most closely related to it (rank correlation ρ = %L2).</source>
+        <translation> Quer: %1, der variierte Wert, der am engsten damit zusammenhängt (Rangkorrelation ρ = %L2).</translation>
+    </message>
+    <message>
+        <source>% of nominal</source>
+        <translation>% vom Nennwert</translation>
+    </message>
+    <message>
+        <source>limit %L1%2</source>
+        <translation>Grenze %L1%2</translation>
     </message>
 </context>
 <context>

@@ -33,6 +33,23 @@
     </message>
 </context>
 <context>
+    <name>RehearsePanel</name>
+    <message numerus="yes">
+        <source>Varied for this patient: %n field(s) (%1), and the spasm onsets.</source>
+        <translation>
+            <numerusform>Varied for this patient: %n field (%1), and the spasm onsets.</numerusform>
+            <numerusform>Varied for this patient: %n fields (%1), and the spasm onsets.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Varied for this patient: %n field(s) (%1).</source>
+        <translation>
+            <numerusform>Varied for this patient: %n field (%1).</numerusform>
+            <numerusform>Varied for this patient: %n fields (%1).</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>TunePanel</name>
     <message numerus="yes">
         <source>Cancelled after %n candidate(s) · %1 runs · %2</source>

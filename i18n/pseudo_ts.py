@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the pseudo locale: a .ts whose every translation is its source text accented and
-about 40 % longer, in brackets ("Start" -> "[Ŝţàŕţ ~~]"), so a layout test shows where a longer
+about 40 % longer, in brackets ("Start" -> "[Ŝţàŕţ ~]"), so a layout test shows where a longer
 language would be cut and a screenshot shows any text that does not go through tr().
 Placeholders (%1, %L2, %n), mnemonics (&&, &F), HTML tags and entities stay as they are.
 
@@ -31,7 +31,10 @@ def pseudo(text):
     body = "".join(out)
     if not body.strip():
         return text
-    pad = "~" * max(1, round(0.4 * max(letters, len(text)) ) - 2)
+    # In words of at most five: one long run would be a word no real language has, and a label
+    # that cannot wrap it would widen its page.
+    n = max(1, round(0.4 * max(letters, len(text))) - 2)
+    pad = " ".join("~" * min(5, n - i) for i in range(0, n, 5))
     return "[" + body + " " + pad + "]"
 
 

@@ -17,8 +17,7 @@ namespace kjosim::ui {
 RehearseFieldList::RehearseFieldList(QWidget* parent) : QWidget(parent) {
   auto* into = new QVBoxLayout(this);
   into->setContentsMargins(0, 0, 0, 0);
-  auto* hint =
-      new QLabel(QString::fromUtf8("Tick what varies, each by ± % of the profile's value:"), this);
+  auto* hint = new QLabel(tr("Tick what varies, each by ± % of the profile's value:"), this);
   hint->setWordWrap(true);
   into->addWidget(hint);
   auto* scroll = new QScrollArea(this);

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QFrame>
@@ -49,10 +50,14 @@ QString fieldWords(const std::string& path) {
 /// Why a field of the choice is left out, in a few words for the plan line (the study reader's
 /// full reason is on the hover).
 QString skipGroup(const SkippedVariation& k) {
-  if (k.why.rfind("acts only when", 0) == 0) return "not used by this patient's own-torque model";
-  if (k.why.find("derives") != std::string::npos) return "worked out by the profile from others";
-  if (k.why.find(" is 0") != std::string::npos) return "zero for this patient (± % of 0 is 0)";
-  return "refused for this profile";
+  if (k.why.rfind("acts only when", 0) == 0)
+    return QCoreApplication::translate("RehearsePanel",
+                                       "not used by this patient's own-torque model");
+  if (k.why.find("derives") != std::string::npos)
+    return QCoreApplication::translate("RehearsePanel", "worked out by the profile from others");
+  if (k.why.find(" is 0") != std::string::npos)
+    return QCoreApplication::translate("RehearsePanel", "zero for this patient (± % of 0 is 0)");
+  return QCoreApplication::translate("RehearsePanel", "refused for this profile");
 }
 
 }  // namespace
@@ -62,13 +67,22 @@ QString rehearsalPlanWords(const PreparedStudy& s) {
   QStringList varied;
   for (const auto& v : s.used) varied << fieldWords(v.field);
   const int n = static_cast<int>(s.used.size());
-  QString plan = n == 0 ? QString("Varied for this patient: no field")
-                        : QString("Varied for this patient: %1 field%2 (%3)")
-                              .arg(n)
-                              .arg(n == 1 ? "" : "s")
-                              .arg(varied.join(", "));
-  if (s.spasm_seeds) plan += ", and the spasm onsets";
-  plan += ".";
+  QString plan;
+  if (n == 0) {
+    plan = s.spasm_seeds
+               ? QCoreApplication::translate(
+                     "RehearsePanel", "Varied for this patient: no field, and the spasm onsets.")
+               : QCoreApplication::translate("RehearsePanel", "Varied for this patient: no field.");
+  } else if (s.spasm_seeds) {
+    plan = QCoreApplication::translate(
+               "RehearsePanel", "Varied for this patient: %n field(s) (%1), and the spasm onsets.",
+               nullptr, n)
+               .arg(varied.join(", "));
+  } else {
+    plan = QCoreApplication::translate("RehearsePanel",
+                                       "Varied for this patient: %n field(s) (%1).", nullptr, n)
+               .arg(varied.join(", "));
+  }
   if (!s.skipped.empty()) {
     QStringList order;
     QMap<QString, QStringList> by_why;
@@ -81,15 +95,23 @@ QString rehearsalPlanWords(const PreparedStudy& s) {
     for (const QString& why : order)
       groups << QString("%1 %2 (%3)").arg(by_why[why].size()).arg(why, by_why[why].join(", "));
     const int k = static_cast<int>(s.skipped.size());
-    plan += (k + n == 1 ? QString(" Not varied: the one field of this choice, as it does not "
-                                  "apply to this patient: ")
-                        : QString(" Not varied: %1 of the %2 fields of this choice, as they do "
-                                  "not apply to this patient: ")
-                              .arg(k)
-                              .arg(k + n)) +
-            groups.join("; ") + ".";
+    if (k + n == 1) {
+      plan += QCoreApplication::translate("RehearsePanel",
+                                          " Not varied: the one field of this choice, as it does "
+                                          "not apply to this patient: %1.")
+                  .arg(groups.join("; "));
+    } else {
+      plan += QCoreApplication::translate("RehearsePanel",
+                                          " Not varied: %1 of the %2 fields of this choice, as "
+                                          "they do not apply to this patient: %3.")
+                  .arg(k)
+                  .arg(k + n)
+                  .arg(groups.join("; "));
+    }
   }
-  if (!s.spasm_seeds_skipped.empty()) plan += " The spasm onsets are not varied (hover for why).";
+  if (!s.spasm_seeds_skipped.empty())
+    plan += QCoreApplication::translate("RehearsePanel",
+                                        " The spasm onsets are not varied (hover for why).");
   return plan;
 }
 
@@ -100,37 +122,38 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   JobPage job(this);
   page_scroll_ = job.scroll();
   QWidget* page = job.page();
-  job.addTitle("Rehearse the exercise");
+  job.addTitle(tr("Rehearse the exercise"));
   job.addText(
-      "Runs this patient, exercise and controller over many likely variations of the patient "
-      "and judges every run. Variation 0 is the profile as it is.");
+      tr("Runs this patient, exercise and controller over many likely variations of the patient "
+         "and judges every run. Variation 0 is the profile as it is."));
 
   QFormLayout* form = job.addForm();
   preset_ = new QComboBox(page);
   preset_->setObjectName("rehearsePreset");
   preset_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   preset_->setMinimumContentsLength(12);
-  form->addRow("What varies", preset_);
+  form->addRow(tr("What varies"), preset_);
   members_ = new QSpinBox(page);
   members_->setObjectName("rehearseMembers");
   members_->setRange(1, static_cast<int>(kMaxStudyMembers));
   members_->setValue(200);
-  members_->setSuffix(" variations");
-  members_->setToolTip(QString("How many likely patients, the profile itself included (1 to %1)")
-                           .arg(kMaxStudyMembers));
+  members_->setSuffix(tr(" variations"));
+  members_->setToolTip(
+      tr("How many likely patients, the profile itself included (1 to %1)").arg(kMaxStudyMembers));
   seed_ = new QSpinBox(page);
   seed_->setObjectName("rehearseSeed");
   seed_->setRange(0, INT_MAX);
   seed_->setValue(1);
-  seed_->setToolTip("The same seed gives the same variations, here and in kjosim-cli study");
+  seed_->setToolTip(tr("The same seed gives the same variations, here and in kjosim-cli study"));
   auto* counts = new QHBoxLayout();
   counts->addWidget(members_, 2);
-  counts->addWidget(new QLabel("Seed", page));
+  counts->addWidget(new QLabel(tr("Seed"), page));
   counts->addWidget(seed_, 1);
-  form->addRow("How many", counts);
+  form->addRow(tr("How many"), counts);
   preset_note_ = job.addText(
-      "Identified uncertainty (the intervals of a fit to the device's recording) is offered once "
-      "this patient's profile is identified: Patient tab, Identify from a recording…",
+      tr("Identified uncertainty (the intervals of a fit to the device's recording) is offered "
+         "once "
+         "this patient's profile is identified: Patient tab, Identify from a recording…"),
       "hint");
   description_ = job.addText({}, "hint");
   fields_ = new RehearseFieldList(page);
@@ -139,7 +162,7 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   plan_->setTextFormat(Qt::PlainText);
 
   const JobPage::RunControls controls =
-      job.addRunControls("rehearse", "rehearseRun", "Run rehearsal", "%v of %m runs");
+      job.addRunControls("rehearse", "rehearseRun", tr("Run rehearsal"), tr("%v of %m runs"));
   run_ = controls.run;
   run_->setDefault(true);
   cancel_ = controls.cancel;
@@ -154,7 +177,7 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   verdict_ = box.frame;
   chip_ = box.chip;
   box.head_row->setSpacing(10);
-  box.headline->setText("Rehearsal verdict");
+  box.headline->setText(tr("Rehearsal verdict"));
   verdict_words_ = box.words;
   QFont big = verdict_words_->font();
   big.setBold(true);
@@ -163,16 +186,16 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   verdict_context_ = new QLabel(verdict_);
   verdict_context_->setWordWrap(true);
   box.layout->addWidget(verdict_context_);
-  worst_ = new QPushButton("Open worst case", page);
+  worst_ = new QPushButton(tr("Open worst case"), page);
   worst_->setObjectName("rehearseWorst");
   worst_->setToolTip(
-      "Loads the worst variation into the Patient, Exercise and Controller tabs as a normal "
-      "run: press Start to watch it. Edit > Undo returns to the studied patient.");
-  replay_ = new QPushButton("Replay in the leg view", page);
+      tr("Loads the worst variation into the Patient, Exercise and Controller tabs as a normal "
+         "run: press Start to watch it. Edit > Undo returns to the studied patient."));
+  replay_ = new QPushButton(tr("Replay in the leg view"), page);
   replay_->setObjectName("rehearseReplayWorst");
   replay_->setToolTip(
-      "Plays the worst variation back in the Leg tab, with its own patient, without changing "
-      "the setup tabs");
+      tr("Plays the worst variation back in the Leg tab, with its own patient, without changing "
+         "the setup tabs"));
   worst_values_ = job.addActionRow({worst_, replay_});
   stale_note_ = job.addStaleNote("rehearseStale");
 
@@ -205,8 +228,8 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   syncPresetList();
   presetChosen();
   showIdleVerdict(
-      "No rehearsal yet: choose what varies and press Run rehearsal. The verdict for the whole "
-      "population appears here.");
+      tr("No rehearsal yet: choose what varies and press Run rehearsal. The verdict for the whole "
+         "population appears here."));
 }
 
 RehearsePanel::~RehearsePanel() = default;  // the runner (a child) cancels and joins
@@ -312,38 +335,37 @@ void RehearsePanel::refreshPlan() {
   QString plan;
   QString skipped_tip;
   if (!model_->valid()) {
-    refusal = "Cannot rehearse: " + problemInWords(model_->problems().front());
+    refusal = tr("Cannot rehearse: %1").arg(problemInWords(model_->problems().front()));
   } else {
     const PreparedStudy s = prepared();
     // One short line (the preset's description says what and why); the list on hover.
     QStringList varied;
     for (const auto& v : s.used)
       varied << fieldWords(v.field) +
-                    (v.range
-                         ? QString(" %1 to %2").arg(number((*v.range)[0]), number((*v.range)[1]))
-                         : QString::fromUtf8(" ±") + number(v.percent) + " %");
-    if (s.spasm_seeds) varied << "the spasm onsets (random onsets per variation)";
+                    (v.range ? tr(" %1 to %2").arg(number((*v.range)[0]), number((*v.range)[1]))
+                             : QString::fromUtf8(" ±") + number(v.percent) + " %");
+    if (s.spasm_seeds) varied << tr("the spasm onsets (random onsets per variation)");
     QStringList skipped;
     for (const auto& k : s.skipped)
       skipped << fieldWords(k.variation.field) + ": " +
-                     prettyMessage(qs(k.why)).replace(qs(k.variation.field), "it");
+                     prettyMessage(qs(k.why)).replace(qs(k.variation.field), tr("it", "the field"));
     if (!s.spasm_seeds_skipped.empty())
-      skipped << "Spasm onsets: " + prettyMessage(qs(s.spasm_seeds_skipped));
-    plan = rehearsalPlanWords(s) + " Hover for each one's ± % and reason.";
-    skipped_tip = "Varied:\n" + (varied.isEmpty() ? QString("nothing") : varied.join("\n"));
+      skipped << tr("Spasm onsets: %1").arg(prettyMessage(qs(s.spasm_seeds_skipped)));
+    plan = rehearsalPlanWords(s) + tr(" Hover for each one's ± % and reason.");
+    skipped_tip = tr("Varied:\n%1").arg(varied.isEmpty() ? tr("nothing") : varied.join("\n"));
     if (!skipped.isEmpty())
-      skipped_tip += "\n\nNot varied for this profile:\n" + skipped.join("\n");
+      skipped_tip += tr("\n\nNot varied for this profile:\n%1").arg(skipped.join("\n"));
     if (!s.problems.empty()) {
       const Problem& p = s.problems.front();
       std::string where = p.where;
       if (where.rfind("base.", 0) == 0) where = where.substr(5);
-      refusal = "Cannot rehearse: " + problemInWords(qs(where + ": " + p.what));
+      refusal = tr("Cannot rehearse: %1").arg(problemInWords(qs(where + ": " + p.what)));
     } else if (s.used.empty() && !s.spasm_seeds) {
-      refusal = "Cannot rehearse: nothing varies. Tick at least one field.";
+      refusal = tr("Cannot rehearse: nothing varies. Tick at least one field.");
     } else if (main_run_active_) {
       refusal =
-          "The run in progress must end first (Stop, or let it finish): a rehearsal uses "
-          "every core.";
+          tr("The run in progress must end first (Stop, or let it finish): a rehearsal uses "
+             "every core.");
     }
   }
   plan_->setText(plan);
@@ -357,7 +379,7 @@ void RehearsePanel::refreshPlan() {
 void RehearsePanel::updateButtons() {
   const bool busy = runner_->busy();
   run_->setEnabled(!busy && plan_ok_);
-  run_->setToolTip(plan_ok_ ? QString("Runs every variation on every core") : refusal_->text());
+  run_->setToolTip(plan_ok_ ? tr("Runs every variation on every core") : refusal_->text());
   cancel_->setEnabled(busy);
   preset_->setEnabled(!busy);
   members_->setEnabled(!busy);
@@ -383,9 +405,9 @@ void RehearsePanel::startStudy() {
   progress_->setRange(0, static_cast<int>(std::min<long long>(s.study->runs(), INT_MAX)));
   progress_->setValue(0);
   progress_->setTextVisible(true);
-  progress_text_->setText("Starting…");
+  progress_text_->setText(tr("Starting…"));
   runner_->start(*s.study, 0);  // every core
-  showIdleVerdict(QString("Running %1 variations…").arg(s.study->runs()));
+  showIdleVerdict(tr("Running %1 variations…").arg(s.study->runs()));
   updateButtons();
 }
 
@@ -394,11 +416,11 @@ void RehearsePanel::onProgress(long long done, long long total) {
   progress_->setValue(static_cast<int>(std::min<long long>(done, INT_MAX)));
   const double left = runner_->remaining_s();
   progress_text_->setText(
-      QString("%1 of %2 runs · %3 elapsed%4")
+      tr("%1 of %2 runs · %3 elapsed%4")
           .arg(done)
           .arg(total)
           .arg(durationWords(runner_->elapsed_s()))
-          .arg(left >= 0 ? QString(" · about %1 left").arg(durationWords(left)) : QString()));
+          .arg(left >= 0 ? tr(" · about %1 left").arg(durationWords(left)) : QString()));
 }
 
 void RehearsePanel::onFinished(std::shared_ptr<const FinishedStudy> study) {
@@ -406,16 +428,16 @@ void RehearsePanel::onFinished(std::shared_ptr<const FinishedStudy> study) {
   const FinishedStudy& f = *shown_;
   progress_->setValue(static_cast<int>(std::min<long long>(f.result.runs_done, INT_MAX)));
   if (f.result.cancelled) {
-    progress_text_->setText(QString("Cancelled after %1 of %2 runs (%3).")
+    progress_text_->setText(tr("Cancelled after %1 of %2 runs (%3).")
                                 .arg(f.result.runs_done)
                                 .arg(f.study.runs())
                                 .arg(durationWords(f.wall_s)));
-    showIdleVerdict(QString("Cancelled after %1 of %2 runs: no verdict (a rehearsal judges the "
-                            "whole population).")
+    showIdleVerdict(tr("Cancelled after %1 of %2 runs: no verdict (a rehearsal judges the "
+                       "whole population).")
                         .arg(f.result.runs_done)
                         .arg(f.study.runs()));
   } else {
-    progress_text_->setText(QString("%1 runs in %2 on %3 cores.")
+    progress_text_->setText(tr("%1 runs in %2 on %3 cores.")
                                 .arg(f.result.runs_done)
                                 .arg(durationWords(f.wall_s))
                                 .arg(f.jobs));
@@ -453,14 +475,14 @@ void RehearsePanel::showStudyVerdict() {
   chip_->setText(verdictChipText(level));
   verdict_words_->setText(qs(studyVerdictWords(f.study, f.samples, f.result.results)));
   const double run_s = f.study.base.run.duration_s;
-  const QString context = QString("%1 variations of %2 · runs of %3 s · seed %4")
+  const QString context = tr("%1 variations of %2 · runs of %3 s · seed %4")
                               .arg(f.study.members)
                               .arg(qs(f.study.base.profile.name))
                               .arg(number(run_s))
                               .arg(f.study.seed);
   const long long w = worstRun(f.result.results);
   worst_values_->setText(w >= 0 && !f.study.variations.empty()
-                             ? QString("Member %1: ").arg(w % f.study.members) +
+                             ? tr("Member %1: ").arg(w % f.study.members) +
                                    memberValuesText(f.study, f.samples, w % f.study.members)
                              : QString());
   verdict_context_->setText(context);
@@ -479,13 +501,13 @@ void RehearsePanel::updateStale() {
     stale_note_->hide();
   } else if (!worst_json_.empty() && now == worst_json_) {
     stale_note_->setText(
-        "The setup tabs show the worst case; this result is for the patient studied. Edit > "
-        "Undo returns to it.");
+        tr("The setup tabs show the worst case; this result is for the patient studied. Edit > "
+           "Undo returns to it."));
     stale_note_->show();
   } else {
     stale_note_->setText(
-        "Stale: the patient, exercise or controller changed after this rehearsal. Run it again "
-        "for a verdict on the setup as it is now.");
+        tr("Stale: the patient, exercise or controller changed after this rehearsal. Run it again "
+           "for a verdict on the setup as it is now."));
     stale_note_->show();
   }
 }
@@ -509,17 +531,16 @@ std::optional<RehearsePanel::WorstCase> RehearsePanel::worstCase() const {
       sc = rounded;
     }
   }
-  QString name = QString("Worst case %1 · ").arg(w) + qs(f.study.base.profile.name);
+  QString name = tr("Worst case %1 · %2").arg(w).arg(qs(f.study.base.profile.name));
   sc.profile.name = name.left(80).toStdString();  // the profile's name rule: 80 characters
   const QString origin =
-      QString(
-          "Worst case of the rehearsal (variation %1 of %2%3; to 4 significant digits). Edit > "
-          "Undo returns to the studied patient.")
+      tr("Worst case of the rehearsal (variation %1 of %2%3; to 4 significant digits). Edit > "
+         "Undo returns to the studied patient.")
           .arg(m)
           .arg(f.study.members)
           .arg(f.study.variations.empty() ? QString()
                                           : ": " + memberValuesText(f.study, f.samples, m));
-  return WorstCase{sc, origin, QString("Worst case %1 of the rehearsal").arg(w)};
+  return WorstCase{sc, origin, tr("Worst case %1 of the rehearsal").arg(w)};
 }
 
 void RehearsePanel::openWorstCase() {
@@ -533,7 +554,7 @@ void RehearsePanel::openWorstCase() {
 RehearsePanel* addRehearseTab(QTabWidget* tabs, ScenarioModel* model, ScenarioViews* views,
                               RunController* run) {
   auto* panel = new RehearsePanel(model, tabs);
-  tabs->addTab(panel, "Rehearse");
+  tabs->addTab(panel, RehearsePanel::tr("Rehearse"));
   auto* view = new StudyResultsView(panel);
   panel->setResultsView(view);
   // Direct connections (no metatype for queued ones): both live on the UI thread.
@@ -548,7 +569,7 @@ RehearsePanel* addRehearseTab(QTabWidget* tabs, ScenarioModel* model, ScenarioVi
                    [panel, run] { panel->setMainRunActive(run->active()); });
   QObject::connect(panel, &RehearsePanel::openScenarioRequested, views,
                    [tabs, views](const Scenario& sc, const QString& origin) {
-                     views->show(sc, origin, "Open worst case");
+                     views->show(sc, origin, RehearsePanel::tr("Open worst case"));
                      tabs->setCurrentIndex(0);  // the Patient tab: the variant's values
                    });
   return panel;

@@ -25,7 +25,7 @@ QString utf8(const char* s) {
 
 StudyFanChart::StudyFanChart(Signal signal, QWidget* parent) : QWidget(parent), signal_(signal) {
   const bool error = signal == Signal::Error;
-  chart_ = new LiveChart(error ? utf8("Tracking error  e = θd − θ") : utf8("Motor current i"),
+  chart_ = new LiveChart(error ? tr("Tracking error  e = θd − θ") : tr("Motor current i"),
                          error ? utf8("e [°]") : QString("i [A]"), this);
   chart_->setMinimumHeight(kMinChartHeight_px);
   QChart* c = chart_->chart();
@@ -33,7 +33,7 @@ StudyFanChart::StudyFanChart(Signal signal, QWidget* parent) : QWidget(parent), 
   band_lower_ = new QLineSeries(this);
   band_upper_ = new QLineSeries(this);
   band_ = new QAreaSeries(band_upper_, band_lower_);
-  band_->setName(utf8("5–95 % of runs"));
+  band_->setName(tr("5–95 % of runs"));
   QColor fill = palette::kSkyBlue;
   fill.setAlpha(110);
   band_->setBrush(fill);
@@ -44,10 +44,10 @@ StudyFanChart::StudyFanChart(Signal signal, QWidget* parent) : QWidget(parent), 
   band_->attachAxis(chart_->xAxis());
   band_->attachAxis(chart_->yAxis());
   band_->setProperty("inLegend", true);
-  median_trace_ = chart_->addTrace("median", palette::kBlue, Qt::SolidLine, 2.0);
+  median_trace_ = chart_->addTrace(tr("median"), palette::kBlue, Qt::SolidLine, 2.0);
   // Under the median (layer 0) and a little transparent: a chattering nominal current is a
   // dense block of min/max strokes that would otherwise hide the band and the median.
-  nominal_trace_ = chart_->addTrace(utf8("nominal run (member 0)"), QColor(0, 0, 0, 170),
+  nominal_trace_ = chart_->addTrace(tr("nominal run (member 0)"), QColor(0, 0, 0, 170),
                                     Qt::DashLine, 1.0, true, 0);
   if (!error) {
     plus_limit_ = chart_->addHorizontalLine(8.0, utf8("±i_max = 8 A"), palette::kVermillion, true);

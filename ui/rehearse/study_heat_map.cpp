@@ -83,7 +83,7 @@ class HeatMapCanvas final : public QWidget {
     const QFontMetrics fm(font());
     if (owner_->columns() == 0) {
       p.setPen(palette::kGrey);
-      p.drawText(rect(), Qt::AlignCenter, "No grid in this study");
+      p.drawText(rect(), Qt::AlignCenter, StudyHeatMap::tr("No grid in this study"));
       return;
     }
     const QRect area = cellArea();
@@ -123,7 +123,7 @@ class HeatMapCanvas final : public QWidget {
     const int ly = area.bottom() + 2 * fm.height() + 12;
     const QRect bar(area.left(), ly + fm.height() + 2, std::min(area.width(), 240), 10);
     p.drawText(QRect(area.left(), ly, width() - area.left(), fm.height()),
-               Qt::AlignLeft | Qt::AlignVCenter, "Pass rate (share of OK runs at the point)");
+               Qt::AlignLeft | Qt::AlignVCenter, StudyHeatMap::tr("Pass rate (share of OK runs at the point)"));
     QLinearGradient g(bar.topLeft(), bar.topRight());
     for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) g.setColorAt(s, passRateColour(s));
     p.fillRect(bar, g);
@@ -164,10 +164,10 @@ class HeatMapCanvas final : public QWidget {
 StudyHeatMap::StudyHeatMap(QWidget* parent) : QWidget(parent) {
   column_box_ = new QComboBox(this);
   column_box_->setObjectName("heatMapColumns");
-  column_box_->setToolTip("The grid setting across (columns)");
+  column_box_->setToolTip(tr("The grid setting across (columns)"));
   row_box_ = new QComboBox(this);
   row_box_->setObjectName("heatMapRows");
-  row_box_->setToolTip("The grid setting down (rows)");
+  row_box_->setToolTip(tr("The grid setting down (rows)"));
   for (QComboBox* box : {column_box_, row_box_}) {
     box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     box->setMinimumContentsLength(24);
@@ -175,8 +175,8 @@ StudyHeatMap::StudyHeatMap(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout();
   form->setContentsMargins(4, 0, 4, 0);
   form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);  // not 1500 px wide
-  form->addRow("Across", column_box_);
-  form->addRow("Down", row_box_);
+  form->addRow(tr("Across"), column_box_);
+  form->addRow(tr("Down"), row_box_);
   fixed_layout_ = new QGridLayout();
   fixed_layout_->setContentsMargins(4, 0, 4, 0);
   canvas_ = new HeatMapCanvas(this);
@@ -338,7 +338,7 @@ void StudyHeatMap::rebuildFixedBoxes() {
   int row = 0;
   for (int a = 0; a < static_cast<int>(axes_.size()); ++a) {
     if (a == columnAxis() || a == rowAxis()) continue;
-    auto* label = new QLabel(QString("%1 at").arg(fieldLabel(
+    auto* label = new QLabel(tr("%1 at").arg(fieldLabel(
                                  QString::fromStdString(axes_[static_cast<std::size_t>(a)].name))),
                              this);
     auto* box = new QComboBox(this);

@@ -76,12 +76,12 @@ double studyMetricDisplayValue(std::size_t metric, double value) {
 StudyPercentileTable::StudyPercentileTable(QWidget* parent) : QTableWidget(parent) {
   setObjectName("studyPercentiles");
   setColumnCount(5);
-  setHorizontalHeaderLabels({"", "p5", "median", "p95", "max"});
+  setHorizontalHeaderLabels({"", tr("p5"), tr("median"), tr("p95"), tr("max")});
   const QStringList tips = {
-      "", "5th percentile over the runs (nearest rank): 95 % of the runs are at or above it",
-      "50th percentile (nearest rank): half of the runs are at or below it",
-      "95th percentile (nearest rank): 95 % of the runs are at or below it",
-      "The largest value of any run"};
+      "", tr("5th percentile over the runs (nearest rank): 95 % of the runs are at or above it"),
+      tr("50th percentile (nearest rank): half of the runs are at or below it"),
+      tr("95th percentile (nearest rank): 95 % of the runs are at or below it"),
+      tr("The largest value of any run")};
   for (int c = 1; c < 5; ++c) horizontalHeaderItem(c)->setToolTip(tips[c]);
   setRowCount(static_cast<int>(studyMetricRows().size()));
   verticalHeader()->hide();
@@ -117,8 +117,8 @@ void StudyPercentileTable::setLabels(
       const std::size_t n = counts ? (*counts)[rows[r].metric] : 0;
       QString tip = m.help;
       if (counts && n > 0 && n != static_cast<std::size_t>(runs))
-        text += QString(" (%1 of %2 runs)").arg(n).arg(runs);
-      if (counts && n == 0) tip += QString("\nNo run of the study has a value.");
+        text += tr(" (%1 of %2 runs)").arg(n).arg(runs);
+      if (counts && n == 0) tip += tr("\nNo run of the study has a value.");
       auto* item = new QTableWidgetItem(text);
       item->setToolTip(tip);
       item->setData(kValueRole, static_cast<double>(n));

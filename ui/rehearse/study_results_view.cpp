@@ -59,29 +59,29 @@ StudyResultsView::StudyResultsView(QWidget* parent) : QWidget(parent) {
   title_ = new QLabel(this);
   title_->setObjectName("studyResultsTitle");
   title_->setWordWrap(true);
-  stale_note_ = new QLabel(
-      QString::fromUtf8("⚠ These results are from an earlier setup: the patient, exercise or "
-                        "controller has changed since. Run the rehearsal again to update them."),
-      this);
+  stale_note_ =
+      new QLabel(tr("⚠ These results are from an earlier setup: the patient, exercise or "
+                    "controller has changed since. Run the rehearsal again to update them."),
+                 this);
   stale_note_->setObjectName("studyStaleNote");
   stale_note_->setWordWrap(true);
   stale_note_->setStyleSheet(
       "QLabel#studyStaleNote { background: #fdf0d5; border: 1px solid #e69f00; padding: 3px; }");
   stale_note_->hide();
-  grid_label_ = new QLabel("Grid point", this);
+  grid_label_ = new QLabel(tr("Grid point"), this);
   grid_box_ = new QComboBox(this);
   grid_box_->setObjectName("studyGridPoint");
   grid_box_->setToolTip(
-      "The controller settings whose runs the charts and the scatter show\n"
-      "(a click on a cell of the pass-rate map chooses it too)");
+      tr("The controller settings whose runs the charts and the scatter show\n"
+         "(a click on a cell of the pass-rate map chooses it too)"));
   grid_box_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   grid_box_->setMinimumContentsLength(14);
   grid_label_->setBuddy(grid_box_);
-  window_button_ = new QPushButton("Open in a window", this);
+  window_button_ = new QPushButton(tr("Open in a window"), this);
   window_button_->setObjectName("studyOpenWindow");
   window_button_->setToolTip(
-      "Show these results in a separate, larger window\n"
-      "(it stays open beside the main window)");
+      tr("Show these results in a separate, larger window\n"
+         "(it stays open beside the main window)"));
 
   pages_ = new QTabWidget(this);
   pages_->setObjectName("studyResultPages");
@@ -98,14 +98,14 @@ StudyResultsView::StudyResultsView(QWidget* parent) : QWidget(parent) {
   fan_layout->addWidget(fan_note_);
   fan_layout->addWidget(error_chart_, 1);
   fan_layout->addWidget(current_chart_, 1);
-  pages_->addTab(fans, "Charts");
+  pages_->addTab(fans, tr("Charts"));
   table_ = new StudyPercentileTable(pages_);
-  pages_->addTab(table_, "Percentiles");
+  pages_->addTab(table_, tr("Percentiles"));
   scatter_ = new StudyScatter(pages_);
-  pages_->addTab(scatter_, "Scatter");
+  pages_->addTab(scatter_, tr("Scatter"));
   heat_map_ = new StudyHeatMap(pages_);
   map_page_ = heat_map_;
-  pages_->addTab(heat_map_, "Pass rate");
+  pages_->addTab(heat_map_, tr("Pass rate"));
 
   auto* bar = new QHBoxLayout();
   bar->setSpacing(6);
@@ -145,8 +145,8 @@ void StudyResultsView::clear() {
   data_.reset();
   grid_point_ = 0;
   title_->setText(
-      "<b>Study results</b><br>No study results yet: run a rehearsal to see the "
-      "spread over the population here.");
+      tr("<b>Study results</b><br>No study results yet: run a rehearsal to see the "
+         "spread over the population here."));
   grid_box_->clear();
   grid_label_->hide();
   grid_box_->hide();
@@ -167,7 +167,7 @@ void StudyResultsView::showMapPage(bool shown) {
   // Rehearse tab) selects hidden tabs too, and drew the empty map over the Charts page.
   const int index = pages_->indexOf(map_page_);
   if (shown && index < 0) {
-    pages_->addTab(map_page_, "Pass rate");
+    pages_->addTab(map_page_, tr("Pass rate"));
   } else if (!shown && index >= 0) {
     pages_->removeTab(index);
   }
@@ -201,14 +201,13 @@ void StudyResultsView::showData(std::shared_ptr<const Data> data) {
     ++ran;
     ok += r.level == VerdictLevel::Ok ? 1 : 0;
   }
-  QString shape = st.grid.empty() ? QString("%1 runs").arg(ran)
-                                  : QString::fromUtf8("%1 runs: %2 members × %3 grid points")
+  QString shape = st.grid.empty() ? tr("%1 runs").arg(ran)
+                                  : tr("%1 runs: %2 members × %3 grid points")
                                         .arg(ran)
                                         .arg(st.members)
                                         .arg(st.gridPoints());
-  if (data_->result.cancelled)
-    shape += QString(" (cancelled: %1 of %2 made)").arg(ran).arg(st.runs());
-  title_->setText(QString("<b>Study results</b> · %1<br>%2 · OK in %3 of %4")
+  if (data_->result.cancelled) shape += tr(" (cancelled: %1 of %2 made)").arg(ran).arg(st.runs());
+  title_->setText(tr("<b>Study results</b> · %1<br>%2 · OK in %3 of %4")
                       .arg(QString::fromStdString(st.name).toHtmlEscaped(), shape)
                       .arg(ok)
                       .arg(ran));
@@ -222,8 +221,7 @@ void StudyResultsView::showData(std::shared_ptr<const Data> data) {
     QStringList settings;
     for (const std::string& s : gridSettings(st, g)) settings << QString::fromStdString(s);
     const GridPassCount& c = data_->passes[static_cast<std::size_t>(g)];
-    grid_box_->addItem(
-        QString::fromUtf8("%1 · OK %2/%3").arg(settings.join(", ")).arg(c.ok).arg(c.runs));
+    grid_box_->addItem(tr("%1 · OK %2/%3").arg(settings.join(", ")).arg(c.ok).arg(c.runs));
   }
   fitComboPopup(grid_box_);
   showMapPage(grid);
@@ -255,19 +253,19 @@ void StudyResultsView::showGridPoint() {
   current_chart_->showEnvelope(st, data_->result.envelope, grid_point_, i_max_A, startup_s);
   const GridPassCount& c = data_->passes[static_cast<std::size_t>(grid_point_)];
   const double bin_s = static_cast<double>(st.stepsPerBin()) * st.base.run.dt_s;
-  fan_note_->setText(QString::fromUtf8("Band 5–95 %, line median of %1 runs%2; dashed: nominal run")
+  fan_note_->setText(tr("Band 5–95 %, line median of %1 runs%2; dashed: nominal run")
                          .arg(c.runs)
-                         .arg(st.grid.empty() ? QString() : QString(" here")));
+                         .arg(st.grid.empty() ? QString() : tr(" here")));
   fan_note_->setToolTip(
-      QString::fromUtf8("Per %1 s bin, each run contributes its peak in the bin (signed), so a "
-                        "short current spike is not averaged away;\nthe band holds the middle "
-                        "90 % of the runs%2, the line is their median.\nThe dashed line is the "
-                        "nominal run (member 0: %3).\nThe error scale is fitted from %4 s on (the "
-                        "start-up, which the verdict also leaves out, is clipped).")
+      tr("Per %L1 s bin, each run contributes its peak in the bin (signed), so a "
+         "short current spike is not averaged away;\nthe band holds the middle "
+         "90 % of the runs%2, the line is their median.\nThe dashed line is the "
+         "nominal run (member 0: %3).\nThe error scale is fitted from %L4 s on (the "
+         "start-up, which the verdict also leaves out, is clipped).")
           .arg(bin_s, 0, 'g', 3)
-          .arg(st.grid.empty() ? QString() : QString(" at this grid point"))
-          .arg(st.grid.empty() ? QString("the base scenario, unchanged")
-                               : QString("the base scenario with these settings"))
+          .arg(st.grid.empty() ? QString() : tr(" at this grid point"))
+          .arg(st.grid.empty() ? tr("the base scenario, unchanged")
+                               : tr("the base scenario with these settings"))
           .arg(startup_s, 0, 'g', 3));
   scatter_->showResults(st, data_->samples, data_->result.results, grid_point_);
   startNominal();
@@ -310,7 +308,7 @@ void StudyResultsView::openWindow() {
     window_->resize(size_px);
   }
   window_->setWindowTitle(
-      QString("Study results: %1 — KJO Sim").arg(QString::fromStdString(data_->study.name)));
+      tr("Study results: %1 — KJO Sim").arg(QString::fromStdString(data_->study.name)));
   window_view_->showData(data_);
   window_view_->setGridPoint(grid_point_);
   window_view_->setStale(stale_);

@@ -168,10 +168,10 @@ double scatterLimit(const Study& st, std::size_t k) {
 StudyScatter::StudyScatter(QWidget* parent) : QWidget(parent) {
   variation_box_ = new QComboBox(this);
   variation_box_->setObjectName("scatterVariation");
-  variation_box_->setToolTip("The varied value on the horizontal axis");
+  variation_box_->setToolTip(tr("The varied value on the horizontal axis"));
   metric_box_ = new QComboBox(this);
   metric_box_->setObjectName("scatterMetric");
-  metric_box_->setToolTip("The metric on the vertical axis");
+  metric_box_->setToolTip(tr("The metric on the vertical axis"));
   for (const StudyMetricRow& m : studyMetricRows())
     metric_box_->addItem(studyMetricLabel(m.metric), static_cast<qulonglong>(m.metric));
   fitComboPopup(metric_box_);
@@ -182,9 +182,9 @@ StudyScatter::StudyScatter(QWidget* parent) : QWidget(parent) {
   note_ = new QLabel(this);
   note_->setWordWrap(true);
   note_->setObjectName("scatterNote");
-  chart_ = new LiveChart(QString("Runs by their verdict"), QString(), this);
+  chart_ = new LiveChart(tr("Runs by their verdict"), QString(), this);
   const QColor colours[3] = {palette::kBlue, palette::kOrange, palette::kVermillion};
-  const char* names[3] = {"OK", "caution", "not OK"};
+  const QString names[3] = {tr("OK"), tr("caution"), tr("not OK")};
   for (int l = 0; l < 3; ++l) {
     auto* s = new QScatterSeries(this);
     s->setName(names[l]);
@@ -206,13 +206,13 @@ StudyScatter::StudyScatter(QWidget* parent) : QWidget(parent) {
     });
     dots_[l] = s;
   }
-  limit_line_ = chart_->addHorizontalLine(0.0, "limit", palette::kVermillion, true);
+  limit_line_ = chart_->addHorizontalLine(0.0, tr("limit"), palette::kVermillion, true);
   legend_ = new ChartLegend(chart_->chart(), this);
   auto* form = new QFormLayout();
   form->setContentsMargins(4, 0, 4, 0);
   form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);  // not 1500 px wide
-  form->addRow("Varied value", variation_box_);
-  form->addRow("Metric", metric_box_);
+  form->addRow(tr("Varied value"), variation_box_);
+  form->addRow(tr("Metric"), metric_box_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
@@ -261,7 +261,8 @@ void StudyScatter::showResults(const Study& study, const StudySamples& samples,
       std::max(0, metric_box_->findData(static_cast<qulonglong>(choice.metric))));
   filling_ = false;
   redraw();
-  if (choice.variation < 0) note_->setText("This study varies no profile value: nothing to plot.");
+  if (choice.variation < 0)
+    note_->setText(tr("This study varies no profile value: nothing to plot."));
   if (choice.variation >= 0) {
     long long ok = 0, ran = 0;
     for (const MemberResult& r : results) {
@@ -274,9 +275,8 @@ void StudyScatter::showResults(const Study& study, const StudySamples& samples,
         QString::fromStdString(study.variations[static_cast<std::size_t>(choice.variation)].field));
     QString why;
     if (choice.by_failure) {
-      why = QString(
-                "Shown first: %1, the check the runs fail most often here (the first "
-                "reason of %2 of the %3 runs that are not fully OK, out of %4).")
+      why = tr("Shown first: %1, the check the runs fail most often here (the first "
+               "reason of %2 of the %3 runs that are not fully OK, out of %4).")
                 .arg(checkWords(choice.metric))
                 .arg(choice.failing)
                 .arg(ran - ok)
@@ -284,29 +284,27 @@ void StudyScatter::showResults(const Study& study, const StudySamples& samples,
       const std::string_view n = kStudyMetricNames[choice.metric];
       if (n == "chattering_index_A_per_s" || n == "peak_current_A" || n == "saturation_time_s")
         why +=
-            " The dots are over the whole run, start-up included; the verdict compares the "
-            "line with the values after the start-up (and chattering per second too), so a "
-            "dot below the line may still be a caution.";
+            tr(" The dots are over the whole run, start-up included; the verdict compares the "
+               "line with the values after the start-up (and chattering per second too), so a "
+               "dot below the line may still be a caution.");
       if (n == "max_error_after_reach_rad")
         why +=
-            " The dots are from the reaching time on; the verdict judges from the end of "
-            "the start-up.";
+            tr(" The dots are from the reaching time on; the verdict judges from the end of "
+               "the start-up.");
     } else if (choice.separating) {
-      why = QString(
-                "Shown first: %1, the metric that best tells the runs that are not OK from "
-                "the OK ones.")
+      why = tr("Shown first: %1, the metric that best tells the runs that are not OK from "
+               "the OK ones.")
                 .arg(metric);
       if (choice.flat_metric != std::string::npos)
-        why += QString(
-                   " (The check failed most often, %1, has the same whole-run value in "
-                   "every run: nothing to plot.)")
+        why += tr(" (The check failed most often, %1, has the same whole-run value in "
+                  "every run: nothing to plot.)")
                    .arg(checkWords(choice.flat_metric));
     } else {
-      why = ok == ran ? QString("Every run here is fully OK: shown first, the RMS error.")
-                      : QString("Shown first: the RMS error (no measured check failed).");
+      why = ok == ran ? tr("Every run here is fully OK: shown first, the RMS error.")
+                      : tr("Shown first: the RMS error (no measured check failed).");
     }
-    note_->setText(why + QString::fromUtf8(" Across: %1, the varied value most closely related "
-                                           "to it (rank correlation ρ = %2).")
+    note_->setText(why + tr(" Across: %1, the varied value most closely related "
+                            "to it (rank correlation ρ = %L2).")
                              .arg(variation)
                              .arg(choice.correlation, 0, 'f', 2));
   }
@@ -357,7 +355,7 @@ void StudyScatter::redraw() {
     y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
   }
   int counts[3];
-  const char* names[3] = {"OK", "caution", "not OK"};
+  const QString names[3] = {tr("OK"), tr("caution"), tr("not OK")};
   for (int l = 0; l < 3; ++l) {
     dots_[l]->replace(pts[l]);
     counts[l] = static_cast<int>(pts[l].size());
@@ -366,7 +364,7 @@ void StudyScatter::redraw() {
   }
   // Axis titles with units: percent of nominal or the field's unit; the metric's display unit.
   const FieldRef ref = findProfileField(study_->base.profile, var.field);
-  const QString unit = var.relative ? QString("% of nominal") : prettyUnit(ref.spec.unit);
+  const QString unit = var.relative ? tr("% of nominal") : prettyUnit(ref.spec.unit);
   chart_->xAxis()->setTitleText(fieldLabel(QString::fromStdString(var.field)) +
                                 (unit.isEmpty() ? QString() : " [" + unit + "]"));
   const QString y_unit = studyMetricUnit(k);
@@ -377,7 +375,7 @@ void StudyScatter::redraw() {
   chart_->setSeriesVisible(limit_line_, std::isfinite(limit));
   if (std::isfinite(limit)) {
     chart_->setHorizontalLine(limit_line_, limit);
-    limit_line_->setName(QString("limit %1%2")
+    limit_line_->setName(tr("limit %L1%2")
                              .arg(limit, 0, 'g', 4)
                              .arg(y_unit.isEmpty()
                                       ? QString()
