@@ -20,6 +20,8 @@
 #include "ui/run/charts_panel.h"
 #include "ui/run/run_controls_text.h"
 #include "ui/widgets/language.h"
+#include "ui/window/guide_dialog.h"
+#include "ui/window/view_mode.h"
 
 static void initKjosimResources() {
   Q_INIT_RESOURCE(kjosim);  // outside any namespace, as Qt's macro requires
@@ -74,6 +76,11 @@ void addLanguageMenu(QMenu* view, QMainWindow* w) {
 void addViewAndHelpMenus(const WindowParts& p) {
   QMainWindow* w = p.window;
   QMenu* view = w->menuBar()->addMenu(Chrome::tr("&View"));
+  ViewModeSwitch* views = p.views;
+  if (views) {
+    views->addActions(view);
+    view->addSeparator();
+  }
   ChartsPanel* charts = p.charts;
   view->addAction(Chrome::tr("Follow live"), QKeySequence(Qt::Key_F), w,
                   [charts] { charts->setView(ChartsPanel::View::Follow); });
@@ -83,11 +90,16 @@ void addViewAndHelpMenus(const WindowParts& p) {
   QTabWidget* tabs = p.tabs;
   for (int i = 0; i < tabs->count(); ++i) {
     view->addAction(tabs->tabText(i).trimmed(), QKeySequence(Qt::ALT | (Qt::Key_1 + i)), w,
-                    [tabs, i] { tabs->setCurrentIndex(i); });
+                    [tabs, views, i] {
+                      if (views) views->revealTab(i);
+                      tabs->setCurrentIndex(i);
+                    });
   }
   view->addSeparator();
   addLanguageMenu(view, w);
   QMenu* help = w->menuBar()->addMenu(Chrome::tr("&Help"));
+  addGuideActions(help, w);
+  help->addSeparator();
   help->addAction(Chrome::tr("Keyboard shortcuts"), w, [w] {
     QMessageBox::information(w, Chrome::tr("Keyboard shortcuts"), shortcutHelpText());
   });
