@@ -2773,6 +2773,73 @@ Die Fehlerskala ist ab %L4 s angepasst (die Anlaufphase, die auch die Bewertung 
     </message>
 </context>
 <context>
+    <name>kjosim::AccessibleNames</name>
+    <message>
+        <source>Push torque</source>
+        <translation>Stoßmoment</translation>
+    </message>
+    <message>
+        <source>The torque of Patient resists and Patient helps, in newton metres</source>
+        <translation>Das Moment von Patient widersteht und Patient hilft, in Newtonmetern</translation>
+    </message>
+    <message>
+        <source>Run to replay</source>
+        <translation>Wiederzugebender Lauf</translation>
+    </message>
+    <message>
+        <source>This run, a comparison or an opened recording, shown in the leg view</source>
+        <translation>Dieser Lauf, ein Vergleich oder eine geöffnete Aufzeichnung, gezeigt in der Beinansicht</translation>
+    </message>
+    <message>
+        <source>Replay time</source>
+        <translation>Wiedergabezeit</translation>
+    </message>
+    <message>
+        <source>The time of the run the leg view and the charts&apos; cursor show; arrow keys step, Page Up and Page Down jump</source>
+        <translation>Die Zeit des Laufs, die die Beinansicht und der Cursor der Diagramme zeigen; Pfeiltasten gehen einen Schritt, Bild auf und Bild ab springen</translation>
+    </message>
+    <message>
+        <source>Number of patients</source>
+        <translation>Anzahl der Patienten</translation>
+    </message>
+    <message>
+        <source>How many likely patients the rehearsal runs, the profile itself included</source>
+        <translation>Wie viele wahrscheinliche Patienten der Probelauf rechnet, das Profil selbst eingeschlossen</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>The same seed gives the same patients, here and on the command line</source>
+        <translation>Der gleiche Startwert ergibt dieselben Patienten, hier und auf der Kommandozeile</translation>
+    </message>
+    <message>
+        <source>Protocol name</source>
+        <translation>Name des Protokolls</translation>
+    </message>
+    <message>
+        <source>The protocol&apos;s name in its file, the report and the results</source>
+        <translation>Der Name des Protokolls in seiner Datei, im Bericht und in den Ergebnissen</translation>
+    </message>
+    <message>
+        <source>Blocks</source>
+        <translation>Blöcke</translation>
+    </message>
+    <message>
+        <source>The protocol&apos;s blocks in the order they run; the fields below edit the one selected</source>
+        <translation>Die Blöcke des Protokolls in der Reihenfolge ihres Ablaufs; die Felder unten bearbeiten den gewählten</translation>
+    </message>
+    <message>
+        <source>Runs compared</source>
+        <translation>Verglichene Läufe</translation>
+    </message>
+    <message>
+        <source>The verdict and metrics of this run and each comparison, one column each</source>
+        <translation>Bewertung und Kennzahlen dieses Laufs und jedes Vergleichs, je eine Spalte</translation>
+    </message>
+</context>
+<context>
     <name>kjosim::field</name>
     <message>
         <source>Adaptation gain, Gamma = gamma I: how fast the estimates move</source>
