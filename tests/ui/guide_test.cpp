@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QImage>
 #include <QListWidget>
+#include <QLocale>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -49,6 +50,11 @@ void linksAndImages(const QTextDocument* doc, QStringList* links, QStringList* i
 
 TEST_CASE("every guide page loads with its pictures, and its links lead to guide pages",
           "[guide]") {
+  // English, then German (the pages of resources/guide/de/, read when the locale is German).
+  const QLocale before;
+  const auto language = GENERATE(as<QString>{}, "en", "de");
+  QLocale::setDefault(QLocale(language));
+  CHECK(GuideDialog::pageFolder() == (language == "de" ? ":/kjosim/guide/de/" : ":/kjosim/guide/"));
   GuideDialog guide;
   guide.show();
   REQUIRE(QTest::qWaitForWindowExposed(&guide));
@@ -91,11 +97,13 @@ TEST_CASE("every guide page loads with its pictures, and its links lead to guide
   guide.browser()->setSource(QUrl("tune.md"));
   spin(20);
   CHECK(guide.currentPage() == "tune");
-  CHECK(list->currentItem()->text() == "Tune for this patient");
+  CHECK(list->currentItem()->text() ==
+        (language == "de" ? "Für diesen Patienten abstimmen" : "Tune for this patient"));
   guide.browser()->backward();
   spin(20);
   CHECK(guide.currentPage() == "index");
   CHECK_FALSE(guide.showPage("no-such-page"));
+  QLocale::setDefault(before);
 }
 
 TEST_CASE("F1 opens the guide; every panel answers What is this?", "[guide]") {
