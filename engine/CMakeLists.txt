@@ -44,6 +44,7 @@ add_library(kjosim_engine
   run/simulator.cpp
   run/simulator_external_torque.cpp
   run/simulator_protocol.cpp
+  run/suggestions.cpp
   study/study.cpp
   study/study_envelope.cpp
   study/study_runs.cpp

@@ -140,6 +140,9 @@ void Access::number(const NumberSpec& spec, double& value) {
         text_out = "must be a number (got \"" + text_in_ + "\")";
       }
       break;
+    case Op::ReadTable:
+    case Op::WriteTable:
+      break;  // a number is not a table (the index asks a table only of a table)
   }
 }
 
@@ -182,6 +185,9 @@ void Access::integer(const IntegerSpec& spec, long long& value) {
       }
       break;
     }
+    case Op::ReadTable:
+    case Op::WriteTable:
+      break;
   }
 }
 
@@ -217,8 +223,10 @@ void Access::choice(const ChoiceSpec& spec, std::string& token) {
   text_out = "must be " + list + " (got \"" + text_in_ + "\")";
 }
 
-void Access::table(const TableSpec&, std::vector<std::vector<double>>&) {
-  at();
+void Access::table(const TableSpec&, std::vector<std::vector<double>>& value) {
+  if (!at()) return;
+  if (op_ == Op::ReadTable) rows = value;
+  if (op_ == Op::WriteTable) value = rows;
 }
 
 }  // namespace field_index_detail

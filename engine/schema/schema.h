@@ -269,11 +269,12 @@ namespace field_index_detail {
 /// Reads or writes the field at one ordinal during a walk of an instance.
 class Access final : public FieldVisitor {
  public:
-  enum class Op { ReadNumber, WriteNumber, ReadText, WriteText };
+  enum class Op { ReadNumber, WriteNumber, ReadText, WriteText, ReadTable, WriteTable };
   Access(Op op, std::size_t ordinal, double number = 0.0, std::string text = {})
       : op_(op), target_(ordinal), number_in_(number), text_in_(std::move(text)) {}
   std::optional<double> number_out;
   std::string text_out;  // ReadText: the value; Write*: the broken rule, "" if written
+  std::vector<std::vector<double>> rows;  // ReadTable: the rows; WriteTable: the rows to write
 
   void number(const NumberSpec& spec, double& value) override;
   void optionalNumber(const NumberSpec& spec, std::optional<double>& value) override;
@@ -363,6 +364,22 @@ class FieldIndex {
   /// rule it broke, e.g. "must be true or false (got \"yes\")" (the object is then unchanged).
   std::string setText(T& object, const FieldEntry& e, const std::string& text) const {
     field_index_detail::Access a(field_index_detail::Access::Op::WriteText, e.ordinal, 0.0, text);
+    visitFields(a, object);
+    return a.text_out;
+  }
+  /// A table's rows (none for a field that is not a table).
+  std::optional<std::vector<std::vector<double>>> tableRows(const T& object,
+                                                            const FieldEntry& e) const {
+    if (e.kind != FieldKind::Table) return std::nullopt;
+    return walk(object, {field_index_detail::Access::Op::ReadTable, e.ordinal}).rows;
+  }
+  /// Sets a table's rows as they are (the table's rules are the caller's check, e.g.
+  /// checkScenario); returns "" or why not ("not a table").
+  std::string setTableRows(T& object, const FieldEntry& e,
+                           std::vector<std::vector<double>> rows) const {
+    if (e.kind != FieldKind::Table) return "not a table";
+    field_index_detail::Access a(field_index_detail::Access::Op::WriteTable, e.ordinal);
+    a.rows = std::move(rows);
     visitFields(a, object);
     return a.text_out;
   }

@@ -41,6 +41,7 @@ set(KJOSIM_ENGINE_TESTS
   identify_test
   protocol_test
   recording_test
+  suggestions_test
   text_fields_test
 )
 foreach(name ${KJOSIM_ENGINE_TESTS})
