@@ -32,6 +32,7 @@
 #include "engine/io/recorder.h"
 #include "engine/io/sto_recorder.h"
 #include "engine/run/simulator.h"
+#include "engine/run/suggestions.h"
 #include "engine/study/study_io.h"
 #include "identify_command.h"
 #include "paper_figures.h"
@@ -174,7 +175,7 @@ int runCommand(const RunOptions& o) {
   if (sto_recorder && !sto_recorder->commit())
     return reportProblems({{"", "", sto_recorder->error()}});
   const RunMetrics metrics = sim.metrics();
-  const std::string json = metricsToJson(metrics, wall_s);
+  const std::string json = metricsToJsonWithSuggestions(metrics, *sc, wall_s);
   if (!o.metrics_json.empty()) {
     std::string err;
     if (!writeFileAtomically(o.metrics_json, json + "\n", &err))

@@ -6,6 +6,7 @@
 
 #include "cli_common.h"
 #include "engine/control/scenario_fields.h"
+#include "engine/run/suggestions.h"
 
 namespace kjosim::cli {
 
@@ -57,7 +58,11 @@ std::vector<std::string> settableNameLines() {
 std::string setOptionHelp() {
   return "NAME=VALUE: a number of the controller (controller.k, or k) or of the profile "
          "(orthosis.coulomb_Nm, sensing.angle_noise_deg, i_max); a key alone names the one field "
-         "that has it. An unknown name lists them all.";
+         "that has it. Any field by its path from the scenario's root too "
+         "(trajectory.frequency_Hz, "
+         "controller.switching=tanh, protocol.blocks[0].speed_first_percent, a table as JSON "
+         "rows): "
+         "what verdict_suggestions write. An unknown name lists them all.";
 }
 
 void applySetOption(const std::string& argument, Scenario& sc, Problems& problems) {
@@ -69,6 +74,15 @@ void applySetOption(const std::string& argument, Scenario& sc, Problems& problem
   }
   const std::vector<ScenarioField> targets = resolveScenarioField(name, {settable, settable});
   if (targets.empty()) {
+    // Any field by its path from the scenario's root ("trajectory.frequency_Hz",
+    // "controller.switching", "protocol.blocks[1].speed_first_percent"): the edits of a verdict
+    // suggestion (engine/run/suggestions.h) are written so.
+    const std::string why = setScenarioField(sc, name, argument.substr(eq + 1));
+    if (why.empty()) return;
+    if (why != "unknown field") {
+      problems.push_back({"", "--set " + name, why});
+      return;
+    }
     // One line a problem: a message never carries a line break (Problem::str escapes it).
     problems.push_back({"", "--set " + name,
                         "unknown parameter. NAME is a path below, or its last part where no "

@@ -13,7 +13,9 @@ namespace kjosim::cli {
 
 /// Sets the field `NAME=VALUE` names: "controller.k" or "k", "orthosis.coulomb_Nm",
 /// "patient.body_mass_kg" or "body_mass_kg", and "i_max" for drive.i_max_A (the name the
-/// scheduled controller changes use). A malformed argument, an unknown or ambiguous name, a value
+/// scheduled controller changes use); else any field by its path from the scenario's root
+/// (setScenarioField: "trajectory.frequency_Hz", "controller.switching=tanh",
+/// "protocol.blocks[1].speed_first_percent", a table as JSON rows), as verdict_suggestions write. A malformed argument, an unknown or ambiguous name, a value
 /// that is not a number or breaks the field's rule is one problem {"", "--set NAME", what} (an
 /// unknown name: then one more a line of settableNameLines()).
 void applySetOption(const std::string& argument, Scenario& scenario, Problems& problems);

@@ -75,3 +75,5 @@ kjosim_cli_test(cli_common_test cli.cli_common LIBS kjosim_cli_common SOURCES se
 
 # Protocols and OpenSim motion files from the command line: bad files, run --protocol, .mot/.sto.
 kjosim_cli_test(protocol_cli_test cli.protocol RUNS_CLI TIMEOUT 300)
+# verdict_suggestions in the metrics JSON, and their edits through --set.
+kjosim_cli_test(suggestions_cli_test cli.suggestions RUNS_CLI TIMEOUT 300)

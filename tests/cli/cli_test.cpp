@@ -16,6 +16,7 @@
 #include "engine/io/io.h"
 #include "engine/io/recorder.h"
 #include "engine/run/simulator.h"
+#include "engine/run/suggestions.h"
 
 #include "../support/process.h"
 #include "../support/test_paths.h"
@@ -87,7 +88,7 @@ InProcess runInProcess(const kjosim::Scenario& sc) {
   InProcess r{kjosim::csvHeader(sim.regressorSize()), {}};
   while (sim.advance()) kjosim::appendCsvRow(r.csv, sim.sample(), sim.regressorSize());
   REQUIRE_FALSE(sim.fault());
-  r.metrics = nlohmann::json::parse(kjosim::metricsToJson(sim.metrics(), 0.0));
+  r.metrics = nlohmann::json::parse(kjosim::metricsToJsonWithSuggestions(sim.metrics(), sc, 0.0));
   r.metrics.erase("wall_time_s");
   return r;
 }

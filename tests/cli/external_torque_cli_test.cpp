@@ -14,6 +14,7 @@
 #include "engine/io/recorder.h"
 #include "engine/run/signals.h"
 #include "engine/run/simulator.h"
+#include "engine/run/suggestions.h"
 
 #include "../support/process.h"
 #include "../support/test_paths.h"
@@ -95,7 +96,8 @@ TEST_CASE("kjosim-cli run --session replays a live push bit for bit, tau_ext_Nm 
   REQUIRE(r.code == 0);
   const std::string cli_csv = slurp(dir / "run.csv");
   CHECK(cli_csv == live_csv);
-  CHECK(withoutWallTime(r.out) == withoutWallTime(metricsToJson(live.metrics(), 0.0) + "\n"));
+  CHECK(withoutWallTime(r.out) ==
+        withoutWallTime(metricsToJsonWithSuggestions(live.metrics(), saved, 0.0) + "\n"));
 
   // tau_ext_Nm read back: the drag flexes, the extensor spasm extends, the help, then nothing.
   const std::vector<double> tau = column(cli_csv, signalSpec(Signal::ExternalTorque).column);

@@ -58,12 +58,17 @@ TEST_CASE("--set names the field's rule, a bad value and a malformed argument", 
         "--set controller.rho: must be > 0 and <= 1000 1/s (got -2)");
   CHECK(problemOf("delay_periods=2") ==
         "--set delay_periods: must be a whole number from 0 to 1 (got 2)");
-  // A choice has its own flag (--switching): not a --set name.
+  // A choice by its path from the scenario's root (what verdict_suggestions write): its tokens.
   Scenario sc;
   Problems problems;
   cli::applySetOption("controller.switching=1", sc, problems);
-  REQUIRE_FALSE(problems.empty());
-  CHECK(problems.front().str().rfind("--set controller.switching: unknown parameter", 0) == 0);
+  REQUIRE(problems.size() == 1);
+  CHECK(problems.front().str() ==
+        "--set controller.switching: must be pseudo|sign|sat|tanh (got \"1\")");
+  problems.clear();
+  cli::applySetOption("controller.switching=tanh", sc, problems);
+  CHECK(problems.empty());
+  CHECK(sc.controller.switching == SwitchingFunction::Tanh);
 }
 
 TEST_CASE("an unknown --set name is told every settable name, grouped, in short lines", "[cli]") {

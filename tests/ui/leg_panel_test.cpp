@@ -22,6 +22,7 @@
 #include "../support/process.h"
 #include "../support/test_paths.h"
 #include "engine/run/metrics.h"
+#include "engine/run/suggestions.h"
 #include "ui/leg/leg_panel.h"
 #include "ui_test_support.h"
 
@@ -111,7 +112,8 @@ void requireCliReproduces(kjosim::ui::MainWindow& w, const QString& dir) {
   CHECK(kjosim::test::slurp((dir + "/cli.csv").toStdString()) ==
         kjosim::test::slurp(gui_csv.toStdString()));
   const auto cli = nlohmann::json::parse(kjosim::test::slurp((dir + "/cli.json").toStdString()));
-  const auto gui = nlohmann::json::parse(kjosim::metricsToJson(w.bridge().metrics(), 0.0));
+  const auto gui = nlohmann::json::parse(
+      kjosim::metricsToJsonWithSuggestions(w.bridge().metrics(), w.scenario(), 0.0));
   for (const auto& [key, value] : cli.items()) {
     if (key == "wall_time_s") continue;
     INFO("metric " << key);
