@@ -165,6 +165,8 @@ add_library(kjosim_ui STATIC
   tune/tune_tables.cpp
   widgets/typing_guard.cpp
   run/verdict_banner.cpp
+  run/suggestion_list.cpp
+  run/suggestion_actions.cpp
   window/window_chrome.cpp
   widgets/worker_mailbox.cpp
   leg/leg_scene.cpp

@@ -59,6 +59,7 @@ add_executable(kjosim_ui_tests
   protocol_tab_test.cpp
   protocol_timeline_test.cpp
   report_protocol_test.cpp
+  suggestions_test.cpp
 )
 # leg_panel_test reruns the GUI's pushed runs with the real kjosim-cli.
 add_dependencies(kjosim_ui_tests kjosim-cli)
@@ -77,7 +78,8 @@ foreach(room sample_ring run_history live_chart channels engine_bridge profile_s
              scenario_model run_controller rehearse rehearse_runner study_results report
              tune_runner tune_panel long_session_ui device_preset_ui chart_legend
              worker_mailbox leg replay leg_panel identify identify_chain
-             identify_runner protocol_bridge protocol_tab protocol_timeline report_protocol)
+             identify_runner protocol_bridge protocol_tab protocol_timeline report_protocol
+             suggestions_ui)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)

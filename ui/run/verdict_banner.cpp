@@ -7,11 +7,14 @@
 #include <QLabel>
 #include <QPainter>
 #include <QPixmap>
+#include <QPushButton>
+#include <QScrollArea>
 #include <QToolButton>
 #include <QVBoxLayout>
 
 #include "engine/io/io.h"
 #include "ui/run/engine_bridge.h"
+#include "ui/run/suggestion_list.h"
 #include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
@@ -237,6 +240,16 @@ VerdictBanner::VerdictBanner(QWidget* parent) : QFrame(parent) {
   details_button_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
   row->addWidget(details_button_, 0, Qt::AlignVCenter);
   connect(details_button_, &QToolButton::clicked, this, &VerdictBanner::showDetails);
+  next_button_ = new QToolButton(this);
+  next_button_->setObjectName("verdictSuggestionsButton");
+  next_button_->setText(tr("What to do &next\u2026"));
+  next_button_->setToolTip(tr("Suggestions for each reason of the verdict (Alt+N)"));
+  next_button_->setAccessibleName(tr("What to do next"));
+  next_button_->setAccessibleDescription(
+      tr("Suggestions for each reason of the verdict: apply one, or try it at once"));
+  next_button_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
+  row->addWidget(next_button_, 0, Qt::AlignVCenter);
+  connect(next_button_, &QToolButton::clicked, this, &VerdictBanner::showSuggestions);
   setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
   clear(false);
 }
@@ -266,6 +279,54 @@ void VerdictBanner::showDetails() {
   details_popup_->show();
 }
 
+void VerdictBanner::showSuggestions() {
+  if (!has_verdict_ || !scenario_source_) return;
+  if (!suggestions_popup_) {
+    suggestions_popup_ = new QFrame(this, Qt::Popup);
+    suggestions_popup_->setObjectName("verdictSuggestionsPopup");
+    suggestions_popup_->setFrameShape(QFrame::StyledPanel);
+    auto* box = new QVBoxLayout(suggestions_popup_);
+    box->setContentsMargins(0, 0, 0, 0);
+    auto* scroll = new QScrollArea(suggestions_popup_);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    list_ = new SuggestionList(scroll);
+    scroll->setWidget(list_);
+    box->addWidget(scroll);
+    // A click does its work and closes the list (the banner then shows what followed).
+    auto close = [this] { suggestions_popup_->hide(); };
+    connect(list_, &SuggestionList::applyRequested, this, [this, close](const Suggestion& s) {
+      close();
+      emit applyRequested(s);
+    });
+    connect(list_, &SuggestionList::tryRequested, this, [this, close](const Suggestion& s) {
+      close();
+      emit tryRequested(s);
+    });
+    connect(list_, &SuggestionList::tuneRequested, this, [this, close] {
+      close();
+      emit tuneRequested();
+    });
+  }
+  list_->setVerdict(verdict_, scenario_source_());
+  if (comparison_.isEmpty()) list_->clearComparison();
+  const int width = std::max(420, this->width());
+  const QWidget* top = window();
+  const int max_height = std::max(200, top->height() * 2 / 3);
+  list_->setFixedWidth(width - 4);
+  list_->adjustSize();
+  suggestions_popup_->resize(width, std::min(max_height, list_->sizeHint().height() + 4));
+  suggestions_popup_->move(mapToGlobal(QPoint(0, height())));
+  suggestions_popup_->show();
+  list_->setFocus();
+  if (auto* first = list_->findChild<QPushButton*>()) first->setFocus();
+}
+
+void VerdictBanner::beginTry(const QString& words) {
+  try_before_ = verdict_;
+  try_words_ = words;
+}
+
 void VerdictBanner::setReportAction(QAction* action) {
   if (!report_button_) {
     report_button_ = new QToolButton(this);
@@ -290,6 +351,12 @@ QString neutralStyleSheet() {
 
 void VerdictBanner::showVerdict(const Verdict& verdict, const QString& context) {
   const bool restyle = !has_verdict_ || verdict.level != verdict_.level;
+  if (try_before_ && verdict.final) {  // the run of a suggestion tried has ended
+    compared_before_ = *try_before_;
+    comparison_ = comparisonText(compared_before_, verdict, try_words_);
+    try_before_.reset();
+    if (list_) list_->setComparison(comparison_, compared_before_, verdict);
+  }
   verdict_ = verdict;
   context_ = context;
   has_verdict_ = true;
@@ -297,7 +364,8 @@ void VerdictBanner::showVerdict(const Verdict& verdict, const QString& context) 
     setStyleSheet(verdictStyleSheet(verdict.level, "verdictBanner"));
   }
   chip_->setText(verdictChipText(verdict.level));
-  const QString full = verdictPlainText(verdict);
+  const QString full = comparison_.isEmpty() ? verdictPlainText(verdict)
+                                             : comparison_ + ".\n" + verdictPlainText(verdict);
   setToolTip(full);
   setAccessibleName("Run verdict");
   setAccessibleDescription(full);
@@ -313,6 +381,11 @@ void VerdictBanner::clear(bool run_started) {
   has_verdict_ = false;
   stale_ = false;
   verdict_ = Verdict{};
+  if (!(run_started && try_before_)) {  // a run that is not a try: the comparison is over
+    try_before_.reset();
+    comparison_.clear();
+    if (list_) list_->clearComparison();
+  }
   context_.clear();
   setStyleSheet(neutralStyleSheet());
   chip_->setText(QString::fromUtf8("\u2014"));
@@ -343,6 +416,7 @@ void VerdictBanner::resizeEvent(QResizeEvent* event) {
 
 void VerdictBanner::layoutDetails() {
   details_button_->setEnabled(has_verdict_);
+  next_button_->setEnabled(has_verdict_ && !verdict_.reasons.empty() && scenario_source_);
   const int width = std::max(40, details_->contentsRect().width());
   const QFontMetrics fm = details_->fontMetrics(), fmb = headline_->fontMetrics();
   if (!has_verdict_) {
@@ -354,6 +428,7 @@ void VerdictBanner::layoutDetails() {
   details_->setWordWrap(false);
   QString head = verdictHeadline(verdict_);
   if (!context_.isEmpty()) head += "  \u00B7  " + context_;
+  if (!comparison_.isEmpty()) head = comparison_;  // before -> after, beside the new reasons
   if (stale_) head = kStaleWords + ":  " + head;
   headline_->setText(fmb.elidedText(head, Qt::ElideRight, width));
   // One reason (or, when OK, the summary) gets both lines; two or more get a line each.

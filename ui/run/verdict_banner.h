@@ -15,8 +15,11 @@
 #include <QFrame>
 #include <QImage>
 #include <QString>
+#include <functional>
+#include <optional>
 
 #include "engine/run/metrics.h"
+#include "engine/run/suggestions.h"
 
 class QAction;
 class QHBoxLayout;
@@ -27,6 +30,7 @@ class QToolButton;
 namespace kjosim::ui {
 
 class EngineBridge;
+class SuggestionList;
 
 /// The bridge's latest metrics, with an emergency stop of its run added to the verdict.
 RunMetrics judgedMetrics(const EngineBridge& bridge);
@@ -82,12 +86,31 @@ class VerdictBanner : public QFrame {
   QFrame* detailsPopup() const { return details_popup_; }
   void showDetails();
 
+  /// "What to do next…" (Alt+N): the reasons' suggestions (suggestion_list.h) in a popup under
+  /// the banner, computed when it opens from the setup `source` gives (the setup now); enabled
+  /// while a verdict with reasons is shown. Its buttons' clicks come out as the signals below.
+  void setScenarioSource(std::function<Scenario()> source) { scenario_source_ = std::move(source); }
+  QToolButton* suggestionsButton() const { return next_button_; }
+  void showSuggestions();
+  /// The list in the popup, or nullptr before the first showSuggestions() (tests).
+  SuggestionList* suggestionList() const { return list_; }
+  /// A suggestion named `words` is being tried: the verdict shown now is "before", and the next
+  /// final verdict is shown beside it (comparison()) until a run that is not a try starts.
+  void beginTry(const QString& words);
+  /// "Tried “…”: Not OK (reasons: 1) → Caution (reasons: 1)", or "" (the headline shows it).
+  QString comparison() const { return comparison_; }
+
   bool hasVerdict() const { return has_verdict_; }
   VerdictLevel level() const { return verdict_.level; }
   /// What is on screen: the chip's word, the headline, the reason lines (tests, screenshots).
   QString chipText() const;
   QString headlineText() const;
   QString detailText() const;
+
+ signals:
+  void applyRequested(const kjosim::Suggestion& suggestion);
+  void tryRequested(const kjosim::Suggestion& suggestion);
+  void tuneRequested();
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
@@ -102,6 +125,14 @@ class VerdictBanner : public QFrame {
   QToolButton* details_button_ = nullptr;
   QFrame* details_popup_ = nullptr;
   QLabel* details_full_ = nullptr;
+  QToolButton* next_button_ = nullptr;
+  QFrame* suggestions_popup_ = nullptr;
+  SuggestionList* list_ = nullptr;
+  std::function<Scenario()> scenario_source_;
+  std::optional<Verdict> try_before_;  // the verdict before the suggestion being tried
+  QString try_words_;
+  Verdict compared_before_;
+  QString comparison_;
   Verdict verdict_;
   QString context_;
   bool has_verdict_ = false;

@@ -238,6 +238,35 @@ void EditHistory::flush() {
 }
 
 void EditHistory::restore(const Snapshot& s) {
+  writePanels(s);
+  flush_timer_.stop();
+  pending_field_.clear();
+  pending_name_.clear();
+  current_ = snapshot();
+  sealed_ = true;
+  emit restored();
+}
+
+bool EditHistory::applySetup(const Scenario& next, const QString& words) {
+  if (locked_) return false;
+  flush();  // what was typed before is a step of its own
+  Snapshot target = current_;
+  target.trajectory = next.trajectory;
+  target.controller = next.controller;
+  target.run = next.run;
+  target.protocol = next.protocol;
+  writePanels(target);
+  Snapshot now = snapshot();
+  if (now.fingerprint == current_.fingerprint) return false;
+  Snapshot before = std::move(current_);
+  current_ = now;
+  sealed_ = true;
+  stack_->push(new Command(this, std::move(before), std::move(now), {}, false, words));
+  emit restored();  // the views read the panels into the model
+  return true;
+}
+
+void EditHistory::writePanels(const Snapshot& s) {
   restoring_ = true;
   const Snapshot now = snapshot();
   if (profileToJson(now.profile.shown) != profileToJson(s.profile.shown) ||
@@ -254,12 +283,6 @@ void EditHistory::restore(const Snapshot& s) {
   if (protocol_.set && protocolFingerprint(now.protocol) != protocolFingerprint(s.protocol))
     protocol_.set(s.protocol);
   restoring_ = false;
-  flush_timer_.stop();
-  pending_field_.clear();
-  pending_name_.clear();
-  current_ = snapshot();
-  sealed_ = true;
-  emit restored();
 }
 
 void EditHistory::setProtocolPart(ProtocolPart part) {

@@ -79,6 +79,12 @@ class EditHistory : public QObject {
 
   Snapshot snapshot() const;
 
+  /// Writes `next`'s exercise, controller, run settings and protocol into the panels as one
+  /// undoable step of its own named `words` (a verdict suggestion: "Slow the exercise to 80 %");
+  /// the profile stays as it is. Earlier edits are recorded first. Nothing while locked. Returns
+  /// whether the setup changed.
+  bool applySetup(const Scenario& next, const QString& words);
+
   /// The protocol, edited outside the panels: read into every snapshot, written back by undo and
   /// redo (set), its changes named by `words` (before, after) when the fields' words say nothing.
   struct ProtocolPart {
@@ -102,6 +108,7 @@ class EditHistory : public QObject {
   bool eventFilter(QObject* watched, QEvent* event) override;
   void onChanged(const QString& field);
   void restore(const Snapshot& s);
+  void writePanels(const Snapshot& s);  // the panels' own change signals are not new edits
   void updateActions();
 
   ProfilePanel* profile_;

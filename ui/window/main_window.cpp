@@ -29,6 +29,7 @@
 #include "ui/run/run_controller.h"
 #include "ui/run/run_controls_text.h"
 #include "ui/run/run_tool_bar.h"
+#include "ui/run/suggestion_actions.h"
 #include "ui/run/verdict_banner.h"
 #include "ui/setup/controller_panel.h"
 #include "ui/setup/device_preset_box.h"
@@ -146,6 +147,10 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
   TunePanel* tune = addTunePage(controller_panel_, model_, run_);                    // tune_panel.h
   notices->addNotice(new TuningDeviceNotice(model_, tune, controller_panel_, tabs_, central));
   new PreviousRunMark(model_, run_, verdict_banner_, charts_, metrics_panel_, this);
+  connectSuggestions(verdict_banner_, model_, edit_history_,  // suggestion_actions.h
+                     {[this] { startRun(); },
+                      [this] { showTab("controller"), controller_panel_->showTunePage(true); },
+                      [this](const QString& text) { showStatus(text, 10000); }});
   protocol_ = addProtocolTab({this, tabs_, splitter_, model_, views_, edit_history_, run_, charts_},
                              options_.dirs);
   connect(model_, &ScenarioModel::problemsChanged, this, &MainWindow::onProblemsChanged);

@@ -1,0 +1,156 @@
+// "What to do next" in the window, clicked as a user does: the banner's button opens each
+// reason's suggestions; Apply is one undoable step named by the suggestion (Ctrl+Z restores the
+// setup bit for bit); Try it applies and runs, then shows the verdict before and after; a tuning
+// suggestion opens the Tune page; every button has an accessible name and takes the keyboard.
+#include <catch2/catch.hpp>
+
+#include <QAction>
+#include <QPushButton>
+#include <QTest>
+#include <QToolButton>
+#include <QUndoStack>
+
+#include "engine/io/io.h"
+#include "ui/run/suggestion_list.h"
+#include "ui/run/verdict_banner.h"
+#include "ui/setup/controller_panel.h"
+#include "ui/setup/edit_history.h"
+#include "ui/setup/scenario_model.h"
+#include "ui/tune/tune_panel.h"
+#include "ui/window/main_window.h"
+#include "ui_test_support.h"
+
+using namespace kjosim;
+using namespace kjosim::ui;
+using test::runEnded;
+using test::spin;
+using test::waitUntil;
+
+namespace {
+
+/// The default 20 s run to its end at full speed: caution, the chattering burst at 19 s.
+void runDefault(MainWindow& w) {
+  w.setScenario(test::defaultScenario(), "test");
+  w.setSpeedFactor(0.0);
+  w.startRun();
+  REQUIRE(waitUntil([&] { return runEnded(w); }, 60000));
+  spin(100);
+  REQUIRE(w.bridge().state() == EngineBridge::State::Finished);
+}
+
+/// Opens the list with a click on the banner's button.
+SuggestionList* openList(VerdictBanner* banner) {
+  QToolButton* next = banner->suggestionsButton();
+  REQUIRE(next);
+  REQUIRE(next->isEnabled());
+  QTest::mouseClick(next, Qt::LeftButton);
+  QCoreApplication::processEvents();
+  REQUIRE(banner->suggestionList());
+  REQUIRE(banner->suggestionList()->isVisible());
+  return banner->suggestionList();
+}
+
+std::string setupText(const MainWindow& w) {
+  return sessionToJson(w.scenarioModel()->edited());
+}
+
+}  // namespace
+
+TEST_CASE("Apply a suggestion: one undoable step, Ctrl+Z restores the setup bit for bit",
+          "[suggestions_ui]") {
+  test::ShownWindow shown({1024, 700});
+  MainWindow& w = shown.window;
+  VerdictBanner* banner = w.verdictBanner();
+  CHECK_FALSE(banner->suggestionsButton()->isEnabled());  // no verdict yet
+  runDefault(w);
+  REQUIRE(banner->level() == VerdictLevel::Caution);
+  const std::string before = setupText(w);
+
+  SuggestionList* list = openList(banner);
+  REQUIRE(list->suggestions().size() == 3);
+  CHECK(list->suggestions()[0].id == "chi_floor");
+  for (QPushButton* b : list->findChildren<QPushButton*>()) {
+    INFO(b->objectName().toStdString());
+    CHECK_FALSE(b->accessibleName().isEmpty());
+    CHECK(b->focusPolicy() & Qt::TabFocus);
+  }
+  QPushButton* apply = list->button("chi_floor", "apply");
+  REQUIRE(apply);
+  CHECK(apply->accessibleName() ==
+        QString::fromUtf8("Apply: Keep a minimum boundary layer: \u03C7 floor 0.01 rad/s"));
+  QTest::mouseClick(apply, Qt::LeftButton);
+  QCoreApplication::processEvents();
+  CHECK_FALSE(list->isVisible());
+  CHECK(w.scenarioModel()->edited().controller.chi_min == 0.01);
+  CHECK(w.controllerPanel()->params().chi_min == 0.01);  // the panel shows it
+  QAction* undo = w.editHistory()->undoAction();
+  CHECK(undo->isEnabled());
+  CHECK(undo->text() ==
+        QString::fromUtf8("Undo Keep a minimum boundary layer: \u03C7 floor 0.01 rad/s"));
+
+  // The list opened again no longer offers what is set now.
+  list = openList(banner);
+  CHECK_FALSE(list->button("chi_floor", "apply"));
+  CHECK(list->button("smoother_switching", "apply"));
+  QTest::keyClick(list->window(), Qt::Key_Escape);
+  QCoreApplication::processEvents();
+
+  w.activateWindow();
+  undo->trigger();  // Ctrl+Z
+  QCoreApplication::processEvents();
+  CHECK(setupText(w) == before);
+  CHECK(w.scenarioModel()->edited().controller.chi_min == 0.0);
+}
+
+TEST_CASE("Try it: applies, runs, and shows the verdict before and after", "[suggestions_ui]") {
+  test::ShownWindow shown({1024, 700});
+  MainWindow& w = shown.window;
+  VerdictBanner* banner = w.verdictBanner();
+  runDefault(w);
+  SuggestionList* list = openList(banner);
+  QPushButton* tryit = list->button("smoother_switching", "try");
+  REQUIRE(tryit);
+  // By keyboard: Tab reaches it, Space presses it.
+  tryit->setFocus();
+  QTest::keyClick(tryit, Qt::Key_Space);
+  REQUIRE(waitUntil([&] { return w.runController()->active(); }, 5000));
+  REQUIRE(waitUntil([&] { return runEnded(w); }, 60000));
+  spin(200);
+  CHECK(w.scenarioModel()->edited().controller.switching == SwitchingFunction::Tanh);
+  CHECK(banner->level() == VerdictLevel::Ok);
+  const QString expected = QString::fromUtf8(
+      "Tried \u201CUse a smoother switching function (tanh)\u201D: Caution (reasons: 1) \u2192 "
+      "OK (reasons: 0)");
+  INFO(banner->comparison().toStdString());
+  CHECK(banner->comparison() == expected);
+  CHECK(banner->headlineText().startsWith(QString::fromUtf8("Tried \u201CUse")));
+  CHECK(banner->toolTip().startsWith(expected));
+  REQUIRE(banner->suggestionList());
+  const QString both = banner->suggestionList()->comparisonShown();
+  CHECK(both.contains("Before:"));
+  CHECK(both.contains("chattering burst"));
+  CHECK(both.contains("After:"));
+  // The next plain Start ends the comparison.
+  w.startRun();
+  REQUIRE(waitUntil([&] { return runEnded(w); }, 60000));
+  spin(100);
+  CHECK(banner->comparison().isEmpty());
+}
+
+TEST_CASE("A tuning suggestion opens the Tune page", "[suggestions_ui]") {
+  test::ShownWindow shown({1024, 700});
+  MainWindow& w = shown.window;
+  runDefault(w);
+  SuggestionList* list = openList(w.verdictBanner());
+  QPushButton* tune = list->button("tune_gains", "tune");
+  REQUIRE(tune);
+  CHECK_FALSE(list->button("tune_gains", "apply"));
+  const std::string before = setupText(w);
+  QTest::mouseClick(tune, Qt::LeftButton);
+  QCoreApplication::processEvents();
+  CHECK(w.controllerPanel()->isVisible());
+  auto* page = w.findChild<TunePanel*>();
+  REQUIRE(page);
+  CHECK(page->isVisible());
+  CHECK(setupText(w) == before);
+}

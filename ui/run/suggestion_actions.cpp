@@ -1,0 +1,50 @@
+#include "ui/run/suggestion_actions.h"
+
+#include <QCoreApplication>
+
+#include "ui/run/verdict_banner.h"
+#include "ui/setup/edit_history.h"
+#include "ui/setup/scenario_model.h"
+
+namespace kjosim::ui {
+
+namespace {
+QString tr(const char* text) {
+  return QCoreApplication::translate("kjosim::ui::SuggestionActions", text);
+}
+}  // namespace
+
+QString applySuggestionToSetup(const Suggestion& s, ScenarioModel* model, EditHistory* history) {
+  Scenario next = model->edited();
+  const std::string why = applySuggestion(next, s);
+  if (!why.empty()) return tr("It no longer applies: %1").arg(QString::fromStdString(why));
+  if (!history->applySetup(next, QString::fromStdString(s.words)))
+    return tr("Nothing changed (stop the run first, or it is applied already)");
+  return {};
+}
+
+void connectSuggestions(VerdictBanner* banner, ScenarioModel* model, EditHistory* history,
+                        SuggestionHooks hooks) {
+  banner->setScenarioSource([model] { return model->edited(); });
+  auto refused = [hooks](const Suggestion& s, const QString& why) {
+    if (hooks.show_status) {
+      hooks.show_status(
+          tr("\u201C%1\u201D was not applied. %2").arg(QString::fromStdString(s.words), why));
+    }
+  };
+  QObject::connect(banner, &VerdictBanner::applyRequested, banner, [=](const Suggestion& s) {
+    const QString why = applySuggestionToSetup(s, model, history);
+    if (!why.isEmpty()) refused(s, why);
+  });
+  QObject::connect(banner, &VerdictBanner::tryRequested, banner, [=](const Suggestion& s) {
+    const QString why = applySuggestionToSetup(s, model, history);
+    if (!why.isEmpty()) return refused(s, why);
+    banner->beginTry(QString::fromStdString(s.words));
+    if (hooks.start_run) hooks.start_run();
+  });
+  QObject::connect(banner, &VerdictBanner::tuneRequested, banner, [hooks] {
+    if (hooks.open_tune) hooks.open_tune();
+  });
+}
+
+}  // namespace kjosim::ui
