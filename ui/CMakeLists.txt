@@ -137,6 +137,7 @@ add_library(kjosim_ui STATIC
   report/report_tuning.cpp
   report/report_identification.cpp
   report/report_protocol.cpp
+  report/report_suggestions.cpp
   run/run_controller.cpp
   run/run_controls_text.cpp
   run/run_history.cpp

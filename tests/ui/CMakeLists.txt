@@ -60,6 +60,7 @@ add_executable(kjosim_ui_tests
   protocol_timeline_test.cpp
   report_protocol_test.cpp
   suggestions_test.cpp
+  report_suggestions_test.cpp
 )
 # leg_panel_test reruns the GUI's pushed runs with the real kjosim-cli.
 add_dependencies(kjosim_ui_tests kjosim-cli)

@@ -259,6 +259,7 @@ void ReportContent::verdict(ReportPainter& page) {
                      .arg(v.startup_is_approach
                               ? QString(": the device's approach before it is not judged")
                               : QString(": the start-up before it is not judged")));
+  suggestions(page);
 }
 
 void ReportContent::patient(ReportPainter& page) {

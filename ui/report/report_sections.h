@@ -40,6 +40,7 @@ class ReportContent {
  private:
   void header(ReportPainter& page);
   void verdict(ReportPainter& page);
+  void suggestions(ReportPainter& page);  // report_suggestions.cpp; under the verdict
   void patient(ReportPainter& page);
   void exercise(ReportPainter& page);
   void controller(ReportPainter& page);
