@@ -123,7 +123,11 @@ TEST_CASE("Try it: applies, runs, and shows the verdict before and after", "[sug
       "OK (reasons: 0)");
   INFO(banner->comparison().toStdString());
   CHECK(banner->comparison() == expected);
-  CHECK(banner->headlineText().startsWith(QString::fromUtf8("Tried \u201CUse")));
+  INFO(banner->headlineText().toStdString());
+  CHECK(banner->headlineText().startsWith(QString::fromUtf8("Caution \u2192 OK")));
+  // OK now, but the list still opens: it shows both verdicts.
+  SuggestionList* after = openList(banner);
+  CHECK(after->suggestions().empty());
   CHECK(banner->toolTip().startsWith(expected));
   REQUIRE(banner->suggestionList());
   const QString both = banner->suggestionList()->comparisonShown();

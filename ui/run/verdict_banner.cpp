@@ -9,6 +9,7 @@
 #include <QPixmap>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QStyle>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -290,6 +291,7 @@ void VerdictBanner::showSuggestions() {
     auto* scroll = new QScrollArea(suggestions_popup_);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     list_ = new SuggestionList(scroll);
     scroll->setWidget(list_);
     box->addWidget(scroll);
@@ -309,13 +311,20 @@ void VerdictBanner::showSuggestions() {
     });
   }
   list_->setVerdict(verdict_, scenario_source_());
-  if (comparison_.isEmpty()) list_->clearComparison();
+  if (comparison_.isEmpty()) {
+    list_->clearComparison();
+  } else {
+    list_->setComparison(comparison_, compared_before_, verdict_);
+  }
   const int width = std::max(420, this->width());
   const QWidget* top = window();
   const int max_height = std::max(200, top->height() * 2 / 3);
-  list_->setFixedWidth(width - 4);
-  list_->adjustSize();
-  suggestions_popup_->resize(width, std::min(max_height, list_->sizeHint().height() + 4));
+  // The rows wrap: their height for the list's width (a scroll bar's room kept), not a hint.
+  const int list_width = width - 4 - style()->pixelMetric(QStyle::PM_ScrollBarExtent);
+  list_->setFixedWidth(list_width);
+  list_->ensurePolished();
+  const int wanted = list_->layout()->totalHeightForWidth(list_width);
+  suggestions_popup_->resize(width, std::min(max_height, std::max(wanted, 60) + 8));
   suggestions_popup_->move(mapToGlobal(QPoint(0, height())));
   suggestions_popup_->show();
   list_->setFocus();
@@ -354,6 +363,7 @@ void VerdictBanner::showVerdict(const Verdict& verdict, const QString& context) 
   if (try_before_ && verdict.final) {  // the run of a suggestion tried has ended
     compared_before_ = *try_before_;
     comparison_ = comparisonText(compared_before_, verdict, try_words_);
+    compared_words_ = try_words_;
     try_before_.reset();
     if (list_) list_->setComparison(comparison_, compared_before_, verdict);
   }
@@ -416,7 +426,8 @@ void VerdictBanner::resizeEvent(QResizeEvent* event) {
 
 void VerdictBanner::layoutDetails() {
   details_button_->setEnabled(has_verdict_);
-  next_button_->setEnabled(has_verdict_ && !verdict_.reasons.empty() && scenario_source_);
+  next_button_->setEnabled(has_verdict_ && (!verdict_.reasons.empty() || !comparison_.isEmpty()) &&
+                           scenario_source_);
   const int width = std::max(40, details_->contentsRect().width());
   const QFontMetrics fm = details_->fontMetrics(), fmb = headline_->fontMetrics();
   if (!has_verdict_) {
@@ -428,7 +439,12 @@ void VerdictBanner::layoutDetails() {
   details_->setWordWrap(false);
   QString head = verdictHeadline(verdict_);
   if (!context_.isEmpty()) head += "  \u00B7  " + context_;
-  if (!comparison_.isEmpty()) head = comparison_;  // before -> after, beside the new reasons
+  if (!comparison_.isEmpty()) {
+    // Before -> after first, so a narrow banner that elides the rest still shows both levels.
+    head = tr("%1 \u2192 %2 \u00B7 tried \u201C%3\u201D")
+               .arg(qs(verdictWords(compared_before_.level)), qs(verdictWords(verdict_.level)),
+                    compared_words_);
+  }
   if (stale_) head = kStaleWords + ":  " + head;
   headline_->setText(fmb.elidedText(head, Qt::ElideRight, width));
   // One reason (or, when OK, the summary) gets both lines; two or more get a line each.

@@ -97,7 +97,8 @@ class VerdictBanner : public QFrame {
   /// A suggestion named `words` is being tried: the verdict shown now is "before", and the next
   /// final verdict is shown beside it (comparison()) until a run that is not a try starts.
   void beginTry(const QString& words);
-  /// "Tried “…”: Not OK (reasons: 1) → Caution (reasons: 1)", or "" (the headline shows it).
+  /// "Tried “…”: Not OK (reasons: 1) → Caution (reasons: 1)", or "" (the tooltip and the list
+  /// show it; the headline says "Not OK → Caution · tried “…”").
   QString comparison() const { return comparison_; }
 
   bool hasVerdict() const { return has_verdict_; }
@@ -130,7 +131,7 @@ class VerdictBanner : public QFrame {
   SuggestionList* list_ = nullptr;
   std::function<Scenario()> scenario_source_;
   std::optional<Verdict> try_before_;  // the verdict before the suggestion being tried
-  QString try_words_;
+  QString try_words_, compared_words_;
   Verdict compared_before_;
   QString comparison_;
   Verdict verdict_;
