@@ -15,6 +15,8 @@ add_library(kjosim_ui STATIC
   setup/field_form.h
   widgets/frame_meter.h
   widgets/labels.h
+  widgets/field_texts.h
+  widgets/language.h
   widgets/live_chart.h
   window/main_window.h
   run/metrics_panel.h
@@ -67,6 +69,9 @@ add_library(kjosim_ui STATIC
   widgets/typing_guard.h
   run/verdict_banner.h
   window/window_chrome.h
+  window/view_mode.h
+  window/guide_dialog.h
+  window/accessible_names.h
   widgets/worker_mailbox.h
   widgets/job_page.h
   run/change_marks.h
@@ -111,6 +116,8 @@ add_library(kjosim_ui STATIC
   setup/field_form_builder.cpp
   widgets/frame_meter.cpp
   widgets/labels.cpp
+  widgets/field_texts.cpp
+  widgets/language.cpp
   widgets/live_chart.cpp
   window/main_window.cpp
   window/main_window_exports.cpp
@@ -169,6 +176,9 @@ add_library(kjosim_ui STATIC
   run/suggestion_list.cpp
   run/suggestion_actions.cpp
   window/window_chrome.cpp
+  window/view_mode.cpp
+  window/guide_dialog.cpp
+  window/accessible_names.cpp
   widgets/worker_mailbox.cpp
   leg/leg_scene.cpp
   leg/leg_painter.cpp
@@ -192,6 +202,7 @@ add_library(kjosim_ui STATIC
 )
 set_target_properties(kjosim_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(kjosim_ui PUBLIC ${PROJECT_SOURCE_DIR})
+include(${PROJECT_SOURCE_DIR}/i18n/translations.cmake)
 find_package(Threads REQUIRED)
 target_link_libraries(kjosim_ui
   PUBLIC kjosim_engine Qt6::Widgets Qt6::Charts Threads::Threads

@@ -14,6 +14,9 @@ set(KJOSIM_UI_THREAD_TEST_SOURCES
   protocol_bridge_test.cpp
 )
 add_executable(kjosim_ui_tests
+  view_mode_test.cpp
+  guide_test.cpp
+  accessibility_test.cpp
   ${KJOSIM_UI_THREAD_TEST_SOURCES}
   run_history_test.cpp
   live_chart_test.cpp
@@ -59,6 +62,7 @@ add_executable(kjosim_ui_tests
   protocol_tab_test.cpp
   protocol_timeline_test.cpp
   report_protocol_test.cpp
+  language_test.cpp
   suggestions_test.cpp
   report_suggestions_test.cpp
 )
@@ -80,7 +84,7 @@ foreach(room sample_ring run_history live_chart channels engine_bridge profile_s
              tune_runner tune_panel long_session_ui device_preset_ui chart_legend
              worker_mailbox leg replay leg_panel identify identify_chain
              identify_runner protocol_bridge protocol_tab protocol_timeline report_protocol
-             suggestions_ui)
+             language view_mode guide accessibility suggestions_ui)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)
@@ -125,6 +129,16 @@ set_tests_properties(ui.main_window ui.engine_bridge ui.stress_bridge ui.stress_
                      ui.stop_keys ui.run_controls ui.verdict_ui ui.scenario_model ui.run_controller
                      ui.rehearse ui.long_session_ui ui.device_preset_ui
                      PROPERTIES RUN_SERIAL TRUE)
+
+# The layout tests again in German and in the pseudo locale (every text ~40 % longer): nothing
+# may be cut at 1024x700 in a longer language either (docs/gui.md, "Languages"). Not the cases
+# tagged [english], which read the English words.
+foreach(language de pseudo)
+  add_test(NAME ui.layout_${language} COMMAND kjosim_ui_tests "[layout]~[english]")
+  set_tests_properties(ui.layout_${language} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles;KJOSIM_TEST_LANGUAGE=${language}"
+    TIMEOUT 180)
+endforeach()
 
 # The clinic report's rehearsal and tuning sections and File > Export report… (issue 15); needs
 # pdftotext and pdfimages (poppler-utils).

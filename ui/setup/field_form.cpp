@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -31,10 +32,13 @@ bool parseNumber(QString text, double* out) {
 
 bool parseList(const QString& text, std::vector<double>* out) {
   out->clear();
-  const QStringList parts = text.split(QRegularExpression("[;,\\s]+"), Qt::SkipEmptyParts);
-  for (const QString& p : parts) {
+  // Where the comma is the locale's decimal point ("1,5; 2"), only ';' and spaces separate.
+  const bool decimal_comma = QLocale().decimalPoint() == QLatin1String(",");
+  const QStringList parts =
+      text.split(QRegularExpression(decimal_comma ? "[;\\s]+" : "[;,\\s]+"), Qt::SkipEmptyParts);
+  for (QString p : parts) {
     bool ok = false;
-    const double v = p.toDouble(&ok);
+    const double v = p.replace(',', '.').toDouble(&ok);
     if (!ok || !std::isfinite(v)) return false;
     out->push_back(v);
   }
@@ -64,7 +68,7 @@ class FieldForm::Writer final : public PathVisitor {
     for (const auto& r : rows) {
       if (!r.empty()) parts << num(r[0]);
     }
-    put(spec.key, parts.join(", "));
+    put(spec.key, parts.join(listSeparator()));
   }
 
  private:
@@ -75,10 +79,13 @@ class FieldForm::Writer final : public PathVisitor {
       r->reset_text = text;
       QString shown = text;
       if (r->kind == Kind::Choice) shown = choiceLabel(r->path, text);
-      if (r->kind == Kind::Flag) shown = text == "1" ? "on" : "off";
-      if (shown.isEmpty()) shown = "auto";
-      r->reset->setToolTip("Reset to " + shown +
-                           (r->unit->text().isEmpty() ? "" : " " + r->unit->text()));
+      if (r->kind == Kind::Flag)
+        shown = text == "1" ? QCoreApplication::translate("FieldForm", "on")
+                            : QCoreApplication::translate("FieldForm", "off");
+      if (shown.isEmpty()) shown = QCoreApplication::translate("FieldForm", "auto");
+      r->reset->setToolTip(
+          QCoreApplication::translate("FieldForm", "Reset to %1")
+              .arg(shown + (r->unit->text().isEmpty() ? "" : " " + r->unit->text())));
       return;
     }
     r->setText(text);

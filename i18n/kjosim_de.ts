@@ -1,0 +1,3372 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>ControllerPanel</name>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>Tune for this patient…</source>
+        <translation>Für diesen Patienten abstimmen…</translation>
+    </message>
+    <message>
+        <source>Search gains that track this patient and exercise within the target and keep every limit on nearby plants too. Nothing changes until you click Apply there.</source>
+        <translation>Sucht Verstärkungen, die diesem Patienten und dieser Übung im Zielbereich folgen und jede Grenze auch bei ähnlichen Strecken einhalten. Nichts ändert sich, bevor Sie dort auf Übernehmen klicken.</translation>
+    </message>
+    <message>
+        <source>In plain words: the longest time the paper&apos;s theory (Lemma 1, Eq. 37) allows the
+controller to bring the sliding surface s from its start value s(0) to zero with these
+gains -- a promise under the paper&apos;s assumptions (bounded disturbance, no current
+limit), not a measurement. The run&apos;s measured reaching time is in the live metrics.</source>
+        <translation>Einfach gesagt: die längste Zeit, die die Theorie des Papers (Lemma 1, Gl. 37) dem
+Regler erlaubt, die Gleitfläche s von ihrem Startwert s(0) mit diesen Verstärkungen
+auf null zu bringen -- ein Versprechen unter den Annahmen des Papers (beschränkte Störung,
+keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-Kennzahlen.</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>Apply the edited gains to the running session now (Enter or leaving the field does the same). Each applied change is marked on the charts and recorded with its time.</source>
+        <translation>Die bearbeiteten Verstärkungen jetzt in die laufende Sitzung übernehmen (Enter oder Verlassen des Feldes tun dasselbe). Jede übernommene Änderung wird in den Diagrammen markiert und mit ihrer Zeit aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>Digital implementation and start state</source>
+        <translation>Digitale Umsetzung und Startzustand</translation>
+    </message>
+    <message>
+        <source>Edited, not applied yet: %1. Press Enter, leave the field or click Apply.</source>
+        <translation>Bearbeitet, noch nicht übernommen: %1. Enter drücken, das Feld verlassen oder Übernehmen klicken.</translation>
+    </message>
+    <message>
+        <source>from s = %L1 rad/s after the first control step (t = %L2 s)</source>
+        <translation>ab s = %L1 rad/s nach dem ersten Regelschritt (t = %L2 s)</translation>
+    </message>
+    <message>
+        <source>from s(0) = %L1 rad/s</source>
+        <translation>ab s(0) = %L1 rad/s</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Reaching time the theory promises&lt;/b&gt; (Ts bound) for these settings: &lt;b&gt;%L1 s&lt;/b&gt;&lt;br&gt;%2</source>
+        <translation>&lt;b&gt;Von der Theorie versprochene Erreichzeit&lt;/b&gt; (Ts-Schranke) für diese Einstellungen: &lt;b&gt;%L1 s&lt;/b&gt;&lt;br&gt;%2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Reaching time the theory promises&lt;/b&gt; (Ts bound): &lt;b&gt;n/a&lt;/b&gt; — %1</source>
+        <translation>&lt;b&gt;Von der Theorie versprochene Erreichzeit&lt;/b&gt; (Ts-Schranke): &lt;b&gt;entfällt&lt;/b&gt; — %1</translation>
+    </message>
+    <message>
+        <source>Finite-time bound on the reaching time (paper Lemma 1, Eq. 37): %1</source>
+        <translation>Schranke endlicher Zeit für die Erreichzeit (Paper, Lemma 1, Gl. 37): %1</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Nicht übernommen: %1</translation>
+    </message>
+    <message>
+        <source>Not applied to the running session: %1. It will be used at the next Start.</source>
+        <translation>Nicht in die laufende Sitzung übernommen: %1. Gilt beim nächsten Start.</translation>
+    </message>
+</context>
+<context>
+    <name>DevicePresetBox</name>
+    <message>
+        <source>Custom device (edited)</source>
+        <translation>Eigene Orthese (bearbeitet)</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Orthese</translation>
+    </message>
+    <message>
+        <source>What the orthosis&apos;s own sensors, drive and start-up add to the paper&apos;s ideal loop (docs/device.md):</source>
+        <translation>Was die eigenen Sensoren, der Antrieb und der Anlauf der Orthese zum idealen Regelkreis des Papers hinzufügen (docs/device.md):</translation>
+    </message>
+</context>
+<context>
+    <name>EditHistory</name>
+    <message>
+        <source>change of the setup</source>
+        <translation>Änderung der Einstellungen</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Rückgängig</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <source>Apply tuned gains</source>
+        <translation>Abgestimmte Verstärkungen übernehmen</translation>
+    </message>
+    <message>
+        <source>Undo %1</source>
+        <translation>Rückgängig: %1</translation>
+    </message>
+    <message>
+        <source>Redo %1</source>
+        <translation>Wiederholen: %1</translation>
+    </message>
+    <message>
+        <source>Stop the run to undo setup changes</source>
+        <translation>Den Lauf stoppen, um Änderungen rückgängig zu machen</translation>
+    </message>
+</context>
+<context>
+    <name>EditWords</name>
+    <message>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>ein</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>angle</source>
+        <translation>Winkel</translation>
+    </message>
+    <message>
+        <source>Waypoint %1 %2</source>
+        <translation>Stützpunkt %1 %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>Add a waypoint (%n points)</source>
+        <translation>
+            <numerusform>Stützpunkt hinzufügen (%n Punkt)</numerusform>
+            <numerusform>Stützpunkt hinzufügen (%n Punkte)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove a waypoint (%n points)</source>
+        <translation>
+            <numerusform>Stützpunkt entfernen (%n Punkt)</numerusform>
+            <numerusform>Stützpunkt entfernen (%n Punkte)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Patient %1</source>
+        <translation>Patient %1</translation>
+    </message>
+    <message>
+        <source>Exercise %1</source>
+        <translation>Übung %1</translation>
+    </message>
+    <message>
+        <source>waypoints</source>
+        <translation>Stützpunkte</translation>
+    </message>
+    <message>
+        <source> and </source>
+        <translation> und </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n waypoints</source>
+        <translation>
+            <numerusform>%n Stützpunkt verschieben</numerusform>
+            <numerusform>%n Stützpunkte verschieben</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, %2 and %n more</source>
+        <translation>
+            <numerusform>%1, %2 und %n weiteres</numerusform>
+            <numerusform>%1, %2 und %n weitere</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ExportReport</name>
+    <message>
+        <source>the tuning applied in this session (Controller tab &gt; Tune for this patient)</source>
+        <translation>die in dieser Sitzung übernommene Abstimmung (Reiter Regler &gt; Für diesen Patienten abstimmen)</translation>
+    </message>
+    <message>
+        <source>The run is still going or paused: the report shows a whole run. Let it finish or stop it (Esc), then export the report.</source>
+        <translation>Der Lauf ist noch aktiv oder pausiert: der Bericht zeigt einen ganzen Lauf. Den Lauf beenden lassen oder stoppen (Esc), dann den Bericht exportieren.</translation>
+    </message>
+    <message>
+        <source>The setup is not valid, so there is no run to report: %1</source>
+        <translation>Die Einstellungen sind ungültig, es gibt also keinen Lauf für einen Bericht: %1</translation>
+    </message>
+    <message>
+        <source>Export report…</source>
+        <translation>Bericht exportieren…</translation>
+    </message>
+    <message>
+        <source>Report…</source>
+        <translation>Bericht…</translation>
+    </message>
+    <message>
+        <source>Export the clinic report (PDF, Ctrl+Shift+E): the verdict, the patient, the exercise, the controller, the charts and metrics, the comparisons, the rehearsal and the tuning</source>
+        <translation>Den klinischen Bericht exportieren (PDF, Strg+Umschalt+E): Bewertung, Patient, Übung, Regler, Diagramme und Kennzahlen, Vergleiche, Probelauf und Abstimmung</translation>
+    </message>
+    <message>
+        <source>Export report</source>
+        <translation>Bericht exportieren</translation>
+    </message>
+    <message>
+        <source>PDF report (*.pdf)</source>
+        <translation>PDF-Bericht (*.pdf)</translation>
+    </message>
+    <message>
+        <source>The report was not written.
+
+%1</source>
+        <translation>Der Bericht wurde nicht geschrieben.
+
+%1</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>Bericht geschrieben: %1</translation>
+    </message>
+</context>
+<context>
+    <name>FieldForm</name>
+    <message>
+        <source>on</source>
+        <translation>ein</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
+    <message>
+        <source>Reset to %1</source>
+        <translation>Zurücksetzen auf %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>Allowed: %1</source>
+        <translation>Erlaubt: %1</translation>
+    </message>
+    <message>
+        <source>Allowed: whole number from %1 to %2</source>
+        <translation>Erlaubt: ganze Zahl von %1 bis %2</translation>
+    </message>
+    <message>
+        <source>Leave empty to use the estimate.</source>
+        <translation>Leer lassen, um die Schätzung zu verwenden.</translation>
+    </message>
+</context>
+<context>
+    <name>IdentifyDialog</name>
+    <message>
+        <source>Identify the patient&apos;s plant from a recording</source>
+        <translation>Die Strecke des Patienten aus einer Aufzeichnung bestimmen</translation>
+    </message>
+    <message>
+        <source>From the device&apos;s log of the knee angle and the motor current while the relaxed patient&apos;s knee moves, the fit measures J, B, A and τg (docs/identification.md). Open a recording, pick the time window, press Fit.</source>
+        <translation>Aus dem Protokoll der Orthese von Kniewinkel und Motorstrom, während sich das Knie des entspannten Patienten bewegt, misst die Anpassung J, B, A und τg (docs/identification.md). Eine Aufzeichnung öffnen, das Zeitfenster wählen, Anpassen drücken.</translation>
+    </message>
+    <message>
+        <source>Knee angle</source>
+        <translation>Kniewinkel</translation>
+    </message>
+    <message>
+        <source>Motor current</source>
+        <translation>Motorstrom</translation>
+    </message>
+    <message>
+        <source>Drag across the chart to pick the window to fit; double-click for all of it</source>
+        <translation>Über das Diagramm ziehen, um das Fenster der Anpassung zu wählen; Doppelklick für alles</translation>
+    </message>
+    <message>
+        <source>Fit from</source>
+        <translation>Anpassen von</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>bis</translation>
+    </message>
+    <message>
+        <source>(or drag across a chart)</source>
+        <translation>(oder über ein Diagramm ziehen)</translation>
+    </message>
+    <message>
+        <source>&amp;Fit</source>
+        <translation>&amp;Anpassen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>&amp;Save as profile…</source>
+        <translation>Als Profil &amp;speichern…</translation>
+    </message>
+    <message>
+        <source>Write the session&apos;s profile with the estimates as its direct values</source>
+        <translation>Das Profil der Sitzung mit den Schätzwerten als direkten Werten schreiben</translation>
+    </message>
+    <message>
+        <source>&amp;Use for this patient</source>
+        <translation>Für diesen Patienten &amp;verwenden</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>Wird abgebrochen…</translation>
+    </message>
+    <message>
+        <source>Fitting…</source>
+        <translation>Wird angepasst…</translation>
+    </message>
+    <message>
+        <source>fit window</source>
+        <translation>Anpassungsfenster</translation>
+    </message>
+    <message>
+        <source>Identified from the recording %1</source>
+        <translation>Aus der Aufzeichnung %1 bestimmt</translation>
+    </message>
+    <message>
+        <source>Use identified plant</source>
+        <translation>Bestimmte Strecke verwenden</translation>
+    </message>
+    <message>
+        <source>The Patient tab now uses the identified plant. Edit &gt; Undo takes it back.</source>
+        <translation>Der Reiter Patient verwendet jetzt die bestimmte Strecke. Bearbeiten &gt; Rückgängig nimmt es zurück.</translation>
+    </message>
+    <message>
+        <source>There is no fit to save.</source>
+        <translation>Es gibt keine Anpassung zum Speichern.</translation>
+    </message>
+    <message>
+        <source>Save the identified profile</source>
+        <translation>Das bestimmte Profil speichern</translation>
+    </message>
+    <message>
+        <source>Profiles (*.json)</source>
+        <translation>Profile (*.json)</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Profile not saved</source>
+        <translation>Profil nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Saved to %1</source>
+        <translation>Gespeichert in %1</translation>
+    </message>
+    <message>
+        <source>Put the estimates into the Patient tab (Edit &gt; Undo takes them back)</source>
+        <translation>Die Schätzwerte in den Reiter Patient übernehmen (Bearbeiten &gt; Rückgängig nimmt sie zurück)</translation>
+    </message>
+    <message>
+        <source>A run is active: stop it to change the patient</source>
+        <translation>Ein Lauf ist aktiv: stoppen, um den Patienten zu ändern</translation>
+    </message>
+</context>
+<context>
+    <name>IdentifyEntry</name>
+    <message>
+        <source>&amp;Identify from a recording…</source>
+        <translation>Aus einer Aufzeichnung &amp;bestimmen…</translation>
+    </message>
+    <message>
+        <source>Measure this patient&apos;s J, B, A and τg from a device recording of the knee angle and the motor current (docs/identification.md)</source>
+        <translation>J, B, A und τg dieses Patienten aus einer Aufzeichnung von Kniewinkel und Motorstrom der Orthese messen (docs/identification.md)</translation>
+    </message>
+</context>
+<context>
+    <name>IdentifyResults</name>
+    <message>
+        <source>R² %1 · residual RMS %2 A · condition number %3 · cutoff %4 Hz (motion bandwidth %5 Hz) · window %6–%7 s
+Samples: %8 used of %9; left out: %10</source>
+        <translation>R² %1 · Residuum (RMS) %2 A · Konditionszahl %3 · Grenzfrequenz %4 Hz (Bewegungsbandbreite %5 Hz) · Fenster %6–%7 s
+Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>This profile</source>
+        <translation>Dieses Profil</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>Schätzwert</translation>
+    </message>
+    <message>
+        <source>95 % interval</source>
+        <translation>95-%-Intervall</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Current: measured and predicted (filtered)</source>
+        <translation>Strom: gemessen und vorhergesagt (gefiltert)</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <source>predicted by the fit</source>
+        <translation>von der Anpassung vorhergesagt</translation>
+    </message>
+    <message>
+        <source>Residual (measured − predicted)</source>
+        <translation>Residuum (gemessen − vorhergesagt)</translation>
+    </message>
+    <message>
+        <source>residual</source>
+        <translation>Residuum</translation>
+    </message>
+    <message>
+        <source>Press Fit to identify the plant from the window of the recording.</source>
+        <translation>Anpassen drücken, um die Strecke aus dem Fenster der Aufzeichnung zu bestimmen.</translation>
+    </message>
+    <message>
+        <source>The fit was cancelled.</source>
+        <translation>Die Anpassung wurde abgebrochen.</translation>
+    </message>
+    <message>
+        <source>No fit: %1</source>
+        <translation>Keine Anpassung: %1</translation>
+    </message>
+</context>
+<context>
+    <name>JobPage</name>
+    <message>
+        <source>%L1 s</source>
+        <translation>%L1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+</context>
+<context>
+    <name>LegPainter</name>
+    <message>
+        <source>at the limit</source>
+        <translation>an der Grenze</translation>
+    </message>
+    <message>
+        <source>high</source>
+        <comment>motor current</comment>
+        <translation>hoch</translation>
+    </message>
+    <message>
+        <source>Drive off (emergency stop)</source>
+        <translation>Antrieb aus (Not-Halt)</translation>
+    </message>
+    <message>
+        <source>i %1 A, %2 % of i_max</source>
+        <translation>i %1 A, %2 % von i_max</translation>
+    </message>
+    <message>
+        <source>stop %1°</source>
+        <translation>Anschlag %1°</translation>
+    </message>
+    <message>
+        <source>free range %1–%2°</source>
+        <translation>freier Bereich %1–%2°</translation>
+    </message>
+    <message>
+        <source>exercise %1–%2°</source>
+        <translation>Übung %1–%2°</translation>
+    </message>
+    <message>
+        <source>dashed: θd desired</source>
+        <translation>gestrichelt: θd Sollwert</translation>
+    </message>
+</context>
+<context>
+    <name>LegPanel</name>
+    <message>
+        <source>Spasm now</source>
+        <translation>Spasmus jetzt</translation>
+    </message>
+    <message>
+        <source>flexor</source>
+        <translation>Beuger</translation>
+    </message>
+    <message>
+        <source>extensor</source>
+        <translation>Strecker</translation>
+    </message>
+    <message>
+        <source>Flexor: the spasm bends the knee (θ grows); extensor: it straightens it</source>
+        <translation>Beuger: der Spasmus beugt das Knie (θ wächst); Strecker: er streckt es</translation>
+    </message>
+    <message>
+        <source>Patient resists</source>
+        <translation>Patient widersteht</translation>
+    </message>
+    <message>
+        <source>Hold: the patient pushes against the way the exercise moves, with the torque set on the right</source>
+        <translation>Halten: der Patient drückt gegen die Bewegungsrichtung der Übung, mit dem rechts eingestellten Moment</translation>
+    </message>
+    <message>
+        <source>Patient helps</source>
+        <translation>Patient hilft</translation>
+    </message>
+    <message>
+        <source>Hold: the patient pushes the way the exercise moves</source>
+        <translation>Halten: der Patient drückt in Bewegungsrichtung der Übung</translation>
+    </message>
+    <message>
+        <source>The size of the patient&apos;s push while Resists or Helps is held</source>
+        <translation>Die Stärke des Drückens, solange Widersteht oder Hilft gehalten wird</translation>
+    </message>
+    <message>
+        <source>What the slider plays back</source>
+        <translation>Was der Schieberegler wiedergibt</translation>
+    </message>
+    <message>
+        <source>Open recording…</source>
+        <translation>Aufzeichnung öffnen…</translation>
+    </message>
+    <message>
+        <source>Plays back a run recording (CSV) with the patient of the setup shown</source>
+        <translation>Gibt eine Laufaufzeichnung (CSV) mit dem Patienten der gezeigten Einstellungen wieder</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>Abspielen</translation>
+    </message>
+    <message>
+        <source>The replayed time; the charts&apos; cursor follows</source>
+        <translation>Die wiedergegebene Zeit; der Cursor der Diagramme folgt</translation>
+    </message>
+    <message>
+        <source>Replay speed: simulated seconds per second</source>
+        <translation>Wiedergabetempo: simulierte Sekunden je Sekunde</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <comment>replay</comment>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Drag the shank to push it; Spasm now, or hold Resists / Helps. Every push is recorded with its time: Save run as session replays it.</source>
+        <translation>Den Unterschenkel ziehen, um ihn anzustoßen; Spasmus jetzt, oder Widersteht / Hilft halten. Jeder Stoß wird mit seiner Zeit aufgezeichnet: Lauf als Sitzung speichern gibt ihn wieder.</translation>
+    </message>
+    <message>
+        <source>Press Start to see the knee follow the exercise; push it while it runs.</source>
+        <translation>Start drücken, um das Knie der Übung folgen zu sehen; während des Laufs anstoßen.</translation>
+    </message>
+    <message>
+        <source>A spasm of this patient&apos;s shape now: %L1 N·m at its peak, %L2 s long (Patient tab, human torque)</source>
+        <translation>Ein Spasmus in der Form dieses Patienten, jetzt: %L1 N·m an der Spitze, %L2 s lang (Reiter Patient, Eigenmoment)</translation>
+    </message>
+    <message>
+        <source>This run</source>
+        <translation>Dieser Lauf</translation>
+    </message>
+    <message>
+        <source>Comparison: %1</source>
+        <translation>Vergleich: %1</translation>
+    </message>
+    <message>
+        <source>Replaying %1. The charts&apos; cursor follows the slider; hover a chart to see the knee at that time.</source>
+        <translation>Wiedergabe von %1. Der Cursor der Diagramme folgt dem Schieberegler; über einem Diagramm zeigt sich das Knie zu dieser Zeit.</translation>
+    </message>
+    <message>
+        <source>Running %1 for the replay…</source>
+        <translation>%1 läuft für die Wiedergabe…</translation>
+    </message>
+    <message>
+        <source>Recording: %1</source>
+        <translation>Aufzeichnung: %1</translation>
+    </message>
+    <message>
+        <source>Reading %1…</source>
+        <translation>%1 wird gelesen…</translation>
+    </message>
+</context>
+<context>
+    <name>LegTab</name>
+    <message>
+        <source>Leg</source>
+        <translation>Bein</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s leg in the orthosis: watch it, push it, replay it</source>
+        <translation>Das Bein des Patienten in der Orthese: beobachten, anstoßen, wiedergeben</translation>
+    </message>
+    <message>
+        <source>Replay a run recording</source>
+        <translation>Eine Laufaufzeichnung wiedergeben</translation>
+    </message>
+    <message>
+        <source>Run recordings (*.csv);;All files (*)</source>
+        <translation>Laufaufzeichnungen (*.csv);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
+    <name>LegView</name>
+    <message>
+        <source>Drag the shank to push</source>
+        <translation>Den Unterschenkel ziehen, um ihn anzustoßen</translation>
+    </message>
+</context>
+<context>
+    <name>LiveChart</name>
+    <message>
+        <source>Save chart as PNG…</source>
+        <translation>Diagramm als PNG speichern…</translation>
+    </message>
+    <message>
+        <source>Reset view</source>
+        <translation>Ansicht zurücksetzen</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <source>Restored from the interrupted session (use Save as to keep the profile)</source>
+        <translation>Aus der unterbrochenen Sitzung wiederhergestellt (Speichern unter behält das Profil)</translation>
+    </message>
+    <message>
+        <source>The setup of the interrupted run is restored (Ctrl+Z undoes it).</source>
+        <translation>Die Einstellungen des unterbrochenen Laufs sind wiederhergestellt (Strg+Z macht es rückgängig).</translation>
+    </message>
+    <message>
+        <source>1 Patient</source>
+        <translation>1 Patient</translation>
+    </message>
+    <message>
+        <source>2 Exercise</source>
+        <translation>2 Übung</translation>
+    </message>
+    <message>
+        <source>3 Controller</source>
+        <translation>3 Regler</translation>
+    </message>
+    <message>
+        <source>Compare</source>
+        <translation>Vergleich</translation>
+    </message>
+    <message>
+        <source>Pick a patient, shape the exercise, press Start (Space).</source>
+        <translation>Patient wählen, Übung gestalten, Start drücken (Leertaste).</translation>
+    </message>
+    <message>
+        <source>Save chart as PNG</source>
+        <translation>Diagramm als PNG speichern</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png)</source>
+        <translation>PNG-Bild (*.png)</translation>
+    </message>
+    <message>
+        <source>Not saved</source>
+        <translation>Nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Could not write %1</source>
+        <translation>%1 konnte nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Comparison not run: %1</source>
+        <translation>Vergleich nicht gelaufen: %1</translation>
+    </message>
+    <message>
+        <source>Comparison added: %1</source>
+        <translation>Vergleich hinzugefügt: %1</translation>
+    </message>
+    <message>
+        <source>Comparison added: %1 — %2</source>
+        <translation>Vergleich hinzugefügt: %1 — %2</translation>
+    </message>
+    <message>
+        <source>Export charts as PNG…</source>
+        <translation>Diagramme als PNG exportieren…</translation>
+    </message>
+    <message>
+        <source>Export charts</source>
+        <translation>Diagramme exportieren</translation>
+    </message>
+    <message>
+        <source>Not exported</source>
+        <translation>Nicht exportiert</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>&amp;Lauf</translation>
+    </message>
+    <message>
+        <source>Cannot start: %1</source>
+        <translation>Start nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>Läuft</translation>
+    </message>
+    <message>
+        <source>Running. Space pauses, Esc stops.</source>
+        <translation>Läuft. Leertaste pausiert, Esc stoppt.</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Bereit</translation>
+    </message>
+    <message>
+        <source>Run finished. Export it as CSV (Ctrl+E), or compare controllers.</source>
+        <translation>Lauf beendet. Als CSV exportieren (Strg+E) oder Regler vergleichen.</translation>
+    </message>
+    <message>
+        <source>Computing the comparison run…</source>
+        <translation>Der Vergleichslauf wird berechnet…</translation>
+    </message>
+    <message>
+        <source>Run the main scenario first (Start): comparisons are drawn against it.</source>
+        <translation>Zuerst das Hauptszenario laufen lassen (Start): Vergleiche werden ihm gegenübergestellt.</translation>
+    </message>
+</context>
+<context>
+    <name>MotionImportDialog</name>
+    <message>
+        <source>OpenSim&apos;s gait models count knee flexion negative (knee_angle_r runs from about −120° to 10°). KJO Sim counts 0° = knee extended and flexion positive, so the imported angle is negated: −60° in the file is 60° of flexion here.</source>
+        <translation>Die Gangmodelle von OpenSim zählen die Kniebeugung negativ (knee_angle_r läuft von etwa −120° bis 10°). KJO Sim zählt 0° = Knie gestreckt und Beugung positiv, daher wird der importierte Winkel negiert: −60° in der Datei sind hier 60° Beugung.</translation>
+    </message>
+    <message>
+        <source>Import an OpenSim motion</source>
+        <translation>Eine OpenSim-Bewegung importieren</translation>
+    </message>
+    <message>
+        <source>Knee column</source>
+        <translation>Kniespalte</translation>
+    </message>
+    <message>
+        <source>Clip samples outside 0–120° (else refuse the file)</source>
+        <translation>Werte außerhalb 0–120° abschneiden (sonst die Datei ablehnen)</translation>
+    </message>
+    <message>
+        <source>Import</source>
+        <translation>Importieren</translation>
+    </message>
+</context>
+<context>
+    <name>NoticeStrip</name>
+    <message>
+        <source>No problems or notices.</source>
+        <translation>Keine Probleme oder Hinweise.</translation>
+    </message>
+</context>
+<context>
+    <name>ProblemBanner</name>
+    <message>
+        <source>Start is disabled until this is fixed:
+%1</source>
+        <translation>Start ist gesperrt, bis dies behoben ist:
+%1</translation>
+    </message>
+    <message>
+        <source>Start is disabled until this is fixed: </source>
+        <translation>Start ist gesperrt, bis dies behoben ist: </translation>
+    </message>
+    <message>
+        <source>   … and %1 more (hover for the list)</source>
+        <translation>   … und %1 weitere (Liste beim Überfahren)</translation>
+    </message>
+</context>
+<context>
+    <name>ProblemWords</name>
+    <message>
+        <source>at least %1</source>
+        <translation>mindestens %1</translation>
+    </message>
+    <message>
+        <source>more than %1</source>
+        <translation>mehr als %1</translation>
+    </message>
+    <message>
+        <source>at most %1</source>
+        <translation>höchstens %1</translation>
+    </message>
+    <message>
+        <source>less than %1</source>
+        <translation>weniger als %1</translation>
+    </message>
+    <message>
+        <source>must be between %1 and %2</source>
+        <translation>muss zwischen %1 und %2 liegen</translation>
+    </message>
+    <message>
+        <source>must be %1 and %2</source>
+        <translation>muss %1 und %2 sein</translation>
+    </message>
+    <message>
+        <source>must be %1</source>
+        <translation>muss %1 sein</translation>
+    </message>
+    <message>
+        <source>%1 (got %2)</source>
+        <translation>%1 (erhalten: %2)</translation>
+    </message>
+    <message>
+        <source>Exercise:</source>
+        <translation>Übung:</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>field label, then its rule</comment>
+        <translation>%1 %2</translation>
+    </message>
+</context>
+<context>
+    <name>ProfilePanel</name>
+    <message>
+        <source>Patient profile</source>
+        <translation>Patientenprofil</translation>
+    </message>
+    <message>
+        <source>Bundled profiles (read-only) and your own profiles</source>
+        <translation>Mitgelieferte Profile (schreibgeschützt) und Ihre eigenen Profile</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Speichern</translation>
+    </message>
+    <message>
+        <source>Save as…</source>
+        <translation>Speichern unter…</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplizieren</translation>
+    </message>
+    <message>
+        <source>Revert</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>Write the changes to this user profile (atomically)</source>
+        <translation>Die Änderungen in dieses eigene Profil schreiben (atomar)</translation>
+    </message>
+    <message>
+        <source>Save as a new profile in your profile folder</source>
+        <translation>Als neues Profil in Ihrem Profilordner speichern</translation>
+    </message>
+    <message>
+        <source>Copy this profile into your profile folder to edit it</source>
+        <translation>Dieses Profil in Ihren Profilordner kopieren, um es zu bearbeiten</translation>
+    </message>
+    <message>
+        <source>Discard the changes</source>
+        <translation>Die Änderungen verwerfen</translation>
+    </message>
+    <message>
+        <source>Plant parameters (the model: docs/model.md §1), derived from the values below (Winter&apos;s anthropometric table), or the direct values when given</source>
+        <translation>Streckenparameter (das Modell: docs/model.md §1), abgeleitet aus den Werten unten (anthropometrische Tabelle nach Winter) oder die direkten Werte, wenn angegeben</translation>
+    </message>
+    <message>
+        <source>Profile saved to %1</source>
+        <translation>Profil gespeichert in %1</translation>
+    </message>
+    <message>
+        <source>Profile not saved</source>
+        <translation>Profil nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Save profile as</source>
+        <translation>Profil speichern unter</translation>
+    </message>
+    <message>
+        <source>Profile name:</source>
+        <translation>Profilname:</translation>
+    </message>
+    <message>
+        <source>Copy saved to %1</source>
+        <translation>Kopie gespeichert in %1</translation>
+    </message>
+    <message>
+        <source>Profile not duplicated</source>
+        <translation>Profil nicht dupliziert</translation>
+    </message>
+    <message>
+        <source>  (bundled)</source>
+        <translation>  (mitgeliefert)</translation>
+    </message>
+    <message>
+        <source>  (mine)</source>
+        <translation>  (eigenes)</translation>
+    </message>
+    <message>
+        <source>  invalid</source>
+        <translation>  ungültig</translation>
+    </message>
+    <message>
+        <source>Discard changes?</source>
+        <translation>Änderungen verwerfen?</translation>
+    </message>
+    <message>
+        <source>The profile has unsaved changes. Discard them?</source>
+        <translation>Das Profil hat ungespeicherte Änderungen. Verwerfen?</translation>
+    </message>
+    <message>
+        <source>Cannot read %1</source>
+        <translation>%1 kann nicht gelesen werden</translation>
+    </message>
+    <message>
+        <source>Bundled profile (read-only): %1</source>
+        <translation>Mitgeliefertes Profil (schreibgeschützt): %1</translation>
+    </message>
+    <message>
+        <source>Your profile: %1</source>
+        <translation>Ihr Profil: %1</translation>
+    </message>
+    <message>
+        <source>%1  (from session)</source>
+        <translation>%1  (aus der Sitzung)</translation>
+    </message>
+    <message>
+        <source>%1  (file)</source>
+        <translation>%1  (Datei)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Derived plant — not valid:&lt;/b&gt; computed from the fields marked ⚠; a run cannot use these values until they are fixed.</source>
+        <translation>&lt;b&gt;Abgeleitete Strecke — ungültig:&lt;/b&gt; berechnet aus den mit ⚠ markierten Feldern; ein Lauf kann diese Werte erst nach der Korrektur verwenden.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Derived plant&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Abgeleitete Strecke&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;J = %1 kg·m%2 &amp;nbsp; B = %3 N·m·s/rad &amp;nbsp; A = %4 N·m&lt;br&gt;τg = %5 N·m &amp;nbsp; M = J/km = %6 A·s%2/rad &amp;nbsp; peak torque %7 N·m</source>
+        <translation>&lt;br&gt;J = %1 kg·m%2 &amp;nbsp; B = %3 N·m·s/rad &amp;nbsp; A = %4 N·m&lt;br&gt;τg = %5 N·m &amp;nbsp; M = J/km = %6 A·s%2/rad &amp;nbsp; Spitzenmoment %7 N·m</translation>
+    </message>
+    <message>
+        <source>auto: %1</source>
+        <translation>auto: %1</translation>
+    </message>
+    <message>
+        <source>A run is active: stop it to edit the patient. Changes apply at the next Start.</source>
+        <translation>Ein Lauf ist aktiv: zum Bearbeiten des Patienten stoppen. Änderungen gelten beim nächsten Start.</translation>
+    </message>
+    <message>
+        <source>Fix the fields marked ⚠ to save or run this profile.</source>
+        <translation>Die mit ⚠ markierten Felder korrigieren, um dieses Profil zu speichern oder zu verwenden.</translation>
+    </message>
+    <message>
+        <source>Bundled profiles are read-only: edits are used for runs; Save as or Duplicate keeps them.</source>
+        <translation>Mitgelieferte Profile sind schreibgeschützt: Änderungen gelten für Läufe; Speichern unter oder Duplizieren behält sie.</translation>
+    </message>
+    <message>
+        <source>Bundled profiles are read-only: use Save as or Duplicate</source>
+        <translation>Mitgelieferte Profile sind schreibgeschützt: Speichern unter oder Duplizieren verwenden</translation>
+    </message>
+    <message>
+        <source>This profile is not a file yet: use Save as</source>
+        <translation>Dieses Profil ist noch keine Datei: Speichern unter verwenden</translation>
+    </message>
+    <message>
+        <source>%1 (copy)</source>
+        <translation>%1 (Kopie)</translation>
+    </message>
+</context>
+<context>
+    <name>ProfileStore</name>
+    <message>
+        <source>%1: cannot create the folder</source>
+        <translation>%1: der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>bundled profiles are read-only: use Save as or Duplicate</source>
+        <translation>mitgelieferte Profile sind schreibgeschützt: Speichern unter oder Duplizieren verwenden</translation>
+    </message>
+    <message>
+        <source>not saved: %1</source>
+        <translation>nicht gespeichert: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolFiles</name>
+    <message>
+        <source>no knee_angle column in the header of %1</source>
+        <translation>keine knee_angle-Spalte in der Kopfzeile von %1</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolPanel</name>
+    <message>
+        <source>Run this protocol</source>
+        <translation>Dieses Protokoll ausführen</translation>
+    </message>
+    <message>
+        <source>Start runs the whole session instead of the Exercise tab&apos;s exercise</source>
+        <translation>Start führt die ganze Sitzung aus statt der Übung im Reiter Übung</translation>
+    </message>
+    <message>
+        <source>The protocol&apos;s name (in its file, the report and the results)</source>
+        <translation>Der Name des Protokolls (in seiner Datei, im Bericht und in den Ergebnissen)</translation>
+    </message>
+    <message>
+        <source>Bundled</source>
+        <translation>Mitgeliefert</translation>
+    </message>
+    <message>
+        <source>Open a bundled protocol (File &gt; Open protocol… opens any)</source>
+        <translation>Ein mitgeliefertes Protokoll öffnen (Datei &gt; Protokoll öffnen… öffnet jedes)</translation>
+    </message>
+    <message>
+        <source>(none found)</source>
+        <translation>(keines gefunden)</translation>
+    </message>
+    <message>
+        <source>Add block</source>
+        <translation>Block hinzufügen</translation>
+    </message>
+    <message>
+        <source>Adds the Exercise tab&apos;s exercise; the arrow offers the bundled exercises, a trajectory file and an OpenSim motion</source>
+        <translation>Fügt die Übung des Reiters Übung hinzu; der Pfeil bietet die mitgelieferten Übungen, eine Übungsdatei und eine OpenSim-Bewegung</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Move the block earlier</source>
+        <translation>Den Block nach vorn schieben</translation>
+    </message>
+    <message>
+        <source>Move the block later</source>
+        <translation>Den Block nach hinten schieben</translation>
+    </message>
+    <message>
+        <source>Preview</source>
+        <translation>Vorschau</translation>
+    </message>
+    <message>
+        <source>Results per block</source>
+        <translation>Ergebnisse je Block</translation>
+    </message>
+    <message>
+        <source>Bundled exercise</source>
+        <translation>Mitgelieferte Übung</translation>
+    </message>
+    <message>
+        <source>The Exercise tab&apos;s exercise</source>
+        <translation>Die Übung des Reiters Übung</translation>
+    </message>
+    <message>
+        <source>Trajectory file (JSON or CSV)…</source>
+        <translation>Übungsdatei (JSON oder CSV)…</translation>
+    </message>
+    <message>
+        <source>OpenSim motion (.mot, .sto)…</source>
+        <translation>OpenSim-Bewegung (.mot, .sto)…</translation>
+    </message>
+    <message>
+        <source>Add an exercise</source>
+        <translation>Eine Übung hinzufügen</translation>
+    </message>
+    <message>
+        <source>Exercises (*.json *.csv);;All files (*)</source>
+        <translation>Übungen (*.json *.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Not added: %1</source>
+        <translation>Nicht hinzugefügt: %1</translation>
+    </message>
+    <message>
+        <source>Import an OpenSim motion</source>
+        <translation>Eine OpenSim-Bewegung importieren</translation>
+    </message>
+    <message>
+        <source>OpenSim motion (*.mot *.sto);;All files (*)</source>
+        <translation>OpenSim-Bewegung (*.mot *.sto);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Imported %1: %2</source>
+        <translation>%1 importiert: %2</translation>
+    </message>
+    <message>
+        <source>Add a block: the Exercise tab&apos;s exercise, a bundled one, a file or a motion</source>
+        <translation>Einen Block hinzufügen: die Übung des Reiters Übung, eine mitgelieferte, eine Datei oder eine Bewegung</translation>
+    </message>
+    <message>
+        <source>Fix the problems above to see the session</source>
+        <translation>Die Probleme oben beheben, um die Sitzung zu sehen</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolPreview</name>
+    <message>
+        <source>Preview of θd over the session</source>
+        <translation>Vorschau von θd über die Sitzung</translation>
+    </message>
+    <message>
+        <source>t in the session [min]</source>
+        <translation>t in der Sitzung [min]</translation>
+    </message>
+    <message>
+        <source>t in the session [s]</source>
+        <translation>t in der Sitzung [s]</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolResults</name>
+    <message>
+        <source>Block</source>
+        <translation>Block</translation>
+    </message>
+    <message>
+        <source>Sets</source>
+        <translation>Sätze</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Zeit</translation>
+    </message>
+    <message>
+        <source>RMS e [°]</source>
+        <translation>RMS e [°]</translation>
+    </message>
+    <message>
+        <source>Max e [°]</source>
+        <translation>Max. e [°]</translation>
+    </message>
+    <message>
+        <source>Peak i [A]</source>
+        <translation>Spitze i [A]</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Bewertung</translation>
+    </message>
+    <message>
+        <source>RMS tracking error θd − θ, degrees</source>
+        <translation>Nachführfehler θd − θ (RMS), Grad</translation>
+    </message>
+    <message>
+        <source>Largest |θd − θ|, degrees</source>
+        <translation>Größtes |θd − θ|, Grad</translation>
+    </message>
+    <message>
+        <source>Peak |motor current|, ampere</source>
+        <translation>Spitze |Motorstrom|, Ampere</translation>
+    </message>
+    <message>
+        <source>Run the protocol to see the results per block.</source>
+        <translation>Das Protokoll laufen lassen, um die Ergebnisse je Block zu sehen.</translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <translation>%1 von %2</translation>
+    </message>
+    <message>
+        <source>not reached</source>
+        <translation>nicht erreicht</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolRunStrip</name>
+    <message>
+        <source>Skip rest</source>
+        <translation>Pause überspringen</translation>
+    </message>
+    <message>
+        <source>Skip set</source>
+        <translation>Satz überspringen</translation>
+    </message>
+    <message>
+        <source>Stop session</source>
+        <translation>Sitzung stoppen</translation>
+    </message>
+    <message>
+        <source>%1: the device moves to rest and the run ends (Esc stops at once)</source>
+        <translation>%1: die Orthese fährt in Ruhe und der Lauf endet (Esc stoppt sofort)</translation>
+    </message>
+    <message>
+        <source>the rest</source>
+        <translation>die Pause</translation>
+    </message>
+    <message>
+        <source>the set</source>
+        <translation>den Satz</translation>
+    </message>
+    <message>
+        <source>the rest of the session</source>
+        <translation>den Rest der Sitzung</translation>
+    </message>
+    <message>
+        <source>Skipped %1 at %2</source>
+        <translation>%1 übersprungen bei %2</translation>
+    </message>
+    <message>
+        <source>Not skipped (%1): %2</source>
+        <translation>Nicht übersprungen (%1): %2</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolTab</name>
+    <message>
+        <source>not a protocol: %1</source>
+        <translation>kein Protokoll: %1</translation>
+    </message>
+    <message>
+        <source>From protocol %1</source>
+        <translation>Aus dem Protokoll %1</translation>
+    </message>
+    <message>
+        <source>Open protocol %1</source>
+        <translation>Protokoll %1 öffnen</translation>
+    </message>
+    <message>
+        <source>Protocol</source>
+        <translation>Protokoll</translation>
+    </message>
+    <message>
+        <source>A therapy session: blocks of exercises in sets, reps and rests</source>
+        <translation>Eine Therapiesitzung: Blöcke von Übungen in Sätzen, Wiederholungen und Pausen</translation>
+    </message>
+    <message>
+        <source>Not opened</source>
+        <translation>Nicht geöffnet</translation>
+    </message>
+    <message>
+        <source>Open protocol…</source>
+        <translation>Protokoll öffnen…</translation>
+    </message>
+    <message>
+        <source>Open protocol</source>
+        <translation>Protokoll öffnen</translation>
+    </message>
+    <message>
+        <source>Protocol (*.json);;All files (*)</source>
+        <translation>Protokoll (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Save protocol as…</source>
+        <translation>Protokoll speichern unter…</translation>
+    </message>
+    <message>
+        <source>No protocol</source>
+        <translation>Kein Protokoll</translation>
+    </message>
+    <message>
+        <source>Tick &quot;Run this protocol&quot; in the Protocol tab first.</source>
+        <translation>Zuerst im Reiter Protokoll „Dieses Protokoll ausführen“ ankreuzen.</translation>
+    </message>
+    <message>
+        <source>Save protocol</source>
+        <translation>Protokoll speichern</translation>
+    </message>
+    <message>
+        <source>Protocol (*.json)</source>
+        <translation>Protokoll (*.json)</translation>
+    </message>
+    <message>
+        <source>Not saved</source>
+        <translation>Nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Run the protocol to see the results per block.</source>
+        <translation>Das Protokoll laufen lassen, um die Ergebnisse je Block zu sehen.</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolTimeline</name>
+    <message>
+        <source>total %1</source>
+        <translation>gesamt %1</translation>
+    </message>
+    <message>
+        <source>No protocol</source>
+        <translation>Kein Protokoll</translation>
+    </message>
+</context>
+<context>
+    <name>ProtocolWords</name>
+    <message>
+        <source>rest after set %1 of %2</source>
+        <translation>Pause nach Satz %1 von %2</translation>
+    </message>
+    <message>
+        <source>move into set %1 of %2</source>
+        <translation>Bewegung in Satz %1 von %2</translation>
+    </message>
+    <message>
+        <source>end of set %1 of %2</source>
+        <translation>Ende von Satz %1 von %2</translation>
+    </message>
+    <message>
+        <source>%1 × %2 reps</source>
+        <translation>%1 × %2 Wdh.</translation>
+    </message>
+    <message>
+        <source>hold</source>
+        <translation>halten</translation>
+    </message>
+    <message>
+        <source>return to rest</source>
+        <translation>zurück in Ruhe</translation>
+    </message>
+    <message>
+        <source>, rest %L1 s (%2)</source>
+        <translation>, Pause %L1 s (%2)</translation>
+    </message>
+    <message>
+        <source>, speed %L1–%L2 %</source>
+        <translation>, Tempo %L1–%L2 %</translation>
+    </message>
+    <message>
+        <source>, +%L1° a set up to %L2°</source>
+        <translation>, +%L1° je Satz bis %L2°</translation>
+    </message>
+    <message>
+        <source>Session ended</source>
+        <translation>Sitzung beendet</translation>
+    </message>
+    <message>
+        <source>Approach · session %1 left</source>
+        <translation>Anfahrt · Sitzung noch %1</translation>
+    </message>
+    <message>
+        <source>set %1 of %2 · rep %3 of %4</source>
+        <translation>Satz %1 von %2 · Wdh. %3 von %4</translation>
+    </message>
+    <message>
+        <source>Block %1 of %2 (%3) · %4 · block %5 left · session %6 left</source>
+        <translation>Block %1 von %2 (%3) · %4 · Block noch %5 · Sitzung noch %6</translation>
+    </message>
+    <message>
+        <source>set %1 of %2, rep %3</source>
+        <translation>Satz %1 von %2, Wdh. %3</translation>
+    </message>
+    <message>
+        <source>Block %1 of %2 · %3 · %4 / %5 left</source>
+        <translation>Block %1 von %2 · %3 · noch %4 / %5</translation>
+    </message>
+    <message>
+        <source>Run the protocol</source>
+        <translation>Das Protokoll ausführen</translation>
+    </message>
+    <message>
+        <source>Run the exercise instead of the protocol</source>
+        <translation>Die Übung statt des Protokolls ausführen</translation>
+    </message>
+    <message>
+        <source>Protocol name</source>
+        <translation>Name des Protokolls</translation>
+    </message>
+    <message>
+        <source>Add block %1</source>
+        <translation>Block %1 hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove block %1</source>
+        <translation>Block %1 entfernen</translation>
+    </message>
+    <message>
+        <source>Move block %1 up</source>
+        <translation>Block %1 nach vorn</translation>
+    </message>
+    <message>
+        <source>%1 of block %2: %3 → %4</source>
+        <translation>%1 von Block %2: %3 → %4</translation>
+    </message>
+    <message>
+        <source>Exercise of block %1</source>
+        <translation>Übung von Block %1</translation>
+    </message>
+</context>
+<context>
+    <name>RecordingPicker</name>
+    <message>
+        <source>The file could not be read.</source>
+        <translation>Die Datei konnte nicht gelesen werden.</translation>
+    </message>
+    <message>
+        <source>%1: cannot be opened (%2)</source>
+        <translation>%1: kann nicht geöffnet werden (%2)</translation>
+    </message>
+    <message>
+        <source>%1: has no header line (expected column names, e.g. t_s,theta_rad,current_A)</source>
+        <translation>%1: hat keine Kopfzeile (erwartet sind Spaltennamen, z. B. t_s,theta_rad,current_A)</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>a CSV file: the run CSV of KJO Sim or any CSV with a header</source>
+        <translation>eine CSV-Datei: die Lauf-CSV von KJO Sim oder jede CSV mit Kopfzeile</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Öffnen</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>Angle</source>
+        <translation>Winkel</translation>
+    </message>
+    <message>
+        <source>The unit of the angle column</source>
+        <translation>Die Einheit der Winkelspalte</translation>
+    </message>
+    <message>
+        <source>Current (A)</source>
+        <translation>Strom (A)</translation>
+    </message>
+    <message>
+        <source>Read</source>
+        <translation>Lesen</translation>
+    </message>
+    <message>
+        <source>Read the recording with these columns</source>
+        <translation>Die Aufzeichnung mit diesen Spalten lesen</translation>
+    </message>
+    <message>
+        <source>Open a recording</source>
+        <translation>Eine Aufzeichnung öffnen</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Not a run CSV of KJO Sim: name the columns that hold time, angle and current, then press Read.</source>
+        <translation>Keine Lauf-CSV von KJO Sim: die Spalten für Zeit, Winkel und Strom benennen, dann Lesen drücken.</translation>
+    </message>
+    <message>
+        <source>%1: %2 rows, %L3 s (angle %4, current %5)</source>
+        <translation>%1: %2 Zeilen, %L3 s (Winkel %4, Strom %5)</translation>
+    </message>
+</context>
+<context>
+    <name>SessionDocument</name>
+    <message>
+        <source>Sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>Profiles</source>
+        <translation>Profile</translation>
+    </message>
+    <message>
+        <source>Exercises</source>
+        <translation>Übungen</translation>
+    </message>
+    <message>
+        <source>Open recent</source>
+        <translation>Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>Untitled session[*] — KJO Sim</source>
+        <translation>Unbenannte Sitzung[*] — KJO Sim</translation>
+    </message>
+    <message>
+        <source>%1[*] — KJO Sim</source>
+        <translation>%1[*] — KJO Sim</translation>
+    </message>
+    <message>
+        <source>No recent files</source>
+        <translation>Keine zuletzt geöffneten Dateien</translation>
+    </message>
+    <message>
+        <source>The setup has changes that are not saved in a session.</source>
+        <translation>Die Einstellungen haben Änderungen, die in keiner Sitzung gespeichert sind.</translation>
+    </message>
+    <message>
+        <source>%1 has unsaved changes.</source>
+        <translation>%1 hat ungespeicherte Änderungen.</translation>
+    </message>
+    <message>
+        <source>Open %1?</source>
+        <translation>Soll %1 geöffnet werden?</translation>
+    </message>
+    <message>
+        <source>Opening %1 replaces the setup, and Edit &gt; Undo cannot bring these changes back. Save the session first?</source>
+        <translation>Das Öffnen von %1 ersetzt die Einstellungen, und Bearbeiten &gt; Rückgängig kann diese Änderungen nicht zurückholen. Zuerst die Sitzung speichern?</translation>
+    </message>
+    <message>
+        <source>Open without saving</source>
+        <translation>Ohne Speichern öffnen</translation>
+    </message>
+    <message>
+        <source>Quit KJO Sim?</source>
+        <translation>KJO Sim beenden?</translation>
+    </message>
+    <message>
+        <source>A run is paused at t = %L1 s; quitting ends it (its recording is deleted unless exported).</source>
+        <translation>Ein Lauf ist bei t = %L1 s pausiert; Beenden beendet ihn (seine Aufzeichnung wird gelöscht, wenn sie nicht exportiert ist).</translation>
+    </message>
+    <message>
+        <source>Save the session before quitting?</source>
+        <translation>Die Sitzung vor dem Beenden speichern?</translation>
+    </message>
+    <message>
+        <source>Quit without saving</source>
+        <translation>Ohne Speichern beenden</translation>
+    </message>
+    <message>
+        <source>End the run and quit</source>
+        <translation>Lauf beenden und schließen</translation>
+    </message>
+</context>
+<context>
+    <name>SetupFiles</name>
+    <message>
+        <source>Open session…</source>
+        <translation>Sitzung öffnen…</translation>
+    </message>
+    <message>
+        <source>Save session…</source>
+        <translation>Sitzung speichern…</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>Sitzung öffnen</translation>
+    </message>
+    <message>
+        <source>Session (*.json)</source>
+        <translation>Sitzung (*.json)</translation>
+    </message>
+    <message>
+        <source>Session not loaded</source>
+        <translation>Sitzung nicht geladen</translation>
+    </message>
+    <message>
+        <source>Save session as…</source>
+        <translation>Sitzung speichern unter…</translation>
+    </message>
+    <message>
+        <source>Session not saved</source>
+        <translation>Sitzung nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Save session</source>
+        <translation>Sitzung speichern</translation>
+    </message>
+    <message>
+        <source>Save run as session…</source>
+        <translation>Lauf als Sitzung speichern…</translation>
+    </message>
+    <message>
+        <source>Save run as session</source>
+        <translation>Lauf als Sitzung speichern</translation>
+    </message>
+    <message>
+        <source>Export run as CSV…</source>
+        <translation>Lauf als CSV exportieren…</translation>
+    </message>
+    <message>
+        <source>Export run (SI units: angles in rad, velocities in rad/s)</source>
+        <translation>Lauf exportieren (SI-Einheiten: Winkel in rad, Geschwindigkeiten in rad/s)</translation>
+    </message>
+    <message>
+        <source>CSV, SI units: angles in rad (*.csv)</source>
+        <translation>CSV, SI-Einheiten: Winkel in rad (*.csv)</translation>
+    </message>
+    <message>
+        <source>Not exported</source>
+        <translation>Nicht exportiert</translation>
+    </message>
+    <message>
+        <source>A run is active: stop it to change the patient or the exercise.</source>
+        <translation>Ein Lauf ist aktiv: stoppen, um Patient oder Übung zu wechseln.</translation>
+    </message>
+    <message>
+        <source>Not opened</source>
+        <translation>Nicht geöffnet</translation>
+    </message>
+    <message>
+        <source>unknown profile %1</source>
+        <translation>unbekanntes Profil %1</translation>
+    </message>
+    <message>
+        <source>Profile file: %1</source>
+        <translation>Profildatei: %1</translation>
+    </message>
+    <message>
+        <source>From session %1 (use Save as to keep the profile)</source>
+        <translation>Aus der Sitzung %1 (Speichern unter behält das Profil)</translation>
+    </message>
+    <message>
+        <source>Setup restored from %1. Verdict, rehearsal and tuning are not stored in a session: press Start (or Rehearse, Tune) to get them.</source>
+        <translation>Einstellungen aus %1 wiederhergestellt. Bewertung, Probelauf und Abstimmung werden nicht in einer Sitzung gespeichert: Start (oder Probelauf, Abstimmen) drücken, um sie zu erhalten.</translation>
+    </message>
+    <message>
+        <source>Not saved as a session: this setup runs a protocol, and a session file keeps one exercise. File &gt; Save protocol as… keeps the blocks with the profile, controller and run (or untick Run this protocol to save the exercise alone).</source>
+        <translation>Nicht als Sitzung gespeichert: diese Einstellungen führen ein Protokoll aus, und eine Sitzungsdatei hält eine Übung. Datei &gt; Protokoll speichern unter… behält die Blöcke mit Profil, Regler und Lauf (oder „Dieses Protokoll ausführen“ abwählen, um nur die Übung zu speichern).</translation>
+    </message>
+    <message>
+        <source>Not saved: the scenario is not valid (%1)</source>
+        <translation>Nicht gespeichert: das Szenario ist ungültig (%1)</translation>
+    </message>
+    <message>
+        <source>Session saved: %1  (kjosim-cli run --session accepts it)</source>
+        <translation>Sitzung gespeichert: %1  (kjosim-cli run --session liest sie)</translation>
+    </message>
+    <message>
+        <source>A run is active: stop it to open another session.</source>
+        <translation>Ein Lauf ist aktiv: stoppen, um eine andere Sitzung zu öffnen.</translation>
+    </message>
+    <message>
+        <source>another session</source>
+        <translation>eine andere Sitzung</translation>
+    </message>
+    <message>
+        <source>Exported the full-rate run (SI units, rad) to %1</source>
+        <translation>Den Lauf in voller Abtastrate (SI-Einheiten, rad) exportiert nach %1</translation>
+    </message>
+</context>
+<context>
+    <name>TrajectoryPanel</name>
+    <message>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source>Examples</source>
+        <translation>Beispiele</translation>
+    </message>
+    <message>
+        <source>Bundled example exercises</source>
+        <translation>Mitgelieferte Beispielübungen</translation>
+    </message>
+    <message>
+        <source>Loaded %1</source>
+        <translation>%1 geladen</translation>
+    </message>
+    <message>
+        <source>Open…</source>
+        <translation>Öffnen…</translation>
+    </message>
+    <message>
+        <source>Load a trajectory JSON file, or import a CSV recording (t_s, theta_deg)</source>
+        <translation>Eine Übungsdatei (JSON) laden oder eine CSV-Aufzeichnung importieren (t_s, theta_deg)</translation>
+    </message>
+    <message>
+        <source>Import CSV…</source>
+        <translation>CSV importieren…</translation>
+    </message>
+    <message>
+        <source>Import a recorded knee angle: columns t_s and theta_deg (or theta_rad)</source>
+        <translation>Einen aufgezeichneten Kniewinkel importieren: Spalten t_s und theta_deg (oder theta_rad)</translation>
+    </message>
+    <message>
+        <source>Save as…</source>
+        <translation>Speichern unter…</translation>
+    </message>
+    <message>
+        <source>Save this exercise as a trajectory JSON file</source>
+        <translation>Diese Übung als JSON-Datei speichern</translation>
+    </message>
+    <message>
+        <source>Waypoints: time and knee angle of each point (minimum-jerk moves, at rest at each point); the first time must be 0</source>
+        <translation>Stützpunkte: Zeit und Kniewinkel jedes Punktes (ruckminimale Bewegungen, Stillstand an jedem Punkt); die erste Zeit muss 0 sein</translation>
+    </message>
+    <message>
+        <source>Add point</source>
+        <translation>Punkt hinzufügen</translation>
+    </message>
+    <message>
+        <source>Remove point</source>
+        <translation>Punkt entfernen</translation>
+    </message>
+    <message>
+        <source>Open trajectory</source>
+        <translation>Übung öffnen</translation>
+    </message>
+    <message>
+        <source>Trajectories (*.json *.csv)</source>
+        <translation>Übungen (*.json *.csv)</translation>
+    </message>
+    <message>
+        <source>Import knee-angle CSV</source>
+        <translation>Kniewinkel-CSV importieren</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Imported %1</source>
+        <translation>%1 importiert</translation>
+    </message>
+    <message>
+        <source>Save trajectory</source>
+        <translation>Übung speichern</translation>
+    </message>
+    <message>
+        <source>Trajectory JSON (*.json)</source>
+        <translation>Übung als JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>No recording loaded: use Import CSV.</source>
+        <translation>Keine Aufzeichnung geladen: CSV importieren verwenden.</translation>
+    </message>
+    <message>
+        <source>Recording: %1 samples over %L2 s%3, interpolated by a clamped cubic spline.</source>
+        <translation>Aufzeichnung: %1 Werte über %L2 s%3, interpoliert mit einem eingespannten kubischen Spline.</translation>
+    </message>
+    <message>
+        <source> from %1</source>
+        <translation> aus %1</translation>
+    </message>
+    <message>
+        <source>✓ Inside 0–120° and the patient&apos;s limits (%L1 °/s, %L2 °/s²).</source>
+        <translation>✓ Innerhalb 0–120° und der Grenzen des Patienten (%L1 °/s, %L2 °/s²).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;This exercise cannot be run:&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Diese Übung kann nicht ausgeführt werden:&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+</context>
+<context>
+    <name>TrajectoryPreview</name>
+    <message>
+        <source>Preview of θd over the run</source>
+        <translation>Vorschau von θd über den Lauf</translation>
+    </message>
+    <message>
+        <source>allowed 0–120°</source>
+        <translation>erlaubt 0–120°</translation>
+    </message>
+    <message>
+        <source>approach (start-up, not the exercise)</source>
+        <translation>Anfahrt (Anlauf, nicht die Übung)</translation>
+    </message>
+    <message>
+        <source>limit broken</source>
+        <translation>Grenze überschritten</translation>
+    </message>
+    <message>
+        <source>waypoint (drag)</source>
+        <translation>Stützpunkt (ziehen)</translation>
+    </message>
+    <message>
+        <source>Preview of θd over the run (start-up approach shaded)</source>
+        <translation>Vorschau von θd über den Lauf (Anfahrt schattiert)</translation>
+    </message>
+</context>
+<context>
+    <name>TuneBoxEditor</name>
+    <message>
+        <source>Tuned</source>
+        <translation>Abgestimmt</translation>
+    </message>
+    <message>
+        <source>now</source>
+        <translation>jetzt</translation>
+    </message>
+    <message>
+        <source>low</source>
+        <translation>unten</translation>
+    </message>
+    <message>
+        <source>high</source>
+        <translation>oben</translation>
+    </message>
+    <message>
+        <source>scale</source>
+        <translation>Skala</translation>
+    </message>
+    <message>
+        <source>Ticked: the tuner searches %1 between low and high. Unticked: it keeps the value the Controller tab has now.</source>
+        <translation>Angekreuzt: die Abstimmung sucht %1 zwischen unten und oben. Nicht angekreuzt: sie behält den Wert, den der Reiter Regler jetzt hat.</translation>
+    </message>
+    <message>
+        <source>Lowest value searched</source>
+        <translation>Kleinster gesuchter Wert</translation>
+    </message>
+    <message>
+        <source>Highest value searched</source>
+        <translation>Größter gesuchter Wert</translation>
+    </message>
+    <message>
+        <source>log</source>
+        <translation>log</translation>
+    </message>
+    <message>
+        <source>linear</source>
+        <translation>linear</translation>
+    </message>
+    <message>
+        <source>Searched in log(value): a factor of 10 is the same step anywhere in the range (both bounds above 0).</source>
+        <translation>Gesucht in log(Wert): ein Faktor 10 ist überall im Bereich derselbe Schritt (beide Grenzen über 0).</translation>
+    </message>
+    <message>
+        <source>Searched in equal steps of the value.</source>
+        <translation>Gesucht in gleichen Schritten des Wertes.</translation>
+    </message>
+</context>
+<context>
+    <name>TunePanel</name>
+    <message>
+        <source>checking the gains as they are</source>
+        <translation>die Verstärkungen so, wie sie sind, werden geprüft</translation>
+    </message>
+    <message>
+        <source>global search</source>
+        <translation>globale Suche</translation>
+    </message>
+    <message>
+        <source>local refinement</source>
+        <translation>lokale Verfeinerung</translation>
+    </message>
+    <message>
+        <source>checking a long session</source>
+        <translation>eine lange Sitzung wird geprüft</translation>
+    </message>
+    <message>
+        <source>choosing a switching function that holds</source>
+        <translation>eine Schaltfunktion, die hält, wird gewählt</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>fertig</translation>
+    </message>
+    <message>
+        <source>‹ Gains</source>
+        <translation>‹ Verstärkungen</translation>
+    </message>
+    <message>
+        <source>Back to the controller&apos;s gains (the tuning goes on meanwhile)</source>
+        <translation>Zurück zu den Verstärkungen des Reglers (die Abstimmung läuft weiter)</translation>
+    </message>
+    <message>
+        <source>Tune for this patient</source>
+        <translation>Für diesen Patienten abstimmen</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;What is tuned&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Was abgestimmt wird&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Default box</source>
+        <translation>Vorgabebereich</translation>
+    </message>
+    <message>
+        <source>Every parameter ticked, with the tuner&apos;s default bounds for this law</source>
+        <translation>Jeder Parameter angekreuzt, mit den Vorgabegrenzen der Abstimmung für dieses Regelgesetz</translation>
+    </message>
+    <message>
+        <source>The search stops once a set tracks with this RMS error after start-up and keeps every limit with margin: a smaller error is more than the device&apos;s sensors can tell.</source>
+        <translation>Die Suche endet, sobald ein Satz Verstärkungen mit diesem RMS-Fehler nach der Anlaufphase folgt und jede Grenze mit Reserve einhält: ein kleinerer Fehler ist mehr, als die Sensoren der Orthese unterscheiden können.</translation>
+    </message>
+    <message>
+        <source>° RMS after start-up</source>
+        <translation>° RMS nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <source> candidates</source>
+        <translation> Kandidaten</translation>
+    </message>
+    <message>
+        <source>At most this many gain sets are tried (each a few runs)</source>
+        <translation>Höchstens so viele Sätze Verstärkungen werden versucht (je einige Läufe)</translation>
+    </message>
+    <message>
+        <source>Budget</source>
+        <translation>Budget</translation>
+    </message>
+    <message>
+        <source>Besides the nominal patient, every candidate must pass at twice the control period, at ±20 % mass and friction, and on members of this variation set</source>
+        <translation>Außer beim Nennpatienten muss jeder Kandidat bei doppelter Regelperiode, bei ±20 % Masse und Reibung und bei den Mitgliedern dieser Variation bestehen</translation>
+    </message>
+    <message>
+        <source>Also pass on</source>
+        <translation>Auch bestehen bei</translation>
+    </message>
+    <message>
+        <source>The same setup, box and seed give the same tuned gains (also in kjosim-cli tune)</source>
+        <translation>Gleiche Einstellungen, gleicher Bereich und gleicher Startwert ergeben dieselben Verstärkungen (auch in kjosim-cli tune)</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>Check the kept set over a %L1 s session</source>
+        <translation>Den behaltenen Satz über eine Sitzung von %L1 s prüfen</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s pseudo-sign can decay into chattering in long sessions; if it does, the tuner picks a switching function that holds and says so</source>
+        <translation>Die Pseudo-Signumfunktion des Papers kann in langen Sitzungen zu Rattern zerfallen; dann wählt die Abstimmung eine Schaltfunktion, die hält, und sagt es</translation>
+    </message>
+    <message>
+        <source>Start tuning</source>
+        <translation>Abstimmung starten</translation>
+    </message>
+    <message>
+        <source>%v of %m candidates</source>
+        <translation>%v von %m Kandidaten</translation>
+    </message>
+    <message>
+        <source>Apply the tuned gains</source>
+        <translation>Die abgestimmten Verstärkungen übernehmen</translation>
+    </message>
+    <message>
+        <source>Puts the tuned gains into the Controller tab as one edit: Edit &gt; Undo returns to the gains before</source>
+        <translation>Übernimmt die abgestimmten Verstärkungen als eine Änderung in den Reiter Regler: Bearbeiten &gt; Rückgängig stellt die vorigen wieder her</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Gains&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Verstärkungen&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Nominal run, before and after&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Nennlauf, vorher und nachher&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Every check of the tuned set&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Jede Prüfung des abgestimmten Satzes&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Nothing is ticked: tick at least one parameter to tune.</source>
+        <translation>Nichts ist angekreuzt: mindestens einen Parameter zum Abstimmen ankreuzen.</translation>
+    </message>
+    <message>
+        <source>The target must be an RMS error above 0° (got &quot;%1&quot;)</source>
+        <translation>Das Ziel muss ein RMS-Fehler über 0° sein (erhalten „%1“)</translation>
+    </message>
+    <message>
+        <source>None (nominal, 2 × control period, ±20 % mass and friction)</source>
+        <translation>Keine (Nennwerte, 2 × Regelperiode, ±20 % Masse und Reibung)</translation>
+    </message>
+    <message>
+        <source>Searches the gains of %1 for this patient and exercise. Every candidate must also pass at twice the control period, at ±20 % mass and friction and on the variation set below. The charts then show the nominal run before and after. Nothing changes until you click Apply.</source>
+        <translation>Sucht die Verstärkungen von %1 für diesen Patienten und diese Übung. Jeder Kandidat muss auch bei doppelter Regelperiode, bei ±20 % Masse und Reibung und bei der Variation unten bestehen. Die Diagramme zeigen dann den Nennlauf vorher und nachher. Nichts ändert sich, bevor Sie auf Übernehmen klicken.</translation>
+    </message>
+    <message>
+        <source>Starting: the nominal run of the gains as they are.</source>
+        <translation>Start: der Nennlauf mit den Verstärkungen, wie sie sind.</translation>
+    </message>
+    <message>
+        <source>best so far %1 RMS, passes every check (cost %L2)</source>
+        <translation>bisher bester %1 RMS, besteht jede Prüfung (Kosten %L2)</translation>
+    </message>
+    <message>
+        <source>best so far %1 RMS, still breaks a limit (cost %L2)</source>
+        <translation>bisher bester %1 RMS, verletzt noch eine Grenze (Kosten %L2)</translation>
+    </message>
+    <message>
+        <source>%1 · candidate %2 of %3 · %4 runs · %5%6</source>
+        <translation>%1 · Kandidat %2 von %3 · %4 Läufe · %5%6</translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled after %n candidate(s) · %1 runs · %2</source>
+        <translation>
+            <numerusform>Abgebrochen nach %n Kandidat · %1 Läufe · %2</numerusform>
+            <numerusform>Abgebrochen nach %n Kandidaten · %1 Läufe · %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the target error was reached</source>
+        <translation>der Zielfehler wurde erreicht</translation>
+    </message>
+    <message>
+        <source>the search converged</source>
+        <translation>die Suche ist konvergiert</translation>
+    </message>
+    <message numerus="yes">
+        <source>Stopped early (%1) after %n candidate(s) · %2 runs · %3</source>
+        <translation>
+            <numerusform>Früh beendet (%1) nach %n Kandidat · %2 Läufe · %3</numerusform>
+            <numerusform>Früh beendet (%1) nach %n Kandidaten · %2 Läufe · %3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>stopped early: %1 of %2 candidates</source>
+        <translation>früh beendet: %1 von %2 Kandidaten</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n candidate(s) · %1 runs · %2</source>
+        <translation>
+            <numerusform>%n Kandidat · %1 Läufe · %2</numerusform>
+            <numerusform>%n Kandidaten · %1 Läufe · %2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No tuning yet</source>
+        <translation>Noch keine Abstimmung</translation>
+    </message>
+    <message>
+        <source>Check the box and the target, then press Start tuning. The tuned gains, their checks and Apply appear here; the charts show the nominal run before and after.</source>
+        <translation>Bereich und Ziel prüfen, dann Abstimmung starten drücken. Die abgestimmten Verstärkungen, ihre Prüfungen und Übernehmen erscheinen hier; die Diagramme zeigen den Nennlauf vorher und nachher.</translation>
+    </message>
+    <message>
+        <source>Not tuned</source>
+        <translation>Nicht abgestimmt</translation>
+    </message>
+    <message>
+        <source>Cancelled: the best set so far passes every check</source>
+        <translation>Abgebrochen: der bisher beste Satz besteht jede Prüfung</translation>
+    </message>
+    <message>
+        <source>Cancelled: the best set so far breaks a limit</source>
+        <translation>Abgebrochen: der bisher beste Satz verletzt eine Grenze</translation>
+    </message>
+    <message>
+        <source>Tuned: the target is met and every check passes</source>
+        <translation>Abgestimmt: das Ziel ist erreicht und jede Prüfung bestanden</translation>
+    </message>
+    <message>
+        <source>Every check passes, the target is not met</source>
+        <translation>Jede Prüfung bestanden, das Ziel ist nicht erreicht</translation>
+    </message>
+    <message>
+        <source>No set found that passes every check</source>
+        <translation>Kein Satz gefunden, der jede Prüfung besteht</translation>
+    </message>
+    <message>
+        <source>Long session: %1</source>
+        <translation>Lange Sitzung: %1</translation>
+    </message>
+    <message>
+        <source>Stale: the device changed after this tuning (tuned with %1, the setup now has %2). These gains were not checked with it: Start tuning again to tune with this device.</source>
+        <translation>Veraltet: die Orthese hat sich nach dieser Abstimmung geändert (abgestimmt mit %1, die Einstellungen haben jetzt %2). Diese Verstärkungen wurden damit nicht geprüft: Abstimmung erneut starten, um mit dieser Orthese abzustimmen.</translation>
+    </message>
+    <message>
+        <source>Stale: the patient, exercise or controller changed after this tuning started. Start it again to tune the setup as it is now (Edit &gt; Undo may also return to it).</source>
+        <translation>Veraltet: Patient, Übung oder Regler haben sich nach dem Start dieser Abstimmung geändert. Erneut starten, um die jetzigen Einstellungen abzustimmen (Bearbeiten &gt; Rückgängig kann auch dorthin zurückführen).</translation>
+    </message>
+    <message>
+        <source>Nothing to apply yet.</source>
+        <translation>Noch nichts zu übernehmen.</translation>
+    </message>
+    <message>
+        <source>Nothing to apply: the tuning could not run.</source>
+        <translation>Nichts zu übernehmen: die Abstimmung konnte nicht laufen.</translation>
+    </message>
+    <message>
+        <source>Applied: the Controller tab has the tuned gains. Edit &gt; Undo returns to the gains before.</source>
+        <translation>Übernommen: der Reiter Regler hat die abgestimmten Verstärkungen. Bearbeiten &gt; Rückgängig stellt die vorigen wieder her.</translation>
+    </message>
+    <message>
+        <source>Not offered: the result is for the setup as it was when the tuning started.</source>
+        <translation>Nicht angeboten: das Ergebnis gilt für die Einstellungen beim Start der Abstimmung.</translation>
+    </message>
+    <message>
+        <source>Not offered: this set breaks a limit (see the checks below).</source>
+        <translation>Nicht angeboten: dieser Satz verletzt eine Grenze (siehe die Prüfungen unten).</translation>
+    </message>
+    <message>
+        <source>The gains as they are were the best found: nothing to apply.</source>
+        <translation>Die Verstärkungen, wie sie sind, waren die besten gefundenen: nichts zu übernehmen.</translation>
+    </message>
+    <message>
+        <source>Stop the run first: the setup does not change during a run.</source>
+        <translation>Zuerst den Lauf stoppen: die Einstellungen ändern sich nicht während eines Laufs.</translation>
+    </message>
+    <message>
+        <source>A new tuning is running.</source>
+        <translation>Eine neue Abstimmung läuft.</translation>
+    </message>
+    <message>
+        <source>One edit of the Controller tab: Edit &gt; Undo returns to the gains before.</source>
+        <translation>Eine Änderung des Reiters Regler: Bearbeiten &gt; Rückgängig stellt die vorigen Verstärkungen wieder her.</translation>
+    </message>
+    <message>
+        <source>Cannot tune: %1</source>
+        <translation>Abstimmung nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>Cannot tune a continuous run: set a duration in the tool bar (the error is judged over the run).</source>
+        <translation>Ein Dauerlauf kann nicht abgestimmt werden: in der Werkzeugleiste eine Dauer setzen (der Fehler wird über den Lauf bewertet).</translation>
+    </message>
+    <message>
+        <source>A run is active: the tuning waits for it to end (it takes every core).</source>
+        <translation>Ein Lauf ist aktiv: die Abstimmung wartet auf sein Ende (sie belegt jeden Prozessorkern).</translation>
+    </message>
+</context>
+<context>
+    <name>TuneTables</name>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>caution</source>
+        <translation>Vorsicht</translation>
+    </message>
+    <message>
+        <source>not OK</source>
+        <translation>nicht OK</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>vorher</translation>
+    </message>
+    <message>
+        <source>tuned</source>
+        <translation>abgestimmt</translation>
+    </message>
+    <message>
+        <source>Switching function</source>
+        <translation>Schaltfunktion</translation>
+    </message>
+    <message>
+        <source>Nominal run</source>
+        <translation>Nennlauf</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>RMS error after %1 s</source>
+        <translation>RMS-Fehler nach %1 s</translation>
+    </message>
+    <message>
+        <source>Max error after %1 s</source>
+        <translation>Max. Fehler nach %1 s</translation>
+    </message>
+    <message>
+        <source>Peak current after %1 s</source>
+        <translation>Spitzenstrom nach %1 s</translation>
+    </message>
+    <message>
+        <source>Chattering (change of current)</source>
+        <translation>Rattern (Stromänderung)</translation>
+    </message>
+    <message>
+        <source>Run verdict</source>
+        <translation>Bewertung des Laufs</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>Prüfung</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>limit</source>
+        <translation>Grenze</translation>
+    </message>
+    <message>
+        <source>margin</source>
+        <translation>Reserve</translation>
+    </message>
+    <message>
+        <source>ok</source>
+        <translation>ok</translation>
+    </message>
+    <message>
+        <source>Headroom: (limit − value) / limit, as a share of the limit; negative when broken</source>
+        <translation>Reserve: (Grenze − Wert) / Grenze, als Anteil der Grenze; negativ, wenn verletzt</translation>
+    </message>
+    <message>
+        <source>holds</source>
+        <translation>hält</translation>
+    </message>
+    <message>
+        <source>broken</source>
+        <translation>verletzt</translation>
+    </message>
+</context>
+<context>
+    <name>TuningDeviceNotice</name>
+    <message>
+        <source>a custom device</source>
+        <translation>eine eigene Orthese</translation>
+    </message>
+    <message>
+        <source>Tune again with this device</source>
+        <translation>Mit dieser Orthese neu abstimmen</translation>
+    </message>
+    <message>
+        <source>Opens the Tune page (Controller tab) and starts a tuning of the setup as it is now, with this device; Apply puts the new gains in as one undoable edit</source>
+        <translation>Öffnet die Seite Abstimmen (Reiter Regler) und startet eine Abstimmung der jetzigen Einstellungen mit dieser Orthese; Übernehmen setzt die neuen Verstärkungen als eine rückgängig machbare Änderung ein</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The tuning no longer applies:&lt;/b&gt; these gains were tuned with %1; the setup now has %2, which they were not checked with.</source>
+        <translation>&lt;b&gt;Die Abstimmung gilt nicht mehr:&lt;/b&gt; diese Verstärkungen wurden mit %1 abgestimmt; die Einstellungen haben jetzt %2, womit sie nicht geprüft wurden.</translation>
+    </message>
+</context>
+<context>
+    <name>kjosim::field</name>
+    <message>
+        <source>Adaptation gain, Gamma = gamma I: how fast the estimates move</source>
+        <translation>Adaptionsverstärkung, Gamma = gamma I: wie schnell sich die Schätzwerte ändern</translation>
+    </message>
+    <message>
+        <source>Bandwidth of the current loop, a first-order lag before the +-i_max clamp; 0 = ideal (the command appears at once)</source>
+        <translation>Bandbreite des Stromregelkreises, eine Verzögerung erster Ordnung vor der Begrenzung auf ±i_max; 0 = ideal (der Sollwert wirkt sofort)</translation>
+    </message>
+    <message>
+        <source>Body mass</source>
+        <translation>Körpermasse</translation>
+    </message>
+    <message>
+        <source>Boundary layer width of sat and tanh</source>
+        <translation>Breite der Grenzschicht von sat und tanh</translation>
+    </message>
+    <message>
+        <source>Centre of mass from the knee as a fraction of l3, k2</source>
+        <translation>Schwerpunkt ab dem Knie als Anteil von l3, k2</translation>
+    </message>
+    <message>
+        <source>Centre of mass from the knee as a fraction of the length (default 0.606)</source>
+        <translation>Schwerpunkt ab dem Knie als Anteil der Länge (Vorgabe 0,606)</translation>
+    </message>
+    <message>
+        <source>Computation delay: 1 = the command computed at t_n acts from t_(n+1) for one period; 0 = at once</source>
+        <translation>Rechenverzögerung: 1 = der bei t_n berechnete Sollwert wirkt ab t_(n+1) eine Periode lang; 0 = sofort</translation>
+    </message>
+    <message>
+        <source>Control period h (zero-order hold)</source>
+        <translation>Regelperiode h (Halteglied nullter Ordnung)</translation>
+    </message>
+    <message>
+        <source>Current limit of the drive</source>
+        <translation>Stromgrenze des Antriebs</translation>
+    </message>
+    <message>
+        <source>Cutoff of the first-order low-pass on the encoder&apos;s backward difference that estimates the velocity; 0 = the exact velocity</source>
+        <translation>Grenzfrequenz des Tiefpasses erster Ordnung auf der Rückwärtsdifferenz des Drehgebers, die die Geschwindigkeit schätzt; 0 = die exakte Geschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Damping of the mechanical stops</source>
+        <translation>Dämpfung der mechanischen Anschläge</translation>
+    </message>
+    <message>
+        <source>Derivative gain of PD + gravity comp.: joint torque per rad/s of error rate</source>
+        <translation>D-Verstärkung von PD + Schwerkraftkomp.: Gelenkmoment je rad/s Fehleränderung</translation>
+    </message>
+    <message>
+        <source>Direct values that replace the derived plant parameters</source>
+        <translation>Direkte Werte, die die abgeleiteten Streckenparameter ersetzen</translation>
+    </message>
+    <message>
+        <source>Exponent n of chi(t) = 1/(1 + t^n) in the pseudo-sign (paper Remark 1)</source>
+        <translation>Exponent n von chi(t) = 1/(1 + t^n) in der Pseudo-Signumfunktion (Paper, Bemerkung 1)</translation>
+    </message>
+    <message>
+        <source>FFOASMC  fractional (paper)</source>
+        <translation>FFOASMC  fraktional (Paper)</translation>
+    </message>
+    <message>
+        <source>Finite-time reaching gain (the paper gives none; our default 1)</source>
+        <translation>Verstärkung des Erreichens in endlicher Zeit (das Paper nennt keine; unsere Vorgabe 1)</translation>
+    </message>
+    <message>
+        <source>Floor of chi(t) in the pseudo-sign, chi = max(chi_min, 1/(1 + t^n)): keeps a boundary layer in long sessions (beyond the paper; 0 = the paper)</source>
+        <translation>Untergrenze von chi(t) in der Pseudo-Signumfunktion, chi = max(chi_min, 1/(1 + t^n)): hält in langen Sitzungen eine Grenzschicht (über das Paper hinaus; 0 = wie im Paper)</translation>
+    </message>
+    <message>
+        <source>Fractional order: u uses D^beta, the surface I^(1-beta); 1 = integer order</source>
+        <translation>Fraktionale Ordnung: u nutzt D^beta, die Gleitfläche I^(1-beta); 1 = ganzzahlige Ordnung</translation>
+    </message>
+    <message>
+        <source>Gravity torque amplitude tau_g</source>
+        <translation>Amplitude des Schwerkraftmoments tau_g</translation>
+    </message>
+    <message>
+        <source>How long |s| must stay below the tolerance</source>
+        <translation>Wie lange |s| unter der Toleranz bleiben muss</translation>
+    </message>
+    <message>
+        <source>ISMC  integer linear</source>
+        <translation>ISMC  ganzzahlig linear</translation>
+    </message>
+    <message>
+        <source>ITSMC  integer terminal</source>
+        <translation>ITSMC  ganzzahlig terminal</translation>
+    </message>
+    <message>
+        <source>ITSMC: |e| floor in k alpha |e|^(alpha-1) e&apos; (guards the singularity)</source>
+        <translation>ITSMC: Untergrenze von |e| in k alpha |e|^(alpha-1) e&apos; (schützt vor der Singularität)</translation>
+    </message>
+    <message>
+        <source>Inertia about the knee incl. the reflected motor inertia, Jeq_ex</source>
+        <translation>Trägheitsmoment um das Knie einschl. der reflektierten Motorträgheit, Jeq_ex</translation>
+    </message>
+    <message>
+        <source>Initial estimates: zero (the paper) or the profile&apos;s nominal values</source>
+        <translation>Anfangsschätzwerte: null (Paper) oder die Nennwerte des Profils</translation>
+    </message>
+    <message>
+        <source>Initial knee angle</source>
+        <translation>Anfänglicher Kniewinkel</translation>
+    </message>
+    <message>
+        <source>Initial knee velocity</source>
+        <translation>Anfängliche Kniewinkelgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Joint encoder resolution, counts per joint revolution (a motor encoder: its counts x the gear ratio); 0 = ideal, no quantisation</source>
+        <translation>Auflösung des Gelenk-Drehgebers, Schritte je Gelenkumdrehung (Motor-Drehgeber: seine Schritte × Übersetzung); 0 = ideal, keine Quantisierung</translation>
+    </message>
+    <message>
+        <source>Joint-side torque constant (motor constant x gear ratio x efficiency)</source>
+        <translation>Gelenkseitige Drehmomentkonstante (Motorkonstante × Übersetzung × Wirkungsgrad)</translation>
+    </message>
+    <message>
+        <source>Kd  derivative gain</source>
+        <translation>Kd  D-Verstärkung</translation>
+    </message>
+    <message>
+        <source>Knee angle at rest, seated in the device before it moves (shank hanging: 90); where a run with start = approach begins</source>
+        <translation>Kniewinkel in Ruhe, sitzend in der Orthese, bevor sie sich bewegt (Unterschenkel hängend: 90); hier beginnt ein Lauf mit Start = Anfahrt</translation>
+    </message>
+    <message>
+        <source>Kp  proportional gain</source>
+        <translation>Kp  P-Verstärkung</translation>
+    </message>
+    <message>
+        <source>Largest allowed knee acceleration of a trajectory</source>
+        <translation>Größte erlaubte Kniewinkelbeschleunigung einer Übung</translation>
+    </message>
+    <message>
+        <source>Largest allowed knee speed of a trajectory</source>
+        <translation>Größte erlaubte Kniewinkelgeschwindigkeit einer Übung</translation>
+    </message>
+    <message>
+        <source>Length of the lower part, l3</source>
+        <translation>Länge des Unterteils, l3</translation>
+    </message>
+    <message>
+        <source>Limits for this patient: what a trajectory may ask, and what a run is judged against (verdict)</source>
+        <translation>Grenzen für diesen Patienten: was eine Übung verlangen darf und woran ein Lauf gemessen wird (Bewertung)</translation>
+    </message>
+    <message>
+        <source>Linear reaching gain: pulls s to 0 at rate rho</source>
+        <translation>Lineare Annäherungsverstärkung: zieht s mit der Rate rho gegen 0</translation>
+    </message>
+    <message>
+        <source>Mass of the lower part, m3</source>
+        <translation>Masse des Unterteils, m3</translation>
+    </message>
+    <message>
+        <source>Measured knee-to-ankle length (default 0.246 x height)</source>
+        <translation>Gemessene Länge Knie bis Knöchel (Vorgabe 0,246 × Körpergröße)</translation>
+    </message>
+    <message>
+        <source>Measured shank + foot inertia about the knee (default m1 (0.735 l1)^2)</source>
+        <translation>Gemessenes Trägheitsmoment von Unterschenkel + Fuß um das Knie (Vorgabe m1 (0,735 l1)^2)</translation>
+    </message>
+    <message>
+        <source>Measured shank + foot mass (default 0.061 x body mass)</source>
+        <translation>Gemessene Masse von Unterschenkel + Fuß (Vorgabe 0,061 × Körpermasse)</translation>
+    </message>
+    <message>
+        <source>Mechanical stops and friction model</source>
+        <translation>Mechanische Anschläge und Reibungsmodell</translation>
+    </message>
+    <message>
+        <source>Name shown in the profile list</source>
+        <translation>Name in der Profilliste</translation>
+    </message>
+    <message>
+        <source>Name shown in the trajectory list</source>
+        <translation>Name in der Übungsliste</translation>
+    </message>
+    <message>
+        <source>Nominal normalised inertia M = J/km assumed by the controller</source>
+        <translation>Vom Regler angenommene normierte Nennträgheit M = J/km</translation>
+    </message>
+    <message>
+        <source>PD + gravity comp.  (commercial baseline)</source>
+        <translation>PD + Schwerkraftkomp.  (kommerzielle Referenz)</translation>
+    </message>
+    <message>
+        <source>Power of the error in g = sig(e)^alpha (&lt; 1: finite-time convergence)</source>
+        <translation>Potenz des Fehlers in g = sig(e)^alpha (&lt; 1: Konvergenz in endlicher Zeit)</translation>
+    </message>
+    <message>
+        <source>Power of the finite-time reaching term mu sig(s)^lambda</source>
+        <translation>Potenz des Annäherungsterms endlicher Zeit mu sig(s)^lambda</translation>
+    </message>
+    <message>
+        <source>Proportional gain of PD + gravity comp.: joint torque per rad of error</source>
+        <translation>P-Verstärkung von PD + Schwerkraftkomp.: Gelenkmoment je rad Fehler</translation>
+    </message>
+    <message>
+        <source>Pseudonymous patient id (never a real name)</source>
+        <translation>Pseudonyme Patienten-ID (nie ein echter Name)</translation>
+    </message>
+    <message>
+        <source>RK4 substeps of the plant per control period</source>
+        <translation>RK4-Teilschritte der Strecke je Regelperiode</translation>
+    </message>
+    <message>
+        <source>Relative error of the sum-of-exponentials kernel on [h, horizon]</source>
+        <translation>Relativer Fehler des Summe-von-Exponentialfunktionen-Kerns auf [h, Horizont]</translation>
+    </message>
+    <message>
+        <source>Run until stopped (GUI); the duration is then ignored</source>
+        <translation>Laufen bis zum Stoppen (Oberfläche); die Dauer gilt dann nicht</translation>
+    </message>
+    <message>
+        <source>STA  super-twisting (2nd-order sliding mode)</source>
+        <translation>STA  Super-Twisting (Sliding Mode 2. Ordnung)</translation>
+    </message>
+    <message>
+        <source>STA: gain of the continuous term k1 sig(s)^(1/2)</source>
+        <translation>STA: Verstärkung des stetigen Terms k1 sig(s)^(1/2)</translation>
+    </message>
+    <message>
+        <source>STA: gain of the integral v&apos; = k2 sgn(s); must exceed how fast the unmodelled current changes</source>
+        <translation>STA: Verstärkung des Integrals v&apos; = k2 sgn(s); muss größer sein als die Änderungsrate des nicht modellierten Stroms</translation>
+    </message>
+    <message>
+        <source>Seed of the angle noise (same seed, same run)</source>
+        <translation>Startwert des Winkelrauschens (gleicher Startwert, gleicher Lauf)</translation>
+    </message>
+    <message>
+        <source>Simulated time of a fixed run</source>
+        <translation>Simulierte Zeit eines Laufs fester Dauer</translation>
+    </message>
+    <message>
+        <source>Solid (Coulomb) friction of the knee, fsk</source>
+        <translation>Coulomb-Reibung des Kniegelenks, fsk</translation>
+    </message>
+    <message>
+        <source>Solid friction of the orthosis joint, fsex</source>
+        <translation>Coulomb-Reibung des Orthesengelenks, fsex</translation>
+    </message>
+    <message>
+        <source>Standard deviation of additive angle noise before the encoder; 0 = none</source>
+        <translation>Standardabweichung des additiven Winkelrauschens vor dem Drehgeber; 0 = keines</translation>
+    </message>
+    <message>
+        <source>Standing height</source>
+        <translation>Körpergröße (stehend)</translation>
+    </message>
+    <message>
+        <source>Start-up: the run is judged from this time on (the approach to the reference is not the exercise)</source>
+        <translation>Anlaufphase: der Lauf wird ab dieser Zeit bewertet (das Heranführen an die Sollbahn ist nicht die Übung)</translation>
+    </message>
+    <message>
+        <source>Stiffness of the mechanical stops at 0 and 120 deg</source>
+        <translation>Steifigkeit der mechanischen Anschläge bei 0 und 120°</translation>
+    </message>
+    <message>
+        <source>Surface gain: how hard the error term shapes the sliding surface</source>
+        <translation>Flächenverstärkung: wie stark der Fehlerterm die Gleitfläche formt</translation>
+    </message>
+    <message>
+        <source>Switching gain: robustness margin</source>
+        <translation>Schaltverstärkung: Robustheitsreserve</translation>
+    </message>
+    <message>
+        <source>The BLDC drive</source>
+        <translation>Der BLDC-Antrieb</translation>
+    </message>
+    <message>
+        <source>The joint sensor and velocity estimate the controller sees (all 0 = ideal)</source>
+        <translation>Gelenksensor und Geschwindigkeitsschätzung, die der Regler sieht (alle 0 = ideal)</translation>
+    </message>
+    <message>
+        <source>The lower (moving) part of the orthosis</source>
+        <translation>Das untere (bewegte) Teil der Orthese</translation>
+    </message>
+    <message>
+        <source>The patient (pseudonymous)</source>
+        <translation>Der Patient (pseudonym)</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s own knee torque, a disturbance</source>
+        <translation>Das eigene Kniemoment des Patienten, eine Störgröße</translation>
+    </message>
+    <message>
+        <source>Total inertia J</source>
+        <translation>Gesamtträgheitsmoment J</translation>
+    </message>
+    <message>
+        <source>Total solid friction A</source>
+        <translation>Gesamte Coulomb-Reibung A</translation>
+    </message>
+    <message>
+        <source>Total viscous damping B</source>
+        <translation>Gesamte viskose Dämpfung B</translation>
+    </message>
+    <message>
+        <source>Verdict: a value up to this far beyond its limit is &apos;caution&apos;, further is &apos;not OK&apos;</source>
+        <translation>Bewertung: ein Wert bis so weit über seiner Grenze ist „Vorsicht“, darüber „nicht OK“</translation>
+    </message>
+    <message>
+        <source>Verdict: largest allowed chattering (total variation of the current per second) after start-up</source>
+        <translation>Bewertung: größtes erlaubtes Rattern (Gesamtvariation des Stroms je Sekunde) nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>Verdict: largest allowed |motor current| after start-up, in % of i_max</source>
+        <translation>Bewertung: größter erlaubter |Motorstrom| nach der Anlaufphase, in % von i_max</translation>
+    </message>
+    <message>
+        <source>Verdict: largest allowed |tracking error| after start-up</source>
+        <translation>Bewertung: größter erlaubter |Nachführfehler| nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>Verdict: time allowed at a mechanical stop (0 or 120 deg) over the whole run</source>
+        <translation>Bewertung: erlaubte Zeit an einem mechanischen Anschlag (0 oder 120°) im ganzen Lauf</translation>
+    </message>
+    <message>
+        <source>Verdict: time allowed at the current limit (+-i_max) after start-up</source>
+        <translation>Bewertung: erlaubte Zeit an der Stromgrenze (±i_max) nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>Viscous damping of the knee, fvk</source>
+        <translation>Viskose Dämpfung des Kniegelenks, fvk</translation>
+    </message>
+    <message>
+        <source>Viscous damping of the orthosis joint, fvex</source>
+        <translation>Viskose Dämpfung des Orthesengelenks, fvex</translation>
+    </message>
+    <message>
+        <source>What the exercise is for</source>
+        <translation>Wozu die Übung dient</translation>
+    </message>
+    <message>
+        <source>Who this profile represents and where its numbers come from</source>
+        <translation>Wen dieses Profil darstellt und woher seine Zahlen stammen</translation>
+    </message>
+    <message>
+        <source>Width of tanh(w / width), the sgn(w) column of the regressor</source>
+        <translation>Breite von tanh(w / Breite), der sgn(w)-Spalte des Regressors</translation>
+    </message>
+    <message>
+        <source>Width of the regularised sign tanh(w / width) of Coulomb friction</source>
+        <translation>Breite der geglätteten Signumfunktion tanh(w / Breite) der Coulomb-Reibung</translation>
+    </message>
+    <message>
+        <source>constant: the patient&apos;s steady torque (+ flexes the knee)</source>
+        <translation>konstant: das gleichbleibende Moment des Patienten (+ beugt das Knie)</translation>
+    </message>
+    <message>
+        <source>continue (the paper: adapt also on a command the drive clipped) | freeze (beyond the paper: psi_hat held on every period with |f| &gt; i_max)</source>
+        <translation>continue (Paper: auch bei einem vom Antrieb begrenzten Sollwert adaptieren) | freeze (über das Paper hinaus: psi_hat in jeder Periode mit |f| &gt; i_max halten)</translation>
+    </message>
+    <message>
+        <source>csv: file with columns t_s and theta_deg or theta_rad</source>
+        <translation>csv: Datei mit den Spalten t_s und theta_deg oder theta_rad</translation>
+    </message>
+    <message>
+        <source>csv: inline samples [[t_s, angle_rad], ...] (instead of csv_file)</source>
+        <translation>csv: eingebettete Werte [[t_s, angle_rad], ...] (statt csv_file)</translation>
+    </message>
+    <message>
+        <source>fast (sum of exponentials, O(1) per step) | reference (full memory, O(n))</source>
+        <translation>fast (Summe von Exponentialfunktionen, O(1) je Schritt) | reference (volles Gedächtnis, O(n))</translation>
+    </message>
+    <message>
+        <source>ffoasmc (fractional, the paper&apos;s) | itsmc (integer terminal) | ismc (linear) | pd (PD with gravity compensation, no sliding mode) | sta (super-twisting, second-order sliding mode)</source>
+        <translation>ffoasmc (fraktional, der des Papers) | itsmc (ganzzahlig terminal) | ismc (linear) | pd (PD mit Schwerkraftkompensation, kein Sliding Mode) | sta (Super-Twisting, Sliding Mode zweiter Ordnung)</translation>
+    </message>
+    <message>
+        <source>k1  super-twisting gain</source>
+        <translation>k1  Super-Twisting-Verstärkung</translation>
+    </message>
+    <message>
+        <source>k2  super-twisting integral gain</source>
+        <translation>k2  Super-Twisting-Integralverstärkung</translation>
+    </message>
+    <message>
+        <source>motion: OpenSim .mot or .sto file (flexion = -knee angle)</source>
+        <translation>motion: OpenSim-Datei .mot oder .sto (Beugung = −Kniewinkel)</translation>
+    </message>
+    <message>
+        <source>motion: clip samples outside 0-120 deg instead of refusing the file</source>
+        <translation>motion: Werte außerhalb 0–120° abschneiden, statt die Datei abzulehnen</translation>
+    </message>
+    <message>
+        <source>motion: the knee column (knee_angle_r or knee_angle_l)</source>
+        <translation>motion: die Kniespalte (knee_angle_r oder knee_angle_l)</translation>
+    </message>
+    <message>
+        <source>none | constant | sinusoid (tremor) | spasm (pulses) | spasticity (velocity-dependent resistance)</source>
+        <translation>none | constant | sinusoid (Tremor) | spasm (Impulse) | spasticity (geschwindigkeitsabhängiger Widerstand)</translation>
+    </message>
+    <message>
+        <source>paper (4 columns) | extended (adds th_r&apos;&apos; to estimate M - Mbar; beyond the paper)</source>
+        <translation>paper (4 Spalten) | extended (fügt th_r&apos;&apos; hinzu, um M − Mbar zu schätzen; über das Paper hinaus)</translation>
+    </message>
+    <message>
+        <source>paper (theta0_deg, the exercise from t = 0) | approach (from the profile&apos;s rest angle, a minimum-jerk approach of approach_s to the exercise&apos;s first point)</source>
+        <translation>paper (theta0_deg, die Übung ab t = 0) | approach (vom Ruhewinkel des Profils eine ruckminimale Anfahrt von approach_s zum ersten Punkt der Übung)</translation>
+    </message>
+    <message>
+        <source>pseudo (paper Remark 1; becomes sign as chi(t) decays in long runs) | sign (chatters) | sat | tanh (boundary layers that stay, for long sessions)</source>
+        <translation>pseudo (Paper, Bemerkung 1; wird zu sign, wenn chi(t) in langen Läufen abklingt) | sign (rattert) | sat | tanh (bleibende Grenzschichten, für lange Sitzungen)</translation>
+    </message>
+    <message>
+        <source>ramp_hold: angle to hold</source>
+        <translation>ramp_hold: zu haltender Winkel</translation>
+    </message>
+    <message>
+        <source>ramp_hold: duration of each ramp</source>
+        <translation>ramp_hold: Dauer jeder Rampe</translation>
+    </message>
+    <message>
+        <source>ramp_hold: number of cycles, 0 = for ever</source>
+        <translation>ramp_hold: Anzahl der Zyklen, 0 = endlos</translation>
+    </message>
+    <message>
+        <source>ramp_hold: resting angle</source>
+        <translation>ramp_hold: Ruhewinkel</translation>
+    </message>
+    <message>
+        <source>ramp_hold: time held at the target</source>
+        <translation>ramp_hold: Haltezeit am Ziel</translation>
+    </message>
+    <message>
+        <source>ramp_hold: time resting at the start</source>
+        <translation>ramp_hold: Pause am Anfang</translation>
+    </message>
+    <message>
+        <source>sinusoid | waypoints (minimum-jerk) | ramp_hold | csv | motion (an OpenSim motion file&apos;s knee column)</source>
+        <translation>sinusoid | waypoints (ruckminimal) | ramp_hold | csv | motion (die Kniespalte einer OpenSim-Bewegungsdatei)</translation>
+    </message>
+    <message>
+        <source>sinusoid: amplitude</source>
+        <translation>sinusoid: Amplitude</translation>
+    </message>
+    <message>
+        <source>sinusoid: frequency</source>
+        <translation>sinusoid: Frequenz</translation>
+    </message>
+    <message>
+        <source>sinusoid: frequency (pathological tremor is 3-12 Hz)</source>
+        <translation>sinusoid: Frequenz (pathologischer Tremor: 3–12 Hz)</translation>
+    </message>
+    <message>
+        <source>sinusoid: mean knee angle</source>
+        <translation>sinusoid: mittlerer Kniewinkel</translation>
+    </message>
+    <message>
+        <source>sinusoid: phase at t = 0</source>
+        <translation>sinusoid: Phase bei t = 0</translation>
+    </message>
+    <message>
+        <source>sinusoid: torque amplitude</source>
+        <translation>sinusoid: Momentamplitude</translation>
+    </message>
+    <message>
+        <source>spasm: duration of one sin^2 pulse</source>
+        <translation>spasm: Dauer eines sin²-Impulses</translation>
+    </message>
+    <message>
+        <source>spasm: mean rate of random onsets when none are listed</source>
+        <translation>spasm: mittlere Rate zufälliger Einsätze, wenn keine angegeben sind</translation>
+    </message>
+    <message>
+        <source>spasm: onset times [[t1], [t2], ...]; empty = random onsets at spasm_rate_per_min</source>
+        <translation>spasm: Einsatzzeiten [[t1], [t2], ...]; leer = zufällige Einsätze mit spasm_rate_per_min</translation>
+    </message>
+    <message>
+        <source>spasm: peak torque (+ flexor, - extensor spasm)</source>
+        <translation>spasm: Spitzenmoment (+ Beuger-, − Streckerspasmus)</translation>
+    </message>
+    <message>
+        <source>spasm: seed of the random onsets (same seed, same run)</source>
+        <translation>spasm: Startwert der zufälligen Einsätze (gleicher Startwert, gleicher Lauf)</translation>
+    </message>
+    <message>
+        <source>spasticity: knee speed at which the resistance starts, v_th</source>
+        <translation>spasticity: Kniewinkelgeschwindigkeit, ab der der Widerstand beginnt, v_th</translation>
+    </message>
+    <message>
+        <source>spasticity: resistance per rad/s above the threshold, K_sp</source>
+        <translation>spasticity: Widerstand je rad/s über der Schwelle, K_sp</translation>
+    </message>
+    <message>
+        <source>start = approach: duration of the approach (part of duration_s; the exercise starts after it)</source>
+        <translation>Start = Anfahrt: Dauer der Anfahrt (Teil von duration_s; die Übung beginnt danach)</translation>
+    </message>
+    <message>
+        <source>waypoints: [[t_s, angle_deg], ...], first t = 0, strictly increasing</source>
+        <translation>waypoints: [[t_s, angle_deg], ...], erstes t = 0, streng steigend</translation>
+    </message>
+    <message>
+        <source>waypoints: restart after the last point (last angle = first)</source>
+        <translation>waypoints: nach dem letzten Punkt neu beginnen (letzter Winkel = erster)</translation>
+    </message>
+    <message>
+        <source>|s| below which the surface counts as reached</source>
+        <translation>|s|, unter dem die Gleitfläche als erreicht gilt</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Profile name</source>
+        <translation>Profilname</translation>
+    </message>
+    <message>
+        <source>Exercise name</source>
+        <translation>Name der Übung</translation>
+    </message>
+    <message>
+        <source>Exercise type</source>
+        <translation>Art der Übung</translation>
+    </message>
+    <message>
+        <source>Patient ID</source>
+        <translation>Patienten-ID</translation>
+    </message>
+    <message>
+        <source>Height</source>
+        <translation>Körpergröße</translation>
+    </message>
+    <message>
+        <source>Shank + foot mass m₁</source>
+        <translation>Masse Unterschenkel + Fuß m₁</translation>
+    </message>
+    <message>
+        <source>Shank length l₁</source>
+        <translation>Unterschenkellänge l₁</translation>
+    </message>
+    <message>
+        <source>Shank centre of mass k₁</source>
+        <translation>Schwerpunkt Unterschenkel k₁</translation>
+    </message>
+    <message>
+        <source>Shank inertia Jk</source>
+        <translation>Trägheit Unterschenkel Jk</translation>
+    </message>
+    <message>
+        <source>Knee viscous friction fvk</source>
+        <translation>Viskose Reibung Knie fvk</translation>
+    </message>
+    <message>
+        <source>Knee solid friction fsk</source>
+        <translation>Coulomb-Reibung Knie fsk</translation>
+    </message>
+    <message>
+        <source>Lower-part mass m₃</source>
+        <translation>Masse Unterteil m₃</translation>
+    </message>
+    <message>
+        <source>Lower-part length l₃</source>
+        <translation>Länge Unterteil l₃</translation>
+    </message>
+    <message>
+        <source>Centre of mass k₂</source>
+        <translation>Schwerpunkt k₂</translation>
+    </message>
+    <message>
+        <source>Inertia Jeq_ex</source>
+        <translation>Trägheit Jeq_ex</translation>
+    </message>
+    <message>
+        <source>Viscous friction fvex</source>
+        <translation>Viskose Reibung fvex</translation>
+    </message>
+    <message>
+        <source>Solid friction fsex</source>
+        <translation>Coulomb-Reibung fsex</translation>
+    </message>
+    <message>
+        <source>Torque constant km</source>
+        <translation>Drehmomentkonstante km</translation>
+    </message>
+    <message>
+        <source>Current limit i_max</source>
+        <translation>Stromgrenze i_max</translation>
+    </message>
+    <message>
+        <source>Current-loop bandwidth</source>
+        <translation>Bandbreite Stromregelung</translation>
+    </message>
+    <message>
+        <source>Encoder resolution</source>
+        <translation>Drehgeber-Auflösung</translation>
+    </message>
+    <message>
+        <source>Angle noise (std. dev.)</source>
+        <translation>Winkelrauschen (Std.-Abw.)</translation>
+    </message>
+    <message>
+        <source>Noise seed</source>
+        <translation>Startwert Rauschen</translation>
+    </message>
+    <message>
+        <source>Velocity filter cutoff</source>
+        <translation>Grenzfrequenz Geschwindigkeitsfilter</translation>
+    </message>
+    <message>
+        <source>Computation delay (periods)</source>
+        <translation>Rechenverzögerung (Perioden)</translation>
+    </message>
+    <message>
+        <source>Total viscous friction B</source>
+        <translation>Gesamte viskose Reibung B</translation>
+    </message>
+    <message>
+        <source>Gravity torque τg</source>
+        <translation>Schwerkraftmoment τg</translation>
+    </message>
+    <message>
+        <source>Patient torque τk</source>
+        <translation>Patientenmoment τk</translation>
+    </message>
+    <message>
+        <source>Constant torque</source>
+        <translation>Konstantes Moment</translation>
+    </message>
+    <message>
+        <source>Tremor amplitude</source>
+        <translation>Tremor-Amplitude</translation>
+    </message>
+    <message>
+        <source>Tremor frequency</source>
+        <translation>Tremor-Frequenz</translation>
+    </message>
+    <message>
+        <source>Tremor phase</source>
+        <translation>Tremor-Phase</translation>
+    </message>
+    <message>
+        <source>Spasm onsets</source>
+        <translation>Spasmus-Einsätze</translation>
+    </message>
+    <message>
+        <source>Spasm peak torque</source>
+        <translation>Spasmus-Spitzenmoment</translation>
+    </message>
+    <message>
+        <source>Spasm duration</source>
+        <translation>Spasmus-Dauer</translation>
+    </message>
+    <message>
+        <source>Random spasm rate</source>
+        <translation>Rate zufälliger Spasmen</translation>
+    </message>
+    <message>
+        <source>Random seed</source>
+        <translation>Zufallsstartwert</translation>
+    </message>
+    <message>
+        <source>Spastic resistance K_sp</source>
+        <translation>Spastischer Widerstand K_sp</translation>
+    </message>
+    <message>
+        <source>Spastic threshold v_th</source>
+        <translation>Spastik-Schwelle v_th</translation>
+    </message>
+    <message>
+        <source>Rest angle (seated, device off)</source>
+        <translation>Ruhewinkel (sitzend, Orthese aus)</translation>
+    </message>
+    <message>
+        <source>Max. exercise speed</source>
+        <translation>Max. Übungsgeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Max. exercise acceleration</source>
+        <translation>Max. Übungsbeschleunigung</translation>
+    </message>
+    <message>
+        <source>Start-up (not judged)</source>
+        <translation>Anlaufphase (nicht bewertet)</translation>
+    </message>
+    <message>
+        <source>Block name</source>
+        <translation>Name des Blocks</translation>
+    </message>
+    <message>
+        <source>Sets</source>
+        <translation>Sätze</translation>
+    </message>
+    <message>
+        <source>Reps a set</source>
+        <translation>Wiederholungen je Satz</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>At rest</source>
+        <translation>In der Pause</translation>
+    </message>
+    <message>
+        <source>Speed set 1</source>
+        <translation>Tempo Satz 1</translation>
+    </message>
+    <message>
+        <source>Speed last</source>
+        <translation>Tempo letzter Satz</translation>
+    </message>
+    <message>
+        <source>Range step</source>
+        <translation>Schritt Bewegungsumfang</translation>
+    </message>
+    <message>
+        <source>Range limit</source>
+        <translation>Grenze Bewegungsumfang</translation>
+    </message>
+    <message>
+        <source>Verdict: max. tracking error</source>
+        <translation>Bewertung: max. Nachführfehler</translation>
+    </message>
+    <message>
+        <source>Verdict: max. current (% of i_max)</source>
+        <translation>Bewertung: max. Motorstrom (% von i_max)</translation>
+    </message>
+    <message>
+        <source>Verdict: time at the current limit</source>
+        <translation>Bewertung: Zeit an der Stromgrenze</translation>
+    </message>
+    <message>
+        <source>Verdict: max. chattering</source>
+        <translation>Bewertung: max. Rattern</translation>
+    </message>
+    <message>
+        <source>Verdict: time at a stop</source>
+        <translation>Bewertung: Zeit am Anschlag</translation>
+    </message>
+    <message>
+        <source>Verdict: caution margin</source>
+        <translation>Bewertung: Vorsichtsspanne</translation>
+    </message>
+    <message>
+        <source>Stop stiffness</source>
+        <translation>Anschlagsteifigkeit</translation>
+    </message>
+    <message>
+        <source>Stop damping</source>
+        <translation>Anschlagdämpfung</translation>
+    </message>
+    <message>
+        <source>Friction sign smoothing</source>
+        <translation>Glättung des Reibungsvorzeichens</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>ρ  linear reaching gain</source>
+        <translation>ρ  lineare Annäherungsverstärkung</translation>
+    </message>
+    <message>
+        <source>k  surface gain</source>
+        <translation>k  Flächenverstärkung</translation>
+    </message>
+    <message>
+        <source>α  error power</source>
+        <translation>α  Fehlerexponent</translation>
+    </message>
+    <message>
+        <source>Nominal inertia M̄</source>
+        <translation>Nennträgheit M̄</translation>
+    </message>
+    <message>
+        <source>λ  reaching power</source>
+        <translation>λ  Annäherungsexponent</translation>
+    </message>
+    <message>
+        <source>β  fractional order</source>
+        <translation>β  fraktionale Ordnung</translation>
+    </message>
+    <message>
+        <source>η  switching gain</source>
+        <translation>η  Schaltverstärkung</translation>
+    </message>
+    <message>
+        <source>μ  finite-time gain</source>
+        <translation>μ  Endliche-Zeit-Verstärkung</translation>
+    </message>
+    <message>
+        <source>γ  adaptation gain (Γ = γI)</source>
+        <translation>γ  Adaptionsverstärkung (Γ = γI)</translation>
+    </message>
+    <message>
+        <source>n  of χ(t) = 1/(1+tⁿ)</source>
+        <translation>n  von χ(t) = 1/(1+tⁿ)</translation>
+    </message>
+    <message>
+        <source>χ floor  (beyond the paper)</source>
+        <translation>χ-Untergrenze  (über das Paper hinaus)</translation>
+    </message>
+    <message>
+        <source>Switching function</source>
+        <translation>Schaltfunktion</translation>
+    </message>
+    <message>
+        <source>φ  boundary layer</source>
+        <translation>φ  Grenzschicht</translation>
+    </message>
+    <message>
+        <source>What the controller learns</source>
+        <translation>Was der Regler lernt</translation>
+    </message>
+    <message>
+        <source>Starting estimates</source>
+        <translation>Anfangsschätzwerte</translation>
+    </message>
+    <message>
+        <source>Adaptation while saturated</source>
+        <translation>Adaption bei Begrenzung</translation>
+    </message>
+    <message>
+        <source>ITSMC |e| floor</source>
+        <translation>ITSMC |e|-Untergrenze</translation>
+    </message>
+    <message>
+        <source>sgn(θ̇) smoothing</source>
+        <translation>Glättung von sgn(θ̇)</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>Run until stopped</source>
+        <translation>Laufen bis zum Stoppen</translation>
+    </message>
+    <message>
+        <source>Control period h</source>
+        <translation>Regelperiode h</translation>
+    </message>
+    <message>
+        <source>RK4 substeps per period</source>
+        <translation>RK4-Teilschritte je Periode</translation>
+    </message>
+    <message>
+        <source>Initial angle θ(0)</source>
+        <translation>Anfangswinkel θ(0)</translation>
+    </message>
+    <message>
+        <source>Initial velocity θ̇(0)</source>
+        <translation>Anfangsgeschwindigkeit θ̇(0)</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Approach duration</source>
+        <translation>Dauer der Anfahrt</translation>
+    </message>
+    <message>
+        <source>Fractional operator</source>
+        <translation>Fraktionaler Operator</translation>
+    </message>
+    <message>
+        <source>Fractional memory accuracy</source>
+        <translation>Genauigkeit des fraktionalen Gedächtnisses</translation>
+    </message>
+    <message>
+        <source>Reached when |s| ≤</source>
+        <translation>Erreicht, wenn |s| ≤</translation>
+    </message>
+    <message>
+        <source>… and stays so for</source>
+        <translation>… und so bleibt für</translation>
+    </message>
+    <message>
+        <source>Mean angle</source>
+        <translation>Mittlerer Winkel</translation>
+    </message>
+    <message>
+        <source>Amplitude</source>
+        <translation>Amplitude</translation>
+    </message>
+    <message>
+        <source>Frequency</source>
+        <translation>Frequenz</translation>
+    </message>
+    <message>
+        <source>Phase</source>
+        <translation>Phase</translation>
+    </message>
+    <message>
+        <source>Repeat the sequence</source>
+        <translation>Folge wiederholen</translation>
+    </message>
+    <message>
+        <source>Rest angle</source>
+        <translation>Ruhewinkel</translation>
+    </message>
+    <message>
+        <source>Target angle</source>
+        <translation>Zielwinkel</translation>
+    </message>
+    <message>
+        <source>Ramp time</source>
+        <translation>Rampenzeit</translation>
+    </message>
+    <message>
+        <source>Hold time</source>
+        <translation>Haltezeit</translation>
+    </message>
+    <message>
+        <source>Rest time</source>
+        <translation>Pausenzeit</translation>
+    </message>
+    <message>
+        <source>Repetitions (0 = endless)</source>
+        <translation>Wiederholungen (0 = endlos)</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <source>Orthosis (lower part)</source>
+        <translation>Orthese (Unterteil)</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <translation>Antrieb</translation>
+    </message>
+    <message>
+        <source>Sensing (what the controller reads)</source>
+        <translation>Sensorik (was der Regler misst)</translation>
+    </message>
+    <message>
+        <source>Direct plant values (override the estimates)</source>
+        <translation>Direkte Streckenwerte (ersetzen die Schätzungen)</translation>
+    </message>
+    <message>
+        <source>Patient&apos;s own knee torque</source>
+        <translation>Eigenes Kniemoment des Patienten</translation>
+    </message>
+    <message>
+        <source>Exercise and verdict limits</source>
+        <translation>Grenzen der Übung und der Bewertung</translation>
+    </message>
+    <message>
+        <source>Pseudo-sign s/(|s|+χ(t))  (chattering avoidance)</source>
+        <translation>Pseudo-Signum s/(|s|+χ(t))  (vermeidet Rattern)</translation>
+    </message>
+    <message>
+        <source>sign(s)  (chatters)</source>
+        <translation>sign(s)  (rattert)</translation>
+    </message>
+    <message>
+        <source>sat(s/φ)  boundary layer</source>
+        <translation>sat(s/φ)  Grenzschicht</translation>
+    </message>
+    <message>
+        <source>tanh(s/φ)  boundary layer</source>
+        <translation>tanh(s/φ)  Grenzschicht</translation>
+    </message>
+    <message>
+        <source>Paper: [θ̇, cos θ, sgn θ̇, 1]</source>
+        <translation>Paper: [θ̇, cos θ, sgn θ̇, 1]</translation>
+    </message>
+    <message>
+        <source>Extended: + θ̈r  (beyond the paper)</source>
+        <translation>Erweitert: + θ̈r  (über das Paper hinaus)</translation>
+    </message>
+    <message>
+        <source>Zero (paper)</source>
+        <translation>Null (Paper)</translation>
+    </message>
+    <message>
+        <source>Nominal (from the profile)</source>
+        <translation>Nennwerte (aus dem Profil)</translation>
+    </message>
+    <message>
+        <source>Continue (paper)</source>
+        <translation>Weiter (Paper)</translation>
+    </message>
+    <message>
+        <source>Freeze while clipped  (beyond the paper)</source>
+        <translation>Anhalten während der Begrenzung  (über das Paper hinaus)</translation>
+    </message>
+    <message>
+        <source>Fast (sum of exponentials)</source>
+        <translation>Schnell (Summe von Exponentialfunktionen)</translation>
+    </message>
+    <message>
+        <source>Reference (full memory)</source>
+        <translation>Referenz (volles Gedächtnis)</translation>
+    </message>
+    <message>
+        <source>Paper: θ(0), exercise from t = 0</source>
+        <translation>Paper: θ(0), Übung ab t = 0</translation>
+    </message>
+    <message>
+        <source>Approach from the rest angle (device)</source>
+        <translation>Anfahrt vom Ruhewinkel (Orthese)</translation>
+    </message>
+    <message>
+        <source>None (relaxed)</source>
+        <translation>Keines (entspannt)</translation>
+    </message>
+    <message>
+        <source>Constant</source>
+        <translation>Konstant</translation>
+    </message>
+    <message>
+        <source>Tremor (sinusoid)</source>
+        <translation>Tremor (Sinus)</translation>
+    </message>
+    <message>
+        <source>Spasm pulses</source>
+        <translation>Spasmus-Impulse</translation>
+    </message>
+    <message>
+        <source>Spasticity (speed-dependent)</source>
+        <translation>Spastik (geschwindigkeitsabhängig)</translation>
+    </message>
+    <message>
+        <source>Sinusoid</source>
+        <translation>Sinus</translation>
+    </message>
+    <message>
+        <source>Waypoints (min. jerk)</source>
+        <translation>Stützpunkte (ruckminimal)</translation>
+    </message>
+    <message>
+        <source>Ramp and hold</source>
+        <translation>Rampe und Halten</translation>
+    </message>
+    <message>
+        <source>Recorded (CSV)</source>
+        <translation>Aufgezeichnet (CSV)</translation>
+    </message>
+    <message>
+        <source>hold the angle</source>
+        <translation>Winkel halten</translation>
+    </message>
+    <message>
+        <source>return to rest</source>
+        <translation>zurück in Ruhe</translation>
+    </message>
+    <message>
+        <source>Hold the last angle</source>
+        <translation>Letzten Winkel halten</translation>
+    </message>
+    <message>
+        <source>Return to rest and hold</source>
+        <translation>Zurück in Ruhe und halten</translation>
+    </message>
+</context>
+<context>
+    <name>kjosim::ui::ReportPainter</name>
+    <message>
+        <source>Session fingerprint (SHA-256) %1</source>
+        <translation>Fingerabdruck der Sitzung (SHA-256) %1</translation>
+    </message>
+    <message>
+        <source>Simulation — not a clinical guarantee</source>
+        <translation>Simulation — keine klinische Garantie</translation>
+    </message>
+    <message>
+        <source>page %1 of %2</source>
+        <translation>Seite %1 von %2</translation>
+    </message>
+    <message>
+        <source>page %1</source>
+        <translation>Seite %1</translation>
+    </message>
+</context>
+<context>
+    <name>kjosim::ui::WindowChrome</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Sprache</translation>
+    </message>
+    <message>
+        <source>The language changes when KJO Sim starts next.</source>
+        <translation>Die Sprache wechselt beim nächsten Start von KJO Sim.</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>Wie das System</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>Follow live</source>
+        <translation>Live folgen</translation>
+    </message>
+    <message>
+        <source>Whole run</source>
+        <translation>Ganzer Lauf</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <source>About KJO Sim</source>
+        <translation>Über KJO Sim</translation>
+    </message>
+    <message>
+        <source>KJO Sim 0.1 — a simulator of a powered knee-joint orthosis with the fast finite-time fractional-order adaptive sliding-mode controller (Azizi et al., Mathematics 2023, 11(21), 4511).
+
+For training and research; not a medical device.</source>
+        <translation>KJO Sim 0.1 — ein Simulator einer motorisierten Kniegelenkorthese mit dem schnellen fraktionalen adaptiven Sliding-Mode-Regler endlicher Zeit (FFOASMC; Azizi et al., Mathematics 2023, 11(21), 4511).
+
+Für Ausbildung und Forschung; kein Medizinprodukt.</translation>
+    </message>
+</context>
+</TS>
