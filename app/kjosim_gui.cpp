@@ -33,6 +33,7 @@
 #include "cli_common.h"
 #include "engine/control/control_law.h"
 #include "engine/run/metrics.h"
+#include "engine/run/suggestions.h"
 #include "gui_options.h"
 #include "report_command.h"
 #include "ui/run/compare.h"
@@ -268,7 +269,8 @@ int main(int argc, char** argv) {
         QVariant::fromValue(window.bridge().state()).toString().toUtf8().constData(),
         window.framesDrawn(), frames_s > 0 ? window.framesDrawn() / frames_s : 0.0,
         window.recentRedrawRate_Hz(), window.overlayCount(),
-        metricsToJson(window.bridge().metrics(), 0.0).c_str());
+        // The CLI's metrics JSON, verdict_suggestions included (for the setup shown).
+        metricsToJsonWithSuggestions(window.bridge().metrics(), window.scenario(), 0.0).c_str());
     std::fflush(stdout);
     window.setConfirmClose(false);  // a scripted quit: nobody to answer
     window.close();

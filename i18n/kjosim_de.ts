@@ -1484,6 +1484,25 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     </message>
 </context>
 <context>
+    <name>ReportSuggestions</name>
+    <message>
+        <source>%1 (a new table)</source>
+        <translation>%1 (eine neue Tabelle)</translation>
+    </message>
+    <message>
+        <source>What to do next</source>
+        <translation>Nächste Schritte</translation>
+    </message>
+    <message>
+        <source>No suggestion for this reason with this setup.</source>
+        <translation>Kein Vorschlag für diesen Grund bei dieser Einstellung.</translation>
+    </message>
+    <message>
+        <source>Controller tab &gt; Tune for this patient</source>
+        <translation>Reiter Regler &gt; Für diesen Patienten abstimmen</translation>
+    </message>
+</context>
+<context>
     <name>SessionDocument</name>
     <message>
         <source>Sessions</source>
@@ -1659,6 +1678,80 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     <message>
         <source>Exported the full-rate run (SI units, rad) to %1</source>
         <translation>Den Lauf in voller Abtastrate (SI-Einheiten, rad) exportiert nach %1</translation>
+    </message>
+</context>
+<context>
+    <name>SuggestionActions</name>
+    <message>
+        <source>It no longer applies: %1</source>
+        <translation>Er passt nicht mehr: %1</translation>
+    </message>
+    <message>
+        <source>Nothing changed (stop the run first, or it is applied already)</source>
+        <translation>Nichts geändert (zuerst den Lauf stoppen, oder er ist schon übernommen)</translation>
+    </message>
+    <message>
+        <source>“%1” was not applied. %2</source>
+        <translation>„%1“ wurde nicht übernommen. %2</translation>
+    </message>
+</context>
+<context>
+    <name>SuggestionList</name>
+    <message numerus="yes">
+        <source>%1 (%n reason(s))</source>
+        <comment>verdict level and how many reasons</comment>
+        <translation>
+            <numerusform>%1 (%n Grund)</numerusform>
+            <numerusform>%1 (%n Gründe)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Tried “%1”: %2 → %3</source>
+        <translation>Ausprobiert: „%1“: %2 → %3</translation>
+    </message>
+    <message>
+        <source>What to do next</source>
+        <translation>Nächste Schritte</translation>
+    </message>
+    <message>
+        <source>The verdict is OK: nothing to do.</source>
+        <translation>Das Urteil ist OK: nichts zu tun.</translation>
+    </message>
+    <message>
+        <source>No suggestion for this reason with this setup.</source>
+        <translation>Kein Vorschlag für diesen Grund bei dieser Einstellung.</translation>
+    </message>
+    <message>
+        <source>Open Tune</source>
+        <translation>Abstimmen öffnen</translation>
+    </message>
+    <message>
+        <source>Open the Tune page: %1</source>
+        <translation>Die Abstimmungsseite öffnen: %1</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>Apply: %1</source>
+        <translation>Übernehmen: %1</translation>
+    </message>
+    <message>
+        <source>Try it</source>
+        <translation>Ausprobieren</translation>
+    </message>
+    <message>
+        <source>Try it (apply and run): %1</source>
+        <translation>Ausprobieren (übernehmen und starten): %1</translation>
+    </message>
+    <message>
+        <source>Before:</source>
+        <translation>Vorher:</translation>
+    </message>
+    <message>
+        <source>After:</source>
+        <translation>Nachher:</translation>
     </message>
 </context>
 <context>
@@ -2242,6 +2335,29 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     <message>
         <source>&lt;b&gt;The tuning no longer applies:&lt;/b&gt; these gains were tuned with %1; the setup now has %2, which they were not checked with.</source>
         <translation>&lt;b&gt;Die Abstimmung gilt nicht mehr:&lt;/b&gt; diese Verstärkungen wurden mit %1 abgestimmt; die Einstellungen haben jetzt %2, womit sie nicht geprüft wurden.</translation>
+    </message>
+</context>
+<context>
+    <name>VerdictBanner</name>
+    <message>
+        <source>What to do &amp;next…</source>
+        <translation>&amp;Nächste Schritte…</translation>
+    </message>
+    <message>
+        <source>Suggestions for each reason of the verdict (Alt+N)</source>
+        <translation>Vorschläge zu jedem Grund des Urteils (Alt+N)</translation>
+    </message>
+    <message>
+        <source>What to do next</source>
+        <translation>Nächste Schritte</translation>
+    </message>
+    <message>
+        <source>Suggestions for each reason of the verdict: apply one, or try it at once</source>
+        <translation>Vorschläge zu jedem Grund des Urteils: einen übernehmen oder gleich ausprobieren</translation>
+    </message>
+    <message>
+        <source>%1 → %2 · tried “%3”</source>
+        <translation>%1 → %2 · ausprobiert: „%3“</translation>
     </message>
 </context>
 <context>

@@ -33,6 +33,17 @@
     </message>
 </context>
 <context>
+    <name>SuggestionList</name>
+    <message numerus="yes">
+        <source>%1 (%n reason(s))</source>
+        <comment>verdict level and how many reasons</comment>
+        <translation>
+            <numerusform>%1 (%n reason)</numerusform>
+            <numerusform>%1 (%n reasons)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>TunePanel</name>
     <message numerus="yes">
         <source>Cancelled after %n candidate(s) · %1 runs · %2</source>

@@ -119,8 +119,8 @@ TEST_CASE("Try it: applies, runs, and shows the verdict before and after", "[sug
   CHECK(w.scenarioModel()->edited().controller.switching == SwitchingFunction::Tanh);
   CHECK(banner->level() == VerdictLevel::Ok);
   const QString expected = QString::fromUtf8(
-      "Tried \u201CUse a smoother switching function (tanh)\u201D: Caution (reasons: 1) \u2192 "
-      "OK (reasons: 0)");
+      "Tried \u201CUse a smoother switching function (tanh)\u201D: Caution (1 reason) \u2192 OK "
+      "(0 reasons)");
   INFO(banner->comparison().toStdString());
   CHECK(banner->comparison() == expected);
   INFO(banner->headlineText().toStdString());

@@ -11,16 +11,14 @@
 namespace kjosim::ui {
 
 namespace {
-QString tr(const char* text) {
-  return QCoreApplication::translate("kjosim::ui::ReportContent", text);
-}
 QString qs(const std::string& s) {
   return QString::fromStdString(s);
 }
 
 /// "controller.chi_min = 0.01"; a table by its name only (its rows are in the CLI's JSON).
 QString editWords(const ScenarioEdit& e) {
-  if (!e.value.empty() && e.value.front() == '[') return tr("%1 (a new table)").arg(qs(e.path));
+  if (!e.value.empty() && e.value.front() == '[')
+    return QCoreApplication::translate("ReportSuggestions", "%1 (a new table)").arg(qs(e.path));
   return qs(e.path) + " = " + qs(e.value);
 }
 }  // namespace
@@ -28,15 +26,20 @@ QString editWords(const ScenarioEdit& e) {
 void ReportContent::suggestions(ReportPainter& page) {
   const Verdict& v = in_.run->metrics.verdict;
   if (v.reasons.empty()) return;
-  page.subheading(tr("What to do next"), 20.0);
+  page.subheading(QCoreApplication::translate("ReportSuggestions", "What to do next"), 20.0);
   for (const VerdictReason& r : v.reasons) {
     const std::vector<Suggestion> list = suggestionsFor(r, in_.scenario);
     page.paragraph(qs(std::string(verdictWords(r.level))) + ": " + qs(r.text), 8.0, true);
-    if (list.empty()) page.paragraph(tr("No suggestion for this reason with this setup."), 8.0);
+    if (list.empty())
+      page.paragraph(QCoreApplication::translate("ReportSuggestions",
+                                                 "No suggestion for this reason with this setup."),
+                     8.0);
     for (const Suggestion& s : list) {
       QStringList what;
       for (const ScenarioEdit& e : s.edits) what << editWords(e);
-      if (s.action == kTuneAction) what << tr("Controller tab > Tune for this patient");
+      if (s.action == kTuneAction)
+        what << QCoreApplication::translate("ReportSuggestions",
+                                            "Controller tab > Tune for this patient");
       page.paragraph(QString::fromUtf8("\u2022 ") + qs(s.words) + QString::fromUtf8(" \u2014 ") +
                          qs(s.why) + " (" + what.join("; ") + ")",
                      8.0);

@@ -8,18 +8,15 @@
 
 namespace kjosim::ui {
 
-namespace {
-QString tr(const char* text) {
-  return QCoreApplication::translate("kjosim::ui::SuggestionActions", text);
-}
-}  // namespace
-
 QString applySuggestionToSetup(const Suggestion& s, ScenarioModel* model, EditHistory* history) {
   Scenario next = model->edited();
   const std::string why = applySuggestion(next, s);
-  if (!why.empty()) return tr("It no longer applies: %1").arg(QString::fromStdString(why));
+  if (!why.empty())
+    return QCoreApplication::translate("SuggestionActions", "It no longer applies: %1")
+        .arg(QString::fromStdString(why));
   if (!history->applySetup(next, QString::fromStdString(s.words)))
-    return tr("Nothing changed (stop the run first, or it is applied already)");
+    return QCoreApplication::translate(
+        "SuggestionActions", "Nothing changed (stop the run first, or it is applied already)");
   return {};
 }
 
@@ -29,7 +26,8 @@ void connectSuggestions(VerdictBanner* banner, ScenarioModel* model, EditHistory
   auto refused = [hooks](const Suggestion& s, const QString& why) {
     if (hooks.show_status) {
       hooks.show_status(
-          tr("\u201C%1\u201D was not applied. %2").arg(QString::fromStdString(s.words), why));
+          QCoreApplication::translate("SuggestionActions", "\u201C%1\u201D was not applied. %2")
+              .arg(QString::fromStdString(s.words), why));
     }
   };
   QObject::connect(banner, &VerdictBanner::applyRequested, banner, [=](const Suggestion& s) {

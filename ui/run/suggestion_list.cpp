@@ -12,11 +12,10 @@ QString qs(const std::string& s) {
   return QString::fromStdString(s);
 }
 
-/// "Not OK (reasons: 2)": the level in words and how many reasons it has (a count after a colon
-/// reads right in English without a plural translation).
+/// "Not OK (2 reasons)": the level in words and how many reasons it has.
 QString levelWithCount(const Verdict& v) {
   const int n = static_cast<int>(v.reasons.size());
-  return SuggestionList::tr("%1 (reasons: %n)", "verdict level and how many reasons", n)
+  return SuggestionList::tr("%1 (%n reason(s))", "verdict level and how many reasons", n)
       .arg(qs(std::string(verdictWords(v.level))));
 }
 

@@ -20,7 +20,7 @@ class QVBoxLayout;
 
 namespace kjosim::ui {
 
-/// "Tried “Slow the exercise to 80 %”: Not OK (reasons: 2) → Caution (reasons: 1)".
+/// "Tried “Slow the exercise to 80 %”: Not OK (2 reasons) → Caution (1 reason)".
 QString comparisonText(const Verdict& before, const Verdict& after, const QString& words);
 
 class SuggestionList : public QFrame {

@@ -97,7 +97,7 @@ class VerdictBanner : public QFrame {
   /// A suggestion named `words` is being tried: the verdict shown now is "before", and the next
   /// final verdict is shown beside it (comparison()) until a run that is not a try starts.
   void beginTry(const QString& words);
-  /// "Tried “…”: Not OK (reasons: 1) → Caution (reasons: 1)", or "" (the tooltip and the list
+  /// "Tried “…”: Not OK (1 reason) → Caution (1 reason)", or "" (the tooltip and the list
   /// show it; the headline says "Not OK → Caution · tried “…”").
   QString comparison() const { return comparison_; }
 
