@@ -144,6 +144,7 @@ add_library(kjosim_ui STATIC
   report/report_tuning.cpp
   report/report_identification.cpp
   report/report_protocol.cpp
+  report/report_suggestions.cpp
   run/run_controller.cpp
   run/run_controls_text.cpp
   run/run_history.cpp
@@ -172,6 +173,8 @@ add_library(kjosim_ui STATIC
   tune/tune_tables.cpp
   widgets/typing_guard.cpp
   run/verdict_banner.cpp
+  run/suggestion_list.cpp
+  run/suggestion_actions.cpp
   window/window_chrome.cpp
   window/view_mode.cpp
   window/guide_dialog.cpp
