@@ -246,9 +246,10 @@ TEST_CASE("a verdict and curves of another setup say so; undo back to the run's 
   CHECK(banner->headlineText().startsWith(VerdictBanner::kStaleWords));
   CHECK(banner->chipText() == verdictChipText(banner->level()));  // the old word, greyed
   CHECK(charts->legend(ChartId::Angle)->title().contains("previous setup"));
-  // ...as the user reads it: every chart's title line says so (its spaces unbreakable).
+  // ...as the user reads it: every chart's title line says so, the note free to wrap under the
+  // chart's name (unbreakable, it widened a 1024 px window: ui.view_mode).
   for (int c = 0; c < static_cast<int>(defaultCharts().size()); ++c)
-    CHECK(charts->legend(static_cast<ChartId>(c))->text().contains("previous&nbsp;setup"));
+    CHECK(charts->legend(static_cast<ChartId>(c))->text().contains("(previous setup"));
   CHECK(charts->nextReferencePointCount(ChartId::Angle) > 0);
   // The live metrics are the run's too: their status line says so (it did not).
   CHECK(w.metricsPanel()->statusText().contains("previous setup"));

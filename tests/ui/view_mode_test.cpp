@@ -15,6 +15,7 @@
 #include "ui/run/compare.h"
 #include "ui/run/metrics_panel.h"
 #include "ui/setup/controller_panel.h"
+#include "ui/setup/field_form.h"
 #include "ui/setup/profile_panel.h"
 #include "ui/setup/trajectory_panel.h"
 #include "ui/widgets/live_chart.h"
@@ -189,4 +190,26 @@ TEST_CASE("every metric has a plain-words name and says what it means for the pa
   CHECK(clinical[2].value == "25 %");
   // The buzz is named as the patient feels it.
   CHECK(clinical[4].help.contains("buzz or vibration"));
+}
+
+TEST_CASE("a changed setup after a run (the charts' stale note) never widens a 1024 px window",
+          "[view_mode]") {
+  test::ShownWindow s(QSize(1024, 700));
+  MainWindow& w = s.window;
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  runToEnd(w, 2.0);
+  // Any edit makes the run "of the previous setup": every chart's title says so.
+  REQUIRE(w.profilePanel()->form()->setText("patient.body_mass_kg", "75"));
+  REQUIRE(waitUntil(
+      [&] { return w.charts()->legend(ChartId::Error)->title().contains("previous setup"); },
+      2000));
+  for (const ChartView view : {ChartView::Clinical, ChartView::Engineering}) {
+    w.viewMode()->setView(view);
+    spin(100);
+    INFO("view " << ViewModeSwitch::token(view).toStdString());
+    // The legend lets the note wrap under the chart's name: unbroken it asked for 1065 px
+    // (clinical) and 1238 px (engineering).
+    CHECK(w.minimumSizeHint().width() <= 1024);
+    CHECK(w.width() <= 1024);
+  }
 }

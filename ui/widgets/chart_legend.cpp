@@ -106,9 +106,17 @@ void ChartLegend::refresh() {
   entries_ = entries;
   colors_ = colors;
   entry_html_ = html;
-  const QString title = title_.isEmpty() ? QString()
-                                         : "<span style=\"white-space:nowrap\"><b>" +
-                                               unbreakable(title_) + "</b></span>&nbsp; &nbsp;";
+  // The chart's name stays on one line; a note after it ("  (previous setup — press Start)")
+  // may wrap onto the next: unbroken, it was the legend's minimum width and widened a 1024 px
+  // window by 40 to 210 px once the setup changed after a run.
+  const qsizetype note_at = title_.indexOf("  (");
+  const QString name = note_at < 0 ? title_ : title_.left(note_at);
+  const QString note = note_at < 0 ? QString() : title_.mid(note_at + 2);
+  const QString title =
+      title_.isEmpty()
+          ? QString()
+          : "<b><span style=\"white-space:nowrap\">" + unbreakable(name) + "</span>" +
+                (note.isEmpty() ? QString() : " " + note.toHtmlEscaped()) + "</b>&nbsp; &nbsp;";
   setText(title + html.join(" &nbsp; "));
 }
 
