@@ -8,13 +8,18 @@
 #include <QAbstractSpinBox>
 #include <QApplication>
 #include <QComboBox>
+#include <QFileInfo>
 #include <QLineEdit>
 #include <QScrollBar>
 #include <QSet>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTest>
+#include <functional>
 
+#include "ui/rehearse/rehearse_panel.h"
+#include "ui/setup/field_form.h"
+#include "ui/setup/profile_panel.h"
 #include "ui/window/guide_dialog.h"
 #include "ui/window/main_window.h"
 #include "ui/window/view_mode.h"
@@ -67,6 +72,23 @@ QStringList unreached(QWidget* page) {
   }
   missed.sort();
   return missed;
+}
+
+/// Presses Tab from the focus until `is` holds for the focused widget (or its box); null if the
+/// chain comes round first.
+QWidget* tabUntil(const std::function<bool(QWidget*)>& is) {
+  for (int i = 0; i < 400; ++i) {
+    QWidget* focus = QApplication::focusWidget();
+    if (!focus) return nullptr;
+    if (is(focus)) return focus;
+    if (focus->parentWidget() && is(focus->parentWidget())) return focus->parentWidget();
+    QTest::keyClick(focus, Qt::Key_Tab);
+  }
+  return nullptr;
+}
+
+bool named(QWidget* w, const char* object_name) {
+  return w->objectName() == QLatin1String(object_name);
 }
 
 }  // namespace
@@ -146,4 +168,57 @@ TEST_CASE("a first run by keyboard alone: start, views, guide, emergency stop", 
   REQUIRE(waitUntil([&] { return guide->isVisible(); }, 2000));
   QTest::keyClick(guide, Qt::Key_Escape);
   REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Stopped; }, 2000));
+}
+
+TEST_CASE("the README's workflows by keyboard: edit the patient and undo, rehearse, the report",
+          "[keyboard]") {
+  test::ShownWindow s(QSize(1024, 700));
+  MainWindow& w = s.window;
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  w.activateWindow();
+  auto* tabs = w.findChild<QTabWidget*>("setupTabs");
+  // 1. The patient: Alt+1, Tab to the body mass, type 72, Enter; Ctrl+Z takes it back.
+  QTest::keyClick(&w, Qt::Key_1, Qt::AltModifier);
+  tabs->tabBar()->setFocus();
+  QWidget* mass_editor = w.profilePanel()->form()->editor("patient.body_mass_kg");
+  REQUIRE(mass_editor);
+  QWidget* mass = tabUntil([&](QWidget* f) { return f == mass_editor; });
+  REQUIRE(mass);
+  QTest::keyClick(mass, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(mass, "72");
+  QTest::keyClick(mass, Qt::Key_Return);
+  REQUIRE(waitUntil([&] { return w.scenario().profile.patient.body_mass_kg == 72.0; }, 2000));
+  tabs->tabBar()->setFocus();  // Ctrl+Z in the window, not the field's own undo
+  QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+  REQUIRE(waitUntil([&] { return w.scenario().profile.patient.body_mass_kg == 70.0; }, 2000));
+
+  // 2. Rehearse: Alt+6 (the Rehearse tab), Tab to the number of patients, 5, Tab to Run, Space.
+  int rehearse = -1;
+  for (int i = 0; i < tabs->count(); ++i) {
+    if (tabs->widget(i)->findChild<QWidget*>("rehearseRun")) rehearse = i;
+  }
+  REQUIRE(rehearse >= 0);
+  QTest::keyClick(&w, static_cast<Qt::Key>(Qt::Key_1 + rehearse), Qt::AltModifier);
+  tabs->tabBar()->setFocus();
+  QWidget* members = tabUntil([](QWidget* f) { return named(f, "rehearseMembers"); });
+  REQUIRE(members);
+  QTest::keyClick(members, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(members, "5");
+  QWidget* run = tabUntil([](QWidget* f) { return named(f, "rehearseRun"); });
+  REQUIRE(run);
+  QTest::keyClick(run, Qt::Key_Space);
+  auto* panel = qobject_cast<RehearsePanel*>(tabs->widget(rehearse));
+  REQUIRE(panel);
+  REQUIRE(waitUntil([&] { return panel->shown() != nullptr; }, 120000));
+  CHECK(panel->shown()->result.runs_done >= 5);  // 5 patients (a study may run each twice)
+
+  // 3. The report of a run: Space (from the tab bar), then Ctrl+Shift+E and the file name typed.
+  w.setDuration_s(2.0);
+  tabs->tabBar()->setFocus();
+  QTest::keyClick(tabs->tabBar(), Qt::Key_Space);
+  REQUIRE(waitUntil([&] { return test::runEnded(w); }, 30000));
+  const QString pdf = s.dir.path() + "/by-keyboard.pdf";
+  test::answerFileDialog(pdf);
+  QTest::keyClick(&w, Qt::Key_E, Qt::ControlModifier | Qt::ShiftModifier);
+  REQUIRE(waitUntil([&] { return QFileInfo::exists(pdf); }, 60000));
 }
