@@ -2,6 +2,215 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>ChangeMarks</name>
+    <message>
+        <source> on</source>
+        <translation> an</translation>
+    </message>
+    <message>
+        <source> to %1 s</source>
+        <translation> bis %1 s</translation>
+    </message>
+    <message>
+        <source>towards extension</source>
+        <translation>in Streckrichtung</translation>
+    </message>
+    <message>
+        <source>towards flexion</source>
+        <translation>in Beugerichtung</translation>
+    </message>
+    <message>
+        <source>Push on the knee from t = %1 s%2, peak %3 N·m (%4)</source>
+        <translation>Stoß auf das Knie ab t = %1 s%2, Spitze %3 N·m (%4)</translation>
+    </message>
+    <message>
+        <source>push %1 N·m</source>
+        <translation>Stoß %1 N·m</translation>
+    </message>
+    <message>
+        <source>%1 = %2 from t = %3 s (applied during the run)</source>
+        <translation>%1 = %2 ab t = %3 s (während des Laufs übernommen)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n changes</source>
+        <translation>
+            <numerusform>%n Änderung</numerusform>
+            <numerusform>%n Änderungen</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n controller change(s) from t = %1 s to %2 s (of %3 in the run, marked in at most %4 groups)</source>
+        <translation>
+            <numerusform>%n Regleränderung von t = %1 s bis %2 s (von %3 im Lauf, in höchstens %4 Gruppen markiert)</numerusform>
+            <numerusform>%n Regleränderungen von t = %1 s bis %2 s (von %3 im Lauf, in höchstens %4 Gruppen markiert)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation>STOPP</translation>
+    </message>
+    <message>
+        <source>Emergency stop at t = %1 s: motor current set to 0 A</source>
+        <translation>Not-Halt bei t = %1 s: Motorstrom auf 0 A gesetzt</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pushes</source>
+        <translation>
+            <numerusform>%n Stoß</numerusform>
+            <numerusform>%n Stöße</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n push(es) from t = %1 s to %2 s (of %3 in the run)</source>
+        <translation>
+            <numerusform>%n Stoß von t = %1 s bis %2 s (von %3 im Lauf)</numerusform>
+            <numerusform>%n Stöße von t = %1 s bis %2 s (von %3 im Lauf)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ChartTable</name>
+    <message>
+        <source>stops 0°, 120°</source>
+        <translation>Anschläge 0°, 120°</translation>
+    </message>
+    <message>
+        <source>How far the knee is from where the exercise wants it, in degrees: the desired angle
+θd minus the knee&apos;s angle θ. Positive: the knee lags behind a bending movement.</source>
+        <translation>Wie weit das Knie von der Stelle entfernt ist, an der die Übung es haben will, in Grad: der Sollwinkel
+θd minus der Kniewinkel θ. Positiv: das Knie bleibt hinter einer Beugebewegung zurück.</translation>
+    </message>
+    <message>
+        <source>ψ̂ (&quot;psi hat&quot;) are the controller&apos;s running estimates of what it does not know about
+the leg and the orthosis -- friction, gravity and the patient&apos;s own torque, each divided
+by the motor&apos;s torque constant, so in amperes. The controller learns them during the run
+and uses them to add the current these effects need. They need not settle at the true
+values for the knee to track well.</source>
+        <translation>ψ̂ („psi Dach“) sind die laufenden Schätzwerte des Reglers für das, was er über
+Bein und Orthese nicht weiß -- Reibung, Schwerkraft und das eigene Moment des Patienten, jeweils geteilt
+durch die Drehmomentkonstante des Motors, also in Ampere. Der Regler lernt sie während des Laufs
+und gibt damit den Strom dazu, den diese Einflüsse brauchen. Sie müssen sich nicht bei den wahren
+Werten einpendeln, damit das Knie gut folgt.</translation>
+    </message>
+    <message>
+        <source>effort</source>
+        <translation>Auslastung</translation>
+    </message>
+    <message>
+        <source>effort [% of limit]</source>
+        <translation>Auslastung [% der Grenze]</translation>
+    </message>
+    <message>
+        <source>motor limit 100 %</source>
+        <translation>Motorgrenze 100 %</translation>
+    </message>
+    <message>
+        <source>How hard the motor works: its current as a share of the drive&apos;s limit (100 % = i_max).
+Near 100 % the motor has nothing left to correct with; long stretches there mean the
+exercise asks more than the device can give this patient.</source>
+        <translation>Wie stark der Motor arbeitet: sein Strom als Anteil der Grenze des Antriebs (100 % = i_max).
+Nahe 100 % hat der Motor nichts mehr zum Korrigieren übrig; lange Strecken dort bedeuten, dass die
+Übung mehr verlangt, als das Gerät diesem Patienten geben kann.</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s own knee torque τk (the profile&apos;s human-torque model: effort, tremor,
+spasms, spasticity) and the pushes of the Leg tab τext (a drag, Spasm now, Resists / Helps),
+in the direction of the motor&apos;s positive torque (towards larger θ). The controller measures neither;
+the CSV columns are %1 and %2.</source>
+        <translation>Das eigene Kniemoment des Patienten τk (das Modell des Profils: Kraft, Tremor,
+Spasmen, Spastik) und die Stöße des Reiters Bein τext (Ziehen, Spasmus jetzt, Widersteht / Hilft),
+in Richtung des positiven Motormoments (zu größerem θ). Der Regler misst keines von beiden;
+die CSV-Spalten sind %1 und %2.</translation>
+    </message>
+</context>
+<context>
+    <name>ChartsPanel</name>
+    <message>
+        <source>Hover: read values · drag: zoom · right-drag: pan · wheel: zoom · double-click: whole run</source>
+        <translation>Zeigen: Werte lesen · Ziehen: zoomen · rechts ziehen: verschieben · Rad: zoomen · Doppelklick: ganzer Lauf</translation>
+    </message>
+    <message>
+        <source>Error scale after start-up</source>
+        <translation>Fehlerskala nach Anlauf</translation>
+    </message>
+    <message>
+        <source>The tracking-error chart fits its scale to the run after the start-up transient
+(the device&apos;s approach when the run starts with one; else until the measured reaching
+time, else the Ts bound, else 2 s), so a large initial
+error does not hide the steady tracking. The start is still drawn (clipped).
+Untick to fit the whole run.</source>
+        <translation>Das Diagramm des Nachführfehlers passt seine Skala an den Lauf nach der Anlaufphase an
+(die Anfahrt des Geräts, wenn der Lauf mit einer beginnt; sonst bis zur gemessenen
+Erreichzeit, sonst bis zur Ts-Schranke, sonst 2 s), damit ein großer Anfangsfehler
+das gleichmäßige Folgen nicht verdeckt. Der Anfang wird trotzdem gezeichnet (abgeschnitten).
+Abwählen, um den ganzen Lauf einzupassen.</translation>
+    </message>
+    <message>
+        <source>Window</source>
+        <translation>Fenster</translation>
+    </message>
+    <message>
+        <source>Length of the scrolling window while the run is live</source>
+        <translation>Länge des mitlaufenden Fensters während des Laufs</translation>
+    </message>
+    <message>
+        <source>Follow live</source>
+        <translation>Live folgen</translation>
+    </message>
+    <message>
+        <source>Scroll with the run, showing the last window seconds</source>
+        <translation>Mit dem Lauf mitlaufen und die letzten Fenster-Sekunden zeigen</translation>
+    </message>
+    <message>
+        <source>Whole run</source>
+        <translation>Ganzer Lauf</translation>
+    </message>
+    <message>
+        <source>Show the whole run (double-click a chart does the same when paused)</source>
+        <translation>Den ganzen Lauf zeigen (ein Doppelklick auf ein Diagramm tut dasselbe, wenn pausiert)</translation>
+    </message>
+    <message>
+        <source>Ts bound</source>
+        <translation>Ts-Schranke</translation>
+    </message>
+    <message>
+        <source>reached</source>
+        <translation>erreicht</translation>
+    </message>
+    <message>
+        <source>approach</source>
+        <translation>Anfahrt</translation>
+    </message>
+    <message>
+        <source>Ts bound %1 s</source>
+        <translation>Ts-Schranke %1 s</translation>
+    </message>
+    <message>
+        <source>reached %1 s</source>
+        <translation>erreicht %1 s</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <source>   effort %1 %</source>
+        <translation>   Auslastung %1 %</translation>
+    </message>
+    <message>
+        <source>  (overview)</source>
+        <translation>  (Übersicht)</translation>
+    </message>
+    <message>
+        <source>θd of the setup shown</source>
+        <translation>θd der gezeigten Einstellungen</translation>
+    </message>
+    <message>
+        <source>Live metrics</source>
+        <translation>Live-Kennzahlen</translation>
+    </message>
+</context>
+<context>
     <name>ControllerPanel</name>
     <message>
         <source>Controller</source>
@@ -692,6 +901,29 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     </message>
 </context>
 <context>
+    <name>LongSessionNotice</name>
+    <message>
+        <source>Keep it smooth (χ floor 0.01)</source>
+        <translation>Glatt halten (χ-Untergrenze 0,01)</translation>
+    </message>
+    <message>
+        <source>Sets the χ floor (chi_min, beyond the paper) to 0.01 rad/s in the Controller tab: the pseudo-sign keeps its smoothing for the whole session (the default exercise over 300 s: 0.7 A/s of chattering in the last minute instead of 112 A/s). Before a run, Edit &gt; Undo takes it back; during a run it is applied at once and recorded with the run.</source>
+        <translation>Setzt die χ-Untergrenze (chi_min, über das Paper hinaus) im Reiter Regler auf 0,01 rad/s: das Pseudo-Signum glättet die ganze Sitzung lang (die Standardübung über 300 s: 0,7 A/s Rattern in der letzten Minute statt 112 A/s). Vor einem Lauf nimmt Bearbeiten &gt; Rückgängig es zurück; während eines Laufs wirkt es sofort und wird mit dem Lauf aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s pseudo-sign s/(|s| + χ(t)) smooths the motor current with χ(t) = 1/(1 + tⁿ), which fades as the session goes on: after a few minutes it acts like the plain sign and the current chatters (switches back and forth) more and more. Chattering is the total change of the motor current per second, as the verdict measures it.</source>
+        <translation>Das Pseudo-Signum des Papers s/(|s| + χ(t)) glättet den Motorstrom mit χ(t) = 1/(1 + tⁿ), das im Lauf der Sitzung abklingt: nach einigen Minuten wirkt es wie das einfache Signum, und der Strom rattert (springt hin und her) immer mehr. Rattern ist die gesamte Änderung des Motorstroms je Sekunde, wie die Bewertung sie misst.</translation>
+    </message>
+    <message>
+        <source> Chattering: first %1 s %2 A/s, last %1 s %3 A/s.</source>
+        <translation> Rattern: erste %1 s %2 A/s, letzte %1 s %3 A/s.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Long session:&lt;/b&gt; the paper&apos;s pseudo-sign smooths the current less and less, so it chatters more the longer it runs.</source>
+        <translation>&lt;b&gt;Lange Sitzung:&lt;/b&gt; das Pseudo-Signum des Papers glättet den Strom immer weniger, daher rattert er umso mehr, je länger er läuft.</translation>
+    </message>
+</context>
+<context>
     <name>MainWindow</name>
     <message>
         <source>Restored from the interrupted session (use Save as to keep the profile)</source>
@@ -807,6 +1039,239 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     </message>
 </context>
 <context>
+    <name>MetricsPanel</name>
+    <message>
+        <source>Typical tracking error</source>
+        <translation>Typischer Nachführfehler</translation>
+    </message>
+    <message>
+        <source>How far, on average, the knee was from where the exercise wanted it. Small values: the patient&apos;s knee follows the planned movement closely.</source>
+        <translation>Wie weit das Knie im Mittel von der Stelle entfernt war, an der die Übung es haben wollte. Kleine Werte: das Knie des Patienten folgt der geplanten Bewegung genau.</translation>
+    </message>
+    <message>
+        <source>Typical error once locked on</source>
+        <translation>Typischer Fehler nach dem Einrasten</translation>
+    </message>
+    <message>
+        <source>The average distance from the planned movement once the controller has caught up with the exercise: the steady quality of the movement the patient feels.</source>
+        <translation>Der mittlere Abstand von der geplanten Bewegung, sobald der Regler die Übung eingeholt hat: die gleichbleibende Qualität der Bewegung, die der Patient spürt.</translation>
+    </message>
+    <message>
+        <source>Largest tracking error</source>
+        <translation>Größter Nachführfehler</translation>
+    </message>
+    <message>
+        <source>The furthest the knee was from the planned movement, the first moments included. A large value early on is the device catching up; later it means the knee was pulled off course.</source>
+        <translation>Der größte Abstand des Knies von der geplanten Bewegung, die ersten Augenblicke eingeschlossen. Ein großer Wert am Anfang ist das Gerät, das aufholt; später heißt er, dass das Knie aus der Bahn gezogen wurde.</translation>
+    </message>
+    <message>
+        <source>Time to lock on</source>
+        <translation>Zeit bis zum Einrasten</translation>
+    </message>
+    <message>
+        <source>How long after the start the controller needed to follow the exercise closely. Before it the movement may feel less smooth.</source>
+        <translation>Wie lange der Regler nach dem Start brauchte, um der Übung genau zu folgen. Davor kann sich die Bewegung weniger glatt anfühlen.</translation>
+    </message>
+    <message>
+        <source>Lock-on time the theory promises</source>
+        <translation>Von der Theorie versprochene Einrastzeit</translation>
+    </message>
+    <message>
+        <source>An engineering check of the controller&apos;s theory; it says nothing directly about the patient.</source>
+        <translation>Eine technische Prüfung der Theorie des Reglers; sie sagt nichts direkt über den Patienten.</translation>
+    </message>
+    <message>
+        <source>Motor effort, peak (A)</source>
+        <translation>Motorauslastung, Spitze (A)</translation>
+    </message>
+    <message>
+        <source>How hard the motor had to work at its hardest moment. Near the drive&apos;s limit it has no reserve left to correct a push or a spasm.</source>
+        <translation>Wie stark der Motor im anstrengendsten Moment arbeiten musste. Nahe der Grenze des Antriebs hat er keine Reserve mehr, um einen Stoß oder einen Spasmus auszugleichen.</translation>
+    </message>
+    <message>
+        <source>Motor effort, peak</source>
+        <translation>Motorauslastung, Spitze</translation>
+    </message>
+    <message>
+        <source>How hard the motor had to work at its hardest moment, as a share of what the drive can give. Near 100 % it has no reserve left to correct a push or a spasm.</source>
+        <translation>Wie stark der Motor im anstrengendsten Moment arbeiten musste, als Anteil dessen, was der Antrieb geben kann. Nahe 100 % hat er keine Reserve mehr, um einen Stoß oder einen Spasmus auszugleichen.</translation>
+    </message>
+    <message>
+        <source>Time at the motor&apos;s limit</source>
+        <translation>Zeit an der Grenze des Motors</translation>
+    </message>
+    <message>
+        <source>How long the motor gave all it could. Then it cannot hold the planned movement: the knee lags behind or is pushed off course.</source>
+        <translation>Wie lange der Motor alles gab, was er konnte. Dann kann er die geplante Bewegung nicht halten: das Knie bleibt zurück oder wird aus der Bahn gedrückt.</translation>
+    </message>
+    <message>
+        <source>Times the motor hit its limit</source>
+        <translation>Male an der Grenze des Motors</translation>
+    </message>
+    <message>
+        <source>How often the motor ran out of reserve. Each time the patient may feel the device give way for a moment.</source>
+        <translation>Wie oft dem Motor die Reserve ausging. Jedes Mal kann der Patient spüren, wie das Gerät kurz nachgibt.</translation>
+    </message>
+    <message>
+        <source>Motor buzz (chattering)</source>
+        <translation>Brummen des Motors (Rattern)</translation>
+    </message>
+    <message>
+        <source>The motor&apos;s current changes direction rapidly: the patient feels it as a buzz or vibration in the orthosis. Low values feel smooth.</source>
+        <translation>Der Strom des Motors wechselt rasch die Richtung: der Patient spürt es als Brummen oder Vibration in der Orthese. Kleine Werte fühlen sich glatt an.</translation>
+    </message>
+    <message>
+        <source>Motor heating</source>
+        <translation>Erwärmung des Motors</translation>
+    </message>
+    <message>
+        <source>How much the motor&apos;s windings warm up and the battery drains: matters for long sessions and small devices, not for the movement.</source>
+        <translation>Wie stark sich die Wicklungen des Motors erwärmen und der Akku sich leert: wichtig für lange Sitzungen und kleine Geräte, nicht für die Bewegung.</translation>
+    </message>
+    <message>
+        <source>Time against an end stop</source>
+        <translation>Zeit an einem Endanschlag</translation>
+    </message>
+    <message>
+        <source>How long the knee was pressed against the device&apos;s full-extension (0°) or flexion (120°) stop. Any time here is uncomfortable and worth avoiding.</source>
+        <translation>Wie lange das Knie gegen den Anschlag des Geräts in voller Streckung (0°) oder Beugung (120°) gedrückt wurde. Jede Zeit hier ist unangenehm und besser zu vermeiden.</translation>
+    </message>
+    <message>
+        <source>Root mean square of e = θd − θ over the run</source>
+        <translation>Quadratisches Mittel von e = θd − θ über den Lauf</translation>
+    </message>
+    <message>
+        <source>RMS of e from the measured reaching time on (steady tracking)</source>
+        <translation>RMS von e ab der gemessenen Erreichzeit (gleichmäßiges Folgen)</translation>
+    </message>
+    <message>
+        <source>Largest |e| over the whole run, the start-up included; the verdict judges only
+after the start-up (see Judged from)</source>
+        <translation>Größtes |e| über den ganzen Lauf, die Anlaufphase eingeschlossen; die Bewertung urteilt erst
+nach der Anlaufphase (siehe Bewertet ab)</translation>
+    </message>
+    <message>
+        <source>First time |s| fell below the tolerance and stayed there</source>
+        <translation>Erster Zeitpunkt, an dem |s| unter die Toleranz fiel und dort blieb</translation>
+    </message>
+    <message>
+        <source>Ts bound (paper Eq. 37): the longest time the paper&apos;s theory allows the controller to bring
+the sliding surface s to zero, under the paper&apos;s assumptions (matched model,
+bounded disturbance, no current limit). A promise of the theory: compare it with
+the measured reaching time above.
+</source>
+        <translation>Ts-Schranke (Paper, Gl. 37): die längste Zeit, die die Theorie des Papers dem Regler lässt, um
+die Gleitfläche s auf null zu bringen, unter den Annahmen des Papers (passendes Modell,
+beschränkte Störung, keine Stromgrenze). Ein Versprechen der Theorie: mit der
+gemessenen Erreichzeit oben vergleichen.
+</translation>
+    </message>
+    <message>
+        <source>Largest applied |i|</source>
+        <translation>Größtes angelegtes |i|</translation>
+    </message>
+    <message>
+        <source>Total time the commanded current exceeded ±i_max and the drive clipped it</source>
+        <translation>Gesamtzeit, in der der Sollstrom ±i_max überschritt und der Antrieb ihn begrenzte</translation>
+    </message>
+    <message>
+        <source>How many separate times the current was clipped at ±i_max
+(one episode = from reaching the limit until leaving it)</source>
+        <translation>Wie oft der Strom getrennt voneinander bei ±i_max begrenzt wurde
+(eine Episode = vom Erreichen der Grenze bis zum Verlassen)</translation>
+    </message>
+    <message>
+        <source>Total variation of the current per second, Σ|i(n+1) − i(n)| / T</source>
+        <translation>Totale Variation des Stroms je Sekunde, Σ|i(n+1) − i(n)| / T</translation>
+    </message>
+    <message>
+        <source>Integral of the squared current: proportional to the winding losses</source>
+        <translation>Integral des quadrierten Stroms: proportional zu den Wicklungsverlusten</translation>
+    </message>
+    <message>
+        <source>Time the knee touched the 0° or 120° stop</source>
+        <translation>Zeit, in der das Knie den Anschlag bei 0° oder 120° berührte</translation>
+    </message>
+    <message>
+        <source>
+
+Peak |current| %1 A of the drive&apos;s %2 A limit.</source>
+        <translation>
+
+Spitze |Strom| %1 A der Grenze des Antriebs von %2 A.</translation>
+    </message>
+    <message>
+        <source>Simulated time</source>
+        <translation>Simulierte Zeit</translation>
+    </message>
+    <message>
+        <source>Judged from</source>
+        <translation>Bewertet ab</translation>
+    </message>
+    <message>
+        <source>The verdict judges the run from this time on. With Start = approach the start-up is
+the device&apos;s approach from the rest angle (the whole approach is left out); with
+Start = paper it is the profile&apos;s start-up time (limits.startup_s).</source>
+        <translation>Die Bewertung beurteilt den Lauf ab diesem Zeitpunkt. Mit Start = Anfahrt ist die Anlaufphase
+die Anfahrt des Geräts aus dem Ruhewinkel (die ganze Anfahrt bleibt außen vor); mit
+Start = Paper ist es die Anlaufzeit des Profils (limits.startup_s).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;What the verdict judges&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Was die Bewertung beurteilt&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>The values the verdict compares with the patient&apos;s clinical limits: from the end of
+the start-up on (time at a mechanical stop: over the whole run)</source>
+        <translation>Die Werte, die die Bewertung mit den klinischen Grenzen des Patienten vergleicht: ab dem Ende
+der Anlaufphase (Zeit an einem mechanischen Anschlag: über den ganzen Lauf)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Whole run&lt;/b&gt; (start-up included; not judged)</source>
+        <translation>&lt;b&gt;Ganzer Lauf&lt;/b&gt; (mit Anlaufphase; nicht bewertet)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;This run&lt;/b&gt; (start-up included)</source>
+        <translation>&lt;b&gt;Dieser Lauf&lt;/b&gt; (mit Anlaufphase)</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Bereit</translation>
+    </message>
+    <message>
+        <source>
+
+For the patient: %1</source>
+        <translation>
+
+Für den Patienten: %1</translation>
+    </message>
+    <message>
+        <source>Judged from (end of the approach)</source>
+        <translation>Bewertet ab (Ende der Anfahrt)</translation>
+    </message>
+    <message>
+        <source>Judged from (after start-up)</source>
+        <translation>Bewertet ab (nach der Anlaufphase)</translation>
+    </message>
+    <message>
+        <source>The verdict leaves out the device&apos;s approach from the rest angle</source>
+        <translation>Die Bewertung lässt die Anfahrt des Geräts aus dem Ruhewinkel außen vor</translation>
+    </message>
+    <message>
+        <source>The verdict leaves out the profile&apos;s start-up time (Start-up (not judged))</source>
+        <translation>Die Bewertung lässt die Anlaufzeit des Profils außen vor (Anlaufphase (nicht bewertet))</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Live metrics&lt;/b&gt; · %1</source>
+        <translation>&lt;b&gt;Live-Kennzahlen&lt;/b&gt; · %1</translation>
+    </message>
+    <message>
+        <source>Live metrics · %1</source>
+        <translation>Live-Kennzahlen · %1</translation>
+    </message>
+</context>
+<context>
     <name>MotionImportDialog</name>
     <message>
         <source>OpenSim&apos;s gait models count knee flexion negative (knee_angle_r runs from about −120° to 10°). KJO Sim counts 0° = knee extended and flexion positive, so the imported angle is negated: −60° in the file is 60° of flexion here.</source>
@@ -834,6 +1299,13 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     <message>
         <source>No problems or notices.</source>
         <translation>Keine Probleme oder Hinweise.</translation>
+    </message>
+</context>
+<context>
+    <name>PreviousRunMark</name>
+    <message>
+        <source>previous setup — press Start</source>
+        <translation>vorige Einstellungen — Start drücken</translation>
     </message>
 </context>
 <context>
@@ -1527,6 +1999,77 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     </message>
 </context>
 <context>
+    <name>RecoveryBar</name>
+    <message>
+        <source>Keep as CSV</source>
+        <translation>Als CSV behalten</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>Save as…</source>
+        <translation>Speichern unter…</translation>
+    </message>
+    <message>
+        <source>Show in folder</source>
+        <translation>Im Ordner zeigen</translation>
+    </message>
+    <message>
+        <source>Restore setup</source>
+        <translation>Einstellungen wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Load the patient, exercise and controller of the crashed run</source>
+        <translation>Patient, Übung und Regler des abgestürzten Laufs laden</translation>
+    </message>
+    <message>
+        <source>Save the recovered recording</source>
+        <translation>Die wiederhergestellte Aufzeichnung speichern</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Not saved</source>
+        <translation>Nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Recovered recording saved as %1</source>
+        <translation>Wiederhergestellte Aufzeichnung gespeichert als %1</translation>
+    </message>
+    <message>
+        <source>Setup not restored</source>
+        <translation>Einstellungen nicht wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>Recovered recording kept as %1</source>
+        <translation>Wiederhergestellte Aufzeichnung behalten als %1</translation>
+    </message>
+    <message>
+        <source>Not kept: %1</source>
+        <translation>Nicht behalten: %1</translation>
+    </message>
+    <message>
+        <source>Not deleted: %1</source>
+        <translation>Nicht gelöscht: %1</translation>
+    </message>
+    <message>
+        <source>A recording from an interrupted session was found (%1, %2 rows): %3</source>
+        <translation>Eine Aufzeichnung aus einer unterbrochenen Sitzung wurde gefunden (%1, %2 Zeilen): %3</translation>
+    </message>
+    <message>
+        <source> — patient “%1”, exercise “%2”</source>
+        <translation> — Patient „%1“, Übung „%2“</translation>
+    </message>
+    <message>
+        <source> — not a readable recording (no CSV header)</source>
+        <translation> — keine lesbare Aufzeichnung (keine CSV-Kopfzeile)</translation>
+    </message>
+</context>
+<context>
     <name>RehearseFieldList</name>
     <message>
         <source>Tick what varies, each by ± % of the profile&apos;s value:</source>
@@ -1769,6 +2312,49 @@ Für dieses Profil nicht variiert:
     <message>
         <source>Rehearse</source>
         <translation>Probelauf</translation>
+    </message>
+</context>
+<context>
+    <name>RunController</name>
+    <message>
+        <source>Applied to the running session at t = %L1 s.</source>
+        <translation>In die laufende Sitzung übernommen bei t = %L1 s.</translation>
+    </message>
+    <message>
+        <source>Not applied to the running session: %1. It will be used at the next Start.</source>
+        <translation>Nicht in die laufende Sitzung übernommen: %1. Gilt beim nächsten Start.</translation>
+    </message>
+    <message>
+        <source>Emergency stop at t = %L1 s: motor current set to 0 A</source>
+        <translation>Not-Halt bei t = %L1 s: Motorstrom auf 0 A gesetzt</translation>
+    </message>
+    <message>
+        <source>The simulation is running slower than %1× (%2×)</source>
+        <translation>Die Simulation läuft langsamer als %1× (%2×)</translation>
+    </message>
+    <message>
+        <source>The simulation is running slower than real time (%1×)</source>
+        <translation>Die Simulation läuft langsamer als Echtzeit (%1×)</translation>
+    </message>
+    <message>
+        <source>There is no run to export yet.</source>
+        <translation>Es gibt noch keinen Lauf zum Exportieren.</translation>
+    </message>
+    <message>
+        <source>Pause or stop the run first.</source>
+        <translation>Den Lauf zuerst pausieren oder stoppen.</translation>
+    </message>
+    <message>
+        <source>The recording is not available: %1</source>
+        <translation>Die Aufzeichnung ist nicht verfügbar: %1</translation>
+    </message>
+    <message>
+        <source>There is no run to save yet.</source>
+        <translation>Es gibt noch keinen Lauf zum Speichern.</translation>
+    </message>
+    <message>
+        <source>No interrupted recording is pending.</source>
+        <translation>Keine unterbrochene Aufzeichnung liegt vor.</translation>
     </message>
 </context>
 <context>
@@ -3745,7 +4331,7 @@ die Drehmomente, die Ts-Schranke, die abgeleitete Strecke und der Reiter Verglei
     </message>
     <message>
         <source>Run until stopped</source>
-        <translation>Laufen bis zum Stoppen</translation>
+        <translation>Laufen bis zum Stopp</translation>
     </message>
     <message>
         <source>Control period h</source>

@@ -2,6 +2,37 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>ChangeMarks</name>
+    <message numerus="yes">
+        <source>%n changes</source>
+        <translation>
+            <numerusform>%n change</numerusform>
+            <numerusform>%n changes</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n controller change(s) from t = %1 s to %2 s (of %3 in the run, marked in at most %4 groups)</source>
+        <translation>
+            <numerusform>%n controller change from t = %1 s to %2 s (of %3 in the run, marked in at most %4 groups)</numerusform>
+            <numerusform>%n controller changes from t = %1 s to %2 s (of %3 in the run, marked in at most %4 groups)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pushes</source>
+        <translation>
+            <numerusform>%n push</numerusform>
+            <numerusform>%n pushes</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n push(es) from t = %1 s to %2 s (of %3 in the run)</source>
+        <translation>
+            <numerusform>%n push from t = %1 s to %2 s (of %3 in the run)</numerusform>
+            <numerusform>%n pushes from t = %1 s to %2 s (of %3 in the run)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>EditWords</name>
     <message numerus="yes">
         <source>Add a waypoint (%n points)</source>

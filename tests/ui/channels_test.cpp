@@ -111,7 +111,7 @@ TEST_CASE("each chart carries its table row: title, axis unit, lines", "[channel
   ChartsPanel panel;
   const std::vector<ChartSpec>& table = defaultCharts();
   REQUIRE(panel.chartCount() == static_cast<int>(table.size()));
-  REQUIRE(kChartCount == panel.chartCount());
+  REQUIRE(defaultChartCount() == panel.chartCount());
   for (int i = 0; i < panel.chartCount(); ++i) {
     const ChartSpec& spec = table[static_cast<std::size_t>(i)];
     LiveChart* chart = panel.chartAt(i);

@@ -1,7 +1,8 @@
 // The language (docs/gui.md, "Languages"): the choice between --language, the setting and the
 // system locale; numbers typed and shown in the language's format while the session file stays
 // "C" (a German user types "1,5" into a gain: 1.5 in the scenario and in the file); every field
-// label and help text of the forms has its entry for translation.
+// label and help text of the forms has its entry for translation; the run's chart table is built
+// in the language installed.
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -16,6 +17,8 @@
 #include "engine/model/trajectory.h"
 #include "engine/run/simulator.h"
 
+#include "ui/run/chart_table.h"
+#include "ui/run/metrics_panel.h"
 #include "ui/setup/controller_panel.h"
 #include "ui/setup/field_form.h"
 #include "ui/widgets/field_texts.h"
@@ -99,6 +102,21 @@ TEST_CASE("a class's texts are found by its name with or without the namespace",
   CHECK(QCoreApplication::translate("kjosim::ui::ReportPainter", "page %1 of %2") ==
         "Seite %1 von %2");
   CHECK(QCoreApplication::translate("kjosim::ui::WindowChrome", "&View") == "&Ansicht");
+}
+
+TEST_CASE("the chart table and the run's words follow the language installed", "[language]") {
+  // defaultCharts() keeps one table per language: a table built in English first (by a test, or
+  // a static before main() installed the translator) must not give the German window its words.
+  {
+    const LanguageScope english("en");
+    CHECK(defaultCharts().front().lines.front().name == QString::fromUtf8("stops 0°, 120°"));
+  }
+  const LanguageScope german("de");
+  CHECK(defaultCharts().front().lines.front().name == QString::fromUtf8("Anschläge 0°, 120°"));
+  const QList<MetricRow> rows = metricRows(RunMetrics{});
+  REQUIRE_FALSE(rows.isEmpty());
+  CHECK(rows.front().help.startsWith("Quadratisches Mittel"));
+  CHECK(rows.front().plain == QString::fromUtf8("Typischer Nachführfehler"));
 }
 
 TEST_CASE("plurals follow the count in English and in German", "[language]") {

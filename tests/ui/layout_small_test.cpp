@@ -198,9 +198,11 @@ TEST_CASE("at 1024x700 run-event labels never overlap each other or the approach
     REQUIRE(labels.size() == markers.events().size());
     const QRectF word = chart->bandLabelRect();
     INFO("chart " << panel.specAt(c).title.toStdString());
-    // "approach" is drawn whole, though the band (3 of 20 s) is narrower than the word here.
+    // "approach" (in the language shown) is drawn whole, though the band (3 of 20 s) is narrower
+    // than the word here.
     REQUIRE_FALSE(word.isEmpty());
-    CHECK(word.width() >= QFontMetricsF(chart->bandLabelFont()).horizontalAdvance("approach"));
+    CHECK(word.width() >=
+          QFontMetricsF(chart->bandLabelFont()).horizontalAdvance(ChartsPanel::tr("approach")));
     int shown = 0;
     for (int i = 0; i < labels.size(); ++i) {
       if (labels[i].isEmpty()) continue;

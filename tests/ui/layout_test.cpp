@@ -121,7 +121,7 @@ TEST_CASE("at 1024x700 no metric value, legend entry or compare cell is cut", "[
   for (const ChartView view : {ChartView::Engineering, ChartView::Clinical}) {
     w.viewMode()->setView(view);
     spin(100);
-    for (int c = 0; c < kChartCount; ++c) {
+    for (int c = 0; c < defaultChartCount(); ++c) {
       if (!w.charts()->chartShown(static_cast<ChartId>(c))) continue;
       ChartLegend* legend = w.charts()->legend(static_cast<ChartId>(c));
       INFO("view " << int(view) << ", chart " << c << ": "
@@ -372,8 +372,9 @@ TEST_CASE("comparison colours depend on the controller, not on the click order",
   for (const QColor& c : a) CHECK(c != palette::kGreen);  // the "reached" marker's colour
 }
 
+// [english]: the tooltips' words it looks for are English.
 TEST_CASE("drop-downs show every choice in full; hard words explain themselves on hover",
-          "[layout]") {
+          "[layout][english]") {
   QTemporaryDir dir;
   MainWindow w(test::windowOptions(dir));
   showSmall(w);

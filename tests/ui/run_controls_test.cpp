@@ -133,7 +133,7 @@ TEST_CASE("a gain typed during a run is applied once, when confirmed, marked and
   // Every change is a thin line on every chart, its value on hover.
   REQUIRE(waitUntil([&] { return w.charts()->eventMarkers(ChartId::Current).events().size() == 3; },
                     2000));
-  for (int c = 0; c < kChartCount; ++c) {
+  for (int c = 0; c < defaultChartCount(); ++c) {
     const ChartEventMarkers& m = w.charts()->eventMarkers(static_cast<ChartId>(c));
     REQUIRE(m.events().size() == 3);
     REQUIRE(m.items().size() == 3);
@@ -146,7 +146,7 @@ TEST_CASE("a gain typed during a run is applied once, when confirmed, marked and
   REQUIRE(w.bridge().state() == EngineBridge::State::Stopped);
   const double t_stop = w.bridge().simTime_s();
   w.processFrame();
-  for (int c = 0; c < kChartCount; ++c) {
+  for (int c = 0; c < defaultChartCount(); ++c) {
     LiveChart* chart = w.charts()->chart(static_cast<ChartId>(c));
     const ChartEventMarkers& m = w.charts()->eventMarkers(static_cast<ChartId>(c));
     REQUIRE(m.events().size() == 4);

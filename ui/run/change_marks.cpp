@@ -1,5 +1,7 @@
 #include "ui/run/change_marks.h"
 
+#include <QCoreApplication>
+#include <QLocale>
 #include <QString>
 #include <algorithm>
 #include <cmath>
@@ -9,7 +11,7 @@ namespace kjosim::ui {
 namespace {
 
 QString fmt(double v, int decimals) {
-  return QString::number(v, 'f', decimals);
+  return QLocale().toString(v, 'f', decimals);  // the language's decimal mark, no groups
 }
 
 }  // namespace
@@ -31,17 +33,23 @@ void extendPushSpans(std::vector<PushSpan>& spans, const std::vector<ExternalTor
 namespace {
 
 QString pushWords(const PushSpan& p) {
-  return QString::fromUtf8("Push on the knee from t = %1 s%2, peak %3 N·m (%4)")
-      .arg(fmt(p.start_s, 3), p.end_s ? " to " + fmt(*p.end_s, 3) + " s" : QString(" on"),
-           fmt(p.peak_Nm, 1), p.peak_Nm > 0.0 ? "towards flexion" : "towards extension");
+  QString until = QCoreApplication::translate("ChangeMarks", " on");
+  if (p.end_s) until = QCoreApplication::translate("ChangeMarks", " to %1 s").arg(fmt(*p.end_s, 3));
+  QString direction = QCoreApplication::translate("ChangeMarks", "towards extension");
+  if (p.peak_Nm > 0.0) direction = QCoreApplication::translate("ChangeMarks", "towards flexion");
+  return QCoreApplication::translate("ChangeMarks",
+                                     "Push on the knee from t = %1 s%2, peak %3 N·m (%4)")
+      .arg(fmt(p.start_s, 3), until, fmt(p.peak_Nm, 1), direction);
 }
 
 void appendPushMarks(QList<ChartEvent>& events, const std::vector<PushSpan>& pushes) {
   if (pushes.empty()) return;
   if (pushes.size() <= kMaxChangeMarks) {
     for (const PushSpan& p : pushes) {
-      events.append({ChartEvent::Kind::Change, p.start_s,
-                     QString::fromUtf8("push %1 N·m").arg(fmt(p.peak_Nm, 1)), pushWords(p)});
+      events.append(
+          {ChartEvent::Kind::Change, p.start_s,
+           QCoreApplication::translate("ChangeMarks", "push %1 N·m").arg(fmt(p.peak_Nm, 1)),
+           pushWords(p)});
     }
     return;
   }
@@ -57,12 +65,15 @@ void appendPushMarks(QList<ChartEvent>& events, const std::vector<PushSpan>& pus
   std::size_t first = 0;
   for (std::size_t i = 1; i <= pushes.size(); ++i) {
     if (i < pushes.size() && stretch(i) == stretch(first)) continue;
-    events.append({ChartEvent::Kind::Change, pushes[first].start_s,
-                   QString("%1 pushes").arg(i - first),
-                   QString("%1 push(es) from t = %2 s to %3 s (of %4 in the run)")
-                       .arg(i - first)
-                       .arg(fmt(pushes[first].start_s, 3), fmt(pushes[i - 1].start_s, 3))
-                       .arg(pushes.size())});
+    // Statements of their own: lupdate missed these as arguments after the comparisons above.
+    const int n = static_cast<int>(i - first);
+    const QString name = QCoreApplication::translate("ChangeMarks", "%n pushes", nullptr, n);
+    const QString words =
+        QCoreApplication::translate(
+            "ChangeMarks", "%n push(es) from t = %1 s to %2 s (of %3 in the run)", nullptr, n)
+            .arg(fmt(pushes[first].start_s, 3), fmt(pushes[i - 1].start_s, 3))
+            .arg(pushes.size());
+    events.append({ChartEvent::Kind::Change, pushes[first].start_s, name, words});
     first = i;
   }
 }
@@ -77,7 +88,8 @@ QList<ChartEvent> runEventMarks(const std::vector<ControllerChange>& changes,
       const QString name = QString::fromStdString(c.name),
                     value = QString::fromStdString(c.valueText());
       events.append({ChartEvent::Kind::Change, c.t_s, name + " " + value,
-                     QString("%1 = %2 from t = %3 s (applied during the run)")
+                     QCoreApplication::translate("ChangeMarks",
+                                                 "%1 = %2 from t = %3 s (applied during the run)")
                          .arg(name, value, fmt(c.t_s, 3))});
     }
   } else {
@@ -94,24 +106,30 @@ QList<ChartEvent> runEventMarks(const std::vector<ControllerChange>& changes,
       };
       if (i < changes.size() && stretch(i) == stretch(first)) continue;
       const double from_s = changes[first].t_s, to_s = changes[i - 1].t_s;
-      const QString count = QString::number(i - first);
-      events.append({ChartEvent::Kind::Change, from_s,
-                     i - first == 1 ? QString::fromStdString(changes[first].name + " " +
-                                                             changes[first].valueText())
-                                    : count + " changes",
-                     QString("%1 controller change(s) from t = %2 s to %3 s (of %4 in the run, "
-                             "marked in at most %5 groups)")
-                         .arg(count, fmt(from_s, 3), fmt(to_s, 3))
-                         .arg(changes.size())
-                         .arg(kMaxChangeMarks)});
+      const int n = static_cast<int>(i - first);
+      events.append(
+          {ChartEvent::Kind::Change, from_s,
+           i - first == 1
+               ? QString::fromStdString(changes[first].name + " " + changes[first].valueText())
+               : QCoreApplication::translate("ChangeMarks", "%n changes", nullptr, n),
+           QCoreApplication::translate(
+               "ChangeMarks",
+               "%n controller change(s) from t = %1 s to %2 s (of %3 in the run, "
+               "marked in at most %4 groups)",
+               nullptr, n)
+               .arg(fmt(from_s, 3), fmt(to_s, 3))
+               .arg(changes.size())
+               .arg(kMaxChangeMarks)});
       first = i;
     }
   }
   appendPushMarks(events, pushes);
   if (stop_s) {
-    events.append(
-        {ChartEvent::Kind::Stop, *stop_s, "STOP",
-         QString("Emergency stop at t = %1 s: motor current set to 0 A").arg(fmt(*stop_s, 3))});
+    events.append({ChartEvent::Kind::Stop, *stop_s,
+                   QCoreApplication::translate("ChangeMarks", "STOP"),
+                   QCoreApplication::translate(
+                       "ChangeMarks", "Emergency stop at t = %1 s: motor current set to 0 A")
+                       .arg(fmt(*stop_s, 3))});
   }
   return events;
 }

@@ -1,5 +1,9 @@
 #include "ui/run/chart_table.h"
 
+#include <QCoreApplication>
+#include <map>
+
+#include "ui/widgets/language.h"
 #include "ui/widgets/live_chart.h"
 
 namespace kjosim::ui {
@@ -9,6 +13,12 @@ namespace {
 QString utf8(const char* s) {
   return QString::fromUtf8(s);
 }
+
+// The table's words, filed under this file's name for lupdate. The charts' titles stay English
+// for now: a chart's title does not wrap, and the pseudo locale's widened the window at 1024 px.
+struct ChartTable {
+  Q_DECLARE_TR_FUNCTIONS(ChartTable)
+};
 
 ChartSpec& fixedAxis(ChartSpec& c, double lo, double hi, double tick_interval) {
   c.y.fixed_lo = lo;
@@ -26,21 +36,22 @@ std::vector<ChartSpec> buildCharts() {
                         .trace({Signal::AngleRef, palette::kBlack, P::DashLine, 1.3, false})
                         .trace({Signal::Angle, palette::kBlue, P::SolidLine, 2.0})
                         .axis(utf8("θ [°]"), YFit::Fixed)
-                        .line({kConst, 0.0, utf8("stops 0°, 120°"), palette::kGrey})
+                        .line({kConst, 0.0, ChartTable::tr("stops 0°, 120°"), palette::kGrey})
                         .line({kConst, 120.0, "", palette::kGrey})
                         .at(0, 0)
                         .clinicalAt(0, 0);
   fixedAxis(angle, -5.0, 125.0, 30.0);  // the 0-120 degree range of motion with a little air
   angle.names_comparisons = true;
 
-  ChartSpec error = ChartSpec(ChartId::Error, utf8("Tracking error  e = θd − θ"))
-                        .trace({Signal::Error, palette::kBlue})
-                        .axis(utf8("e [°]"), YFit::Symmetric, 1.0)
-                        .tooltip(utf8("How far the knee is from where the exercise wants it, "
-                                      "in degrees: the desired angle\nθd minus the knee's angle "
-                                      "θ. Positive: the knee lags behind a bending movement."))
-                        .at(0, 1)
-                        .clinicalAt(0, 1);
+  ChartSpec error =
+      ChartSpec(ChartId::Error, utf8("Tracking error  e = θd − θ"))
+          .trace({Signal::Error, palette::kBlue})
+          .axis(utf8("e [°]"), YFit::Symmetric, 1.0)
+          .tooltip(ChartTable::tr("How far the knee is from where the exercise wants it, "
+                                  "in degrees: the desired angle\nθd minus the knee's angle "
+                                  "θ. Positive: the knee lags behind a bending movement."))
+          .at(0, 1)
+          .clinicalAt(0, 1);
   error.y.fit_after_startup = true;
 
   ChartSpec surface = ChartSpec(ChartId::Surface, "Combined error s (sliding surface)")
@@ -57,7 +68,7 @@ std::vector<ChartSpec> buildCharts() {
           .trace({Signal::Psi4, palette::kPurple})
           .trace({Signal::Psi5, palette::kSkyBlue})
           .axis(utf8("ψ̂ [A; ψ̂₁ A·s/rad]"), YFit::Free, 0.5)
-          .tooltip(utf8(
+          .tooltip(ChartTable::tr(
               "ψ̂ (\"psi hat\") are the controller's running estimates of what it does not know "
               "about\nthe leg and the orthosis -- friction, gravity and the patient's own "
               "torque, each divided\nby the motor's torque constant, so in amperes. The "
@@ -72,13 +83,15 @@ std::vector<ChartSpec> buildCharts() {
   // own unit (max_current_percent), so "how hard the motor works" reads without knowing i_max.
   ChartSpec effort =
       ChartSpec(ChartId::Effort, "Motor effort")
-          .trace({Signal::Current, palette::kBlue, P::SolidLine, 1.5, true, true, "effort"})
-          .axis("effort [% of limit]", YFit::Fixed)
-          .line({kConst, 100.0, "motor limit 100 %", palette::kBlack, true})
-          .tooltip(utf8("How hard the motor works: its current as a share of the drive's limit "
-                        "(100 % = i_max).\nNear 100 % the motor has nothing left to correct "
-                        "with; long stretches there mean the\nexercise asks more than the "
-                        "device can give this patient."))
+          .trace({Signal::Current, palette::kBlue, P::SolidLine, 1.5, true, true,
+                  ChartTable::tr("effort")})
+          .axis(ChartTable::tr("effort [% of limit]"), YFit::Fixed)
+          .line({kConst, 100.0, ChartTable::tr("motor limit 100 %"), palette::kBlack, true})
+          .tooltip(ChartTable::tr(
+              "How hard the motor works: its current as a share of the drive's limit "
+              "(100 % = i_max).\nNear 100 % the motor has nothing left to correct "
+              "with; long stretches there mean the\nexercise asks more than the "
+              "device can give this patient."))
           .at(-1, -1)
           .clinicalAt(1, 0);
   fixedAxis(effort, 0.0, 110.0, 25.0);
@@ -101,11 +114,12 @@ std::vector<ChartSpec> buildCharts() {
           .trace({Signal::HumanTorque, palette::kBlue})
           .trace({Signal::ExternalTorque, palette::kPurple})
           .axis(utf8("τ [N·m]"), YFit::Free, 2.0)
-          .tooltip(utf8("The patient's own knee torque τk (the profile's human-torque model: "
-                        "effort, tremor,\nspasms, spasticity) and the pushes of the Leg tab τext "
-                        "(a drag, Spasm now, Resists / Helps),\nin the direction of the motor's "
-                        "positive torque (towards larger θ). The controller measures neither;\n"
-                        "the CSV columns are %1 and %2.")
+          .tooltip(ChartTable::tr(
+                       "The patient's own knee torque τk (the profile's human-torque model: "
+                       "effort, tremor,\nspasms, spasticity) and the pushes of the Leg tab τext "
+                       "(a drag, Spasm now, Resists / Helps),\nin the direction of the motor's "
+                       "positive torque (towards larger θ). The controller measures neither;\n"
+                       "the CSV columns are %1 and %2.")
                        .arg(utf8(signalSpec(Signal::HumanTorque).column),
                             utf8(signalSpec(Signal::ExternalTorque).column)))
           .at(2, 1),
@@ -116,8 +130,13 @@ std::vector<ChartSpec> buildCharts() {
 }  // namespace
 
 const std::vector<ChartSpec>& defaultCharts() {
-  static const std::vector<ChartSpec> charts = buildCharts();
-  return charts;
+  // Keyed by the language: a table built before the translator was installed (a test's, or a
+  // static's) must not keep its English words for the window.
+  static std::map<QString, const std::vector<ChartSpec>> tables;
+  const QString language = installedLanguage();
+  auto it = tables.find(language);
+  if (it == tables.end()) it = tables.emplace(language, buildCharts()).first;
+  return it->second;
 }
 
 }  // namespace kjosim::ui

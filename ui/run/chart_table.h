@@ -125,7 +125,9 @@ struct ChartSpec {
   }
 };
 
-/// The charts of the window, in reading order.
+/// The charts of the window, in reading order, in the words of the language installed
+/// (installLanguage()): a table per language, built on its first use and kept, so a reference
+/// stays valid. GUI thread only.
 const std::vector<ChartSpec>& defaultCharts();
 
 }  // namespace kjosim::ui

@@ -5,6 +5,7 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QStackedLayout>
@@ -60,7 +61,7 @@ OverlayLook overlayLook(const QString& label) {
   return look;
 }
 QString fmt(double v, int decimals) {
-  return QString::number(v, 'f', decimals);
+  return QLocale().toString(v, 'f', decimals);  // the language's decimal mark, no groups
 }
 
 /// "12.3°", "0.123 rad/s": a channel's value with its unit, as the readout prints it.
@@ -72,7 +73,7 @@ QString withUnit(const SignalSpec& ch, float value) {
 }
 
 QString readoutHint() {
-  return QString::fromUtf8(
+  return ChartsPanel::tr(
       "Hover: read values · drag: zoom · right-drag: pan · wheel: zoom · double-click: whole run");
 }
 
@@ -107,28 +108,32 @@ ChartsPanel::ChartsPanel(std::vector<ChartSpec> charts, QWidget* parent) : QWidg
   readout_->ensurePolished();
   readout_->setFixedHeight(2 * readout_->fontMetrics().lineSpacing() + 2);
   layout->addWidget(readout_);
-  startup_box_ = new QCheckBox("Error scale after start-up", this);
+  startup_box_ = new QCheckBox(tr("Error scale after start-up"), this);
   startup_box_->setChecked(true);
+  // Gives up width (its words cut) rather than widen the window in a longer language.
+  startup_box_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  startup_box_->setMinimumWidth(startup_box_->sizeHint().width() / 2);
   startup_box_->setToolTip(
-      "The tracking-error chart fits its scale to the run after the start-up transient\n"
-      "(the device's approach when the run starts with one; else until the measured reaching\n"
-      "time, else the Ts bound, else 2 s), so a large initial\n"
-      "error does not hide the steady tracking. The start is still drawn (clipped).\n"
-      "Untick to fit the whole run.");
+      tr("The tracking-error chart fits its scale to the run after the start-up transient\n"
+         "(the device's approach when the run starts with one; else until the measured reaching\n"
+         "time, else the Ts bound, else 2 s), so a large initial\n"
+         "error does not hide the steady tracking. The start is still drawn (clipped).\n"
+         "Untick to fit the whole run."));
   bar->addWidget(startup_box_);
   bar->addStretch(1);
-  auto* window_label = new QLabel("Window", this);
+  auto* window_label = new QLabel(tr("Window"), this);
   window_box_ = new QDoubleSpinBox(this);
   window_box_->setRange(1.0, 120.0);
   window_box_->setDecimals(0);
   window_box_->setSuffix(" s");
   window_box_->setValue(10.0);
-  window_box_->setToolTip("Length of the scrolling window while the run is live");
+  window_box_->setToolTip(tr("Length of the scrolling window while the run is live"));
   window_label->setBuddy(window_box_);
-  follow_button_ = new QPushButton("Follow live", this);
-  follow_button_->setToolTip("Scroll with the run, showing the last window seconds");
-  whole_button_ = new QPushButton("Whole run", this);
-  whole_button_->setToolTip("Show the whole run (double-click a chart does the same when paused)");
+  follow_button_ = new QPushButton(tr("Follow live"), this);
+  follow_button_->setToolTip(tr("Scroll with the run, showing the last window seconds"));
+  whole_button_ = new QPushButton(tr("Whole run"), this);
+  whole_button_->setToolTip(
+      tr("Show the whole run (double-click a chart does the same when paused)"));
   bar->addWidget(window_label);
   bar->addWidget(window_box_);
   bar->addWidget(follow_button_);
@@ -183,8 +188,8 @@ void ChartsPanel::buildChart(Built& b) {
   }
   addSetupTrace(b);
   if (spec.reaching_markers) {
-    b.ts_marker = chart->addVerticalMarker("Ts bound", palette::kBlack, Qt::DashDotLine);
-    b.reach_marker = chart->addVerticalMarker("reached", palette::kGreen, Qt::SolidLine);
+    b.ts_marker = chart->addVerticalMarker(tr("Ts bound"), palette::kBlack, Qt::DashDotLine);
+    b.reach_marker = chart->addVerticalMarker(tr("reached"), palette::kGreen, Qt::SolidLine);
   }
   // Comparison lines exist from the start (hidden) so a comparison never rebuilds a chart.
   b.overlay_lines.resize(kMaxOverlays);
@@ -355,7 +360,7 @@ void ChartsPanel::setApproach(std::optional<double> end_s) {
   approach_end_s_ = end_s;
   for (Built& b : charts_) {
     b.chart->setBand(end_s ? std::optional<std::pair<double, double>>({0.0, *end_s}) : std::nullopt,
-                     "approach");
+                     tr("approach"));
   }
   dirty_ = true;
 }
@@ -377,10 +382,10 @@ void ChartsPanel::setSurfaceMarkers(std::optional<double> ts_bound_s,
     if (!b.spec.reaching_markers) continue;
     b.chart->setVerticalMarker(
         b.ts_marker, ts_bound_s,
-        ts_bound_s ? QString("Ts bound %1 s").arg(fmt(*ts_bound_s, 2)) : "Ts bound");
+        ts_bound_s ? tr("Ts bound %1 s").arg(fmt(*ts_bound_s, 2)) : tr("Ts bound"));
     b.chart->setVerticalMarker(
         b.reach_marker, reached_s,
-        reached_s ? QString("reached %1 s").arg(fmt(*reached_s, 2)) : "reached");
+        reached_s ? tr("reached %1 s").arg(fmt(*reached_s, 2)) : tr("reached"));
     b.legend->refresh();
   }
 }
@@ -551,14 +556,14 @@ QString ChartsPanel::readoutText() const {
 void ChartsPanel::showReadout(double t_s) {
   for (const Built& b : charts_) b.chart->setCursorTime(t_s);
   if (!main_ || main_->empty()) {
-    readout_->setText(QString("t = %1 s").arg(fmt(t_s, 3)));
+    readout_->setText(tr("t = %1 s").arg(fmt(t_s, 3)));
     return;
   }
   const auto v = main_->valueAt(t_s);
   if (!v) return;
   const ChannelValues& x = v->values;
   // Every channel the charts draw, in chart order: "θd 12.3°   θ 11.9°   ...   ψ̂ 0.1 0.2 ...".
-  QString text = QString("t = %1 s").arg(fmt(v->t_s, 3));
+  QString text = tr("t = %1 s").arg(fmt(v->t_s, 3));
   for (const Built& b : charts_) {
     if (!shown(b)) continue;
     if (!b.spec.readout_group.isEmpty()) text += "   " + b.spec.readout_group;
@@ -568,7 +573,7 @@ void ChartsPanel::showReadout(double t_s) {
       const float value = x[static_cast<std::size_t>(channelIndex(l.channel))];
       if (l.percent) {
         const double percent = i_max_A_ > 0.0 ? std::abs(value) * 100.0 / i_max_A_ : 0.0;
-        text += QString("   effort %1 %").arg(fmt(percent, 0));
+        text += tr("   effort %1 %").arg(fmt(percent, 0));
       } else if (b.spec.readout_group.isEmpty()) {
         text += "   " + QString::fromUtf8(ch.symbol) + " " + withUnit(ch, value);
       } else {
@@ -576,7 +581,7 @@ void ChartsPanel::showReadout(double t_s) {
       }
     }
   }
-  if (!v->exact) text += "  (overview)";
+  if (!v->exact) text += tr("  (overview)");
   for (const Overlay& o : overlays_) {
     if (const auto w = o.history ? o.history->valueAt(t_s) : std::nullopt) {
       QStringList parts;

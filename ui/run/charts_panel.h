@@ -39,8 +39,11 @@ class QTabBar;
 
 namespace kjosim::ui {
 
-/// Charts of the default table (defaultCharts()).
-inline const int kChartCount = static_cast<int>(defaultCharts().size());
+/// The number of charts of the default table (defaultCharts()). A function, not a constant: a
+/// namespace-scope constant built the table before main() installed the translator, so in English.
+inline int defaultChartCount() {
+  return static_cast<int>(defaultCharts().size());
+}
 
 struct Overlay {
   std::shared_ptr<const RunHistory> history;

@@ -10,8 +10,8 @@ void ChartsPanel::addSetupTrace(Built& b) {
   // θd of the setup in the tabs before its first run (setNextReference), under the run's lines.
   for (const Line& l : b.main_lines) {
     if (l.channel != Signal::AngleRef || b.next_trace >= 0) continue;
-    b.next_trace = b.chart->addTrace(QString::fromUtf8("θd of the setup shown"), palette::kGrey,
-                                     Qt::DashLine, 1.5, false, 0);
+    b.next_trace =
+        b.chart->addTrace(tr("θd of the setup shown"), palette::kGrey, Qt::DashLine, 1.5, false, 0);
     b.chart->setTraceVisible(b.next_trace, false);
   }
 }

@@ -46,7 +46,7 @@ void ChartsPanel::setSideWidget(QWidget* widget) {
     shared_tabs_->setObjectName("sharedChartTabs");
     shared_tabs_->setDocumentMode(true);
     shared_tabs_->setExpanding(false);
-    shared_tabs_->addTab("Live metrics");
+    shared_tabs_->addTab(tr("Live metrics"));
     shared_tabs_->addTab(last.spec.title);
     auto* pages = new QWidget(shared_cell_);
     shared_pages_ = new QStackedLayout(pages);

@@ -61,20 +61,20 @@ LongSessionNotice::LongSessionNotice(ScenarioModel* model, RunController* run,
   layout->setContentsMargins(10, 4, 6, 4);
   label_ = new QLabel(this);
   label_->setWordWrap(true);
-  fix_ = new QPushButton(QString::fromUtf8("Keep it smooth (χ floor 0.01)"), this);
+  fix_ = new QPushButton(tr("Keep it smooth (χ floor 0.01)"), this);
   fix_->setObjectName("longSessionFix");
-  fix_->setToolTip(QString::fromUtf8(
-      "Sets the χ floor (chi_min, beyond the paper) to 0.01 rad/s in the Controller tab: the "
-      "pseudo-sign keeps its smoothing for the whole session (the default exercise over 300 s: "
-      "0.7 A/s of chattering in the last minute instead of 112 A/s). Before a run, Edit > Undo "
-      "takes it back; during a run it is applied at once and recorded with the run."));
+  fix_->setToolTip(
+      tr("Sets the χ floor (chi_min, beyond the paper) to 0.01 rad/s in the Controller tab: the "
+         "pseudo-sign keeps its smoothing for the whole session (the default exercise over 300 s: "
+         "0.7 A/s of chattering in the last minute instead of 112 A/s). Before a run, Edit > Undo "
+         "takes it back; during a run it is applied at once and recorded with the run."));
   layout->addWidget(label_, 1);
   layout->addWidget(fix_);
-  setToolTip(QString::fromUtf8(
-      "The paper's pseudo-sign s/(|s| + χ(t)) smooths the motor current with χ(t) = 1/(1 + tⁿ), "
-      "which fades as the session goes on: after a few minutes it acts like the plain sign and "
-      "the current chatters (switches back and forth) more and more. Chattering is the total "
-      "change of the motor current per second, as the verdict measures it."));
+  setToolTip(
+      tr("The paper's pseudo-sign s/(|s| + χ(t)) smooths the motor current with χ(t) = 1/(1 + tⁿ), "
+         "which fades as the session goes on: after a few minutes it acts like the plain sign and "
+         "the current chatters (switches back and forth) more and more. Chattering is the total "
+         "change of the motor current per second, as the verdict measures it."));
   hide();
   connect(model_, &ScenarioModel::scenarioChanged, this, &LongSessionNotice::updateText);
   connect(run, &RunController::rowsDrained, this, &LongSessionNotice::addRows);
@@ -108,16 +108,16 @@ void LongSessionNotice::updateText() {
   const auto first = windows_.first_A_per_s();
   const auto latest = windows_.latest_A_per_s();
   if (first && latest) {
-    figures = QString::fromUtf8(" Chattering: first %1 s %2 A/s, last %1 s %3 A/s.")
+    figures = tr(" Chattering: first %1 s %2 A/s, last %1 s %3 A/s.")
                   .arg(windows_.window_s())
                   .arg(*first, 0, 'f', 1)
                   .arg(*latest, 0, 'f', 1);
   }
   if (figures == shown_figures_ && !label_->text().isEmpty() && !isHidden()) return;
   shown_figures_ = figures;
-  label_->setText(QString::fromUtf8("<b>Long session:</b> the paper's pseudo-sign smooths the "
-                                    "current less and less, so it chatters more the longer it "
-                                    "runs.") +
+  label_->setText(tr("<b>Long session:</b> the paper's pseudo-sign smooths the "
+                     "current less and less, so it chatters more the longer it "
+                     "runs.") +
                   figures);
   show();
 }

@@ -35,7 +35,7 @@ void PreviousRunMark::update() {
   // The bridge's scenario has the gains in force at the end: live changes are the run's own.
   stale_ = ended && sessionToJson(run_->bridge().scenario()) != sessionToJson(shown);
   banner_->setStale(stale_);
-  const QString note = stale_ ? QString::fromUtf8("previous setup \u2014 press Start") : QString();
+  const QString note = stale_ ? tr("previous setup — press Start") : QString();
   charts_->setStaleNote(note);
   metrics_->setStaleNote(note);
   if ((!run_->hasRun() || stale_) && model_->valid()) {

@@ -21,17 +21,17 @@ RecoveryBar::RecoveryBar(RunController* run, const ProfileDirs& dirs, QWidget* p
   layout->setContentsMargins(10, 4, 6, 4);
   label_ = new QLabel(this);
   label_->setWordWrap(true);
-  keep_ = new QPushButton("Keep as CSV", this);
+  keep_ = new QPushButton(tr("Keep as CSV"), this);
   keep_->setObjectName("recoveryKeep");
-  auto* discard = new QPushButton("Discard", this);
+  auto* discard = new QPushButton(tr("Discard"), this);
   discard->setObjectName("recoveryDiscard");
-  auto* save_as = new QPushButton(QString::fromUtf8("Save as…"), this);
+  auto* save_as = new QPushButton(tr("Save as…"), this);
   save_as->setObjectName("recoverySaveAs");
-  auto* show = new QPushButton("Show in folder", this);
+  auto* show = new QPushButton(tr("Show in folder"), this);
   show->setObjectName("recoveryShow");
-  restore_ = new QPushButton("Restore setup", this);
+  restore_ = new QPushButton(tr("Restore setup"), this);
   restore_->setObjectName("recoveryRestore");
-  restore_->setToolTip("Load the patient, exercise and controller of the crashed run");
+  restore_->setToolTip(tr("Load the patient, exercise and controller of the crashed run"));
   layout->addWidget(label_, 1);
   for (QPushButton* b : {save_as, keep_, show, restore_}) layout->addWidget(b);
   layout->addWidget(discard);
@@ -43,15 +43,15 @@ RecoveryBar::RecoveryBar(RunController* run, const ProfileDirs& dirs, QWidget* p
                        .filter(QRegularExpression("\\S"))
                        .join(" - ");
     name.replace(QRegularExpression("[^\\w ().,-]"), "_");
-    const QString path = QFileDialog::getSaveFileName(this, "Save the recovered recording",
-                                                      name + ".csv", "CSV (*.csv)");
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save the recovered recording"),
+                                                      name + ".csv", tr("CSV (*.csv)"));
     QString error;
     if (path.isEmpty()) return;
     if (!run_->saveInterruptedAs(path, &error)) {
-      QMessageBox::warning(this, "Not saved", error);
+      QMessageBox::warning(this, tr("Not saved"), error);
       return;
     }
-    emit message("Recovered recording saved as " + path, 15000);
+    emit message(tr("Recovered recording saved as %1").arg(path), 15000);
   });
   connect(show, &QPushButton::clicked, this, [this] {
     if (!run_->interrupted().isEmpty())
@@ -63,7 +63,7 @@ RecoveryBar::RecoveryBar(RunController* run, const ProfileDirs& dirs, QWidget* p
     QString error;
     const auto sc = run_->interruptedScenario(dirs_, &error);
     if (!sc) {
-      QMessageBox::warning(this, "Setup not restored", error);
+      QMessageBox::warning(this, tr("Setup not restored"), error);
       return;
     }
     emit restoreRequested(*sc);
@@ -71,14 +71,14 @@ RecoveryBar::RecoveryBar(RunController* run, const ProfileDirs& dirs, QWidget* p
   connect(keep_, &QPushButton::clicked, this, [this] {
     QString kept, error;
     if (run_->keepInterrupted(&kept, &error)) {
-      emit message("Recovered recording kept as " + kept, 15000);
+      emit message(tr("Recovered recording kept as %1").arg(kept), 15000);
     } else {
-      emit message("Not kept: " + error, 15000);
+      emit message(tr("Not kept: %1").arg(error), 15000);
     }
   });
   connect(discard, &QPushButton::clicked, this, [this] {
     QString error;
-    if (!run_->discardInterrupted(&error)) emit message("Not deleted: " + error, 0);
+    if (!run_->discardInterrupted(&error)) emit message(tr("Not deleted: %1").arg(error), 0);
   });
   connect(run_, &RunController::interruptedChanged, this, &RecoveryBar::refresh);
   hide();
@@ -94,14 +94,14 @@ void RecoveryBar::refresh() {
     return;
   }
   const PartialRecording& r = run_->interrupted().front();
-  QString text = QString("A recording from an interrupted session was found (%1, %2 rows): %3")
+  QString text = tr("A recording from an interrupted session was found (%1, %2 rows): %3")
                      .arg(r.modified.toString("yyyy-MM-dd HH:mm"))
                      .arg(r.rows)
                      .arg(QFileInfo(r.path).fileName());
   if (!r.patient.isEmpty() || !r.exercise.isEmpty())
-    text += QString::fromUtf8(" — patient “%1”, exercise “%2”").arg(r.patient, r.exercise);
+    text += tr(" — patient “%1”, exercise “%2”").arg(r.patient, r.exercise);
   restore_->setVisible(!r.session_path.isEmpty());
-  if (!r.has_header) text += QString::fromUtf8(" — not a readable recording (no CSV header)");
+  if (!r.has_header) text += tr(" — not a readable recording (no CSV header)");
   label_->setText(text);
   keep_->setEnabled(r.has_header);
   show();

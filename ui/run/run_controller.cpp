@@ -23,12 +23,12 @@ RunController::RunController(const QString& recordings_dir, QObject* parent)
           [this](const QString& reason, double t_s) {
             if (reason.isEmpty()) {
               emit liveChangeNote(
-                  QString("Applied to the running session at t = %1 s.").arg(t_s, 0, 'f', 3),
-                  false);
+                  tr("Applied to the running session at t = %L1 s.").arg(t_s, 0, 'f', 3), false);
             } else {
-              emit liveChangeNote("Not applied to the running session: " + reason +
-                                      ". It will be used at the next Start.",
-                                  true);
+              emit liveChangeNote(
+                  tr("Not applied to the running session: %1. It will be used at the next Start.")
+                      .arg(reason),
+                  true);
             }
           });
   interrupted_ = findInterruptedRecordings(recordings_dir_);
@@ -121,7 +121,7 @@ void RunController::step() {
 bool RunController::emergencyStop() {
   if (!bridge_.runActive()) return false;
   bridge_.stop();  // joined: the last row (current 0 A at the stop time) is in the ring
-  setNotices(QString("Emergency stop at t = %1 s: motor current set to 0 A")
+  setNotices(tr("Emergency stop at t = %L1 s: motor current set to 0 A")
                  .arg(bridge_.simTime_s(), 0, 'f', 3),
              {});
   onBridgeState();  // the window draws the last rows, the drop to 0 A included
@@ -159,11 +159,9 @@ bool RunController::drain() {
   if (bridge_.state() == State::Running && bridge_.fallingBehind()) {
     const double wanted = bridge_.speed();
     const QString achieved = QString::number(bridge_.achievedSpeed(), 'f', wanted < 1.0 ? 2 : 1);
-    lag = wanted == 1.0 ? QString::fromUtf8("The simulation is running slower than real time (%1×)")
-                              .arg(achieved)
-                        : QString::fromUtf8("The simulation is running slower than %1× (%2×)")
-                              .arg(wanted)
-                              .arg(achieved);
+    lag = tr("The simulation is running slower than %1× (%2×)").arg(wanted).arg(achieved);
+    if (wanted == 1.0)
+      lag = tr("The simulation is running slower than real time (%1×)").arg(achieved);
   }
   setNotices(stop_notice_, lag);
   return !drained_.empty();
@@ -230,10 +228,11 @@ bool RunController::exportCsv(const QString& path, QString* error) {
     if (error) *error = why;
     return false;
   };
-  if (!has_run_) return fail("There is no run to export yet.");
-  if (bridge_.state() == State::Running) return fail("Pause or stop the run first.");
+  if (!has_run_) return fail(tr("There is no run to export yet."));
+  if (bridge_.state() == State::Running) return fail(tr("Pause or stop the run first."));
   const QString source = bridge_.recordingFile();
-  if (source.isEmpty()) return fail("The recording is not available: " + bridge_.recordingError());
+  if (source.isEmpty())
+    return fail(tr("The recording is not available: %1").arg(bridge_.recordingError()));
   QFile in(source);
   if (!in.open(QIODevice::ReadOnly)) return fail(source + ": " + in.errorString());
   // The project's writer rules (engine/io/io.h): a temporary file renamed over a regular file only,
@@ -250,7 +249,7 @@ bool RunController::exportCsv(const QString& path, QString* error) {
 }
 
 bool RunController::saveRunAsSession(const QString& path, QString* error) {
-  if (!has_run_ && error) *error = "There is no run to save yet.";
+  if (!has_run_ && error) *error = tr("There is no run to save yet.");
   const Scenario sc = bridge_.runAsScenario();  // its start + every change applied in it
   return has_run_ && writeFileMakingDirs(path, QByteArray::fromStdString(sessionToJson(sc)), error);
 }
@@ -263,7 +262,7 @@ void RunController::dropFirstInterrupted() {
 
 bool RunController::keepInterrupted(QString* kept_path, QString* error) {
   if (interrupted_.isEmpty()) {
-    if (error) *error = "No interrupted recording is pending.";
+    if (error) *error = tr("No interrupted recording is pending.");
     return false;
   }
   const QString kept = keepInterruptedRecording(interrupted_.front(), error);
@@ -275,7 +274,7 @@ bool RunController::keepInterrupted(QString* kept_path, QString* error) {
 
 bool RunController::saveInterruptedAs(const QString& path, QString* error) {
   if (interrupted_.isEmpty()) {
-    if (error) *error = "No interrupted recording is pending.";
+    if (error) *error = tr("No interrupted recording is pending.");
     return false;
   }
   if (!saveInterruptedRecordingAs(interrupted_.front(), path, error)) return false;
@@ -285,7 +284,7 @@ bool RunController::saveInterruptedAs(const QString& path, QString* error) {
 
 bool RunController::discardInterrupted(QString* error) {
   if (interrupted_.isEmpty()) {
-    if (error) *error = "No interrupted recording is pending.";
+    if (error) *error = tr("No interrupted recording is pending.");
     return false;
   }
   if (!discardInterruptedRecording(interrupted_.front(), error)) return false;
@@ -296,7 +295,7 @@ bool RunController::discardInterrupted(QString* error) {
 std::optional<Scenario> RunController::interruptedScenario(const ProfileDirs& dirs,
                                                            QString* error) const {
   if (interrupted_.isEmpty()) {
-    if (error) *error = "No interrupted recording is pending.";
+    if (error) *error = tr("No interrupted recording is pending.");
     return std::nullopt;
   }
   Problems problems;
