@@ -131,7 +131,7 @@ die CSV-Spalten sind %1 und %2.</translation>
     </message>
     <message>
         <source>Error scale after start-up</source>
-        <translation>Fehlerskala nach Anlauf</translation>
+        <translation>Skala nach Anlauf</translation>
     </message>
     <message>
         <source>The tracking-error chart fits its scale to the run after the start-up transient

@@ -110,8 +110,8 @@ ChartsPanel::ChartsPanel(std::vector<ChartSpec> charts, QWidget* parent) : QWidg
   layout->addWidget(readout_);
   startup_box_ = new QCheckBox(tr("Error scale after start-up"), this);
   startup_box_->setChecked(true);
-  // Gives up width (its words cut) rather than widen the window in a longer language.
-  startup_box_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  // Whole when the bar has room, else down to half rather than widen the window in German.
+  startup_box_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
   startup_box_->setMinimumWidth(startup_box_->sizeHint().width() / 2);
   startup_box_->setToolTip(
       tr("The tracking-error chart fits its scale to the run after the start-up transient\n"
