@@ -74,6 +74,7 @@ add_library(kjosim_ui STATIC
   window/accessible_names.h
   widgets/worker_mailbox.h
   widgets/job_page.h
+  widgets/keyboard_rules.h
   run/change_marks.h
   leg/leg_scene.h
   leg/leg_painter.h
@@ -107,6 +108,7 @@ add_library(kjosim_ui STATIC
   leg/leg_panel.cpp
   window/leg_tab.cpp
   widgets/job_page.cpp
+  widgets/keyboard_rules.cpp
   run/compare.cpp
   setup/controller_panel.cpp
   setup/edit_history.cpp

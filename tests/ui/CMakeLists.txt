@@ -18,6 +18,7 @@ add_executable(kjosim_ui_tests
   guide_test.cpp
   accessibility_test.cpp
   keyboard_test.cpp
+  keyboard_workflows_test.cpp
   ${KJOSIM_UI_THREAD_TEST_SOURCES}
   run_history_test.cpp
   live_chart_test.cpp

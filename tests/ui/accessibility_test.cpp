@@ -73,10 +73,8 @@ QStringList unnamedControls(QWidget* root) {
 TEST_CASE("every visible control has an accessible name, in both views and on every tab",
           "[accessibility]") {
   test::ShownWindow s(QSize(1024, 700));
-  MainWindow& w = s.window;
-  REQUIRE(QTest::qWaitForWindowExposed(&w));
-  auto* tabs = w.findChild<QTabWidget*>("setupTabs");
-  REQUIRE(tabs);
+  MainWindow& w = s.active();
+  QTabWidget* tabs = test::setupTabs(w);
   int walked = 0;
   for (const ChartView view : {ChartView::Clinical, ChartView::Engineering}) {
     w.viewMode()->setView(view);

@@ -31,7 +31,6 @@
 using namespace kjosim;
 using namespace kjosim::ui;
 using test::spin;
-using test::waitUntil;
 
 namespace {
 
@@ -111,13 +110,8 @@ TEST_CASE("F1 opens the guide; every panel answers What is this?", "[guide]") {
   MainWindow& w = s.window;
   REQUIRE(QTest::qWaitForWindowExposed(&w));
   QTest::keyClick(&w, Qt::Key_F1);
-  GuideDialog* guide = nullptr;
-  REQUIRE(waitUntil(
-      [&] {
-        guide = w.findChild<GuideDialog*>();
-        return guide && guide->isVisible();
-      },
-      2000));
+  GuideDialog* guide = test::shownDialog<GuideDialog>(w);
+  REQUIRE(guide);
   CHECK(guide->currentPage() == "index");
   guide->close();
   // A second F1 raises the same dialog, not another one.

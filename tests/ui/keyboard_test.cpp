@@ -15,7 +15,6 @@
 #include <QTabBar>
 #include <QTabWidget>
 #include <QTest>
-#include <functional>
 
 #include "ui/rehearse/rehearse_panel.h"
 #include "ui/setup/field_form.h"
@@ -27,7 +26,9 @@
 
 using namespace kjosim;
 using namespace kjosim::ui;
+using test::named;
 using test::spin;
+using test::tabUntil;
 using test::waitUntil;
 
 namespace {
@@ -74,32 +75,12 @@ QStringList unreached(QWidget* page) {
   return missed;
 }
 
-/// Presses Tab from the focus until `is` holds for the focused widget (or its box); null if the
-/// chain comes round first.
-QWidget* tabUntil(const std::function<bool(QWidget*)>& is) {
-  for (int i = 0; i < 400; ++i) {
-    QWidget* focus = QApplication::focusWidget();
-    if (!focus) return nullptr;
-    if (is(focus)) return focus;
-    if (focus->parentWidget() && is(focus->parentWidget())) return focus->parentWidget();
-    QTest::keyClick(focus, Qt::Key_Tab);
-  }
-  return nullptr;
-}
-
-bool named(QWidget* w, const char* object_name) {
-  return w->objectName() == QLatin1String(object_name);
-}
-
 }  // namespace
 
 TEST_CASE("Tab reaches every control of every tab, in both views", "[keyboard]") {
   test::ShownWindow s(QSize(1024, 700));
-  MainWindow& w = s.window;
-  REQUIRE(QTest::qWaitForWindowExposed(&w));
-  w.activateWindow();
-  auto* tabs = w.findChild<QTabWidget*>("setupTabs");
-  REQUIRE(tabs);
+  MainWindow& w = s.active();
+  QTabWidget* tabs = test::setupTabs(w);
   int pages = 0;
   for (const ChartView view : {ChartView::Clinical, ChartView::Engineering}) {
     w.viewMode()->setView(view);
@@ -116,6 +97,11 @@ TEST_CASE("Tab reaches every control of every tab, in both views", "[keyboard]")
                    << tabs->tabText(i).toStdString() << ":\n  "
                    << missed.join("\n  ").toStdString());
       CHECK(missed.isEmpty());
+      // No table keeps Tab for its cells (keyboard_rules.h): Tab always leaves it.
+      for (const QAbstractItemView* view : tabs->widget(i)->findChildren<QAbstractItemView*>()) {
+        INFO(view->objectName().toStdString());
+        CHECK_FALSE(view->tabKeyNavigation());
+      }
       ++pages;
     }
   }
@@ -124,11 +110,9 @@ TEST_CASE("Tab reaches every control of every tab, in both views", "[keyboard]")
 
 TEST_CASE("a first run by keyboard alone: start, views, guide, emergency stop", "[keyboard]") {
   test::ShownWindow s(QSize(1024, 700));
-  MainWindow& w = s.window;
-  REQUIRE(QTest::qWaitForWindowExposed(&w));
-  w.activateWindow();
+  MainWindow& w = s.active();
   w.setDuration_s(30.0);
-  auto* tabs = w.findChild<QTabWidget*>("setupTabs");
+  QTabWidget* tabs = test::setupTabs(w);
   tabs->tabBar()->setFocus();  // not in a field: Space is Start
   QTest::keyClick(tabs->tabBar(), Qt::Key_Space);
   REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Running; }, 5000));
@@ -138,13 +122,8 @@ TEST_CASE("a first run by keyboard alone: start, views, guide, emergency stop", 
   CHECK(w.viewMode()->view() == ChartView::Clinical);
   // F1: the guide; Escape closes it and leaves the run going.
   QTest::keyClick(&w, Qt::Key_F1);
-  GuideDialog* guide = nullptr;
-  REQUIRE(waitUntil(
-      [&] {
-        guide = w.findChild<GuideDialog*>();
-        return guide && guide->isVisible();
-      },
-      2000));
+  GuideDialog* guide = test::shownDialog<GuideDialog>(w);
+  REQUIRE(guide);
   // A window manager gives the new dialog the focus; offscreen, the test does.
   QApplication::setActiveWindow(guide);
   REQUIRE(waitUntil(
@@ -173,10 +152,8 @@ TEST_CASE("a first run by keyboard alone: start, views, guide, emergency stop", 
 TEST_CASE("the README's workflows by keyboard: edit the patient and undo, rehearse, the report",
           "[keyboard]") {
   test::ShownWindow s(QSize(1024, 700));
-  MainWindow& w = s.window;
-  REQUIRE(QTest::qWaitForWindowExposed(&w));
-  w.activateWindow();
-  auto* tabs = w.findChild<QTabWidget*>("setupTabs");
+  MainWindow& w = s.active();
+  QTabWidget* tabs = test::setupTabs(w);
   // 1. The patient: Alt+1, Tab to the body mass, type 72, Enter; Ctrl+Z takes it back.
   QTest::keyClick(&w, Qt::Key_1, Qt::AltModifier);
   tabs->tabBar()->setFocus();

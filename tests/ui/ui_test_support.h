@@ -1,6 +1,7 @@
 // Helpers shared by the GUI tests: event-loop waits with a deadline, the default scenario,
 // window options that keep every file in a temporary folder, a shown window set up that way, and
-// an identified profile chosen in it, and a file dialog answered as a user types into it.
+// an identified profile chosen in it, a file dialog answered as a user types into it, and the
+// keyboard's moves: Tab until a control has the focus, a dialog of the window shown.
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -11,10 +12,12 @@
 #include <QFileDialog>
 #include <QLineEdit>
 #include <QSize>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
 #include <QTimer>
+#include <QWidget>
 #include <functional>
 #include <stdexcept>
 
@@ -82,9 +85,23 @@ struct ShownWindow {
     if (size.isValid()) window.resize(size);
     window.show();
   }
+  /// The window once exposed, made the active window (where key presses go).
+  MainWindow& active() {
+    REQUIRE(QTest::qWaitForWindowExposed(&window));
+    window.activateWindow();
+    QApplication::setActiveWindow(&window);
+    return window;
+  }
   QTemporaryDir dir;
   MainWindow window;
 };
+
+/// The window's setup tabs (Patient, Exercise, …).
+inline QTabWidget* setupTabs(MainWindow& w) {
+  auto* tabs = w.findChild<QTabWidget*>("setupTabs");
+  REQUIRE(tabs);
+  return tabs;
+}
 
 /// Chooses in `w`'s Patient tab the reference adult as `kjosim-cli identify` leaves it (its
 /// overrides and identification record, tests/support/identified_profile.h), saved in `dir`.
@@ -122,6 +139,41 @@ inline void answerFileDialog(const QString& path, QString* offered = nullptr) {
     }
   });
   poll->start();
+}
+
+/// Presses Tab from the focus until `is` holds for the focused widget (or the box whose line edit
+/// has the focus); null if that never happens within 400 presses.
+inline QWidget* tabUntil(const std::function<bool(QWidget*)>& is) {
+  for (int i = 0; i < 400; ++i) {
+    QWidget* focus = QApplication::focusWidget();
+    if (!focus) return nullptr;
+    if (is(focus)) return focus;
+    if (focus->parentWidget() && is(focus->parentWidget())) return focus->parentWidget();
+    QTest::keyClick(focus, Qt::Key_Tab);
+  }
+  return nullptr;
+}
+
+inline bool named(const QWidget* w, const char* object_name) {
+  return w->objectName() == QLatin1String(object_name);
+}
+
+/// Tab until the widget `target` (or its box) has the focus; null if it never does.
+inline QWidget* tabTo(const QWidget* target) {
+  return tabUntil([target](QWidget* f) { return f == target; });
+}
+
+/// The window's dialog of type D once it is shown (null after timeout_ms).
+template <class D>
+D* shownDialog(QWidget& window, int timeout_ms = 2000) {
+  D* dialog = nullptr;
+  waitUntil(
+      [&] {
+        dialog = window.findChild<D*>();
+        return dialog && dialog->isVisible();
+      },
+      timeout_ms);
+  return dialog && dialog->isVisible() ? dialog : nullptr;
 }
 
 }  // namespace kjosim::ui::test

@@ -36,7 +36,7 @@ constexpr ChartId kEngineeringCharts[] = {ChartId::Angle,     ChartId::Error,
                                           ChartId::Estimates, ChartId::HumanTorque};
 
 bool tabShown(MainWindow& w, QWidget* page) {
-  auto* tabs = w.findChild<QTabWidget*>("setupTabs");
+  QTabWidget* tabs = test::setupTabs(w);
   return tabs->isTabVisible(tabs->indexOf(page));
 }
 
@@ -57,8 +57,7 @@ void runToEnd(MainWindow& w, double duration_s) {
 TEST_CASE("a first start shows the clinical view; the corner button and Ctrl+2 switch",
           "[view_mode]") {
   test::ShownWindow s(QSize(1024, 700));
-  MainWindow& w = s.window;
-  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  MainWindow& w = s.active();
   ChartsPanel* charts = w.charts();
   REQUIRE(w.viewMode()->view() == ChartView::Clinical);
   for (ChartId id : kClinicalCharts) {
@@ -146,8 +145,7 @@ TEST_CASE("the view is remembered; a hidden tab asked for shows the engineering 
 TEST_CASE("the effort chart draws |i| in % of the drive's limit; the clinical metrics agree",
           "[view_mode]") {
   test::ShownWindow s(QSize(1024, 700));
-  MainWindow& w = s.window;
-  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  MainWindow& w = s.active();
   runToEnd(w, 3.0);
   const double i_max_A = w.scenario().profile.drive.i_max_A;
   REQUIRE(i_max_A > 0.0);
@@ -195,8 +193,7 @@ TEST_CASE("every metric has a plain-words name and says what it means for the pa
 TEST_CASE("a changed setup after a run (the charts' stale note) never widens a 1024 px window",
           "[view_mode]") {
   test::ShownWindow s(QSize(1024, 700));
-  MainWindow& w = s.window;
-  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  MainWindow& w = s.active();
   runToEnd(w, 2.0);
   // Any edit makes the run "of the previous setup": every chart's title says so.
   REQUIRE(w.profilePanel()->form()->setText("patient.body_mass_kg", "75"));

@@ -225,8 +225,8 @@ class MainWindow : public QMainWindow {
   ViewModeSwitch* view_mode_ = nullptr;
 };
 
-/// Loads the bundled style sheet and resources; call once after the QApplication exists
-/// (window_chrome.cpp).
+/// Loads the bundled style sheet and resources and installs the keyboard rules
+/// (ui/widgets/keyboard_rules.h); call once after the QApplication exists (window_chrome.cpp).
 void installStyle();
 
 }  // namespace kjosim::ui

@@ -19,6 +19,7 @@
 
 #include "ui/run/charts_panel.h"
 #include "ui/run/run_controls_text.h"
+#include "ui/widgets/keyboard_rules.h"
 #include "ui/widgets/language.h"
 #include "ui/window/guide_dialog.h"
 #include "ui/window/view_mode.h"
@@ -40,6 +41,7 @@ void installStyle() {
   QFile qss(":/kjosim/style.qss");
   if (qss.open(QIODevice::ReadOnly)) qApp->setStyleSheet(QString::fromUtf8(qss.readAll()));
   qApp->setWindowIcon(QIcon(":/kjosim/icons/kjosim.png"));
+  installKeyboardRules();
 }
 
 namespace {
