@@ -1,14 +1,16 @@
 // The README's other workflows by keyboard alone, at 1024x700: the exercise designer's waypoints
 // edited from their table, a comparison run, a tuning applied and undone, a protocol opened from
-// the File menu and run. Every input is a key press (Alt+number for a tab, Tab to a control,
-// arrows in boxes and tables, F2 to edit a cell, Space on buttons, Enter, Ctrl+Z); what the test
-// reads back is the window's state, never a click.
+// the File menu and run, the leg pushed from the Leg tab, a profile identified from a recording.
+// Every input is a key press (Alt+number for a tab, Tab to a control, arrows in boxes and tables,
+// F2 to edit a cell, Space on buttons, Enter, Ctrl+Z); what the test reads back is the window's
+// state, never a click.
 #include <catch2/catch.hpp>
 
 #include <QAbstractButton>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFile>
 #include <QFileInfo>
 #include <QMenu>
 #include <QMenuBar>
@@ -18,7 +20,10 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTest>
+#include <cmath>
 
+#include "identify_support.h"
+#include "ui/leg/leg_panel.h"
 #include "ui/protocol/protocol_panel.h"
 #include "ui/run/compare.h"
 #include "ui/setup/controller_panel.h"
@@ -31,10 +36,10 @@
 
 using namespace kjosim;
 using namespace kjosim::ui;
-using test::setupTabs;
-using test::spin;
-using test::tabTo;
-using test::waitUntil;
+using ui::test::setupTabs;
+using ui::test::spin;
+using ui::test::tabTo;
+using ui::test::waitUntil;
 
 namespace {
 
@@ -76,7 +81,7 @@ void pressByTab(const QAbstractButton* button) {
 
 TEST_CASE("the exercise designer by keys: waypoints typed into their table, a point added",
           "[keyboard]") {
-  test::ShownWindow s(QSize(1024, 700));
+  ui::test::ShownWindow s(QSize(1024, 700));
   MainWindow& w = s.active();
   TrajectoryPanel* designer = w.trajectoryPanel();
   showTabByKey(w, designer);
@@ -119,13 +124,13 @@ TEST_CASE("the exercise designer by keys: waypoints typed into their table, a po
 
 TEST_CASE("a comparison by keys: the engineering view, ITSMC chosen, Add comparison run",
           "[keyboard]") {
-  test::ShownWindow s(QSize(1024, 700));
+  ui::test::ShownWindow s(QSize(1024, 700));
   MainWindow& w = s.active();
   w.setDuration_s(2.0);
   // The main run first (Space from the tab bar): comparisons are drawn against it.
   setupTabs(w)->tabBar()->setFocus();
   QTest::keyClick(setupTabs(w)->tabBar(), Qt::Key_Space);
-  REQUIRE(waitUntil([&] { return test::runEnded(w); }, 30000));
+  REQUIRE(waitUntil([&] { return ui::test::runEnded(w); }, 30000));
   // Compare is an engineering tab: Ctrl+2 shows it.
   QTest::keyClick(&w, Qt::Key_2, Qt::ControlModifier);
   REQUIRE(w.viewMode()->view() == ChartView::Engineering);
@@ -144,7 +149,7 @@ TEST_CASE("a comparison by keys: the engineering view, ITSMC chosen, Add compari
 
 TEST_CASE("Tune for this patient by keys: budget typed, long session off, start, Apply, Ctrl+Z",
           "[keyboard]") {
-  test::ShownWindow s(QSize(1024, 700));
+  ui::test::ShownWindow s(QSize(1024, 700));
   MainWindow& w = s.active();
   w.setDuration_s(4.0);  // a 4 s exercise tunes in a few candidates (as tests/ui/tune_panel)
   ControllerPanel* controller = w.controllerPanel();
@@ -183,12 +188,12 @@ TEST_CASE("Tune for this patient by keys: budget typed, long session off, start,
 
 TEST_CASE("a protocol by keys: File > Open protocol…, the file typed, Space runs the session",
           "[keyboard]") {
-  test::ShownWindow s(QSize(1024, 700));
+  ui::test::ShownWindow s(QSize(1024, 700));
   MainWindow& w = s.active();
   const QString file = qEnvironmentVariable("KJOSIM_PROFILES_DIR") +
                        "/protocols/strengthening-seated-extensions.json";
   REQUIRE(QFileInfo::exists(file));
-  test::answerFileDialog(file);
+  ui::test::answerFileDialog(file);
   // Alt+F opens the File menu; Down to Open protocol…, Enter.
   QTest::keyClick(&w, Qt::Key_F, Qt::AltModifier);
   QMenu* menu = nullptr;
@@ -219,4 +224,82 @@ TEST_CASE("a protocol by keys: File > Open protocol…, the file typed, Space ru
   // Esc: the emergency stop ends the session.
   QTest::keyClick(&w, Qt::Key_Escape);
   REQUIRE(waitUntil([&] { return w.bridge().state() == EngineBridge::State::Stopped; }, 5000));
+}
+
+TEST_CASE("the leg pushed by keys: Patient resists held down with Space during a run",
+          "[keyboard]") {
+  ui::test::ShownWindow s(QSize(1024, 700));
+  MainWindow& w = s.active();
+  w.setDuration_s(3.0);
+  w.setSpeedFactor(1.0);  // real time: the push is held for a known share of the run
+  auto* leg = w.findChild<LegPanel*>("legPanel");
+  REQUIRE(leg);
+  showTabByKey(w, leg);
+  QTest::keyClick(setupTabs(w)->tabBar(), Qt::Key_Space);
+  REQUIRE(waitUntil([&] { return w.bridge().simTime_s() >= 1.0; }, 20000));
+  QWidget* resist = tabTo(leg->resistButton());
+  REQUIRE(resist == leg->resistButton());
+  QTest::keyPress(resist, Qt::Key_Space);  // held: pushes while down
+  spin(400);
+  QTest::keyRelease(resist, Qt::Key_Space);
+  REQUIRE(waitUntil([&] { return ui::test::runEnded(w); }, 20000));
+  // The recording has the push: τext at the effort's size while Space was held, 0 otherwise.
+  const QString csv = s.dir.path() + "/rows.csv";
+  QString error;
+  REQUIRE(w.exportCsv(csv, &error));
+  QFile file(csv);
+  REQUIRE(file.open(QIODevice::ReadOnly));
+  const QStringList header = QString::fromUtf8(file.readLine()).trimmed().split(',');
+  const int column = header.indexOf("tau_ext_Nm");
+  REQUIRE(column >= 0);
+  int pushed_rows = 0;
+  while (!file.atEnd()) {
+    const double tau_Nm = QString::fromUtf8(file.readLine()).split(',').at(column).toDouble();
+    if (tau_Nm != 0.0) {
+      ++pushed_rows;
+      CHECK(std::abs(tau_Nm) == leg->effortSize()->value());
+    }
+  }
+  CHECK(pushed_rows > 200);  // 400 ms held at 1 kHz, less the event loop's lag
+}
+
+TEST_CASE("a profile identified by keys: the recording's path typed, Fit, Use for this patient",
+          "[keyboard]") {
+  ui::test::ShownWindow s(QSize(1024, 700));
+  MainWindow& w = s.active();
+  QString error;
+  REQUIRE(w.loadSessionFile(QString::fromStdString(ui::test::identificationSessionPath()), &error));
+  const std::string recording = ui::test::identificationRecording();
+  // Alt+1, Tab to Identify from a recording…, Space: the dialog.
+  auto* identify = w.findChild<QPushButton*>("identifyButton");
+  REQUIRE(identify);
+  showTabByKey(w, identify);
+  pressByTab(identify);
+  IdentifyDialog* dialog = identifyDialogOf(identify);
+  REQUIRE(dialog);
+  REQUIRE(waitUntil([&] { return dialog->isVisible(); }, 2000));
+  // A window manager gives the new dialog the focus; offscreen, the test does.
+  QApplication::setActiveWindow(dialog);
+  REQUIRE(waitUntil(
+      [&] {
+        return QApplication::focusWidget() && QApplication::focusWidget()->window() == dialog;
+      },
+      2000));
+  QWidget* path = tabTo(dialog->findChild<QLineEdit*>("recordingPath"));
+  REQUIRE(path);
+  QTest::keyClick(path, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(path, QString::fromStdString(recording));
+  QTest::keyClick(path, Qt::Key_Return);
+  REQUIRE(waitUntil([&] { return dialog->picker()->recording() != nullptr; }, 10000));
+  // Tab to Fit, Space; then Tab to Use for this patient, Space: one edit of the profile.
+  bool fitted = false;
+  QObject::connect(dialog, &IdentifyDialog::fitFinished, [&] { fitted = true; });
+  pressByTab(dialog->findChild<QPushButton*>("fitButton"));
+  REQUIRE(waitUntil([&] { return fitted; }, 30000));
+  REQUIRE(dialog->identified());
+  pressByTab(dialog->findChild<QPushButton*>("identifyUse"));
+  REQUIRE(waitUntil([&] { return w.scenario().profile.identification.has_value(); }, 2000));
+  // Ctrl+Z in the dialog takes it back.
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_Z, Qt::ControlModifier);
+  REQUIRE(waitUntil([&] { return !w.scenario().profile.identification; }, 2000));
 }
