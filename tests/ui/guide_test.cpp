@@ -80,6 +80,8 @@ TEST_CASE("every guide page loads with its pictures, and its links lead to guide
       const QImage picture(":" + url.path());
       CHECK_FALSE(picture.isNull());
       CHECK(picture.width() >= 600);  // a picture of the real window, readable
+      // A language's pages show the window in that language (its own img/ folder).
+      CHECK(url.path().startsWith(GuideDialog::pageFolder().mid(1) + "img/"));
       ++pictures;
     }
     if (pages[i] != "index") CHECK(images.size() == 1);
