@@ -1644,6 +1644,10 @@ Für den Patienten: %1</translation>
         <source>Fix the problems above to see the session</source>
         <translation>Die Probleme oben beheben, um die Sitzung zu sehen</translation>
     </message>
+    <message>
+        <source>What to do next for block %1 (%2)</source>
+        <translation>Nächste Schritte für Block %1 (%2)</translation>
+    </message>
 </context>
 <context>
     <name>ProtocolPreview</name>

@@ -5,12 +5,16 @@
 #include <catch2/catch.hpp>
 
 #include <QAction>
+#include <QLabel>
 #include <QPushButton>
 #include <QTest>
 #include <QToolButton>
 #include <QUndoStack>
 
 #include "engine/io/io.h"
+#include "protocol_support.h"
+#include "ui/protocol/protocol_panel.h"
+#include "ui/protocol/protocol_results.h"
 #include "ui/run/suggestion_list.h"
 #include "ui/run/verdict_banner.h"
 #include "ui/setup/controller_panel.h"
@@ -157,4 +161,71 @@ TEST_CASE("A tuning suggestion opens the Tune page", "[suggestions_ui]") {
   REQUIRE(page);
   CHECK(page->isVisible());
   CHECK(setupText(w) == before);
+}
+
+TEST_CASE("A protocol block's row: what to do next for its reasons, Apply edits that block",
+          "[suggestions_ui]") {
+  test::ShownWindow shown({1024, 700});
+  MainWindow& w = shown.window;
+  // Two blocks of the seated extension judged against a strict error limit: both get reasons.
+  Scenario sc = test::protocolScenario(2, 1, 2, 0.0);
+  sc.profile.clinical.max_error_deg = 0.2;
+  const auto protocol = sc.protocol;
+  sc.protocol.reset();  // the setup's part; the protocol goes to its tab (as Open protocol does)
+  w.setScenario(sc, "test");
+  ProtocolPanel* panel = w.protocolTab().panel;
+  panel->setProtocol(protocol);
+  REQUIRE(w.scenario().protocol);
+  w.setSpeedFactor(0.0);
+  w.startRun();
+  REQUIRE(waitUntil([&] { return runEnded(w); }, 60000));
+  spin(100);
+  REQUIRE(w.showTab("protocol"));
+  panel->lowerTabs()->setCurrentWidget(panel->resultsPage());
+  ProtocolResults* results = panel->results();
+  REQUIRE(results->blocks().size() == 2);
+  REQUIRE_FALSE(results->blocks()[1].whole.metrics.verdict.reasons.empty());
+  CHECK_FALSE(panel->blockSuggestions()->isVisible());  // nothing selected yet
+  // A click on block 2's row.
+  const QRect row = results->visualRect(results->model()->index(1, ProtocolResults::kBlock));
+  QTest::mouseClick(results->viewport(), Qt::LeftButton, {}, row.center());
+  spin(50);
+  SuggestionList* list = panel->blockSuggestions();
+  REQUIRE(list->isVisible());
+  auto* head = panel->findChild<QLabel*>("blockSuggestionsHead");
+  REQUIRE(head);
+  CHECK(head->text() == "What to do next for block 2 (Block 2)");
+  REQUIRE_FALSE(list->suggestions().empty());
+  // The first suggestion that edits the setup: every edit is of block 2 (blocks[1]).
+  const Suggestion* edit = nullptr;
+  for (const Suggestion& s : list->suggestions()) {
+    if (!s.edits.empty()) {
+      edit = &s;
+      break;
+    }
+  }
+  REQUIRE(edit);
+  INFO(edit->id << ": " << edit->edits.front().str());
+  for (const ScenarioEdit& e : edit->edits) CHECK(e.path.rfind("protocol.blocks[1].", 0) == 0);
+  const double speed_before =
+      w.scenarioModel()->edited().protocol->blocks.at(1).speed_first_percent;
+  const Scenario expected = [&] {
+    Scenario next = w.scenarioModel()->edited();
+    REQUIRE(applySuggestion(next, *edit).empty());
+    return next;
+  }();
+  const std::string id = edit->id;  // the list is rebuilt once the edit lands
+  QPushButton* apply = list->button(id, "apply");
+  REQUIRE(apply);
+  QTest::mouseClick(apply, Qt::LeftButton);
+  spin(50);
+  // The protocol is not part of the session text: its block is compared field by field.
+  const auto blocks = [&] { return w.scenarioModel()->edited().protocol->blocks; };
+  CHECK(blocks().at(1).speed_first_percent == expected.protocol->blocks.at(1).speed_first_percent);
+  CHECK(blocks().at(1).speed_first_percent != speed_before);
+  CHECK(blocks().at(0).speed_first_percent == expected.protocol->blocks.at(0).speed_first_percent);
+  w.activateWindow();
+  w.editHistory()->undoAction()->trigger();  // Ctrl+Z
+  spin(50);
+  CHECK(blocks().at(1).speed_first_percent == speed_before);
 }

@@ -27,6 +27,7 @@
 #include "ui/protocol/protocol_results.h"
 #include "ui/protocol/protocol_timeline.h"
 #include "ui/protocol/protocol_words.h"
+#include "ui/run/suggestion_list.h"
 #include "ui/setup/profile_store.h"
 #include "ui/setup/scenario_model.h"
 #include "ui/widgets/labels.h"
@@ -141,9 +142,34 @@ ProtocolPanel::ProtocolPanel(ScenarioModel* model, const ProfileDirs& dirs, QWid
   layout->addWidget(timeline_);
   lower_ = new QTabWidget(body);
   preview_ = new ProtocolPreview(lower_);
-  results_ = new ProtocolResults(lower_);
+  // The results page: the table, and under it what to do next for the selected block (a scroll
+  // area of its own: a block with several reasons lists more than the tab's height).
+  results_page_ = new QWidget(lower_);
+  auto* results_layout = new QVBoxLayout(results_page_);
+  results_layout->setContentsMargins(0, 0, 0, 0);
+  results_ = new ProtocolResults(results_page_);
+  results_layout->addWidget(results_, 2);
+  block_suggestions_box_ = new QScrollArea(results_page_);
+  auto* suggestions_area = static_cast<QScrollArea*>(block_suggestions_box_);
+  suggestions_area->setWidgetResizable(true);
+  suggestions_area->setFrameShape(QFrame::NoFrame);
+  auto* suggestions_body = new QWidget(suggestions_area);
+  auto* suggestions_layout = new QVBoxLayout(suggestions_body);
+  suggestions_layout->setContentsMargins(0, 0, 0, 0);
+  block_suggestions_head_ = new QLabel(suggestions_body);
+  block_suggestions_head_->setObjectName("blockSuggestionsHead");
+  block_suggestions_head_->setWordWrap(true);
+  block_suggestions_head_->setStyleSheet("font-weight: bold;");
+  block_suggestions_ = new SuggestionList(suggestions_body);
+  block_suggestions_->setObjectName("blockSuggestions");
+  suggestions_layout->addWidget(block_suggestions_head_);
+  suggestions_layout->addWidget(block_suggestions_);
+  suggestions_layout->addStretch(1);
+  suggestions_area->setWidget(suggestions_body);
+  block_suggestions_box_->hide();
+  results_layout->addWidget(block_suggestions_box_, 3);
   lower_->addTab(preview_, tr("Preview"));
-  lower_->addTab(results_, tr("Results per block"));
+  lower_->addTab(results_page_, tr("Results per block"));
   lower_->setMinimumHeight(180);
   layout->addWidget(lower_, 1);
 
@@ -482,6 +508,20 @@ void ProtocolPanel::showProblems() {
   }
   problems_->setText(rest.join("\n"));
   problems_->setVisible(!rest.isEmpty());
+}
+
+void ProtocolPanel::showBlockSuggestions(int block, const std::vector<BlockMetrics>& blocks,
+                                         const Scenario& setup) {
+  const bool known = block >= 0 && block < static_cast<int>(blocks.size());
+  const BlockMetrics* b = known ? &blocks[static_cast<std::size_t>(block)] : nullptr;
+  if (!b || !b->whole.ran || b->whole.metrics.verdict.reasons.empty()) {
+    block_suggestions_box_->hide();
+    return;
+  }
+  block_suggestions_head_->setText(
+      tr("What to do next for block %1 (%2)").arg(block + 1).arg(QString::fromStdString(b->name)));
+  block_suggestions_->setVerdict(b->whole.metrics.verdict, setup);
+  block_suggestions_box_->show();
 }
 
 }  // namespace kjosim::ui

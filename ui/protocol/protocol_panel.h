@@ -19,8 +19,10 @@
 #include <memory>
 #include <optional>
 
+#include <vector>
 #include "engine/io/io.h"
 #include "engine/model/protocol.h"
+#include "engine/run/metrics.h"
 
 class QCheckBox;
 class QLabel;
@@ -36,6 +38,7 @@ namespace kjosim::ui {
 class ProtocolPreview;
 class ProtocolResults;
 class ProtocolTimeline;
+class SuggestionList;
 class ScenarioModel;
 
 class ProtocolPanel : public QWidget {
@@ -78,7 +81,17 @@ class ProtocolPanel : public QWidget {
   ProtocolTimeline* timeline() const { return timeline_; }
   ProtocolPreview* preview() const { return preview_; }
   ProtocolResults* results() const { return results_; }
+  /// The "Results per block" page: the table, and under it what to do next for the selected
+  /// block (showBlockSuggestions).
+  QWidget* resultsPage() const { return results_page_; }
+  SuggestionList* blockSuggestions() const { return block_suggestions_; }
   QTabWidget* lowerTabs() const { return lower_; }
+
+  /// Under the results, the suggestions for block `block`'s reasons (its verdict in `blocks`),
+  /// computed for `setup` (the setup now: their edits are of that block); hidden for a block
+  /// not run, one with an OK verdict, or block -1.
+  void showBlockSuggestions(int block, const std::vector<BlockMetrics>& blocks,
+                            const Scenario& setup);
 
  signals:
   /// An edit: `field` is "protocol.blocks[i].KEY" for a field typed into, "" for a complete
@@ -131,6 +144,10 @@ class ProtocolPanel : public QWidget {
   QTabWidget* lower_ = nullptr;
   ProtocolPreview* preview_ = nullptr;
   ProtocolResults* results_ = nullptr;
+  QWidget* results_page_ = nullptr;
+  QLabel* block_suggestions_head_ = nullptr;
+  QWidget* block_suggestions_box_ = nullptr;
+  SuggestionList* block_suggestions_ = nullptr;
 };
 
 }  // namespace kjosim::ui

@@ -155,8 +155,9 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
                      {[this] { startRun(); },
                       [this] { showTab("controller"), controller_panel_->showTunePage(true); },
                       [this](const QString& text) { showStatus(text, 10000); }});
-  protocol_ = addProtocolTab({this, tabs_, splitter_, model_, views_, edit_history_, run_, charts_},
-                             options_.dirs);
+  protocol_ = addProtocolTab(
+      {this, tabs_, splitter_, model_, views_, edit_history_, run_, charts_, verdict_banner_},
+      options_.dirs);
   connect(model_, &ScenarioModel::problemsChanged, this, &MainWindow::onProblemsChanged);
   connect(edit_history_, &EditHistory::restored, views_, &ScenarioViews::pullAll);
   connect(views_, &ScenarioViews::aboutToShow, edit_history_, &EditHistory::flush);

@@ -1,7 +1,7 @@
 #include "ui/window/protocol_tab.h"
 
-#include <QCoreApplication>
 #include <QAction>
+#include <QCoreApplication>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLineEdit>
@@ -19,6 +19,7 @@
 #include "ui/protocol/protocol_words.h"
 #include "ui/run/charts_panel.h"
 #include "ui/run/run_controller.h"
+#include "ui/run/suggestion_list.h"
 #include "ui/run/verdict_banner.h"
 #include "ui/setup/edit_history.h"
 #include "ui/setup/scenario_model.h"
@@ -146,7 +147,7 @@ ProtocolTab addProtocolTab(const ProtocolTabParts& p, const ProfileDirs& dirs) {
                      strip->refresh();
                      results();
                      if (active && p.run->bridge().protocolPlan())
-                       panel->lowerTabs()->setCurrentWidget(panel->results());
+                       panel->lowerTabs()->setCurrentWidget(panel->resultsPage());
                    });
   // 5 times a second while running: the strip and the table (a frame redraws the charts).
   auto* tick = new QTimer(panel);
@@ -162,8 +163,26 @@ ProtocolTab addProtocolTab(const ProtocolTabParts& p, const ProfileDirs& dirs) {
   // the run follows.
   QObject::connect(&p.run->bridge(), &EngineBridge::protocolSkipped, panel,
                    [p] { p.charts->setNextReference({}); });
+  // A block selected: the charts zoomed to it and what to do next about its reasons. Its
+  // suggestions act as the verdict banner's do (Apply, Try it with before → after, Tune).
+  auto suggest = [p, panel](int block) {
+    panel->showBlockSuggestions(block, panel->results()->blocks(), p.model->edited());
+  };
   QObject::connect(panel->results(), &ProtocolResults::blockSelected, panel,
-                   [p, t](int block) { showBlockWindow(p, t, block); });
+                   [p, t, suggest](int block) {
+                     showBlockWindow(p, t, block);
+                     suggest(block);
+                   });
+  // The run over (or a new one started): the suggestions of the row still selected, anew.
+  QObject::connect(p.run, &RunController::stateChanged, panel,
+                   [panel, suggest] { suggest(panel->results()->currentRow()); });
+  if (p.banner) {
+    SuggestionList* list = panel->blockSuggestions();
+    QObject::connect(list, &SuggestionList::applyRequested, p.banner,
+                     &VerdictBanner::applyRequested);
+    QObject::connect(list, &SuggestionList::tryRequested, p.banner, &VerdictBanner::tryRequested);
+    QObject::connect(list, &SuggestionList::tuneRequested, p.banner, &VerdictBanner::tuneRequested);
+  }
   QObject::connect(strip, &ProtocolRunStrip::blockClicked, panel, [p, t](int block) {
     t.panel->results()->selectRow(block);
     showBlockWindow(p, t, block);

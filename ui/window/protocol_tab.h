@@ -30,6 +30,7 @@ class ProtocolRunStrip;
 class RunController;
 class ScenarioModel;
 class ScenarioViews;
+class VerdictBanner;
 
 struct ProtocolTabParts {
   QWidget* window = nullptr;  // dialogs' parent, the shortcuts' window
@@ -40,6 +41,7 @@ struct ProtocolTabParts {
   EditHistory* history = nullptr;
   RunController* run = nullptr;
   ChartsPanel* charts = nullptr;
+  VerdictBanner* banner = nullptr;  // a block's suggestions act through it (suggestion_actions.h)
 };
 
 struct ProtocolTab {
