@@ -142,32 +142,27 @@ ProtocolPanel::ProtocolPanel(ScenarioModel* model, const ProfileDirs& dirs, QWid
   layout->addWidget(timeline_);
   lower_ = new QTabWidget(body);
   preview_ = new ProtocolPreview(lower_);
-  // The results page: the table, and under it what to do next for the selected block (a scroll
-  // area of its own: a block with several reasons lists more than the tab's height).
+  // The results page: the table, and under it what to do next for the selected block. No
+  // scroll area of its own: the page grows and the tab's scroll area shows it (a scroll area
+  // inside the scrolling tab left the list a 70 px slit at 1024x700).
   results_page_ = new QWidget(lower_);
   auto* results_layout = new QVBoxLayout(results_page_);
   results_layout->setContentsMargins(0, 0, 0, 0);
   results_ = new ProtocolResults(results_page_);
-  results_layout->addWidget(results_, 2);
-  block_suggestions_box_ = new QScrollArea(results_page_);
-  auto* suggestions_area = static_cast<QScrollArea*>(block_suggestions_box_);
-  suggestions_area->setWidgetResizable(true);
-  suggestions_area->setFrameShape(QFrame::NoFrame);
-  auto* suggestions_body = new QWidget(suggestions_area);
-  auto* suggestions_layout = new QVBoxLayout(suggestions_body);
-  suggestions_layout->setContentsMargins(0, 0, 0, 0);
-  block_suggestions_head_ = new QLabel(suggestions_body);
+  results_layout->addWidget(results_, 1);
+  block_suggestions_box_ = new QWidget(results_page_);
+  auto* suggestions_layout = new QVBoxLayout(block_suggestions_box_);
+  suggestions_layout->setContentsMargins(0, 4, 0, 0);
+  block_suggestions_head_ = new QLabel(block_suggestions_box_);
   block_suggestions_head_->setObjectName("blockSuggestionsHead");
   block_suggestions_head_->setWordWrap(true);
   block_suggestions_head_->setStyleSheet("font-weight: bold;");
-  block_suggestions_ = new SuggestionList(suggestions_body);
+  block_suggestions_ = new SuggestionList(block_suggestions_box_);
   block_suggestions_->setObjectName("blockSuggestions");
   suggestions_layout->addWidget(block_suggestions_head_);
   suggestions_layout->addWidget(block_suggestions_);
-  suggestions_layout->addStretch(1);
-  suggestions_area->setWidget(suggestions_body);
   block_suggestions_box_->hide();
-  results_layout->addWidget(block_suggestions_box_, 3);
+  results_layout->addWidget(block_suggestions_box_);
   lower_->addTab(preview_, tr("Preview"));
   lower_->addTab(results_page_, tr("Results per block"));
   lower_->setMinimumHeight(180);
