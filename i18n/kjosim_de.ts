@@ -718,6 +718,10 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
+    <message>
+        <source>Stop it: the work ends within a fraction of a second</source>
+        <translation>Anhalten: die Arbeit endet in Sekundenbruchteilen</translation>
+    </message>
 </context>
 <context>
     <name>LegPainter</name>
@@ -861,6 +865,14 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     <message>
         <source>Reading %1…</source>
         <translation>%1 wird gelesen…</translation>
+    </message>
+    <message>
+        <source>A spasm of this patient&apos;s shape now (Patient tab, human torque)</source>
+        <translation>Ein Spasmus in der Form dieses Patienten, jetzt (Reiter Patient, Eigenmoment)</translation>
+    </message>
+    <message>
+        <source>Replay the run chosen above in the leg view, at the speed beside</source>
+        <translation>Den oben gewählten Lauf in der Beinansicht abspielen, mit der Geschwindigkeit daneben</translation>
     </message>
 </context>
 <context>
@@ -1647,6 +1659,18 @@ Für den Patienten: %1</translation>
     <message>
         <source>What to do next for block %1 (%2)</source>
         <translation>Nächste Schritte für Block %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Remove the selected block from the protocol</source>
+        <translation>Den gewählten Block aus dem Protokoll entfernen</translation>
+    </message>
+    <message>
+        <source>Shown in the timeline and the results; empty: the exercise&apos;s name</source>
+        <translation>Erscheint im Zeitstrahl und in den Ergebnissen; leer: der Name der Übung</translation>
+    </message>
+    <message>
+        <source>Between two sets: hold the last angle, or move to the profile&apos;s rest angle and hold</source>
+        <translation>Zwischen zwei Sätzen: den letzten Winkel halten, oder in den Ruhewinkel des Profils fahren und halten</translation>
     </message>
 </context>
 <context>
@@ -3617,6 +3641,38 @@ die Drehmomente, die Ts-Schranke, die abgeleitete Strecke und der Reiter Verglei
     <message>
         <source>The verdict and metrics of this run and each comparison, one column each</source>
         <translation>Bewertung und Kennzahlen dieses Laufs und jedes Vergleichs, je eine Spalte</translation>
+    </message>
+    <message>
+        <source>Spasm kind</source>
+        <translation>Art des Spasmus</translation>
+    </message>
+    <message>
+        <source>Flexor: the spasm bends the knee; extensor: it straightens it</source>
+        <translation>Beuger: der Spasmus beugt das Knie; Strecker: er streckt es</translation>
+    </message>
+    <message>
+        <source>Replay speed</source>
+        <translation>Wiedergabegeschwindigkeit</translation>
+    </message>
+    <message>
+        <source>Simulated seconds per second of the replay</source>
+        <translation>Simulierte Sekunden je Sekunde der Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Controller to compare</source>
+        <translation>Regler für den Vergleich</translation>
+    </message>
+    <message>
+        <source>The control law of the comparison run, on the same patient and exercise</source>
+        <translation>Das Regelgesetz des Vergleichslaufs, mit demselben Patienten und derselben Übung</translation>
+    </message>
+    <message>
+        <source>Switching function to compare</source>
+        <translation>Schaltfunktion für den Vergleich</translation>
+    </message>
+    <message>
+        <source>The switching function of the comparison run (for the laws that have one)</source>
+        <translation>Die Schaltfunktion des Vergleichslaufs (für die Regelgesetze, die eine haben)</translation>
     </message>
 </context>
 <context>

@@ -48,6 +48,7 @@ LegPanel::LegPanel(QWidget* parent) : QWidget(parent) {
   touch->setHorizontalSpacing(6);
   spasm_ = new QPushButton(tr("Spasm now"), this);
   spasm_->setObjectName("legSpasm");
+  spasm_->setToolTip(tr("A spasm of this patient's shape now (Patient tab, human torque)"));
   spasm_kind_ = new QComboBox(this);
   spasm_kind_->setObjectName("legSpasmKind");
   spasm_kind_->addItems({tr("flexor"), tr("extensor")});
@@ -94,6 +95,7 @@ LegPanel::LegPanel(QWidget* parent) : QWidget(parent) {
   auto* bar = new QHBoxLayout();
   play_ = new QPushButton(tr("Play"), this);
   play_->setObjectName("legPlay");
+  play_->setToolTip(tr("Replay the run chosen above in the leg view, at the speed beside"));
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setObjectName("legReplaySlider");
   slider_->setToolTip(tr("The replayed time; the charts' cursor follows"));

@@ -113,6 +113,8 @@ ProtocolPanel::ProtocolPanel(ScenarioModel* model, const ProfileDirs& dirs, QWid
     addBlock(model_->edited().trajectory, {});  // the Exercise tab's exercise, inline
   });
   remove_ = new QPushButton(tr("Remove"), body);
+  remove_->setObjectName("protocolRemove");
+  remove_->setToolTip(tr("Remove the selected block from the protocol"));
   up_ = new QPushButton(QString::fromUtf8("▲"), body);
   up_->setToolTip(tr("Move the block earlier"));
   down_ = new QPushButton(QString::fromUtf8("▼"), body);
@@ -234,7 +236,15 @@ void ProtocolPanel::buildBlockFields(QWidget* box) {
       continue;  // the block has no other kinds
     }
     editor->setObjectName("protocolField_" + key);
-    editor->setToolTip(QString::fromStdString(std::string(helpOf(e))));
+    // The engine's help, in the window's language; the name and the rest choice have none that
+    // reads well (the choice's lists its tokens), so theirs are written here.
+    QString tip = fieldText(helpOf(e));
+    if (key == "name")
+      tip = tr("Shown in the timeline and the results; empty: the exercise's name");
+    if (key == "rest")
+      tip =
+          tr("Between two sets: hold the last angle, or move to the profile's rest angle and hold");
+    editor->setToolTip(tip);
     // The column's width, not the widest value's (3600.0 s), so two fields fit a row at 1024 px.
     editor->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     editor->setMinimumWidth(64);

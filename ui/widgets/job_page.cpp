@@ -101,6 +101,8 @@ JobPage::RunControls JobPage::addRunControls(const QString& name, const QString&
   c.run->setObjectName(run_name);
   c.cancel = new QPushButton(QCoreApplication::translate("JobPage", "Cancel"), page_);
   c.cancel->setObjectName(name + "Cancel");
+  c.cancel->setToolTip(QCoreApplication::translate(
+      "JobPage", "Stop it: the work ends within a fraction of a second"));
   buttons->addWidget(c.run, 1);
   buttons->addWidget(c.cancel);
   layout_->addLayout(buttons);
