@@ -19,6 +19,7 @@ add_executable(kjosim_ui_tests
   accessibility_test.cpp
   keyboard_test.cpp
   keyboard_workflows_test.cpp
+  colour_test.cpp
   ${KJOSIM_UI_THREAD_TEST_SOURCES}
   run_history_test.cpp
   live_chart_test.cpp
