@@ -18,7 +18,9 @@
 #                      not the executables of the tests labelled long_numerics (the paper's long
 #                      runs and the GUI/CLI agreement: minutes under ASan over code the rest of
 #                      the suite already runs there), nor the GUI app only those tests start
-#   sanitizer tests    every ctest entry but those labelled long_numerics
+#   sanitizer tests    every ctest entry but those labelled long_numerics and layout_variants
+#                      (the layout tests in German, pseudo and at 150/200 %: geometry over the
+#                      code ui.layout runs there already)
 #   fuzzing            each target (the parsers, the emitted scripts' quoting) for
 #                      KJOSIM_FUZZ_SECONDS (default 30) seconds from its
 #                      seed corpus, two at a time (one per core)

@@ -140,7 +140,7 @@ foreach(language de pseudo)
   add_test(NAME ui.layout_${language} COMMAND kjosim_ui_tests "[layout]~[english]")
   set_tests_properties(ui.layout_${language} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles;KJOSIM_TEST_LANGUAGE=${language}"
-    TIMEOUT 180)
+    TIMEOUT 180 LABELS layout_variants)
 endforeach()
 
 # The layout tests at 150 % and 200 % display scaling (issue 28 item 5): the smallest supported
@@ -152,8 +152,10 @@ foreach(percent factor IN ZIP_LISTS KJOSIM_SCALE_PERCENTS KJOSIM_SCALE_FACTORS)
   add_test(NAME ui.layout_scale${percent} COMMAND kjosim_ui_tests "[layout]")
   set_tests_properties(ui.layout_scale${percent} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;KJOSIM_PROFILES_DIR=${PROJECT_SOURCE_DIR}/profiles;QT_SCALE_FACTOR=${factor}"
-    TIMEOUT 180)
+    TIMEOUT 180 LABELS layout_variants)
 endforeach()
+# The four variants (label layout_variants) measure geometry in other words and sizes over the
+# code ui.layout already runs: the sanitizer stage of CI leaves them out (about a minute there).
 
 # The clinic report's rehearsal and tuning sections and File > Export report… (issue 15); needs
 # pdftotext and pdfimages (poppler-utils).
