@@ -411,10 +411,6 @@ keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-K
         <translation>Die Einstellungen sind ungültig, es gibt also keinen Lauf für einen Bericht: %1</translation>
     </message>
     <message>
-        <source>Export report…</source>
-        <translation>Bericht exportieren…</translation>
-    </message>
-    <message>
         <source>Report…</source>
         <translation>Bericht…</translation>
     </message>
@@ -441,6 +437,10 @@ keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-K
     <message>
         <source>Report written to %1</source>
         <translation>Bericht geschrieben: %1</translation>
+    </message>
+    <message>
+        <source>Export &amp;report…</source>
+        <translation>&amp;Bericht exportieren…</translation>
     </message>
 </context>
 <context>
@@ -994,10 +994,6 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
         <translation>Vergleich hinzugefügt: %1 — %2</translation>
     </message>
     <message>
-        <source>Export charts as PNG…</source>
-        <translation>Diagramme als PNG exportieren…</translation>
-    </message>
-    <message>
         <source>Export charts</source>
         <translation>Diagramme exportieren</translation>
     </message>
@@ -1008,10 +1004,6 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     <message>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
-    </message>
-    <message>
-        <source>Quit</source>
-        <translation>Beenden</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
@@ -1048,6 +1040,14 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
     <message>
         <source>Run the main scenario first (Start): comparisons are drawn against it.</source>
         <translation>Zuerst das Hauptszenario laufen lassen (Start): Vergleiche werden ihm gegenübergestellt.</translation>
+    </message>
+    <message>
+        <source>Export c&amp;harts as PNG…</source>
+        <translation>&amp;Diagramme als PNG exportieren…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>B&amp;eenden</translation>
     </message>
 </context>
 <context>
@@ -1809,20 +1809,12 @@ Für den Patienten: %1</translation>
         <translation>Nicht geöffnet</translation>
     </message>
     <message>
-        <source>Open protocol…</source>
-        <translation>Protokoll öffnen…</translation>
-    </message>
-    <message>
         <source>Open protocol</source>
         <translation>Protokoll öffnen</translation>
     </message>
     <message>
         <source>Protocol (*.json);;All files (*)</source>
         <translation>Protokoll (*.json);;Alle Dateien (*)</translation>
-    </message>
-    <message>
-        <source>Save protocol as…</source>
-        <translation>Protokoll speichern unter…</translation>
     </message>
     <message>
         <source>No protocol</source>
@@ -1847,6 +1839,14 @@ Für den Patienten: %1</translation>
     <message>
         <source>Run the protocol to see the results per block.</source>
         <translation>Das Protokoll laufen lassen, um die Ergebnisse je Block zu sehen.</translation>
+    </message>
+    <message>
+        <source>Open &amp;protocol…</source>
+        <translation>&amp;Protokoll öffnen…</translation>
+    </message>
+    <message>
+        <source>Save pro&amp;tocol as…</source>
+        <translation>Protokoll speichern un&amp;ter…</translation>
     </message>
 </context>
 <context>
@@ -2419,10 +2419,6 @@ Für dieses Profil nicht variiert:
         <translation>Übungen</translation>
     </message>
     <message>
-        <source>Open recent</source>
-        <translation>Zuletzt geöffnet</translation>
-    </message>
-    <message>
         <source>Untitled session[*] — KJO Sim</source>
         <translation>Unbenannte Sitzung[*] — KJO Sim</translation>
     </message>
@@ -2474,17 +2470,13 @@ Für dieses Profil nicht variiert:
         <source>End the run and quit</source>
         <translation>Lauf beenden und schließen</translation>
     </message>
+    <message>
+        <source>Open re&amp;cent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
 </context>
 <context>
     <name>SetupFiles</name>
-    <message>
-        <source>Open session…</source>
-        <translation>Sitzung öffnen…</translation>
-    </message>
-    <message>
-        <source>Save session…</source>
-        <translation>Sitzung speichern…</translation>
-    </message>
     <message>
         <source>Open session</source>
         <translation>Sitzung öffnen</translation>
@@ -2498,10 +2490,6 @@ Für dieses Profil nicht variiert:
         <translation>Sitzung nicht geladen</translation>
     </message>
     <message>
-        <source>Save session as…</source>
-        <translation>Sitzung speichern unter…</translation>
-    </message>
-    <message>
         <source>Session not saved</source>
         <translation>Sitzung nicht gespeichert</translation>
     </message>
@@ -2510,16 +2498,8 @@ Für dieses Profil nicht variiert:
         <translation>Sitzung speichern</translation>
     </message>
     <message>
-        <source>Save run as session…</source>
-        <translation>Lauf als Sitzung speichern…</translation>
-    </message>
-    <message>
         <source>Save run as session</source>
         <translation>Lauf als Sitzung speichern</translation>
-    </message>
-    <message>
-        <source>Export run as CSV…</source>
-        <translation>Lauf als CSV exportieren…</translation>
     </message>
     <message>
         <source>Export run (SI units: angles in rad, velocities in rad/s)</source>
@@ -2580,6 +2560,26 @@ Für dieses Profil nicht variiert:
     <message>
         <source>Exported the full-rate run (SI units, rad) to %1</source>
         <translation>Den Lauf in voller Abtastrate (SI-Einheiten, rad) exportiert nach %1</translation>
+    </message>
+    <message>
+        <source>&amp;Open session…</source>
+        <translation>Sitzung ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>&amp;Save session…</source>
+        <translation>Sitzung &amp;speichern…</translation>
+    </message>
+    <message>
+        <source>Save session &amp;as…</source>
+        <translation>Sitzung speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>Save run as sessio&amp;n…</source>
+        <translation>&amp;Lauf als Sitzung speichern…</translation>
+    </message>
+    <message>
+        <source>&amp;Export run as CSV…</source>
+        <translation>Lauf als &amp;CSV exportieren…</translation>
     </message>
 </context>
 <context>
@@ -4905,6 +4905,14 @@ For training and research; not a medical device.</source>
         <translation>KJO Sim 0.1 — ein Simulator einer motorisierten Kniegelenkorthese mit dem schnellen fraktionalen adaptiven Sliding-Mode-Regler endlicher Zeit (FFOASMC; Azizi et al., Mathematics 2023, 11(21), 4511).
 
 Für Ausbildung und Forschung; kein Medizinprodukt.</translation>
+    </message>
+    <message>
+        <source>Keyboard &amp;shortcuts</source>
+        <translation>Tasten&amp;kürzel</translation>
+    </message>
+    <message>
+        <source>&amp;About KJO Sim</source>
+        <translation>Ü&amp;ber KJO Sim</translation>
     </message>
 </context>
 </TS>

@@ -186,7 +186,7 @@ TEST_CASE("Tune for this patient by keys: budget typed, long session off, start,
   CHECK(w.scenario().controller.Mbar == paper.Mbar);
 }
 
-TEST_CASE("a protocol by keys: File > Open protocol…, the file typed, Space runs the session",
+TEST_CASE("a protocol by keys: Alt+F, P (Open protocol…), the file typed, Space runs the session",
           "[keyboard]") {
   ui::test::ShownWindow s(QSize(1024, 700));
   MainWindow& w = s.active();
@@ -194,7 +194,7 @@ TEST_CASE("a protocol by keys: File > Open protocol…, the file typed, Space ru
                        "/protocols/strengthening-seated-extensions.json";
   REQUIRE(QFileInfo::exists(file));
   ui::test::answerFileDialog(file);
-  // Alt+F opens the File menu; Down to Open protocol…, Enter.
+  // Alt+F opens the File menu; P, the mnemonic of Open protocol…, chooses it.
   QTest::keyClick(&w, Qt::Key_F, Qt::AltModifier);
   QMenu* menu = nullptr;
   REQUIRE(waitUntil(
@@ -203,10 +203,8 @@ TEST_CASE("a protocol by keys: File > Open protocol…, the file typed, Space ru
         return menu != nullptr;
       },
       2000));
-  QAction* open = w.protocolTab().open;
-  REQUIRE(pressUntil(
-      menu, Qt::Key_Down, [&] { return menu->activeAction() == open; }, 12));
-  QTest::keyClick(menu, Qt::Key_Return);
+  REQUIRE(menu->actions().contains(w.protocolTab().open));
+  QTest::keyClick(menu, Qt::Key_P);
   REQUIRE(waitUntil([&] { return w.scenario().protocol.has_value(); }, 10000));
   // A window manager gives the focus back to the window when the dialog closes; offscreen, the
   // test does.

@@ -423,7 +423,7 @@ TEST_CASE("the keyboard shortcuts help lines keys and actions up in a table", "[
   for (QAction* menu : w.menuBar()->actions()) {
     if (!menu->menu()) continue;
     for (QAction* a : menu->menu()->actions())
-      if (a->text() == "Keyboard shortcuts") help = a;
+      if (a->text().remove('&') == "Keyboard shortcuts") help = a;
   }
   REQUIRE(help);
   QString text;

@@ -288,7 +288,7 @@ void MainWindow::buildActions() {
   connect(reset_, &QAction::triggered, this, &MainWindow::resetRun);
   for (QAction* a : {step_, stop_, reset_}) addAction(a);
 
-  export_png_ = new QAction(tr("Export charts as PNG…"), this);
+  export_png_ = new QAction(tr("Export c&harts as PNG…"), this);
   connect(export_png_, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export charts"), "charts.png",
                                                       tr("PNG image (*.png)"));
@@ -311,7 +311,7 @@ void MainWindow::buildMenus() {
   file->addAction(makeExportReportAction(this));  // and the verdict banner's button
   file->addSeparator();
   // Ctrl+Q everywhere: QKeySequence::Quit is empty on Windows and on the offscreen platform.
-  file->addAction(tr("Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q), this, &QWidget::close);
+  file->addAction(tr("&Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q), this, &QWidget::close);
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   edit->addAction(edit_history_->undoAction());
   edit->addAction(edit_history_->redoAction());

@@ -99,7 +99,7 @@ ProtocolTab addProtocolTab(const ProtocolTabParts& p, const ProfileDirs& dirs) {
                                error);
       });
 
-  t.open = new QAction(QCoreApplication::translate("ProtocolTab", "Open protocol…"), p.window);
+  t.open = new QAction(QCoreApplication::translate("ProtocolTab", "Open &protocol…"), p.window);
   QObject::connect(t.open, &QAction::triggered, panel, [p, panel, dirs] {
     if (p.run->active()) return;
     const QString path = QFileDialog::getOpenFileName(
@@ -110,7 +110,7 @@ ProtocolTab addProtocolTab(const ProtocolTabParts& p, const ProfileDirs& dirs) {
       QMessageBox::warning(p.window, QCoreApplication::translate("ProtocolTab", "Not opened"),
                            error);
   });
-  t.save = new QAction(QCoreApplication::translate("ProtocolTab", "Save protocol as…"), p.window);
+  t.save = new QAction(QCoreApplication::translate("ProtocolTab", "Save pro&tocol as…"), p.window);
   QObject::connect(t.save, &QAction::triggered, panel, [p, panel] {
     if (!p.model->scenario().protocol) {
       QMessageBox::information(

@@ -27,7 +27,7 @@ int index(SessionDocument::Kind kind) {
 
 SessionDocument::SessionDocument(QMainWindow* window, bool remember, QObject* parent)
     : QObject(parent), window_(window), remember_(remember) {
-  menu_ = new QMenu(tr("Open recent"), window);
+  menu_ = new QMenu(tr("Open re&cent"), window);
   menu_->setObjectName("recentMenu");
   if (remember_) {
     const auto s = openSettings();

@@ -19,9 +19,9 @@ namespace kjosim::ui {
 
 SetupFiles::SetupFiles(const Parts& parts, const ProfileDirs& dirs, QObject* parent)
     : QObject(parent), p_(parts), dirs_(dirs) {
-  open_ = new QAction(tr("Open session…"), p_.window);
+  open_ = new QAction(tr("&Open session…"), p_.window);
   open_->setShortcut(QKeySequence::Open);
-  save_ = new QAction(tr("Save session…"), p_.window);
+  save_ = new QAction(tr("&Save session…"), p_.window);
   save_->setShortcut(QKeySequence::Save);
   connect(open_, &QAction::triggered, this, [this] {
     if (!confirmReplace()) return;
@@ -32,7 +32,7 @@ SetupFiles::SetupFiles(const Parts& parts, const ProfileDirs& dirs, QObject* par
       QMessageBox::warning(p_.window, tr("Session not loaded"), error);
   });
   // Save writes the session's own file when there is one; Save as always asks for a name.
-  save_as_ = new QAction(tr("Save session as…"), p_.window);
+  save_as_ = new QAction(tr("Save session &as…"), p_.window);
   save_as_->setShortcut(QKeySequence::SaveAs);
   for (QAction* a : {save_, save_as_}) {
     connect(a, &QAction::triggered, this, [this, as = a == save_as_] {
@@ -52,7 +52,7 @@ SetupFiles::SetupFiles(const Parts& parts, const ProfileDirs& dirs, QObject* par
         QMessageBox::warning(p_.window, tr("Session not saved"), error);
     });
   }
-  save_run_ = new QAction(tr("Save run as session…"), p_.window);
+  save_run_ = new QAction(tr("Save run as sessio&n…"), p_.window);
   connect(save_run_, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getSaveFileName(p_.window, tr("Save run as session"),
                                                       "run.json", tr("Session (*.json)"));
@@ -60,7 +60,7 @@ SetupFiles::SetupFiles(const Parts& parts, const ProfileDirs& dirs, QObject* par
     if (!path.isEmpty() && !p_.run->saveRunAsSession(path, &error))
       QMessageBox::warning(p_.window, tr("Session not saved"), error);
   });
-  export_csv_ = new QAction(tr("Export run as CSV…"), p_.window);
+  export_csv_ = new QAction(tr("&Export run as CSV…"), p_.window);
   export_csv_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
   connect(export_csv_, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getSaveFileName(  // the GUI shows degrees, the CSV is SI

@@ -102,10 +102,10 @@ void addViewAndHelpMenus(const WindowParts& p) {
   QMenu* help = w->menuBar()->addMenu(Chrome::tr("&Help"));
   addGuideActions(help, w);
   help->addSeparator();
-  help->addAction(Chrome::tr("Keyboard shortcuts"), w, [w] {
+  help->addAction(Chrome::tr("Keyboard &shortcuts"), w, [w] {
     QMessageBox::information(w, Chrome::tr("Keyboard shortcuts"), shortcutHelpText());
   });
-  help->addAction(Chrome::tr("About KJO Sim"), w, [w] {
+  help->addAction(Chrome::tr("&About KJO Sim"), w, [w] {
     QMessageBox::about(w, Chrome::tr("About KJO Sim"),
                        Chrome::tr("KJO Sim 0.1 — a simulator of a powered knee-joint orthosis "
                                   "with the fast finite-time fractional-order adaptive "
