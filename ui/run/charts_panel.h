@@ -207,7 +207,6 @@ class ChartsPanel : public QWidget {
   double manual_t0_s_ = 0.0, manual_t1_s_ = 10.0;
   bool dirty_ = true;
   QGridLayout* grid_ = nullptr;
-  int grid_rows_ = 0, grid_columns_ = 0;
   QWidget* grid_widget_ = nullptr;
   QLabel* readout_ = nullptr;
   QCheckBox* startup_box_ = nullptr;

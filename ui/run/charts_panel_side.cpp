@@ -12,6 +12,20 @@
 
 namespace kjosim::ui {
 
+namespace {
+/// Rows and columns of the grid that `view` lays its charts in (from the table's cells).
+template <class Charts>
+std::pair<int, int> gridSize(const Charts& charts, ChartView view) {
+  int rows = 0, columns = 0;
+  for (const auto& b : charts) {
+    const auto [r, c] = b.spec.cell(view);
+    rows = std::max(rows, r + 1);
+    columns = std::max(columns, c + 1);
+  }
+  return {rows, columns};
+}
+}  // namespace
+
 void ChartsPanel::setSideWidget(QWidget* widget) {
   // In a scroll area so its height never squeezes the charts on a small screen.
   auto* scroll = new QScrollArea(grid_widget_);
@@ -35,7 +49,8 @@ void ChartsPanel::setSideWidget(QWidget* widget) {
       shared_chart_ = i;  // the last chart the engineering view shows
     }
   }
-  if (static_cast<int>(used.size()) < grid_rows_ * grid_columns_) shared_chart_ = -1;
+  const auto [rows, columns] = gridSize(charts_, ChartView::Engineering);
+  if (static_cast<int>(used.size()) < rows * columns) shared_chart_ = -1;
   if (shared_chart_ >= 0) {
     Built& last = charts_[static_cast<std::size_t>(shared_chart_)];
     shared_cell_ = new QWidget(grid_widget_);
@@ -73,12 +88,7 @@ void ChartsPanel::layoutGrid() {
   for (Built& b : charts_) grid_->removeWidget(b.frame);
   if (shared_cell_) grid_->removeWidget(shared_cell_);
   if (side_ && !shared_cell_) grid_->removeWidget(side_);
-  int rows = 0, columns = 0;
-  for (const Built& b : charts_) {
-    const auto [r, c] = b.spec.cell(view);
-    rows = std::max(rows, r + 1);
-    columns = std::max(columns, c + 1);
-  }
+  const auto [rows, columns] = gridSize(charts_, view);
   std::set<std::pair<int, int>> used;
   for (int i = 0; i < chartCount(); ++i) {
     Built& b = charts_[static_cast<std::size_t>(i)];
@@ -106,12 +116,8 @@ void ChartsPanel::layoutGrid() {
         shared_chart_ >= 0 &&
         charts_[static_cast<std::size_t>(shared_chart_)].spec.cell(view).first >= 0;
     shared_tabs_->setVisible(tabs_shown);
-    if (!tabs_shown) {
-      shared_tabs_->setCurrentIndex(0);
-      charts_[static_cast<std::size_t>(shared_chart_)].frame->setVisible(false);
-    } else {
-      charts_[static_cast<std::size_t>(shared_chart_)].frame->setVisible(true);
-    }
+    if (!tabs_shown) shared_tabs_->setCurrentIndex(0);
+    charts_[static_cast<std::size_t>(shared_chart_)].frame->setVisible(tabs_shown);
   }
   QWidget* side = shared_cell_ ? shared_cell_ : side_;
   if (side && (!shared_cell_ || shared_tabs_->isHidden())) {
@@ -126,12 +132,10 @@ void ChartsPanel::layoutGrid() {
     }
     if (!placed) grid_->addWidget(side, rows, 0, 1, std::max(1, columns));
   }
-  const int max_rows = std::max(grid_rows_, rows);
-  for (int r = 0; r < max_rows + 1; ++r) grid_->setRowStretch(r, r < rows ? 1 : 0);
-  for (int c = 0; c < std::max(grid_columns_, columns); ++c)
-    grid_->setColumnStretch(c, c < columns ? 1 : 0);
-  grid_rows_ = std::max(grid_rows_, rows);
-  grid_columns_ = std::max(grid_columns_, columns);
+  // The grid keeps the rows and columns an earlier view used (QGridLayout never shrinks): those
+  // beyond this view's get no stretch, so they take no room.
+  for (int r = 0; r < grid_->rowCount(); ++r) grid_->setRowStretch(r, r < rows ? 1 : 0);
+  for (int c = 0; c < grid_->columnCount(); ++c) grid_->setColumnStretch(c, c < columns ? 1 : 0);
   dirty_ = true;
 }
 
