@@ -522,6 +522,141 @@ keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-K
     </message>
 </context>
 <context>
+    <name>IdentificationSectionPainter</name>
+    <message>
+        <source>Current over the fitted window (filtered)</source>
+        <translation>Strom über das angepasste Fenster (gefiltert)</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <source>predicted by the fit</source>
+        <translation>von der Anpassung vorhergesagt</translation>
+    </message>
+    <message>
+        <source>Residual (measured − predicted)</source>
+        <translation>Residuum (gemessen − vorhergesagt)</translation>
+    </message>
+    <message>
+        <source>residual</source>
+        <translation>Residuum</translation>
+    </message>
+    <message>
+        <source>This profile&apos;s plant values J, B, A and τg were measured from a device recording of the knee angle and the motor current (a least-squares fit of the model, the patient relaxed; docs/identification.md), not taken from the population tables. The 95 % intervals allow for correlated residuals and for what the recording cannot decide (the current&apos;s timing within a sample, the filter&apos;s cutoff), not for what the model lacks (joint stiffness, backlash, a torque constant off its data sheet) or for a patient who was not relaxed.</source>
+        <translation>Die Streckenwerte J, B, A und τg dieses Profils wurden aus einer Geräteaufzeichnung von Kniewinkel und Motorstrom gemessen (eine Anpassung des Modells nach kleinsten Quadraten, der Patient entspannt; docs/identification.md), nicht aus den Bevölkerungstabellen genommen. Die 95-%-Intervalle berücksichtigen korrelierte Residuen und was die Aufzeichnung nicht entscheiden kann (die Lage des Stroms innerhalb eines Abtastschritts, die Grenzfrequenz des Filters), nicht aber, was dem Modell fehlt (Gelenksteifigkeit, Spiel, eine Drehmomentkonstante abweichend vom Datenblatt), oder einen Patienten, der nicht entspannt war.</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>Identified on</source>
+        <translation>Identifiziert am</translation>
+    </message>
+    <message>
+        <source>Window fitted</source>
+        <translation>Angepasstes Fenster</translation>
+    </message>
+    <message>
+        <source>Torque constant used</source>
+        <translation>Verwendete Drehmomentkonstante</translation>
+    </message>
+    <message>
+        <source>Recording fingerprint (SHA-256): %1</source>
+        <translation>Fingerabdruck der Aufzeichnung (SHA-256): %1</translation>
+    </message>
+    <message>
+        <source>Total inertia about the knee</source>
+        <translation>Gesamtträgheitsmoment um das Knie</translation>
+    </message>
+    <message>
+        <source>Viscous friction</source>
+        <translation>Viskose Reibung</translation>
+    </message>
+    <message>
+        <source>Coulomb friction</source>
+        <translation>Coulomb-Reibung</translation>
+    </message>
+    <message>
+        <source>Gravity torque amplitude</source>
+        <translation>Amplitude des Schweremoments</translation>
+    </message>
+    <message>
+        <source>The estimates beside the table values</source>
+        <translation>Die Schätzwerte neben den Tabellenwerten</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Symbol</source>
+        <translation>Symbol</translation>
+    </message>
+    <message>
+        <source>Table value</source>
+        <translation>Tabelle</translation>
+    </message>
+    <message>
+        <source>Estimate</source>
+        <translation>Schätzung</translation>
+    </message>
+    <message>
+        <source>95 % interval</source>
+        <translation>95-%-Intervall</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>The fit</source>
+        <translation>Die Anpassung</translation>
+    </message>
+    <message>
+        <source>R² of the predicted current</source>
+        <translation>R² des vorhergesagten Stroms</translation>
+    </message>
+    <message>
+        <source>Residual RMS</source>
+        <translation>RMS des Residuums</translation>
+    </message>
+    <message>
+        <source>Condition number (scaled columns)</source>
+        <translation>Konditionszahl (skalierte Spalten)</translation>
+    </message>
+    <message>
+        <source>Filter cutoff (zero-phase low-pass)</source>
+        <translation>Grenzfrequenz (phasenfreier Tiefpass)</translation>
+    </message>
+    <message>
+        <source>Samples used</source>
+        <translation>Verwendete Abtastwerte</translation>
+    </message>
+    <message>
+        <source>Samples left out</source>
+        <translation>Ausgelassene Abtastwerte</translation>
+    </message>
+    <message>
+        <source>%1 (near zero speed, at a stop, saturated, start-up, outside the window, filter edges)</source>
+        <translation>%1 (nahe Geschwindigkeit null, am Anschlag, gesättigt, Anlaufphase, außerhalb des Fensters, Filterränder)</translation>
+    </message>
+    <message>
+        <source>The record holds no fit trace: there is no chart to draw.</source>
+        <translation>Der Eintrag enthält keinen Verlauf der Anpassung: es gibt kein Diagramm zu zeichnen.</translation>
+    </message>
+    <message>
+        <source>The current the model predicts with these estimates (vermillion, dashed) over the measured one (black), and the residual under it, both in A after the fit&apos;s zero-phase low-pass.</source>
+        <translation>Der Strom, den das Modell mit diesen Schätzwerten vorhersagt (zinnoberrot, gestrichelt), über dem gemessenen (schwarz), darunter das Residuum, beide in A nach dem phasenfreien Tiefpass der Anpassung.</translation>
+    </message>
+    <message>
+        <source>Identification of the plant from a recording</source>
+        <translation>Identifikation der Strecke aus einer Aufzeichnung</translation>
+    </message>
+</context>
+<context>
     <name>IdentifyDialog</name>
     <message>
         <source>Identify the patient&apos;s plant from a recording</source>
@@ -2315,6 +2450,405 @@ Für dieses Profil nicht variiert:
     </message>
 </context>
 <context>
+    <name>ReportContent</name>
+    <message>
+        <source>invalid scenario: %1</source>
+        <translation>ungültiges Szenario: %1</translation>
+    </message>
+    <message>
+        <source>the run has no history to chart</source>
+        <translation>der Lauf hat keinen Verlauf für die Diagramme</translation>
+    </message>
+    <message>
+        <source>the comparison %1 has no history to chart</source>
+        <translation>der Vergleich %1 hat keinen Verlauf für die Diagramme</translation>
+    </message>
+    <message>
+        <source>KJO Sim report: %1</source>
+        <translation>KJO-Sim-Bericht: %1</translation>
+    </message>
+    <message>
+        <source>cannot start the PDF</source>
+        <translation>das PDF kann nicht begonnen werden</translation>
+    </message>
+    <message>
+        <source>The session, block by block</source>
+        <translation>Die Sitzung, Block für Block</translation>
+    </message>
+    <message>
+        <source>Protocol</source>
+        <translation>Protokoll</translation>
+    </message>
+    <message>
+        <source>, after the device&apos;s approach of %1 s</source>
+        <translation>, nach der Anfahrt des Geräts von %1 s</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n block(s), %2 in all (min:s%3). In each block&apos;s bar the sets&apos; exercise is solid, the rests pale, the moves grey.</source>
+        <translation>
+            <numerusform>%1: %n Block, %2 insgesamt (min:s%3). Im Balken jedes Blocks ist die Übung der Sätze durchgezogen, die Pausen blass, die Wege grau.</numerusform>
+            <numerusform>%1: %n Blöcke, %2 insgesamt (min:s%3). Im Balken jedes Blocks ist die Übung der Sätze durchgezogen, die Pausen blass, die Wege grau.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 of %2</source>
+        <comment>sets run of the block&apos;s sets</comment>
+        <translation>%1 von %2</translation>
+    </message>
+    <message>
+        <source>not run</source>
+        <translation>nicht gelaufen</translation>
+    </message>
+    <message>
+        <source>Block</source>
+        <translation>Block</translation>
+    </message>
+    <message>
+        <source>Sets</source>
+        <translation>Sätze</translation>
+    </message>
+    <message>
+        <source>Run time</source>
+        <translation>Laufzeit</translation>
+    </message>
+    <message>
+        <source>RMS error [°]</source>
+        <translation>RMS-Fehler [°]</translation>
+    </message>
+    <message>
+        <source>Max error [°]</source>
+        <translation>Max. Fehler [°]</translation>
+    </message>
+    <message>
+        <source>Peak current [A]</source>
+        <translation>Max. Strom [A]</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Bewertung</translation>
+    </message>
+    <message>
+        <source>Each block judged on its own rows (run time, min:s), with the patient&apos;s clinical limits; the reasons and where they happened are under each block&apos;s charts.</source>
+        <translation>Jeder Block ist nach seinen eigenen Zeilen bewertet (Laufzeit, min:s), mit den klinischen Grenzen des Patienten; die Gründe und wo sie auftraten, stehen unter den Diagrammen jedes Blocks.</translation>
+    </message>
+    <message>
+        <source>Block %1 · %2 · %3–%4</source>
+        <translation>Block %1 · %2 · %3–%4</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Caution</source>
+        <translation>Vorsicht</translation>
+    </message>
+    <message>
+        <source>Not OK</source>
+        <translation>Nicht OK</translation>
+    </message>
+    <message>
+        <source>KJO Sim — report of a simulated run</source>
+        <translation>KJO Sim — Bericht über einen simulierten Lauf</translation>
+    </message>
+    <message>
+        <source>(not saved)</source>
+        <translation>(nicht gespeichert)</translation>
+    </message>
+    <message>
+        <source>Product</source>
+        <translation>Produkt</translation>
+    </message>
+    <message>
+        <source>Report created</source>
+        <translation>Bericht erstellt</translation>
+    </message>
+    <message>
+        <source>Patient id (pseudonymous)</source>
+        <translation>Patienten-ID (pseudonym)</translation>
+    </message>
+    <message>
+        <source>Profile</source>
+        <translation>Profil</translation>
+    </message>
+    <message>
+        <source>Session file</source>
+        <translation>Sitzungsdatei</translation>
+    </message>
+    <message>
+        <source>Session fingerprint (SHA-256): %1</source>
+        <translation>Fingerabdruck der Sitzung (SHA-256): %1</translation>
+    </message>
+    <message>
+        <source>the device&apos;s approach before it is not judged</source>
+        <translation>die Anfahrt des Geräts davor wird nicht bewertet</translation>
+    </message>
+    <message>
+        <source>the start-up before it is not judged</source>
+        <translation>die Anlaufphase davor wird nicht bewertet</translation>
+    </message>
+    <message>
+        <source>Judged against the limits of the profile “%1” over %2 s of simulated time. %3 %4: %5.</source>
+        <translation>Bewertet an den Grenzen des Profils „%1“ über %2 s simulierte Zeit. %3 %4: %5.</translation>
+    </message>
+    <message>
+        <source>Patient and orthosis</source>
+        <translation>Patient und Orthese</translation>
+    </message>
+    <message>
+        <source>%1 (the approach; %2 with a paper start)</source>
+        <translation>%1 (die Anfahrt; %2 bei einem Start wie im Paper)</translation>
+    </message>
+    <message>
+        <source>Derived plant (docs/model.md §1)</source>
+        <translation>Abgeleitete Strecke (docs/model.md §1)</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Symbol</source>
+        <translation>Symbol</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Total inertia about the knee</source>
+        <translation>Gesamtträgheitsmoment um das Knie</translation>
+    </message>
+    <message>
+        <source>Viscous friction</source>
+        <translation>Viskose Reibung</translation>
+    </message>
+    <message>
+        <source>Coulomb friction</source>
+        <translation>Coulomb-Reibung</translation>
+    </message>
+    <message>
+        <source>Gravity torque amplitude</source>
+        <translation>Amplitude des Schweremoments</translation>
+    </message>
+    <message>
+        <source>Motor torque constant (at the knee)</source>
+        <translation>Drehmomentkonstante des Motors (am Knie)</translation>
+    </message>
+    <message>
+        <source>Normalised inertia</source>
+        <translation>Normierte Trägheit</translation>
+    </message>
+    <message>
+        <source>Shank and foot mass</source>
+        <translation>Masse Unterschenkel und Fuß</translation>
+    </message>
+    <message>
+        <source>Shank length</source>
+        <translation>Unterschenkellänge</translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source> on the run&apos;s time axis: the device&apos;s approach from the rest angle (shaded, 0–%1, not judged), then the exercise</source>
+        <translation> auf der Zeitachse des Laufs: die Anfahrt des Geräts aus dem Ruhewinkel (schattiert, 0–%1, nicht bewertet), dann die Übung</translation>
+    </message>
+    <message>
+        <source>none does</source>
+        <translation>keine tut es</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n mark(s)</source>
+        <translation>
+            <numerusform>%n Markierung</numerusform>
+            <numerusform>%n Markierungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Desired knee angle θd over the run%1, inside the allowed 0–120° band; a mark would show where it breaks the patient&apos;s speed or acceleration limit (%2).</source>
+        <translation>Soll-Kniewinkel θd über den Lauf%1, innerhalb des erlaubten Bereichs 0–120°; eine Markierung zeigte, wo er die Geschwindigkeits- oder Beschleunigungsgrenze des Patienten verletzt (%2).</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>Gains</source>
+        <translation>Verstärkungen</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>Changes during the run</source>
+        <translation>Änderungen während des Laufs</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Ab</translation>
+    </message>
+    <message>
+        <source>Gain</source>
+        <translation>Verstärkung</translation>
+    </message>
+    <message>
+        <source>New value</source>
+        <translation>Neuer Wert</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more change(s), from t = %1 s to %2 s (all in the session file, in the appendix). On the charts they are marked in at most %3 groups.</source>
+        <translation>
+            <numerusform>… und %n weitere Änderung, von t = %1 s bis %2 s (alle in der Sitzungsdatei, im Anhang). In den Diagrammen sind sie in höchstens %3 Gruppen markiert.</numerusform>
+            <numerusform>… und %n weitere Änderungen, von t = %1 s bis %2 s (alle in der Sitzungsdatei, im Anhang). In den Diagrammen sind sie in höchstens %3 Gruppen markiert.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Charts over the whole run</source>
+        <translation>Diagramme über den ganzen Lauf</translation>
+    </message>
+    <message>
+        <source>0 to %1 s, the main run (%2) in solid lines</source>
+        <translation>0 bis %1 s, der Hauptlauf (%2) in durchgezogenen Linien</translation>
+    </message>
+    <message>
+        <source>; each comparison in its own line, named under the first chart and under Comparisons</source>
+        <translation>; jeder Vergleich in seiner eigenen Linie, benannt unter dem ersten Diagramm und unter Vergleiche</translation>
+    </message>
+    <message>
+        <source>; the device&apos;s approach (0–%1) shaded: not judged</source>
+        <translation>; die Anfahrt des Geräts (0–%1) schattiert: nicht bewertet</translation>
+    </message>
+    <message>
+        <source>Poses at the moments that matter</source>
+        <translation>Stellungen in den entscheidenden Momenten</translation>
+    </message>
+    <message>
+        <source>Metrics</source>
+        <translation>Kennzahlen</translation>
+    </message>
+    <message>
+        <source>Simulated time</source>
+        <translation>Simulierte Zeit</translation>
+    </message>
+    <message>
+        <source>Length of the run</source>
+        <translation>Länge des Laufs</translation>
+    </message>
+    <message>
+        <source>Metric</source>
+        <translation>Kennzahl</translation>
+    </message>
+    <message>
+        <source>What it measures</source>
+        <translation>Was sie misst</translation>
+    </message>
+    <message>
+        <source>Comparisons</source>
+        <translation>Vergleiche</translation>
+    </message>
+    <message>
+        <source>The same patient, exercise and run with another controller (or gain set); each is drawn over the charts above in the line named here. Metrics side by side (the same formatting as the window):</source>
+        <translation>Derselbe Patient, dieselbe Übung und derselbe Lauf mit einem anderen Regler (oder Verstärkungssatz); jeder ist über die Diagramme oben in der hier genannten Linie gezeichnet. Kennzahlen nebeneinander (formatiert wie im Fenster):</translation>
+    </message>
+    <message>
+        <source>Main run</source>
+        <translation>Hauptlauf</translation>
+    </message>
+    <message>
+        <source>%1 — solid lines</source>
+        <translation>%1 — durchgezogene Linien</translation>
+    </message>
+    <message>
+        <source>Comparison %1</source>
+        <translation>Vergleich %1</translation>
+    </message>
+    <message>
+        <source>%1 — %2 line</source>
+        <translation>%1 — Linie %2</translation>
+    </message>
+    <message>
+        <source>Appendix: the protocol file</source>
+        <translation>Anhang: die Protokolldatei</translation>
+    </message>
+    <message>
+        <source>Appendix: the session file</source>
+        <translation>Anhang: die Sitzungsdatei</translation>
+    </message>
+    <message>
+        <source>File &gt; Open protocol in kjosim, or kjosim-cli run --protocol FILE.json. Its SHA-256:</source>
+        <translation>Datei &gt; Protokoll öffnen in kjosim, oder kjosim-cli run --protocol FILE.json. Ihr SHA-256:</translation>
+    </message>
+    <message>
+        <source>kjosim --session FILE.json, or kjosim-cli run --session FILE.json. The original file&apos;s SHA-256:</source>
+        <translation>kjosim --session FILE.json, oder kjosim-cli run --session FILE.json. SHA-256 der ursprünglichen Datei:</translation>
+    </message>
+    <message>
+        <source>protocol</source>
+        <comment>the file in the appendix</comment>
+        <translation>Protokoll</translation>
+    </message>
+    <message>
+        <source>session</source>
+        <comment>the file in the appendix</comment>
+        <translation>Sitzung</translation>
+    </message>
+    <message>
+        <source>To rerun: copy the %1 below into a file FILE.json (pdftotext -layout gives it back; leave out the page footers; a line broken to fit the page goes on after ↪ on the next line: join them, e.g. sed -z &apos;s/\n↪//g&apos;), then run %2</source>
+        <translation>Zum Wiederholen: die %1 unten in eine Datei FILE.json kopieren (pdftotext -layout gibt sie zurück; die Fußzeilen der Seiten weglassen; eine Zeile, die für die Seite umbrochen wurde, geht nach ↪ auf der nächsten Zeile weiter: sie zusammenfügen, z. B. sed -z &apos;s/\n↪//g&apos;), dann ausführen: %2</translation>
+    </message>
+    <message>
+        <source>The same session, self-contained (every file it names written out)</source>
+        <translation>Dieselbe Sitzung, in sich vollständig (jede genannte Datei ausgeschrieben)</translation>
+    </message>
+</context>
+<context>
+    <name>ReportPoses</name>
+    <message>
+        <source>Start</source>
+        <comment>the run&apos;s</comment>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>End of the approach: the exercise begins</source>
+        <translation>Ende der Anfahrt: die Übung beginnt</translation>
+    </message>
+    <message>
+        <source>Largest error after the start-up: %1°</source>
+        <translation>Größter Fehler nach der Anlaufphase: %1°</translation>
+    </message>
+    <message>
+        <source>Peak current: %1 A, %2 % of i_max</source>
+        <translation>Spitzenstrom: %1 A, %2 % von i_max</translation>
+    </message>
+    <message>
+        <source>First stop contact, at the %1° stop</source>
+        <translation>Erster Anschlagkontakt, am %1°-Anschlag</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the drive is off</source>
+        <translation>Not-Halt: der Antrieb ist aus</translation>
+    </message>
+    <message>
+        <source>The knee seen from the side (the patient faces right) as the leg view draws it: the shank and foot at θ, the dashed ghost where the exercise wants them (θd), the 0° and 120° stops and the free range (grey arc), the exercise&apos;s range (blue arc), the motor&apos;s torque as an arc arrow at the knee (its length the share of i_max, blue, orange when high, vermillion at the limit), the patient&apos;s torque τk in green, a push τext in purple; positive torques turn towards flexion (clockwise here).</source>
+        <translation>Das Knie von der Seite (der Patient blickt nach rechts), wie die Beinansicht es zeichnet: Unterschenkel und Fuß bei θ, gestrichelt, wo die Übung sie haben will (θd), die Anschläge 0° und 120° und der freie Bereich (grauer Bogen), der Bewegungsumfang der Übung (blauer Bogen), das Motormoment als Bogenpfeil am Knie (seine Länge der Anteil an i_max, blau, orange wenn hoch, zinnoberrot an der Grenze), das Moment des Patienten τk in Grün, ein Anstoß τext in Violett; positive Momente drehen zur Beugung (hier im Uhrzeigersinn).</translation>
+    </message>
+</context>
+<context>
     <name>ReportSuggestions</name>
     <message>
         <source>%1 (a new table)</source>
@@ -2835,6 +3369,220 @@ Die Fehlerskala ist ab %L4 s angepasst (die Anlaufphase, die auch die Bewertung 
     <message>
         <source>limit %L1%2</source>
         <translation>Grenze %L1%2</translation>
+    </message>
+</context>
+<context>
+    <name>StudySectionPainter</name>
+    <message>
+        <source> %1 to %2%3</source>
+        <translation> %1 bis %2%3</translation>
+    </message>
+    <message>
+        <source> (uniform)</source>
+        <translation> (gleichverteilt)</translation>
+    </message>
+    <message>
+        <source> (normal, range = ±%1σ)</source>
+        <translation> (normalverteilt, Bereich = ±%1σ)</translation>
+    </message>
+    <message>
+        <source>Note: this rehearsal was made on another setup than the run of this report (it differs in: %1). Its figures are of the study&apos;s own setup.</source>
+        <translation>Hinweis: dieser Probelauf wurde mit anderen Einstellungen gemacht als der Lauf dieses Berichts (er unterscheidet sich in: %1). Seine Zahlen gelten für die eigenen Einstellungen der Studie.</translation>
+    </message>
+    <message>
+        <source>Pass rate %1</source>
+        <translation>Bestehensquote %1</translation>
+    </message>
+    <message>
+        <source>Study</source>
+        <translation>Studie</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Ab</translation>
+    </message>
+    <message>
+        <source>Variations of the patient</source>
+        <translation>Varianten des Patienten</translation>
+    </message>
+    <message>
+        <source>the spasm onsets (random onsets per variation)</source>
+        <translation>die Spasmus-Einsätze (zufällige Einsätze je Variante)</translation>
+    </message>
+    <message>
+        <source>Varied</source>
+        <translation>Variiert</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <source>Controller grid</source>
+        <translation>Reglergitter</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n point(s): %1</source>
+        <translation>
+            <numerusform>%n Punkt: %1</numerusform>
+            <numerusform>%n Punkte: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Läufe</translation>
+    </message>
+    <message>
+        <source>%1, each %2 s at a control period of %3 ms</source>
+        <translation>%1, je %2 s bei einer Regelperiode von %3 ms</translation>
+    </message>
+    <message>
+        <source>Judged</source>
+        <translation>Bewertet</translation>
+    </message>
+    <message>
+        <source>by each run&apos;s verdict against the patient&apos;s limits, after the first %1 s (start-up)</source>
+        <translation>nach der Bewertung jedes Laufs an den Grenzen des Patienten, nach den ersten %1 s (Anlaufphase)</translation>
+    </message>
+    <message>
+        <source>Worst member and why</source>
+        <translation>Schlechteste Variante und warum</translation>
+    </message>
+    <message>
+        <source>member %1 (run %2)</source>
+        <translation>Variante %1 (Lauf %2)</translation>
+    </message>
+    <message>
+        <source>, controller %1</source>
+        <translation>, Regler %1</translation>
+    </message>
+    <message>
+        <source>Worst run</source>
+        <translation>Schlechtester Lauf</translation>
+    </message>
+    <message>
+        <source>Its variation</source>
+        <translation>Ihre Werte</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Bewertung</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Warum</translation>
+    </message>
+    <message>
+        <source>every limit held (all runs are OK)</source>
+        <translation>jede Grenze gehalten (alle Läufe sind OK)</translation>
+    </message>
+    <message>
+        <source>First at</source>
+        <translation>Zuerst bei</translation>
+    </message>
+    <message>
+        <source>To rerun it</source>
+        <translation>Zum Wiederholen</translation>
+    </message>
+    <message>
+        <source>kjosim-cli run --session worst-session.json (in the folder)</source>
+        <translation>kjosim-cli run --session worst-session.json (im Ordner)</translation>
+    </message>
+    <message>
+        <source>Open worst case in the Rehearse tab</source>
+        <translation>Schlechtesten Fall im Reiter Probelauf öffnen</translation>
+    </message>
+    <message>
+        <source>Fan charts</source>
+        <translation>Fächerdiagramme</translation>
+    </message>
+    <message>
+        <source> at the worst run&apos;s grid point (%1)</source>
+        <translation> am Gitterpunkt des schlechtesten Laufs (%1)</translation>
+    </message>
+    <message>
+        <source>Band: the middle 90 % (5–95 %) of the %1 runs%2, line: their median; dashed: the nominal run (member 0). Per %3 s bin each run contributes its peak in the bin, so a short spike is not averaged away. The error scale is fitted from %4 s on (the start-up, clipped).</source>
+        <translation>Band: die mittleren 90 % (5–95 %) der %1 Läufe%2, Linie: ihr Median; gestrichelt: der Nennlauf (Variante 0). Je Intervall von %3 s trägt jeder Lauf seine Spitze im Intervall bei, so dass eine kurze Spitze nicht weggemittelt wird. Die Fehlerskala ist ab %4 s angepasst (die Anlaufphase abgeschnitten).</translation>
+    </message>
+    <message>
+        <source>Metrics over the runs</source>
+        <translation>Kennzahlen über die Läufe</translation>
+    </message>
+    <message>
+        <source>Percentiles over every run (nearest rank), each printed as the metrics table prints a single run&apos;s value.</source>
+        <translation>Perzentile über alle Läufe (nächster Rang), jedes so gedruckt, wie die Kennzahlentabelle den Wert eines einzelnen Laufs druckt.</translation>
+    </message>
+    <message>
+        <source>Metric</source>
+        <translation>Kennzahl</translation>
+    </message>
+    <message>
+        <source>median</source>
+        <translation>Median</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation>Max.</translation>
+    </message>
+    <message>
+        <source>Pass rate per controller setting</source>
+        <translation>Bestehensquote je Reglereinstellung</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Einstellungen</translation>
+    </message>
+    <message>
+        <source>Pass rate</source>
+        <translation>Bestehensquote</translation>
+    </message>
+    <message>
+        <source>study folder %1</source>
+        <translation>Studienordner %1</translation>
+    </message>
+    <message>
+        <source>the Rehearse tab of this session</source>
+        <translation>der Reiter Probelauf dieser Sitzung</translation>
+    </message>
+    <message>
+        <source>%1 % (%2 of %3 runs OK, %4 caution, %5 not OK)</source>
+        <translation>%1 % (%2 von %3 Läufen OK, %4 Vorsicht, %5 nicht OK)</translation>
+    </message>
+    <message>
+        <source>patient</source>
+        <comment>a part of the setup</comment>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <source>exercise</source>
+        <comment>a part of the setup</comment>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source>controller</source>
+        <comment>a part of the setup</comment>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>run settings</source>
+        <comment>a part of the setup</comment>
+        <translation>Laufeinstellungen</translation>
+    </message>
+    <message>
+        <source>Rehearsal over likely variations of the patient</source>
+        <translation>Probelauf über wahrscheinliche Varianten des Patienten</translation>
+    </message>
+    <message>
+        <source>Latin hypercube sampling</source>
+        <translation>Latin-Hypercube-Stichprobe</translation>
+    </message>
+    <message>
+        <source>random sampling</source>
+        <translation>Zufallsstichprobe</translation>
+    </message>
+    <message>
+        <source>%1 (member 0 is the patient as set up; %2, seed %3)</source>
+        <translation>%1 (Variante 0 ist der Patient wie eingestellt; %2, Startwert %3)</translation>
     </message>
 </context>
 <context>
@@ -3492,6 +4240,249 @@ Die Fehlerskala ist ab %L4 s angepasst (die Anlaufphase, die auch die Bewertung 
     <message>
         <source>&lt;b&gt;The tuning no longer applies:&lt;/b&gt; these gains were tuned with %1; the setup now has %2, which they were not checked with.</source>
         <translation>&lt;b&gt;Die Abstimmung gilt nicht mehr:&lt;/b&gt; diese Verstärkungen wurden mit %1 abgestimmt; die Einstellungen haben jetzt %2, womit sie nicht geprüft wurden.</translation>
+    </message>
+</context>
+<context>
+    <name>TuningSectionPainter</name>
+    <message>
+        <source>the best set so far (the tuning was cancelled)</source>
+        <translation>den bisher besten Satz (die Abstimmung wurde abgebrochen)</translation>
+    </message>
+    <message>
+        <source>the tuned set</source>
+        <translation>den abgestimmten Satz</translation>
+    </message>
+    <message>
+        <source>the best set found (the tuning failed)</source>
+        <translation>den besten gefundenen Satz (die Abstimmung ist gescheitert)</translation>
+    </message>
+    <message>
+        <source>at the target: a set met it in the short checks (the long session is checked after them)</source>
+        <translation>am Ziel: ein Satz erreichte es in den kurzen Prüfungen (die lange Sitzung wird danach geprüft)</translation>
+    </message>
+    <message>
+        <source>the budget of candidates was used up</source>
+        <translation>das Budget an Kandidaten war aufgebraucht</translation>
+    </message>
+    <message>
+        <source>the search converged (no better set nearby)</source>
+        <translation>die Suche ist konvergiert (kein besserer Satz in der Nähe)</translation>
+    </message>
+    <message>
+        <source>cancelled by the user (the best set so far)</source>
+        <translation>vom Benutzer abgebrochen (der bisher beste Satz)</translation>
+    </message>
+    <message>
+        <source>not run</source>
+        <translation>nicht gelaufen</translation>
+    </message>
+    <message>
+        <source>%1 (aborted)</source>
+        <translation>%1 (abgebrochen)</translation>
+    </message>
+    <message>
+        <source>After</source>
+        <translation>Nachher</translation>
+    </message>
+    <message>
+        <source>Best set found</source>
+        <translation>Bester gefundener Satz</translation>
+    </message>
+    <message>
+        <source>Note: the run of this report does not use %1 below (its controller differs from the “%2” column); the figures are the tuner&apos;s own.</source>
+        <translation>Hinweis: der Lauf dieses Berichts verwendet nicht %1 unten (sein Regler weicht von der Spalte „%2“ ab); die Zahlen sind die der Abstimmung.</translation>
+    </message>
+    <message>
+        <source>The tuning failed: no set passes every check. </source>
+        <translation>Die Abstimmung ist gescheitert: kein Satz besteht jede Prüfung. </translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Ab</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>Profile</source>
+        <translation>Profil</translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation>Übung</translation>
+    </message>
+    <message>
+        <source>Tuned session</source>
+        <translation>Abgestimmte Sitzung</translation>
+    </message>
+    <message>
+        <source>Every constraint holds</source>
+        <translation>Jede Bedingung gilt</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>no: see the constraints below</source>
+        <translation>nein: siehe die Bedingungen unten</translation>
+    </message>
+    <message>
+        <source>Long session</source>
+        <translation>Lange Sitzung</translation>
+    </message>
+    <message>
+        <source>%1 (kept)</source>
+        <translation>%1 (beibehalten)</translation>
+    </message>
+    <message>
+        <source>Switching function</source>
+        <translation>Schaltfunktion</translation>
+    </message>
+    <message>
+        <source>Gains before and after</source>
+        <translation>Verstärkungen vorher und nachher</translation>
+    </message>
+    <message>
+        <source>Gain</source>
+        <translation>Verstärkung</translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation>Vorher</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>RMS error after start-up</source>
+        <translation>RMS-Fehler nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>Max error after start-up</source>
+        <translation>Max. Fehler nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>Peak current</source>
+        <translation>Spitzenstrom</translation>
+    </message>
+    <message>
+        <source>Chattering</source>
+        <translation>Rattern</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Bewertung</translation>
+    </message>
+    <message>
+        <source>The nominal run before and after</source>
+        <translation>Der Nennlauf vorher und nachher</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>Verdict of %1: %2</source>
+        <translation>Bewertung für %1: %2</translation>
+    </message>
+    <message>
+        <source>✔ holds</source>
+        <translation>✔ gilt</translation>
+    </message>
+    <message>
+        <source>✖ broken</source>
+        <translation>✖ verletzt</translation>
+    </message>
+    <message>
+        <source>Constraints of %1</source>
+        <translation>Bedingungen für %1</translation>
+    </message>
+    <message>
+        <source>Each limit checked on %1, stage by stage (nominal; robust: twice the control period, moving mass and friction changed; the variation set; the long session). Margin: the headroom as a share of the limit.</source>
+        <translation>Jede Grenze geprüft für %1, Stufe für Stufe (Nennwerte; robust: doppelte Regelperiode, bewegte Masse und Reibung verändert; der Variantensatz; die lange Sitzung). Spielraum: der Abstand als Anteil der Grenze.</translation>
+    </message>
+    <message>
+        <source>Constraint</source>
+        <translation>Bedingung</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Limit</source>
+        <translation>Grenze</translation>
+    </message>
+    <message>
+        <source>Margin</source>
+        <translation>Spielraum</translation>
+    </message>
+    <message>
+        <source>%1 %2 to %3%4</source>
+        <translation>%1 %2 bis %3%4</translation>
+    </message>
+    <message>
+        <source> (log)</source>
+        <translation> (log.)</translation>
+    </message>
+    <message>
+        <source>Searched</source>
+        <translation>Durchsucht</translation>
+    </message>
+    <message>
+        <source>Variation set</source>
+        <translation>Variantensatz</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>Runs used</source>
+        <translation>Verwendete Läufe</translation>
+    </message>
+    <message>
+        <source>%1 simulation runs for %2 candidate gain sets (budget %3)</source>
+        <translation>%1 Simulationsläufe für %2 Kandidaten-Verstärkungssätze (Budget %3)</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <source>RMS error %1 ° (met)</source>
+        <translation>RMS-Fehler %1 ° (erreicht)</translation>
+    </message>
+    <message>
+        <source>RMS error %1 ° (not met)</source>
+        <translation>RMS-Fehler %1 ° (nicht erreicht)</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Beendet</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>Wall time</source>
+        <translation>Rechenzeit</translation>
+    </message>
+    <message>
+        <source>What the search used</source>
+        <translation>Was die Suche verwendet hat</translation>
+    </message>
+    <message>
+        <source>tuning report %1</source>
+        <translation>Abstimmungsbericht %1</translation>
+    </message>
+    <message>
+        <source>Tuning of the controller: before and after</source>
+        <translation>Abstimmung des Reglers: vorher und nachher</translation>
     </message>
 </context>
 <context>

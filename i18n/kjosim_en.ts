@@ -81,6 +81,40 @@
     </message>
 </context>
 <context>
+    <name>ReportContent</name>
+    <message numerus="yes">
+        <source>%1: %n block(s), %2 in all (min:s%3). In each block&apos;s bar the sets&apos; exercise is solid, the rests pale, the moves grey.</source>
+        <translation>
+            <numerusform>%1: %n block, %2 in all (min:s%3). In each block&apos;s bar the sets&apos; exercise is solid, the rests pale, the moves grey.</numerusform>
+            <numerusform>%1: %n blocks, %2 in all (min:s%3). In each block&apos;s bar the sets&apos; exercise is solid, the rests pale, the moves grey.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n mark(s)</source>
+        <translation>
+            <numerusform>%n mark</numerusform>
+            <numerusform>%n marks</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more change(s), from t = %1 s to %2 s (all in the session file, in the appendix). On the charts they are marked in at most %3 groups.</source>
+        <translation>
+            <numerusform>… and %n more change, from t = %1 s to %2 s (all in the session file, in the appendix). On the charts they are marked in at most %3 groups.</numerusform>
+            <numerusform>… and %n more changes, from t = %1 s to %2 s (all in the session file, in the appendix). On the charts they are marked in at most %3 groups.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>StudySectionPainter</name>
+    <message numerus="yes">
+        <source>%n point(s): %1</source>
+        <translation>
+            <numerusform>%n point: %1</numerusform>
+            <numerusform>%n points: %1</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>SuggestionList</name>
     <message numerus="yes">
         <source>%1 (%n reason(s))</source>

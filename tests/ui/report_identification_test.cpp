@@ -4,12 +4,14 @@
 // a profile without one has no such section.
 #include <catch2/catch.hpp>
 
+#include <QFile>
 #include <QTemporaryDir>
 #include <cmath>
 
 #include "report_test_support.h"
 #include "ui/report/report.h"
 #include "ui/report/report_identification.h"
+#include "ui/widgets/language.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -96,4 +98,27 @@ TEST_CASE("a profile identified from a recording has its section in the report",
   const QString plain = tmp.path() + "/plain.pdf";
   REQUIRE(writeReport(test::inputsFor(sc, "plain.json"), plain, &error));
   CHECK_FALSE(has(test::pdfWords(plain), identificationSectionTitle()));
+}
+
+TEST_CASE("the identification section in German", "[report_sections]") {
+  QTemporaryDir tmp;
+  Scenario sc = test::defaultScenario();
+  sc.run.duration_s = 2.0;
+  sc.profile.identification = sampleRecord();
+  const QString pdf = tmp.path() + "/identified-de.pdf";
+  QString error;
+  const QString before = installedLanguage();
+  REQUIRE(installLanguage("de"));
+  const bool written = writeReport(test::inputsFor(sc, "identified.json"), pdf, &error);
+  const QString title = identificationSectionTitle();
+  installLanguage(before);
+  REQUIRE(written);
+  if (const QByteArray keep = qgetenv("KJOSIM_KEEP_REPORT_DE"); !keep.isEmpty())
+    QFile::copy(pdf, QString::fromLocal8Bit(keep));
+  const QString text = test::pdfWords(pdf);
+  CHECK(title == QString::fromUtf8("Identifikation der Strecke aus einer Aufzeichnung"));
+  CHECK(has(text, title));
+  CHECK(has(text, QString::fromUtf8("Die Schätzwerte neben den Tabellenwerten")));
+  CHECK(has(text, QString::fromUtf8("R² des vorhergesagten Stroms 0.9973")));
+  CHECK(has(text, QString::fromUtf8("Strom über das angepasste Fenster (gefiltert)")));
 }

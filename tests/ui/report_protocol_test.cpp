@@ -9,6 +9,7 @@
 #include "protocol_support.h"
 #include "report_test_support.h"
 #include "ui/report/report.h"
+#include "ui/widgets/language.h"
 
 using namespace kjosim;
 using namespace kjosim::ui;
@@ -54,4 +55,25 @@ TEST_CASE("a protocol run's report has the session, its blocks and their charts"
   const QString plain_pdf = dir.path() + "/plain.pdf";
   REQUIRE(writeReport(inputsFor(plain, "plain.json"), plain_pdf, &error));
   CHECK_FALSE(pdfWords(plain_pdf).contains("The session, block by block"));
+}
+
+TEST_CASE("a protocol run's report in German", "[report_protocol]") {
+  QTemporaryDir dir;
+  const Scenario sc = protocolScenario(2, 2, 1, 5.0);
+  const QString pdf = dir.path() + "/protocol-de.pdf";
+  QString error;
+  const QString before = installedLanguage();
+  REQUIRE(installLanguage("de"));
+  const bool written = writeReport(inputsFor(sc, "protocol.json"), pdf, &error);
+  installLanguage(before);
+  REQUIRE(written);
+  if (const QByteArray keep = qgetenv("KJOSIM_KEEP_REPORT_DE"); !keep.isEmpty())
+    QFile::copy(pdf, QString::fromLocal8Bit(keep));
+  const QString words = pdfWords(pdf);
+  CHECK(words.contains("Die Sitzung, Block für Block"));
+  CHECK(words.contains("Test session: 2 Blöcke"));
+  CHECK(words.contains("Laufzeit"));
+  CHECK(words.contains("Max. Strom [A]"));
+  CHECK(words.contains("Anhang: die Protokolldatei"));
+  CHECK_FALSE(words.contains("The session, block by block"));
 }

@@ -45,6 +45,7 @@
 #include "ui/tune/tune_panel.h"
 #include "ui/tune/tune_tables.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/language.h"
 #include "ui/window/export_report.h"
 #include "ui/window/main_window.h"
 #include "ui/window/view_mode.h"
@@ -330,6 +331,51 @@ TEST_CASE(
     CHECK_FALSE(loadReportTuning(other, problems));
     CHECK_FALSE(problems.empty());
   }
+}
+
+TEST_CASE("with --language de the report is German: headings, tables, its numbers with a comma",
+          "[report_sections]") {
+  const RanStudy& r = ranStudy();
+  QTemporaryDir tmp;
+  const fs::path dir = fs::path(tmp.path().toStdString()) / "study";
+  writeStudyFolder(dir, r.study, r.samples, r.result);
+  const std::string tune_file = (tmp.path() + "/tuned.report.json").toStdString();
+  Scenario base = test::defaultScenario();
+  base.run.duration_s = 6.0;
+  writeText(tune_file, tuneReportJson(ranTuning(), base, "tuned.json"));
+  const QString before = installedLanguage();
+  REQUIRE(installLanguage("de"));
+  Problems problems;
+  auto study = loadReportStudy(dir.string(), problems);
+  auto tuning = loadReportTuning(tune_file, problems);
+  REQUIRE(study);
+  REQUIRE(tuning);
+  ReportInputs in = inputsFor(base);
+  in.extra_sections.push_back(
+      studyReportSection(std::make_shared<const ReportStudy>(std::move(*study))));
+  in.extra_sections.push_back(
+      tuningReportSection(std::make_shared<const ReportTuning>(std::move(*tuning))));
+  const QString pdf = tmp.path() + "/de.pdf";
+  QString error;
+  const bool written = writeReport(in, pdf, &error);
+  installLanguage(before);
+  REQUIRE(written);
+  if (const QByteArray keep = qgetenv("KJOSIM_KEEP_REPORT_DE"); !keep.isEmpty())
+    QFile::copy(pdf, QString::fromLocal8Bit(keep));  // to look at its pages
+  const QString text = pdfText(pdf);
+  for (const char* heading :
+       {"KJO Sim — Bericht über einen simulierten Lauf", "Bewertung", "Patient und Orthese",
+        "Abgeleitete Strecke", "Übung", "Regler", "Diagramme über den ganzen Lauf",
+        "Stellungen in den entscheidenden Momenten", "Kennzahlen", "Was sie misst",
+        "Probelauf über wahrscheinliche Varianten des Patienten", "Schlechteste Variante und warum",
+        "Fächerdiagramme", "Abstimmung des Reglers: vorher und nachher",
+        "Verstärkungen vorher und nachher", "Anhang: die Sitzungsdatei", "Seite 1 von"}) {
+    INFO(heading);
+    CHECK(has(text, QString::fromUtf8(heading)));
+  }
+  CHECK(has(text, "Simulierte Zeit 6,000 s"));  // the metrics table, in the German format
+  CHECK_FALSE(has(text, "Patient and orthosis"));
+  CHECK_FALSE(has(text, "Gains before and after"));
 }
 
 TEST_CASE("File > Export report… (Ctrl+Shift+E) writes the run's report to the typed name",

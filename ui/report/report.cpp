@@ -72,7 +72,8 @@ QByteArray renderReport(const ReportInputs& inputs_in, QString* error, int* page
   ReportInputs inputs = inputs_in;
   const FieldProblems problems = checkScenario(inputs.scenario);
   if (!problems.empty()) {
-    return fail("invalid scenario: " + QString::fromStdString(problems.front().str()));
+    return fail(QCoreApplication::translate("ReportContent", "invalid scenario: %1")
+                    .arg(QString::fromStdString(problems.front().str())));
   }
   try {
     if (!inputs.run) inputs.run = rerunForReport(inputs.scenario);
@@ -83,9 +84,13 @@ QByteArray renderReport(const ReportInputs& inputs_in, QString* error, int* page
   } catch (const std::invalid_argument& e) {
     return fail(QString::fromStdString(e.what()));
   }
-  if (!inputs.run->history) return fail("the run has no history to chart");
+  if (!inputs.run->history)
+    return fail(QCoreApplication::translate("ReportContent", "the run has no history to chart"));
   for (const ComparisonInput& c : inputs.comparisons) {
-    if (!c.run->history) return fail("the comparison " + c.label + " has no history to chart");
+    if (!c.run->history)
+      return fail(
+          QCoreApplication::translate("ReportContent", "the comparison %1 has no history to chart")
+              .arg(c.label));
   }
 
   ReportContent content(inputs);  // the widgets (charts, preview), built once for both passes
@@ -107,11 +112,12 @@ QByteArray renderReport(const ReportInputs& inputs_in, QString* error, int* page
     writer.setResolution(reportDpi());
     writer.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait,
                                      QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter));
-    writer.setTitle("KJO Sim report: " +
-                    QString::fromStdString(inputs.scenario.profile.patient.id));
+    writer.setTitle(QCoreApplication::translate("ReportContent", "KJO Sim report: %1")
+                        .arg(QString::fromStdString(inputs.scenario.profile.patient.id)));
     writer.setCreator("KJO Sim " + reportVersionText());
     QPainter painter;
-    if (!painter.begin(&writer)) return fail("cannot start the PDF");
+    if (!painter.begin(&writer))
+      return fail(QCoreApplication::translate("ReportContent", "cannot start the PDF"));
     ReportPainter page(writer, painter, footer, page_count);
     content.draw(page);
     page.finish();

@@ -17,6 +17,8 @@ constexpr double kFitChartHeight_mm = 62.0;
 constexpr double kResidualChartHeight_mm = 48.0;
 
 class IdentificationSectionPainter {
+  Q_DECLARE_TR_FUNCTIONS(IdentificationSectionPainter)
+
  public:
   explicit IdentificationSectionPainter(const Profile& profile);
   void draw(ReportPainter& page) const;
@@ -65,16 +67,17 @@ IdentificationSectionPainter::IdentificationSectionPainter(const Profile& profil
   }
   // The pens are named in a line above the chart: on paper a QLegend laid out off screen lost
   // its second entry.
-  fit_chart_ = makeChart("Current over the fitted window (filtered)");
-  const int m = fit_chart_->addTrace("measured", palette::kBlack, Qt::SolidLine, 1.2, false);
-  const int p =
-      fit_chart_->addTrace("predicted by the fit", palette::kVermillion, Qt::DashLine, 1.2, false);
+  fit_chart_ = makeChart(tr("Current over the fitted window (filtered)"));
+  const int m = fit_chart_->addTrace(tr("measured"), palette::kBlack, Qt::SolidLine, 1.2, false);
+  const int p = fit_chart_->addTrace(tr("predicted by the fit"), palette::kVermillion, Qt::DashLine,
+                                     1.2, false);
   fit_chart_->fitY(lo, hi, true, 0.1);
   fit_chart_->setTracePoints(m, measured);
   fit_chart_->setTracePoints(p, predicted);
   showForPaper(fit_chart_.get(), 280);
-  residual_chart_ = makeChart(QString::fromUtf8("Residual (measured − predicted)"));
-  const int r = residual_chart_->addTrace("residual", palette::kBlue, Qt::SolidLine, 1.0, false);
+  residual_chart_ = makeChart(tr("Residual (measured − predicted)"));
+  const int r =
+      residual_chart_->addTrace(tr("residual"), palette::kBlue, Qt::SolidLine, 1.0, false);
   residual_chart_->fitY(r_lo, r_hi, true, 0.02);
   residual_chart_->setTracePoints(r, residual);
   showForPaper(residual_chart_.get(), 200);
@@ -83,23 +86,22 @@ IdentificationSectionPainter::IdentificationSectionPainter(const Profile& profil
 void IdentificationSectionPainter::draw(ReportPainter& page) const {
   const IdentificationRecord& id = record();
   page.paragraph(
-      QString::fromUtf8(
-          "This profile's plant values J, B, A and τg were measured from a device recording of "
-          "the knee angle and the motor current (a least-squares fit of the model, the patient "
-          "relaxed; docs/identification.md), not taken from the population tables. The 95 % "
-          "intervals allow for correlated residuals and for what the recording cannot decide "
-          "(the current's timing within a sample, the filter's cutoff), not for what the model "
-          "lacks (joint stiffness, backlash, a torque constant off its data sheet) or for a "
-          "patient who was not relaxed."),
+      tr("This profile's plant values J, B, A and τg were measured from a device recording of "
+         "the knee angle and the motor current (a least-squares fit of the model, the patient "
+         "relaxed; docs/identification.md), not taken from the population tables. The 95 % "
+         "intervals allow for correlated residuals and for what the recording cannot decide "
+         "(the current's timing within a sample, the filter's cutoff), not for what the model "
+         "lacks (joint stiffness, backlash, a torque constant off its data sheet) or for a "
+         "patient who was not relaxed."),
       8.5);
   page.keyValueTable({
-      {"Recording", qs(id.recording)},
-      {"Identified on", qs(id.date)},
-      {"Window fitted",
+      {tr("Recording"), qs(id.recording)},
+      {tr("Identified on"), qs(id.date)},
+      {tr("Window fitted"),
        fitNumber(id.from_s) + QString::fromUtf8(" – ") + fitNumber(id.to_s) + " s"},
-      {"Torque constant used", fitNumber(id.km_Nm_per_A) + " N m/A"},
+      {tr("Torque constant used"), fitNumber(id.km_Nm_per_A) + " N m/A"},
   });
-  page.monospace("Recording fingerprint (SHA-256): " + qs(id.recording_sha256), 7.5);
+  page.monospace(tr("Recording fingerprint (SHA-256): %1").arg(qs(id.recording_sha256)), 7.5);
 
   Profile table = profile_;
   table.overrides = DerivedOverrides{};  // the values the population tables give
@@ -112,43 +114,45 @@ void IdentificationSectionPainter::draw(ReportPainter& page) const {
     const char* unit;
   };
   const Row rows[] = {
-      {"Total inertia about the knee", "J", t.inertia_kgm2, id.inertia_kgm2, "kg m\u00B2"},
-      {"Viscous friction", "B", t.viscous_Nms_per_rad, id.viscous_Nms_per_rad, "N m s/rad"},
-      {"Coulomb friction", "A", t.coulomb_Nm, id.coulomb_Nm, "N m"},
-      {"Gravity torque amplitude", QString::fromUtf8("τg"), t.gravity_Nm, id.gravity_Nm, "N m"},
+      {QT_TR_NOOP("Total inertia about the knee"), "J", t.inertia_kgm2, id.inertia_kgm2,
+       "kg m\u00B2"},
+      {QT_TR_NOOP("Viscous friction"), "B", t.viscous_Nms_per_rad, id.viscous_Nms_per_rad,
+       "N m s/rad"},
+      {QT_TR_NOOP("Coulomb friction"), "A", t.coulomb_Nm, id.coulomb_Nm, "N m"},
+      {QT_TR_NOOP("Gravity torque amplitude"), QString::fromUtf8("τg"), t.gravity_Nm, id.gravity_Nm,
+       "N m"},
   };
   std::vector<QStringList> cells;
   for (const Row& r : rows) {
-    cells.push_back({QString::fromUtf8(r.name), r.symbol, fitNumber(r.table_value),
-                     fitNumber(r.v.value), intervalText(r.v.low, r.v.high),
-                     QString::fromUtf8(r.unit)});
+    cells.push_back({tr(r.name), r.symbol, fitNumber(r.table_value), fitNumber(r.v.value),
+                     intervalText(r.v.low, r.v.high), QString::fromUtf8(r.unit)});
   }
-  page.subheading("The estimates beside the table values", 30.0);
-  page.table(
-      {"Quantity", "Symbol", "Table value", "Estimate", QString::fromUtf8("95 % interval"), "Unit"},
-      cells, {0.27, 0.11, 0.13, 0.12, 0.22, 0.15});
+  page.subheading(tr("The estimates beside the table values"), 30.0);
+  page.table({tr("Quantity"), tr("Symbol"), tr("Table value"), tr("Estimate"), tr("95 % interval"),
+              tr("Unit")},
+             cells, {0.27, 0.10, 0.14, 0.14, 0.21, 0.14});
 
-  page.subheading("The fit", 30.0);
+  // The numbers in the format of fitNumber() (ui/identify), as the dialog shows them: "C".
+  page.subheading(tr("The fit"), 30.0);
   page.keyValueTable({
-      {QString::fromUtf8("R² of the predicted current"), QString::number(id.r_squared, 'f', 4)},
-      {"Residual RMS", fitNumber(id.residual_rms_A) + " A"},
-      {"Condition number (scaled columns)", fitNumber(id.condition_number)},
-      {"Filter cutoff (zero-phase low-pass)", fitNumber(id.filter_cutoff_Hz) + " Hz"},
-      {"Samples used", QString::number(id.samples_used)},
-      {"Samples left out", QString::number(id.samples_left_out) +
-                               " (near zero speed, at a stop, saturated, start-up, "
-                               "outside the window, filter edges)"},
+      {tr("R² of the predicted current"), QString::number(id.r_squared, 'f', 4)},
+      {tr("Residual RMS"), fitNumber(id.residual_rms_A) + " A"},
+      {tr("Condition number (scaled columns)"), fitNumber(id.condition_number)},
+      {tr("Filter cutoff (zero-phase low-pass)"), fitNumber(id.filter_cutoff_Hz) + " Hz"},
+      {tr("Samples used"), QString::number(id.samples_used)},
+      {tr("Samples left out"), tr("%1 (near zero speed, at a stop, saturated, start-up, outside "
+                                  "the window, filter edges)")
+                                   .arg(id.samples_left_out)},
   });
   if (id.fit_trace.empty()) {
-    page.paragraph("The record holds no fit trace: there is no chart to draw.", 8.5);
+    page.paragraph(tr("The record holds no fit trace: there is no chart to draw."), 8.5);
     return;
   }
   page.ensureSpace(kFitChartHeight_mm + 20.0);  // the words stay with their chart
-  page.paragraph(
-      QString::fromUtf8("The current the model predicts with these estimates (vermillion, "
-                        "dashed) over the measured one (black), and the residual under "
-                        "it, both in A after the fit's zero-phase low-pass."),
-      8.5);
+  page.paragraph(tr("The current the model predicts with these estimates (vermillion, dashed) "
+                    "over the measured one (black), and the residual under it, both in A after "
+                    "the fit's zero-phase low-pass."),
+                 8.5);
   page.drawWidget(fit_chart_.get(), kFitChartHeight_mm);
   page.drawWidget(residual_chart_.get(), kResidualChartHeight_mm);
 }
@@ -156,7 +160,8 @@ void IdentificationSectionPainter::draw(ReportPainter& page) const {
 }  // namespace
 
 QString identificationSectionTitle() {
-  return "Identification of the plant from a recording";
+  return QCoreApplication::translate("IdentificationSectionPainter",
+                                     "Identification of the plant from a recording");
 }
 
 std::optional<ReportSection> identificationReportSection(const Profile& profile) {

@@ -7,6 +7,7 @@
 #include "ui/leg/leg_painter.h"
 #include "ui/leg/leg_scene.h"
 #include "ui/report/report_painter.h"
+#include "ui/report/report_sections.h"
 #include "ui/setup/run_reference.h"
 
 namespace kjosim::ui {
@@ -29,12 +30,13 @@ struct Extreme {
 
 /// Two decimals with a true minus sign, as the leg view prints its values.
 QString signedText(double v) {
-  const QString s = QString::number(std::abs(v), 'f', 2);
-  return v < 0.0 && s.toDouble() != 0.0 ? QString::fromUtf8("\u2212") + s : s;
+  const QString s = reportFixed(std::abs(v), 2);
+  const bool shows_zero = QString::number(std::abs(v), 'f', 2).toDouble() == 0.0;  // "0.00"
+  return v < 0.0 && !shows_zero ? QString::fromUtf8("\u2212") + s : s;
 }
 
 QString timeText(double t_s) {
-  return QString("t = %1 s").arg(QString::number(t_s, 'f', 3));
+  return QString("t = %1 s").arg(reportFixed(t_s, 3));
 }
 
 }  // namespace
@@ -45,10 +47,13 @@ std::vector<PoseMoment> poseMoments(const Scenario& scenario, const ReportRun& r
   if (h.empty()) return out;
   const LegScene scene = legScene(scenario);
   using K = PoseMoment::Kind;
-  out.push_back({K::Start, h.startTime_s(), "Start"});
+  out.push_back({K::Start, h.startTime_s(),
+                 QCoreApplication::translate("ReportPoses", "Start", "the run's")});
   if (const std::optional<double> a = approachEnd_s(scenario.run); a && *a <= h.endTime_s()) {
     if (const auto v = h.valueAt(*a))
-      out.push_back({K::ApproachEnd, v->t_s, "End of the approach: the exercise begins"});
+      out.push_back(
+          {K::ApproachEnd, v->t_s,
+           QCoreApplication::translate("ReportPoses", "End of the approach: the exercise begins")});
   }
   // Every row (min/max columns for a run longer than kScanColumns rows) of θ, e and i.
   const int columns = static_cast<int>(std::min<long long>(kScanColumns, h.rowCount()));
@@ -70,28 +75,32 @@ std::vector<PoseMoment> poseMoments(const Scenario& scenario, const ReportRun& r
   if (error.magnitude >= 0.0)
     out.push_back(
         {K::LargestError, error.t_s,
-         QString::fromUtf8("Largest error after the start-up: %1°").arg(signedText(error.value))});
+         QCoreApplication::translate("ReportPoses", "Largest error after the start-up: %1°")
+             .arg(signedText(error.value))});
   if (current.magnitude > 0.0) {
     const double pct = scene.i_max_A > 0.0 ? 100.0 * current.magnitude / scene.i_max_A : 0.0;
     out.push_back({K::PeakCurrent, current.t_s,
-                   QString("Peak current: %1 A, %2 % of i_max")
+                   QCoreApplication::translate("ReportPoses", "Peak current: %1 A, %2 % of i_max")
                        .arg(signedText(current.value))
                        .arg(std::lround(pct))});
   }
   for (const QPointF& p : line(Signal::Angle)) {
     const double theta = p.y() / kRadToDeg;
     if (theta < scene.theta_min_rad || theta > scene.theta_max_rad) {
-      out.push_back({K::StopContact, p.x(),
-                     QString::fromUtf8("First stop contact, at the %1° stop")
-                         .arg(std::lround((theta < scene.theta_min_rad ? scene.theta_min_rad
-                                                                       : scene.theta_max_rad) *
-                                          kRadToDeg))});
+      out.push_back(
+          {K::StopContact, p.x(),
+           QCoreApplication::translate("ReportPoses", "First stop contact, at the %1° stop")
+               .arg(std::lround(
+                   (theta < scene.theta_min_rad ? scene.theta_min_rad : scene.theta_max_rad) *
+                   kRadToDeg))});
       break;
     }
   }
   if (run.stop_s) {
     if (const auto v = h.valueAt(*run.stop_s))
-      out.push_back({K::EmergencyStop, v->t_s, "Emergency stop: the drive is off"});
+      out.push_back(
+          {K::EmergencyStop, v->t_s,
+           QCoreApplication::translate("ReportPoses", "Emergency stop: the drive is off")});
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const PoseMoment& a, const PoseMoment& b) { return a.t_s < b.t_s; });
@@ -101,7 +110,8 @@ std::vector<PoseMoment> poseMoments(const Scenario& scenario, const ReportRun& r
 void drawPoseStrip(ReportPainter& page, const Scenario& scenario, const ReportRun& run) {
   const std::vector<PoseMoment> moments = poseMoments(scenario, run);
   page.paragraph(
-      QString::fromUtf8(
+      QCoreApplication::translate(
+          "ReportPoses",
           "The knee seen from the side (the patient faces right) as the leg view draws it: the "
           "shank and foot at θ, the dashed ghost where the exercise wants them (θd), the 0° and "
           "120° stops and the free range (grey arc), the exercise's range (blue arc), the "

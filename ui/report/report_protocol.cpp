@@ -4,6 +4,7 @@
 // happened, then the knee angle with θd and the current over the block's window (the report's
 // own charts, zoomed to it). Deterministic: drawn twice per report, the same both times.
 #include <QPainter>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -38,9 +39,11 @@ void verdictBand(ReportPainter& page, VerdictLevel level, const QString& title, 
   const QFont chip_font = page.font(9.0, true);
   const QFontMetricsF fm(chip_font, p.device());
   const QString chip = verdictChipText(level);
+  double chip_w = 0.0;  // the widest chip word of the language: every band's title starts level
+  for (const VerdictLevel l : {VerdictLevel::Ok, VerdictLevel::Caution, VerdictLevel::NotOk})
+    chip_w = std::max(chip_w, fm.horizontalAdvance(verdictChipText(l)));
   const QRectF chip_rect(band.left() + page.mm(1.5), band.top() + page.mm(1.2),
-                         fm.horizontalAdvance(QString::fromUtf8("\u2716 CAUTION")) + page.mm(3.0),
-                         band.height() - page.mm(2.4));
+                         chip_w + page.mm(3.0), band.height() - page.mm(2.4));
   p.fillRect(chip_rect, c.chip_bg);
   p.setFont(chip_font);
   p.setPen(c.chip_fg);
@@ -60,18 +63,17 @@ void ReportContent::protocol(ReportPainter& page) {
   if (!plan || run.metrics.blocks.empty()) return;
   const double start_s = exerciseStart_s(in_.scenario.run);
   // No forced break (docs/report.md "Pages"): the heading keeps with the timeline and the table.
-  page.heading("The session, block by block",
+  page.heading(tr("The session, block by block"),
                kTimelineHeight_mm + 18.0 + kTableRow_mm * (1.0 + run.metrics.blocks.size()));
-  const QString name = in_.scenario.protocol ? QString::fromStdString(in_.scenario.protocol->name)
-                                             : QString("Protocol");
+  const QString name =
+      in_.scenario.protocol ? QString::fromStdString(in_.scenario.protocol->name) : tr("Protocol");
   const QString approach =
-      start_s > 0.0 ? QString(", after the device's approach of %1 s").arg(start_s, 0, 'f', 1)
+      start_s > 0.0 ? tr(", after the device's approach of %1 s").arg(reportFixed(start_s, 1))
                     : QString();
-  page.paragraph(QString::fromUtf8("%1: %2 blocks, %3 in all (min:s%4). In each block's bar the "
-                                   "sets' exercise is solid, the rests pale, the moves grey.")
-                     .arg(name)
-                     .arg(plan->blocks().size())
-                     .arg(clock(plan->duration_s()), approach),
+  page.paragraph(tr("%1: %n block(s), %2 in all (min:s%3). In each block's bar the sets' "
+                    "exercise is solid, the rests pale, the moves grey.",
+                    nullptr, static_cast<int>(plan->blocks().size()))
+                     .arg(name, clock(plan->duration_s()), approach),
                  8.5);
   auto timeline = std::make_unique<ProtocolTimeline>();
   timeline->setAttribute(Qt::WA_DontShowOnScreen);
@@ -92,19 +94,19 @@ void ReportContent::protocol(ReportPainter& page) {
     const bool ran = block.whole.ran;
     rows.push_back(
         {QString("%1 %2").arg(b + 1).arg(QString::fromStdString(block.name)),
-         QString("%1 of %2").arg(sets_ran).arg(block.sets.size()),
+         tr("%1 of %2", "sets run of the block's sets").arg(sets_ran).arg(block.sets.size()),
          QString::fromUtf8("%1–%2").arg(clock(block.whole.t_begin_s), clock(block.whole.t_end_s)),
-         ran ? QString::number(m.rms_error_rad * kRadToDeg, 'f', 2) : "-",
-         ran ? QString::number(m.max_error_rad * kRadToDeg, 'f', 2) : "-",
-         ran ? QString::number(m.peak_current_A, 'f', 2) : "-",
-         ran ? QString::fromUtf8(verdictWords(m.verdict.level).data()) : "not run"});
+         ran ? reportFixed(m.rms_error_rad * kRadToDeg, 2) : "-",
+         ran ? reportFixed(m.max_error_rad * kRadToDeg, 2) : "-",
+         ran ? reportFixed(m.peak_current_A, 2) : "-",
+         ran ? reportLevelWords(m.verdict.level) : tr("not run")});
   }
-  page.table({"Block", "Sets", "Run time", QString::fromUtf8("RMS error [°]"),
-              QString::fromUtf8("Max error [°]"), "Peak current [A]", "Verdict"},
-             rows, {0.26, 0.09, 0.15, 0.12, 0.12, 0.14, 0.12});
-  page.paragraph(QString::fromUtf8("Each block judged on its own rows (run time, min:s), with "
-                                   "the patient's clinical limits; the reasons and where they "
-                                   "happened are under each block's charts."),
+  page.table({tr("Block"), tr("Sets"), tr("Run time"), tr("RMS error [°]"), tr("Max error [°]"),
+              tr("Peak current [A]"), tr("Verdict")},
+             rows, {0.22, 0.09, 0.14, 0.12, 0.12, 0.16, 0.15});
+  page.paragraph(tr("Each block judged on its own rows (run time, min:s), with the patient's "
+                    "clinical limits; the reasons and where they happened are under each "
+                    "block's charts."),
                  8.0);
 
   // Per block: the verdict band, its reasons, the angle and the current over its window.
@@ -113,7 +115,7 @@ void ReportContent::protocol(ReportPainter& page) {
     if (!block.whole.ran) continue;
     const Verdict& v = block.whole.metrics.verdict;
     verdictBand(page, v.level,
-                QString::fromUtf8("Block %1 · %2 · %3–%4")
+                tr("Block %1 · %2 · %3–%4")
                     .arg(b + 1)
                     .arg(QString::fromStdString(block.name), clock(block.whole.t_begin_s),
                          clock(block.whole.t_end_s)),

@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QLegend>
+#include <QLocale>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -38,7 +39,7 @@ constexpr double kPreviewHeight_mm = 62.0;
 constexpr std::size_t kReportChangeRows = 50;  // rows of the changes table; the rest counted
 
 QString number(double v) {
-  return QString::number(v, 'g', 6);
+  return reportNumber(v);
 }
 
 QString withUnit(const QString& value, std::string_view unit) {
@@ -73,7 +74,11 @@ class FieldRows final : public FieldVisitor {
   void integer(const IntegerSpec& s, long long& v) override {
     add(s.key, s.only_for, QString::number(v));
   }
-  void flag(const FlagSpec& s, bool& v) override { add(s.key, s.only_for, v ? "yes" : "no"); }
+  void flag(const FlagSpec& s, bool& v) override {
+    add(s.key, s.only_for,
+        v ? QCoreApplication::translate("ReportContent", "yes")
+          : QCoreApplication::translate("ReportContent", "no"));
+  }
   void text(const TextSpec& s, std::string& v) override {
     // Degrees as everywhere else in the report ("90 deg" -> "90°"); the appendix keeps the file.
     if (!v.empty()) add(s.key, s.only_for, prettyMessage(QString::fromStdString(v)));
@@ -92,7 +97,8 @@ class FieldRows final : public FieldVisitor {
     QStringList units;
     for (const NumberSpec& c : s.columns) units << prettyUnit(c.unit);
     add(s.key, s.only_for,
-        cells.isEmpty() ? QString("none") : cells.join(" ") + "  [" + units.join(", ") + "]");
+        cells.isEmpty() ? QCoreApplication::translate("ReportContent", "none")
+                        : cells.join(" ") + "  [" + units.join(", ") + "]");
   }
   void require(std::initializer_list<std::string_view>) override {}
   bool beginObject(std::string_view key, std::string_view) override {
@@ -129,7 +135,7 @@ QFont unshaped(QFont f) {
 }
 
 QString seconds(double t_s) {
-  return QString::number(t_s, 'g', 6) + " s";
+  return reportNumber(t_s) + " s";
 }
 
 /// The chart table in one column: each chart full width on the page (the window's grid has two).
@@ -140,6 +146,25 @@ std::vector<ChartSpec> oneColumn() {
 }
 
 }  // namespace
+
+QString reportLevelWords(VerdictLevel level) {
+  static const char* const words[] = {QT_TRANSLATE_NOOP("ReportContent", "OK"),
+                                      QT_TRANSLATE_NOOP("ReportContent", "Caution"),
+                                      QT_TRANSLATE_NOOP("ReportContent", "Not OK")};
+  return QCoreApplication::translate("ReportContent", words[static_cast<int>(level)]);
+}
+
+QString reportNumber(double v, int significant) {
+  QLocale locale;
+  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+  return locale.toString(v, 'g', significant);
+}
+
+QString reportFixed(double v, int decimals) {
+  QLocale locale;
+  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+  return locale.toString(v, 'f', decimals);
+}
 
 void prepareForPaper(QChartView* view) {
   QChart* c = view->chart();
@@ -225,25 +250,25 @@ void ReportContent::draw(ReportPainter& page) {
 }
 
 void ReportContent::header(ReportPainter& page) {
-  page.paragraph("KJO Sim \u2014 report of a simulated run", 18.0, true);
+  page.paragraph(tr("KJO Sim \u2014 report of a simulated run"), 18.0, true);
   const Profile& p = in_.scenario.profile;
-  const QString file =
-      in_.session_file_name.isEmpty() ? QString("(not saved)") : in_.session_file_name;
+  const QString file = in_.session_file_name.isEmpty() ? tr("(not saved)") : in_.session_file_name;
   page.keyValueTable({
-      {"Product", "KJO Sim " + reportVersionText()},
-      {"Report created", in_.created.toString("yyyy-MM-dd HH:mm:ss t")},
-      {"Patient id (pseudonymous)", QString::fromStdString(p.patient.id)},
-      {"Profile", QString::fromStdString(p.name)},
-      {"Session file", file},
+      {tr("Product"), "KJO Sim " + reportVersionText()},
+      {tr("Report created"), in_.created.toString("yyyy-MM-dd HH:mm:ss t")},
+      {tr("Patient id (pseudonymous)"), QString::fromStdString(p.patient.id)},
+      {tr("Profile"), QString::fromStdString(p.name)},
+      {tr("Session file"), file},
   });
   // Whole, on one line (a wrapped hash cannot be searched for or compared at a glance).
-  page.monospace("Session fingerprint (SHA-256): " + sessionFingerprint(in_.session_json), 7.5);
+  page.monospace(tr("Session fingerprint (SHA-256): %1").arg(sessionFingerprint(in_.session_json)),
+                 7.5);
 }
 
 void ReportContent::verdict(ReportPainter& page) {
   const ReportRun& run = *in_.run;
   const Verdict& v = run.metrics.verdict;
-  page.heading("Verdict", 35.0);
+  page.heading(tr("Verdict"), 35.0);
   // The banner's own words: headline, one line per reason with its time, the summary.
   QStringList lines = verdictPlainText(v).split('\n');
   const QString headline = lines.takeFirst() + "  \u00B7  " + main_label_;
@@ -251,20 +276,19 @@ void ReportContent::verdict(ReportPainter& page) {
   const VerdictColours c = verdictColours(v.level);
   page.banner(verdictChipText(v.level), c.chip_bg, c.chip_fg, c.band_bg, headline, lines);
   const MetricRow judged = judgedFromRow(v);
-  page.paragraph(QString("Judged against the limits of the profile \u201C%1\u201D over %2 s of "
-                         "simulated time. %3 %4%5.")
-                     .arg(QString::fromStdString(in_.scenario.profile.name))
-                     .arg(QString::number(run.history->endTime_s(), 'f', 3))
-                     .arg(judged.label, judged.value)
-                     .arg(v.startup_is_approach
-                              ? QString(": the device's approach before it is not judged")
-                              : QString(": the start-up before it is not judged")));
+  const QString before = v.startup_is_approach ? tr("the device's approach before it is not judged")
+                                               : tr("the start-up before it is not judged");
+  page.paragraph(tr("Judged against the limits of the profile \u201C%1\u201D over %2 s of "
+                    "simulated time. %3 %4: %5.")
+                     .arg(QString::fromStdString(in_.scenario.profile.name),
+                          reportFixed(run.history->endTime_s(), 3), judged.label, judged.value,
+                          before));
   suggestions(page);
 }
 
 void ReportContent::patient(ReportPainter& page) {
   Profile p = in_.scenario.profile;
-  page.heading("Patient and orthosis", 40.0);
+  page.heading(tr("Patient and orthosis"), 40.0);
   if (!p.description.empty()) page.paragraph(prettyMessage(QString::fromStdString(p.description)));
   FieldRows fields("", "profile.");
   visitFields(fields, p);
@@ -273,8 +297,8 @@ void ReportContent::patient(ReportPainter& page) {
   const Verdict& v = in_.run->metrics.verdict;
   for (std::size_t i = 0; i < fields.rows.size(); ++i) {
     if (fields.paths[i] == "limits.startup_s" && v.startup_is_approach) {
-      fields.rows[i].second = seconds(v.startup_end_s) + " (the approach; " +
-                              seconds(p.clinical.startup_s) + " with a paper start)";
+      fields.rows[i].second = tr("%1 (the approach; %2 with a paper start)")
+                                  .arg(seconds(v.startup_end_s), seconds(p.clinical.startup_s));
     }
   }
   // One table per object of the profile (patient, orthosis, drive, ...), as the Patient tab
@@ -288,40 +312,42 @@ void ReportContent::patient(ReportPainter& page) {
     page.keyValueTable(rows);
   }
   const PlantParameters d = derivePlant(p);
-  page.subheading("Derived plant (docs/model.md \u00A71)", 40.0);
+  page.subheading(tr("Derived plant (docs/model.md §1)"), 40.0);
   page.table(
-      {"Quantity", "Symbol", "Value"},
+      {tr("Quantity"), tr("Symbol"), tr("Value")},
       {
-          {"Total inertia about the knee", "J", withUnit(number(d.inertia_kgm2), "kg m^2")},
-          {"Viscous friction", "B", withUnit(number(d.viscous_Nms_per_rad), "N m s/rad")},
-          {"Coulomb friction", "A", withUnit(number(d.coulomb_Nm), "N m")},
-          {"Gravity torque amplitude", QString::fromUtf8("τg"),
+          {tr("Total inertia about the knee"), "J", withUnit(number(d.inertia_kgm2), "kg m^2")},
+          {tr("Viscous friction"), "B", withUnit(number(d.viscous_Nms_per_rad), "N m s/rad")},
+          {tr("Coulomb friction"), "A", withUnit(number(d.coulomb_Nm), "N m")},
+          {tr("Gravity torque amplitude"), QString::fromUtf8("τg"),
            withUnit(number(d.gravity_Nm), "N m")},
-          {"Motor torque constant (at the knee)", "km", withUnit(number(d.km_Nm_per_A), "N m/A")},
-          {"Normalised inertia", "M = J / km", withUnit(number(d.normalised_inertia), "A s^2/rad")},
-          {"Shank and foot mass", "m1", withUnit(number(d.shank_mass_kg), "kg")},
-          {"Shank length", "l1", withUnit(number(d.shank_length_m), "m")},
+          {tr("Motor torque constant (at the knee)"), "km",
+           withUnit(number(d.km_Nm_per_A), "N m/A")},
+          {tr("Normalised inertia"), "M = J / km",
+           withUnit(number(d.normalised_inertia), "A s^2/rad")},
+          {tr("Shank and foot mass"), "m1", withUnit(number(d.shank_mass_kg), "kg")},
+          {tr("Shank length"), "l1", withUnit(number(d.shank_length_m), "m")},
       },
       {0.5, 0.2, 0.3});
 }
 
 void ReportContent::exercise(ReportPainter& page) {
   TrajectorySpec t = in_.scenario.trajectory;
-  page.heading("Exercise", kPreviewHeight_mm + 10.0);
+  page.heading(tr("Exercise"), kPreviewHeight_mm + 10.0);
   const std::optional<double> approach_s = approachEnd_s(in_.scenario.run);
   const QString clock = approach_s
-                            ? QString::fromUtf8(
-                                  " on the run's time axis: the device's approach from the rest "
-                                  "angle (shaded, 0–%1, not judged), then the exercise")
+                            ? tr(" on the run's time axis: the device's approach from the rest "
+                                 "angle (shaded, 0–%1, not judged), then the exercise")
                                   .arg(seconds(*approach_s))
                             : QString();
-  page.paragraph(
-      QString::fromUtf8("Desired knee angle θd over the run%1, inside the allowed 0–120° band; "
-                        "a mark would show where it breaks the patient's speed or acceleration "
-                        "limit (%2).")
-          .arg(clock, preview_->markCount() == 0 ? QString("none does")
-                                                 : QString("%1 marks").arg(preview_->markCount())),
-      8.5);
+  const int marks_shown = preview_->markCount();
+  const QString marks_text =
+      marks_shown == 0 ? tr("none does") : tr("%n mark(s)", nullptr, marks_shown);
+  page.paragraph(tr("Desired knee angle θd over the run%1, inside the allowed 0–120° band; "
+                    "a mark would show where it breaks the patient's speed or acceleration "
+                    "limit (%2).")
+                     .arg(clock, marks_text),
+                 8.5);
   page.drawWidget(preview_.get(), kPreviewHeight_mm);
   FieldRows fields("", "trajectory.");
   visitFields(fields, t);
@@ -335,44 +361,44 @@ void ReportContent::exercise(ReportPainter& page) {
 void ReportContent::controller(ReportPainter& page) {
   ControllerParams params = in_.scenario.controller;
   const ControlLawInfo& law = controlLaw(params.type);
-  page.heading("Controller", 40.0);
+  page.heading(tr("Controller"), 40.0);
   page.paragraph(qs(law.label) + QString::fromUtf8(" — ") + qs(law.description) + ". " +
                  main_label_ + ".");
   FieldRows gains("", "controller.");
   for (std::string_view g : law.gains) gains.only.emplace_back(g);
   visitFields(gains, params);
-  page.subheading("Gains", 20.0);
+  page.subheading(tr("Gains"), 20.0);
   page.keyValueTable(gains.rows);
   FieldRows settings("", "controller.");
   for (std::string_view s : law.settings) settings.only.emplace_back(s);
   visitFields(settings, params);
   if (!settings.rows.empty()) {
-    page.subheading("Settings", 20.0);
+    page.subheading(tr("Settings"), 20.0);
     page.keyValueTable(settings.rows);
   }
   const std::vector<ControllerChange>& changes = in_.run->applied_changes;
   if (!changes.empty()) {
-    page.subheading("Changes during the run", 20.0);
+    page.subheading(tr("Changes during the run"), 20.0);
     std::vector<QStringList> rows;
     // The first ones only: the table stays a page or so however long the list (the session
     // in the appendix holds them all).
     const std::size_t shown = std::min(changes.size(), kReportChangeRows);
     for (std::size_t i = 0; i < shown; ++i) {
       const ControllerChange& c = changes[i];
-      rows.push_back({QString::number(c.t_s, 'f', 3) + " s",
+      rows.push_back({reportFixed(c.t_s, 3) + " s",
                       fieldLabel(QString::fromStdString(c.name), "controller."),
                       QString::fromStdString(c.valueText())});
     }
-    page.table({"From", "Gain", "New value"}, rows, {0.25, 0.45, 0.3});
+    page.table({tr("From"), tr("Gain"), tr("New value")}, rows, {0.25, 0.45, 0.3});
     if (shown < changes.size()) {
-      page.paragraph(QString::fromUtf8("… and %1 more changes, from t = %2 s to %3 s (all in "
-                                       "the session file, in the appendix). On the charts they "
-                                       "are marked in at most %4 groups.")
-                         .arg(changes.size() - shown)
-                         .arg(QString::number(changes[shown].t_s, 'f', 3),
-                              QString::number(changes.back().t_s, 'f', 3))
-                         .arg(ChartsPanel::kMaxChangeMarks),
-                     8.5);
+      page.paragraph(
+          tr("… and %n more change(s), from t = %1 s to %2 s (all in the session "
+             "file, in the appendix). On the charts they are marked in at most %3 "
+             "groups.",
+             nullptr, static_cast<int>(changes.size() - shown))
+              .arg(reportFixed(changes[shown].t_s, 3), reportFixed(changes.back().t_s, 3))
+              .arg(ChartsPanel::kMaxChangeMarks),
+          8.5);
     }
   }
 }
@@ -381,16 +407,15 @@ void ReportContent::charts(ReportPainter& page) {
   const RunHistory& h = *in_.run->history;
   // No forced page break: the heading keeps with the first chart, and each chart starts a page
   // only when it does not fit (a break before them left a page half empty).
-  page.heading("Charts over the whole run", kChartHeight_mm + 10.0);
-  QString intro = QString("0 to %1 s, the main run (%2) in solid lines")
-                      .arg(QString::number(h.endTime_s(), 'f', 1), main_label_);
+  page.heading(tr("Charts over the whole run"), kChartHeight_mm + 10.0);
+  QString intro = tr("0 to %1 s, the main run (%2) in solid lines")
+                      .arg(reportFixed(h.endTime_s(), 1), main_label_);
   if (!in_.comparisons.empty())
     intro +=
-        "; each comparison in its own line, named under the first chart and under "
-        "Comparisons";
+        tr("; each comparison in its own line, named under the first chart and under "
+           "Comparisons");
   if (const std::optional<double> a = approachEnd_s(in_.scenario.run))
-    intro +=
-        QString::fromUtf8("; the device's approach (0–%1) shaded: not judged").arg(seconds(*a));
+    intro += tr("; the device's approach (0–%1) shaded: not judged").arg(seconds(*a));
   page.paragraph(intro + ".", 8.5);
   for (int i = 0; i < charts_->chartCount(); ++i) {
     page.ensureSpace(kChartHeight_mm);
@@ -405,16 +430,16 @@ void ReportContent::charts(ReportPainter& page) {
 }
 
 void ReportContent::poses(ReportPainter& page) {
-  page.heading("Poses at the moments that matter", 70.0);
+  page.heading(tr("Poses at the moments that matter"), 70.0);
   drawPoseStrip(page, in_.scenario, *in_.run);
 }
 
 void ReportContent::metrics(ReportPainter& page) {
   const RunMetrics& m = in_.run->metrics;
-  page.heading("Metrics", 60.0);
+  page.heading(tr("Metrics"), 60.0);
   std::vector<QStringList> rows;
-  rows.push_back({"Simulated time", QString::number(in_.run->history->endTime_s(), 'f', 3) + " s",
-                  "Length of the run"});
+  rows.push_back({tr("Simulated time"), reportFixed(in_.run->history->endTime_s(), 3) + " s",
+                  tr("Length of the run")});
   const MetricRow judged = judgedFromRow(m.verdict);
   rows.push_back({judged.label, judged.value, judged.help});
   for (const MetricRow& r : metricRows(m)) {
@@ -422,37 +447,36 @@ void ReportContent::metrics(ReportPainter& page) {
     help.replace('\n', ' ');
     rows.push_back({r.label, r.value, help});
   }
-  page.table({"Metric", "Value", "What it measures"}, rows, {0.28, 0.17, 0.55}, false);
+  page.table({tr("Metric"), tr("Value"), tr("What it measures")}, rows, {0.28, 0.17, 0.55}, false);
 }
 
 void ReportContent::comparisons(ReportPainter& page) {
   if (in_.comparisons.empty()) return;
-  page.heading("Comparisons", 40.0);
+  page.heading(tr("Comparisons"), 40.0);
   page.paragraph(
-      "The same patient, exercise and run with another controller (or gain set); each is drawn "
-      "over the charts above in the line named here. Metrics side by side (the same formatting "
-      "as the window):",
+      tr("The same patient, exercise and run with another controller (or gain set); each is "
+         "drawn over the charts above in the line named here. Metrics side by side (the same "
+         "formatting as the window):"),
       8.5);
   // Short column titles, the runs named once above the table (a controller label wrapped in a
   // narrow column reads badly and cannot be searched for).
-  QStringList header{"Metric", "Main run"};
+  QStringList header{tr("Metric"), tr("Main run")};
   std::vector<std::pair<QString, QString>> names{
-      {"Main run", main_label_ + QString::fromUtf8(" — solid lines")}};
+      {tr("Main run"), tr("%1 — solid lines").arg(main_label_)}};
   std::vector<QList<MetricRow>> columns{metricRows(in_.run->metrics)};
   std::vector<const Verdict*> verdicts{&in_.run->metrics.verdict};
   for (std::size_t i = 0; i < in_.comparisons.size(); ++i) {
     const ComparisonInput& c = in_.comparisons[i];
-    const QString title = QString("Comparison %1").arg(i + 1);
+    const QString title = tr("Comparison %1").arg(i + 1);
     header << title;
-    names.emplace_back(title,
-                       c.label + QString::fromUtf8(" — ") + overlayLineWords(c.label) + " line");
+    names.emplace_back(title, tr("%1 — %2 line").arg(c.label, overlayLineWords(c.label)));
     columns.push_back(metricRows(c.run->metrics));
     verdicts.push_back(&c.run->metrics.verdict);
   }
   page.keyValueTable(names);
   std::vector<QStringList> rows;
-  QStringList verdict_row{"Verdict"};
-  for (const Verdict* v : verdicts) verdict_row << qs(verdictWords(v->level));
+  QStringList verdict_row{tr("Verdict")};
+  for (const Verdict* v : verdicts) verdict_row << reportLevelWords(v->level);
   rows.push_back(verdict_row);
   for (int r = 0; r < columns[0].size(); ++r) {
     QStringList row{columns[0][r].label};
@@ -467,19 +491,20 @@ void ReportContent::comparisons(ReportPainter& page) {
 
 void ReportContent::appendix(ReportPainter& page) {
   const bool protocol = in_.scenario.protocol.has_value();
-  page.heading(protocol ? "Appendix: the protocol file" : "Appendix: the session file", 40.0);
+  page.heading(protocol ? tr("Appendix: the protocol file") : tr("Appendix: the session file"),
+               40.0);
   const QString fp = sessionFingerprint(in_.session_json);
-  const QString how = protocol ? "File > Open protocol in kjosim, or kjosim-cli run --protocol "
-                                 "FILE.json. Its SHA-256:"
-                               : "kjosim --session FILE.json, or kjosim-cli run --session "
-                                 "FILE.json. The original file's SHA-256:";
-  page.paragraph(
-      QString::fromUtf8(
-          "To rerun: copy the %1 below into a file FILE.json (pdftotext -layout gives it "
-          "back; leave out the page footers; a line broken to fit the page goes on after ↪ "
-          "on the next line: join them, e.g. sed -z 's/\\n↪//g'), then run %2")
-          .arg(protocol ? "protocol" : "session", how),
-      8.0);
+  const QString how = protocol ? tr("File > Open protocol in kjosim, or kjosim-cli run --protocol "
+                                    "FILE.json. Its SHA-256:")
+                               : tr("kjosim --session FILE.json, or kjosim-cli run --session "
+                                    "FILE.json. The original file's SHA-256:");
+  const QString what = protocol ? tr("protocol", "the file in the appendix")
+                                : tr("session", "the file in the appendix");
+  page.paragraph(tr("To rerun: copy the %1 below into a file FILE.json (pdftotext -layout gives "
+                    "it back; leave out the page footers; a line broken to fit the page goes on "
+                    "after ↪ on the next line: join them, e.g. sed -z 's/\\n↪//g'), then run %2")
+                     .arg(what, how),
+                 8.0);
   page.monospace(fp, 7.5);
   page.monospace(QString::fromUtf8(in_.session_json));
   // A session that names a bundled or user profile or a trajectory file depends on files
@@ -488,7 +513,7 @@ void ReportContent::appendix(ReportPainter& page) {
   if (protocol) return;  // already written out, every exercise inline
   const QByteArray self_contained = QByteArray::fromStdString(sessionToJson(in_.scenario));
   if (self_contained != in_.session_json) {
-    page.subheading("The same session, self-contained (every file it names written out)", 10.0);
+    page.subheading(tr("The same session, self-contained (every file it names written out)"), 10.0);
     page.monospace(QString::fromUtf8(self_contained));
   }
 }

@@ -5,6 +5,7 @@
 // UI thread only.
 #pragma once
 
+#include <QCoreApplication>
 #include <QString>
 #include <memory>
 #include <optional>
@@ -25,7 +26,19 @@ class TrajectoryPreview;
 /// 2 px margin lets the view's edge cut in half.
 void prepareForPaper(QChartView* view);
 
+/// A verdict level in the report's words, in the language installed ("OK", "Caution", "Not OK").
+QString reportLevelWords(VerdictLevel level);
+
+/// A number as the report prints it: `significant` digits ('g'), in the language's format
+/// (German "1,5"), no group separators.
+QString reportNumber(double v, int significant = 6);
+/// A number with `decimals` after the point ('f'), in the language's format.
+QString reportFixed(double v, int decimals);
+
+/// Its texts are in the context "ReportContent" (tr()).
 class ReportContent {
+  Q_DECLARE_TR_FUNCTIONS(ReportContent)
+
  public:
   /// `inputs` has its run and every comparison's run filled in (renderReport does that).
   explicit ReportContent(const ReportInputs& inputs);

@@ -14,6 +14,7 @@
 #include "ui/rehearse/study_percentile_table.h"
 #include "ui/rehearse/study_runner.h"
 #include "ui/report/report_painter.h"
+#include "ui/report/report_sections.h"
 #include "ui/run/verdict_banner.h"
 #include "ui/widgets/labels.h"
 #include "ui/widgets/live_chart.h"
@@ -26,14 +27,10 @@ namespace fs = std::filesystem;
 namespace {
 
 QString number(double v) {
-  return QString::number(v, 'g', 4);
+  return reportNumber(v, 4);
 }
 
 constexpr double kFanChartHeight_mm = 64.0;  // as the run's charts (report_sections.cpp): legible
-QString levelWords(VerdictLevel level) {
-  const std::string_view w = verdictWords(level);
-  return QString::fromUtf8(w.data(), static_cast<int>(w.size()));
-}
 
 /// "Body mass ±15 % (uniform)", "Drive current limit 6 to 8 A (normal, ±2σ)".
 QString variationText(const Study& study, const StudyVariation& v) {
@@ -43,18 +40,21 @@ QString variationText(const Study& study, const StudyVariation& v) {
   } else {
     const FieldRef ref = findProfileField(study.base.profile, v.field);
     const QString unit = prettyUnit(ref.spec.unit);
-    text += QString(" %1 to %2%3")
+    text += QCoreApplication::translate("StudySectionPainter", " %1 to %2%3")
                 .arg(number(v.low), number(v.high), unit.isEmpty() ? QString() : " " + unit);
   }
   text += v.distribution == StudyDistribution::Uniform
-              ? QString(" (uniform)")
-              : QString::fromUtf8(" (normal, range = ±%1σ)").arg(number(v.sigmas));
+              ? QCoreApplication::translate("StudySectionPainter", " (uniform)")
+              : QCoreApplication::translate("StudySectionPainter", " (normal, range = ±%1σ)")
+                    .arg(number(v.sigmas));
   return text;
 }
 
 /// Draws one study: the widgets (fan charts, percentile table) and the nominal run are made once,
 /// so the report's two passes draw the same thing and the run is simulated once.
 class StudySectionPainter {
+  Q_DECLARE_TR_FUNCTIONS(StudySectionPainter)
+
  public:
   StudySectionPainter(std::shared_ptr<const ReportStudy> study, std::optional<Scenario> against)
       : s_(std::move(study)), against_(std::move(against)) {}
@@ -109,11 +109,10 @@ void StudySectionPainter::draw(ReportPainter& page) {
   if (against_) {
     const QStringList differ = scenarioDifferences(s_->study.base, *against_);
     if (!differ.isEmpty()) {
-      page.paragraph(
-          "Note: this rehearsal was made on another setup than the run of this report "
-          "(it differs in: " +
-              differ.join(", ") + "). Its figures are of the study's own setup.",
-          0.0, true, QColor(170, 60, 0));
+      page.paragraph(tr("Note: this rehearsal was made on another setup than the run of this "
+                        "report (it differs in: %1). Its figures are of the study's own setup.")
+                         .arg(differ.join(", ")),
+                     0.0, true, QColor(170, 60, 0));
     }
   }
   verdict(page);
@@ -129,25 +128,26 @@ void StudySectionPainter::verdict(ReportPainter& page) const {
   const VerdictColours look = verdictColours(c.level);
   const QStringList lines = qs(s_->words).split('\n', Qt::SkipEmptyParts);
   page.banner(verdictChipText(c.level), look.chip_bg, look.chip_fg, look.band_bg,
-              "Pass rate " + passRateText(c), lines);
+              tr("Pass rate %1").arg(passRateText(c)), lines);
 }
 
 void StudySectionPainter::setup(ReportPainter& page) const {
   const Study& st = s_->study;
   std::vector<std::pair<QString, QString>> rows;
-  rows.emplace_back("Study", qs(st.name));
-  rows.emplace_back("From", s_->source);
-  QString sampling =
-      st.sampling == StudySampling::LatinHypercube ? QString("Latin hypercube") : QString("random");
-  rows.emplace_back("Variations of the patient",
-                    QString("%1 (member 0 is the patient as set up; %2 sampling, seed %3)")
+  rows.emplace_back(tr("Study"), qs(st.name));
+  rows.emplace_back(tr("From"), s_->source);
+  const QString sampling = st.sampling == StudySampling::LatinHypercube
+                               ? tr("Latin hypercube sampling")
+                               : tr("random sampling");
+  rows.emplace_back(tr("Variations of the patient"),
+                    tr("%1 (member 0 is the patient as set up; %2, seed %3)")
                         .arg(st.members)
                         .arg(sampling)
                         .arg(st.seed));
   QStringList varied;
   for (const StudyVariation& v : st.variations) varied << variationText(st, v);
-  if (st.spasm_seeds) varied << "the spasm onsets (random onsets per variation)";
-  rows.emplace_back("Varied", varied.isEmpty() ? QString("nothing") : varied.join("\n"));
+  if (st.spasm_seeds) varied << tr("the spasm onsets (random onsets per variation)");
+  rows.emplace_back(tr("Varied"), varied.isEmpty() ? tr("nothing") : varied.join("\n"));
   if (!st.grid.empty()) {
     QStringList axes;
     for (const StudyGridAxis& a : st.grid) {
@@ -156,16 +156,17 @@ void StudySectionPainter::setup(ReportPainter& page) const {
         values << (a.choice ? qs(a.tokens[i]) : number(a.values[i]));
       axes << fieldLabel(qs(a.name), "controller.") + ": " + values.join(", ");
     }
-    rows.emplace_back("Controller grid",
-                      QString("%1 points: ").arg(st.gridPoints()) + axes.join("; "));
+    rows.emplace_back(
+        tr("Controller grid"),
+        tr("%n point(s): %1", nullptr, static_cast<int>(st.gridPoints())).arg(axes.join("; ")));
   }
-  rows.emplace_back("Runs", QString("%1, each %2 s at a control period of %3 ms")
-                                .arg(st.runs())
-                                .arg(number(st.base.run.duration_s))
-                                .arg(number(st.base.run.dt_s * 1000.0)));
-  rows.emplace_back("Judged", QString("by each run's verdict against the patient's limits, "
-                                      "after the first %1 s (start-up)")
-                                  .arg(number(st.base.profile.clinical.startup_s)));
+  rows.emplace_back(tr("Runs"), tr("%1, each %2 s at a control period of %3 ms")
+                                    .arg(st.runs())
+                                    .arg(number(st.base.run.duration_s))
+                                    .arg(number(st.base.run.dt_s * 1000.0)));
+  rows.emplace_back(tr("Judged"), tr("by each run's verdict against the patient's limits, "
+                                     "after the first %1 s (start-up)")
+                                      .arg(number(st.base.profile.clinical.startup_s)));
   page.keyValueTable(rows);
 }
 
@@ -175,29 +176,29 @@ void StudySectionPainter::worst(ReportPainter& page) const {
   if (w < 0) return;
   const MemberResult& r = s_->result.results[static_cast<std::size_t>(w)];
   const long long member = w % st.members;
-  page.subheading("Worst member and why", 30.0);
+  page.subheading(tr("Worst member and why"), 30.0);
   std::vector<std::pair<QString, QString>> rows;
-  QString which = QString("member %1 (run %2)").arg(member).arg(w);
+  QString which = tr("member %1 (run %2)").arg(member).arg(w);
   const std::vector<std::string> settings = gridSettings(st, w / st.members);
   if (!settings.empty()) {
     QStringList parts;
     for (const std::string& t : settings) parts << qs(t);
-    which += ", controller " + parts.join(", ");
+    which += tr(", controller %1").arg(parts.join(", "));
   }
-  rows.emplace_back("Worst run", which);
+  rows.emplace_back(tr("Worst run"), which);
   if (!st.variations.empty())
-    rows.emplace_back("Its variation", memberValuesText(st, s_->samples, member));
-  rows.emplace_back("Verdict", levelWords(r.level));
+    rows.emplace_back(tr("Its variation"), memberValuesText(st, s_->samples, member));
+  rows.emplace_back(tr("Verdict"), reportLevelWords(r.level));
   QStringList why;
   for (const QString& reason : qs(r.reasons).split(" | ", Qt::SkipEmptyParts)) why << reason;
-  rows.emplace_back("Why",
-                    why.isEmpty() ? QString("every limit held (all runs are OK)") : why.join("\n"));
+  rows.emplace_back(tr("Why"),
+                    why.isEmpty() ? tr("every limit held (all runs are OK)") : why.join("\n"));
   if (r.level != VerdictLevel::Ok)
-    rows.emplace_back("First at", QString("t = %1 s").arg(number(r.first_t_s)));
-  rows.emplace_back("To rerun it",
-                    s_->source.startsWith("study folder")
-                        ? QString("kjosim-cli run --session worst-session.json (in the folder)")
-                        : QString("Open worst case in the Rehearse tab"));
+    rows.emplace_back(tr("First at"), QString("t = %1 s").arg(number(r.first_t_s)));
+  rows.emplace_back(tr("To rerun it"),
+                    s_->from_folder
+                        ? tr("kjosim-cli run --session worst-session.json (in the folder)")
+                        : tr("Open worst case in the Rehearse tab"));
   page.keyValueTable(rows);
 }
 
@@ -205,33 +206,31 @@ void StudySectionPainter::fanCharts(ReportPainter& page) const {
   const Study& st = s_->study;
   const StudyPassCount c = studyPassCount(*s_, grid_point_);
   const double bin_s = static_cast<double>(st.stepsPerBin()) * st.base.run.dt_s;
-  page.subheading("Fan charts", 2 * kFanChartHeight_mm);
+  page.subheading(tr("Fan charts"), 2 * kFanChartHeight_mm);
   QString where;
   if (!st.grid.empty()) {
     QStringList parts;
     for (const std::string& t : gridSettings(st, grid_point_)) parts << qs(t);
-    where = QString(" at the worst run's grid point (%1)").arg(parts.join(", "));
+    where = tr(" at the worst run's grid point (%1)").arg(parts.join(", "));
   }
-  page.paragraph(
-      QString::fromUtf8("Band: the middle 90 % (5–95 %) of the %1 runs%2, line: their median; "
-                        "dashed: the nominal run (member 0). Per %3 s bin each run contributes "
-                        "its peak in the bin, so a short spike is not averaged away. The error "
-                        "scale is fitted from %4 s on (the start-up, clipped).")
-          .arg(c.runs)
-          .arg(where)
-          .arg(number(bin_s))
-          .arg(number(st.base.profile.clinical.startup_s)),
-      8.5);
+  page.paragraph(tr("Band: the middle 90 % (5–95 %) of the %1 runs%2, line: their median; "
+                    "dashed: the nominal run (member 0). Per %3 s bin each run contributes its "
+                    "peak in the bin, so a short spike is not averaged away. The error scale is "
+                    "fitted from %4 s on (the start-up, clipped).")
+                     .arg(c.runs)
+                     .arg(where)
+                     .arg(number(bin_s))
+                     .arg(number(st.base.profile.clinical.startup_s)),
+                 8.5);
   page.drawWidget(error_chart_.get(), kFanChartHeight_mm);
   page.drawWidget(current_chart_.get(), kFanChartHeight_mm);
 }
 
 void StudySectionPainter::percentiles(ReportPainter& page) const {
-  page.subheading("Metrics over the runs", 40.0);
-  page.paragraph(
-      "Percentiles over every run (nearest rank), each printed as the metrics table prints a "
-      "single run's value.",
-      8.5);
+  page.subheading(tr("Metrics over the runs"), 40.0);
+  page.paragraph(tr("Percentiles over every run (nearest rank), each printed as the metrics "
+                    "table prints a single run's value."),
+                 8.5);
   std::vector<QStringList> rows;
   for (int r = 0; r < table_->rowCount(); ++r) {
     QStringList row;
@@ -241,13 +240,14 @@ void StudySectionPainter::percentiles(ReportPainter& page) const {
     }
     rows.push_back(row);
   }
-  page.table({"Metric", "p5", "median", "p95", "max"}, rows, {0.4, 0.15, 0.15, 0.15, 0.15});
+  page.table({tr("Metric"), "p5", tr("median"), "p95", tr("max")}, rows,
+             {0.4, 0.15, 0.15, 0.15, 0.15});
 }
 
 void StudySectionPainter::grid(ReportPainter& page) const {
   const Study& st = s_->study;
   if (st.grid.empty()) return;
-  page.subheading("Pass rate per controller setting", 30.0);
+  page.subheading(tr("Pass rate per controller setting"), 30.0);
   std::vector<QStringList> rows;
   for (long long g = 0; g < st.gridPoints(); ++g) {
     QStringList parts;
@@ -255,10 +255,12 @@ void StudySectionPainter::grid(ReportPainter& page) const {
     const StudyPassCount c = studyPassCount(*s_, g);
     rows.push_back({parts.join(", "), QString::number(c.runs), QString::number(c.ok),
                     QString::number(c.caution), QString::number(c.not_ok),
-                    QString::number(100.0 * c.passRate(), 'f', 1) + " %"});
+                    reportFixed(100.0 * c.passRate(), 1) + " %"});
   }
-  page.table({"Settings", "Runs", "OK", "Caution", "Not OK", "Pass rate"}, rows,
-             {0.4, 0.12, 0.12, 0.12, 0.12, 0.12});
+  page.table({tr("Settings"), tr("Runs"), reportLevelWords(VerdictLevel::Ok),
+              reportLevelWords(VerdictLevel::Caution), reportLevelWords(VerdictLevel::NotOk),
+              tr("Pass rate")},
+             rows, {0.4, 0.12, 0.12, 0.12, 0.12, 0.12});
 }
 
 }  // namespace
@@ -328,7 +330,9 @@ std::optional<ReportStudy> loadReportStudy(const std::string& dir, Problems& pro
   }
   out.words = summary.value("summary").toString().toStdString();
   if (out.words.empty()) out.words = studyVerdictWords(out.study, out.samples, out.result.results);
-  out.source = QString("study folder %1").arg(qs(fs::absolute(d, ec).lexically_normal().string()));
+  out.source = QCoreApplication::translate("StudySectionPainter", "study folder %1")
+                   .arg(qs(fs::absolute(d, ec).lexically_normal().string()));
+  out.from_folder = true;
   return out;
 }
 
@@ -338,7 +342,8 @@ ReportStudy reportStudyOf(const FinishedStudy& finished) {
   out.samples = finished.samples;
   out.result = finished.result;
   out.words = studyVerdictWords(out.study, out.samples, out.result.results);
-  out.source = "the Rehearse tab of this session";
+  out.source =
+      QCoreApplication::translate("StudySectionPainter", "the Rehearse tab of this session");
   return out;
 }
 
@@ -356,8 +361,9 @@ StudyPassCount studyPassCount(const ReportStudy& s, long long grid_point) {
 }
 
 QString passRateText(const StudyPassCount& c) {
-  return QString("%1 % (%2 of %3 runs OK, %4 caution, %5 not OK)")
-      .arg(QString::number(100.0 * c.passRate(), 'f', c.ok == c.runs || c.ok == 0 ? 0 : 1))
+  return QCoreApplication::translate("StudySectionPainter",
+                                     "%1 % (%2 of %3 runs OK, %4 caution, %5 not OK)")
+      .arg(reportFixed(100.0 * c.passRate(), c.ok == c.runs || c.ok == 0 ? 0 : 1))
       .arg(c.ok)
       .arg(c.runs)
       .arg(c.caution)
@@ -372,14 +378,18 @@ QStringList scenarioDifferences(const Scenario& a, const Scenario& b) {
     take(mixed);
     return sessionToJson(mixed) != b_json;
   };
-  if (differs([&](Scenario& m) { m.profile = a.profile; })) out << "patient";
-  if (differs([&](Scenario& m) { m.trajectory = a.trajectory; })) out << "exercise";
+  if (differs([&](Scenario& m) { m.profile = a.profile; }))
+    out << QCoreApplication::translate("StudySectionPainter", "patient", "a part of the setup");
+  if (differs([&](Scenario& m) { m.trajectory = a.trajectory; }))
+    out << QCoreApplication::translate("StudySectionPainter", "exercise", "a part of the setup");
   if (differs([&](Scenario& m) {
         m.controller = a.controller;
         m.controller_changes = a.controller_changes;
       }))
-    out << "controller";
-  if (differs([&](Scenario& m) { m.run = a.run; })) out << "run settings";
+    out << QCoreApplication::translate("StudySectionPainter", "controller", "a part of the setup");
+  if (differs([&](Scenario& m) { m.run = a.run; }))
+    out << QCoreApplication::translate("StudySectionPainter", "run settings",
+                                       "a part of the setup");
   return out;
 }
 
@@ -387,7 +397,8 @@ ReportSection studyReportSection(std::shared_ptr<const ReportStudy> study,
                                  std::optional<Scenario> report_scenario) {
   auto painter =
       std::make_shared<StudySectionPainter>(std::move(study), std::move(report_scenario));
-  return {"Rehearsal over likely variations of the patient",
+  return {QCoreApplication::translate("StudySectionPainter",
+                                      "Rehearsal over likely variations of the patient"),
           [painter](ReportPainter& page) { painter->draw(page); }};
 }
 

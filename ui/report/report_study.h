@@ -36,6 +36,7 @@ struct ReportStudy {
   StudyRunResult result;  // one MemberResult per run (all ran) and the merged envelope
   std::string words;      // the verdict in plain words (summary.json "summary")
   QString source;         // where it came from, for the report ("study folder …", "Rehearse tab")
+  bool from_folder = false;  // read from a study folder (its worst run has a session file there)
 };
 
 /// Reads a finished study folder. Refused (nullopt, the reason in `problems`): a missing folder
