@@ -103,18 +103,31 @@ TEST_CASE("at 1024x700 no metric value, legend entry or compare cell is cut", "[
   REQUIRE(waitUntil([&] { return compareTable(w)->columnCount() == 3; }, 30000));
   spin(100);
 
-  // Metrics: every value fits its label, and the label is inside the visible panel width.
+  // Metrics, in both views (the compare tab showed the engineering one): every value fits its
+  // label, and every name and value is inside the visible panel width (no sideways scrolling).
   auto* scroll = qobject_cast<QScrollArea*>(w.metricsPanel()->parentWidget()
                                                 ? w.metricsPanel()->parentWidget()->parentWidget()
                                                 : nullptr);
   REQUIRE(scroll);
-  const int viewport_w = scroll->viewport()->width();
-  for (QLabel* v : w.metricsPanel()->valueLabels()) {
-    INFO("metric value '" << v->text().toStdString() << "'");
-    CHECK(v->fontMetrics().horizontalAdvance(v->text()) <= v->contentsRect().width());
-    CHECK(v->mapTo(scroll->viewport(), QPoint(v->width(), 0)).x() <= viewport_w);
+  for (const ChartView view : {ChartView::Engineering, ChartView::Clinical}) {
+    w.viewMode()->setView(view);
+    spin(100);
+    REQUIRE(w.metricsPanel()->chartView() == view);
+    const int viewport_w = scroll->viewport()->width();
+    int shown = 0;
+    for (QLabel* l : w.metricsPanel()->findChildren<QLabel*>()) {
+      if (!l->isVisible()) continue;
+      ++shown;
+      INFO("view " << int(view) << ", metrics label '" << l->text().toStdString() << "' "
+                   << l->width() << " px, viewport " << viewport_w << " px");
+      if (l->objectName() == "metricValue")
+        CHECK(l->fontMetrics().horizontalAdvance(l->text()) <= l->contentsRect().width());
+      CHECK(l->mapTo(scroll->viewport(), QPoint(l->width(), 0)).x() <= viewport_w);
+    }
+    CHECK(shown >= 8);
+    INFO("view " << int(view));
+    CHECK(w.metricsPanel()->width() <= viewport_w);
   }
-  CHECK(w.metricsPanel()->width() <= viewport_w);
 
   // Legends: every entry (swatch + name) is narrower than its legend, which wraps between them,
   // in both views (the compare tab showed the engineering one).

@@ -192,6 +192,16 @@ int MetricsPanel::valueWidth_px(const QFontMetrics& fm) {
   return w + 8;
 }
 
+int MetricsPanel::clinicalValueWidth_px(const QFontMetrics& fm) {
+  // The clinical rows' widest values (no ∫ i² dt, no "not reached"): a column three digits
+  // narrower than the engineering one leaves the plain words room; German's longest word
+  // ("Motorauslastung,") was wider than the name column at 1024 px and scrolled the panel.
+  int w = 0;
+  for (const char* widest : {"00000.00 A/s", "00000.000 s", "000.000 °"})
+    w = std::max(w, fm.horizontalAdvance(QString::fromUtf8(widest)));
+  return w + 8;
+}
+
 MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   setObjectName("metricsPanel");
   auto* outer = new QVBoxLayout(this);
@@ -254,14 +264,14 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   engineering_widgets_ = {judged_head, judged_values_, whole_head};
   // One label and value per row; `into` gets the value labels by key, `widgets` both.
   auto addRow = [&](const MetricRow& row, QHash<QString, QLabel*>& into,
-                    std::vector<QWidget*>& widgets) {
+                    std::vector<QWidget*>& widgets, int width_px) {
     auto* label = new QLabel(row.label, this);
     label->setWordWrap(true);  // a narrow panel wraps the name, never cuts the value
     auto* value = new QLabel(this);
     value->setObjectName("metricValue");
     value->setTextInteractionFlags(Qt::TextSelectableByMouse);
     value->ensurePolished();
-    value->setFixedSize(value_width_px, value->fontMetrics().height() + 2);
+    value->setFixedSize(width_px, value->fontMetrics().height() + 2);
     value->setAccessibleName(row.plain.isEmpty() ? row.label : row.plain);
     grid->addWidget(label, r, 0);
     grid->addWidget(value, r++, 1);
@@ -270,7 +280,8 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
     widgets.push_back(label);
     widgets.push_back(value);
   };
-  for (const MetricRow& row : metricRows(RunMetrics{})) addRow(row, values_, engineering_widgets_);
+  for (const MetricRow& row : metricRows(RunMetrics{}))
+    addRow(row, values_, engineering_widgets_, value_width_px);
   // The clinical view's rows: the same values in the therapist's words (clinicalMetricRows).
   auto* clinical_head = new QLabel(tr("<b>This run</b> (start-up included)"), this);
   clinical_head->setObjectName("clinicalHeading");
@@ -278,7 +289,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   grid->addWidget(clinical_head, r++, 0, 1, 2);
   clinical_widgets_ = {clinical_head};
   for (const MetricRow& row : clinicalMetricRows(RunMetrics{}, 0.0))
-    addRow(row, clinical_values_, clinical_widgets_);
+    addRow(row, clinical_values_, clinical_widgets_, clinicalValueWidth_px(time_->fontMetrics()));
   setTips(metricRows(RunMetrics{}), values_);
   setTips(clinicalMetricRows(RunMetrics{}, 0.0), clinical_values_);
   grid->setColumnStretch(0, 1);
@@ -311,6 +322,9 @@ void MetricsPanel::setChartView(ChartView view) {
   for (QWidget* w : clinical_widgets_) w->setVisible(clinical);
   judged_label_->setVisible(!clinical);
   judged_->setVisible(!clinical);
+  // The time shares the value column: as wide as the view's values, so the column is no wider.
+  time_->setFixedWidth(clinical ? clinicalValueWidth_px(time_->fontMetrics())
+                                : valueWidth_px(time_->fontMetrics()));
 }
 
 QString MetricsPanel::clinicalValue(const QString& key) const {

@@ -82,6 +82,8 @@ class MetricsPanel : public QWidget {
   QList<QLabel*> valueLabels() const { return values_.values(); }
   /// Width of the value column: the widest value a day-long run prints, in this font.
   static int valueWidth_px(const QFontMetrics& fm);
+  /// Width of the clinical view's value column: its rows' widest values, narrower.
+  static int clinicalValueWidth_px(const QFontMetrics& fm);
 
  private:
   void showStatus();
