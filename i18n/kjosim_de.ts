@@ -1405,6 +1405,55 @@ Für den Patienten: %1</translation>
         <source>Live metrics · %1</source>
         <translation>Live-Kennzahlen · %1</translation>
     </message>
+    <message>
+        <source>RMS error</source>
+        <translation>RMS-Fehler</translation>
+    </message>
+    <message>
+        <source>RMS error after reaching</source>
+        <translation>RMS-Fehler nach Erreichen</translation>
+    </message>
+    <message>
+        <source>Max |error| incl. start-up (not judged)</source>
+        <translation>Max. |Fehler| mit Anlauf (nicht bewertet)</translation>
+    </message>
+    <message>
+        <source>Reaching time (measured)</source>
+        <translation>Erreichzeit (gemessen)</translation>
+    </message>
+    <message>
+        <source>not reached</source>
+        <translation>nicht erreicht</translation>
+    </message>
+    <message>
+        <source>Reaching time the theory promises</source>
+        <translation>Erreichzeit laut Theorie</translation>
+    </message>
+    <message>
+        <source>n/a</source>
+        <comment>not available</comment>
+        <translation>k. A.</translation>
+    </message>
+    <message>
+        <source>Peak |current|</source>
+        <translation>Max. |Strom|</translation>
+    </message>
+    <message>
+        <source>Time at the current limit</source>
+        <translation>Zeit an der Stromgrenze</translation>
+    </message>
+    <message>
+        <source>Current-limit episodes</source>
+        <translation>Episoden an der Stromgrenze</translation>
+    </message>
+    <message>
+        <source>Chattering index</source>
+        <translation>Ratterindex</translation>
+    </message>
+    <message>
+        <source>Time at a mechanical stop</source>
+        <translation>Zeit am Anschlag</translation>
+    </message>
 </context>
 <context>
     <name>MotionImportDialog</name>
@@ -2908,6 +2957,121 @@ Für dieses Profil nicht variiert:
     <message>
         <source>No interrupted recording is pending.</source>
         <translation>Keine unterbrochene Aufzeichnung liegt vor.</translation>
+    </message>
+</context>
+<context>
+    <name>RunControlsText</name>
+    <message>
+        <source>Space</source>
+        <translation>Leertaste</translation>
+    </message>
+    <message>
+        <source>start / pause / resume (not while the focus is in a field or on a control)</source>
+        <translation>Start / Pause / Weiter (nicht, solange der Fokus in einem Feld oder auf einem Bedienelement ist)</translation>
+    </message>
+    <message>
+        <source>Ctrl+→</source>
+        <translation>Strg+→</translation>
+    </message>
+    <message>
+        <source>single step (paused; from rest it starts paused at t = 0)</source>
+        <translation>Einzelschritt (pausiert; aus der Ruhe startet er pausiert bei t = 0)</translation>
+    </message>
+    <message>
+        <source>Esc, F12</source>
+        <translation>Esc, F12</translation>
+    </message>
+    <message>
+        <source>emergency stop (from anywhere)</source>
+        <translation>Not-Halt (von überall)</translation>
+    </message>
+    <message>
+        <source>Ctrl+R</source>
+        <translation>Strg+R</translation>
+    </message>
+    <message>
+        <source>reset</source>
+        <translation>zurücksetzen</translation>
+    </message>
+    <message>
+        <source>follow live / whole run</source>
+        <translation>live folgen / ganzer Lauf</translation>
+    </message>
+    <message>
+        <source>setup tabs</source>
+        <translation>Reiter der Einstellungen</translation>
+    </message>
+    <message>
+        <source>Ctrl+1 / Ctrl+2</source>
+        <translation>Strg+1 / Strg+2</translation>
+    </message>
+    <message>
+        <source>clinical view / engineering view</source>
+        <translation>klinische Ansicht / technische Ansicht</translation>
+    </message>
+    <message>
+        <source>getting started (the built-in guide)</source>
+        <translation>Erste Schritte (die eingebaute Anleitung)</translation>
+    </message>
+    <message>
+        <source>Shift+F1</source>
+        <translation>Umschalt+F1</translation>
+    </message>
+    <message>
+        <source>what is this? (then click a panel)</source>
+        <translation>Was ist das? (dann auf einen Bereich klicken)</translation>
+    </message>
+    <message>
+        <source>Ctrl+O / Ctrl+S</source>
+        <translation>Strg+O / Strg+S</translation>
+    </message>
+    <message>
+        <source>open / save session</source>
+        <translation>Sitzung öffnen / speichern</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+S</source>
+        <translation>Strg+Umschalt+S</translation>
+    </message>
+    <message>
+        <source>save session as</source>
+        <translation>Sitzung speichern unter</translation>
+    </message>
+    <message>
+        <source>Ctrl+Z / Ctrl+Shift+Z</source>
+        <translation>Strg+Z / Strg+Umschalt+Z</translation>
+    </message>
+    <message>
+        <source>undo / redo a setup edit</source>
+        <translation>eine Änderung der Einstellungen rückgängig machen / wiederholen</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Strg+E</translation>
+    </message>
+    <message>
+        <source>export the run as CSV</source>
+        <translation>den Lauf als CSV exportieren</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+E</source>
+        <translation>Strg+Umschalt+E</translation>
+    </message>
+    <message>
+        <source>export the clinic report (PDF)</source>
+        <translation>den klinischen Bericht exportieren (PDF)</translation>
+    </message>
+    <message>
+        <source>Enter</source>
+        <translation>Eingabe</translation>
+    </message>
+    <message>
+        <source>apply an edited gain to the running session</source>
+        <translation>eine geänderte Verstärkung in die laufende Sitzung übernehmen</translation>
+    </message>
+    <message>
+        <source>Paused at t = %L1 s. Resume (Space) continues, Step (Ctrl+→) computes one control step, Esc stops.</source>
+        <translation>Pausiert bei t = %L1 s. Weiter (Leertaste) setzt fort, Schritt (Strg+→) berechnet einen Regelschritt, Esc stoppt.</translation>
     </message>
 </context>
 <context>

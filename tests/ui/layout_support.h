@@ -49,7 +49,7 @@ inline QTableWidget* compareTable(MainWindow& w) {
 
 inline QPushButton* button(QWidget* root, const QString& text) {
   for (QPushButton* b : root->findChildren<QPushButton*>()) {
-    if (b->text() == text) return b;
+    if (b->text() == text || b->objectName() == text) return b;  // a layout test: by its name
   }
   return nullptr;
 }

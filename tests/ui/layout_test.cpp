@@ -93,11 +93,11 @@ TEST_CASE("at 1024x700 no metric value, legend entry or compare cell is cut", "[
   runToEnd(w, 4.0);
   // A comparison with the longest label the presets make.
   w.showTab("compare");
-  QPushButton* chattering = button(w.comparePanel(), "Without chattering avoidance (add sign(s))");
+  QPushButton* chattering = button(w.comparePanel(), "compareSignPreset");
   REQUIRE(chattering);
   QTest::mouseClick(chattering, Qt::LeftButton);
   REQUIRE(waitUntil([&] { return compareTable(w)->columnCount() == 2; }, 30000));
-  QPushButton* itsmc = button(w.comparePanel(), "Fractional vs integer order (add ITSMC)");
+  QPushButton* itsmc = button(w.comparePanel(), "compareItsmcPreset");
   REQUIRE(waitUntil([&] { return itsmc->isEnabled(); }, 30000));
   QTest::mouseClick(itsmc, Qt::LeftButton);
   REQUIRE(waitUntil([&] { return compareTable(w)->columnCount() == 3; }, 30000));
@@ -230,7 +230,7 @@ TEST_CASE("banners and notices appearing or going do not move the table or the b
   // Compare: the busy note coming and going does not move the buttons or the table.
   w.showTab("compare");
   spin(30);
-  QPushButton* add = button(w.comparePanel(), "Add comparison run");
+  QPushButton* add = button(w.comparePanel(), "compareAdd");
   REQUIRE(add);
   const QRect add_before = inWindow(add);
   const QRect ctable_before = inWindow(compareTable(w));
@@ -373,8 +373,8 @@ TEST_CASE("comparison colours depend on the controller, not on the click order",
       out.insert(legend->entries()[i], legend->entryColors()[i]);
     return out;
   };
-  const QString itsmc = "Fractional vs integer order (add ITSMC)";
-  const QString sign = "Without chattering avoidance (add sign(s))";
+  const QString itsmc = "compareItsmcPreset";
+  const QString sign = "compareSignPreset";
   const auto a = colours_after({itsmc, sign});
   const auto b = colours_after({sign, itsmc});
   REQUIRE(a.contains("ITSMC, pseudo-sign"));

@@ -89,6 +89,7 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   auto* presets = new QLabel("<b>Check two of the paper's claims</b>", this);
   layout->addWidget(presets);
   fractional_vs_integer_ = new QPushButton("Fractional vs integer order (add ITSMC)", this);
+  fractional_vs_integer_->setObjectName("compareItsmcPreset");
   fractional_vs_integer_->setToolTip(
       QString::fromUtf8("Adds ITSMC (the β → 1 surface, same gains, reaching and adaptive laws) "
                         "and judges on these two runs “%1” and “%2”: holds or does not hold, "
@@ -96,6 +97,7 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
           .arg(QString::fromUtf8(paper::kFractionalChatteringClaim),
                QString::fromUtf8(paper::kFractionalTrackingClaim)));
   chattering_ = new QPushButton("Without chattering avoidance (add sign(s))", this);
+  chattering_->setObjectName("compareSignPreset");
   chattering_->setToolTip(
       QString::fromUtf8("Adds the same controller with sign(s) instead of the pseudo-sign (paper "
                         "Fig. 7) and judges on these two runs “%1”: holds or does not hold, as in "
@@ -139,7 +141,9 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   layout->addLayout(custom);
   auto* buttons = new QHBoxLayout();
   add_ = new QPushButton("Add comparison run", this);
+  add_->setObjectName("compareAdd");
   clear_ = new QPushButton("Clear comparisons", this);
+  clear_->setObjectName("compareClear");
   buttons->addWidget(add_);
   buttons->addWidget(clear_);
   note_ = new QLabel(this);
@@ -238,7 +242,17 @@ void ComparePanel::setColumns(const QList<QPair<QString, RunMetrics>>& columns) 
   table_->setHorizontalHeaderLabels(headers);
   QStringList row_labels{"Verdict"};
   for (const MetricRow& r : names) row_labels << r.label;
-  table_->setVerticalHeaderLabels(row_labels);
+  // The names no wider than English's longest: a longer language elides them, the whole name
+  // on hover (the pseudo locale's pushed the cells out of the page at 1024 px).
+  for (int r = 0; r < row_labels.size(); ++r) {
+    auto* head = new QTableWidgetItem(row_labels[r]);
+    head->setToolTip(row_labels[r]);
+    table_->setVerticalHeaderItem(r, head);
+  }
+  table_->verticalHeader()->setMaximumWidth(
+      table_->verticalHeader()->fontMetrics().horizontalAdvance(
+          QStringLiteral("Max |error| incl. start-up (not judged)")) +
+      16);
   // Each row's numbers, to mark the better run (lower is better for every row).
   QVector<QVector<double>> numbers(kFirstMetricRow + names.size(), QVector<double>(columns.size()));
   for (int c = 0; c < columns.size(); ++c) {

@@ -97,27 +97,29 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
   auto deg = [](double rad) { return fixed(rad * kRadToDeg, 3) + QString::fromUtf8(" °"); };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   QList<MetricRow> rows;
-  rows.append({"rms_error", "RMS error", deg(m.rms_error_rad),
+  rows.append({"rms_error", MetricsPanel::tr("RMS error"), deg(m.rms_error_rad),
                MetricsPanel::tr("Root mean square of e = θd − θ over the run"), m.rms_error_rad});
   rows.append(
-      {"rms_error_after_reach", "RMS error after reaching",
+      {"rms_error_after_reach", MetricsPanel::tr("RMS error after reaching"),
        m.rms_error_after_reach_rad ? deg(*m.rms_error_after_reach_rad) : QString::fromUtf8("—"),
        MetricsPanel::tr("RMS of e from the measured reaching time on (steady tracking)"),
        m.rms_error_after_reach_rad.value_or(nan)});
   rows.append(
-      {"max_error", "Max |error| incl. start-up (not judged)", deg(m.max_error_rad),
+      {"max_error", MetricsPanel::tr("Max |error| incl. start-up (not judged)"),
+       deg(m.max_error_rad),
        MetricsPanel::tr(
            "Largest |e| over the whole run, the start-up included; the verdict judges only\n"
            "after the start-up (see Judged from)"),
        m.max_error_rad});
   // Not reached counts as the worst reaching time.
-  rows.append({"reaching_time", "Reaching time (measured)",
-               m.reaching_time_s ? fixed(*m.reaching_time_s, 3) + " s" : QString("not reached"),
-               MetricsPanel::tr("First time |s| fell below the tolerance and stayed there"),
-               m.reaching_time_s.value_or(std::numeric_limits<double>::infinity())});
   rows.append(
-      {"ts_bound", "Reaching time the theory promises",
-       m.ts_bound_s ? fixed(*m.ts_bound_s, 3) + " s" : QString("n/a"),
+      {"reaching_time", MetricsPanel::tr("Reaching time (measured)"),
+       m.reaching_time_s ? fixed(*m.reaching_time_s, 3) + " s" : MetricsPanel::tr("not reached"),
+       MetricsPanel::tr("First time |s| fell below the tolerance and stayed there"),
+       m.reaching_time_s.value_or(std::numeric_limits<double>::infinity())});
+  rows.append(
+      {"ts_bound", MetricsPanel::tr("Reaching time the theory promises"),
+       m.ts_bound_s ? fixed(*m.ts_bound_s, 3) + " s" : MetricsPanel::tr("n/a", "not available"),
        MetricsPanel::tr(
            "Ts bound (paper Eq. 37): the longest time the paper's theory allows the controller "
            "to bring\n"
@@ -126,19 +128,22 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
            "the measured reaching time above.\n") +
            QString::fromStdString(m.ts_bound_note),
        nan});
-  rows.append({"peak_current", "Peak |current|", fixed(m.peak_current_A, 2) + " A",
-               MetricsPanel::tr("Largest applied |i|"), m.peak_current_A});
+  rows.append({"peak_current", MetricsPanel::tr("Peak |current|"),
+               fixed(m.peak_current_A, 2) + " A", MetricsPanel::tr("Largest applied |i|"),
+               m.peak_current_A});
   // Time and count in two rows: "0.007 s (1×)" read as a speed (issue 8 item 9).
-  rows.append({"saturation_time", "Time at the current limit", fixed(m.saturation_time_s, 3) + " s",
+  rows.append({"saturation_time", MetricsPanel::tr("Time at the current limit"),
+               fixed(m.saturation_time_s, 3) + " s",
                MetricsPanel::tr(
                    "Total time the commanded current exceeded ±i_max and the drive clipped it"),
                m.saturation_time_s});
-  rows.append({"saturation_events", "Current-limit episodes",
+  rows.append({"saturation_events", MetricsPanel::tr("Current-limit episodes"),
                QLocale().toString(m.saturation_events),
                MetricsPanel::tr("How many separate times the current was clipped at ±i_max\n"
                                 "(one episode = from reaching the limit until leaving it)"),
                static_cast<double>(m.saturation_events)});
-  rows.append({"chattering", "Chattering index", fixed(m.chattering_index_A_per_s, 2) + " A/s",
+  rows.append({"chattering", MetricsPanel::tr("Chattering index"),
+               fixed(m.chattering_index_A_per_s, 2) + " A/s",
                MetricsPanel::tr("Total variation of the current per second, Σ|i(n+1) − i(n)| / T"),
                m.chattering_index_A_per_s});
   rows.append(
@@ -146,7 +151,8 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
        fixed(m.current_sq_integral_A2s, 2) + QString::fromUtf8(" A²·s"),
        MetricsPanel::tr("Integral of the squared current: proportional to the winding losses"),
        m.current_sq_integral_A2s});
-  rows.append({"stop_time", "Time at a mechanical stop", fixed(m.stop_contact_time_s, 3) + " s",
+  rows.append({"stop_time", MetricsPanel::tr("Time at a mechanical stop"),
+               fixed(m.stop_contact_time_s, 3) + " s",
                MetricsPanel::tr("Time the knee touched the 0° or 120° stop"),
                m.stop_contact_time_s});
   for (MetricRow& row : rows) {

@@ -1,6 +1,7 @@
 #include "ui/run/run_controls_text.h"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QFontMetrics>
 #include <QLabel>
 #include <QToolBar>
@@ -10,35 +11,55 @@ namespace kjosim::ui {
 QString shortcutHelpText() {
   // A table, not tab stops: in a proportional font tabs after keys of different widths landed
   // in different columns.
+  // The keys as the keyboard's caps say them (German "Leertaste", "Strg"), both columns in
+  // the language installed.
   static const char* const kRows[][2] = {
-      {"Space", "start / pause / resume (not while the focus is in a field or on a control)"},
-      {"Ctrl+→", "single step (paused; from rest it starts paused at t = 0)"},
-      {"Esc, F12", "emergency stop (from anywhere)"},
-      {"Ctrl+R", "reset"},
-      {"F / W", "follow live / whole run"},
-      {"Alt+1…7", "setup tabs"},
-      {"Ctrl+1 / Ctrl+2", "clinical view / engineering view"},
-      {"F1", "getting started (the built-in guide)"},
-      {"Shift+F1", "what is this? (then click a panel)"},
-      {"Ctrl+O / Ctrl+S", "open / save session"},
-      {"Ctrl+Shift+S", "save session as"},
-      {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo a setup edit"},
-      {"Ctrl+E", "export the run as CSV"},
-      {"Ctrl+Shift+E", "export the clinic report (PDF)"},
-      {"Enter", "apply an edited gain to the running session"},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Space"),
+       QT_TRANSLATE_NOOP(
+           "RunControlsText",
+           "start / pause / resume (not while the focus is in a field or on a control)")},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Ctrl+→"),
+       QT_TRANSLATE_NOOP("RunControlsText",
+                         "single step (paused; from rest it starts paused at t = 0)")},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Esc, F12"),
+       QT_TRANSLATE_NOOP("RunControlsText", "emergency stop (from anywhere)")},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Ctrl+R"),
+       QT_TRANSLATE_NOOP("RunControlsText", "reset")},
+      {"F / W", QT_TRANSLATE_NOOP("RunControlsText", "follow live / whole run")},
+      {"Alt+1…7", QT_TRANSLATE_NOOP("RunControlsText", "setup tabs")},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Ctrl+1 / Ctrl+2"),
+       QT_TRANSLATE_NOOP("RunControlsText", "clinical view / engineering view")},
+      {"F1", QT_TRANSLATE_NOOP("RunControlsText", "getting started (the built-in guide)")},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Shift+F1"),
+       QT_TRANSLATE_NOOP("RunControlsText", "what is this? (then click a panel)")},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Ctrl+O / Ctrl+S"),
+       QT_TRANSLATE_NOOP("RunControlsText", "open / save session")},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Ctrl+Shift+S"),
+       QT_TRANSLATE_NOOP("RunControlsText", "save session as")},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Ctrl+Z / Ctrl+Shift+Z"),
+       QT_TRANSLATE_NOOP("RunControlsText", "undo / redo a setup edit")},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Ctrl+E"),
+       QT_TRANSLATE_NOOP("RunControlsText", "export the run as CSV")},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Ctrl+Shift+E"),
+       QT_TRANSLATE_NOOP("RunControlsText", "export the clinic report (PDF)")},
+      {QT_TRANSLATE_NOOP("RunControlsText", "Enter"),
+       QT_TRANSLATE_NOOP("RunControlsText", "apply an edited gain to the running session")},
+  };
+  auto words = [](const char* text) {
+    return QCoreApplication::translate("RunControlsText", text).toHtmlEscaped();
   };
   QString html = "<table cellspacing=\"0\" cellpadding=\"3\">";
   for (const auto& row : kRows) {
-    html += "<tr><td style=\"white-space:nowrap\"><b>" + QString::fromUtf8(row[0]).toHtmlEscaped() +
-            "</b></td><td>" + QString::fromUtf8(row[1]).toHtmlEscaped() + "</td></tr>";
+    html += "<tr><td style=\"white-space:nowrap\"><b>" + words(row[0]) + "</b></td><td>" +
+            words(row[1]) + "</td></tr>";
   }
   return html + "</table>";
 }
 
 QString pausedStatusText(double t_s) {
-  return QString::fromUtf8(
-             "Paused at t = %1 s. Resume (Space) continues, Step (Ctrl+→) computes one control "
-             "step, Esc stops.")
+  return QCoreApplication::translate("RunControlsText",
+                                     "Paused at t = %L1 s. Resume (Space) continues, Step (Ctrl+→) "
+                                     "computes one control step, Esc stops.")
       .arg(t_s, 0, 'f', 3);
 }
 
