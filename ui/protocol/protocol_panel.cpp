@@ -27,6 +27,7 @@
 #include "ui/protocol/protocol_results.h"
 #include "ui/protocol/protocol_timeline.h"
 #include "ui/protocol/protocol_words.h"
+#include "ui/run/suggestion_list.h"
 #include "ui/setup/profile_store.h"
 #include "ui/setup/scenario_model.h"
 #include "ui/widgets/labels.h"
@@ -112,6 +113,8 @@ ProtocolPanel::ProtocolPanel(ScenarioModel* model, const ProfileDirs& dirs, QWid
     addBlock(model_->edited().trajectory, {});  // the Exercise tab's exercise, inline
   });
   remove_ = new QPushButton(tr("Remove"), body);
+  remove_->setObjectName("protocolRemove");
+  remove_->setToolTip(tr("Remove the selected block from the protocol"));
   up_ = new QPushButton(QString::fromUtf8("▲"), body);
   up_->setToolTip(tr("Move the block earlier"));
   down_ = new QPushButton(QString::fromUtf8("▼"), body);
@@ -141,9 +144,29 @@ ProtocolPanel::ProtocolPanel(ScenarioModel* model, const ProfileDirs& dirs, QWid
   layout->addWidget(timeline_);
   lower_ = new QTabWidget(body);
   preview_ = new ProtocolPreview(lower_);
-  results_ = new ProtocolResults(lower_);
+  // The results page: the table, and under it what to do next for the selected block. No
+  // scroll area of its own: the page grows and the tab's scroll area shows it (a scroll area
+  // inside the scrolling tab left the list a 70 px slit at 1024x700).
+  results_page_ = new QWidget(lower_);
+  auto* results_layout = new QVBoxLayout(results_page_);
+  results_layout->setContentsMargins(0, 0, 0, 0);
+  results_ = new ProtocolResults(results_page_);
+  results_layout->addWidget(results_, 1);
+  block_suggestions_box_ = new QWidget(results_page_);
+  auto* suggestions_layout = new QVBoxLayout(block_suggestions_box_);
+  suggestions_layout->setContentsMargins(0, 4, 0, 0);
+  block_suggestions_head_ = new QLabel(block_suggestions_box_);
+  block_suggestions_head_->setObjectName("blockSuggestionsHead");
+  block_suggestions_head_->setWordWrap(true);
+  block_suggestions_head_->setStyleSheet("font-weight: bold;");
+  block_suggestions_ = new SuggestionList(block_suggestions_box_);
+  block_suggestions_->setObjectName("blockSuggestions");
+  suggestions_layout->addWidget(block_suggestions_head_);
+  suggestions_layout->addWidget(block_suggestions_);
+  block_suggestions_box_->hide();
+  results_layout->addWidget(block_suggestions_box_);
   lower_->addTab(preview_, tr("Preview"));
-  lower_->addTab(results_, tr("Results per block"));
+  lower_->addTab(results_page_, tr("Results per block"));
   lower_->setMinimumHeight(180);
   layout->addWidget(lower_, 1);
 
@@ -213,7 +236,15 @@ void ProtocolPanel::buildBlockFields(QWidget* box) {
       continue;  // the block has no other kinds
     }
     editor->setObjectName("protocolField_" + key);
-    editor->setToolTip(QString::fromStdString(std::string(helpOf(e))));
+    // The engine's help, in the window's language; the name and the rest choice have none that
+    // reads well (the choice's lists its tokens), so theirs are written here.
+    QString tip = fieldText(helpOf(e));
+    if (key == "name")
+      tip = tr("Shown in the timeline and the results; empty: the exercise's name");
+    if (key == "rest")
+      tip =
+          tr("Between two sets: hold the last angle, or move to the profile's rest angle and hold");
+    editor->setToolTip(tip);
     // The column's width, not the widest value's (3600.0 s), so two fields fit a row at 1024 px.
     editor->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     editor->setMinimumWidth(64);
@@ -482,6 +513,20 @@ void ProtocolPanel::showProblems() {
   }
   problems_->setText(rest.join("\n"));
   problems_->setVisible(!rest.isEmpty());
+}
+
+void ProtocolPanel::showBlockSuggestions(int block, const std::vector<BlockMetrics>& blocks,
+                                         const Scenario& setup) {
+  const bool known = block >= 0 && block < static_cast<int>(blocks.size());
+  const BlockMetrics* b = known ? &blocks[static_cast<std::size_t>(block)] : nullptr;
+  if (!b || !b->whole.ran || b->whole.metrics.verdict.reasons.empty()) {
+    block_suggestions_box_->hide();
+    return;
+  }
+  block_suggestions_head_->setText(
+      tr("What to do next for block %1 (%2)").arg(block + 1).arg(QString::fromStdString(b->name)));
+  block_suggestions_->setVerdict(b->whole.metrics.verdict, setup);
+  block_suggestions_box_->show();
 }
 
 }  // namespace kjosim::ui
