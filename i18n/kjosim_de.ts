@@ -122,6 +122,34 @@ Spasmen, Spastik) und die Stöße des Reiters Bein τext (Ziehen, Spasmus jetzt,
 in Richtung des positiven Motormoments (zu größerem θ). Der Regler misst keines von beiden;
 die CSV-Spalten sind %1 und %2.</translation>
     </message>
+    <message>
+        <source>Knee angle</source>
+        <translation>Kniewinkel</translation>
+    </message>
+    <message>
+        <source>Tracking error  e = θd − θ</source>
+        <translation>Nachführfehler  e = θd − θ</translation>
+    </message>
+    <message>
+        <source>Combined error s (sliding surface)</source>
+        <translation>Kombinierter Fehler s (Gleitfläche)</translation>
+    </message>
+    <message>
+        <source>What the controller learned (estimates)</source>
+        <translation>Was der Regler gelernt hat (Schätzwerte)</translation>
+    </message>
+    <message>
+        <source>Motor effort</source>
+        <translation>Motorauslastung</translation>
+    </message>
+    <message>
+        <source>Motor current i</source>
+        <translation>Motorstrom i</translation>
+    </message>
+    <message>
+        <source>Torques τk, τext</source>
+        <translation>Momente τk, τext</translation>
+    </message>
 </context>
 <context>
     <name>ChartsPanel</name>

@@ -14,8 +14,8 @@ QString utf8(const char* s) {
   return QString::fromUtf8(s);
 }
 
-// The table's words, filed under this file's name for lupdate. The charts' titles stay English
-// for now: a chart's title does not wrap, and the pseudo locale's widened the window at 1024 px.
+// The table's words, filed under this file's name for lupdate. A title longer than its chart is
+// wide is cut with "…" in the legend, whole in its tooltip (ui/widgets/chart_legend.h).
 struct ChartTable {
   Q_DECLARE_TR_FUNCTIONS(ChartTable)
 };
@@ -32,7 +32,7 @@ std::vector<ChartSpec> buildCharts() {
   using P = Qt::PenStyle;
   const Ref::Value kConst = Ref::Value::Constant;
 
-  ChartSpec angle = ChartSpec(ChartId::Angle, "Knee angle")
+  ChartSpec angle = ChartSpec(ChartId::Angle, ChartTable::tr("Knee angle"))
                         .trace({Signal::AngleRef, palette::kBlack, P::DashLine, 1.3, false})
                         .trace({Signal::Angle, palette::kBlue, P::SolidLine, 2.0})
                         .axis(utf8("θ [°]"), YFit::Fixed)
@@ -44,7 +44,7 @@ std::vector<ChartSpec> buildCharts() {
   angle.names_comparisons = true;
 
   ChartSpec error =
-      ChartSpec(ChartId::Error, utf8("Tracking error  e = θd − θ"))
+      ChartSpec(ChartId::Error, ChartTable::tr("Tracking error  e = θd − θ"))
           .trace({Signal::Error, palette::kBlue})
           .axis(utf8("e [°]"), YFit::Symmetric, 1.0)
           .tooltip(ChartTable::tr("How far the knee is from where the exercise wants it, "
@@ -54,14 +54,15 @@ std::vector<ChartSpec> buildCharts() {
           .clinicalAt(0, 1);
   error.y.fit_after_startup = true;
 
-  ChartSpec surface = ChartSpec(ChartId::Surface, "Combined error s (sliding surface)")
-                          .trace({Signal::Surface, palette::kBlue})
-                          .axis("s [rad/s]", YFit::Symmetric, 0.05)
-                          .at(1, 0);
+  ChartSpec surface =
+      ChartSpec(ChartId::Surface, ChartTable::tr("Combined error s (sliding surface)"))
+          .trace({Signal::Surface, palette::kBlue})
+          .axis("s [rad/s]", YFit::Symmetric, 0.05)
+          .at(1, 0);
   surface.reaching_markers = true;
 
   ChartSpec estimates =
-      ChartSpec(ChartId::Estimates, "What the controller learned (estimates)")
+      ChartSpec(ChartId::Estimates, ChartTable::tr("What the controller learned (estimates)"))
           .trace({Signal::Psi1, palette::kBlue})
           .trace({Signal::Psi2, palette::kOrange})
           .trace({Signal::Psi3, palette::kGreen})
@@ -82,7 +83,7 @@ std::vector<ChartSpec> buildCharts() {
   // The clinical view's current: |i| as a share of the drive's limit, the clinical limits'
   // own unit (max_current_percent), so "how hard the motor works" reads without knowing i_max.
   ChartSpec effort =
-      ChartSpec(ChartId::Effort, "Motor effort")
+      ChartSpec(ChartId::Effort, ChartTable::tr("Motor effort"))
           .trace({Signal::Current, palette::kBlue, P::SolidLine, 1.5, true, true,
                   ChartTable::tr("effort")})
           .axis(ChartTable::tr("effort [% of limit]"), YFit::Fixed)
@@ -100,7 +101,7 @@ std::vector<ChartSpec> buildCharts() {
       angle,
       error,
       surface,
-      ChartSpec(ChartId::Current, "Motor current i")
+      ChartSpec(ChartId::Current, ChartTable::tr("Motor current i"))
           .trace({Signal::Current, palette::kBlue})
           .axis("i [A]", YFit::CurrentLimit)
           // Black: vermillion is FFOASMC's and PD's comparison colour (the law table).
@@ -110,7 +111,7 @@ std::vector<ChartSpec> buildCharts() {
       estimates,
       // docs/model.md §1.2: the patient's own knee torque, a disturbance the controller does
       // not measure.
-      ChartSpec(ChartId::HumanTorque, utf8("Torques τk, τext"))
+      ChartSpec(ChartId::HumanTorque, ChartTable::tr("Torques τk, τext"))
           .trace({Signal::HumanTorque, palette::kBlue})
           .trace({Signal::ExternalTorque, palette::kPurple})
           .axis(utf8("τ [N·m]"), YFit::Free, 2.0)

@@ -5,6 +5,7 @@
 #include <QFontMetrics>
 #include <QLegend>
 #include <QLegendMarker>
+#include <QResizeEvent>
 #include <QScatterSeries>
 #include <QTextBoundaryFinder>
 #include <QXYSeries>
@@ -45,6 +46,9 @@ QString unbreakable(const QString& text) {
   joined.replace(QChar(0x00A0), "&nbsp;");
   return joined;
 }
+
+/// Room kept beside the chart's name inside the label's contents, px (none: the name may fill it).
+constexpr int kTitleSlack_px = 0;
 
 }  // namespace
 
@@ -106,28 +110,56 @@ void ChartLegend::refresh() {
   entries_ = entries;
   colors_ = colors;
   entry_html_ = html;
+  render();
+}
+
+void ChartLegend::render() {
   // The chart's name stays on one line; a note after it ("  (previous setup — press Start)")
   // may wrap onto the next: unbroken, it was the legend's minimum width and widened a 1024 px
-  // window by 40 to 210 px once the setup changed after a run.
+  // window by 40 to 210 px once the setup changed after a run. A name wider than the label
+  // (a longer language's) is cut with "…", whole in the tooltip: wrapped, its extra line made
+  // every chart row taller than a 700 px window has room for.
   const qsizetype note_at = title_.indexOf("  (");
   const QString name = note_at < 0 ? title_ : title_.left(note_at);
   const QString note = note_at < 0 ? QString() : title_.mid(note_at + 2);
+  QFont bold = font();
+  bold.setBold(true);
+  const int room_px = contentsRect().width() - kTitleSlack_px;
+  name_px_ = QFontMetrics(bold).horizontalAdvance(name);
+  const QString shown_name =
+      room_px > 0 ? QFontMetrics(bold).elidedText(name, Qt::ElideRight, room_px) : name;
+  elided_ = shown_name != name;
+  // The tooltip leads with the whole name while it is cut (the chart's own help follows).
+  QString tip = toolTip();
+  if (!tip_prefix_.isEmpty() && tip.startsWith(tip_prefix_)) tip = tip.mid(tip_prefix_.size());
+  tip_prefix_ = elided_ ? name + (tip.isEmpty() ? QString() : QStringLiteral("\n\n")) : QString();
+  setToolTip(tip_prefix_ + tip);
   const QString title =
       title_.isEmpty()
           ? QString()
-          : "<b><span style=\"white-space:nowrap\">" + unbreakable(name) + "</span>" +
+          : "<b><span style=\"white-space:nowrap\">" + unbreakable(shown_name) + "</span>" +
                 (note.isEmpty() ? QString() : " " + note.toHtmlEscaped()) + "</b>&nbsp; &nbsp;";
-  setText(title + html.join(" &nbsp; "));
+  setText(title + entry_html_.join(" &nbsp; "));
 }
 
 QSize ChartLegend::minimumSizeHint() const {
   const QSize hint = QLabel::minimumSizeHint();
-  if (width() <= 0) return hint;
-  return {hint.width(), std::max(hint.height(), heightForWidth(width()))};
+  // As narrow as the widest entry and a few letters of the name allow: the name is cut to the
+  // width it gets (render), so its length never widens the window.
+  const int margins_px = width() - contentsRect().width();  // the style sheet's padding
+  const int least_px = std::max(widestEntry_px(), fontMetrics().horizontalAdvance("Wwww…")) +
+                       kTitleSlack_px + std::max(0, margins_px);
+  const int w = std::min(hint.width(), least_px);
+  if (width() <= 0) return {w, hint.height()};
+  return {w, std::max(hint.height(), heightForWidth(width()))};
 }
 
 void ChartLegend::resizeEvent(QResizeEvent* event) {
   QLabel::resizeEvent(event);
+  // The name cut to the new width, when it is cut or would be (else the text stays as set).
+  if (event->oldSize().width() != width() &&
+      (elided_ || name_px_ > contentsRect().width() - kTitleSlack_px))
+    render();
   // A new width may wrap onto another number of lines: the layout asks the minimum again.
   const int wrapped = heightForWidth(width());
   if (wrapped != wrapped_height_px_) {

@@ -22,8 +22,9 @@ class ChartLegend : public QLabel {
   /// Hides the chart's own legend and title and shows them here (the title first, bold).
   explicit ChartLegend(QChart* chart, QWidget* parent = nullptr);
   void refresh();
-  /// The chart title shown first (tests).
+  /// The chart title shown first (tests), whole; elided(): its name is cut to the width.
   QString title() const { return title_; }
+  bool elided() const { return elided_; }
   /// The entries shown, in order (tests).
   QStringList entries() const { return entries_; }
   /// The line colour of each entry.
@@ -39,6 +40,10 @@ class ChartLegend : public QLabel {
   void resizeEvent(QResizeEvent* event) override;
 
  private:
+  void render();  // the text from the title and the entries, the name cut to the width
+  bool elided_ = false;
+  int name_px_ = 0;             // the name's width in bold, px
+  QString tip_prefix_;          // the whole name at the head of the tooltip while it is cut
   int wrapped_height_px_ = -1;  // heightForWidth(width()) the layout was last told of
   QChart* chart_;
   QString title_;
