@@ -38,6 +38,7 @@ add_library(kjosim_engine
   io/profile_folders.cpp
   io/recorder.cpp
   schema/field_index.cpp
+  schema/phrase.cpp
   schema/schema.cpp
   study/schema_doc.cpp
   io/session_io.cpp

@@ -476,27 +476,53 @@ ProtocolPlace ProtocolPlan::locate(double t_s) const {
   return p;
 }
 
-std::string describePlace(const ProtocolPlan& plan, double t_run_s, double start_s) {
-  const std::string at = ", t = " + clockText(t_run_s);
+namespace {
+// The templates of a place (Phrase ids); placeTemplates() lists them.
+constexpr const char* kPlaceApproach = "approach, t = %1";
+constexpr const char* kPlaceAfterEnd = "after the end, t = %1";
+constexpr const char* kPlaceRep = "block %1 (%2), set %3, rep %4, t = %5";
+constexpr const char* kPlaceRest = "block %1 (%2), rest after set %3, t = %4";
+constexpr const char* kPlaceMoveInto = "block %1 (%2), move into set %3, t = %4";
+constexpr const char* kPlaceEndOfSet = "block %1 (%2), end of set %3, t = %4";
+
+/// A block, set or rep number as people count (from 1).
+PhraseArg ordinal(long long index) {
+  return numberArg(static_cast<double>(index + 1), NumberStyle::Fixed, 0);
+}
+}  // namespace
+
+const std::vector<std::string_view>& placeTemplates() {
+  static const std::vector<std::string_view> all = {kPlaceApproach, kPlaceAfterEnd, kPlaceRep,
+                                                    kPlaceRest,     kPlaceMoveInto, kPlaceEndOfSet};
+  return all;
+}
+
+Phrase placePhrase(const ProtocolPlan& plan, double t_run_s, double start_s) {
+  const PhraseArg at = textArg(clockText(t_run_s));
   const double t = t_run_s - start_s;
-  if (t < 0.0) return "approach" + at;
+  if (t < 0.0) return {kPlaceApproach, {at}};
   const ProtocolPlace p = plan.locate(t);
-  if (p.block < 0) return "after the end" + at;
+  if (p.block < 0) return {kPlaceAfterEnd, {at}};
   const auto& block = plan.blocks()[static_cast<std::size_t>(p.block)];
-  std::string out = "block " + std::to_string(p.block + 1) + " (" + block.name + "), ";
-  const std::string set = "set " + std::to_string(p.set + 1);
+  std::vector<PhraseArg> args = {ordinal(p.block), textArg(block.name), ordinal(p.set)};
+  const char* id = kPlaceRep;
   switch (p.phase) {
     case ProtocolPhase::Exercise:
-      out += set + ", rep " + std::to_string(p.rep + 1);
+      args.push_back(ordinal(p.rep));
       break;
     case ProtocolPhase::Rest:
-      out += "rest after " + set;
+      id = kPlaceRest;
       break;
     case ProtocolPhase::Move:
-      out += (p.into_set ? "move into " : "end of ") + set;
+      id = p.into_set ? kPlaceMoveInto : kPlaceEndOfSet;
       break;
   }
-  return out + at;
+  args.push_back(at);
+  return {id, std::move(args)};
+}
+
+std::string describePlace(const ProtocolPlan& plan, double t_run_s, double start_s) {
+  return placePhrase(plan, t_run_s, start_s).english();
 }
 
 std::string clockText(double t_s) {

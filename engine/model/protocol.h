@@ -30,6 +30,7 @@
 
 #include "engine/model/profile.h"
 #include "engine/model/trajectory.h"
+#include "engine/schema/phrase.h"
 #include "engine/schema/schema.h"
 
 namespace kjosim {
@@ -174,5 +175,9 @@ std::string clockText(double t_s);
 /// (1-based; "rest after set 3", "move into set 4", "approach", "after the end"). t_run_s is in
 /// run time; start_s is when the protocol starts in it (the approach's length, or 0).
 std::string describePlace(const ProtocolPlan& plan, double t_run_s, double start_s);
+/// The same place with its numbers apart, for the GUI's language (describePlace is its english()).
+Phrase placePhrase(const ProtocolPlan& plan, double t_run_s, double start_s);
+/// The templates (Phrase ids) a place is made of.
+const std::vector<std::string_view>& placeTemplates();
 
 }  // namespace kjosim

@@ -27,6 +27,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/schema/phrase.h"
 #include "engine/schema/schema.h"
 
 namespace kjosim {
@@ -63,12 +64,15 @@ struct VerdictReason {
   double t_s = 0.0;        // when it (first) happened
   std::string text;        // plain words with the time, e.g. "Motor current at its 8 A limit ..."
   std::string where = {};  // a protocol run: the place (describePlace), "block 2 (...), set 3, ..."
+  Phrase phrase = {};      // `text` with its values apart (text == phrase.english())
+  Phrase where_phrase = {};  // `where` so (where == where_phrase.english())
 };
 
 struct Verdict {
   VerdictLevel level = VerdictLevel::Ok;
   std::vector<VerdictReason> reasons;  // "not OK" first, then "caution"; by time within each
   std::string summary;                 // one plain-words line, also when OK
+  Phrase summary_phrase;               // `summary` with its values apart (its english())
   bool final = false;                  // false: the verdict so far of a run still going
   double judged_until_s = 0.0;         // time of the last step seen
   double startup_end_s = 0.0;          // judged from this time on (the start-up excluded)
@@ -91,7 +95,7 @@ class VerdictJudge {
   void add(double t_s, double theta_rad, double error_rad, double current_A, bool saturated,
            bool stop_contact);
   /// The run was aborted at t_s (divergence, emergency stop); `what` says why in plain words.
-  void abort(double t_s, std::string what);
+  void abort(double t_s, Phrase what);
 
   /// The verdict of the steps seen so far. run_ended: the run is over (a run that ended inside
   /// start-up is then "caution"; while running the verdict is marked as not final).
@@ -128,7 +132,7 @@ class VerdictJudge {
   double first_contact_theta_rad_ = 0.0;
   bool was_contact_ = false;
   std::optional<double> abort_t_;
-  std::string abort_what_;
+  Phrase abort_what_;
 
   void closeWindow();
 };
@@ -138,7 +142,10 @@ class VerdictJudge {
 /// has no other way to end but whose current was still cut to 0 A at once.
 Verdict withEmergencyStop(Verdict verdict, double t_s, bool continuous_run);
 
-/// Plain-words seconds for reasons: "2.41 s" (3 significant decimals below 10 s).
+/// Plain-words seconds for reasons: "2.410 s" (3 decimals below 10 s, else 2).
 std::string formatTime_s(double t_s);
+
+/// Every template (Phrase id) the verdict's reasons and summary are made of, once each.
+const std::vector<std::string_view>& verdictTemplates();
 
 }  // namespace kjosim

@@ -31,12 +31,20 @@ double cosNear(double theta_m, double theta, double cos_theta, double sin_theta)
 }
 
 /// A fault in the verdict's words (the time is said by the verdict).
-std::string divergenceWords(const Fault& f) {
-  return "the simulation diverged (" + f.signal + " = " + formatNumber(f.value) +
-         (std::isfinite(f.value) ? ", beyond +-" + formatNumber(f.limit) + ")"
-                                 : ", not a finite number)");
+constexpr const char* kDiverged = "the simulation diverged (%1 = %2, beyond +-%3)";
+constexpr const char* kDivergedNotFinite = "the simulation diverged (%1 = %2, not a finite number)";
+
+Phrase divergenceWords(const Fault& f) {
+  const PhraseArg value = numberArg(f.value, NumberStyle::Shortest, 0);
+  if (!std::isfinite(f.value)) return {kDivergedNotFinite, {textArg(f.signal), value}};
+  return {kDiverged, {textArg(f.signal), value, numberArg(f.limit, NumberStyle::Shortest, 0)}};
 }
 }  // namespace
+
+const std::vector<std::string_view>& abortTemplates() {
+  static const std::vector<std::string_view> all = {kDiverged, kDivergedNotFinite};
+  return all;
+}
 
 void visitFields(FieldVisitor& v, RunSettings& r) {
   v.number({"duration_s", "s", 0.0, 86400.0, true, false, "Simulated time of a fixed run"},

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/control/controller.h"
@@ -82,6 +83,9 @@ void fitRunToProtocol(Scenario& scenario);
 
 /// The plan of the scenario's protocol, or null without one (or when it cannot expand).
 std::shared_ptr<const ProtocolPlan> protocolPlanOf(const Scenario& scenario);
+
+/// The templates (Phrase ids) of the abort reasons a Simulation tells its verdict (a divergence).
+const std::vector<std::string_view>& abortTemplates();
 
 /// Cross-checks of a scenario: trajectory limits for this profile over the run, parameter
 /// combinations. One FieldProblem per broken rule, paths from the scenario's root
@@ -324,7 +328,7 @@ class Simulation {
   const Eigen::VectorXd& psiInForce() const;
   void feedParts(const Sample& row);
   /// An abort (divergence) told to the run's judge and to the parts in progress.
-  void abortJudges(double t_s, const std::string& what);
+  void abortJudges(double t_s, const Phrase& what);
   void closeSet(const Eigen::VectorXd& psi);
   void closeParts(const Eigen::VectorXd& psi);
   void fillProtocolMetrics(RunMetrics& m) const;

@@ -168,7 +168,7 @@ Eigen::VectorXd Simulation::rowPsi(const Sample& row) const {
   return Eigen::Map<const Eigen::VectorXd>(row.psi.data(), n);
 }
 
-void Simulation::abortJudges(double t_s, const std::string& what) {
+void Simulation::abortJudges(double t_s, const Phrase& what) {
   judge_.abort(t_s, what);
   if (block_run_) block_run_->judge.abort(t_s, what);
   if (set_run_) set_run_->judge.abort(t_s, what);
@@ -203,7 +203,10 @@ void Simulation::fillProtocolMetrics(RunMetrics& m) const {
     }
   }
   auto place = [&](Verdict& v) {
-    for (VerdictReason& r : v.reasons) r.where = describePlace(*plan_, r.t_s, protocol_start_s_);
+    for (VerdictReason& r : v.reasons) {
+      r.where_phrase = placePhrase(*plan_, r.t_s, protocol_start_s_);
+      r.where = r.where_phrase.english();
+    }
   };
   place(m.verdict);
   for (BlockMetrics& b : m.blocks) {

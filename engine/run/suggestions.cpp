@@ -29,11 +29,53 @@ std::string number(double v) {
 }
 
 /// "80", "62.5": up to one decimal.
-std::string brief(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  std::string s = buf;
-  if (s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0) s.resize(s.size() - 2);
+PhraseArg brief(double v, std::string unit = {}) {
+  return numberArg(v, NumberStyle::Brief, 1, std::move(unit));
+}
+
+// The templates of the suggestions' words and whys (Phrase ids); suggestionTemplates() lists
+// them.
+constexpr const char* kBlockNamed = "block %1 (%2)";
+constexpr const char* kBlock = "block %1";
+constexpr const char* kSlowBlock = "Slow %1 to %2 of its speed";
+constexpr const char* kSlowExercise = "Slow the exercise to %1";
+constexpr const char* kWhySlow =
+    "A slower movement needs less torque to accelerate the leg, so the motor works further "
+    "from its limit and the knee follows the reference more closely.";
+constexpr const char* kKeepBlockBelow = "Keep %1 below %2";
+constexpr const char* kReduceRange = "Reduce the range to %1\xE2\x80\x93%2";
+constexpr const char* kWhyRange =
+    "The knee reached a mechanical stop: a range that ends well inside the stops (0\xC2\xB0 "
+    "and 120\xC2\xB0) leaves room for the overshoot of a fast reversal.";
+constexpr const char* kChiFloorWords = "Keep a minimum boundary layer: \xCF\x87 floor %1";
+constexpr const char* kWhyChiFloor =
+    "The pseudo-sign's boundary layer \xCF\x87(t) shrinks as the run goes on until the current "
+    "switches like a sign: a floor keeps it smooth in long sessions (the patient feels the "
+    "switching as a buzz).";
+constexpr const char* kTanhWords = "Use a smoother switching function (tanh)";
+constexpr const char* kWhyTanh =
+    "tanh(s/\xCF\x86) changes the current gradually near the sliding surface instead of "
+    "flipping it, which removes most of the chattering at a small cost in accuracy.";
+constexpr const char* kTuneWords = "Tune the gains for this patient";
+constexpr const char* kWhyTune =
+    "The gains were not chosen for this patient's leg: the tuner searches gains "
+    "that pass the verdict (the Tune page, or kjosim-cli tune).";
+constexpr const char* kRunLongerWords = "Run for %1, past the %2 start-up";
+constexpr const char* kWhyRunLonger =
+    "The verdict judges the tracking only after the start-up: a run that ends inside it "
+    "says nothing about the exercise.";
+
+/// A suggestion with its words and why (the English texts from the phrases).
+Suggestion suggestion(std::string id, Phrase words, Phrase why,
+                      std::vector<ScenarioEdit> edits = {}, std::string action = {}) {
+  Suggestion s;
+  s.id = std::move(id);
+  s.words = words.english();
+  s.why = why.english();
+  s.words_phrase = std::move(words);
+  s.why_phrase = std::move(why);
+  s.edits = std::move(edits);
+  s.action = std::move(action);
   return s;
 }
 
@@ -223,10 +265,12 @@ int blockOf(const VerdictReason& reason, const Scenario& sc) {
   return static_cast<int>(sc.protocol->blocks.size()) - 1;
 }
 
-std::string blockName(const Scenario& sc, int b) {
+PhraseArg blockName(const Scenario& sc, int b) {
   const ProtocolBlock& block = sc.protocol->blocks[static_cast<std::size_t>(b)];
   const std::string name = block.name.empty() ? block.exercise.name : block.name;
-  return "block " + std::to_string(b + 1) + (name.empty() ? "" : " (" + name + ")");
+  const PhraseArg number = numberArg(b + 1.0, NumberStyle::Fixed, 0);
+  if (name.empty()) return phraseArg({kBlock, {number}});
+  return phraseArg({kBlockNamed, {number, textArg(name)}});
 }
 
 std::string blockPrefix(int b) {
@@ -234,26 +278,25 @@ std::string blockPrefix(int b) {
 }
 
 std::optional<Suggestion> slowDown(const Scenario& sc, int block) {
-  Suggestion s{"slow_down", "", "", {}, ""};
+  std::vector<ScenarioEdit> edits;
+  Phrase words;
   if (block >= 0) {
     const ProtocolBlock& b = sc.protocol->blocks[static_cast<std::size_t>(block)];
     const double f = kSlowDownPercent / 100.0;
-    s.edits = {{blockPrefix(block) + "speed_first_percent", number(b.speed_first_percent * f)},
-               {blockPrefix(block) + "speed_last_percent", number(b.speed_last_percent * f)}};
-    s.words = "Slow " + blockName(sc, block) + " to " + brief(kSlowDownPercent) + " % of its speed";
+    edits = {{blockPrefix(block) + "speed_first_percent", number(b.speed_first_percent * f)},
+             {blockPrefix(block) + "speed_last_percent", number(b.speed_last_percent * f)}};
+    words = {kSlowBlock, {blockName(sc, block), brief(kSlowDownPercent, "%")}};
   } else {
-    s.edits = slowEdits(sc.trajectory, "trajectory.", kSlowDownPercent);
-    if (s.edits.empty()) return std::nullopt;
-    s.words = "Slow the exercise to " + brief(kSlowDownPercent) + " %";
+    edits = slowEdits(sc.trajectory, "trajectory.", kSlowDownPercent);
+    if (edits.empty()) return std::nullopt;
+    words = {kSlowExercise, {brief(kSlowDownPercent, "%")}};
   }
-  s.why =
-      "A slower movement needs less torque to accelerate the leg, so the motor works further "
-      "from its limit and the knee follows the reference more closely.";
-  return s;
+  return suggestion("slow_down", std::move(words), {kWhySlow, {}}, std::move(edits));
 }
 
 std::optional<Suggestion> reduceRange(const Scenario& sc, int block) {
-  Suggestion s{"reduce_range", "", "", {}, ""};
+  std::vector<ScenarioEdit> edits;
+  Phrase words;
   Range to{};
   if (block >= 0) {
     const ProtocolBlock& b = sc.protocol->blocks[static_cast<std::size_t>(block)];
@@ -262,18 +305,14 @@ std::optional<Suggestion> reduceRange(const Scenario& sc, int block) {
     const double top_deg =
         std::min(r->hi_deg + static_cast<double>(b.sets - 1) * b.range_step_deg, b.range_max_deg);
     if (top_deg <= kRangeCeiling_deg) return std::nullopt;
-    s.edits = {{blockPrefix(block) + "range_max_deg", number(kRangeCeiling_deg)}};
-    s.words = "Keep " + blockName(sc, block) + " below " + brief(kRangeCeiling_deg) + "\xC2\xB0";
+    edits = {{blockPrefix(block) + "range_max_deg", number(kRangeCeiling_deg)}};
+    words = {kKeepBlockBelow, {blockName(sc, block), brief(kRangeCeiling_deg, "\xC2\xB0")}};
   } else {
-    s.edits = rangeEdits(sc.trajectory, "trajectory.", to);
-    if (s.edits.empty()) return std::nullopt;
-    s.words =
-        "Reduce the range to " + brief(to.lo_deg) + "\xE2\x80\x93" + brief(to.hi_deg) + "\xC2\xB0";
+    edits = rangeEdits(sc.trajectory, "trajectory.", to);
+    if (edits.empty()) return std::nullopt;
+    words = {kReduceRange, {brief(to.lo_deg), brief(to.hi_deg, "\xC2\xB0")}};
   }
-  s.why =
-      "The knee reached a mechanical stop: a range that ends well inside the stops (0\xC2\xB0 "
-      "and 120\xC2\xB0) leaves room for the overshoot of a fast reversal.";
-  return s;
+  return suggestion("reduce_range", std::move(words), {kWhyRange, {}}, std::move(edits));
 }
 
 std::optional<Suggestion> chiFloor(const Scenario& sc) {
@@ -281,54 +320,36 @@ std::optional<Suggestion> chiFloor(const Scenario& sc) {
   if (!controlLaw(c.type).uses("chi_min") || c.switching != SwitchingFunction::PseudoSign ||
       c.chi_min > 0.0)
     return std::nullopt;
-  return Suggestion{
+  return suggestion(
       "chi_floor",
-      "Keep a minimum boundary layer: \xCF\x87 floor " + formatNumber(kChiFloor_rad_s) + " rad/s",
-      "The pseudo-sign's boundary layer \xCF\x87(t) shrinks as the run goes on until the current "
-      "switches like a sign: a floor keeps it smooth in long sessions (the patient feels the "
-      "switching as a buzz).",
-      {{"controller.chi_min", number(kChiFloor_rad_s)}},
-      ""};
+      {kChiFloorWords, {numberArg(kChiFloor_rad_s, NumberStyle::Shortest, 0, "rad/s")}},
+      {kWhyChiFloor, {}}, {{"controller.chi_min", number(kChiFloor_rad_s)}});
 }
 
 std::optional<Suggestion> smootherSwitching(const Scenario& sc) {
   const ControllerParams& c = sc.controller;
   if (!controlLaw(c.type).uses("switching") || c.switching == SwitchingFunction::Tanh)
     return std::nullopt;
-  return Suggestion{
-      "smoother_switching",
-      "Use a smoother switching function (tanh)",
-      "tanh(s/\xCF\x86) changes the current gradually near the sliding surface instead of "
-      "flipping it, which removes most of the chattering at a small cost in accuracy.",
-      {{"controller.switching", "tanh"}},
-      ""};
+  return suggestion("smoother_switching", {kTanhWords, {}}, {kWhyTanh, {}},
+                    {{"controller.switching", "tanh"}});
 }
 
 Suggestion tuneGains() {
-  return Suggestion{"tune_gains",
-                    "Tune the gains for this patient",
-                    "The gains were not chosen for this patient's leg: the tuner searches gains "
-                    "that pass the verdict (the Tune page, or kjosim-cli tune).",
-                    {},
-                    std::string(kTuneAction)};
+  return suggestion("tune_gains", {kTuneWords, {}}, {kWhyTune, {}}, {}, std::string(kTuneAction));
 }
 
 std::optional<Suggestion> runLonger(const Scenario& sc) {
   if (sc.protocol) return std::nullopt;  // a protocol run lasts its plan
   const double judged_from_s = startupLimits(sc).startup_s;
   const double length_s = std::ceil(judged_from_s + kJudgedAtLeast_s);
-  Suggestion s{
-      "run_longer",
-      "Run for " + brief(length_s) + " s, past the " + brief(judged_from_s) + " s start-up",
-      "The verdict judges the tracking only after the start-up: a run that ends inside it "
-      "says nothing about the exercise.",
-      {},
-      ""};
-  if (sc.run.continuous) s.edits.push_back({"run.continuous", "false"});
+  std::vector<ScenarioEdit> edits;
+  if (sc.run.continuous) edits.push_back({"run.continuous", "false"});
   if (sc.run.continuous || sc.run.duration_s < length_s)
-    s.edits.push_back({"run.duration_s", number(length_s)});
-  if (s.edits.empty()) return std::nullopt;
-  return s;
+    edits.push_back({"run.duration_s", number(length_s)});
+  if (edits.empty()) return std::nullopt;
+  return suggestion("run_longer",
+                    {kRunLongerWords, {brief(length_s, "s"), brief(judged_from_s, "s")}},
+                    {kWhyRunLonger, {}}, std::move(edits));
 }
 
 /// Whether the suggestion changes the scenario and leaves it valid.
@@ -343,6 +364,14 @@ bool applies(const Scenario& sc, const Suggestion& s) {
 }
 
 }  // namespace
+
+const std::vector<std::string_view>& suggestionTemplates() {
+  static const std::vector<std::string_view> all = {
+      kBlockNamed,  kBlock,    kSlowBlock,      kSlowExercise, kWhySlow,   kKeepBlockBelow,
+      kReduceRange, kWhyRange, kChiFloorWords,  kWhyChiFloor,  kTanhWords, kWhyTanh,
+      kTuneWords,   kWhyTune,  kRunLongerWords, kWhyRunLonger};
+  return all;
+}
 
 namespace {
 nlohmann::ordered_json suggestionsJson(const Verdict& verdict, const Scenario& sc) {

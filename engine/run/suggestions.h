@@ -44,6 +44,8 @@ struct Suggestion {
   std::string why;    // one sentence
   std::vector<ScenarioEdit> edits;  // in the order they are applied; empty for an action only
   std::string action;               // "" or kTuneAction
+  Phrase words_phrase = {};         // `words` with its values apart (words == its english())
+  Phrase why_phrase = {};           // `why` so
 };
 
 /// The exercise's speed a "slow_down" asks for, % of its speed now.
@@ -61,6 +63,8 @@ inline constexpr double kJudgedAtLeast_s = 10.0;
 /// Every reason kind the judge gives (verdict.h, withEmergencyStop) has at least one for the
 /// bundled setups; a kind this code does not know gets none.
 std::vector<Suggestion> suggestionsFor(const VerdictReason& reason, const Scenario& scenario);
+/// Every template (Phrase id) the suggestions' words and whys are made of, once each.
+const std::vector<std::string_view>& suggestionTemplates();
 
 /// Applies the suggestion's edits to `scenario` (its action is the caller's). Returns "" or the
 /// problem ("controller.chi_min: must be >= 0 ..."); on a problem, or when the scenario would not

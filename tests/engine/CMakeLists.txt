@@ -21,6 +21,7 @@ set(KJOSIM_ENGINE_TESTS
   soak_test
   trajectory_test
   verdict_test
+  phrase_test
   plant_test
   profile_test
   schema_test

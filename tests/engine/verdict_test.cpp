@@ -267,7 +267,9 @@ TEST_CASE("Stop contact anywhere in the run and an abort are not OK", "[verdict]
   }
   SECTION("abort") {
     VerdictJudge judge = run(3.5, startUp);
-    judge.abort(3.5, "the simulation diverged (theta_rad = 11, beyond +-10)");
+    judge.abort(3.5, {"the simulation diverged (%1 = %2, beyond +-%3)",
+                      {textArg("theta_rad"), numberArg(11.0, NumberStyle::Shortest, 0),
+                       numberArg(10.0, NumberStyle::Shortest, 0)}});
     const Verdict v = judge.verdict(true);
     CHECK(v.level == VerdictLevel::NotOk);
     CHECK(v.reasons.at(0).text ==
