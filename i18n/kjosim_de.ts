@@ -4847,4 +4847,230 @@ For training and research; not a medical device.</source>
 Für Ausbildung und Forschung; kein Medizinprodukt.</translation>
     </message>
 </context>
+<context>
+    <name>kjosim::verdict</name>
+    <message>
+        <source>%1 over the whole run after start-up</source>
+        <translation>%1 über den ganzen Lauf nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>%1 over the whole run after the approach</source>
+        <translation>%1 über den ganzen Lauf nach der Anfahrt</translation>
+    </message>
+    <message>
+        <source>%1: max |error| %2 (limit %3), peak current %4 (limit %5), %6 at the current limit, chattering %7 (limit %8); %9.</source>
+        <translation>%1: max. |Fehler| %2 (Grenze %3), Spitzenstrom %4 (Grenze %5), %6 an der Stromgrenze, Rattern %7 (Grenze %8); %9.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n times</source>
+        <translation>
+            <numerusform>einmal</numerusform>
+            <numerusform>%n-mal</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>A slower movement needs less torque to accelerate the leg, so the motor works further from its limit and the knee follows the reference more closely.</source>
+        <translation>Eine langsamere Bewegung braucht weniger Drehmoment, um das Bein zu beschleunigen: der Motor arbeitet weiter entfernt von seiner Grenze, und das Knie folgt der Vorgabe genauer.</translation>
+    </message>
+    <message>
+        <source>After start-up (from %1)</source>
+        <translation>Nach der Anlaufphase (ab %1)</translation>
+    </message>
+    <message>
+        <source>After the approach (from %1)</source>
+        <translation>Nach der Anfahrt (ab %1)</translation>
+    </message>
+    <message>
+        <source>Approach (first %1): judged from %2 on.</source>
+        <translation>Anfahrt (die ersten %1): bewertet ab %2.</translation>
+    </message>
+    <message>
+        <source>Current chattering %1 %2, above the %3 limit (first above it in the second from %4; worst %5 in the second from %6)</source>
+        <translation>Rattern des Stroms %1 %2, über der Grenze von %3 (zuerst darüber in der Sekunde ab %4; am stärksten %5 in der Sekunde ab %6)</translation>
+    </message>
+    <message>
+        <source>Current chattering burst %1: %2 in the second from %3, above the %4 limit (first in the second from %5; %6)</source>
+        <translation>Rattern des Stroms, Ausbruch %1: %2 in der Sekunde ab %3, über der Grenze von %4 (zuerst in der Sekunde ab %5; %6)</translation>
+    </message>
+    <message>
+        <source>Emergency stop at %1: the motor current was cut to 0 A</source>
+        <translation>Not-Halt bei %1: der Motorstrom wurde auf 0 A abgeschaltet</translation>
+    </message>
+    <message>
+        <source>Emergency stop at %1: the motor current was cut to 0 A before the run&apos;s end</source>
+        <translation>Not-Halt bei %1: der Motorstrom wurde vor dem Ende des Laufs auf 0 A abgeschaltet</translation>
+    </message>
+    <message>
+        <source>Ended within the approach (%1): not judged.</source>
+        <translation>Innerhalb der Anfahrt (%1) beendet: nicht bewertet.</translation>
+    </message>
+    <message>
+        <source>Ended within the start-up (%1): not judged.</source>
+        <translation>Innerhalb der Anlaufphase (%1) beendet: nicht bewertet.</translation>
+    </message>
+    <message>
+        <source>Keep %1 below %2</source>
+        <translation>%1 unter %2 halten</translation>
+    </message>
+    <message>
+        <source>Keep a minimum boundary layer: χ floor %1</source>
+        <translation>Eine Mindestgrenzschicht behalten: χ-Untergrenze %1</translation>
+    </message>
+    <message>
+        <source>Knee against the %1 at %2 (%3, %4 at a stop in all)</source>
+        <translation>Knie am %1 bei %2 (%3, insgesamt %4 an einem Anschlag)</translation>
+    </message>
+    <message>
+        <source>Knee against the %1 at %2 (%3, %4 at a stop in all, %5 allowed)</source>
+        <translation>Knie am %1 bei %2 (%3, insgesamt %4 an einem Anschlag, %5 erlaubt)</translation>
+    </message>
+    <message>
+        <source>Motor current above %1 of its %2 limit (%3) %4, first at %5: up to %6 at %7</source>
+        <translation>Motorstrom über %1 seiner Grenze von %2 (%3) %4, zuerst bei %5: bis zu %6 bei %7</translation>
+    </message>
+    <message>
+        <source>Motor current at its %1 limit for %2 %3 (first at %4, %5)</source>
+        <translation>Motorstrom an seiner Grenze von %1 für %2 %3 (zuerst bei %4, %5)</translation>
+    </message>
+    <message>
+        <source>Motor current at its %1 limit for %2 %3 (first at %4, %5; %6 allowed)</source>
+        <translation>Motorstrom an seiner Grenze von %1 für %2 %3 (zuerst bei %4, %5; %6 erlaubt)</translation>
+    </message>
+    <message>
+        <source>Reduce the range to %1–%2</source>
+        <translation>Bewegungsumfang auf %1–%2 verringern</translation>
+    </message>
+    <message>
+        <source>Run aborted at %1: %2</source>
+        <translation>Lauf abgebrochen bei %1: %2</translation>
+    </message>
+    <message>
+        <source>Run for %1, past the %2 start-up</source>
+        <translation>%1 laufen lassen, über die Anlaufphase von %2 hinaus</translation>
+    </message>
+    <message>
+        <source>Slow %1 to %2 of its speed</source>
+        <translation>%1 auf %2 seines Tempos verlangsamen</translation>
+    </message>
+    <message>
+        <source>Slow the exercise to %1</source>
+        <translation>Übung auf %1 verlangsamen</translation>
+    </message>
+    <message>
+        <source>So far, after start-up (from %1)</source>
+        <translation>Bisher, nach der Anlaufphase (ab %1)</translation>
+    </message>
+    <message>
+        <source>So far, after the approach (from %1)</source>
+        <translation>Bisher, nach der Anfahrt (ab %1)</translation>
+    </message>
+    <message>
+        <source>Start-up (first %1): judged from %2 on.</source>
+        <translation>Anlaufphase (die ersten %1): bewertet ab %2.</translation>
+    </message>
+    <message>
+        <source>The gains were not chosen for this patient&apos;s leg: the tuner searches gains that pass the verdict (the Tune page, or kjosim-cli tune).</source>
+        <translation>Die Verstärkungen wurden nicht für das Bein dieses Patienten gewählt: die Abstimmung sucht Verstärkungen, die die Bewertung bestehen (die Abstimmungsseite oder kjosim-cli tune).</translation>
+    </message>
+    <message>
+        <source>The knee reached a mechanical stop: a range that ends well inside the stops (0° and 120°) leaves room for the overshoot of a fast reversal.</source>
+        <translation>Das Knie hat einen mechanischen Anschlag erreicht: ein Bewegungsumfang, der deutlich innerhalb der Anschläge (0° und 120°) endet, lässt Raum für das Überschwingen bei einer schnellen Umkehr.</translation>
+    </message>
+    <message>
+        <source>The pseudo-sign&apos;s boundary layer χ(t) shrinks as the run goes on until the current switches like a sign: a floor keeps it smooth in long sessions (the patient feels the switching as a buzz).</source>
+        <translation>Die Grenzschicht χ(t) der Pseudo-Signumfunktion schrumpft im Lauf der Zeit, bis der Strom wie ein Signum schaltet: eine Untergrenze hält ihn in langen Sitzungen glatt (der Patient spürt das Schalten als Brummen).</translation>
+    </message>
+    <message>
+        <source>The run ended at %1, within the %2 approach: the tracking was not judged</source>
+        <translation>Der Lauf endete bei %1, innerhalb der Anfahrt von %2: die Nachführung wurde nicht bewertet</translation>
+    </message>
+    <message>
+        <source>The run ended at %1, within the %2 start-up: the tracking was not judged</source>
+        <translation>Der Lauf endete bei %1, innerhalb der Anlaufphase von %2: die Nachführung wurde nicht bewertet</translation>
+    </message>
+    <message>
+        <source>The verdict judges the tracking only after the start-up: a run that ends inside it says nothing about the exercise.</source>
+        <translation>Die Bewertung beurteilt die Nachführung erst nach der Anlaufphase: ein Lauf, der in ihr endet, sagt nichts über die Übung.</translation>
+    </message>
+    <message>
+        <source>Tracking error above the %1 limit %2, first at %3: up to %4 at %5 (%6 above the limit in all)</source>
+        <translation>Nachführfehler über der Grenze von %1 %2, zuerst bei %3: bis zu %4 bei %5 (insgesamt %6 über der Grenze)</translation>
+    </message>
+    <message>
+        <source>Tune the gains for this patient</source>
+        <translation>Verstärkungen für diesen Patienten abstimmen</translation>
+    </message>
+    <message>
+        <source>Use a smoother switching function (tanh)</source>
+        <translation>Eine glattere Schaltfunktion verwenden (tanh)</translation>
+    </message>
+    <message>
+        <source>after start-up (%1)</source>
+        <translation>nach der Anlaufphase (%1)</translation>
+    </message>
+    <message>
+        <source>after the approach (%1)</source>
+        <translation>nach der Anfahrt (%1)</translation>
+    </message>
+    <message>
+        <source>after the end, t = %1</source>
+        <translation>nach dem Ende, t = %1</translation>
+    </message>
+    <message>
+        <source>approach, t = %1</source>
+        <translation>Anfahrt, t = %1</translation>
+    </message>
+    <message>
+        <source>block %1</source>
+        <translation>Block %1</translation>
+    </message>
+    <message>
+        <source>block %1 (%2)</source>
+        <translation>Block %1 (%2)</translation>
+    </message>
+    <message>
+        <source>block %1 (%2), end of set %3, t = %4</source>
+        <translation>Block %1 (%2), Ende von Satz %3, t = %4</translation>
+    </message>
+    <message>
+        <source>block %1 (%2), move into set %3, t = %4</source>
+        <translation>Block %1 (%2), Übergang in Satz %3, t = %4</translation>
+    </message>
+    <message>
+        <source>block %1 (%2), rest after set %3, t = %4</source>
+        <translation>Block %1 (%2), Pause nach Satz %3, t = %4</translation>
+    </message>
+    <message>
+        <source>block %1 (%2), set %3, rep %4, t = %5</source>
+        <translation>Block %1 (%2), Satz %3, Wdh. %4, t = %5</translation>
+    </message>
+    <message>
+        <source>flexion stop (120°)</source>
+        <translation>Beugeanschlag (120°)</translation>
+    </message>
+    <message>
+        <source>full-extension stop (0°)</source>
+        <translation>Streckanschlag (0°)</translation>
+    </message>
+    <message>
+        <source>no stop contact</source>
+        <translation>kein Anschlagkontakt</translation>
+    </message>
+    <message>
+        <source>stop contact %1</source>
+        <translation>Anschlagkontakt %1</translation>
+    </message>
+    <message>
+        <source>tanh(s/φ) changes the current gradually near the sliding surface instead of flipping it, which removes most of the chattering at a small cost in accuracy.</source>
+        <translation>tanh(s/φ) ändert den Strom nahe der Gleitfläche allmählich, statt ihn umzuschalten: das beseitigt den größten Teil des Ratterns bei geringem Verlust an Genauigkeit.</translation>
+    </message>
+    <message>
+        <source>the simulation diverged (%1 = %2, beyond +-%3)</source>
+        <translation>die Simulation ist divergiert (%1 = %2, jenseits von ±%3)</translation>
+    </message>
+    <message>
+        <source>the simulation diverged (%1 = %2, not a finite number)</source>
+        <translation>die Simulation ist divergiert (%1 = %2, keine endliche Zahl)</translation>
+    </message>
+</context>
 </TS>

@@ -115,4 +115,14 @@
         </translation>
     </message>
 </context>
+<context>
+    <name>kjosim::verdict</name>
+    <message numerus="yes">
+        <source>%n times</source>
+        <translation>
+            <numerusform>once</numerusform>
+            <numerusform>%n times</numerusform>
+        </translation>
+    </message>
+</context>
 </TS>

@@ -24,6 +24,7 @@ add_library(kjosim_ui STATIC
   run/long_session_notice.h
   widgets/notice_strip.h
   run/previous_run_mark.h
+  widgets/phrase_text.h
   widgets/problem_words.h
   widgets/qt_text.h
   setup/profile_panel.h
@@ -126,6 +127,8 @@ add_library(kjosim_ui STATIC
   run/long_session_notice.cpp
   widgets/notice_strip.cpp
   run/previous_run_mark.cpp
+  widgets/phrase_text.cpp
+  widgets/phrase_texts.cpp
   widgets/problem_words.cpp
   setup/profile_panel.cpp
   setup/profile_store.cpp

@@ -2,11 +2,14 @@
 // system locale; numbers typed and shown in the language's format while the session file stays
 // "C" (a German user types "1,5" into a gain: 1.5 in the scenario and in the file); every field
 // label and help text of the forms has its entry for translation; the run's chart table is built
-// in the language installed.
+// in the language installed; every template of the engine's phrases (verdict, suggestions,
+// places, aborts) is listed, English reads as the engine wrote it and German has its own words and
+// the decimal comma.
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLineEdit>
+#include <QRegularExpression>
 #include <QTest>
 #include <iostream>
 #include <set>
@@ -14,8 +17,11 @@
 
 #include "engine/control/control_law.h"
 #include "engine/model/profile.h"
+#include "engine/model/protocol.h"
 #include "engine/model/trajectory.h"
+#include "engine/model/verdict.h"
 #include "engine/run/simulator.h"
+#include "engine/run/suggestions.h"
 
 #include "ui/run/chart_table.h"
 #include "ui/run/metrics_panel.h"
@@ -24,6 +30,7 @@
 #include "ui/widgets/field_texts.h"
 #include "ui/widgets/labels.h"
 #include "ui/widgets/language.h"
+#include "ui/widgets/phrase_text.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -201,4 +208,98 @@ TEST_CASE("every help text and law label the forms show is listed for translatio
   // And the list is what the forms show in German: a text with its translation.
   const LanguageScope german("de");
   CHECK(fieldText("Body mass") != "Body mass");
+}
+
+namespace {
+
+/// Every template the engine can make a phrase of (its own lists).
+std::set<std::string> engineTemplates() {
+  std::set<std::string> all;
+  for (const auto* list :
+       {&verdictTemplates(), &suggestionTemplates(), &placeTemplates(), &abortTemplates()}) {
+    for (std::string_view t : *list) all.emplace(t);
+  }
+  return all;
+}
+
+/// A judged run with every kind of piece: the default scenario's verdict (its chattering burst),
+/// an emergency stop, and a run against the flexion stop twice (a count) with the current at its
+/// limit (its episodes).
+std::vector<Phrase> judgedPhrases() {
+  std::vector<Phrase> out;
+  const Scenario sc = test::defaultScenario();
+  const RunMetrics m = runToEnd(sc);
+  const Verdict v = withEmergencyStop(m.verdict, 19.5, false);
+  out.push_back(v.summary_phrase);
+  for (const VerdictReason& r : v.reasons) {
+    out.push_back(r.phrase);
+    for (const Suggestion& s : suggestionsFor(r, sc)) {
+      out.push_back(s.words_phrase);
+      out.push_back(s.why_phrase);
+    }
+  }
+  VerdictJudge judge(ClinicalLimits{}, 8.0, 1e-3);
+  for (int n = 0; n < 5000; ++n) {
+    const double t_s = n * 1e-3;
+    const bool at_stop = (n > 2500 && n < 2600) || (n > 3000 && n < 3050);
+    judge.add(t_s, 2.1, 0.001, 8.0, n > 2400, at_stop);
+  }
+  for (const VerdictReason& r : judge.verdict(true).reasons) out.push_back(r.phrase);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("every template of the engine's phrases is listed for translation", "[language]") {
+  std::set<std::string> listed;
+  for (const char* t : phraseTemplatesForTranslation()) listed.emplace(t);
+  std::string missing;
+  for (const std::string& t : engineTemplates()) {
+    if (!listed.count(t))
+      missing += "      QT_TRANSLATE_NOOP(\"kjosim::verdict\", " + literal(t) + "),\n";
+  }
+  if (!missing.empty()) std::cerr << "add to ui/widgets/phrase_texts.cpp:\n" << missing;
+  CHECK(missing.empty());
+  // And nothing listed that the engine no longer makes (a stale entry keeps a stale German).
+  for (const std::string& t : listed) {
+    INFO(t);
+    CHECK(engineTemplates().count(t) == 1);
+  }
+  // The phrases of judged runs use listed templates only (a template written at its use but
+  // left out of the engine's list would pass the check above).
+  for (const Phrase& p : judgedPhrases()) {
+    forEachTemplate(p, [&](const std::string& id) {
+      INFO(id);
+      CHECK(listed.count(id) == 1);
+    });
+  }
+}
+
+TEST_CASE("an engine phrase reads as the engine wrote it in English and in German's own words",
+          "[language]") {
+  const std::vector<Phrase> phrases = judgedPhrases();
+  REQUIRE(phrases.size() > 8);
+  {
+    const LanguageScope english("en");
+    for (const Phrase& p : phrases) {
+      INFO(p.english());
+      CHECK(localText(p, "unused").toStdString() == p.english());
+    }
+  }
+  const LanguageScope german("de");
+  const QRegularExpression decimal_comma("\\d,\\d");
+  int with_comma = 0;
+  for (const Phrase& p : phrases) {
+    const QString de = localText(p, "unused");
+    INFO(p.english() + "\n" + de.toStdString());
+    CHECK(de.toStdString() != p.english());
+    CHECK_FALSE(de.contains(QRegularExpression("\\d\\.\\d")));  // no English decimal point
+    with_comma += de.contains(decimal_comma);
+  }
+  CHECK(with_comma > 4);
+  CHECK(localArg(secondsArg(2.41)) == QString::fromUtf8("2,410 s"));
+  CHECK(localArg(countArg(1, "%n times", "once")) == "einmal");
+  CHECK(localArg(countArg(3, "%n times", "once")) == "3-mal");
+  // An empty phrase (a reason read back from a file) shows the English it came with.
+  CHECK(localText(Phrase{}, "as written") == "as written");
 }
