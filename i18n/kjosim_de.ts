@@ -3516,6 +3516,34 @@ Die Fehlerskala ist ab %L4 s angepasst (die Anlaufphase, die auch die Bewertung 
         <source>%1 → %2 · tried “%3”</source>
         <translation>%1 → %2 · ausprobiert: „%3“</translation>
     </message>
+    <message>
+        <source>within every limit</source>
+        <translation>innerhalb aller Grenzen</translation>
+    </message>
+    <message>
+        <source>nothing judged yet</source>
+        <translation>noch nichts bewertet</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n reason(s)</source>
+        <comment>the verdict&apos;s</comment>
+        <translation>
+            <numerusform>%n Grund</numerusform>
+            <numerusform>%n Gründe</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>(%1 not OK, %2 caution)</source>
+        <translation>(%1 nicht OK, %2 Vorsicht)</translation>
+    </message>
+    <message>
+        <source>Run verdict: %1 — %2</source>
+        <translation>Bewertung des Laufs: %1 — %2</translation>
+    </message>
+    <message>
+        <source>Verdict so far (running): %1 — %2</source>
+        <translation>Bewertung bisher (läuft): %1 — %2</translation>
+    </message>
 </context>
 <context>
     <name>ViewModeSwitch</name>
@@ -5071,6 +5099,18 @@ Für Ausbildung und Forschung; kein Medizinprodukt.</translation>
     <message>
         <source>the simulation diverged (%1 = %2, not a finite number)</source>
         <translation>die Simulation ist divergiert (%1 = %2, keine endliche Zahl)</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Caution</source>
+        <translation>Vorsicht</translation>
+    </message>
+    <message>
+        <source>Not OK</source>
+        <translation>Nicht OK</translation>
     </message>
 </context>
 </TS>

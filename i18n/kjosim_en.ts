@@ -116,6 +116,17 @@
     </message>
 </context>
 <context>
+    <name>VerdictBanner</name>
+    <message numerus="yes">
+        <source>%n reason(s)</source>
+        <comment>the verdict&apos;s</comment>
+        <translation>
+            <numerusform>%n reason</numerusform>
+            <numerusform>%n reasons</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>kjosim::verdict</name>
     <message numerus="yes">
         <source>%n times</source>

@@ -110,7 +110,10 @@ const std::vector<std::string_view>& verdictTemplates() {
                                                     kStartupSoFar,
                                                     kApproachSoFar,
                                                     kEmergencyStop,
-                                                    kEmergencyStopEarly};
+                                                    kEmergencyStopEarly,
+                                                    kVerdictWords[0],
+                                                    kVerdictWords[1],
+                                                    kVerdictWords[2]};
   return all;
 }
 

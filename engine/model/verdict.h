@@ -145,7 +145,8 @@ Verdict withEmergencyStop(Verdict verdict, double t_s, bool continuous_run);
 /// Plain-words seconds for reasons: "2.410 s" (3 decimals below 10 s, else 2).
 std::string formatTime_s(double t_s);
 
-/// Every template (Phrase id) the verdict's reasons and summary are made of, once each.
+/// Every template (Phrase id) the verdict's reasons and summary are made of, and the levels'
+/// words (kVerdictWords), once each: what the GUI translates.
 const std::vector<std::string_view>& verdictTemplates();
 
 }  // namespace kjosim

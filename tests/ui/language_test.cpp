@@ -37,19 +37,6 @@ using namespace kjosim;
 using namespace kjosim::ui;
 using namespace kjosim::ui::test;
 
-namespace {
-
-/// Installs `code` for the scope, then the language the tests run in again.
-struct LanguageScope {
-  explicit LanguageScope(const QString& code) : before(installedLanguage()) {
-    REQUIRE(installLanguage(code));
-  }
-  ~LanguageScope() { installLanguage(before); }
-  QString before;
-};
-
-}  // namespace
-
 TEST_CASE("--language, then the setting, then the system locale choose the language",
           "[language]") {
   CHECK(chooseLanguage("de", "en") == "de");

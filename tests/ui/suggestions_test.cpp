@@ -1,16 +1,21 @@
 // "What to do next" in the window, clicked as a user does: the banner's button opens each
 // reason's suggestions; Apply is one undoable step named by the suggestion (Ctrl+Z restores the
 // setup bit for bit); Try it applies and runs, then shows the verdict before and after; a tuning
-// suggestion opens the Tune page; every button has an accessible name and takes the keyboard.
+// suggestion opens the Tune page; every button has an accessible name and takes the keyboard; in a
+// German window the banner's reason and the suggestions read German with the decimal comma, and
+// an English window reads the engine's English exactly.
 #include <catch2/catch.hpp>
 
 #include <QAction>
+#include <QLabel>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTest>
 #include <QToolButton>
 #include <QUndoStack>
 
 #include "engine/io/io.h"
+#include "engine/run/suggestions.h"
 #include "ui/run/suggestion_list.h"
 #include "ui/run/verdict_banner.h"
 #include "ui/setup/controller_panel.h"
@@ -49,6 +54,13 @@ SuggestionList* openList(VerdictBanner* banner) {
   REQUIRE(banner->suggestionList()->isVisible());
   return banner->suggestionList();
 }
+
+/// The default run in a window of the language `code` (the window built after it is installed).
+struct DefaultRunIn {
+  explicit DefaultRunIn(const QString& code) : language(code) { runDefault(shown.window); }
+  test::LanguageScope language;
+  test::ShownWindow shown{QSize(1024, 700)};
+};
 
 std::string setupText(const MainWindow& w) {
   return sessionToJson(w.scenarioModel()->edited());
@@ -157,4 +169,53 @@ TEST_CASE("A tuning suggestion opens the Tune page", "[suggestions_ui]") {
   REQUIRE(page);
   CHECK(page->isVisible());
   CHECK(setupText(w) == before);
+}
+
+TEST_CASE("The verdict's reason and the suggestions in the window's language", "[suggestions_ui]") {
+  // The engine's own words for the default run: caution, the chattering burst at 19 s.
+  const RunMetrics m = runToEnd(test::defaultScenario());
+  REQUIRE(m.verdict.reasons.size() == 1);
+  const VerdictReason& reason = m.verdict.reasons[0];
+  REQUIRE(reason.what == "chattering_burst");
+  const std::vector<Suggestion> engine = suggestionsFor(reason, test::defaultScenario());
+  REQUIRE(engine.size() == 3);
+  auto firstWords = [](SuggestionList* list) {
+    QWidget* row = list->findChild<QWidget*>("suggestion_chi_floor");
+    REQUIRE(row);
+    const QList<QLabel*> labels = row->findChildren<QLabel*>();
+    REQUIRE(labels.size() >= 2);
+    return std::make_pair(labels[0]->text(), labels[1]->text());
+  };
+  const QRegularExpression decimal_comma("\\d,\\d");
+
+  SECTION("German") {
+    DefaultRunIn run("de");
+    VerdictBanner* banner = run.shown.window.verdictBanner();
+    REQUIRE(banner->level() == VerdictLevel::Caution);
+    // The banner's two lines (the time leads, the rest elided at this width) and its tooltip
+    // (the whole verdict).
+    const QString line = banner->detailText(), tip = banner->toolTip();
+    INFO(line.toStdString() + "\n" + tip.toStdString());
+    CHECK(line.contains(QString::fromUtf8("19,00 s \u00B7 Rattern")));
+    CHECK(tip.startsWith("Bewertung des Laufs: Vorsicht"));
+    CHECK(tip.contains("Rattern des Stroms, Ausbruch nach der Anlaufphase (2 s): "));
+    CHECK(tip.contains(decimal_comma));
+    CHECK_FALSE(tip.contains("chattering"));
+    const auto [words, why] = firstWords(openList(banner));
+    INFO(words.toStdString() + " / " + why.toStdString());
+    CHECK(words ==
+          QString::fromUtf8("Eine Mindestgrenzschicht behalten: \u03C7-Untergrenze 0,01 rad/s"));
+    CHECK(why.startsWith(QString::fromUtf8("Die Grenzschicht \u03C7(t)")));
+    CHECK(banner->toolTip().contains(QString::fromUtf8("Nach der Anlaufphase (ab 2,000 s)")));
+  }
+  SECTION("English: the engine's text exactly") {
+    DefaultRunIn run("en");
+    VerdictBanner* banner = run.shown.window.verdictBanner();
+    CHECK(banner->toolTip().contains(QString::fromStdString(reason.text)));
+    CHECK(banner->toolTip().contains(QString::fromStdString(m.verdict.summary)));
+    CHECK(banner->toolTip().startsWith("Run verdict: Caution"));
+    const auto [words, why] = firstWords(openList(banner));
+    CHECK(words.toStdString() == engine[0].words);
+    CHECK(why.toStdString() == engine[0].why);
+  }
 }

@@ -22,6 +22,7 @@
 #include "engine/io/io.h"
 #include "engine/run/simulator.h"
 #include "ui/setup/profile_store.h"
+#include "ui/widgets/language.h"
 #include "ui/window/main_window.h"
 
 namespace kjosim::ui::test {
@@ -49,6 +50,18 @@ inline void spin(int ms) {
 }
 
 /// reference-adult + the paper sinusoid + FFOASMC defaults (docs/model.md §5).
+/// Installs the language `code` for the scope, then the one the tests run in again. Widgets take
+/// their words when they are built: build them inside the scope.
+struct LanguageScope {
+  explicit LanguageScope(const QString& code) : before(installedLanguage()) {
+    REQUIRE(installLanguage(code));
+  }
+  ~LanguageScope() { installLanguage(before); }
+  LanguageScope(const LanguageScope&) = delete;
+  LanguageScope& operator=(const LanguageScope&) = delete;
+  QString before;
+};
+
 inline Scenario defaultScenario() {
   Scenario sc;
   Problems problems;

@@ -5,6 +5,7 @@
 #include "engine/model/protocol.h"
 #include "ui/protocol/protocol_timeline.h"
 #include "ui/run/verdict_banner.h"
+#include "ui/widgets/phrase_text.h"
 
 namespace kjosim::ui {
 
@@ -22,8 +23,8 @@ QTableWidgetItem* cell(const QString& text, bool number = true) {
 QString blockVerdictText(const Verdict& verdict) {
   QStringList lines{QString::fromUtf8(verdictWords(verdict.level).data())};
   for (const VerdictReason& r : verdict.reasons) {
-    QString line = QString::fromStdString(r.text);
-    if (!r.where.empty()) line += " (" + QString::fromStdString(r.where) + ")";
+    QString line = localText(r.phrase, r.text);
+    if (!r.where.empty()) line += " (" + localText(r.where_phrase, r.where) + ")";
     lines << line;
   }
   return lines.join("\n");

@@ -7,6 +7,7 @@
 #include "engine/run/suggestions.h"
 #include "ui/report/report_painter.h"
 #include "ui/report/report_sections.h"
+#include "ui/widgets/phrase_text.h"
 
 namespace kjosim::ui {
 
@@ -29,7 +30,7 @@ void ReportContent::suggestions(ReportPainter& page) {
   page.subheading(QCoreApplication::translate("ReportSuggestions", "What to do next"), 20.0);
   for (const VerdictReason& r : v.reasons) {
     const std::vector<Suggestion> list = suggestionsFor(r, in_.scenario);
-    page.paragraph(qs(std::string(verdictWords(r.level))) + ": " + qs(r.text), 8.0, true);
+    page.paragraph(localVerdictWords(r.level) + ": " + localText(r.phrase, r.text), 8.0, true);
     if (list.empty())
       page.paragraph(QCoreApplication::translate("ReportSuggestions",
                                                  "No suggestion for this reason with this setup."),
@@ -40,8 +41,9 @@ void ReportContent::suggestions(ReportPainter& page) {
       if (s.action == kTuneAction)
         what << QCoreApplication::translate("ReportSuggestions",
                                             "Controller tab > Tune for this patient");
-      page.paragraph(QString::fromUtf8("\u2022 ") + qs(s.words) + QString::fromUtf8(" \u2014 ") +
-                         qs(s.why) + " (" + what.join("; ") + ")",
+      page.paragraph(QString::fromUtf8("\u2022 ") + localText(s.words_phrase, s.words) +
+                         QString::fromUtf8(" \u2014 ") + localText(s.why_phrase, s.why) + " (" +
+                         what.join("; ") + ")",
                      8.0);
     }
   }

@@ -5,6 +5,7 @@
 #include "ui/run/verdict_banner.h"
 #include "ui/setup/edit_history.h"
 #include "ui/setup/scenario_model.h"
+#include "ui/widgets/phrase_text.h"
 
 namespace kjosim::ui {
 
@@ -14,7 +15,7 @@ QString applySuggestionToSetup(const Suggestion& s, ScenarioModel* model, EditHi
   if (!why.empty())
     return QCoreApplication::translate("SuggestionActions", "It no longer applies: %1")
         .arg(QString::fromStdString(why));
-  if (!history->applySetup(next, QString::fromStdString(s.words)))
+  if (!history->applySetup(next, localText(s.words_phrase, s.words)))
     return QCoreApplication::translate(
         "SuggestionActions", "Nothing changed (stop the run first, or it is applied already)");
   return {};
@@ -27,7 +28,7 @@ void connectSuggestions(VerdictBanner* banner, ScenarioModel* model, EditHistory
     if (hooks.show_status) {
       hooks.show_status(
           QCoreApplication::translate("SuggestionActions", "\u201C%1\u201D was not applied. %2")
-              .arg(QString::fromStdString(s.words), why));
+              .arg(localText(s.words_phrase, s.words), why));
     }
   };
   QObject::connect(banner, &VerdictBanner::applyRequested, banner, [=](const Suggestion& s) {
@@ -37,7 +38,7 @@ void connectSuggestions(VerdictBanner* banner, ScenarioModel* model, EditHistory
   QObject::connect(banner, &VerdictBanner::tryRequested, banner, [=](const Suggestion& s) {
     const QString why = applySuggestionToSetup(s, model, history);
     if (!why.isEmpty()) return refused(s, why);
-    banner->beginTry(QString::fromStdString(s.words));
+    banner->beginTry(localText(s.words_phrase, s.words));
     if (hooks.start_run) hooks.start_run();
   });
   QObject::connect(banner, &VerdictBanner::tuneRequested, banner, [hooks] {

@@ -5,6 +5,8 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "ui/widgets/phrase_text.h"
+
 namespace kjosim::ui {
 
 namespace {
@@ -16,16 +18,16 @@ QString qs(const std::string& s) {
 QString levelWithCount(const Verdict& v) {
   const int n = static_cast<int>(v.reasons.size());
   return SuggestionList::tr("%1 (%n reason(s))", "verdict level and how many reasons", n)
-      .arg(qs(std::string(verdictWords(v.level))));
+      .arg(localVerdictWords(v.level));
 }
 
 QString reasonLines(const Verdict& v) {
   QStringList lines;
   for (const VerdictReason& r : v.reasons) {
-    lines << QString::fromUtf8("\u2022 ") + qs(std::string(verdictWords(r.level))) + ": " +
-                 qs(r.text);
+    lines << QString::fromUtf8("\u2022 ") + localVerdictWords(r.level) + ": " +
+                 localText(r.phrase, r.text);
   }
-  if (lines.isEmpty()) lines << qs(v.summary);
+  if (lines.isEmpty()) lines << localText(v.summary_phrase, v.summary);
   return lines.join("\n");
 }
 
@@ -71,7 +73,7 @@ void SuggestionList::setVerdict(const Verdict& verdict, const Scenario& scenario
     row_widgets_.push_back(none);
   }
   for (const VerdictReason& r : verdict.reasons) {
-    QLabel* head = wrapped(qs(std::string(verdictWords(r.level))) + ": " + qs(r.text), this);
+    QLabel* head = wrapped(localVerdictWords(r.level) + ": " + localText(r.phrase, r.text), this);
     QFont bold = head->font();
     bold.setBold(true);
     head->setFont(bold);
@@ -95,14 +97,16 @@ void SuggestionList::addSuggestionRow(const Suggestion& s) {
   line->setContentsMargins(12, 0, 0, 0);
   auto* text = new QVBoxLayout();
   text->setSpacing(0);
-  QLabel* words = wrapped(qs(s.words), row);
-  QLabel* why = wrapped(qs(s.why), row);
+  const QString words_text = localText(s.words_phrase, s.words);
+  const QString why_text = localText(s.why_phrase, s.why);
+  QLabel* words = wrapped(words_text, row);
+  QLabel* why = wrapped(why_text, row);
   QFont small = why->font();
   small.setPointSizeF(small.pointSizeF() * 0.9);
   why->setFont(small);
   QStringList edits;
   for (const ScenarioEdit& e : s.edits) edits << qs(e.str());
-  const QString tip = qs(s.why) + (edits.isEmpty() ? QString() : "\n" + edits.join("\n"));
+  const QString tip = why_text + (edits.isEmpty() ? QString() : "\n" + edits.join("\n"));
   words->setToolTip(tip);
   why->setToolTip(tip);
   text->addWidget(words);
@@ -121,12 +125,12 @@ void SuggestionList::addSuggestionRow(const Suggestion& s) {
   const Suggestion copy = s;
   if (s.action == kTuneAction && s.edits.empty()) {
     QPushButton* tune =
-        button(tr("Open Tune"), "tune", tr("Open the Tune page: %1").arg(qs(s.words)));
+        button(tr("Open Tune"), "tune", tr("Open the Tune page: %1").arg(words_text));
     connect(tune, &QPushButton::clicked, this, &SuggestionList::tuneRequested);
   } else {
-    QPushButton* apply = button(tr("Apply"), "apply", tr("Apply: %1").arg(qs(s.words)));
+    QPushButton* apply = button(tr("Apply"), "apply", tr("Apply: %1").arg(words_text));
     QPushButton* tryit =
-        button(tr("Try it"), "try", tr("Try it (apply and run): %1").arg(qs(s.words)));
+        button(tr("Try it"), "try", tr("Try it (apply and run): %1").arg(words_text));
     connect(apply, &QPushButton::clicked, this, [this, copy] { emit applyRequested(copy); });
     connect(tryit, &QPushButton::clicked, this, [this, copy] { emit tryRequested(copy); });
   }

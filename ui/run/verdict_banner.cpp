@@ -16,6 +16,7 @@
 #include "engine/io/io.h"
 #include "ui/run/engine_bridge.h"
 #include "ui/run/suggestion_list.h"
+#include "ui/widgets/phrase_text.h"
 #include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
@@ -59,13 +60,13 @@ QStringList twoLines(const QString& text, const QFontMetrics& fm, int width) {
 }
 
 QString reasonLine(const VerdictReason& r) {
-  return QString::fromUtf8(look(r.level).symbol) + " " + qs(r.text);
+  return QString::fromUtf8(look(r.level).symbol) + " " + localText(r.phrase, r.text);
 }
 
 /// On the banner the time leads, so that it stays visible when the line is elided.
 QString bannerLine(const VerdictReason& r) {
-  return QString::fromUtf8(look(r.level).symbol) + " " + qs(formatTime_s(r.t_s)) + " \u00B7 " +
-         qs(r.text);
+  return QString::fromUtf8(look(r.level).symbol) + " " + localArg(secondsArg(r.t_s)) + " \u00B7 " +
+         localText(r.phrase, r.text);
 }
 
 }  // namespace
@@ -83,26 +84,27 @@ RunMetrics judgedMetrics(const EngineBridge& bridge) {
 }
 
 QString verdictHeadline(const Verdict& v) {
-  const QString words = QString::fromUtf8(verdictWords(v.level).data());
+  const QString words = localVerdictWords(v.level);
   const int n = static_cast<int>(v.reasons.size());
   QString why;
   if (n == 0) {
-    why = v.judged_until_s > 0.0 || v.final ? "within every limit" : "nothing judged yet";
+    why = v.judged_until_s > 0.0 || v.final ? VerdictBanner::tr("within every limit")
+                                            : VerdictBanner::tr("nothing judged yet");
   } else {
     int not_ok = 0;
     for (const auto& r : v.reasons) not_ok += r.level == VerdictLevel::NotOk;
-    why = QString("%1 reason%2").arg(n).arg(n == 1 ? "" : "s");
+    why = VerdictBanner::tr("%n reason(s)", "the verdict's", n);
     if (not_ok > 0 && not_ok < n)
-      why += QString(" (%1 not OK, %2 caution)").arg(not_ok).arg(n - not_ok);
+      why += " " + VerdictBanner::tr("(%1 not OK, %2 caution)").arg(not_ok).arg(n - not_ok);
   }
-  return (v.final ? QString("Run verdict: ") : QString("Verdict so far (running): ")) + words +
-         QString::fromUtf8(" — ") + why;
+  if (v.final) return VerdictBanner::tr("Run verdict: %1 \u2014 %2").arg(words, why);
+  return VerdictBanner::tr("Verdict so far (running): %1 \u2014 %2").arg(words, why);
 }
 
 QString verdictPlainText(const Verdict& v) {
   QString text = verdictHeadline(v);
   for (const auto& r : v.reasons) text += "\n" + reasonLine(r);
-  if (!v.summary.empty()) text += "\n" + qs(v.summary);
+  if (!v.summary.empty()) text += "\n" + localText(v.summary_phrase, v.summary);
   return text;
 }
 
@@ -120,7 +122,7 @@ QImage withVerdictHeader(const QPixmap& charts, const Verdict& v, const QString&
   const QString headline = verdictHeadline(v) + (context.isEmpty() ? "" : "  ·  " + context);
   QStringList lines;
   for (const auto& r : v.reasons) lines << reasonLine(r);
-  if (!v.summary.empty()) lines << qs(v.summary);
+  if (!v.summary.empty()) lines << localText(v.summary_phrase, v.summary);
   const QString details = lines.join("\n");
   const QRect head_rect = fmb.boundingRect(QRect(0, 0, text_w, 10000), Qt::TextWordWrap, headline);
   const QRect det_rect = fm.boundingRect(QRect(0, 0, text_w, 10000), Qt::TextWordWrap, details);
@@ -442,7 +444,7 @@ void VerdictBanner::layoutDetails() {
   if (!comparison_.isEmpty()) {
     // Before -> after first, so a narrow banner that elides the rest still shows both levels.
     head = tr("%1 \u2192 %2 \u00B7 tried \u201C%3\u201D")
-               .arg(qs(verdictWords(compared_before_.level)), qs(verdictWords(verdict_.level)),
+               .arg(localVerdictWords(compared_before_.level), localVerdictWords(verdict_.level),
                     compared_words_);
   }
   if (stale_) head = kStaleWords + ":  " + head;
@@ -451,7 +453,7 @@ void VerdictBanner::layoutDetails() {
   QStringList lines;
   const int n = static_cast<int>(verdict_.reasons.size());
   if (n == 0) {
-    lines = twoLines(qs(verdict_.summary), fm, width);
+    lines = twoLines(localText(verdict_.summary_phrase, verdict_.summary), fm, width);
   } else if (n == 1) {
     lines = twoLines(bannerLine(verdict_.reasons[0]), fm, width);
   } else {

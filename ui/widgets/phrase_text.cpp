@@ -47,6 +47,10 @@ QString localArg(const PhraseArg& a) {
   return {};
 }
 
+QString localVerdictWords(VerdictLevel level) {
+  return QCoreApplication::translate(kPhraseContext, std::string(verdictWords(level)).c_str());
+}
+
 QString localText(const Phrase& phrase, const std::string& english) {
   if (phrase.empty()) return qs(english);
   std::vector<std::string> args;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/model/verdict.h"
 #include "engine/schema/phrase.h"
 
 namespace kjosim::ui {
@@ -26,6 +27,9 @@ QString localText(const Phrase& phrase, const std::string& english);
 /// One argument in the language installed: a number in the locale's symbols, a count in its
 /// plural form, a nested phrase translated, a text as it is.
 QString localArg(const PhraseArg& arg);
+
+/// A verdict level's words (kVerdictWords: "Caution") in the language installed.
+QString localVerdictWords(VerdictLevel level);
 
 /// Every template listed for translation (UTF-8, as the engine spells it); the counts' templates
 /// ("%n times") among them.

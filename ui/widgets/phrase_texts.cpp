@@ -87,6 +87,9 @@ const std::vector<const char*>& phraseTemplatesForTranslation() {
       QT_TRANSLATE_NOOP("kjosim::verdict", "flexion stop (120°)"),
       QT_TRANSLATE_NOOP("kjosim::verdict", "full-extension stop (0°)"),
       QT_TRANSLATE_NOOP("kjosim::verdict", "no stop contact"),
+      QT_TRANSLATE_NOOP("kjosim::verdict", "OK"),
+      QT_TRANSLATE_NOOP("kjosim::verdict", "Caution"),
+      QT_TRANSLATE_NOOP("kjosim::verdict", "Not OK"),
       QT_TRANSLATE_NOOP("kjosim::verdict", "stop contact %1"),
       QT_TRANSLATE_NOOP(
           "kjosim::verdict",
