@@ -31,7 +31,6 @@
 using namespace kjosim;
 using namespace kjosim::ui;
 using test::spin;
-using test::waitUntil;
 
 namespace {
 
@@ -81,6 +80,8 @@ TEST_CASE("every guide page loads with its pictures, and its links lead to guide
       const QImage picture(":" + url.path());
       CHECK_FALSE(picture.isNull());
       CHECK(picture.width() >= 600);  // a picture of the real window, readable
+      // A language's pages show the window in that language (its own img/ folder).
+      CHECK(url.path().startsWith(GuideDialog::pageFolder().mid(1) + "img/"));
       ++pictures;
     }
     if (pages[i] != "index") CHECK(images.size() == 1);
@@ -111,13 +112,8 @@ TEST_CASE("F1 opens the guide; every panel answers What is this?", "[guide]") {
   MainWindow& w = s.window;
   REQUIRE(QTest::qWaitForWindowExposed(&w));
   QTest::keyClick(&w, Qt::Key_F1);
-  GuideDialog* guide = nullptr;
-  REQUIRE(waitUntil(
-      [&] {
-        guide = w.findChild<GuideDialog*>();
-        return guide && guide->isVisible();
-      },
-      2000));
+  GuideDialog* guide = test::shownDialog<GuideDialog>(w);
+  REQUIRE(guide);
   CHECK(guide->currentPage() == "index");
   guide->close();
   // A second F1 raises the same dialog, not another one.
