@@ -5,6 +5,7 @@
 // own functions, called here on the same session), number its pages, refuse an invalid session
 // with the reason and exit 2 leaving no file at all, and be enough on its own to rerun: the
 // session copied out of its appendix gives kjosim-cli the same metrics, bit for bit.
+#include <QCoreApplication>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "ui/report/report.h"
 #include "ui/run/metrics_panel.h"
 #include "ui/run/verdict_banner.h"
+#include "ui/widgets/language.h"
 
 namespace fs = std::filesystem;
 using kjosim::test::ProcessResult;
@@ -104,7 +106,13 @@ TEST_CASE("kjosim --report writes the report of a session headless", "[report_cl
   REQUIRE(fs::exists(pdf));
   CHECK(r.out.empty());
 
-  // What the window would show for this session: the GUI's own formatting functions.
+  // What the window would show for this session: the GUI's own formatting functions, in its
+  // English with the plural forms the window installs ("1 reason").
+  int argc = 1;
+  char name[] = "report_cli_test";
+  char* argv[] = {name, nullptr};
+  const QCoreApplication app(argc, argv);
+  REQUIRE(kjosim::ui::installLanguage("en"));
   kjosim::Problems problems;
   const auto sc = kjosim::parseSession(kDefaultSession, session.string(),
                                        {kjosim::test::sourceDir() + "/profiles", ""}, problems);
