@@ -93,28 +93,41 @@ TEST_CASE("at 1024x700 no metric value, legend entry or compare cell is cut", "[
   runToEnd(w, 4.0);
   // A comparison with the longest label the presets make.
   w.showTab("compare");
-  QPushButton* chattering = button(w.comparePanel(), "Without chattering avoidance (add sign(s))");
+  QPushButton* chattering = button(w.comparePanel(), "compareSignPreset");
   REQUIRE(chattering);
   QTest::mouseClick(chattering, Qt::LeftButton);
   REQUIRE(waitUntil([&] { return compareTable(w)->columnCount() == 2; }, 30000));
-  QPushButton* itsmc = button(w.comparePanel(), "Fractional vs integer order (add ITSMC)");
+  QPushButton* itsmc = button(w.comparePanel(), "compareItsmcPreset");
   REQUIRE(waitUntil([&] { return itsmc->isEnabled(); }, 30000));
   QTest::mouseClick(itsmc, Qt::LeftButton);
   REQUIRE(waitUntil([&] { return compareTable(w)->columnCount() == 3; }, 30000));
   spin(100);
 
-  // Metrics: every value fits its label, and the label is inside the visible panel width.
+  // Metrics, in both views (the compare tab showed the engineering one): every value fits its
+  // label, and every name and value is inside the visible panel width (no sideways scrolling).
   auto* scroll = qobject_cast<QScrollArea*>(w.metricsPanel()->parentWidget()
                                                 ? w.metricsPanel()->parentWidget()->parentWidget()
                                                 : nullptr);
   REQUIRE(scroll);
-  const int viewport_w = scroll->viewport()->width();
-  for (QLabel* v : w.metricsPanel()->valueLabels()) {
-    INFO("metric value '" << v->text().toStdString() << "'");
-    CHECK(v->fontMetrics().horizontalAdvance(v->text()) <= v->contentsRect().width());
-    CHECK(v->mapTo(scroll->viewport(), QPoint(v->width(), 0)).x() <= viewport_w);
+  for (const ChartView view : {ChartView::Engineering, ChartView::Clinical}) {
+    w.viewMode()->setView(view);
+    spin(100);
+    REQUIRE(w.metricsPanel()->chartView() == view);
+    const int viewport_w = scroll->viewport()->width();
+    int shown = 0;
+    for (QLabel* l : w.metricsPanel()->findChildren<QLabel*>()) {
+      if (!l->isVisible()) continue;
+      ++shown;
+      INFO("view " << int(view) << ", metrics label '" << l->text().toStdString() << "' "
+                   << l->width() << " px, viewport " << viewport_w << " px");
+      if (l->objectName() == "metricValue")
+        CHECK(l->fontMetrics().horizontalAdvance(l->text()) <= l->contentsRect().width());
+      CHECK(l->mapTo(scroll->viewport(), QPoint(l->width(), 0)).x() <= viewport_w);
+    }
+    CHECK(shown >= 8);
+    INFO("view " << int(view));
+    CHECK(w.metricsPanel()->width() <= viewport_w);
   }
-  CHECK(w.metricsPanel()->width() <= viewport_w);
 
   // Legends: every entry (swatch + name) is narrower than its legend, which wraps between them,
   // in both views (the compare tab showed the engineering one).
@@ -217,7 +230,7 @@ TEST_CASE("banners and notices appearing or going do not move the table or the b
   // Compare: the busy note coming and going does not move the buttons or the table.
   w.showTab("compare");
   spin(30);
-  QPushButton* add = button(w.comparePanel(), "Add comparison run");
+  QPushButton* add = button(w.comparePanel(), "compareAdd");
   REQUIRE(add);
   const QRect add_before = inWindow(add);
   const QRect ctable_before = inWindow(compareTable(w));
@@ -360,8 +373,8 @@ TEST_CASE("comparison colours depend on the controller, not on the click order",
       out.insert(legend->entries()[i], legend->entryColors()[i]);
     return out;
   };
-  const QString itsmc = "Fractional vs integer order (add ITSMC)";
-  const QString sign = "Without chattering avoidance (add sign(s))";
+  const QString itsmc = "compareItsmcPreset";
+  const QString sign = "compareSignPreset";
   const auto a = colours_after({itsmc, sign});
   const auto b = colours_after({sign, itsmc});
   REQUIRE(a.contains("ITSMC, pseudo-sign"));

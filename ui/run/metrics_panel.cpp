@@ -97,27 +97,29 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
   auto deg = [](double rad) { return fixed(rad * kRadToDeg, 3) + QString::fromUtf8(" °"); };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   QList<MetricRow> rows;
-  rows.append({"rms_error", "RMS error", deg(m.rms_error_rad),
+  rows.append({"rms_error", MetricsPanel::tr("RMS error"), deg(m.rms_error_rad),
                MetricsPanel::tr("Root mean square of e = θd − θ over the run"), m.rms_error_rad});
   rows.append(
-      {"rms_error_after_reach", "RMS error after reaching",
+      {"rms_error_after_reach", MetricsPanel::tr("RMS error after reaching"),
        m.rms_error_after_reach_rad ? deg(*m.rms_error_after_reach_rad) : QString::fromUtf8("—"),
        MetricsPanel::tr("RMS of e from the measured reaching time on (steady tracking)"),
        m.rms_error_after_reach_rad.value_or(nan)});
   rows.append(
-      {"max_error", "Max |error| incl. start-up (not judged)", deg(m.max_error_rad),
+      {"max_error", MetricsPanel::tr("Max |error| incl. start-up (not judged)"),
+       deg(m.max_error_rad),
        MetricsPanel::tr(
            "Largest |e| over the whole run, the start-up included; the verdict judges only\n"
            "after the start-up (see Judged from)"),
        m.max_error_rad});
   // Not reached counts as the worst reaching time.
-  rows.append({"reaching_time", "Reaching time (measured)",
-               m.reaching_time_s ? fixed(*m.reaching_time_s, 3) + " s" : QString("not reached"),
-               MetricsPanel::tr("First time |s| fell below the tolerance and stayed there"),
-               m.reaching_time_s.value_or(std::numeric_limits<double>::infinity())});
   rows.append(
-      {"ts_bound", "Reaching time the theory promises",
-       m.ts_bound_s ? fixed(*m.ts_bound_s, 3) + " s" : QString("n/a"),
+      {"reaching_time", MetricsPanel::tr("Reaching time (measured)"),
+       m.reaching_time_s ? fixed(*m.reaching_time_s, 3) + " s" : MetricsPanel::tr("not reached"),
+       MetricsPanel::tr("First time |s| fell below the tolerance and stayed there"),
+       m.reaching_time_s.value_or(std::numeric_limits<double>::infinity())});
+  rows.append(
+      {"ts_bound", MetricsPanel::tr("Reaching time the theory promises"),
+       m.ts_bound_s ? fixed(*m.ts_bound_s, 3) + " s" : MetricsPanel::tr("n/a", "not available"),
        MetricsPanel::tr(
            "Ts bound (paper Eq. 37): the longest time the paper's theory allows the controller "
            "to bring\n"
@@ -126,19 +128,22 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
            "the measured reaching time above.\n") +
            QString::fromStdString(m.ts_bound_note),
        nan});
-  rows.append({"peak_current", "Peak |current|", fixed(m.peak_current_A, 2) + " A",
-               MetricsPanel::tr("Largest applied |i|"), m.peak_current_A});
+  rows.append({"peak_current", MetricsPanel::tr("Peak |current|"),
+               fixed(m.peak_current_A, 2) + " A", MetricsPanel::tr("Largest applied |i|"),
+               m.peak_current_A});
   // Time and count in two rows: "0.007 s (1×)" read as a speed (issue 8 item 9).
-  rows.append({"saturation_time", "Time at the current limit", fixed(m.saturation_time_s, 3) + " s",
+  rows.append({"saturation_time", MetricsPanel::tr("Time at the current limit"),
+               fixed(m.saturation_time_s, 3) + " s",
                MetricsPanel::tr(
                    "Total time the commanded current exceeded ±i_max and the drive clipped it"),
                m.saturation_time_s});
-  rows.append({"saturation_events", "Current-limit episodes",
+  rows.append({"saturation_events", MetricsPanel::tr("Current-limit episodes"),
                QLocale().toString(m.saturation_events),
                MetricsPanel::tr("How many separate times the current was clipped at ±i_max\n"
                                 "(one episode = from reaching the limit until leaving it)"),
                static_cast<double>(m.saturation_events)});
-  rows.append({"chattering", "Chattering index", fixed(m.chattering_index_A_per_s, 2) + " A/s",
+  rows.append({"chattering", MetricsPanel::tr("Chattering index"),
+               fixed(m.chattering_index_A_per_s, 2) + " A/s",
                MetricsPanel::tr("Total variation of the current per second, Σ|i(n+1) − i(n)| / T"),
                m.chattering_index_A_per_s});
   rows.append(
@@ -146,7 +151,8 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
        fixed(m.current_sq_integral_A2s, 2) + QString::fromUtf8(" A²·s"),
        MetricsPanel::tr("Integral of the squared current: proportional to the winding losses"),
        m.current_sq_integral_A2s});
-  rows.append({"stop_time", "Time at a mechanical stop", fixed(m.stop_contact_time_s, 3) + " s",
+  rows.append({"stop_time", MetricsPanel::tr("Time at a mechanical stop"),
+               fixed(m.stop_contact_time_s, 3) + " s",
                MetricsPanel::tr("Time the knee touched the 0° or 120° stop"),
                m.stop_contact_time_s});
   for (MetricRow& row : rows) {
@@ -188,6 +194,16 @@ int MetricsPanel::valueWidth_px(const QFontMetrics& fm) {
   // the window, too wide at 1024 px.
   int w = 0;
   for (const char* widest : {"0000000.00 A²·s", "not reached", "00000.000 s", "000.000 °"})
+    w = std::max(w, fm.horizontalAdvance(QString::fromUtf8(widest)));
+  return w + 8;
+}
+
+int MetricsPanel::clinicalValueWidth_px(const QFontMetrics& fm) {
+  // The clinical rows' widest values (no ∫ i² dt, no "not reached"): a column three digits
+  // narrower than the engineering one leaves the plain words room; German's longest word
+  // ("Motorauslastung,") was wider than the name column at 1024 px and scrolled the panel.
+  int w = 0;
+  for (const char* widest : {"00000.00 A/s", "00000.000 s", "000.000 °"})
     w = std::max(w, fm.horizontalAdvance(QString::fromUtf8(widest)));
   return w + 8;
 }
@@ -254,14 +270,14 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   engineering_widgets_ = {judged_head, judged_values_, whole_head};
   // One label and value per row; `into` gets the value labels by key, `widgets` both.
   auto addRow = [&](const MetricRow& row, QHash<QString, QLabel*>& into,
-                    std::vector<QWidget*>& widgets) {
+                    std::vector<QWidget*>& widgets, int width_px) {
     auto* label = new QLabel(row.label, this);
     label->setWordWrap(true);  // a narrow panel wraps the name, never cuts the value
     auto* value = new QLabel(this);
     value->setObjectName("metricValue");
     value->setTextInteractionFlags(Qt::TextSelectableByMouse);
     value->ensurePolished();
-    value->setFixedSize(value_width_px, value->fontMetrics().height() + 2);
+    value->setFixedSize(width_px, value->fontMetrics().height() + 2);
     value->setAccessibleName(row.plain.isEmpty() ? row.label : row.plain);
     grid->addWidget(label, r, 0);
     grid->addWidget(value, r++, 1);
@@ -270,7 +286,8 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
     widgets.push_back(label);
     widgets.push_back(value);
   };
-  for (const MetricRow& row : metricRows(RunMetrics{})) addRow(row, values_, engineering_widgets_);
+  for (const MetricRow& row : metricRows(RunMetrics{}))
+    addRow(row, values_, engineering_widgets_, value_width_px);
   // The clinical view's rows: the same values in the therapist's words (clinicalMetricRows).
   auto* clinical_head = new QLabel(tr("<b>This run</b> (start-up included)"), this);
   clinical_head->setObjectName("clinicalHeading");
@@ -278,7 +295,7 @@ MetricsPanel::MetricsPanel(QWidget* parent) : QWidget(parent) {
   grid->addWidget(clinical_head, r++, 0, 1, 2);
   clinical_widgets_ = {clinical_head};
   for (const MetricRow& row : clinicalMetricRows(RunMetrics{}, 0.0))
-    addRow(row, clinical_values_, clinical_widgets_);
+    addRow(row, clinical_values_, clinical_widgets_, clinicalValueWidth_px(time_->fontMetrics()));
   setTips(metricRows(RunMetrics{}), values_);
   setTips(clinicalMetricRows(RunMetrics{}, 0.0), clinical_values_);
   grid->setColumnStretch(0, 1);
@@ -311,6 +328,9 @@ void MetricsPanel::setChartView(ChartView view) {
   for (QWidget* w : clinical_widgets_) w->setVisible(clinical);
   judged_label_->setVisible(!clinical);
   judged_->setVisible(!clinical);
+  // The time shares the value column: as wide as the view's values, so the column is no wider.
+  time_->setFixedWidth(clinical ? clinicalValueWidth_px(time_->fontMetrics())
+                                : valueWidth_px(time_->fontMetrics()));
 }
 
 QString MetricsPanel::clinicalValue(const QString& key) const {
