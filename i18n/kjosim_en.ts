@@ -149,4 +149,25 @@
         </translation>
     </message>
 </context>
+<context>
+    <name>VerdictBanner</name>
+    <message numerus="yes">
+        <source>%n reason(s)</source>
+        <comment>the verdict&apos;s</comment>
+        <translation>
+            <numerusform>%n reason</numerusform>
+            <numerusform>%n reasons</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>kjosim::verdict</name>
+    <message numerus="yes">
+        <source>%n times</source>
+        <translation>
+            <numerusform>once</numerusform>
+            <numerusform>%n times</numerusform>
+        </translation>
+    </message>
+</context>
 </TS>
