@@ -21,7 +21,7 @@ QTableWidgetItem* cell(const QString& text, bool number = true) {
 }  // namespace
 
 QString blockVerdictText(const Verdict& verdict) {
-  QStringList lines{QString::fromUtf8(verdictWords(verdict.level).data())};
+  QStringList lines{localVerdictWords(verdict.level)};
   for (const VerdictReason& r : verdict.reasons) {
     QString line = localText(r.phrase, r.text);
     if (!r.where.empty()) line += " (" + localText(r.where_phrase, r.where) + ")";

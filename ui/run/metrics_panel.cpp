@@ -6,6 +6,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "ui/widgets/phrase_text.h"
+
 namespace kjosim::ui {
 
 namespace {
@@ -380,7 +382,7 @@ void MetricsPanel::showMetrics(const RunMetrics& metrics, double sim_time_s,
   const MetricRow judged = judgedFromRow(metrics.verdict);
   judged_label_->setText(judged.label);
   judged_->setText(judged.value);
-  judged_values_->setText(QString::fromStdString(metrics.verdict.summary));
+  judged_values_->setText(localText(metrics.verdict.summary_phrase, metrics.verdict.summary));
   const QList<MetricRow> rows = metricRows(metrics);
   for (const MetricRow& row : rows) {
     if (QLabel* l = values_.value(row.key)) l->setText(row.value);
