@@ -239,6 +239,17 @@ Abwählen, um den ganzen Lauf einzupassen.</translation>
     </message>
 </context>
 <context>
+    <name>ComparePanel</name>
+    <message>
+        <source>Runs the same patient and exercise with the controller and switching chosen above and draws it over this run, dashed</source>
+        <translation>Lässt denselben Patienten und dieselbe Übung mit dem oben gewählten Regler und der Schaltfunktion laufen und zeichnet den Lauf gestrichelt über diesen</translation>
+    </message>
+    <message>
+        <source>Removes every comparison run from the charts and the table</source>
+        <translation>Entfernt alle Vergleichsläufe aus den Diagrammen und der Tabelle</translation>
+    </message>
+</context>
+<context>
     <name>ControllerPanel</name>
     <message>
         <source>Controller</source>
@@ -2552,6 +2563,10 @@ Für dieses Profil nicht variiert:
     <message>
         <source>Rehearse</source>
         <translation>Probelauf</translation>
+    </message>
+    <message>
+        <source>Which of the patient&apos;s values vary from one likely patient to the next, and by how much (the text below lists them)</source>
+        <translation>Welche Werte des Patienten von einem wahrscheinlichen Patienten zum nächsten schwanken, und wie stark (der Text darunter nennt sie)</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,7 @@
 // Accessibility of the main window: every visible control, in both views and on every tab, has
 // a name a screen reader says (QAccessible's, which Qt takes from the control's text, its
-// buddy label, or its accessibleName), so nothing is announced as "button" or "edit" alone.
+// buddy label, or its accessibleName), so nothing is announced as "button" or "edit" alone, and
+// a description (its tooltip or accessible description) for when the user asks what it does.
 #include <catch2/catch.hpp>
 
 #include <QAbstractButton>
@@ -46,9 +47,12 @@ std::string where(const QWidget* w) {
   return s;
 }
 
-/// The visible controls of `root` without an accessible name.
-QStringList unnamedControls(QWidget* root) {
-  QStringList unnamed;
+/// What a screen reader lacks for the visible controls of `root`: a name, a description (what
+/// it says when asked for more: Qt takes the accessible description, else the tooltip), and
+/// for a drop-down a name of its own (on Linux a combo box without a buddy label is announced
+/// by its current value alone).
+QStringList missingWords(QWidget* root) {
+  QStringList missing;
   for (QWidget* w : root->findChildren<QWidget*>()) {
     if (!w->isVisible() || !isControl(w)) continue;
     // Scroll bars are announced by their role and orientation ("vertical scroll bar").
@@ -62,15 +66,23 @@ QStringList unnamedControls(QWidget* root) {
       continue;
     QAccessibleInterface* a = QAccessible::queryAccessibleInterface(w);
     const QString name = a ? a->text(QAccessible::Name).trimmed() : QString();
-    if (name.isEmpty()) unnamed << QString::fromStdString(where(w));
+    if (name.isEmpty()) missing << QString::fromStdString("no name: " + where(w));
+    // A tab bar says its tabs; its scroll arrows are Qt's own ("Scroll Left").
+    if (qobject_cast<QTabBar*>(w) || qobject_cast<QTabBar*>(w->parentWidget())) continue;
+    if (a && a->text(QAccessible::Description).trimmed().isEmpty())
+      missing << QString::fromStdString("no description: " + where(w) + " (" + name.toStdString() +
+                                        ")");
+    if (qobject_cast<QComboBox*>(w) && w->accessibleName().isEmpty() && a &&
+        a->relations(QAccessible::Label).isEmpty())
+      missing << QString::fromStdString("named by its value alone: " + where(w));
   }
-  unnamed.removeDuplicates();
-  return unnamed;
+  missing.removeDuplicates();
+  return missing;
 }
 
 }  // namespace
 
-TEST_CASE("every visible control has an accessible name, in both views and on every tab",
+TEST_CASE("every visible control has an accessible name and description, in both views",
           "[accessibility]") {
   test::ShownWindow s(QSize(1024, 700));
   MainWindow& w = s.active();
@@ -82,7 +94,7 @@ TEST_CASE("every visible control has an accessible name, in both views and on ev
       if (!tabs->isTabVisible(i)) continue;
       tabs->setCurrentIndex(i);
       spin(30);
-      const QStringList unnamed = unnamedControls(&w);
+      const QStringList unnamed = missingWords(&w);
       INFO("view " << ViewModeSwitch::token(view).toStdString() << ", tab "
                    << tabs->tabText(i).toStdString() << ":\n  "
                    << unnamed.join("\n  ").toStdString());

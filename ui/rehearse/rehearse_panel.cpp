@@ -130,6 +130,9 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
   QFormLayout* form = job.addForm();
   preset_ = new QComboBox(page);
   preset_->setObjectName("rehearsePreset");
+  preset_->setToolTip(
+      tr("Which of the patient's values vary from one likely patient to the next, "
+         "and by how much (the text below lists them)"));
   preset_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   preset_->setMinimumContentsLength(12);
   form->addRow(tr("What varies"), preset_);

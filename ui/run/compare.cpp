@@ -142,8 +142,12 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   auto* buttons = new QHBoxLayout();
   add_ = new QPushButton("Add comparison run", this);
   add_->setObjectName("compareAdd");
+  add_->setToolTip(
+      tr("Runs the same patient and exercise with the controller and switching "
+         "chosen above and draws it over this run, dashed"));
   clear_ = new QPushButton("Clear comparisons", this);
   clear_->setObjectName("compareClear");
+  clear_->setToolTip(tr("Removes every comparison run from the charts and the table"));
   buttons->addWidget(add_);
   buttons->addWidget(clear_);
   note_ = new QLabel(this);

@@ -191,7 +191,8 @@ bool exportWindowReport(MainWindow& window, const QString& path, QString* error)
 }
 
 QAction* makeExportReportAction(MainWindow* window) {
-  auto* action = new QAction(QCoreApplication::translate("ExportReport", "Export &report…"), window);
+  auto* action =
+      new QAction(QCoreApplication::translate("ExportReport", "Export &report…"), window);
   action->setObjectName("exportReportAction");
   action->setIconText(QCoreApplication::translate("ExportReport", "Report…"));
   action->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
