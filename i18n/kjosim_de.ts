@@ -4174,14 +4174,6 @@ Die Fehlerskala ist ab %L4 s angepasst (die Anlaufphase, die auch die Bewertung 
         <translation>Startwert</translation>
     </message>
     <message>
-        <source>Check the kept set over a %L1 s session</source>
-        <translation>Den behaltenen Satz über eine Sitzung von %L1 s prüfen</translation>
-    </message>
-    <message>
-        <source>The paper&apos;s pseudo-sign can decay into chattering in long sessions; if it does, the tuner picks a switching function that holds and says so</source>
-        <translation>Die Pseudo-Signumfunktion des Papers kann in langen Sitzungen zu Rattern zerfallen; dann wählt die Abstimmung eine Schaltfunktion, die hält, und sagt es</translation>
-    </message>
-    <message>
         <source>Start tuning</source>
         <translation>Abstimmung starten</translation>
     </message>
@@ -4365,6 +4357,14 @@ Die Fehlerskala ist ab %L4 s angepasst (die Anlaufphase, die auch die Bewertung 
     <message>
         <source>A run is active: the tuning waits for it to end (it takes every core).</source>
         <translation>Ein Lauf ist aktiv: die Abstimmung wartet auf sein Ende (sie belegt jeden Prozessorkern).</translation>
+    </message>
+    <message>
+        <source>Check a %L1 s session too</source>
+        <translation>Auch eine Sitzung von %L1 s prüfen</translation>
+    </message>
+    <message>
+        <source>The kept set is also run for a whole long session. The paper&apos;s pseudo-sign can decay into chattering in long sessions; if it does, the tuner picks a switching function that holds and says so</source>
+        <translation>Der behaltene Satz läuft auch eine ganze lange Sitzung. Das Pseudo-Signum der Veröffentlichung kann in langen Sitzungen ins Rattern übergehen; tut es das, wählt die Abstimmung eine Schaltfunktion, die hält, und sagt es</translation>
     </message>
 </context>
 <context>
@@ -5657,11 +5657,11 @@ die Drehmomente, die Ts-Schranke, die abgeleitete Strecke und der Reiter Verglei
     </message>
     <message>
         <source>ρ  linear reaching gain</source>
-        <translation>ρ  lineare Annäherungsverstärkung</translation>
+        <translation>ρ  lineare Annäherungs-Verstärkung</translation>
     </message>
     <message>
         <source>k  surface gain</source>
-        <translation>k  Flächenverstärkung</translation>
+        <translation>k  Flächen-Verstärkung</translation>
     </message>
     <message>
         <source>α  error power</source>
@@ -5673,7 +5673,7 @@ die Drehmomente, die Ts-Schranke, die abgeleitete Strecke und der Reiter Verglei
     </message>
     <message>
         <source>λ  reaching power</source>
-        <translation>λ  Annäherungsexponent</translation>
+        <translation>λ  Annäherungs-Exponent</translation>
     </message>
     <message>
         <source>β  fractional order</source>
@@ -5681,7 +5681,7 @@ die Drehmomente, die Ts-Schranke, die abgeleitete Strecke und der Reiter Verglei
     </message>
     <message>
         <source>η  switching gain</source>
-        <translation>η  Schaltverstärkung</translation>
+        <translation>η  Schalt-Verstärkung</translation>
     </message>
     <message>
         <source>μ  finite-time gain</source>
@@ -5689,7 +5689,7 @@ die Drehmomente, die Ts-Schranke, die abgeleitete Strecke und der Reiter Verglei
     </message>
     <message>
         <source>γ  adaptation gain (Γ = γI)</source>
-        <translation>γ  Adaptionsverstärkung (Γ = γI)</translation>
+        <translation>γ  Adaptions-Verstärkung (Γ = γI)</translation>
     </message>
     <message>
         <source>n  of χ(t) = 1/(1+tⁿ)</source>

@@ -20,6 +20,7 @@ add_executable(kjosim_ui_tests
   keyboard_test.cpp
   keyboard_workflows_test.cpp
   colour_test.cpp
+  layout_pages_test.cpp
   ${KJOSIM_UI_THREAD_TEST_SOURCES}
   run_history_test.cpp
   live_chart_test.cpp

@@ -128,6 +128,9 @@ RehearsePanel::RehearsePanel(ScenarioModel* model, QWidget* parent)
          "and judges every run. Variation 0 is the profile as it is."));
 
   QFormLayout* form = job.addForm();
+  // Each label above its field: beside it, a longer language's label and the preset's choice
+  // ("Typical uncertainty of a table-based profile") did not both fit the column at 1024 px.
+  form->setRowWrapPolicy(QFormLayout::WrapAllRows);
   preset_ = new QComboBox(page);
   preset_->setObjectName("rehearsePreset");
   preset_->setToolTip(

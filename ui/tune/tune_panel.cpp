@@ -94,7 +94,9 @@ TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), m
          "limit with margin: a smaller error is more than the device's sensors can tell."));
   auto* target_row = new QHBoxLayout();
   target_row->addWidget(target_, 1);
-  target_row->addWidget(new QLabel(tr("° RMS after start-up"), page));
+  auto* target_unit = new QLabel(tr("° RMS after start-up"), page);
+  target_unit->setWordWrap(true);  // a longer language's words wrap beside the box
+  target_row->addWidget(target_unit, 1);
   form->addRow(tr("Target"), target_row);
   budget_ = new QSpinBox(page);
   budget_->setObjectName("tuneBudget");
@@ -119,13 +121,18 @@ TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), m
       tr("The same setup, box and seed give the same tuned gains (also in kjosim-cli "
          "tune)"));
   form->addRow(tr("Seed"), seed_);
-  long_session_ = new QCheckBox(
-      tr("Check the kept set over a %L1 s session").arg(kLongSession_s, 0, 'f', 0), page);
+  long_session_ =
+      new QCheckBox(tr("Check a %L1 s session too").arg(kLongSession_s, 0, 'f', 0), page);
   long_session_->setObjectName("tuneLongSession");
   long_session_->setChecked(true);
+  // Short: a check box's text does not wrap, and a longer language's made the page wider than
+  // its column at 1024 px. The tooltip says the rest.
   long_session_->setToolTip(tr(
-      "The paper's pseudo-sign can decay into chattering in long sessions; if it does, the tuner "
-      "picks a switching function that holds and says so"));
+      "The kept set is also run for a whole long session. The paper's pseudo-sign can decay into "
+      "chattering in long sessions; if it does, the tuner picks a switching function that holds "
+      "and says so"));
+  // As wide as its words (a click beside them, on the stretched row, did nothing).
+  long_session_->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Fixed);
   form->addRow(long_session_);
   job.wheelScrollsPage({budget_, seed_, variations_});
 

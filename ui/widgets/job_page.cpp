@@ -67,6 +67,9 @@ JobPage::JobPage(QWidget* panel) {
 QLabel* JobPage::addTitle(const QString& text, QWidget* lead) {
   auto* title = new QLabel(text, page_);
   title->setObjectName("panelTitle");
+  // A longer language's title wraps: unbroken, "Für diesen Patienten abstimmen" beside its Back
+  // button was the page's minimum width, and the page (no sideways scrolling) cut every line.
+  title->setWordWrap(true);
   if (!lead) {
     layout_->addWidget(title);
     return title;
@@ -88,6 +91,9 @@ QLabel* JobPage::addText(const QString& text, const QString& name) {
 QFormLayout* JobPage::addForm() {
   auto* form = new QFormLayout();
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  // A label too long to sit beside its field goes above it (a longer language's), rather than
+  // widen the page past its column.
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);
   layout_->addLayout(form);
   return form;
 }
@@ -157,16 +163,19 @@ QLabel* JobPage::addStaleNote(const QString& name) {
 }
 
 QLabel* JobPage::addActionRow(std::initializer_list<QPushButton*> buttons) {
-  auto* row = new QHBoxLayout();
-  for (QPushButton* button : buttons) row->addWidget(button, 0, Qt::AlignTop);
   QLabel* note = wrappedLabel(page_, "hint");
   if (buttons.size() == 1) {
+    auto* row = new QHBoxLayout();
+    row->addWidget(*buttons.begin(), 0, Qt::AlignTop);
     row->addWidget(note, 1);
     layout_->addLayout(row);
   } else {
-    // Several buttons leave the note too narrow beside them (a word per line): it goes under.
-    row->addStretch(1);
-    layout_->addLayout(row);
+    // Several buttons leave the note too narrow beside them (a word per line): it goes under,
+    // and the buttons go one under the other: side by side, a longer language's two buttons
+    // were wider than the page's column at 1024 px (the page does not scroll sideways).
+    auto* column = new QVBoxLayout();
+    for (QPushButton* button : buttons) column->addWidget(button, 0, Qt::AlignLeft);
+    layout_->addLayout(column);
     layout_->addWidget(note);
   }
   return note;
