@@ -107,11 +107,13 @@ TEST_CASE("the identification section in German", "[report_sections]") {
   sc.profile.identification = sampleRecord();
   const QString pdf = tmp.path() + "/identified-de.pdf";
   QString error;
-  const QString before = installedLanguage();
-  REQUIRE(installLanguage("de"));
-  const bool written = writeReport(test::inputsFor(sc, "identified.json"), pdf, &error);
-  const QString title = identificationSectionTitle();
-  installLanguage(before);
+  bool written = false;
+  QString title;
+  {
+    const test::LanguageScope german("de");  // English again at the scope's end, also on failure
+    written = writeReport(test::inputsFor(sc, "identified.json"), pdf, &error);
+    title = identificationSectionTitle();
+  }
   REQUIRE(written);
   if (const QByteArray keep = qgetenv("KJOSIM_KEEP_REPORT_DE"); !keep.isEmpty())
     QFile::copy(pdf, QString::fromLocal8Bit(keep));

@@ -62,10 +62,11 @@ TEST_CASE("a protocol run's report in German", "[report_protocol]") {
   const Scenario sc = protocolScenario(2, 2, 1, 5.0);
   const QString pdf = dir.path() + "/protocol-de.pdf";
   QString error;
-  const QString before = installedLanguage();
-  REQUIRE(installLanguage("de"));
-  const bool written = writeReport(inputsFor(sc, "protocol.json"), pdf, &error);
-  installLanguage(before);
+  bool written = false;
+  {
+    const test::LanguageScope german("de");  // English again at the scope's end, also on failure
+    written = writeReport(inputsFor(sc, "protocol.json"), pdf, &error);
+  }
   REQUIRE(written);
   if (const QByteArray keep = qgetenv("KJOSIM_KEEP_REPORT_DE"); !keep.isEmpty())
     QFile::copy(pdf, QString::fromLocal8Bit(keep));

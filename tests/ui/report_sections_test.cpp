@@ -343,22 +343,23 @@ TEST_CASE("with --language de the report is German: headings, tables, its number
   Scenario base = test::defaultScenario();
   base.run.duration_s = 6.0;
   writeText(tune_file, tuneReportJson(ranTuning(), base, "tuned.json"));
-  const QString before = installedLanguage();
-  REQUIRE(installLanguage("de"));
-  Problems problems;
-  auto study = loadReportStudy(dir.string(), problems);
-  auto tuning = loadReportTuning(tune_file, problems);
-  REQUIRE(study);
-  REQUIRE(tuning);
-  ReportInputs in = inputsFor(base);
-  in.extra_sections.push_back(
-      studyReportSection(std::make_shared<const ReportStudy>(std::move(*study))));
-  in.extra_sections.push_back(
-      tuningReportSection(std::make_shared<const ReportTuning>(std::move(*tuning))));
+  bool written = false;
   const QString pdf = tmp.path() + "/de.pdf";
   QString error;
-  const bool written = writeReport(in, pdf, &error);
-  installLanguage(before);
+  {
+    const test::LanguageScope german("de");  // English again at the scope's end, also on failure
+    Problems problems;
+    auto study = loadReportStudy(dir.string(), problems);
+    auto tuning = loadReportTuning(tune_file, problems);
+    REQUIRE(study);
+    REQUIRE(tuning);
+    ReportInputs in = inputsFor(base);
+    in.extra_sections.push_back(
+        studyReportSection(std::make_shared<const ReportStudy>(std::move(*study))));
+    in.extra_sections.push_back(
+        tuningReportSection(std::make_shared<const ReportTuning>(std::move(*tuning))));
+    written = writeReport(in, pdf, &error);
+  }
   REQUIRE(written);
   if (const QByteArray keep = qgetenv("KJOSIM_KEEP_REPORT_DE"); !keep.isEmpty())
     QFile::copy(pdf, QString::fromLocal8Bit(keep));  // to look at its pages
