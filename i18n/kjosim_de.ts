@@ -2668,18 +2668,6 @@ Für dieses Profil nicht variiert:
         <translation>keine</translation>
     </message>
     <message>
-        <source>OK</source>
-        <translation>OK</translation>
-    </message>
-    <message>
-        <source>Caution</source>
-        <translation>Vorsicht</translation>
-    </message>
-    <message>
-        <source>Not OK</source>
-        <translation>Nicht OK</translation>
-    </message>
-    <message>
         <source>KJO Sim — report of a simulated run</source>
         <translation>KJO Sim — Bericht über einen simulierten Lauf</translation>
     </message>
@@ -3143,6 +3131,122 @@ Für dieses Profil nicht variiert:
     <message>
         <source>Paused at t = %L1 s. Resume (Space) continues, Step (Ctrl+→) computes one control step, Esc stops.</source>
         <translation>Pausiert bei t = %L1 s. Weiter (Leertaste) setzt fort, Schritt (Strg+→) berechnet einen Regelschritt, Esc stoppt.</translation>
+    </message>
+</context>
+<context>
+    <name>RunToolBar</name>
+    <message>
+        <source>Ready</source>
+        <translation>Bereit</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>Läuft</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>Pausiert</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Beendet</translation>
+    </message>
+    <message>
+        <source>Aborted</source>
+        <translation>Abgebrochen</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Gestoppt</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Lauf</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Start the run (Space)</source>
+        <translation>Den Lauf starten (Leertaste)</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Pause / resume (Space)</source>
+        <translation>Pausieren / fortsetzen (Leertaste)</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>Compute a single control step while paused (Ctrl+→)</source>
+        <translation>Einen einzelnen Regelschritt rechnen, während pausiert ist (Strg+→)</translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation>STOPP</translation>
+    </message>
+    <message>
+        <source>Emergency stop: end the run now (Esc)</source>
+        <translation>Not-Halt: den Lauf sofort beenden (Esc)</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>Zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Clear the charts and return to t = 0 (Ctrl+R)</source>
+        <translation>Die Diagramme leeren und zu t = 0 zurückkehren (Strg+R)</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Tempo</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <comment>as fast as the computer can</comment>
+        <translation>max.</translation>
+    </message>
+    <message>
+        <source>Simulated seconds per wall-clock second; max = as fast as the computer can</source>
+        <translation>Simulierte Sekunden je Sekunde Uhrzeit; max. = so schnell, wie der Rechner kann</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>Simulated time of a fixed-length run</source>
+        <translation>Simulierte Zeit eines Laufs fester Länge</translation>
+    </message>
+    <message>
+        <source>Continuous</source>
+        <translation>Dauerlauf</translation>
+    </message>
+    <message>
+        <source>Simulated time of the run</source>
+        <translation>Simulierte Zeit des Laufs</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Weiter</translation>
+    </message>
+    <message>
+        <source>Start a new run (Space)</source>
+        <translation>Einen neuen Lauf starten (Leertaste)</translation>
+    </message>
+    <message>
+        <source>Cannot start: %1</source>
+        <translation>Start nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>%1: run until stopped</source>
+        <translation>%1: laufen, bis er gestoppt wird</translation>
     </message>
 </context>
 <context>
@@ -4770,6 +4874,34 @@ Die Fehlerskala ist ab %L4 s angepasst (die Anlaufphase, die auch die Bewertung 
         <source>Verdict so far (running): %1 — %2</source>
         <translation>Bewertung bisher (läuft): %1 — %2</translation>
     </message>
+    <message>
+        <source>Details…</source>
+        <translation>Details…</translation>
+    </message>
+    <message>
+        <source>Every reason of the verdict in full</source>
+        <translation>Jeder Grund der Bewertung vollständig</translation>
+    </message>
+    <message>
+        <source>Run verdict</source>
+        <translation>Bewertung des Laufs</translation>
+    </message>
+    <message>
+        <source>Running: the verdict so far appears here within a moment.</source>
+        <translation>Lauf gestartet: die bisherige Bewertung erscheint hier in einem Augenblick.</translation>
+    </message>
+    <message>
+        <source>No run yet: the verdict (OK / caution / not OK against the patient&apos;s limits) appears here as soon as a run starts.</source>
+        <translation>Noch kein Lauf: die Bewertung (OK / Vorsicht / nicht OK gegenüber den Grenzen des Patienten) erscheint hier, sobald ein Lauf beginnt.</translation>
+    </message>
+    <message>
+        <source>From the previous setup — press Start</source>
+        <translation>Aus den vorigen Einstellungen — Start drücken</translation>
+    </message>
+    <message>
+        <source>(+%1 more)</source>
+        <translation>(+%1 weitere)</translation>
+    </message>
 </context>
 <context>
     <name>ViewModeSwitch</name>
@@ -5954,6 +6086,65 @@ die Drehmomente, die Ts-Schranke, die abgeleitete Strecke und der Reiter Verglei
     <message>
         <source>Return to rest and hold</source>
         <translation>Zurück in Ruhe und halten</translation>
+    </message>
+</context>
+<context>
+    <name>kjosim::signal</name>
+    <message>
+        <source>θd desired</source>
+        <translation>θd Soll</translation>
+    </message>
+    <message>
+        <source>θ knee</source>
+        <translation>θ Knie</translation>
+    </message>
+    <message>
+        <source>e</source>
+        <translation>e</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>i</source>
+        <translation>i</translation>
+    </message>
+    <message>
+        <source>ψ̂₁ B/km</source>
+        <translation>ψ̂₁ B/km</translation>
+    </message>
+    <message>
+        <source>ψ̂₂ −τg/km</source>
+        <translation>ψ̂₂ −τg/km</translation>
+    </message>
+    <message>
+        <source>ψ̂₃ A/km</source>
+        <translation>ψ̂₃ A/km</translation>
+    </message>
+    <message>
+        <source>ψ̂₄ −τk/km</source>
+        <translation>ψ̂₄ −τk/km</translation>
+    </message>
+    <message>
+        <source>ψ̂₅ M − M̄</source>
+        <translation>ψ̂₅ M − M̄</translation>
+    </message>
+    <message>
+        <source>τk</source>
+        <translation>τk</translation>
+    </message>
+    <message>
+        <source>θm measured</source>
+        <translation>θm gemessen</translation>
+    </message>
+    <message>
+        <source>τext push</source>
+        <translation>τext Stoß</translation>
+    </message>
+    <message>
+        <source>θ̇m measured</source>
+        <translation>θ̇m gemessen</translation>
     </message>
 </context>
 <context>

@@ -9,13 +9,16 @@
 #include <QTest>
 #include <QToolBar>
 #include <cmath>
+#include <iostream>
 #include <map>
+#include <set>
 #include <string>
 
 #include "ui/run/channels.h"
 #include "ui/run/chart_table.h"
 #include "ui/run/charts_panel.h"
 #include "ui/run/run_history.h"
+#include "ui/widgets/chart_legend.h"
 #include "ui/window/main_window.h"
 #include "ui/window/view_mode.h"
 #include "ui_test_support.h"
@@ -105,6 +108,40 @@ TEST_CASE("the channels are the signal table's chart rows, in its order", "[chan
       named = chart.legend_tooltip.contains("columns are tau_k_Nm and tau_ext_Nm.");
   }
   CHECK(named);
+}
+
+TEST_CASE("the legend names the engine's signals in the language installed", "[channels]") {
+  // Every chart signal's label is listed for lupdate, and nothing else is (a stale entry keeps
+  // a stale German).
+  std::set<std::string> listed(signalLabelsForTranslation().begin(),
+                               signalLabelsForTranslation().end());
+  std::set<std::string> shown;
+  for (const SignalSpec& s : kSignals) {
+    if (s.flags & kChart) shown.emplace(s.label);
+  }
+  std::string missing;
+  for (const std::string& l : shown) {
+    if (!listed.count(l))
+      missing += "      QT_TRANSLATE_NOOP(\"kjosim::signal\", \"" + l + "\"),\n";
+  }
+  if (!missing.empty()) std::cerr << "add to ui/run/chart_table.cpp:\n" << missing;
+  CHECK(missing.empty());
+  for (const std::string& l : listed) {
+    INFO(l);
+    CHECK(shown.count(l) == 1);
+  }
+  // In English the engine's words; in German the legend of the knee-angle chart is German.
+  CHECK(signalLabel(Signal::AngleRef) == QString::fromUtf8("θd desired"));
+  const test::LanguageScope german("de");
+  const QString desired = signalLabel(Signal::AngleRef);
+  CHECK(desired != QString::fromUtf8("θd desired"));
+  CHECK(desired.startsWith(QString::fromUtf8("θd ")));
+  ChartsPanel panel(defaultCharts());
+  const QStringList entries = panel.legend(ChartId::Angle)->entries();
+  INFO(entries.join(" | ").toStdString());
+  CHECK(entries.contains(desired));
+  CHECK(entries.contains(signalLabel(Signal::Angle)));
+  CHECK_FALSE(entries.contains(QString::fromUtf8("θ knee")));
 }
 
 TEST_CASE("each chart carries its table row: title, axis unit, lines", "[channels]") {

@@ -27,6 +27,7 @@
 #include "ui/run/compare.h"
 #include "ui/run/metrics_panel.h"
 #include "ui/run/run_history.h"
+#include "ui/run/run_tool_bar.h"
 #include "ui/run/verdict_banner.h"
 #include "ui/setup/controller_panel.h"
 #include "ui/setup/field_form.h"
@@ -84,6 +85,28 @@ TEST_CASE("at 1024x700 the window fits and every tool-bar item is reachable", "[
     CHECK(inWindow(label).right() < kSmallW);
     CHECK(label->fontMetrics().horizontalAdvance(label->text()) <= label->contentsRect().width());
   }
+  // Every state's words fit the chip, in this language too (its width is fixed: a state never
+  // shifts the bar), "Running" with each speed.
+  auto* run_bar = qobject_cast<RunToolBar*>(bar);
+  REQUIRE(run_bar);
+  auto* chip = bar->findChild<QLabel*>("stateChip");
+  for (int speed = 0; speed < run_bar->speedBox()->count(); ++speed) {
+    run_bar->speedBox()->setCurrentIndex(speed);
+    for (const auto state : {EngineBridge::State::Idle, EngineBridge::State::Running,
+                             EngineBridge::State::Paused, EngineBridge::State::Finished,
+                             EngineBridge::State::Faulted, EngineBridge::State::Stopped}) {
+      run_bar->showState(state);
+      INFO(chip->text().toStdString());
+      CHECK(chip->fontMetrics().horizontalAdvance(chip->text()) <= chip->contentsRect().width());
+    }
+  }
+  run_bar->showState(EngineBridge::State::Idle);
+  // A box shown without its words (the most compact form) still has its name for a reader.
+  auto* continuous = bar->findChild<QCheckBox*>("continuousRun");
+  REQUIRE(continuous);
+  CHECK_FALSE(continuous->accessibleName().isEmpty());
+  if (continuous->text().isEmpty())
+    CHECK(continuous->toolTip().contains(continuous->accessibleName()));
 }
 
 TEST_CASE("at 1024x700 no metric value, legend entry or compare cell is cut", "[layout]") {

@@ -5,6 +5,8 @@
 #include <QCheckBox>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QStyle>
+#include <QStyleOptionButton>
 #include <QTest>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -20,12 +22,19 @@ using namespace kjosim::ui;
 using namespace kjosim::ui::test;
 
 namespace {
+/// By its name: on a narrow window the tool bar's most compact form shows the box without words.
 QCheckBox* continuousBox(MainWindow& w) {
-  for (QCheckBox* b : w.findChildren<QCheckBox*>()) {
-    if (b->text() == "Continuous") return b;
-  }
-  FAIL("no Continuous box");
-  return nullptr;
+  auto* box = w.findChild<QCheckBox*>("continuousRun");
+  if (!box) FAIL("no Continuous box");
+  return box;
+}
+
+/// A click on the box's square, where a user clicks when the box shows no words.
+void clickBox(QCheckBox* box) {
+  QStyleOptionButton option;
+  option.initFrom(box);
+  const QRect square = box->style()->subElementRect(QStyle::SE_CheckBoxIndicator, &option, box);
+  QTest::mouseClick(box, Qt::LeftButton, {}, square.center());
 }
 }  // namespace
 
@@ -66,7 +75,7 @@ TEST_CASE("the notice before a run: shown for a continuous pseudo-sign session, 
   REQUIRE(notice != nullptr);
   CHECK(notice->isHidden());  // a 20 s run: the paper's scenario, no warning
   QCheckBox* continuous = continuousBox(window);
-  QTest::mouseClick(continuous, Qt::LeftButton);
+  clickBox(continuous);
   REQUIRE(continuous->isChecked());
   REQUIRE(waitUntil([&] { return !notice->isHidden(); }, 2000));
   CHECK(notice->text().contains("chatters more the longer it runs"));
@@ -102,7 +111,7 @@ TEST_CASE("the notice during a run: the growing chattering, then the live fix",
   MainWindow& window = shown.window;
   auto* notice = window.findChild<LongSessionNotice*>();
   REQUIRE(notice != nullptr);
-  QTest::mouseClick(continuousBox(window), Qt::LeftButton);
+  clickBox(continuousBox(window));
   window.setSpeedFactor(0.0);  // max
   window.startRun();
   REQUIRE(waitUntil([&] { return !window.history().empty(); }, 10000));

@@ -5,6 +5,7 @@
 // does not shift. Driven with real key presses and mouse clicks on the real widgets.
 #include <QAbstractButton>
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -24,6 +25,8 @@
 #include "engine/io/recorder.h"
 #include "ui/run/charts_panel.h"
 #include "ui/run/metrics_panel.h"
+#include "ui/run/run_tool_bar.h"
+#include "ui/run/verdict_banner.h"
 #include "ui/setup/controller_panel.h"
 #include "ui/setup/field_form.h"
 #include "ui_test_support.h"
@@ -415,4 +418,36 @@ TEST_CASE("a disabled STOP button looks disabled, not pink", "[run_controls]") {
   INFO(red.name().toStdString());
   REQUIRE(red.red() > red.green() + 80);  // the active STOP is red
   w.emergencyStop();
+}
+
+TEST_CASE("the run tool bar speaks German: its words, the state, the time, the verdict chip",
+          "[run_controls]") {
+  const test::LanguageScope german("de");
+  QTemporaryDir dir;
+  auto w = shownWindow(dir);
+  auto* bar = qobject_cast<RunToolBar*>(runBar(*w));
+  REQUIRE(bar);
+  CHECK(bar->resetAction()->text() == QString::fromUtf8("Zurücksetzen"));
+  CHECK(bar->stopAction()->text() == "STOPP");
+  CHECK(bar->continuousBox()->accessibleName() == "Dauerlauf");
+  CHECK(bar->speedBox()->itemText(1) == QString::fromUtf8("0,5×"));
+  auto* chip = bar->findChild<QLabel*>("stateChip");
+  auto* time = bar->findChild<QLabel*>("simTime");
+  REQUIRE(chip);
+  REQUIRE(time);
+  CHECK(chip->text() == "Bereit");
+  CHECK(time->text() == "t = 0,000 s");
+  w->setDuration_s(0.5);
+  bar->speedBox()->setCurrentIndex(bar->speedBox()->count() - 1);  // max.
+  click(buttonFor(*w, bar->startAction()));
+  REQUIRE(waitUntil([&] { return w->bridge().state() == EngineBridge::State::Finished; }, 20000));
+  spin(200);
+  CHECK(chip->text() == "Beendet");
+  // The style sheet colours by the state's English token, whatever the language.
+  CHECK(chip->property("state").toString() == "Finished");
+  CHECK(time->text() == "t = 0,500 / 0,5 s");
+  CHECK(bar->pauseAction()->text() == "Pause");
+  // The verdict chip in the language's capitals.
+  CHECK(verdictChipText(VerdictLevel::Caution) == QString::fromUtf8("\u26A0 VORSICHT"));
+  CHECK(verdictChipText(VerdictLevel::NotOk) == QString::fromUtf8("\u2716 NICHT OK"));
 }

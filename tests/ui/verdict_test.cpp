@@ -234,7 +234,7 @@ TEST_CASE("a verdict and curves of another setup say so; undo back to the run's 
   REQUIRE(banner->hasVerdict());
   const QString headline = banner->headlineText();
   CHECK_FALSE(banner->isStale());
-  CHECK_FALSE(headline.startsWith(VerdictBanner::kStaleWords));
+  CHECK_FALSE(headline.startsWith(VerdictBanner::staleWords()));
   CHECK(charts->nextReferencePointCount(ChartId::Angle) == 0);
   const QString title = charts->legend(ChartId::Angle)->title();
   CHECK_FALSE(w.metricsPanel()->statusText().contains("previous setup"));
@@ -243,7 +243,7 @@ TEST_CASE("a verdict and curves of another setup say so; undo back to the run's 
   w.showTab("controller");
   typeInto(w.controllerPanel()->controllerForm(), "k", "3");
   CHECK(banner->isStale());
-  CHECK(banner->headlineText().startsWith(VerdictBanner::kStaleWords));
+  CHECK(banner->headlineText().startsWith(VerdictBanner::staleWords()));
   CHECK(banner->chipText() == verdictChipText(banner->level()));  // the old word, greyed
   CHECK(charts->legend(ChartId::Angle)->title().contains("previous setup"));
   // ...as the user reads it: every chart's title line says so, the note free to wrap under the

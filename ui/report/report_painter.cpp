@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/run/verdict_banner.h"
+
 namespace kjosim::ui {
 
 namespace {
@@ -295,7 +297,11 @@ void ReportPainter::banner(const QString& chip, const QColor& chip_bg, const QCo
   const QFont chip_font = font(20.0, true), head_font = font(13.0, true), body = font(kBodyPoints);
   const QFontMetricsF fc(chip_font, &device_), fh(head_font, &device_), fb(body, &device_);
   const double pad = mm(3.0);
-  const double chip_w = fc.horizontalAdvance(QString::fromUtf8("\u2716 CAUTION")) + 2 * pad;
+  // As wide as the widest level's chip, so every banner's text starts at the same place.
+  double chip_w = fc.horizontalAdvance(chip);
+  for (const VerdictLevel l : {VerdictLevel::Ok, VerdictLevel::Caution, VerdictLevel::NotOk})
+    chip_w = std::max(chip_w, fc.horizontalAdvance(verdictChipText(l)));
+  chip_w += 2 * pad;
   const double text_x = left() + pad + chip_w + pad;
   const double text_w = left() + contentWidth() - pad - text_x;
   const QStringList head_lines = wrapLines(headline, head_font, &device_, text_w);

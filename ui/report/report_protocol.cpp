@@ -99,7 +99,7 @@ void ReportContent::protocol(ReportPainter& page) {
          ran ? reportFixed(m.rms_error_rad * kRadToDeg, 2) : "-",
          ran ? reportFixed(m.max_error_rad * kRadToDeg, 2) : "-",
          ran ? reportFixed(m.peak_current_A, 2) : "-",
-         ran ? reportLevelWords(m.verdict.level) : tr("not run")});
+         ran ? localVerdictWords(m.verdict.level) : tr("not run")});
   }
   page.table({tr("Block"), tr("Sets"), tr("Run time"), tr("RMS error [°]"), tr("Max error [°]"),
               tr("Peak current [A]"), tr("Verdict")},

@@ -147,13 +147,6 @@ std::vector<ChartSpec> oneColumn() {
 
 }  // namespace
 
-QString reportLevelWords(VerdictLevel level) {
-  static const char* const words[] = {QT_TRANSLATE_NOOP("ReportContent", "OK"),
-                                      QT_TRANSLATE_NOOP("ReportContent", "Caution"),
-                                      QT_TRANSLATE_NOOP("ReportContent", "Not OK")};
-  return QCoreApplication::translate("ReportContent", words[static_cast<int>(level)]);
-}
-
 QString reportNumber(double v, int significant) {
   QLocale locale;
   locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
@@ -476,7 +469,7 @@ void ReportContent::comparisons(ReportPainter& page) {
   page.keyValueTable(names);
   std::vector<QStringList> rows;
   QStringList verdict_row{tr("Verdict")};
-  for (const Verdict* v : verdicts) verdict_row << reportLevelWords(v->level);
+  for (const Verdict* v : verdicts) verdict_row << localVerdictWords(v->level);
   rows.push_back(verdict_row);
   for (int r = 0; r < columns[0].size(); ++r) {
     QStringList row{columns[0][r].label};

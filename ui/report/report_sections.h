@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ui/report/report.h"
+#include "ui/widgets/phrase_text.h"  // localVerdictWords: the verdict levels' words
 
 class QChartView;
 
@@ -25,9 +26,6 @@ class TrajectoryPreview;
 /// ReportPainter::font()) and room above the plot for the top tick label, which the window's
 /// 2 px margin lets the view's edge cut in half.
 void prepareForPaper(QChartView* view);
-
-/// A verdict level in the report's words, in the language installed ("OK", "Caution", "Not OK").
-QString reportLevelWords(VerdictLevel level);
 
 /// A number as the report prints it: `significant` digits ('g'), in the language's format
 /// (German "1,5"), no group separators.

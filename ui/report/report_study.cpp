@@ -188,7 +188,7 @@ void StudySectionPainter::worst(ReportPainter& page) const {
   rows.emplace_back(tr("Worst run"), which);
   if (!st.variations.empty())
     rows.emplace_back(tr("Its variation"), memberValuesText(st, s_->samples, member));
-  rows.emplace_back(tr("Verdict"), reportLevelWords(r.level));
+  rows.emplace_back(tr("Verdict"), localVerdictWords(r.level));
   QStringList why;
   for (const QString& reason : qs(r.reasons).split(" | ", Qt::SkipEmptyParts)) why << reason;
   rows.emplace_back(tr("Why"),
@@ -257,8 +257,8 @@ void StudySectionPainter::grid(ReportPainter& page) const {
                     QString::number(c.caution), QString::number(c.not_ok),
                     reportFixed(100.0 * c.passRate(), 1) + " %"});
   }
-  page.table({tr("Settings"), tr("Runs"), reportLevelWords(VerdictLevel::Ok),
-              reportLevelWords(VerdictLevel::Caution), reportLevelWords(VerdictLevel::NotOk),
+  page.table({tr("Settings"), tr("Runs"), localVerdictWords(VerdictLevel::Ok),
+              localVerdictWords(VerdictLevel::Caution), localVerdictWords(VerdictLevel::NotOk),
               tr("Pass rate")},
              rows, {0.4, 0.12, 0.12, 0.12, 0.12, 0.12});
 }

@@ -68,8 +68,8 @@ QString stoppedWords(const std::string& why) {
 QString figuresVerdict(const TuneRunFigures& f) {
   if (!f.ran) return QCoreApplication::translate("TuningSectionPainter", "not run");
   return f.aborted ? QCoreApplication::translate("TuningSectionPainter", "%1 (aborted)")
-                         .arg(reportLevelWords(f.verdict))
-                   : reportLevelWords(f.verdict);
+                         .arg(localVerdictWords(f.verdict))
+                   : localVerdictWords(f.verdict);
 }
 
 class TuningSectionPainter {

@@ -140,4 +140,29 @@ const std::vector<ChartSpec>& defaultCharts() {
   return it->second;
 }
 
+QString signalLabel(Signal signal) {
+  return QCoreApplication::translate("kjosim::signal", signalSpec(signal).label);
+}
+
+const std::vector<const char*>& signalLabelsForTranslation() {
+  // The engine has no Qt: its labels are listed here for lupdate, as the engine spells them.
+  static const std::vector<const char*> labels = {
+      QT_TRANSLATE_NOOP("kjosim::signal", "θd desired"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "θ knee"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "e"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "s"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "i"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "ψ̂₁ B/km"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "ψ̂₂ −τg/km"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "ψ̂₃ A/km"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "ψ̂₄ −τk/km"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "ψ̂₅ M − M̄"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "τk"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "θm measured"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "θ̇m measured"),
+      QT_TRANSLATE_NOOP("kjosim::signal", "τext push"),
+  };
+  return labels;
+}
+
 }  // namespace kjosim::ui

@@ -130,4 +130,11 @@ struct ChartSpec {
 /// stays valid. GUI thread only.
 const std::vector<ChartSpec>& defaultCharts();
 
+/// A signal's legend label (the engine's signal table: "θd desired") in the language installed,
+/// looked up in the "kjosim::signal" context; the engine's text where there is none. GUI thread.
+QString signalLabel(Signal signal);
+/// The label of every chart signal, listed for lupdate (ui.channels keeps it complete). Any
+/// thread (a constant list).
+const std::vector<const char*>& signalLabelsForTranslation();
+
 }  // namespace kjosim::ui

@@ -175,7 +175,7 @@ void ChartsPanel::buildChart(Built& b) {
   std::vector<const TraceSpec*> compared;
   for (const TraceSpec& t : spec.traces) {
     const SignalSpec& ch = signalSpec(t.channel);
-    const QString name = t.name.isEmpty() ? QString::fromUtf8(ch.label) : t.name;
+    const QString name = t.name.isEmpty() ? signalLabel(t.channel) : t.name;
     const int id = chart->addTrace(name, t.color, t.style, t.width_px);
     b.main_lines.push_back(
         {id, t.channel, ch.regressor_column, t.color, t.percent_of_current_limit});
@@ -292,8 +292,7 @@ void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
     if (b.renamed_trace >= 0) {
       QString own;  // the table's name of the line
       for (const TraceSpec& t : b.spec.traces) {
-        if (t.compared)
-          own = t.name.isEmpty() ? QString::fromUtf8(signalSpec(t.channel).label) : t.name;
+        if (t.compared) own = t.name.isEmpty() ? signalLabel(t.channel) : t.name;
       }
       b.chart->setTraceName(b.renamed_trace, overlays_.isEmpty() ? own : main_label_);
     }

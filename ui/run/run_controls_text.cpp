@@ -5,6 +5,7 @@
 #include <QFontMetrics>
 #include <QLabel>
 #include <QToolBar>
+#include <algorithm>
 
 namespace kjosim::ui {
 
@@ -63,17 +64,29 @@ QString pausedStatusText(double t_s) {
       .arg(t_s, 0, 'f', 3);
 }
 
-void fixRunToolBarWidths(QToolBar* bar, QAction* pause_resume, QLabel* state_chip) {
+void fixRunToolBarWidths(QToolBar* bar, QAction* pause_resume, const QStringList& pause_words,
+                         QLabel* state_chip, const QStringList& chip_words) {
   state_chip->setAlignment(Qt::AlignCenter);
   state_chip->ensurePolished();
-  state_chip->setFixedWidth(state_chip->fontMetrics().horizontalAdvance("Running 0.5×  ") + 24);
-  if (QWidget* button = bar->widgetForAction(pause_resume)) {
+  int chip_w = 0;
+  for (const QString& w : chip_words)
+    chip_w = std::max(chip_w, state_chip->fontMetrics().horizontalAdvance(w));
+  state_chip->setFixedWidth(chip_w + 24);
+  QWidget* button = bar->widgetForAction(pause_resume);
+  if (!button) return;
+  auto fit = [button, pause_resume, pause_words](Qt::ToolButtonStyle style) {
+    button->setMinimumWidth(0);
+    button->setMaximumWidth(QWIDGETSIZE_MAX);
+    if (style == Qt::ToolButtonIconOnly) return;  // the same icon size for both
     button->ensurePolished();
     const QFontMetrics fm = button->fontMetrics();
-    const QString text = pause_resume->text();
-    button->setFixedWidth(button->sizeHint().width() - fm.horizontalAdvance(text) +
-                          std::max(fm.horizontalAdvance("Pause"), fm.horizontalAdvance("Resume")));
-  }
+    int words_w = 0;
+    for (const QString& w : pause_words) words_w = std::max(words_w, fm.horizontalAdvance(w));
+    button->setFixedWidth(button->sizeHint().width() - fm.horizontalAdvance(pause_resume->text()) +
+                          words_w);
+  };
+  fit(bar->toolButtonStyle());
+  QObject::connect(bar, &QToolBar::toolButtonStyleChanged, button, fit);
 }
 
 }  // namespace kjosim::ui

@@ -12,6 +12,7 @@
 #include <QStyle>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "engine/io/io.h"
 #include "ui/run/engine_bridge.h"
@@ -25,7 +26,6 @@ namespace {
 
 struct LevelLook {
   const char* symbol;
-  const char* word;
   const char* chip_bg;  // Okabe-Ito: bluish green, orange, vermillion (safe for colour blindness)
   const char* chip_fg;
   const char* band_bg;
@@ -34,13 +34,13 @@ struct LevelLook {
 LevelLook look(VerdictLevel level) {
   switch (level) {
     case VerdictLevel::Ok:
-      return {"\u2714", "OK", "#009E73", "#FFFFFF", "#E6F5EF"};
+      return {"\u2714", "#009E73", "#FFFFFF", "#E6F5EF"};
     case VerdictLevel::Caution:
-      return {"\u26A0", "CAUTION", "#E69F00", "#1A1A1A", "#FFF4DC"};
+      return {"\u26A0", "#E69F00", "#1A1A1A", "#FFF4DC"};
     case VerdictLevel::NotOk:
-      return {"\u2716", "NOT OK", "#D55E00", "#FFFFFF", "#FDEBD9"};
+      return {"\u2716", "#D55E00", "#FFFFFF", "#FDEBD9"};
   }
-  return {"", "", "#E4E7EB", "#333333", "#F4F6F8"};
+  return {"", "#E4E7EB", "#333333", "#F4F6F8"};
 }
 
 /// `text` word-wrapped into at most two lines of `width` pixels, the second elided if needed.
@@ -116,7 +116,7 @@ QImage withVerdictHeader(const QPixmap& charts, const Verdict& v, const QString&
   const QFontMetrics fm(font), fmb(bold);
   const int pad = 10, width = std::max(body.width(), 480);
   const LevelLook lk = look(v.level);
-  const QString chip = QString::fromUtf8(lk.symbol) + " " + QString::fromUtf8(lk.word);
+  const QString chip = verdictChipText(v.level);
   const int chip_w = fmb.horizontalAdvance(chip) + 2 * pad;
   const int text_x = pad + chip_w + pad, text_w = width - text_x - pad;
   const QString headline = verdictHeadline(v) + (context.isEmpty() ? "" : "  ·  " + context);
@@ -178,8 +178,15 @@ QString verdictStyleSheet(VerdictLevel level, const QString& frame) {
 }
 
 QString verdictChipText(VerdictLevel level) {
-  const LevelLook lk = look(level);
-  return QString::fromUtf8(lk.symbol) + " " + QString::fromUtf8(lk.word);
+  // The level's words in capitals: the chip is read at a glance, beside the sentence.
+  return QString::fromUtf8(look(level).symbol) + " " + localVerdictWords(level).toUpper();
+}
+
+int widestVerdictChip_px(const QFontMetrics& fm) {
+  int w = 0;
+  for (const VerdictLevel l : {VerdictLevel::Ok, VerdictLevel::Caution, VerdictLevel::NotOk})
+    w = std::max(w, fm.horizontalAdvance(verdictChipText(l)));
+  return w;
 }
 
 VerdictColours verdictColours(VerdictLevel level) {
@@ -196,8 +203,7 @@ QLabel* makeVerdictChip(QWidget* parent) {
   chip_font.setPointSizeF(chip_font.pointSizeF() * 1.15);
   chip->setFont(chip_font);
   // Wide enough for the longest word, so the text beside it never shifts.
-  chip->setFixedWidth(
-      QFontMetrics(chip_font).horizontalAdvance(QString::fromUtf8("\u2716 CAUTION")) + 24);
+  chip->setFixedWidth(widestVerdictChip_px(QFontMetrics(chip_font)) + 24);
   return chip;
 }
 
@@ -238,8 +244,8 @@ VerdictBanner::VerdictBanner(QWidget* parent) : QFrame(parent) {
   row->addLayout(text, 1);
   details_button_ = new QToolButton(this);
   details_button_->setObjectName("verdictDetailsButton");
-  details_button_->setText(QString::fromUtf8("Details…"));
-  details_button_->setToolTip("Every reason of the verdict in full");
+  details_button_->setText(tr("Details\u2026"));
+  details_button_->setToolTip(tr("Every reason of the verdict in full"));
   details_button_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Fixed);
   row->addWidget(details_button_, 0, Qt::AlignVCenter);
   connect(details_button_, &QToolButton::clicked, this, &VerdictBanner::showDetails);
@@ -379,17 +385,16 @@ void VerdictBanner::showVerdict(const Verdict& verdict, const QString& context) 
   const QString full = comparison_.isEmpty() ? verdictPlainText(verdict)
                                              : comparison_ + ".\n" + verdictPlainText(verdict);
   setToolTip(full);
-  setAccessibleName("Run verdict");
+  setAccessibleName(tr("Run verdict"));
   setAccessibleDescription(full);
   layoutDetails();
 }
 
 void VerdictBanner::clear(bool run_started) {
   const QString text = run_started
-                           ? QString("Running: the verdict so far appears here within a moment.")
-                           : QString(
-                                 "No run yet: the verdict (OK / caution / not OK against the "
-                                 "patient's limits) appears here as soon as a run starts.");
+                           ? tr("Running: the verdict so far appears here within a moment.")
+                           : tr("No run yet: the verdict (OK / caution / not OK against the "
+                                "patient's limits) appears here as soon as a run starts.");
   has_verdict_ = false;
   stale_ = false;
   verdict_ = Verdict{};
@@ -401,12 +406,16 @@ void VerdictBanner::clear(bool run_started) {
   context_.clear();
   setStyleSheet(neutralStyleSheet());
   chip_->setText(QString::fromUtf8("\u2014"));
-  headline_->setText("Run verdict");
+  headline_->setText(tr("Run verdict"));
   details_->setText(text);
   setToolTip(text);
-  setAccessibleName("Run verdict");
+  setAccessibleName(tr("Run verdict"));
   setAccessibleDescription(text);
   layoutDetails();
+}
+
+QString VerdictBanner::staleWords() {
+  return tr("From the previous setup \u2014 press Start");
 }
 
 void VerdictBanner::setStale(bool stale) {
@@ -415,7 +424,7 @@ void VerdictBanner::setStale(bool stale) {
   if (!has_verdict_) return;
   setStyleSheet(stale_ ? neutralStyleSheet() : verdictStyleSheet(verdict_.level, "verdictBanner"));
   const QString full =
-      stale_ ? kStaleWords + ".\n" + verdictPlainText(verdict_) : verdictPlainText(verdict_);
+      stale_ ? staleWords() + ".\n" + verdictPlainText(verdict_) : verdictPlainText(verdict_);
   setToolTip(full);
   setAccessibleDescription(full);
   layoutDetails();
@@ -435,7 +444,7 @@ void VerdictBanner::layoutDetails() {
   if (!has_verdict_) {
     // The idle text: wrapped over the two lines.
     details_->setWordWrap(true);
-    headline_->setText(fmb.elidedText("Run verdict", Qt::ElideRight, width));
+    headline_->setText(fmb.elidedText(tr("Run verdict"), Qt::ElideRight, width));
     return;
   }
   details_->setWordWrap(false);
@@ -447,7 +456,7 @@ void VerdictBanner::layoutDetails() {
                .arg(localVerdictWords(compared_before_.level), localVerdictWords(verdict_.level),
                     compared_words_);
   }
-  if (stale_) head = kStaleWords + ":  " + head;
+  if (stale_) head = staleWords() + ":  " + head;
   headline_->setText(fmb.elidedText(head, Qt::ElideRight, width));
   // One reason (or, when OK, the summary) gets both lines; two or more get a line each.
   QStringList lines;
@@ -458,7 +467,7 @@ void VerdictBanner::layoutDetails() {
     lines = twoLines(bannerLine(verdict_.reasons[0]), fm, width);
   } else {
     lines << fm.elidedText(bannerLine(verdict_.reasons[0]), Qt::ElideRight, width);
-    const QString more = n > 2 ? QString("  (+%1 more)").arg(n - 2) : QString();
+    const QString more = n > 2 ? "  " + tr("(+%1 more)").arg(n - 2) : QString();
     lines << fm.elidedText(bannerLine(verdict_.reasons[1]), Qt::ElideRight,
                            width - fm.horizontalAdvance(more)) +
                  more;

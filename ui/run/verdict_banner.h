@@ -23,6 +23,7 @@
 
 class QAction;
 class QHBoxLayout;
+class QFontMetrics;
 class QLabel;
 class QPixmap;
 class QToolButton;
@@ -44,6 +45,8 @@ QString verdictPlainText(const Verdict& verdict);
 /// word ("\u2714 OK").
 QString verdictStyleSheet(VerdictLevel level, const QString& frame);
 QString verdictChipText(VerdictLevel level);
+/// The widest chip text of the three levels in `fm`: a chip as wide never shifts its neighbours.
+int widestVerdictChip_px(const QFontMetrics& fm);
 /// The chip's background and text colours and the band's background for a level (the PDF
 /// report draws the same look, report.h).
 struct VerdictColours {
@@ -70,11 +73,11 @@ class VerdictBanner : public QFrame {
   /// No verdict: a neutral banner saying that a run just started, or that none has yet.
   void clear(bool run_started);
   /// The verdict shown is of another setup than the one in the tabs: grey, and the headline
-  /// says so first (kStaleWords); false when the setup is the run's again.
+  /// says so first (staleWords()); false when the setup is the run's again.
   void setStale(bool stale);
   bool isStale() const { return stale_; }
-  inline static const QString kStaleWords =
-      QString::fromUtf8("From the previous setup \u2014 press Start");
+  /// The stale headline's first words, in the language installed.
+  static QString staleWords();
   /// Puts a button for `action` (File > Export report…) at the banner's right end, beside the
   /// verdict it reports; the button follows the action (text, tooltip, enabled).
   void setReportAction(QAction* action);

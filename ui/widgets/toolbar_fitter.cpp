@@ -1,5 +1,6 @@
 #include "ui/widgets/toolbar_fitter.h"
 
+#include <QAbstractButton>
 #include <QAction>
 #include <QEvent>
 #include <QLabel>
@@ -7,6 +8,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QVariant>
+#include <algorithm>
 
 namespace kjosim::ui {
 
@@ -33,7 +35,9 @@ int ToolBarFitter::widthNeeded() const {
     for (QAction* a : bar_->actions()) {
       if (!a->isVisible()) continue;
       if (QWidget* item = bar_->widgetForAction(a)) {
-        w += item->sizeHint().width();
+        // As the layout sizes it: a fixed-width item (the state chip) takes its fixed width.
+        const int min_w = item->minimumWidth();
+        w += std::clamp(item->sizeHint().width(), min_w, std::max(min_w, item->maximumWidth()));
         ++n;
       }
     }
@@ -46,8 +50,18 @@ void ToolBarFitter::apply(int level) {
   level_ = level;
   bar_->setToolButtonStyle(level >= 1 ? Qt::ToolButtonIconOnly : Qt::ToolButtonTextBesideIcon);
   for (QAction* a : bar_->actions()) {
-    if (auto* label = qobject_cast<QLabel*>(bar_->widgetForAction(a))) {
+    QWidget* item = bar_->widgetForAction(a);
+    if (auto* label = qobject_cast<QLabel*>(item)) {
       if (label->property("compactHide").toBool()) a->setVisible(level < 2);
+    }
+    if (auto* button = qobject_cast<QAbstractButton*>(item)) {
+      if (!button->property("compactText").toBool()) continue;
+      if (level >= 3 && !button->text().isEmpty()) {
+        button->setProperty("fullText", button->text());
+        button->setText(QString());
+      } else if (level < 3 && button->text().isEmpty()) {
+        button->setText(button->property("fullText").toString());
+      }
     }
   }
 }
@@ -57,7 +71,7 @@ void ToolBarFitter::refit() {
   fitting_ = true;
   const int available = bar_->width();
   int level = 0;
-  for (; level < 2; ++level) {
+  for (; level < kMostCompact; ++level) {
     apply(level);
     if (widthNeeded() <= available) break;
   }

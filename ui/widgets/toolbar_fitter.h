@@ -5,7 +5,9 @@
 //   1. tool buttons of the bar's actions icon-only (their text stays in the tooltip; custom
 //      widgets such as the STOP button keep their own style, so STOP stays labelled);
 //   2. also hides the bar's caption labels marked with the property "compactHide" (e.g.
-//      "Speed", "Duration": the combo and the spin box carry their own tooltip and suffix).
+//      "Speed", "Duration": the combo and the spin box carry their own tooltip and suffix);
+//   3. also drops the words of buttons marked "compactText" (the Continuous check box: its
+//      accessible name and tooltip keep them); a longer language needs it at 1024 px.
 // If even form 2 does not fit, Qt's own extension button (») takes the rest: nothing is lost.
 //
 // UI thread only; owned by (a child of) the tool bar.
@@ -22,7 +24,8 @@ class ToolBarFitter : public QObject {
 
  public:
   explicit ToolBarFitter(QToolBar* bar);
-  /// The form in use (0 = full, 2 = most compact).
+  static constexpr int kMostCompact = 3;
+  /// The form in use (0 = full, kMostCompact = most compact).
   int level() const { return level_; }
   /// Re-evaluates the form for the bar's current width.
   void refit();
