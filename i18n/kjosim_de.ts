@@ -1603,6 +1603,18 @@ Für den Patienten: %1</translation>
         <comment>field label, then its rule</comment>
         <translation>%1 %2</translation>
     </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 bis %2</translation>
+    </message>
+    <message>
+        <source>%1 and %2</source>
+        <translation>%1 und %2</translation>
+    </message>
+    <message>
+        <source>any finite number</source>
+        <translation>jede endliche Zahl</translation>
+    </message>
 </context>
 <context>
     <name>ProfilePanel</name>
@@ -6086,6 +6098,46 @@ die Drehmomente, die Ts-Schranke, die abgeleitete Strecke und der Reiter Verglei
     <message>
         <source>Return to rest and hold</source>
         <translation>Zurück in Ruhe und halten</translation>
+    </message>
+    <message>
+        <source>Cycles of the exercise per set</source>
+        <translation>Zyklen der Übung je Satz</translation>
+    </message>
+    <message>
+        <source>Flexion end raised by this per set (the lowest angle kept)</source>
+        <translation>Um so viel wird das Beugeende je Satz angehoben (der kleinste Winkel bleibt)</translation>
+    </message>
+    <message>
+        <source>Rest between two sets (the moves to and from it come on top)</source>
+        <translation>Pause zwischen zwei Sätzen (die Bewegungen hin und zurück kommen hinzu)</translation>
+    </message>
+    <message>
+        <source>Sets of the exercise in this block</source>
+        <translation>Sätze der Übung in diesem Block</translation>
+    </message>
+    <message>
+        <source>Shown in the timeline and the results; empty: the exercise&apos;s name</source>
+        <translation>In der Zeitleiste und den Ergebnissen gezeigt; leer: der Name der Übung</translation>
+    </message>
+    <message>
+        <source>Speed of the first set, % of the exercise as designed</source>
+        <translation>Tempo des ersten Satzes, % der Übung wie entworfen</translation>
+    </message>
+    <message>
+        <source>Speed of the last set (linear in between)</source>
+        <translation>Tempo des letzten Satzes (dazwischen linear)</translation>
+    </message>
+    <message>
+        <source>The flexion end is never raised above this</source>
+        <translation>Das Beugeende wird nie über diesen Wert angehoben</translation>
+    </message>
+    <message>
+        <source>hold (the last angle) | return_to_rest (move to the profile&apos;s rest angle and hold)</source>
+        <translation>hold (den letzten Winkel halten) | return_to_rest (zum Ruhewinkel des Profils fahren und halten)</translation>
+    </message>
+    <message>
+        <source>Gait-lab motion (OpenSim .mot/.sto)</source>
+        <translation>Ganglabor-Bewegung (OpenSim .mot/.sto)</translation>
     </message>
 </context>
 <context>

@@ -68,6 +68,7 @@ add_executable(kjosim_ui_tests
   report_protocol_test.cpp
   language_test.cpp
   suggestions_test.cpp
+  untranslated_test.cpp
   report_suggestions_test.cpp
 )
 # leg_panel_test reruns the GUI's pushed runs with the real kjosim-cli.

@@ -178,6 +178,8 @@ TEST_CASE("every help text and law label the forms show is listed for translatio
   visitFields(walk, trajectory);
   visitFields(walk, controller);
   visitFields(walk, run);
+  ProtocolBlock block;  // the Protocol tab's block fields
+  visitFields(walk, block);
   for (const ControlLawInfo& law : controlLaws()) {
     walk.add(law.choice_label);
     for (const auto& [field, label] : law.field_labels) walk.add(label);

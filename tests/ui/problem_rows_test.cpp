@@ -6,9 +6,11 @@
 #include <QLineEdit>
 #include <QTemporaryDir>
 #include <QTest>
+#include <limits>
 
 #include "ui/setup/field_form.h"
 #include "ui/setup/profile_panel.h"
+#include "ui/widgets/problem_words.h"
 #include "ui/window/main_window.h"
 #include "ui_test_support.h"
 
@@ -54,4 +56,30 @@ TEST_CASE("a consistency problem is shown on the row of its field", "[problem_ro
   QTest::keyClick(mass, Qt::Key_Return);
   test::spin(30);
   for (const QString& r : rows) CHECK(form->message(r).isEmpty());
+}
+
+TEST_CASE("a field's allowed range is told in words and the locale's digits", "[problem_rows]") {
+  const NumberSpec mass{"body_mass_kg", "kg", 10.0, 250.0};
+  const NumberSpec fraction{"k2", "", 0.3, 0.8};
+  NumberSpec period{"h_s", "s", 0.0, 0.01};
+  period.min_open = true;
+  NumberSpec gain{"rho", "1/s", 0.0, std::numeric_limits<double>::infinity()};
+  gain.min_open = true;
+  CHECK(rangeInWords(mass) == "10 to 250 kg");
+  CHECK(rangeInWords(period) == "more than 0 and at most 0.01 s");
+  CHECK(rangeInWords(gain) == "more than 0 1/s");
+  const test::LanguageScope german("de");
+  CHECK(rangeInWords(mass) == "10 bis 250 kg");
+  CHECK(rangeInWords(fraction) == "0,3 bis 0,8");
+  CHECK(rangeInWords(period) == QString::fromUtf8("mehr als 0 und höchstens 0,01 s"));
+  // A problem's rule too: the engine's digits in the locale's.
+  CHECK(ruleInWords("must be >= 0.3 and <= 0.8 (got 0.25)") ==
+        "muss zwischen 0,3 und 0,8 liegen (erhalten: 0,25)");
+  // The tooltip of a field in the Patient tab says it so.
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  QWidget* editor = w.profilePanel()->form()->editor("patient.body_mass_kg");
+  REQUIRE(editor);
+  INFO(editor->toolTip().toStdString());
+  CHECK(editor->toolTip().contains("Erlaubt: 10 bis 250 kg"));
 }

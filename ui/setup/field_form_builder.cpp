@@ -7,6 +7,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include "ui/setup/field_form_rows.h"
 #include "ui/widgets/combo_fit.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/problem_words.h"
 
 namespace kjosim::ui {
 
@@ -223,13 +225,12 @@ class FieldForm::Builder final : public PathVisitor {
     r->label->setBuddy(r->editor);
     QString tip = r->help;
     if (r->kind == Kind::Number || r->kind == Kind::OptionalNumber || r->kind == Kind::List) {
-      tip +=
-          "\n" +
-          QCoreApplication::translate("FieldForm", "Allowed: %1").arg(qs(describeRange(r->number)));
+      tip += "\n" +
+             QCoreApplication::translate("FieldForm", "Allowed: %1").arg(rangeInWords(r->number));
     } else if (r->kind == Kind::Integer) {
-      tip += "\n" + QCoreApplication::translate("FieldForm", "Allowed: whole number from %1 to %2")
-                        .arg(r->integer.min)
-                        .arg(r->integer.max);
+      tip +=
+          "\n" + QCoreApplication::translate("FieldForm", "Allowed: whole number from %1 to %2")
+                     .arg(QLocale().toString(r->integer.min), QLocale().toString(r->integer.max));
     }
     if (r->kind == Kind::OptionalNumber)
       tip += "\n" + QCoreApplication::translate("FieldForm", "Leave empty to use the estimate.");

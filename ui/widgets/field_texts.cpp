@@ -214,6 +214,21 @@ const std::vector<const char*>& fieldTextsForTranslation() {
       QT_TRANSLATE_NOOP("kjosim::field",
                         "waypoints: restart after the last point (last angle = first)"),
       QT_TRANSLATE_NOOP("kjosim::field", "|s| below which the surface counts as reached"),
+      // The Protocol tab's block fields (engine/model/protocol.cpp).
+      QT_TRANSLATE_NOOP("kjosim::field", "Cycles of the exercise per set"),
+      QT_TRANSLATE_NOOP("kjosim::field",
+                        "Flexion end raised by this per set (the lowest angle kept)"),
+      QT_TRANSLATE_NOOP("kjosim::field",
+                        "Rest between two sets (the moves to and from it come on top)"),
+      QT_TRANSLATE_NOOP("kjosim::field", "Sets of the exercise in this block"),
+      QT_TRANSLATE_NOOP("kjosim::field",
+                        "Shown in the timeline and the results; empty: the exercise's name"),
+      QT_TRANSLATE_NOOP("kjosim::field", "Speed of the first set, % of the exercise as designed"),
+      QT_TRANSLATE_NOOP("kjosim::field", "Speed of the last set (linear in between)"),
+      QT_TRANSLATE_NOOP("kjosim::field", "The flexion end is never raised above this"),
+      QT_TRANSLATE_NOOP("kjosim::field",
+                        "hold (the last angle) | return_to_rest (move to the profile's rest angle "
+                        "and hold)"),
   };
   return texts;
 }

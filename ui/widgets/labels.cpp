@@ -236,6 +236,7 @@ QString choiceLabel(const QString& key, const QString& token) {
       {"type.waypoints", QT_TRANSLATE_NOOP("kjosim::field", "Waypoints (min. jerk)")},
       {"type.ramp_hold", QT_TRANSLATE_NOOP("kjosim::field", "Ramp and hold")},
       {"type.csv", QT_TRANSLATE_NOOP("kjosim::field", "Recorded (CSV)")},
+      {"type.motion", QT_TRANSLATE_NOOP("kjosim::field", "Gait-lab motion (OpenSim .mot/.sto)")},
       {"rest.hold", QT_TRANSLATE_NOOP("kjosim::field", "hold the angle")},
       {"rest.return_to_rest", QT_TRANSLATE_NOOP("kjosim::field", "return to rest")},
       {"rest.hold", QT_TRANSLATE_NOOP("kjosim::field", "Hold the last angle")},

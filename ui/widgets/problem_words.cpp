@@ -1,8 +1,10 @@
 #include "ui/widgets/problem_words.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 #include <QRegularExpression>
 #include <QStringList>
+#include <cmath>
 
 #include "ui/widgets/labels.h"
 
@@ -14,6 +16,13 @@ namespace {
 QString withUnit(const QString& number, const QString& unit) {
   if (unit.isEmpty()) return number;
   return unit == QString::fromUtf8("°") ? number + unit : number + " " + unit;
+}
+
+/// The engine's number ("0.5", C format) in the locale's digits ("0,5"); a non-number as it is.
+QString localDigits(const QString& number) {
+  bool ok = false;
+  const double v = number.toDouble(&ok);  // QString::toDouble reads the C format
+  return ok ? QLocale().toString(v, 'g', 12) : number;
 }
 
 QString bound(const QString& op, const QString& number, const QString& unit) {
@@ -40,23 +49,42 @@ QString ruleInWords(const QString& rule) {
     got = m.captured(6);
     if (m.captured(1) == ">=" && m.captured(3) == "<=") {
       out = QCoreApplication::translate("ProblemWords", "must be between %1 and %2")
-                .arg(m.captured(2), withUnit(m.captured(4), unit));
+                .arg(localDigits(m.captured(2)), withUnit(localDigits(m.captured(4)), unit));
     } else {
       out = QCoreApplication::translate("ProblemWords", "must be %1 and %2")
-                .arg(bound(m.captured(1), m.captured(2), QString()),
-                     bound(m.captured(3), m.captured(4), unit));
+                .arg(bound(m.captured(1), localDigits(m.captured(2)), QString()),
+                     bound(m.captured(3), localDigits(m.captured(4)), unit));
     }
   } else if (const auto m1 = one.match(rule); m1.hasMatch()) {
     unit = prettyUnit(m1.captured(3).toStdString());
     got = m1.captured(4);
     out = QCoreApplication::translate("ProblemWords", "must be %1")
-              .arg(bound(m1.captured(1), m1.captured(2), unit));
+              .arg(bound(m1.captured(1), localDigits(m1.captured(2)), unit));
   } else {
     return prettyMessage(rule);
   }
   if (!got.isEmpty())
-    out = QCoreApplication::translate("ProblemWords", "%1 (got %2)").arg(out, withUnit(got, unit));
+    out = QCoreApplication::translate("ProblemWords", "%1 (got %2)")
+              .arg(out, withUnit(localDigits(got), unit));
   return out;
+}
+
+QString rangeInWords(const NumberSpec& spec) {
+  const QString unit = prettyUnit(spec.unit);
+  const auto number = [](double v) { return QLocale().toString(v, 'g', 12); };
+  const QString lo_op = spec.min_open ? ">" : ">=", hi_op = spec.max_open ? "<" : "<=";
+  const bool has_min = std::isfinite(spec.min), has_max = std::isfinite(spec.max);
+  if (has_min && has_max) {
+    if (!spec.min_open && !spec.max_open) {
+      return QCoreApplication::translate("ProblemWords", "%1 to %2")
+          .arg(number(spec.min), withUnit(number(spec.max), unit));
+    }
+    return QCoreApplication::translate("ProblemWords", "%1 and %2")
+        .arg(bound(lo_op, number(spec.min), QString()), bound(hi_op, number(spec.max), unit));
+  }
+  if (has_min) return bound(lo_op, number(spec.min), unit);
+  if (has_max) return bound(hi_op, number(spec.max), unit);
+  return QCoreApplication::translate("ProblemWords", "any finite number");
 }
 
 QString problemInWords(const QString& problem) {

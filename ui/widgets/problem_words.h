@@ -5,10 +5,12 @@
 // one place that maps the key form to words: when problems become structs (kind, key, limits,
 // value), only these two functions change.
 //
-// Pure functions; any thread.
+// Pure functions; any thread (rangeInWords reads the default QLocale: the UI thread sets it).
 #pragma once
 
 #include <QString>
+
+#include "engine/schema/schema.h"
 
 namespace kjosim::ui {
 
@@ -18,5 +20,8 @@ QString problemInWords(const QString& problem);
 /// The rule alone: "must be >= 10 and <= 250 kg (got 5)" -> "must be between 10 and 250 kg
 /// (got 5 kg)"; "must be > 0 s (got 0)" -> "must be more than 0 s (got 0 s)".
 QString ruleInWords(const QString& rule);
+/// A field's allowed range in words and the locale's digits: "10 to 250 kg" ("10 bis 250 kg"),
+/// "more than 0 and at most 10 rad/s". What a field's tooltip says after "Allowed:".
+QString rangeInWords(const NumberSpec& spec);
 
 }  // namespace kjosim::ui
