@@ -4896,7 +4896,7 @@ Die Fehlerskala ist ab %L4 s angepasst (die Anlaufphase, die auch die Bewertung 
     </message>
     <message>
         <source>Run verdict</source>
-        <translation>Bewertung des Laufs</translation>
+        <translation>Bewertung</translation>
     </message>
     <message>
         <source>Running: the verdict so far appears here within a moment.</source>

@@ -11,9 +11,11 @@
 #include <QAbstractItemModel>
 #include <QAbstractItemView>
 #include <QAction>
+#include <QApplication>
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDirIterator>
 #include <QFile>
@@ -37,7 +39,10 @@
 #include <set>
 #include <string>
 
+#include "identify_support.h"
 #include "layout_support.h"
+#include "ui/identify/identify_dialog.h"
+#include "ui/run/verdict_banner.h"
 #include "ui/widgets/chart_legend.h"
 #include "ui/window/main_window.h"
 #include "ui/window/view_mode.h"
@@ -188,6 +193,10 @@ class Walk {
       if (!w->isVisibleTo(window_)) continue;
       // Qt's own controls (a tab bar's scroll buttons) speak Qt's words, from Qt's translations.
       if (w->objectName().startsWith("qt_") || w->objectName().startsWith("Scroll")) continue;
+      // A dialog's standard buttons (Close, OK) too.
+      if (auto* box = qobject_cast<QDialogButtonBox*>(w->parentWidget())) {
+        if (auto* b = qobject_cast<QAbstractButton*>(w); b && box->standardButton(b) != 0) continue;
+      }
       const QString cls = QString::fromLatin1(w->metaObject()->className());
       const QString where = cls + " " + w->objectName();
       text(where + " tooltip", w->toolTip());
@@ -220,6 +229,12 @@ class Walk {
   }
 
   const std::map<std::string, std::set<std::string>>& found() const { return found_; }
+  /// This walk's widgets, reported into `other` (a popup's words beside the window's).
+  void widgetsInto(Walk& other) {
+    widgets();
+    for (const auto& [text, places] : found_)
+      other.found_[text].insert(places.begin(), places.end());
+  }
 
  private:
   void action(const QString& where, QAction* a) {
@@ -261,14 +276,27 @@ class Walk {
   std::map<std::string, std::set<std::string>> found_;
 };
 
+/// True when the walk found nothing; else lists each text and where it was seen on stderr
+/// (whole: Catch would wrap it).
+bool reportFound(const Walk& walk) {
+  std::string report;
+  for (const auto& [text, places] : walk.found()) {
+    report += "  \"" + text + "\"\n    in";
+    for (const std::string& p : places) report += " [" + p + "]";
+    report += "\n";
+  }
+  if (!report.empty()) std::cerr << "untranslated words:\n" << report;
+  return report.empty();
+}
+
 }  // namespace
 
 TEST_CASE("in the pseudo locale no visible word is left untranslated", "[untranslated]") {
-  const test::LanguageScope pseudo("pseudo");
+  const ui::test::LanguageScope pseudo("pseudo");
   QTemporaryDir dir;
-  MainWindow w(test::windowOptions(dir));
-  test::showSmall(w);
-  test::runToEnd(w, 4.0);
+  MainWindow w(ui::test::windowOptions(dir));
+  ui::test::showSmall(w);
+  ui::test::runToEnd(w, 4.0);
   Walk walk(&w);
   walk.menus(w.menuBar());
   for (const ChartView view : {ChartView::Clinical, ChartView::Engineering}) {
@@ -276,17 +304,41 @@ TEST_CASE("in the pseudo locale no visible word is left untranslated", "[untrans
     for (const char* tab :
          {"patient", "exercise", "controller", "leg", "compare", "rehearse", "protocol"}) {
       if (!w.showTab(tab)) continue;
-      test::spin(50);
+      ui::test::spin(50);
       walk.widgets();
     }
   }
-  std::string report;
-  for (const auto& [text, places] : walk.found()) {
-    report += "  \"" + text + "\"\n    in";
-    for (const std::string& p : places) report += " [" + p + "]";
-    report += "\n";
+  // The verdict's popups: every reason in full, and what to do next.
+  w.viewMode()->setView(ChartView::Clinical);
+  for (const bool suggestions : {false, true}) {
+    VerdictBanner* banner = w.verdictBanner();
+    suggestions ? banner->showSuggestions() : banner->showDetails();
+    ui::test::spin(100);
+    for (QWidget* top : QApplication::topLevelWidgets()) {
+      if (top->isVisible() && top != &w) Walk(top).widgetsInto(walk);
+    }
+    if (QWidget* popup = QApplication::activePopupWidget()) popup->close();
   }
-  // Whole on stderr (Catch would wrap it): each text, and where it was seen.
-  if (!report.empty()) std::cerr << "untranslated words:\n" << report;
-  CHECK(walk.found().empty());
+  CHECK(reportFound(walk));
+}
+
+TEST_CASE(
+    "in the pseudo locale the identify dialog has no untranslated word, before and after "
+    "a fit",
+    "[untranslated]") {
+  const ui::test::LanguageScope pseudo("pseudo");
+  ui::test::ShownWindow s(QSize(1280, 800));
+  MainWindow& w = s.window;
+  QString error;
+  REQUIRE(w.loadSessionFile(QString::fromStdString(ui::test::identificationSessionPath()), &error));
+  IdentifyDialog* dialog = ui::test::openIdentifyDialog(w);
+  Walk walk(dialog);
+  walk.widgets();
+  ui::test::typeRecordingPath(dialog, QString::fromStdString(ui::test::identificationRecording()));
+  REQUIRE(dialog->picker()->recording());
+  ui::test::clickFit(dialog);
+  REQUIRE(dialog->identified());
+  ui::test::spin(100);
+  walk.widgets();
+  CHECK(reportFound(walk));
 }
