@@ -1537,6 +1537,69 @@ Für den Patienten: %1</translation>
     </message>
 </context>
 <context>
+    <name>OverlayLook</name>
+    <message>
+        <source>vermillion</source>
+        <translation>Zinnoberrot</translation>
+    </message>
+    <message>
+        <source>reddish purple</source>
+        <translation>rötliches Purpur</translation>
+    </message>
+    <message>
+        <source>sky blue</source>
+        <translation>Himmelblau</translation>
+    </message>
+    <message>
+        <source>dark yellow</source>
+        <translation>Dunkelgelb</translation>
+    </message>
+    <message>
+        <source>grey</source>
+        <translation>Grau</translation>
+    </message>
+    <message>
+        <source>bluish green</source>
+        <translation>bläuliches Grün</translation>
+    </message>
+    <message>
+        <source>dashed</source>
+        <translation>gestrichelt</translation>
+    </message>
+    <message>
+        <source>solid</source>
+        <translation>durchgezogen</translation>
+    </message>
+    <message>
+        <source>dotted</source>
+        <translation>gepunktet</translation>
+    </message>
+    <message>
+        <source>dash-dot</source>
+        <translation>Strich-Punkt</translation>
+    </message>
+    <message>
+        <source>dash-dot-dot</source>
+        <translation>Strich-Punkt-Punkt</translation>
+    </message>
+    <message>
+        <source>before tuning</source>
+        <translation>vor der Abstimmung</translation>
+    </message>
+    <message>
+        <source>tuned</source>
+        <translation>abgestimmt</translation>
+    </message>
+    <message>
+        <source>best set found (tuning failed: no set passes every check)</source>
+        <translation>bester gefundener Satz (Abstimmung gescheitert: kein Satz besteht jede Prüfung)</translation>
+    </message>
+    <message>
+        <source>best set so far (tuning cancelled)</source>
+        <translation>bisher bester Satz (Abstimmung abgebrochen)</translation>
+    </message>
+</context>
+<context>
     <name>PreviousRunMark</name>
     <message>
         <source>previous setup — press Start</source>

@@ -20,6 +20,7 @@ add_library(kjosim_ui STATIC
   widgets/live_chart.h
   window/main_window.h
   run/metrics_panel.h
+  run/overlay_look.h
   setup/device_preset_box.h
   run/long_session_notice.h
   widgets/notice_strip.h
@@ -125,6 +126,7 @@ add_library(kjosim_ui STATIC
   window/main_window.cpp
   window/main_window_exports.cpp
   run/metrics_panel.cpp
+  run/overlay_look.cpp
   setup/device_preset_box.cpp
   run/long_session_notice.cpp
   widgets/notice_strip.cpp

@@ -8,17 +8,21 @@
 #include <QTabBar>
 #include <QTest>
 #include <QToolBar>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
 #include <set>
 #include <string>
 
+#include "engine/control/control_law.h"
 #include "ui/run/channels.h"
 #include "ui/run/chart_table.h"
 #include "ui/run/charts_panel.h"
+#include "ui/run/overlay_look.h"
 #include "ui/run/run_history.h"
 #include "ui/widgets/chart_legend.h"
+#include "ui/widgets/tuning_overlay_labels.h"
 #include "ui/window/main_window.h"
 #include "ui/window/view_mode.h"
 #include "ui_test_support.h"
@@ -142,6 +146,31 @@ TEST_CASE("the legend names the engine's signals in the language installed", "[c
   CHECK(entries.contains(desired));
   CHECK(entries.contains(signalLabel(Signal::Angle)));
   CHECK_FALSE(entries.contains(QString::fromUtf8("θ knee")));
+}
+
+TEST_CASE("a comparison line's look and its words follow the controller, in the language installed",
+          "[channels]") {
+  // Every law's colour words are listed for lupdate.
+  const std::vector<const char*>& listed = overlayColourWordsForTranslation();
+  for (const ControlLawInfo& law : controlLaws()) {
+    const std::string words(law.chart.words);
+    INFO(words);
+    CHECK(std::find_if(listed.begin(), listed.end(), [&](const char* w) { return words == w; }) !=
+          listed.end());
+  }
+  const OverlayLook english = overlayLook("ITSMC, sign");
+  CHECK(english.style == Qt::DotLine);
+  CHECK(english.words.endsWith(", dotted"));
+  CHECK(overlayLook(kTunedLabel).words == "bluish green, solid");
+  CHECK(overlayDisplayName(kBeforeTuningLabel) == "before tuning");
+  const test::LanguageScope german("de");
+  const OverlayLook deutsch = overlayLook("ITSMC, sign");
+  CHECK(deutsch.color == english.color);  // the same line, other words
+  CHECK(deutsch.style == Qt::DotLine);
+  CHECK(deutsch.words.endsWith(", gepunktet"));
+  CHECK(overlayLook(kTunedLabel).words == QString::fromUtf8("bläuliches Grün, durchgezogen"));
+  CHECK(overlayDisplayName(kBeforeTuningLabel) == "vor der Abstimmung");
+  CHECK(overlayDisplayName("ITSMC, sign") == "ITSMC, sign");
 }
 
 TEST_CASE("each chart carries its table row: title, axis unit, lines", "[channels]") {

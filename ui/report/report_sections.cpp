@@ -23,6 +23,7 @@
 #include "ui/run/charts_panel.h"
 #include "ui/run/compare.h"
 #include "ui/run/metrics_panel.h"
+#include "ui/run/overlay_look.h"
 #include "ui/run/verdict_banner.h"
 #include "ui/setup/run_reference.h"
 #include "ui/setup/trajectory_preview.h"
@@ -462,7 +463,8 @@ void ReportContent::comparisons(ReportPainter& page) {
     const ComparisonInput& c = in_.comparisons[i];
     const QString title = tr("Comparison %1").arg(i + 1);
     header << title;
-    names.emplace_back(title, tr("%1 — %2 line").arg(c.label, overlayLineWords(c.label)));
+    names.emplace_back(
+        title, tr("%1 — %2 line").arg(overlayDisplayName(c.label), overlayLineWords(c.label)));
     columns.push_back(metricRows(c.run->metrics));
     verdicts.push_back(&c.run->metrics.verdict);
   }

@@ -19,47 +19,12 @@
 
 #include "engine/control/control_law.h"
 #include "ui/run/change_marks.h"
-#include "ui/widgets/tuning_overlay_labels.h"
+#include "ui/run/overlay_look.h"
 
 namespace kjosim::ui {
 
 namespace {
 
-// A comparison run's look depends on what it is, not on the order it was added (issue 8 item
-// 15): the colour names the controller, the dash the switching function. The main run is blue;
-// green is kept for the "reached" marker; the Ts bound and the current limit are black, which
-// no law's colour is near (orange read as super-twisting's dark yellow).
-struct OverlayLook {
-  QColor color;
-  Qt::PenStyle style;
-  QString words;  // "reddish purple, dotted": how the report names the line
-};
-OverlayLook overlayLook(const QString& label) {
-  // label = controllerLabel(): "ITSMC, sign" / "FFOASMC, pseudo-sign, ext."
-  // The tuning's nominal runs (tune_panel.h): before in grey dashes, tuned in a solid bluish
-  // green, so neither reads as a controller comparison (the "reached" marker's green is a
-  // vertical line on the surface chart only); the best set of a failed tuning is dashed green.
-  if (label == kBeforeTuningLabel) return {palette::kGrey, Qt::DashLine, "grey, dashed"};
-  if (label == kTunedLabel) return {palette::kGreen, Qt::SolidLine, "bluish green, solid"};
-  if (isUntunedBestSetLabel(label)) return {palette::kGreen, Qt::DashLine, "bluish green, dashed"};
-  // The colour is the law's (its row of the table of laws), found by the label's first part.
-  const QString type = label.section(", ", 0, 0);
-  const QString switching = label.section(", ", 1, 1);
-  LawChartStyle style = controlLaw(ControllerType::Ffoasmc).chart;
-  for (const ControlLawInfo& law : controlLaws()) {
-    if (type == QString::fromUtf8(law.label.data(), static_cast<int>(law.label.size())))
-      style = law.chart;
-  }
-  OverlayLook look{QColor(style.red, style.green, style.blue), Qt::DashLine,
-                   QString::fromUtf8(style.words.data(), static_cast<int>(style.words.size()))};
-  QString dash = "dashed";
-  if (switching == "sign") std::tie(look.style, dash) = std::pair(Qt::DotLine, "dotted");
-  if (switching == "sat") std::tie(look.style, dash) = std::pair(Qt::DashDotLine, "dash-dot");
-  if (switching == "tanh")
-    std::tie(look.style, dash) = std::pair(Qt::DashDotDotLine, "dash-dot-dot");
-  look.words += ", " + dash;
-  return look;
-}
 QString fmt(double v, int decimals) {
   return QLocale().toString(v, 'f', decimals);  // the language's decimal mark, no groups
 }
@@ -284,7 +249,8 @@ void ChartsPanel::setOverlays(const QList<Overlay>& overlays) {
       for (const Line& l : lines) {
         if (used) b.chart->setTracePen(l.trace, own_colour ? look.color : l.color, look.style);
         b.chart->setTraceVisible(l.trace, used && lineVisible(l));
-        if (used && own_colour) b.chart->setTraceName(l.trace, overlays_[o].label);
+        if (used && own_colour)
+          b.chart->setTraceName(l.trace, overlayDisplayName(overlays_[o].label));
         if (!used) b.chart->setTracePoints(l.trace, {});
       }
     }
@@ -589,7 +555,7 @@ void ChartsPanel::showReadout(double t_s) {
         parts << QString::fromUtf8(ch.symbol) + " " +
                      withUnit(ch, w->values[static_cast<std::size_t>(channelIndex(c))]);
       }
-      text += QString::fromUtf8("   │ %1: ").arg(o.label) + parts.join(", ");
+      text += QString::fromUtf8("   │ %1: ").arg(overlayDisplayName(o.label)) + parts.join(", ");
     }
   }
   readout_->setText(text);
