@@ -43,6 +43,7 @@
 #include "layout_support.h"
 #include "ui/identify/identify_dialog.h"
 #include "ui/run/verdict_banner.h"
+#include "ui/setup/controller_panel.h"
 #include "ui/widgets/chart_legend.h"
 #include "ui/window/main_window.h"
 #include "ui/window/view_mode.h"
@@ -308,6 +309,12 @@ TEST_CASE("in the pseudo locale no visible word is left untranslated", "[untrans
       walk.widgets();
     }
   }
+  // The Tune page (before a tuning).
+  w.showTab("controller");
+  w.controllerPanel()->showTunePage(true);
+  ui::test::spin(100);
+  walk.widgets();
+  w.controllerPanel()->showTunePage(false);
   // The verdict's popups: every reason in full, and what to do next.
   w.viewMode()->setView(ChartView::Clinical);
   for (const bool suggestions : {false, true}) {
