@@ -248,6 +248,86 @@ Abwählen, um den ganzen Lauf einzupassen.</translation>
         <source>Removes every comparison run from the charts and the table</source>
         <translation>Entfernt alle Vergleichsläufe aus den Diagrammen und der Tabelle</translation>
     </message>
+    <message>
+        <source>Compare controllers</source>
+        <translation>Regler vergleichen</translation>
+    </message>
+    <message>
+        <source>Reruns the same patient and exercise with another controller and draws it dashed over the charts, with the metrics side by side.</source>
+        <translation>Lässt denselben Patienten und dieselbe Übung mit einem anderen Regler noch einmal laufen, zeichnet den Lauf gestrichelt in die Diagramme und stellt die Kennzahlen nebeneinander.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Check two of the paper&apos;s claims&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Zwei Aussagen des Papers prüfen&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Fractional vs integer order (add ITSMC)</source>
+        <translation>Fraktional gegen ganzzahlig (ITSMC dazu)</translation>
+    </message>
+    <message>
+        <source>Adds ITSMC (the β → 1 surface, same gains, reaching and adaptive laws) and judges on these two runs “%1” and “%2”: holds or does not hold, as in the paper-claims table.</source>
+        <translation>Fügt ITSMC hinzu (die Gleitfläche mit β → 1, dieselben Verstärkungen, Erreichens- und Adaptionsgesetze) und beurteilt an diesen beiden Läufen „%1“ und „%2“: trifft zu oder trifft nicht zu, wie in der Tabelle der Aussagen des Papers.</translation>
+    </message>
+    <message>
+        <source>Without chattering avoidance (add sign(s))</source>
+        <translation>Ohne Rattervermeidung (sign(s) dazu)</translation>
+    </message>
+    <message>
+        <source>Adds the same controller with sign(s) instead of the pseudo-sign (paper Fig. 7) and judges on these two runs “%1”: holds or does not hold, as in the paper-claims table.</source>
+        <translation>Fügt denselben Regler mit sign(s) statt des Pseudo-Signums hinzu (Paper, Abb. 7) und beurteilt an diesen beiden Läufen „%1“: trifft zu oder trifft nicht zu, wie in der Tabelle der Aussagen des Papers.</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>Switching</source>
+        <translation>Schaltfunktion</translation>
+    </message>
+    <message>
+        <source>Add comparison run</source>
+        <translation>Vergleichslauf hinzufügen</translation>
+    </message>
+    <message>
+        <source>Clear comparisons</source>
+        <translation>Vergleiche entfernen</translation>
+    </message>
+    <message>
+        <source>✓ in bold: the better run in each row. Lower is better for every row (errors, reaching time, current, time at the limit, chattering, ∫ i² dt, time at a stop; for the verdict OK &lt; caution &lt; not OK); the Ts bound is a promise, not a result, and is not compared.</source>
+        <translation>✓ fett: der bessere Lauf in jeder Zeile. In jeder Zeile ist weniger besser (Fehler, Erreichzeit, Strom, Zeit an der Grenze, Rattern, ∫ i² dt, Zeit an einem Anschlag; bei der Bewertung OK &lt; Vorsicht &lt; nicht OK); die Ts-Schranke ist ein Versprechen, kein Ergebnis, und wird nicht verglichen.</translation>
+    </message>
+    <message>
+        <source>(main)</source>
+        <translation>(Haupt)</translation>
+    </message>
+    <message>
+        <source>Main run</source>
+        <translation>Hauptlauf</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Bewertung</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>OK</translation>
+    </message>
+    <message>
+        <source>Caution</source>
+        <translation>Vorsicht</translation>
+    </message>
+    <message>
+        <source>Not OK</source>
+        <translation>Nicht OK</translation>
+    </message>
+    <message>
+        <source>(the better value in this row: lower is better)</source>
+        <translation>(der bessere Wert in dieser Zeile: weniger ist besser)</translation>
+    </message>
+    <message>
+        <source>✓ bold: the better run (hover for more)</source>
+        <translation>✓ fett: der bessere Lauf (mehr beim Darüberfahren)</translation>
+    </message>
 </context>
 <context>
     <name>ControllerPanel</name>

@@ -74,6 +74,7 @@ add_library(kjosim_ui STATIC
   window/guide_dialog.h
   window/accessible_names.h
   widgets/worker_mailbox.h
+  widgets/wrap_button.h
   widgets/job_page.h
   widgets/keyboard_rules.h
   run/change_marks.h
@@ -185,6 +186,7 @@ add_library(kjosim_ui STATIC
   window/guide_dialog.cpp
   window/accessible_names.cpp
   widgets/worker_mailbox.cpp
+  widgets/wrap_button.cpp
   leg/leg_scene.cpp
   leg/leg_painter.cpp
   leg/leg_view.cpp

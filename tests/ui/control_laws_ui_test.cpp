@@ -136,7 +136,10 @@ TEST_CASE("STA in Compare: listed from the table, no switching choice, its own l
   REQUIRE(choice->count() == static_cast<int>(controlLaws().size()));
   const int sta = choice->findData("sta");
   REQUIRE(sta >= 0);
-  CHECK(choice->itemText(sta) == "STA  super-twisting (2nd-order sliding mode)");
+  // Its name in the box, its words on hover (whole, a longer language's were cut in the box).
+  CHECK(choice->itemText(sta) == "STA");
+  CHECK(choice->itemData(sta, Qt::ToolTipRole).toString() ==
+        "STA  super-twisting (2nd-order sliding mode)");
   choice->setCurrentIndex(sta);
   CHECK_FALSE(panel.switchingChoice()->isEnabled());  // STA has no switching function
   // The overlay's colour is the row's; the label "STA" (controllerLabel) carries no switching.

@@ -18,6 +18,7 @@
 #include "ui/run/metrics_panel.h"
 #include "ui/run/verdict_banner.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/wrap_button.h"
 
 namespace kjosim::ui {
 
@@ -75,48 +76,57 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(8, 8, 8, 8);
   layout->setSpacing(6);
-  auto* title = new QLabel("Compare controllers", this);
+  auto* title = new QLabel(tr("Compare controllers"), this);
   title->setObjectName("panelTitle");
+  // The tab neither scrolls nor may grow past 1024x700, and a language 40 % longer than English
+  // needed ~95 px more than it has: what the tab does is said on hover (it was two lines under
+  // the title), words wrap rather than widen the tab (what is wider is cut), and so do the
+  // buttons' (WrapButton).
+  title->setWordWrap(true);
+  title->setToolTip(
+      tr("Reruns the same patient and exercise with another controller and draws it dashed over "
+         "the charts, with the metrics side by side."));
   layout->addWidget(title);
-  auto* intro = new QLabel(
-      "Reruns the same patient and exercise with another controller and draws it dashed over the "
-      "charts, with the metrics side by side.",
-      this);
-  intro->setWordWrap(true);
-  layout->addWidget(intro);
 
   // The claim sentences and verdict words are the paper-claims table's (engine/paper/paper.h).
-  auto* presets = new QLabel("<b>Check two of the paper's claims</b>", this);
+  auto* presets = new QLabel(tr("<b>Check two of the paper's claims</b>"), this);
+  presets->setWordWrap(true);
   layout->addWidget(presets);
-  fractional_vs_integer_ = new QPushButton("Fractional vs integer order (add ITSMC)", this);
+  fractional_vs_integer_ = new WrapButton(tr("Fractional vs integer order (add ITSMC)"), this);
   fractional_vs_integer_->setObjectName("compareItsmcPreset");
   fractional_vs_integer_->setToolTip(
-      QString::fromUtf8("Adds ITSMC (the β → 1 surface, same gains, reaching and adaptive laws) "
-                        "and judges on these two runs “%1” and “%2”: holds or does not hold, "
-                        "as in the paper-claims table.")
+      tr("Adds ITSMC (the β → 1 surface, same gains, reaching and adaptive laws) and judges on "
+         "these two runs “%1” and “%2”: holds or does not hold, as in the paper-claims table.")
           .arg(QString::fromUtf8(paper::kFractionalChatteringClaim),
                QString::fromUtf8(paper::kFractionalTrackingClaim)));
-  chattering_ = new QPushButton("Without chattering avoidance (add sign(s))", this);
+  chattering_ = new WrapButton(tr("Without chattering avoidance (add sign(s))"), this);
   chattering_->setObjectName("compareSignPreset");
   chattering_->setToolTip(
-      QString::fromUtf8("Adds the same controller with sign(s) instead of the pseudo-sign (paper "
-                        "Fig. 7) and judges on these two runs “%1”: holds or does not hold, as in "
-                        "the paper-claims table.")
+      tr("Adds the same controller with sign(s) instead of the pseudo-sign (paper Fig. 7) and "
+         "judges on these two runs “%1”: holds or does not hold, as in the paper-claims table.")
           .arg(QString::fromUtf8(paper::kPseudoSignClaim)));
   layout->addWidget(fractional_vs_integer_);
   layout->addWidget(chattering_);
 
+  // Any other controller: no heading of its own ("Or choose"), whose line the table needed in
+  // a longer language.
   auto* custom = new QGridLayout();
-  custom->addWidget(new QLabel("<b>Or choose</b>", this), 0, 0, 1, 2);
-  custom->addWidget(new QLabel("Controller", this), 1, 0);
+  custom->addWidget(new QLabel(tr("Controller"), this), 0, 0);
   type_ = new QComboBox(this);
   type_->setObjectName("compareController");
+  // The law's name in the box ("STA"), its words ("  super-twisting (…)") on hover, as the
+  // switching box below: whole, the pseudo locale's super-twisting label made the tab 609 px
+  // wide in a 436 px column (its table cut at the right), and the default's was cut in the box.
+  type_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  type_->setMinimumContentsLength(14);
   for (const ControlLawInfo& law : controlLaws()) {
     const QString token = QString::fromUtf8(law.token.data(), static_cast<int>(law.token.size()));
-    type_->addItem(choiceLabel("type", token), token);
+    const QString label = choiceLabel("type", token);
+    type_->addItem(label.section("  ", 0, 0), token);
+    type_->setItemData(type_->count() - 1, label, Qt::ToolTipRole);
   }
-  custom->addWidget(type_, 1, 1);
-  custom->addWidget(new QLabel("Switching", this), 2, 0);
+  custom->addWidget(type_, 0, 1);
+  custom->addWidget(new QLabel(tr("Switching"), this), 1, 0);
   switching_ = new QComboBox(this);
   switching_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   switching_->setMinimumContentsLength(14);
@@ -136,16 +146,16 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   };
   connect(type_, &QComboBox::currentIndexChanged, this, switchingInUse);
   switchingInUse();
-  custom->addWidget(switching_, 2, 1);
+  custom->addWidget(switching_, 1, 1);
   custom->setColumnStretch(1, 1);
   layout->addLayout(custom);
   auto* buttons = new QHBoxLayout();
-  add_ = new QPushButton("Add comparison run", this);
+  add_ = new WrapButton(tr("Add comparison run"), this);
   add_->setObjectName("compareAdd");
   add_->setToolTip(
       tr("Runs the same patient and exercise with the controller and switching "
          "chosen above and draws it over this run, dashed"));
-  clear_ = new QPushButton("Clear comparisons", this);
+  clear_ = new WrapButton(tr("Clear comparisons"), this);
   clear_->setObjectName("compareClear");
   clear_->setToolTip(tr("Removes every comparison run from the charts and the table"));
   buttons->addWidget(add_);
@@ -176,10 +186,10 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   table_->setObjectName("compareTable");
   table_->setWordWrap(true);
   layout->addWidget(table_, 1);
-  const QString better = QString::fromUtf8(
-      "✓ in bold: the better run in each row. Lower is better for every row (errors, reaching "
-      "time, current, time at the limit, chattering, ∫ i² dt, time at a stop; for the verdict "
-      "OK < caution < not OK); the Ts bound is a promise, not a result, and is not compared.");
+  const QString better =
+      tr("✓ in bold: the better run in each row. Lower is better for every row (errors, reaching "
+         "time, current, time at the limit, chattering, ∫ i² dt, time at a stop; for the verdict "
+         "OK < caution < not OK); the Ts bound is a promise, not a result, and is not compared.");
   table_->setToolTip(better);
   // At 1024x700 the table keeps its header and the verdict with two metrics in view, and the
   // verdicts on the claims scroll in at least three lines: their eight lines left the table
@@ -205,10 +215,8 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   claims_scroll_->hide();
   layout->addWidget(claims_scroll_);
   // One line under the table, the whole rule on hover: four lines of it left the table's rows
-  // no room at 1024x700.
-  auto* legend = new QLabel(
-      QString::fromUtf8("✓ in bold: the better run in a row (lower is better; hover for more)"),
-      this);
+  // no room at 1024x700. Short enough to stay one line in a language 40 % longer.
+  auto* legend = new QLabel(tr("✓ bold: the better run (hover for more)"), this);
   legend->setObjectName("hint");
   legend->setWordWrap(true);
   legend->setToolTip(better);
@@ -235,16 +243,20 @@ void ComparePanel::setColumns(const QList<QPair<QString, RunMetrics>>& columns) 
   table_->clear();
   table_->setRowCount(kFirstMetricRow + names.size());
   table_->setColumnCount(std::max<int>(1, columns.size()));
-  QStringList headers;
-  for (const auto& c : columns) {
-    QString h = c.first;
-    h.replace(", ", "\n");  // "FFOASMC\npseudo-sign": narrow columns, whole words
-    h.replace(" (main)", "\n(main)");
-    headers << h;
+  // A column's head is its label, a part a line ("FFOASMC\npseudo-sign\n(main)"): narrow
+  // columns, whole words; the label in one line on hover.
+  for (int c = 0; c < columns.size(); ++c) {
+    QString label = columns[c].first;
+    const bool main = label.endsWith(QLatin1String(" (main)"));  // the run controller's mark
+    if (main) label.chop(7);
+    QString head = QString(label).replace(", ", "\n");
+    if (main) head += "\n" + tr("(main)"), label += " " + tr("(main)");
+    auto* item = new QTableWidgetItem(head);
+    item->setToolTip(label);
+    table_->setHorizontalHeaderItem(c, item);
   }
-  if (columns.isEmpty()) headers << "Main run";
-  table_->setHorizontalHeaderLabels(headers);
-  QStringList row_labels{"Verdict"};
+  if (columns.isEmpty()) table_->setHorizontalHeaderItem(0, new QTableWidgetItem(tr("Main run")));
+  QStringList row_labels{tr("Verdict")};
   for (const MetricRow& r : names) row_labels << r.label;
   // The names no wider than English's longest: a longer language elides them, the whole name
   // on hover (the pseudo locale's pushed the cells out of the page at 1024 px).
@@ -262,9 +274,9 @@ void ComparePanel::setColumns(const QList<QPair<QString, RunMetrics>>& columns) 
   for (int c = 0; c < columns.size(); ++c) {
     const Verdict& v = columns[c].second.verdict;
     // Words and a tint (never colour alone); the check mark is kept for "the better run".
-    static const char* words[] = {"OK", "Caution", "Not OK"};
+    static const char* words[] = {QT_TR_NOOP("OK"), QT_TR_NOOP("Caution"), QT_TR_NOOP("Not OK")};
     static const char* tints[] = {"#E6F5EF", "#FFF4DC", "#FDEBD9"};
-    auto* verdict = new QTableWidgetItem(QString::fromUtf8(words[static_cast<int>(v.level)]));
+    auto* verdict = new QTableWidgetItem(tr(words[static_cast<int>(v.level)]));
     verdict->setToolTip(verdictPlainText(v));
     verdict->setBackground(QColor(tints[static_cast<int>(v.level)]));
     verdict->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
@@ -302,7 +314,8 @@ void ComparePanel::setColumns(const QList<QPair<QString, RunMetrics>>& columns) 
       bold.setBold(true);
       item->setFont(bold);
       item->setText(QString::fromUtf8("✓ ") + item->text());
-      item->setToolTip(item->toolTip() + "\n(the better value in this row: lower is better)");
+      item->setToolTip(item->toolTip() + "\n" +
+                       tr("(the better value in this row: lower is better)"));
     }
   }
   clear_->setEnabled(columns.size() > 1);

@@ -93,7 +93,7 @@ class ComparePanel : public QWidget {
   QTableWidget* table() const { return table_; }
   QPushButton* fractionalVsIntegerButton() const { return fractional_vs_integer_; }
   QPushButton* chatteringButton() const { return chattering_; }
-  /// "Or choose": the controller (one item per law of the table), its switching function, Add.
+  /// Any other controller (one item per law of the table), its switching function, Add.
   QComboBox* controllerChoice() const { return type_; }
   QComboBox* switchingChoice() const { return switching_; }
   QPushButton* addButton() const { return add_; }
