@@ -268,6 +268,26 @@ TEST_CASE("the words of a pose", "[leg]") {
   CHECK(currentColour(1.0) == palette::kVermillion);
 }
 
+TEST_CASE("the words of a pose in German: the decimal comma, no minus on a zero", "[leg]") {
+  const LegScene scene = defaultScene();
+  constexpr double kDeg = kPi / 180.0;
+  LegPose pose;
+  pose.theta_rad = 62.4 * kDeg;
+  pose.theta_d_rad = 61.1 * kDeg;
+  pose.current_A = -0.04;  // reads as 0,0
+  pose.human_torque_Nm = 2.5;
+  pose.external_torque_Nm = -5.0;
+  LegTexts t;
+  {
+    const test::LanguageScope german("de");
+    t = legTexts(scene, pose);
+  }
+  CHECK(t.angle == QString::fromUtf8("θ 62,4°  e −1,3°"));
+  CHECK(t.current.startsWith(QString::fromUtf8("i 0,0 A")));
+  CHECK(t.human == QString::fromUtf8("τk 2,5 N·m"));
+  CHECK(t.external == QString::fromUtf8("τext −5,0 N·m"));
+}
+
 TEST_CASE("a stop contact marks the stop; an emergency stop greys the motor", "[leg]") {
   ShownView s({900, 500});
   LegPose pose;

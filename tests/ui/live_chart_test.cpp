@@ -1,10 +1,14 @@
 // LiveChart axes: y tick labels are the round numbers a reader expects, zero printed as "0".
 #include <catch2/catch.hpp>
 
+#include <QGraphicsScene>
+#include <QGraphicsTextItem>
 #include <QStringList>
+#include <QTest>
 #include <cmath>
 
 #include "ui/widgets/live_chart.h"
+#include "ui_test_support.h"
 
 using kjosim::ui::LiveChart;
 
@@ -36,4 +40,25 @@ TEST_CASE("y tick labels are exact round numbers, zero included", "[live_chart]"
   chart.setFixedYTicks(0.0, 30.0);
   chart.setYRange(-5.0, 125.0);
   CHECK(chart.yTickLabels() == QStringList{"0", "30", "60", "90", "120"});
+}
+
+TEST_CASE("in German the axes' labels have the decimal comma", "[live_chart]") {
+  const kjosim::ui::test::LanguageScope german("de");
+  LiveChart chart("Adaptive estimates", "psi");
+  chart.setYRange(-0.6, 0.2);
+  CHECK(chart.yTickLabels() == QStringList{"-0,6", "-0,4", "-0,2", "0", "0,2"});
+  // The time axis: Qt's value axis, in the chart's locale ("0,5" for 0.5 s), as drawn.
+  chart.setXRange(0.0, 2.0);
+  chart.resize(600, 300);
+  chart.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&chart));
+  kjosim::ui::test::spin(50);
+  QStringList drawn;
+  for (QGraphicsItem* item : chart.scene()->items()) {
+    auto* text = dynamic_cast<QGraphicsTextItem*>(item);
+    if (text && text->isVisible()) drawn << text->toPlainText();
+  }
+  INFO(drawn.join(" | ").toStdString());
+  CHECK(drawn.contains("0,5"));
+  CHECK_FALSE(drawn.contains("0.5"));
 }

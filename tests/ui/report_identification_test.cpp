@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "report_test_support.h"
+#include "ui/identify/identify_results.h"
 #include "ui/report/report.h"
 #include "ui/report/report_identification.h"
 #include "ui/widgets/language.h"
@@ -121,6 +122,43 @@ TEST_CASE("the identification section in German", "[report_sections]") {
   CHECK(title == QString::fromUtf8("Identifikation der Strecke aus einer Aufzeichnung"));
   CHECK(has(text, title));
   CHECK(has(text, QString::fromUtf8("Die Schätzwerte neben den Tabellenwerten")));
-  CHECK(has(text, QString::fromUtf8("R² des vorhergesagten Stroms 0.9973")));
   CHECK(has(text, QString::fromUtf8("Strom über das angepasste Fenster (gefiltert)")));
+  // Its numbers in German format, as the identify dialog shows them: the decimal comma.
+  CHECK(has(text, QString::fromUtf8("R² des vorhergesagten Stroms 0,9973")));
+  CHECK(has(text, QString::fromUtf8("0,3123 0,3051 … 0,3195")));
+  CHECK(has(text, QString::fromUtf8("11,87 11,72 … 12,02")));
+  CHECK(has(text, QString::fromUtf8("RMS des Residuums 0,0417 A")));
+  CHECK(has(text, QString::fromUtf8("Konditionszahl (skalierte Spalten) 23,61")));
+  CHECK(has(text, QString::fromUtf8("Grenzfrequenz (phasenfreier Tiefpass) 7,5 Hz")));
+  CHECK(has(text, QString::fromUtf8("3 – 58,5 s")));
+}
+
+TEST_CASE("the identify dialog's figures in German", "[report_sections]") {
+  PlantFit fit;
+  fit.r_squared = 0.9973;
+  fit.residual_rms_A = 0.0417;
+  fit.condition_number = 23.61;
+  fit.cutoff_Hz = 7.5;
+  fit.motion_bandwidth_Hz = 1.25;
+  fit.from_s = 3.0;
+  fit.to_s = 58.5;
+  fit.samples_used = 41234;
+  fit.samples_total = 55500;
+  QString figures, number, interval;
+  {
+    const test::LanguageScope german("de");
+    figures = fitFiguresText(fit);
+    number = fitNumber(-0.3123);
+    interval = intervalText(0.4411, 0.5213);
+  }
+  INFO(figures.toStdString());
+  CHECK(
+      figures.startsWith(QString::fromUtf8("R² 0,9973 · Residuum (RMS) 0,0417 A · "
+                                           "Konditionszahl 23,61 · Grenzfrequenz 7,5 Hz "
+                                           "(Bewegungsbandbreite 1,25 Hz) · Fenster 3–58,5 s")));
+  CHECK(number == QString::fromUtf8("\u22120,3123"));
+  CHECK(interval == QString::fromUtf8("0,4411 … 0,5213"));
+  // English as before.
+  CHECK(fitNumber(-0.3123) == QString::fromUtf8("\u22120.3123"));
+  CHECK(fitFiguresText(fit).startsWith(QString::fromUtf8("R² 0.9973 · residual RMS 0.0417 A")));
 }

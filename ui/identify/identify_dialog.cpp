@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -287,7 +288,7 @@ void IdentifyDialog::onFinished(const IdentifyOutcome& outcome) {
   quiet_.stop();
   cancel_->hide();
   busy_bar_->hide();
-  busy_text_->setText(QString("%1 s").arg(runner_->elapsed_s(), 0, 'f', 2));
+  busy_text_->setText(QLocale().toString(runner_->elapsed_s(), 'f', 2) + " s");
   results_->showOutcome(outcome, base_);
   identified_.reset();
   if (outcome.fit && recording_) {

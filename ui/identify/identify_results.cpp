@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -40,7 +41,7 @@ void fitYToPoints(LiveChart* chart, const QList<QPointF>& a, const QList<QPointF
 
 QString fitNumber(double v) {
   if (!std::isfinite(v)) return QString::fromUtf8("—");
-  QString text = QString::number(v, 'g', 4);
+  QString text = QLocale().toString(v, 'g', 4);  // the language's decimal mark ("0,3125")
   if (text.startsWith('-')) text.replace(0, 1, QString::fromUtf8("\u2212"));
   return text;
 }
@@ -61,7 +62,7 @@ QString fitFiguresText(const PlantFit& fit) {
              "IdentifyResults",
              "R² %1 · residual RMS %2 A · condition number %3 · cutoff %4 Hz (motion "
              "bandwidth %5 Hz) · window %6–%7 s\nSamples: %8 used of %9; left out: %10")
-      .arg(QString::number(fit.r_squared, 'f', 4), fitNumber(fit.residual_rms_A),
+      .arg(QLocale().toString(fit.r_squared, 'f', 4), fitNumber(fit.residual_rms_A),
            fitNumber(fit.condition_number), fitNumber(fit.cutoff_Hz),
            fitNumber(fit.motion_bandwidth_Hz), fitNumber(fit.from_s), fitNumber(fit.to_s))
       .arg(fit.samples_used)

@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QFontMetricsF>
+#include <QLocale>
 #include <QPainter>
 #include <algorithm>
 #include <array>
@@ -112,8 +113,11 @@ QRectF figureBox(const LegScene& scene) {
 }
 
 QString signedNumber(double v, int decimals) {
-  const QString s = QString::number(std::abs(v), 'f', decimals);
-  return v < 0.0 && s.toDouble() != 0.0 ? QString::fromUtf8("\u2212") + s : s;
+  const QString s = QLocale().toString(std::abs(v), 'f', decimals);  // "12,3" in German
+  // No minus on a value that reads as zero ("−0.0"); judged on the number, not its text, which
+  // in German does not parse as a C number.
+  const bool reads_zero = std::round(std::abs(v) * std::pow(10.0, decimals)) == 0.0;
+  return v < 0.0 && !reads_zero ? QString::fromUtf8("\u2212") + s : s;
 }
 
 LegArcArrow arcArrow(const LegLayout& layout, double theta, double torque_fraction, double radius_m,

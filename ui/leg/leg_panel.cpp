@@ -6,6 +6,7 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QSlider>
 #include <QVBoxLayout>
@@ -30,7 +31,7 @@ QLabel* hintLabel(QWidget* parent) {
 }
 
 QString seconds(double t_s) {
-  return QString::number(t_s, 'f', 2) + " s";
+  return QLocale().toString(t_s, 'f', 2) + " s";  // the language's decimal mark
 }
 
 }  // namespace
@@ -101,7 +102,7 @@ LegPanel::LegPanel(QWidget* parent) : QWidget(parent) {
   slider_->setToolTip(tr("The replayed time; the charts' cursor follows"));
   speed_box_ = new QComboBox(this);
   speed_box_->setObjectName("legReplaySpeed");
-  for (double s : kSpeeds) speed_box_->addItem(QString::number(s) + QString::fromUtf8("×"), s);
+  for (double s : kSpeeds) speed_box_->addItem(QLocale().toString(s) + QString::fromUtf8("×"), s);
   speed_box_->setCurrentIndex(3);  // 1×
   speed_box_->setToolTip(tr("Replay speed: simulated seconds per second"));
   time_label_ = new QLabel(this);

@@ -1,6 +1,7 @@
 #include "ui/protocol/protocol_results.h"
 
 #include <QHeaderView>
+#include <QLocale>
 
 #include "engine/model/protocol.h"
 #include "ui/protocol/protocol_timeline.h"
@@ -82,9 +83,9 @@ void ProtocolResults::showResults(const std::vector<BlockMetrics>& blocks) {
                 QString::fromStdString(clockText(block.whole.t_begin_s)),
                 QString::fromStdString(clockText(block.whole.t_end_s)))));
     const bool ran = block.whole.ran;
-    setItem(b, kRms, cell(ran ? QString::number(m.rms_error_rad * kRadToDeg, 'f', 2) : "–"));
-    setItem(b, kMax, cell(ran ? QString::number(m.max_error_rad * kRadToDeg, 'f', 2) : "–"));
-    setItem(b, kPeak, cell(ran ? QString::number(m.peak_current_A, 'f', 2) : "–"));
+    setItem(b, kRms, cell(ran ? QLocale().toString(m.rms_error_rad * kRadToDeg, 'f', 2) : "–"));
+    setItem(b, kMax, cell(ran ? QLocale().toString(m.max_error_rad * kRadToDeg, 'f', 2) : "–"));
+    setItem(b, kPeak, cell(ran ? QLocale().toString(m.peak_current_A, 'f', 2) : "–"));
     const QString verdict = ran ? blockVerdictText(m.verdict) : tr("not reached");
     auto* v = cell(QString(verdict).replace('\n', QString::fromUtf8(" · ")), false);
     v->setToolTip(verdict);

@@ -4,6 +4,7 @@
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QScrollArea>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -101,10 +102,10 @@ QString memberValuesText(const Study& study, const StudySamples& samples, long l
     const FieldRef ref = findProfileField(study.base.profile, v.field);
     const QString unit = prettyUnit(ref.spec.unit);
     QString text = fieldLabel(QString::fromStdString(v.field)) + " " +
-                   QString::number(values[i], 'g', 4) + (unit.isEmpty() ? "" : " ") + unit;
+                   QLocale().toString(values[i], 'g', 4) + (unit.isEmpty() ? "" : " ") + unit;
     if (v.nominal != 0.0) {
       const double pct = 100.0 * (values[i] / v.nominal - 1.0);
-      const QString size = QString::number(std::fabs(pct), 'f', 1);
+      const QString size = QLocale().toString(std::fabs(pct), 'f', 1);
       text += QString(" (%1%2 %)").arg(pct >= 0 ? QString("+") : QString::fromUtf8("\u2212"), size);
     }
     parts << text;

@@ -9,6 +9,7 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QMap>
 #include <QProgressBar>
 #include <QPushButton>
@@ -40,7 +41,7 @@ namespace kjosim::ui {
 namespace {
 
 QString number(double v) {
-  return QString::number(v, 'g', 4);
+  return QLocale().toString(v, 'g', 4);  // the language's decimal mark
 }
 
 QString fieldWords(const std::string& path) {

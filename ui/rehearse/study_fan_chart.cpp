@@ -107,7 +107,7 @@ void StudyFanChart::showEnvelope(const Study& study, const StudyEnvelope& envelo
   if (plus_limit_) {
     chart_->setHorizontalLine(plus_limit_, i_max_A);
     chart_->setHorizontalLine(minus_limit_, -i_max_A);
-    plus_limit_->setName(utf8("±i_max = %1 A").arg(i_max_A, 0, 'g', 4));
+    plus_limit_->setName(utf8("±i_max = %L1 A").arg(i_max_A, 0, 'g', 4));
   }
   chart_->setXRange(0.0, duration_s_);
   fitScale();

@@ -5,6 +5,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QLinearGradient>
+#include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QVBoxLayout>
@@ -123,7 +124,8 @@ class HeatMapCanvas final : public QWidget {
     const int ly = area.bottom() + 2 * fm.height() + 12;
     const QRect bar(area.left(), ly + fm.height() + 2, std::min(area.width(), 240), 10);
     p.drawText(QRect(area.left(), ly, width() - area.left(), fm.height()),
-               Qt::AlignLeft | Qt::AlignVCenter, StudyHeatMap::tr("Pass rate (share of OK runs at the point)"));
+               Qt::AlignLeft | Qt::AlignVCenter,
+               StudyHeatMap::tr("Pass rate (share of OK runs at the point)"));
     QLinearGradient g(bar.topLeft(), bar.topRight());
     for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) g.setColorAt(s, passRateColour(s));
     p.fillRect(bar, g);
@@ -284,7 +286,7 @@ QString StudyHeatMap::axisValueText(int axis, int index) const {
   if (a.choice)
     return choiceLabel(QString::fromStdString(a.name),
                        QString::fromStdString(a.tokens[static_cast<std::size_t>(index)]));
-  return QString::number(a.values[static_cast<std::size_t>(index)], 'g', 6);
+  return QLocale().toString(a.values[static_cast<std::size_t>(index)], 'g', 6);
 }
 
 std::vector<int> StudyHeatMap::fixedIndices() const {

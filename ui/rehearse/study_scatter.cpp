@@ -199,7 +199,7 @@ StudyScatter::StudyScatter(QWidget* parent) : QWidget(parent) {
     s->setProperty("inLegend", true);
     connect(s, &QScatterSeries::hovered, this, [this, l](const QPointF& p, bool state) {
       if (!state) return QToolTip::hideText();
-      QToolTip::showText(QCursor::pos(), QString("%1 · x = %2, y = %3")
+      QToolTip::showText(QCursor::pos(), QString("%1 · x = %L2, y = %L3")
                                              .arg(dots_[l]->name())
                                              .arg(p.x(), 0, 'g', 4)
                                              .arg(p.y(), 0, 'g', 4));

@@ -132,10 +132,10 @@ void IdentificationSectionPainter::draw(ReportPainter& page) const {
               tr("Unit")},
              cells, {0.27, 0.10, 0.14, 0.14, 0.21, 0.14});
 
-  // The numbers in the format of fitNumber() (ui/identify), as the dialog shows them: "C".
+  // The numbers as the dialog shows them (fitNumber(), ui/identify): in the language's format.
   page.subheading(tr("The fit"), 30.0);
   page.keyValueTable({
-      {tr("R² of the predicted current"), QString::number(id.r_squared, 'f', 4)},
+      {tr("R² of the predicted current"), reportFixed(id.r_squared, 4)},
       {tr("Residual RMS"), fitNumber(id.residual_rms_A) + " A"},
       {tr("Condition number (scaled columns)"), fitNumber(id.condition_number)},
       {tr("Filter cutoff (zero-phase low-pass)"), fitNumber(id.filter_cutoff_Hz) + " Hz"},

@@ -2,6 +2,7 @@
 
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <cmath>
 
@@ -80,7 +81,7 @@ LongSessionNotice::LongSessionNotice(ScenarioModel* model, RunController* run,
   connect(run, &RunController::rowsDrained, this, &LongSessionNotice::addRows);
   connect(fix_, &QPushButton::clicked, this, [this] {
     // Typed into the field as a user would: an undoable edit, or a live change during a run.
-    controller_->controllerForm()->setText("chi_min", QString::number(kFixChiMin));
+    controller_->controllerForm()->setText("chi_min", QLocale().toString(kFixChiMin));
   });
   updateText();
 }
@@ -110,8 +111,7 @@ void LongSessionNotice::updateText() {
   if (first && latest) {
     figures = tr(" Chattering: first %1 s %2 A/s, last %1 s %3 A/s.")
                   .arg(windows_.window_s())
-                  .arg(*first, 0, 'f', 1)
-                  .arg(*latest, 0, 'f', 1);
+                  .arg(QLocale().toString(*first, 'f', 1), QLocale().toString(*latest, 'f', 1));
   }
   if (figures == shown_figures_ && !label_->text().isEmpty() && !isHidden()) return;
   shown_figures_ = figures;

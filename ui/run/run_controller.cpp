@@ -3,6 +3,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
+#include <QLocale>
 #include <algorithm>
 
 #include "engine/io/io.h"
@@ -158,8 +159,9 @@ bool RunController::drain() {
   QString lag;
   if (bridge_.state() == State::Running && bridge_.fallingBehind()) {
     const double wanted = bridge_.speed();
-    const QString achieved = QString::number(bridge_.achievedSpeed(), 'f', wanted < 1.0 ? 2 : 1);
-    lag = tr("The simulation is running slower than %1× (%2×)").arg(wanted).arg(achieved);
+    const QString achieved = QLocale().toString(bridge_.achievedSpeed(), 'f', wanted < 1.0 ? 2 : 1);
+    lag = tr("The simulation is running slower than %1× (%2×)")
+              .arg(QLocale().toString(wanted), achieved);
     if (wanted == 1.0)
       lag = tr("The simulation is running slower than real time (%1×)").arg(achieved);
   }

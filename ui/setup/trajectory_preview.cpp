@@ -2,6 +2,7 @@
 
 #include <QAreaSeries>
 #include <QLineSeries>
+#include <QLocale>
 #include <QMouseEvent>
 #include <QScatterSeries>
 #include <QValueAxis>
@@ -24,6 +25,8 @@ PreviewAxes stylePreviewChart(QChart* c, const QFont& font, const QString& title
   c->setBackgroundRoundness(0);
   c->setMargins(QMargins(4, 2, 6, 2));
   c->setTitle(title);
+  c->setLocale(QLocale());  // the axes' labels in the language's format ("2,5" in German)
+  c->setLocalizeNumbers(true);
   QFont bold = font;
   bold.setBold(true);
   c->setTitleFont(bold);

@@ -5,6 +5,7 @@
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
 #include <QLegendMarker>
+#include <QLocale>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
@@ -104,6 +105,9 @@ LiveChart::LiveChart(const QString& title, const QString& y_title, QWidget* pare
   c->setMargins(QMargins(4, 2, 6, 2));
   c->layout()->setContentsMargins(0, 0, 0, 0);
   c->setTitle(title);
+  // The time axis's labels in the language's format ("2,5" in German), as the y labels are.
+  c->setLocale(QLocale());
+  c->setLocalizeNumbers(true);
   QFont title_font = font();
   title_font.setBold(true);
   c->setTitleFont(title_font);
@@ -378,6 +382,7 @@ void LiveChart::rebuildYTicks() {
       if (label.endsWith('.')) label.chop(1);
     }
     if (label == "-0") label = "0";
+    label.replace('.', QLocale().decimalPoint());  // "0,2" in German
     y_cat_->append(label, v);
   }
 }
