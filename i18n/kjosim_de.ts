@@ -330,6 +330,18 @@ Abwählen, um den ganzen Lauf einzupassen.</translation>
     </message>
 </context>
 <context>
+    <name>CompareRunner</name>
+    <message>
+        <source>pseudo-sign</source>
+        <translation>Pseudo-Signum</translation>
+    </message>
+    <message>
+        <source>ext.</source>
+        <comment>extended regressor</comment>
+        <translation>erw.</translation>
+    </message>
+</context>
+<context>
     <name>ControllerPanel</name>
     <message>
         <source>Controller</source>
@@ -6281,6 +6293,46 @@ die Drehmomente, die Ts-Schranke, die abgeleitete Strecke und der Reiter Verglei
     <message>
         <source>Gait-lab motion (OpenSim .mot/.sto)</source>
         <translation>Ganglabor-Bewegung (OpenSim .mot/.sto)</translation>
+    </message>
+    <message>
+        <source>FFOASMC</source>
+        <translation>FFOASMC</translation>
+    </message>
+    <message>
+        <source>ISMC</source>
+        <translation>ISMC</translation>
+    </message>
+    <message>
+        <source>ITSMC</source>
+        <translation>ITSMC</translation>
+    </message>
+    <message>
+        <source>PD + gravity comp.</source>
+        <translation>PD + Schwerkraftkomp.</translation>
+    </message>
+    <message>
+        <source>PD with gravity compensation, no sliding mode</source>
+        <translation>PD mit Schwerkraftkompensation, ohne Gleitzustand</translation>
+    </message>
+    <message>
+        <source>STA</source>
+        <translation>STA</translation>
+    </message>
+    <message>
+        <source>fractional, the paper&apos;s</source>
+        <translation>fraktional, wie im Paper</translation>
+    </message>
+    <message>
+        <source>integer terminal</source>
+        <translation>ganzzahlig, terminal</translation>
+    </message>
+    <message>
+        <source>linear</source>
+        <translation>linear</translation>
+    </message>
+    <message>
+        <source>super-twisting, second-order sliding mode</source>
+        <translation>Super-Twisting, Gleitzustand zweiter Ordnung</translation>
     </message>
 </context>
 <context>

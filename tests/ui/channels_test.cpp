@@ -19,6 +19,7 @@
 #include "ui/run/channels.h"
 #include "ui/run/chart_table.h"
 #include "ui/run/charts_panel.h"
+#include "ui/run/compare.h"
 #include "ui/run/overlay_look.h"
 #include "ui/run/run_history.h"
 #include "ui/widgets/chart_legend.h"
@@ -171,6 +172,18 @@ TEST_CASE("a comparison line's look and its words follow the controller, in the 
   CHECK(overlayLook(kTunedLabel).words == QString::fromUtf8("bläuliches Grün, durchgezogen"));
   CHECK(overlayDisplayName(kBeforeTuningLabel) == "vor der Abstimmung");
   CHECK(overlayDisplayName("ITSMC, sign") == "ITSMC, sign");
+  // A run's label in German, and its line still found by it: the law's colour, the dash of its
+  // switching function.
+  ControllerParams main_run;
+  CHECK(controllerLabel(main_run) == "FFOASMC, Pseudo-Signum");
+  main_run.type = ControllerType::Pd;
+  const QString pd = controllerLabel(main_run);
+  CHECK(pd.startsWith("PD + Schwerkraftkomp."));
+  const LawChartStyle pd_style = controlLaw(ControllerType::Pd).chart;
+  CHECK(overlayLook(pd).color == QColor(pd_style.red, pd_style.green, pd_style.blue));
+  main_run.type = ControllerType::Itsmc;
+  main_run.switching = SwitchingFunction::Tanh;
+  CHECK(overlayLook(controllerLabel(main_run)).style == Qt::DashDotDotLine);
 }
 
 TEST_CASE("each chart carries its table row: title, axis unit, lines", "[channels]") {

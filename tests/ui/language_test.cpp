@@ -182,6 +182,8 @@ TEST_CASE("every help text and law label the forms show is listed for translatio
   visitFields(walk, block);
   for (const ControlLawInfo& law : controlLaws()) {
     walk.add(law.choice_label);
+    walk.add(law.label);  // in the run's label ("PD + gravity comp.") and the report
+    walk.add(law.description);
     for (const auto& [field, label] : law.field_labels) walk.add(label);
   }
   std::set<std::string> listed;

@@ -356,8 +356,8 @@ void ReportContent::controller(ReportPainter& page) {
   ControllerParams params = in_.scenario.controller;
   const ControlLawInfo& law = controlLaw(params.type);
   page.heading(tr("Controller"), 40.0);
-  page.paragraph(qs(law.label) + QString::fromUtf8(" — ") + qs(law.description) + ". " +
-                 main_label_ + ".");
+  page.paragraph(fieldText(law.label) + QString::fromUtf8(" — ") + fieldText(law.description) +
+                 ". " + main_label_ + ".");
   FieldRows gains("", "controller.");
   for (std::string_view g : law.gains) gains.only.emplace_back(g);
   visitFields(gains, params);

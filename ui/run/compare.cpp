@@ -1,5 +1,7 @@
 #include "ui/run/compare.h"
 
+#include <QCoreApplication>
+
 #include <QComboBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -23,11 +25,18 @@
 namespace kjosim::ui {
 
 QString controllerLabel(const ControllerParams& p) {
-  static const char* switching[] = {"pseudo-sign", "sign", "sat", "tanh"};
+  // sign, sat and tanh are the functions' names in every language (overlayLook reads them);
+  // the pseudo-sign has words.
+  static const char* switching[] = {QT_TRANSLATE_NOOP("CompareRunner", "pseudo-sign"), "sign",
+                                    "sat", "tanh"};
   const ControlLawInfo& law = controlLaw(p.type);
-  QString label = QString::fromUtf8(law.label.data(), static_cast<int>(law.label.size()));
-  if (law.uses("switching")) label += QString(", ") + switching[static_cast<int>(p.switching)];
-  if (law.uses("regressor") && p.regressor == RegressorKind::Extended) label += ", ext.";
+  QString label = fieldText(law.label);
+  if (law.uses("switching")) {
+    label += ", " +
+             QCoreApplication::translate("CompareRunner", switching[static_cast<int>(p.switching)]);
+  }
+  if (law.uses("regressor") && p.regressor == RegressorKind::Extended)
+    label += ", " + QCoreApplication::translate("CompareRunner", "ext.", "extended regressor");
   return label;
 }
 

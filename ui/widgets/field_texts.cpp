@@ -229,6 +229,17 @@ const std::vector<const char*>& fieldTextsForTranslation() {
       QT_TRANSLATE_NOOP("kjosim::field",
                         "hold (the last angle) | return_to_rest (move to the profile's rest angle "
                         "and hold)"),
+      // The table of laws' names and descriptions (the run's label, the report).
+      QT_TRANSLATE_NOOP("kjosim::field", "FFOASMC"),
+      QT_TRANSLATE_NOOP("kjosim::field", "ISMC"),
+      QT_TRANSLATE_NOOP("kjosim::field", "ITSMC"),
+      QT_TRANSLATE_NOOP("kjosim::field", "PD + gravity comp."),
+      QT_TRANSLATE_NOOP("kjosim::field", "PD with gravity compensation, no sliding mode"),
+      QT_TRANSLATE_NOOP("kjosim::field", "STA"),
+      QT_TRANSLATE_NOOP("kjosim::field", "fractional, the paper's"),
+      QT_TRANSLATE_NOOP("kjosim::field", "integer terminal"),
+      QT_TRANSLATE_NOOP("kjosim::field", "linear"),
+      QT_TRANSLATE_NOOP("kjosim::field", "super-twisting, second-order sliding mode"),
   };
   return texts;
 }
