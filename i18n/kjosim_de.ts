@@ -6816,5 +6816,49 @@ Für Ausbildung und Forschung; kein Medizinprodukt.</translation>
         <source>Not OK</source>
         <translation>Nicht OK</translation>
     </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6).</source>
+        <translation>%1: %2 bei diesen Läufen (RMS-Fehler %3 gegen %4 rad, %5 gegen %6).</translation>
+    </message>
+    <message>
+        <source>%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6, ITSMC lower).</source>
+        <translation>%1: %2 bei diesen Läufen (RMS-Fehler %3 gegen %4 rad, %5 gegen %6, ITSMC niedriger).</translation>
+    </message>
+    <message>
+        <source>%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6, equal within 1 %).</source>
+        <translation>%1: %2 bei diesen Läufen (RMS-Fehler %3 gegen %4 rad, %5 gegen %6, gleich innerhalb 1 %).</translation>
+    </message>
+    <message>
+        <source>%1: %2 on these runs (chattering index %3 vs %4 A/s).</source>
+        <translation>%1: %2 bei diesen Läufen (Ratterindex %3 gegen %4 A/s).</translation>
+    </message>
+    <message>
+        <source>%1: %2 on these runs (chattering index %3 vs %4 A/s). It holds only when the session is short: χ(t) = 1/(1 + tⁿ) → 0 turns the pseudo-sign into sign(s).</source>
+        <translation>%1: %2 bei diesen Läufen (Ratterindex %3 gegen %4 A/s). Das gilt nur für eine kurze Sitzung: χ(t) = 1/(1 + tⁿ) → 0 macht das Pseudo-Signum zu sign(s).</translation>
+    </message>
+    <message>
+        <source>A fractional-order surface chatters less than the integer-order one</source>
+        <translation>Eine Gleitfläche fraktionaler Ordnung rattert weniger als die ganzzahliger Ordnung</translation>
+    </message>
+    <message>
+        <source>FFOASMC tracks better than ITSMC</source>
+        <translation>FFOASMC folgt besser als ITSMC</translation>
+    </message>
+    <message>
+        <source>The pseudo-sign s/(|s| + χ(t)) chatters less than sign(s)</source>
+        <translation>Das Pseudo-Signum s/(|s| + χ(t)) rattert weniger als sign(s)</translation>
+    </message>
+    <message>
+        <source>does not hold</source>
+        <translation>trifft nicht zu</translation>
+    </message>
+    <message>
+        <source>holds</source>
+        <translation>trifft zu</translation>
+    </message>
 </context>
 </TS>

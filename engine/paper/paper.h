@@ -12,10 +12,12 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "engine/run/simulator.h"
+#include "engine/schema/phrase.h"
 
 namespace kjosim::paper {
 
@@ -56,10 +58,15 @@ extern const char* const kFractionalTrackingClaim;
 extern const char* const kPseudoSignClaim;
 
 /// Fractional (FFOASMC) against integer order (ITSMC), same everything else: one sentence per
-/// claim with its verdict on these two runs and the figures.
+/// claim with its verdict on these two runs and the figures, as a phrase (the GUI writes it in
+/// its language) and in English.
+Phrase fractionalVsIntegerPhrase(const RunMetrics& ffoasmc, const RunMetrics& itsmc);
 std::string judgeFractionalVsInteger(const RunMetrics& ffoasmc, const RunMetrics& itsmc);
 /// Pseudo-sign against sign(s), same everything else.
+Phrase pseudoSignVsSignPhrase(const RunMetrics& pseudo_sign, const RunMetrics& sign);
 std::string judgePseudoSignVsSign(const RunMetrics& pseudo_sign, const RunMetrics& sign);
+/// Every template the two phrases above can be made of (the GUI lists them for translation).
+const std::vector<std::string_view>& claimTemplates();
 
 /// Relative margin below which two figures count as equal ("better" needs more than 1 %).
 inline constexpr double kEqualWithin = 0.01;

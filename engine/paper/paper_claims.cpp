@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-
 namespace kjosim::paper {
 
 const char* const kFractionalChatteringClaim =
@@ -98,32 +97,78 @@ std::string ClaimCheck::verdictText() const {
 }
 
 // ---------------------------------------------------------------------------------------------
-std::string judgeFractionalVsInteger(const RunMetrics& f, const RunMetrics& i) {
+namespace {
+
+// The sentences of the two Compare checks (Phrase ids), listed by claimTemplates().
+constexpr const char* kHolds = "holds";
+constexpr const char* kDoesNotHold = "does not hold";
+constexpr const char* kTwoSentences = "%1 %2";
+constexpr const char* kChatterOnRuns = "%1: %2 on these runs (chattering index %3 vs %4 A/s).";
+constexpr const char* kTrackOnRuns = "%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6).";
+constexpr const char* kTrackOnRunsEqual =
+    "%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6, equal within 1 %).";
+constexpr const char* kTrackOnRunsItsmcLower =
+    "%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6, ITSMC lower).";
+constexpr const char* kPseudoSignOnRuns =
+    "%1: %2 on these runs (chattering index %3 vs %4 A/s). It holds only when the session is "
+    "short: χ(t) = 1/(1 + tⁿ) → 0 turns the pseudo-sign into sign(s).";
+
+PhraseArg words(const char* id) {
+  return phraseArg(Phrase{id, {}});
+}
+PhraseArg holdsArg(bool holds) {
+  return words(holds ? kHolds : kDoesNotHold);
+}
+PhraseArg sig(double v, int digits = 3, std::string unit = {}) {
+  return numberArg(v, NumberStyle::Significant, digits, std::move(unit));
+}
+
+}  // namespace
+
+const std::vector<std::string_view>& claimTemplates() {
+  static const std::vector<std::string_view> all = {kFractionalChatteringClaim,
+                                                    kFractionalTrackingClaim,
+                                                    kPseudoSignClaim,
+                                                    kHolds,
+                                                    kDoesNotHold,
+                                                    kTwoSentences,
+                                                    kChatterOnRuns,
+                                                    kTrackOnRuns,
+                                                    kTrackOnRunsEqual,
+                                                    kTrackOnRunsItsmcLower,
+                                                    kPseudoSignOnRuns};
+  return all;
+}
+
+Phrase fractionalVsIntegerPhrase(const RunMetrics& f, const RunMetrics& i) {
   const bool less_chatter = lower(f.chattering_index_A_per_s, i.chattering_index_A_per_s);
   const bool better_rms = lower(f.rms_error_rad, i.rms_error_rad);
   const bool equal_rms = !better_rms && !lower(i.rms_error_rad, f.rms_error_rad);
-  std::string out = std::string(kFractionalChatteringClaim) + ": " +
-                    verdictWords(less_chatter ? ClaimVerdict::Holds : ClaimVerdict::DoesNotHold) +
-                    " on these runs (chattering index " + num(f.chattering_index_A_per_s) + " vs " +
-                    num(i.chattering_index_A_per_s) + " A/s). ";
-  out += std::string(kFractionalTrackingClaim) + ": " +
-         verdictWords(better_rms ? ClaimVerdict::Holds : ClaimVerdict::DoesNotHold) +
-         " on these runs (RMS error " + num(f.rms_error_rad, 5) + " vs " + num(i.rms_error_rad, 5) +
-         " rad, " + deg(f.rms_error_rad, 4) + " vs " + deg(i.rms_error_rad, 4) +
-         (equal_rms    ? ", equal within 1 %)."
-          : better_rms ? ")."
-                       : ", ITSMC lower).");
-  return out;
+  Phrase chatter{kChatterOnRuns,
+                 {words(kFractionalChatteringClaim), holdsArg(less_chatter),
+                  sig(f.chattering_index_A_per_s), sig(i.chattering_index_A_per_s)}};
+  Phrase track{equal_rms    ? kTrackOnRunsEqual
+               : better_rms ? kTrackOnRuns
+                            : kTrackOnRunsItsmcLower,
+               {words(kFractionalTrackingClaim), holdsArg(better_rms), sig(f.rms_error_rad, 5),
+                sig(i.rms_error_rad, 5), sig(f.rms_error_rad * kDeg, 4, "°"),
+                sig(i.rms_error_rad * kDeg, 4, "°")}};
+  return {kTwoSentences, {phraseArg(std::move(chatter)), phraseArg(std::move(track))}};
+}
+
+Phrase pseudoSignVsSignPhrase(const RunMetrics& p, const RunMetrics& s) {
+  const bool less = lower(p.chattering_index_A_per_s, s.chattering_index_A_per_s);
+  return {kPseudoSignOnRuns,
+          {words(kPseudoSignClaim), holdsArg(less), sig(p.chattering_index_A_per_s),
+           sig(s.chattering_index_A_per_s)}};
+}
+
+std::string judgeFractionalVsInteger(const RunMetrics& f, const RunMetrics& i) {
+  return fractionalVsIntegerPhrase(f, i).english();
 }
 
 std::string judgePseudoSignVsSign(const RunMetrics& p, const RunMetrics& s) {
-  const bool less = lower(p.chattering_index_A_per_s, s.chattering_index_A_per_s);
-  return std::string(kPseudoSignClaim) + ": " +
-         verdictWords(less ? ClaimVerdict::Holds : ClaimVerdict::DoesNotHold) +
-         " on these runs (chattering index " + num(p.chattering_index_A_per_s) + " vs " +
-         num(s.chattering_index_A_per_s) +
-         " A/s). It holds only when the session is short: χ(t) = 1/(1 + tⁿ) → 0 turns the "
-         "pseudo-sign into sign(s).";
+  return pseudoSignVsSignPhrase(p, s).english();
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -99,6 +99,12 @@ int numberDecimals(const PhraseArg& a) {
       return std::fabs(a.value) < 10.0 ? 3 : 2;
     case NumberStyle::Shortest:
       return -1;
+    case NumberStyle::Significant: {
+      const std::string s = numberDigits(a);
+      const std::size_t dot = s.find('.');
+      if (dot == std::string::npos || s.find('e') != std::string::npos) return -1;
+      return static_cast<int>(s.size() - dot - 1);
+    }
   }
   return -1;
 }
@@ -112,6 +118,11 @@ std::string numberDigits(const PhraseArg& a) {
       return trimmed(fixed(a.value, a.decimals));
     case NumberStyle::Shortest:
       return formatNumber(a.value);
+    case NumberStyle::Significant: {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.*g", a.decimals, a.value);
+      return buf;
+    }
   }
   return {};
 }

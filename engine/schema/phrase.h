@@ -16,10 +16,11 @@ namespace kjosim {
 
 /// How a number is written (in English: "C" digits, a point for the decimals).
 enum class NumberStyle {
-  Fixed,     // exactly `decimals` decimals: "2.41"
-  Brief,     // up to `decimals` decimals, trailing zeros dropped: "6.4", "5"
-  Seconds,   // 3 decimals below 10 (in magnitude), else 2: "2.410", "12.50"
-  Shortest,  // the shortest form that reads back exactly (formatNumber): "0.01", "1e+20"
+  Fixed,        // exactly `decimals` decimals: "2.41"
+  Brief,        // up to `decimals` decimals, trailing zeros dropped: "6.4", "5"
+  Seconds,      // 3 decimals below 10 (in magnitude), else 2: "2.410", "12.50"
+  Shortest,     // the shortest form that reads back exactly (formatNumber): "0.01", "1e+20"
+  Significant,  // `decimals` significant digits, printf's %g: "0.00523", "112", "1.5e+03"
 };
 
 struct Phrase;

@@ -20,6 +20,7 @@
 #include "engine/model/protocol.h"
 #include "engine/model/trajectory.h"
 #include "engine/model/verdict.h"
+#include "engine/paper/paper.h"
 #include "engine/run/simulator.h"
 #include "engine/run/suggestions.h"
 
@@ -206,8 +207,8 @@ namespace {
 /// Every template the engine can make a phrase of (its own lists).
 std::set<std::string> engineTemplates() {
   std::set<std::string> all;
-  for (const auto* list :
-       {&verdictTemplates(), &suggestionTemplates(), &placeTemplates(), &abortTemplates()}) {
+  for (const auto* list : {&verdictTemplates(), &suggestionTemplates(), &placeTemplates(),
+                           &abortTemplates(), &paper::claimTemplates()}) {
     for (std::string_view t : *list) all.emplace(t);
   }
   return all;

@@ -20,9 +20,17 @@
 #include "ui/run/metrics_panel.h"
 #include "ui/run/verdict_banner.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/phrase_text.h"
 #include "ui/widgets/wrap_button.h"
 
 namespace kjosim::ui {
+
+namespace {
+/// A claim's sentence (the paper-claims table's) in the language installed.
+QString claimWords(const char* claim) {
+  return QCoreApplication::translate(kPhraseContext, claim);
+}
+}  // namespace
 
 QString controllerLabel(const ControllerParams& p) {
   // sign, sat and tanh are the functions' names in every language (overlayLook reads them);
@@ -106,14 +114,14 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   fractional_vs_integer_->setToolTip(
       tr("Adds ITSMC (the β → 1 surface, same gains, reaching and adaptive laws) and judges on "
          "these two runs “%1” and “%2”: holds or does not hold, as in the paper-claims table.")
-          .arg(QString::fromUtf8(paper::kFractionalChatteringClaim),
-               QString::fromUtf8(paper::kFractionalTrackingClaim)));
+          .arg(claimWords(paper::kFractionalChatteringClaim),
+               claimWords(paper::kFractionalTrackingClaim)));
   chattering_ = new WrapButton(tr("Without chattering avoidance (add sign(s))"), this);
   chattering_->setObjectName("compareSignPreset");
   chattering_->setToolTip(
       tr("Adds the same controller with sign(s) instead of the pseudo-sign (paper Fig. 7) and "
          "judges on these two runs “%1”: holds or does not hold, as in the paper-claims table.")
-          .arg(QString::fromUtf8(paper::kPseudoSignClaim)));
+          .arg(claimWords(paper::kPseudoSignClaim)));
   layout->addWidget(fractional_vs_integer_);
   layout->addWidget(chattering_);
 
@@ -335,16 +343,23 @@ void ComparePanel::showClaimVerdicts(const QList<QPair<QString, RunMetrics>>& co
   // A claim is judged when the main run is FFOASMC with the pseudo-sign and a comparison
   // differs from it only in what the claim is about (the labels say so: controllerLabel()).
   QStringList lines;
-  const QString fractional = "FFOASMC, pseudo-sign";
+  // The labels as controllerLabel() writes them in the language installed.
+  ControllerParams paper_run;  // FFOASMC with the pseudo-sign
+  ControllerParams integer_run = paper_run, sign_run = paper_run;
+  integer_run.type = ControllerType::Itsmc;
+  sign_run.switching = SwitchingFunction::Sign;
+  const QString fractional = controllerLabel(paper_run);
   if (!columns.isEmpty() && columns.front().first.startsWith(fractional)) {
     QString rest = columns.front().first.mid(fractional.size());  // ", ext." and " (main)"
     rest.chop(QString(" (main)").size());
     const RunMetrics& main = columns.front().second;
     for (int c = 1; c < columns.size(); ++c) {
-      if (columns[c].first == "ITSMC, pseudo-sign" + rest) {
-        lines << QString::fromStdString(paper::judgeFractionalVsInteger(main, columns[c].second));
-      } else if (columns[c].first == "FFOASMC, sign" + rest) {
-        lines << QString::fromStdString(paper::judgePseudoSignVsSign(main, columns[c].second));
+      if (columns[c].first == controllerLabel(integer_run) + rest) {
+        const Phrase p = paper::fractionalVsIntegerPhrase(main, columns[c].second);
+        lines << localText(p, p.english());
+      } else if (columns[c].first == controllerLabel(sign_run) + rest) {
+        const Phrase p = paper::pseudoSignVsSignPhrase(main, columns[c].second);
+        lines << localText(p, p.english());
       }
     }
   }

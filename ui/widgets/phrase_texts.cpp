@@ -98,6 +98,27 @@ const std::vector<const char*>& phraseTemplatesForTranslation() {
       QT_TRANSLATE_NOOP("kjosim::verdict", "the simulation diverged (%1 = %2, beyond +-%3)"),
       QT_TRANSLATE_NOOP("kjosim::verdict",
                         "the simulation diverged (%1 = %2, not a finite number)"),
+      // The Compare tab's two claim checks (engine/paper/paper_claims.cpp).
+      QT_TRANSLATE_NOOP("kjosim::verdict", "%1 %2"),
+      QT_TRANSLATE_NOOP("kjosim::verdict",
+                        "%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6)."),
+      QT_TRANSLATE_NOOP("kjosim::verdict",
+                        "%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6, ITSMC lower)."),
+      QT_TRANSLATE_NOOP(
+          "kjosim::verdict",
+          "%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6, equal within 1 %)."),
+      QT_TRANSLATE_NOOP("kjosim::verdict", "%1: %2 on these runs (chattering index %3 vs %4 A/s)."),
+      QT_TRANSLATE_NOOP("kjosim::verdict",
+                        "%1: %2 on these runs (chattering index %3 vs %4 A/s). It holds only when "
+                        "the session is short: χ(t) = 1/(1 + tⁿ) → 0 turns the pseudo-sign into "
+                        "sign(s)."),
+      QT_TRANSLATE_NOOP("kjosim::verdict",
+                        "A fractional-order surface chatters less than the integer-order one"),
+      QT_TRANSLATE_NOOP("kjosim::verdict", "FFOASMC tracks better than ITSMC"),
+      QT_TRANSLATE_NOOP("kjosim::verdict",
+                        "The pseudo-sign s/(|s| + χ(t)) chatters less than sign(s)"),
+      QT_TRANSLATE_NOOP("kjosim::verdict", "does not hold"),
+      QT_TRANSLATE_NOOP("kjosim::verdict", "holds"),
   };
   return texts;
 }
