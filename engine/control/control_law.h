@@ -65,9 +65,10 @@ class ControlLaw {
 
 /// How the paper's Lemma 1 (Eq. 37) reaching-time bound applies to a law.
 struct ReachingBoundUse {
-  bool applies = true;         // false: the bound is "n/a" with `note` as the reason
-  int after_steps = 0;         // evaluate it from s after this many control steps (0: s(0))
-  std::string_view note = {};  // appended to the bound's note (applies), or the "n/a: ..." reason
+  bool applies = true;  // false: the bound is "n/a" with `note` as the reason
+  int after_steps = 0;  // evaluate it from s after this many control steps (0: s(0))
+  std::string_view note =
+      {};  // appended to the bound's note (applies), or the reason after "n/a: "
 };
 
 /// How the GUI draws a comparison run of this law: its colour names the law (an Okabe-Ito colour;

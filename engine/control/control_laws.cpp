@@ -99,7 +99,7 @@ std::vector<ControlLawInfo> makeTable() {
                {"Kp", "Kd"},
                {},
                {false, 0,
-                "n/a: Lemma 1 holds for the sliding-mode laws; PD + gravity comp. has no reaching "
+                "Lemma 1 holds for the sliding-mode laws; PD + gravity comp. has no reaching "
                 "law (its s = e' + (Kp/Kd) e is a filtered tracking error)"},
                laws::makePdGravity,
                laws::visitPdGravityFields,
@@ -115,7 +115,7 @@ std::vector<ControlLawInfo> makeTable() {
        {"k", "Mbar", "sta_k1", "sta_k2"},
        {},
        {false, 0,
-        "n/a: Lemma 1 holds for the paper's reaching law; STA's finite-time reaching has "
+        "Lemma 1 holds for the paper's reaching law; STA's finite-time reaching has "
         "its own bound (not computed)"},
        laws::makeSuperTwisting,
        laws::visitSuperTwistingFields,

@@ -307,13 +307,39 @@ void visitFields(FieldVisitor& v, ProtocolSpec& s) {
   v.text({"description", 4000, "Where the protocol's numbers come from"}, s.description);
 }
 
+namespace {
+// The rules of checkProtocol() as templates (FieldProblem::rule is one filled in);
+// protocolProblemTemplates() lists them, so the GUI can write them in its language.
+constexpr const char* kNeedsBlock = "a protocol needs at least one block";
+constexpr const char* kAtMostBlocks = "at most %1 blocks";
+constexpr const char* kRangeNeedsMove =
+    "a range progression needs an exercise that moves (this one stays at %1 deg)";
+constexpr const char* kAboveLowest = "must be above the exercise's lowest angle (%1 deg)";
+constexpr const char* kNoLength = "has no length (a cycle of 0 s)";
+constexpr const char* kWouldLast = "the session would last more than %1 h (without its moves)";
+constexpr const char* kLasts = "the session lasts more than %1 h";
+}  // namespace
+
+const std::vector<std::string_view>& protocolProblemTemplates() {
+  static const std::vector<std::string_view> all = {kNeedsBlock,
+                                                    kAtMostBlocks,
+                                                    kRangeNeedsMove,
+                                                    kAboveLowest,
+                                                    kNoLength,
+                                                    kWouldLast,
+                                                    kLasts,
+                                                    protocol_words::kProtocolLength,
+                                                    protocol_words::kApproachPlusProtocol};
+  return all;
+}
+
 FieldProblems checkProtocol(const ProtocolSpec& spec, const Profile& profile,
                             ProtocolPlan* plan_out) {
   FieldProblems out;
   for (auto& p : checkFields(spec)) out.push_back(p);
-  if (spec.blocks.empty()) out.push_back({"blocks", "a protocol needs at least one block", "0"});
+  if (spec.blocks.empty()) out.push_back({"blocks", kNeedsBlock, "0"});
   if (static_cast<long long>(spec.blocks.size()) > kMaxProtocolBlocks) {
-    out.push_back({"blocks", "at most " + std::to_string(kMaxProtocolBlocks) + " blocks",
+    out.push_back({"blocks", fillTemplate(kAtMostBlocks, {std::to_string(kMaxProtocolBlocks)}),
                    std::to_string(spec.blocks.size())});
   }
   if (!out.empty()) return out;
@@ -334,18 +360,16 @@ FieldProblems checkProtocol(const ProtocolSpec& spec, const Profile& profile,
     const auto [low, high] = cycleRange(*ex);
     if (b.range_step_deg > 0.0 && !(high > low + 1e-9)) {
       out.push_back({blockPath(i, "range_step_deg"),
-                     "a range progression needs an exercise that moves (this one stays at " +
-                         formatNumber(low / kRadPerDeg) + " deg)",
+                     fillTemplate(kRangeNeedsMove, {formatNumber(low / kRadPerDeg)}),
                      formatNumber(b.range_step_deg)});
     }
     if (high > low + 1e-9 && !(b.range_max_deg * kRadPerDeg > low + 1e-9)) {
-      out.push_back(
-          {blockPath(i, "range_max_deg"),
-           "must be above the exercise's lowest angle (" + formatNumber(low / kRadPerDeg) + " deg)",
-           formatNumber(b.range_max_deg)});
+      out.push_back({blockPath(i, "range_max_deg"),
+                     fillTemplate(kAboveLowest, {formatNumber(low / kRadPerDeg)}),
+                     formatNumber(b.range_max_deg)});
     }
     if (!(ex->span_s() > 0.0)) {
-      out.push_back({blockPath(i, "exercise"), "has no length (a cycle of 0 s)", ""});
+      out.push_back({blockPath(i, "exercise"), kNoLength, ""});
       continue;
     }
     const double slowest = std::min(b.speed_first_percent, b.speed_last_percent) / 100.0;
@@ -357,18 +381,16 @@ FieldProblems checkProtocol(const ProtocolSpec& spec, const Profile& profile,
   }
   if (out.empty() && total_s > kMaxProtocolDuration_s) {
     out.push_back({"blocks",
-                   "the session would last more than " +
-                       formatNumber(kMaxProtocolDuration_s / 3600.0) + " h (without its moves)",
+                   fillTemplate(kWouldLast, {formatNumber(kMaxProtocolDuration_s / 3600.0)}),
                    clockText(total_s)});
   }
   if (!out.empty()) return out;
   try {
     ProtocolPlan plan = expandProtocol(spec, profile);
     if (plan.duration_s() > kMaxProtocolDuration_s) {
-      out.push_back(
-          {"blocks",
-           "the session lasts more than " + formatNumber(kMaxProtocolDuration_s / 3600.0) + " h",
-           clockText(plan.duration_s())});
+      out.push_back({"blocks",
+                     fillTemplate(kLasts, {formatNumber(kMaxProtocolDuration_s / 3600.0)}),
+                     clockText(plan.duration_s())});
     } else if (plan_out) {
       *plan_out = std::move(plan);
     }
@@ -379,7 +401,7 @@ FieldProblems checkProtocol(const ProtocolSpec& spec, const Profile& profile,
 }
 
 ProtocolPlan expandProtocol(const ProtocolSpec& spec, const Profile& profile) {
-  if (spec.blocks.empty()) throw std::invalid_argument("a protocol needs at least one block");
+  if (spec.blocks.empty()) throw std::invalid_argument(kNeedsBlock);
   Expander e(profile);
   ProtocolPlan plan;
   for (std::size_t i = 0; i < spec.blocks.size(); ++i) {

@@ -179,5 +179,13 @@ std::string describePlace(const ProtocolPlan& plan, double t_run_s, double start
 Phrase placePhrase(const ProtocolPlan& plan, double t_run_s, double start_s);
 /// The templates (Phrase ids) a place is made of.
 const std::vector<std::string_view>& placeTemplates();
+/// The rules checkScenario() adds for a protocol run (simulator_protocol.cpp).
+namespace protocol_words {
+inline constexpr const char* kProtocolLength = "a protocol run has the protocol's length";
+inline constexpr const char* kApproachPlusProtocol = "must be the approach plus the protocol, %1";
+}  // namespace protocol_words
+/// The templates checkProtocol()'s own rules are filled from (FieldProblem::rule), and the
+/// protocol run's rules of checkScenario() ("must be the approach plus the protocol, %1 s").
+const std::vector<std::string_view>& protocolProblemTemplates();
 
 }  // namespace kjosim

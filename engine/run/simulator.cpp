@@ -33,6 +33,10 @@ double cosNear(double theta_m, double theta, double cos_theta, double sin_theta)
 /// A fault in the verdict's words (the time is said by the verdict).
 constexpr const char* kDiverged = "the simulation diverged (%1 = %2, beyond +-%3)";
 constexpr const char* kDivergedNotFinite = "the simulation diverged (%1 = %2, not a finite number)";
+/// Fault::message(): what the tuner's figures and the CLI say of an aborted run.
+constexpr const char* kAbortedBeyond =
+    "run aborted at t = %1 s: %2 = %3 is beyond the divergence limit of +-%4";
+constexpr const char* kAbortedNotFinite = "run aborted at t = %1 s: %2 = %3 is not a finite number";
 
 Phrase divergenceWords(const Fault& f) {
   const PhraseArg value = numberArg(f.value, NumberStyle::Shortest, 0);
@@ -41,8 +45,37 @@ Phrase divergenceWords(const Fault& f) {
 }
 }  // namespace
 
+// The Ts bound's note (ReachingTimeBound::note): "n/a: %1" with its reason, or what it is
+// evaluated from.
+constexpr const char* kNotApplicable = "n/a: %1";
+constexpr const char* kFirstStepFails = "the first control step already fails";
+constexpr const char* kFirstStepFailsWith = "the first control step already fails (%1)";
+constexpr const char* kStartsOnSurface =
+    "the run starts on the sliding surface (|s| = %1 rad/s at t = %2 s, within the reaching "
+    "tolerance of %3 rad/s); Lemma 1 then promises only \"reached at once\", not that the surface "
+    "is held: see the measured reaching time";
+constexpr const char* kCannotRun = "the scenario cannot run (%1)";
+constexpr const char* kBoundFrom = "paper Lemma 1 (Eq. 37) from s = %1 rad/s at t = %2 s";
+constexpr const char* kBoundFromNote = "paper Lemma 1 (Eq. 37) from s = %1 rad/s at t = %2 s%3";
+constexpr const char* kMatchedModel =
+    "%1; it holds for a matched model (Mbar = M); here Mbar = %2 and M = %3, so the measured "
+    "reaching time may exceed it";
+
+const std::vector<std::string_view>& boundTemplates() {
+  static const std::vector<std::string_view> all = [] {
+    std::vector<std::string_view> t = {kNotApplicable,   kFirstStepFails, kFirstStepFailsWith,
+                                       kStartsOnSurface, kCannotRun,      kBoundFrom,
+                                       kBoundFromNote,   kMatchedModel,   kBoundOfPart};
+    for (const ControlLawInfo& law : controlLaws())
+      if (!law.reaching_bound.note.empty()) t.push_back(law.reaching_bound.note);
+    return t;
+  }();
+  return all;
+}
+
 const std::vector<std::string_view>& abortTemplates() {
-  static const std::vector<std::string_view> all = {kDiverged, kDivergedNotFinite};
+  static const std::vector<std::string_view> all = {kDiverged, kDivergedNotFinite, kAbortedBeyond,
+                                                    kAbortedNotFinite};
   return all;
 }
 
@@ -174,9 +207,10 @@ FieldProblems checkScenario(const Scenario& sc) {
 }
 
 std::string Fault::message() const {
-  return "run aborted at t = " + formatNumber(t_s) + " s: " + signal + " = " + formatNumber(value) +
-         (std::isfinite(value) ? " is beyond the divergence limit of +-" + formatNumber(limit)
-                               : " is not a finite number");
+  if (!std::isfinite(value))
+    return fillTemplate(kAbortedNotFinite, {formatNumber(t_s), signal, formatNumber(value)});
+  return fillTemplate(kAbortedBeyond,
+                      {formatNumber(t_s), signal, formatNumber(value), formatNumber(limit)});
 }
 
 Simulation::Simulation(const Scenario& scenario)
@@ -257,38 +291,39 @@ ReachingTimeBound Simulation::boundFromFirstSteps(const Scenario& scenario) {
   const ReachingBoundUse& use = controlLaw(cp.type).reaching_bound;  // the law says how it applies
   ReachingTimeBound b;
   if (!use.applies) {
-    b.note = std::string(use.note);
+    b.note = fillTemplate(kNotApplicable, {std::string(use.note)});
     return b;
   }
   Simulation probe(first, ProbeTag{});
   const int rows = use.after_steps + 1;
   for (int n = 0; n < rows; ++n) {
     if (!probe.advance()) {
-      b.note = "n/a: the first control step already fails" +
-               (probe.fault() ? " (" + probe.fault()->message() + ")" : std::string());
+      b.note = fillTemplate(
+          kNotApplicable,
+          {probe.fault() ? fillTemplate(kFirstStepFailsWith, {probe.fault()->message()})
+                         : std::string(kFirstStepFails)});
       return b;
     }
   }
   b.s_start = probe.sample().surface_rad_s;
   b.t_start_s = probe.sample().t_s;
   auto rounded = [](double v) { return formatNumber(std::round(v * 1e4) / 1e4 + 0.0); };
-  const std::string at = " at t = " + formatNumber(b.t_start_s) + " s";
+  const std::string at = formatNumber(b.t_start_s);
   if (std::fabs(b.s_start) <= scenario.run.reach_tolerance) {
-    b.note = "n/a: the run starts on the sliding surface (|s| = " + rounded(std::fabs(b.s_start)) +
-             " rad/s" + at + ", within the reaching tolerance of " +
-             formatNumber(scenario.run.reach_tolerance) +
-             " rad/s); Lemma 1 then promises only \"reached at once\", not that the surface "
-             "is held: see the measured reaching time";
+    b.note = fillTemplate(
+        kNotApplicable,
+        {fillTemplate(kStartsOnSurface, {rounded(std::fabs(b.s_start)), at,
+                                         formatNumber(scenario.run.reach_tolerance)})});
     return b;
   }
   b.bound_s = b.t_start_s + reachingTimeBound(cp, b.s_start);
-  b.note = "paper Lemma 1 (Eq. 37) from s = " + rounded(b.s_start) + " rad/s" + at +
-           std::string(use.note);
+  b.note = use.note.empty()
+               ? fillTemplate(kBoundFrom, {rounded(b.s_start), at})
+               : fillTemplate(kBoundFromNote, {rounded(b.s_start), at, std::string(use.note)});
   const double M = probe.plant().normalised_inertia;
   if (cp.regressor == RegressorKind::Paper && std::fabs(cp.Mbar - M) > 1e-3 * M) {
-    b.note += "; it holds for a matched model (Mbar = M); here Mbar = " + formatNumber(cp.Mbar) +
-              " and M = " + formatNumber(std::round(M * 1e4) / 1e4) +
-              ", so the measured reaching time may exceed it";
+    b.note = fillTemplate(kMatchedModel,
+                          {b.note, formatNumber(cp.Mbar), formatNumber(std::round(M * 1e4) / 1e4)});
   }
   return b;
 }
@@ -297,7 +332,7 @@ ReachingTimeBound reachingTimeBound(const Scenario& scenario) {
   const auto problems = checkScenario(scenario);
   if (!problems.empty()) {
     ReachingTimeBound b;
-    b.note = "n/a: the scenario cannot run (" + problems.front().str() + ")";
+    b.note = fillTemplate(kNotApplicable, {fillTemplate(kCannotRun, {problems.front().str()})});
     return b;
   }
   return Simulation::boundFromFirstSteps(scenario);

@@ -84,8 +84,12 @@ void fitRunToProtocol(Scenario& scenario);
 /// The plan of the scenario's protocol, or null without one (or when it cannot expand).
 std::shared_ptr<const ProtocolPlan> protocolPlanOf(const Scenario& scenario);
 
-/// The templates (Phrase ids) of the abort reasons a Simulation tells its verdict (a divergence).
+/// The templates (Phrase ids) of the abort reasons a Simulation tells its verdict (a divergence)
+/// and of Fault::message().
 const std::vector<std::string_view>& abortTemplates();
+/// The templates the Ts bound's note is filled from (ReachingTimeBound::note), the laws' own
+/// notes among them (ReachingBoundUse::note).
+const std::vector<std::string_view>& boundTemplates();
 
 /// Cross-checks of a scenario: trajectory limits for this profile over the run, parameter
 /// combinations. One FieldProblem per broken rule, paths from the scenario's root

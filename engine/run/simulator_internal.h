@@ -19,6 +19,9 @@ ClinicalLimits startupLimits(const Scenario& scenario);
 
 /// The protocol's problems in a scenario (paths under "protocol."), the run's length against
 /// the plan; sets *plan when the protocol expands.
+/// The Ts bound's note of a block or set of a protocol run (one of boundTemplates()).
+inline constexpr const char* kBoundOfPart = "n/a (a part of a protocol run)";
+
 FieldProblems checkProtocolScenario(const Scenario& scenario,
                                     std::shared_ptr<const ProtocolPlan>* plan);
 

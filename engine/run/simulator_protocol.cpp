@@ -53,6 +53,7 @@ void fitRunToProtocol(Scenario& sc) {
 }
 
 FieldProblems checkProtocolScenario(const Scenario& sc, std::shared_ptr<const ProtocolPlan>* plan) {
+  using namespace protocol_words;
   FieldProblems out;
   ProtocolPlan expanded;
   for (auto p : checkProtocol(*sc.protocol, sc.profile, &expanded)) {
@@ -62,12 +63,12 @@ FieldProblems checkProtocolScenario(const Scenario& sc, std::shared_ptr<const Pr
   if (!out.empty()) return out;
   *plan = std::make_shared<const ProtocolPlan>(std::move(expanded));
   if (sc.run.continuous) {
-    out.push_back({"run.continuous", "a protocol run has the protocol's length", "true"});
+    out.push_back({"run.continuous", kProtocolLength, "true"});
   }
   const double wanted_s = exerciseStart_s(sc.run) + (*plan)->duration_s();
   if (std::fabs(sc.run.duration_s - wanted_s) > 1e-6 * std::max(1.0, wanted_s)) {
     out.push_back({"run.duration_s",
-                   "must be the approach plus the protocol, " + formatNumber(wanted_s) + " s",
+                   fillTemplate(kApproachPlusProtocol, {formatNumber(wanted_s) + " s"}),
                    formatNumber(sc.run.duration_s)});
   }
   return out;
@@ -122,7 +123,7 @@ Simulation::PartRun Simulation::newPart(const PartMetrics& window) const {
 RunMetrics Simulation::partMetrics(const PartRun& part, const Eigen::VectorXd& psi,
                                    bool ended) const {
   RunMetrics m = part.metrics.snapshot(psi, std::nullopt);
-  m.ts_bound_note = "n/a (a part of a protocol run)";
+  m.ts_bound_note = kBoundOfPart;
   m.verdict = part.judge.verdict(ended);
   return m;
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -64,6 +65,16 @@ std::string withUnit(std::string digits, const std::string& unit);
 /// Replaces each %1 ... %99 of `text` by its argument (a missing one stays as it is); one pass,
 /// so an argument that holds "%2" is not replaced again.
 std::string fillTemplate(std::string_view text, const std::vector<std::string>& args);
+
+/// The phrase an English text was written from, for a text kept without its phrase (a file read
+/// back, a message the engine builds as a string): the template of `templates` that matches
+/// `text` with the most words of its own (a template without a %k matches only itself), its
+/// arguments recovered: one that is itself a listed text becomes a nested phrase, a list of such
+/// texts joined by ", " or "; " a nested list, a number with its unit ("0.145 deg") a number
+/// written as it was, anything else text. english() of the result is `text` byte for byte.
+/// nullopt when no template matches.
+std::optional<Phrase> phraseFromText(std::string_view text,
+                                     const std::vector<std::string_view>& templates);
 
 /// Calls f(template) for the phrase and every phrase nested in it, and for each count's id.
 template <class F>

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "engine/control/control_law.h"
+#include "engine/schema/phrase.h"
+#include "engine/tune/tune_words.h"
 #include "engine/tune/tuner.h"
 
 namespace kjosim {
@@ -36,44 +38,43 @@ using tune_detail::joinWords;
 /// After a search without a passing set: the check that broke most often, where, and the next
 /// step that addresses it (docs/tuning.md "When no set is found").
 std::string nextStepWords(const Scenario& base, const TuneResult& r) {
-  if (r.failures.empty()) return "Widen the box or raise the budget.";
+  using namespace tune_words;
+  if (r.failures.empty()) return kWidenOrBudget;
   const TuneFailureCount& f = r.failures.front();
-  const std::string where = f.stage == "nominal"  ? "on the nominal patient"
-                            : f.stage == "robust" ? "on a robust plant (\xC2\xB1mass or friction, "
-                                                    "or a longer control period)"
-                            : f.stage == "variations" ? "on a member of the variation set"
-                                                      : "over the long session";
+  const char* where = f.stage == "nominal"      ? kOnNominal
+                      : f.stage == "robust"     ? kOnRobust
+                      : f.stage == "variations" ? kOnVariation
+                                                : kOverLong;
   // Smoother switching, from what the setup has now: a χ floor first, then a boundary layer.
   const ControllerParams& c = base.controller;
   const ControlLawInfo& law = controlLaw(c.type);
-  std::string smooth = "lower the box's high bounds";
+  std::string smooth = kLowerHighBounds;
   if (law.uses("switching")) {
     const bool decaying =
         c.switching == SwitchingFunction::PseudoSign || c.switching == SwitchingFunction::Sign;
     if (decaying && law.uses("chi_min") && c.chi_min == 0.0)
-      smooth = "set a \xCF\x87 floor (chi_min, e.g. 0.01 rad/s) or the sat switching function";
+      smooth = kSetChiFloor;
     else if (decaying)
-      smooth = "choose the sat switching function (boundary layer phi 0.05 to 0.2 rad/s)";
+      smooth = kChooseSat;
     else
-      smooth = "widen the boundary layer phi or lower the box's high bounds";
+      smooth = kWidenPhi;
   }
   std::string next;
   if (f.check == "chattering after start-up" || f.check == "long session") {
-    next = smooth + ", then tune again";
+    next = fillTemplate(kThenTuneAgain, {smooth});
   } else if (f.check == "peak current") {
-    next = "make the exercise slower (more time between its points) or lower the box's high bounds";
+    next = kSlowerOrLowerBounds;
   } else if (f.check == "max error after start-up") {
-    next = "widen the box (higher high bounds) or make the exercise slower";
+    next = kWidenOrSlower;
   } else if (f.check == "aborted runs") {
-    next = "lower the box's high bounds or shorten the control period";
+    next = kLowerOrShorten;
   } else {
-    next = "its reasons are in the checks; a slower exercise or a wider box may pass";
+    next = kReasonsInChecks;
   }
-  const std::string what = f.check == "long session"
-                               ? "a set that passed the short checks failed the long session"
-                               : "the " + f.check + " check failed " + where;
-  return "Most often (" + std::to_string(f.candidates) + " of " + std::to_string(r.evaluated) +
-         " sets tried) " + what + ": " + next + ".";
+  const std::string what = f.check == "long session" ? std::string(kLongFailedShort)
+                                                     : fillTemplate(kCheckFailed, {f.check, where});
+  return fillTemplate(kMostOften,
+                      {std::to_string(f.candidates), std::to_string(r.evaluated), what, next});
 }
 
 }  // namespace
@@ -92,7 +93,7 @@ TuneResult tuneController(const Scenario& base, const TuneOptions& options) {
   if (!problems.empty()) {
     res.invalid = true;
     res.stopped_because = "invalid";
-    res.message = "Cannot tune: " + joinWords(problems, "; ") + ".";
+    res.message = fillTemplate(tune_words::kCannotTune, {joinWords(problems, "; ")});
     return res;
   }
   tune_detail::Tuner tuner(base, options, res);
@@ -102,30 +103,84 @@ TuneResult tuneController(const Scenario& base, const TuneOptions& options) {
   res.target_met = res.passes && res.after_figures.rms_error_deg <= options.target_rms_deg;
   const std::string rms_after = fmt(res.after_figures.rms_error_deg) + " deg";
   const std::string rms_before = fmt(res.before_figures.rms_error_deg) + " deg";
-  const std::string used =
-      std::to_string(res.candidates) + " candidates, " + std::to_string(res.runs) + " runs";
+  const std::string candidates = std::to_string(res.candidates);
+  const std::string runs = std::to_string(res.runs);
+  const std::string target = fmt(options.target_rms_deg) + " deg";
+  using namespace tune_words;
   if (res.cancelled) {
-    res.message = "Cancelled after " + used + "; the best set so far (RMS error " + rms_after +
-                  (res.passes ? ", passing the checks so far" : ", not passing every check") +
-                  ") was not checked over a long session.";
+    res.message = fillTemplate(res.passes ? kCancelledPassing : kCancelledFailing,
+                               {candidates, runs, rms_after});
   } else if (res.target_met) {
-    res.message = "Tuned: RMS error after start-up " + rms_before + " -> " + rms_after +
-                  " (target " + fmt(options.target_rms_deg) + " deg), every check passed (" + used +
-                  ").";
+    res.message = fillTemplate(kTuned, {rms_before, rms_after, target, candidates, runs});
   } else if (res.passes) {
-    res.message = "Target not met: the best set that passes every check reaches " + rms_after +
-                  " RMS error after start-up (target " + fmt(options.target_rms_deg) +
-                  " deg; before " + rms_before + "; " + used +
-                  "). Widen the box, raise the budget or the target.";
+    res.message = fillTemplate(kTargetNotMet, {rms_after, target, rms_before, candidates, runs});
   } else {
     std::string failed;
     for (const auto& c : res.constraints)
       if (!c.ok) failed += (failed.empty() ? "" : ", ") + c.name;
-    res.message = "No set found that passes every check (" + used +
-                  "); the best found fails: " + (failed.empty() ? "the long session" : failed) +
-                  "; its RMS error is " + rms_after + ". " + nextStepWords(base, res);
+    res.message = fillTemplate(kNoSet, {candidates, runs, failed.empty() ? kTheLongSession : failed,
+                                        rms_after, nextStepWords(base, res)});
   }
   return res;
+}
+
+const std::vector<std::string_view>& tuneTemplates() {
+  using namespace tune_words;
+  static const std::vector<std::string_view> all = {kCannotTune,
+                                                    kCancelledPassing,
+                                                    kCancelledFailing,
+                                                    kTuned,
+                                                    kTargetNotMet,
+                                                    kNoSet,
+                                                    kTheLongSession,
+                                                    kWidenOrBudget,
+                                                    kMostOften,
+                                                    kCheckFailed,
+                                                    kLongFailedShort,
+                                                    kOnNominal,
+                                                    kOnRobust,
+                                                    kOnVariation,
+                                                    kOverLong,
+                                                    kThenTuneAgain,
+                                                    kLowerHighBounds,
+                                                    kSetChiFloor,
+                                                    kChooseSat,
+                                                    kWidenPhi,
+                                                    kSlowerOrLowerBounds,
+                                                    kWidenOrSlower,
+                                                    kLowerOrShorten,
+                                                    kReasonsInChecks,
+                                                    kConstraint,
+                                                    kConstraintWorst,
+                                                    kNominal,
+                                                    kRobust,
+                                                    kVariations,
+                                                    kLongSession,
+                                                    kAbortedRuns,
+                                                    kMaxError,
+                                                    kPeakCurrent,
+                                                    kPeakCurrentAfter,
+                                                    kChattering,
+                                                    kVerdict,
+                                                    kControlPeriod,
+                                                    kMassMinus,
+                                                    kMassPlus,
+                                                    kFrictionMinus,
+                                                    kFrictionPlus,
+                                                    kMember,
+                                                    kNoLongProtocol,
+                                                    kNoLongCannotRun,
+                                                    kHolds,
+                                                    kHoldsWith,
+                                                    kOverSessionSet,
+                                                    kOverSessionWith,
+                                                    kAnAbortedRun,
+                                                    kGives,
+                                                    kSwitched,
+                                                    kFailsNoLayer,
+                                                    kFails,
+                                                    kWorstBlock};
+  return all;
 }
 
 }  // namespace kjosim

@@ -45,6 +45,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/run/simulator.h"
@@ -159,6 +160,10 @@ struct TuneResult {
   long long budget = 0;
   std::string stopped_because;  // "target", "budget", "cancelled", "converged", "invalid"
 };
+
+/// Every template the tuner fills its words from (engine/tune/tune_words.h): the message, the
+/// switching note, the constraint names and the words they nest.
+const std::vector<std::string_view>& tuneTemplates();
 
 /// Tunes the controller of `base` (its type; the other ControllerParams fields kept). Blocks.
 /// Never throws for bad options: returns invalid = true with the problems in `message`.

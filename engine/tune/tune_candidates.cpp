@@ -5,8 +5,10 @@
 #include <cmath>
 
 #include "engine/control/control_law.h"
+#include "engine/schema/phrase.h"
 #include "engine/study/study.h"
 #include "engine/study/study_presets.h"
+#include "engine/tune/tune_words.h"
 #include "engine/tune/tuner.h"
 
 namespace kjosim::tune_detail {
@@ -33,17 +35,18 @@ void Tuner::buildStages() {
     sc.run.dt_s *= opt_.dt_factor;
     if (checkScenario(sc).empty()) {
       robust.scenarios.push_back(sc);
-      robust.labels.push_back(fmt(opt_.dt_factor) + "x control period");
+      robust.labels.push_back(fillTemplate(tune_words::kControlPeriod, {fmt(opt_.dt_factor)}));
     }
   }
   const double m = opt_.mass_percent / 100.0, f = opt_.friction_percent / 100.0;
   const std::pair<double, double> corners[] = {{1 - m, 1}, {1 + m, 1}, {1, 1 - f}, {1, 1 + f}};
-  const char* names[] = {"mass -", "mass +", "friction -", "friction +"};
+  const char* names[] = {tune_words::kMassMinus, tune_words::kMassPlus, tune_words::kFrictionMinus,
+                         tune_words::kFrictionPlus};
   for (std::size_t i = 0; i < 4; ++i) {
     if ((i < 2 && m <= 0.0) || (i >= 2 && f <= 0.0)) continue;
     robust.scenarios.push_back(scaledPlantScenario(base_, corners[i].first, corners[i].second));
-    robust.labels.push_back(std::string(names[i]) +
-                            fmt(i < 2 ? opt_.mass_percent : opt_.friction_percent) + " %");
+    robust.labels.push_back(
+        fillTemplate(names[i], {fmt(i < 2 ? opt_.mass_percent : opt_.friction_percent)}));
   }
   if (!robust.scenarios.empty()) stages_.push_back(robust);
   if (opt_.variations != "none" && opt_.variation_members > 0) {
@@ -61,15 +64,14 @@ void Tuner::buildStages() {
       Stage var{"variations", {}, {}};
       for (long long r = 1; r < prepared.study->members; ++r) {
         var.scenarios.push_back(memberScenario(*prepared.study, samples, r));
-        var.labels.push_back("member " + std::to_string(r));
+        var.labels.push_back(fillTemplate(tune_words::kMember, {std::to_string(r)}));
       }
       stages_.push_back(var);
     }
   }
   if (opt_.long_session_s > 0.0 && base_.protocol) {
     // A protocol runs as planned: the whole session is its own long check.
-    res_.switching_note =
-        "No long-session check: a protocol runs its whole session in every stage.";
+    res_.switching_note = tune_words::kNoLongProtocol;
   } else if (opt_.long_session_s > 0.0) {
     Scenario sc = base_;
     sc.run.duration_s = std::max(sc.run.duration_s, opt_.long_session_s);
@@ -78,8 +80,8 @@ void Tuner::buildStages() {
     if (problems.empty()) {
       long_scenario_ = sc;
     } else {
-      res_.switching_note = "No long-session check: the exercise cannot run " +
-                            fmt(opt_.long_session_s) + " s (" + problems.front().str() + ").";
+      res_.switching_note = fillTemplate(tune_words::kNoLongCannotRun,
+                                         {fmt(opt_.long_session_s) + " s", problems.front().str()});
     }
   }
 }
@@ -146,29 +148,29 @@ void Tuner::checkLong(Evaluation& ev, bool need_target, int* tries_left) {
   const std::string len = fmt(long_scenario_->run.duration_s) + " s";
   // A law without a switching function (PD) has nothing to switch.
   const bool switches = controlLaw(ev.params.type).uses("switching");
-  const std::string sw =
-      switches ? " with the " + switchingName(ev.params.switching) + " switching function" : "";
+  using namespace tune_words;
   if (cancelled(opt_.cancel)) {
     stage_name_ = saved_stage;
     return;
   }
   if (longHolds(ev.long_figures)) {
     ev.long_check = LongCheck::Holds;
-    ev.switching_note = "The tuned set holds over a " + len + " session" + sw + " (chattering " +
-                        fmt(ev.long_figures.chattering_A_per_s) + " A/s); kept.";
+    const std::string chattering = fmt(ev.long_figures.chattering_A_per_s) + " A/s";
+    ev.switching_note =
+        switches ? fillTemplate(kHoldsWith, {len, switchingName(ev.params.switching), chattering})
+                 : fillTemplate(kHolds, {len, chattering});
     stage_name_ = saved_stage;
     return;
   }
   const TuneRunFigures failed = ev.long_figures;
+  const std::string gives = failed.aborted
+                                ? std::string(kAnAbortedRun)
+                                : fillTemplate(kGives, {fmt(failed.chattering_A_per_s) + " A/s",
+                                                        fmt(failed.peak_current_A) + " A",
+                                                        std::string(verdictWords(failed.verdict))});
   const std::string why =
-      "Over a " + len + " session " +
-      (switches ? "the " + switchingName(ev.params.switching) + " switching function"
-                : std::string("the set")) +
-      " gives " +
-      (failed.aborted ? std::string("an aborted run")
-                      : "chattering " + fmt(failed.chattering_A_per_s) + " A/s, peak current " +
-                            fmt(failed.peak_current_A) + " A, verdict " +
-                            std::string(verdictWords(failed.verdict)));
+      switches ? fillTemplate(kOverSessionWith, {len, switchingName(ev.params.switching), gives})
+               : fillTemplate(kOverSessionSet, {len, gives});
   // The paper's pseudo-sign tends to sign as chi(t) -> 0: a boundary layer that does not decay
   // may hold where it chatters.
   const bool decaying = switches && (ev.params.switching == SwitchingFunction::PseudoSign ||
@@ -185,9 +187,9 @@ void Tuner::checkLong(Evaluation& ev, bool need_target, int* tries_left) {
     evaluateShort(alt);
     if (!alt.pass || (need_target && !meetsTarget(alt))) continue;
     alt.long_check = LongCheck::Holds;
-    alt.switching_note = why + "; switched to " + switchingName(fn) + " with phi = " + fmt(phi) +
-                         " rad/s, which holds there (chattering " +
-                         fmt(alt.long_figures.chattering_A_per_s) + " A/s) and passes every check.";
+    alt.switching_note =
+        fillTemplate(kSwitched, {why, switchingName(fn), fmt(phi) + " rad/s",
+                                 fmt(alt.long_figures.chattering_A_per_s) + " A/s"});
     ev = alt;
     stage_name_ = saved_stage;
     return;
@@ -195,8 +197,7 @@ void Tuner::checkLong(Evaluation& ev, bool need_target, int* tries_left) {
   stage_name_ = saved_stage;
   ev.long_figures = failed;
   ev.long_check = LongCheck::Fails;
-  ev.switching_note = why + (decaying ? "; no sat or tanh boundary layer tried held there" : "") +
-                      ": the set fails the long session.";
+  ev.switching_note = fillTemplate(decaying ? kFailsNoLayer : kFails, {why});
   ev.cost = ev.rms_deg + kLongFailPenalty;
 }
 
@@ -239,7 +240,9 @@ std::vector<TuneConstraint> Tuner::constraintsOf(const std::string& stage,
                  std::size_t run) {
     TuneConstraint c;
     c.stage = stage;
-    c.name = stage + ": " + what + (figs.size() > 1 ? " (worst: " + labels[run] + ")" : "");
+    c.name = figs.size() > 1
+                 ? fillTemplate(tune_words::kConstraintWorst, {stage, what, labels[run]})
+                 : fillTemplate(tune_words::kConstraint, {stage, what});
     c.value = value;
     c.limit = limit;
     c.margin = limit != 0.0 ? (limit - value) / limit : (value <= 0.0 ? 0.0 : -value);
@@ -257,8 +260,8 @@ std::vector<TuneConstraint> Tuner::constraintsOf(const std::string& stage,
   std::size_t w = worst([](const TuneRunFigures& f) { return f.max_error_deg; });
   add("max error after start-up", figs[w].max_error_deg, limits_.max_error_deg, "deg", w);
   w = worst([](const TuneRunFigures& f) { return f.peak_current_A; });
-  add("peak current after " + fmt(opt_.current_after_s) + " s", figs[w].peak_current_A,
-      limits_.max_current_A, "A", w);
+  add(fillTemplate(tune_words::kPeakCurrentAfter, {fmt(opt_.current_after_s) + " s"}),
+      figs[w].peak_current_A, limits_.max_current_A, "A", w);
   w = worst([](const TuneRunFigures& f) { return f.chattering_A_per_s; });
   add("chattering after start-up", figs[w].chattering_A_per_s, limits_.max_chattering_A_per_s,
       "A/s", w);

@@ -6,7 +6,9 @@
 #include <optional>
 
 #include "engine/run/parallel_runs.h"
+#include "engine/schema/phrase.h"
 #include "engine/study/study.h"
+#include "engine/tune/tune_words.h"
 #include "engine/tune/tuner.h"
 
 namespace kjosim {
@@ -69,7 +71,7 @@ void judgeWorstBlock(const RunMetrics& m, TuneRunFigures& f) {
   f.peak_current_A = bm.peak_current_A;
   f.chattering_A_per_s = bm.chattering_index_A_per_s;
   f.verdict = bm.verdict.level;
-  f.verdict_summary = "worst block " + worst->name + ": " + bm.verdict.summary;
+  f.verdict_summary = fillTemplate(tune_words::kWorstBlock, {worst->name, bm.verdict.summary});
 }
 
 }  // namespace
