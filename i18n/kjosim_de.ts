@@ -317,6 +317,10 @@ keine Stromgrenze), keine Messung. Die gemessene Erreichzeit steht in den Live-K
         <source>Not applied to the running session: %1. It will be used at the next Start.</source>
         <translation>Nicht in die laufende Sitzung übernommen: %1. Gilt beim nächsten Start.</translation>
     </message>
+    <message>
+        <source>shown once the scenario is valid</source>
+        <translation>wird angezeigt, sobald das Szenario gültig ist</translation>
+    </message>
 </context>
 <context>
     <name>DevicePresetBox</name>
@@ -4082,6 +4086,22 @@ Die Fehlerskala ist ab %L4 s angepasst (die Anlaufphase, die auch die Bewertung 
         <source>Searched in equal steps of the value.</source>
         <translation>Gesucht in gleichen Schritten des Wertes.</translation>
     </message>
+    <message>
+        <source>%1: the low bound must be a number (got &quot;%2&quot;)</source>
+        <translation>%1: Die untere Grenze muss eine Zahl sein (erhalten: „%2“)</translation>
+    </message>
+    <message>
+        <source>%1: the high bound must be a number (got &quot;%2&quot;)</source>
+        <translation>%1: Die obere Grenze muss eine Zahl sein (erhalten: „%2“)</translation>
+    </message>
+    <message>
+        <source>%1: the low bound (%2) must be below the high bound (%3)</source>
+        <translation>%1: Die untere Grenze (%2) muss unter der oberen Grenze (%3) liegen</translation>
+    </message>
+    <message>
+        <source>%1 is searched on a log scale: its low bound must be above 0 (got %2)</source>
+        <translation>%1 wird auf logarithmischer Skala gesucht: Die untere Grenze muss über 0 liegen (erhalten: %2)</translation>
+    </message>
 </context>
 <context>
     <name>TunePanel</name>
@@ -4456,6 +4476,10 @@ Die Fehlerskala ist ab %L4 s angepasst (die Anlaufphase, die auch die Bewertung 
     <message>
         <source>broken</source>
         <translation>verletzt</translation>
+    </message>
+    <message>
+        <source>%1 runs</source>
+        <translation>%1 Läufe</translation>
     </message>
 </context>
 <context>
@@ -5955,6 +5979,82 @@ die Drehmomente, die Ts-Schranke, die abgeleitete Strecke und der Reiter Verglei
         <source>Return to rest and hold</source>
         <translation>Zurück in Ruhe und halten</translation>
     </message>
+    <message>
+        <source>Waypoints</source>
+        <translation>Stützpunkte</translation>
+    </message>
+    <message>
+        <source>Recording file (CSV)</source>
+        <translation>Aufzeichnungsdatei (CSV)</translation>
+    </message>
+    <message>
+        <source>Recorded samples</source>
+        <translation>Aufgezeichnete Abtastwerte</translation>
+    </message>
+    <message>
+        <source>Motion file (OpenSim)</source>
+        <translation>Bewegungsdatei (OpenSim)</translation>
+    </message>
+    <message>
+        <source>Knee angle column</source>
+        <translation>Spalte des Kniewinkels</translation>
+    </message>
+    <message>
+        <source>Clip to 0–120°</source>
+        <translation>Auf 0–120° begrenzen</translation>
+    </message>
+    <message>
+        <source>Description</source>
+        <translation>Beschreibung</translation>
+    </message>
+    <message>
+        <source>Ideal (the paper)</source>
+        <translation>Ideal (wie im Paper)</translation>
+    </message>
+    <message>
+        <source>exact sensing, an instant drive, the paper&apos;s start and pseudo-sign: the loop of the paper&apos;s simulations</source>
+        <translation>exakte Sensorik, ein verzögerungsfreier Antrieb, Start und Pseudo-Signum des Papers: der Regelkreis der Simulationen des Papers</translation>
+    </message>
+    <message>
+        <source>Typical device</source>
+        <translation>Typische Orthese</translation>
+    </message>
+    <message>
+        <source>a typical powered knee orthosis: joint encoder, measurement noise, filtered velocity, one period of computation delay, the current loop&apos;s lag, a start-up approach, a floor on chi(t) and no adaptation while the drive clips</source>
+        <translation>eine typische motorisierte Knieorthese: Gelenkencoder, Messrauschen, gefilterte Geschwindigkeit, eine Periode Rechenverzögerung, die Verzögerung des Stromregelkreises, eine Anfahrt zu Beginn, eine Untergrenze für chi(t) und keine Adaption, solange der Antrieb begrenzt</translation>
+    </message>
+    <message>
+        <source>Typical uncertainty of a table-based profile</source>
+        <translation>Typische Unsicherheit eines Profils aus Tabellenwerten</translation>
+    </message>
+    <message>
+        <source>Body-segment values as estimated from Winter&apos;s tables (body mass ±15 %, height ±5 %), joint and orthosis friction ±30 %, orthosis inertia ±10 %, torque constant ±5 %.</source>
+        <translation>Körpersegmentwerte, wie sie Winters Tabellen schätzen (Körpermasse ±15 %, Größe ±5 %), Gelenk- und Orthesenreibung ±30 %, Orthesenträgheit ±10 %, Drehmomentkonstante ±5 %.</translation>
+    </message>
+    <message>
+        <source>Day-to-day friction and spasticity</source>
+        <translation>Reibung und Spastik von Tag zu Tag</translation>
+    </message>
+    <message>
+        <source>The same body on another day: joint and orthosis friction ±30 %, spastic resistance ±30 % and its threshold ±20 %, tremor, steady and spasm torque ±30 %, and other spasm onsets (when the patient has random spasms).</source>
+        <translation>Derselbe Körper an einem anderen Tag: Gelenk- und Orthesenreibung ±30 %, spastischer Widerstand ±30 % und seine Schwelle ±20 %, Tremor-, Dauer- und Spasmusmoment ±30 % und andere Spasmusbeginne (wenn der Patient zufällige Spasmen hat).</translation>
+    </message>
+    <message>
+        <source>Identified uncertainty (from the device recording)</source>
+        <translation>Identifizierte Unsicherheit (aus der Geräteaufzeichnung)</translation>
+    </message>
+    <message>
+        <source>The plant values fitted to this patient&apos;s recording: inertia, viscous and solid friction and gravity torque, each within its identified 95 % interval (normal, the interval as ±1.96 σ).</source>
+        <translation>Die an die Aufzeichnung dieses Patienten angepassten Streckenwerte: Trägheit, viskose und trockene Reibung und Schwerkraftmoment, jeweils innerhalb ihres identifizierten 95-%-Intervalls (normalverteilt, das Intervall als ±1,96 σ).</translation>
+    </message>
+    <message>
+        <source>Custom</source>
+        <translation>Benutzerdefiniert</translation>
+    </message>
+    <message>
+        <source>The fields you tick, each by its own ± %.</source>
+        <translation>Die angekreuzten Felder, jedes um sein eigenes ± %.</translation>
+    </message>
 </context>
 <context>
     <name>kjosim::ui::PanelHelp</name>
@@ -6377,6 +6477,314 @@ Für Ausbildung und Forschung; kein Medizinprodukt.</translation>
     <message>
         <source>Not OK</source>
         <translation>Nicht OK</translation>
+    </message>
+    <message>
+        <source>Cannot tune: %1.</source>
+        <translation>Abstimmung nicht möglich: %1.</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 candidates, %2 runs; the best set so far (RMS error %3, passing the checks so far) was not checked over a long session.</source>
+        <translation>Abgebrochen nach %1 Kandidaten, %2 Läufen; der bisher beste Satz (RMS-Fehler %3, besteht die bisherigen Prüfungen) wurde nicht über eine lange Sitzung geprüft.</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 candidates, %2 runs; the best set so far (RMS error %3, not passing every check) was not checked over a long session.</source>
+        <translation>Abgebrochen nach %1 Kandidaten, %2 Läufen; der bisher beste Satz (RMS-Fehler %3, besteht nicht jede Prüfung) wurde nicht über eine lange Sitzung geprüft.</translation>
+    </message>
+    <message>
+        <source>Tuned: RMS error after start-up %1 -&gt; %2 (target %3), every check passed (%4 candidates, %5 runs).</source>
+        <translation>Abgestimmt: RMS-Fehler nach der Anlaufphase %1 -&gt; %2 (Ziel %3), jede Prüfung bestanden (%4 Kandidaten, %5 Läufe).</translation>
+    </message>
+    <message>
+        <source>Target not met: the best set that passes every check reaches %1 RMS error after start-up (target %2; before %3; %4 candidates, %5 runs). Widen the box, raise the budget or the target.</source>
+        <translation>Ziel nicht erreicht: Der beste Satz, der jede Prüfung besteht, erreicht %1 RMS-Fehler nach der Anlaufphase (Ziel %2; vorher %3; %4 Kandidaten, %5 Läufe). Den Bereich erweitern, das Budget oder das Ziel erhöhen.</translation>
+    </message>
+    <message>
+        <source>No set found that passes every check (%1 candidates, %2 runs); the best found fails: %3; its RMS error is %4. %5</source>
+        <translation>Kein Satz gefunden, der jede Prüfung besteht (%1 Kandidaten, %2 Läufe); der beste gefundene verletzt: %3; sein RMS-Fehler beträgt %4. %5</translation>
+    </message>
+    <message>
+        <source>the long session</source>
+        <translation>die lange Sitzung</translation>
+    </message>
+    <message>
+        <source>Widen the box or raise the budget.</source>
+        <translation>Den Bereich erweitern oder das Budget erhöhen.</translation>
+    </message>
+    <message>
+        <source>Most often (%1 of %2 sets tried) %3: %4.</source>
+        <translation>Am häufigsten (%1 von %2 geprüften Sätzen) %3: %4.</translation>
+    </message>
+    <message>
+        <source>the %1 check failed %2</source>
+        <translation>scheiterte die Prüfung „%1“ %2</translation>
+    </message>
+    <message>
+        <source>a set that passed the short checks failed the long session</source>
+        <translation>scheiterte ein Satz, der die kurzen Prüfungen bestand, an der langen Sitzung</translation>
+    </message>
+    <message>
+        <source>on the nominal patient</source>
+        <translation>am Patienten mit Nennwerten</translation>
+    </message>
+    <message>
+        <source>on a robust plant (±mass or friction, or a longer control period)</source>
+        <translation>an einer robusten Strecke (±Masse oder Reibung oder eine längere Regelperiode)</translation>
+    </message>
+    <message>
+        <source>on a member of the variation set</source>
+        <translation>an einem Mitglied des Variantensatzes</translation>
+    </message>
+    <message>
+        <source>over the long session</source>
+        <translation>über die lange Sitzung</translation>
+    </message>
+    <message>
+        <source>%1, then tune again</source>
+        <translation>%1, dann neu abstimmen</translation>
+    </message>
+    <message>
+        <source>lower the box&apos;s high bounds</source>
+        <translation>die oberen Grenzen des Bereichs senken</translation>
+    </message>
+    <message>
+        <source>set a χ floor (chi_min, e.g. 0.01 rad/s) or the sat switching function</source>
+        <translation>eine χ-Untergrenze setzen (chi_min, z. B. 0,01 rad/s) oder die Schaltfunktion sat wählen</translation>
+    </message>
+    <message>
+        <source>choose the sat switching function (boundary layer phi 0.05 to 0.2 rad/s)</source>
+        <translation>die Schaltfunktion sat wählen (Grenzschicht phi 0,05 bis 0,2 rad/s)</translation>
+    </message>
+    <message>
+        <source>widen the boundary layer phi or lower the box&apos;s high bounds</source>
+        <translation>die Grenzschicht phi verbreitern oder die oberen Grenzen des Bereichs senken</translation>
+    </message>
+    <message>
+        <source>make the exercise slower (more time between its points) or lower the box&apos;s high bounds</source>
+        <translation>die Übung langsamer machen (mehr Zeit zwischen ihren Punkten) oder die oberen Grenzen des Bereichs senken</translation>
+    </message>
+    <message>
+        <source>widen the box (higher high bounds) or make the exercise slower</source>
+        <translation>den Bereich erweitern (höhere obere Grenzen) oder die Übung langsamer machen</translation>
+    </message>
+    <message>
+        <source>lower the box&apos;s high bounds or shorten the control period</source>
+        <translation>die oberen Grenzen des Bereichs senken oder die Regelperiode verkürzen</translation>
+    </message>
+    <message>
+        <source>its reasons are in the checks; a slower exercise or a wider box may pass</source>
+        <translation>die Gründe stehen bei den Prüfungen; eine langsamere Übung oder ein weiterer Bereich kann bestehen</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2 (worst: %3)</source>
+        <translation>%1: %2 (am schlechtesten: %3)</translation>
+    </message>
+    <message>
+        <source>nominal</source>
+        <translation>Nennlauf</translation>
+    </message>
+    <message>
+        <source>robust</source>
+        <translation>robust</translation>
+    </message>
+    <message>
+        <source>variations</source>
+        <translation>Varianten</translation>
+    </message>
+    <message>
+        <source>long session</source>
+        <translation>lange Sitzung</translation>
+    </message>
+    <message>
+        <source>aborted runs</source>
+        <translation>abgebrochene Läufe</translation>
+    </message>
+    <message>
+        <source>max error after start-up</source>
+        <translation>max. Fehler nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>peak current</source>
+        <translation>Spitzenstrom</translation>
+    </message>
+    <message>
+        <source>peak current after %1</source>
+        <translation>Spitzenstrom nach %1</translation>
+    </message>
+    <message>
+        <source>chattering after start-up</source>
+        <translation>Rattern nach der Anlaufphase</translation>
+    </message>
+    <message>
+        <source>verdict</source>
+        <translation>Bewertung</translation>
+    </message>
+    <message>
+        <source>%1x control period</source>
+        <translation>Regelperiode × %1</translation>
+    </message>
+    <message>
+        <source>mass -%1 %</source>
+        <translation>Masse −%1 %</translation>
+    </message>
+    <message>
+        <source>mass +%1 %</source>
+        <translation>Masse +%1 %</translation>
+    </message>
+    <message>
+        <source>friction -%1 %</source>
+        <translation>Reibung −%1 %</translation>
+    </message>
+    <message>
+        <source>friction +%1 %</source>
+        <translation>Reibung +%1 %</translation>
+    </message>
+    <message>
+        <source>member %1</source>
+        <translation>Mitglied %1</translation>
+    </message>
+    <message>
+        <source>No long-session check: a protocol runs its whole session in every stage.</source>
+        <translation>Keine Prüfung über eine lange Sitzung: Ein Protokoll läuft in jeder Stufe seine ganze Sitzung.</translation>
+    </message>
+    <message>
+        <source>No long-session check: the exercise cannot run %1 (%2).</source>
+        <translation>Keine Prüfung über eine lange Sitzung: Die Übung kann nicht %1 lang laufen (%2).</translation>
+    </message>
+    <message>
+        <source>The tuned set holds over a %1 session (chattering %2); kept.</source>
+        <translation>Der abgestimmte Satz hält über eine Sitzung von %1 (Rattern %2); behalten.</translation>
+    </message>
+    <message>
+        <source>The tuned set holds over a %1 session with the %2 switching function (chattering %3); kept.</source>
+        <translation>Der abgestimmte Satz hält mit der Schaltfunktion %2 über eine Sitzung von %1 (Rattern %3); behalten.</translation>
+    </message>
+    <message>
+        <source>Over a %1 session the set gives %2</source>
+        <translation>Über eine Sitzung von %1 ergibt der Satz %2</translation>
+    </message>
+    <message>
+        <source>Over a %1 session the %2 switching function gives %3</source>
+        <translation>Über eine Sitzung von %1 ergibt die Schaltfunktion %2: %3</translation>
+    </message>
+    <message>
+        <source>an aborted run</source>
+        <translation>einen abgebrochenen Lauf</translation>
+    </message>
+    <message>
+        <source>chattering %1, peak current %2, verdict %3</source>
+        <translation>Rattern %1, Spitzenstrom %2, Bewertung %3</translation>
+    </message>
+    <message>
+        <source>%1; switched to %2 with phi = %3, which holds there (chattering %4) and passes every check.</source>
+        <translation>%1; gewechselt zu %2 mit phi = %3, das dort hält (Rattern %4) und jede Prüfung besteht.</translation>
+    </message>
+    <message>
+        <source>%1; no sat or tanh boundary layer tried held there: the set fails the long session.</source>
+        <translation>%1; keine der versuchten Grenzschichten sat oder tanh hielt dort: Der Satz besteht die lange Sitzung nicht.</translation>
+    </message>
+    <message>
+        <source>%1: the set fails the long session.</source>
+        <translation>%1: Der Satz besteht die lange Sitzung nicht.</translation>
+    </message>
+    <message>
+        <source>worst block %1: %2</source>
+        <translation>schlechtester Block %1: %2</translation>
+    </message>
+    <message>
+        <source>run aborted at t = %1 s: %2 = %3 is beyond the divergence limit of +-%4</source>
+        <translation>Lauf abgebrochen bei t = %1 s: %2 = %3 liegt jenseits der Divergenzgrenze von ±%4</translation>
+    </message>
+    <message>
+        <source>run aborted at t = %1 s: %2 = %3 is not a finite number</source>
+        <translation>Lauf abgebrochen bei t = %1 s: %2 = %3 ist keine endliche Zahl</translation>
+    </message>
+    <message>
+        <source>n/a: %1</source>
+        <translation>k. A.: %1</translation>
+    </message>
+    <message>
+        <source>the first control step already fails</source>
+        <translation>schon der erste Regelschritt scheitert</translation>
+    </message>
+    <message>
+        <source>the first control step already fails (%1)</source>
+        <translation>schon der erste Regelschritt scheitert (%1)</translation>
+    </message>
+    <message>
+        <source>the run starts on the sliding surface (|s| = %1 rad/s at t = %2 s, within the reaching tolerance of %3 rad/s); Lemma 1 then promises only &quot;reached at once&quot;, not that the surface is held: see the measured reaching time</source>
+        <translation>der Lauf beginnt auf der Gleitfläche (|s| = %1 rad/s bei t = %2 s, innerhalb der Erreichtoleranz von %3 rad/s); Lemma 1 verspricht dann nur „sofort erreicht“, nicht, dass die Fläche gehalten wird: siehe die gemessene Erreichzeit</translation>
+    </message>
+    <message>
+        <source>the scenario cannot run (%1)</source>
+        <translation>das Szenario kann nicht laufen (%1)</translation>
+    </message>
+    <message>
+        <source>paper Lemma 1 (Eq. 37) from s = %1 rad/s at t = %2 s</source>
+        <translation>Paper, Lemma 1 (Gl. 37), ab s = %1 rad/s bei t = %2 s</translation>
+    </message>
+    <message>
+        <source>paper Lemma 1 (Eq. 37) from s = %1 rad/s at t = %2 s%3</source>
+        <translation>Paper, Lemma 1 (Gl. 37), ab s = %1 rad/s bei t = %2 s%3</translation>
+    </message>
+    <message>
+        <source>%1; it holds for a matched model (Mbar = M); here Mbar = %2 and M = %3, so the measured reaching time may exceed it</source>
+        <translation>%1; sie gilt für ein passendes Modell (Mbar = M); hier ist Mbar = %2 und M = %3, daher kann die gemessene Erreichzeit sie überschreiten</translation>
+    </message>
+    <message>
+        <source>Lemma 1 holds for the sliding-mode laws; PD + gravity comp. has no reaching law (its s = e&apos; + (Kp/Kd) e is a filtered tracking error)</source>
+        <translation>Lemma 1 gilt für die Sliding-Mode-Regelgesetze; PD + Schwerkraftkomp. hat kein Erreichgesetz (sein s = e&apos; + (Kp/Kd) e ist ein gefilterter Nachführfehler)</translation>
+    </message>
+    <message>
+        <source>Lemma 1 holds for the paper&apos;s reaching law; STA&apos;s finite-time reaching has its own bound (not computed)</source>
+        <translation>Lemma 1 gilt für das Erreichgesetz des Papers; das Erreichen in endlicher Zeit des STA hat eine eigene Schranke (nicht berechnet)</translation>
+    </message>
+    <message>
+        <source>, the surface after the first control step (k I^(1-beta)[g] has already risen to nearly k g(0) there; s(0) would understate it)</source>
+        <translation>, die Fläche nach dem ersten Regelschritt (k I^(1-beta)[g] ist dort schon auf fast k g(0) gestiegen; s(0) würde sie unterschätzen)</translation>
+    </message>
+    <message>
+        <source>n/a (a part of a protocol run)</source>
+        <translation>k. A. (ein Teil eines Protokolllaufs)</translation>
+    </message>
+    <message>
+        <source>a protocol needs at least one block</source>
+        <translation>ein Protokoll braucht mindestens einen Block</translation>
+    </message>
+    <message>
+        <source>at most %1 blocks</source>
+        <translation>höchstens %1 Blöcke</translation>
+    </message>
+    <message>
+        <source>a range progression needs an exercise that moves (this one stays at %1 deg)</source>
+        <translation>eine Steigerung des Bewegungsumfangs braucht eine Übung, die sich bewegt (diese bleibt bei %1 deg)</translation>
+    </message>
+    <message>
+        <source>must be above the exercise&apos;s lowest angle (%1 deg)</source>
+        <translation>muss über dem kleinsten Winkel der Übung liegen (%1 deg)</translation>
+    </message>
+    <message>
+        <source>has no length (a cycle of 0 s)</source>
+        <translation>hat keine Länge (ein Zyklus von 0 s)</translation>
+    </message>
+    <message>
+        <source>the session would last more than %1 h (without its moves)</source>
+        <translation>die Sitzung würde länger als %1 h dauern (ohne die Übergänge)</translation>
+    </message>
+    <message>
+        <source>the session lasts more than %1 h</source>
+        <translation>die Sitzung dauert länger als %1 h</translation>
+    </message>
+    <message>
+        <source>a protocol run has the protocol&apos;s length</source>
+        <translation>ein Protokolllauf hat die Länge des Protokolls</translation>
+    </message>
+    <message>
+        <source>must be the approach plus the protocol, %1</source>
+        <translation>muss Anfahrt plus Protokoll sein, %1</translation>
     </message>
 </context>
 </TS>

@@ -16,6 +16,9 @@ add_library(kjosim_ui STATIC
   widgets/frame_meter.h
   widgets/labels.h
   widgets/field_texts.h
+  widgets/table_texts.h
+  setup/engine_words.h
+  tune/tune_text.h
   widgets/language.h
   widgets/live_chart.h
   window/main_window.h
@@ -120,6 +123,9 @@ add_library(kjosim_ui STATIC
   widgets/frame_meter.cpp
   widgets/labels.cpp
   widgets/field_texts.cpp
+  widgets/table_texts.cpp
+  setup/engine_words.cpp
+  tune/tune_text.cpp
   widgets/language.cpp
   widgets/live_chart.cpp
   window/main_window.cpp

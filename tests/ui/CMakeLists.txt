@@ -67,6 +67,7 @@ add_executable(kjosim_ui_tests
   protocol_timeline_test.cpp
   report_protocol_test.cpp
   language_test.cpp
+  language_engine_test.cpp
   suggestions_test.cpp
   report_suggestions_test.cpp
 )

@@ -20,17 +20,21 @@
 #include "engine/model/protocol.h"
 #include "engine/model/trajectory.h"
 #include "engine/model/verdict.h"
+#include "engine/run/device_presets.h"
 #include "engine/run/simulator.h"
 #include "engine/run/suggestions.h"
+#include "engine/study/study_presets.h"
 
 #include "ui/run/chart_table.h"
 #include "ui/run/metrics_panel.h"
 #include "ui/setup/controller_panel.h"
 #include "ui/setup/field_form.h"
+#include "ui/tune/tune_text.h"
 #include "ui/widgets/field_texts.h"
 #include "ui/widgets/labels.h"
 #include "ui/widgets/language.h"
 #include "ui/widgets/phrase_text.h"
+#include "ui/widgets/table_texts.h"
 #include "ui_test_support.h"
 
 using namespace kjosim;
@@ -197,17 +201,33 @@ TEST_CASE("every help text and law label the forms show is listed for translatio
   CHECK(fieldText("Body mass") != "Body mass");
 }
 
-namespace {
-
-/// Every template the engine can make a phrase of (its own lists).
-std::set<std::string> engineTemplates() {
-  std::set<std::string> all;
-  for (const auto* list :
-       {&verdictTemplates(), &suggestionTemplates(), &placeTemplates(), &abortTemplates()}) {
-    for (std::string_view t : *list) all.emplace(t);
+TEST_CASE("every device and study preset's name and description is listed for translation",
+          "[language]") {
+  std::set<std::string> shown;
+  for (const DevicePreset& p : devicePresets()) {
+    shown.emplace(p.label);
+    shown.emplace(p.description);
   }
-  return all;
+  for (const StudyPreset& p : studyPresets()) {
+    shown.emplace(p.label);
+    shown.emplace(p.description);
+  }
+  std::set<std::string> listed;
+  for (const char* t : tableTextsForTranslation()) listed.emplace(t);
+  std::string missing;
+  for (const std::string& t : shown) {
+    if (!listed.count(t))
+      missing += "      QT_TRANSLATE_NOOP(\"kjosim::field\", " + literal(t) + "),\n";
+  }
+  if (!missing.empty()) std::cerr << "add to ui/widgets/table_texts.cpp:\n" << missing;
+  CHECK(missing.empty());
+  for (const std::string& t : listed) {
+    INFO(t);
+    CHECK(shown.count(t) == 1);  // a stale entry keeps a stale German
+  }
 }
+
+namespace {
 
 /// A judged run with every kind of piece: the default scenario's verdict (its chattering burst),
 /// an emergency stop, and a run against the flexion stop twice (a count) with the current at its
@@ -241,7 +261,11 @@ TEST_CASE("every template of the engine's phrases is listed for translation", "[
   std::set<std::string> listed;
   for (const char* t : phraseTemplatesForTranslation()) listed.emplace(t);
   std::string missing;
-  for (const std::string& t : engineTemplates()) {
+  // Every engine list (the verdict's, the suggestions', the places', the aborts', the Ts bound's,
+  // the tuner's): ui::allEngineTemplates().
+  std::set<std::string> made;
+  for (std::string_view t : allEngineTemplates()) made.emplace(t);
+  for (const std::string& t : made) {
     if (!listed.count(t))
       missing += "      QT_TRANSLATE_NOOP(\"kjosim::verdict\", " + literal(t) + "),\n";
   }
@@ -250,7 +274,7 @@ TEST_CASE("every template of the engine's phrases is listed for translation", "[
   // And nothing listed that the engine no longer makes (a stale entry keeps a stale German).
   for (const std::string& t : listed) {
     INFO(t);
-    CHECK(engineTemplates().count(t) == 1);
+    CHECK(made.count(t) == 1);
   }
   // The phrases of judged runs use listed templates only (a template written at its use but
   // left out of the engine's list would pass the check above).

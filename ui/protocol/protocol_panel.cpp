@@ -31,6 +31,7 @@
 #include "ui/setup/profile_store.h"
 #include "ui/setup/scenario_model.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/problem_words.h"
 
 namespace kjosim::ui {
 
@@ -46,8 +47,10 @@ std::string_view helpOf(const FieldEntry& e) {
          : e.kind == FieldKind::Number ? e.number.help
                                        : std::string_view{};
 }
+/// "blocks[0].range_max_deg: rule (got value)", the rule in the window's language.
 QString problemLine(const FieldProblem& p) {
-  return prettyMessage(QString::fromStdString(p.str()));
+  const QString rule = ruleInWords(QString::fromStdString(p.message()));
+  return p.path.empty() ? rule : QString::fromStdString(p.path) + ": " + rule;
 }
 }  // namespace
 
@@ -505,7 +508,7 @@ void ProtocolPanel::showProblems() {
     QLabel* m =
         i >= 0 && path.startsWith(prefix) ? messages_.value(path.mid(prefix.size())) : nullptr;
     if (m && m->text().isEmpty()) {
-      m->setText(prettyMessage(QString::fromStdString(p.message())));
+      m->setText(ruleInWords(QString::fromStdString(p.message())));
       m->show();
     } else {
       rest << problemLine(p);

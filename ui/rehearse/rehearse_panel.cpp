@@ -284,7 +284,7 @@ void RehearsePanel::syncPresetList() {
     const QSignalBlocker quiet(preset_);
     preset_->clear();
     for (const StudyPreset& p : studyPresets())
-      if (presetApplies(p, profile)) preset_->addItem(qs(p.label), qs(p.token));
+      if (presetApplies(p, profile)) preset_->addItem(fieldText(p.label), qs(p.token));
     preset_->setCurrentIndex(std::max(0, preset_->findData(chosen)));
   }
   if (preset_->currentData().toString() != chosen && !chosen.isEmpty()) presetChosen();
@@ -305,7 +305,7 @@ void RehearsePanel::presetChosen() {
     }
   }
   last_preset_ = preset_->currentData().toString().toStdString();
-  description_->setText(p ? qs(p->description) : QString());
+  description_->setText(p ? fieldText(p->description) : QString());
   fields_->setVisible(custom);
   plan_dirty_ = true;
   refreshPlan();

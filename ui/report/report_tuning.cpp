@@ -1,14 +1,18 @@
 #include "ui/report/report_tuning.h"
 
+#include <QLocale>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 
 #include "engine/control/control_law.h"
 #include "engine/io/io.h"
+#include "engine/study/study_presets.h"
 #include "ui/report/report_sections.h"
 #include "ui/tune/tune_box_editor.h"
 #include "ui/tune/tune_tables.h"
+#include "ui/tune/tune_text.h"
 #include "ui/widgets/labels.h"
 #include "ui/widgets/qt_text.h"
 
@@ -27,10 +31,11 @@ QString gainNumber(double v) {
   if (!std::isfinite(v)) return QString::fromUtf8("—");
   return reportNumber(v, 6);
 }
-/// The tuner's words (engine/tune/tune.h: ASCII, for the CLI too) as the rest of the report writes
-/// them: "2.38 deg -> 0.145 deg" reads "2.38° → 0.145°".
-QString printed(std::string_view words) {
-  return prettyMessage(qs(words));
+/// The tuner's words (engine/tune/tune.h: ASCII, for the CLI too, read back from the report file)
+/// in the report's language and as the rest of the report writes them: "2.38 deg -> 0.145 deg"
+/// reads "2.38° → 0.145°".
+QString printed(const std::string& words) {
+  return prettyMessage(tuneText(words));
 }
 /// What the kept set is called: "tuned" only when it passes every check. Every sentence that
 /// names it has it as an object (German: accusative, "den abgestimmten Satz").
@@ -41,6 +46,17 @@ QString keptSetName(const TuneResult& r) {
   return r.passes ? QCoreApplication::translate("TuningSectionPainter", "the tuned set")
                   : QCoreApplication::translate("TuningSectionPainter",
                                                 "the best set found (the tuning failed)");
+}
+/// A whole number (the seed: retyped into --seed) in the language's digits, no group separators.
+QString reportInteger(std::uint64_t n) {
+  QLocale locale;
+  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+  return locale.toString(static_cast<qulonglong>(n));
+}
+/// A study preset by its name in the language installed; an unknown token as it is.
+QString presetName(const std::string& token) {
+  const StudyPreset* p = findStudyPreset(token);
+  return p ? fieldText(p->label) : qs(token);
 }
 QString minus(QString text) {
   if (text.startsWith('-')) text.replace(0, 1, QString::fromUtf8("\u2212"));
@@ -192,7 +208,7 @@ void TuningSectionPainter::constraints(ReportPainter& page) const {
   const TuneResult& r = t_->report.result;
   std::vector<QStringList> rows;
   for (const TuneConstraint& c : r.constraints) {
-    rows.push_back({qs(c.name), constraintValueText(c.value, c.unit),
+    rows.push_back({printed(c.name), constraintValueText(c.value, c.unit),
                     constraintValueText(c.limit, c.unit),
                     c.limit != 0.0 ? marginText(c.margin) : QString::fromUtf8("—"),
                     c.ok ? tr("\u2714 holds") : tr("\u2716 broken")});
@@ -223,7 +239,7 @@ void TuningSectionPainter::search(ReportPainter& page) const {
       tr("Variation set"),
       r.variations == "none"
           ? tr("none")
-          : qs(r.variations) + (fields.isEmpty() ? QString() : ": " + fields.join(", ")));
+          : presetName(r.variations) + (fields.isEmpty() ? QString() : ": " + fields.join(", ")));
   rows.emplace_back(tr("Runs used"), tr("%1 simulation runs for %2 candidate gain sets (budget %3)")
                                          .arg(r.runs)
                                          .arg(r.candidates)
@@ -232,7 +248,7 @@ void TuningSectionPainter::search(ReportPainter& page) const {
                     r.target_met ? tr("RMS error %1 ° (met)").arg(number(r.target_rms_deg))
                                  : tr("RMS error %1 ° (not met)").arg(number(r.target_rms_deg)));
   rows.emplace_back(tr("Stopped"), stoppedWords(r.stopped_because));
-  rows.emplace_back(tr("Seed"), QString::number(r.seed));
+  rows.emplace_back(tr("Seed"), reportInteger(r.seed));
   rows.emplace_back(tr("Wall time"), reportFixed(r.wall_s, 1) + " s");
   page.subheading(tr("What the search used"), 30.0);
   page.keyValueTable(rows);

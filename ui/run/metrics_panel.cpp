@@ -6,6 +6,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "ui/setup/engine_words.h"
 #include "ui/widgets/phrase_text.h"
 
 namespace kjosim::ui {
@@ -128,7 +129,7 @@ QList<MetricRow> metricRows(const RunMetrics& m) {
            "the sliding surface s to zero, under the paper's assumptions (matched model,\n"
            "bounded disturbance, no current limit). A promise of the theory: compare it with\n"
            "the measured reaching time above.\n") +
-           QString::fromStdString(m.ts_bound_note),
+           runText(m.ts_bound_note),
        nan});
   rows.append({"peak_current", MetricsPanel::tr("Peak |current|"),
                fixed(m.peak_current_A, 2) + " A", MetricsPanel::tr("Largest applied |i|"),

@@ -1,6 +1,7 @@
 #include "ui/setup/controller_panel.h"
 
 #include <algorithm>
+#include <optional>
 
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -12,7 +13,10 @@
 #include <QVBoxLayout>
 
 #include "engine/control/control_law.h"
+#include "engine/schema/phrase.h"
+#include "ui/setup/engine_words.h"
 #include "ui/setup/field_form.h"
+#include "ui/widgets/phrase_text.h"
 
 namespace kjosim::ui {
 
@@ -186,7 +190,8 @@ void ControllerPanel::setExternalProblems(const FieldProblems& controller,
 }
 
 void ControllerPanel::setTsBound(const ReachingTimeBound& bound) {
-  const QString note = QString::fromStdString(bound.note);
+  // The engine's note in the window's language (engineText: its templates found again).
+  const QString note = runText(bound.note);
   if (bound.bound_s) {
     const QString from = bound.t_start_s > 0.0
                              ? tr("from s = %L1 rad/s after the first "
@@ -200,7 +205,13 @@ void ControllerPanel::setTsBound(const ReachingTimeBound& bound) {
                            .arg(from.toHtmlEscaped()));
   } else {
     // "n/a: the run starts on the sliding surface (...)": the reason up to its details.
-    QString reason = note.startsWith("n/a: ") ? note.mid(5) : note;
+    const std::optional<Phrase> p = phraseFromText(bound.note, runTemplates());
+    QString reason = note;
+    if (p && p->id == "n/a: %1" && p->args.size() == 1) {
+      reason = localArg(p->args.front());
+    } else if (bound.note == "n/a: shown once the scenario is valid") {
+      reason = tr("shown once the scenario is valid");  // the scenario model's own note
+    }
     reason = reason.section(" (", 0, 0);
     ts_bound_->setText(tr("<b>Reaching time the theory promises</b> (Ts bound): <b>n/a</b> — %1")
                            .arg(reason.toHtmlEscaped()));

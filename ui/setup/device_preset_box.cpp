@@ -12,6 +12,7 @@
 #include "ui/setup/field_form.h"
 #include "ui/setup/profile_panel.h"
 #include "ui/setup/scenario_model.h"
+#include "ui/widgets/labels.h"
 
 namespace kjosim::ui {
 
@@ -35,10 +36,9 @@ DevicePresetBox::DevicePresetBox(ScenarioModel* model, ProfilePanel* profile,
       tr("What the orthosis's own sensors, drive and start-up add to the paper's ideal loop "
          "(docs/device.md):");
   for (const DevicePreset& p : devicePresets()) {
-    combo_->addItem(QString::fromUtf8(p.label.data(), static_cast<int>(p.label.size())),
+    combo_->addItem(fieldText(p.label),
                     QString::fromUtf8(p.token.data(), static_cast<int>(p.token.size())));
-    tip += "\n• " + QString::fromUtf8(p.label.data(), static_cast<int>(p.label.size())) + ": " +
-           QString::fromUtf8(p.description.data(), static_cast<int>(p.description.size()));
+    tip += "\n• " + fieldText(p.label) + ": " + fieldText(p.description);
   }
   combo_->setToolTip(tip);
   label->setBuddy(combo_);

@@ -14,12 +14,12 @@ namespace kjosim::ui {
 namespace {
 
 QString number(double v) {
-  return QString::number(v, 'g', 6);
+  return localNumber(v, 'g', 6);
 }
 /// The "now" column: the Controller tab's value to 4 significant digits with its unit (the
 /// bounds, typed, keep 6).
 QString nowText(double v, const QString& unit) {
-  return QString::number(v, 'g', 4) + (unit.isEmpty() ? "" : " " + unit);
+  return localNumber(v, 'g', 4) + (unit.isEmpty() ? "" : " " + unit);
 }
 
 /// A typed bound: a decimal comma accepted (as in every form of the GUI).
@@ -160,26 +160,23 @@ std::vector<TuneParameter> TuneBoxEditor::read(QStringList* problems) const {
     const QString name = row.label.section("  ", 0, 0);  // "ρ" of "ρ  linear reaching gain"
     TuneParameter p = row.defaults;
     bool ok = true;
-    auto bound = [&](QLineEdit* e, const char* which, double* out) {
+    auto bound = [&](QLineEdit* e, const QString& problem, double* out) {
       if (parseBound(e->text(), out)) return;
       ok = false;
-      if (problems)
-        *problems << QString("%1: the %2 bound must be a number (got \"%3\")")
-                         .arg(name, which, e->text());
+      if (problems) *problems << problem.arg(name, e->text());
     };
-    bound(row.low, "low", &p.low);
-    bound(row.high, "high", &p.high);
+    bound(row.low, tr("%1: the low bound must be a number (got \"%2\")"), &p.low);
+    bound(row.high, tr("%1: the high bound must be a number (got \"%2\")"), &p.high);
     if (ok && !(p.low < p.high)) {
       ok = false;
       if (problems)
-        *problems << QString("%1: the low bound (%2) must be below the high bound (%3)")
+        *problems << tr("%1: the low bound (%2) must be below the high bound (%3)")
                          .arg(name, number(p.low), number(p.high));
     }
     if (ok && p.log_scale && p.low <= 0.0) {
       ok = false;
       if (problems)
-        *problems << QString(
-                         "%1 is searched on a log scale: its low bound must be above 0 (got %2)")
+        *problems << tr("%1 is searched on a log scale: its low bound must be above 0 (got %2)")
                          .arg(name, number(p.low));
     }
     if (ok) box.push_back(p);

@@ -31,6 +31,7 @@
 #include "ui/setup/scenario_model.h"
 #include "ui/tune/tune_box_editor.h"
 #include "ui/tune/tune_tables.h"
+#include "ui/tune/tune_text.h"
 #include "ui/tune/tuning_device_notice.h"
 #include "ui/widgets/job_page.h"
 #include "ui/widgets/labels.h"
@@ -54,7 +55,7 @@ QString stageWords(const std::string& stage) {
 }
 
 QString degrees(double v) {
-  return QString::number(v, 'g', 3) + QString::fromUtf8("°");
+  return localNumber(v, 'g', 3) + QString::fromUtf8("°");
 }
 
 constexpr long long kDefaultBudget = 600;  // the CLI's default
@@ -87,7 +88,7 @@ TunePanel::TunePanel(ScenarioModel* model, QWidget* parent) : QWidget(parent), m
   job.layout()->addLayout(reset_row);
 
   QFormLayout* form = job.addForm();
-  target_ = new QLineEdit("0.25", page);
+  target_ = new QLineEdit(localNumber(0.25), page);
   target_->setObjectName("tuneTarget");
   target_->setToolTip(
       tr("The search stops once a set tracks with this RMS error after start-up and keeps every "
@@ -237,7 +238,7 @@ void TunePanel::syncVariationList() {
   const QVariant chosen = variations_->currentData();
   variations_->clear();
   for (const StudyPreset* p : presets) {
-    variations_->addItem(qs(p->label), qs(p->token));
+    variations_->addItem(fieldText(p->label), qs(p->token));
     variations_->setItemData(variations_->count() - 1, qs(p->description), Qt::ToolTipRole);
   }
   variations_->addItem(tr("None (nominal, 2 × control period, ±20 % mass and friction)"), "none");
@@ -363,13 +364,15 @@ void TunePanel::showResult() {
     head = tr("No set found that passes every check");
   }
   headline_->setText(head + QString::fromUtf8(" · ") + controllerLabel(r.after));
-  message_->setText(prettyMessage(qs(r.message)));
+  message_->setText(prettyMessage(tuneText(r.message)));
   fillGainsTable(gains_, shown_->base.controller, r);
   fillFiguresTable(figures_, shown_->base, shown_->options, r);
   fillConstraintTable(constraints_, r);
   for (QLabel* h : headings_) h->setVisible(!r.invalid);
   switching_note_->setText(
-      r.switching_note.empty() ? QString() : tr("Long session: %1").arg(qs(r.switching_note)));
+      r.switching_note.empty()
+          ? QString()
+          : tr("Long session: %1").arg(prettyMessage(tuneText(r.switching_note))));
 }
 
 void TunePanel::updateState() {

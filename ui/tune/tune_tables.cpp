@@ -11,6 +11,7 @@
 
 #include "ui/run/compare.h"
 #include "ui/tune/tune_box_editor.h"
+#include "ui/tune/tune_text.h"
 #include "ui/widgets/labels.h"
 #include "ui/widgets/qt_text.h"
 
@@ -19,7 +20,7 @@ namespace kjosim::ui {
 namespace {
 
 QString number(double v) {
-  return QString::number(v, 'g', 4);
+  return localNumber(v, 'g', 4);
 }
 
 QTableWidgetItem* cell(const QString& text, Qt::Alignment align = Qt::AlignLeft) {
@@ -108,7 +109,8 @@ QString constraintValueText(double value, const std::string& unit) {
     if (level >= 0 && level <= 2) return verdictWord(static_cast<VerdictLevel>(level));
   }
   if (unit == "deg") return number(value) + QString::fromUtf8("°");
-  if (unit == "runs") return number(value) + " runs";
+  if (unit == "runs")
+    return QCoreApplication::translate("TuneTables", "%1 runs").arg(number(value));
   const QString u = prettyUnit(unit);
   return u.isEmpty() ? number(value) : number(value) + " " + u;
 }
@@ -180,8 +182,10 @@ void fillFiguresTable(QTableWidget* t, const Scenario& base, const TuneOptions& 
     t->setItem(i, 1, cell(row.before, Qt::AlignRight));
     t->setItem(i, 2, cell(row.after, Qt::AlignRight));
   }
-  if (!b.verdict_summary.empty()) t->item(4, 1)->setToolTip(qs(b.verdict_summary));
-  if (!a.verdict_summary.empty()) t->item(4, 2)->setToolTip(qs(a.verdict_summary));
+  if (!b.verdict_summary.empty())
+    t->item(4, 1)->setToolTip(prettyMessage(tuneText(b.verdict_summary)));
+  if (!a.verdict_summary.empty())
+    t->item(4, 2)->setToolTip(prettyMessage(tuneText(a.verdict_summary)));
   finish(t);
 }
 
@@ -197,7 +201,7 @@ void fillConstraintTable(QTableWidget* t, const TuneResult& r) {
   t->setRowCount(static_cast<int>(r.constraints.size()));
   for (int i = 0; i < static_cast<int>(r.constraints.size()); ++i) {
     const TuneConstraint& c = r.constraints[static_cast<std::size_t>(i)];
-    t->setItem(i, 0, cell(prettyMessage(qs(c.name))));
+    t->setItem(i, 0, cell(prettyMessage(tuneText(c.name))));
     t->setItem(i, 1, cell(constraintValueText(c.value, c.unit), Qt::AlignRight));
     t->setItem(i, 2, cell(constraintValueText(c.limit, c.unit), Qt::AlignRight));
     // A limit of 0 (no aborted run, verdict OK) has no headroom to speak of.
@@ -205,7 +209,7 @@ void fillConstraintTable(QTableWidget* t, const TuneResult& r) {
     t->setItem(i, 3,
                cell(std::isfinite(pct) ? QString("%1%2 %")
                                              .arg(pct >= 0 ? "+" : QString::fromUtf8("\u2212"))
-                                             .arg(std::fabs(pct), 0, 'f', 0)
+                                             .arg(localNumber(std::fabs(pct), 'f', 0))
                                        : QString::fromUtf8("\u2014"),
                     Qt::AlignRight));
     auto* ok =

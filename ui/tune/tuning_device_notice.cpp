@@ -10,12 +10,13 @@
 #include "ui/setup/controller_panel.h"
 #include "ui/setup/scenario_model.h"
 #include "ui/tune/tune_panel.h"
+#include "ui/widgets/labels.h"
 
 namespace kjosim::ui {
 
 QString deviceName(const Scenario& scenario) {
   const DevicePreset* p = matchingDevicePreset(scenario);
-  return p ? QString::fromUtf8(p->label.data(), static_cast<int>(p->label.size()))
+  return p ? fieldText(p->label)
            : QCoreApplication::translate("TuningDeviceNotice", "a custom device");
 }
 

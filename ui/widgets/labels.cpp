@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QHash>
+#include <QLocale>
 
 #include "engine/control/control_law.h"
 
@@ -140,6 +141,14 @@ const QHash<QString, const char*>& labels() {
       {"hold_s", QT_TRANSLATE_NOOP("kjosim::field", "Hold time")},
       {"rest_s", QT_TRANSLATE_NOOP("kjosim::field", "Rest time")},
       {"repetitions", QT_TRANSLATE_NOOP("kjosim::field", "Repetitions (0 = endless)")},
+      {"waypoints", QT_TRANSLATE_NOOP("kjosim::field", "Waypoints")},
+      // A recorded exercise (a CSV or an OpenSim motion file; the report lists its fields).
+      {"csv_file", QT_TRANSLATE_NOOP("kjosim::field", "Recording file (CSV)")},
+      {"samples", QT_TRANSLATE_NOOP("kjosim::field", "Recorded samples")},
+      {"motion_file", QT_TRANSLATE_NOOP("kjosim::field", "Motion file (OpenSim)")},
+      {"column", QT_TRANSLATE_NOOP("kjosim::field", "Knee angle column")},
+      {"clip", QT_TRANSLATE_NOOP("kjosim::field", "Clip to 0–120°")},
+      {"description", QT_TRANSLATE_NOOP("kjosim::field", "Description")},
   };
   return map;
 }
@@ -195,6 +204,12 @@ QString prettyUnit(std::string_view unit) {
   u.replace("^2", "²");
   u.replace(" ", "·");
   return u;
+}
+
+QString localNumber(double value, char format, int precision) {
+  QLocale locale;
+  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+  return locale.toString(value, format, precision);
 }
 
 QString prettyMessage(const QString& message) {

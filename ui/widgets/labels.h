@@ -17,6 +17,10 @@ QString fieldText(std::string_view text);
 QString fieldLabel(const QString& path, const QString& context = {});
 /// Section title for a nested object key ("patient" -> "Patient").
 QString groupTitle(const QString& key);
+/// A number for a label or a table in the language's format (QLocale's default: "1,5" in German),
+/// without group separators (a German "1.500" would read as one and a half); `format` and
+/// `precision` as QString::number's. Not for files: they stay "C".
+QString localNumber(double value, char format = 'g', int precision = 6);
 /// Display form of a schema unit: "kg m^2" -> "kg·m²", "deg/s" -> "°/s".
 QString prettyUnit(std::string_view unit);
 /// An engine message with degree units written as a therapist reads them ("deg/s^2" -> "°/s²",

@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QLocale>
+#include <optional>
 #include <string>
 
 #include "ui/widgets/qt_text.h"
@@ -45,6 +46,11 @@ QString localArg(const PhraseArg& a) {
       return a.nested ? localText(*a.nested, a.nested->english()) : QString();
   }
   return {};
+}
+
+QString engineText(const std::string& english, const std::vector<std::string_view>& templates) {
+  const std::optional<Phrase> p = phraseFromText(english, templates);
+  return p ? localText(*p, english) : qs(english);
 }
 
 QString localVerdictWords(VerdictLevel level) {

@@ -11,6 +11,7 @@
 
 #include <QString>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/model/verdict.h"
@@ -27,6 +28,14 @@ QString localText(const Phrase& phrase, const std::string& english);
 /// One argument in the language installed: a number in the locale's symbols, a count in its
 /// plural form, a nested phrase translated, a text as it is.
 QString localArg(const PhraseArg& arg);
+
+/// A text the engine wrote from its templates but keeps as a string (the tuner's message, its
+/// switching note and constraint names, the Ts bound's note, a protocol's rules, all also read
+/// back from files) in the language installed: its phrase found again (phraseFromText over
+/// `templates`, the engine lists the text can be made of: runTemplates() in ui/setup,
+/// allEngineTemplates() in ui/tune) and written as localText() writes it; the text as it is when
+/// no template matches.
+QString engineText(const std::string& english, const std::vector<std::string_view>& templates);
 
 /// A verdict level's words (kVerdictWords: "Caution") in the language installed.
 QString localVerdictWords(VerdictLevel level);

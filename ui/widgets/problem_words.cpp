@@ -4,7 +4,9 @@
 #include <QRegularExpression>
 #include <QStringList>
 
+#include "engine/model/protocol.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/phrase_text.h"
 
 namespace kjosim::ui {
 
@@ -52,7 +54,14 @@ QString ruleInWords(const QString& rule) {
     out = QCoreApplication::translate("ProblemWords", "must be %1")
               .arg(bound(m1.captured(1), m1.captured(2), unit));
   } else {
-    return prettyMessage(rule);
+    // A rule the engine filled from a template ("at most %1 blocks"), in the window's language;
+    // an unknown one as it is.
+    static const QRegularExpression with_value(R"(^(.+) \(got ([^()]*)\)$)");
+    const auto m2 = with_value.match(rule);
+    if (!m2.hasMatch())
+      return prettyMessage(engineText(rule.toStdString(), protocolProblemTemplates()));
+    out = prettyMessage(engineText(m2.captured(1).toStdString(), protocolProblemTemplates()));
+    got = m2.captured(2);
   }
   if (!got.isEmpty())
     out = QCoreApplication::translate("ProblemWords", "%1 (got %2)").arg(out, withUnit(got, unit));

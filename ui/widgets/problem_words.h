@@ -16,7 +16,9 @@ namespace kjosim::ui {
 /// form are returned with degree units prettified (prettyMessage).
 QString problemInWords(const QString& problem);
 /// The rule alone: "must be >= 10 and <= 250 kg (got 5)" -> "must be between 10 and 250 kg
-/// (got 5 kg)"; "must be > 0 s (got 0)" -> "must be more than 0 s (got 0 s)".
+/// (got 5 kg)"; "must be > 0 s (got 0)" -> "must be more than 0 s (got 0 s)"; a rule the engine
+/// filled from a template ("at most 12 blocks (got 13)") in the language installed
+/// (engineText).
 QString ruleInWords(const QString& rule);
 
 }  // namespace kjosim::ui
