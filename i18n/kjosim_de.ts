@@ -2572,6 +2572,22 @@ Für dieses Profil nicht variiert:
         <source>Which of the patient&apos;s values vary from one likely patient to the next, and by how much (the text below lists them)</source>
         <translation>Welche Werte des Patienten von einem wahrscheinlichen Patienten zum nächsten schwanken, und wie stark (der Text darunter nennt sie)</translation>
     </message>
+    <message>
+        <source>Table-based profile</source>
+        <translation>Profil aus Tabellenwerten</translation>
+    </message>
+    <message>
+        <source>Day to day</source>
+        <translation>Von Tag zu Tag</translation>
+    </message>
+    <message>
+        <source>Identified (recording)</source>
+        <translation>Identifiziert (Aufzeichnung)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
 </context>
 <context>
     <name>ReportContent</name>

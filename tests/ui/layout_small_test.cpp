@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QGraphicsItem>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QStyle>
 #include <QStyleOptionComboBox>
@@ -249,7 +250,11 @@ TEST_CASE("at 1024x700 Apply's tuned values do not reflow the tuning box", "[lay
     QLabel* now = editor->currentLabel(key);
     INFO(key.toStdString() << ": " << now->text().toStdString());
     const QString value = now->text().section(' ', 0, 0);
-    CHECK(QString::number(value.toDouble(), 'g', 4) == value);  // ≤ 4 significant digits
+    // ≤ 4 significant digits, in the language's format ("0,01309" in German).
+    bool read = false;
+    const double v = QLocale().toDouble(value, &read);
+    CHECK(read);
+    CHECK(QLocale().toString(v, 'g', 4) == value);
     CHECK(now->fontMetrics().horizontalAdvance(now->text()) <= now->contentsRect().width());
   }
 }

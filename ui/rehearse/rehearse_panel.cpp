@@ -39,6 +39,17 @@ namespace kjosim::ui {
 
 namespace {
 
+/// A preset's short name for the chooser: its label ("Typical uncertainty of a table-based
+/// profile") is wider than the column in a longer language; the label heads its description.
+QString chooserName(const StudyPreset& p) {
+  if (p.token == "table-uncertainty")
+    return QCoreApplication::translate("RehearsePanel", "Table-based profile");
+  if (p.token == "day-to-day") return QCoreApplication::translate("RehearsePanel", "Day to day");
+  if (p.token == "identified-uncertainty")
+    return QCoreApplication::translate("RehearsePanel", "Identified (recording)");
+  return fieldText(p.label);
+}
+
 QString number(double v) {
   return QString::number(v, 'g', 4);
 }
@@ -284,7 +295,10 @@ void RehearsePanel::syncPresetList() {
     const QSignalBlocker quiet(preset_);
     preset_->clear();
     for (const StudyPreset& p : studyPresets())
-      if (presetApplies(p, profile)) preset_->addItem(fieldText(p.label), qs(p.token));
+      if (presetApplies(p, profile)) {
+        preset_->addItem(chooserName(p), qs(p.token));
+        preset_->setItemData(preset_->count() - 1, fieldText(p.label), Qt::ToolTipRole);
+      }
     preset_->setCurrentIndex(std::max(0, preset_->findData(chosen)));
   }
   if (preset_->currentData().toString() != chosen && !chosen.isEmpty()) presetChosen();
@@ -305,7 +319,9 @@ void RehearsePanel::presetChosen() {
     }
   }
   last_preset_ = preset_->currentData().toString().toStdString();
-  description_->setText(p ? fieldText(p->description) : QString());
+  description_->setText(p ? QCoreApplication::translate("RehearsePanel", "%1: %2")
+                                .arg(fieldText(p->label), fieldText(p->description))
+                          : QString());
   fields_->setVisible(custom);
   plan_dirty_ = true;
   refreshPlan();
