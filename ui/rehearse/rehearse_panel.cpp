@@ -39,8 +39,7 @@ namespace kjosim::ui {
 
 namespace {
 
-/// A preset's short name for the chooser: its label ("Typical uncertainty of a table-based
-/// profile") is wider than the column in a longer language; the label heads its description.
+/// A preset's short name for the chooser: its label is too wide there in a longer language.
 QString chooserName(const StudyPreset& p) {
   if (p.token == "table-uncertainty")
     return QCoreApplication::translate("RehearsePanel", "Table-based profile");
