@@ -6596,7 +6596,7 @@ Für Ausbildung und Forschung; kein Medizinprodukt.</translation>
     </message>
     <message>
         <source>%1: %2 (worst: %3)</source>
-        <translation>%1: %2 (am schlechtesten: %3)</translation>
+        <translation>%1: %2 (ungünstigster Fall: %3)</translation>
     </message>
     <message>
         <source>nominal</source>
