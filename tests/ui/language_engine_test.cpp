@@ -268,3 +268,32 @@ TEST_CASE("in German a protocol's problems are German, the field's key kept", "[
   // A rule no template fits stays as the engine wrote it.
   CHECK(ruleInWords("is not listed anywhere") == "is not listed anywhere");
 }
+
+TEST_CASE("in German a tuning that finds no set says why and what next in German", "[language]") {
+  // A limit no set can keep: every candidate breaks the error limit on the nominal patient.
+  Scenario sc = test::defaultScenario();
+  sc.run.duration_s = 3.0;
+  sc.profile.clinical.max_error_deg = 0.01;
+  TuneOptions o;
+  o.box = defaultTuneBox(sc.controller.type);
+  o.budget = 3;
+  o.mass_percent = 0.0;
+  o.friction_percent = 0.0;
+  o.dt_factor = 1.0;
+  o.variations = "none";
+  o.long_session_s = 0.0;
+  o.jobs = 2;
+  const TuneResult r = tuneController(sc, o);
+  INFO(r.message);
+  REQUIRE_FALSE(r.passes);
+  REQUIRE(r.message.find("Most often (") != std::string::npos);
+  const auto p = phraseFromText(r.message, allEngineTemplates());
+  REQUIRE(p);
+  CHECK(wholeInTemplates(*p));
+  const test::LanguageScope german("de");
+  const QString de = tuneText(r.message);
+  INFO(de.toStdString());
+  CHECK(de.startsWith(QString::fromUtf8("Kein Satz gefunden")));
+  CHECK(de.contains(QString::fromUtf8("Am häufigsten")));
+  CHECK_FALSE(de.contains("check"));
+}
