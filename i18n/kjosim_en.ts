@@ -103,6 +103,13 @@
             <numerusform>… and %n more changes, from t = %1 s to %2 s (all in the session file, in the appendix). On the charts they are marked in at most %3 groups.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%1 … %2 (%n rows)</source>
+        <translation>
+            <numerusform>%1 … %2 (%n row)</numerusform>
+            <numerusform>%1 … %2 (%n rows)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>StudySectionPainter</name>

@@ -19,8 +19,8 @@
 #                      runs and the GUI/CLI agreement: minutes under ASan over code the rest of
 #                      the suite already runs there), nor the GUI app only those tests start
 #   sanitizer tests    every ctest entry but those labelled long_numerics and layout_variants
-#                      (the layout tests in German, pseudo and at 150/200 %: geometry over the
-#                      code ui.layout runs there already)
+#                      (the layout tests in German, pseudo and at 150/200 % and the untranslated-
+#                      word walk: geometry and words over the code ui.layout runs there already)
 #   fuzzing            each target (the parsers, the emitted scripts' quoting) for
 #                      KJOSIM_FUZZ_SECONDS (default 30) seconds from its
 #                      seed corpus, two at a time (one per core)

@@ -5,7 +5,9 @@
 #include <limits>
 
 #include "engine/identify/fit_parts.h"
+#include "engine/identify/identify_words.h"
 #include "engine/identify/zero_phase.h"
+#include "engine/schema/phrase.h"
 #include "engine/schema/problem.h"
 
 namespace kjosim::identify_detail {
@@ -37,29 +39,22 @@ std::string missingMotion(const std::vector<double>& theta, const std::vector<do
   };
   const double share = static_cast<double>(flexing) / static_cast<double>(used_count);
   if (share < 0.1 || share > 0.9) {
-    return std::string("it moves only in ") + (share > 0.5 ? "flexion" : "extension") +
-           " (the knee " + (share > 0.5 ? "bends" : "straightens") + " in " +
-           fmt(100.0 * std::max(share, 1.0 - share), 0) +
-           " % of the samples it moves in): record both directions, so the solid friction A "
-           "can be told from gravity and from the motor's effort";
+    return fillTemplate(share > 0.5 ? identify_words::kOnlyFlexion : identify_words::kOnlyExtension,
+                        {fmt(100.0 * std::max(share, 1.0 - share), 0)});
   }
   const double fast_deg_s = percentile(speeds, 0.9);
   if (fast_deg_s < 5.0 * o.min_speed_deg_s) {
-    return "it never moves fast (90 % of its motion is slower than " + fmt(fast_deg_s, 0) +
-           " deg/s): include fast motion, above " + fmt(5.0 * o.min_speed_deg_s, 0) +
-           " deg/s, so the viscous friction B can be told from the solid friction A";
+    return fillTemplate(identify_words::kNeverFast,
+                        {fmt(fast_deg_s, 0), fmt(5.0 * o.min_speed_deg_s, 0)});
   }
   if (hi - lo < 30.0 * kDegToRad) {
-    return "it covers only " + fmt((hi - lo) * kRadToDeg, 0) + " deg (" + fmt(lo * kRadToDeg, 0) +
-           " to " + fmt(hi * kRadToDeg, 0) +
-           " deg): move through a wide range, at least 30 deg and better 20 to 100 deg, so "
-           "gravity tau_g can be told from friction";
+    return fillTemplate(
+        identify_words::kNarrowRange,
+        {fmt((hi - lo) * kRadToDeg, 0), fmt(lo * kRadToDeg, 0), fmt(hi * kRadToDeg, 0)});
   }
   const double quick_deg_s2 = percentile(accelerations, 0.9);
   if (quick_deg_s2 < 60.0) {
-    return "it never changes speed quickly (90 % of its accelerations are below " +
-           fmt(quick_deg_s2, 0) +
-           " deg/s^2): include quick changes of direction, so the inertia J can be measured";
+    return fillTemplate(identify_words::kNeverQuick, {fmt(quick_deg_s2, 0)});
   }
   return {};
 }
@@ -102,13 +97,11 @@ std::string residualBurst(const Eigen::VectorXd& e, const std::vector<long long>
     if (rms[b] > rms[worst]) worst = b;
   }
   if (bursts == 0) return {};
-  return "the current departs from the model in " + std::to_string(bursts) +
-         (bursts == 1 ? " second" : " seconds") +
-         " of the recording (the worst from t = " + fmt(times[worst], 1) + " s, " +
-         fmt(rms[worst] / km * 1e3, 0) + " mA RMS against " + fmt(median / km * 1e3, 0) +
-         " mA in a typical second): a spasm, the patient's own effort or a bump on the cuff is "
-         "a torque the model has no term for; fit a window without it (--from, --to) or record "
-         "again with the patient relaxed";
+  const std::string worst_t = fmt(times[worst], 1), worst_mA = fmt(rms[worst] / km * 1e3, 0),
+                    typical_mA = fmt(median / km * 1e3, 0);
+  if (bursts == 1) return fillTemplate(identify_words::kBurstOne, {worst_t, worst_mA, typical_mA});
+  return fillTemplate(identify_words::kBursts,
+                      {std::to_string(bursts), worst_t, worst_mA, typical_mA});
 }
 
 // The long-run covariance of the score sum sum_t phi_t e_t (Newey-West, Bartlett weights): the
@@ -219,12 +212,8 @@ std::string speedDependence(const Problem4& p, const Filtered& f,
                                    .cwiseQuotient(scale);
   const double extra = beta(kParams);
   if (!(extra > 0.25 * viscous) || !(extra > 0.05)) return {};
-  return "the damping grows with speed: above " + fmt(median_rad_s * kRadToDeg, 0) +
-         " deg/s the knee resists " + fmt(extra, 2) +
-         " N m s/rad more than the fit's B = " + fmt(viscous, 2) +
-         " N m s/rad. A stretch reflex (spasticity) or the patient resisting fast motion does "
-         "this; B then holds it, which is what the controller meets at these speeds but not the "
-         "passive knee";
+  return fillTemplate(identify_words::kDampingGrows,
+                      {fmt(median_rad_s * kRadToDeg, 0), fmt(extra, 2), fmt(viscous, 2)});
 }
 
 }  // namespace kjosim::identify_detail

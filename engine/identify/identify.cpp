@@ -6,7 +6,9 @@
 #include <limits>
 
 #include "engine/identify/fit_parts.h"
+#include "engine/identify/identify_words.h"
 #include "engine/identify/zero_phase.h"
+#include "engine/schema/phrase.h"
 #include "engine/schema/problem.h"
 
 namespace kjosim {
@@ -39,11 +41,9 @@ std::string samplePeriod(const std::vector<double>& t, double& period_s) {
   period_s = sorted[sorted.size() / 2];
   for (std::size_t k = 0; k < dt.size(); ++k) {
     if (std::abs(dt[k] - period_s) > 0.05 * period_s) {
-      return "the recording is not sampled uniformly: the rows at t = " + fmt(t[k], 4) + " s and " +
-             fmt(t[k + 1], 4) + " s are " + fmt(dt[k] * 1e3, 3) + " ms apart, the others about " +
-             fmt(period_s * 1e3, 3) +
-             " ms (the filter needs one sample period: resample the recording, or fit a window "
-             "without the gap with --from and --to)";
+      return fillTemplate(
+          identify_words::kNotUniform,
+          {fmt(t[k], 4), fmt(t[k + 1], 4), fmt(dt[k] * 1e3, 3), fmt(period_s * 1e3, 3)});
     }
   }
   return {};
@@ -82,22 +82,69 @@ std::string leadingCharacters(const std::string& text, std::size_t count) {
 const char* leftOutName(LeftOut reason) {
   switch (reason) {
     case LeftOut::Window:
-      return "outside the window";
+      return identify_words::kOutsideWindow;
     case LeftOut::Startup:
-      return "start-up";
+      return identify_words::kStartup;
     case LeftOut::FilterEdge:
-      return "filter edge";
+      return identify_words::kFilterEdge;
     case LeftOut::Stop:
-      return "at a mechanical stop";
+      return identify_words::kAtStop;
     case LeftOut::Saturated:
-      return "drive saturated";
+      return identify_words::kSaturated;
     case LeftOut::Slow:
-      return "too slow (static friction)";
+      return identify_words::kTooSlow;
     case LeftOut::Count:
       break;
   }
   return "";
 }
+
+const std::vector<std::string_view>& identifyTemplates() {
+  using namespace identify_words;
+  static const std::vector<std::string_view> all = {kTooFewRows,         kNoTorqueConstant,
+                                                    kNotUniform,         kEmptyWindow,
+                                                    kCutoffTooHigh,      kTooFewUsed,
+                                                    kCannotSeparate,     kNotPhysical,
+                                                    kInertiaNotPositive, kGravityNotPositive,
+                                                    kViscousNegative,    kSolidNegative,
+                                                    kIllConditioned,     kOnlyFlexion,
+                                                    kOnlyExtension,      kNeverFast,
+                                                    kNarrowRange,        kNeverQuick,
+                                                    kPoorlyDetermined,   kLowRSquared,
+                                                    kBurstOne,           kBursts,
+                                                    kDampingGrows,       kShortMotion,
+                                                    kOutsideWindow,      kStartup,
+                                                    kFilterEdge,         kAtStop,
+                                                    kSaturated,          kTooSlow,
+                                                    kOutsideWindowCount, kStartupCount,
+                                                    kFilterEdgeCount,    kAtStopCount,
+                                                    kSaturatedCount,     kTooSlowCount};
+  return all;
+}
+
+namespace {
+
+// "%1 start-up": a reason's template with its count.
+const char* leftOutCount(LeftOut reason) {
+  switch (reason) {
+    case LeftOut::Window:
+      return identify_words::kOutsideWindowCount;
+    case LeftOut::Startup:
+      return identify_words::kStartupCount;
+    case LeftOut::FilterEdge:
+      return identify_words::kFilterEdgeCount;
+    case LeftOut::Stop:
+      return identify_words::kAtStopCount;
+    case LeftOut::Saturated:
+      return identify_words::kSaturatedCount;
+    case LeftOut::Slow:
+    case LeftOut::Count:
+      break;
+  }
+  return identify_words::kTooSlowCount;
+}
+
+}  // namespace
 
 IdentifyOptions identifyOptionsFor(const Profile& base) {
   IdentifyOptions o;
@@ -114,11 +161,11 @@ IdentifyOutcome identifyPlant(const Recording& rec, const IdentifyOptions& o,
   IdentifyOutcome out;
   const std::size_t n = rec.t_s.size();
   if (n < 100 || rec.theta_rad.size() != n || rec.current_A.size() != n) {
-    out.refusal = "the recording needs at least 100 rows of time, angle and current";
+    out.refusal = identify_words::kTooFewRows;
     return out;
   }
   if (!(o.km_Nm_per_A > 0.0)) {
-    out.refusal = "the base profile's torque constant km must be > 0 N m/A";
+    out.refusal = identify_words::kNoTorqueConstant;
     return out;
   }
   double h = 0.0;
@@ -132,9 +179,9 @@ IdentifyOutcome identifyPlant(const Recording& rec, const IdentifyOptions& o,
   fit.from_s = o.from_s.value_or(rec.t_s.front());
   fit.to_s = o.to_s.value_or(rec.t_s.back());
   if (!(fit.to_s > fit.from_s) || fit.to_s < rec.t_s.front() || fit.from_s > rec.t_s.back()) {
-    out.refusal = "the window " + fmt(fit.from_s) + " to " + fmt(fit.to_s) +
-                  " s holds no samples (the recording runs from " + fmt(rec.t_s.front()) + " to " +
-                  fmt(rec.t_s.back()) + " s)";
+    out.refusal =
+        fillTemplate(identify_words::kEmptyWindow,
+                     {fmt(fit.from_s), fmt(fit.to_s), fmt(rec.t_s.front()), fmt(rec.t_s.back())});
     return out;
   }
   const auto inWindow = [&](std::size_t k) {
@@ -153,8 +200,8 @@ IdentifyOutcome identifyPlant(const Recording& rec, const IdentifyOptions& o,
                       : std::clamp(kCutoffPerBandwidth * fit.motion_bandwidth_Hz, kMinCutoff_Hz,
                                    std::max(kMinCutoff_Hz, max_cutoff_Hz));
   if (fit.cutoff_Hz >= 0.4 / h) {
-    out.refusal = "the filter's cutoff " + fmt(fit.cutoff_Hz) + " Hz must be below " +
-                  fmt(0.4 / h) + " Hz for a recording sampled every " + fmt(h * 1e3) + " ms";
+    out.refusal = fillTemplate(identify_words::kCutoffTooHigh,
+                               {fmt(fit.cutoff_Hz), fmt(0.4 / h), fmt(h * 1e3)});
     return out;
   }
   if (cancelled(cancel)) return {std::nullopt, "cancelled"};
@@ -208,20 +255,19 @@ IdentifyOutcome identifyPlant(const Recording& rec, const IdentifyOptions& o,
   for (int r = 0; r < static_cast<int>(LeftOut::Count); ++r) {
     if (fit.left_out[static_cast<std::size_t>(r)] == 0) continue;
     left_out_words += (left_out_words.empty() ? "" : ", ") +
-                      std::to_string(fit.left_out[static_cast<std::size_t>(r)]) + " " +
-                      leftOutName(static_cast<LeftOut>(r));
+                      fillTemplate(leftOutCount(static_cast<LeftOut>(r)),
+                                   {std::to_string(fit.left_out[static_cast<std::size_t>(r)])});
   }
   if (fit.samples_used < kMinUsed) {
-    out.refusal = "only " + std::to_string(fit.samples_used) + " of " + std::to_string(n) +
-                  " samples are left that the model describes (left out: " + left_out_words +
-                  "): record a longer stretch of motion away from the stops, moving faster than " +
-                  fmt(o.min_speed_deg_s, 0) + " deg/s";
+    out.refusal = fillTemplate(identify_words::kTooFewUsed,
+                               {std::to_string(fit.samples_used), std::to_string(n), left_out_words,
+                                fmt(o.min_speed_deg_s, 0)});
     return out;
   }
   if (std::string why =
           missingMotion(rec.theta_rad, f.omega, f.alpha, fit.used, fit.samples_used, o);
       !why.empty()) {
-    out.refusal = "the recording cannot separate the four parameters: " + why;
+    out.refusal = fillTemplate(identify_words::kCannotSeparate, {why});
     return out;
   }
 
@@ -282,41 +328,28 @@ IdentifyOutcome identifyPlant(const Recording& rec, const IdentifyOptions& o,
   const ParameterFit& A = fit.parameters[2];
   const ParameterFit& G = fit.parameters[3];
   const std::string physical =
-      !(J.value > 0.0) ? "the inertia J came out " + fmt(J.value, 4) + " kg m^2 (it must be > 0)"
-      : !(G.value > 0.0)
-          ? "the gravity torque tau_g came out " + fmt(G.value) + " N m (it must be > 0)"
-      : B.value < 0.0
-          ? "the viscous friction B came out " + fmt(B.value) + " N m s/rad (it cannot be negative)"
-      : A.value < 0.0
-          ? "the solid friction A came out " + fmt(A.value) + " N m (it cannot be negative)"
-          : "";
+      !(J.value > 0.0)   ? fillTemplate(identify_words::kInertiaNotPositive, {fmt(J.value, 4)})
+      : !(G.value > 0.0) ? fillTemplate(identify_words::kGravityNotPositive, {fmt(G.value)})
+      : B.value < 0.0    ? fillTemplate(identify_words::kViscousNegative, {fmt(B.value)})
+      : A.value < 0.0    ? fillTemplate(identify_words::kSolidNegative, {fmt(A.value)})
+                         : "";
   if (!physical.empty()) {
-    out.refusal = "the fit is not physically possible: " + physical +
-                  ". Check that the current's sign drives flexion (+ angle), that the angle is "
-                  "the knee's (0 deg extended) in the unit given, and that the patient was "
-                  "relaxed";
+    out.refusal = fillTemplate(identify_words::kNotPhysical, {physical});
     return out;
   }
   if (fit.condition_number > kMaxCondition) {
-    out.refusal =
-        "the recording cannot separate the four parameters (the regressor's condition "
-        "number is " +
-        fmt(fit.condition_number, 0) +
-        "): record slow and fast motion, both directions, over a wide range (the "
-        "bundled identification exercise does)";
+    out.refusal = fillTemplate(identify_words::kIllConditioned, {fmt(fit.condition_number, 0)});
     return out;
   }
   for (const ParameterFit& p : fit.parameters) {
     if (p.high - p.low > p.value) {
-      fit.warnings.push_back(std::string(p.symbol) + " is poorly determined: its 95 % interval " +
-                             fmt(p.low, 4) + " to " + fmt(p.high, 4) + " " + p.unit +
-                             " is wider than the estimate");
+      fit.warnings.push_back(fillTemplate(identify_words::kPoorlyDetermined,
+                                          {p.symbol, fmt(p.low, 4), fmt(p.high, 4), p.unit}));
     }
   }
   if (fit.r_squared < 0.9) {
-    fit.warnings.push_back("the model explains only " + fmt(100.0 * fit.r_squared, 1) +
-                           " % of the current's variation (R² " + fmt(fit.r_squared) +
-                           "): was the patient relaxed? spasms, effort or a loose cuff break it");
+    fit.warnings.push_back(fillTemplate(identify_words::kLowRSquared,
+                                        {fmt(100.0 * fit.r_squared, 1), fmt(fit.r_squared)}));
   }
   if (const std::string burst = residualBurst(e, rows, rec.t_s, o.km_Nm_per_A); !burst.empty())
     fit.warnings.push_back(burst);
@@ -324,9 +357,7 @@ IdentifyOutcome identifyPlant(const Recording& rec, const IdentifyOptions& o,
     fit.warnings.push_back(reflex);
   const double used_s = static_cast<double>(fit.samples_used) * h;
   if (used_s < 20.0) {
-    fit.warnings.push_back("only " + fmt(used_s, 1) +
-                           " s of motion were used: a recording of 40 s or more gives tighter "
-                           "intervals");
+    fit.warnings.push_back(fillTemplate(identify_words::kShortMotion, {fmt(used_s, 1)}));
   }
 
   // The chart: every row's filtered current and the fit's prediction (NaN at the filter edges).

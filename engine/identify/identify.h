@@ -19,6 +19,7 @@
 #include <atomic>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/identify/recording.h"
@@ -47,6 +48,9 @@ struct IdentifyOptions {
 enum class LeftOut { Window, Startup, FilterEdge, Stop, Saturated, Slow, Count };
 /// "outside the window", "start-up", … : the words of the report and the GUI.
 const char* leftOutName(LeftOut reason);
+/// Every template a refusal, a warning or a left-out name is made of (identify_words.h; the GUI
+/// lists them for translation).
+const std::vector<std::string_view>& identifyTemplates();
 
 struct ParameterFit {
   const char* key;     // the override it sets: "inertia_kgm2", "viscous_Nms_per_rad", ...

@@ -26,6 +26,10 @@ enum class TrajectoryType { Sinusoid, Waypoints, RampHold, Csv, Motion };
 inline constexpr std::array<std::string_view, 5> kTrajectoryTypeNames = {
     "sinusoid", "waypoints", "ramp_hold", "csv", "motion"};
 
+/// The name a trajectory inside a session or protocol gets when its JSON names none (a file's
+/// own trajectory is named after the file); the report writes it in its language.
+inline constexpr const char* kUnnamedTrajectory = "unnamed trajectory";
+
 struct TrajectorySpec {
   std::string name = "Paper sinusoid";
   std::string description;

@@ -5,7 +5,9 @@
 
 #include "engine/io/io_internal.h"
 #include "engine/io/protocol_io.h"
+#include "engine/schema/phrase.h"
 #include "engine/study/study_io.h"
+#include "engine/study/study_words.h"
 
 namespace kjosim {
 
@@ -136,13 +138,9 @@ void readVariation(const Json& j, const std::string& where, const Profile& base,
   if (p != j.end()) {
     v.relative = true;
     if (ref.optional && !ref.has_value)
-      return rd.add(where + ".percent",
-                    "the base profile derives " + v.field +
-                        " (no value of its own): give a range, or a value in the profile");
+      return rd.add(where + ".percent", fillTemplate(study_words::kDerives, {v.field}));
     if (ref.value == 0.0)
-      return rd.add(where + ".percent", "the nominal value of " + v.field +
-                                            " is 0: a percentage of it is 0; give "
-                                            "a range");
+      return rd.add(where + ".percent", fillTemplate(study_words::kNominalZero, {v.field}));
     const double a = ref.value * (1.0 - v.percent / 100.0),
                  b = ref.value * (1.0 + v.percent / 100.0);
     v.low = std::min(a, b);
@@ -160,8 +158,9 @@ void readVariation(const Json& j, const std::string& where, const Profile& base,
   for (double x : {v.low, v.high}) {
     if (const std::string rule = checkNumber(ref.spec, x); !rule.empty()) {
       return rd.add(where + (v.relative ? ".percent" : ".range"),
-                    v.field + " would span " + formatNumber(v.low) + " to " + formatNumber(v.high) +
-                        unit + ", but it " + rule + " (got " + formatNumber(x) + ")");
+                    fillTemplate(study_words::kWouldSpan,
+                                 {v.field, formatNumber(v.low), formatNumber(v.high) + unit, rule,
+                                  formatNumber(x)}));
     }
   }
   if (j.contains("sigmas") && v.distribution != StudyDistribution::Normal)
@@ -312,12 +311,10 @@ std::optional<Study> parseStudy(const std::string& text, const std::string& file
     const HumanTorqueData& h = st.base.profile.human_torque;
     if (h.mode != HumanTorqueMode::Spasm) {
       rd.add("spasm_seeds",
-             "needs the base profile's human_torque.mode \"spasm\" (got \"" +
-                 std::string(kHumanTorqueModeNames[static_cast<std::size_t>(h.mode)]) + "\")");
+             fillTemplate(study_words::kSeedsNeedSpasm,
+                          {std::string(kHumanTorqueModeNames[static_cast<std::size_t>(h.mode)])}));
     } else if (!h.spasm_onsets_s.empty()) {
-      rd.add("spasm_seeds",
-             "the base profile lists its spasm onsets (human_torque.spasm_onsets_s): "
-             "seeds only vary random onsets");
+      rd.add("spasm_seeds", study_words::kSeedsOnsetsListed);
     }
   }
   if (auto v = j->find("variations"); v != j->end()) {

@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/io/io.h"
+#include "engine/schema/phrase.h"
 #include "engine/study/study_io.h"
+#include "engine/study/study_words.h"
 
 namespace kjosim {
 
@@ -124,8 +126,8 @@ std::string inactiveBecause(const Profile& profile, const std::string& path) {
   const std::string_view mode =
       kHumanTorqueModeNames[static_cast<std::size_t>(profile.human_torque.mode)];
   if (ref.spec.only_for == mode) return "";
-  return "acts only when the patient's own torque is \"" + std::string(ref.spec.only_for) +
-         "\" (this profile: \"" + std::string(mode) + "\")";
+  return fillTemplate(study_words::kActsOnlyWhen,
+                      {std::string(ref.spec.only_for), std::string(mode)});
 }
 
 /// The variation index of a reader problem ("variations[3].percent" -> 3), or -1.
@@ -142,6 +144,13 @@ long long variationIndex(const std::string& where) {
 }
 
 }  // namespace
+
+const std::vector<std::string_view>& studyTemplates() {
+  using namespace study_words;
+  static const std::vector<std::string_view> all = {
+      kDerives, kNominalZero, kWouldSpan, kActsOnlyWhen, kSeedsNeedSpasm, kSeedsOnsetsListed};
+  return all;
+}
 
 const std::vector<StudyPreset>& studyPresets() {
   static const std::vector<StudyPreset> presets = makePresets();

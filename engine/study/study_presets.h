@@ -50,6 +50,9 @@ struct StudyPreset {
 
 /// The presets, "custom" (no variations of its own) last.
 const std::vector<StudyPreset>& studyPresets();
+/// Every template a skipped variation's reason is made of (study_words.h; the GUI lists them
+/// for translation).
+const std::vector<std::string_view>& studyTemplates();
 /// nullptr if no preset has that token.
 const StudyPreset* findStudyPreset(std::string_view token);
 

@@ -67,6 +67,7 @@ add_executable(kjosim_ui_tests
   protocol_timeline_test.cpp
   report_protocol_test.cpp
   language_test.cpp
+  language_engine_test.cpp
   suggestions_test.cpp
   untranslated_test.cpp
   report_suggestions_test.cpp
@@ -89,7 +90,7 @@ foreach(room sample_ring run_history live_chart channels engine_bridge profile_s
              tune_runner tune_panel long_session_ui device_preset_ui chart_legend
              worker_mailbox leg replay leg_panel identify identify_chain
              identify_runner protocol_bridge protocol_tab protocol_timeline report_protocol
-             language view_mode guide accessibility keyboard suggestions_ui)
+             language untranslated view_mode guide accessibility keyboard suggestions_ui)
   # Under ThreadSanitizer the rooms labelled tsan (below) run from kjosim_ui_thread_tests, built
   # from the same test sources, so that build compiles 6 test files, not every room's.
   set(exe kjosim_ui_tests)
@@ -158,6 +159,8 @@ foreach(percent factor IN ZIP_LISTS KJOSIM_SCALE_PERCENTS KJOSIM_SCALE_FACTORS)
 endforeach()
 # The four variants (label layout_variants) measure geometry in other words and sizes over the
 # code ui.layout already runs: the sanitizer stage of CI leaves them out (about a minute there).
+# ui.untranslated reads words in the pseudo locale over code the other rooms run: the same label.
+set_tests_properties(ui.untranslated PROPERTIES LABELS layout_variants)
 
 # The clinic report's rehearsal and tuning sections and File > Export report… (issue 15); needs
 # pdftotext and pdfimages (poppler-utils).

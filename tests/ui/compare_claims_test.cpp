@@ -3,6 +3,7 @@
 // docs/paper-claims.md (kjosim::paper), judged on the metrics of the two runs shown.
 #include <QLabel>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 #include <catch2/catch.hpp>
@@ -88,4 +89,36 @@ TEST_CASE("the claim buttons state the paper-claims table's verdicts on the runs
   REQUIRE(clear->isEnabled());
   QTest::mouseClick(clear, Qt::LeftButton);
   CHECK(verdicts->isHidden());
+}
+
+TEST_CASE("in German the claim checks find their runs and state the verdicts in German",
+          "[compare_claims]") {
+  const test::LanguageScope german("de");
+  test::ShownWindow shown({1280, 800});
+  MainWindow& w = shown.window;
+  REQUIRE(w.showTab("compare"));
+  w.setSpeedFactor(0.0);
+  w.startAction()->trigger();
+  REQUIRE(waitUntil([&] { return runEnded(w); }, 60000));
+  ComparePanel* panel = w.comparePanel();
+  // The runs are named in German ("ITSMC, Pseudo-Signum"); the checks still find them.
+  REQUIRE(clickAndWait(w, panel->fractionalVsIntegerButton()) ==
+          QString::fromUtf8("ITSMC, Pseudo-Signum"));
+  REQUIRE(clickAndWait(w, panel->chatteringButton()) == QString::fromUtf8("FFOASMC, sign"));
+  QLabel* verdicts = panel->claimVerdicts();
+  REQUIRE(verdicts->isVisibleTo(panel));
+  const QString text = verdicts->text();
+  INFO(text.toStdString());
+  const QStringList lines = text.split('\n');
+  REQUIRE(lines.size() == 2);
+  // The same verdicts as in English (on the paper's scenario), in German words and numbers.
+  CHECK(lines[0].contains(QString::fromUtf8("trifft zu")));
+  CHECK(lines[0].contains(QString::fromUtf8("trifft nicht zu")));
+  CHECK(lines[1].contains(QString::fromUtf8("trifft zu")));
+  for (const char* english : {"holds", "these runs", "chattering index", "RMS error"})
+    CHECK_FALSE(text.contains(english));
+  CHECK(text.contains(QRegularExpression("\\d,\\d")));  // the decimal comma
+  // The buttons' tooltips quote the claims in German.
+  CHECK_FALSE(
+      panel->chatteringButton()->toolTip().contains(QString::fromUtf8(paper::kPseudoSignClaim)));
 }

@@ -54,6 +54,23 @@ using test::showSmall;
 using test::spin;
 using test::waitUntil;
 
+namespace {
+
+/// The Compare tab's two claim runs as labelled in the language the tests run in ("ITSMC,
+/// pseudo-sign" in English).
+QString integerRunLabel() {
+  ControllerParams p;
+  p.type = ControllerType::Itsmc;
+  return controllerLabel(p);
+}
+QString signRunLabel() {
+  ControllerParams p;
+  p.switching = SwitchingFunction::Sign;
+  return controllerLabel(p);
+}
+
+}  // namespace
+
 TEST_CASE("at 1024x700 the window fits and every tool-bar item is reachable", "[layout]") {
   QTemporaryDir dir;
   MainWindow w(test::windowOptions(dir));
@@ -167,7 +184,7 @@ TEST_CASE("at 1024x700 no metric value, legend entry or compare cell is cut", "[
       CHECK(legend->height() >= legend->heightForWidth(legend->width()));
     }
   }
-  CHECK(w.charts()->legend(ChartId::Angle)->entries().contains("FFOASMC, sign"));
+  CHECK(w.charts()->legend(ChartId::Angle)->entries().contains(signRunLabel()));
 
   // Compare table: no cell is elided (columns as wide as their text; the table scrolls).
   QTableWidget* table = compareTable(w);
@@ -400,11 +417,12 @@ TEST_CASE("comparison colours depend on the controller, not on the click order",
   const QString sign = "compareSignPreset";
   const auto a = colours_after({itsmc, sign});
   const auto b = colours_after({sign, itsmc});
-  REQUIRE(a.contains("ITSMC, pseudo-sign"));
-  REQUIRE(a.contains("FFOASMC, sign"));
-  CHECK(a.value("ITSMC, pseudo-sign") == b.value("ITSMC, pseudo-sign"));
-  CHECK(a.value("FFOASMC, sign") == b.value("FFOASMC, sign"));
-  CHECK(a.value("ITSMC, pseudo-sign") != a.value("FFOASMC, sign"));
+  const QString integer_run = integerRunLabel(), sign_run = signRunLabel();
+  REQUIRE(a.contains(integer_run));
+  REQUIRE(a.contains(sign_run));
+  CHECK(a.value(integer_run) == b.value(integer_run));
+  CHECK(a.value(sign_run) == b.value(sign_run));
+  CHECK(a.value(integer_run) != a.value(sign_run));
   for (const QColor& c : a) CHECK(c != palette::kGreen);  // the "reached" marker's colour
 }
 

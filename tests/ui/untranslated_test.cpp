@@ -1,10 +1,11 @@
 // German complete (issue 28 item 4), checked where a user reads: in the pseudo locale every
 // translated text is accented ("Start" -> "[Ŝţàŕţ ~]"), so a word of plain ASCII letters left in
 // the window is a text that never went through a translation. The walk runs the default session
-// to its end, opens every tab in both views and reads every visible widget's words (labels,
-// buttons, group and tab titles, tooltips, accessible names and descriptions, drop-down items,
-// table headers and cells, chart titles and legends, menus). It fails on any word not in the
-// list of words that stay as they are in every language (units, controller names, file kinds).
+// to its end, adds the two claim comparisons, opens every tab in both views and reads every visible
+// widget's words (labels, buttons, group and tab titles, tooltips, accessible names and
+// descriptions, drop-down items, table headers and cells, chart titles and legends, menus). It
+// fails on any word not in the list of words that stay as they are in every language (units,
+// controller names, file kinds).
 #include <catch2/catch.hpp>
 
 #include <QAbstractButton>
@@ -28,9 +29,12 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QTabBar>
 #include <QTabWidget>
+#include <QTableWidget>
+#include <QTest>
 #include <QTextDocument>
 #include <algorithm>
 #include <functional>
@@ -42,6 +46,7 @@
 #include "identify_support.h"
 #include "layout_support.h"
 #include "ui/identify/identify_dialog.h"
+#include "ui/run/compare.h"
 #include "ui/run/verdict_banner.h"
 #include "ui/setup/controller_panel.h"
 #include "ui/widgets/chart_legend.h"
@@ -298,6 +303,17 @@ TEST_CASE("in the pseudo locale no visible word is left untranslated", "[untrans
   MainWindow w(ui::test::windowOptions(dir));
   ui::test::showSmall(w);
   ui::test::runToEnd(w, 4.0);
+  // Two comparisons: their labels in the table and legends, the claims' verdicts under it.
+  REQUIRE(w.showTab("compare"));
+  ComparePanel* compare = w.comparePanel();
+  for (QPushButton* b : {compare->fractionalVsIntegerButton(), compare->chatteringButton()}) {
+    REQUIRE(ui::test::waitUntil([&] { return b->isEnabled(); }, 30000));
+    const int before = compare->table()->columnCount();
+    QTest::mouseClick(b, Qt::LeftButton);
+    REQUIRE(
+        ui::test::waitUntil([&] { return compare->table()->columnCount() == before + 1; }, 30000));
+  }
+  REQUIRE(compare->claimVerdicts()->isVisibleTo(compare));
   Walk walk(&w);
   walk.menus(w.menuBar());
   for (const ChartView view : {ChartView::Clinical, ChartView::Engineering}) {

@@ -13,6 +13,7 @@
 
 #include "ui/identify/trace_points.h"
 #include "ui/widgets/live_chart.h"
+#include "ui/widgets/phrase_text.h"
 #include "ui/widgets/qt_text.h"
 
 namespace kjosim::ui {
@@ -39,6 +40,10 @@ void fitYToPoints(LiveChart* chart, const QList<QPointF>& a, const QList<QPointF
 
 }  // namespace
 
+QString identifyText(const std::string& english) {
+  return engineText(english, identifyTemplates());
+}
+
 QString fitNumber(double v) {
   if (!std::isfinite(v)) return QString::fromUtf8("—");
   QString text = QLocale().toString(v, 'g', 4);  // the language's decimal mark ("0,3125")
@@ -55,8 +60,9 @@ QString fitFiguresText(const PlantFit& fit) {
   for (int r = 0; r < static_cast<int>(LeftOut::Count); ++r) {
     const long long n = fit.left_out[static_cast<std::size_t>(r)];
     if (n > 0)
-      left_out << QString("%1 %2").arg(n).arg(
-          QString::fromUtf8(leftOutName(static_cast<LeftOut>(r))));
+      left_out << QString("%1 %2").arg(
+          QLocale().toString(n),
+          QCoreApplication::translate(kPhraseContext, leftOutName(static_cast<LeftOut>(r))));
   }
   return QCoreApplication::translate(
              "IdentifyResults",
@@ -141,8 +147,9 @@ void IdentifyResults::clear() {
 void IdentifyResults::showOutcome(const IdentifyOutcome& outcome, const Profile& profile) {
   clear();
   if (!outcome.fit) {
-    refusal_->setText(outcome.refusal == "cancelled" ? tr("The fit was cancelled.")
-                                                     : tr("No fit: %1").arg(qs(outcome.refusal)));
+    refusal_->setText(outcome.refusal == "cancelled"
+                          ? tr("The fit was cancelled.")
+                          : tr("No fit: %1").arg(identifyText(outcome.refusal)));
     refusal_->show();
     figures_->clear();
     return;
@@ -170,7 +177,7 @@ void IdentifyResults::showOutcome(const IdentifyOutcome& outcome, const Profile&
                                        : 0));
   figures_->setText(fitFiguresText(fit));
   QStringList warnings;
-  for (const std::string& w : fit.warnings) warnings << QString::fromUtf8("⚠ ") + qs(w);
+  for (const std::string& w : fit.warnings) warnings << QString::fromUtf8("⚠ ") + identifyText(w);
   warnings_->setText(warnings.join('\n'));
   warnings_->setVisible(!warnings.isEmpty());
 

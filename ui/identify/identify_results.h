@@ -9,6 +9,7 @@
 
 #include <QString>
 #include <QWidget>
+#include <string>
 
 #include "engine/identify/identify.h"
 #include "engine/model/profile.h"
@@ -22,6 +23,9 @@ class LiveChart;
 
 /// "R² 0.998 · residual RMS 0.041 A · …": the fit's figures in one paragraph (dialog and tests).
 QString fitFiguresText(const PlantFit& fit);
+/// A refusal or a warning of the identification in the language installed (its template found
+/// again: identifyTemplates()); the English as it came when no template fits.
+QString identifyText(const std::string& english);
 /// A number of a fit as the dialog and the report print it: 4 significant digits, "−" for minus,
 /// "—" for a value that is not finite.
 QString fitNumber(double value);

@@ -1,6 +1,7 @@
 #include "ui/rehearse/rehearse_fields.h"
 
 #include <QCheckBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
@@ -9,9 +10,12 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "engine/study/study.h"
 #include "ui/widgets/labels.h"
+#include "ui/widgets/phrase_text.h"
+#include "ui/widgets/problem_words.h"
 
 namespace kjosim::ui {
 
@@ -91,6 +95,20 @@ QDoubleSpinBox* RehearseFieldList::percent(const QString& path) const {
     if (QString::fromStdString(r.path) == path) return r.percent;
   }
   return nullptr;
+}
+
+QString skipReasonWords(const std::string& why, const std::string& field) {
+  std::optional<Phrase> p = phraseFromText(why, studyTemplates());
+  if (!p) return prettyMessage(QString::fromStdString(why));
+  for (PhraseArg& a : p->args) {
+    if (a.kind != PhraseArg::Kind::Text) continue;
+    if (!field.empty() && a.text == field) {
+      a.text = QCoreApplication::translate("RehearsePanel", "it", "the field").toStdString();
+    } else if (a.text.rfind("must be", 0) == 0) {
+      a.text = ruleInWords(QString::fromStdString(a.text)).toStdString();
+    }
+  }
+  return prettyMessage(localText(*p, why));
 }
 
 QString memberValuesText(const Study& study, const StudySamples& samples, long long member) {

@@ -18,6 +18,10 @@ class QDoubleSpinBox;
 
 namespace kjosim::ui {
 
+/// Why a variation (or the spasm seeds: `field` "") is left out, in the language installed: the
+/// engine's reason found again in studyTemplates(), the field's key written "it" (its label
+/// stands before the reason), a field's rule in words (ruleInWords).
+QString skipReasonWords(const std::string& why, const std::string& field);
 /// "Body mass 81.2 kg (+16 %), …": the varied values of member `member` against the nominal.
 QString memberValuesText(const Study& study, const StudySamples& samples, long long member);
 

@@ -40,6 +40,16 @@ namespace kjosim::ui {
 
 namespace {
 
+/// A preset's short name for the chooser: its label is too wide there in a longer language.
+QString chooserName(const StudyPreset& p) {
+  if (p.token == "table-uncertainty")
+    return QCoreApplication::translate("RehearsePanel", "Table-based profile");
+  if (p.token == "day-to-day") return QCoreApplication::translate("RehearsePanel", "Day to day");
+  if (p.token == "identified-uncertainty")
+    return QCoreApplication::translate("RehearsePanel", "Identified (recording)");
+  return fieldText(p.label);
+}
+
 QString number(double v) {
   return QLocale().toString(v, 'g', 4);  // the language's decimal mark
 }
@@ -285,7 +295,10 @@ void RehearsePanel::syncPresetList() {
     const QSignalBlocker quiet(preset_);
     preset_->clear();
     for (const StudyPreset& p : studyPresets())
-      if (presetApplies(p, profile)) preset_->addItem(qs(p.label), qs(p.token));
+      if (presetApplies(p, profile)) {
+        preset_->addItem(chooserName(p), qs(p.token));
+        preset_->setItemData(preset_->count() - 1, fieldText(p.label), Qt::ToolTipRole);
+      }
     preset_->setCurrentIndex(std::max(0, preset_->findData(chosen)));
   }
   if (preset_->currentData().toString() != chosen && !chosen.isEmpty()) presetChosen();
@@ -306,7 +319,9 @@ void RehearsePanel::presetChosen() {
     }
   }
   last_preset_ = preset_->currentData().toString().toStdString();
-  description_->setText(p ? qs(p->description) : QString());
+  description_->setText(p ? QCoreApplication::translate("RehearsePanel", "%1: %2")
+                                .arg(fieldText(p->label), fieldText(p->description))
+                          : QString());
   fields_->setVisible(custom);
   plan_dirty_ = true;
   refreshPlan();
@@ -354,10 +369,9 @@ void RehearsePanel::refreshPlan() {
     if (s.spasm_seeds) varied << tr("the spasm onsets (random onsets per variation)");
     QStringList skipped;
     for (const auto& k : s.skipped)
-      skipped << fieldWords(k.variation.field) + ": " +
-                     prettyMessage(qs(k.why)).replace(qs(k.variation.field), tr("it", "the field"));
+      skipped << fieldWords(k.variation.field) + ": " + skipReasonWords(k.why, k.variation.field);
     if (!s.spasm_seeds_skipped.empty())
-      skipped << tr("Spasm onsets: %1").arg(prettyMessage(qs(s.spasm_seeds_skipped)));
+      skipped << tr("Spasm onsets: %1").arg(skipReasonWords(s.spasm_seeds_skipped, ""));
     plan = rehearsalPlanWords(s) + tr(" Hover for each one's ± % and reason.");
     skipped_tip = tr("Varied:\n%1").arg(varied.isEmpty() ? tr("nothing") : varied.join("\n"));
     if (!skipped.isEmpty())

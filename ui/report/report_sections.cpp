@@ -89,11 +89,26 @@ class FieldRows final : public FieldVisitor {
     add(s.key, s.only_for, choiceLabel(qs(s.key), QString::fromStdString(token)));
   }
   void table(const TableSpec& s, std::vector<std::vector<double>>& table_rows) override {
-    QStringList cells;
-    for (const auto& r : table_rows) {
+    const auto cell = [](const std::vector<double>& r) {
       QStringList values;
       for (double x : r) values << kjosim::ui::number(x);
-      cells << "(" + values.join(", ") + ")";
+      return "(" + values.join(", ") + ")";
+    };
+    // A recorded exercise holds thousands of samples: its first and last rows and their count,
+    // not pages of numbers (the appendix names the file; the preview draws them all).
+    constexpr std::size_t kWholeUpTo = 12, kHead = 3, kTail = 2;
+    QStringList cells;
+    if (table_rows.size() <= kWholeUpTo) {
+      for (const auto& r : table_rows) cells << cell(r);
+    } else {
+      QStringList head, tail;
+      for (std::size_t k = 0; k < kHead; ++k) head << cell(table_rows[k]);
+      for (std::size_t k = table_rows.size() - kTail; k < table_rows.size(); ++k)
+        tail << cell(table_rows[k]);
+      const int count = static_cast<int>(table_rows.size());
+      const QString summary =
+          QCoreApplication::translate("ReportContent", "%1 … %2 (%n rows)", nullptr, count);
+      cells << summary.arg(head.join(" "), tail.join(" "));
     }
     QStringList units;
     for (const NumberSpec& c : s.columns) units << prettyUnit(c.unit);
@@ -345,6 +360,10 @@ void ReportContent::exercise(ReportPainter& page) {
   page.drawWidget(preview_.get(), kPreviewHeight_mm);
   FieldRows fields("", "trajectory.");
   visitFields(fields, t);
+  for (std::size_t i = 0; i < fields.rows.size(); ++i) {
+    if (fields.paths[i] == "name" && t.name == kUnnamedTrajectory)
+      fields.rows[i].second = tr("unnamed exercise");
+  }
   RunSettings run = in_.scenario.run;
   FieldRows run_fields("run", "run.");
   visitFields(run_fields, run);

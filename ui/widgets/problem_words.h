@@ -18,7 +18,9 @@ namespace kjosim::ui {
 /// form are returned with degree units prettified (prettyMessage).
 QString problemInWords(const QString& problem);
 /// The rule alone: "must be >= 10 and <= 250 kg (got 5)" -> "must be between 10 and 250 kg
-/// (got 5 kg)"; "must be > 0 s (got 0)" -> "must be more than 0 s (got 0 s)".
+/// (got 5 kg)"; "must be > 0 s (got 0)" -> "must be more than 0 s (got 0 s)"; a rule the engine
+/// filled from a template ("at most 12 blocks (got 13)") in the language installed
+/// (engineText).
 QString ruleInWords(const QString& rule);
 /// A field's allowed range in words and the locale's digits: "10 to 250 kg" ("10 bis 250 kg"),
 /// "more than 0 and at most 10 rad/s". What a field's tooltip says after "Allowed:".
