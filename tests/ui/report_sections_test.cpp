@@ -12,6 +12,7 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QJsonDocument>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -38,6 +39,7 @@
 #include "ui/rehearse/rehearse_fields.h"
 #include "ui/rehearse/rehearse_panel.h"
 #include "ui/report/report.h"
+#include "ui/report/report_sections.h"
 #include "ui/report/report_study.h"
 #include "ui/report/report_tuning.h"
 #include "ui/run/verdict_banner.h"
@@ -543,4 +545,47 @@ TEST_CASE("a tuning applied in the Controller tab is in the window's report", "[
     if (c.limit != 0.0) row += " " + marginText(c.margin);
     CHECK(has(text, row));
   }
+}
+
+TEST_CASE("a recorded exercise's samples take a few lines of the report, not pages",
+          "[report_sections]") {
+  Problems problems;
+  const std::string file = qEnvironmentVariable("KJOSIM_PROFILES_DIR").toStdString() +
+                           "/trajectories/recorded-swing.json";
+  const auto recorded = loadTrajectory(file, problems);
+  REQUIRE(recorded);
+  REQUIRE(recorded->samples.size() > 1000);
+  Scenario sc = test::defaultScenario();
+  sc.trajectory = *recorded;
+  sc.run.duration_s = 2.0;
+
+  // The appendix's self-contained session: the same JSON, its samples packed side by side.
+  const QString whole = QString::fromStdString(sessionToJson(sc));
+  const QString packed = packedNumberArrays(whole);
+  CHECK(QJsonDocument::fromJson(packed.toUtf8()) == QJsonDocument::fromJson(whole.toUtf8()));
+  const auto lines = [](const QString& t) { return t.count('\n') + 1; };
+  INFO(lines(whole) << " lines packed into " << lines(packed));
+  CHECK(lines(packed) * 8 < lines(whole));
+  for (const QString& line : packed.split('\n')) {
+    if (line.trimmed().startsWith('[')) CHECK(line.size() <= 110);  // a line of packed samples
+  }
+  // A string that looks like numbers stays as written.
+  const QString text = "{\n  \"name\": \"[1,2]\",\n  \"x\": [\n    1,\n    2\n  ]\n}";
+  CHECK(packedNumberArrays(text) == "{\n  \"name\": \"[1,2]\",\n  \"x\": [1, 2]\n}");
+
+  // The report of a session that names the exercise's file: the samples table summarised, the
+  // appendix packed; a dozen pages, not sixty.
+  QTemporaryDir tmp;
+  ReportInputs in = test::inputsFor(sc, "recorded.json");
+  in.session_json = QByteArray(R"({"kind": "session", "version": 1, "trajectory": ")") +
+                    QByteArray::fromStdString(file) + R"("})";
+  const QString pdf = tmp.path() + "/recorded.pdf";
+  QString error;
+  REQUIRE(writeReport(in, pdf, &error));
+  const QString info = test::poppler("pdfinfo", {pdf});
+  const QRegularExpressionMatch pages = QRegularExpression("Pages:\\s+(\\d+)").match(info);
+  REQUIRE(pages.hasMatch());
+  INFO(pages.captured(0).toStdString());
+  CHECK(pages.captured(1).toInt() <= 16);
+  CHECK(test::pdfWords(pdf).contains("(1201 rows)"));
 }

@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QLegend>
 #include <QLocale>
+#include <QRegularExpression>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -503,6 +504,39 @@ void ReportContent::comparisons(ReportPainter& page) {
   page.table(header, rows, widths, true);
 }
 
+// A recorded exercise's thousand samples then take a few pages, not fifty. Only arrays the
+// writer spread over lines are joined: a string cannot hold a line break, so no match is inside
+// one.
+QString packedNumberArrays(const QString& json, int width) {
+  static const QRegularExpression array(QStringLiteral(
+      R"(\[\s*(-?\d+(?:\.\d+)?(?:[eE][+-]?\d+)?(?:\s*,\s*-?\d+(?:\.\d+)?(?:[eE][+-]?\d+)?)*)\s*\])"));
+  static const QRegularExpression gap(QStringLiteral(R"(\s*,\s*)"));
+  QString compact;
+  qsizetype from = 0;
+  for (auto it = array.globalMatch(json); it.hasNext();) {
+    const QRegularExpressionMatch m = it.next();
+    if (!m.captured(0).contains('\n')) continue;
+    compact += json.mid(from, m.capturedStart() - from);
+    compact += "[" + m.captured(1).replace(gap, ", ") + "]";
+    from = m.capturedEnd();
+  }
+  compact += json.mid(from);
+  static const QRegularExpression alone(QStringLiteral(R"(^(\s*)(\[[^\[\]"]*\],?)$)"));
+  QStringList out;
+  QString packing_indent;  // the indent of the last line when it packs arrays, else null
+  for (const QString& line : compact.split('\n')) {
+    const QRegularExpressionMatch m = alone.match(line);
+    if (m.hasMatch() && !packing_indent.isNull() && m.captured(1) == packing_indent &&
+        out.back().endsWith(',') && out.back().size() + 1 + m.captured(2).size() <= width) {
+      out.back() += " " + m.captured(2);
+      continue;
+    }
+    out << line;
+    packing_indent = m.hasMatch() ? m.captured(1) : QString();
+  }
+  return out.join('\n');
+}
+
 void ReportContent::appendix(ReportPainter& page) {
   const bool protocol = in_.scenario.protocol.has_value();
   page.heading(protocol ? tr("Appendix: the protocol file") : tr("Appendix: the session file"),
@@ -528,7 +562,7 @@ void ReportContent::appendix(ReportPainter& page) {
   const QByteArray self_contained = QByteArray::fromStdString(sessionToJson(in_.scenario));
   if (self_contained != in_.session_json) {
     page.subheading(tr("The same session, self-contained (every file it names written out)"), 10.0);
-    page.monospace(QString::fromUtf8(self_contained));
+    page.monospace(packedNumberArrays(QString::fromUtf8(self_contained)));
   }
 }
 

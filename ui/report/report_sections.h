@@ -32,6 +32,10 @@ void prepareForPaper(QChartView* view);
 QString reportNumber(double v, int significant = 6);
 /// A number with `decimals` after the point ('f'), in the language's format.
 QString reportFixed(double v, int decimals);
+/// A session's JSON as the appendix prints it: each array of numbers on one line, such lines
+/// packed side by side up to `width` characters (a recorded exercise's samples); only whitespace
+/// between values changes, so it reads back as the same session.
+QString packedNumberArrays(const QString& json, int width = 110);
 
 /// Its texts are in the context "ReportContent" (tr()).
 class ReportContent {
