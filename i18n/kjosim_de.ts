@@ -286,11 +286,11 @@ Abwählen, um den ganzen Lauf einzupassen.</translation>
     </message>
     <message>
         <source>Add comparison run</source>
-        <translation>Vergleichslauf hinzufügen</translation>
+        <translation>Lauf hinzufügen</translation>
     </message>
     <message>
         <source>Clear comparisons</source>
-        <translation>Vergleiche entfernen</translation>
+        <translation>Alle entfernen</translation>
     </message>
     <message>
         <source>✓ in bold: the better run in each row. Lower is better for every row (errors, reaching time, current, time at the limit, chattering, ∫ i² dt, time at a stop; for the verdict OK &lt; caution &lt; not OK); the Ts bound is a promise, not a result, and is not compared.</source>
@@ -1308,16 +1308,16 @@ Werte: %8 von %9 verwendet; ausgelassen: %10</translation>
         <translation>Der Vergleichslauf wird berechnet…</translation>
     </message>
     <message>
-        <source>Run the main scenario first (Start): comparisons are drawn against it.</source>
-        <translation>Zuerst das Hauptszenario laufen lassen (Start): Vergleiche werden ihm gegenübergestellt.</translation>
-    </message>
-    <message>
         <source>Export c&amp;harts as PNG…</source>
         <translation>&amp;Diagramme als PNG exportieren…</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
         <translation>B&amp;eenden</translation>
+    </message>
+    <message>
+        <source>Start the main run first.</source>
+        <translation>Erst den Hauptlauf starten.</translation>
     </message>
 </context>
 <context>

@@ -129,3 +129,25 @@ TEST_CASE("the Compare tab fits its area at 1024x700 with its table on the page"
   CHECK(table->columnWidth(0) <= table->viewport()->width());
   CHECK(table->verticalHeader()->width() >= table->viewport()->width() / 3);
 }
+
+TEST_CASE("the Compare tab's note before a run is in two lines beside its buttons, never cut",
+          "[layout]") {
+  QTemporaryDir dir;
+  MainWindow w(test::windowOptions(dir));
+  test::showSmall(w);
+  REQUIRE(w.showTab("compare"));
+  test::spin(100);
+  QLabel* note = w.comparePanel()->note();
+  REQUIRE(note->isVisible());
+  const QString whole = note->toolTip();
+  REQUIRE_FALSE(whole.isEmpty());  // "Start the main run first."
+  const QStringList lines = note->text().split('\n');
+  INFO("note " << note->width() << " px: " << note->text().toStdString());
+  CHECK(lines.size() <= 2);
+  for (const QString& line : lines)
+    CHECK(note->fontMetrics().horizontalAdvance(line) <= note->contentsRect().width());
+  // What it shows is the note, or its start with the mark that more is on hover.
+  const QString shown = lines.join(' ');
+  CHECK((shown == whole || shown.endsWith(QString::fromUtf8("…"))));
+  CHECK(note->height() >= 2 * note->fontMetrics().lineSpacing());
+}

@@ -8,10 +8,12 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QScrollArea>
 #include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -186,6 +188,11 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   note_->ensurePolished();
   note_->setFixedHeight(2 * note_->fontMetrics().lineSpacing() + 2);
   note_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  // Word wrap alone cut a third line off unmarked where a longer language's buttons leave it
+  // little room: two lines, the second elided, the whole note on hover (fitNote()).
+  note_->setWordWrap(false);
+  // And room for a few words of it: the pseudo locale's buttons left it 0 px (they wrap now).
+  note_->setMinimumWidth(14 * note_->fontMetrics().averageCharWidth());
   buttons->addWidget(note_, 1);
   layout->addLayout(buttons);
 
@@ -371,7 +378,21 @@ void ComparePanel::showClaimVerdicts(const QList<QPair<QString, RunMetrics>>& co
 
 void ComparePanel::setBusy(bool busy, const QString& note) {
   for (QPushButton* b : {add_, fractional_vs_integer_, chattering_}) b->setEnabled(!busy);
-  note_->setText(note);
+  note_text_ = note;
+  note_->setToolTip(note);
+  fitNote();
+}
+
+void ComparePanel::fitNote() {
+  note_->setText(note_text_.isEmpty() ? QString()
+                                      : twoLines(note_text_, note_->fontMetrics(),
+                                                 std::max(40, note_->contentsRect().width()))
+                                            .join('\n'));
+}
+
+void ComparePanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  fitNote();
 }
 
 }  // namespace kjosim::ui

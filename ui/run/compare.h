@@ -97,6 +97,8 @@ class ComparePanel : public QWidget {
   QComboBox* controllerChoice() const { return type_; }
   QComboBox* switchingChoice() const { return switching_; }
   QPushButton* addButton() const { return add_; }
+  /// The note beside Add and Clear ("Start the main run first."), in two lines at most.
+  QLabel* note() const { return note_; }
   /// The verdicts on the paper's claims for the runs in the table (hidden when none applies).
   QLabel* claimVerdicts() const { return claim_verdicts_; }
 
@@ -104,7 +106,12 @@ class ComparePanel : public QWidget {
   void compareRequested(kjosim::ControllerType type, kjosim::SwitchingFunction switching);
   void clearRequested();
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  void fitNote();      // the note in its two lines at the label's width, the second elided
+  QString note_text_;  // the note whole (its tooltip)
   QComboBox* type_ = nullptr;
   QComboBox* switching_ = nullptr;
   QPushButton* add_ = nullptr;

@@ -17,6 +17,7 @@
 #include "engine/io/io.h"
 #include "ui/run/engine_bridge.h"
 #include "ui/run/suggestion_list.h"
+#include "ui/widgets/labels.h"
 #include "ui/widgets/phrase_text.h"
 #include "ui/widgets/qt_text.h"
 
@@ -41,22 +42,6 @@ LevelLook look(VerdictLevel level) {
       return {"\u2716", "#D55E00", "#FFFFFF", "#FDEBD9"};
   }
   return {"", "#E4E7EB", "#333333", "#F4F6F8"};
-}
-
-/// `text` word-wrapped into at most two lines of `width` pixels, the second elided if needed.
-QStringList twoLines(const QString& text, const QFontMetrics& fm, int width) {
-  const QStringList words = text.split(' ', Qt::SkipEmptyParts);
-  QString first;
-  int i = 0;
-  for (; i < words.size(); ++i) {
-    const QString candidate = first.isEmpty() ? words[i] : first + ' ' + words[i];
-    if (!first.isEmpty() && fm.horizontalAdvance(candidate) > width) break;
-    first = candidate;
-  }
-  const QString rest = words.mid(i).join(' ');
-  QStringList lines{fm.elidedText(first, Qt::ElideRight, width)};
-  if (!rest.isEmpty()) lines << fm.elidedText(rest, Qt::ElideRight, width);
-  return lines;
 }
 
 QString reasonLine(const VerdictReason& r) {
@@ -442,8 +427,10 @@ void VerdictBanner::layoutDetails() {
   const int width = std::max(40, details_->contentsRect().width());
   const QFontMetrics fm = details_->fontMetrics(), fmb = headline_->fontMetrics();
   if (!has_verdict_) {
-    // The idle text: wrapped over the two lines.
-    details_->setWordWrap(true);
+    // The idle text (the banner's tooltip, whole) over the two lines, the second elided: word
+    // wrap alone cut a longer language's third line off without a mark.
+    details_->setWordWrap(false);
+    details_->setText(twoLines(toolTip(), fm, width).join("\n"));
     headline_->setText(fmb.elidedText(tr("Run verdict"), Qt::ElideRight, width));
     return;
   }

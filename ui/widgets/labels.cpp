@@ -267,4 +267,19 @@ QString choiceLabel(const QString& key, const QString& token) {
   return token;
 }
 
+QStringList twoLines(const QString& text, const QFontMetrics& fm, int width_px) {
+  const QStringList words = text.split(' ', Qt::SkipEmptyParts);
+  QString first;
+  int i = 0;
+  for (; i < words.size(); ++i) {
+    const QString candidate = first.isEmpty() ? words[i] : first + ' ' + words[i];
+    if (!first.isEmpty() && fm.horizontalAdvance(candidate) > width_px) break;
+    first = candidate;
+  }
+  const QString rest = words.mid(i).join(' ');
+  QStringList lines{fm.elidedText(first, Qt::ElideRight, width_px)};
+  if (!rest.isEmpty()) lines << fm.elidedText(rest, Qt::ElideRight, width_px);
+  return lines;
+}
+
 }  // namespace kjosim::ui

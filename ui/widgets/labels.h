@@ -3,7 +3,9 @@
 // key, so a new engine field still shows up correctly labelled by its unit and help text.
 #pragma once
 
+#include <QFontMetrics>
 #include <QString>
+#include <QStringList>
 #include <string_view>
 
 namespace kjosim::ui {
@@ -26,6 +28,9 @@ QString prettyUnit(std::string_view unit);
 /// An engine message with degree units written as a therapist reads them ("deg/s^2" -> "°/s²",
 /// "2.38 deg -> 0.145 deg" -> "2.38° → 0.145°").
 QString prettyMessage(const QString& message);
+/// `text` word-wrapped into at most two lines of `width_px` pixels, the second elided ("…") if
+/// the text needs more: a label of two lines' height that never cuts words off unmarked.
+QStringList twoLines(const QString& text, const QFontMetrics& fm, int width_px);
 /// Display text of a choice token ("ffoasmc" -> "FFOASMC (fractional, paper)").
 QString choiceLabel(const QString& key, const QString& token);
 

@@ -463,11 +463,9 @@ void MainWindow::updateActions() {
   files_->saveRunSessionAction()->setEnabled(has_run);
   files_->exportCsvAction()->setEnabled(has_run && s != EngineBridge::State::Running);
   const bool busy = run_->comparing();
-  compare_panel_->setBusy(
-      busy || !has_run,
-      busy      ? tr("Computing the comparison run…")
-      : has_run ? QString()
-                : tr("Run the main scenario first (Start): comparisons are drawn against it."));
+  compare_panel_->setBusy(busy || !has_run, busy      ? tr("Computing the comparison run…")
+                                            : has_run ? QString()
+                                                      : tr("Start the main run first."));
 }
 
 void MainWindow::processFrame() {
