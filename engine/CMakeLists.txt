@@ -24,6 +24,7 @@ add_library(kjosim_engine
   io/motion_io.cpp
   io/protocol_io.cpp
   io/sto_recorder.cpp
+  paper/compare_claims.cpp
   paper/paper.cpp
   paper/paper_claims.cpp
   model/approach.cpp

@@ -25,6 +25,9 @@ enum class ClaimVerdict { Holds, DoesNotHold, HoldsOnlyWhen };
 
 /// "holds", "does not hold", "holds only when".
 std::string verdictWords(ClaimVerdict verdict);
+/// verdictWords' words for Holds and DoesNotHold (also templates of the Compare checks' phrases).
+inline constexpr const char* kHoldsWords = "holds";
+inline constexpr const char* kDoesNotHoldWords = "does not hold";
 
 struct ClaimCheck {
   std::string id;        // stable key, e.g. "pseudo_sign_chattering"
@@ -70,6 +73,10 @@ const std::vector<std::string_view>& claimTemplates();
 
 /// Relative margin below which two figures count as equal ("better" needs more than 1 %).
 inline constexpr double kEqualWithin = 0.01;
+/// `a` is lower (better) than `b` by more than kEqualWithin.
+inline bool clearlyLower(double a, double b) {
+  return a < b * (1.0 - kEqualWithin);
+}
 
 // --- Figure data -----------------------------------------------------------------------------
 /// Fig. 3 (Remark 3): the error on the sliding surface, integer order e' = -k sig(e)^alpha

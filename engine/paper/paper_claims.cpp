@@ -1,5 +1,6 @@
-// The paper's claims (kjosim::paper, engine/paper/paper.h): their words, the table of claims with
-// one judging function each, and the Compare buttons' judgements. The figures' data: paper.cpp.
+// The paper's claims (kjosim::paper, engine/paper/paper.h): their words and the table of claims
+// with one judging function each. The Compare buttons' judgements: compare_claims.cpp; the
+// figures' data: paper.cpp.
 #include "engine/paper/paper.h"
 
 #include <algorithm>
@@ -60,11 +61,6 @@ RunStats runStats(const Scenario& sc, double late_from_s) {
   return r;
 }
 
-/// a is better than b (smaller) by more than kEqualWithin.
-bool lower(double a, double b) {
-  return a < b * (1.0 - kEqualWithin);
-}
-
 std::string reachText(const RunMetrics& m) {
   return m.reaching_time_s ? "reached at " + num(*m.reaching_time_s) + " s" : "not reached";
 }
@@ -82,9 +78,9 @@ ClaimCheck makeClaim(std::string id, std::string claim, std::string source) {
 std::string verdictWords(ClaimVerdict v) {
   switch (v) {
     case ClaimVerdict::Holds:
-      return "holds";
+      return kHoldsWords;
     case ClaimVerdict::DoesNotHold:
-      return "does not hold";
+      return kDoesNotHoldWords;
     case ClaimVerdict::HoldsOnlyWhen:
       return "holds only when";
   }
@@ -94,81 +90,6 @@ std::string verdictWords(ClaimVerdict v) {
 std::string ClaimCheck::verdictText() const {
   return verdict == ClaimVerdict::HoldsOnlyWhen ? verdictWords(verdict) + " " + condition
                                                 : verdictWords(verdict);
-}
-
-// ---------------------------------------------------------------------------------------------
-namespace {
-
-// The sentences of the two Compare checks (Phrase ids), listed by claimTemplates().
-constexpr const char* kHolds = "holds";
-constexpr const char* kDoesNotHold = "does not hold";
-constexpr const char* kTwoSentences = "%1 %2";
-constexpr const char* kChatterOnRuns = "%1: %2 on these runs (chattering index %3 vs %4 A/s).";
-constexpr const char* kTrackOnRuns = "%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6).";
-constexpr const char* kTrackOnRunsEqual =
-    "%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6, equal within 1 %).";
-constexpr const char* kTrackOnRunsItsmcLower =
-    "%1: %2 on these runs (RMS error %3 vs %4 rad, %5 vs %6, ITSMC lower).";
-constexpr const char* kPseudoSignOnRuns =
-    "%1: %2 on these runs (chattering index %3 vs %4 A/s). It holds only when the session is "
-    "short: χ(t) = 1/(1 + tⁿ) → 0 turns the pseudo-sign into sign(s).";
-
-PhraseArg words(const char* id) {
-  return phraseArg(Phrase{id, {}});
-}
-PhraseArg holdsArg(bool holds) {
-  return words(holds ? kHolds : kDoesNotHold);
-}
-PhraseArg sig(double v, int digits = 3, std::string unit = {}) {
-  return numberArg(v, NumberStyle::Significant, digits, std::move(unit));
-}
-
-}  // namespace
-
-const std::vector<std::string_view>& claimTemplates() {
-  static const std::vector<std::string_view> all = {kFractionalChatteringClaim,
-                                                    kFractionalTrackingClaim,
-                                                    kPseudoSignClaim,
-                                                    kHolds,
-                                                    kDoesNotHold,
-                                                    kTwoSentences,
-                                                    kChatterOnRuns,
-                                                    kTrackOnRuns,
-                                                    kTrackOnRunsEqual,
-                                                    kTrackOnRunsItsmcLower,
-                                                    kPseudoSignOnRuns};
-  return all;
-}
-
-Phrase fractionalVsIntegerPhrase(const RunMetrics& f, const RunMetrics& i) {
-  const bool less_chatter = lower(f.chattering_index_A_per_s, i.chattering_index_A_per_s);
-  const bool better_rms = lower(f.rms_error_rad, i.rms_error_rad);
-  const bool equal_rms = !better_rms && !lower(i.rms_error_rad, f.rms_error_rad);
-  Phrase chatter{kChatterOnRuns,
-                 {words(kFractionalChatteringClaim), holdsArg(less_chatter),
-                  sig(f.chattering_index_A_per_s), sig(i.chattering_index_A_per_s)}};
-  Phrase track{equal_rms    ? kTrackOnRunsEqual
-               : better_rms ? kTrackOnRuns
-                            : kTrackOnRunsItsmcLower,
-               {words(kFractionalTrackingClaim), holdsArg(better_rms), sig(f.rms_error_rad, 5),
-                sig(i.rms_error_rad, 5), sig(f.rms_error_rad * kDeg, 4, "°"),
-                sig(i.rms_error_rad * kDeg, 4, "°")}};
-  return {kTwoSentences, {phraseArg(std::move(chatter)), phraseArg(std::move(track))}};
-}
-
-Phrase pseudoSignVsSignPhrase(const RunMetrics& p, const RunMetrics& s) {
-  const bool less = lower(p.chattering_index_A_per_s, s.chattering_index_A_per_s);
-  return {kPseudoSignOnRuns,
-          {words(kPseudoSignClaim), holdsArg(less), sig(p.chattering_index_A_per_s),
-           sig(s.chattering_index_A_per_s)}};
-}
-
-std::string judgeFractionalVsInteger(const RunMetrics& f, const RunMetrics& i) {
-  return fractionalVsIntegerPhrase(f, i).english();
-}
-
-std::string judgePseudoSignVsSign(const RunMetrics& p, const RunMetrics& s) {
-  return pseudoSignVsSignPhrase(p, s).english();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -353,10 +274,10 @@ double chattering(const RunStats& r) {
 
 // 6. Fractional surface chatters less (plant).
 bool fractionalChattering(const ClaimRuns& r, ClaimCheck& c) {
-  const bool paper_ok = lower(chattering(r.base), chattering(r.itsmc));
-  const bool matched_ok = lower(chattering(r.matched), chattering(r.matched_itsmc));
-  const bool sign_ok = lower(chattering(r.sign), chattering(r.sign_itsmc));
-  const bool sat_ok = lower(chattering(r.sat), chattering(r.sat_itsmc));
+  const bool paper_ok = clearlyLower(chattering(r.base), chattering(r.itsmc));
+  const bool matched_ok = clearlyLower(chattering(r.matched), chattering(r.matched_itsmc));
+  const bool sign_ok = clearlyLower(chattering(r.sign), chattering(r.sign_itsmc));
+  const bool sat_ok = clearlyLower(chattering(r.sat), chattering(r.sat_itsmc));
   c.measured = "chattering index FFOASMC vs ITSMC: " + num(chattering(r.base)) + " vs " +
                num(chattering(r.itsmc)) + " A/s (pseudo-sign); " + num(chattering(r.sign)) +
                " vs " + num(chattering(r.sign_itsmc)) + " A/s (sign); " + num(chattering(r.sat)) +
@@ -415,8 +336,8 @@ bool fractionalDecay(const ClaimRuns&, ClaimCheck& c) {
 
 // 9. Pseudo-sign vs sign.
 bool pseudoSignChattering(const ClaimRuns& r, ClaimCheck& c) {
-  const bool short_ok = lower(2 * chattering(r.base), chattering(r.sign));
-  const bool long_ok = lower(2 * chattering(r.long_pseudo), chattering(r.long_sign));
+  const bool short_ok = clearlyLower(2 * chattering(r.base), chattering(r.sign));
+  const bool long_ok = clearlyLower(2 * chattering(r.long_pseudo), chattering(r.long_sign));
   c.measured = "chattering index pseudo-sign vs sign: " + num(chattering(r.base)) + " vs " +
                num(chattering(r.sign)) + " A/s over 20 s; " + num(chattering(r.long_pseudo)) +
                " vs " + num(chattering(r.long_sign)) + " A/s over 200 s (χ(200 s) = 2.5e-5)";
@@ -431,10 +352,10 @@ bool pseudoSignChattering(const ClaimRuns& r, ClaimCheck& c) {
 // 10. Better than ITSMC and ISMC.
 bool betterThanInteger(const ClaimRuns& r, ClaimCheck& c) {
   const RunMetrics &base = r.base.metrics, &itsmc = r.itsmc.metrics, &ismc = r.ismc.metrics;
-  const bool rms_vs_itsmc = lower(base.rms_error_rad, itsmc.rms_error_rad);
-  const bool rms_vs_ismc = lower(base.rms_error_rad, ismc.rms_error_rad);
-  const bool chat_vs_itsmc = lower(chattering(r.base), chattering(r.itsmc));
-  const bool chat_vs_ismc = lower(chattering(r.base), chattering(r.ismc));
+  const bool rms_vs_itsmc = clearlyLower(base.rms_error_rad, itsmc.rms_error_rad);
+  const bool rms_vs_ismc = clearlyLower(base.rms_error_rad, ismc.rms_error_rad);
+  const bool chat_vs_itsmc = clearlyLower(chattering(r.base), chattering(r.itsmc));
+  const bool chat_vs_ismc = clearlyLower(chattering(r.base), chattering(r.ismc));
   c.measured = "RMS error FFOASMC / ITSMC / ISMC: " + num(base.rms_error_rad, 5) + " / " +
                num(itsmc.rms_error_rad, 5) + " / " + num(ismc.rms_error_rad, 5) +
                " rad; chattering index " + num(chattering(r.base)) + " / " +
@@ -453,8 +374,8 @@ bool betterThanInteger(const ClaimRuns& r, ClaimCheck& c) {
 
 // Beyond the paper: the standard chattering-free alternative, super-twisting.
 bool lessThanSuperTwisting(const ClaimRuns& r, ClaimCheck& c) {
-  const bool vs_default = lower(chattering(r.base), chattering(r.sta));
-  const bool vs_sinusoid = lower(chattering(r.base), chattering(r.sta_sinusoid_gains));
+  const bool vs_default = clearlyLower(chattering(r.base), chattering(r.sta));
+  const bool vs_sinusoid = clearlyLower(chattering(r.base), chattering(r.sta_sinusoid_gains));
   c.measured = "chattering index FFOASMC vs STA: " + num(chattering(r.base)) + " vs " +
                num(chattering(r.sta)) +
                " A/s (STA's defaults k1 = 1, k2 = 20, sized for the "
