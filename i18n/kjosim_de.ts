@@ -7392,30 +7392,6 @@ Für Ausbildung und Forschung; kein Medizinprodukt.</translation>
         <translation>nur %1 s Bewegung wurden verwendet: eine Aufzeichnung von 40 s oder mehr gibt engere Intervalle</translation>
     </message>
     <message>
-        <source>outside the window</source>
-        <translation>außerhalb des Fensters</translation>
-    </message>
-    <message>
-        <source>start-up</source>
-        <translation>Anlaufphase</translation>
-    </message>
-    <message>
-        <source>filter edge</source>
-        <translation>Filterrand</translation>
-    </message>
-    <message>
-        <source>at a mechanical stop</source>
-        <translation>am mechanischen Anschlag</translation>
-    </message>
-    <message>
-        <source>drive saturated</source>
-        <translation>Antrieb gesättigt</translation>
-    </message>
-    <message>
-        <source>too slow (static friction)</source>
-        <translation>zu langsam (Haftreibung)</translation>
-    </message>
-    <message>
         <source>%1 outside the window</source>
         <translation>%1 außerhalb des Fensters</translation>
     </message>

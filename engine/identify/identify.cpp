@@ -113,19 +113,13 @@ const std::vector<std::string_view>& identifyTemplates() {
                                                     kPoorlyDetermined,   kLowRSquared,
                                                     kBurstOne,           kBursts,
                                                     kDampingGrows,       kShortMotion,
-                                                    kOutsideWindow,      kStartup,
-                                                    kFilterEdge,         kAtStop,
-                                                    kSaturated,          kTooSlow,
                                                     kOutsideWindowCount, kStartupCount,
                                                     kFilterEdgeCount,    kAtStopCount,
                                                     kSaturatedCount,     kTooSlowCount};
   return all;
 }
 
-namespace {
-
-// "%1 start-up": a reason's template with its count.
-const char* leftOutCount(LeftOut reason) {
+const char* leftOutCountTemplate(LeftOut reason) {
   switch (reason) {
     case LeftOut::Window:
       return identify_words::kOutsideWindowCount;
@@ -143,8 +137,6 @@ const char* leftOutCount(LeftOut reason) {
   }
   return identify_words::kTooSlowCount;
 }
-
-}  // namespace
 
 IdentifyOptions identifyOptionsFor(const Profile& base) {
   IdentifyOptions o;
@@ -255,7 +247,7 @@ IdentifyOutcome identifyPlant(const Recording& rec, const IdentifyOptions& o,
   for (int r = 0; r < static_cast<int>(LeftOut::Count); ++r) {
     if (fit.left_out[static_cast<std::size_t>(r)] == 0) continue;
     left_out_words += (left_out_words.empty() ? "" : ", ") +
-                      fillTemplate(leftOutCount(static_cast<LeftOut>(r)),
+                      fillTemplate(leftOutCountTemplate(static_cast<LeftOut>(r)),
                                    {std::to_string(fit.left_out[static_cast<std::size_t>(r)])});
   }
   if (fit.samples_used < kMinUsed) {

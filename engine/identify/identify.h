@@ -46,8 +46,11 @@ struct IdentifyOptions {
 
 /// Why a sample was left out of the fit, in the order they are tested (a sample counts once).
 enum class LeftOut { Window, Startup, FilterEdge, Stop, Saturated, Slow, Count };
-/// "outside the window", "start-up", … : the words of the report and the GUI.
+/// "outside the window", "start-up", …: the keys of the identification's JSON record.
 const char* leftOutName(LeftOut reason);
+/// "%1 start-up": the reason with its count, as a refusal and the GUI write it (a template of
+/// identifyTemplates()).
+const char* leftOutCountTemplate(LeftOut reason);
 /// Every template a refusal, a warning or a left-out name is made of (identify_words.h; the GUI
 /// lists them for translation).
 const std::vector<std::string_view>& identifyTemplates();

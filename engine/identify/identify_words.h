@@ -83,8 +83,9 @@ inline constexpr const char* kDampingGrows =
 inline constexpr const char* kShortMotion =
     "only %1 s of motion were used: a recording of 40 s or more gives tighter intervals";
 
-// LeftOut's names (leftOutName), and with their counts the %3 of kTooFewUsed ("12 start-up";
-// one template each: a bare "%1 %2" would match any text with a space).
+// LeftOut's names (leftOutName: the keys of the JSON record, not templates), and with their
+// counts the %3 of kTooFewUsed and the dialog's figures ("12 start-up"; a template each: a bare
+// "%1 %2" would match any text with a space).
 inline constexpr const char* kOutsideWindow = "outside the window";
 inline constexpr const char* kStartup = "start-up";
 inline constexpr const char* kFilterEdge = "filter edge";

@@ -23,6 +23,7 @@
 #include <QToolBar>
 
 #include "engine/control/control_law.h"
+#include "layout_support.h"
 #include "ui/run/charts_panel.h"
 #include "ui/run/compare.h"
 #include "ui/setup/controller_panel.h"
@@ -60,15 +61,6 @@ void runToEnd(MainWindow& w, double seconds) {
   spin(100);
 }
 
-/// Clicks `b` on the Compare page and waits for its column in the table.
-void addComparison(MainWindow& w, QPushButton* b) {
-  REQUIRE(b);
-  REQUIRE(waitUntil([&] { return b->isEnabled(); }, 30000));
-  const int before = w.comparePanel()->table()->columnCount();
-  QTest::mouseClick(b, Qt::LeftButton);
-  REQUIRE(waitUntil([&] { return w.comparePanel()->table()->columnCount() == before + 1; }, 30000));
-}
-
 /// A shown window of `size` after a 4 s run and three comparisons (the most the charts draw):
 /// ITSMC, FFOASMC with sign(s), and super-twisting chosen in the drop-down.
 /// Shows `w` at `size` with `tab` in front and lets every layout settle.
@@ -85,12 +77,12 @@ void showCompared(MainWindow& w, QSize size) {
   runToEnd(w, 4.0);
   w.showTab("compare");
   ComparePanel* compare = w.comparePanel();
-  addComparison(w, compare->fractionalVsIntegerButton());
-  addComparison(w, compare->chatteringButton());
+  test::addComparison(compare, compare->fractionalVsIntegerButton());
+  test::addComparison(compare, compare->chatteringButton());
   QComboBox* law = compare->controllerChoice();
   law->setCurrentIndex(law->findData("sta"));
   REQUIRE(law->currentIndex() >= 0);
-  addComparison(w, compare->addButton());
+  test::addComparison(compare, compare->addButton());
   spin(200);
 }
 

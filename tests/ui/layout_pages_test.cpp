@@ -60,15 +60,6 @@ TEST_CASE("the Tune page and the Rehearse tab fit their column at 1024x700", "[l
 
 namespace {
 
-/// Clicks `b` on the Compare tab and waits for its column in the table.
-void addComparison(ComparePanel* panel, QPushButton* b) {
-  REQUIRE(b);
-  REQUIRE(test::waitUntil([&] { return b->isEnabled(); }, 30000));
-  const int before = panel->table()->columnCount();
-  QTest::mouseClick(b, Qt::LeftButton);
-  REQUIRE(test::waitUntil([&] { return panel->table()->columnCount() == before + 1; }, 30000));
-}
-
 /// The part of `w` its parents do not clip, in window coordinates.
 QRect shownPart(const QWidget* w) {
   QRect shown = test::inWindow(w);
@@ -85,11 +76,11 @@ TEST_CASE("the Compare tab fits its area at 1024x700 with its table on the page"
   test::runToEnd(w, 4.0);
   REQUIRE(w.showTab("compare"));
   ComparePanel* panel = w.comparePanel();
-  addComparison(panel, panel->fractionalVsIntegerButton());
-  addComparison(panel, panel->chatteringButton());
+  test::addComparison(panel, panel->fractionalVsIntegerButton());
+  test::addComparison(panel, panel->chatteringButton());
   QComboBox* law = panel->controllerChoice();
   law->setCurrentIndex(law->findData("sta"));
-  addComparison(panel, panel->addButton());
+  test::addComparison(panel, panel->addButton());
   test::spin(200);
   REQUIRE(panel->claimVerdicts()->isVisible());  // the tallest the tab gets
   INFO("window " << w.width() << "x" << w.height() << ", Compare tab " << panel->width() << "x"

@@ -43,6 +43,15 @@ inline QRect inWindow(const QWidget* child) {
   return QRect(child->mapTo(child->window(), QPoint(0, 0)), child->size());
 }
 
+/// Clicks `b` on the Compare tab and waits for its column in the table.
+inline void addComparison(ComparePanel* panel, QPushButton* b) {
+  REQUIRE(b);
+  REQUIRE(waitUntil([&] { return b->isEnabled(); }, 30000));
+  const int before = panel->table()->columnCount();
+  QTest::mouseClick(b, Qt::LeftButton);
+  REQUIRE(waitUntil([&] { return panel->table()->columnCount() == before + 1; }, 30000));
+}
+
 inline QTableWidget* compareTable(MainWindow& w) {
   return w.comparePanel()->table();
 }

@@ -33,8 +33,6 @@
 #include <QRegularExpression>
 #include <QTabBar>
 #include <QTabWidget>
-#include <QTableWidget>
-#include <QTest>
 #include <QTextDocument>
 #include <algorithm>
 #include <functional>
@@ -306,13 +304,8 @@ TEST_CASE("in the pseudo locale no visible word is left untranslated", "[untrans
   // Two comparisons: their labels in the table and legends, the claims' verdicts under it.
   REQUIRE(w.showTab("compare"));
   ComparePanel* compare = w.comparePanel();
-  for (QPushButton* b : {compare->fractionalVsIntegerButton(), compare->chatteringButton()}) {
-    REQUIRE(ui::test::waitUntil([&] { return b->isEnabled(); }, 30000));
-    const int before = compare->table()->columnCount();
-    QTest::mouseClick(b, Qt::LeftButton);
-    REQUIRE(
-        ui::test::waitUntil([&] { return compare->table()->columnCount() == before + 1; }, 30000));
-  }
+  for (QPushButton* b : {compare->fractionalVsIntegerButton(), compare->chatteringButton()})
+    ui::test::addComparison(compare, b);
   REQUIRE(compare->claimVerdicts()->isVisibleTo(compare));
   Walk walk(&w);
   walk.menus(w.menuBar());

@@ -59,10 +59,11 @@ QString fitFiguresText(const PlantFit& fit) {
   QStringList left_out;
   for (int r = 0; r < static_cast<int>(LeftOut::Count); ++r) {
     const long long n = fit.left_out[static_cast<std::size_t>(r)];
-    if (n > 0)
-      left_out << QString("%1 %2").arg(
-          QLocale().toString(n),
-          QCoreApplication::translate(kPhraseContext, leftOutName(static_cast<LeftOut>(r))));
+    if (n > 0) {
+      const Phrase count{leftOutCountTemplate(static_cast<LeftOut>(r)),
+                         {numberArg(static_cast<double>(n), NumberStyle::Fixed, 0)}};
+      left_out << localText(count, count.english());
+    }
   }
   return QCoreApplication::translate(
              "IdentifyResults",

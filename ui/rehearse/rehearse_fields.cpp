@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "engine/study/study.h"
+#include "engine/study/study_words.h"
 #include "ui/widgets/labels.h"
 #include "ui/widgets/phrase_text.h"
 #include "ui/widgets/problem_words.h"
@@ -109,6 +110,19 @@ QString skipReasonWords(const std::string& why, const std::string& field) {
     }
   }
   return prettyMessage(localText(*p, why));
+}
+
+QString skipGroupWords(const SkippedVariation& k) {
+  const std::optional<Phrase> why = phraseFromText(k.why, studyTemplates());
+  const std::string id = why ? why->id : std::string();
+  if (id == study_words::kActsOnlyWhen)
+    return QCoreApplication::translate("RehearsePanel",
+                                       "not used by this patient's own-torque model");
+  if (id == study_words::kDerives)
+    return QCoreApplication::translate("RehearsePanel", "worked out by the profile from others");
+  if (id == study_words::kNominalZero)
+    return QCoreApplication::translate("RehearsePanel", "zero for this patient (± % of 0 is 0)");
+  return QCoreApplication::translate("RehearsePanel", "refused for this profile");
 }
 
 QString memberValuesText(const Study& study, const StudySamples& samples, long long member) {

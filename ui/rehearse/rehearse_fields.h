@@ -22,6 +22,9 @@ namespace kjosim::ui {
 /// engine's reason found again in studyTemplates(), the field's key written "it" (its label
 /// stands before the reason), a field's rule in words (ruleInWords).
 QString skipReasonWords(const std::string& why, const std::string& field);
+/// The same reason in a few words for the Rehearse tab's plan line, grouped by its template
+/// ("worked out by the profile from others"); skipReasonWords is on the hover.
+QString skipGroupWords(const SkippedVariation& skipped);
 /// "Body mass 81.2 kg (+16 %), …": the varied values of member `member` against the nominal.
 QString memberValuesText(const Study& study, const StudySamples& samples, long long member);
 

@@ -58,19 +58,6 @@ QString fieldWords(const std::string& path) {
   return fieldLabel(qs(path));
 }
 
-/// Why a field of the choice is left out, in a few words for the plan line (the study reader's
-/// full reason is on the hover).
-QString skipGroup(const SkippedVariation& k) {
-  if (k.why.rfind("acts only when", 0) == 0)
-    return QCoreApplication::translate("RehearsePanel",
-                                       "not used by this patient's own-torque model");
-  if (k.why.find("derives") != std::string::npos)
-    return QCoreApplication::translate("RehearsePanel", "worked out by the profile from others");
-  if (k.why.find(" is 0") != std::string::npos)
-    return QCoreApplication::translate("RehearsePanel", "zero for this patient (± % of 0 is 0)");
-  return QCoreApplication::translate("RehearsePanel", "refused for this profile");
-}
-
 }  // namespace
 
 QString rehearsalPlanWords(const PreparedStudy& s) {
@@ -98,7 +85,7 @@ QString rehearsalPlanWords(const PreparedStudy& s) {
     QStringList order;
     QMap<QString, QStringList> by_why;
     for (const auto& k : s.skipped) {
-      const QString why = skipGroup(k);
+      const QString why = skipGroupWords(k);
       if (!by_why.contains(why)) order << why;
       by_why[why] << fieldWords(k.variation.field);
     }

@@ -378,16 +378,13 @@ void ComparePanel::showClaimVerdicts(const QList<QPair<QString, RunMetrics>>& co
 
 void ComparePanel::setBusy(bool busy, const QString& note) {
   for (QPushButton* b : {add_, fractional_vs_integer_, chattering_}) b->setEnabled(!busy);
-  note_text_ = note;
-  note_->setToolTip(note);
+  note_->setToolTip(note);  // the whole note; fitNote() shows it in two lines
   fitNote();
 }
 
 void ComparePanel::fitNote() {
-  note_->setText(note_text_.isEmpty() ? QString()
-                                      : twoLines(note_text_, note_->fontMetrics(),
-                                                 std::max(40, note_->contentsRect().width()))
-                                            .join('\n'));
+  const int width_px = std::max(40, note_->contentsRect().width());
+  note_->setText(twoLines(note_->toolTip(), note_->fontMetrics(), width_px).join('\n'));
 }
 
 void ComparePanel::resizeEvent(QResizeEvent* event) {

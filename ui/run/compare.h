@@ -110,8 +110,7 @@ class ComparePanel : public QWidget {
   void resizeEvent(QResizeEvent* event) override;
 
  private:
-  void fitNote();      // the note in its two lines at the label's width, the second elided
-  QString note_text_;  // the note whole (its tooltip)
+  void fitNote();  // the note in its two lines at the label's width, the second elided
   QComboBox* type_ = nullptr;
   QComboBox* switching_ = nullptr;
   QPushButton* add_ = nullptr;

@@ -392,7 +392,6 @@ void VerdictBanner::clear(bool run_started) {
   setStyleSheet(neutralStyleSheet());
   chip_->setText(QString::fromUtf8("\u2014"));
   headline_->setText(tr("Run verdict"));
-  details_->setText(text);
   setToolTip(text);
   setAccessibleName(tr("Run verdict"));
   setAccessibleDescription(text);

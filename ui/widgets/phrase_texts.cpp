@@ -180,12 +180,6 @@ const std::vector<const char*>& phraseTemplatesForTranslation() {
       QT_TRANSLATE_NOOP(
           "kjosim::verdict",
           "only %1 s of motion were used: a recording of 40 s or more gives tighter intervals"),
-      QT_TRANSLATE_NOOP("kjosim::verdict", "outside the window"),
-      QT_TRANSLATE_NOOP("kjosim::verdict", "start-up"),
-      QT_TRANSLATE_NOOP("kjosim::verdict", "filter edge"),
-      QT_TRANSLATE_NOOP("kjosim::verdict", "at a mechanical stop"),
-      QT_TRANSLATE_NOOP("kjosim::verdict", "drive saturated"),
-      QT_TRANSLATE_NOOP("kjosim::verdict", "too slow (static friction)"),
       QT_TRANSLATE_NOOP("kjosim::verdict", "%1 outside the window"),
       QT_TRANSLATE_NOOP("kjosim::verdict", "%1 start-up"),
       QT_TRANSLATE_NOOP("kjosim::verdict", "%1 filter edge"),
